@@ -1,0 +1,3 @@
+target_sources(keyswarm_geometry PRIVATE
+    shape.h shape.cpp
+)

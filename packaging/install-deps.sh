@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that building, running and testing Keyswarm need.
+# Idempotent: when everything is present it changes nothing and needs no network.
+set -euo pipefail
+
+packages=(
+    # toolchain
+    g++ cmake make ccache pkg-config
+    # libraries
+    qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqt6opengl6-dev libqt6svgwidgets6 qt6-qpa-plugins
+    qt6-image-formats-plugins libgl-dev libegl-dev libxkbcommon-dev
+    libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+    # running the editor and its OpenGL tests without a display or a GPU
+    xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
+    # test inputs: real fonts and real icon SVGs, and librsvg to rasterise them for comparison
+    fonts-dejavu-core adwaita-icon-theme librsvg2-bin
+    # preview video export
+    ffmpeg
+    # packaging checks
+    appstream desktop-file-utils dpkg-dev file
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+if [[ $(id -u) -ne 0 ]]; then
+    sudo=sudo
+else
+    sudo=
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
