@@ -1,0 +1,48 @@
+#pragma once
+
+#include "sim/region_def.h"
+
+#include <cstdint>
+#include <string>
+
+namespace ks::sim {
+
+enum class ForceKind {
+    Gravity,    ///< a = strength * direction (direction need not be unit; default -y)
+    Wind,       ///< a = strength * direction: a uniform push
+    Drag,       ///< a = -(linear |v| + quadratic |v|^2) v/|v|, relative to `velocity` (the air)
+    Turbulence, ///< a = strength * curl noise (3D, animated; frequency, octaves, speed)
+    Vortex,     ///< swirl around the axis through `center`: a = strength (axis x d) / (|d|^2 + falloff^2)
+    Attractor,  ///< a = strength d / (|d|^2 + falloff^2)^(1/2) toward `center`; strength < 0 repels
+    Buoyancy,   ///< a = strength * direction / (1 + age / decay): hot smoke rises, then cools
+};
+
+/// One term of the paper's external force sum F_i (all forces are accelerations: particles have
+/// unit mass). Active inside `region` and on steps [windowStart, windowEnd).
+struct ForceDef
+{
+    std::uint32_t id = 0;
+    std::string name;
+    ForceKind kind = ForceKind::Gravity;
+    bool enabled = true;
+
+    double strength = 1.0;
+    Vec3 direction{0.0, -1.0, 0.0}; ///< Gravity, Wind, Buoyancy (use +y for buoyancy)
+    Vec3 center{0.0, 0.0, 0.0};     ///< Vortex, Attractor
+    Vec3 axis{0.0, 0.0, 1.0};       ///< Vortex
+    double falloff = 0.1;           ///< Vortex, Attractor: softening length, > 0
+    double linear = 0.5;            ///< Drag: 1/s
+    double quadratic = 0.0;         ///< Drag: 1/scene unit
+    Vec3 velocity{0.0, 0.0, 0.0};   ///< Drag: velocity of the air
+    double frequency = 1.0;         ///< Turbulence: spatial frequency of the first octave, 1/scene unit
+    int octaves = 1;                ///< Turbulence: 1..8, each doubles frequency and halves amplitude
+    double speed = 1.0;             ///< Turbulence: how fast the field evolves, 1/s
+    std::uint64_t seed = 0;         ///< Turbulence: mixed with the scene seed
+    double decay = 1.0;             ///< Buoyancy: seconds of age at which the lift halves, > 0
+
+    RegionDef region;
+    std::int64_t windowStart = 0;
+    std::int64_t windowEnd = kForever;
+};
+
+} // namespace ks::sim

@@ -1,0 +1,162 @@
+#pragma once
+
+#include "geometry/assignment.h"
+#include "geometry/sampling.h"
+#include "geometry/shape.h"
+#include "sim/region_def.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ks::sim {
+
+enum class KeyframeKind {
+    Position,  ///< paper §3 (and §5 with a Shape target): every selected particle lands on its point
+    Attribute, ///< colour / opacity / size / velocity blended over [activation, arrival]
+    Density,   ///< paper §4: counts of particles from the selection into target areas
+};
+
+enum class SelectionMode {
+    All,      ///< every particle that exists at activation
+    Fraction, ///< round(fraction * n) particles, seeded
+    Count,    ///< min(count, n) particles, seeded
+    IdRange,  ///< ids in [idFirst, idLast]
+    Region,   ///< particles inside `region` at activation
+    Group,    ///< particles emitted by source `group`
+};
+
+/// Which particles a keyframe drives, decided once at activation. Fraction and Count pick the
+/// particles with the smallest hash of (scene seed, id, Selection, keyframe id ^ seed): a seeded
+/// choice that does not depend on particle order or thread count. Within a Region or Group the
+/// optional `fraction` (< 1) thins the selection the same way.
+struct SelectionDef
+{
+    SelectionMode mode = SelectionMode::All;
+    double fraction = 1.0;
+    std::uint64_t count = 0;
+    std::uint32_t idFirst = 0;
+    std::uint32_t idLast = 0;
+    RegionDef region;
+    std::uint32_t group = 0;
+    std::uint64_t seed = 0;
+};
+
+enum class WeightFunction {
+    Linear,    ///< the paper's s = dt / (tn - t0)
+    EaseInOut, ///< s = 1 - smoothstep(u): forces fade in the middle
+    Constant,  ///< s = value for every step but the last
+    Curve,     ///< s = piecewise-linear `curve` sampled evenly over u in [0, 1]
+};
+
+/// The paper's s_i, the weight of the external forces F_i while a keyframe drives a particle, as a
+/// function of u = (t - t0) / (tn - t0) evaluated at the END of the step. Every function is forced
+/// to 0 at u = 1 so the last step is pure a_key and the arrival is exact. Attribute keyframes
+/// blend with w = 1 - s.
+struct WeightDef
+{
+    WeightFunction function = WeightFunction::Linear;
+    double value = 1.0;         ///< Constant
+    std::vector<double> curve;  ///< Curve: >= 2 samples, finite
+};
+
+enum class TargetKind {
+    Points,   ///< an explicit list of points (optionally with one RGBA each)
+    Snapshot, ///< the positions the selected particles had at `snapshotStep` (dissolve and reform)
+    Shape,    ///< one point per particle sampled inside `shape` (paper §5)
+};
+
+enum class PointPairing {
+    InOrder, ///< the k-th selected particle (ascending id) takes point k
+    Assign,  ///< geometry::assign(particles, points, `assignment`)
+};
+
+/// Where a position keyframe sends its particles.
+struct TargetDef
+{
+    TargetKind kind = TargetKind::Points;
+    std::vector<Vec3> points;  ///< Points
+    std::vector<Vec4> colors;  ///< Points: empty or one per point; blends the particle colour to it
+    PointPairing pairing = PointPairing::InOrder; ///< Points
+    std::int64_t snapshotStep = 0;                ///< Snapshot: <= activation
+    geometry::Shape shape;                        ///< Shape: scene units, placed in the plane z = `z`
+    double z = 0.0;                               ///< Shape
+    geometry::SamplingMethod sampling = geometry::SamplingMethod::UniformRandom; ///< Shape
+    geometry::AssignmentMethod assignment = geometry::AssignmentMethod::Random;  ///< Shape, Points+Assign
+};
+
+/// After arrival: stay formed for `duration` steps. A damped spring toward the target
+/// (a = -stiffness (x - p) - 2 sqrt(stiffness) v) plus a small random acceleration `jitter`
+/// (scene units / s^2) keeps the form alive without drifting.
+struct HoldDef
+{
+    std::int64_t duration = 0; ///< steps, >= 0
+    double stiffness = 200.0;  ///< 1/s^2, > 0
+    double jitter = 0.0;       ///< >= 0
+};
+
+/// After the hold: back to free physics, with an optional velocity kick.
+struct ReleaseDef
+{
+    Vec3 kick{0.0, 0.0, 0.0};  ///< added to every released particle's velocity
+    double kickJitter = 0.0;   ///< +- per axis, uniform
+};
+
+/// What an Attribute keyframe blends, each optional. Reached at `arrival` exactly.
+struct AttributeDef
+{
+    std::optional<Vec4> color;     ///< RGBA (alpha is the opacity)
+    std::optional<double> opacity; ///< overrides color's alpha when both are set
+    std::optional<double> size;
+    std::optional<Vec3> velocity;
+    /// Per-particle target colours (an image): the k-th selected particle (ascending id) gets
+    /// particleColors[k % size()]. Overrides `color`.
+    std::vector<Vec4> particleColors;
+};
+
+enum class DensityMethod {
+    CenterOfMass,      ///< paper §4: COM planning with adaptive kd-tree refinement
+    RandomDestination, ///< paper §4's alternative: a random point of the area per particle
+};
+
+/// One target area of a density keyframe: `count` particles, or `fraction` of the selection when
+/// count is 0.
+struct DensityAreaDef
+{
+    geometry::Shape shape;
+    double z = 0.0;
+    std::uint64_t count = 0;
+    double fraction = 0.0;
+};
+
+struct DensityDef
+{
+    std::vector<DensityAreaDef> areas;
+    DensityMethod method = DensityMethod::CenterOfMass;
+    int maxDepth = 24; ///< kd-tree depth at arrival (each level halves the divisions)
+};
+
+/// A keyframe: active on steps [activation, arrival], then held for hold.duration steps, then
+/// released. Times are in STEPS (the document converts frames with TimeGrid).
+struct KeyframeDef
+{
+    std::uint32_t id = 0;
+    std::string name;
+    KeyframeKind kind = KeyframeKind::Position;
+    bool enabled = true;
+
+    std::int64_t activation = 0; ///< t0
+    std::int64_t arrival = 1;    ///< tn, > activation
+    WeightDef weight;
+    double rMin = 0.0; ///< the paper's r_i is uniform in (rMin, 1]; rMin in [0, 1)
+    SelectionDef selection;
+
+    TargetDef target;       ///< Position
+    HoldDef hold;           ///< Position, Density
+    ReleaseDef release;     ///< Position, Density
+    AttributeDef attributes; ///< Attribute
+    DensityDef density;     ///< Density
+};
+
+} // namespace ks::sim

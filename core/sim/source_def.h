@@ -1,0 +1,50 @@
+#pragma once
+
+#include "sim/region_def.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ks::sim {
+
+enum class SourceShape {
+    Ball,      ///< uniform in a sphere of `radius` around `center` (the paper's "ball of smoke")
+    Disk,      ///< uniform in a disk of `radius` in the z = 0 plane through `center`
+    Rectangle, ///< uniform in the box `center` +- `halfExtents` (halfExtents.z = 0: a flat rectangle)
+    Points,    ///< exactly the given `points` (shape fill, image pixels), one particle per point
+};
+
+enum class EmissionMode {
+    AllAtStart, ///< all `count` particles exist at `startStep`
+    Rate,       ///< `rate` particles per second from `startStep` until `count` have been emitted
+};
+
+/// Creates particles. Every particle gets group = the source id.
+struct SourceDef
+{
+    std::uint32_t id = 0;
+    std::string name;
+
+    SourceShape shape = SourceShape::Ball;
+    Vec3 center{0.0, 0.0, 0.0};
+    double radius = 1.0;
+    Vec3 halfExtents{1.0, 1.0, 0.0};
+    std::vector<Vec3> points;      ///< Points: positions; the count is points.size()
+    std::vector<Vec4> pointColors; ///< Points: optional, empty or one RGBA per point
+
+    std::uint64_t count = 1000; ///< particles in total (ignored for Points)
+    EmissionMode emission = EmissionMode::AllAtStart;
+    double rate = 1000.0;        ///< Rate: particles per second
+    std::int64_t startStep = 0;  ///< first step at which particles appear
+
+    Vec4 color{1.0, 1.0, 1.0, 1.0}; ///< r, g, b, opacity (used when a point has no colour)
+    double colorJitter = 0.0;       ///< +- per channel, uniform
+    double size = 1.0;
+    double sizeJitter = 0.0;        ///< +- fraction of size, uniform
+    Vec3 velocity{0.0, 0.0, 0.0};   ///< initial velocity
+    double velocityJitter = 0.0;    ///< +- per axis, uniform, scene units / s
+    double positionJitter = 0.0;    ///< +- per axis, uniform, scene units
+};
+
+} // namespace ks::sim

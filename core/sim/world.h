@@ -1,0 +1,71 @@
+#pragma once
+
+#include "sim/particle_buffer.h"
+#include "sim/scene_def.h"
+#include "sim/validation_error.h"
+#include "sim/world_state.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace ks::sim {
+
+struct WorldOptions
+{
+    int threads = 1; ///< worker threads for step(); results are identical for any count
+};
+
+/// Owns and steps the whole simulation (DESIGN §3): sources, forces, keyframes over one
+/// ParticleBuffer, with a fixed step h = 1 / (fps * substeps) and semi-implicit Euler.
+class World
+{
+public:
+    /// Validates `def` (throws ValidationError naming the field) and builds the state at step 0.
+    explicit World(SceneDef def, WorldOptions opts = {});
+    ~World();
+    World(World&&) noexcept;
+    World& operator=(World&&) noexcept;
+
+    /// Throws ValidationError for the first bad parameter of `def`.
+    static void validate(const SceneDef& def);
+
+    /// Advances one step.
+    void step();
+    /// Steps until currentStep() == step; a step in the past re-simulates from step 0.
+    void advanceTo(std::int64_t step);
+    /// Back to the state at step 0.
+    void reset();
+    std::int64_t currentStep() const;
+    /// Seconds per step, h.
+    double stepSeconds() const;
+
+    const ParticleBuffer& particles() const;
+    const SceneDef& def() const;
+
+    WorldState saveState() const;
+    /// Continues from a checkpoint of a world with the same def (throws std::invalid_argument
+    /// when it does not fit).
+    void restoreState(const WorldState& state);
+    /// 64-bit hash of the state (step, every particle array, keyframe runtime).
+    std::uint64_t stateHash() const;
+
+    void setThreadCount(int threads);
+    int threadCount() const;
+
+    /// Runtime info of keyframe `id` (selected particles, destinations, phase); nullptr for an
+    /// unknown id. Filled at activation.
+    const KeyframeTargets* keyframeTargets(std::uint32_t id) const;
+
+    /// Called once per step after integration with the buffer, the step just finished and h:
+    /// the place for constraints that act on the integrated state (obstacles, issue 6). It must be
+    /// deterministic; it is not part of the def and not saved.
+    using StepHook = std::function<void(ParticleBuffer& particles, std::int64_t step, double h)>;
+    void setStepHook(StepHook hook);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace ks::sim
