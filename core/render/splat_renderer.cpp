@@ -1,0 +1,334 @@
+#include "render/splat_renderer.h"
+
+#include "render/srgb.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace ks::render {
+
+namespace {
+
+/// Runs job(t) for t in [0, threads) on `threads` threads (the caller is thread 0).
+template <typename Job>
+void runOnThreads(int threads, const Job& job)
+{
+    if (threads <= 1) {
+        job(0);
+        return;
+    }
+    std::vector<std::thread> workers;
+    workers.reserve(threads - 1);
+    for (int t = 1; t < threads; ++t)
+        workers.emplace_back([&job, t] { job(t); });
+    job(0);
+    for (std::thread& worker : workers)
+        worker.join();
+}
+
+int resolveThreadCount(int requested)
+{
+    if (requested > 0)
+        return requested;
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw == 0 ? 1 : static_cast<int>(std::min(hw, 64u));
+}
+
+struct DepthKey
+{
+    float z;
+    std::uint32_t id;
+    std::uint32_t index;
+};
+
+float clampUnit(float v)
+{
+    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+}
+
+} // namespace
+
+void SplatRenderer::SpriteArrays::resize(std::size_t n)
+{
+    for (auto* v : {&px, &py, &extent, &invFade, &r, &g, &b, &a})
+        v->resize(n);
+    for (auto* v : {&x0, &x1, &y0, &y1})
+        v->resize(n);
+}
+
+SplatRenderer::SplatRenderer(RenderSettings settings) : m_settings(settings) {}
+
+QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera, QString* error)
+{
+    auto fail = [error](const QString& message) {
+        if (error)
+            *error = message;
+        return QImage();
+    };
+    if (QString problem = camera.validate(); !problem.isEmpty())
+        return fail(problem);
+    if (QString problem = m_settings.validate(); !problem.isEmpty())
+        return fail(problem);
+    if (!particles.complete())
+        return fail(QStringLiteral("particles: x, y, size, r, g, b and a arrays are required"));
+    if (particles.count > std::numeric_limits<std::uint32_t>::max() / 2)
+        return fail(QStringLiteral("particles: %1 is too many to render").arg(particles.count));
+
+    const QImage::Format format =
+        m_settings.transparent() ? QImage::Format_RGBA8888 : QImage::Format_RGBX8888;
+    QImage image(camera.width, camera.height, format);
+    if (image.isNull())
+        return fail(QStringLiteral("render: cannot allocate a %1x%2 image").arg(camera.width).arg(camera.height));
+    m_accum.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
+
+    const int bandCount = (camera.height + kBandRows - 1) / kBandRows;
+    const int threads = std::min(resolveThreadCount(m_settings.threads), bandCount);
+
+    prepareSprites(particles, camera, threads);
+    binSprites(bandCount);
+
+    // Bands are claimed dynamically (a dense band may take longer than a sparse one); which thread
+    // draws a band never changes what it contains.
+    std::atomic<int> nextBand{0};
+    image.bits(); // detach once, before threads write disjoint rows
+    runOnThreads(threads, [&](int) {
+        std::vector<float> weights(static_cast<std::size_t>(camera.width) + 2);
+        for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1)) {
+            drawBand(band, camera, weights.data());
+            resolveBand(band, camera, image);
+        }
+    });
+    return image;
+}
+
+void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, int threads)
+{
+    const std::size_t n = p.count;
+    const bool alphaMode = m_settings.blend == BlendMode::Alpha;
+
+    // Alpha blending is order dependent: draw back to front (scene z points at the viewer), with
+    // the particle id as tie-break so the order never depends on buffer layout.
+    m_order.resize(n);
+    if (alphaMode) {
+        std::vector<DepthKey> keys(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const float z = p.z ? p.z[i] : 0.0f;
+            keys[i] = {std::isfinite(z) ? z : 0.0f, p.idAt(i), static_cast<std::uint32_t>(i)};
+        }
+        std::sort(keys.begin(), keys.end(), [](const DepthKey& l, const DepthKey& r) {
+            if (l.z != r.z)
+                return l.z < r.z;
+            if (l.id != r.id)
+                return l.id < r.id;
+            return l.index < r.index;
+        });
+        for (std::size_t k = 0; k < n; ++k)
+            m_order[k] = keys[k].index;
+    } else {
+        for (std::size_t k = 0; k < n; ++k)
+            m_order[k] = static_cast<std::uint32_t>(k);
+    }
+
+    m_sprites.resize(n);
+    m_skippedFlags.assign(n, 0);
+    const double ppu = camera.pixelsPerUnit();
+    const float sizeScale = static_cast<float>(ppu) * m_settings.sizeMultiplier;
+    const float softness = m_settings.softness;
+    const float minRadius = m_settings.minRadiusPx;
+    const float exposure = m_settings.exposure;
+    const double width = camera.width;
+    const double height = camera.height;
+
+    // Each thread fills its own contiguous slice: no shared writes, same values for any split.
+    runOnThreads(threads, [&](int t) {
+        const std::size_t begin = n * t / threads;
+        const std::size_t end = n * (t + 1) / threads;
+        SpriteArrays& s = m_sprites;
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = m_order[k];
+            s.y0[k] = 1;
+            s.y1[k] = 0;
+            const float zi = p.z ? p.z[i] : 0.0f;
+            if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) ||
+                !std::isfinite(zi) || !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) ||
+                !std::isfinite(p.b[i]) || !std::isfinite(p.a[i])) {
+                m_skippedFlags[k] = 1;
+                continue;
+            }
+            const float alpha = clampUnit(p.a[i]);
+            if (alpha <= 0.0f)
+                continue;
+            const double cx = camera.toPixelX(p.x[i]);
+            const double cy = camera.toPixelY(p.y[i]);
+            const float radius = std::max(std::fabs(p.size[i]) * sizeScale, minRadius);
+            if (!std::isfinite(radius))
+                continue;
+            // Sprite profile: t = clamp((R + 0.5 - d) / (softness R + 1), 0, 1), w = t^2 (3 - 2t).
+            // The +0.5 / +1 terms keep at least a one-pixel ramp, so a hard disc is still
+            // anti-aliased and its half-coverage contour sits at d = R.
+            const double extent = static_cast<double>(radius) + 0.5;
+            if (cx + extent < 0.0 || cx - extent > width || cy + extent < 0.0 || cy - extent > height)
+                continue;
+            s.px[k] = static_cast<float>(cx);
+            s.py[k] = static_cast<float>(cy);
+            s.extent[k] = static_cast<float>(extent);
+            s.invFade[k] = 1.0f / (softness * radius + 1.0f);
+            s.r[k] = clampUnit(p.r[i]) * exposure;
+            s.g[k] = clampUnit(p.g[i]) * exposure;
+            s.b[k] = clampUnit(p.b[i]) * exposure;
+            s.a[k] = alpha;
+            s.x0[k] = static_cast<std::int32_t>(std::max(std::floor(cx - extent), 0.0));
+            s.x1[k] = static_cast<std::int32_t>(std::min(std::ceil(cx + extent), width - 1.0));
+            s.y0[k] = static_cast<std::int32_t>(std::max(std::floor(cy - extent), 0.0));
+            s.y1[k] = static_cast<std::int32_t>(std::min(std::ceil(cy + extent), height - 1.0));
+            if (s.x0[k] > s.x1[k])
+                s.y1[k] = s.y0[k] - 1;
+        }
+    });
+    m_skipped = static_cast<std::size_t>(std::count(m_skippedFlags.begin(), m_skippedFlags.end(), 1));
+}
+
+void SplatRenderer::binSprites(int bandCount)
+{
+    // Counting sort of (sprite, band) pairs by band, stable in draw order.
+    const std::size_t n = m_sprites.px.size();
+    m_bandStart.assign(static_cast<std::size_t>(bandCount) + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (m_sprites.y0[k] > m_sprites.y1[k])
+            continue;
+        const int first = m_sprites.y0[k] / kBandRows;
+        const int last = m_sprites.y1[k] / kBandRows;
+        for (int band = first; band <= last; ++band)
+            ++m_bandStart[band + 1];
+    }
+    for (int band = 0; band < bandCount; ++band)
+        m_bandStart[band + 1] += m_bandStart[band];
+    m_bandList.resize(m_bandStart[bandCount]);
+    std::vector<std::uint32_t> fill(m_bandStart.begin(), m_bandStart.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (m_sprites.y0[k] > m_sprites.y1[k])
+            continue;
+        const int first = m_sprites.y0[k] / kBandRows;
+        const int last = m_sprites.y1[k] / kBandRows;
+        for (int band = first; band <= last; ++band)
+            m_bandList[fill[band]++] = static_cast<std::uint32_t>(k);
+    }
+}
+
+void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
+{
+    const int width = camera.width;
+    const int rowBegin = band * kBandRows;
+    const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
+    float* accum = m_accum.data();
+    std::fill(accum + static_cast<std::size_t>(rowBegin) * width * 4,
+              accum + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
+
+    const SpriteArrays& s = m_sprites;
+    const bool additive = m_settings.blend == BlendMode::Additive;
+    for (std::uint32_t e = m_bandStart[band]; e < m_bandStart[band + 1]; ++e) {
+        const std::uint32_t k = m_bandList[e];
+        const int x0 = s.x0[k];
+        const int span = s.x1[k] - x0 + 1;
+        const int y0 = std::max(s.y0[k], rowBegin);
+        const int y1 = std::min(s.y1[k], rowEnd - 1);
+        const float px = s.px[k];
+        const float py = s.py[k];
+        const float extent = s.extent[k];
+        const float invFade = s.invFade[k];
+        const float alpha = s.a[k];
+        const float cr = s.r[k];
+        const float cg = s.g[k];
+        const float cb = s.b[k];
+        for (int y = y0; y <= y1; ++y) {
+            const float dy = (static_cast<float>(y) + 0.5f) - py;
+            const float dy2 = dy * dy;
+            // Weights first, in a loop the compiler vectorises; then the blend.
+            const float fx0 = static_cast<float>(x0) + 0.5f - px;
+            for (int j = 0; j < span; ++j) {
+                const float dx = fx0 + static_cast<float>(j);
+                const float d = std::sqrt(dx * dx + dy2);
+                float t = (extent - d) * invFade;
+                t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+                weights[j] = t * t * (3.0f - 2.0f * t) * alpha;
+            }
+            float* px4 = accum + (static_cast<std::size_t>(y) * width + x0) * 4;
+            if (additive) {
+                // Emissive smoke: colours add; coverage combines as 1 - prod(1 - w).
+                for (int j = 0; j < span; ++j, px4 += 4) {
+                    const float w = weights[j];
+                    px4[0] += cr * w;
+                    px4[1] += cg * w;
+                    px4[2] += cb * w;
+                    px4[3] += w - w * px4[3];
+                }
+            } else {
+                // Porter-Duff "over" of a premultiplied layer onto what is already drawn.
+                for (int j = 0; j < span; ++j, px4 += 4) {
+                    const float w = weights[j];
+                    px4[0] += (cr - px4[0]) * w;
+                    px4[1] += (cg - px4[1]) * w;
+                    px4[2] += (cb - px4[2]) * w;
+                    px4[3] += (1.0f - px4[3]) * w;
+                }
+            }
+        }
+    }
+}
+
+void SplatRenderer::resolveBand(int band, const Camera& camera, QImage& image) const
+{
+    const int width = camera.width;
+    const int rowBegin = band * kBandRows;
+    const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
+    const std::uint8_t* lut = linearToSrgbTable();
+    constexpr float kScale = kSrgbTableSize - 1;
+    const float bgA = m_settings.background[3];
+    const float bgR = m_settings.background[0] * bgA;
+    const float bgG = m_settings.background[1] * bgA;
+    const float bgB = m_settings.background[2] * bgA;
+    const bool opaque = !m_settings.transparent();
+    uchar* bits = image.bits();
+    const qsizetype stride = image.bytesPerLine();
+
+    auto encode = [lut, kScale](float v) {
+        v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+        return lut[static_cast<int>(v * kScale + 0.5f)];
+    };
+
+    // The particle layer goes over the background: out = layer + background * (1 - layer alpha),
+    // premultiplied. A transparent export composited over that background later looks the same.
+    for (int y = rowBegin; y < rowEnd; ++y) {
+        const float* src = m_accum.data() + static_cast<std::size_t>(y) * width * 4;
+        uchar* dst = bits + y * stride;
+        for (int x = 0; x < width; ++x, src += 4, dst += 4) {
+            const float layerA = src[3] < 1.0f ? src[3] : 1.0f;
+            const float keep = 1.0f - layerA;
+            const float r = src[0] + bgR * keep;
+            const float g = src[1] + bgG * keep;
+            const float b = src[2] + bgB * keep;
+            if (opaque) {
+                dst[0] = encode(r);
+                dst[1] = encode(g);
+                dst[2] = encode(b);
+                dst[3] = 255;
+                continue;
+            }
+            const float a = layerA + bgA * keep;
+            if (a <= 0.0f) {
+                dst[0] = dst[1] = dst[2] = dst[3] = 0;
+                continue;
+            }
+            const float inv = 1.0f / a;
+            dst[0] = encode(r * inv);
+            dst[1] = encode(g * inv);
+            dst[2] = encode(b * inv);
+            dst[3] = unitToByte(a);
+        }
+    }
+}
+
+} // namespace ks::render

@@ -1,0 +1,72 @@
+#pragma once
+
+#include "render/camera.h"
+#include "render/particle_view.h"
+#include "render/render_settings.h"
+
+#include <QImage>
+#include <QString>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ks::render {
+
+/// CPU renderer for export, tests and headless use: every particle is a soft, anti-aliased round
+/// sprite accumulated into a premultiplied linear float buffer, which is composited over the
+/// background and encoded to 8-bit sRGB.
+///
+/// The frame is cut into bands of rows; particles are binned to the bands they touch, in draw
+/// order, and each band is accumulated by one thread. Every pixel therefore sees its particles in
+/// the same order whatever the thread count, so images are bit-identical for 1 or N threads.
+/// Keep one renderer per export: it reuses its buffers from frame to frame.
+class SplatRenderer
+{
+public:
+    /// Rows per band: small enough that a band's float rows stay in L2 cache, large enough that
+    /// few sprites straddle two bands.
+    static constexpr int kBandRows = 16;
+
+    explicit SplatRenderer(RenderSettings settings = {});
+
+    const RenderSettings& settings() const { return m_settings; }
+    void setSettings(const RenderSettings& settings) { m_settings = settings; }
+
+    /// Renders one frame: Format_RGBX8888 on an opaque background, else Format_RGBA8888 with
+    /// straight (non-premultiplied) alpha, ready for PNG. On a bad camera, settings or view it
+    /// returns a null image and a message in *error.
+    QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr);
+
+    /// The last frame's particle layer before the background: premultiplied linear RGBA floats,
+    /// row-major, width * height * 4 values.
+    const std::vector<float>& accumulation() const { return m_accum; }
+    /// Particles the last frame skipped because a position, size or colour was not finite.
+    std::size_t skippedCount() const { return m_skipped; }
+
+private:
+    void prepareSprites(const ParticleView& particles, const Camera& camera, int threads);
+    void binSprites(int bandCount);
+    void drawBand(int band, const Camera& camera, float* weights);
+    void resolveBand(int band, const Camera& camera, QImage& image) const;
+
+    RenderSettings m_settings;
+    std::vector<float> m_accum;
+
+    // Sprites in draw order (index order when additive, back to front when alpha): pixel centre,
+    // outer extent, reciprocal fade width, colour and opacity, and the clipped pixel box
+    // (y0 > y1 marks a sprite that draws nothing).
+    struct SpriteArrays
+    {
+        std::vector<float> px, py, extent, invFade, r, g, b, a;
+        std::vector<std::int32_t> x0, x1, y0, y1;
+        void resize(std::size_t n);
+    } m_sprites;
+    std::vector<std::uint32_t> m_order;
+    std::vector<std::uint32_t> m_bandStart; // bandCount + 1 offsets into m_bandList
+    std::vector<std::uint32_t> m_bandList;  // sprite indices, in draw order within each band
+    std::vector<std::uint8_t> m_skippedFlags;
+    std::size_t m_skipped = 0;
+};
+
+} // namespace ks::render
