@@ -1,0 +1,192 @@
+#include "geometry/assignment.h"
+
+#include "sim/rng.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace ks::geometry {
+namespace {
+
+constexpr std::size_t kLeafSize = 12;
+
+/// Exact minimum-cost assignment of a small square problem (Hungarian algorithm, Jonker-Volgenant
+/// style potentials, O(n^3)). cost is row-major n x n; returns column of each row.
+void hungarian(std::size_t n, const std::vector<double>& cost, std::vector<std::size_t>& rowToCol,
+               std::vector<double>& u, std::vector<double>& v, std::vector<std::size_t>& p,
+               std::vector<std::size_t>& way, std::vector<double>& minv, std::vector<char>& used)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    u.assign(n + 1, 0.0);
+    v.assign(n + 1, 0.0);
+    p.assign(n + 1, 0);
+    way.assign(n + 1, 0);
+    for (std::size_t i = 1; i <= n; ++i) {
+        p[0] = i;
+        std::size_t j0 = 0;
+        minv.assign(n + 1, inf);
+        used.assign(n + 1, 0);
+        do {
+            used[j0] = 1;
+            const std::size_t i0 = p[j0];
+            double delta = inf;
+            std::size_t j1 = 0;
+            for (std::size_t j = 1; j <= n; ++j) {
+                if (used[j])
+                    continue;
+                const double cur = cost[(i0 - 1) * n + (j - 1)] - u[i0] - v[j];
+                if (cur < minv[j]) {
+                    minv[j] = cur;
+                    way[j] = j0;
+                }
+                if (minv[j] < delta) {
+                    delta = minv[j];
+                    j1 = j;
+                }
+            }
+            for (std::size_t j = 0; j <= n; ++j) {
+                if (used[j]) {
+                    u[p[j]] += delta;
+                    v[j] -= delta;
+                } else {
+                    minv[j] -= delta;
+                }
+            }
+            j0 = j1;
+        } while (p[j0] != 0);
+        do {
+            const std::size_t j1 = way[j0];
+            p[j0] = p[j1];
+            j0 = j1;
+        } while (j0 != 0);
+    }
+    rowToCol.assign(n, 0);
+    for (std::size_t j = 1; j <= n; ++j)
+        rowToCol[p[j] - 1] = j - 1;
+}
+
+/// Solves sources src[0..n) against targets dst[0..n) exactly and writes result[src[k]].
+struct LeafSolver
+{
+    std::vector<double> cost, u, v, minv;
+    std::vector<std::size_t> rowToCol, p, way;
+    std::vector<char> used;
+
+    void solve(std::span<const Point> sources, std::span<const Point> targets, const std::uint32_t* src,
+               const std::uint32_t* dst, std::size_t n, std::vector<std::uint32_t>& result)
+    {
+        cost.resize(n * n);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < n; ++j)
+                cost[i * n + j] = (sources[src[i]] - targets[dst[j]]).norm();
+        hungarian(n, cost, rowToCol, u, v, p, way, minv, used);
+        for (std::size_t i = 0; i < n; ++i)
+            result[src[i]] = dst[rowToCol[i]];
+    }
+};
+
+/// Lockstep median bisection (DESIGN §3.2's kd split, used here for transport): both sets are cut
+/// at the same rank along the longer axis of their joint bounds, so each half keeps equal counts
+/// and sources only ever pair with targets from the matching region. Appends leaves in tree order,
+/// which keeps spatial neighbours next to each other in `leafOrderSrc`/`leafOrderDst`.
+void bisect(std::span<const Point> sources, std::span<const Point> targets, std::uint32_t* src,
+            std::uint32_t* dst, std::size_t n, std::vector<std::size_t>& leafEnds, std::size_t offset)
+{
+    if (n <= kLeafSize) {
+        leafEnds.push_back(offset + n);
+        return;
+    }
+    Point lo = sources[src[0]], hi = lo;
+    for (std::size_t i = 0; i < n; ++i) {
+        lo = lo.cwiseMin(sources[src[i]]).cwiseMin(targets[dst[i]]);
+        hi = hi.cwiseMax(sources[src[i]]).cwiseMax(targets[dst[i]]);
+    }
+    const int axis = (hi.x() - lo.x()) >= (hi.y() - lo.y()) ? 0 : 1;
+    const std::size_t half = n / 2;
+    // Ties broken by index so the partition is a pure function of the input.
+    auto byAxis = [axis](std::span<const Point> pts) {
+        return [pts, axis](std::uint32_t a, std::uint32_t b) {
+            const double pa = pts[a][axis], pb = pts[b][axis];
+            return pa < pb || (pa == pb && a < b);
+        };
+    };
+    std::nth_element(src, src + half, src + n, byAxis(sources));
+    std::nth_element(dst, dst + half, dst + n, byAxis(targets));
+    bisect(sources, targets, src, dst, half, leafEnds, offset);
+    bisect(sources, targets, src + half, dst + half, n - half, leafEnds, offset + half);
+}
+
+std::vector<std::uint32_t> randomPermutation(std::size_t n, std::uint64_t seed)
+{
+    std::vector<std::uint32_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0u);
+    // Fisher-Yates; the draw for position i comes from the counter-based stream, so the
+    // permutation depends only on (seed, n).
+    for (std::size_t i = n; i > 1; --i) {
+        const std::uint64_t bits = sim::randomBits(seed, i, sim::RandomPurpose::Assignment, 0);
+        const std::size_t j = static_cast<std::size_t>(bits % i); // bias < i / 2^64: negligible
+        std::swap(perm[i - 1], perm[j]);
+    }
+    return perm;
+}
+
+} // namespace
+
+std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
+                                  AssignmentMethod method, std::uint64_t seed)
+{
+    if (sources.size() != targets.size()) {
+        throw std::invalid_argument("assign: " + std::to_string(sources.size()) + " sources but " +
+                                    std::to_string(targets.size()) + " targets");
+    }
+    if (sources.size() > std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("assign: more than 2^32 - 1 points");
+    const std::size_t n = sources.size();
+    if (method == AssignmentMethod::Random)
+        return randomPermutation(n, seed);
+
+    std::vector<std::uint32_t> src(n), dst(n), result(n, 0);
+    std::iota(src.begin(), src.end(), 0u);
+    std::iota(dst.begin(), dst.end(), 0u);
+    std::vector<std::size_t> leafEnds;
+    bisect(sources, targets, src.data(), dst.data(), n, leafEnds, 0);
+
+    LeafSolver solver;
+    std::size_t begin = 0;
+    for (const std::size_t end : leafEnds) {
+        solver.solve(sources, targets, src.data() + begin, dst.data() + begin, end - begin, result);
+        begin = end;
+    }
+
+    // Repair the cuts: re-solve windows spanning two neighbouring leaves (tree order keeps them
+    // adjacent in space), twice with offset windows. Each window holds the targets its sources
+    // currently own, so every re-solve keeps a permutation and never increases the total.
+    std::vector<std::uint32_t> wsrc, wdst;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::size_t start = (pass == 0) ? 0 : kLeafSize;
+        for (; start < n; start += 2 * kLeafSize) {
+            const std::size_t end = std::min(n, start + 2 * kLeafSize);
+            wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start), src.begin() + static_cast<std::ptrdiff_t>(end));
+            wdst.resize(wsrc.size());
+            for (std::size_t k = 0; k < wsrc.size(); ++k)
+                wdst[k] = result[wsrc[k]];
+            solver.solve(sources, targets, wsrc.data(), wdst.data(), wsrc.size(), result);
+        }
+    }
+    return result;
+}
+
+double totalTravel(std::span<const Point> sources, std::span<const Point> targets,
+                   std::span<const std::uint32_t> assignment)
+{
+    double sum = 0.0;
+    for (std::size_t i = 0; i < sources.size(); ++i)
+        sum += (sources[i] - targets[assignment[i]]).norm();
+    return sum;
+}
+
+} // namespace ks::geometry

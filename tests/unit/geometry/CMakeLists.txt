@@ -1,0 +1,3 @@
+keyswarm_add_test(test_shape_validation SOURCES test_shape_validation.cpp LIBS ks::geometry Qt6::Core)
+keyswarm_add_test(test_sampling SOURCES test_sampling.cpp LIBS ks::geometry Qt6::Core)
+keyswarm_add_test(test_assignment SOURCES test_assignment.cpp LIBS ks::geometry Qt6::Core)
