@@ -5,5 +5,8 @@ target_sources(keyswarm_sim PRIVATE
     validation_error.h
     particle_buffer.h particle_buffer.cpp
     world_state.h
-    world.h
+    weight.h
+    curl_noise.h curl_noise.cpp
+    thread_pool.h thread_pool.cpp
+    world.h world.cpp world_validation.cpp
 )

@@ -19,6 +19,8 @@ enum class RandomPurpose : std::uint32_t {
     Plausibility,
     ShapeSampling,
     ImageSampling,
+    Turbulence,   // mode directions and phases of a turbulence force
+    DensitySplit, // which target area a particle of a density keyframe goes to
 };
 
 /// SplitMix64 finaliser: a bijective 64-bit mix with full avalanche.

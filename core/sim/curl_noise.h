@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ks::sim {
+
+/// Animated 3D curl-noise turbulence as a spectral (random Fourier mode) field, the classic
+/// "kinematic simulation" of turbulence (Kraichnan 1970; Fung et al. 1992):
+///
+///     u(x, t) = sum over octaves o, modes j of  A_o w_j cos(2 pi (k_j . x + phi_j + omega_j t))
+///
+/// with k_j random directions of length frequency * 2^o (turns per unit), w_j unit vectors
+/// perpendicular to k_j, A_o = 2^-o. Each mode is the curl of the potential
+/// sin(2 pi (k . x + phi)) (w x k) / (2 pi |k|^2), so the field is exactly divergence-free: it
+/// swirls, never sinks or sources — what makes smoke look like smoke. Compared with curl of
+/// lattice gradient noise it needs no hashing and no table look-ups, so the inner loop is plain
+/// multiply-adds that the compiler vectorises (cos is a short polynomial after a hand-written
+/// floor; GCC keeps a loop calling floorf scalar at -O3).
+class CurlNoise
+{
+public:
+    static constexpr int kModesPerOctave = 8;
+
+    /// frequency > 0 (1/scene unit), octaves in [1, 8], speed (1/s) scales the animation.
+    CurlNoise(double frequency, int octaves, double speed, std::uint64_t seed);
+
+    /// Sets the time; call before accumulate() whenever t changes (not thread-safe).
+    void setTime(double seconds);
+
+    /// a += amplitude * u(x, t) for n particles, where the field has RMS magnitude ~1 per octave.
+    /// mask (optional, 0 or 1 per particle) restricts the force to a region.
+    void accumulate(const float* x, const float* y, const float* z, float* ax, float* ay, float* az,
+                    std::size_t n, float amplitude, const float* mask) const;
+
+    /// The field at one point (for tests and the reference implementation), in double precision.
+    void evaluate(double x, double y, double z, double out[3]) const;
+
+    std::size_t modeCount() const { return m_kx.size(); }
+
+private:
+    std::vector<float> m_kx, m_ky, m_kz;    // turns per scene unit
+    std::vector<float> m_wx, m_wy, m_wz;    // direction * octave amplitude * normalisation
+    std::vector<double> m_phase0, m_omega;  // turns, turns per second
+    std::vector<float> m_phase;             // at the current time, in [0, 1)
+};
+
+/// cos(2 pi t) for any finite t, max error ~4e-6; vectorisable (no libm call).
+inline float cosTurns(float t)
+{
+    // Hand-written floor of t + 0.5: cvttps2dq truncation corrected by one where it rounded up.
+    const float s = t + 0.5f;
+    const float trunc = static_cast<float>(static_cast<int>(s));
+    const float fl = trunc > s ? trunc - 1.0f : trunc;
+    float r = t - fl; // in [-0.5, 0.5)
+    r = r < -0.5f ? -0.5f : (r > 0.5f ? 0.5f : r);
+    const float q = 4.0f * (0.25f - (r < 0.0f ? -r : r)); // cos(2 pi r) = sin(pi/2 q), q in [-1, 1]
+    const float q2 = q * q;
+    return q * (1.5707963f + q2 * (-0.6459641f + q2 * (0.0796926f + q2 * (-0.0046817f + q2 * 0.00016044f))));
+}
+
+} // namespace ks::sim

@@ -1,0 +1,372 @@
+// World::validate: every SceneDef parameter is checked here, before any state exists, so a bad
+// document fails with a message naming the field instead of producing NaN or a crash later.
+
+#include "sim/world.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace ks::sim {
+
+namespace {
+
+// Large enough for any real effect (10M particles), small enough to fail before allocating.
+constexpr std::uint64_t kMaxParticles = 100'000'000;
+constexpr std::int64_t kMaxSteps = std::int64_t(1) << 40;
+
+std::string at(const std::string& base, std::size_t i)
+{
+    return base + "[" + std::to_string(i) + "]";
+}
+
+std::string num(double v)
+{
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+void finite(const std::string& field, double v)
+{
+    if (!std::isfinite(v))
+        throw ValidationError(field, "must be a finite number (got " + num(v) + ")");
+}
+
+void finite(const std::string& field, const Eigen::Vector3d& v)
+{
+    if (!v.allFinite())
+        throw ValidationError(field, "must be finite numbers");
+}
+
+void finite(const std::string& field, const Eigen::Vector4d& v)
+{
+    if (!v.allFinite())
+        throw ValidationError(field, "must be finite numbers");
+}
+
+void positive(const std::string& field, double v)
+{
+    finite(field, v);
+    if (!(v > 0.0))
+        throw ValidationError(field, "must be > 0 (got " + num(v) + ")");
+}
+
+void nonNegative(const std::string& field, double v)
+{
+    finite(field, v);
+    if (v < 0.0)
+        throw ValidationError(field, "must be >= 0 (got " + num(v) + ")");
+}
+
+void color(const std::string& field, const Eigen::Vector4d& c)
+{
+    finite(field, c);
+    for (int k = 0; k < 4; ++k)
+        if (c[k] < 0.0 || c[k] > 1.0)
+            throw ValidationError(field, "components must be in [0, 1]");
+}
+
+void region(const std::string& field, const RegionDef& r)
+{
+    finite(field + ".center", r.center);
+    if (r.kind == RegionKind::Sphere)
+        positive(field + ".radius", r.radius);
+    if (r.kind == RegionKind::Box) {
+        finite(field + ".halfExtents", r.halfExtents);
+        if ((r.halfExtents.array() < 0.0).any())
+            throw ValidationError(field + ".halfExtents", "must be >= 0");
+    }
+}
+
+void stepValue(const std::string& field, std::int64_t s)
+{
+    if (s < 0)
+        throw ValidationError(field, "must be >= 0 (got " + std::to_string(s) + ")");
+    if (s > kMaxSteps)
+        throw ValidationError(field, "is absurdly large (" + std::to_string(s) + " steps)");
+}
+
+void shape(const std::string& field, const geometry::Shape& s)
+{
+    if (s.parts.empty())
+        throw ValidationError(field, "has no parts");
+    for (std::size_t p = 0; p < s.parts.size(); ++p) {
+        const auto& part = s.parts[p];
+        if (part.outer.points.size() < 3)
+            throw ValidationError(at(field + ".parts", p) + ".outer", "needs at least 3 points");
+        for (const auto& q : part.outer.points)
+            if (!q.allFinite())
+                throw ValidationError(at(field + ".parts", p) + ".outer", "has a non-finite point");
+        for (std::size_t h = 0; h < part.holes.size(); ++h)
+            for (const auto& q : part.holes[h].points)
+                if (!q.allFinite())
+                    throw ValidationError(at(at(field + ".parts", p) + ".holes", h), "has a non-finite point");
+    }
+}
+
+void weight(const std::string& field, const WeightDef& w)
+{
+    if (w.function == WeightFunction::Constant) {
+        finite(field + ".value", w.value);
+        if (w.value < 0.0 || w.value > 1.0)
+            throw ValidationError(field + ".value", "must be in [0, 1]");
+    }
+    if (w.function == WeightFunction::Curve) {
+        if (w.curve.size() < 2)
+            throw ValidationError(field + ".curve", "needs at least 2 samples");
+        for (std::size_t i = 0; i < w.curve.size(); ++i) {
+            finite(at(field + ".curve", i), w.curve[i]);
+            if (w.curve[i] < 0.0 || w.curve[i] > 1.0)
+                throw ValidationError(at(field + ".curve", i), "must be in [0, 1]");
+        }
+    }
+}
+
+void source(const std::string& f, const SourceDef& s, double h)
+{
+    finite(f + ".center", s.center);
+    if (s.shape == SourceShape::Ball || s.shape == SourceShape::Disk)
+        nonNegative(f + ".radius", s.radius);
+    if (s.shape == SourceShape::Rectangle) {
+        finite(f + ".halfExtents", s.halfExtents);
+        if ((s.halfExtents.array() < 0.0).any())
+            throw ValidationError(f + ".halfExtents", "must be >= 0");
+    }
+    if (s.shape == SourceShape::Points) {
+        if (s.points.size() > kMaxParticles)
+            throw ValidationError(f + ".points", "has an absurd number of points (" + std::to_string(s.points.size()) + ")");
+        for (std::size_t i = 0; i < s.points.size(); ++i)
+            finite(at(f + ".points", i), s.points[i]);
+        if (!s.pointColors.empty() && s.pointColors.size() != s.points.size())
+            throw ValidationError(f + ".pointColors", "must be empty or have one colour per point ("
+                                  + std::to_string(s.points.size()) + ")");
+        for (std::size_t i = 0; i < s.pointColors.size(); ++i)
+            color(at(f + ".pointColors", i), s.pointColors[i]);
+    } else if (s.count > kMaxParticles) {
+        throw ValidationError(f + ".count", "is absurd (" + std::to_string(s.count) + " > "
+                              + std::to_string(kMaxParticles) + ")");
+    }
+    if (s.emission == EmissionMode::Rate) {
+        positive(f + ".rate", s.rate);
+        if (s.rate * h > 1e7)
+            throw ValidationError(f + ".rate", "is absurd (" + num(s.rate) + " per second)");
+    }
+    stepValue(f + ".startStep", s.startStep);
+    color(f + ".color", s.color);
+    nonNegative(f + ".colorJitter", s.colorJitter);
+    nonNegative(f + ".size", s.size);
+    nonNegative(f + ".sizeJitter", s.sizeJitter);
+    if (s.sizeJitter > 1.0)
+        throw ValidationError(f + ".sizeJitter", "must be <= 1 (a fraction of size)");
+    finite(f + ".velocity", s.velocity);
+    nonNegative(f + ".velocityJitter", s.velocityJitter);
+    nonNegative(f + ".positionJitter", s.positionJitter);
+}
+
+void force(const std::string& f, const ForceDef& d, double h)
+{
+    finite(f + ".strength", d.strength);
+    finite(f + ".direction", d.direction);
+    finite(f + ".center", d.center);
+    region(f + ".region", d.region);
+    stepValue(f + ".windowStart", d.windowStart);
+    if (d.windowEnd <= d.windowStart)
+        throw ValidationError(f + ".windowEnd", "must be after windowStart (" + std::to_string(d.windowStart) + ")");
+    switch (d.kind) {
+    case ForceKind::Gravity:
+    case ForceKind::Wind:
+        break;
+    case ForceKind::Drag:
+        nonNegative(f + ".linear", d.linear);
+        nonNegative(f + ".quadratic", d.quadratic);
+        finite(f + ".velocity", d.velocity);
+        // Semi-implicit Euler on v' = -c v is stable only while c h < 2; keep well inside.
+        if (d.strength * d.linear * h >= 1.0)
+            throw ValidationError(f + ".linear", "is too strong for the time step (strength * linear * h = "
+                                  + num(d.strength * d.linear * h) + ", must be < 1)");
+        if (d.strength < 0.0)
+            throw ValidationError(f + ".strength", "must be >= 0 for drag");
+        break;
+    case ForceKind::Turbulence:
+        positive(f + ".frequency", d.frequency);
+        if (d.octaves < 1 || d.octaves > 8)
+            throw ValidationError(f + ".octaves", "must be in [1, 8] (got " + std::to_string(d.octaves) + ")");
+        finite(f + ".speed", d.speed);
+        break;
+    case ForceKind::Vortex:
+        finite(f + ".axis", d.axis);
+        if (d.axis.norm() < 1e-12)
+            throw ValidationError(f + ".axis", "must not be zero");
+        positive(f + ".falloff", d.falloff);
+        break;
+    case ForceKind::Attractor:
+        positive(f + ".falloff", d.falloff);
+        break;
+    case ForceKind::Buoyancy:
+        positive(f + ".decay", d.decay);
+        break;
+    }
+}
+
+void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene, std::size_t index,
+              const std::set<std::uint32_t>& sourceIds)
+{
+    const double h = scene.grid.stepSeconds();
+    stepValue(f + ".activation", k.activation);
+    stepValue(f + ".arrival", k.arrival);
+    if (k.arrival <= k.activation)
+        throw ValidationError(f + ".arrival", "must be after activation (" + std::to_string(k.activation) + ")");
+    weight(f + ".weight", k.weight);
+    finite(f + ".rMin", k.rMin);
+    if (k.rMin < 0.0 || k.rMin >= 1.0)
+        throw ValidationError(f + ".rMin", "must be in [0, 1) (got " + num(k.rMin) + ")");
+
+    const auto& s = k.selection;
+    const std::string sf = f + ".selection";
+    finite(sf + ".fraction", s.fraction);
+    if (s.fraction < 0.0 || s.fraction > 1.0)
+        throw ValidationError(sf + ".fraction", "must be in [0, 1] (got " + num(s.fraction) + ")");
+    if (s.mode == SelectionMode::Count && s.count > kMaxParticles)
+        throw ValidationError(sf + ".count", "is absurd (" + std::to_string(s.count) + ")");
+    if (s.mode == SelectionMode::IdRange && s.idLast < s.idFirst)
+        throw ValidationError(sf + ".idLast", "must be >= idFirst (" + std::to_string(s.idFirst) + ")");
+    if (s.mode == SelectionMode::Region)
+        region(sf + ".region", s.region);
+    if (s.mode == SelectionMode::Group && !sourceIds.count(s.group))
+        throw ValidationError(sf + ".group", "names no source (" + std::to_string(s.group) + ")");
+
+    if (k.kind == KeyframeKind::Position || k.kind == KeyframeKind::Density) {
+        const auto& hd = k.hold;
+        if (hd.duration < 0)
+            throw ValidationError(f + ".hold.duration", "must be >= 0 (got " + std::to_string(hd.duration) + ")");
+        if (hd.duration > kMaxSteps)
+            throw ValidationError(f + ".hold.duration", "is absurdly large");
+        positive(f + ".hold.stiffness", hd.stiffness);
+        // The damped spring must be resolved by the step: h sqrt(k) < 1 keeps semi-implicit Euler stable.
+        if (h * std::sqrt(hd.stiffness) >= 1.0)
+            throw ValidationError(f + ".hold.stiffness", "is too stiff for the time step (h * sqrt(stiffness) = "
+                                  + num(h * std::sqrt(hd.stiffness)) + ", must be < 1)");
+        nonNegative(f + ".hold.jitter", hd.jitter);
+        finite(f + ".release.kick", k.release.kick);
+        nonNegative(f + ".release.kickJitter", k.release.kickJitter);
+    }
+
+    if (k.kind == KeyframeKind::Position) {
+        const auto& t = k.target;
+        const std::string tf = f + ".target";
+        switch (t.kind) {
+        case TargetKind::Points:
+            if (t.points.empty())
+                throw ValidationError(tf + ".points", "is empty");
+            if (t.points.size() > kMaxParticles)
+                throw ValidationError(tf + ".points", "has an absurd number of points");
+            for (std::size_t i = 0; i < t.points.size(); ++i)
+                finite(at(tf + ".points", i), t.points[i]);
+            if (!t.colors.empty() && t.colors.size() != t.points.size())
+                throw ValidationError(tf + ".colors", "must be empty or have one colour per point ("
+                                      + std::to_string(t.points.size()) + ")");
+            for (std::size_t i = 0; i < t.colors.size(); ++i)
+                color(at(tf + ".colors", i), t.colors[i]);
+            break;
+        case TargetKind::Snapshot:
+            stepValue(tf + ".snapshotStep", t.snapshotStep);
+            if (t.snapshotStep > k.activation)
+                throw ValidationError(tf + ".snapshotStep", "must be at or before activation ("
+                                      + std::to_string(k.activation) + ")");
+            break;
+        case TargetKind::Shape:
+            shape(tf + ".shape", t.shape);
+            finite(tf + ".z", t.z);
+            break;
+        }
+    }
+
+    if (k.kind == KeyframeKind::Attribute) {
+        const auto& a = k.attributes;
+        const std::string af = f + ".attributes";
+        if (a.color)
+            color(af + ".color", *a.color);
+        if (a.opacity) {
+            finite(af + ".opacity", *a.opacity);
+            if (*a.opacity < 0.0 || *a.opacity > 1.0)
+                throw ValidationError(af + ".opacity", "must be in [0, 1]");
+        }
+        if (a.size)
+            nonNegative(af + ".size", *a.size);
+        if (a.velocity)
+            finite(af + ".velocity", *a.velocity);
+        for (std::size_t i = 0; i < a.particleColors.size(); ++i)
+            color(at(af + ".particleColors", i), a.particleColors[i]);
+        if (!a.color && !a.opacity && !a.size && !a.velocity && a.particleColors.empty())
+            throw ValidationError(af, "sets nothing (give color, opacity, size, velocity or particleColors)");
+    }
+
+    if (k.kind == KeyframeKind::Density) {
+        const auto& d = k.density;
+        const std::string df = f + ".density";
+        if (d.areas.empty())
+            throw ValidationError(df + ".areas", "is empty");
+        double fractions = 0.0;
+        for (std::size_t i = 0; i < d.areas.size(); ++i) {
+            const std::string a = at(df + ".areas", i);
+            shape(a + ".shape", d.areas[i].shape);
+            finite(a + ".z", d.areas[i].z);
+            if (d.areas[i].count > kMaxParticles)
+                throw ValidationError(a + ".count", "is absurd");
+            finite(a + ".fraction", d.areas[i].fraction);
+            if (d.areas[i].fraction < 0.0 || d.areas[i].fraction > 1.0)
+                throw ValidationError(a + ".fraction", "must be in [0, 1]");
+            if (d.areas[i].count == 0 && d.areas[i].fraction <= 0.0)
+                throw ValidationError(a, "needs a count or a fraction > 0");
+            if (d.areas[i].count == 0)
+                fractions += d.areas[i].fraction;
+        }
+        if (fractions > 1.0 + 1e-9)
+            throw ValidationError(df + ".areas", "fractions add up to more than 1 (" + num(fractions) + ")");
+        if (d.maxDepth < 0 || d.maxDepth > 40)
+            throw ValidationError(df + ".maxDepth", "must be in [0, 40]");
+    }
+    (void)index;
+}
+
+} // namespace
+
+void World::validate(const SceneDef& def)
+{
+    if (def.grid.fps <= 0 || def.grid.fps > 1000)
+        throw ValidationError("grid.fps", "must be in [1, 1000] (got " + std::to_string(def.grid.fps) + ")");
+    if (def.grid.substeps <= 0 || def.grid.substeps > 1000)
+        throw ValidationError("grid.substeps", "must be in [1, 1000] (got " + std::to_string(def.grid.substeps) + ")");
+    const double h = def.grid.stepSeconds();
+
+    std::set<std::uint32_t> ids;
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < def.sources.size(); ++i) {
+        const auto& s = def.sources[i];
+        if (!ids.insert(s.id).second)
+            throw ValidationError(at("sources", i) + ".id", "is used twice (" + std::to_string(s.id) + ")");
+        source(at("sources", i), s, h);
+        total += s.shape == SourceShape::Points ? s.points.size() : s.count;
+        if (total > kMaxParticles)
+            throw ValidationError(at("sources", i) + ".count", "brings the scene over "
+                                  + std::to_string(kMaxParticles) + " particles");
+    }
+    std::set<std::uint32_t> forceIds;
+    for (std::size_t i = 0; i < def.forces.size(); ++i) {
+        if (!forceIds.insert(def.forces[i].id).second)
+            throw ValidationError(at("forces", i) + ".id", "is used twice (" + std::to_string(def.forces[i].id) + ")");
+        force(at("forces", i), def.forces[i], h);
+    }
+    if (def.keyframes.size() >= 65535)
+        throw ValidationError("keyframes", "too many keyframes (" + std::to_string(def.keyframes.size()) + ")");
+    std::set<std::uint32_t> keyIds;
+    for (std::size_t i = 0; i < def.keyframes.size(); ++i) {
+        if (!keyIds.insert(def.keyframes[i].id).second)
+            throw ValidationError(at("keyframes", i) + ".id", "is used twice (" + std::to_string(def.keyframes[i].id) + ")");
+        keyframe(at("keyframes", i), def.keyframes[i], def, i, ids);
+    }
+}
+
+} // namespace ks::sim
