@@ -1,0 +1,21 @@
+# Editor tests: real widgets driven by QTest. Most run on the offscreen platform (set by
+# keyswarm_add_test); the viewport needs a GL 3.3 context, so its test runs under Xvfb + Mesa.
+
+# GL tests: an X server with llvmpipe instead of the offscreen platform.
+function(keyswarm_add_gl_test name)
+    keyswarm_add_test(${name} ${ARGN})
+    find_program(KEYSWARM_XVFB_RUN xvfb-run)
+    if(KEYSWARM_XVFB_RUN)
+        set_property(TEST ${name} PROPERTY ENVIRONMENT
+            "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+        add_test(NAME ${name}_xvfb COMMAND ${KEYSWARM_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+            $<TARGET_FILE:${name}>)
+        set_tests_properties(${name}_xvfb PROPERTIES TIMEOUT 300
+            ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+        # The plain registration would run without a display; only the Xvfb one is meaningful.
+        set_tests_properties(${name} PROPERTIES DISABLED TRUE)
+    endif()
+endfunction()
+
+keyswarm_add_gl_test(test_ui_viewport SOURCES test_viewport.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_timeline SOURCES test_timeline.cpp LIBS ks::ui)

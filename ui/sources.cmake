@@ -1,0 +1,24 @@
+# The editor library. Its sources are listed here (not globbed) so a new file is a visible change.
+add_library(keyswarm_ui STATIC
+    sprite_frame.h sprite_frame.cpp
+    view_camera.h view_camera.cpp
+    viewport.h viewport.cpp
+    timeline.h timeline.cpp
+)
+add_library(ks::ui ALIAS keyswarm_ui)
+target_include_directories(keyswarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keyswarm_ui
+    PUBLIC ks::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+    PRIVATE Qt6::Svg ks::options)
+set_target_properties(keyswarm_ui PROPERTIES AUTOMOC ON)
+
+# Shaders and the app icon are compiled in, so the editor runs from the build tree and the .deb alike.
+qt_add_resources(keyswarm_ui keyswarm_ui_resources
+    PREFIX /
+    BASE ${PROJECT_SOURCE_DIR}/resources
+    FILES
+        ${PROJECT_SOURCE_DIR}/resources/shaders/sprite.vert
+        ${PROJECT_SOURCE_DIR}/resources/shaders/sprite.frag
+        ${PROJECT_SOURCE_DIR}/resources/shaders/resolve.vert
+        ${PROJECT_SOURCE_DIR}/resources/shaders/resolve.frag
+)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ks::render {
+struct ParticleView;
+}
+
+namespace ks::ui {
+
+/// One particle as the viewport draws it. Interleaved (unlike the simulator's SoA) because it is
+/// uploaded as a single instanced vertex buffer: one 28-byte record per instance.
+struct SpriteInstance
+{
+    float x = 0.0f;      ///< scene units, y up
+    float y = 0.0f;      ///< scene units, y up
+    float radius = 0.0f; ///< sprite radius in scene units (the particle's size)
+    float r = 1.0f;      ///< linear colour
+    float g = 1.0f;
+    float b = 1.0f;
+    float a = 1.0f; ///< straight (not premultiplied) opacity
+};
+
+/// The particles at one frame, ready to draw. Immutable once published, so the simulation thread
+/// and the UI thread share it through a shared_ptr without locks.
+struct SpriteFrame
+{
+    std::int64_t frame = -1;
+    std::vector<SpriteInstance> sprites;
+
+    /// Copies a particle view. Non-finite particles are dropped (the CPU renderer skips them too).
+    /// `backToFront` orders by ascending z then id, the draw order of alpha blending.
+    static std::shared_ptr<SpriteFrame> fromView(const render::ParticleView& view, std::int64_t frame,
+                                                 bool backToFront);
+};
+
+using SpriteFramePtr = std::shared_ptr<const SpriteFrame>;
+
+} // namespace ks::ui

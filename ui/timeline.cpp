@@ -1,0 +1,428 @@
+#include "timeline.h"
+
+#include <QContextMenuEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ks::ui {
+
+namespace {
+
+constexpr double kMinPixelsPerFrame = 0.5;
+constexpr double kMaxPixelsPerFrame = 60.0;
+
+/// Ruler label spacing: the smallest "nice" step that keeps labels at least `minPixels` apart.
+int labelStep(double pixelsPerFrame, double minPixels)
+{
+    static const int kSteps[] = {1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1200, 3000, 6000};
+    for (int step : kSteps)
+        if (step * pixelsPerFrame >= minPixels)
+            return step;
+    return 12000;
+}
+
+QColor segmentColor(int which, const QPalette& palette)
+{
+    // travel, hold, release: distinct hues that read on light and dark palettes.
+    static const QColor kColors[] = {QColor(70, 130, 220), QColor(60, 170, 110), QColor(220, 150, 60)};
+    QColor c = kColors[which];
+    if (palette.window().color().lightness() < 128)
+        c = c.lighter(115);
+    return c;
+}
+
+} // namespace
+
+Timeline::Timeline(QWidget* parent) : QWidget(parent)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setMinimumHeight(kRulerHeight + kLaneHeight * 2);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+QSize Timeline::sizeHint() const
+{
+    return {800, kRulerHeight + kLaneHeight * static_cast<int>(std::max<qsizetype>(3, m_lanes.size())) + 4};
+}
+
+void Timeline::setFps(int fps)
+{
+    m_fps = std::max(1, fps);
+    update();
+}
+
+void Timeline::setFrameCount(int frames)
+{
+    m_frameCount = std::max(1, frames);
+    if (m_current >= m_frameCount)
+        setCurrentFrame(m_frameCount - 1);
+    update();
+}
+
+void Timeline::setLanes(const QVector<TimelineLane>& lanes)
+{
+    if (m_drag != DragPart::None && m_drag != DragPart::Scrub)
+        m_drag = DragPart::None; // the document changed under the gesture; drop it
+    m_lanes = lanes;
+    updateGeometry();
+    update();
+}
+
+void Timeline::setCachedFrames(const QVector<int>& frames)
+{
+    m_cached = frames;
+    update();
+}
+
+void Timeline::setSelectedLane(const QString& id)
+{
+    m_selected = id;
+    update();
+}
+
+void Timeline::setPixelsPerFrame(double ppf)
+{
+    if (!std::isfinite(ppf))
+        return;
+    m_pixelsPerFrame = std::clamp(ppf, kMinPixelsPerFrame, kMaxPixelsPerFrame);
+    update();
+}
+
+double Timeline::frameToX(double frame) const
+{
+    return kHeaderWidth + (frame - m_firstFrame + 0.5) * m_pixelsPerFrame;
+}
+
+int Timeline::xToFrame(double x) const
+{
+    const double frame = (x - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame - 0.5;
+    return std::clamp(static_cast<int>(std::lround(frame)), 0, m_frameCount - 1);
+}
+
+void Timeline::setCurrentFrame(int frame)
+{
+    frame = std::clamp(frame, 0, m_frameCount - 1);
+    if (frame == m_current)
+        return;
+    m_current = frame;
+    ensureVisible(frame);
+    update();
+    emit currentFrameChanged(frame);
+}
+
+void Timeline::ensureVisible(int frame)
+{
+    const double visible = (width() - kHeaderWidth) / m_pixelsPerFrame;
+    if (visible <= 1.0)
+        return;
+    if (frame < m_firstFrame)
+        m_firstFrame = frame;
+    else if (frame > m_firstFrame + visible - 1.0)
+        m_firstFrame = frame - visible + 1.0;
+}
+
+int Timeline::laneAt(double y) const
+{
+    if (y < kRulerHeight)
+        return -1;
+    const int lane = static_cast<int>((y - kRulerHeight) / kLaneHeight);
+    return lane < m_lanes.size() ? lane : -1;
+}
+
+Timeline::Hit Timeline::hitTest(QPointF pos) const
+{
+    if (pos.y() < kRulerHeight)
+        return {-1, DragPart::Scrub};
+    const int lane = laneAt(pos.y());
+    if (lane < 0 || pos.x() < kHeaderWidth)
+        return {lane, DragPart::None};
+    const TimelineLane& l = m_lanes[lane];
+    const auto near = [&](int frame) { return std::abs(pos.x() - frameToX(frame - 0.5)) <= kEdgeGrab; };
+    // Later edges first: when segments are short, the user most often wants to extend the end.
+    if (l.release > 0 && near(l.releaseEnd()))
+        return {lane, DragPart::ReleaseEnd};
+    if (l.hold > 0 && near(l.holdEnd()))
+        return {lane, DragPart::HoldEnd};
+    if (near(l.arrival))
+        return {lane, DragPart::Arrival};
+    if (near(l.activation))
+        return {lane, DragPart::Activation};
+    const double left = frameToX(l.activation - 0.5);
+    const double right = frameToX(std::max(l.releaseEnd(), l.arrival) - 0.5);
+    if (pos.x() > left && pos.x() < right)
+        return {lane, DragPart::Body};
+    return {lane, DragPart::None};
+}
+
+void Timeline::applyDrag(int delta)
+{
+    TimelineLane l = m_dragOrigin;
+    const int last = m_frameCount - 1;
+    switch (m_drag) {
+    case DragPart::Body: {
+        // Clamp the shift so the whole lane stays inside the timeline.
+        const int lo = -l.activation;
+        const int hi = last - std::max(l.releaseEnd(), l.arrival);
+        delta = std::clamp(delta, std::min(lo, 0), std::max(hi, 0));
+        l.activation += delta;
+        l.arrival += delta;
+        break;
+    }
+    case DragPart::Activation:
+        l.activation = std::clamp(l.activation + delta, 0, l.arrival - 1);
+        break;
+    case DragPart::Arrival:
+        // Moving arrival keeps hold and release durations: the tail follows.
+        l.arrival = std::clamp(l.arrival + delta, l.activation + 1, last);
+        break;
+    case DragPart::HoldEnd:
+        l.hold = std::clamp(l.hold + delta, 0, last - l.arrival);
+        break;
+    case DragPart::ReleaseEnd:
+        l.release = std::clamp(l.release + delta, 0, last - l.holdEnd());
+        break;
+    default:
+        return;
+    }
+    if (l == m_lanes[m_dragLane])
+        return;
+    m_lanes[m_dragLane] = l;
+    update();
+    emit laneEdited(l, false);
+}
+
+void Timeline::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton) {
+        QWidget::mousePressEvent(event);
+        return;
+    }
+    const Hit hit = hitTest(event->position());
+    if (hit.part == DragPart::Scrub) {
+        m_drag = DragPart::Scrub;
+        setCurrentFrame(xToFrame(event->position().x()));
+        return;
+    }
+    if (hit.lane >= 0) {
+        m_selected = m_lanes[hit.lane].id;
+        emit laneSelected(m_selected);
+        update();
+    }
+    if (hit.lane >= 0 && hit.part != DragPart::None) {
+        m_drag = hit.part;
+        m_dragLane = hit.lane;
+        m_dragOrigin = m_lanes[hit.lane];
+        m_dragStartFrame = static_cast<int>(
+            std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
+    } else if (event->position().x() >= kHeaderWidth) {
+        // Clicking empty lane space also scrubs: the ruler is a thin target.
+        m_drag = DragPart::Scrub;
+        setCurrentFrame(xToFrame(event->position().x()));
+    }
+}
+
+void Timeline::mouseMoveEvent(QMouseEvent* event)
+{
+    if (m_drag == DragPart::None) {
+        const DragPart part = hitTest(event->position()).part;
+        const bool edge = part == DragPart::Activation || part == DragPart::Arrival ||
+                          part == DragPart::HoldEnd || part == DragPart::ReleaseEnd;
+        setCursor(edge ? Qt::SizeHorCursor : part == DragPart::Body ? Qt::OpenHandCursor : Qt::ArrowCursor);
+        return;
+    }
+    if (m_drag == DragPart::Scrub) {
+        setCurrentFrame(xToFrame(event->position().x()));
+        return;
+    }
+    const int frameNow = static_cast<int>(
+        std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
+    applyDrag(frameNow - m_dragStartFrame);
+}
+
+void Timeline::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton)
+        return;
+    const DragPart was = m_drag;
+    m_drag = DragPart::None;
+    if (was != DragPart::None && was != DragPart::Scrub && m_dragLane >= 0 && m_dragLane < m_lanes.size() &&
+        !(m_lanes[m_dragLane] == m_dragOrigin))
+        emit laneEdited(m_lanes[m_dragLane], true);
+    m_dragLane = -1;
+}
+
+void Timeline::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    if (event->position().y() >= kRulerHeight && event->position().x() >= kHeaderWidth &&
+        hitTest(event->position()).part == DragPart::None)
+        emit addKeyframeRequested(xToFrame(event->position().x()));
+}
+
+void Timeline::wheelEvent(QWheelEvent* event)
+{
+    const double notches = event->angleDelta().y() / 120.0;
+    if (event->modifiers() & Qt::ControlModifier) {
+        const double anchorFrame = (event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame;
+        setPixelsPerFrame(m_pixelsPerFrame * std::pow(1.2, notches));
+        m_firstFrame = std::max(0.0, anchorFrame - (event->position().x() - kHeaderWidth) / m_pixelsPerFrame);
+    } else {
+        const double step = 40.0 / m_pixelsPerFrame;
+        m_firstFrame = std::clamp(m_firstFrame - notches * step, 0.0, std::max(0.0, m_frameCount - 1.0));
+    }
+    update();
+    event->accept();
+}
+
+void Timeline::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_Space:
+        emit playPauseRequested();
+        break;
+    case Qt::Key_Left:
+        setCurrentFrame(m_current - 1);
+        break;
+    case Qt::Key_Right:
+        setCurrentFrame(m_current + 1);
+        break;
+    case Qt::Key_Home:
+        setCurrentFrame(0);
+        break;
+    case Qt::Key_End:
+        setCurrentFrame(m_frameCount - 1);
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+void Timeline::contextMenuEvent(QContextMenuEvent* event)
+{
+    const int frame = xToFrame(event->pos().x());
+    const int lane = laneAt(event->pos().y());
+    QMenu menu(this);
+    menu.addAction(tr("Add Keyframe at Frame %1").arg(frame), this, [this, frame] {
+        emit addKeyframeRequested(frame);
+    });
+    menu.addAction(tr("Move Playhead Here"), this, [this, frame] { setCurrentFrame(frame); });
+    if (lane >= 0) {
+        const TimelineLane l = m_lanes[lane];
+        menu.addSeparator();
+        menu.addAction(tr("Go to Activation (%1)").arg(l.activation), this,
+                       [this, l] { setCurrentFrame(l.activation); });
+        menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this, [this, l] { setCurrentFrame(l.arrival); });
+        menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l.id); });
+    }
+    menu.exec(event->globalPos());
+}
+
+void Timeline::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.fillRect(rect(), palette().base());
+    paintLanes(p);
+    paintRuler(p);
+    // Playhead over everything.
+    const double x = frameToX(m_current);
+    if (x >= kHeaderWidth) {
+        p.setPen(QPen(QColor(230, 60, 60), 1.5));
+        p.drawLine(QPointF(x, 0), QPointF(x, height()));
+        QPolygonF head;
+        head << QPointF(x - 5, 0) << QPointF(x + 5, 0) << QPointF(x, 7);
+        p.setBrush(QColor(230, 60, 60));
+        p.drawPolygon(head);
+    }
+}
+
+void Timeline::paintRuler(QPainter& p)
+{
+    const QPalette& pal = palette();
+    p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.button());
+    p.setPen(pal.buttonText().color());
+    p.drawText(QRect(4, 0, kHeaderWidth - 8, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
+               tr("%1 / %2\n%3 s").arg(m_current).arg(m_frameCount - 1).arg(m_current / double(m_fps), 0, 'f', 2));
+    p.save();
+    p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
+    const int step = labelStep(m_pixelsPerFrame, 48.0);
+    const int minor = std::max(1, step / 5);
+    const int first = std::max(0, static_cast<int>(m_firstFrame) - 1);
+    const int last = std::min(m_frameCount - 1, xToFrame(width()) + 1);
+    QFont small = p.font();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+    p.setFont(small);
+    for (int f = first - first % minor; f <= last; f += minor) {
+        const double x = frameToX(f);
+        const bool major = f % step == 0;
+        p.drawLine(QPointF(x, kRulerHeight - (major ? 10 : 4)), QPointF(x, kRulerHeight));
+        if (major) {
+            p.drawText(QPointF(x + 2, 11), QString::number(f));
+            p.drawText(QPointF(x + 2, 22), tr("%1s").arg(f / double(m_fps), 0, 'g', 4));
+        }
+    }
+    // Cached checkpoints: scrubbing near them is instant.
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(60, 170, 110));
+    for (int f : m_cached) {
+        const double x = frameToX(f);
+        p.drawRect(QRectF(x - 1, kRulerHeight - 3, 3, 3));
+    }
+    p.restore();
+    p.setPen(pal.mid().color());
+    p.drawLine(0, kRulerHeight - 1, width(), kRulerHeight - 1);
+}
+
+void Timeline::paintLanes(QPainter& p)
+{
+    const QPalette& pal = palette();
+    for (int i = 0; i < m_lanes.size(); ++i) {
+        const TimelineLane& l = m_lanes[i];
+        const QRect row(0, laneTop(i), width(), kLaneHeight);
+        const bool selected = l.id == m_selected;
+        p.fillRect(row, selected ? pal.highlight().color().lighter(i % 2 ? 150 : 160)
+                                 : (i % 2 ? pal.alternateBase() : pal.base()));
+        p.setPen(selected ? pal.highlightedText().color() : pal.text().color());
+        if (selected)
+            p.fillRect(QRect(0, row.top(), kHeaderWidth, kLaneHeight), pal.highlight());
+        const QString prefix = l.kind == TimelineLane::Kind::Force ? tr("force ") : QString();
+        p.drawText(QRect(6, row.top(), kHeaderWidth - 10, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
+                   p.fontMetrics().elidedText(prefix + l.label, Qt::ElideRight, kHeaderWidth - 10));
+        p.save();
+        p.setClipRect(QRect(kHeaderWidth, row.top(), width() - kHeaderWidth, kLaneHeight));
+        const auto segment = [&](int from, int to, int which, bool hatched) {
+            if (to <= from)
+                return;
+            const QRectF r(frameToX(from - 0.5), row.top() + 4, (to - from) * m_pixelsPerFrame, kLaneHeight - 8);
+            const QColor c = segmentColor(which, pal);
+            p.setPen(c.darker(140));
+            p.setBrush(hatched ? QBrush(c, Qt::BDiagPattern) : QBrush(c));
+            p.drawRoundedRect(r, 3, 3);
+        };
+        segment(l.activation, l.arrival, 0, l.kind == TimelineLane::Kind::Force);
+        segment(l.arrival, l.holdEnd(), 1, false);
+        segment(l.holdEnd(), l.releaseEnd(), 2, false);
+        if (l.kind == TimelineLane::Kind::Keyframe) {
+            // The arrival diamond: the moment the shape is formed.
+            const double x = frameToX(l.arrival - 0.5);
+            const double cy = row.center().y();
+            QPolygonF diamond;
+            diamond << QPointF(x, cy - 6) << QPointF(x + 6, cy) << QPointF(x, cy + 6) << QPointF(x - 6, cy);
+            p.setPen(pal.text().color());
+            p.setBrush(pal.base());
+            p.drawPolygon(diamond);
+        }
+        p.restore();
+    }
+    p.setPen(pal.mid().color());
+    p.drawLine(kHeaderWidth - 1, kRulerHeight, kHeaderWidth - 1, height());
+}
+
+} // namespace ks::ui

@@ -1,0 +1,139 @@
+#pragma once
+
+#include <QString>
+#include <QVector>
+#include <QWidget>
+
+namespace ks::ui {
+
+/// What the timeline draws for one keyframe or force, in frames. A keyframe travels from
+/// activation to arrival, holds its shape for `hold` frames, then releases over `release` frames.
+/// A force lane uses activation/arrival as its active span and leaves hold and release at 0.
+struct TimelineLane
+{
+    enum class Kind {
+        Keyframe,
+        Force,
+    };
+    QString id;    ///< stable id of the document item (STYLE §4: never an index)
+    QString label; ///< shown in the lane header
+    Kind kind = Kind::Keyframe;
+    int activation = 0;
+    int arrival = 30;
+    int hold = 0;
+    int release = 0;
+
+    int holdEnd() const { return arrival + hold; }
+    int releaseEnd() const { return arrival + hold + release; }
+    friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
+};
+
+/// The timeline: a ruler in frames and seconds, the playhead, one lane per keyframe/force with its
+/// activation -> arrival -> hold -> release segments. Scrub by dragging the ruler, drag a lane's
+/// body to move it, drag a segment edge to retime it, double-click to add a keyframe, Ctrl+wheel
+/// to zoom, wheel to pan. The widget owns no document data: it shows lanes it is given and
+/// reports edits as signals (a drag ends with `laneEditFinished`, one undo step per gesture).
+class Timeline : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit Timeline(QWidget* parent = nullptr);
+
+    void setFps(int fps);
+    int fps() const { return m_fps; }
+    /// Frames are 0 .. frameCount-1.
+    void setFrameCount(int frames);
+    int frameCount() const { return m_frameCount; }
+    void setLanes(const QVector<TimelineLane>& lanes);
+    const QVector<TimelineLane>& lanes() const { return m_lanes; }
+    /// Frames whose simulation state is cached (drawn as ticks under the ruler).
+    void setCachedFrames(const QVector<int>& frames);
+    void setSelectedLane(const QString& id);
+    QString selectedLane() const { return m_selected; }
+
+    int currentFrame() const { return m_current; }
+    /// Pixels per frame; zoom changes it, clamped to [0.5, 60].
+    double pixelsPerFrame() const { return m_pixelsPerFrame; }
+    void setPixelsPerFrame(double ppf);
+    /// First visible frame (horizontal pan).
+    double firstVisibleFrame() const { return m_firstFrame; }
+
+    /// Widget x of the centre of `frame`, and the frame under a widget x (clamped to the range).
+    double frameToX(double frame) const;
+    int xToFrame(double x) const;
+    /// Geometry helpers used by the tests and the painter.
+    int rulerHeight() const { return kRulerHeight; }
+    int laneTop(int lane) const { return kRulerHeight + lane * kLaneHeight; }
+    int laneHeight() const { return kLaneHeight; }
+    int headerWidth() const { return kHeaderWidth; }
+
+    QSize sizeHint() const override;
+
+public slots:
+    /// Move the playhead (clamped) and emit currentFrameChanged when it moved.
+    void setCurrentFrame(int frame);
+
+signals:
+    void currentFrameChanged(int frame);
+    /// A lane's times changed during a drag (live preview); `finished` is false until release.
+    void laneEdited(const ks::ui::TimelineLane& lane, bool finished);
+    void laneSelected(const QString& id);
+    void addKeyframeRequested(int frame);
+    void deleteLaneRequested(const QString& id);
+    void playPauseRequested();
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+private:
+    static constexpr int kRulerHeight = 34;
+    static constexpr int kLaneHeight = 24;
+    static constexpr int kHeaderWidth = 120;
+    static constexpr int kEdgeGrab = 5;
+
+    enum class DragPart {
+        None,
+        Scrub,
+        Body,
+        Activation,
+        Arrival,
+        HoldEnd,
+        ReleaseEnd,
+    };
+    struct Hit
+    {
+        int lane = -1;
+        DragPart part = DragPart::None;
+    };
+    Hit hitTest(QPointF pos) const;
+    void applyDrag(int frameDelta);
+    void paintRuler(class QPainter& p);
+    void paintLanes(class QPainter& p);
+    void ensureVisible(int frame);
+    int laneAt(double y) const;
+
+    int m_fps = 30;
+    int m_frameCount = 240;
+    int m_current = 0;
+    double m_pixelsPerFrame = 4.0;
+    double m_firstFrame = 0.0;
+    QVector<TimelineLane> m_lanes;
+    QVector<int> m_cached;
+    QString m_selected;
+
+    DragPart m_drag = DragPart::None;
+    int m_dragLane = -1;
+    int m_dragStartFrame = 0;
+    TimelineLane m_dragOrigin;
+};
+
+} // namespace ks::ui
+
+Q_DECLARE_METATYPE(ks::ui::TimelineLane)

@@ -1,0 +1,360 @@
+#include "viewport.h"
+
+#include <QFile>
+#include <QLocale>
+#include <QMouseEvent>
+#include <QOpenGLBuffer>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <cstddef>
+
+namespace ks::ui {
+
+namespace {
+
+QString shaderSource(const QString& name)
+{
+    QFile file(QStringLiteral(":/shaders/") + name);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(file.readAll());
+}
+
+bool isAtLeast33(const QSurfaceFormat& format)
+{
+    // A compatibility profile of 3.3 or later has everything the core path uses.
+    return format.renderableType() == QSurfaceFormat::OpenGL && format.version() >= qMakePair(3, 3);
+}
+
+} // namespace
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
+{
+    setFormat(requestedFormat());
+    setMinimumSize(160, 120);
+    setFocusPolicy(Qt::ClickFocus);
+    setToolTip(tr("Drag to pan, wheel to zoom"));
+    m_settings.background = {0.01f, 0.01f, 0.015f, 1.0f};
+    m_fpsClock.start();
+}
+
+Viewport::~Viewport()
+{
+    if (context()) {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    }
+}
+
+QSurfaceFormat Viewport::requestedFormat()
+{
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(0);
+    format.setStencilBufferSize(0);
+    return format;
+}
+
+bool Viewport::openGl33Available(QString* why)
+{
+    QOpenGLContext context;
+    context.setFormat(requestedFormat());
+    if (!context.create()) {
+        if (why)
+            *why = tr("No OpenGL context could be created on this display.");
+        return false;
+    }
+    const QSurfaceFormat got = context.format();
+    if (!isAtLeast33(got)) {
+        if (why)
+            *why = tr("OpenGL 3.3 is required; this display offers %1.%2.")
+                       .arg(got.majorVersion())
+                       .arg(got.minorVersion());
+        return false;
+    }
+    return true;
+}
+
+void Viewport::setFrame(SpriteFramePtr frame)
+{
+    m_frame = std::move(frame);
+    update();
+}
+
+void Viewport::setRenderSettings(const render::RenderSettings& settings)
+{
+    m_settings = settings;
+    update();
+}
+
+void Viewport::setOverlayVisible(bool visible)
+{
+    m_overlayVisible = visible;
+    update();
+}
+
+void Viewport::fitTo(const QRectF& sceneRect)
+{
+    m_camera.fit(sceneRect, size().isEmpty() ? QSize(640, 360) : size(), 0.0);
+    update();
+    emit cameraChanged();
+}
+
+render::Camera Viewport::renderCamera() const
+{
+    const qreal dpr = devicePixelRatioF();
+    return m_camera.toRenderCamera(
+        QSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr))));
+}
+
+void Viewport::initializeGL()
+{
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    });
+    const QSurfaceFormat got = context()->format();
+    if (!isAtLeast33(got)) {
+        m_unavailable = tr("The viewport needs OpenGL 3.3; this display offers %1.%2.\n"
+                           "Editing and export still work: export renders on the CPU.")
+                            .arg(got.majorVersion())
+                            .arg(got.minorVersion());
+        return;
+    }
+    m_gl = context()->extraFunctions();
+    if (!buildPrograms())
+        return;
+
+    m_spriteVao = std::make_unique<QOpenGLVertexArrayObject>();
+    m_spriteVao->create();
+    m_spriteVao->bind();
+    // A triangle strip covering [-1, 1]^2: the sprite's local frame.
+    static const float kCorners[] = {-1.f, -1.f, 1.f, -1.f, -1.f, 1.f, 1.f, 1.f};
+    m_quad = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::VertexBuffer);
+    m_quad->create();
+    m_quad->bind();
+    m_quad->allocate(kCorners, sizeof(kCorners));
+    m_gl->glEnableVertexAttribArray(0);
+    m_gl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+
+    m_instances = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::VertexBuffer);
+    m_instances->setUsagePattern(QOpenGLBuffer::StreamDraw);
+    m_instances->create();
+    m_instances->bind();
+    const auto stride = static_cast<GLsizei>(sizeof(SpriteInstance));
+    m_gl->glEnableVertexAttribArray(1);
+    m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                                reinterpret_cast<void*>(offsetof(SpriteInstance, x)));
+    m_gl->glVertexAttribDivisor(1, 1);
+    m_gl->glEnableVertexAttribArray(2);
+    m_gl->glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                                reinterpret_cast<void*>(offsetof(SpriteInstance, r)));
+    m_gl->glVertexAttribDivisor(2, 1);
+    m_spriteVao->release();
+
+    // Core profile draws nothing without a bound VAO, even for the attribute-less resolve triangle.
+    m_resolveVao = std::make_unique<QOpenGLVertexArrayObject>();
+    m_resolveVao->create();
+    m_uploaded.reset();
+}
+
+bool Viewport::buildPrograms()
+{
+    const auto build = [this](std::unique_ptr<QOpenGLShaderProgram>& program, const char* vert,
+                              const char* frag) {
+        program = std::make_unique<QOpenGLShaderProgram>();
+        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QString::fromLatin1(vert))) &&
+            program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(QString::fromLatin1(frag))) &&
+            program->link())
+            return true;
+        m_unavailable = tr("The viewport shaders failed to build:\n%1").arg(program->log());
+        program.reset();
+        return false;
+    };
+    return build(m_spriteProgram, "sprite.vert", "sprite.frag") &&
+           build(m_resolveProgram, "resolve.vert", "resolve.frag");
+}
+
+void Viewport::releaseGl()
+{
+    m_spriteVao.reset();
+    m_resolveVao.reset();
+    m_quad.reset();
+    m_instances.reset();
+    m_layer.reset();
+    m_spriteProgram.reset();
+    m_resolveProgram.reset();
+    m_uploaded.reset();
+    m_gl = nullptr;
+}
+
+void Viewport::resizeGL(int, int) {}
+
+void Viewport::paintGL()
+{
+    ++m_framesThisSecond;
+    if (m_fpsClock.elapsed() >= 1000) {
+        m_fps = m_framesThisSecond * 1000.0 / static_cast<double>(m_fpsClock.restart());
+        m_framesThisSecond = 0;
+    }
+    if (!m_unavailable.isEmpty() || !m_gl) {
+        drawUnavailable();
+        return;
+    }
+    const render::Camera cam = renderCamera();
+    const QSize pixels(cam.width, cam.height);
+    if (pixels.isEmpty())
+        return;
+    drawSprites(pixels);
+    resolve(pixels);
+    if (m_overlayVisible)
+        drawOverlay();
+}
+
+void Viewport::drawSprites(QSize pixels)
+{
+    if (!m_layer || m_layer->size() != pixels) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setInternalTextureFormat(GL_RGBA16F);
+        format.setAttachment(QOpenGLFramebufferObject::NoAttachment);
+        m_layer = std::make_unique<QOpenGLFramebufferObject>(pixels, format);
+    }
+    m_layer->bind();
+    m_gl->glViewport(0, 0, pixels.width(), pixels.height());
+    m_gl->glClearColor(0.f, 0.f, 0.f, 0.f);
+    m_gl->glClear(GL_COLOR_BUFFER_BIT);
+    if (m_frame && !m_frame->sprites.empty()) {
+        m_spriteVao->bind();
+        if (m_uploaded != m_frame) {
+            m_instances->bind();
+            m_instances->allocate(m_frame->sprites.data(),
+                                  static_cast<int>(m_frame->sprites.size() * sizeof(SpriteInstance)));
+            m_uploaded = m_frame;
+        }
+        m_gl->glEnable(GL_BLEND);
+        if (m_settings.blend == render::BlendMode::Additive) {
+            // colour += c w; coverage += w (1 - coverage), as SplatRenderer::drawBand.
+            m_gl->glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        } else {
+            // Porter-Duff "over" of premultiplied sprites, drawn back to front.
+            m_gl->glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        }
+        const render::Camera cam = renderCamera();
+        m_spriteProgram->bind();
+        m_spriteProgram->setUniformValue("uCenter", QVector2D(m_camera.center()));
+        m_spriteProgram->setUniformValue("uViewportPx", QVector2D(pixels.width(), pixels.height()));
+        m_spriteProgram->setUniformValue("uPixelsPerUnit", static_cast<float>(cam.pixelsPerUnit()));
+        m_spriteProgram->setUniformValue("uSizeMultiplier", m_settings.sizeMultiplier);
+        m_spriteProgram->setUniformValue("uMinRadiusPx", m_settings.minRadiusPx);
+        m_spriteProgram->setUniformValue("uSoftness", m_settings.softness);
+        m_spriteProgram->setUniformValue("uExposure", m_settings.exposure);
+        m_gl->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m_frame->sprites.size()));
+        m_spriteProgram->release();
+        m_spriteVao->release();
+        m_gl->glDisable(GL_BLEND);
+    }
+    m_layer->release();
+}
+
+void Viewport::resolve(QSize pixels)
+{
+    m_gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    m_gl->glViewport(0, 0, pixels.width(), pixels.height());
+    m_gl->glActiveTexture(GL_TEXTURE0);
+    m_gl->glBindTexture(GL_TEXTURE_2D, m_layer->texture());
+    m_resolveProgram->bind();
+    m_resolveProgram->setUniformValue("uLayer", 0);
+    const auto& bg = m_settings.background;
+    m_resolveProgram->setUniformValue("uBackground", QVector4D(bg[0], bg[1], bg[2], bg[3]));
+    m_resolveVao->bind();
+    m_gl->glDrawArrays(GL_TRIANGLES, 0, 3);
+    m_resolveVao->release();
+    m_resolveProgram->release();
+    m_gl->glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Viewport::drawOverlay()
+{
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::TextAntialiasing);
+    const qsizetype count = m_frame ? static_cast<qsizetype>(m_frame->sprites.size()) : 0;
+    const QString frameText = m_frame && m_frame->frame >= 0 ? QString::number(m_frame->frame) : tr("-");
+    const QString text = tr("%1 fps   %2 particles   frame %3")
+                             .arg(m_fps, 0, 'f', 0)
+                             .arg(QLocale().toString(count))
+                             .arg(frameText);
+    const QRect box = painter.fontMetrics().boundingRect(text).adjusted(-6, -3, 6, 3);
+    const QRect placed = box.translated(8 - box.left(), 8 - box.top());
+    painter.fillRect(placed, QColor(0, 0, 0, 150));
+    painter.setPen(QColor(235, 235, 235));
+    painter.drawText(placed, Qt::AlignCenter, text);
+}
+
+void Viewport::drawUnavailable()
+{
+    QPainter painter(this);
+    painter.fillRect(rect(), palette().window());
+    painter.setPen(palette().windowText().color());
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                     m_unavailable.isEmpty() ? tr("OpenGL is not available.") : m_unavailable);
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
+        m_panning = true;
+        m_lastMouse = event->position().toPoint();
+        setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QOpenGLWidget::mousePressEvent(event);
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event)
+{
+    if (!m_panning) {
+        QOpenGLWidget::mouseMoveEvent(event);
+        return;
+    }
+    const QPoint now = event->position().toPoint();
+    m_camera.panByPixels(now - m_lastMouse, size());
+    m_lastMouse = now;
+    update();
+    emit cameraChanged();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (m_panning) {
+        m_panning = false;
+        unsetCursor();
+        event->accept();
+        return;
+    }
+    QOpenGLWidget::mouseReleaseEvent(event);
+}
+
+void Viewport::wheelEvent(QWheelEvent* event)
+{
+    // 120 units per notch; 1.15x per notch feels neither sluggish nor jumpy.
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches == 0.0)
+        return;
+    m_camera.zoomAt(event->position(), std::pow(1.15, notches), size());
+    update();
+    emit cameraChanged();
+}
+
+} // namespace ks::ui

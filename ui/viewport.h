@@ -1,0 +1,103 @@
+#pragma once
+
+#include "sprite_frame.h"
+#include "view_camera.h"
+
+#include "render/render_settings.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+
+#include <memory>
+
+class QOpenGLShaderProgram;
+class QOpenGLBuffer;
+class QOpenGLVertexArrayObject;
+class QOpenGLExtraFunctions;
+class QOpenGLFramebufferObject;
+
+namespace ks::ui {
+
+/// The live simulation view: instanced soft sprites on an OpenGL 3.3 core context with the CPU
+/// renderer's sprite profile, blending and sRGB resolve (so it shows what an export will contain),
+/// pan (drag) and zoom (wheel), an overlay with FPS, particle count and frame. When no 3.3 context
+/// can be had it says so in plain words instead of drawing garbage.
+class Viewport : public QOpenGLWidget
+{
+    Q_OBJECT
+public:
+    explicit Viewport(QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    /// The surface format the viewport asks for (3.3 core).
+    static QSurfaceFormat requestedFormat();
+    /// Whether this process can create a 3.3 context at all (probed without a window).
+    static bool openGl33Available(QString* why = nullptr);
+
+    /// Show these particles; the frame is shared, not copied.
+    void setFrame(SpriteFramePtr frame);
+    SpriteFramePtr frame() const { return m_frame; }
+
+    /// The look: background, blend mode, softness, exposure, size multiplier, minimum radius.
+    void setRenderSettings(const render::RenderSettings& settings);
+    const render::RenderSettings& renderSettings() const { return m_settings; }
+    void setOverlayVisible(bool visible);
+    bool overlayVisible() const { return m_overlayVisible; }
+
+    ViewCamera& camera() { return m_camera; }
+    const ViewCamera& camera() const { return m_camera; }
+    /// Frame a scene rectangle (e.g. the document's frame rect).
+    void fitTo(const QRectF& sceneRect);
+    /// The export camera equivalent to the current view at the framebuffer's pixel size.
+    render::Camera renderCamera() const;
+
+    /// Empty when GL initialised; otherwise the reason shown in the widget.
+    QString unavailableReason() const { return m_unavailable; }
+    /// Frames drawn per second over the last second (what the overlay shows).
+    double framesPerSecond() const { return m_fps; }
+
+signals:
+    /// The camera moved (pan/zoom).
+    void cameraChanged();
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int w, int h) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    bool buildPrograms();
+    void drawSprites(QSize pixels);
+    void resolve(QSize pixels);
+    void drawOverlay();
+    void drawUnavailable();
+    void releaseGl();
+
+    SpriteFramePtr m_frame;
+    SpriteFramePtr m_uploaded; // the frame currently in the instance buffer
+    ViewCamera m_camera;
+    render::RenderSettings m_settings;
+    bool m_overlayVisible = true;
+
+    std::unique_ptr<QOpenGLShaderProgram> m_spriteProgram;
+    std::unique_ptr<QOpenGLShaderProgram> m_resolveProgram;
+    std::unique_ptr<QOpenGLBuffer> m_quad;
+    std::unique_ptr<QOpenGLBuffer> m_instances;
+    std::unique_ptr<QOpenGLVertexArrayObject> m_spriteVao;
+    std::unique_ptr<QOpenGLVertexArrayObject> m_resolveVao;
+    std::unique_ptr<QOpenGLFramebufferObject> m_layer; // linear premultiplied RGBA16F
+    QOpenGLExtraFunctions* m_gl = nullptr;
+    QString m_unavailable;
+
+    QPoint m_lastMouse;
+    bool m_panning = false;
+    QElapsedTimer m_fpsClock;
+    int m_framesThisSecond = 0;
+    double m_fps = 0.0;
+};
+
+} // namespace ks::ui
