@@ -3,6 +3,10 @@
 #include <cstddef>
 #include <cstdint>
 
+namespace ks::sim {
+class ParticleBuffer;
+}
+
 namespace ks::render {
 
 /// A read-only look at particle arrays (structure of arrays, one entry per particle), so the
@@ -28,6 +32,9 @@ struct ParticleView
     /// True when every required array is present (or there are no particles).
     bool complete() const { return count == 0 || (x && y && r && g && b && a && size); }
     std::uint32_t idAt(std::size_t i) const { return id ? id[i] : static_cast<std::uint32_t>(i); }
+
+    /// A view of every particle of the engine's buffer; valid while the buffer is not resized.
+    static ParticleView fromBuffer(const sim::ParticleBuffer& buffer);
 };
 
 } // namespace ks::render

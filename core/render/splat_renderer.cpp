@@ -8,6 +8,10 @@
 #include <limits>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace ks::render {
 
 namespace {
@@ -44,20 +48,97 @@ struct DepthKey
     std::uint32_t index;
 };
 
+// The per-pixel kernels. The SSE2 and scalar paths perform the same IEEE operations in the same
+// order (mul, add, sqrt, min, max are exactly rounded either way), so they give the same bits.
+
+/// Sprite profile along one row (weights needs span rounded up to 4 entries):
+/// d = |pixel centre - sprite centre|, t = clamp((extent - d) * invFade, 0, 1),
+/// w = alpha * t^2 (3 - 2t). The half-pixel in extent and the +1 in the fade width keep at least
+/// a one-pixel ramp, so even a hard disc (softness 0) is anti-aliased, its 50% contour at d = R.
+void spriteWeights(float* weights, int span, float fx0, float dy2, float extent, float invFade, float alpha)
+{
+#if defined(__SSE2__)
+    const __m128 vdy2 = _mm_set1_ps(dy2);
+    const __m128 vext = _mm_set1_ps(extent);
+    const __m128 vinv = _mm_set1_ps(invFade);
+    const __m128 valpha = _mm_set1_ps(alpha);
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 one = _mm_set1_ps(1.0f);
+    const __m128 three = _mm_set1_ps(3.0f);
+    const __m128 two = _mm_set1_ps(2.0f);
+    const __m128 step = _mm_set1_ps(4.0f);
+    __m128 dx = _mm_add_ps(_mm_set1_ps(fx0), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f));
+    for (int j = 0; j < span; j += 4) {
+        const __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), vdy2));
+        __m128 t = _mm_mul_ps(_mm_sub_ps(vext, d), vinv);
+        t = _mm_min_ps(_mm_max_ps(t, zero), one);
+        const __m128 smooth = _mm_mul_ps(_mm_mul_ps(t, t), _mm_sub_ps(three, _mm_mul_ps(two, t)));
+        _mm_storeu_ps(weights + j, _mm_mul_ps(smooth, valpha));
+        dx = _mm_add_ps(dx, step);
+    }
+#else
+    for (int j = 0; j < span; ++j) {
+        const float dx = fx0 + static_cast<float>(j);
+        const float d = std::sqrt(dx * dx + dy2);
+        const float t = std::min(std::max((extent - d) * invFade, 0.0f), 1.0f);
+        weights[j] = t * t * (3.0f - 2.0f * t) * alpha;
+    }
+#endif
+}
+
+/// Emissive smoke: colours add, coverage combines as 1 - prod(1 - w):
+/// C += c w, A += w - w A (premultiplied).
+void blendAdditive(float* pixel, const float* weights, int span, float r, float g, float b)
+{
+#if defined(__SSE2__)
+    const __m128 colour = _mm_setr_ps(r, g, b, 1.0f);
+    const __m128 alphaMask = _mm_setr_ps(0.0f, 0.0f, 0.0f, 1.0f);
+    for (int j = 0; j < span; ++j, pixel += 4) {
+        const __m128 w = _mm_set1_ps(weights[j]);
+        const __m128 p = _mm_loadu_ps(pixel);
+        // Colour lanes: p + (w c - w * 0) = p + c w exactly; alpha lane: p + (w - w p).
+        const __m128 delta = _mm_sub_ps(_mm_mul_ps(w, colour), _mm_mul_ps(w, _mm_mul_ps(alphaMask, p)));
+        _mm_storeu_ps(pixel, _mm_add_ps(p, delta));
+    }
+#else
+    for (int j = 0; j < span; ++j, pixel += 4) {
+        const float w = weights[j];
+        pixel[0] += w * r - w * (0.0f * pixel[0]);
+        pixel[1] += w * g - w * (0.0f * pixel[1]);
+        pixel[2] += w * b - w * (0.0f * pixel[2]);
+        pixel[3] += w - w * (1.0f * pixel[3]);
+    }
+#endif
+}
+
+/// Porter-Duff "over" of a premultiplied sprite onto what is already drawn: P += (c - P) w, with
+/// c = (r, g, b, 1).
+void blendOver(float* pixel, const float* weights, int span, float r, float g, float b)
+{
+#if defined(__SSE2__)
+    const __m128 colour = _mm_setr_ps(r, g, b, 1.0f);
+    for (int j = 0; j < span; ++j, pixel += 4) {
+        const __m128 w = _mm_set1_ps(weights[j]);
+        const __m128 p = _mm_loadu_ps(pixel);
+        _mm_storeu_ps(pixel, _mm_add_ps(p, _mm_mul_ps(_mm_sub_ps(colour, p), w)));
+    }
+#else
+    for (int j = 0; j < span; ++j, pixel += 4) {
+        const float w = weights[j];
+        pixel[0] += (r - pixel[0]) * w;
+        pixel[1] += (g - pixel[1]) * w;
+        pixel[2] += (b - pixel[2]) * w;
+        pixel[3] += (1.0f - pixel[3]) * w;
+    }
+#endif
+}
+
 float clampUnit(float v)
 {
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
 } // namespace
-
-void SplatRenderer::SpriteArrays::resize(std::size_t n)
-{
-    for (auto* v : {&px, &py, &extent, &invFade, &r, &g, &b, &a})
-        v->resize(n);
-    for (auto* v : {&x0, &x1, &y0, &y1})
-        v->resize(n);
-}
 
 SplatRenderer::SplatRenderer(RenderSettings settings) : m_settings(settings) {}
 
@@ -79,7 +160,12 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
 
     const QImage::Format format =
         m_settings.transparent() ? QImage::Format_RGBA8888 : QImage::Format_RGBX8888;
-    QImage image(camera.width, camera.height, format);
+    // Reuse last frame's pixels when the caller has let go of them: a fresh 4 MB image per frame
+    // costs a page fault per 4 KB in the kernel.
+    if (m_image.size() != QSize(camera.width, camera.height) || m_image.format() != format ||
+        !m_image.isDetached())
+        m_image = QImage(camera.width, camera.height, format);
+    QImage& image = m_image;
     if (image.isNull())
         return fail(QStringLiteral("render: cannot allocate a %1x%2 image").arg(camera.width).arg(camera.height));
     m_accum.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
@@ -95,7 +181,7 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     std::atomic<int> nextBand{0};
     image.bits(); // detach once, before threads write disjoint rows
     runOnThreads(threads, [&](int) {
-        std::vector<float> weights(static_cast<std::size_t>(camera.width) + 2);
+        std::vector<float> weights(static_cast<std::size_t>(camera.width) + 8);
         for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1)) {
             drawBand(band, camera, weights.data());
             resolveBand(band, camera, image);
@@ -146,11 +232,11 @@ void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, 
     runOnThreads(threads, [&](int t) {
         const std::size_t begin = n * t / threads;
         const std::size_t end = n * (t + 1) / threads;
-        SpriteArrays& s = m_sprites;
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = m_order[k];
-            s.y0[k] = 1;
-            s.y1[k] = 0;
+            Sprite& s = m_sprites[k];
+            s.y0 = 1;
+            s.y1 = 0;
             const float zi = p.z ? p.z[i] : 0.0f;
             if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) ||
                 !std::isfinite(zi) || !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) ||
@@ -166,26 +252,24 @@ void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, 
             const float radius = std::max(std::fabs(p.size[i]) * sizeScale, minRadius);
             if (!std::isfinite(radius))
                 continue;
-            // Sprite profile: t = clamp((R + 0.5 - d) / (softness R + 1), 0, 1), w = t^2 (3 - 2t).
-            // The +0.5 / +1 terms keep at least a one-pixel ramp, so a hard disc is still
-            // anti-aliased and its half-coverage contour sits at d = R.
+            // Profile constants for spriteWeights.
             const double extent = static_cast<double>(radius) + 0.5;
             if (cx + extent < 0.0 || cx - extent > width || cy + extent < 0.0 || cy - extent > height)
                 continue;
-            s.px[k] = static_cast<float>(cx);
-            s.py[k] = static_cast<float>(cy);
-            s.extent[k] = static_cast<float>(extent);
-            s.invFade[k] = 1.0f / (softness * radius + 1.0f);
-            s.r[k] = clampUnit(p.r[i]) * exposure;
-            s.g[k] = clampUnit(p.g[i]) * exposure;
-            s.b[k] = clampUnit(p.b[i]) * exposure;
-            s.a[k] = alpha;
-            s.x0[k] = static_cast<std::int32_t>(std::max(std::floor(cx - extent), 0.0));
-            s.x1[k] = static_cast<std::int32_t>(std::min(std::ceil(cx + extent), width - 1.0));
-            s.y0[k] = static_cast<std::int32_t>(std::max(std::floor(cy - extent), 0.0));
-            s.y1[k] = static_cast<std::int32_t>(std::min(std::ceil(cy + extent), height - 1.0));
-            if (s.x0[k] > s.x1[k])
-                s.y1[k] = s.y0[k] - 1;
+            s.px = static_cast<float>(cx);
+            s.py = static_cast<float>(cy);
+            s.extent = static_cast<float>(extent);
+            s.invFade = 1.0f / (softness * radius + 1.0f);
+            s.r = clampUnit(p.r[i]) * exposure;
+            s.g = clampUnit(p.g[i]) * exposure;
+            s.b = clampUnit(p.b[i]) * exposure;
+            s.a = alpha;
+            s.x0 = static_cast<std::int32_t>(std::max(std::floor(cx - extent), 0.0));
+            s.x1 = static_cast<std::int32_t>(std::min(std::ceil(cx + extent), width - 1.0));
+            s.y0 = static_cast<std::int32_t>(std::max(std::floor(cy - extent), 0.0));
+            s.y1 = static_cast<std::int32_t>(std::min(std::ceil(cy + extent), height - 1.0));
+            if (s.x0 > s.x1)
+                s.y1 = s.y0 - 1;
         }
     });
     m_skipped = static_cast<std::size_t>(std::count(m_skippedFlags.begin(), m_skippedFlags.end(), 1));
@@ -194,27 +278,27 @@ void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, 
 void SplatRenderer::binSprites(int bandCount)
 {
     // Counting sort of (sprite, band) pairs by band, stable in draw order.
-    const std::size_t n = m_sprites.px.size();
+    const std::size_t n = m_sprites.size();
     m_bandStart.assign(static_cast<std::size_t>(bandCount) + 1, 0);
     for (std::size_t k = 0; k < n; ++k) {
-        if (m_sprites.y0[k] > m_sprites.y1[k])
+        if (m_sprites[k].y0 > m_sprites[k].y1)
             continue;
-        const int first = m_sprites.y0[k] / kBandRows;
-        const int last = m_sprites.y1[k] / kBandRows;
+        const int first = m_sprites[k].y0 / kBandRows;
+        const int last = m_sprites[k].y1 / kBandRows;
         for (int band = first; band <= last; ++band)
             ++m_bandStart[band + 1];
     }
     for (int band = 0; band < bandCount; ++band)
         m_bandStart[band + 1] += m_bandStart[band];
-    m_bandList.resize(m_bandStart[bandCount]);
+    m_bandSprites.resize(m_bandStart[bandCount]);
     std::vector<std::uint32_t> fill(m_bandStart.begin(), m_bandStart.end() - 1);
     for (std::size_t k = 0; k < n; ++k) {
-        if (m_sprites.y0[k] > m_sprites.y1[k])
+        if (m_sprites[k].y0 > m_sprites[k].y1)
             continue;
-        const int first = m_sprites.y0[k] / kBandRows;
-        const int last = m_sprites.y1[k] / kBandRows;
+        const int first = m_sprites[k].y0 / kBandRows;
+        const int last = m_sprites[k].y1 / kBandRows;
         for (int band = first; band <= last; ++band)
-            m_bandList[fill[band]++] = static_cast<std::uint32_t>(k);
+            m_bandSprites[fill[band]++] = m_sprites[k];
     }
 }
 
@@ -227,54 +311,21 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     std::fill(accum + static_cast<std::size_t>(rowBegin) * width * 4,
               accum + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
 
-    const SpriteArrays& s = m_sprites;
     const bool additive = m_settings.blend == BlendMode::Additive;
     for (std::uint32_t e = m_bandStart[band]; e < m_bandStart[band + 1]; ++e) {
-        const std::uint32_t k = m_bandList[e];
-        const int x0 = s.x0[k];
-        const int span = s.x1[k] - x0 + 1;
-        const int y0 = std::max(s.y0[k], rowBegin);
-        const int y1 = std::min(s.y1[k], rowEnd - 1);
-        const float px = s.px[k];
-        const float py = s.py[k];
-        const float extent = s.extent[k];
-        const float invFade = s.invFade[k];
-        const float alpha = s.a[k];
-        const float cr = s.r[k];
-        const float cg = s.g[k];
-        const float cb = s.b[k];
+        const Sprite& s = m_bandSprites[e];
+        const int span = s.x1 - s.x0 + 1;
+        const int y0 = std::max(s.y0, rowBegin);
+        const int y1 = std::min(s.y1, rowEnd - 1);
+        const float fx0 = static_cast<float>(s.x0) + 0.5f - s.px;
         for (int y = y0; y <= y1; ++y) {
-            const float dy = (static_cast<float>(y) + 0.5f) - py;
-            const float dy2 = dy * dy;
-            // Weights first, in a loop the compiler vectorises; then the blend.
-            const float fx0 = static_cast<float>(x0) + 0.5f - px;
-            for (int j = 0; j < span; ++j) {
-                const float dx = fx0 + static_cast<float>(j);
-                const float d = std::sqrt(dx * dx + dy2);
-                float t = (extent - d) * invFade;
-                t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-                weights[j] = t * t * (3.0f - 2.0f * t) * alpha;
-            }
-            float* px4 = accum + (static_cast<std::size_t>(y) * width + x0) * 4;
-            if (additive) {
-                // Emissive smoke: colours add; coverage combines as 1 - prod(1 - w).
-                for (int j = 0; j < span; ++j, px4 += 4) {
-                    const float w = weights[j];
-                    px4[0] += cr * w;
-                    px4[1] += cg * w;
-                    px4[2] += cb * w;
-                    px4[3] += w - w * px4[3];
-                }
-            } else {
-                // Porter-Duff "over" of a premultiplied layer onto what is already drawn.
-                for (int j = 0; j < span; ++j, px4 += 4) {
-                    const float w = weights[j];
-                    px4[0] += (cr - px4[0]) * w;
-                    px4[1] += (cg - px4[1]) * w;
-                    px4[2] += (cb - px4[2]) * w;
-                    px4[3] += (1.0f - px4[3]) * w;
-                }
-            }
+            const float dy = (static_cast<float>(y) + 0.5f) - s.py;
+            spriteWeights(weights, span, fx0, dy * dy, s.extent, s.invFade, s.a);
+            float* pixel = accum + (static_cast<std::size_t>(y) * width + s.x0) * 4;
+            if (additive)
+                blendAdditive(pixel, weights, span, s.r, s.g, s.b);
+            else
+                blendOver(pixel, weights, span, s.r, s.g, s.b);
         }
     }
 }

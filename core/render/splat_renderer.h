@@ -51,20 +51,25 @@ private:
     void resolveBand(int band, const Camera& camera, QImage& image) const;
 
     RenderSettings m_settings;
+    QImage m_image;
     std::vector<float> m_accum;
 
-    // Sprites in draw order (index order when additive, back to front when alpha): pixel centre,
-    // outer extent, reciprocal fade width, colour and opacity, and the clipped pixel box
-    // (y0 > y1 marks a sprite that draws nothing).
-    struct SpriteArrays
+    // A sprite as drawBand reads it: one 48-byte record (a cache line holds it), because bands
+    // visit sprites in a scattered order and separate arrays would cost a cache miss per field.
+    struct Sprite
     {
-        std::vector<float> px, py, extent, invFade, r, g, b, a;
-        std::vector<std::int32_t> x0, x1, y0, y1;
-        void resize(std::size_t n);
-    } m_sprites;
+        float px, py;     // centre in pixels
+        float extent;     // radius + 0.5: no pixel centre farther than this is touched
+        float invFade;    // 1 / (softness * radius + 1)
+        float r, g, b, a; // colour times exposure, opacity
+        std::int32_t x0, x1, y0, y1; // clipped pixel box, inclusive; y0 > y1 draws nothing
+    };
+    std::vector<Sprite> m_sprites; // in draw order: index order (additive) or back to front (alpha)
     std::vector<std::uint32_t> m_order;
-    std::vector<std::uint32_t> m_bandStart; // bandCount + 1 offsets into m_bandList
-    std::vector<std::uint32_t> m_bandList;  // sprite indices, in draw order within each band
+    std::vector<std::uint32_t> m_bandStart; // bandCount + 1 offsets into m_bandSprites
+    // Copies of the sprites grouped by band, in draw order within each band: a band then reads
+    // its sprites as one linear stream instead of missing the cache on every scattered record.
+    std::vector<Sprite> m_bandSprites;
     std::vector<std::uint8_t> m_skippedFlags;
     std::size_t m_skipped = 0;
 };
