@@ -597,8 +597,11 @@ void World::Impl::rebuildDerived()
 void World::Impl::planDensity(std::size_t index, std::int64_t k)
 {
     const KeyframeDef& d = def.keyframes[index];
-    const KeyframeTargets& t = kf[index];
+    KeyframeTargets& t = kf[index];
     const auto slot = static_cast<std::uint16_t>(index + 1);
+    // On the last step the lockstep split pairs each particle with one point; record that pairing
+    // as the particle's destination (the hold keeps it there, the editor shows it).
+    std::vector<std::pair<std::uint32_t, Eigen::Vector3d>> final;
     const std::int64_t steps = d.arrival - d.activation;
     const std::int64_t N = d.arrival - k;
     const double u = static_cast<double>(k + 1 - d.activation) / static_cast<double>(steps);
@@ -660,6 +663,8 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
                 tx[i] = static_cast<float>(pts[r.b].x());
                 ty[i] = static_cast<float>(pts[r.b].y());
                 tz[i] = static_cast<float>(pts[r.b].z());
+                if (N == 1)
+                    final.push_back({i, pts[r.b]});
                 continue;
             }
             // One division: the same a_key for all of it, planned by its centre of mass X, V toward
@@ -682,6 +687,18 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
                 ty[i] = static_cast<float>(D.y() + p.y[i] + nh * p.vy[i]);
                 tz[i] = static_cast<float>(D.z() + p.z[i] + nh * p.vz[i]);
             }
+        }
+    }
+    if (!final.empty()) {
+        std::sort(final.begin(), final.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t c = 0; c < t.particles.size(); ++c) {
+            const auto it = std::lower_bound(final.begin(), final.end(), t.particles[c],
+                                             [](const auto& a, std::uint32_t i) { return a.first < i; });
+            if (it == final.end() || it->first != t.particles[c])
+                continue;
+            t.tx[c] = static_cast<float>(it->second.x());
+            t.ty[c] = static_cast<float>(it->second.y());
+            t.tz[c] = static_cast<float>(it->second.z());
         }
     }
 }
@@ -1023,6 +1040,12 @@ void World::Impl::doStep()
                 // Density: hold each particle at its own target point, not the division's.
                 if (d.kind == KeyframeKind::Density)
                     rebuildDerived();
+                // a_key lands the position, not the velocity: the form holds from the moment of
+                // arrival, so the arrival speed is taken out (otherwise the spring overshoots).
+                const auto slot = static_cast<std::uint16_t>(o + 1);
+                for (const std::uint32_t i : t.particles)
+                    if (drive[i] == slot)
+                        p.vx[i] = p.vy[i] = p.vz[i] = 0.0f;
             } else {
                 release(o, step);
             }
