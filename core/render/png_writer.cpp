@@ -19,8 +19,10 @@ bool encodeInto(const QImage& image, QIODevice& device, int compression, QString
         return false;
     }
     QImageWriter writer(&device, "png");
-    // Qt's PNG handler takes the zlib level through the compression option (0..9).
-    writer.setCompression(std::clamp(compression, 0, 9));
+    // Qt 6.4's PNG handler reads the compression option on a 0..100 scale; measured, value
+    // 10 L + 5 gives zlib level L (5 is stored, 15 is level 1, 95 is level 9).
+    const int level = std::clamp(compression, 0, 9);
+    writer.setCompression(level * 10 + 5);
     if (writer.write(image))
         return true;
     if (error)

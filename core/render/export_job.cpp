@@ -1,0 +1,375 @@
+#include "render/export_job.h"
+
+#include "render/atomic_file.h"
+#include "render/csv_writer.h"
+#include "render/ply_writer.h"
+#include "render/splat_renderer.h"
+#include "render/video_encoder.h"
+#include "sim/world.h"
+
+#include <QDir>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace ks::render {
+
+namespace {
+
+/// Longest frame range one export accepts: beyond it the manifest alone would be absurd.
+constexpr std::int64_t kMaxFrames = 1'000'000;
+/// Frames rendered ahead of the writer: enough to keep both threads busy, bounded in memory.
+constexpr std::size_t kQueueDepth = 2;
+/// The in-progress manifest is rewritten at most this often (it grows with the frame list).
+constexpr double kManifestIntervalSeconds = 1.0;
+
+/// A frame's particles, copied so the simulation can move on while the writer encodes them.
+struct ParticleCopy
+{
+    std::vector<float> x, y, z, r, g, b, a, size, vx, vy, vz;
+    std::vector<std::uint32_t> id;
+    std::size_t count = 0;
+
+    explicit ParticleCopy(const ParticleView& v) : count(v.count)
+    {
+        auto take = [n = v.count](std::vector<float>& out, const float* in) {
+            if (in)
+                out.assign(in, in + n);
+        };
+        take(x, v.x);
+        take(y, v.y);
+        take(z, v.z);
+        take(r, v.r);
+        take(g, v.g);
+        take(b, v.b);
+        take(a, v.a);
+        take(size, v.size);
+        take(vx, v.vx);
+        take(vy, v.vy);
+        take(vz, v.vz);
+        if (v.id)
+            id.assign(v.id, v.id + v.count);
+    }
+
+    ParticleView view() const
+    {
+        auto ptr = [this](const std::vector<float>& a) { return a.empty() && count ? nullptr : a.data(); };
+        ParticleView v;
+        v.x = ptr(x);
+        v.y = ptr(y);
+        v.z = ptr(z);
+        v.r = ptr(r);
+        v.g = ptr(g);
+        v.b = ptr(b);
+        v.a = ptr(a);
+        v.size = ptr(size);
+        v.vx = ptr(vx);
+        v.vy = ptr(vy);
+        v.vz = ptr(vz);
+        v.id = id.empty() ? nullptr : id.data();
+        v.count = count;
+        return v;
+    }
+};
+
+struct FrameWork
+{
+    std::int64_t frame = 0;
+    QImage image;
+    std::optional<ParticleCopy> particles;
+    std::uint64_t particleCount = 0;
+};
+
+/// The hand-off between the producing thread and the writer: a bounded FIFO.
+class WorkQueue
+{
+public:
+    void push(FrameWork work)
+    {
+        std::unique_lock lock(m_mutex);
+        m_notFull.wait(lock, [this] { return m_items.size() < kQueueDepth; });
+        m_items.push_back(std::move(work));
+        m_notEmpty.notify_one();
+    }
+    bool pop(FrameWork& out)
+    {
+        std::unique_lock lock(m_mutex);
+        m_notEmpty.wait(lock, [this] { return !m_items.empty() || m_closed; });
+        if (m_items.empty())
+            return false;
+        out = std::move(m_items.front());
+        m_items.pop_front();
+        m_notFull.notify_one();
+        return true;
+    }
+    void close()
+    {
+        std::lock_guard lock(m_mutex);
+        m_closed = true;
+        m_notEmpty.notify_all();
+    }
+
+private:
+    std::mutex m_mutex;
+    std::condition_variable m_notFull, m_notEmpty;
+    std::deque<FrameWork> m_items;
+    bool m_closed = false;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+QString ExportDef::validate() const
+{
+    if (outputDir.isEmpty())
+        return QStringLiteral("export.outputDir: must not be empty");
+    if (lastFrame < firstFrame)
+        return QStringLiteral("export.frames: last frame %1 is before first frame %2").arg(lastFrame).arg(firstFrame);
+    if (firstFrame < 0)
+        return QStringLiteral("export.frames: first frame %1 is negative").arg(firstFrame);
+    if (lastFrame - firstFrame + 1 > kMaxFrames)
+        return QStringLiteral("export.frames: %1 frames is more than the limit of %2")
+            .arg(lastFrame - firstFrame + 1).arg(kMaxFrames);
+    if (!png && !ply && !csv && videoPath.isEmpty())
+        return QStringLiteral("export: nothing to write (no PNG, PLY, CSV or video selected)");
+    if (fps < 1 || fps > 1000)
+        return QStringLiteral("export.fps: %1 is outside 1..1000").arg(fps);
+    if (QString problem = camera.validate(); !problem.isEmpty())
+        return problem;
+    return render.validate();
+}
+
+ExportJob::ExportJob(ExportDef def) : m_def(std::move(def)) {}
+
+QString ExportJob::fileName(std::int64_t frame, const char* ext) const
+{
+    const int digits = std::max(4, static_cast<int>(QString::number(m_def.lastFrame).size()));
+    return QStringLiteral("%1%2.%3").arg(m_def.filePrefix).arg(frame, digits, 10, QLatin1Char('0')).arg(QLatin1String(ext));
+}
+
+ExportResult ExportJob::run(sim::World& world)
+{
+    const sim::TimeGrid grid = world.def().grid;
+    return run([&world, grid](std::int64_t frame, ParticleView& view, QString*) {
+        world.advanceTo(grid.frameToStep(frame));
+        view = ParticleView::fromBuffer(world.particles());
+        return true;
+    });
+}
+
+ExportResult ExportJob::run(const FrameSource& source)
+{
+    const auto start = std::chrono::steady_clock::now();
+    ExportResult result;
+    if (QString problem = m_def.validate(); !problem.isEmpty()) {
+        result.error = problem;
+        return result;
+    }
+    const QDir dir(m_def.outputDir);
+    if (!QDir().mkpath(m_def.outputDir)) {
+        result.error = QStringLiteral("cannot create output folder '%1'").arg(QDir::toNativeSeparators(m_def.outputDir));
+        return result;
+    }
+
+    ExportManifest manifest;
+    manifest.generator = m_def.generator;
+    manifest.scene = m_def.sceneName;
+    manifest.sceneHash = m_def.sceneHash;
+    manifest.fps = m_def.fps;
+    manifest.width = m_def.camera.width;
+    manifest.height = m_def.camera.height;
+    manifest.firstFrame = m_def.firstFrame;
+    manifest.lastFrame = m_def.lastFrame;
+    manifest.keyframes = m_def.keyframes;
+    manifest.stoppedAtFrame = m_def.firstFrame;
+    manifest.stopReason = QStringLiteral("in progress");
+    const QString manifestPath = dir.filePath(QStringLiteral("manifest.json"));
+    if (m_def.writeManifest && !manifest.write(manifestPath, &result.error))
+        return result;
+
+    // State shared with the writer thread, under `mutex` unless atomic.
+    std::mutex mutex;
+    std::atomic<bool> writerFailed{false};
+    QString writerError;
+    std::atomic<std::int64_t> done{0};
+    bool allProduced = false;
+    bool videoFinished = false;
+    WorkQueue queue;
+
+    std::thread writer([&] {
+        const bool wantVideo = !m_def.videoPath.isEmpty();
+        VideoEncoder video;
+        auto fail = [&](const QString& message) {
+            std::lock_guard lock(mutex);
+            if (!writerFailed.load()) {
+                writerError = message;
+                writerFailed.store(true);
+            }
+        };
+        if (wantVideo) {
+            VideoDef vdef;
+            vdef.path = m_def.videoPath;
+            vdef.width = m_def.camera.width;
+            vdef.height = m_def.camera.height;
+            vdef.fps = m_def.fps;
+            vdef.ffmpeg = m_def.ffmpeg;
+            QString error;
+            if (!video.start(vdef, &error))
+                fail(error);
+        }
+        auto lastManifest = std::chrono::steady_clock::now();
+        FrameWork work;
+        while (queue.pop(work)) {
+            if (writerFailed.load())
+                continue; // drain so the producer never blocks
+            ManifestFrame entry;
+            entry.frame = work.frame;
+            entry.particleCount = work.particleCount;
+            QString error;
+            bool ok = true;
+            if (ok && m_def.png) {
+                entry.png = fileName(work.frame, "png");
+                ok = writePng(work.image, dir.filePath(entry.png), &error, m_def.pngCompression);
+            }
+            if (ok && m_def.ply) {
+                entry.ply = fileName(work.frame, "ply");
+                ok = PlyWriter::write(work.particles->view(), dir.filePath(entry.ply), &error);
+            }
+            if (ok && m_def.csv) {
+                entry.csv = fileName(work.frame, "csv");
+                ok = CsvWriter::write(work.particles->view(), dir.filePath(entry.csv), &error);
+            }
+            if (ok && wantVideo)
+                ok = video.addFrame(work.image, &error);
+            if (!ok) {
+                fail(error);
+                continue;
+            }
+            ExportManifest snapshot;
+            {
+                std::lock_guard lock(mutex);
+                manifest.frames.push_back(entry);
+                manifest.particleCount = entry.particleCount;
+                manifest.stoppedAtFrame = work.frame + 1;
+                if (m_def.writeManifest && secondsSince(lastManifest) > kManifestIntervalSeconds)
+                    snapshot = manifest;
+            }
+            done.fetch_add(1);
+            if (!snapshot.frames.empty()) {
+                lastManifest = std::chrono::steady_clock::now();
+                if (!snapshot.write(manifestPath, &error))
+                    fail(error);
+            }
+        }
+        if (wantVideo) {
+            bool finishIt;
+            {
+                std::lock_guard lock(mutex);
+                finishIt = allProduced && !writerFailed.load();
+            }
+            QString error;
+            if (finishIt && video.finish(&error)) {
+                std::lock_guard lock(mutex);
+                videoFinished = true;
+            } else {
+                video.cancel();
+                if (finishIt)
+                    fail(error);
+            }
+        }
+    });
+
+    SplatRenderer renderer(m_def.render);
+    const bool needImage = m_def.png || !m_def.videoPath.isEmpty();
+    const bool needParticles = m_def.ply || m_def.csv;
+    const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
+    QString producerError;
+    std::int64_t frame = m_def.firstFrame;
+    for (; frame <= m_def.lastFrame; ++frame) {
+        if (isCancelled() || writerFailed.load())
+            break;
+        ParticleView view;
+        if (!source(frame, view, &producerError)) {
+            if (producerError.isEmpty())
+                producerError = QStringLiteral("frame %1: no particles").arg(frame);
+            break;
+        }
+        if (!view.complete()) {
+            producerError = QStringLiteral("frame %1: particle arrays are incomplete").arg(frame);
+            break;
+        }
+        FrameWork work;
+        work.frame = frame;
+        work.particleCount = view.count;
+        if (needImage) {
+            work.image = renderer.render(view, m_def.camera, &producerError);
+            if (work.image.isNull())
+                break;
+        }
+        if (needParticles)
+            work.particles.emplace(view);
+        queue.push(std::move(work));
+        if (m_progress) {
+            ExportProgress progress;
+            progress.frame = frame;
+            progress.done = done.load();
+            progress.total = total;
+            progress.elapsedSeconds = secondsSince(start);
+            const std::int64_t produced = frame - m_def.firstFrame + 1;
+            progress.etaSeconds = progress.elapsedSeconds / produced * (total - produced);
+            m_progress(progress);
+        }
+    }
+    {
+        std::lock_guard lock(mutex);
+        allProduced = frame > m_def.lastFrame;
+    }
+    queue.close();
+    writer.join();
+
+    result.framesWritten = done.load();
+    result.cancelled = isCancelled() && result.framesWritten < total;
+    if (!producerError.isEmpty())
+        result.error = producerError;
+    else if (writerFailed.load())
+        result.error = writerError;
+    result.ok = result.error.isEmpty() && result.framesWritten == total;
+    if (!result.ok && result.error.isEmpty() && result.cancelled)
+        result.error = QStringLiteral("cancelled");
+
+    manifest.complete = result.ok;
+    if (videoFinished)
+        manifest.video = QDir(m_def.outputDir).relativeFilePath(m_def.videoPath);
+    if (result.ok) {
+        manifest.stoppedAtFrame.reset();
+        manifest.stopReason.clear();
+    } else {
+        manifest.stoppedAtFrame = m_def.firstFrame + result.framesWritten;
+        manifest.stopReason = result.cancelled ? QStringLiteral("cancelled") : result.error;
+    }
+    QString manifestError;
+    if (m_def.writeManifest && !manifest.write(manifestPath, &manifestError) && result.ok) {
+        result.ok = false;
+        result.error = manifestError;
+    }
+    result.seconds = secondsSince(start);
+    if (m_progress) {
+        ExportProgress progress;
+        progress.frame = m_def.firstFrame + result.framesWritten - 1;
+        progress.done = result.framesWritten;
+        progress.total = total;
+        progress.elapsedSeconds = result.seconds;
+        m_progress(progress);
+    }
+    return result;
+}
+
+} // namespace ks::render

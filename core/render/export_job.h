@@ -1,0 +1,110 @@
+#pragma once
+
+#include "render/camera.h"
+#include "render/export_manifest.h"
+#include "render/particle_view.h"
+#include "render/png_writer.h"
+#include "render/render_settings.h"
+
+#include <QString>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace ks::sim {
+class World;
+}
+
+namespace ks::render {
+
+/// What an export writes and how. Frames are numbered like the timeline; files are named
+/// `<prefix><frame, zero padded to at least 4 digits>.<ext>` in `outputDir`.
+struct ExportDef
+{
+    QString outputDir;
+    std::int64_t firstFrame = 0; ///< inclusive
+    std::int64_t lastFrame = 0;  ///< inclusive
+    bool png = true;
+    bool ply = false;
+    bool csv = false;
+    QString videoPath; ///< .mp4 or .gif preview; empty for none
+    QString filePrefix = QStringLiteral("frame_");
+    Camera camera;
+    RenderSettings render;
+    int pngCompression = kDefaultPngCompression;
+    int fps = 30;
+    QString ffmpeg = QStringLiteral("ffmpeg");
+    bool writeManifest = true;
+
+    // Plain data for manifest.json.
+    QString generator;
+    QString sceneName;
+    QString sceneHash;
+    std::vector<ManifestKeyframe> keyframes;
+
+    /// Empty when usable, else a message naming the offending field.
+    QString validate() const;
+};
+
+/// Progress after a frame: `done` of `total` frames are written to disk.
+struct ExportProgress
+{
+    std::int64_t frame = 0; ///< the frame just rendered
+    std::int64_t done = 0;
+    std::int64_t total = 0;
+    double elapsedSeconds = 0.0;
+    double etaSeconds = 0.0; ///< estimate of the time left
+};
+
+/// Outcome of ExportJob::run().
+struct ExportResult
+{
+    bool ok = false;
+    bool cancelled = false;
+    QString error;
+    std::int64_t framesWritten = 0;
+    double seconds = 0.0;
+};
+
+/// Renders and writes a frame range, the one export path the command line and the editor share.
+/// The calling thread produces frames (steps the simulation and renders); a second thread encodes
+/// PNGs, writes PLY/CSV files and feeds the video, so the two overlap. Every file appears whole
+/// or not at all (QSaveFile), and manifest.json is rewritten as frames land, so an interrupted
+/// export leaves whole frames and a manifest that says where it stopped.
+class ExportJob
+{
+public:
+    /// Supplies the particles of `frame`; called once per frame in increasing order. The view
+    /// must stay valid until the next call. Return false (with *error set) to abort.
+    using FrameSource = std::function<bool(std::int64_t frame, ParticleView& view, QString* error)>;
+    using ProgressCallback = std::function<void(const ExportProgress&)>;
+
+    explicit ExportJob(ExportDef def);
+
+    const ExportDef& def() const { return m_def; }
+    /// Called on the thread that runs the job, after every frame.
+    void setProgressCallback(ProgressCallback callback) { m_progress = std::move(callback); }
+
+    /// Asks a running export to stop after the frame in flight. Safe from any thread and from a
+    /// signal handler (a lock-free atomic store).
+    void cancel() { m_cancelled.store(true, std::memory_order_relaxed); }
+    bool isCancelled() const { return m_cancelled.load(std::memory_order_relaxed); }
+
+    /// Runs the export with frames from `source`.
+    ExportResult run(const FrameSource& source);
+    /// Runs the export stepping `world` to each frame (World::advanceTo(grid.frameToStep(f))).
+    ExportResult run(sim::World& world);
+
+    /// File name (no folder) of `frame` with extension `ext`, e.g. "frame_0042.png".
+    QString fileName(std::int64_t frame, const char* ext) const;
+
+private:
+    ExportDef m_def;
+    ProgressCallback m_progress;
+    std::atomic<bool> m_cancelled{false};
+    static_assert(std::atomic<bool>::is_always_lock_free);
+};
+
+} // namespace ks::render

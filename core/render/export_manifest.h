@@ -1,0 +1,69 @@
+#pragma once
+
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace ks::render {
+
+/// One exported frame: its number and the files written for it (relative to the manifest,
+/// empty when that output was not selected).
+struct ManifestFrame
+{
+    std::int64_t frame = 0;
+    QString png;
+    QString ply;
+    QString csv;
+    std::uint64_t particleCount = 0;
+};
+
+/// A keyframe's timing as the export saw it, given as plain data by the caller.
+struct ManifestKeyframe
+{
+    QString id;
+    QString name;
+    QString kind; ///< e.g. "position", "density", "boundary"
+    std::int64_t activationFrame = 0;
+    std::int64_t arrivalFrame = 0;
+};
+
+/// `manifest.json` beside the frames: what was exported, from which scene, and — when an export
+/// was interrupted — where it stopped, so a later run can tell whole output from missing output.
+struct ExportManifest
+{
+    /// Bumped whenever a field changes meaning.
+    static constexpr int kVersion = 1;
+
+    QString generator;  ///< e.g. "Keyswarm 0.1.0"
+    QString scene;      ///< the document's file name, if any
+    QString sceneHash;  ///< see hashScene()
+    int fps = 30;
+    int width = 0;
+    int height = 0;
+    std::int64_t firstFrame = 0; ///< requested range, inclusive
+    std::int64_t lastFrame = 0;
+    std::uint64_t particleCount = 0; ///< at the last frame written
+    std::vector<ManifestFrame> frames;
+    std::vector<ManifestKeyframe> keyframes;
+    QString video; ///< preview video file, if any
+    bool complete = false;
+    /// First frame not written when the export stopped early, and why ("cancelled", an error).
+    std::optional<std::int64_t> stoppedAtFrame;
+    QString stopReason;
+
+    QJsonObject toJson() const;
+    /// Parses what toJson wrote; nothing (and a message naming the field) on malformed input.
+    static std::optional<ExportManifest> fromJson(const QJsonObject& json, QString* error = nullptr);
+
+    /// Writes `path` atomically, indented JSON; false with a message naming the file on failure.
+    bool write(const QString& path, QString* error = nullptr) const;
+
+    /// "sha256:<hex>" of a scene's canonical bytes (e.g. its saved JSON).
+    static QString hashScene(const QByteArray& sceneBytes);
+};
+
+} // namespace ks::render

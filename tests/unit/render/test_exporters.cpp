@@ -1,0 +1,302 @@
+#include "render/atomic_file.h"
+#include "render/csv_writer.h"
+#include "render/export_manifest.h"
+#include "render/ply_writer.h"
+#include "render/png_writer.h"
+#include "render/srgb.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cstring>
+#include <vector>
+
+using namespace ks::render;
+
+namespace {
+
+struct Arrays
+{
+    std::vector<float> x{1.5f, -2.25f, 0.1f}, y{0.5f, 3.0f, -1e-7f}, z{0.0f, -1.0f, 2.5f};
+    std::vector<float> r{0.0f, 1.0f, 0.5f}, g{0.2f, 0.0f, 0.5f}, b{1.0f, 0.0f, 0.5f};
+    std::vector<float> a{1.0f, 0.5f, 0.0f}, size{0.01f, 0.02f, 0.03f};
+    std::vector<float> vx{0.1f, 0.2f, 0.3f}, vy{-1.0f, 0.0f, 1.0f}, vz{7.0f, 8.0f, 9.0f};
+    std::vector<std::uint32_t> id{10, 20, 4000000000u};
+
+    ParticleView view() const
+    {
+        ParticleView v;
+        v.x = x.data();
+        v.y = y.data();
+        v.z = z.data();
+        v.r = r.data();
+        v.g = g.data();
+        v.b = b.data();
+        v.a = a.data();
+        v.size = size.data();
+        v.id = id.data();
+        v.vx = vx.data();
+        v.vy = vy.data();
+        v.vz = vz.data();
+        v.count = x.size();
+        return v;
+    }
+};
+
+float readFloat(const char* p)
+{
+    float v;
+    std::memcpy(&v, p, 4); // the test host is little-endian like the file
+    return v;
+}
+
+std::int32_t readInt(const char* p)
+{
+    std::int32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+}
+
+/// A path whose parent is a regular file: no user, not even root, can create it.
+QString unwritablePath(const QTemporaryDir& dir, const QString& name)
+{
+    const QString blocker = dir.filePath("not-a-folder");
+    QFile f(blocker);
+    f.open(QIODevice::WriteOnly);
+    f.write("x");
+    return blocker + "/" + name;
+}
+
+} // namespace
+
+class TestExporters : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void plyHeaderIsExact()
+    {
+        QCOMPARE(PlyWriter::header(3),
+                 QByteArray("ply\n"
+                            "format binary_little_endian 1.0\n"
+                            "comment Keyswarm particle cache; colour sRGB, alpha linear\n"
+                            "element vertex 3\n"
+                            "property float x\n"
+                            "property float y\n"
+                            "property float z\n"
+                            "property int id\n"
+                            "property uchar red\n"
+                            "property uchar green\n"
+                            "property uchar blue\n"
+                            "property uchar alpha\n"
+                            "property float vx\n"
+                            "property float vy\n"
+                            "property float vz\n"
+                            "end_header\n"));
+    }
+
+    void plyBodyReadsBack()
+    {
+        QTemporaryDir dir;
+        const Arrays p;
+        const QString path = dir.filePath("frame_0001.ply");
+        QString error;
+        QVERIFY2(PlyWriter::write(p.view(), path, &error), qPrintable(error));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray bytes = file.readAll();
+        const QByteArray header = PlyWriter::header(3);
+        QVERIFY(bytes.startsWith(header));
+        QCOMPARE(bytes.size(), header.size() + 3 * 32);
+
+        // Parse the body the way a PLY reader does: from the property list, field by field.
+        const char* v = bytes.constData() + header.size();
+        for (int i = 0; i < 3; ++i, v += 32) {
+            QCOMPARE(readFloat(v + 0), p.x[i]);
+            QCOMPARE(readFloat(v + 4), p.y[i]);
+            QCOMPARE(readFloat(v + 8), p.z[i]);
+            QCOMPARE(static_cast<std::uint32_t>(readInt(v + 12)), p.id[i]);
+            QCOMPARE(std::uint8_t(v[16]), linearToSrgb8(p.r[i]));
+            QCOMPARE(std::uint8_t(v[17]), linearToSrgb8(p.g[i]));
+            QCOMPARE(std::uint8_t(v[18]), linearToSrgb8(p.b[i]));
+            QCOMPARE(std::uint8_t(v[19]), unitToByte(p.a[i]));
+            QCOMPARE(readFloat(v + 20), p.vx[i]);
+            QCOMPARE(readFloat(v + 24), p.vy[i]);
+            QCOMPARE(readFloat(v + 28), p.vz[i]);
+        }
+        // Spot values that do not depend on the helpers above.
+        const char* first = bytes.constData() + header.size();
+        QCOMPARE(std::uint8_t(first[16]), std::uint8_t(0));
+        QCOMPARE(std::uint8_t(first[18]), std::uint8_t(255));
+        QCOMPARE(std::uint8_t(first[32 + 19]), std::uint8_t(128));
+        QCOMPARE(std::uint8_t(first[64 + 16]), std::uint8_t(188)); // sRGB of linear 0.5
+    }
+
+    void plyWithoutOptionalArrays()
+    {
+        Arrays p;
+        ParticleView view = p.view();
+        view.z = view.vx = view.vy = view.vz = nullptr;
+        view.id = nullptr;
+        const QByteArray bytes = PlyWriter::encode(view);
+        const char* v = bytes.constData() + PlyWriter::header(3).size() + 32;
+        QCOMPARE(readFloat(v + 8), 0.0f);
+        QCOMPARE(readInt(v + 12), 1);
+        QCOMPARE(readFloat(v + 28), 0.0f);
+    }
+
+    void csvReadsBack()
+    {
+        QTemporaryDir dir;
+        const Arrays p;
+        const QString path = dir.filePath("frame_0001.csv");
+        QString error;
+        QVERIFY2(CsvWriter::write(p.view(), path, &error), qPrintable(error));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QList<QByteArray> lines = file.readAll().split('\n');
+        QCOMPARE(lines.size(), 5); // header, 3 rows, empty after the final newline
+        QCOMPARE(lines[0], QByteArray("id,x,y,z,vx,vy,vz,r,g,b,a,size"));
+        QVERIFY(lines[4].isEmpty());
+        for (int i = 0; i < 3; ++i) {
+            const QList<QByteArray> f = lines[i + 1].split(',');
+            QCOMPARE(f.size(), 12);
+            QCOMPARE(f[0].toULongLong(), static_cast<qulonglong>(p.id[i]));
+            const float expected[] = {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i],
+                                      p.r[i], p.g[i], p.b[i], p.a[i], p.size[i]};
+            for (int c = 0; c < 11; ++c) {
+                bool ok = false;
+                QCOMPARE(f[c + 1].toFloat(&ok), expected[c]); // exact: shortest round-trip form
+                QVERIFY(ok);
+            }
+        }
+    }
+
+    void manifestFields()
+    {
+        QTemporaryDir dir;
+        ExportManifest m;
+        m.generator = "Keyswarm test";
+        m.scene = "howdy.keyswarm";
+        m.sceneHash = ExportManifest::hashScene("scene bytes");
+        m.fps = 24;
+        m.width = 1280;
+        m.height = 720;
+        m.firstFrame = 1;
+        m.lastFrame = 240;
+        m.particleCount = 12000;
+        m.frames.push_back({1, "frame_0001.png", "frame_0001.ply", {}, 11000});
+        m.frames.push_back({2, "frame_0002.png", "frame_0002.ply", {}, 12000});
+        m.keyframes.push_back({"k1", "Howdy", "boundary", 30, 90});
+        m.stoppedAtFrame = 3;
+        m.stopReason = "cancelled";
+        const QString path = dir.filePath("manifest.json");
+        QString error;
+        QVERIFY2(m.write(path, &error), qPrintable(error));
+
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+        QCOMPARE(json["format"].toString(), QString("keyswarm-export"));
+        QCOMPARE(json["version"].toInt(), ExportManifest::kVersion);
+        QCOMPARE(json["fps"].toInt(), 24);
+        QCOMPARE(json["width"].toInt(), 1280);
+        QCOMPARE(json["height"].toInt(), 720);
+        QCOMPARE(json["particleCount"].toInt(), 12000);
+        QCOMPARE(json["sceneHash"].toString(), ExportManifest::hashScene("scene bytes"));
+        QCOMPARE(json["frames"].toArray().size(), 2);
+        QCOMPARE(json["frames"].toArray()[1].toObject()["png"].toString(), QString("frame_0002.png"));
+        QVERIFY(!json["frames"].toArray()[1].toObject().contains("csv"));
+        const QJsonObject key = json["keyframes"].toArray()[0].toObject();
+        QCOMPARE(key["activationFrame"].toInt(), 30);
+        QCOMPARE(key["arrivalFrame"].toInt(), 90);
+        QCOMPARE(key["kind"].toString(), QString("boundary"));
+        QCOMPARE(json["complete"].toBool(true), false);
+        QCOMPARE(json["stoppedAtFrame"].toInt(), 3);
+        QCOMPARE(json["stopReason"].toString(), QString("cancelled"));
+
+        const auto back = ExportManifest::fromJson(json, &error);
+        QVERIFY2(back.has_value(), qPrintable(error));
+        QCOMPARE(back->toJson(), json);
+
+        QJsonObject broken = json;
+        broken["frames"] = QJsonArray{QJsonObject{{"frame", 1.5}, {"particleCount", 1}}};
+        QVERIFY(!ExportManifest::fromJson(broken, &error));
+        QVERIFY2(error.contains("frames[0].frame"), qPrintable(error));
+    }
+
+    void sceneHashIsSha256()
+    {
+        QCOMPARE(ExportManifest::hashScene("abc"),
+                 QString("sha256:ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
+    }
+
+    void pngRoundTripKeepsAlpha()
+    {
+        QTemporaryDir dir;
+        QImage image(7, 5, QImage::Format_RGBA8888);
+        image.fill(QColor(10, 200, 30, 77));
+        const QString path = dir.filePath("f.png");
+        QString error;
+        QVERIFY2(writePng(image, path, &error), qPrintable(error));
+        const QImage back(path);
+        QCOMPARE(back.size(), image.size());
+        QVERIFY(back.hasAlphaChannel());
+        QCOMPARE(back.pixelColor(3, 2), QColor(10, 200, 30, 77));
+        // Every level writes a valid PNG with the same pixels.
+        for (int level : {0, 1, 9}) {
+            const QByteArray bytes = encodePng(image, &error, level);
+            QVERIFY(!bytes.isEmpty());
+            QCOMPARE(QImage::fromData(bytes, "png").convertToFormat(QImage::Format_RGBA8888), image);
+        }
+    }
+
+    void failedWritesLeaveNothing()
+    {
+        QTemporaryDir dir;
+        const Arrays p;
+        QString error;
+        const QString png = unwritablePath(dir, "frame_0001.png");
+        QImage image(4, 4, QImage::Format_RGBA8888);
+        image.fill(Qt::red);
+        QVERIFY(!writePng(image, png, &error));
+        QVERIFY2(error.contains("frame_0001.png"), qPrintable(error));
+        QVERIFY(!PlyWriter::write(p.view(), unwritablePath(dir, "a.ply"), &error));
+        QVERIFY2(error.contains("a.ply"), qPrintable(error));
+        QVERIFY(!CsvWriter::write(p.view(), unwritablePath(dir, "a.csv"), &error));
+        QVERIFY2(error.contains("a.csv"), qPrintable(error));
+        QVERIFY(!ExportManifest().write(unwritablePath(dir, "manifest.json"), &error));
+        QVERIFY2(error.contains("manifest.json"), qPrintable(error));
+
+        // A writer that fails half way: the old file stays whole, no temporary is left behind.
+        const QString path = dir.filePath("keep.bin");
+        QVERIFY(writeFileAtomically(path, QByteArray("old contents"), &error));
+        const bool ok = writeFileAtomically(
+            path,
+            [](QIODevice& device, QString* why) {
+                device.write("new but incompl");
+                *why = "simulated failure";
+                return false;
+            },
+            &error);
+        QVERIFY(!ok);
+        QVERIFY2(error.contains("keep.bin") && error.contains("simulated failure"), qPrintable(error));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray("old contents"));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden),
+                 QStringList({"keep.bin", "not-a-folder"}));
+
+        // A null image is refused before anything is created.
+        QVERIFY(!writePng(QImage(), dir.filePath("null.png"), &error));
+        QVERIFY(!QFile::exists(dir.filePath("null.png")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestExporters)
+#include "test_exporters.moc"
