@@ -1,0 +1,59 @@
+#pragma once
+
+#include "document/document.h"
+
+#include <QUndoCommand>
+
+namespace ks::doc {
+
+/// Adds an item of any kind (AddShape, AddSource, AddForce and AddKeyframe are this with a name).
+/// The item's id must be unused (Scene::nextId()); references are checked when the scene is built.
+class AddItem : public QUndoCommand
+{
+public:
+    AddItem(Document* document, Item item, const QString& text, int index = -1,
+            QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document* m_document;
+    Item m_item;
+    int m_index;
+};
+
+class AddShape : public AddItem
+{
+public:
+    AddShape(Document* document, Shape shape, QUndoCommand* parent = nullptr);
+};
+
+class AddSource : public AddItem
+{
+public:
+    AddSource(Document* document, Source source, QUndoCommand* parent = nullptr);
+};
+
+class AddForce : public AddItem
+{
+public:
+    AddForce(Document* document, Force force, QUndoCommand* parent = nullptr);
+};
+
+/// Removes an item by kind and id; undo puts it back at its old index.
+class RemoveItem : public QUndoCommand
+{
+public:
+    RemoveItem(Document* document, ItemKind kind, std::uint32_t id, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document* m_document;
+    ItemKind m_kind;
+    std::uint32_t m_id;
+    std::optional<Item> m_removed;
+    int m_index = -1;
+};
+
+} // namespace ks::doc

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <cstdint>
+
+namespace ks::doc {
+
+/// Sane upper bounds a document must respect. The loader refuses anything beyond them with a
+/// DocumentError before allocating anything for it (hostile files: 10^12 particles, 10^6 frames,
+/// a 1e308 coordinate, a 100 MB string).
+inline constexpr std::int64_t kMaxParticles = 20'000'000;  ///< all sources together
+inline constexpr std::int64_t kMaxFrames = 100'000;        ///< duration and every time, in frames
+inline constexpr int kMaxFps = 1000;
+inline constexpr int kMaxSubsteps = 1000;
+inline constexpr int kMaxFrameSide = 16384;                ///< pixels (render::Camera::kMaxSide)
+inline constexpr double kMaxCoordinate = 1.0e6;            ///< |any position, size, strength|
+inline constexpr std::int64_t kMaxFileBytes = 256LL * 1024 * 1024; ///< the whole .keyswarm file
+inline constexpr int kMaxStringLength = 1 << 20;           ///< names, text, file names (chars)
+inline constexpr int kMaxEmbeddedBytes = 64 * 1024 * 1024; ///< one base64 asset, decoded
+inline constexpr int kMaxItems = 10'000;                   ///< sources, forces, shapes, keyframes each
+inline constexpr int kMaxPoints = 2'000'000;               ///< points of one list (polygon, target)
+inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
+
+} // namespace ks::doc

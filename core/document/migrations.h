@@ -1,0 +1,16 @@
+#pragma once
+
+#include <QJsonObject>
+
+namespace ks::doc {
+
+/// Upgrades a raw document of any older version to kCurrentVersion, one ordered step at a time,
+/// before any model object is built. Throws DocumentError for a missing, non-integer, negative or
+/// newer-than-known "version".
+QJsonObject migrateToCurrent(QJsonObject root);
+
+/// v0 -> v1: times in seconds become frames (seconds * fps, kept on the step grid), the flat
+/// "viewWidth"/"viewHeight" view becomes settings.view; "version" becomes 1.
+QJsonObject migrateV0ToV1(QJsonObject root);
+
+} // namespace ks::doc

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "document/scene.h"
+
+#include <QString>
+
+#include <cstdint>
+
+namespace ks::doc {
+
+/// The target of `keyswarm quick`: exactly one of text / svgFile / imageFile.
+struct QuickTarget
+{
+    QString text;
+    QString fontFamily = QStringLiteral("DejaVu Sans");
+    QString fontFile;  ///< optional, overrides fontFamily
+    QString svgFile;
+    QString imageFile;
+    std::uint64_t particles = 12000;
+};
+
+/// The default smoke-to-shape scene around a target: a ball of smoke released into turbulence, a
+/// boundary keyframe (an image keyframe for images) forms the target, holds, then releases. The
+/// target is fitted into the view with margins, upright. Asset paths are stored as given (make
+/// them absolute or relative to where the document will be saved). Throws DocumentError for a
+/// bad target (none or several given, particles out of range).
+Scene quickScene(const QuickTarget& target);
+
+} // namespace ks::doc

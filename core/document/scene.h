@@ -1,0 +1,259 @@
+#pragma once
+
+#include "geometry/assignment.h"
+#include "geometry/sampling.h"
+#include "geometry/shape.h"
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "sim/force_def.h"
+#include "sim/keyframe_def.h"
+#include "sim/source_def.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ks::doc {
+
+/// Scene-wide settings. Times are in FRAMES (what the user sees); the scene builder converts them
+/// to steps with sim::TimeGrid.
+struct Settings
+{
+    int fps = 30;
+    int substeps = 4;
+    std::int64_t durationFrames = 240;
+    std::uint64_t seed = 1;
+    int width = 1280;  ///< output frame, pixels
+    int height = 720;
+    /// Linear RGBA; alpha 0 is a transparent background.
+    std::array<double, 4> background{0.0, 0.0, 0.0, 1.0};
+    /// The view rectangle in scene units: centred on (viewCenterX, viewCenterY), viewHeight tall,
+    /// as wide as the frame's aspect ratio makes it.
+    double viewCenterX = 0.0;
+    double viewCenterY = 0.0;
+    double viewHeight = 2.0;
+    /// Sprite look (render::RenderSettings).
+    render::BlendMode blend = render::BlendMode::Additive;
+    double softness = 0.6;
+    double exposure = 1.0;
+    double sizeMultiplier = 1.0;
+    double minRadiusPx = 0.75;
+
+    bool operator==(const Settings&) const = default;
+};
+
+/// Where an asset's bytes come from: a file relative to the document, or embedded (base64 in JSON).
+struct Asset
+{
+    QString file;    ///< relative to the document's folder (absolute paths are accepted too)
+    QByteArray data; ///< embedded bytes; wins over file when not empty
+
+    bool embedded() const { return !data.isEmpty(); }
+    bool operator==(const Asset&) const = default;
+};
+
+enum class ShapeOrigin {
+    Drawn, ///< polygons drawn in the editor, in scene units before placement
+    Text,  ///< glyph outlines of a string in a font
+    Svg,   ///< the filled area of an SVG document
+    Image, ///< a thresholded image: contours as a shape, pixels as targets with their colours
+};
+
+/// Text origin: importers::TextDef without the platform parts.
+struct TextOrigin
+{
+    QString text;
+    QString fontFamily = QStringLiteral("DejaVu Sans");
+    Asset fontFile;          ///< optional .ttf/.otf; overrides fontFamily when set
+    double pixelSize = 100.0; ///< em size in import units (placement scales it)
+    int weight = 400;
+    bool italic = false;
+
+    bool operator==(const TextOrigin&) const = default;
+};
+
+enum class ImageChannel { Alpha, Luminance, Darkness }; ///< importers::ImageChannel
+
+/// Image origin: importers::ImageTargetDef without the placement.
+struct ImageOrigin
+{
+    ImageChannel channel = ImageChannel::Alpha;
+    double threshold = 0.5;
+    int stride = 1;            ///< every stride-th pixel when count is 0
+    std::uint64_t count = 0;   ///< exactly this many inside pixels (0: by stride)
+    std::uint64_t seed = 0;
+
+    bool operator==(const ImageOrigin&) const = default;
+};
+
+/// The imported shape, in import units, is first fitted into `fit` (when set, uniform scale,
+/// centred, `fitMargin` kept free), then scaled by `scale`, rotated by `rotationDegrees`
+/// (counter-clockwise, y up) about the origin and moved by (offsetX, offsetY).
+struct Placement
+{
+    std::optional<geometry::Bounds> fit;
+    double fitMargin = 0.0;
+    double scale = 1.0;
+    double rotationDegrees = 0.0;
+    double offsetX = 0.0;
+    double offsetY = 0.0;
+};
+
+/// A target shape with a stable id, a name and its origin. Only the fields of its origin are used.
+struct Shape
+{
+    std::uint32_t id = 0;
+    std::string name;
+    ShapeOrigin origin = ShapeOrigin::Drawn;
+    geometry::Shape polygons; ///< Drawn
+    TextOrigin text;          ///< Text
+    Asset asset;              ///< Svg, Image: the file or embedded bytes
+    bool outlineStrokes = false; ///< Svg
+    ImageOrigin image;        ///< Image
+    Placement placement;
+};
+
+/// A particle source. `def` is the engine's SourceDef in scene units; its startStep is unused
+/// (0) because the document keeps the time in frames. With `fromShape` set the source emits one
+/// particle per point of that shape (image pixels with their colours, or `def.count` points
+/// sampled inside any other shape) and def.shape is Points.
+struct Source
+{
+    sim::SourceDef def;
+    double startFrame = 0.0;
+    std::optional<std::uint32_t> fromShape;
+};
+
+/// A force: the engine's ForceDef with its time window in frames (windowStart/End unused).
+struct Force
+{
+    sim::ForceDef def;
+    double startFrame = 0.0;
+    std::optional<double> endFrame; ///< none: forever
+};
+
+enum class TargetKind {
+    Points,   ///< explicit points (optionally coloured)
+    Snapshot, ///< where the selected particles were at `snapshotFrame` (dissolve and reform)
+    Shape,    ///< a uniform sample inside shape `shape` (paper §5, boundary keyframe)
+    Image,    ///< the pixels of image shape `shape`, with their colours
+};
+
+/// Where a position keyframe sends its particles; shapes are referenced by id.
+struct Target
+{
+    TargetKind kind = TargetKind::Shape;
+    std::vector<sim::Vec3> points;
+    std::vector<sim::Vec4> colors;
+    sim::PointPairing pairing = sim::PointPairing::InOrder;
+    double snapshotFrame = 0.0;
+    std::uint32_t shape = 0;
+    double z = 0.0;
+    geometry::SamplingMethod sampling = geometry::SamplingMethod::UniformRandom;
+    geometry::AssignmentMethod assignment = geometry::AssignmentMethod::Random;
+};
+
+/// Stay formed for `durationFrames` after arrival (sim::HoldDef in frames).
+struct Hold
+{
+    double durationFrames = 0.0;
+    double stiffness = 200.0;
+    double jitter = 0.0;
+};
+
+/// One target area of a density keyframe, a shape referenced by id.
+struct DensityArea
+{
+    std::uint32_t shape = 0;
+    double z = 0.0;
+    std::uint64_t count = 0;
+    double fraction = 0.0;
+};
+
+struct Density
+{
+    std::vector<DensityArea> areas;
+    sim::DensityMethod method = sim::DensityMethod::CenterOfMass;
+    int maxDepth = 24;
+};
+
+/// A keyframe of any kind, times in frames. Attribute keyframes may take per-particle colours
+/// from an image shape (`colorsFromImage`), e.g. the image morph's colour change back.
+struct Keyframe
+{
+    std::uint32_t id = 0;
+    std::string name;
+    sim::KeyframeKind kind = sim::KeyframeKind::Position;
+    bool enabled = true;
+    double activation = 0.0; ///< frames
+    double arrival = 1.0;    ///< frames, > activation
+    sim::WeightDef weight;
+    double rMin = 0.0;
+    sim::SelectionDef selection; ///< its region is in scene units, group a source id
+    Target target;
+    Hold hold;
+    sim::ReleaseDef release;
+    sim::AttributeDef attributes;
+    std::optional<std::uint32_t> colorsFromImage;
+    Density density;
+};
+
+/// What `keyswarm render` and the editor's export dialog produce by default.
+struct ExportSettings
+{
+    bool png = true;
+    bool ply = false;
+    bool csv = false;
+    QString video;                 ///< "" none, else a file name ending .mp4 or .gif
+    std::optional<std::int64_t> firstFrame; ///< none: 0
+    std::optional<std::int64_t> lastFrame;  ///< none: durationFrames - 1
+
+    bool operator==(const ExportSettings&) const = default;
+};
+
+/// The whole project: plain values, items reached by their stable ids.
+struct Scene
+{
+    Settings settings;
+    std::vector<Source> sources;
+    std::vector<Force> forces;
+    std::vector<Shape> shapes;
+    std::vector<Keyframe> keyframes;
+    ExportSettings exportSettings;
+
+    Shape* findShape(std::uint32_t id);
+    const Shape* findShape(std::uint32_t id) const;
+    Source* findSource(std::uint32_t id);
+    const Source* findSource(std::uint32_t id) const;
+    Force* findForce(std::uint32_t id);
+    const Force* findForce(std::uint32_t id) const;
+    Keyframe* findKeyframe(std::uint32_t id);
+    const Keyframe* findKeyframe(std::uint32_t id) const;
+    /// An id no item of any kind uses yet (ids are unique across kinds, which keeps ChangeEvents
+    /// and selections unambiguous).
+    std::uint32_t nextId() const;
+};
+
+/// The camera of a scene's frame (view rectangle + frame size).
+render::Camera cameraOf(const Settings& settings);
+/// The render settings of a scene's look (threads left at 0: the caller decides).
+render::RenderSettings renderSettingsOf(const Settings& settings);
+
+// Value equality of every model type (field by field, exact doubles).
+bool operator==(const Placement& a, const Placement& b);
+bool operator==(const Shape& a, const Shape& b);
+bool operator==(const Source& a, const Source& b);
+bool operator==(const Force& a, const Force& b);
+bool operator==(const Target& a, const Target& b);
+bool operator==(const Hold& a, const Hold& b);
+bool operator==(const DensityArea& a, const DensityArea& b);
+bool operator==(const Density& a, const Density& b);
+bool operator==(const Keyframe& a, const Keyframe& b);
+bool operator==(const Scene& a, const Scene& b);
+
+} // namespace ks::doc

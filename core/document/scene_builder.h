@@ -1,0 +1,30 @@
+#pragma once
+
+#include "document/scene.h"
+#include "geometry/shape.h"
+#include "sim/scene_def.h"
+
+#include <QDir>
+
+namespace ks::doc {
+
+/// A shape resolved through the importers and placed: scene units, y up. Image shapes also give
+/// their pixel targets (positions and colours).
+struct ResolvedShape
+{
+    geometry::Shape shape;
+    std::vector<geometry::Point> pixels;         ///< Image only
+    std::vector<std::array<float, 4>> colours;   ///< Image only, one per pixel
+};
+
+/// Imports and places one shape; assets are resolved against baseDir. Text needs a
+/// QGuiApplication. Throws DocumentError at "shapes[i].<field>" (e.g. "shapes[1].svg: file.svg:
+/// no fillable area", "shapes[0].asset.file: missing.png: no such file").
+ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir);
+
+/// The engine's SceneDef of a document: shapes resolved and placed, frames converted to steps,
+/// keyframe targets filled; then World::validate runs and its errors come back as DocumentErrors
+/// at the document's JSON path (the sim's field names match the document's).
+sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir);
+
+} // namespace ks::doc
