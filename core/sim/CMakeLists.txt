@@ -10,3 +10,10 @@ target_sources(keyswarm_sim PRIVATE
     thread_pool.h thread_pool.cpp
     world.h world.cpp world_validation.cpp
 )
+
+# GCC 12 refuses to if-convert float selects (a < b ? x : y) in loops under the default
+# -ftrapping-math, which keeps the step loops scalar. We never enable FP traps, and this flag does
+# not change any computed value (unlike -ffast-math), so results stay bit-identical.
+target_compile_options(keyswarm_sim PRIVATE -fno-trapping-math)
+# Likewise -fno-math-errno lets sqrtf become sqrtps (same correctly rounded value; we never read errno).
+target_compile_options(keyswarm_sim PRIVATE -fno-math-errno)

@@ -58,28 +58,70 @@ void CurlNoise::setTime(double seconds)
     }
 }
 
-void CurlNoise::accumulate(const float* __restrict x, const float* __restrict y, const float* __restrict z,
-                           float* __restrict ax, float* __restrict ay, float* __restrict az, std::size_t n,
-                           float amplitude, const float* __restrict mask) const
+namespace {
+
+// One octave (kModesPerOctave modes) for n particles. The particle loop is outside and the mode
+// loop fully unrolled inside, so the three sums stay in registers and the loop is vectorised over
+// particles (x, y, z are loaded once per octave instead of once per mode).
+template <bool Masked>
+[[gnu::always_inline]] inline void accumulateOctave(const float* __restrict kx, const float* __restrict ky, const float* __restrict kz,
+                      const float* __restrict ph, const float* __restrict wx, const float* __restrict wy,
+                      const float* __restrict wz, const float* __restrict x, const float* __restrict y,
+                      const float* __restrict z, float* __restrict ax, float* __restrict ay, float* __restrict az,
+                      std::size_t n, float amplitude, const float* __restrict mask)
 {
-    for (std::size_t j = 0; j < m_kx.size(); ++j) {
-        const float kx = m_kx[j], ky = m_ky[j], kz = m_kz[j], ph = m_phase[j];
-        const float wx = amplitude * m_wx[j], wy = amplitude * m_wy[j], wz = amplitude * m_wz[j];
-        if (mask) {
-            for (std::size_t i = 0; i < n; ++i) {
-                const float c = cosTurns(kx * x[i] + ky * y[i] + kz * z[i] + ph) * mask[i];
-                ax[i] += c * wx;
-                ay[i] += c * wy;
-                az[i] += c * wz;
-            }
-        } else {
-            for (std::size_t i = 0; i < n; ++i) {
-                const float c = cosTurns(kx * x[i] + ky * y[i] + kz * z[i] + ph);
-                ax[i] += c * wx;
-                ay[i] += c * wy;
-                az[i] += c * wz;
-            }
+    constexpr int M = CurlNoise::kModesPerOctave;
+    float KX[M], KY[M], KZ[M], PH[M], WX[M], WY[M], WZ[M];
+    for (int j = 0; j < M; ++j) {
+        KX[j] = kx[j];
+        KY[j] = ky[j];
+        KZ[j] = kz[j];
+        PH[j] = ph[j];
+        WX[j] = amplitude * wx[j];
+        WY[j] = amplitude * wy[j];
+        WZ[j] = amplitude * wz[j];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const float px = x[i], py = y[i], pz = z[i];
+        float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma GCC unroll 16
+        for (int j = 0; j < M; ++j) {
+            const float c = cosTurns(KX[j] * px + KY[j] * py + KZ[j] * pz + PH[j]);
+            sx += c * WX[j];
+            sy += c * WY[j];
+            sz += c * WZ[j];
         }
+        if constexpr (Masked) {
+            sx *= mask[i];
+            sy *= mask[i];
+            sz *= mask[i];
+        }
+        ax[i] += sx;
+        ay[i] += sy;
+        az[i] += sz;
+    }
+}
+
+} // namespace
+
+// Built twice, for AVX2 and for baseline x86-64, picked at load time (GNU ifunc): the .deb runs on
+// any x86-64 and uses 8-wide vectors where the CPU has them. Both clones perform the same IEEE
+// operations per particle in the same order (no FMA: -ffp-contract=off), so the results are
+// bit-identical whichever clone runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void CurlNoise::accumulate(const float* x, const float* y, const float* z, float* ax, float* ay, float* az,
+                           std::size_t n, float amplitude, const float* mask) const
+{
+    constexpr std::size_t M = kModesPerOctave;
+    for (std::size_t j = 0; j + M <= m_kx.size(); j += M) {
+        if (mask)
+            accumulateOctave<true>(&m_kx[j], &m_ky[j], &m_kz[j], &m_phase[j], &m_wx[j], &m_wy[j], &m_wz[j], x, y, z,
+                                   ax, ay, az, n, amplitude, mask);
+        else
+            accumulateOctave<false>(&m_kx[j], &m_ky[j], &m_kz[j], &m_phase[j], &m_wx[j], &m_wy[j], &m_wz[j], x, y, z,
+                                    ax, ay, az, n, amplitude, mask);
     }
 }
 
@@ -89,6 +131,18 @@ void CurlNoise::evaluate(double x, double y, double z, double out[3]) const
     for (std::size_t j = 0; j < m_kx.size(); ++j) {
         const double c = std::cos(2.0 * std::numbers::pi
                                   * (double(m_kx[j]) * x + double(m_ky[j]) * y + double(m_kz[j]) * z + double(m_phase[j])));
+        out[0] += c * m_wx[j];
+        out[1] += c * m_wy[j];
+        out[2] += c * m_wz[j];
+    }
+}
+
+void CurlNoise::evaluatePlain(float x, float y, float z, float out[3]) const
+{
+    constexpr float kTwoPi = 6.28318530718f;
+    out[0] = out[1] = out[2] = 0.0f;
+    for (std::size_t j = 0; j < m_kx.size(); ++j) {
+        const float c = std::cos(kTwoPi * (m_kx[j] * x + m_ky[j] * y + m_kz[j] * z + m_phase[j]));
         out[0] += c * m_wx[j];
         out[1] += c * m_wy[j];
         out[2] += c * m_wz[j];

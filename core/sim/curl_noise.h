@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -34,8 +35,10 @@ public:
     void accumulate(const float* x, const float* y, const float* z, float* ax, float* ay, float* az,
                     std::size_t n, float amplitude, const float* mask) const;
 
-    /// The field at one point (for tests and the reference implementation), in double precision.
+    /// The field at one point in double precision (for tests).
     void evaluate(double x, double y, double z, double out[3]) const;
+    /// The field at one point, written plainly with std::cos in float (the bench's reference).
+    void evaluatePlain(float x, float y, float z, float out[3]) const;
 
     std::size_t modeCount() const { return m_kx.size(); }
 
@@ -46,16 +49,16 @@ private:
     std::vector<float> m_phase;             // at the current time, in [0, 1)
 };
 
-/// cos(2 pi t) for any finite t, max error ~4e-6; vectorisable (no libm call).
+/// cos(2 pi t), max error ~4e-6 for |t| < 2^22, finite for any finite t; vectorisable.
 inline float cosTurns(float t)
 {
-    // Hand-written floor of t + 0.5: cvttps2dq truncation corrected by one where it rounded up.
-    const float s = t + 0.5f;
-    const float trunc = static_cast<float>(static_cast<int>(s));
-    const float fl = trunc > s ? trunc - 1.0f : trunc;
-    float r = t - fl; // in [-0.5, 0.5)
-    r = r < -0.5f ? -0.5f : (r > 0.5f ? 0.5f : r);
-    const float q = 4.0f * (0.25f - (r < 0.0f ? -r : r)); // cos(2 pi r) = sin(pi/2 q), q in [-1, 1]
+    // Branch-free range reduction: adding and subtracting 1.5 * 2^23 rounds to the nearest integer
+    // (the compiler may not fold it without -fassociative-math), so r = t - round(t) is in
+    // [-0.5, 0.5] for |t| < 2^22. Beyond that t is integer-valued or coarser, r stays bounded and
+    // the result finite. No libm floorf: GCC keeps a loop that calls it scalar.
+    constexpr float kRound = 12582912.0f;
+    const float r = t - ((t + kRound) - kRound);
+    const float q = 4.0f * (0.25f - std::fabs(r)); // cos(2 pi r) = sin(pi/2 q), q in [-1, 1]
     const float q2 = q * q;
     return q * (1.5707963f + q2 * (-0.6459641f + q2 * (0.0796926f + q2 * (-0.0046817f + q2 * 0.00016044f))));
 }

@@ -9,6 +9,7 @@
 #include "sim/weight.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -19,11 +20,22 @@ namespace ks::sim {
 
 namespace {
 
+// The step loops are built for AVX2 and baseline x86-64 and picked at load time; see curl_noise.cpp
+// for why both give bit-identical results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define KS_SIM_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define KS_SIM_CLONES
+#endif
+
 // Particles are stepped in chunks whose force accumulators fit in L1; each force is a separate
 // vectorised pass over the chunk (STYLE §4: forces as pure functions over spans).
 constexpr std::size_t kChunk = 512;
 
 enum class SlotMode : std::uint8_t { Free, Travel, Hold };
+
+// Chunk summary value: particles of several keyframes (or holding) share the chunk.
+constexpr std::uint16_t kMixed = 0xffff;
 
 // Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
 struct SlotParams
@@ -87,6 +99,48 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
     return hashWords(h, v.data(), v.size() * sizeof(T));
 }
 
+// Free particles: semi-implicit Euler, v += h a; x += h v (DESIGN §3).
+[[gnu::always_inline]] inline void integrateFree(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
+                   float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
+                   const float* __restrict ay, const float* __restrict az, std::size_t n, float hf)
+{
+    for (std::size_t i = 0; i < n; ++i) {
+        vx[i] += hf * ax[i];
+        vy[i] += hf * ay[i];
+        vz[i] += hf * az[i];
+        x[i] += hf * vx[i];
+        y[i] += hf * vy[i];
+        z[i] += hf * vz[i];
+        age[i] += hf;
+    }
+}
+
+// Paper §3 / DESIGN §3.1, one keyframe: a = r_i s_i F_i + a_key with the discrete-exact
+// a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
+// the keyframe does not drive (r = 0) get plain F_i.
+[[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
+                     float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
+                     const float* __restrict ay, const float* __restrict az, const float* __restrict r,
+                     const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                     std::size_t n, float hf, SlotParams sp)
+{
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool on = r[i] > 0.0f;
+        const float w = on ? sp.s * r[i] : 1.0f;
+        const float c = on ? sp.c2 : 0.0f;
+        const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c;
+        const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c;
+        const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c;
+        vx[i] += hf * (w * ax[i] + kx);
+        vy[i] += hf * (w * ay[i] + ky);
+        vz[i] += hf * (w * az[i] + kz);
+        x[i] += hf * vx[i];
+        y[i] += hf * vy[i];
+        z[i] += hf * vz[i];
+        age[i] += hf;
+    }
+}
+
 } // namespace
 
 std::size_t WorldState::bytes() const
@@ -113,6 +167,10 @@ struct World::Impl
     std::vector<std::uint16_t> drive;
     std::vector<float> rs;         // r_i of the driving keyframe, 0 when free
     std::vector<float> tx, ty, tz; // destination (density: the division's effective target)
+    // Per chunk of kChunk particles: 0 all free, a slot when one keyframe drives all its driven
+    // particles, kMixed otherwise. Valid for particles below summaryValid.
+    std::vector<std::uint16_t> chunkSlot;
+    std::size_t summaryValid = 0;
 
     std::vector<std::optional<CurlNoise>> noise; // per force
     std::vector<SlotParams> slots;
@@ -135,6 +193,7 @@ struct World::Impl
     void applyForces(std::size_t b, std::size_t n, std::int64_t k, float* ax, float* ay, float* az) const;
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();
+    void summarize();
     float rOf(std::size_t index, std::uint32_t particle) const;
 };
 
@@ -163,6 +222,8 @@ void World::Impl::init()
             noise.emplace_back(std::nullopt);
     }
     slots.assign(def.keyframes.size() + 1, {});
+    chunkSlot.clear();
+    summaryValid = 0;
     std::uint64_t total = 0;
     for (const auto& s : def.sources)
         total += s.shape == SourceShape::Points ? s.points.size() : s.count;
@@ -326,6 +387,7 @@ float World::Impl::rOf(std::size_t index, std::uint32_t particle) const
 void World::Impl::claim(std::size_t index, const std::vector<std::uint32_t>& selected)
 {
     const auto slot = static_cast<std::uint16_t>(index + 1);
+    summaryValid = 0;
     std::vector<char> lost(kf.size(), 0);
     for (std::size_t c = 0; c < selected.size(); ++c) {
         const std::uint32_t i = selected[c];
@@ -548,6 +610,7 @@ void World::Impl::release(std::size_t index, std::int64_t k)
     KeyframeTargets& t = kf[index];
     const auto slot = static_cast<std::uint16_t>(index + 1);
     const bool kick = d.release.kick.squaredNorm() > 0.0 || d.release.kickJitter > 0.0;
+    summaryValid = 0;
     for (const std::uint32_t i : t.particles) {
         if (drive[i] != slot)
             continue;
@@ -569,6 +632,7 @@ void World::Impl::release(std::size_t index, std::int64_t k)
 void World::Impl::rebuildDerived()
 {
     const std::size_t n = p.size();
+    summaryValid = 0;
     drive.assign(n, 0);
     rs.assign(n, 0.0f);
     tx.assign(n, 0.0f);
@@ -706,10 +770,15 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
 // ---------------------------------------------------------------------------------------------
 // Forces and integration
 
-void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, float* __restrict ax,
+KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, float* __restrict ax,
                               float* __restrict ay, float* __restrict az) const
 {
     alignas(64) float mask[kChunk];
+    alignas(64) static const auto kOnes = [] {
+        std::array<float, kChunk> a;
+        a.fill(1.0f);
+        return a;
+    }();
     const float* __restrict x = p.x.data() + b;
     const float* __restrict y = p.y.data() + b;
     const float* __restrict z = p.z.data() + b;
@@ -723,7 +792,8 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
         const bool regional = f.region.kind != RegionKind::Everywhere || f.region.invert;
         if ((f.kind == ForceKind::Gravity || f.kind == ForceKind::Wind) && !regional)
             continue; // folded into the constant acceleration
-        const float* m = nullptr;
+        // Region weight per particle (1 everywhere without a region): keeps every loop branch-free.
+        const float* m = kOnes.data();
         if (regional) {
             for (std::size_t i = 0; i < n; ++i)
                 mask[i] = contains(f.region, x[i], y[i], z[i]) ? 1.0f : 0.0f;
@@ -747,9 +817,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
             const float wx = float(f.velocity.x()), wy = float(f.velocity.y()), wz = float(f.velocity.z());
             for (std::size_t i = 0; i < n; ++i) {
                 const float dx = vx[i] - wx, dy = vy[i] - wy, dz = vz[i] - wz;
-                float c = lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz);
-                if (m)
-                    c *= m[i];
+                const float c = (lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz)) * m[i];
                 ax[i] -= c * dx;
                 ay[i] -= c * dy;
                 az[i] -= c * dz;
@@ -757,7 +825,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
             break;
         }
         case ForceKind::Turbulence:
-            noise[fi]->accumulate(x, y, z, ax, ay, az, n, s, m);
+            noise[fi]->accumulate(x, y, z, ax, ay, az, n, s, regional ? m : nullptr);
             break;
         case ForceKind::Vortex: {
             // a = strength (n x d_perp) / (|d_perp|^2 + falloff^2): a swirl that fades with distance.
@@ -771,9 +839,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
                 dx -= along * nx;
                 dy -= along * ny;
                 dz -= along * nz;
-                float c = s / (dx * dx + dy * dy + dz * dz + soft);
-                if (m)
-                    c *= m[i];
+                const float c = s / (dx * dx + dy * dy + dz * dz + soft) * m[i];
                 ax[i] += c * (ny * dz - nz * dy);
                 ay[i] += c * (nz * dx - nx * dz);
                 az[i] += c * (nx * dy - ny * dx);
@@ -786,9 +852,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
             const float soft = float(f.falloff * f.falloff);
             for (std::size_t i = 0; i < n; ++i) {
                 const float dx = cx - x[i], dy = cy - y[i], dz = cz - z[i];
-                float c = s / std::sqrt(dx * dx + dy * dy + dz * dz + soft);
-                if (m)
-                    c *= m[i];
+                const float c = s / std::sqrt(dx * dx + dy * dy + dz * dz + soft) * m[i];
                 ax[i] += c * dx;
                 ay[i] += c * dy;
                 az[i] += c * dz;
@@ -801,9 +865,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
             const float bx = s * float(f.direction.x()), by = s * float(f.direction.y()), bz = s * float(f.direction.z());
             const float inv = float(1.0 / f.decay);
             for (std::size_t i = 0; i < n; ++i) {
-                float c = 1.0f / (1.0f + age[i] * inv);
-                if (m)
-                    c *= m[i];
+                const float c = m[i] / (1.0f + age[i] * inv);
                 ax[i] += c * bx;
                 ay[i] += c * by;
                 az[i] += c * bz;
@@ -814,7 +876,7 @@ void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, floa
     }
 }
 
-void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3])
+KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3])
 {
     const float hf = static_cast<float>(h);
     for (std::size_t cb = b; cb < e; cb += kChunk) {
@@ -836,30 +898,13 @@ void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const 
         float* __restrict age = p.age.data() + cb;
         const std::uint16_t* dr = drive.data() + cb;
 
-        // Which keyframes drive this chunk: none, exactly one, or several.
-        std::uint16_t only = 0;
-        bool mixed = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::uint16_t s = dr[i];
-            if (s != 0 && s != only) {
-                mixed = only != 0;
-                only = s;
-                if (mixed)
-                    break;
-            }
-        }
+        // Which keyframes drive this chunk: none (0), exactly one (its slot) or several (kMixed).
+        const std::uint16_t summary = chunkSlot[cb / kChunk];
+        const std::uint16_t only = summary == kMixed ? 0 : summary;
+        const bool mixed = summary == kMixed;
 
-        if (only == 0) {
-            // Free particles: semi-implicit Euler, v += h a; x += h v.
-            for (std::size_t i = 0; i < n; ++i) {
-                vx[i] += hf * ax[i];
-                vy[i] += hf * ay[i];
-                vz[i] += hf * az[i];
-                x[i] += hf * vx[i];
-                y[i] += hf * vy[i];
-                z[i] += hf * vz[i];
-                age[i] += hf;
-            }
+        if (summary == 0) {
+            integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
             continue;
         }
         const float* __restrict r = rs.data() + cb;
@@ -867,23 +912,7 @@ void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const 
         const float* __restrict py = ty.data() + cb;
         const float* __restrict pz = tz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
-            // Paper §3 / DESIGN §3.1: a = r_i s_i F_i + a_key with the discrete-exact
-            // a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2); free particles (r = 0) get F_i.
-            const SlotParams sp = slots[only];
-            for (std::size_t i = 0; i < n; ++i) {
-                const bool on = r[i] > 0.0f;
-                const float w = on ? sp.s * r[i] : 1.0f;
-                const float kx = on ? (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 : 0.0f;
-                const float ky = on ? (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 : 0.0f;
-                const float kz = on ? (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 : 0.0f;
-                vx[i] += hf * (w * ax[i] + kx);
-                vy[i] += hf * (w * ay[i] + ky);
-                vz[i] += hf * (w * az[i] + kz);
-                x[i] += hf * vx[i];
-                y[i] += hf * vy[i];
-                z[i] += hf * vz[i];
-                age[i] += hf;
-            }
+            integrateTravel(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, n, hf, slots[only]);
             continue;
         }
         // General case: several keyframes and/or holding particles in this chunk.
@@ -969,6 +998,28 @@ void World::Impl::blendAttributes(std::size_t index, std::int64_t k)
     });
 }
 
+void World::Impl::summarize()
+{
+    const std::size_t n = p.size();
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    chunkSlot.resize(chunks, 0);
+    for (std::size_t c = summaryValid / kChunk; c < chunks; ++c) {
+        std::uint16_t only = 0;
+        for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+            const std::uint16_t s = drive[i];
+            if (s != 0 && s != only) {
+                if (only != 0) {
+                    only = kMixed;
+                    break;
+                }
+                only = s;
+            }
+        }
+        chunkSlot[c] = only;
+    }
+    summaryValid = n;
+}
+
 void World::Impl::doStep()
 {
     const std::int64_t k = step;
@@ -1018,6 +1069,7 @@ void World::Impl::doStep()
         }
     }
 
+    summarize();
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) { integrate(b, e, k, constAccel); });
 
     for (std::size_t o = 0; o < def.keyframes.size(); ++o)

@@ -1,0 +1,169 @@
+// Case "step" (issue 2): the engine's step against a plain reference implementation of the same
+// physics, at 10k, 100k and 1M particles with gravity + drag + one-octave turbulence and one
+// position keyframe active on every particle.
+
+#include "bench_registry.h"
+#include "sim_scenes.h"
+
+#include "sim/curl_noise.h"
+#include "sim/rng.h"
+#include "sim/weight.h"
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace ks;
+
+// The reference: array of structs, one thread, the paper's (s_i F_i + f_i) h written
+// straightforwardly, the turbulence evaluated mode by mode with std::cos.
+struct RefParticle
+{
+    float x, y, z, vx, vy, vz;
+    float r, g, b, a, size, age;
+    float tx, ty, tz, rScale;
+};
+
+class Reference
+{
+public:
+    explicit Reference(const sim::SceneDef& def)
+        : m_def(def)
+    {
+        // Same initial state as the engine (taken from a world at step 0).
+        const sim::World w(def);
+        const auto& p = w.particles();
+        m_p.resize(p.size());
+        const auto& k = def.keyframes.at(0);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const float rs = static_cast<float>(
+                1.0 - (1.0 - k.rMin) * sim::uniformFloat(sim::randomBits(def.seed, p.id[i], sim::RandomPurpose::KeyframeScale, k.id)));
+            m_p[i] = {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.r[i], p.g[i], p.b[i], p.a[i], p.sizes[i], p.age[i],
+                      float(k.target.points[i].x()), float(k.target.points[i].y()), float(k.target.points[i].z()), rs};
+        }
+        for (const auto& f : def.forces)
+            if (f.kind == sim::ForceKind::Turbulence)
+                m_noise.emplace_back(f.frequency, f.octaves, f.speed, sim::mix64(def.seed ^ sim::mix64(f.seed ^ f.id)));
+    }
+
+    void step()
+    {
+        const double h = m_def.grid.stepSeconds();
+        const auto& k = m_def.keyframes[0];
+        const double N = static_cast<double>(k.arrival - m_step);
+        const double s = sim::weightAt(k.weight, double(m_step + 1 - k.activation) / double(k.arrival - k.activation));
+        for (auto& n : m_noise)
+            n.setTime(double(m_step) * h);
+        for (auto& q : m_p) {
+            double F[3] = {0.0, 0.0, 0.0};
+            std::size_t noise = 0;
+            for (const auto& f : m_def.forces) {
+                if (f.kind == sim::ForceKind::Gravity || f.kind == sim::ForceKind::Wind) {
+                    for (int c = 0; c < 3; ++c)
+                        F[c] += f.strength * f.direction[c];
+                } else if (f.kind == sim::ForceKind::Drag) {
+                    const double speed = std::sqrt(q.vx * q.vx + q.vy * q.vy + q.vz * q.vz);
+                    const double c = f.strength * (f.linear + f.quadratic * speed);
+                    F[0] -= c * q.vx;
+                    F[1] -= c * q.vy;
+                    F[2] -= c * q.vz;
+                } else if (f.kind == sim::ForceKind::Turbulence) {
+                    float u[3];
+                    m_noise[noise++].evaluatePlain(q.x, q.y, q.z, u);
+                    for (int c = 0; c < 3; ++c)
+                        F[c] += f.strength * u[c];
+                }
+            }
+            // f_i: the force that, applied for the remaining N steps, lands on the target.
+            const double denom = h * h * N * (N + 1.0) / 2.0;
+            const double fx = (q.tx - q.x - N * h * q.vx) / denom;
+            const double fy = (q.ty - q.y - N * h * q.vy) / denom;
+            const double fz = (q.tz - q.z - N * h * q.vz) / denom;
+            q.vx += static_cast<float>(h * (q.rScale * s * F[0] + fx));
+            q.vy += static_cast<float>(h * (q.rScale * s * F[1] + fy));
+            q.vz += static_cast<float>(h * (q.rScale * s * F[2] + fz));
+            q.x += static_cast<float>(h * q.vx);
+            q.y += static_cast<float>(h * q.vy);
+            q.z += static_cast<float>(h * q.vz);
+            q.age += static_cast<float>(h);
+        }
+        ++m_step;
+    }
+
+    const std::vector<RefParticle>& particles() const { return m_p; }
+
+private:
+    sim::SceneDef m_def;
+    std::vector<RefParticle> m_p;
+    std::vector<sim::CurlNoise> m_noise;
+    std::int64_t m_step = 0;
+};
+
+int runStepBench(const bench::BenchOptions& opts)
+{
+    const std::vector<std::uint64_t> sizes = opts.quick ? std::vector<std::uint64_t>{10'000, 100'000}
+                                                        : std::vector<std::uint64_t>{10'000, 100'000, 1'000'000};
+    const std::size_t derived = sizeof(std::uint16_t) + 4 * sizeof(float);
+    std::printf("bytes of particle state per particle: %zu (ParticleBuffer) + %zu (keyframe drive, r_i, target)\n",
+                sim::ParticleBuffer::kBytesPerParticle, derived);
+
+    // Sanity: engine and reference simulate the same thing (they differ only by the polynomial cos).
+    {
+        const sim::SceneDef def = testing::benchScene(2000, 1, 400);
+        sim::World w(def);
+        Reference ref(def);
+        double worst = 0.0;
+        double midway = 0.0;
+        for (int s = 0; s < 400; ++s) {
+            w.step();
+            ref.step();
+            if (s == 199)
+                for (std::size_t i = 0; i < 2000; ++i)
+                    midway = std::max(midway, double(std::abs(w.particles().x[i] - ref.particles()[i].x)));
+        }
+        for (std::size_t i = 0; i < 2000; ++i)
+            worst = std::max(worst, double(std::abs(w.particles().x[i] - ref.particles()[i].x)));
+        std::printf("engine vs reference, 2000 particles: max |dx| %.2e half way, %.2e at arrival (step 400)\n",
+                    midway, worst);
+    }
+
+    double engineRate = 0.0, refRate = 0.0, ratio = 0.0;
+    std::uint64_t lastN = 0;
+    for (const std::uint64_t n : sizes) {
+        const sim::SceneDef def = testing::benchScene(n, 1);
+        sim::World w(def, {opts.threads});
+        for (int s = 0; s < 3; ++s)
+            w.step(); // warm up: activation, first touch
+        const int engineSteps = static_cast<int>(std::max<std::uint64_t>(10, 40'000'000 / n));
+        const double te = bench::medianSeconds(opts.repetitions, [&] {
+            for (int s = 0; s < engineSteps; ++s)
+                w.step();
+        });
+        Reference ref(def);
+        ref.step();
+        const int refSteps = static_cast<int>(std::max<std::uint64_t>(2, 4'000'000 / n));
+        const double tr = bench::medianSeconds(opts.repetitions, [&] {
+            for (int s = 0; s < refSteps; ++s)
+                ref.step();
+        });
+        engineRate = double(n) * engineSteps / te;
+        refRate = double(n) * refSteps / tr;
+        ratio = engineRate / refRate;
+        lastN = n;
+        std::printf("n=%8llu  engine %8.1f M particle-steps/s (%7.1f steps/s, %d threads)  reference %7.1f M/s  ratio %5.1f\n",
+                    static_cast<unsigned long long>(n), engineRate / 1e6, engineRate / double(n), opts.threads,
+                    refRate / 1e6, ratio);
+        std::fflush(stdout);
+    }
+    std::printf("{\"bench\":\"step\",\"n\":%llu,\"engine_particle_steps_per_s\":%.0f,\"reference_particle_steps_per_s\":%.0f,"
+                "\"ratio\":%.2f}\n",
+                static_cast<unsigned long long>(lastN), engineRate, refRate, ratio);
+    return 0;
+}
+
+} // namespace
+
+KEYSWARM_BENCH(step, "engine vs reference particle step (gravity + drag + turbulence + keyframe)", runStepBench);
