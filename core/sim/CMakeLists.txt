@@ -17,3 +17,8 @@ target_sources(keyswarm_sim PRIVATE
 target_compile_options(keyswarm_sim PRIVATE -fno-trapping-math)
 # Likewise -fno-math-errno lets sqrtf become sqrtps (same correctly rounded value; we never read errno).
 target_compile_options(keyswarm_sim PRIVATE -fno-math-errno)
+
+option(KEYSWARM_NATIVE "Build the simulator with -march=native (local builds only; not for packages)" OFF)
+if(KEYSWARM_NATIVE)
+    target_compile_options(keyswarm_sim PRIVATE -march=native)
+endif()
