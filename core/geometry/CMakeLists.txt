@@ -2,6 +2,8 @@ target_sources(keyswarm_geometry PRIVATE
     shape.h shape.cpp
     shape_error.h
     shape_validation.h shape_validation.cpp
+    shape_fit.h shape_fit.cpp
+    ring_nesting.h ring_nesting.cpp
     sampling.h sampling.cpp
     assignment.h assignment.cpp
 )

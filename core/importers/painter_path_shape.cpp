@@ -1,0 +1,91 @@
+#include "importers/painter_path_shape.h"
+
+#include "geometry/ring_nesting.h"
+
+#include <cmath>
+
+namespace ks::importers {
+namespace {
+
+/// Distance from the control points to the chord bounds the curve's distance from it.
+double flatness(const QPointF& p0, const QPointF& c1, const QPointF& c2, const QPointF& p3)
+{
+    const QPointF d = p3 - p0;
+    const double len = std::hypot(d.x(), d.y());
+    auto dist = [&](const QPointF& c) {
+        if (len == 0.0)
+            return std::hypot(c.x() - p0.x(), c.y() - p0.y());
+        return std::abs((c.x() - p0.x()) * d.y() - (c.y() - p0.y()) * d.x()) / len;
+    };
+    return std::max(dist(c1), dist(c2));
+}
+
+void flattenCubic(QPainterPath& out, const QPointF& p0, const QPointF& c1, const QPointF& c2, const QPointF& p3,
+                  double tolerance, int depth)
+{
+    if (depth >= 18 || flatness(p0, c1, c2, p3) <= tolerance) {
+        out.lineTo(p3);
+        return;
+    }
+    // de Casteljau split at t = 1/2.
+    const QPointF a = (p0 + c1) / 2, b = (c1 + c2) / 2, c = (c2 + p3) / 2;
+    const QPointF ab = (a + b) / 2, bc = (b + c) / 2, mid = (ab + bc) / 2;
+    flattenCubic(out, p0, a, ab, mid, tolerance, depth + 1);
+    flattenCubic(out, mid, bc, c, p3, tolerance, depth + 1);
+}
+
+} // namespace
+
+QPainterPath flattenedPath(const QPainterPath& path, double tolerance)
+{
+    QPainterPath out;
+    out.setFillRule(path.fillRule());
+    QPointF current;
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        switch (e.type) {
+        case QPainterPath::MoveToElement:
+            out.moveTo(e);
+            current = e;
+            break;
+        case QPainterPath::LineToElement:
+            out.lineTo(e);
+            current = e;
+            break;
+        case QPainterPath::CurveToElement: {
+            const QPointF c1 = e, c2 = path.elementAt(i + 1), p3 = path.elementAt(i + 2);
+            flattenCubic(out, current, c1, c2, p3, tolerance, 0);
+            current = p3;
+            i += 2;
+            break;
+        }
+        case QPainterPath::CurveToDataElement:
+            break; // consumed with its CurveToElement
+        }
+    }
+    return out;
+}
+
+std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath)
+{
+    std::vector<geometry::Ring> rings;
+    for (int i = 0; i < polygonalPath.elementCount(); ++i) {
+        const QPainterPath::Element e = polygonalPath.elementAt(i);
+        if (e.type == QPainterPath::MoveToElement || rings.empty())
+            rings.emplace_back();
+        rings.back().points.emplace_back(e.x, e.y);
+    }
+    return rings;
+}
+
+geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance, double yFlip)
+{
+    const QPainterPath merged = flattenedPath(path, tolerance).simplified();
+    std::vector<geometry::Ring> rings = pathRings(merged);
+    for (auto& r : rings)
+        for (auto& p : r.points)
+            p.y() = yFlip - p.y();
+    return geometry::shapeFromNestedRings(std::move(rings));
+}
+
+} // namespace ks::importers

@@ -1,0 +1,23 @@
+#pragma once
+
+#include "geometry/shape.h"
+
+#include <QPainterPath>
+
+#include <vector>
+
+namespace ks::importers {
+
+/// Flattens every curve of `path` into line segments that stay within `tolerance` of the curve
+/// (adaptive subdivision), keeping the fill rule. The result has only MoveTo/LineTo elements.
+QPainterPath flattenedPath(const QPainterPath& path, double tolerance);
+
+/// Closed rings of a polygonal path (one per subpath, in path coordinates, y as in the path).
+std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath);
+
+/// The filled area of `path` (its own fill rule) as a shape in a y-up frame: curves flattened
+/// within `tolerance`, overlaps merged with simplified(), then (x, y) -> (x, yFlip - y) and rings
+/// classified outer/hole by nesting. Not validated: callers run geometry::normalized().
+geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance, double yFlip = 0.0);
+
+} // namespace ks::importers

@@ -1,0 +1,269 @@
+#include "importers/svg_shape.h"
+
+#include "geometry/shape_error.h"
+#include "geometry/shape_validation.h"
+#include "importers/import_error.h"
+#include "importers/painter_path_shape.h"
+
+#include <QFile>
+#include <QPaintDevice>
+#include <QPaintEngine>
+#include <QPainter>
+#include <QPainterPathStroker>
+#include <QSvgRenderer>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+namespace ks::importers {
+namespace {
+
+/// A paint engine that draws nothing and remembers the area of every filled primitive, already
+/// mapped by the painter's full transform. Claiming every feature keeps QPainter from emulating
+/// transforms or brushes, so primitives arrive untransformed with their state intact.
+class RecordingEngine : public QPaintEngine
+{
+public:
+    RecordingEngine(bool outlineStrokes, double tolerance)
+        : QPaintEngine(QPaintEngine::AllFeatures), m_outlineStrokes(outlineStrokes), m_tolerance(tolerance)
+    {
+    }
+
+    bool begin(QPaintDevice*) override { return true; }
+    bool end() override { return true; }
+    void updateState(const QPaintEngineState&) override {}
+    Type type() const override { return QPaintEngine::User; }
+
+    void drawPath(const QPainterPath& path) override { record(path, true); }
+    void drawPolygon(const QPointF* points, int count, PolygonDrawMode mode) override
+    {
+        QPainterPath p;
+        p.addPolygon(QPolygonF(QList<QPointF>(points, points + count)));
+        if (mode != PolylineMode)
+            p.closeSubpath();
+        p.setFillRule(mode == OddEvenMode ? Qt::OddEvenFill : Qt::WindingFill);
+        record(p, mode != PolylineMode);
+    }
+    void drawPolygon(const QPoint* points, int count, PolygonDrawMode mode) override
+    {
+        QList<QPointF> f;
+        for (int i = 0; i < count; ++i)
+            f.append(points[i]);
+        drawPolygon(f.constData(), count, mode);
+    }
+    void drawRects(const QRectF* rects, int count) override
+    {
+        for (int i = 0; i < count; ++i) {
+            QPainterPath p;
+            p.addRect(rects[i]);
+            record(p, true);
+        }
+    }
+    void drawEllipse(const QRectF& r) override
+    {
+        QPainterPath p;
+        p.addEllipse(r);
+        record(p, true);
+    }
+    void drawLines(const QLineF* lines, int count) override
+    {
+        for (int i = 0; i < count; ++i) {
+            QPainterPath p(lines[i].p1());
+            p.lineTo(lines[i].p2());
+            record(p, false);
+        }
+    }
+    void drawPixmap(const QRectF&, const QPixmap&, const QRectF&) override { ++m_images; }
+    void drawImage(const QRectF&, const QImage&, const QRectF&, Qt::ImageConversionFlags) override { ++m_images; }
+
+    std::vector<QPainterPath> takeAreas() { return std::move(m_areas); }
+    int filled() const { return m_filled; }
+    int stroked() const { return m_stroked; }
+    int images() const { return m_images; }
+
+private:
+    void record(const QPainterPath& path, bool fillable)
+    {
+        QPainter* p = painter();
+        const QTransform t = p->combinedTransform();
+        const bool visible = p->opacity() > 0.0;
+        const QBrush& brush = p->brush();
+        const bool fills = fillable && visible && brush.style() != Qt::NoBrush &&
+                           !(brush.style() == Qt::SolidPattern && brush.color().alpha() == 0);
+        const QPen& pen = p->pen();
+        const bool strokes = visible && pen.style() != Qt::NoPen && pen.brush().style() != Qt::NoBrush &&
+                             !(pen.brush().style() == Qt::SolidPattern && pen.color().alpha() == 0);
+        if (fills) {
+            ++m_filled;
+            QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t));
+            m_areas.push_back(t.map(local));
+            return;
+        }
+        if (!strokes)
+            return;
+        ++m_stroked;
+        if (!m_outlineStrokes)
+            return;
+        QPainterPathStroker stroker(pen);
+        if (pen.isCosmetic()) { // width in device units: stroke after transforming
+            stroker.setWidth(std::max(1.0, pen.widthF()));
+            m_areas.push_back(stroker.createStroke(flattenedPath(t.map(path), m_tolerance)));
+        } else {
+            stroker.setCurveThreshold(m_tolerance / scaleOf(t));
+            m_areas.push_back(t.map(stroker.createStroke(flattenedPath(path, m_tolerance / scaleOf(t)))));
+        }
+    }
+
+    static double scaleOf(const QTransform& t)
+    {
+        const double s = std::sqrt(std::abs(t.determinant()));
+        return s > 0.0 && std::isfinite(s) ? s : 1.0;
+    }
+
+    bool m_outlineStrokes;
+    double m_tolerance;
+    std::vector<QPainterPath> m_areas;
+    int m_filled = 0;
+    int m_stroked = 0;
+    int m_images = 0;
+};
+
+class RecordingDevice : public QPaintDevice
+{
+public:
+    RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance)
+        : m_size(size), m_engine(outlineStrokes, tolerance)
+    {
+    }
+    QPaintEngine* paintEngine() const override { return &m_engine; }
+    RecordingEngine& engine() { return m_engine; }
+
+protected:
+    int metric(PaintDeviceMetric m) const override
+    {
+        switch (m) {
+        case PdmWidth: return std::max(1, static_cast<int>(std::ceil(m_size.width())));
+        case PdmHeight: return std::max(1, static_cast<int>(std::ceil(m_size.height())));
+        case PdmWidthMM: return std::max(1, static_cast<int>(m_size.width() * 25.4 / 96.0));
+        case PdmHeightMM: return std::max(1, static_cast<int>(m_size.height() * 25.4 / 96.0));
+        case PdmNumColors: return 0x7fffffff;
+        case PdmDepth: return 32;
+        case PdmDpiX:
+        case PdmDpiY:
+        case PdmPhysicalDpiX:
+        case PdmPhysicalDpiY: return 96;
+        case PdmDevicePixelRatio: return 1;
+        case PdmDevicePixelRatioScaled: return static_cast<int>(QPaintDevice::devicePixelRatioFScale());
+        }
+        return 0;
+    }
+
+private:
+    QSizeF m_size;
+    mutable RecordingEngine m_engine;
+};
+
+/// Union of many paths by pairwise merging: balanced, so each boolean op sees similar-size inputs.
+QPainterPath unite(std::vector<QPainterPath> paths)
+{
+    if (paths.empty())
+        return {};
+    for (auto& p : paths)
+        p = p.simplified();
+    while (paths.size() > 1) {
+        std::vector<QPainterPath> next;
+        for (std::size_t i = 0; i + 1 < paths.size(); i += 2)
+            next.push_back(paths[i].united(paths[i + 1]));
+        if (paths.size() % 2 == 1)
+            next.push_back(paths.back());
+        paths = std::move(next);
+    }
+    return paths.front();
+}
+
+/// QtSvg skips what it cannot parse with only a warning; an XML error must be an error here.
+void checkXml(const QByteArray& data, const std::string& name)
+{
+    QXmlStreamReader xml(data);
+    bool sawSvg = false;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement() && !sawSvg) {
+            if (xml.name() != QLatin1String("svg"))
+                throw ImportError(name + ": root element is <" + xml.name().toString().toStdString() + ">, not <svg>");
+            sawSvg = true;
+        }
+    }
+    if (xml.hasError()) {
+        throw ImportError(name + ": broken XML at line " + std::to_string(xml.lineNumber()) + ", column " +
+                          std::to_string(xml.columnNumber()) + ": " + xml.errorString().toStdString());
+    }
+    if (!sawSvg)
+        throw ImportError(name + ": no <svg> element");
+}
+
+} // namespace
+
+SvgImport svgImport(const SvgDef& def)
+{
+    const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
+    if (!(def.flattenTolerance > 0.0) || !std::isfinite(def.flattenTolerance))
+        throw ImportError(name + ": flattenTolerance must be a positive number");
+    QByteArray data = def.data;
+    if (data.isEmpty()) {
+        QFile f(def.file);
+        if (!f.open(QIODevice::ReadOnly))
+            throw ImportError(name + ": cannot read (" + f.errorString().toStdString() + ")");
+        data = f.readAll();
+    }
+    checkXml(data, name);
+    QSvgRenderer renderer(data);
+    if (!renderer.isValid())
+        throw ImportError(name + ": QtSvg cannot parse it");
+    QRectF viewBox = renderer.viewBoxF();
+    if (viewBox.isEmpty())
+        viewBox = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
+    if (viewBox.isEmpty())
+        throw ImportError(name + ": has neither a viewBox nor a width and height");
+
+    RecordingDevice device(viewBox.size(), def.outlineStrokes, def.flattenTolerance);
+    {
+        QPainter painter(&device);
+        // Map the viewBox onto itself: shape coordinates are viewBox units.
+        renderer.setViewBox(viewBox);
+        renderer.render(&painter, viewBox);
+    }
+    RecordingEngine& engine = device.engine();
+    SvgImport result;
+    result.filledElements = engine.filled();
+    result.strokedElements = engine.stroked();
+    if (engine.stroked() > 0 && !def.outlineStrokes) {
+        result.notes << QStringLiteral("%1 stroke-only element(s) ignored (enable outlineStrokes to use them)")
+                            .arg(engine.stroked());
+    }
+    if (engine.images() > 0)
+        result.notes << QStringLiteral("%1 embedded image(s) ignored").arg(engine.images());
+
+    const QPainterPath area = unite(engine.takeAreas());
+    const double yFlip = viewBox.top() + viewBox.bottom();
+    geometry::Shape shape = shapeFromPainterPath(area, def.flattenTolerance, yFlip);
+    if (shape.parts.empty()) {
+        std::string why = name + ": no fillable area";
+        if (engine.stroked() > 0 && !def.outlineStrokes)
+            why += " (only stroke-only elements; enable outlineStrokes)";
+        throw ImportError(why);
+    }
+    try {
+        result.shape = geometry::normalized(shape);
+    } catch (const geometry::ShapeError& e) {
+        throw ImportError(name + ": " + e.what());
+    }
+    return result;
+}
+
+geometry::Shape svgShape(const SvgDef& def)
+{
+    return svgImport(def).shape;
+}
+
+} // namespace ks::importers

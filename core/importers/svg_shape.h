@@ -1,0 +1,38 @@
+#pragma once
+
+#include "geometry/shape.h"
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+namespace ks::importers {
+
+/// Where the SVG comes from and how strokes are treated.
+struct SvgDef
+{
+    QString file{};             ///< path of an .svg file; used when data is empty
+    QByteArray data{};          ///< the SVG document itself (wins over file)
+    bool outlineStrokes = false; ///< stroke-only elements become their outline (else reported)
+    double flattenTolerance = 0.05; ///< max polygon deviation from curves, in viewBox units
+};
+
+/// The filled area of an SVG plus what was left out.
+struct SvgImport
+{
+    geometry::Shape shape; ///< validated, y up, inside the viewBox rectangle
+    QStringList notes;     ///< e.g. "3 stroke-only elements ignored (enable outlineStrokes)"
+    int filledElements = 0;
+    int strokedElements = 0; ///< stroke-only elements seen (outlined or ignored)
+};
+
+/// Renders the SVG with QtSvg into a recording paint device (so groups, transforms, viewBox,
+/// <use>, basic shapes and both fill rules are handled by QtSvg itself), merges every filled
+/// element's area and returns it. Throws ImportError naming the file for unreadable or broken
+/// XML and for documents with no fillable area.
+SvgImport svgImport(const SvgDef& def);
+
+/// svgImport(def).shape.
+geometry::Shape svgShape(const SvgDef& def);
+
+} // namespace ks::importers

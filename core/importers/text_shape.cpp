@@ -1,0 +1,112 @@
+#include "importers/text_shape.h"
+
+#include "geometry/shape_error.h"
+#include "geometry/shape_validation.h"
+#include "importers/import_error.h"
+#include "importers/painter_path_shape.h"
+
+#include <QFileInfo>
+#include <QFont>
+#include <QFontDatabase>
+#include <QFontInfo>
+#include <QFontMetricsF>
+#include <QGuiApplication>
+#include <QPainterPath>
+#include <QRawFont>
+#include <QTransform>
+
+#include <cmath>
+
+namespace ks::importers {
+namespace {
+
+// Outlines are taken at a fixed large pixel size and scaled, because QFont sizes are integers
+// and hinting at small sizes would distort the curves.
+constexpr int kReferencePixels = 512;
+
+std::string describe(const TextDef& def)
+{
+    return "text \"" + def.text.left(40).toStdString() + "\"";
+}
+
+QString resolveFamily(const TextDef& def)
+{
+    if (!def.fontFile.isEmpty()) {
+        if (!QFileInfo::exists(def.fontFile))
+            throw ImportError("font file " + def.fontFile.toStdString() + ": does not exist");
+        const int id = QFontDatabase::addApplicationFont(def.fontFile);
+        const QStringList families = id < 0 ? QStringList() : QFontDatabase::applicationFontFamilies(id);
+        if (families.isEmpty())
+            throw ImportError("font file " + def.fontFile.toStdString() + ": not a font Qt can load");
+        return families.front();
+    }
+    if (def.fontFamily.isEmpty())
+        throw ImportError(describe(def) + ": no font family or font file given");
+    const QStringList installed = QFontDatabase::families();
+    for (const QString& f : installed) {
+        if (f.compare(def.fontFamily, Qt::CaseInsensitive) == 0)
+            return f;
+    }
+    throw ImportError("font family \"" + def.fontFamily.toStdString() + "\" is not installed");
+}
+
+} // namespace
+
+geometry::Shape textShape(const TextDef& def)
+{
+    if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
+        throw ImportError(describe(def) + ": text import needs a QGuiApplication (fonts)");
+    if (!(def.pixelSize > 0.0) || !std::isfinite(def.pixelSize))
+        throw ImportError(describe(def) + ": pixelSize must be a positive number");
+    if (!(def.flattenTolerance > 0.0) || !std::isfinite(def.flattenTolerance))
+        throw ImportError(describe(def) + ": flattenTolerance must be a positive number");
+    if (def.weight < 1 || def.weight > 1000)
+        throw ImportError(describe(def) + ": weight must be in 1..1000");
+
+    const QString family = resolveFamily(def);
+    QFont font(family);
+    font.setPixelSize(kReferencePixels);
+    font.setWeight(static_cast<QFont::Weight>(def.weight));
+    font.setItalic(def.italic);
+    font.setHintingPreference(QFont::PreferNoHinting);
+    font.setStyleStrategy(QFont::NoFontMerging); // a missing glyph must not come from another font
+    const QFontInfo info(font);
+    if (info.family().compare(family, Qt::CaseInsensitive) != 0) {
+        throw ImportError("font family \"" + family.toStdString() + "\" resolved to \"" +
+                          info.family().toStdString() + "\"");
+    }
+
+    const QRawFont raw = QRawFont::fromFont(font);
+    for (const char32_t c : def.text.toUcs4()) {
+        if (c == U'\n' || QChar::isSpace(c))
+            continue;
+        if (!raw.supportsCharacter(c)) {
+            char code[16];
+            std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(c));
+            throw ImportError("font \"" + family.toStdString() + "\" has no glyph for " + code + " in " +
+                              describe(def));
+        }
+    }
+
+    const QFontMetricsF metrics(font);
+    QPainterPath path;
+    const QStringList lines = def.text.split(QLatin1Char('\n'));
+    for (qsizetype i = 0; i < lines.size(); ++i)
+        path.addText(QPointF(0.0, static_cast<double>(i) * metrics.lineSpacing()), font, lines[i]);
+    path.setFillRule(Qt::WindingFill);
+    if (path.isEmpty())
+        throw ImportError(describe(def) + ": has no glyph area (empty or only spaces)");
+
+    const double scale = def.pixelSize / kReferencePixels;
+    const QPainterPath scaled = QTransform::fromScale(scale, scale).map(path);
+    const geometry::Shape shape = shapeFromPainterPath(scaled, def.flattenTolerance);
+    if (shape.parts.empty())
+        throw ImportError(describe(def) + ": has no glyph area (empty or only spaces)");
+    try {
+        return geometry::normalized(shape);
+    } catch (const geometry::ShapeError& e) {
+        throw ImportError(describe(def) + " in \"" + family.toStdString() + "\": " + e.what());
+    }
+}
+
+} // namespace ks::importers

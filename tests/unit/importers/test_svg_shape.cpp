@@ -1,0 +1,179 @@
+#include "geometry/sampling.h"
+#include "importers/import_error.h"
+#include "importers/svg_shape.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QPainter>
+#include <QSvgRenderer>
+#include <QTest>
+
+using namespace ks;
+using importers::SvgDef;
+
+namespace {
+
+QString dataFile(const char* name)
+{
+    return qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + "/tests/data/" + name;
+}
+
+QString importError(const SvgDef& def)
+{
+    try {
+        importers::svgImport(def);
+    } catch (const importers::ImportError& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+double partArea(const geometry::PolygonWithHoles& p)
+{
+    double a = std::abs(geometry::signedArea(p.outer));
+    for (const auto& h : p.holes)
+        a -= std::abs(geometry::signedArea(h));
+    return a;
+}
+
+/// Fraction of pixel centres, over the viewBox, where the imported shape and QtSvg's own
+/// rasterisation (alpha > 0.5, every fill made opaque by rendering at full opacity) disagree.
+double rasterDisagreement(const QString& file, const geometry::Shape& shape, int res)
+{
+    QSvgRenderer renderer(file);
+    QRectF vb = renderer.viewBoxF();
+    if (vb.isEmpty())
+        vb = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
+    QImage img(res, res, QImage::Format_ARGB32);
+    img.fill(Qt::transparent);
+    {
+        QPainter painter(&img);
+        renderer.render(&painter, QRectF(0, 0, res, res));
+    }
+    const geometry::ShapeSampler sampler(shape);
+    int bad = 0, total = 0;
+    for (int y = 0; y < res; ++y)
+        for (int x = 0; x < res; ++x) {
+            const double sx = vb.left() + (x + 0.5) * vb.width() / res;
+            const double sy = vb.top() + vb.bottom() - (vb.top() + (y + 0.5) * vb.height() / res);
+            const geometry::Point p(sx, sy);
+            // Pixels the outline passes through are antialiased: not a fair comparison.
+            if (sampler.distanceToBoundary(p) < 0.75 * vb.width() / res)
+                continue;
+            ++total;
+            const bool painted = qAlpha(img.pixel(x, y)) > 0;
+            if (painted != sampler.contains(p))
+                ++bad;
+        }
+    return total > 0 ? double(bad) / total : 1.0;
+}
+
+} // namespace
+
+class TestSvgShape : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void groupsTransformsAndFillRules()
+    {
+        const auto result = importers::svgImport(SvgDef{.file = dataFile("groups_evenodd.svg")});
+        const auto& s = result.shape;
+        QCOMPARE(s.parts.size(), std::size_t(4));
+        QCOMPARE(result.strokedElements, 1); // the line
+        QVERIFY(result.notes.join(' ').contains("stroke-only"));
+        std::vector<std::pair<double, std::size_t>> parts; // (area, holes), sorted by area
+        for (const auto& p : s.parts)
+            parts.emplace_back(partArea(p), p.holes.size());
+        std::sort(parts.begin(), parts.end());
+        QVERIFY(std::abs(parts[0].first - 78.54) < 0.5); // the <use>d disk
+        QCOMPARE(parts[0].second, std::size_t(0));
+        QVERIFY(std::abs(parts[1].first - 200.0) < 1e-6); // rotated, scaled rect
+        QVERIFY(std::abs(parts[2].first - 1200.0) < 1e-6); // evenodd: square with a hole
+        QCOMPARE(parts[2].second, std::size_t(1));
+        QVERIFY(std::abs(parts[3].first - 1600.0) < 1e-6); // nonzero: same path, no hole
+        QCOMPARE(parts[3].second, std::size_t(0));
+        // y up inside the viewBox: the rotated rect (SVG y 10..30) lands at y 30..50.
+        const geometry::ShapeSampler sampler(s);
+        QVERIFY(sampler.contains(geometry::Point(110, 40)));
+        QVERIFY(!sampler.contains(geometry::Point(110, 20)));
+        QVERIFY(!sampler.contains(geometry::Point(30, 35))); // the evenodd hole (SVG y 25)
+        QVERIFY(sampler.contains(geometry::Point(80, 35)));  // the nonzero square's middle
+    }
+
+    void strokesOutlinedOnRequest()
+    {
+        const QString file = dataFile("strokes_only.svg");
+        QVERIFY(importError(SvgDef{.file = file}).contains("no fillable area (only stroke-only elements"));
+        const auto s = importers::svgShape(SvgDef{.file = file, .outlineStrokes = true});
+        QCOMPARE(s.parts.size(), std::size_t(1));
+        // Two 80-long legs, 10 wide, sharing a corner: about 2 * 80 * 10 - overlap.
+        QVERIFY(std::abs(geometry::area(s) - 1625.0) < 30.0);
+    }
+
+    void errors()
+    {
+        QVERIFY(importError(SvgDef{.file = dataFile("broken.svg")}).contains("broken XML at line"));
+        QVERIFY(importError(SvgDef{.file = "/nonexistent.svg"}).startsWith("SVG file /nonexistent.svg: cannot read"));
+        QVERIFY(importError(SvgDef{.data = "<html/>"}).contains("not <svg>"));
+        QVERIFY(importError(SvgDef{.data = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 5 5'/>"})
+                    .contains("no fillable area"));
+        QVERIFY(importError(SvgDef{.data = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 5 5'>"
+                                           "<rect width='5' height='5' fill='none' stroke='none'/></svg>"})
+                    .contains("no fillable area"));
+    }
+
+    void realIconWithExpectedParts_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("parts");
+        QTest::addColumn<int>("holes");
+        const QString a = "/usr/share/icons/Adwaita/scalable/";
+        QTest::newRow("user-home") << a + "places/user-home-symbolic.svg" << 1 << 1;
+    }
+
+    void realIconWithExpectedParts()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, parts);
+        QFETCH(int, holes);
+        if (!QFile::exists(file))
+            QSKIP(qPrintable(file + " is not installed (adwaita-icon-theme)"));
+        const auto s = importers::svgShape(SvgDef{.file = file});
+        QCOMPARE(int(s.parts.size()), parts);
+        int h = 0;
+        for (const auto& p : s.parts)
+            h += int(p.holes.size());
+        QCOMPARE(h, holes);
+        QVERIFY(rasterDisagreement(file, s, 128) < 0.005);
+    }
+
+    void realIconsMatchTheirRasterisation()
+    {
+        // Every icon of a few Adwaita folders must import and cover what QtSvg paints.
+        const QString root = "/usr/share/icons/Adwaita/scalable/";
+        QStringList files;
+        for (const char* dir : {"places", "devices", "emblems"})
+            for (const QString& f : QDir(root + dir).entryList({"*.svg"}, QDir::Files, QDir::Name))
+                files << root + dir + "/" + f;
+        if (files.isEmpty())
+            QSKIP("adwaita-icon-theme is not installed");
+        int imported = 0;
+        for (const QString& f : files) {
+            importers::SvgImport r;
+            try {
+                r = importers::svgImport(SvgDef{.file = f});
+            } catch (const importers::ImportError& e) {
+                QFAIL(e.what());
+            }
+            ++imported;
+            const double bad = rasterDisagreement(f, r.shape, 96);
+            QVERIFY2(bad < 0.01, qPrintable(QString("%1: %2% of pixels disagree").arg(f).arg(100 * bad)));
+        }
+        qInfo("%d real icons imported and checked", imported);
+    }
+};
+
+QTEST_MAIN(TestSvgShape)
+#include "test_svg_shape.moc"
