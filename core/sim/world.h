@@ -30,7 +30,10 @@ public:
     /// Throws ValidationError for the first bad parameter of `def`.
     static void validate(const SceneDef& def);
 
-    /// Advances one step.
+    /// Advances one step. Throws ValidationError (naming the keyframe field) when a keyframe
+    /// cannot activate on the state it meets: a shape the geometry rejects, or a density keyframe
+    /// whose selection has fewer particles than its areas need. The world is then unchanged
+    /// except for that keyframe's runtime info; fix the def and rebuild.
     void step();
     /// Steps until currentStep() == step; a step in the past re-simulates from step 0.
     void advanceTo(std::int64_t step);

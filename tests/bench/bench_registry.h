@@ -47,6 +47,15 @@ struct Registration
 /// Median wall time in seconds of `repetitions` calls of body().
 double medianSeconds(int repetitions, const std::function<void()>& body);
 
+/// Median wall and process-CPU seconds of `repetitions` calls of body(). On a shared machine the
+/// CPU time shows what the code costs when other processes take cores away.
+struct Timing
+{
+    double wall = 0.0;
+    double cpu = 0.0;
+};
+Timing medianTiming(int repetitions, const std::function<void()>& body);
+
 } // namespace ks::bench
 
 #define KEYSWARM_BENCH(name, description, function) \

@@ -138,24 +138,29 @@ int runStepBench(const bench::BenchOptions& opts)
         for (int s = 0; s < 3; ++s)
             w.step(); // warm up: activation, first touch
         const int engineSteps = static_cast<int>(std::max<std::uint64_t>(10, 40'000'000 / n));
-        const double te = bench::medianSeconds(opts.repetitions, [&] {
+        const bench::Timing te = bench::medianTiming(opts.repetitions, [&] {
             for (int s = 0; s < engineSteps; ++s)
                 w.step();
         });
         Reference ref(def);
         ref.step();
         const int refSteps = static_cast<int>(std::max<std::uint64_t>(2, 4'000'000 / n));
-        const double tr = bench::medianSeconds(opts.repetitions, [&] {
+        const bench::Timing tr = bench::medianTiming(opts.repetitions, [&] {
             for (int s = 0; s < refSteps; ++s)
                 ref.step();
         });
-        engineRate = double(n) * engineSteps / te;
-        refRate = double(n) * refSteps / tr;
+        engineRate = double(n) * engineSteps / te.wall;
+        refRate = double(n) * refSteps / tr.wall;
         ratio = engineRate / refRate;
         lastN = n;
         std::printf("n=%8llu  engine %8.1f M particle-steps/s (%7.1f steps/s, %d threads)  reference %7.1f M/s  ratio %5.1f\n",
                     static_cast<unsigned long long>(n), engineRate / 1e6, engineRate / double(n), opts.threads,
                     refRate / 1e6, ratio);
+        // Per CPU-second: what the code does with the cores it actually got (a busy machine
+        // lowers the wall figures above but not these).
+        std::printf("            per CPU-second: engine %8.1f M  reference %7.1f M  (x%d threads: ~%.0f M/s if the cores were idle, an estimate)\n",
+                    double(n) * engineSteps / te.cpu / 1e6, double(n) * refSteps / tr.cpu / 1e6, opts.threads,
+                    double(n) * engineSteps / te.cpu / 1e6 * opts.threads);
         std::fflush(stdout);
     }
     std::printf("{\"bench\":\"step\",\"n\":%llu,\"engine_particle_steps_per_s\":%.0f,\"reference_particle_steps_per_s\":%.0f,"

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <thread>
 
 namespace ks::bench {
@@ -26,6 +27,26 @@ double medianSeconds(int repetitions, const std::function<void()>& body)
     }
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
+}
+
+Timing medianTiming(int repetitions, const std::function<void()>& body)
+{
+    auto cpuNow = [] {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+    };
+    std::vector<double> wall, cpu;
+    for (int r = 0; r < std::max(1, repetitions); ++r) {
+        const double c0 = cpuNow();
+        const auto start = std::chrono::steady_clock::now();
+        body();
+        wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        cpu.push_back(cpuNow() - c0);
+    }
+    std::sort(wall.begin(), wall.end());
+    std::sort(cpu.begin(), cpu.end());
+    return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 } // namespace ks::bench
