@@ -1025,8 +1025,16 @@ void World::Impl::doStep()
     const std::int64_t k = step;
     recordSnapshots(k);
     for (std::size_t o = 0; o < def.keyframes.size(); ++o)
-        if (def.keyframes[o].enabled && def.keyframes[o].activation == k && kf[o].phase == KeyframePhase::Pending)
-            activate(o);
+        if (def.keyframes[o].enabled && def.keyframes[o].activation == k && kf[o].phase == KeyframePhase::Pending) {
+            try {
+                activate(o);
+            } catch (...) {
+                // Leave the keyframe pending (every later step() reports the same error).
+                kf[o] = KeyframeTargets{};
+                kf[o].keyframeId = def.keyframes[o].id;
+                throw;
+            }
+        }
 
     // Per-step constants: the constant part of F_i, noise time, and each driving keyframe's slot.
     float constAccel[3] = {0.0f, 0.0f, 0.0f};

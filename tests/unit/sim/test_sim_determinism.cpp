@@ -225,12 +225,16 @@ void TestSimDeterminism::rejectsBadParameters()
         bow.outer.points = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
         d.keyframes[0].target.shape.parts = {bow};
         World w(d);
-        try {
-            w.step();
-            QFAIL("expected a ValidationError");
-        } catch (const ValidationError& e) {
-            QCOMPARE(e.field(), std::string("keyframes[0].target.shape"));
+        for (int attempt = 0; attempt < 2; ++attempt) { // stays pending: the same error again
+            try {
+                w.step();
+                QFAIL("expected a ValidationError");
+            } catch (const ValidationError& e) {
+                QCOMPARE(e.field(), std::string("keyframes[0].target.shape"));
+            }
         }
+        QCOMPARE(w.currentStep(), std::int64_t(0));
+        QCOMPARE(w.keyframeTargets(1)->phase, KeyframePhase::Pending);
     }
 }
 

@@ -50,6 +50,8 @@ private slots:
     void densityCountsExact();
     void overlappingSelectionsLaterWins();
     void selectionModes();
+    void velocityAndOpacityKeyframe();
+    void disabledKeyframeDoesNothing();
 };
 
 void TestSimKeyframes::exactArrivalUnderForces_data()
@@ -420,6 +422,44 @@ void TestSimKeyframes::selectionModes()
     s.idFirst = 10;
     s.idLast = 19;
     QCOMPARE(count(s), std::size_t(10));
+}
+
+void TestSimKeyframes::velocityAndOpacityKeyframe()
+{
+    SceneDef def = testing::ballScene(300);
+    def.forces = {testing::gravity(1)};
+    KeyframeDef k;
+    k.id = 8;
+    k.kind = KeyframeKind::Attribute;
+    k.activation = 5;
+    k.arrival = 45;
+    k.attributes.velocity = Vec3(0.0, 3.0, 0.0);
+    k.attributes.opacity = 0.25;
+    def.keyframes = {k};
+    World w(def);
+    w.advanceTo(45);
+    const auto& p = w.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        QCOMPARE(p.vy[i], 3.0f); // reached at tn despite gravity
+        QCOMPARE(p.vx[i], 0.0f);
+        QCOMPARE(p.a[i], 0.25f);
+        QCOMPARE(p.r[i], 0.8f); // colour untouched: only the opacity was keyed
+    }
+    w.step(); // after tn: free again, gravity acts
+    QVERIFY(w.particles().vy[0] < 3.0f);
+}
+
+void TestSimKeyframes::disabledKeyframeDoesNothing()
+{
+    SceneDef def = testing::ballScene(100);
+    SceneDef off = def;
+    off.keyframes = {testing::pointsKeyframe(1, 100, 0, 20)};
+    off.keyframes[0].enabled = false;
+    World a(def), b(off);
+    a.advanceTo(30);
+    b.advanceTo(30);
+    QVERIFY(a.particles() == b.particles());
+    QCOMPARE(b.keyframeTargets(1)->phase, KeyframePhase::Pending);
 }
 
 QTEST_GUILESS_MAIN(TestSimKeyframes)
