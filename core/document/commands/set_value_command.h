@@ -2,6 +2,7 @@
 
 #include "document/document.h"
 
+#include <QJsonObject>
 #include <QJsonValue>
 #include <QUndoCommand>
 

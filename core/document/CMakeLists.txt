@@ -1,0 +1,27 @@
+target_sources(keyswarm_core PRIVATE
+    document_error.h limits.h scene_format.h change_event.h
+    scene.h scene.cpp
+    migrations.h migrations.cpp
+    json_reading.h json_reading.cpp scene_enums.h
+    scene_reader.h scene_reader.cpp
+    scene_writer.h scene_writer.cpp
+    scene_builder.h scene_builder.cpp
+    quick_scene.h quick_scene.cpp
+    examples.h examples.cpp
+    document.h document.cpp
+    commands/item_commands.h commands/item_commands.cpp
+    commands/keyframe_commands.h commands/keyframe_commands.cpp
+    commands/shape_commands.h commands/shape_commands.cpp
+    commands/set_value_command.h commands/set_value_command.cpp
+)
+
+# The bundled examples, compiled in so the default scene needs no file on disk.
+qt_add_resources(keyswarm_core keyswarm_examples
+    PREFIX /examples
+    BASE ${PROJECT_SOURCE_DIR}/resources/examples
+    FILES
+        ${PROJECT_SOURCE_DIR}/resources/examples/howdy.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/letter-s.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/image-morph.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/image-morph.png
+)

@@ -1,0 +1,137 @@
+#include "document/quick_scene.h"
+
+#include "document/document_error.h"
+#include "document/limits.h"
+
+namespace ks::doc {
+
+namespace {
+
+constexpr std::uint32_t kSmokeId = 1;
+constexpr std::uint32_t kTurbulenceId = 2;
+constexpr std::uint32_t kDragId = 3;
+constexpr std::uint32_t kLiftId = 4;
+constexpr std::uint32_t kTargetShapeId = 5;
+constexpr std::uint32_t kFormId = 6;
+
+} // namespace
+
+Scene quickScene(const QuickTarget& target)
+{
+    const int given = int(!target.text.isEmpty()) + int(!target.svgFile.isEmpty()) + int(!target.imageFile.isEmpty());
+    if (given != 1)
+        throw DocumentError(QStringLiteral("target"), QStringLiteral("give exactly one of text, svg or image (got %1)").arg(given));
+    if (target.particles < 1 || target.particles > static_cast<std::uint64_t>(kMaxParticles))
+        throw DocumentError(QStringLiteral("particles"),
+                            QStringLiteral("must be in [1, %1] (got %2)").arg(kMaxParticles).arg(target.particles));
+
+    Scene scene;
+    Settings& st = scene.settings;
+    st.fps = 30;
+    st.substeps = 4;
+    st.durationFrames = 240;
+    st.seed = 1;
+    st.width = 1280;
+    st.height = 720;
+    st.viewHeight = 2.0; // the view is 3.56 x 2 scene units
+    st.blend = render::BlendMode::Additive;
+    st.softness = 1.0;
+
+    // Sprites shrink as the count grows so the formed shape stays crisp: about the spacing of
+    // `particles` points over the target's area (~2 square units), scaled for soft overlap.
+    const double spacing = std::sqrt(2.0 / static_cast<double>(target.particles));
+    const double sprite = std::clamp(0.55 * spacing, 0.0015, 0.02);
+
+    Source smoke;
+    smoke.def.id = kSmokeId;
+    smoke.def.name = "smoke ball";
+    smoke.def.shape = sim::SourceShape::Ball;
+    smoke.def.center = sim::Vec3(0.0, -0.55, 0.0);
+    smoke.def.radius = 0.3;
+    smoke.def.count = target.particles;
+    smoke.def.color = sim::Vec4(0.85, 0.88, 0.95, 0.55);
+    smoke.def.colorJitter = 0.05;
+    smoke.def.size = sprite;
+    smoke.def.sizeJitter = 0.3;
+    smoke.def.velocity = sim::Vec3(0.0, 0.15, 0.0);
+    smoke.def.velocityJitter = 0.05;
+    scene.sources.push_back(smoke);
+
+    Force turbulence;
+    turbulence.def.id = kTurbulenceId;
+    turbulence.def.name = "turbulence";
+    turbulence.def.kind = sim::ForceKind::Turbulence;
+    turbulence.def.strength = 1.2;
+    turbulence.def.frequency = 2.0;
+    turbulence.def.octaves = 3;
+    turbulence.def.speed = 0.4;
+    scene.forces.push_back(turbulence);
+
+    Force drag;
+    drag.def.id = kDragId;
+    drag.def.name = "air drag";
+    drag.def.kind = sim::ForceKind::Drag;
+    drag.def.linear = 1.0;
+    scene.forces.push_back(drag);
+
+    Force lift;
+    lift.def.id = kLiftId;
+    lift.def.name = "buoyancy";
+    lift.def.kind = sim::ForceKind::Buoyancy;
+    lift.def.strength = 0.25;
+    lift.def.direction = sim::Vec3(0.0, 1.0, 0.0);
+    lift.def.decay = 2.0;
+    scene.forces.push_back(lift);
+
+    Shape shape;
+    shape.id = kTargetShapeId;
+    // The frame shows [-1.78, 1.78] x [-1, 1]; the target fills the middle with a margin.
+    geometry::Bounds box;
+    box.min = geometry::Point(-1.55, -0.75);
+    box.max = geometry::Point(1.55, 0.75);
+    box.empty = false;
+    shape.placement.fit = box;
+    shape.placement.fitMargin = 0.05;
+    Keyframe form;
+    form.id = kFormId;
+    form.kind = sim::KeyframeKind::Position;
+    form.activation = 30;
+    form.arrival = 120;
+    form.rMin = 0.4;
+    form.hold.durationFrames = 60;
+    form.hold.stiffness = 60.0;
+    form.hold.jitter = 0.02;
+    form.release.kick = sim::Vec3(0.0, 0.1, 0.0);
+    form.release.kickJitter = 0.1;
+    form.target.shape = kTargetShapeId;
+    form.target.sampling = geometry::SamplingMethod::BlueNoise;
+    form.target.assignment = geometry::AssignmentMethod::LeastTravel;
+    if (!target.text.isEmpty()) {
+        shape.name = target.text.left(64).toStdString();
+        shape.origin = ShapeOrigin::Text;
+        shape.text.text = target.text;
+        shape.text.fontFamily = target.fontFamily;
+        shape.text.fontFile.file = target.fontFile;
+        form.name = "form \"" + shape.name + "\"";
+        form.target.kind = TargetKind::Shape;
+    } else if (!target.svgFile.isEmpty()) {
+        shape.name = target.svgFile.toStdString();
+        shape.origin = ShapeOrigin::Svg;
+        shape.asset.file = target.svgFile;
+        form.name = "form the SVG";
+        form.target.kind = TargetKind::Shape;
+    } else {
+        shape.name = target.imageFile.toStdString();
+        shape.origin = ShapeOrigin::Image;
+        shape.asset.file = target.imageFile;
+        shape.image.channel = ImageChannel::Alpha;
+        shape.image.count = target.particles;
+        form.name = "form the image";
+        form.target.kind = TargetKind::Image;
+    }
+    scene.shapes.push_back(shape);
+    scene.keyframes.push_back(form);
+    return scene;
+}
+
+} // namespace ks::doc

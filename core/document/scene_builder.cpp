@@ -1,0 +1,394 @@
+#include "document/scene_builder.h"
+
+#include "document/document_error.h"
+#include "document/json_reading.h"
+#include "geometry/sampling.h"
+#include "geometry/shape_error.h"
+#include "geometry/shape_fit.h"
+#include "geometry/shape_validation.h"
+#include "importers/image_targets.h"
+#include "importers/import_error.h"
+#include "importers/svg_shape.h"
+#include "importers/text_shape.h"
+#include "sim/rng.h"
+#include "sim/world.h"
+
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QTemporaryFile>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace ks::doc {
+
+namespace {
+
+QString L(const char* s)
+{
+    return QString::fromLatin1(s);
+}
+
+QString shapePath(std::size_t i)
+{
+    return pathAt(L("shapes"), static_cast<qsizetype>(i));
+}
+
+/// The file an asset names, resolved against baseDir; DocumentError at `path` when it is missing.
+QString resolveAssetFile(const Asset& asset, const QDir& baseDir, const QString& path)
+{
+    const QString resolved = QFileInfo(asset.file).isAbsolute() ? asset.file : baseDir.filePath(asset.file);
+    if (!QFileInfo(resolved).isFile())
+        throw DocumentError(path, QStringLiteral("%1: no such file (looked for %2)").arg(asset.file, resolved));
+    return resolved;
+}
+
+struct PlacementTransform
+{
+    geometry::FitTransform fit;
+    double scale = 1.0;
+    double cosA = 1.0, sinA = 0.0;
+    double dx = 0.0, dy = 0.0;
+
+    geometry::Point apply(const geometry::Point& p) const
+    {
+        const geometry::Point q = fit.apply(p) * scale;
+        return {cosA * q.x() - sinA * q.y() + dx, sinA * q.x() + cosA * q.y() + dy};
+    }
+};
+
+PlacementTransform placementOf(const Placement& p, const geometry::Bounds& content, const QString& path)
+{
+    PlacementTransform t;
+    if (p.fit) {
+        try {
+            t.fit = geometry::fitTransform(content, *p.fit, p.fitMargin);
+        } catch (const geometry::ShapeError& e) {
+            throw DocumentError(path + L(".placement.fit"), QString::fromStdString(e.what()));
+        }
+    }
+    t.scale = p.scale;
+    const double a = p.rotationDegrees * std::numbers::pi / 180.0;
+    t.cosA = std::cos(a);
+    t.sinA = std::sin(a);
+    t.dx = p.offsetX;
+    t.dy = p.offsetY;
+    return t;
+}
+
+void transformShape(geometry::Shape& shape, const PlacementTransform& t)
+{
+    for (auto& part : shape.parts) {
+        for (auto& q : part.outer.points)
+            q = t.apply(q);
+        for (auto& hole : part.holes)
+            for (auto& q : hole.points)
+                q = t.apply(q);
+    }
+}
+
+importers::ImageTargetDef imageDef(const Shape& s, const QDir& baseDir, const QString& path)
+{
+    importers::ImageTargetDef def;
+    if (s.asset.embedded())
+        def.data = s.asset.data;
+    else
+        def.file = resolveAssetFile(s.asset, baseDir, path + L(".image.file"));
+    def.channel = s.image.channel == ImageChannel::Alpha ? importers::ImageChannel::Alpha
+        : s.image.channel == ImageChannel::Luminance    ? importers::ImageChannel::Luminance
+                                                        : importers::ImageChannel::Darkness;
+    def.threshold = s.image.threshold;
+    def.stride = s.image.stride;
+    def.count = static_cast<std::size_t>(s.image.count);
+    def.seed = s.image.seed;
+    return def;
+}
+
+/// Maps the engine's field names onto the document's (the sim speaks steps, the document frames).
+QString documentPath(const std::string& simField)
+{
+    QString f = QString::fromStdString(simField);
+    static const std::pair<const char*, const char*> kRenames[] = {
+        {"grid.", "settings."},
+        {".hold.duration", ".hold.durationFrames"},
+        {".snapshotStep", ".snapshotFrame"},
+        {".startStep", ".startFrame"},
+        {".windowStart", ".startFrame"},
+        {".windowEnd", ".endFrame"},
+        {".attributes.particleColors", ".attributes.colorsFromImage"},
+    };
+    for (const auto& [from, to] : kRenames) {
+        const QString fromS = L(from);
+        const qsizetype at = f.indexOf(fromS);
+        if (at >= 0 && (at + fromS.size() == f.size() || f[at + fromS.size()] == QLatin1Char('.')
+                        || f[at + fromS.size()] == QLatin1Char('[') || fromS.endsWith(QLatin1Char('.'))))
+            f.replace(at, fromS.size(), L(to));
+    }
+    // The engine names a Shape target's geometry "target.shape.parts[..]"; the document's shape
+    // is a reference, so the reference is the place to point at.
+    static const QRegularExpression kShapeGeometry(QStringLiteral("(\\.target\\.shape|\\.areas\\[\\d+\\]\\.shape)\\..*$"));
+    f.replace(kShapeGeometry, QStringLiteral("\\1"));
+    return f;
+}
+
+class Builder
+{
+public:
+    Builder(const Scene& scene, const QDir& baseDir) : m_scene(scene), m_baseDir(baseDir)
+    {
+        m_grid.fps = scene.settings.fps;
+        m_grid.substeps = scene.settings.substeps;
+    }
+
+    std::int64_t step(double frame, const QString& path) const
+    {
+        checkFrame(frame, path, m_grid.substeps);
+        const auto s = m_grid.stepOfFrame(frame);
+        if (!s)
+            throw DocumentError(path, L("is off the step grid"));
+        return *s;
+    }
+
+    const ResolvedShape& shape(std::uint32_t id, const QString& refPath)
+    {
+        for (std::size_t i = 0; i < m_scene.shapes.size(); ++i) {
+            if (m_scene.shapes[i].id != id)
+                continue;
+            auto it = m_resolved.find(id);
+            if (it == m_resolved.end())
+                it = m_resolved.emplace(id, resolveShape(m_scene, i, m_baseDir)).first;
+            return it->second;
+        }
+        throw DocumentError(refPath, QStringLiteral("names no shape (%1)").arg(id));
+    }
+
+    const ResolvedShape& imageShape(std::uint32_t id, const QString& refPath)
+    {
+        const ResolvedShape& r = shape(id, refPath);
+        if (r.pixels.empty())
+            throw DocumentError(refPath, QStringLiteral("shape %1 is not an image").arg(id));
+        return r;
+    }
+
+    sim::SceneDef build()
+    {
+        const Settings& st = m_scene.settings;
+        sim::SceneDef def;
+        def.grid = m_grid;
+        def.seed = st.seed;
+        for (std::size_t i = 0; i < m_scene.sources.size(); ++i)
+            def.sources.push_back(source(m_scene.sources[i], pathAt(L("sources"), static_cast<qsizetype>(i))));
+        for (std::size_t i = 0; i < m_scene.forces.size(); ++i) {
+            const Force& f = m_scene.forces[i];
+            const QString p = pathAt(L("forces"), static_cast<qsizetype>(i));
+            sim::ForceDef d = f.def;
+            d.windowStart = step(f.startFrame, p + L(".startFrame"));
+            d.windowEnd = f.endFrame ? step(*f.endFrame, p + L(".endFrame")) : sim::kForever;
+            def.forces.push_back(std::move(d));
+        }
+        for (std::size_t i = 0; i < m_scene.keyframes.size(); ++i)
+            def.keyframes.push_back(keyframe(m_scene.keyframes[i], pathAt(L("keyframes"), static_cast<qsizetype>(i))));
+        return def;
+    }
+
+private:
+    sim::SourceDef source(const Source& s, const QString& p)
+    {
+        sim::SourceDef d = s.def;
+        d.startStep = step(s.startFrame, p + L(".startFrame"));
+        if (!s.fromShape)
+            return d;
+        const ResolvedShape& r = shape(*s.fromShape, p + L(".fromShape"));
+        d.shape = sim::SourceShape::Points;
+        d.points.clear();
+        d.pointColors.clear();
+        if (!r.pixels.empty()) {
+            for (std::size_t k = 0; k < r.pixels.size(); ++k) {
+                d.points.emplace_back(r.pixels[k].x(), r.pixels[k].y(), d.center.z());
+                const auto& c = r.colours[k];
+                d.pointColors.emplace_back(c[0], c[1], c[2], c[3]);
+            }
+            return d;
+        }
+        try {
+            const geometry::ShapeSampler sampler(r.shape);
+            const auto pts = sampler.sample(static_cast<std::size_t>(d.count), geometry::SamplingMethod::BlueNoise,
+                                            sim::mix64(m_scene.settings.seed ^ (0x5eedULL + d.id)));
+            for (const auto& q : pts)
+                d.points.emplace_back(q.x(), q.y(), d.center.z());
+        } catch (const geometry::ShapeError& e) {
+            throw DocumentError(p + L(".fromShape"), QString::fromStdString(e.what()));
+        }
+        return d;
+    }
+
+    sim::KeyframeDef keyframe(const Keyframe& k, const QString& p)
+    {
+        sim::KeyframeDef d;
+        d.id = k.id;
+        d.name = k.name;
+        d.kind = k.kind;
+        d.enabled = k.enabled;
+        d.activation = step(k.activation, p + L(".activation"));
+        d.arrival = step(k.arrival, p + L(".arrival"));
+        d.weight = k.weight;
+        d.rMin = k.rMin;
+        d.selection = k.selection;
+        d.hold.duration = step(k.hold.durationFrames, p + L(".hold.durationFrames"));
+        d.hold.stiffness = k.hold.stiffness;
+        d.hold.jitter = k.hold.jitter;
+        d.release = k.release;
+        d.attributes = k.attributes;
+        if (k.kind == sim::KeyframeKind::Attribute && k.colorsFromImage) {
+            const ResolvedShape& r = imageShape(*k.colorsFromImage, p + L(".attributes.colorsFromImage"));
+            d.attributes.particleColors.clear();
+            for (const auto& c : r.colours)
+                d.attributes.particleColors.emplace_back(c[0], c[1], c[2], c[3]);
+        }
+        if (k.kind == sim::KeyframeKind::Density) {
+            for (std::size_t a = 0; a < k.density.areas.size(); ++a) {
+                const DensityArea& area = k.density.areas[a];
+                const QString ap = pathAt(p + L(".density.areas"), static_cast<qsizetype>(a));
+                sim::DensityAreaDef ad;
+                ad.shape = shape(area.shape, ap + L(".shape")).shape;
+                ad.z = area.z;
+                ad.count = area.count;
+                ad.fraction = area.fraction;
+                d.density.areas.push_back(std::move(ad));
+            }
+            d.density.method = k.density.method;
+            d.density.maxDepth = k.density.maxDepth;
+        }
+        if (k.kind != sim::KeyframeKind::Position)
+            return d;
+        const Target& t = k.target;
+        d.target.pairing = t.pairing;
+        d.target.z = t.z;
+        d.target.sampling = t.sampling;
+        d.target.assignment = t.assignment;
+        switch (t.kind) {
+        case TargetKind::Points:
+            d.target.kind = sim::TargetKind::Points;
+            d.target.points = t.points;
+            d.target.colors = t.colors;
+            break;
+        case TargetKind::Snapshot:
+            d.target.kind = sim::TargetKind::Snapshot;
+            d.target.snapshotStep = step(t.snapshotFrame, p + L(".target.snapshotFrame"));
+            break;
+        case TargetKind::Shape:
+            d.target.kind = sim::TargetKind::Shape;
+            d.target.shape = shape(t.shape, p + L(".target.shape")).shape;
+            break;
+        case TargetKind::Image: {
+            const ResolvedShape& r = imageShape(t.shape, p + L(".target.shape"));
+            d.target.kind = sim::TargetKind::Points;
+            for (std::size_t c = 0; c < r.pixels.size(); ++c) {
+                d.target.points.emplace_back(r.pixels[c].x(), r.pixels[c].y(), t.z);
+                d.target.colors.emplace_back(r.colours[c][0], r.colours[c][1], r.colours[c][2], r.colours[c][3]);
+            }
+            break;
+        }
+        }
+        return d;
+    }
+
+    const Scene& m_scene;
+    QDir m_baseDir;
+    sim::TimeGrid m_grid;
+    std::map<std::uint32_t, ResolvedShape> m_resolved;
+};
+
+} // namespace
+
+ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir)
+{
+    const Shape& s = scene.shapes.at(shapeIndex);
+    const QString p = shapePath(shapeIndex);
+    ResolvedShape out;
+    QString where = p; // where import errors are reported
+    try {
+        switch (s.origin) {
+        case ShapeOrigin::Drawn:
+            where = p + L(".polygons");
+            out.shape = geometry::normalized(s.polygons);
+            break;
+        case ShapeOrigin::Text: {
+            where = p + L(".text");
+            importers::TextDef def;
+            def.text = s.text.text;
+            def.fontFamily = s.text.fontFamily;
+            def.pixelSize = s.text.pixelSize;
+            def.weight = s.text.weight;
+            def.italic = s.text.italic;
+            // Embedded fonts go through a temporary file: the platform font database loads files.
+            QTemporaryFile fontTemp;
+            if (s.text.fontFile.embedded()) {
+                if (!fontTemp.open() || fontTemp.write(s.text.fontFile.data) != s.text.fontFile.data.size())
+                    throw DocumentError(p + L(".text.fontFile.data"), L("cannot write the embedded font to a temporary file"));
+                fontTemp.close();
+                def.fontFile = fontTemp.fileName();
+            } else if (!s.text.fontFile.file.isEmpty()) {
+                def.fontFile = resolveAssetFile(s.text.fontFile, baseDir, p + L(".text.fontFile.file"));
+            }
+            out.shape = importers::textShape(def);
+            break;
+        }
+        case ShapeOrigin::Svg: {
+            where = p + L(".svg");
+            importers::SvgDef def;
+            if (s.asset.embedded())
+                def.data = s.asset.data;
+            else
+                def.file = resolveAssetFile(s.asset, baseDir, p + L(".svg.file"));
+            def.outlineStrokes = s.outlineStrokes;
+            out.shape = importers::svgShape(def);
+            break;
+        }
+        case ShapeOrigin::Image: {
+            where = p + L(".image");
+            const importers::ImageTargetDef def = imageDef(s, baseDir, p);
+            out.shape = importers::imageShape(def);
+            const importers::ImageTargets targets = importers::imageTargets(def);
+            out.pixels = targets.positions;
+            out.colours = targets.colours;
+            break;
+        }
+        }
+    } catch (const importers::ImportError& e) {
+        throw DocumentError(where, QString::fromStdString(e.what()));
+    } catch (const geometry::ShapeError& e) {
+        throw DocumentError(where, QString::fromStdString(e.what()));
+    }
+
+    // Images are placed by their pixel rectangle's content bounds like any other shape, so the
+    // pixels and the contour stay in the same frame.
+    geometry::Bounds content = geometry::bounds(out.shape);
+    for (const auto& q : out.pixels) {
+        content.min = content.empty ? q : content.min.cwiseMin(q);
+        content.max = content.empty ? q : content.max.cwiseMax(q);
+        content.empty = false;
+    }
+    const PlacementTransform t = placementOf(s.placement, content, p);
+    transformShape(out.shape, t);
+    for (auto& q : out.pixels)
+        q = t.apply(q);
+    return out;
+}
+
+sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir)
+{
+    sim::SceneDef def = Builder(scene, baseDir).build();
+    try {
+        sim::World::validate(def);
+    } catch (const sim::ValidationError& e) {
+        const QString what = QString::fromStdString(e.what());
+        const QString field = QString::fromStdString(e.field());
+        const QString message = what.mid(field.size() + 2);
+        throw DocumentError(documentPath(e.field()), message);
+    }
+    return def;
+}
+
+} // namespace ks::doc
