@@ -10,6 +10,8 @@ packages=(
     qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqt6opengl6-dev libqt6svgwidgets6 qt6-qpa-plugins
     qt6-image-formats-plugins libgl-dev libegl-dev libxkbcommon-dev
     libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+    # fast deflate for frame PNGs (core/render/png_writer.cpp); zlib is the fallback
+    libdeflate-dev zlib1g-dev
     # running the editor and its OpenGL tests without a display or a GPU
     xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
     # test inputs: real fonts and real icon SVGs, and librsvg to rasterise them for comparison

@@ -5,6 +5,7 @@
 #include "render/png_writer.h"
 #include "render/srgb.h"
 
+#include <QColorSpace>
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -60,6 +61,19 @@ std::int32_t readInt(const char* p)
     std::int32_t v;
     std::memcpy(&v, p, 4);
     return v;
+}
+
+/// Pixel equality whatever the formats and colour spaces (Qt's operator== compares those too).
+bool samePixels(const QImage& a, const QImage& b)
+{
+    if (a.size() != b.size())
+        return false;
+    const QImage ca = a.convertToFormat(QImage::Format_RGBA8888);
+    const QImage cb = b.convertToFormat(QImage::Format_RGBA8888);
+    for (int y = 0; y < ca.height(); ++y)
+        if (std::memcmp(ca.constScanLine(y), cb.constScanLine(y), static_cast<std::size_t>(ca.width()) * 4) != 0)
+            return false;
+    return true;
 }
 
 /// A path whose parent is a regular file: no user, not even root, can create it.
@@ -248,12 +262,31 @@ private slots:
         QCOMPARE(back.size(), image.size());
         QVERIFY(back.hasAlphaChannel());
         QCOMPARE(back.pixelColor(3, 2), QColor(10, 200, 30, 77));
+        QCOMPARE(back.colorSpace(), QColorSpace(QColorSpace::SRgb)); // the sRGB chunk
         // Every level writes a valid PNG with the same pixels.
         for (int level : {0, 1, 9}) {
             const QByteArray bytes = encodePng(image, &error, level);
             QVERIFY(!bytes.isEmpty());
-            QCOMPARE(QImage::fromData(bytes, "png").convertToFormat(QImage::Format_RGBA8888), image);
+            QVERIFY(samePixels(QImage::fromData(bytes, "png"), image));
         }
+    }
+
+    void pngFormats()
+    {
+        // The renderer's opaque format becomes 8-bit RGB; a gradient checks the Up filter.
+        QImage opaque(300, 40, QImage::Format_RGBX8888);
+        for (int y = 0; y < opaque.height(); ++y)
+            for (int x = 0; x < opaque.width(); ++x)
+                opaque.setPixelColor(x, y, QColor(x % 256, (x * y) % 256, (255 - y) % 256));
+        QString error;
+        const QImage back = QImage::fromData(encodePng(opaque, &error), "png");
+        QVERIFY(!back.hasAlphaChannel());
+        QVERIFY(samePixels(back, opaque));
+        // Same pixels, same bytes.
+        QCOMPARE(encodePng(opaque), encodePng(opaque.copy()));
+        // Any other format goes through Qt's writer and still round-trips.
+        const QImage argb = opaque.convertToFormat(QImage::Format_ARGB32);
+        QVERIFY(samePixels(QImage::fromData(encodePng(argb, &error), "png"), argb));
     }
 
     void failedWritesLeaveNothing()
