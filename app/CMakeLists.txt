@@ -1,4 +1,11 @@
-add_executable(keyswarm main.cpp)
-target_link_libraries(keyswarm PRIVATE ks::core ks::options)
+# The `keyswarm` binary: argument parsing, progress display and exit codes over ks::core (and the
+# editor from ks::ui when it is built). The work itself is done by core.
+add_executable(keyswarm
+    main.cpp
+    command_line.h command_line.cpp
+    commands.h commands.cpp
+    progress_reporter.h progress_reporter.cpp
+)
+target_link_libraries(keyswarm PRIVATE ks::core Qt6::Gui ks::options)
 set_target_properties(keyswarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS keyswarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

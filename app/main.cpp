@@ -1,20 +1,78 @@
+#include "command_line.h"
+#include "commands.h"
 #include "version.h"
 
-#include <QCoreApplication>
-#include <QTextStream>
+#include <QGuiApplication>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+
+namespace {
+
+void printLine(std::FILE* stream, const QString& text)
+{
+    std::fputs(text.toLocal8Bit().constData(), stream);
+    if (!text.endsWith(QLatin1Char('\n')))
+        std::fputc('\n', stream);
+    std::fflush(stream);
+}
+
+/// Forwards Qt's messages to stderr, except the offscreen platform's note that XDG_RUNTIME_DIR is
+/// unset: it is harmless for headless commands and would bury their one-line error messages.
+void messageHandler(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+        return;
+    std::fputs(qFormatLogMessage(type, context, message).toLocal8Bit().constData(), stderr);
+    std::fputc('\n', stderr);
+    if (type == QtFatalMsg)
+        std::abort();
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
-    QCoreApplication::setApplicationName(QStringLiteral("keyswarm"));
-    QCoreApplication::setApplicationVersion(ks::versionString());
-    QTextStream out(stdout);
-    const QStringList args = QCoreApplication::arguments();
-    if (args.contains(QStringLiteral("--version"))) {
-        out << "keyswarm " << ks::versionString() << Qt::endl;
-        return 0;
+    QStringList arguments;
+    for (int i = 1; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+
+    // Parse before any QGuiApplication exists: it would eat Qt's own options (-platform, ...) and
+    // --help/--version must work without a display.
+    ks::app::CommandLine commandLine;
+    try {
+        commandLine = ks::app::parseCommandLine(arguments);
+    } catch (const ks::app::UsageError& e) {
+        printLine(stderr, QStringLiteral("keyswarm: ") + QString::fromStdString(e.what()));
+        return ks::app::kExitBadInput;
     }
-    out << "keyswarm " << ks::versionString() << ": the editor and render commands are not built yet"
-        << Qt::endl;
-    return 1;
+
+    switch (commandLine.command) {
+    case ks::app::Command::Help:
+        printLine(stdout, ks::app::helpText(commandLine.helpTopic));
+        return ks::app::kExitOk;
+    case ks::app::Command::Version:
+        printLine(stdout, QStringLiteral("keyswarm ") + ks::versionString());
+        return ks::app::kExitOk;
+    default:
+        break;
+    }
+
+    qInstallMessageHandler(messageHandler);
+    const bool wantsEditor = commandLine.command == ks::app::Command::Editor;
+    // Headless commands never need a display: fonts and QImage only need a QGuiApplication, which
+    // the offscreen platform provides everywhere.
+    if (!wantsEditor && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (wantsEditor && !ks::app::editorAvailable())
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+
+    try {
+        return ks::app::run(commandLine, argc, argv);
+    } catch (const std::exception& e) {
+        printLine(stderr, QStringLiteral("keyswarm: internal error: ") + QString::fromLocal8Bit(e.what()));
+        return ks::app::kExitFailure;
+    }
 }

@@ -1,0 +1,354 @@
+#include "command_line.h"
+
+#include "render/camera.h"
+
+#include <QRegularExpression>
+
+#include <functional>
+
+namespace ks::app {
+
+namespace {
+
+QString quoted(const QString& s)
+{
+    return QLatin1Char('\'') + s + QLatin1Char('\'');
+}
+
+[[noreturn]] void fail(const QString& message)
+{
+    throw UsageError(message.toStdString());
+}
+
+/// Walks the arguments of one command. Options take their value from the next argument or after
+/// '=' ("--size=640x360"); anything not starting with '-' is a positional argument.
+class ArgumentCursor
+{
+public:
+    ArgumentCursor(const QStringList& args, qsizetype start) : m_args(args), m_index(start) {}
+
+    bool atEnd() const { return m_index >= m_args.size(); }
+
+    /// The next argument split into name and inline value ("--a=b" -> "--a", "b").
+    QString next()
+    {
+        const QString arg = m_args[m_index++];
+        m_inlineValue.reset();
+        if (arg.startsWith(QLatin1String("--"))) {
+            const qsizetype eq = arg.indexOf(QLatin1Char('='));
+            if (eq > 0) {
+                m_inlineValue = arg.mid(eq + 1);
+                return arg.left(eq);
+            }
+        }
+        return arg;
+    }
+
+    /// The value of option `name`, just read by next().
+    QString value(const QString& name)
+    {
+        if (m_inlineValue) {
+            QString v = *m_inlineValue;
+            m_inlineValue.reset();
+            if (v.isEmpty())
+                fail(name + QStringLiteral(": empty value"));
+            return v;
+        }
+        if (atEnd())
+            fail(name + QStringLiteral(": missing value"));
+        const QString v = m_args[m_index];
+        // "-o --ply" is a forgotten value, not a directory called "--ply"; "-5" is a value.
+        if (v.startsWith(QLatin1String("--")) || (v.startsWith(QLatin1Char('-')) && v.size() == 2
+                                                   && v[1].isLetter()))
+            fail(name + QStringLiteral(": missing value (got the option ") + v + QLatin1Char(')'));
+        if (v.isEmpty())
+            fail(name + QStringLiteral(": empty value"));
+        ++m_index;
+        return v;
+    }
+
+    /// Refuses "--ply=yes": flags take no value.
+    void noValue(const QString& name) const
+    {
+        if (m_inlineValue)
+            fail(name + QStringLiteral(": takes no value"));
+    }
+
+private:
+    const QStringList& m_args;
+    qsizetype m_index;
+    std::optional<QString> m_inlineValue;
+};
+
+std::uint64_t parseCount(const QString& option, const QString& value, std::uint64_t min, std::uint64_t max)
+{
+    static const QRegularExpression digits(QStringLiteral("^[0-9]+$"));
+    if (!digits.match(value).hasMatch())
+        fail(option + QStringLiteral(": expected a whole number, got ") + quoted(value));
+    bool ok = false;
+    const qulonglong n = value.toULongLong(&ok);
+    if (!ok || n > max)
+        fail(option + QStringLiteral(": ") + value + QStringLiteral(" is too large (at most ")
+             + QString::number(max) + QLatin1Char(')'));
+    if (n < min)
+        fail(option + QStringLiteral(": must be at least ") + QString::number(min) + QStringLiteral(", got ")
+             + value);
+    return n;
+}
+
+/// Parses an option shared by render and quick; false when `name` is not one of them.
+bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& out)
+{
+    if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
+        out.outDir = cursor.value(name);
+    } else if (name == QLatin1String("--frames")) {
+        out.frames = parseFrameRange(name, cursor.value(name));
+    } else if (name == QLatin1String("--size")) {
+        out.size = parseSize(name, cursor.value(name));
+    } else if (name == QLatin1String("--ply")) {
+        cursor.noValue(name);
+        out.ply = true;
+    } else if (name == QLatin1String("--csv")) {
+        cursor.noValue(name);
+        out.csv = true;
+    } else if (name == QLatin1String("--video")) {
+        out.video = cursor.value(name);
+        const QString lower = out.video.toLower();
+        if (!lower.endsWith(QLatin1String(".mp4")) && !lower.endsWith(QLatin1String(".gif")))
+            fail(name + QStringLiteral(": the file must end in .mp4 or .gif, got ") + quoted(out.video));
+    } else if (name == QLatin1String("--threads")) {
+        out.threads = static_cast<int>(parseCount(name, cursor.value(name), 1, kMaxThreads));
+    } else {
+        return false;
+    }
+    return true;
+}
+
+[[noreturn]] void unknownOption(const QString& command, const QString& name)
+{
+    fail(QStringLiteral("%1: unknown option %2 (see 'keyswarm %1 --help')").arg(command, quoted(name)));
+}
+
+bool isHelp(const QString& arg)
+{
+    return arg == QLatin1String("--help") || arg == QLatin1String("-h");
+}
+
+void requireOutDir(const QString& command, const OutputArgs& out)
+{
+    if (out.outDir.isEmpty())
+        fail(command + QStringLiteral(": missing -o DIR (where the frames go)"));
+}
+
+/// Parses the arguments of one command; returns true when --help was among them.
+bool parseCommand(const QString& command, ArgumentCursor& cursor, QString* positional,
+                  const std::function<bool(const QString&)>& option)
+{
+    while (!cursor.atEnd()) {
+        const QString name = cursor.next();
+        if (isHelp(name))
+            return true;
+        if (name.startsWith(QLatin1Char('-')) && name.size() > 1) {
+            if (!option(name))
+                unknownOption(command, name);
+            continue;
+        }
+        if (!positional || !positional->isEmpty())
+            fail(QStringLiteral("%1: unexpected argument %2").arg(command, quoted(name)));
+        *positional = name;
+    }
+    return false;
+}
+
+} // namespace
+
+QSize parseSize(const QString& option, const QString& value)
+{
+    static const QRegularExpression re(QStringLiteral("^([0-9]{1,9})[xX]([0-9]{1,9})$"));
+    const QRegularExpressionMatch m = re.match(value);
+    if (!m.hasMatch())
+        fail(option + QStringLiteral(": expected WIDTHxHEIGHT (e.g. 1280x720), got ") + quoted(value));
+    const int w = m.captured(1).toInt();
+    const int h = m.captured(2).toInt();
+    if (w < 1 || h < 1)
+        fail(option + QStringLiteral(": width and height must be at least 1, got ") + value);
+    if (w > render::Camera::kMaxSide || h > render::Camera::kMaxSide)
+        fail(option + QStringLiteral(": %1 is too large (each side at most %2)")
+                          .arg(value)
+                          .arg(render::Camera::kMaxSide));
+    return QSize(w, h);
+}
+
+FrameRange parseFrameRange(const QString& option, const QString& value)
+{
+    static const QRegularExpression re(QStringLiteral("^([0-9]{1,12})(?:-([0-9]{1,12}))?$"));
+    const QRegularExpressionMatch m = re.match(value);
+    if (!m.hasMatch())
+        fail(option + QStringLiteral(": expected FIRST-LAST (e.g. 1-240) or one frame, got ") + quoted(value));
+    FrameRange range;
+    range.first = m.captured(1).toLongLong();
+    range.last = m.captured(2).isEmpty() ? range.first : m.captured(2).toLongLong();
+    if (range.first > kMaxFrameNumber || range.last > kMaxFrameNumber)
+        fail(option + QStringLiteral(": %1 is too large (frames at most %2)").arg(value).arg(kMaxFrameNumber));
+    if (range.last < range.first)
+        fail(option + QStringLiteral(": the end (%1) is before the start (%2)").arg(range.last).arg(range.first));
+    return range;
+}
+
+CommandLine parseCommandLine(const QStringList& args)
+{
+    CommandLine cl;
+    if (args.isEmpty())
+        return cl;
+    const QString& first = args.front();
+    if (isHelp(first) || first == QLatin1String("help")) {
+        cl.command = Command::Help;
+        if (args.size() > 1 && first == QLatin1String("help")) {
+            const QString topic = args[1];
+            if (topic == QLatin1String("render"))
+                cl.helpTopic = Command::Render;
+            else if (topic == QLatin1String("quick"))
+                cl.helpTopic = Command::Quick;
+            else if (topic == QLatin1String("validate"))
+                cl.helpTopic = Command::Validate;
+            else
+                fail(QStringLiteral("help: unknown command ") + quoted(topic));
+        }
+        return cl;
+    }
+    if (first == QLatin1String("--version") || first == QLatin1String("-v")) {
+        cl.command = Command::Version;
+        return cl;
+    }
+
+    ArgumentCursor cursor(args, 1);
+    auto helpFor = [&cl](Command topic) {
+        cl.command = Command::Help;
+        cl.helpTopic = topic;
+        return cl;
+    };
+
+    if (first == QLatin1String("render")) {
+        cl.command = Command::Render;
+        RenderArgs& r = cl.render;
+        if (parseCommand(first, cursor, &r.file,
+                         [&](const QString& name) { return parseOutputOption(name, cursor, r.output); }))
+            return helpFor(Command::Render);
+        if (r.file.isEmpty())
+            fail(QStringLiteral("render: missing the .keyswarm FILE to render"));
+        requireOutDir(first, r.output);
+        return cl;
+    }
+    if (first == QLatin1String("quick")) {
+        cl.command = Command::Quick;
+        QuickArgs& q = cl.quick;
+        const bool help = parseCommand(first, cursor, nullptr, [&](const QString& name) {
+            if (name == QLatin1String("--text"))
+                q.text = cursor.value(name);
+            else if (name == QLatin1String("--font"))
+                q.font = cursor.value(name);
+            else if (name == QLatin1String("--svg"))
+                q.svg = cursor.value(name);
+            else if (name == QLatin1String("--image"))
+                q.image = cursor.value(name);
+            else if (name == QLatin1String("--particles"))
+                q.particles = parseCount(name, cursor.value(name), 1, kMaxQuickParticles);
+            else if (name == QLatin1String("--save"))
+                q.save = cursor.value(name);
+            else
+                return parseOutputOption(name, cursor, q.output);
+            return true;
+        });
+        if (help)
+            return helpFor(Command::Quick);
+        const int targets = int(!q.text.isEmpty()) + int(!q.svg.isEmpty()) + int(!q.image.isEmpty());
+        if (targets == 0)
+            fail(QStringLiteral("quick: give one target: --text STR, --svg FILE or --image FILE"));
+        if (targets > 1)
+            fail(QStringLiteral("quick: --text, --svg and --image exclude each other; give only one"));
+        if (!q.font.isEmpty() && q.text.isEmpty())
+            fail(QStringLiteral("quick: --font only applies to --text"));
+        requireOutDir(first, q.output);
+        return cl;
+    }
+    if (first == QLatin1String("validate")) {
+        cl.command = Command::Validate;
+        if (parseCommand(first, cursor, &cl.validate.file, [](const QString&) { return false; }))
+            return helpFor(Command::Validate);
+        if (cl.validate.file.isEmpty())
+            fail(QStringLiteral("validate: missing the .keyswarm FILE to check"));
+        return cl;
+    }
+    if (first.startsWith(QLatin1Char('-')))
+        fail(QStringLiteral("unknown option %1 (see 'keyswarm --help')").arg(quoted(first)));
+    if (args.size() > 1)
+        fail(QStringLiteral("unexpected argument %1 after %2 (see 'keyswarm --help')")
+                 .arg(quoted(args[1]), quoted(first)));
+    if (!first.endsWith(QLatin1String(".keyswarm"), Qt::CaseInsensitive))
+        fail(QStringLiteral("unknown command %1: expected render, quick, validate or a .keyswarm file "
+                            "(see 'keyswarm --help')")
+                 .arg(quoted(first)));
+    cl.command = Command::Editor;
+    cl.editorFile = first;
+    return cl;
+}
+
+QString helpText(Command topic)
+{
+    const QString render = QStringLiteral(
+        "Usage: keyswarm render FILE -o DIR [options]\n"
+        "Renders a .keyswarm document to a PNG sequence (RGBA) with a manifest.json, headless.\n"
+        "\n"
+        "  -o, --output DIR   where frames and manifest.json go (created if missing)\n"
+        "  --frames A-B       inclusive frame range (or one frame N); default: the whole scene\n"
+        "  --size WxH         output size in pixels; default: the document's frame size\n"
+        "  --ply              also write a binary PLY particle cache per frame\n"
+        "  --csv              also write a CSV particle table per frame\n"
+        "  --video F.mp4|F.gif  also encode a preview video (needs ffmpeg on PATH)\n"
+        "  --threads N        worker threads (1..256); the output is identical for any N\n");
+    const QString quick = QStringLiteral(
+        "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F) -o DIR [options]\n"
+        "Builds the default smoke-to-shape scene around a target (a ball of smoke is released into\n"
+        "turbulence, forms the target, holds, then releases) and renders it like 'render'.\n"
+        "\n"
+        "  --text STR         the target is this text\n"
+        "  --font F           font family name or .ttf/.otf file for --text\n"
+        "  --svg F            the target is the filled area of this SVG file\n"
+        "  --image F          the target is this image (pixels become particles' destinations)\n"
+        "  --particles N      number of particles (1..10000000)\n"
+        "  --save F.keyswarm  also save the generated scene as a document\n"
+        "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N\n"
+        "                     as for 'keyswarm render'\n");
+    const QString validate = QStringLiteral(
+        "Usage: keyswarm validate FILE\n"
+        "Loads and checks a .keyswarm document without rendering it. Prints 'FILE: ok', or the\n"
+        "first problem as 'FILE: json.path: message' and exits with status 2.\n");
+    switch (topic) {
+    case Command::Render:
+        return render;
+    case Command::Quick:
+        return quick;
+    case Command::Validate:
+        return validate;
+    default:
+        break;
+    }
+    return QStringLiteral(
+        "Usage: keyswarm [FILE.keyswarm | COMMAND [options]]\n"
+        "Keyframed particle effects: smoke that forms shapes under real physics.\n"
+        "\n"
+        "  keyswarm                  open the editor with the default scene (without a display:\n"
+        "                            render the default scene to ./out/)\n"
+        "  keyswarm FILE.keyswarm    open the editor with that document\n"
+        "  keyswarm render FILE -o DIR [--frames A-B] [--size WxH] [--ply] [--csv]\n"
+        "                          [--video F.mp4|F.gif] [--threads N]\n"
+        "  keyswarm quick (--text STR [--font F] | --svg F | --image F) [--particles N]\n"
+        "                          -o DIR [--ply] [--save F.keyswarm]\n"
+        "  keyswarm validate FILE\n"
+        "  keyswarm --help | --version | COMMAND --help\n"
+        "\n"
+        "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"
+        "and the JSON path or the option), 1 internal failure. No command needs a display or GPU.\n");
+}
+
+} // namespace ks::app

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+
+namespace ks::app {
+
+/// A command line the program refuses (unknown flag, missing or malformed value); what() is one
+/// line naming the option, e.g. "--frames: the end (5) is before the start (10)". Exit code 2.
+struct UsageError : std::runtime_error
+{
+    using runtime_error::runtime_error;
+};
+
+enum class Command { Editor, Render, Quick, Validate, Help, Version };
+
+/// An inclusive range of frames, as `--frames A-B` (or a single `--frames N`) gives it.
+struct FrameRange
+{
+    std::int64_t first = 0;
+    std::int64_t last = 0;
+};
+
+/// Largest accepted values: beyond them a request is refused, not attempted.
+inline constexpr int kMaxThreads = 256;
+inline constexpr std::uint64_t kMaxQuickParticles = 10'000'000;
+inline constexpr std::int64_t kMaxFrameNumber = 1'000'000;
+
+/// Outputs shared by `render` and `quick`.
+struct OutputArgs
+{
+    QString outDir;                   ///< -o DIR, required
+    std::optional<FrameRange> frames; ///< --frames A-B; the scene's whole range when absent
+    std::optional<QSize> size;        ///< --size WxH; the scene's frame size when absent
+    bool ply = false;                 ///< --ply
+    bool csv = false;                 ///< --csv
+    QString video;                    ///< --video F.mp4|F.gif
+    int threads = 0;                  ///< --threads N; 0 = one per core
+};
+
+struct RenderArgs
+{
+    QString file;
+    OutputArgs output;
+};
+
+struct QuickArgs
+{
+    QString text;  ///< --text STR
+    QString font;  ///< --font FAMILY or a .ttf/.otf file
+    QString svg;   ///< --svg F
+    QString image; ///< --image F
+    std::optional<std::uint64_t> particles; ///< --particles N
+    QString save;                           ///< --save F.keyswarm
+    OutputArgs output;
+};
+
+struct ValidateArgs
+{
+    QString file;
+};
+
+/// The parsed command line; only the member of `command` is meaningful.
+struct CommandLine
+{
+    Command command = Command::Editor;
+    /// Help: the command whose help was asked for (Help itself for the overview).
+    Command helpTopic = Command::Help;
+    QString editorFile; ///< Editor: the document to open, empty for the default scene
+    RenderArgs render;
+    QuickArgs quick;
+    ValidateArgs validate;
+};
+
+/// Parses the arguments after the program name. Throws UsageError naming the bad option.
+CommandLine parseCommandLine(const QStringList& arguments);
+
+/// `keyswarm --help` (topic Help) or `keyswarm CMD --help`.
+QString helpText(Command topic);
+
+/// "WxH" -> size; throws UsageError naming `option` for malformed, zero or absurd sizes.
+QSize parseSize(const QString& option, const QString& value);
+/// "A-B" or "N" -> range; throws UsageError naming `option` for malformed or reversed ranges.
+FrameRange parseFrameRange(const QString& option, const QString& value);
+
+} // namespace ks::app

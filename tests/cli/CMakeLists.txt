@@ -1,0 +1,16 @@
+# End-to-end tests of the `keyswarm` binary: each runs the built executable with QProcess.
+set(keyswarm_cli_env "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+
+keyswarm_add_test(test_cli_basics
+    SOURCES test_cli_basics.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_basics keyswarm)
+
+keyswarm_add_test(test_cli_render
+    SOURCES test_cli_render.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 600)
+add_dependencies(test_cli_render keyswarm)

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <QByteArray>
+#include <QDir>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+#include <QTest>
+
+/// What one run of the keyswarm binary gave back.
+struct CliResult
+{
+    int exitCode = -1;
+    bool crashed = false;
+    QString out;
+    QString err;
+};
+
+/// The keyswarm executable under test: tests/cli/CMakeLists.txt passes it as KEYSWARM_EXE.
+inline QString keyswarmExe()
+{
+    return qEnvironmentVariable("KEYSWARM_EXE");
+}
+
+inline QString sourcePath(const QString& relative)
+{
+    return QDir(qEnvironmentVariable("KEYSWARM_SOURCE_DIR")).filePath(relative);
+}
+
+/// Runs keyswarm with `args` in `workDir` (the current folder when empty), without a display.
+inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = QString(), int timeoutMs = 240000)
+{
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    process.setProcessEnvironment(env);
+    if (!workDir.isEmpty())
+        process.setWorkingDirectory(workDir);
+    process.start(keyswarmExe(), args);
+    CliResult result;
+    if (!process.waitForStarted(30000)) {
+        result.err = QStringLiteral("could not start ") + keyswarmExe();
+        return result;
+    }
+    if (!process.waitForFinished(timeoutMs)) {
+        process.kill();
+        process.waitForFinished();
+        result.err = QStringLiteral("timed out");
+        result.crashed = true;
+        return result;
+    }
+    result.crashed = process.exitStatus() != QProcess::NormalExit;
+    result.exitCode = process.exitCode();
+    result.out = QString::fromLocal8Bit(process.readAllStandardOutput());
+    result.err = QString::fromLocal8Bit(process.readAllStandardError());
+    return result;
+}
+
+/// Fails the test with keyswarm's stderr when the run did not end with `code`.
+#define KS_EXPECT_EXIT(result, code)                                                                          \
+    do {                                                                                                      \
+        if ((result).crashed || (result).exitCode != (code))                                                  \
+            QFAIL(qPrintable(QStringLiteral("exit %1 (crashed: %2), expected %3; stderr: %4")                 \
+                                 .arg((result).exitCode)                                                      \
+                                 .arg((result).crashed)                                                       \
+                                 .arg(code)                                                                   \
+                                 .arg((result).err)));                                                        \
+    } while (false)
