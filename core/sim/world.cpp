@@ -815,9 +815,12 @@ KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::i
             // a = -(linear + quadratic |v - w|) (v - w), w the air velocity.
             const float lin = s * float(f.linear), quad = s * float(f.quadratic);
             const float wx = float(f.velocity.x()), wy = float(f.velocity.y()), wz = float(f.velocity.z());
+            const float maxDrag = static_cast<float>(1.0 / h);
             for (std::size_t i = 0; i < n; ++i) {
                 const float dx = vx[i] - wx, dy = vy[i] - wy, dz = vz[i] - wz;
-                const float c = (lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz)) * m[i];
+                // Drag can stop a particle within a step but never reverse it: c h <= 1 keeps
+                // strong quadratic drag at high speed stable (no blow-up to inf / NaN).
+                const float c = std::min(lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz), maxDrag) * m[i];
                 ax[i] -= c * dx;
                 ay[i] -= c * dy;
                 az[i] -= c * dz;

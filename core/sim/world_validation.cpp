@@ -28,22 +28,24 @@ std::string num(double v)
     return s.str();
 }
 
+// Beyond this, float state would overflow within a few steps: no scene needs it.
+constexpr double kMaxMagnitude = 1e9;
+
 void finite(const std::string& field, double v)
 {
     if (!std::isfinite(v))
         throw ValidationError(field, "must be a finite number (got " + num(v) + ")");
+    if (std::abs(v) > kMaxMagnitude)
+        throw ValidationError(field, "is absurdly large (" + num(v) + ")");
 }
 
-void finite(const std::string& field, const Eigen::Vector3d& v)
+template <int N>
+void finite(const std::string& field, const Eigen::Matrix<double, N, 1>& v)
 {
     if (!v.allFinite())
         throw ValidationError(field, "must be finite numbers");
-}
-
-void finite(const std::string& field, const Eigen::Vector4d& v)
-{
-    if (!v.allFinite())
-        throw ValidationError(field, "must be finite numbers");
+    if (v.cwiseAbs().maxCoeff() > kMaxMagnitude)
+        throw ValidationError(field, "is absurdly large");
 }
 
 void positive(const std::string& field, double v)
@@ -97,12 +99,12 @@ void shape(const std::string& field, const geometry::Shape& s)
         if (part.outer.points.size() < 3)
             throw ValidationError(at(field + ".parts", p) + ".outer", "needs at least 3 points");
         for (const auto& q : part.outer.points)
-            if (!q.allFinite())
-                throw ValidationError(at(field + ".parts", p) + ".outer", "has a non-finite point");
+            if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxMagnitude)
+                throw ValidationError(at(field + ".parts", p) + ".outer", "has a non-finite or absurd point");
         for (std::size_t h = 0; h < part.holes.size(); ++h)
             for (const auto& q : part.holes[h].points)
-                if (!q.allFinite())
-                    throw ValidationError(at(at(field + ".parts", p) + ".holes", h), "has a non-finite point");
+                if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxMagnitude)
+                    throw ValidationError(at(at(field + ".parts", p) + ".holes", h), "has a non-finite or absurd point");
     }
 }
 
