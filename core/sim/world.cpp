@@ -182,7 +182,7 @@ struct World::Impl
     void init();
     void rebuildDerived();
     void emit(std::int64_t k);
-    void spawn(const SourceDef& s, std::uint64_t j);
+    void spawn(const SourceDef& s, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);
     void activate(std::size_t index);
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
@@ -238,15 +238,33 @@ void World::Impl::init()
 
 void World::Impl::emit(std::int64_t k)
 {
+    // Grow every array once, then fill the new particles in parallel: each is a pure function of
+    // (seed, source id, index within the source), so the order of filling does not matter.
+    struct Batch { const SourceDef* source; std::uint64_t from, to; std::size_t at; };
+    std::vector<Batch> batches;
+    std::size_t n = p.size();
     for (const auto& s : def.sources) {
         const std::uint64_t from = k > 0 ? emittedBy(s, k - 1, h) : 0;
         const std::uint64_t to = emittedBy(s, k, h);
-        for (std::uint64_t j = from; j < to; ++j)
-            spawn(s, j);
+        if (to > from) {
+            batches.push_back({&s, from, to, n});
+            n += static_cast<std::size_t>(to - from);
+        }
     }
+    if (batches.empty())
+        return;
+    p.resize(n);
+    drive.resize(n, 0);
+    for (auto* v : {&rs, &tx, &ty, &tz})
+        v->resize(n, 0.0f);
+    for (const Batch& b : batches)
+        pool->parallelFor(static_cast<std::size_t>(b.to - b.from), 4096, [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t j = lo; j < hi; ++j)
+                spawn(*b.source, b.from + j, b.at + j);
+        });
 }
 
-void World::Impl::spawn(const SourceDef& s, std::uint64_t j)
+void World::Impl::spawn(const SourceDef& s, std::uint64_t j, std::size_t i)
 {
     const std::uint64_t key = sourceKey(s, j);
     const std::uint64_t seed = def.seed;
@@ -292,25 +310,20 @@ void World::Impl::spawn(const SourceDef& s, std::uint64_t j)
     if (s.sizeJitter > 0.0)
         size *= 1.0 + s.sizeJitter * sym(RandomPurpose::SourceAttribute, 4);
 
-    p.x.push_back(static_cast<float>(pos.x()));
-    p.y.push_back(static_cast<float>(pos.y()));
-    p.z.push_back(static_cast<float>(pos.z()));
-    p.vx.push_back(static_cast<float>(vel.x()));
-    p.vy.push_back(static_cast<float>(vel.y()));
-    p.vz.push_back(static_cast<float>(vel.z()));
-    p.r.push_back(clamp01(col[0]));
-    p.g.push_back(clamp01(col[1]));
-    p.b.push_back(clamp01(col[2]));
-    p.a.push_back(clamp01(col[3]));
-    p.sizes.push_back(static_cast<float>(std::max(0.0, size)));
-    p.age.push_back(0.0f);
-    p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
-    p.group.push_back(s.id);
-    drive.push_back(0);
-    rs.push_back(0.0f);
-    tx.push_back(0.0f);
-    ty.push_back(0.0f);
-    tz.push_back(0.0f);
+    p.x[i] = static_cast<float>(pos.x());
+    p.y[i] = static_cast<float>(pos.y());
+    p.z[i] = static_cast<float>(pos.z());
+    p.vx[i] = static_cast<float>(vel.x());
+    p.vy[i] = static_cast<float>(vel.y());
+    p.vz[i] = static_cast<float>(vel.z());
+    p.r[i] = clamp01(col[0]);
+    p.g[i] = clamp01(col[1]);
+    p.b[i] = clamp01(col[2]);
+    p.a[i] = clamp01(col[3]);
+    p.sizes[i] = static_cast<float>(std::max(0.0, size));
+    p.age[i] = 0.0f;
+    p.id[i] = static_cast<std::uint32_t>(i);
+    p.group[i] = s.id;
 }
 
 void World::Impl::recordSnapshots(std::int64_t k)

@@ -48,6 +48,16 @@ void finite(const std::string& field, const Eigen::Matrix<double, N, 1>& v)
         throw ValidationError(field, "is absurdly large");
 }
 
+bool isFinitePoint(const Eigen::Vector3d& v)
+{
+    return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxMagnitude;
+}
+
+bool isColor(const Eigen::Vector4d& c)
+{
+    return c.allFinite() && (c.array() >= 0.0).all() && (c.array() <= 1.0).all();
+}
+
 void positive(const std::string& field, double v)
 {
     finite(field, v);
@@ -140,12 +150,14 @@ void source(const std::string& f, const SourceDef& s, double h)
         if (s.points.size() > kMaxParticles)
             throw ValidationError(f + ".points", "has an absurd number of points (" + std::to_string(s.points.size()) + ")");
         for (std::size_t i = 0; i < s.points.size(); ++i)
-            finite(at(f + ".points", i), s.points[i]);
+            if (!isFinitePoint(s.points[i])) // the name is only built on failure: 1M points
+                finite(at(f + ".points", i), s.points[i]);
         if (!s.pointColors.empty() && s.pointColors.size() != s.points.size())
             throw ValidationError(f + ".pointColors", "must be empty or have one colour per point ("
                                   + std::to_string(s.points.size()) + ")");
         for (std::size_t i = 0; i < s.pointColors.size(); ++i)
-            color(at(f + ".pointColors", i), s.pointColors[i]);
+            if (!isColor(s.pointColors[i]))
+                color(at(f + ".pointColors", i), s.pointColors[i]);
     } else if (s.count > kMaxParticles) {
         throw ValidationError(f + ".count", "is absurd (" + std::to_string(s.count) + " > "
                               + std::to_string(kMaxParticles) + ")");
@@ -265,12 +277,14 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
             if (t.points.size() > kMaxParticles)
                 throw ValidationError(tf + ".points", "has an absurd number of points");
             for (std::size_t i = 0; i < t.points.size(); ++i)
-                finite(at(tf + ".points", i), t.points[i]);
+                if (!isFinitePoint(t.points[i]))
+                    finite(at(tf + ".points", i), t.points[i]);
             if (!t.colors.empty() && t.colors.size() != t.points.size())
                 throw ValidationError(tf + ".colors", "must be empty or have one colour per point ("
                                       + std::to_string(t.points.size()) + ")");
             for (std::size_t i = 0; i < t.colors.size(); ++i)
-                color(at(tf + ".colors", i), t.colors[i]);
+                if (!isColor(t.colors[i]))
+                    color(at(tf + ".colors", i), t.colors[i]);
             break;
         case TargetKind::Snapshot:
             stepValue(tf + ".snapshotStep", t.snapshotStep);
@@ -300,7 +314,8 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         if (a.velocity)
             finite(af + ".velocity", *a.velocity);
         for (std::size_t i = 0; i < a.particleColors.size(); ++i)
-            color(at(af + ".particleColors", i), a.particleColors[i]);
+            if (!isColor(a.particleColors[i]))
+                color(at(af + ".particleColors", i), a.particleColors[i]);
         if (!a.color && !a.opacity && !a.size && !a.velocity && a.particleColors.empty())
             throw ValidationError(af, "sets nothing (give color, opacity, size, velocity or particleColors)");
     }
