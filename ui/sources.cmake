@@ -4,6 +4,11 @@ add_library(keyswarm_ui STATIC
     view_camera.h view_camera.cpp
     viewport.h viewport.cpp
     timeline.h timeline.cpp
+    checkpoint_cache.h checkpoint_cache.cpp
+    simulation_worker.h simulation_worker.cpp
+    playback_controller.h playback_controller.cpp
+    autosave.h autosave.cpp
+    main_window.h main_window.cpp
 )
 add_library(ks::ui ALIAS keyswarm_ui)
 target_include_directories(keyswarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

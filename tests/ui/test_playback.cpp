@@ -1,0 +1,190 @@
+// Playback and scrubbing: the simulation runs on its own thread, scrubbing restores the nearest
+// checkpoint, the frame shown equals a straight simulation, and an edit keeps earlier checkpoints.
+#include "playback_controller.h"
+#include "ui_scenes.h"
+
+#include "sim/world.h"
+
+#include <QElapsedTimer>
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace ks;
+
+namespace {
+
+bool waitForFrame(ui::PlaybackController& c, int frame, int timeoutMs = 60000)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < timeoutMs) {
+        if (c.shownFrame() && c.shownFrame()->frame == frame)
+            return true;
+        QTest::qWait(1);
+    }
+    return false;
+}
+
+/// The frame a fresh world shows after simulating straight to `frame`.
+std::vector<ui::SpriteInstance> straight(const sim::SceneDef& def, int frame)
+{
+    sim::World world(def);
+    world.advanceTo(def.grid.frameToStep(frame));
+    const sim::ParticleBuffer& p = world.particles();
+    std::vector<ui::SpriteInstance> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        out.push_back({p.x[i], p.y[i], p.sizes[i], p.r[i], p.g[i], p.b[i], p.a[i]});
+    return out;
+}
+
+bool sameSprites(const std::vector<ui::SpriteInstance>& a, const std::vector<ui::SpriteInstance>& b)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const auto& l, const auto& r) {
+               return l.x == r.x && l.y == r.y && l.radius == r.radius && l.r == r.r && l.g == r.g &&
+                      l.b == r.b && l.a == r.a;
+           });
+}
+
+} // namespace
+
+class TestPlayback : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void scrubbingShowsTheStraightSimulation();
+    void anEditKeepsCheckpointsBeforeItsFirstEffect();
+    void playAdvancesAndLoops();
+    void aBadSceneIsRejectedAndTheOldOneStays();
+    void scrubLatencyAfterOnePlayThrough();
+};
+
+void TestPlayback::scrubbingShowsTheStraightSimulation()
+{
+    const sim::SceneDef def = testing::howdyLikeScene(2000);
+    ui::PlaybackController c;
+    c.setFrameCount(60);
+    c.setCacheConfig(5, qint64(256) << 20);
+    c.setScene(def);
+    QVERIFY(waitForFrame(c, 0));
+    c.seek(47);
+    QVERIFY(waitForFrame(c, 47));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(def, 47)));
+    // Backwards: restored from the checkpoint at 10, then two frames simulated.
+    c.seek(12);
+    QVERIFY(waitForFrame(c, 12));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(def, 12)));
+    QTRY_VERIFY(c.cacheStats().frames.contains(45));
+    QVERIFY(c.cacheStats().bytes > 0);
+    QCOMPARE(c.cacheStats().interval, 5);
+}
+
+void TestPlayback::anEditKeepsCheckpointsBeforeItsFirstEffect()
+{
+    sim::SceneDef def = testing::howdyLikeScene(1000);
+    ui::PlaybackController c;
+    c.setFrameCount(80);
+    c.setCacheConfig(5, qint64(256) << 20);
+    c.setScene(def);
+    c.seek(70);
+    QVERIFY(waitForFrame(c, 70));
+    QTRY_VERIFY(c.cacheStats().frames.contains(70));
+
+    // Park the playhead before the edit so the worker has no reason to re-simulate past it.
+    c.seek(20);
+    QVERIFY(waitForFrame(c, 20));
+
+    // Move the keyframe's activation from frame 30 to frame 40: frames before 30 are untouched.
+    sim::SceneDef edited = def;
+    edited.keyframes[0].activation = 40 * 4;
+    c.setScene(edited, std::min(def.keyframes[0].activation, edited.keyframes[0].activation));
+    QTRY_VERIFY(!c.cacheStats().frames.contains(30));
+    QVERIFY(waitForFrame(c, 20));
+    const QVector<int> kept = c.cacheStats().frames;
+    QVERIFY(kept.contains(25));
+    QVERIFY(!kept.contains(35));
+    c.seek(55);
+    QVERIFY(waitForFrame(c, 55));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(edited, 55)));
+    QVERIFY(!sameSprites(c.shownFrame()->sprites, straight(def, 55)));
+}
+
+void TestPlayback::playAdvancesAndLoops()
+{
+    ui::PlaybackController c;
+    c.setFrameCount(6);
+    c.setScene(testing::howdyLikeScene(200));
+    QVERIFY(waitForFrame(c, 0));
+    QSignalSpy frames(&c, &ui::PlaybackController::currentFrameChanged);
+    c.setLoop(true);
+    c.play();
+    QVERIFY(c.isPlaying());
+    // Six frames and back to 0: the playhead wrapped.
+    QTRY_VERIFY_WITH_TIMEOUT(std::any_of(frames.begin(), frames.end(),
+                                         [](const QList<QVariant>& a) { return a.at(0).toInt() == 0; }),
+                             20000);
+    c.pause();
+    QVERIFY(!c.isPlaying());
+    c.setLoop(false);
+    c.seek(4);
+    c.play();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.isPlaying(), 20000);
+    QCOMPARE(c.currentFrame(), 5);
+}
+
+void TestPlayback::aBadSceneIsRejectedAndTheOldOneStays()
+{
+    ui::PlaybackController c;
+    c.setFrameCount(10);
+    const sim::SceneDef good = testing::howdyLikeScene(100);
+    c.setScene(good);
+    QVERIFY(waitForFrame(c, 0));
+    QSignalSpy rejected(&c, &ui::PlaybackController::sceneRejected);
+    sim::SceneDef bad = good;
+    bad.keyframes[0].arrival = bad.keyframes[0].activation; // arrival must be after activation
+    c.setScene(bad, 0);
+    QTRY_COMPARE(rejected.count(), 1);
+    QVERIFY(rejected.first().at(0).toString().contains(QStringLiteral("keyframes[0]")));
+    c.seek(7);
+    QVERIFY(waitForFrame(c, 7));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(good, 7)));
+}
+
+void TestPlayback::scrubLatencyAfterOnePlayThrough()
+{
+    // The figure: default-sized scene (12,000 particles), one play-through, then random
+    // scrubs. Logged, not asserted: timing depends on the machine (see ui/README.md).
+    const sim::SceneDef def = testing::howdyLikeScene(12000);
+    const int frames = 240;
+    ui::PlaybackController c;
+    c.setThreads(2);
+    c.setFrameCount(frames);
+    c.setCacheConfig(5, qint64(512) << 20);
+    c.setScene(def);
+    QElapsedTimer playTime;
+    playTime.start();
+    for (int f = 0; f < frames; ++f) {
+        c.seek(f);
+        QVERIFY(waitForFrame(c, f));
+    }
+    const double playMs = static_cast<double>(playTime.elapsed());
+    std::vector<double> latencies;
+    for (int i = 0; i < 60; ++i) {
+        const int f = static_cast<int>(sim::uniform(3, i, sim::RandomPurpose::Emission, 0) * frames);
+        QElapsedTimer t;
+        t.start();
+        c.seek(f);
+        QVERIFY(waitForFrame(c, f));
+        latencies.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    std::sort(latencies.begin(), latencies.end());
+    qInfo("scrub latency, 12000 particles, K=5, %d checkpoints (%.1f MiB): median %.1f ms, p90 %.1f ms, max "
+          "%.1f ms; play-through %.0f ms for %d frames",
+          static_cast<int>(c.cacheStats().frames.size()), c.cacheStats().bytes / 1048576.0,
+          latencies[latencies.size() / 2], latencies[latencies.size() * 9 / 10], latencies.back(), playMs, frames);
+    QCOMPARE(static_cast<int>(c.cacheStats().frames.size()), frames / 5);
+}
+
+QTEST_MAIN(TestPlayback)
+#include "test_playback.moc"

@@ -1,0 +1,248 @@
+#include "simulation_worker.h"
+
+#include "render/particle_view.h"
+#include "sim/validation_error.h"
+#include "sim/world.h"
+
+#include <QElapsedTimer>
+#include <QMetaObject>
+
+#include <algorithm>
+
+namespace ks::ui {
+
+namespace {
+
+/// Milliseconds on a monotonic clock shared by both threads.
+double nowMs()
+{
+    static QElapsedTimer clock = [] {
+        QElapsedTimer t;
+        t.start();
+        return t;
+    }();
+    return static_cast<double>(clock.nsecsElapsed()) / 1e6;
+}
+
+render::ParticleView viewOf(const sim::ParticleBuffer& p)
+{
+    render::ParticleView v;
+    v.x = p.x.data();
+    v.y = p.y.data();
+    v.z = p.z.data();
+    v.r = p.r.data();
+    v.g = p.g.data();
+    v.b = p.b.data();
+    v.a = p.a.data();
+    v.size = p.sizes.data();
+    v.id = p.id.data();
+    v.count = p.size();
+    return v;
+}
+
+/// A checkpoint taken under an earlier version of the scene, re-labelled for the current one.
+/// Valid because it predates the edit's first effect: keyframes added by the edit are still
+/// pending at that step, and removed ones no longer matter.
+sim::WorldState adaptState(const sim::WorldState& state, const sim::SceneDef& def)
+{
+    sim::WorldState out;
+    out.step = state.step;
+    out.particles = state.particles;
+    out.keyframes.reserve(def.keyframes.size());
+    for (const sim::KeyframeDef& k : def.keyframes) {
+        const auto it = std::find_if(state.keyframes.begin(), state.keyframes.end(),
+                                     [&](const sim::KeyframeTargets& t) { return t.keyframeId == k.id; });
+        if (it != state.keyframes.end()) {
+            out.keyframes.push_back(*it);
+        } else {
+            sim::KeyframeTargets pending;
+            pending.keyframeId = k.id;
+            out.keyframes.push_back(std::move(pending));
+        }
+    }
+    for (const sim::Snapshot& s : state.snapshots)
+        if (std::any_of(def.keyframes.begin(), def.keyframes.end(), [&](const auto& k) { return k.id == s.keyframeId; }))
+            out.snapshots.push_back(s);
+    return out;
+}
+
+} // namespace
+
+SimulationWorker::SimulationWorker()
+{
+    qRegisterMetaType<ks::ui::CacheStats>();
+    qRegisterMetaType<ks::ui::SpriteFramePtr>();
+}
+
+SimulationWorker::~SimulationWorker() = default;
+
+void SimulationWorker::postScene(const sim::SceneDef& def, std::int64_t firstAffectedStep)
+{
+    std::lock_guard lock(m_mutex);
+    // Several edits before the worker looks: the earliest first effect wins.
+    m_pendingInvalidation = m_pendingScene ? std::min(m_pendingInvalidation, firstAffectedStep) : firstAffectedStep;
+    m_pendingScene = def;
+    if (!m_drainQueued) {
+        m_drainQueued = true;
+        QMetaObject::invokeMethod(this, &SimulationWorker::drain, Qt::QueuedConnection);
+    }
+}
+
+void SimulationWorker::postFrame(int frame)
+{
+    std::lock_guard lock(m_mutex);
+    m_pendingFrame = frame;
+    m_pendingFrameTime = nowMs();
+    if (!m_drainQueued) {
+        m_drainQueued = true;
+        QMetaObject::invokeMethod(this, &SimulationWorker::drain, Qt::QueuedConnection);
+    }
+}
+
+void SimulationWorker::postCacheConfig(int intervalFrames, qint64 budgetBytes)
+{
+    std::lock_guard lock(m_mutex);
+    m_pendingCacheConfig = std::make_pair(intervalFrames, budgetBytes);
+    if (!m_drainQueued) {
+        m_drainQueued = true;
+        QMetaObject::invokeMethod(this, &SimulationWorker::drain, Qt::QueuedConnection);
+    }
+}
+
+bool SimulationWorker::sceneChangePending()
+{
+    std::lock_guard lock(m_mutex);
+    return m_pendingScene.has_value();
+}
+
+void SimulationWorker::drain()
+{
+    for (;;) {
+        std::optional<sim::SceneDef> scene;
+        std::int64_t invalidation = 0;
+        std::optional<int> frame;
+        double frameTime = 0.0;
+        std::optional<std::pair<int, qint64>> config;
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_pendingScene && !m_pendingFrame && !m_pendingCacheConfig) {
+                m_drainQueued = false;
+                return;
+            }
+            scene.swap(m_pendingScene);
+            invalidation = m_pendingInvalidation;
+            frame.swap(m_pendingFrame);
+            frameTime = m_pendingFrameTime;
+            config.swap(m_pendingCacheConfig);
+        }
+        if (config) {
+            if (config->first != m_cache.baseInterval())
+                m_cache.setInterval(config->first);
+            m_cache.setBudget(static_cast<std::size_t>(std::max<qint64>(0, config->second)));
+            publishCacheStats();
+        }
+        if (scene)
+            applyScene(std::move(*scene), invalidation);
+        if (frame)
+            computeFrame(*frame, frameTime);
+    }
+}
+
+void SimulationWorker::applyScene(sim::SceneDef def, std::int64_t firstAffectedStep)
+{
+    std::unique_ptr<sim::World> world;
+    try {
+        world = std::make_unique<sim::World>(std::move(def), sim::WorldOptions{std::max(1, m_threads.load())});
+    } catch (const std::exception& e) {
+        emit sceneRejected(QString::fromStdString(e.what()));
+        return;
+    }
+    const bool sameGrid = m_world && m_world->def().grid.fps == world->def().grid.fps &&
+                          m_world->def().grid.substeps == world->def().grid.substeps;
+    if (!sameGrid)
+        m_cache.clear();
+    else
+        m_cache.invalidateFromStep(std::max<std::int64_t>(0, firstAffectedStep));
+    // Surviving checkpoints may list a different set of keyframes: re-label them once, here.
+    std::vector<std::pair<int, sim::WorldState>> relabelled;
+    for (int frame : m_cache.frames()) {
+        int at = -1;
+        const sim::WorldState* state = m_cache.nearestAtOrBefore(frame, &at);
+        relabelled.emplace_back(frame, adaptState(*state, world->def()));
+    }
+    m_cache.clear();
+    for (auto& [frame, state] : relabelled)
+        m_cache.insert(frame, std::move(state));
+    m_world = std::move(world);
+    if (m_cache.wants(0))
+        m_cache.insert(0, m_world->saveState());
+    publishCacheStats();
+}
+
+void SimulationWorker::computeFrame(int frame, double requestedAtMs)
+{
+    if (!m_world)
+        return;
+    m_world->setThreadCount(std::max(1, m_threads.load()));
+    frame = std::max(0, frame);
+    const sim::TimeGrid grid = m_world->def().grid;
+    std::int64_t target = grid.frameToStep(frame);
+    const std::int64_t current = m_world->currentStep();
+    int checkpointFrame = -1;
+    const sim::WorldState* checkpoint = m_cache.nearestAtOrBefore(frame, &checkpointFrame);
+    const std::int64_t checkpointStep = checkpoint ? checkpoint->step : 0;
+    // Continue from where the world is when that is at least as close as the best checkpoint.
+    if (current > target || current < checkpointStep) {
+        if (checkpoint)
+            m_world->restoreState(*checkpoint);
+        else
+            m_world->reset();
+    }
+    bool cacheGrew = false;
+    while (m_world->currentStep() < target) {
+        const std::int64_t nextFrameStep = (m_world->currentStep() / grid.substeps + 1) * grid.substeps;
+        while (m_world->currentStep() < nextFrameStep)
+            m_world->step();
+        const int reached = static_cast<int>(m_world->currentStep() / grid.substeps);
+        if (m_cache.wants(reached)) {
+            m_cache.insert(reached, m_world->saveState());
+            cacheGrew = true;
+        }
+        // Between frames: give way to newer requests instead of finishing stale work.
+        if (sceneChangePending()) {
+            if (cacheGrew)
+                publishCacheStats();
+            return;
+        }
+        std::lock_guard lock(m_mutex);
+        if (m_pendingFrame) {
+            if (*m_pendingFrame < reached)
+                break; // a jump back: drain() restores a checkpoint for it
+            // Further ahead (playback, or a scrub forward): keep going toward the newer frame.
+            frame = *m_pendingFrame;
+            requestedAtMs = m_pendingFrameTime;
+            target = grid.frameToStep(frame);
+            m_pendingFrame.reset();
+        }
+    }
+    if (cacheGrew)
+        publishCacheStats();
+    if (m_world->currentStep() != target)
+        return;
+    SpriteFramePtr sprites = SpriteFrame::fromView(viewOf(m_world->particles()), frame, m_backToFront.load());
+    emit frameReady(std::move(sprites), nowMs() - requestedAtMs);
+}
+
+void SimulationWorker::publishCacheStats()
+{
+    CacheStats stats;
+    for (int f : m_cache.frames())
+        stats.frames.push_back(f);
+    stats.bytes = static_cast<qint64>(m_cache.bytes());
+    stats.budget = static_cast<qint64>(m_cache.budget());
+    stats.interval = m_cache.interval();
+    stats.baseInterval = m_cache.baseInterval();
+    emit cacheChanged(stats);
+}
+
+} // namespace ks::ui

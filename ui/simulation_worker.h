@@ -1,0 +1,85 @@
+#pragma once
+
+#include "checkpoint_cache.h"
+#include "sprite_frame.h"
+
+#include "sim/scene_def.h"
+
+#include <QObject>
+#include <QVector>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+namespace ks::sim {
+class World;
+}
+
+namespace ks::ui {
+
+/// What the cache holds, for the status bar and the timeline's cache ticks.
+struct CacheStats
+{
+    QVector<int> frames;
+    qint64 bytes = 0;
+    qint64 budget = 0;
+    int interval = 0;     ///< effective K (may be a multiple of the user's K after thinning)
+    int baseInterval = 0; ///< the user's K
+};
+
+/// Owns the sim::World and the checkpoint cache on the simulation thread. Requests are posted
+/// from the UI thread and coalesced: only the newest wanted frame is computed, and a pending scene
+/// change or a jump backwards interrupts a long simulation between frames, so the UI never waits
+/// for work it no longer needs.
+class SimulationWorker : public QObject
+{
+    Q_OBJECT
+public:
+    SimulationWorker();
+    ~SimulationWorker() override;
+
+    /// Thread-safe: replace the scene; states from `firstAffectedStep` on are invalid.
+    void postScene(const sim::SceneDef& def, std::int64_t firstAffectedStep);
+    /// Thread-safe: show this frame next (replaces any not yet started request).
+    void postFrame(int frame);
+    /// Thread-safe: cache configuration.
+    void postCacheConfig(int intervalFrames, qint64 budgetBytes);
+    /// Thread-safe: sort sprites back to front (alpha blending) when building frames.
+    void setBackToFront(bool on) { m_backToFront = on; }
+    /// Thread-safe: worker threads for World::step (results are identical for any count).
+    void setThreads(int threads) { m_threads = threads; }
+
+signals:
+    /// A frame is ready; `latencyMs` is from its request to now (what scrubbing feels like).
+    void frameReady(ks::ui::SpriteFramePtr frame, double latencyMs);
+    void cacheChanged(const ks::ui::CacheStats& stats);
+    /// The scene was refused by the engine (the previous scene stays); message names the field.
+    void sceneRejected(const QString& message);
+
+private:
+    void drain();
+    void applyScene(sim::SceneDef def, std::int64_t firstAffectedStep);
+    void computeFrame(int frame, double requestedAtMs);
+    void publishCacheStats();
+    bool sceneChangePending();
+
+    std::mutex m_mutex; // guards the m_pending* members
+    std::optional<sim::SceneDef> m_pendingScene;
+    std::int64_t m_pendingInvalidation = 0;
+    std::optional<int> m_pendingFrame;
+    double m_pendingFrameTime = 0.0;
+    std::optional<std::pair<int, qint64>> m_pendingCacheConfig;
+    bool m_drainQueued = false;
+
+    std::unique_ptr<sim::World> m_world;
+    CheckpointCache m_cache;
+    std::atomic<bool> m_backToFront{false};
+    std::atomic<int> m_threads{1};
+};
+
+} // namespace ks::ui
+
+Q_DECLARE_METATYPE(ks::ui::CacheStats)
+Q_DECLARE_METATYPE(ks::ui::SpriteFramePtr)
