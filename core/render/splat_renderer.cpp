@@ -55,7 +55,7 @@ struct DepthKey
 /// d = |pixel centre - sprite centre|, t = clamp((extent - d) * invFade, 0, 1),
 /// w = alpha * t^2 (3 - 2t). The half-pixel in extent and the +1 in the fade width keep at least
 /// a one-pixel ramp, so even a hard disc (softness 0) is anti-aliased, its 50% contour at d = R.
-void spriteWeights(float* weights, int span, float fx0, float dy2, float extent, float invFade, float alpha)
+void spriteWeights(float* weights, int x0, int span, float px, float dy2, float extent, float invFade, float alpha)
 {
 #if defined(__SSE2__)
     const __m128 vdy2 = _mm_set1_ps(dy2);
@@ -67,18 +67,22 @@ void spriteWeights(float* weights, int span, float fx0, float dy2, float extent,
     const __m128 three = _mm_set1_ps(3.0f);
     const __m128 two = _mm_set1_ps(2.0f);
     const __m128 step = _mm_set1_ps(4.0f);
-    __m128 dx = _mm_add_ps(_mm_set1_ps(fx0), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f));
+    const __m128 vpx = _mm_set1_ps(px);
+    // Pixel centres x + 0.5 are exact in float, so dx for a pixel never depends on where the span
+    // starts.
+    __m128 centre = _mm_add_ps(_mm_set1_ps(static_cast<float>(x0) + 0.5f), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f));
     for (int j = 0; j < span; j += 4) {
+        const __m128 dx = _mm_sub_ps(centre, vpx);
         const __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), vdy2));
         __m128 t = _mm_mul_ps(_mm_sub_ps(vext, d), vinv);
         t = _mm_min_ps(_mm_max_ps(t, zero), one);
         const __m128 smooth = _mm_mul_ps(_mm_mul_ps(t, t), _mm_sub_ps(three, _mm_mul_ps(two, t)));
         _mm_storeu_ps(weights + j, _mm_mul_ps(smooth, valpha));
-        dx = _mm_add_ps(dx, step);
+        centre = _mm_add_ps(centre, step);
     }
 #else
     for (int j = 0; j < span; ++j) {
-        const float dx = fx0 + static_cast<float>(j);
+        const float dx = (static_cast<float>(x0 + j) + 0.5f) - px;
         const float d = std::sqrt(dx * dx + dy2);
         const float t = std::min(std::max((extent - d) * invFade, 0.0f), 1.0f);
         weights[j] = t * t * (3.0f - 2.0f * t) * alpha;
@@ -314,14 +318,24 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     const bool additive = m_settings.blend == BlendMode::Additive;
     for (std::uint32_t e = m_bandStart[band]; e < m_bandStart[band + 1]; ++e) {
         const Sprite& s = m_bandSprites[e];
-        const int span = s.x1 - s.x0 + 1;
         const int y0 = std::max(s.y0, rowBegin);
         const int y1 = std::min(s.y1, rowEnd - 1);
-        const float fx0 = static_cast<float>(s.x0) + 0.5f - s.px;
+        const float extent2 = s.extent * s.extent;
         for (int y = y0; y <= y1; ++y) {
             const float dy = (static_cast<float>(y) + 0.5f) - s.py;
-            spriteWeights(weights, span, fx0, dy * dy, s.extent, s.invFade, s.a);
-            float* pixel = accum + (static_cast<std::size_t>(y) * width + s.x0) * 4;
+            const float dy2 = dy * dy;
+            // Only pixel centres inside the disc d < extent get weight: |x + 0.5 - px| < half.
+            // The 0.01 px margin covers rounding; a weight it could drop is below 1e-3.
+            if (!(dy2 < extent2))
+                continue;
+            const float half = std::sqrt(extent2 - dy2) + 0.01f;
+            const int xa = std::max(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
+            const int xb = std::min(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
+            if (xa > xb)
+                continue;
+            const int span = xb - xa + 1;
+            spriteWeights(weights, xa, span, s.px, dy2, s.extent, s.invFade, s.a);
+            float* pixel = accum + (static_cast<std::size_t>(y) * width + xa) * 4;
             if (additive)
                 blendAdditive(pixel, weights, span, s.r, s.g, s.b);
             else

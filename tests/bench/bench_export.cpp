@@ -9,7 +9,10 @@
 #include "render/splat_renderer.h"
 #include "sim/rng.h"
 
+#include <QFile>
 #include <QTemporaryDir>
+
+#include <ctime>
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +125,22 @@ QImage referenceSplat(const render::ParticleView& p, const render::Camera& cam, 
     return image;
 }
 
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+/// The 1-minute load average: on a shared 2-core machine wall-clock figures mean little without it.
+QByteArray loadAverage()
+{
+    QFile file("/proc/loadavg");
+    if (!file.open(QIODevice::ReadOnly))
+        return "?";
+    return file.readAll().split(' ').value(0);
+}
+
 int maxChannelDifference(const QImage& a, const QImage& b)
 {
     int worst = 0;
@@ -169,7 +188,9 @@ int runExportBench(const bench::BenchOptions& opts)
     def.render = settings;
     def.writeManifest = true;
     render::ExportResult result;
-    const double exportSeconds = bench::medianSeconds(std::max(1, opts.repetitions / 2), [&] {
+    const int exportRuns = std::max(1, opts.repetitions / 2);
+    const double cpuBefore = processCpuSeconds();
+    const double exportSeconds = bench::medianSeconds(exportRuns, [&] {
         render::ExportJob job(def);
         result = job.run([&cloud](std::int64_t f, render::ParticleView& view, QString*) {
             cloud.moveTo(f);
@@ -177,6 +198,7 @@ int runExportBench(const bench::BenchOptions& opts)
             return true;
         });
     });
+    const double cpuPerFrame = (processCpuSeconds() - cpuBefore) / (exportRuns * exportFrames);
     if (!result.ok) {
         std::printf("export failed: %s\n", qPrintable(result.error));
         return 1;
@@ -194,12 +216,14 @@ int runExportBench(const bench::BenchOptions& opts)
                 encodeFps, static_cast<long long>(png.size()), render::kDefaultPngCompression);
     std::printf("whole export     %8.2f ms  %7.1f frames/s  (%d frames, render + PNG + write, pipelined)\n",
                 exportSeconds / exportFrames * 1e3, exportFps, exportFrames);
+    std::printf("export CPU time  %8.2f ms per frame, all threads (load average %s while measuring)\n",
+                cpuPerFrame * 1e3, loadAverage().constData());
     std::printf("target >= 20 frames/s: %s\n", exportFps >= 20.0 ? "met" : "NOT met");
     std::printf("{\"bench\":\"export\",\"n\":%zu,\"width\":%d,\"height\":%d,\"threads\":%d,\"render_frames_per_s\":%.1f,"
                 "\"reference_render_frames_per_s\":%.1f,\"render_speedup\":%.2f,\"encode_frames_per_s\":%.1f,"
-                "\"frames_per_s\":%.1f}\n",
+                "\"export_cpu_ms_per_frame\":%.2f,\"frames_per_s\":%.1f}\n",
                 n, width, height, opts.threads, renderFps, referenceFps, referenceSeconds / renderSeconds, encodeFps,
-                exportFps);
+                cpuPerFrame * 1e3, exportFps);
     return 0;
 }
 
