@@ -12,6 +12,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <exception>
+#include <new>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -293,11 +295,23 @@ ExportResult ExportJob::run(const FrameSource& source)
     const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
     QString producerError;
     std::int64_t frame = m_def.firstFrame;
+    // Nothing may escape this loop while the writer runs (a joinable std::thread must be joined):
+    // an exception from the frame source becomes the export's error.
+    auto produce = [&](std::int64_t f, ParticleView& view) {
+        try {
+            return source(f, view, &producerError);
+        } catch (const std::exception& e) {
+            producerError = QStringLiteral("frame %1: %2").arg(f).arg(QString::fromUtf8(e.what()));
+        } catch (...) {
+            producerError = QStringLiteral("frame %1: unknown failure").arg(f);
+        }
+        return false;
+    };
     for (; frame <= m_def.lastFrame; ++frame) {
         if (isCancelled() || writerFailed.load())
             break;
         ParticleView view;
-        if (!source(frame, view, &producerError)) {
+        if (!produce(frame, view)) {
             if (producerError.isEmpty())
                 producerError = QStringLiteral("frame %1: no particles").arg(frame);
             break;
@@ -314,8 +328,14 @@ ExportResult ExportJob::run(const FrameSource& source)
             if (work.image.isNull())
                 break;
         }
-        if (needParticles)
-            work.particles.emplace(view);
+        if (needParticles) {
+            try {
+                work.particles.emplace(view);
+            } catch (const std::bad_alloc&) {
+                producerError = QStringLiteral("frame %1: out of memory copying %2 particles").arg(frame).arg(view.count);
+                break;
+            }
+        }
         queue.push(std::move(work));
         if (m_progress) {
             ExportProgress progress;

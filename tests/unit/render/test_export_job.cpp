@@ -1,4 +1,5 @@
 #include "render/export_job.h"
+#include "render/video_encoder.h"
 #include "sim/world.h"
 #include "sim_scenes.h"
 
@@ -12,6 +13,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 using namespace ks;
@@ -200,6 +202,37 @@ private slots:
         QVERIFY(!result.ok);
         QVERIFY2(result.error.contains(".mp4 or .gif"), qPrintable(result.error));
         QCOMPARE(readManifest(dir.filePath("out"))["complete"].toBool(true), false);
+    }
+
+    void sourceFailuresStopCleanly()
+    {
+        QTemporaryDir dir;
+        ExportDef def = smallExport(dir.path());
+        RingSource ring(100);
+        const ExportResult thrown = ExportJob(def).run([&ring](std::int64_t f, ParticleView& v, QString* e) {
+            if (f == 3)
+                throw std::runtime_error("engine exploded");
+            return ring(f, v, e);
+        });
+        QVERIFY(!thrown.ok);
+        QVERIFY2(thrown.error.contains("frame 3") && thrown.error.contains("engine exploded"), qPrintable(thrown.error));
+        QCOMPARE(thrown.framesWritten, std::int64_t(2));
+        QCOMPARE(readManifest(dir.path())["stoppedAtFrame"].toInt(), 3);
+    }
+
+    void pipesAPreviewVideo()
+    {
+        if (VideoEncoder::findFfmpeg().isEmpty())
+            QSKIP("ffmpeg is not installed");
+        QTemporaryDir dir;
+        ExportDef def = smallExport(dir.path());
+        def.png = def.ply = def.csv = false;
+        def.videoPath = dir.filePath("preview.gif");
+        RingSource ring(200);
+        const ExportResult result = ExportJob(def).run(std::ref(ring));
+        QVERIFY2(result.ok, qPrintable(result.error));
+        QVERIFY(QFileInfo(def.videoPath).size() > 100);
+        QCOMPARE(readManifest(dir.path())["video"].toString(), QString("preview.gif"));
     }
 
     void exportsAWorld()
