@@ -150,6 +150,9 @@ struct KeyframeDef
     std::int64_t arrival = 1;    ///< tn, > activation
     WeightDef weight;
     double rMin = 0.0; ///< the paper's r_i is uniform in (rMin, 1]; rMin in [0, 1)
+    /// Position, Density: also meet zero velocity at arrival (beyond the paper, DESIGN §3.1): the
+    /// keyframe acceleration ramps linearly so both x and v are met; the position stays exact.
+    bool arriveAtRest = false;
     SelectionDef selection;
 
     TargetDef target;       ///< Position

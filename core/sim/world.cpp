@@ -43,7 +43,8 @@ struct SlotParams
     SlotMode mode = SlotMode::Free;
     float s = 1.0f;     // the paper's s_i at the end of this step
     float nh = 0.0f;    // N h
-    float c2 = 0.0f;    // 2 / (h^2 N (N + 1))
+    float c2 = 0.0f;    // 2 / (h^2 N (N + 1)), or the position gain of the arrive-at-rest plan
+    float cv = 0.0f;    // velocity gain of the arrive-at-rest plan, a_key += cv v (0 otherwise)
     float stiffness = 0.0f;
     float damping = 0.0f;
     float jitter = 0.0f;
@@ -128,9 +129,10 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
         const bool on = r[i] > 0.0f;
         const float w = on ? sp.s * r[i] : 1.0f;
         const float c = on ? sp.c2 : 0.0f;
-        const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c;
-        const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c;
-        const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c;
+        const float cv = on ? sp.cv : 0.0f;
+        const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c + cv * vx[i];
+        const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c + cv * vy[i];
+        const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c + cv * vz[i];
         vx[i] += hf * (w * ax[i] + kx);
         vy[i] += hf * (w * ay[i] + ky);
         vz[i] += hf * (w * az[i] + kz);
@@ -937,9 +939,9 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             float a[3] = {ax[i], ay[i], az[i]};
             if (sp.mode == SlotMode::Travel) {
                 const float w = sp.s * r[i];
-                a[0] = w * a[0] + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2;
-                a[1] = w * a[1] + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2;
-                a[2] = w * a[2] + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2;
+                a[0] = w * a[0] + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 + sp.cv * vx[i];
+                a[1] = w * a[1] + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 + sp.cv * vy[i];
+                a[2] = w * a[2] + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 + sp.cv * vz[i];
             } else if (sp.mode == SlotMode::Hold) {
                 // Damped spring to the target; external forces are off while held.
                 a[0] = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
@@ -1082,7 +1084,20 @@ void World::Impl::doStep()
             sp.mode = SlotMode::Travel;
             sp.s = static_cast<float>(weightAt(d.weight, u));
             sp.nh = static_cast<float>(static_cast<double>(N) * h);
-            sp.c2 = static_cast<float>(2.0 / (h * h * static_cast<double>(N) * static_cast<double>(N + 1)));
+            const double Nd = static_cast<double>(N);
+            sp.c2 = static_cast<float>(2.0 / (h * h * Nd * (Nd + 1.0)));
+            if (d.arriveAtRest && N >= 2) {
+                // Accelerations a_m = A + m B for the remaining steps m = 0..N-1 of semi-implicit
+                // Euler meet both x_N = p and v_N = 0:
+                //   h^2 (N(N+1)/2 A + (N+1)N(N-1)/6 B) = D = p - x - N h v
+                //   h   (N A      + N(N-1)/2 B)        = E = -v
+                // so A = (N(N-1)/2 D / h^2 - (N+1)N(N-1)/6 E / h) / det, det = N^2 (N^2 - 1) / 12,
+                // i.e. A = c2 D + cv v (the discrete twin of 6 (p - x) / T^2 - 4 v / T).
+                // The last step (N = 1) can only meet the position and does (plain a_key).
+                const double det = Nd * Nd * (Nd * Nd - 1.0) / 12.0;
+                sp.c2 = static_cast<float>(Nd * (Nd - 1.0) / 2.0 / (h * h) / det);
+                sp.cv = static_cast<float>((Nd + 1.0) * Nd * (Nd - 1.0) / 6.0 / h / det);
+            }
             if (d.kind == KeyframeKind::Density && d.density.method == DensityMethod::CenterOfMass)
                 planDensity(o, k);
         } else if (kf[o].phase == KeyframePhase::Hold) {

@@ -52,6 +52,7 @@ private slots:
     void selectionModes();
     void velocityAndOpacityKeyframe();
     void disabledKeyframeDoesNothing();
+    void arriveAtRest();
 };
 
 void TestSimKeyframes::exactArrivalUnderForces_data()
@@ -460,6 +461,37 @@ void TestSimKeyframes::disabledKeyframeDoesNothing()
     b.advanceTo(30);
     QVERIFY(a.particles() == b.particles());
     QCOMPARE(b.keyframeTargets(1)->phase, KeyframePhase::Pending);
+}
+
+void TestSimKeyframes::arriveAtRest()
+{
+    const std::uint64_t n = 1000;
+    SceneDef def = testing::ballScene(n);
+    def.sources[0].velocity = {0.0, 4.0, 0.0};
+    def.forces = {testing::gravity(1), testing::turbulence(2)};
+    KeyframeDef k = testing::pointsKeyframe(1, n, 10, 130, 0.2);
+    k.arriveAtRest = true;
+    def.keyframes = {k};
+    World w(def);
+    w.advanceTo(130);
+    const auto& p = w.particles();
+    const auto* t = w.keyframeTargets(1);
+    double worstX = 0.0, worstV = 0.0, plainV = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+        const auto i = t->particles[c];
+        worstX = std::max(worstX, dist(p, i, t->tx[c], t->ty[c], t->tz[c]));
+        worstV = std::max(worstV, std::sqrt(double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i] + double(p.vz[i]) * p.vz[i]));
+    }
+    SceneDef plain = def;
+    plain.keyframes[0].arriveAtRest = false;
+    World q(plain);
+    q.advanceTo(130);
+    for (std::size_t i = 0; i < n; ++i)
+        plainV = std::max(plainV, double(std::abs(q.particles().vy[i])));
+    QVERIFY2(worstX < 1e-5 * 6.0, qPrintable(QString::number(worstX)));
+    // Only the forces of the second-to-last step (weighted by s ~ 1/N) remain in the velocity.
+    QVERIFY2(worstV < 0.05, qPrintable(QString::number(worstV)));
+    QVERIFY(plainV > 1.0); // without it the particles shoot through their targets
 }
 
 QTEST_GUILESS_MAIN(TestSimKeyframes)
