@@ -432,9 +432,13 @@ void SceneWriter::writeFile(const Scene& scene, const QString& path)
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         throw DocumentError(QString(), QStringLiteral("%1: cannot write (%2)").arg(path, file.errorString()));
-    if (file.write(bytes) != bytes.size()) {
+    // QSaveFile buffers: a failing write (disk full, file size limit) may only surface at flush,
+    // and Qt 6.4 then still commits the short file over the old one. Flush and check first.
+    if (file.write(bytes) != bytes.size() || !file.flush() || file.error() != QFileDevice::NoError) {
+        const QString why = file.errorString();
         file.cancelWriting();
-        throw DocumentError(QString(), QStringLiteral("%1: write failed (%2)").arg(path, file.errorString()));
+        file.commit(); // with writing cancelled this only removes the temporary file
+        throw DocumentError(QString(), QStringLiteral("%1: write failed (%2)").arg(path, why));
     }
     if (!file.commit())
         throw DocumentError(QString(), QStringLiteral("%1: could not save (%2)").arg(path, file.errorString()));

@@ -1,0 +1,221 @@
+// The editor side: every command family changes the model through Document, emits one typed
+// ChangeEvent, and undo/redo restore the model exactly; drags merge into one undo step.
+
+#include "document/commands/item_commands.h"
+#include "document/commands/keyframe_commands.h"
+#include "document/commands/set_value_command.h"
+#include "document/commands/shape_commands.h"
+#include "document/document.h"
+#include "document/document_error.h"
+#include "document/examples.h"
+#include "document/scene_writer.h"
+
+#include <QJsonArray>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace ks;
+using namespace ks::doc;
+
+namespace {
+
+Shape square(std::uint32_t id)
+{
+    Shape s;
+    s.id = id;
+    s.name = "square";
+    s.origin = ShapeOrigin::Drawn;
+    geometry::PolygonWithHoles p;
+    p.outer.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    s.polygons.parts.push_back(p);
+    return s;
+}
+
+/// Pushes `command`, checks the model changed, then undo gives `before` back and redo `after`.
+void checkUndoRedo(Document& doc, QUndoCommand* command)
+{
+    const Scene before = doc.scene();
+    doc.undoStack()->push(command);
+    const Scene after = doc.scene();
+    QVERIFY(!(after == before));
+    doc.undoStack()->undo();
+    QVERIFY(doc.scene() == before);
+    QCOMPARE(SceneWriter::write(doc.scene()), SceneWriter::write(before));
+    doc.undoStack()->redo();
+    QVERIFY(doc.scene() == after);
+}
+
+} // namespace
+
+class TestDocumentCommands : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void addAndRemoveEveryKind()
+    {
+        Document doc(exampleScene("howdy"));
+        const std::uint32_t id = doc.scene().nextId();
+        checkUndoRedo(doc, new AddShape(&doc, square(id)));
+        Keyframe k;
+        k.id = id + 1;
+        k.activation = 10;
+        k.arrival = 20;
+        k.target.shape = id;
+        checkUndoRedo(doc, new AddKeyframe(&doc, k));
+        Source s;
+        s.def.id = id + 2;
+        checkUndoRedo(doc, new AddSource(&doc, s));
+        Force f;
+        f.def.id = id + 3;
+        f.def.kind = sim::ForceKind::Wind;
+        checkUndoRedo(doc, new AddForce(&doc, f));
+        checkUndoRedo(doc, new RemoveItem(&doc, ItemKind::Force, 2));
+        checkUndoRedo(doc, new RemoveItem(&doc, ItemKind::Keyframe, 6));
+        checkUndoRedo(doc, new RemoveItem(&doc, ItemKind::Source, 1));
+        // Undo everything: the example again, exactly.
+        while (doc.undoStack()->canUndo())
+            doc.undoStack()->undo();
+        QVERIFY(doc.scene() == exampleScene("howdy"));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, RemoveItem(&doc, ItemKind::Shape, 999));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, doc.insertItem(square(5), -1));
+    }
+
+    void removeKeepsTheIndex()
+    {
+        Document doc(exampleScene("image-morph"));
+        doc.undoStack()->push(new RemoveItem(&doc, ItemKind::Keyframe, 21));
+        QCOMPARE(doc.scene().keyframes.size(), std::size_t(2));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().keyframes[1].id, 21u);
+    }
+
+    void moveVertexMergesADrag()
+    {
+        Document doc(exampleScene("howdy"));
+        const std::uint32_t id = doc.scene().nextId();
+        doc.undoStack()->push(new AddShape(&doc, square(id)));
+        const Scene before = doc.scene();
+        for (int i = 1; i <= 10; ++i)
+            doc.undoStack()->push(new MoveVertex(&doc, id, 0, 0, 2, {1.0 + 0.1 * i, 1.0}));
+        QCOMPARE(doc.undoStack()->count(), 2);
+        QCOMPARE(doc.scene().findShape(id)->polygons.parts[0].outer.points[2], geometry::Point(2.0, 1.0));
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == before);
+        checkUndoRedo(doc, new MoveVertex(&doc, id, 0, 0, 0, {-1.0, -1.0}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, id, 0, 0, 9, {0, 0}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, 5, 0, 0, 0, {0, 0})); // text shape
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, id, 0, 0, 0, {1e308, 0}));
+    }
+
+    void setValueEditsAndValidates()
+    {
+        Document doc(exampleScene("howdy"));
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "hold.durationFrames", 30));
+        QCOMPARE(doc.scene().findKeyframe(6)->hold.durationFrames, 30.0);
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Force, 2, "strength", 2.5));
+        const QJsonArray red{1, 0, 0, 1};
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Source, 1, "color", red));
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Shape, 5, "text.text", "Hello"));
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Settings, 0, "seed", 99));
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::ExportSettings, 0, "ply", true));
+        // Defaults are written as absent keys: removing the key resets to the default.
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "rMin", QJsonValue()));
+        QCOMPARE(doc.scene().findKeyframe(6)->rMin, 0.0);
+
+        const Scene before = doc.scene();
+        try {
+            SetValue bad(&doc, ItemKind::Keyframe, 6, "arrival", 10);
+            QFAIL("accepted an arrival before activation");
+        } catch (const DocumentError& e) {
+            QCOMPARE(QString::fromStdString(e.what()), QStringLiteral("keyframes[0].arrival: must be after activation"));
+        }
+        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Keyframe, 6, "id", 7));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Settings, 0, "fps", 0));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Force, 2, "kind", "gravty"));
+        QVERIFY(doc.scene() == before);
+    }
+
+    void setValueMergesADrag()
+    {
+        Document doc(exampleScene("howdy"));
+        const Scene before = doc.scene();
+        for (int i = 1; i <= 20; ++i)
+            doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 2, "strength", 1.0 + 0.05 * i));
+        doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 3, "linear", 0.7));
+        QCOMPARE(doc.undoStack()->count(), 2);
+        QCOMPARE(doc.scene().findForce(2)->def.strength, 2.0);
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == before);
+    }
+
+    void moveKeyframeMergesAndUndoes()
+    {
+        Document doc(exampleScene("image-morph"));
+        const Scene before = doc.scene();
+        for (int i = 0; i < 5; ++i)
+            doc.undoStack()->push(new MoveKeyframe(&doc, 20, 2));
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.scene().findKeyframe(20)->activation, 30.0);
+        QCOMPARE(doc.scene().findKeyframe(20)->arrival, 80.0);
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == before);
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveKeyframe(&doc, 20, -100));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveKeyframe(&doc, 20, 0.3));
+    }
+
+    void changeEventsAreTyped()
+    {
+        Document doc(exampleScene("howdy"));
+        QSignalSpy spy(&doc, &Document::changed);
+        doc.undoStack()->push(new SetValue(&doc, ItemKind::Keyframe, 6, "arrival", 150));
+        QCOMPARE(spy.count(), 1);
+        auto e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QCOMPARE(e.kind, ItemKind::Keyframe);
+        QCOMPARE(e.action, ChangeAction::Modified);
+        QCOMPARE(e.id, 6u);
+        QCOMPARE(e.property, QStringLiteral("arrival"));
+        QCOMPARE(e.firstFrame, 30);
+        QVERIFY(e.affectsSimulation);
+
+        // A shape's first frame is its earliest user's activation.
+        doc.undoStack()->push(new SetValue(&doc, ItemKind::Shape, 5, "text.text", "Hi"));
+        e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QCOMPARE(e.kind, ItemKind::Shape);
+        QCOMPARE(e.firstFrame, 30);
+
+        doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 2, "name", "swirl"));
+        e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QVERIFY(!e.affectsSimulation);
+
+        doc.undoStack()->push(new RemoveItem(&doc, ItemKind::Keyframe, 6));
+        e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QCOMPARE(e.action, ChangeAction::Removed);
+        QCOMPARE(e.firstFrame, 30);
+        QCOMPARE(spy.count(), 0);
+    }
+
+    void saveAndLoadThroughTheDocument()
+    {
+        QTemporaryDir dir;
+        Document doc(exampleScene("letter-s"));
+        doc.undoStack()->push(new SetValue(&doc, ItemKind::Settings, 0, "durationFrames", 200));
+        QVERIFY(!doc.undoStack()->isClean());
+        doc.save(dir.filePath("s.keyswarm"));
+        QVERIFY(doc.undoStack()->isClean());
+        Document other;
+        QSignalSpy spy(&other, &Document::changed);
+        other.load(dir.filePath("s.keyswarm"));
+        QCOMPARE(spy.count(), 1);
+        QCOMPARE(spy.at(0).at(0).value<ChangeEvent>().action, ChangeAction::Reset);
+        QVERIFY(other.scene() == doc.scene());
+        QCOMPARE(other.baseDir().absolutePath(), QDir(dir.path()).absolutePath());
+        QVERIFY_THROWS_EXCEPTION(DocumentError, other.load(dir.filePath("missing.keyswarm")));
+        QVERIFY(other.scene() == doc.scene());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDocumentCommands)
+#include "test_document_commands.moc"

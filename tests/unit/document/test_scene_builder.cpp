@@ -1,0 +1,229 @@
+// From document to engine: the examples and quick scenes build SceneDefs World accepts, assets
+// resolve relative to the document, errors carry document paths, and the formed frame shows the
+// target (upright).
+
+#include "document/document_error.h"
+#include "document/examples.h"
+#include "document/quick_scene.h"
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
+#include "document/scene_writer.h"
+#include "geometry/sampling.h"
+#include "render/particle_view.h"
+#include "render/splat_renderer.h"
+#include "sim/world.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace ks;
+using namespace ks::doc;
+
+namespace {
+
+QString sourceDir()
+{
+    return qEnvironmentVariable("KEYSWARM_SOURCE_DIR");
+}
+
+QString buildError(const Scene& scene, const QDir& dir)
+{
+    try {
+        toSceneDef(scene, dir);
+    } catch (const DocumentError& e) {
+        return QString::fromStdString(e.what());
+    }
+    return {};
+}
+
+/// Fraction of the keyframe's particles that lie inside `shape` (scene units).
+double fractionInside(const sim::World& world, const geometry::Shape& shape)
+{
+    const geometry::ShapeSampler sampler(shape);
+    const auto& p = world.particles();
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        inside += sampler.contains({p.x[i], p.y[i]}) ? 1 : 0;
+    return p.size() == 0 ? 0.0 : static_cast<double>(inside) / static_cast<double>(p.size());
+}
+
+/// Writes the frame as PNG when KEYSWARM_DOC_FRAMES names a folder (for looking at the look).
+void maybeRender(const Scene& scene, const sim::World& world, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("KEYSWARM_DOC_FRAMES");
+    if (dir.isEmpty())
+        return;
+    render::SplatRenderer renderer(renderSettingsOf(scene.settings));
+    const QImage image = renderer.render(render::ParticleView::fromBuffer(world.particles()), cameraOf(scene.settings));
+    image.save(QDir(dir).filePath(name + ".png"));
+}
+
+} // namespace
+
+class TestSceneBuilder : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void examplesBuild_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("particles");
+        QTest::newRow("howdy") << "howdy" << 12000;
+        QTest::newRow("letter-s") << "letter-s" << 6000;
+        QTest::newRow("image-morph") << "image-morph" << 2000;
+    }
+
+    void examplesBuild()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, particles);
+        const Scene scene = exampleScene(name);
+        const sim::SceneDef def = toSceneDef(scene, exampleDir());
+        sim::World::validate(def);
+        sim::World world(def);
+        world.advanceTo(def.grid.frameToStep(1));
+        QCOMPARE(static_cast<int>(world.particles().size()), particles);
+
+        // The same document from its folder on disk builds the same SceneDef's particles.
+        const QString onDisk = sourceDir() + "/resources/examples";
+        const sim::SceneDef fromDisk = toSceneDef(SceneReader::readFile(onDisk + "/" + name + ".keyswarm"), QDir(onDisk));
+        QCOMPARE(fromDisk.keyframes.size(), def.keyframes.size());
+    }
+
+    void textExamplesFormTheirShape_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("howdy") << "howdy";
+        QTest::newRow("letter-s") << "letter-s";
+    }
+
+    void textExamplesFormTheirShape()
+    {
+        QFETCH(QString, name);
+        const Scene scene = exampleScene(name);
+        const sim::SceneDef def = toSceneDef(scene, exampleDir());
+        const sim::KeyframeDef& form = def.keyframes.front();
+        sim::World world(def, {2});
+        world.advanceTo(form.activation);
+        maybeRender(scene, world, name + "-activation");
+        world.advanceTo((form.activation + form.arrival) / 2);
+        maybeRender(scene, world, name + "-middle");
+        world.advanceTo(form.arrival);
+        maybeRender(scene, world, name + "-formed");
+        QVERIFY2(fractionInside(world, form.target.shape) > 0.999, "the formed frame shows the shape");
+        world.advanceTo(form.arrival + form.hold.duration);
+        maybeRender(scene, world, name + "-held");
+        QVERIFY(fractionInside(world, form.target.shape) > 0.95);
+        world.advanceTo(def.grid.frameToStep(scene.settings.durationFrames - 1));
+        maybeRender(scene, world, name + "-released");
+        QVERIFY2(fractionInside(world, form.target.shape) < 0.8, "released smoke drifts off the shape");
+    }
+
+    void imageMorphReformsInColour()
+    {
+        const Scene scene = exampleScene("image-morph");
+        const sim::SceneDef def = toSceneDef(scene, exampleDir());
+        sim::World world(def, {2});
+        const ResolvedShape image = resolveShape(scene, 0, exampleDir());
+        QCOMPARE(image.pixels.size(), std::size_t(2000));
+        world.advanceTo(def.grid.frameToStep(1));
+        maybeRender(scene, world, "image-morph-start");
+        const std::vector<float> x0 = world.particles().x, y0 = world.particles().y;
+        world.advanceTo(def.grid.frameToStep(70));
+        maybeRender(scene, world, "image-morph-dissolved");
+        double moved = 0;
+        for (std::size_t i = 0; i < x0.size(); ++i)
+            moved += std::hypot(world.particles().x[i] - x0[i], world.particles().y[i] - y0[i]);
+        QVERIFY2(moved / static_cast<double>(x0.size()) > 0.2, "the image dissolves");
+        const sim::KeyframeDef& reform = def.keyframes[1];
+        world.advanceTo(reform.arrival);
+        maybeRender(scene, world, "image-morph-reformed");
+        double err = 0, colourErr = 0;
+        const auto& p = world.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            err = std::max(err, std::hypot(double(p.x[i] - x0[i]), double(p.y[i] - y0[i])));
+            colourErr = std::max(colourErr, std::abs(double(p.r[i]) - image.colours[i][0]));
+        }
+        QVERIFY2(err < 1e-3, qPrintable(QString("reformed to %1").arg(err)));
+        QVERIFY2(colourErr < 0.02, qPrintable(QString("colour off by %1").arg(colourErr)));
+    }
+
+    void missingAssetNamesFileAndPath()
+    {
+        Scene scene = exampleScene("image-morph");
+        scene.shapes[0].asset.file = "nope.png";
+        QCOMPARE(buildError(scene, exampleDir()),
+                 QStringLiteral("shapes[0].image.file: nope.png: no such file (looked for :/examples/nope.png)"));
+    }
+
+    void importErrorsGetTheShapePath()
+    {
+        Scene scene = quickScene({.svgFile = sourceDir() + "/tests/data/strokes_only.svg"});
+        const QString err = buildError(scene, QDir());
+        QVERIFY2(err.startsWith("shapes[0].svg: "), qPrintable(err));
+        QVERIFY2(err.contains("strokes_only.svg"), qPrintable(err));
+
+        scene = quickScene({.text = "Hi", .fontFamily = "No Such Font Family"});
+        QVERIFY2(buildError(scene, QDir()).startsWith("shapes[0].text: "), qPrintable(buildError(scene, QDir())));
+    }
+
+    void engineErrorsMapToDocumentPaths()
+    {
+        Scene scene = exampleScene("howdy");
+        scene.keyframes[0].hold.stiffness = 1e6;
+        QVERIFY2(buildError(scene, exampleDir()).startsWith("keyframes[0].hold.stiffness: is too stiff"),
+                 qPrintable(buildError(scene, exampleDir())));
+        scene = exampleScene("howdy");
+        scene.forces[1].def.linear = 1e5;
+        QVERIFY2(buildError(scene, exampleDir()).startsWith("forces[1].linear: is too strong"),
+                 qPrintable(buildError(scene, exampleDir())));
+    }
+
+    void embeddedAssetsNeedNoFile()
+    {
+        Scene scene = exampleScene("image-morph");
+        QFile png(":/examples/image-morph.png");
+        QVERIFY(png.open(QIODevice::ReadOnly));
+        scene.shapes[0].asset = Asset{{}, png.readAll()};
+        const Scene reread = SceneReader::read(SceneWriter::write(scene));
+        QVERIFY(reread == scene);
+        QCOMPARE(toSceneDef(reread, QDir("/nonexistent")).sources[0].points.size(), std::size_t(2000));
+    }
+
+    void quickSceneIsUprightAndFitted()
+    {
+        // "T": the bar is at the top, so the upper half holds more area; a mirrored y would flip it.
+        const Scene scene = quickScene({.text = "T", .particles = 3000});
+        const sim::SceneDef def = toSceneDef(scene, QDir());
+        const geometry::Shape& t = def.keyframes[0].target.shape;
+        const geometry::Bounds b = geometry::bounds(t);
+        const double halfWidth = 0.5 * scene.settings.viewHeight * scene.settings.width / scene.settings.height;
+        QVERIFY(b.min.x() > -halfWidth && b.max.x() < halfWidth);
+        QVERIFY(b.min.y() > -1.0 && b.max.y() < 1.0);
+        const geometry::ShapeSampler sampler(t);
+        const auto pts = sampler.sample(4000, geometry::SamplingMethod::UniformRandom, 1);
+        const double midY = 0.5 * (b.min.y() + b.max.y());
+        const auto upper = std::count_if(pts.begin(), pts.end(), [&](const auto& p) { return p.y() > midY; });
+        QVERIFY2(upper > 2400, qPrintable(QString::number(upper)));
+    }
+
+    void quickSceneTargets()
+    {
+        const QString svg = sourceDir() + "/tests/data/groups_evenodd.svg";
+        const Scene s = quickScene({.svgFile = svg, .particles = 2000});
+        QCOMPARE(toSceneDef(s, QDir()).sources[0].count, std::uint64_t(2000));
+        const Scene i = quickScene({.imageFile = sourceDir() + "/resources/examples/image-morph.png", .particles = 1500});
+        const sim::SceneDef idef = toSceneDef(i, QDir());
+        QCOMPARE(idef.keyframes[0].target.points.size(), std::size_t(1500));
+        QCOMPARE(idef.keyframes[0].target.colors.size(), std::size_t(1500));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, quickScene({}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, quickScene({.text = "a", .svgFile = "b.svg"}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, quickScene({.text = "a", .particles = 0}));
+        // A quick scene is a normal document: it saves and loads.
+        QVERIFY(SceneReader::read(SceneWriter::write(s)) == s);
+    }
+};
+
+QTEST_MAIN(TestSceneBuilder)
+#include "test_scene_builder.moc"
