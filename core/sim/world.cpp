@@ -1217,13 +1217,21 @@ void World::restoreState(const WorldState& state)
         throw std::invalid_argument("World::restoreState: the state does not belong to this scene");
     for (std::size_t o = 0; o < state.keyframes.size(); ++o) {
         const auto& t = state.keyframes[o];
-        if (t.keyframeId != m_impl->def.keyframes[o].id || t.tx.size() != t.tz.size())
+        const std::size_t m = t.particles.size();
+        const bool attribute = m_impl->def.keyframes[o].kind == KeyframeKind::Attribute;
+        const bool sized = (attribute ? t.tx.empty() : t.tx.size() == m) && t.ty.size() == t.tx.size()
+            && t.tz.size() == t.tx.size() && (t.tr.empty() || t.tr.size() == m) && t.tg.size() == t.tr.size()
+            && t.tb.size() == t.tr.size() && t.ta.size() == t.tr.size() && (t.area.empty() || t.area.size() == m);
+        if (t.keyframeId != m_impl->def.keyframes[o].id || !sized)
             throw std::invalid_argument("World::restoreState: keyframe " + std::to_string(o) + " does not match");
         for (const auto i : t.particles)
             if (i >= n)
                 throw std::invalid_argument("World::restoreState: keyframe " + std::to_string(o)
                                             + " names a particle that does not exist");
     }
+    for (const auto& snap : state.snapshots)
+        if (snap.y.size() != snap.x.size() || snap.z.size() != snap.x.size() || snap.x.size() > n)
+            throw std::invalid_argument("World::restoreState: a snapshot does not match");
     m_impl->step = state.step;
     m_impl->p = state.particles;
     m_impl->kf = state.keyframes;

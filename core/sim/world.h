@@ -62,7 +62,7 @@ public:
 
     /// Called once per step after integration with the buffer, the step just finished and h:
     /// the place for constraints that act on the integrated state (obstacles, issue 6). It must be
-    /// deterministic; it is not part of the def and not saved.
+    /// deterministic and keep the particle count; it is not part of the def and not saved.
     using StepHook = std::function<void(ParticleBuffer& particles, std::int64_t step, double h)>;
     void setStepHook(StepHook hook);
 
