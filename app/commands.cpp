@@ -183,7 +183,8 @@ render::ExportDef exportDef(const doc::Scene& scene, const QString& sceneName, c
 }
 
 /// The shared tail of render, quick and the headless default: build the engine's scene, export.
-int exportScene(const doc::Scene& scene, const QDir& baseDir, const QString& sceneName, const OutputArgs& out)
+int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QString& sceneName,
+                const OutputArgs& out)
 {
     const int threads = out.threads > 0 ? out.threads : std::max(1, QThread::idealThreadCount());
     const render::ExportDef def = exportDef(scene, sceneName, out, threads);
@@ -193,8 +194,6 @@ int exportScene(const doc::Scene& scene, const QDir& baseDir, const QString& sce
         throw InputError{QStringLiteral("--video: %1: ffmpeg is not installed; it is needed for MP4/GIF "
                                         "previews (the PNG frames do not need it)")
                              .arg(def.videoPath)};
-    // Assets are imported (and can fail) before anything is written.
-    const sim::SceneDef simDef = doc::toSceneDef(scene, baseDir);
     if (!QDir().mkpath(def.outputDir))
         throw InputError{QStringLiteral("-o: %1: cannot create the folder").arg(def.outputDir)};
     sim::WorldOptions options;
@@ -246,7 +245,8 @@ int runRender(const RenderArgs& args)
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("render"), args.file);
         const doc::Scene scene = doc::SceneReader::readFile(path);
-        return exportScene(scene, QFileInfo(path).absoluteDir(), QFileInfo(path).fileName(), args.output);
+        return exportScene(scene, doc::toSceneDef(scene, QFileInfo(path).absoluteDir()), QFileInfo(path).fileName(),
+                           args.output);
     });
 }
 
@@ -277,13 +277,15 @@ int runQuick(const QuickArgs& args)
     where = !args.svg.isEmpty() ? args.svg : !args.image.isEmpty() ? args.image : QStringLiteral("--text");
     return guarded(where, [&] {
         const doc::Scene scene = doc::quickScene(target);
+        // Imported first, so a target that cannot be formed is reported before anything is saved.
+        // quickScene stores absolute asset paths, so the base folder does not matter.
+        const sim::SceneDef simDef = doc::toSceneDef(scene, QDir::current());
         if (!args.save.isEmpty()) {
             doc::SceneWriter::writeFile(scene, args.save);
             std::fputs(QStringLiteral("quick: saved the scene to %1\n").arg(args.save).toLocal8Bit().constData(),
                        stderr);
         }
-        // quickScene stores absolute asset paths, so the base folder does not matter.
-        return exportScene(scene, QDir::current(), QStringLiteral("quick"), args.output);
+        return exportScene(scene, simDef, QStringLiteral("quick"), args.output);
     });
 }
 
@@ -299,7 +301,7 @@ int runDefaultHeadless(const QString& why)
         const doc::Scene scene = doc::exampleScene(QStringLiteral("howdy"));
         OutputArgs out;
         out.outDir = QStringLiteral("out");
-        return exportScene(scene, doc::exampleDir(), QStringLiteral("howdy.keyswarm"), out);
+        return exportScene(scene, doc::toSceneDef(scene, doc::exampleDir()), QStringLiteral("howdy.keyswarm"), out);
     });
 }
 

@@ -14,3 +14,9 @@ keyswarm_add_test(test_cli_render
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 600)
 add_dependencies(test_cli_render keyswarm)
+
+# The progress display is plain code of the app; it is compiled into its test directly.
+keyswarm_add_test(test_cli_progress
+    SOURCES test_cli_progress.cpp ${PROJECT_SOURCE_DIR}/app/progress_reporter.cpp
+    LIBS Qt6::Core)
+target_include_directories(test_cli_progress PRIVATE ${PROJECT_SOURCE_DIR}/app)

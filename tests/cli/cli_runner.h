@@ -27,14 +27,21 @@ inline QString sourcePath(const QString& relative)
     return QDir(qEnvironmentVariable("KEYSWARM_SOURCE_DIR")).filePath(relative);
 }
 
-/// Runs keyswarm with `args` in `workDir` (the current folder when empty), without a display.
-inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = QString(), int timeoutMs = 240000)
+/// The environment keyswarm runs in: the test's, without a display or a chosen Qt platform.
+inline QProcessEnvironment headlessEnvironment()
 {
-    QProcess process;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("DISPLAY"));
     env.remove(QStringLiteral("WAYLAND_DISPLAY"));
     env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    return env;
+}
+
+/// Runs keyswarm with `args` in `workDir` (the current folder when empty), without a display.
+inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = QString(), int timeoutMs = 240000,
+                             const QProcessEnvironment& env = headlessEnvironment())
+{
+    QProcess process;
     process.setProcessEnvironment(env);
     if (!workDir.isEmpty())
         process.setWorkingDirectory(workDir);

@@ -19,6 +19,7 @@
 #include <QJsonDocument>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtEndian>
@@ -216,7 +217,9 @@ class TestCliRender : public QObject
 
 private:
     QTemporaryDir m_tmp;
-    QString m_runA; // letter-s frames 0-3, --threads 2, --ply
+    static constexpr std::int64_t kFirst = 103;
+    static constexpr std::int64_t kLast = 106;
+    QString m_runA; // letter-s frames kFirst-kLast, --threads 2, --ply
     QString m_runB; // the same again
     QString m_runC; // the same with --threads 1
 
@@ -233,7 +236,7 @@ private:
 
     /// Runs quick on a target, finds the boundary keyframe's arrival frame from a first, one-frame
     /// run's manifest, renders that frame and returns its IoU with the placed target shape.
-    double quickFormedIoU(const QString& tag, const QStringList& target, QString* framePath)
+    double quickFormedIoU(const QString& tag, const QStringList& target, QString* framePath, double* mirroredIoU)
     {
         const QString size = QStringLiteral("320x180");
         const QString probeDir = m_tmp.filePath(tag + QStringLiteral("-probe"));
@@ -293,7 +296,20 @@ private:
             qWarning("quick: the saved scene has no target shape");
             return -1.0;
         }
-        return iou(coverage(image, 48), shapeMask(target2d, camera));
+        const std::vector<bool> covered = coverage(image, 48);
+        // The same shape upside down (mirrored about its own middle): an upright frame matches it
+        // much worse than the shape itself.
+        ks::geometry::Shape mirrored = target2d;
+        const ks::geometry::Bounds box = ks::geometry::bounds(target2d);
+        for (ks::geometry::PolygonWithHoles& part : mirrored.parts) {
+            for (ks::geometry::Point& p : part.outer.points)
+                p.y() = box.min.y() + box.max.y() - p.y();
+            for (ks::geometry::Ring& hole : part.holes)
+                for (ks::geometry::Point& p : hole.points)
+                    p.y() = box.min.y() + box.max.y() - p.y();
+        }
+        *mirroredIoU = iou(covered, shapeMask(mirrored, camera));
+        return iou(covered, shapeMask(target2d, camera));
     }
 
 private slots:
@@ -301,7 +317,9 @@ private slots:
     {
         QVERIFY(QFile::exists(keyswarmExe()));
         QVERIFY(m_tmp.isValid());
-        const QStringList common{QStringLiteral("--frames"), QStringLiteral("0-3"), QStringLiteral("--ply")};
+        // Frames around the "S" keyframe's arrival (105): keyframed, arriving and holding particles.
+        const QStringList common{QStringLiteral("--frames"), QStringLiteral("%1-%2").arg(kFirst).arg(kLast),
+                                 QStringLiteral("--ply")};
         m_runA = renderExample(QStringLiteral("letter-s"), QStringLiteral("a"),
                                common + QStringList{QStringLiteral("--threads"), QStringLiteral("2")});
         m_runB = renderExample(QStringLiteral("letter-s"), QStringLiteral("b"),
@@ -319,8 +337,8 @@ private slots:
         QVERIFY(!manifest->stoppedAtFrame);
         QCOMPARE(manifest->width, kWidth);
         QCOMPARE(manifest->height, kHeight);
-        QCOMPARE(manifest->firstFrame, 0);
-        QCOMPARE(manifest->lastFrame, 3);
+        QCOMPARE(manifest->firstFrame, kFirst);
+        QCOMPARE(manifest->lastFrame, kLast);
         QVERIFY(manifest->fps > 0);
         QVERIFY(manifest->sceneHash.startsWith(QLatin1String("sha256:")));
         QVERIFY(manifest->scene.contains(QLatin1String("letter-s")));
@@ -331,7 +349,7 @@ private slots:
         QCOMPARE(manifest->frames.size(), std::size_t(4));
         for (std::size_t i = 0; i < manifest->frames.size(); ++i) {
             const ks::render::ManifestFrame& f = manifest->frames[i];
-            QCOMPARE(f.frame, static_cast<std::int64_t>(i));
+            QCOMPARE(f.frame, kFirst + static_cast<std::int64_t>(i));
             const QImage image(QDir(m_runA).filePath(f.png));
             QVERIFY2(!image.isNull(), qPrintable(f.png));
             QCOMPARE(image.size(), QSize(kWidth, kHeight));
@@ -396,9 +414,7 @@ private slots:
     {
         const QString dir = m_tmp.filePath(QStringLiteral("interrupted"));
         QProcess process;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.remove(QStringLiteral("DISPLAY"));
-        process.setProcessEnvironment(env);
+        process.setProcessEnvironment(headlessEnvironment());
         process.start(keyswarmExe(), {QStringLiteral("render"), example(QStringLiteral("howdy")), QStringLiteral("-o"),
                                       dir, QStringLiteral("--size"), QStringLiteral("320x180"),
                                       QStringLiteral("--ply")});
@@ -435,13 +451,163 @@ private slots:
         QCOMPARE(present, expected);
     }
 
+    void csvTables()
+    {
+        const QString dir = renderExample(QStringLiteral("image-morph"), QStringLiteral("csv"),
+                                          {QStringLiteral("--frames"), QStringLiteral("5-6"), QStringLiteral("--csv")});
+        QVERIFY(!dir.isEmpty());
+        const auto manifest = readManifest(dir);
+        QVERIFY(manifest);
+        QCOMPARE(manifest->frames.size(), std::size_t(2));
+        QCOMPARE(manifest->frames.front().frame, 5);
+        for (const ks::render::ManifestFrame& f : manifest->frames) {
+            QVERIFY(f.ply.isEmpty());
+            const QList<QByteArray> lines = readAll(QDir(dir).filePath(f.csv)).trimmed().split('\n');
+            QCOMPARE(lines.front(), QByteArray("id,x,y,z,vx,vy,vz,r,g,b,a,size"));
+            QCOMPARE(static_cast<std::uint64_t>(lines.size() - 1), f.particleCount);
+            QCOMPARE(lines.back().count(','), 11);
+        }
+    }
+
+    void previewVideo_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("mp4") << "preview.mp4";
+        QTest::newRow("gif") << "preview.gif";
+    }
+
+    void previewVideo()
+    {
+        QFETCH(QString, name);
+        if (QStandardPaths::findExecutable(QStringLiteral("ffmpeg")).isEmpty())
+            QSKIP("ffmpeg is not installed");
+        const QString video = m_tmp.filePath(name);
+        const QString dir = renderExample(QStringLiteral("letter-s"), QStringLiteral("video-") + name,
+                                          {QStringLiteral("--frames"), QStringLiteral("0-5"), QStringLiteral("--video"),
+                                           video});
+        QVERIFY(!dir.isEmpty());
+        QVERIFY(QFileInfo(video).size() > 0);
+        const QByteArray head = readAll(video).left(12);
+        if (name.endsWith(QLatin1String(".gif")))
+            QVERIFY(head.startsWith("GIF89a"));
+        else
+            QCOMPARE(head.mid(4, 4), QByteArray("ftyp"));
+        const auto manifest = readManifest(dir);
+        QVERIFY(manifest);
+        QVERIFY(!manifest->video.isEmpty());
+    }
+
+    void videoWithoutFfmpegIsRefused()
+    {
+        // With nothing on PATH, ffmpeg cannot be found: a clear message, exit 2, nothing written.
+        QProcessEnvironment env = headlessEnvironment();
+        env.insert(QStringLiteral("PATH"), m_tmp.filePath(QStringLiteral("empty-path")));
+        const QString dir = m_tmp.filePath(QStringLiteral("no-ffmpeg"));
+        const CliResult r = runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")),
+                                         QStringLiteral("-o"), dir, QStringLiteral("--frames"), QStringLiteral("0-1"),
+                                         QStringLiteral("--video"), m_tmp.filePath(QStringLiteral("x.mp4"))},
+                                        QString(), 120000, env);
+        KS_EXPECT_EXIT(r, 2);
+        QVERIFY2(r.err.contains(QLatin1String("ffmpeg is not installed")), qPrintable(r.err));
+        QVERIFY(!QDir(dir).exists());
+    }
+
+    void outputIsAFile()
+    {
+        const QString file = m_tmp.filePath(QStringLiteral("a-file"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        const CliResult r = runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")),
+                                         QStringLiteral("-o"), file, QStringLiteral("--frames"), QStringLiteral("0")});
+        KS_EXPECT_EXIT(r, 2);
+        QVERIFY2(r.err.contains(QLatin1String("-o: ")) && r.err.contains(file), qPrintable(r.err));
+    }
+
+    void quickImageAndSave()
+    {
+        const QString image = sourcePath(QStringLiteral("resources/examples/image-morph.png"));
+        const QString saved = m_tmp.filePath(QStringLiteral("image.keyswarm"));
+        const QString dir = m_tmp.filePath(QStringLiteral("image"));
+        const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--image"), image,
+                                         QStringLiteral("--particles"), QStringLiteral("1500"), QStringLiteral("-o"),
+                                         dir, QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--size"),
+                                         QStringLiteral("160x90"), QStringLiteral("--ply"), QStringLiteral("--save"),
+                                         saved});
+        KS_EXPECT_EXIT(r, 0);
+        const auto manifest = readManifest(dir);
+        QVERIFY(manifest);
+        QCOMPARE(manifest->frames.size(), std::size_t(2));
+        QCOMPARE(manifest->particleCount, std::uint64_t(1500));
+        const auto vertices = parsePly(readAll(QDir(dir).filePath(manifest->frames.back().ply)));
+        QVERIFY(vertices);
+        QCOMPARE(vertices->size(), std::size_t(1500));
+        // The saved document is valid and renders the same first frame.
+        const CliResult v = runKeyswarm({QStringLiteral("validate"), saved});
+        KS_EXPECT_EXIT(v, 0);
+        const QString again = m_tmp.filePath(QStringLiteral("image-again"));
+        const CliResult a = runKeyswarm({QStringLiteral("render"), saved, QStringLiteral("-o"), again,
+                                         QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--size"),
+                                         QStringLiteral("160x90")});
+        KS_EXPECT_EXIT(a, 0);
+        for (const ks::render::ManifestFrame& f : manifest->frames)
+            QVERIFY2(readAll(QDir(dir).filePath(f.png)) == readAll(QDir(again).filePath(f.png)), qPrintable(f.png));
+    }
+
+    void quickImpossibleTargetSavesNothing()
+    {
+        // A million particles cannot each take one of the few thousand pixels of a 96x64 image.
+        const QString saved = m_tmp.filePath(QStringLiteral("impossible.keyswarm"));
+        const QString dir = m_tmp.filePath(QStringLiteral("impossible"));
+        const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--image"),
+                                         sourcePath(QStringLiteral("resources/examples/image-morph.png")),
+                                         QStringLiteral("--particles"), QStringLiteral("1000000"), QStringLiteral("-o"),
+                                         dir, QStringLiteral("--save"), saved});
+        KS_EXPECT_EXIT(r, 2);
+        QVERIFY2(r.err.contains(QLatin1String("image-morph.png")), qPrintable(r.err));
+        QVERIFY(!QFile::exists(saved));
+        QVERIFY(!QDir(dir).exists());
+    }
+
+    void quickWithFontFile()
+    {
+        const QString font = QStringLiteral("/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf");
+        if (!QFile::exists(font))
+            QSKIP("fonts-dejavu-core is not installed");
+        const QString dir = m_tmp.filePath(QStringLiteral("font"));
+        const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--text"), QStringLiteral("Ks"),
+                                         QStringLiteral("--font"), font, QStringLiteral("--particles"),
+                                         QStringLiteral("2000"), QStringLiteral("-o"), dir, QStringLiteral("--frames"),
+                                         QStringLiteral("0"), QStringLiteral("--size"), QStringLiteral("160x90")});
+        KS_EXPECT_EXIT(r, 0);
+        QCOMPARE(readManifest(dir)->particleCount, std::uint64_t(2000));
+    }
+
+    void defaultSceneWithoutDisplay()
+    {
+        // `keyswarm` alone with no display renders the default scene to ./out/ and says so.
+        const QString work = m_tmp.filePath(QStringLiteral("default"));
+        QVERIFY(QDir().mkpath(work));
+        const CliResult r = runKeyswarm({}, work);
+        KS_EXPECT_EXIT(r, 0);
+        QVERIFY2(r.err.contains(QLatin1String("./out/")), qPrintable(r.err));
+        const auto manifest = readManifest(QDir(work).filePath(QStringLiteral("out")));
+        QVERIFY(manifest);
+        QVERIFY(manifest->complete);
+        QCOMPARE(manifest->scene, QStringLiteral("howdy.keyswarm"));
+        QVERIFY(manifest->frames.size() >= 100);
+        QCOMPARE(manifest->particleCount, std::uint64_t(12000));
+    }
+
     void quickTextFormsTheText()
     {
         QString frame;
+        double mirrored = 1.0;
         const double score = quickFormedIoU(QStringLiteral("text"),
-                                            {QStringLiteral("--text"), QStringLiteral("Howdy")}, &frame);
-        qInfo("quick --text Howdy: IoU %.3f (%s)", score, qPrintable(frame));
+                                            {QStringLiteral("--text"), QStringLiteral("Howdy")}, &frame, &mirrored);
+        qInfo("quick --text Howdy: IoU %.3f, upside down %.3f (%s)", score, mirrored, qPrintable(frame));
         QVERIFY2(score > 0.6, qPrintable(QString::number(score)));
+        QVERIFY2(mirrored < score - 0.2, qPrintable(QString::number(mirrored)));
     }
 
     void quickSvgFormsTheIcon()
@@ -450,9 +616,11 @@ private slots:
         if (!QFile::exists(icon))
             QSKIP("adwaita-icon-theme is not installed (packaging/install-deps.sh installs it)");
         QString frame;
-        const double score = quickFormedIoU(QStringLiteral("svg"), {QStringLiteral("--svg"), icon}, &frame);
-        qInfo("quick --svg user-home: IoU %.3f (%s)", score, qPrintable(frame));
+        double mirrored = 1.0;
+        const double score = quickFormedIoU(QStringLiteral("svg"), {QStringLiteral("--svg"), icon}, &frame, &mirrored);
+        qInfo("quick --svg user-home: IoU %.3f, upside down %.3f (%s)", score, mirrored, qPrintable(frame));
         QVERIFY2(score > 0.6, qPrintable(QString::number(score)));
+        QVERIFY2(mirrored < score - 0.2, qPrintable(QString::number(mirrored)));
     }
 };
 
