@@ -12,7 +12,7 @@
 namespace ks::geometry {
 namespace {
 
-constexpr std::size_t kLeafSize = 12;
+constexpr std::size_t kLeafSize = 8; // leaves and repair windows (2x) stay tiny: O(n^3) each
 
 /// Exact minimum-cost assignment of a small square problem (Hungarian algorithm, Jonker-Volgenant
 /// style potentials, O(n^3)). cost is row-major n x n; returns column of each row.
@@ -134,6 +134,76 @@ std::vector<std::uint32_t> randomPermutation(std::size_t n, std::uint64_t seed)
     return perm;
 }
 
+/// 2-opt between spatial neighbours: sources i and j exchange targets when that shortens the sum.
+/// Catches what the windows cannot see, pairs split by a cut high up in the tree. Neighbours come
+/// from a grid over the sources with ~2 per cell; passes run in index order (deterministic) until
+/// a pass changes nothing or kSwapPasses is reached.
+void swapNeighbours(std::span<const Point> sources, std::span<const Point> targets, std::vector<std::uint32_t>& result)
+{
+    constexpr int kSwapPasses = 4;
+    const std::size_t n = sources.size();
+    if (n < 2)
+        return;
+    Point lo = sources[0], hi = lo;
+    for (const Point& p : sources) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    const Point ext = (hi - lo).cwiseMax(Point(1e-300, 1e-300));
+    const double cell = std::max(std::sqrt(ext.x() * ext.y() * 2.0 / static_cast<double>(n)), 1e-300);
+    const long gx = std::clamp(static_cast<long>(ext.x() / cell) + 1, 1L, 4096L);
+    const long gy = std::clamp(static_cast<long>(ext.y() / cell) + 1, 1L, 4096L);
+    auto cellOf = [&](const Point& p) {
+        const long x = std::clamp(static_cast<long>((p.x() - lo.x()) / ext.x() * static_cast<double>(gx)), 0L, gx - 1);
+        const long y = std::clamp(static_cast<long>((p.y() - lo.y()) / ext.y() * static_cast<double>(gy)), 0L, gy - 1);
+        return std::pair{x, y};
+    };
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(gx * gy) + 1, 0), items(n);
+    for (const Point& p : sources) {
+        const auto [x, y] = cellOf(p);
+        ++start[static_cast<std::size_t>(y * gx + x) + 1];
+    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto [x, y] = cellOf(sources[i]);
+        items[fill[static_cast<std::size_t>(y * gx + x)]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<double> cost(n); // current |s_i - t(i)|, saves two square roots per test
+    for (std::size_t i = 0; i < n; ++i)
+        cost[i] = (sources[i] - targets[result[i]]).norm();
+    for (int pass = 0; pass < kSwapPasses; ++pass) {
+        bool changed = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto [cx, cy] = cellOf(sources[i]);
+            for (long y = std::max(0L, cy - 1); y <= std::min(gy - 1, cy + 1); ++y)
+                for (long x = std::max(0L, cx - 1); x <= std::min(gx - 1, cx + 1); ++x) {
+                    const std::size_t c = static_cast<std::size_t>(y * gx + x);
+                    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+                        const std::uint32_t j = items[k];
+                        if (j <= i)
+                            continue;
+                        const Point& ti = targets[result[i]];
+                        const Point& tj = targets[result[j]];
+                        const double now = cost[i] + cost[j];
+                        const double ci = (sources[i] - tj).norm();
+                        if (ci >= now)
+                            continue;
+                        const double cj = (sources[j] - ti).norm();
+                        if (ci + cj < now * (1.0 - 1e-12)) {
+                            std::swap(result[i], result[j]);
+                            cost[i] = ci;
+                            cost[j] = cj;
+                            changed = true;
+                        }
+                    }
+                }
+        }
+        if (!changed)
+            break;
+    }
+}
+
 } // namespace
 
 std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
@@ -177,6 +247,7 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
             solver.solve(sources, targets, wsrc.data(), wdst.data(), wsrc.size(), result);
         }
     }
+    swapNeighbours(sources, targets, result);
     return result;
 }
 

@@ -16,8 +16,8 @@ enum class AssignmentMethod {
 /// result[i] = index of the target given to source i; sources.size() == targets.size() (else
 /// std::invalid_argument). A permutation, deterministic in (sources, targets, method, seed).
 /// LeastTravel: lockstep median bisection of both sets along the longer axis with equal counts,
-/// down to small leaves solved exactly (Hungarian), then exact re-solves of overlapping windows of
-/// neighbouring leaves to repair the cuts.
+/// down to small leaves solved exactly (Hungarian), exact re-solves of overlapping windows of
+/// neighbouring leaves to repair the cuts, then 2-opt swaps between spatial neighbours.
 std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
                                   AssignmentMethod method, std::uint64_t seed);
 

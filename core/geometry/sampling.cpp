@@ -102,12 +102,13 @@ struct Grid
     int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - origin.x()) / cell)), 0, nx - 1); }
     int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - origin.y()) / cell)), 0, ny - 1); }
 
+    /// About `targetCells` square cells over b; item i is listed in every cell its box touches.
     template <class BoxOf>
-    void build(const Bounds& b, std::size_t count, std::size_t perCell, BoxOf boxOf)
+    void build(const Bounds& b, std::size_t count, double targetCells, BoxOf boxOf)
     {
         origin = b.min;
         const Point ext = (b.max - b.min).cwiseMax(Point(1e-300, 1e-300));
-        const double cells = std::max<double>(1.0, static_cast<double>(count) / static_cast<double>(perCell));
+        const double cells = std::max(1.0, targetCells);
         cell = std::sqrt(ext.x() * ext.y() / cells);
         if (!(cell > 0.0))
             cell = std::max(ext.x(), ext.y());
@@ -216,11 +217,14 @@ ShapeSampler::ShapeSampler(const Shape& input) : m_impl(std::make_unique<Impl>()
         throw ShapeError("shape has zero area after triangulation");
     d.centroid /= d.area;
 
-    d.triangleGrid.build(d.bounds, d.triangles.size(), 2, [&](std::size_t i) {
+    // Fine grids: long thin glyph triangles cover many cells, and the Poisson-disk fill asks
+    // contains() ~30 times per point, so few triangles per cell matter more than memory.
+    const double fine = std::max(4096.0, 4.0 * static_cast<double>(d.triangles.size() + d.edges.size()));
+    d.triangleGrid.build(d.bounds, d.triangles.size(), fine, [&](std::size_t i) {
         const auto& t = d.triangles[i];
         return Bounds{t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2]), false};
     });
-    d.edgeGrid.build(d.bounds, d.edges.size(), 2, [&](std::size_t i) {
+    d.edgeGrid.build(d.bounds, d.edges.size(), fine, [&](std::size_t i) {
         const auto& e = d.edges[i];
         return Bounds{e[0].cwiseMin(e[1]), e[0].cwiseMax(e[1]), false};
     });
@@ -277,7 +281,8 @@ double ShapeSampler::distanceToBoundary(const Point& p) const
 /// Bridson 2007, "Fast Poisson disk sampling in arbitrary dimensions": grow from active points by
 /// trying k candidates in the annulus [r, 2r]. Thin letters split the domain into many pieces, so
 /// growth is re-seeded from a deterministic stream of uniform points until that stream stops finding
-/// free space (kMisses consecutive rejections).
+/// free space: kMisses consecutive rejections, or a total budget, because darts into the last tiny
+/// gaps would otherwise cost O(N) each.
 std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed) const
 {
     constexpr int kCandidates = 30;
@@ -315,9 +320,11 @@ std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed
     using sim::RandomPurpose;
     std::uint64_t draw = 0; // one counter for the whole fill keeps it a pure function of the seed
     const std::uint64_t growId = 0xB1'0E'00'00ULL;
-    const std::size_t kMisses = 64 + static_cast<std::size_t>(area / (r2)) / 4;
+    const std::size_t expected = static_cast<std::size_t>(area / r2);
+    const std::size_t kMisses = 256 + expected / 32;
+    const std::size_t kBudget = 1024 + 2 * expected;
     std::size_t misses = 0;
-    for (std::uint64_t seedId = 0; misses < kMisses; ++seedId) {
+    for (std::uint64_t seedId = 0; misses < kMisses && seedId < kBudget; ++seedId) {
         const Point s = uniformPoint(seed, seedId);
         if (!isFree(s)) {
             ++misses;
@@ -372,7 +379,7 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
     const std::size_t n = pts.size();
     Grid g;
     Bounds b = bounds;
-    g.build(b, n, 4, [&](std::size_t i) { return Bounds{pts[i], pts[i], false}; });
+    g.build(b, n, static_cast<double>(n) / 4.0, [&](std::size_t i) { return Bounds{pts[i], pts[i], false}; });
     std::vector<double> nn(n, std::numeric_limits<double>::infinity());
     std::vector<char> removed(n, 0);
     auto nearest = [&](std::size_t i) {

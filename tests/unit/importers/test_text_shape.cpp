@@ -8,6 +8,7 @@
 #include <QFont>
 #include <QPainterPath>
 #include <QTest>
+#include <QTextStream>
 
 using namespace ks;
 using ks::importers::TextDef;
@@ -22,6 +23,61 @@ std::size_t holeCount(const geometry::Shape& s)
     for (const auto& p : s.parts)
         n += p.holes.size();
     return n;
+}
+
+/// tests/data/howdy_dejavu_sans.rings: the importer's "Howdy" (DejaVu Sans, 100 px, tolerance 0.1)
+/// for Qt-free consumers (keyswarm_bench's assign case). Lines: "part", "outer N" / "hole N", then
+/// N "x y" lines. Rewritten when KEYSWARM_REGENERATE=1.
+QString ringsFile()
+{
+    return qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + "/tests/data/howdy_dejavu_sans.rings";
+}
+
+void writeRings(const geometry::Shape& s, const QString& path)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text));
+    QTextStream out(&f);
+    out << "# keyswarm rings: DejaVu Sans \"Howdy\", pixelSize 100, flattenTolerance 0.1, y up\n";
+    auto ring = [&](const char* kind, const geometry::Ring& r) {
+        out << kind << ' ' << r.points.size() << '\n';
+        for (const auto& p : r.points)
+            out << QString::number(p.x(), 'g', 10) << ' ' << QString::number(p.y(), 'g', 10) << '\n';
+    };
+    for (const auto& part : s.parts) {
+        out << "part\n";
+        ring("outer", part.outer);
+        for (const auto& h : part.holes)
+            ring("hole", h);
+    }
+}
+
+geometry::Shape readRings(const QString& path)
+{
+    geometry::Shape s;
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
+        return s;
+    QTextStream in(&f);
+    while (!in.atEnd()) {
+        const QStringList w = in.readLine().split(' ', Qt::SkipEmptyParts);
+        if (w.isEmpty() || w[0].startsWith('#'))
+            continue;
+        if (w[0] == "part") {
+            s.parts.emplace_back();
+            continue;
+        }
+        geometry::Ring r;
+        for (int i = 0, n = w[1].toInt(); i < n; ++i) {
+            const QStringList xy = in.readLine().split(' ');
+            r.points.emplace_back(xy[0].toDouble(), xy[1].toDouble());
+        }
+        if (w[0] == "outer")
+            s.parts.back().outer = r;
+        else
+            s.parts.back().holes.push_back(r);
+    }
+    return s;
 }
 
 QString importError(const TextDef& def)
@@ -132,6 +188,16 @@ private slots:
         QVERIFY(std::abs(geometry::area(big) / geometry::area(fromFamily) - 4.0) < 0.01);
         const auto bold = importers::textShape(TextDef{.text = "Hi", .pixelSize = 50, .weight = 700});
         QVERIFY(geometry::area(bold) > 1.2 * geometry::area(fromFamily));
+    }
+
+    void howdyRingsFileIsCurrent()
+    {
+        const geometry::Shape s = importers::textShape(TextDef{.text = "Howdy"});
+        if (qEnvironmentVariableIntValue("KEYSWARM_REGENERATE") == 1)
+            writeRings(s, ringsFile());
+        const geometry::Shape stored = readRings(ringsFile());
+        QCOMPARE(stored.parts.size(), s.parts.size());
+        QVERIFY(std::abs(geometry::area(stored) - geometry::area(s)) < 1e-3 * geometry::area(s));
     }
 
     void errors_data()
