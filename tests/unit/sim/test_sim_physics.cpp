@@ -208,7 +208,7 @@ void TestSimPhysics::cosTurnsAccurate()
         const float t = static_cast<float>(i) * 0.00037f;
         worst = std::max(worst, std::abs(double(cosTurns(t)) - std::cos(2.0 * std::numbers::pi * double(t))));
     }
-    QVERIFY2(worst < 2e-5, qPrintable(QString::number(worst)));
+    QVERIFY2(worst < 3e-6, qPrintable(QString::number(worst)));
 }
 
 void TestSimPhysics::curlNoiseDivergenceFree()
