@@ -3,6 +3,9 @@
 #include "document/document_error.h"
 #include "document/limits.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ks::doc {
 
 namespace {
@@ -13,6 +16,12 @@ constexpr std::uint32_t kDragId = 3;
 constexpr std::uint32_t kLiftId = 4;
 constexpr std::uint32_t kTargetShapeId = 5;
 constexpr std::uint32_t kFormId = 6;
+constexpr std::uint32_t kGatherId = 7;
+constexpr std::uint32_t kDisperseId = 8;
+// Free smoke is big faint sprites that add up to a cloud; formed, small bright ones that draw a
+// crisp shape. Attribute keyframes blend between the two looks with the position keyframe.
+constexpr double kSmokeOpacity = 0.12;
+constexpr double kSmokeSize = 0.024;
 
 } // namespace
 
@@ -49,9 +58,9 @@ Scene quickScene(const QuickTarget& target)
     smoke.def.center = sim::Vec3(0.0, -0.55, 0.0);
     smoke.def.radius = 0.3;
     smoke.def.count = target.particles;
-    smoke.def.color = sim::Vec4(0.85, 0.88, 0.95, 0.55);
+    smoke.def.color = sim::Vec4(0.85, 0.88, 0.95, kSmokeOpacity);
     smoke.def.colorJitter = 0.05;
-    smoke.def.size = sprite;
+    smoke.def.size = kSmokeSize;
     smoke.def.sizeJitter = 0.3;
     smoke.def.velocity = sim::Vec3(0.0, 0.15, 0.0);
     smoke.def.velocityJitter = 0.05;
@@ -131,6 +140,26 @@ Scene quickScene(const QuickTarget& target)
     }
     scene.shapes.push_back(shape);
     scene.keyframes.push_back(form);
+
+    Keyframe gather;
+    gather.id = kGatherId;
+    gather.name = "gather: small bright sprites";
+    gather.kind = sim::KeyframeKind::Attribute;
+    gather.activation = form.activation;
+    gather.arrival = form.arrival;
+    gather.attributes.opacity = 0.55;
+    gather.attributes.size = sprite;
+    scene.keyframes.push_back(gather);
+
+    Keyframe disperse;
+    disperse.id = kDisperseId;
+    disperse.name = "disperse: back to soft smoke";
+    disperse.kind = sim::KeyframeKind::Attribute;
+    disperse.activation = form.arrival + form.hold.durationFrames;
+    disperse.arrival = static_cast<double>(st.durationFrames) - 5.0;
+    disperse.attributes.opacity = kSmokeOpacity;
+    disperse.attributes.size = kSmokeSize;
+    scene.keyframes.push_back(disperse);
     return scene;
 }
 

@@ -127,8 +127,9 @@ private slots:
         sim::World world(def, {2});
         const ResolvedShape image = resolveShape(scene, 0, exampleDir());
         QCOMPARE(image.pixels.size(), std::size_t(2000));
-        world.advanceTo(def.grid.frameToStep(1));
+        // The snapshot keyframe reforms the particles where they were at frame 0.
         maybeRender(scene, world, "image-morph-start");
+        QCOMPARE(world.particles().size(), std::size_t(2000));
         const std::vector<float> x0 = world.particles().x, y0 = world.particles().y;
         world.advanceTo(def.grid.frameToStep(70));
         maybeRender(scene, world, "image-morph-dissolved");
