@@ -10,7 +10,7 @@ namespace ks::sim {
 enum class ForceKind {
     Gravity,    ///< a = strength * direction (direction need not be unit; default -y)
     Wind,       ///< a = strength * direction: a uniform push
-    Drag,       ///< a = -(linear |v| + quadratic |v|^2) v/|v|, relative to `velocity` (the air)
+    Drag,       ///< a = -(linear + quadratic |u|) u, u = v - `velocity` (the air); capped at u / h
     Turbulence, ///< a = strength * curl noise (3D, animated; frequency, octaves, speed)
     Vortex,     ///< swirl around the axis through `center`: a = strength (axis x d) / (|d|^2 + falloff^2)
     Attractor,  ///< a = strength d / (|d|^2 + falloff^2)^(1/2) toward `center`; strength < 0 repels

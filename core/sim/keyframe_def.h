@@ -29,8 +29,8 @@ enum class SelectionMode {
 
 /// Which particles a keyframe drives, decided once at activation. Fraction and Count pick the
 /// particles with the smallest hash of (scene seed, id, Selection, keyframe id ^ seed): a seeded
-/// choice that does not depend on particle order or thread count. Within a Region or Group the
-/// optional `fraction` (< 1) thins the selection the same way.
+/// choice that does not depend on particle order or thread count. In every mode but Count a
+/// `fraction` < 1 thins the selection the same way (e.g. half of a group).
 struct SelectionDef
 {
     SelectionMode mode = SelectionMode::All;
@@ -76,7 +76,9 @@ enum class PointPairing {
 struct TargetDef
 {
     TargetKind kind = TargetKind::Points;
-    std::vector<Vec3> points;  ///< Points
+    /// Points: when the selection is larger, only its first points.size() particles (ascending
+    /// id) are driven; when smaller, the first selection-size points are used.
+    std::vector<Vec3> points;
     std::vector<Vec4> colors;  ///< Points: empty or one per point; blends the particle colour to it
     PointPairing pairing = PointPairing::InOrder; ///< Points
     std::int64_t snapshotStep = 0;                ///< Snapshot: <= activation
