@@ -11,6 +11,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace ks::render {
 
@@ -134,6 +137,87 @@ void blendOver(float* pixel, const float* weights, int span, float r, float g, f
         pixel[2] += (b - pixel[2]) * w;
         pixel[3] += (1.0f - pixel[3]) * w;
     }
+#endif
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+#define KEYSWARM_RENDER_AVX2 1
+// The same operations 8 lanes (weights) or 2 pixels (blend) at a time, for CPUs with AVX2; picked
+// at run time. No FMA (not in the target, and -ffp-contract=off): every lane rounds exactly as the
+// SSE2 path, so the image does not depend on the CPU.
+[[gnu::target("avx2")]] inline void spriteWeightsAvx2(float* weights, int x0, int span, float px, float dy2,
+                                                      float extent, float invFade, float alpha)
+{
+    const __m256 vdy2 = _mm256_set1_ps(dy2);
+    const __m256 vext = _mm256_set1_ps(extent);
+    const __m256 vinv = _mm256_set1_ps(invFade);
+    const __m256 valpha = _mm256_set1_ps(alpha);
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 three = _mm256_set1_ps(3.0f);
+    const __m256 two = _mm256_set1_ps(2.0f);
+    const __m256 step = _mm256_set1_ps(8.0f);
+    const __m256 vpx = _mm256_set1_ps(px);
+    __m256 centre = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(x0) + 0.5f),
+                                  _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f));
+    for (int j = 0; j < span; j += 8) {
+        const __m256 dx = _mm256_sub_ps(centre, vpx);
+        const __m256 d = _mm256_sqrt_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), vdy2));
+        __m256 t = _mm256_mul_ps(_mm256_sub_ps(vext, d), vinv);
+        t = _mm256_min_ps(_mm256_max_ps(t, zero), one);
+        const __m256 smooth = _mm256_mul_ps(_mm256_mul_ps(t, t), _mm256_sub_ps(three, _mm256_mul_ps(two, t)));
+        _mm256_storeu_ps(weights + j, _mm256_mul_ps(smooth, valpha));
+        centre = _mm256_add_ps(centre, step);
+    }
+}
+
+/// (w_j x4, w_j+1 x4) from two consecutive weights.
+[[gnu::target("avx2")]] inline __m256 weightPair(const float* w)
+{
+    const __m128 pair = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(w)));
+    return _mm256_permutevar8x32_ps(_mm256_castps128_ps256(pair), _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1));
+}
+
+[[gnu::target("avx2")]] inline void blendAdditiveAvx2(float* pixel, const float* weights, int span, float r,
+                                                      float g, float b)
+{
+    const __m256 colour = _mm256_setr_ps(r, g, b, 1.0f, r, g, b, 1.0f);
+    const __m256 alphaMask = _mm256_setr_ps(0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    int j = 0;
+    for (; j + 1 < span; j += 2, pixel += 8) {
+        const __m256 w = weightPair(weights + j);
+        const __m256 p = _mm256_loadu_ps(pixel);
+        const __m256 delta = _mm256_sub_ps(_mm256_mul_ps(w, colour), _mm256_mul_ps(w, _mm256_mul_ps(alphaMask, p)));
+        _mm256_storeu_ps(pixel, _mm256_add_ps(p, delta));
+    }
+    if (j < span)
+        blendAdditive(pixel, weights + j, 1, r, g, b);
+}
+
+[[gnu::target("avx2")]] inline void blendOverAvx2(float* pixel, const float* weights, int span, float r, float g,
+                                                  float b)
+{
+    const __m256 colour = _mm256_setr_ps(r, g, b, 1.0f, r, g, b, 1.0f);
+    int j = 0;
+    for (; j + 1 < span; j += 2, pixel += 8) {
+        const __m256 w = weightPair(weights + j);
+        const __m256 p = _mm256_loadu_ps(pixel);
+        _mm256_storeu_ps(pixel, _mm256_add_ps(p, _mm256_mul_ps(_mm256_sub_ps(colour, p), w)));
+    }
+    if (j < span)
+        blendOver(pixel, weights + j, 1, r, g, b);
+}
+#endif
+
+std::atomic<bool> g_avx2Enabled{true};
+
+bool avx2Usable()
+{
+#if defined(KEYSWARM_RENDER_AVX2)
+    static const bool supported = __builtin_cpu_supports("avx2");
+    return supported && g_avx2Enabled.load(std::memory_order_relaxed);
+#else
+    return false;
 #endif
 }
 
@@ -306,17 +390,17 @@ void SplatRenderer::binSprites(int bandCount)
     }
 }
 
-void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
-{
-    const int width = camera.width;
-    const int rowBegin = band * kBandRows;
-    const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
-    float* accum = m_accum.data();
-    std::fill(accum + static_cast<std::size_t>(rowBegin) * width * 4,
-              accum + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
+// The sprite loop, once per instruction set. It is written out twice rather than templated on the
+// kernels: GCC only inlines AVX2 code into a function that is itself compiled for AVX2, so the
+// loop that calls the AVX2 kernels must carry the target attribute. The two copies must stay
+// identical but for the kernel names.
 
+void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+                                        float* weights)
+{
+    float* accum = m_accum.data();
     const bool additive = m_settings.blend == BlendMode::Additive;
-    for (std::uint32_t e = m_bandStart[band]; e < m_bandStart[band + 1]; ++e) {
+    for (std::uint32_t e = begin; e < end; ++e) {
         const Sprite& s = m_bandSprites[e];
         const int y0 = std::max(s.y0, rowBegin);
         const int y1 = std::min(s.y1, rowEnd - 1);
@@ -342,6 +426,73 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
                 blendOver(pixel, weights, span, s.r, s.g, s.b);
         }
     }
+}
+
+#if defined(KEYSWARM_RENDER_AVX2)
+[[gnu::target("avx2")]] void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin,
+                                                            int rowEnd, int width, float* weights)
+{
+    float* accum = m_accum.data();
+    const bool additive = m_settings.blend == BlendMode::Additive;
+    for (std::uint32_t e = begin; e < end; ++e) {
+        const Sprite& s = m_bandSprites[e];
+        const int y0 = std::max(s.y0, rowBegin);
+        const int y1 = std::min(s.y1, rowEnd - 1);
+        const float extent2 = s.extent * s.extent;
+        for (int y = y0; y <= y1; ++y) {
+            const float dy = (static_cast<float>(y) + 0.5f) - s.py;
+            const float dy2 = dy * dy;
+            if (!(dy2 < extent2))
+                continue;
+            const float half = std::sqrt(extent2 - dy2) + 0.01f;
+            const int xa = std::max(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
+            const int xb = std::min(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
+            if (xa > xb)
+                continue;
+            const int span = xb - xa + 1;
+            spriteWeightsAvx2(weights, xa, span, s.px, dy2, s.extent, s.invFade, s.a);
+            float* pixel = accum + (static_cast<std::size_t>(y) * width + xa) * 4;
+            if (additive)
+                blendAdditiveAvx2(pixel, weights, span, s.r, s.g, s.b);
+            else
+                blendOverAvx2(pixel, weights, span, s.r, s.g, s.b);
+        }
+    }
+}
+#else
+void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+                                    float* weights)
+{
+    drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
+}
+#endif
+
+void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
+{
+    const int width = camera.width;
+    const int rowBegin = band * kBandRows;
+    const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
+    std::fill(m_accum.data() + static_cast<std::size_t>(rowBegin) * width * 4,
+              m_accum.data() + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
+    if (avx2Usable())
+        drawSpritesAvx2(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
+    else
+        drawSpritesBaseline(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
+}
+
+void SplatRenderer::setAvx2Enabled(bool enabled)
+{
+    g_avx2Enabled.store(enabled, std::memory_order_relaxed);
+}
+
+const char* SplatRenderer::kernelName()
+{
+    return avx2Usable() ? "avx2" :
+#if defined(__SSE2__)
+                        "sse2";
+#else
+                        "scalar";
+#endif
 }
 
 void SplatRenderer::resolveBand(int band, const Camera& camera, QImage& image) const

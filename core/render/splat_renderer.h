@@ -44,10 +44,19 @@ public:
     /// Particles the last frame skipped because a position, size or colour was not finite.
     std::size_t skippedCount() const { return m_skipped; }
 
+    /// The SIMD path in use: "avx2" (chosen at run time when the CPU has it), "sse2" or "scalar".
+    /// Every path gives the same bits.
+    static const char* kernelName();
+    /// Allows (default) or forbids the AVX2 path, process-wide; for tests and benchmarks.
+    static void setAvx2Enabled(bool enabled);
+
 private:
     void prepareSprites(const ParticleView& particles, const Camera& camera, int threads);
     void binSprites(int bandCount);
     void drawBand(int band, const Camera& camera, float* weights);
+    void drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+                             float* weights);
+    void drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width, float* weights);
     void resolveBand(int band, const Camera& camera, QImage& image) const;
 
     RenderSettings m_settings;

@@ -236,6 +236,29 @@ private slots:
         QVERIFY(lit > one.width() * one.height() / 2);
     }
 
+    void everySimdPathGivesTheSameBits()
+    {
+        const Particles p = randomCloud(20000, 9);
+        Camera camera;
+        camera.width = 333;
+        camera.height = 200;
+        camera.visibleHeight = 2.4;
+        for (BlendMode blend : {BlendMode::Additive, BlendMode::Alpha}) {
+            RenderSettings settings;
+            settings.blend = blend;
+            settings.softness = 0.3f;
+            SplatRenderer renderer(settings);
+            SplatRenderer::setAvx2Enabled(false);
+            const QImage baseline = renderer.render(p.view(), camera);
+            const std::vector<float> accumBaseline = renderer.accumulation();
+            SplatRenderer::setAvx2Enabled(true);
+            if (QByteArray(SplatRenderer::kernelName()) != "avx2")
+                QSKIP("this CPU has no AVX2: only one path to test");
+            QCOMPARE(renderer.render(p.view(), camera), baseline);
+            QVERIFY(renderer.accumulation() == accumBaseline);
+        }
+    }
+
     void tinyParticlesStayVisible()
     {
         Particles p;
