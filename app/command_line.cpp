@@ -176,6 +176,10 @@ QSize parseSize(const QString& option, const QString& value)
         fail(option + QStringLiteral(": %1 is too large (each side at most %2)")
                           .arg(value)
                           .arg(render::Camera::kMaxSide));
+    if (static_cast<std::int64_t>(w) * h > kMaxFramePixels)
+        fail(option + QStringLiteral(": %1 is too large (at most %2 megapixels)")
+                          .arg(value)
+                          .arg(kMaxFramePixels / (1024 * 1024)));
     return QSize(w, h);
 }
 

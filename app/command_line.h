@@ -30,6 +30,8 @@ struct FrameRange
 inline constexpr int kMaxThreads = 256;
 inline constexpr std::uint64_t kMaxQuickParticles = 10'000'000;
 inline constexpr std::int64_t kMaxFrameNumber = 1'000'000;
+/// Pixels of one output frame: the renderer keeps 20 bytes per pixel, so 64 Mpx is ~1.3 GB.
+inline constexpr std::int64_t kMaxFramePixels = 64LL * 1024 * 1024;
 
 /// Outputs shared by `render` and `quick`.
 struct OutputArgs

@@ -190,6 +190,13 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
     const render::ExportDef def = exportDef(scene, sceneName, out, threads);
     if (const QString problem = def.validate(); !problem.isEmpty())
         throw InputError{problem};
+    if (static_cast<std::int64_t>(def.camera.width) * def.camera.height > kMaxFramePixels)
+        throw InputError{QStringLiteral("%1: settings: a %2x%3 frame is too large to render (at most %4 "
+                                        "megapixels; use --size)")
+                             .arg(sceneName)
+                             .arg(def.camera.width)
+                             .arg(def.camera.height)
+                             .arg(kMaxFramePixels / (1024 * 1024))};
     if (!def.videoPath.isEmpty() && render::VideoEncoder::findFfmpeg(def.ffmpeg).isEmpty())
         throw InputError{QStringLiteral("--video: %1: ffmpeg is not installed; it is needed for MP4/GIF "
                                         "previews (the PNG frames do not need it)")

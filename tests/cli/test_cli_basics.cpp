@@ -190,6 +190,8 @@ private slots:
         QTest::newRow("size zero") << QStringList{r, file, o, out, "--size", "0x0"} << QStringList{"--size"};
         QTest::newRow("size absurd") << QStringList{r, file, o, out, "--size", "100000x100000"}
                                      << QStringList{"--size", "too large"};
+        QTest::newRow("size 16k square") << QStringList{r, file, o, out, "--size", "16384x16384"}
+                                         << QStringList{"--size", "megapixels"};
         QTest::newRow("size malformed") << QStringList{r, file, o, out, "--size", "big"}
                                         << QStringList{"--size", "'big'"};
         QTest::newRow("threads zero") << QStringList{r, file, o, out, "--threads", "0"}
