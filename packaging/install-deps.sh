@@ -19,7 +19,7 @@ packages=(
     # preview video export
     ffmpeg
     # packaging checks
-    appstream desktop-file-utils dpkg-dev file
+    appstream desktop-file-utils dpkg-dev file shared-mime-info
 )
 
 missing=()
