@@ -8,9 +8,30 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace ks::geometry {
 namespace {
+
+/// Runs fn(begin, end) over contiguous slices of [0, count) on up to 8 threads. Callers only hand
+/// it work on disjoint data whose result does not depend on the slicing, so the output is the same
+/// for any thread count.
+template <class Fn>
+void parallelFor(std::size_t count, Fn fn)
+{
+    const std::size_t threads =
+        std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()), 8, (count + 255) / 256});
+    if (threads <= 1) {
+        fn(std::size_t(0), count);
+        return;
+    }
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t)
+        pool.emplace_back([&fn, t, threads, count] { fn(t * count / threads, (t + 1) * count / threads); });
+    fn(std::size_t(0), count / threads);
+    for (auto& th : pool)
+        th.join();
+}
 
 constexpr std::size_t kLeafSize = 8; // leaves and repair windows (2x) stay tiny: O(n^3) each
 
@@ -172,34 +193,50 @@ void swapNeighbours(std::span<const Point> sources, std::span<const Point> targe
     std::vector<double> cost(n); // current |s_i - t(i)|, saves two square roots per test
     for (std::size_t i = 0; i < n; ++i)
         cost[i] = (sources[i] - targets[result[i]]).norm();
+    // Passes work on vertical stripes of kStripe cell columns, alternately offset by half a
+    // stripe; a swap never leaves its stripe, so stripes run in parallel with a result that does
+    // not depend on the thread count.
+    constexpr long kStripe = 8;
     for (int pass = 0; pass < kSwapPasses; ++pass) {
-        bool changed = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            const auto [cx, cy] = cellOf(sources[i]);
-            for (long y = std::max(0L, cy - 1); y <= std::min(gy - 1, cy + 1); ++y)
-                for (long x = std::max(0L, cx - 1); x <= std::min(gx - 1, cx + 1); ++x) {
-                    const std::size_t c = static_cast<std::size_t>(y * gx + x);
-                    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
-                        const std::uint32_t j = items[k];
-                        if (j <= i)
-                            continue;
-                        const Point& ti = targets[result[i]];
-                        const Point& tj = targets[result[j]];
-                        const double now = cost[i] + cost[j];
-                        const double ci = (sources[i] - tj).norm();
-                        if (ci >= now)
-                            continue;
-                        const double cj = (sources[j] - ti).norm();
-                        if (ci + cj < now * (1.0 - 1e-12)) {
-                            std::swap(result[i], result[j]);
-                            cost[i] = ci;
-                            cost[j] = cj;
-                            changed = true;
+        const long offset = (pass % 2 == 0) ? 0 : kStripe / 2;
+        const long stripes = (gx + offset + kStripe - 1) / kStripe;
+        std::vector<char> changed(static_cast<std::size_t>(stripes), 0);
+        parallelFor(static_cast<std::size_t>(stripes), [&](std::size_t sBegin, std::size_t sEnd) {
+            for (std::size_t s = sBegin; s < sEnd; ++s) {
+                const long x0 = std::max(0L, static_cast<long>(s) * kStripe - offset);
+                const long x1 = std::min(gx - 1, static_cast<long>(s + 1) * kStripe - offset - 1);
+                for (long cy = 0; cy < gy; ++cy)
+                    for (long cx = x0; cx <= x1; ++cx) {
+                        const std::size_t ci = static_cast<std::size_t>(cy * gx + cx);
+                        for (std::uint32_t ki = start[ci]; ki < start[ci + 1]; ++ki) {
+                            const std::uint32_t i = items[ki];
+                            for (long y = std::max(0L, cy - 1); y <= std::min(gy - 1, cy + 1); ++y)
+                                for (long x = std::max(x0, cx - 1); x <= std::min(x1, cx + 1); ++x) {
+                                    const std::size_t c = static_cast<std::size_t>(y * gx + x);
+                                    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+                                        const std::uint32_t j = items[k];
+                                        if (j <= i)
+                                            continue;
+                                        const Point& ti = targets[result[i]];
+                                        const Point& tj = targets[result[j]];
+                                        const double now = cost[i] + cost[j];
+                                        const double di = (sources[i] - tj).norm();
+                                        if (di >= now)
+                                            continue;
+                                        const double dj = (sources[j] - ti).norm();
+                                        if (di + dj < now * (1.0 - 1e-12)) {
+                                            std::swap(result[i], result[j]);
+                                            cost[i] = di;
+                                            cost[j] = dj;
+                                            changed[s] = 1;
+                                        }
+                                    }
+                                }
                         }
                     }
-                }
-        }
-        if (!changed)
+            }
+        });
+        if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; }))
             break;
     }
 }
@@ -216,6 +253,11 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
     if (sources.size() > std::numeric_limits<std::uint32_t>::max())
         throw std::invalid_argument("assign: more than 2^32 - 1 points");
     const std::size_t n = sources.size();
+    // Non-finite costs would stall the Hungarian solver; name the first bad point instead.
+    for (const auto& [pts, name] : {std::pair{sources, "sources"}, std::pair{targets, "targets"}})
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(pts[i].x()) || !std::isfinite(pts[i].y()))
+                throw std::invalid_argument(std::string("assign: ") + name + "[" + std::to_string(i) + "] is not finite");
     if (method == AssignmentMethod::Random)
         return randomPermutation(n, seed);
 
@@ -225,27 +267,34 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
     std::vector<std::size_t> leafEnds;
     bisect(sources, targets, src.data(), dst.data(), n, leafEnds, 0);
 
-    LeafSolver solver;
-    std::size_t begin = 0;
-    for (const std::size_t end : leafEnds) {
-        solver.solve(sources, targets, src.data() + begin, dst.data() + begin, end - begin, result);
-        begin = end;
-    }
+    parallelFor(leafEnds.size(), [&](std::size_t lBegin, std::size_t lEnd) {
+        LeafSolver solver;
+        for (std::size_t l = lBegin; l < lEnd; ++l) {
+            const std::size_t begin = l == 0 ? 0 : leafEnds[l - 1];
+            solver.solve(sources, targets, src.data() + begin, dst.data() + begin, leafEnds[l] - begin, result);
+        }
+    });
 
     // Repair the cuts: re-solve windows spanning two neighbouring leaves (tree order keeps them
     // adjacent in space), twice with offset windows. Each window holds the targets its sources
     // currently own, so every re-solve keeps a permutation and never increases the total.
-    std::vector<std::uint32_t> wsrc, wdst;
+    constexpr std::size_t kWindow = 2 * kLeafSize;
     for (int pass = 0; pass < 2; ++pass) {
-        std::size_t start = (pass == 0) ? 0 : kLeafSize;
-        for (; start < n; start += 2 * kLeafSize) {
-            const std::size_t end = std::min(n, start + 2 * kLeafSize);
-            wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start), src.begin() + static_cast<std::ptrdiff_t>(end));
-            wdst.resize(wsrc.size());
-            for (std::size_t k = 0; k < wsrc.size(); ++k)
-                wdst[k] = result[wsrc[k]];
-            solver.solve(sources, targets, wsrc.data(), wdst.data(), wsrc.size(), result);
-        }
+        const std::size_t first = (pass == 0) ? 0 : kLeafSize;
+        const std::size_t windows = n > first ? (n - first + kWindow - 1) / kWindow : 0;
+        parallelFor(windows, [&](std::size_t wBegin, std::size_t wEnd) {
+            LeafSolver solver;
+            std::vector<std::uint32_t> wsrc, wdst;
+            for (std::size_t w = wBegin; w < wEnd; ++w) {
+                const std::size_t start = first + w * kWindow;
+                const std::size_t end = std::min(n, start + kWindow);
+                wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start), src.begin() + static_cast<std::ptrdiff_t>(end));
+                wdst.resize(wsrc.size());
+                for (std::size_t k = 0; k < wsrc.size(); ++k)
+                    wdst[k] = result[wsrc[k]];
+                solver.solve(sources, targets, wsrc.data(), wdst.data(), wsrc.size(), result);
+            }
+        });
     }
     swapNeighbours(sources, targets, result);
     return result;

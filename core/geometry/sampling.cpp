@@ -290,6 +290,11 @@ std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed
     const Point ext = bounds.max - bounds.min;
     const long gx = std::max<long>(1, static_cast<long>(std::ceil(ext.x() / cellSize)) + 1);
     const long gy = std::max<long>(1, static_cast<long>(std::ceil(ext.y() / cellSize)) + 1);
+    // A thin diagonal shape has a bounding box far larger than its area; refuse rather than
+    // allocate a grid of billions of cells.
+    if (static_cast<double>(gx) * static_cast<double>(gy) > static_cast<double>(1 << 26))
+        throw ShapeError("blue-noise sampling: the shape's bounding box is too large for its area at this "
+                         "count; use uniform random sampling");
     std::vector<std::int32_t> grid(static_cast<std::size_t>(gx * gy), -1);
     std::vector<Point> points;
     std::vector<std::uint32_t> active;

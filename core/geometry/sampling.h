@@ -30,6 +30,8 @@ public:
     /// BlueNoise picks the disk radius from area/count (see blueNoiseRadius()), shrinks it by 10%
     /// and refills until at least `count` points fit, then thins the surplus by repeatedly
     /// removing the point with the closest neighbour, so spacing never drops below the radius.
+    /// BlueNoise throws ShapeError when the bounding box is so much larger than the area (a long
+    /// thin diagonal sliver) that its acceleration grid would need more than 2^26 cells.
     std::vector<Point> sample(std::size_t count, SamplingMethod method, std::uint64_t seed) const;
 
     /// Closed point-in-shape test (points on the boundary count as inside).

@@ -123,7 +123,7 @@ int runAssignBench(const bench::BenchOptions& opts)
             const double dLeast = geometry::totalTravel(src, dst, least);
             const double cut = 100.0 * (1.0 - dLeast / dRandom);
             std::printf("n=%6zu  ball radius %.1f x text height: travel random %.4g  least %.4g  (%.1f%% less)\n"
-                        "          least-travel %.3f s wall, %.3f s CPU (one thread); random %.4f s\n",
+                        "          least-travel %.3f s wall, %.3f s CPU (all threads); random %.4f s\n",
                         n, ballScale, dRandom, dLeast, cut, tLeast.wall, tLeast.cpu, tRandom.wall);
             char buf[320];
             std::snprintf(buf, sizeof buf,

@@ -6,6 +6,8 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <numeric>
 
 using namespace ks::geometry;
@@ -58,6 +60,17 @@ private slots:
     {
         const std::vector<Point> a(3), b(4);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, assign(a, b, AssignmentMethod::Random, 0));
+    }
+
+    void nonFiniteThrows()
+    {
+        const std::vector<Point> a{Point(0, 0), Point(1, 1)}, b{Point(0, 0), Point(std::nan(""), 0)};
+        try {
+            assign(a, b, AssignmentMethod::LeastTravel, 0);
+            QFAIL("no exception");
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString(e.what()), QString("assign: targets[1] is not finite"));
+        }
     }
 
     void emptyAndTiny()

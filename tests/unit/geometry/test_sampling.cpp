@@ -170,6 +170,13 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(ShapeError, ShapeSampler(Shape{}));
     }
 
+    void thinSliverBlueNoiseIsAnErrorNotACrash()
+    {
+        const ShapeSampler s(Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1000, 1000), Point(1000, 1000.001)}}, {}}}});
+        QCOMPARE(s.sample(100000, SamplingMethod::UniformRandom, 1).size(), std::size_t(100000));
+        QVERIFY_THROWS_EXCEPTION(ShapeError, s.sample(100000, SamplingMethod::BlueNoise, 1));
+    }
+
     void moveKeepsState()
     {
         ShapeSampler a(letterB());
