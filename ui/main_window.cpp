@@ -1,16 +1,35 @@
 #include "main_window.h"
 
+#include "autosave.h"
+#include "canvas.h"
+#include "export_dialog.h"
+#include "inspector.h"
 #include "playback_controller.h"
 #include "timeline.h"
 #include "viewport.h"
+
+#include "document/commands/item_commands.h"
+#include "document/commands/keyframe_commands.h"
+#include "document/commands/set_value_command.h"
+#include "document/document.h"
+#include "document/document_error.h"
+#include "document/examples.h"
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -26,47 +45,43 @@ namespace ks::ui {
 
 namespace {
 
-/// Timeline lanes for a scene: one per keyframe (travel, hold) and per time-limited force.
-QVector<TimelineLane> lanesOf(const sim::SceneDef& def, int frameCount)
-{
-    QVector<TimelineLane> lanes;
-    const auto toFrame = [&](std::int64_t step) {
-        return static_cast<int>(std::clamp<double>(std::floor(def.grid.stepToFrame(step)), 0.0, frameCount - 1.0));
-    };
-    for (const sim::KeyframeDef& k : def.keyframes) {
-        TimelineLane lane;
-        lane.id = QStringLiteral("keyframe:%1").arg(k.id);
-        lane.label = k.name.empty() ? QObject::tr("keyframe %1").arg(k.id) : QString::fromStdString(k.name);
-        lane.activation = toFrame(k.activation);
-        lane.arrival = toFrame(k.arrival);
-        lane.hold = std::max(0, static_cast<int>(k.hold.duration / std::max(1, def.grid.substeps)));
-        lanes.push_back(lane);
-    }
-    for (const sim::ForceDef& f : def.forces) {
-        TimelineLane lane;
-        lane.id = QStringLiteral("force:%1").arg(f.id);
-        lane.label = f.name.empty() ? QObject::tr("force %1").arg(f.id) : QString::fromStdString(f.name);
-        lane.kind = TimelineLane::Kind::Force;
-        lane.activation = toFrame(f.windowStart);
-        lane.arrival = f.windowEnd == sim::kForever ? frameCount - 1 : toFrame(f.windowEnd);
-        lanes.push_back(lane);
-    }
-    return lanes;
-}
+constexpr int kMaxRecent = 8;
+const QString kFileFilter = QObject::tr("Keyswarm projects (*.keyswarm);;All files (*)");
 
 QString formatBytes(qint64 bytes)
 {
     return QLocale().formattedDataSize(bytes, 1, QLocale::DataSizeTraditionalFormat);
 }
 
+QString laneId(doc::ItemKind kind, std::uint32_t id)
+{
+    return (kind == doc::ItemKind::Keyframe ? QStringLiteral("keyframe:") : QStringLiteral("force:")) +
+           QString::number(id);
+}
+
+std::optional<std::pair<doc::ItemKind, std::uint32_t>> parseLane(const QString& lane)
+{
+    const qsizetype colon = lane.indexOf(QLatin1Char(':'));
+    if (colon < 0)
+        return std::nullopt;
+    bool ok = false;
+    const std::uint32_t id = lane.mid(colon + 1).toUInt(&ok);
+    if (!ok)
+        return std::nullopt;
+    return std::make_pair(lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force,
+                          id);
+}
+
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWindow(parent)
 {
     setObjectName(QStringLiteral("KeyswarmMainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
     setDockNestingEnabled(true);
-    m_undoStack = new QUndoStack(this);
+    m_document = new doc::Document(this);
+    m_assetDir = QDir::current();
+    m_autosave = new Autosave(m_document, recoveryFolder, this);
     m_playback = new PlaybackController(this);
     m_playback->setThreads(2);
 
@@ -85,17 +100,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         setCentralWidget(m_noGlLabel);
     }
 
-    createActions();
     createDocks();
+    createActions();
     createMenus();
     createToolBars();
     createStatusBar();
     restoreLayout();
 
-    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+    connect(m_document, &doc::Document::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
     connect(m_playback, &PlaybackController::cacheStatsChanged, this, &MainWindow::showCacheStats);
-    connect(m_playback, &PlaybackController::sceneRejected, this,
-            [this](const QString& message) { statusBar()->showMessage(tr("Scene refused: %1").arg(message), 8000); });
+    connect(m_playback, &PlaybackController::sceneRejected, this, [this](const QString& message) {
+        m_sceneError = message;
+        statusBar()->showMessage(tr("Scene refused: %1").arg(message), 8000);
+    });
+    connect(m_autosave, &Autosave::failed, this,
+            [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000); });
+    rebuildSimulation(0);
     updateTitle();
 }
 
@@ -104,6 +125,58 @@ MainWindow::~MainWindow() = default;
 QAction* MainWindow::action(const QString& name) const
 {
     return findChild<QAction*>(name);
+}
+
+void MainWindow::createDocks()
+{
+    m_timeline = new Timeline(this);
+    m_timelineDock = new QDockWidget(tr("Timeline"), this);
+    m_timelineDock->setObjectName(QStringLiteral("TimelineDock"));
+    m_timelineDock->setWidget(m_timeline);
+    addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
+    connect(m_timeline, &Timeline::currentFrameChanged, m_playback, &PlaybackController::seek);
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_timeline, &Timeline::setCurrentFrame);
+    connect(m_timeline, &Timeline::playPauseRequested, m_playback, &PlaybackController::togglePlay);
+    connect(m_timeline, &Timeline::laneEdited, this, &MainWindow::onLaneEdited);
+    connect(m_timeline, &Timeline::addKeyframeRequested, this, &MainWindow::addKeyframeForSelection);
+    connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const QString& lane) {
+        if (const auto item = parseLane(lane))
+            m_document->undoStack()->push(new doc::RemoveItem(m_document, item->first, item->second));
+    });
+
+    m_canvas = new Canvas(m_document, this);
+    m_canvasDock = new QDockWidget(tr("Canvas"), this);
+    m_canvasDock->setObjectName(QStringLiteral("CanvasDock"));
+    m_canvasDock->setWidget(m_canvas);
+    addDockWidget(Qt::LeftDockWidgetArea, m_canvasDock);
+    connect(m_canvas, &Canvas::editRejected, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+
+    m_inspector = new Inspector(m_document, this);
+    m_inspectorDock = new QDockWidget(tr("Inspector"), this);
+    m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
+    m_inspectorDock->setWidget(m_inspector);
+    addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
+    connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
+        if (id)
+            m_inspector->showItem(doc::ItemKind::Shape, *id);
+    });
+    connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
+        if (const auto item = parseLane(lane)) {
+            m_inspector->showItem(item->first, item->second);
+            if (item->first == doc::ItemKind::Keyframe)
+                m_selectedKeyframe = item->second;
+        }
+    });
+
+    m_undoView = new QUndoView(m_document->undoStack(), this);
+    m_undoView->setEmptyLabel(tr("<original>"));
+    m_undoDock = new QDockWidget(tr("Undo History"), this);
+    m_undoDock->setObjectName(QStringLiteral("UndoDock"));
+    m_undoDock->setWidget(m_undoView);
+    addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
+    tabifyDockWidget(m_inspectorDock, m_undoDock);
+    m_inspectorDock->raise();
 }
 
 void MainWindow::createActions()
@@ -120,17 +193,28 @@ void MainWindow::createActions()
         return a;
     };
 
-    QAction* quit = make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit);
-    connect(quit, &QAction::triggered, this, &QWidget::close);
+    connect(make(QStringLiteral("actionNew"), tr("&New"), QKeySequence::New, QStyle::SP_FileIcon),
+            &QAction::triggered, this, &MainWindow::newDocument);
+    connect(make(QStringLiteral("actionOpen"), tr("&Open..."), QKeySequence::Open, QStyle::SP_DialogOpenButton),
+            &QAction::triggered, this, &MainWindow::open);
+    connect(make(QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save, QStyle::SP_DialogSaveButton),
+            &QAction::triggered, this, &MainWindow::save);
+    connect(make(QStringLiteral("actionSaveAs"), tr("Save &As..."), QKeySequence::SaveAs), &QAction::triggered, this,
+            &MainWindow::saveAs);
+    connect(make(QStringLiteral("actionExport"), tr("&Export..."), QKeySequence(Qt::CTRL | Qt::Key_E)),
+            &QAction::triggered, this, &MainWindow::exportFrames);
+    connect(make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
+            &QWidget::close);
 
-    QAction* undo = m_undoStack->createUndoAction(this, tr("&Undo"));
-    undo->setObjectName(QStringLiteral("actionUndo"));
-    undo->setShortcut(QKeySequence::Undo);
-    addAction(undo);
-    QAction* redo = m_undoStack->createRedoAction(this, tr("&Redo"));
-    redo->setObjectName(QStringLiteral("actionRedo"));
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
-    addAction(redo);
+    QUndoStack* undo = m_document->undoStack();
+    QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
+    undoAction->setObjectName(QStringLiteral("actionUndo"));
+    undoAction->setShortcut(QKeySequence::Undo);
+    addAction(undoAction);
+    QAction* redoAction = undo->createRedoAction(this, tr("&Redo"));
+    redoAction->setObjectName(QStringLiteral("actionRedo"));
+    redoAction->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+    addAction(redoAction);
 
     QAction* playPause = make(QStringLiteral("actionPlayPause"), tr("&Play"), QKeySequence(Qt::Key_Space),
                               QStyle::SP_MediaPlay);
@@ -141,7 +225,8 @@ void MainWindow::createActions()
         playPause->setText(playing ? tr("&Pause") : tr("&Play"));
         playPause->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
-    QAction* loop = make(QStringLiteral("actionLoop"), tr("&Loop"), QKeySequence(Qt::CTRL | Qt::Key_L));
+    QAction* loop = make(QStringLiteral("actionLoop"), tr("&Loop"), QKeySequence(Qt::CTRL | Qt::Key_L),
+                         QStyle::SP_BrowserReload);
     loop->setCheckable(true);
     loop->setChecked(m_playback->loops());
     connect(loop, &QAction::toggled, m_playback, &PlaybackController::setLoop);
@@ -157,11 +242,16 @@ void MainWindow::createActions()
     connect(make(QStringLiteral("actionGoToEnd"), tr("Go to &End"), QKeySequence(Qt::Key_End),
                  QStyle::SP_MediaSkipForward),
             &QAction::triggered, m_playback, &PlaybackController::goToEnd);
+    connect(make(QStringLiteral("actionAddKeyframe"), tr("Add &Keyframe"), QKeySequence(Qt::Key_K)),
+            &QAction::triggered, this, [this] { addKeyframeForSelection(m_playback->currentFrame()); });
 
     QAction* fit = make(QStringLiteral("actionFitView"), tr("&Fit View"), QKeySequence(Qt::Key_F));
     connect(fit, &QAction::triggered, this, [this] {
+        const doc::Settings& s = m_document->scene().settings;
+        const double w = s.viewHeight * s.width / std::max(1, s.height);
         if (m_viewport)
-            m_viewport->fitTo(QRectF(-4.0, -2.25, 8.0, 4.5));
+            m_viewport->fitTo(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+        m_canvas->fitFrame();
     });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
     overlay->setCheckable(true);
@@ -170,54 +260,55 @@ void MainWindow::createActions()
         if (m_viewport)
             m_viewport->setOverlayVisible(on);
     });
-    auto* blendGroup = new QActionGroup(this);
-    QAction* additive = make(QStringLiteral("actionBlendAdditive"), tr("&Additive (Smoke)"));
-    QAction* alpha = make(QStringLiteral("actionBlendAlpha"), tr("Alpha (&Solid)"));
-    for (QAction* a : {additive, alpha}) {
-        a->setCheckable(true);
-        blendGroup->addAction(a);
-    }
-    additive->setChecked(true);
-    connect(blendGroup, &QActionGroup::triggered, this, [this, alpha](QAction* chosen) {
-        const bool solid = chosen == alpha;
-        m_playback->setBackToFront(solid);
-        if (m_viewport) {
-            render::RenderSettings s = m_viewport->renderSettings();
-            s.blend = solid ? render::BlendMode::Alpha : render::BlendMode::Additive;
-            m_viewport->setRenderSettings(s);
-        }
-        m_playback->seek(m_playback->currentFrame());
+    QAction* destinations = make(QStringLiteral("actionShowDestinations"), tr("Show &Destinations"),
+                                 QKeySequence(Qt::Key_D));
+    destinations->setCheckable(true);
+    connect(destinations, &QAction::toggled, this, [this](bool on) {
+        m_canvas->setDestinationsVisible(on);
+        m_playback->setFocusKeyframe(on && m_selectedKeyframe ? *m_selectedKeyframe : 0);
     });
-}
+    connect(m_playback, &PlaybackController::frameShown, this, [this](const SpriteFramePtr& frame) {
+        if (frame && m_canvas->destinationsVisible())
+            m_canvas->setDestinations(frame->focusFrom, frame->focusTo);
+    });
 
-void MainWindow::createDocks()
-{
-    m_timeline = new Timeline(this);
-    m_timelineDock = new QDockWidget(tr("Timeline"), this);
-    m_timelineDock->setObjectName(QStringLiteral("TimelineDock"));
-    m_timelineDock->setWidget(m_timeline);
-    addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
-    connect(m_timeline, &Timeline::currentFrameChanged, m_playback, &PlaybackController::seek);
-    connect(m_playback, &PlaybackController::currentFrameChanged, m_timeline, &Timeline::setCurrentFrame);
-    connect(m_timeline, &Timeline::playPauseRequested, m_playback, &PlaybackController::togglePlay);
-
-    m_undoView = new QUndoView(m_undoStack, this);
-    m_undoView->setEmptyLabel(tr("<original>"));
-    m_undoDock = new QDockWidget(tr("Undo History"), this);
-    m_undoDock->setObjectName(QStringLiteral("UndoDock"));
-    m_undoDock->setWidget(m_undoView);
-    addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
-    m_undoDock->hide();
+    auto* tools = new QActionGroup(this);
+    const auto tool = [&](const char* name, const QString& text, QKeySequence key, Canvas::Tool t) {
+        QAction* a = make(QString::fromLatin1(name), text, key);
+        a->setCheckable(true);
+        tools->addAction(a);
+        connect(a, &QAction::triggered, this, [this, t] { m_canvas->setTool(t); });
+        return a;
+    };
+    tool("actionToolSelect", tr("Se&lect"), QKeySequence(Qt::Key_V), Canvas::Tool::Select)->setChecked(true);
+    tool("actionToolPolygon", tr("&Polygon"), QKeySequence(Qt::Key_P), Canvas::Tool::Polygon);
+    tool("actionToolRectangle", tr("&Rectangle"), QKeySequence(Qt::Key_R), Canvas::Tool::Rectangle);
+    tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
+    tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
 }
 
 void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->setObjectName(QStringLiteral("menuFile"));
+    file->addAction(action(QStringLiteral("actionNew")));
+    file->addAction(action(QStringLiteral("actionOpen")));
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    QMenu* examples = file->addMenu(tr("Open E&xample"));
+    for (const QString& name : doc::exampleNames())
+        examples->addAction(name, this, [this, name] {
+            if (maybeSave())
+                openExample(name);
+        });
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("actionSave")));
+    file->addAction(action(QStringLiteral("actionSaveAs")));
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("actionExport")));
+    file->addSeparator();
     file->addAction(action(QStringLiteral("actionQuit")));
+    updateRecentMenu();
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    edit->setObjectName(QStringLiteral("menuEdit"));
     edit->addAction(action(QStringLiteral("actionUndo")));
     edit->addAction(action(QStringLiteral("actionRedo")));
     edit->addSeparator();
@@ -226,18 +317,22 @@ void MainWindow::createMenus()
     history->setText(tr("Undo &History"));
     edit->addAction(history);
 
+    QMenu* draw = menuBar()->addMenu(tr("&Draw"));
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse", "actionToolText"})
+        draw->addAction(action(QString::fromLatin1(name)));
+    draw->addSeparator();
+    draw->addAction(action(QStringLiteral("actionAddKeyframe")));
+
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    m_viewMenu->setObjectName(QStringLiteral("menuView"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
-    QMenu* blend = m_viewMenu->addMenu(tr("&Blending"));
-    blend->addAction(action(QStringLiteral("actionBlendAdditive")));
-    blend->addAction(action(QStringLiteral("actionBlendAlpha")));
+    m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
-    m_viewMenu->addAction(m_timelineDock->toggleViewAction());
+    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock})
+        m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
-    play->setObjectName(QStringLiteral("menuPlayback"));
     for (const char* name : {"actionPlayPause", "actionLoop", "actionStepBackward", "actionStepForward",
                              "actionGoToStart", "actionGoToEnd"})
         play->addAction(action(QString::fromLatin1(name)));
@@ -245,12 +340,49 @@ void MainWindow::createMenus()
 
 void MainWindow::createToolBars()
 {
+    QToolBar* fileBar = addToolBar(tr("File"));
+    fileBar->setObjectName(QStringLiteral("FileToolBar"));
+    for (const char* name : {"actionNew", "actionOpen", "actionSave"})
+        fileBar->addAction(action(QString::fromLatin1(name)));
+
     QToolBar* playback = addToolBar(tr("Playback"));
     playback->setObjectName(QStringLiteral("PlaybackToolBar"));
     for (const char* name : {"actionGoToStart", "actionStepBackward", "actionPlayPause", "actionStepForward",
-                             "actionGoToEnd", "actionLoop"})
+                             "actionGoToEnd", "actionLoop", "actionAddKeyframe"})
         playback->addAction(action(QString::fromLatin1(name)));
-    m_viewMenu->addAction(playback->toggleViewAction());
+
+    QToolBar* drawBar = addToolBar(tr("Draw"));
+    drawBar->setObjectName(QStringLiteral("DrawToolBar"));
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse", "actionToolText"})
+        drawBar->addAction(action(QString::fromLatin1(name)));
+    auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
+    text->setObjectName(QStringLiteral("textToolText"));
+    text->setMaximumWidth(140);
+    text->setToolTip(tr("Text tool: the string"));
+    auto* family = new QFontComboBox(drawBar);
+    family->setObjectName(QStringLiteral("textToolFamily"));
+    family->setCurrentFont(QFont(QStringLiteral("DejaVu Sans")));
+    family->setToolTip(tr("Text tool: font family"));
+    auto* size = new QDoubleSpinBox(drawBar);
+    size->setObjectName(QStringLiteral("textToolSize"));
+    size->setRange(0.01, 1000.0);
+    size->setDecimals(2);
+    size->setValue(0.6);
+    size->setSuffix(tr(" u"));
+    size->setToolTip(tr("Text tool: height in scene units"));
+    drawBar->addWidget(text);
+    drawBar->addWidget(family);
+    drawBar->addWidget(size);
+    const auto apply = [this, text, family, size] {
+        m_canvas->setTextOptions(text->text(), family->currentFont().family(), size->value());
+    };
+    connect(text, &QLineEdit::textChanged, this, apply);
+    connect(family, &QFontComboBox::currentFontChanged, this, apply);
+    connect(size, &QDoubleSpinBox::valueChanged, this, apply);
+    apply();
+    for (QToolBar* bar : {fileBar, playback, drawBar})
+        m_viewMenu->addAction(bar->toggleViewAction());
 }
 
 void MainWindow::createStatusBar()
@@ -262,7 +394,6 @@ void MainWindow::createStatusBar()
     m_cacheInterval = new QSpinBox(this);
     m_cacheInterval->setObjectName(QStringLiteral("cacheInterval"));
     m_cacheInterval->setRange(1, 1000);
-    m_cacheInterval->setValue(5);
     m_cacheInterval->setPrefix(tr("every "));
     m_cacheInterval->setSuffix(tr(" frames"));
     m_cacheInterval->setToolTip(tr("Checkpoint interval K: smaller scrubs faster and uses more memory"));
@@ -270,7 +401,6 @@ void MainWindow::createStatusBar()
     m_cacheBudget->setObjectName(QStringLiteral("cacheBudget"));
     m_cacheBudget->setRange(16, 64 * 1024);
     m_cacheBudget->setSingleStep(64);
-    m_cacheBudget->setValue(512);
     m_cacheBudget->setSuffix(tr(" MiB"));
     m_cacheBudget->setToolTip(tr("Memory budget of the checkpoint cache"));
     QSettings settings;
@@ -307,23 +437,347 @@ void MainWindow::showCacheStats(const CacheStats& stats)
     m_timeline->setCachedFrames(stats.frames);
 }
 
-void MainWindow::setScene(const sim::SceneDef& def, int frameCount, const QString& displayName)
+void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
 {
-    m_scene = def;
-    m_displayName = displayName;
-    m_timeline->setFps(def.grid.fps);
-    m_timeline->setFrameCount(frameCount);
-    m_timeline->setLanes(lanesOf(def, frameCount));
-    m_playback->setFrameCount(frameCount);
-    m_playback->setScene(def, 0);
+    if (event.action == doc::ChangeAction::Reset) {
+        m_selectedKeyframe.reset();
+        m_playback->seek(0);
+        const doc::Settings& s = m_document->scene().settings;
+        const double w = s.viewHeight * s.width / std::max(1, s.height);
+        if (m_viewport)
+            m_viewport->fitTo(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+    }
+    updateLanes();
     updateTitle();
+    if (event.affectsSimulation || event.action == doc::ChangeAction::Reset)
+        rebuildSimulation(event.action == doc::ChangeAction::Reset ? 0 : event.firstFrame);
+}
+
+void MainWindow::rebuildSimulation(std::int64_t firstFrame)
+{
+    const doc::Scene& scene = m_document->scene();
+    m_timeline->setFps(scene.settings.fps);
+    m_timeline->setFrameCount(static_cast<int>(scene.settings.durationFrames));
+    m_playback->setFrameCount(static_cast<int>(scene.settings.durationFrames));
+    if (m_viewport) {
+        render::RenderSettings look = doc::renderSettingsOf(scene.settings);
+        m_viewport->setRenderSettings(look);
+        m_playback->setBackToFront(look.blend == render::BlendMode::Alpha);
+    }
+    try {
+        const sim::SceneDef def = doc::toSceneDef(scene, m_assetDir);
+        m_sceneError.clear();
+        const sim::TimeGrid grid = def.grid;
+        m_playback->setScene(def, grid.frameToStep(std::max<std::int64_t>(0, firstFrame)));
+    } catch (const std::exception& e) {
+        // The document is valid but the engine cannot run it yet (e.g. a shape with no area):
+        // keep showing the last good simulation and say why.
+        m_sceneError = QString::fromUtf8(e.what());
+        statusBar()->showMessage(tr("Cannot simulate: %1").arg(m_sceneError), 10000);
+    }
+}
+
+void MainWindow::updateLanes()
+{
+    const doc::Scene& scene = m_document->scene();
+    const int last = static_cast<int>(std::max<std::int64_t>(1, scene.settings.durationFrames)) - 1;
+    QVector<TimelineLane> lanes;
+    for (const doc::Keyframe& k : scene.keyframes) {
+        TimelineLane lane;
+        lane.id = laneId(doc::ItemKind::Keyframe, k.id);
+        lane.label = k.name.empty() ? tr("keyframe %1").arg(k.id) : QString::fromStdString(k.name);
+        lane.activation = static_cast<int>(std::lround(k.activation));
+        lane.arrival = static_cast<int>(std::lround(k.arrival));
+        lane.hold = static_cast<int>(std::lround(k.hold.durationFrames));
+        lanes.push_back(lane);
+    }
+    for (const doc::Force& f : scene.forces) {
+        TimelineLane lane;
+        lane.id = laneId(doc::ItemKind::Force, f.def.id);
+        lane.label = f.def.name.empty() ? tr("force %1").arg(f.def.id) : QString::fromStdString(f.def.name);
+        lane.kind = TimelineLane::Kind::Force;
+        lane.activation = static_cast<int>(std::lround(f.startFrame));
+        lane.arrival = f.endFrame ? static_cast<int>(std::lround(*f.endFrame)) : last;
+        lanes.push_back(lane);
+    }
+    m_timeline->setLanes(lanes);
+}
+
+void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
+{
+    Q_UNUSED(finished); // every intermediate edit is pushed; the commands merge a drag into one step
+    const auto item = parseLane(lane.id);
+    if (!item)
+        return;
+    QUndoStack* undo = m_document->undoStack();
+    try {
+        if (item->first == doc::ItemKind::Keyframe) {
+            const doc::Keyframe* k = m_document->scene().findKeyframe(item->second);
+            if (!k)
+                return;
+            const double duration = k->arrival - k->activation;
+            if (std::abs((lane.arrival - lane.activation) - duration) < 1e-9 && lane.activation != k->activation) {
+                undo->push(new doc::MoveKeyframe(m_document, k->id, lane.activation - k->activation));
+            } else if (lane.activation != k->activation) {
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id, QStringLiteral("activation"),
+                                             lane.activation));
+            } else if (lane.arrival != k->arrival) {
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id, QStringLiteral("arrival"),
+                                             lane.arrival));
+            } else if (lane.hold != k->hold.durationFrames) {
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
+                                             QStringLiteral("hold.durationFrames"), lane.hold));
+            }
+        } else {
+            const doc::Force* f = m_document->scene().findForce(item->second);
+            if (!f)
+                return;
+            if (lane.activation != f->startFrame)
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id, QStringLiteral("startFrame"),
+                                             lane.activation));
+            else
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id, QStringLiteral("endFrame"),
+                                             lane.arrival));
+        }
+    } catch (const doc::DocumentError& e) {
+        statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
+        updateLanes(); // put the lane back where the document has it
+    }
+}
+
+bool MainWindow::addKeyframeForSelection(int frame)
+{
+    const auto shapeId = m_canvas->selectedShape();
+    if (!shapeId) {
+        statusBar()->showMessage(tr("Select a shape on the canvas first: the keyframe forms it."), 6000);
+        return false;
+    }
+    const doc::Scene& scene = m_document->scene();
+    const int last = static_cast<int>(scene.settings.durationFrames) - 1;
+    doc::Keyframe k;
+    k.id = scene.nextId();
+    const doc::Shape* shape = scene.findShape(*shapeId);
+    k.name = shape && !shape->name.empty() ? "form " + shape->name : "form";
+    k.kind = sim::KeyframeKind::Position;
+    k.activation = std::clamp(frame, 0, std::max(0, last - 1));
+    k.arrival = std::min<double>(last, k.activation + 60.0);
+    k.hold.durationFrames = std::min(30.0, last - k.arrival);
+    k.rMin = 0.2;
+    k.target.kind = doc::TargetKind::Shape;
+    k.target.shape = *shapeId;
+    m_document->undoStack()->push(new doc::AddKeyframe(m_document, k));
+    m_selectedKeyframe = k.id;
+    m_timeline->setSelectedLane(laneId(doc::ItemKind::Keyframe, k.id));
+    m_inspector->showItem(doc::ItemKind::Keyframe, k.id);
+    return true;
 }
 
 void MainWindow::updateTitle()
 {
-    const QString name = m_displayName.isEmpty() ? tr("Untitled") : m_displayName;
-    setWindowModified(!m_undoStack->isClean());
+    QString name;
+    if (!m_document->filePath().isEmpty())
+        name = QFileInfo(m_document->filePath()).fileName();
+    else if (!m_exampleName.isEmpty())
+        name = tr("%1 (example)").arg(m_exampleName);
+    else
+        name = tr("Untitled");
+    setWindowModified(!m_document->undoStack()->isClean());
     setWindowTitle(tr("%1[*] \u2014 Keyswarm").arg(name));
+    setWindowFilePath(m_document->filePath());
+}
+
+void MainWindow::showError(const QString& title, const QString& message)
+{
+    // Window-modal and non-blocking: the event loop (and tests) keep running while it is open.
+    if (m_lastError)
+        m_lastError->deleteLater();
+    m_lastError = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+    m_lastError->setObjectName(QStringLiteral("errorDialog"));
+    m_lastError->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_lastError, &QObject::destroyed, this, [this, box = m_lastError] {
+        if (m_lastError == box)
+            m_lastError = nullptr;
+    });
+    m_lastError->open();
+}
+
+void MainWindow::openDefaultScene()
+{
+    openExample(QStringLiteral("howdy"));
+    m_playback->play();
+}
+
+bool MainWindow::openExample(const QString& name)
+{
+    try {
+        doc::Scene scene = doc::exampleScene(name);
+        m_exampleName = name;
+        m_assetDir = doc::exampleDir();
+        m_canvas->setAssetDir(m_assetDir);
+        m_document->resetScene(std::move(scene));
+        return true;
+    } catch (const doc::DocumentError& e) {
+        showError(tr("Cannot open the example"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    doc::Scene scene;
+    try {
+        // Read first, reset after: a bad file never touches the open document.
+        scene = doc::SceneReader::readFile(path);
+    } catch (const doc::DocumentError& e) {
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
+                  tr("%1\n\nThe open document was not changed.").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    m_exampleName.clear();
+    m_assetDir = QFileInfo(path).absoluteDir();
+    m_canvas->setAssetDir(m_assetDir);
+    m_document->resetScene(std::move(scene), QFileInfo(path).absoluteFilePath());
+    addRecent(QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+bool MainWindow::saveTo(const QString& path)
+{
+    try {
+        m_document->save(path);
+    } catch (const doc::DocumentError& e) {
+        showError(tr("Cannot save"), QString::fromStdString(e.what()));
+        return false;
+    }
+    m_exampleName.clear();
+    m_assetDir = QFileInfo(path).absoluteDir();
+    m_autosave->discard();
+    addRecent(QFileInfo(path).absoluteFilePath());
+    updateTitle();
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
+    return true;
+}
+
+void MainWindow::newDocument()
+{
+    if (!maybeSave())
+        return;
+    m_exampleName.clear();
+    m_assetDir = QDir::current();
+    m_canvas->setAssetDir(m_assetDir);
+    m_document->resetScene(doc::Scene{});
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kFileFilter);
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+bool MainWindow::save()
+{
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    return saveTo(m_document->filePath());
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"),
+                                                m_exampleName.isEmpty() ? QString() : m_exampleName + ".keyswarm",
+                                                kFileFilter);
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".keyswarm")))
+        path += QStringLiteral(".keyswarm");
+    return saveTo(path);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (m_document->undoStack()->isClean())
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The document has unsaved changes. Save them?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::exportFrames()
+{
+    const QString name = !m_document->filePath().isEmpty() ? QFileInfo(m_document->filePath()).fileName()
+                         : !m_exampleName.isEmpty()         ? m_exampleName + QStringLiteral(".keyswarm")
+                                                            : QStringLiteral("untitled.keyswarm");
+    ExportDialog dialog(m_document->scene(), m_assetDir, name, this);
+    dialog.exec();
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings settings;
+    QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& path : recent)
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave())
+                openFile(path);
+        })->setToolTip(path);
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::offerRecovery()
+{
+    const QList<RecoveryFile> orphans = Autosave::orphans(m_autosave->folder());
+    for (const RecoveryFile& r : orphans) {
+        const QString what = r.originalPath.isEmpty() ? tr("an unsaved document") : r.originalPath;
+        const auto answer = QMessageBox::question(
+            this, tr("Recover unsaved work?"),
+            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists. Restore it?").arg(what, r.savedAt),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer == QMessageBox::Yes) {
+            if (restoreRecovery(r.path, r.originalPath)) {
+                Autosave::remove(r);
+                return;
+            }
+        } else {
+            Autosave::remove(r);
+        }
+    }
+}
+
+bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& originalPath)
+{
+    doc::Scene scene;
+    try {
+        scene = doc::SceneReader::readFile(recoveryPath);
+    } catch (const doc::DocumentError& e) {
+        showError(tr("Cannot recover"), QString::fromStdString(e.what()));
+        return false;
+    }
+    m_exampleName.clear();
+    m_assetDir = originalPath.isEmpty() ? QDir::current() : QFileInfo(originalPath).absoluteDir();
+    m_canvas->setAssetDir(m_assetDir);
+    m_document->resetScene(std::move(scene), originalPath);
+    // Recovered work is not on disk under its own name yet: mark it modified.
+    m_document->undoStack()->resetClean();
+    updateTitle();
+    return true;
 }
 
 void MainWindow::restoreLayout()
@@ -342,7 +796,12 @@ void MainWindow::saveLayout() const
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
     saveLayout();
+    m_autosave->discard();
     event->accept();
 }
 

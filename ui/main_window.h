@@ -2,45 +2,77 @@
 
 #include "simulation_worker.h"
 
-#include "sim/scene_def.h"
+#include "document/change_event.h"
 
+#include <QDir>
 #include <QMainWindow>
+
+#include <optional>
 
 class QAction;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QMessageBox;
 class QSpinBox;
-class QUndoStack;
 class QUndoView;
+
+namespace ks::doc {
+class Document;
+}
 
 namespace ks::ui {
 
+class Autosave;
+class Canvas;
+class Inspector;
 class PlaybackController;
 class Timeline;
 class Viewport;
 
 /// The editor window: the viewport in the middle, timeline below, canvas and inspector docked at
 /// the sides (dock layout and geometry saved with QSettings), menus and toolbars with the
-/// platform's standard shortcuts, a title with the file name and a modified mark, and the
-/// checkpoint cache shown and configurable in the status bar.
+/// platform's standard shortcuts, a title with the file name and a modified mark, the checkpoint
+/// cache shown and configurable in the status bar. It owns the doc::Document; every edit is a
+/// command on the document's undo stack, and every change rebuilds the engine scene and
+/// invalidates cached frames from the change's first frame on.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    /// `recoveryFolder` empty: the default app data folder (tests pass a temporary one).
+    explicit MainWindow(const QString& recoveryFolder = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Show a scene: what the viewport plays and the timeline spans. `displayName` goes in the
-    /// title; `lanes` are derived from the scene's keyframes and forces.
-    void setScene(const sim::SceneDef& def, int frameCount, const QString& displayName);
+    /// Opens the bundled default scene ("howdy") and starts playing it.
+    void openDefaultScene();
+    /// Opens a bundled example by name.
+    bool openExample(const QString& name);
+    /// Loads a file. On error shows a dialog with the message and JSON path and leaves the
+    /// current document untouched; returns false then.
+    bool openFile(const QString& path);
+    /// Saves to `path` atomically; false (and a dialog) on error.
+    bool saveTo(const QString& path);
+    /// Offers orphaned recovery files (from a crash) and restores the chosen one.
+    void offerRecovery();
+    /// Restores one recovery file into the document (marked modified, original path kept).
+    bool restoreRecovery(const QString& recoveryPath, const QString& originalPath);
 
+    doc::Document* document() const { return m_document; }
     PlaybackController* playback() const { return m_playback; }
     Timeline* timeline() const { return m_timeline; }
+    Canvas* canvas() const { return m_canvas; }
     Viewport* viewport() const { return m_viewport; }
-    QUndoStack* undoStack() const { return m_undoStack; }
+    Autosave* autosave() const { return m_autosave; }
     /// The action with this objectName (menus and tests find actions by name).
     QAction* action(const QString& name) const;
+    /// The last error dialog shown (tests read it), or null.
+    QMessageBox* lastError() const { return m_lastError; }
+    /// The engine refused the scene built from the document ("" when it is fine).
+    QString sceneError() const { return m_sceneError; }
+    /// Adds a keyframe at `frame` forming the selected shape; false with a message when no shape
+    /// is selected.
+    bool addKeyframeForSelection(int frame);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -54,24 +86,46 @@ private:
     void restoreLayout();
     void saveLayout() const;
     void updateTitle();
+    void updateRecentMenu();
+    void addRecent(const QString& path);
     void showCacheStats(const CacheStats& stats);
     void applyCacheConfig();
+    void onDocumentChanged(const doc::ChangeEvent& event);
+    void rebuildSimulation(std::int64_t firstFrame);
+    void updateLanes();
+    void onLaneEdited(const struct TimelineLane& lane, bool finished);
+    void showError(const QString& title, const QString& message);
+    bool maybeSave();
+    void newDocument();
+    void open();
+    bool save();
+    bool saveAs();
+    void exportFrames();
 
+    doc::Document* m_document = nullptr;
+    QDir m_assetDir;
+    QString m_exampleName; // set while showing an unsaved example
+    Autosave* m_autosave = nullptr;
     PlaybackController* m_playback = nullptr;
     Viewport* m_viewport = nullptr;
     QLabel* m_noGlLabel = nullptr;
     Timeline* m_timeline = nullptr;
-    QUndoStack* m_undoStack = nullptr;
+    Canvas* m_canvas = nullptr;
+    Inspector* m_inspector = nullptr;
     QUndoView* m_undoView = nullptr;
     QDockWidget* m_timelineDock = nullptr;
+    QDockWidget* m_canvasDock = nullptr;
+    QDockWidget* m_inspectorDock = nullptr;
     QDockWidget* m_undoDock = nullptr;
     QMenu* m_viewMenu = nullptr;
+    QMenu* m_recentMenu = nullptr;
     QLabel* m_cacheLabel = nullptr;
     QSpinBox* m_cacheInterval = nullptr;
     QSpinBox* m_cacheBudget = nullptr;
     QLabel* m_latencyLabel = nullptr;
-    QString m_displayName;
-    sim::SceneDef m_scene;
+    QMessageBox* m_lastError = nullptr;
+    QString m_sceneError;
+    std::optional<std::uint32_t> m_selectedKeyframe;
 };
 
 } // namespace ks::ui

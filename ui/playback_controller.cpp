@@ -61,6 +61,12 @@ void PlaybackController::setThreads(int threads)
     m_worker->setThreads(threads);
 }
 
+void PlaybackController::setFocusKeyframe(std::uint32_t id)
+{
+    m_worker->setFocusKeyframe(id);
+    seek(m_current);
+}
+
 void PlaybackController::seek(int frame)
 {
     frame = std::clamp(frame, 0, m_frameCount - 1);

@@ -39,6 +39,8 @@ public:
     void setCacheConfig(int intervalFrames, qint64 budgetBytes);
     void setBackToFront(bool on);
     void setThreads(int threads);
+    /// Publish this keyframe's destinations with each frame (0: none); re-shows the frame.
+    void setFocusKeyframe(std::uint32_t id);
 
 public slots:
     /// Move the playhead and request that frame.

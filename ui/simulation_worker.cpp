@@ -229,7 +229,24 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
         publishCacheStats();
     if (m_world->currentStep() != target)
         return;
-    SpriteFramePtr sprites = SpriteFrame::fromView(viewOf(m_world->particles()), frame, m_backToFront.load());
+    std::shared_ptr<SpriteFrame> sprites =
+        SpriteFrame::fromView(viewOf(m_world->particles()), frame, m_backToFront.load());
+    if (const std::uint32_t focus = m_focusKeyframe.load()) {
+        if (const sim::KeyframeTargets* t = m_world->keyframeTargets(focus)) {
+            // At most kMaxFocusLines lines: enough to read the assignment, cheap to draw.
+            constexpr std::size_t kMaxFocusLines = 4000;
+            const sim::ParticleBuffer& p = m_world->particles();
+            const std::size_t n = std::min(t->particles.size(), t->tx.size());
+            const std::size_t stride = std::max<std::size_t>(1, n / kMaxFocusLines);
+            for (std::size_t k = 0; k < n; k += stride) {
+                const std::uint32_t i = t->particles[k];
+                if (i >= p.size())
+                    continue;
+                sprites->focusFrom.emplace_back(p.x[i], p.y[i]);
+                sprites->focusTo.emplace_back(t->tx[k], t->ty[k]);
+            }
+        }
+    }
     emit frameReady(std::move(sprites), nowMs() - requestedAtMs);
 }
 

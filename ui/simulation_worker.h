@@ -50,6 +50,8 @@ public:
     void setBackToFront(bool on) { m_backToFront = on; }
     /// Thread-safe: worker threads for World::step (results are identical for any count).
     void setThreads(int threads) { m_threads = threads; }
+    /// Thread-safe: publish this keyframe's destinations with each frame (0: none).
+    void setFocusKeyframe(std::uint32_t id) { m_focusKeyframe = id; }
 
 signals:
     /// A frame is ready; `latencyMs` is from its request to now (what scrubbing feels like).
@@ -77,6 +79,7 @@ private:
     CheckpointCache m_cache;
     std::atomic<bool> m_backToFront{false};
     std::atomic<int> m_threads{1};
+    std::atomic<std::uint32_t> m_focusKeyframe{0};
 };
 
 } // namespace ks::ui

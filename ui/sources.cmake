@@ -8,7 +8,11 @@ add_library(keyswarm_ui STATIC
     simulation_worker.h simulation_worker.cpp
     playback_controller.h playback_controller.cpp
     autosave.h autosave.cpp
+    canvas.h canvas.cpp
+    inspector.h inspector.cpp
+    export_dialog.h export_dialog.cpp
     main_window.h main_window.cpp
+    editor_app.h editor_app.cpp
 )
 add_library(ks::ui ALIAS keyswarm_ui)
 target_include_directories(keyswarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -26,4 +30,5 @@ qt_add_resources(keyswarm_ui keyswarm_ui_resources
         ${PROJECT_SOURCE_DIR}/resources/shaders/sprite.frag
         ${PROJECT_SOURCE_DIR}/resources/shaders/resolve.vert
         ${PROJECT_SOURCE_DIR}/resources/shaders/resolve.frag
+        ${PROJECT_SOURCE_DIR}/resources/icons/keyswarm.svg
 )

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QPointF>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -29,6 +31,9 @@ struct SpriteFrame
 {
     std::int64_t frame = -1;
     std::vector<SpriteInstance> sprites;
+    /// The focus keyframe's selected particles (where they are) and their destinations, for the
+    /// canvas's destinations overlay; empty unless a focus keyframe is set and active.
+    std::vector<QPointF> focusFrom, focusTo;
 
     /// Copies a particle view. Non-finite particles are dropped (the CPU renderer skips them too).
     /// `backToFront` orders by ascending z then id, the draw order of alpha blending.

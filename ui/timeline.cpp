@@ -68,8 +68,11 @@ void Timeline::setFrameCount(int frames)
 
 void Timeline::setLanes(const QVector<TimelineLane>& lanes)
 {
-    if (m_drag != DragPart::None && m_drag != DragPart::Scrub)
-        m_drag = DragPart::None; // the document changed under the gesture; drop it
+    // A drag in progress keeps going: the lanes usually changed because of it (the document
+    // applied the live edit). If the dragged lane is gone, the gesture ends.
+    if (m_drag != DragPart::None && m_drag != DragPart::Scrub &&
+        (m_dragLane >= lanes.size() || lanes[m_dragLane].id != m_dragOrigin.id))
+        m_drag = DragPart::None;
     m_lanes = lanes;
     updateGeometry();
     update();
