@@ -17,6 +17,10 @@
 #include "sim/world.h"
 #include "version.h"
 
+#ifdef KEYSWARM_WITH_EDITOR
+#include "editor_app.h"
+#endif
+
 #include <QDir>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -316,11 +320,57 @@ int runDefaultHeadless(const QString& why)
 
 bool editorAvailable()
 {
+#ifdef KEYSWARM_WITH_EDITOR
+    return true;
+#else
     return false;
+#endif
 }
+
+namespace {
+
+/// Why the editor cannot start here, or empty when it can.
+QString editorUnavailableReason()
+{
+    if (!editorAvailable())
+        return QStringLiteral("the editor is not built into this binary");
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (platform.startsWith("offscreen") || platform.startsWith("minimal"))
+        return QStringLiteral("QT_QPA_PLATFORM=%1 shows no window").arg(QString::fromLocal8Bit(platform));
+    if (platform.isEmpty() && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        return QStringLiteral("there is no display (DISPLAY and WAYLAND_DISPLAY are unset)");
+    return {};
+}
+
+int runEditorCommand(const CommandLine& commandLine, int& argc, char** argv)
+{
+    const QString file = commandLine.editorFile;
+    if (!file.isEmpty() && !QFileInfo(file).isFile()) {
+        printError(QStringLiteral("%1: no such file").arg(file));
+        return kExitBadInput;
+    }
+    const QString why = editorUnavailableReason();
+#ifdef KEYSWARM_WITH_EDITOR
+    if (why.isEmpty())
+        return ui::runEditor(argc, argv, file.isEmpty() ? QString() : QFileInfo(file).absoluteFilePath());
+#endif
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));
+    if (!file.isEmpty()) {
+        printError(QStringLiteral("%1: cannot open the editor: %2; use 'keyswarm render %1 -o DIR' to render it")
+                       .arg(file, why));
+        return kExitFailure;
+    }
+    return runDefaultHeadless(why);
+}
+
+} // namespace
 
 int run(const CommandLine& commandLine, int& argc, char** argv)
 {
+    if (commandLine.command == Command::Editor)
+        return runEditorCommand(commandLine, argc, argv);
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));
     switch (commandLine.command) {
@@ -331,13 +381,6 @@ int run(const CommandLine& commandLine, int& argc, char** argv)
     case Command::Quick:
         return runQuick(commandLine.quick);
     case Command::Editor:
-        if (!commandLine.editorFile.isEmpty()) {
-            printError(QStringLiteral("%1: the editor is not built into this binary; use "
-                                      "'keyswarm render %1 -o DIR' to render it")
-                           .arg(commandLine.editorFile));
-            return kExitFailure;
-        }
-        return runDefaultHeadless(QStringLiteral("the editor is not built into this binary"));
     case Command::Help:
     case Command::Version:
         break;

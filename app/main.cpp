@@ -61,12 +61,9 @@ int main(int argc, char** argv)
     }
 
     qInstallMessageHandler(messageHandler);
-    const bool wantsEditor = commandLine.command == ks::app::Command::Editor;
     // Headless commands never need a display: fonts and QImage only need a QGuiApplication, which
-    // the offscreen platform provides everywhere.
-    if (!wantsEditor && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    if (wantsEditor && !ks::app::editorAvailable())
+    // the offscreen platform provides everywhere. (The editor command decides for itself.)
+    if (commandLine.command != ks::app::Command::Editor && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
 
     try {

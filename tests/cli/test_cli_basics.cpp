@@ -160,6 +160,16 @@ private slots:
         expectBadInput({QStringLiteral("validate"), path}, needles << path);
     }
 
+    void editorWithoutDisplay()
+    {
+        // The editor cannot open a window here; it says so and points at the headless command.
+        const CliResult r = runKeyswarm({howdy()});
+        KS_EXPECT_EXIT(r, 1);
+        QVERIFY2(r.err.contains(QLatin1String("no display")) || r.err.contains(QLatin1String("not built")),
+                 qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("keyswarm render ") + howdy()), qPrintable(r.err));
+    }
+
     void badOptions_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -224,6 +234,8 @@ private slots:
         QTest::newRow("broken svg") << QStringList{q, "--svg", sourcePath(QStringLiteral("tests/data/broken.svg")), o,
                                                    out}
                                     << QStringList{"broken.svg"};
+        QTest::newRow("editor no such file") << QStringList{m_tmp.filePath(QStringLiteral("gone.keyswarm"))}
+                                             << QStringList{"gone.keyswarm", "no such file"};
         QTest::newRow("validate missing") << QStringList{QStringLiteral("validate")} << QStringList{"FILE"};
         QTest::newRow("validate no such file")
             << QStringList{QStringLiteral("validate"), m_tmp.filePath(QStringLiteral("gone.keyswarm"))}
