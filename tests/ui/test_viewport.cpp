@@ -156,7 +156,9 @@ void TestViewport::matchesCpuRenderer()
     QVERIFY2(d.max <= 4, qPrintable(QString::number(d.max)));
 
     // And the frame is not just the background: the GL frame itself has particles.
-    const Difference fromBlank = compare(glImage, QImage(glImage.size(), QImage::Format_RGB32));
+    QImage blank(glImage.size(), QImage::Format_RGB32);
+    blank.fill(glImage.convertToFormat(QImage::Format_RGB32).pixel(0, 0));
+    const Difference fromBlank = compare(glImage, blank);
     QVERIFY(fromBlank.mean > 1.0);
 }
 
