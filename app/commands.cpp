@@ -17,9 +17,7 @@
 #include "sim/world.h"
 #include "version.h"
 
-#ifdef KEYSWARM_WITH_EDITOR
 #include "editor_app.h"
-#endif
 
 #include <QDir>
 #include <QFileInfo>
@@ -318,22 +316,11 @@ int runDefaultHeadless(const QString& why)
 
 } // namespace
 
-bool editorAvailable()
-{
-#ifdef KEYSWARM_WITH_EDITOR
-    return true;
-#else
-    return false;
-#endif
-}
-
 namespace {
 
 /// Why the editor cannot start here, or empty when it can.
 QString editorUnavailableReason()
 {
-    if (!editorAvailable())
-        return QStringLiteral("the editor is not built into this binary");
     const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
     if (platform.startsWith("offscreen") || platform.startsWith("minimal"))
         return QStringLiteral("QT_QPA_PLATFORM=%1 shows no window").arg(QString::fromLocal8Bit(platform));
@@ -350,10 +337,8 @@ int runEditorCommand(const CommandLine& commandLine, int& argc, char** argv)
         return kExitBadInput;
     }
     const QString why = editorUnavailableReason();
-#ifdef KEYSWARM_WITH_EDITOR
     if (why.isEmpty())
         return ui::runEditor(argc, argv, file.isEmpty() ? QString() : QFileInfo(file).absoluteFilePath());
-#endif
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));

@@ -11,9 +11,6 @@ inline constexpr int kExitBadInput = 2; ///< the user's input: options, files, d
 /// Ctrl-C during an export: 128 + SIGINT, as shells report it; whole frames and a manifest remain.
 inline constexpr int kExitInterrupted = 130;
 
-/// True when this binary contains the editor (ks::ui).
-bool editorAvailable();
-
 /// Creates the application object the command needs and runs it; returns the exit code.
 /// Errors are reported on stderr as one line naming the file and the JSON path or option.
 int run(const CommandLine& commandLine, int& argc, char** argv);

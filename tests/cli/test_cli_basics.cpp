@@ -165,8 +165,7 @@ private slots:
         // The editor cannot open a window here; it says so and points at the headless command.
         const CliResult r = runKeyswarm({howdy()});
         KS_EXPECT_EXIT(r, 1);
-        QVERIFY2(r.err.contains(QLatin1String("no display")) || r.err.contains(QLatin1String("not built")),
-                 qPrintable(r.err));
+        QVERIFY2(r.err.contains(QLatin1String("no display")), qPrintable(r.err));
         QVERIFY2(r.err.contains(QStringLiteral("keyswarm render ") + howdy()), qPrintable(r.err));
     }
 
