@@ -208,11 +208,12 @@ int runExportBench(const bench::BenchOptions& opts)
     const double referenceFps = 1.0 / referenceSeconds;
     const double encodeFps = 1.0 / encodeSeconds;
     const double exportFps = exportFrames / exportSeconds;
-    std::printf("particles %zu, %dx%d, %d render threads\n", n, width, height, opts.threads);
+    std::printf("particles %zu, %dx%d, %d render threads, %s kernels\n", n, width, height, opts.threads,
+                render::SplatRenderer::kernelName());
     std::printf("render only      %8.2f ms  %7.1f frames/s\n", renderSeconds * 1e3, renderFps);
     std::printf("reference splat  %8.2f ms  %7.1f frames/s  (renderer is %.1fx faster; max channel diff %d)\n",
                 referenceSeconds * 1e3, referenceFps, referenceSeconds / renderSeconds, difference);
-    std::printf("PNG encode only  %8.2f ms  %7.1f frames/s  (%lld bytes, zlib level %d)\n", encodeSeconds * 1e3,
+    std::printf("PNG encode only  %8.2f ms  %7.1f frames/s  (%lld bytes, deflate level %d)\n", encodeSeconds * 1e3,
                 encodeFps, static_cast<long long>(png.size()), render::kDefaultPngCompression);
     std::printf("whole export     %8.2f ms  %7.1f frames/s  (%d frames, render + PNG + write, pipelined)\n",
                 exportSeconds / exportFrames * 1e3, exportFps, exportFrames);
