@@ -7,11 +7,12 @@
     <sub-class-of type="application/json"/>
     <generic-icon name="text-x-generic"/>
     <glob pattern="*.keyswarm"/>
-    <!-- Without the extension: the format marker near the top of the file, written either indented
-         (QJsonDocument::Indented: one space after the colon) or compact. -->
+    <!-- Without the extension: the format marker, written indented (QJsonDocument::Indented, one
+         space after the colon) or compact. The writer sorts keys, so "export" and "forces" come
+         before it: look through the first 16 KiB (what Qt's QMimeDatabase reads). -->
     <magic priority="80">
-      <match type="string" offset="0:4096" value="&quot;format&quot;: &quot;keyswarm&quot;"/>
-      <match type="string" offset="0:4096" value="&quot;format&quot;:&quot;keyswarm&quot;"/>
+      <match type="string" offset="0:16384" value="&quot;format&quot;: &quot;keyswarm&quot;"/>
+      <match type="string" offset="0:16384" value="&quot;format&quot;:&quot;keyswarm&quot;"/>
     </magic>
   </mime-type>
 </mime-info>
