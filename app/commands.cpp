@@ -22,6 +22,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QProcess>
 #include <QThread>
 
 #include <atomic>
@@ -326,6 +327,18 @@ QString editorUnavailableReason()
         return QStringLiteral("QT_QPA_PLATFORM=%1 shows no window").arg(QString::fromLocal8Bit(platform));
     if (platform.isEmpty() && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         return QStringLiteral("there is no display (DISPLAY and WAYLAND_DISPLAY are unset)");
+    // A display that is named but unreachable makes Qt abort while creating the application, which
+    // cannot be caught in this process: a child tries it first.
+    QProcess probe;
+    probe.setStandardOutputFile(QProcess::nullDevice());
+    probe.setStandardErrorFile(QProcess::nullDevice());
+    probe.start(QStringLiteral("/proc/self/exe"), {QString::fromLatin1(kProbeDisplayArgument)});
+    if (!probe.waitForFinished(30000) || probe.exitStatus() != QProcess::NormalExit || probe.exitCode() != 0) {
+        probe.kill();
+        probe.waitForFinished(1000);
+        return QStringLiteral("the display cannot be opened (%1)")
+            .arg(QString::fromLocal8Bit(platform.isEmpty() ? qgetenv("DISPLAY") : platform));
+    }
     return {};
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <memory>
 
@@ -35,6 +36,12 @@ void messageHandler(QtMsgType type, const QMessageLogContext& context, const QSt
 
 int main(int argc, char** argv)
 {
+    if (argc == 2 && std::strcmp(argv[1], ks::app::kProbeDisplayArgument) == 0) {
+        // Aborts inside Qt when the platform cannot start; returning means the display works.
+        QGuiApplication probe(argc, argv);
+        return 0;
+    }
+
     QStringList arguments;
     for (int i = 1; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);

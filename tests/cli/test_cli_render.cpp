@@ -585,11 +585,15 @@ private slots:
 
     void defaultSceneWithoutDisplay()
     {
-        // `keyswarm` alone with no display renders the default scene to ./out/ and says so.
+        // `keyswarm` alone where no display can be opened (here: one that is named but does not
+        // exist, which makes Qt abort in-process) renders the default scene to ./out/ and says so.
         const QString work = m_tmp.filePath(QStringLiteral("default"));
         QVERIFY(QDir().mkpath(work));
-        const CliResult r = runKeyswarm({}, work);
+        QProcessEnvironment env = headlessEnvironment();
+        env.insert(QStringLiteral("DISPLAY"), QStringLiteral(":4097"));
+        const CliResult r = runKeyswarm({}, work, 240000, env);
         KS_EXPECT_EXIT(r, 0);
+        QVERIFY2(r.err.contains(QLatin1String("cannot be opened")), qPrintable(r.err));
         QVERIFY2(r.err.contains(QLatin1String("./out/")), qPrintable(r.err));
         const auto manifest = readManifest(QDir(work).filePath(QStringLiteral("out")));
         QVERIFY(manifest);
