@@ -782,6 +782,9 @@ bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& ori
 
 void MainWindow::restoreLayout()
 {
+    // First start: the viewport gets most of the room; the docks their useful minimum.
+    resizeDocks({m_canvasDock, m_inspectorDock}, {420, 320}, Qt::Horizontal);
+    resizeDocks({m_timelineDock}, {200}, Qt::Vertical);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());

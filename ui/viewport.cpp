@@ -1,6 +1,7 @@
 #include "viewport.h"
 
 #include <QFile>
+#include <QLabel>
 #include <QLocale>
 #include <QMouseEvent>
 #include <QOpenGLBuffer>
@@ -42,6 +43,12 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
     setFocusPolicy(Qt::ClickFocus);
     setToolTip(tr("Drag to pan, wheel to zoom"));
     m_settings.background = {0.01f, 0.01f, 0.015f, 1.0f};
+    m_overlay = new QLabel(this);
+    m_overlay->setObjectName(QStringLiteral("viewportOverlay"));
+    m_overlay->setAttribute(Qt::WA_TransparentForMouseEvents);
+    m_overlay->setStyleSheet(QStringLiteral("QLabel { background: rgba(0, 0, 0, 150); color: #ebebeb; "
+                                            "padding: 3px 6px; font-family: monospace; }"));
+    m_overlay->move(8, 8);
     m_fpsClock.start();
 }
 
@@ -100,11 +107,14 @@ void Viewport::setRenderSettings(const render::RenderSettings& settings)
 void Viewport::setOverlayVisible(bool visible)
 {
     m_overlayVisible = visible;
+    m_overlay->setVisible(visible);
     update();
 }
 
 void Viewport::fitTo(const QRectF& sceneRect)
 {
+    m_fitRect = sceneRect;
+    m_autoFit = true;
     m_camera.fit(sceneRect, size().isEmpty() ? QSize(640, 360) : size(), 0.0);
     update();
     emit cameraChanged();
@@ -199,7 +209,11 @@ void Viewport::releaseGl()
     m_gl = nullptr;
 }
 
-void Viewport::resizeGL(int, int) {}
+void Viewport::resizeGL(int, int)
+{
+    if (m_autoFit && m_fitRect.isValid())
+        m_camera.fit(m_fitRect, size(), 0.0);
+}
 
 void Viewport::paintGL()
 {
@@ -209,6 +223,7 @@ void Viewport::paintGL()
         m_framesThisSecond = 0;
     }
     if (!m_unavailable.isEmpty() || !m_gl) {
+        m_overlay->hide();
         drawUnavailable();
         return;
     }
@@ -286,19 +301,16 @@ void Viewport::resolve(QSize pixels)
 
 void Viewport::drawOverlay()
 {
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::TextAntialiasing);
     const qsizetype count = m_frame ? static_cast<qsizetype>(m_frame->sprites.size()) : 0;
     const QString frameText = m_frame && m_frame->frame >= 0 ? QString::number(m_frame->frame) : tr("-");
     const QString text = tr("%1 fps   %2 particles   frame %3")
                              .arg(m_fps, 0, 'f', 0)
                              .arg(QLocale().toString(count))
                              .arg(frameText);
-    const QRect box = painter.fontMetrics().boundingRect(text).adjusted(-6, -3, 6, 3);
-    const QRect placed = box.translated(8 - box.left(), 8 - box.top());
-    painter.fillRect(placed, QColor(0, 0, 0, 150));
-    painter.setPen(QColor(235, 235, 235));
-    painter.drawText(placed, Qt::AlignCenter, text);
+    if (m_overlay->text() != text) {
+        m_overlay->setText(text);
+        m_overlay->adjustSize();
+    }
 }
 
 void Viewport::drawUnavailable()
@@ -329,6 +341,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
         return;
     }
     const QPoint now = event->position().toPoint();
+    m_autoFit = false;
     m_camera.panByPixels(now - m_lastMouse, size());
     m_lastMouse = now;
     update();
@@ -352,6 +365,7 @@ void Viewport::wheelEvent(QWheelEvent* event)
     const double notches = event->angleDelta().y() / 120.0;
     if (notches == 0.0)
         return;
+    m_autoFit = false;
     m_camera.zoomAt(event->position(), std::pow(1.15, notches), size());
     update();
     emit cameraChanged();

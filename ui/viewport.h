@@ -15,6 +15,7 @@ class QOpenGLBuffer;
 class QOpenGLVertexArrayObject;
 class QOpenGLExtraFunctions;
 class QOpenGLFramebufferObject;
+class QLabel;
 
 namespace ks::ui {
 
@@ -82,6 +83,9 @@ private:
     ViewCamera m_camera;
     render::RenderSettings m_settings;
     bool m_overlayVisible = true;
+    QLabel* m_overlay = nullptr; // a child widget: composited over the GL frame by Qt
+    QRectF m_fitRect;     // what fitTo() framed; kept framed on resize until the user pans or zooms
+    bool m_autoFit = false;
 
     std::unique_ptr<QOpenGLShaderProgram> m_spriteProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_resolveProgram;

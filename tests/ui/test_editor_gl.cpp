@@ -1,0 +1,64 @@
+// The editor as a user first sees it, under Xvfb + Mesa: the default scene (howdy) opens already
+// playing in the GL viewport. With KEYSWARM_SCREENSHOT=file.png it also saves a window grab
+// (the README screenshot comes from here).
+#include "editor_app.h"
+#include "main_window.h"
+#include "playback_controller.h"
+#include "viewport.h"
+
+#include "document/document.h"
+
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace ks;
+
+class TestEditorGl : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void opensOnTheDefaultScenePlaying();
+};
+
+void TestEditorGl::opensOnTheDefaultScenePlaying()
+{
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openDefaultScene();
+    QVERIFY(window.playback()->isPlaying());
+    QVERIFY(window.viewport());
+    QVERIFY(!window.document()->scene().keyframes.empty());
+    QVERIFY(window.windowTitle().contains(QStringLiteral("howdy")));
+    // Playing: the playhead moves on its own.
+    QTRY_VERIFY_WITH_TIMEOUT(window.playback()->currentFrame() > 3, 30000);
+    const int particles = window.playback()->shownFrame() ? static_cast<int>(window.playback()->shownFrame()->sprites.size()) : 0;
+    QVERIFY(particles > 1000);
+
+    const QString shot = qEnvironmentVariable("KEYSWARM_SCREENSHOT");
+    if (!shot.isEmpty()) {
+        window.playback()->pause();
+        const int frame = qEnvironmentVariableIntValue("KEYSWARM_SCREENSHOT_FRAME");
+        window.playback()->seek(frame > 0 ? frame : 150);
+        QTRY_VERIFY_WITH_TIMEOUT(window.playback()->shownFrame() &&
+                                     window.playback()->shownFrame()->frame == window.playback()->currentFrame(),
+                                 60000);
+        QTest::qWait(300);
+        QVERIFY(window.grab().save(shot));
+    }
+    window.document()->undoStack()->setClean();
+}
+
+int main(int argc, char** argv)
+{
+    ui::prepareEditorEnvironment();
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("keyswarm-test"));
+    TestEditorGl test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_editor_gl.moc"
