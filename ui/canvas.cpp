@@ -8,6 +8,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_writer.h"
 
+#include <QFileInfo>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
@@ -159,6 +160,35 @@ void Canvas::fitFrame()
         return;
     setTransform(QTransform::fromScale(scale, -scale)); // y up
     centerOn(frame.center());
+}
+
+std::optional<std::uint32_t> Canvas::importFile(doc::ShapeOrigin origin, const QString& path)
+{
+    const doc::Settings& s = m_document->scene().settings;
+    const double h = s.viewHeight * 0.8;
+    const double w = h * s.width / std::max(1, s.height);
+    doc::Shape shape;
+    shape.id = m_document->scene().nextId();
+    shape.name = QFileInfo(path).completeBaseName().toStdString();
+    shape.origin = origin;
+    shape.asset.file = QFileInfo(path).absoluteFilePath();
+    geometry::Bounds fit;
+    fit.min = {s.viewCenterX - w / 2, s.viewCenterY - h / 2};
+    fit.max = {s.viewCenterX + w / 2, s.viewCenterY + h / 2};
+    fit.empty = false;
+    shape.placement.fit = fit;
+    // Check with the importer first, so a file it refuses never becomes an undo step.
+    doc::Scene probe = m_document->scene();
+    probe.shapes.push_back(shape);
+    try {
+        doc::resolveShape(probe, probe.shapes.size() - 1, m_assetDir);
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return std::nullopt;
+    }
+    push(new doc::AddShape(m_document, shape));
+    selectShape(shape.id);
+    return shape.id;
 }
 
 void Canvas::resizeEvent(QResizeEvent* event)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/change_event.h"
+#include "document/scene.h"
 
 #include <QDir>
 #include <QFont>
@@ -61,6 +62,9 @@ public:
     QPoint toWidget(QPointF scenePoint) const;
     /// Frames the document's view rectangle.
     void fitFrame();
+    /// Adds an SVG or image shape from `path`, fitted into the middle 80% of the frame; returns
+    /// its id, or nothing (with editRejected) when the importer refuses the file.
+    std::optional<std::uint32_t> importFile(doc::ShapeOrigin origin, const QString& path);
 
 signals:
     void shapeSelected(std::optional<std::uint32_t> id);

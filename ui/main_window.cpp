@@ -205,6 +205,17 @@ void MainWindow::createActions()
             &QAction::triggered, this, &MainWindow::exportFrames);
     connect(make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
             &QWidget::close);
+    connect(make(QStringLiteral("actionImportSvg"), tr("Import &SVG...")), &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import SVG"), QString(), tr("SVG (*.svg)"));
+        if (!path.isEmpty())
+            m_canvas->importFile(doc::ShapeOrigin::Svg, path);
+    });
+    connect(make(QStringLiteral("actionImportImage"), tr("Import &Image...")), &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Image"), QString(),
+                                                          tr("Images (*.png *.jpg *.jpeg *.bmp *.webp)"));
+        if (!path.isEmpty())
+            m_canvas->importFile(doc::ShapeOrigin::Image, path);
+    });
 
     QUndoStack* undo = m_document->undoStack();
     QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
@@ -303,6 +314,8 @@ void MainWindow::createMenus()
     file->addAction(action(QStringLiteral("actionSave")));
     file->addAction(action(QStringLiteral("actionSaveAs")));
     file->addSeparator();
+    file->addAction(action(QStringLiteral("actionImportSvg")));
+    file->addAction(action(QStringLiteral("actionImportImage")));
     file->addAction(action(QStringLiteral("actionExport")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionQuit")));

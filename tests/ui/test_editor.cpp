@@ -72,6 +72,7 @@ private slots:
     void saveAndReopenRoundTrip();
     void anInvalidFileShowsAnErrorAndChangesNothing();
     void inspectorEditsAreValidatedCommands();
+    void importingAnSvgAddsAShape();
     void autosaveAndRecoveryAfterAKill();
 
 private:
@@ -287,6 +288,24 @@ void TestEditor::inspectorEditsAreValidatedCommands()
     QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(800));
     m_window->action(QStringLiteral("actionUndo"))->trigger();
     QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(500));
+}
+
+void TestEditor::importingAnSvgAddsAShape()
+{
+    const QString data = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/");
+    QSignalSpy rejected(m_window->canvas(), &ui::Canvas::editRejected);
+    const auto id = m_window->canvas()->importFile(doc::ShapeOrigin::Svg, data + QStringLiteral("groups_evenodd.svg"));
+    QVERIFY(id);
+    const doc::Scene& scene = m_window->document()->scene();
+    QCOMPARE(scene.shapes.size(), std::size_t(1));
+    QCOMPARE(scene.shapes[0].origin, doc::ShapeOrigin::Svg);
+    QVERIFY(geometry::area(doc::resolveShape(scene, 0, QDir::current()).shape) > 0.0);
+    // A broken file: a message, no shape, no undo step.
+    const int undoCount = m_window->document()->undoStack()->count();
+    QVERIFY(!m_window->canvas()->importFile(doc::ShapeOrigin::Svg, data + QStringLiteral("broken.svg")));
+    QCOMPARE(rejected.count(), 1);
+    QCOMPARE(m_window->document()->scene().shapes.size(), std::size_t(1));
+    QCOMPARE(m_window->document()->undoStack()->count(), undoCount);
 }
 
 void TestEditor::autosaveAndRecoveryAfterAKill()
