@@ -23,3 +23,4 @@ keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIB
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor SOURCES test_editor.cpp LIBS ks::ui TIMEOUT 600)
 keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)

@@ -1,0 +1,88 @@
+// The export dialog runs in the background with progress and writes the same frames as
+// `keyswarm render` for the same settings.
+#include "export_dialog.h"
+
+#include "document/scene_writer.h"
+
+#include <QProgressBar>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace ks;
+
+namespace {
+
+doc::Scene smallScene()
+{
+    doc::Scene scene;
+    scene.settings.durationFrames = 20;
+    scene.settings.width = 160;
+    scene.settings.height = 90;
+    doc::Source s;
+    s.def.id = 1;
+    s.def.name = "ball";
+    s.def.count = 400;
+    s.def.radius = 0.4;
+    s.def.size = 0.02;
+    s.def.velocityJitter = 0.5;
+    scene.sources.push_back(s);
+    return scene;
+}
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+} // namespace
+
+class TestExportDialog : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void exportsInTheBackgroundLikeTheCommandLine();
+};
+
+void TestExportDialog::exportsInTheBackgroundLikeTheCommandLine()
+{
+    QTemporaryDir tmp;
+    const doc::Scene scene = smallScene();
+    const QString project = tmp.filePath(QStringLiteral("small.keyswarm"));
+    doc::SceneWriter::writeFile(scene, project);
+
+    ui::ExportDialog dialog(scene, tmp.path(), QStringLiteral("small.keyswarm"));
+    dialog.setOutputDir(tmp.filePath(QStringLiteral("dialog")));
+    dialog.setFrameRange(0, 5);
+    QSignalSpy finished(&dialog, &ui::ExportDialog::finished);
+    QVERIFY(dialog.start());
+    QVERIFY(dialog.isRunning());
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(dialog.result().ok, qPrintable(dialog.result().error));
+    QCOMPARE(dialog.result().framesWritten, std::int64_t(6));
+    const QProgressBar* bar = dialog.findChild<QProgressBar*>();
+    QVERIFY(bar);
+    QCOMPARE(bar->value(), 6);
+
+    const QString cli = qEnvironmentVariable("KEYSWARM_BINARY_DIR") + QStringLiteral("/bin/keyswarm");
+    if (!QFileInfo::exists(cli))
+        QSKIP("the keyswarm binary is not built in this tree; only the dialog half ran");
+    QProcess render;
+    render.start(cli, {QStringLiteral("render"), project, QStringLiteral("-o"), tmp.filePath(QStringLiteral("cli")),
+                       QStringLiteral("--frames"), QStringLiteral("0-5")});
+    QVERIFY(render.waitForFinished(120000));
+    QCOMPARE(render.exitCode(), 0);
+    for (int f = 0; f <= 5; ++f) {
+        const QString name = QStringLiteral("frame_%1.png").arg(f, 4, 10, QLatin1Char('0'));
+        const QByteArray a = readAll(tmp.filePath(QStringLiteral("dialog/") + name));
+        const QByteArray b = readAll(tmp.filePath(QStringLiteral("cli/") + name));
+        QVERIFY2(!a.isEmpty(), qPrintable(name));
+        QVERIFY2(a == b, qPrintable(name + QStringLiteral(" differs from keyswarm render")));
+    }
+}
+
+QTEST_MAIN(TestExportDialog)
+#include "test_export_dialog.moc"
