@@ -3,7 +3,6 @@
 #include "render/camera.h"
 
 #include <QRegularExpression>
-
 #include <functional>
 
 namespace ks::app {
@@ -58,8 +57,8 @@ public:
             fail(name + QStringLiteral(": missing value"));
         const QString v = m_args[m_index];
         // "-o --ply" is a forgotten value, not a directory called "--ply"; "-5" is a value.
-        if (v.startsWith(QLatin1String("--")) || (v.startsWith(QLatin1Char('-')) && v.size() == 2
-                                                   && v[1].isLetter()))
+        if (v.startsWith(QLatin1String("--")) ||
+            (v.startsWith(QLatin1Char('-')) && v.size() == 2 && v[1].isLetter()))
             fail(name + QStringLiteral(": missing value (got the option ") + v + QLatin1Char(')'));
         if (v.isEmpty())
             fail(name + QStringLiteral(": empty value"));
@@ -88,11 +87,11 @@ std::uint64_t parseCount(const QString& option, const QString& value, std::uint6
     bool ok = false;
     const qulonglong n = value.toULongLong(&ok);
     if (!ok || n > max)
-        fail(option + QStringLiteral(": ") + value + QStringLiteral(" is too large (at most ")
-             + QString::number(max) + QLatin1Char(')'));
+        fail(option + QStringLiteral(": ") + value + QStringLiteral(" is too large (at most ") +
+             QString::number(max) + QLatin1Char(')'));
     if (n < min)
-        fail(option + QStringLiteral(": must be at least ") + QString::number(min) + QStringLiteral(", got ")
-             + value);
+        fail(option + QStringLiteral(": must be at least ") + QString::number(min) +
+             QStringLiteral(", got ") + value);
     return n;
 }
 
@@ -188,14 +187,17 @@ FrameRange parseFrameRange(const QString& option, const QString& value)
     static const QRegularExpression re(QStringLiteral("^([0-9]{1,12})(?:-([0-9]{1,12}))?$"));
     const QRegularExpressionMatch m = re.match(value);
     if (!m.hasMatch())
-        fail(option + QStringLiteral(": expected FIRST-LAST (e.g. 1-240) or one frame, got ") + quoted(value));
+        fail(option + QStringLiteral(": expected FIRST-LAST (e.g. 1-240) or one frame, got ") +
+             quoted(value));
     FrameRange range;
     range.first = m.captured(1).toLongLong();
     range.last = m.captured(2).isEmpty() ? range.first : m.captured(2).toLongLong();
     if (range.first > kMaxFrameNumber || range.last > kMaxFrameNumber)
-        fail(option + QStringLiteral(": %1 is too large (frames at most %2)").arg(value).arg(kMaxFrameNumber));
+        fail(option +
+             QStringLiteral(": %1 is too large (frames at most %2)").arg(value).arg(kMaxFrameNumber));
     if (range.last < range.first)
-        fail(option + QStringLiteral(": the end (%1) is before the start (%2)").arg(range.last).arg(range.first));
+        fail(option +
+             QStringLiteral(": the end (%1) is before the start (%2)").arg(range.last).arg(range.first));
     return range;
 }
 

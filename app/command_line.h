@@ -3,7 +3,6 @@
 #include <QSize>
 #include <QString>
 #include <QStringList>
-
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -17,7 +16,15 @@ struct UsageError : std::runtime_error
     using runtime_error::runtime_error;
 };
 
-enum class Command { Editor, Render, Quick, Validate, Help, Version };
+enum class Command
+{
+    Editor,
+    Render,
+    Quick,
+    Validate,
+    Help,
+    Version
+};
 
 /// An inclusive range of frames, as `--frames A-B` (or a single `--frames N`) gives it.
 struct FrameRange
@@ -53,10 +60,10 @@ struct RenderArgs
 
 struct QuickArgs
 {
-    QString text;  ///< --text STR
-    QString font;  ///< --font FAMILY or a .ttf/.otf file
-    QString svg;   ///< --svg F
-    QString image; ///< --image F
+    QString text;                           ///< --text STR
+    QString font;                           ///< --font FAMILY or a .ttf/.otf file
+    QString svg;                            ///< --svg F
+    QString image;                          ///< --image F
     std::optional<std::uint64_t> particles; ///< --particles N
     QString save;                           ///< --save F.keyswarm
     OutputArgs output;

@@ -7,9 +7,10 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
-#include "progress_reporter.h"
+#include "editor_app.h"
 #include "geometry/shape_error.h"
 #include "importers/import_error.h"
+#include "progress_reporter.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
 #include "render/video_encoder.h"
@@ -17,14 +18,11 @@
 #include "sim/world.h"
 #include "version.h"
 
-#include "editor_app.h"
-
 #include <QDir>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QProcess>
 #include <QThread>
-
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -55,8 +53,7 @@ struct InputError
 
 /// Runs `body`, turning every kind of bad-input exception into a one-line message prefixed with
 /// `where` (the file), and returns the exit code.
-template <typename Body>
-int guarded(const QString& where, Body&& body)
+template <typename Body> int guarded(const QString& where, Body&& body)
 {
     const QString prefix = where.isEmpty() ? QString() : where + QStringLiteral(": ");
     try {
@@ -212,9 +209,8 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
 
     render::ExportJob job(def);
     ProgressReporter progress(QStringLiteral("render"));
-    job.setProgressCallback([&progress](const render::ExportProgress& p) {
-        progress.update(p.done, p.total, p.etaSeconds);
-    });
+    job.setProgressCallback(
+        [&progress](const render::ExportProgress& p) { progress.update(p.done, p.total, p.etaSeconds); });
     render::ExportResult result;
     {
         const InterruptGuard guard(job);
@@ -222,7 +218,8 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
     }
     const QString manifest = QDir(def.outputDir).filePath(QStringLiteral("manifest.json"));
     if (result.ok) {
-        progress.finish(QStringLiteral("%1 frames written to %2").arg(result.framesWritten).arg(def.outputDir));
+        progress.finish(
+            QStringLiteral("%1 frames written to %2").arg(result.framesWritten).arg(def.outputDir));
         return kExitOk;
     }
     if (result.cancelled) {
@@ -255,8 +252,8 @@ int runRender(const RenderArgs& args)
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("render"), args.file);
         const doc::Scene scene = doc::SceneReader::readFile(path);
-        return exportScene(scene, doc::toSceneDef(scene, QFileInfo(path).absoluteDir()), QFileInfo(path).fileName(),
-                           args.output);
+        return exportScene(scene, doc::toSceneDef(scene, QFileInfo(path).absoluteDir()),
+                           QFileInfo(path).fileName(), args.output);
     });
 }
 
@@ -268,8 +265,8 @@ int runQuick(const QuickArgs& args)
         target.text = args.text;
         if (!args.font.isEmpty()) {
             const QString lower = args.font.toLower();
-            if (lower.endsWith(QLatin1String(".ttf")) || lower.endsWith(QLatin1String(".otf"))
-                || lower.endsWith(QLatin1String(".ttc")))
+            if (lower.endsWith(QLatin1String(".ttf")) || lower.endsWith(QLatin1String(".otf")) ||
+                lower.endsWith(QLatin1String(".ttc")))
                 target.fontFile = existingFile(QStringLiteral("--font"), args.font);
             else
                 target.fontFamily = args.font;
@@ -292,8 +289,9 @@ int runQuick(const QuickArgs& args)
         const sim::SceneDef simDef = doc::toSceneDef(scene, QDir::current());
         if (!args.save.isEmpty()) {
             doc::SceneWriter::writeFile(scene, args.save);
-            std::fputs(QStringLiteral("quick: saved the scene to %1\n").arg(args.save).toLocal8Bit().constData(),
-                       stderr);
+            std::fputs(
+                QStringLiteral("quick: saved the scene to %1\n").arg(args.save).toLocal8Bit().constData(),
+                stderr);
         }
         return exportScene(scene, simDef, QStringLiteral("quick"), args.output);
     });
@@ -311,7 +309,8 @@ int runDefaultHeadless(const QString& why)
         const doc::Scene scene = doc::exampleScene(QStringLiteral("howdy"));
         OutputArgs out;
         out.outDir = QStringLiteral("out");
-        return exportScene(scene, doc::toSceneDef(scene, doc::exampleDir()), QStringLiteral("howdy.keyswarm"), out);
+        return exportScene(scene, doc::toSceneDef(scene, doc::exampleDir()), QStringLiteral("howdy.keyswarm"),
+                           out);
     });
 }
 
@@ -325,7 +324,8 @@ QString editorUnavailableReason()
     const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
     if (platform.startsWith("offscreen") || platform.startsWith("minimal"))
         return QStringLiteral("QT_QPA_PLATFORM=%1 shows no window").arg(QString::fromLocal8Bit(platform));
-    if (platform.isEmpty() && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    if (platform.isEmpty() && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         return QStringLiteral("there is no display (DISPLAY and WAYLAND_DISPLAY are unset)");
     // A display that is named but unreachable makes Qt abort while creating the application, which
     // cannot be caught in this process: a child tries it first.
@@ -333,7 +333,8 @@ QString editorUnavailableReason()
     probe.setStandardOutputFile(QProcess::nullDevice());
     probe.setStandardErrorFile(QProcess::nullDevice());
     probe.start(QStringLiteral("/proc/self/exe"), {QString::fromLatin1(kProbeDisplayArgument)});
-    if (!probe.waitForFinished(30000) || probe.exitStatus() != QProcess::NormalExit || probe.exitCode() != 0) {
+    if (!probe.waitForFinished(30000) || probe.exitStatus() != QProcess::NormalExit ||
+        probe.exitCode() != 0) {
         probe.kill();
         probe.waitForFinished(1000);
         return QStringLiteral("the display cannot be opened (%1)")
@@ -356,8 +357,9 @@ int runEditorCommand(const CommandLine& commandLine, int& argc, char** argv)
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));
     if (!file.isEmpty()) {
-        printError(QStringLiteral("%1: cannot open the editor: %2; use 'keyswarm render %1 -o DIR' to render it")
-                       .arg(file, why));
+        printError(
+            QStringLiteral("%1: cannot open the editor: %2; use 'keyswarm render %1 -o DIR' to render it")
+                .arg(file, why));
         return kExitFailure;
     }
     return runDefaultHeadless(why);

@@ -3,7 +3,6 @@
 #include "version.h"
 
 #include <QGuiApplication>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>

@@ -1,16 +1,14 @@
 #include "progress_reporter.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
+#include <unistd.h>
 
 namespace ks::app {
 
 ProgressReporter::ProgressReporter(QString label, std::FILE* stream)
     : ProgressReporter(std::move(label), stream, isatty(fileno(stream)) != 0)
-{
-}
+{}
 
 ProgressReporter::ProgressReporter(QString label, std::FILE* stream, bool interactive)
     : m_label(std::move(label)), m_stream(stream), m_interactive(interactive)
@@ -27,8 +25,10 @@ QString ProgressReporter::formatDuration(double seconds)
         return QStringLiteral("%1s").arg(s);
     if (s < 3600)
         return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
-    return QStringLiteral("%1:%2:%3").arg(s / 3600).arg((s / 60) % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10,
-                                                                                                    QLatin1Char('0'));
+    return QStringLiteral("%1:%2:%3")
+        .arg(s / 3600)
+        .arg((s / 60) % 60, 2, 10, QLatin1Char('0'))
+        .arg(s % 60, 2, 10, QLatin1Char('0'));
 }
 
 void ProgressReporter::update(std::int64_t done, std::int64_t total, double etaSeconds)
@@ -81,8 +81,9 @@ void ProgressReporter::finish(const QString& summary)
     if (m_barOpen)
         std::fputs("\n", m_stream);
     m_barOpen = false;
-    const QString line = QStringLiteral("%1: %2 (%3)\n")
-                             .arg(m_label, summary, formatDuration(static_cast<double>(m_timer.elapsed()) / 1000.0));
+    const QString line =
+        QStringLiteral("%1: %2 (%3)\n")
+            .arg(m_label, summary, formatDuration(static_cast<double>(m_timer.elapsed()) / 1000.0));
     std::fputs(line.toLocal8Bit().constData(), m_stream);
     std::fflush(m_stream);
 }

@@ -38,8 +38,8 @@ inline QProcessEnvironment headlessEnvironment()
 }
 
 /// Runs keyswarm with `args` in `workDir` (the current folder when empty), without a display.
-inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = QString(), int timeoutMs = 240000,
-                             const QProcessEnvironment& env = headlessEnvironment())
+inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = QString(),
+                             int timeoutMs = 240000, const QProcessEnvironment& env = headlessEnvironment())
 {
     QProcess process;
     process.setProcessEnvironment(env);
@@ -66,12 +66,12 @@ inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = Q
 }
 
 /// Fails the test with keyswarm's stderr when the run did not end with `code`.
-#define KS_EXPECT_EXIT(result, code)                                                                          \
-    do {                                                                                                      \
-        if ((result).crashed || (result).exitCode != (code))                                                  \
-            QFAIL(qPrintable(QStringLiteral("exit %1 (crashed: %2), expected %3; stderr: %4")                 \
-                                 .arg((result).exitCode)                                                      \
-                                 .arg((result).crashed)                                                       \
-                                 .arg(code)                                                                   \
-                                 .arg((result).err)));                                                        \
+#define KS_EXPECT_EXIT(result, code)                                                                         \
+    do {                                                                                                     \
+        if ((result).crashed || (result).exitCode != (code))                                                 \
+            QFAIL(qPrintable(QStringLiteral("exit %1 (crashed: %2), expected %3; stderr: %4")                \
+                                 .arg((result).exitCode)                                                     \
+                                 .arg((result).crashed)                                                      \
+                                 .arg(code)                                                                  \
+                                 .arg((result).err)));                                                       \
     } while (false)

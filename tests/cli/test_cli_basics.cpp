@@ -70,8 +70,9 @@ private slots:
     {
         const CliResult r = runKeyswarm({QStringLiteral("--version")});
         KS_EXPECT_EXIT(r, 0);
-        QVERIFY2(QRegularExpression(QStringLiteral("^keyswarm \\d+\\.\\d+\\.\\d+\\s*$")).match(r.out).hasMatch(),
-                 qPrintable(r.out));
+        QVERIFY2(
+            QRegularExpression(QStringLiteral("^keyswarm \\d+\\.\\d+\\.\\d+\\s*$")).match(r.out).hasMatch(),
+            qPrintable(r.out));
     }
 
     void help()
@@ -88,9 +89,12 @@ private slots:
     {
         QTest::addColumn<QString>("command");
         QTest::addColumn<QString>("usage");
-        QTest::newRow("render") << "render" << "Usage: keyswarm render FILE -o DIR";
-        QTest::newRow("quick") << "quick" << "Usage: keyswarm quick";
-        QTest::newRow("validate") << "validate" << "Usage: keyswarm validate FILE";
+        QTest::newRow("render") << "render"
+                                << "Usage: keyswarm render FILE -o DIR";
+        QTest::newRow("quick") << "quick"
+                               << "Usage: keyswarm quick";
+        QTest::newRow("validate") << "validate"
+                                  << "Usage: keyswarm validate FILE";
     }
 
     void commandHelp()
@@ -119,8 +123,8 @@ private slots:
         QTest::addColumn<QStringList>("needles");
         QTest::newRow("not json") << QByteArray("{ this is not json") << QStringList{};
         QTest::newRow("empty") << QByteArray() << QStringList{};
-        QTest::newRow("wrong format") << QByteArray(R"({"format": "blender", "version": 1})")
-                                      << QStringList{QStringLiteral("format")};
+        QTest::newRow("wrong format")
+            << QByteArray(R"({"format": "blender", "version": 1})") << QStringList{QStringLiteral("format")};
         QTest::newRow("future version") << QByteArray(R"({"format": "keyswarm", "version": 999})")
                                         << QStringList{QStringLiteral("version")};
 
@@ -154,8 +158,9 @@ private slots:
     {
         QFETCH(QByteArray, bytes);
         QFETCH(QStringList, needles);
-        const QString name = QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_'))
-                             + QStringLiteral(".keyswarm");
+        const QString name =
+            QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_')) +
+            QStringLiteral(".keyswarm");
         const QString path = writeFile(name, bytes);
         expectBadInput({QStringLiteral("validate"), path}, needles << path);
     }
@@ -179,19 +184,22 @@ private slots:
         const QString q = QStringLiteral("quick");
         const QString o = QStringLiteral("-o");
         QTest::newRow("unknown command") << QStringList{QStringLiteral("rendr")} << QStringList{"'rendr'"};
-        QTest::newRow("unknown top option") << QStringList{QStringLiteral("--bogus")} << QStringList{"'--bogus'"};
+        QTest::newRow("unknown top option")
+            << QStringList{QStringLiteral("--bogus")} << QStringList{"'--bogus'"};
         QTest::newRow("unknown flag") << QStringList{r, file, o, out, "--bogus"} << QStringList{"'--bogus'"};
         QTest::newRow("missing -o value") << QStringList{r, file, o} << QStringList{"-o: missing value"};
-        QTest::newRow("option as value") << QStringList{r, file, o, "--ply"} << QStringList{"-o: missing value"};
+        QTest::newRow("option as value")
+            << QStringList{r, file, o, "--ply"} << QStringList{"-o: missing value"};
         QTest::newRow("missing -o") << QStringList{r, file} << QStringList{"-o DIR"};
         QTest::newRow("missing file") << QStringList{r, o, out} << QStringList{"FILE"};
-        QTest::newRow("two files") << QStringList{r, file, file, o, out} << QStringList{"unexpected argument"};
+        QTest::newRow("two files") << QStringList{r, file, file, o, out}
+                                   << QStringList{"unexpected argument"};
         QTest::newRow("frames reversed") << QStringList{r, file, o, out, "--frames", "10-5"}
                                          << QStringList{"--frames", "before the start"};
-        QTest::newRow("frames malformed") << QStringList{r, file, o, out, "--frames", "a-b"}
-                                          << QStringList{"--frames", "'a-b'"};
-        QTest::newRow("frames negative") << QStringList{r, file, o, out, "--frames", "-3-5"}
-                                         << QStringList{"--frames"};
+        QTest::newRow("frames malformed")
+            << QStringList{r, file, o, out, "--frames", "a-b"} << QStringList{"--frames", "'a-b'"};
+        QTest::newRow("frames negative")
+            << QStringList{r, file, o, out, "--frames", "-3-5"} << QStringList{"--frames"};
         QTest::newRow("frames huge") << QStringList{r, file, o, out, "--frames", "0-999999999999"}
                                      << QStringList{"--frames", "too large"};
         QTest::newRow("frames beyond scene") << QStringList{r, file, o, out, "--frames", "0-50000"}
@@ -199,38 +207,41 @@ private slots:
         QTest::newRow("size zero") << QStringList{r, file, o, out, "--size", "0x0"} << QStringList{"--size"};
         QTest::newRow("size absurd") << QStringList{r, file, o, out, "--size", "100000x100000"}
                                      << QStringList{"--size", "too large"};
-        QTest::newRow("size 16k square") << QStringList{r, file, o, out, "--size", "16384x16384"}
-                                         << QStringList{"--size", "megapixels"};
-        QTest::newRow("size malformed") << QStringList{r, file, o, out, "--size", "big"}
-                                        << QStringList{"--size", "'big'"};
-        QTest::newRow("threads zero") << QStringList{r, file, o, out, "--threads", "0"}
-                                      << QStringList{"--threads", "at least 1"};
-        QTest::newRow("threads word") << QStringList{r, file, o, out, "--threads=many"}
-                                      << QStringList{"--threads", "'many'"};
-        QTest::newRow("flag with value") << QStringList{r, file, o, out, "--ply=yes"}
-                                         << QStringList{"--ply", "no value"};
-        QTest::newRow("video extension") << QStringList{r, file, o, out, "--video", "x.avi"}
-                                         << QStringList{"--video", ".mp4 or .gif"};
+        QTest::newRow("size 16k square")
+            << QStringList{r, file, o, out, "--size", "16384x16384"} << QStringList{"--size", "megapixels"};
+        QTest::newRow("size malformed")
+            << QStringList{r, file, o, out, "--size", "big"} << QStringList{"--size", "'big'"};
+        QTest::newRow("threads zero")
+            << QStringList{r, file, o, out, "--threads", "0"} << QStringList{"--threads", "at least 1"};
+        QTest::newRow("threads word")
+            << QStringList{r, file, o, out, "--threads=many"} << QStringList{"--threads", "'many'"};
+        QTest::newRow("flag with value")
+            << QStringList{r, file, o, out, "--ply=yes"} << QStringList{"--ply", "no value"};
+        QTest::newRow("video extension")
+            << QStringList{r, file, o, out, "--video", "x.avi"} << QStringList{"--video", ".mp4 or .gif"};
         QTest::newRow("render no such file")
             << QStringList{r, m_tmp.filePath(QStringLiteral("nope.keyswarm")), o, out}
             << QStringList{"nope.keyswarm", "no such file"};
         QTest::newRow("particles negative") << QStringList{q, "--text", "Hi", o, out, "--particles", "-5"}
                                             << QStringList{"--particles", "'-5'"};
-        QTest::newRow("particles 1e12") << QStringList{q, "--text", "Hi", o, out, "--particles", "1000000000000"}
-                                        << QStringList{"--particles", "too large"};
-        QTest::newRow("particles zero") << QStringList{q, "--text", "Hi", o, out, "--particles", "0"}
-                                        << QStringList{"--particles"};
-        QTest::newRow("text and svg") << QStringList{q, "--text", "Hi", "--svg", "x.svg", o, out}
-                                      << QStringList{"--text", "--svg"};
+        QTest::newRow("particles 1e12")
+            << QStringList{q, "--text", "Hi", o, out, "--particles", "1000000000000"}
+            << QStringList{"--particles", "too large"};
+        QTest::newRow("particles zero")
+            << QStringList{q, "--text", "Hi", o, out, "--particles", "0"} << QStringList{"--particles"};
+        QTest::newRow("text and svg")
+            << QStringList{q, "--text", "Hi", "--svg", "x.svg", o, out} << QStringList{"--text", "--svg"};
         QTest::newRow("no target") << QStringList{q, o, out} << QStringList{"--text"};
-        QTest::newRow("font without text") << QStringList{q, "--svg", "x.svg", "--font", "Serif", o, out}
-                                           << QStringList{"--font"};
-        QTest::newRow("svg missing") << QStringList{q, "--svg", m_tmp.filePath(QStringLiteral("none.svg")), o, out}
+        QTest::newRow("font without text")
+            << QStringList{q, "--svg", "x.svg", "--font", "Serif", o, out} << QStringList{"--font"};
+        QTest::newRow("svg missing") << QStringList{q, "--svg", m_tmp.filePath(QStringLiteral("none.svg")), o,
+                                                    out}
                                      << QStringList{"--svg", "none.svg", "no such file"};
         QTest::newRow("image missing")
             << QStringList{q, "--image", m_tmp.filePath(QStringLiteral("none.png")), o, out}
             << QStringList{"--image", "none.png", "no such file"};
-        QTest::newRow("broken svg") << QStringList{q, "--svg", sourcePath(QStringLiteral("tests/data/broken.svg")), o,
+        QTest::newRow("broken svg") << QStringList{q, "--svg",
+                                                   sourcePath(QStringLiteral("tests/data/broken.svg")), o,
                                                    out}
                                     << QStringList{"broken.svg"};
         QTest::newRow("editor no such file") << QStringList{m_tmp.filePath(QStringLiteral("gone.keyswarm"))}

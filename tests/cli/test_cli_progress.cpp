@@ -4,7 +4,6 @@
 #include "progress_reporter.h"
 
 #include <QtTest>
-
 #include <cstdio>
 
 namespace {
@@ -59,8 +58,9 @@ private slots:
         const QString text = readBack(f);
         std::fclose(f);
         // The first update draws (nothing was drawn before), the last always draws.
-        QVERIFY2(text.startsWith(QLatin1String("\rrender [###############---------------] 5/10  50% ETA 1:05")),
-                 qPrintable(text));
+        QVERIFY2(
+            text.startsWith(QLatin1String("\rrender [###############---------------] 5/10  50% ETA 1:05")),
+            qPrintable(text));
         QVERIFY(text.contains(QLatin1String("[##############################] 10/10 100% ETA 0s")));
         QVERIFY(text.contains(QLatin1String("\nrender: done (")));
     }

@@ -3,7 +3,6 @@
 // target (text, a real Adwaita icon).
 
 #include "cli_runner.h"
-
 #include "document/scene.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
@@ -24,7 +23,6 @@
 #include <QThread>
 #include <QtEndian>
 #include <QtTest>
-
 #include <algorithm>
 #include <cmath>
 #include <csignal>
@@ -32,7 +30,6 @@
 #include <map>
 #include <optional>
 #include <set>
-
 #include <signal.h>
 
 namespace {
@@ -161,8 +158,8 @@ std::vector<bool> coverage(const QImage& frame, int threshold)
     for (int y = 0; y < rgb.height(); ++y)
         for (int x = 0; x < rgb.width(); ++x) {
             const QRgb c = rgb.pixel(x, y);
-            mask[static_cast<std::size_t>(y * rgb.width() + x)]
-                = std::max({qRed(c), qGreen(c), qBlue(c)}) >= threshold;
+            mask[static_cast<std::size_t>(y * rgb.width() + x)] =
+                std::max({qRed(c), qGreen(c), qBlue(c)}) >= threshold;
         }
     return mask;
 }
@@ -226,8 +223,9 @@ private:
     QString renderExample(const QString& name, const QString& dirName, const QStringList& extra)
     {
         const QString dir = m_tmp.filePath(dirName);
-        QStringList args{QStringLiteral("render"), example(name), QStringLiteral("-o"), dir, QStringLiteral("--size"),
-                         QStringLiteral("%1x%2").arg(kWidth).arg(kHeight)};
+        QStringList args{QStringLiteral("render"), example(name),
+                         QStringLiteral("-o"),     dir,
+                         QStringLiteral("--size"), QStringLiteral("%1x%2").arg(kWidth).arg(kHeight)};
         const CliResult r = runKeyswarm(args + extra);
         if (r.crashed || r.exitCode != 0)
             qWarning("render %s: exit %d: %s", qPrintable(name), r.exitCode, qPrintable(r.err));
@@ -236,15 +234,16 @@ private:
 
     /// Runs quick on a target, finds the boundary keyframe's arrival frame from a first, one-frame
     /// run's manifest, renders that frame and returns its IoU with the placed target shape.
-    double quickFormedIoU(const QString& tag, const QStringList& target, QString* framePath, double* mirroredIoU)
+    double quickFormedIoU(const QString& tag, const QStringList& target, QString* framePath,
+                          double* mirroredIoU)
     {
         const QString size = QStringLiteral("320x180");
         const QString probeDir = m_tmp.filePath(tag + QStringLiteral("-probe"));
         const QString saved = m_tmp.filePath(tag + QStringLiteral(".keyswarm"));
-        const CliResult probe = runKeyswarm(QStringList{QStringLiteral("quick")} + target
-                                            + QStringList{QStringLiteral("-o"), probeDir, QStringLiteral("--frames"),
-                                                          QStringLiteral("0"), QStringLiteral("--size"), size,
-                                                          QStringLiteral("--save"), saved});
+        const CliResult probe = runKeyswarm(
+            QStringList{QStringLiteral("quick")} + target +
+            QStringList{QStringLiteral("-o"), probeDir, QStringLiteral("--frames"), QStringLiteral("0"),
+                        QStringLiteral("--size"), size, QStringLiteral("--save"), saved});
         if (probe.exitCode != 0) {
             qWarning("quick probe: %s", qPrintable(probe.err));
             return -1.0;
@@ -263,10 +262,10 @@ private:
 
         const QString dir = m_tmp.filePath(tag);
         const QString frame = QString::number(*arrival);
-        const CliResult r = runKeyswarm(QStringList{QStringLiteral("quick")} + target
-                                        + QStringList{QStringLiteral("-o"), dir, QStringLiteral("--frames"),
-                                                      frame + QLatin1Char('-') + frame, QStringLiteral("--size"),
-                                                      size});
+        const CliResult r =
+            runKeyswarm(QStringList{QStringLiteral("quick")} + target +
+                        QStringList{QStringLiteral("-o"), dir, QStringLiteral("--frames"),
+                                    frame + QLatin1Char('-') + frame, QStringLiteral("--size"), size});
         if (r.exitCode != 0) {
             qWarning("quick: %s", qPrintable(r.err));
             return -1.0;
@@ -403,7 +402,8 @@ private slots:
             for (const QString& name : {f.png, f.ply}) {
                 const QByteArray a = readAll(QDir(m_runA).filePath(name));
                 QVERIFY(!a.isEmpty());
-                QVERIFY2(a == readAll(QDir(m_runB).filePath(name)), qPrintable(name + QStringLiteral(": run 2")));
+                QVERIFY2(a == readAll(QDir(m_runB).filePath(name)),
+                         qPrintable(name + QStringLiteral(": run 2")));
                 QVERIFY2(a == readAll(QDir(m_runC).filePath(name)),
                          qPrintable(name + QStringLiteral(": --threads 1 vs 2")));
             }
@@ -415,13 +415,13 @@ private slots:
         const QString dir = m_tmp.filePath(QStringLiteral("interrupted"));
         QProcess process;
         process.setProcessEnvironment(headlessEnvironment());
-        process.start(keyswarmExe(), {QStringLiteral("render"), example(QStringLiteral("howdy")), QStringLiteral("-o"),
-                                      dir, QStringLiteral("--size"), QStringLiteral("320x180"),
-                                      QStringLiteral("--ply")});
+        process.start(keyswarmExe(),
+                      {QStringLiteral("render"), example(QStringLiteral("howdy")), QStringLiteral("-o"), dir,
+                       QStringLiteral("--size"), QStringLiteral("320x180"), QStringLiteral("--ply")});
         QVERIFY(process.waitForStarted());
         // Wait for a couple of whole frames, then press Ctrl-C.
-        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(QDir(dir).filePath(QStringLiteral("frame_0002.png")))
-                                     || process.state() == QProcess::NotRunning,
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(QDir(dir).filePath(QStringLiteral("frame_0002.png"))) ||
+                                     process.state() == QProcess::NotRunning,
                                  120000);
         if (process.state() == QProcess::NotRunning)
             QSKIP("the export finished before it could be interrupted");
@@ -453,8 +453,9 @@ private slots:
 
     void csvTables()
     {
-        const QString dir = renderExample(QStringLiteral("image-morph"), QStringLiteral("csv"),
-                                          {QStringLiteral("--frames"), QStringLiteral("5-6"), QStringLiteral("--csv")});
+        const QString dir =
+            renderExample(QStringLiteral("image-morph"), QStringLiteral("csv"),
+                          {QStringLiteral("--frames"), QStringLiteral("5-6"), QStringLiteral("--csv")});
         QVERIFY(!dir.isEmpty());
         const auto manifest = readManifest(dir);
         QVERIFY(manifest);
@@ -482,9 +483,9 @@ private slots:
         if (QStandardPaths::findExecutable(QStringLiteral("ffmpeg")).isEmpty())
             QSKIP("ffmpeg is not installed");
         const QString video = m_tmp.filePath(name);
-        const QString dir = renderExample(QStringLiteral("letter-s"), QStringLiteral("video-") + name,
-                                          {QStringLiteral("--frames"), QStringLiteral("0-5"), QStringLiteral("--video"),
-                                           video});
+        const QString dir = renderExample(
+            QStringLiteral("letter-s"), QStringLiteral("video-") + name,
+            {QStringLiteral("--frames"), QStringLiteral("0-5"), QStringLiteral("--video"), video});
         QVERIFY(!dir.isEmpty());
         QVERIFY(QFileInfo(video).size() > 0);
         const QByteArray head = readAll(video).left(12);
@@ -503,10 +504,11 @@ private slots:
         QProcessEnvironment env = headlessEnvironment();
         env.insert(QStringLiteral("PATH"), m_tmp.filePath(QStringLiteral("empty-path")));
         const QString dir = m_tmp.filePath(QStringLiteral("no-ffmpeg"));
-        const CliResult r = runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")),
-                                         QStringLiteral("-o"), dir, QStringLiteral("--frames"), QStringLiteral("0-1"),
-                                         QStringLiteral("--video"), m_tmp.filePath(QStringLiteral("x.mp4"))},
-                                        QString(), 120000, env);
+        const CliResult r =
+            runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")), QStringLiteral("-o"),
+                         dir, QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--video"),
+                         m_tmp.filePath(QStringLiteral("x.mp4"))},
+                        QString(), 120000, env);
         KS_EXPECT_EXIT(r, 2);
         QVERIFY2(r.err.contains(QLatin1String("ffmpeg is not installed")), qPrintable(r.err));
         QVERIFY(!QDir(dir).exists());
@@ -518,8 +520,9 @@ private slots:
         QFile f(file);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.close();
-        const CliResult r = runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")),
-                                         QStringLiteral("-o"), file, QStringLiteral("--frames"), QStringLiteral("0")});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")), QStringLiteral("-o"),
+                         file, QStringLiteral("--frames"), QStringLiteral("0")});
         KS_EXPECT_EXIT(r, 2);
         QVERIFY2(r.err.contains(QLatin1String("-o: ")) && r.err.contains(file), qPrintable(r.err));
     }
@@ -529,11 +532,11 @@ private slots:
         const QString image = sourcePath(QStringLiteral("resources/examples/image-morph.png"));
         const QString saved = m_tmp.filePath(QStringLiteral("image.keyswarm"));
         const QString dir = m_tmp.filePath(QStringLiteral("image"));
-        const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--image"), image,
-                                         QStringLiteral("--particles"), QStringLiteral("1500"), QStringLiteral("-o"),
-                                         dir, QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--size"),
-                                         QStringLiteral("160x90"), QStringLiteral("--ply"), QStringLiteral("--save"),
-                                         saved});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("quick"), QStringLiteral("--image"), image,
+                         QStringLiteral("--particles"), QStringLiteral("1500"), QStringLiteral("-o"), dir,
+                         QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--size"),
+                         QStringLiteral("160x90"), QStringLiteral("--ply"), QStringLiteral("--save"), saved});
         KS_EXPECT_EXIT(r, 0);
         const auto manifest = readManifest(dir);
         QVERIFY(manifest);
@@ -547,11 +550,12 @@ private slots:
         KS_EXPECT_EXIT(v, 0);
         const QString again = m_tmp.filePath(QStringLiteral("image-again"));
         const CliResult a = runKeyswarm({QStringLiteral("render"), saved, QStringLiteral("-o"), again,
-                                         QStringLiteral("--frames"), QStringLiteral("0-1"), QStringLiteral("--size"),
-                                         QStringLiteral("160x90")});
+                                         QStringLiteral("--frames"), QStringLiteral("0-1"),
+                                         QStringLiteral("--size"), QStringLiteral("160x90")});
         KS_EXPECT_EXIT(a, 0);
         for (const ks::render::ManifestFrame& f : manifest->frames)
-            QVERIFY2(readAll(QDir(dir).filePath(f.png)) == readAll(QDir(again).filePath(f.png)), qPrintable(f.png));
+            QVERIFY2(readAll(QDir(dir).filePath(f.png)) == readAll(QDir(again).filePath(f.png)),
+                     qPrintable(f.png));
     }
 
     void quickImpossibleTargetSavesNothing()
@@ -561,8 +565,8 @@ private slots:
         const QString dir = m_tmp.filePath(QStringLiteral("impossible"));
         const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--image"),
                                          sourcePath(QStringLiteral("resources/examples/image-morph.png")),
-                                         QStringLiteral("--particles"), QStringLiteral("1000000"), QStringLiteral("-o"),
-                                         dir, QStringLiteral("--save"), saved});
+                                         QStringLiteral("--particles"), QStringLiteral("1000000"),
+                                         QStringLiteral("-o"), dir, QStringLiteral("--save"), saved});
         KS_EXPECT_EXIT(r, 2);
         QVERIFY2(r.err.contains(QLatin1String("image-morph.png")), qPrintable(r.err));
         QVERIFY(!QFile::exists(saved));
@@ -575,10 +579,11 @@ private slots:
         if (!QFile::exists(font))
             QSKIP("fonts-dejavu-core is not installed");
         const QString dir = m_tmp.filePath(QStringLiteral("font"));
-        const CliResult r = runKeyswarm({QStringLiteral("quick"), QStringLiteral("--text"), QStringLiteral("Ks"),
-                                         QStringLiteral("--font"), font, QStringLiteral("--particles"),
-                                         QStringLiteral("2000"), QStringLiteral("-o"), dir, QStringLiteral("--frames"),
-                                         QStringLiteral("0"), QStringLiteral("--size"), QStringLiteral("160x90")});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("quick"), QStringLiteral("--text"), QStringLiteral("Ks"),
+                         QStringLiteral("--font"), font, QStringLiteral("--particles"),
+                         QStringLiteral("2000"), QStringLiteral("-o"), dir, QStringLiteral("--frames"),
+                         QStringLiteral("0"), QStringLiteral("--size"), QStringLiteral("160x90")});
         KS_EXPECT_EXIT(r, 0);
         QCOMPARE(readManifest(dir)->particleCount, std::uint64_t(2000));
     }
@@ -607,8 +612,8 @@ private slots:
     {
         QString frame;
         double mirrored = 1.0;
-        const double score = quickFormedIoU(QStringLiteral("text"),
-                                            {QStringLiteral("--text"), QStringLiteral("Howdy")}, &frame, &mirrored);
+        const double score = quickFormedIoU(
+            QStringLiteral("text"), {QStringLiteral("--text"), QStringLiteral("Howdy")}, &frame, &mirrored);
         qInfo("quick --text Howdy: IoU %.3f, upside down %.3f (%s)", score, mirrored, qPrintable(frame));
         QVERIFY2(score > 0.6, qPrintable(QString::number(score)));
         QVERIFY2(mirrored < score - 0.2, qPrintable(QString::number(mirrored)));
@@ -616,12 +621,14 @@ private slots:
 
     void quickSvgFormsTheIcon()
     {
-        const QString icon = QStringLiteral("/usr/share/icons/Adwaita/scalable/places/user-home-symbolic.svg");
+        const QString icon =
+            QStringLiteral("/usr/share/icons/Adwaita/scalable/places/user-home-symbolic.svg");
         if (!QFile::exists(icon))
             QSKIP("adwaita-icon-theme is not installed (packaging/install-deps.sh installs it)");
         QString frame;
         double mirrored = 1.0;
-        const double score = quickFormedIoU(QStringLiteral("svg"), {QStringLiteral("--svg"), icon}, &frame, &mirrored);
+        const double score =
+            quickFormedIoU(QStringLiteral("svg"), {QStringLiteral("--svg"), icon}, &frame, &mirrored);
         qInfo("quick --svg user-home: IoU %.3f, upside down %.3f (%s)", score, mirrored, qPrintable(frame));
         QVERIFY2(score > 0.6, qPrintable(QString::number(score)));
         QVERIFY2(mirrored < score - 0.2, qPrintable(QString::number(mirrored)));
