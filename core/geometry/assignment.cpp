@@ -16,8 +16,7 @@ namespace {
 /// Runs fn(begin, end) over contiguous slices of [0, count) on up to 8 threads. Callers only hand
 /// it work on disjoint data whose result does not depend on the slicing, so the output is the same
 /// for any thread count.
-template <class Fn>
-void parallelFor(std::size_t count, Fn fn)
+template <class Fn> void parallelFor(std::size_t count, Fn fn)
 {
     const std::size_t threads =
         std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()), 8, (count + 255) / 256});
@@ -159,7 +158,8 @@ std::vector<std::uint32_t> randomPermutation(std::size_t n, std::uint64_t seed)
 /// Catches what the windows cannot see, pairs split by a cut high up in the tree. Neighbours come
 /// from a grid over the sources with ~2 per cell; passes run in index order (deterministic) until
 /// a pass changes nothing or kSwapPasses is reached.
-void swapNeighbours(std::span<const Point> sources, std::span<const Point> targets, std::vector<std::uint32_t>& result)
+void swapNeighbours(std::span<const Point> sources, std::span<const Point> targets,
+                    std::vector<std::uint32_t>& result)
 {
     constexpr int kSwapPasses = 4;
     const std::size_t n = sources.size();
@@ -175,8 +175,10 @@ void swapNeighbours(std::span<const Point> sources, std::span<const Point> targe
     const long gx = std::clamp(static_cast<long>(ext.x() / cell) + 1, 1L, 4096L);
     const long gy = std::clamp(static_cast<long>(ext.y() / cell) + 1, 1L, 4096L);
     auto cellOf = [&](const Point& p) {
-        const long x = std::clamp(static_cast<long>((p.x() - lo.x()) / ext.x() * static_cast<double>(gx)), 0L, gx - 1);
-        const long y = std::clamp(static_cast<long>((p.y() - lo.y()) / ext.y() * static_cast<double>(gy)), 0L, gy - 1);
+        const long x =
+            std::clamp(static_cast<long>((p.x() - lo.x()) / ext.x() * static_cast<double>(gx)), 0L, gx - 1);
+        const long y =
+            std::clamp(static_cast<long>((p.y() - lo.y()) / ext.y() * static_cast<double>(gy)), 0L, gy - 1);
         return std::pair{x, y};
     };
     std::vector<std::uint32_t> start(static_cast<std::size_t>(gx * gy) + 1, 0), items(n);
@@ -257,7 +259,8 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
     for (const auto& [pts, name] : {std::pair{sources, "sources"}, std::pair{targets, "targets"}})
         for (std::size_t i = 0; i < n; ++i)
             if (!std::isfinite(pts[i].x()) || !std::isfinite(pts[i].y()))
-                throw std::invalid_argument(std::string("assign: ") + name + "[" + std::to_string(i) + "] is not finite");
+                throw std::invalid_argument(std::string("assign: ") + name + "[" + std::to_string(i) +
+                                            "] is not finite");
     if (method == AssignmentMethod::Random)
         return randomPermutation(n, seed);
 
@@ -271,7 +274,8 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
         LeafSolver solver;
         for (std::size_t l = lBegin; l < lEnd; ++l) {
             const std::size_t begin = l == 0 ? 0 : leafEnds[l - 1];
-            solver.solve(sources, targets, src.data() + begin, dst.data() + begin, leafEnds[l] - begin, result);
+            solver.solve(sources, targets, src.data() + begin, dst.data() + begin, leafEnds[l] - begin,
+                         result);
         }
     });
 
@@ -288,7 +292,8 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
             for (std::size_t w = wBegin; w < wEnd; ++w) {
                 const std::size_t start = first + w * kWindow;
                 const std::size_t end = std::min(n, start + kWindow);
-                wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start), src.begin() + static_cast<std::ptrdiff_t>(end));
+                wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start),
+                            src.begin() + static_cast<std::ptrdiff_t>(end));
                 wdst.resize(wsrc.size());
                 for (std::size_t k = 0; k < wsrc.size(); ++k)
                     wdst[k] = result[wsrc[k]];

@@ -8,7 +8,8 @@
 
 namespace ks::geometry {
 
-enum class AssignmentMethod {
+enum class AssignmentMethod
+{
     Random,      ///< the paper's §5: a seeded random permutation
     LeastTravel, ///< approximate minimum total distance (optimal transport): calm, crossing-free morphs
 };

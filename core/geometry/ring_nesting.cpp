@@ -13,7 +13,8 @@ bool insideRing(const Ring& r, const Point& p)
     for (std::size_t i = 0, n = r.points.size(), j = n - 1; i < n; j = i++) {
         const Point& a = r.points[i];
         const Point& b = r.points[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+        if ((a.y() > p.y()) != (b.y() > p.y()) &&
+            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
             inside = !inside;
     }
     return inside;
@@ -49,7 +50,8 @@ Shape shapeFromNestedRings(std::vector<Ring> rings)
     // Larger rings first: only a larger ring can contain a smaller one.
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return info[a].absArea > info[b].absArea; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return info[a].absArea > info[b].absArea; });
 
     std::vector<int> depth(n, 0);
     std::vector<long> parent(n, -1); // smallest containing ring
@@ -60,7 +62,8 @@ Shape shapeFromNestedRings(std::vector<Ring> rings)
             const std::size_t j = order[oj];
             const Bounds& bj = info[j].box;
             const Bounds& bi = info[i].box;
-            if (bi.min.x() < bj.min.x() || bi.min.y() < bj.min.y() || bi.max.x() > bj.max.x() || bi.max.y() > bj.max.y())
+            if (bi.min.x() < bj.min.x() || bi.min.y() < bj.min.y() || bi.max.x() > bj.max.x() ||
+                bi.max.y() > bj.max.y())
                 continue;
             // Rings may touch, so a single vertex can sit on the other ring: vote over a few.
             const std::size_t votes = std::min<std::size_t>(5, ri.points.size());
@@ -83,7 +86,8 @@ Shape shapeFromNestedRings(std::vector<Ring> rings)
     }
     for (std::size_t i : order) {
         if (depth[i] % 2 == 1 && parent[i] >= 0 && partOf[static_cast<std::size_t>(parent[i])] >= 0)
-            shape.parts[static_cast<std::size_t>(partOf[static_cast<std::size_t>(parent[i])])].holes.push_back(kept[i]);
+            shape.parts[static_cast<std::size_t>(partOf[static_cast<std::size_t>(parent[i])])]
+                .holes.push_back(kept[i]);
     }
     return shape;
 }

@@ -7,7 +7,6 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -99,12 +98,17 @@ struct Grid
     std::vector<std::uint32_t> start; // CSR layout: items of cell c are items[start[c]..start[c+1])
     std::vector<std::uint32_t> items;
 
-    int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - origin.x()) / cell)), 0, nx - 1); }
-    int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - origin.y()) / cell)), 0, ny - 1); }
+    int cx(double x) const
+    {
+        return std::clamp(static_cast<int>(std::floor((x - origin.x()) / cell)), 0, nx - 1);
+    }
+    int cy(double y) const
+    {
+        return std::clamp(static_cast<int>(std::floor((y - origin.y()) / cell)), 0, ny - 1);
+    }
 
     /// About `targetCells` square cells over b; item i is listed in every cell its box touches.
-    template <class BoxOf>
-    void build(const Bounds& b, std::size_t count, double targetCells, BoxOf boxOf)
+    template <class BoxOf> void build(const Bounds& b, std::size_t count, double targetCells, BoxOf boxOf)
     {
         origin = b.min;
         const Point ext = (b.max - b.min).cwiseMax(Point(1e-300, 1e-300));
@@ -149,9 +153,11 @@ struct ShapeSampler::Impl
 
     bool contains(const Point& p) const
     {
-        if (p.x() < bounds.min.x() || p.x() > bounds.max.x() || p.y() < bounds.min.y() || p.y() > bounds.max.y())
+        if (p.x() < bounds.min.x() || p.x() > bounds.max.x() || p.y() < bounds.min.y() ||
+            p.y() > bounds.max.y())
             return false;
-        const std::size_t c = static_cast<std::size_t>(triangleGrid.cy(p.y())) * triangleGrid.nx + triangleGrid.cx(p.x());
+        const std::size_t c =
+            static_cast<std::size_t>(triangleGrid.cy(p.y())) * triangleGrid.nx + triangleGrid.cx(p.x());
         for (std::uint32_t k = triangleGrid.start[c]; k < triangleGrid.start[c + 1]; ++k) {
             const auto& t = triangles[triangleGrid.items[k]];
             if (cross(t[0], t[1], p) >= 0.0 && cross(t[1], t[2], p) >= 0.0 && cross(t[2], t[0], p) >= 0.0)
@@ -163,12 +169,14 @@ struct ShapeSampler::Impl
     Point uniformPoint(std::uint64_t seed, std::uint64_t id) const
     {
         using sim::RandomPurpose;
-        const double pick = sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 0)) * area;
+        const double pick =
+            sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 0)) * area;
         auto it = std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), pick);
         const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(it - cumulativeArea.begin()),
                                                     triangles.size() - 1);
         // Uniform in a triangle: p = (1 - sqrt(r1)) A + sqrt(r1) (1 - r2) B + sqrt(r1) r2 C.
-        const double r1 = std::sqrt(sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 1)));
+        const double r1 =
+            std::sqrt(sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 1)));
         const double r2 = sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 2));
         const auto& tri = triangles[t];
         return (1.0 - r1) * tri[0] + r1 * (1.0 - r2) * tri[1] + r1 * r2 * tri[2];
@@ -234,11 +242,26 @@ ShapeSampler::~ShapeSampler() = default;
 ShapeSampler::ShapeSampler(ShapeSampler&&) noexcept = default;
 ShapeSampler& ShapeSampler::operator=(ShapeSampler&&) noexcept = default;
 
-bool ShapeSampler::contains(const Point& p) const { return m_impl->contains(p); }
-double ShapeSampler::area() const { return m_impl->area; }
-Point ShapeSampler::centroid() const { return m_impl->centroid; }
-const std::vector<std::array<Point, 3>>& ShapeSampler::triangles() const { return m_impl->triangles; }
-const Shape& ShapeSampler::shape() const { return m_impl->shape; }
+bool ShapeSampler::contains(const Point& p) const
+{
+    return m_impl->contains(p);
+}
+double ShapeSampler::area() const
+{
+    return m_impl->area;
+}
+Point ShapeSampler::centroid() const
+{
+    return m_impl->centroid;
+}
+const std::vector<std::array<Point, 3>>& ShapeSampler::triangles() const
+{
+    return m_impl->triangles;
+}
+const Shape& ShapeSampler::shape() const
+{
+    return m_impl->shape;
+}
 
 double ShapeSampler::blueNoiseRadius(std::size_t count) const
 {
@@ -343,8 +366,10 @@ std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed
             const Point centre = points[active[slot]];
             bool found = false;
             for (int k = 0; k < kCandidates && !found; ++k) {
-                const double u = sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
-                const double v = sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
+                const double u =
+                    sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
+                const double v =
+                    sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
                 // Area-uniform in the annulus: rho^2 uniform in [r^2, 4r^2].
                 const double rho = radius * std::sqrt(1.0 + 3.0 * u);
                 const double angle = 2.0 * 3.14159265358979323846 * v;
@@ -409,7 +434,9 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
     std::vector<Entry> heap;
     for (std::size_t i = 0; i < n; ++i)
         heap.emplace_back(nn[i], static_cast<std::uint32_t>(i));
-    auto cmp = [](const Entry& a, const Entry& e) { return a.first > e.first || (a.first == e.first && a.second > e.second); };
+    auto cmp = [](const Entry& a, const Entry& e) {
+        return a.first > e.first || (a.first == e.first && a.second > e.second);
+    };
     std::make_heap(heap.begin(), heap.end(), cmp);
     std::size_t dropped = 0;
     while (dropped < surplus && !heap.empty()) {

@@ -9,7 +9,8 @@
 
 namespace ks::geometry {
 
-enum class SamplingMethod {
+enum class SamplingMethod
+{
     UniformRandom, ///< the paper's §5 method: triangle picked by area, then barycentric sampling
     BlueNoise,     ///< Poisson-disk fill (Bridson 2007): even, no clumps, exactly `count` points
 };

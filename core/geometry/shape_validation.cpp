@@ -4,7 +4,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +15,10 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using KPoint = Kernel::Point_2;
 
-KPoint toK(const Point& p) { return {p.x(), p.y()}; }
+KPoint toK(const Point& p)
+{
+    return {p.x(), p.y()};
+}
 
 std::string ringName(std::size_t part, int hole)
 {
@@ -126,13 +128,14 @@ void checkIntersections(const std::vector<FlatRing>& rings)
         for (std::size_t i = 0, n = pts.size(); i < n; ++i) {
             const Point& a = pts[i];
             const Point& b = pts[(i + 1) % n];
-            segs.push_back({a, b, r, i, std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
-                            std::max(a.y(), b.y())});
+            segs.push_back({a, b, r, i, std::min(a.x(), b.x()), std::max(a.x(), b.x()),
+                            std::min(a.y(), b.y()), std::max(a.y(), b.y())});
         }
     }
     // Sweep in x: only segments whose x ranges overlap are tested.
     std::sort(segs.begin(), segs.end(), [](const Segment& s, const Segment& t) {
-        return s.minX < t.minX || (s.minX == t.minX && (s.ring < t.ring || (s.ring == t.ring && s.index < t.index)));
+        return s.minX < t.minX ||
+               (s.minX == t.minX && (s.ring < t.ring || (s.ring == t.ring && s.index < t.index)));
     });
     for (std::size_t i = 0; i < segs.size(); ++i) {
         const Segment& s = segs[i];
@@ -153,7 +156,8 @@ void checkIntersections(const std::vector<FlatRing>& rings)
             const FlatRing& rt = rings[t.ring];
             if (s.ring == t.ring)
                 throw ShapeError(ringName(rs.part, rs.hole) + ": self-intersection" + at(where));
-            throw ShapeError(ringName(rs.part, rs.hole) + " crosses " + ringName(rt.part, rt.hole) + at(where));
+            throw ShapeError(ringName(rs.part, rs.hole) + " crosses " + ringName(rt.part, rt.hole) +
+                             at(where));
         }
     }
 }
@@ -185,7 +189,8 @@ Bounds ringBounds(const std::vector<Point>& pts)
 
 bool boundsOverlap(const Bounds& a, const Bounds& b)
 {
-    return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() && b.min.y() <= a.max.y();
+    return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
+           b.min.y() <= a.max.y();
 }
 
 std::vector<KPoint> toKRing(const std::vector<Point>& pts)
@@ -257,14 +262,15 @@ Shape normalized(const Shape& shape)
             holesK[p].push_back(toKRing(part.holes[h].points));
             Point w;
             if (sideOf(part.holes[h].points, outerK[p], w) != CGAL::ON_BOUNDED_SIDE)
-                throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies outside its outer boundary" + at(w));
+                throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies outside its outer boundary" +
+                                 at(w));
         }
         for (std::size_t h = 0; h < part.holes.size(); ++h) {
             for (std::size_t k = 0; k < part.holes.size(); ++k) {
                 Point w;
                 if (h != k && sideOf(part.holes[h].points, holesK[p][k], w) == CGAL::ON_BOUNDED_SIDE)
-                    throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies inside hole " + std::to_string(k) +
-                                     at(w));
+                    throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies inside hole " +
+                                     std::to_string(k) + at(w));
             }
         }
     }

@@ -11,7 +11,6 @@
 #include <QColor>
 #include <QImage>
 #include <QImageReader>
-
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -56,9 +55,12 @@ double valueOf(const uchar* px, ImageChannel channel)
     const double r = px[0] / 255.0, g = px[1] / 255.0, b = px[2] / 255.0, a = px[3] / 255.0;
     const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b; // Rec. 709 weights on the stored values
     switch (channel) {
-    case ImageChannel::Alpha: return a;
-    case ImageChannel::Luminance: return luma * a;
-    case ImageChannel::Darkness: return 1.0 - (luma * a + (1.0 - a));
+    case ImageChannel::Alpha:
+        return a;
+    case ImageChannel::Luminance:
+        return luma * a;
+    case ImageChannel::Darkness:
+        return 1.0 - (luma * a + (1.0 - a));
     }
     return 0.0;
 }
@@ -70,7 +72,8 @@ std::vector<char> insideMask(const QImage& image, const ImageTargetDef& def)
     for (int y = 0; y < h; ++y) {
         const uchar* row = image.constScanLine(y);
         for (int x = 0; x < w; ++x)
-            mask[static_cast<std::size_t>(y) * w + x] = valueOf(row + 4 * x, def.channel) >= def.threshold ? 1 : 0;
+            mask[static_cast<std::size_t>(y) * w + x] =
+                valueOf(row + 4 * x, def.channel) >= def.threshold ? 1 : 0;
     }
     return mask;
 }
@@ -162,7 +165,9 @@ geometry::Shape imageShape(const ImageTargetDef& def)
             const bool b[4] = {g(cx, cy), g(cx + 1, cy), g(cx + 1, cy + 1), g(cx, cy + 1)};
             if (b[0] == b[1] && b[1] == b[2] && b[2] == b[3])
                 continue;
-            const int mid[4][2] = {{2 * cx + 1, 2 * cy}, {2 * cx + 2, 2 * cy + 1}, {2 * cx + 1, 2 * cy + 2},
+            const int mid[4][2] = {{2 * cx + 1, 2 * cy},
+                                   {2 * cx + 2, 2 * cy + 1},
+                                   {2 * cx + 1, 2 * cy + 2},
                                    {2 * cx, 2 * cy + 1}};
             // Walking the cell CCW, a segment starts where we leave the inside (edge k: b[k] in,
             // b[k+1] out) and ends at the next edge where we come back in; that keeps the inside on

@@ -4,7 +4,6 @@
 
 #include <QByteArray>
 #include <QString>
-
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -13,19 +12,24 @@ namespace ks::importers {
 
 /// Which pixel value decides "inside": alpha (transparent PNGs), luminance (light on dark) or
 /// darkness = 1 - luminance composited over white (dark logo on white paper).
-enum class ImageChannel { Alpha, Luminance, Darkness };
+enum class ImageChannel
+{
+    Alpha,
+    Luminance,
+    Darkness
+};
 
 struct ImageTargetDef
 {
-    QString file{};        ///< image path (any format Qt reads); used when data is empty
-    QByteArray data{};     ///< encoded image bytes (win over file)
+    QString file{};    ///< image path (any format Qt reads); used when data is empty
+    QByteArray data{}; ///< encoded image bytes (win over file)
     ImageChannel channel = ImageChannel::Alpha;
-    double threshold = 0.5; ///< a pixel is inside when its channel value >= threshold (0..1]
-    int stride = 1;         ///< imageTargets: every stride-th pixel in x and y (when count == 0)
-    std::size_t count = 0;  ///< imageTargets: exactly this many inside pixels, picked at random
-    std::uint64_t seed = 0; ///< for the pick by count
+    double threshold = 0.5;       ///< a pixel is inside when its channel value >= threshold (0..1]
+    int stride = 1;               ///< imageTargets: every stride-th pixel in x and y (when count == 0)
+    std::size_t count = 0;        ///< imageTargets: exactly this many inside pixels, picked at random
+    std::uint64_t seed = 0;       ///< for the pick by count
     geometry::Bounds sceneRect{}; ///< fit the image rectangle into it (empty: pixel units, y up)
-    double margin = 0.0;        ///< kept free inside sceneRect
+    double margin = 0.0;          ///< kept free inside sceneRect
 };
 
 /// One target per sampled pixel (the paper's image morph): position and the pixel's colour.

@@ -20,8 +20,8 @@ double flatness(const QPointF& p0, const QPointF& c1, const QPointF& c2, const Q
     return std::max(dist(c1), dist(c2));
 }
 
-void flattenCubic(QPainterPath& out, const QPointF& p0, const QPointF& c1, const QPointF& c2, const QPointF& p3,
-                  double tolerance, int depth)
+void flattenCubic(QPainterPath& out, const QPointF& p0, const QPointF& c1, const QPointF& c2,
+                  const QPointF& p3, double tolerance, int depth)
 {
     if (depth >= 18 || flatness(p0, c1, c2, p3) <= tolerance) {
         out.lineTo(p3);

@@ -3,7 +3,6 @@
 #include "geometry/shape.h"
 
 #include <QPainterPath>
-
 #include <vector>
 
 namespace ks::importers {

@@ -12,7 +12,6 @@
 #include <QPainterPathStroker>
 #include <QSvgRenderer>
 #include <QXmlStreamReader>
-
 #include <cmath>
 
 namespace ks::importers {
@@ -26,8 +25,7 @@ class RecordingEngine : public QPaintEngine
 public:
     RecordingEngine(bool outlineStrokes, double tolerance)
         : QPaintEngine(QPaintEngine::AllFeatures), m_outlineStrokes(outlineStrokes), m_tolerance(tolerance)
-    {
-    }
+    {}
 
     bool begin(QPaintDevice*) override { return true; }
     bool end() override { return true; }
@@ -74,7 +72,10 @@ public:
         }
     }
     void drawPixmap(const QRectF&, const QPixmap&, const QRectF&) override { ++m_images; }
-    void drawImage(const QRectF&, const QImage&, const QRectF&, Qt::ImageConversionFlags) override { ++m_images; }
+    void drawImage(const QRectF&, const QImage&, const QRectF&, Qt::ImageConversionFlags) override
+    {
+        ++m_images;
+    }
 
     std::vector<QPainterPath> takeAreas() { return std::move(m_areas); }
     int filled() const { return m_filled; }
@@ -133,8 +134,7 @@ class RecordingDevice : public QPaintDevice
 public:
     RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance)
         : m_size(size), m_engine(outlineStrokes, tolerance)
-    {
-    }
+    {}
     QPaintEngine* paintEngine() const override { return &m_engine; }
     RecordingEngine& engine() { return m_engine; }
 
@@ -142,18 +142,27 @@ protected:
     int metric(PaintDeviceMetric m) const override
     {
         switch (m) {
-        case PdmWidth: return std::max(1, static_cast<int>(std::ceil(m_size.width())));
-        case PdmHeight: return std::max(1, static_cast<int>(std::ceil(m_size.height())));
-        case PdmWidthMM: return std::max(1, static_cast<int>(m_size.width() * 25.4 / 96.0));
-        case PdmHeightMM: return std::max(1, static_cast<int>(m_size.height() * 25.4 / 96.0));
-        case PdmNumColors: return 0x7fffffff;
-        case PdmDepth: return 32;
+        case PdmWidth:
+            return std::max(1, static_cast<int>(std::ceil(m_size.width())));
+        case PdmHeight:
+            return std::max(1, static_cast<int>(std::ceil(m_size.height())));
+        case PdmWidthMM:
+            return std::max(1, static_cast<int>(m_size.width() * 25.4 / 96.0));
+        case PdmHeightMM:
+            return std::max(1, static_cast<int>(m_size.height() * 25.4 / 96.0));
+        case PdmNumColors:
+            return 0x7fffffff;
+        case PdmDepth:
+            return 32;
         case PdmDpiX:
         case PdmDpiY:
         case PdmPhysicalDpiX:
-        case PdmPhysicalDpiY: return 96;
-        case PdmDevicePixelRatio: return 1;
-        case PdmDevicePixelRatioScaled: return static_cast<int>(QPaintDevice::devicePixelRatioFScale());
+        case PdmPhysicalDpiY:
+            return 96;
+        case PdmDevicePixelRatio:
+            return 1;
+        case PdmDevicePixelRatioScaled:
+            return static_cast<int>(QPaintDevice::devicePixelRatioFScale());
         }
         return 0;
     }
@@ -190,7 +199,8 @@ void checkXml(const QByteArray& data, const std::string& name)
         xml.readNext();
         if (xml.isStartElement() && !sawSvg) {
             if (xml.name() != QLatin1String("svg"))
-                throw ImportError(name + ": root element is <" + xml.name().toString().toStdString() + ">, not <svg>");
+                throw ImportError(name + ": root element is <" + xml.name().toString().toStdString() +
+                                  ">, not <svg>");
             sawSvg = true;
         }
     }
@@ -206,7 +216,8 @@ void checkXml(const QByteArray& data, const std::string& name)
 
 SvgImport svgImport(const SvgDef& def)
 {
-    const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
+    const std::string name =
+        def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
     if (!(def.flattenTolerance > 0.0) || !std::isfinite(def.flattenTolerance))
         throw ImportError(name + ": flattenTolerance must be a positive number");
     QByteArray data = def.data;
@@ -238,7 +249,8 @@ SvgImport svgImport(const SvgDef& def)
     result.filledElements = engine.filled();
     result.strokedElements = engine.stroked();
     if (engine.stroked() > 0 && !def.outlineStrokes) {
-        result.notes << QStringLiteral("%1 stroke-only element(s) ignored (enable outlineStrokes to use them)")
+        result.notes << QStringLiteral(
+                            "%1 stroke-only element(s) ignored (enable outlineStrokes to use them)")
                             .arg(engine.stroked());
     }
     if (engine.images() > 0)

@@ -11,9 +11,9 @@ namespace ks::importers {
 /// Where the SVG comes from and how strokes are treated.
 struct SvgDef
 {
-    QString file{};             ///< path of an .svg file; used when data is empty
-    QByteArray data{};          ///< the SVG document itself (wins over file)
-    bool outlineStrokes = false; ///< stroke-only elements become their outline (else reported)
+    QString file{};                 ///< path of an .svg file; used when data is empty
+    QByteArray data{};              ///< the SVG document itself (wins over file)
+    bool outlineStrokes = false;    ///< stroke-only elements become their outline (else reported)
     double flattenTolerance = 0.05; ///< max polygon deviation from curves, in viewBox units
 };
 

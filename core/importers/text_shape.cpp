@@ -14,7 +14,6 @@
 #include <QPainterPath>
 #include <QRawFont>
 #include <QTransform>
-
 #include <cmath>
 
 namespace ks::importers {

@@ -10,11 +10,11 @@ namespace ks::importers {
 /// both, the file wins. Needs a QGuiApplication (fonts come from the platform font database).
 struct TextDef
 {
-    QString text{};             ///< may contain '\n' for several lines (left aligned)
+    QString text{}; ///< may contain '\n' for several lines (left aligned)
     QString fontFamily = QStringLiteral("DejaVu Sans");
-    QString fontFile{};         ///< a .ttf/.otf path; overrides fontFamily when set
-    double pixelSize = 100.0;   ///< em size in output units
-    int weight = 400;           ///< QFont::Weight scale, 100 (thin) .. 900 (black)
+    QString fontFile{};       ///< a .ttf/.otf path; overrides fontFamily when set
+    double pixelSize = 100.0; ///< em size in output units
+    int weight = 400;         ///< QFont::Weight scale, 100 (thin) .. 900 (black)
     bool italic = false;
     double flattenTolerance = 0.1; ///< max distance of the polygon from the glyph curves (output units)
 };

@@ -6,7 +6,6 @@
 // test), so the bench needs no Qt.
 
 #include "bench_registry.h"
-
 #include "geometry/assignment.h"
 #include "geometry/sampling.h"
 #include "sim/rng.h"
@@ -82,7 +81,8 @@ std::vector<geometry::Point> projectedBall(std::size_t n, geometry::Point centre
 int runAssignBench(const bench::BenchOptions& opts)
 {
     const std::string source = __FILE__;
-    const std::string rings = source.substr(0, source.rfind("/tests/bench/")) + "/tests/data/howdy_dejavu_sans.rings";
+    const std::string rings =
+        source.substr(0, source.rfind("/tests/bench/")) + "/tests/data/howdy_dejavu_sans.rings";
     const geometry::Shape howdy = readRings(rings);
     if (howdy.parts.size() != 5) {
         std::fprintf(stderr, "assign: cannot read the Howdy outlines from %s\n", rings.c_str());
@@ -95,14 +95,13 @@ int runAssignBench(const bench::BenchOptions& opts)
     std::printf("Howdy: %zu parts, %zu triangles, area %.0f, %.0f x %.0f\n", text.shape().parts.size(),
                 text.triangles().size(), text.area(), b.max.x() - b.min.x(), height);
 
-    const std::vector<std::size_t> sizes = opts.quick ? std::vector<std::size_t>{12000}
-                                                      : std::vector<std::size_t>{12000, 100000};
+    const std::vector<std::size_t> sizes =
+        opts.quick ? std::vector<std::size_t>{12000} : std::vector<std::size_t>{12000, 100000};
     std::string json = "{\"bench\":\"assign\",\"cases\":[";
     for (const std::size_t n : sizes) {
         std::vector<geometry::Point> dst;
-        const double tUniform = bench::medianSeconds(opts.repetitions, [&] {
-            dst = text.sample(n, geometry::SamplingMethod::UniformRandom, 2);
-        });
+        const double tUniform = bench::medianSeconds(
+            opts.repetitions, [&] { dst = text.sample(n, geometry::SamplingMethod::UniformRandom, 2); });
         std::vector<geometry::Point> blue;
         const double tBlue = bench::medianSeconds(std::min(opts.repetitions, 3), [&] {
             blue = text.sample(n, geometry::SamplingMethod::BlueNoise, 2);
@@ -122,16 +121,17 @@ int runAssignBench(const bench::BenchOptions& opts)
             const double dRandom = geometry::totalTravel(src, dst, random);
             const double dLeast = geometry::totalTravel(src, dst, least);
             const double cut = 100.0 * (1.0 - dLeast / dRandom);
-            std::printf("n=%6zu  ball radius %.1f x text height: travel random %.4g  least %.4g  (%.1f%% less)\n"
-                        "          least-travel %.3f s wall, %.3f s CPU (all threads); random %.4f s\n",
-                        n, ballScale, dRandom, dLeast, cut, tLeast.wall, tLeast.cpu, tRandom.wall);
+            std::printf(
+                "n=%6zu  ball radius %.1f x text height: travel random %.4g  least %.4g  (%.1f%% less)\n"
+                "          least-travel %.3f s wall, %.3f s CPU (all threads); random %.4f s\n",
+                n, ballScale, dRandom, dLeast, cut, tLeast.wall, tLeast.cpu, tRandom.wall);
             char buf[320];
             std::snprintf(buf, sizeof buf,
                           "%s{\"n\":%zu,\"ball_scale\":%.1f,\"travel_random\":%.6g,\"travel_least\":%.6g,"
                           "\"reduction_percent\":%.2f,\"seconds_least\":%.5f,\"cpu_seconds_least\":%.5f,"
                           "\"seconds_random\":%.5f}",
-                          json.back() == '[' ? "" : ",", n, ballScale, dRandom, dLeast, cut, tLeast.wall, tLeast.cpu,
-                          tRandom.wall);
+                          json.back() == '[' ? "" : ",", n, ballScale, dRandom, dLeast, cut, tLeast.wall,
+                          tLeast.cpu, tRandom.wall);
             json += buf;
         }
     }

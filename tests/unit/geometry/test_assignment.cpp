@@ -1,14 +1,12 @@
 #include "geometry/assignment.h"
 #include "geometry/sampling.h"
-
 #include "geometry_test_shapes.h"
 
 #include <QTest>
-
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <numeric>
+#include <stdexcept>
 
 using namespace ks::geometry;
 using namespace ks::geometry::test;
@@ -34,7 +32,8 @@ std::pair<std::vector<Point>, std::vector<Point>> ballToLetters(std::size_t n)
         letters.parts.push_back(PolygonWithHoles{rect(x, -5, x + 7, 5), {rect(x + 2, -3, x + 5, 3)}});
     }
     const ShapeSampler text(letters);
-    return {ball.sample(n, SamplingMethod::UniformRandom, 1), text.sample(n, SamplingMethod::UniformRandom, 2)};
+    return {ball.sample(n, SamplingMethod::UniformRandom, 1),
+            text.sample(n, SamplingMethod::UniformRandom, 2)};
 }
 
 } // namespace
@@ -53,7 +52,8 @@ private slots:
             QVERIFY(isPermutation(a));
             QCOMPARE(assign(src, dst, m, 9), a);
         }
-        QVERIFY(assign(src, dst, AssignmentMethod::Random, 9) != assign(src, dst, AssignmentMethod::Random, 10));
+        QVERIFY(assign(src, dst, AssignmentMethod::Random, 9) !=
+                assign(src, dst, AssignmentMethod::Random, 10));
     }
 
     void sizeMismatchThrows()

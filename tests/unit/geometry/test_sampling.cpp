@@ -1,10 +1,8 @@
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
-
 #include "geometry_test_shapes.h"
 
 #include <QTest>
-
 #include <algorithm>
 #include <cmath>
 
@@ -78,7 +76,8 @@ private slots:
         for (const Point& p : pts) {
             QVERIFY(std::isfinite(p.x()) && std::isfinite(p.y()));
             if (sampler.distanceToBoundary(p) > 1e-9)
-                QVERIFY2(insideByRays(sampler.shape(), p), qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
+                QVERIFY2(insideByRays(sampler.shape(), p),
+                         qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
             QVERIFY(sampler.contains(p));
         }
     }
@@ -88,10 +87,10 @@ private slots:
         const ShapeSampler b(letterB());
         QCOMPARE(b.area(), 60.0 - 10.0);
         QVERIFY(b.contains(Point(1, 1)));
-        QVERIFY(!b.contains(Point(3, 3)));     // lower hole
-        QVERIFY(!b.contains(Point(3, 7)));     // upper hole
-        QVERIFY(!b.contains(Point(-0.1, 5)));  // outside
-        QVERIFY(b.contains(Point(0, 5)));      // boundary counts as inside
+        QVERIFY(!b.contains(Point(3, 3)));    // lower hole
+        QVERIFY(!b.contains(Point(3, 7)));    // upper hole
+        QVERIFY(!b.contains(Point(-0.1, 5))); // outside
+        QVERIFY(b.contains(Point(0, 5)));     // boundary counts as inside
         QCOMPARE(b.distanceToBoundary(Point(1, 5)), 1.0);
         QCOMPARE(b.distanceToBoundary(Point(3, 3)), 1.0);
         QCOMPARE(b.distanceToBoundary(Point(-2, 5)), 2.0);
@@ -126,9 +125,8 @@ private slots:
         // cell should get count/75 points. With 74 degrees of freedom the 99.9% chi-square quantile
         // is ~118.
         QFETCH(SamplingMethod, method);
-        const Shape l{{PolygonWithHoles{Ring{{Point(0, 0), Point(10, 0), Point(10, 5), Point(5, 5), Point(5, 10),
-                                              Point(0, 10)}},
-                                        {}}}};
+        const Shape l{{PolygonWithHoles{
+            Ring{{Point(0, 0), Point(10, 0), Point(10, 5), Point(5, 5), Point(5, 10), Point(0, 10)}}, {}}}};
         const ShapeSampler s(l);
         constexpr std::size_t count = 30000;
         const auto pts = s.sample(count, method, 1234);
@@ -165,14 +163,12 @@ private slots:
         }
     }
 
-    void badShapeThrows()
-    {
-        QVERIFY_THROWS_EXCEPTION(ShapeError, ShapeSampler(Shape{}));
-    }
+    void badShapeThrows() { QVERIFY_THROWS_EXCEPTION(ShapeError, ShapeSampler(Shape{})); }
 
     void thinSliverBlueNoiseIsAnErrorNotACrash()
     {
-        const ShapeSampler s(Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1000, 1000), Point(1000, 1000.001)}}, {}}}});
+        const ShapeSampler s(
+            Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1000, 1000), Point(1000, 1000.001)}}, {}}}});
         QCOMPARE(s.sample(100000, SamplingMethod::UniformRandom, 1).size(), std::size_t(100000));
         QVERIFY_THROWS_EXCEPTION(ShapeError, s.sample(100000, SamplingMethod::BlueNoise, 1));
     }

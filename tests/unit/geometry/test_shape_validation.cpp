@@ -1,10 +1,8 @@
 #include "geometry/shape_error.h"
 #include "geometry/shape_validation.h"
-
 #include "geometry_test_shapes.h"
 
 #include <QTest>
-
 #include <limits>
 
 using namespace ks::geometry;
@@ -71,21 +69,37 @@ private slots:
         const double nan = std::numeric_limits<double>::quiet_NaN();
         Shape s;
         switch (kind) {
-        case 1: s = Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1, 1), Point(1, 1)}}, {}}}}; break;
-        case 2: s = Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1, 1), Point(2, 2)}}, {}}}}; break;
+        case 1:
+            s = Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1, 1), Point(1, 1)}}, {}}}};
+            break;
+        case 2:
+            s = Shape{{PolygonWithHoles{Ring{{Point(0, 0), Point(1, 1), Point(2, 2)}}, {}}}};
+            break;
         case 3:
-            s = Shape{{PolygonWithHoles{rect(0, 0, 4, 4), {Ring{{Point(1, 1), Point(2, 1), Point(nan, 2)}}}}}};
+            s = Shape{
+                {PolygonWithHoles{rect(0, 0, 4, 4), {Ring{{Point(1, 1), Point(2, 1), Point(nan, 2)}}}}}};
             break;
         case 4:
             s = Shape{{PolygonWithHoles{rect(10, 10, 11, 11), {}},
                        PolygonWithHoles{Ring{{Point(0, 0), Point(2, 2), Point(2, 0), Point(0, 2)}}, {}}}};
             break;
-        case 5: s = Shape{{PolygonWithHoles{rect(0, 0, 4, 4), {rect(5, 5, 6, 6)}}}}; break;
-        case 6: s = Shape{{PolygonWithHoles{rect(0, 0, 4, 4), {rect(3, 1, 5, 2)}}}}; break;
-        case 7: s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {rect(1, 1, 9, 9), rect(3, 3, 4, 4)}}}}; break;
-        case 8: s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {}}, PolygonWithHoles{rect(2, 2, 3, 3), {}}}}; break;
-        case 9: s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {}}, PolygonWithHoles{rect(5, 5, 15, 15), {}}}}; break;
-        default: break;
+        case 5:
+            s = Shape{{PolygonWithHoles{rect(0, 0, 4, 4), {rect(5, 5, 6, 6)}}}};
+            break;
+        case 6:
+            s = Shape{{PolygonWithHoles{rect(0, 0, 4, 4), {rect(3, 1, 5, 2)}}}};
+            break;
+        case 7:
+            s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {rect(1, 1, 9, 9), rect(3, 3, 4, 4)}}}};
+            break;
+        case 8:
+            s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {}}, PolygonWithHoles{rect(2, 2, 3, 3), {}}}};
+            break;
+        case 9:
+            s = Shape{{PolygonWithHoles{rect(0, 0, 10, 10), {}}, PolygonWithHoles{rect(5, 5, 15, 15), {}}}};
+            break;
+        default:
+            break;
         }
         const QString message = errorOf(s);
         QVERIFY2(message.startsWith(expected), qPrintable("got: " + message));

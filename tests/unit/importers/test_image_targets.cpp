@@ -73,14 +73,19 @@ private slots:
         QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(), .stride = 2}).positions.size(),
                  std::size_t(25 + 21));
         // Alpha 200/255 ~ 0.78 fails a 0.9 threshold: only the red square.
-        QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(), .threshold = 0.9}).positions.size(),
-                 std::size_t(100));
+        QCOMPARE(
+            importers::imageTargets(ImageTargetDef{.data = testPng(), .threshold = 0.9}).positions.size(),
+            std::size_t(100));
         const auto a = importers::imageTargets(ImageTargetDef{.data = testPng(), .count = 50, .seed = 3});
         QCOMPARE(a.positions.size(), std::size_t(50));
-        QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(), .count = 50, .seed = 3}).positions, a.positions);
-        QVERIFY(importers::imageTargets(ImageTargetDef{.data = testPng(), .count = 50, .seed = 4}).positions != a.positions);
+        QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(), .count = 50, .seed = 3}).positions,
+                 a.positions);
+        QVERIFY(
+            importers::imageTargets(ImageTargetDef{.data = testPng(), .count = 50, .seed = 4}).positions !=
+            a.positions);
         // Luminance: red (0.21) and blue (0.07 * alpha) are dark; darkness over white finds both.
-        QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(), .channel = importers::ImageChannel::Darkness,
+        QCOMPARE(importers::imageTargets(ImageTargetDef{.data = testPng(),
+                                                        .channel = importers::ImageChannel::Darkness,
                                                         .threshold = 0.5})
                      .positions.size(),
                  std::size_t(184));
@@ -89,7 +94,8 @@ private slots:
     void fittedIntoSceneRect()
     {
         const geometry::Bounds scene{geometry::Point(-1, -1), geometry::Point(1, 1), false};
-        const auto t = importers::imageTargets(ImageTargetDef{.data = testPng(), .sceneRect = scene, .margin = 0.0});
+        const auto t =
+            importers::imageTargets(ImageTargetDef{.data = testPng(), .sceneRect = scene, .margin = 0.0});
         // 40x20 into 2x2: scale 0.05, image spans x -1..1, y -0.5..0.5.
         QCOMPARE(t.pixelSize, 0.05);
         for (const auto& p : t.positions)
@@ -117,11 +123,13 @@ private slots:
 
     void errors()
     {
-        QVERIFY(importError(ImageTargetDef{.file = "/nonexistent.png"}).startsWith("image /nonexistent.png: cannot read"));
+        QVERIFY(importError(ImageTargetDef{.file = "/nonexistent.png"})
+                    .startsWith("image /nonexistent.png: cannot read"));
         QVERIFY(importError(ImageTargetDef{.data = "not an image"}).startsWith("image data: cannot decode"));
         QVERIFY(importError(ImageTargetDef{.data = testPng(), .threshold = 0}).contains("threshold"));
         QVERIFY(importError(ImageTargetDef{.data = testPng(), .stride = 0}).contains("stride"));
-        QVERIFY(importError(ImageTargetDef{.data = testPng(), .count = 1000}).contains("asks for 1000 targets but only 184"));
+        QVERIFY(importError(ImageTargetDef{.data = testPng(), .count = 1000})
+                    .contains("asks for 1000 targets but only 184"));
         QImage empty(8, 8, QImage::Format_ARGB32);
         empty.fill(Qt::transparent);
         QByteArray bytes;

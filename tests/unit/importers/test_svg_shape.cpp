@@ -89,7 +89,7 @@ private slots:
         std::sort(parts.begin(), parts.end());
         QVERIFY(std::abs(parts[0].first - 78.54) < 0.5); // the <use>d disk
         QCOMPARE(parts[0].second, std::size_t(0));
-        QVERIFY(std::abs(parts[1].first - 200.0) < 1e-6); // rotated, scaled rect
+        QVERIFY(std::abs(parts[1].first - 200.0) < 1e-6);  // rotated, scaled rect
         QVERIFY(std::abs(parts[2].first - 1200.0) < 1e-6); // evenodd: square with a hole
         QCOMPARE(parts[2].second, std::size_t(1));
         QVERIFY(std::abs(parts[3].first - 1600.0) < 1e-6); // nonzero: same path, no hole
@@ -115,7 +115,8 @@ private slots:
     void errors()
     {
         QVERIFY(importError(SvgDef{.file = dataFile("broken.svg")}).contains("broken XML at line"));
-        QVERIFY(importError(SvgDef{.file = "/nonexistent.svg"}).startsWith("SVG file /nonexistent.svg: cannot read"));
+        QVERIFY(importError(SvgDef{.file = "/nonexistent.svg"})
+                    .startsWith("SVG file /nonexistent.svg: cannot read"));
         QVERIFY(importError(SvgDef{.data = "<html/>"}).contains("not <svg>"));
         QVERIFY(importError(SvgDef{.data = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 5 5'/>"})
                     .contains("no fillable area"));

@@ -173,17 +173,20 @@ private slots:
                 if (sampler.distanceToBoundary(p) < 0.2)
                     continue;
                 ++checked;
-                QVERIFY2(sampler.contains(p) == path.contains(QPointF(x, y)), qPrintable(QString("(%1, %2)").arg(x).arg(y)));
+                QVERIFY2(sampler.contains(p) == path.contains(QPointF(x, y)),
+                         qPrintable(QString("(%1, %2)").arg(x).arg(y)));
             }
         QVERIFY(checked > 10000);
     }
 
     void fontFileSizeWeightItalic()
     {
-        const auto fromFile = importers::textShape(TextDef{.text = "Hi", .fontFile = kDejaVu, .pixelSize = 50});
+        const auto fromFile =
+            importers::textShape(TextDef{.text = "Hi", .fontFile = kDejaVu, .pixelSize = 50});
         const auto fromFamily = importers::textShape(TextDef{.text = "Hi", .pixelSize = 50});
         QCOMPARE(fromFile.parts.size(), fromFamily.parts.size());
-        QVERIFY(std::abs(geometry::area(fromFile) - geometry::area(fromFamily)) < 1e-3 * geometry::area(fromFamily));
+        QVERIFY(std::abs(geometry::area(fromFile) - geometry::area(fromFamily)) <
+                1e-3 * geometry::area(fromFamily));
         const auto big = importers::textShape(TextDef{.text = "Hi", .pixelSize = 100});
         QVERIFY(std::abs(geometry::area(big) / geometry::area(fromFamily) - 4.0) < 0.01);
         const auto bold = importers::textShape(TextDef{.text = "Hi", .pixelSize = 50, .weight = 700});
@@ -206,13 +209,27 @@ private slots:
         QTest::addColumn<QString>("family");
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("unknown family") << "Hi" << "No Such Font Family" << ""
+        QTest::newRow("unknown family") << "Hi"
+                                        << "No Such Font Family"
+                                        << ""
                                         << "font family \"No Such Font Family\" is not installed";
-        QTest::newRow("spaces only") << "   " << "DejaVu Sans" << "" << "has no glyph area";
-        QTest::newRow("empty") << "" << "DejaVu Sans" << "" << "has no glyph area";
-        QTest::newRow("missing file") << "Hi" << "" << "/nonexistent/font.ttf" << "font file /nonexistent/font.ttf: does not exist";
-        QTest::newRow("not a font") << "Hi" << "" << QFINDTESTDATA("test_text_shape.cpp") << "not a font Qt can load";
-        QTest::newRow("missing glyph") << QString::fromUtf8("Hi\u4e2d") << "DejaVu Sans" << "" << "has no glyph for U+4E2D";
+        QTest::newRow("spaces only") << "   "
+                                     << "DejaVu Sans"
+                                     << ""
+                                     << "has no glyph area";
+        QTest::newRow("empty") << ""
+                               << "DejaVu Sans"
+                               << ""
+                               << "has no glyph area";
+        QTest::newRow("missing file") << "Hi"
+                                      << ""
+                                      << "/nonexistent/font.ttf"
+                                      << "font file /nonexistent/font.ttf: does not exist";
+        QTest::newRow("not a font") << "Hi"
+                                    << "" << QFINDTESTDATA("test_text_shape.cpp") << "not a font Qt can load";
+        QTest::newRow("missing glyph") << QString::fromUtf8("Hi\u4e2d") << "DejaVu Sans"
+                                       << ""
+                                       << "has no glyph for U+4E2D";
     }
 
     void errors()
@@ -243,16 +260,20 @@ private slots:
         const double radius = b.max.y() - b.min.y();
         std::vector<geometry::Point> src;
         for (std::uint64_t i = 0; i < 12000; ++i) {
-            auto u = [i](std::uint64_t c) { return sim::uniformDouble(sim::randomBits(5, i, sim::RandomPurpose::SourcePosition, c)); };
+            auto u = [i](std::uint64_t c) {
+                return sim::uniformDouble(sim::randomBits(5, i, sim::RandomPurpose::SourcePosition, c));
+            };
             const double r = std::cbrt(u(0)), cosTheta = 2.0 * u(1) - 1.0, phi = 2.0 * M_PI * u(2);
             const double sinTheta = std::sqrt(1.0 - cosTheta * cosTheta);
             src.push_back(centre + radius * r * sinTheta * geometry::Point(std::cos(phi), std::sin(phi)));
         }
         const auto dst = howdy.sample(12000, geometry::SamplingMethod::UniformRandom, 2);
-        const double random = geometry::totalTravel(src, dst, geometry::assign(src, dst, geometry::AssignmentMethod::Random, 3));
-        const double least =
-            geometry::totalTravel(src, dst, geometry::assign(src, dst, geometry::AssignmentMethod::LeastTravel, 3));
-        qInfo("Howdy 12k: random %.0f least-travel %.0f (%.1f%% less)", random, least, 100.0 * (1.0 - least / random));
+        const double random = geometry::totalTravel(
+            src, dst, geometry::assign(src, dst, geometry::AssignmentMethod::Random, 3));
+        const double least = geometry::totalTravel(
+            src, dst, geometry::assign(src, dst, geometry::AssignmentMethod::LeastTravel, 3));
+        qInfo("Howdy 12k: random %.0f least-travel %.0f (%.1f%% less)", random, least,
+              100.0 * (1.0 - least / random));
         QVERIFY(least <= 0.7 * random);
         for (const auto& p : dst)
             QVERIFY(howdy.contains(p));
