@@ -113,7 +113,7 @@ struct Shape
     geometry::Shape polygons; ///< Drawn
     TextOrigin text;          ///< Text
     Asset asset;              ///< Svg, Image: the file or embedded bytes
-    bool outlineStrokes = false; ///< Svg
+    bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)
     ImageOrigin image;        ///< Image
     Placement placement;
 };

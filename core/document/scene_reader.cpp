@@ -420,7 +420,7 @@ Shape SceneReader::readShape(const QJsonObject& json, const QString& path)
     case ShapeOrigin::Svg: {
         ObjectReader v = r.object(L("svg"));
         s.asset = readAsset(v);
-        s.outlineStrokes = v.boolean(L("outlineStrokes"), false);
+        s.outlineStrokes = v.boolean(L("outlineStrokes"), true);
         v.finish();
         break;
     }

@@ -267,7 +267,7 @@ QJsonObject SceneWriter::shapeJson(const Shape& s)
     }
     case ShapeOrigin::Svg: {
         QJsonObject v = assetJson(s.asset);
-        putBool(v, "outlineStrokes", s.outlineStrokes, false);
+        putBool(v, "outlineStrokes", s.outlineStrokes, true);
         o.insert(L("svg"), v);
         break;
     }

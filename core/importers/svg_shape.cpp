@@ -98,12 +98,11 @@ private:
             ++m_filled;
             QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t));
             m_areas.push_back(t.map(local));
-            return;
+        } else if (strokes) {
+            ++m_stroked;
         }
-        if (!strokes)
-            return;
-        ++m_stroked;
-        if (!m_outlineStrokes)
+        // A filled element's stroke widens its outline the way it is drawn.
+        if (!strokes || !m_outlineStrokes)
             return;
         QPainterPathStroker stroker(pen);
         if (pen.isCosmetic()) { // width in device units: stroke after transforming
@@ -256,7 +255,15 @@ SvgImport svgImport(const SvgDef& def)
     if (engine.images() > 0)
         result.notes << QStringLiteral("%1 embedded image(s) ignored").arg(engine.images());
 
-    const QPainterPath area = unite(engine.takeAreas());
+    // Only what lies inside the viewport is drawn (SVG clips to it; metadata text placed off the
+    // page in many Inkscape files must not become a part).
+    QPainterPath page;
+    page.addRect(viewBox);
+    const QPainterPath drawn = unite(engine.takeAreas());
+    const QPainterPath area = drawn.intersected(page);
+    result.clipped = !page.contains(drawn.boundingRect());
+    if (result.clipped)
+        result.notes << QStringLiteral("area outside the viewBox cut off");
     const double yFlip = viewBox.top() + viewBox.bottom();
     geometry::Shape shape = shapeFromPainterPath(area, def.flattenTolerance, yFlip);
     if (shape.parts.empty()) {

@@ -13,7 +13,9 @@ struct SvgDef
 {
     QString file{};                 ///< path of an .svg file; used when data is empty
     QByteArray data{};              ///< the SVG document itself (wins over file)
-    bool outlineStrokes = false;    ///< stroke-only elements become their outline (else reported)
+    /// Strokes count as area, as they are drawn (the default: what you see is what forms); when
+    /// false, stroke-only elements are left out and reported in SvgImport::notes.
+    bool outlineStrokes = true;
     double flattenTolerance = 0.05; ///< max polygon deviation from curves, in viewBox units
 };
 
@@ -24,6 +26,7 @@ struct SvgImport
     QStringList notes;     ///< e.g. "3 stroke-only elements ignored (enable outlineStrokes)"
     int filledElements = 0;
     int strokedElements = 0; ///< stroke-only elements seen (outlined or ignored)
+    bool clipped = false;    ///< some drawn area lay outside the viewBox and was cut off
 };
 
 /// Renders the SVG with QtSvg into a recording paint device (so groups, transforms, viewBox,

@@ -78,7 +78,8 @@ class TestSvgShape : public QObject
 private slots:
     void groupsTransformsAndFillRules()
     {
-        const auto result = importers::svgImport(SvgDef{.file = dataFile("groups_evenodd.svg")});
+        const auto result =
+            importers::svgImport(SvgDef{.file = dataFile("groups_evenodd.svg"), .outlineStrokes = false});
         const auto& s = result.shape;
         QCOMPARE(s.parts.size(), std::size_t(4));
         QCOMPARE(result.strokedElements, 1); // the line
@@ -105,11 +106,34 @@ private slots:
     void strokesOutlinedOnRequest()
     {
         const QString file = dataFile("strokes_only.svg");
-        QVERIFY(importError(SvgDef{.file = file}).contains("no fillable area (only stroke-only elements"));
-        const auto s = importers::svgShape(SvgDef{.file = file, .outlineStrokes = true});
+        QVERIFY(importError(SvgDef{.file = file, .outlineStrokes = false})
+                    .contains("no fillable area (only stroke-only elements"));
+        const auto s = importers::svgShape(SvgDef{.file = file});
         QCOMPARE(s.parts.size(), std::size_t(1));
         // Two 80-long legs, 10 wide, sharing a corner: about 2 * 80 * 10 - overlap.
         QVERIFY(std::abs(geometry::area(s) - 1625.0) < 30.0);
+    }
+
+    void areaOutsideTheViewBoxIsCutOff()
+    {
+        // As drawn: the rect pokes out of the 10x10 page, off-page text is dropped entirely.
+        const auto result = importers::svgImport(SvgDef{
+            .data = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>"
+                    "<rect x='5' y='0' width='10' height='10'/>"
+                    "<rect x='20' y='-30' width='4' height='4'/></svg>"});
+        QVERIFY(result.clipped);
+        QCOMPARE(result.shape.parts.size(), std::size_t(1));
+        QVERIFY(std::abs(geometry::area(result.shape) - 50.0) < 1e-6);
+    }
+
+    void strokeOfAFilledElementWidensIt()
+    {
+        const QByteArray svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='-5 -5 30 30'>"
+                               "<rect x='0' y='0' width='20' height='20' stroke='black' stroke-width='2'/></svg>";
+        const double outlined = geometry::area(importers::svgShape(SvgDef{.data = svg}));
+        const double fillOnly = geometry::area(importers::svgShape(SvgDef{.data = svg, .outlineStrokes = false}));
+        QVERIFY(std::abs(fillOnly - 400.0) < 1e-6);
+        QVERIFY(std::abs(outlined - 484.0) < 1e-6); // 22 x 22 with miter joins
     }
 
     void errors()
