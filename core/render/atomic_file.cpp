@@ -28,6 +28,13 @@ bool writeFileAtomically(const QString& path, const std::function<bool(QIODevice
         file.cancelWriting();
         return setError(error, QStringLiteral("cannot write '%1': %2").arg(shown, writeError));
     }
+    // Qt 6.4's commit() renames even when only the final flush fails (e.g. disk full), which
+    // would replace a good file with a truncated one: flush and check first.
+    if (!file.flush()) {
+        const QString reason = file.errorString();
+        file.cancelWriting();
+        return setError(error, QStringLiteral("cannot write '%1': %2").arg(shown, reason));
+    }
     if (!file.commit())
         return setError(error, QStringLiteral("cannot write '%1': %2").arg(shown, file.errorString()));
     return true;
