@@ -90,7 +90,8 @@ QList<RecoveryFile> Autosave::orphans(const QString& folder)
 {
     const QDir dir(folder.isEmpty() ? defaultFolder() : folder);
     QList<RecoveryFile> out;
-    for (const QString& name : dir.entryList({QStringLiteral("session-*.keyswarm")}, QDir::Files, QDir::Time)) {
+    for (const QString& name :
+         dir.entryList({QStringLiteral("session-*.keyswarm")}, QDir::Files, QDir::Time)) {
         const QString path = dir.filePath(name);
         QLockFile lock(lockPathOf(path));
         lock.setStaleLockTime(0);

@@ -17,7 +17,6 @@
 #include <QMouseEvent>
 #include <QScrollBar>
 #include <QWheelEvent>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -26,8 +25,8 @@ namespace ks::ui {
 
 namespace {
 
-constexpr double kCloseRadiusPx = 8.0;   // clicking this near the first vertex closes a polygon
-constexpr double kGrabRadiusPx = 6.0;    // vertex handles
+constexpr double kCloseRadiusPx = 8.0; // clicking this near the first vertex closes a polygon
+constexpr double kGrabRadiusPx = 6.0;  // vertex handles
 constexpr int kEllipseSegments = 48;
 
 QPainterPath pathOf(const geometry::Shape& shape)
@@ -207,7 +206,8 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
         emit shapeSelected(m_selected);
         return;
     }
-    if (event.kind == doc::ItemKind::Shape && event.action == doc::ChangeAction::Removed && m_selected == event.id) {
+    if (event.kind == doc::ItemKind::Shape && event.action == doc::ChangeAction::Removed &&
+        m_selected == event.id) {
         m_selected.reset();
         emit shapeSelected(m_selected);
     }
@@ -384,8 +384,9 @@ void Canvas::finishPolygon(bool asHole)
                 if (outer.containsPoint(points.front(), Qt::OddEvenFill)) {
                     part.holes.push_back(ringOf(points, false));
                     try {
-                        push(new doc::SetValue(m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
-                                               doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
+                        push(new doc::SetValue(
+                            m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
+                            doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
                     } catch (const doc::DocumentError& e) {
                         emit editRejected(QString::fromStdString(e.what()));
                     }
@@ -470,7 +471,8 @@ void Canvas::mousePressEvent(QMouseEvent* event)
     case Tool::Polygon: {
         if (m_draft.size() >= 3) {
             const QPoint first = mapFromScene(m_draft.front());
-            if (std::hypot(first.x() - event->position().x(), first.y() - event->position().y()) <= kCloseRadiusPx) {
+            if (std::hypot(first.x() - event->position().x(), first.y() - event->position().y()) <=
+                kCloseRadiusPx) {
                 finishPolygon(event->modifiers() & Qt::ShiftModifier);
                 return;
             }
@@ -529,8 +531,8 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
     if (m_movingShape && m_selected && m_dragStart) {
         const QPointF offset = m_offsetAtPress + (p - *m_dragStart);
         try {
-            push(new doc::SetValue(m_document, doc::ItemKind::Shape, *m_selected, QStringLiteral("placement.offset"),
-                                   QJsonArray{offset.x(), offset.y()}));
+            push(new doc::SetValue(m_document, doc::ItemKind::Shape, *m_selected,
+                                   QStringLiteral("placement.offset"), QJsonArray{offset.x(), offset.y()}));
         } catch (const doc::DocumentError& e) {
             emit editRejected(QString::fromStdString(e.what()));
         }
@@ -546,7 +548,8 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
 void Canvas::mouseReleaseEvent(QMouseEvent* event)
 {
     const QPointF p = mapToScene(event->position().toPoint());
-    if (event->button() == Qt::LeftButton && (m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) && m_dragStart) {
+    if (event->button() == Qt::LeftButton && (m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) &&
+        m_dragStart) {
         const QRectF r = QRectF(*m_dragStart, p).normalized();
         cancelDraft();
         if (r.width() < pixelsToUnits(3) || r.height() < pixelsToUnits(3))
@@ -645,8 +648,9 @@ void Canvas::keyPressEvent(QKeyEvent* event)
             }
             ring.points.erase(ring.points.begin() + v->vertex);
             try {
-                push(new doc::SetValue(m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
-                                       doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
+                push(
+                    new doc::SetValue(m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
+                                      doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
             } catch (const doc::DocumentError& e) {
                 emit editRejected(QString::fromStdString(e.what()));
             }
@@ -672,7 +676,8 @@ void Canvas::wheelEvent(QWheelEvent* event)
             return;
         try {
             if (event->modifiers() & Qt::AltModifier)
-                push(new doc::SetValue(m_document, doc::ItemKind::Shape, shape->id, QStringLiteral("placement.scale"),
+                push(new doc::SetValue(m_document, doc::ItemKind::Shape, shape->id,
+                                       QStringLiteral("placement.scale"),
                                        shape->placement.scale * std::pow(1.1, notches)));
             else
                 push(new doc::SetValue(m_document, doc::ItemKind::Shape, shape->id,

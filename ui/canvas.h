@@ -9,7 +9,6 @@
 #include <QHash>
 #include <QPainterPath>
 #include <QPointer>
-
 #include <optional>
 #include <vector>
 
@@ -33,7 +32,8 @@ class Canvas : public QGraphicsView
 {
     Q_OBJECT
 public:
-    enum class Tool {
+    enum class Tool
+    {
         Select,
         Polygon,
         Rectangle,

@@ -7,8 +7,7 @@ namespace ks::ui {
 
 CheckpointCache::CheckpointCache(std::size_t budgetBytes, int intervalFrames)
     : m_budget(budgetBytes), m_baseInterval(std::max(1, intervalFrames)), m_interval(m_baseInterval)
-{
-}
+{}
 
 void CheckpointCache::setInterval(int frames)
 {

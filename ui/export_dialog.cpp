@@ -1,12 +1,11 @@
 #include "export_dialog.h"
 
-#include "version.h"
-
 #include "document/scene_builder.h"
 #include "document/scene_writer.h"
 #include "render/export_manifest.h"
 #include "render/video_encoder.h"
 #include "sim/world.h"
+#include "version.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -20,7 +19,6 @@
 #include <QSpinBox>
 #include <QThread>
 #include <QVBoxLayout>
-
 #include <cmath>
 
 namespace ks::ui {
@@ -30,9 +28,12 @@ namespace {
 QString keyframeKindName(sim::KeyframeKind kind)
 {
     switch (kind) {
-    case sim::KeyframeKind::Position: return QStringLiteral("position");
-    case sim::KeyframeKind::Attribute: return QStringLiteral("attribute");
-    case sim::KeyframeKind::Density: return QStringLiteral("density");
+    case sim::KeyframeKind::Position:
+        return QStringLiteral("position");
+    case sim::KeyframeKind::Attribute:
+        return QStringLiteral("attribute");
+    case sim::KeyframeKind::Density:
+        return QStringLiteral("density");
     }
     return QStringLiteral("position");
 }
@@ -47,7 +48,8 @@ QString formatSeconds(double s)
 
 } // namespace
 
-ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const QString& sceneName, QWidget* parent)
+ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const QString& sceneName,
+                           QWidget* parent)
     : QDialog(parent), m_scene(scene), m_assetDir(assetDir), m_sceneName(sceneName)
 {
     setWindowTitle(tr("Export"));
@@ -70,7 +72,8 @@ ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const 
     for (QSpinBox* box : {m_first, m_last})
         box->setRange(0, std::max(0, lastFrame));
     m_first->setValue(static_cast<int>(scene.exportSettings.firstFrame.value_or(0)));
-    m_last->setValue(static_cast<int>(std::min<std::int64_t>(scene.exportSettings.lastFrame.value_or(lastFrame), lastFrame)));
+    m_last->setValue(static_cast<int>(
+        std::min<std::int64_t>(scene.exportSettings.lastFrame.value_or(lastFrame), lastFrame)));
     auto* range = new QHBoxLayout;
     range->addWidget(m_first);
     range->addWidget(new QLabel(tr("to"), this));
@@ -155,7 +158,9 @@ render::ExportDef ExportDialog::exportDef() const
     def.png = true;
     def.ply = m_ply->isChecked();
     def.csv = m_csv->isChecked();
-    def.videoPath = m_video->text().trimmed().isEmpty() ? QString() : QDir(def.outputDir).filePath(m_video->text().trimmed());
+    def.videoPath = m_video->text().trimmed().isEmpty()
+                        ? QString()
+                        : QDir(def.outputDir).filePath(m_video->text().trimmed());
     def.firstFrame = m_first->value();
     def.lastFrame = m_last->value();
     doc::Settings settings = m_scene.settings;
@@ -188,7 +193,8 @@ bool ExportDialog::start()
     QString problem = def.validate();
     if (problem.isEmpty() && def.firstFrame > def.lastFrame)
         problem = tr("frames: the first frame is after the last");
-    if (problem.isEmpty() && !def.videoPath.isEmpty() && render::VideoEncoder::findFfmpeg(def.ffmpeg).isEmpty())
+    if (problem.isEmpty() && !def.videoPath.isEmpty() &&
+        render::VideoEncoder::findFfmpeg(def.ffmpeg).isEmpty())
         problem = tr("video: ffmpeg is not installed; it is needed for MP4/GIF previews");
     if (problem.isEmpty() && !QDir().mkpath(def.outputDir))
         problem = tr("output folder: cannot create %1").arg(def.outputDir);
@@ -206,7 +212,8 @@ bool ExportDialog::start()
     }
     m_job = std::make_shared<render::ExportJob>(def);
     m_job->setProgressCallback([this](const render::ExportProgress& p) {
-        QMetaObject::invokeMethod(this, [this, p] { onProgress(p); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, p] { onProgress(p); }, Qt::QueuedConnection);
     });
     m_progress->setRange(0, static_cast<int>(def.lastFrame - def.firstFrame + 1));
     m_progress->setValue(0);
@@ -226,7 +233,8 @@ bool ExportDialog::start()
             result.ok = false;
             result.error = QString::fromUtf8(e.what());
         }
-        QMetaObject::invokeMethod(this, [this, result] { onFinished(result); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, result] { onFinished(result); }, Qt::QueuedConnection);
     });
     m_thread->start();
     return true;
@@ -261,7 +269,8 @@ void ExportDialog::onFinished(const render::ExportResult& result)
     m_startButton->setEnabled(true);
     m_cancelButton->setEnabled(false);
     if (result.ok)
-        m_status->setText(tr("Done: %1 frames in %2 s.").arg(result.framesWritten).arg(result.seconds, 0, 'f', 1));
+        m_status->setText(
+            tr("Done: %1 frames in %2 s.").arg(result.framesWritten).arg(result.seconds, 0, 'f', 1));
     else if (result.cancelled)
         m_status->setText(tr("Cancelled: %1 whole frames were written; manifest.json says where it stopped.")
                               .arg(result.framesWritten));

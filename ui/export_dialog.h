@@ -1,13 +1,11 @@
 #pragma once
 
 #include "document/scene.h"
-
 #include "render/export_job.h"
 
 #include <QDialog>
 #include <QDir>
 #include <QElapsedTimer>
-
 #include <memory>
 
 class QCheckBox;
@@ -28,7 +26,8 @@ class ExportDialog : public QDialog
 {
     Q_OBJECT
 public:
-    ExportDialog(const doc::Scene& scene, const QDir& assetDir, const QString& sceneName, QWidget* parent = nullptr);
+    ExportDialog(const doc::Scene& scene, const QDir& assetDir, const QString& sceneName,
+                 QWidget* parent = nullptr);
     ~ExportDialog() override;
 
     /// The ExportDef the current fields describe (what `keyswarm render` builds for the same

@@ -15,7 +15,6 @@
 #include <QSpinBox>
 #include <QUndoStack>
 #include <QVBoxLayout>
-
 #include <limits>
 #include <set>
 
@@ -23,7 +22,13 @@ namespace ks::ui {
 
 namespace {
 
-enum class FieldType { Real, Integer, Bool, Text };
+enum class FieldType
+{
+    Real,
+    Integer,
+    Bool,
+    Text
+};
 
 /// A property the inspector always shows, whether or not the file spells it out.
 struct FieldSpec
@@ -101,12 +106,18 @@ const std::vector<FieldSpec>& specsFor(doc::ItemKind kind)
     };
     static const std::vector<FieldSpec> none;
     switch (kind) {
-    case doc::ItemKind::Settings: return settings;
-    case doc::ItemKind::Source: return source;
-    case doc::ItemKind::Force: return force;
-    case doc::ItemKind::Keyframe: return keyframe;
-    case doc::ItemKind::Shape: return shape;
-    case doc::ItemKind::ExportSettings: return none;
+    case doc::ItemKind::Settings:
+        return settings;
+    case doc::ItemKind::Source:
+        return source;
+    case doc::ItemKind::Force:
+        return force;
+    case doc::ItemKind::Keyframe:
+        return keyframe;
+    case doc::ItemKind::Shape:
+        return shape;
+    case doc::ItemKind::ExportSettings:
+        return none;
     }
     return none;
 }
@@ -123,7 +134,8 @@ QJsonValue valueAt(const QJsonObject& root, const QString& path)
 }
 
 /// Scalar leaves of a JSON object (not under arrays), as dotted paths.
-void collectLeaves(const QJsonObject& o, const QString& prefix, std::vector<std::pair<QString, QJsonValue>>& out)
+void collectLeaves(const QJsonObject& o, const QString& prefix,
+                   std::vector<std::pair<QString, QJsonValue>>& out)
 {
     for (auto it = o.begin(); it != o.end(); ++it) {
         const QString path = prefix.isEmpty() ? it.key() : prefix + QLatin1Char('.') + it.key();
@@ -137,12 +149,18 @@ void collectLeaves(const QJsonObject& o, const QString& prefix, std::vector<std:
 QString kindTitle(doc::ItemKind kind)
 {
     switch (kind) {
-    case doc::ItemKind::Settings: return QObject::tr("Scene settings");
-    case doc::ItemKind::ExportSettings: return QObject::tr("Export settings");
-    case doc::ItemKind::Source: return QObject::tr("Source");
-    case doc::ItemKind::Force: return QObject::tr("Force");
-    case doc::ItemKind::Shape: return QObject::tr("Shape");
-    case doc::ItemKind::Keyframe: return QObject::tr("Keyframe");
+    case doc::ItemKind::Settings:
+        return QObject::tr("Scene settings");
+    case doc::ItemKind::ExportSettings:
+        return QObject::tr("Export settings");
+    case doc::ItemKind::Source:
+        return QObject::tr("Source");
+    case doc::ItemKind::Force:
+        return QObject::tr("Force");
+    case doc::ItemKind::Shape:
+        return QObject::tr("Shape");
+    case doc::ItemKind::Keyframe:
+        return QObject::tr("Keyframe");
     }
     return {};
 }
@@ -189,8 +207,10 @@ QJsonObject Inspector::currentJson() const
 {
     const doc::Scene& scene = m_document->scene();
     switch (m_kind) {
-    case doc::ItemKind::Settings: return doc::SceneWriter::settingsJson(scene.settings);
-    case doc::ItemKind::ExportSettings: return doc::SceneWriter::exportSettingsJson(scene.exportSettings);
+    case doc::ItemKind::Settings:
+        return doc::SceneWriter::settingsJson(scene.settings);
+    case doc::ItemKind::ExportSettings:
+        return doc::SceneWriter::exportSettingsJson(scene.exportSettings);
     case doc::ItemKind::Source:
         if (const auto* s = scene.findSource(m_id))
             return doc::SceneWriter::sourceJson(*s);
@@ -240,7 +260,8 @@ void Inspector::rebuild()
         return;
     m_rebuilding = true;
     QJsonObject json = currentJson();
-    const bool exists = m_kind == doc::ItemKind::Settings || m_kind == doc::ItemKind::ExportSettings || !json.isEmpty();
+    const bool exists =
+        m_kind == doc::ItemKind::Settings || m_kind == doc::ItemKind::ExportSettings || !json.isEmpty();
     if (!exists) {
         m_kind = doc::ItemKind::Settings;
         m_id = 0;
@@ -278,7 +299,8 @@ void Inspector::rebuild()
         }
         case FieldType::Integer: {
             auto* box = new QSpinBox(m_form);
-            box->setRange(static_cast<int>(std::max(min, -2147483647.0)), static_cast<int>(std::min(max, 2147483647.0)));
+            box->setRange(static_cast<int>(std::max(min, -2147483647.0)),
+                          static_cast<int>(std::min(max, 2147483647.0)));
             box->setKeyboardTracking(false);
             box->setValue(value.toInt());
             if (!unit.isEmpty())
@@ -316,8 +338,9 @@ void Inspector::rebuild()
         const QString path = QString::fromLatin1(f.path);
         QJsonValue v = valueAt(json, path);
         if (v.isUndefined() || v.isNull())
-            v = f.type == FieldType::Text ? QJsonValue(QString()) : f.type == FieldType::Bool ? QJsonValue(f.defaultValue != 0.0)
-                                                                                                : QJsonValue(f.defaultValue);
+            v = f.type == FieldType::Text   ? QJsonValue(QString())
+                : f.type == FieldType::Bool ? QJsonValue(f.defaultValue != 0.0)
+                                            : QJsonValue(f.defaultValue);
         addField(path, tr(f.label), f.type, QString::fromLatin1(f.unit), f.min, f.max, v);
     }
     std::vector<std::pair<QString, QJsonValue>> leaves;
@@ -330,7 +353,9 @@ void Inspector::rebuild()
             form->addRow(new QLabel(tr("<b>More</b>"), m_form));
             moreHeader = true;
         }
-        const FieldType type = value.isBool() ? FieldType::Bool : value.isString() ? FieldType::Text : FieldType::Real;
+        const FieldType type = value.isBool()     ? FieldType::Bool
+                               : value.isString() ? FieldType::Text
+                                                  : FieldType::Real;
         addField(path, path, type, QString(), -kBig, kBig, value);
     }
     m_rebuilding = false;

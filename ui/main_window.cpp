@@ -2,12 +2,6 @@
 
 #include "autosave.h"
 #include "canvas.h"
-#include "export_dialog.h"
-#include "inspector.h"
-#include "playback_controller.h"
-#include "timeline.h"
-#include "viewport.h"
-
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_value_command.h"
@@ -16,16 +10,21 @@
 #include "document/examples.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
+#include "export_dialog.h"
+#include "inspector.h"
+#include "playback_controller.h"
+#include "timeline.h"
+#include "viewport.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontComboBox>
-#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -37,7 +36,6 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
-
 #include <algorithm>
 #include <cmath>
 
@@ -68,8 +66,8 @@ std::optional<std::pair<doc::ItemKind, std::uint32_t>> parseLane(const QString& 
     const std::uint32_t id = lane.mid(colon + 1).toUInt(&ok);
     if (!ok)
         return std::nullopt;
-    return std::make_pair(lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force,
-                          id);
+    return std::make_pair(
+        lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force, id);
 }
 
 } // namespace
@@ -114,8 +112,9 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
         m_sceneError = message;
         statusBar()->showMessage(tr("Scene refused: %1").arg(message), 8000);
     });
-    connect(m_autosave, &Autosave::failed, this,
-            [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000); });
+    connect(m_autosave, &Autosave::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000);
+    });
     rebuildSimulation(0);
     updateTitle();
 }
@@ -195,27 +194,30 @@ void MainWindow::createActions()
 
     connect(make(QStringLiteral("actionNew"), tr("&New"), QKeySequence::New, QStyle::SP_FileIcon),
             &QAction::triggered, this, &MainWindow::newDocument);
-    connect(make(QStringLiteral("actionOpen"), tr("&Open..."), QKeySequence::Open, QStyle::SP_DialogOpenButton),
-            &QAction::triggered, this, &MainWindow::open);
+    connect(
+        make(QStringLiteral("actionOpen"), tr("&Open..."), QKeySequence::Open, QStyle::SP_DialogOpenButton),
+        &QAction::triggered, this, &MainWindow::open);
     connect(make(QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save, QStyle::SP_DialogSaveButton),
             &QAction::triggered, this, &MainWindow::save);
-    connect(make(QStringLiteral("actionSaveAs"), tr("Save &As..."), QKeySequence::SaveAs), &QAction::triggered, this,
-            &MainWindow::saveAs);
+    connect(make(QStringLiteral("actionSaveAs"), tr("Save &As..."), QKeySequence::SaveAs),
+            &QAction::triggered, this, &MainWindow::saveAs);
     connect(make(QStringLiteral("actionExport"), tr("&Export..."), QKeySequence(Qt::CTRL | Qt::Key_E)),
             &QAction::triggered, this, &MainWindow::exportFrames);
     connect(make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
             &QWidget::close);
     connect(make(QStringLiteral("actionImportSvg"), tr("Import &SVG...")), &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import SVG"), QString(), tr("SVG (*.svg)"));
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Import SVG"), QString(), tr("SVG (*.svg)"));
         if (!path.isEmpty())
             m_canvas->importFile(doc::ShapeOrigin::Svg, path);
     });
-    connect(make(QStringLiteral("actionImportImage"), tr("Import &Image...")), &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import Image"), QString(),
-                                                          tr("Images (*.png *.jpg *.jpeg *.bmp *.webp)"));
-        if (!path.isEmpty())
-            m_canvas->importFile(doc::ShapeOrigin::Image, path);
-    });
+    connect(make(QStringLiteral("actionImportImage"), tr("Import &Image...")), &QAction::triggered, this,
+            [this] {
+                const QString path = QFileDialog::getOpenFileName(
+                    this, tr("Import Image"), QString(), tr("Images (*.png *.jpg *.jpeg *.bmp *.webp)"));
+                if (!path.isEmpty())
+                    m_canvas->importFile(doc::ShapeOrigin::Image, path);
+            });
 
     QUndoStack* undo = m_document->undoStack();
     QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
@@ -261,7 +263,8 @@ void MainWindow::createActions()
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
         if (m_viewport)
-            m_viewport->fitTo(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+            m_viewport->fitTo(
+                QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
         m_canvas->fitFrame();
     });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
@@ -271,8 +274,8 @@ void MainWindow::createActions()
         if (m_viewport)
             m_viewport->setOverlayVisible(on);
     });
-    QAction* destinations = make(QStringLiteral("actionShowDestinations"), tr("Show &Destinations"),
-                                 QKeySequence(Qt::Key_D));
+    QAction* destinations =
+        make(QStringLiteral("actionShowDestinations"), tr("Show &Destinations"), QKeySequence(Qt::Key_D));
     destinations->setCheckable(true);
     connect(destinations, &QAction::toggled, this, [this](bool on) {
         m_canvas->setDestinationsVisible(on);
@@ -331,8 +334,8 @@ void MainWindow::createMenus()
     edit->addAction(history);
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
-    for (const char* name :
-         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse", "actionToolText"})
+    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
+                             "actionToolEllipse", "actionToolText"})
         draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
@@ -366,8 +369,8 @@ void MainWindow::createToolBars()
 
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
-    for (const char* name :
-         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse", "actionToolText"})
+    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
+                             "actionToolEllipse", "actionToolText"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
@@ -458,7 +461,8 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
         if (m_viewport)
-            m_viewport->fitTo(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+            m_viewport->fitTo(
+                QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
     }
     updateLanes();
     updateTitle();
@@ -529,14 +533,15 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
             if (!k)
                 return;
             const double duration = k->arrival - k->activation;
-            if (std::abs((lane.arrival - lane.activation) - duration) < 1e-9 && lane.activation != k->activation) {
+            if (std::abs((lane.arrival - lane.activation) - duration) < 1e-9 &&
+                lane.activation != k->activation) {
                 undo->push(new doc::MoveKeyframe(m_document, k->id, lane.activation - k->activation));
             } else if (lane.activation != k->activation) {
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id, QStringLiteral("activation"),
-                                             lane.activation));
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
+                                             QStringLiteral("activation"), lane.activation));
             } else if (lane.arrival != k->arrival) {
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id, QStringLiteral("arrival"),
-                                             lane.arrival));
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
+                                             QStringLiteral("arrival"), lane.arrival));
             } else if (lane.hold != k->hold.durationFrames) {
                 undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
                                              QStringLiteral("hold.durationFrames"), lane.hold));
@@ -546,11 +551,11 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
             if (!f)
                 return;
             if (lane.activation != f->startFrame)
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id, QStringLiteral("startFrame"),
-                                             lane.activation));
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id,
+                                             QStringLiteral("startFrame"), lane.activation));
             else
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id, QStringLiteral("endFrame"),
-                                             lane.arrival));
+                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id,
+                                             QStringLiteral("endFrame"), lane.arrival));
         }
     } catch (const doc::DocumentError& e) {
         statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
@@ -699,9 +704,9 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"),
-                                                m_exampleName.isEmpty() ? QString() : m_exampleName + ".keyswarm",
-                                                kFileFilter);
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Save Project"), m_exampleName.isEmpty() ? QString() : m_exampleName + ".keyswarm",
+        kFileFilter);
     if (path.isEmpty())
         return false;
     if (!path.endsWith(QStringLiteral(".keyswarm")))
@@ -724,8 +729,8 @@ bool MainWindow::maybeSave()
 void MainWindow::exportFrames()
 {
     const QString name = !m_document->filePath().isEmpty() ? QFileInfo(m_document->filePath()).fileName()
-                         : !m_exampleName.isEmpty()         ? m_exampleName + QStringLiteral(".keyswarm")
-                                                            : QStringLiteral("untitled.keyswarm");
+                         : !m_exampleName.isEmpty()        ? m_exampleName + QStringLiteral(".keyswarm")
+                                                           : QStringLiteral("untitled.keyswarm");
     ExportDialog dialog(m_document->scene(), m_assetDir, name, this);
     dialog.exec();
 }
@@ -747,10 +752,13 @@ void MainWindow::updateRecentMenu()
     m_recentMenu->clear();
     const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
     for (const QString& path : recent)
-        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave())
-                openFile(path);
-        })->setToolTip(path);
+        m_recentMenu
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            if (maybeSave())
+                                openFile(path);
+                        })
+            ->setToolTip(path);
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
@@ -761,7 +769,8 @@ void MainWindow::offerRecovery()
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved document") : r.originalPath;
         const auto answer = QMessageBox::question(
             this, tr("Recover unsaved work?"),
-            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists. Restore it?").arg(what, r.savedAt),
+            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists. Restore it?")
+                .arg(what, r.savedAt),
             QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
         if (answer == QMessageBox::Yes) {
             if (restoreRecovery(r.path, r.originalPath)) {

@@ -1,12 +1,10 @@
 #pragma once
 
-#include "simulation_worker.h"
-
 #include "document/change_event.h"
+#include "simulation_worker.h"
 
 #include <QDir>
 #include <QMainWindow>
-
 #include <optional>
 
 class QAction;

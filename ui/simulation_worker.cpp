@@ -6,7 +6,6 @@
 
 #include <QElapsedTimer>
 #include <QMetaObject>
-
 #include <algorithm>
 
 namespace ks::ui {
@@ -61,7 +60,8 @@ sim::WorldState adaptState(const sim::WorldState& state, const sim::SceneDef& de
         }
     }
     for (const sim::Snapshot& s : state.snapshots)
-        if (std::any_of(def.keyframes.begin(), def.keyframes.end(), [&](const auto& k) { return k.id == s.keyframeId; }))
+        if (std::any_of(def.keyframes.begin(), def.keyframes.end(),
+                        [&](const auto& k) { return k.id == s.keyframeId; }))
             out.snapshots.push_back(s);
     return out;
 }
@@ -80,7 +80,8 @@ void SimulationWorker::postScene(const sim::SceneDef& def, std::int64_t firstAff
 {
     std::lock_guard lock(m_mutex);
     // Several edits before the worker looks: the earliest first effect wins.
-    m_pendingInvalidation = m_pendingScene ? std::min(m_pendingInvalidation, firstAffectedStep) : firstAffectedStep;
+    m_pendingInvalidation =
+        m_pendingScene ? std::min(m_pendingInvalidation, firstAffectedStep) : firstAffectedStep;
     m_pendingScene = def;
     if (!m_drainQueued) {
         m_drainQueued = true;
@@ -152,7 +153,8 @@ void SimulationWorker::applyScene(sim::SceneDef def, std::int64_t firstAffectedS
 {
     std::unique_ptr<sim::World> world;
     try {
-        world = std::make_unique<sim::World>(std::move(def), sim::WorldOptions{std::max(1, m_threads.load())});
+        world =
+            std::make_unique<sim::World>(std::move(def), sim::WorldOptions{std::max(1, m_threads.load())});
     } catch (const std::exception& e) {
         emit sceneRejected(QString::fromStdString(e.what()));
         return;

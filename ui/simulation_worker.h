@@ -1,13 +1,11 @@
 #pragma once
 
 #include "checkpoint_cache.h"
-#include "sprite_frame.h"
-
 #include "sim/scene_def.h"
+#include "sprite_frame.h"
 
 #include <QObject>
 #include <QVector>
-
 #include <atomic>
 #include <memory>
 #include <mutex>

@@ -28,7 +28,8 @@ std::shared_ptr<SpriteFrame> SpriteFrame::fromView(const render::ParticleView& v
     }
     out->sprites.reserve(view.count);
     for (std::uint32_t i : order) {
-        const SpriteInstance s{view.x[i], view.y[i], view.size[i], view.r[i], view.g[i], view.b[i], view.a[i]};
+        const SpriteInstance s{view.x[i], view.y[i], view.size[i], view.r[i],
+                               view.g[i], view.b[i], view.a[i]};
         if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.radius) || !std::isfinite(s.r) ||
             !std::isfinite(s.g) || !std::isfinite(s.b) || !std::isfinite(s.a) || s.a <= 0.0f)
             continue;

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <QPointF>
-
 #include <cstdint>
 #include <memory>
 #include <vector>

@@ -6,7 +6,6 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
-
 #include <algorithm>
 #include <cmath>
 
@@ -313,16 +312,16 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
     const int frame = xToFrame(event->pos().x());
     const int lane = laneAt(event->pos().y());
     QMenu menu(this);
-    menu.addAction(tr("Add Keyframe at Frame %1").arg(frame), this, [this, frame] {
-        emit addKeyframeRequested(frame);
-    });
+    menu.addAction(tr("Add Keyframe at Frame %1").arg(frame), this,
+                   [this, frame] { emit addKeyframeRequested(frame); });
     menu.addAction(tr("Move Playhead Here"), this, [this, frame] { setCurrentFrame(frame); });
     if (lane >= 0) {
         const TimelineLane l = m_lanes[lane];
         menu.addSeparator();
         menu.addAction(tr("Go to Activation (%1)").arg(l.activation), this,
                        [this, l] { setCurrentFrame(l.activation); });
-        menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this, [this, l] { setCurrentFrame(l.arrival); });
+        menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this,
+                       [this, l] { setCurrentFrame(l.arrival); });
         menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l.id); });
     }
     menu.exec(event->globalPos());
@@ -351,8 +350,9 @@ void Timeline::paintRuler(QPainter& p)
     const QPalette& pal = palette();
     p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.button());
     p.setPen(pal.buttonText().color());
-    p.drawText(QRect(4, 0, kHeaderWidth - 8, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
-               tr("%1 / %2\n%3 s").arg(m_current).arg(m_frameCount - 1).arg(m_current / double(m_fps), 0, 'f', 2));
+    p.drawText(
+        QRect(4, 0, kHeaderWidth - 8, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
+        tr("%1 / %2\n%3 s").arg(m_current).arg(m_frameCount - 1).arg(m_current / double(m_fps), 0, 'f', 2));
     p.save();
     p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
     const int step = labelStep(m_pixelsPerFrame, 48.0);
@@ -403,7 +403,8 @@ void Timeline::paintLanes(QPainter& p)
         const auto segment = [&](int from, int to, int which, bool hatched) {
             if (to <= from)
                 return;
-            const QRectF r(frameToX(from - 0.5), row.top() + 4, (to - from) * m_pixelsPerFrame, kLaneHeight - 8);
+            const QRectF r(frameToX(from - 0.5), row.top() + 4, (to - from) * m_pixelsPerFrame,
+                           kLaneHeight - 8);
             const QColor c = segmentColor(which, pal);
             p.setPen(c.darker(140));
             p.setBrush(hatched ? QBrush(c, Qt::BDiagPattern) : QBrush(c));

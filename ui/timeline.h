@@ -11,7 +11,8 @@ namespace ks::ui {
 /// A force lane uses activation/arrival as its active span and leaves hold and release at 0.
 struct TimelineLane
 {
-    enum class Kind {
+    enum class Kind
+    {
         Keyframe,
         Force,
     };
@@ -98,7 +99,8 @@ private:
     static constexpr int kHeaderWidth = 120;
     static constexpr int kEdgeGrab = 5;
 
-    enum class DragPart {
+    enum class DragPart
+    {
         None,
         Scrub,
         Body,

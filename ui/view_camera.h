@@ -1,10 +1,10 @@
 #pragma once
 
+#include "render/camera.h"
+
 #include <QPointF>
 #include <QRectF>
 #include <QSize>
-
-#include "render/camera.h"
 
 namespace ks::ui {
 

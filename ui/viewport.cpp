@@ -12,7 +12,6 @@
 #include <QOpenGLVertexArrayObject>
 #include <QPainter>
 #include <QWheelEvent>
-
 #include <cmath>
 #include <cstddef>
 
@@ -184,8 +183,10 @@ bool Viewport::buildPrograms()
     const auto build = [this](std::unique_ptr<QOpenGLShaderProgram>& program, const char* vert,
                               const char* frag) {
         program = std::make_unique<QOpenGLShaderProgram>();
-        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QString::fromLatin1(vert))) &&
-            program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(QString::fromLatin1(frag))) &&
+        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex,
+                                             shaderSource(QString::fromLatin1(vert))) &&
+            program->addShaderFromSourceCode(QOpenGLShader::Fragment,
+                                             shaderSource(QString::fromLatin1(frag))) &&
             program->link())
             return true;
         m_unavailable = tr("The viewport shaders failed to build:\n%1").arg(program->log());

@@ -1,13 +1,11 @@
 #pragma once
 
+#include "render/render_settings.h"
 #include "sprite_frame.h"
 #include "view_camera.h"
 
-#include "render/render_settings.h"
-
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
-
 #include <memory>
 
 class QOpenGLShaderProgram;
@@ -84,7 +82,7 @@ private:
     render::RenderSettings m_settings;
     bool m_overlayVisible = true;
     QLabel* m_overlay = nullptr; // a child widget: composited over the GL frame by Qt
-    QRectF m_fitRect;     // what fitTo() framed; kept framed on resize until the user pans or zooms
+    QRectF m_fitRect;            // what fitTo() framed; kept framed on resize until the user pans or zooms
     bool m_autoFit = false;
 
     std::unique_ptr<QOpenGLShaderProgram> m_spriteProgram;

@@ -2,16 +2,15 @@
 // timeline and scrubbing, undo/redo, save/reopen, autosave + crash recovery, bad files.
 #include "autosave.h"
 #include "canvas.h"
+#include "document/document.h"
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
+#include "document/scene_writer.h"
 #include "editor_app.h"
 #include "inspector.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "timeline.h"
-
-#include "document/document.h"
-#include "document/scene_builder.h"
-#include "document/scene_reader.h"
-#include "document/scene_writer.h"
 
 #include <QMessageBox>
 #include <QProcess>
@@ -117,7 +116,8 @@ void TestEditor::drawingAPolygonCreatesAShape()
     QCOMPARE(shapes[0].polygons.parts.size(), std::size_t(1));
     QCOMPARE(shapes[0].polygons.parts[0].outer.points.size(), std::size_t(4));
     // The clicked points, within a pixel, y up.
-    const double tolerance = 2.0 * canvas->toScene(QPoint(1, 0)).x() - 2.0 * canvas->toScene(QPoint(0, 0)).x();
+    const double tolerance =
+        2.0 * canvas->toScene(QPoint(1, 0)).x() - 2.0 * canvas->toScene(QPoint(0, 0)).x();
     const double area = geometry::area(shapes[0].polygons);
     QVERIFY2(std::abs(area - 0.6275) < 0.05 + tolerance, qPrintable(QString::number(area)));
     QCOMPARE(canvas->selectedShape(), std::optional<std::uint32_t>(shapes[0].id));
@@ -137,7 +137,8 @@ void TestEditor::drawingAPolygonCreatesAShape()
     QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, vertex + QPoint(20, -10));
     QCOMPARE(m_window->document()->undoStack()->count(), before + 1);
     const auto& moved = m_window->document()->scene().shapes[1].polygons.parts[0].outer.points;
-    QVERIFY(std::any_of(moved.begin(), moved.end(), [](const geometry::Point& p) { return p.x() > 1.02 && p.y() > 0.42; }));
+    QVERIFY(std::any_of(moved.begin(), moved.end(),
+                        [](const geometry::Point& p) { return p.x() > 1.02 && p.y() > 0.42; }));
 }
 
 void TestEditor::textToolMakesFivePartsForHowdy()
@@ -244,6 +245,7 @@ void TestEditor::saveAndReopenRoundTrip()
     const doc::Scene saved = m_window->document()->scene();
     m_window->document()->resetScene(smallScene());
     QVERIFY(m_window->openFile(path));
+    QCOMPARE(doc::SceneWriter::write(m_window->document()->scene()), doc::SceneWriter::write(saved));
     QVERIFY(m_window->document()->scene() == saved);
     QCOMPARE(m_window->document()->filePath(), QFileInfo(path).absoluteFilePath());
 }
@@ -251,7 +253,8 @@ void TestEditor::saveAndReopenRoundTrip()
 void TestEditor::anInvalidFileShowsAnErrorAndChangesNothing()
 {
     m_window->canvas()->setTool(ui::Canvas::Tool::Rectangle);
-    QTest::mousePress(m_window->canvas()->viewport(), Qt::LeftButton, {}, m_window->canvas()->toWidget(QPointF(0, 0)));
+    QTest::mousePress(m_window->canvas()->viewport(), Qt::LeftButton, {},
+                      m_window->canvas()->toWidget(QPointF(0, 0)));
     QTest::mouseRelease(m_window->canvas()->viewport(), Qt::LeftButton, {},
                         m_window->canvas()->toWidget(QPointF(0.3, 0.3)));
     const doc::Scene before = m_window->document()->scene();
@@ -294,7 +297,8 @@ void TestEditor::importingAnSvgAddsAShape()
 {
     const QString data = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/");
     QSignalSpy rejected(m_window->canvas(), &ui::Canvas::editRejected);
-    const auto id = m_window->canvas()->importFile(doc::ShapeOrigin::Svg, data + QStringLiteral("groups_evenodd.svg"));
+    const auto id =
+        m_window->canvas()->importFile(doc::ShapeOrigin::Svg, data + QStringLiteral("groups_evenodd.svg"));
     QVERIFY(id);
     const doc::Scene& scene = m_window->document()->scene();
     QCOMPARE(scene.shapes.size(), std::size_t(1));

@@ -1,12 +1,11 @@
 // The editor as a user first sees it, under Xvfb + Mesa: the default scene (howdy) opens already
 // playing in the GL viewport. With KEYSWARM_SCREENSHOT=file.png it also saves a window grab
 // (the README screenshot comes from here).
+#include "document/document.h"
 #include "editor_app.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "viewport.h"
-
-#include "document/document.h"
 
 #include <QUndoStack>
 #include <QtTest>
@@ -35,7 +34,9 @@ void TestEditorGl::opensOnTheDefaultScenePlaying()
     QVERIFY(window.windowTitle().contains(QStringLiteral("howdy")));
     // Playing: the playhead moves on its own.
     QTRY_VERIFY_WITH_TIMEOUT(window.playback()->currentFrame() > 3, 30000);
-    const int particles = window.playback()->shownFrame() ? static_cast<int>(window.playback()->shownFrame()->sprites.size()) : 0;
+    const int particles = window.playback()->shownFrame()
+                              ? static_cast<int>(window.playback()->shownFrame()->sprites.size())
+                              : 0;
     QVERIFY(particles > 1000);
 
     const QString shot = qEnvironmentVariable("KEYSWARM_SCREENSHOT");
@@ -43,8 +44,8 @@ void TestEditorGl::opensOnTheDefaultScenePlaying()
         window.playback()->pause();
         const int frame = qEnvironmentVariableIntValue("KEYSWARM_SCREENSHOT_FRAME");
         window.playback()->seek(frame > 0 ? frame : 150);
-        QTRY_VERIFY_WITH_TIMEOUT(window.playback()->shownFrame() &&
-                                     window.playback()->shownFrame()->frame == window.playback()->currentFrame(),
+        QTRY_VERIFY_WITH_TIMEOUT(window.playback()->shownFrame() && window.playback()->shownFrame()->frame ==
+                                                                        window.playback()->currentFrame(),
                                  60000);
         QTest::qWait(300);
         QVERIFY(window.grab().save(shot));

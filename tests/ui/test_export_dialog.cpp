@@ -1,11 +1,10 @@
 // The export dialog runs in the background with progress and writes the same frames as
 // `keyswarm render` for the same settings.
+#include "document/scene_writer.h"
 #include "export_dialog.h"
 
-#include "document/scene_writer.h"
-
-#include <QProgressBar>
 #include <QProcess>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -71,8 +70,9 @@ void TestExportDialog::exportsInTheBackgroundLikeTheCommandLine()
     if (!QFileInfo::exists(cli))
         QSKIP("the keyswarm binary is not built in this tree; only the dialog half ran");
     QProcess render;
-    render.start(cli, {QStringLiteral("render"), project, QStringLiteral("-o"), tmp.filePath(QStringLiteral("cli")),
-                       QStringLiteral("--frames"), QStringLiteral("0-5")});
+    render.start(cli,
+                 {QStringLiteral("render"), project, QStringLiteral("-o"),
+                  tmp.filePath(QStringLiteral("cli")), QStringLiteral("--frames"), QStringLiteral("0-5")});
     QVERIFY(render.waitForFinished(120000));
     QCOMPARE(render.exitCode(), 0);
     for (int f = 0; f <= 5; ++f) {

@@ -1,13 +1,11 @@
 // Playback and scrubbing: the simulation runs on its own thread, scrubbing restores the nearest
 // checkpoint, the frame shown equals a straight simulation, and an edit keeps earlier checkpoints.
 #include "playback_controller.h"
-#include "ui_scenes.h"
-
 #include "sim/world.h"
+#include "ui_scenes.h"
 
 #include <QElapsedTimer>
 #include <QtTest>
-
 #include <algorithm>
 
 using namespace ks;
@@ -40,7 +38,8 @@ std::vector<ui::SpriteInstance> straight(const sim::SceneDef& def, int frame)
 
 bool sameSprites(const std::vector<ui::SpriteInstance>& a, const std::vector<ui::SpriteInstance>& b)
 {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const auto& l, const auto& r) {
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(), [](const auto& l, const auto& r) {
                return l.x == r.x && l.y == r.y && l.radius == r.radius && l.r == r.r && l.g == r.g &&
                       l.b == r.b && l.a == r.a;
            });
@@ -182,7 +181,8 @@ void TestPlayback::scrubLatencyAfterOnePlayThrough()
     qInfo("scrub latency, 12000 particles, K=5, %d checkpoints (%.1f MiB): median %.1f ms, p90 %.1f ms, max "
           "%.1f ms; play-through %.0f ms for %d frames",
           static_cast<int>(c.cacheStats().frames.size()), c.cacheStats().bytes / 1048576.0,
-          latencies[latencies.size() / 2], latencies[latencies.size() * 9 / 10], latencies.back(), playMs, frames);
+          latencies[latencies.size() / 2], latencies[latencies.size() * 9 / 10], latencies.back(), playMs,
+          frames);
     QCOMPARE(static_cast<int>(c.cacheStats().frames.size()), frames / 5);
 }
 

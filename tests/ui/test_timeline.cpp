@@ -96,7 +96,8 @@ void TestTimeline::draggingTheArrivalEdgeRetimes()
     QCOMPARE(lane.arrival, 70);
     QCOMPARE(lane.hold, 30); // the tail keeps its durations
     // Arrival can never pass activation.
-    QTest::mousePress(m_timeline, Qt::LeftButton, {}, QPoint(int(std::lround(m_timeline->frameToX(70 - 0.5))), y));
+    QTest::mousePress(m_timeline, Qt::LeftButton, {},
+                      QPoint(int(std::lround(m_timeline->frameToX(70 - 0.5))), y));
     QTest::mouseMove(m_timeline, QPoint(int(m_timeline->frameToX(0)), y));
     QTest::mouseRelease(m_timeline, Qt::LeftButton, {}, QPoint(int(m_timeline->frameToX(0)), y));
     QCOMPARE(edits.last().at(0).value<TimelineLane>().arrival, 21);

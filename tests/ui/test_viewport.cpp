@@ -1,13 +1,11 @@
 // The viewport draws what the CPU export renderer draws: same camera mapping, sprite profile,
 // blending and sRGB resolve. Runs under Xvfb + Mesa (llvmpipe), which offers GL 4.5 core.
-#include "viewport.h"
-
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
 #include "sim/rng.h"
+#include "viewport.h"
 
 #include <QtTest>
-
 #include <cmath>
 
 using namespace ks;
@@ -177,7 +175,8 @@ void TestViewport::panAndZoomKeepTheSceneUnderTheCursor()
     const QPointF pixel = camera.sceneToWidget(QPointF(0.5, 0.5), widget);
     const QPointF back = camera.widgetToScene(pixel, widget);
     QVERIFY(std::abs(back.x() - 0.5) < 1e-9 && std::abs(back.y() - 0.5) < 1e-9);
-    QVERIFY(camera.sceneToWidget(QPointF(0, 1), widget).y() < camera.sceneToWidget(QPointF(0, 0), widget).y());
+    QVERIFY(camera.sceneToWidget(QPointF(0, 1), widget).y() <
+            camera.sceneToWidget(QPointF(0, 0), widget).y());
     camera.zoomAt(cursor, std::nan(""), widget);
     QVERIFY(std::isfinite(camera.viewHeight()));
 }
