@@ -2,6 +2,10 @@
 
 #include "document/document_error.h"
 #include "document/limits.h"
+#include "importers/image_targets.h"
+#include "importers/import_error.h"
+
+#include <QImage>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +26,64 @@ constexpr std::uint32_t kDisperseId = 8;
 // crisp shape. Attribute keyframes blend between the two looks with the position keyframe.
 constexpr double kSmokeOpacity = 0.12;
 constexpr double kSmokeSize = 0.024;
+constexpr std::uint64_t kDefaultParticles = 12000;
+constexpr double kImageParticles = 24000.0;
+
+// The frame shows [-1.78, 1.78] x [-1, 1]; the target fills the middle with a margin.
+constexpr double kFitHalfWidth = 1.55;
+constexpr double kFitHalfHeight = 0.75;
+constexpr double kFitMargin = 0.05;
+
+geometry::Bounds fitBox()
+{
+    geometry::Bounds box;
+    box.min = geometry::Point(-kFitHalfWidth, -kFitHalfHeight);
+    box.max = geometry::Point(kFitHalfWidth, kFitHalfHeight);
+    box.empty = false;
+    return box;
+}
+
+/// How an image target is sampled and how far apart its particles sit, in scene units.
+struct ImageSampling
+{
+    int stride = 1;
+    std::uint64_t count = 0; ///< 0: every stride-th inside pixel
+    std::uint64_t particles = 0;
+    double spacing = 0.0;
+};
+
+ImageSampling imageSampling(const QString& file, std::optional<std::uint64_t> particles)
+{
+    const QImage image = QImage(file).convertToFormat(QImage::Format_ARGB32);
+    if (image.isNull())
+        throw DocumentError(QStringLiteral("target.image"), QStringLiteral("%1: not a readable image").arg(file));
+    std::uint64_t inside = 0; // the importer's default test: alpha >= 0.5
+    for (int y = 0; y < image.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+        for (int x = 0; x < image.width(); ++x)
+            inside += qAlpha(row[x]) >= 128 ? 1 : 0;
+    }
+    ImageSampling s;
+    importers::ImageTargetDef def;
+    def.file = file;
+    def.sceneRect = fitBox();
+    def.margin = kFitMargin;
+    if (particles) {
+        s.count = def.count = *particles;
+    } else {
+        s.stride = def.stride = std::max(
+            1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(inside) / kImageParticles))));
+    }
+    try {
+        const importers::ImageTargets targets = importers::imageTargets(def);
+        s.particles = targets.positions.size();
+        s.spacing = particles ? targets.pixelSize * std::sqrt(static_cast<double>(inside) / static_cast<double>(s.particles))
+                              : targets.pixelSize * s.stride;
+    } catch (const importers::ImportError& e) {
+        throw DocumentError(QStringLiteral("target.image"), QString::fromStdString(e.what()));
+    }
+    return s;
+}
 
 } // namespace
 
@@ -30,9 +92,12 @@ Scene quickScene(const QuickTarget& target)
     const int given = int(!target.text.isEmpty()) + int(!target.svgFile.isEmpty()) + int(!target.imageFile.isEmpty());
     if (given != 1)
         throw DocumentError(QStringLiteral("target"), QStringLiteral("give exactly one of text, svg or image (got %1)").arg(given));
-    if (target.particles < 1 || target.particles > static_cast<std::uint64_t>(kMaxParticles))
+    if (target.particles && (*target.particles < 1 || *target.particles > static_cast<std::uint64_t>(kMaxParticles)))
         throw DocumentError(QStringLiteral("particles"),
-                            QStringLiteral("must be in [1, %1] (got %2)").arg(kMaxParticles).arg(target.particles));
+                            QStringLiteral("must be in [1, %1] (got %2)").arg(kMaxParticles).arg(*target.particles));
+    const bool isImage = !target.imageFile.isEmpty();
+    const ImageSampling image = isImage ? imageSampling(target.imageFile, target.particles) : ImageSampling{};
+    const std::uint64_t particles = isImage ? image.particles : target.particles.value_or(kDefaultParticles);
 
     Scene scene;
     Settings& st = scene.settings;
@@ -43,13 +108,15 @@ Scene quickScene(const QuickTarget& target)
     st.width = 1280;
     st.height = 720;
     st.viewHeight = 2.0; // the view is 3.56 x 2 scene units
-    st.blend = render::BlendMode::Additive;
+    // A picture keeps its colours only when sprites cover rather than add up.
+    st.blend = isImage ? render::BlendMode::Alpha : render::BlendMode::Additive;
     st.softness = 1.0;
 
     // Sprites shrink as the count grows so the formed shape stays crisp: about the spacing of
     // `particles` points over the target's area (~2 square units), scaled for soft overlap.
-    const double spacing = std::sqrt(2.0 / static_cast<double>(target.particles));
-    const double sprite = std::clamp(0.55 * spacing, 0.0015, 0.02);
+    // An image's particles sit on its pixel grid and must cover it edge to edge.
+    const double spacing = isImage ? image.spacing : std::sqrt(2.0 / static_cast<double>(particles));
+    const double sprite = std::clamp((isImage ? 0.8 : 0.55) * spacing, 0.0015, 0.02);
 
     Source smoke;
     smoke.def.id = kSmokeId;
@@ -57,7 +124,7 @@ Scene quickScene(const QuickTarget& target)
     smoke.def.shape = sim::SourceShape::Ball;
     smoke.def.center = sim::Vec3(0.0, -0.55, 0.0);
     smoke.def.radius = 0.3;
-    smoke.def.count = target.particles;
+    smoke.def.count = particles;
     smoke.def.color = sim::Vec4(0.85, 0.88, 0.95, kSmokeOpacity);
     smoke.def.colorJitter = 0.05;
     smoke.def.size = kSmokeSize;
@@ -94,13 +161,8 @@ Scene quickScene(const QuickTarget& target)
 
     Shape shape;
     shape.id = kTargetShapeId;
-    // The frame shows [-1.78, 1.78] x [-1, 1]; the target fills the middle with a margin.
-    geometry::Bounds box;
-    box.min = geometry::Point(-1.55, -0.75);
-    box.max = geometry::Point(1.55, 0.75);
-    box.empty = false;
-    shape.placement.fit = box;
-    shape.placement.fitMargin = 0.05;
+    shape.placement.fit = fitBox();
+    shape.placement.fitMargin = kFitMargin;
     Keyframe form;
     form.id = kFormId;
     form.kind = sim::KeyframeKind::Position;
@@ -134,7 +196,8 @@ Scene quickScene(const QuickTarget& target)
         shape.origin = ShapeOrigin::Image;
         shape.asset.file = target.imageFile;
         shape.image.channel = ImageChannel::Alpha;
-        shape.image.count = target.particles;
+        shape.image.stride = image.stride;
+        shape.image.count = image.count;
         form.name = "form the image";
         form.target.kind = TargetKind::Image;
     }
@@ -147,7 +210,7 @@ Scene quickScene(const QuickTarget& target)
     gather.kind = sim::KeyframeKind::Attribute;
     gather.activation = form.activation;
     gather.arrival = form.arrival;
-    gather.attributes.opacity = 0.55;
+    gather.attributes.opacity = isImage ? 1.0 : 0.55;
     gather.attributes.size = sprite;
     scene.keyframes.push_back(gather);
 

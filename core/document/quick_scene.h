@@ -5,6 +5,7 @@
 #include <QString>
 
 #include <cstdint>
+#include <optional>
 
 namespace ks::doc {
 
@@ -16,7 +17,10 @@ struct QuickTarget
     QString fontFile;  ///< optional, overrides fontFamily
     QString svgFile;
     QString imageFile;
-    std::uint64_t particles = 12000;
+    /// How many particles. Unset: 12,000 for text and SVG; for an image, one particle per
+    /// stride-th inside pixel with the stride chosen for about 24,000 (every pixel of a small
+    /// image), so the picture reforms on a regular grid without gaps.
+    std::optional<std::uint64_t> particles;
 };
 
 /// The default smoke-to-shape scene around a target: a ball of smoke released into turbulence, a
