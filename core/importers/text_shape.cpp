@@ -15,6 +15,7 @@
 #include <QRawFont>
 #include <QTransform>
 #include <cmath>
+#include <optional>
 
 namespace ks::importers {
 namespace {
@@ -28,7 +29,31 @@ std::string describe(const TextDef& def)
     return "text \"" + def.text.left(40).toStdString() + "\"";
 }
 
-QString resolveFamily(const TextDef& def)
+/// A family and, when the user named one, a style of it ("Bold", "Condensed Oblique").
+struct FontChoice
+{
+    QString family;
+    QString style;
+};
+
+/// "DejaVu Sans Bold" names the family "DejaVu Sans" and its style "Bold", as fc-list and font
+/// menus print them; the longest installed family that prefixes the name and has that style wins.
+std::optional<FontChoice> familyWithStyle(const QString& name, const QStringList& installed)
+{
+    std::optional<FontChoice> best;
+    for (const QString& f : installed) {
+        if (name.size() <= f.size() + 1 || !name.startsWith(f + QLatin1Char(' '), Qt::CaseInsensitive))
+            continue;
+        const QString style = name.mid(f.size() + 1).trimmed();
+        for (const QString& s : QFontDatabase::styles(f)) {
+            if (s.compare(style, Qt::CaseInsensitive) == 0 && (!best || f.size() > best->family.size()))
+                best = FontChoice{f, s};
+        }
+    }
+    return best;
+}
+
+FontChoice resolveFont(const TextDef& def)
 {
     if (!def.fontFile.isEmpty()) {
         if (!QFileInfo::exists(def.fontFile))
@@ -37,15 +62,19 @@ QString resolveFamily(const TextDef& def)
         const QStringList families = id < 0 ? QStringList() : QFontDatabase::applicationFontFamilies(id);
         if (families.isEmpty())
             throw ImportError("font file " + def.fontFile.toStdString() + ": not a font Qt can load");
-        return families.front();
+        // The file's own face, not its family's regular one: DejaVuSans-Bold.ttf comes out bold.
+        const QRawFont face(def.fontFile, kReferencePixels);
+        return FontChoice{families.front(), face.isValid() ? face.styleName() : QString()};
     }
     if (def.fontFamily.isEmpty())
         throw ImportError(describe(def) + ": no font family or font file given");
     const QStringList installed = QFontDatabase::families();
     for (const QString& f : installed) {
         if (f.compare(def.fontFamily, Qt::CaseInsensitive) == 0)
-            return f;
+            return FontChoice{f, QString()};
     }
+    if (const auto styled = familyWithStyle(def.fontFamily.trimmed(), installed))
+        return *styled;
     throw ImportError("font family \"" + def.fontFamily.toStdString() + "\" is not installed");
 }
 
@@ -62,11 +91,16 @@ geometry::Shape textShape(const TextDef& def)
     if (def.weight < 1 || def.weight > 1000)
         throw ImportError(describe(def) + ": weight must be in 1..1000");
 
-    const QString family = resolveFamily(def);
+    const FontChoice choice = resolveFont(def);
+    const QString& family = choice.family;
     QFont font(family);
     font.setPixelSize(kReferencePixels);
-    font.setWeight(static_cast<QFont::Weight>(def.weight));
-    font.setItalic(def.italic);
+    if (choice.style.isEmpty()) {
+        font.setWeight(static_cast<QFont::Weight>(def.weight));
+        font.setItalic(def.italic);
+    } else {
+        font.setStyleName(choice.style);
+    }
     font.setHintingPreference(QFont::PreferNoHinting);
     font.setStyleStrategy(QFont::NoFontMerging); // a missing glyph must not come from another font
     const QFontInfo info(font);

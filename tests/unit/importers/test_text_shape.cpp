@@ -193,6 +193,17 @@ private slots:
         QVERIFY(geometry::area(bold) > 1.2 * geometry::area(fromFamily));
     }
 
+    void fontFileAndStyleNamesPickTheirFace()
+    {
+        const auto regular = importers::textShape(TextDef{.text = "Hi", .pixelSize = 50});
+        const auto boldFile = importers::textShape(TextDef{
+            .text = "Hi", .fontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf", .pixelSize = 50});
+        QVERIFY(geometry::area(boldFile) > 1.2 * geometry::area(regular));
+        const auto boldName =
+            importers::textShape(TextDef{.text = "Hi", .fontFamily = "DejaVu Sans Bold", .pixelSize = 50});
+        QVERIFY(std::abs(geometry::area(boldName) - geometry::area(boldFile)) < 1e-3 * geometry::area(boldFile));
+    }
+
     void howdyRingsFileIsCurrent()
     {
         const geometry::Shape s = importers::textShape(TextDef{.text = "Howdy"});
