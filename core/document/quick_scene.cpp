@@ -166,8 +166,8 @@ Scene quickScene(const QuickTarget& target)
     Keyframe form;
     form.id = kFormId;
     form.kind = sim::KeyframeKind::Position;
-    form.activation = 30;
-    form.arrival = 120;
+    form.activation = 55; // the smoke has spread by then: least travel saves half the way
+    form.arrival = 130;
     form.rMin = 0.4;
     form.hold.durationFrames = 60;
     form.hold.stiffness = 60.0;

@@ -12,15 +12,15 @@ namespace ks::doc {
 /// The target of `keyswarm quick`: exactly one of text / svgFile / imageFile.
 struct QuickTarget
 {
-    QString text;
+    QString text{};
     QString fontFamily = QStringLiteral("DejaVu Sans");
-    QString fontFile;  ///< optional, overrides fontFamily
-    QString svgFile;
-    QString imageFile;
+    QString fontFile{}; ///< optional, overrides fontFamily
+    QString svgFile{};
+    QString imageFile{};
     /// How many particles. Unset: 12,000 for text and SVG; for an image, one particle per
     /// stride-th inside pixel with the stride chosen for about 24,000 (every pixel of a small
     /// image), so the picture reforms on a regular grid without gaps.
-    std::optional<std::uint64_t> particles;
+    std::optional<std::uint64_t> particles{};
 };
 
 /// The default smoke-to-shape scene around a target: a ball of smoke released into turbulence, a

@@ -85,7 +85,7 @@ private slots:
         QTest::addColumn<QString>("name");
         QTest::addColumn<QList<int>>("frames");
         // Free smoke, mid-flight, formed (arrival), and after the release or colour change.
-        QTest::newRow("howdy") << "howdy" << QList<int>{0, 75, 120, 200};
+        QTest::newRow("howdy") << "howdy" << QList<int>{0, 90, 140, 210};
         QTest::newRow("letter-s") << "letter-s" << QList<int>{0, 105, 180};
         QTest::newRow("image-morph") << "image-morph" << QList<int>{0, 30, 165};
     }
@@ -138,7 +138,7 @@ private slots:
     void toleranceCatchesRealChanges()
     {
         // The tolerance must not swallow a visible change: the formed "Howdy" moved by 2 px fails.
-        const QImage golden(QDir(goldenDir()).filePath(QStringLiteral("howdy/frame_0120.png")));
+        const QImage golden(QDir(goldenDir()).filePath(QStringLiteral("howdy/frame_0140.png")));
         if (golden.isNull())
             QSKIP("goldens not generated yet");
         const QImage shifted = golden.copy(2, 0, golden.width(), golden.height());
@@ -151,7 +151,7 @@ private slots:
     void goldensAreNotBlank()
     {
         // A golden that shows nothing would pass vacuously: the formed frames must show particles.
-        for (const QString& file : {QStringLiteral("howdy/frame_0120.png"), QStringLiteral("letter-s/frame_0105.png"),
+        for (const QString& file : {QStringLiteral("howdy/frame_0140.png"), QStringLiteral("letter-s/frame_0105.png"),
                                     QStringLiteral("image-morph/frame_0165.png")}) {
             const QImage image(QDir(goldenDir()).filePath(file));
             if (image.isNull())

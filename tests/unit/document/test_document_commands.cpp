@@ -177,14 +177,14 @@ private slots:
         QCOMPARE(e.action, ChangeAction::Modified);
         QCOMPARE(e.id, 6u);
         QCOMPARE(e.property, QStringLiteral("arrival"));
-        QCOMPARE(e.firstFrame, 30);
+        QCOMPARE(e.firstFrame, 55);
         QVERIFY(e.affectsSimulation);
 
         // A shape's first frame is its earliest user's activation.
         doc.undoStack()->push(new SetValue(&doc, ItemKind::Shape, 5, "text.text", "Hi"));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.kind, ItemKind::Shape);
-        QCOMPARE(e.firstFrame, 30);
+        QCOMPARE(e.firstFrame, 55);
 
         doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 2, "name", "swirl"));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
@@ -193,7 +193,7 @@ private slots:
         doc.undoStack()->push(new RemoveItem(&doc, ItemKind::Keyframe, 6));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.action, ChangeAction::Removed);
-        QCOMPARE(e.firstFrame, 30);
+        QCOMPARE(e.firstFrame, 55);
         QCOMPARE(spy.count(), 0);
     }
 

@@ -8,6 +8,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
+#include "geometry/assignment.h"
 #include "geometry/sampling.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
@@ -120,6 +121,50 @@ private slots:
         QVERIFY2(fractionInside(world, form.target.shape) < 0.8, "released smoke drifts off the shape");
     }
 
+    void howdyEveryParticleArrivesInsideByLeastTravel()
+    {
+        // Issue 3 on the real default scene: 12,000 smoke particles, turbulence, random r_i.
+        const sim::SceneDef def = toSceneDef(exampleScene(QStringLiteral("howdy")), exampleDir());
+        const sim::KeyframeDef& form = def.keyframes.front();
+        QCOMPARE(form.target.assignment, geometry::AssignmentMethod::LeastTravel);
+        sim::World world(def, {2});
+        world.advanceTo(form.activation);
+        const sim::ParticleBuffer atActivation = world.particles();
+        world.step();
+        const sim::KeyframeTargets* t = world.keyframeTargets(form.id);
+        QVERIFY(t && t->particles.size() == 12000);
+
+        // Least travel against the paper's random pairing of the same particles and points.
+        std::vector<geometry::Point> from, to;
+        double leastTravel = 0.0;
+        for (std::size_t k = 0; k < t->particles.size(); ++k) {
+            const std::uint32_t i = t->particles[k];
+            from.emplace_back(atActivation.x[i], atActivation.y[i]);
+            to.emplace_back(t->tx[k], t->ty[k]);
+            leastTravel += (from.back() - to.back()).norm();
+        }
+        const auto random = geometry::assign(from, to, geometry::AssignmentMethod::Random, 7);
+        double randomTravel = 0.0;
+        for (std::size_t k = 0; k < from.size(); ++k)
+            randomTravel += (from[k] - to[random[k]]).norm();
+        qInfo("howdy travel: least %.1f, random %.1f (%.1f%% less)", leastTravel, randomTravel,
+              100.0 * (1.0 - leastTravel / randomTravel));
+        QVERIFY(leastTravel < 0.7 * randomTravel);
+
+        // At arrival every keyframed particle is on its destination and inside the letters.
+        world.advanceTo(form.arrival);
+        const geometry::ShapeSampler letters(form.target.shape);
+        const double size = (geometry::bounds(form.target.shape).max - geometry::bounds(form.target.shape).min).norm();
+        const auto& p = world.particles();
+        for (std::size_t k = 0; k < t->particles.size(); ++k) {
+            const std::uint32_t i = t->particles[k];
+            const geometry::Point at(p.x[i], p.y[i]);
+            QVERIFY2((at - to[k]).norm() <= 1e-5 * size, qPrintable(QStringLiteral("particle %1 missed").arg(i)));
+            QVERIFY2(letters.contains(at) || letters.distanceToBoundary(at) <= 1e-5 * size,
+                     qPrintable(QStringLiteral("particle %1 outside the letters").arg(i)));
+        }
+    }
+
     void imageMorphReformsInColour()
     {
         const Scene scene = exampleScene("image-morph");
@@ -160,10 +205,10 @@ private slots:
 
     void importErrorsGetTheShapePath()
     {
-        Scene scene = quickScene({.svgFile = sourceDir() + "/tests/data/strokes_only.svg"});
+        Scene scene = quickScene({.svgFile = sourceDir() + "/tests/data/broken.svg"});
         const QString err = buildError(scene, QDir());
         QVERIFY2(err.startsWith("shapes[0].svg: "), qPrintable(err));
-        QVERIFY2(err.contains("strokes_only.svg"), qPrintable(err));
+        QVERIFY2(err.contains("broken.svg") && err.contains("broken XML"), qPrintable(err));
 
         scene = quickScene({.text = "Hi", .fontFamily = "No Such Font Family"});
         QVERIFY2(buildError(scene, QDir()).startsWith("shapes[0].text: "), qPrintable(buildError(scene, QDir())));
