@@ -48,6 +48,7 @@ private slots:
     void shapeTargetFillsShape();
     void densityCountsExact_data();
     void densityCountsExact();
+    void densityWithoutForcesMovesAsCentreOfMass();
     void overlappingSelectionsLaterWins();
     void selectionModes();
     void velocityAndOpacityKeyframe();
@@ -307,16 +308,21 @@ void TestSimKeyframes::shapeTargetFillsShape()
 void TestSimKeyframes::densityCountsExact_data()
 {
     QTest::addColumn<int>("method");
-    QTest::newRow("centre of mass") << int(DensityMethod::CenterOfMass);
-    QTest::newRow("random destination") << int(DensityMethod::RandomDestination);
+    QTest::addColumn<bool>("turbulent");
+    QTest::newRow("centre of mass, turbulence") << int(DensityMethod::CenterOfMass) << true;
+    QTest::newRow("centre of mass, no forces") << int(DensityMethod::CenterOfMass) << false;
+    QTest::newRow("random destination, turbulence") << int(DensityMethod::RandomDestination) << true;
+    QTest::newRow("random destination, no forces") << int(DensityMethod::RandomDestination) << false;
 }
 
 void TestSimKeyframes::densityCountsExact()
 {
     QFETCH(int, method);
+    QFETCH(bool, turbulent);
     const std::uint64_t n = 2000;
     SceneDef def = testing::ballScene(n);
-    def.forces = {testing::gravity(1), testing::turbulence(2, 2, 10.0)};
+    if (turbulent)
+        def.forces = {testing::gravity(1), testing::turbulence(2, 2, 10.0)};
     KeyframeDef k;
     k.id = 4;
     k.kind = KeyframeKind::Density;
@@ -357,6 +363,46 @@ void TestSimKeyframes::densityCountsExact()
         QFAIL("expected a ValidationError");
     } catch (const ValidationError& e) {
         QCOMPARE(e.field(), std::string("keyframes[0].density.areas"));
+    }
+}
+
+void TestSimKeyframes::densityWithoutForcesMovesAsCentreOfMass()
+{
+    // Paper §4, figure 5: with no external forces the group is planned as its centre of mass, so
+    // while the kd-tree is still one division every particle gets the same a_key and the cloud
+    // translates rigidly toward the target area.
+    const std::uint64_t n = 1024; // 10 kd levels: one division for the first 10% of the way
+    SceneDef def = testing::ballScene(n);
+    def.sources[0].velocityJitter = 0.0;
+    def.forces.clear();
+    KeyframeDef k;
+    k.id = 4;
+    k.kind = KeyframeKind::Density;
+    k.activation = 0;
+    k.arrival = 200;
+    DensityAreaDef area;
+    area.shape = square(6.0, 3.0, 1.0);
+    area.fraction = 1.0;
+    k.density.areas = {area};
+    def.keyframes = {k};
+    World w(def);
+    const ParticleBuffer start = w.particles();
+    auto centre = [](const ParticleBuffer& p) {
+        Eigen::Vector2d c(0.0, 0.0);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            c += Eigen::Vector2d(p.x[i], p.y[i]);
+        return Eigen::Vector2d(c / static_cast<double>(p.size()));
+    };
+    const Eigen::Vector2d c0 = centre(start);
+    w.advanceTo(19);
+    const ParticleBuffer& p = w.particles();
+    const Eigen::Vector2d c1 = centre(p);
+    QVERIFY((c1 - c0).norm() > 0.01); // on its way
+    QVERIFY((Eigen::Vector2d(6.0, 3.0) - c1).norm() < (Eigen::Vector2d(6.0, 3.0) - c0).norm());
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d before(start.x[i] - c0.x(), start.y[i] - c0.y());
+        const Eigen::Vector2d now(p.x[i] - c1.x(), p.y[i] - c1.y());
+        QVERIFY2((now - before).norm() < 1e-4, "the cloud keeps its shape while it moves as one");
     }
 }
 
