@@ -20,17 +20,17 @@ strip() {
 }
 
 examples="$top/resources/examples"
-"$keyswarm" render "$examples/howdy.keyswarm" -o howdy --frames 0-200 --size 384x216
-strip howdy-strip howdy 30 90 105 112 120 190
+"$keyswarm" render "$examples/howdy.keyswarm" -o howdy --frames 0-210 --size 384x216
+strip howdy-strip howdy 30 70 100 118 130 200
 
 "$keyswarm" render "$examples/letter-s.keyswarm" -o letter-s --frames 0-150 --size 320x180
 strip letter-s-strip letter-s 1 60 90 105 150
 
-"$keyswarm" quick --text "Smoke" --font "DejaVu Serif" --particles 15000 -o text --frames 0-200 --size 320x180
-strip text-strip text 30 100 112 120 200
+"$keyswarm" quick --text "Smoke" --font "DejaVu Serif" --particles 15000 -o text --frames 0-210 --size 320x180
+strip text-strip text 40 100 120 130 205
 
-"$keyswarm" quick --svg "$top/docs/examples/star.svg" --particles 10000 -o svg --frames 0-200 --size 320x180
-strip svg-strip svg 30 100 112 120 200
+"$keyswarm" quick --svg "$top/docs/examples/star.svg" --particles 10000 -o svg --frames 0-210 --size 320x180
+strip svg-strip svg 40 100 120 130 205
 
 "$keyswarm" render "$examples/image-morph.keyswarm" -o morph --size 320x180
 strip morph-strip morph 1 20 35 155 165 200
