@@ -3,6 +3,7 @@ target_sources(keyswarm_geometry PRIVATE
     shape_error.h
     shape_validation.h shape_validation.cpp
     shape_fit.h shape_fit.cpp
+    morph.h
     ring_nesting.h ring_nesting.cpp
     sampling.h sampling.cpp
     assignment.h assignment.cpp

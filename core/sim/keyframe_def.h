@@ -1,8 +1,10 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
+#include "sim/plausibility_def.h"
 #include "sim/region_def.h"
 
 #include <cstdint>
@@ -86,6 +88,10 @@ struct TargetDef
     double z = 0.0;                               ///< Shape
     geometry::SamplingMethod sampling = geometry::SamplingMethod::UniformRandom; ///< Shape
     geometry::AssignmentMethod assignment = geometry::AssignmentMethod::Random;  ///< Shape, Points+Assign
+    /// Shape: when set, a boundary-to-boundary morph from this source shape (scene units, same z)
+    /// to `shape` (paper §5): B(t) and each particle's temporary target feed plausibility's hs.
+    std::optional<geometry::Shape> morphSource;
+    geometry::MorphDef morph; ///< Shape with morphSource
 };
 
 /// After arrival: stay formed for `duration` steps. A damped spring toward the target
@@ -162,6 +168,7 @@ struct KeyframeDef
     ReleaseDef release;     ///< Position, Density
     AttributeDef attributes; ///< Attribute
     DensityDef density;     ///< Density
+    PlausibilityDef plausibility; ///< Position, Density
 };
 
 } // namespace ks::sim

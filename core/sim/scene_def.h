@@ -2,6 +2,7 @@
 
 #include "sim/force_def.h"
 #include "sim/keyframe_def.h"
+#include "sim/obstacle_def.h"
 #include "sim/source_def.h"
 #include "sim/time_grid.h"
 
@@ -19,6 +20,7 @@ struct SceneDef
     std::vector<SourceDef> sources;
     std::vector<ForceDef> forces;
     std::vector<KeyframeDef> keyframes;
+    std::vector<ObstacleDef> obstacles;
 };
 
 } // namespace ks::sim

@@ -59,6 +59,9 @@ public:
     /// Runtime info of keyframe `id` (selected particles, destinations, phase); nullptr for an
     /// unknown id. Filled at activation.
     const KeyframeTargets* keyframeTargets(std::uint32_t id) const;
+    /// Plausibility and path-smoothness figures of keyframe `id` so far (paper §6, issue 6);
+    /// nullptr for an unknown id.
+    const KeyframeDiagnostics* keyframeDiagnostics(std::uint32_t id) const;
 
     /// Called once per step after integration with the buffer, the step just finished and h:
     /// the place for constraints that act on the integrated state (obstacles, issue 6). It must be
