@@ -117,6 +117,7 @@ const std::vector<FieldSpec>& specsFor(doc::ItemKind kind)
     case doc::ItemKind::Shape:
         return shape;
     case doc::ItemKind::ExportSettings:
+    case doc::ItemKind::Obstacle:
         return none;
     }
     return none;
@@ -161,6 +162,8 @@ QString kindTitle(doc::ItemKind kind)
         return QObject::tr("Shape");
     case doc::ItemKind::Keyframe:
         return QObject::tr("Keyframe");
+    case doc::ItemKind::Obstacle:
+        return QObject::tr("Obstacle");
     }
     return {};
 }
@@ -226,6 +229,10 @@ QJsonObject Inspector::currentJson() const
     case doc::ItemKind::Keyframe:
         if (const auto* k = scene.findKeyframe(m_id))
             return doc::SceneWriter::keyframeJson(*k);
+        break;
+    case doc::ItemKind::Obstacle:
+        if (const auto* o = scene.findObstacle(m_id))
+            return doc::SceneWriter::obstacleJson(*o);
         break;
     }
     return {};

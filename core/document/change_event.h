@@ -7,7 +7,7 @@
 namespace ks::doc {
 
 /// What kind of thing a change touched.
-enum class ItemKind { Settings, ExportSettings, Source, Force, Shape, Keyframe };
+enum class ItemKind { Settings, ExportSettings, Source, Force, Shape, Keyframe, Obstacle };
 
 enum class ChangeAction { Added, Removed, Modified, Reset };
 

@@ -23,11 +23,14 @@ template <>
 std::vector<Shape>& listOf<Shape>(Scene& s) { return s.shapes; }
 template <>
 std::vector<Keyframe>& listOf<Keyframe>(Scene& s) { return s.keyframes; }
+template <>
+std::vector<Obstacle>& listOf<Obstacle>(Scene& s) { return s.obstacles; }
 
 std::uint32_t itemId(const Source& s) { return s.def.id; }
 std::uint32_t itemId(const Force& f) { return f.def.id; }
 std::uint32_t itemId(const Shape& s) { return s.id; }
 std::uint32_t itemId(const Keyframe& k) { return k.id; }
+std::uint32_t itemId(const Obstacle& o) { return o.def.id; }
 
 std::int64_t floorFrame(double f)
 {
@@ -41,6 +44,7 @@ QString kindName(ItemKind kind)
     case ItemKind::Force: return QStringLiteral("force");
     case ItemKind::Shape: return QStringLiteral("shape");
     case ItemKind::Keyframe: return QStringLiteral("keyframe");
+    case ItemKind::Obstacle: return QStringLiteral("obstacle");
     case ItemKind::Settings: return QStringLiteral("settings");
     case ItemKind::ExportSettings: return QStringLiteral("export settings");
     }
@@ -59,7 +63,8 @@ int indexOf(const std::vector<T>& list, std::uint32_t id)
 bool usesShape(const Keyframe& k, std::uint32_t id)
 {
     if (k.kind == sim::KeyframeKind::Position)
-        return (k.target.kind == TargetKind::Shape || k.target.kind == TargetKind::Image) && k.target.shape == id;
+        return ((k.target.kind == TargetKind::Shape || k.target.kind == TargetKind::Image) && k.target.shape == id)
+            || (k.target.kind == TargetKind::Shape && k.target.morphFrom == id);
     if (k.kind == sim::KeyframeKind::Attribute)
         return k.colorsFromImage == id;
     return std::any_of(k.density.areas.begin(), k.density.areas.end(), [&](const DensityArea& a) { return a.shape == id; });
@@ -69,7 +74,8 @@ bool usesShape(const Keyframe& k, std::uint32_t id)
 
 ItemKind kindOf(const Item& item)
 {
-    static constexpr ItemKind kKinds[] = {ItemKind::Source, ItemKind::Force, ItemKind::Shape, ItemKind::Keyframe};
+    static constexpr ItemKind kKinds[] = {ItemKind::Source, ItemKind::Force, ItemKind::Shape, ItemKind::Keyframe,
+                                          ItemKind::Obstacle};
     return kKinds[item.index()];
 }
 
@@ -124,7 +130,12 @@ std::int64_t Document::firstFrameOf(const Item& item) const
                 if (i.kind == sim::KeyframeKind::Position && i.target.kind == TargetKind::Snapshot)
                     f = std::min(f, i.target.snapshotFrame);
                 return floorFrame(f);
+            } else if constexpr (std::is_same_v<T, Obstacle>) {
+                return 0; // free particles meet it from the first frame on
             } else {
+                for (const auto& o : m_scene.obstacles)
+                    if (o.fromShape == i.id)
+                        return 0;
                 double f = static_cast<double>(m_scene.settings.durationFrames);
                 for (const auto& s : m_scene.sources)
                     if (s.fromShape == i.id)
@@ -145,7 +156,7 @@ void Document::insertItem(const Item& item, int index)
             using T = std::decay_t<decltype(i)>;
             auto& list = listOf<T>(m_scene);
             if (m_scene.findShape(itemId(i)) || m_scene.findSource(itemId(i)) || m_scene.findForce(itemId(i))
-                || m_scene.findKeyframe(itemId(i)))
+                || m_scene.findKeyframe(itemId(i)) || m_scene.findObstacle(itemId(i)))
                 throw DocumentError(QStringLiteral("id"), QStringLiteral("%1 is already used").arg(itemId(i)));
             const int at = index < 0 ? static_cast<int>(list.size()) : std::min(index, static_cast<int>(list.size()));
             list.insert(list.begin() + at, i);
@@ -246,11 +257,30 @@ Item Document::item(ItemKind kind, std::uint32_t id) const
         if (const auto* k = m_scene.findKeyframe(id))
             return *k;
         break;
+    case ItemKind::Obstacle:
+        if (const auto* o = m_scene.findObstacle(id))
+            return *o;
+        break;
     case ItemKind::Settings:
     case ItemKind::ExportSettings:
         break;
     }
     throw DocumentError(QString(), QStringLiteral("no %1 with id %2").arg(kindName(kind)).arg(id));
+}
+
+QStringList Document::usersOfShape(std::uint32_t id) const
+{
+    QStringList users;
+    for (const auto& s : m_scene.sources)
+        if (s.fromShape == id)
+            users << QStringLiteral("source %1").arg(s.def.id);
+    for (const auto& k : m_scene.keyframes)
+        if (usesShape(k, id))
+            users << QStringLiteral("keyframe %1").arg(k.id);
+    for (const auto& o : m_scene.obstacles)
+        if (o.fromShape == id)
+            users << QStringLiteral("obstacle %1").arg(o.def.id);
+    return users;
 }
 
 } // namespace ks::doc

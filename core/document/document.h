@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 
 #include <variant>
@@ -13,7 +14,7 @@
 namespace ks::doc {
 
 /// One model item of any kind, as the commands move it around.
-using Item = std::variant<Source, Force, Shape, Keyframe>;
+using Item = std::variant<Source, Force, Shape, Keyframe, Obstacle>;
 
 ItemKind kindOf(const Item& item);
 std::uint32_t idOf(const Item& item);
@@ -43,8 +44,8 @@ public:
     /// SceneWriter::writeFile; marks the undo stack clean. Throws DocumentError.
     void save(const QString& path);
 
-    /// Earliest frame an item influences (a keyframe's activation, a source's start, ...; a shape:
-    /// the earliest keyframe or source that uses it).
+    /// Earliest frame an item influences (a keyframe's activation, a source's start, ...; an
+    /// obstacle: 0; a shape: the earliest keyframe, source or obstacle that uses it).
     std::int64_t firstFrameOf(const Item& item) const;
 
     // --- Model mutators: for commands/ only. Each emits one changed(). ---
@@ -59,6 +60,9 @@ public:
 
     /// A copy of the item (throws DocumentError for an unknown id).
     Item item(ItemKind kind, std::uint32_t id) const;
+    /// What uses shape `id` (sources' fromShape, keyframe targets, morph sources, density areas,
+    /// attribute colours, obstacles), as "keyframe 6" ..., empty when nothing does.
+    QStringList usersOfShape(std::uint32_t id) const;
 
 signals:
     void changed(const ks::doc::ChangeEvent& event);

@@ -109,11 +109,17 @@ QJsonObject migrateV0ToV1(QJsonObject root)
     return root;
 }
 
+QJsonObject migrateV1ToV2(QJsonObject root)
+{
+    root.insert(L("version"), kVersion2);
+    return root;
+}
+
 QJsonObject migrateToCurrent(QJsonObject root)
 {
     using Migration = QJsonObject (*)(QJsonObject);
     // Index v holds the migration from version v to v + 1, in order.
-    static constexpr Migration kMigrations[] = {&migrateV0ToV1};
+    static constexpr Migration kMigrations[] = {&migrateV0ToV1, &migrateV1ToV2};
     static_assert(std::size(kMigrations) == kCurrentVersion, "one migration per older version");
 
     const QJsonValue v = root.value(L("version"));

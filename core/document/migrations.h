@@ -13,4 +13,9 @@ QJsonObject migrateToCurrent(QJsonObject root);
 /// "viewWidth"/"viewHeight" view becomes settings.view; "version" becomes 1.
 QJsonObject migrateV0ToV1(QJsonObject root);
 
+/// v1 -> v2: identity plus defaults. v2 only adds optional fields ("obstacles", a keyframe's
+/// "plausibility", a target's "morphFrom" / "morph") whose absence means what v1 did: no
+/// obstacles, plausibility off, no morph. "version" becomes 2.
+QJsonObject migrateV1ToV2(QJsonObject root);
+
 } // namespace ks::doc

@@ -96,6 +96,26 @@ bool sameAttributes(const sim::AttributeDef& a, const sim::AttributeDef& b)
         && a.particleColors == b.particleColors;
 }
 
+bool samePlausibility(const sim::PlausibilityDef& a, const sim::PlausibilityDef& b)
+{
+    return std::tie(a.enabled, a.window, a.cadence, a.maxAttempts, a.threshold, a.level, a.sigmaD, a.k, a.c,
+                    a.viability, a.detour)
+        == std::tie(b.enabled, b.window, b.cadence, b.maxAttempts, b.threshold, b.level, b.sigmaD, b.k, b.c,
+                    b.viability, b.detour);
+}
+
+bool sameMorph(const geometry::MorphDef& a, const geometry::MorphDef& b)
+{
+    return a.samples == b.samples && a.stretchWeight == b.stretchWeight && a.bendWeight == b.bendWeight;
+}
+
+bool sameObstacle(const sim::ObstacleDef& a, const sim::ObstacleDef& b)
+{
+    return std::tie(a.id, a.name, a.enabled, a.kind, a.radius, a.restitution, a.friction)
+        == std::tie(b.id, b.name, b.enabled, b.kind, b.radius, b.restitution, b.friction)
+        && a.center == b.center && sameShape(a.shape, b.shape);
+}
+
 } // namespace
 
 Shape* Scene::findShape(std::uint32_t id) { return findById(shapes, id); }
@@ -112,6 +132,11 @@ const Source* Scene::findSource(std::uint32_t id) const
 }
 Force* Scene::findForce(std::uint32_t id) { return findByDefId(forces, id); }
 const Force* Scene::findForce(std::uint32_t id) const { return findByDefId(const_cast<std::vector<Force>&>(forces), id); }
+Obstacle* Scene::findObstacle(std::uint32_t id) { return findByDefId(obstacles, id); }
+const Obstacle* Scene::findObstacle(std::uint32_t id) const
+{
+    return findByDefId(const_cast<std::vector<Obstacle>&>(obstacles), id);
+}
 
 std::uint32_t Scene::nextId() const
 {
@@ -124,6 +149,8 @@ std::uint32_t Scene::nextId() const
         next = std::max(next, s.id + 1);
     for (const auto& k : keyframes)
         next = std::max(next, k.id + 1);
+    for (const auto& o : obstacles)
+        next = std::max(next, o.def.id + 1);
     return next;
 }
 
@@ -178,7 +205,7 @@ bool operator==(const Target& a, const Target& b)
 {
     return a.kind == b.kind && a.points == b.points && a.colors == b.colors && a.pairing == b.pairing
         && a.snapshotFrame == b.snapshotFrame && a.shape == b.shape && a.z == b.z && a.sampling == b.sampling
-        && a.assignment == b.assignment;
+        && a.assignment == b.assignment && a.morphFrom == b.morphFrom && sameMorph(a.morph, b.morph);
 }
 
 bool operator==(const Hold& a, const Hold& b)
@@ -203,13 +230,18 @@ bool operator==(const Keyframe& a, const Keyframe& b)
         && a.rMin == b.rMin && sameSelection(a.selection, b.selection) && a.target == b.target
         && a.hold == b.hold && a.release.kick == b.release.kick && a.release.kickJitter == b.release.kickJitter
         && sameAttributes(a.attributes, b.attributes) && a.colorsFromImage == b.colorsFromImage
-        && a.density == b.density;
+        && a.density == b.density && samePlausibility(a.plausibility, b.plausibility);
+}
+
+bool operator==(const Obstacle& a, const Obstacle& b)
+{
+    return sameObstacle(a.def, b.def) && a.fromShape == b.fromShape;
 }
 
 bool operator==(const Scene& a, const Scene& b)
 {
     return a.settings == b.settings && a.sources == b.sources && a.forces == b.forces && a.shapes == b.shapes
-        && a.keyframes == b.keyframes && a.exportSettings == b.exportSettings;
+        && a.keyframes == b.keyframes && a.obstacles == b.obstacles && a.exportSettings == b.exportSettings;
 }
 
 } // namespace ks::doc

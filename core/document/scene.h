@@ -6,7 +6,10 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "sim/force_def.h"
+#include "geometry/morph.h"
 #include "sim/keyframe_def.h"
+#include "sim/obstacle_def.h"
+#include "sim/plausibility_def.h"
 #include "sim/source_def.h"
 
 #include <QByteArray>
@@ -156,6 +159,10 @@ struct Target
     double z = 0.0;
     geometry::SamplingMethod sampling = geometry::SamplingMethod::UniformRandom;
     geometry::AssignmentMethod assignment = geometry::AssignmentMethod::Random;
+    /// Shape targets: morph boundary to boundary from this shape (placed like any shape) to
+    /// `shape` (paper §5); becomes sim::TargetDef::morphSource.
+    std::optional<std::uint32_t> morphFrom;
+    geometry::MorphDef morph; ///< with morphFrom
 };
 
 /// Stay formed for `durationFrames` after arrival (sim::HoldDef in frames).
@@ -201,6 +208,18 @@ struct Keyframe
     sim::AttributeDef attributes;
     std::optional<std::uint32_t> colorsFromImage;
     Density density;
+    /// Position and density keyframes (paper §6). window and cadence are in STEPS, not frames.
+    sim::PlausibilityDef plausibility;
+};
+
+/// A solid the particles bounce off, which also defines plausibility's viability test hc. `def` is
+/// the engine's ObstacleDef in scene units. A Polygon obstacle takes its area from shape
+/// `fromShape` (a drawn shape, an SVG, text; placed like any shape) and def.shape stays empty in
+/// the document; a Circle needs no shape (def.center, def.radius).
+struct Obstacle
+{
+    sim::ObstacleDef def;
+    std::optional<std::uint32_t> fromShape;
 };
 
 /// What `keyswarm render` and the editor's export dialog produce by default.
@@ -224,6 +243,7 @@ struct Scene
     std::vector<Force> forces;
     std::vector<Shape> shapes;
     std::vector<Keyframe> keyframes;
+    std::vector<Obstacle> obstacles;
     ExportSettings exportSettings;
 
     Shape* findShape(std::uint32_t id);
@@ -234,6 +254,8 @@ struct Scene
     const Force* findForce(std::uint32_t id) const;
     Keyframe* findKeyframe(std::uint32_t id);
     const Keyframe* findKeyframe(std::uint32_t id) const;
+    Obstacle* findObstacle(std::uint32_t id);
+    const Obstacle* findObstacle(std::uint32_t id) const;
     /// An id no item of any kind uses yet (ids are unique across kinds, which keeps ChangeEvents
     /// and selections unambiguous).
     std::uint32_t nextId() const;
@@ -254,6 +276,7 @@ bool operator==(const Hold& a, const Hold& b);
 bool operator==(const DensityArea& a, const DensityArea& b);
 bool operator==(const Density& a, const Density& b);
 bool operator==(const Keyframe& a, const Keyframe& b);
+bool operator==(const Obstacle& a, const Obstacle& b);
 bool operator==(const Scene& a, const Scene& b);
 
 } // namespace ks::doc

@@ -117,6 +117,7 @@ QString documentPath(const std::string& simField)
         {".windowStart", ".startFrame"},
         {".windowEnd", ".endFrame"},
         {".attributes.particleColors", ".attributes.colorsFromImage"},
+        {".target.morphSource", ".target.morphFrom"},
     };
     for (const auto& [from, to] : kRenames) {
         const QString fromS = L(from);
@@ -127,8 +128,12 @@ QString documentPath(const std::string& simField)
     }
     // The engine names a Shape target's geometry "target.shape.parts[..]"; the document's shape
     // is a reference, so the reference is the place to point at.
-    static const QRegularExpression kShapeGeometry(QStringLiteral("(\\.target\\.shape|\\.areas\\[\\d+\\]\\.shape)\\..*$"));
+    static const QRegularExpression kShapeGeometry(
+        QStringLiteral("(\\.target\\.shape|\\.target\\.morphFrom|\\.areas\\[\\d+\\]\\.shape)\\..*$"));
     f.replace(kShapeGeometry, QStringLiteral("\\1"));
+    // An obstacle's polygon comes from the shape it references.
+    static const QRegularExpression kObstacleShape(QStringLiteral("^(obstacles\\[\\d+\\])\\.shape(\\..*)?$"));
+    f.replace(kObstacleShape, QStringLiteral("\\1.fromShape"));
     return f;
 }
 
@@ -189,6 +194,8 @@ public:
         }
         for (std::size_t i = 0; i < m_scene.keyframes.size(); ++i)
             def.keyframes.push_back(keyframe(m_scene.keyframes[i], pathAt(L("keyframes"), static_cast<qsizetype>(i))));
+        for (std::size_t i = 0; i < m_scene.obstacles.size(); ++i)
+            def.obstacles.push_back(obstacle(m_scene.obstacles[i], pathAt(L("obstacles"), static_cast<qsizetype>(i))));
         return def;
     }
 
@@ -223,6 +230,18 @@ private:
         return d;
     }
 
+    sim::ObstacleDef obstacle(const Obstacle& o, const QString& p)
+    {
+        sim::ObstacleDef d = o.def;
+        d.shape = {};
+        if (d.kind == sim::ObstacleKind::Polygon) {
+            if (!o.fromShape)
+                throw DocumentError(p + L(".fromShape"), L("is missing (a polygon obstacle needs a shape)"));
+            d.shape = shape(*o.fromShape, p + L(".fromShape")).shape;
+        }
+        return d;
+    }
+
     sim::KeyframeDef keyframe(const Keyframe& k, const QString& p)
     {
         sim::KeyframeDef d;
@@ -240,6 +259,7 @@ private:
         d.hold.jitter = k.hold.jitter;
         d.release = k.release;
         d.attributes = k.attributes;
+        d.plausibility = k.plausibility;
         if (k.kind == sim::KeyframeKind::Attribute && k.colorsFromImage) {
             const ResolvedShape& r = imageShape(*k.colorsFromImage, p + L(".attributes.colorsFromImage"));
             d.attributes.particleColors.clear();
@@ -280,6 +300,9 @@ private:
         case TargetKind::Shape:
             d.target.kind = sim::TargetKind::Shape;
             d.target.shape = shape(t.shape, p + L(".target.shape")).shape;
+            if (t.morphFrom)
+                d.target.morphSource = shape(*t.morphFrom, p + L(".target.morphFrom")).shape;
+            d.target.morph = t.morph;
             break;
         case TargetKind::Image: {
             const ResolvedShape& r = imageShape(t.shape, p + L(".target.shape"));

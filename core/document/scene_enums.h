@@ -111,6 +111,13 @@ inline EnumNames<sim::DensityMethod> densityMethodNames()
     return kNames;
 }
 
+inline EnumNames<sim::ObstacleKind> obstacleKindNames()
+{
+    static constexpr std::pair<const char*, sim::ObstacleKind> kNames[] = {{"circle", sim::ObstacleKind::Circle},
+                                                                          {"polygon", sim::ObstacleKind::Polygon}};
+    return kNames;
+}
+
 /// The JSON spelling of `value` in `names`.
 template <typename E>
 QString enumName(EnumNames<E> names, E value)

@@ -10,7 +10,8 @@ inline constexpr char kFormatName[] = "keyswarm";
 enum FormatVersion : int {
     kVersion0 = 0, ///< pre-release: times in seconds ("activationSeconds", ...), no "view"
     kVersion1 = 1, ///< times in frames on the step grid
+    kVersion2 = 2, ///< adds obstacles, keyframe plausibility, target morphFrom / morph (issue 6)
 };
-inline constexpr int kCurrentVersion = kVersion1;
+inline constexpr int kCurrentVersion = kVersion2;
 
 } // namespace ks::doc

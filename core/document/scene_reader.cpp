@@ -98,6 +98,43 @@ sim::SelectionDef readSelection(ObjectReader r)
     return s;
 }
 
+/// A real in (0, hi]: the reader's ranges are closed, so zero is refused here by name.
+double positive(ObjectReader& r, const QString& key, double hi, double fallback)
+{
+    const double v = r.real(key, 0.0, hi, fallback);
+    if (!(v > 0.0))
+        throw DocumentError(r.pathOf(key), L("must be > 0"));
+    return v;
+}
+
+geometry::MorphDef readMorph(ObjectReader r)
+{
+    geometry::MorphDef m;
+    m.samples = static_cast<int>(r.integer(L("samples"), 8, 4096, m.samples));
+    m.stretchWeight = r.real(L("stretchWeight"), 0.0, kMaxCoordinate, m.stretchWeight);
+    m.bendWeight = r.real(L("bendWeight"), 0.0, kMaxCoordinate, m.bendWeight);
+    r.finish();
+    return m;
+}
+
+sim::PlausibilityDef readPlausibility(ObjectReader r)
+{
+    sim::PlausibilityDef p;
+    p.enabled = r.boolean(L("enabled"), p.enabled);
+    p.window = r.integer(L("window"), 0, kMaxSteps, p.window);
+    p.cadence = r.integer(L("cadence"), 1, kMaxSteps, p.cadence);
+    p.maxAttempts = static_cast<int>(r.integer(L("maxAttempts"), 1, 64, p.maxAttempts));
+    p.threshold = positive(r, L("threshold"), kMaxCoordinate, p.threshold);
+    p.level = positive(r, L("level"), 1.0, p.level);
+    p.sigmaD = positive(r, L("sigmaD"), kMaxCoordinate, p.sigmaD);
+    p.k = r.real(L("k"), 0.0, kMaxCoordinate, p.k);
+    p.c = r.real(L("c"), 0.0, kMaxCoordinate, p.c);
+    p.viability = r.boolean(L("viability"), p.viability);
+    p.detour = r.real(L("detour"), 0.0, kMaxCoordinate, p.detour);
+    r.finish();
+    return p;
+}
+
 Target readTarget(ObjectReader r, int substeps)
 {
     Target t;
@@ -117,6 +154,13 @@ Target readTarget(ObjectReader r, int substeps)
     t.z = r.real(L("z"), -kMaxCoordinate, kMaxCoordinate, 0.0);
     t.sampling = r.enumeration(L("sampling"), samplingNames(), geometry::SamplingMethod::UniformRandom);
     t.assignment = r.enumeration(L("assignment"), assignmentNames(), geometry::AssignmentMethod::Random);
+    if (r.has(L("morphFrom"))) {
+        t.morphFrom = static_cast<std::uint32_t>(r.integer(L("morphFrom"), 0, kMaxId));
+        if (t.kind != TargetKind::Shape)
+            throw DocumentError(r.pathOf(L("morphFrom")), L("needs a target of kind \"shape\""));
+    }
+    if (auto m = r.optionalObject(L("morph")))
+        t.morph = readMorph(*m);
     r.finish();
     return t;
 }
@@ -197,7 +241,7 @@ void checkUniqueIds(const Scene& scene)
     auto check = [&](std::uint32_t id, const QString& path) {
         if (seen.contains(id))
             throw DocumentError(path, QStringLiteral("%1 is used twice (ids are unique across sources, forces, "
-                                                     "shapes and keyframes)").arg(id));
+                                                     "shapes, keyframes and obstacles)").arg(id));
         seen.insert(id);
     };
     for (std::size_t i = 0; i < scene.sources.size(); ++i)
@@ -208,6 +252,8 @@ void checkUniqueIds(const Scene& scene)
         check(scene.shapes[i].id, pathAt(L("shapes"), static_cast<qsizetype>(i)) + L(".id"));
     for (std::size_t i = 0; i < scene.keyframes.size(); ++i)
         check(scene.keyframes[i].id, pathAt(L("keyframes"), static_cast<qsizetype>(i)) + L(".id"));
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+        check(scene.obstacles[i].def.id, pathAt(L("obstacles"), static_cast<qsizetype>(i)) + L(".id"));
 }
 
 void checkShapeRef(const Scene& scene, std::uint32_t id, const QString& path, bool mustBeImage)
@@ -250,6 +296,9 @@ Scene readRoot(const QJsonObject& raw)
     });
     readList("keyframes", [&](const QJsonObject& o, const QString& p) {
         scene.keyframes.push_back(SceneReader::readKeyframe(o, p, scene.settings));
+    });
+    readList("obstacles", [&](const QJsonObject& o, const QString& p) {
+        scene.obstacles.push_back(SceneReader::readObstacle(o, p));
     });
     if (const auto e = root.optionalObject(L("export")))
         scene.exportSettings = SceneReader::readExportSettings(e->json(), L("export"));
@@ -497,14 +546,37 @@ Keyframe SceneReader::readKeyframe(const QJsonObject& json, const QString& path,
         k.density = readDensity(*d);
     else if (k.kind == sim::KeyframeKind::Density)
         throw DocumentError(r.pathOf(L("density")), L("is missing (a density keyframe needs it)"));
+    if (auto p = r.optionalObject(L("plausibility")))
+        k.plausibility = readPlausibility(*p);
     r.finish();
     return k;
+}
+
+Obstacle SceneReader::readObstacle(const QJsonObject& json, const QString& path)
+{
+    ObjectReader r(json, path);
+    Obstacle o;
+    sim::ObstacleDef& d = o.def;
+    d.id = static_cast<std::uint32_t>(r.integer(kId, 0, kMaxId));
+    d.name = r.name(L("name"));
+    d.kind = r.enumeration(L("kind"), obstacleKindNames());
+    d.enabled = r.boolean(L("enabled"), d.enabled);
+    const geometry::Point c = r.point2(L("center"), geometry::Point(0.0, 0.0));
+    d.center = sim::Vec3(c.x(), c.y(), 0.0);
+    d.radius = positive(r, L("radius"), kMaxCoordinate, d.radius);
+    if (d.kind == sim::ObstacleKind::Polygon || r.has(L("fromShape")))
+        o.fromShape = static_cast<std::uint32_t>(r.integer(L("fromShape"), 0, kMaxId));
+    d.restitution = r.real(L("restitution"), 0.0, 1.0, d.restitution);
+    d.friction = r.real(L("friction"), 0.0, 1.0, d.friction);
+    r.finish();
+    return o;
 }
 
 void SceneReader::validateScene(const Scene& scene)
 {
     for (const auto& [list, size] : {std::pair{"sources", scene.sources.size()}, {"forces", scene.forces.size()},
-                                     {"shapes", scene.shapes.size()}, {"keyframes", scene.keyframes.size()}})
+                                     {"shapes", scene.shapes.size()}, {"keyframes", scene.keyframes.size()},
+                                     {"obstacles", scene.obstacles.size()}})
         if (size > static_cast<std::size_t>(kMaxItems))
             throw DocumentError(L(list), QStringLiteral("has too many items (%1 > %2)").arg(size).arg(kMaxItems));
     checkUniqueIds(scene);
@@ -530,6 +602,8 @@ void SceneReader::validateScene(const Scene& scene)
         if (k.kind == sim::KeyframeKind::Position
             && (k.target.kind == TargetKind::Shape || k.target.kind == TargetKind::Image))
             checkShapeRef(scene, k.target.shape, p + L(".target.shape"), k.target.kind == TargetKind::Image);
+        if (k.kind == sim::KeyframeKind::Position && k.target.kind == TargetKind::Shape && k.target.morphFrom)
+            checkShapeRef(scene, *k.target.morphFrom, p + L(".target.morphFrom"), false);
         if (k.kind == sim::KeyframeKind::Attribute && k.colorsFromImage)
             checkShapeRef(scene, *k.colorsFromImage, p + L(".attributes.colorsFromImage"), true);
         if (k.kind == sim::KeyframeKind::Density)
@@ -539,6 +613,9 @@ void SceneReader::validateScene(const Scene& scene)
         if (k.selection.mode == sim::SelectionMode::Group && !scene.findSource(k.selection.group))
             throw DocumentError(p + L(".selection.group"), QStringLiteral("names no source (%1)").arg(k.selection.group));
     }
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+        if (const auto& shape = scene.obstacles[i].fromShape)
+            checkShapeRef(scene, *shape, pathAt(L("obstacles"), static_cast<qsizetype>(i)) + L(".fromShape"), false);
     const auto& e = scene.exportSettings;
     if (e.lastFrame && *e.lastFrame >= scene.settings.durationFrames)
         throw DocumentError(L("export.lastFrame"), L("is beyond the end of the scene (settings.durationFrames)"));

@@ -26,6 +26,7 @@ public:
     static Source readSource(const QJsonObject& json, const QString& path, const Settings& settings);
     static Force readForce(const QJsonObject& json, const QString& path, const Settings& settings);
     static Keyframe readKeyframe(const QJsonObject& json, const QString& path, const Settings& settings);
+    static Obstacle readObstacle(const QJsonObject& json, const QString& path);
     static Settings readSettings(const QJsonObject& json, const QString& path);
     static ExportSettings readExportSettings(const QJsonObject& json, const QString& path);
 

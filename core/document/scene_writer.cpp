@@ -349,6 +349,13 @@ QJsonObject SceneWriter::keyframeJson(const Keyframe& k)
         putReal(to, "z", t.z, 0.0);
         putEnum(to, "sampling", samplingNames(), t.sampling, std::optional(dt.sampling));
         putEnum(to, "assignment", assignmentNames(), t.assignment, std::optional(dt.assignment));
+        if (t.morphFrom)
+            to.insert(L("morphFrom"), static_cast<double>(*t.morphFrom));
+        QJsonObject m;
+        putInt(m, "samples", t.morph.samples, dt.morph.samples);
+        putReal(m, "stretchWeight", t.morph.stretchWeight, dt.morph.stretchWeight);
+        putReal(m, "bendWeight", t.morph.bendWeight, dt.morph.bendWeight);
+        putObject(to, "morph", m);
         o.insert(L("target"), to);
     }
 
@@ -396,6 +403,41 @@ QJsonObject SceneWriter::keyframeJson(const Keyframe& k)
         putInt(d, "maxDepth", k.density.maxDepth, dd.maxDepth);
         o.insert(L("density"), d);
     }
+
+    const sim::PlausibilityDef dp;
+    const sim::PlausibilityDef& pl = k.plausibility;
+    QJsonObject po;
+    putBool(po, "enabled", pl.enabled, dp.enabled);
+    putInt(po, "window", pl.window, dp.window);
+    putInt(po, "cadence", pl.cadence, dp.cadence);
+    putInt(po, "maxAttempts", pl.maxAttempts, dp.maxAttempts);
+    putReal(po, "threshold", pl.threshold, dp.threshold);
+    putReal(po, "level", pl.level, dp.level);
+    putReal(po, "sigmaD", pl.sigmaD, dp.sigmaD);
+    putReal(po, "k", pl.k, dp.k);
+    putReal(po, "c", pl.c, dp.c);
+    putBool(po, "viability", pl.viability, dp.viability);
+    putReal(po, "detour", pl.detour, dp.detour);
+    putObject(o, "plausibility", po);
+    return o;
+}
+
+QJsonObject SceneWriter::obstacleJson(const Obstacle& obstacle)
+{
+    const sim::ObstacleDef& b = obstacle.def;
+    const sim::ObstacleDef d;
+    QJsonObject o;
+    o.insert(L("id"), static_cast<double>(b.id));
+    putString(o, "name", QString::fromStdString(b.name));
+    o.insert(L("kind"), enumName(obstacleKindNames(), b.kind));
+    putBool(o, "enabled", b.enabled, d.enabled);
+    if (b.center.x() != 0.0 || b.center.y() != 0.0)
+        o.insert(L("center"), QJsonArray{b.center.x(), b.center.y()});
+    putReal(o, "radius", b.radius, d.radius);
+    if (obstacle.fromShape)
+        o.insert(L("fromShape"), static_cast<double>(*obstacle.fromShape));
+    putReal(o, "restitution", b.restitution, d.restitution);
+    putReal(o, "friction", b.friction, d.friction);
     return o;
 }
 
@@ -417,6 +459,7 @@ QJsonObject SceneWriter::sceneJson(const Scene& scene)
     list("forces", scene.forces, &SceneWriter::forceJson);
     list("shapes", scene.shapes, &SceneWriter::shapeJson);
     list("keyframes", scene.keyframes, &SceneWriter::keyframeJson);
+    list("obstacles", scene.obstacles, &SceneWriter::obstacleJson);
     putObject(root, "export", exportSettingsJson(scene.exportSettings));
     return root;
 }

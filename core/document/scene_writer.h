@@ -23,6 +23,7 @@ public:
     static QJsonObject sourceJson(const Source& source);
     static QJsonObject forceJson(const Force& force);
     static QJsonObject keyframeJson(const Keyframe& keyframe);
+    static QJsonObject obstacleJson(const Obstacle& obstacle);
     static QJsonObject settingsJson(const Settings& settings);
     static QJsonObject exportSettingsJson(const ExportSettings& settings);
     static QJsonObject sceneJson(const Scene& scene);

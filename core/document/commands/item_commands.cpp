@@ -1,5 +1,7 @@
 #include "document/commands/item_commands.h"
 
+#include "document/document_error.h"
+
 namespace ks::doc {
 
 AddItem::AddItem(Document* document, Item item, const QString& text, int index, QUndoCommand* parent)
@@ -32,11 +34,23 @@ AddForce::AddForce(Document* document, Force force, QUndoCommand* parent)
 {
 }
 
+AddObstacle::AddObstacle(Document* document, Obstacle obstacle, QUndoCommand* parent)
+    : AddItem(document, std::move(obstacle), QObject::tr("Add obstacle"), -1, parent)
+{
+}
+
 RemoveItem::RemoveItem(Document* document, ItemKind kind, std::uint32_t id, QUndoCommand* parent)
     : QUndoCommand(QObject::tr("Remove item"), parent), m_document(document), m_kind(kind), m_id(id)
 {
     // Fails here (DocumentError), before the command is pushed, for an unknown id.
     document->item(kind, id);
+    if (kind == ItemKind::Shape) {
+        // A dangling reference would make the scene unbuildable; the user removes the users first.
+        const QStringList users = document->usersOfShape(id);
+        if (!users.isEmpty())
+            throw DocumentError(QString(), QStringLiteral("shape %1 is used by %2; remove or change those first")
+                                               .arg(id).arg(users.join(QStringLiteral(", "))));
+    }
 }
 
 void RemoveItem::redo()

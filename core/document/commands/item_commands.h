@@ -40,7 +40,14 @@ public:
     AddForce(Document* document, Force force, QUndoCommand* parent = nullptr);
 };
 
-/// Removes an item by kind and id; undo puts it back at its old index.
+class AddObstacle : public AddItem
+{
+public:
+    AddObstacle(Document* document, Obstacle obstacle, QUndoCommand* parent = nullptr);
+};
+
+/// Removes an item by kind and id; undo puts it back at its old index. A shape that a source,
+/// keyframe or obstacle still uses is refused (DocumentError from the constructor, nothing pushed).
 class RemoveItem : public QUndoCommand
 {
 public:

@@ -32,6 +32,8 @@ QJsonObject jsonOf(const Document& d, ItemKind kind, std::uint32_t id)
                 return SceneWriter::forceJson(i);
             else if constexpr (std::is_same_v<T, Shape>)
                 return SceneWriter::shapeJson(i);
+            else if constexpr (std::is_same_v<T, Obstacle>)
+                return SceneWriter::obstacleJson(i);
             else
                 return SceneWriter::keyframeJson(i);
         },
@@ -70,6 +72,7 @@ QString itemPath(const Document& d, ItemKind kind, std::uint32_t id)
     case ItemKind::Force: return find("forces", s.forces, [](const Force& x) { return x.def.id; });
     case ItemKind::Shape: return find("shapes", s.shapes, [](const Shape& x) { return x.id; });
     case ItemKind::Keyframe: return find("keyframes", s.keyframes, [](const Keyframe& x) { return x.id; });
+    case ItemKind::Obstacle: return find("obstacles", s.obstacles, [](const Obstacle& x) { return x.def.id; });
     }
     return {};
 }
@@ -105,6 +108,7 @@ SetValue::SetValue(Document* document, ItemKind kind, std::uint32_t id, const QS
     case ItemKind::Force: SceneReader::readForce(m_after, path, st); break;
     case ItemKind::Shape: SceneReader::readShape(m_after, path); break;
     case ItemKind::Keyframe: SceneReader::readKeyframe(m_after, path, st); break;
+    case ItemKind::Obstacle: SceneReader::readObstacle(m_after, path); break;
     }
 }
 
@@ -123,6 +127,7 @@ void SetValue::apply(const QJsonObject& json)
     case ItemKind::Force: m_document->replaceItem(SceneReader::readForce(json, path, st), m_property); break;
     case ItemKind::Shape: m_document->replaceItem(SceneReader::readShape(json, path), m_property); break;
     case ItemKind::Keyframe: m_document->replaceItem(SceneReader::readKeyframe(json, path, st), m_property); break;
+    case ItemKind::Obstacle: m_document->replaceItem(SceneReader::readObstacle(json, path), m_property); break;
     }
 }
 
