@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -123,6 +125,7 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
                      float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
                      const float* __restrict ay, const float* __restrict az, const float* __restrict r,
                      const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                     const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
                      std::size_t n, float hf, SlotParams sp)
 {
     for (std::size_t i = 0; i < n; ++i) {
@@ -133,14 +136,184 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
         const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c + cv * vx[i];
         const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c + cv * vy[i];
         const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c + cv * vz[i];
-        vx[i] += hf * (w * ax[i] + kx);
-        vy[i] += hf * (w * ay[i] + ky);
-        vz[i] += hf * (w * az[i] + kz);
+        // The detour (plausibility, 0 unless chosen) is weighted like F_i: gone on the last step.
+        vx[i] += hf * (w * (ax[i] + dx[i]) + kx);
+        vy[i] += hf * (w * (ay[i] + dy[i]) + ky);
+        vz[i] += hf * (w * (az[i] + dz[i]) + kz);
         x[i] += hf * vx[i];
         y[i] += hf * vy[i];
         z[i] += hf * vz[i];
         age[i] += hf;
     }
+}
+
+// The bin of |dv| / |v| in KeyframeStats::velocityHistogram, or -1 when |v| is below 1e-3 (a
+// particle at rest has no meaningful ratio). The float's bit pattern is monotonic in its value,
+// so its top bits are a log-spaced bin: no log() per particle.
+inline int velocityBin(float ovx, float ovy, float ovz, float vx, float vy, float vz)
+{
+    const float speed2 = ovx * ovx + ovy * ovy + ovz * ovz;
+    if (!(speed2 >= 1e-6f))
+        return -1;
+    const float dx = vx - ovx, dy = vy - ovy, dz = vz - ovz;
+    const float ratio = std::sqrt((dx * dx + dy * dy + dz * dz) / speed2);
+    const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint32_t>(ratio) >> KeyframeStats::kVelocityBinShift);
+    return static_cast<int>(std::clamp<std::int64_t>(bits - KeyframeStats::kVelocityBinBase, 0,
+                                                     KeyframeStats::kVelocityBins - 1));
+}
+
+// The 99th percentile of a velocity histogram: the upper edge of the bin holding it.
+double velocityP99(const std::vector<std::uint64_t>& hist, std::uint64_t total)
+{
+    if (total == 0)
+        return 0.0;
+    const auto want = static_cast<std::uint64_t>(std::ceil(0.99 * static_cast<double>(total)));
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < hist.size(); ++b) {
+        seen += hist[b];
+        if (seen >= want) {
+            const std::uint32_t edge = (KeyframeStats::kVelocityBinBase + static_cast<std::uint32_t>(b) + 1)
+                << KeyframeStats::kVelocityBinShift;
+            return static_cast<double>(std::bit_cast<float>(edge));
+        }
+    }
+    return 0.0;
+}
+
+// An obstacle prepared for per-particle queries: bounds for a quick reject and, for polygons,
+// every edge of every ring (outer boundaries and holes), so the even-odd rule and the nearest edge
+// need no triangulation.
+struct ObstacleGeom
+{
+    bool circle = true;
+    double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+    double cx = 0.0, cy = 0.0, radius = 0.0;
+    std::vector<double> ax, ay, bx, by; // edges a -> b
+    double restitution = 0.0;
+    double friction = 0.0;
+};
+
+// How far outside the boundary a pushed-out particle is put (scene units).
+constexpr double kObstacleGap = 1e-4;
+
+ObstacleGeom prepareObstacle(const ObstacleDef& d)
+{
+    ObstacleGeom o;
+    o.restitution = d.restitution;
+    o.friction = d.friction;
+    if (d.kind == ObstacleKind::Circle) {
+        o.circle = true;
+        o.cx = d.center.x();
+        o.cy = d.center.y();
+        o.radius = d.radius;
+        o.minX = o.cx - o.radius;
+        o.maxX = o.cx + o.radius;
+        o.minY = o.cy - o.radius;
+        o.maxY = o.cy + o.radius;
+        return o;
+    }
+    o.circle = false;
+    o.minX = o.minY = std::numeric_limits<double>::infinity();
+    o.maxX = o.maxY = -o.minX;
+    auto ring = [&](const geometry::Ring& r) {
+        const std::size_t m = r.points.size();
+        for (std::size_t i = 0; i < m; ++i) {
+            const geometry::Point& a = r.points[i];
+            const geometry::Point& b = r.points[(i + 1) % m];
+            o.ax.push_back(a.x());
+            o.ay.push_back(a.y());
+            o.bx.push_back(b.x());
+            o.by.push_back(b.y());
+            o.minX = std::min(o.minX, a.x());
+            o.maxX = std::max(o.maxX, a.x());
+            o.minY = std::min(o.minY, a.y());
+            o.maxY = std::max(o.maxY, a.y());
+        }
+    };
+    for (const auto& part : d.shape.parts) {
+        ring(part.outer);
+        for (const auto& hole : part.holes)
+            ring(hole);
+    }
+    return o;
+}
+
+// Inside test in the xy plane: a disk (open), or the even-odd rule over every ring of the polygon
+// (parts are disjoint and holes lie inside their part, so crossings of all edges count correctly).
+bool insideObstacle(const ObstacleGeom& o, double x, double y)
+{
+    if (x < o.minX || x > o.maxX || y < o.minY || y > o.maxY)
+        return false;
+    if (o.circle) {
+        const double dx = x - o.cx, dy = y - o.cy;
+        return dx * dx + dy * dy < o.radius * o.radius;
+    }
+    bool in = false;
+    for (std::size_t e = 0; e < o.ax.size(); ++e) {
+        const double ay = o.ay[e], by = o.by[e];
+        if ((ay > y) != (by > y)) {
+            const double xi = o.ax[e] + (y - ay) * (o.bx[e] - o.ax[e]) / (by - ay);
+            if (x < xi)
+                in = !in;
+        }
+    }
+    return in;
+}
+
+// A free particle that ended a step inside obstacle o: put it kObstacleGap outside the nearest
+// boundary point q with outward normal n, and split its velocity v = v_n n + v_t:
+//   v' = -restitution v_n n + (1 - friction) v_t   when moving inward (v_n < 0),
+//   v' =              v_n n + (1 - friction) v_t   otherwise (already leaving).
+// The prism is extruded along z, so v_z is tangential.
+void pushOut(const ObstacleGeom& o, float& x, float& y, float& vx, float& vy, float& vz)
+{
+    const double px = x, py = y;
+    double qx = px, qy = py, nx = 1.0, ny = 0.0;
+    if (o.circle) {
+        double dx = px - o.cx, dy = py - o.cy;
+        const double len = std::sqrt(dx * dx + dy * dy);
+        if (len > 1e-12) {
+            nx = dx / len;
+            ny = dy / len;
+        }
+        qx = o.cx + o.radius * nx;
+        qy = o.cy + o.radius * ny;
+    } else {
+        double best = std::numeric_limits<double>::infinity();
+        std::size_t edge = 0;
+        for (std::size_t e = 0; e < o.ax.size(); ++e) {
+            const double ex = o.bx[e] - o.ax[e], ey = o.by[e] - o.ay[e];
+            const double len2 = ex * ex + ey * ey;
+            const double t = len2 > 0.0 ? std::clamp(((px - o.ax[e]) * ex + (py - o.ay[e]) * ey) / len2, 0.0, 1.0) : 0.0;
+            const double cx = o.ax[e] + t * ex, cy = o.ay[e] + t * ey;
+            const double d2 = (px - cx) * (px - cx) + (py - cy) * (py - cy);
+            if (d2 < best) {
+                best = d2;
+                edge = e;
+                qx = cx;
+                qy = cy;
+            }
+        }
+        const double ex = o.bx[edge] - o.ax[edge], ey = o.by[edge] - o.ay[edge];
+        const double len = std::max(std::sqrt(ex * ex + ey * ey), 1e-300);
+        nx = ey / len;
+        ny = -ex / len;
+        // The edge's perpendicular points out on one side only; which one depends on the ring's
+        // orientation (outer or hole), so ask the inside test.
+        if (insideObstacle(o, qx + kObstacleGap * nx, qy + kObstacleGap * ny)) {
+            nx = -nx;
+            ny = -ny;
+        }
+    }
+    x = static_cast<float>(qx + kObstacleGap * nx);
+    y = static_cast<float>(qy + kObstacleGap * ny);
+    const double vn = vx * nx + vy * ny;
+    const double tx = vx - vn * nx, ty = vy - vn * ny;
+    const double keep = 1.0 - o.friction;
+    const double vn2 = vn < 0.0 ? -o.restitution * vn : vn;
+    vx = static_cast<float>(keep * tx + vn2 * nx);
+    vy = static_cast<float>(keep * ty + vn2 * ny);
+    vz = static_cast<float>(keep * vz);
 }
 
 } // namespace
@@ -153,6 +326,9 @@ std::size_t WorldState::bytes() const
             + (k.tr.size() + k.tg.size() + k.tb.size() + k.ta.size()) * 4 + k.area.size() * 4;
     for (const auto& s : snapshots)
         b += (s.x.size() + s.y.size() + s.z.size()) * 4;
+    for (const auto& s : stats)
+        b += s.velocityHistogram.size() * 8;
+    b += (pathR.size() + pathDx.size() + pathDy.size() + pathDz.size()) * 4;
     return b;
 }
 
@@ -179,6 +355,20 @@ struct World::Impl
     std::unique_ptr<ThreadPool> pool;
     StepHook hook;
 
+    // Plausibility's path choice per particle (state, in the checkpoint): r_i (0 = the keyframe's
+    // own r_i) and the detour acceleration, weighted like F_i.
+    std::vector<float> pathR, pathDx, pathDy, pathDz;
+    std::vector<KeyframeStats> stats;     // state, one per keyframe
+    std::vector<KeyframeDiagnostics> diag; // derived from stats after every step
+    std::vector<std::int16_t> vbin;       // scratch: this step's velocity bin per particle, -1 none
+    std::vector<ObstacleGeom> obstacles;  // the enabled ones
+    double obMinX = 0.0, obMinY = 0.0, obMaxX = 0.0, obMaxY = 0.0;
+    std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
+    // Scratch of one plausibility evaluation, indexed by position in the evaluated list.
+    std::vector<std::uint32_t> evalList;
+    std::vector<double> evalLogG;
+    std::vector<std::uint8_t> evalAttempts, evalReplaced;
+
     explicit Impl(SceneDef d) : def(std::move(d)) {}
 
     void init();
@@ -196,6 +386,22 @@ struct World::Impl
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();
     void summarize();
+    void applyForcesAt(std::int64_t k, const std::optional<CurlNoise>* noises, const float* x, const float* y,
+                       const float* z, const float* vx, const float* vy, const float* vz, const float* age,
+                       std::size_t n, float* ax, float* ay, float* az) const;
+    void constantAccel(std::int64_t k, float out[3]) const;
+    SlotParams travelParams(const KeyframeDef& d, std::int64_t k) const;
+    bool insideAnyObstacle(double x, double y) const;
+    void collide(std::size_t b, std::size_t e);
+    void evaluatePaths(std::size_t index, std::int64_t k);
+    void evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window, std::uint64_t evaluation,
+                       const std::vector<SlotParams>& sp, const std::vector<std::array<float, 3>>& accel,
+                       const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt, std::size_t lo,
+                       std::size_t hi);
+    void accumulateStats();
+    void refreshDiagnostics();
+    void computeTargetSize(std::size_t index);
+    void resetStats();
     float rOf(std::size_t index, std::uint32_t particle) const;
 };
 
@@ -226,16 +432,88 @@ void World::Impl::init()
     slots.assign(def.keyframes.size() + 1, {});
     chunkSlot.clear();
     summaryValid = 0;
+    for (auto* v : {&pathR, &pathDx, &pathDy, &pathDz})
+        v->clear();
+    vbin.clear();
+    resetStats();
+    targetSize.assign(def.keyframes.size(), 1.0);
+    obstacles.clear();
+    obMinX = obMinY = std::numeric_limits<double>::infinity();
+    obMaxX = obMaxY = -obMinX;
+    for (const auto& o : def.obstacles) {
+        if (!o.enabled)
+            continue;
+        obstacles.push_back(prepareObstacle(o));
+        obMinX = std::min(obMinX, obstacles.back().minX);
+        obMinY = std::min(obMinY, obstacles.back().minY);
+        obMaxX = std::max(obMaxX, obstacles.back().maxX);
+        obMaxY = std::max(obMaxY, obstacles.back().maxY);
+    }
     std::uint64_t total = 0;
     for (const auto& s : def.sources)
         total += s.shape == SourceShape::Points ? s.points.size() : s.count;
     if (total > 0) {
         p.reserve(total);
-        for (auto* v : {&rs, &tx, &ty, &tz})
+        for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
             v->reserve(total);
         drive.reserve(total);
+        vbin.reserve(total);
     }
     emit(0);
+    refreshDiagnostics();
+}
+
+void World::Impl::resetStats()
+{
+    stats.assign(def.keyframes.size(), {});
+    for (auto& st : stats)
+        st.velocityHistogram.assign(KeyframeStats::kVelocityBins, 0);
+}
+
+void World::Impl::refreshDiagnostics()
+{
+    diag.resize(def.keyframes.size());
+    for (std::size_t o = 0; o < diag.size(); ++o) {
+        const KeyframeStats& st = stats[o];
+        KeyframeDiagnostics& g = diag[o];
+        g = {};
+        g.keyframeId = def.keyframes[o].id;
+        g.evaluations = st.evaluations;
+        g.candidates = st.candidates;
+        g.replacements = st.replacements;
+        if (st.evaluations > 0) {
+            g.meanG = st.gSum / static_cast<double>(st.evaluations);
+            g.minG = st.gMin;
+            g.meanAttempts = static_cast<double>(st.candidates) / static_cast<double>(st.evaluations);
+        }
+        g.maxAttemptsUsed = st.maxAttemptsUsed;
+        if (st.candidates > st.evaluations)
+            g.acceptanceRate = static_cast<double>(st.replacements) / static_cast<double>(st.candidates - st.evaluations);
+        for (const std::uint64_t c : st.velocityHistogram)
+            g.velocitySamples += c;
+        g.velocityChangeP99 = velocityP99(st.velocityHistogram, g.velocitySamples);
+        g.obstacleEntries = st.obstacleEntries;
+    }
+}
+
+void World::Impl::computeTargetSize(std::size_t index)
+{
+    // L of g(d) and hs (plausibility_def.h): the diagonal of the destinations' bounds, 1 for a
+    // single point so a lone target still has a finite width.
+    const KeyframeTargets& t = kf[index];
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (std::size_t c = 0; c < t.tx.size(); ++c) {
+        const double q[3] = {t.tx[c], t.ty[c], t.tz[c]};
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], q[a]);
+            hi[a] = std::max(hi[a], q[a]);
+        }
+    }
+    double d2 = 0.0;
+    if (!t.tx.empty())
+        for (int a = 0; a < 3; ++a)
+            d2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    targetSize[index] = d2 > 1e-12 ? std::sqrt(d2) : 1.0;
 }
 
 void World::Impl::emit(std::int64_t k)
@@ -257,7 +535,8 @@ void World::Impl::emit(std::int64_t k)
         return;
     p.resize(n);
     drive.resize(n, 0);
-    for (auto* v : {&rs, &tx, &ty, &tz})
+    vbin.resize(n, -1);
+    for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
         v->resize(n, 0.0f);
     for (const Batch& b : batches)
         pool->parallelFor(static_cast<std::size_t>(b.to - b.from), 4096, [&](std::size_t lo, std::size_t hi) {
@@ -410,6 +689,7 @@ void World::Impl::claim(std::size_t index, const std::vector<std::uint32_t>& sel
             lost[drive[i] - 1] = 1;
         drive[i] = slot;
         rs[i] = rOf(index, i);
+        pathR[i] = pathDx[i] = pathDy[i] = pathDz[i] = 0.0f;
         tx[i] = kf[index].tx[c];
         ty[i] = kf[index].ty[c];
         tz[i] = kf[index].tz[c];
@@ -545,6 +825,7 @@ void World::Impl::activate(std::size_t index)
             }
         }
         claim(index, t.particles);
+        computeTargetSize(index);
         return;
     }
 
@@ -617,6 +898,7 @@ void World::Impl::activate(std::size_t index)
     }
     t.particles = std::move(sel);
     claim(index, t.particles);
+    computeTargetSize(index);
 }
 
 void World::Impl::release(std::size_t index, std::int64_t k)
@@ -631,6 +913,7 @@ void World::Impl::release(std::size_t index, std::int64_t k)
             continue;
         drive[i] = 0;
         rs[i] = 0.0f;
+        pathR[i] = pathDx[i] = pathDy[i] = pathDz[i] = 0.0f;
         if (!kick)
             continue;
         float* v[3] = {&p.vx[i], &p.vy[i], &p.vz[i]};
@@ -649,6 +932,7 @@ void World::Impl::rebuildDerived()
     const std::size_t n = p.size();
     summaryValid = 0;
     drive.assign(n, 0);
+    vbin.assign(n, -1);
     rs.assign(n, 0.0f);
     tx.assign(n, 0.0f);
     ty.assign(n, 0.0f);
@@ -662,11 +946,12 @@ void World::Impl::rebuildDerived()
         for (std::size_t c = 0; c < t.particles.size(); ++c) {
             const std::uint32_t i = t.particles[c];
             drive[i] = static_cast<std::uint16_t>(o + 1);
-            rs[i] = rOf(o, i);
+            rs[i] = pathR[i] > 0.0f ? pathR[i] : rOf(o, i);
             tx[i] = t.tx[c];
             ty[i] = t.ty[c];
             tz[i] = t.tz[c];
         }
+        computeTargetSize(o);
     }
 }
 
@@ -785,8 +1070,20 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
 // ---------------------------------------------------------------------------------------------
 // Forces and integration
 
-KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, float* __restrict ax,
-                              float* __restrict ay, float* __restrict az) const
+void World::Impl::applyForces(std::size_t b, std::size_t n, std::int64_t k, float* ax, float* ay, float* az) const
+{
+    applyForcesAt(k, noise.data(), p.x.data() + b, p.y.data() + b, p.z.data() + b, p.vx.data() + b, p.vy.data() + b,
+                  p.vz.data() + b, p.age.data() + b, n, ax, ay, az);
+}
+
+// F_i at step k for n particles given by their arrays (the real state or plausibility's candidate
+// copies), accumulated into ax, ay, az; noises[fi] is force fi's turbulence set to step k's time.
+KS_SIM_CLONES void World::Impl::applyForcesAt(std::int64_t k, const std::optional<CurlNoise>* noises,
+                                              const float* __restrict x, const float* __restrict y,
+                                              const float* __restrict z, const float* __restrict vx,
+                                              const float* __restrict vy, const float* __restrict vz,
+                                              const float* __restrict age, std::size_t n, float* __restrict ax,
+                                              float* __restrict ay, float* __restrict az) const
 {
     alignas(64) float mask[kChunk];
     alignas(64) static const auto kOnes = [] {
@@ -794,12 +1091,6 @@ KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::i
         a.fill(1.0f);
         return a;
     }();
-    const float* __restrict x = p.x.data() + b;
-    const float* __restrict y = p.y.data() + b;
-    const float* __restrict z = p.z.data() + b;
-    const float* __restrict vx = p.vx.data() + b;
-    const float* __restrict vy = p.vy.data() + b;
-    const float* __restrict vz = p.vz.data() + b;
     for (std::size_t fi = 0; fi < def.forces.size(); ++fi) {
         const ForceDef& f = def.forces[fi];
         if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
@@ -843,7 +1134,7 @@ KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::i
             break;
         }
         case ForceKind::Turbulence:
-            noise[fi]->accumulate(x, y, z, ax, ay, az, n, s, regional ? m : nullptr);
+            noises[fi]->accumulate(x, y, z, ax, ay, az, n, s, regional ? m : nullptr);
             break;
         case ForceKind::Vortex: {
             // a = strength (n x d_perp) / (|d_perp|^2 + falloff^2): a swirl that fades with distance.
@@ -879,7 +1170,6 @@ KS_SIM_CLONES void World::Impl::applyForces(std::size_t b, std::size_t n, std::i
         }
         case ForceKind::Buoyancy: {
             // a = strength dir / (1 + age / decay): lift that fades as the smoke cools.
-            const float* __restrict age = p.age.data() + b;
             const float bx = s * float(f.direction.x()), by = s * float(f.direction.y()), bz = s * float(f.direction.z());
             const float inv = float(1.0 / f.decay);
             for (std::size_t i = 0; i < n; ++i) {
@@ -925,43 +1215,56 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
             continue;
         }
+        // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
+        alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
+        std::memcpy(ovx, vx, n * sizeof(float));
+        std::memcpy(ovy, vy, n * sizeof(float));
+        std::memcpy(ovz, vz, n * sizeof(float));
         const float* __restrict r = rs.data() + cb;
         const float* __restrict px = tx.data() + cb;
         const float* __restrict py = ty.data() + cb;
         const float* __restrict pz = tz.data() + cb;
+        const float* __restrict dx = pathDx.data() + cb;
+        const float* __restrict dy = pathDy.data() + cb;
+        const float* __restrict dz = pathDz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
-            integrateTravel(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, n, hf, slots[only]);
-            continue;
-        }
-        // General case: several keyframes and/or holding particles in this chunk.
-        for (std::size_t i = 0; i < n; ++i) {
-            const SlotParams& sp = slots[dr[i]];
-            float a[3] = {ax[i], ay[i], az[i]};
-            if (sp.mode == SlotMode::Travel) {
-                const float w = sp.s * r[i];
-                a[0] = w * a[0] + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 + sp.cv * vx[i];
-                a[1] = w * a[1] + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 + sp.cv * vy[i];
-                a[2] = w * a[2] + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 + sp.cv * vz[i];
-            } else if (sp.mode == SlotMode::Hold) {
-                // Damped spring to the target; external forces are off while held.
-                a[0] = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
-                a[1] = -sp.stiffness * (y[i] - py[i]) - sp.damping * vy[i];
-                a[2] = -sp.stiffness * (z[i] - pz[i]) - sp.damping * vz[i];
-                if (sp.jitter > 0.0f) {
-                    const std::uint32_t id = p.id[cb + i];
-                    for (int c = 0; c < 3; ++c)
-                        a[c] += sp.jitter * (2.0f * uniformFloat(randomBits(def.seed, id, RandomPurpose::HoldJitter,
-                                                                            std::uint64_t(k) * 3 + std::uint64_t(c))) - 1.0f);
+            integrateTravel(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+        } else {
+            // General case: several keyframes and/or holding particles in this chunk.
+            for (std::size_t i = 0; i < n; ++i) {
+                const SlotParams& sp = slots[dr[i]];
+                float a[3] = {ax[i], ay[i], az[i]};
+                if (sp.mode == SlotMode::Travel) {
+                    const float w = sp.s * r[i];
+                    a[0] = w * (a[0] + dx[i]) + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 + sp.cv * vx[i];
+                    a[1] = w * (a[1] + dy[i]) + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 + sp.cv * vy[i];
+                    a[2] = w * (a[2] + dz[i]) + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 + sp.cv * vz[i];
+                } else if (sp.mode == SlotMode::Hold) {
+                    // Damped spring to the target; external forces are off while held.
+                    a[0] = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
+                    a[1] = -sp.stiffness * (y[i] - py[i]) - sp.damping * vy[i];
+                    a[2] = -sp.stiffness * (z[i] - pz[i]) - sp.damping * vz[i];
+                    if (sp.jitter > 0.0f) {
+                        const std::uint32_t id = p.id[cb + i];
+                        for (int c = 0; c < 3; ++c)
+                            a[c] += sp.jitter * (2.0f * uniformFloat(randomBits(def.seed, id, RandomPurpose::HoldJitter,
+                                                                                std::uint64_t(k) * 3 + std::uint64_t(c))) - 1.0f);
+                    }
                 }
+                vx[i] += hf * a[0];
+                vy[i] += hf * a[1];
+                vz[i] += hf * a[2];
+                x[i] += hf * vx[i];
+                y[i] += hf * vy[i];
+                z[i] += hf * vz[i];
+                age[i] += hf;
             }
-            vx[i] += hf * a[0];
-            vy[i] += hf * a[1];
-            vz[i] += hf * a[2];
-            x[i] += hf * vx[i];
-            y[i] += hf * vy[i];
-            z[i] += hf * vz[i];
-            age[i] += hf;
         }
+        std::int16_t* __restrict bins = vbin.data() + cb;
+        for (std::size_t i = 0; i < n; ++i)
+            bins[i] = slots[dr[i]].mode == SlotMode::Travel
+                ? static_cast<std::int16_t>(velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]))
+                : std::int16_t(-1);
     }
 }
 
@@ -1016,6 +1319,281 @@ void World::Impl::blendAttributes(std::size_t index, std::int64_t k)
     });
 }
 
+void World::Impl::constantAccel(std::int64_t k, float out[3]) const
+{
+    // Gravity and wind without a region are the same for every particle: folded into one constant.
+    double c[3] = {0.0, 0.0, 0.0};
+    for (const ForceDef& f : def.forces) {
+        if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
+            continue;
+        if ((f.kind == ForceKind::Gravity || f.kind == ForceKind::Wind) && f.region.kind == RegionKind::Everywhere
+            && !f.region.invert)
+            for (int a = 0; a < 3; ++a)
+                c[a] += f.strength * f.direction[a];
+    }
+    for (int a = 0; a < 3; ++a)
+        out[a] = static_cast<float>(c[a]);
+}
+
+SlotParams World::Impl::travelParams(const KeyframeDef& d, std::int64_t k) const
+{
+    SlotParams sp;
+    const std::int64_t N = d.arrival - k;
+    const double u = static_cast<double>(k + 1 - d.activation) / static_cast<double>(d.arrival - d.activation);
+    sp.mode = SlotMode::Travel;
+    sp.s = static_cast<float>(weightAt(d.weight, u));
+    sp.nh = static_cast<float>(static_cast<double>(N) * h);
+    const double Nd = static_cast<double>(N);
+    sp.c2 = static_cast<float>(2.0 / (h * h * Nd * (Nd + 1.0)));
+    if (d.arriveAtRest && N >= 2) {
+        // Accelerations a_m = A + m B for the remaining steps m = 0..N-1 of semi-implicit
+        // Euler meet both x_N = p and v_N = 0:
+        //   h^2 (N(N+1)/2 A + (N+1)N(N-1)/6 B) = D = p - x - N h v
+        //   h   (N A      + N(N-1)/2 B)        = E = -v
+        // so A = (N(N-1)/2 D / h^2 - (N+1)N(N-1)/6 E / h) / det, det = N^2 (N^2 - 1) / 12,
+        // i.e. A = c2 D + cv v (the discrete twin of 6 (p - x) / T^2 - 4 v / T).
+        // The last step (N = 1) can only meet the position and does (plain a_key).
+        const double det = Nd * Nd * (Nd * Nd - 1.0) / 12.0;
+        sp.c2 = static_cast<float>(Nd * (Nd - 1.0) / 2.0 / (h * h) / det);
+        sp.cv = static_cast<float>((Nd + 1.0) * Nd * (Nd - 1.0) / 6.0 / h / det);
+    }
+    return sp;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Obstacles (issue 6): collision of free particles, the hc test of plausibility
+
+bool World::Impl::insideAnyObstacle(double x, double y) const
+{
+    if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY)
+        return false;
+    for (const ObstacleGeom& o : obstacles)
+        if (insideObstacle(o, x, y))
+            return true;
+    return false;
+}
+
+void World::Impl::collide(std::size_t b, std::size_t e)
+{
+    // Per particle, no shared state: identical for any partition. Keyframed particles in Travel
+    // are left alone (pushing them would break the exact arrival); plausibility steers them.
+    for (std::size_t i = b; i < e; ++i) {
+        if (slots[drive[i]].mode == SlotMode::Travel)
+            continue;
+        const double x = p.x[i], y = p.y[i];
+        if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY)
+            continue;
+        for (const ObstacleGeom& o : obstacles)
+            if (insideObstacle(o, p.x[i], p.y[i]))
+                pushOut(o, p.x[i], p.y[i], p.vx[i], p.vy[i], p.vz[i]);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plausibility (paper §6, DESIGN §3.4)
+
+void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
+{
+    const KeyframeDef& d = def.keyframes[index];
+    const PlausibilityDef& pd = d.plausibility;
+    const KeyframeTargets& t = kf[index];
+    const auto slot = static_cast<std::uint16_t>(index + 1);
+    evalList.clear();
+    for (const std::uint32_t i : t.particles)
+        if (drive[i] == slot)
+            evalList.push_back(i);
+    if (evalList.empty())
+        return;
+    const std::int64_t left = d.arrival - k;
+    const std::int64_t window = pd.window == 0 ? left : std::min(pd.window, left);
+    const auto evaluation = static_cast<std::uint64_t>((k - d.activation) / pd.cadence);
+
+    // What the real steps k .. k + window - 1 will use, so a candidate follows the same math.
+    std::vector<SlotParams> sp(static_cast<std::size_t>(window));
+    std::vector<std::array<float, 3>> accel(sp.size());
+    std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size(), noise);
+    for (std::size_t j = 0; j < sp.size(); ++j) {
+        const std::int64_t kj = k + static_cast<std::int64_t>(j);
+        sp[j] = travelParams(d, kj);
+        constantAccel(kj, accel[j].data());
+        for (auto& nz : noiseAt[j])
+            if (nz)
+                nz->setTime(static_cast<double>(kj) * h);
+    }
+    const std::size_t m = evalList.size();
+    evalLogG.assign(m, 0.0);
+    evalAttempts.assign(m, 0);
+    evalReplaced.assign(m, 0);
+    // Blocks of kChunk / maxAttempts particles (each with all its candidates): a pure function of
+    // the list, so any thread count gives the same choices.
+    const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
+    pool->parallelFor(m, perBlock, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t b = lo; b < hi; b += perBlock)
+            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, b, std::min(hi, b + perBlock));
+    });
+
+    KeyframeStats& st = stats[index];
+    for (std::size_t c = 0; c < m; ++c) {
+        const double g = std::exp(evalLogG[c]);
+        st.gSum += g;
+        st.gMin = st.evaluations == 0 && c == 0 ? g : std::min(st.gMin, g);
+        st.candidates += evalAttempts[c];
+        st.replacements += evalReplaced[c];
+        st.maxAttemptsUsed = std::max<int>(st.maxAttemptsUsed, evalAttempts[c]);
+    }
+    st.evaluations += m;
+}
+
+// Simulates every candidate of the particles evalList[lo, hi) over `window` steps, candidates
+// side by side in one SoA chunk (lane = candidate * count + particle), scores them and keeps the
+// choice. Each step is the real step's math: a = r (s F_i + s detour) + a_key, semi-implicit Euler.
+//   log g = -|x_W - p|^2 / (2 (sigmaD L)^2)                      g(d)
+//           - c sum_steps |v_c - v_p| / |v_p|                     g(v)  (|v_p| < 1e-3 skipped)
+//           - k mean_steps |x - T(t)|^2 / L^2                     hs    (morph keyframes)
+//   and -inf when any step ends inside an obstacle               hc    (viability)
+KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window,
+                                              std::uint64_t evaluation, const std::vector<SlotParams>& sp,
+                                              const std::vector<std::array<float, 3>>& accel,
+                                              const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
+                                              std::size_t lo, std::size_t hi)
+{
+    const KeyframeDef& d = def.keyframes[index];
+    const PlausibilityDef& pd = d.plausibility;
+    const auto cands = static_cast<std::size_t>(pd.maxAttempts);
+    const std::size_t cnt = hi - lo;
+    const std::size_t lanes = cnt * cands;
+    const float hf = static_cast<float>(h);
+    alignas(64) float x[kChunk], y[kChunk], z[kChunk], vx[kChunk], vy[kChunk], vz[kChunk], age[kChunk];
+    alignas(64) float r[kChunk], dx[kChunk], dy[kChunk], dz[kChunk], px[kChunk], py[kChunk], pz[kChunk];
+    alignas(64) float ax[kChunk], ay[kChunk], az[kChunk], rough[kChunk];
+    alignas(64) std::uint8_t hit[kChunk];
+    const std::uint64_t keyed = static_cast<std::uint64_t>(d.id) << 40 ^ evaluation << 8;
+    for (std::size_t c = 0; c < cands; ++c)
+        for (std::size_t q = 0; q < cnt; ++q) {
+            const std::size_t l = c * cnt + q;
+            const std::uint32_t i = evalList[lo + q];
+            x[l] = p.x[i];
+            y[l] = p.y[i];
+            z[l] = p.z[i];
+            vx[l] = p.vx[i];
+            vy[l] = p.vy[i];
+            vz[l] = p.vz[i];
+            age[l] = p.age[i];
+            px[l] = tx[i];
+            py[l] = ty[i];
+            pz[l] = tz[i];
+            rough[l] = 0.0f;
+            hit[l] = 0;
+            if (c == 0) {
+                // The current path first: it is accepted unless a later candidate beats it.
+                r[l] = rs[i];
+                dx[l] = pathDx[i];
+                dy[l] = pathDy[i];
+                dz[l] = pathDz[i];
+                continue;
+            }
+            auto u = [&](std::uint64_t a) {
+                return uniformFloat(randomBits(def.seed, p.id[i], RandomPurpose::Plausibility, keyed ^ (c << 2) ^ a));
+            };
+            r[l] = static_cast<float>(1.0 - (1.0 - d.rMin) * static_cast<double>(u(0)));
+            const auto detour = static_cast<float>(pd.detour);
+            dx[l] = detour > 0.0f ? detour * (2.0f * u(1) - 1.0f) : 0.0f;
+            dy[l] = detour > 0.0f ? detour * (2.0f * u(2) - 1.0f) : 0.0f;
+            dz[l] = detour > 0.0f ? detour * (2.0f * u(3) - 1.0f) : 0.0f;
+        }
+    const bool viability = pd.viability && !obstacles.empty();
+    for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
+        const SlotParams s = sp[j];
+        for (std::size_t l = 0; l < lanes; ++l) {
+            ax[l] = accel[j][0];
+            ay[l] = accel[j][1];
+            az[l] = accel[j][2];
+        }
+        applyForcesAt(k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz, age, lanes, ax, ay, az);
+        for (std::size_t l = 0; l < lanes; ++l) {
+            // integrateTravel's expression, term for term: the chosen candidate's first step is
+            // the real step bit for bit.
+            const float w = s.s * r[l];
+            const float kx = (px[l] - x[l] - s.nh * vx[l]) * s.c2 + s.cv * vx[l];
+            const float ky = (py[l] - y[l] - s.nh * vy[l]) * s.c2 + s.cv * vy[l];
+            const float kz = (pz[l] - z[l] - s.nh * vz[l]) * s.c2 + s.cv * vz[l];
+            const float ox = vx[l], oy = vy[l], oz = vz[l];
+            vx[l] += hf * (w * (ax[l] + dx[l]) + kx);
+            vy[l] += hf * (w * (ay[l] + dy[l]) + ky);
+            vz[l] += hf * (w * (az[l] + dz[l]) + kz);
+            x[l] += hf * vx[l];
+            y[l] += hf * vy[l];
+            z[l] += hf * vz[l];
+            age[l] += hf;
+            const float speed2 = ox * ox + oy * oy + oz * oz;
+            const float ex = vx[l] - ox, ey = vy[l] - oy, ez = vz[l] - oz;
+            const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
+            rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
+        }
+        if (viability)
+            for (std::size_t l = 0; l < lanes; ++l)
+                hit[l] |= static_cast<std::uint8_t>(insideAnyObstacle(x[l], y[l]));
+    }
+
+    const double L = targetSize[index];
+    const double inv2s2 = 1.0 / (2.0 * (pd.sigmaD * L) * (pd.sigmaD * L));
+    const double logLevel = std::log(pd.level);
+    const double logThreshold = std::log(pd.threshold);
+    auto logG = [&](std::size_t l) {
+        if (hit[l])
+            return -std::numeric_limits<double>::infinity();
+        const double ex = double(x[l]) - px[l], ey = double(y[l]) - py[l], ez = double(z[l]) - pz[l];
+        return -(ex * ex + ey * ey + ez * ez) * inv2s2 - pd.c * static_cast<double>(rough[l]);
+    };
+    for (std::size_t q = 0; q < cnt; ++q) {
+        // Paper §6.1: the first candidate is accepted; a later one replaces it when
+        // g(cand) / g(current) > threshold (in logs; 0 / 0 never replaces); stop at the level.
+        std::size_t cur = 0;
+        double curLog = logG(q);
+        int attempts = 1, replaced = 0;
+        for (std::size_t c = 1; c < cands && curLog < logLevel; ++c) {
+            ++attempts;
+            const double cl = logG(c * cnt + q);
+            if (cl - curLog > logThreshold) {
+                cur = c;
+                curLog = cl;
+                ++replaced;
+            }
+        }
+        const std::size_t l = cur * cnt + q;
+        const std::uint32_t i = evalList[lo + q];
+        rs[i] = pathR[i] = r[l];
+        pathDx[i] = dx[l];
+        pathDy[i] = dy[l];
+        pathDz[i] = dz[l];
+        evalLogG[lo + q] = curLog;
+        evalAttempts[lo + q] = static_cast<std::uint8_t>(attempts);
+        evalReplaced[lo + q] = static_cast<std::uint8_t>(replaced);
+    }
+}
+
+void World::Impl::accumulateStats()
+{
+    // Serial, in particle order: integer counts, so the same for any thread count.
+    bool any = false;
+    for (std::size_t o = 0; o < kf.size(); ++o)
+        any = any || (slots[o + 1].mode == SlotMode::Travel);
+    if (!any)
+        return;
+    const bool obst = !obstacles.empty();
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint16_t d = drive[i];
+        if (d == 0 || slots[d].mode != SlotMode::Travel)
+            continue;
+        KeyframeStats& st = stats[d - 1];
+        if (vbin[i] >= 0)
+            ++st.velocityHistogram[static_cast<std::size_t>(vbin[i])];
+        if (obst && insideAnyObstacle(p.x[i], p.y[i]))
+            ++st.obstacleEntries;
+    }
+}
+
 void World::Impl::summarize()
 {
     const std::size_t n = p.size();
@@ -1056,22 +1634,10 @@ void World::Impl::doStep()
 
     // Per-step constants: the constant part of F_i, noise time, and each driving keyframe's slot.
     float constAccel[3] = {0.0f, 0.0f, 0.0f};
-    {
-        double c[3] = {0.0, 0.0, 0.0};
-        for (std::size_t fi = 0; fi < def.forces.size(); ++fi) {
-            const ForceDef& f = def.forces[fi];
-            if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
-                continue;
-            if (f.kind == ForceKind::Turbulence)
-                noise[fi]->setTime(static_cast<double>(k) * h);
-            if ((f.kind == ForceKind::Gravity || f.kind == ForceKind::Wind) && f.region.kind == RegionKind::Everywhere
-                && !f.region.invert)
-                for (int a = 0; a < 3; ++a)
-                    c[a] += f.strength * f.direction[a];
-        }
-        for (int a = 0; a < 3; ++a)
-            constAccel[a] = static_cast<float>(c[a]);
-    }
+    constantAccel(k, constAccel);
+    for (std::size_t fi = 0; fi < def.forces.size(); ++fi)
+        if (def.forces[fi].kind == ForceKind::Turbulence)
+            noise[fi]->setTime(static_cast<double>(k) * h);
     for (std::size_t o = 0; o < def.keyframes.size(); ++o) {
         const KeyframeDef& d = def.keyframes[o];
         SlotParams& sp = slots[o + 1];
@@ -1079,27 +1645,12 @@ void World::Impl::doStep()
         if (d.kind == KeyframeKind::Attribute)
             continue;
         if (kf[o].phase == KeyframePhase::Travel) {
-            const std::int64_t N = d.arrival - k;
-            const double u = static_cast<double>(k + 1 - d.activation) / static_cast<double>(d.arrival - d.activation);
-            sp.mode = SlotMode::Travel;
-            sp.s = static_cast<float>(weightAt(d.weight, u));
-            sp.nh = static_cast<float>(static_cast<double>(N) * h);
-            const double Nd = static_cast<double>(N);
-            sp.c2 = static_cast<float>(2.0 / (h * h * Nd * (Nd + 1.0)));
-            if (d.arriveAtRest && N >= 2) {
-                // Accelerations a_m = A + m B for the remaining steps m = 0..N-1 of semi-implicit
-                // Euler meet both x_N = p and v_N = 0:
-                //   h^2 (N(N+1)/2 A + (N+1)N(N-1)/6 B) = D = p - x - N h v
-                //   h   (N A      + N(N-1)/2 B)        = E = -v
-                // so A = (N(N-1)/2 D / h^2 - (N+1)N(N-1)/6 E / h) / det, det = N^2 (N^2 - 1) / 12,
-                // i.e. A = c2 D + cv v (the discrete twin of 6 (p - x) / T^2 - 4 v / T).
-                // The last step (N = 1) can only meet the position and does (plain a_key).
-                const double det = Nd * Nd * (Nd * Nd - 1.0) / 12.0;
-                sp.c2 = static_cast<float>(Nd * (Nd - 1.0) / 2.0 / (h * h) / det);
-                sp.cv = static_cast<float>((Nd + 1.0) * Nd * (Nd - 1.0) / 6.0 / h / det);
-            }
+            sp = travelParams(d, k);
             if (d.kind == KeyframeKind::Density && d.density.method == DensityMethod::CenterOfMass)
                 planDensity(o, k);
+            const PlausibilityDef& pd = d.plausibility;
+            if (pd.enabled && (k - d.activation) % pd.cadence == 0)
+                evaluatePaths(o, k);
         } else if (kf[o].phase == KeyframePhase::Hold) {
             sp.mode = SlotMode::Hold;
             sp.stiffness = static_cast<float>(d.hold.stiffness);
@@ -1110,6 +1661,9 @@ void World::Impl::doStep()
 
     summarize();
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) { integrate(b, e, k, constAccel); });
+    if (!obstacles.empty())
+        pool->parallelFor(p.size(), 4096, [&](std::size_t b, std::size_t e) { collide(b, e); });
+    accumulateStats();
 
     for (std::size_t o = 0; o < def.keyframes.size(); ++o)
         if (kf[o].phase == KeyframePhase::Travel)
@@ -1144,6 +1698,7 @@ void World::Impl::doStep()
             release(o, step);
         }
     }
+    refreshDiagnostics();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1203,7 +1758,20 @@ const SceneDef& World::def() const
 
 WorldState World::saveState() const
 {
-    return {m_impl->step, m_impl->p, m_impl->kf, m_impl->snaps};
+    const Impl& m = *m_impl;
+    // A world where plausibility never chose a path saves no path arrays.
+    const bool chosen = std::any_of(m.pathR.begin(), m.pathR.end(), [](float r) { return r != 0.0f; })
+        || std::any_of(m.pathDx.begin(), m.pathDx.end(), [](float v) { return v != 0.0f; })
+        || std::any_of(m.pathDy.begin(), m.pathDy.end(), [](float v) { return v != 0.0f; })
+        || std::any_of(m.pathDz.begin(), m.pathDz.end(), [](float v) { return v != 0.0f; });
+    WorldState s{m.step, m.p, m.kf, m.snaps, m.stats, {}, {}, {}, {}};
+    if (chosen) {
+        s.pathR = m.pathR;
+        s.pathDx = m.pathDx;
+        s.pathDy = m.pathDy;
+        s.pathDz = m.pathDz;
+    }
+    return s;
 }
 
 void World::restoreState(const WorldState& state)
@@ -1232,11 +1800,39 @@ void World::restoreState(const WorldState& state)
     for (const auto& snap : state.snapshots)
         if (snap.y.size() != snap.x.size() || snap.z.size() != snap.x.size() || snap.x.size() > n)
             throw std::invalid_argument("World::restoreState: a snapshot does not match");
-    m_impl->step = state.step;
-    m_impl->p = state.particles;
-    m_impl->kf = state.keyframes;
-    m_impl->snaps = state.snapshots;
-    m_impl->rebuildDerived();
+    // Path choices and statistics may be absent (a checkpoint relabelled for an edited scene):
+    // then no path is chosen and the figures start over.
+    const bool paths = !state.pathR.empty();
+    if (paths && (state.pathR.size() != n || state.pathDx.size() != n || state.pathDy.size() != n
+                  || state.pathDz.size() != n))
+        throw std::invalid_argument("World::restoreState: the path arrays do not match the particles");
+    if (!state.stats.empty()) {
+        if (state.stats.size() != state.keyframes.size())
+            throw std::invalid_argument("World::restoreState: the keyframe statistics do not match");
+        for (const auto& st : state.stats)
+            if (st.velocityHistogram.size() != std::size_t(KeyframeStats::kVelocityBins))
+                throw std::invalid_argument("World::restoreState: a velocity histogram does not match");
+    }
+    Impl& m = *m_impl;
+    m.step = state.step;
+    m.p = state.particles;
+    m.kf = state.keyframes;
+    m.snaps = state.snapshots;
+    if (paths) {
+        m.pathR = state.pathR;
+        m.pathDx = state.pathDx;
+        m.pathDy = state.pathDy;
+        m.pathDz = state.pathDz;
+    } else {
+        for (auto* v : {&m.pathR, &m.pathDx, &m.pathDy, &m.pathDz})
+            v->assign(n, 0.0f);
+    }
+    if (state.stats.empty())
+        m.resetStats();
+    else
+        m.stats = state.stats;
+    m.rebuildDerived();
+    m.refreshDiagnostics();
 }
 
 std::uint64_t World::stateHash() const
@@ -1260,6 +1856,15 @@ std::uint64_t World::stateHash() const
         for (const auto* v : {&s.x, &s.y, &s.z})
             h = hashVec(h, *v);
     }
+    for (const auto* v : {&m.pathR, &m.pathDx, &m.pathDy, &m.pathDz})
+        h = hashVec(h, *v);
+    for (const auto& st : m.stats) {
+        h = hashVec(h, st.velocityHistogram);
+        const std::uint64_t counts[] = {st.evaluations, st.candidates, st.replacements, st.obstacleEntries,
+                                        std::bit_cast<std::uint64_t>(st.gSum), std::bit_cast<std::uint64_t>(st.gMin),
+                                        static_cast<std::uint64_t>(st.maxAttemptsUsed)};
+        h = hashWords(h, counts, sizeof(counts));
+    }
     return h;
 }
 
@@ -1278,6 +1883,14 @@ const KeyframeTargets* World::keyframeTargets(std::uint32_t id) const
     for (const auto& t : m_impl->kf)
         if (t.keyframeId == id)
             return &t;
+    return nullptr;
+}
+
+const KeyframeDiagnostics* World::keyframeDiagnostics(std::uint32_t id) const
+{
+    for (const auto& d : m_impl->diag)
+        if (d.keyframeId == id)
+            return &d;
     return nullptr;
 }
 

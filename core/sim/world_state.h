@@ -40,6 +40,28 @@ struct Snapshot
     bool operator==(const Snapshot&) const = default;
 };
 
+/// Run-time figures of one keyframe, accumulated step by step; World::keyframeDiagnostics is derived
+/// from it. Integer counts and sums taken in particle order, so identical for any thread count.
+struct KeyframeStats
+{
+    /// Log-spaced bins of the per-step |dv| / |v| of driven particles in Travel: bin b covers the
+    /// floats whose bit pattern shifted right by kVelocityBinShift is kVelocityBinBase + b
+    /// (16 bins per octave, 2^-20 to 2^12; outside values land in the first / last bin).
+    static constexpr int kVelocityBins = 512;
+    static constexpr int kVelocityBinShift = 19;
+    static constexpr std::uint32_t kVelocityBinBase = 107u << 4; // 2^-20
+    std::vector<std::uint64_t> velocityHistogram;
+    std::uint64_t evaluations = 0;
+    std::uint64_t candidates = 0;
+    std::uint64_t replacements = 0;
+    std::uint64_t obstacleEntries = 0;
+    double gSum = 0.0; ///< sum of the chosen paths' g, in particle order per evaluation step
+    double gMin = 1.0;
+    int maxAttemptsUsed = 0;
+
+    bool operator==(const KeyframeStats&) const = default;
+};
+
 /// A checkpoint: exactly what is needed to continue bit-identically (everything else is derived
 /// from the SceneDef). A value type; the editor keeps many.
 struct WorldState
@@ -48,6 +70,11 @@ struct WorldState
     ParticleBuffer particles;
     std::vector<KeyframeTargets> keyframes; ///< one per keyframe of the def, same order
     std::vector<Snapshot> snapshots;        ///< recorded so far, one per Snapshot-target keyframe
+    /// One per keyframe of the def (same order); empty = nothing measured yet.
+    std::vector<KeyframeStats> stats;
+    /// Plausibility's current path choice per particle (indexed by particle): r_i (0 = none chosen,
+    /// the keyframe's own r_i applies) and the detour acceleration. Empty = none chosen.
+    std::vector<float> pathR, pathDx, pathDy, pathDz;
 
     /// Approximate heap bytes held.
     std::size_t bytes() const;

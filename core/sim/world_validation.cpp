@@ -224,6 +224,46 @@ void force(const std::string& f, const ForceDef& d, double h)
     }
 }
 
+void plausibility(const std::string& f, const PlausibilityDef& p)
+{
+    if (!p.enabled)
+        return;
+    if (p.window < 0 || p.window > 100'000)
+        throw ValidationError(f + ".window", "must be in [0, 100000] steps, 0 = to arrival (got "
+                              + std::to_string(p.window) + ")");
+    if (p.cadence < 1 || p.cadence > kMaxSteps)
+        throw ValidationError(f + ".cadence", "must be >= 1 step (got " + std::to_string(p.cadence) + ")");
+    if (p.maxAttempts < 1 || p.maxAttempts > 64)
+        throw ValidationError(f + ".maxAttempts", "must be in [1, 64] (got " + std::to_string(p.maxAttempts) + ")");
+    positive(f + ".threshold", p.threshold);
+    finite(f + ".level", p.level);
+    if (!(p.level > 0.0) || p.level > 1.0)
+        throw ValidationError(f + ".level", "must be in (0, 1] (got " + num(p.level) + ")");
+    positive(f + ".sigmaD", p.sigmaD);
+    nonNegative(f + ".k", p.k);
+    nonNegative(f + ".c", p.c);
+    nonNegative(f + ".detour", p.detour);
+}
+
+void obstacle(const std::string& f, const ObstacleDef& o)
+{
+    switch (o.kind) {
+    case ObstacleKind::Circle:
+        finite(f + ".center", o.center);
+        positive(f + ".radius", o.radius);
+        break;
+    case ObstacleKind::Polygon:
+        shape(f + ".shape", o.shape);
+        break;
+    }
+    finite(f + ".restitution", o.restitution);
+    if (o.restitution < 0.0 || o.restitution > 1.0)
+        throw ValidationError(f + ".restitution", "must be in [0, 1] (got " + num(o.restitution) + ")");
+    finite(f + ".friction", o.friction);
+    if (o.friction < 0.0 || o.friction > 1.0)
+        throw ValidationError(f + ".friction", "must be in [0, 1] (got " + num(o.friction) + ")");
+}
+
 void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene, std::size_t index,
               const std::set<std::uint32_t>& sourceIds)
 {
@@ -297,7 +337,20 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
             finite(tf + ".z", t.z);
             break;
         }
+        if (t.morphSource) {
+            if (t.kind != TargetKind::Shape)
+                throw ValidationError(tf + ".morphSource", "needs a Shape target (the morph ends on target.shape)");
+            shape(tf + ".morphSource", *t.morphSource);
+            if (t.morph.samples < 8 || t.morph.samples > 4096)
+                throw ValidationError(tf + ".morph.samples", "must be in [8, 4096] (got "
+                                      + std::to_string(t.morph.samples) + ")");
+            nonNegative(tf + ".morph.stretchWeight", t.morph.stretchWeight);
+            nonNegative(tf + ".morph.bendWeight", t.morph.bendWeight);
+        }
     }
+
+    if (k.kind == KeyframeKind::Position || k.kind == KeyframeKind::Density)
+        plausibility(f + ".plausibility", k.plausibility);
 
     if (k.kind == KeyframeKind::Attribute) {
         const auto& a = k.attributes;
@@ -383,6 +436,12 @@ void World::validate(const SceneDef& def)
         if (!keyIds.insert(def.keyframes[i].id).second)
             throw ValidationError(at("keyframes", i) + ".id", "is used twice (" + std::to_string(def.keyframes[i].id) + ")");
         keyframe(at("keyframes", i), def.keyframes[i], def, i, ids);
+    }
+    std::set<std::uint32_t> obstacleIds;
+    for (std::size_t i = 0; i < def.obstacles.size(); ++i) {
+        if (!obstacleIds.insert(def.obstacles[i].id).second)
+            throw ValidationError(at("obstacles", i) + ".id", "is used twice (" + std::to_string(def.obstacles[i].id) + ")");
+        obstacle(at("obstacles", i), def.obstacles[i]);
     }
 }
 
