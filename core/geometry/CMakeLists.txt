@@ -3,7 +3,8 @@ target_sources(keyswarm_geometry PRIVATE
     shape_error.h
     shape_validation.h shape_validation.cpp
     shape_fit.h shape_fit.cpp
-    morph.h
+    morph.h morph.cpp
+    morph_correspondence.h morph_correspondence.cpp
     ring_nesting.h ring_nesting.cpp
     sampling.h sampling.cpp
     assignment.h assignment.cpp
