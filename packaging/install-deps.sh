@@ -15,7 +15,7 @@ packages=(
     # running the editor and its OpenGL tests without a display or a GPU
     xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
     # test inputs: real fonts and real icon SVGs, and librsvg to rasterise them for comparison
-    fonts-dejavu-core adwaita-icon-theme librsvg2-bin
+    fonts-dejavu-core fonts-urw-base35 adwaita-icon-theme librsvg2-bin
     # preview video export
     ffmpeg
     # packaging checks

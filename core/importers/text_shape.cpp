@@ -36,17 +36,36 @@ struct FontChoice
     QString style;
 };
 
+/// The family a user types for a Qt family name: Qt lists a family that two foundries install
+/// (the URW fonts as both .t1 and .otf) as "Nimbus Roman [urw]" and "Nimbus Roman [UKWN]".
+QString userFamily(const QString& qtFamily)
+{
+    const qsizetype bracket = qtFamily.lastIndexOf(QLatin1String(" ["));
+    return bracket > 0 && qtFamily.endsWith(QLatin1Char(']')) ? qtFamily.left(bracket) : qtFamily;
+}
+
+/// Installed families in a fixed order (Qt's depends on fontconfig's), so that the same name picks
+/// the same foundry's face on every run.
+QStringList installedFamilies()
+{
+    QStringList families = QFontDatabase::families();
+    families.sort(Qt::CaseSensitive);
+    return families;
+}
+
 /// "DejaVu Sans Bold" names the family "DejaVu Sans" and its style "Bold", as fc-list and font
 /// menus print them; the longest installed family that prefixes the name and has that style wins.
 std::optional<FontChoice> familyWithStyle(const QString& name, const QStringList& installed)
 {
     std::optional<FontChoice> best;
     for (const QString& f : installed) {
-        if (name.size() <= f.size() + 1 || !name.startsWith(f + QLatin1Char(' '), Qt::CaseInsensitive))
+        const QString user = userFamily(f);
+        if (name.size() <= user.size() + 1 || !name.startsWith(user + QLatin1Char(' '), Qt::CaseInsensitive))
             continue;
-        const QString style = name.mid(f.size() + 1).trimmed();
+        const QString style = name.mid(user.size() + 1).trimmed();
         for (const QString& s : QFontDatabase::styles(f)) {
-            if (s.compare(style, Qt::CaseInsensitive) == 0 && (!best || f.size() > best->family.size()))
+            if (s.compare(style, Qt::CaseInsensitive) == 0
+                && (!best || user.size() > userFamily(best->family).size()))
                 best = FontChoice{f, s};
         }
     }
@@ -68,9 +87,13 @@ FontChoice resolveFont(const TextDef& def)
     }
     if (def.fontFamily.isEmpty())
         throw ImportError(describe(def) + ": no font family or font file given");
-    const QStringList installed = QFontDatabase::families();
+    const QStringList installed = installedFamilies();
     for (const QString& f : installed) {
         if (f.compare(def.fontFamily, Qt::CaseInsensitive) == 0)
+            return FontChoice{f, QString()};
+    }
+    for (const QString& f : installed) {
+        if (userFamily(f).compare(def.fontFamily.trimmed(), Qt::CaseInsensitive) == 0)
             return FontChoice{f, QString()};
     }
     if (const auto styled = familyWithStyle(def.fontFamily.trimmed(), installed))
@@ -104,7 +127,7 @@ geometry::Shape textShape(const TextDef& def)
     font.setHintingPreference(QFont::PreferNoHinting);
     font.setStyleStrategy(QFont::NoFontMerging); // a missing glyph must not come from another font
     const QFontInfo info(font);
-    if (info.family().compare(family, Qt::CaseInsensitive) != 0) {
+    if (userFamily(info.family()).compare(userFamily(family), Qt::CaseInsensitive) != 0) {
         throw ImportError("font family \"" + family.toStdString() + "\" resolved to \"" +
                           info.family().toStdString() + "\"");
     }

@@ -6,6 +6,7 @@
 
 #include <QFile>
 #include <QFont>
+#include <QFontDatabase>
 #include <QPainterPath>
 #include <QTest>
 #include <QTextStream>
@@ -202,6 +203,21 @@ private slots:
         const auto boldName =
             importers::textShape(TextDef{.text = "Hi", .fontFamily = "DejaVu Sans Bold", .pixelSize = 50});
         QVERIFY(std::abs(geometry::area(boldName) - geometry::area(boldFile)) < 1e-3 * geometry::area(boldFile));
+    }
+
+    void familiesOfTwoFoundriesResolveByTheirPlainName()
+    {
+        // fonts-urw-base35 installs every family twice (.t1 and .otf), which Qt lists as
+        // "Nimbus Roman [urw]" and "Nimbus Roman [UKWN]"; users type the name fc-list prints.
+        if (!QFontDatabase::families().contains(QStringLiteral("Nimbus Roman [urw]")))
+            QSKIP("fonts-urw-base35 is not installed");
+        const auto roman = importers::textShape(TextDef{.text = "Ag", .fontFamily = "Nimbus Roman", .pixelSize = 50});
+        QVERIFY(geometry::area(roman) > 0.0);
+        const auto bold = importers::textShape(TextDef{.text = "Ag", .fontFamily = "Nimbus Roman Bold", .pixelSize = 50});
+        QVERIFY(geometry::area(bold) > 1.1 * geometry::area(roman));
+        const auto again = importers::textShape(TextDef{.text = "Ag", .fontFamily = "nimbus roman", .pixelSize = 50});
+        QCOMPARE(again.parts.size(), roman.parts.size());
+        QCOMPARE(geometry::area(again), geometry::area(roman));
     }
 
     void howdyRingsFileIsCurrent()
