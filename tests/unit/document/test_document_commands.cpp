@@ -197,6 +197,88 @@ private slots:
         QCOMPARE(spy.count(), 0);
     }
 
+    void obstaclesAreItemsLikeTheOthers()
+    {
+        Document doc(exampleScene("howdy"));
+        const std::uint32_t shapeId = doc.scene().nextId();
+        checkUndoRedo(doc, new AddShape(&doc, square(shapeId)));
+        Obstacle circle;
+        circle.def.id = shapeId + 1;
+        circle.def.kind = sim::ObstacleKind::Circle;
+        circle.def.radius = 0.25;
+        checkUndoRedo(doc, new AddObstacle(&doc, circle));
+        Obstacle polygon;
+        polygon.def.id = shapeId + 2;
+        polygon.def.kind = sim::ObstacleKind::Polygon;
+        polygon.fromShape = shapeId;
+        checkUndoRedo(doc, new AddObstacle(&doc, polygon));
+        QCOMPARE(doc.scene().obstacles.size(), std::size_t(2));
+        QCOMPARE(doc.scene().nextId(), shapeId + 3);
+        QVERIFY_THROWS_EXCEPTION(DocumentError, doc.insertItem(circle, -1)); // id in use
+
+        QSignalSpy spy(&doc, &Document::changed);
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Obstacle, shapeId + 1, "radius", 0.5));
+        QCOMPARE(doc.scene().findObstacle(shapeId + 1)->def.radius, 0.5);
+        auto e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QCOMPARE(e.kind, ItemKind::Obstacle);
+        QCOMPARE(e.id, shapeId + 1);
+        QCOMPARE(e.property, QStringLiteral("radius"));
+        QCOMPARE(e.firstFrame, 0); // free particles meet obstacles from the start
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Obstacle, shapeId + 1, "center", QJsonArray{0.5, 0.25}));
+        QCOMPARE(doc.scene().findObstacle(shapeId + 1)->def.center, sim::Vec3(0.5, 0.25, 0.0));
+        try {
+            SetValue bad(&doc, ItemKind::Obstacle, shapeId + 1, "friction", 2);
+            QFAIL("accepted a friction above 1");
+        } catch (const DocumentError& err) {
+            QCOMPARE(QString::fromStdString(err.what()), QStringLiteral("obstacles[0].friction: must be in [0, 1] (got 2)"));
+        }
+        spy.clear();
+        // A shape an obstacle uses changes the simulation from the first frame.
+        doc.undoStack()->push(new MoveVertex(&doc, shapeId, 0, 0, 2, {1.5, 1.5}));
+        e = spy.takeFirst().at(0).value<ChangeEvent>();
+        QCOMPARE(e.kind, ItemKind::Shape);
+        QCOMPARE(e.firstFrame, 0);
+
+        // Removing a shape in use is refused and names the users; nothing is pushed.
+        const int commands = doc.undoStack()->count();
+        try {
+            RemoveItem refused(&doc, ItemKind::Shape, shapeId);
+            QFAIL("removed a shape an obstacle uses");
+        } catch (const DocumentError& err) {
+            QCOMPARE(QString::fromStdString(err.what()),
+                     QStringLiteral("shape %1 is used by obstacle %2; remove or change those first").arg(shapeId).arg(shapeId + 2));
+        }
+        QCOMPARE(doc.undoStack()->count(), commands);
+        checkUndoRedo(doc, new RemoveItem(&doc, ItemKind::Obstacle, shapeId + 2));
+        checkUndoRedo(doc, new RemoveItem(&doc, ItemKind::Shape, shapeId));
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene().findShape(shapeId));
+
+        // The same for a keyframe's target and for a morph source.
+        QVERIFY_THROWS_EXCEPTION(DocumentError, RemoveItem(&doc, ItemKind::Shape, 5));
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "target.morphFrom", static_cast<double>(shapeId)));
+        QCOMPARE(doc.scene().findKeyframe(6)->target.morphFrom, std::optional<std::uint32_t>(shapeId));
+        try {
+            RemoveItem refused(&doc, ItemKind::Shape, shapeId);
+            QFAIL("removed a morph source");
+        } catch (const DocumentError& err) {
+            QCOMPARE(QString::fromStdString(err.what()),
+                     QStringLiteral("shape %1 is used by keyframe 6; remove or change those first").arg(shapeId));
+        }
+        QCOMPARE(doc.usersOfShape(5), QStringList{QStringLiteral("keyframe 6")});
+        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "plausibility.enabled", true));
+        QVERIFY(doc.scene().findKeyframe(6)->plausibility.enabled);
+        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Keyframe, 6, "plausibility.maxAttempts", 65));
+
+        // And it all saves and loads through the document.
+        QTemporaryDir dir;
+        doc.save(dir.filePath("o.keyswarm"));
+        Document other;
+        other.load(dir.filePath("o.keyswarm"));
+        QVERIFY(other.scene() == doc.scene());
+        QCOMPARE(other.scene().obstacles.size(), std::size_t(1));
+    }
+
     void saveAndLoadThroughTheDocument()
     {
         QTemporaryDir dir;

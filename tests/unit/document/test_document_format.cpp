@@ -56,6 +56,28 @@ QByteArray minimal()
                               "target": {"kind": "shape", "shape": 2}}]})";
 }
 
+/// minimal() plus every issue-6 field: a circle and a polygon obstacle, a morph target with its own
+/// morph settings, a plausibility block with every value away from its default.
+QByteArray withIssue6Fields()
+{
+    return R"({"format": "keyswarm", "version": 2,
+               "settings": {"fps": 30, "substeps": 4, "durationFrames": 100},
+               "sources": [{"id": 1, "shape": "ball", "count": 10}],
+               "shapes": [{"id": 2, "origin": "drawn",
+                           "polygons": [{"outer": [[0, 0], [1, 0], [1, 1], [0, 1]]}]},
+                          {"id": 4, "origin": "drawn",
+                           "polygons": [{"outer": [[0, 0], [1, 0], [0.5, 1]]}]}],
+               "keyframes": [{"id": 3, "kind": "position", "activation": 10, "arrival": 40,
+                              "target": {"kind": "shape", "shape": 2, "morphFrom": 4,
+                                         "morph": {"samples": 128, "stretchWeight": 2, "bendWeight": 0.5}},
+                              "plausibility": {"enabled": true, "window": 0, "cadence": 3, "maxAttempts": 16,
+                                               "threshold": 1.5, "level": 0.75, "sigmaD": 0.2, "k": 12,
+                                               "c": 0.5, "viability": false, "detour": 0.25}}],
+               "obstacles": [{"id": 5, "name": "rock", "kind": "circle", "center": [0.5, -0.25], "radius": 0.2,
+                              "restitution": 0.6, "friction": 0.4},
+                             {"id": 6, "kind": "polygon", "fromShape": 4, "enabled": false}]})";
+}
+
 } // namespace
 
 class TestDocumentFormat : public QObject
@@ -95,6 +117,180 @@ private slots:
         QVERIFY(!(a == b));
     }
 
+    void readsIssue6Fields()
+    {
+        const Scene s = SceneReader::read(withIssue6Fields());
+        const Keyframe& k = s.keyframes[0];
+        QCOMPARE(k.target.morphFrom, std::optional<std::uint32_t>(4));
+        QCOMPARE(k.target.morph.samples, 128);
+        QCOMPARE(k.target.morph.stretchWeight, 2.0);
+        QCOMPARE(k.target.morph.bendWeight, 0.5);
+        const sim::PlausibilityDef& p = k.plausibility;
+        QVERIFY(p.enabled);
+        QCOMPARE(p.window, std::int64_t(0));
+        QCOMPARE(p.cadence, std::int64_t(3));
+        QCOMPARE(p.maxAttempts, 16);
+        QCOMPARE(p.threshold, 1.5);
+        QCOMPARE(p.level, 0.75);
+        QCOMPARE(p.sigmaD, 0.2);
+        QCOMPARE(p.k, 12.0);
+        QCOMPARE(p.c, 0.5);
+        QVERIFY(!p.viability);
+        QCOMPARE(p.detour, 0.25);
+        QCOMPARE(s.obstacles.size(), std::size_t(2));
+        const sim::ObstacleDef& c = s.obstacles[0].def;
+        QCOMPARE(c.id, 5u);
+        QCOMPARE(c.name, std::string("rock"));
+        QCOMPARE(c.kind, sim::ObstacleKind::Circle);
+        QCOMPARE(c.center, sim::Vec3(0.5, -0.25, 0.0));
+        QCOMPARE(c.radius, 0.2);
+        QCOMPARE(c.restitution, 0.6);
+        QCOMPARE(c.friction, 0.4);
+        QVERIFY(!s.obstacles[0].fromShape);
+        QCOMPARE(s.obstacles[1].def.kind, sim::ObstacleKind::Polygon);
+        QCOMPARE(s.obstacles[1].fromShape, std::optional<std::uint32_t>(4));
+        QVERIFY(!s.obstacles[1].def.enabled);
+        QVERIFY(s.findObstacle(6) == &s.obstacles[1]);
+        QCOMPARE(s.nextId(), 7u);
+    }
+
+    void issue6FieldsRoundTrip()
+    {
+        const Scene first = SceneReader::read(withIssue6Fields());
+        const QByteArray saved = SceneWriter::write(first);
+        const Scene second = SceneReader::read(saved);
+        QVERIFY(first == second);
+        QCOMPARE(SceneWriter::write(second), saved);
+        // Equality sees every new field.
+        auto changed = [&](auto edit) {
+            Scene s = first;
+            edit(s);
+            return !(s == first);
+        };
+        QVERIFY(changed([](Scene& s) { s.keyframes[0].plausibility.detour = 0.5; }));
+        QVERIFY(changed([](Scene& s) { s.keyframes[0].plausibility.window = 8; }));
+        QVERIFY(changed([](Scene& s) { s.keyframes[0].target.morphFrom.reset(); }));
+        QVERIFY(changed([](Scene& s) { s.keyframes[0].target.morph.bendWeight = 1.0; }));
+        QVERIFY(changed([](Scene& s) { s.obstacles[0].def.friction = 0.0; }));
+        QVERIFY(changed([](Scene& s) { s.obstacles[1].fromShape = 2; }));
+        QVERIFY(changed([](Scene& s) { s.obstacles.pop_back(); }));
+        // Defaults are not written: a v1-style scene saves without the new keys.
+        const QByteArray plain = SceneWriter::write(SceneReader::read(minimal()));
+        QVERIFY(!plain.contains("plausibility"));
+        QVERIFY(!plain.contains("morph"));
+        QVERIFY(!plain.contains("obstacles"));
+    }
+
+    void issue6ValidationNamesThePath_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("expected");
+        const QByteArray m = withIssue6Fields();
+        const QString pl = QStringLiteral("keyframes[0].plausibility.");
+        const QString ob = QStringLiteral("obstacles[0].");
+        auto row = [&](const char* name, const QString& path, const QJsonValue& v, const char* message) {
+            QTest::newRow(name) << withValue(m, path, v) << path + QStringLiteral(": ") + QLatin1String(message);
+        };
+        row("window negative", pl + "window", -1, "must be in [0, 100000000] (got -1)");
+        row("window fraction", pl + "window", 2.5, "must be an integer (got 2.5)");
+        row("cadence zero", pl + "cadence", 0, "must be in [1, 100000000] (got 0)");
+        row("maxAttempts zero", pl + "maxAttempts", 0, "must be in [1, 64] (got 0)");
+        row("maxAttempts huge", pl + "maxAttempts", 1e9, "must be in [1, 64] (got 1000000000)");
+        row("threshold zero", pl + "threshold", 0, "must be > 0");
+        row("threshold negative", pl + "threshold", -1, "must be in [0, 1000000] (got -1)");
+        row("level zero", pl + "level", 0, "must be > 0");
+        row("level above one", pl + "level", 1.5, "must be in [0, 1] (got 1.5)");
+        row("sigmaD zero", pl + "sigmaD", 0, "must be > 0");
+        row("k negative", pl + "k", -1, "must be in [0, 1000000] (got -1)");
+        row("c negative", pl + "c", -0.5, "must be in [0, 1000000] (got -0.5)");
+        row("detour negative", pl + "detour", -1, "must be in [0, 1000000] (got -1)");
+        row("enabled type", pl + "enabled", "yes", "must be true or false, not a string");
+        row("plausibility typo", pl + "windw", 8, "unknown field");
+        row("plausibility type", QStringLiteral("keyframes[0].plausibility"), 3, "must be an object, not a number");
+        row("samples small", QStringLiteral("keyframes[0].target.morph.samples"), 4, "must be in [8, 4096] (got 4)");
+        row("samples huge", QStringLiteral("keyframes[0].target.morph.samples"), 1e6,
+            "must be in [8, 4096] (got 1000000)");
+        row("stretch negative", QStringLiteral("keyframes[0].target.morph.stretchWeight"), -1,
+            "must be in [0, 1000000] (got -1)");
+        row("bend negative", QStringLiteral("keyframes[0].target.morph.bendWeight"), -0.1,
+            "must be in [0, 1000000] (got -0.1)");
+        row("morph typo", QStringLiteral("keyframes[0].target.morph.sample"), 8, "unknown field");
+        row("morphFrom dangling", QStringLiteral("keyframes[0].target.morphFrom"), 99, "names no shape (99)");
+        row("morphFrom type", QStringLiteral("keyframes[0].target.morphFrom"), "square",
+            "must be an integer, not a string");
+        row("radius negative", ob + "radius", -0.1, "must be in [0, 1000000] (got -0.1)");
+        row("radius zero", ob + "radius", 0, "must be > 0");
+        row("radius huge", ob + "radius", 1e308, "must be in [0, 1000000] (got 1e+308)");
+        row("restitution above one", ob + "restitution", 1.5, "must be in [0, 1] (got 1.5)");
+        row("friction negative", ob + "friction", -0.5, "must be in [0, 1] (got -0.5)");
+        row("center short", ob + "center", QJsonArray{1}, "must have 2 components (got 1)");
+        QTest::newRow("center huge") << withValue(m, ob + "center", QJsonArray{1e308, 0})
+                                     << "obstacles[0].center[0]: must be in [-1000000, 1000000] (got 1e+308)";
+        row("kind unknown", ob + "kind", "box", "unknown value \"box\" (expected one of \"circle\", \"polygon\")");
+        row("obstacle typo", ob + "radious", 1, "unknown field");
+        row("fromShape dangling", QStringLiteral("obstacles[1].fromShape"), 42, "names no shape (42)");
+        row("duplicate obstacle id", QStringLiteral("obstacles[1].id"), 5,
+            "5 is used twice (ids are unique across sources, forces, shapes, keyframes and obstacles)");
+        row("obstacle id clash with a shape", QStringLiteral("obstacles[0].id"), 2,
+            "2 is used twice (ids are unique across sources, forces, shapes, keyframes and obstacles)");
+        row("obstacles type", QStringLiteral("obstacles"), QJsonObject{}, "must be an array, not an object");
+        QTest::newRow("polygon without shape") << withoutKey(m, "obstacles[1].fromShape")
+                                               << "obstacles[1].fromShape: is missing";
+        QTest::newRow("obstacle without kind") << withoutKey(m, "obstacles[0].kind") << "obstacles[0].kind: is missing";
+        QTest::newRow("morphFrom on a points target")
+            << withValue(withValue(m, "keyframes[0].target.kind", "points"), "keyframes[0].target.points",
+                         QJsonArray{QJsonArray{0, 0, 0}})
+            << "keyframes[0].target.morphFrom: needs a target of kind \"shape\"";
+    }
+
+    void issue6ValidationNamesThePath()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, expected);
+        QCOMPARE(loadError(json), expected);
+    }
+
+    void nonFiniteValuesAreRefusedAtTheirPath()
+    {
+        // JSON text cannot hold NaN or infinity, but the editor's SetValue hands QJsonValues over
+        // directly: the item readers must refuse them too.
+        const Scene s = SceneReader::read(withIssue6Fields());
+        const Settings& st = s.settings;
+        auto keyframeError = [&](const char* key, double v) {
+            QJsonObject k = SceneWriter::keyframeJson(s.keyframes[0]);
+            QJsonObject p = k.value("plausibility").toObject();
+            p.insert(QLatin1String(key), v);
+            k.insert("plausibility", p);
+            try {
+                SceneReader::readKeyframe(k, "keyframes[0]", st);
+            } catch (const DocumentError& e) {
+                return QString::fromStdString(e.what());
+            }
+            return QString();
+        };
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const double inf = std::numeric_limits<double>::infinity();
+        QCOMPARE(keyframeError("sigmaD", nan), QStringLiteral("keyframes[0].plausibility.sigmaD: must be a finite number"));
+        QCOMPARE(keyframeError("k", inf), QStringLiteral("keyframes[0].plausibility.k: must be a finite number"));
+        QCOMPARE(keyframeError("window", nan), QStringLiteral("keyframes[0].plausibility.window: must be a finite number"));
+        QCOMPARE(keyframeError("maxAttempts", inf),
+                 QStringLiteral("keyframes[0].plausibility.maxAttempts: must be a finite number"));
+        auto obstacleError = [&](const char* key, const QJsonValue& v) {
+            QJsonObject o = SceneWriter::obstacleJson(s.obstacles[0]);
+            o.insert(QLatin1String(key), v);
+            try {
+                SceneReader::readObstacle(o, "obstacles[0]");
+            } catch (const DocumentError& e) {
+                return QString::fromStdString(e.what());
+            }
+            return QString();
+        };
+        QCOMPARE(obstacleError("radius", nan), QStringLiteral("obstacles[0].radius: must be a finite number"));
+        QCOMPARE(obstacleError("restitution", -inf), QStringLiteral("obstacles[0].restitution: must be a finite number"));
+        QCOMPARE(obstacleError("center", QJsonArray{nan, 0.0}), QStringLiteral("obstacles[0].center[0]: must be a finite number"));
+        QCOMPARE(obstacleError("radius", 0.5), QString());
+    }
+
     void readsTheModel()
     {
         const Scene s = SceneReader::read(minimal());
@@ -132,7 +328,7 @@ private slots:
                                         << "keyframes[0].target.shape: names no shape (99)";
         QTest::newRow("duplicate id") << withValue(m, "shapes[0].id", 1)
                                       << "shapes[0].id: 1 is used twice (ids are unique across sources, forces, "
-                                         "shapes and keyframes)";
+                                         "shapes, keyframes and obstacles)";
         QTest::newRow("colour range") << withValue(m, "sources[0].color", QJsonArray{1, 1, 1, 2})
                                       << "sources[0].color[3]: must be in [0, 1] (got 2)";
         QTest::newRow("short vector") << withValue(m, "sources[0].center", QJsonArray{1, 1})
@@ -141,7 +337,7 @@ private slots:
                                            << "shapes[0].polygons[0].outer: needs at least 3 points (got 1)";
         QTest::newRow("wrong format") << withValue(m, "format", "blender") << "format: must be \"keyswarm\"";
         QTest::newRow("newer version")
-            << withValue(m, "version", 7) << "version: 7 is newer than this Keyswarm understands (1); update Keyswarm";
+            << withValue(m, "version", 7) << "version: 7 is newer than this Keyswarm understands (2); update Keyswarm";
         QTest::newRow("version type") << withValue(m, "version", "1") << "version: must be an integer";
         QTest::newRow("not json") << QByteArray("{\"format\": ") << "not valid JSON at offset 11: unterminated object";
         QTest::newRow("not an object") << QByteArray("[1, 2]")
@@ -259,10 +455,42 @@ private slots:
         QCOMPARE(s.keyframes[0].hold.durationFrames, 36.0);
         QCOMPARE(s.keyframes[0].target.snapshotFrame, 6.0);
 
-        // Saved again it is a v1 document that reads back the same.
-        const QByteArray v1 = SceneWriter::write(s);
-        QVERIFY(v1.contains("\"version\": 1"));
-        QVERIFY(SceneReader::read(v1) == s);
+        // Saved again it is a current-version document that reads back the same.
+        const QByteArray saved = SceneWriter::write(s);
+        QVERIFY(saved.contains("\"version\": 2"));
+        QVERIFY(SceneReader::read(saved) == s);
+    }
+
+    void migratesV1ToV2()
+    {
+        // A v1 document (before obstacles, plausibility and morphs): identity plus defaults.
+        QJsonObject v1 = QJsonDocument::fromJson(minimal()).object();
+        QCOMPARE(v1.value("version").toInt(), 1);
+        const QJsonObject v2 = migrateV1ToV2(v1);
+        QCOMPARE(v2.value("version").toInt(), 2);
+        QJsonObject rest = v2;
+        rest.insert("version", 1);
+        QCOMPARE(rest, v1);
+        QCOMPARE(migrateToCurrent(v1), v2);
+
+        const Scene s = SceneReader::read(minimal());
+        QVERIFY(s.obstacles.empty());
+        QVERIFY(!s.keyframes[0].plausibility.enabled);
+        QVERIFY(!s.keyframes[0].target.morphFrom);
+        const sim::PlausibilityDef dp;
+        QCOMPARE(s.keyframes[0].plausibility.window, dp.window);
+        QCOMPARE(s.keyframes[0].target.morph.samples, geometry::MorphDef{}.samples);
+        // It saves as v2 and reads back the same scene; the v2 bytes read as v2 give it again.
+        const QByteArray saved = SceneWriter::write(s);
+        QVERIFY(saved.contains("\"version\": 2"));
+        QVERIFY(SceneReader::read(saved) == s);
+        QVERIFY(SceneReader::read(withValue(minimal(), "version", 2)) == s);
+        // The v1 examples migrate too.
+        for (const QString& n : exampleNames()) {
+            const QJsonObject raw = QJsonDocument::fromJson(exampleBytes(n)).object();
+            if (raw.value("version").toInt() == 1)
+                QVERIFY(SceneReader::read(exampleBytes(n)) == SceneReader::read(withValue(exampleBytes(n), "version", 2)));
+        }
     }
 
     void migrationErrorsUseTheNewPaths()

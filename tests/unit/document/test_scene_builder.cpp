@@ -226,6 +226,87 @@ private slots:
                  qPrintable(buildError(scene, exampleDir())));
     }
 
+    void obstaclesPlausibilityAndMorphReachTheSceneDef()
+    {
+        Scene scene = exampleScene("howdy");
+        const std::uint32_t tri = scene.nextId();
+        Shape triangle;
+        triangle.id = tri;
+        triangle.origin = ShapeOrigin::Drawn;
+        geometry::PolygonWithHoles part;
+        part.outer.points = {{0, 0}, {1, 0}, {0.5, 1}};
+        triangle.polygons.parts.push_back(part);
+        triangle.placement.scale = 0.5;
+        triangle.placement.offsetX = 2.0;
+        triangle.placement.offsetY = -1.0;
+        scene.shapes.push_back(triangle);
+
+        Obstacle circle;
+        circle.def.id = tri + 1;
+        circle.def.name = "rock";
+        circle.def.kind = sim::ObstacleKind::Circle;
+        circle.def.center = sim::Vec3(0.25, -0.5, 0.0);
+        circle.def.radius = 0.2;
+        circle.def.restitution = 0.7;
+        circle.def.friction = 0.05;
+        scene.obstacles.push_back(circle);
+        Obstacle wall;
+        wall.def.id = tri + 2;
+        wall.def.kind = sim::ObstacleKind::Polygon;
+        wall.fromShape = tri;
+        scene.obstacles.push_back(wall);
+
+        Keyframe& k = scene.keyframes[0];
+        QCOMPARE(k.target.kind, TargetKind::Shape);
+        k.target.morphFrom = tri;
+        k.target.morph.samples = 64;
+        k.target.morph.bendWeight = 2.0;
+        k.plausibility.enabled = true;
+        k.plausibility.window = 12;
+        k.plausibility.maxAttempts = 6;
+        k.plausibility.k = 10.0;
+        k.plausibility.detour = 0.1;
+
+        const sim::SceneDef def = toSceneDef(scene, exampleDir());
+        QCOMPARE(def.obstacles.size(), std::size_t(2));
+        const sim::ObstacleDef& c = def.obstacles[0];
+        QCOMPARE(c.id, tri + 1);
+        QCOMPARE(c.name, std::string("rock"));
+        QCOMPARE(c.kind, sim::ObstacleKind::Circle);
+        QCOMPARE(c.center, sim::Vec3(0.25, -0.5, 0.0));
+        QCOMPARE(c.radius, 0.2);
+        QCOMPARE(c.restitution, 0.7);
+        QCOMPARE(c.friction, 0.05);
+        QVERIFY(c.shape.parts.empty());
+        // The polygon obstacle is the placed triangle: scaled by 0.5, moved by (2, -1).
+        const geometry::Bounds b = geometry::bounds(def.obstacles[1].shape);
+        QCOMPARE(def.obstacles[1].kind, sim::ObstacleKind::Polygon);
+        QCOMPARE(b.min, geometry::Point(2.0, -1.0));
+        QCOMPARE(b.max, geometry::Point(2.5, -0.5));
+
+        const sim::KeyframeDef& kd = def.keyframes[0];
+        QVERIFY(kd.plausibility.enabled);
+        QCOMPARE(kd.plausibility.window, std::int64_t(12)); // steps, unconverted
+        QCOMPARE(kd.plausibility.maxAttempts, 6);
+        QCOMPARE(kd.plausibility.detour, 0.1);
+        QVERIFY(kd.target.morphSource.has_value());
+        QCOMPARE(geometry::bounds(*kd.target.morphSource).min, geometry::Point(2.0, -1.0));
+        QCOMPARE(geometry::bounds(*kd.target.morphSource).max, geometry::Point(2.5, -0.5));
+        QCOMPARE(kd.target.morph.samples, 64);
+        QCOMPARE(kd.target.morph.bendWeight, 2.0);
+        // Without morphFrom there is no morph source; plausibility stays off by default.
+        QVERIFY(!toSceneDef(exampleScene("howdy"), exampleDir()).keyframes[0].target.morphSource);
+        QVERIFY(!toSceneDef(exampleScene("howdy"), exampleDir()).keyframes[0].plausibility.enabled);
+        QVERIFY(toSceneDef(exampleScene("howdy"), exampleDir()).obstacles.empty());
+
+        // A dangling reference built directly (not read) names the document's path.
+        scene.obstacles[1].fromShape = 999;
+        QCOMPARE(buildError(scene, exampleDir()), QStringLiteral("obstacles[1].fromShape: names no shape (999)"));
+        scene.obstacles[1].fromShape = tri;
+        scene.keyframes[0].target.morphFrom = 998;
+        QCOMPARE(buildError(scene, exampleDir()), QStringLiteral("keyframes[0].target.morphFrom: names no shape (998)"));
+    }
+
     void embeddedAssetsNeedNoFile()
     {
         Scene scene = exampleScene("image-morph");
