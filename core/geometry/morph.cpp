@@ -384,7 +384,7 @@ Point Morph::Impl::barycentric(std::uint32_t tri, const Point& p) const
 double Morph::Impl::triangleDistance(std::uint32_t tri, const Point& p, Point& closest) const
 {
     const Point b = barycentric(tri, p);
-    if (b.x() >= 0.0 && b.y() >= 0.0 && b.x() + b.y() <= 1.0) {
+    if (b.x() >= 0.0 && b.y() >= 0.0 && 1.0 - b.x() - b.y() >= 0.0) {
         closest = p;
         return 0.0;
     }
@@ -495,47 +495,97 @@ MorphAnchor Morph::anchor(const Point& targetPoint) const
         return std::pair{m.cellStart[c], m.cellStart[c + 1]};
     };
 
-    std::uint32_t best = kNoIndex;
-    double bestDist = std::numeric_limits<double>::infinity();
-    Point bestClosest = p;
-    auto consider = [&](std::uint32_t tri) {
-        Point c;
-        const double d = m.triangleDistance(tri, p, c);
-        if (d < bestDist || (d == bestDist && tri < best)) {
-            bestDist = d;
-            best = tri;
-            bestClosest = c;
-        }
-    };
-    // Rings of cells around p's cell until no unvisited cell can hold a closer triangle: a cell at
-    // Chebyshev ring k + 1 is at least k cells away from any point of (or beyond) the centre cell.
-    const int maxRing = std::max(m.gridW, m.gridH);
-    for (int k = 0; k <= maxRing; ++k) {
+    // Visits every triangle listed in the cells of Chebyshev rings 0..k around p's cell.
+    auto visitRing = [&](int k, auto&& fn) {
         for (int y = cy - k; y <= cy + k; ++y) {
             if (y < 0 || y >= m.gridH)
                 continue;
             const bool edgeRow = y == cy - k || y == cy + k;
-            for (int x = cx - k; x <= cx + k; x += (edgeRow || k == 0) ? 1 : 2 * k) {
+            for (int x = cx - k; x <= cx + k; x += edgeRow ? 1 : 2 * k) {
                 if (x < 0 || x >= m.gridW)
                     continue;
                 const auto [b, e] = cellRange(x, y);
                 for (std::uint32_t i = b; i < e; ++i)
-                    consider(m.cellTriangles[i]);
+                    fn(m.cellTriangles[i]);
             }
         }
-        if (bestDist <= k * m.cell)
+    };
+    // Inside the target: the containing triangle of lowest index. Every triangle containing p lists
+    // p's cell, so this is what the general search below would pick, only faster.
+    {
+        const auto [b, e] = cellRange(cx, cy);
+        std::uint32_t inside = kNoIndex;
+        Point w(0.0, 0.0);
+        for (std::uint32_t i = b; i < e; ++i) {
+            const std::uint32_t tri = m.cellTriangles[i];
+            const Point q = m.barycentric(tri, p);
+            if (tri < inside && q.x() >= 0.0 && q.y() >= 0.0 && 1.0 - q.x() - q.y() >= 0.0) {
+                inside = tri;
+                w = q;
+            }
+        }
+        if (inside != kNoIndex) {
+            MorphAnchor a;
+            a.triangle = inside;
+            a.b0 = static_cast<float>(1.0 - w.x() - w.y());
+            a.b1 = static_cast<float>(w.x());
+            a.b2 = static_cast<float>(w.y());
+            return a;
+        }
+    }
+    // Pass 1, the distance to the nearest triangle: rings of cells until no unvisited cell can hold
+    // one nearer than that plus the tolerance below (a cell at ring k + 1 is at least k cells away
+    // from any point of, or beyond, the centre cell).
+    const double tolerance = 0.05 * m.cell;
+    double nearest = std::numeric_limits<double>::infinity();
+    std::uint32_t nearestTri = 0;
+    Point nearestPoint = p;
+    int rings = 0;
+    const int maxRing = std::max(m.gridW, m.gridH);
+    for (; rings <= maxRing; ++rings) {
+        visitRing(rings, [&](std::uint32_t tri) {
+            Point c;
+            const double d = m.triangleDistance(tri, p, c);
+            if (d < nearest || (d == nearest && tri < nearestTri)) {
+                nearest = d;
+                nearestTri = tri;
+                nearestPoint = c;
+            }
+        });
+        if (nearest + tolerance <= rings * m.cell)
             break;
+    }
+    // Pass 2: of the triangles that nearly tie, the one p is least outside of (most negative weight
+    // nearest 0; ties by index). Inside the target that is the containing triangle; a hair outside it
+    // avoids the slivers that near-collinear boundary vertices make, whose extrapolated weights would
+    // be thousands and lose all precision as floats.
+    std::uint32_t best = nearestTri;
+    double bestScore = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= std::min(rings, maxRing); ++k) {
+        visitRing(k, [&](std::uint32_t tri) {
+            Point c;
+            if (m.triangleDistance(tri, p, c) > nearest + tolerance)
+                return;
+            const Point w = m.barycentric(tri, p);
+            const double score = std::max(0.0, -std::min({1.0 - w.x() - w.y(), w.x(), w.y()}));
+            if (score < bestScore || (score == bestScore && tri < best)) {
+                bestScore = score;
+                best = tri;
+            }
+        });
     }
 
     // Exact weights (slightly negative a hair outside, so carry(anchor(p), 1) == p); a point far
-    // outside is first moved to the closest point of the triangle, so it is not extrapolated wildly.
-    const auto& tri = m.triangles[best];
+    // outside is first moved to the closest point of the nearest triangle, so it is not extrapolated.
     double longest = 0.0;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
+        const auto& tri = m.triangles[nearestTri];
         longest = std::max(longest, (m.target[tri[k]] - m.target[tri[(k + 1) % 3]]).norm());
-    const Point b = m.barycentric(best, bestDist > longest ? bestClosest : p);
+    }
+    const bool far = nearest > longest;
+    const Point b = far ? m.barycentric(nearestTri, nearestPoint) : m.barycentric(best, p);
     MorphAnchor a;
-    a.triangle = best;
+    a.triangle = far ? nearestTri : best;
     a.b0 = static_cast<float>(1.0 - b.x() - b.y());
     a.b1 = static_cast<float>(b.x());
     a.b2 = static_cast<float>(b.y());

@@ -134,6 +134,25 @@ private slots:
         QVERIFY((m.carry(m.anchor(outside), 1.0) - outside).norm() < 1e-5);
     }
 
+    void anchorsOnACurvedTargetStayExact()
+    {
+        // A 128-gon resampled to 96 vertices: its sampled points lie a hair outside the chords, next
+        // to sliver triangles of near-collinear boundary vertices; they must still carry back exactly.
+        Shape blocks;
+        for (int i = 0; i < 3; ++i)
+            blocks.parts.push_back(PolygonWithHoles{rect(10.0 * i, -5, 10.0 * i + 7, 5),
+                                                    {rect(10.0 * i + 2, -3, 10.0 * i + 5, 3)}});
+        const Shape ball = one(circle({13.5, 0}, 8, 128));
+        const Morph m(blocks, ball);
+        for (const Point& p : ShapeSampler(ball).sample(20000, SamplingMethod::UniformRandom, 8))
+            QVERIFY((m.carry(m.anchor(p), 1.0) - p).norm() < 1e-5);
+        // Far outside: no extrapolation, a finite point on the target.
+        const Point far = m.carry(m.anchor(Point(1e4, -3e4)), 1.0);
+        QVERIFY(far.allFinite());
+        QVERIFY(ShapeSampler(m.at(1.0)).distanceToBoundary(far) < 1e-9);
+        QVERIFY(m.carry(m.anchor(Point(std::nan(""), 0.0)), 0.5).allFinite());
+    }
+
     void dynamicProgrammingBeatsEqualArcLength()
     {
         const MorphWorkWeights w;
