@@ -24,4 +24,6 @@ qt_add_resources(keyswarm_core keyswarm_examples
         ${PROJECT_SOURCE_DIR}/resources/examples/letter-s.keyswarm
         ${PROJECT_SOURCE_DIR}/resources/examples/image-morph.keyswarm
         ${PROJECT_SOURCE_DIR}/resources/examples/image-morph.png
+        ${PROJECT_SOURCE_DIR}/resources/examples/morph-square-triangle.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/obstacles.keyswarm
 )

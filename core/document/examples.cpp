@@ -7,7 +7,8 @@ namespace ks::doc {
 
 QStringList exampleNames()
 {
-    return {QStringLiteral("howdy"), QStringLiteral("letter-s"), QStringLiteral("image-morph")};
+    return {QStringLiteral("howdy"), QStringLiteral("letter-s"), QStringLiteral("image-morph"),
+            QStringLiteral("morph-square-triangle"), QStringLiteral("obstacles")};
 }
 
 QDir exampleDir()

@@ -9,7 +9,8 @@
 namespace ks::doc {
 
 /// The bundled examples (resources/examples, compiled in under ":/examples"): "howdy" (the
-/// default scene), "letter-s", "image-morph".
+/// default scene), "letter-s", "image-morph", "morph-square-triangle" (paper figure 9),
+/// "obstacles" (smoke past a circle and a polygon, plausibility with hc).
 QStringList exampleNames();
 /// The example's document; throws DocumentError for an unknown name.
 Scene exampleScene(const QString& name);

@@ -73,6 +73,8 @@ private slots:
         QTest::newRow("howdy") << "howdy" << 12000;
         QTest::newRow("letter-s") << "letter-s" << 6000;
         QTest::newRow("image-morph") << "image-morph" << 2000;
+        QTest::newRow("morph-square-triangle") << "morph-square-triangle" << 8000;
+        QTest::newRow("obstacles") << "obstacles" << 8000;
     }
 
     void examplesBuild()
@@ -119,6 +121,62 @@ private slots:
         world.advanceTo(def.grid.frameToStep(scene.settings.durationFrames - 1));
         maybeRender(scene, world, name + "-released");
         QVERIFY2(fractionInside(world, form.target.shape) < 0.8, "released smoke drifts off the shape");
+    }
+
+    void issue6ExamplesCarryTheirFields()
+    {
+        const Scene morph = exampleScene("morph-square-triangle");
+        const sim::SceneDef m = toSceneDef(morph, exampleDir());
+        QCOMPARE(m.keyframes.size(), std::size_t(1));
+        const sim::KeyframeDef& k = m.keyframes[0];
+        QVERIFY(k.plausibility.enabled);
+        QCOMPARE(k.plausibility.k, 10.0);
+        QVERIFY(k.target.morphSource.has_value());
+        // The source fills the morph source: the square the particles start in.
+        const geometry::Bounds sq = geometry::bounds(*k.target.morphSource);
+        QCOMPARE(sq.min, geometry::Point(-0.6, -0.6));
+        QCOMPARE(sq.max, geometry::Point(0.6, 0.6));
+        const geometry::ShapeSampler square(*k.target.morphSource);
+        QCOMPARE(m.sources[0].points.size(), std::size_t(8000));
+        for (const auto& p : m.sources[0].points)
+            QVERIFY(square.contains({p.x(), p.y()}));
+        QVERIFY(m.obstacles.empty());
+
+        const Scene obstacles = exampleScene("obstacles");
+        const sim::SceneDef o = toSceneDef(obstacles, exampleDir());
+        QCOMPARE(o.obstacles.size(), std::size_t(2));
+        QCOMPARE(o.obstacles[0].kind, sim::ObstacleKind::Circle);
+        QCOMPARE(o.obstacles[1].kind, sim::ObstacleKind::Polygon);
+        QCOMPARE(o.obstacles[1].shape.parts.size(), std::size_t(1));
+        QVERIFY(o.keyframes[0].plausibility.enabled);
+        QVERIFY(o.keyframes[0].plausibility.viability);
+        // The word forms beyond the obstacles: its bounds start right of both.
+        const double wordLeft = geometry::bounds(o.keyframes[0].target.shape).min.x();
+        QVERIFY(wordLeft > o.obstacles[0].center.x() + o.obstacles[0].radius);
+        QVERIFY(wordLeft > geometry::bounds(o.obstacles[1].shape).max.x());
+    }
+
+    void issue6ExamplesForm_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("morph-square-triangle") << "morph-square-triangle";
+        QTest::newRow("obstacles") << "obstacles";
+    }
+
+    void issue6ExamplesForm()
+    {
+        // Plausibility chooses paths; the arrival stays exact (paper §6), so the formed frame
+        // shows the target whatever the engine's candidates did.
+        QFETCH(QString, name);
+        const Scene scene = exampleScene(name);
+        const sim::SceneDef def = toSceneDef(scene, exampleDir());
+        const sim::KeyframeDef& form = def.keyframes.front();
+        sim::World world(def, {2});
+        world.advanceTo((form.activation + form.arrival) / 2);
+        maybeRender(scene, world, name + "-middle");
+        world.advanceTo(form.arrival);
+        maybeRender(scene, world, name + "-formed");
+        QVERIFY2(fractionInside(world, form.target.shape) > 0.999, "the formed frame shows the target");
     }
 
     void howdyEveryParticleArrivesInsideByLeastTravel()
