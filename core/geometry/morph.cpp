@@ -1,6 +1,7 @@
 #include "geometry/morph.h"
 
 #include "geometry/morph_correspondence.h"
+#include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_validation.h"
 
@@ -130,18 +131,6 @@ Bounds ringBounds(const Ring& r)
     return bounds(Shape{{PolygonWithHoles{r, {}}}});
 }
 
-bool insideRing(const Ring& ring, const Point& p)
-{
-    bool in = false;
-    const auto& v = ring.points;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-        if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-            p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())
-            in = !in;
-    }
-    return in;
-}
-
 Shape validated(const Shape& shape, const char* which)
 {
     try {
@@ -251,20 +240,24 @@ void Morph::Impl::addPartPair(const PolygonWithHoles* src, const PolygonWithHole
         cd.push_back(centroidOf({&h}));
         nd.push_back(fd.to(cd.back()));
     }
-    // Where an unmatched hole grows from / shrinks to: the nearest hole's centroid on the other side,
-    // or (no holes there) its own position carried into the other part's box, if that is inside it.
-    auto pointFor = [](const Point& own, const std::vector<Point>& otherN, const std::vector<Point>& otherC,
-                       const Frame& otherFrame, const PolygonWithHoles& otherPart) {
-        if (!otherN.empty()) {
-            std::size_t best = 0;
-            for (std::size_t k = 1; k < otherN.size(); ++k) {
-                if ((otherN[k] - own).squaredNorm() < (otherN[best] - own).squaredNorm())
-                    best = k;
+    // Where an unmatched hole grows from / shrinks to: a point of the other part's fill (never its
+    // outside or one of its holes, or B(t) would cross itself from the start) near the hole's own
+    // position carried into the other part's box: of the centroids c of the other part's triangles,
+    // the one minimising |c - wanted| - depth(c) / 2, so it keeps clear of the boundary.
+    auto pointFor = [](const Point& own, const Frame& otherFrame, const PolygonWithHoles& otherPart) {
+        const Point wanted = otherFrame.from(own);
+        const ShapeSampler fill(Shape{{otherPart}});
+        Point best = wanted;
+        double bestScore = std::numeric_limits<double>::infinity();
+        for (const auto& tri : fill.triangles()) {
+            const Point c = (tri[0] + tri[1] + tri[2]) / 3.0;
+            const double score = (c - wanted).norm() - 0.5 * fill.distanceToBoundary(c);
+            if (score < bestScore) {
+                bestScore = score;
+                best = c;
             }
-            return otherC[best];
         }
-        const Point mapped = otherFrame.from(own);
-        return insideRing(otherPart.outer, mapped) ? mapped : partCentroid(otherPart);
+        return best;
     };
     const std::vector<int> match = matchByDistance(ns, nd);
     std::vector<bool> dstUsed(nd.size(), false);
@@ -274,14 +267,12 @@ void Morph::Impl::addPartPair(const PolygonWithHoles* src, const PolygonWithHole
             part.holes.push_back(
                 addRing(&src->holes[h], &dst->holes[match[h]], Point::Zero(), Point::Zero()));
         } else {
-            part.holes.push_back(
-                addRing(&src->holes[h], nullptr, Point::Zero(), pointFor(ns[h], nd, cd, fd, *dst)));
+            part.holes.push_back(addRing(&src->holes[h], nullptr, Point::Zero(), pointFor(ns[h], fd, *dst)));
         }
     }
     for (std::size_t h = 0; h < nd.size(); ++h) {
         if (!dstUsed[h])
-            part.holes.push_back(
-                addRing(nullptr, &dst->holes[h], pointFor(nd[h], ns, cs, fs, *src), Point::Zero()));
+            part.holes.push_back(addRing(nullptr, &dst->holes[h], pointFor(nd[h], fs, *src), Point::Zero()));
     }
     parts.push_back(std::move(part));
 }
