@@ -18,8 +18,11 @@ namespace ks::sim {
 struct PlausibilityDef
 {
     bool enabled = false;
-    std::int64_t window = 8;  ///< look-ahead steps, >= 1; 0 = the whole remaining path to arrival
-    std::int64_t cadence = 1; ///< steps between evaluations, >= 1
+    // Defaults measured on the howdy scene (core/README.md, sim): judging the whole remaining path
+    // every 30 steps with a detour of 1 lowers the 99th-percentile |dv|/|v| by ~40%, at less cost
+    // than an 8-step window every step, which lowers it by ~15%.
+    std::int64_t window = 0;   ///< look-ahead steps, >= 1; 0 = the whole remaining path to arrival
+    std::int64_t cadence = 30; ///< steps between evaluations, >= 1
     int maxAttempts = 4;      ///< candidates per evaluation, 1..64
     double threshold = 1.0;   ///< accept a candidate when g(candidate) / g(current) > threshold, > 0
     double level = 0.9;       ///< stop searching once g(current) >= level, in (0, 1]
@@ -27,7 +30,7 @@ struct PlausibilityDef
     double k = 10.0;          ///< hs sharpness (morph keyframes), >= 0
     double c = 1.0;           ///< g(v) sharpness, >= 0
     bool viability = true;    ///< hc: a path that enters an obstacle scores 0
-    double detour = 0.0;      ///< +- random acceleration per candidate (scene units / s^2), weighted like F_i
+    double detour = 1.0;      ///< +- random acceleration per candidate (scene units / s^2), weighted like F_i
 };
 
 /// What plausibility testing (and the path smoothness of every position or density keyframe)

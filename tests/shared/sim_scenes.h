@@ -112,4 +112,82 @@ inline sim::SceneDef benchScene(std::uint64_t n, int octaves = 1, std::int64_t a
     return def;
 }
 
+/// An axis-aligned rectangle as a one-part shape.
+inline geometry::Shape rectangleShape(double x0, double y0, double x1, double y1)
+{
+    geometry::Shape s;
+    geometry::PolygonWithHoles part;
+    part.outer.points = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    s.parts.push_back(part);
+    return s;
+}
+
+/// A sim-level copy of resources/examples/howdy.keyswarm (reading the real file needs ks::core):
+/// the same smoke ball, forces, grid, seed and keyframe timing (frames 55 -> 130 = steps 220 -> 520,
+/// rMin 0.4, least-travel assignment); the text "Howdy" is stood in for by five letter-sized blocks
+/// filling the same fit box [-1.55, 1.55] x [-0.75, 0.75]. `n` particles (the file has 12000).
+inline sim::SceneDef howdyScene(std::uint64_t n = 12000)
+{
+    sim::SceneDef def;
+    def.grid = {30, 4};
+    def.seed = 2005;
+    sim::SourceDef s;
+    s.id = 1;
+    s.name = "smoke ball";
+    s.shape = sim::SourceShape::Ball;
+    s.center = {0.0, -0.55, 0.0};
+    s.radius = 0.3;
+    s.count = n;
+    s.color = {0.85, 0.88, 0.95, 0.12};
+    s.colorJitter = 0.05;
+    s.size = 0.024;
+    s.sizeJitter = 0.3;
+    s.velocity = {0.0, 0.15, 0.0};
+    s.velocityJitter = 0.05;
+    def.sources.push_back(s);
+
+    sim::ForceDef turb;
+    turb.id = 2;
+    turb.name = "turbulence";
+    turb.kind = sim::ForceKind::Turbulence;
+    turb.strength = 1.2;
+    turb.frequency = 2.0;
+    turb.octaves = 3;
+    turb.speed = 0.4;
+    sim::ForceDef air;
+    air.id = 3;
+    air.name = "air drag";
+    air.kind = sim::ForceKind::Drag;
+    air.linear = 1.0;
+    air.quadratic = 0.0;
+    sim::ForceDef lift;
+    lift.id = 4;
+    lift.name = "buoyancy";
+    lift.kind = sim::ForceKind::Buoyancy;
+    lift.strength = 0.25;
+    lift.direction = {0.0, 1.0, 0.0};
+    lift.decay = 2.0;
+    def.forces = {turb, air, lift};
+
+    sim::KeyframeDef k;
+    k.id = 6;
+    k.name = "form Howdy";
+    k.kind = sim::KeyframeKind::Position;
+    k.activation = 220;
+    k.arrival = 520;
+    k.rMin = 0.4;
+    k.target.kind = sim::TargetKind::Shape;
+    for (int letter = 0; letter < 5; ++letter) {
+        const double x0 = -1.47 + 0.6 * letter;
+        k.target.shape.parts.push_back(rectangleShape(x0, -0.67, x0 + 0.5, 0.67).parts[0]);
+    }
+    k.target.sampling = geometry::SamplingMethod::UniformRandom;
+    k.target.assignment = geometry::AssignmentMethod::LeastTravel;
+    k.hold.duration = 240;
+    k.hold.stiffness = 60.0;
+    k.hold.jitter = 0.02;
+    def.keyframes = {k};
+    return def;
+}
+
 } // namespace ks::testing
