@@ -18,7 +18,8 @@ inline constexpr int kMaxStringLength = 1 << 20;           ///< names, text, fil
 inline constexpr int kMaxEmbeddedBytes = 64 * 1024 * 1024; ///< one base64 asset, decoded
 inline constexpr int kMaxItems = 10'000;                   ///< sources, forces, shapes, keyframes each
 inline constexpr int kMaxPoints = 2'000'000;               ///< points of one list (polygon, target)
-inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step counts (plausibility window)
+inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step counts (plausibility cadence)
+inline constexpr std::int64_t kMaxPlausibilityWindow = 100'000; ///< steps (World::validate's bound)
 inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
 
 } // namespace ks::doc

@@ -121,7 +121,7 @@ sim::PlausibilityDef readPlausibility(ObjectReader r)
 {
     sim::PlausibilityDef p;
     p.enabled = r.boolean(L("enabled"), p.enabled);
-    p.window = r.integer(L("window"), 0, kMaxSteps, p.window);
+    p.window = r.integer(L("window"), 0, kMaxPlausibilityWindow, p.window);
     p.cadence = r.integer(L("cadence"), 1, kMaxSteps, p.cadence);
     p.maxAttempts = static_cast<int>(r.integer(L("maxAttempts"), 1, 64, p.maxAttempts));
     p.threshold = positive(r, L("threshold"), kMaxCoordinate, p.threshold);

@@ -191,7 +191,8 @@ private slots:
         auto row = [&](const char* name, const QString& path, const QJsonValue& v, const char* message) {
             QTest::newRow(name) << withValue(m, path, v) << path + QStringLiteral(": ") + QLatin1String(message);
         };
-        row("window negative", pl + "window", -1, "must be in [0, 100000000] (got -1)");
+        row("window negative", pl + "window", -1, "must be in [0, 100000] (got -1)");
+        row("window huge", pl + "window", 1e6, "must be in [0, 100000] (got 1000000)");
         row("window fraction", pl + "window", 2.5, "must be an integer (got 2.5)");
         row("cadence zero", pl + "cadence", 0, "must be in [1, 100000000] (got 0)");
         row("maxAttempts zero", pl + "maxAttempts", 0, "must be in [1, 64] (got 0)");
