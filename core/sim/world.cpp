@@ -1,6 +1,7 @@
 #include "sim/world.h"
 
 #include "geometry/assignment.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "sim/curl_noise.h"
@@ -364,6 +365,10 @@ struct World::Impl
     std::vector<ObstacleGeom> obstacles;  // the enabled ones
     double obMinX = 0.0, obMinY = 0.0, obMaxX = 0.0, obMaxY = 0.0;
     std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
+    // Morph keyframes (paper §5): the morph per keyframe (null otherwise) and, per particle, its
+    // destination as a MorphAnchor. Derived from the def and kf, rebuilt on restore.
+    std::vector<std::unique_ptr<geometry::Morph>> morphs;
+    std::vector<geometry::MorphAnchor> anchorOf;
     // Scratch of one plausibility evaluation, indexed by position in the evaluated list.
     std::vector<std::uint32_t> evalList;
     std::vector<double> evalLogG;
@@ -402,6 +407,7 @@ struct World::Impl
     void refreshDiagnostics();
     void computeTargetSize(std::size_t index);
     void resetStats();
+    void prepareMorph(std::size_t index);
     float rOf(std::size_t index, std::uint32_t particle) const;
 };
 
@@ -437,6 +443,9 @@ void World::Impl::init()
     vbin.clear();
     resetStats();
     targetSize.assign(def.keyframes.size(), 1.0);
+    morphs.clear();
+    morphs.resize(def.keyframes.size());
+    anchorOf.clear();
     obstacles.clear();
     obMinX = obMinY = std::numeric_limits<double>::infinity();
     obMaxX = obMaxY = -obMinX;
@@ -538,6 +547,8 @@ void World::Impl::emit(std::int64_t k)
     vbin.resize(n, -1);
     for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
         v->resize(n, 0.0f);
+    if (!anchorOf.empty())
+        anchorOf.resize(n);
     for (const Batch& b : batches)
         pool->parallelFor(static_cast<std::size_t>(b.to - b.from), 4096, [&](std::size_t lo, std::size_t hi) {
             for (std::size_t j = lo; j < hi; ++j)
@@ -899,6 +910,27 @@ void World::Impl::activate(std::size_t index)
     t.particles = std::move(sel);
     claim(index, t.particles);
     computeTargetSize(index);
+    if (target.kind == TargetKind::Shape && target.morphSource)
+        prepareMorph(index);
+}
+
+void World::Impl::prepareMorph(std::size_t index)
+{
+    // The boundary-to-boundary morph of a Shape keyframe with a source shape (paper §5, DESIGN
+    // §3.3): each driven particle's destination becomes an anchor that morph.carry() moves along
+    // B(t), its temporary target for plausibility's hs.
+    const KeyframeDef& d = def.keyframes[index];
+    const KeyframeTargets& t = kf[index];
+    if (!morphs[index]) {
+        try {
+            morphs[index] = std::make_unique<geometry::Morph>(*d.target.morphSource, d.target.shape, d.target.morph);
+        } catch (const std::exception& e) {
+            throw ValidationError(at("keyframes", index) + ".target.morphSource", e.what());
+        }
+    }
+    anchorOf.resize(p.size());
+    for (std::size_t c = 0; c < t.particles.size(); ++c)
+        anchorOf[t.particles[c]] = morphs[index]->anchor({t.tx[c], t.ty[c]});
 }
 
 void World::Impl::release(std::size_t index, std::int64_t k)
@@ -952,6 +984,10 @@ void World::Impl::rebuildDerived()
             tz[i] = t.tz[c];
         }
         computeTargetSize(o);
+        const KeyframeDef& d = def.keyframes[o];
+        if (t.phase == KeyframePhase::Travel && d.kind == KeyframeKind::Position
+            && d.target.kind == TargetKind::Shape && d.target.morphSource)
+            prepareMorph(o);
     }
 }
 
@@ -1466,7 +1502,24 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
     alignas(64) float x[kChunk], y[kChunk], z[kChunk], vx[kChunk], vy[kChunk], vz[kChunk], age[kChunk];
     alignas(64) float r[kChunk], dx[kChunk], dy[kChunk], dz[kChunk], px[kChunk], py[kChunk], pz[kChunk];
     alignas(64) float ax[kChunk], ay[kChunk], az[kChunk], rough[kChunk];
+    alignas(64) float near[kChunk];
     alignas(64) std::uint8_t hit[kChunk];
+    const geometry::Morph* morph = morphs[index].get();
+    // The temporary targets T(t) at the end of every step of the window, per particle.
+    std::vector<float> mtx, mty;
+    if (morph) {
+        mtx.resize(static_cast<std::size_t>(window) * cnt);
+        mty.resize(mtx.size());
+        const double span = static_cast<double>(d.arrival - d.activation);
+        for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
+            const double u = static_cast<double>(k + static_cast<std::int64_t>(j) + 1 - d.activation) / span;
+            for (std::size_t q = 0; q < cnt; ++q) {
+                const geometry::Point c = morph->carry(anchorOf[evalList[lo + q]], u);
+                mtx[j * cnt + q] = static_cast<float>(c.x());
+                mty[j * cnt + q] = static_cast<float>(c.y());
+            }
+        }
+    }
     const std::uint64_t keyed = static_cast<std::uint64_t>(d.id) << 40 ^ evaluation << 8;
     for (std::size_t c = 0; c < cands; ++c)
         for (std::size_t q = 0; q < cnt; ++q) {
@@ -1483,6 +1536,7 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
             py[l] = ty[i];
             pz[l] = tz[i];
             rough[l] = 0.0f;
+            near[l] = 0.0f;
             hit[l] = 0;
             if (c == 0) {
                 // The current path first: it is accepted unless a later candidate beats it.
@@ -1533,17 +1587,26 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         if (viability)
             for (std::size_t l = 0; l < lanes; ++l)
                 hit[l] |= static_cast<std::uint8_t>(insideAnyObstacle(x[l], y[l]));
+        if (morph)
+            for (std::size_t c = 0; c < cands; ++c)
+                for (std::size_t q = 0; q < cnt; ++q) {
+                    const std::size_t l = c * cnt + q;
+                    const float ex = x[l] - mtx[j * cnt + q], ey = y[l] - mty[j * cnt + q];
+                    near[l] += ex * ex + ey * ey;
+                }
     }
 
     const double L = targetSize[index];
     const double inv2s2 = 1.0 / (2.0 * (pd.sigmaD * L) * (pd.sigmaD * L));
     const double logLevel = std::log(pd.level);
     const double logThreshold = std::log(pd.threshold);
+    const double hsScale = morph ? pd.k / (L * L * static_cast<double>(window)) : 0.0;
     auto logG = [&](std::size_t l) {
         if (hit[l])
             return -std::numeric_limits<double>::infinity();
         const double ex = double(x[l]) - px[l], ey = double(y[l]) - py[l], ez = double(z[l]) - pz[l];
-        return -(ex * ex + ey * ey + ez * ez) * inv2s2 - pd.c * static_cast<double>(rough[l]);
+        return -(ex * ex + ey * ey + ez * ez) * inv2s2 - pd.c * static_cast<double>(rough[l])
+            - hsScale * static_cast<double>(near[l]);
     };
     for (std::size_t q = 0; q < cnt; ++q) {
         // Paper §6.1: the first candidate is accepted; a later one replaces it when

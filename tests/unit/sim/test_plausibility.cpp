@@ -3,6 +3,8 @@
 
 #include "sim_scenes.h"
 
+#include "geometry/morph.h"
+#include "geometry/sampling.h"
 #include "sim/world.h"
 
 #include <QtTest>
@@ -51,6 +53,55 @@ SceneDef obstacleScene(std::uint64_t n)
     return def;
 }
 
+// Paper figure 9: a square of smoke morphing into a triangle (morphSource = the square), under
+// turbulence; the square and the triangle are 2 apart.
+SceneDef morphScene(std::uint64_t n)
+{
+    SceneDef def = testing::ballScene(n);
+    def.sources[0].shape = SourceShape::Rectangle;
+    def.sources[0].center = {-1.0, 0.0, 0.0};
+    def.sources[0].halfExtents = {0.5, 0.5, 0.0};
+    def.sources[0].velocityJitter = 0.0;
+    def.forces = {testing::turbulence(1, 2, 3.0), testing::drag(2, 0.5)};
+    KeyframeDef k;
+    k.id = 1;
+    k.name = "square to triangle";
+    k.kind = KeyframeKind::Position;
+    k.activation = 0;
+    k.arrival = 120;
+    k.rMin = 0.0;
+    k.target.kind = TargetKind::Shape;
+    geometry::PolygonWithHoles tri;
+    tri.outer.points = {{0.4, -0.5}, {1.6, -0.5}, {1.0, 0.6}};
+    k.target.shape.parts = {tri};
+    k.target.morphSource = testing::rectangleShape(-1.5, -0.5, -0.5, 0.5);
+    k.target.assignment = geometry::AssignmentMethod::LeastTravel;
+    def.keyframes = {k};
+    return def;
+}
+
+// The fraction of the keyframe's particles inside B(u) or within `band` of it, at u = 1/4, 1/2, 3/4
+// (the worst of the three).
+double fractionNearMorph(const SceneDef& def, double band)
+{
+    const KeyframeDef& k = def.keyframes[0];
+    const geometry::Morph morph(*k.target.morphSource, k.target.shape, k.target.morph);
+    World w(def);
+    double worst = 1.0;
+    for (const std::int64_t step : {30, 60, 90}) {
+        w.advanceTo(step);
+        const geometry::ShapeSampler b(morph.at(double(step - k.activation) / double(k.arrival - k.activation)));
+        const auto* t = w.keyframeTargets(k.id);
+        std::size_t near = 0;
+        for (const std::uint32_t i : t->particles) {
+            const geometry::Point q(w.particles().x[i], w.particles().y[i]);
+            near += b.contains(q) || b.distanceToBoundary(q) <= band;
+        }
+        worst = std::min(worst, double(near) / double(t->particles.size()));
+    }
+    return worst;
+}
+
 } // namespace
 
 class TestPlausibility : public QObject
@@ -67,7 +118,40 @@ private slots:
     void sameForAnyThreadCount();
     void checkpointMidTravel();
     void badDefsNameTheField();
+    void morphKeepsParticlesNearB();
 };
+
+void TestPlausibility::morphKeepsParticlesNearB()
+{
+    // Issue 6: with hs (k) on, >= 95% of the keyframed particles lie within 0.05 of the shape size
+    // of B(t)'s interior at sampled times.
+    SceneDef def = morphScene(2000);
+    const double size = std::hypot(1.2, 1.1); // the triangle's bounds diagonal
+    const double off = fractionNearMorph(def, 0.05 * size);
+    auto& pd = def.keyframes[0].plausibility;
+    pd.enabled = true;
+    // Not the defaults: hs has to bend the paths (large detours, many candidates) and outweigh
+    // g(v), which prefers the straight ones (k = 10: 48%; k = 200, detour 40, window 20: 92%).
+    pd.window = 20;
+    pd.cadence = 5;
+    pd.maxAttempts = 16;
+    pd.k = 500.0;
+    pd.detour = 40.0;
+    const double on = fractionNearMorph(def, 0.05 * size);
+    qInfo("near B(t) (worst of t = 1/4, 1/2, 3/4): %.1f%% without plausibility, %.1f%% with", 100.0 * off, 100.0 * on);
+    QVERIFY(on >= 0.95);
+    QVERIFY(on > off);
+    World w(def);
+    w.advanceTo(47);
+    const WorldState mid = w.saveState();
+    w.advanceTo(120);
+    QVERIFY(worstMiss(w, 1) < 1e-5);
+    // A restored world rebuilds the morph and the anchors and continues bit-identically.
+    World r(def, {2});
+    r.restoreState(mid);
+    r.advanceTo(120);
+    QCOMPARE(r.stateHash(), w.stateHash());
+}
 
 void TestPlausibility::howdySmootherAndExact()
 {
