@@ -20,6 +20,9 @@ constexpr double kPlacementWeight = 10.0;
 /// correspondence between 1/kMaxStep and kMaxStep.
 constexpr int kMaxStep = 4;
 
+/// MorphDef's default `samples`: the resolution the stretching work is scaled for.
+constexpr double kReferenceSamples = 96.0;
+
 /// Signed turning angle at each vertex of a closed ring (0 on straight runs, > 0 turning left).
 std::vector<double> turningAngles(const std::vector<Point>& p)
 {
@@ -66,7 +69,8 @@ std::vector<double> edgeLengths(const std::vector<Point>& p)
 /// A step (i, j) -> (i + a, j + b), 1 <= a, b <= kMaxStep, maps the source arc of a edges linearly
 /// onto the target arc of b edges (the interior vertices of each get a partner at the same arc
 /// fraction on the other, so nothing repeats). Its work (SG92, for arcs instead of edges):
-///   stretching  ws (Lb - La)^2 / ((La + Lb) L)  (L = mean edge length of both rings: dimensionless),
+///   stretching  ws (Lb - La)^2 / ((La + Lb) L)  (L = mean perimeter / 96: dimensionless, and the
+///               same for a strained stretch of outline whatever `samples` is),
 ///   bending     wb (x - y)^2 at the node reached (turning angles x, y) and wb x^2 (or y^2) at each
 ///               interior vertex, whose partner lies on a straight piece,
 ///   placement   kPlacementWeight |s^ - t^|^2 / (mean ring size) at the node reached.
@@ -77,22 +81,27 @@ std::vector<double> edgeLengths(const std::vector<Point>& p)
 struct WorkModel
 {
     static constexpr int kSteps = kMaxStep * kMaxStep;
+    /// Largest n * m whose step costs are tabulated (32 MB); beyond it they are computed per cell.
+    static constexpr std::size_t kTabulateLimit = std::size_t(1) << 18;
     int n = 0, m = 0;
     std::vector<double> cumS, cumT; ///< arc length up to vertex k (cumT over two turns of t)
-    /// [(i * m + v) * kSteps + (a - 1) * kMaxStep + (b - 1)]: stretching + interior bending of the
-    /// step of a source edges ending at source vertex i and b target edges ending at target vertex v
-    /// (rotation-independent: the rotation only shifts which v a grid column is).
+    /// When tabulated, [(i * m + v) * kSteps + (a - 1) * kMaxStep + (b - 1)]: stretching + interior
+    /// bending of the step of a source edges ending at source vertex i and b target edges ending at
+    /// target vertex v (rotation-independent: the rotation only shifts which v a grid column is).
     std::vector<double> steps;
-    std::vector<double> node; ///< [i * m + v]: wb (as[i] - at[v])^2 + placement(i, v)
+    std::vector<double> node; ///< when tabulated, [i * m + v]: wb (as[i] - at[v])^2 + placement(i, v)
 
     WorkModel(const std::vector<Point>& s, const std::vector<Point>& t, MorphWorkWeights w)
-        : n(static_cast<int>(s.size())), m(static_cast<int>(t.size()))
+        : n(static_cast<int>(s.size())), m(static_cast<int>(t.size())), m_weights(w)
     {
         const auto ls = edgeLengths(s), lt = edgeLengths(t);
-        const auto as = turningAngles(s), at = turningAngles(t);
+        m_as = turningAngles(s);
+        m_at = turningAngles(t);
         const double perimeter =
             std::accumulate(ls.begin(), ls.end(), 0.0) + std::accumulate(lt.begin(), lt.end(), 0.0);
-        const double meanEdge = perimeter > 0.0 ? perimeter / (n + m) : 1.0;
+        // Stretching in units of 1/kReferenceSamples of the mean perimeter (the mean edge length at
+        // the default 96 samples), so a strained stretch of outline costs the same at any `samples`.
+        m_meanEdge = perimeter > 0.0 ? perimeter / (2.0 * kReferenceSamples) : 1.0;
         cumS.assign(n + 1, 0.0);
         for (int i = 0; i < n; ++i)
             cumS[i + 1] = cumS[i] + ls[i];
@@ -114,40 +123,72 @@ struct WorkModel
             }
             return out;
         };
-        const auto arcS = arcs(ls, as, n), arcT = arcs(lt, at, m);
+        m_arcS = arcs(ls, m_as, n);
+        m_arcT = arcs(lt, m_at, m);
+        m_sn = normalizedRing(s);
+        m_tn = normalizedRing(t);
+        m_placeScale = kPlacementWeight / (0.5 * (n + m));
+        if (static_cast<std::size_t>(n) * m > kTabulateLimit)
+            return;
         steps.resize(static_cast<std::size_t>(n) * m * kSteps);
-        for (int i = 0; i < n; ++i) {
-            for (int v = 0; v < m; ++v) {
-                double* out = &steps[(static_cast<std::size_t>(i) * m + v) * kSteps];
-                for (int a = 1; a <= kMaxStep; ++a) {
-                    for (int b = 1; b <= kMaxStep; ++b) {
-                        const double la = arcS[i][a - 1], lb = arcT[v][b - 1];
-                        const double stretch =
-                            la + lb > 0.0 ? w.stretch * (lb - la) * (lb - la) / ((la + lb) * meanEdge) : 0.0;
-                        out[(a - 1) * kMaxStep + (b - 1)] =
-                            stretch + arcS[i][kMaxStep + a - 1] + arcT[v][kMaxStep + b - 1];
-                    }
-                }
-            }
-        }
-        const auto sn = normalizedRing(s), tn = normalizedRing(t);
-        const double placeScale = kPlacementWeight / (0.5 * (n + m));
         node.resize(static_cast<std::size_t>(n) * m);
         for (int i = 0; i < n; ++i) {
-            for (int j = 0; j < m; ++j) {
-                const double d = as[i] - at[j];
-                node[static_cast<std::size_t>(i) * m + j] =
-                    w.bend * d * d + placeScale * (sn[i] - tn[j]).squaredNorm();
+            for (int v = 0; v < m; ++v) {
+                const std::size_t k = static_cast<std::size_t>(i) * m + v;
+                fillSteps(i, v, &steps[k * kSteps]);
+                node[k] = nodeCost(i, v);
             }
         }
+    }
+
+    bool tabulated() const { return !node.empty(); }
+
+    /// The kSteps step costs into node (source vertex i, target vertex v), from the table or `buf`.
+    const double* stepsInto(int i, int v, double* buf) const
+    {
+        if (tabulated())
+            return &steps[(static_cast<std::size_t>(i) * m + v) * kSteps];
+        fillSteps(i, v, buf);
+        return buf;
+    }
+    double nodeInto(int i, int v) const
+    {
+        return tabulated() ? node[static_cast<std::size_t>(i) * m + v] : nodeCost(i, v);
     }
 
     /// Work of the step (i - a, j - b) -> (i, j), the target rotated to start at vertex r.
     double step(int i, int j, int a, int b, int r) const
     {
-        const std::size_t k = static_cast<std::size_t>(i % n) * m + (r + j) % m;
-        return steps[k * kSteps + (a - 1) * kMaxStep + (b - 1)] + node[k];
+        double buf[kSteps];
+        const int si = i % n, v = (r + j) % m;
+        return stepsInto(si, v, buf)[(a - 1) * kMaxStep + (b - 1)] + nodeInto(si, v);
     }
+
+private:
+    void fillSteps(int i, int v, double* out) const
+    {
+        for (int a = 1; a <= kMaxStep; ++a) {
+            for (int b = 1; b <= kMaxStep; ++b) {
+                const double la = m_arcS[i][a - 1], lb = m_arcT[v][b - 1];
+                const double stretch =
+                    la + lb > 0.0 ? m_weights.stretch * (lb - la) * (lb - la) / ((la + lb) * m_meanEdge)
+                                  : 0.0;
+                out[(a - 1) * kMaxStep + (b - 1)] =
+                    stretch + m_arcS[i][kMaxStep + a - 1] + m_arcT[v][kMaxStep + b - 1];
+            }
+        }
+    }
+    double nodeCost(int i, int v) const
+    {
+        const double d = m_as[i] - m_at[v];
+        return m_weights.bend * d * d + m_placeScale * (m_sn[i] - m_tn[v]).squaredNorm();
+    }
+
+    MorphWorkWeights m_weights;
+    double m_meanEdge = 1.0, m_placeScale = 0.0;
+    std::vector<double> m_as, m_at;
+    std::vector<std::array<double, 2 * kMaxStep>> m_arcS, m_arcT;
+    std::vector<Point> m_sn, m_tn;
 };
 
 /// Minimum work of a path (0,0) -> (n,m) of steps (a, b); `choice` (if given) records the step
@@ -155,47 +196,53 @@ struct WorkModel
 double pathCost(const WorkModel& w, int r, std::vector<std::uint8_t>* choice)
 {
     const int n = w.n, m = w.m;
-    // Padded by kMaxStep rows / columns of infinity so the inner loop has no bounds tests.
+    // kMaxStep + 1 rolling rows, padded by kMaxStep columns of infinity on the left.
+    constexpr int kRows = kMaxStep + 1;
     const std::size_t stride = static_cast<std::size_t>(m) + 1 + kMaxStep;
-    std::vector<double> cost(static_cast<std::size_t>(n + 1 + kMaxStep) * stride, kInf);
-    auto at = [&](int i, int j) -> double& {
-        return cost[static_cast<std::size_t>(i + kMaxStep) * stride + (j + kMaxStep)];
-    };
-    at(0, 0) = 0.0;
+    std::vector<double> cost(kRows * stride, kInf);
+    auto row = [&](int i) { return &cost[static_cast<std::size_t>(i % kRows) * stride + kMaxStep]; };
+    row(0)[0] = 0.0;
+    double buf[WorkModel::kSteps];
     for (int i = 1; i <= n; ++i) {
         const int si = i == n ? 0 : i;
+        const int maxA = std::min(kMaxStep, i);
+        double* out = row(i);
+        std::fill(out - kMaxStep, out + m + 1, kInf);
         for (int j = 1; j <= m; ++j) {
             const int v = r + j >= m ? (r + j >= 2 * m ? r + j - 2 * m : r + j - m) : r + j;
-            const std::size_t k = static_cast<std::size_t>(si) * m + v;
-            const double* step = &w.steps[k * WorkModel::kSteps];
+            const double* step = w.stepsInto(si, v, buf);
             double best = kInf;
             int code = 0;
-            for (int a = 1; a <= kMaxStep; ++a) {
-                const double* row = &at(i - a, j);
+            for (int a = 1; a <= maxA; ++a) {
+                const double* from = row(i - a) + j;
                 for (int b = 1; b <= kMaxStep; ++b) {
-                    const double c = row[-b] + step[(a - 1) * kMaxStep + (b - 1)];
+                    const double c = from[-b] + step[(a - 1) * kMaxStep + (b - 1)];
                     if (c < best) {
                         best = c;
                         code = a * (kMaxStep + 1) + b;
                     }
                 }
             }
-            at(i, j) = best + w.node[k];
+            out[j] = best + w.nodeInto(si, v);
             if (choice)
                 (*choice)[static_cast<std::size_t>(i) * (m + 1) + j] = static_cast<std::uint8_t>(code);
         }
     }
-    return at(n, m);
+    return row(n)[m];
 }
 
-/// Rotations to try: all of them for small rings, else every 4th and then a full window around
-/// the three best coarse ones (the work changes smoothly with the rotation on resampled rings).
-int bestRotation(const WorkModel& w)
+/// Rotations to try: all of them for rings of <= 48 vertices; up to 192, every 4th and then a full
+/// window around the three best (the work changes smoothly with the rotation on resampled rings);
+/// beyond, coarse to fine: the best rotation of both rings at half resolution (every other vertex),
+/// then the 5 rotations around twice it.
+int bestRotation(const std::vector<Point>& s, const std::vector<Point>& t, MorphWorkWeights weights,
+                 const WorkModel& w)
 {
     const int m = w.m;
     int best = 0;
     double bestCost = kInf;
     auto tryRotation = [&](int r) {
+        r = ((r % m) + m) % m;
         const double c = pathCost(w, r, nullptr);
         if (c < bestCost || (c == bestCost && r < best)) {
             bestCost = c;
@@ -205,17 +252,27 @@ int bestRotation(const WorkModel& w)
     if (m <= 48) {
         for (int r = 0; r < m; ++r)
             tryRotation(r);
-        return best;
-    }
-    const int stride = m <= 384 ? 4 : (m + 95) / 96;
-    std::vector<std::pair<double, int>> coarse;
-    for (int r = 0; r < m; r += stride)
-        coarse.emplace_back(pathCost(w, r, nullptr), r);
-    std::sort(coarse.begin(), coarse.end());
-    coarse.resize(std::min<std::size_t>(3, coarse.size()));
-    for (const auto& [cost, r0] : coarse) {
-        for (int d = -stride + 1; d < stride; ++d)
-            tryRotation(((r0 + d) % m + m) % m);
+    } else if (m <= 192) {
+        constexpr int kStride = 4;
+        std::vector<std::pair<double, int>> coarse;
+        for (int r = 0; r < m; r += kStride)
+            coarse.emplace_back(pathCost(w, r, nullptr), r);
+        std::sort(coarse.begin(), coarse.end());
+        coarse.resize(std::min<std::size_t>(3, coarse.size()));
+        for (const auto& [cost, r0] : coarse) {
+            for (int d = -kStride + 1; d < kStride; ++d)
+                tryRotation(r0 + d);
+        }
+    } else {
+        std::vector<Point> hs, ht;
+        for (std::size_t i = 0; i < s.size(); i += 2)
+            hs.push_back(s[i]);
+        for (std::size_t j = 0; j < t.size(); j += 2)
+            ht.push_back(t[j]);
+        const WorkModel half(hs, ht, weights);
+        const int r2 = bestRotation(hs, ht, weights, half);
+        for (int d = -2; d <= 2; ++d)
+            tryRotation(2 * r2 + d);
     }
     return best;
 }
@@ -274,7 +331,7 @@ RingCorrespondence correspondRings(const std::vector<Point>& source, const std::
 {
     const WorkModel w(source, target, weights);
     const int n = w.n, m = w.m;
-    const int r = bestRotation(w);
+    const int r = bestRotation(source, target, weights, w);
     const std::size_t stride = static_cast<std::size_t>(m) + 1;
     std::vector<std::uint8_t> choice(static_cast<std::size_t>(n + 1) * stride, 0);
     RingCorrespondence out;

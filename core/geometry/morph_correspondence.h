@@ -31,11 +31,12 @@ std::vector<Point> resampleRing(const std::vector<Point>& ring, int n);
 
 /// Minimum-work correspondence of two resampled closed rings (same orientation): a monotone path
 /// over the source x target vertex grid from (0, r) round to (n, r + m), each step mapping an arc of
-/// 1..4 edges of one ring linearly onto an arc of 1..4 edges of the other; every start rotation r of
-/// the target tried for rings of up to 48 vertices, else every 4th and a full window around the
-/// three best. Work = SG92 stretching + bending plus a placement term (morph_correspondence.cpp).
-/// Both returned lists hold every vertex of their ring in order, plus partners at equal arc fraction
-/// for the other ring's vertices inside a step, so neither has duplicate points.
+/// 1..4 edges of one ring linearly onto an arc of 1..4 edges of the other; every start rotation r
+/// of the target tried for rings of up to 48 vertices, every 4th and a window around the best
+/// three up to 192, coarse to fine (the best at half resolution first) beyond. Work = SG92 stretching +
+/// bending plus a placement term (morph_correspondence.cpp). Both returned lists hold every vertex of their
+/// ring in order, plus partners at equal arc fraction for the other ring's vertices inside a step, so neither
+/// has duplicate points.
 RingCorrespondence correspondRings(const std::vector<Point>& source, const std::vector<Point>& target,
                                    MorphWorkWeights weights);
 
