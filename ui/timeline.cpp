@@ -26,17 +26,17 @@ int labelStep(double pixelsPerFrame, double minPixels)
     return 12000;
 }
 
-QColor segmentColor(int which, const QPalette& palette)
+} // namespace
+
+QColor Timeline::segmentColor(int which, const QPalette& palette)
 {
     // travel, hold, release: distinct hues that read on light and dark palettes.
     static const QColor kColors[] = {QColor(70, 130, 220), QColor(60, 170, 110), QColor(220, 150, 60)};
-    QColor c = kColors[which];
-    if (palette.window().color().lightness() < 128)
-        c = c.lighter(115);
+    QColor c = kColors[std::clamp(which, 0, 2)];
+    if (palette.base().color().lightness() < 128)
+        c = c.lighter(125);
     return c;
 }
-
-} // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent)
 {
@@ -413,6 +413,19 @@ void Timeline::paintLanes(QPainter& p)
         segment(l.activation, l.arrival, 0, l.kind == TimelineLane::Kind::Force);
         segment(l.arrival, l.holdEnd(), 1, false);
         segment(l.holdEnd(), l.releaseEnd(), 2, false);
+        if (l.kind == TimelineLane::Kind::Keyframe && l.release == 0) {
+            // The engine's release is an instant (the kick is applied in one step at the end of
+            // the hold): a bar and a flag at that frame, not a span.
+            const double x = frameToX(l.holdEnd() - 0.5);
+            const QColor c = segmentColor(2, pal);
+            p.setPen(QPen(c, 2.0));
+            p.drawLine(QPointF(x, row.top() + 2), QPointF(x, row.bottom() - 1));
+            QPolygonF flag;
+            flag << QPointF(x, row.top() + 3) << QPointF(x + 8, row.top() + 7) << QPointF(x, row.top() + 11);
+            p.setPen(Qt::NoPen);
+            p.setBrush(c);
+            p.drawPolygon(flag);
+        }
         if (l.kind == TimelineLane::Kind::Keyframe) {
             // The arrival diamond: the moment the shape is formed.
             const double x = frameToX(l.arrival - 0.5);

@@ -22,7 +22,7 @@ struct TimelineLane
     int activation = 0;
     int arrival = 30;
     int hold = 0;
-    int release = 0;
+    int release = 0; ///< 0: the engine's instant release at holdEnd(), drawn as a marker
 
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }
@@ -69,6 +69,8 @@ public:
     int headerWidth() const { return kHeaderWidth; }
 
     QSize sizeHint() const override;
+    /// Colour of the travel (0), hold (1) and release (2) segments on `palette`.
+    static QColor segmentColor(int which, const QPalette& palette);
 
 public slots:
     /// Move the playhead (clamped) and emit currentFrameChanged when it moved.

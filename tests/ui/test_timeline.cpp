@@ -1,6 +1,7 @@
 // The timeline reports scrubs, lane moves and retimes as signals; a drag is one finished edit.
 #include "timeline.h"
 
+#include <QPainter>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -18,6 +19,8 @@ private slots:
     void draggingTheArrivalEdgeRetimes();
     void keysStepAndJump();
     void doubleClickAsksForAKeyframe();
+    void theReleaseIsAnInstantMarker();
+    void coloursFollowThePalette();
 
 private:
     Timeline* m_timeline = nullptr;
@@ -130,6 +133,46 @@ void TestTimeline::doubleClickAsksForAKeyframe()
     QTest::mouseDClick(m_timeline, Qt::LeftButton, {}, QPoint(int(m_timeline->frameToX(200)), y));
     QCOMPARE(add.count(), 1);
     QCOMPARE(add.first().at(0).toInt(), 200);
+}
+
+void TestTimeline::theReleaseIsAnInstantMarker()
+{
+    // The engine releases in one step at the end of the hold: a marker there, no span after it.
+    TimelineLane lane = m_timeline->lanes().first();
+    lane.release = 0;
+    m_timeline->setLanes({lane});
+    const QImage image = m_timeline->grab().toImage();
+    const QColor release = Timeline::segmentColor(2, m_timeline->palette());
+    const int y = m_timeline->laneTop(0) + m_timeline->laneHeight() - 6;
+    const int x = int(m_timeline->frameToX(lane.holdEnd() - 0.5));
+    bool marker = false;
+    for (int dx = -1; dx <= 1; ++dx)
+        marker = marker || image.pixelColor(x + dx, y) == release;
+    QVERIFY2(marker, "no release marker at the end of the hold");
+    // Ten frames later there is no release segment: the lane's background shows.
+    const QColor after = image.pixelColor(int(m_timeline->frameToX(lane.holdEnd() + 10)), y);
+    QVERIFY(after != release);
+    QCOMPARE(after, m_timeline->palette().color(QPalette::Base));
+}
+
+void TestTimeline::coloursFollowThePalette()
+{
+    // Light and dark palettes: the empty area under the lanes is the palette's base colour.
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(45, 45, 48));
+    dark.setColor(QPalette::Base, QColor(30, 30, 32));
+    dark.setColor(QPalette::AlternateBase, QColor(40, 40, 44));
+    dark.setColor(QPalette::Text, QColor(230, 230, 230));
+    dark.setColor(QPalette::Button, QColor(50, 50, 54));
+    dark.setColor(QPalette::ButtonText, QColor(230, 230, 230));
+    for (const QPalette& palette : {QPalette(QColor(240, 240, 240)), dark}) {
+        m_timeline->setPalette(palette);
+        const QImage image = m_timeline->grab().toImage();
+        const QPoint empty(m_timeline->width() - 5, m_timeline->laneTop(1) + m_timeline->laneHeight() + 4);
+        QCOMPARE(image.pixelColor(empty), palette.color(QPalette::Base));
+        const QPoint ruler(10, 1); // left of the playhead, above the frame label
+        QCOMPARE(image.pixelColor(ruler), palette.color(QPalette::Button));
+    }
 }
 
 QTEST_MAIN(TestTimeline)
