@@ -8,6 +8,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_writer.h"
 
+#include <QEvent>
 #include <QFileInfo>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
@@ -28,6 +29,22 @@ namespace {
 constexpr double kCloseRadiusPx = 8.0; // clicking this near the first vertex closes a polygon
 constexpr double kGrabRadiusPx = 6.0;  // vertex handles
 constexpr int kEllipseSegments = 48;
+constexpr double kRotateHandlePx = 28.0; // the rotate handle sits this far above the bounds
+constexpr double kRotateSnapDegrees = 15.0;
+
+/// A hue at a lightness that reads on the palette's base: light on dark bases, dark on light ones.
+QColor tone(int hue, const QPalette& pal, int alpha = 255)
+{
+    const bool dark = pal.color(QPalette::Base).lightness() < 128;
+    QColor c = QColor::fromHsl(hue, 170, dark ? 170 : 90);
+    c.setAlpha(alpha);
+    return c;
+}
+
+QJsonArray vec3(double x, double y, double z)
+{
+    return QJsonArray{x, y, z};
+}
 
 QPainterPath pathOf(const geometry::Shape& shape)
 {
@@ -72,10 +89,51 @@ double distanceToSegment(QPointF p, QPointF a, QPointF b, double* along = nullpt
     return std::hypot(p.x() - q.x(), p.y() - q.y());
 }
 
+/// The circle or rectangle a source emits from (scene units); empty for Points / shape sources.
+std::optional<QRectF> sourceRegion(const doc::Source& src, bool* round)
+{
+    const sim::SourceDef& d = src.def;
+    if (src.fromShape || d.shape == sim::SourceShape::Points)
+        return std::nullopt;
+    const QPointF c(d.center.x(), d.center.y());
+    if (d.shape == sim::SourceShape::Rectangle) {
+        *round = false;
+        return QRectF(c.x() - d.halfExtents.x(), c.y() - d.halfExtents.y(), 2 * d.halfExtents.x(),
+                      2 * d.halfExtents.y());
+    }
+    *round = true;
+    return QRectF(c.x() - d.radius, c.y() - d.radius, 2 * d.radius, 2 * d.radius);
+}
+
+QJsonObject itemJson(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id)
+{
+    if (kind == doc::ItemKind::Source) {
+        if (const doc::Source* s = scene.findSource(id))
+            return doc::SceneWriter::sourceJson(*s);
+    } else if (kind == doc::ItemKind::Obstacle) {
+        if (const doc::Obstacle* o = scene.findObstacle(id))
+            return doc::SceneWriter::obstacleJson(*o);
+    } else if (kind == doc::ItemKind::Shape) {
+        if (const doc::Shape* s = scene.findShape(id))
+            return doc::SceneWriter::shapeJson(*s);
+    }
+    return {};
+}
+
+/// The item's centre moved to `c`: sources have x, y, z (z kept), obstacles x, y.
+QJsonArray movedCenter(doc::ItemKind kind, const QJsonObject& json, QPointF c)
+{
+    if (kind == doc::ItemKind::Obstacle)
+        return QJsonArray{c.x(), c.y()};
+    const QJsonArray old = json.value(QStringLiteral("center")).toArray();
+    return vec3(c.x(), c.y(), old.size() >= 3 ? old.at(2).toDouble() : 0.0);
+}
+
 } // namespace
 
 Canvas::Canvas(doc::Document* document, QWidget* parent)
-    : QGraphicsView(parent), m_document(document), m_scene(new QGraphicsScene(this))
+    : QGraphicsView(parent), m_document(document), m_scene(new QGraphicsScene(this)),
+      m_gesture(document->undoStack())
 {
     setScene(m_scene);
     setRenderHint(QPainter::Antialiasing);
@@ -111,11 +169,65 @@ void Canvas::setAssetDir(const QDir& dir)
 
 void Canvas::selectShape(std::optional<std::uint32_t> id)
 {
-    if (id == m_selected)
+    if (id == m_selected && !m_other)
         return;
+    m_other.reset();
     m_selected = id;
     rebuild();
     emit shapeSelected(id);
+}
+
+std::optional<Canvas::Selection> Canvas::selection() const
+{
+    if (m_selected)
+        return Selection{doc::ItemKind::Shape, *m_selected};
+    return m_other;
+}
+
+void Canvas::select(std::optional<Selection> item)
+{
+    if (!item || item->kind == doc::ItemKind::Shape) {
+        selectShape(item ? std::optional(item->id) : std::nullopt);
+        return;
+    }
+    if (m_other == item && !m_selected)
+        return;
+    m_selected.reset();
+    m_other = item;
+    rebuild();
+    emit itemSelected(item->kind, item->id);
+}
+
+void Canvas::setFocusKeyframe(std::optional<std::uint32_t> id)
+{
+    if (m_focusKeyframe == id)
+        return;
+    m_focusKeyframe = id;
+    rebuild();
+}
+
+Canvas::Colors Canvas::colors() const
+{
+    const QPalette& pal = palette();
+    Colors c;
+    c.background = pal.color(QPalette::Base);
+    c.frame = pal.color(QPalette::Mid);
+    c.selection = pal.color(QPalette::Highlight);
+    c.shapeLine = tone(215, pal);
+    c.shapeFill = tone(215, pal, 70);
+    c.source = tone(140, pal);
+    c.obstacle = tone(0, pal);
+    c.densityArea = tone(30, pal);
+    return c;
+}
+
+void Canvas::changeEvent(QEvent* event)
+{
+    QGraphicsView::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::StyleChange) {
+        setBackgroundBrush(palette().base());
+        rebuild();
+    }
 }
 
 void Canvas::setDestinations(const std::vector<QPointF>& from, const std::vector<QPointF>& to)
@@ -200,12 +312,17 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
 {
     if (event.action == doc::ChangeAction::Reset) {
         m_selected.reset();
+        m_other.reset();
+        m_focusKeyframe.reset();
         cancelDraft();
         rebuild();
         fitFrame();
         emit shapeSelected(m_selected);
         return;
     }
+    if (event.action == doc::ChangeAction::Removed && m_other && m_other->kind == event.kind &&
+        m_other->id == event.id)
+        m_other.reset();
     if (event.kind == doc::ItemKind::Shape && event.action == doc::ChangeAction::Removed &&
         m_selected == event.id) {
         m_selected.reset();
@@ -222,10 +339,13 @@ void Canvas::rebuild()
     const doc::Scene& scene = m_document->scene();
     const QPalette& pal = palette();
 
+    const Colors colours = colors();
+    setBackgroundBrush(colours.background);
+
     const doc::Settings& s = scene.settings;
     const double h = s.viewHeight;
     const double w = h * s.width / std::max(1, s.height);
-    QPen framePen(pal.mid().color(), 0);
+    QPen framePen(colours.frame, 0);
     framePen.setStyle(Qt::DashLine);
     m_scene->addRect(QRectF(s.viewCenterX - w / 2, s.viewCenterY - h / 2, w, h), framePen);
 
@@ -241,13 +361,16 @@ void Canvas::rebuild()
         }
         m_paths.insert(shape.id, path);
         const bool selected = m_selected == shape.id;
-        QColor fill = selected ? pal.highlight().color() : QColor(120, 160, 220);
-        fill.setAlpha(selected ? 110 : 70);
-        QPen pen(selected ? pal.highlight().color() : QColor(90, 130, 200), selected ? 2.0 : 1.0);
+        QColor fill = selected ? colours.selection : colours.shapeFill;
+        if (selected)
+            fill.setAlpha(110);
+        QPen pen(selected ? colours.selection : colours.shapeLine, selected ? 2.0 : 1.0);
         pen.setCosmetic(true);
         auto* item = m_scene->addPath(path, pen, fill);
         item->setToolTip(QString::fromStdString(shape.name));
     }
+
+    drawRegions(pal);
 
     // Vertex handles of the selected drawn shape.
     if (m_selected) {
@@ -279,13 +402,15 @@ void Canvas::rebuild()
             lines.moveTo(m_destFrom[i]);
             lines.lineTo(m_destTo[i]);
         }
-        QPen linePen(QColor(230, 150, 60, 90), 0);
+        QColor lineColour = colours.densityArea;
+        lineColour.setAlpha(90);
+        QPen linePen(lineColour, 0);
         m_scene->addPath(lines, linePen)->setZValue(5);
         QPainterPath dots;
         const double r = pixelsToUnits(1.2);
         for (const QPointF& p : m_destTo)
             dots.addEllipse(p, r, r);
-        m_scene->addPath(dots, Qt::NoPen, QColor(240, 90, 60))->setZValue(6);
+        m_scene->addPath(dots, Qt::NoPen, colours.obstacle)->setZValue(6);
     }
     if (!m_draft.empty())
         updateDraft(m_lastDrag);
@@ -419,6 +544,9 @@ void Canvas::updateDraft(QPointF cursor)
         for (std::size_t i = 1; i < m_draft.size(); ++i)
             path.lineTo(m_draft[i]);
         path.lineTo(cursor);
+    } else if (m_tool == Tool::Obstacle && m_dragStart) {
+        const double r = std::hypot(cursor.x() - m_dragStart->x(), cursor.y() - m_dragStart->y());
+        path.addEllipse(*m_dragStart, r, r);
     } else if ((m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) && m_dragStart) {
         const QRectF r = QRectF(*m_dragStart, cursor).normalized();
         if (m_tool == Tool::Rectangle)
@@ -453,21 +581,44 @@ void Canvas::mousePressEvent(QMouseEvent* event)
     m_lastDrag = p;
     switch (m_tool) {
     case Tool::Select: {
+        m_gesture.end();
+        const auto startDrag = [&](Handle handle) {
+            m_dragHandle = handle;
+            m_pressScene = p;
+            const Selection sel = *selection();
+            m_pressJson = itemJson(m_document->scene(), sel.kind, sel.id);
+            if (m_selected) {
+                m_pressCenter = selectedBounds().center();
+                m_pressPlacement = m_document->scene().findShape(*m_selected)->placement;
+            } else {
+                m_pressCenter = handlePosition(Handle::Center).value_or(p);
+            }
+        };
+        if (auto h = handleAt(event->position().toPoint())) {
+            startDrag(*h);
+            return;
+        }
         if (auto v = vertexAt(p)) {
             m_dragVertex = v;
             return;
         }
-        const auto hit = shapeAt(p);
-        selectShape(hit);
-        if (hit) {
-            const doc::Shape* shape = m_document->scene().findShape(*hit);
+        const auto hit = itemAt(p);
+        select(hit);
+        if (hit && hit->kind == doc::ItemKind::Shape) {
+            const doc::Shape* shape = m_document->scene().findShape(hit->id);
             m_movingShape = true;
             m_moveTotal = {};
             m_offsetAtPress = QPointF(shape->placement.offsetX, shape->placement.offsetY);
             m_dragStart = p;
+        } else if (hit && handlePosition(Handle::Center)) {
+            startDrag(Handle::Center); // the body of a circle/rectangle moves it
         }
         return;
     }
+    case Tool::Obstacle:
+        m_dragStart = p;
+        updateDraft(p);
+        return;
     case Tool::Polygon: {
         if (m_draft.size() >= 3) {
             const QPoint first = mapFromScene(m_draft.front());
@@ -522,20 +673,21 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
         verticalScrollBar()->setValue(verticalScrollBar()->value() - static_cast<int>(delta.y()));
         return;
     }
+    if (m_dragHandle) {
+        dragHandle(p, event->modifiers() & Qt::ShiftModifier);
+        return;
+    }
     if (m_dragVertex && m_selected) {
         const QPointF local = placementOf(*m_selected).inverted().map(p);
-        push(new doc::MoveVertex(m_document, *m_selected, m_dragVertex->part, m_dragVertex->ring,
-                                 m_dragVertex->vertex, geometry::Point(local.x(), local.y())));
+        m_gesture.push(new doc::MoveVertex(m_document, *m_selected, m_dragVertex->part, m_dragVertex->ring,
+                                           m_dragVertex->vertex, geometry::Point(local.x(), local.y())),
+                       tr("Move vertex"));
         return;
     }
     if (m_movingShape && m_selected && m_dragStart) {
         const QPointF offset = m_offsetAtPress + (p - *m_dragStart);
-        try {
-            push(new doc::SetValue(m_document, doc::ItemKind::Shape, *m_selected,
-                                   QStringLiteral("placement.offset"), QJsonArray{offset.x(), offset.y()}));
-        } catch (const doc::DocumentError& e) {
-            emit editRejected(QString::fromStdString(e.what()));
-        }
+        pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement.offset"),
+                QJsonArray{offset.x(), offset.y()}, tr("Move shape"));
         return;
     }
     if (m_tool != Tool::Select) {
@@ -568,10 +720,31 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         }
         return;
     }
-    m_dragVertex.reset();
-    m_movingShape = false;
-    if (m_tool == Tool::Select)
-        m_dragStart.reset();
+    if (event->button() == Qt::LeftButton && m_tool == Tool::Obstacle && m_dragStart) {
+        const QPointF c = *m_dragStart;
+        const double radius = std::hypot(p.x() - c.x(), p.y() - c.y());
+        cancelDraft();
+        if (radius < pixelsToUnits(3))
+            return;
+        doc::Obstacle o;
+        o.def.id = m_document->scene().nextId();
+        o.def.name = tr("circle").toStdString();
+        o.def.kind = sim::ObstacleKind::Circle;
+        o.def.center = sim::Vec3(c.x(), c.y(), 0.0);
+        o.def.radius = radius;
+        push(new doc::AddObstacle(m_document, o));
+        select(Selection{doc::ItemKind::Obstacle, o.def.id});
+        return;
+    }
+    if (event->button() == Qt::LeftButton) {
+        // The end of a drag: its commands are one undo step, and the next drag starts another.
+        m_gesture.end();
+        m_dragVertex.reset();
+        m_dragHandle.reset();
+        m_movingShape = false;
+        if (m_tool == Tool::Select)
+            m_dragStart.reset();
+    }
     QGraphicsView::mouseReleaseEvent(event);
 }
 
@@ -635,6 +808,14 @@ void Canvas::keyPressEvent(QKeyEvent* event)
         return;
     case Qt::Key_Delete:
     case Qt::Key_Backspace: {
+        if (m_other) {
+            try {
+                push(new doc::RemoveItem(m_document, m_other->kind, m_other->id));
+            } catch (const doc::DocumentError& e) {
+                emit editRejected(QString::fromStdString(e.what()));
+            }
+            return;
+        }
         if (!m_selected)
             break;
         const QPointF p = mapToScene(mapFromGlobal(QCursor::pos()));
@@ -655,7 +836,11 @@ void Canvas::keyPressEvent(QKeyEvent* event)
                 emit editRejected(QString::fromStdString(e.what()));
             }
         } else {
-            push(new doc::RemoveItem(m_document, doc::ItemKind::Shape, *m_selected));
+            try {
+                push(new doc::RemoveItem(m_document, doc::ItemKind::Shape, *m_selected));
+            } catch (const doc::DocumentError& e) {
+                emit editRejected(QString::fromStdString(e.what()));
+            }
         }
         return;
     }
@@ -690,6 +875,354 @@ void Canvas::wheelEvent(QWheelEvent* event)
     }
     const double factor = std::pow(1.15, notches);
     scale(factor, factor);
+}
+
+void Canvas::drawRegions(const QPalette& pal)
+{
+    const doc::Scene& scene = m_document->scene();
+    const Colors colours = colors();
+
+    // Density target areas of the focused keyframe: a thick dashed outline over the shape.
+    if (m_focusKeyframe) {
+        const doc::Keyframe* k = scene.findKeyframe(*m_focusKeyframe);
+        if (k && k->kind == sim::KeyframeKind::Density) {
+            QPen pen(colours.densityArea, 3.0);
+            pen.setCosmetic(true);
+            pen.setStyle(Qt::DashLine);
+            for (const doc::DensityArea& area : k->density.areas) {
+                const auto path = m_paths.constFind(area.shape);
+                if (path == m_paths.constEnd())
+                    continue;
+                QColor fill = colours.densityArea;
+                fill.setAlpha(45);
+                auto* item = m_scene->addPath(*path, pen, fill);
+                item->setZValue(3);
+                item->setData(0, QStringLiteral("densityArea"));
+                item->setToolTip(tr("density area of %1").arg(QString::fromStdString(k->name)));
+            }
+        }
+    }
+
+    // Obstacles: hatched, so they never read as a target shape.
+    for (const doc::Obstacle& o : scene.obstacles) {
+        QPainterPath path;
+        if (o.def.kind == sim::ObstacleKind::Circle) {
+            path.addEllipse(QPointF(o.def.center.x(), o.def.center.y()), o.def.radius, o.def.radius);
+        } else if (o.fromShape) {
+            path = m_paths.value(*o.fromShape);
+        } else {
+            path = pathOf(o.def.shape);
+        }
+        const bool selected = m_other == Selection{doc::ItemKind::Obstacle, o.def.id};
+        QPen pen(selected ? colours.selection : colours.obstacle, selected ? 2.5 : 1.5);
+        pen.setCosmetic(true);
+        QBrush hatch(colours.obstacle, Qt::BDiagPattern);
+        hatch.setTransform(QTransform::fromScale(pixelsToUnits(1.0), pixelsToUnits(1.0)));
+        auto* item = m_scene->addPath(path, pen, hatch);
+        item->setZValue(4);
+        item->setData(0, QStringLiteral("obstacle"));
+        item->setToolTip(tr("obstacle %1").arg(QString::fromStdString(o.def.name)));
+    }
+
+    // Source regions: a dotted outline in their own hue.
+    for (const doc::Source& src : scene.sources) {
+        bool round = true;
+        const auto region = sourceRegion(src, &round);
+        if (!region)
+            continue;
+        const bool selected = m_other == Selection{doc::ItemKind::Source, src.def.id};
+        QPen pen(selected ? colours.selection : colours.source, selected ? 2.0 : 1.5);
+        pen.setCosmetic(true);
+        pen.setStyle(Qt::DotLine);
+        QColor fill = colours.source;
+        fill.setAlpha(selected ? 50 : 25);
+        QGraphicsItem* item = round ? static_cast<QGraphicsItem*>(m_scene->addEllipse(*region, pen, fill))
+                                    : m_scene->addRect(*region, pen, fill);
+        item->setZValue(2);
+        item->setData(0, QStringLiteral("source"));
+        item->setToolTip(tr("source %1").arg(QString::fromStdString(src.def.name)));
+    }
+
+    // Handles of the selection.
+    QPen handlePen(colours.selection, 0);
+    const auto addHandle = [&](QPointF at, bool round) {
+        QGraphicsItem* item = round ? static_cast<QGraphicsItem*>(
+                                          m_scene->addEllipse(QRectF(-5, -5, 10, 10), handlePen, pal.base()))
+                                    : m_scene->addRect(QRectF(-4, -4, 8, 8), handlePen, pal.base());
+        item->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        item->setPos(at);
+        item->setZValue(11);
+    };
+    if (m_selected) {
+        const QRectF b = selectedBounds();
+        if (!b.isEmpty()) {
+            QPen boxPen(colours.selection, 0);
+            boxPen.setStyle(Qt::DashLine);
+            m_scene->addRect(b, boxPen)->setZValue(9);
+            const QPointF rotate = *handlePosition(Handle::Rotate);
+            m_scene->addLine(QLineF(QPointF(b.center().x(), b.bottom()), rotate), boxPen)->setZValue(9);
+            for (Handle h : {Handle::ScaleTopLeft, Handle::ScaleTopRight, Handle::ScaleBottomLeft,
+                             Handle::ScaleBottomRight})
+                addHandle(*handlePosition(h), false);
+            addHandle(rotate, true);
+        }
+    } else if (m_other) {
+        for (Handle h : {Handle::Center, Handle::Size})
+            if (const auto at = handlePosition(h))
+                addHandle(*at, h == Handle::Center);
+    }
+}
+
+QRectF Canvas::selectedBounds() const
+{
+    if (!m_selected)
+        return {};
+    return m_paths.value(*m_selected).boundingRect();
+}
+
+std::optional<QPointF> Canvas::handlePosition(Handle handle) const
+{
+    const doc::Scene& scene = m_document->scene();
+    if (m_selected) {
+        const QRectF b = selectedBounds();
+        if (b.isEmpty())
+            return std::nullopt;
+        // Scene y is up: QRectF::top() is the lowest y, bottom() the highest.
+        switch (handle) {
+        case Handle::ScaleTopLeft:
+            return QPointF(b.left(), b.bottom());
+        case Handle::ScaleTopRight:
+            return QPointF(b.right(), b.bottom());
+        case Handle::ScaleBottomLeft:
+            return QPointF(b.left(), b.top());
+        case Handle::ScaleBottomRight:
+            return QPointF(b.right(), b.top());
+        case Handle::Rotate:
+            return QPointF(b.center().x(), b.bottom() + pixelsToUnits(kRotateHandlePx));
+        default:
+            return std::nullopt;
+        }
+    }
+    if (!m_other || (handle != Handle::Center && handle != Handle::Size))
+        return std::nullopt;
+    if (m_other->kind == doc::ItemKind::Source) {
+        const doc::Source* src = scene.findSource(m_other->id);
+        bool round = true;
+        const auto region = src ? sourceRegion(*src, &round) : std::nullopt;
+        if (!region)
+            return std::nullopt;
+        if (handle == Handle::Center)
+            return region->center();
+        return round ? QPointF(region->right(), region->center().y()) : region->bottomRight();
+    }
+    if (m_other->kind == doc::ItemKind::Obstacle) {
+        const doc::Obstacle* o = scene.findObstacle(m_other->id);
+        if (!o || o->def.kind != sim::ObstacleKind::Circle)
+            return std::nullopt;
+        const QPointF c(o->def.center.x(), o->def.center.y());
+        return handle == Handle::Center ? c : c + QPointF(o->def.radius, 0.0);
+    }
+    return std::nullopt;
+}
+
+std::optional<Canvas::Handle> Canvas::handleAt(QPoint widgetPos) const
+{
+    for (Handle h : {Handle::Rotate, Handle::ScaleTopLeft, Handle::ScaleTopRight, Handle::ScaleBottomLeft,
+                     Handle::ScaleBottomRight, Handle::Size, Handle::Center}) {
+        const auto at = handlePosition(h);
+        if (!at)
+            continue;
+        const QPoint w = mapFromScene(*at);
+        if (std::hypot(w.x() - widgetPos.x(), w.y() - widgetPos.y()) <= kGrabRadiusPx + 1.0)
+            return h;
+    }
+    return std::nullopt;
+}
+
+std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const
+{
+    if (const auto shape = shapeAt(scenePos))
+        return Selection{doc::ItemKind::Shape, *shape};
+    const doc::Scene& scene = m_document->scene();
+    for (auto it = scene.obstacles.rbegin(); it != scene.obstacles.rend(); ++it) {
+        const sim::ObstacleDef& d = it->def;
+        bool inside = false;
+        if (d.kind == sim::ObstacleKind::Circle)
+            inside = std::hypot(scenePos.x() - d.center.x(), scenePos.y() - d.center.y()) <= d.radius;
+        else if (it->fromShape)
+            inside = m_paths.value(*it->fromShape).contains(scenePos);
+        else
+            inside = pathOf(d.shape).contains(scenePos);
+        if (inside)
+            return Selection{doc::ItemKind::Obstacle, d.id};
+    }
+    for (auto it = scene.sources.rbegin(); it != scene.sources.rend(); ++it) {
+        bool round = true;
+        const auto region = sourceRegion(*it, &round);
+        if (!region)
+            continue;
+        const bool inside = round ? std::hypot(scenePos.x() - region->center().x(),
+                                               scenePos.y() - region->center().y()) <= region->width() / 2
+                                  : region->contains(scenePos);
+        if (inside)
+            return Selection{doc::ItemKind::Source, it->def.id};
+    }
+    return std::nullopt;
+}
+
+void Canvas::pushSet(doc::ItemKind kind, std::uint32_t id, const QString& property, const QJsonValue& value,
+                     const QString& gestureText)
+{
+    try {
+        m_gesture.push(new doc::SetValue(m_document, kind, id, property, value), gestureText);
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+    }
+}
+
+void Canvas::dragHandle(QPointF p, bool shift)
+{
+    if (!m_dragHandle)
+        return;
+    const QPointF c = m_pressCenter;
+    if (m_selected) {
+        // Placed point = R(rotation) * scale * u + offset. Scaling by k about c maps it to
+        // R * (k scale) * u + c + k (offset - c); rotating by t about c to R(rotation + t) * scale * u
+        // + c + R(t) (offset - c). Both keep the centre of the bounds where it was at the press.
+        const doc::Placement& p0 = m_pressPlacement;
+        const QPointF o0(p0.offsetX, p0.offsetY);
+        QJsonObject placement = m_pressJson.value(QStringLiteral("placement")).toObject();
+        if (*m_dragHandle == Handle::Rotate) {
+            const double a0 = std::atan2(m_pressScene.y() - c.y(), m_pressScene.x() - c.x());
+            const double a1 = std::atan2(p.y() - c.y(), p.x() - c.x());
+            double rotation = p0.rotationDegrees + (a1 - a0) * 180.0 / std::numbers::pi;
+            if (shift)
+                rotation = std::round(rotation / kRotateSnapDegrees) * kRotateSnapDegrees;
+            const double t = (rotation - p0.rotationDegrees) * std::numbers::pi / 180.0;
+            const QPointF d = o0 - c;
+            const QPointF o(c.x() + std::cos(t) * d.x() - std::sin(t) * d.y(),
+                            c.y() + std::sin(t) * d.x() + std::cos(t) * d.y());
+            placement.insert(QStringLiteral("rotationDegrees"), rotation);
+            placement.insert(QStringLiteral("offset"), QJsonArray{o.x(), o.y()});
+            pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement"), placement,
+                    tr("Rotate shape"));
+        } else {
+            const double r0 = std::hypot(m_pressScene.x() - c.x(), m_pressScene.y() - c.y());
+            const double r1 = std::hypot(p.x() - c.x(), p.y() - c.y());
+            if (!(r0 > 0.0))
+                return;
+            // One uniform scale: the aspect is always kept.
+            double k = std::max(r1 / r0, 1e-3);
+            if (shift) // steps of 5% of the scale at the press
+                k = std::max(0.05, std::round(k * 20.0) / 20.0);
+            const QPointF o = c + k * (o0 - c);
+            placement.insert(QStringLiteral("scale"), p0.scale * k);
+            placement.insert(QStringLiteral("offset"), QJsonArray{o.x(), o.y()});
+            pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement"), placement,
+                    tr("Scale shape"));
+        }
+        return;
+    }
+    if (!m_other)
+        return;
+    const QString what = m_other->kind == doc::ItemKind::Source ? tr("source") : tr("obstacle");
+    if (*m_dragHandle == Handle::Center) {
+        moveSelection(p);
+        return;
+    }
+    // Size handle: the radius, or the half extents of a rectangle source.
+    const QString shape = m_pressJson.value(QStringLiteral("shape")).toString();
+    if (m_other->kind == doc::ItemKind::Source && shape == QLatin1String("rectangle")) {
+        const double hz = m_pressJson.value(QStringLiteral("halfExtents")).toArray().at(2).toDouble();
+        pushSet(m_other->kind, m_other->id, QStringLiteral("halfExtents"),
+                vec3(std::max(std::abs(p.x() - c.x()), 1e-4), std::max(std::abs(p.y() - c.y()), 1e-4), hz),
+                tr("Resize %1").arg(what));
+    } else {
+        pushSet(m_other->kind, m_other->id, QStringLiteral("radius"),
+                std::max(std::hypot(p.x() - c.x(), p.y() - c.y()), 1e-4), tr("Resize %1").arg(what));
+    }
+}
+
+void Canvas::moveSelection(QPointF p)
+{
+    if (!m_other)
+        return;
+    const QString what = m_other->kind == doc::ItemKind::Source ? tr("source") : tr("obstacle");
+    pushSet(m_other->kind, m_other->id, QStringLiteral("center"),
+            movedCenter(m_other->kind, m_pressJson, m_pressCenter + (p - m_pressScene)),
+            tr("Move %1").arg(what));
+}
+
+std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
+{
+    if (!m_selected) {
+        emit editRejected(tr("Select a shape first: the source emits from it."));
+        return std::nullopt;
+    }
+    const doc::Scene& scene = m_document->scene();
+    doc::Source src;
+    src.def.id = scene.nextId();
+    const doc::Shape* shape = scene.findShape(*m_selected);
+    src.def.name = "from " + (shape ? shape->name : std::string("shape"));
+    src.def.shape = sim::SourceShape::Points;
+    src.def.count = 2000;
+    src.def.size = 0.01;
+    src.fromShape = *m_selected;
+    push(new doc::AddSource(m_document, src));
+    return src.def.id;
+}
+
+bool Canvas::addDensityAreaFromSelectedShape(std::uint32_t keyframe)
+{
+    const doc::Keyframe* k = m_document->scene().findKeyframe(keyframe);
+    if (!m_selected || !k || k->kind != sim::KeyframeKind::Density) {
+        emit editRejected(tr("Select a shape and a density keyframe first."));
+        return false;
+    }
+    QJsonObject json = doc::SceneWriter::keyframeJson(*k);
+    QJsonObject density = json.value(QStringLiteral("density")).toObject();
+    QJsonArray areas = density.value(QStringLiteral("areas")).toArray();
+    for (const QJsonValue& a : areas)
+        if (a.toObject().value(QStringLiteral("shape")).toDouble() == *m_selected) {
+            emit editRejected(tr("The shape is already a target area of this keyframe."));
+            return false;
+        }
+    // Equal shares: every area gets the same fraction of the selection.
+    QJsonObject area{{QStringLiteral("shape"), static_cast<double>(*m_selected)}};
+    areas.append(area);
+    for (qsizetype i = 0; i < areas.size(); ++i) {
+        QJsonObject a = areas.at(i).toObject();
+        a.remove(QStringLiteral("count"));
+        a.insert(QStringLiteral("fraction"), 1.0 / static_cast<double>(areas.size()));
+        areas.replace(i, a);
+    }
+    density.insert(QStringLiteral("areas"), areas);
+    try {
+        push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, keyframe, QStringLiteral("density"),
+                               density));
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
+}
+
+std::optional<std::uint32_t> Canvas::addObstacleFromSelectedShape()
+{
+    if (!m_selected) {
+        emit editRejected(tr("Select a shape first: it becomes the obstacle."));
+        return std::nullopt;
+    }
+    const doc::Scene& scene = m_document->scene();
+    doc::Obstacle o;
+    o.def.id = scene.nextId();
+    const doc::Shape* shape = scene.findShape(*m_selected);
+    o.def.name = "obstacle " + (shape ? shape->name : std::string());
+    o.def.kind = sim::ObstacleKind::Polygon;
+    o.fromShape = *m_selected;
+    push(new doc::AddObstacle(m_document, o));
+    select(Selection{doc::ItemKind::Obstacle, o.def.id});
+    return o.def.id;
 }
 
 } // namespace ks::ui

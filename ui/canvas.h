@@ -2,11 +2,13 @@
 
 #include "document/change_event.h"
 #include "document/scene.h"
+#include "undo_gesture.h"
 
 #include <QDir>
 #include <QFont>
 #include <QGraphicsView>
 #include <QHash>
+#include <QJsonObject>
 #include <QPainterPath>
 #include <QPointer>
 #include <optional>
@@ -22,12 +24,16 @@ class Document;
 
 namespace ks::ui {
 
-/// The drawing plane (scene units, y up): shows the frame rectangle and every shape of the
-/// document, and creates and edits shapes through document commands.
-/// Tools: select/move (drag a shape; Alt+wheel scales, Shift+wheel rotates the selection; drag a
-/// vertex of a drawn shape; double-click an edge inserts a vertex; Delete removes the vertex under
-/// the cursor), polygon (click vertices, close on the first vertex or Enter; with Shift held at
-/// the close, a polygon inside the selected drawn shape becomes a hole), rectangle, ellipse, text.
+/// The drawing plane (scene units, y up): shows the frame rectangle, every shape, the source
+/// regions (ball/disk circles, rectangles), the obstacles (hatched) and the target areas of the
+/// focused density keyframe, and edits them through document commands, one undo step per drag.
+/// Tools: select/move (drag a shape, a source region or an obstacle; the selected shape has corner
+/// handles that scale about its centre and a handle above it that rotates, Shift in 15° steps; a
+/// selected source or circle obstacle has a centre and a size handle; Alt+wheel scales, Shift+wheel
+/// rotates the selection; drag a vertex of a drawn shape; double-click an edge inserts a vertex;
+/// Delete removes the vertex under the cursor or the selected item), polygon (click vertices, close
+/// on the first vertex or Enter; with Shift held at the close, a polygon inside the selected drawn
+/// shape becomes a hole), rectangle, ellipse, text, obstacle (drag a circle from its centre).
 class Canvas : public QGraphicsView
 {
     Q_OBJECT
@@ -39,6 +45,25 @@ public:
         Rectangle,
         Ellipse,
         Text,
+        Obstacle,
+    };
+    /// What the select tool picked: a shape, a source region or an obstacle.
+    struct Selection
+    {
+        doc::ItemKind kind = doc::ItemKind::Shape;
+        std::uint32_t id = 0;
+        friend bool operator==(const Selection&, const Selection&) = default;
+    };
+    /// The handles of the selection, in scene units (tests drag them).
+    enum class Handle
+    {
+        ScaleTopLeft,
+        ScaleTopRight,
+        ScaleBottomLeft,
+        ScaleBottomRight,
+        Rotate,
+        Center, ///< source region / circle obstacle: move
+        Size,   ///< source region / circle obstacle: radius or half extents
     };
 
     explicit Canvas(doc::Document* document, QWidget* parent = nullptr);
@@ -52,6 +77,25 @@ public:
 
     std::optional<std::uint32_t> selectedShape() const { return m_selected; }
     void selectShape(std::optional<std::uint32_t> id);
+    std::optional<Selection> selection() const;
+    /// Selects a source region, an obstacle or a shape (nothing: clears the selection).
+    void select(std::optional<Selection> item);
+    /// Where a handle of the current selection is (scene units), if it has that handle.
+    std::optional<QPointF> handlePosition(Handle handle) const;
+    /// The density keyframe whose target areas are outlined (nothing: none).
+    void setFocusKeyframe(std::optional<std::uint32_t> id);
+    /// Adds a source that emits from the selected shape (Points, one particle per sample); its id.
+    std::optional<std::uint32_t> addSourceFromSelectedShape();
+    /// Adds the selected shape as a target area of density keyframe `keyframe`.
+    bool addDensityAreaFromSelectedShape(std::uint32_t keyframe);
+    /// Makes the selected shape a polygon obstacle; its id.
+    std::optional<std::uint32_t> addObstacleFromSelectedShape();
+    /// Colours the canvas draws with, derived from the widget palette (light and dark read alike).
+    struct Colors
+    {
+        QColor background, frame, shapeFill, shapeLine, selection, source, obstacle, densityArea;
+    };
+    Colors colors() const;
     /// Sampled destinations and the lines from each particle to its destination (scene units).
     void setDestinations(const std::vector<QPointF>& from, const std::vector<QPointF>& to);
     void setDestinationsVisible(bool visible);
@@ -68,6 +112,8 @@ public:
 
 signals:
     void shapeSelected(std::optional<std::uint32_t> id);
+    /// A source region or an obstacle was picked (shapes come with shapeSelected).
+    void itemSelected(ks::doc::ItemKind kind, std::uint32_t id);
     /// A command could not be applied (e.g. an invalid polygon); the message names the field.
     void editRejected(const QString& message);
 
@@ -79,6 +125,7 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     struct VertexRef
@@ -95,6 +142,14 @@ private:
     void addDrawnShape(const std::vector<QPointF>& points, const QString& name);
     bool push(QUndoCommand* command);
     std::optional<std::uint32_t> shapeAt(QPointF scenePos) const;
+    std::optional<Selection> itemAt(QPointF scenePos) const;
+    std::optional<Handle> handleAt(QPoint widgetPos) const;
+    void dragHandle(QPointF scenePos, bool shift);
+    void moveSelection(QPointF scenePos);
+    void pushSet(doc::ItemKind kind, std::uint32_t id, const QString& property, const QJsonValue& value,
+                 const QString& gestureText);
+    QRectF selectedBounds() const;
+    void drawRegions(const QPalette& pal);
     std::optional<VertexRef> vertexAt(QPointF scenePos) const;
     /// Shape-local (before placement) <-> scene, for drawn shapes with no fit rectangle.
     QTransform placementOf(std::uint32_t shapeId) const;
@@ -119,6 +174,14 @@ private:
     bool m_movingShape = false;
     QPointF m_moveTotal;
     QPointF m_offsetAtPress;
+    std::optional<Selection> m_other; // selected source region or obstacle (m_selected is empty then)
+    std::optional<std::uint32_t> m_focusKeyframe;
+    std::optional<Handle> m_dragHandle;
+    QPointF m_pressScene;
+    QPointF m_pressCenter; // bounds centre of the selection at the press
+    doc::Placement m_pressPlacement;
+    QJsonObject m_pressJson; // the dragged item as it was at the press
+    UndoGesture m_gesture;
 
     bool m_showDestinations = false;
     std::vector<QPointF> m_destFrom, m_destTo;

@@ -4,8 +4,10 @@
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/scene_writer.h"
+#include "sim/obstacle_def.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QJsonArray>
@@ -27,7 +29,8 @@ enum class FieldType
     Real,
     Integer,
     Bool,
-    Text
+    Text,
+    ShapeRef, ///< an optional shape id, chosen by name ("none" removes the key)
 };
 
 /// A property the inspector always shows, whether or not the file spells it out.
@@ -46,6 +49,9 @@ constexpr double kBig = 1e9;
 
 const std::vector<FieldSpec>& specsFor(doc::ItemKind kind)
 {
+    // Defaults shown for keys the file leaves out: the engine's own.
+    static const sim::PlausibilityDef pl;
+    static const sim::ObstacleDef ob;
     static const std::vector<FieldSpec> settings = {
         {"fps", "Frame rate", FieldType::Integer, "fps", 1, 240, 30},
         {"substeps", "Substeps", FieldType::Integer, "per frame", 1, 64, 4},
@@ -97,6 +103,31 @@ const std::vector<FieldSpec>& specsFor(doc::ItemKind kind)
         {"hold.durationFrames", "Hold", FieldType::Real, "frames", 0, 1e6, 0},
         {"hold.stiffness", "Hold stiffness", FieldType::Real, "1/s\u00b2", 1e-9, kBig, 200},
         {"hold.jitter", "Hold jitter", FieldType::Real, "u/s\u00b2", 0, kBig, 0},
+        {"target.morphFrom", "Morph from shape", FieldType::ShapeRef, "", 0, 0, 0},
+        // Plausibility (paper \u00a76): window and cadence count simulation STEPS, not frames.
+        {"plausibility.enabled", "Plausibility", FieldType::Bool, "", 0, 1, 0},
+        {"plausibility.window", "Look-ahead window", FieldType::Integer, "steps (0 = to arrival)", 0, 1e6,
+         double(pl.window)},
+        {"plausibility.cadence", "Re-evaluate every", FieldType::Integer, "steps", 1, 1e6,
+         double(pl.cadence)},
+        {"plausibility.maxAttempts", "Candidates", FieldType::Integer, "per evaluation", 1, 64,
+         double(pl.maxAttempts)},
+        {"plausibility.threshold", "Replace when g ratio >", FieldType::Real, "", 1e-9, kBig, pl.threshold},
+        {"plausibility.level", "Plausibility level", FieldType::Real, "g", 1e-9, 1, pl.level},
+        {"plausibility.sigmaD", "g(d) width \u03c3d", FieldType::Real, "of target size", 1e-9, kBig,
+         pl.sigmaD},
+        {"plausibility.k", "hs sharpness k", FieldType::Real, "", 0, kBig, pl.k},
+        {"plausibility.c", "g(v) sharpness c", FieldType::Real, "", 0, kBig, pl.c},
+        {"plausibility.viability", "Avoid obstacles (hc)", FieldType::Bool, "", 0, 1,
+         pl.viability ? 1.0 : 0.0},
+        {"plausibility.detour", "Detour", FieldType::Real, "u/s\u00b2", 0, kBig, pl.detour},
+    };
+    static const std::vector<FieldSpec> obstacle = {
+        {"name", "Name", FieldType::Text, "", 0, 0, 0},
+        {"enabled", "Enabled", FieldType::Bool, "", 0, 1, 1},
+        {"radius", "Radius", FieldType::Real, "u", 1e-9, kBig, ob.radius},
+        {"restitution", "Restitution", FieldType::Real, "of normal speed", 0, 1, ob.restitution},
+        {"friction", "Friction", FieldType::Real, "of tangential speed", 0, 1, ob.friction},
     };
     static const std::vector<FieldSpec> shape = {
         {"name", "Name", FieldType::Text, "", 0, 0, 0},
@@ -116,8 +147,9 @@ const std::vector<FieldSpec>& specsFor(doc::ItemKind kind)
         return keyframe;
     case doc::ItemKind::Shape:
         return shape;
-    case doc::ItemKind::ExportSettings:
     case doc::ItemKind::Obstacle:
+        return obstacle;
+    case doc::ItemKind::ExportSettings:
         return none;
     }
     return none;
@@ -189,6 +221,13 @@ Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent)
     layout->addWidget(m_title);
     layout->addWidget(m_error);
     layout->addWidget(scroll, 1);
+    m_diagnostics = new QLabel(this);
+    m_diagnostics->setObjectName(QStringLiteral("keyframeDiagnostics"));
+    m_diagnostics->setWordWrap(true);
+    m_diagnostics->setTextFormat(Qt::RichText);
+    m_diagnostics->hide();
+    layout->addWidget(m_diagnostics);
+    setDiagnostics(std::nullopt);
     connect(m_document, &doc::Document::changed, this, &Inspector::onChanged);
     rebuild();
 }
@@ -323,6 +362,24 @@ void Inspector::rebuild()
             editor = box;
             break;
         }
+        case FieldType::ShapeRef: {
+            auto* combo = new QComboBox(m_form);
+            combo->addItem(tr("none"), QVariant());
+            for (const doc::Shape& shape : m_document->scene().shapes)
+                combo->addItem(tr("%1 (%2)").arg(QString::fromStdString(shape.name)).arg(shape.id),
+                               QVariant::fromValue(shape.id));
+            const int at =
+                value.isDouble()
+                    ? combo->findData(QVariant::fromValue(static_cast<std::uint32_t>(value.toDouble())))
+                    : 0;
+            combo->setCurrentIndex(std::max(0, at));
+            connect(combo, &QComboBox::activated, this, [this, path, combo](int index) {
+                const QVariant id = combo->itemData(index);
+                edit(path, id.isValid() ? QJsonValue(static_cast<double>(id.toUInt())) : QJsonValue());
+            });
+            editor = combo;
+            break;
+        }
         case FieldType::Text: {
             auto* line = new QLineEdit(value.toString(), m_form);
             connect(line, &QLineEdit::editingFinished, this, [this, path, line] {
@@ -341,13 +398,30 @@ void Inspector::rebuild()
         form->addRow(label, editor);
     };
 
+    // Fields that mean nothing for this item's kind stay out of the form.
+    const QString itemKind = json.value(QStringLiteral("kind")).toString();
+    const auto applies = [&](const QString& path) {
+        if (m_kind == doc::ItemKind::Keyframe && path.startsWith(QStringLiteral("plausibility.")))
+            return itemKind != QLatin1String("attribute");
+        if (m_kind == doc::ItemKind::Keyframe && path == QLatin1String("target.morphFrom"))
+            return itemKind == QLatin1String("position") &&
+                   valueAt(json, QStringLiteral("target.kind")).toString() == QLatin1String("shape");
+        if (m_kind == doc::ItemKind::Obstacle && path == QLatin1String("radius"))
+            return itemKind == QLatin1String("circle");
+        return true;
+    };
     for (const FieldSpec& f : specsFor(m_kind)) {
         const QString path = QString::fromLatin1(f.path);
+        if (!applies(path)) {
+            shown.insert(path);
+            continue;
+        }
         QJsonValue v = valueAt(json, path);
         if (v.isUndefined() || v.isNull())
-            v = f.type == FieldType::Text   ? QJsonValue(QString())
-                : f.type == FieldType::Bool ? QJsonValue(f.defaultValue != 0.0)
-                                            : QJsonValue(f.defaultValue);
+            v = f.type == FieldType::Text       ? QJsonValue(QString())
+                : f.type == FieldType::Bool     ? QJsonValue(f.defaultValue != 0.0)
+                : f.type == FieldType::ShapeRef ? QJsonValue()
+                                                : QJsonValue(f.defaultValue);
         addField(path, tr(f.label), f.type, QString::fromLatin1(f.unit), f.min, f.max, v);
     }
     std::vector<std::pair<QString, QJsonValue>> leaves;
@@ -365,7 +439,34 @@ void Inspector::rebuild()
                                                   : FieldType::Real;
         addField(path, path, type, QString(), -kBig, kBig, value);
     }
+    m_diagnostics->setVisible(m_kind == doc::ItemKind::Keyframe && itemKind != QLatin1String("attribute"));
     m_rebuilding = false;
+}
+
+void Inspector::setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& d)
+{
+    if (!d) {
+        m_diagnostics->setText(tr("<b>Diagnostics</b><br>not simulated yet at the playhead"));
+        return;
+    }
+    m_diagnostics->setText(
+        tr("<b>Diagnostics</b> (at the playhead)<br>"
+           "mean g %1, min g %2<br>acceptance %3%, attempts %4 mean / %5 max (%6 evaluations)<br>"
+           "p99 |\u0394v|/|v| %7 (%8 steps)<br>obstacle entries %9")
+            .arg(d->meanG, 0, 'f', 3)
+            .arg(d->minG, 0, 'f', 3)
+            .arg(100.0 * d->acceptanceRate, 0, 'f', 1)
+            .arg(d->meanAttempts, 0, 'f', 2)
+            .arg(d->maxAttemptsUsed)
+            .arg(d->evaluations)
+            .arg(d->velocityChangeP99, 0, 'g', 3)
+            .arg(d->velocitySamples)
+            .arg(d->obstacleEntries));
+}
+
+QString Inspector::diagnosticsText() const
+{
+    return m_diagnostics->isHidden() ? QString() : m_diagnostics->text();
 }
 
 } // namespace ks::ui

@@ -1,9 +1,11 @@
 #pragma once
 
 #include "document/change_event.h"
+#include "sim/plausibility_def.h"
 
 #include <QJsonObject>
 #include <QWidget>
+#include <optional>
 
 class QFormLayout;
 class QLabel;
@@ -35,6 +37,10 @@ public:
     /// Applies one edit as the widgets do (tests and scripted use): false with lastError() set
     /// when the document refuses it.
     bool edit(const QString& property, const QJsonValue& value);
+    /// The shown keyframe's plausibility figures at the playhead (nothing: not simulated yet).
+    void setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& diagnostics);
+    /// What the diagnostics panel says ("" while it is hidden: not a position/density keyframe).
+    QString diagnosticsText() const;
 
 private:
     void rebuild();
@@ -47,6 +53,7 @@ private:
     QLabel* m_title = nullptr;
     QLabel* m_error = nullptr;
     QWidget* m_form = nullptr;
+    QLabel* m_diagnostics = nullptr;
     bool m_rebuilding = false;
 };
 

@@ -14,6 +14,7 @@
 #include "inspector.h"
 #include "playback_controller.h"
 #include "timeline.h"
+#include "undo_gesture.h"
 #include "viewport.h"
 
 #include <QAction>
@@ -29,6 +30,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -78,6 +80,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
     setDockNestingEnabled(true);
     m_document = new doc::Document(this);
+    m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
     m_assetDir = QDir::current();
     m_autosave = new Autosave(m_document, recoveryFolder, this);
     m_playback = new PlaybackController(this);
@@ -119,7 +122,10 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    m_laneGesture.reset(); // closes an open drag while the undo stack still exists
+}
 
 QAction* MainWindow::action(const QString& name) const
 {
@@ -160,11 +166,16 @@ void MainWindow::createDocks()
         if (id)
             m_inspector->showItem(doc::ItemKind::Shape, *id);
     });
+    connect(m_canvas, &Canvas::itemSelected, this,
+            [this](doc::ItemKind kind, std::uint32_t id) { m_inspector->showItem(kind, id); });
     connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
         if (const auto item = parseLane(lane)) {
             m_inspector->showItem(item->first, item->second);
-            if (item->first == doc::ItemKind::Keyframe)
+            if (item->first == doc::ItemKind::Keyframe) {
                 m_selectedKeyframe = item->second;
+                m_canvas->setFocusKeyframe(item->second);
+                updateDiagnostics();
+            }
         }
     });
 
@@ -284,6 +295,7 @@ void MainWindow::createActions()
     connect(m_playback, &PlaybackController::frameShown, this, [this](const SpriteFramePtr& frame) {
         if (frame && m_canvas->destinationsVisible())
             m_canvas->setDestinations(frame->focusFrom, frame->focusTo);
+        updateDiagnostics();
     });
 
     auto* tools = new QActionGroup(this);
@@ -299,6 +311,20 @@ void MainWindow::createActions()
     tool("actionToolRectangle", tr("&Rectangle"), QKeySequence(Qt::Key_R), Canvas::Tool::Rectangle);
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
+    tool("actionToolObstacle", tr("&Obstacle Circle"), QKeySequence(Qt::Key_O), Canvas::Tool::Obstacle);
+
+    connect(make(QStringLiteral("actionSourceFromShape"), tr("New &Source from Shape")), &QAction::triggered,
+            this, [this] { m_canvas->addSourceFromSelectedShape(); });
+    connect(make(QStringLiteral("actionDensityAreaFromShape"), tr("&Density Area from Shape")),
+            &QAction::triggered, this, [this] {
+                if (!m_selectedKeyframe) {
+                    statusBar()->showMessage(tr("Select a density keyframe on the timeline first."), 6000);
+                    return;
+                }
+                m_canvas->addDensityAreaFromSelectedShape(*m_selectedKeyframe);
+            });
+    connect(make(QStringLiteral("actionObstacleFromShape"), tr("Make Shape an O&bstacle")),
+            &QAction::triggered, this, [this] { m_canvas->addObstacleFromSelectedShape(); });
 }
 
 void MainWindow::createMenus()
@@ -335,10 +361,13 @@ void MainWindow::createMenus()
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
     for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText"})
+                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
         draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
+    for (const char* name :
+         {"actionSourceFromShape", "actionDensityAreaFromShape", "actionObstacleFromShape"})
+        draw->addAction(action(QString::fromLatin1(name)));
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
@@ -370,7 +399,7 @@ void MainWindow::createToolBars()
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
     for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText"})
+                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
@@ -522,11 +551,28 @@ void MainWindow::updateLanes()
 
 void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
 {
-    Q_UNUSED(finished); // every intermediate edit is pushed; the commands merge a drag into one step
+    // Every intermediate edit is pushed (the viewport follows live) into one gesture: the drag is
+    // one undo step, and the next drag of the same lane is another.
+    struct EndOnFinish
+    {
+        UndoGesture* gesture;
+        bool finished;
+        ~EndOnFinish()
+        {
+            if (finished)
+                gesture->end();
+        }
+    } endOnFinish{m_laneGesture.get(), finished};
     const auto item = parseLane(lane.id);
     if (!item)
         return;
-    QUndoStack* undo = m_document->undoStack();
+    struct GesturePush
+    {
+        UndoGesture* gesture;
+        QString text;
+        void push(QUndoCommand* command) const { gesture->push(command, text); }
+    } gesturePush{m_laneGesture.get(), tr("Retime %1").arg(lane.label)};
+    const GesturePush* undo = &gesturePush;
     try {
         if (item->first == doc::ItemKind::Keyframe) {
             const doc::Keyframe* k = m_document->scene().findKeyframe(item->second);
@@ -561,6 +607,18 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
         statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
         updateLanes(); // put the lane back where the document has it
     }
+}
+
+void MainWindow::updateDiagnostics()
+{
+    if (m_inspector->kind() != doc::ItemKind::Keyframe)
+        return;
+    std::optional<sim::KeyframeDiagnostics> found;
+    if (const SpriteFramePtr frame = m_playback->shownFrame())
+        for (const sim::KeyframeDiagnostics& d : frame->diagnostics)
+            if (d.keyframeId == m_inspector->itemId())
+                found = d;
+    m_inspector->setDiagnostics(found);
 }
 
 bool MainWindow::addKeyframeForSelection(int frame)
@@ -718,9 +776,13 @@ bool MainWindow::maybeSave()
 {
     if (m_document->undoStack()->isClean())
         return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved changes"), tr("The document has unsaved changes. Save them?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("The document has unsaved changes. Save them?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QString::fromLatin1(kUnsavedChangesDialog));
+    box.setDefaultButton(QMessageBox::Save);
+    box.setEscapeButton(QMessageBox::Cancel);
+    const auto answer = static_cast<QMessageBox::StandardButton>(box.exec());
     if (answer == QMessageBox::Save)
         return save();
     return answer == QMessageBox::Discard;
@@ -767,19 +829,25 @@ void MainWindow::offerRecovery()
     const QList<RecoveryFile> orphans = Autosave::orphans(m_autosave->folder());
     for (const RecoveryFile& r : orphans) {
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved document") : r.originalPath;
-        const auto answer = QMessageBox::question(
-            this, tr("Recover unsaved work?"),
-            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists. Restore it?")
-                .arg(what, r.savedAt),
-            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-        if (answer == QMessageBox::Yes) {
+        QMessageBox box(
+            QMessageBox::Question, tr("Recover unsaved work?"),
+            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists.").arg(what, r.savedAt),
+            QMessageBox::NoButton, this);
+        box.setObjectName(QString::fromLatin1(kRecoveryDialog));
+        QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+        restore->setObjectName(QStringLiteral("restoreButton"));
+        QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+        discard->setObjectName(QStringLiteral("discardButton"));
+        box.setDefaultButton(restore);
+        box.exec();
+        if (box.clickedButton() == restore) {
             if (restoreRecovery(r.path, r.originalPath)) {
                 Autosave::remove(r);
                 return;
             }
-        } else {
+        } else if (box.clickedButton() == discard) {
             Autosave::remove(r);
-        }
+        } // closed without an answer: the copy stays for the next start
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QMainWindow>
+#include <memory>
 #include <optional>
 
 class QAction;
@@ -26,6 +27,7 @@ class Canvas;
 class Inspector;
 class PlaybackController;
 class Timeline;
+class UndoGesture;
 class Viewport;
 
 /// The editor window: the viewport in the middle, timeline below, canvas and inspector docked at
@@ -66,6 +68,9 @@ public:
     QAction* action(const QString& name) const;
     /// The last error dialog shown (tests read it), or null.
     QMessageBox* lastError() const { return m_lastError; }
+    /// Object names of the modal questions (tests find them with QApplication::activeModalWidget).
+    static constexpr const char* kUnsavedChangesDialog = "unsavedChangesDialog";
+    static constexpr const char* kRecoveryDialog = "recoveryDialog";
     /// The engine refused the scene built from the document ("" when it is fine).
     QString sceneError() const { return m_sceneError; }
     /// Adds a keyframe at `frame` forming the selected shape; false with a message when no shape
@@ -92,6 +97,7 @@ private:
     void rebuildSimulation(std::int64_t firstFrame);
     void updateLanes();
     void onLaneEdited(const struct TimelineLane& lane, bool finished);
+    void updateDiagnostics();
     void showError(const QString& title, const QString& message);
     bool maybeSave();
     void newDocument();
@@ -124,6 +130,7 @@ private:
     QMessageBox* m_lastError = nullptr;
     QString m_sceneError;
     std::optional<std::uint32_t> m_selectedKeyframe;
+    std::unique_ptr<UndoGesture> m_laneGesture; // one undo step per timeline drag
 };
 
 } // namespace ks::ui

@@ -249,6 +249,9 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
             }
         }
     }
+    for (const sim::KeyframeDef& k : m_world->def().keyframes)
+        if (const sim::KeyframeDiagnostics* d = m_world->keyframeDiagnostics(k.id))
+            sprites->diagnostics.push_back(*d);
     emit frameReady(std::move(sprites), nowMs() - requestedAtMs);
 }
 

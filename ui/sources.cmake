@@ -8,6 +8,7 @@ add_library(keyswarm_ui STATIC
     simulation_worker.h simulation_worker.cpp
     playback_controller.h playback_controller.cpp
     autosave.h autosave.cpp
+    undo_gesture.h undo_gesture.cpp
     canvas.h canvas.cpp
     inspector.h inspector.cpp
     export_dialog.h export_dialog.cpp

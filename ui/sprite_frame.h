@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sim/plausibility_def.h"
+
 #include <QPointF>
 #include <cstdint>
 #include <memory>
@@ -33,6 +35,8 @@ struct SpriteFrame
     /// The focus keyframe's selected particles (where they are) and their destinations, for the
     /// canvas's destinations overlay; empty unless a focus keyframe is set and active.
     std::vector<QPointF> focusFrom, focusTo;
+    /// Every keyframe's plausibility and smoothness figures at this frame (World::keyframeDiagnostics).
+    std::vector<sim::KeyframeDiagnostics> diagnostics;
 
     /// Copies a particle view. Non-finite particles are dropped (the CPU renderer skips them too).
     /// `backToFront` orders by ascending z then id, the draw order of alpha blending.

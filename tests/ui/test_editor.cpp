@@ -2,6 +2,7 @@
 // timeline and scrubbing, undo/redo, save/reopen, autosave + crash recovery, bad files.
 #include "autosave.h"
 #include "canvas.h"
+#include "document/commands/keyframe_commands.h"
 #include "document/document.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
@@ -12,8 +13,13 @@
 #include "playback_controller.h"
 #include "timeline.h"
 
+#include <QComboBox>
+#include <QGraphicsItem>
+#include <QGraphicsScene>
 #include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -54,6 +60,45 @@ doc::Scene smallScene()
     return scene;
 }
 
+/// Answers the next modal dialog named `name` with `answer` once it is the active modal widget
+/// (it runs inside the dialog's own event loop). `*seen` tells the test it was there.
+void whenModal(const char* name, std::function<void(QWidget*)> answer, bool* seen)
+{
+    *seen = false;
+    auto* timer = new QTimer;
+    timer->setInterval(10);
+    QObject::connect(timer, &QTimer::timeout, [timer, name, answer = std::move(answer), seen] {
+        QWidget* modal = QApplication::activeModalWidget();
+        if (!modal || modal->objectName() != QLatin1String(name))
+            return;
+        timer->stop();
+        timer->deleteLater();
+        *seen = true;
+        answer(modal);
+    });
+    timer->start();
+}
+
+void drag(QWidget* w, QPoint from, QPoint to, Qt::KeyboardModifiers mods = {})
+{
+    QTest::mousePress(w, Qt::LeftButton, {}, from);
+    for (int i = 1; i <= 4; ++i) {
+        const QPoint at = from + (to - from) * i / 4;
+        QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(w->mapToGlobal(at)), Qt::NoButton,
+                         Qt::LeftButton, mods);
+        QApplication::sendEvent(w, &move);
+    }
+    QTest::mouseRelease(w, Qt::LeftButton, {}, to);
+}
+
+int itemsTagged(ui::Canvas* canvas, const QString& tag)
+{
+    int n = 0;
+    for (const QGraphicsItem* item : canvas->scene()->items())
+        n += item->data(0).toString() == tag ? 1 : 0;
+    return n;
+}
+
 } // namespace
 
 class TestEditor : public QObject
@@ -73,6 +118,15 @@ private slots:
     void inspectorEditsAreValidatedCommands();
     void importingAnSvgAddsAShape();
     void autosaveAndRecoveryAfterAKill();
+    void aDragIsOneUndoStepAndTwoDragsAreTwo();
+    void closePromptSaveDiscardCancel();
+    void recoveryQuestionRestoreAndDiscard();
+    void handlesScaleAndRotateTheSelectedShape();
+    void sourceRegionsAreDrawnAndDragged();
+    void densityAreasFromShapesAreShown();
+    void obstaclesAreDrawnSelectedAndEdited();
+    void canvasColoursFollowThePalette();
+    void inspectorShowsPlausibilityMorphAndDiagnostics();
 
 private:
     QTemporaryDir m_tmp;
@@ -339,6 +393,363 @@ void TestEditor::autosaveAndRecoveryAfterAKill()
     ui::Autosave::remove(orphans[0]);
     QCOMPARE(ui::Autosave::orphans(folder).size(), 0);
     next.document()->undoStack()->setClean();
+}
+
+void TestEditor::aDragIsOneUndoStepAndTwoDragsAreTwo()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(-0.2, -0.2)), canvas->toWidget(QPointF(0.2, 0.2)));
+    canvas->setTool(ui::Canvas::Tool::Select);
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int count = undo->count();
+    const auto offset = [&] {
+        const doc::Placement& p = m_window->document()->scene().shapes[0].placement;
+        return QPointF(p.offsetX, p.offsetY);
+    };
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.0, 0.0)), canvas->toWidget(QPointF(0.1, 0.0)));
+    const QPointF afterFirst = offset();
+    QVERIFY(afterFirst.x() > 0.05);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.1, 0.0)), canvas->toWidget(QPointF(0.1, 0.1)));
+    QVERIFY(offset().y() > 0.05);
+    QCOMPARE(undo->count(), count + 2); // two drags, two steps (each of several moves)
+    undo->undo();
+    QCOMPARE(offset(), afterFirst);
+    undo->undo();
+    QCOMPARE(offset(), QPointF(0.0, 0.0));
+
+    // The same on the timeline: two drags of one lane are two steps.
+    doc::Keyframe k;
+    k.id = m_window->document()->scene().nextId();
+    k.activation = 20;
+    k.arrival = 80;
+    k.target.kind = doc::TargetKind::Shape;
+    k.target.shape = m_window->document()->scene().shapes[0].id;
+    undo->push(new doc::AddKeyframe(m_window->document(), k));
+    ui::Timeline* timeline = m_window->timeline();
+    timeline->setPixelsPerFrame(4.0);
+    const int before = undo->count();
+    const int laneY = timeline->laneTop(0) + timeline->laneHeight() / 2;
+    drag(timeline, QPoint(int(timeline->frameToX(40)), laneY), QPoint(int(timeline->frameToX(45)), laneY));
+    drag(timeline, QPoint(int(timeline->frameToX(45)), laneY), QPoint(int(timeline->frameToX(50)), laneY));
+    QCOMPARE(m_window->document()->scene().keyframes[0].activation, 30.0);
+    QCOMPARE(undo->count(), before + 2);
+    undo->undo();
+    QCOMPARE(m_window->document()->scene().keyframes[0].activation, 25.0);
+}
+
+void TestEditor::closePromptSaveDiscardCancel()
+{
+    const QString path = m_tmp.filePath(QStringLiteral("close.keyswarm"));
+    QVERIFY(m_window->saveTo(path));
+    auto* inspector = m_window->findChild<ui::Inspector*>();
+    const auto countOnDisk = [&] { return doc::SceneReader::readFile(path).sources[0].def.count; };
+    inspector->showItem(doc::ItemKind::Source, 1);
+
+    // Cancel (Escape): the window stays open and modified.
+    QVERIFY(inspector->edit(QStringLiteral("count"), 700));
+    bool seen = false;
+    whenModal(
+        ui::MainWindow::kUnsavedChangesDialog, [](QWidget* box) { QTest::keyClick(box, Qt::Key_Escape); },
+        &seen);
+    QVERIFY(!m_window->close());
+    QVERIFY(seen);
+    QVERIFY(m_window->isVisible());
+    QVERIFY(m_window->isWindowModified());
+    QCOMPARE(countOnDisk(), std::uint64_t(500));
+
+    // Discard (a click on the button): closes, the file keeps its old contents.
+    whenModal(
+        ui::MainWindow::kUnsavedChangesDialog,
+        [](QWidget* box) {
+            QTest::mouseClick(static_cast<QMessageBox*>(box)->button(QMessageBox::Discard), Qt::LeftButton);
+        },
+        &seen);
+    QVERIFY(m_window->close());
+    QVERIFY(seen);
+    QCOMPARE(countOnDisk(), std::uint64_t(500));
+
+    // Save (Enter on the default button): writes the edit, then closes.
+    m_window->show();
+    QVERIFY(inspector->edit(QStringLiteral("count"), 900));
+    whenModal(
+        ui::MainWindow::kUnsavedChangesDialog, [](QWidget* box) { QTest::keyClick(box, Qt::Key_Return); },
+        &seen);
+    QVERIFY(m_window->close());
+    QVERIFY(seen);
+    QCOMPARE(countOnDisk(), std::uint64_t(900));
+    QVERIFY(!m_window->isWindowModified());
+}
+
+void TestEditor::recoveryQuestionRestoreAndDiscard()
+{
+    // Orphans as a killed editor leaves them: a session file whose lock nobody holds.
+    const QString folder = m_window->autosave()->folder();
+    doc::Scene crashed = smallScene();
+    crashed.sources[0].def.count = 1234;
+    const QString first = folder + QStringLiteral("/session-orphan-a.keyswarm");
+    doc::SceneWriter::writeFile(crashed, first);
+    QCOMPARE(ui::Autosave::orphans(folder).size(), 1);
+
+    bool seen = false;
+    whenModal(
+        ui::MainWindow::kRecoveryDialog,
+        [](QWidget* box) {
+            QTest::mouseClick(box->findChild<QPushButton*>(QStringLiteral("restoreButton")), Qt::LeftButton);
+        },
+        &seen);
+    m_window->offerRecovery();
+    QVERIFY(seen);
+    QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(1234));
+    QVERIFY(m_window->isWindowModified());
+    QVERIFY(!QFileInfo::exists(first));
+
+    crashed.sources[0].def.count = 4321;
+    const QString second = folder + QStringLiteral("/session-orphan-b.keyswarm");
+    doc::SceneWriter::writeFile(crashed, second);
+    whenModal(
+        ui::MainWindow::kRecoveryDialog,
+        [](QWidget* box) {
+            QTest::mouseClick(box->findChild<QPushButton*>(QStringLiteral("discardButton")), Qt::LeftButton);
+        },
+        &seen);
+    m_window->offerRecovery();
+    QVERIFY(seen);
+    QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(1234)); // untouched
+    QVERIFY(!QFileInfo::exists(second));
+    QCOMPARE(ui::Autosave::orphans(folder).size(), 0);
+}
+
+void TestEditor::handlesScaleAndRotateTheSelectedShape()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.1, 0.1)), canvas->toWidget(QPointF(0.5, 0.3)));
+    canvas->setTool(ui::Canvas::Tool::Select);
+    QVERIFY(canvas->selectedShape());
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int count = undo->count();
+    const doc::Shape& shape = m_window->document()->scene().shapes[0];
+    const double pixel = canvas->toScene(QPoint(1, 0)).x() - canvas->toScene(QPoint(0, 0)).x();
+
+    // Scale: drag the top-right corner twice as far from the centre.
+    const QPointF corner = *canvas->handlePosition(ui::Canvas::Handle::ScaleTopRight);
+    const QPointF centre(0.3, 0.2);
+    QVERIFY(std::abs(corner.x() - 0.5) < 2 * pixel && std::abs(corner.y() - 0.3) < 2 * pixel);
+    drag(canvas->viewport(), canvas->toWidget(corner), canvas->toWidget(centre + 2.0 * (corner - centre)));
+    QCOMPARE(undo->count(), count + 1);
+    QVERIFY2(std::abs(m_window->document()->scene().shapes[0].placement.scale - 2.0) < 0.03,
+             qPrintable(QString::number(m_window->document()->scene().shapes[0].placement.scale)));
+    const QPointF scaledCorner = *canvas->handlePosition(ui::Canvas::Handle::ScaleTopRight);
+    QVERIFY(std::abs(scaledCorner.x() - 0.7) < 0.02 && std::abs(scaledCorner.y() - 0.4) < 0.02);
+    undo->undo();
+    QCOMPARE(m_window->document()->scene().shapes[0].placement.scale, 1.0);
+
+    // Rotate: from the handle above the shape to its right, with Shift: exactly -90 degrees.
+    const QPointF rotate = *canvas->handlePosition(ui::Canvas::Handle::Rotate);
+    const double r = rotate.y() - centre.y();
+    drag(canvas->viewport(), canvas->toWidget(rotate), canvas->toWidget(centre + QPointF(r, 0.01)),
+         Qt::ShiftModifier);
+    QCOMPARE(undo->count(), count + 1);
+    QCOMPARE(m_window->document()->scene().shapes[0].placement.rotationDegrees, -90.0);
+    // The centre stays: the bounds are the 0.4 x 0.2 rectangle turned about (0.3, 0.2), whose
+    // top right corner is (0.4, 0.4) (within the pixels the rectangle was drawn to).
+    const QPointF turnedCorner = *canvas->handlePosition(ui::Canvas::Handle::ScaleTopRight);
+    QVERIFY2(std::abs(turnedCorner.x() - 0.4) < 3 * pixel && std::abs(turnedCorner.y() - 0.4) < 3 * pixel,
+             qPrintable(QStringLiteral("%1 %2").arg(turnedCorner.x()).arg(turnedCorner.y())));
+    undo->undo();
+    QCOMPARE(m_window->document()->scene().shapes[0].placement.rotationDegrees, 0.0);
+    QCOMPARE(shape.placement.offsetX, 0.0);
+}
+
+void TestEditor::sourceRegionsAreDrawnAndDragged()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Select);
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("source")), 1); // the ball of smallScene
+    auto* inspector = m_window->findChild<ui::Inspector*>();
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int count = undo->count();
+    const auto& src = [&]() -> const sim::SourceDef& { return m_window->document()->scene().sources[0].def; };
+
+    // Drag the body: the centre moves by the drag; the inspector shows the source.
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.1, 0.05)), canvas->toWidget(QPointF(0.3, 0.15)));
+    QCOMPARE(canvas->selection()->kind, doc::ItemKind::Source);
+    QCOMPARE(inspector->kind(), doc::ItemKind::Source);
+    QVERIFY(std::abs(src().center.x() - 0.2) < 0.01 && std::abs(src().center.y() - 0.1) < 0.01);
+    // Drag the size handle out: the radius follows.
+    const QPointF size = *canvas->handlePosition(ui::Canvas::Handle::Size);
+    QVERIFY(std::abs(size.x() - (src().center.x() + 0.3)) < 1e-9);
+    drag(canvas->viewport(), canvas->toWidget(size),
+         canvas->toWidget(QPointF(src().center.x() + 0.5, size.y())));
+    QVERIFY(std::abs(src().radius - 0.5) < 0.01);
+    QCOMPARE(undo->count(), count + 2);
+    undo->undo();
+    undo->undo();
+    QCOMPARE(src().radius, 0.3);
+    QCOMPARE(src().center.x(), 0.0);
+
+    // A new source from a drawn shape (Points from its fill).
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.5, 0.5)), canvas->toWidget(QPointF(0.7, 0.7)));
+    m_window->action(QStringLiteral("actionSourceFromShape"))->trigger();
+    QCOMPARE(m_window->document()->scene().sources.size(), std::size_t(2));
+    QCOMPARE(m_window->document()->scene().sources[1].fromShape, canvas->selectedShape());
+    QVERIFY(m_window->sceneError().isEmpty());
+}
+
+void TestEditor::densityAreasFromShapesAreShown()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(-0.6, -0.2)), canvas->toWidget(QPointF(-0.3, 0.2)));
+    const std::uint32_t left = *canvas->selectedShape();
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.3, -0.2)), canvas->toWidget(QPointF(0.6, 0.2)));
+    const std::uint32_t right = *canvas->selectedShape();
+    doc::Keyframe k;
+    k.id = m_window->document()->scene().nextId();
+    k.kind = sim::KeyframeKind::Density;
+    k.activation = 10;
+    k.arrival = 60;
+    k.density.areas.push_back(doc::DensityArea{left, 0.0, 0, 1.0});
+    m_window->document()->undoStack()->push(new doc::AddKeyframe(m_window->document(), k));
+    canvas->setFocusKeyframe(k.id);
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("densityArea")), 1);
+    canvas->selectShape(right);
+    QVERIFY(canvas->addDensityAreaFromSelectedShape(k.id));
+    const auto& areas = m_window->document()->scene().findKeyframe(k.id)->density.areas;
+    QCOMPARE(areas.size(), std::size_t(2));
+    QCOMPARE(areas[1].shape, right);
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("densityArea")), 2);
+    QVERIFY(!canvas->addDensityAreaFromSelectedShape(k.id)); // already an area
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("densityArea")), 1);
+}
+
+void TestEditor::obstaclesAreDrawnSelectedAndEdited()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Obstacle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(-0.6, 0.4)), canvas->toWidget(QPointF(-0.45, 0.4)));
+    const auto& obstacles = m_window->document()->scene().obstacles;
+    QCOMPARE(obstacles.size(), std::size_t(1));
+    QCOMPARE(obstacles[0].def.kind, sim::ObstacleKind::Circle);
+    QVERIFY(std::abs(obstacles[0].def.radius - 0.15) < 0.01);
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("obstacle")), 1);
+    for (const QGraphicsItem* item : canvas->scene()->items())
+        if (item->data(0).toString() == QLatin1String("obstacle"))
+            QCOMPARE(static_cast<const QAbstractGraphicsShapeItem*>(item)->brush().style(), Qt::BDiagPattern);
+
+    // Selected on creation and in the inspector: restitution is an undoable edit.
+    auto* inspector = m_window->findChild<ui::Inspector*>();
+    QCOMPARE(canvas->selection()->kind, doc::ItemKind::Obstacle);
+    QCOMPARE(inspector->kind(), doc::ItemKind::Obstacle);
+    QVERIFY(inspector->edit(QStringLiteral("restitution"), 0.8));
+    QCOMPARE(obstacles[0].def.restitution, 0.8);
+    QVERIFY(!inspector->edit(QStringLiteral("friction"), 2.0)); // outside [0, 1]
+    QVERIFY(inspector->lastError().contains(QStringLiteral("friction")));
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(obstacles[0].def.restitution, 0.3);
+
+    // Select it again by clicking, drag its radius handle.
+    canvas->setTool(ui::Canvas::Tool::Select);
+    canvas->select(std::nullopt);
+    QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->toWidget(QPointF(-0.6, 0.42)));
+    QCOMPARE(canvas->selection()->kind, doc::ItemKind::Obstacle);
+    const QPointF size = *canvas->handlePosition(ui::Canvas::Handle::Size);
+    drag(canvas->viewport(), canvas->toWidget(size), canvas->toWidget(QPointF(-0.35, 0.4)));
+    QVERIFY(std::abs(obstacles[0].def.radius - 0.25) < 0.01);
+
+    // A drawn shape becomes a polygon obstacle; the scene still simulates.
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.3, -0.3)), canvas->toWidget(QPointF(0.5, -0.1)));
+    const std::uint32_t shape = *canvas->selectedShape();
+    m_window->action(QStringLiteral("actionObstacleFromShape"))->trigger();
+    QCOMPARE(obstacles.size(), std::size_t(2));
+    QCOMPARE(obstacles[1].def.kind, sim::ObstacleKind::Polygon);
+    QCOMPARE(obstacles[1].fromShape, std::optional<std::uint32_t>(shape));
+    QCOMPARE(itemsTagged(canvas, QStringLiteral("obstacle")), 2);
+    QVERIFY2(m_window->sceneError().isEmpty(), qPrintable(m_window->sceneError()));
+    m_window->document()->undoStack()->undo();
+    QCOMPARE(obstacles.size(), std::size_t(1));
+}
+
+void TestEditor::canvasColoursFollowThePalette()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    QPalette dark;
+    dark.setColor(QPalette::Base, QColor(28, 28, 30));
+    dark.setColor(QPalette::Window, QColor(45, 45, 48));
+    dark.setColor(QPalette::Text, QColor(230, 230, 230));
+    dark.setColor(QPalette::Mid, QColor(90, 90, 96));
+    dark.setColor(QPalette::Highlight, QColor(60, 130, 220));
+    const QPalette light(QColor(240, 240, 240));
+    for (const QPalette& palette : {light, dark}) {
+        canvas->setPalette(palette);
+        const QImage image = canvas->viewport()->grab().toImage();
+        QCOMPARE(image.pixelColor(2, 2), palette.color(QPalette::Base));
+        const ui::Canvas::Colors c = canvas->colors();
+        QCOMPARE(c.background, palette.color(QPalette::Base));
+        // Every overlay colour stands out from the background by lightness.
+        for (const QColor& overlay : {c.shapeLine, c.source, c.obstacle, c.densityArea})
+            QVERIFY(std::abs(overlay.lightness() - c.background.lightness()) >= 60);
+    }
+}
+
+void TestEditor::inspectorShowsPlausibilityMorphAndDiagnostics()
+{
+    ui::Canvas* canvas = m_window->canvas();
+    canvas->setTool(ui::Canvas::Tool::Rectangle);
+    drag(canvas->viewport(), canvas->toWidget(QPointF(-0.3, -0.2)), canvas->toWidget(QPointF(0.3, 0.2)));
+    const std::uint32_t square = *canvas->selectedShape();
+    drag(canvas->viewport(), canvas->toWidget(QPointF(0.4, 0.3)), canvas->toWidget(QPointF(0.6, 0.5)));
+    const std::uint32_t small = *canvas->selectedShape();
+    doc::Keyframe k;
+    k.id = m_window->document()->scene().nextId();
+    k.name = "form";
+    k.activation = 5;
+    k.arrival = 40;
+    k.target.kind = doc::TargetKind::Shape;
+    k.target.shape = square;
+    k.plausibility.enabled = true;
+    k.plausibility.window = 8;
+    k.plausibility.cadence = 4;
+    m_window->document()->undoStack()->push(new doc::AddKeyframe(m_window->document(), k));
+
+    // Pick the lane: the inspector shows the keyframe with its plausibility fields in steps.
+    ui::Timeline* timeline = m_window->timeline();
+    const int laneY = timeline->laneTop(0) + timeline->laneHeight() / 2;
+    QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(int(timeline->frameToX(20)), laneY));
+    auto* inspector = m_window->findChild<ui::Inspector*>();
+    QCOMPARE(inspector->kind(), doc::ItemKind::Keyframe);
+    QCOMPARE(inspector->itemId(), k.id);
+    auto* window = inspector->findChild<QSpinBox*>(QStringLiteral("field:plausibility.window"));
+    QVERIFY(window);
+    QCOMPARE(window->value(), 8);
+    QVERIFY(window->suffix().contains(QStringLiteral("steps")));
+    QVERIFY(inspector->edit(QStringLiteral("plausibility.cadence"), 2));
+    QCOMPARE(m_window->document()->scene().findKeyframe(k.id)->plausibility.cadence, std::int64_t(2));
+    QVERIFY(!inspector->edit(QStringLiteral("plausibility.maxAttempts"), 0));
+    QVERIFY(inspector->lastError().contains(QStringLiteral("maxAttempts")));
+    // The morph source: a shape chosen by name, undoable.
+    auto* morph = inspector->findChild<QComboBox*>(QStringLiteral("field:target.morphFrom"));
+    QVERIFY(morph);
+    QVERIFY(inspector->edit(QStringLiteral("target.morphFrom"), static_cast<double>(small)));
+    QCOMPARE(m_window->document()->scene().findKeyframe(k.id)->target.morphFrom,
+             std::optional<std::uint32_t>(small));
+    m_window->document()->undoStack()->undo();
+    QVERIFY(!m_window->document()->scene().findKeyframe(k.id)->target.morphFrom);
+
+    // Diagnostics from the simulation at the playhead.
+    m_window->playback()->seek(30);
+    QVERIFY(waitForShownFrame(m_window->playback(), 30));
+    QTRY_VERIFY(inspector->diagnosticsText().contains(QStringLiteral("mean g")));
+    const auto& all = m_window->playback()->shownFrame()->diagnostics;
+    const auto d = std::find_if(all.begin(), all.end(), [&](const auto& x) { return x.keyframeId == k.id; });
+    QVERIFY(d != all.end());
+    QVERIFY(d->evaluations > 0);
+    QVERIFY2(inspector->diagnosticsText().contains(QStringLiteral("(%1 evaluations)").arg(d->evaluations)),
+             qPrintable(inspector->diagnosticsText()));
 }
 
 /// The child side of autosaveAndRecoveryAfterAKill: edit, autosave, report, wait to be killed.
