@@ -1,5 +1,7 @@
 // Playback and scrubbing: the simulation runs on its own thread, scrubbing restores the nearest
 // checkpoint, the frame shown equals a straight simulation, and an edit keeps earlier checkpoints.
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
 #include "playback_controller.h"
 #include "sim/world.h"
 #include "ui_scenes.h"
@@ -57,6 +59,7 @@ private slots:
     void playAdvancesAndLoops();
     void aBadSceneIsRejectedAndTheOldOneStays();
     void scrubLatencyAfterOnePlayThrough();
+    void scrubLatencyOnTheHowdyExample();
 };
 
 void TestPlayback::scrubbingShowsTheStraightSimulation()
@@ -184,6 +187,50 @@ void TestPlayback::scrubLatencyAfterOnePlayThrough()
           latencies[latencies.size() / 2], latencies[latencies.size() * 9 / 10], latencies.back(), playMs,
           frames);
     QCOMPARE(static_cast<int>(c.cacheStats().frames.size()), frames / 5);
+}
+
+void TestPlayback::scrubLatencyOnTheHowdyExample()
+{
+    // The figure on the real default scene: resources/examples/howdy.keyswarm as the editor
+    // opens it, one play-through, then 60 random scrubs. Logged, not asserted (machine-dependent).
+    const QString path =
+        qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/resources/examples/howdy.keyswarm");
+    const doc::Scene scene = doc::SceneReader::readFile(path);
+    const sim::SceneDef def = doc::toSceneDef(scene, QFileInfo(path).absoluteDir());
+    const int frames = static_cast<int>(scene.settings.durationFrames);
+    ui::PlaybackController c;
+    c.setThreads(2);
+    c.setFrameCount(frames);
+    c.setCacheConfig(5, qint64(512) << 20);
+    QElapsedTimer cold;
+    cold.start();
+    c.setScene(def);
+    QVERIFY(waitForFrame(c, 0, 120000));
+    const double firstFrameMs = static_cast<double>(cold.elapsed());
+    QElapsedTimer playTime;
+    playTime.start();
+    for (int f = 0; f < frames; ++f) {
+        c.seek(f);
+        QVERIFY(waitForFrame(c, f, 120000));
+    }
+    const double playMs = static_cast<double>(playTime.elapsed());
+    std::vector<double> latencies;
+    for (int i = 0; i < 60; ++i) {
+        const int f = static_cast<int>(sim::uniform(5, i, sim::RandomPurpose::Emission, 0) * frames);
+        QElapsedTimer t;
+        t.start();
+        c.seek(f);
+        QVERIFY(waitForFrame(c, f));
+        latencies.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    std::sort(latencies.begin(), latencies.end());
+    const std::size_t particles = c.shownFrame() ? c.shownFrame()->sprites.size() : 0;
+    qInfo("howdy.keyswarm scrub latency, %zu particles, K=5, %d checkpoints (%.1f MiB): median %.1f ms, "
+          "p90 %.1f ms, max %.1f ms; first frame %.0f ms, play-through %.0f ms for %d frames",
+          particles, static_cast<int>(c.cacheStats().frames.size()), c.cacheStats().bytes / 1048576.0,
+          latencies[latencies.size() / 2], latencies[latencies.size() * 9 / 10], latencies.back(),
+          firstFrameMs, playMs, frames);
+    QVERIFY(particles > 0);
 }
 
 QTEST_MAIN(TestPlayback)
