@@ -70,7 +70,7 @@ QByteArray withIssue6Fields()
                "keyframes": [{"id": 3, "kind": "position", "activation": 10, "arrival": 40,
                               "target": {"kind": "shape", "shape": 2, "morphFrom": 4,
                                          "morph": {"samples": 128, "stretchWeight": 2, "bendWeight": 0.5}},
-                              "plausibility": {"enabled": true, "window": 0, "cadence": 3, "maxAttempts": 16,
+                              "plausibility": {"enabled": true, "window": 16, "cadence": 3, "maxAttempts": 16,
                                                "threshold": 1.5, "level": 0.75, "sigmaD": 0.2, "k": 12,
                                                "c": 0.5, "viability": false, "detour": 0.25}}],
                "obstacles": [{"id": 5, "name": "rock", "kind": "circle", "center": [0.5, -0.25], "radius": 0.2,
@@ -127,7 +127,7 @@ private slots:
         QCOMPARE(k.target.morph.bendWeight, 0.5);
         const sim::PlausibilityDef& p = k.plausibility;
         QVERIFY(p.enabled);
-        QCOMPARE(p.window, std::int64_t(0));
+        QCOMPARE(p.window, std::int64_t(16));
         QCOMPARE(p.cadence, std::int64_t(3));
         QCOMPARE(p.maxAttempts, 16);
         QCOMPARE(p.threshold, 1.5);
@@ -168,7 +168,7 @@ private slots:
             return !(s == first);
         };
         QVERIFY(changed([](Scene& s) { s.keyframes[0].plausibility.detour = 0.5; }));
-        QVERIFY(changed([](Scene& s) { s.keyframes[0].plausibility.window = 8; }));
+        QVERIFY(changed([](Scene& s) { s.keyframes[0].plausibility.window = 0; }));
         QVERIFY(changed([](Scene& s) { s.keyframes[0].target.morphFrom.reset(); }));
         QVERIFY(changed([](Scene& s) { s.keyframes[0].target.morph.bendWeight = 1.0; }));
         QVERIFY(changed([](Scene& s) { s.obstacles[0].def.friction = 0.0; }));

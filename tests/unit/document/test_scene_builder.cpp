@@ -9,6 +9,7 @@
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "geometry/assignment.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
@@ -130,12 +131,12 @@ private slots:
         QCOMPARE(m.keyframes.size(), std::size_t(1));
         const sim::KeyframeDef& k = m.keyframes[0];
         QVERIFY(k.plausibility.enabled);
-        QCOMPARE(k.plausibility.k, 10.0);
+        QCOMPARE(k.plausibility.k, 500.0);
         QVERIFY(k.target.morphSource.has_value());
         // The source fills the morph source: the square the particles start in.
         const geometry::Bounds sq = geometry::bounds(*k.target.morphSource);
-        QCOMPARE(sq.min, geometry::Point(-0.6, -0.6));
-        QCOMPARE(sq.max, geometry::Point(0.6, 0.6));
+        QCOMPARE(sq.min, geometry::Point(-1.45, -0.55));
+        QCOMPARE(sq.max, geometry::Point(-0.35, 0.55));
         const geometry::ShapeSampler square(*k.target.morphSource);
         QCOMPARE(m.sources[0].points.size(), std::size_t(8000));
         for (const auto& p : m.sources[0].points)
@@ -154,6 +155,45 @@ private slots:
         const double wordLeft = geometry::bounds(o.keyframes[0].target.shape).min.x();
         QVERIFY(wordLeft > o.obstacles[0].center.x() + o.obstacles[0].radius);
         QVERIFY(wordLeft > geometry::bounds(o.obstacles[1].shape).max.x());
+    }
+
+    void morphExampleStaysNearB()
+    {
+        // Issue 6: in the morph example, at sampled times >= 95% of the keyframed particles lie
+        // inside B(t) or within 5% of the target's size of it; without plausibility fewer do.
+        const Scene scene = exampleScene("morph-square-triangle");
+        sim::SceneDef def = toSceneDef(scene, exampleDir());
+        const sim::KeyframeDef& k = def.keyframes[0];
+        const geometry::Morph morph(*k.target.morphSource, k.target.shape, k.target.morph);
+        const geometry::Bounds tb = geometry::bounds(k.target.shape);
+        const double band = 0.05 * (tb.max - tb.min).norm();
+        auto worstNear = [&](const sim::SceneDef& d) {
+            sim::World w(d, {2});
+            double worst = 1.0;
+            for (const double u : {0.25, 0.5, 0.75}) {
+                const auto step = k.activation + static_cast<std::int64_t>(u * static_cast<double>(k.arrival - k.activation));
+                w.advanceTo(step);
+                const double t = static_cast<double>(step - k.activation) / static_cast<double>(k.arrival - k.activation);
+                const geometry::ShapeSampler b(morph.at(t));
+                const auto* targets = w.keyframeTargets(k.id);
+                std::size_t near = 0;
+                for (const std::uint32_t i : targets->particles) {
+                    const geometry::Point q(w.particles().x[i], w.particles().y[i]);
+                    near += b.contains(q) || b.distanceToBoundary(q) <= band ? 1 : 0;
+                }
+                worst = std::min(worst, static_cast<double>(near) / static_cast<double>(targets->particles.size()));
+                if (u == 0.5)
+                    maybeRender(scene, w, d.keyframes[0].plausibility.enabled ? "morph-on-half" : "morph-off-half");
+            }
+            return worst;
+        };
+        const double on = worstNear(def);
+        def.keyframes[0].plausibility.enabled = false;
+        const double off = worstNear(def);
+        qInfo("morph example near B(t) (worst of t = 1/4, 1/2, 3/4): %.1f%% with plausibility, %.1f%% without",
+              100.0 * on, 100.0 * off);
+        QVERIFY(on >= 0.95);
+        QVERIFY(on > off);
     }
 
     void issue6ExamplesForm_data()
