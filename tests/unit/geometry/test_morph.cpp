@@ -173,6 +173,18 @@ private slots:
         QCOMPARE(Morph(shapeL(), shapeU()).work(), c.work);
     }
 
+    void workDoesNotDependOnSamples()
+    {
+        // Stretching is measured against the perimeter, not the sample spacing, so a finer
+        // resampling finds the same correspondence at about the same work (and still beats naive).
+        const double coarse = Morph(shapeL(), shapeU(), MorphDef{96, 1.0, 1.0}).work();
+        const Morph fine(shapeL(), shapeU(), MorphDef{256, 1.0, 1.0});
+        QVERIFY2(std::abs(fine.work() - coarse) < 0.05 * coarse,
+                 qPrintable(QString("work %1 at 96 samples, %2 at 256").arg(coarse).arg(fine.work())));
+        QVERIFY(fine.at(0.0).parts[0].outer.points.size() >= 256);
+        normalized(fine.at(0.5));
+    }
+
     void twoPartsMatchByPosition()
     {
         // Target: the same layout three times larger and shifted, the parts swapped in order.
