@@ -252,6 +252,20 @@ private slots:
         normalized(m.at(0.5));
     }
 
+    void touchingRingsInTheTarget()
+    {
+        // A hole whose corner touches the outer boundary (validation accepts it; glyphs have them).
+        const Shape dst = one(rect(0, 0, 4, 4), {Ring{{Point(2, 0), Point(1, 2), Point(3, 2)}}});
+        const Morph m(one(rect(0, 0, 4, 4)), dst);
+        const ShapeSampler target(dst), from(one(rect(0, 0, 4, 4)));
+        for (const Point& p : target.sample(2000, SamplingMethod::UniformRandom, 4)) {
+            const MorphAnchor a = m.anchor(p);
+            QVERIFY((m.carry(a, 1.0) - p).norm() < 1e-5);
+            const Point s = m.carry(a, 0.0);
+            QVERIFY(from.contains(s) || from.distanceToBoundary(s) < 1e-5);
+        }
+    }
+
     void invalidShapesThrow()
     {
         const Shape bowTie = one(Ring{{Point(0, 0), Point(1, 1), Point(1, 0), Point(0, 1)}});
