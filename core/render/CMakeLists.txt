@@ -5,6 +5,7 @@ target_sources(keyswarm_core PRIVATE
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     particle_view.h particle_view.cpp
+    ply_reader.h ply_reader.cpp
     ply_writer.h ply_writer.cpp
     png_writer.h png_writer.cpp
     render_settings.h render_settings.cpp

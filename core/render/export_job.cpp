@@ -191,6 +191,9 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.firstFrame = m_def.firstFrame;
     manifest.lastFrame = m_def.lastFrame;
     manifest.keyframes = m_def.keyframes;
+    manifest.camera = m_def.camera;
+    manifest.look = m_def.render;
+    manifest.look->threads = 0; // how many threads drew a frame does not change it
     manifest.stoppedAtFrame = m_def.firstFrame;
     manifest.stopReason = QStringLiteral("in progress");
     const QString manifestPath = dir.filePath(QStringLiteral("manifest.json"));
@@ -202,6 +205,8 @@ ExportResult ExportJob::run(const FrameSource& source)
     std::atomic<bool> writerFailed{false};
     QString writerError;
     std::atomic<std::int64_t> done{0};
+    // Frames the writer finished, with the time they landed, until the job thread reports them.
+    std::vector<std::pair<std::int64_t, double>> written;
     bool allProduced = false;
     bool videoFinished = false;
     WorkQueue queue;
@@ -261,6 +266,7 @@ ExportResult ExportJob::run(const FrameSource& source)
                 manifest.frames.push_back(entry);
                 manifest.particleCount = entry.particleCount;
                 manifest.stoppedAtFrame = work.frame + 1;
+                written.emplace_back(work.frame, secondsSince(start));
                 if (m_def.writeManifest && secondsSince(lastManifest) > kManifestIntervalSeconds)
                     snapshot = manifest;
             }
@@ -293,6 +299,28 @@ ExportResult ExportJob::run(const FrameSource& source)
     const bool needImage = m_def.png || !m_def.videoPath.isEmpty();
     const bool needParticles = m_def.ply || m_def.csv;
     const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
+    // Progress is reported once per frame on disk, in order, on this thread: `done` counts whole
+    // frames (the first report says 1, not 0), and the ETA extrapolates from their pace.
+    std::int64_t reported = 0;
+    auto reportWritten = [&] {
+        std::vector<std::pair<std::int64_t, double>> landed;
+        {
+            std::lock_guard lock(mutex);
+            landed.swap(written);
+        }
+        if (!m_progress)
+            return;
+        for (const auto& [writtenFrame, seconds] : landed) {
+            ++reported;
+            ExportProgress progress;
+            progress.frame = writtenFrame;
+            progress.done = reported;
+            progress.total = total;
+            progress.elapsedSeconds = seconds;
+            progress.etaSeconds = seconds / static_cast<double>(reported) * static_cast<double>(total - reported);
+            m_progress(progress);
+        }
+    };
     QString producerError;
     std::int64_t frame = m_def.firstFrame;
     // Nothing may escape this loop while the writer runs (a joinable std::thread must be joined):
@@ -337,16 +365,7 @@ ExportResult ExportJob::run(const FrameSource& source)
             }
         }
         queue.push(std::move(work));
-        if (m_progress) {
-            ExportProgress progress;
-            progress.frame = frame;
-            progress.done = done.load();
-            progress.total = total;
-            progress.elapsedSeconds = secondsSince(start);
-            const std::int64_t produced = frame - m_def.firstFrame + 1;
-            progress.etaSeconds = progress.elapsedSeconds / produced * (total - produced);
-            m_progress(progress);
-        }
+        reportWritten();
     }
     {
         std::lock_guard lock(mutex);
@@ -354,6 +373,7 @@ ExportResult ExportJob::run(const FrameSource& source)
     }
     queue.close();
     writer.join();
+    reportWritten();
 
     result.framesWritten = done.load();
     result.cancelled = isCancelled() && result.framesWritten < total;
@@ -381,14 +401,6 @@ ExportResult ExportJob::run(const FrameSource& source)
         result.error = manifestError;
     }
     result.seconds = secondsSince(start);
-    if (m_progress) {
-        ExportProgress progress;
-        progress.frame = m_def.firstFrame + result.framesWritten - 1;
-        progress.done = result.framesWritten;
-        progress.total = total;
-        progress.elapsedSeconds = result.seconds;
-        m_progress(progress);
-    }
     return result;
 }
 

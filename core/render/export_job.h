@@ -7,7 +7,6 @@
 #include "render/render_settings.h"
 
 #include <QString>
-
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -48,10 +47,10 @@ struct ExportDef
     QString validate() const;
 };
 
-/// Progress after a frame: `done` of `total` frames are written to disk.
+/// Progress after a frame landed on disk: `done` of `total` frames are written.
 struct ExportProgress
 {
-    std::int64_t frame = 0; ///< the frame just rendered
+    std::int64_t frame = 0; ///< the frame just written
     std::int64_t done = 0;
     std::int64_t total = 0;
     double elapsedSeconds = 0.0;
@@ -84,7 +83,8 @@ public:
     explicit ExportJob(ExportDef def);
 
     const ExportDef& def() const { return m_def; }
-    /// Called on the thread that runs the job, after every frame.
+    /// Called on the thread that runs the job once per frame written to disk, in frame order
+    /// (done = 1, 2, ...); the last call has done == framesWritten.
     void setProgressCallback(ProgressCallback callback) { m_progress = std::move(callback); }
 
     /// Asks a running export to stop after the frame in flight. Safe from any thread and from a

@@ -30,6 +30,108 @@ bool readInteger(const QJsonObject& json, const char* key, const QString& where,
     return true;
 }
 
+bool readNumber(const QJsonObject& json, const char* key, const QString& where, double& out, QString* error)
+{
+    const QJsonValue v = json.value(QLatin1String(key));
+    if (!v.isDouble()) {
+        if (error)
+            *error = QStringLiteral("%1%2: must be a number").arg(where, QLatin1String(key));
+        return false;
+    }
+    out = v.toDouble();
+    return true;
+}
+
+QJsonObject cameraToJson(const Camera& c)
+{
+    QJsonObject o;
+    o["centerX"] = c.centerX;
+    o["centerY"] = c.centerY;
+    o["visibleHeight"] = c.visibleHeight;
+    o["width"] = c.width;
+    o["height"] = c.height;
+    return o;
+}
+
+std::optional<Camera> cameraFromJson(const QJsonObject& o, QString* error)
+{
+    const QString where = QStringLiteral("camera.");
+    Camera c;
+    std::int64_t w = 0, h = 0;
+    if (!readNumber(o, "centerX", where, c.centerX, error) || !readNumber(o, "centerY", where, c.centerY, error) ||
+        !readNumber(o, "visibleHeight", where, c.visibleHeight, error) ||
+        !readInteger(o, "width", where, w, error) || !readInteger(o, "height", where, h, error))
+        return std::nullopt;
+    if (w < 1 || h < 1 || w > Camera::kMaxSide || h > Camera::kMaxSide) {
+        if (error)
+            *error = QStringLiteral("camera: %1x%2 is not a frame size").arg(w).arg(h);
+        return std::nullopt;
+    }
+    c.width = static_cast<int>(w);
+    c.height = static_cast<int>(h);
+    if (const QString problem = c.validate(); !problem.isEmpty()) {
+        if (error)
+            *error = problem;
+        return std::nullopt;
+    }
+    return c;
+}
+
+// Floats travel as doubles; Qt writes the shortest text that reads back to the same double, so
+// the float comes back bit for bit.
+QJsonObject lookToJson(const RenderSettings& r)
+{
+    QJsonObject o;
+    QJsonArray background;
+    for (float channel : r.background)
+        background.append(static_cast<double>(channel));
+    o["background"] = background;
+    o["blend"] = r.blend == BlendMode::Alpha ? QStringLiteral("alpha") : QStringLiteral("additive");
+    o["softness"] = static_cast<double>(r.softness);
+    o["exposure"] = static_cast<double>(r.exposure);
+    o["sizeMultiplier"] = static_cast<double>(r.sizeMultiplier);
+    o["minRadiusPx"] = static_cast<double>(r.minRadiusPx);
+    return o;
+}
+
+std::optional<RenderSettings> lookFromJson(const QJsonObject& o, QString* error)
+{
+    auto fail = [error](const QString& message) -> std::optional<RenderSettings> {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    const QString where = QStringLiteral("render.");
+    RenderSettings r;
+    const QJsonArray background = o.value("background").toArray();
+    if (background.size() != 4)
+        return fail(QStringLiteral("render.background: must be 4 numbers (linear RGBA)"));
+    for (qsizetype i = 0; i < 4; ++i) {
+        if (!background[i].isDouble())
+            return fail(QStringLiteral("render.background[%1]: must be a number").arg(i));
+        r.background[static_cast<std::size_t>(i)] = static_cast<float>(background[i].toDouble());
+    }
+    const QString blend = o.value("blend").toString();
+    if (blend == QLatin1String("alpha"))
+        r.blend = BlendMode::Alpha;
+    else if (blend == QLatin1String("additive"))
+        r.blend = BlendMode::Additive;
+    else
+        return fail(QStringLiteral("render.blend: expected \"additive\" or \"alpha\""));
+    double softness = 0, exposure = 0, sizeMultiplier = 0, minRadius = 0;
+    if (!readNumber(o, "softness", where, softness, error) || !readNumber(o, "exposure", where, exposure, error) ||
+        !readNumber(o, "sizeMultiplier", where, sizeMultiplier, error) ||
+        !readNumber(o, "minRadiusPx", where, minRadius, error))
+        return std::nullopt;
+    r.softness = static_cast<float>(softness);
+    r.exposure = static_cast<float>(exposure);
+    r.sizeMultiplier = static_cast<float>(sizeMultiplier);
+    r.minRadiusPx = static_cast<float>(minRadius);
+    if (const QString problem = r.validate(); !problem.isEmpty())
+        return fail(problem);
+    return r;
+}
+
 } // namespace
 
 QJsonObject ExportManifest::toJson() const
@@ -73,6 +175,10 @@ QJsonObject ExportManifest::toJson() const
     json["keyframes"] = keyArray;
     if (!video.isEmpty())
         json["video"] = video;
+    if (camera)
+        json["camera"] = cameraToJson(*camera);
+    if (look)
+        json["render"] = lookToJson(*look);
     json["complete"] = complete;
     if (stoppedAtFrame) {
         json["stoppedAtFrame"] = integer(*stoppedAtFrame);
@@ -137,6 +243,16 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         m.keyframes.push_back(k);
     }
     m.video = json.value("video").toString();
+    if (json.contains("camera")) {
+        m.camera = cameraFromJson(json.value("camera").toObject(), error);
+        if (!m.camera)
+            return std::nullopt;
+    }
+    if (json.contains("render")) {
+        m.look = lookFromJson(json.value("render").toObject(), error);
+        if (!m.look)
+            return std::nullopt;
+    }
     m.complete = json.value("complete").toBool();
     if (json.contains("stoppedAtFrame")) {
         std::int64_t stopped = 0;

@@ -1,9 +1,11 @@
 #pragma once
 
+#include "render/camera.h"
+#include "render/render_settings.h"
+
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
-
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -38,9 +40,9 @@ struct ExportManifest
     /// Bumped whenever a field changes meaning.
     static constexpr int kVersion = 1;
 
-    QString generator;  ///< e.g. "Keyswarm 0.1.0"
-    QString scene;      ///< the document's file name, if any
-    QString sceneHash;  ///< see hashScene()
+    QString generator; ///< e.g. "Keyswarm 0.1.0"
+    QString scene;     ///< the document's file name, if any
+    QString sceneHash; ///< see hashScene()
     int fps = 30;
     int width = 0;
     int height = 0;
@@ -50,6 +52,11 @@ struct ExportManifest
     std::vector<ManifestFrame> frames;
     std::vector<ManifestKeyframe> keyframes;
     QString video; ///< preview video file, if any
+    /// The camera and the look (threads aside) the frames were drawn with, so that
+    /// `keyswarm render --from-cache` can draw them again from the PLY files without the document.
+    /// Absent in manifests written before they were recorded.
+    std::optional<Camera> camera;
+    std::optional<RenderSettings> look;
     bool complete = false;
     /// First frame not written when the export stopped early, and why ("cancelled", an error).
     std::optional<std::int64_t> stoppedAtFrame;

@@ -11,8 +11,7 @@ namespace ks::render {
 namespace {
 
 // PLY binary_little_endian: byte-swap on a big-endian host so the file is the same everywhere.
-template <typename T>
-char* putLittle(char* out, T value)
+template <typename T> char* putLittle(char* out, T value)
 {
     static_assert(sizeof(T) == 4);
     std::uint32_t bits;
@@ -30,14 +29,15 @@ QByteArray PlyWriter::header(std::size_t count)
     QByteArray text;
     text += "ply\n";
     text += "format binary_little_endian 1.0\n";
-    text += "comment Keyswarm particle cache; colour sRGB, alpha linear\n";
+    text += "comment Keyswarm particle cache; colour sRGB, alpha linear; size, opacity, linear_* exact\n";
     text += "element vertex " + QByteArray::number(static_cast<qulonglong>(count)) + "\n";
     for (const char* name : {"x", "y", "z"})
         text += QByteArray("property float ") + name + "\n";
     text += "property int id\n";
     for (const char* name : {"red", "green", "blue", "alpha"})
         text += QByteArray("property uchar ") + name + "\n";
-    for (const char* name : {"vx", "vy", "vz"})
+    for (const char* name :
+         {"vx", "vy", "vz", "size", "opacity", "linear_red", "linear_green", "linear_blue"})
         text += QByteArray("property float ") + name + "\n";
     text += "end_header\n";
     return text;
@@ -62,6 +62,11 @@ QByteArray PlyWriter::encode(const ParticleView& p)
         out = putLittle(out, p.vx ? p.vx[i] : 0.0f);
         out = putLittle(out, p.vy ? p.vy[i] : 0.0f);
         out = putLittle(out, p.vz ? p.vz[i] : 0.0f);
+        out = putLittle(out, p.size[i]);
+        out = putLittle(out, p.a[i]);
+        out = putLittle(out, p.r[i]);
+        out = putLittle(out, p.g[i]);
+        out = putLittle(out, p.b[i]);
     }
     return bytes;
 }

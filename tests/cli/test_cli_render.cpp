@@ -67,6 +67,7 @@ struct PlyVertex
     std::int32_t id;
     std::uint8_t r, g, b, a;
     float vx, vy, vz;
+    float size, opacity, linearRed, linearGreen, linearBlue;
 };
 
 /// Parses the PLY independently of the writer: checks the header line by line, then reads the
@@ -93,7 +94,12 @@ std::optional<std::vector<PlyVertex>> parsePly(const QByteArray& bytes)
                                      "property uchar alpha",
                                      "property float vx",
                                      "property float vy",
-                                     "property float vz"};
+                                     "property float vz",
+                                     "property float size",
+                                     "property float opacity",
+                                     "property float linear_red",
+                                     "property float linear_green",
+                                     "property float linear_blue"};
     // Comment lines may appear anywhere before the elements; skip them.
     QList<QByteArray> significant;
     for (const QByteArray& line : lines)
@@ -120,7 +126,7 @@ std::optional<std::vector<PlyVertex>> parsePly(const QByteArray& bytes)
         }
     }
     const qsizetype body = headerEnd + endHeader.size();
-    if (static_cast<std::size_t>(bytes.size() - body) != count * 32) {
+    if (static_cast<std::size_t>(bytes.size() - body) != count * 52) {
         qWarning("PLY: %lld body bytes for %zu vertices", static_cast<long long>(bytes.size() - body), count);
         return std::nullopt;
     }
@@ -132,7 +138,7 @@ std::optional<std::vector<PlyVertex>> parsePly(const QByteArray& bytes)
         std::memcpy(&v, &bits, 4);
         return v;
     };
-    for (std::size_t i = 0; i < count; ++i, p += 32) {
+    for (std::size_t i = 0; i < count; ++i, p += 52) {
         PlyVertex& v = vertices[i];
         v.x = f32(p);
         v.y = f32(p + 4);
@@ -145,6 +151,11 @@ std::optional<std::vector<PlyVertex>> parsePly(const QByteArray& bytes)
         v.vx = f32(p + 20);
         v.vy = f32(p + 24);
         v.vz = f32(p + 28);
+        v.size = f32(p + 32);
+        v.opacity = f32(p + 36);
+        v.linearRed = f32(p + 40);
+        v.linearGreen = f32(p + 44);
+        v.linearBlue = f32(p + 48);
     }
     return vertices;
 }
@@ -389,6 +400,12 @@ private slots:
             QCOMPARE(v.g, ks::render::linearToSrgb8(p.g[i]));
             QCOMPARE(v.b, ks::render::linearToSrgb8(p.b[i]));
             QCOMPARE(v.a, ks::render::unitToByte(p.a[i]));
+            // The exact render inputs, for render --from-cache.
+            QCOMPARE(v.size, p.sizes[i]);
+            QCOMPARE(v.opacity, p.a[i]);
+            QCOMPARE(v.linearRed, p.r[i]);
+            QCOMPARE(v.linearGreen, p.g[i]);
+            QCOMPARE(v.linearBlue, p.b[i]);
             ids.insert(v.id);
         }
         QCOMPARE(ids.size(), p.size());

@@ -126,9 +126,20 @@ private slots:
         QCOMPARE(m["keyframes"].toArray()[0].toObject()["arrivalFrame"].toInt(), 4);
         QCOMPARE(m["sceneHash"].toString(), ExportManifest::hashScene("ring"));
 
-        QVERIFY(!seen.empty());
-        QCOMPARE(seen.back().done, std::int64_t(5));
-        QCOMPARE(seen.back().total, std::int64_t(5));
+        // One report per frame on disk, in order: the first says 1 frame is done, not 0.
+        QCOMPARE(seen.size(), std::size_t(5));
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            QCOMPARE(seen[i].done, std::int64_t(i + 1));
+            QCOMPARE(seen[i].frame, std::int64_t(i + 1));
+            QCOMPARE(seen[i].total, std::int64_t(5));
+            QVERIFY(seen[i].etaSeconds >= 0.0);
+            QVERIFY(i == 0 || seen[i].elapsedSeconds >= seen[i - 1].elapsedSeconds);
+        }
+        QCOMPARE(seen.back().etaSeconds, 0.0);
+        // The manifest records how the frames were drawn, for render --from-cache.
+        QVERIFY(m.contains("camera") && m.contains("render"));
+        QCOMPARE(m["camera"].toObject()["width"].toInt(), 160);
+        QVERIFY(!m["render"].toObject().contains("threads"));
     }
 
     void sameBytesForAnyThreadCount()
@@ -150,7 +161,11 @@ private slots:
         ExportDef def = smallExport(dir.path());
         def.lastFrame = 40;
         ExportJob job(def);
-        job.setProgressCallback([&job](const ExportProgress& p) {
+        std::vector<std::int64_t> reported;
+        job.setProgressCallback([&job, &reported, &dir](const ExportProgress& p) {
+            // Reported frames are on disk already.
+            if (QFile::exists(QDir(dir.path()).filePath(job.fileName(p.frame, "png"))))
+                reported.push_back(p.done);
             if (p.frame == 3)
                 job.cancel();
         });
@@ -158,7 +173,11 @@ private slots:
         const ExportResult result = job.run(std::ref(source));
         QVERIFY(!result.ok);
         QVERIFY(result.cancelled);
-        QVERIFY(result.framesWritten >= 1 && result.framesWritten <= 5);
+        // Frame 3 was on disk when it was reported; the frames queued behind it (at most the writer's
+        // one in flight and the queue's two) still land whole.
+        QVERIFY(result.framesWritten >= 3 && result.framesWritten <= 6);
+        QCOMPARE(reported.size(), std::size_t(result.framesWritten));
+        QCOMPARE(reported.back(), result.framesWritten);
         const QJsonObject m = readManifest(dir.path());
         QCOMPARE(m["complete"].toBool(true), false);
         QCOMPARE(m["stopReason"].toString(), QString("cancelled"));

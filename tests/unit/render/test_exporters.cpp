@@ -1,7 +1,10 @@
+#include "particle_arrays.h"
 #include "render/atomic_file.h"
 #include "render/csv_writer.h"
 #include "render/export_manifest.h"
+#include "render/ply_reader.h"
 #include "render/ply_writer.h"
+#include "render/splat_renderer.h"
 #include "render/png_writer.h"
 #include "render/srgb.h"
 
@@ -21,31 +24,23 @@ using namespace ks::render;
 
 namespace {
 
-struct Arrays
+/// Three particles with every array set, values chosen to exercise the encoders' edges.
+struct Arrays : ks::testing::ParticleArrays
 {
-    std::vector<float> x{1.5f, -2.25f, 0.1f}, y{0.5f, 3.0f, -1e-7f}, z{0.0f, -1.0f, 2.5f};
-    std::vector<float> r{0.0f, 1.0f, 0.5f}, g{0.2f, 0.0f, 0.5f}, b{1.0f, 0.0f, 0.5f};
-    std::vector<float> a{1.0f, 0.5f, 0.0f}, size{0.01f, 0.02f, 0.03f};
-    std::vector<float> vx{0.1f, 0.2f, 0.3f}, vy{-1.0f, 0.0f, 1.0f}, vz{7.0f, 8.0f, 9.0f};
-    std::vector<std::uint32_t> id{10, 20, 4000000000u};
-
-    ParticleView view() const
+    Arrays()
     {
-        ParticleView v;
-        v.x = x.data();
-        v.y = y.data();
-        v.z = z.data();
-        v.r = r.data();
-        v.g = g.data();
-        v.b = b.data();
-        v.a = a.data();
-        v.size = size.data();
-        v.id = id.data();
-        v.vx = vx.data();
-        v.vy = vy.data();
-        v.vz = vz.data();
-        v.count = x.size();
-        return v;
+        x = {1.5f, -2.25f, 0.1f};
+        y = {0.5f, 3.0f, -1e-7f};
+        z = {0.0f, -1.0f, 2.5f};
+        r = {0.0f, 1.0f, 0.5f};
+        g = {0.2f, 0.0f, 0.5f};
+        b = {1.0f, 0.0f, 0.5f};
+        a = {1.0f, 0.5f, 0.0f};
+        size = {0.01f, 0.02f, 0.03f};
+        vx = {0.1f, 0.2f, 0.3f};
+        vy = {-1.0f, 0.0f, 1.0f};
+        vz = {7.0f, 8.0f, 9.0f};
+        id = {10, 20, 4000000000u};
     }
 };
 
@@ -98,7 +93,8 @@ private slots:
         QCOMPARE(PlyWriter::header(3),
                  QByteArray("ply\n"
                             "format binary_little_endian 1.0\n"
-                            "comment Keyswarm particle cache; colour sRGB, alpha linear\n"
+                            "comment Keyswarm particle cache; colour sRGB, alpha linear; size, opacity, "
+                            "linear_* exact\n"
                             "element vertex 3\n"
                             "property float x\n"
                             "property float y\n"
@@ -111,6 +107,11 @@ private slots:
                             "property float vx\n"
                             "property float vy\n"
                             "property float vz\n"
+                            "property float size\n"
+                            "property float opacity\n"
+                            "property float linear_red\n"
+                            "property float linear_green\n"
+                            "property float linear_blue\n"
                             "end_header\n"));
     }
 
@@ -126,11 +127,11 @@ private slots:
         const QByteArray bytes = file.readAll();
         const QByteArray header = PlyWriter::header(3);
         QVERIFY(bytes.startsWith(header));
-        QCOMPARE(bytes.size(), header.size() + 3 * 32);
+        QCOMPARE(bytes.size(), header.size() + 3 * 52);
 
         // Parse the body the way a PLY reader does: from the property list, field by field.
         const char* v = bytes.constData() + header.size();
-        for (int i = 0; i < 3; ++i, v += 32) {
+        for (int i = 0; i < 3; ++i, v += 52) {
             QCOMPARE(readFloat(v + 0), p.x[i]);
             QCOMPARE(readFloat(v + 4), p.y[i]);
             QCOMPARE(readFloat(v + 8), p.z[i]);
@@ -142,13 +143,18 @@ private slots:
             QCOMPARE(readFloat(v + 20), p.vx[i]);
             QCOMPARE(readFloat(v + 24), p.vy[i]);
             QCOMPARE(readFloat(v + 28), p.vz[i]);
+            QCOMPARE(readFloat(v + 32), p.size[i]);
+            QCOMPARE(readFloat(v + 36), p.a[i]);
+            QCOMPARE(readFloat(v + 40), p.r[i]);
+            QCOMPARE(readFloat(v + 44), p.g[i]);
+            QCOMPARE(readFloat(v + 48), p.b[i]);
         }
         // Spot values that do not depend on the helpers above.
         const char* first = bytes.constData() + header.size();
         QCOMPARE(std::uint8_t(first[16]), std::uint8_t(0));
         QCOMPARE(std::uint8_t(first[18]), std::uint8_t(255));
-        QCOMPARE(std::uint8_t(first[32 + 19]), std::uint8_t(128));
-        QCOMPARE(std::uint8_t(first[64 + 16]), std::uint8_t(188)); // sRGB of linear 0.5
+        QCOMPARE(std::uint8_t(first[52 + 19]), std::uint8_t(128));
+        QCOMPARE(std::uint8_t(first[104 + 16]), std::uint8_t(188)); // sRGB of linear 0.5
     }
 
     void plyWithoutOptionalArrays()
@@ -158,10 +164,71 @@ private slots:
         view.z = view.vx = view.vy = view.vz = nullptr;
         view.id = nullptr;
         const QByteArray bytes = PlyWriter::encode(view);
-        const char* v = bytes.constData() + PlyWriter::header(3).size() + 32;
+        const char* v = bytes.constData() + PlyWriter::header(3).size() + 52;
         QCOMPARE(readFloat(v + 8), 0.0f);
         QCOMPARE(readInt(v + 12), 1);
         QCOMPARE(readFloat(v + 28), 0.0f);
+    }
+
+    void plyCacheReadsBackExactly()
+    {
+        const Arrays p;
+        const QByteArray bytes = PlyWriter::encode(p.view());
+        QString error;
+        const std::optional<CachedParticles> back = PlyReader::decode(bytes, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->count(), std::size_t(3));
+        // Bit for bit: these are the renderer's inputs.
+        QVERIFY(back->x == p.x && back->y == p.y && back->z == p.z);
+        QVERIFY(back->r == p.r && back->g == p.g && back->b == p.b && back->a == p.a);
+        QVERIFY(back->size == p.size && back->id == p.id);
+        QVERIFY(back->vx == p.vx && back->vy == p.vy && back->vz == p.vz);
+
+        // So a frame drawn from the cache is the frame drawn from the particles.
+        Camera camera;
+        camera.width = 64;
+        camera.height = 48;
+        camera.visibleHeight = 8.0;
+        RenderSettings look;
+        look.blend = BlendMode::Alpha;
+        SplatRenderer renderer(look);
+        const QImage direct = renderer.render(p.view(), camera, &error);
+        const QImage cached = renderer.render(back->view(), camera, &error);
+        QVERIFY(!direct.isNull());
+        QCOMPARE(cached, direct);
+    }
+
+    void plyCacheRefusesDamage()
+    {
+        const Arrays p;
+        const QByteArray bytes = PlyWriter::encode(p.view());
+        QString error;
+        QVERIFY(!PlyReader::decode(bytes.chopped(7), &error));
+        QVERIFY2(error.contains("truncated") && error.contains("3 particles"), qPrintable(error));
+        QVERIFY(!PlyReader::decode(bytes + "x", &error));
+        QVERIFY2(error.contains("trailing"), qPrintable(error));
+        QByteArray renamed = bytes;
+        renamed.replace("property float size\n", "property float sizf\n");
+        QVERIFY(!PlyReader::decode(renamed, &error));
+        QVERIFY2(error.contains("not a Keyswarm particle cache"), qPrintable(error));
+        QByteArray recounted = bytes;
+        recounted.replace("element vertex 3\n", "element vertex 4\n");
+        QVERIFY(!PlyReader::decode(recounted, &error));
+        QVERIFY2(error.contains("truncated"), qPrintable(error));
+        QVERIFY(!PlyReader::decode("ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n", &error));
+        QVERIFY2(error.contains("vertex count"), qPrintable(error));
+        QVERIFY(!PlyReader::decode("not a ply", &error));
+        QVERIFY2(error.contains("not a PLY"), qPrintable(error));
+
+        QTemporaryDir dir;
+        QVERIFY(!PlyReader::read(dir.filePath("gone.ply"), &error));
+        QVERIFY2(error.contains("gone.ply") && error.contains("no such file"), qPrintable(error));
+        const QString path = dir.filePath("short.ply");
+        QVERIFY(writeFileAtomically(path, bytes.chopped(1), &error));
+        QVERIFY(!PlyReader::read(path, &error));
+        QVERIFY2(error.startsWith(path + ": truncated"), qPrintable(error));
+        // An empty frame (before any emission) is a valid cache.
+        QVERIFY(PlyReader::decode(PlyWriter::encode(ParticleView{}), &error));
     }
 
     void csvReadsBack()
@@ -209,6 +276,21 @@ private slots:
         m.keyframes.push_back({"k1", "Howdy", "boundary", 30, 90});
         m.stoppedAtFrame = 3;
         m.stopReason = "cancelled";
+        Camera camera;
+        camera.centerX = 0.1;
+        camera.centerY = -1.0 / 3.0;
+        camera.visibleHeight = 2.7182818284590451;
+        camera.width = 1280;
+        camera.height = 720;
+        m.camera = camera;
+        RenderSettings look;
+        look.background = {0.1f, 0.2f, 1.0f / 3.0f, 0.0f};
+        look.blend = BlendMode::Alpha;
+        look.softness = 0.35f;
+        look.exposure = 1.1f;
+        look.sizeMultiplier = 0.7f;
+        look.minRadiusPx = 0.6f;
+        m.look = look;
         const QString path = dir.filePath("manifest.json");
         QString error;
         QVERIFY2(m.write(path, &error), qPrintable(error));
@@ -237,6 +319,34 @@ private slots:
         const auto back = ExportManifest::fromJson(json, &error);
         QVERIFY2(back.has_value(), qPrintable(error));
         QCOMPARE(back->toJson(), json);
+        // Camera and look come back bit for bit from the file's text (render --from-cache needs it).
+        QVERIFY(back->camera && back->look);
+        QCOMPARE(back->camera->centerX, camera.centerX);
+        QCOMPARE(back->camera->centerY, camera.centerY);
+        QCOMPARE(back->camera->visibleHeight, camera.visibleHeight);
+        QCOMPARE(back->camera->width, 1280);
+        QCOMPARE(back->look->background, look.background);
+        QCOMPARE(back->look->blend, BlendMode::Alpha);
+        QCOMPARE(back->look->softness, look.softness);
+        QCOMPARE(back->look->exposure, look.exposure);
+        QCOMPARE(back->look->sizeMultiplier, look.sizeMultiplier);
+        QCOMPARE(back->look->minRadiusPx, look.minRadiusPx);
+        QJsonObject badLook = json;
+        QJsonObject render = json["render"].toObject();
+        render["softness"] = 3.0;
+        badLook["render"] = render;
+        QVERIFY(!ExportManifest::fromJson(badLook, &error));
+        QVERIFY2(error.contains("render.softness"), qPrintable(error));
+        QJsonObject badCamera = json;
+        badCamera["camera"] = QJsonObject{{"centerX", 0}, {"centerY", 0}, {"visibleHeight", 2}, {"width", 0},
+                                          {"height", 10}};
+        QVERIFY(!ExportManifest::fromJson(badCamera, &error));
+        QVERIFY2(error.contains("camera"), qPrintable(error));
+        QJsonObject old = json;
+        old.remove("camera");
+        old.remove("render");
+        const auto older = ExportManifest::fromJson(old, &error);
+        QVERIFY(older && !older->camera && !older->look);
 
         QJsonObject broken = json;
         broken["frames"] = QJsonArray{QJsonObject{{"frame", 1.5}, {"particleCount", 1}}};

@@ -1,3 +1,4 @@
+#include "particle_arrays.h"
 #include "render/splat_renderer.h"
 #include "render/srgb.h"
 #include "sim/rng.h"
@@ -12,41 +13,7 @@ using namespace ks::render;
 
 namespace {
 
-/// Owning particle arrays that hand out a ParticleView.
-struct Particles
-{
-    std::vector<float> x, y, z, r, g, b, a, size;
-    std::vector<std::uint32_t> id;
-
-    void add(float px, float py, float radius, float red, float green, float blue, float alpha,
-             float pz = 0.0f, std::uint32_t pid = 0)
-    {
-        x.push_back(px);
-        y.push_back(py);
-        z.push_back(pz);
-        r.push_back(red);
-        g.push_back(green);
-        b.push_back(blue);
-        a.push_back(alpha);
-        size.push_back(radius);
-        id.push_back(pid ? pid : static_cast<std::uint32_t>(id.size()));
-    }
-    ParticleView view() const
-    {
-        ParticleView v;
-        v.x = x.data();
-        v.y = y.data();
-        v.z = z.data();
-        v.r = r.data();
-        v.g = g.data();
-        v.b = b.data();
-        v.a = a.data();
-        v.size = size.data();
-        v.id = id.data();
-        v.count = x.size();
-        return v;
-    }
-};
+using Particles = ks::testing::ParticleArrays;
 
 Particles randomCloud(std::size_t n, std::uint64_t seed)
 {
