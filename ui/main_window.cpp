@@ -535,6 +535,7 @@ void MainWindow::updateLanes()
         lane.activation = static_cast<int>(std::lround(k.activation));
         lane.arrival = static_cast<int>(std::lround(k.arrival));
         lane.hold = static_cast<int>(std::lround(k.hold.durationFrames));
+        lane.releases = k.kind != sim::KeyframeKind::Attribute;
         lanes.push_back(lane);
     }
     for (const doc::Force& f : scene.forces) {

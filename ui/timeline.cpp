@@ -413,7 +413,7 @@ void Timeline::paintLanes(QPainter& p)
         segment(l.activation, l.arrival, 0, l.kind == TimelineLane::Kind::Force);
         segment(l.arrival, l.holdEnd(), 1, false);
         segment(l.holdEnd(), l.releaseEnd(), 2, false);
-        if (l.kind == TimelineLane::Kind::Keyframe && l.release == 0) {
+        if (l.kind == TimelineLane::Kind::Keyframe && l.releases && l.release == 0) {
             // The engine's release is an instant (the kick is applied in one step at the end of
             // the hold): a bar and a flag at that frame, not a span.
             const double x = frameToX(l.holdEnd() - 0.5);

@@ -22,7 +22,8 @@ struct TimelineLane
     int activation = 0;
     int arrival = 30;
     int hold = 0;
-    int release = 0; ///< 0: the engine's instant release at holdEnd(), drawn as a marker
+    int release = 0;      ///< 0: the engine's instant release at holdEnd(), drawn as a marker
+    bool releases = true; ///< false for keyframes that never hold particles (attribute keyframes)
 
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }

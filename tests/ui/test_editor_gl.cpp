@@ -1,6 +1,8 @@
 // The editor as a user first sees it, under Xvfb + Mesa: the default scene (howdy) opens already
 // playing in the GL viewport. With KEYSWARM_SCREENSHOT=file.png it also saves a window grab
-// (the README screenshot comes from here).
+// (the README screenshot comes from here); KEYSWARM_SCREENSHOT_EXAMPLE=name shows that example
+// instead, KEYSWARM_SCREENSHOT_DARK=1 runs in a dark Fusion palette (with QT_SCALE_FACTOR=2 for
+// HiDPI), for looking at the colours.
 #include "document/document.h"
 #include "editor_app.h"
 #include "main_window.h"
@@ -41,6 +43,9 @@ void TestEditorGl::opensOnTheDefaultScenePlaying()
 
     const QString shot = qEnvironmentVariable("KEYSWARM_SCREENSHOT");
     if (!shot.isEmpty()) {
+        const QString example = qEnvironmentVariable("KEYSWARM_SCREENSHOT_EXAMPLE");
+        if (!example.isEmpty())
+            QVERIFY(window.openExample(example));
         window.playback()->pause();
         const int frame = qEnvironmentVariableIntValue("KEYSWARM_SCREENSHOT_FRAME");
         window.playback()->seek(frame > 0 ? frame : 150);
@@ -58,6 +63,21 @@ int main(int argc, char** argv)
     ui::prepareEditorEnvironment();
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("keyswarm-test"));
+    if (qEnvironmentVariableIntValue("KEYSWARM_SCREENSHOT_DARK")) {
+        QApplication::setStyle(QStringLiteral("Fusion"));
+        QPalette dark;
+        dark.setColor(QPalette::Window, QColor(45, 45, 48));
+        dark.setColor(QPalette::WindowText, QColor(220, 220, 220));
+        dark.setColor(QPalette::Base, QColor(30, 30, 32));
+        dark.setColor(QPalette::AlternateBase, QColor(40, 40, 44));
+        dark.setColor(QPalette::Text, QColor(220, 220, 220));
+        dark.setColor(QPalette::Button, QColor(50, 50, 54));
+        dark.setColor(QPalette::ButtonText, QColor(220, 220, 220));
+        dark.setColor(QPalette::Mid, QColor(90, 90, 96));
+        dark.setColor(QPalette::Highlight, QColor(60, 130, 220));
+        dark.setColor(QPalette::HighlightedText, QColor(255, 255, 255));
+        QApplication::setPalette(dark);
+    }
     TestEditorGl test;
     return QTest::qExec(&test, argc, argv);
 }

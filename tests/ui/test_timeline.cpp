@@ -153,6 +153,12 @@ void TestTimeline::theReleaseIsAnInstantMarker()
     const QColor after = image.pixelColor(int(m_timeline->frameToX(lane.holdEnd() + 10)), y);
     QVERIFY(after != release);
     QCOMPARE(after, m_timeline->palette().color(QPalette::Base));
+    // An attribute keyframe holds nothing, so it releases nothing.
+    lane.releases = false;
+    m_timeline->setLanes({lane});
+    const QImage plain = m_timeline->grab().toImage();
+    for (int dx = -1; dx <= 1; ++dx)
+        QVERIFY(plain.pixelColor(x + dx, y) != release);
 }
 
 void TestTimeline::coloursFollowThePalette()
