@@ -44,6 +44,24 @@ constexpr std::uint64_t randomBits(std::uint64_t seed, std::uint64_t id, RandomP
     return mix64(h ^ counter);
 }
 
+/// The part of randomBits that does not depend on the counter: randomAt(randomStream(s, i, p), c)
+/// == randomBits(s, i, p, c), for loops that draw many counters of one stream.
+constexpr std::uint64_t randomStream(std::uint64_t seed, std::uint64_t id, RandomPurpose purpose)
+{
+    std::uint64_t h = mix64(seed ^ 0x4b657973776172ULL);
+    h = mix64(h ^ id);
+    return mix64(h ^ (static_cast<std::uint64_t>(purpose) << 32));
+}
+
+/// Counter `counter` of a stream from randomStream.
+constexpr std::uint64_t randomAt(std::uint64_t stream, std::uint64_t counter)
+{
+    return mix64(stream ^ counter);
+}
+
+static_assert(randomAt(randomStream(7, 11, RandomPurpose::Plausibility), 5)
+              == randomBits(7, 11, RandomPurpose::Plausibility, 5));
+
 /// Uniform float in [0, 1) with 24 random bits.
 constexpr float uniformFloat(std::uint64_t bits)
 {

@@ -1521,6 +1521,10 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         }
     }
     const std::uint64_t keyed = static_cast<std::uint64_t>(d.id) << 40 ^ evaluation << 8;
+    std::uint64_t streams[kChunk];
+    for (std::size_t q = 0; q < cnt; ++q)
+        streams[q] = randomStream(def.seed, p.id[evalList[lo + q]], RandomPurpose::Plausibility);
+    const auto detour = static_cast<float>(pd.detour);
     for (std::size_t c = 0; c < cands; ++c)
         for (std::size_t q = 0; q < cnt; ++q) {
             const std::size_t l = c * cnt + q;
@@ -1546,14 +1550,16 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
                 dz[l] = pathDz[i];
                 continue;
             }
-            auto u = [&](std::uint64_t a) {
-                return uniformFloat(randomBits(def.seed, p.id[i], RandomPurpose::Plausibility, keyed ^ (c << 2) ^ a));
-            };
+            // randomBits(seed, id, Plausibility, (keyframe, evaluation, candidate, axis)).
+            auto u = [&](std::uint64_t a) { return uniformFloat(randomAt(streams[q], keyed ^ (c << 2) ^ a)); };
             r[l] = static_cast<float>(1.0 - (1.0 - d.rMin) * static_cast<double>(u(0)));
-            const auto detour = static_cast<float>(pd.detour);
-            dx[l] = detour > 0.0f ? detour * (2.0f * u(1) - 1.0f) : 0.0f;
-            dy[l] = detour > 0.0f ? detour * (2.0f * u(2) - 1.0f) : 0.0f;
-            dz[l] = detour > 0.0f ? detour * (2.0f * u(3) - 1.0f) : 0.0f;
+            if (detour > 0.0f) {
+                dx[l] = detour * (2.0f * u(1) - 1.0f);
+                dy[l] = detour * (2.0f * u(2) - 1.0f);
+                dz[l] = detour * (2.0f * u(3) - 1.0f);
+            } else {
+                dx[l] = dy[l] = dz[l] = 0.0f;
+            }
         }
     const bool viability = pd.viability && !obstacles.empty();
     for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
