@@ -117,6 +117,16 @@ bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& 
             fail(name + QStringLiteral(": the file must end in .mp4 or .gif, got ") + quoted(out.video));
     } else if (name == QLatin1String("--threads")) {
         out.threads = static_cast<int>(parseCount(name, cursor.value(name), 1, kMaxThreads));
+    } else if (name == QLatin1String("--progress")) {
+        const QString style = cursor.value(name);
+        if (style == QLatin1String("auto"))
+            out.progress = ProgressStyle::Auto;
+        else if (style == QLatin1String("json"))
+            out.progress = ProgressStyle::Json;
+        else if (style == QLatin1String("none"))
+            out.progress = ProgressStyle::None;
+        else
+            fail(name + QStringLiteral(": expected auto, json or none, got ") + quoted(style));
     } else {
         return false;
     }
@@ -237,11 +247,30 @@ CommandLine parseCommandLine(const QStringList& args)
     if (first == QLatin1String("render")) {
         cl.command = Command::Render;
         RenderArgs& r = cl.render;
-        if (parseCommand(first, cursor, &r.file,
-                         [&](const QString& name) { return parseOutputOption(name, cursor, r.output); }))
+        if (parseCommand(first, cursor, &r.file, [&](const QString& name) {
+                if (name == QLatin1String("--from-cache")) {
+                    r.fromCache = cursor.value(name);
+                } else if (name == QLatin1String("--stats")) {
+                    cursor.noValue(name);
+                    r.stats = true;
+                } else {
+                    return parseOutputOption(name, cursor, r.output);
+                }
+                return true;
+            }))
             return helpFor(Command::Render);
-        if (r.file.isEmpty())
-            fail(QStringLiteral("render: missing the .keyswarm FILE to render"));
+        if (!r.fromCache.isEmpty()) {
+            if (!r.file.isEmpty())
+                fail(QStringLiteral("render: give either FILE or --from-cache DIR, not both"));
+            if (r.output.size)
+                fail(QStringLiteral("--size: not available with --from-cache (the cache was simulated "
+                                    "for its frame size; render the document again instead)"));
+            if (r.stats)
+                fail(QStringLiteral("--stats: not available with --from-cache (the diagnostics come from "
+                                    "the simulation; use --stats when writing the cache)"));
+        } else if (r.file.isEmpty()) {
+            fail(QStringLiteral("render: missing the .keyswarm FILE to render (or --from-cache DIR)"));
+        }
         requireOutDir(first, r.output);
         return cl;
     }
@@ -303,6 +332,7 @@ QString helpText(Command topic)
 {
     const QString render = QStringLiteral(
         "Usage: keyswarm render FILE -o DIR [options]\n"
+        "       keyswarm render --from-cache DIR -o OUT [--frames A-B] [options]\n"
         "Renders a .keyswarm document to a PNG sequence (RGBA) with a manifest.json, headless.\n"
         "\n"
         "  -o, --output DIR   where frames and manifest.json go (created if missing)\n"
@@ -311,7 +341,14 @@ QString helpText(Command topic)
         "  --ply              also write a binary PLY particle cache per frame\n"
         "  --csv              also write a CSV particle table per frame\n"
         "  --video F.mp4|F.gif  also encode a preview video (needs ffmpeg on PATH)\n"
-        "  --threads N        worker threads (1..256); the output is identical for any N\n");
+        "  --threads N        worker threads (1..256); the output is identical for any N\n"
+        "  --progress STYLE   auto (a bar on a terminal, short lines otherwise), json (one JSON\n"
+        "                     object per finished frame, then a summary object) or none\n"
+        "  --from-cache DIR   draw the frames from the PLY cache and manifest.json that\n"
+        "                     'render FILE --ply -o DIR' wrote (no document, no simulation);\n"
+        "                     the frames are byte-identical to rendering the document\n"
+        "  --stats            after rendering, print each keyframe's diagnostics (plausibility\n"
+        "                     scores, attempts, velocity smoothness) as JSON on stdout\n");
     const QString quick = QStringLiteral(
         "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F) -o DIR [options]\n"
         "Builds the default smoke-to-shape scene around a target (a ball of smoke is released into\n"
@@ -323,8 +360,8 @@ QString helpText(Command topic)
         "  --image F          the target is this image (pixels become particles' destinations)\n"
         "  --particles N      number of particles (1..10000000)\n"
         "  --save F.keyswarm  also save the generated scene as a document\n"
-        "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N\n"
-        "                     as for 'keyswarm render'\n");
+        "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N,\n"
+        "  --progress STYLE   as for 'keyswarm render'\n");
     const QString validate = QStringLiteral(
         "Usage: keyswarm validate FILE\n"
         "Loads and checks a .keyswarm document without rendering it. Prints 'FILE: ok', or the\n"
@@ -347,14 +384,16 @@ QString helpText(Command topic)
         "                            render the default scene to ./out/)\n"
         "  keyswarm FILE.keyswarm    open the editor with that document\n"
         "  keyswarm render FILE -o DIR [--frames A-B] [--size WxH] [--ply] [--csv]\n"
-        "                          [--video F.mp4|F.gif] [--threads N]\n"
+        "                          [--video F.mp4|F.gif] [--threads N] [--progress json] [--stats]\n"
+        "  keyswarm render --from-cache DIR -o OUT [--frames A-B] [--threads N]\n"
         "  keyswarm quick (--text STR [--font F] | --svg F | --image F) [--particles N]\n"
         "                          -o DIR [--ply] [--save F.keyswarm]\n"
         "  keyswarm validate FILE\n"
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"
-        "and the JSON path or the option), 1 internal failure. No command needs a display or GPU.\n");
+        "and the JSON path or the option), 1 internal failure, 130 interrupted (Ctrl-C; whole\n"
+        "frames remain). No command needs a display or GPU.\n");
 }
 
 } // namespace ks::app

@@ -40,21 +40,33 @@ inline constexpr std::int64_t kMaxFrameNumber = 1'000'000;
 /// Pixels of one output frame: the renderer keeps 20 bytes per pixel, so 64 Mpx is ~1.3 GB.
 inline constexpr std::int64_t kMaxFramePixels = 64LL * 1024 * 1024;
 
+/// How export progress goes to stderr: `auto` a bar on a terminal or short lines in a log, `json`
+/// one JSON object per finished frame and a summary object, `none` nothing but errors.
+enum class ProgressStyle
+{
+    Auto,
+    Json,
+    None
+};
+
 /// Outputs shared by `render` and `quick`.
 struct OutputArgs
 {
-    QString outDir;                   ///< -o DIR, required
-    std::optional<FrameRange> frames; ///< --frames A-B; the scene's whole range when absent
-    std::optional<QSize> size;        ///< --size WxH; the scene's frame size when absent
-    bool ply = false;                 ///< --ply
-    bool csv = false;                 ///< --csv
-    QString video;                    ///< --video F.mp4|F.gif
-    int threads = 0;                  ///< --threads N; 0 = one per core
+    QString outDir;                               ///< -o DIR, required
+    std::optional<FrameRange> frames;             ///< --frames A-B; the scene's whole range when absent
+    std::optional<QSize> size;                    ///< --size WxH; the scene's frame size when absent
+    bool ply = false;                             ///< --ply
+    bool csv = false;                             ///< --csv
+    QString video;                                ///< --video F.mp4|F.gif
+    int threads = 0;                              ///< --threads N; 0 = one per core
+    ProgressStyle progress = ProgressStyle::Auto; ///< --progress auto|json|none
 };
 
 struct RenderArgs
 {
-    QString file;
+    QString file;       ///< the document; empty with --from-cache
+    QString fromCache;  ///< --from-cache DIR: an export folder with PLY files and its manifest.json
+    bool stats = false; ///< --stats: print the keyframes' diagnostics as JSON on stdout
     OutputArgs output;
 };
 

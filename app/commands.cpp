@@ -2,9 +2,11 @@
 
 #include "document/document_error.h"
 #include "document/examples.h"
+#include "document/export_request.h"
 #include "document/quick_scene.h"
 #include "document/scene.h"
 #include "document/scene_builder.h"
+#include "document/scene_enums.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "editor_app.h"
@@ -13,20 +15,27 @@
 #include "progress_reporter.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
+#include "render/ply_reader.h"
+#include "render/ply_writer.h"
 #include "render/video_encoder.h"
 #include "sim/validation_error.h"
 #include "sim/world.h"
 #include "version.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QThread>
 #include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <optional>
 
 namespace ks::app {
@@ -116,78 +125,28 @@ public:
     InterruptGuard& operator=(const InterruptGuard&) = delete;
 };
 
-QString keyframeKind(sim::KeyframeKind kind)
+ProgressReporter::Style reporterStyle(ProgressStyle style)
 {
-    switch (kind) {
-    case sim::KeyframeKind::Position:
-        return QStringLiteral("position");
-    case sim::KeyframeKind::Attribute:
-        return QStringLiteral("attribute");
-    case sim::KeyframeKind::Density:
-        return QStringLiteral("density");
+    switch (style) {
+    case ProgressStyle::Json:
+        return ProgressReporter::Style::Json;
+    case ProgressStyle::None:
+        return ProgressReporter::Style::Silent;
+    case ProgressStyle::Auto:
+        break;
     }
-    return QStringLiteral("position");
+    return ProgressReporter::Style::Human;
 }
 
-/// The export the command line asks for, over the scene's own export settings.
-render::ExportDef exportDef(const doc::Scene& scene, const QString& sceneName, const OutputArgs& out,
-                            int threads)
+int threadsOf(const OutputArgs& out)
 {
-    render::ExportDef def;
-    def.outputDir = out.outDir;
-    def.png = true;
-    def.ply = out.ply || scene.exportSettings.ply;
-    def.csv = out.csv || scene.exportSettings.csv;
-    def.videoPath = out.video;
-    if (def.videoPath.isEmpty() && !scene.exportSettings.video.isEmpty())
-        def.videoPath = QDir(out.outDir).filePath(scene.exportSettings.video);
-
-    const std::int64_t lastSceneFrame = scene.settings.durationFrames - 1;
-    if (out.frames) {
-        if (out.frames->last > lastSceneFrame)
-            throw UsageError(QStringLiteral("--frames: %1-%2 goes beyond the scene (frames 0-%3)")
-                                 .arg(out.frames->first)
-                                 .arg(out.frames->last)
-                                 .arg(lastSceneFrame)
-                                 .toStdString());
-        def.firstFrame = out.frames->first;
-        def.lastFrame = out.frames->last;
-    } else {
-        def.firstFrame = scene.exportSettings.firstFrame.value_or(0);
-        def.lastFrame = std::min(scene.exportSettings.lastFrame.value_or(lastSceneFrame), lastSceneFrame);
-    }
-
-    doc::Settings settings = scene.settings;
-    if (out.size) {
-        settings.width = out.size->width();
-        settings.height = out.size->height();
-    }
-    def.camera = doc::cameraOf(settings);
-    def.render = doc::renderSettingsOf(settings);
-    def.render.threads = threads;
-    def.fps = settings.fps;
-
-    def.generator = QStringLiteral("Keyswarm ") + versionString();
-    def.sceneName = sceneName;
-    def.sceneHash = render::ExportManifest::hashScene(doc::SceneWriter::write(scene));
-    for (const doc::Keyframe& k : scene.keyframes) {
-        render::ManifestKeyframe mk;
-        mk.id = QString::number(k.id);
-        mk.name = QString::fromStdString(k.name);
-        mk.kind = keyframeKind(k.kind);
-        mk.activationFrame = static_cast<std::int64_t>(std::llround(k.activation));
-        mk.arrivalFrame = static_cast<std::int64_t>(std::llround(k.arrival));
-        def.keyframes.push_back(mk);
-    }
-    return def;
+    return out.threads > 0 ? out.threads : std::max(1, QThread::idealThreadCount());
 }
 
-/// The shared tail of render, quick and the headless default: build the engine's scene, export.
-int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QString& sceneName,
-                const OutputArgs& out)
+/// Refuses an export that cannot run (bad settings, absurd frame, no ffmpeg, no output folder)
+/// before anything is simulated or written.
+void checkExport(const render::ExportDef& def, const QString& sceneName)
 {
-    const int threads = out.threads > 0 ? out.threads : std::max(1, QThread::idealThreadCount());
-    const render::ExportDef def = exportDef(scene, sceneName, out, threads);
     if (const QString problem = def.validate(); !problem.isEmpty())
         throw InputError{problem};
     if (static_cast<std::int64_t>(def.camera.width) * def.camera.height > kMaxFramePixels)
@@ -203,36 +162,247 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
                              .arg(def.videoPath)};
     if (!QDir().mkpath(def.outputDir))
         throw InputError{QStringLiteral("-o: %1: cannot create the folder").arg(def.outputDir)};
-    sim::WorldOptions options;
-    options.threads = threads;
-    sim::World world(simDef, options);
+}
 
+/// Runs one export with frames from `source` and reports progress and the outcome. A failing
+/// source sets `*badInput` when its input (a cache file) is at fault: that ends with status 2.
+int runJob(const render::ExportDef& def, const OutputArgs& out, const render::ExportJob::FrameSource& source,
+           const bool* badInput = nullptr)
+{
     render::ExportJob job(def);
-    ProgressReporter progress(QStringLiteral("render"));
-    job.setProgressCallback(
-        [&progress](const render::ExportProgress& p) { progress.update(p.done, p.total, p.etaSeconds); });
+    ProgressReporter progress(QStringLiteral("render"), stderr, reporterStyle(out.progress));
+    job.setProgressCallback([&progress](const render::ExportProgress& p) {
+        progress.frameDone(p.frame, p.done, p.total, p.elapsedSeconds, p.etaSeconds);
+    });
     render::ExportResult result;
     {
         const InterruptGuard guard(job);
-        result = job.run(world);
+        result = job.run(source);
     }
+    ProgressSummary summary;
+    summary.done = result.framesWritten;
+    summary.total = def.lastFrame - def.firstFrame + 1;
     const QString manifest = QDir(def.outputDir).filePath(QStringLiteral("manifest.json"));
     if (result.ok) {
-        progress.finish(
-            QStringLiteral("%1 frames written to %2").arg(result.framesWritten).arg(def.outputDir));
+        summary.text = QStringLiteral("%1 frames written to %2").arg(result.framesWritten).arg(def.outputDir);
+        progress.finish(summary);
         return kExitOk;
     }
     if (result.cancelled) {
-        progress.finish(QStringLiteral("interrupted after %1 whole frames").arg(result.framesWritten));
+        summary.text = QStringLiteral("interrupted after %1 whole frames").arg(result.framesWritten);
+        summary.status = QStringLiteral("interrupted");
+        summary.exitCode = kExitInterrupted;
+        progress.finish(summary);
         printError(QStringLiteral("interrupted: frames %1-%2 are complete; %3 says where it stopped")
                        .arg(def.firstFrame)
                        .arg(def.firstFrame + result.framesWritten - 1)
                        .arg(manifest));
         return kExitInterrupted;
     }
-    progress.finish(QStringLiteral("failed after %1 frames").arg(result.framesWritten));
+    summary.text = QStringLiteral("failed after %1 frames").arg(result.framesWritten);
+    summary.status = QStringLiteral("failed");
+    summary.exitCode = badInput && *badInput ? kExitBadInput : kExitFailure;
+    progress.finish(summary);
     printError(result.error);
-    return kExitFailure;
+    return summary.exitCode;
+}
+
+/// `--stats`: every keyframe's diagnostics from the run, as one JSON document on stdout.
+void printStats(const doc::Scene& scene, const QString& sceneName, const render::ExportDef& def,
+                const sim::World& world)
+{
+    QJsonArray keyframes;
+    for (const doc::Keyframe& k : scene.keyframes) {
+        QJsonObject o;
+        o["id"] = static_cast<double>(k.id);
+        o["name"] = QString::fromStdString(k.name);
+        o["kind"] = doc::enumName(doc::keyframeKindNames(), k.kind);
+        o["plausibility"] = k.plausibility.enabled;
+        if (const sim::KeyframeDiagnostics* d = world.keyframeDiagnostics(k.id)) {
+            QJsonObject diag;
+            diag["evaluations"] = static_cast<double>(d->evaluations);
+            diag["candidates"] = static_cast<double>(d->candidates);
+            diag["replacements"] = static_cast<double>(d->replacements);
+            diag["meanG"] = d->meanG;
+            diag["minG"] = d->minG;
+            diag["meanAttempts"] = d->meanAttempts;
+            diag["maxAttemptsUsed"] = d->maxAttemptsUsed;
+            diag["acceptanceRate"] = d->acceptanceRate;
+            diag["velocityChangeP99"] = d->velocityChangeP99;
+            diag["velocitySamples"] = static_cast<double>(d->velocitySamples);
+            diag["obstacleEntries"] = static_cast<double>(d->obstacleEntries);
+            o["diagnostics"] = diag;
+        } else {
+            o["diagnostics"] = QJsonValue::Null;
+        }
+        keyframes.append(o);
+    }
+    QJsonObject stats;
+    stats["scene"] = sceneName;
+    stats["firstFrame"] = static_cast<double>(def.firstFrame);
+    stats["lastFrame"] = static_cast<double>(def.lastFrame);
+    stats["keyframes"] = keyframes;
+    std::fputs(QJsonDocument(stats).toJson(QJsonDocument::Indented).constData(), stdout);
+    std::fflush(stdout);
+}
+
+/// The shared tail of render, quick and the headless default: build the engine's scene, export.
+int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QString& sceneName,
+                const OutputArgs& out, bool stats = false)
+{
+    doc::ExportRequest request;
+    request.outputDir = out.outDir;
+    if (out.frames) {
+        const std::int64_t lastSceneFrame = scene.settings.durationFrames - 1;
+        if (out.frames->last > lastSceneFrame)
+            throw UsageError(QStringLiteral("--frames: %1-%2 goes beyond the scene (frames 0-%3)")
+                                 .arg(out.frames->first)
+                                 .arg(out.frames->last)
+                                 .arg(lastSceneFrame)
+                                 .toStdString());
+        request.firstFrame = out.frames->first;
+        request.lastFrame = out.frames->last;
+    }
+    if (out.size)
+        request.size = *out.size;
+    // The options add outputs to what the document asks for; they never take one away.
+    if (out.ply)
+        request.ply = true;
+    if (out.csv)
+        request.csv = true;
+    if (!out.video.isEmpty())
+        request.videoPath = out.video;
+    request.threads = threadsOf(out);
+    request.sceneName = sceneName;
+    const render::ExportDef def = doc::exportDefOf(scene, request);
+    checkExport(def, sceneName);
+
+    sim::WorldOptions options;
+    options.threads = request.threads;
+    sim::World world(simDef, options);
+    const sim::TimeGrid grid = world.def().grid;
+    const int code =
+        runJob(def, out, [&world, grid](std::int64_t frame, render::ParticleView& view, QString*) {
+            world.advanceTo(grid.frameToStep(frame));
+            view = render::ParticleView::fromBuffer(world.particles());
+            return true;
+        });
+    if (code == kExitOk && stats)
+        printStats(scene, sceneName, def, world);
+    return code;
+}
+
+/// `render --from-cache DIR`: the frames drawn again from the PLY files and the camera and look
+/// that DIR/manifest.json recorded, without the document or the simulation.
+int renderFromCache(const RenderArgs& args)
+{
+    const OutputArgs& out = args.output;
+    const QDir cacheDir(args.fromCache);
+    const QString manifestPath = cacheDir.filePath(QStringLiteral("manifest.json"));
+    if (!QFileInfo(args.fromCache).isDir())
+        throw InputError{QStringLiteral("--from-cache: %1: no such folder").arg(args.fromCache)};
+    QFile manifestFile(manifestPath);
+    if (!manifestFile.open(QIODevice::ReadOnly))
+        throw InputError{QStringLiteral("%1: cannot read (is %2 an export folder written with --ply?)")
+                             .arg(manifestPath, args.fromCache)};
+    QJsonParseError parseError;
+    const QJsonDocument json = QJsonDocument::fromJson(manifestFile.readAll(), &parseError);
+    if (json.isNull() || !json.isObject())
+        throw InputError{
+            QStringLiteral("%1: not a JSON object (%2)").arg(manifestPath, parseError.errorString())};
+    QString error;
+    const std::optional<render::ExportManifest> cache =
+        render::ExportManifest::fromJson(json.object(), &error);
+    if (!cache)
+        throw InputError{QStringLiteral("%1: %2").arg(manifestPath, error)};
+    if (!cache->camera || !cache->look)
+        throw InputError{QStringLiteral("%1: records no camera and render settings (written by an older "
+                                        "Keyswarm); render the document again with --ply")
+                             .arg(manifestPath)};
+    std::map<std::int64_t, render::ManifestFrame> frames;
+    for (const render::ManifestFrame& f : cache->frames)
+        if (!f.ply.isEmpty())
+            frames[f.frame] = f;
+    if (frames.empty())
+        throw InputError{QStringLiteral("%1: lists no PLY files (render the document with --ply to make a "
+                                        "cache)")
+                             .arg(manifestPath)};
+    const std::int64_t first = out.frames ? out.frames->first : frames.begin()->first;
+    const std::int64_t last = out.frames ? out.frames->last : frames.rbegin()->first;
+    // Every file is checked before anything is drawn (present, and as long as its header and the
+    // manifest's particle count say), so a broken cache fails at once, not after hours.
+    for (std::int64_t f = first; f <= last; ++f) {
+        const auto it = frames.find(f);
+        if (it == frames.end())
+            throw InputError{QStringLiteral("%1: frame %2 is not in the cache (it has frames %3-%4%5)")
+                                 .arg(manifestPath)
+                                 .arg(f)
+                                 .arg(frames.begin()->first)
+                                 .arg(frames.rbegin()->first)
+                                 .arg(cache->complete ? QString()
+                                                      : QStringLiteral(", written by an export "
+                                                                       "that stopped early"))};
+        const QString path = cacheDir.filePath(it->second.ply);
+        const QFileInfo info(path);
+        if (!info.isFile())
+            throw InputError{QStringLiteral("%1: no such file (listed in %2)").arg(path, manifestPath)};
+        const qint64 expected =
+            render::PlyWriter::header(it->second.particleCount).size() +
+            static_cast<qint64>(it->second.particleCount) * render::PlyWriter::kVertexBytes;
+        if (info.size() != expected)
+            throw InputError{QStringLiteral("%1: %2 bytes, but %3 particles take %4 bytes (truncated, or not "
+                                            "the file the manifest lists)")
+                                 .arg(path)
+                                 .arg(info.size())
+                                 .arg(it->second.particleCount)
+                                 .arg(expected)};
+    }
+    const QString outAbsolute = QDir::cleanPath(QDir(out.outDir).absolutePath());
+    if (outAbsolute == QDir::cleanPath(cacheDir.absolutePath()))
+        throw InputError{QStringLiteral("-o: %1 is the cache folder itself; its manifest.json would be "
+                                        "overwritten (choose another folder)")
+                             .arg(out.outDir)};
+
+    render::ExportDef def;
+    def.outputDir = out.outDir;
+    def.firstFrame = first;
+    def.lastFrame = last;
+    def.png = true;
+    def.ply = out.ply;
+    def.csv = out.csv;
+    def.videoPath = out.video;
+    def.camera = *cache->camera;
+    def.render = *cache->look;
+    def.render.threads = threadsOf(out);
+    def.fps = cache->fps;
+    def.generator = QStringLiteral("Keyswarm ") + versionString();
+    def.sceneName = cache->scene;
+    def.sceneHash = cache->sceneHash;
+    def.keyframes = cache->keyframes;
+    checkExport(def, manifestPath);
+
+    bool badCache = false;
+    std::optional<render::CachedParticles> current;
+    const auto source = [&](std::int64_t frame, render::ParticleView& view, QString* sourceError) {
+        const render::ManifestFrame& entry = frames.at(frame);
+        const QString path = cacheDir.filePath(entry.ply);
+        current = render::PlyReader::read(path, sourceError);
+        if (current && current->count() != entry.particleCount) {
+            *sourceError = QStringLiteral("%1: holds %2 particles, %3 says %4")
+                               .arg(path)
+                               .arg(current->count())
+                               .arg(manifestPath)
+                               .arg(entry.particleCount);
+            current.reset();
+        }
+        if (!current) {
+            badCache = true;
+            return false;
+        }
+        view = current->view();
+        return true;
+    };
+    return runJob(def, out, source, &badCache);
 }
 
 int runValidate(const ValidateArgs& args)
@@ -249,11 +419,13 @@ int runValidate(const ValidateArgs& args)
 
 int runRender(const RenderArgs& args)
 {
+    if (!args.fromCache.isEmpty())
+        return guarded(QString(), [&] { return renderFromCache(args); });
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("render"), args.file);
         const doc::Scene scene = doc::SceneReader::readFile(path);
         return exportScene(scene, doc::toSceneDef(scene, QFileInfo(path).absoluteDir()),
-                           QFileInfo(path).fileName(), args.output);
+                           QFileInfo(path).fileName(), args.output, args.stats);
     });
 }
 

@@ -1,5 +1,7 @@
 #include "progress_reporter.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <algorithm>
 #include <cmath>
 #include <unistd.h>
@@ -14,6 +16,72 @@ ProgressReporter::ProgressReporter(QString label, std::FILE* stream, bool intera
     : m_label(std::move(label)), m_stream(stream), m_interactive(interactive)
 {
     m_timer.start();
+}
+
+ProgressReporter::ProgressReporter(QString label, std::FILE* stream, Style style)
+    : ProgressReporter(std::move(label), stream, style == Style::Human && isatty(fileno(stream)) != 0)
+{
+    m_style = style;
+}
+
+namespace {
+
+/// Seconds with millisecond resolution; JSON has no NaN or infinity, so those become -1.
+QString jsonSeconds(double seconds)
+{
+    return QString::number(std::isfinite(seconds) ? seconds : -1.0, 'f', 3);
+}
+
+void putLine(std::FILE* stream, const QString& line)
+{
+    std::fputs((line + QLatin1Char('\n')).toUtf8().constData(), stream);
+    std::fflush(stream);
+}
+
+} // namespace
+
+void ProgressReporter::frameDone(std::int64_t frame, std::int64_t done, std::int64_t total,
+                                 double elapsedSeconds, double etaSeconds)
+{
+    switch (m_style) {
+    case Style::Human:
+        update(done, total, etaSeconds);
+        return;
+    case Style::Silent:
+        return;
+    case Style::Json:
+        // Written by hand so the keys keep this order (QJsonObject sorts them).
+        putLine(m_stream,
+                QStringLiteral("{\"frame\":%1,\"done\":%2,\"total\":%3,\"elapsed_s\":%4,\"eta_s\":%5}")
+                    .arg(frame)
+                    .arg(done)
+                    .arg(total)
+                    .arg(jsonSeconds(elapsedSeconds), jsonSeconds(etaSeconds)));
+        return;
+    }
+}
+
+void ProgressReporter::finish(const ProgressSummary& summary)
+{
+    if (m_style == Style::Human) {
+        finish(summary.text);
+        return;
+    }
+    if (m_style == Style::Silent)
+        return;
+    // A one-element array is the simplest way to get Qt's escaping of an arbitrary string.
+    const QByteArray message = QJsonDocument(QJsonArray{summary.text}).toJson(QJsonDocument::Compact);
+    putLine(
+        m_stream,
+        QStringLiteral("{\"status\":%1,\"done\":%2,\"total\":%3,\"elapsed_s\":%4,\"exit_code\":%5,"
+                       "\"message\":%6}")
+            .arg(QString::fromUtf8(
+                QJsonDocument(QJsonArray{summary.status}).toJson(QJsonDocument::Compact).mid(1).chopped(1)))
+            .arg(summary.done)
+            .arg(summary.total)
+            .arg(jsonSeconds(static_cast<double>(m_timer.elapsed()) / 1000.0))
+            .arg(summary.exitCode)
+            .arg(QString::fromUtf8(message.mid(1).chopped(1))));
 }
 
 QString ProgressReporter::formatDuration(double seconds)

@@ -1,5 +1,6 @@
 #include "export_dialog.h"
 
+#include "document/export_request.h"
 #include "document/scene_builder.h"
 #include "document/scene_writer.h"
 #include "render/export_manifest.h"
@@ -24,19 +25,6 @@
 namespace ks::ui {
 
 namespace {
-
-QString keyframeKindName(sim::KeyframeKind kind)
-{
-    switch (kind) {
-    case sim::KeyframeKind::Position:
-        return QStringLiteral("position");
-    case sim::KeyframeKind::Attribute:
-        return QStringLiteral("attribute");
-    case sim::KeyframeKind::Density:
-        return QStringLiteral("density");
-    }
-    return QStringLiteral("position");
-}
 
 QString formatSeconds(double s)
 {
@@ -151,38 +139,18 @@ void ExportDialog::setFrameRange(int first, int last)
 
 render::ExportDef ExportDialog::exportDef() const
 {
-    // Mirrors the command line's exportDef() (app/commands.cpp) field for field, so the dialog
-    // writes what `keyswarm render FILE -o DIR --frames A-B --size WxH [--ply] [--csv]` writes.
-    render::ExportDef def;
-    def.outputDir = m_outputDir->text();
-    def.png = true;
-    def.ply = m_ply->isChecked();
-    def.csv = m_csv->isChecked();
-    def.videoPath = m_video->text().trimmed().isEmpty()
-                        ? QString()
-                        : QDir(def.outputDir).filePath(m_video->text().trimmed());
-    def.firstFrame = m_first->value();
-    def.lastFrame = m_last->value();
-    doc::Settings settings = m_scene.settings;
-    settings.width = m_width->value();
-    settings.height = m_height->value();
-    def.camera = doc::cameraOf(settings);
-    def.render = doc::renderSettingsOf(settings);
-    def.render.threads = std::max(1, QThread::idealThreadCount());
-    def.fps = settings.fps;
-    def.generator = QStringLiteral("Keyswarm ") + versionString();
-    def.sceneName = m_sceneName;
-    def.sceneHash = render::ExportManifest::hashScene(doc::SceneWriter::write(m_scene));
-    for (const doc::Keyframe& k : m_scene.keyframes) {
-        render::ManifestKeyframe mk;
-        mk.id = QString::number(k.id);
-        mk.name = QString::fromStdString(k.name);
-        mk.kind = keyframeKindName(k.kind);
-        mk.activationFrame = static_cast<std::int64_t>(std::llround(k.activation));
-        mk.arrivalFrame = static_cast<std::int64_t>(std::llround(k.arrival));
-        def.keyframes.push_back(mk);
-    }
-    return def;
+    // The same mapping as `keyswarm render FILE -o DIR --frames A-B --size WxH [--ply] [--csv]`.
+    doc::ExportRequest request;
+    request.outputDir = m_outputDir->text();
+    request.firstFrame = m_first->value();
+    request.lastFrame = m_last->value();
+    request.size = QSize(m_width->value(), m_height->value());
+    request.ply = m_ply->isChecked();
+    request.csv = m_csv->isChecked();
+    const QString video = m_video->text().trimmed();
+    request.videoPath = video.isEmpty() ? QString() : QDir(request.outputDir).filePath(video);
+    request.sceneName = m_sceneName;
+    return doc::exportDefOf(m_scene, request);
 }
 
 bool ExportDialog::start()

@@ -20,3 +20,10 @@ keyswarm_add_test(test_cli_progress
     SOURCES test_cli_progress.cpp ${PROJECT_SOURCE_DIR}/app/progress_reporter.cpp
     LIBS Qt6::Core)
 target_include_directories(test_cli_progress PRIVATE ${PROJECT_SOURCE_DIR}/app)
+
+keyswarm_add_test(test_cli_farm
+    SOURCES test_cli_farm.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 600)
+add_dependencies(test_cli_farm keyswarm)

@@ -79,9 +79,13 @@ private slots:
     {
         const CliResult r = runKeyswarm({QStringLiteral("--help")});
         KS_EXPECT_EXIT(r, 0);
-        for (const char* word : {"keyswarm render", "keyswarm quick", "keyswarm validate", "FILE.keyswarm",
-                                 "--frames", "--size", "--ply", "--csv", "--video", "--threads", "--text",
-                                 "--font", "--svg", "--image", "--particles", "--save", "--version"})
+        for (const char* word : {"keyswarm render", "keyswarm quick", "keyswarm validate",
+                                 "FILE.keyswarm",   "--frames",       "--size",
+                                 "--ply",           "--csv",          "--video",
+                                 "--threads",       "--text",         "--font",
+                                 "--svg",           "--image",        "--particles",
+                                 "--save",          "--version",      "--progress",
+                                 "--from-cache",    "--stats"})
             QVERIFY2(r.out.contains(QLatin1String(word)), word);
     }
 
@@ -219,6 +223,26 @@ private slots:
             << QStringList{r, file, o, out, "--ply=yes"} << QStringList{"--ply", "no value"};
         QTest::newRow("video extension")
             << QStringList{r, file, o, out, "--video", "x.avi"} << QStringList{"--video", ".mp4 or .gif"};
+        QTest::newRow("progress style")
+            << QStringList{r, file, o, out, "--progress", "xml"} << QStringList{"--progress", "'xml'"};
+        QTest::newRow("progress missing")
+            << QStringList{r, file, o, out, "--progress"} << QStringList{"--progress: missing value"};
+        QTest::newRow("stats with value")
+            << QStringList{r, file, o, out, "--stats=yes"} << QStringList{"--stats", "no value"};
+        QTest::newRow("cache and file") << QStringList{r, file, "--from-cache", m_tmp.path(), o, out}
+                                        << QStringList{"FILE or --from-cache"};
+        QTest::newRow("cache with size")
+            << QStringList{r, "--from-cache", m_tmp.path(), o, out, "--size", "64x64"}
+            << QStringList{"--size", "--from-cache"};
+        QTest::newRow("cache with stats") << QStringList{r, "--from-cache", m_tmp.path(), o, out, "--stats"}
+                                          << QStringList{"--stats", "--from-cache"};
+        QTest::newRow("cache without -o")
+            << QStringList{r, "--from-cache", m_tmp.path()} << QStringList{"-o DIR"};
+        QTest::newRow("cache no such folder")
+            << QStringList{r, "--from-cache", m_tmp.filePath(QStringLiteral("nocache")), o, out}
+            << QStringList{"--from-cache", "nocache", "no such folder"};
+        QTest::newRow("cache without manifest") << QStringList{r, "--from-cache", m_tmp.path(), o, out}
+                                                << QStringList{"manifest.json", "cannot read"};
         QTest::newRow("render no such file")
             << QStringList{r, m_tmp.filePath(QStringLiteral("nope.keyswarm")), o, out}
             << QStringList{"nope.keyswarm", "no such file"};
