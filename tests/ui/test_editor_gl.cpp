@@ -3,6 +3,7 @@
 // (the README screenshot comes from here); KEYSWARM_SCREENSHOT_EXAMPLE=name shows that example
 // instead, KEYSWARM_SCREENSHOT_DARK=1 runs in a dark Fusion palette (with QT_SCALE_FACTOR=2 for
 // HiDPI), for looking at the colours.
+#include "canvas.h"
 #include "document/document.h"
 #include "editor_app.h"
 #include "main_window.h"
@@ -46,6 +47,10 @@ void TestEditorGl::opensOnTheDefaultScenePlaying()
         const QString example = qEnvironmentVariable("KEYSWARM_SCREENSHOT_EXAMPLE");
         if (!example.isEmpty())
             QVERIFY(window.openExample(example));
+        // Show an obstacle selected (its handles on the canvas, its fields in the inspector).
+        if (!window.document()->scene().obstacles.empty())
+            window.canvas()->select(ui::Canvas::Selection{doc::ItemKind::Obstacle,
+                                                          window.document()->scene().obstacles[0].def.id});
         window.playback()->pause();
         const int frame = qEnvironmentVariableIntValue("KEYSWARM_SCREENSHOT_FRAME");
         window.playback()->seek(frame > 0 ? frame : 150);
