@@ -75,7 +75,7 @@ private slots:
         QTest::newRow("letter-s") << "letter-s" << 6000;
         QTest::newRow("image-morph") << "image-morph" << 2000;
         QTest::newRow("morph-square-triangle") << "morph-square-triangle" << 8000;
-        QTest::newRow("obstacles") << "obstacles" << 8000;
+        QTest::newRow("obstacles") << "obstacles" << 5000;
     }
 
     void examplesBuild()
@@ -196,6 +196,29 @@ private slots:
         QVERIFY(on > off);
     }
 
+    void obstaclesExampleAvoidsTheObstacles()
+    {
+        // Issue 6: with plausibility and hc on, no keyframed particle of the obstacles example ends
+        // a step inside an obstacle; with plausibility off some do.
+        const Scene scene = exampleScene("obstacles");
+        sim::SceneDef def = toSceneDef(scene, exampleDir());
+        const sim::KeyframeDef& k = def.keyframes[0];
+        auto entries = [&](const sim::SceneDef& d) {
+            sim::World w(d, {2});
+            w.advanceTo((k.activation + k.arrival) / 2);
+            maybeRender(scene, w, d.keyframes[0].plausibility.enabled ? "obstacles-on-half" : "obstacles-off-half");
+            w.advanceTo(k.arrival);
+            return w.keyframeDiagnostics(k.id)->obstacleEntries;
+        };
+        const std::uint64_t on = entries(def);
+        def.keyframes[0].plausibility.enabled = false;
+        const std::uint64_t off = entries(def);
+        qInfo("obstacles example: %llu obstacle entries of keyframed particles with plausibility, %llu without",
+              static_cast<unsigned long long>(on), static_cast<unsigned long long>(off));
+        QCOMPARE(on, std::uint64_t(0));
+        QVERIFY(off > 0);
+    }
+
     void issue6ExamplesForm_data()
     {
         QTest::addColumn<QString>("name");
@@ -216,7 +239,15 @@ private slots:
         maybeRender(scene, world, name + "-middle");
         world.advanceTo(form.arrival);
         maybeRender(scene, world, name + "-formed");
-        QVERIFY2(fractionInside(world, form.target.shape) > 0.999, "the formed frame shows the target");
+        // Only the keyframe's particles (the obstacles example leaves some smoke free).
+        const geometry::ShapeSampler target(form.target.shape);
+        const auto* driven = world.keyframeTargets(form.id);
+        QVERIFY(driven && !driven->particles.empty());
+        std::size_t inside = 0;
+        for (const std::uint32_t i : driven->particles)
+            inside += target.contains({world.particles().x[i], world.particles().y[i]}) ? 1 : 0;
+        QVERIFY2(static_cast<double>(inside) > 0.999 * static_cast<double>(driven->particles.size()),
+                 "the formed frame shows the target");
     }
 
     void howdyEveryParticleArrivesInsideByLeastTravel()
