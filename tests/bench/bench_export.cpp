@@ -3,6 +3,7 @@
 // (render + PNG encode + atomic write) through render::ExportJob. Target: >= 20 frames/s.
 
 #include "bench_registry.h"
+#include "particle_arrays.h"
 
 #include "render/export_job.h"
 #include "render/png_writer.h"
@@ -25,9 +26,9 @@ using namespace ks;
 
 /// A ball of smoke seen from the front: n particles uniform in a sphere of radius 1 (squashed to
 /// the frame's aspect), radii 2-3.5 px at 1280x720, faint (additive smoke builds up).
-struct SmokeCloud
+struct SmokeCloud : testing::ParticleArrays
 {
-    std::vector<float> x, y, z, r, g, b, a, size, baseX;
+    std::vector<float> baseX;
 
     explicit SmokeCloud(std::size_t n)
     {
@@ -58,21 +59,6 @@ struct SmokeCloud
         const float shift = 0.01f * static_cast<float>(frame % 50);
         for (std::size_t i = 0; i < x.size(); ++i)
             x[i] = baseX[i] + shift;
-    }
-
-    render::ParticleView view() const
-    {
-        render::ParticleView v;
-        v.x = x.data();
-        v.y = y.data();
-        v.z = z.data();
-        v.r = r.data();
-        v.g = g.data();
-        v.b = b.data();
-        v.a = a.data();
-        v.size = size.data();
-        v.count = x.size();
-        return v;
     }
 };
 

@@ -1,5 +1,6 @@
 // The viewport draws what the CPU export renderer draws: same camera mapping, sprite profile,
 // blending and sRGB resolve. Runs under Xvfb + Mesa (llvmpipe), which offers GL 4.5 core.
+#include "particle_arrays.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
 #include "sim/rng.h"
@@ -12,27 +13,7 @@ using namespace ks;
 
 namespace {
 
-struct Cloud
-{
-    std::vector<float> x, y, z, r, g, b, a, size;
-    std::vector<std::uint32_t> id;
-
-    render::ParticleView view() const
-    {
-        render::ParticleView v;
-        v.x = x.data();
-        v.y = y.data();
-        v.z = z.data();
-        v.r = r.data();
-        v.g = g.data();
-        v.b = b.data();
-        v.a = a.data();
-        v.size = size.data();
-        v.id = id.data();
-        v.count = x.size();
-        return v;
-    }
-};
+using Cloud = testing::ParticleArrays;
 
 /// A deterministic ring of smoke: enough overlap to exercise blending, some sub-pixel sprites.
 Cloud makeCloud(std::size_t n)
