@@ -12,6 +12,11 @@ install(FILES desktop/${KEYSWARM_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTAL
 install(FILES desktop/${KEYSWARM_APP_ID}.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
     RENAME ${KEYSWARM_APP_ID}.xml)
 
+# The licence in Debian's machine-readable copyright format (the MIT licence of LICENSE, which
+# Debian calls Expat), where Debian policy puts it.
+# (CMAKE_INSTALL_DOCDIR would be doc/Keyswarm, after the project name; the package is keyswarm.)
+install(FILES copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/keyswarm)
+
 # The .deb. dpkg's triggers (shared-mime-info, desktop-file-utils, hicolor-icon-theme) refresh the
 # MIME, desktop and icon caches when the files above land, so there are no maintainer scripts.
 set(CPACK_GENERATOR "DEB")
@@ -19,6 +24,7 @@ set(CPACK_PACKAGE_NAME "keyswarm")
 set(CPACK_PACKAGE_VENDOR "The Keyswarm developers")
 set(CPACK_PACKAGE_CONTACT "Keyswarm maintainers <maintainers@keyswarm.invalid>")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "keyframed particle effects: smoke and sand that form shapes")
 set(CPACK_PACKAGE_DESCRIPTION
     "Keyswarm is an authoring tool for keyframed particle effects: smoke that forms letters, sand

@@ -23,7 +23,7 @@ int runEditor(int argc, char** argv, const QString& file)
     QApplication::setApplicationName(QStringLiteral("keyswarm"));
     QApplication::setOrganizationName(QStringLiteral("Keyswarm"));
     QApplication::setApplicationDisplayName(QStringLiteral("Keyswarm"));
-    QApplication::setDesktopFileName(QStringLiteral("keyswarm"));
+    QApplication::setDesktopFileName(QStringLiteral("org.keyswarm.Keyswarm"));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
 
     MainWindow window;

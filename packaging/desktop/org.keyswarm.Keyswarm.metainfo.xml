@@ -3,6 +3,7 @@
 <component type="desktop-application">
   <id>org.keyswarm.Keyswarm</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>MIT</project_license>
   <name>Keyswarm</name>
   <summary>Keyframe particle effects that form letters and shapes</summary>
   <developer_name>The Keyswarm developers</developer_name>

@@ -293,6 +293,40 @@ private slots:
                  "the metainfo needs a release entry for the project version");
     }
 
+    void licenceIsInstalledAndDeclared()
+    {
+        // Debian policy: /usr/share/doc/PACKAGE/copyright, in the machine-readable format, with
+        // the licence of the top-level LICENSE (MIT, which that format calls Expat).
+        QFile copyright(installed(QStringLiteral("usr/share/doc/keyswarm/copyright")));
+        QVERIFY2(copyright.open(QIODevice::ReadOnly), qPrintable(copyright.fileName()));
+        const QByteArray text = copyright.readAll();
+        QVERIFY(
+            text.startsWith("Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/\n"));
+        QVERIFY(text.contains("\nFiles: *\nCopyright: 2026 The Keyswarm developers\nLicense: Expat\n"));
+        QVERIFY(text.contains("\nLicense: Expat\n Permission is hereby granted, free of charge"));
+        // The licence text itself is LICENSE's, line for line (indented by one space, "." for
+        // blank lines).
+        QFile license(QDir(sourceDir()).filePath(QStringLiteral("LICENSE")));
+        QVERIFY(license.open(QIODevice::ReadOnly));
+        const QList<QByteArray> licenseLines = license.readAll().split('\n');
+        const qsizetype permission =
+            licenseLines.indexOf("Permission is hereby granted, free of charge, to any "
+                                 "person obtaining a copy");
+        QVERIFY(permission > 0);
+        QByteArray indented;
+        for (qsizetype i = permission; i < licenseLines.size(); ++i)
+            if (i + 1 < licenseLines.size() || !licenseLines[i].isEmpty())
+                indented += licenseLines[i].isEmpty() ? QByteArray(" .\n") : " " + licenseLines[i] + "\n";
+        QVERIFY2(text.endsWith(indented), "the copyright file's licence text differs from LICENSE");
+        QVERIFY(licenseLines.contains("Copyright 2026 The Keyswarm developers"));
+
+        QFile metainfo(
+            installed(QStringLiteral("usr/share/metainfo/%1.metainfo.xml").arg(QLatin1String(kAppId))));
+        QVERIFY(metainfo.open(QIODevice::ReadOnly));
+        QVERIFY2(metainfo.readAll().contains("<project_license>MIT</project_license>"),
+                 "the metainfo must declare the project licence");
+    }
+
     void mimeTypeRecognisesDocumentsByNameAndContent()
     {
         const QString mimeDir = installed(QStringLiteral("usr/share/mime"));
