@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -41,6 +42,14 @@ enum class SlotMode : std::uint8_t { Free, Travel, Hold };
 constexpr std::uint16_t kMixed = 0xffff;
 
 // Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
+/// One slice's share of a step's KeyframeStats counts. Integer counts, so the sum over slices is
+/// the same for any partition and thread count.
+struct StatsSlice
+{
+    std::vector<std::vector<std::uint64_t>> velocityHistogram; ///< per keyframe; empty until used
+    std::vector<std::uint64_t> obstacleEntries;                ///< per keyframe
+};
+
 struct SlotParams
 {
     SlotMode mode = SlotMode::Free;
@@ -51,6 +60,7 @@ struct SlotParams
     float stiffness = 0.0f;
     float damping = 0.0f;
     float jitter = 0.0f;
+    bool detour = false; // Travel: plausibility may have chosen per-particle detours (pathDx/y/z)
 };
 
 std::string at(const char* base, std::size_t i)
@@ -122,6 +132,7 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
 // Paper §3 / DESIGN §3.1, one keyframe: a = r_i s_i F_i + a_key with the discrete-exact
 // a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
 // the keyframe does not drive (r = 0) get plain F_i.
+template <bool Detour>
 [[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
                      float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
                      const float* __restrict ay, const float* __restrict az, const float* __restrict r,
@@ -138,9 +149,10 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
         const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c + cv * vy[i];
         const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c + cv * vz[i];
         // The detour (plausibility, 0 unless chosen) is weighted like F_i: gone on the last step.
-        vx[i] += hf * (w * (ax[i] + dx[i]) + kx);
-        vy[i] += hf * (w * (ay[i] + dy[i]) + ky);
-        vz[i] += hf * (w * (az[i] + dz[i]) + kz);
+        // Without detours the arrays are not read at all: at 1M particles the step is memory-bound.
+        vx[i] += hf * (w * (ax[i] + (Detour ? dx[i] : 0.0f)) + kx);
+        vy[i] += hf * (w * (ay[i] + (Detour ? dy[i] : 0.0f)) + ky);
+        vz[i] += hf * (w * (az[i] + (Detour ? dz[i] : 0.0f)) + kz);
         x[i] += hf * vx[i];
         y[i] += hf * vy[i];
         z[i] += hf * vz[i];
@@ -151,16 +163,17 @@ std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
 // The bin of |dv| / |v| in KeyframeStats::velocityHistogram, or -1 when |v| is below 1e-3 (a
 // particle at rest has no meaningful ratio). The float's bit pattern is monotonic in its value,
 // so its top bits are a log-spaced bin: no log() per particle.
-inline int velocityBin(float ovx, float ovy, float ovz, float vx, float vy, float vz)
+inline std::int32_t velocityBin(float ovx, float ovy, float ovz, float vx, float vy, float vz)
 {
+    // Branch-free (selects only, 32-bit lanes throughout) so the chunk loop vectorises.
     const float speed2 = ovx * ovx + ovy * ovy + ovz * ovz;
-    if (!(speed2 >= 1e-6f))
-        return -1;
+    const bool moving = speed2 >= 1e-6f;
     const float dx = vx - ovx, dy = vy - ovy, dz = vz - ovz;
-    const float ratio = std::sqrt((dx * dx + dy * dy + dz * dz) / speed2);
-    const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint32_t>(ratio) >> KeyframeStats::kVelocityBinShift);
-    return static_cast<int>(std::clamp<std::int64_t>(bits - KeyframeStats::kVelocityBinBase, 0,
-                                                     KeyframeStats::kVelocityBins - 1));
+    const float ratio = std::sqrt((dx * dx + dy * dy + dz * dz) / (moving ? speed2 : 1.0f));
+    const auto bits = static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(ratio) >> KeyframeStats::kVelocityBinShift);
+    const std::int32_t bin = std::clamp<std::int32_t>(bits - static_cast<std::int32_t>(KeyframeStats::kVelocityBinBase),
+                                                      0, KeyframeStats::kVelocityBins - 1);
+    return moving ? bin : -1;
 }
 
 // The 99th percentile of a velocity histogram: the upper edge of the bin holding it.
@@ -361,7 +374,6 @@ struct World::Impl
     std::vector<float> pathR, pathDx, pathDy, pathDz;
     std::vector<KeyframeStats> stats;     // state, one per keyframe
     std::vector<KeyframeDiagnostics> diag; // derived from stats after every step
-    std::vector<std::int16_t> vbin;       // scratch: this step's velocity bin per particle, -1 none
     std::vector<ObstacleGeom> obstacles;  // the enabled ones
     double obMinX = 0.0, obMinY = 0.0, obMaxX = 0.0, obMaxY = 0.0;
     std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
@@ -386,7 +398,7 @@ struct World::Impl
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);
     void planDensity(std::size_t index, std::int64_t k);
-    void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3]) ;
+    void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3], StatsSlice& slice);
     void applyForces(std::size_t b, std::size_t n, std::int64_t k, float* ax, float* ay, float* az) const;
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();
@@ -403,7 +415,7 @@ struct World::Impl
                        const std::vector<SlotParams>& sp, const std::vector<std::array<float, 3>>& accel,
                        const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt, std::size_t lo,
                        std::size_t hi);
-    void accumulateStats();
+    void mergeStats(const StatsSlice& slice);
     void refreshDiagnostics();
     void computeTargetSize(std::size_t index);
     void resetStats();
@@ -440,7 +452,6 @@ void World::Impl::init()
     summaryValid = 0;
     for (auto* v : {&pathR, &pathDx, &pathDy, &pathDz})
         v->clear();
-    vbin.clear();
     resetStats();
     targetSize.assign(def.keyframes.size(), 1.0);
     morphs.clear();
@@ -466,7 +477,6 @@ void World::Impl::init()
         for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
             v->reserve(total);
         drive.reserve(total);
-        vbin.reserve(total);
     }
     emit(0);
     refreshDiagnostics();
@@ -544,7 +554,6 @@ void World::Impl::emit(std::int64_t k)
         return;
     p.resize(n);
     drive.resize(n, 0);
-    vbin.resize(n, -1);
     for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
         v->resize(n, 0.0f);
     if (!anchorOf.empty())
@@ -964,7 +973,6 @@ void World::Impl::rebuildDerived()
     const std::size_t n = p.size();
     summaryValid = 0;
     drive.assign(n, 0);
-    vbin.assign(n, -1);
     rs.assign(n, 0.0f);
     tx.assign(n, 0.0f);
     ty.assign(n, 0.0f);
@@ -1220,8 +1228,10 @@ KS_SIM_CLONES void World::Impl::applyForcesAt(std::int64_t k, const std::optiona
     }
 }
 
-KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3])
+KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3],
+                                         StatsSlice& slice)
 {
+    const bool obst = !obstacles.empty();
     const float hf = static_cast<float>(h);
     for (std::size_t cb = b; cb < e; cb += kChunk) {
         const std::size_t n = std::min(kChunk, e - cb);
@@ -1264,7 +1274,10 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         const float* __restrict dy = pathDy.data() + cb;
         const float* __restrict dz = pathDz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
-            integrateTravel(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+            if (slots[only].detour)
+                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+            else
+                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
         } else {
             // General case: several keyframes and/or holding particles in this chunk.
             for (std::size_t i = 0; i < n; ++i) {
@@ -1296,11 +1309,41 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
                 age[i] += hf;
             }
         }
-        std::int16_t* __restrict bins = vbin.data() + cb;
+        // The smoothness histogram and obstacle entries of travelling particles, counted here while
+        // the chunk is in cache (collide() never moves a travelling particle).
+        alignas(64) std::int32_t bins[kChunk];
         for (std::size_t i = 0; i < n; ++i)
-            bins[i] = slots[dr[i]].mode == SlotMode::Travel
-                ? static_cast<std::int16_t>(velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]))
-                : std::int16_t(-1);
+            bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
+        if (!mixed && slots[only].mode == SlotMode::Travel) {
+            // One travelling keyframe: one histogram, and free particles of the chunk masked out.
+            std::vector<std::uint64_t>& hist = slice.velocityHistogram[only - 1];
+            if (hist.empty())
+                hist.assign(KeyframeStats::kVelocityBins, 0);
+            for (std::size_t i = 0; i < n; ++i)
+                bins[i] = dr[i] != 0 ? bins[i] : -1;
+            std::uint64_t* __restrict h = hist.data();
+            for (std::size_t i = 0; i < n; ++i)
+                if (bins[i] >= 0)
+                    ++h[bins[i]];
+            if (obst)
+                for (std::size_t i = 0; i < n; ++i)
+                    if (dr[i] != 0 && insideAnyObstacle(x[i], y[i]))
+                        ++slice.obstacleEntries[only - 1];
+            continue;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t d = dr[i];
+            if (d == 0 || slots[d].mode != SlotMode::Travel)
+                continue;
+            if (bins[i] >= 0) {
+                std::vector<std::uint64_t>& hist = slice.velocityHistogram[d - 1];
+                if (hist.empty())
+                    hist.assign(KeyframeStats::kVelocityBins, 0);
+                ++hist[static_cast<std::size_t>(bins[i])];
+            }
+            if (obst && insideAnyObstacle(x[i], y[i]))
+                ++slice.obstacleEntries[d - 1];
+        }
     }
 }
 
@@ -1377,6 +1420,7 @@ SlotParams World::Impl::travelParams(const KeyframeDef& d, std::int64_t k) const
     const std::int64_t N = d.arrival - k;
     const double u = static_cast<double>(k + 1 - d.activation) / static_cast<double>(d.arrival - d.activation);
     sp.mode = SlotMode::Travel;
+    sp.detour = d.plausibility.enabled && d.plausibility.detour > 0.0;
     sp.s = static_cast<float>(weightAt(d.weight, u));
     sp.nh = static_cast<float>(static_cast<double>(N) * h);
     const double Nd = static_cast<double>(N);
@@ -1641,25 +1685,13 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
     }
 }
 
-void World::Impl::accumulateStats()
+void World::Impl::mergeStats(const StatsSlice& slice)
 {
-    // Serial, in particle order: integer counts, so the same for any thread count.
-    bool any = false;
-    for (std::size_t o = 0; o < kf.size(); ++o)
-        any = any || (slots[o + 1].mode == SlotMode::Travel);
-    if (!any)
-        return;
-    const bool obst = !obstacles.empty();
-    const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint16_t d = drive[i];
-        if (d == 0 || slots[d].mode != SlotMode::Travel)
-            continue;
-        KeyframeStats& st = stats[d - 1];
-        if (vbin[i] >= 0)
-            ++st.velocityHistogram[static_cast<std::size_t>(vbin[i])];
-        if (obst && insideAnyObstacle(p.x[i], p.y[i]))
-            ++st.obstacleEntries;
+    for (std::size_t o = 0; o < stats.size(); ++o) {
+        stats[o].obstacleEntries += slice.obstacleEntries[o];
+        const std::vector<std::uint64_t>& hist = slice.velocityHistogram[o];
+        for (std::size_t bin = 0; bin < hist.size(); ++bin)
+            stats[o].velocityHistogram[bin] += hist[bin];
     }
 }
 
@@ -1729,10 +1761,16 @@ void World::Impl::doStep()
     }
 
     summarize();
-    pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) { integrate(b, e, k, constAccel); });
+    std::mutex merge;
+    pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) {
+        StatsSlice slice{std::vector<std::vector<std::uint64_t>>(stats.size()),
+                         std::vector<std::uint64_t>(stats.size(), 0)};
+        integrate(b, e, k, constAccel, slice);
+        const std::lock_guard<std::mutex> lock(merge);
+        mergeStats(slice);
+    });
     if (!obstacles.empty())
         pool->parallelFor(p.size(), 4096, [&](std::size_t b, std::size_t e) { collide(b, e); });
-    accumulateStats();
 
     for (std::size_t o = 0; o < def.keyframes.size(); ++o)
         if (kf[o].phase == KeyframePhase::Travel)
