@@ -17,6 +17,7 @@
 
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 using namespace ks;
 using namespace ks::doc;
@@ -292,6 +293,38 @@ private slots:
             QVERIFY2(letters.contains(at) || letters.distanceToBoundary(at) <= 1e-5 * size,
                      qPrintable(QStringLiteral("particle %1 outside the letters").arg(i)));
         }
+    }
+
+    void howdyPlausibilitySmoothsThePathsAndStillArrives()
+    {
+        // Issue 6 on the real default scene: the form keyframe with the default PlausibilityDef
+        // against the file as it is. Every keyframed particle still lands on its destination, and
+        // the 99th percentile of per-step |dv| / |v| drops by at least 30%.
+        const sim::SceneDef off = toSceneDef(exampleScene(QStringLiteral("howdy")), exampleDir());
+        sim::SceneDef on = off;
+        on.keyframes.front().plausibility.enabled = true;
+        const sim::KeyframeDef& form = on.keyframes.front();
+        double p99[2] = {0.0, 0.0};
+        for (int pass = 0; pass < 2; ++pass) {
+            sim::World world(pass == 0 ? off : on, {2});
+            world.advanceTo(form.arrival);
+            const sim::KeyframeTargets* t = world.keyframeTargets(form.id);
+            const sim::KeyframeDiagnostics* d = world.keyframeDiagnostics(form.id);
+            QVERIFY(t && d && t->particles.size() == 12000);
+            QVERIFY(d->velocitySamples > 1000000);
+            QCOMPARE(d->evaluations > 0, pass == 1);
+            p99[pass] = d->velocityChangeP99;
+            const double size = (geometry::bounds(form.target.shape).max - geometry::bounds(form.target.shape).min).norm();
+            const auto& p = world.particles();
+            for (std::size_t k = 0; k < t->particles.size(); ++k) {
+                const std::uint32_t i = t->particles[k];
+                const double miss = std::hypot(p.x[i] - t->tx[k], p.y[i] - t->ty[k]);
+                QVERIFY2(miss <= 1e-5 * size, qPrintable(QStringLiteral("particle %1 missed by %2").arg(i).arg(miss)));
+            }
+        }
+        qInfo("howdy p99 |dv|/|v|: %.4f without plausibility, %.4f with (%.0f%% lower)", p99[0], p99[1],
+              100.0 * (1.0 - p99[1] / p99[0]));
+        QVERIFY(p99[1] <= 0.7 * p99[0]);
     }
 
     void imageMorphReformsInColour()
