@@ -10,6 +10,7 @@ target_sources(keyswarm_sim PRIVATE
     curl_noise.h curl_noise.cpp
     thread_pool.h thread_pool.cpp
     world.h world.cpp world_validation.cpp
+    world_impl.h world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
 )
 
 # GCC 12 refuses to if-convert float selects (a < b ? x : y) in loops under the default

@@ -1,0 +1,254 @@
+#include "sim/world_impl.h"
+
+#include "geometry/morph.h"
+#include "sim/curl_noise.h"
+#include "sim/rng.h"
+#include "sim/thread_pool.h"
+#include "sim/weight.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace ks::sim {
+
+// ---------------------------------------------------------------------------------------------
+// Plausibility (paper §6, DESIGN §3.4)
+
+void World::Impl::prepareMorph(std::size_t index)
+{
+    // The boundary-to-boundary morph of a Shape keyframe with a source shape (paper §5, DESIGN
+    // §3.3): each driven particle's destination becomes an anchor that morph.carry() moves along
+    // B(t), its temporary target for plausibility's hs.
+    const KeyframeDef& d = def.keyframes[index];
+    const KeyframeTargets& t = kf[index];
+    if (!morphs[index]) {
+        try {
+            morphs[index] = std::make_unique<geometry::Morph>(*d.target.morphSource, d.target.shape, d.target.morph);
+        } catch (const std::exception& e) {
+            throw ValidationError(at("keyframes", index) + ".target.morphSource", e.what());
+        }
+    }
+    anchorOf.resize(p.size());
+    for (std::size_t c = 0; c < t.particles.size(); ++c)
+        anchorOf[t.particles[c]] = morphs[index]->anchor({t.tx[c], t.ty[c]});
+}
+
+void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
+{
+    const KeyframeDef& d = def.keyframes[index];
+    const PlausibilityDef& pd = d.plausibility;
+    const KeyframeTargets& t = kf[index];
+    const auto slot = static_cast<std::uint16_t>(index + 1);
+    evalList.clear();
+    for (const std::uint32_t i : t.particles)
+        if (drive[i] == slot)
+            evalList.push_back(i);
+    if (evalList.empty())
+        return;
+    const std::int64_t left = d.arrival - k;
+    const std::int64_t window = pd.window == 0 ? left : std::min(pd.window, left);
+    const auto evaluation = static_cast<std::uint64_t>((k - d.activation) / pd.cadence);
+
+    // What the real steps k .. k + window - 1 will use, so a candidate follows the same math.
+    std::vector<SlotParams> sp(static_cast<std::size_t>(window));
+    std::vector<std::array<float, 3>> accel(sp.size());
+    std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size(), noise);
+    for (std::size_t j = 0; j < sp.size(); ++j) {
+        const std::int64_t kj = k + static_cast<std::int64_t>(j);
+        sp[j] = travelParams(d, kj);
+        constantAccel(kj, accel[j].data());
+        for (auto& nz : noiseAt[j])
+            if (nz)
+                nz->setTime(static_cast<double>(kj) * h);
+    }
+    const std::size_t m = evalList.size();
+    evalLogG.assign(m, 0.0);
+    evalAttempts.assign(m, 0);
+    evalReplaced.assign(m, 0);
+    // Blocks of kChunk / maxAttempts particles (each with all its candidates): a pure function of
+    // the list, so any thread count gives the same choices.
+    const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
+    pool->parallelFor(m, perBlock, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t b = lo; b < hi; b += perBlock)
+            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, b, std::min(hi, b + perBlock));
+    });
+
+    KeyframeStats& st = stats[index];
+    for (std::size_t c = 0; c < m; ++c) {
+        const double g = std::exp(evalLogG[c]);
+        st.gSum += g;
+        st.gMin = st.evaluations == 0 && c == 0 ? g : std::min(st.gMin, g);
+        st.candidates += evalAttempts[c];
+        st.replacements += evalReplaced[c];
+        st.maxAttemptsUsed = std::max<int>(st.maxAttemptsUsed, evalAttempts[c]);
+    }
+    st.evaluations += m;
+}
+
+// Simulates every candidate of the particles evalList[lo, hi) over `window` steps, candidates
+// side by side in one SoA chunk (lane = candidate * count + particle), scores them and keeps the
+// choice. Each step is the real step's math: a = r (s F_i + s detour) + a_key, semi-implicit Euler.
+//   log g = -|x_W - p|^2 / (2 (sigmaD L)^2)                      g(d)
+//           - c sum_steps |v_c - v_p| / |v_p|                     g(v)  (|v_p| < 1e-3 skipped)
+//           - k mean_steps |x - T(t)|^2 / L^2                     hs    (morph keyframes)
+//   and -inf when any step ends inside an obstacle               hc    (viability)
+KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window,
+                                              std::uint64_t evaluation, const std::vector<SlotParams>& sp,
+                                              const std::vector<std::array<float, 3>>& accel,
+                                              const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
+                                              std::size_t lo, std::size_t hi)
+{
+    const KeyframeDef& d = def.keyframes[index];
+    const PlausibilityDef& pd = d.plausibility;
+    const auto cands = static_cast<std::size_t>(pd.maxAttempts);
+    const std::size_t cnt = hi - lo;
+    const std::size_t lanes = cnt * cands;
+    const float hf = static_cast<float>(h);
+    alignas(64) float x[kChunk], y[kChunk], z[kChunk], vx[kChunk], vy[kChunk], vz[kChunk], age[kChunk];
+    alignas(64) float r[kChunk], dx[kChunk], dy[kChunk], dz[kChunk], px[kChunk], py[kChunk], pz[kChunk];
+    alignas(64) float ax[kChunk], ay[kChunk], az[kChunk], rough[kChunk];
+    alignas(64) float near[kChunk];
+    alignas(64) std::uint8_t hit[kChunk];
+    const geometry::Morph* morph = morphs[index].get();
+    // The temporary targets T(t) at the end of every step of the window, per particle.
+    std::vector<float> mtx, mty;
+    if (morph) {
+        mtx.resize(static_cast<std::size_t>(window) * cnt);
+        mty.resize(mtx.size());
+        const double span = static_cast<double>(d.arrival - d.activation);
+        for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
+            const double u = static_cast<double>(k + static_cast<std::int64_t>(j) + 1 - d.activation) / span;
+            for (std::size_t q = 0; q < cnt; ++q) {
+                const geometry::Point c = morph->carry(anchorOf[evalList[lo + q]], u);
+                mtx[j * cnt + q] = static_cast<float>(c.x());
+                mty[j * cnt + q] = static_cast<float>(c.y());
+            }
+        }
+    }
+    const std::uint64_t keyed = static_cast<std::uint64_t>(d.id) << 40 ^ evaluation << 8;
+    std::uint64_t streams[kChunk];
+    for (std::size_t q = 0; q < cnt; ++q)
+        streams[q] = randomStream(def.seed, p.id[evalList[lo + q]], RandomPurpose::Plausibility);
+    const auto detour = static_cast<float>(pd.detour);
+    for (std::size_t c = 0; c < cands; ++c)
+        for (std::size_t q = 0; q < cnt; ++q) {
+            const std::size_t l = c * cnt + q;
+            const std::uint32_t i = evalList[lo + q];
+            x[l] = p.x[i];
+            y[l] = p.y[i];
+            z[l] = p.z[i];
+            vx[l] = p.vx[i];
+            vy[l] = p.vy[i];
+            vz[l] = p.vz[i];
+            age[l] = p.age[i];
+            px[l] = tx[i];
+            py[l] = ty[i];
+            pz[l] = tz[i];
+            rough[l] = 0.0f;
+            near[l] = 0.0f;
+            hit[l] = 0;
+            if (c == 0) {
+                // The current path first: it is accepted unless a later candidate beats it.
+                r[l] = rs[i];
+                dx[l] = pathDx[i];
+                dy[l] = pathDy[i];
+                dz[l] = pathDz[i];
+                continue;
+            }
+            // randomBits(seed, id, Plausibility, (keyframe, evaluation, candidate, axis)).
+            auto u = [&](std::uint64_t a) { return uniformFloat(randomAt(streams[q], keyed ^ (c << 2) ^ a)); };
+            r[l] = static_cast<float>(1.0 - (1.0 - d.rMin) * static_cast<double>(u(0)));
+            if (detour > 0.0f) {
+                dx[l] = detour * (2.0f * u(1) - 1.0f);
+                dy[l] = detour * (2.0f * u(2) - 1.0f);
+                dz[l] = detour * (2.0f * u(3) - 1.0f);
+            } else {
+                dx[l] = dy[l] = dz[l] = 0.0f;
+            }
+        }
+    const bool viability = pd.viability && !obstacles.empty();
+    for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
+        const SlotParams s = sp[j];
+        for (std::size_t l = 0; l < lanes; ++l) {
+            ax[l] = accel[j][0];
+            ay[l] = accel[j][1];
+            az[l] = accel[j][2];
+        }
+        applyForcesAt(k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz, age, lanes, ax, ay, az);
+        for (std::size_t l = 0; l < lanes; ++l) {
+            // integrateTravel's expression, term for term: the chosen candidate's first step is
+            // the real step bit for bit.
+            const float w = s.s * r[l];
+            const float kx = (px[l] - x[l] - s.nh * vx[l]) * s.c2 + s.cv * vx[l];
+            const float ky = (py[l] - y[l] - s.nh * vy[l]) * s.c2 + s.cv * vy[l];
+            const float kz = (pz[l] - z[l] - s.nh * vz[l]) * s.c2 + s.cv * vz[l];
+            const float ox = vx[l], oy = vy[l], oz = vz[l];
+            vx[l] += hf * (w * (ax[l] + dx[l]) + kx);
+            vy[l] += hf * (w * (ay[l] + dy[l]) + ky);
+            vz[l] += hf * (w * (az[l] + dz[l]) + kz);
+            x[l] += hf * vx[l];
+            y[l] += hf * vy[l];
+            z[l] += hf * vz[l];
+            age[l] += hf;
+            const float speed2 = ox * ox + oy * oy + oz * oz;
+            const float ex = vx[l] - ox, ey = vy[l] - oy, ez = vz[l] - oz;
+            const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
+            rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
+        }
+        if (viability)
+            for (std::size_t l = 0; l < lanes; ++l)
+                hit[l] |= static_cast<std::uint8_t>(insideAnyObstacle(x[l], y[l]));
+        if (morph)
+            for (std::size_t c = 0; c < cands; ++c)
+                for (std::size_t q = 0; q < cnt; ++q) {
+                    const std::size_t l = c * cnt + q;
+                    const float ex = x[l] - mtx[j * cnt + q], ey = y[l] - mty[j * cnt + q];
+                    near[l] += ex * ex + ey * ey;
+                }
+    }
+
+    const double L = targetSize[index];
+    const double inv2s2 = 1.0 / (2.0 * (pd.sigmaD * L) * (pd.sigmaD * L));
+    const double logLevel = std::log(pd.level);
+    const double logThreshold = std::log(pd.threshold);
+    const double hsScale = morph ? pd.k / (L * L * static_cast<double>(window)) : 0.0;
+    auto logG = [&](std::size_t l) {
+        if (hit[l])
+            return -std::numeric_limits<double>::infinity();
+        const double ex = double(x[l]) - px[l], ey = double(y[l]) - py[l], ez = double(z[l]) - pz[l];
+        return -(ex * ex + ey * ey + ez * ez) * inv2s2 - pd.c * static_cast<double>(rough[l])
+            - hsScale * static_cast<double>(near[l]);
+    };
+    for (std::size_t q = 0; q < cnt; ++q) {
+        // Paper §6.1: the first candidate is accepted; a later one replaces it when
+        // g(cand) / g(current) > threshold (in logs; 0 / 0 never replaces); stop at the level.
+        std::size_t cur = 0;
+        double curLog = logG(q);
+        int attempts = 1, replaced = 0;
+        for (std::size_t c = 1; c < cands && curLog < logLevel; ++c) {
+            ++attempts;
+            const double cl = logG(c * cnt + q);
+            if (cl - curLog > logThreshold) {
+                cur = c;
+                curLog = cl;
+                ++replaced;
+            }
+        }
+        const std::size_t l = cur * cnt + q;
+        const std::uint32_t i = evalList[lo + q];
+        rs[i] = pathR[i] = r[l];
+        pathDx[i] = dx[l];
+        pathDy[i] = dy[l];
+        pathDz[i] = dz[l];
+        evalLogG[lo + q] = curLog;
+        evalAttempts[lo + q] = static_cast<std::uint8_t>(attempts);
+        evalReplaced[lo + q] = static_cast<std::uint8_t>(replaced);
+    }
+}
+
+} // namespace ks::sim
