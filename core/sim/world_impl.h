@@ -36,7 +36,6 @@ enum class SlotMode : std::uint8_t { Free, Travel, Hold };
 // Chunk summary value: particles of several keyframes (or holding) share the chunk.
 constexpr std::uint16_t kMixed = 0xffff;
 
-// Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
 /// One slice's share of a step's KeyframeStats counts. Integer counts, so the sum over slices is
 /// the same for any partition and thread count.
 struct StatsSlice
@@ -45,6 +44,7 @@ struct StatsSlice
     std::vector<std::uint64_t> obstacleEntries;                ///< per keyframe
 };
 
+// Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
 struct SlotParams
 {
     SlotMode mode = SlotMode::Free;
