@@ -8,4 +8,6 @@ target_sources(keyswarm_geometry PRIVATE
     ring_nesting.h ring_nesting.cpp
     sampling.h sampling.cpp
     assignment.h assignment.cpp
+    hungarian.h hungarian.cpp
+    cdt_domains.h
 )

@@ -1,5 +1,7 @@
 #include "geometry/assignment.h"
 
+#include "geometry/hungarian.h"
+
 #include "sim/rng.h"
 
 #include <algorithm>
@@ -34,67 +36,12 @@ template <class Fn> void parallelFor(std::size_t count, Fn fn)
 
 constexpr std::size_t kLeafSize = 8; // leaves and repair windows (2x) stay tiny: O(n^3) each
 
-/// Exact minimum-cost assignment of a small square problem (Hungarian algorithm, Jonker-Volgenant
-/// style potentials, O(n^3)). cost is row-major n x n; returns column of each row.
-void hungarian(std::size_t n, const std::vector<double>& cost, std::vector<std::size_t>& rowToCol,
-               std::vector<double>& u, std::vector<double>& v, std::vector<std::size_t>& p,
-               std::vector<std::size_t>& way, std::vector<double>& minv, std::vector<char>& used)
-{
-    const double inf = std::numeric_limits<double>::infinity();
-    u.assign(n + 1, 0.0);
-    v.assign(n + 1, 0.0);
-    p.assign(n + 1, 0);
-    way.assign(n + 1, 0);
-    for (std::size_t i = 1; i <= n; ++i) {
-        p[0] = i;
-        std::size_t j0 = 0;
-        minv.assign(n + 1, inf);
-        used.assign(n + 1, 0);
-        do {
-            used[j0] = 1;
-            const std::size_t i0 = p[j0];
-            double delta = inf;
-            std::size_t j1 = 0;
-            for (std::size_t j = 1; j <= n; ++j) {
-                if (used[j])
-                    continue;
-                const double cur = cost[(i0 - 1) * n + (j - 1)] - u[i0] - v[j];
-                if (cur < minv[j]) {
-                    minv[j] = cur;
-                    way[j] = j0;
-                }
-                if (minv[j] < delta) {
-                    delta = minv[j];
-                    j1 = j;
-                }
-            }
-            for (std::size_t j = 0; j <= n; ++j) {
-                if (used[j]) {
-                    u[p[j]] += delta;
-                    v[j] -= delta;
-                } else {
-                    minv[j] -= delta;
-                }
-            }
-            j0 = j1;
-        } while (p[j0] != 0);
-        do {
-            const std::size_t j1 = way[j0];
-            p[j0] = p[j1];
-            j0 = j1;
-        } while (j0 != 0);
-    }
-    rowToCol.assign(n, 0);
-    for (std::size_t j = 1; j <= n; ++j)
-        rowToCol[p[j] - 1] = j - 1;
-}
-
 /// Solves sources src[0..n) against targets dst[0..n) exactly and writes result[src[k]].
 struct LeafSolver
 {
-    std::vector<double> cost, u, v, minv;
-    std::vector<std::size_t> rowToCol, p, way;
-    std::vector<char> used;
+    std::vector<double> cost;
+    std::vector<std::size_t> rowToCol;
+    HungarianWorkspace workspace;
 
     void solve(std::span<const Point> sources, std::span<const Point> targets, const std::uint32_t* src,
                const std::uint32_t* dst, std::size_t n, std::vector<std::uint32_t>& result)
@@ -103,7 +50,7 @@ struct LeafSolver
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = 0; j < n; ++j)
                 cost[i * n + j] = (sources[src[i]] - targets[dst[j]]).norm();
-        hungarian(n, cost, rowToCol, u, v, p, way, minv, used);
+        minimumCostAssignment(n, n, cost, rowToCol, workspace);
         for (std::size_t i = 0; i < n; ++i)
             result[src[i]] = dst[rowToCol[i]];
     }

@@ -1,5 +1,6 @@
 #include "geometry/morph.h"
 
+#include "geometry/cdt_domains.h"
 #include "geometry/morph_correspondence.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <string>
 
@@ -37,46 +37,6 @@ using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbb>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 // Exact_predicates_tag: target rings may touch (validation allows it), so constraints can meet.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
-
-/// Nesting-level flood fill (as in sampling.cpp): odd levels are inside the shape.
-void markDomains(Cdt& cdt)
-{
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-        f->info().nesting = -1;
-    std::deque<Cdt::Edge> nextBorder;
-    auto flood = [&](Cdt::Face_handle start, int level) {
-        if (start->info().nesting != -1)
-            return;
-        std::deque<Cdt::Face_handle> queue{start};
-        while (!queue.empty()) {
-            Cdt::Face_handle f = queue.front();
-            queue.pop_front();
-            if (f->info().nesting != -1)
-                continue;
-            f->info().nesting = level;
-            for (int i = 0; i < 3; ++i) {
-                const Cdt::Edge e(f, i);
-                Cdt::Face_handle n = f->neighbor(i);
-                if (n->info().nesting == -1) {
-                    if (cdt.is_constrained(e))
-                        nextBorder.push_back(e);
-                    else
-                        queue.push_back(n);
-                }
-            }
-        }
-    };
-    flood(cdt.infinite_face(), 0);
-    while (!nextBorder.empty()) {
-        std::deque<Cdt::Edge> current;
-        current.swap(nextBorder);
-        for (const Cdt::Edge& e : current) {
-            Cdt::Face_handle n = e.first->neighbor(e.second);
-            if (n->info().nesting == -1)
-                flood(n, e.first->info().nesting + 1);
-        }
-    }
-}
 
 double cross(const Point& a, const Point& b)
 {
@@ -313,7 +273,7 @@ void Morph::Impl::triangulateTarget()
         }
         v->info().index = best;
     }
-    markDomains(cdt);
+    markNestingDomains(cdt);
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (f->info().inDomain())
             triangles.push_back(

@@ -1,5 +1,7 @@
 #include "geometry/morph_correspondence.h"
 
+#include "geometry/hungarian.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -406,60 +408,22 @@ std::vector<int> matchByDistance(const std::vector<Point>& a, const std::vector<
     std::vector<int> result(a.size(), -1);
     if (a.empty() || b.empty())
         return result;
-    // Hungarian algorithm (potentials, O(rows^2 cols)) with rows = the smaller side.
+    // Rows are the smaller side, so every row gets a column.
     const bool swapped = a.size() > b.size();
     const auto& rows = swapped ? b : a;
     const auto& cols = swapped ? a : b;
-    const std::size_t nr = rows.size(), nc = cols.size();
-    auto cost = [&](std::size_t i, std::size_t j) { return (rows[i - 1] - cols[j - 1]).norm(); };
-    std::vector<double> u(nr + 1, 0.0), v(nc + 1, 0.0);
-    std::vector<std::size_t> p(nc + 1, 0), way(nc + 1, 0);
-    for (std::size_t i = 1; i <= nr; ++i) {
-        p[0] = i;
-        std::size_t j0 = 0;
-        std::vector<double> minv(nc + 1, kInf);
-        std::vector<bool> used(nc + 1, false);
-        do {
-            used[j0] = true;
-            const std::size_t i0 = p[j0];
-            double delta = kInf;
-            std::size_t j1 = 0;
-            for (std::size_t j = 1; j <= nc; ++j) {
-                if (used[j])
-                    continue;
-                const double c = cost(i0, j) - u[i0] - v[j];
-                if (c < minv[j]) {
-                    minv[j] = c;
-                    way[j] = j0;
-                }
-                if (minv[j] < delta) {
-                    delta = minv[j];
-                    j1 = j;
-                }
-            }
-            for (std::size_t j = 0; j <= nc; ++j) {
-                if (used[j]) {
-                    u[p[j]] += delta;
-                    v[j] -= delta;
-                } else {
-                    minv[j] -= delta;
-                }
-            }
-            j0 = j1;
-        } while (p[j0] != 0);
-        do {
-            const std::size_t j1 = way[j0];
-            p[j0] = p[j1];
-            j0 = j1;
-        } while (j0 != 0);
-    }
-    for (std::size_t j = 1; j <= nc; ++j) {
-        if (p[j] == 0)
-            continue;
+    std::vector<double> cost(rows.size() * cols.size());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = 0; j < cols.size(); ++j)
+            cost[i * cols.size() + j] = (rows[i] - cols[j]).norm();
+    std::vector<std::size_t> rowToCol;
+    HungarianWorkspace workspace;
+    minimumCostAssignment(rows.size(), cols.size(), cost, rowToCol, workspace);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
         if (swapped)
-            result[j - 1] = static_cast<int>(p[j] - 1);
+            result[rowToCol[i]] = static_cast<int>(i);
         else
-            result[p[j] - 1] = static_cast<int>(j - 1);
+            result[i] = static_cast<int>(rowToCol[i]);
     }
     return result;
 }

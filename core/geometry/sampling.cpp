@@ -1,5 +1,6 @@
 #include "geometry/sampling.h"
 
+#include "geometry/cdt_domains.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_validation.h"
 #include "sim/rng.h"
@@ -9,7 +10,6 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -29,51 +29,6 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 // Exact_predicates_tag: touching rings (allowed by validation) make constraints meet at interior
 // points, which this tag resolves.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
-
-/// The classic nesting-level flood fill: faces reached from the infinite face without crossing a
-/// constraint have level 0, each constraint crossed adds one; odd levels are inside the shape.
-void markDomains(Cdt& cdt)
-{
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-        f->info().nesting = -1;
-    std::deque<Cdt::Face_handle> border{cdt.infinite_face()};
-    std::deque<std::pair<Cdt::Face_handle, int>> seeds;
-    int level = 0;
-    std::deque<Cdt::Edge> nextBorder;
-    auto flood = [&](Cdt::Face_handle start, int index) {
-        if (start->info().nesting != -1)
-            return;
-        std::deque<Cdt::Face_handle> queue{start};
-        while (!queue.empty()) {
-            Cdt::Face_handle f = queue.front();
-            queue.pop_front();
-            if (f->info().nesting != -1)
-                continue;
-            f->info().nesting = index;
-            for (int i = 0; i < 3; ++i) {
-                Cdt::Edge e(f, i);
-                Cdt::Face_handle n = f->neighbor(i);
-                if (n->info().nesting == -1) {
-                    if (cdt.is_constrained(e))
-                        nextBorder.push_back(e);
-                    else
-                        queue.push_back(n);
-                }
-            }
-        }
-    };
-    flood(cdt.infinite_face(), level);
-    while (!nextBorder.empty()) {
-        std::deque<Cdt::Edge> current;
-        current.swap(nextBorder);
-        ++level;
-        for (const Cdt::Edge& e : current) {
-            Cdt::Face_handle n = e.first->neighbor(e.second);
-            if (n->info().nesting == -1)
-                flood(n, e.first->info().nesting + 1);
-        }
-    }
-}
 
 double cross(const Point& a, const Point& b, const Point& c)
 {
@@ -206,7 +161,7 @@ ShapeSampler::ShapeSampler(const Shape& input) : m_impl(std::make_unique<Impl>()
         for (const auto& hole : part.holes)
             insertRing(hole);
     }
-    markDomains(cdt);
+    markNestingDomains(cdt);
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (!f->info().inDomain())
             continue;
