@@ -63,7 +63,40 @@ sim::WorldState adaptState(const sim::WorldState& state, const sim::SceneDef& de
         if (std::any_of(def.keyframes.begin(), def.keyframes.end(),
                         [&](const auto& k) { return k.id == s.keyframeId; }))
             out.snapshots.push_back(s);
+    // A kept checkpoint lies before the edit's first effect, so the plausibility paths chosen so
+    // far and the figures measured so far are what a straight run of the new def has there too.
+    out.pathR = state.pathR;
+    out.pathDx = state.pathDx;
+    out.pathDy = state.pathDy;
+    out.pathDz = state.pathDz;
+    if (state.stats.size() == state.keyframes.size()) {
+        for (const sim::KeyframeDef& k : def.keyframes) {
+            const auto it = std::find_if(state.keyframes.begin(), state.keyframes.end(),
+                                         [&](const sim::KeyframeTargets& t) { return t.keyframeId == k.id; });
+            if (it == state.keyframes.end()) {
+                out.stats.clear(); // a new keyframe: the world starts every figure over
+                break;
+            }
+            out.stats.push_back(state.stats[static_cast<std::size_t>(it - state.keyframes.begin())]);
+        }
+    }
     return out;
+}
+
+/// Plausibility looks ahead: an evaluation at step e scores paths over [e, e + window) (to arrival
+/// for window 0) with the forces of those steps, so an edit whose first effect is at step f also
+/// changes the path choices of evaluations after f - window. The earliest step such a choice
+/// could have been made, over the plausibility keyframes of `def` travelling at f.
+std::int64_t lookAheadStart(const sim::SceneDef& def, std::int64_t f)
+{
+    std::int64_t first = f;
+    for (const sim::KeyframeDef& k : def.keyframes) {
+        const sim::PlausibilityDef& p = k.plausibility;
+        if (!k.enabled || !p.enabled || f <= k.activation || f - k.activation > k.arrival - k.activation)
+            continue;
+        first = std::min(first, p.window == 0 ? k.activation : std::max(k.activation, f - p.window));
+    }
+    return first;
 }
 
 } // namespace
@@ -164,7 +197,9 @@ void SimulationWorker::applyScene(sim::SceneDef def, std::int64_t firstAffectedS
     if (!sameGrid)
         m_cache.clear();
     else
-        m_cache.invalidateFromStep(std::max<std::int64_t>(0, firstAffectedStep));
+        m_cache.invalidateFromStep(std::max<std::int64_t>(
+            0, std::min(lookAheadStart(m_world->def(), firstAffectedStep),
+                        lookAheadStart(world->def(), firstAffectedStep))));
     // Surviving checkpoints may list a different set of keyframes: re-label them once, here.
     std::vector<std::pair<int, sim::WorldState>> relabelled;
     for (int frame : m_cache.frames()) {

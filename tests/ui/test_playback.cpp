@@ -56,6 +56,7 @@ class TestPlayback : public QObject
 private slots:
     void scrubbingShowsTheStraightSimulation();
     void anEditKeepsCheckpointsBeforeItsFirstEffect();
+    void anEditKeepsThePlausibilityPathsChosenBeforeIt();
     void playAdvancesAndLoops();
     void aBadSceneIsRejectedAndTheOldOneStays();
     void scrubLatencyAfterOnePlayThrough();
@@ -110,6 +111,58 @@ void TestPlayback::anEditKeepsCheckpointsBeforeItsFirstEffect()
     QVERIFY(waitForFrame(c, 55));
     QVERIFY(sameSprites(c.shownFrame()->sprites, straight(edited, 55)));
     QVERIFY(!sameSprites(c.shownFrame()->sprites, straight(def, 55)));
+}
+
+void TestPlayback::anEditKeepsThePlausibilityPathsChosenBeforeIt()
+{
+    // Checkpoints taken mid-travel carry plausibility's chosen paths and its figures, and an edit
+    // also drops the checkpoints whose look-ahead saw the edited steps: the frame and the
+    // diagnostics shown after the edit equal a straight run of the edited scene.
+    sim::SceneDef def = testing::howdyLikeScene(600);
+    def.keyframes[0].plausibility.enabled = true;
+    def.keyframes[0].plausibility.window = 40; // longer than the 20 steps between checkpoints
+    def.keyframes[0].plausibility.cadence = 7;
+    ui::PlaybackController c;
+    c.setFrameCount(80);
+    c.setCacheConfig(5, qint64(256) << 20);
+    c.setScene(def);
+    c.seek(70);
+    QVERIFY(waitForFrame(c, 70));
+    QTRY_VERIFY(c.cacheStats().frames.contains(70));
+    c.seek(20);
+    QVERIFY(waitForFrame(c, 20));
+
+    // A wind from frame 50 on (step 200), inside the keyframe's travel (frames 30..150).
+    sim::SceneDef edited = def;
+    sim::ForceDef wind;
+    wind.id = 99;
+    wind.kind = sim::ForceKind::Wind;
+    wind.strength = 0.8;
+    wind.direction = {1.0, 0.0, 0.0};
+    wind.windowStart = 50 * 4;
+    edited.forces.push_back(wind);
+    c.setScene(edited, 50 * 4);
+    QTRY_VERIFY(!c.cacheStats().frames.contains(50));
+    QVERIFY(waitForFrame(c, 20));
+    // Evaluations after step 200 - 40 looked at windy steps: the checkpoint at frame 45 (step 180)
+    // holds such choices and goes (so does step 160 itself, the cache's rule); frame 35 stays.
+    QVERIFY(!c.cacheStats().frames.contains(45));
+    QVERIFY(c.cacheStats().frames.contains(35));
+    c.seek(60);
+    QVERIFY(waitForFrame(c, 60));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(edited, 60)));
+
+    sim::World world(edited);
+    world.advanceTo(edited.grid.frameToStep(60));
+    const sim::KeyframeDiagnostics* want = world.keyframeDiagnostics(1);
+    QVERIFY(want && want->evaluations > 0);
+    const auto& shown = c.shownFrame()->diagnostics;
+    const auto got = std::find_if(shown.begin(), shown.end(), [](const auto& d) { return d.keyframeId == 1; });
+    QVERIFY(got != shown.end());
+    QCOMPARE(got->evaluations, want->evaluations);
+    QCOMPARE(got->replacements, want->replacements);
+    QCOMPARE(got->velocitySamples, want->velocitySamples);
+    QCOMPARE(got->velocityChangeP99, want->velocityChangeP99);
 }
 
 void TestPlayback::playAdvancesAndLoops()
