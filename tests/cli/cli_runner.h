@@ -2,6 +2,7 @@
 
 #include <QByteArray>
 #include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -25,6 +26,21 @@ inline QString keyswarmExe()
 inline QString sourcePath(const QString& relative)
 {
     return QDir(qEnvironmentVariable("KEYSWARM_SOURCE_DIR")).filePath(relative);
+}
+
+/// A bundled example document: resources/examples/<name>.keyswarm in the source tree.
+inline QString example(const QString& name)
+{
+    return sourcePath(QStringLiteral("resources/examples/%1.keyswarm").arg(name));
+}
+
+/// The whole file, or empty when it cannot be read.
+inline QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
 }
 
 /// The environment keyswarm runs in: the test's, without a display or a chosen Qt platform.

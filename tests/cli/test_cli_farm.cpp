@@ -22,19 +22,6 @@ namespace {
 constexpr std::int64_t kFirst = 100; // letter-s: the "S" arrives at 105 while sprites shrink
 constexpr std::int64_t kLast = 107;
 
-QString example(const QString& name)
-{
-    return sourcePath(QStringLiteral("resources/examples/%1.keyswarm").arg(name));
-}
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
 bool writeAll(const QString& path, const QByteArray& bytes)
 {
     QFile f(path);

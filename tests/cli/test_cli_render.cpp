@@ -37,19 +37,6 @@ namespace {
 constexpr int kWidth = 160;
 constexpr int kHeight = 90;
 
-QString example(const QString& name)
-{
-    return sourcePath(QStringLiteral("resources/examples/%1.keyswarm").arg(name));
-}
-
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
 std::optional<ks::render::ExportManifest> readManifest(const QString& dir)
 {
     const QByteArray bytes = readAll(QDir(dir).filePath(QStringLiteral("manifest.json")));
