@@ -1,19 +1,20 @@
 #include "canvas.h"
 
 #include "document/commands/item_commands.h"
-#include "document/commands/set_value_command.h"
+#include "document/commands/set_field_command.h"
 #include "document/commands/shape_commands.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/scene_builder.h"
-#include "document/scene_writer.h"
+#include "document/fields/obstacle_fields.h"
+#include "document/fields/shape_fields.h"
+#include "document/fields/source_fields.h"
 
 #include <QEvent>
 #include <QFileInfo>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
-#include <QJsonArray>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QScrollBar>
@@ -39,11 +40,6 @@ QColor tone(int hue, const QPalette& pal, int alpha = 255)
     QColor c = QColor::fromHsl(hue, 170, dark ? 170 : 90);
     c.setAlpha(alpha);
     return c;
-}
-
-QJsonArray vec3(double x, double y, double z)
-{
-    return QJsonArray{x, y, z};
 }
 
 QPainterPath pathOf(const geometry::Shape& shape)
@@ -103,30 +99,6 @@ std::optional<QRectF> sourceRegion(const doc::Source& src, bool* round)
     }
     *round = true;
     return QRectF(c.x() - d.radius, c.y() - d.radius, 2 * d.radius, 2 * d.radius);
-}
-
-QJsonObject itemJson(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id)
-{
-    if (kind == doc::ItemKind::Source) {
-        if (const doc::Source* s = scene.findSource(id))
-            return doc::SceneWriter::sourceJson(*s);
-    } else if (kind == doc::ItemKind::Obstacle) {
-        if (const doc::Obstacle* o = scene.findObstacle(id))
-            return doc::SceneWriter::obstacleJson(*o);
-    } else if (kind == doc::ItemKind::Shape) {
-        if (const doc::Shape* s = scene.findShape(id))
-            return doc::SceneWriter::shapeJson(*s);
-    }
-    return {};
-}
-
-/// The item's centre moved to `c`: sources have x, y, z (z kept), obstacles x, y.
-QJsonArray movedCenter(doc::ItemKind kind, const QJsonObject& json, QPointF c)
-{
-    if (kind == doc::ItemKind::Obstacle)
-        return QJsonArray{c.x(), c.y()};
-    const QJsonArray old = json.value(QStringLiteral("center")).toArray();
-    return vec3(c.x(), c.y(), old.size() >= 3 ? old.at(2).toDouble() : 0.0);
 }
 
 } // namespace
@@ -509,9 +481,7 @@ void Canvas::finishPolygon(bool asHole)
                 if (outer.containsPoint(points.front(), Qt::OddEvenFill)) {
                     part.holes.push_back(ringOf(points, false));
                     try {
-                        push(new doc::SetValue(
-                            m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
-                            doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
+                        push(new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
                     } catch (const doc::DocumentError& e) {
                         emit editRejected(QString::fromStdString(e.what()));
                     }
@@ -586,7 +556,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             m_dragHandle = handle;
             m_pressScene = p;
             const Selection sel = *selection();
-            m_pressJson = itemJson(m_document->scene(), sel.kind, sel.id);
+            m_pressItem = m_document->item(sel.kind, sel.id);
             if (m_selected) {
                 m_pressCenter = selectedBounds().center();
                 m_pressPlacement = m_document->scene().findShape(*m_selected)->placement;
@@ -686,8 +656,8 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
     }
     if (m_movingShape && m_selected && m_dragStart) {
         const QPointF offset = m_offsetAtPress + (p - *m_dragStart);
-        pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement.offset"),
-                QJsonArray{offset.x(), offset.y()}, tr("Move shape"));
+        pushSet(doc::ItemKind::Shape, *m_selected, doc::shape_fields::offset.info,
+                doc::Components{offset.x(), offset.y(), 0.0, 0.0}, tr("Move shape"));
         return;
     }
     if (m_tool != Tool::Select) {
@@ -786,8 +756,7 @@ void Canvas::mouseDoubleClickEvent(QMouseEvent* event)
     bestRing->points.insert(bestRing->points.begin() + static_cast<std::ptrdiff_t>(bestIndex),
                             geometry::Point(local.x(), local.y()));
     try {
-        push(new doc::SetValue(m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
-                               doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
+        push(new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
     } catch (const doc::DocumentError& e) {
         emit editRejected(QString::fromStdString(e.what()));
     }
@@ -830,8 +799,7 @@ void Canvas::keyPressEvent(QKeyEvent* event)
             ring.points.erase(ring.points.begin() + v->vertex);
             try {
                 push(
-                    new doc::SetValue(m_document, doc::ItemKind::Shape, edited.id, QStringLiteral("polygons"),
-                                      doc::SceneWriter::shapeJson(edited).value(QStringLiteral("polygons"))));
+                    new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
             } catch (const doc::DocumentError& e) {
                 emit editRejected(QString::fromStdString(e.what()));
             }
@@ -861,12 +829,11 @@ void Canvas::wheelEvent(QWheelEvent* event)
             return;
         try {
             if (event->modifiers() & Qt::AltModifier)
-                push(new doc::SetValue(m_document, doc::ItemKind::Shape, shape->id,
-                                       QStringLiteral("placement.scale"),
+                push(new doc::SetField(m_document, doc::ItemKind::Shape, shape->id, doc::shape_fields::scale.info,
                                        shape->placement.scale * std::pow(1.1, notches)));
             else
-                push(new doc::SetValue(m_document, doc::ItemKind::Shape, shape->id,
-                                       QStringLiteral("placement.rotationDegrees"),
+                push(new doc::SetField(m_document, doc::ItemKind::Shape, shape->id,
+                                       doc::shape_fields::rotation.info,
                                        shape->placement.rotationDegrees + 5.0 * notches));
         } catch (const doc::DocumentError& e) {
             emit editRejected(QString::fromStdString(e.what()));
@@ -1070,11 +1037,25 @@ std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const
     return std::nullopt;
 }
 
-void Canvas::pushSet(doc::ItemKind kind, std::uint32_t id, const QString& property, const QJsonValue& value,
+void Canvas::pushSet(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, const doc::FieldValue& value,
                      const QString& gestureText)
 {
     try {
-        m_gesture.push(new doc::SetValue(m_document, kind, id, property, value), gestureText);
+        m_gesture.push(new doc::SetField(m_document, kind, id, field, value, m_gesture.id()), gestureText);
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+    }
+}
+
+void Canvas::pushPlacement(const doc::Placement& placement, const QString& gestureText)
+{
+    const doc::Shape* shape = m_selected ? m_document->scene().findShape(*m_selected) : nullptr;
+    if (!shape)
+        return;
+    doc::Shape edited = *shape;
+    edited.placement = placement;
+    try {
+        m_gesture.push(new doc::ReplaceItem(m_document, edited, gestureText, m_gesture.id()), gestureText);
     } catch (const doc::DocumentError& e) {
         emit editRejected(QString::fromStdString(e.what()));
     }
@@ -1091,7 +1072,7 @@ void Canvas::dragHandle(QPointF p, bool shift)
         // + c + R(t) (offset - c). Both keep the centre of the bounds where it was at the press.
         const doc::Placement& p0 = m_pressPlacement;
         const QPointF o0(p0.offsetX, p0.offsetY);
-        QJsonObject placement = m_pressJson.value(QStringLiteral("placement")).toObject();
+        doc::Placement placement = p0;
         if (*m_dragHandle == Handle::Rotate) {
             const double a0 = std::atan2(m_pressScene.y() - c.y(), m_pressScene.x() - c.x());
             const double a1 = std::atan2(p.y() - c.y(), p.x() - c.x());
@@ -1102,10 +1083,10 @@ void Canvas::dragHandle(QPointF p, bool shift)
             const QPointF d = o0 - c;
             const QPointF o(c.x() + std::cos(t) * d.x() - std::sin(t) * d.y(),
                             c.y() + std::sin(t) * d.x() + std::cos(t) * d.y());
-            placement.insert(QStringLiteral("rotationDegrees"), rotation);
-            placement.insert(QStringLiteral("offset"), QJsonArray{o.x(), o.y()});
-            pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement"), placement,
-                    tr("Rotate shape"));
+            placement.rotationDegrees = rotation;
+            placement.offsetX = o.x();
+            placement.offsetY = o.y();
+            pushPlacement(placement, tr("Rotate shape"));
         } else {
             const double r0 = std::hypot(m_pressScene.x() - c.x(), m_pressScene.y() - c.y());
             const double r1 = std::hypot(p.x() - c.x(), p.y() - c.y());
@@ -1116,10 +1097,10 @@ void Canvas::dragHandle(QPointF p, bool shift)
             if (shift) // steps of 5% of the scale at the press
                 k = std::max(0.05, std::round(k * 20.0) / 20.0);
             const QPointF o = c + k * (o0 - c);
-            placement.insert(QStringLiteral("scale"), p0.scale * k);
-            placement.insert(QStringLiteral("offset"), QJsonArray{o.x(), o.y()});
-            pushSet(doc::ItemKind::Shape, *m_selected, QStringLiteral("placement"), placement,
-                    tr("Scale shape"));
+            placement.scale = p0.scale * k;
+            placement.offsetX = o.x();
+            placement.offsetY = o.y();
+            pushPlacement(placement, tr("Scale shape"));
         }
         return;
     }
@@ -1131,26 +1112,32 @@ void Canvas::dragHandle(QPointF p, bool shift)
         return;
     }
     // Size handle: the radius, or the half extents of a rectangle source.
-    const QString shape = m_pressJson.value(QStringLiteral("shape")).toString();
-    if (m_other->kind == doc::ItemKind::Source && shape == QLatin1String("rectangle")) {
-        const double hz = m_pressJson.value(QStringLiteral("halfExtents")).toArray().at(2).toDouble();
-        pushSet(m_other->kind, m_other->id, QStringLiteral("halfExtents"),
-                vec3(std::max(std::abs(p.x() - c.x()), 1e-4), std::max(std::abs(p.y() - c.y()), 1e-4), hz),
+    const auto* source = m_pressItem ? std::get_if<doc::Source>(&*m_pressItem) : nullptr;
+    if (source && source->def.shape == sim::SourceShape::Rectangle) {
+        pushSet(m_other->kind, m_other->id, doc::source_fields::halfExtents.info,
+                doc::Components{std::max(std::abs(p.x() - c.x()), 1e-4), std::max(std::abs(p.y() - c.y()), 1e-4),
+                                source->def.halfExtents.z(), 0.0},
                 tr("Resize %1").arg(what));
     } else {
-        pushSet(m_other->kind, m_other->id, QStringLiteral("radius"),
-                std::max(std::hypot(p.x() - c.x(), p.y() - c.y()), 1e-4), tr("Resize %1").arg(what));
+        const doc::FieldInfo& radius =
+            source ? doc::source_fields::radius.info : doc::obstacle_fields::radius.info;
+        pushSet(m_other->kind, m_other->id, radius, std::max(std::hypot(p.x() - c.x(), p.y() - c.y()), 1e-4),
+                tr("Resize %1").arg(what));
     }
 }
 
 void Canvas::moveSelection(QPointF p)
 {
-    if (!m_other)
+    if (!m_other || !m_pressItem)
         return;
     const QString what = m_other->kind == doc::ItemKind::Source ? tr("source") : tr("obstacle");
-    pushSet(m_other->kind, m_other->id, QStringLiteral("center"),
-            movedCenter(m_other->kind, m_pressJson, m_pressCenter + (p - m_pressScene)),
-            tr("Move %1").arg(what));
+    const QPointF c = m_pressCenter + (p - m_pressScene);
+    if (const auto* source = std::get_if<doc::Source>(&*m_pressItem))
+        pushSet(m_other->kind, m_other->id, doc::source_fields::center.info,
+                doc::Components{c.x(), c.y(), source->def.center.z(), 0.0}, tr("Move %1").arg(what));
+    else
+        pushSet(m_other->kind, m_other->id, doc::obstacle_fields::center.info, doc::Components{c.x(), c.y(), 0.0, 0.0},
+                tr("Move %1").arg(what));
 }
 
 std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
@@ -1179,27 +1166,23 @@ bool Canvas::addDensityAreaFromSelectedShape(std::uint32_t keyframe)
         emit editRejected(tr("Select a shape and a density keyframe first."));
         return false;
     }
-    QJsonObject json = doc::SceneWriter::keyframeJson(*k);
-    QJsonObject density = json.value(QStringLiteral("density")).toObject();
-    QJsonArray areas = density.value(QStringLiteral("areas")).toArray();
-    for (const QJsonValue& a : areas)
-        if (a.toObject().value(QStringLiteral("shape")).toDouble() == *m_selected) {
+    doc::Keyframe edited = *k;
+    auto& areas = edited.density.areas;
+    for (const doc::DensityArea& a : areas)
+        if (a.shape == *m_selected) {
             emit editRejected(tr("The shape is already a target area of this keyframe."));
             return false;
         }
     // Equal shares: every area gets the same fraction of the selection.
-    QJsonObject area{{QStringLiteral("shape"), static_cast<double>(*m_selected)}};
-    areas.append(area);
-    for (qsizetype i = 0; i < areas.size(); ++i) {
-        QJsonObject a = areas.at(i).toObject();
-        a.remove(QStringLiteral("count"));
-        a.insert(QStringLiteral("fraction"), 1.0 / static_cast<double>(areas.size()));
-        areas.replace(i, a);
+    doc::DensityArea area;
+    area.shape = *m_selected;
+    areas.push_back(area);
+    for (doc::DensityArea& a : areas) {
+        a.count = 0;
+        a.fraction = 1.0 / static_cast<double>(areas.size());
     }
-    density.insert(QStringLiteral("areas"), areas);
     try {
-        push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, keyframe, QStringLiteral("density"),
-                               density));
+        push(new doc::ReplaceItem(m_document, edited, tr("Add density area")));
     } catch (const doc::DocumentError& e) {
         emit editRejected(QString::fromStdString(e.what()));
         return false;

@@ -1,6 +1,8 @@
 #pragma once
 
 #include "document/change_event.h"
+#include "document/document.h"
+#include "document/fields/field.h"
 #include "document/scene.h"
 #include "undo_gesture.h"
 
@@ -8,7 +10,6 @@
 #include <QFont>
 #include <QGraphicsView>
 #include <QHash>
-#include <QJsonObject>
 #include <QPainterPath>
 #include <QPointer>
 #include <optional>
@@ -146,7 +147,8 @@ private:
     std::optional<Handle> handleAt(QPoint widgetPos) const;
     void dragHandle(QPointF scenePos, bool shift);
     void moveSelection(QPointF scenePos);
-    void pushSet(doc::ItemKind kind, std::uint32_t id, const QString& property, const QJsonValue& value,
+    void pushPlacement(const doc::Placement& placement, const QString& gestureText);
+    void pushSet(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, const doc::FieldValue& value,
                  const QString& gestureText);
     QRectF selectedBounds() const;
     void drawRegions(const QPalette& pal);
@@ -180,7 +182,7 @@ private:
     QPointF m_pressScene;
     QPointF m_pressCenter; // bounds centre of the selection at the press
     doc::Placement m_pressPlacement;
-    QJsonObject m_pressJson; // the dragged item as it was at the press
+    std::optional<doc::Item> m_pressItem; // the dragged item as it was at the press
     UndoGesture m_gesture;
 
     bool m_showDestinations = false;

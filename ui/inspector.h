@@ -1,14 +1,17 @@
 #pragma once
 
 #include "document/change_event.h"
+#include "document/fields/field.h"
 #include "sim/plausibility_def.h"
 
-#include <QJsonObject>
+#include <QJsonValue>
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 class QFormLayout;
 class QLabel;
+class QScrollArea;
 
 namespace ks::doc {
 class Document;
@@ -16,11 +19,14 @@ class Document;
 
 namespace ks::ui {
 
-/// Properties of the selected item (or the scene settings) with units and ranges. Every edit is
-/// a doc::SetValue command, so it is validated by the document's reader (a refused value shows
-/// the reader's message and the field snaps back) and consecutive edits of one field merge into
-/// one undo step. Known fields come from a table with units, ranges and defaults (the writer omits
-/// defaults); any other scalar of the item's JSON is listed under "More".
+class FieldEditor;
+
+/// Properties of the selected item (or the scene settings), built from the document's field
+/// descriptions (doc::fieldsOf): one row per field that means something for the item, labelled in
+/// words, with the editor its type calls for (field_editor.h), grouped under the field's section.
+/// Every edit is a typed doc::SetField command, checked as reading a file would check it: a
+/// refused value shows the message in words ("Keyframe “form Hi”: Arrival must be after
+/// activation") and the row snaps back. Edits keep the scroll position.
 class Inspector : public QWidget
 {
     Q_OBJECT
@@ -34,27 +40,31 @@ public:
     /// The last refused edit's message ("" after a successful one).
     QString lastError() const;
 
-    /// Applies one edit as the widgets do (tests and scripted use): false with lastError() set
-    /// when the document refuses it.
-    bool edit(const QString& property, const QJsonValue& value);
+    /// Applies one edit as the widgets do (tests and scripted use): the field by its key, the value
+    /// as JSON. False with lastError() set when the document refuses it.
+    bool edit(const QString& key, const QJsonValue& value);
     /// The shown keyframe's plausibility figures at the playhead (nothing: not simulated yet).
     void setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& diagnostics);
     /// What the diagnostics panel says ("" while it is hidden: not a position/density keyframe).
     QString diagnosticsText() const;
 
 private:
+    bool apply(const doc::FieldInfo& field, const doc::FieldValue& value);
     void rebuild();
+    void refresh();
     void onChanged(const doc::ChangeEvent& event);
-    QJsonObject currentJson() const;
+    std::vector<const doc::FieldInfo*> shownFields() const;
 
     doc::Document* m_document;
     doc::ItemKind m_kind = doc::ItemKind::Settings;
     std::uint32_t m_id = 0;
     QLabel* m_title = nullptr;
     QLabel* m_error = nullptr;
+    QScrollArea* m_scroll = nullptr;
     QWidget* m_form = nullptr;
     QLabel* m_diagnostics = nullptr;
-    bool m_rebuilding = false;
+    std::vector<const doc::FieldInfo*> m_shown;
+    std::vector<FieldEditor*> m_editors;
 };
 
 } // namespace ks::ui

@@ -4,7 +4,9 @@
 #include "canvas.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
-#include "document/commands/set_value_command.h"
+#include "document/commands/set_field_command.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
@@ -584,25 +586,30 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
                 lane.activation != k->activation) {
                 undo->push(new doc::MoveKeyframe(m_document, k->id, lane.activation - k->activation));
             } else if (lane.activation != k->activation) {
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
-                                             QStringLiteral("activation"), lane.activation));
+                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
+                                             doc::keyframe_fields::activation.info, lane.activation,
+                                             m_laneGesture->id()));
             } else if (lane.arrival != k->arrival) {
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
-                                             QStringLiteral("arrival"), lane.arrival));
+                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
+                                             doc::keyframe_fields::arrival.info, lane.arrival,
+                                             m_laneGesture->id()));
             } else if (lane.hold != k->hold.durationFrames) {
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Keyframe, k->id,
-                                             QStringLiteral("hold.durationFrames"), lane.hold));
+                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
+                                             doc::keyframe_fields::holdDuration.info, lane.hold,
+                                             m_laneGesture->id()));
             }
         } else {
             const doc::Force* f = m_document->scene().findForce(item->second);
             if (!f)
                 return;
             if (lane.activation != f->startFrame)
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id,
-                                             QStringLiteral("startFrame"), lane.activation));
+                undo->push(new doc::SetField(m_document, doc::ItemKind::Force, f->def.id,
+                                             doc::force_fields::startFrame.info, lane.activation,
+                                             m_laneGesture->id()));
             else
-                undo->push(new doc::SetValue(m_document, doc::ItemKind::Force, f->def.id,
-                                             QStringLiteral("endFrame"), lane.arrival));
+                undo->push(new doc::SetField(m_document, doc::ItemKind::Force, f->def.id,
+                                             doc::force_fields::endFrame.info, lane.arrival,
+                                             m_laneGesture->id()));
         }
     } catch (const doc::DocumentError& e) {
         statusBar()->showMessage(QString::fromStdString(e.what()), 8000);

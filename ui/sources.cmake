@@ -10,6 +10,7 @@ add_library(keyswarm_ui STATIC
     autosave.h autosave.cpp
     undo_gesture.h undo_gesture.cpp
     canvas.h canvas.cpp
+    field_editor.h field_editor.cpp
     inspector.h inspector.cpp
     export_dialog.h export_dialog.cpp
     main_window.h main_window.cpp

@@ -18,6 +18,7 @@ void UndoGesture::end()
     if (!m_open)
         return;
     m_open = false;
+    ++m_id;
     m_stack->endMacro();
 }
 

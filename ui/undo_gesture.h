@@ -7,11 +7,9 @@ class QUndoStack;
 
 namespace ks::ui {
 
-/// One mouse drag = one undo step. The document's commands merge with the previous command of
-/// the same item and property (QUndoCommand::mergeWith), which alone would also fold two separate
-/// drags of the same item into one step. A gesture puts the commands of one drag into a macro:
-/// inside it they still merge into one child, and a finished macro never merges with what
-/// follows, so the next drag is a step of its own.
+/// One mouse drag = one undo step. A gesture puts the commands of one drag into a macro: commands
+/// made with the gesture's id() merge into one child inside it (QUndoCommand::mergeWith), and a
+/// finished macro never merges with what follows, so the next drag is a step of its own.
 class UndoGesture
 {
 public:
@@ -26,10 +24,14 @@ public:
     /// Closes the gesture (mouse release); harmless when none is open.
     void end();
     bool active() const { return m_open; }
+    /// A number for the open gesture (a new one per gesture): commands made with it merge with
+    /// each other (doc::SetField's and doc::ReplaceItem's `gesture`).
+    int id() const { return m_id; }
 
 private:
     QUndoStack* m_stack;
     bool m_open = false;
+    int m_id = 1;
 };
 
 } // namespace ks::ui

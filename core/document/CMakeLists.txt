@@ -3,6 +3,16 @@ target_sources(keyswarm_core PRIVATE
     scene.h scene.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
+    fields/field.h
+    fields/field_json.h fields/field_json.cpp
+    fields/field_lists.h fields/field_lists.cpp
+    fields/settings_fields.h fields/settings_fields.cpp
+    fields/source_fields.h fields/source_fields.cpp
+    fields/force_fields.h fields/force_fields.cpp
+    fields/shape_fields.h fields/shape_fields.cpp
+    fields/keyframe_fields.h fields/keyframe_fields.cpp
+    fields/obstacle_fields.h fields/obstacle_fields.cpp
+    fields/item_fields.h fields/item_fields.cpp
     scene_reader.h scene_reader.cpp
     scene_writer.h scene_writer.cpp
     scene_builder.h scene_builder.cpp
@@ -13,7 +23,7 @@ target_sources(keyswarm_core PRIVATE
     commands/item_commands.h commands/item_commands.cpp
     commands/keyframe_commands.h commands/keyframe_commands.cpp
     commands/shape_commands.h commands/shape_commands.cpp
-    commands/set_value_command.h commands/set_value_command.cpp
+    commands/set_field_command.h commands/set_field_command.cpp
 )
 
 # The bundled examples, compiled in so the default scene needs no file on disk.

@@ -22,4 +22,6 @@ inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step c
 inline constexpr std::int64_t kMaxPlausibilityWindow = 100'000; ///< steps (World::validate's bound)
 inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
 
+inline constexpr std::int64_t kMaxId = 0xFFFFFFFFLL;         ///< item ids are uint32
+inline constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53; ///< seeds are JSON numbers, exact up to 2^53
 } // namespace ks::doc

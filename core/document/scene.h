@@ -105,6 +105,8 @@ struct Placement
     double rotationDegrees = 0.0;
     double offsetX = 0.0;
     double offsetY = 0.0;
+
+    bool operator==(const Placement&) const = default;
 };
 
 /// A target shape with a stable id, a name and its origin. Only the fields of its origin are used.
@@ -119,6 +121,8 @@ struct Shape
     bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)
     ImageOrigin image;        ///< Image
     Placement placement;
+
+    bool operator==(const Shape&) const = default;
 };
 
 /// A particle source. `def` is the engine's SourceDef in scene units; its startStep is unused
@@ -130,6 +134,8 @@ struct Source
     sim::SourceDef def;
     double startFrame = 0.0;
     std::optional<std::uint32_t> fromShape;
+
+    bool operator==(const Source&) const = default;
 };
 
 /// A force: the engine's ForceDef with its time window in frames (windowStart/End unused).
@@ -138,6 +144,8 @@ struct Force
     sim::ForceDef def;
     double startFrame = 0.0;
     std::optional<double> endFrame; ///< none: forever
+
+    bool operator==(const Force&) const = default;
 };
 
 enum class TargetKind {
@@ -163,6 +171,8 @@ struct Target
     /// `shape` (paper §5); becomes sim::TargetDef::morphSource.
     std::optional<std::uint32_t> morphFrom;
     geometry::MorphDef morph; ///< with morphFrom
+
+    bool operator==(const Target&) const = default;
 };
 
 /// Stay formed for `durationFrames` after arrival (sim::HoldDef in frames).
@@ -171,6 +181,8 @@ struct Hold
     double durationFrames = 0.0;
     double stiffness = 200.0;
     double jitter = 0.0;
+
+    bool operator==(const Hold&) const = default;
 };
 
 /// One target area of a density keyframe, a shape referenced by id.
@@ -180,6 +192,8 @@ struct DensityArea
     double z = 0.0;
     std::uint64_t count = 0;
     double fraction = 0.0;
+
+    bool operator==(const DensityArea&) const = default;
 };
 
 struct Density
@@ -187,6 +201,8 @@ struct Density
     std::vector<DensityArea> areas;
     sim::DensityMethod method = sim::DensityMethod::CenterOfMass;
     int maxDepth = 24;
+
+    bool operator==(const Density&) const = default;
 };
 
 /// A keyframe of any kind, times in frames. Attribute keyframes may take per-particle colours
@@ -201,6 +217,7 @@ struct Keyframe
     double arrival = 1.0;    ///< frames, > activation
     sim::WeightDef weight;
     double rMin = 0.0;
+    bool arriveAtRest = false; ///< position and density keyframes: also meet zero velocity at arrival
     sim::SelectionDef selection; ///< its region is in scene units, group a source id
     Target target;
     Hold hold;
@@ -210,6 +227,8 @@ struct Keyframe
     Density density;
     /// Position and density keyframes (paper §6). window and cadence are in STEPS, not frames.
     sim::PlausibilityDef plausibility;
+
+    bool operator==(const Keyframe&) const = default;
 };
 
 /// A solid the particles bounce off, which also defines plausibility's viability test hc. `def` is
@@ -220,6 +239,8 @@ struct Obstacle
 {
     sim::ObstacleDef def;
     std::optional<std::uint32_t> fromShape;
+
+    bool operator==(const Obstacle&) const = default;
 };
 
 /// What `keyswarm render` and the editor's export dialog produce by default.
@@ -259,6 +280,8 @@ struct Scene
     /// An id no item of any kind uses yet (ids are unique across kinds, which keeps ChangeEvents
     /// and selections unambiguous).
     std::uint32_t nextId() const;
+
+    bool operator==(const Scene&) const = default;
 };
 
 /// The camera of a scene's frame (view rectangle + frame size).
@@ -266,17 +289,5 @@ render::Camera cameraOf(const Settings& settings);
 /// The render settings of a scene's look (threads left at 0: the caller decides).
 render::RenderSettings renderSettingsOf(const Settings& settings);
 
-// Value equality of every model type (field by field, exact doubles).
-bool operator==(const Placement& a, const Placement& b);
-bool operator==(const Shape& a, const Shape& b);
-bool operator==(const Source& a, const Source& b);
-bool operator==(const Force& a, const Force& b);
-bool operator==(const Target& a, const Target& b);
-bool operator==(const Hold& a, const Hold& b);
-bool operator==(const DensityArea& a, const DensityArea& b);
-bool operator==(const Density& a, const Density& b);
-bool operator==(const Keyframe& a, const Keyframe& b);
-bool operator==(const Obstacle& a, const Obstacle& b);
-bool operator==(const Scene& a, const Scene& b);
 
 } // namespace ks::doc

@@ -1,7 +1,14 @@
 #include "document/scene_builder.h"
 
 #include "document/document_error.h"
+#include "document/fields/field_json.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "document/fields/obstacle_fields.h"
+#include "document/fields/shape_fields.h"
+#include "document/fields/source_fields.h"
 #include "document/json_reading.h"
+#include "document/scene_format.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_fit.h"
@@ -32,7 +39,7 @@ QString L(const char* s)
 
 QString shapePath(std::size_t i)
 {
-    return pathAt(L("shapes"), static_cast<qsizetype>(i));
+    return pathAt(L(root_keys::kShapes), static_cast<qsizetype>(i));
 }
 
 /// The file an asset names, resolved against baseDir; DocumentError at `path` when it is missing.
@@ -65,7 +72,7 @@ PlacementTransform placementOf(const Placement& p, const geometry::Bounds& conte
         try {
             t.fit = geometry::fitTransform(content, *p.fit, p.fitMargin);
         } catch (const geometry::ShapeError& e) {
-            throw DocumentError(path + L(".placement.fit"), QString::fromStdString(e.what()));
+            throw DocumentError(pathOf(path, shape_fields::fit.info), QString::fromStdString(e.what()));
         }
     }
     t.scale = p.scale;
@@ -94,7 +101,7 @@ importers::ImageTargetDef imageDef(const Shape& s, const QDir& baseDir, const QS
     if (s.asset.embedded())
         def.data = s.asset.data;
     else
-        def.file = resolveAssetFile(s.asset, baseDir, path + L(".image.file"));
+        def.file = resolveAssetFile(s.asset, baseDir, pathOf(path, shape_fields::imageFile.info));
     def.channel = s.image.channel == ImageChannel::Alpha ? importers::ImageChannel::Alpha
         : s.image.channel == ImageChannel::Luminance    ? importers::ImageChannel::Luminance
                                                         : importers::ImageChannel::Darkness;
@@ -183,19 +190,19 @@ public:
         def.grid = m_grid;
         def.seed = st.seed;
         for (std::size_t i = 0; i < m_scene.sources.size(); ++i)
-            def.sources.push_back(source(m_scene.sources[i], pathAt(L("sources"), static_cast<qsizetype>(i))));
+            def.sources.push_back(source(m_scene.sources[i], pathAt(L(root_keys::kSources), static_cast<qsizetype>(i))));
         for (std::size_t i = 0; i < m_scene.forces.size(); ++i) {
             const Force& f = m_scene.forces[i];
-            const QString p = pathAt(L("forces"), static_cast<qsizetype>(i));
+            const QString p = pathAt(L(root_keys::kForces), static_cast<qsizetype>(i));
             sim::ForceDef d = f.def;
-            d.windowStart = step(f.startFrame, p + L(".startFrame"));
-            d.windowEnd = f.endFrame ? step(*f.endFrame, p + L(".endFrame")) : sim::kForever;
+            d.windowStart = step(f.startFrame, pathOf(p, force_fields::startFrame.info));
+            d.windowEnd = f.endFrame ? step(*f.endFrame, pathOf(p, force_fields::endFrame.info)) : sim::kForever;
             def.forces.push_back(std::move(d));
         }
         for (std::size_t i = 0; i < m_scene.keyframes.size(); ++i)
-            def.keyframes.push_back(keyframe(m_scene.keyframes[i], pathAt(L("keyframes"), static_cast<qsizetype>(i))));
+            def.keyframes.push_back(keyframe(m_scene.keyframes[i], pathAt(L(root_keys::kKeyframes), static_cast<qsizetype>(i))));
         for (std::size_t i = 0; i < m_scene.obstacles.size(); ++i)
-            def.obstacles.push_back(obstacle(m_scene.obstacles[i], pathAt(L("obstacles"), static_cast<qsizetype>(i))));
+            def.obstacles.push_back(obstacle(m_scene.obstacles[i], pathAt(L(root_keys::kObstacles), static_cast<qsizetype>(i))));
         return def;
     }
 
@@ -203,10 +210,10 @@ private:
     sim::SourceDef source(const Source& s, const QString& p)
     {
         sim::SourceDef d = s.def;
-        d.startStep = step(s.startFrame, p + L(".startFrame"));
+        d.startStep = step(s.startFrame, pathOf(p, source_fields::startFrame.info));
         if (!s.fromShape)
             return d;
-        const ResolvedShape& r = shape(*s.fromShape, p + L(".fromShape"));
+        const ResolvedShape& r = shape(*s.fromShape, pathOf(p, source_fields::fromShape.info));
         d.shape = sim::SourceShape::Points;
         d.points.clear();
         d.pointColors.clear();
@@ -225,7 +232,7 @@ private:
             for (const auto& q : pts)
                 d.points.emplace_back(q.x(), q.y(), d.center.z());
         } catch (const geometry::ShapeError& e) {
-            throw DocumentError(p + L(".fromShape"), QString::fromStdString(e.what()));
+            throw DocumentError(pathOf(p, source_fields::fromShape.info), QString::fromStdString(e.what()));
         }
         return d;
     }
@@ -236,8 +243,8 @@ private:
         d.shape = {};
         if (d.kind == sim::ObstacleKind::Polygon) {
             if (!o.fromShape)
-                throw DocumentError(p + L(".fromShape"), L("is missing (a polygon obstacle needs a shape)"));
-            d.shape = shape(*o.fromShape, p + L(".fromShape")).shape;
+                throw DocumentError(pathOf(p, obstacle_fields::fromShape.info), L("is missing (a polygon obstacle needs a shape)"));
+            d.shape = shape(*o.fromShape, pathOf(p, obstacle_fields::fromShape.info)).shape;
         }
         return d;
     }
@@ -249,19 +256,20 @@ private:
         d.name = k.name;
         d.kind = k.kind;
         d.enabled = k.enabled;
-        d.activation = step(k.activation, p + L(".activation"));
-        d.arrival = step(k.arrival, p + L(".arrival"));
+        d.activation = step(k.activation, pathOf(p, keyframe_fields::activation.info));
+        d.arrival = step(k.arrival, pathOf(p, keyframe_fields::arrival.info));
         d.weight = k.weight;
         d.rMin = k.rMin;
+        d.arriveAtRest = k.arriveAtRest;
         d.selection = k.selection;
-        d.hold.duration = step(k.hold.durationFrames, p + L(".hold.durationFrames"));
+        d.hold.duration = step(k.hold.durationFrames, pathOf(p, keyframe_fields::holdDuration.info));
         d.hold.stiffness = k.hold.stiffness;
         d.hold.jitter = k.hold.jitter;
         d.release = k.release;
         d.attributes = k.attributes;
         d.plausibility = k.plausibility;
         if (k.kind == sim::KeyframeKind::Attribute && k.colorsFromImage) {
-            const ResolvedShape& r = imageShape(*k.colorsFromImage, p + L(".attributes.colorsFromImage"));
+            const ResolvedShape& r = imageShape(*k.colorsFromImage, pathOf(p, keyframe_fields::colorsFromImage.info));
             d.attributes.particleColors.clear();
             for (const auto& c : r.colours)
                 d.attributes.particleColors.emplace_back(c[0], c[1], c[2], c[3]);
@@ -269,9 +277,9 @@ private:
         if (k.kind == sim::KeyframeKind::Density) {
             for (std::size_t a = 0; a < k.density.areas.size(); ++a) {
                 const DensityArea& area = k.density.areas[a];
-                const QString ap = pathAt(p + L(".density.areas"), static_cast<qsizetype>(a));
+                const QString ap = pathAt(pathOf(p, keyframe_fields::densityAreas.info), static_cast<qsizetype>(a));
                 sim::DensityAreaDef ad;
-                ad.shape = shape(area.shape, ap + L(".shape")).shape;
+                ad.shape = shape(area.shape, pathOf(ap, keyframe_fields::areaShape.info)).shape;
                 ad.z = area.z;
                 ad.count = area.count;
                 ad.fraction = area.fraction;
@@ -295,17 +303,17 @@ private:
             break;
         case TargetKind::Snapshot:
             d.target.kind = sim::TargetKind::Snapshot;
-            d.target.snapshotStep = step(t.snapshotFrame, p + L(".target.snapshotFrame"));
+            d.target.snapshotStep = step(t.snapshotFrame, pathOf(p, keyframe_fields::targetSnapshotFrame.info));
             break;
         case TargetKind::Shape:
             d.target.kind = sim::TargetKind::Shape;
-            d.target.shape = shape(t.shape, p + L(".target.shape")).shape;
+            d.target.shape = shape(t.shape, pathOf(p, keyframe_fields::targetShape.info)).shape;
             if (t.morphFrom)
-                d.target.morphSource = shape(*t.morphFrom, p + L(".target.morphFrom")).shape;
+                d.target.morphSource = shape(*t.morphFrom, pathOf(p, keyframe_fields::targetMorphFrom.info)).shape;
             d.target.morph = t.morph;
             break;
         case TargetKind::Image: {
-            const ResolvedShape& r = imageShape(t.shape, p + L(".target.shape"));
+            const ResolvedShape& r = imageShape(t.shape, pathOf(p, keyframe_fields::targetShape.info));
             d.target.kind = sim::TargetKind::Points;
             for (std::size_t c = 0; c < r.pixels.size(); ++c) {
                 d.target.points.emplace_back(r.pixels[c].x(), r.pixels[c].y(), t.z);
@@ -334,11 +342,11 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     try {
         switch (s.origin) {
         case ShapeOrigin::Drawn:
-            where = p + L(".polygons");
+            where = pathOf(p, shape_fields::polygons.info);
             out.shape = geometry::normalized(s.polygons);
             break;
         case ShapeOrigin::Text: {
-            where = p + L(".text");
+            where = groupPathOf(p, shape_fields::text.info);
             importers::TextDef def;
             def.text = s.text.text;
             def.fontFamily = s.text.fontFamily;
@@ -349,28 +357,28 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
             QTemporaryFile fontTemp;
             if (s.text.fontFile.embedded()) {
                 if (!fontTemp.open() || fontTemp.write(s.text.fontFile.data) != s.text.fontFile.data.size())
-                    throw DocumentError(p + L(".text.fontFile.data"), L("cannot write the embedded font to a temporary file"));
+                    throw DocumentError(pathOf(p, shape_fields::fontData.info), L("cannot write the embedded font to a temporary file"));
                 fontTemp.close();
                 def.fontFile = fontTemp.fileName();
             } else if (!s.text.fontFile.file.isEmpty()) {
-                def.fontFile = resolveAssetFile(s.text.fontFile, baseDir, p + L(".text.fontFile.file"));
+                def.fontFile = resolveAssetFile(s.text.fontFile, baseDir, pathOf(p, shape_fields::fontFile.info));
             }
             out.shape = importers::textShape(def);
             break;
         }
         case ShapeOrigin::Svg: {
-            where = p + L(".svg");
+            where = groupPathOf(p, shape_fields::svgFile.info);
             importers::SvgDef def;
             if (s.asset.embedded())
                 def.data = s.asset.data;
             else
-                def.file = resolveAssetFile(s.asset, baseDir, p + L(".svg.file"));
+                def.file = resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::svgFile.info));
             def.outlineStrokes = s.outlineStrokes;
             out.shape = importers::svgShape(def);
             break;
         }
         case ShapeOrigin::Image: {
-            where = p + L(".image");
+            where = groupPathOf(p, shape_fields::imageFile.info);
             const importers::ImageTargetDef def = imageDef(s, baseDir, p);
             out.shape = importers::imageShape(def);
             const importers::ImageTargets targets = importers::imageTargets(def);

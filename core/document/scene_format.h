@@ -14,4 +14,17 @@ enum FormatVersion : int {
 };
 inline constexpr int kCurrentVersion = kVersion2;
 
+/// The top-level keys of a document (each item's own keys are in fields/).
+namespace root_keys {
+inline constexpr char kFormat[] = "format";
+inline constexpr char kVersion[] = "version";
+inline constexpr char kSettings[] = "settings";
+inline constexpr char kSources[] = "sources";
+inline constexpr char kForces[] = "forces";
+inline constexpr char kShapes[] = "shapes";
+inline constexpr char kKeyframes[] = "keyframes";
+inline constexpr char kObstacles[] = "obstacles";
+inline constexpr char kExport[] = "export";
+} // namespace root_keys
+
 } // namespace ks::doc

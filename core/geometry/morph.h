@@ -13,6 +13,8 @@ struct MorphDef
     int samples = 96;          ///< vertices per resampled ring (before correspondence), >= 8
     double stretchWeight = 1.0; ///< weight of the stretching work, >= 0
     double bendWeight = 1.0;    ///< weight of the bending work, >= 0
+
+    bool operator==(const MorphDef&) const = default;
 };
 
 /// A point of the target shape expressed so it can be carried through the morph: a triangle of the

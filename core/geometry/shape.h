@@ -12,6 +12,8 @@ using Point = Eigen::Vector2d;
 struct Ring
 {
     std::vector<Point> points;
+
+    bool operator==(const Ring&) const = default;
 };
 
 /// One connected filled region: an outer boundary (counter-clockwise once validated) and holes
@@ -20,6 +22,8 @@ struct PolygonWithHoles
 {
     Ring outer;
     std::vector<Ring> holes;
+
+    bool operator==(const PolygonWithHoles&) const = default;
 };
 
 /// What a keyframe forms: one or more disjoint parts ("Howdy" is five, "i" is two). Plain data;
@@ -27,6 +31,8 @@ struct PolygonWithHoles
 struct Shape
 {
     std::vector<PolygonWithHoles> parts;
+
+    bool operator==(const Shape&) const = default;
 };
 
 struct Bounds
@@ -34,6 +40,8 @@ struct Bounds
     Point min{0.0, 0.0};
     Point max{0.0, 0.0};
     bool empty = true;
+
+    bool operator==(const Bounds&) const = default;
 };
 
 /// Signed area of a ring (shoelace): positive when counter-clockwise.

@@ -9,6 +9,7 @@ target_sources(keyswarm_sim PRIVATE
     weight.h
     curl_noise.h curl_noise.cpp
     thread_pool.h thread_pool.cpp
+    def_limits.h
     world.h world.cpp world_validation.cpp
     world_impl.h world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
 )

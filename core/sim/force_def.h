@@ -43,6 +43,8 @@ struct ForceDef
     RegionDef region;
     std::int64_t windowStart = 0;
     std::int64_t windowEnd = kForever;
+
+    bool operator==(const ForceDef&) const = default;
 };
 
 } // namespace ks::sim

@@ -43,6 +43,8 @@ struct SelectionDef
     RegionDef region;
     std::uint32_t group = 0;
     std::uint64_t seed = 0;
+
+    bool operator==(const SelectionDef&) const = default;
 };
 
 enum class WeightFunction {
@@ -61,6 +63,8 @@ struct WeightDef
     WeightFunction function = WeightFunction::Linear;
     double value = 1.0;         ///< Constant
     std::vector<double> curve;  ///< Curve: >= 2 samples, finite
+
+    bool operator==(const WeightDef&) const = default;
 };
 
 enum class TargetKind {
@@ -92,6 +96,8 @@ struct TargetDef
     /// to `shape` (paper §5): B(t) and each particle's temporary target feed plausibility's hs.
     std::optional<geometry::Shape> morphSource;
     geometry::MorphDef morph; ///< Shape with morphSource
+
+    bool operator==(const TargetDef&) const = default;
 };
 
 /// After arrival: stay formed for `duration` steps. A damped spring toward the target
@@ -102,6 +108,8 @@ struct HoldDef
     std::int64_t duration = 0; ///< steps, >= 0
     double stiffness = 200.0;  ///< 1/s^2, > 0
     double jitter = 0.0;       ///< >= 0
+
+    bool operator==(const HoldDef&) const = default;
 };
 
 /// After the hold: back to free physics, with an optional velocity kick.
@@ -109,6 +117,8 @@ struct ReleaseDef
 {
     Vec3 kick{0.0, 0.0, 0.0};  ///< added to every released particle's velocity
     double kickJitter = 0.0;   ///< +- per axis, uniform
+
+    bool operator==(const ReleaseDef&) const = default;
 };
 
 /// What an Attribute keyframe blends, each optional. Reached at `arrival` exactly.
@@ -121,6 +131,8 @@ struct AttributeDef
     /// Per-particle target colours (an image): the k-th selected particle (ascending id) gets
     /// particleColors[k % size()]. Overrides `color`.
     std::vector<Vec4> particleColors;
+
+    bool operator==(const AttributeDef&) const = default;
 };
 
 enum class DensityMethod {
@@ -136,6 +148,8 @@ struct DensityAreaDef
     double z = 0.0;
     std::uint64_t count = 0;
     double fraction = 0.0;
+
+    bool operator==(const DensityAreaDef&) const = default;
 };
 
 struct DensityDef
@@ -143,6 +157,8 @@ struct DensityDef
     std::vector<DensityAreaDef> areas;
     DensityMethod method = DensityMethod::CenterOfMass;
     int maxDepth = 24; ///< kd-tree depth at arrival (each level halves the divisions)
+
+    bool operator==(const DensityDef&) const = default;
 };
 
 /// A keyframe: active on steps [activation, arrival], then held for hold.duration steps, then
@@ -169,6 +185,8 @@ struct KeyframeDef
     AttributeDef attributes; ///< Attribute
     DensityDef density;     ///< Density
     PlausibilityDef plausibility; ///< Position, Density
+
+    bool operator==(const KeyframeDef&) const = default;
 };
 
 } // namespace ks::sim

@@ -30,6 +30,8 @@ struct ObstacleDef
     double restitution = 0.3;
     /// Fraction of the tangential speed removed on contact, in [0, 1].
     double friction = 0.1;
+
+    bool operator==(const ObstacleDef&) const = default;
 };
 
 } // namespace ks::sim

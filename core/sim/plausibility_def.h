@@ -31,6 +31,8 @@ struct PlausibilityDef
     double c = 1.0;           ///< g(v) sharpness, >= 0
     bool viability = true;    ///< hc: a path that enters an obstacle scores 0
     double detour = 1.0;      ///< +- random acceleration per candidate (scene units / s^2), weighted like F_i
+
+    bool operator==(const PlausibilityDef&) const = default;
 };
 
 /// What plausibility testing (and the path smoothness of every position or density keyframe)

@@ -45,6 +45,8 @@ struct SourceDef
     Vec3 velocity{0.0, 0.0, 0.0};   ///< initial velocity
     double velocityJitter = 0.0;    ///< +- per axis, uniform, scene units / s
     double positionJitter = 0.0;    ///< +- per axis, uniform, scene units
+
+    bool operator==(const SourceDef&) const = default;
 };
 
 } // namespace ks::sim

@@ -1,6 +1,7 @@
 // World::validate: every SceneDef parameter is checked here, before any state exists, so a bad
 // document fails with a message naming the field instead of producing NaN or a crash later.
 
+#include "sim/def_limits.h"
 #include "sim/world.h"
 
 #include <cmath>
@@ -205,8 +206,9 @@ void force(const std::string& f, const ForceDef& d, double h)
         break;
     case ForceKind::Turbulence:
         positive(f + ".frequency", d.frequency);
-        if (d.octaves < 1 || d.octaves > 8)
-            throw ValidationError(f + ".octaves", "must be in [1, 8] (got " + std::to_string(d.octaves) + ")");
+        if (d.octaves < 1 || d.octaves > kMaxOctaves)
+            throw ValidationError(f + ".octaves", "must be in [1, " + std::to_string(kMaxOctaves) + "] (got "
+                                  + std::to_string(d.octaves) + ")");
         finite(f + ".speed", d.speed);
         break;
     case ForceKind::Vortex:
@@ -233,8 +235,9 @@ void plausibility(const std::string& f, const PlausibilityDef& p)
                               + std::to_string(p.window) + ")");
     if (p.cadence < 1 || p.cadence > kMaxSteps)
         throw ValidationError(f + ".cadence", "must be >= 1 step (got " + std::to_string(p.cadence) + ")");
-    if (p.maxAttempts < 1 || p.maxAttempts > 64)
-        throw ValidationError(f + ".maxAttempts", "must be in [1, 64] (got " + std::to_string(p.maxAttempts) + ")");
+    if (p.maxAttempts < 1 || p.maxAttempts > kMaxPlausibilityAttempts)
+        throw ValidationError(f + ".maxAttempts", "must be in [1, " + std::to_string(kMaxPlausibilityAttempts)
+                              + "] (got " + std::to_string(p.maxAttempts) + ")");
     positive(f + ".threshold", p.threshold);
     finite(f + ".level", p.level);
     if (!(p.level > 0.0) || p.level > 1.0)
@@ -274,7 +277,7 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         throw ValidationError(f + ".arrival", "must be after activation (" + std::to_string(k.activation) + ")");
     weight(f + ".weight", k.weight);
     finite(f + ".rMin", k.rMin);
-    if (k.rMin < 0.0 || k.rMin >= 1.0)
+    if (k.rMin < 0.0 || k.rMin >= kRMinEnd)
         throw ValidationError(f + ".rMin", "must be in [0, 1) (got " + num(k.rMin) + ")");
 
     const auto& s = k.selection;
@@ -341,7 +344,7 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
             if (t.kind != TargetKind::Shape)
                 throw ValidationError(tf + ".morphSource", "needs a Shape target (the morph ends on target.shape)");
             shape(tf + ".morphSource", *t.morphSource);
-            if (t.morph.samples < 8 || t.morph.samples > 4096)
+            if (t.morph.samples < kMinMorphSamples || t.morph.samples > kMaxMorphSamples)
                 throw ValidationError(tf + ".morph.samples", "must be in [8, 4096] (got "
                                       + std::to_string(t.morph.samples) + ")");
             nonNegative(tf + ".morph.stretchWeight", t.morph.stretchWeight);

@@ -19,6 +19,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QDoubleSpinBox>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -341,7 +342,10 @@ void TestEditor::inspectorEditsAreValidatedCommands()
     QVERIFY(inspector->edit(QStringLiteral("count"), 800));
     QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(800));
     QVERIFY(!inspector->edit(QStringLiteral("count"), -3));
-    QVERIFY(inspector->lastError().contains(QStringLiteral("count")));
+    // The message speaks the artist's words: the item's name and the field's label.
+    QVERIFY2(inspector->lastError().startsWith(QStringLiteral("Source \u201c%1\u201d: Particles must be in")
+                                                   .arg(QString::fromStdString(m_window->document()->scene().sources[0].def.name))),
+             qPrintable(inspector->lastError()));
     QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(800));
     m_window->action(QStringLiteral("actionUndo"))->trigger();
     QCOMPARE(m_window->document()->scene().sources[0].def.count, std::uint64_t(500));
@@ -647,7 +651,7 @@ void TestEditor::obstaclesAreDrawnSelectedAndEdited()
     QVERIFY(inspector->edit(QStringLiteral("restitution"), 0.8));
     QCOMPARE(obstacles[0].def.restitution, 0.8);
     QVERIFY(!inspector->edit(QStringLiteral("friction"), 2.0)); // outside [0, 1]
-    QVERIFY(inspector->lastError().contains(QStringLiteral("friction")));
+    QVERIFY2(inspector->lastError().contains(QStringLiteral("Friction must be in [0, 1]")), qPrintable(inspector->lastError()));
     m_window->document()->undoStack()->undo();
     QCOMPARE(obstacles[0].def.restitution, 0.3);
 
@@ -723,16 +727,18 @@ void TestEditor::inspectorShowsPlausibilityMorphAndDiagnostics()
     auto* inspector = m_window->findChild<ui::Inspector*>();
     QCOMPARE(inspector->kind(), doc::ItemKind::Keyframe);
     QCOMPARE(inspector->itemId(), k.id);
-    auto* window = inspector->findChild<QSpinBox*>(QStringLiteral("field:plausibility.window"));
+    auto* windowRow = inspector->findChild<QWidget*>(QStringLiteral("field:plausibility.window"));
+    QVERIFY(windowRow);
+    auto* window = windowRow->findChild<QDoubleSpinBox*>();
     QVERIFY(window);
     QCOMPARE(window->value(), 8);
     QVERIFY(window->suffix().contains(QStringLiteral("steps")));
     QVERIFY(inspector->edit(QStringLiteral("plausibility.cadence"), 2));
     QCOMPARE(m_window->document()->scene().findKeyframe(k.id)->plausibility.cadence, std::int64_t(2));
     QVERIFY(!inspector->edit(QStringLiteral("plausibility.maxAttempts"), 0));
-    QVERIFY(inspector->lastError().contains(QStringLiteral("maxAttempts")));
+    QVERIFY2(inspector->lastError().contains(QStringLiteral("Candidates must be in [1, 64]")), qPrintable(inspector->lastError()));
     // The morph source: a shape chosen by name, undoable.
-    auto* morph = inspector->findChild<QComboBox*>(QStringLiteral("field:target.morphFrom"));
+    auto* morph = inspector->findChild<QWidget*>(QStringLiteral("field:target.morphFrom"))->findChild<QComboBox*>();
     QVERIFY(morph);
     QVERIFY(inspector->edit(QStringLiteral("target.morphFrom"), static_cast<double>(small)));
     QCOMPARE(m_window->document()->scene().findKeyframe(k.id)->target.morphFrom,

@@ -1,6 +1,7 @@
 #include "document/commands/item_commands.h"
 
 #include "document/document_error.h"
+#include "document/fields/item_fields.h"
 
 namespace ks::doc {
 
@@ -63,6 +64,62 @@ void RemoveItem::redo()
 void RemoveItem::undo()
 {
     m_document->insertItem(*m_removed, m_index);
+}
+
+namespace {
+
+constexpr int kReplaceItemId = 0x5249;
+
+template <typename T>
+void replaceIn(std::vector<T>& items, const T& after, std::uint32_t id)
+{
+    for (T& x : items)
+        if (idOf(Item(x)) == id)
+            x = after;
+}
+
+} // namespace
+
+ReplaceItem::ReplaceItem(Document* document, Item after, const QString& text, int gesture, QUndoCommand* parent)
+    : QUndoCommand(text, parent), m_document(document), m_before(document->item(kindOf(after), idOf(after))),
+      m_after(std::move(after)), m_gesture(gesture)
+{
+    Scene probe = document->scene();
+    std::visit(
+        [&](const auto& x) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, Source>) replaceIn(probe.sources, x, x.def.id);
+            else if constexpr (std::is_same_v<T, Force>) replaceIn(probe.forces, x, x.def.id);
+            else if constexpr (std::is_same_v<T, Shape>) replaceIn(probe.shapes, x, x.id);
+            else if constexpr (std::is_same_v<T, Keyframe>) replaceIn(probe.keyframes, x, x.id);
+            else replaceIn(probe.obstacles, x, x.def.id);
+        },
+        m_after);
+    checkEdit(probe, kindOf(m_after), idOf(m_after));
+}
+
+void ReplaceItem::redo()
+{
+    m_document->replaceItem(m_after, QString());
+}
+
+void ReplaceItem::undo()
+{
+    m_document->replaceItem(m_before, QString());
+}
+
+int ReplaceItem::id() const
+{
+    return m_gesture != 0 ? kReplaceItemId : -1;
+}
+
+bool ReplaceItem::mergeWith(const QUndoCommand* other)
+{
+    const auto* o = static_cast<const ReplaceItem*>(other);
+    if (o->m_gesture != m_gesture || kindOf(o->m_after) != kindOf(m_after) || idOf(o->m_after) != idOf(m_after))
+        return false;
+    m_after = o->m_after;
+    return true;
 }
 
 } // namespace ks::doc

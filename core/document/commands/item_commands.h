@@ -63,4 +63,24 @@ private:
     int m_index = -1;
 };
 
+/// Replaces an item with an edited copy of itself (same kind and id): the structural edits no single
+/// field describes (a drawn shape's polygons, a density keyframe's areas). Checked in the
+/// constructor as reading a file would check it (DocumentError, nothing pushed); undo puts the
+/// old value back. Commands of the same non-zero `gesture` on the same item merge.
+class ReplaceItem : public QUndoCommand
+{
+public:
+    ReplaceItem(Document* document, Item after, const QString& text, int gesture = 0, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    Document* m_document;
+    Item m_before;
+    Item m_after;
+    int m_gesture;
+};
+
 } // namespace ks::doc

@@ -2,3 +2,4 @@ keyswarm_add_test(test_document_format SOURCES test_document_format.cpp LIBS ks:
 keyswarm_add_test(test_document_commands SOURCES test_document_commands.cpp LIBS ks::core)
 keyswarm_add_test(test_document_fuzz SOURCES test_document_fuzz.cpp LIBS ks::core)
 keyswarm_add_test(test_scene_builder SOURCES test_scene_builder.cpp LIBS ks::core)
+keyswarm_add_test(test_field_descriptions SOURCES test_field_descriptions.cpp LIBS ks::core)

@@ -3,13 +3,14 @@
 
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
-#include "document/commands/set_value_command.h"
+#include "document/commands/set_field_command.h"
 #include "document/commands/shape_commands.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
 #include "document/scene_writer.h"
 
+#include <memory>
 #include <QJsonArray>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -112,28 +113,27 @@ private slots:
     void setValueEditsAndValidates()
     {
         Document doc(exampleScene("howdy"));
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "hold.durationFrames", 30));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Keyframe, 6, "hold.durationFrames", 30));
         QCOMPARE(doc.scene().findKeyframe(6)->hold.durationFrames, 30.0);
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Force, 2, "strength", 2.5));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Force, 2, "strength", 2.5));
         const QJsonArray red{1, 0, 0, 1};
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Source, 1, "color", red));
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Shape, 5, "text.text", "Hello"));
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Settings, 0, "seed", 99));
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::ExportSettings, 0, "ply", true));
-        // Defaults are written as absent keys: removing the key resets to the default.
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "rMin", QJsonValue()));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Source, 1, "color", red));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Shape, 5, "text.text", "Hello"));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Settings, 0, "seed", 99));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::ExportSettings, 0, "ply", true));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Keyframe, 6, "rMin", 0.0));
         QCOMPARE(doc.scene().findKeyframe(6)->rMin, 0.0);
 
         const Scene before = doc.scene();
         try {
-            SetValue bad(&doc, ItemKind::Keyframe, 6, "arrival", 10);
+            std::unique_ptr<SetField> bad(SetField::fromJson(&doc, ItemKind::Keyframe, 6, "arrival", 10));
             QFAIL("accepted an arrival before activation");
         } catch (const DocumentError& e) {
             QCOMPARE(QString::fromStdString(e.what()), QStringLiteral("keyframes[0].arrival: must be after activation"));
         }
-        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Keyframe, 6, "id", 7));
-        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Settings, 0, "fps", 0));
-        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Force, 2, "kind", "gravty"));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Keyframe, 6, "id", 7));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Settings, 0, "fps", 0));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Force, 2, "kind", "gravty"));
         QVERIFY(doc.scene() == before);
     }
 
@@ -142,8 +142,8 @@ private slots:
         Document doc(exampleScene("howdy"));
         const Scene before = doc.scene();
         for (int i = 1; i <= 20; ++i)
-            doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 2, "strength", 1.0 + 0.05 * i));
-        doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 3, "linear", 0.7));
+            doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Force, 2, "strength", 1.0 + 0.05 * i, 1));
+        doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Force, 3, "linear", 0.7, 1));
         QCOMPARE(doc.undoStack()->count(), 2);
         QCOMPARE(doc.scene().findForce(2)->def.strength, 2.0);
         doc.undoStack()->undo();
@@ -170,7 +170,7 @@ private slots:
     {
         Document doc(exampleScene("howdy"));
         QSignalSpy spy(&doc, &Document::changed);
-        doc.undoStack()->push(new SetValue(&doc, ItemKind::Keyframe, 6, "arrival", 150));
+        doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Keyframe, 6, "arrival", 150));
         QCOMPARE(spy.count(), 1);
         auto e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.kind, ItemKind::Keyframe);
@@ -181,12 +181,12 @@ private slots:
         QVERIFY(e.affectsSimulation);
 
         // A shape's first frame is its earliest user's activation.
-        doc.undoStack()->push(new SetValue(&doc, ItemKind::Shape, 5, "text.text", "Hi"));
+        doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Shape, 5, "text.text", "Hi"));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.kind, ItemKind::Shape);
         QCOMPARE(e.firstFrame, 55);
 
-        doc.undoStack()->push(new SetValue(&doc, ItemKind::Force, 2, "name", "swirl"));
+        doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Force, 2, "name", "swirl"));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
         QVERIFY(!e.affectsSimulation);
 
@@ -217,17 +217,17 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(DocumentError, doc.insertItem(circle, -1)); // id in use
 
         QSignalSpy spy(&doc, &Document::changed);
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Obstacle, shapeId + 1, "radius", 0.5));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Obstacle, shapeId + 1, "radius", 0.5));
         QCOMPARE(doc.scene().findObstacle(shapeId + 1)->def.radius, 0.5);
         auto e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.kind, ItemKind::Obstacle);
         QCOMPARE(e.id, shapeId + 1);
         QCOMPARE(e.property, QStringLiteral("radius"));
         QCOMPARE(e.firstFrame, 0); // free particles meet obstacles from the start
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Obstacle, shapeId + 1, "center", QJsonArray{0.5, 0.25}));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Obstacle, shapeId + 1, "center", QJsonArray{0.5, 0.25}));
         QCOMPARE(doc.scene().findObstacle(shapeId + 1)->def.center, sim::Vec3(0.5, 0.25, 0.0));
         try {
-            SetValue bad(&doc, ItemKind::Obstacle, shapeId + 1, "friction", 2);
+            std::unique_ptr<SetField> bad(SetField::fromJson(&doc, ItemKind::Obstacle, shapeId + 1, "friction", 2));
             QFAIL("accepted a friction above 1");
         } catch (const DocumentError& err) {
             QCOMPARE(QString::fromStdString(err.what()), QStringLiteral("obstacles[0].friction: must be in [0, 1] (got 2)"));
@@ -256,7 +256,7 @@ private slots:
 
         // The same for a keyframe's target and for a morph source.
         QVERIFY_THROWS_EXCEPTION(DocumentError, RemoveItem(&doc, ItemKind::Shape, 5));
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "target.morphFrom", static_cast<double>(shapeId)));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Keyframe, 6, "target.morphFrom", static_cast<double>(shapeId)));
         QCOMPARE(doc.scene().findKeyframe(6)->target.morphFrom, std::optional<std::uint32_t>(shapeId));
         try {
             RemoveItem refused(&doc, ItemKind::Shape, shapeId);
@@ -266,9 +266,9 @@ private slots:
                      QStringLiteral("shape %1 is used by keyframe 6; remove or change those first").arg(shapeId));
         }
         QCOMPARE(doc.usersOfShape(5), QStringList{QStringLiteral("keyframe 6")});
-        checkUndoRedo(doc, new SetValue(&doc, ItemKind::Keyframe, 6, "plausibility.enabled", true));
+        checkUndoRedo(doc, SetField::fromJson(&doc, ItemKind::Keyframe, 6, "plausibility.enabled", true));
         QVERIFY(doc.scene().findKeyframe(6)->plausibility.enabled);
-        QVERIFY_THROWS_EXCEPTION(DocumentError, SetValue(&doc, ItemKind::Keyframe, 6, "plausibility.maxAttempts", 65));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Keyframe, 6, "plausibility.maxAttempts", 65));
 
         // And it all saves and loads through the document.
         QTemporaryDir dir;
@@ -283,7 +283,7 @@ private slots:
     {
         QTemporaryDir dir;
         Document doc(exampleScene("letter-s"));
-        doc.undoStack()->push(new SetValue(&doc, ItemKind::Settings, 0, "durationFrames", 200));
+        doc.undoStack()->push(SetField::fromJson(&doc, ItemKind::Settings, 0, "durationFrames", 200));
         QVERIFY(!doc.undoStack()->isClean());
         doc.save(dir.filePath("s.keyswarm"));
         QVERIFY(doc.undoStack()->isClean());

@@ -197,11 +197,11 @@ private slots:
         row("cadence zero", pl + "cadence", 0, "must be in [1, 100000000] (got 0)");
         row("maxAttempts zero", pl + "maxAttempts", 0, "must be in [1, 64] (got 0)");
         row("maxAttempts huge", pl + "maxAttempts", 1e9, "must be in [1, 64] (got 1000000000)");
-        row("threshold zero", pl + "threshold", 0, "must be > 0");
-        row("threshold negative", pl + "threshold", -1, "must be in [0, 1000000] (got -1)");
-        row("level zero", pl + "level", 0, "must be > 0");
-        row("level above one", pl + "level", 1.5, "must be in [0, 1] (got 1.5)");
-        row("sigmaD zero", pl + "sigmaD", 0, "must be > 0");
+        row("threshold zero", pl + "threshold", 0, "must be in (0, 1000000] (got 0)");
+        row("threshold negative", pl + "threshold", -1, "must be in (0, 1000000] (got -1)");
+        row("level zero", pl + "level", 0, "must be in (0, 1] (got 0)");
+        row("level above one", pl + "level", 1.5, "must be in (0, 1] (got 1.5)");
+        row("sigmaD zero", pl + "sigmaD", 0, "must be in (0, 1000000] (got 0)");
         row("k negative", pl + "k", -1, "must be in [0, 1000000] (got -1)");
         row("c negative", pl + "c", -0.5, "must be in [0, 1000000] (got -0.5)");
         row("detour negative", pl + "detour", -1, "must be in [0, 1000000] (got -1)");
@@ -219,9 +219,9 @@ private slots:
         row("morphFrom dangling", QStringLiteral("keyframes[0].target.morphFrom"), 99, "names no shape (99)");
         row("morphFrom type", QStringLiteral("keyframes[0].target.morphFrom"), "square",
             "must be an integer, not a string");
-        row("radius negative", ob + "radius", -0.1, "must be in [0, 1000000] (got -0.1)");
-        row("radius zero", ob + "radius", 0, "must be > 0");
-        row("radius huge", ob + "radius", 1e308, "must be in [0, 1000000] (got 1e+308)");
+        row("radius negative", ob + "radius", -0.1, "must be in (0, 1000000] (got -0.1)");
+        row("radius zero", ob + "radius", 0, "must be in (0, 1000000] (got 0)");
+        row("radius huge", ob + "radius", 1e308, "must be in (0, 1000000] (got 1e+308)");
         row("restitution above one", ob + "restitution", 1.5, "must be in [0, 1] (got 1.5)");
         row("friction negative", ob + "friction", -0.5, "must be in [0, 1] (got -0.5)");
         row("center short", ob + "center", QJsonArray{1}, "must have 2 components (got 1)");
@@ -355,7 +355,7 @@ private slots:
                                                << "keyframes[0].selection.group: names no source (8)";
         QTest::newRow("leftover field") << withValue(withValue(m, "shapes[0].origin", "svg"), "shapes[0].svg",
                                                      QJsonObject{{"file", "a.svg"}})
-                                        << "shapes[0].polygons: unknown field";
+                                        << "shapes[0].polygons: means nothing for this kind of item (unknown field)";
         QTest::newRow("bad base64") << withValue(withoutKey(withValue(m, "shapes[0].origin", "svg"), "shapes[0].polygons"),
                                                  "shapes[0].svg", QJsonObject{{"data", "%%%"}})
                                     << "shapes[0].svg.data: is not valid base64";
@@ -410,7 +410,7 @@ private slots:
         QJsonArray curve;
         for (int i = 0; i < 5000; ++i)
             curve.append(0.5);
-        QTest::newRow("huge array") << withValue(m, "keyframes[0].weight", QJsonObject{{"curve", curve}})
+        QTest::newRow("huge array") << withValue(m, "keyframes[0].weight", QJsonObject{{"function", "curve"}, {"curve", curve}})
                                     << "keyframes[0].weight.curve: has too many elements (5000 > 4096)";
         QTest::newRow("100 MB string")
             << withValue(m, "sources[0].name", QString(100 * 1024 * 1024 / 2, QLatin1Char('x')))

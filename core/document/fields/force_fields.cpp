@@ -1,0 +1,130 @@
+#include "document/fields/force_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/scene_enums.h"
+#include "sim/def_limits.h"
+
+namespace ks::doc::force_fields {
+
+namespace {
+
+using F = Force;
+using D = sim::ForceDef;
+using sim::ForceKind;
+
+constexpr const char* kForce = "Force";
+constexpr const char* kRegion = "Region";
+constexpr const char* kTime = "Time";
+
+template <ForceKind... Kinds>
+bool is(const F& f)
+{
+    return ((f.def.kind == Kinds) || ...);
+}
+bool regional(const F& f)
+{
+    return f.def.region.kind != sim::RegionKind::Everywhere;
+}
+
+} // namespace
+
+constinit const Field<F> startFrame = member<F, &F::startFrame>(
+    {.key = "startFrame", .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kTime});
+constinit const Field<F> endFrame = member<F, &F::endFrame>(
+    {.key = "endFrame", .label = "End", .type = FieldType::Frames, .unit = "frames", .optional = true,
+     .section = kTime});
+
+namespace {
+
+constinit const Field<F> id = member<F, &F::def, &D::id>(
+    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+constinit const Field<F> kind = member<F, &F::def, &D::kind>(
+    {.key = "kind", .label = "Kind", .type = FieldType::Enum, .options = enumOptions<sim::ForceKind, forceKindNames>,
+     .required = true, .fixed = true});
+constinit const Field<F> name = member<F, &F::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<F> enabled = member<F, &F::def, &D::enabled>(
+    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+constinit const Field<F> strength = member<F, &F::def, &D::strength>(
+    {.key = "strength", .label = "Strength", .unit = "u/s²", .section = kForce});
+constinit const Field<F> direction = member<F, &F::def, &D::direction>(
+    {.key = "direction", .label = "Direction", .type = FieldType::Vec3, .section = kForce},
+    is<ForceKind::Gravity, ForceKind::Wind, ForceKind::Buoyancy>);
+constinit const Field<F> center = member<F, &F::def, &D::center>(
+    {.key = "center", .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kForce},
+    is<ForceKind::Vortex, ForceKind::Attractor>);
+constinit const Field<F> axis = member<F, &F::def, &D::axis>(
+    {.key = "axis", .label = "Axis", .type = FieldType::Vec3, .section = kForce}, is<ForceKind::Vortex>);
+constinit const Field<F> falloff = member<F, &F::def, &D::falloff>(
+    {.key = "falloff", .label = "Softening", .unit = "u", .lo = 1e-9, .section = kForce},
+    is<ForceKind::Vortex, ForceKind::Attractor>);
+constinit const Field<F> linear = member<F, &F::def, &D::linear>(
+    {.key = "linear", .label = "Linear drag", .unit = "1/s", .lo = 0, .section = kForce}, is<ForceKind::Drag>);
+constinit const Field<F> quadratic = member<F, &F::def, &D::quadratic>(
+    {.key = "quadratic", .label = "Quadratic drag", .unit = "1/u", .lo = 0, .section = kForce}, is<ForceKind::Drag>);
+constinit const Field<F> velocity = member<F, &F::def, &D::velocity>(
+    {.key = "velocity", .label = "Air velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kForce},
+    is<ForceKind::Drag>);
+constinit const Field<F> frequency = member<F, &F::def, &D::frequency>(
+    {.key = "frequency", .label = "Frequency", .unit = "1/u", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
+constinit const Field<F> octaves = member<F, &F::def, &D::octaves>(
+    {.key = "octaves", .label = "Octaves", .type = FieldType::Integer, .lo = 1, .hi = sim::kMaxOctaves, .section = kForce},
+    is<ForceKind::Turbulence>);
+constinit const Field<F> speed = member<F, &F::def, &D::speed>(
+    {.key = "speed", .label = "Evolution speed", .unit = "1/s", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
+constinit const Field<F> seed = member<F, &F::def, &D::seed>(
+    {.key = "seed", .label = "Noise seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kForce},
+    is<ForceKind::Turbulence>);
+constinit const Field<F> decay = member<F, &F::def, &D::decay>(
+    {.key = "decay", .label = "Cooling time", .unit = "s", .lo = 1e-9, .section = kForce}, is<ForceKind::Buoyancy>);
+constinit const Field<F> regionKind = member<F, &F::def, &D::region, &sim::RegionDef::kind>(
+    {.key = "region.kind", .label = "Acts in", .type = FieldType::Enum,
+     .options = enumOptions<sim::RegionKind, regionKindNames>, .section = kRegion});
+constinit const Field<F> regionCenter = member<F, &F::def, &D::region, &sim::RegionDef::center>(
+    {.key = "region.center", .label = "Region centre", .type = FieldType::Vec3, .unit = "u", .section = kRegion},
+    regional);
+constinit const Field<F> regionRadius = member<F, &F::def, &D::region, &sim::RegionDef::radius>(
+    {.key = "region.radius", .label = "Region radius", .unit = "u", .lo = 0, .section = kRegion},
+    [](const F& f) { return f.def.region.kind == sim::RegionKind::Sphere; });
+constinit const Field<F> regionHalfExtents = member<F, &F::def, &D::region, &sim::RegionDef::halfExtents>(
+    {.key = "region.halfExtents", .label = "Region half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
+     .section = kRegion},
+    [](const F& f) { return f.def.region.kind == sim::RegionKind::Box; });
+constinit const Field<F> regionInvert = member<F, &F::def, &D::region, &sim::RegionDef::invert>(
+    {.key = "region.invert", .label = "Outside the region", .type = FieldType::Bool, .section = kRegion}, regional);
+
+const Field<F>* const kFields[] = {&id,        &kind,      &name,         &enabled,      &strength,
+                                   &direction, &center,    &axis,         &falloff,      &linear,
+                                   &quadratic, &velocity,  &frequency,    &octaves,      &speed,
+                                   &seed,      &decay,     &regionKind,   &regionCenter, &regionRadius,
+                                   &regionHalfExtents, &regionInvert, &startFrame, &endFrame};
+
+} // namespace
+
+std::span<const Field<Force>* const> all()
+{
+    return kFields;
+}
+
+Force read(const QJsonObject& json, const QString& path, const Settings& settings)
+{
+    Force f;
+    readFields(all(), json, path, FieldContext{settings.substeps}, f);
+    check(f, path, settings);
+    return f;
+}
+
+QJsonObject write(const Force& f)
+{
+    return writeFields(all(), f);
+}
+
+void check(const Force& f, const QString& path, const Settings& settings)
+{
+    checkFields(all(), f, path, FieldContext{settings.substeps});
+    if (f.def.kind == ForceKind::Vortex && f.def.axis.norm() == 0.0)
+        throw DocumentError(pathOf(path, axis.info), QStringLiteral("must not be zero"));
+    if (f.endFrame && *f.endFrame <= f.startFrame)
+        throw DocumentError(pathOf(path, endFrame.info), QStringLiteral("must be after the start"));
+}
+
+} // namespace ks::doc::force_fields

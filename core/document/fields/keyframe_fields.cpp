@@ -1,0 +1,436 @@
+#include "document/fields/keyframe_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/fields/field_lists.h"
+#include "document/scene_enums.h"
+#include "sim/def_limits.h"
+
+#include <array>
+
+namespace ks::doc::keyframe_fields {
+
+namespace {
+
+using K = Keyframe;
+using sim::KeyframeKind;
+
+bool driving(const K& k)
+{
+    return k.kind == KeyframeKind::Position || k.kind == KeyframeKind::Density;
+}
+bool position(const K& k)
+{
+    return k.kind == KeyframeKind::Position;
+}
+bool attribute(const K& k)
+{
+    return k.kind == KeyframeKind::Attribute;
+}
+bool density(const K& k)
+{
+    return k.kind == KeyframeKind::Density;
+}
+bool targetIs(const K& k, TargetKind t)
+{
+    return position(k) && k.target.kind == t;
+}
+bool shapeTarget(const K& k)
+{
+    return targetIs(k, TargetKind::Shape) || targetIs(k, TargetKind::Image);
+}
+bool selecting(const K& k, sim::SelectionMode m)
+{
+    return k.selection.mode == m;
+}
+bool inRegion(const K& k)
+{
+    return selecting(k, sim::SelectionMode::Region);
+}
+
+constexpr const char* kSelection = "Selection";
+constexpr const char* kTarget = "Target";
+constexpr const char* kMotion = "Forces on the way";
+constexpr const char* kHold = "Hold and release";
+constexpr const char* kAttributes = "Attributes";
+constexpr const char* kDensity = "Density";
+constexpr const char* kPlausibility = "Plausibility";
+
+} // namespace
+
+constinit const Field<K> kind = member<K, &K::kind>(
+    {.key = "kind", .label = "Kind", .type = FieldType::Enum,
+     .options = enumOptions<sim::KeyframeKind, keyframeKindNames>, .required = true, .fixed = true});
+constinit const Field<K> activation = member<K, &K::activation>(
+    {.key = "activation", .label = "Activation", .type = FieldType::Frames, .unit = "frames", .required = true});
+constinit const Field<K> arrival = member<K, &K::arrival>(
+    {.key = "arrival", .label = "Arrival", .type = FieldType::Frames, .unit = "frames", .required = true});
+constinit const Field<K> holdDuration = member<K, &K::hold, &Hold::durationFrames>(
+    {.key = "hold.durationFrames", .label = "Hold for", .type = FieldType::Frames, .unit = "frames",
+     .section = kHold},
+    driving);
+constinit const Field<K> selectionGroup = member<K, &K::selection, &sim::SelectionDef::group>(
+    {.key = "selection.group", .label = "Particles of source", .type = FieldType::SourceRef, .lo = 0,
+     .hi = kMaxId, .section = kSelection},
+    [](const K& k) { return selecting(k, sim::SelectionMode::Group); });
+constinit const Field<K> targetShape = member<K, &K::target, &Target::shape>(
+    {.key = "target.shape", .label = "Target shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
+     .required = true, .section = kTarget},
+    shapeTarget);
+constinit const Field<K> targetMorphFrom = member<K, &K::target, &Target::morphFrom>(
+    {.key = "target.morphFrom", .label = "Morph from shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
+     .optional = true, .section = kTarget},
+    [](const K& k) { return targetIs(k, TargetKind::Shape); });
+constinit const Field<K> colorsFromImage = member<K, &K::colorsFromImage>(
+    {.key = "attributes.colorsFromImage", .label = "Colours from image", .type = FieldType::ShapeRef, .lo = 0,
+     .hi = kMaxId, .optional = true, .section = kAttributes},
+    attribute);
+
+constinit const Field<DensityArea> areaShape = member<DensityArea, &DensityArea::shape>(
+    {.key = "shape", .label = "Area shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .required = true});
+
+namespace {
+
+using DA = DensityArea;
+constinit const Field<DA> areaZ = member<DA, &DA::z>({.key = "z", .label = "Depth (z)", .unit = "u"});
+constinit const Field<DA> areaCount = member<DA, &DA::count>(
+    {.key = "count", .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles});
+constinit const Field<DA> areaFraction = member<DA, &DA::fraction>(
+    {.key = "fraction", .label = "Share of the selection", .lo = 0, .hi = 1});
+const Field<DA>* const kAreaFields[] = {&areaShape, &areaZ, &areaCount, &areaFraction};
+
+} // namespace
+
+constinit const Field<K> densityAreas = [] {
+    Field<K> f{{.key = "density.areas", .label = "Target areas", .type = FieldType::Custom, .required = true,
+                .section = kDensity}};
+    f.applies = density;
+    f.read = [](K& k, const QJsonValue& json, const QString& path) {
+        if (!json.isArray())
+            throw DocumentError(path, QStringLiteral("must be an array"));
+        const QJsonArray a = json.toArray();
+        if (a.size() > kMaxItems)
+            throw DocumentError(path, QStringLiteral("has too many areas (%1 > %2)").arg(a.size()).arg(kMaxItems));
+        k.density.areas.clear();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString ap = pathAt(path, i);
+            if (!a[i].isObject())
+                throw DocumentError(ap, QStringLiteral("must be an object"));
+            DensityArea area;
+            readFields(areaFields(), a[i].toObject(), ap, FieldContext{}, area);
+            k.density.areas.push_back(area);
+        }
+    };
+    f.write = [](const K& k) -> QJsonValue {
+        if (k.density.areas.empty())
+            return QJsonValue::Undefined;
+        QJsonArray a;
+        for (const DensityArea& area : k.density.areas)
+            a.append(writeFields(areaFields(), area));
+        return a;
+    };
+    return f;
+}();
+
+namespace {
+
+using sim::SelectionDef;
+using sim::PlausibilityDef;
+
+// --- general ---
+constinit const Field<K> id = member<K, &K::id>(
+    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+constinit const Field<K> name = member<K, &K::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<K> enabled = member<K, &K::enabled>(
+    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+constinit const Field<K> rMin = member<K, &K::rMin>(
+    {.key = "rMin", .label = "Least force share (r min)", .lo = 0, .hi = sim::kRMinEnd, .hiOpen = true, .section = kMotion},
+    driving);
+constinit const Field<K> arriveAtRest = member<K, &K::arriveAtRest>(
+    {.key = "arriveAtRest", .label = "Arrive at rest", .type = FieldType::Bool, .section = kMotion}, driving);
+constinit const Field<K> weightFunction = member<K, &K::weight, &sim::WeightDef::function>(
+    {.key = "weight.function", .label = "Force weight", .type = FieldType::Enum,
+     .options = enumOptions<sim::WeightFunction, weightNames>, .section = kMotion});
+constinit const Field<K> weightValue = member<K, &K::weight, &sim::WeightDef::value>(
+    {.key = "weight.value", .label = "Constant weight", .lo = 0, .hi = 1, .section = kMotion},
+    [](const K& k) { return k.weight.function == sim::WeightFunction::Constant; });
+constinit const Field<K> weightCurve = member<K, &K::weight, &sim::WeightDef::curve>(
+    {.key = "weight.curve", .label = "Weight curve", .type = FieldType::Curve, .lo = 0, .hi = 1,
+     .section = kMotion},
+    [](const K& k) { return k.weight.function == sim::WeightFunction::Curve; });
+
+// --- selection ---
+constinit const Field<K> selectionMode = member<K, &K::selection, &SelectionDef::mode>(
+    {.key = "selection.mode", .label = "Select", .type = FieldType::Enum,
+     .options = enumOptions<sim::SelectionMode, selectionModeNames>, .section = kSelection});
+constinit const Field<K> selectionFraction = member<K, &K::selection, &SelectionDef::fraction>(
+    {.key = "selection.fraction", .label = "Share of particles", .lo = 0, .hi = 1, .section = kSelection},
+    [](const K& k) { return !selecting(k, sim::SelectionMode::Count); });
+constinit const Field<K> selectionCount = member<K, &K::selection, &SelectionDef::count>(
+    {.key = "selection.count", .label = "Particle count", .type = FieldType::Integer, .lo = 0,
+     .hi = kMaxParticles, .section = kSelection},
+    [](const K& k) { return selecting(k, sim::SelectionMode::Count); });
+constinit const Field<K> selectionIdFirst = member<K, &K::selection, &SelectionDef::idFirst>(
+    {.key = "selection.idFirst", .label = "First particle id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId,
+     .section = kSelection},
+    [](const K& k) { return selecting(k, sim::SelectionMode::IdRange); });
+constinit const Field<K> selectionIdLast = member<K, &K::selection, &SelectionDef::idLast>(
+    {.key = "selection.idLast", .label = "Last particle id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId,
+     .section = kSelection},
+    [](const K& k) { return selecting(k, sim::SelectionMode::IdRange); });
+constinit const Field<K> regionKind = member<K, &K::selection, &SelectionDef::region, &sim::RegionDef::kind>(
+    {.key = "selection.region.kind", .label = "Region", .type = FieldType::Enum,
+     .options = enumOptions<sim::RegionKind, regionKindNames>, .section = kSelection},
+    inRegion);
+constinit const Field<K> regionCenter = member<K, &K::selection, &SelectionDef::region, &sim::RegionDef::center>(
+    {.key = "selection.region.center", .label = "Region centre", .type = FieldType::Vec3, .unit = "u",
+     .section = kSelection},
+    [](const K& k) { return inRegion(k) && k.selection.region.kind != sim::RegionKind::Everywhere; });
+constinit const Field<K> regionRadius = member<K, &K::selection, &SelectionDef::region, &sim::RegionDef::radius>(
+    {.key = "selection.region.radius", .label = "Region radius", .unit = "u", .lo = 0, .section = kSelection},
+    [](const K& k) { return inRegion(k) && k.selection.region.kind == sim::RegionKind::Sphere; });
+constinit const Field<K> regionHalfExtents =
+    member<K, &K::selection, &SelectionDef::region, &sim::RegionDef::halfExtents>(
+        {.key = "selection.region.halfExtents", .label = "Region half size", .type = FieldType::Vec3, .unit = "u",
+         .lo = 0, .section = kSelection},
+        [](const K& k) { return inRegion(k) && k.selection.region.kind == sim::RegionKind::Box; });
+constinit const Field<K> regionInvert = member<K, &K::selection, &SelectionDef::region, &sim::RegionDef::invert>(
+    {.key = "selection.region.invert", .label = "Outside the region", .type = FieldType::Bool,
+     .section = kSelection},
+    inRegion);
+constinit const Field<K> selectionSeed = member<K, &K::selection, &SelectionDef::seed>(
+    {.key = "selection.seed", .label = "Selection seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed,
+     .section = kSelection});
+
+// --- target (position keyframes) ---
+constinit const Field<K> targetKind = member<K, &K::target, &Target::kind>(
+    {.key = "target.kind", .label = "Target", .type = FieldType::Enum,
+     .options = enumOptions<TargetKind, targetKindNames>, .required = true, .section = kTarget},
+    position);
+constinit const Field<K> targetPoints = [] {
+    Field<K> f{{.key = "target.points", .label = "Target points", .type = FieldType::Custom, .section = kTarget}};
+    f.applies = [](const K& k) { return targetIs(k, TargetKind::Points); };
+    f.read = [](K& k, const QJsonValue& json, const QString& path) { k.target.points = field_lists::readPoints(json, path); };
+    f.write = [](const K& k) { return field_lists::write(k.target.points); };
+    return f;
+}();
+constinit const Field<K> targetColors = [] {
+    Field<K> f{{.key = "target.colors", .label = "Target colours", .type = FieldType::Custom, .section = kTarget}};
+    f.applies = [](const K& k) { return targetIs(k, TargetKind::Points); };
+    f.read = [](K& k, const QJsonValue& json, const QString& path) { k.target.colors = field_lists::readColors(json, path); };
+    f.write = [](const K& k) { return field_lists::write(k.target.colors); };
+    return f;
+}();
+constinit const Field<K> targetPairing = member<K, &K::target, &Target::pairing>(
+    {.key = "target.pairing", .label = "Pairing", .type = FieldType::Enum,
+     .options = enumOptions<sim::PointPairing, pairingNames>, .section = kTarget},
+    [](const K& k) { return targetIs(k, TargetKind::Points); });
+} // namespace
+
+constinit const Field<K> targetSnapshotFrame = member<K, &K::target, &Target::snapshotFrame>(
+    {.key = "target.snapshotFrame", .label = "Snapshot at", .type = FieldType::Frames, .unit = "frames",
+     .section = kTarget},
+    [](const K& k) { return targetIs(k, TargetKind::Snapshot); });
+
+namespace {
+
+constinit const Field<K> targetZ = member<K, &K::target, &Target::z>(
+    {.key = "target.z", .label = "Target depth (z)", .unit = "u", .section = kTarget}, shapeTarget);
+constinit const Field<K> targetSampling = member<K, &K::target, &Target::sampling>(
+    {.key = "target.sampling", .label = "Fill", .type = FieldType::Enum,
+     .options = enumOptions<geometry::SamplingMethod, samplingNames>, .section = kTarget},
+    [](const K& k) { return targetIs(k, TargetKind::Shape); });
+constinit const Field<K> targetAssignment = member<K, &K::target, &Target::assignment>(
+    {.key = "target.assignment", .label = "Who goes where", .type = FieldType::Enum,
+     .options = enumOptions<geometry::AssignmentMethod, assignmentNames>, .section = kTarget},
+    [](const K& k) {
+        return shapeTarget(k) || (targetIs(k, TargetKind::Points) && k.target.pairing == sim::PointPairing::Assign);
+    });
+bool morphing(const K& k)
+{
+    return targetIs(k, TargetKind::Shape) && k.target.morphFrom.has_value();
+}
+constinit const Field<K> morphSamples = member<K, &K::target, &Target::morph, &geometry::MorphDef::samples>(
+    {.key = "target.morph.samples", .label = "Morph samples", .type = FieldType::Integer, .unit = "per ring",
+     .lo = sim::kMinMorphSamples, .hi = sim::kMaxMorphSamples, .section = kTarget},
+    morphing);
+constinit const Field<K> morphStretch = member<K, &K::target, &Target::morph, &geometry::MorphDef::stretchWeight>(
+    {.key = "target.morph.stretchWeight", .label = "Morph stretch weight", .lo = 0, .section = kTarget}, morphing);
+constinit const Field<K> morphBend = member<K, &K::target, &Target::morph, &geometry::MorphDef::bendWeight>(
+    {.key = "target.morph.bendWeight", .label = "Morph bend weight", .lo = 0, .section = kTarget}, morphing);
+
+// --- hold and release ---
+constinit const Field<K> holdStiffness = member<K, &K::hold, &Hold::stiffness>(
+    {.key = "hold.stiffness", .label = "Hold stiffness", .unit = "1/s²", .lo = 1e-6, .hi = 1e6, .section = kHold},
+    driving);
+constinit const Field<K> holdJitter = member<K, &K::hold, &Hold::jitter>(
+    {.key = "hold.jitter", .label = "Hold jitter", .unit = "u/s²", .lo = 0, .section = kHold}, driving);
+constinit const Field<K> releaseKick = member<K, &K::release, &sim::ReleaseDef::kick>(
+    {.key = "release.kick", .label = "Release kick", .type = FieldType::Vec3, .unit = "u/s", .section = kHold},
+    driving);
+constinit const Field<K> releaseKickJitter = member<K, &K::release, &sim::ReleaseDef::kickJitter>(
+    {.key = "release.kickJitter", .label = "Kick jitter", .unit = "u/s", .lo = 0, .section = kHold}, driving);
+
+// --- attributes ---
+constinit const Field<K> attrColor = member<K, &K::attributes, &sim::AttributeDef::color>(
+    {.key = "attributes.color", .label = "Colour", .type = FieldType::Color, .lo = 0, .hi = 1, .optional = true,
+     .section = kAttributes},
+    attribute);
+constinit const Field<K> attrOpacity = member<K, &K::attributes, &sim::AttributeDef::opacity>(
+    {.key = "attributes.opacity", .label = "Opacity", .lo = 0, .hi = 1, .optional = true, .section = kAttributes},
+    attribute);
+constinit const Field<K> attrSize = member<K, &K::attributes, &sim::AttributeDef::size>(
+    {.key = "attributes.size", .label = "Particle size", .unit = "u", .lo = 0, .optional = true,
+     .section = kAttributes},
+    attribute);
+constinit const Field<K> attrVelocity = member<K, &K::attributes, &sim::AttributeDef::velocity>(
+    {.key = "attributes.velocity", .label = "Velocity", .type = FieldType::Vec3, .unit = "u/s", .optional = true,
+     .section = kAttributes},
+    attribute);
+constinit const Field<K> attrParticleColors = [] {
+    Field<K> f{{.key = "attributes.particleColors", .label = "Per-particle colours", .type = FieldType::Custom,
+                .section = kAttributes}};
+    f.applies = attribute;
+    f.read = [](K& k, const QJsonValue& json, const QString& path) {
+        k.attributes.particleColors = field_lists::readColors(json, path);
+    };
+    f.write = [](const K& k) { return field_lists::write(k.attributes.particleColors); };
+    return f;
+}();
+
+// --- density ---
+constinit const Field<K> densityMethod = member<K, &K::density, &Density::method>(
+    {.key = "density.method", .label = "Planning", .type = FieldType::Enum,
+     .options = enumOptions<sim::DensityMethod, densityMethodNames>, .section = kDensity},
+    density);
+constinit const Field<K> densityMaxDepth = member<K, &K::density, &Density::maxDepth>(
+    {.key = "density.maxDepth", .label = "Refinement depth", .type = FieldType::Integer, .lo = 0, .hi = 40,
+     .section = kDensity},
+    density);
+
+// --- plausibility (paper §6); window and cadence count simulation steps ---
+template <auto M>
+constexpr Field<K> plausibility(FieldInfo info)
+{
+    info.section = kPlausibility;
+    return member<K, &K::plausibility, M>(info, driving);
+}
+constinit const Field<K> plEnabled = plausibility<&PlausibilityDef::enabled>(
+    {.key = "plausibility.enabled", .label = "Test plausibility", .type = FieldType::Bool});
+constinit const Field<K> plWindow = plausibility<&PlausibilityDef::window>(
+    {.key = "plausibility.window", .label = "Look ahead", .type = FieldType::Integer,
+     .unit = "steps (0 = to arrival)", .lo = 0, .hi = kMaxPlausibilityWindow});
+constinit const Field<K> plCadence = plausibility<&PlausibilityDef::cadence>(
+    {.key = "plausibility.cadence", .label = "Re-evaluate every", .type = FieldType::Integer, .unit = "steps",
+     .lo = 1, .hi = kMaxSteps});
+constinit const Field<K> plAttempts = plausibility<&PlausibilityDef::maxAttempts>(
+    {.key = "plausibility.maxAttempts", .label = "Candidates", .type = FieldType::Integer,
+     .unit = "per evaluation", .lo = 1, .hi = sim::kMaxPlausibilityAttempts});
+constinit const Field<K> plThreshold = plausibility<&PlausibilityDef::threshold>(
+    {.key = "plausibility.threshold", .label = "Replace when g ratio above", .lo = 0, .loOpen = true});
+constinit const Field<K> plLevel = plausibility<&PlausibilityDef::level>(
+    {.key = "plausibility.level", .label = "Good enough at g", .lo = 0, .hi = 1, .loOpen = true});
+constinit const Field<K> plSigmaD = plausibility<&PlausibilityDef::sigmaD>(
+    {.key = "plausibility.sigmaD", .label = "Distance tolerance σd", .unit = "of target size", .lo = 0,
+     .loOpen = true});
+constinit const Field<K> plK = plausibility<&PlausibilityDef::k>(
+    {.key = "plausibility.k", .label = "Stay near the morph (k)", .lo = 0});
+constinit const Field<K> plC = plausibility<&PlausibilityDef::c>(
+    {.key = "plausibility.c", .label = "Smoothness weight (c)", .lo = 0});
+constinit const Field<K> plViability = plausibility<&PlausibilityDef::viability>(
+    {.key = "plausibility.viability", .label = "Avoid obstacles (hc)", .type = FieldType::Bool});
+constinit const Field<K> plDetour = plausibility<&PlausibilityDef::detour>(
+    {.key = "plausibility.detour", .label = "Detour", .unit = "u/s²", .lo = 0});
+
+const Field<K>* const kFields[] = {
+    &id, &kind, &name, &enabled, &activation, &arrival,
+    &selectionMode, &selectionFraction, &selectionCount, &selectionIdFirst, &selectionIdLast, &selectionGroup,
+    &regionKind, &regionCenter, &regionRadius, &regionHalfExtents, &regionInvert, &selectionSeed,
+    &targetKind, &targetShape, &targetPoints, &targetColors, &targetPairing, &targetSnapshotFrame, &targetZ,
+    &targetSampling, &targetAssignment, &targetMorphFrom, &morphSamples, &morphStretch, &morphBend,
+    &attrColor, &attrOpacity, &attrSize, &attrVelocity, &attrParticleColors, &colorsFromImage,
+    &densityAreas, &densityMethod, &densityMaxDepth,
+    &weightFunction, &weightValue, &weightCurve, &rMin, &arriveAtRest,
+    &holdDuration, &holdStiffness, &holdJitter, &releaseKick, &releaseKickJitter,
+    &plEnabled, &plWindow, &plCadence, &plAttempts, &plThreshold, &plLevel, &plSigmaD, &plK, &plC, &plViability,
+    &plDetour,
+};
+
+/// The group path of a field ("keyframes[2].attributes" for attributes.color).
+QString groupPath(const QString& path, const Field<K>& f)
+{
+    const QString key = QString::fromLatin1(f.info.key);
+    return doc::pathOf(path, key.left(key.lastIndexOf(QLatin1Char('.'))));
+}
+
+} // namespace
+
+std::span<const Field<Keyframe>* const> all()
+{
+    return kFields;
+}
+
+std::span<const Field<DensityArea>* const> areaFields()
+{
+    return kAreaFields;
+}
+
+Keyframe read(const QJsonObject& json, const QString& path, const Settings& settings)
+{
+    Keyframe k;
+    readFields(all(), json, path, FieldContext{settings.substeps}, k);
+    check(k, path, settings);
+    return k;
+}
+
+QJsonObject write(const Keyframe& k)
+{
+    return writeFields(all(), k);
+}
+
+void check(const Keyframe& k, const QString& path, const Settings& settings)
+{
+    checkFields(all(), k, path, FieldContext{settings.substeps});
+    if (k.arrival <= k.activation)
+        throw DocumentError(pathOf(path, arrival.info), QStringLiteral("must be after activation"));
+    if (k.weight.function == sim::WeightFunction::Curve && k.weight.curve.size() < 2)
+        throw DocumentError(pathOf(path, weightCurve.info), QStringLiteral("needs at least 2 samples"));
+    if (k.selection.idLast < k.selection.idFirst)
+        throw DocumentError(pathOf(path, selectionIdLast.info), QStringLiteral("must not be below the first id"));
+    if (position(k)) {
+        const Target& t = k.target;
+        if (t.kind == TargetKind::Points && t.points.empty())
+            throw DocumentError(pathOf(path, targetPoints.info), QStringLiteral("is empty"));
+        if (!t.colors.empty() && t.colors.size() != t.points.size())
+            throw DocumentError(pathOf(path, targetColors.info),
+                                QStringLiteral("must be empty or have one colour per point (%1)").arg(t.points.size()));
+        if (t.kind == TargetKind::Snapshot && t.snapshotFrame > k.activation)
+            throw DocumentError(pathOf(path, targetSnapshotFrame.info), QStringLiteral("must be at or before activation"));
+        if (t.morphFrom && t.kind != TargetKind::Shape)
+            throw DocumentError(pathOf(path, targetMorphFrom.info), QStringLiteral("needs a target of kind \"shape\""));
+    }
+    if (attribute(k)) {
+        const sim::AttributeDef& a = k.attributes;
+        if (!a.color && !a.opacity && !a.size && !a.velocity && a.particleColors.empty() && !k.colorsFromImage)
+            throw DocumentError(groupPath(path, attrColor),
+                                QStringLiteral("sets nothing (give a colour, an opacity, a size, a velocity or "
+                                               "colours from an image)"));
+    }
+    if (density(k)) {
+        const QString areasPath = pathOf(path, densityAreas.info);
+        if (k.density.areas.empty())
+            throw DocumentError(areasPath, QStringLiteral("is empty"));
+        double fractions = 0.0;
+        for (std::size_t i = 0; i < k.density.areas.size(); ++i) {
+            const DensityArea& a = k.density.areas[i];
+            const QString ap = pathAt(areasPath, static_cast<qsizetype>(i));
+            checkFields(areaFields(), a, ap, FieldContext{});
+            if (a.count == 0 && !(a.fraction > 0.0))
+                throw DocumentError(ap, QStringLiteral("needs a count or a fraction > 0"));
+            fractions += a.count == 0 ? a.fraction : 0.0;
+        }
+        if (fractions > 1.0 + 1e-9)
+            throw DocumentError(areasPath, QStringLiteral("fractions add up to more than 1 (%1)").arg(fractions));
+    }
+}
+
+} // namespace ks::doc::keyframe_fields

@@ -1,0 +1,35 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "document/scene.h"
+
+#include <QJsonObject>
+
+namespace ks::doc::keyframe_fields {
+
+/// Every field of a keyframe, in reading order (the kind first: it decides what the rest mean).
+std::span<const Field<Keyframe>* const> all();
+
+/// Fields the editor reaches by name (the timeline's handles, reference checks).
+extern const Field<Keyframe> kind;
+extern const Field<Keyframe> activation;
+extern const Field<Keyframe> arrival;
+extern const Field<Keyframe> holdDuration;
+extern const Field<Keyframe> selectionGroup;
+extern const Field<Keyframe> targetShape;
+extern const Field<Keyframe> targetSnapshotFrame;
+extern const Field<Keyframe> targetMorphFrom;
+extern const Field<Keyframe> colorsFromImage;
+extern const Field<Keyframe> densityAreas;
+
+/// The fields of one target area of a density keyframe (keys relative to the area).
+std::span<const Field<DensityArea>* const> areaFields();
+extern const Field<DensityArea> areaShape;
+
+Keyframe read(const QJsonObject& json, const QString& path, const Settings& settings);
+QJsonObject write(const Keyframe& keyframe);
+/// Every field's range and the rules between fields ("arrival must be after activation"), at
+/// `path` (the keyframe's JSON path): what reading checks, for a keyframe edited in memory.
+void check(const Keyframe& keyframe, const QString& path, const Settings& settings);
+
+} // namespace ks::doc::keyframe_fields

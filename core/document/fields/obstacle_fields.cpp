@@ -1,0 +1,79 @@
+#include "document/fields/obstacle_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/scene_enums.h"
+
+namespace ks::doc::obstacle_fields {
+
+namespace {
+
+using O = Obstacle;
+using D = sim::ObstacleDef;
+
+bool circle(const O& o)
+{
+    return o.def.kind == sim::ObstacleKind::Circle;
+}
+
+} // namespace
+
+constinit const Field<O> center = [] {
+    Field<O> f{{.key = "center", .label = "Centre", .type = FieldType::Vec2, .unit = "u"}};
+    f.get = [](const O& o) -> FieldValue { return Components{o.def.center.x(), o.def.center.y(), 0.0, 0.0}; };
+    f.set = [](O& o, const FieldValue& v) {
+        o.def.center = sim::Vec3(std::get<Components>(v)[0], std::get<Components>(v)[1], 0.0);
+    };
+    f.applies = circle;
+    return f;
+}();
+constinit const Field<O> radius = member<O, &O::def, &D::radius>(
+    {.key = "radius", .label = "Radius", .unit = "u", .lo = 0, .loOpen = true}, circle);
+constinit const Field<O> fromShape = member<O, &O::fromShape>(
+    {.key = "fromShape", .label = "Shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
+    [](const O& o) { return !circle(o); });
+
+namespace {
+
+constinit const Field<O> id = member<O, &O::def, &D::id>(
+    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+constinit const Field<O> kind = member<O, &O::def, &D::kind>(
+    {.key = "kind", .label = "Kind", .type = FieldType::Enum,
+     .options = enumOptions<sim::ObstacleKind, obstacleKindNames>, .required = true, .fixed = true});
+constinit const Field<O> name = member<O, &O::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<O> enabled = member<O, &O::def, &D::enabled>(
+    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+constinit const Field<O> restitution = member<O, &O::def, &D::restitution>(
+    {.key = "restitution", .label = "Bounce", .unit = "of normal speed", .lo = 0, .hi = 1});
+constinit const Field<O> friction = member<O, &O::def, &D::friction>(
+    {.key = "friction", .label = "Friction", .unit = "of sliding speed", .lo = 0, .hi = 1});
+
+const Field<O>* const kFields[] = {&id, &kind, &name, &enabled, &center, &radius, &fromShape, &restitution, &friction};
+
+} // namespace
+
+std::span<const Field<Obstacle>* const> all()
+{
+    return kFields;
+}
+
+Obstacle read(const QJsonObject& json, const QString& path)
+{
+    Obstacle o;
+    readFields(all(), json, path, FieldContext{}, o);
+    check(o, path);
+    return o;
+}
+
+QJsonObject write(const Obstacle& o)
+{
+    return writeFields(all(), o);
+}
+
+void check(const Obstacle& o, const QString& path)
+{
+    checkFields(all(), o, path, FieldContext{});
+    if (!circle(o) && !o.fromShape)
+        throw DocumentError(pathOf(path, fromShape.info), QStringLiteral("is missing"));
+}
+
+} // namespace ks::doc::obstacle_fields

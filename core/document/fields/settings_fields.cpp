@@ -1,0 +1,142 @@
+#include "document/fields/settings_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/scene_enums.h"
+
+namespace ks::doc::settings_fields {
+
+using S = Settings;
+
+constinit const Field<S> durationFrames = member<S, &S::durationFrames>(
+    {.key = "durationFrames", .label = "Duration", .type = FieldType::Integer, .unit = "frames", .lo = 1,
+     .hi = kMaxFrames, .required = true, .section = "Time"});
+
+namespace {
+
+constexpr const char* kTime = "Time";
+constexpr const char* kFrame = "Frame";
+constexpr const char* kLook = "Look";
+
+constinit const Field<S> fps = member<S, &S::fps>(
+    {.key = "fps", .label = "Frame rate", .type = FieldType::Integer, .unit = "fps", .lo = 1, .hi = kMaxFps,
+     .required = true, .section = kTime});
+constinit const Field<S> substeps = member<S, &S::substeps>(
+    {.key = "substeps", .label = "Steps per frame", .type = FieldType::Integer, .lo = 1, .hi = kMaxSubsteps,
+     .required = true, .section = kTime});
+constinit const Field<S> seed = member<S, &S::seed>(
+    {.key = "seed", .label = "Seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kTime});
+constinit const Field<S> width = member<S, &S::width>(
+    {.key = "width", .label = "Frame width", .type = FieldType::Integer, .unit = "px", .lo = 1, .hi = kMaxFrameSide,
+     .section = kFrame});
+constinit const Field<S> height = member<S, &S::height>(
+    {.key = "height", .label = "Frame height", .type = FieldType::Integer, .unit = "px", .lo = 1,
+     .hi = kMaxFrameSide, .section = kFrame});
+constinit const Field<S> background = member<S, &S::background>(
+    {.key = "background", .label = "Background", .type = FieldType::Color, .lo = 0, .hi = 1, .section = kFrame});
+constinit const Field<S> viewCenter = [] {
+    Field<S> f{{.key = "view.center", .label = "View centre", .type = FieldType::Vec2, .unit = "u",
+                .section = kFrame}};
+    f.get = [](const S& s) -> FieldValue { return Components{s.viewCenterX, s.viewCenterY, 0.0, 0.0}; };
+    f.set = [](S& s, const FieldValue& v) {
+        s.viewCenterX = std::get<Components>(v)[0];
+        s.viewCenterY = std::get<Components>(v)[1];
+    };
+    return f;
+}();
+constinit const Field<S> viewHeight = member<S, &S::viewHeight>(
+    {.key = "view.height", .label = "View height", .unit = "u", .lo = 1e-6, .section = kFrame});
+constinit const Field<S> blend = member<S, &S::blend>(
+    {.key = "look.blend", .label = "Blending", .type = FieldType::Enum,
+     .options = enumOptions<render::BlendMode, blendNames>, .section = kLook});
+constinit const Field<S> softness = member<S, &S::softness>(
+    {.key = "look.softness", .label = "Softness", .unit = "of radius", .lo = 0, .hi = 1, .section = kLook});
+constinit const Field<S> exposure = member<S, &S::exposure>(
+    {.key = "look.exposure", .label = "Exposure", .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
+constinit const Field<S> sizeMultiplier = member<S, &S::sizeMultiplier>(
+    {.key = "look.sizeMultiplier", .label = "Size multiplier", .unit = "×", .lo = 0, .hi = 1000,
+     .section = kLook});
+constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
+    {.key = "look.minRadiusPx", .label = "Smallest radius", .unit = "px", .lo = 0, .hi = 1000, .section = kLook});
+
+const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
+                                   &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
+                                   &sizeMultiplier, &minRadiusPx};
+
+} // namespace
+
+std::span<const Field<Settings>* const> all()
+{
+    return kFields;
+}
+
+Settings read(const QJsonObject& json, const QString& path)
+{
+    Settings s;
+    readFields(all(), json, path, FieldContext{}, s);
+    return s;
+}
+
+QJsonObject write(const Settings& s)
+{
+    return writeFields(all(), s);
+}
+
+void check(const Settings& s, const QString& path)
+{
+    checkFields(all(), s, path, FieldContext{});
+}
+
+} // namespace ks::doc::settings_fields
+
+namespace ks::doc::export_fields {
+
+using E = ExportSettings;
+
+constinit const Field<E> firstFrame = member<E, &E::firstFrame>(
+    {.key = "firstFrame", .label = "First frame", .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
+     .optional = true});
+constinit const Field<E> lastFrame = member<E, &E::lastFrame>(
+    {.key = "lastFrame", .label = "Last frame", .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
+     .optional = true});
+
+namespace {
+
+constinit const Field<E> png = member<E, &E::png>({.key = "png", .label = "PNG frames", .type = FieldType::Bool});
+constinit const Field<E> ply = member<E, &E::ply>(
+    {.key = "ply", .label = "PLY particle cache", .type = FieldType::Bool});
+constinit const Field<E> csv = member<E, &E::csv>({.key = "csv", .label = "CSV particles", .type = FieldType::Bool});
+constinit const Field<E> video = member<E, &E::video>(
+    {.key = "video", .label = "Preview video (.mp4 or .gif)", .type = FieldType::Text});
+
+const Field<E>* const kFields[] = {&png, &ply, &csv, &video, &firstFrame, &lastFrame};
+
+} // namespace
+
+std::span<const Field<ExportSettings>* const> all()
+{
+    return kFields;
+}
+
+ExportSettings read(const QJsonObject& json, const QString& path)
+{
+    ExportSettings e;
+    readFields(all(), json, path, FieldContext{}, e);
+    check(e, path);
+    return e;
+}
+
+QJsonObject write(const ExportSettings& e)
+{
+    return writeFields(all(), e);
+}
+
+void check(const ExportSettings& e, const QString& path)
+{
+    checkFields(all(), e, path, FieldContext{});
+    if (!e.video.isEmpty() && !e.video.endsWith(QLatin1String(".mp4")) && !e.video.endsWith(QLatin1String(".gif")))
+        throw DocumentError(pathOf(path, video.info), QStringLiteral("must end in .mp4 or .gif"));
+    if (e.firstFrame && e.lastFrame && *e.lastFrame < *e.firstFrame)
+        throw DocumentError(pathOf(path, lastFrame.info), QStringLiteral("must not be before the first frame"));
+}
+
+} // namespace ks::doc::export_fields

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "document/scene.h"
+
+#include <QJsonObject>
+
+namespace ks::doc::settings_fields {
+
+/// The scene settings' fields (frame rate, steps, frame, view, look).
+std::span<const Field<Settings>* const> all();
+extern const Field<Settings> durationFrames;
+
+Settings read(const QJsonObject& json, const QString& path);
+QJsonObject write(const Settings& settings);
+void check(const Settings& settings, const QString& path);
+
+} // namespace ks::doc::settings_fields
+
+namespace ks::doc::export_fields {
+
+/// What `keyswarm render` and the export dialog produce by default.
+std::span<const Field<ExportSettings>* const> all();
+extern const Field<ExportSettings> firstFrame;
+extern const Field<ExportSettings> lastFrame;
+
+ExportSettings read(const QJsonObject& json, const QString& path);
+QJsonObject write(const ExportSettings& settings);
+void check(const ExportSettings& settings, const QString& path);
+
+} // namespace ks::doc::export_fields

@@ -1,0 +1,233 @@
+#include "document/fields/shape_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/json_reading.h"
+#include "document/scene_enums.h"
+
+#include <QJsonArray>
+
+namespace ks::doc::shape_fields {
+
+namespace {
+
+using S = Shape;
+
+template <ShapeOrigin O>
+bool from(const S& s)
+{
+    return s.origin == O;
+}
+
+constexpr const char* kText = "Text";
+constexpr const char* kFile = "File";
+constexpr const char* kImage = "Image";
+constexpr const char* kPlacement = "Placement";
+
+QJsonArray point2(const geometry::Point& p)
+{
+    return QJsonArray{p.x(), p.y()};
+}
+
+QJsonArray ring(const geometry::Ring& r)
+{
+    QJsonArray a;
+    for (const auto& p : r.points)
+        a.append(point2(p));
+    return a;
+}
+
+/// The embedded bytes of an asset, base64 in JSON.
+template <ShapeOrigin O, auto... A>
+constexpr Field<S> assetData(const char* key)
+{
+    Field<S> f{{.key = key, .label = "Embedded data", .type = FieldType::Custom, .section = kFile, .strict = true}};
+    f.applies = from<O>;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        // ObjectReader::base64 checks the size before decoding and refuses broken base64.
+        const qsizetype dot = path.lastIndexOf(QLatin1Char('.'));
+        const QString key = path.mid(dot + 1);
+        ObjectReader r(QJsonObject{{key, json}}, path.left(dot));
+        (s .* ... .* A).data = r.base64(key);
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if ((s .* ... .* A).data.isEmpty())
+            return QJsonValue::Undefined;
+        return QString::fromLatin1((s .* ... .* A).data.toBase64());
+    };
+    return f;
+}
+
+} // namespace
+
+constinit const Field<S> polygons = [] {
+    Field<S> f{{.key = "polygons", .label = "Polygons", .type = FieldType::Custom, .required = true, .strict = true}};
+    f.applies = from<ShapeOrigin::Drawn>;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) { s.polygons = readPolygons(json, path); };
+    f.write = [](const S& s) -> QJsonValue {
+        QJsonArray polys;
+        for (const auto& part : s.polygons.parts) {
+            QJsonObject p;
+            p.insert(QStringLiteral("outer"), ring(part.outer));
+            if (!part.holes.empty()) {
+                QJsonArray holes;
+                for (const auto& h : part.holes)
+                    holes.append(ring(h));
+                p.insert(QStringLiteral("holes"), holes);
+            }
+            polys.append(p);
+        }
+        return polys;
+    };
+    return f;
+}();
+constinit const Field<S> scale = member<S, &S::placement, &Placement::scale>(
+    {.key = "placement.scale", .label = "Scale", .unit = "×", .lo = 1e-9, .section = kPlacement});
+constinit const Field<S> rotation = member<S, &S::placement, &Placement::rotationDegrees>(
+    {.key = "placement.rotationDegrees", .label = "Rotation", .unit = "°", .lo = -360000, .hi = 360000,
+     .section = kPlacement});
+constinit const Field<S> offset = [] {
+    Field<S> f{{.key = "placement.offset", .label = "Offset", .type = FieldType::Vec2, .unit = "u",
+                .section = kPlacement}};
+    f.get = [](const S& s) -> FieldValue { return Components{s.placement.offsetX, s.placement.offsetY, 0.0, 0.0}; };
+    f.set = [](S& s, const FieldValue& v) {
+        s.placement.offsetX = std::get<Components>(v)[0];
+        s.placement.offsetY = std::get<Components>(v)[1];
+    };
+    return f;
+}();
+
+constinit const Field<S> id = member<S, &S::id>(
+    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+constinit const Field<S> name = member<S, &S::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<S> origin = member<S, &S::origin>(
+    {.key = "origin", .label = "Made from", .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,
+     .required = true, .fixed = true});
+constinit const Field<S> text = member<S, &S::text, &TextOrigin::text>(
+    {.key = "text.text", .label = "Text", .type = FieldType::Text, .required = true, .section = kText, .strict = true},
+    from<ShapeOrigin::Text>);
+constinit const Field<S> fontFamily = member<S, &S::text, &TextOrigin::fontFamily>(
+    {.key = "text.fontFamily", .label = "Font", .type = FieldType::Text, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
+constinit const Field<S> fontFile = member<S, &S::text, &TextOrigin::fontFile, &Asset::file>(
+    {.key = "text.fontFile.file", .label = "Font file", .type = FieldType::Text, .section = kText, .strict = true},
+    from<ShapeOrigin::Text>);
+constinit const Field<S> fontData = assetData<ShapeOrigin::Text, &S::text, &TextOrigin::fontFile>("text.fontFile.data");
+constinit const Field<S> pixelSize = member<S, &S::text, &TextOrigin::pixelSize>(
+    {.key = "text.pixelSize", .label = "Text size", .unit = "px", .lo = 1, .hi = 10000, .section = kText, .strict = true},
+    from<ShapeOrigin::Text>);
+constinit const Field<S> weight = member<S, &S::text, &TextOrigin::weight>(
+    {.key = "text.weight", .label = "Weight", .type = FieldType::Integer, .lo = 100, .hi = 900, .section = kText, .strict = true},
+    from<ShapeOrigin::Text>);
+constinit const Field<S> italic = member<S, &S::text, &TextOrigin::italic>(
+    {.key = "text.italic", .label = "Italic", .type = FieldType::Bool, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
+constinit const Field<S> svgFile = member<S, &S::asset, &Asset::file>(
+    {.key = "svg.file", .label = "SVG file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Svg>);
+constinit const Field<S> svgData = assetData<ShapeOrigin::Svg, &S::asset>("svg.data");
+constinit const Field<S> outlineStrokes = member<S, &S::outlineStrokes>(
+    {.key = "svg.outlineStrokes", .label = "Strokes count as area", .type = FieldType::Bool, .section = kFile, .strict = true},
+    from<ShapeOrigin::Svg>);
+constinit const Field<S> imageFile = member<S, &S::asset, &Asset::file>(
+    {.key = "image.file", .label = "Image file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Image>);
+constinit const Field<S> imageData = assetData<ShapeOrigin::Image, &S::asset>("image.data");
+constinit const Field<S> channel = member<S, &S::image, &ImageOrigin::channel>(
+    {.key = "image.channel", .label = "Inside is", .type = FieldType::Enum,
+     .options = enumOptions<ImageChannel, channelNames>, .section = kImage, .strict = true},
+    from<ShapeOrigin::Image>);
+constinit const Field<S> threshold = member<S, &S::image, &ImageOrigin::threshold>(
+    {.key = "image.threshold", .label = "Threshold", .lo = 1e-6, .hi = 1, .section = kImage, .strict = true},
+    from<ShapeOrigin::Image>);
+constinit const Field<S> stride = member<S, &S::image, &ImageOrigin::stride>(
+    {.key = "image.stride", .label = "Every n-th pixel", .type = FieldType::Integer, .lo = 1, .hi = 4096,
+     .section = kImage, .strict = true},
+    from<ShapeOrigin::Image>);
+constinit const Field<S> pixelCount = member<S, &S::image, &ImageOrigin::count>(
+    {.key = "image.count", .label = "Pixels (0 = by stride)", .type = FieldType::Integer, .lo = 0,
+     .hi = kMaxPoints, .section = kImage, .strict = true},
+    from<ShapeOrigin::Image>);
+constinit const Field<S> imageSeed = member<S, &S::image, &ImageOrigin::seed>(
+    {.key = "image.seed", .label = "Pixel seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed,
+     .section = kImage, .strict = true},
+    from<ShapeOrigin::Image>);
+constinit const Field<S> fit = [] {
+    Field<S> f{{.key = "placement.fit", .label = "Fit into", .type = FieldType::Custom, .section = kPlacement}};
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        if (!json.isObject())
+            throw DocumentError(path, QStringLiteral("must be an object"));
+        ObjectReader r(json.toObject(), path);
+        geometry::Bounds b;
+        b.min = r.point2(QStringLiteral("min"));
+        b.max = r.point2(QStringLiteral("max"));
+        b.empty = false;
+        r.finish();
+        if (!(b.max.x() > b.min.x()) || !(b.max.y() > b.min.y()))
+            throw DocumentError(r.pathOf(QStringLiteral("max")), QStringLiteral("must be above and right of min"));
+        s.placement.fit = b;
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if (!s.placement.fit)
+            return QJsonValue::Undefined;
+        return QJsonObject{{QStringLiteral("min"), point2(s.placement.fit->min)},
+                           {QStringLiteral("max"), point2(s.placement.fit->max)}};
+    };
+    return f;
+}();
+constinit const Field<S> fitMargin = member<S, &S::placement, &Placement::fitMargin>(
+    {.key = "placement.fitMargin", .label = "Fit margin", .unit = "u", .lo = 0, .section = kPlacement},
+    [](const S& s) { return s.placement.fit.has_value(); });
+
+namespace {
+
+const Field<S>* const kFields[] = {&id,       &name,      &origin,     &polygons,  &text,      &fontFamily,
+                                   &fontFile, &fontData,  &pixelSize,  &weight,    &italic,    &svgFile,
+                                   &svgData,  &outlineStrokes, &imageFile, &imageData, &channel, &threshold,
+                                   &stride,   &pixelCount, &imageSeed, &fit,       &fitMargin, &scale,
+                                   &rotation, &offset};
+
+/// The asset an origin reads its bytes from, and the field that names its file.
+const Field<S>* assetFileField(const S& s)
+{
+    switch (s.origin) {
+    case ShapeOrigin::Text: return nullptr;
+    case ShapeOrigin::Svg: return &svgFile;
+    case ShapeOrigin::Image: return &imageFile;
+    case ShapeOrigin::Drawn: return nullptr;
+    }
+    return nullptr;
+}
+
+} // namespace
+
+std::span<const Field<Shape>* const> all()
+{
+    return kFields;
+}
+
+Shape read(const QJsonObject& json, const QString& path)
+{
+    Shape s;
+    readFields(all(), json, path, FieldContext{}, s);
+    check(s, path);
+    return s;
+}
+
+QJsonObject write(const Shape& s)
+{
+    return writeFields(all(), s);
+}
+
+void check(const Shape& s, const QString& path)
+{
+    checkFields(all(), s, path, FieldContext{});
+    if (s.origin == ShapeOrigin::Text && s.text.text.trimmed().isEmpty())
+        throw DocumentError(pathOf(path, text.info), QStringLiteral("is empty"));
+    if (const Field<S>* file = assetFileField(s); file && s.asset.file.isEmpty() && !s.asset.embedded())
+        throw DocumentError(pathOf(path, file->info), QStringLiteral("is missing (give a file or embedded data)"));
+    if (s.placement.fit) {
+        const geometry::Bounds& b = *s.placement.fit;
+        const double room = std::min(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+        if (!(s.placement.fitMargin < room / 2.0))
+            throw DocumentError(pathOf(path, fitMargin.info),
+                                QStringLiteral("must be less than half the fit box (%1)").arg(room / 2.0));
+    }
+}
+
+} // namespace ks::doc::shape_fields

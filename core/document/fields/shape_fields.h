@@ -1,0 +1,27 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "document/scene.h"
+
+#include <QJsonObject>
+
+namespace ks::doc::shape_fields {
+
+/// Every field of a shape, in reading order (the origin first: it decides which fields exist).
+std::span<const Field<Shape>* const> all();
+extern const Field<Shape> polygons;
+extern const Field<Shape> scale;
+extern const Field<Shape> rotation;
+extern const Field<Shape> offset;
+extern const Field<Shape> fit;
+extern const Field<Shape> text;
+extern const Field<Shape> fontFile;
+extern const Field<Shape> fontData;
+extern const Field<Shape> svgFile;
+extern const Field<Shape> imageFile;
+
+Shape read(const QJsonObject& json, const QString& path);
+QJsonObject write(const Shape& shape);
+void check(const Shape& shape, const QString& path);
+
+} // namespace ks::doc::shape_fields

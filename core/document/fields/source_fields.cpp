@@ -1,0 +1,142 @@
+#include "document/fields/source_fields.h"
+
+#include "document/fields/field_json.h"
+#include "document/fields/field_lists.h"
+#include "document/scene_enums.h"
+
+namespace ks::doc::source_fields {
+
+namespace {
+
+using S = Source;
+using D = sim::SourceDef;
+using sim::SourceShape;
+
+bool shaped(const S& s, SourceShape shape)
+{
+    return s.def.shape == shape;
+}
+bool listed(const S& s)
+{
+    return shaped(s, SourceShape::Points) && !s.fromShape;
+}
+
+constexpr const char* kRegion = "Where";
+constexpr const char* kEmission = "Emission";
+constexpr const char* kLook = "Particles";
+
+} // namespace
+
+constinit const Field<S> shape = member<S, &S::def, &D::shape>(
+    {.key = "shape", .label = "Emit from", .type = FieldType::Enum,
+     .options = enumOptions<sim::SourceShape, sourceShapeNames>, .required = true, .section = kRegion});
+constinit const Field<S> fromShape = member<S, &S::fromShape>(
+    {.key = "fromShape", .label = "Inside shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
+     .optional = true, .section = kRegion},
+    [](const S& s) { return shaped(s, SourceShape::Points); });
+constinit const Field<S> center = member<S, &S::def, &D::center>(
+    {.key = "center", .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kRegion},
+    [](const S& s) { return !shaped(s, SourceShape::Points); });
+constinit const Field<S> radius = member<S, &S::def, &D::radius>(
+    {.key = "radius", .label = "Radius", .unit = "u", .lo = 0, .section = kRegion},
+    [](const S& s) { return shaped(s, SourceShape::Ball) || shaped(s, SourceShape::Disk); });
+constinit const Field<S> halfExtents = member<S, &S::def, &D::halfExtents>(
+    {.key = "halfExtents", .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
+     .section = kRegion},
+    [](const S& s) { return shaped(s, SourceShape::Rectangle); });
+constinit const Field<S> count = member<S, &S::def, &D::count>(
+    {.key = "count", .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles,
+     .section = kEmission},
+    [](const S& s) { return !listed(s); });
+constinit const Field<S> startFrame = member<S, &S::startFrame>(
+    {.key = "startFrame", .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kEmission});
+
+namespace {
+
+constinit const Field<S> id = member<S, &S::def, &D::id>(
+    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+constinit const Field<S> name = member<S, &S::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<S> points = [] {
+    Field<S> f{{.key = "points", .label = "Points", .type = FieldType::Custom, .section = kRegion}};
+    f.applies = listed;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) { s.def.points = field_lists::readPoints(json, path); };
+    f.write = [](const S& s) { return field_lists::write(s.def.points); };
+    return f;
+}();
+constinit const Field<S> pointColors = [] {
+    Field<S> f{{.key = "pointColors", .label = "Point colours", .type = FieldType::Custom, .section = kRegion}};
+    f.applies = listed;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        s.def.pointColors = field_lists::readColors(json, path);
+    };
+    f.write = [](const S& s) { return field_lists::write(s.def.pointColors); };
+    return f;
+}();
+constinit const Field<S> emission = member<S, &S::def, &D::emission>(
+    {.key = "emission", .label = "Emission", .type = FieldType::Enum,
+     .options = enumOptions<sim::EmissionMode, emissionNames>, .section = kEmission});
+constinit const Field<S> rate = member<S, &S::def, &D::rate>(
+    {.key = "rate", .label = "Rate", .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission},
+    [](const S& s) { return s.def.emission == sim::EmissionMode::Rate; });
+constinit const Field<S> color = member<S, &S::def, &D::color>(
+    {.key = "color", .label = "Colour", .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook});
+constinit const Field<S> colorJitter = member<S, &S::def, &D::colorJitter>(
+    {.key = "colorJitter", .label = "Colour jitter", .lo = 0, .hi = 1, .section = kLook});
+constinit const Field<S> size = member<S, &S::def, &D::size>(
+    {.key = "size", .label = "Particle size", .unit = "u", .lo = 0, .section = kLook});
+constinit const Field<S> sizeJitter = member<S, &S::def, &D::sizeJitter>(
+    {.key = "sizeJitter", .label = "Size jitter", .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
+constinit const Field<S> velocity = member<S, &S::def, &D::velocity>(
+    {.key = "velocity", .label = "Initial velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
+constinit const Field<S> velocityJitter = member<S, &S::def, &D::velocityJitter>(
+    {.key = "velocityJitter", .label = "Velocity jitter", .unit = "u/s", .lo = 0, .section = kLook});
+constinit const Field<S> positionJitter = member<S, &S::def, &D::positionJitter>(
+    {.key = "positionJitter", .label = "Position jitter", .unit = "u", .lo = 0, .section = kLook});
+
+const Field<S>* const kFields[] = {&id,       &name,        &shape,       &fromShape, &center,     &radius,
+                                   &halfExtents, &points,   &pointColors, &count,    &emission,   &rate,
+                                   &startFrame, &color,     &colorJitter, &size,     &sizeJitter, &velocity,
+                                   &velocityJitter, &positionJitter};
+
+} // namespace
+
+std::span<const Field<Source>* const> all()
+{
+    return kFields;
+}
+
+Source read(const QJsonObject& json, const QString& path, const Settings& settings)
+{
+    Source s;
+    // A source that fills a shape emits from its points: "shape" may then be left out.
+    QJsonObject filled = json;
+    const QString shapeKey = QLatin1String(shape.info.key);
+    if (json.contains(QLatin1String(fromShape.info.key)) && !json.contains(shapeKey))
+        filled.insert(shapeKey, writeFieldValue(static_cast<std::int64_t>(SourceShape::Points), shape.info));
+    readFields(all(), filled, path, FieldContext{settings.substeps}, s);
+    check(s, path, settings);
+    return s;
+}
+
+QJsonObject write(const Source& s)
+{
+    return writeFields(all(), s);
+}
+
+void check(const Source& s, const QString& path, const Settings& settings)
+{
+    checkFields(all(), s, path, FieldContext{settings.substeps});
+    const D& d = s.def;
+    if (s.fromShape && d.shape != SourceShape::Points)
+        throw DocumentError(pathOf(path, shape.info), QStringLiteral("must be \"points\" when filling a shape"));
+    if (!d.pointColors.empty() && d.pointColors.size() != d.points.size())
+        throw DocumentError(pathOf(path, pointColors.info),
+                            QStringLiteral("must be empty or have one colour per point (%1)").arg(d.points.size()));
+    if (listed(s) && d.points.empty())
+        throw DocumentError(pathOf(path, points.info),
+                            QStringLiteral("is empty (a points source needs points or a shape to fill)"));
+    if (d.emission == sim::EmissionMode::Rate && !(d.rate > 0.0))
+        throw DocumentError(pathOf(path, rate.info), QStringLiteral("must be > 0"));
+}
+
+} // namespace ks::doc::source_fields

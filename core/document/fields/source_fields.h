@@ -1,0 +1,24 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "document/scene.h"
+
+#include <QJsonObject>
+
+namespace ks::doc::source_fields {
+
+/// Every field of a particle source, in reading order.
+std::span<const Field<Source>* const> all();
+extern const Field<Source> shape;
+extern const Field<Source> fromShape;
+extern const Field<Source> center;
+extern const Field<Source> radius;
+extern const Field<Source> halfExtents;
+extern const Field<Source> count;
+extern const Field<Source> startFrame;
+
+Source read(const QJsonObject& json, const QString& path, const Settings& settings);
+QJsonObject write(const Source& source);
+void check(const Source& source, const QString& path, const Settings& settings);
+
+} // namespace ks::doc::source_fields

@@ -1,0 +1,276 @@
+// The inspector is built from the field descriptions: every field of every item kind has its row
+// (and none that means nothing for the item), each widget type edits its field with real mouse and
+// key events as one undoable command, the wheel never changes an unfocused value, and an edit keeps
+// the scroll position.
+
+#include "document/document.h"
+#include "document/fields/item_fields.h"
+#include "field_coverage_scene.h"
+#include "field_editor.h"
+#include "inspector.h"
+#include "render/srgb.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+
+using namespace ks;
+
+namespace {
+
+std::vector<std::pair<doc::ItemKind, std::uint32_t>> everyItem(const doc::Scene& s)
+{
+    std::vector<std::pair<doc::ItemKind, std::uint32_t>> out{{doc::ItemKind::Settings, 0}};
+    for (const auto& x : s.sources) out.emplace_back(doc::ItemKind::Source, x.def.id);
+    for (const auto& x : s.forces) out.emplace_back(doc::ItemKind::Force, x.def.id);
+    for (const auto& x : s.shapes) out.emplace_back(doc::ItemKind::Shape, x.id);
+    for (const auto& x : s.keyframes) out.emplace_back(doc::ItemKind::Keyframe, x.id);
+    for (const auto& x : s.obstacles) out.emplace_back(doc::ItemKind::Obstacle, x.def.id);
+    return out;
+}
+
+/// The last keyframe of a kind (the coverage scene's own, for attribute keyframes).
+std::uint32_t keyframeOf(const doc::Scene& s, sim::KeyframeKind kind, bool curve = false)
+{
+    std::uint32_t id = 0;
+    for (const auto& k : s.keyframes)
+        if (k.kind == kind && (!curve || k.weight.function == sim::WeightFunction::Curve))
+            id = k.id;
+    return id;
+}
+
+} // namespace
+
+class TestInspector : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void init()
+    {
+        m_doc = std::make_unique<doc::Document>(testing::fieldCoverageScene());
+        m_inspector = std::make_unique<ui::Inspector>(m_doc.get());
+        m_inspector->resize(420, 700);
+        m_inspector->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_inspector.get()));
+    }
+    void cleanup()
+    {
+        m_inspector.reset();
+        m_doc.reset();
+    }
+
+    void everyFieldHasItsRowAndNoOther()
+    {
+        int rows = 0;
+        for (const auto& [kind, id] : everyItem(m_doc->scene())) {
+            show(kind, id);
+            for (const doc::FieldInfo* f : doc::fieldsOf(kind)) {
+                if (f->type == doc::FieldType::Custom || (f->fixed && f->type != doc::FieldType::Enum))
+                    continue;
+                const QString name = QStringLiteral("field:") + QLatin1String(f->key);
+                QWidget* row = m_inspector->findChild<QWidget*>(name);
+                const bool shown = row && row->isVisibleTo(m_inspector.get());
+                const bool applies = doc::fieldApplies(m_doc->scene(), kind, id, *f);
+                QVERIFY2(shown == applies, qPrintable(QStringLiteral("%1 of %2: shown %3, applies %4")
+                                                          .arg(name, doc::itemPath(m_doc->scene(), kind, id))
+                                                          .arg(shown).arg(applies)));
+                rows += shown;
+            }
+            // Nothing is shown as raw JSON: every row is a described field.
+            for (QWidget* w : m_inspector->findChildren<QWidget*>())
+                if (w->objectName().startsWith(QStringLiteral("field:")) && w->isVisibleTo(m_inspector.get()))
+                    QVERIFY(doc::findField(kind, w->objectName().mid(6)));
+        }
+        QVERIFY(rows > 200);
+        // An attribute keyframe shows no hold and no plausibility, a position keyframe does.
+        show(doc::ItemKind::Keyframe, keyframeOf(m_doc->scene(), sim::KeyframeKind::Attribute));
+        QVERIFY(!m_inspector->findChild<QWidget*>(QStringLiteral("field:hold.stiffness")));
+        QVERIFY(!m_inspector->findChild<QWidget*>(QStringLiteral("field:plausibility.enabled")));
+    }
+
+    void unitsAreUtf8AndNumbersPlain()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id;
+        show(doc::ItemKind::Keyframe, k);
+        auto* box = m_inspector->findChild<QWidget*>(QStringLiteral("field:hold.stiffness"))->findChild<QDoubleSpinBox*>();
+        QCOMPARE(box->suffix(), QStringLiteral(" 1/s\u00b2"));
+        auto* arrival = m_inspector->findChild<QWidget*>(QStringLiteral("field:arrival"))->findChild<QDoubleSpinBox*>();
+        QCOMPARE(arrival->text(), QStringLiteral("%1 frames").arg(m_doc->scene().findKeyframe(k)->arrival));
+    }
+
+    void numberBoxEditsWithKeys()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id;
+        show(doc::ItemKind::Keyframe, k);
+        auto* box = m_inspector->findChild<QWidget*>(QStringLiteral("field:hold.stiffness"))->findChild<QDoubleSpinBox*>();
+        const double before = m_doc->scene().findKeyframe(k)->hold.stiffness;
+        QCOMPARE(box->value(), before);
+        const int steps = m_doc->undoStack()->count();
+        box->setFocus();
+        box->selectAll();
+        QTest::keyClicks(box, QStringLiteral("150"));
+        QTest::keyClick(box, Qt::Key_Return);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->hold.stiffness, 150.0);
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+        m_doc->undoStack()->undo();
+        QCOMPARE(m_doc->scene().findKeyframe(k)->hold.stiffness, before);
+        QCOMPARE(box->value(), before); // the row follows undo
+    }
+
+    void checkBoxReachesArriveAtRest()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id;
+        show(doc::ItemKind::Keyframe, k);
+        auto* box = m_inspector->findChild<QWidget*>(QStringLiteral("field:arriveAtRest"))->findChild<QCheckBox*>();
+        QVERIFY(box);
+        QVERIFY(!m_doc->scene().findKeyframe(k)->arriveAtRest);
+        QTest::mouseClick(box, Qt::LeftButton, {}, QPoint(8, box->height() / 2));
+        QVERIFY(m_doc->scene().findKeyframe(k)->arriveAtRest);
+        m_doc->undoStack()->undo();
+        QVERIFY(!m_doc->scene().findKeyframe(k)->arriveAtRest);
+    }
+
+    void comboPicksEnumAndShape()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id;
+        show(doc::ItemKind::Keyframe, k);
+        auto* fill = m_inspector->findChild<QWidget*>(QStringLiteral("field:target.sampling"))->findChild<QComboBox*>();
+        QCOMPARE(fill->currentText(), QStringLiteral("Blue noise"));
+        fill->setFocus();
+        QTest::keyClick(fill, Qt::Key_Up);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->target.sampling, geometry::SamplingMethod::UniformRandom);
+        auto* morph = m_inspector->findChild<QWidget*>(QStringLiteral("field:target.morphFrom"))->findChild<QComboBox*>();
+        QCOMPARE(morph->currentIndex(), 0); // "none"
+        morph->setFocus();
+        QTest::keyClick(morph, Qt::Key_Down);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->target.morphFrom, std::optional(m_doc->scene().shapes.front().id));
+    }
+
+    void colourButtonOpensTheDialogWithAlpha()
+    {
+        const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Attribute);
+        show(doc::ItemKind::Keyframe, k);
+        auto* button = m_inspector->findChild<QWidget*>(QStringLiteral("field:attributes.color"))->findChild<QPushButton*>();
+        QVERIFY(button);
+        bool sawAlpha = false;
+        QTimer::singleShot(0, this, [&] {
+            auto* dialog = qobject_cast<QColorDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            sawAlpha = dialog->testOption(QColorDialog::ShowAlphaChannel);
+            dialog->setCurrentColor(QColor(255, 0, 0, 128));
+            QTest::keyClick(dialog, Qt::Key_Return);
+        });
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(sawAlpha);
+        const auto& c = m_doc->scene().findKeyframe(k)->attributes.color;
+        QVERIFY(c.has_value());
+        QCOMPARE((*c)[0], 1.0);
+        QCOMPARE((*c)[1], 0.0);
+        QVERIFY(std::abs((*c)[3] - 128.0 / 255.0) < 1e-6);
+    }
+
+    void vectorRowEditsOneComponent()
+    {
+        const std::uint32_t src = m_doc->scene().sources.front().def.id;
+        show(doc::ItemKind::Source, src);
+        auto* y = m_inspector->findChild<QWidget*>(QStringLiteral("field:center"))->findChild<QDoubleSpinBox*>(QStringLiteral("y"));
+        QVERIFY(y);
+        const sim::Vec3 before = m_doc->scene().findSource(src)->def.center;
+        y->setFocus();
+        y->selectAll();
+        QTest::keyClicks(y, QStringLiteral("0.5"));
+        QTest::keyClick(y, Qt::Key_Return);
+        const sim::Vec3 after = m_doc->scene().findSource(src)->def.center;
+        QCOMPARE(after.y(), 0.5);
+        QCOMPARE(after.x(), before.x());
+        QCOMPARE(after.z(), before.z());
+    }
+
+    void textAndCurveRows()
+    {
+        const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Position, true);
+        show(doc::ItemKind::Keyframe, k);
+        auto* curve = m_inspector->findChild<QWidget*>(QStringLiteral("field:weight.curve"))->findChild<QLineEdit*>();
+        curve->setFocus();
+        curve->selectAll();
+        QTest::keyClicks(curve, QStringLiteral("1, 0.2, 0"));
+        QTest::keyClick(curve, Qt::Key_Return);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->weight.curve, (std::vector<double>{1.0, 0.2, 0.0}));
+        auto* name = m_inspector->findChild<QWidget*>(QStringLiteral("field:name"))->findChild<QLineEdit*>();
+        name->setFocus();
+        name->selectAll();
+        QTest::keyClicks(name, QStringLiteral("formed"));
+        QTest::keyClick(name, Qt::Key_Return);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->name, QStringLiteral("formed").toStdString());
+        // A refused curve sample (above 1) names the keyframe and the field in words.
+        curve->setFocus();
+        curve->selectAll();
+        QTest::keyClicks(curve, QStringLiteral("2, 0"));
+        QTest::keyClick(curve, Qt::Key_Return);
+        QVERIFY2(m_inspector->lastError().startsWith(QStringLiteral("Keyframe \u201cformed\u201d: Weight curve must be in [0, 1]")),
+                 qPrintable(m_inspector->lastError()));
+        QCOMPARE(m_doc->scene().findKeyframe(k)->weight.curve, (std::vector<double>{1.0, 0.2, 0.0}));
+    }
+
+    void optionalFieldIsSetByItsBox()
+    {
+        const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Attribute);
+        show(doc::ItemKind::Keyframe, k);
+        auto* row = m_inspector->findChild<QWidget*>(QStringLiteral("field:attributes.opacity"));
+        auto* set = row->findChild<QCheckBox*>(QStringLiteral("set"));
+        QVERIFY(!m_doc->scene().findKeyframe(k)->attributes.opacity);
+        QTest::mouseClick(set, Qt::LeftButton, {}, QPoint(8, set->height() / 2));
+        QVERIFY(m_doc->scene().findKeyframe(k)->attributes.opacity.has_value());
+        QTest::mouseClick(set, Qt::LeftButton, {}, QPoint(8, set->height() / 2));
+        QVERIFY(!m_doc->scene().findKeyframe(k)->attributes.opacity);
+    }
+
+    void wheelNeedsFocusAndEditsKeepTheScroll()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id;
+        show(doc::ItemKind::Keyframe, k);
+        auto* scroll = m_inspector->findChild<QScrollArea*>();
+        QScrollBar* bar = scroll->verticalScrollBar();
+        QVERIFY(bar->maximum() > 0);
+        bar->setValue(bar->maximum());
+        auto* box = m_inspector->findChild<QWidget*>(QStringLiteral("field:plausibility.maxAttempts"))->findChild<QDoubleSpinBox*>();
+        const double attempts = box->value();
+        // The wheel over a spin box without focus scrolls the form, it does not change the value.
+        m_inspector->setFocus();
+        const QPoint at = box->rect().center();
+        QWheelEvent wheel(at, box->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(box, &wheel);
+        QCOMPARE(box->value(), attempts);
+        QCOMPARE(m_doc->scene().findKeyframe(k)->plausibility.maxAttempts, static_cast<int>(attempts));
+        const int scrolled = bar->value();
+        QVERIFY(m_inspector->edit(QStringLiteral("plausibility.enabled"), true));
+        QCOMPARE(bar->value(), scrolled);
+        QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
+    }
+
+private:
+    /// Shows an item and lets the new rows be shown (a layout shows the widgets it gets later).
+    void show(doc::ItemKind kind, std::uint32_t id)
+    {
+        m_inspector->showItem(kind, id);
+        QApplication::processEvents();
+    }
+
+    std::unique_ptr<doc::Document> m_doc;
+    std::unique_ptr<ui::Inspector> m_inspector;
+};
+
+QTEST_MAIN(TestInspector)
+#include "test_inspector.moc"

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "document/scene.h"
+
+#include <QWidget>
+
+namespace ks::ui {
+
+/// The inspector's editor for one field, chosen by the field's type: number boxes with the unit
+/// and range, a check box, a combo box of the enum's values, a colour button (QColorDialog, alpha
+/// included), vec2/vec3 rows, a picker of shapes or sources, a row of curve samples. An optional
+/// field gets a "set" check box in front. Spin boxes and combos take the mouse wheel only when
+/// they have focus, so scrolling the inspector never changes a value.
+class FieldEditor : public QWidget
+{
+    Q_OBJECT
+public:
+    /// The editor for `field`; `scene` lists the shapes and sources a reference may name.
+    static FieldEditor* create(const doc::FieldInfo& field, const doc::Scene& scene, QWidget* parent);
+
+    const doc::FieldInfo& field() const { return *m_field; }
+    /// Shows `value` without emitting edited().
+    void setValue(const doc::FieldValue& value);
+
+signals:
+    /// The artist set a new value.
+    void edited(const ks::doc::FieldValue& value);
+
+protected:
+    FieldEditor(const doc::FieldInfo& field, QWidget* parent);
+    virtual void show(const doc::FieldValue& value) = 0;
+    bool showing() const { return m_showing; }
+
+private:
+    const doc::FieldInfo* m_field;
+    bool m_showing = false;
+};
+
+/// "allAtStart" -> "All at start": an enum's JSON name in words.
+QString enumWords(const char* json);
+
+} // namespace ks::ui
