@@ -7,17 +7,19 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
 #include <QStandardPaths>
+#include <QUndoStack>
 #include <QUuid>
 
 namespace ks::ui {
 
 namespace {
 
-constexpr int kDefaultIntervalMs = 30'000;
+constexpr int kDefaultDebounceMs = 1500;
 
 QString metaPathOf(const QString& recovery)
 {
@@ -27,6 +29,17 @@ QString metaPathOf(const QString& recovery)
 QString lockPathOf(const QString& recovery)
 {
     return recovery + QStringLiteral(".lock");
+}
+
+/// Runs on the writer thread; "" or the reason it failed.
+QString writeAtomically(const QString& path, const QByteArray& bytes)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return QObject::tr("%1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+    if (file.write(bytes) != bytes.size() || !file.commit())
+        return QObject::tr("%1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+    return {};
 }
 
 } // namespace
@@ -45,9 +58,13 @@ Autosave::Autosave(doc::Document* document, const QString& folder, QObject* pare
     m_lock = std::make_unique<QLockFile>(lockPathOf(m_path));
     m_lock->setStaleLockTime(0); // held for the whole session; only a dead owner makes it stale
     m_lock->tryLock(0);
-    m_timer.setInterval(kDefaultIntervalMs);
-    connect(&m_timer, &QTimer::timeout, this, &Autosave::saveNow);
-    m_timer.start();
+    m_writer.setMaxThreadCount(1);
+    m_writer.setObjectName(QStringLiteral("keyswarm-autosave"));
+    m_debounce.setSingleShot(true);
+    m_debounce.setInterval(kDefaultDebounceMs);
+    connect(&m_debounce, &QTimer::timeout, this, &Autosave::saveNow);
+    connect(m_document, &doc::Document::changed, this, &Autosave::onChanged);
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &Autosave::onChanged);
 }
 
 Autosave::~Autosave()
@@ -55,35 +72,101 @@ Autosave::~Autosave()
     discard();
 }
 
-bool Autosave::saveNow()
+void Autosave::onChanged()
 {
-    QUndoStack* undo = m_document->undoStack();
-    if (undo->isClean() || undo->index() == m_savedIndex)
-        return false;
+    m_dirty = true;
+    if (!m_pendingSince.isValid())
+        m_pendingSince.start();
+    // Edits in a row (a drag) keep restarting the debounce; the oldest unsaved one bounds the wait.
+    if (m_pendingSince.elapsed() >= m_maxDelayMs)
+        saveNow();
+    else
+        m_debounce.start();
+}
+
+std::optional<Autosave::Snapshot> Autosave::snapshot()
+{
     try {
-        doc::SceneWriter::writeFile(m_document->scene(), m_path);
+        Snapshot out;
+        out.scene = doc::SceneWriter::write(m_document->scene());
+        QJsonObject meta;
+        meta.insert(QStringLiteral("originalPath"), m_document->filePath());
+        meta.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
+        out.meta = QJsonDocument(meta).toJson();
+        return out;
     } catch (const doc::DocumentError& e) {
         emit failed(QString::fromStdString(e.what()));
+        return std::nullopt;
+    }
+}
+
+QString Autosave::write(const QString& path, const Snapshot& snapshot)
+{
+    const QString error = writeAtomically(path, snapshot.scene);
+    return error.isEmpty() ? writeAtomically(metaPathOf(path), snapshot.meta) : error;
+}
+
+bool Autosave::saveNow()
+{
+    m_debounce.stop();
+    m_pendingSince.invalidate();
+    if (!m_dirty)
+        return false;
+    m_dirty = false;
+    if (m_document->undoStack()->isClean()) {
+        // What is on disk (or the untouched example) is the document: nothing to recover.
+        discard();
         return false;
     }
-    QJsonObject meta;
-    meta.insert(QStringLiteral("originalPath"), m_document->filePath());
-    meta.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
-    QSaveFile file(metaPathOf(m_path));
-    if (file.open(QIODevice::WriteOnly)) {
-        file.write(QJsonDocument(meta).toJson());
-        file.commit();
-    }
-    m_savedIndex = undo->index();
-    emit saved(m_path);
+    std::optional<Snapshot> snap = snapshot();
+    if (!snap)
+        return false;
+    m_writer.start([this, path = m_path, snap = std::move(*snap)] {
+        const QString error = write(path, snap);
+        // Queued to the UI thread; dropped if this object is gone by then.
+        QMetaObject::invokeMethod(this, [this, error, path] {
+            if (error.isEmpty())
+                emit saved(path);
+            else
+                emit failed(error);
+        });
+    });
     return true;
+}
+
+void Autosave::flush()
+{
+    m_writer.waitForDone();
 }
 
 void Autosave::discard()
 {
+    m_debounce.stop();
+    m_pendingSince.invalidate();
+    m_writer.waitForDone(); // a write still in flight would bring the file back
     QFile::remove(m_path);
     QFile::remove(metaPathOf(m_path));
-    m_savedIndex = -1;
+    m_dirty = false;
+}
+
+void Autosave::adopt(const RecoveryFile& orphan)
+{
+    m_debounce.stop();
+    m_pendingSince.invalidate();
+    m_writer.waitForDone();
+    // Written here, not queued: the orphan may go only once its content is safe in this copy.
+    const std::optional<Snapshot> snap = snapshot();
+    if (!snap)
+        return;
+    const QString error = write(m_path, *snap);
+    if (!error.isEmpty()) {
+        emit failed(error);
+        return;
+    }
+    m_dirty = false;
+    if (QFileInfo(orphan.path).absoluteFilePath() != QFileInfo(m_path).absoluteFilePath())
+        remove(orphan);
+    emit saved(m_path);
 }
 
 QList<RecoveryFile> Autosave::orphans(const QString& folder)

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QLockFile>
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QThreadPool>
 #include <QTimer>
 #include <memory>
+#include <optional>
 
 namespace ks::doc {
 class Document;
@@ -21,10 +24,14 @@ struct RecoveryFile
     QString savedAt;      ///< ISO time of the autosave
 };
 
-/// Every `interval` (30 s by default) writes the document, when it changed since the last write,
-/// to a recovery file in the app data folder. The file is guarded by a lock held for the life of
-/// the process: a recovery file whose lock is stale (its editor was killed or crashed) is offered
-/// at the next start; a clean exit removes it.
+/// Keeps a recovery copy of the document a moment after every edit: each change restarts a short
+/// debounce (`debounceMs`, 1.5 s), and a stream of edits (a long drag) is still written at least
+/// every `maxDelayMs` (5 s). The document is serialised on the UI thread (it is not thread-safe)
+/// and written with QSaveFile on a worker thread, so a big scene never stalls the editor and a
+/// crash mid-write leaves the previous copy whole. The file is guarded by a lock held for the life
+/// of the process: a recovery file whose lock is stale (its editor was killed or crashed) is
+/// offered at the next start. The copy stays until the document is saved (or back at its saved
+/// state), the editor exits cleanly, or a restored orphan is adopted by adopt().
 class Autosave : public QObject
 {
     Q_OBJECT
@@ -33,16 +40,24 @@ public:
     explicit Autosave(doc::Document* document, const QString& folder = {}, QObject* parent = nullptr);
     ~Autosave() override;
 
-    void setInterval(int ms) { m_timer.setInterval(ms); }
-    int interval() const { return m_timer.interval(); }
+    void setDebounce(int ms) { m_debounce.setInterval(ms); }
+    int debounceMs() const { return m_debounce.interval(); }
+    void setMaxDelay(int ms) { m_maxDelayMs = ms; }
+    int maxDelayMs() const { return m_maxDelayMs; }
     QString folder() const { return m_folder; }
     /// This session's recovery file.
     QString recoveryPath() const { return m_path; }
 
-    /// Writes now if the document changed since the last write; true when a file was written.
+    /// Queues a write of the document if it changed since the last one; true when queued.
+    /// saved() follows once the file is on disk.
     bool saveNow();
+    /// Waits for queued writes to reach the disk.
+    void flush();
     /// Removes this session's recovery file (after a save or on a clean exit).
     void discard();
+    /// The document now holds what `orphan` recovered: writes this session's copy, waits for it,
+    /// and only then deletes the orphan, so the work is on disk at every moment.
+    void adopt(const RecoveryFile& orphan);
 
     /// Recovery files of sessions that are no longer running.
     static QList<RecoveryFile> orphans(const QString& folder = {});
@@ -55,12 +70,26 @@ signals:
     void failed(const QString& message);
 
 private:
+    struct Snapshot
+    {
+        QByteArray scene;
+        QByteArray meta;
+    };
+    void onChanged();
+    /// The document and its metadata as bytes (UI thread; the model is not thread-safe).
+    std::optional<Snapshot> snapshot();
+    /// Any thread: "" or why it failed.
+    static QString write(const QString& path, const Snapshot& snapshot);
+
     doc::Document* m_document;
     QString m_folder;
     QString m_path;
     std::unique_ptr<QLockFile> m_lock;
-    QTimer m_timer;
-    int m_savedIndex = -1; // undo index at the last write (-1: nothing written yet)
+    QTimer m_debounce;
+    QElapsedTimer m_pendingSince; // first change not yet written (invalid: none)
+    int m_maxDelayMs = 5000;
+    bool m_dirty = false;  // changed since the last queued write
+    QThreadPool m_writer;  // one thread: writes land in the order they were queued
 };
 
 } // namespace ks::ui

@@ -763,6 +763,7 @@ static int autosaveChild(int argc, char** argv)
     window.findChild<ui::Inspector*>()->edit(QStringLiteral("count"), 4321);
     if (!window.autosave()->saveNow())
         return 3;
+    window.autosave()->flush();
     std::fputs("autosaved\n", stdout);
     std::fflush(stdout);
     return app.exec();
