@@ -1,10 +1,16 @@
 #include "timeline.h"
 
+#include "number_format.h"
+
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollBar>
+#include <QStyle>
+#include <QSignalBlocker>
+#include <QSpinBox>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -44,6 +50,118 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
     setMouseTracking(true);
     setMinimumHeight(kRulerHeight + kLaneHeight * 2);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    m_frameBox = new QSpinBox(this);
+    m_frameBox->setObjectName(QStringLiteral("timelineFrameBox"));
+    m_frameBox->setRange(0, m_frameCount - 1);
+    m_frameBox->setKeyboardTracking(false); // typing "120" visits 120, not 1 and 12 first
+    m_frameBox->setToolTip(tr("Current frame: type a frame and press Enter"));
+    m_frameBox->setGeometry(4, 4, 62, kRulerHeight - 8);
+    connect(m_frameBox, &QSpinBox::valueChanged, this, &Timeline::setCurrentFrame);
+    m_vScroll = new QScrollBar(Qt::Vertical, this);
+    m_vScroll->setObjectName(QStringLiteral("timelineLaneScroll"));
+    m_vScroll->hide();
+    connect(m_vScroll, &QScrollBar::valueChanged, this, qOverload<>(&QWidget::update));
+}
+
+void Timeline::layoutRows()
+{
+    // Lanes come grouped by kind (keyframes, then forces); each group gets a header row.
+    m_laneRow.clear();
+    m_headers.clear();
+    int row = 0;
+    for (int i = 0; i < m_lanes.size(); ++i) {
+        if (i == 0 || m_lanes[i].kind != m_lanes[i - 1].kind)
+            m_headers.push_back({row++, m_lanes[i].kind});
+        m_laneRow.push_back(row++);
+    }
+}
+
+void Timeline::updateScrollRange()
+{
+    const int content = contentRows() * kLaneHeight;
+    const int room = std::max(0, height() - kRulerHeight);
+    const int extent = style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, m_vScroll);
+    m_vScroll->setGeometry(width() - extent, kRulerHeight, extent, room);
+    m_vScroll->setRange(0, std::max(0, content - room));
+    m_vScroll->setPageStep(std::max(1, room));
+    m_vScroll->setSingleStep(kLaneHeight);
+    m_vScroll->setVisible(content > room);
+}
+
+void Timeline::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    updateScrollRange();
+}
+
+int Timeline::rowTop(int row) const
+{
+    return kRulerHeight + row * kLaneHeight - m_vScroll->value();
+}
+
+int Timeline::laneTop(int lane) const
+{
+    if (lane >= 0 && lane < m_laneRow.size())
+        return rowTop(m_laneRow[lane]);
+    return rowTop(contentRows());
+}
+
+void Timeline::setPlayRange(int in, int out)
+{
+    if (in >= 0 && out >= 0 && in > out)
+        std::swap(in, out);
+    if (in == m_in && out == m_out)
+        return;
+    m_in = in;
+    m_out = out;
+    update();
+    emit playRangeChanged(m_in, m_out);
+}
+
+void Timeline::setInAtCurrent()
+{
+    setPlayRange(m_current, m_out >= 0 && m_out >= m_current ? m_out : m_frameCount - 1);
+}
+
+void Timeline::setOutAtCurrent()
+{
+    setPlayRange(m_in >= 0 && m_in <= m_current ? m_in : 0, m_current);
+}
+
+void Timeline::clearPlayRange()
+{
+    setPlayRange(-1, -1);
+}
+
+QVector<int> Timeline::keyFrames() const
+{
+    QVector<int> frames;
+    for (const TimelineLane& l : m_lanes) {
+        if (l.kind != TimelineLane::Kind::Keyframe)
+            continue;
+        frames << l.activation << l.arrival;
+        if (l.hold > 0)
+            frames << l.holdEnd();
+    }
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    return frames;
+}
+
+void Timeline::goToNextKey()
+{
+    const QVector<int> keys = keyFrames();
+    const auto it = std::upper_bound(keys.begin(), keys.end(), m_current);
+    if (it != keys.end())
+        setCurrentFrame(*it);
+}
+
+void Timeline::goToPreviousKey()
+{
+    const QVector<int> keys = keyFrames();
+    const auto it = std::lower_bound(keys.begin(), keys.end(), m_current);
+    if (it != keys.begin())
+        setCurrentFrame(*(it - 1));
 }
 
 QSize Timeline::sizeHint() const
@@ -60,8 +178,11 @@ void Timeline::setFps(int fps)
 void Timeline::setFrameCount(int frames)
 {
     m_frameCount = std::max(1, frames);
+    m_frameBox->setRange(0, m_frameCount - 1);
     if (m_current >= m_frameCount)
         setCurrentFrame(m_frameCount - 1);
+    if (m_out >= m_frameCount)
+        setPlayRange(std::min(m_in, m_frameCount - 1), m_frameCount - 1);
     update();
 }
 
@@ -73,6 +194,8 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
         (m_dragLane >= lanes.size() || lanes[m_dragLane].id != m_dragOrigin.id))
         m_drag = DragPart::None;
     m_lanes = lanes;
+    layoutRows();
+    updateScrollRange();
     updateGeometry();
     update();
 }
@@ -114,6 +237,10 @@ void Timeline::setCurrentFrame(int frame)
     if (frame == m_current)
         return;
     m_current = frame;
+    {
+        const QSignalBlocker block(m_frameBox);
+        m_frameBox->setValue(frame);
+    }
     ensureVisible(frame);
     update();
     emit currentFrameChanged(frame);
@@ -134,8 +261,9 @@ int Timeline::laneAt(double y) const
 {
     if (y < kRulerHeight)
         return -1;
-    const int lane = static_cast<int>((y - kRulerHeight) / kLaneHeight);
-    return lane < m_lanes.size() ? lane : -1;
+    const int row = static_cast<int>(std::floor((y - kRulerHeight + m_vScroll->value()) / kLaneHeight));
+    const auto it = std::find(m_laneRow.begin(), m_laneRow.end(), row);
+    return it == m_laneRow.end() ? -1 : static_cast<int>(it - m_laneRow.begin());
 }
 
 Timeline::Hit Timeline::hitTest(QPointF pos) const
@@ -269,11 +397,17 @@ void Timeline::mouseDoubleClickEvent(QMouseEvent* event)
 
 void Timeline::wheelEvent(QWheelEvent* event)
 {
-    const double notches = event->angleDelta().y() / 120.0;
+    // Shift turns a vertical wheel into a horizontal one on some platforms.
+    const QPoint delta = event->angleDelta();
+    const double notches = (delta.y() != 0 ? delta.y() : delta.x()) / 120.0;
     if (event->modifiers() & Qt::ControlModifier) {
         const double anchorFrame = (event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame;
         setPixelsPerFrame(m_pixelsPerFrame * std::pow(1.2, notches));
         m_firstFrame = std::max(0.0, anchorFrame - (event->position().x() - kHeaderWidth) / m_pixelsPerFrame);
+    } else if (!(event->modifiers() & Qt::ShiftModifier) && m_vScroll->isVisible() &&
+               event->position().y() >= kRulerHeight) {
+        // Lanes that do not fit: the wheel scrolls them; Shift+wheel still pans time.
+        m_vScroll->setValue(m_vScroll->value() - static_cast<int>(std::lround(notches * 3 * kLaneHeight)));
     } else {
         const double step = 40.0 / m_pixelsPerFrame;
         m_firstFrame = std::clamp(m_firstFrame - notches * step, 0.0, std::max(0.0, m_frameCount - 1.0));
@@ -315,6 +449,16 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
     menu.addAction(tr("Add Keyframe at Frame %1").arg(frame), this,
                    [this, frame] { emit addKeyframeRequested(frame); });
     menu.addAction(tr("Move Playhead Here"), this, [this, frame] { setCurrentFrame(frame); });
+    menu.addAction(tr("Play From Here (In)"), this, [this, frame] {
+        setCurrentFrame(frame);
+        setInAtCurrent();
+    });
+    menu.addAction(tr("Play Up To Here (Out)"), this, [this, frame] {
+        setCurrentFrame(frame);
+        setOutAtCurrent();
+    });
+    if (m_in >= 0)
+        menu.addAction(tr("Clear Play Range"), this, &Timeline::clearPlayRange);
     if (lane >= 0) {
         const TimelineLane l = m_lanes[lane];
         menu.addSeparator();
@@ -333,6 +477,20 @@ void Timeline::paintEvent(QPaintEvent*)
     p.fillRect(rect(), palette().base());
     paintLanes(p);
     paintRuler(p);
+    if (m_in >= 0 && m_out >= 0) {
+        // Outside the play range: shaded, with a bracket at each end on the ruler.
+        const QColor shade = palette().base().color().lightness() < 128 ? QColor(0, 0, 0, 110)
+                                                                         : QColor(0, 0, 0, 45);
+        const double inX = std::max<double>(kHeaderWidth, frameToX(m_in - 0.5));
+        const double outX = std::max<double>(kHeaderWidth, frameToX(m_out + 0.5));
+        p.fillRect(QRectF(kHeaderWidth, 0, inX - kHeaderWidth, height()), shade);
+        p.fillRect(QRectF(outX, 0, std::max(0.0, width() - outX), height()), shade);
+        const QColor bracket = segmentColor(2, palette());
+        p.setPen(QPen(bracket, 2.0));
+        for (const double x : {inX, outX})
+            if (x > kHeaderWidth)
+                p.drawLine(QPointF(x, 0), QPointF(x, kRulerHeight));
+    }
     // Playhead over everything.
     const double x = frameToX(m_current);
     if (x >= kHeaderWidth) {
@@ -350,9 +508,10 @@ void Timeline::paintRuler(QPainter& p)
     const QPalette& pal = palette();
     p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.button());
     p.setPen(pal.buttonText().color());
-    p.drawText(
-        QRect(4, 0, kHeaderWidth - 8, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
-        tr("%1 / %2\n%3 s").arg(m_current).arg(m_frameCount - 1).arg(m_current / double(m_fps), 0, 'f', 2));
+    // The frame box sits at the left of the corner; the time of the playhead beside it.
+    const int textLeft = m_frameBox->geometry().right() + 4;
+    p.drawText(QRect(textLeft, 0, kHeaderWidth - textLeft - 2, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
+               formatSeconds(m_current, m_fps));
     p.save();
     p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
     const int step = labelStep(m_pixelsPerFrame, 48.0);
@@ -367,8 +526,8 @@ void Timeline::paintRuler(QPainter& p)
         const bool major = f % step == 0;
         p.drawLine(QPointF(x, kRulerHeight - (major ? 10 : 4)), QPointF(x, kRulerHeight));
         if (major) {
-            p.drawText(QPointF(x + 2, 11), QString::number(f));
-            p.drawText(QPointF(x + 2, 22), tr("%1s").arg(f / double(m_fps), 0, 'g', 4));
+            p.drawText(QPointF(x + 2, 11), formatFrames(f));
+            p.drawText(QPointF(x + 2, 22), formatSeconds(f, m_fps));
         }
     }
     // Cached checkpoints: scrubbing near them is instant.
@@ -386,6 +545,20 @@ void Timeline::paintRuler(QPainter& p)
 void Timeline::paintLanes(QPainter& p)
 {
     const QPalette& pal = palette();
+    for (const auto& [row, kind] : m_headers) {
+        const QRect r(0, rowTop(row), width(), kLaneHeight);
+        p.fillRect(r, pal.button());
+        p.setPen(pal.buttonText().color());
+        QFont bold = p.font();
+        bold.setBold(true);
+        p.save();
+        p.setFont(bold);
+        const int n = static_cast<int>(std::count_if(m_lanes.begin(), m_lanes.end(),
+                                                     [kind = kind](const TimelineLane& l) { return l.kind == kind; }));
+        p.drawText(r.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft,
+                   (kind == TimelineLane::Kind::Keyframe ? tr("Keyframes (%1)") : tr("Forces (%1)")).arg(n));
+        p.restore();
+    }
     for (int i = 0; i < m_lanes.size(); ++i) {
         const TimelineLane& l = m_lanes[i];
         const QRect row(0, laneTop(i), width(), kLaneHeight);
@@ -395,9 +568,8 @@ void Timeline::paintLanes(QPainter& p)
         p.setPen(selected ? pal.highlightedText().color() : pal.text().color());
         if (selected)
             p.fillRect(QRect(0, row.top(), kHeaderWidth, kLaneHeight), pal.highlight());
-        const QString prefix = l.kind == TimelineLane::Kind::Force ? tr("force ") : QString();
-        p.drawText(QRect(6, row.top(), kHeaderWidth - 10, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
-                   p.fontMetrics().elidedText(prefix + l.label, Qt::ElideRight, kHeaderWidth - 10));
+        p.drawText(QRect(14, row.top(), kHeaderWidth - 18, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
+                   p.fontMetrics().elidedText(l.label, Qt::ElideRight, kHeaderWidth - 18));
         p.save();
         p.setClipRect(QRect(kHeaderWidth, row.top(), width() - kHeaderWidth, kLaneHeight));
         const auto segment = [&](int from, int to, int which, bool hatched) {

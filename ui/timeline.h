@@ -4,6 +4,9 @@
 #include <QVector>
 #include <QWidget>
 
+class QScrollBar;
+class QSpinBox;
+
 namespace ks::ui {
 
 /// What the timeline draws for one keyframe or force, in frames. A keyframe travels from
@@ -30,11 +33,13 @@ struct TimelineLane
     friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
 };
 
-/// The timeline: a ruler in frames and seconds, the playhead, one lane per keyframe/force with its
-/// activation -> arrival -> hold -> release segments. Scrub by dragging the ruler, drag a lane's
+/// The timeline: a ruler in frames and seconds with a frame box to type a frame, the playhead, the
+/// in/out play range, one lane per keyframe/force with its activation -> arrival -> hold -> release
+/// segments, grouped by kind under a header row each. Scrub by dragging the ruler, drag a lane's
 /// body to move it, drag a segment edge to retime it, double-click to add a keyframe, Ctrl+wheel
-/// to zoom, wheel to pan. The widget owns no document data: it shows lanes it is given and
-/// reports edits as signals (a drag ends with `laneEditFinished`, one undo step per gesture).
+/// to zoom, wheel to scroll the lanes when they do not fit (else to pan), Shift+wheel to pan. The
+/// widget owns no document data: it shows lanes it is given and reports edits as signals (a drag
+/// ends with `laneEditFinished`, one undo step per gesture).
 class Timeline : public QWidget
 {
     Q_OBJECT
@@ -54,6 +59,15 @@ public:
     QString selectedLane() const { return m_selected; }
 
     int currentFrame() const { return m_current; }
+    /// The in/out play range (inclusive); -1/-1 when unset (the whole scene plays).
+    int inFrame() const { return m_in; }
+    int outFrame() const { return m_out; }
+    void setPlayRange(int in, int out);
+    /// The frames a keyframe lane starts, arrives or ends its hold at, ascending, each once.
+    QVector<int> keyFrames() const;
+    /// The spin box that types a frame (a child in the ruler's corner).
+    QSpinBox* frameBox() const { return m_frameBox; }
+    QScrollBar* verticalScrollBar() const { return m_vScroll; }
     /// Pixels per frame; zoom changes it, clamped to [0.5, 60].
     double pixelsPerFrame() const { return m_pixelsPerFrame; }
     void setPixelsPerFrame(double ppf);
@@ -65,7 +79,9 @@ public:
     int xToFrame(double x) const;
     /// Geometry helpers used by the tests and the painter.
     int rulerHeight() const { return kRulerHeight; }
-    int laneTop(int lane) const { return kRulerHeight + lane * kLaneHeight; }
+    /// Top of lane `lane` (lanes().size(): just below the last row), after the group headers and
+    /// the vertical scroll.
+    int laneTop(int lane) const;
     int laneHeight() const { return kLaneHeight; }
     int headerWidth() const { return kHeaderWidth; }
 
@@ -76,6 +92,13 @@ public:
 public slots:
     /// Move the playhead (clamped) and emit currentFrameChanged when it moved.
     void setCurrentFrame(int frame);
+    /// In/out at the playhead (an in after the out moves the out along, and the other way round).
+    void setInAtCurrent();
+    void setOutAtCurrent();
+    void clearPlayRange();
+    /// The playhead to the next / previous keyFrames() entry; nothing when there is none.
+    void goToNextKey();
+    void goToPreviousKey();
 
 signals:
     void currentFrameChanged(int frame);
@@ -85,6 +108,7 @@ signals:
     void addKeyframeRequested(int frame);
     void deleteLaneRequested(const QString& id);
     void playPauseRequested();
+    void playRangeChanged(int in, int out);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -94,6 +118,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
@@ -123,6 +148,11 @@ private:
     void paintLanes(class QPainter& p);
     void ensureVisible(int frame);
     int laneAt(double y) const;
+    /// Row of each lane (group headers take rows too) and the header rows with their kind.
+    void layoutRows();
+    void updateScrollRange();
+    int rowTop(int row) const;
+    int contentRows() const { return static_cast<int>(m_laneRow.size() + m_headers.size()); }
 
     int m_fps = 30;
     int m_frameCount = 240;
@@ -132,6 +162,12 @@ private:
     QVector<TimelineLane> m_lanes;
     QVector<int> m_cached;
     QString m_selected;
+    int m_in = -1;
+    int m_out = -1;
+    QVector<int> m_laneRow;                             // row of lane i
+    QVector<std::pair<int, TimelineLane::Kind>> m_headers; // (row, kind) of each group header
+    QSpinBox* m_frameBox = nullptr;
+    QScrollBar* m_vScroll = nullptr;
 
     DragPart m_drag = DragPart::None;
     int m_dragLane = -1;

@@ -2,8 +2,11 @@
 #include "timeline.h"
 
 #include <QPainter>
+#include <QScrollBar>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QtTest>
+#include <QtTest/qtestspontaneevent.h>
 
 using namespace ks::ui;
 
@@ -21,6 +24,9 @@ private slots:
     void doubleClickAsksForAKeyframe();
     void theReleaseIsAnInstantMarker();
     void coloursFollowThePalette();
+    void lanesThatDoNotFitScrollVertically();
+    void theFrameBoxTypesAFrame();
+    void thePlayRangeIsShadedOutside();
 
 private:
     Timeline* m_timeline = nullptr;
@@ -179,6 +185,86 @@ void TestTimeline::coloursFollowThePalette()
         const QPoint ruler(10, 1); // left of the playhead, above the frame label
         QCOMPARE(image.pixelColor(ruler), palette.color(QPalette::Button));
     }
+}
+
+void TestTimeline::lanesThatDoNotFitScrollVertically()
+{
+    QVector<TimelineLane> lanes;
+    for (int i = 0; i < 12; ++i) {
+        TimelineLane l;
+        l.id = QStringLiteral("kf%1").arg(i);
+        l.label = QStringLiteral("lane %1").arg(i);
+        l.activation = 10 + i;
+        l.arrival = 60 + i;
+        lanes.push_back(l);
+    }
+    for (int i = 0; i < 4; ++i) {
+        TimelineLane l;
+        l.id = QStringLiteral("force%1").arg(i);
+        l.label = QStringLiteral("force %1").arg(i);
+        l.kind = TimelineLane::Kind::Force;
+        l.arrival = 239;
+        lanes.push_back(l);
+    }
+    m_timeline->setLanes(lanes);
+    QScrollBar* bar = m_timeline->verticalScrollBar();
+    QVERIFY(bar->isVisible());
+    // The last lane is below the bottom; the wheel over the lanes scrolls them into view.
+    const int last = static_cast<int>(lanes.size()) - 1;
+    QVERIFY(m_timeline->laneTop(last) > m_timeline->height());
+    const QPoint over(m_timeline->width() / 2, m_timeline->rulerHeight() + 20);
+    for (int i = 0; i < 10; ++i) {
+        QWheelEvent wheel(QPointF(over), QPointF(m_timeline->mapToGlobal(over)), QPoint(), QPoint(0, -120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QSpontaneKeyEvent::setSpontaneous(&wheel);
+        qApp->notify(m_timeline, &wheel);
+    }
+    QCOMPARE(bar->value(), bar->maximum());
+    QVERIFY(m_timeline->laneTop(last) + m_timeline->laneHeight() <= m_timeline->height());
+    QCOMPARE(m_timeline->firstVisibleFrame(), 0.0); // scrolled, not panned
+    // A click on the scrolled lane picks that lane.
+    QSignalSpy selected(m_timeline, &Timeline::laneSelected);
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {},
+                      QPoint(int(m_timeline->frameToX(100)), m_timeline->laneTop(last) + 12));
+    QCOMPARE(selected.count(), 1);
+    QCOMPARE(selected.at(0).at(0).toString(), QStringLiteral("force3"));
+}
+
+void TestTimeline::theFrameBoxTypesAFrame()
+{
+    QSignalSpy frames(m_timeline, &Timeline::currentFrameChanged);
+    QSpinBox* box = m_timeline->frameBox();
+    QVERIFY(box->isVisible());
+    QTest::mouseClick(box, Qt::LeftButton, {}, QPoint(6, box->height() / 2));
+    box->selectAll();
+    QTest::keyClicks(box, QStringLiteral("191"));
+    QCOMPARE(frames.count(), 0); // not while typing: 1 and 19 are not visited
+    QTest::keyClick(box, Qt::Key_Return);
+    QCOMPARE(m_timeline->currentFrame(), 191);
+    QCOMPARE(frames.count(), 1);
+    m_timeline->setCurrentFrame(12);
+    QCOMPARE(box->value(), 12);
+}
+
+void TestTimeline::thePlayRangeIsShadedOutside()
+{
+    QSignalSpy ranges(m_timeline, &Timeline::playRangeChanged);
+    m_timeline->setCurrentFrame(100);
+    m_timeline->setInAtCurrent();
+    m_timeline->setCurrentFrame(150);
+    m_timeline->setOutAtCurrent();
+    QCOMPARE(m_timeline->inFrame(), 100);
+    QCOMPARE(m_timeline->outFrame(), 150);
+    QCOMPARE(ranges.last().at(0).toInt(), 100);
+    QCOMPARE(ranges.last().at(1).toInt(), 150);
+    const QImage image = m_timeline->grab().toImage();
+    const int y = m_timeline->height() - 3; // empty space below the lanes
+    const QColor outside = image.pixelColor(int(m_timeline->frameToX(50)), y);
+    const QColor inside = image.pixelColor(int(m_timeline->frameToX(120)), y);
+    QVERIFY2(outside.lightness() < inside.lightness(),
+             qPrintable(QStringLiteral("%1 vs %2").arg(outside.name(), inside.name())));
+    m_timeline->clearPlayRange();
+    QCOMPARE(m_timeline->inFrame(), -1);
 }
 
 QTEST_MAIN(TestTimeline)
