@@ -15,10 +15,13 @@ PlaybackController::PlaybackController(QObject* parent) : QObject(parent)
         emit cacheStatsChanged(stats);
     });
     connect(m_worker, &SimulationWorker::sceneRejected, this, &PlaybackController::sceneRejected);
+    connect(m_worker, &SimulationWorker::progress, this, &PlaybackController::simulating);
+    m_monotonic.start();
     m_thread.setObjectName(QStringLiteral("keyswarm-simulation"));
     m_thread.start();
     m_timer.setTimerType(Qt::PreciseTimer);
-    m_timer.setInterval(1000 / m_fps);
+    // The timer only polls the clock; a short interval keeps the shown frame close to the due one.
+    m_timer.setInterval(std::max(1, 1000 / (2 * m_fps)));
     connect(&m_timer, &QTimer::timeout, this, &PlaybackController::tick);
 }
 
@@ -31,8 +34,11 @@ PlaybackController::~PlaybackController()
 
 void PlaybackController::setScene(const sim::SceneDef& def, std::int64_t firstAffectedStep)
 {
-    m_fps = std::max(1, def.grid.fps);
-    m_timer.setInterval(std::max(1, 1000 / m_fps));
+    if (std::max(1, def.grid.fps) != m_fps) {
+        m_fps = std::max(1, def.grid.fps);
+        m_timer.setInterval(std::max(1, 1000 / (2 * m_fps)));
+        restartClock();
+    }
     m_hasScene = true;
     m_worker->postScene(def, firstAffectedStep);
     m_worker->postFrame(m_current);
@@ -69,6 +75,13 @@ void PlaybackController::setFocusKeyframe(std::uint32_t id)
 
 void PlaybackController::seek(int frame)
 {
+    request(frame);
+    if (isPlaying())
+        restartClock(); // a scrub while playing plays on from where the user put the playhead
+}
+
+void PlaybackController::request(int frame)
+{
     frame = std::clamp(frame, 0, m_frameCount - 1);
     const bool moved = frame != m_current;
     m_current = frame;
@@ -80,14 +93,48 @@ void PlaybackController::seek(int frame)
         emit currentFrameChanged(frame);
 }
 
+void PlaybackController::setPlayRange(int in, int out)
+{
+    m_in = in;
+    m_out = out;
+    if (isPlaying() && (m_current < playStart() || m_current > playEnd()))
+        seek(playStart());
+    restartClock();
+}
+
+void PlaybackController::setClock(std::function<qint64()> nowMs)
+{
+    m_clock = std::move(nowMs);
+    restartClock();
+}
+
+qint64 PlaybackController::now() const
+{
+    return m_clock ? m_clock() : m_monotonic.elapsed();
+}
+
+void PlaybackController::restartClock()
+{
+    m_playStartMs = now();
+    m_playStartFrame = m_current;
+}
+
 void PlaybackController::play()
 {
     if (m_timer.isActive())
         return;
-    if (!m_loop && m_current >= m_frameCount - 1)
-        seek(0);
+    if (m_current < playStart() || m_current > playEnd() || (!m_loop && m_current >= playEnd()))
+        seek(playStart());
+    restartClock();
+    m_dropped = 0;
+    m_keepingUp = true;
+    m_shownFps = 0.0;
+    m_rateWindowStartMs = m_playStartMs;
+    m_rateWindowShown = 0;
+    m_rateWindowDropped = 0;
     m_timer.start();
     emit playingChanged(true);
+    emit playbackStatusChanged();
 }
 
 void PlaybackController::pause()
@@ -95,7 +142,10 @@ void PlaybackController::pause()
     if (!m_timer.isActive())
         return;
     m_timer.stop();
+    m_shownFps = 0.0;
+    m_keepingUp = true;
     emit playingChanged(false);
+    emit playbackStatusChanged();
 }
 
 void PlaybackController::togglePlay()
@@ -113,18 +163,33 @@ void PlaybackController::setLoop(bool loop)
 
 void PlaybackController::tick()
 {
-    // Drop frames instead of queueing them: the playhead advances only when the last one is shown.
+    // The frame due now, by the clock. While the last request is still being computed nothing new
+    // is asked for (the worker would chase an ever-moving target); once it is shown, playback jumps
+    // to the due frame, dropping the ones in between.
     if (m_awaiting)
         return;
-    int next = m_current + 1;
-    if (next >= m_frameCount) {
+    const qint64 t = now();
+    int due = m_playStartFrame + static_cast<int>((t - m_playStartMs) * m_fps / 1000);
+    if (due <= m_current)
+        return;
+    if (due > playEnd()) {
         if (!m_loop) {
+            request(playEnd());
             pause();
             return;
         }
-        next = 0;
+        // Wrap in time too, so a loop keeps the beat instead of restarting the clock late.
+        const int span = playEnd() - playStart() + 1;
+        const int past = due - playEnd() - 1;
+        due = playStart() + past % span;
+        m_playStartFrame = due;
+        m_playStartMs = t;
+    } else {
+        const int skipped = due - m_current - 1;
+        m_dropped += skipped;
+        m_rateWindowDropped += skipped;
     }
-    seek(next);
+    request(due);
 }
 
 void PlaybackController::onFrameReady(SpriteFramePtr frame, double latencyMs)
@@ -134,6 +199,21 @@ void PlaybackController::onFrameReady(SpriteFramePtr frame, double latencyMs)
     if (m_shown && m_shown->frame == m_current)
         m_awaiting = false;
     emit frameShown(m_shown);
+    if (!isPlaying())
+        return;
+    ++m_rateWindowShown;
+    const qint64 t = now();
+    if (t - m_rateWindowStartMs >= 1000) {
+        m_shownFps = m_rateWindowShown * 1000.0 / static_cast<double>(t - m_rateWindowStartMs);
+        m_keepingUp = m_rateWindowDropped == 0;
+        m_rateWindowStartMs = t;
+        m_rateWindowShown = 0;
+        m_rateWindowDropped = 0;
+        emit playbackStatusChanged();
+    } else if (m_rateWindowDropped > 0 && m_keepingUp) {
+        m_keepingUp = false; // say so at once; the rate follows at the end of the window
+        emit playbackStatusChanged();
+    }
 }
 
 } // namespace ks::ui

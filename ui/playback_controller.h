@@ -2,15 +2,21 @@
 
 #include "simulation_worker.h"
 
+#include <algorithm>
+
+#include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
 #include <QTimer>
+#include <functional>
 
 namespace ks::ui {
 
 /// The playhead and the simulation behind it, for the UI thread. The simulation runs on its own
-/// thread (SimulationWorker); this object requests frames, plays them at the scene's fps (dropping
-/// frames rather than queueing when the simulation is slower), loops, and reports what is shown.
+/// thread (SimulationWorker); this object requests frames and plays them in real time: the frame
+/// shown is the one the clock says (start frame + elapsed x fps), so when the simulation is slower
+/// than the scene's fps frames are dropped, never played slow, and `keepingUp()` says so. It loops
+/// over the in/out play range (the whole scene when unset) and reports what is shown.
 class PlaybackController : public QObject
 {
     Q_OBJECT
@@ -34,6 +40,18 @@ public:
     const CacheStats& cacheStats() const { return m_cacheStats; }
     /// Latency of the last delivered frame, request to delivery, ms.
     double lastLatencyMs() const { return m_lastLatency; }
+    /// While playing: false when frames were dropped over the last second.
+    bool keepingUp() const { return m_keepingUp; }
+    /// Frames shown per second while playing, over the last second (0 when paused).
+    double shownFps() const { return m_shownFps; }
+    /// Frames skipped to stay in real time since play() started.
+    int droppedFrames() const { return m_dropped; }
+    /// Loop over [in, out] (inclusive); -1/-1: the whole scene.
+    void setPlayRange(int in, int out);
+    int playStart() const { return m_in >= 0 ? std::min(m_in, m_frameCount - 1) : 0; }
+    int playEnd() const { return m_out >= 0 ? std::min(m_out, m_frameCount - 1) : m_frameCount - 1; }
+    /// The milliseconds clock playback follows (tests drive a fake one); default: monotonic.
+    void setClock(std::function<qint64()> nowMs);
 
     /// Checkpoint every `intervalFrames` frames within `budgetBytes`.
     void setCacheConfig(int intervalFrames, qint64 budgetBytes);
@@ -60,10 +78,18 @@ signals:
     void playingChanged(bool playing);
     void cacheStatsChanged(const ks::ui::CacheStats& stats);
     void sceneRejected(const QString& message);
+    /// Playing state, shown fps or keeping-up changed (the viewport overlay follows).
+    void playbackStatusChanged();
+    /// A frame far from any cached state is being simulated: `reached` of `target`, from `from`.
+    void simulating(int reached, int target, int from);
 
 private:
     void onFrameReady(SpriteFramePtr frame, double latencyMs);
     void tick();
+    /// Moves the playhead and asks for the frame, leaving the play clock alone.
+    void request(int frame);
+    void restartClock();
+    qint64 now() const;
 
     QThread m_thread;
     SimulationWorker* m_worker = nullptr; // lives on m_thread; deleted when the thread finishes
@@ -77,6 +103,18 @@ private:
     SpriteFramePtr m_shown;
     CacheStats m_cacheStats;
     double m_lastLatency = 0.0;
+    int m_in = -1;
+    int m_out = -1;
+    std::function<qint64()> m_clock; // empty: m_monotonic
+    QElapsedTimer m_monotonic;
+    qint64 m_playStartMs = 0;  // clock time at which m_playStartFrame was due
+    int m_playStartFrame = 0;
+    int m_dropped = 0;
+    bool m_keepingUp = true;
+    double m_shownFps = 0.0;
+    qint64 m_rateWindowStartMs = 0; // shownFps / keepingUp are measured over ~1 s windows
+    int m_rateWindowShown = 0;
+    int m_rateWindowDropped = 0;
 };
 
 } // namespace ks::ui

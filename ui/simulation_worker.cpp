@@ -12,6 +12,10 @@ namespace ks::ui {
 
 namespace {
 
+/// More frames than this to simulate for one request: a cold jump, with progress reports.
+constexpr int kColdJumpFrames = 8;
+constexpr double kProgressIntervalMs = 100.0;
+
 /// Milliseconds on a monotonic clock shared by both threads.
 double nowMs()
 {
@@ -236,7 +240,16 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
             m_world->reset();
     }
     bool cacheGrew = false;
+    // A jump that has to simulate many frames reports its progress, so the viewport can say what
+    // it is doing instead of showing an old frame as if it were the one asked for.
+    const int fromFrame = static_cast<int>(m_world->currentStep() / grid.substeps);
+    const bool cold = frame - fromFrame > kColdJumpFrames;
+    double lastProgressMs = cold ? nowMs() - kProgressIntervalMs : 0.0;
     while (m_world->currentStep() < target) {
+        if (cold && nowMs() - lastProgressMs >= kProgressIntervalMs) {
+            lastProgressMs = nowMs();
+            emit progress(static_cast<int>(m_world->currentStep() / grid.substeps), frame, fromFrame);
+        }
         const std::int64_t nextFrameStep = (m_world->currentStep() / grid.substeps + 1) * grid.substeps;
         while (m_world->currentStep() < nextFrameStep)
             m_world->step();

@@ -57,6 +57,9 @@ signals:
     void cacheChanged(const ks::ui::CacheStats& stats);
     /// The scene was refused by the engine (the previous scene stays); message names the field.
     void sceneRejected(const QString& message);
+    /// A long computation (a cold jump) is under way: at `reached` on the way from `from` to
+    /// `target`, sent about every 100 ms.
+    void progress(int reached, int target, int from);
 
 private:
     void drain();

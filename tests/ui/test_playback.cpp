@@ -58,6 +58,7 @@ private slots:
     void anEditKeepsCheckpointsBeforeItsFirstEffect();
     void anEditKeepsThePlausibilityPathsChosenBeforeIt();
     void playAdvancesAndLoops();
+    void playbackKeepsRealTimeByDroppingFrames();
     void aBadSceneIsRejectedAndTheOldOneStays();
     void scrubLatencyAfterOnePlayThrough();
     void scrubLatencyOnTheHowdyExample();
@@ -186,6 +187,39 @@ void TestPlayback::playAdvancesAndLoops()
     c.play();
     QTRY_VERIFY_WITH_TIMEOUT(!c.isPlaying(), 20000);
     QCOMPARE(c.currentFrame(), 5);
+}
+
+void TestPlayback::playbackKeepsRealTimeByDroppingFrames()
+{
+    ui::PlaybackController c;
+    c.setFrameCount(120);
+    c.setScene(testing::howdyLikeScene(200));
+    QVERIFY(waitForFrame(c, 0));
+    // A clock the test moves: a slow frame is a jump of the clock, not a slow machine.
+    qint64 now = 0;
+    c.setClock([&now] { return now; });
+    c.play();
+    QVERIFY(c.keepingUp());
+    now = 1000; // a whole second went by while frame 0 was shown
+    const int due = c.fps();
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == due, 20000);
+    QVERIFY(waitForFrame(c, due));
+    QCOMPARE(c.droppedFrames(), due - 1); // the frames in between were dropped, not played late
+    QTRY_VERIFY_WITH_TIMEOUT(!c.keepingUp(), 20000);
+
+    // The play range: outside it, playing jumps in; past its end, it wraps and keeps the beat.
+    c.setPlayRange(10, 20);
+    QCOMPARE(c.currentFrame(), 10);
+    QVERIFY(waitForFrame(c, 10));
+    const auto framesOfTime = [&c](int frames) { return (frames * 1000 + c.fps() - 1) / c.fps(); };
+    now += framesOfTime(5);
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 15, 20000);
+    QVERIFY(waitForFrame(c, 15));
+    now += framesOfTime(10); // 25 is due: four past the out point is 14
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 14, 20000);
+    c.pause();
+    QVERIFY(!c.isPlaying());
+    QVERIFY(c.keepingUp()); // paused: nothing to keep up with
 }
 
 void TestPlayback::aBadSceneIsRejectedAndTheOldOneStays()
