@@ -1,5 +1,7 @@
 #include "viewport.h"
 
+#include "number_format.h"
+
 #include <QFile>
 #include <QLabel>
 #include <QLocale>
@@ -8,10 +10,13 @@
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFramebufferObject>
+#include <QOpenGLPaintDevice>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
 #include <QPainter>
+#include <QPainterPath>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -26,6 +31,9 @@ QString shaderSource(const QString& name)
         return {};
     return QString::fromUtf8(file.readAll());
 }
+
+/// How much the area outside the export frame is darkened (of 255).
+constexpr int kOutsideDimAlpha = 110;
 
 bool isAtLeast33(const QSurfaceFormat& format)
 {
@@ -94,6 +102,9 @@ bool Viewport::openGl33Available(QString* why)
 void Viewport::setFrame(SpriteFramePtr frame)
 {
     m_frame = std::move(frame);
+    if (m_frame && m_frame->frame == m_progressTarget)
+        m_progressTarget = -1; // arrived
+    drawOverlay();
     update();
 }
 
@@ -101,6 +112,60 @@ void Viewport::setRenderSettings(const render::RenderSettings& settings)
 {
     m_settings = settings;
     update();
+}
+
+void Viewport::setExportFrame(const QRectF& sceneRect)
+{
+    m_exportFrame = sceneRect;
+    update();
+}
+
+void Viewport::setPlaybackStatus(const PlaybackStatus& status)
+{
+    m_status = status;
+    drawOverlay();
+    update();
+}
+
+void Viewport::setWantedFrame(int frame)
+{
+    m_wanted = frame;
+    drawOverlay();
+    update();
+}
+
+void Viewport::setSimulationProgress(int reached, int target, int from)
+{
+    m_progressReached = reached;
+    m_progressTarget = target;
+    m_progressFrom = from;
+    drawOverlay();
+    update();
+}
+
+bool Viewport::isShowingProgress() const
+{
+    const bool stale = !m_frame || m_frame->frame != m_wanted;
+    return stale && m_wanted >= 0 && m_progressTarget == m_wanted;
+}
+
+QString Viewport::overlayText() const
+{
+    const qsizetype count = m_frame ? static_cast<qsizetype>(m_frame->sprites.size()) : 0;
+    QString state;
+    if (!m_status.playing)
+        state = tr("paused");
+    else if (m_status.keepingUp)
+        state = tr("playing %1 fps").arg(formatNumber(std::max(m_status.shownFps, 0.0), 0));
+    else
+        state = tr("playing %1 of %2 fps: dropping frames")
+                    .arg(formatNumber(m_status.shownFps, 0), formatFrames(m_status.sceneFps));
+    const QString frameText =
+        m_frame && m_frame->frame >= 0 ? formatFrames(m_frame->frame) : QStringLiteral("-");
+    QString text = tr("%1   %2 particles   frame %3").arg(state, QLocale().toString(count), frameText);
+    if (isShowingProgress())
+        text += tr("   simulating frame %1 of %2").arg(formatFrames(m_progressReached), formatFrames(m_progressTarget));
+    return text;
 }
 
 void Viewport::setOverlayVisible(bool visible)
@@ -234,8 +299,18 @@ void Viewport::paintGL()
         return;
     drawSprites(pixels);
     resolve(pixels);
-    if (m_overlayVisible)
-        drawOverlay();
+    if (!m_exportFrame.isEmpty() || isShowingProgress()) {
+        // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
+        // by QWidget::grab() and the frame and progress would be missing from window grabs.
+        QOpenGLPaintDevice device(pixels);
+        device.setDevicePixelRatio(devicePixelRatioF());
+        QPainter painter(&device);
+        if (!m_exportFrame.isEmpty())
+            drawExportFrame(painter);
+        if (isShowingProgress())
+            drawProgress(painter);
+    }
+    drawOverlay();
 }
 
 void Viewport::drawSprites(QSize pixels)
@@ -300,14 +375,50 @@ void Viewport::resolve(QSize pixels)
     m_gl->glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+void Viewport::drawExportFrame(QPainter& painter)
+{
+    const QPointF a = m_camera.sceneToWidget(m_exportFrame.topLeft(), size());
+    const QPointF b = m_camera.sceneToWidget(m_exportFrame.bottomRight(), size());
+    const QRectF frame = QRectF(a, b).normalized();
+    // Outside the frame: dimmed, as it will not be in the export.
+    QPainterPath outside;
+    outside.addRect(QRectF(rect()));
+    QPainterPath inside;
+    inside.addRect(frame);
+    painter.fillPath(outside.subtracted(inside), QColor(0, 0, 0, kOutsideDimAlpha));
+    painter.setPen(QPen(QColor(235, 235, 235, 230), 1.0));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(frame);
+    const double inset = (1.0 - kSafeArea) / 2.0;
+    const QRectF safe = frame.adjusted(frame.width() * inset, frame.height() * inset, -frame.width() * inset,
+                                       -frame.height() * inset);
+    painter.setPen(QPen(QColor(235, 235, 235, 140), 1.0, Qt::DashLine));
+    painter.drawRect(safe);
+}
+
+void Viewport::drawProgress(QPainter& painter)
+{
+    // The old frame stays visible, dimmed, under the bar: context, not a claim.
+    painter.fillRect(rect(), QColor(0, 0, 0, 120));
+    const double span = std::max(1, m_progressTarget - m_progressFrom);
+    const double done = std::clamp((m_progressReached - m_progressFrom) / span, 0.0, 1.0);
+    const QRectF bar(width() * 0.2, height() * 0.5 - 4, width() * 0.6, 8);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 255, 255, 60));
+    painter.drawRoundedRect(bar, 4, 4);
+    painter.setBrush(QColor(90, 160, 240));
+    painter.drawRoundedRect(QRectF(bar.left(), bar.top(), bar.width() * done, bar.height()), 4, 4);
+    painter.setPen(QColor(235, 235, 235));
+    painter.drawText(QRectF(bar.left(), bar.top() - 28, bar.width(), 22), Qt::AlignCenter,
+                     tr("simulating frame %1 of %2").arg(formatFrames(m_progressReached),
+                                                          formatFrames(m_progressTarget)));
+}
+
 void Viewport::drawOverlay()
 {
-    const qsizetype count = m_frame ? static_cast<qsizetype>(m_frame->sprites.size()) : 0;
-    const QString frameText = m_frame && m_frame->frame >= 0 ? QString::number(m_frame->frame) : tr("-");
-    const QString text = tr("%1 fps   %2 particles   frame %3")
-                             .arg(m_fps, 0, 'f', 0)
-                             .arg(QLocale().toString(count))
-                             .arg(frameText);
+    if (!m_overlayVisible)
+        return;
+    const QString text = overlayText();
     if (m_overlay->text() != text) {
         m_overlay->setText(text);
         m_overlay->adjustSize();

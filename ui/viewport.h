@@ -17,9 +17,21 @@ class QLabel;
 
 namespace ks::ui {
 
+/// What the overlay says about playback.
+struct PlaybackStatus
+{
+    bool playing = false;
+    double shownFps = 0.0; ///< frames shown per second over the last second
+    int sceneFps = 30;
+    bool keepingUp = true; ///< false: frames are being dropped to stay in real time
+};
+
 /// The live simulation view: instanced soft sprites on an OpenGL 3.3 core context with the CPU
 /// renderer's sprite profile, blending and sRGB resolve (so it shows what an export will contain),
-/// pan (drag) and zoom (wheel), an overlay with FPS, particle count and frame. When no 3.3 context
+/// pan (drag) and zoom (wheel). Over it: the export frame with its safe area, what lies outside it
+/// dimmed; an overlay with the playback state ("paused", fps, dropping frames), particle count and
+/// frame; and while a far frame is simulated, "simulating frame N of M" with a progress bar over
+/// the dimmed old frame, so an old frame never passes for the one asked for. When no 3.3 context
 /// can be had it says so in plain words instead of drawing garbage.
 class Viewport : public QOpenGLWidget
 {
@@ -41,6 +53,19 @@ public:
     void setRenderSettings(const render::RenderSettings& settings);
     const render::RenderSettings& renderSettings() const { return m_settings; }
     void setOverlayVisible(bool visible);
+    /// The export frame in scene units (empty: none drawn). The safe area is kSafeArea of it.
+    void setExportFrame(const QRectF& sceneRect);
+    QRectF exportFrame() const { return m_exportFrame; }
+    static constexpr double kSafeArea = 0.9;
+    void setPlaybackStatus(const PlaybackStatus& status);
+    /// The frame the playhead is on; a shown frame that differs is stale.
+    void setWantedFrame(int frame);
+    /// Progress of simulating toward `target` (from `from`, now at `reached`).
+    void setSimulationProgress(int reached, int target, int from);
+    /// Whether the progress of a cold jump is being shown (the shown frame is not the wanted one).
+    bool isShowingProgress() const;
+    /// The overlay's text (also what tests read).
+    QString overlayText() const;
     bool overlayVisible() const { return m_overlayVisible; }
 
     ViewCamera& camera() { return m_camera; }
@@ -52,7 +77,7 @@ public:
 
     /// Empty when GL initialised; otherwise the reason shown in the widget.
     QString unavailableReason() const { return m_unavailable; }
-    /// Frames drawn per second over the last second (what the overlay shows).
+    /// Frames painted per second over the last second (the overlay shows the playback rate).
     double framesPerSecond() const { return m_fps; }
 
 signals:
@@ -73,6 +98,8 @@ private:
     void drawSprites(QSize pixels);
     void resolve(QSize pixels);
     void drawOverlay();
+    void drawExportFrame(class QPainter& painter);
+    void drawProgress(class QPainter& painter);
     void drawUnavailable();
     void releaseGl();
 
@@ -94,6 +121,12 @@ private:
     std::unique_ptr<QOpenGLFramebufferObject> m_layer; // linear premultiplied RGBA16F
     QOpenGLExtraFunctions* m_gl = nullptr;
     QString m_unavailable;
+    QRectF m_exportFrame;
+    PlaybackStatus m_status;
+    int m_wanted = -1;
+    int m_progressReached = -1;
+    int m_progressTarget = -1;
+    int m_progressFrom = 0;
 
     QPoint m_lastMouse;
     bool m_panning = false;

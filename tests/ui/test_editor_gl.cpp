@@ -21,6 +21,7 @@ class TestEditorGl : public QObject
 
 private slots:
     void opensOnTheDefaultScenePlaying();
+    void aColdJumpShowsProgressAndPausedSaysSo();
 };
 
 void TestEditorGl::opensOnTheDefaultScenePlaying()
@@ -60,6 +61,47 @@ void TestEditorGl::opensOnTheDefaultScenePlaying()
         QTest::qWait(300);
         QVERIFY(window.grab().save(shot));
     }
+    window.document()->undoStack()->setClean();
+}
+
+void TestEditorGl::aColdJumpShowsProgressAndPausedSaysSo()
+{
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openExample(QStringLiteral("howdy")));
+    ui::Viewport* viewport = window.viewport();
+    QVERIFY(viewport);
+    ui::PlaybackController* playback = window.playback();
+    QTRY_VERIFY_WITH_TIMEOUT(playback->shownFrame() && playback->shownFrame()->frame == 0, 60000);
+    QVERIFY2(viewport->overlayText().startsWith(QStringLiteral("paused")), qPrintable(viewport->overlayText()));
+    QVERIFY(viewport->exportFrame().isValid());
+
+    // Nothing cached near frame 200: while it is simulated the viewport says so, and the frame it
+    // still shows is never the one asked for.
+    QStringList seen;
+    bool passedOff = false;
+    connect(playback, &ui::PlaybackController::simulating, this, [&](int reached, int target) {
+        seen << viewport->overlayText();
+        passedOff |= !viewport->isShowingProgress() || reached >= target ||
+                     (viewport->frame() && viewport->frame()->frame == target);
+    });
+    playback->seek(200);
+    QTRY_VERIFY_WITH_TIMEOUT(playback->shownFrame() && playback->shownFrame()->frame == 200, 120000);
+    QVERIFY(!seen.isEmpty());
+    QVERIFY2(seen.first().contains(QStringLiteral("simulating frame")) &&
+                 seen.first().contains(QStringLiteral("of 200")),
+             qPrintable(seen.first()));
+    QVERIFY(!passedOff);
+    QVERIFY(!viewport->isShowingProgress());
+    QVERIFY(!viewport->overlayText().contains(QStringLiteral("simulating")));
+
+    playback->play();
+    QTRY_VERIFY_WITH_TIMEOUT(viewport->overlayText().startsWith(QStringLiteral("playing")), 30000);
+    playback->pause();
+    QTRY_VERIFY_WITH_TIMEOUT(viewport->overlayText().startsWith(QStringLiteral("paused")), 30000);
     window.document()->undoStack()->setClean();
 }
 

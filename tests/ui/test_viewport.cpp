@@ -81,6 +81,7 @@ private slots:
     void matchesCpuRenderer_data();
     void matchesCpuRenderer();
     void panAndZoomKeepTheSceneUnderTheCursor();
+    void theExportFrameIsDrawnAndOutsideDimmed();
 };
 
 void TestViewport::matchesCpuRenderer_data()
@@ -160,6 +161,52 @@ void TestViewport::panAndZoomKeepTheSceneUnderTheCursor()
             camera.sceneToWidget(QPointF(0, 0), widget).y());
     camera.zoomAt(cursor, std::nan(""), widget);
     QVERIFY(std::isfinite(camera.viewHeight()));
+}
+
+void TestViewport::theExportFrameIsDrawnAndOutsideDimmed()
+{
+    QString why;
+    if (!ui::Viewport::openGl33Available(&why))
+        QFAIL(qPrintable(QStringLiteral("no GL 3.3 on this display: ") + why));
+    render::RenderSettings settings;
+    settings.background = {0.5f, 0.5f, 0.5f, 1.0f}; // mid grey: dimming shows
+    ui::Viewport viewport;
+    viewport.resize(400, 200);
+    viewport.setRenderSettings(settings);
+    viewport.setOverlayVisible(false);
+    viewport.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+    // A 16:9 frame shown in a 2:1 view with room around it.
+    const QRectF frame(-0.8, -0.45, 1.6, 0.9);
+    viewport.fitTo(QRectF(-1.0, -0.5, 2.0, 1.0));
+    viewport.setExportFrame(frame);
+    const QImage image = viewport.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    if (!qEnvironmentVariableIsEmpty("KEYSWARM_TEST_DUMP"))
+        image.save(QStringLiteral("viewport_export_frame.png"));
+    const double dpr = viewport.devicePixelRatioF();
+    const auto px = [&](QPointF scene) {
+        const QPointF w = viewport.camera().sceneToWidget(scene, viewport.size()) * dpr;
+        return image.pixelColor(w.toPoint());
+    };
+    const QColor inside = px(QPointF(0.0, 0.0));
+    const QColor outside = px(QPointF(-0.9, 0.0)); // left of the frame
+    QVERIFY2(outside.lightness() + 20 < inside.lightness(),
+             qPrintable(QStringLiteral("%1 vs %2").arg(outside.name(), inside.name())));
+    // The frame's edge and the safe area (90%) are drawn lighter than the grey inside.
+    const QPointF edge = viewport.camera().sceneToWidget(frame.topLeft(), viewport.size()) * dpr;
+    const QPointF safe = viewport.camera().sceneToWidget(
+        QPointF(frame.left() + frame.width() * 0.05, 0.0), viewport.size()) * dpr;
+    bool edgeLit = false;
+    bool safeLit = false;
+    for (int dx = -1; dx <= 1; ++dx) {
+        edgeLit |= image.pixelColor(int(edge.x()) + dx, int(std::lround(viewport.height() * dpr / 2)))
+                       .lightness() > inside.lightness() + 10;
+        for (int dy = -4; dy <= 4; ++dy) // the safe area is dashed
+            safeLit |= image.pixelColor(int(safe.x()) + dx, int(safe.y()) + dy).lightness() >
+                       inside.lightness() + 10;
+    }
+    QVERIFY(edgeLit);
+    QVERIFY(safeLit);
 }
 
 QTEST_MAIN(TestViewport)
