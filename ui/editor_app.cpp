@@ -30,7 +30,7 @@ int runEditor(int argc, char** argv, const QString& file)
     window.resize(1400, 900);
     window.show();
     if (file.isEmpty())
-        window.openDefaultScene();
+        window.openStartupDocument();
     else if (!window.openFile(file))
         window.openDefaultScene();
     // After the window is up, so the question has a parent to sit on.

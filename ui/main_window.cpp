@@ -12,10 +12,12 @@
 #include "document/scene_reader.h"
 #include "export_dialog.h"
 #include "inspector.h"
+#include "number_format.h"
 #include "playback_controller.h"
 #include "timeline.h"
 #include "undo_gesture.h"
 #include "viewport.h"
+#include "wheel_guard.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -28,6 +30,7 @@
 #include <QFontComboBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -53,6 +56,9 @@ QString formatBytes(qint64 bytes)
     return QLocale().formattedDataSize(bytes, 1, QLocale::DataSizeTraditionalFormat);
 }
 
+constexpr double kNewKeyframeTravelFrames = 60.0;
+constexpr double kNewKeyframeHoldFrames = 30.0;
+
 QString laneId(doc::ItemKind kind, std::uint32_t id)
 {
     return (kind == doc::ItemKind::Keyframe ? QStringLiteral("keyframe:") : QStringLiteral("force:")) +
@@ -72,6 +78,17 @@ std::optional<std::pair<doc::ItemKind, std::uint32_t>> parseLane(const QString& 
         lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force, id);
 }
 
+/// The platform's bindings for `key` plus `extra`, each once: a sequence listed twice makes the
+/// shortcut ambiguous, and Qt then triggers neither.
+QList<QKeySequence> bindingsWith(QKeySequence::StandardKey key, const QList<QKeySequence>& extra)
+{
+    QList<QKeySequence> out;
+    for (const QKeySequence& k : QKeySequence::keyBindings(key) + extra)
+        if (!k.isEmpty() && !out.contains(k))
+            out.push_back(k);
+    return out;
+}
+
 } // namespace
 
 MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWindow(parent)
@@ -79,6 +96,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     setObjectName(QStringLiteral("KeyswarmMainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
     setDockNestingEnabled(true);
+    WheelGuard::install();
     m_document = new doc::Document(this);
     m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
     m_assetDir = QDir::current();
@@ -91,6 +109,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
         m_viewport = new Viewport(this);
         setCentralWidget(m_viewport);
         connect(m_playback, &PlaybackController::frameShown, m_viewport, &Viewport::setFrame);
+        connectViewportStatus();
     } else {
         m_noGlLabel = new QLabel(tr("The live viewport needs OpenGL 3.3.\n%1\n"
                                     "Editing, the timeline and export still work.")
@@ -103,6 +122,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
 
     createDocks();
     createActions();
+    createTimelineActions();
     createMenus();
     createToolBars();
     createStatusBar();
@@ -210,8 +230,10 @@ void MainWindow::createActions()
         &QAction::triggered, this, &MainWindow::open);
     connect(make(QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save, QStyle::SP_DialogSaveButton),
             &QAction::triggered, this, &MainWindow::save);
-    connect(make(QStringLiteral("actionSaveAs"), tr("Save &As..."), QKeySequence::SaveAs),
-            &QAction::triggered, this, &MainWindow::saveAs);
+    QAction* saveAsAction = make(QStringLiteral("actionSaveAs"), tr("Save &As..."));
+    saveAsAction->setShortcuts(
+        bindingsWith(QKeySequence::SaveAs, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}));
+    connect(saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
     connect(make(QStringLiteral("actionExport"), tr("&Export..."), QKeySequence(Qt::CTRL | Qt::Key_E)),
             &QAction::triggered, this, &MainWindow::exportFrames);
     connect(make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
@@ -237,7 +259,8 @@ void MainWindow::createActions()
     addAction(undoAction);
     QAction* redoAction = undo->createRedoAction(this, tr("&Redo"));
     redoAction->setObjectName(QStringLiteral("actionRedo"));
-    redoAction->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+    redoAction->setShortcuts(bindingsWith(QKeySequence::Redo, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
+                                                               QKeySequence(Qt::CTRL | Qt::Key_Y)}));
     addAction(redoAction);
 
     QAction* playPause = make(QStringLiteral("actionPlayPause"), tr("&Play"), QKeySequence(Qt::Key_Space),
@@ -327,6 +350,43 @@ void MainWindow::createActions()
             &QAction::triggered, this, [this] { m_canvas->addObstacleFromSelectedShape(); });
 }
 
+void MainWindow::connectViewportStatus()
+{
+    connect(m_playback, &PlaybackController::playbackStatusChanged, m_viewport, [this] {
+        PlaybackStatus status;
+        status.playing = m_playback->isPlaying();
+        status.shownFps = m_playback->shownFps();
+        status.sceneFps = m_playback->fps();
+        status.keepingUp = m_playback->keepingUp();
+        m_viewport->setPlaybackStatus(status);
+    });
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_viewport, &Viewport::setWantedFrame);
+    connect(m_playback, &PlaybackController::simulating, m_viewport, &Viewport::setSimulationProgress);
+    m_viewport->setWantedFrame(m_playback->currentFrame());
+}
+
+void MainWindow::createTimelineActions()
+{
+    const auto make = [this](const char* name, const QString& text, const QKeySequence& key) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        a->setShortcut(key);
+        addAction(a);
+        return a;
+    };
+    connect(make("actionPreviousKey", tr("Pre&vious Keyframe"), QKeySequence(Qt::CTRL | Qt::Key_Left)),
+            &QAction::triggered, m_timeline, &Timeline::goToPreviousKey);
+    connect(make("actionNextKey", tr("Ne&xt Keyframe"), QKeySequence(Qt::CTRL | Qt::Key_Right)),
+            &QAction::triggered, m_timeline, &Timeline::goToNextKey);
+    connect(make("actionSetIn", tr("Set &In Point"), QKeySequence(Qt::Key_BracketLeft)), &QAction::triggered,
+            m_timeline, &Timeline::setInAtCurrent);
+    connect(make("actionSetOut", tr("Set O&ut Point"), QKeySequence(Qt::Key_BracketRight)),
+            &QAction::triggered, m_timeline, &Timeline::setOutAtCurrent);
+    connect(make("actionClearRange", tr("&Clear Play Range"), QKeySequence(Qt::ALT | Qt::Key_BracketLeft)),
+            &QAction::triggered, m_timeline, &Timeline::clearPlayRange);
+    connect(m_timeline, &Timeline::playRangeChanged, m_playback, &PlaybackController::setPlayRange);
+}
+
 void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -379,7 +439,10 @@ void MainWindow::createMenus()
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
     for (const char* name : {"actionPlayPause", "actionLoop", "actionStepBackward", "actionStepForward",
-                             "actionGoToStart", "actionGoToEnd"})
+                             "actionGoToStart", "actionGoToEnd", "actionPreviousKey", "actionNextKey"})
+        play->addAction(action(QString::fromLatin1(name)));
+    play->addSeparator();
+    for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange"})
         play->addAction(action(QString::fromLatin1(name)));
 }
 
@@ -495,8 +558,18 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
     }
     updateLanes();
     updateTitle();
+    showExportFrame();
     if (event.affectsSimulation || event.action == doc::ChangeAction::Reset)
         rebuildSimulation(event.action == doc::ChangeAction::Reset ? 0 : event.firstFrame);
+}
+
+void MainWindow::showExportFrame()
+{
+    if (!m_viewport)
+        return;
+    const doc::Settings& s = m_document->scene().settings;
+    const double w = s.viewHeight * s.width / std::max(1, s.height);
+    m_viewport->setExportFrame(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
 }
 
 void MainWindow::rebuildSimulation(std::int64_t firstFrame)
@@ -630,23 +703,47 @@ bool MainWindow::addKeyframeForSelection(int frame)
         return false;
     }
     const doc::Scene& scene = m_document->scene();
-    const int last = static_cast<int>(scene.settings.durationFrames) - 1;
     doc::Keyframe k;
     k.id = scene.nextId();
     const doc::Shape* shape = scene.findShape(*shapeId);
     k.name = shape && !shape->name.empty() ? "form " + shape->name : "form";
     k.kind = sim::KeyframeKind::Position;
-    k.activation = std::clamp(frame, 0, std::max(0, last - 1));
-    k.arrival = std::min<double>(last, k.activation + 60.0);
-    k.hold.durationFrames = std::min(30.0, last - k.arrival);
+    k.activation = std::max(0, frame);
+    k.arrival = k.activation + kNewKeyframeTravelFrames;
+    k.hold.durationFrames = kNewKeyframeHoldFrames;
     k.rMin = 0.2;
     k.target.kind = doc::TargetKind::Shape;
     k.target.shape = *shapeId;
-    m_document->undoStack()->push(new doc::AddKeyframe(m_document, k));
+    pushKeyframeExtendingScene(k);
     m_selectedKeyframe = k.id;
     m_timeline->setSelectedLane(laneId(doc::ItemKind::Keyframe, k.id));
     m_inspector->showItem(doc::ItemKind::Keyframe, k.id);
     return true;
+}
+
+void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
+{
+    // The keyframe keeps its full travel and hold; a scene too short for it grows in the same
+    // undo step (and says so), instead of the arrival being squeezed onto the last frame.
+    const std::int64_t duration = m_document->scene().settings.durationFrames;
+    const auto needed = static_cast<std::int64_t>(std::ceil(k.arrival + k.hold.durationFrames)) + 1;
+    QUndoStack* undo = m_document->undoStack();
+    if (needed <= duration) {
+        undo->push(new doc::AddKeyframe(m_document, k));
+        return;
+    }
+    undo->beginMacro(tr("Add %1 (scene extended to %2 frames)")
+                         .arg(QString::fromStdString(k.name), formatFrames(needed)));
+    undo->push(new doc::SetValue(m_document, doc::ItemKind::Settings, 0, QStringLiteral("durationFrames"),
+                                 static_cast<double>(needed)));
+    undo->push(new doc::AddKeyframe(m_document, k));
+    undo->endMacro();
+    const int fps = std::max(1, m_document->scene().settings.fps);
+    statusBar()->showMessage(tr("The scene was %1 frames, too short for the keyframe to arrive and hold: "
+                                "extended to %2 frames (%3 s). Ctrl+Z undoes both.")
+                                 .arg(formatFrames(duration), formatFrames(needed),
+                                      formatNumber(static_cast<double>(needed) / fps)),
+                             10000);
 }
 
 void MainWindow::updateTitle()
@@ -682,6 +779,20 @@ void MainWindow::openDefaultScene()
 {
     openExample(QStringLiteral("howdy"));
     m_playback->play();
+}
+
+void MainWindow::openStartupDocument()
+{
+    // The last document when it is still there; otherwise (a fresh machine) the default scene.
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    const bool reopened = !recent.isEmpty() && QFileInfo::exists(recent.first()) && openFile(recent.first());
+    if (!reopened)
+        openExample(QStringLiteral("howdy"));
+    // Either way the effect plays at once: what a start looks like does not depend on history.
+    m_playback->play();
+    const QAction* fresh = action(QStringLiteral("actionNew"));
+    statusBar()->showMessage(
+        tr("%1: new from template").arg(fresh->shortcut().toString(QKeySequence::NativeText)));
 }
 
 bool MainWindow::openExample(const QString& name)
@@ -843,7 +954,9 @@ void MainWindow::offerRecovery()
         box.exec();
         if (box.clickedButton() == restore) {
             if (restoreRecovery(r.path, r.originalPath)) {
-                Autosave::remove(r);
+                // The copy goes only once this session has written its own: a second crash right
+                // after restoring must not lose the restored work.
+                m_autosave->adopt(r);
                 return;
             }
         } else if (box.clickedButton() == discard) {

@@ -18,6 +18,7 @@ class QUndoView;
 
 namespace ks::doc {
 class Document;
+struct Keyframe;
 }
 
 namespace ks::ui {
@@ -46,6 +47,10 @@ public:
 
     /// Opens the bundled default scene ("howdy") and starts playing it.
     void openDefaultScene();
+    /// What a start without a file opens: the last document (the first recent file, when it still
+    /// exists) or, on a fresh machine, the default scene; playing, with the New shortcut hinted in
+    /// the status bar.
+    void openStartupDocument();
     /// Opens a bundled example by name.
     bool openExample(const QString& name);
     /// Loads a file. On error shows a dialog with the message and JSON path and leaves the
@@ -82,6 +87,9 @@ protected:
 
 private:
     void createActions();
+    void createTimelineActions();
+    void connectViewportStatus();
+    void showExportFrame();
     void createMenus();
     void createToolBars();
     void createDocks();
@@ -98,6 +106,7 @@ private:
     void updateLanes();
     void onLaneEdited(const struct TimelineLane& lane, bool finished);
     void updateDiagnostics();
+    void pushKeyframeExtendingScene(const doc::Keyframe& k);
     void showError(const QString& title, const QString& message);
     bool maybeSave();
     void newDocument();

@@ -9,6 +9,8 @@ add_library(keyswarm_ui STATIC
     playback_controller.h playback_controller.cpp
     autosave.h autosave.cpp
     undo_gesture.h undo_gesture.cpp
+    wheel_guard.h wheel_guard.cpp
+    number_format.h number_format.cpp
     canvas.h canvas.cpp
     inspector.h inspector.cpp
     export_dialog.h export_dialog.cpp
