@@ -23,6 +23,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -87,6 +88,13 @@ QList<QKeySequence> bindingsWith(QKeySequence::StandardKey key, const QList<QKey
         if (!k.isEmpty() && !out.contains(k))
             out.push_back(k);
     return out;
+}
+
+/// An autosave's ISO time as the user reads it ("17 December 2026 03:14"), local time.
+QString savedAtText(const QString& iso)
+{
+    const QDateTime t = QDateTime::fromString(iso, Qt::ISODate);
+    return t.isValid() ? QLocale().toString(t.toLocalTime(), QLocale::LongFormat) : QObject::tr("an unknown time");
 }
 
 } // namespace
@@ -396,8 +404,8 @@ void MainWindow::createMenus()
     QMenu* examples = file->addMenu(tr("Open E&xample"));
     for (const QString& name : doc::exampleNames())
         examples->addAction(name, this, [this, name] {
-            if (maybeSave())
-                openExample(name);
+            if (maybeSave() && openExample(name))
+                m_playback->play();
         });
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionSave")));
@@ -861,8 +869,8 @@ void MainWindow::open()
     if (!maybeSave())
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kFileFilter);
-    if (!path.isEmpty())
-        openFile(path);
+    if (!path.isEmpty() && openFile(path))
+        m_playback->play(); // every document opens the way the default scene does: playing
 }
 
 bool MainWindow::save()
@@ -929,8 +937,8 @@ void MainWindow::updateRecentMenu()
         m_recentMenu
             ->addAction(QFileInfo(path).fileName(), this,
                         [this, path] {
-                            if (maybeSave())
-                                openFile(path);
+                            if (maybeSave() && openFile(path))
+                                m_playback->play();
                         })
             ->setToolTip(path);
     m_recentMenu->setEnabled(!recent.isEmpty());
@@ -943,7 +951,8 @@ void MainWindow::offerRecovery()
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved document") : r.originalPath;
         QMessageBox box(
             QMessageBox::Question, tr("Recover unsaved work?"),
-            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists.").arg(what, r.savedAt),
+            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists.")
+                .arg(what, savedAtText(r.savedAt)),
             QMessageBox::NoButton, this);
         box.setObjectName(QString::fromLatin1(kRecoveryDialog));
         QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);

@@ -145,8 +145,9 @@ void Viewport::setSimulationProgress(int reached, int target, int from)
 
 bool Viewport::isShowingProgress() const
 {
-    const bool stale = !m_frame || m_frame->frame != m_wanted;
-    return stale && m_wanted >= 0 && m_progressTarget == m_wanted;
+    // Not "shown frame != wanted": after an edit the old frame has the wanted number but shows the
+    // old scene. Progress comes before its frame, and setFrame() clears it when the frame arrives.
+    return m_wanted >= 0 && m_progressTarget == m_wanted;
 }
 
 QString Viewport::overlayText() const

@@ -62,7 +62,8 @@ public:
     void setWantedFrame(int frame);
     /// Progress of simulating toward `target` (from `from`, now at `reached`).
     void setSimulationProgress(int reached, int target, int from);
-    /// Whether the progress of a cold jump is being shown (the shown frame is not the wanted one).
+    /// Whether the progress of a long simulation toward the wanted frame is being shown (the frame
+    /// on screen is not that frame yet).
     bool isShowingProgress() const;
     /// The overlay's text (also what tests read).
     QString overlayText() const;

@@ -384,6 +384,11 @@ void TestControls::theOverlaySaysPausedDroppingAndSimulating()
     viewport.setFrame(arrived);
     QVERIFY(!viewport.isShowingProgress());
     QVERIFY(!viewport.overlayText().contains(QStringLiteral("simulating")));
+    // After an edit the frame on screen has the wanted number but the old scene: still not passed off.
+    viewport.setSimulationProgress(30, 200, 10);
+    QVERIFY(viewport.isShowingProgress());
+    viewport.setFrame(arrived);
+    QVERIFY(!viewport.isShowingProgress());
 }
 
 int main(int argc, char** argv)
