@@ -88,8 +88,8 @@ private:
     QTimer m_debounce;
     QElapsedTimer m_pendingSince; // first change not yet written (invalid: none)
     int m_maxDelayMs = 5000;
-    bool m_dirty = false;  // changed since the last queued write
-    QThreadPool m_writer;  // one thread: writes land in the order they were queued
+    bool m_dirty = false; // changed since the last queued write
+    QThreadPool m_writer; // one thread: writes land in the order they were queued
 };
 
 } // namespace ks::ui

@@ -94,7 +94,8 @@ QList<QKeySequence> bindingsWith(QKeySequence::StandardKey key, const QList<QKey
 QString savedAtText(const QString& iso)
 {
     const QDateTime t = QDateTime::fromString(iso, Qt::ISODate);
-    return t.isValid() ? QLocale().toString(t.toLocalTime(), QLocale::LongFormat) : QObject::tr("an unknown time");
+    return t.isValid() ? QLocale().toString(t.toLocalTime(), QLocale::LongFormat)
+                       : QObject::tr("an unknown time");
 }
 
 } // namespace
@@ -577,7 +578,8 @@ void MainWindow::showExportFrame()
         return;
     const doc::Settings& s = m_document->scene().settings;
     const double w = s.viewHeight * s.width / std::max(1, s.height);
-    m_viewport->setExportFrame(QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+    m_viewport->setExportFrame(
+        QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
 }
 
 void MainWindow::rebuildSimulation(std::int64_t firstFrame)
@@ -740,8 +742,8 @@ void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
         undo->push(new doc::AddKeyframe(m_document, k));
         return;
     }
-    undo->beginMacro(tr("Add %1 (scene extended to %2 frames)")
-                         .arg(QString::fromStdString(k.name), formatFrames(needed)));
+    undo->beginMacro(
+        tr("Add %1 (scene extended to %2 frames)").arg(QString::fromStdString(k.name), formatFrames(needed)));
     undo->push(new doc::SetValue(m_document, doc::ItemKind::Settings, 0, QStringLiteral("durationFrames"),
                                  static_cast<double>(needed)));
     undo->push(new doc::AddKeyframe(m_document, k));
@@ -949,11 +951,10 @@ void MainWindow::offerRecovery()
     const QList<RecoveryFile> orphans = Autosave::orphans(m_autosave->folder());
     for (const RecoveryFile& r : orphans) {
         const QString what = r.originalPath.isEmpty() ? tr("an unsaved document") : r.originalPath;
-        QMessageBox box(
-            QMessageBox::Question, tr("Recover unsaved work?"),
-            tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists.")
-                .arg(what, savedAtText(r.savedAt)),
-            QMessageBox::NoButton, this);
+        QMessageBox box(QMessageBox::Question, tr("Recover unsaved work?"),
+                        tr("Keyswarm did not exit cleanly. A recovery copy of %1 from %2 exists.")
+                            .arg(what, savedAtText(r.savedAt)),
+                        QMessageBox::NoButton, this);
         box.setObjectName(QString::fromLatin1(kRecoveryDialog));
         QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
         restore->setObjectName(QStringLiteral("restoreButton"));

@@ -2,12 +2,11 @@
 
 #include "simulation_worker.h"
 
-#include <algorithm>
-
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
 #include <QTimer>
+#include <algorithm>
 #include <functional>
 
 namespace ks::ui {
@@ -107,7 +106,7 @@ private:
     int m_out = -1;
     std::function<qint64()> m_clock; // empty: m_monotonic
     QElapsedTimer m_monotonic;
-    qint64 m_playStartMs = 0;  // clock time at which m_playStartFrame was due
+    qint64 m_playStartMs = 0; // clock time at which m_playStartFrame was due
     int m_playStartFrame = 0;
     int m_dropped = 0;
     bool m_keepingUp = true;

@@ -8,9 +8,9 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
-#include <QStyle>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QStyle>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -479,8 +479,8 @@ void Timeline::paintEvent(QPaintEvent*)
     paintRuler(p);
     if (m_in >= 0 && m_out >= 0) {
         // Outside the play range: shaded, with a bracket at each end on the ruler.
-        const QColor shade = palette().base().color().lightness() < 128 ? QColor(0, 0, 0, 110)
-                                                                         : QColor(0, 0, 0, 45);
+        const QColor shade =
+            palette().base().color().lightness() < 128 ? QColor(0, 0, 0, 110) : QColor(0, 0, 0, 45);
         const double inX = std::max<double>(kHeaderWidth, frameToX(m_in - 0.5));
         const double outX = std::max<double>(kHeaderWidth, frameToX(m_out + 0.5));
         p.fillRect(QRectF(kHeaderWidth, 0, inX - kHeaderWidth, height()), shade);
@@ -510,8 +510,8 @@ void Timeline::paintRuler(QPainter& p)
     p.setPen(pal.buttonText().color());
     // The frame box sits at the left of the corner; the time of the playhead beside it.
     const int textLeft = m_frameBox->geometry().right() + 4;
-    p.drawText(QRect(textLeft, 0, kHeaderWidth - textLeft - 2, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft,
-               formatSeconds(m_current, m_fps));
+    p.drawText(QRect(textLeft, 0, kHeaderWidth - textLeft - 2, kRulerHeight),
+               Qt::AlignVCenter | Qt::AlignLeft, formatSeconds(m_current, m_fps));
     p.save();
     p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
     const int step = labelStep(m_pixelsPerFrame, 48.0);
@@ -553,8 +553,8 @@ void Timeline::paintLanes(QPainter& p)
         bold.setBold(true);
         p.save();
         p.setFont(bold);
-        const int n = static_cast<int>(std::count_if(m_lanes.begin(), m_lanes.end(),
-                                                     [kind = kind](const TimelineLane& l) { return l.kind == kind; }));
+        const int n = static_cast<int>(std::count_if(
+            m_lanes.begin(), m_lanes.end(), [kind = kind](const TimelineLane& l) { return l.kind == kind; }));
         p.drawText(r.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft,
                    (kind == TimelineLane::Kind::Keyframe ? tr("Keyframes (%1)") : tr("Forces (%1)")).arg(n));
         p.restore();

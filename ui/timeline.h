@@ -164,7 +164,7 @@ private:
     QString m_selected;
     int m_in = -1;
     int m_out = -1;
-    QVector<int> m_laneRow;                             // row of lane i
+    QVector<int> m_laneRow;                                // row of lane i
     QVector<std::pair<int, TimelineLane::Kind>> m_headers; // (row, kind) of each group header
     QSpinBox* m_frameBox = nullptr;
     QScrollBar* m_vScroll = nullptr;

@@ -165,7 +165,8 @@ QString Viewport::overlayText() const
         m_frame && m_frame->frame >= 0 ? formatFrames(m_frame->frame) : QStringLiteral("-");
     QString text = tr("%1   %2 particles   frame %3").arg(state, QLocale().toString(count), frameText);
     if (isShowingProgress())
-        text += tr("   simulating frame %1 of %2").arg(formatFrames(m_progressReached), formatFrames(m_progressTarget));
+        text += tr("   simulating frame %1 of %2")
+                    .arg(formatFrames(m_progressReached), formatFrames(m_progressTarget));
     return text;
 }
 
@@ -410,9 +411,9 @@ void Viewport::drawProgress(QPainter& painter)
     painter.setBrush(QColor(90, 160, 240));
     painter.drawRoundedRect(QRectF(bar.left(), bar.top(), bar.width() * done, bar.height()), 4, 4);
     painter.setPen(QColor(235, 235, 235));
-    painter.drawText(QRectF(bar.left(), bar.top() - 28, bar.width(), 22), Qt::AlignCenter,
-                     tr("simulating frame %1 of %2").arg(formatFrames(m_progressReached),
-                                                          formatFrames(m_progressTarget)));
+    painter.drawText(
+        QRectF(bar.left(), bar.top() - 28, bar.width(), 22), Qt::AlignCenter,
+        tr("simulating frame %1 of %2").arg(formatFrames(m_progressReached), formatFrames(m_progressTarget)));
 }
 
 void Viewport::drawOverlay()

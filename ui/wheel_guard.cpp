@@ -38,7 +38,8 @@ void WheelGuard::install()
 
 bool WheelGuard::isInstalled()
 {
-    return qApp && qApp->findChild<WheelGuard*>(QStringLiteral("keyswarmWheelGuard"), Qt::FindDirectChildrenOnly);
+    return qApp &&
+           qApp->findChild<WheelGuard*>(QStringLiteral("keyswarmWheelGuard"), Qt::FindDirectChildrenOnly);
 }
 
 bool WheelGuard::eventFilter(QObject* watched, QEvent* event)

@@ -20,8 +20,8 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QVBoxLayout>
-#include <QtTest>
 #include <QtTest/qtestspontaneevent.h>
+#include <QtTest>
 
 using namespace ks;
 

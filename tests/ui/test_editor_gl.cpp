@@ -76,7 +76,8 @@ void TestEditorGl::aColdJumpShowsProgressAndPausedSaysSo()
     QVERIFY(viewport);
     ui::PlaybackController* playback = window.playback();
     QTRY_VERIFY_WITH_TIMEOUT(playback->shownFrame() && playback->shownFrame()->frame == 0, 60000);
-    QVERIFY2(viewport->overlayText().startsWith(QStringLiteral("paused")), qPrintable(viewport->overlayText()));
+    QVERIFY2(viewport->overlayText().startsWith(QStringLiteral("paused")),
+             qPrintable(viewport->overlayText()));
     QVERIFY(viewport->exportFrame().isValid());
 
     // Nothing cached near frame 200: while it is simulated the viewport says so, and the frame it

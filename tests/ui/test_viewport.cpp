@@ -194,13 +194,15 @@ void TestViewport::theExportFrameIsDrawnAndOutsideDimmed()
              qPrintable(QStringLiteral("%1 vs %2").arg(outside.name(), inside.name())));
     // The frame's edge and the safe area (90%) are drawn lighter than the grey inside.
     const QPointF edge = viewport.camera().sceneToWidget(frame.topLeft(), viewport.size()) * dpr;
-    const QPointF safe = viewport.camera().sceneToWidget(
-        QPointF(frame.left() + frame.width() * 0.05, 0.0), viewport.size()) * dpr;
+    const QPointF safe =
+        viewport.camera().sceneToWidget(QPointF(frame.left() + frame.width() * 0.05, 0.0), viewport.size()) *
+        dpr;
     bool edgeLit = false;
     bool safeLit = false;
     for (int dx = -1; dx <= 1; ++dx) {
-        edgeLit |= image.pixelColor(int(edge.x()) + dx, int(std::lround(viewport.height() * dpr / 2)))
-                       .lightness() > inside.lightness() + 10;
+        edgeLit |=
+            image.pixelColor(int(edge.x()) + dx, int(std::lround(viewport.height() * dpr / 2))).lightness() >
+            inside.lightness() + 10;
         for (int dy = -4; dy <= 4; ++dy) // the safe area is dashed
             safeLit |= image.pixelColor(int(safe.x()) + dx, int(safe.y()) + dy).lightness() >
                        inside.lightness() + 10;
