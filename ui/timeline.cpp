@@ -166,7 +166,7 @@ void Timeline::goToPreviousKey()
 
 QSize Timeline::sizeHint() const
 {
-    return {800, kRulerHeight + kLaneHeight * static_cast<int>(std::max<qsizetype>(3, m_lanes.size())) + 4};
+    return {800, kRulerHeight + kLaneHeight * std::max(3, contentRows()) + 4};
 }
 
 void Timeline::setFps(int fps)
@@ -209,6 +209,18 @@ void Timeline::setCachedFrames(const QVector<int>& frames)
 void Timeline::setSelectedLane(const QString& id)
 {
     m_selected = id;
+    // A lane selected elsewhere (a new keyframe, the canvas) is scrolled into view.
+    for (int i = 0; i < m_lanes.size(); ++i) {
+        if (m_lanes[i].id != id)
+            continue;
+        const int top = m_laneRow[i] * kLaneHeight;
+        const int room = std::max(kLaneHeight, height() - kRulerHeight);
+        const bool firstOfGroup = i == 0 || m_lanes[i - 1].kind != m_lanes[i].kind;
+        if (top < m_vScroll->value())
+            m_vScroll->setValue(firstOfGroup ? top - kLaneHeight : top); // with its group's header
+        else if (top + kLaneHeight > m_vScroll->value() + room)
+            m_vScroll->setValue(top + kLaneHeight - room);
+    }
     update();
 }
 

@@ -6,6 +6,7 @@
 #include "document/commands/item_commands.h"
 #include "document/document.h"
 #include "main_window.h"
+#include "number_format.h"
 #include "playback_controller.h"
 #include "timeline.h"
 #include "viewport.h"
@@ -86,6 +87,7 @@ private slots:
     void aStartOpensTheDefaultSceneThenTheLastDocument();
     void keyframeKeysAndThePlayRange();
     void theOverlaySaysPausedDroppingAndSimulating();
+    void numbersReadAsAnArtistReadsThem();
 
 private:
     QTemporaryDir m_tmp;
@@ -284,6 +286,28 @@ void TestControls::aStartOpensTheDefaultSceneThenTheLastDocument()
     third.openStartupDocument();
     QVERIFY(third.windowTitle().contains(QStringLiteral("howdy")));
     QVERIFY(!third.lastError());
+    // Opening from the menu behaves the same way: the document plays.
+    third.playback()->pause();
+    third.document()->undoStack()->setClean();
+    QAction* example = nullptr;
+    for (QAction* a : third.findChildren<QAction*>())
+        if (a->text() == QLatin1String("obstacles"))
+            example = a;
+    QVERIFY(example);
+    example->trigger();
+    QVERIFY(third.windowTitle().contains(QStringLiteral("obstacles")));
+    QVERIFY(third.playback()->isPlaying());
+}
+
+void TestControls::numbersReadAsAnArtistReadsThem()
+{
+    QCOMPARE(ui::formatNumber(191.0), QStringLiteral("191"));
+    QCOMPARE(ui::formatNumber(191.00004), QStringLiteral("191"));
+    QCOMPARE(ui::formatNumber(2.5), QStringLiteral("2.5"));
+    QCOMPARE(ui::formatNumber(-0.001), QStringLiteral("0"));
+    QCOMPARE(ui::formatNumber(0.1 + 0.2), QStringLiteral("0.3"));
+    QCOMPARE(ui::formatSeconds(75, 30), QStringLiteral("2.5 s"));
+    QCOMPARE(ui::formatFrames(1240), QStringLiteral("1,240"));
 }
 
 void TestControls::keyframeKeysAndThePlayRange()
@@ -393,6 +417,7 @@ void TestControls::theOverlaySaysPausedDroppingAndSimulating()
 
 int main(int argc, char** argv)
 {
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); // the texts compared
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("keyswarm-test-controls"));
     TestControls test;

@@ -228,6 +228,10 @@ void TestTimeline::lanesThatDoNotFitScrollVertically()
                       QPoint(int(m_timeline->frameToX(100)), m_timeline->laneTop(last) + 12));
     QCOMPARE(selected.count(), 1);
     QCOMPARE(selected.at(0).at(0).toString(), QStringLiteral("force3"));
+    // Selected from elsewhere: the first lane comes back into view.
+    m_timeline->setSelectedLane(QStringLiteral("kf0"));
+    QVERIFY(m_timeline->laneTop(0) >= m_timeline->rulerHeight());
+    QCOMPARE(bar->value(), 0); // with its group header
 }
 
 void TestTimeline::theFrameBoxTypesAFrame()
