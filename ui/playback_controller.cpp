@@ -77,7 +77,15 @@ void PlaybackController::seek(int frame)
 {
     request(frame);
     if (isPlaying())
-        restartClock(); // a scrub while playing plays on from where the user put the playhead
+        restartClockWhenShown(); // a scrub while playing plays on from where the user put it
+}
+
+void PlaybackController::restartClockWhenShown()
+{
+    // A far frame may take a while: the beat starts when it is on screen, or playback would jump
+    // past the frame the user chose as soon as it arrives.
+    restartClock();
+    m_clockAwaitsFrame = m_awaiting;
 }
 
 void PlaybackController::request(int frame)
@@ -124,8 +132,8 @@ void PlaybackController::play()
     if (m_timer.isActive())
         return;
     if (m_current < playStart() || m_current > playEnd() || (!m_loop && m_current >= playEnd()))
-        seek(playStart());
-    restartClock();
+        request(playStart());
+    restartClockWhenShown();
     m_dropped = 0;
     m_keepingUp = true;
     m_shownFps = 0.0;
@@ -196,8 +204,13 @@ void PlaybackController::onFrameReady(SpriteFramePtr frame, double latencyMs)
 {
     m_shown = std::move(frame);
     m_lastLatency = latencyMs;
-    if (m_shown && m_shown->frame == m_current)
+    if (m_shown && m_shown->frame == m_current) {
         m_awaiting = false;
+        if (m_clockAwaitsFrame) {
+            m_clockAwaitsFrame = false;
+            restartClock();
+        }
+    }
     emit frameShown(m_shown);
     if (!isPlaying())
         return;

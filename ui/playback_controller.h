@@ -88,6 +88,8 @@ private:
     /// Moves the playhead and asks for the frame, leaving the play clock alone.
     void request(int frame);
     void restartClock();
+    /// restartClock(), and again once the frame asked for is delivered if it is still computing.
+    void restartClockWhenShown();
     qint64 now() const;
 
     QThread m_thread;
@@ -108,6 +110,7 @@ private:
     QElapsedTimer m_monotonic;
     qint64 m_playStartMs = 0; // clock time at which m_playStartFrame was due
     int m_playStartFrame = 0;
+    bool m_clockAwaitsFrame = false;
     int m_dropped = 0;
     bool m_keepingUp = true;
     double m_shownFps = 0.0;

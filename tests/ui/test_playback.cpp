@@ -206,12 +206,19 @@ void TestPlayback::playbackKeepsRealTimeByDroppingFrames()
     QVERIFY(waitForFrame(c, due));
     QCOMPARE(c.droppedFrames(), due - 1); // the frames in between were dropped, not played late
     QTRY_VERIFY_WITH_TIMEOUT(!c.keepingUp(), 20000);
+    const auto framesOfTime = [&c](int frames) { return (frames * 1000 + c.fps() - 1) / c.fps(); };
+
+    // A scrub while playing: the beat starts when that frame is on screen, however long it took.
+    c.seek(60);
+    now += 2000; // the frame took two seconds to come
+    QVERIFY(waitForFrame(c, 60));
+    now += framesOfTime(3);
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 63, 20000);
 
     // The play range: outside it, playing jumps in; past its end, it wraps and keeps the beat.
     c.setPlayRange(10, 20);
     QCOMPARE(c.currentFrame(), 10);
     QVERIFY(waitForFrame(c, 10));
-    const auto framesOfTime = [&c](int frames) { return (frames * 1000 + c.fps() - 1) / c.fps(); };
     now += framesOfTime(5);
     QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 15, 20000);
     QVERIFY(waitForFrame(c, 15));
