@@ -525,6 +525,7 @@ void MainWindow::createStatusBar()
     m_cacheBudget->setValue(settings.value(QStringLiteral("cache/budgetMiB"), 512).toInt());
     connect(m_cacheInterval, &QSpinBox::valueChanged, this, &MainWindow::applyCacheConfig);
     connect(m_cacheBudget, &QSpinBox::valueChanged, this, &MainWindow::applyCacheConfig);
+    createPlaybackLabel();
     statusBar()->addPermanentWidget(m_latencyLabel);
     statusBar()->addPermanentWidget(m_cacheLabel);
     statusBar()->addPermanentWidget(m_cacheInterval);
@@ -533,6 +534,25 @@ void MainWindow::createStatusBar()
         m_latencyLabel->setText(tr("frame in %1 ms").arg(m_playback->lastLatencyMs(), 0, 'f', 0));
     });
     applyCacheConfig();
+}
+
+void MainWindow::createPlaybackLabel()
+{
+    // The viewport overlay says it too; this one is there with or without GL.
+    m_playbackLabel = new QLabel(this);
+    m_playbackLabel->setObjectName(QStringLiteral("playbackLabel"));
+    m_playbackLabel->setToolTip(tr("The simulation is slower than the scene's frame rate: playback keeps "
+                                   "real time by skipping frames"));
+    m_playbackLabel->hide();
+    statusBar()->addPermanentWidget(m_playbackLabel);
+    connect(m_playback, &PlaybackController::playbackStatusChanged, m_playbackLabel, [this] {
+        const bool dropping = m_playback->isPlaying() && !m_playback->keepingUp();
+        m_playbackLabel->setVisible(dropping);
+        if (dropping)
+            m_playbackLabel->setText(tr("dropping frames: %1 of %2 fps")
+                                         .arg(formatNumber(m_playback->shownFps(), 0),
+                                              formatFrames(m_playback->fps())));
+    });
 }
 
 void MainWindow::applyCacheConfig()

@@ -94,6 +94,7 @@ private:
     void createToolBars();
     void createDocks();
     void createStatusBar();
+    void createPlaybackLabel();
     void restoreLayout();
     void saveLayout() const;
     void updateTitle();
@@ -136,6 +137,7 @@ private:
     QSpinBox* m_cacheInterval = nullptr;
     QSpinBox* m_cacheBudget = nullptr;
     QLabel* m_latencyLabel = nullptr;
+    QLabel* m_playbackLabel = nullptr; // shown while playback drops frames
     QMessageBox* m_lastError = nullptr;
     QString m_sceneError;
     std::optional<std::uint32_t> m_selectedKeyframe;

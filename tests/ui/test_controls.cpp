@@ -14,6 +14,7 @@
 
 #include <QComboBox>
 #include <QFileDialog>
+#include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -88,6 +89,7 @@ private slots:
     void keyframeKeysAndThePlayRange();
     void theOverlaySaysPausedDroppingAndSimulating();
     void numbersReadAsAnArtistReadsThem();
+    void theStatusBarSaysWhenPlaybackDropsFrames();
 
 private:
     QTemporaryDir m_tmp;
@@ -297,6 +299,27 @@ void TestControls::aStartOpensTheDefaultSceneThenTheLastDocument()
     example->trigger();
     QVERIFY(third.windowTitle().contains(QStringLiteral("obstacles")));
     QVERIFY(third.playback()->isPlaying());
+}
+
+void TestControls::theStatusBarSaysWhenPlaybackDropsFrames()
+{
+    ui::PlaybackController* playback = m_window->playback();
+    auto* label = m_window->findChild<QLabel*>(QStringLiteral("playbackLabel"));
+    QVERIFY(label);
+    QTRY_VERIFY_WITH_TIMEOUT(playback->shownFrame() && playback->shownFrame()->frame == 0, 30000);
+    qint64 now = 0;
+    playback->setClock([&now] { return now; });
+    playback->play();
+    QVERIFY(label->isHidden());
+    // Each look at the label, a tenth of a second passes on the clock: three frames at 30 fps, far
+    // more than one frame a look shows.
+    QTRY_VERIFY_WITH_TIMEOUT((now += 100, label->isVisible()), 30000);
+    QVERIFY2(label->text().contains(QStringLiteral("dropping frames")) &&
+                 label->text().contains(QStringLiteral("of 30 fps")),
+             qPrintable(label->text()));
+    playback->pause();
+    QVERIFY(label->isHidden());
+    playback->setClock({});
 }
 
 void TestControls::numbersReadAsAnArtistReadsThem()
