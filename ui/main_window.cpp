@@ -549,9 +549,9 @@ void MainWindow::createPlaybackLabel()
         const bool dropping = m_playback->isPlaying() && !m_playback->keepingUp();
         m_playbackLabel->setVisible(dropping);
         if (dropping)
-            m_playbackLabel->setText(tr("dropping frames: %1 of %2 fps")
-                                         .arg(formatNumber(m_playback->shownFps(), 0),
-                                              formatFrames(m_playback->fps())));
+            m_playbackLabel->setText(
+                tr("dropping frames: %1 of %2 fps")
+                    .arg(formatNumber(m_playback->shownFps(), 0), formatFrames(m_playback->fps())));
     });
 }
 
