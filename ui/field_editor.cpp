@@ -9,7 +9,6 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QWheelEvent>
 
 #include <cmath>
 #include <limits>
@@ -23,44 +22,14 @@ using doc::FieldInfo;
 using doc::FieldType;
 using doc::FieldValue;
 
-/// A spin box that shows numbers as an artist reads them ("191", "0.25", not "191.0000") and
-/// takes the wheel only with focus.
+/// A spin box that shows numbers as an artist reads them ("191", "0.25", not "191.0000").
 class NumberBox : public QDoubleSpinBox
 {
 public:
-    explicit NumberBox(QWidget* parent) : QDoubleSpinBox(parent)
-    {
-        setFocusPolicy(Qt::StrongFocus);
-        setKeyboardTracking(false);
-    }
+    explicit NumberBox(QWidget* parent) : QDoubleSpinBox(parent) { setKeyboardTracking(false); }
     QString textFromValue(double value) const override
     {
         return locale().toString(value, 'g', std::max(decimals() + 6, 7)).remove(locale().groupSeparator());
-    }
-
-protected:
-    void wheelEvent(QWheelEvent* event) override
-    {
-        if (hasFocus())
-            QDoubleSpinBox::wheelEvent(event);
-        else
-            event->ignore();
-    }
-};
-
-/// A combo box that takes the wheel only with focus.
-class Combo : public QComboBox
-{
-public:
-    explicit Combo(QWidget* parent) : QComboBox(parent) { setFocusPolicy(Qt::StrongFocus); }
-
-protected:
-    void wheelEvent(QWheelEvent* event) override
-    {
-        if (hasFocus())
-            QComboBox::wheelEvent(event);
-        else
-            event->ignore();
     }
 };
 
@@ -141,7 +110,7 @@ private:
 class ChoiceEditor : public FieldEditor
 {
 public:
-    ChoiceEditor(const FieldInfo& f, const doc::Scene& scene, QWidget* parent) : FieldEditor(f, parent), m_combo(new Combo(this))
+    ChoiceEditor(const FieldInfo& f, const doc::Scene& scene, QWidget* parent) : FieldEditor(f, parent), m_combo(new QComboBox(this))
     {
         auto* layout = new QHBoxLayout(this);
         layout->setContentsMargins(0, 0, 0, 0);

@@ -10,8 +10,8 @@ namespace ks::ui {
 /// The inspector's editor for one field, chosen by the field's type: number boxes with the unit
 /// and range, a check box, a combo box of the enum's values, a colour button (QColorDialog, alpha
 /// included), vec2/vec3 rows, a picker of shapes or sources, a row of curve samples. An optional
-/// field gets a "set" check box in front. Spin boxes and combos take the mouse wheel only when
-/// they have focus, so scrolling the inspector never changes a value.
+/// field gets a "set" check box in front. (The inspector installs ui::WheelGuard, so the wheel
+/// never changes an unfocused value.)
 class FieldEditor : public QWidget
 {
     Q_OBJECT

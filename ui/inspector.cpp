@@ -6,6 +6,7 @@
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "field_editor.h"
+#include "wheel_guard.h"
 
 #include <QFormLayout>
 #include <QLabel>
@@ -48,6 +49,7 @@ bool exists(const doc::Document& d, doc::ItemKind kind, std::uint32_t id)
 
 Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent), m_document(document)
 {
+    WheelGuard::install(); // scrolling the form never changes the value under the pointer
     auto* layout = new QVBoxLayout(this);
     m_title = new QLabel(this);
     m_title->setObjectName(QStringLiteral("inspectorTitle"));
