@@ -7,6 +7,7 @@
 #include "document/commands/set_field_command.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
@@ -771,8 +772,8 @@ void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
     }
     undo->beginMacro(
         tr("Add %1 (scene extended to %2 frames)").arg(QString::fromStdString(k.name), formatFrames(needed)));
-    undo->push(new doc::SetValue(m_document, doc::ItemKind::Settings, 0, QStringLiteral("durationFrames"),
-                                 static_cast<double>(needed)));
+    undo->push(new doc::SetField(m_document, doc::ItemKind::Settings, 0, doc::settings_fields::durationFrames.info,
+                                 needed));
     undo->push(new doc::AddKeyframe(m_document, k));
     undo->endMacro();
     const int fps = std::max(1, m_document->scene().settings.fps);
