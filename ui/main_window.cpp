@@ -63,23 +63,9 @@ QString formatBytes(qint64 bytes)
 constexpr double kNewKeyframeTravelFrames = 60.0;
 constexpr double kNewKeyframeHoldFrames = 30.0;
 
-QString laneId(doc::ItemKind kind, std::uint32_t id)
+doc::ItemKind kindOfLane(const TimelineLane& lane)
 {
-    return (kind == doc::ItemKind::Keyframe ? QStringLiteral("keyframe:") : QStringLiteral("force:")) +
-           QString::number(id);
-}
-
-std::optional<std::pair<doc::ItemKind, std::uint32_t>> parseLane(const QString& lane)
-{
-    const qsizetype colon = lane.indexOf(QLatin1Char(':'));
-    if (colon < 0)
-        return std::nullopt;
-    bool ok = false;
-    const std::uint32_t id = lane.mid(colon + 1).toUInt(&ok);
-    if (!ok)
-        return std::nullopt;
-    return std::make_pair(
-        lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force, id);
+    return lane.kind == TimelineLane::Kind::Keyframe ? doc::ItemKind::Keyframe : doc::ItemKind::Force;
 }
 
 /// The platform's bindings for `key` plus `extra`, each once: a sequence listed twice makes the
@@ -176,9 +162,8 @@ void MainWindow::createDocks()
     connect(m_timeline, &Timeline::playPauseRequested, m_playback, &PlaybackController::togglePlay);
     connect(m_timeline, &Timeline::laneEdited, this, &MainWindow::onLaneEdited);
     connect(m_timeline, &Timeline::addKeyframeRequested, this, &MainWindow::addKeyframeForSelection);
-    connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const QString& lane) {
-        if (const auto item = parseLane(lane))
-            m_document->undoStack()->push(new doc::RemoveItem(m_document, item->first, item->second));
+    connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const TimelineLane& lane) {
+        m_document->undoStack()->push(new doc::RemoveItem(m_document, kindOfLane(lane), lane.id));
     });
 
     m_canvas = new Canvas(m_document, this);
@@ -200,14 +185,12 @@ void MainWindow::createDocks()
     });
     connect(m_canvas, &Canvas::itemSelected, this,
             [this](doc::ItemKind kind, std::uint32_t id) { m_inspector->showItem(kind, id); });
-    connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
-        if (const auto item = parseLane(lane)) {
-            m_inspector->showItem(item->first, item->second);
-            if (item->first == doc::ItemKind::Keyframe) {
-                m_selectedKeyframe = item->second;
-                m_canvas->setFocusKeyframe(item->second);
-                updateDiagnostics();
-            }
+    connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
+        m_inspector->showItem(kindOfLane(lane), lane.id);
+        if (lane.kind == TimelineLane::Kind::Keyframe) {
+            m_selectedKeyframe = lane.id;
+            m_canvas->setFocusKeyframe(lane.id);
+            updateDiagnostics();
         }
     });
 
@@ -636,7 +619,7 @@ void MainWindow::updateLanes()
     QVector<TimelineLane> lanes;
     for (const doc::Keyframe& k : scene.keyframes) {
         TimelineLane lane;
-        lane.id = laneId(doc::ItemKind::Keyframe, k.id);
+        lane.id = k.id;
         lane.label = k.name.empty() ? tr("keyframe %1").arg(k.id) : QString::fromStdString(k.name);
         lane.activation = static_cast<int>(std::lround(k.activation));
         lane.arrival = static_cast<int>(std::lround(k.arrival));
@@ -646,7 +629,7 @@ void MainWindow::updateLanes()
     }
     for (const doc::Force& f : scene.forces) {
         TimelineLane lane;
-        lane.id = laneId(doc::ItemKind::Force, f.def.id);
+        lane.id = f.def.id;
         lane.label = f.def.name.empty() ? tr("force %1").arg(f.def.id) : QString::fromStdString(f.def.name);
         lane.kind = TimelineLane::Kind::Force;
         lane.activation = static_cast<int>(std::lround(f.startFrame));
@@ -670,9 +653,6 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
                 gesture->end();
         }
     } endOnFinish{m_laneGesture.get(), finished};
-    const auto item = parseLane(lane.id);
-    if (!item)
-        return;
     struct GesturePush
     {
         UndoGesture* gesture;
@@ -681,8 +661,8 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
     } gesturePush{m_laneGesture.get(), tr("Retime %1").arg(lane.label)};
     const GesturePush* undo = &gesturePush;
     try {
-        if (item->first == doc::ItemKind::Keyframe) {
-            const doc::Keyframe* k = m_document->scene().findKeyframe(item->second);
+        if (lane.kind == TimelineLane::Kind::Keyframe) {
+            const doc::Keyframe* k = m_document->scene().findKeyframe(lane.id);
             if (!k)
                 return;
             const double duration = k->arrival - k->activation;
@@ -703,7 +683,7 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
                                              m_laneGesture->id()));
             }
         } else {
-            const doc::Force* f = m_document->scene().findForce(item->second);
+            const doc::Force* f = m_document->scene().findForce(lane.id);
             if (!f)
                 return;
             if (lane.activation != f->startFrame)
@@ -754,7 +734,7 @@ bool MainWindow::addKeyframeForSelection(int frame)
     k.target.shape = *shapeId;
     pushKeyframeExtendingScene(k);
     m_selectedKeyframe = k.id;
-    m_timeline->setSelectedLane(laneId(doc::ItemKind::Keyframe, k.id));
+    m_timeline->setSelectedLane(k.id);
     m_inspector->showItem(doc::ItemKind::Keyframe, k.id);
     return true;
 }

@@ -206,7 +206,7 @@ void Timeline::setCachedFrames(const QVector<int>& frames)
     update();
 }
 
-void Timeline::setSelectedLane(const QString& id)
+void Timeline::setSelectedLane(std::optional<std::uint32_t> id)
 {
     m_selected = id;
     // A lane selected elsewhere (a new keyframe, the canvas) is scrolled into view.
@@ -354,7 +354,7 @@ void Timeline::mousePressEvent(QMouseEvent* event)
     }
     if (hit.lane >= 0) {
         m_selected = m_lanes[hit.lane].id;
-        emit laneSelected(m_selected);
+        emit laneSelected(m_lanes[hit.lane]);
         update();
     }
     if (hit.lane >= 0 && hit.part != DragPart::None) {
@@ -478,7 +478,7 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
                        [this, l] { setCurrentFrame(l.activation); });
         menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this,
                        [this, l] { setCurrentFrame(l.arrival); });
-        menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l.id); });
+        menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l); });
     }
     menu.exec(event->globalPos());
 }

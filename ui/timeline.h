@@ -4,6 +4,9 @@
 #include <QVector>
 #include <QWidget>
 
+#include <cstdint>
+#include <optional>
+
 class QScrollBar;
 class QSpinBox;
 
@@ -19,7 +22,7 @@ struct TimelineLane
         Keyframe,
         Force,
     };
-    QString id;    ///< stable id of the document item (STYLE §4: never an index)
+    std::uint32_t id = 0; ///< the document item's id (STYLE §4: never an index); `kind` says which list
     QString label; ///< shown in the lane header
     Kind kind = Kind::Keyframe;
     int activation = 0;
@@ -55,8 +58,9 @@ public:
     const QVector<TimelineLane>& lanes() const { return m_lanes; }
     /// Frames whose simulation state is cached (drawn as ticks under the ruler).
     void setCachedFrames(const QVector<int>& frames);
-    void setSelectedLane(const QString& id);
-    QString selectedLane() const { return m_selected; }
+    /// Selects the lane of the item with this id (ids are unique across kinds); nullopt: none.
+    void setSelectedLane(std::optional<std::uint32_t> id);
+    std::optional<std::uint32_t> selectedLane() const { return m_selected; }
 
     int currentFrame() const { return m_current; }
     /// The in/out play range (inclusive); -1/-1 when unset (the whole scene plays).
@@ -104,9 +108,9 @@ signals:
     void currentFrameChanged(int frame);
     /// A lane's times changed during a drag (live preview); `finished` is false until release.
     void laneEdited(const ks::ui::TimelineLane& lane, bool finished);
-    void laneSelected(const QString& id);
+    void laneSelected(const ks::ui::TimelineLane& lane);
     void addKeyframeRequested(int frame);
-    void deleteLaneRequested(const QString& id);
+    void deleteLaneRequested(const ks::ui::TimelineLane& lane);
     void playPauseRequested();
     void playRangeChanged(int in, int out);
 
@@ -161,7 +165,7 @@ private:
     double m_firstFrame = 0.0;
     QVector<TimelineLane> m_lanes;
     QVector<int> m_cached;
-    QString m_selected;
+    std::optional<std::uint32_t> m_selected;
     int m_in = -1;
     int m_out = -1;
     QVector<int> m_laneRow;                                // row of lane i

@@ -39,7 +39,7 @@ void TestTimeline::init()
     m_timeline->setFrameCount(240);
     m_timeline->setPixelsPerFrame(4.0);
     TimelineLane lane;
-    lane.id = QStringLiteral("kf1");
+    lane.id = 1;
     lane.label = QStringLiteral("Howdy");
     lane.activation = 20;
     lane.arrival = 80;
@@ -88,7 +88,7 @@ void TestTimeline::draggingTheBodyMovesTheLaneAsOneEdit()
     QCOMPARE(lane.arrival, 90);
     QCOMPARE(lane.hold, 30);
     QCOMPARE(lane.release, 20);
-    QCOMPARE(m_timeline->selectedLane(), QStringLiteral("kf1"));
+    QCOMPARE(m_timeline->selectedLane(), std::optional<std::uint32_t>(1));
 }
 
 void TestTimeline::draggingTheArrivalEdgeRetimes()
@@ -192,7 +192,7 @@ void TestTimeline::lanesThatDoNotFitScrollVertically()
     QVector<TimelineLane> lanes;
     for (int i = 0; i < 12; ++i) {
         TimelineLane l;
-        l.id = QStringLiteral("kf%1").arg(i);
+        l.id = static_cast<std::uint32_t>(10 + i);
         l.label = QStringLiteral("lane %1").arg(i);
         l.activation = 10 + i;
         l.arrival = 60 + i;
@@ -200,7 +200,7 @@ void TestTimeline::lanesThatDoNotFitScrollVertically()
     }
     for (int i = 0; i < 4; ++i) {
         TimelineLane l;
-        l.id = QStringLiteral("force%1").arg(i);
+        l.id = static_cast<std::uint32_t>(100 + i);
         l.label = QStringLiteral("force %1").arg(i);
         l.kind = TimelineLane::Kind::Force;
         l.arrival = 239;
@@ -223,13 +223,13 @@ void TestTimeline::lanesThatDoNotFitScrollVertically()
     QVERIFY(m_timeline->laneTop(last) + m_timeline->laneHeight() <= m_timeline->height());
     QCOMPARE(m_timeline->firstVisibleFrame(), 0.0); // scrolled, not panned
     // A click on the scrolled lane picks that lane.
-    QSignalSpy selected(m_timeline, &Timeline::laneSelected);
+    std::vector<std::uint32_t> selected;
+    connect(m_timeline, &Timeline::laneSelected, this, [&](const TimelineLane& lane) { selected.push_back(lane.id); });
     QTest::mouseClick(m_timeline, Qt::LeftButton, {},
                       QPoint(int(m_timeline->frameToX(100)), m_timeline->laneTop(last) + 12));
-    QCOMPARE(selected.count(), 1);
-    QCOMPARE(selected.at(0).at(0).toString(), QStringLiteral("force3"));
+    QCOMPARE(selected, std::vector<std::uint32_t>{103});
     // Selected from elsewhere: the first lane comes back into view.
-    m_timeline->setSelectedLane(QStringLiteral("kf0"));
+    m_timeline->setSelectedLane(10);
     QVERIFY(m_timeline->laneTop(0) >= m_timeline->rulerHeight());
     QCOMPARE(bar->value(), 0); // with its group header
 }
