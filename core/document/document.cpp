@@ -1,5 +1,7 @@
 #include "document/document.h"
 
+#include "document/fields/item_fields.h"
+
 #include "document/document_error.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
@@ -209,7 +211,8 @@ void Document::replaceItem(const Item& replacement, const QString& property)
     e.id = idOf(replacement);
     e.property = property;
     e.firstFrame = std::min(firstFrameOf(before), firstFrameOf(replacement));
-    e.affectsSimulation = property != QLatin1String("name");
+    const FieldInfo* field = findField(e.kind, property);
+    e.affectsSimulation = !(field && field->cosmetic);
     emit changed(e);
 }
 

@@ -12,7 +12,9 @@ namespace {
 // Integers in JSON are doubles: beyond 2^53 they are no longer exact.
 constexpr double kMaxExactInteger = 9007199254740992.0;
 
-QString typeName(const QJsonValue& v)
+} // namespace
+
+QString jsonTypeName(const QJsonValue& v)
 {
     switch (v.type()) {
     case QJsonValue::Null: return QStringLiteral("null");
@@ -26,6 +28,8 @@ QString typeName(const QJsonValue& v)
     return QStringLiteral("missing");
 }
 
+namespace {
+
 QString num(double v)
 {
     return QString::number(v, 'g', 10);
@@ -34,7 +38,7 @@ QString num(double v)
 std::int64_t toInteger(const QJsonValue& v, const QString& path, std::int64_t lo, std::int64_t hi)
 {
     if (!v.isDouble())
-        throw DocumentError(path, QStringLiteral("must be an integer, not %1").arg(typeName(v)));
+        throw DocumentError(path, QStringLiteral("must be an integer, not %1").arg(jsonTypeName(v)));
     const double d = v.toDouble();
     if (!std::isfinite(d))
         throw DocumentError(path, QStringLiteral("must be a finite number"));
@@ -60,7 +64,7 @@ QString pathOf(const QString& path, const QString& key)
 double readReal(const QJsonValue& v, const QString& path, double lo, double hi)
 {
     if (!v.isDouble())
-        throw DocumentError(path, QStringLiteral("must be a number, not %1").arg(typeName(v)));
+        throw DocumentError(path, QStringLiteral("must be a number, not %1").arg(jsonTypeName(v)));
     const double d = v.toDouble();
     if (!std::isfinite(d))
         throw DocumentError(path, QStringLiteral("must be a finite number"));
@@ -87,7 +91,7 @@ double checkFrame(double frame, const QString& path, int substeps)
 Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path)
 {
     if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [x, y, z], not %1").arg(typeName(v)));
+        throw DocumentError(path, QStringLiteral("must be an array [x, y, z], not %1").arg(jsonTypeName(v)));
     const QJsonArray a = v.toArray();
     if (a.size() != 3)
         throw DocumentError(path, QStringLiteral("must have 3 components (got %1)").arg(a.size()));
@@ -100,7 +104,7 @@ Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path)
 Eigen::Vector4d readColor(const QJsonValue& v, const QString& path)
 {
     if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [r, g, b, a], not %1").arg(typeName(v)));
+        throw DocumentError(path, QStringLiteral("must be an array [r, g, b, a], not %1").arg(jsonTypeName(v)));
     const QJsonArray a = v.toArray();
     if (a.size() != 4)
         throw DocumentError(path, QStringLiteral("must have 4 components (got %1)").arg(a.size()));
@@ -113,74 +117,12 @@ Eigen::Vector4d readColor(const QJsonValue& v, const QString& path)
 geometry::Point readPoint2(const QJsonValue& v, const QString& path)
 {
     if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [x, y], not %1").arg(typeName(v)));
+        throw DocumentError(path, QStringLiteral("must be an array [x, y], not %1").arg(jsonTypeName(v)));
     const QJsonArray a = v.toArray();
     if (a.size() != 2)
         throw DocumentError(path, QStringLiteral("must have 2 components (got %1)").arg(a.size()));
     return {readReal(a[0], pathAt(path, 0), -kMaxCoordinate, kMaxCoordinate),
             readReal(a[1], pathAt(path, 1), -kMaxCoordinate, kMaxCoordinate)};
-}
-
-geometry::Ring readRing(const QJsonValue& v, const QString& path)
-{
-    if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array of [x, y] points, not %1").arg(typeName(v)));
-    const QJsonArray a = v.toArray();
-    if (a.size() < 3)
-        throw DocumentError(path, QStringLiteral("needs at least 3 points (got %1)").arg(a.size()));
-    if (a.size() > kMaxPoints)
-        throw DocumentError(path, QStringLiteral("has too many points (%1 > %2)").arg(a.size()).arg(kMaxPoints));
-    geometry::Ring ring;
-    ring.points.reserve(static_cast<std::size_t>(a.size()));
-    for (qsizetype i = 0; i < a.size(); ++i)
-        ring.points.push_back(readPoint2(a[i], pathAt(path, i)));
-    return ring;
-}
-
-geometry::Shape readPolygons(const QJsonValue& v, const QString& path)
-{
-    if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array of polygons, not %1").arg(typeName(v)));
-    const QJsonArray a = v.toArray();
-    if (a.isEmpty())
-        throw DocumentError(path, QStringLiteral("has no polygons"));
-    if (a.size() > kMaxItems)
-        throw DocumentError(path, QStringLiteral("has too many polygons (%1 > %2)").arg(a.size()).arg(kMaxItems));
-    geometry::Shape shape;
-    for (qsizetype i = 0; i < a.size(); ++i) {
-        const QString pp = pathAt(path, i);
-        if (!a[i].isObject())
-            throw DocumentError(pp, QStringLiteral("must be an object, not %1").arg(typeName(a[i])));
-        ObjectReader r(a[i].toObject(), pp);
-        geometry::PolygonWithHoles part;
-        part.outer = readRing(r.array(QStringLiteral("outer"), kMaxPoints), r.pathOf(QStringLiteral("outer")));
-        if (const auto holes = r.optionalArray(QStringLiteral("holes"), kMaxItems)) {
-            for (qsizetype h = 0; h < holes->size(); ++h)
-                part.holes.push_back(readRing((*holes)[h], pathAt(r.pathOf(QStringLiteral("holes")), h)));
-        }
-        r.finish();
-        shape.parts.push_back(std::move(part));
-    }
-    return shape;
-}
-
-sim::RegionDef readRegion(ObjectReader r)
-{
-    sim::RegionDef region;
-    region.kind = r.enumeration(QStringLiteral("kind"), regionKindNames());
-    if (region.kind != sim::RegionKind::Everywhere)
-        region.center = r.vec3(QStringLiteral("center"));
-    if (region.kind == sim::RegionKind::Sphere)
-        region.radius = r.real(QStringLiteral("radius"), 0.0, kMaxCoordinate);
-    if (region.kind == sim::RegionKind::Box) {
-        region.halfExtents = r.vec3(QStringLiteral("halfExtents"));
-        for (int i = 0; i < 3; ++i)
-            if (region.halfExtents[i] < 0.0)
-                throw DocumentError(pathAt(r.pathOf(QStringLiteral("halfExtents")), i), QStringLiteral("must be >= 0"));
-    }
-    region.invert = r.boolean(QStringLiteral("invert"), false);
-    r.finish();
-    return region;
 }
 
 ObjectReader::ObjectReader(QJsonObject object, QString path) : m_object(std::move(object)), m_path(std::move(path)) {}
@@ -192,7 +134,7 @@ QJsonValue ObjectReader::value(const QString& key, QJsonValue::Type type, const 
     if (v.isUndefined())
         throw DocumentError(pathOf(key), QStringLiteral("is missing"));
     if (v.type() != type)
-        throw DocumentError(pathOf(key), QStringLiteral("must be %1, not %2").arg(QLatin1String(wanted), typeName(v)));
+        throw DocumentError(pathOf(key), QStringLiteral("must be %1, not %2").arg(QLatin1String(wanted), jsonTypeName(v)));
     return v;
 }
 
@@ -346,7 +288,7 @@ double ObjectReader::frame(const QString& key, int substeps)
         throw DocumentError(pathOf(key), QStringLiteral("is missing"));
     const QJsonValue v = m_object.value(key);
     if (!v.isDouble())
-        throw DocumentError(pathOf(key), QStringLiteral("must be a number of frames, not %1").arg(typeName(v)));
+        throw DocumentError(pathOf(key), QStringLiteral("must be a number of frames, not %1").arg(jsonTypeName(v)));
     return checkFrame(v.toDouble(), pathOf(key), substeps);
 }
 

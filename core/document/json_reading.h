@@ -97,14 +97,14 @@ private:
     mutable QSet<QString> m_read;
 };
 
+/// "a number", "an array", "missing", ...: what a JSON value is, for messages.
+QString jsonTypeName(const QJsonValue& v);
+
 /// Standalone readers for array elements and nested values.
 double readReal(const QJsonValue& v, const QString& path, double lo, double hi);
 Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path);
 Eigen::Vector4d readColor(const QJsonValue& v, const QString& path);
 geometry::Point readPoint2(const QJsonValue& v, const QString& path);
-geometry::Ring readRing(const QJsonValue& v, const QString& path);
-geometry::Shape readPolygons(const QJsonValue& v, const QString& path);
-sim::RegionDef readRegion(ObjectReader r);
 /// A frame time checked against the grid (finite, >= 0, <= kMaxFrames, a whole number of steps).
 double checkFrame(double frame, const QString& path, int substeps);
 

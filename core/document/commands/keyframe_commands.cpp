@@ -1,5 +1,7 @@
 #include "document/commands/keyframe_commands.h"
 
+#include "document/fields/keyframe_fields.h"
+
 #include "document/document_error.h"
 
 #include <cmath>
@@ -21,9 +23,9 @@ MoveKeyframe::MoveKeyframe(Document* document, std::uint32_t id, double deltaFra
     const Keyframe k = std::get<Keyframe>(document->item(ItemKind::Keyframe, id));
     const double sub = document->scene().settings.substeps;
     if (k.activation + deltaFrames < 0.0)
-        throw DocumentError(QStringLiteral("activation"), QStringLiteral("would become negative"));
+        throw DocumentError(QString::fromLatin1(keyframe_fields::activation.info.key), QStringLiteral("would become negative"));
     if (deltaFrames * sub != std::round(deltaFrames * sub))
-        throw DocumentError(QStringLiteral("activation"), QStringLiteral("the move is off the step grid"));
+        throw DocumentError(QString::fromLatin1(keyframe_fields::activation.info.key), QStringLiteral("the move is off the step grid"));
 }
 
 void MoveKeyframe::apply(double delta)
@@ -33,7 +35,7 @@ void MoveKeyframe::apply(double delta)
     k.arrival += delta;
     if (k.target.kind == TargetKind::Snapshot)
         k.target.snapshotFrame = std::max(0.0, k.target.snapshotFrame + delta);
-    m_document->replaceItem(k, QStringLiteral("activation"));
+    m_document->replaceItem(k, QString::fromLatin1(keyframe_fields::activation.info.key));
 }
 
 void MoveKeyframe::redo()

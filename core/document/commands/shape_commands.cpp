@@ -1,5 +1,7 @@
 #include "document/commands/shape_commands.h"
 
+#include "document/fields/shape_fields.h"
+
 #include "document/document_error.h"
 #include "document/limits.h"
 
@@ -27,14 +29,14 @@ MoveVertex::MoveVertex(Document* document, std::uint32_t shapeId, int part, int 
 {
     Shape shape = std::get<Shape>(document->item(ItemKind::Shape, shapeId));
     if (shape.origin != ShapeOrigin::Drawn)
-        throw DocumentError(QStringLiteral("polygons"), QStringLiteral("only drawn shapes have editable vertices"));
+        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("only drawn shapes have editable vertices"));
     if (!std::isfinite(to.x()) || !std::isfinite(to.y()) || std::abs(to.x()) > kMaxCoordinate
         || std::abs(to.y()) > kMaxCoordinate)
-        throw DocumentError(QStringLiteral("polygons"), QStringLiteral("vertex position must be finite and within limits"));
+        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("vertex position must be finite and within limits"));
     try {
         m_from = vertexOf(shape, part, ring, vertex);
     } catch (const std::out_of_range&) {
-        throw DocumentError(QStringLiteral("polygons"), QStringLiteral("no vertex %1 in ring %2 of part %3")
+        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("no vertex %1 in ring %2 of part %3")
                                                             .arg(vertex).arg(ring).arg(part));
     }
 }
@@ -43,7 +45,7 @@ void MoveVertex::setVertex(const geometry::Point& p)
 {
     Shape shape = std::get<Shape>(m_document->item(ItemKind::Shape, m_shape));
     vertexOf(shape, m_part, m_ring, m_vertex) = p;
-    m_document->replaceItem(shape, QStringLiteral("polygons"));
+    m_document->replaceItem(shape, QString::fromLatin1(shape_fields::polygons.info.key));
 }
 
 void MoveVertex::redo()

@@ -70,6 +70,7 @@ struct FieldInfo
     /// file, and not written, where it does not apply. Other fields keep their value where they do
     /// not apply (a hold on an attribute keyframe is kept, written and read back, just not shown).
     bool strict = false;
+    bool cosmetic = false; ///< nothing the simulation reads changes with it (names): no re-simulation
 };
 
 /// What a value's checks depend on beyond the value (frames must lie on the step grid).

@@ -17,20 +17,6 @@ QString num(double v)
     return QString::number(v, 'g', 10);
 }
 
-QString typeName(const QJsonValue& v)
-{
-    switch (v.type()) {
-    case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Bool: return QStringLiteral("a boolean");
-    case QJsonValue::Double: return QStringLiteral("a number");
-    case QJsonValue::String: return QStringLiteral("a string");
-    case QJsonValue::Array: return QStringLiteral("an array");
-    case QJsonValue::Object: return QStringLiteral("an object");
-    case QJsonValue::Undefined: break;
-    }
-    return QStringLiteral("missing");
-}
-
 int components(FieldType type)
 {
     switch (type) {
@@ -100,14 +86,14 @@ FieldValue readFieldValue(const QJsonValue& v, const FieldInfo& f, const QString
     case FieldType::Real:
     case FieldType::Frames:
         if (!v.isDouble())
-            throw DocumentError(path, QStringLiteral("must be a number, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be a number, not %1").arg(jsonTypeName(v)));
         out = v.toDouble();
         break;
     case FieldType::Integer:
     case FieldType::ShapeRef:
     case FieldType::SourceRef: {
         if (!v.isDouble())
-            throw DocumentError(path, QStringLiteral("must be an integer, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be an integer, not %1").arg(jsonTypeName(v)));
         const double d = v.toDouble();
         if (!std::isfinite(d))
             throw DocumentError(path, QStringLiteral("must be a finite number"));
@@ -120,12 +106,12 @@ FieldValue readFieldValue(const QJsonValue& v, const FieldInfo& f, const QString
     }
     case FieldType::Bool:
         if (!v.isBool())
-            throw DocumentError(path, QStringLiteral("must be true or false, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be true or false, not %1").arg(jsonTypeName(v)));
         out = v.toBool();
         break;
     case FieldType::Enum: {
         if (!v.isString())
-            throw DocumentError(path, QStringLiteral("must be a string, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be a string, not %1").arg(jsonTypeName(v)));
         const QString s = v.toString();
         QStringList known;
         for (const EnumOption& o : f.options()) {
@@ -141,14 +127,14 @@ FieldValue readFieldValue(const QJsonValue& v, const FieldInfo& f, const QString
     case FieldType::Vec3: {
         const int n = components(f.type);
         if (!v.isArray())
-            throw DocumentError(path, QStringLiteral("must be an array of %1 numbers, not %2").arg(n).arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be an array of %1 numbers, not %2").arg(n).arg(jsonTypeName(v)));
         const QJsonArray a = v.toArray();
         if (a.size() != n)
             throw DocumentError(path, QStringLiteral("must have %1 components (got %2)").arg(n).arg(a.size()));
         Components c{};
         for (int i = 0; i < n; ++i) {
             if (!a[i].isDouble())
-                throw DocumentError(pathAt(path, i), QStringLiteral("must be a number, not %1").arg(typeName(a[i])));
+                throw DocumentError(pathAt(path, i), QStringLiteral("must be a number, not %1").arg(jsonTypeName(a[i])));
             c[static_cast<std::size_t>(i)] = a[i].toDouble();
         }
         out = c;
@@ -156,21 +142,21 @@ FieldValue readFieldValue(const QJsonValue& v, const FieldInfo& f, const QString
     }
     case FieldType::Text:
         if (!v.isString())
-            throw DocumentError(path, QStringLiteral("must be a string, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be a string, not %1").arg(jsonTypeName(v)));
         if (v.toString().size() > kMaxStringLength)
             throw DocumentError(path, QStringLiteral("is too long (%1 characters > %2)").arg(v.toString().size()).arg(kMaxStringLength));
         out = v.toString();
         break;
     case FieldType::Curve: {
         if (!v.isArray())
-            throw DocumentError(path, QStringLiteral("must be an array of numbers, not %1").arg(typeName(v)));
+            throw DocumentError(path, QStringLiteral("must be an array of numbers, not %1").arg(jsonTypeName(v)));
         const QJsonArray a = v.toArray();
         if (a.size() > kMaxCurveSamples)
             throw DocumentError(path, QStringLiteral("has too many elements (%1 > %2)").arg(a.size()).arg(kMaxCurveSamples));
         std::vector<double> samples;
         for (qsizetype i = 0; i < a.size(); ++i) {
             if (!a[i].isDouble())
-                throw DocumentError(pathAt(path, i), QStringLiteral("must be a number, not %1").arg(typeName(a[i])));
+                throw DocumentError(pathAt(path, i), QStringLiteral("must be a number, not %1").arg(jsonTypeName(a[i])));
             samples.push_back(a[i].toDouble());
         }
         out = std::move(samples);
@@ -304,7 +290,7 @@ QJsonValue valueAt(const QJsonObject& json, const QStringList& keys, const QStri
             return QJsonValue::Undefined;
         }
         if (!child.isObject())
-            throw DocumentError(leafPath, QStringLiteral("must be an object, not %1").arg(typeName(child)));
+            throw DocumentError(leafPath, QStringLiteral("must be an object, not %1").arg(jsonTypeName(child)));
         o = child.toObject();
     }
     leafPath = doc::pathOf(leafPath, keys.back());
@@ -335,7 +321,7 @@ void refuseUnknown(const QJsonObject& json, const QString& path, const QString& 
             refuseUnknown(it->toObject(), path, key, used, known);
             continue;
         }
-        throw DocumentError(doc::pathOf(path, key), isGroup ? QStringLiteral("must be an object, not %1").arg(typeName(*it))
+        throw DocumentError(doc::pathOf(path, key), isGroup ? QStringLiteral("must be an object, not %1").arg(jsonTypeName(*it))
                                                              : QStringLiteral("unknown field"));
     }
 }

@@ -41,7 +41,7 @@ constinit const Field<F> id = member<F, &F::def, &D::id>(
 constinit const Field<F> kind = member<F, &F::def, &D::kind>(
     {.key = "kind", .label = "Kind", .type = FieldType::Enum, .options = enumOptions<sim::ForceKind, forceKindNames>,
      .required = true, .fixed = true});
-constinit const Field<F> name = member<F, &F::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<F> name = member<F, &F::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
 constinit const Field<F> enabled = member<F, &F::def, &D::enabled>(
     {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
 constinit const Field<F> strength = member<F, &F::def, &D::strength>(

@@ -139,7 +139,7 @@ using sim::PlausibilityDef;
 // --- general ---
 constinit const Field<K> id = member<K, &K::id>(
     {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
-constinit const Field<K> name = member<K, &K::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<K> name = member<K, &K::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
 constinit const Field<K> enabled = member<K, &K::enabled>(
     {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
 constinit const Field<K> rMin = member<K, &K::rMin>(

@@ -23,6 +23,53 @@ constexpr const char* kFile = "File";
 constexpr const char* kImage = "Image";
 constexpr const char* kPlacement = "Placement";
 
+// A drawn shape's polygons: [{ "outer": ring, "holes": [ring, ...] }, ...], rings of [x, y].
+const QString kOuter = QStringLiteral("outer");
+const QString kHoles = QStringLiteral("holes");
+
+geometry::Ring readRing(const QJsonValue& v, const QString& path)
+{
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be an array of [x, y] points, not %1").arg(jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.size() < 3)
+        throw DocumentError(path, QStringLiteral("needs at least 3 points (got %1)").arg(a.size()));
+    if (a.size() > kMaxPoints)
+        throw DocumentError(path, QStringLiteral("has too many points (%1 > %2)").arg(a.size()).arg(kMaxPoints));
+    geometry::Ring ring;
+    ring.points.reserve(static_cast<std::size_t>(a.size()));
+    for (qsizetype i = 0; i < a.size(); ++i)
+        ring.points.push_back(readPoint2(a[i], pathAt(path, i)));
+    return ring;
+}
+
+geometry::Shape readPolygons(const QJsonValue& v, const QString& path)
+{
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be an array of polygons, not %1").arg(jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.isEmpty())
+        throw DocumentError(path, QStringLiteral("has no polygons"));
+    if (a.size() > kMaxItems)
+        throw DocumentError(path, QStringLiteral("has too many polygons (%1 > %2)").arg(a.size()).arg(kMaxItems));
+    geometry::Shape shape;
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const QString pp = pathAt(path, i);
+        if (!a[i].isObject())
+            throw DocumentError(pp, QStringLiteral("must be an object, not %1").arg(jsonTypeName(a[i])));
+        ObjectReader r(a[i].toObject(), pp);
+        geometry::PolygonWithHoles part;
+        part.outer = readRing(r.array(kOuter, kMaxPoints), r.pathOf(kOuter));
+        if (const auto holes = r.optionalArray(kHoles, kMaxItems)) {
+            for (qsizetype h = 0; h < holes->size(); ++h)
+                part.holes.push_back(readRing((*holes)[h], pathAt(r.pathOf(kHoles), h)));
+        }
+        r.finish();
+        shape.parts.push_back(std::move(part));
+    }
+    return shape;
+}
+
 QJsonArray point2(const geometry::Point& p)
 {
     return QJsonArray{p.x(), p.y()};
@@ -67,12 +114,12 @@ constinit const Field<S> polygons = [] {
         QJsonArray polys;
         for (const auto& part : s.polygons.parts) {
             QJsonObject p;
-            p.insert(QStringLiteral("outer"), ring(part.outer));
+            p.insert(kOuter, ring(part.outer));
             if (!part.holes.empty()) {
                 QJsonArray holes;
                 for (const auto& h : part.holes)
                     holes.append(ring(h));
-                p.insert(QStringLiteral("holes"), holes);
+                p.insert(kHoles, holes);
             }
             polys.append(p);
         }
@@ -98,7 +145,7 @@ constinit const Field<S> offset = [] {
 
 constinit const Field<S> id = member<S, &S::id>(
     {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
-constinit const Field<S> name = member<S, &S::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+constinit const Field<S> name = member<S, &S::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
 constinit const Field<S> origin = member<S, &S::origin>(
     {.key = "origin", .label = "Made from", .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,
      .required = true, .fixed = true});
