@@ -1,19 +1,24 @@
-# The engine. Three libraries, dependency one way: geometry <- sim <- core.
+# The engine. Four libraries, dependency one way: base <- geometry <- sim <- core.
+#   keyswarm_base     (ks::base):     header-only, std only (the counter-based random streams)
 #   keyswarm_geometry (ks::geometry): std, Eigen, CGAL (CGAL only inside geometry/*.cpp)
 #   keyswarm_sim      (ks::sim):      std, Eigen, ks::geometry; never Qt
 #   keyswarm_core     (ks::core):     ks::sim, Qt6::Core, Qt6::Gui, Qt6::Svg; never Widgets or OpenGL
 # Each folder lists its own sources with target_sources().
 
+add_library(keyswarm_base INTERFACE)
+add_library(ks::base ALIAS keyswarm_base)
+target_include_directories(keyswarm_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_library(keyswarm_geometry STATIC)
 add_library(ks::geometry ALIAS keyswarm_geometry)
 target_include_directories(keyswarm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyswarm_geometry PUBLIC Eigen3::Eigen ks::options PRIVATE CGAL::CGAL)
+target_link_libraries(keyswarm_geometry PUBLIC ks::base Eigen3::Eigen ks::options PRIVATE CGAL::CGAL)
 target_compile_options(keyswarm_geometry PRIVATE -ffp-contract=off)
 
 add_library(keyswarm_sim STATIC)
 add_library(ks::sim ALIAS keyswarm_sim)
 target_include_directories(keyswarm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyswarm_sim PUBLIC ks::geometry Eigen3::Eigen Threads::Threads ks::options)
+target_link_libraries(keyswarm_sim PUBLIC ks::base ks::geometry Eigen3::Eigen Threads::Threads ks::options)
 # Results must not depend on whether the compiler fuses a*b+c (bit-identical frames).
 target_compile_options(keyswarm_sim PRIVATE -ffp-contract=off)
 
@@ -27,7 +32,7 @@ set_target_properties(keyswarm_core PROPERTIES AUTOMOC ON)
 
 target_sources(keyswarm_core PRIVATE version.h version.cpp)
 
-foreach(module geometry sim document importers render)
+foreach(module base geometry sim document importers render)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
         add_subdirectory(${module})
     endif()

@@ -10,7 +10,7 @@
 #include "importers/import_error.h"
 #include "importers/svg_shape.h"
 #include "importers/text_shape.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 #include "sim/world.h"
 
 #include <QFileInfo>

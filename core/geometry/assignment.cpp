@@ -2,7 +2,7 @@
 
 #include "geometry/hungarian.h"
 
-#include "sim/rng.h"
+#include "base/rng.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 #include "geometry/sampling.h"
 
+#include "base/rng.h"
 #include "geometry/cdt_domains.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_validation.h"
-#include "sim/rng.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

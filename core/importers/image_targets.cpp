@@ -5,7 +5,7 @@
 #include "geometry/shape_fit.h"
 #include "geometry/shape_validation.h"
 #include "importers/import_error.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 
 #include <QBuffer>
 #include <QColor>

@@ -1,5 +1,4 @@
 target_sources(keyswarm_sim PRIVATE
-    rng.h
     time_grid.h time_grid.cpp
     region_def.h source_def.h force_def.h keyframe_def.h scene_def.h
     obstacle_def.h plausibility_def.h
@@ -10,7 +9,9 @@ target_sources(keyswarm_sim PRIVATE
     curl_noise.h curl_noise.cpp
     thread_pool.h thread_pool.cpp
     world.h world.cpp world_validation.cpp
-    world_impl.h world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
+    world_impl.h world_emission.cpp keyframe_activation.cpp keyframe_runtime.cpp density_plan.cpp
+    forces.h forces.cpp integrator.h world_integrate.cpp
+    world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
 )
 
 # GCC 12 refuses to if-convert float selects (a < b ? x : y) in loops under the default

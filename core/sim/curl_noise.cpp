@@ -1,6 +1,7 @@
 #include "sim/curl_noise.h"
 
-#include "sim/rng.h"
+#include "base/rng.h"
+
 
 #include <cmath>
 #include <numbers>

@@ -1,8 +1,9 @@
 #include "sim/world_impl.h"
 
+#include "base/rng.h"
 #include "geometry/morph.h"
 #include "sim/curl_noise.h"
-#include "sim/rng.h"
+#include "sim/forces.h"
 #include "sim/thread_pool.h"
 #include "sim/weight.h"
 
@@ -61,7 +62,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     for (std::size_t j = 0; j < sp.size(); ++j) {
         const std::int64_t kj = k + static_cast<std::int64_t>(j);
         sp[j] = travelParams(d, kj);
-        constantAccel(kj, accel[j].data());
+        constantAcceleration(def.forces, kj, accel[j].data());
         for (auto& nz : noiseAt[j])
             if (nz)
                 nz->setTime(static_cast<double>(kj) * h);
@@ -179,7 +180,8 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
             ay[l] = accel[j][1];
             az[l] = accel[j][2];
         }
-        applyForcesAt(k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz, age, lanes, ax, ay, az);
+        accumulateForces(def.forces, h, k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz, age,
+                         lanes, ax, ay, az);
         for (std::size_t l = 0; l < lanes; ++l) {
             // integrateTravel's expression, term for term: the chosen candidate's first step is
             // the real step bit for bit.

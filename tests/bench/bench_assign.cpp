@@ -6,9 +6,9 @@
 // test), so the bench needs no Qt.
 
 #include "bench_registry.h"
+#include "base/rng.h"
 #include "geometry/assignment.h"
 #include "geometry/sampling.h"
-#include "sim/rng.h"
 
 #include <cmath>
 #include <cstdio>

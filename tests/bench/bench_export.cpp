@@ -5,10 +5,10 @@
 #include "bench_registry.h"
 #include "particle_arrays.h"
 
+#include "base/rng.h"
 #include "render/export_job.h"
 #include "render/png_writer.h"
 #include "render/splat_renderer.h"
-#include "sim/rng.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -5,8 +5,8 @@
 #include "bench_registry.h"
 #include "sim_scenes.h"
 
+#include "base/rng.h"
 #include "sim/curl_noise.h"
-#include "sim/rng.h"
 #include "sim/weight.h"
 #include "sim/world.h"
 

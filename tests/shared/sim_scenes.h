@@ -3,7 +3,7 @@
 // Scene builders shared by the sim tests and keyswarm_bench (STYLE §7: one place, like Box2D's
 // shared/), so the benchmark measures exactly the scenes the tests check.
 
-#include "sim/rng.h"
+#include "base/rng.h"
 #include "sim/scene_def.h"
 
 #include <cstdint>

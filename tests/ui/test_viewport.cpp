@@ -3,7 +3,7 @@
 #include "particle_arrays.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 #include "viewport.h"
 
 #include <QtTest>

@@ -8,7 +8,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -21,7 +21,7 @@ using namespace ks::doc;
 
 namespace {
 
-/// Counter-based choices (sim/rng.h), so every run tests the same mutants.
+/// Counter-based choices (base/rng.h), so every run tests the same mutants.
 struct Choices
 {
     std::uint64_t seed;

@@ -2,7 +2,7 @@
 #include "geometry/sampling.h"
 #include "importers/import_error.h"
 #include "importers/text_shape.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 
 #include <QFile>
 #include <QFont>

@@ -1,7 +1,7 @@
 #include "particle_arrays.h"
 #include "render/splat_renderer.h"
 #include "render/srgb.h"
-#include "sim/rng.h"
+#include "base/rng.h"
 
 #include <QTest>
 

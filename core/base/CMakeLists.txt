@@ -1,0 +1,3 @@
+target_sources(keyswarm_base PRIVATE
+    rng.h
+)

@@ -1,0 +1,133 @@
+#include "sim/forces.h"
+
+#include "sim/integrator.h"
+#include "sim/region_def.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace ks::sim {
+
+void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, float out[3])
+{
+    double c[3] = {0.0, 0.0, 0.0};
+    for (const ForceDef& f : forces) {
+        if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
+            continue;
+        if ((f.kind == ForceKind::Gravity || f.kind == ForceKind::Wind) && f.region.kind == RegionKind::Everywhere
+            && !f.region.invert)
+            for (int a = 0; a < 3; ++a)
+                c[a] += f.strength * f.direction[a];
+    }
+    for (int a = 0; a < 3; ++a)
+        out[a] = static_cast<float>(c[a]);
+}
+
+KS_SIM_CLONES void accumulateForces(const std::vector<ForceDef>& forces, double h, std::int64_t k,
+                                    const std::optional<CurlNoise>* noises, const float* __restrict x,
+                                    const float* __restrict y, const float* __restrict z, const float* __restrict vx,
+                                    const float* __restrict vy, const float* __restrict vz,
+                                    const float* __restrict age, std::size_t n, float* __restrict ax,
+                                    float* __restrict ay, float* __restrict az)
+{
+    alignas(64) float mask[kChunk];
+    alignas(64) static const auto kOnes = [] {
+        std::array<float, kChunk> a;
+        a.fill(1.0f);
+        return a;
+    }();
+    for (std::size_t fi = 0; fi < forces.size(); ++fi) {
+        const ForceDef& f = forces[fi];
+        if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
+            continue;
+        const bool regional = f.region.kind != RegionKind::Everywhere || f.region.invert;
+        if ((f.kind == ForceKind::Gravity || f.kind == ForceKind::Wind) && !regional)
+            continue; // folded into the constant acceleration
+        // Region weight per particle (1 everywhere without a region): keeps every loop branch-free.
+        const float* m = kOnes.data();
+        if (regional) {
+            for (std::size_t i = 0; i < n; ++i)
+                mask[i] = contains(f.region, x[i], y[i], z[i]) ? 1.0f : 0.0f;
+            m = mask;
+        }
+        const float s = static_cast<float>(f.strength);
+        switch (f.kind) {
+        case ForceKind::Gravity:
+        case ForceKind::Wind: {
+            const float gx = s * float(f.direction.x()), gy = s * float(f.direction.y()), gz = s * float(f.direction.z());
+            for (std::size_t i = 0; i < n; ++i) {
+                ax[i] += m[i] * gx;
+                ay[i] += m[i] * gy;
+                az[i] += m[i] * gz;
+            }
+            break;
+        }
+        case ForceKind::Drag: {
+            // a = -(linear + quadratic |v - w|) (v - w), w the air velocity.
+            const float lin = s * float(f.linear), quad = s * float(f.quadratic);
+            const float wx = float(f.velocity.x()), wy = float(f.velocity.y()), wz = float(f.velocity.z());
+            const float maxDrag = static_cast<float>(1.0 / h);
+            for (std::size_t i = 0; i < n; ++i) {
+                const float dx = vx[i] - wx, dy = vy[i] - wy, dz = vz[i] - wz;
+                // Drag can stop a particle within a step but never reverse it: c h <= 1 keeps
+                // strong quadratic drag at high speed stable (no blow-up to inf / NaN).
+                const float c = std::min(lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz), maxDrag) * m[i];
+                ax[i] -= c * dx;
+                ay[i] -= c * dy;
+                az[i] -= c * dz;
+            }
+            break;
+        }
+        case ForceKind::Turbulence:
+            noises[fi]->accumulate(x, y, z, ax, ay, az, n, s, regional ? m : nullptr);
+            break;
+        case ForceKind::Vortex: {
+            // a = strength (n x d_perp) / (|d_perp|^2 + falloff^2): a swirl that fades with distance.
+            const Vec3 axis = f.axis.normalized();
+            const float nx = float(axis.x()), ny = float(axis.y()), nz = float(axis.z());
+            const float cx = float(f.center.x()), cy = float(f.center.y()), cz = float(f.center.z());
+            const float soft = float(f.falloff * f.falloff);
+            for (std::size_t i = 0; i < n; ++i) {
+                float dx = x[i] - cx, dy = y[i] - cy, dz = z[i] - cz;
+                const float along = dx * nx + dy * ny + dz * nz;
+                dx -= along * nx;
+                dy -= along * ny;
+                dz -= along * nz;
+                const float c = s / (dx * dx + dy * dy + dz * dz + soft) * m[i];
+                ax[i] += c * (ny * dz - nz * dy);
+                ay[i] += c * (nz * dx - nx * dz);
+                az[i] += c * (nx * dy - ny * dx);
+            }
+            break;
+        }
+        case ForceKind::Attractor: {
+            // a = strength d / sqrt(|d|^2 + falloff^2): ~strength far away, 0 at the centre.
+            const float cx = float(f.center.x()), cy = float(f.center.y()), cz = float(f.center.z());
+            const float soft = float(f.falloff * f.falloff);
+            for (std::size_t i = 0; i < n; ++i) {
+                const float dx = cx - x[i], dy = cy - y[i], dz = cz - z[i];
+                const float c = s / std::sqrt(dx * dx + dy * dy + dz * dz + soft) * m[i];
+                ax[i] += c * dx;
+                ay[i] += c * dy;
+                az[i] += c * dz;
+            }
+            break;
+        }
+        case ForceKind::Buoyancy: {
+            // a = strength dir / (1 + age / decay): lift that fades as the smoke cools.
+            const float bx = s * float(f.direction.x()), by = s * float(f.direction.y()), bz = s * float(f.direction.z());
+            const float inv = float(1.0 / f.decay);
+            for (std::size_t i = 0; i < n; ++i) {
+                const float c = m[i] / (1.0f + age[i] * inv);
+                ax[i] += c * bx;
+                ay[i] += c * by;
+                az[i] += c * bz;
+            }
+            break;
+        }
+        }
+    }
+}
+
+} // namespace ks::sim

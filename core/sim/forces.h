@@ -1,0 +1,30 @@
+#pragma once
+
+// Private to keyswarm_sim: the external forces F_i (DESIGN §3) as free functions over SoA arrays
+// (PBD's stateless constraint functions, Box2D v3's stage functions), shared by the real step and
+// plausibility's candidate paths so both follow the same math bit for bit.
+
+#include "sim/curl_noise.h"
+#include "sim/force_def.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace ks::sim {
+
+/// Gravity and wind without a region are the same for every particle: their sum at step k, folded
+/// into one constant that accumulateForces() leaves out.
+void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, float out[3]);
+
+/// F_i at step k for n <= kChunk particles given by their arrays (the real state or plausibility's
+/// candidate copies), accumulated into ax, ay, az; noises[fi] is force fi's turbulence set to step
+/// k's time. Each force is one branch-free pass over the arrays.
+/// Built as AVX2 and baseline clones (KS_SIM_CLONES on the definition), picked at load time.
+void accumulateForces(const std::vector<ForceDef>& forces, double h, std::int64_t k,
+                      const std::optional<CurlNoise>* noises, const float* x, const float* y, const float* z,
+                      const float* vx, const float* vy, const float* vz, const float* age, std::size_t n,
+                      float* ax, float* ay, float* az);
+
+} // namespace ks::sim

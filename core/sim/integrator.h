@@ -1,0 +1,107 @@
+#pragma once
+
+// Private to keyswarm_sim: the integration kernels of one chunk (DESIGN §3, semi-implicit Euler
+// v += h a; x += h v) and the per-step constants of a driving keyframe they read.
+
+#include "sim/world_state.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace ks::sim {
+
+// The step loops are built for AVX2 and baseline x86-64 and picked at load time; see curl_noise.cpp
+// for why both give bit-identical results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define KS_SIM_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define KS_SIM_CLONES
+#endif
+
+// Particles are stepped in chunks whose force accumulators fit in L1; each force is a separate
+// vectorised pass over the chunk (STYLE §4: forces as pure functions over spans).
+constexpr std::size_t kChunk = 512;
+
+enum class SlotMode : std::uint8_t { Free, Travel, Hold };
+
+// Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
+struct SlotParams
+{
+    SlotMode mode = SlotMode::Free;
+    float s = 1.0f;     // the paper's s_i at the end of this step
+    float nh = 0.0f;    // N h
+    float c2 = 0.0f;    // 2 / (h^2 N (N + 1)), or the position gain of the arrive-at-rest plan
+    float cv = 0.0f;    // velocity gain of the arrive-at-rest plan, a_key += cv v (0 otherwise)
+    float stiffness = 0.0f;
+    float damping = 0.0f;
+    float jitter = 0.0f;
+    bool detour = false; // Travel: plausibility may have chosen per-particle detours (pathDx/y/z)
+};
+
+// Free particles: semi-implicit Euler, v += h a; x += h v (DESIGN §3).
+[[gnu::always_inline]] inline void integrateFree(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
+                   float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
+                   const float* __restrict ay, const float* __restrict az, std::size_t n, float hf)
+{
+    for (std::size_t i = 0; i < n; ++i) {
+        vx[i] += hf * ax[i];
+        vy[i] += hf * ay[i];
+        vz[i] += hf * az[i];
+        x[i] += hf * vx[i];
+        y[i] += hf * vy[i];
+        z[i] += hf * vz[i];
+        age[i] += hf;
+    }
+}
+
+// The bin of |dv| / |v| in KeyframeStats::velocityHistogram, or -1 when |v| is below 1e-3 (a
+// particle at rest has no meaningful ratio). The float's bit pattern is monotonic in its value,
+// so its top bits are a log-spaced bin: no log() per particle.
+inline std::int32_t velocityBin(float ovx, float ovy, float ovz, float vx, float vy, float vz)
+{
+    // Branch-free (selects only, 32-bit lanes throughout) so the chunk loop vectorises.
+    const float speed2 = ovx * ovx + ovy * ovy + ovz * ovz;
+    const bool moving = speed2 >= 1e-6f;
+    const float dx = vx - ovx, dy = vy - ovy, dz = vz - ovz;
+    const float ratio = std::sqrt((dx * dx + dy * dy + dz * dz) / (moving ? speed2 : 1.0f));
+    const auto bits = static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(ratio) >> KeyframeStats::kVelocityBinShift);
+    const std::int32_t bin = std::clamp<std::int32_t>(bits - static_cast<std::int32_t>(KeyframeStats::kVelocityBinBase),
+                                                      0, KeyframeStats::kVelocityBins - 1);
+    return moving ? bin : -1;
+}
+
+// Paper §3 / DESIGN §3.1, one keyframe: a = r_i s_i F_i + a_key with the discrete-exact
+// a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
+// the keyframe does not drive (r = 0) get plain F_i.
+template <bool Detour>
+[[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
+                     float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
+                     const float* __restrict ay, const float* __restrict az, const float* __restrict r,
+                     const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                     const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
+                     std::size_t n, float hf, SlotParams sp)
+{
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool on = r[i] > 0.0f;
+        const float w = on ? sp.s * r[i] : 1.0f;
+        const float c = on ? sp.c2 : 0.0f;
+        const float cv = on ? sp.cv : 0.0f;
+        const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c + cv * vx[i];
+        const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c + cv * vy[i];
+        const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c + cv * vz[i];
+        // The detour (plausibility, 0 unless chosen) is weighted like F_i: gone on the last step.
+        // Without detours the arrays are not read at all: at 1M particles the step is memory-bound.
+        vx[i] += hf * (w * (ax[i] + (Detour ? dx[i] : 0.0f)) + kx);
+        vy[i] += hf * (w * (ay[i] + (Detour ? dy[i] : 0.0f)) + ky);
+        vz[i] += hf * (w * (az[i] + (Detour ? dz[i] : 0.0f)) + kz);
+        x[i] += hf * vx[i];
+        y[i] += hf * vy[i];
+        z[i] += hf * vz[i];
+        age[i] += hf;
+    }
+}
+
+} // namespace ks::sim

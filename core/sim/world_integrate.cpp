@@ -1,0 +1,136 @@
+// The integration stage: per chunk of kChunk particles, F_i into chunk-local accumulators, then
+// one integration kernel (integrator.h), then the smoothness histogram and obstacle entries of
+// travelling particles while the chunk is in cache.
+
+#include "sim/world_impl.h"
+
+#include "base/rng.h"
+#include "sim/forces.h"
+#include "sim/integrator.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace ks::sim {
+
+KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3],
+                                         StatsSlice& slice)
+{
+    const bool obst = !obstacles.empty();
+    const float hf = static_cast<float>(h);
+    for (std::size_t cb = b; cb < e; cb += kChunk) {
+        const std::size_t n = std::min(kChunk, e - cb);
+        alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
+        for (std::size_t i = 0; i < n; ++i) {
+            ax[i] = constAccel[0];
+            ay[i] = constAccel[1];
+            az[i] = constAccel[2];
+        }
+        accumulateForces(def.forces, h, k, noise.data(), p.x.data() + cb, p.y.data() + cb, p.z.data() + cb,
+                         p.vx.data() + cb, p.vy.data() + cb, p.vz.data() + cb, p.age.data() + cb, n, ax, ay, az);
+
+        float* __restrict x = p.x.data() + cb;
+        float* __restrict y = p.y.data() + cb;
+        float* __restrict z = p.z.data() + cb;
+        float* __restrict vx = p.vx.data() + cb;
+        float* __restrict vy = p.vy.data() + cb;
+        float* __restrict vz = p.vz.data() + cb;
+        float* __restrict age = p.age.data() + cb;
+        const std::uint16_t* dr = drive.data() + cb;
+
+        // Which keyframes drive this chunk: none (0), exactly one (its slot) or several (kMixed).
+        const std::uint16_t summary = chunkSlot[cb / kChunk];
+        const std::uint16_t only = summary == kMixed ? 0 : summary;
+        const bool mixed = summary == kMixed;
+
+        if (summary == 0) {
+            integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
+            continue;
+        }
+        // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
+        alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
+        std::memcpy(ovx, vx, n * sizeof(float));
+        std::memcpy(ovy, vy, n * sizeof(float));
+        std::memcpy(ovz, vz, n * sizeof(float));
+        const float* __restrict r = rs.data() + cb;
+        const float* __restrict px = tx.data() + cb;
+        const float* __restrict py = ty.data() + cb;
+        const float* __restrict pz = tz.data() + cb;
+        const float* __restrict dx = pathDx.data() + cb;
+        const float* __restrict dy = pathDy.data() + cb;
+        const float* __restrict dz = pathDz.data() + cb;
+        if (!mixed && slots[only].mode == SlotMode::Travel) {
+            if (slots[only].detour)
+                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+            else
+                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+        } else {
+            // General case: several keyframes and/or holding particles in this chunk.
+            for (std::size_t i = 0; i < n; ++i) {
+                const SlotParams& sp = slots[dr[i]];
+                float a[3] = {ax[i], ay[i], az[i]};
+                if (sp.mode == SlotMode::Travel) {
+                    const float w = sp.s * r[i];
+                    a[0] = w * (a[0] + dx[i]) + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 + sp.cv * vx[i];
+                    a[1] = w * (a[1] + dy[i]) + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 + sp.cv * vy[i];
+                    a[2] = w * (a[2] + dz[i]) + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 + sp.cv * vz[i];
+                } else if (sp.mode == SlotMode::Hold) {
+                    // Damped spring to the target; external forces are off while held.
+                    a[0] = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
+                    a[1] = -sp.stiffness * (y[i] - py[i]) - sp.damping * vy[i];
+                    a[2] = -sp.stiffness * (z[i] - pz[i]) - sp.damping * vz[i];
+                    if (sp.jitter > 0.0f) {
+                        const std::uint32_t id = p.id[cb + i];
+                        for (int c = 0; c < 3; ++c)
+                            a[c] += sp.jitter * (2.0f * uniformFloat(randomBits(def.seed, id, RandomPurpose::HoldJitter,
+                                                                                std::uint64_t(k) * 3 + std::uint64_t(c))) - 1.0f);
+                    }
+                }
+                vx[i] += hf * a[0];
+                vy[i] += hf * a[1];
+                vz[i] += hf * a[2];
+                x[i] += hf * vx[i];
+                y[i] += hf * vy[i];
+                z[i] += hf * vz[i];
+                age[i] += hf;
+            }
+        }
+        // The smoothness histogram and obstacle entries of travelling particles, counted here while
+        // the chunk is in cache (collide() never moves a travelling particle).
+        alignas(64) std::int32_t bins[kChunk];
+        for (std::size_t i = 0; i < n; ++i)
+            bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
+        if (!mixed && slots[only].mode == SlotMode::Travel) {
+            // One travelling keyframe: one histogram, and free particles of the chunk masked out.
+            std::vector<std::uint64_t>& hist = slice.velocityHistogram[only - 1];
+            if (hist.empty())
+                hist.assign(KeyframeStats::kVelocityBins, 0);
+            for (std::size_t i = 0; i < n; ++i)
+                bins[i] = dr[i] != 0 ? bins[i] : -1;
+            std::uint64_t* __restrict h = hist.data();
+            for (std::size_t i = 0; i < n; ++i)
+                if (bins[i] >= 0)
+                    ++h[bins[i]];
+            if (obst)
+                for (std::size_t i = 0; i < n; ++i)
+                    if (dr[i] != 0 && insideAnyObstacle(x[i], y[i]))
+                        ++slice.obstacleEntries[only - 1];
+            continue;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t d = dr[i];
+            if (d == 0 || slots[d].mode != SlotMode::Travel)
+                continue;
+            if (bins[i] >= 0) {
+                std::vector<std::uint64_t>& hist = slice.velocityHistogram[d - 1];
+                if (hist.empty())
+                    hist.assign(KeyframeStats::kVelocityBins, 0);
+                ++hist[static_cast<std::size_t>(bins[i])];
+            }
+            if (obst && insideAnyObstacle(x[i], y[i]))
+                ++slice.obstacleEntries[d - 1];
+        }
+    }
+}
+
+} // namespace ks::sim
