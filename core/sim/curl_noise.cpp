@@ -1,6 +1,7 @@
 #include "sim/curl_noise.h"
 
 #include "base/rng.h"
+#include "sim/simd_clones.h"
 
 
 #include <cmath>
@@ -105,14 +106,8 @@ template <bool Masked>
 
 } // namespace
 
-// Built twice, for AVX2 and for baseline x86-64, picked at load time (GNU ifunc): the .deb runs on
-// any x86-64 and uses 8-wide vectors where the CPU has them. Both clones perform the same IEEE
-// operations per particle in the same order (no FMA: -ffp-contract=off), so the results are
-// bit-identical whichever clone runs.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-[[gnu::target_clones("avx2", "default")]]
-#endif
-void CurlNoise::accumulate(const float* x, const float* y, const float* z, float* ax, float* ay, float* az,
+// Built per instruction set, picked at load time; bit-identical results (simd_clones.h).
+KS_SIM_CLONES void CurlNoise::accumulate(const float* x, const float* y, const float* z, float* ax, float* ay, float* az,
                            std::size_t n, float amplitude, const float* mask) const
 {
     constexpr std::size_t M = kModesPerOctave;

@@ -42,6 +42,14 @@ public:
 
     std::size_t modeCount() const { return m_kx.size(); }
 
+    /// Mode j at the current time: wave vector (turns per unit), phase (turns), amplitude vector
+    /// (for the bench's hand-written reference loop).
+    struct Mode
+    {
+        float kx, ky, kz, phase, wx, wy, wz;
+    };
+    Mode mode(std::size_t j) const { return {m_kx[j], m_ky[j], m_kz[j], m_phase[j], m_wx[j], m_wy[j], m_wz[j]}; }
+
 private:
     std::vector<float> m_kx, m_ky, m_kz;    // turns per scene unit
     std::vector<float> m_wx, m_wy, m_wz;    // direction * octave amplitude * normalisation

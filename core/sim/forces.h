@@ -21,7 +21,7 @@ void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, f
 /// F_i at step k for n <= kChunk particles given by their arrays (the real state or plausibility's
 /// candidate copies), accumulated into ax, ay, az; noises[fi] is force fi's turbulence set to step
 /// k's time. Each force is one branch-free pass over the arrays.
-/// Built as AVX2 and baseline clones (KS_SIM_CLONES on the definition), picked at load time.
+/// Built per instruction set (KS_SIM_CLONES on the definition, simd_clones.h), picked at load time.
 void accumulateForces(const std::vector<ForceDef>& forces, double h, std::int64_t k,
                       const std::optional<CurlNoise>* noises, const float* x, const float* y, const float* z,
                       const float* vx, const float* vy, const float* vz, const float* age, std::size_t n,

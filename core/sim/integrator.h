@@ -3,6 +3,7 @@
 // Private to keyswarm_sim: the integration kernels of one chunk (DESIGN §3, semi-implicit Euler
 // v += h a; x += h v) and the per-step constants of a driving keyframe they read.
 
+#include "sim/simd_clones.h"
 #include "sim/world_state.h"
 
 #include <algorithm>
@@ -12,14 +13,6 @@
 #include <cstdint>
 
 namespace ks::sim {
-
-// The step loops are built for AVX2 and baseline x86-64 and picked at load time; see curl_noise.cpp
-// for why both give bit-identical results.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define KS_SIM_CLONES [[gnu::target_clones("avx2", "default")]]
-#else
-#define KS_SIM_CLONES
-#endif
 
 // Particles are stepped in chunks whose force accumulators fit in L1; each force is a separate
 // vectorised pass over the chunk (STYLE §4: forces as pure functions over spans).
@@ -75,32 +68,44 @@ inline std::int32_t velocityBin(float ovx, float ovy, float ovz, float vx, float
 
 // Paper §3 / DESIGN §3.1, one keyframe: a = r_i s_i F_i + a_key with the discrete-exact
 // a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
-// the keyframe does not drive (r = 0) get plain F_i.
+// the keyframe does not drive (r = 0) get plain F_i. Also writes each particle's bin of the
+// smoothness histogram (velocityBin of the velocities before and after; -1 for particles the
+// keyframe does not drive), computed here while both velocities are in registers.
 template <bool Detour>
-[[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z, float* __restrict vx,
-                     float* __restrict vy, float* __restrict vz, float* __restrict age, const float* __restrict ax,
-                     const float* __restrict ay, const float* __restrict az, const float* __restrict r,
-                     const float* __restrict px, const float* __restrict py, const float* __restrict pz,
-                     const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
-                     std::size_t n, float hf, SlotParams sp)
+[[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z,
+                                                   float* __restrict vx, float* __restrict vy, float* __restrict vz,
+                                                   float* __restrict age, const float* __restrict ax,
+                                                   const float* __restrict ay, const float* __restrict az,
+                                                   const float* __restrict r, const float* __restrict px,
+                                                   const float* __restrict py, const float* __restrict pz,
+                                                   const float* __restrict dx, const float* __restrict dy,
+                                                   const float* __restrict dz, const std::uint16_t* __restrict drive,
+                                                   std::int32_t* __restrict bins, std::size_t n, float hf,
+                                                   SlotParams sp)
 {
     for (std::size_t i = 0; i < n; ++i) {
         const bool on = r[i] > 0.0f;
         const float w = on ? sp.s * r[i] : 1.0f;
         const float c = on ? sp.c2 : 0.0f;
         const float cv = on ? sp.cv : 0.0f;
-        const float kx = (px[i] - x[i] - sp.nh * vx[i]) * c + cv * vx[i];
-        const float ky = (py[i] - y[i] - sp.nh * vy[i]) * c + cv * vy[i];
-        const float kz = (pz[i] - z[i] - sp.nh * vz[i]) * c + cv * vz[i];
+        const float ox = vx[i], oy = vy[i], oz = vz[i];
+        const float kx = (px[i] - x[i] - sp.nh * ox) * c + cv * ox;
+        const float ky = (py[i] - y[i] - sp.nh * oy) * c + cv * oy;
+        const float kz = (pz[i] - z[i] - sp.nh * oz) * c + cv * oz;
         // The detour (plausibility, 0 unless chosen) is weighted like F_i: gone on the last step.
         // Without detours the arrays are not read at all: at 1M particles the step is memory-bound.
-        vx[i] += hf * (w * (ax[i] + (Detour ? dx[i] : 0.0f)) + kx);
-        vy[i] += hf * (w * (ay[i] + (Detour ? dy[i] : 0.0f)) + ky);
-        vz[i] += hf * (w * (az[i] + (Detour ? dz[i] : 0.0f)) + kz);
-        x[i] += hf * vx[i];
-        y[i] += hf * vy[i];
-        z[i] += hf * vz[i];
+        const float nx = ox + hf * (w * (ax[i] + (Detour ? dx[i] : 0.0f)) + kx);
+        const float ny = oy + hf * (w * (ay[i] + (Detour ? dy[i] : 0.0f)) + ky);
+        const float nz = oz + hf * (w * (az[i] + (Detour ? dz[i] : 0.0f)) + kz);
+        vx[i] = nx;
+        vy[i] = ny;
+        vz[i] = nz;
+        x[i] += hf * nx;
+        y[i] += hf * ny;
+        z[i] += hf * nz;
         age[i] += hf;
+        const std::int32_t bin = velocityBin(ox, oy, oz, nx, ny, nz);
+        bins[i] = drive[i] != 0 ? bin : -1;
     }
 }
 

@@ -187,7 +187,8 @@ void World::Impl::doStep()
     std::mutex merge;
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) {
         StatsSlice slice{std::vector<std::vector<std::uint64_t>>(stats.size()),
-                         std::vector<std::uint64_t>(stats.size(), 0)};
+                         std::vector<std::uint64_t>(stats.size(), 0),
+                         std::vector<std::vector<std::uint32_t>>(stats.size())};
         integrate(b, e, k, constAccel, slice);
         const std::lock_guard<std::mutex> lock(merge);
         mergeStats(slice);

@@ -70,6 +70,10 @@ void World::Impl::mergeStats(const StatsSlice& slice)
         const std::vector<std::uint64_t>& hist = slice.velocityHistogram[o];
         for (std::size_t bin = 0; bin < hist.size(); ++bin)
             stats[o].velocityHistogram[bin] += hist[bin];
+        const std::vector<std::uint32_t>& counts = slice.binCounts[o];
+        for (std::size_t copy = 0; copy < counts.size(); copy += StatsSlice::kStride)
+            for (std::size_t bin = 0; bin < KeyframeStats::kVelocityBins; ++bin)
+                stats[o].velocityHistogram[bin] += counts[copy + bin + 1];
     }
 }
 

@@ -32,6 +32,11 @@ struct StatsSlice
 {
     std::vector<std::vector<std::uint64_t>> velocityHistogram; ///< per keyframe; empty until used
     std::vector<std::uint64_t> obstacleEntries;                ///< per keyframe
+    /// Chunks driven by one keyframe count into kCopies interleaved histograms of kStride bins, bin
+    /// b at b + 1 (0 takes the particles without a sample); per keyframe, empty until used.
+    std::vector<std::vector<std::uint32_t>> binCounts;
+    static constexpr std::size_t kCopies = 4;
+    static constexpr std::size_t kStride = KeyframeStats::kVelocityBins + 1;
 };
 
 inline std::string at(const char* base, std::size_t i)
@@ -108,6 +113,7 @@ struct World::Impl
     void release(std::size_t index, std::int64_t k);
     void planDensity(std::size_t index, std::int64_t k);
     void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3], StatsSlice& slice);
+    void prefetchChunk(std::size_t b, std::size_t n) const;
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();
     void advancePhases();

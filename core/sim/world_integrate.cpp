@@ -13,6 +13,19 @@
 
 namespace ks::sim {
 
+// The next chunk's hot arrays are requested while this one is computed: the force passes and the
+// kernel then find them in cache instead of stalling on each stream's first miss.
+void World::Impl::prefetchChunk(std::size_t b, std::size_t n) const
+{
+    const float* streams[] = {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                              p.age.data(), rs.data(), tx.data(), ty.data(), tz.data()};
+    for (const float* s : streams)
+        for (std::size_t i = 0; i < n; i += 16)
+            __builtin_prefetch(s + b + i);
+    for (std::size_t i = 0; i < n; i += 32)
+        __builtin_prefetch(drive.data() + b + i);
+}
+
 KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3],
                                          StatsSlice& slice)
 {
@@ -20,6 +33,8 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
     const float hf = static_cast<float>(h);
     for (std::size_t cb = b; cb < e; cb += kChunk) {
         const std::size_t n = std::min(kChunk, e - cb);
+        if (cb + kChunk < e)
+            prefetchChunk(cb + kChunk, std::min(kChunk, e - cb - kChunk));
         alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
         for (std::size_t i = 0; i < n; ++i) {
             ax[i] = constAccel[0];
@@ -47,11 +62,6 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
             continue;
         }
-        // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
-        alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
-        std::memcpy(ovx, vx, n * sizeof(float));
-        std::memcpy(ovy, vy, n * sizeof(float));
-        std::memcpy(ovz, vz, n * sizeof(float));
         const float* __restrict r = rs.data() + cb;
         const float* __restrict px = tx.data() + cb;
         const float* __restrict py = ty.data() + cb;
@@ -59,12 +69,44 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         const float* __restrict dx = pathDx.data() + cb;
         const float* __restrict dy = pathDy.data() + cb;
         const float* __restrict dz = pathDz.data() + cb;
+        alignas(64) std::int32_t bins[kChunk];
         if (!mixed && slots[only].mode == SlotMode::Travel) {
+            // One travelling keyframe: the kernel writes the smoothness bins of its particles (-1
+            // for the chunk's free ones), counted into four interleaved copies of the histogram so
+            // that consecutive particles, mostly in the same bin, do not wait on each other's
+            // increment (integer counts: the same sums in any order).
             if (slots[only].detour)
-                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
+                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
+                                      slots[only]);
             else
-                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, n, hf, slots[only]);
-        } else {
+                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
+                                       slots[only]);
+            std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
+            if (counts.empty())
+                counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
+            std::uint32_t* __restrict c = counts.data();
+            constexpr std::size_t S = StatsSlice::kStride;
+            std::size_t i = 0;
+            for (; i + 4 <= n; i += 4) {
+                ++c[static_cast<std::size_t>(bins[i] + 1)];
+                ++c[S + static_cast<std::size_t>(bins[i + 1] + 1)];
+                ++c[2 * S + static_cast<std::size_t>(bins[i + 2] + 1)];
+                ++c[3 * S + static_cast<std::size_t>(bins[i + 3] + 1)];
+            }
+            for (; i < n; ++i)
+                ++c[static_cast<std::size_t>(bins[i] + 1)];
+            if (obst)
+                for (std::size_t j = 0; j < n; ++j)
+                    if (dr[j] != 0 && insideAnyObstacle(x[j], y[j]))
+                        ++slice.obstacleEntries[only - 1];
+            continue;
+        }
+        {
+            // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
+            alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
+            std::memcpy(ovx, vx, n * sizeof(float));
+            std::memcpy(ovy, vy, n * sizeof(float));
+            std::memcpy(ovz, vz, n * sizeof(float));
             // General case: several keyframes and/or holding particles in this chunk.
             for (std::size_t i = 0; i < n; ++i) {
                 const SlotParams& sp = slots[dr[i]];
@@ -94,29 +136,11 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
                 z[i] += hf * vz[i];
                 age[i] += hf;
             }
+            for (std::size_t i = 0; i < n; ++i)
+                bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
         }
         // The smoothness histogram and obstacle entries of travelling particles, counted here while
         // the chunk is in cache (collide() never moves a travelling particle).
-        alignas(64) std::int32_t bins[kChunk];
-        for (std::size_t i = 0; i < n; ++i)
-            bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
-        if (!mixed && slots[only].mode == SlotMode::Travel) {
-            // One travelling keyframe: one histogram, and free particles of the chunk masked out.
-            std::vector<std::uint64_t>& hist = slice.velocityHistogram[only - 1];
-            if (hist.empty())
-                hist.assign(KeyframeStats::kVelocityBins, 0);
-            for (std::size_t i = 0; i < n; ++i)
-                bins[i] = dr[i] != 0 ? bins[i] : -1;
-            std::uint64_t* __restrict h = hist.data();
-            for (std::size_t i = 0; i < n; ++i)
-                if (bins[i] >= 0)
-                    ++h[bins[i]];
-            if (obst)
-                for (std::size_t i = 0; i < n; ++i)
-                    if (dr[i] != 0 && insideAnyObstacle(x[i], y[i]))
-                        ++slice.obstacleEntries[only - 1];
-            continue;
-        }
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint16_t d = dr[i];
             if (d == 0 || slots[d].mode != SlotMode::Travel)
