@@ -2,7 +2,7 @@
 # KEYSWARM_BENCH). Add a case by adding its file to this list. Not a ctest test.
 add_executable(keyswarm_bench
     main.cpp bench_registry.h
-    bench_step.cpp
+    bench_step.cpp simd_reference.h simd_reference.cpp
     bench_plausibility.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
@@ -16,4 +16,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_export.cpp)
     target_link_libraries(keyswarm_bench PRIVATE ks::core)
 endif()
 target_compile_options(keyswarm_bench PRIVATE -ffp-contract=off)
+# The SIMD reference gets the engine's vectorisation flags (core/sim/CMakeLists.txt says why).
+set_source_files_properties(simd_reference.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 set_target_properties(keyswarm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,9 +1,12 @@
-// Case "step" (issue 2): the engine's step against a plain reference implementation of the same
-// physics, at 10k, 100k and 1M particles with gravity + drag + one-octave turbulence and one
-// position keyframe active on every particle.
+// Case "step" (issues 2, 14): the engine's step against two references of the same physics, at
+// 10k, 100k and 1M particles with gravity + drag + one-octave turbulence and one position keyframe
+// active on every particle: a plain scalar one (AoS, one thread, std::cos) and a hand-written SoA
+// loop with OpenMP threads and SIMD (simd_reference.h), measured in the same run.
+// Case "step10m" (issue 14): the engine alone at 10M particles, same scene.
 
 #include "bench_registry.h"
 #include "sim_scenes.h"
+#include "simd_reference.h"
 
 #include "base/rng.h"
 #include "sim/curl_noise.h"
@@ -13,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 namespace {
 
@@ -102,13 +106,24 @@ private:
     std::int64_t m_step = 0;
 };
 
+// What one particle costs in memory besides its ParticleBuffer arrays: the world's derived
+// per-particle arrays (drive slot, r_i, destination; plausibility's path r and detour).
+constexpr std::size_t kDerivedBytes = sizeof(std::uint16_t) + 8 * sizeof(float);
+
+double loadAverage()
+{
+    std::ifstream f("/proc/loadavg");
+    double l = -1.0;
+    f >> l;
+    return l;
+}
+
 int runStepBench(const bench::BenchOptions& opts)
 {
     const std::vector<std::uint64_t> sizes = opts.quick ? std::vector<std::uint64_t>{10'000, 100'000}
                                                         : std::vector<std::uint64_t>{10'000, 100'000, 1'000'000};
-    const std::size_t derived = sizeof(std::uint16_t) + 4 * sizeof(float);
-    std::printf("bytes of particle state per particle: %zu (ParticleBuffer) + %zu (keyframe drive, r_i, target)\n",
-                sim::ParticleBuffer::kBytesPerParticle, derived);
+    std::printf("bytes of particle state per particle: %zu (ParticleBuffer) + %zu (keyframe drive, r_i, target, path)\n",
+                sim::ParticleBuffer::kBytesPerParticle, kDerivedBytes);
 
     // Sanity: engine and reference simulate the same thing (they differ only by the polynomial cos).
     {
@@ -128,9 +143,20 @@ int runStepBench(const bench::BenchOptions& opts)
             worst = std::max(worst, double(std::abs(w.particles().x[i] - ref.particles()[i].x)));
         std::printf("engine vs reference, 2000 particles: max |dx| %.2e half way, %.2e at arrival (step 400)\n",
                     midway, worst);
+        bench::SimdReference simd(def);
+        sim::World w2(def);
+        double simdWorst = 0.0;
+        for (int s = 0; s < 200; ++s) {
+            w2.step();
+            simd.step(opts.threads);
+        }
+        for (std::size_t i = 0; i < 2000; ++i)
+            simdWorst = std::max(simdWorst, double(std::abs(w2.particles().x[i] - simd.x()[i])));
+        std::printf("engine vs SIMD reference, 2000 particles: max |dx| %.2e half way\n", simdWorst);
     }
 
-    double engineRate = 0.0, refRate = 0.0, ratio = 0.0;
+    const double loadBefore = loadAverage();
+    double engineRate = 0.0, refRate = 0.0, ratio = 0.0, simdRate = 0.0;
     std::uint64_t lastN = 0;
     for (const std::uint64_t n : sizes) {
         const sim::SceneDef def = testing::benchScene(n, 1);
@@ -149,26 +175,63 @@ int runStepBench(const bench::BenchOptions& opts)
             for (int s = 0; s < refSteps; ++s)
                 ref.step();
         });
+        bench::SimdReference simd(def);
+        simd.step(opts.threads);
+        const bench::Timing ts = bench::medianTiming(opts.repetitions, [&] {
+            for (int s = 0; s < engineSteps; ++s)
+                simd.step(opts.threads);
+        });
         engineRate = double(n) * engineSteps / te.wall;
         refRate = double(n) * refSteps / tr.wall;
+        simdRate = double(n) * engineSteps / ts.wall;
         ratio = engineRate / refRate;
         lastN = n;
-        std::printf("n=%8llu  engine %8.1f M particle-steps/s (%7.1f steps/s, %d threads)  reference %7.1f M/s  ratio %5.1f\n",
+        std::printf("n=%8llu  engine %8.1f M particle-steps/s (%7.1f steps/s, %d threads)  reference %7.1f M/s  ratio %5.1f\n"
+                    "            SIMD reference %8.1f M/s: engine / SIMD reference %.2f\n",
                     static_cast<unsigned long long>(n), engineRate / 1e6, engineRate / double(n), opts.threads,
-                    refRate / 1e6, ratio);
+                    refRate / 1e6, ratio, simdRate / 1e6, engineRate / simdRate);
         // Per CPU-second: what the code does with the cores it actually got (a busy machine
         // lowers the wall figures above but not these).
-        std::printf("            per CPU-second: engine %8.1f M  reference %7.1f M  (x%d threads: ~%.0f M/s if the cores were idle, an estimate)\n",
-                    double(n) * engineSteps / te.cpu / 1e6, double(n) * refSteps / tr.cpu / 1e6, opts.threads,
-                    double(n) * engineSteps / te.cpu / 1e6 * opts.threads);
+        std::printf("            per CPU-second: engine %8.1f M  reference %7.1f M  SIMD reference %8.1f M  (x%d threads: ~%.0f M/s"
+                    " if the cores were idle, an estimate)\n",
+                    double(n) * engineSteps / te.cpu / 1e6, double(n) * refSteps / tr.cpu / 1e6,
+                    double(n) * engineSteps / ts.cpu / 1e6, opts.threads, double(n) * engineSteps / te.cpu / 1e6 * opts.threads);
         std::fflush(stdout);
     }
-    std::printf("{\"bench\":\"step\",\"n\":%llu,\"engine_particle_steps_per_s\":%.0f,\"reference_particle_steps_per_s\":%.0f,"
-                "\"ratio\":%.2f}\n",
-                static_cast<unsigned long long>(lastN), engineRate, refRate, ratio);
+    std::printf("{\"bench\":\"step\",\"n\":%llu,\"threads\":%d,\"engine_particle_steps_per_s\":%.0f,"
+                "\"reference_particle_steps_per_s\":%.0f,\"ratio\":%.2f,\"simd_reference_particle_steps_per_s\":%.0f,"
+                "\"ratio_simd\":%.3f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
+                static_cast<unsigned long long>(lastN), opts.threads, engineRate, refRate, ratio, simdRate,
+                engineRate / simdRate, loadBefore, loadAverage());
+    return 0;
+}
+
+int runStep10mBench(const bench::BenchOptions& opts)
+{
+    const std::uint64_t n = opts.quick ? 1'000'000 : 10'000'000;
+    const double loadBefore = loadAverage();
+    sim::World w(testing::benchScene(n, 1), {opts.threads});
+    for (int s = 0; s < 2; ++s)
+        w.step(); // activation, first touch
+    const int steps = opts.quick ? 5 : 10;
+    const bench::Timing t = bench::medianTiming(std::min(opts.repetitions, 3), [&] {
+        for (int s = 0; s < steps; ++s)
+            w.step();
+    });
+    const std::size_t bytes = sim::ParticleBuffer::kBytesPerParticle + kDerivedBytes;
+    std::printf("n=%llu  %.1f steps/s (%.1f M particle-steps/s, %d threads; %.1f steps per CPU-second), %zu bytes per particle"
+                " (%zu state + %zu derived), load average %.2f before\n",
+                static_cast<unsigned long long>(n), steps / t.wall, double(n) * steps / t.wall / 1e6, opts.threads,
+                steps / t.cpu, bytes, sim::ParticleBuffer::kBytesPerParticle, kDerivedBytes, loadBefore);
+    std::printf("{\"bench\":\"step10m\",\"n\":%llu,\"threads\":%d,\"steps_per_s\":%.2f,\"cpu_steps_per_s\":%.2f,"
+                "\"bytes_per_particle\":%zu,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
+                static_cast<unsigned long long>(n), opts.threads, steps / t.wall, steps / t.cpu, bytes, loadBefore,
+                loadAverage());
     return 0;
 }
 
 } // namespace
 
-KEYSWARM_BENCH(step, "engine vs reference particle step (gravity + drag + turbulence + keyframe)", runStepBench);
+KEYSWARM_BENCH(step, "engine vs scalar and SIMD reference particle step (gravity + drag + turbulence + keyframe)",
+               runStepBench);
+KEYSWARM_BENCH(step10m, "engine step at 10M particles (turbulence + keyframe)", runStep10mBench);
