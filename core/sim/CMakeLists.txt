@@ -10,7 +10,7 @@ target_sources(keyswarm_sim PRIVATE
     thread_pool.h thread_pool.cpp
     world.h world.cpp world_validation.cpp
     world_impl.h world_emission.cpp keyframe_activation.cpp keyframe_runtime.cpp density_plan.cpp
-    forces.h forces.cpp simd_clones.h integrator.h world_integrate.cpp
+    forces.h forces.cpp simd_clones.h integrator.h fused_kernel.h world_integrate.cpp
     world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
 )
 

@@ -1,5 +1,7 @@
 #include "sim/forces.h"
 
+#include "sim/fused_kernel.h"
+
 #include "sim/integrator.h"
 #include "sim/region_def.h"
 
@@ -128,6 +130,59 @@ KS_SIM_CLONES void accumulateForces(const std::vector<ForceDef>& forces, double 
         }
         }
     }
+}
+
+std::optional<FusedForces> fusedForcesOf(const std::vector<ForceDef>& forces, const std::vector<std::optional<CurlNoise>>& noise,
+                                         std::int64_t k, double h, const float constAccel[3])
+{
+    // The same constants accumulateForces() derives, for the force set fused_kernel.h covers.
+    FusedForces out;
+    for (int a = 0; a < 3; ++a)
+        out.g[a] = constAccel[a];
+    for (std::size_t fi = 0; fi < forces.size(); ++fi) {
+        const ForceDef& f = forces[fi];
+        if (!f.enabled || k < f.windowStart || k >= f.windowEnd)
+            continue;
+        if (f.region.kind != RegionKind::Everywhere || f.region.invert)
+            return std::nullopt;
+        const float s = static_cast<float>(f.strength);
+        switch (f.kind) {
+        case ForceKind::Gravity:
+        case ForceKind::Wind:
+            break;
+        case ForceKind::Drag:
+            if (out.drag)
+                return std::nullopt;
+            out.drag = true;
+            out.lin = s * float(f.linear);
+            out.quad = s * float(f.quadratic);
+            out.wx = float(f.velocity.x());
+            out.wy = float(f.velocity.y());
+            out.wz = float(f.velocity.z());
+            out.maxDrag = static_cast<float>(1.0 / h);
+            break;
+        case ForceKind::Turbulence: {
+            if (out.turbulence || noise[fi]->modeCount() != FusedForces::kModes)
+                return std::nullopt;
+            out.turbulence = true;
+            out.turbulenceFirst = !out.drag;
+            for (int j = 0; j < FusedForces::kModes; ++j) {
+                const CurlNoise::Mode m = noise[fi]->mode(static_cast<std::size_t>(j));
+                out.kx[j] = m.kx;
+                out.ky[j] = m.ky;
+                out.kz[j] = m.kz;
+                out.ph[j] = m.phase;
+                out.ux[j] = s * m.wx;
+                out.uy[j] = s * m.wy;
+                out.uz[j] = s * m.wz;
+            }
+            break;
+        }
+        default:
+            return std::nullopt;
+        }
+    }
+    return out;
 }
 
 } // namespace ks::sim

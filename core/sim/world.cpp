@@ -5,6 +5,7 @@
 #include "geometry/morph.h"
 #include "sim/curl_noise.h"
 #include "sim/forces.h"
+#include "sim/fused_kernel.h"
 #include "sim/thread_pool.h"
 
 #include <algorithm>
@@ -184,12 +185,13 @@ void World::Impl::doStep()
     }
 
     summarize();
+    const std::optional<FusedForces> fused = fusedForcesOf(def.forces, noise, k, h, constAccel);
     std::mutex merge;
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) {
         StatsSlice slice{std::vector<std::vector<std::uint64_t>>(stats.size()),
                          std::vector<std::uint64_t>(stats.size(), 0),
                          std::vector<std::vector<std::uint32_t>>(stats.size())};
-        integrate(b, e, k, constAccel, slice);
+        integrate(b, e, k, constAccel, fused ? &*fused : nullptr, slice);
         const std::lock_guard<std::mutex> lock(merge);
         mergeStats(slice);
     });

@@ -23,6 +23,8 @@
 
 namespace ks::sim {
 
+struct FusedForces;
+
 // Chunk summary value: particles of several keyframes (or holding) share the chunk.
 constexpr std::uint16_t kMixed = 0xffff;
 
@@ -112,7 +114,8 @@ struct World::Impl
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);
     void planDensity(std::size_t index, std::int64_t k);
-    void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3], StatsSlice& slice);
+    void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3], const FusedForces* fused,
+                   StatsSlice& slice);
     void prefetchChunk(std::size_t b, std::size_t n) const;
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();

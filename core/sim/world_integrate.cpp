@@ -6,6 +6,7 @@
 
 #include "base/rng.h"
 #include "sim/forces.h"
+#include "sim/fused_kernel.h"
 #include "sim/integrator.h"
 
 #include <algorithm>
@@ -26,24 +27,59 @@ void World::Impl::prefetchChunk(std::size_t b, std::size_t n) const
         __builtin_prefetch(drive.data() + b + i);
 }
 
+namespace {
+
+template <bool Travel, class... Arrays>
+[[gnu::always_inline]] inline void dispatchFused(const FusedForces& f, Arrays... arrays)
+{
+    if (f.drag && f.turbulence && f.turbulenceFirst)
+        integrateFused<true, true, true, Travel>(f, arrays...);
+    else if (f.drag && f.turbulence)
+        integrateFused<true, true, false, Travel>(f, arrays...);
+    else if (f.drag)
+        integrateFused<true, false, false, Travel>(f, arrays...);
+    else if (f.turbulence)
+        integrateFused<false, true, false, Travel>(f, arrays...);
+    else
+        integrateFused<false, false, false, Travel>(f, arrays...);
+}
+
+} // namespace
+
 KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3],
-                                         StatsSlice& slice)
+                                         const FusedForces* fused, StatsSlice& slice)
 {
     const bool obst = !obstacles.empty();
     const float hf = static_cast<float>(h);
+    // The smoothness bins of a chunk driven by one travelling keyframe (-1 for its free particles),
+    // counted into four interleaved copies of the histogram so that consecutive particles, mostly in
+    // the same bin, do not wait on each other's increment (integer counts: the same sums in any
+    // order); and its particles that ended inside an obstacle.
+    auto countTravel = [&](std::uint16_t only, const std::int32_t* bins, const std::uint16_t* dr, const float* x,
+                           const float* y, std::size_t n) {
+        std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
+        if (counts.empty())
+            counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
+        std::uint32_t* __restrict c = counts.data();
+        constexpr std::size_t S = StatsSlice::kStride;
+        std::size_t i = 0;
+        for (; i + 4 <= n; i += 4) {
+            ++c[static_cast<std::size_t>(bins[i] + 1)];
+            ++c[S + static_cast<std::size_t>(bins[i + 1] + 1)];
+            ++c[2 * S + static_cast<std::size_t>(bins[i + 2] + 1)];
+            ++c[3 * S + static_cast<std::size_t>(bins[i + 3] + 1)];
+        }
+        for (; i < n; ++i)
+            ++c[static_cast<std::size_t>(bins[i] + 1)];
+        if (obst)
+            for (std::size_t j = 0; j < n; ++j)
+                if (dr[j] != 0 && insideAnyObstacle(x[j], y[j]))
+                    ++slice.obstacleEntries[only - 1];
+    };
     for (std::size_t cb = b; cb < e; cb += kChunk) {
         const std::size_t n = std::min(kChunk, e - cb);
         if (cb + kChunk < e)
             prefetchChunk(cb + kChunk, std::min(kChunk, e - cb - kChunk));
-        alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
-        for (std::size_t i = 0; i < n; ++i) {
-            ax[i] = constAccel[0];
-            ay[i] = constAccel[1];
-            az[i] = constAccel[2];
-        }
-        accumulateForces(def.forces, h, k, noise.data(), p.x.data() + cb, p.y.data() + cb, p.z.data() + cb,
-                         p.vx.data() + cb, p.vy.data() + cb, p.vz.data() + cb, p.age.data() + cb, n, ax, ay, az);
-
         float* __restrict x = p.x.data() + cb;
         float* __restrict y = p.y.data() + cb;
         float* __restrict z = p.z.data() + cb;
@@ -52,53 +88,52 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         float* __restrict vz = p.vz.data() + cb;
         float* __restrict age = p.age.data() + cb;
         const std::uint16_t* dr = drive.data() + cb;
+        const float* __restrict r = rs.data() + cb;
+        const float* __restrict px = tx.data() + cb;
+        const float* __restrict py = ty.data() + cb;
+        const float* __restrict pz = tz.data() + cb;
+        alignas(64) std::int32_t bins[kChunk];
 
         // Which keyframes drive this chunk: none (0), exactly one (its slot) or several (kMixed).
         const std::uint16_t summary = chunkSlot[cb / kChunk];
         const std::uint16_t only = summary == kMixed ? 0 : summary;
         const bool mixed = summary == kMixed;
 
+        // The common case in one pass (fused_kernel.h): free, or one travelling keyframe without
+        // plausibility detours.
+        if (fused && summary == 0) {
+            dispatchFused<false>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
+            continue;
+        }
+        if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
+            dispatchFused<true>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
+            countTravel(only, bins, dr, x, y, n);
+            continue;
+        }
+
+        alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
+        for (std::size_t i = 0; i < n; ++i) {
+            ax[i] = constAccel[0];
+            ay[i] = constAccel[1];
+            az[i] = constAccel[2];
+        }
+        accumulateForces(def.forces, h, k, noise.data(), x, y, z, vx, vy, vz, age, n, ax, ay, az);
         if (summary == 0) {
             integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
             continue;
         }
-        const float* __restrict r = rs.data() + cb;
-        const float* __restrict px = tx.data() + cb;
-        const float* __restrict py = ty.data() + cb;
-        const float* __restrict pz = tz.data() + cb;
         const float* __restrict dx = pathDx.data() + cb;
         const float* __restrict dy = pathDy.data() + cb;
         const float* __restrict dz = pathDz.data() + cb;
-        alignas(64) std::int32_t bins[kChunk];
         if (!mixed && slots[only].mode == SlotMode::Travel) {
-            // One travelling keyframe: the kernel writes the smoothness bins of its particles (-1
-            // for the chunk's free ones), counted into four interleaved copies of the histogram so
-            // that consecutive particles, mostly in the same bin, do not wait on each other's
-            // increment (integer counts: the same sums in any order).
+            // One travelling keyframe: the kernel writes the smoothness bins of its particles.
             if (slots[only].detour)
                 integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
                                       slots[only]);
             else
                 integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
                                        slots[only]);
-            std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
-            if (counts.empty())
-                counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
-            std::uint32_t* __restrict c = counts.data();
-            constexpr std::size_t S = StatsSlice::kStride;
-            std::size_t i = 0;
-            for (; i + 4 <= n; i += 4) {
-                ++c[static_cast<std::size_t>(bins[i] + 1)];
-                ++c[S + static_cast<std::size_t>(bins[i + 1] + 1)];
-                ++c[2 * S + static_cast<std::size_t>(bins[i + 2] + 1)];
-                ++c[3 * S + static_cast<std::size_t>(bins[i + 3] + 1)];
-            }
-            for (; i < n; ++i)
-                ++c[static_cast<std::size_t>(bins[i] + 1)];
-            if (obst)
-                for (std::size_t j = 0; j < n; ++j)
-                    if (dr[j] != 0 && insideAnyObstacle(x[j], y[j]))
-                        ++slice.obstacleEntries[only - 1];
+            countTravel(only, bins, dr, x, y, n);
             continue;
         }
         {

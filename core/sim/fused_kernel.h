@@ -1,0 +1,128 @@
+#pragma once
+
+// Private to keyswarm_sim: the step of one chunk in a single pass for the common force set —
+// gravity and wind without a region (one constant), at most one drag and at most one one-octave
+// turbulence, neither with a region. Forces, keyframe term, integration and the smoothness bin are
+// computed per particle in registers, so each array streams through the core once per step. Every
+// expression is the pass-based path's (forces.cpp, curl_noise.cpp, integrator.h) term for term, in
+// the order of the force list, so both paths give the same bits; other force sets take that path.
+
+#include "sim/curl_noise.h"
+#include "sim/force_def.h"
+#include "sim/integrator.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace ks::sim {
+
+/// The per-step constants of the fused path.
+struct FusedForces
+{
+    static constexpr int kModes = CurlNoise::kModesPerOctave;
+    bool drag = false;
+    bool turbulence = false;
+    bool turbulenceFirst = false; ///< the turbulence comes before the drag in the force list
+    float g[3] = {0.0f, 0.0f, 0.0f}; ///< constantAcceleration()
+    float lin = 0.0f, quad = 0.0f, maxDrag = 0.0f, wx = 0.0f, wy = 0.0f, wz = 0.0f;
+    // Turbulence modes at this step's time, the amplitude folded into the direction (as in
+    // CurlNoise::accumulate).
+    float kx[kModes] = {}, ky[kModes] = {}, kz[kModes] = {}, ph[kModes] = {};
+    float ux[kModes] = {}, uy[kModes] = {}, uz[kModes] = {};
+};
+
+/// The fused constants of step k, or nothing when the active forces are not that set.
+std::optional<FusedForces> fusedForcesOf(const std::vector<ForceDef>& forces, const std::vector<std::optional<CurlNoise>>& noise,
+                                         std::int64_t k, double h, const float constAccel[3]);
+
+// a = g, then drag and turbulence in list order; Travel: a = r_i s_i a + a_key (DESIGN §3.1),
+// else plain F_i; semi-implicit Euler; Travel also writes the smoothness bins (-1 for the chunk's
+// particles the keyframe does not drive).
+template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
+[[gnu::always_inline]] inline void integrateFused(const FusedForces& f, float* __restrict x, float* __restrict y,
+                                                  float* __restrict z, float* __restrict vx, float* __restrict vy,
+                                                  float* __restrict vz, float* __restrict age,
+                                                  const float* __restrict r, const float* __restrict px,
+                                                  const float* __restrict py, const float* __restrict pz,
+                                                  std::int32_t* __restrict bins, std::size_t n, float hf, SlotParams sp)
+{
+    constexpr int M = FusedForces::kModes;
+    float KX[M], KY[M], KZ[M], PH[M], UX[M], UY[M], UZ[M];
+    for (int j = 0; j < M; ++j) {
+        KX[j] = f.kx[j];
+        KY[j] = f.ky[j];
+        KZ[j] = f.kz[j];
+        PH[j] = f.ph[j];
+        UX[j] = f.ux[j];
+        UY[j] = f.uy[j];
+        UZ[j] = f.uz[j];
+    }
+    const float gx = f.g[0], gy = f.g[1], gz = f.g[2];
+    const float lin = f.lin, quad = f.quad, maxDrag = f.maxDrag, wx = f.wx, wy = f.wy, wz = f.wz;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float px0 = x[i], py0 = y[i], pz0 = z[i];
+        const float ox = vx[i], oy = vy[i], oz = vz[i];
+        float ax = gx, ay = gy, az = gz;
+        auto drag = [&] {
+            const float dx = ox - wx, dy = oy - wy, dz = oz - wz;
+            const float c = std::min(lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz), maxDrag);
+            ax -= c * dx;
+            ay -= c * dy;
+            az -= c * dz;
+        };
+        auto turbulence = [&] {
+            float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma GCC unroll 16
+            for (int j = 0; j < M; ++j) {
+                const float c = cosTurns(KX[j] * px0 + KY[j] * py0 + KZ[j] * pz0 + PH[j]);
+                sx += c * UX[j];
+                sy += c * UY[j];
+                sz += c * UZ[j];
+            }
+            ax += sx;
+            ay += sy;
+            az += sz;
+        };
+        if constexpr (Turb && TurbFirst)
+            turbulence();
+        if constexpr (Drag)
+            drag();
+        if constexpr (Turb && !TurbFirst)
+            turbulence();
+        float nx, ny, nz;
+        if constexpr (Travel) {
+            const bool on = r[i] > 0.0f;
+            const float w = on ? sp.s * r[i] : 1.0f;
+            const float c = on ? sp.c2 : 0.0f;
+            const float cv = on ? sp.cv : 0.0f;
+            const float kx = (px[i] - px0 - sp.nh * ox) * c + cv * ox;
+            const float ky = (py[i] - py0 - sp.nh * oy) * c + cv * oy;
+            const float kz = (pz[i] - pz0 - sp.nh * oz) * c + cv * oz;
+            nx = ox + hf * (w * (ax + 0.0f) + kx);
+            ny = oy + hf * (w * (ay + 0.0f) + ky);
+            nz = oz + hf * (w * (az + 0.0f) + kz);
+        } else {
+            nx = ox + hf * ax;
+            ny = oy + hf * ay;
+            nz = oz + hf * az;
+        }
+        vx[i] = nx;
+        vy[i] = ny;
+        vz[i] = nz;
+        x[i] = px0 + hf * nx;
+        y[i] = py0 + hf * ny;
+        z[i] = pz0 + hf * nz;
+        age[i] += hf;
+        if constexpr (Travel) {
+            // r_i > 0 exactly for the particles a keyframe drives (drive[i] != 0: claim(),
+            // release() and rebuildDerived() set both together), and reading r keeps every lane of
+            // the loop 32 bits wide: GCC then takes 16-wide AVX-512 vectors.
+            const std::int32_t bin = velocityBin(ox, oy, oz, nx, ny, nz);
+            bins[i] = r[i] > 0.0f ? bin : -1;
+        }
+    }
+}
+
+} // namespace ks::sim
