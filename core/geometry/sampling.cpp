@@ -123,16 +123,15 @@ struct ShapeSampler::Impl
 
     Point uniformPoint(std::uint64_t seed, std::uint64_t id) const
     {
-        using sim::RandomPurpose;
-        const double pick =
-            sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 0)) * area;
+        // Counters 0..2 of randomBits(seed, id, ShapeSampling, .), the stream hashed once.
+        const std::uint64_t stream = sim::randomStream(seed, id, sim::RandomPurpose::ShapeSampling);
+        const double pick = sim::uniformDouble(sim::randomAt(stream, 0)) * area;
         auto it = std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), pick);
         const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(it - cumulativeArea.begin()),
                                                     triangles.size() - 1);
         // Uniform in a triangle: p = (1 - sqrt(r1)) A + sqrt(r1) (1 - r2) B + sqrt(r1) r2 C.
-        const double r1 =
-            std::sqrt(sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 1)));
-        const double r2 = sim::uniformDouble(sim::randomBits(seed, id, RandomPurpose::ShapeSampling, 2));
+        const double r1 = std::sqrt(sim::uniformDouble(sim::randomAt(stream, 1)));
+        const double r2 = sim::uniformDouble(sim::randomAt(stream, 2));
         const auto& tri = triangles[t];
         return (1.0 - r1) * tri[0] + r1 * (1.0 - r2) * tri[1] + r1 * r2 * tri[2];
     }
@@ -303,6 +302,8 @@ std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed
     using sim::RandomPurpose;
     std::uint64_t draw = 0; // one counter for the whole fill keeps it a pure function of the seed
     const std::uint64_t growId = 0xB1'0E'00'00ULL;
+    // randomBits(seed, growId, ShapeSampling, draw) with the counter-independent part hashed once.
+    const std::uint64_t grow = sim::randomStream(seed, growId, RandomPurpose::ShapeSampling);
     const std::size_t expected = static_cast<std::size_t>(area / r2);
     const std::size_t kMisses = 256 + expected / 32;
     const std::size_t kBudget = 1024 + 2 * expected;
@@ -316,20 +317,19 @@ std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed
         misses = 0;
         add(s);
         while (!active.empty()) {
-            const std::uint64_t pick = sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++);
+            const std::uint64_t pick = sim::randomAt(grow, draw++);
             const std::size_t slot = static_cast<std::size_t>(pick % active.size());
             const Point centre = points[active[slot]];
             bool found = false;
             for (int k = 0; k < kCandidates && !found; ++k) {
-                const double u =
-                    sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
-                const double v =
-                    sim::uniformDouble(sim::randomBits(seed, growId, RandomPurpose::ShapeSampling, draw++));
+                const double u = sim::uniformDouble(sim::randomAt(grow, draw++));
+                const double v = sim::uniformDouble(sim::randomAt(grow, draw++));
                 // Area-uniform in the annulus: rho^2 uniform in [r^2, 4r^2].
                 const double rho = radius * std::sqrt(1.0 + 3.0 * u);
                 const double angle = 2.0 * 3.14159265358979323846 * v;
                 const Point c = centre + rho * Point(std::cos(angle), std::sin(angle));
-                if (contains(c) && isFree(c)) {
+                // Both tests are pure; the cheaper one, which rejects most candidates, first.
+                if (isFree(c) && contains(c)) {
                     add(c);
                     found = true;
                 }

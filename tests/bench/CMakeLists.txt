@@ -4,6 +4,7 @@ add_executable(keyswarm_bench
     main.cpp bench_registry.h
     bench_step.cpp simd_reference.h simd_reference.cpp
     bench_plausibility.cpp
+    bench_sampling.cpp howdy_rings.h
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
@@ -16,6 +17,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_export.cpp)
     target_link_libraries(keyswarm_bench PRIVATE ks::core)
 endif()
 target_compile_options(keyswarm_bench PRIVATE -ffp-contract=off)
+target_compile_definitions(keyswarm_bench PRIVATE KEYSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The SIMD reference gets the engine's vectorisation flags (core/sim/CMakeLists.txt says why).
 set_source_files_properties(simd_reference.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 set_target_properties(keyswarm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -6,6 +6,8 @@
 // test), so the bench needs no Qt.
 
 #include "bench_registry.h"
+#include "howdy_rings.h"
+
 #include "base/rng.h"
 #include "geometry/assignment.h"
 #include "geometry/sampling.h"
@@ -13,45 +15,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace {
 
 using namespace ks;
-
-geometry::Shape readRings(const std::string& path)
-{
-    geometry::Shape s;
-    std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream words(line);
-        std::string kind;
-        std::size_t n = 0;
-        if (!(words >> kind) || kind[0] == '#')
-            continue;
-        if (kind == "part") {
-            s.parts.emplace_back();
-            continue;
-        }
-        words >> n;
-        geometry::Ring r;
-        for (std::size_t i = 0; i < n && std::getline(in, line); ++i) {
-            std::istringstream xy(line);
-            double x = 0, y = 0;
-            xy >> x >> y;
-            r.points.emplace_back(x, y);
-        }
-        if (s.parts.empty())
-            break;
-        if (kind == "outer")
-            s.parts.back().outer = r;
-        else
-            s.parts.back().holes.push_back(r);
-    }
-    return s;
-}
 
 /// The 1-minute load average: wall-clock figures on a shared 2-core machine need it beside them.
 std::string loadAverage()
@@ -80,10 +48,8 @@ std::vector<geometry::Point> projectedBall(std::size_t n, geometry::Point centre
 
 int runAssignBench(const bench::BenchOptions& opts)
 {
-    const std::string source = __FILE__;
-    const std::string rings =
-        source.substr(0, source.rfind("/tests/bench/")) + "/tests/data/howdy_dejavu_sans.rings";
-    const geometry::Shape howdy = readRings(rings);
+    const std::string rings = bench::howdyRingsPath();
+    const geometry::Shape howdy = bench::readRings(rings);
     if (howdy.parts.size() != 5) {
         std::fprintf(stderr, "assign: cannot read the Howdy outlines from %s\n", rings.c_str());
         return 1;
