@@ -37,60 +37,59 @@ struct FusedForces
 std::optional<FusedForces> fusedForcesOf(const std::vector<ForceDef>& forces, const std::vector<std::optional<CurlNoise>>& noise,
                                          std::int64_t k, double h, const float constAccel[3]);
 
-// a = g, then drag and turbulence in list order; Travel: a = r_i s_i a + a_key (DESIGN §3.1),
-// else plain F_i; semi-implicit Euler; Travel also writes the smoothness bins (-1 for the chunk's
-// particles the keyframe does not drive).
+// F_i of one particle at (px, py, pz) with velocity (ox, oy, oz): a = g, then drag and turbulence
+// in force-list order — forces.cpp's and CurlNoise::accumulate's expressions.
+template <bool Drag, bool Turb, bool TurbFirst>
+[[gnu::always_inline]] inline void fusedAcceleration(const FusedForces& f, float px, float py, float pz, float ox,
+                                                     float oy, float oz, float& ax, float& ay, float& az)
+{
+    ax = f.g[0];
+    ay = f.g[1];
+    az = f.g[2];
+    auto drag = [&] {
+        const float dx = ox - f.wx, dy = oy - f.wy, dz = oz - f.wz;
+        const float c = std::min(f.lin + f.quad * std::sqrt(dx * dx + dy * dy + dz * dz), f.maxDrag);
+        ax -= c * dx;
+        ay -= c * dy;
+        az -= c * dz;
+    };
+    auto turbulence = [&] {
+        float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma GCC unroll 16
+        for (int j = 0; j < FusedForces::kModes; ++j) {
+            const float c = cosTurns(f.kx[j] * px + f.ky[j] * py + f.kz[j] * pz + f.ph[j]);
+            sx += c * f.ux[j];
+            sy += c * f.uy[j];
+            sz += c * f.uz[j];
+        }
+        ax += sx;
+        ay += sy;
+        az += sz;
+    };
+    if constexpr (Turb && TurbFirst)
+        turbulence();
+    if constexpr (Drag)
+        drag();
+    if constexpr (Turb && !TurbFirst)
+        turbulence();
+}
+
+// a = F_i; Travel: a = r_i s_i F_i + a_key (DESIGN §3.1), else plain F_i; semi-implicit Euler;
+// Travel also writes the smoothness bins (-1 for the chunk's particles the keyframe does not drive).
 template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
-[[gnu::always_inline]] inline void integrateFused(const FusedForces& f, float* __restrict x, float* __restrict y,
+[[gnu::always_inline]] inline void integrateFused(const FusedForces& forces, float* __restrict x, float* __restrict y,
                                                   float* __restrict z, float* __restrict vx, float* __restrict vy,
                                                   float* __restrict vz, float* __restrict age,
                                                   const float* __restrict r, const float* __restrict px,
                                                   const float* __restrict py, const float* __restrict pz,
                                                   std::int32_t* __restrict bins, std::size_t n, float hf, SlotParams sp)
 {
-    constexpr int M = FusedForces::kModes;
-    float KX[M], KY[M], KZ[M], PH[M], UX[M], UY[M], UZ[M];
-    for (int j = 0; j < M; ++j) {
-        KX[j] = f.kx[j];
-        KY[j] = f.ky[j];
-        KZ[j] = f.kz[j];
-        PH[j] = f.ph[j];
-        UX[j] = f.ux[j];
-        UY[j] = f.uy[j];
-        UZ[j] = f.uz[j];
-    }
-    const float gx = f.g[0], gy = f.g[1], gz = f.g[2];
-    const float lin = f.lin, quad = f.quad, maxDrag = f.maxDrag, wx = f.wx, wy = f.wy, wz = f.wz;
+    const FusedForces f = forces; // a local copy: the stores below cannot alias it
     for (std::size_t i = 0; i < n; ++i) {
         const float px0 = x[i], py0 = y[i], pz0 = z[i];
         const float ox = vx[i], oy = vy[i], oz = vz[i];
-        float ax = gx, ay = gy, az = gz;
-        auto drag = [&] {
-            const float dx = ox - wx, dy = oy - wy, dz = oz - wz;
-            const float c = std::min(lin + quad * std::sqrt(dx * dx + dy * dy + dz * dz), maxDrag);
-            ax -= c * dx;
-            ay -= c * dy;
-            az -= c * dz;
-        };
-        auto turbulence = [&] {
-            float sx = 0.0f, sy = 0.0f, sz = 0.0f;
-#pragma GCC unroll 16
-            for (int j = 0; j < M; ++j) {
-                const float c = cosTurns(KX[j] * px0 + KY[j] * py0 + KZ[j] * pz0 + PH[j]);
-                sx += c * UX[j];
-                sy += c * UY[j];
-                sz += c * UZ[j];
-            }
-            ax += sx;
-            ay += sy;
-            az += sz;
-        };
-        if constexpr (Turb && TurbFirst)
-            turbulence();
-        if constexpr (Drag)
-            drag();
-        if constexpr (Turb && !TurbFirst)
-            turbulence();
+        float ax, ay, az;
+        fusedAcceleration<Drag, Turb, TurbFirst>(f, px0, py0, pz0, ox, oy, oz, ax, ay, az);
         float nx, ny, nz;
         if constexpr (Travel) {
             const bool on = r[i] > 0.0f;
@@ -123,6 +122,62 @@ template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
             bins[i] = r[i] > 0.0f ? bin : -1;
         }
     }
+}
+
+// One window step of plausibility's candidate lanes (paper §6): a = s r (F_i + detour) + a_key,
+// semi-implicit Euler, and the path's roughness sum of |dv| / |v| — World::Impl::evaluateBlock's
+// pass-based expressions, term for term.
+template <bool Drag, bool Turb, bool TurbFirst>
+[[gnu::always_inline]] inline void stepCandidatesFused(const FusedForces& forces, float* __restrict x, float* __restrict y,
+                                                       float* __restrict z, float* __restrict vx,
+                                                       float* __restrict vy, float* __restrict vz,
+                                                       float* __restrict age, const float* __restrict r,
+                                                       const float* __restrict px, const float* __restrict py,
+                                                       const float* __restrict pz, const float* __restrict dx,
+                                                       const float* __restrict dy, const float* __restrict dz,
+                                                       float* __restrict rough, std::size_t n, float hf, SlotParams s)
+{
+    const FusedForces f = forces; // a local copy: the stores below cannot alias it
+    for (std::size_t l = 0; l < n; ++l) {
+        const float X = x[l], Y = y[l], Z = z[l];
+        const float ox = vx[l], oy = vy[l], oz = vz[l];
+        float ax, ay, az;
+        fusedAcceleration<Drag, Turb, TurbFirst>(f, X, Y, Z, ox, oy, oz, ax, ay, az);
+        const float w = s.s * r[l];
+        const float kx = (px[l] - X - s.nh * ox) * s.c2 + s.cv * ox;
+        const float ky = (py[l] - Y - s.nh * oy) * s.c2 + s.cv * oy;
+        const float kz = (pz[l] - Z - s.nh * oz) * s.c2 + s.cv * oz;
+        const float nx = ox + hf * (w * (ax + dx[l]) + kx);
+        const float ny = oy + hf * (w * (ay + dy[l]) + ky);
+        const float nz = oz + hf * (w * (az + dz[l]) + kz);
+        vx[l] = nx;
+        vy[l] = ny;
+        vz[l] = nz;
+        x[l] = X + hf * nx;
+        y[l] = Y + hf * ny;
+        z[l] = Z + hf * nz;
+        age[l] += hf;
+        const float speed2 = ox * ox + oy * oy + oz * oz;
+        const float ex = nx - ox, ey = ny - oy, ez = nz - oz;
+        const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
+        rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
+    }
+}
+
+/// Calls Kernel<Drag, Turb, TurbFirst>::run(f, args...) for f's force set.
+template <template <bool, bool, bool> class Kernel, class... Args>
+[[gnu::always_inline]] inline void dispatchFused(const FusedForces& f, Args&&... args)
+{
+    if (f.drag && f.turbulence && f.turbulenceFirst)
+        Kernel<true, true, true>::run(f, args...);
+    else if (f.drag && f.turbulence)
+        Kernel<true, true, false>::run(f, args...);
+    else if (f.drag)
+        Kernel<true, false, false>::run(f, args...);
+    else if (f.turbulence)
+        Kernel<false, true, false>::run(f, args...);
+    else
+        Kernel<false, false, false>::run(f, args...);
 }
 
 } // namespace ks::sim

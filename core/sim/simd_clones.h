@@ -6,7 +6,7 @@
 // the same IEEE operations per particle in the same order (no FMA: -ffp-contract=off; no
 // approximate reciprocals without -ffast-math), so the results are bit-identical whichever runs.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define KS_SIM_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
+#define KS_SIM_CLONES [[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]]
 #else
 #define KS_SIM_CLONES
 #endif

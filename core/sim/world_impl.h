@@ -127,8 +127,8 @@ struct World::Impl
     void evaluatePaths(std::size_t index, std::int64_t k);
     void evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window, std::uint64_t evaluation,
                        const std::vector<SlotParams>& sp, const std::vector<std::array<float, 3>>& accel,
-                       const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt, std::size_t lo,
-                       std::size_t hi);
+                       const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
+                       const std::vector<std::optional<FusedForces>>& fusedAt, std::size_t lo, std::size_t hi);
     void mergeStats(const StatsSlice& slice);
     void refreshDiagnostics();
     void computeTargetSize(std::size_t index);

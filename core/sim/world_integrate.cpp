@@ -29,20 +29,25 @@ void World::Impl::prefetchChunk(std::size_t b, std::size_t n) const
 
 namespace {
 
-template <bool Travel, class... Arrays>
-[[gnu::always_inline]] inline void dispatchFused(const FusedForces& f, Arrays... arrays)
+template <bool Drag, bool Turb, bool TurbFirst>
+struct FreeKernel
 {
-    if (f.drag && f.turbulence && f.turbulenceFirst)
-        integrateFused<true, true, true, Travel>(f, arrays...);
-    else if (f.drag && f.turbulence)
-        integrateFused<true, true, false, Travel>(f, arrays...);
-    else if (f.drag)
-        integrateFused<true, false, false, Travel>(f, arrays...);
-    else if (f.turbulence)
-        integrateFused<false, true, false, Travel>(f, arrays...);
-    else
-        integrateFused<false, false, false, Travel>(f, arrays...);
-}
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        integrateFused<Drag, Turb, TurbFirst, false>(f, args...);
+    }
+};
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct TravelKernel
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        integrateFused<Drag, Turb, TurbFirst, true>(f, args...);
+    }
+};
 
 } // namespace
 
@@ -102,11 +107,11 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         // The common case in one pass (fused_kernel.h): free, or one travelling keyframe without
         // plausibility detours.
         if (fused && summary == 0) {
-            dispatchFused<false>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
+            dispatchFused<FreeKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
             continue;
         }
         if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
-            dispatchFused<true>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
+            dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
             countTravel(only, bins, dr, x, y, n);
             continue;
         }

@@ -4,6 +4,7 @@
 #include "geometry/morph.h"
 #include "sim/curl_noise.h"
 #include "sim/forces.h"
+#include "sim/fused_kernel.h"
 #include "sim/thread_pool.h"
 #include "sim/weight.h"
 
@@ -16,6 +17,20 @@
 #include <stdexcept>
 
 namespace ks::sim {
+
+namespace {
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct CandidateKernel
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        stepCandidatesFused<Drag, Turb, TurbFirst>(f, args...);
+    }
+};
+
+} // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Plausibility (paper §6, DESIGN §3.4)
@@ -59,6 +74,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     std::vector<SlotParams> sp(static_cast<std::size_t>(window));
     std::vector<std::array<float, 3>> accel(sp.size());
     std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size(), noise);
+    std::vector<std::optional<FusedForces>> fusedAt(sp.size());
     for (std::size_t j = 0; j < sp.size(); ++j) {
         const std::int64_t kj = k + static_cast<std::int64_t>(j);
         sp[j] = travelParams(d, kj);
@@ -66,6 +82,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
         for (auto& nz : noiseAt[j])
             if (nz)
                 nz->setTime(static_cast<double>(kj) * h);
+        fusedAt[j] = fusedForcesOf(def.forces, noiseAt[j], kj, h, accel[j].data());
     }
     const std::size_t m = evalList.size();
     evalLogG.assign(m, 0.0);
@@ -76,7 +93,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
     pool->parallelFor(m, perBlock, [&](std::size_t lo, std::size_t hi) {
         for (std::size_t b = lo; b < hi; b += perBlock)
-            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, b, std::min(hi, b + perBlock));
+            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, fusedAt, b, std::min(hi, b + perBlock));
     });
 
     KeyframeStats& st = stats[index];
@@ -102,7 +119,8 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
                                               std::uint64_t evaluation, const std::vector<SlotParams>& sp,
                                               const std::vector<std::array<float, 3>>& accel,
                                               const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
-                                              std::size_t lo, std::size_t hi)
+                                              const std::vector<std::optional<FusedForces>>& fusedAt, std::size_t lo,
+                                              std::size_t hi)
 {
     const KeyframeDef& d = def.keyframes[index];
     const PlausibilityDef& pd = d.plausibility;
@@ -153,54 +171,76 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
             rough[l] = 0.0f;
             near[l] = 0.0f;
             hit[l] = 0;
-            if (c == 0) {
-                // The current path first: it is accepted unless a later candidate beats it.
-                r[l] = rs[i];
-                dx[l] = pathDx[i];
-                dy[l] = pathDy[i];
-                dz[l] = pathDz[i];
-                continue;
-            }
-            // randomBits(seed, id, Plausibility, (keyframe, evaluation, candidate, axis)).
-            auto u = [&](std::uint64_t a) { return uniformFloat(randomAt(streams[q], keyed ^ (c << 2) ^ a)); };
-            r[l] = static_cast<float>(1.0 - (1.0 - d.rMin) * static_cast<double>(u(0)));
-            if (detour > 0.0f) {
-                dx[l] = detour * (2.0f * u(1) - 1.0f);
-                dy[l] = detour * (2.0f * u(2) - 1.0f);
-                dz[l] = detour * (2.0f * u(3) - 1.0f);
-            } else {
-                dx[l] = dy[l] = dz[l] = 0.0f;
-            }
         }
+    // The current path first: it is accepted unless a later candidate beats it.
+    for (std::size_t q = 0; q < cnt; ++q) {
+        const std::uint32_t i = evalList[lo + q];
+        r[q] = rs[i];
+        dx[q] = pathDx[i];
+        dy[q] = pathDy[i];
+        dz[q] = pathDz[i];
+    }
+    // The others: randomBits(seed, id, Plausibility, (keyframe, evaluation, candidate, axis)), in
+    // loops of plain 64-bit integer and float arithmetic that vectorise. (bits >> 40) < 2^24, so
+    // its conversion through 32 bits is exact: uniformFloat's value.
+    const double spread = 1.0 - d.rMin;
+    for (std::size_t c = 1; c < cands; ++c) {
+        const std::uint64_t counter = keyed ^ (c << 2);
+        float* __restrict rc = r + c * cnt;
+        for (std::size_t q = 0; q < cnt; ++q) {
+            const auto u = static_cast<float>(static_cast<std::uint32_t>(randomAt(streams[q], counter) >> 40)) * 0x1.0p-24f;
+            rc[q] = static_cast<float>(1.0 - spread * static_cast<double>(u));
+        }
+        float* __restrict d3[3] = {dx + c * cnt, dy + c * cnt, dz + c * cnt};
+        for (std::uint64_t a = 0; a < 3; ++a) {
+            float* __restrict out = d3[a];
+            if (detour > 0.0f)
+                for (std::size_t q = 0; q < cnt; ++q) {
+                    const auto u =
+                        static_cast<float>(static_cast<std::uint32_t>(randomAt(streams[q], counter ^ (a + 1)) >> 40))
+                        * 0x1.0p-24f;
+                    out[q] = detour * (2.0f * u - 1.0f);
+                }
+            else
+                for (std::size_t q = 0; q < cnt; ++q)
+                    out[q] = 0.0f;
+        }
+    }
     const bool viability = pd.viability && !obstacles.empty();
     for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
         const SlotParams s = sp[j];
-        for (std::size_t l = 0; l < lanes; ++l) {
-            ax[l] = accel[j][0];
-            ay[l] = accel[j][1];
-            az[l] = accel[j][2];
-        }
-        accumulateForces(def.forces, h, k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz, age,
-                         lanes, ax, ay, az);
-        for (std::size_t l = 0; l < lanes; ++l) {
-            // integrateTravel's expression, term for term: the chosen candidate's first step is
-            // the real step bit for bit.
-            const float w = s.s * r[l];
-            const float kx = (px[l] - x[l] - s.nh * vx[l]) * s.c2 + s.cv * vx[l];
-            const float ky = (py[l] - y[l] - s.nh * vy[l]) * s.c2 + s.cv * vy[l];
-            const float kz = (pz[l] - z[l] - s.nh * vz[l]) * s.c2 + s.cv * vz[l];
-            const float ox = vx[l], oy = vy[l], oz = vz[l];
-            vx[l] += hf * (w * (ax[l] + dx[l]) + kx);
-            vy[l] += hf * (w * (ay[l] + dy[l]) + ky);
-            vz[l] += hf * (w * (az[l] + dz[l]) + kz);
-            x[l] += hf * vx[l];
-            y[l] += hf * vy[l];
-            z[l] += hf * vz[l];
-            age[l] += hf;
-            const float speed2 = ox * ox + oy * oy + oz * oz;
-            const float ex = vx[l] - ox, ey = vy[l] - oy, ez = vz[l] - oz;
-            const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
-            rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
+        if (fusedAt[j]) {
+            // The common force set in one pass per lane (fused_kernel.h), the same expressions.
+            dispatchFused<CandidateKernel>(*fusedAt[j], x, y, z, vx, vy, vz, age, r, px, py, pz, dx, dy, dz, rough, lanes,
+                                           hf, s);
+        } else {
+            for (std::size_t l = 0; l < lanes; ++l) {
+                ax[l] = accel[j][0];
+                ay[l] = accel[j][1];
+                az[l] = accel[j][2];
+            }
+            accumulateForces(def.forces, h, k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz,
+                             age, lanes, ax, ay, az);
+            for (std::size_t l = 0; l < lanes; ++l) {
+                // integrateTravel's expression, term for term: the chosen candidate's first step is
+                // the real step bit for bit.
+                const float w = s.s * r[l];
+                const float kx = (px[l] - x[l] - s.nh * vx[l]) * s.c2 + s.cv * vx[l];
+                const float ky = (py[l] - y[l] - s.nh * vy[l]) * s.c2 + s.cv * vy[l];
+                const float kz = (pz[l] - z[l] - s.nh * vz[l]) * s.c2 + s.cv * vz[l];
+                const float ox = vx[l], oy = vy[l], oz = vz[l];
+                vx[l] += hf * (w * (ax[l] + dx[l]) + kx);
+                vy[l] += hf * (w * (ay[l] + dy[l]) + ky);
+                vz[l] += hf * (w * (az[l] + dz[l]) + kz);
+                x[l] += hf * vx[l];
+                y[l] += hf * vy[l];
+                z[l] += hf * vz[l];
+                age[l] += hf;
+                const float speed2 = ox * ox + oy * oy + oz * oz;
+                const float ex = vx[l] - ox, ey = vy[l] - oy, ez = vz[l] - oz;
+                const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
+                rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
+            }
         }
         if (viability)
             for (std::size_t l = 0; l < lanes; ++l)
