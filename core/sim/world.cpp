@@ -185,7 +185,8 @@ void World::Impl::doStep()
     }
 
     summarize();
-    const std::optional<FusedForces> fused = fusedForcesOf(def.forces, noise, k, h, constAccel);
+    const std::optional<FusedForces> fused =
+        fusedKernels ? fusedForcesOf(def.forces, noise, k, h, constAccel) : std::nullopt;
     std::mutex merge;
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) {
         StatsSlice slice{std::vector<std::vector<std::uint64_t>>(stats.size()),
@@ -219,6 +220,7 @@ World::World(SceneDef def, WorldOptions opts)
     validate(def);
     m_impl = std::make_unique<Impl>(std::move(def));
     m_impl->pool = std::make_unique<ThreadPool>(std::max(1, opts.threads));
+    m_impl->fusedKernels = opts.fusedKernels;
     m_impl->init();
 }
 

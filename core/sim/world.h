@@ -14,6 +14,9 @@ namespace ks::sim {
 struct WorldOptions
 {
     int threads = 1; ///< worker threads for step(); results are identical for any count
+    /// false runs every chunk through the pass-based kernels instead of the fused one-pass kernel
+    /// (fused_kernel.h); the results are identical either way, which is what tests check with it.
+    bool fusedKernels = true;
 };
 
 /// Owns and steps the whole simulation (DESIGN §3): sources, forces, keyframes over one

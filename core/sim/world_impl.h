@@ -83,6 +83,7 @@ struct World::Impl
     std::vector<std::optional<CurlNoise>> noise; // per force
     std::vector<SlotParams> slots;
     std::unique_ptr<ThreadPool> pool;
+    bool fusedKernels = true; // WorldOptions::fusedKernels
     StepHook hook;
 
     // Plausibility's path choice per particle (state, in the checkpoint): r_i (0 = the keyframe's
@@ -116,7 +117,6 @@ struct World::Impl
     void planDensity(std::size_t index, std::int64_t k);
     void integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3], const FusedForces* fused,
                    StatsSlice& slice);
-    void prefetchChunk(std::size_t b, std::size_t n) const;
     void blendAttributes(std::size_t index, std::int64_t k);
     void doStep();
     void advancePhases();

@@ -1,5 +1,6 @@
-// The integration stage: per chunk of kChunk particles, F_i into chunk-local accumulators, then
-// one integration kernel (integrator.h), then the smoothness histogram and obstacle entries of
+// The integration stage, per chunk of kChunk particles: the fused one-pass kernel
+// (fused_kernel.h) where it applies, else F_i into chunk-local accumulators (forces.h) and one
+// integration kernel (integrator.h); then the smoothness histogram and obstacle entries of
 // travelling particles while the chunk is in cache.
 
 #include "sim/world_impl.h"
@@ -13,19 +14,6 @@
 #include <cstring>
 
 namespace ks::sim {
-
-// The next chunk's hot arrays are requested while this one is computed: the force passes and the
-// kernel then find them in cache instead of stalling on each stream's first miss.
-void World::Impl::prefetchChunk(std::size_t b, std::size_t n) const
-{
-    const float* streams[] = {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
-                              p.age.data(), rs.data(), tx.data(), ty.data(), tz.data()};
-    for (const float* s : streams)
-        for (std::size_t i = 0; i < n; i += 16)
-            __builtin_prefetch(s + b + i);
-    for (std::size_t i = 0; i < n; i += 32)
-        __builtin_prefetch(drive.data() + b + i);
-}
 
 namespace {
 
@@ -83,8 +71,6 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
     };
     for (std::size_t cb = b; cb < e; cb += kChunk) {
         const std::size_t n = std::min(kChunk, e - cb);
-        if (cb + kChunk < e)
-            prefetchChunk(cb + kChunk, std::min(kChunk, e - cb - kChunk));
         float* __restrict x = p.x.data() + cb;
         float* __restrict y = p.y.data() + cb;
         float* __restrict z = p.z.data() + cb;

@@ -82,7 +82,8 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
         for (auto& nz : noiseAt[j])
             if (nz)
                 nz->setTime(static_cast<double>(kj) * h);
-        fusedAt[j] = fusedForcesOf(def.forces, noiseAt[j], kj, h, accel[j].data());
+        if (fusedKernels)
+            fusedAt[j] = fusedForcesOf(def.forces, noiseAt[j], kj, h, accel[j].data());
     }
     const std::size_t m = evalList.size();
     evalLogG.assign(m, 0.0);

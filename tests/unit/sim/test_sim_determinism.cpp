@@ -94,6 +94,8 @@ class TestSimDeterminism : public QObject
 
 private slots:
     void oneVsTwoThreads();
+    void fusedKernelEqualsPassBased_data();
+    void fusedKernelEqualsPassBased();
     void saveRestoreEqualsStraightRun();
     void advanceToPastResimulates();
     void rejectsBadParameters();
@@ -115,6 +117,46 @@ void TestSimDeterminism::oneVsTwoThreads()
     }
     QVERIFY(one.particles() == two.particles());
     QCOMPARE(one.particles().size(), std::size_t(9000));
+}
+
+void TestSimDeterminism::fusedKernelEqualsPassBased_data()
+{
+    // Scenes the fused kernel takes (fused_kernel.h): drag and one-octave turbulence in either list
+    // order, half the particles keyframed (free and driven lanes in one chunk), release to free
+    // chunks after arrival, and plausibility (candidate lanes fused, detours on the real step).
+    QTest::addColumn<int>("variant");
+    QTest::newRow("drag, turbulence") << 0;
+    QTest::newRow("turbulence, drag; half keyframed") << 1;
+    QTest::newRow("plausibility with detours") << 2;
+}
+
+void TestSimDeterminism::fusedKernelEqualsPassBased()
+{
+    QFETCH(int, variant);
+    SceneDef def = testing::benchScene(5000, 1, 120);
+    if (variant == 1) {
+        def.forces = {testing::turbulence(3, 1), testing::gravity(1), testing::drag(2)};
+        def.keyframes[0].selection.mode = SelectionMode::Fraction;
+        def.keyframes[0].selection.fraction = 0.5;
+    }
+    if (variant == 2) {
+        auto& pd = def.keyframes[0].plausibility;
+        pd.enabled = true;
+        pd.window = 8;
+        pd.maxAttempts = 4;
+        pd.cadence = 3;
+        pd.detour = 0.5;
+    }
+    for (const int threads : {1, 3}) {
+        World fused(def, {threads, true});
+        World passes(def, {threads, false});
+        for (int s = 1; s <= 160; ++s) {
+            fused.step();
+            passes.step();
+            if (s % 40 == 0)
+                QCOMPARE(fused.stateHash(), passes.stateHash());
+        }
+    }
 }
 
 void TestSimDeterminism::saveRestoreEqualsStraightRun()
