@@ -1,0 +1,186 @@
+// The integration stage, per chunk of kChunk particles: the fused one-pass kernel
+// (fused_kernel.h) where it applies, else F_i into chunk-local accumulators (forces.h) and one
+// integration kernel (integrator.h); then the smoothness histogram and obstacle entries of
+// travelling particles while the chunk is in cache.
+
+#include "sim/world_impl.h"
+
+#include "base/rng.h"
+#include "sim/forces.h"
+#include "sim/fused_kernel.h"
+#include "sim/integrator.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace ks::sim {
+
+namespace {
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct FreeKernel
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        integrateFused<Drag, Turb, TurbFirst, false>(f, args...);
+    }
+};
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct TravelKernel
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        integrateFused<Drag, Turb, TurbFirst, true>(f, args...);
+    }
+};
+
+} // namespace
+
+KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int64_t k, const float constAccel[3],
+                                         const FusedForces* fused, StatsSlice& slice)
+{
+    const bool obst = !obstacles.empty();
+    const float hf = static_cast<float>(h);
+    // The smoothness bins of a chunk driven by one travelling keyframe (-1 for its free particles),
+    // counted into four interleaved copies of the histogram so that consecutive particles, mostly in
+    // the same bin, do not wait on each other's increment (integer counts: the same sums in any
+    // order); and its particles that ended inside an obstacle.
+    auto countTravel = [&](std::uint16_t only, const std::int32_t* bins, const std::uint16_t* dr, const float* x,
+                           const float* y, std::size_t n) {
+        std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
+        if (counts.empty())
+            counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
+        std::uint32_t* __restrict c = counts.data();
+        constexpr std::size_t S = StatsSlice::kStride;
+        std::size_t i = 0;
+        for (; i + 4 <= n; i += 4) {
+            ++c[static_cast<std::size_t>(bins[i] + 1)];
+            ++c[S + static_cast<std::size_t>(bins[i + 1] + 1)];
+            ++c[2 * S + static_cast<std::size_t>(bins[i + 2] + 1)];
+            ++c[3 * S + static_cast<std::size_t>(bins[i + 3] + 1)];
+        }
+        for (; i < n; ++i)
+            ++c[static_cast<std::size_t>(bins[i] + 1)];
+        if (obst)
+            for (std::size_t j = 0; j < n; ++j)
+                if (dr[j] != 0 && insideAnyObstacle(x[j], y[j]))
+                    ++slice.obstacleEntries[only - 1];
+    };
+    for (std::size_t cb = b; cb < e; cb += kChunk) {
+        const std::size_t n = std::min(kChunk, e - cb);
+        float* __restrict x = p.x.data() + cb;
+        float* __restrict y = p.y.data() + cb;
+        float* __restrict z = p.z.data() + cb;
+        float* __restrict vx = p.vx.data() + cb;
+        float* __restrict vy = p.vy.data() + cb;
+        float* __restrict vz = p.vz.data() + cb;
+        float* __restrict age = p.age.data() + cb;
+        const std::uint16_t* dr = drive.data() + cb;
+        const float* __restrict r = rs.data() + cb;
+        const float* __restrict px = tx.data() + cb;
+        const float* __restrict py = ty.data() + cb;
+        const float* __restrict pz = tz.data() + cb;
+        alignas(64) std::int32_t bins[kChunk];
+
+        // Which keyframes drive this chunk: none (0), exactly one (its slot) or several (kMixed).
+        const std::uint16_t summary = chunkSlot[cb / kChunk];
+        const std::uint16_t only = summary == kMixed ? 0 : summary;
+        const bool mixed = summary == kMixed;
+
+        // The common case in one pass (fused_kernel.h): free, or one travelling keyframe without
+        // plausibility detours.
+        if (fused && summary == 0) {
+            dispatchFused<FreeKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
+            continue;
+        }
+        if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
+            dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
+            countTravel(only, bins, dr, x, y, n);
+            continue;
+        }
+
+        alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
+        for (std::size_t i = 0; i < n; ++i) {
+            ax[i] = constAccel[0];
+            ay[i] = constAccel[1];
+            az[i] = constAccel[2];
+        }
+        accumulateForces(def.forces, h, k, noise.data(), x, y, z, vx, vy, vz, age, n, ax, ay, az);
+        if (summary == 0) {
+            integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
+            continue;
+        }
+        const float* __restrict dx = pathDx.data() + cb;
+        const float* __restrict dy = pathDy.data() + cb;
+        const float* __restrict dz = pathDz.data() + cb;
+        if (!mixed && slots[only].mode == SlotMode::Travel) {
+            // One travelling keyframe: the kernel writes the smoothness bins of its particles.
+            if (slots[only].detour)
+                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
+                                      slots[only]);
+            else
+                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
+                                       slots[only]);
+            countTravel(only, bins, dr, x, y, n);
+            continue;
+        }
+        {
+            // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
+            alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
+            std::memcpy(ovx, vx, n * sizeof(float));
+            std::memcpy(ovy, vy, n * sizeof(float));
+            std::memcpy(ovz, vz, n * sizeof(float));
+            // General case: several keyframes and/or holding particles in this chunk.
+            for (std::size_t i = 0; i < n; ++i) {
+                const SlotParams& sp = slots[dr[i]];
+                float a[3] = {ax[i], ay[i], az[i]};
+                if (sp.mode == SlotMode::Travel) {
+                    const float w = sp.s * r[i];
+                    a[0] = w * (a[0] + dx[i]) + (px[i] - x[i] - sp.nh * vx[i]) * sp.c2 + sp.cv * vx[i];
+                    a[1] = w * (a[1] + dy[i]) + (py[i] - y[i] - sp.nh * vy[i]) * sp.c2 + sp.cv * vy[i];
+                    a[2] = w * (a[2] + dz[i]) + (pz[i] - z[i] - sp.nh * vz[i]) * sp.c2 + sp.cv * vz[i];
+                } else if (sp.mode == SlotMode::Hold) {
+                    // Damped spring to the target; external forces are off while held.
+                    a[0] = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
+                    a[1] = -sp.stiffness * (y[i] - py[i]) - sp.damping * vy[i];
+                    a[2] = -sp.stiffness * (z[i] - pz[i]) - sp.damping * vz[i];
+                    if (sp.jitter > 0.0f) {
+                        const std::uint32_t id = p.id[cb + i];
+                        for (int c = 0; c < 3; ++c)
+                            a[c] += sp.jitter * (2.0f * uniformFloat(randomBits(def.seed, id, RandomPurpose::HoldJitter,
+                                                                                std::uint64_t(k) * 3 + std::uint64_t(c))) - 1.0f);
+                    }
+                }
+                vx[i] += hf * a[0];
+                vy[i] += hf * a[1];
+                vz[i] += hf * a[2];
+                x[i] += hf * vx[i];
+                y[i] += hf * vy[i];
+                z[i] += hf * vz[i];
+                age[i] += hf;
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
+        }
+        // The smoothness histogram and obstacle entries of travelling particles, counted here while
+        // the chunk is in cache (collide() never moves a travelling particle).
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t d = dr[i];
+            if (d == 0 || slots[d].mode != SlotMode::Travel)
+                continue;
+            if (bins[i] >= 0) {
+                std::vector<std::uint64_t>& hist = slice.velocityHistogram[d - 1];
+                if (hist.empty())
+                    hist.assign(KeyframeStats::kVelocityBins, 0);
+                ++hist[static_cast<std::size_t>(bins[i])];
+            }
+            if (obst && insideAnyObstacle(x[i], y[i]))
+                ++slice.obstacleEntries[d - 1];
+        }
+    }
+}
+
+} // namespace ks::sim
