@@ -78,6 +78,14 @@ std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath)
     return rings;
 }
 
+geometry::FilledRings filledRings(const QPainterPath& path, double tolerance)
+{
+    geometry::FilledRings area;
+    area.rings = pathRings(flattenedPath(path, tolerance));
+    area.rule = path.fillRule() == Qt::OddEvenFill ? geometry::FillRule::EvenOdd : geometry::FillRule::NonZero;
+    return area;
+}
+
 geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance, double yFlip)
 {
     const QPainterPath merged = flattenedPath(path, tolerance).simplified();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/polygon_union.h"
 #include "geometry/shape.h"
 
 #include <QPainterPath>
@@ -13,6 +14,10 @@ QPainterPath flattenedPath(const QPainterPath& path, double tolerance);
 
 /// Closed rings of a polygonal path (one per subpath, in path coordinates, y as in the path).
 std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath);
+
+/// The rings of `path` with curves flattened within `tolerance`, and its fill rule, in path
+/// coordinates: the input of geometry::filledUnion.
+geometry::FilledRings filledRings(const QPainterPath& path, double tolerance);
 
 /// The filled area of `path` (its own fill rule) as a shape in a y-up frame: curves flattened
 /// within `tolerance`, overlaps merged with simplified(), then (x, y) -> (x, yFlip - y) and rings

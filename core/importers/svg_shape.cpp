@@ -171,24 +171,6 @@ private:
     mutable RecordingEngine m_engine;
 };
 
-/// Union of many paths by pairwise merging: balanced, so each boolean op sees similar-size inputs.
-QPainterPath unite(std::vector<QPainterPath> paths)
-{
-    if (paths.empty())
-        return {};
-    for (auto& p : paths)
-        p = p.simplified();
-    while (paths.size() > 1) {
-        std::vector<QPainterPath> next;
-        for (std::size_t i = 0; i + 1 < paths.size(); i += 2)
-            next.push_back(paths[i].united(paths[i + 1]));
-        if (paths.size() % 2 == 1)
-            next.push_back(paths.back());
-        paths = std::move(next);
-    }
-    return paths.front();
-}
-
 /// QtSvg skips what it cannot parse with only a warning; an XML error must be an error here.
 void checkXml(const QByteArray& data, const std::string& name)
 {
@@ -257,15 +239,31 @@ SvgImport svgImport(const SvgDef& def)
 
     // Only what lies inside the viewport is drawn (SVG clips to it; metadata text placed off the
     // page in many Inkscape files must not become a part).
-    QPainterPath page;
-    page.addRect(viewBox);
-    const QPainterPath drawn = unite(engine.takeAreas());
-    const QPainterPath area = drawn.intersected(page);
-    result.clipped = !page.contains(drawn.boundingRect());
+    std::vector<geometry::FilledRings> areas;
+    for (const QPainterPath& path : engine.takeAreas())
+        areas.push_back(filledRings(path, def.flattenTolerance));
+    geometry::Bounds page;
+    page.min = {viewBox.left(), viewBox.top()};
+    page.max = {viewBox.right(), viewBox.bottom()};
+    page.empty = false;
+    geometry::UnionResult drawn;
+    try {
+        drawn = geometry::filledUnion(areas, page);
+    } catch (const geometry::ShapeError& e) {
+        throw ImportError(name + ": " + e.what());
+    }
+    result.clipped = drawn.clipped;
     if (result.clipped)
         result.notes << QStringLiteral("area outside the viewBox cut off");
     const double yFlip = viewBox.top() + viewBox.bottom();
-    geometry::Shape shape = shapeFromPainterPath(area, def.flattenTolerance, yFlip);
+    geometry::Shape shape = std::move(drawn.shape);
+    for (geometry::PolygonWithHoles& part : shape.parts) {
+        for (geometry::Point& p : part.outer.points)
+            p.y() = yFlip - p.y();
+        for (geometry::Ring& hole : part.holes)
+            for (geometry::Point& p : hole.points)
+                p.y() = yFlip - p.y();
+    }
     if (shape.parts.empty()) {
         std::string why = name + ": no fillable area";
         if (engine.stroked() > 0 && !def.outlineStrokes)
