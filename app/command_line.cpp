@@ -333,7 +333,8 @@ QString helpText(Command topic)
     const QString render = QStringLiteral(
         "Usage: keyswarm render FILE -o DIR [options]\n"
         "       keyswarm render --from-cache DIR -o OUT [--frames A-B] [options]\n"
-        "Renders a .keyswarm document to a PNG sequence (RGBA) with a manifest.json, headless.\n"
+        "Renders a .keyswarm document to a PNG sequence (RGB; RGBA when the background is\n"
+        "transparent) with a manifest.json, headless.\n"
         "\n"
         "  -o, --output DIR   where frames and manifest.json go (created if missing)\n"
         "  --frames A-B       inclusive frame range (or one frame N); default: the whole scene\n"

@@ -13,6 +13,7 @@
 #include "geometry/shape_error.h"
 #include "importers/import_error.h"
 #include "progress_reporter.h"
+#include "quiet_stderr.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
 #include "render/ply_reader.h"
@@ -30,6 +31,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QTemporaryFile>
 #include <QThread>
 #include <atomic>
 #include <cmath>
@@ -37,14 +39,37 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <unistd.h>
 
 namespace ks::app {
 
 namespace {
 
+/// `text` with every control character spelled as an escape (a key may hold a NUL or a newline), so
+/// an error is always exactly one line and never cut short.
+QString oneLine(const QString& text)
+{
+    QString line;
+    line.reserve(text.size());
+    for (const QChar c : text) {
+        if (c == QLatin1Char('\n'))
+            line += QLatin1String("\\n");
+        else if (c == QLatin1Char('\r'))
+            line += QLatin1String("\\r");
+        else if (c == QLatin1Char('\t'))
+            line += QLatin1String("\\t");
+        else if (c.unicode() < 0x20 || c.unicode() == 0x7f || c.category() == QChar::Separator_Line ||
+                 c.category() == QChar::Separator_Paragraph)
+            line += QStringLiteral("\\u%1").arg(c.unicode(), 4, 16, QLatin1Char('0'));
+        else
+            line += c;
+    }
+    return line;
+}
+
 void printError(const QString& text)
 {
-    std::fputs(("keyswarm: " + text + QLatin1Char('\n')).toLocal8Bit().constData(), stderr);
+    std::fputs(("keyswarm: " + oneLine(text) + QLatin1Char('\n')).toLocal8Bit().constData(), stderr);
     std::fflush(stderr);
 }
 
@@ -73,7 +98,8 @@ template <typename Body> int guarded(const QString& where, Body&& body)
         // An option that only the document shows to be wrong (--frames beyond its end).
         printError(prefix + QString::fromStdString(e.what()));
     } catch (const doc::DocumentError& e) {
-        printError(prefix + QString::fromStdString(e.what()));
+        // From the QStrings, not what(): a key may hold a NUL, which would end a C string.
+        printError(prefix + (e.path().isEmpty() ? e.message() : e.path() + QStringLiteral(": ") + e.message()));
     } catch (const sim::ValidationError& e) {
         printError(prefix + QString::fromStdString(e.what()));
     } catch (const importers::ImportError& e) {
@@ -100,26 +126,29 @@ static_assert(std::atomic<render::ExportJob*>::is_always_lock_free);
 
 extern "C" void onInterrupt(int)
 {
-    if (render::ExportJob* job = g_runningJob.load())
+    if (render::ExportJob* job = g_runningJob.load()) {
         job->cancel();
-    // A second Ctrl-C stops at once (the default action), for a user who will not wait for the
-    // frame in flight.
-    std::signal(SIGINT, SIG_DFL);
+        // A second Ctrl-C stops at once (the default action), for a user who will not wait for the
+        // frame in flight.
+        std::signal(SIGINT, SIG_DFL);
+        return;
+    }
+    // Before or after an export (reading, importing, sampling) nothing is half-written: every file
+    // goes through QSaveFile, so leaving at once is safe. write(2) and _exit(2) are async-signal-safe.
+    static constexpr char kMessage[] = "keyswarm: interrupted\n";
+    [[maybe_unused]] const ssize_t written = ::write(QuietStderr::realStderr(), kMessage, sizeof kMessage - 1);
+    ::_exit(kExitInterrupted);
 }
 
-/// Installs the Ctrl-C handler for the lifetime of one export.
+/// Points the Ctrl-C handler at one export for its lifetime.
 class InterruptGuard
 {
 public:
-    explicit InterruptGuard(render::ExportJob& job)
-    {
-        g_runningJob.store(&job);
-        std::signal(SIGINT, onInterrupt);
-    }
+    explicit InterruptGuard(render::ExportJob& job) { g_runningJob.store(&job); }
     ~InterruptGuard()
     {
-        std::signal(SIGINT, SIG_DFL);
         g_runningJob.store(nullptr);
+        std::signal(SIGINT, onInterrupt);
     }
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;
@@ -162,6 +191,12 @@ void checkExport(const render::ExportDef& def, const QString& sceneName)
                              .arg(def.videoPath)};
     if (!QDir().mkpath(def.outputDir))
         throw InputError{QStringLiteral("-o: %1: cannot create the folder").arg(def.outputDir)};
+    // A folder that exists but takes no files (read-only mount, another user's, immutable) is the
+    // same kind of mistake as one that cannot be created: found here, before anything is simulated.
+    QTemporaryFile probe(QDir(def.outputDir).filePath(QStringLiteral(".keyswarm-probe-XXXXXX")));
+    if (!probe.open())
+        throw InputError{QStringLiteral("-o: %1: cannot write into the folder (%2)")
+                             .arg(def.outputDir, probe.errorString())};
 }
 
 /// Runs one export with frames from `source` and reports progress and the outcome. A failing
@@ -357,8 +392,9 @@ int renderFromCache(const RenderArgs& args)
                                  .arg(it->second.particleCount)
                                  .arg(expected)};
     }
-    const QString outAbsolute = QDir::cleanPath(QDir(out.outDir).absolutePath());
-    if (outAbsolute == QDir::cleanPath(cacheDir.absolutePath()))
+    // Canonical paths: "-o link-to-cache" or "-o cache/." must not get past this either.
+    const QString outCanonical = QFileInfo(out.outDir).canonicalFilePath();
+    if (!outCanonical.isEmpty() && outCanonical == QFileInfo(args.fromCache).canonicalFilePath())
         throw InputError{QStringLiteral("-o: %1 is the cache folder itself; its manifest.json would be "
                                         "overwritten (choose another folder)")
                              .arg(out.outDir)};
@@ -409,6 +445,7 @@ int runValidate(const ValidateArgs& args)
 {
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("validate"), args.file);
+        const QuietStderr quiet;
         const doc::Scene scene = doc::SceneReader::readFile(path);
         // Building the engine's scene imports every asset and runs the engine's own checks.
         doc::toSceneDef(scene, QFileInfo(path).absoluteDir());
@@ -423,9 +460,14 @@ int runRender(const RenderArgs& args)
         return guarded(QString(), [&] { return renderFromCache(args); });
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("render"), args.file);
-        const doc::Scene scene = doc::SceneReader::readFile(path);
-        return exportScene(scene, doc::toSceneDef(scene, QFileInfo(path).absoluteDir()),
-                           QFileInfo(path).fileName(), args.output, args.stats);
+        std::optional<doc::Scene> scene;
+        std::optional<sim::SceneDef> simDef;
+        {
+            const QuietStderr quiet;
+            scene = doc::SceneReader::readFile(path);
+            simDef = doc::toSceneDef(*scene, QFileInfo(path).absoluteDir());
+        }
+        return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats);
     });
 }
 
@@ -455,10 +497,17 @@ int runQuick(const QuickArgs& args)
         return code;
     where = !args.svg.isEmpty() ? args.svg : !args.image.isEmpty() ? args.image : QStringLiteral("--text");
     return guarded(where, [&] {
-        const doc::Scene scene = doc::quickScene(target);
-        // Imported first, so a target that cannot be formed is reported before anything is saved.
-        // quickScene stores absolute asset paths, so the base folder does not matter.
-        const sim::SceneDef simDef = doc::toSceneDef(scene, QDir::current());
+        std::optional<doc::Scene> built;
+        std::optional<sim::SceneDef> builtDef;
+        {
+            const QuietStderr quiet;
+            built = doc::quickScene(target);
+            // Imported first, so a target that cannot be formed is reported before anything is
+            // saved. quickScene stores absolute asset paths, so the base folder does not matter.
+            builtDef = doc::toSceneDef(*built, QDir::current());
+        }
+        const doc::Scene& scene = *built;
+        const sim::SceneDef& simDef = *builtDef;
         if (!args.save.isEmpty()) {
             doc::SceneWriter::writeFile(scene, args.save);
             std::fputs(
@@ -543,6 +592,8 @@ int run(const CommandLine& commandLine, int& argc, char** argv)
 {
     if (commandLine.command == Command::Editor)
         return runEditorCommand(commandLine, argc, argv);
+    // From the first moment: an import or a validation can take a while, and Ctrl-C must end it.
+    std::signal(SIGINT, onInterrupt);
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));
     switch (commandLine.command) {

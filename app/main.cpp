@@ -31,6 +31,16 @@ void messageHandler(QtMsgType type, const QMessageLogContext& context, const QSt
         std::abort();
 }
 
+/// The headless commands' handler: their stderr is progress and at most one error line, so the
+/// chatter of Qt and the libraries under it (libpng's "iCCP: known incorrect sRGB profile", QtSvg's
+/// "Could not resolve property") is dropped; a critical or fatal message is still shown.
+void commandMessageHandler(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (type == QtDebugMsg || type == QtInfoMsg || type == QtWarningMsg)
+        return;
+    messageHandler(type, context, message);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -66,7 +76,8 @@ int main(int argc, char** argv)
         break;
     }
 
-    qInstallMessageHandler(messageHandler);
+    qInstallMessageHandler(commandLine.command == ks::app::Command::Editor ? messageHandler
+                                                                          : commandMessageHandler);
     // Headless commands never need a display: fonts and QImage only need a QGuiApplication, which
     // the offscreen platform provides everywhere. (The editor command decides for itself.)
     if (commandLine.command != ks::app::Command::Editor && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))

@@ -3,6 +3,7 @@ target_sources(keyswarm_core PRIVATE
     scene.h scene.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
+    json_scan.h json_scan.cpp
     scene_reader.h scene_reader.cpp
     scene_writer.h scene_writer.cpp
     scene_builder.h scene_builder.cpp

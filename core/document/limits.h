@@ -4,9 +4,11 @@
 
 namespace ks::doc {
 
-/// Sane upper bounds a document must respect. The loader refuses anything beyond them with a
-/// DocumentError before allocating anything for it (hostile files: 10^12 particles, 10^6 frames,
-/// a 1e308 coordinate, a 100 MB string).
+/// Sane upper bounds a document must respect; the loader refuses anything beyond them with a
+/// DocumentError (hostile files: 10^12 particles, 10^6 frames, a 1e308 coordinate, a 100 MB
+/// string). The file size, the nesting depth and the number of JSON values are checked by a
+/// streaming scan (json_scan.h) before the JSON is parsed, so they bound the parser's memory; the
+/// other limits are checked as each field is read, before the engine allocates anything for it.
 inline constexpr std::int64_t kMaxParticles = 20'000'000;  ///< all sources together
 inline constexpr std::int64_t kMaxFrames = 100'000;        ///< duration and every time, in frames
 inline constexpr int kMaxFps = 1000;
@@ -21,5 +23,8 @@ inline constexpr int kMaxPoints = 2'000'000;               ///< points of one li
 inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step counts (plausibility cadence)
 inline constexpr std::int64_t kMaxPlausibilityWindow = 100'000; ///< steps (World::validate's bound)
 inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
+/// Every number, string, array and object of the file counted once: a 2D point is three. Parsed
+/// JSON costs ~40 bytes a value, so this bounds the parser at well under 2 GB.
+inline constexpr std::int64_t kMaxJsonValues = 16'000'000;
 
 } // namespace ks::doc

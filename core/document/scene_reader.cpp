@@ -2,6 +2,7 @@
 
 #include "document/document_error.h"
 #include "document/json_reading.h"
+#include "document/json_scan.h"
 #include "document/limits.h"
 #include "document/migrations.h"
 #include "document/scene_enums.h"
@@ -627,6 +628,7 @@ Scene SceneReader::read(const QByteArray& json)
 {
     if (json.size() > kMaxFileBytes)
         throw DocumentError(QString(), QStringLiteral("document is too large (%1 bytes > %2)").arg(json.size()).arg(kMaxFileBytes));
+    scanJson(json);
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
     if (error.error != QJsonParseError::NoError)

@@ -3,6 +3,10 @@
 #include <QDir>
 #include <QSaveFile>
 
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
+
 namespace ks::render {
 
 namespace {
@@ -12,6 +16,22 @@ bool setError(QString* error, const QString& message)
     if (error)
         *error = message;
     return false;
+}
+
+/// Why a write came up short. Qt 6.4 reports a write that stops part-way (a full disk) as
+/// "Unknown error"; writing the rest straight to the file descriptor gets the system's own reason
+/// ("No space left on device"). The file is abandoned afterwards either way.
+QString shortWriteReason(QIODevice& device, const QByteArray& bytes, qint64 written)
+{
+    const QString qtReason = device.errorString();
+    auto* file = qobject_cast<QFileDevice*>(&device);
+    if (!file || file->handle() < 0 || written < 0 || written >= bytes.size())
+        return qtReason;
+    errno = 0;
+    if (::write(file->handle(), bytes.constData() + written, static_cast<std::size_t>(bytes.size() - written)) >= 0 ||
+        errno == 0)
+        return qtReason;
+    return QString::fromLocal8Bit(std::strerror(errno));
 }
 
 } // namespace
@@ -45,9 +65,10 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     return writeFileAtomically(
         path,
         [&bytes](QIODevice& device, QString* writeError) {
-            if (device.write(bytes) == bytes.size())
+            const qint64 written = device.write(bytes);
+            if (written == bytes.size())
                 return true;
-            *writeError = device.errorString();
+            *writeError = shortWriteReason(device, bytes, written);
             return false;
         },
         error);

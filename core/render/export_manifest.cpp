@@ -5,6 +5,7 @@
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <utility>
 
 namespace ks::render {
 
@@ -14,6 +15,18 @@ namespace {
 QJsonValue integer(std::int64_t v)
 {
     return QJsonValue(static_cast<double>(v));
+}
+
+/// A manifest only names files beside it: a path ("../x", "/etc/passwd", "a/b") would let a cache
+/// folder make `render --from-cache` read anything on the machine.
+bool isPlainFileName(const QString& name)
+{
+    if (name == QLatin1String(".") || name == QLatin1String(".."))
+        return false;
+    for (const QChar c : name)
+        if (c == QLatin1Char('/') || c == QLatin1Char('\\') || c.unicode() < 0x20)
+            return false;
+    return true;
 }
 
 bool readInteger(const QJsonObject& json, const char* key, const QString& where, std::int64_t& out,
@@ -227,6 +240,12 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         f.png = o.value("png").toString();
         f.ply = o.value("ply").toString();
         f.csv = o.value("csv").toString();
+        for (const auto& [key, name] : {std::pair{"png", f.png}, std::pair{"ply", f.ply}, std::pair{"csv", f.csv}})
+            if (!name.isEmpty() && !isPlainFileName(name)) {
+                *error = QStringLiteral("%1%2: must be a plain file name inside the export folder")
+                             .arg(where, QLatin1String(key));
+                return std::nullopt;
+            }
         m.frames.push_back(f);
     }
     const QJsonArray keyArray = json.value("keyframes").toArray();

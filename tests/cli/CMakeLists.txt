@@ -27,3 +27,11 @@ keyswarm_add_test(test_cli_farm
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 600)
 add_dependencies(test_cli_farm keyswarm)
+
+# Issue 13: bounded work, a cache confined to its folder, one answer per kind of failure.
+keyswarm_add_test(test_cli_bounds
+    SOURCES test_cli_bounds.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_bounds keyswarm)
