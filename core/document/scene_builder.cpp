@@ -5,6 +5,7 @@
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_fit.h"
+#include "geometry/ring_simplification.h"
 #include "geometry/shape_validation.h"
 #include "importers/image_targets.h"
 #include "importers/import_error.h"
@@ -384,6 +385,8 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     } catch (const geometry::ShapeError& e) {
         throw DocumentError(where, QString::fromStdString(e.what()));
     }
+    // Detail no particle count could show costs sampling, morphs and obstacle tests for nothing.
+    out.shape = geometry::simplifiedForSampling(out.shape);
 
     // Images are placed by their pixel rectangle's content bounds like any other shape, so the
     // pixels and the contour stay in the same frame.

@@ -7,6 +7,7 @@ target_sources(keyswarm_geometry PRIVATE
     morph_correspondence.h morph_correspondence.cpp
     ring_nesting.h ring_nesting.cpp
     polygon_union.h polygon_union.cpp
+    ring_simplification.h ring_simplification.cpp
     sampling.h sampling.cpp
     assignment.h assignment.cpp
     hungarian.h hungarian.cpp

@@ -4,6 +4,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/box_intersection_d.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -120,6 +121,10 @@ bool badIntersection(const Segment& s, const Segment& t, Point& where)
     return false;
 }
 
+/// Edge pairs whose bounding boxes overlap that one check looks at (~200 ns each): a smooth ring of
+/// 2M vertices has about 4M, a ring of 1M spikes thousands of times as many.
+constexpr std::size_t kMaxCheckedPairs = 10'000'000;
+
 void checkIntersections(const std::vector<FlatRing>& rings)
 {
     std::vector<Segment> segs;
@@ -132,34 +137,67 @@ void checkIntersections(const std::vector<FlatRing>& rings)
                             std::min(a.y(), b.y()), std::max(a.y(), b.y())});
         }
     }
-    // Sweep in x: only segments whose x ranges overlap are tested.
+    // The report names the first bad pair in (minX, ring, index) order, whichever order the box
+    // intersection finds the pairs in.
     std::sort(segs.begin(), segs.end(), [](const Segment& s, const Segment& t) {
         return s.minX < t.minX ||
                (s.minX == t.minX && (s.ring < t.ring || (s.ring == t.ring && s.index < t.index)));
     });
+    // Only segments whose bounding boxes overlap are tested (CGAL's box intersection:
+    // O(n log^2 n + pairs), where an x sweep alone is quadratic in a band of near-vertical edges).
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+    std::vector<Box> boxes;
+    boxes.reserve(segs.size());
     for (std::size_t i = 0; i < segs.size(); ++i) {
-        const Segment& s = segs[i];
-        for (std::size_t j = i + 1; j < segs.size() && segs[j].minX <= s.maxX; ++j) {
+        double lo[2] = {segs[i].minX, segs[i].minY};
+        double hi[2] = {segs[i].maxX, segs[i].maxY};
+        boxes.emplace_back(lo, hi, i);
+    }
+    std::size_t firstI = segs.size(), firstJ = segs.size();
+    Point firstWhere;
+    std::size_t pairs = 0;
+    // Once a problem is known, looking at millions more pairs only to name an earlier one is not
+    // worth it: the search stops there (the answer is still the same for the same shape).
+    struct Enough
+    {
+    };
+    try {
+        CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+            if (++pairs > 4'000'000 && firstI < segs.size())
+                throw Enough{};
+            if (pairs > kMaxCheckedPairs)
+                throw ShapeError("the outlines are too intricate to check (more than " +
+                                 std::to_string(kMaxCheckedPairs) +
+                                 " pairs of edges with overlapping bounds; simplify the drawing)");
+            const std::size_t i = std::min(x.info(), y.info()), j = std::max(x.info(), y.info());
+            if (i > firstI || (i == firstI && j >= firstJ))
+                return;
+            const Segment& s = segs[i];
             const Segment& t = segs[j];
-            if (t.minY > s.maxY || t.maxY < s.minY)
-                continue;
             if (s.ring == t.ring) {
                 const std::size_t n = rings[s.ring].points->size();
                 const std::size_t d = s.index > t.index ? s.index - t.index : t.index - s.index;
                 if (d == 1 || d == n - 1)
-                    continue; // neighbours share a vertex by construction
+                    return; // neighbours share a vertex by construction
             }
             Point where;
             if (!badIntersection(s, t, where))
-                continue;
-            const FlatRing& rs = rings[s.ring];
-            const FlatRing& rt = rings[t.ring];
-            if (s.ring == t.ring)
-                throw ShapeError(ringName(rs.part, rs.hole) + ": self-intersection" + at(where));
-            throw ShapeError(ringName(rs.part, rs.hole) + " crosses " + ringName(rt.part, rt.hole) +
-                             at(where));
-        }
+                return;
+            firstI = i;
+            firstJ = j;
+            firstWhere = where;
+        });
+    } catch (const Enough&) {
     }
+    if (firstI == segs.size())
+        return;
+    const Segment& s = segs[firstI];
+    const Segment& t = segs[firstJ];
+    const FlatRing& rs = rings[s.ring];
+    const FlatRing& rt = rings[t.ring];
+    if (s.ring == t.ring)
+        throw ShapeError(ringName(rs.part, rs.hole) + ": self-intersection" + at(firstWhere));
+    throw ShapeError(ringName(rs.part, rs.hole) + " crosses " + ringName(rt.part, rt.hole) + at(firstWhere));
 }
 
 /// Where `ring` lies relative to `other`, judged by its first vertex not on `other`'s boundary.
