@@ -4,6 +4,7 @@ add_executable(keyswarm_bench
     main.cpp bench_registry.h
     bench_step.cpp
     bench_plausibility.cpp
+    bench_limits.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
