@@ -21,6 +21,9 @@ struct SyntaxStop
 {
 };
 
+/// QJsonDocument's own nesting limit.
+constexpr int kMaxParserDepth = 1024;
+
 class Scanner
 {
 public:
@@ -69,8 +72,10 @@ private:
                                             .arg(kMaxJsonValues));
         const char c = peek();
         if (c == '{' || c == '[') {
-            if (depth >= kMaxDepth)
-                throw DocumentError(path(), QStringLiteral("nested more than %1 levels deep").arg(kMaxDepth));
+            // Qt's parser refuses deeper documents itself ("too deeply nested document"); here the
+            // bound only keeps this recursion off the end of the stack.
+            if (depth >= kMaxParserDepth)
+                throw SyntaxStop{};
             if (c == '{')
                 object(depth + 1);
             else

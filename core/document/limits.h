@@ -6,8 +6,8 @@ namespace ks::doc {
 
 /// Sane upper bounds a document must respect; the loader refuses anything beyond them with a
 /// DocumentError (hostile files: 10^12 particles, 10^6 frames, a 1e308 coordinate, a 100 MB
-/// string). The file size, the nesting depth and the number of JSON values are checked by a
-/// streaming scan (json_scan.h) before the JSON is parsed, so they bound the parser's memory; the
+/// string). The file size and the number of JSON values are checked by a streaming scan
+/// (json_scan.h) before the JSON is parsed, so they bound the parser's memory; the
 /// other limits are checked as each field is read, before the engine allocates anything for it.
 inline constexpr std::int64_t kMaxParticles = 20'000'000;  ///< all sources together
 inline constexpr std::int64_t kMaxFrames = 100'000;        ///< duration and every time, in frames

@@ -154,16 +154,24 @@ int runLimitsBench(const ks::bench::BenchOptions& opts)
                 keyswarm.c_str());
     std::string json = "{\"case\":\"limits\"";
     int failures = 0;
-    for (const Input& in : inputs) {
+    // Written and freed before any child starts: a forked child's peak memory counts the parent's
+    // pages until it execs.
+    std::vector<double> fileMB;
+    for (Input& in : inputs) {
+        writeText(dir / (in.name + ".keyswarm"), in.text);
+        fileMB.push_back(static_cast<double>(in.text.size()) / 1e6);
+        std::string().swap(in.text);
+    }
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const Input& in = inputs[i];
         const std::string file = (dir / (in.name + ".keyswarm")).string();
-        writeText(file, in.text);
         const ChildCost v = runChild({keyswarm, "validate", file});
         const ChildCost r = runChild({keyswarm, "render", file, "-o", (dir / (in.name + "-out")).string(), "--frames",
                                       "0-2", "--size", "320x180", "--progress", "none", "--threads",
                                       std::to_string(opts.threads)});
         std::printf("  %-9s %6.1f MB file  validate: exit %d, %6.2f s wall %6.2f s CPU %7.0f MB   "
                     "render 3 frames: exit %d, %6.2f s wall %6.2f s CPU %7.0f MB\n",
-                    in.name.c_str(), static_cast<double>(in.text.size()) / 1e6, v.exitCode, v.wall, v.cpu, v.peakMB,
+                    in.name.c_str(), fileMB[i], v.exitCode, v.wall, v.cpu, v.peakMB,
                     r.exitCode, r.wall, r.cpu, r.peakMB);
         failures += (v.exitCode != 0) + (r.exitCode != 0);
         char buf[400];
