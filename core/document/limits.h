@@ -23,8 +23,9 @@ inline constexpr int kMaxPoints = 2'000'000;               ///< points of one li
 inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step counts (plausibility cadence)
 inline constexpr std::int64_t kMaxPlausibilityWindow = 100'000; ///< steps (World::validate's bound)
 inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
-/// Every number, string, array and object of the file counted once: a 2D point is three. Parsed
-/// JSON costs ~40 bytes a value, so this bounds the parser at well under 2 GB.
+/// Every number, string, array and object of the file counted once: a 2D point is three. Measured,
+/// a document of 12M values peaks at 841 MB while it is read and checked (~70 bytes a value), so
+/// this bounds reading at about 1.1 GB.
 inline constexpr std::int64_t kMaxJsonValues = 16'000'000;
 
 } // namespace ks::doc
