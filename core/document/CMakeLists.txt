@@ -13,6 +13,7 @@ target_sources(keyswarm_core PRIVATE
     fields/keyframe_fields.h fields/keyframe_fields.cpp
     fields/obstacle_fields.h fields/obstacle_fields.cpp
     fields/item_fields.h fields/item_fields.cpp
+    json_scan.h json_scan.cpp
     scene_reader.h scene_reader.cpp
     scene_writer.h scene_writer.cpp
     scene_builder.h scene_builder.cpp

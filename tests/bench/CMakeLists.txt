@@ -5,6 +5,7 @@ add_executable(keyswarm_bench
     bench_step.cpp simd_reference.h simd_reference.cpp
     bench_plausibility.cpp
     bench_sampling.cpp howdy_rings.h
+    bench_limits.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
