@@ -32,6 +32,9 @@ constexpr double kGrabRadiusPx = 6.0;  // vertex handles
 constexpr int kEllipseSegments = 48;
 constexpr double kRotateHandlePx = 28.0; // the rotate handle sits this far above the bounds
 constexpr double kRotateSnapDegrees = 15.0;
+// A drawn ball or box source: as many particles as a source made from a shape, and as small.
+constexpr std::uint64_t kDrawnSourceCount = 2000;
+constexpr double kDrawnSourceSize = 0.01;
 
 /// A hue at a lightness that reads on the palette's base: light on dark bases, dark on light ones.
 QColor tone(int hue, const QPalette& pal, int alpha = 255)
@@ -514,12 +517,12 @@ void Canvas::updateDraft(QPointF cursor)
         for (std::size_t i = 1; i < m_draft.size(); ++i)
             path.lineTo(m_draft[i]);
         path.lineTo(cursor);
-    } else if (m_tool == Tool::Obstacle && m_dragStart) {
+    } else if ((m_tool == Tool::Obstacle || m_tool == Tool::SourceBall) && m_dragStart) {
         const double r = std::hypot(cursor.x() - m_dragStart->x(), cursor.y() - m_dragStart->y());
         path.addEllipse(*m_dragStart, r, r);
-    } else if ((m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) && m_dragStart) {
+    } else if ((m_tool == Tool::Rectangle || m_tool == Tool::Ellipse || m_tool == Tool::SourceBox) && m_dragStart) {
         const QRectF r = QRectF(*m_dragStart, cursor).normalized();
-        if (m_tool == Tool::Rectangle)
+        if (m_tool != Tool::Ellipse)
             path.addRect(r);
         else
             path.addEllipse(r);
@@ -572,7 +575,21 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             m_dragVertex = v;
             return;
         }
-        const auto hit = itemAt(p);
+        std::optional<Selection> hit = itemAt(p);
+        if (event->modifiers() & Qt::AltModifier) {
+            // Alt+click: the item under the selected one (a source under the shape it emits from).
+            const std::vector<Selection> stack = itemsAt(p);
+            const auto at = std::find(stack.begin(), stack.end(), selection());
+            if (at != stack.end())
+                hit = std::next(at) != stack.end() ? *std::next(at) : stack.front();
+        }
+        if (hit && hit == selection()) {
+            // Picked again: said again, so a keyframe selected elsewhere since gives way to it.
+            if (hit->kind == doc::ItemKind::Shape)
+                emit shapeSelected(hit->id);
+            else
+                emit itemSelected(hit->kind, hit->id);
+        }
         select(hit);
         if (hit && hit->kind == doc::ItemKind::Shape) {
             const doc::Shape* shape = m_document->scene().findShape(hit->id);
@@ -586,6 +603,8 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         return;
     }
     case Tool::Obstacle:
+    case Tool::SourceBall:
+    case Tool::SourceBox:
         m_dragStart = p;
         updateDraft(p);
         return;
@@ -706,6 +725,15 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         select(Selection{doc::ItemKind::Obstacle, o.def.id});
         return;
     }
+    if (event->button() == Qt::LeftButton && (m_tool == Tool::SourceBall || m_tool == Tool::SourceBox) &&
+        m_dragStart) {
+        const QPointF c = *m_dragStart;
+        cancelDraft();
+        const bool ball = m_tool == Tool::SourceBall;
+        const double r = std::hypot(p.x() - c.x(), p.y() - c.y());
+        addSourceRegion(ball ? QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r) : QRectF(c, p).normalized(), ball);
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         // The end of a drag: its commands are one undo step, and the next drag starts another.
         m_gesture.end();
@@ -818,6 +846,21 @@ void Canvas::keyPressEvent(QKeyEvent* event)
     QGraphicsView::keyPressEvent(event);
 }
 
+bool Canvas::event(QEvent* event)
+{
+    // Delete over a vertex of the selected drawn shape removes that vertex: the canvas keeps the
+    // key instead of the window's Edit > Delete (which would remove the whole shape).
+    if (event->type() == QEvent::ShortcutOverride) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        if ((key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace) && m_selected &&
+            vertexAt(mapToScene(mapFromGlobal(QCursor::pos())))) {
+            event->accept();
+            return true;
+        }
+    }
+    return QGraphicsView::event(event);
+}
+
 void Canvas::wheelEvent(QWheelEvent* event)
 {
     const double notches = event->angleDelta().y() / 120.0;
@@ -895,9 +938,12 @@ void Canvas::drawRegions(const QPalette& pal)
     for (const doc::Source& src : scene.sources) {
         bool round = true;
         const auto region = sourceRegion(src, &round);
-        if (!region)
-            continue;
         const bool selected = m_other == Selection{doc::ItemKind::Source, src.def.id};
+        if (!region) {
+            if (src.fromShape && m_paths.contains(*src.fromShape))
+                drawShapeSource(src, selected);
+            continue;
+        }
         QPen pen(selected ? colours.selection : colours.source, selected ? 2.0 : 1.5);
         pen.setCosmetic(true);
         pen.setStyle(Qt::DotLine);
@@ -938,6 +984,22 @@ void Canvas::drawRegions(const QPalette& pal)
             if (const auto at = handlePosition(h))
                 addHandle(*at, h == Handle::Center);
     }
+}
+
+void Canvas::drawShapeSource(const doc::Source& src, bool selected)
+{
+    // The shape's outline, dashed in the source hue over the shape's own line: the shape
+    // stays pickable by a click inside, the source by Alt+click (or the outliner).
+    const Colors colours = colors();
+    QPen pen(selected ? colours.selection : colours.source, selected ? 3.0 : 2.0);
+    pen.setCosmetic(true);
+    pen.setStyle(Qt::DashLine);
+    QColor fill = colours.source;
+    fill.setAlpha(selected ? 60 : 0);
+    auto* item = m_scene->addPath(m_paths.value(*src.fromShape), pen, fill.alpha() ? QBrush(fill) : QBrush());
+    item->setZValue(2);
+    item->setData(0, QStringLiteral("source"));
+    item->setToolTip(tr("source %1 (Alt+click to select it)").arg(QString::fromStdString(src.def.name)));
 }
 
 QRectF Canvas::selectedBounds() const
@@ -1006,11 +1068,43 @@ std::optional<Canvas::Handle> Canvas::handleAt(QPoint widgetPos) const
     return std::nullopt;
 }
 
+void Canvas::addSourceRegion(QRectF region, bool round)
+{
+    if (region.width() < pixelsToUnits(3) || (!round && region.height() < pixelsToUnits(3)))
+        return;
+    doc::Source src;
+    src.def.id = m_document->scene().nextId();
+    src.def.name = (round ? tr("ball") : tr("box")).toStdString();
+    src.def.shape = round ? sim::SourceShape::Ball : sim::SourceShape::Rectangle;
+    src.def.center = sim::Vec3(region.center().x(), region.center().y(), 0.0);
+    src.def.radius = region.width() / 2;
+    src.def.halfExtents = sim::Vec3(region.width() / 2, region.height() / 2, 0.0);
+    src.def.count = kDrawnSourceCount;
+    src.def.size = kDrawnSourceSize;
+    try {
+        push(new doc::AddSource(m_document, src));
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return;
+    }
+    select(Selection{doc::ItemKind::Source, src.def.id});
+}
+
 std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const
 {
-    if (const auto shape = shapeAt(scenePos))
-        return Selection{doc::ItemKind::Shape, *shape};
+    const std::vector<Selection> stack = itemsAt(scenePos);
+    return stack.empty() ? std::nullopt : std::optional(stack.front());
+}
+
+std::vector<Canvas::Selection> Canvas::itemsAt(QPointF scenePos) const
+{
+    std::vector<Selection> stack;
     const doc::Scene& scene = m_document->scene();
+    for (auto it = scene.shapes.rbegin(); it != scene.shapes.rend(); ++it) {
+        const auto path = m_paths.constFind(it->id);
+        if (path != m_paths.constEnd() && path->contains(scenePos))
+            stack.push_back(Selection{doc::ItemKind::Shape, it->id});
+    }
     for (auto it = scene.obstacles.rbegin(); it != scene.obstacles.rend(); ++it) {
         const sim::ObstacleDef& d = it->def;
         bool inside = false;
@@ -1021,20 +1115,22 @@ std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const
         else
             inside = pathOf(d.shape).contains(scenePos);
         if (inside)
-            return Selection{doc::ItemKind::Obstacle, d.id};
+            stack.push_back(Selection{doc::ItemKind::Obstacle, d.id});
     }
     for (auto it = scene.sources.rbegin(); it != scene.sources.rend(); ++it) {
         bool round = true;
         const auto region = sourceRegion(*it, &round);
-        if (!region)
-            continue;
-        const bool inside = round ? std::hypot(scenePos.x() - region->center().x(),
-                                               scenePos.y() - region->center().y()) <= region->width() / 2
-                                  : region->contains(scenePos);
+        bool inside = false;
+        if (region)
+            inside = round ? std::hypot(scenePos.x() - region->center().x(), scenePos.y() - region->center().y()) <=
+                                 region->width() / 2
+                           : region->contains(scenePos);
+        else if (it->fromShape)
+            inside = m_paths.value(*it->fromShape).contains(scenePos);
         if (inside)
-            return Selection{doc::ItemKind::Source, it->def.id};
+            stack.push_back(Selection{doc::ItemKind::Source, it->def.id});
     }
-    return std::nullopt;
+    return stack;
 }
 
 void Canvas::pushSet(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, const doc::FieldValue& value,
@@ -1152,8 +1248,8 @@ std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
     const doc::Shape* shape = scene.findShape(*m_selected);
     src.def.name = "from " + (shape ? shape->name : std::string("shape"));
     src.def.shape = sim::SourceShape::Points;
-    src.def.count = 2000;
-    src.def.size = 0.01;
+    src.def.count = kDrawnSourceCount;
+    src.def.size = kDrawnSourceSize;
     src.fromShape = *m_selected;
     push(new doc::AddSource(m_document, src));
     return src.def.id;

@@ -34,7 +34,10 @@ namespace ks::ui {
 /// rotates the selection; drag a vertex of a drawn shape; double-click an edge inserts a vertex;
 /// Delete removes the vertex under the cursor or the selected item), polygon (click vertices, close
 /// on the first vertex or Enter; with Shift held at the close, a polygon inside the selected drawn
-/// shape becomes a hole), rectangle, ellipse, text, obstacle (drag a circle from its centre).
+/// shape becomes a hole), rectangle, ellipse, text, obstacle (drag a circle from its centre), ball
+/// source (drag from its centre), box source (drag its rectangle). A source that emits from a shape
+/// is drawn as that shape's outline in the source hue; Alt+click picks the next item under the
+/// cursor (the source under its shape).
 class Canvas : public QGraphicsView
 {
     Q_OBJECT
@@ -47,6 +50,8 @@ public:
         Ellipse,
         Text,
         Obstacle,
+        SourceBall, ///< drag from the centre: a ball source of that radius
+        SourceBox,  ///< drag a rectangle: a box (flat rectangle) source filling it
     };
     /// What the select tool picked: a shape, a source region or an obstacle.
     struct Selection
@@ -124,6 +129,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    bool event(QEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void changeEvent(QEvent* event) override;
@@ -144,6 +150,10 @@ private:
     bool push(QUndoCommand* command);
     std::optional<std::uint32_t> shapeAt(QPointF scenePos) const;
     std::optional<Selection> itemAt(QPointF scenePos) const;
+    /// Everything under the point, topmost first (shapes, obstacles, sources).
+    std::vector<Selection> itemsAt(QPointF scenePos) const;
+    void addSourceRegion(QRectF region, bool round);
+    void drawShapeSource(const doc::Source& src, bool selected);
     std::optional<Handle> handleAt(QPoint widgetPos) const;
     void dragHandle(QPointF scenePos, bool shift);
     void moveSelection(QPointF scenePos);

@@ -7,6 +7,7 @@
 #include "document/commands/set_field_command.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
@@ -14,7 +15,10 @@
 #include "document/scene_reader.h"
 #include "export_dialog.h"
 #include "inspector.h"
+#include "item_actions.h"
+#include "item_selection.h"
 #include "number_format.h"
+#include "outliner.h"
 #include "playback_controller.h"
 #include "timeline.h"
 #include "undo_gesture.h"
@@ -38,6 +42,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
@@ -132,6 +137,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     }
 
     createDocks();
+    createItemEditing();
     createActions();
     createTimelineActions();
     createMenus();
@@ -193,22 +199,6 @@ void MainWindow::createDocks()
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
-    connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
-        if (id)
-            m_inspector->showItem(doc::ItemKind::Shape, *id);
-    });
-    connect(m_canvas, &Canvas::itemSelected, this,
-            [this](doc::ItemKind kind, std::uint32_t id) { m_inspector->showItem(kind, id); });
-    connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
-        if (const auto item = parseLane(lane)) {
-            m_inspector->showItem(item->first, item->second);
-            if (item->first == doc::ItemKind::Keyframe) {
-                m_selectedKeyframe = item->second;
-                m_canvas->setFocusKeyframe(item->second);
-                updateDiagnostics();
-            }
-        }
-    });
 
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setEmptyLabel(tr("<original>"));
@@ -218,6 +208,56 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
     tabifyDockWidget(m_inspectorDock, m_undoDock);
     m_inspectorDock->raise();
+}
+
+void MainWindow::createItemEditing()
+{
+    m_selection = new ItemSelection(m_document, this);
+    m_itemActions = new ItemActions(m_document, m_selection, this);
+    addActions(m_itemActions->actions()); // window-wide shortcuts
+    connect(m_itemActions, &ItemActions::rejected, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+
+    m_outliner = new Outliner(m_document, m_selection, m_itemActions, this);
+    m_outlinerDock = new QDockWidget(tr("Outliner"), this);
+    m_outlinerDock->setObjectName(QStringLiteral("OutlinerDock"));
+    m_outlinerDock->setWidget(m_outliner);
+    addDockWidget(Qt::RightDockWidgetArea, m_outlinerDock, Qt::Vertical); // below inspector + history
+    connect(m_outliner, &Outliner::rejected, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connectSelection();
+}
+
+void MainWindow::connectSelection()
+{
+    // Every view reports what the user picked to the one ItemSelection and shows what it holds.
+    connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
+        m_selection->select(id ? std::optional(ItemRef{doc::ItemKind::Shape, *id}) : std::nullopt);
+    });
+    connect(m_canvas, &Canvas::itemSelected, this,
+            [this](doc::ItemKind kind, std::uint32_t id) { m_selection->select(ItemRef{kind, id}); });
+    connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
+        if (const auto item = parseLane(lane))
+            m_selection->select(ItemRef{item->first, item->second});
+    });
+    connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
+        const bool onCanvas = item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
+                                       item->kind == doc::ItemKind::Obstacle);
+        if (onCanvas || !item) {
+            // A keyframe or force is not on the canvas: it keeps its shape selected, the one K forms.
+            const QSignalBlocker quiet(m_canvas);
+            m_canvas->select(item ? std::optional(Canvas::Selection{item->kind, item->id}) : std::nullopt);
+        }
+        const bool onTimeline = item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
+        m_timeline->setSelectedLane(onTimeline ? laneId(item->kind, item->id) : QString());
+        if (item)
+            m_inspector->showItem(item->kind, item->id);
+        if (item && item->kind == doc::ItemKind::Keyframe) {
+            m_selectedKeyframe = item->id;
+            m_canvas->setFocusKeyframe(item->id);
+            updateDiagnostics();
+        }
+    });
 }
 
 void MainWindow::createActions()
@@ -346,6 +386,8 @@ void MainWindow::createActions()
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
     tool("actionToolObstacle", tr("&Obstacle Circle"), QKeySequence(Qt::Key_O), Canvas::Tool::Obstacle);
+    tool("actionToolSourceBall", tr("&Ball Source"), QKeySequence(Qt::Key_B), Canvas::Tool::SourceBall);
+    tool("actionToolSourceBox", tr("Bo&x Source"), QKeySequence(Qt::Key_X), Canvas::Tool::SourceBox);
 
     connect(make(QStringLiteral("actionSourceFromShape"), tr("New &Source from Shape")), &QAction::triggered,
             this, [this] { m_canvas->addSourceFromSelectedShape(); });
@@ -429,10 +471,17 @@ void MainWindow::createMenus()
     history->setObjectName(QStringLiteral("actionUndoHistory"));
     history->setText(tr("Undo &History"));
     edit->addAction(history);
+    edit->addSeparator();
+    for (const char* name : {"actionCut", "actionCopy", "actionPaste", "actionDuplicate", "actionDelete"})
+        edit->addAction(action(QString::fromLatin1(name)));
+    edit->addSeparator();
+    for (const char* name : {"actionMoveUp", "actionMoveDown"})
+        edit->addAction(action(QString::fromLatin1(name)));
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
     for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
+                             "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall",
+                             "actionToolSourceBox"})
         draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
@@ -445,7 +494,7 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
-    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock})
+    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock, m_outlinerDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
@@ -473,7 +522,8 @@ void MainWindow::createToolBars()
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
     for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
+                             "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall",
+                             "actionToolSourceBox"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
@@ -752,9 +802,7 @@ bool MainWindow::addKeyframeForSelection(int frame)
     k.target.kind = doc::TargetKind::Shape;
     k.target.shape = *shapeId;
     pushKeyframeExtendingScene(k);
-    m_selectedKeyframe = k.id;
-    m_timeline->setSelectedLane(laneId(doc::ItemKind::Keyframe, k.id));
-    m_inspector->showItem(doc::ItemKind::Keyframe, k.id);
+    m_selection->select(ItemRef{doc::ItemKind::Keyframe, k.id});
     return true;
 }
 
@@ -771,8 +819,8 @@ void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
     }
     undo->beginMacro(
         tr("Add %1 (scene extended to %2 frames)").arg(QString::fromStdString(k.name), formatFrames(needed)));
-    undo->push(new doc::SetValue(m_document, doc::ItemKind::Settings, 0, QStringLiteral("durationFrames"),
-                                 static_cast<double>(needed)));
+    undo->push(new doc::SetField(m_document, doc::ItemKind::Settings, 0, doc::settings_fields::durationFrames.info,
+                                 needed));
     undo->push(new doc::AddKeyframe(m_document, k));
     undo->endMacro();
     const int fps = std::max(1, m_document->scene().settings.fps);

@@ -26,6 +26,9 @@ namespace ks::ui {
 class Autosave;
 class Canvas;
 class Inspector;
+class ItemActions;
+class ItemSelection;
+class Outliner;
 class PlaybackController;
 class Timeline;
 class UndoGesture;
@@ -69,6 +72,10 @@ public:
     Canvas* canvas() const { return m_canvas; }
     Viewport* viewport() const { return m_viewport; }
     Autosave* autosave() const { return m_autosave; }
+    Inspector* inspector() const { return m_inspector; }
+    Outliner* outliner() const { return m_outliner; }
+    ItemSelection* selection() const { return m_selection; }
+    ItemActions* itemActions() const { return m_itemActions; }
     /// The action with this objectName (menus and tests find actions by name).
     QAction* action(const QString& name) const;
     /// The last error dialog shown (tests read it), or null.
@@ -86,6 +93,8 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    void createItemEditing();
+    void connectSelection();
     void createActions();
     void createTimelineActions();
     void connectViewportStatus();
@@ -131,6 +140,10 @@ private:
     QDockWidget* m_canvasDock = nullptr;
     QDockWidget* m_inspectorDock = nullptr;
     QDockWidget* m_undoDock = nullptr;
+    ItemSelection* m_selection = nullptr;
+    ItemActions* m_itemActions = nullptr;
+    Outliner* m_outliner = nullptr;
+    QDockWidget* m_outlinerDock = nullptr;
     QMenu* m_viewMenu = nullptr;
     QMenu* m_recentMenu = nullptr;
     QLabel* m_cacheLabel = nullptr;

@@ -14,6 +14,11 @@ add_library(keyswarm_ui STATIC
     canvas.h canvas.cpp
     field_editor.h field_editor.cpp
     inspector.h inspector.cpp
+    item_ref.h item_ref.cpp
+    item_selection.h item_selection.cpp
+    item_actions.h item_actions.cpp
+    outliner_model.h outliner_model.cpp
+    outliner.h outliner.cpp
     export_dialog.h export_dialog.cpp
     main_window.h main_window.cpp
     editor_app.h editor_app.cpp

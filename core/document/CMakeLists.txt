@@ -20,6 +20,7 @@ target_sources(keyswarm_core PRIVATE
     examples.h examples.cpp
     export_request.h export_request.cpp
     document.h document.cpp
+    item_json.h item_json.cpp
     commands/item_commands.h commands/item_commands.cpp
     commands/keyframe_commands.h commands/keyframe_commands.cpp
     commands/shape_commands.h commands/shape_commands.cpp

@@ -193,6 +193,29 @@ std::pair<Item, int> Document::takeItem(ItemKind kind, std::uint32_t id)
     return {std::move(taken), index};
 }
 
+int Document::moveItem(ItemKind kind, std::uint32_t id, int index)
+{
+    const Item moved = item(kind, id);
+    int from = -1;
+    std::visit(
+        [&](const auto& i) {
+            using T = std::decay_t<decltype(i)>;
+            auto& list = listOf<T>(m_scene);
+            from = indexOf(list, id);
+            const int to = std::clamp(index, 0, static_cast<int>(list.size()) - 1);
+            list.erase(list.begin() + from);
+            list.insert(list.begin() + to, i);
+        },
+        moved);
+    ChangeEvent e;
+    e.kind = kind;
+    e.action = ChangeAction::Modified;
+    e.id = id;
+    e.firstFrame = firstFrameOf(moved);
+    emit changed(e);
+    return from;
+}
+
 void Document::replaceItem(const Item& replacement, const QString& property)
 {
     const Item before = item(kindOf(replacement), idOf(replacement));

@@ -53,6 +53,10 @@ public:
     void insertItem(const Item& item, int index);
     /// Removes the item; returns it and its index. Throws DocumentError for an unknown id.
     std::pair<Item, int> takeItem(ItemKind kind, std::uint32_t id);
+    /// Moves the item to `index` (clamped) in its list; returns its old index. One Modified change
+    /// from the item's first frame (the order matters where it overlaps others: attribute keyframes
+    /// apply in list order, sources emit in it).
+    int moveItem(ItemKind kind, std::uint32_t id, int index);
     /// Replaces the item with the same kind and id.
     void replaceItem(const Item& item, const QString& property);
     void replaceSettings(const Settings& settings, const QString& property);

@@ -28,3 +28,6 @@ keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 # Under Xvfb (xcb): the X11 key bindings are the ones that made Redo ambiguous; offscreen has others.
 keyswarm_add_gl_test(test_ui_controls SOURCES test_controls.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_recovery SOURCES test_recovery.cpp LIBS ks::ui TIMEOUT 300)
+keyswarm_add_test(test_ui_outliner SOURCES test_outliner.cpp authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_clipboard SOURCES test_clipboard.cpp authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_fixture.h LIBS ks::ui)

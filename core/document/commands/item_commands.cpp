@@ -66,6 +66,23 @@ void RemoveItem::undo()
     m_document->insertItem(*m_removed, m_index);
 }
 
+MoveItem::MoveItem(Document* document, ItemKind kind, std::uint32_t id, int index, QUndoCommand* parent)
+    : QUndoCommand(QObject::tr("Move %1").arg(itemName(document->scene(), kind, id)), parent), m_document(document),
+      m_kind(kind), m_id(id), m_index(index)
+{
+    document->item(kind, id); // DocumentError here, before the command is pushed, for an unknown id
+}
+
+void MoveItem::redo()
+{
+    m_from = m_document->moveItem(m_kind, m_id, m_index);
+}
+
+void MoveItem::undo()
+{
+    m_document->moveItem(m_kind, m_id, m_from);
+}
+
 namespace {
 
 constexpr int kReplaceItemId = 0x5249;

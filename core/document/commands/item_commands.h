@@ -63,6 +63,23 @@ private:
     int m_index = -1;
 };
 
+/// Moves an item to another place in its list (the outliner's Move Up / Move Down); undo moves it
+/// back. DocumentError from the constructor for an unknown id.
+class MoveItem : public QUndoCommand
+{
+public:
+    MoveItem(Document* document, ItemKind kind, std::uint32_t id, int index, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document* m_document;
+    ItemKind m_kind;
+    std::uint32_t m_id;
+    int m_index;
+    int m_from = -1;
+};
+
 /// Replaces an item with an edited copy of itself (same kind and id): the structural edits no single
 /// field describes (a drawn shape's polygons, a density keyframe's areas). Checked in the
 /// constructor as reading a file would check it (DocumentError, nothing pushed); undo puts the

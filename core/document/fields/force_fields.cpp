@@ -41,9 +41,15 @@ constinit const Field<F> id = member<F, &F::def, &D::id>(
 constinit const Field<F> kind = member<F, &F::def, &D::kind>(
     {.key = "kind", .label = "Kind", .type = FieldType::Enum, .options = enumOptions<sim::ForceKind, forceKindNames>,
      .required = true, .fixed = true});
+
+} // namespace
+
 constinit const Field<F> name = member<F, &F::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
 constinit const Field<F> enabled = member<F, &F::def, &D::enabled>(
     {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+
+namespace {
+
 constinit const Field<F> strength = member<F, &F::def, &D::strength>(
     {.key = "strength", .label = "Strength", .unit = "u/s²", .section = kForce});
 constinit const Field<F> direction = member<F, &F::def, &D::direction>(

@@ -9,6 +9,10 @@ namespace ks::doc::force_fields {
 
 /// Every field of a force, in reading order (the kind first).
 std::span<const Field<Force>* const> all();
+/// The item's name (what the outliner shows and renames).
+extern const Field<Force> name;
+/// Off: the engine leaves the item out (the outliner's check box).
+extern const Field<Force> enabled;
 extern const Field<Force> startFrame;
 extern const Field<Force> endFrame;
 

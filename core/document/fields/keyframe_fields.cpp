@@ -139,9 +139,15 @@ using sim::PlausibilityDef;
 // --- general ---
 constinit const Field<K> id = member<K, &K::id>(
     {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+
+} // namespace
+
 constinit const Field<K> name = member<K, &K::name>({.key = "name", .label = "Name", .type = FieldType::Text});
 constinit const Field<K> enabled = member<K, &K::enabled>(
     {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+
+namespace {
+
 constinit const Field<K> rMin = member<K, &K::rMin>(
     {.key = "rMin", .label = "Least force share (r min)", .lo = 0, .hi = sim::kRMinEnd, .hiOpen = true, .section = kMotion},
     driving);

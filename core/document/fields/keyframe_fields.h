@@ -9,6 +9,10 @@ namespace ks::doc::keyframe_fields {
 
 /// Every field of a keyframe, in reading order (the kind first: it decides what the rest mean).
 std::span<const Field<Keyframe>* const> all();
+/// The item's name (what the outliner shows and renames).
+extern const Field<Keyframe> name;
+/// Off: the engine leaves the item out (the outliner's check box).
+extern const Field<Keyframe> enabled;
 
 /// Fields the editor reaches by name (the timeline's handles, reference checks).
 extern const Field<Keyframe> kind;

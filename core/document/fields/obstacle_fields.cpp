@@ -39,9 +39,15 @@ constinit const Field<O> id = member<O, &O::def, &D::id>(
 constinit const Field<O> kind = member<O, &O::def, &D::kind>(
     {.key = "kind", .label = "Kind", .type = FieldType::Enum,
      .options = enumOptions<sim::ObstacleKind, obstacleKindNames>, .required = true, .fixed = true});
+
+} // namespace
+
 constinit const Field<O> name = member<O, &O::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
 constinit const Field<O> enabled = member<O, &O::def, &D::enabled>(
     {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+
+namespace {
+
 constinit const Field<O> restitution = member<O, &O::def, &D::restitution>(
     {.key = "restitution", .label = "Bounce", .unit = "of normal speed", .lo = 0, .hi = 1});
 constinit const Field<O> friction = member<O, &O::def, &D::friction>(

@@ -9,6 +9,10 @@ namespace ks::doc::obstacle_fields {
 
 /// Every field of an obstacle, in reading order (the kind first).
 std::span<const Field<Obstacle>* const> all();
+/// The item's name (what the outliner shows and renames).
+extern const Field<Obstacle> name;
+/// Off: the engine leaves the item out (the outliner's check box).
+extern const Field<Obstacle> enabled;
 extern const Field<Obstacle> center;
 extern const Field<Obstacle> radius;
 extern const Field<Obstacle> fromShape;

@@ -98,7 +98,9 @@ constinit const Field<S> offset = [] {
 
 constinit const Field<S> id = member<S, &S::id>(
     {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+
 constinit const Field<S> name = member<S, &S::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+
 constinit const Field<S> origin = member<S, &S::origin>(
     {.key = "origin", .label = "Made from", .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,
      .required = true, .fixed = true});

@@ -9,6 +9,8 @@ namespace ks::doc::shape_fields {
 
 /// Every field of a shape, in reading order (the origin first: it decides which fields exist).
 std::span<const Field<Shape>* const> all();
+/// The item's name (what the outliner shows and renames).
+extern const Field<Shape> name;
 extern const Field<Shape> polygons;
 extern const Field<Shape> scale;
 extern const Field<Shape> rotation;

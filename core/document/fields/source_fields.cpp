@@ -55,7 +55,13 @@ namespace {
 
 constinit const Field<S> id = member<S, &S::def, &D::id>(
     {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+
+} // namespace
+
 constinit const Field<S> name = member<S, &S::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text});
+
+namespace {
+
 constinit const Field<S> points = [] {
     Field<S> f{{.key = "points", .label = "Points", .type = FieldType::Custom, .section = kRegion}};
     f.applies = listed;

@@ -9,6 +9,8 @@ namespace ks::doc::source_fields {
 
 /// Every field of a particle source, in reading order.
 std::span<const Field<Source>* const> all();
+/// The item's name (what the outliner shows and renames).
+extern const Field<Source> name;
 extern const Field<Source> shape;
 extern const Field<Source> fromShape;
 extern const Field<Source> center;

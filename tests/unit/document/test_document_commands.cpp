@@ -8,6 +8,7 @@
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
+#include "document/item_json.h"
 #include "document/scene_writer.h"
 
 #include <memory>
@@ -90,6 +91,32 @@ private slots:
         QCOMPARE(doc.scene().keyframes.size(), std::size_t(2));
         doc.undoStack()->undo();
         QCOMPARE(doc.scene().keyframes[1].id, 21u);
+    }
+
+    void moveItemReordersWithOneChange()
+    {
+        Document doc(exampleScene("image-morph"));
+        const std::vector<Keyframe> before = doc.scene().keyframes;
+        QVERIFY(before.size() >= 2);
+        QSignalSpy spy(&doc, &Document::changed);
+        checkUndoRedo(doc, new MoveItem(&doc, ItemKind::Keyframe, before[0].id, 1));
+        QCOMPARE(doc.scene().keyframes[1], before[0]);
+        QCOMPARE(doc.scene().keyframes[0], before[1]);
+        QCOMPARE(spy.size(), 3); // push, undo, redo: one change each
+        const auto e = spy.first().first().value<ChangeEvent>();
+        QCOMPARE(e.action, ChangeAction::Modified);
+        QCOMPARE(e.id, before[0].id);
+        QCOMPARE(e.firstFrame, static_cast<std::int64_t>(before[0].activation));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveItem(&doc, ItemKind::Source, 999, 0));
+    }
+
+    void anItemRoundTripsThroughItsJson()
+    {
+        const Scene scene = exampleScene("image-morph");
+        for (const Item& item : {Item(scene.sources[0]), Item(scene.shapes[0]), Item(scene.keyframes[0])})
+            QVERIFY(readItemJson(writeItemJson(item), scene.settings) == item);
+        QVERIFY_THROWS_EXCEPTION(DocumentError, readItemJson("{\"sources\": [1]}", scene.settings));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, readItemJson("not json", scene.settings));
     }
 
     void moveVertexMergesADrag()
