@@ -152,6 +152,15 @@ void Canvas::selectShape(std::optional<std::uint32_t> id)
     emit shapeSelected(id);
 }
 
+void Canvas::repick()
+{
+    // Picked again: said again, so an item selected elsewhere since (a keyframe) gives way to it.
+    if (m_selected)
+        emit shapeSelected(m_selected);
+    else if (m_other)
+        emit itemSelected(m_other->kind, m_other->id);
+}
+
 std::optional<Canvas::Selection> Canvas::selection() const
 {
     if (m_selected)
@@ -556,6 +565,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
     case Tool::Select: {
         m_gesture.end();
         const auto startDrag = [&](Handle handle) {
+            repick();
             m_dragHandle = handle;
             m_pressScene = p;
             const Selection sel = *selection();
@@ -583,13 +593,8 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             if (at != stack.end())
                 hit = std::next(at) != stack.end() ? *std::next(at) : stack.front();
         }
-        if (hit && hit == selection()) {
-            // Picked again: said again, so a keyframe selected elsewhere since gives way to it.
-            if (hit->kind == doc::ItemKind::Shape)
-                emit shapeSelected(hit->id);
-            else
-                emit itemSelected(hit->kind, hit->id);
-        }
+        if (hit && hit == selection())
+            repick();
         select(hit);
         if (hit && hit->kind == doc::ItemKind::Shape) {
             const doc::Shape* shape = m_document->scene().findShape(hit->id);

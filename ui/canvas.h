@@ -142,6 +142,7 @@ private:
         int vertex = -1;
     };
     void rebuild();
+    void repick();
     void onChanged(const doc::ChangeEvent& event);
     void finishPolygon(bool asHole);
     void cancelDraft();

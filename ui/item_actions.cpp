@@ -31,10 +31,10 @@ void setId(doc::Item& item, std::uint32_t id)
         item);
 }
 
-template <typename T>
-void insertAt(std::vector<T>& list, const T& x, int index)
+template <typename T> void insertAt(std::vector<T>& list, const T& x, int index)
 {
-    list.insert(list.begin() + std::clamp<std::ptrdiff_t>(index, 0, static_cast<std::ptrdiff_t>(list.size())), x);
+    list.insert(list.begin() + std::clamp<std::ptrdiff_t>(index, 0, static_cast<std::ptrdiff_t>(list.size())),
+                x);
 }
 
 /// The scene with `item` inserted at `index` of its list: what the document would hold after the add.
@@ -43,11 +43,16 @@ doc::Scene withItem(doc::Scene scene, const doc::Item& item, int index)
     std::visit(
         [&](const auto& x) {
             using T = std::decay_t<decltype(x)>;
-            if constexpr (std::is_same_v<T, doc::Source>) insertAt(scene.sources, x, index);
-            else if constexpr (std::is_same_v<T, doc::Force>) insertAt(scene.forces, x, index);
-            else if constexpr (std::is_same_v<T, doc::Shape>) insertAt(scene.shapes, x, index);
-            else if constexpr (std::is_same_v<T, doc::Keyframe>) insertAt(scene.keyframes, x, index);
-            else insertAt(scene.obstacles, x, index);
+            if constexpr (std::is_same_v<T, doc::Source>)
+                insertAt(scene.sources, x, index);
+            else if constexpr (std::is_same_v<T, doc::Force>)
+                insertAt(scene.forces, x, index);
+            else if constexpr (std::is_same_v<T, doc::Shape>)
+                insertAt(scene.shapes, x, index);
+            else if constexpr (std::is_same_v<T, doc::Keyframe>)
+                insertAt(scene.keyframes, x, index);
+            else
+                insertAt(scene.obstacles, x, index);
         },
         item);
     return scene;
@@ -71,6 +76,9 @@ ItemActions::ItemActions(doc::Document* document, ItemSelection* selection, QWid
     m_delete = make("actionDelete", tr("&Delete"), {QKeySequence(Qt::Key_Delete)});
     m_moveUp = make("actionMoveUp", tr("Move &Up"), {QKeySequence(Qt::ALT | Qt::Key_Up)});
     m_moveDown = make("actionMoveDown", tr("Move Do&wn"), {QKeySequence(Qt::ALT | Qt::Key_Down)});
+    // Only where they are added (the outliner): elsewhere Alt+Down opens a combo box.
+    m_moveUp->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    m_moveDown->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     connect(m_cut, &QAction::triggered, this, &ItemActions::cut);
     connect(m_copy, &QAction::triggered, this, &ItemActions::copy);
     connect(m_paste, &QAction::triggered, this, &ItemActions::paste);
@@ -84,9 +92,9 @@ ItemActions::ItemActions(doc::Document* document, ItemSelection* selection, QWid
     updateEnabled();
 }
 
-QList<QAction*> ItemActions::actions() const
+QList<QAction*> ItemActions::windowActions() const
 {
-    return {m_cut, m_copy, m_paste, m_duplicate, m_delete, m_moveUp, m_moveDown};
+    return {m_cut, m_copy, m_paste, m_duplicate, m_delete};
 }
 
 void ItemActions::updateEnabled()
@@ -97,7 +105,8 @@ void ItemActions::updateEnabled()
     for (QAction* a : {m_cut, m_copy, m_duplicate, m_delete})
         a->setEnabled(has);
     m_moveUp->setEnabled(has && index > 0);
-    m_moveDown->setEnabled(has && index + 1 < static_cast<int>(itemIds(m_document->scene(), sel->kind).size()));
+    m_moveDown->setEnabled(has &&
+                           index + 1 < static_cast<int>(itemIds(m_document->scene(), sel->kind).size()));
     const QMimeData* mime = QApplication::clipboard()->mimeData();
     m_paste->setEnabled(mime && mime->hasFormat(QString::fromLatin1(kMimeType)));
 }
@@ -123,7 +132,8 @@ bool ItemActions::cut()
     try {
         remove = new doc::RemoveItem(m_document, sel->kind, sel->id);
     } catch (const doc::DocumentError& e) {
-        emit rejected(tr("Cannot cut %1: %2").arg(displayName(m_document->scene(), *sel), QString::fromUtf8(e.what())));
+        emit rejected(
+            tr("Cannot cut %1: %2").arg(displayName(m_document->scene(), *sel), QString::fromUtf8(e.what())));
         return false;
     }
     copy();
@@ -140,7 +150,8 @@ std::optional<std::uint32_t> ItemActions::paste()
         return std::nullopt;
     }
     try {
-        doc::Item item = doc::readItemJson(mime->data(QString::fromLatin1(kMimeType)), m_document->scene().settings);
+        doc::Item item =
+            doc::readItemJson(mime->data(QString::fromLatin1(kMimeType)), m_document->scene().settings);
         return insertCopy(std::move(item), m_selection->current(), tr("Paste %1"));
     } catch (const doc::DocumentError& e) {
         emit rejected(tr("Cannot paste: %1").arg(QString::fromUtf8(e.what())));
@@ -158,7 +169,8 @@ std::optional<std::uint32_t> ItemActions::duplicate()
     return insertCopy(std::move(item), sel, tr("Duplicate %1"));
 }
 
-std::optional<std::uint32_t> ItemActions::insertCopy(doc::Item item, std::optional<ItemRef> after, const QString& text)
+std::optional<std::uint32_t> ItemActions::insertCopy(doc::Item item, std::optional<ItemRef> after,
+                                                     const QString& text)
 {
     const doc::Scene& scene = m_document->scene();
     const std::uint32_t id = scene.nextId();
@@ -192,8 +204,8 @@ bool ItemActions::remove()
         command->setText(tr("Delete %1").arg(displayName(m_document->scene(), *sel)));
         m_document->undoStack()->push(command);
     } catch (const doc::DocumentError& e) {
-        emit rejected(
-            tr("Cannot delete %1: %2").arg(displayName(m_document->scene(), *sel), QString::fromUtf8(e.what())));
+        emit rejected(tr("Cannot delete %1: %2")
+                          .arg(displayName(m_document->scene(), *sel), QString::fromUtf8(e.what())));
         return false;
     }
     return true;

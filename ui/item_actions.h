@@ -15,8 +15,8 @@ class ItemSelection;
 
 /// The Edit menu's item actions on the selected item, each one undo step: Cut (Ctrl+X), Copy
 /// (Ctrl+C), Paste (Ctrl+V), Duplicate (Ctrl+D), Delete (Del), Move Up / Move Down in its list
-/// (Alt+Up / Alt+Down). The clipboard holds the item as the document's own JSON of it
-/// (doc::writeItemJson) under kMimeType; a paste gets a new id, keeps its references to shapes and
+/// (Alt+Up / Alt+Down where they are added: the outliner). The clipboard holds the item as the document's own
+/// JSON of it (doc::writeItemJson) under kMimeType; a paste gets a new id, keeps its references to shapes and
 /// sources when the document has them, and is refused with the reason when it does not.
 class ItemActions : public QObject
 {
@@ -34,7 +34,8 @@ public:
     QAction* deleteAction() const { return m_delete; }
     QAction* moveUpAction() const { return m_moveUp; }
     QAction* moveDownAction() const { return m_moveDown; }
-    QList<QAction*> actions() const;
+    /// The ones whose shortcuts work window-wide (not Move Up / Move Down).
+    QList<QAction*> windowActions() const;
 
     bool copy();
     bool cut();
@@ -52,7 +53,8 @@ signals:
 
 private:
     /// Adds `item` (given a new id) after `after` when that is of its kind, else at the end; selects it.
-    std::optional<std::uint32_t> insertCopy(doc::Item item, std::optional<ItemRef> after, const QString& text);
+    std::optional<std::uint32_t> insertCopy(doc::Item item, std::optional<ItemRef> after,
+                                            const QString& text);
     void updateEnabled();
 
     doc::Document* m_document;

@@ -19,8 +19,9 @@ struct ItemRef
 };
 
 /// The item kinds of a scene, in the outliner's order.
-inline constexpr doc::ItemKind kItemKinds[] = {doc::ItemKind::Source, doc::ItemKind::Force, doc::ItemKind::Shape,
-                                               doc::ItemKind::Keyframe, doc::ItemKind::Obstacle};
+inline constexpr doc::ItemKind kItemKinds[] = {doc::ItemKind::Source, doc::ItemKind::Force,
+                                               doc::ItemKind::Shape, doc::ItemKind::Keyframe,
+                                               doc::ItemKind::Obstacle};
 
 /// The ids of a kind's items in list order (the order the engine applies them in).
 std::vector<std::uint32_t> itemIds(const doc::Scene& scene, doc::ItemKind kind);

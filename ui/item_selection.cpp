@@ -19,8 +19,8 @@ void ItemSelection::select(std::optional<ItemRef> item)
 
 void ItemSelection::onChanged(const doc::ChangeEvent& event)
 {
-    const bool gone = event.action == doc::ChangeAction::Removed && m_current && m_current->kind == event.kind &&
-                      m_current->id == event.id;
+    const bool gone = event.action == doc::ChangeAction::Removed && m_current &&
+                      m_current->kind == event.kind && m_current->id == event.id;
     if (gone || event.action == doc::ChangeAction::Reset)
         select(std::nullopt);
 }

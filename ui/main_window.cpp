@@ -214,7 +214,7 @@ void MainWindow::createItemEditing()
 {
     m_selection = new ItemSelection(m_document, this);
     m_itemActions = new ItemActions(m_document, m_selection, this);
-    addActions(m_itemActions->actions()); // window-wide shortcuts
+    addActions(m_itemActions->windowActions()); // window-wide shortcuts
     connect(m_itemActions, &ItemActions::rejected, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 

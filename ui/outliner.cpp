@@ -27,6 +27,9 @@ Outliner::Outliner(doc::Document* document, ItemSelection* selection, ItemAction
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view);
 
+    m_view->addAction(m_actions->moveUpAction()); // their shortcuts work in the tree
+    m_view->addAction(m_actions->moveDownAction());
+
     m_rename = new QAction(tr("&Rename"), this);
     m_rename->setObjectName(QStringLiteral("actionRename"));
     connect(m_rename, &QAction::triggered, this, &Outliner::renameSelected);

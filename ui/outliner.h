@@ -28,7 +28,8 @@ class Outliner : public QWidget
 {
     Q_OBJECT
 public:
-    Outliner(doc::Document* document, ItemSelection* selection, ItemActions* actions, QWidget* parent = nullptr);
+    Outliner(doc::Document* document, ItemSelection* selection, ItemActions* actions,
+             QWidget* parent = nullptr);
 
     QTreeView* view() const { return m_view; }
     OutlinerModel* model() const { return m_model; }

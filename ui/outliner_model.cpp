@@ -17,7 +17,8 @@ constexpr int kGroups = static_cast<int>(std::size(kItemKinds));
 
 } // namespace
 
-OutlinerModel::OutlinerModel(doc::Document* document, QObject* parent) : QAbstractItemModel(parent), m_document(document)
+OutlinerModel::OutlinerModel(doc::Document* document, QObject* parent)
+    : QAbstractItemModel(parent), m_document(document)
 {
     connect(m_document, &doc::Document::changed, this, &OutlinerModel::onChanged);
     m_ids = sceneIds();

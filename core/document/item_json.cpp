@@ -15,11 +15,16 @@ QByteArray writeItemJson(const Item& item)
     const auto [key, json] = std::visit(
         [](const auto& x) -> std::pair<const char*, QJsonObject> {
             using T = std::decay_t<decltype(x)>;
-            if constexpr (std::is_same_v<T, Source>) return {root_keys::kSources, SceneWriter::sourceJson(x)};
-            else if constexpr (std::is_same_v<T, Force>) return {root_keys::kForces, SceneWriter::forceJson(x)};
-            else if constexpr (std::is_same_v<T, Shape>) return {root_keys::kShapes, SceneWriter::shapeJson(x)};
-            else if constexpr (std::is_same_v<T, Keyframe>) return {root_keys::kKeyframes, SceneWriter::keyframeJson(x)};
-            else return {root_keys::kObstacles, SceneWriter::obstacleJson(x)};
+            if constexpr (std::is_same_v<T, Source>)
+                return {root_keys::kSources, SceneWriter::sourceJson(x)};
+            else if constexpr (std::is_same_v<T, Force>)
+                return {root_keys::kForces, SceneWriter::forceJson(x)};
+            else if constexpr (std::is_same_v<T, Shape>)
+                return {root_keys::kShapes, SceneWriter::shapeJson(x)};
+            else if constexpr (std::is_same_v<T, Keyframe>)
+                return {root_keys::kKeyframes, SceneWriter::keyframeJson(x)};
+            else
+                return {root_keys::kObstacles, SceneWriter::obstacleJson(x)};
         },
         item);
     QJsonObject fragment;

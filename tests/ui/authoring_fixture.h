@@ -76,8 +76,8 @@ inline void drag(QWidget* w, QPoint from, QPoint to, Qt::KeyboardModifiers mods 
     QTest::mousePress(w, Qt::LeftButton, mods, from);
     for (int i = 1; i <= 4; ++i) {
         const QPoint at = from + (to - from) * i / 4;
-        QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(w->mapToGlobal(at)), Qt::NoButton, Qt::LeftButton,
-                         mods);
+        QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(w->mapToGlobal(at)), Qt::NoButton,
+                         Qt::LeftButton, mods);
         QApplication::sendEvent(w, &move);
     }
     QTest::mouseRelease(w, Qt::LeftButton, mods, to);

@@ -92,7 +92,8 @@ void TestClipboard::theEditMenuHasTheItemActions()
     for (const char* name : {"actionCut", "actionCopy", "actionPaste", "actionDuplicate", "actionDelete"})
         QVERIFY2(names.contains(QLatin1String(name)), name);
     QCOMPARE(m_window->action(QStringLiteral("actionCopy"))->shortcut(), QKeySequence(QKeySequence::Copy));
-    QCOMPARE(m_window->action(QStringLiteral("actionDuplicate"))->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_D));
+    QCOMPARE(m_window->action(QStringLiteral("actionDuplicate"))->shortcut(),
+             QKeySequence(Qt::CTRL | Qt::Key_D));
     QCOMPARE(m_window->action(QStringLiteral("actionDelete"))->shortcut(), QKeySequence(Qt::Key_Delete));
 }
 
@@ -115,7 +116,8 @@ void TestClipboard::copyPasteRoundTrip()
     doc::Source same = pasted;
     same.def.id = 1;
     QCOMPARE(same, original);
-    QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Source, pasted.def.id}));
+    QCOMPARE(m_window->selection()->current(),
+             std::optional(ui::ItemRef{doc::ItemKind::Source, pasted.def.id}));
     undo()->undo();
     QCOMPARE(scene().sources.size(), std::size_t(2));
 }
@@ -167,8 +169,8 @@ void TestClipboard::pasteRefusesAMissingShape()
     QCOMPARE(undo()->count(), steps);
     QCOMPARE(scene().sources.size(), std::size_t(1));
     const QString message = m_window->statusBar()->currentMessage();
-    QVERIFY2(message.startsWith(QStringLiteral("Cannot add it here")) && message.contains(QStringLiteral("fill")) &&
-                 message.contains(QStringLiteral("no shape")),
+    QVERIFY2(message.startsWith(QStringLiteral("Cannot add it here")) &&
+                 message.contains(QStringLiteral("fill")) && message.contains(QStringLiteral("no shape")),
              qPrintable(message));
 }
 
@@ -177,7 +179,8 @@ void TestClipboard::pasteWithoutAnItemSaysSo()
     QApplication::clipboard()->setText(QStringLiteral("just text"));
     QVERIFY(!m_window->action(QStringLiteral("actionPaste"))->isEnabled());
     QVERIFY(!m_window->itemActions()->paste());
-    QCOMPARE(m_window->statusBar()->currentMessage(), QStringLiteral("The clipboard holds no item to paste."));
+    QCOMPARE(m_window->statusBar()->currentMessage(),
+             QStringLiteral("The clipboard holds no item to paste."));
 }
 
 void TestClipboard::duplicateAndDeleteFromTheCanvas()

@@ -13,12 +13,13 @@
 
 #include <QLineEdit>
 #include <QMenu>
-#include <QTimer>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QtTest>
+#include <functional>
 
 using namespace ks;
 
@@ -89,7 +90,8 @@ void TestOutliner::clickRow(const QModelIndex& index)
     const QRect r = m_tree->visualRect(index);
     QVERIFY(!r.isEmpty());
     // Right of the check box, on the name.
-    QTest::mouseClick(m_tree->viewport(), Qt::LeftButton, {}, QPoint(r.left() + r.width() / 2, r.center().y()));
+    QTest::mouseClick(m_tree->viewport(), Qt::LeftButton, {},
+                      QPoint(r.left() + r.width() / 2, r.center().y()));
 }
 
 void TestOutliner::groupsShowEveryItemByName()
@@ -137,8 +139,9 @@ void TestOutliner::selectionIsSharedBothWays()
         if (timeline->lanes()[i].id == QLatin1String("keyframe:5"))
             lane = i;
     QVERIFY(lane >= 0);
-    QTest::mouseClick(timeline, Qt::LeftButton, {},
-                      QPoint(timeline->headerWidth() / 2, timeline->laneTop(lane) + timeline->laneHeight() / 2));
+    QTest::mouseClick(
+        timeline, Qt::LeftButton, {},
+        QPoint(timeline->headerWidth() / 2, timeline->laneTop(lane) + timeline->laneHeight() / 2));
     QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Keyframe, 5}));
     QCOMPARE(m_tree->currentIndex(), rowOf(doc::ItemKind::Keyframe, 5));
     // A keyframe is not on the canvas: the canvas keeps its pick (the shape K would form).
@@ -160,7 +163,8 @@ void TestOutliner::renameInPlaceIsOneUndoStep()
     editor->selectAll();
     QTest::keyClicks(editor, QStringLiteral("puff"));
     QTest::keyClick(editor, Qt::Key_Return);
-    QCOMPARE(scene().findSource(1)->def.name, std::string("puff"));
+    // The delegate commits from a queued call: the event loop delivers it.
+    QTRY_COMPARE(scene().findSource(1)->def.name, std::string("puff"));
     QCOMPARE(undo()->count(), steps + 1);
     QCOMPARE(rowOf(doc::ItemKind::Source, 1).data().toString(), QStringLiteral("puff"));
     QCOMPARE(m_tree->currentIndex(), rowOf(doc::ItemKind::Source, 1)); // still selected
@@ -171,22 +175,30 @@ void TestOutliner::renameInPlaceIsOneUndoStep()
 
 void TestOutliner::checkBoxEnablesAndDisables()
 {
-    clickRow(rowOf(doc::ItemKind::Keyframe, 4));
+    // The check box of a row, clicked with the mouse (Space stays the window's play key).
+    const auto clickCheckBox = [this](const QModelIndex& row, const std::function<bool()>& toggled) {
+        m_tree->scrollTo(row);
+        const QRect r = m_tree->visualRect(row);
+        for (int x = r.left() + 2; x < r.left() + 40; x += 2) {
+            QTest::mouseClick(m_tree->viewport(), Qt::LeftButton, {}, QPoint(x, r.center().y()));
+            if (toggled())
+                return true;
+        }
+        return false;
+    };
     const int steps = undo()->count();
-    QTest::keyClick(m_tree, Qt::Key_Space); // toggles the check box of the current row
-    QCOMPARE(scene().findKeyframe(4)->enabled, false);
+    QVERIFY(clickCheckBox(rowOf(doc::ItemKind::Keyframe, 4),
+                          [this] { return !scene().findKeyframe(4)->enabled; }));
     QCOMPARE(rowOf(doc::ItemKind::Keyframe, 4).data(Qt::CheckStateRole).toInt(), int(Qt::Unchecked));
     QCOMPARE(undo()->count(), steps + 1);
-    // The check box itself, clicked with the mouse: an obstacle back and forth.
-    const QModelIndex rock = rowOf(doc::ItemKind::Obstacle, 6);
-    const QRect r = m_tree->visualRect(rock);
-    bool toggled = false;
-    for (int x = r.left() + 2; x < r.left() + 40 && !toggled; x += 2) {
-        QTest::mouseClick(m_tree->viewport(), Qt::LeftButton, {}, QPoint(x, r.center().y()));
-        toggled = !scene().findObstacle(6)->def.enabled;
-    }
-    QVERIFY2(toggled, "no click on the row's left part toggled its check box");
+    QVERIFY(clickCheckBox(rowOf(doc::ItemKind::Obstacle, 6),
+                          [this] { return !scene().findObstacle(6)->def.enabled; }));
     QCOMPARE(undo()->count(), steps + 2);
+    // Back on: a third step, and undo walks them back.
+    QVERIFY(clickCheckBox(rowOf(doc::ItemKind::Obstacle, 6),
+                          [this] { return scene().findObstacle(6)->def.enabled; }));
+    QCOMPARE(undo()->count(), steps + 3);
+    undo()->undo();
     undo()->undo();
     QCOMPARE(scene().findObstacle(6)->def.enabled, true);
     undo()->undo();
@@ -290,8 +302,8 @@ void TestOutliner::contextMenuOffersTheItemActions()
     timer.start();
     QContextMenuEvent event(QContextMenuEvent::Mouse, at, m_tree->viewport()->mapToGlobal(at));
     QApplication::sendEvent(m_tree->viewport(), &event);
-    QCOMPARE(offered, (QStringList{"actionRename", "actionDuplicate", "actionDelete", "actionCut", "actionCopy",
-                                   "actionPaste", "actionMoveUp", "actionMoveDown"}));
+    QCOMPARE(offered, (QStringList{"actionRename", "actionDuplicate", "actionDelete", "actionCut",
+                                   "actionCopy", "actionPaste", "actionMoveUp", "actionMoveDown"}));
     // The right-clicked row was selected first, and Duplicate acted on it.
     QCOMPARE(scene().obstacles.size(), std::size_t(2));
     QCOMPARE(scene().obstacles[1].def.name, std::string("rock copy"));

@@ -73,7 +73,8 @@ void TestSourceTools::ballToolDrawsABallSource()
     QTest::keyClick(canvas, Qt::Key_B); // the tool's shortcut
     QCOMPARE(canvas->tool(), ui::Canvas::Tool::SourceBall);
     const int steps = undo()->count();
-    testing::drag(canvas->viewport(), canvas->toWidget(QPointF(0.0, -0.5)), canvas->toWidget(QPointF(0.25, -0.5)));
+    testing::drag(canvas->viewport(), canvas->toWidget(QPointF(0.0, -0.5)),
+                  canvas->toWidget(QPointF(0.25, -0.5)));
     QCOMPARE(undo()->count(), steps + 1);
     QCOMPARE(scene().sources.size(), std::size_t(3));
     const doc::Source& ball = scene().sources.back();
@@ -84,7 +85,8 @@ void TestSourceTools::ballToolDrawsABallSource()
     // Selected on the canvas, in the inspector and the outliner; the scene still simulates.
     QCOMPARE(canvas->selection()->id, ball.def.id);
     QCOMPARE(m_window->inspector()->itemId(), ball.def.id);
-    QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Source, ball.def.id}));
+    QCOMPARE(m_window->selection()->current(),
+             std::optional(ui::ItemRef{doc::ItemKind::Source, ball.def.id}));
     QVERIFY2(m_window->sceneError().isEmpty(), qPrintable(m_window->sceneError()));
     // Its size handle is where the drag ended.
     const QPointF size = *canvas->handlePosition(ui::Canvas::Handle::Size);
@@ -99,11 +101,13 @@ void TestSourceTools::boxToolDrawsABoxSource()
     QTest::keyClick(canvas, Qt::Key_X);
     QCOMPARE(canvas->tool(), ui::Canvas::Tool::SourceBox);
     const int steps = undo()->count();
-    testing::drag(canvas->viewport(), canvas->toWidget(QPointF(-0.6, -0.6)), canvas->toWidget(QPointF(-0.2, -0.4)));
+    testing::drag(canvas->viewport(), canvas->toWidget(QPointF(-0.6, -0.6)),
+                  canvas->toWidget(QPointF(-0.2, -0.4)));
     QCOMPARE(undo()->count(), steps + 1);
     const doc::Source& box = scene().sources.back();
     QCOMPARE(box.def.shape, sim::SourceShape::Rectangle);
-    QVERIFY(std::abs(box.def.center.x() + 0.4) < 2 * pixel() && std::abs(box.def.center.y() + 0.5) < 2 * pixel());
+    QVERIFY(std::abs(box.def.center.x() + 0.4) < 2 * pixel() &&
+            std::abs(box.def.center.y() + 0.5) < 2 * pixel());
     QVERIFY(std::abs(box.def.halfExtents.x() - 0.2) < 2 * pixel());
     QVERIFY(std::abs(box.def.halfExtents.y() - 0.1) < 2 * pixel());
     QCOMPARE(box.def.halfExtents.z(), 0.0);
