@@ -243,10 +243,12 @@ void MainWindow::connectSelection()
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
         const bool onCanvas = item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
                                        item->kind == doc::ItemKind::Obstacle);
-        if (onCanvas || !item) {
-            // A keyframe or force is not on the canvas: it keeps its shape selected, the one K forms.
+        // A keyframe or force is not on the canvas: it keeps its shape selected, the one K forms. A
+        // cleared selection needs nothing either: the canvas clears its own pick (an empty click, the
+        // item removed, a new document) and a removed keyframe must not take the shape with it.
+        if (onCanvas) {
             const QSignalBlocker quiet(m_canvas);
-            m_canvas->select(item ? std::optional(Canvas::Selection{item->kind, item->id}) : std::nullopt);
+            m_canvas->select(Canvas::Selection{item->kind, item->id});
         }
         const bool onTimeline = item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
         m_timeline->setSelectedLane(onTimeline ? laneId(item->kind, item->id) : QString());
