@@ -8,6 +8,7 @@
 #include "item_selection.h"
 #include "main_window.h"
 #include "outliner.h"
+#include "outliner_model.h"
 
 #include <QGraphicsPathItem>
 #include <QTemporaryDir>
@@ -86,6 +87,8 @@ void TestSourceTools::ballToolDrawsABallSource()
     QCOMPARE(canvas->selection()->id, ball.def.id);
     QCOMPARE(m_window->inspector()->itemId(), ball.def.id);
     QCOMPARE(m_window->selection()->current(),
+             std::optional(ui::ItemRef{doc::ItemKind::Source, ball.def.id}));
+    QCOMPARE(m_window->outliner()->model()->itemAt(m_window->outliner()->view()->currentIndex()),
              std::optional(ui::ItemRef{doc::ItemKind::Source, ball.def.id}));
     QVERIFY2(m_window->sceneError().isEmpty(), qPrintable(m_window->sceneError()));
     // Its size handle is where the drag ended.
