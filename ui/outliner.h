@@ -22,7 +22,8 @@ class OutlinerModel;
 /// The outliner dock's widget: every item of the scene in a tree grouped by kind (OutlinerModel).
 /// Selecting a row selects the item everywhere (ItemSelection), and an item selected elsewhere is
 /// selected here. Rename in place (F2, double-click or the context menu: one undo step), the check
-/// box switches forces, keyframes and obstacles on and off, and the context menu has the Edit
+/// box switches forces, keyframes and obstacles on and off, rows are dragged within their group to
+/// reorder, and the context menu has the Edit
 /// menu's item actions (ItemActions: duplicate, delete, cut / copy / paste, move up / down).
 class Outliner : public QWidget
 {

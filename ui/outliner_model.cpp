@@ -1,15 +1,19 @@
 #include "outliner_model.h"
 
+#include "document/commands/item_commands.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/fields/item_fields.h"
 
+#include <QMimeData>
 #include <QUndoStack>
 
 namespace ks::ui {
 
 namespace {
+
+constexpr char kRowMimeType[] = "application/x-keyswarm-outliner-row"; // "<kind> <id>"
 
 // Group rows carry internalId 0; item rows the group's number + 1.
 constexpr quintptr kGroupRow = 0;
@@ -172,11 +176,61 @@ Qt::ItemFlags OutlinerModel::flags(const QModelIndex& index) const
 {
     const auto item = itemAt(index);
     if (!item)
-        return index.isValid() ? Qt::ItemIsEnabled : Qt::NoItemFlags;
-    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable;
+        return index.isValid() ? Qt::ItemIsEnabled | Qt::ItemIsDropEnabled : Qt::NoItemFlags;
+    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable | Qt::ItemIsDragEnabled;
     if (enabledField(item->kind))
         f |= Qt::ItemIsUserCheckable;
     return f;
+}
+
+QStringList OutlinerModel::mimeTypes() const
+{
+    return {QString::fromLatin1(kRowMimeType)};
+}
+
+QMimeData* OutlinerModel::mimeData(const QModelIndexList& indexes) const
+{
+    const auto item = indexes.size() == 1 ? itemAt(indexes.first()) : std::nullopt;
+    if (!item)
+        return nullptr;
+    auto* data = new QMimeData;
+    data->setData(QString::fromLatin1(kRowMimeType),
+                  QByteArray::number(static_cast<int>(item->kind)) + ' ' + QByteArray::number(item->id));
+    return data;
+}
+
+std::optional<std::pair<ItemRef, int>> OutlinerModel::dropTarget(const QMimeData* data, int row,
+                                                                 const QModelIndex& parent) const
+{
+    if (!data || !parent.isValid() || itemAt(parent))
+        return std::nullopt; // only between the rows of a group (or onto its heading)
+    const QList<QByteArray> fields = data->data(QString::fromLatin1(kRowMimeType)).split(' ');
+    if (fields.size() != 2)
+        return std::nullopt;
+    const ItemRef item{static_cast<doc::ItemKind>(fields[0].toInt()), fields[1].toUInt()};
+    const int from = itemIndex(m_document->scene(), item);
+    if (from < 0 || kItemKinds[parent.row()] != item.kind)
+        return std::nullopt;
+    const int count = rowCount(parent);
+    const int before = row < 0 ? count : row; // the row it lands in front of
+    return std::pair(item, before > from ? before - 1 : before);
+}
+
+bool OutlinerModel::canDropMimeData(const QMimeData* data, Qt::DropAction action, int row, int,
+                                    const QModelIndex& parent) const
+{
+    return action == Qt::MoveAction && dropTarget(data, row, parent).has_value();
+}
+
+bool OutlinerModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int,
+                                 const QModelIndex& parent)
+{
+    const auto target = action == Qt::MoveAction ? dropTarget(data, row, parent) : std::nullopt;
+    if (!target || target->second == itemIndex(m_document->scene(), target->first))
+        return false;
+    m_document->undoStack()->push(
+        new doc::MoveItem(m_document, target->first.kind, target->first.id, target->second));
+    return true;
 }
 
 } // namespace ks::ui

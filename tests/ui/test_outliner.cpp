@@ -13,6 +13,7 @@
 
 #include <QLineEdit>
 #include <QMenu>
+#include <QMimeData>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -20,6 +21,7 @@
 #include <QUndoStack>
 #include <QtTest>
 #include <functional>
+#include <memory>
 
 using namespace ks;
 
@@ -39,6 +41,7 @@ private slots:
     void aShapeInUseIsNotDeleted();
     void duplicatePlacesACopyAfterIt();
     void moveUpAndDownReorderWithinTheGroup();
+    void dragAndDropReorders();
     void contextMenuOffersTheItemActions();
 
 private:
@@ -276,6 +279,40 @@ void TestOutliner::moveUpAndDownReorderWithinTheGroup()
     QCOMPARE(scene().keyframes[0].id, 4u);
     // Other groups are untouched.
     QCOMPARE(scene().sources[0].def.id, 1u);
+}
+
+void TestOutliner::dragAndDropReorders()
+{
+    // The drag's data from the model, then the drag and drop events a drag delivers to the view:
+    // keyframe 4 dropped on the lower edge of keyframe 5's row lands after it.
+    ui::OutlinerModel* model = m_window->outliner()->model();
+    std::unique_ptr<QMimeData> data(model->mimeData({rowOf(doc::ItemKind::Keyframe, 4)}));
+    QVERIFY(data);
+    const QRect target = m_tree->visualRect(rowOf(doc::ItemKind::Keyframe, 5));
+    const QPoint at(target.center().x(), target.bottom() - 1);
+    const int steps = undo()->count();
+    QDragEnterEvent enter(at, Qt::MoveAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(m_tree->viewport(), &enter);
+    QDragMoveEvent move(at, Qt::MoveAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(m_tree->viewport(), &move);
+    QVERIFY(move.isAccepted());
+    QDropEvent drop(QPointF(at), Qt::MoveAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(m_tree->viewport(), &drop);
+    QCOMPARE(scene().keyframes[0].id, 5u);
+    QCOMPARE(scene().keyframes[1].id, 4u);
+    QCOMPARE(undo()->count(), steps + 1);
+
+    // Another group refuses it: a keyframe dropped among the forces moves nothing.
+    const QRect force = m_tree->visualRect(rowOf(doc::ItemKind::Force, 2));
+    const QPoint onForce(force.center().x(), force.bottom() - 1);
+    QDragMoveEvent refused(onForce, Qt::MoveAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(m_tree->viewport(), &refused);
+    QVERIFY(!refused.isAccepted());
+    QDropEvent dropped(QPointF(onForce), Qt::MoveAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(m_tree->viewport(), &dropped);
+    QCOMPARE(undo()->count(), steps + 1);
+    undo()->undo();
+    QCOMPARE(scene().keyframes[0].id, 4u);
 }
 
 void TestOutliner::contextMenuOffersTheItemActions()
