@@ -67,8 +67,11 @@ void RemoveItem::undo()
 }
 
 MoveItem::MoveItem(Document* document, ItemKind kind, std::uint32_t id, int index, QUndoCommand* parent)
-    : QUndoCommand(QObject::tr("Move %1").arg(itemName(document->scene(), kind, id)), parent), m_document(document),
-      m_kind(kind), m_id(id), m_index(index)
+    : QUndoCommand(itemName(document->scene(), kind, id).isEmpty()
+                       ? QObject::tr("Move item")
+                       : QObject::tr("Move %1").arg(itemName(document->scene(), kind, id)),
+                   parent),
+      m_document(document), m_kind(kind), m_id(id), m_index(index)
 {
     document->item(kind, id); // DocumentError here, before the command is pushed, for an unknown id
 }
