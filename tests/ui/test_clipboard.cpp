@@ -8,12 +8,15 @@
 #include "item_actions.h"
 #include "item_selection.h"
 #include "main_window.h"
+#include "outliner.h"
+#include "outliner_model.h"
 
 #include <QClipboard>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTreeView>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -35,6 +38,7 @@ private slots:
     void pasteWithoutAnItemSaysSo();
     void duplicateAndDeleteFromTheCanvas();
     void deleteOverAVertexRemovesOnlyTheVertex();
+    void copyAndPasteInTheOutliner();
 
 private:
     void selectOnCanvas(QPointF at);
@@ -209,6 +213,22 @@ void TestClipboard::deleteOverAVertexRemovesOnlyTheVertex()
     QCOMPARE(undo()->count(), steps + 1);
     QVERIFY(scene().findShape(3));
     QCOMPARE(scene().findShape(3)->polygons.parts[0].outer.points.size(), std::size_t(3));
+}
+
+void TestClipboard::copyAndPasteInTheOutliner()
+{
+    // The tree's own Ctrl+C (copying a row's text) gives way to the item's.
+    QTreeView* tree = m_window->outliner()->view();
+    const QModelIndex drag = m_window->outliner()->model()->indexOf(ui::ItemRef{doc::ItemKind::Force, 2});
+    tree->scrollTo(drag);
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(drag).center());
+    QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Force, 2}));
+    QTest::keyClick(tree, Qt::Key_C, Qt::ControlModifier);
+    QCOMPARE(QApplication::clipboard()->mimeData()->data(QString::fromLatin1(ui::ItemActions::kMimeType)),
+             doc::writeItemJson(*scene().findForce(2)));
+    QTest::keyClick(tree, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(scene().forces.size(), std::size_t(2));
+    QCOMPARE(scene().forces[1].def.name, std::string("drag"));
 }
 
 QTEST_MAIN(TestClipboard)
