@@ -1086,12 +1086,7 @@ void Canvas::addSourceRegion(QRectF region, bool round)
     src.def.halfExtents = sim::Vec3(region.width() / 2, region.height() / 2, 0.0);
     src.def.count = kDrawnSourceCount;
     src.def.size = kDrawnSourceSize;
-    try {
-        push(new doc::AddSource(m_document, src));
-    } catch (const doc::DocumentError& e) {
-        emit editRejected(QString::fromStdString(e.what()));
-        return;
-    }
+    push(new doc::AddSource(m_document, src));
     select(Selection{doc::ItemKind::Source, src.def.id});
 }
 
