@@ -119,13 +119,13 @@ void TestOutliner::selectionIsSharedBothWays()
 {
     // Outliner -> timeline, inspector.
     clickRow(rowOf(doc::ItemKind::Force, 2));
-    QCOMPARE(m_window->timeline()->selectedLane(), QStringLiteral("force:2"));
+    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>(2));
     QCOMPARE(m_window->inspector()->kind(), doc::ItemKind::Force);
     QCOMPARE(m_window->inspector()->itemId(), 2u);
     // Outliner -> canvas.
     clickRow(rowOf(doc::ItemKind::Obstacle, 6));
     QCOMPARE(m_window->canvas()->selection()->kind, doc::ItemKind::Obstacle);
-    QCOMPARE(m_window->timeline()->selectedLane(), QString());
+    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>());
 
     // Canvas -> outliner: a click on the ball source.
     ui::Canvas* canvas = m_window->canvas();
@@ -139,7 +139,7 @@ void TestOutliner::selectionIsSharedBothWays()
     ui::Timeline* timeline = m_window->timeline();
     int lane = -1;
     for (int i = 0; i < timeline->lanes().size(); ++i)
-        if (timeline->lanes()[i].id == QLatin1String("keyframe:5"))
+        if (timeline->lanes()[i].id == 5)
             lane = i;
     QVERIFY(lane >= 0);
     QTest::mouseClick(
@@ -153,7 +153,7 @@ void TestOutliner::selectionIsSharedBothWays()
     // Clicking the canvas's pick again makes it the selection again.
     QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->toWidget(QPointF(-0.5, 0.05)));
     QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Source, 1}));
-    QCOMPARE(m_window->timeline()->selectedLane(), QString());
+    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>());
 }
 
 void TestOutliner::renameInPlaceIsOneUndoStep()
@@ -252,7 +252,7 @@ void TestOutliner::duplicatePlacesACopyAfterIt()
     same.name = "tint";
     QCOMPARE(same, keyframes[0]);
     QCOMPARE(m_tree->currentIndex(), rowOf(doc::ItemKind::Keyframe, copy.id)); // the copy is selected
-    QCOMPARE(m_window->timeline()->selectedLane(), QStringLiteral("keyframe:%1").arg(copy.id));
+    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>(copy.id));
     undo()->undo();
     QCOMPARE(scene().keyframes.size(), std::size_t(2));
 }
