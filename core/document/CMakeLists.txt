@@ -18,6 +18,7 @@ target_sources(keyswarm_core PRIVATE
     scene_builder.h scene_builder.cpp
     quick_scene.h quick_scene.cpp
     examples.h examples.cpp
+    templates.h templates.cpp
     export_request.h export_request.cpp
     document.h document.cpp
     commands/item_commands.h commands/item_commands.cpp
