@@ -44,6 +44,7 @@ ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const 
     const int lastFrame = static_cast<int>(scene.settings.durationFrames - 1);
     auto* form = new QFormLayout;
     m_outputDir = new QLineEdit(QDir::home().filePath(QStringLiteral("keyswarm-frames")), this);
+    m_outputDir->setObjectName(QStringLiteral("exportOutputDir"));
     auto* browse = new QPushButton(tr("Browse..."), this);
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Output Folder"), m_outputDir->text());
@@ -57,6 +58,8 @@ ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const 
 
     m_first = new QSpinBox(this);
     m_last = new QSpinBox(this);
+    m_first->setObjectName(QStringLiteral("exportFirstFrame"));
+    m_last->setObjectName(QStringLiteral("exportLastFrame"));
     for (QSpinBox* box : {m_first, m_last})
         box->setRange(0, std::max(0, lastFrame));
     m_first->setValue(static_cast<int>(scene.exportSettings.firstFrame.value_or(0)));
@@ -105,6 +108,8 @@ ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const 
     m_startButton = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
     m_cancelButton = buttons->addButton(QDialogButtonBox::Cancel);
     auto* close = buttons->addButton(QDialogButtonBox::Close);
+    m_startButton->setObjectName(QStringLiteral("exportStart"));
+    close->setObjectName(QStringLiteral("exportClose"));
     connect(m_startButton, &QPushButton::clicked, this, &ExportDialog::start);
     connect(m_cancelButton, &QPushButton::clicked, this, &ExportDialog::cancel);
     connect(close, &QPushButton::clicked, this, &QDialog::reject);

@@ -14,8 +14,10 @@
 #include "document/scene_reader.h"
 #include "export_dialog.h"
 #include "inspector.h"
+#include "item_adder.h"
 #include "number_format.h"
 #include "playback_controller.h"
+#include "template_gallery.h"
 #include "timeline.h"
 #include "undo_gesture.h"
 #include "viewport.h"
@@ -136,6 +138,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     createTimelineActions();
     createMenus();
     createToolBars();
+    createAddMenu();
     createStatusBar();
     restoreLayout();
 
@@ -760,26 +763,15 @@ bool MainWindow::addKeyframeForSelection(int frame)
 
 void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
 {
-    // The keyframe keeps its full travel and hold; a scene too short for it grows in the same
-    // undo step (and says so), instead of the arrival being squeezed onto the last frame.
     const std::int64_t duration = m_document->scene().settings.durationFrames;
-    const auto needed = static_cast<std::int64_t>(std::ceil(k.arrival + k.hold.durationFrames)) + 1;
-    QUndoStack* undo = m_document->undoStack();
-    if (needed <= duration) {
-        undo->push(new doc::AddKeyframe(m_document, k));
+    const auto extended = pushExtendingScene(m_document, k, tr("Add %1").arg(QString::fromStdString(k.name)));
+    if (!extended)
         return;
-    }
-    undo->beginMacro(
-        tr("Add %1 (scene extended to %2 frames)").arg(QString::fromStdString(k.name), formatFrames(needed)));
-    undo->push(new doc::SetValue(m_document, doc::ItemKind::Settings, 0, QStringLiteral("durationFrames"),
-                                 static_cast<double>(needed)));
-    undo->push(new doc::AddKeyframe(m_document, k));
-    undo->endMacro();
     const int fps = std::max(1, m_document->scene().settings.fps);
     statusBar()->showMessage(tr("The scene was %1 frames, too short for the keyframe to arrive and hold: "
                                 "extended to %2 frames (%3 s). Ctrl+Z undoes both.")
-                                 .arg(formatFrames(duration), formatFrames(needed),
-                                      formatNumber(static_cast<double>(needed) / fps)),
+                                 .arg(formatFrames(duration), formatFrames(*extended),
+                                      formatNumber(static_cast<double>(*extended) / fps)),
                              10000);
 }
 
@@ -887,10 +879,41 @@ void MainWindow::newDocument()
 {
     if (!maybeSave())
         return;
+    TemplateGallery gallery(this);
+    if (gallery.exec() != QDialog::Accepted)
+        return;
+    newFromScene(gallery.scene());
+}
+
+void MainWindow::newFromScene(doc::Scene scene)
+{
     m_exampleName.clear();
     m_assetDir = QDir::current();
     m_canvas->setAssetDir(m_assetDir);
-    m_document->resetScene(doc::Scene{});
+    m_document->resetScene(std::move(scene));
+    m_playback->play(); // a new document starts the way every document opens: playing
+}
+
+void MainWindow::createAddMenu()
+{
+    AddContext context;
+    context.currentFrame = [this] { return m_playback->currentFrame(); };
+    context.selectedShape = [this] { return m_canvas->selectedShape(); };
+    m_adder = new ItemAdder(m_document, std::move(context), this);
+    menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
+    QToolBar* bar = m_adder->createToolBar(this);
+    addToolBar(bar);
+    m_viewMenu->addAction(bar->toggleViewAction());
+    connect(m_adder, &ItemAdder::message, this, [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_adder, &ItemAdder::added, this, [this](doc::ItemKind kind, std::uint32_t id) {
+        if (kind == doc::ItemKind::Keyframe || kind == doc::ItemKind::Force)
+            m_timeline->setSelectedLane(laneId(kind, id));
+        if (kind == doc::ItemKind::Keyframe) {
+            m_selectedKeyframe = id;
+            m_canvas->setFocusKeyframe(id);
+        }
+        m_inspector->showItem(kind, id);
+    });
 }
 
 void MainWindow::open()

@@ -19,6 +19,7 @@ class QUndoView;
 namespace ks::doc {
 class Document;
 struct Keyframe;
+struct Scene;
 }
 
 namespace ks::ui {
@@ -26,6 +27,7 @@ namespace ks::ui {
 class Autosave;
 class Canvas;
 class Inspector;
+class ItemAdder;
 class PlaybackController;
 class Timeline;
 class UndoGesture;
@@ -111,6 +113,8 @@ private:
     void showError(const QString& title, const QString& message);
     bool maybeSave();
     void newDocument();
+    void newFromScene(doc::Scene scene);
+    void createAddMenu();
     void open();
     bool save();
     bool saveAs();
@@ -126,6 +130,7 @@ private:
     Timeline* m_timeline = nullptr;
     Canvas* m_canvas = nullptr;
     Inspector* m_inspector = nullptr;
+    ItemAdder* m_adder = nullptr;
     QUndoView* m_undoView = nullptr;
     QDockWidget* m_timelineDock = nullptr;
     QDockWidget* m_canvasDock = nullptr;

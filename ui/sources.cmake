@@ -15,6 +15,8 @@ add_library(keyswarm_ui STATIC
     field_editor.h field_editor.cpp
     inspector.h inspector.cpp
     export_dialog.h export_dialog.cpp
+    template_gallery.h template_gallery.cpp
+    item_adder.h item_adder.cpp
     main_window.h main_window.cpp
     editor_app.h editor_app.cpp
 )

@@ -28,3 +28,4 @@ keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 # Under Xvfb (xcb): the X11 key bindings are the ones that made Redo ambiguous; offscreen has others.
 keyswarm_add_gl_test(test_ui_controls SOURCES test_controls.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_recovery SOURCES test_recovery.cpp LIBS ks::ui TIMEOUT 300)
+keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEOUT 600)
