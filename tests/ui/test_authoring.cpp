@@ -112,6 +112,8 @@ private slots:
         m_window->resize(1280, 800);
         m_window->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_window));
+        m_window->activateWindow(); // shortcuts go to the active window (Xvfb has no window manager)
+        QVERIFY(QTest::qWaitForWindowActive(m_window));
     }
 
     void cleanup()
@@ -155,16 +157,22 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     QCOMPARE(scene.sources.size(), std::size_t(1));
     QCOMPARE(scene.sources.front().def.count, std::uint64_t(3000));
     QVERIFY(scene.forces.size() >= 2);
-    const doc::Keyframe* form = scene.findKeyframe(doc::kTemplateFormKeyframe);
-    QVERIFY(form && form->kind == sim::KeyframeKind::Position && form->target.kind == doc::TargetKind::Shape);
-    const doc::Shape* text = scene.findShape(form->target.shape);
+    const doc::Keyframe* formed = scene.findKeyframe(doc::kTemplateFormKeyframe);
+    QVERIFY(formed && formed->kind == sim::KeyframeKind::Position && formed->target.kind == doc::TargetKind::Shape);
+    const doc::Keyframe form = *formed; // a copy: reopening replaces the scene
+    const doc::Shape* text = scene.findShape(form.target.shape);
     QVERIFY(text && text->origin == doc::ShapeOrigin::Text);
     QCOMPARE(text->text.text, word);
     QVERIFY(document->filePath().isEmpty());
-    const int arrival = static_cast<int>(form->arrival);
+    const int arrival = static_cast<int>(form.arrival);
 
-    // Scrub to the arrival: drag the playhead along the ruler.
+    // A new document plays at once; Space pauses it, then scrub to the arrival: drag the playhead
+    // along the ruler.
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->playback()->isPlaying(), kTimeoutMs);
     ui::Timeline* timeline = m_window->timeline();
+    timeline->setFocus();
+    QTest::keyClick(timeline, Qt::Key_Space);
+    QTRY_VERIFY_WITH_TIMEOUT(!m_window->playback()->isPlaying(), 20000);
     const int rulerY = timeline->rulerHeight() / 2;
     QTest::mousePress(timeline, Qt::LeftButton, {}, QPoint(int(timeline->frameToX(10)), rulerY));
     QTest::mouseMove(timeline, QPoint(int(timeline->frameToX(arrival / 2)), rulerY));
@@ -181,7 +189,7 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     const int colourLane = 1;
     QCOMPARE(scene.keyframes[colourLane].id, doc::kTemplateColourKeyframe);
     QTest::mouseClick(timeline, Qt::LeftButton, {},
-                      QPoint(int(timeline->frameToX((form->activation + form->arrival) / 2)),
+                      QPoint(int(timeline->frameToX((form.activation + form.arrival) / 2)),
                              timeline->laneTop(colourLane) + timeline->laneHeight() / 2));
     auto* inspector = m_window->findChild<ui::Inspector*>();
     QTRY_COMPARE(inspector->itemId(), doc::kTemplateColourKeyframe);
@@ -207,10 +215,10 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
               &colourShown);
     QTest::mouseClick(button, Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(colourShown, kTimeoutMs);
-    const doc::Keyframe* colour = scene.findKeyframe(doc::kTemplateColourKeyframe);
-    QVERIFY(colour->attributes.color);
-    QVERIFY2(std::abs((*colour->attributes.color)[2] - 1.0) < 1e-9, "the typed colour reached the document");
-    QVERIFY((*colour->attributes.color)[0] < 0.05);
+    const doc::Keyframe colour = *scene.findKeyframe(doc::kTemplateColourKeyframe);
+    QVERIFY(colour.attributes.color);
+    QVERIFY2(std::abs((*colour.attributes.color)[2] - 1.0) < 1e-9, "the typed colour reached the document");
+    QVERIFY((*colour.attributes.color)[0] < 0.05);
 
     // Save, reopen: the same document.
     const doc::Scene made = scene;
@@ -252,7 +260,7 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     const doc::Scene& reopened = document->scene();
     const auto shapeIndex = static_cast<std::size_t>(
         std::find_if(reopened.shapes.begin(), reopened.shapes.end(),
-                     [&](const doc::Shape& s) { return s.id == form->target.shape; }) -
+                     [&](const doc::Shape& s) { return s.id == form.target.shape; }) -
         reopened.shapes.begin());
     const geometry::Shape glyphs = doc::resolveShape(reopened, shapeIndex, QDir(m_tmp.path())).shape;
     const render::Camera camera = doc::cameraOf(reopened.settings);
@@ -277,7 +285,7 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     {
         QPainter p(&area);
         p.setRenderHint(QPainter::Antialiasing);
-        const double spill = 2.0 * (*colour->attributes.size) * camera.pixelsPerUnit() + 2.0;
+        const double spill = 2.0 * (*colour.attributes.size) * camera.pixelsPerUnit() + 2.0;
         p.setPen(QPen(Qt::white, spill));
         p.setBrush(Qt::white);
         p.drawPath(outline);
