@@ -12,7 +12,6 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QWidget>
-
 #include <algorithm>
 #include <cmath>
 
@@ -39,13 +38,20 @@ double unit(const doc::Scene& scene)
 QString forceName(sim::ForceKind kind)
 {
     switch (kind) {
-    case sim::ForceKind::Gravity: return QObject::tr("gravity");
-    case sim::ForceKind::Wind: return QObject::tr("wind");
-    case sim::ForceKind::Drag: return QObject::tr("drag");
-    case sim::ForceKind::Turbulence: return QObject::tr("turbulence");
-    case sim::ForceKind::Vortex: return QObject::tr("vortex");
-    case sim::ForceKind::Attractor: return QObject::tr("attractor");
-    case sim::ForceKind::Buoyancy: return QObject::tr("buoyancy");
+    case sim::ForceKind::Gravity:
+        return QObject::tr("gravity");
+    case sim::ForceKind::Wind:
+        return QObject::tr("wind");
+    case sim::ForceKind::Drag:
+        return QObject::tr("drag");
+    case sim::ForceKind::Turbulence:
+        return QObject::tr("turbulence");
+    case sim::ForceKind::Vortex:
+        return QObject::tr("vortex");
+    case sim::ForceKind::Attractor:
+        return QObject::tr("attractor");
+    case sim::ForceKind::Buoyancy:
+        return QObject::tr("buoyancy");
     }
     return {};
 }
@@ -53,10 +59,14 @@ QString forceName(sim::ForceKind kind)
 QString attributeName(AttributeChoice choice)
 {
     switch (choice) {
-    case AttributeChoice::Color: return QObject::tr("colour");
-    case AttributeChoice::Opacity: return QObject::tr("opacity");
-    case AttributeChoice::Size: return QObject::tr("size");
-    case AttributeChoice::Velocity: return QObject::tr("velocity");
+    case AttributeChoice::Color:
+        return QObject::tr("colour");
+    case AttributeChoice::Opacity:
+        return QObject::tr("opacity");
+    case AttributeChoice::Size:
+        return QObject::tr("size");
+    case AttributeChoice::Velocity:
+        return QObject::tr("velocity");
     }
     return {};
 }
@@ -69,12 +79,14 @@ std::string shapeName(const doc::Scene& scene, std::uint32_t id)
 
 } // namespace
 
-std::optional<std::int64_t> pushExtendingScene(doc::Document* document, const doc::Item& item, const QString& text)
+std::optional<std::int64_t> pushExtendingScene(doc::Document* document, const doc::Item& item,
+                                               const QString& text)
 {
     std::int64_t needed = 0;
     if (const auto* k = std::get_if<doc::Keyframe>(&item)) {
         const bool holds = k->kind != sim::KeyframeKind::Attribute;
-        needed = static_cast<std::int64_t>(std::ceil(k->arrival + (holds ? k->hold.durationFrames : 0.0))) + 1;
+        needed =
+            static_cast<std::int64_t>(std::ceil(k->arrival + (holds ? k->hold.durationFrames : 0.0))) + 1;
     }
     QUndoStack* undo = document->undoStack();
     if (needed <= document->scene().settings.durationFrames) {
@@ -83,8 +95,8 @@ std::optional<std::int64_t> pushExtendingScene(doc::Document* document, const do
     }
     // The item keeps its full travel and hold; the scene grows in the same undo step instead of the
     // arrival being squeezed onto the last frame. Checked first, so a refusal pushes nothing.
-    auto* extend = new doc::SetField(document, doc::ItemKind::Settings, 0, doc::settings_fields::durationFrames.info,
-                                     needed);
+    auto* extend = new doc::SetField(document, doc::ItemKind::Settings, 0,
+                                     doc::settings_fields::durationFrames.info, needed);
     undo->beginMacro(QObject::tr("%1 (scene extended to %2 frames)").arg(text, formatFrames(needed)));
     undo->push(extend);
     try {
@@ -117,33 +129,41 @@ void ItemAdder::createActions(QWidget* window)
     make("actionAddSourceDisk", tr("&Disk Source"), [this] { addSource(sim::SourceShape::Disk); });
     make("actionAddSourceFromShape", tr("Source from &Shape"), [this] { addSourceFromShape(); });
     const std::pair<const char*, sim::ForceKind> forces[] = {
-        {"actionAddGravity", sim::ForceKind::Gravity},       {"actionAddWind", sim::ForceKind::Wind},
-        {"actionAddDrag", sim::ForceKind::Drag},             {"actionAddTurbulence", sim::ForceKind::Turbulence},
-        {"actionAddVortex", sim::ForceKind::Vortex},         {"actionAddAttractor", sim::ForceKind::Attractor},
+        {"actionAddGravity", sim::ForceKind::Gravity},  {"actionAddWind", sim::ForceKind::Wind},
+        {"actionAddDrag", sim::ForceKind::Drag},        {"actionAddTurbulence", sim::ForceKind::Turbulence},
+        {"actionAddVortex", sim::ForceKind::Vortex},    {"actionAddAttractor", sim::ForceKind::Attractor},
         {"actionAddBuoyancy", sim::ForceKind::Buoyancy}};
     for (const auto& [name, kind] : forces) {
         const QString label = forceName(kind);
         make(name, label.left(1).toUpper() + label.mid(1), [this, kind = kind] { addForce(kind); });
     }
-    make("actionAddPositionKeyframe", tr("&Position Keyframe (selected shape)"), [this] { addPositionKeyframe(); });
-    make("actionAddColorKeyframe", tr("&Colour Keyframe"), [this] { addAttributeKeyframe(AttributeChoice::Color); });
+    make("actionAddPositionKeyframe", tr("&Position Keyframe (selected shape)"),
+         [this] { addPositionKeyframe(); });
+    make("actionAddColorKeyframe", tr("&Colour Keyframe"),
+         [this] { addAttributeKeyframe(AttributeChoice::Color); });
     make("actionAddOpacityKeyframe", tr("&Opacity Keyframe"),
          [this] { addAttributeKeyframe(AttributeChoice::Opacity); });
-    make("actionAddSizeKeyframe", tr("Si&ze Keyframe"), [this] { addAttributeKeyframe(AttributeChoice::Size); });
+    make("actionAddSizeKeyframe", tr("Si&ze Keyframe"),
+         [this] { addAttributeKeyframe(AttributeChoice::Size); });
     make("actionAddVelocityKeyframe", tr("&Velocity Keyframe"),
          [this] { addAttributeKeyframe(AttributeChoice::Velocity); });
-    make("actionAddDensityKeyframe", tr("De&nsity Keyframe (selected shape)"), [this] { addDensityKeyframe(); });
+    make("actionAddDensityKeyframe", tr("De&nsity Keyframe (selected shape)"),
+         [this] { addDensityKeyframe(); });
     make("actionAddCircleObstacle", tr("&Circle Obstacle"), [this] { addCircleObstacle(); });
-    make("actionAddPolygonObstacle", tr("&Polygon Obstacle (selected shape)"), [this] { addPolygonObstacle(); });
+    make("actionAddPolygonObstacle", tr("&Polygon Obstacle (selected shape)"),
+         [this] { addPolygonObstacle(); });
 }
 
 QMenu* ItemAdder::createMenu(QWidget* parent)
 {
-    const auto act = [this](const char* name) { return m_window->findChild<QAction*>(QString::fromLatin1(name)); };
+    const auto act = [this](const char* name) {
+        return m_window->findChild<QAction*>(QString::fromLatin1(name));
+    };
     auto* menu = new QMenu(tr("&Add"), parent);
     menu->setObjectName(QStringLiteral("addMenu"));
     QMenu* sources = menu->addMenu(tr("&Source"));
-    for (const char* n : {"actionAddSourceBall", "actionAddSourceBox", "actionAddSourceDisk", "actionAddSourceFromShape"})
+    for (const char* n :
+         {"actionAddSourceBall", "actionAddSourceBox", "actionAddSourceDisk", "actionAddSourceFromShape"})
         sources->addAction(act(n));
     QMenu* forces = menu->addMenu(tr("&Force"));
     for (const char* n : {"actionAddGravity", "actionAddWind", "actionAddDrag", "actionAddTurbulence",
@@ -177,8 +197,9 @@ std::optional<std::uint32_t> ItemAdder::push(const doc::Item& item, const QStrin
 {
     try {
         if (const auto extended = pushExtendingScene(m_document, item, text))
-            emit message(tr("%1: the scene was extended to %2 frames so it arrives and holds. Ctrl+Z undoes both.")
-                             .arg(text, formatFrames(*extended)));
+            emit message(
+                tr("%1: the scene was extended to %2 frames so it arrives and holds. Ctrl+Z undoes both.")
+                    .arg(text, formatFrames(*extended)));
         else
             emit message(text);
     } catch (const doc::DocumentError& e) {

@@ -7,7 +7,6 @@
 
 #include <QObject>
 #include <QString>
-
 #include <functional>
 #include <optional>
 
@@ -18,7 +17,13 @@ class QWidget;
 namespace ks::ui {
 
 /// Which value an attribute keyframe added from the Add menu blends.
-enum class AttributeChoice { Color, Opacity, Size, Velocity };
+enum class AttributeChoice
+{
+    Color,
+    Opacity,
+    Size,
+    Velocity
+};
 
 /// What the Add menu reads of the editor's state: the playhead and the selected shape.
 struct AddContext
@@ -70,6 +75,7 @@ private:
 /// Pushes `item` as one undo step named `text`. A keyframe whose arrival plus hold passes the
 /// scene's end first extends the scene (same undo macro); returns the new duration then.
 /// DocumentError when the document refuses the item (nothing pushed).
-std::optional<std::int64_t> pushExtendingScene(doc::Document* document, const doc::Item& item, const QString& text);
+std::optional<std::int64_t> pushExtendingScene(doc::Document* document, const doc::Item& item,
+                                               const QString& text);
 
 } // namespace ks::ui

@@ -5,11 +5,11 @@
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_field_command.h"
-#include "document/fields/force_fields.h"
-#include "document/fields/keyframe_fields.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "export_dialog.h"
@@ -904,7 +904,8 @@ void MainWindow::createAddMenu()
     QToolBar* bar = m_adder->createToolBar(this);
     addToolBar(bar);
     m_viewMenu->addAction(bar->toggleViewAction());
-    connect(m_adder, &ItemAdder::message, this, [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_adder, &ItemAdder::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     connect(m_adder, &ItemAdder::added, this, [this](doc::ItemKind kind, std::uint32_t id) {
         if (kind == doc::ItemKind::Keyframe || kind == doc::ItemKind::Force)
             m_timeline->setSelectedLane(laneId(kind, id));

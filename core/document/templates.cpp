@@ -5,7 +5,6 @@
 #include "document/limits.h"
 
 #include <QFile>
-
 #include <algorithm>
 #include <cmath>
 
@@ -63,7 +62,8 @@ Force gravity(std::uint32_t id, double strength)
     return f;
 }
 
-Keyframe keyframe(std::uint32_t id, const char* name, sim::KeyframeKind kind, double activation, double arrival)
+Keyframe keyframe(std::uint32_t id, const char* name, sim::KeyframeKind kind, double activation,
+                  double arrival)
 {
     Keyframe k;
     k.id = id;
@@ -208,14 +208,14 @@ Scene smokeFormsText(const TemplateOptions& options)
     form.release.kickJitter = 0.1;
     scene.keyframes.push_back(form);
 
-    Keyframe colour = keyframe(kTemplateColourKeyframe, "colour: warm and bright", sim::KeyframeKind::Attribute,
-                               form.activation, form.arrival);
+    Keyframe colour = keyframe(kTemplateColourKeyframe, "colour: warm and bright",
+                               sim::KeyframeKind::Attribute, form.activation, form.arrival);
     colour.attributes.color = sim::Vec4(1.0, 0.42, 0.08, 0.5);
     colour.attributes.size = spriteFor(options.particles, 2.0, 0.55);
     scene.keyframes.push_back(colour);
 
-    Keyframe disperse = keyframe(kThirdKeyframeId, "disperse: back to soft smoke", sim::KeyframeKind::Attribute,
-                                 form.arrival + form.hold.durationFrames, 175);
+    Keyframe disperse = keyframe(kThirdKeyframeId, "disperse: back to soft smoke",
+                                 sim::KeyframeKind::Attribute, form.arrival + form.hold.durationFrames, 175);
     disperse.attributes.opacity = kSmokeOpacity;
     disperse.attributes.size = kSmokeSize;
     scene.keyframes.push_back(disperse);
@@ -256,7 +256,8 @@ Scene sandPoursIntoShape(const TemplateOptions& options)
     target.polygons = star(0.0, -0.2, 0.7, 0.3);
     scene.shapes.push_back(target);
 
-    Keyframe settle = keyframe(kTemplateFormKeyframe, "settle into the star", sim::KeyframeKind::Position, 35, 120);
+    Keyframe settle =
+        keyframe(kTemplateFormKeyframe, "settle into the star", sim::KeyframeKind::Position, 35, 120);
     settle.target.kind = TargetKind::Shape;
     settle.target.shape = kShapeId;
     settle.target.sampling = geometry::SamplingMethod::BlueNoise;
@@ -311,7 +312,8 @@ Scene imageDissolveAndReform(const TemplateOptions& options)
     orange.attributes.color = sim::Vec4(1.0, 0.45, 0.1, 1.0);
     scene.keyframes.push_back(orange);
 
-    Keyframe reform = keyframe(kTemplateColourKeyframe, "reform the image", sim::KeyframeKind::Position, 75, 165);
+    Keyframe reform =
+        keyframe(kTemplateColourKeyframe, "reform the image", sim::KeyframeKind::Position, 75, 165);
     reform.target.kind = TargetKind::Snapshot;
     reform.target.snapshotFrame = 0;
     reform.hold.durationFrames = 60;

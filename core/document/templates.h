@@ -3,7 +3,6 @@
 #include "document/scene.h"
 
 #include <QString>
-
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +10,14 @@ namespace ks::doc {
 
 /// The starting points File > New offers. Each is a real document built from the model types
 /// (no example file is copied); every one passes checkScene and builds with toSceneDef.
-enum class TemplateKind { SmokeFormsText, SandPoursIntoShape, ImageDissolveAndReform, MorphAToB, Empty };
+enum class TemplateKind
+{
+    SmokeFormsText,
+    SandPoursIntoShape,
+    ImageDissolveAndReform,
+    MorphAToB,
+    Empty
+};
 
 /// What the gallery shows of a template.
 struct TemplateInfo

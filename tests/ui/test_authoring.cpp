@@ -30,7 +30,6 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
-
 #include <functional>
 
 using namespace ks;
@@ -84,7 +83,8 @@ void shoot(QWidget* w, const QString& name)
 /// Hue in degrees of an sRGB colour.
 double hueOf(double r, double g, double b)
 {
-    return QColor::fromRgbF(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)).hueF() * 360.0;
+    return QColor::fromRgbF(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)).hueF() *
+           360.0;
 }
 
 double hueDistance(double a, double b)
@@ -142,7 +142,8 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
                   QVERIFY(list);
                   QCOMPARE(list->currentRow(), 0);
                   QCOMPARE(list->currentItem()->text(), QStringLiteral("Smoke forms text"));
-                  typeInto(gallery->findChild<QSpinBox*>(QStringLiteral("templateParticles")), QStringLiteral("3000"));
+                  typeInto(gallery->findChild<QSpinBox*>(QStringLiteral("templateParticles")),
+                           QStringLiteral("3000"));
                   auto* text = gallery->findChild<QLineEdit*>(QStringLiteral("templateText"));
                   typeInto(text, word);
                   shoot(gallery, QStringLiteral("tutorial-1-gallery"));
@@ -158,7 +159,8 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     QCOMPARE(scene.sources.front().def.count, std::uint64_t(3000));
     QVERIFY(scene.forces.size() >= 2);
     const doc::Keyframe* formed = scene.findKeyframe(doc::kTemplateFormKeyframe);
-    QVERIFY(formed && formed->kind == sim::KeyframeKind::Position && formed->target.kind == doc::TargetKind::Shape);
+    QVERIFY(formed && formed->kind == sim::KeyframeKind::Position &&
+            formed->target.kind == doc::TargetKind::Shape);
     const doc::Keyframe form = *formed; // a copy: reopening replaces the scene
     const doc::Shape* text = scene.findShape(form.target.shape);
     QVERIFY(text && text->origin == doc::ShapeOrigin::Text);
@@ -230,29 +232,32 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
     // Export the ten frames up to the arrival through the export dialog (Ctrl+E).
     const QString out = m_tmp.filePath(QStringLiteral("frames"));
     bool exportShown = false;
-    whenModal([](QWidget* w) { return w->findChild<QPushButton*>(QStringLiteral("exportStart")) != nullptr; },
-              [&](QWidget* dialog) {
-                  typeInto(dialog->findChild<QLineEdit*>(QStringLiteral("exportOutputDir")), out);
-                  typeInto(dialog->findChild<QSpinBox*>(QStringLiteral("exportLastFrame")), QString::number(arrival));
-                  typeInto(dialog->findChild<QSpinBox*>(QStringLiteral("exportFirstFrame")),
-                           QString::number(arrival - 9));
-                  shoot(dialog, QStringLiteral("tutorial-4-export"));
-                  QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("exportStart")), Qt::LeftButton);
-                  auto* exporter = qobject_cast<ui::ExportDialog*>(dialog);
-                  QVERIFY(exporter && exporter->isRunning());
-                  QTRY_VERIFY_WITH_TIMEOUT(!exporter->isRunning(), kTimeoutMs);
-                  QVERIFY2(exporter->result().ok, qPrintable(exporter->result().error));
-                  QCOMPARE(exporter->result().framesWritten, std::int64_t(10));
-                  QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("exportClose")), Qt::LeftButton);
-              },
-              &exportShown);
+    whenModal(
+        [](QWidget* w) { return w->findChild<QPushButton*>(QStringLiteral("exportStart")) != nullptr; },
+        [&](QWidget* dialog) {
+            typeInto(dialog->findChild<QLineEdit*>(QStringLiteral("exportOutputDir")), out);
+            typeInto(dialog->findChild<QSpinBox*>(QStringLiteral("exportLastFrame")),
+                     QString::number(arrival));
+            typeInto(dialog->findChild<QSpinBox*>(QStringLiteral("exportFirstFrame")),
+                     QString::number(arrival - 9));
+            shoot(dialog, QStringLiteral("tutorial-4-export"));
+            QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("exportStart")), Qt::LeftButton);
+            auto* exporter = qobject_cast<ui::ExportDialog*>(dialog);
+            QVERIFY(exporter && exporter->isRunning());
+            QTRY_VERIFY_WITH_TIMEOUT(!exporter->isRunning(), kTimeoutMs);
+            QVERIFY2(exporter->result().ok, qPrintable(exporter->result().error));
+            QCOMPARE(exporter->result().framesWritten, std::int64_t(10));
+            QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("exportClose")), Qt::LeftButton);
+        },
+        &exportShown);
     m_window->activateWindow(); // back from the colour dialog
     QVERIFY(QTest::qWaitForWindowActive(m_window));
     QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier);
     QTRY_VERIFY_WITH_TIMEOUT(exportShown, kTimeoutMs);
     const QStringList frames = QDir(out).entryList({QStringLiteral("frame_*.png")}, QDir::Files, QDir::Name);
     QCOMPARE(frames.size(), 10);
-    const QImage last(QDir(out).filePath(QStringLiteral("frame_%1.png").arg(arrival, 4, 10, QLatin1Char('0'))));
+    const QImage last(
+        QDir(out).filePath(QStringLiteral("frame_%1.png").arg(arrival, 4, 10, QLatin1Char('0'))));
     QVERIFY(!last.isNull());
 
     // The word's area in the frame: the placed text shape through the export camera, widened by
@@ -399,7 +404,8 @@ void TestAuthoring::theAddMenuPutsItemsAtThePlayhead()
     doc::Shape square;
     square.id = document->scene().nextId();
     square.name = "square";
-    square.polygons.parts.push_back({geometry::Ring{{{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}}}, {}});
+    square.polygons.parts.push_back(
+        {geometry::Ring{{{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}}}, {}});
     undo->push(new doc::AddShape(document, square));
     m_window->canvas()->selectShape(square.id);
     trigger("actionAddPositionKeyframe");

@@ -73,9 +73,9 @@ private slots:
         options.particles = 400;
         const Scene scene = smokeFormsText(options);
         QCOMPARE(scene.shapes.front().text.text, QStringLiteral("Fog"));
-        const std::size_t buoyancy = std::count_if(scene.forces.begin(), scene.forces.end(), [](const Force& f) {
-            return f.def.kind == sim::ForceKind::Buoyancy;
-        });
+        const std::size_t buoyancy =
+            std::count_if(scene.forces.begin(), scene.forces.end(),
+                          [](const Force& f) { return f.def.kind == sim::ForceKind::Buoyancy; });
         QCOMPARE(buoyancy, std::size_t(1));
         QVERIFY(std::none_of(scene.forces.begin(), scene.forces.end(),
                              [](const Force& f) { return f.def.kind == sim::ForceKind::Gravity; }));
@@ -83,8 +83,9 @@ private slots:
         QVERIFY(colour && colour->kind == sim::KeyframeKind::Attribute && colour->attributes.color);
 
         const sim::SceneDef def = toSceneDef(scene, QDir::current());
-        const auto form = std::find_if(def.keyframes.begin(), def.keyframes.end(),
-                                       [](const sim::KeyframeDef& k) { return k.id == kTemplateFormKeyframe; });
+        const auto form =
+            std::find_if(def.keyframes.begin(), def.keyframes.end(),
+                         [](const sim::KeyframeDef& k) { return k.id == kTemplateFormKeyframe; });
         QVERIFY(form != def.keyframes.end());
         QVERIFY(form->hold.duration > 0);
         sim::World world(def, {2});
