@@ -8,6 +8,8 @@
 #include "document/scene_writer.h"
 #include "document/templates.h"
 #include "geometry/sampling.h"
+#include "render/particle_view.h"
+#include "render/splat_renderer.h"
 #include "sim/world.h"
 
 #include <QTest>
@@ -16,6 +18,27 @@ using namespace ks;
 using namespace ks::doc;
 
 Q_DECLARE_METATYPE(ks::doc::TemplateKind)
+
+namespace {
+
+/// With KEYSWARM_DOC_FRAMES naming a folder, writes the frame at the last keyframe's arrival (to
+/// look at a template's effect).
+void maybeRender(const Scene& scene, const sim::SceneDef& def, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("KEYSWARM_DOC_FRAMES");
+    if (dir.isEmpty() || def.keyframes.empty())
+        return;
+    sim::World world(def, {2});
+    std::int64_t arrival = 0;
+    for (const sim::KeyframeDef& k : def.keyframes)
+        arrival = std::max(arrival, k.arrival);
+    world.advanceTo(arrival);
+    render::SplatRenderer renderer(renderSettingsOf(scene.settings));
+    renderer.render(render::ParticleView::fromBuffer(world.particles()), cameraOf(scene.settings))
+        .save(QDir(dir).filePath(name + QStringLiteral(".png")));
+}
+
+} // namespace
 
 class TestTemplates : public QObject
 {
@@ -39,6 +62,7 @@ private slots:
         const sim::SceneDef def = toSceneDef(scene, QDir::current());
         sim::World::validate(def);
         QCOMPARE(SceneReader::read(SceneWriter::write(scene)), scene);
+        maybeRender(scene, def, QTest::currentDataTag());
         if (kind != TemplateKind::Empty) {
             QVERIFY(!scene.sources.empty());
             QVERIFY(!scene.forces.empty());
