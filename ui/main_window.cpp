@@ -10,12 +10,16 @@
 #include "document/examples.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "export_dialog.h"
 #include "inspector.h"
+#include "item_actions.h"
 #include "item_adder.h"
+#include "item_selection.h"
 #include "number_format.h"
+#include "outliner.h"
 #include "playback_controller.h"
 #include "template_gallery.h"
 #include "timeline.h"
@@ -40,6 +44,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
@@ -64,23 +69,9 @@ QString formatBytes(qint64 bytes)
 constexpr double kNewKeyframeTravelFrames = 60.0;
 constexpr double kNewKeyframeHoldFrames = 30.0;
 
-QString laneId(doc::ItemKind kind, std::uint32_t id)
+doc::ItemKind kindOfLane(const TimelineLane& lane)
 {
-    return (kind == doc::ItemKind::Keyframe ? QStringLiteral("keyframe:") : QStringLiteral("force:")) +
-           QString::number(id);
-}
-
-std::optional<std::pair<doc::ItemKind, std::uint32_t>> parseLane(const QString& lane)
-{
-    const qsizetype colon = lane.indexOf(QLatin1Char(':'));
-    if (colon < 0)
-        return std::nullopt;
-    bool ok = false;
-    const std::uint32_t id = lane.mid(colon + 1).toUInt(&ok);
-    if (!ok)
-        return std::nullopt;
-    return std::make_pair(
-        lane.startsWith(QStringLiteral("keyframe")) ? doc::ItemKind::Keyframe : doc::ItemKind::Force, id);
+    return lane.kind == TimelineLane::Kind::Keyframe ? doc::ItemKind::Keyframe : doc::ItemKind::Force;
 }
 
 /// The platform's bindings for `key` plus `extra`, each once: a sequence listed twice makes the
@@ -134,6 +125,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     }
 
     createDocks();
+    createItemEditing();
     createActions();
     createTimelineActions();
     createMenus();
@@ -178,9 +170,8 @@ void MainWindow::createDocks()
     connect(m_timeline, &Timeline::playPauseRequested, m_playback, &PlaybackController::togglePlay);
     connect(m_timeline, &Timeline::laneEdited, this, &MainWindow::onLaneEdited);
     connect(m_timeline, &Timeline::addKeyframeRequested, this, &MainWindow::addKeyframeForSelection);
-    connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const QString& lane) {
-        if (const auto item = parseLane(lane))
-            m_document->undoStack()->push(new doc::RemoveItem(m_document, item->first, item->second));
+    connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const TimelineLane& lane) {
+        m_document->undoStack()->push(new doc::RemoveItem(m_document, kindOfLane(lane), lane.id));
     });
 
     m_canvas = new Canvas(m_document, this);
@@ -196,22 +187,6 @@ void MainWindow::createDocks()
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
-    connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
-        if (id)
-            m_inspector->showItem(doc::ItemKind::Shape, *id);
-    });
-    connect(m_canvas, &Canvas::itemSelected, this,
-            [this](doc::ItemKind kind, std::uint32_t id) { m_inspector->showItem(kind, id); });
-    connect(m_timeline, &Timeline::laneSelected, this, [this](const QString& lane) {
-        if (const auto item = parseLane(lane)) {
-            m_inspector->showItem(item->first, item->second);
-            if (item->first == doc::ItemKind::Keyframe) {
-                m_selectedKeyframe = item->second;
-                m_canvas->setFocusKeyframe(item->second);
-                updateDiagnostics();
-            }
-        }
-    });
 
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setEmptyLabel(tr("<original>"));
@@ -221,6 +196,60 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
     tabifyDockWidget(m_inspectorDock, m_undoDock);
     m_inspectorDock->raise();
+}
+
+void MainWindow::createItemEditing()
+{
+    m_selection = new ItemSelection(m_document, this);
+    m_itemActions = new ItemActions(m_document, m_selection, this);
+    addActions(m_itemActions->windowActions()); // window-wide shortcuts
+    connect(m_itemActions, &ItemActions::rejected, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+
+    m_outliner = new Outliner(m_document, m_selection, m_itemActions, this);
+    m_outlinerDock = new QDockWidget(tr("Outliner"), this);
+    m_outlinerDock->setObjectName(QStringLiteral("OutlinerDock"));
+    m_outlinerDock->setWidget(m_outliner);
+    addDockWidget(Qt::RightDockWidgetArea, m_outlinerDock, Qt::Vertical); // below inspector + history
+    connect(m_outliner, &Outliner::rejected, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connectSelection();
+}
+
+void MainWindow::connectSelection()
+{
+    // Every view reports what the user picked to the one ItemSelection and shows what it holds.
+    connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
+        m_selection->select(id ? std::optional(ItemRef{doc::ItemKind::Shape, *id}) : std::nullopt);
+    });
+    connect(m_canvas, &Canvas::itemSelected, this, [this](doc::ItemKind kind, std::uint32_t id) {
+        m_selection->select(ItemRef{kind, id});
+    });
+    connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
+        m_selection->select(ItemRef{kindOfLane(lane), lane.id});
+    });
+    connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
+        const bool onCanvas =
+            item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
+                     item->kind == doc::ItemKind::Obstacle);
+        // A keyframe or force is not on the canvas: it keeps its shape selected, the one K forms. A
+        // cleared selection needs nothing either: the canvas clears its own pick (an empty click, the
+        // item removed, a new document) and a removed keyframe must not take the shape with it.
+        if (onCanvas) {
+            const QSignalBlocker quiet(m_canvas);
+            m_canvas->select(Canvas::Selection{item->kind, item->id});
+        }
+        const bool onTimeline =
+            item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
+        m_timeline->setSelectedLane(onTimeline ? std::optional(item->id) : std::nullopt);
+        if (item)
+            m_inspector->showItem(item->kind, item->id);
+        if (item && item->kind == doc::ItemKind::Keyframe) {
+            m_selectedKeyframe = item->id;
+            m_canvas->setFocusKeyframe(item->id);
+            updateDiagnostics();
+        }
+    });
 }
 
 void MainWindow::createActions()
@@ -349,6 +378,8 @@ void MainWindow::createActions()
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
     tool("actionToolObstacle", tr("&Obstacle Circle"), QKeySequence(Qt::Key_O), Canvas::Tool::Obstacle);
+    tool("actionToolSourceBall", tr("&Ball Source"), QKeySequence(Qt::Key_B), Canvas::Tool::SourceBall);
+    tool("actionToolSourceBox", tr("Bo&x Source"), QKeySequence(Qt::Key_X), Canvas::Tool::SourceBox);
 
     connect(make(QStringLiteral("actionSourceFromShape"), tr("New &Source from Shape")), &QAction::triggered,
             this, [this] { m_canvas->addSourceFromSelectedShape(); });
@@ -432,10 +463,17 @@ void MainWindow::createMenus()
     history->setObjectName(QStringLiteral("actionUndoHistory"));
     history->setText(tr("Undo &History"));
     edit->addAction(history);
+    edit->addSeparator();
+    for (const char* name : {"actionCut", "actionCopy", "actionPaste", "actionDuplicate", "actionDelete"})
+        edit->addAction(action(QString::fromLatin1(name)));
+    edit->addSeparator();
+    for (const char* name : {"actionMoveUp", "actionMoveDown"})
+        edit->addAction(action(QString::fromLatin1(name)));
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
-    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
+          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
@@ -448,7 +486,7 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
-    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock})
+    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock, m_outlinerDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
@@ -475,8 +513,9 @@ void MainWindow::createToolBars()
 
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
-    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle"})
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
+          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
@@ -638,7 +677,7 @@ void MainWindow::updateLanes()
     QVector<TimelineLane> lanes;
     for (const doc::Keyframe& k : scene.keyframes) {
         TimelineLane lane;
-        lane.id = laneId(doc::ItemKind::Keyframe, k.id);
+        lane.id = k.id;
         lane.label = k.name.empty() ? tr("keyframe %1").arg(k.id) : QString::fromStdString(k.name);
         lane.activation = static_cast<int>(std::lround(k.activation));
         lane.arrival = static_cast<int>(std::lround(k.arrival));
@@ -648,7 +687,7 @@ void MainWindow::updateLanes()
     }
     for (const doc::Force& f : scene.forces) {
         TimelineLane lane;
-        lane.id = laneId(doc::ItemKind::Force, f.def.id);
+        lane.id = f.def.id;
         lane.label = f.def.name.empty() ? tr("force %1").arg(f.def.id) : QString::fromStdString(f.def.name);
         lane.kind = TimelineLane::Kind::Force;
         lane.activation = static_cast<int>(std::lround(f.startFrame));
@@ -672,9 +711,6 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
                 gesture->end();
         }
     } endOnFinish{m_laneGesture.get(), finished};
-    const auto item = parseLane(lane.id);
-    if (!item)
-        return;
     struct GesturePush
     {
         UndoGesture* gesture;
@@ -683,8 +719,8 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
     } gesturePush{m_laneGesture.get(), tr("Retime %1").arg(lane.label)};
     const GesturePush* undo = &gesturePush;
     try {
-        if (item->first == doc::ItemKind::Keyframe) {
-            const doc::Keyframe* k = m_document->scene().findKeyframe(item->second);
+        if (lane.kind == TimelineLane::Kind::Keyframe) {
+            const doc::Keyframe* k = m_document->scene().findKeyframe(lane.id);
             if (!k)
                 return;
             const double duration = k->arrival - k->activation;
@@ -705,7 +741,7 @@ void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
                                              m_laneGesture->id()));
             }
         } else {
-            const doc::Force* f = m_document->scene().findForce(item->second);
+            const doc::Force* f = m_document->scene().findForce(lane.id);
             if (!f)
                 return;
             if (lane.activation != f->startFrame)
@@ -755,9 +791,7 @@ bool MainWindow::addKeyframeForSelection(int frame)
     k.target.kind = doc::TargetKind::Shape;
     k.target.shape = *shapeId;
     pushKeyframeExtendingScene(k);
-    m_selectedKeyframe = k.id;
-    m_timeline->setSelectedLane(laneId(doc::ItemKind::Keyframe, k.id));
-    m_inspector->showItem(doc::ItemKind::Keyframe, k.id);
+    m_selection->select(ItemRef{doc::ItemKind::Keyframe, k.id});
     return true;
 }
 
@@ -907,13 +941,7 @@ void MainWindow::createAddMenu()
     connect(m_adder, &ItemAdder::message, this,
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });
     connect(m_adder, &ItemAdder::added, this, [this](doc::ItemKind kind, std::uint32_t id) {
-        if (kind == doc::ItemKind::Keyframe || kind == doc::ItemKind::Force)
-            m_timeline->setSelectedLane(laneId(kind, id));
-        if (kind == doc::ItemKind::Keyframe) {
-            m_selectedKeyframe = id;
-            m_canvas->setFocusKeyframe(id);
-        }
-        m_inspector->showItem(kind, id);
+        m_selection->select(ItemRef{kind, id});
     });
 }
 

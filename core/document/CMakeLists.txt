@@ -13,6 +13,7 @@ target_sources(keyswarm_core PRIVATE
     fields/keyframe_fields.h fields/keyframe_fields.cpp
     fields/obstacle_fields.h fields/obstacle_fields.cpp
     fields/item_fields.h fields/item_fields.cpp
+    json_scan.h json_scan.cpp
     scene_reader.h scene_reader.cpp
     scene_writer.h scene_writer.cpp
     scene_builder.h scene_builder.cpp
@@ -21,6 +22,7 @@ target_sources(keyswarm_core PRIVATE
     templates.h templates.cpp
     export_request.h export_request.cpp
     document.h document.cpp
+    item_json.h item_json.cpp
     commands/item_commands.h commands/item_commands.cpp
     commands/keyframe_commands.h commands/keyframe_commands.cpp
     commands/shape_commands.h commands/shape_commands.cpp

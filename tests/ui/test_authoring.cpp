@@ -424,6 +424,7 @@ void TestAuthoring::theAddMenuPutsItemsAtThePlayhead()
     trigger("actionAddSourceFromShape");
     QCOMPARE(document->scene().sources.back().fromShape, std::optional<std::uint32_t>(square.id));
     trigger("actionAddCircleObstacle");
+    m_window->canvas()->selectShape(square.id); // the new obstacle took the selection
     trigger("actionAddPolygonObstacle");
     QCOMPARE(document->scene().obstacles.size(), std::size_t(2));
     QCOMPARE(document->scene().obstacles.back().fromShape, std::optional<std::uint32_t>(square.id));
