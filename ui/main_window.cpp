@@ -5,21 +5,23 @@
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_field_command.h"
-#include "document/fields/force_fields.h"
-#include "document/fields/keyframe_fields.h"
-#include "document/fields/settings_fields.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "export_dialog.h"
 #include "inspector.h"
 #include "item_actions.h"
+#include "item_adder.h"
 #include "item_selection.h"
 #include "number_format.h"
 #include "outliner.h"
 #include "playback_controller.h"
+#include "template_gallery.h"
 #include "timeline.h"
 #include "undo_gesture.h"
 #include "viewport.h"
@@ -128,6 +130,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     createTimelineActions();
     createMenus();
     createToolBars();
+    createAddMenu();
     createStatusBar();
     restoreLayout();
 
@@ -219,13 +222,16 @@ void MainWindow::connectSelection()
     connect(m_canvas, &Canvas::shapeSelected, this, [this](std::optional<std::uint32_t> id) {
         m_selection->select(id ? std::optional(ItemRef{doc::ItemKind::Shape, *id}) : std::nullopt);
     });
-    connect(m_canvas, &Canvas::itemSelected, this,
-            [this](doc::ItemKind kind, std::uint32_t id) { m_selection->select(ItemRef{kind, id}); });
-    connect(m_timeline, &Timeline::laneSelected, this,
-            [this](const TimelineLane& lane) { m_selection->select(ItemRef{kindOfLane(lane), lane.id}); });
+    connect(m_canvas, &Canvas::itemSelected, this, [this](doc::ItemKind kind, std::uint32_t id) {
+        m_selection->select(ItemRef{kind, id});
+    });
+    connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
+        m_selection->select(ItemRef{kindOfLane(lane), lane.id});
+    });
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
-        const bool onCanvas = item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
-                                       item->kind == doc::ItemKind::Obstacle);
+        const bool onCanvas =
+            item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
+                     item->kind == doc::ItemKind::Obstacle);
         // A keyframe or force is not on the canvas: it keeps its shape selected, the one K forms. A
         // cleared selection needs nothing either: the canvas clears its own pick (an empty click, the
         // item removed, a new document) and a removed keyframe must not take the shape with it.
@@ -233,7 +239,8 @@ void MainWindow::connectSelection()
             const QSignalBlocker quiet(m_canvas);
             m_canvas->select(Canvas::Selection{item->kind, item->id});
         }
-        const bool onTimeline = item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
+        const bool onTimeline =
+            item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
         m_timeline->setSelectedLane(onTimeline ? std::optional(item->id) : std::nullopt);
         if (item)
             m_inspector->showItem(item->kind, item->id);
@@ -464,9 +471,9 @@ void MainWindow::createMenus()
         edit->addAction(action(QString::fromLatin1(name)));
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
-    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall",
-                             "actionToolSourceBox"})
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
+          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
@@ -506,9 +513,9 @@ void MainWindow::createToolBars()
 
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
-    for (const char* name : {"actionToolSelect", "actionToolPolygon", "actionToolRectangle",
-                             "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall",
-                             "actionToolSourceBox"})
+    for (const char* name :
+         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
+          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
@@ -790,26 +797,15 @@ bool MainWindow::addKeyframeForSelection(int frame)
 
 void MainWindow::pushKeyframeExtendingScene(const doc::Keyframe& k)
 {
-    // The keyframe keeps its full travel and hold; a scene too short for it grows in the same
-    // undo step (and says so), instead of the arrival being squeezed onto the last frame.
     const std::int64_t duration = m_document->scene().settings.durationFrames;
-    const auto needed = static_cast<std::int64_t>(std::ceil(k.arrival + k.hold.durationFrames)) + 1;
-    QUndoStack* undo = m_document->undoStack();
-    if (needed <= duration) {
-        undo->push(new doc::AddKeyframe(m_document, k));
+    const auto extended = pushExtendingScene(m_document, k, tr("Add %1").arg(QString::fromStdString(k.name)));
+    if (!extended)
         return;
-    }
-    undo->beginMacro(
-        tr("Add %1 (scene extended to %2 frames)").arg(QString::fromStdString(k.name), formatFrames(needed)));
-    undo->push(new doc::SetField(m_document, doc::ItemKind::Settings, 0, doc::settings_fields::durationFrames.info,
-                                 needed));
-    undo->push(new doc::AddKeyframe(m_document, k));
-    undo->endMacro();
     const int fps = std::max(1, m_document->scene().settings.fps);
     statusBar()->showMessage(tr("The scene was %1 frames, too short for the keyframe to arrive and hold: "
                                 "extended to %2 frames (%3 s). Ctrl+Z undoes both.")
-                                 .arg(formatFrames(duration), formatFrames(needed),
-                                      formatNumber(static_cast<double>(needed) / fps)),
+                                 .arg(formatFrames(duration), formatFrames(*extended),
+                                      formatNumber(static_cast<double>(*extended) / fps)),
                              10000);
 }
 
@@ -917,10 +913,36 @@ void MainWindow::newDocument()
 {
     if (!maybeSave())
         return;
+    TemplateGallery gallery(this);
+    if (gallery.exec() != QDialog::Accepted)
+        return;
+    newFromScene(gallery.scene());
+}
+
+void MainWindow::newFromScene(doc::Scene scene)
+{
     m_exampleName.clear();
     m_assetDir = QDir::current();
     m_canvas->setAssetDir(m_assetDir);
-    m_document->resetScene(doc::Scene{});
+    m_document->resetScene(std::move(scene));
+    m_playback->play(); // a new document starts the way every document opens: playing
+}
+
+void MainWindow::createAddMenu()
+{
+    AddContext context;
+    context.currentFrame = [this] { return m_playback->currentFrame(); };
+    context.selectedShape = [this] { return m_canvas->selectedShape(); };
+    m_adder = new ItemAdder(m_document, std::move(context), this);
+    menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
+    QToolBar* bar = m_adder->createToolBar(this);
+    addToolBar(bar);
+    m_viewMenu->addAction(bar->toggleViewAction());
+    connect(m_adder, &ItemAdder::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_adder, &ItemAdder::added, this, [this](doc::ItemKind kind, std::uint32_t id) {
+        m_selection->select(ItemRef{kind, id});
+    });
 }
 
 void MainWindow::open()

@@ -20,6 +20,8 @@ add_library(keyswarm_ui STATIC
     outliner_model.h outliner_model.cpp
     outliner.h outliner.cpp
     export_dialog.h export_dialog.cpp
+    template_gallery.h template_gallery.cpp
+    item_adder.h item_adder.cpp
     main_window.h main_window.cpp
     editor_app.h editor_app.cpp
 )

@@ -19,6 +19,7 @@ target_sources(keyswarm_core PRIVATE
     scene_builder.h scene_builder.cpp
     quick_scene.h quick_scene.cpp
     examples.h examples.cpp
+    templates.h templates.cpp
     export_request.h export_request.cpp
     document.h document.cpp
     item_json.h item_json.cpp
