@@ -13,3 +13,12 @@ target_sources(keyswarm_geometry PRIVATE
     hungarian.h hungarian.cpp
     cdt_domains.h
 )
+
+# CGAL's arrangement iterators downcast DCEL records to the derived face type by design, which
+# UBSan's vptr check reports as undefined, and with the sanitizers GCC 12 sees a false
+# maybe-uninitialized in CGAL's Epic_converter; the union's own code is still checked by ASan and
+# the rest of UBSan.
+if(KEYSWARM_SANITIZE)
+    set_source_files_properties(polygon_union.cpp TARGET_DIRECTORY keyswarm_geometry
+        PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
+endif()
