@@ -18,6 +18,10 @@ packages=(
     fonts-dejavu-core fonts-urw-base35 adwaita-icon-theme librsvg2-bin
     # preview video export
     ffmpeg
+    # volume and float-image output (render --vdb, --exr) and the tools that check them
+    libopenvdb-dev libopenexr-dev openimageio-tools
+    # the pipeline tests: Blender 3.4 opens caches, VDB and EXR files; a single-node Slurm runs farm jobs
+    blender slurm-wlm munge
     # packaging checks
     appstream desktop-file-utils dpkg-dev file shared-mime-info
 )
