@@ -5,6 +5,8 @@
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "density_areas_editor.h"
 #include "field_editor.h"
 #include "wheel_guard.h"
 
@@ -141,8 +143,13 @@ void Inspector::onChanged(const doc::ChangeEvent& event)
 std::vector<const doc::FieldInfo*> Inspector::shownFields() const
 {
     std::vector<const doc::FieldInfo*> out;
+    // Of the custom fields (lists), the inspector edits a density keyframe's areas; polygons and
+    // point lists are drawn and edited on the canvas.
+    const auto edited = [](const doc::FieldInfo* f) {
+        return f->type != doc::FieldType::Custom || f == &doc::keyframe_fields::densityAreas.info;
+    };
     for (const doc::FieldInfo* f : doc::fieldsOf(m_kind))
-        if (f->type != doc::FieldType::Custom && doc::fieldApplies(m_document->scene(), m_kind, m_id, *f))
+        if (edited(f) && doc::fieldApplies(m_document->scene(), m_kind, m_id, *f))
             out.push_back(f);
     return out;
 }
@@ -154,6 +161,8 @@ void Inspector::refresh()
     for (FieldEditor* editor : m_editors)
         if (const auto v = doc::fieldValue(m_document->scene(), m_kind, m_id, editor->field()))
             editor->setValue(*v);
+    if (m_areas)
+        m_areas->sync();
 }
 
 void Inspector::rebuild()
@@ -171,6 +180,7 @@ void Inspector::rebuild()
         w->deleteLater();
     }
     m_editors.clear();
+    m_areas = nullptr;
     auto* form = new QFormLayout(m_form);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
@@ -197,6 +207,13 @@ void Inspector::rebuild()
             auto* label = new QLabel(text, m_form);
             label->setObjectName(QStringLiteral("field:") + key);
             form->addRow(QString::fromUtf8(f->label), label);
+            continue;
+        }
+        if (f->type == doc::FieldType::Custom) {
+            m_areas = new DensityAreasEditor(m_document, m_id, m_form);
+            m_areas->setObjectName(QStringLiteral("field:") + key);
+            connect(m_areas, &DensityAreasEditor::refused, m_error, &QLabel::setText);
+            form->addRow(m_areas);
             continue;
         }
         FieldEditor* editor = FieldEditor::create(*f, m_document->scene(), m_form);

@@ -19,6 +19,7 @@ class Document;
 
 namespace ks::ui {
 
+class DensityAreasEditor;
 class FieldEditor;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
@@ -65,6 +66,7 @@ private:
     QLabel* m_diagnostics = nullptr;
     std::vector<const doc::FieldInfo*> m_shown;
     std::vector<FieldEditor*> m_editors;
+    DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas
 };
 
 } // namespace ks::ui

@@ -260,6 +260,63 @@ private slots:
         QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
     }
 
+    void densityAreasAreEditedAsRows()
+    {
+        const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Density);
+        show(doc::ItemKind::Keyframe, k);
+        const auto areas = [&] { return m_doc->scene().findKeyframe(k)->density.areas; };
+        QCOMPARE(areas().size(), std::size_t{2});
+        QVERIFY(m_inspector->findChild<QWidget*>(QStringLiteral("field:density.areas")));
+        const int steps = m_doc->undoStack()->count();
+
+        // A share typed into the second area's box.
+        auto* share = m_inspector->findChild<QWidget*>(QStringLiteral("densityArea:1:fraction"))->findChild<QDoubleSpinBox*>();
+        QVERIFY(share);
+        share->setFocus();
+        share->selectAll();
+        QTest::keyClicks(share, QStringLiteral("0.25"));
+        QTest::keyClick(share, Qt::Key_Return);
+        QCOMPARE(areas()[1].fraction, 0.25);
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+
+        // The first area moved to the other shape with its picker.
+        auto* shape = m_inspector->findChild<QWidget*>(QStringLiteral("densityArea:0:shape"))->findChild<QComboBox*>();
+        QVERIFY(shape);
+        const std::uint32_t before = areas()[0].shape;
+        shape->setFocus();
+        QTest::keyClick(shape, shape->currentIndex() == 0 ? Qt::Key_Down : Qt::Key_Up);
+        QVERIFY(areas()[0].shape != before);
+
+        // Adding an area splits the shares evenly; removing one drops its row.
+        auto* add = m_inspector->findChild<QPushButton*>(QStringLiteral("addDensityArea"));
+        QTest::mouseClick(add, Qt::LeftButton);
+        QApplication::processEvents();
+        QCOMPARE(areas().size(), std::size_t{3});
+        QCOMPARE(areas()[2].fraction, 1.0 / 3.0);
+        QVERIFY(m_inspector->findChild<QWidget*>(QStringLiteral("densityArea:2:fraction")));
+        QTest::mouseClick(m_inspector->findChild<QPushButton*>(QStringLiteral("removeDensityArea:0")), Qt::LeftButton);
+        QApplication::processEvents();
+        QCOMPARE(areas().size(), std::size_t{2});
+        QTest::mouseClick(m_inspector->findChild<QPushButton*>(QStringLiteral("removeDensityArea:0")), Qt::LeftButton);
+        QApplication::processEvents();
+        QCOMPARE(areas().size(), std::size_t{1});
+
+        // The last area cannot go: refused in words, the document unchanged.
+        const int kept = m_doc->undoStack()->count();
+        QTest::mouseClick(m_inspector->findChild<QPushButton*>(QStringLiteral("removeDensityArea:0")), Qt::LeftButton);
+        QApplication::processEvents();
+        QCOMPARE(areas().size(), std::size_t{1});
+        QCOMPARE(m_doc->undoStack()->count(), kept);
+        QVERIFY2(!m_inspector->lastError().isEmpty(), "no message for the refused removal");
+
+        // Every step undoes back to the file's two areas.
+        while (m_doc->undoStack()->index() > steps)
+            m_doc->undoStack()->undo();
+        QApplication::processEvents();
+        QCOMPARE(areas(), testing::fieldCoverageScene().findKeyframe(k)->density.areas);
+        QVERIFY(m_inspector->findChild<QWidget*>(QStringLiteral("densityArea:1:fraction")));
+    }
+
 private:
     /// Shows an item and lets the new rows be shown (a layout shows the widgets it gets later).
     void show(doc::ItemKind kind, std::uint32_t id)
