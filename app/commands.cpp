@@ -3,6 +3,8 @@
 #include "document/document_error.h"
 #include "document/examples.h"
 #include "document/export_request.h"
+#include "document/fields/common_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/quick_scene.h"
 #include "document/scene.h"
 #include "document/scene_builder.h"
@@ -249,9 +251,10 @@ void printStats(const doc::Scene& scene, const QString& sceneName, const render:
     QJsonArray keyframes;
     for (const doc::Keyframe& k : scene.keyframes) {
         QJsonObject o;
-        o["id"] = static_cast<double>(k.id);
-        o["name"] = QString::fromStdString(k.name);
-        o["kind"] = doc::enumName(doc::keyframeKindNames(), k.kind);
+        // A keyframe is named as in the document (its fields' keys), then its figures.
+        o[doc::keys::id] = static_cast<double>(k.id);
+        o[doc::keys::name] = QString::fromStdString(k.name);
+        o[doc::keys::kind] = doc::enumName(doc::keyframeKindNames(), k.kind);
         o["plausibility"] = k.plausibility.enabled;
         if (const sim::KeyframeDiagnostics* d = world.keyframeDiagnostics(k.id)) {
             QJsonObject diag;
@@ -274,8 +277,8 @@ void printStats(const doc::Scene& scene, const QString& sceneName, const render:
     }
     QJsonObject stats;
     stats["scene"] = sceneName;
-    stats["firstFrame"] = static_cast<double>(def.firstFrame);
-    stats["lastFrame"] = static_cast<double>(def.lastFrame);
+    stats[doc::export_fields::firstFrame.info.key] = static_cast<double>(def.firstFrame);
+    stats[doc::export_fields::lastFrame.info.key] = static_cast<double>(def.lastFrame);
     stats["keyframes"] = keyframes;
     std::fputs(QJsonDocument(stats).toJson(QJsonDocument::Indented).constData(), stdout);
     std::fflush(stdout);

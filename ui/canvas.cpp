@@ -1246,7 +1246,7 @@ std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
     doc::Source src;
     src.def.id = scene.nextId();
     const doc::Shape* shape = scene.findShape(*m_selected);
-    src.def.name = "from " + (shape ? shape->name : std::string("shape"));
+    src.def.name = "from " + (shape ? shape->name : tr("shape").toStdString());
     src.def.shape = sim::SourceShape::Points;
     src.def.count = kDrawnSourceCount;
     src.def.size = kDrawnSourceSize;

@@ -213,11 +213,11 @@ public:
         FieldInfo component = f;
         component.type = FieldType::Real;
         component.unit = "";
-        static const char* const kAxes[] = {"x", "y", "z"};
+        const QString axes = QStringLiteral("xyz");
         for (int i = 0; i < n; ++i) {
             NumberBox* box = numberBox(component, this);
-            box->setPrefix(QLatin1String(kAxes[i]) + QLatin1Char(' '));
-            box->setObjectName(QLatin1String(kAxes[i]));
+            box->setPrefix(axes.at(i) + QLatin1Char(' '));
+            box->setObjectName(axes.at(i));
             layout->addWidget(box, 1);
             m_boxes.push_back(box);
             connect(box, &QDoubleSpinBox::valueChanged, this, [this] {

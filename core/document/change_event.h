@@ -18,7 +18,7 @@ struct ChangeEvent
     ItemKind kind = ItemKind::Settings;
     ChangeAction action = ChangeAction::Modified;
     std::uint32_t id = 0;   ///< the item's id (unused for Settings / ExportSettings / Reset)
-    QString property;       ///< JSON path inside the item, e.g. "hold.durationFrames"; "" = all
+    QString property;       ///< JSON path inside the item, e.g. hold.durationFrames; "" = all
     std::int64_t firstFrame = 0;
     bool affectsSimulation = true; ///< false for export settings and names
 };

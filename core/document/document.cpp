@@ -1,5 +1,6 @@
 #include "document/document.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/item_fields.h"
 
 #include "document/document_error.h"
@@ -159,7 +160,7 @@ void Document::insertItem(const Item& item, int index)
             auto& list = listOf<T>(m_scene);
             if (m_scene.findShape(itemId(i)) || m_scene.findSource(itemId(i)) || m_scene.findForce(itemId(i))
                 || m_scene.findKeyframe(itemId(i)) || m_scene.findObstacle(itemId(i)))
-                throw DocumentError(QStringLiteral("id"), QStringLiteral("%1 is already used").arg(itemId(i)));
+                throw DocumentError(QLatin1String(keys::id), QStringLiteral("%1 is already used").arg(itemId(i)));
             const int at = index < 0 ? static_cast<int>(list.size()) : std::min(index, static_cast<int>(list.size()));
             list.insert(list.begin() + at, i);
         },

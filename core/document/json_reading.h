@@ -22,7 +22,7 @@ namespace ks::doc {
 
 /// JSON path of element i of the array at `path`: "keyframes" + 2 -> "keyframes[2]".
 QString pathAt(const QString& path, qsizetype i);
-/// JSON path of `key` inside the object at `path`: "keyframes[2]" + "arrival" -> "keyframes[2].arrival".
+/// JSON path of `key` inside the object at `path`: "keyframes[2]" + "hold" -> "keyframes[2].hold".
 QString pathOf(const QString& path, const QString& key);
 
 /// An enum's JSON spelling.

@@ -1,6 +1,10 @@
 #include "document/migrations.h"
 
 #include "document/document_error.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
+#include "document/fields/source_fields.h"
 #include "document/json_reading.h"
 #include "document/scene_format.h"
 
@@ -17,25 +21,52 @@ QString L(const char* s)
     return QString::fromLatin1(s);
 }
 
-// Seconds -> frames on the step grid. Non-numbers are left alone: the reader reports them at their
-// (renamed) path after the migration.
-struct SecondsToFrames
+/// Takes the value at a dotted path ("hold.durationSeconds") out of `o`; Undefined when absent.
+QJsonValue takeAt(QJsonObject& o, const QString& path)
 {
-    double fps;
-    double substeps;
+    const qsizetype dot = path.indexOf(QLatin1Char('.'));
+    if (dot < 0)
+        return o.take(path);
+    const QString head = path.left(dot);
+    if (!o.value(head).isObject())
+        return QJsonValue::Undefined;
+    QJsonObject child = o.value(head).toObject();
+    const QJsonValue v = takeAt(child, path.mid(dot + 1));
+    o.insert(head, child);
+    return v;
+}
 
-    void rename(QJsonObject& o, const char* from, const char* to) const
-    {
-        const QString f = L(from);
-        if (!o.contains(f))
-            return;
-        const QJsonValue v = o.take(f);
-        if (v.isDouble() && std::isfinite(v.toDouble()))
-            o.insert(L(to), std::round(v.toDouble() * fps * substeps) / substeps);
-        else
-            o.insert(L(to), v);
+/// Puts `v` at a dotted path (view.center), making the objects on the way.
+void insertAt(QJsonObject& o, const QString& path, const QJsonValue& v)
+{
+    const qsizetype dot = path.indexOf(QLatin1Char('.'));
+    if (dot < 0) {
+        o.insert(path, v);
+        return;
     }
-};
+    const QString head = path.left(dot);
+    QJsonObject child = o.value(head).toObject();
+    insertAt(child, path.mid(dot + 1), v);
+    o.insert(head, child);
+}
+
+/// Moves an old key's value to the field that replaces it (its key is the field table's), passing
+/// numbers through `convert`. Non-numbers move unchanged: the reader reports them at the new path.
+template <typename Convert>
+void moveTo(QJsonObject& o, const char* oldPath, const FieldInfo& to, Convert convert)
+{
+    QJsonValue v = takeAt(o, L(oldPath));
+    if (v.isUndefined())
+        return;
+    if (v.isDouble() && std::isfinite(v.toDouble()))
+        v = convert(v.toDouble());
+    insertAt(o, L(to.key), v);
+}
+
+void moveTo(QJsonObject& o, const char* oldPath, const FieldInfo& to)
+{
+    moveTo(o, oldPath, to, [](double x) { return x; });
+}
 
 template <typename F>
 void forEachObject(QJsonObject& root, const char* key, F f)
@@ -54,64 +85,49 @@ void forEachObject(QJsonObject& root, const char* key, F f)
     root.insert(k, a);
 }
 
-void editChild(QJsonObject& o, const char* key, auto f)
+/// A version-0 number of the settings, or `fallback` where it is missing or out of range (the
+/// reader reports it later; the conversion stays defined meanwhile).
+double settingOr(const QJsonObject& settings, const FieldInfo& field, double fallback)
 {
-    const QString k = L(key);
-    if (!o.value(k).isObject())
-        return;
-    QJsonObject child = o.value(k).toObject();
-    f(child);
-    o.insert(k, child);
+    const QJsonValue v = settings.value(QLatin1String(field.key));
+    return v.isDouble() && v.toDouble() >= field.lo && v.toDouble() <= field.hi ? std::floor(v.toDouble()) : fallback;
 }
 
 } // namespace
 
 QJsonObject migrateV0ToV1(QJsonObject root)
 {
-    QJsonObject settings = root.value(L("settings")).toObject();
-    // fps and substeps are needed to convert; bad ones are reported by the reader later, so a
-    // neutral grid keeps the conversion defined meanwhile.
-    const QJsonValue fpsValue = settings.value(L("fps"));
-    const QJsonValue subValue = settings.value(L("substeps"));
-    const double fps = fpsValue.isDouble() && fpsValue.toDouble() >= 1 && fpsValue.toDouble() <= 1000
-        ? std::floor(fpsValue.toDouble()) : 30.0;
-    const double sub = subValue.isDouble() && subValue.toDouble() >= 1 && subValue.toDouble() <= 1000
-        ? std::floor(subValue.toDouble()) : 4.0;
-    const SecondsToFrames conv{fps, sub};
+    // Version 0 counted time in seconds; version 1 counts frames on the step grid.
+    QJsonObject settings = root.value(L(root_keys::kSettings)).toObject();
+    const double fps = settingOr(settings, settings_fields::fps.info, 30.0);
+    const double sub = settingOr(settings, settings_fields::substeps.info, 4.0);
+    const auto toFrames = [&](double seconds) { return std::round(seconds * fps * sub) / sub; };
 
-    if (root.value(L("settings")).isObject()) {
-        if (settings.contains(L("durationSeconds"))) {
-            const QJsonValue v = settings.take(L("durationSeconds"));
-            settings.insert(L("durationFrames"),
-                            v.isDouble() && std::isfinite(v.toDouble()) ? QJsonValue(std::ceil(v.toDouble() * fps)) : v);
-        }
-        QJsonObject view;
-        if (settings.contains(L("viewCenter")))
-            view.insert(L("center"), settings.take(L("viewCenter")));
-        if (settings.contains(L("viewHeight")))
-            view.insert(L("height"), settings.take(L("viewHeight")));
-        if (!view.isEmpty())
-            settings.insert(L("view"), view);
-        root.insert(L("settings"), settings);
+    if (root.value(L(root_keys::kSettings)).isObject()) {
+        moveTo(settings, "durationSeconds", settings_fields::durationFrames.info,
+               [&](double seconds) { return std::ceil(seconds * fps); });
+        moveTo(settings, "viewCenter", settings_fields::viewCenter.info);
+        moveTo(settings, "viewHeight", settings_fields::viewHeight.info);
+        root.insert(L(root_keys::kSettings), settings);
     }
-    forEachObject(root, "sources", [&](QJsonObject& s) { conv.rename(s, "startSeconds", "startFrame"); });
-    forEachObject(root, "forces", [&](QJsonObject& f) {
-        conv.rename(f, "startSeconds", "startFrame");
-        conv.rename(f, "endSeconds", "endFrame");
+    forEachObject(root, root_keys::kSources, [&](QJsonObject& s) { moveTo(s, "startSeconds", source_fields::startFrame.info, toFrames); });
+    forEachObject(root, root_keys::kForces, [&](QJsonObject& f) {
+        moveTo(f, "startSeconds", force_fields::startFrame.info, toFrames);
+        moveTo(f, "endSeconds", force_fields::endFrame.info, toFrames);
     });
-    forEachObject(root, "keyframes", [&](QJsonObject& k) {
-        conv.rename(k, "activationSeconds", "activation");
-        conv.rename(k, "arrivalSeconds", "arrival");
-        editChild(k, "hold", [&](QJsonObject& h) { conv.rename(h, "durationSeconds", "durationFrames"); });
-        editChild(k, "target", [&](QJsonObject& t) { conv.rename(t, "snapshotSeconds", "snapshotFrame"); });
+    forEachObject(root, root_keys::kKeyframes, [&](QJsonObject& k) {
+        moveTo(k, "activationSeconds", keyframe_fields::activation.info, toFrames);
+        moveTo(k, "arrivalSeconds", keyframe_fields::arrival.info, toFrames);
+        moveTo(k, "hold.durationSeconds", keyframe_fields::holdDuration.info, toFrames);
+        moveTo(k, "target.snapshotSeconds", keyframe_fields::targetSnapshotFrame.info, toFrames);
     });
-    root.insert(L("version"), kVersion1);
+    root.insert(L(root_keys::kVersion), kVersion1);
     return root;
 }
 
 QJsonObject migrateV1ToV2(QJsonObject root)
 {
-    root.insert(L("version"), kVersion2);
+    root.insert(L(root_keys::kVersion), kVersion2);
     return root;
 }
 
@@ -122,16 +138,16 @@ QJsonObject migrateToCurrent(QJsonObject root)
     static constexpr Migration kMigrations[] = {&migrateV0ToV1, &migrateV1ToV2};
     static_assert(std::size(kMigrations) == kCurrentVersion, "one migration per older version");
 
-    const QJsonValue v = root.value(L("version"));
+    const QJsonValue v = root.value(L(root_keys::kVersion));
     if (v.isUndefined())
-        throw DocumentError(L("version"), L("is missing"));
+        throw DocumentError(L(root_keys::kVersion), L("is missing"));
     if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()) || !std::isfinite(v.toDouble()))
-        throw DocumentError(L("version"), L("must be an integer"));
+        throw DocumentError(L(root_keys::kVersion), L("must be an integer"));
     const double version = v.toDouble();
     if (version < 0)
-        throw DocumentError(L("version"), QStringLiteral("must be >= 0 (got %1)").arg(version));
+        throw DocumentError(L(root_keys::kVersion), QStringLiteral("must be >= 0 (got %1)").arg(version));
     if (version > kCurrentVersion)
-        throw DocumentError(L("version"), QStringLiteral("%1 is newer than this Keyswarm understands (%2); update "
+        throw DocumentError(L(root_keys::kVersion), QStringLiteral("%1 is newer than this Keyswarm understands (%2); update "
                                                          "Keyswarm").arg(version).arg(kCurrentVersion));
     for (int from = static_cast<int>(version); from < kCurrentVersion; ++from)
         root = kMigrations[from](std::move(root));

@@ -1,6 +1,7 @@
 #include "document/scene_reader.h"
 
 #include "document/document_error.h"
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
@@ -39,7 +40,7 @@ void checkUniqueIds(const Scene& scene)
     QSet<std::uint32_t> seen;
     auto check = [&](std::uint32_t id, const QString& path) {
         if (seen.contains(id))
-            throw DocumentError(pathOf(path, QStringLiteral("id")),
+            throw DocumentError(pathOf(path, QLatin1String(keys::id)),
                                 QStringLiteral("%1 is used twice (ids are unique across sources, forces, "
                                                "shapes, keyframes and obstacles)").arg(id));
         seen.insert(id);

@@ -53,7 +53,7 @@ using EnumOptions = std::vector<EnumOption>;
 /// the docs and the inspector need.
 struct FieldInfo
 {
-    const char* key;   ///< JSON key path inside the item ("hold.stiffness")
+    const char* key;   ///< JSON key path inside the item (hold.stiffness: "stiffness" inside "hold")
     const char* label; ///< what an artist reads ("Hold stiffness"), UTF-8
     FieldType type = FieldType::Real;
     const char* unit = ""; ///< UTF-8 ("1/s²"), "" when none

@@ -1,5 +1,6 @@
 #include "document/fields/force_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/scene_enums.h"
 #include "sim/def_limits.h"
@@ -29,7 +30,7 @@ bool regional(const F& f)
 } // namespace
 
 constinit const Field<F> startFrame = member<F, &F::startFrame>(
-    {.key = "startFrame", .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kTime});
+    {.key = keys::startFrame, .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kTime});
 constinit const Field<F> endFrame = member<F, &F::endFrame>(
     {.key = "endFrame", .label = "End", .type = FieldType::Frames, .unit = "frames", .optional = true,
      .section = kTime});
@@ -37,16 +38,16 @@ constinit const Field<F> endFrame = member<F, &F::endFrame>(
 namespace {
 
 constinit const Field<F> id = member<F, &F::def, &D::id>(
-    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+    kIdInfo);
 constinit const Field<F> kind = member<F, &F::def, &D::kind>(
-    {.key = "kind", .label = "Kind", .type = FieldType::Enum, .options = enumOptions<sim::ForceKind, forceKindNames>,
+    {.key = keys::kind, .label = "Kind", .type = FieldType::Enum, .options = enumOptions<sim::ForceKind, forceKindNames>,
      .required = true, .fixed = true});
 
 } // namespace
 
-constinit const Field<F> name = member<F, &F::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
+constinit const Field<F> name = member<F, &F::def, &D::name>(kNameInfo);
 constinit const Field<F> enabled = member<F, &F::def, &D::enabled>(
-    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+    kEnabledInfo);
 
 namespace {
 
@@ -56,7 +57,7 @@ constinit const Field<F> direction = member<F, &F::def, &D::direction>(
     {.key = "direction", .label = "Direction", .type = FieldType::Vec3, .section = kForce},
     is<ForceKind::Gravity, ForceKind::Wind, ForceKind::Buoyancy>);
 constinit const Field<F> center = member<F, &F::def, &D::center>(
-    {.key = "center", .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kForce},
+    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kForce},
     is<ForceKind::Vortex, ForceKind::Attractor>);
 constinit const Field<F> axis = member<F, &F::def, &D::axis>(
     {.key = "axis", .label = "Axis", .type = FieldType::Vec3, .section = kForce}, is<ForceKind::Vortex>);
@@ -68,7 +69,7 @@ constinit const Field<F> linear = member<F, &F::def, &D::linear>(
 constinit const Field<F> quadratic = member<F, &F::def, &D::quadratic>(
     {.key = "quadratic", .label = "Quadratic drag", .unit = "1/u", .lo = 0, .section = kForce}, is<ForceKind::Drag>);
 constinit const Field<F> velocity = member<F, &F::def, &D::velocity>(
-    {.key = "velocity", .label = "Air velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kForce},
+    {.key = keys::velocity, .label = "Air velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kForce},
     is<ForceKind::Drag>);
 constinit const Field<F> frequency = member<F, &F::def, &D::frequency>(
     {.key = "frequency", .label = "Frequency", .unit = "1/u", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
@@ -78,7 +79,7 @@ constinit const Field<F> octaves = member<F, &F::def, &D::octaves>(
 constinit const Field<F> speed = member<F, &F::def, &D::speed>(
     {.key = "speed", .label = "Evolution speed", .unit = "1/s", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
 constinit const Field<F> seed = member<F, &F::def, &D::seed>(
-    {.key = "seed", .label = "Noise seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kForce},
+    {.key = keys::seed, .label = "Noise seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kForce},
     is<ForceKind::Turbulence>);
 constinit const Field<F> decay = member<F, &F::def, &D::decay>(
     {.key = "decay", .label = "Cooling time", .unit = "s", .lo = 1e-9, .section = kForce}, is<ForceKind::Buoyancy>);

@@ -269,7 +269,7 @@ void checkScene(const Scene& scene)
 QString describeError(const Scene& scene, const DocumentError& error)
 {
     // "keyframes[2].hold.stiffness" -> the item (kind, name) and the longest field key that
-    // starts the rest ("hold.stiffness").
+    // starts the rest (hold.stiffness).
     static const QRegularExpression itemRe(QStringLiteral("^([a-z]+)(?:\\[(\\d+)\\])?(?:\\.(.*))?$"));
     const QRegularExpressionMatch m = itemRe.match(error.path());
     if (!m.hasMatch())

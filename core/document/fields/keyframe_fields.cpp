@@ -1,5 +1,6 @@
 #include "document/fields/keyframe_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/fields/field_lists.h"
 #include "document/scene_enums.h"
@@ -58,7 +59,7 @@ constexpr const char* kPlausibility = "Plausibility";
 } // namespace
 
 constinit const Field<K> kind = member<K, &K::kind>(
-    {.key = "kind", .label = "Kind", .type = FieldType::Enum,
+    {.key = keys::kind, .label = "Kind", .type = FieldType::Enum,
      .options = enumOptions<sim::KeyframeKind, keyframeKindNames>, .required = true, .fixed = true});
 constinit const Field<K> activation = member<K, &K::activation>(
     {.key = "activation", .label = "Activation", .type = FieldType::Frames, .unit = "frames", .required = true});
@@ -86,14 +87,14 @@ constinit const Field<K> colorsFromImage = member<K, &K::colorsFromImage>(
     attribute);
 
 constinit const Field<DensityArea> areaShape = member<DensityArea, &DensityArea::shape>(
-    {.key = "shape", .label = "Area shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .required = true});
+    {.key = keys::shape, .label = "Area shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .required = true});
 
 namespace {
 
 using DA = DensityArea;
 constinit const Field<DA> areaZ = member<DA, &DA::z>({.key = "z", .label = "Depth (z)", .unit = "u"});
 constinit const Field<DA> areaCount = member<DA, &DA::count>(
-    {.key = "count", .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles});
+    {.key = keys::count, .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles});
 constinit const Field<DA> areaFraction = member<DA, &DA::fraction>(
     {.key = "fraction", .label = "Share of the selection", .lo = 0, .hi = 1});
 const Field<DA>* const kAreaFields[] = {&areaShape, &areaZ, &areaCount, &areaFraction};
@@ -138,13 +139,13 @@ using sim::PlausibilityDef;
 
 // --- general ---
 constinit const Field<K> id = member<K, &K::id>(
-    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+    kIdInfo);
 
 } // namespace
 
-constinit const Field<K> name = member<K, &K::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
+constinit const Field<K> name = member<K, &K::name>(kNameInfo);
 constinit const Field<K> enabled = member<K, &K::enabled>(
-    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+    kEnabledInfo);
 
 namespace {
 

@@ -1,5 +1,6 @@
 #include "document/fields/obstacle_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/scene_enums.h"
 
@@ -18,7 +19,7 @@ bool circle(const O& o)
 } // namespace
 
 constinit const Field<O> center = [] {
-    Field<O> f{{.key = "center", .label = "Centre", .type = FieldType::Vec2, .unit = "u"}};
+    Field<O> f{{.key = keys::center, .label = "Centre", .type = FieldType::Vec2, .unit = "u"}};
     f.get = [](const O& o) -> FieldValue { return Components{o.def.center.x(), o.def.center.y(), 0.0, 0.0}; };
     f.set = [](O& o, const FieldValue& v) {
         o.def.center = sim::Vec3(std::get<Components>(v)[0], std::get<Components>(v)[1], 0.0);
@@ -27,24 +28,24 @@ constinit const Field<O> center = [] {
     return f;
 }();
 constinit const Field<O> radius = member<O, &O::def, &D::radius>(
-    {.key = "radius", .label = "Radius", .unit = "u", .lo = 0, .loOpen = true}, circle);
+    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .loOpen = true}, circle);
 constinit const Field<O> fromShape = member<O, &O::fromShape>(
-    {.key = "fromShape", .label = "Shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
+    {.key = keys::fromShape, .label = "Shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
     [](const O& o) { return !circle(o); });
 
 namespace {
 
 constinit const Field<O> id = member<O, &O::def, &D::id>(
-    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+    kIdInfo);
 constinit const Field<O> kind = member<O, &O::def, &D::kind>(
-    {.key = "kind", .label = "Kind", .type = FieldType::Enum,
+    {.key = keys::kind, .label = "Kind", .type = FieldType::Enum,
      .options = enumOptions<sim::ObstacleKind, obstacleKindNames>, .required = true, .fixed = true});
 
 } // namespace
 
-constinit const Field<O> name = member<O, &O::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
+constinit const Field<O> name = member<O, &O::def, &D::name>(kNameInfo);
 constinit const Field<O> enabled = member<O, &O::def, &D::enabled>(
-    {.key = "enabled", .label = "Enabled", .type = FieldType::Bool});
+    kEnabledInfo);
 
 namespace {
 

@@ -1,5 +1,6 @@
 #include "document/fields/settings_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/scene_enums.h"
 
@@ -17,14 +18,18 @@ constexpr const char* kTime = "Time";
 constexpr const char* kFrame = "Frame";
 constexpr const char* kLook = "Look";
 
+} // namespace
+
 constinit const Field<S> fps = member<S, &S::fps>(
     {.key = "fps", .label = "Frame rate", .type = FieldType::Integer, .unit = "fps", .lo = 1, .hi = kMaxFps,
      .required = true, .section = kTime});
 constinit const Field<S> substeps = member<S, &S::substeps>(
     {.key = "substeps", .label = "Steps per frame", .type = FieldType::Integer, .lo = 1, .hi = kMaxSubsteps,
      .required = true, .section = kTime});
+namespace {
+
 constinit const Field<S> seed = member<S, &S::seed>(
-    {.key = "seed", .label = "Seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kTime});
+    {.key = keys::seed, .label = "Seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kTime});
 constinit const Field<S> width = member<S, &S::width>(
     {.key = "width", .label = "Frame width", .type = FieldType::Integer, .unit = "px", .lo = 1, .hi = kMaxFrameSide,
      .section = kFrame});
@@ -33,6 +38,8 @@ constinit const Field<S> height = member<S, &S::height>(
      .hi = kMaxFrameSide, .section = kFrame});
 constinit const Field<S> background = member<S, &S::background>(
     {.key = "background", .label = "Background", .type = FieldType::Color, .lo = 0, .hi = 1, .section = kFrame});
+} // namespace
+
 constinit const Field<S> viewCenter = [] {
     Field<S> f{{.key = "view.center", .label = "View centre", .type = FieldType::Vec2, .unit = "u",
                 .section = kFrame}};
@@ -45,6 +52,9 @@ constinit const Field<S> viewCenter = [] {
 }();
 constinit const Field<S> viewHeight = member<S, &S::viewHeight>(
     {.key = "view.height", .label = "View height", .unit = "u", .lo = 1e-6, .section = kFrame});
+
+namespace {
+
 constinit const Field<S> blend = member<S, &S::blend>(
     {.key = "look.blend", .label = "Blending", .type = FieldType::Enum,
      .options = enumOptions<render::BlendMode, blendNames>, .section = kLook});

@@ -10,6 +10,11 @@ namespace ks::doc::settings_fields {
 /// The scene settings' fields (frame rate, steps, frame, view, look).
 std::span<const Field<Settings>* const> all();
 extern const Field<Settings> durationFrames;
+/// Fields migrations and the editor reach by name.
+extern const Field<Settings> fps;
+extern const Field<Settings> substeps;
+extern const Field<Settings> viewCenter;
+extern const Field<Settings> viewHeight;
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);

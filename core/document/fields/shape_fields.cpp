@@ -1,5 +1,6 @@
 #include "document/fields/shape_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/json_reading.h"
 #include "document/scene_enums.h"
@@ -144,9 +145,9 @@ constinit const Field<S> offset = [] {
 }();
 
 constinit const Field<S> id = member<S, &S::id>(
-    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+    kIdInfo);
 
-constinit const Field<S> name = member<S, &S::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
+constinit const Field<S> name = member<S, &S::name>(kNameInfo);
 
 constinit const Field<S> origin = member<S, &S::origin>(
     {.key = "origin", .label = "Made from", .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,

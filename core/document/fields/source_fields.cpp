@@ -1,5 +1,6 @@
 #include "document/fields/source_fields.h"
 
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/fields/field_lists.h"
 #include "document/scene_enums.h"
@@ -28,37 +29,37 @@ constexpr const char* kLook = "Particles";
 } // namespace
 
 constinit const Field<S> shape = member<S, &S::def, &D::shape>(
-    {.key = "shape", .label = "Emit from", .type = FieldType::Enum,
+    {.key = keys::shape, .label = "Emit from", .type = FieldType::Enum,
      .options = enumOptions<sim::SourceShape, sourceShapeNames>, .required = true, .section = kRegion});
 constinit const Field<S> fromShape = member<S, &S::fromShape>(
-    {.key = "fromShape", .label = "Inside shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
+    {.key = keys::fromShape, .label = "Inside shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
      .optional = true, .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Points); });
 constinit const Field<S> center = member<S, &S::def, &D::center>(
-    {.key = "center", .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kRegion},
+    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kRegion},
     [](const S& s) { return !shaped(s, SourceShape::Points); });
 constinit const Field<S> radius = member<S, &S::def, &D::radius>(
-    {.key = "radius", .label = "Radius", .unit = "u", .lo = 0, .section = kRegion},
+    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Ball) || shaped(s, SourceShape::Disk); });
 constinit const Field<S> halfExtents = member<S, &S::def, &D::halfExtents>(
     {.key = "halfExtents", .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
      .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Rectangle); });
 constinit const Field<S> count = member<S, &S::def, &D::count>(
-    {.key = "count", .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles,
+    {.key = keys::count, .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles,
      .section = kEmission},
     [](const S& s) { return !listed(s); });
 constinit const Field<S> startFrame = member<S, &S::startFrame>(
-    {.key = "startFrame", .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kEmission});
+    {.key = keys::startFrame, .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kEmission});
 
 namespace {
 
 constinit const Field<S> id = member<S, &S::def, &D::id>(
-    {.key = "id", .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId, .required = true, .fixed = true});
+    kIdInfo);
 
 } // namespace
 
-constinit const Field<S> name = member<S, &S::def, &D::name>({.key = "name", .label = "Name", .type = FieldType::Text, .cosmetic = true});
+constinit const Field<S> name = member<S, &S::def, &D::name>(kNameInfo);
 
 namespace {
 
@@ -93,7 +94,7 @@ constinit const Field<S> size = member<S, &S::def, &D::size>(
 constinit const Field<S> sizeJitter = member<S, &S::def, &D::sizeJitter>(
     {.key = "sizeJitter", .label = "Size jitter", .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> velocity = member<S, &S::def, &D::velocity>(
-    {.key = "velocity", .label = "Initial velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
+    {.key = keys::velocity, .label = "Initial velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
 constinit const Field<S> velocityJitter = member<S, &S::def, &D::velocityJitter>(
     {.key = "velocityJitter", .label = "Velocity jitter", .unit = "u/s", .lo = 0, .section = kLook});
 constinit const Field<S> positionJitter = member<S, &S::def, &D::positionJitter>(
@@ -114,7 +115,7 @@ std::span<const Field<Source>* const> all()
 Source read(const QJsonObject& json, const QString& path, const Settings& settings)
 {
     Source s;
-    // A source that fills a shape emits from its points: "shape" may then be left out.
+    // A source that fills a shape emits from its points: its shape key may then be left out.
     QJsonObject filled = json;
     const QString shapeKey = QLatin1String(shape.info.key);
     if (json.contains(QLatin1String(fromShape.info.key)) && !json.contains(shapeKey))

@@ -10,11 +10,16 @@
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
+#include "document/fields/keyframe_fields.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "field_coverage_scene.h"
 
+#include <QDir>
+#include <QDirIterator>
 #include <QFile>
+#include <QHash>
+#include <QRegularExpression>
 #include <QJsonDocument>
 #include <QSet>
 #include <QTest>
@@ -233,6 +238,59 @@ private slots:
             }
         }
         QVERIFY(checked > 100);
+    }
+
+    void everyKeyIsSpelledInOneFile()
+    {
+        // Each field's JSON key is written once, in its description (its kind's table, or
+        // common_fields.h for a key several kinds share); the reader, the writer, migrations, the
+        // editor and the command line all name it through the description. Other modules' formats
+        // (the export manifest, PLY) are not the document and keep their own keys.
+        QSet<QString> keys;
+        for (ItemKind kind : kKinds)
+            for (const FieldInfo* f : fieldsOf(kind))
+                keys.insert(QString::fromLatin1(f->key));
+        for (const Field<DensityArea>* f : keyframe_fields::areaFields())
+            keys.insert(QString::fromLatin1(f->info.key));
+        QVERIFY(keys.size() > 100);
+
+        const QDir root(qEnvironmentVariable("KEYSWARM_SOURCE_DIR"));
+        QVERIFY2(root.exists(QStringLiteral("core/document/fields")), "KEYSWARM_SOURCE_DIR is not the source tree");
+        // Enum values are spelled in scene_enums.h; some are words that are also keys ("count").
+        const QString enumSpellings = QStringLiteral("core/document/scene_enums.h");
+        // The kind of item called "shape" (document.cpp's kindName) is not the source's field.
+        const QSet<QString> notKeys{QStringLiteral("core/document/document.cpp:shape")};
+        QHash<QString, QStringList> filesOf;
+        for (const QString& dir : {QStringLiteral("core/document"), QStringLiteral("ui"), QStringLiteral("app")}) {
+            QDirIterator it(root.filePath(dir), {QStringLiteral("*.h"), QStringLiteral("*.cpp")}, QDir::Files,
+                            QDirIterator::Subdirectories);
+            while (it.hasNext()) {
+                const QString path = it.next();
+                const QString rel = root.relativeFilePath(path);
+                if (rel == enumSpellings)
+                    continue;
+                QFile file(path);
+                QVERIFY(file.open(QIODevice::ReadOnly));
+                const QString text = QString::fromUtf8(file.readAll());
+                // Character literals are skipped so that '"' does not pair quotes wrongly.
+                static const QRegularExpression quoted(QStringLiteral("'(?:[^'\\\\]|\\\\.)'|(tr\\(|translate\\(\"[^\"]*\", )?\"((?:[^\"\\\\\\n]|\\\\.)*)\""));
+                for (auto m = quoted.globalMatch(text); m.hasNext();) {
+                    const QRegularExpressionMatch hit = m.next();
+                    // Words an artist reads (tr("shape")) are labels, not keys.
+                    if (hit.capturedLength(1) == 0 && hit.capturedLength(2) > 0 && keys.contains(hit.captured(2)) && !filesOf[hit.captured(2)].contains(rel)
+                        && !notKeys.contains(rel + QLatin1Char(':') + hit.captured(2)))
+                        filesOf[hit.captured(2)].append(rel);
+                }
+            }
+        }
+        QStringList wrong;
+        for (const QString& key : keys) {
+            const QStringList files = filesOf.value(key);
+            if (files.size() != 1 || !files.front().startsWith(QStringLiteral("core/document/fields/")))
+                wrong.append(QStringLiteral("\"%1\" in %2").arg(key, files.join(QStringLiteral(", "))));
+        }
+        wrong.sort();
+        QVERIFY2(wrong.isEmpty(), qPrintable(QStringLiteral("keys not spelled once in fields/: ") + wrong.join(QStringLiteral("; "))));
     }
 
     void docsTablesAreTheDescriptions()
