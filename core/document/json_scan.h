@@ -1,5 +1,7 @@
 #pragma once
 
+// Private to keyswarm_core: the reader's streaming pre-scan of a document.
+
 #include <QByteArray>
 
 namespace ks::doc {

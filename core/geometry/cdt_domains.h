@@ -1,5 +1,7 @@
 #pragma once
 
+// Private to keyswarm_geometry: templates over CGAL types, instantiated only in geometry .cpp files.
+
 #include <deque>
 
 namespace ks::geometry {

@@ -1,5 +1,7 @@
 #pragma once
 
+// Private to keyswarm_geometry: the dense assignment solver behind assignment.cpp.
+
 #include <cstddef>
 #include <vector>
 

@@ -1,5 +1,7 @@
 #pragma once
 
+// Private to keyswarm_sim: the worker threads of World::step.
+
 #include <condition_variable>
 #include <cstddef>
 #include <functional>

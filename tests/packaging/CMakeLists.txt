@@ -16,3 +16,7 @@ keyswarm_add_test(test_user_guide
     TIMEOUT 300)
 add_dependencies(test_user_guide keyswarm)
 set_tests_properties(test_user_guide PROPERTIES LABELS "packaging;docs")
+
+# The libraries' boundaries in the sources: private headers and the one-way dependencies.
+keyswarm_add_test(test_source_layout SOURCES test_source_layout.cpp LIBS Qt6::Core)
+set_tests_properties(test_source_layout PROPERTIES LABELS unit)
