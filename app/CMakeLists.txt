@@ -4,8 +4,10 @@ add_executable(keyswarm
     main.cpp
     command_line.h command_line.cpp
     commands.h commands.cpp
+    farm_command.h farm_command.cpp
     progress_reporter.h progress_reporter.cpp
     quiet_stderr.h quiet_stderr.cpp
+    slurm_scripts.h slurm_scripts.cpp
 )
 target_link_libraries(keyswarm PRIVATE ks::ui ks::core Qt6::Gui ks::options)
 set_target_properties(keyswarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

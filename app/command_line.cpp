@@ -110,6 +110,9 @@ bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& 
     } else if (name == QLatin1String("--csv")) {
         cursor.noValue(name);
         out.csv = true;
+    } else if (name == QLatin1String("--no-png")) {
+        cursor.noValue(name);
+        out.noPng = true;
     } else if (name == QLatin1String("--video")) {
         out.video = cursor.value(name);
         const QString lower = out.video.toLower();
@@ -227,6 +230,8 @@ CommandLine parseCommandLine(const QStringList& args)
                 cl.helpTopic = Command::Quick;
             else if (topic == QLatin1String("validate"))
                 cl.helpTopic = Command::Validate;
+            else if (topic == QLatin1String("farm"))
+                cl.helpTopic = Command::Farm;
             else
                 fail(QStringLiteral("help: unknown command ") + quoted(topic));
         }
@@ -253,6 +258,9 @@ CommandLine parseCommandLine(const QStringList& args)
                 } else if (name == QLatin1String("--stats")) {
                     cursor.noValue(name);
                     r.stats = true;
+                } else if (name == QLatin1String("--chunk-manifest")) {
+                    cursor.noValue(name);
+                    r.chunkManifest = true;
                 } else {
                     return parseOutputOption(name, cursor, r.output);
                 }
@@ -270,6 +278,8 @@ CommandLine parseCommandLine(const QStringList& args)
                                     "the simulation; use --stats when writing the cache)"));
         } else if (r.file.isEmpty()) {
             fail(QStringLiteral("render: missing the .keyswarm FILE to render (or --from-cache DIR)"));
+        } else if (r.chunkManifest) {
+            fail(QStringLiteral("--chunk-manifest: only with --from-cache (farm chunks draw from a cache)"));
         }
         requireOutDir(first, r.output);
         return cl;
@@ -314,13 +324,82 @@ CommandLine parseCommandLine(const QStringList& args)
             fail(QStringLiteral("validate: missing the .keyswarm FILE to check"));
         return cl;
     }
+    if (first == QLatin1String("farm")) {
+        cl.command = Command::Farm;
+        FarmArgs& f = cl.farm;
+        if (args.size() < 2)
+            fail(QStringLiteral("farm: missing what to do: slurm or finish (see 'keyswarm farm --help')"));
+        if (isHelp(args[1]))
+            return helpFor(Command::Farm);
+        ArgumentCursor farmCursor(args, 2);
+        if (args[1] == QLatin1String("finish")) {
+            f.action = FarmArgs::Action::Finish;
+            if (parseCommand(QStringLiteral("farm finish"), farmCursor, &f.dir,
+                             [](const QString&) { return false; }))
+                return helpFor(Command::Farm);
+            if (f.dir.isEmpty())
+                fail(QStringLiteral("farm finish: missing the farm folder DIR (the -o DIR of 'farm slurm')"));
+            return cl;
+        }
+        if (args[1] != QLatin1String("slurm"))
+            fail(QStringLiteral("farm: unknown action %1: expected slurm or finish").arg(quoted(args[1])));
+        f.action = FarmArgs::Action::Slurm;
+        bool submit = false;
+        bool dryRun = false;
+        const bool help = parseCommand(QStringLiteral("farm slurm"), farmCursor, &f.file, [&](const QString& name) {
+            static const QRegularExpression partition(QStringLiteral("^[A-Za-z0-9_.,-]+$"));
+            if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
+                f.dir = farmCursor.value(name);
+            } else if (name == QLatin1String("--chunk")) {
+                f.chunk = static_cast<std::int64_t>(
+                    parseCount(name, farmCursor.value(name), 1, static_cast<std::uint64_t>(kMaxFrameNumber) + 1));
+            } else if (name == QLatin1String("--partition")) {
+                f.partition = farmCursor.value(name);
+                if (!partition.match(f.partition).hasMatch())
+                    fail(name + QStringLiteral(": expected a Slurm partition name (letters, digits, _ . - ,), got ") +
+                         quoted(f.partition));
+            } else if (name == QLatin1String("--threads")) {
+                f.threads = static_cast<int>(parseCount(name, farmCursor.value(name), 1, kMaxThreads));
+            } else if (name == QLatin1String("--frames")) {
+                f.frames = parseFrameRange(name, farmCursor.value(name));
+            } else if (name == QLatin1String("--size")) {
+                f.size = parseSize(name, farmCursor.value(name));
+            } else if (name == QLatin1String("--submit")) {
+                farmCursor.noValue(name);
+                submit = true;
+            } else if (name == QLatin1String("--dry-run")) {
+                farmCursor.noValue(name);
+                dryRun = true;
+            } else if (name == QLatin1String("--progress")) {
+                const QString style = farmCursor.value(name);
+                if (style != QLatin1String("json") && style != QLatin1String("auto"))
+                    fail(name + QStringLiteral(": expected auto or json, got ") + quoted(style));
+                f.json = style == QLatin1String("json");
+            } else {
+                return false;
+            }
+            return true;
+        });
+        if (help)
+            return helpFor(Command::Farm);
+        if (f.file.isEmpty())
+            fail(QStringLiteral("farm slurm: missing the .keyswarm FILE to render"));
+        if (f.dir.isEmpty())
+            fail(QStringLiteral("farm slurm: missing -o DIR (where the scripts, the cache and the frames go)"));
+        if (f.chunk == 0)
+            fail(QStringLiteral("farm slurm: missing --chunk N (frames per render task)"));
+        if (submit && dryRun)
+            fail(QStringLiteral("farm slurm: --submit and --dry-run exclude each other"));
+        f.mode = submit ? FarmArgs::Mode::Submit : dryRun ? FarmArgs::Mode::DryRun : FarmArgs::Mode::Write;
+        return cl;
+    }
     if (first.startsWith(QLatin1Char('-')))
         fail(QStringLiteral("unknown option %1 (see 'keyswarm --help')").arg(quoted(first)));
     if (args.size() > 1)
         fail(QStringLiteral("unexpected argument %1 after %2 (see 'keyswarm --help')")
                  .arg(quoted(args[1]), quoted(first)));
     if (!first.endsWith(QLatin1String(".keyswarm"), Qt::CaseInsensitive))
-        fail(QStringLiteral("unknown command %1: expected render, quick, validate or a .keyswarm file "
+        fail(QStringLiteral("unknown command %1: expected render, quick, validate, farm or a .keyswarm file "
                             "(see 'keyswarm --help')")
                  .arg(quoted(first)));
     cl.command = Command::Editor;
@@ -341,6 +420,7 @@ QString helpText(Command topic)
         "  --size WxH         output size in pixels; default: the document's frame size\n"
         "  --ply              also write a binary PLY particle cache per frame\n"
         "  --csv              also write a CSV particle table per frame\n"
+        "  --no-png           write no PNG frames, only --ply, --csv or --video (a cache)\n"
         "  --video F.mp4|F.gif  also encode a preview video (needs ffmpeg on PATH)\n"
         "  --threads N        worker threads (1..256); the output is identical for any N\n"
         "  --progress STYLE   auto (a bar on a terminal, short lines otherwise), json (one JSON\n"
@@ -349,7 +429,10 @@ QString helpText(Command topic)
         "                     'render FILE --ply -o DIR' wrote (no document, no simulation);\n"
         "                     the frames are byte-identical to rendering the document\n"
         "  --stats            after rendering, print each keyframe's diagnostics (plausibility\n"
-        "                     scores, attempts, velocity smoothness) as JSON on stdout\n");
+        "                     scores, attempts, velocity smoothness) as JSON on stdout\n"
+        "  --chunk-manifest   with --from-cache: write manifest-FIRST-LAST.json instead of\n"
+        "                     manifest.json, so chunks can draw into one folder at once\n"
+        "                     ('keyswarm farm finish' merges them)\n");
     const QString quick = QStringLiteral(
         "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F) -o DIR [options]\n"
         "Builds the default smoke-to-shape scene around a target (a ball of smoke is released into\n"
@@ -367,7 +450,36 @@ QString helpText(Command topic)
         "Usage: keyswarm validate FILE\n"
         "Loads and checks a .keyswarm document without rendering it. Prints 'FILE: ok', or the\n"
         "first problem as 'FILE: json.path: message' and exits with status 2.\n");
+    const QString farm = QStringLiteral(
+        "Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n"
+        "       keyswarm farm finish DIR\n"
+        "Renders a document on a Slurm cluster in three jobs: one simulates it once into a\n"
+        "particle cache (DIR/cache), a job array then draws the frames from the cache in chunks\n"
+        "of N frames (DIR/frames), and a last job checks every frame and writes\n"
+        "DIR/frames/manifest.json. Each job waits for the one before (afterok). The scripts go\n"
+        "to DIR/slurm, their logs to DIR/slurm/logs. DIR must be on storage every node sees,\n"
+        "and keyswarm must be at the same path on every node.\n"
+        "\n"
+        "  -o, --output DIR   the farm folder (created; must not hold a cache or frames yet)\n"
+        "  --chunk N          frames per render task (one array task per chunk)\n"
+        "  --partition P      the partition of every job; default: the cluster's default\n"
+        "  --threads N        threads of each job, and its --cpus-per-task (1..256); default 1\n"
+        "  --frames A-B       the frames to render; default: the whole scene\n"
+        "  --size WxH         output size in pixels; default: the document's frame size\n"
+        "  --dry-run          print the scripts; write and submit nothing\n"
+        "  --submit           write the scripts and submit them with sbatch; prints the job\n"
+        "                     ids as 'simulate ID', 'render ID', 'finish ID'\n"
+        "  --progress json    with --submit: print the job ids as one JSON object instead\n"
+        "Without --submit or --dry-run the scripts are written and the sbatch commands that\n"
+        "submit them are printed.\n"
+        "\n"
+        "'farm finish DIR' is what the last job runs: it checks that every frame of DIR/cache\n"
+        "was drawn into DIR/frames by a chunk that finished, as a whole PNG of the frame size,\n"
+        "and writes DIR/frames/manifest.json (status 2 naming the first missing or damaged\n"
+        "frame otherwise).\n");
     switch (topic) {
+    case Command::Farm:
+        return farm;
     case Command::Render:
         return render;
     case Command::Quick:
@@ -390,6 +502,9 @@ QString helpText(Command topic)
         "  keyswarm quick (--text STR [--font F] | --svg F | --image F) [--particles N]\n"
         "                          -o DIR [--ply] [--save F.keyswarm]\n"
         "  keyswarm validate FILE\n"
+        "  keyswarm farm slurm FILE -o DIR --chunk N [--partition P] [--threads N]\n"
+        "                          [--frames A-B] [--size WxH] [--submit | --dry-run]\n"
+        "  keyswarm farm finish DIR\n"
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"

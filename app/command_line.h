@@ -23,7 +23,8 @@ enum class Command
     Quick,
     Validate,
     Help,
-    Version
+    Version,
+    Farm
 };
 
 /// An inclusive range of frames, as `--frames A-B` (or a single `--frames N`) gives it.
@@ -57,6 +58,7 @@ struct OutputArgs
     std::optional<QSize> size;                    ///< --size WxH; the scene's frame size when absent
     bool ply = false;                             ///< --ply
     bool csv = false;                             ///< --csv
+    bool noPng = false;                           ///< --no-png: only the PLY/CSV/video outputs
     QString video;                                ///< --video F.mp4|F.gif
     int threads = 0;                              ///< --threads N; 0 = one per core
     ProgressStyle progress = ProgressStyle::Auto; ///< --progress auto|json|none
@@ -67,6 +69,9 @@ struct RenderArgs
     QString file;       ///< the document; empty with --from-cache
     QString fromCache;  ///< --from-cache DIR: an export folder with PLY files and its manifest.json
     bool stats = false; ///< --stats: print the keyframes' diagnostics as JSON on stdout
+    /// --chunk-manifest: with --from-cache, the manifest is render::chunkManifestName(), not
+    /// manifest.json, so farm chunks can draw into one folder at the same time.
+    bool chunkManifest = false;
     OutputArgs output;
 };
 
@@ -86,6 +91,32 @@ struct ValidateArgs
     QString file;
 };
 
+/// `keyswarm farm slurm` (write or submit the Slurm jobs of a shot) or `keyswarm farm finish`.
+struct FarmArgs
+{
+    enum class Action
+    {
+        Slurm,
+        Finish
+    };
+    enum class Mode
+    {
+        Write,  ///< write the scripts, print how to submit them
+        Submit, ///< --submit: write them and sbatch them
+        DryRun  ///< --dry-run: print them, write nothing
+    };
+    Action action = Action::Slurm;
+    QString file;                          ///< slurm: the document
+    QString dir;                           ///< the farm folder: slurm's -o DIR, finish's DIR
+    std::int64_t chunk = 0;                ///< --chunk N: frames per render task
+    QString partition;                     ///< --partition P; empty: the cluster's default
+    int threads = 1;                       ///< --threads N of every job, and its --cpus-per-task
+    std::optional<FrameRange> frames;      ///< --frames A-B; the scene's whole range when absent
+    std::optional<QSize> size;             ///< --size WxH; the document's frame size when absent
+    Mode mode = Mode::Write;
+    bool json = false;                     ///< --progress json: the job ids as one JSON object
+};
+
 /// The parsed command line; only the member of `command` is meaningful.
 struct CommandLine
 {
@@ -96,6 +127,7 @@ struct CommandLine
     RenderArgs render;
     QuickArgs quick;
     ValidateArgs validate;
+    FarmArgs farm;
 };
 
 /// Parses the arguments after the program name. Throws UsageError naming the bad option.

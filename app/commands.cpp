@@ -10,12 +10,14 @@
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "editor_app.h"
+#include "farm_command.h"
 #include "geometry/shape_error.h"
 #include "importers/import_error.h"
 #include "progress_reporter.h"
 #include "quiet_stderr.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
+#include "render/farm_plan.h"
 #include "render/ply_reader.h"
 #include "render/ply_writer.h"
 #include "render/video_encoder.h"
@@ -309,7 +311,8 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
         request.videoPath = out.video;
     request.threads = threadsOf(out);
     request.sceneName = sceneName;
-    const render::ExportDef def = doc::exportDefOf(scene, request);
+    render::ExportDef def = doc::exportDefOf(scene, request);
+    def.png = !out.noPng;
     checkExport(def, sceneName);
 
     sim::WorldOptions options;
@@ -403,7 +406,7 @@ int renderFromCache(const RenderArgs& args)
     def.outputDir = out.outDir;
     def.firstFrame = first;
     def.lastFrame = last;
-    def.png = true;
+    def.png = !out.noPng;
     def.ply = out.ply;
     def.csv = out.csv;
     def.videoPath = out.video;
@@ -415,6 +418,8 @@ int renderFromCache(const RenderArgs& args)
     def.sceneName = cache->scene;
     def.sceneHash = cache->sceneHash;
     def.keyframes = cache->keyframes;
+    if (args.chunkManifest)
+        def.manifestName = render::chunkManifestName({first, last});
     checkExport(def, manifestPath);
 
     bool badCache = false;
@@ -603,6 +608,8 @@ int run(const CommandLine& commandLine, int& argc, char** argv)
         return runRender(commandLine.render);
     case Command::Quick:
         return runQuick(commandLine.quick);
+    case Command::Farm:
+        return runFarm(commandLine.farm);
     case Command::Editor:
     case Command::Help:
     case Command::Version:

@@ -1,9 +1,11 @@
 target_sources(keyswarm_core PRIVATE
     atomic_file.h atomic_file.cpp
     camera.h camera.cpp
+    chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
+    farm_plan.h farm_plan.cpp
     particle_view.h particle_view.cpp
     ply_reader.h ply_reader.cpp
     ply_writer.h ply_writer.cpp

@@ -196,7 +196,7 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.look->threads = 0; // how many threads drew a frame does not change it
     manifest.stoppedAtFrame = m_def.firstFrame;
     manifest.stopReason = QStringLiteral("in progress");
-    const QString manifestPath = dir.filePath(QStringLiteral("manifest.json"));
+    const QString manifestPath = dir.filePath(m_def.manifestName);
     if (m_def.writeManifest && !manifest.write(manifestPath, &result.error))
         return result;
 

@@ -36,6 +36,8 @@ struct ExportDef
     int fps = 30;
     QString ffmpeg = QStringLiteral("ffmpeg");
     bool writeManifest = true;
+    /// The manifest's file name in outputDir; a farm chunk writes its own (render/farm_plan.h).
+    QString manifestName = QStringLiteral("manifest.json");
 
     // Plain data for manifest.json.
     QString generator;

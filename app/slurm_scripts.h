@@ -1,0 +1,51 @@
+#pragma once
+
+#include "render/farm_plan.h"
+
+#include <QSize>
+#include <QString>
+#include <optional>
+#include <vector>
+
+namespace ks::app {
+
+/// What the Slurm jobs of one shot run. Every path is absolute: the jobs run on other machines,
+/// in another folder, and see the files through shared storage.
+struct SlurmScriptDef
+{
+    QString keyswarm; ///< the binary, at the same path on every node
+    QString document; ///< the .keyswarm file
+    QString dir;      ///< the farm folder: cache/, frames/ and slurm/ go in it
+    QString jobName;  ///< the scene's name, for squeue
+    QString partition; ///< empty: the cluster's default partition
+    int threads = 1;
+    std::int64_t first = 0; ///< inclusive
+    std::int64_t last = 0;
+    std::optional<QSize> size;
+    std::vector<render::FrameChunk> chunks; ///< one array task each, in order
+};
+
+/// One job script: its file name in `dir`/slurm and its text.
+struct SlurmScript
+{
+    QString fileName;
+    QString text;
+};
+
+/// The scripts in submission order: simulate.sh (the document once into the PLY cache, no PNGs),
+/// render.sh (a job array, task i draws chunk i from the cache into frames/ with its own chunk
+/// manifest) and finish.sh (`keyswarm farm finish`). Each starts with `set -euo pipefail` and its
+/// `#SBATCH` lines (name, partition, cpus-per-task = threads, one for the finish, log file in
+/// slurm/logs); the dependencies
+/// between them are given to sbatch when they are submitted, since the job ids are not known
+/// before.
+std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def);
+
+/// The folder the scripts go to, and the one their logs go to.
+QString slurmFolder(const QString& dir);
+QString slurmLogFolder(const QString& dir);
+
+/// `text` quoted for bash: 'text', with each ' spelled '\''.
+QString shellQuoted(const QString& text);
+
+} // namespace ks::app
