@@ -265,8 +265,12 @@ int runFinish(const FarmArgs& args)
         json.isObject() ? render::ExportManifest::fromJson(json.object(), &error) : std::nullopt;
     if (!cache)
         throw FarmError{QStringLiteral("%1: %2").arg(cachePath, json.isObject() ? error : QStringLiteral("not a JSON object"))};
-    const std::optional<render::ExportManifest> merged =
-        render::mergeChunkManifests(cachePath, *cache, framesDir, &error);
+    std::optional<render::ExportManifest> merged;
+    {
+        // libpng reports a damaged file on stderr by itself; the one line below says it better.
+        const QuietStderr quiet;
+        merged = render::mergeChunkManifests(cachePath, *cache, framesDir, &error);
+    }
     if (!merged)
         throw FarmError{error};
     const QString manifestPath = QDir(framesDir).filePath(QStringLiteral("manifest.json"));

@@ -35,3 +35,10 @@ keyswarm_add_test(test_cli_bounds
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_bounds keyswarm)
+
+# Issue 15: `farm slurm --submit` on a real single-node Slurm cluster that the script starts and
+# always stops (munged, slurmctld, slurmd in a temporary folder); skipped (77) without slurm-wlm
+# and munge. Labelled slurm too, so it can be run (-L slurm) or left out (-LE slurm) on its own.
+add_test(NAME test_cli_farm_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_farm_slurm.sh)
+set_tests_properties(test_cli_farm_slurm PROPERTIES TIMEOUT 240 LABELS "cli;slurm" SKIP_RETURN_CODE 77
+    ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

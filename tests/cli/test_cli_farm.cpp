@@ -2,6 +2,10 @@
 // --stats (every keyframe's diagnostics as JSON), and the particle cache: frames rendered with
 // --from-cache from the PLY files are byte-identical to frames rendered from the document, also
 // when chunks render in parallel; a damaged cache is refused with status 2 naming the file.
+// `keyswarm farm slurm` writes the Slurm job scripts of a shot; here they run under bash as Slurm
+// would run them (the array's tasks at the same time), and `farm finish` must merge the chunks
+// into the manifest a single render writes, or name what is missing. test_farm_slurm.sh submits
+// them to a real Slurm cluster.
 
 #include "cli_runner.h"
 #include "document/scene.h"
@@ -13,9 +17,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <functional>
+#include <memory>
 #include <optional>
+#include <vector>
 
 namespace {
 
@@ -48,6 +56,23 @@ bool copyFolder(const QString& from, const QString& to)
         if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
             return false;
     return true;
+}
+
+/// Runs `script` with bash and `environment` added; the result as runKeyswarm gives it.
+CliResult runScript(const QString& script, const QMap<QString, QString>& environment = {})
+{
+    QProcess process;
+    QProcessEnvironment env = headlessEnvironment();
+    for (auto it = environment.begin(); it != environment.end(); ++it)
+        env.insert(it.key(), it.value());
+    process.setProcessEnvironment(env);
+    process.start(QStringLiteral("bash"), {script});
+    CliResult result;
+    result.crashed = !process.waitForFinished(240000) || process.exitStatus() != QProcess::NormalExit;
+    result.exitCode = process.exitCode();
+    result.out = QString::fromLocal8Bit(process.readAllStandardOutput());
+    result.err = QString::fromLocal8Bit(process.readAllStandardError());
+    return result;
 }
 
 /// The JSON objects among the lines of `text` (lines that start with '{').
@@ -330,6 +355,260 @@ private slots:
         expectBadCache(cache, {}, {manifestPath, QStringLiteral("camera")});
         QVERIFY(writeAll(manifestPath, "{ not json"));
         expectBadCache(cache, {}, {manifestPath, QStringLiteral("not a JSON object")});
+    }
+
+    void farmSlurmDryRunPrintsTheScripts()
+    {
+        const QString dir = path(QStringLiteral("dry"));
+        const CliResult r = runKeyswarm(
+            {QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")), QStringLiteral("-o"),
+             dir, QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
+             QStringLiteral("%1-%2").arg(kFirst).arg(kLast), QStringLiteral("--size"), QStringLiteral("160x90"),
+             QStringLiteral("--threads"), QStringLiteral("2"), QStringLiteral("--partition"),
+             QStringLiteral("render.gpu"), QStringLiteral("--dry-run")});
+        KS_EXPECT_EXIT(r, 0);
+        QVERIFY2(!QFileInfo::exists(dir), "a dry run writes nothing");
+        const QString exe = QFileInfo(keyswarmExe()).canonicalFilePath();
+        const QString slurm = dir + QStringLiteral("/slurm/");
+        QStringList scripts = r.out.split(QStringLiteral("==> "), Qt::SkipEmptyParts);
+        QCOMPARE(scripts.size(), qsizetype(3));
+        const QStringList names{QStringLiteral("simulate"), QStringLiteral("render"), QStringLiteral("finish")};
+        for (qsizetype i = 0; i < 3; ++i) {
+            const QString& text = scripts[i];
+            QVERIFY2(text.startsWith(slurm + names[i] + QStringLiteral(".sh <==\n#!/bin/bash\n")), qPrintable(text));
+            for (const QString& line :
+                 {QStringLiteral("#SBATCH --job-name=keyswarm-%1-letter-s\n").arg(names[i]),
+                  QStringLiteral("#SBATCH --partition=render.gpu\n"),
+                  QStringLiteral("#SBATCH --cpus-per-task=%1\n").arg(i == 2 ? 1 : 2),
+                  QStringLiteral("#SBATCH --chdir=%1\n").arg(dir),
+                  QStringLiteral("#SBATCH --output=%1logs/%2-%3.log\n")
+                      .arg(slurm, names[i], i == 1 ? QStringLiteral("%A_%a") : QStringLiteral("%j")),
+                  QStringLiteral("\nset -euo pipefail\n"), QStringLiteral("\nexec '%1' ").arg(exe)})
+                QVERIFY2(text.contains(line), qPrintable(line + QStringLiteral(" not in:\n") + text));
+            // Every #SBATCH line comes before the first command, or sbatch ignores it.
+            QVERIFY(text.lastIndexOf(QStringLiteral("#SBATCH")) < text.indexOf(QStringLiteral("set -euo")));
+            QCOMPARE(text.contains(QStringLiteral("#SBATCH --kill-on-invalid-dep=yes\n")), i > 0);
+        }
+        QVERIFY2(scripts[0].contains(QStringLiteral(" render '%1' -o '%2/cache' --ply --no-png --frames 100-107 "
+                                                   "--size 160x90 --threads 2\n")
+                                         .arg(QFileInfo(example(QStringLiteral("letter-s"))).absoluteFilePath(), dir)),
+                 qPrintable(scripts[0]));
+        QVERIFY2(scripts[1].contains(QStringLiteral("#SBATCH --array=0-2\n")), qPrintable(scripts[1]));
+        QVERIFY2(scripts[1].contains(QStringLiteral("chunks=(100-102 103-105 106-107)\n")), qPrintable(scripts[1]));
+        QVERIFY2(scripts[1].contains(QStringLiteral(" render --from-cache '%1/cache' -o '%1/frames' --frames "
+                                                   "\"$frames\" --chunk-manifest --threads 2\n")
+                                         .arg(dir)),
+                 qPrintable(scripts[1]));
+        QVERIFY2(scripts[2].contains(QStringLiteral(" farm finish '%1'\n").arg(dir)), qPrintable(scripts[2]));
+
+        // Without --partition there is no partition line; the default is one thread.
+        const CliResult plain = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
+                                             example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
+                                             QStringLiteral("--chunk"), QStringLiteral("50"), QStringLiteral("--dry-run")});
+        KS_EXPECT_EXIT(plain, 0);
+        QVERIFY(!plain.out.contains(QStringLiteral("--partition")));
+        QVERIFY(plain.out.contains(QStringLiteral("#SBATCH --cpus-per-task=1\n")));
+        // The whole scene (letter-s: frames 0-209) in chunks of 50.
+        QVERIFY2(plain.out.contains(QStringLiteral("--ply --no-png --frames 0-209 --threads 1\n")), qPrintable(plain.out));
+        QVERIFY(plain.out.contains(QStringLiteral("#SBATCH --array=0-4\n")));
+        QVERIFY(plain.out.contains(QStringLiteral("chunks=(0-49 50-99 100-149 150-199 200-209)\n")));
+    }
+
+    void farmScriptsRenderTheShot()
+    {
+        const QString dir = path(QStringLiteral("farm"));
+        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
+                                         example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
+                                         QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
+                                         QStringLiteral("%1-%2").arg(kFirst).arg(kLast), QStringLiteral("--size"),
+                                         QStringLiteral("160x90")});
+        KS_EXPECT_EXIT(r, 0);
+        const QString slurm = dir + QStringLiteral("/slurm/");
+        QVERIFY2(r.out.contains(QStringLiteral("sbatch --parsable '%1simulate.sh'").arg(slurm)), qPrintable(r.out));
+        QVERIFY(r.out.contains(QStringLiteral("--dependency=afterok:${simulate%%;*} '%1render.sh'").arg(slurm)));
+        QVERIFY(r.out.contains(QStringLiteral("--dependency=afterok:${render%%;*} '%1finish.sh'").arg(slurm)));
+        for (const QString& name : {QStringLiteral("simulate.sh"), QStringLiteral("render.sh"), QStringLiteral("finish.sh")})
+            QVERIFY(QFileInfo(slurm + name).isExecutable());
+        QVERIFY(QFileInfo(slurm + QStringLiteral("logs")).isDir());
+
+        // As Slurm runs them: the simulation, then the array's three tasks at once, then the finish.
+        const CliResult simulated = runScript(slurm + QStringLiteral("simulate.sh"));
+        KS_EXPECT_EXIT(simulated, 0);
+        QVERIFY2(QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty(),
+                 "--no-png: the cache holds no frames");
+        QCOMPARE(QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.ply")}, QDir::Files).size(),
+                 qsizetype(kLast - kFirst + 1));
+        std::vector<std::unique_ptr<QProcess>> tasks;
+        for (int task = 0; task < 3; ++task) {
+            auto& p = tasks.emplace_back(std::make_unique<QProcess>());
+            QProcessEnvironment env = headlessEnvironment();
+            env.insert(QStringLiteral("SLURM_ARRAY_TASK_ID"), QString::number(task));
+            p->setProcessEnvironment(env);
+            p->start(QStringLiteral("bash"), {slurm + QStringLiteral("render.sh")});
+        }
+        for (auto& p : tasks) {
+            QVERIFY(p->waitForFinished(240000));
+            QVERIFY2(p->exitStatus() == QProcess::NormalExit && p->exitCode() == 0,
+                     p->readAllStandardError().constData());
+        }
+        const QString frames = dir + QStringLiteral("/frames");
+        QCOMPARE(QDir(frames).entryList({QStringLiteral("manifest-*.json")}, QDir::Files),
+                 (QStringList{"manifest-0100-0102.json", "manifest-0103-0105.json", "manifest-0106-0107.json"}));
+        QVERIFY(!QFileInfo::exists(frames + QStringLiteral("/manifest.json")));
+        const CliResult finished = runScript(slurm + QStringLiteral("finish.sh"));
+        KS_EXPECT_EXIT(finished, 0);
+        QVERIFY2(finished.out.contains(QStringLiteral("frames 100-107 are whole")), qPrintable(finished.out));
+
+        // The same bytes as one render of the whole shot from the cache: frames and manifest.
+        const QString local = path(QStringLiteral("farm-local"));
+        const CliResult whole = runKeyswarm({QStringLiteral("render"), QStringLiteral("--from-cache"), m_cache,
+                                             QStringLiteral("-o"), local, QStringLiteral("--progress"),
+                                             QStringLiteral("none")});
+        KS_EXPECT_EXIT(whole, 0);
+        const QStringList drawn = QDir(local).entryList(QDir::Files);
+        QCOMPARE(drawn.size(), qsizetype(kLast - kFirst + 2));
+        for (const QString& name : drawn)
+            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)), qPrintable(name));
+
+        // A re-run into the same folder is refused: its old chunks would mix with the new ones.
+        const CliResult again = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
+                                             example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
+                                             QStringLiteral("--chunk"), QStringLiteral("3")});
+        KS_EXPECT_EXIT(again, 2);
+        QVERIFY2(again.err.contains(QStringLiteral("already exists")), qPrintable(again.err));
+
+        // farm finish names the first thing that is wrong, and writes no manifest then.
+        const auto damaged = [&](const QString& name, const std::function<bool(const QString&)>& damage,
+                                 const QStringList& needles) {
+            const QString copy = path(name);
+            QVERIFY(copyFolder(dir + QStringLiteral("/cache"), copy + QStringLiteral("/cache")));
+            QVERIFY(copyFolder(frames, copy + QStringLiteral("/frames")));
+            QVERIFY(QFile::remove(copy + QStringLiteral("/frames/manifest.json")));
+            QVERIFY(damage(copy));
+            const CliResult bad = runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), copy});
+            KS_EXPECT_EXIT(bad, 2);
+            QCOMPARE(bad.err.count(QLatin1Char('\n')), qsizetype(1));
+            for (const QString& needle : needles)
+                QVERIFY2(bad.err.contains(needle), qPrintable(QStringLiteral("'%1' not in: %2").arg(needle, bad.err)));
+            QVERIFY(!QFileInfo::exists(copy + QStringLiteral("/frames/manifest.json")));
+        };
+        damaged(QStringLiteral("no-png"), [](const QString& d) { return QFile::remove(d + "/frames/frame_0104.png"); },
+                {QStringLiteral("/frames/frame_0104.png: no such file"), QStringLiteral("manifest-0103-0105.json")});
+        damaged(QStringLiteral("cut-png"),
+                [](const QString& d) {
+                    const QString png = d + "/frames/frame_0106.png";
+                    return writeAll(png, readAll(png).left(300));
+                },
+                {QStringLiteral("/frames/frame_0106.png: not a whole PNG")});
+        damaged(QStringLiteral("no-chunk"),
+                [](const QString& d) { return QFile::remove(d + "/frames/manifest-0100-0102.json"); },
+                {QStringLiteral("frame 100 is missing")});
+        damaged(QStringLiteral("cut-chunk"),
+                [](const QString& d) {
+                    const QString m = d + "/frames/manifest-0103-0105.json";
+                    QJsonObject json = QJsonDocument::fromJson(readAll(m)).object();
+                    json["complete"] = false;
+                    json["stoppedAtFrame"] = 104;
+                    json["stopReason"] = QStringLiteral("cancelled");
+                    return writeAll(m, QJsonDocument(json).toJson());
+                },
+                {QStringLiteral("manifest-0103-0105.json: the chunk stopped early at frame 104 (cancelled)")});
+        damaged(QStringLiteral("other-cache"),
+                [](const QString& d) {
+                    const QString m = d + "/frames/manifest-0106-0107.json";
+                    QJsonObject json = QJsonDocument::fromJson(readAll(m)).object();
+                    json["sceneHash"] = QStringLiteral("sha256:00");
+                    return writeAll(m, QJsonDocument(json).toJson());
+                },
+                {QStringLiteral("manifest-0106-0107.json: drawn from another cache")});
+        const CliResult noFarm = runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
+        KS_EXPECT_EXIT(noFarm, 2);
+        QVERIFY2(noFarm.err.contains(QStringLiteral("nowhere/cache/manifest.json: cannot read")), qPrintable(noFarm.err));
+    }
+
+    void farmSubmitNeedsSbatch()
+    {
+        // A PATH with bash but without sbatch.
+        const QString bin = path(QStringLiteral("no-slurm-bin"));
+        QVERIFY(QDir().mkpath(bin));
+        QVERIFY(QFile::link(QStandardPaths::findExecutable(QStringLiteral("bash")), bin + QStringLiteral("/bash")));
+        QProcessEnvironment env = headlessEnvironment();
+        env.insert(QStringLiteral("PATH"), bin);
+        const QString dir = path(QStringLiteral("no-sbatch"));
+        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("20"),
+                                         QStringLiteral("--submit")},
+                                        QString(), 240000, env);
+        KS_EXPECT_EXIT(r, 2);
+        QVERIFY2(r.err == QStringLiteral("keyswarm: farm slurm: --submit: sbatch is not on PATH (is Slurm installed "
+                                         "here?); without --submit the scripts are written for you to submit where "
+                                         "it is\n"),
+                 qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(dir));
+    }
+
+    void farmBadInputIsRefused_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString doc = example(QStringLiteral("letter-s"));
+        const QString dir = m_tmp.filePath(QStringLiteral("refused"));
+        const QStringList slurm{QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"), dir};
+        QTest::newRow("no action") << QStringList{"farm"} << "farm: missing what to do: slurm or finish";
+        QTest::newRow("unknown action") << QStringList{"farm", "pbs"} << "farm: unknown action 'pbs'";
+        QTest::newRow("no file") << QStringList{"farm", "slurm", "-o", dir, "--chunk", "2"}
+                                 << "farm slurm: missing the .keyswarm FILE";
+        QTest::newRow("no -o") << QStringList{"farm", "slurm", doc, "--chunk", "2"} << "farm slurm: missing -o DIR";
+        QTest::newRow("no chunk") << slurm << "farm slurm: missing --chunk N";
+        QTest::newRow("chunk 0") << slurm + QStringList{"--chunk", "0"} << "--chunk: must be at least 1, got 0";
+        QTest::newRow("chunk word") << slurm + QStringList{"--chunk", "ten"}
+                                    << "--chunk: expected a whole number, got 'ten'";
+        QTest::newRow("threads 0") << slurm + QStringList{"--chunk", "2", "--threads", "0"}
+                                   << "--threads: must be at least 1";
+        QTest::newRow("partition") << slurm + QStringList{"--chunk", "2", "--partition", "a b"}
+                                   << "--partition: expected a Slurm partition name";
+        QTest::newRow("both modes") << slurm + QStringList{"--chunk", "2", "--submit", "--dry-run"}
+                                    << "farm slurm: --submit and --dry-run exclude each other";
+        QTest::newRow("progress") << slurm + QStringList{"--chunk", "2", "--progress", "bar"}
+                                  << "--progress: expected auto or json, got 'bar'";
+        QTest::newRow("unknown option") << slurm + QStringList{"--chunk", "2", "--nodes", "4"}
+                                        << "farm slurm: unknown option '--nodes'";
+        QTest::newRow("beyond the scene") << slurm + QStringList{"--chunk", "2", "--frames", "200-300"}
+                                          << "--frames: 200-300 goes beyond the scene (frames 0-209)";
+        QTest::newRow("no document") << QStringList{"farm", "slurm", dir + "/none.keyswarm", "-o", dir, "--chunk", "2"}
+                                     << "none.keyswarm: no such file";
+        QTest::newRow("space in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a b", "--chunk", "2"}
+                                     << "#SBATCH lines cannot hold a path with spaces";
+        QTest::newRow("finish without dir") << QStringList{"farm", "finish"} << "farm finish: missing the farm folder";
+        QTest::newRow("chunk manifest without cache")
+            << QStringList{"render", doc, "-o", dir, "--chunk-manifest"} << "--chunk-manifest: only with --from-cache";
+        QTest::newRow("no png, nothing else") << QStringList{"render", doc, "-o", dir, "--no-png"}
+                                              << "nothing to write";
+    }
+
+    void farmBadInputIsRefused()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const CliResult r = runKeyswarm(args);
+        KS_EXPECT_EXIT(r, 2);
+        QVERIFY2(r.err.startsWith(QStringLiteral("keyswarm: ")) && r.err.count(QLatin1Char('\n')) == 1,
+                 qPrintable(r.err));
+        QVERIFY2(r.err.contains(message), qPrintable(QStringLiteral("'%1' not in: %2").arg(message, r.err)));
+        QVERIFY2(!QFileInfo::exists(m_tmp.filePath(QStringLiteral("refused"))), "nothing is written");
+    }
+
+    void farmHelp()
+    {
+        const CliResult overview = runKeyswarm({QStringLiteral("--help")});
+        QVERIFY(overview.out.contains(QStringLiteral("keyswarm farm slurm FILE -o DIR --chunk N")));
+        for (const QStringList& args : {QStringList{"farm", "--help"}, QStringList{"farm", "slurm", "--help"},
+                                        QStringList{"farm", "finish", "-h"}, QStringList{"help", "farm"}}) {
+            const CliResult r = runKeyswarm(args);
+            KS_EXPECT_EXIT(r, 0);
+            QVERIFY2(r.out.startsWith(QStringLiteral("Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n")),
+                     qPrintable(args.join(QLatin1Char(' '))));
+        }
     }
 
     void outputIntoTheCacheIsRefused()
