@@ -8,7 +8,7 @@ std::vector<FrameChunk> planChunks(const FarmPlanDef& def)
     if (def.first < 0 || def.last < def.first || def.framesPerChunk < 1)
         return chunks;
     const std::int64_t frames = def.last - def.first + 1;
-    chunks.reserve(static_cast<std::size_t>((frames + def.framesPerChunk - 1) / def.framesPerChunk));
+    chunks.reserve(static_cast<std::size_t>((frames - 1) / def.framesPerChunk + 1));
     // Subtraction, not first + framesPerChunk: a chunk larger than the range must not overflow.
     for (std::int64_t first = def.first; first <= def.last;) {
         const std::int64_t last =
