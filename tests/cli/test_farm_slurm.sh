@@ -3,7 +3,10 @@
 # munged, slurmctld and slurmd (Debian's munge and slurm-wlm) with their key, sockets, state, pid
 # and log files in a temporary folder, on private ports. Two shots are submitted (one printing its
 # job ids as lines, one as JSON); when every job is done, the frames the cluster rendered and the
-# manifest its finish job wrote must be byte-identical to a local `keyswarm render`.
+# manifest its finish job wrote must be byte-identical to a local `keyswarm render`. A third shot
+# is submitted with the commands `farm slurm` prints, after its document was deleted: its
+# simulation fails, and Slurm cancels the jobs that wait for it. A partition the cluster does not
+# have is refused by sbatch, and farm slurm says so with status 1.
 # Every daemon and job started here is stopped at the end, whatever happens (trap); each daemon
 # also runs under `timeout`, so not even a SIGKILL of this script leaves one running for long.
 # Exit 77 (CTest's "skipped") only when Slurm or munge is not installed.
@@ -141,6 +144,13 @@ echo "slurm: node $node idle on port $port"
     --partition shots --submit > "$work/a.ids" || fail "farm slurm --submit (a) failed"
 "$keyswarm" farm slurm "$document" -o "$work/b" --frames 0-1 --size 64x36 --chunk 1 --submit \
     --progress json > "$work/b.ids" || fail "farm slurm --submit --progress json (b) failed"
+cp "$document" "$work/gone.keyswarm"
+"$keyswarm" farm slurm "$work/gone.keyswarm" -o "$work/c" --frames 0-3 --chunk 2 > "$work/c.out" ||
+    fail "farm slurm (c) failed"
+rm "$work/gone.keyswarm"
+sed -n 's/^  //p' "$work/c.out" > "$work/c-submit.sh"
+[[ $(wc -l < "$work/c-submit.sh") -eq 3 ]] || fail "farm slurm printed no sbatch commands: $(cat "$work/c.out")"
+bash "$work/c-submit.sh" > /dev/null || fail "the printed sbatch commands failed: $(cat "$work/c-submit.sh")"
 cat "$work/a.ids" "$work/b.ids"
 ids=()
 for job in simulate render finish; do
@@ -154,14 +164,16 @@ done
 [[ $(wc -l < "$work/a.ids") -eq 3 && $(wc -l < "$work/b.ids") -eq 1 ]] || fail "unexpected output"
 joblist=$(IFS=,; echo "${ids[*]}")
 
-# Accounting is off: squeue still lists finished jobs (MinJobAge) with their state.
+# Accounting is off: squeue still lists finished jobs (MinJobAge) with their state. The cluster is
+# this test's own, so it waits until every job on it is over.
 # (Read whole before grep: under pipefail, `squeue | grep -q` fails when grep stops reading early.)
-while states=$(squeue -h -t all -j "$joblist" -o '%i %T') &&
-    grep -qvE ' (COMPLETED|FAILED|CANCELLED|TIMEOUT|OUT_OF_MEMORY|NODE_FAIL|DEADLINE)$' <<< "$states"; do
-    ((SECONDS < deadline)) || fail "jobs still not done: $states"
+while everything=$(squeue -h -t all -o '%i %j %T') &&
+    grep -qvE ' (COMPLETED|FAILED|CANCELLED|TIMEOUT|OUT_OF_MEMORY|NODE_FAIL|DEADLINE)$' <<< "$everything"; do
+    ((SECONDS < deadline)) || fail "jobs still not done: $everything"
     sleep 0.5
 done
-echo "$states"
+echo "$everything"
+states=$(squeue -h -t all -j "$joblist" -o '%i %T')
 # a: simulate, 3 render tasks, finish; b: simulate, 2 render tasks, finish. All COMPLETED.
 [[ $(grep -c ' COMPLETED$' <<< "$states") -eq 9 ]] || fail "not every job completed: $states"
 
@@ -181,4 +193,21 @@ check_shot() {
 check_shot a 100-107 160x90 8
 check_shot b 0-1 64x36 2
 [[ $(find "$work/a/slurm/logs" -name 'render-*.log' | wc -l) -eq 3 ]] || fail "a: not 3 render task logs"
-echo "PASS: the frames and manifests rendered through Slurm are byte-identical to a local render"
+
+# c: the simulation failed on the missing document; what waited for it was cancelled, not left
+# pending for ever (--kill-on-invalid-dep), and nothing was drawn.
+for expected in 'keyswarm-simulate-gone FAILED' 'keyswarm-render-gone CANCELLED' 'keyswarm-finish-gone CANCELLED'; do
+    grep -q " $expected\$" <<< "$everything" || fail "c: no '$expected' in: $everything"
+done
+grep -q 'gone.keyswarm: no such file' "$work"/c/slurm/logs/simulate-*.log || fail "c: the simulation log says nothing"
+[[ ! -e $work/c/frames ]] || fail "c: frames were drawn without a cache"
+
+# A partition the cluster does not have: sbatch refuses it, farm slurm ends with status 1.
+set +e
+"$keyswarm" farm slurm "$document" -o "$work/d" --chunk 50 --partition nowhere --submit 2> "$work/d.err"
+status=$?
+set -e
+((status == 1)) || fail "d: status $status for a partition sbatch refuses"
+grep -q 'sbatch .*/d/slurm/simulate.sh: .*invalid partition' "$work/d.err" || fail "d: $(cat "$work/d.err")"
+echo "PASS: the frames and manifests rendered through Slurm are byte-identical to a local render;"
+echo "PASS: a failed simulation cancels its chunks and finish; a refused submission is status 1"

@@ -81,6 +81,7 @@ private slots:
         QTest::newRow("render") << QStringLiteral("render");
         QTest::newRow("quick") << QStringLiteral("quick");
         QTest::newRow("validate") << QStringLiteral("validate");
+        QTest::newRow("farm") << QStringLiteral("farm");
     }
 
     void helpBlocksAreTheProgramsOwnOutput()
