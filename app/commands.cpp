@@ -418,8 +418,10 @@ int renderFromCache(const RenderArgs& args)
     def.sceneName = cache->scene;
     def.sceneHash = cache->sceneHash;
     def.keyframes = cache->keyframes;
-    if (args.chunkManifest)
+    if (args.chunkManifest) {
         def.manifestName = render::chunkManifestName({first, last});
+        def.frameDigits = render::ExportJob::frameDigits(frames.rbegin()->first);
+    }
     checkExport(def, manifestPath);
 
     bool badCache = false;

@@ -153,8 +153,13 @@ ExportJob::ExportJob(ExportDef def) : m_def(std::move(def)) {}
 
 QString ExportJob::fileName(std::int64_t frame, const char* ext) const
 {
-    const int digits = std::max(4, static_cast<int>(QString::number(m_def.lastFrame).size()));
+    const int digits = m_def.frameDigits > 0 ? m_def.frameDigits : frameDigits(m_def.lastFrame);
     return QStringLiteral("%1%2.%3").arg(m_def.filePrefix).arg(frame, digits, 10, QLatin1Char('0')).arg(QLatin1String(ext));
+}
+
+int ExportJob::frameDigits(std::int64_t lastFrame)
+{
+    return std::max(4, static_cast<int>(QString::number(lastFrame).size()));
 }
 
 ExportResult ExportJob::run(sim::World& world)

@@ -30,6 +30,9 @@ struct ExportDef
     bool csv = false;
     QString videoPath; ///< .mp4 or .gif preview; empty for none
     QString filePrefix = QStringLiteral("frame_");
+    /// Digits of the frame number in file names; 0: ExportJob::frameDigits(lastFrame). Farm chunks
+    /// name their frames as the whole shot does, so one sequence has one padding.
+    int frameDigits = 0;
     Camera camera;
     RenderSettings render;
     int pngCompression = kDefaultPngCompression;
@@ -101,6 +104,8 @@ public:
 
     /// File name (no folder) of `frame` with extension `ext`, e.g. "frame_0042.png".
     QString fileName(std::int64_t frame, const char* ext) const;
+    /// The padding of an export that ends at `lastFrame`: its digits, at least 4.
+    static int frameDigits(std::int64_t lastFrame);
 
 private:
     ExportDef m_def;

@@ -120,6 +120,24 @@ private:
             QVERIFY2(!QFileInfo::exists(out), "refused before anything was written");
     }
 
+    /// Runs the array's `count` tasks of `script` at the same time, as Slurm would.
+    void runArrayTasks(const QString& script, int count)
+    {
+        std::vector<std::unique_ptr<QProcess>> tasks;
+        for (int task = 0; task < count; ++task) {
+            auto& p = tasks.emplace_back(std::make_unique<QProcess>());
+            QProcessEnvironment env = headlessEnvironment();
+            env.insert(QStringLiteral("SLURM_ARRAY_TASK_ID"), QString::number(task));
+            p->setProcessEnvironment(env);
+            p->start(QStringLiteral("bash"), {script});
+        }
+        for (auto& p : tasks) {
+            QVERIFY(p->waitForFinished(240000));
+            QVERIFY2(p->exitStatus() == QProcess::NormalExit && p->exitCode() == 0,
+                     p->readAllStandardError().constData());
+        }
+    }
+
 private slots:
     void initTestCase()
     {
@@ -438,19 +456,9 @@ private slots:
                  "--no-png: the cache holds no frames");
         QCOMPARE(QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.ply")}, QDir::Files).size(),
                  qsizetype(kLast - kFirst + 1));
-        std::vector<std::unique_ptr<QProcess>> tasks;
-        for (int task = 0; task < 3; ++task) {
-            auto& p = tasks.emplace_back(std::make_unique<QProcess>());
-            QProcessEnvironment env = headlessEnvironment();
-            env.insert(QStringLiteral("SLURM_ARRAY_TASK_ID"), QString::number(task));
-            p->setProcessEnvironment(env);
-            p->start(QStringLiteral("bash"), {slurm + QStringLiteral("render.sh")});
-        }
-        for (auto& p : tasks) {
-            QVERIFY(p->waitForFinished(240000));
-            QVERIFY2(p->exitStatus() == QProcess::NormalExit && p->exitCode() == 0,
-                     p->readAllStandardError().constData());
-        }
+        runArrayTasks(slurm + QStringLiteral("render.sh"), 3);
+        if (QTest::currentTestFailed())
+            return;
         const QString frames = dir + QStringLiteral("/frames");
         QCOMPARE(QDir(frames).entryList({QStringLiteral("manifest-*.json")}, QDir::Files),
                  (QStringList{"manifest-0100-0102.json", "manifest-0103-0105.json", "manifest-0106-0107.json"}));
@@ -524,6 +532,41 @@ private slots:
         const CliResult noFarm = runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
         KS_EXPECT_EXIT(noFarm, 2);
         QVERIFY2(noFarm.err.contains(QStringLiteral("nowhere/cache/manifest.json: cannot read")), qPrintable(noFarm.err));
+    }
+
+    void farmFramesArePaddedLikeTheWholeShot()
+    {
+        // Chunks on both sides of frame 10000 name their frames with the shot's five digits.
+        const QString doc = path(QStringLiteral("long.keyswarm"));
+        QVERIFY(writeAll(doc, R"({"format": "keyswarm", "version": 1,
+            "settings": {"fps": 30, "substeps": 1, "durationFrames": 10010, "seed": 3, "width": 64, "height": 36},
+            "sources": [{"id": 1, "name": "puff", "shape": "ball", "center": [0, 0, 0], "radius": 0.3,
+                         "count": 40, "color": [0.9, 0.8, 0.7, 0.5], "size": 0.05}],
+            "forces": [{"id": 2, "name": "drag", "kind": "drag", "linear": 1}],
+            "shapes": [], "keyframes": []})"));
+        const QString dir = path(QStringLiteral("long-farm"));
+        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"), dir,
+                                         QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
+                                         QStringLiteral("9996-10003")});
+        KS_EXPECT_EXIT(r, 0);
+        const QString slurm = dir + QStringLiteral("/slurm/");
+        const CliResult simulated = runScript(slurm + QStringLiteral("simulate.sh"));
+        KS_EXPECT_EXIT(simulated, 0);
+        runArrayTasks(slurm + QStringLiteral("render.sh"), 3);
+        if (QTest::currentTestFailed())
+            return;
+        const CliResult finished = runScript(slurm + QStringLiteral("finish.sh"));
+        KS_EXPECT_EXIT(finished, 0);
+        const QString local = path(QStringLiteral("long-local"));
+        const CliResult whole = runKeyswarm({QStringLiteral("render"), doc, QStringLiteral("-o"), local,
+                                             QStringLiteral("--frames"), QStringLiteral("9996-10003")});
+        KS_EXPECT_EXIT(whole, 0);
+        const QString frames = dir + QStringLiteral("/frames");
+        QCOMPARE(QDir(frames).entryList({QStringLiteral("*.png")}, QDir::Files),
+                 QDir(local).entryList({QStringLiteral("*.png")}, QDir::Files));
+        QVERIFY(QFileInfo::exists(frames + QStringLiteral("/frame_09996.png")));
+        for (const QString& name : QDir(local).entryList(QDir::Files))
+            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)), qPrintable(name));
     }
 
     void farmSubmitNeedsSbatch()
