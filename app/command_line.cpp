@@ -346,46 +346,50 @@ CommandLine parseCommandLine(const QStringList& args)
         f.action = FarmArgs::Action::Slurm;
         bool submit = false;
         bool dryRun = false;
-        const bool help = parseCommand(QStringLiteral("farm slurm"), farmCursor, &f.file, [&](const QString& name) {
-            static const QRegularExpression partition(QStringLiteral("^[A-Za-z0-9_.,-]+$"));
-            if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
-                f.dir = farmCursor.value(name);
-            } else if (name == QLatin1String("--chunk")) {
-                f.chunk = static_cast<std::int64_t>(
-                    parseCount(name, farmCursor.value(name), 1, static_cast<std::uint64_t>(kMaxFrameNumber) + 1));
-            } else if (name == QLatin1String("--partition")) {
-                f.partition = farmCursor.value(name);
-                if (!partition.match(f.partition).hasMatch())
-                    fail(name + QStringLiteral(": expected a Slurm partition name (letters, digits, _ . - ,), got ") +
-                         quoted(f.partition));
-            } else if (name == QLatin1String("--threads")) {
-                f.threads = static_cast<int>(parseCount(name, farmCursor.value(name), 1, kMaxThreads));
-            } else if (name == QLatin1String("--frames")) {
-                f.frames = parseFrameRange(name, farmCursor.value(name));
-            } else if (name == QLatin1String("--size")) {
-                f.size = parseSize(name, farmCursor.value(name));
-            } else if (name == QLatin1String("--submit")) {
-                farmCursor.noValue(name);
-                submit = true;
-            } else if (name == QLatin1String("--dry-run")) {
-                farmCursor.noValue(name);
-                dryRun = true;
-            } else if (name == QLatin1String("--progress")) {
-                const QString style = farmCursor.value(name);
-                if (style != QLatin1String("json") && style != QLatin1String("auto"))
-                    fail(name + QStringLiteral(": expected auto or json, got ") + quoted(style));
-                f.json = style == QLatin1String("json");
-            } else {
-                return false;
-            }
-            return true;
-        });
+        const bool help =
+            parseCommand(QStringLiteral("farm slurm"), farmCursor, &f.file, [&](const QString& name) {
+                static const QRegularExpression partition(QStringLiteral("^[A-Za-z0-9_.,-]+$"));
+                if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
+                    f.dir = farmCursor.value(name);
+                } else if (name == QLatin1String("--chunk")) {
+                    f.chunk = static_cast<std::int64_t>(parseCount(
+                        name, farmCursor.value(name), 1, static_cast<std::uint64_t>(kMaxFrameNumber) + 1));
+                } else if (name == QLatin1String("--partition")) {
+                    f.partition = farmCursor.value(name);
+                    if (!partition.match(f.partition).hasMatch())
+                        fail(name +
+                             QStringLiteral(
+                                 ": expected a Slurm partition name (letters, digits, _ . - ,), got ") +
+                             quoted(f.partition));
+                } else if (name == QLatin1String("--threads")) {
+                    f.threads = static_cast<int>(parseCount(name, farmCursor.value(name), 1, kMaxThreads));
+                } else if (name == QLatin1String("--frames")) {
+                    f.frames = parseFrameRange(name, farmCursor.value(name));
+                } else if (name == QLatin1String("--size")) {
+                    f.size = parseSize(name, farmCursor.value(name));
+                } else if (name == QLatin1String("--submit")) {
+                    farmCursor.noValue(name);
+                    submit = true;
+                } else if (name == QLatin1String("--dry-run")) {
+                    farmCursor.noValue(name);
+                    dryRun = true;
+                } else if (name == QLatin1String("--progress")) {
+                    const QString style = farmCursor.value(name);
+                    if (style != QLatin1String("json") && style != QLatin1String("auto"))
+                        fail(name + QStringLiteral(": expected auto or json, got ") + quoted(style));
+                    f.json = style == QLatin1String("json");
+                } else {
+                    return false;
+                }
+                return true;
+            });
         if (help)
             return helpFor(Command::Farm);
         if (f.file.isEmpty())
             fail(QStringLiteral("farm slurm: missing the .keyswarm FILE to render"));
         if (f.dir.isEmpty())
-            fail(QStringLiteral("farm slurm: missing -o DIR (where the scripts, the cache and the frames go)"));
+            fail(QStringLiteral(
+                "farm slurm: missing -o DIR (where the scripts, the cache and the frames go)"));
         if (f.chunk == 0)
             fail(QStringLiteral("farm slurm: missing --chunk N (frames per render task)"));
         if (submit && dryRun)

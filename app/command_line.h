@@ -106,15 +106,15 @@ struct FarmArgs
         DryRun  ///< --dry-run: print them, write nothing
     };
     Action action = Action::Slurm;
-    QString file;                          ///< slurm: the document
-    QString dir;                           ///< the farm folder: slurm's -o DIR, finish's DIR
-    std::int64_t chunk = 0;                ///< --chunk N: frames per render task
-    QString partition;                     ///< --partition P; empty: the cluster's default
-    int threads = 1;                       ///< --threads N of every job, and its --cpus-per-task
-    std::optional<FrameRange> frames;      ///< --frames A-B; the scene's whole range when absent
-    std::optional<QSize> size;             ///< --size WxH; the document's frame size when absent
+    QString file;                     ///< slurm: the document
+    QString dir;                      ///< the farm folder: slurm's -o DIR, finish's DIR
+    std::int64_t chunk = 0;           ///< --chunk N: frames per render task
+    QString partition;                ///< --partition P; empty: the cluster's default
+    int threads = 1;                  ///< --threads N of every job, and its --cpus-per-task
+    std::optional<FrameRange> frames; ///< --frames A-B; the scene's whole range when absent
+    std::optional<QSize> size;        ///< --size WxH; the document's frame size when absent
     Mode mode = Mode::Write;
-    bool json = false;                     ///< --progress json: the job ids as one JSON object
+    bool json = false; ///< --progress json: the job ids as one JSON object
 };
 
 /// The parsed command line; only the member of `command` is meaningful.

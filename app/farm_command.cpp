@@ -77,7 +77,8 @@ CheckedDocument checkDocument(const FarmArgs& args)
         checked.last = def.lastFrame;
         checked.lastSceneFrame = scene.settings.durationFrames - 1;
     } catch (const doc::DocumentError& e) {
-        throw FarmError{prefix + (e.path().isEmpty() ? e.message() : e.path() + QStringLiteral(": ") + e.message())};
+        throw FarmError{prefix +
+                        (e.path().isEmpty() ? e.message() : e.path() + QStringLiteral(": ") + e.message())};
     } catch (const sim::ValidationError& e) {
         throw FarmError{prefix + QString::fromStdString(e.what())};
     } catch (const importers::ImportError& e) {
@@ -122,9 +123,10 @@ SlurmScriptDef scriptDefOf(const FarmArgs& args)
     for (const char* sub : {render::kFarmCacheFolder, render::kFarmFramesFolder}) {
         const QString taken = QDir(def.dir).filePath(QLatin1String(sub));
         if (QFileInfo::exists(taken))
-            throw FarmError{QStringLiteral("-o: %1 already exists (from an earlier farm render?); choose a new "
-                                           "folder or remove it")
-                                .arg(taken)};
+            throw FarmError{
+                QStringLiteral("-o: %1 already exists (from an earlier farm render?); choose a new "
+                               "folder or remove it")
+                    .arg(taken)};
     }
     def.jobName = jobNameOf(document.path);
     def.partition = args.partition;
@@ -155,8 +157,8 @@ void writeScripts(const QString& dir, const std::vector<SlurmScript>& scripts)
         QString error;
         if (!render::writeFileAtomically(path, script.text.toUtf8(), &error))
             throw FarmError{error};
-        QFile::setPermissions(path, QFile::permissions(path) | QFile::ExeOwner | QFile::ExeGroup |
-                                        QFile::ExeOther);
+        QFile::setPermissions(path,
+                              QFile::permissions(path) | QFile::ExeOwner | QFile::ExeGroup | QFile::ExeOther);
     }
 }
 
@@ -224,8 +226,9 @@ int runSlurm(const FarmArgs& args)
                               .arg(finish));
         printLine(stdout, QStringLiteral("submit them with --submit, or with:"));
         printLine(stdout, QStringLiteral("  simulate=$(sbatch --parsable %1)").arg(shellQuoted(simulate)));
-        printLine(stdout, QStringLiteral("  render=$(sbatch --parsable --dependency=afterok:${simulate%%;*} %1)")
-                              .arg(shellQuoted(render)));
+        printLine(stdout,
+                  QStringLiteral("  render=$(sbatch --parsable --dependency=afterok:${simulate%%;*} %1)")
+                      .arg(shellQuoted(render)));
         printLine(stdout,
                   QStringLiteral("  sbatch --dependency=afterok:${render%%;*} %1").arg(shellQuoted(finish)));
         return kExitOk;
@@ -264,7 +267,8 @@ int runFinish(const FarmArgs& args)
     const std::optional<render::ExportManifest> cache =
         json.isObject() ? render::ExportManifest::fromJson(json.object(), &error) : std::nullopt;
     if (!cache)
-        throw FarmError{QStringLiteral("%1: %2").arg(cachePath, json.isObject() ? error : QStringLiteral("not a JSON object"))};
+        throw FarmError{QStringLiteral("%1: %2").arg(
+            cachePath, json.isObject() ? error : QStringLiteral("not a JSON object"))};
     std::optional<render::ExportManifest> merged;
     {
         // libpng reports a damaged file on stderr by itself; the one line below says it better.

@@ -55,12 +55,14 @@ std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def)
     const QString killOnFailure = QStringLiteral("#SBATCH --kill-on-invalid-dep=yes\n");
     const QString strict = QStringLiteral("set -euo pipefail\n");
 
-    SlurmScript simulate{QStringLiteral("simulate.sh"),
-                         header(def, def.threads, QStringLiteral("simulate"), QStringLiteral("simulate-%j.log"),
-                                QStringLiteral("# Simulates frames %1 once into the particle cache (PLY files, no PNGs).\n")
-                                    .arg(all))};
+    SlurmScript simulate{
+        QStringLiteral("simulate.sh"),
+        header(def, def.threads, QStringLiteral("simulate"), QStringLiteral("simulate-%j.log"),
+               QStringLiteral("# Simulates frames %1 once into the particle cache (PLY files, no PNGs).\n")
+                   .arg(all))};
     simulate.text += strict;
-    simulate.text += QStringLiteral("exec %1 render %2 -o %3 --ply --no-png --frames %4").arg(exe, shellQuoted(def.document), cache, all);
+    simulate.text += QStringLiteral("exec %1 render %2 -o %3 --ply --no-png --frames %4")
+                         .arg(exe, shellQuoted(def.document), cache, all);
     if (def.size)
         simulate.text += QStringLiteral(" --size %1x%2").arg(def.size->width()).arg(def.size->height());
     simulate.text += QStringLiteral(" --threads %1\n").arg(threads);
@@ -68,20 +70,25 @@ std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def)
     QStringList ranges;
     for (const render::FrameChunk& c : def.chunks)
         ranges << frames(c.first, c.last);
-    SlurmScript render{QStringLiteral("render.sh"),
-                       header(def, def.threads, QStringLiteral("render"), QStringLiteral("render-%A_%a.log"),
-                              QStringLiteral("#SBATCH --array=0-%1\n").arg(def.chunks.size() - 1) + killOnFailure +
-                                  QStringLiteral("# Task i draws chunk i from the cache; each chunk writes its own manifest.\n"))};
+    SlurmScript render{
+        QStringLiteral("render.sh"),
+        header(def, def.threads, QStringLiteral("render"), QStringLiteral("render-%A_%a.log"),
+               QStringLiteral("#SBATCH --array=0-%1\n").arg(def.chunks.size() - 1) + killOnFailure +
+                   QStringLiteral(
+                       "# Task i draws chunk i from the cache; each chunk writes its own manifest.\n"))};
     render.text += strict;
     render.text += QStringLiteral("chunks=(%1)\n").arg(ranges.join(QLatin1Char(' ')));
     render.text += QStringLiteral("frames=${chunks[$SLURM_ARRAY_TASK_ID]}\n");
-    render.text += QStringLiteral("exec %1 render --from-cache %2 -o %3 --frames \"$frames\" --chunk-manifest --threads %4\n")
-                       .arg(exe, cache, out, threads);
+    render.text +=
+        QStringLiteral(
+            "exec %1 render --from-cache %2 -o %3 --frames \"$frames\" --chunk-manifest --threads %4\n")
+            .arg(exe, cache, out, threads);
 
-    SlurmScript finish{QStringLiteral("finish.sh"),
-                       header(def, 1, QStringLiteral("finish"), QStringLiteral("finish-%j.log"),
-                              killOnFailure +
-                                  QStringLiteral("# Checks that every frame is whole and writes frames/manifest.json.\n"))};
+    SlurmScript finish{
+        QStringLiteral("finish.sh"),
+        header(def, 1, QStringLiteral("finish"), QStringLiteral("finish-%j.log"),
+               killOnFailure +
+                   QStringLiteral("# Checks that every frame is whole and writes frames/manifest.json.\n"))};
     finish.text += strict;
     finish.text += QStringLiteral("exec %1 farm finish %2\n").arg(exe, shellQuoted(def.dir));
     return {simulate, render, finish};

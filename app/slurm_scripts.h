@@ -13,10 +13,10 @@ namespace ks::app {
 /// in another folder, and see the files through shared storage.
 struct SlurmScriptDef
 {
-    QString keyswarm; ///< the binary, at the same path on every node
-    QString document; ///< the .keyswarm file
-    QString dir;      ///< the farm folder: cache/, frames/ and slurm/ go in it
-    QString jobName;  ///< the scene's name, for squeue
+    QString keyswarm;  ///< the binary, at the same path on every node
+    QString document;  ///< the .keyswarm file
+    QString dir;       ///< the farm folder: cache/, frames/ and slurm/ go in it
+    QString jobName;   ///< the scene's name, for squeue
     QString partition; ///< empty: the cluster's default partition
     int threads = 1;
     std::int64_t first = 0; ///< inclusive

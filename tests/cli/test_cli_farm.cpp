@@ -378,22 +378,25 @@ private slots:
     void farmSlurmDryRunPrintsTheScripts()
     {
         const QString dir = path(QStringLiteral("dry"));
-        const CliResult r = runKeyswarm(
-            {QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")), QStringLiteral("-o"),
-             dir, QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
-             QStringLiteral("%1-%2").arg(kFirst).arg(kLast), QStringLiteral("--size"), QStringLiteral("160x90"),
-             QStringLiteral("--threads"), QStringLiteral("2"), QStringLiteral("--partition"),
-             QStringLiteral("render.gpu"), QStringLiteral("--dry-run")});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("3"),
+                         QStringLiteral("--frames"), QStringLiteral("%1-%2").arg(kFirst).arg(kLast),
+                         QStringLiteral("--size"), QStringLiteral("160x90"), QStringLiteral("--threads"),
+                         QStringLiteral("2"), QStringLiteral("--partition"), QStringLiteral("render.gpu"),
+                         QStringLiteral("--dry-run")});
         KS_EXPECT_EXIT(r, 0);
         QVERIFY2(!QFileInfo::exists(dir), "a dry run writes nothing");
         const QString exe = QFileInfo(keyswarmExe()).canonicalFilePath();
         const QString slurm = dir + QStringLiteral("/slurm/");
         QStringList scripts = r.out.split(QStringLiteral("==> "), Qt::SkipEmptyParts);
         QCOMPARE(scripts.size(), qsizetype(3));
-        const QStringList names{QStringLiteral("simulate"), QStringLiteral("render"), QStringLiteral("finish")};
+        const QStringList names{QStringLiteral("simulate"), QStringLiteral("render"),
+                                QStringLiteral("finish")};
         for (qsizetype i = 0; i < 3; ++i) {
             const QString& text = scripts[i];
-            QVERIFY2(text.startsWith(slurm + names[i] + QStringLiteral(".sh <==\n#!/bin/bash\n")), qPrintable(text));
+            QVERIFY2(text.startsWith(slurm + names[i] + QStringLiteral(".sh <==\n#!/bin/bash\n")),
+                     qPrintable(text));
             for (const QString& line :
                  {QStringLiteral("#SBATCH --job-name=keyswarm-%1-letter-s\n").arg(names[i]),
                   QStringLiteral("#SBATCH --partition=render.gpu\n"),
@@ -407,27 +410,31 @@ private slots:
             QVERIFY(text.lastIndexOf(QStringLiteral("#SBATCH")) < text.indexOf(QStringLiteral("set -euo")));
             QCOMPARE(text.contains(QStringLiteral("#SBATCH --kill-on-invalid-dep=yes\n")), i > 0);
         }
-        QVERIFY2(scripts[0].contains(QStringLiteral(" render '%1' -o '%2/cache' --ply --no-png --frames 100-107 "
-                                                   "--size 160x90 --threads 2\n")
-                                         .arg(QFileInfo(example(QStringLiteral("letter-s"))).absoluteFilePath(), dir)),
+        QVERIFY2(scripts[0].contains(
+                     QStringLiteral(" render '%1' -o '%2/cache' --ply --no-png --frames 100-107 "
+                                    "--size 160x90 --threads 2\n")
+                         .arg(QFileInfo(example(QStringLiteral("letter-s"))).absoluteFilePath(), dir)),
                  qPrintable(scripts[0]));
         QVERIFY2(scripts[1].contains(QStringLiteral("#SBATCH --array=0-2\n")), qPrintable(scripts[1]));
-        QVERIFY2(scripts[1].contains(QStringLiteral("chunks=(100-102 103-105 106-107)\n")), qPrintable(scripts[1]));
+        QVERIFY2(scripts[1].contains(QStringLiteral("chunks=(100-102 103-105 106-107)\n")),
+                 qPrintable(scripts[1]));
         QVERIFY2(scripts[1].contains(QStringLiteral(" render --from-cache '%1/cache' -o '%1/frames' --frames "
-                                                   "\"$frames\" --chunk-manifest --threads 2\n")
+                                                    "\"$frames\" --chunk-manifest --threads 2\n")
                                          .arg(dir)),
                  qPrintable(scripts[1]));
         QVERIFY2(scripts[2].contains(QStringLiteral(" farm finish '%1'\n").arg(dir)), qPrintable(scripts[2]));
 
         // Without --partition there is no partition line; the default is one thread.
-        const CliResult plain = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
-                                             example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
-                                             QStringLiteral("--chunk"), QStringLiteral("50"), QStringLiteral("--dry-run")});
+        const CliResult plain =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("50"),
+                         QStringLiteral("--dry-run")});
         KS_EXPECT_EXIT(plain, 0);
         QVERIFY(!plain.out.contains(QStringLiteral("--partition")));
         QVERIFY(plain.out.contains(QStringLiteral("#SBATCH --cpus-per-task=1\n")));
         // The whole scene (letter-s: frames 0-209) in chunks of 50.
-        QVERIFY2(plain.out.contains(QStringLiteral("--ply --no-png --frames 0-209 --threads 1\n")), qPrintable(plain.out));
+        QVERIFY2(plain.out.contains(QStringLiteral("--ply --no-png --frames 0-209 --threads 1\n")),
+                 qPrintable(plain.out));
         QVERIFY(plain.out.contains(QStringLiteral("#SBATCH --array=0-4\n")));
         QVERIFY(plain.out.contains(QStringLiteral("chunks=(0-49 50-99 100-149 150-199 200-209)\n")));
     }
@@ -435,33 +442,40 @@ private slots:
     void farmScriptsRenderTheShot()
     {
         const QString dir = path(QStringLiteral("farm"));
-        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
-                                         example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
-                                         QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
-                                         QStringLiteral("%1-%2").arg(kFirst).arg(kLast), QStringLiteral("--size"),
-                                         QStringLiteral("160x90")});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("3"),
+                         QStringLiteral("--frames"), QStringLiteral("%1-%2").arg(kFirst).arg(kLast),
+                         QStringLiteral("--size"), QStringLiteral("160x90")});
         KS_EXPECT_EXIT(r, 0);
         const QString slurm = dir + QStringLiteral("/slurm/");
-        QVERIFY2(r.out.contains(QStringLiteral("sbatch --parsable '%1simulate.sh'").arg(slurm)), qPrintable(r.out));
-        QVERIFY(r.out.contains(QStringLiteral("--dependency=afterok:${simulate%%;*} '%1render.sh'").arg(slurm)));
-        QVERIFY(r.out.contains(QStringLiteral("--dependency=afterok:${render%%;*} '%1finish.sh'").arg(slurm)));
-        for (const QString& name : {QStringLiteral("simulate.sh"), QStringLiteral("render.sh"), QStringLiteral("finish.sh")})
+        QVERIFY2(r.out.contains(QStringLiteral("sbatch --parsable '%1simulate.sh'").arg(slurm)),
+                 qPrintable(r.out));
+        QVERIFY(
+            r.out.contains(QStringLiteral("--dependency=afterok:${simulate%%;*} '%1render.sh'").arg(slurm)));
+        QVERIFY(
+            r.out.contains(QStringLiteral("--dependency=afterok:${render%%;*} '%1finish.sh'").arg(slurm)));
+        for (const QString& name :
+             {QStringLiteral("simulate.sh"), QStringLiteral("render.sh"), QStringLiteral("finish.sh")})
             QVERIFY(QFileInfo(slurm + name).isExecutable());
         QVERIFY(QFileInfo(slurm + QStringLiteral("logs")).isDir());
 
         // As Slurm runs them: the simulation, then the array's three tasks at once, then the finish.
         const CliResult simulated = runScript(slurm + QStringLiteral("simulate.sh"));
         KS_EXPECT_EXIT(simulated, 0);
-        QVERIFY2(QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty(),
-                 "--no-png: the cache holds no frames");
-        QCOMPARE(QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.ply")}, QDir::Files).size(),
-                 qsizetype(kLast - kFirst + 1));
+        QVERIFY2(
+            QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty(),
+            "--no-png: the cache holds no frames");
+        QCOMPARE(
+            QDir(dir + QStringLiteral("/cache")).entryList({QStringLiteral("*.ply")}, QDir::Files).size(),
+            qsizetype(kLast - kFirst + 1));
         runArrayTasks(slurm + QStringLiteral("render.sh"), 3);
         if (QTest::currentTestFailed())
             return;
         const QString frames = dir + QStringLiteral("/frames");
-        QCOMPARE(QDir(frames).entryList({QStringLiteral("manifest-*.json")}, QDir::Files),
-                 (QStringList{"manifest-0100-0102.json", "manifest-0103-0105.json", "manifest-0106-0107.json"}));
+        QCOMPARE(
+            QDir(frames).entryList({QStringLiteral("manifest-*.json")}, QDir::Files),
+            (QStringList{"manifest-0100-0102.json", "manifest-0103-0105.json", "manifest-0106-0107.json"}));
         QVERIFY(!QFileInfo::exists(frames + QStringLiteral("/manifest.json")));
         const CliResult finished = runScript(slurm + QStringLiteral("finish.sh"));
         KS_EXPECT_EXIT(finished, 0);
@@ -469,19 +483,20 @@ private slots:
 
         // The same bytes as one render of the whole shot from the cache: frames and manifest.
         const QString local = path(QStringLiteral("farm-local"));
-        const CliResult whole = runKeyswarm({QStringLiteral("render"), QStringLiteral("--from-cache"), m_cache,
-                                             QStringLiteral("-o"), local, QStringLiteral("--progress"),
-                                             QStringLiteral("none")});
+        const CliResult whole =
+            runKeyswarm({QStringLiteral("render"), QStringLiteral("--from-cache"), m_cache,
+                         QStringLiteral("-o"), local, QStringLiteral("--progress"), QStringLiteral("none")});
         KS_EXPECT_EXIT(whole, 0);
         const QStringList drawn = QDir(local).entryList(QDir::Files);
         QCOMPARE(drawn.size(), qsizetype(kLast - kFirst + 2));
         for (const QString& name : drawn)
-            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)), qPrintable(name));
+            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)),
+                     qPrintable(name));
 
         // A re-run into the same folder is refused: its old chunks would mix with the new ones.
-        const CliResult again = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"),
-                                             example(QStringLiteral("letter-s")), QStringLiteral("-o"), dir,
-                                             QStringLiteral("--chunk"), QStringLiteral("3")});
+        const CliResult again =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("3")});
         KS_EXPECT_EXIT(again, 2);
         QVERIFY2(again.err.contains(QStringLiteral("already exists")), qPrintable(again.err));
 
@@ -497,11 +512,14 @@ private slots:
             KS_EXPECT_EXIT(bad, 2);
             QCOMPARE(bad.err.count(QLatin1Char('\n')), qsizetype(1));
             for (const QString& needle : needles)
-                QVERIFY2(bad.err.contains(needle), qPrintable(QStringLiteral("'%1' not in: %2").arg(needle, bad.err)));
+                QVERIFY2(bad.err.contains(needle),
+                         qPrintable(QStringLiteral("'%1' not in: %2").arg(needle, bad.err)));
             QVERIFY(!QFileInfo::exists(copy + QStringLiteral("/frames/manifest.json")));
         };
-        damaged(QStringLiteral("no-png"), [](const QString& d) { return QFile::remove(d + "/frames/frame_0104.png"); },
-                {QStringLiteral("/frames/frame_0104.png: no such file"), QStringLiteral("manifest-0103-0105.json")});
+        damaged(QStringLiteral("no-png"),
+                [](const QString& d) { return QFile::remove(d + "/frames/frame_0104.png"); },
+                {QStringLiteral("/frames/frame_0104.png: no such file"),
+                 QStringLiteral("manifest-0103-0105.json")});
         damaged(QStringLiteral("cut-png"),
                 [](const QString& d) {
                     const QString png = d + "/frames/frame_0106.png";
@@ -511,16 +529,17 @@ private slots:
         damaged(QStringLiteral("no-chunk"),
                 [](const QString& d) { return QFile::remove(d + "/frames/manifest-0100-0102.json"); },
                 {QStringLiteral("frame 100 is missing")});
-        damaged(QStringLiteral("cut-chunk"),
-                [](const QString& d) {
-                    const QString m = d + "/frames/manifest-0103-0105.json";
-                    QJsonObject json = QJsonDocument::fromJson(readAll(m)).object();
-                    json["complete"] = false;
-                    json["stoppedAtFrame"] = 104;
-                    json["stopReason"] = QStringLiteral("cancelled");
-                    return writeAll(m, QJsonDocument(json).toJson());
-                },
-                {QStringLiteral("manifest-0103-0105.json: the chunk stopped early at frame 104 (cancelled)")});
+        damaged(
+            QStringLiteral("cut-chunk"),
+            [](const QString& d) {
+                const QString m = d + "/frames/manifest-0103-0105.json";
+                QJsonObject json = QJsonDocument::fromJson(readAll(m)).object();
+                json["complete"] = false;
+                json["stoppedAtFrame"] = 104;
+                json["stopReason"] = QStringLiteral("cancelled");
+                return writeAll(m, QJsonDocument(json).toJson());
+            },
+            {QStringLiteral("manifest-0103-0105.json: the chunk stopped early at frame 104 (cancelled)")});
         damaged(QStringLiteral("other-cache"),
                 [](const QString& d) {
                     const QString m = d + "/frames/manifest-0106-0107.json";
@@ -529,9 +548,11 @@ private slots:
                     return writeAll(m, QJsonDocument(json).toJson());
                 },
                 {QStringLiteral("manifest-0106-0107.json: drawn from another cache")});
-        const CliResult noFarm = runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
+        const CliResult noFarm =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
         KS_EXPECT_EXIT(noFarm, 2);
-        QVERIFY2(noFarm.err.contains(QStringLiteral("nowhere/cache/manifest.json: cannot read")), qPrintable(noFarm.err));
+        QVERIFY2(noFarm.err.contains(QStringLiteral("nowhere/cache/manifest.json: cannot read")),
+                 qPrintable(noFarm.err));
     }
 
     void farmFramesArePaddedLikeTheWholeShot()
@@ -545,9 +566,10 @@ private slots:
             "forces": [{"id": 2, "name": "drag", "kind": "drag", "linear": 1}],
             "shapes": [], "keyframes": []})"));
         const QString dir = path(QStringLiteral("long-farm"));
-        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"), dir,
-                                         QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
-                                         QStringLiteral("9996-10003")});
+        const CliResult r =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"), dir,
+                         QStringLiteral("--chunk"), QStringLiteral("3"), QStringLiteral("--frames"),
+                         QStringLiteral("9996-10003")});
         KS_EXPECT_EXIT(r, 0);
         const QString slurm = dir + QStringLiteral("/slurm/");
         const CliResult simulated = runScript(slurm + QStringLiteral("simulate.sh"));
@@ -566,7 +588,8 @@ private slots:
                  QDir(local).entryList({QStringLiteral("*.png")}, QDir::Files));
         QVERIFY(QFileInfo::exists(frames + QStringLiteral("/frame_09996.png")));
         for (const QString& name : QDir(local).entryList(QDir::Files))
-            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)), qPrintable(name));
+            QVERIFY2(readAll(QDir(frames).filePath(name)) == readAll(QDir(local).filePath(name)),
+                     qPrintable(name));
     }
 
     void farmSubmitNeedsSbatch()
@@ -574,18 +597,21 @@ private slots:
         // A PATH with bash but without sbatch.
         const QString bin = path(QStringLiteral("no-slurm-bin"));
         QVERIFY(QDir().mkpath(bin));
-        QVERIFY(QFile::link(QStandardPaths::findExecutable(QStringLiteral("bash")), bin + QStringLiteral("/bash")));
+        QVERIFY(QFile::link(QStandardPaths::findExecutable(QStringLiteral("bash")),
+                            bin + QStringLiteral("/bash")));
         QProcessEnvironment env = headlessEnvironment();
         env.insert(QStringLiteral("PATH"), bin);
         const QString dir = path(QStringLiteral("no-sbatch"));
-        const CliResult r = runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
-                                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("20"),
-                                         QStringLiteral("--submit")},
-                                        QString(), 240000, env);
+        const CliResult r =
+            runKeyswarm({QStringLiteral("farm"), QStringLiteral("slurm"), example(QStringLiteral("letter-s")),
+                         QStringLiteral("-o"), dir, QStringLiteral("--chunk"), QStringLiteral("20"),
+                         QStringLiteral("--submit")},
+                        QString(), 240000, env);
         KS_EXPECT_EXIT(r, 2);
-        QVERIFY2(r.err == QStringLiteral("keyswarm: farm slurm: --submit: sbatch is not on PATH (is Slurm installed "
-                                         "here?); without --submit the scripts are written for you to submit where "
-                                         "it is\n"),
+        QVERIFY2(r.err == QStringLiteral(
+                              "keyswarm: farm slurm: --submit: sbatch is not on PATH (is Slurm installed "
+                              "here?); without --submit the scripts are written for you to submit where "
+                              "it is\n"),
                  qPrintable(r.err));
         QVERIFY(!QFileInfo::exists(dir));
     }
@@ -596,14 +622,17 @@ private slots:
         QTest::addColumn<QString>("message");
         const QString doc = example(QStringLiteral("letter-s"));
         const QString dir = m_tmp.filePath(QStringLiteral("refused"));
-        const QStringList slurm{QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"), dir};
+        const QStringList slurm{QStringLiteral("farm"), QStringLiteral("slurm"), doc, QStringLiteral("-o"),
+                                dir};
         QTest::newRow("no action") << QStringList{"farm"} << "farm: missing what to do: slurm or finish";
         QTest::newRow("unknown action") << QStringList{"farm", "pbs"} << "farm: unknown action 'pbs'";
         QTest::newRow("no file") << QStringList{"farm", "slurm", "-o", dir, "--chunk", "2"}
                                  << "farm slurm: missing the .keyswarm FILE";
-        QTest::newRow("no -o") << QStringList{"farm", "slurm", doc, "--chunk", "2"} << "farm slurm: missing -o DIR";
+        QTest::newRow("no -o") << QStringList{"farm", "slurm", doc, "--chunk", "2"}
+                               << "farm slurm: missing -o DIR";
         QTest::newRow("no chunk") << slurm << "farm slurm: missing --chunk N";
-        QTest::newRow("chunk 0") << slurm + QStringList{"--chunk", "0"} << "--chunk: must be at least 1, got 0";
+        QTest::newRow("chunk 0") << slurm + QStringList{"--chunk", "0"}
+                                 << "--chunk: must be at least 1, got 0";
         QTest::newRow("chunk word") << slurm + QStringList{"--chunk", "ten"}
                                     << "--chunk: expected a whole number, got 'ten'";
         QTest::newRow("threads 0") << slurm + QStringList{"--chunk", "2", "--threads", "0"}
@@ -614,19 +643,22 @@ private slots:
                                     << "farm slurm: --submit and --dry-run exclude each other";
         QTest::newRow("progress") << slurm + QStringList{"--chunk", "2", "--progress", "bar"}
                                   << "--progress: expected auto or json, got 'bar'";
-        QTest::newRow("unknown option") << slurm + QStringList{"--chunk", "2", "--nodes", "4"}
-                                        << "farm slurm: unknown option '--nodes'";
+        QTest::newRow("unknown option")
+            << slurm + QStringList{"--chunk", "2", "--nodes", "4"} << "farm slurm: unknown option '--nodes'";
         QTest::newRow("beyond the scene") << slurm + QStringList{"--chunk", "2", "--frames", "200-300"}
                                           << "--frames: 200-300 goes beyond the scene (frames 0-209)";
-        QTest::newRow("no document") << QStringList{"farm", "slurm", dir + "/none.keyswarm", "-o", dir, "--chunk", "2"}
+        QTest::newRow("no document") << QStringList{"farm",    "slurm", dir + "/none.keyswarm", "-o", dir,
+                                                    "--chunk", "2"}
                                      << "none.keyswarm: no such file";
         QTest::newRow("space in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a b", "--chunk", "2"}
                                      << "#SBATCH lines cannot hold a path with spaces";
-        QTest::newRow("finish without dir") << QStringList{"farm", "finish"} << "farm finish: missing the farm folder";
+        QTest::newRow("finish without dir")
+            << QStringList{"farm", "finish"} << "farm finish: missing the farm folder";
         QTest::newRow("chunk manifest without cache")
-            << QStringList{"render", doc, "-o", dir, "--chunk-manifest"} << "--chunk-manifest: only with --from-cache";
-        QTest::newRow("no png, nothing else") << QStringList{"render", doc, "-o", dir, "--no-png"}
-                                              << "nothing to write";
+            << QStringList{"render", doc, "-o", dir, "--chunk-manifest"}
+            << "--chunk-manifest: only with --from-cache";
+        QTest::newRow("no png, nothing else")
+            << QStringList{"render", doc, "-o", dir, "--no-png"} << "nothing to write";
     }
 
     void farmBadInputIsRefused()
@@ -649,7 +681,8 @@ private slots:
                                         QStringList{"farm", "finish", "-h"}, QStringList{"help", "farm"}}) {
             const CliResult r = runKeyswarm(args);
             KS_EXPECT_EXIT(r, 0);
-            QVERIFY2(r.out.startsWith(QStringLiteral("Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n")),
+            QVERIFY2(r.out.startsWith(
+                         QStringLiteral("Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n")),
                      qPrintable(args.join(QLatin1Char(' '))));
         }
     }

@@ -26,10 +26,12 @@ private slots:
                               << std::vector<FrameChunk>{{0, 19}, {20, 39}, {40, 59}};
         QTest::newRow("shorter last") << qint64(100) << qint64(107) << qint64(3)
                                       << std::vector<FrameChunk>{{100, 102}, {103, 105}, {106, 107}};
-        QTest::newRow("one frame each") << qint64(5) << qint64(7) << qint64(1)
-                                        << std::vector<FrameChunk>{{5, 5}, {6, 6}, {7, 7}};
-        QTest::newRow("one chunk") << qint64(10) << qint64(12) << qint64(50) << std::vector<FrameChunk>{{10, 12}};
-        QTest::newRow("one frame") << qint64(42) << qint64(42) << qint64(20) << std::vector<FrameChunk>{{42, 42}};
+        QTest::newRow("one frame each")
+            << qint64(5) << qint64(7) << qint64(1) << std::vector<FrameChunk>{{5, 5}, {6, 6}, {7, 7}};
+        QTest::newRow("one chunk") << qint64(10) << qint64(12) << qint64(50)
+                                   << std::vector<FrameChunk>{{10, 12}};
+        QTest::newRow("one frame") << qint64(42) << qint64(42) << qint64(20)
+                                   << std::vector<FrameChunk>{{42, 42}};
         // A chunk size near the integer limit must not overflow first + size.
         QTest::newRow("huge chunk") << qint64(3) << qint64(9) << std::numeric_limits<qint64>::max()
                                     << std::vector<FrameChunk>{{3, 9}};
