@@ -394,6 +394,8 @@ CommandLine parseCommandLine(const QStringList& args)
             fail(QStringLiteral("farm slurm: missing --chunk N (frames per render task)"));
         if (submit && dryRun)
             fail(QStringLiteral("farm slurm: --submit and --dry-run exclude each other"));
+        if (f.json && !submit)
+            fail(QStringLiteral("--progress json: only with --submit (it prints the job ids)"));
         f.mode = submit ? FarmArgs::Mode::Submit : dryRun ? FarmArgs::Mode::DryRun : FarmArgs::Mode::Write;
         return cl;
     }

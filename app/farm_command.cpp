@@ -72,7 +72,17 @@ CheckedDocument checkDocument(const FarmArgs& args)
         doc::toSceneDef(scene, info.absoluteDir());
         doc::ExportRequest request;
         request.outputDir = args.dir;
+        request.size = args.size;
         const render::ExportDef def = doc::exportDefOf(scene, request);
+        // What the simulation job would refuse, refused here, before anything waits in a queue.
+        if (const QString problem = def.validate(); !problem.isEmpty())
+            throw FarmError{prefix + problem};
+        if (static_cast<std::int64_t>(def.camera.width) * def.camera.height > kMaxFramePixels)
+            throw FarmError{prefix + QStringLiteral("settings: a %1x%2 frame is too large to render (at most %3 "
+                                                    "megapixels; use --size)")
+                                         .arg(def.camera.width)
+                                         .arg(def.camera.height)
+                                         .arg(kMaxFramePixels / (1024 * 1024))};
         checked.first = def.firstFrame;
         checked.last = def.lastFrame;
         checked.lastSceneFrame = scene.settings.durationFrames - 1;

@@ -643,6 +643,8 @@ private slots:
                                     << "farm slurm: --submit and --dry-run exclude each other";
         QTest::newRow("progress") << slurm + QStringList{"--chunk", "2", "--progress", "bar"}
                                   << "--progress: expected auto or json, got 'bar'";
+        QTest::newRow("json without submit") << slurm + QStringList{"--chunk", "2", "--progress", "json"}
+                                             << "--progress json: only with --submit";
         QTest::newRow("unknown option")
             << slurm + QStringList{"--chunk", "2", "--nodes", "4"} << "farm slurm: unknown option '--nodes'";
         QTest::newRow("beyond the scene") << slurm + QStringList{"--chunk", "2", "--frames", "200-300"}
@@ -650,6 +652,14 @@ private slots:
         QTest::newRow("no document") << QStringList{"farm",    "slurm", dir + "/none.keyswarm", "-o", dir,
                                                     "--chunk", "2"}
                                      << "none.keyswarm: no such file";
+        const QString huge = m_tmp.filePath(QStringLiteral("huge.keyswarm"));
+        QVERIFY(writeAll(huge, R"({"format": "keyswarm", "version": 1,
+            "settings": {"fps": 30, "substeps": 1, "durationFrames": 10, "seed": 1, "width": 9000, "height": 9000},
+            "sources": [{"id": 1, "name": "puff", "shape": "ball", "center": [0, 0, 0], "radius": 0.3,
+                         "count": 40, "color": [0.9, 0.8, 0.7, 0.5], "size": 0.05}],
+            "forces": [], "shapes": [], "keyframes": []})"));
+        QTest::newRow("frame too large") << QStringList{"farm", "slurm", huge, "-o", dir, "--chunk", "2"}
+                                         << "huge.keyswarm: settings: a 9000x9000 frame is too large";
         QTest::newRow("space in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a b", "--chunk", "2"}
                                      << "#SBATCH lines cannot hold a path with spaces";
         QTest::newRow("finish without dir")

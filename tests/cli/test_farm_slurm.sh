@@ -109,7 +109,7 @@ AuthType=auth/munge
 CredType=cred/munge
 AuthInfo=socket=$work/munge.sock
 SlurmUser=$(id -un)
-SlurmdUser=root
+SlurmdUser=$(id -un)
 StateSaveLocation=$work/state
 SlurmdSpoolDir=$work/spool
 SlurmctldPidFile=$work/slurmctld.pid
