@@ -78,11 +78,12 @@ CheckedDocument checkDocument(const FarmArgs& args)
         if (const QString problem = def.validate(); !problem.isEmpty())
             throw FarmError{prefix + problem};
         if (static_cast<std::int64_t>(def.camera.width) * def.camera.height > kMaxFramePixels)
-            throw FarmError{prefix + QStringLiteral("settings: a %1x%2 frame is too large to render (at most %3 "
-                                                    "megapixels; use --size)")
-                                         .arg(def.camera.width)
-                                         .arg(def.camera.height)
-                                         .arg(kMaxFramePixels / (1024 * 1024))};
+            throw FarmError{prefix +
+                            QStringLiteral("settings: a %1x%2 frame is too large to render (at most %3 "
+                                           "megapixels; use --size)")
+                                .arg(def.camera.width)
+                                .arg(def.camera.height)
+                                .arg(kMaxFramePixels / (1024 * 1024))};
         checked.first = def.firstFrame;
         checked.last = def.lastFrame;
         checked.lastSceneFrame = scene.settings.durationFrames - 1;
