@@ -9,6 +9,7 @@
 # have is refused by sbatch, and farm slurm says so with status 1.
 # Every daemon and job started here is stopped at the end, whatever happens (trap); each daemon
 # also runs under `timeout`, so not even a SIGKILL of this script leaves one running for long.
+# The daemons run as the user running the test (root in CI; checked as `nobody` too).
 # Exit 77 (CTest's "skipped") only when Slurm or munge is not installed.
 set -euo pipefail
 
