@@ -12,12 +12,14 @@
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "editor_app.h"
+#include "farm_command.h"
 #include "geometry/shape_error.h"
 #include "importers/import_error.h"
 #include "progress_reporter.h"
 #include "quiet_stderr.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
+#include "render/farm_plan.h"
 #include "render/ply_reader.h"
 #include "render/ply_writer.h"
 #include "render/video_encoder.h"
@@ -312,7 +314,8 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
         request.videoPath = out.video;
     request.threads = threadsOf(out);
     request.sceneName = sceneName;
-    const render::ExportDef def = doc::exportDefOf(scene, request);
+    render::ExportDef def = doc::exportDefOf(scene, request);
+    def.png = !out.noPng;
     checkExport(def, sceneName);
 
     sim::WorldOptions options;
@@ -406,7 +409,7 @@ int renderFromCache(const RenderArgs& args)
     def.outputDir = out.outDir;
     def.firstFrame = first;
     def.lastFrame = last;
-    def.png = true;
+    def.png = !out.noPng;
     def.ply = out.ply;
     def.csv = out.csv;
     def.videoPath = out.video;
@@ -418,6 +421,10 @@ int renderFromCache(const RenderArgs& args)
     def.sceneName = cache->scene;
     def.sceneHash = cache->sceneHash;
     def.keyframes = cache->keyframes;
+    if (args.chunkManifest) {
+        def.manifestName = render::chunkManifestName({first, last});
+        def.frameDigits = render::ExportJob::frameDigits(frames.rbegin()->first);
+    }
     checkExport(def, manifestPath);
 
     bool badCache = false;
@@ -606,6 +613,8 @@ int run(const CommandLine& commandLine, int& argc, char** argv)
         return runRender(commandLine.render);
     case Command::Quick:
         return runQuick(commandLine.quick);
+    case Command::Farm:
+        return runFarm(commandLine.farm);
     case Command::Editor:
     case Command::Help:
     case Command::Version:
