@@ -1,0 +1,624 @@
+# Keyswarm cache importer for Blender 3.4 and later.
+#
+# File > Import > Keyswarm cache reads a folder written by `keyswarm render --ply` (its
+# manifest.json and one binary PLY per frame) and makes one object whose points follow the cache
+# frame by frame, with the scene's frame rate and range and Keyswarm's camera.
+#
+# Blender 3.4's PointCloud object is experimental, so the particles live on a mesh with vertices
+# only; a frame-change handler swaps in each frame's PLY, and a Geometry Nodes modifier turns the
+# vertices into points of the particle's radius, which Cycles renders as spheres. The PLY files
+# are read here by property name, not with Blender's PLY importer, which keeps colours only on
+# faces and reads one frame.
+#
+# Installed by the Keyswarm package as /usr/share/keyswarm/blender/keyswarm_cache.py. Enable it
+# with Edit > Preferences > Add-ons > Install..., or for one session with
+# `blender --python /usr/share/keyswarm/blender/keyswarm_cache.py`.
+
+import array
+import json
+import os
+import sys
+from collections import OrderedDict
+
+import bpy
+from bpy.app.handlers import persistent
+from bpy.props import StringProperty
+from bpy_extras.io_utils import ImportHelper
+
+bl_info = {
+    "name": "Keyswarm cache",
+    "author": "The Keyswarm developers",
+    "version": (1, 0, 0),
+    "blender": (3, 4, 0),
+    "location": "File > Import > Keyswarm cache",
+    "description": "Import a Keyswarm particle cache (manifest.json and PLY frames) as animated points",
+    "category": "Import-Export",
+}
+
+MANIFEST_NAME = "manifest.json"
+MANIFEST_FORMAT = "keyswarm-export"
+MANIFEST_VERSION = 1
+
+# Custom properties on the imported object: the manifest it follows, and (on its mesh) which PLY
+# the vertices hold now, so a handler call for a frame already shown does no work.
+PROP_MANIFEST = "keyswarm_manifest"
+PROP_SHOWN = "keyswarm_shown_ply"
+
+# The point attribute the material reads the colour from (see make_points_group).
+SHADER_COLOR = "keyswarm_color"
+
+# Frames decoded lately, so scrubbing back and forth does not re-read the files.
+PLY_CACHE_FRAMES = 16
+
+# PLY scalar types -> (array typecode, bytes). Python's array module, not numpy: Debian's Blender
+# runs on the system Python, which need not have numpy.
+PLY_TYPES = {
+    "char": ("b", 1), "int8": ("b", 1), "uchar": ("B", 1), "uint8": ("B", 1),
+    "short": ("h", 2), "int16": ("h", 2), "ushort": ("H", 2), "uint16": ("H", 2),
+    "int": ("i", 4), "int32": ("i", 4), "uint": ("I", 4), "uint32": ("I", 4),
+    "float": ("f", 4), "float32": ("f", 4), "double": ("d", 8), "float64": ("d", 8),
+}
+
+
+class CacheError(Exception):
+    """A manifest or PLY file that cannot be used; the message names the file."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading the cache
+
+
+def srgb_to_linear(byte):
+    """8-bit sRGB -> linear, the IEC 61966-2-1 curve (for PLY files without linear_* floats)."""
+    c = byte / 255.0
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+SRGB_TO_LINEAR = [srgb_to_linear(b) for b in range(256)]
+
+
+def interleave(columns):
+    """[x...], [y...], [z...] -> x y z x y z ... as one float32 array (the layout foreach_set takes)."""
+    out = array.array("f", bytes(4 * len(columns) * len(columns[0])))
+    for k, column in enumerate(columns):
+        out[k::len(columns)] = column
+    return out
+
+
+def read_ply(path):
+    """The particles of one binary PLY frame, keyed by attribute name: `position`, `color`
+    (linear RGB and opacity) and `velocity` interleaved, `size`, `opacity` and `id` per particle.
+
+    Properties are found by name, so files with extra or reordered properties read as well; the
+    exact floats Keyswarm writes (size, opacity, linear_red/green/blue) are preferred over the
+    8-bit colour, which is only the fallback."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
+    end = data.find(b"end_header\n")
+    if not data.startswith(b"ply\n") or end < 0:
+        raise CacheError("%s: not a PLY file (no 'ply' ... 'end_header' header)" % path)
+    header = data[:end].decode("ascii", "replace").splitlines()
+    body_start = end + len(b"end_header\n")
+
+    byte_order = None
+    elements = []  # (name, count, [(property, typecode, bytes)])
+    for number, line in enumerate(header[1:], start=2):
+        words = line.split()
+        if not words or words[0] in ("comment", "obj_info"):
+            continue
+        if words[0] == "format":
+            if len(words) != 3 or words[1] not in ("binary_little_endian", "binary_big_endian"):
+                raise CacheError("%s: header line %d: only binary PLY is supported, not '%s'"
+                                 % (path, number, line))
+            byte_order = "little" if words[1] == "binary_little_endian" else "big"
+        elif words[0] == "element" and len(words) == 3 and words[2].isdigit():
+            elements.append((words[1], int(words[2]), []))
+        elif words[0] == "property" and elements:
+            if len(words) != 3 or words[1] not in PLY_TYPES:
+                raise CacheError("%s: header line %d: unsupported property '%s'" % (path, number, line))
+            elements[-1][2].append((words[2],) + PLY_TYPES[words[1]])
+        else:
+            raise CacheError("%s: header line %d: cannot parse '%s'" % (path, number, line))
+    if byte_order is None:
+        raise CacheError("%s: the header has no 'format' line" % path)
+    if not elements or elements[0][0] != "vertex":
+        raise CacheError("%s: the first element is not 'vertex'" % path)
+    _, count, properties = elements[0]
+    offsets, stride = {}, 0
+    for name, typecode, size in properties:
+        if name in offsets:
+            raise CacheError("%s: the vertex property '%s' is listed twice" % (path, name))
+        offsets[name] = (stride, typecode, size)
+        stride += size
+    for required in ("x", "y", "z"):
+        if required not in offsets:
+            raise CacheError("%s: the vertices have no '%s' property" % (path, required))
+    if len(data) - body_start < count * stride:
+        raise CacheError("%s: truncated: %d vertices need %d bytes after the header, the file has %d"
+                         % (path, count, count * stride, len(data) - body_start))
+    body_end = body_start + count * stride
+
+    def column(name):
+        """One property of every vertex, gathered from the records with strided byte slices."""
+        offset, typecode, size = offsets[name]
+        raw = bytearray(count * size)
+        for k in range(size):
+            raw[k::size] = data[body_start + offset + k:body_end:stride]
+        values = array.array(typecode, bytes(raw))
+        if size > 1 and byte_order != sys.byteorder:
+            values.byteswap()
+        return values
+
+    def floats(name, default):
+        if name not in offsets:
+            return array.array("f", [default]) * count
+        values = column(name)
+        return values if values.typecode == "f" else array.array("f", values)
+
+    if all(n in offsets for n in ("linear_red", "linear_green", "linear_blue")):
+        rgb = [floats(n, 1.0) for n in ("linear_red", "linear_green", "linear_blue")]
+    elif all(n in offsets for n in ("red", "green", "blue")):
+        rgb = [array.array("f", (SRGB_TO_LINEAR[b] for b in column(n))) for n in ("red", "green", "blue")]
+    else:
+        rgb = [floats("red", 1.0)] * 3
+    if "opacity" in offsets:
+        opacity = floats("opacity", 1.0)
+    elif "alpha" in offsets:
+        opacity = array.array("f", (b / 255.0 for b in column("alpha")))
+    else:
+        opacity = floats("opacity", 1.0)
+    ids = column("id") if "id" in offsets else array.array("i", range(count))
+    return {
+        "position": interleave([floats("x", 0.0), floats("y", 0.0), floats("z", 0.0)]),
+        "color": interleave(rgb + [opacity]),
+        "size": floats("size", 0.01),
+        "opacity": opacity,
+        "velocity": interleave([floats("vx", 0.0), floats("vy", 0.0), floats("vz", 0.0)]),
+        "id": ids if ids.typecode == "i" else array.array("i", ids),
+    }
+
+
+def manifest_path_for(path):
+    """manifest.json inside a folder, or the path itself when it names the file."""
+    path = bpy.path.abspath(path)
+    if os.path.isdir(path):
+        return os.path.join(path, MANIFEST_NAME)
+    return path
+
+
+def read_manifest(path):
+    """The manifest as a dict, checked for what the importer needs: the frames and their PLYs."""
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            manifest = json.load(f)
+    except FileNotFoundError:
+        raise CacheError("%s: no such file (a Keyswarm cache folder holds manifest.json; write one "
+                         "with `keyswarm render FILE -o DIR --ply`)" % path)
+    except OSError as e:
+        raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
+    except (ValueError, UnicodeDecodeError) as e:
+        raise CacheError("%s: not valid JSON (%s)" % (path, e))
+    if not isinstance(manifest, dict) or manifest.get("format") != MANIFEST_FORMAT:
+        raise CacheError("%s: format: expected \"%s\"" % (path, MANIFEST_FORMAT))
+    if manifest.get("version") != MANIFEST_VERSION:
+        raise CacheError("%s: version: expected %d" % (path, MANIFEST_VERSION))
+    frames = manifest.get("frames")
+    if not isinstance(frames, list):
+        raise CacheError("%s: frames: must be a list" % path)
+    plys = {}
+    for i, entry in enumerate(frames):
+        if not isinstance(entry, dict) or not isinstance(entry.get("frame"), int):
+            raise CacheError("%s: frames[%d].frame: must be an integer" % (path, i))
+        name = entry.get("ply")
+        if name is None:
+            continue
+        if not isinstance(name, str) or name in ("", ".", "..") or "/" in name or "\\" in name:
+            raise CacheError("%s: frames[%d].ply: must be a plain file name inside the cache folder"
+                             % (path, i))
+        plys[entry["frame"]] = name
+    if not plys:
+        raise CacheError("%s: lists no PLY files (render with --ply to write a particle cache)" % path)
+    for key in ("fps", "width", "height"):
+        if not isinstance(manifest.get(key), int) or manifest[key] < 1:
+            raise CacheError("%s: %s: must be a positive integer" % (path, key))
+    camera = manifest.get("camera")
+    if camera is not None:
+        for key in ("centerX", "centerY", "visibleHeight", "width", "height"):
+            if not isinstance(camera.get(key) if isinstance(camera, dict) else None, (int, float)):
+                raise CacheError("%s: camera.%s: must be a number" % (path, key))
+        if camera["visibleHeight"] <= 0 or camera["width"] < 1 or camera["height"] < 1:
+            raise CacheError("%s: camera: visibleHeight, width and height must be positive" % path)
+    manifest["_plys"] = plys
+    manifest["_folder"] = os.path.dirname(path)
+    return manifest
+
+
+class CacheReader:
+    """Manifests and decoded frames, remembered by path and modification time, so a cache that is
+    re-rendered in place is read again."""
+
+    def __init__(self):
+        self.manifests = {}
+        self.frames = OrderedDict()
+
+    @staticmethod
+    def stamp(path):
+        st = os.stat(path)
+        return (st.st_mtime_ns, st.st_size)
+
+    def manifest(self, path):
+        try:
+            stamp = self.stamp(path)
+        except OSError:
+            return read_manifest(path)
+        known = self.manifests.get(path)
+        if known is None or known[0] != stamp:
+            known = (stamp, read_manifest(path))
+            self.manifests[path] = known
+        return known[1]
+
+    def frame(self, path):
+        try:
+            key = (path,) + self.stamp(path)
+        except OSError as e:
+            raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
+        if key in self.frames:
+            self.frames.move_to_end(key)
+            return self.frames[key]
+        particles = read_ply(path)
+        self.frames[key] = particles
+        while len(self.frames) > PLY_CACHE_FRAMES:
+            self.frames.popitem(last=False)
+        return particles
+
+
+READER = CacheReader()
+
+
+def ply_for_frame(manifest, frame):
+    """The PLY shown at `frame`: its own, else the last cached frame before it (the first one
+    before the cache starts), so the points hold still outside the cached range."""
+    plys = manifest["_plys"]
+    if frame in plys:
+        return plys[frame]
+    earlier = [f for f in plys if f <= frame]
+    return plys[max(earlier)] if earlier else plys[min(plys)]
+
+
+# ---------------------------------------------------------------------------------------------
+# The object, its attributes and its frame-by-frame update
+
+ATTRIBUTES = (
+    # (name, Blender type, foreach field)
+    ("color", "FLOAT_COLOR", "color"),
+    ("size", "FLOAT", "value"),
+    ("opacity", "FLOAT", "value"),
+    ("velocity", "FLOAT_VECTOR", "vector"),
+    ("id", "INT", "value"),
+)
+
+
+def set_mesh_particles(mesh, particles, shown):
+    """Replaces the mesh's vertices and point attributes with one frame's particles."""
+    count = len(particles["size"])
+    mesh.clear_geometry()
+    mesh.vertices.add(count)
+    mesh.vertices.foreach_set("co", particles["position"])
+    for name, kind, field in ATTRIBUTES:
+        attribute = mesh.attributes.get(name) or mesh.attributes.new(name, kind, "POINT")
+        attribute.data.foreach_set(field, particles[name])
+    mesh[PROP_SHOWN] = shown
+    mesh.update()
+
+
+def update_object(obj, frame):
+    """Shows the cache frame for `frame` on `obj`; raises CacheError when it cannot be read."""
+    manifest = READER.manifest(bpy.path.abspath(obj[PROP_MANIFEST]))
+    name = ply_for_frame(manifest, frame)
+    path = os.path.join(manifest["_folder"], name)
+    shown = "%s@%d" % (path, os.stat(path).st_mtime_ns) if os.path.exists(path) else path
+    if obj.data.get(PROP_SHOWN) == shown:
+        return
+    set_mesh_particles(obj.data, READER.frame(path), shown)
+
+
+def cache_objects(scene):
+    return [o for o in scene.objects if o.type == "MESH" and PROP_MANIFEST in o]
+
+
+@persistent
+def on_frame_change(scene, depsgraph=None):
+    for obj in cache_objects(scene):
+        try:
+            update_object(obj, scene.frame_current)
+        except (CacheError, OSError) as e:
+            # No operator to report to while playing: say it on the console and show no points
+            # rather than a stale frame.
+            print("Keyswarm cache: %s: %s" % (obj.name, e))
+            obj.data.clear_geometry()
+            obj.data[PROP_SHOWN] = ""
+
+
+@persistent
+def on_load(_file):
+    """After a .blend is opened, its cache objects show the current frame from the files."""
+    ensure_handlers()
+    for scene in bpy.data.scenes:
+        on_frame_change(scene)
+
+
+def ensure_handlers():
+    if on_frame_change not in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.append(on_frame_change)
+    if on_load not in bpy.app.handlers.load_post:
+        bpy.app.handlers.load_post.append(on_load)
+
+
+# ---------------------------------------------------------------------------------------------
+# The ready look: points of the particle's radius and colour, and Keyswarm's camera
+
+
+def enabled_output(node):
+    return next(s for s in node.outputs if s.enabled)
+
+
+def new_group_socket(group, in_out, socket_type, name):
+    if hasattr(group, "interface"):  # Blender 4.0 and later
+        return group.interface.new_socket(name, in_out=in_out, socket_type=socket_type)
+    sockets = group.inputs if in_out == "INPUT" else group.outputs
+    return sockets.new(socket_type, name)
+
+
+def group_input_identifier(group, name):
+    """The key a Geometry Nodes modifier stores the group input `name` under."""
+    if hasattr(group, "interface"):
+        return group.interface.items_tree[name].identifier
+    return group.inputs[name].identifier
+
+
+def make_points_group(name, material):
+    """Geometry Nodes: vertices -> points with radius = size * Radius Scale, with the material.
+    Mesh to Points carries the point attributes over; the colour is stored once more under
+    SHADER_COLOR for the material, because Cycles 3.4 does not hand a point-cloud attribute
+    named `color` to shaders."""
+    group = bpy.data.node_groups.new(name, "GeometryNodeTree")
+    new_group_socket(group, "INPUT", "NodeSocketGeometry", "Geometry")
+    scale_socket = new_group_socket(group, "INPUT", "NodeSocketFloat", "Radius Scale")
+    scale_socket.default_value = 1.0
+    scale_socket.min_value = 0.0
+    new_group_socket(group, "OUTPUT", "NodeSocketGeometry", "Geometry")
+    nodes, links = group.nodes, group.links
+    group_in = nodes.new("NodeGroupInput")
+    group_out = nodes.new("NodeGroupOutput")
+    size = nodes.new("GeometryNodeInputNamedAttribute")
+    size.data_type = "FLOAT"
+    size.inputs["Name"].default_value = "size"
+    radius = nodes.new("ShaderNodeMath")
+    radius.operation = "MULTIPLY"
+    to_points = nodes.new("GeometryNodeMeshToPoints")
+    to_points.mode = "VERTICES"
+    color = nodes.new("GeometryNodeInputNamedAttribute")
+    color.data_type = "FLOAT_COLOR"
+    color.inputs["Name"].default_value = "color"
+    store = nodes.new("GeometryNodeStoreNamedAttribute")
+    store.data_type = "FLOAT_COLOR"
+    store.domain = "POINT"
+    store.inputs["Name"].default_value = SHADER_COLOR
+    set_material = nodes.new("GeometryNodeSetMaterial")
+    set_material.inputs["Material"].default_value = material
+    links.new(enabled_output(size), radius.inputs[0])
+    links.new(group_in.outputs["Radius Scale"], radius.inputs[1])
+    links.new(group_in.outputs["Geometry"], to_points.inputs["Mesh"])
+    links.new(radius.outputs[0], to_points.inputs["Radius"])
+    links.new(to_points.outputs["Points"], store.inputs["Geometry"])
+    links.new(enabled_output(color), next(s for s in store.inputs if s.name == "Value" and s.enabled))
+    links.new(store.outputs["Geometry"], set_material.inputs["Geometry"])
+    links.new(set_material.outputs["Geometry"], group_out.inputs["Geometry"])
+    for x, node in enumerate((group_in, size, radius, to_points, store, set_material, group_out)):
+        node.location = (200 * x, 0)
+    color.location = (600, -200)
+    return group
+
+
+def make_material(name, blend, exposure):
+    """Emissive particles like Keyswarm's sprites: the colour (linear RGB, alpha = opacity) glows
+    with the exposure. Additive: each point adds opacity x colour over what is behind it;
+    alpha: each point covers what is behind it by its opacity. Back faces are transparent, so a
+    sphere counts once."""
+    material = bpy.data.materials.new(name)
+    material.use_nodes = True
+    material.blend_method = "BLEND"
+    nodes, links = material.node_tree.nodes, material.node_tree.links
+    nodes.clear()
+    attribute = nodes.new("ShaderNodeAttribute")
+    attribute.attribute_type = "GEOMETRY"
+    attribute.attribute_name = SHADER_COLOR
+    emission = nodes.new("ShaderNodeEmission")
+    transparent = nodes.new("ShaderNodeBsdfTransparent")
+    geometry = nodes.new("ShaderNodeNewGeometry")
+    face = nodes.new("ShaderNodeMixShader")
+    output = nodes.new("ShaderNodeOutputMaterial")
+    links.new(attribute.outputs["Color"], emission.inputs["Color"])
+    if blend == "alpha":
+        emission.inputs["Strength"].default_value = exposure
+        particle = nodes.new("ShaderNodeMixShader")
+        links.new(attribute.outputs["Alpha"], particle.inputs["Fac"])
+        links.new(transparent.outputs["BSDF"], particle.inputs[1])
+        links.new(emission.outputs["Emission"], particle.inputs[2])
+    else:
+        strength = nodes.new("ShaderNodeMath")
+        strength.operation = "MULTIPLY"
+        strength.inputs[1].default_value = exposure
+        links.new(attribute.outputs["Alpha"], strength.inputs[0])
+        links.new(strength.outputs[0], emission.inputs["Strength"])
+        particle = nodes.new("ShaderNodeAddShader")
+        links.new(transparent.outputs["BSDF"], particle.inputs[0])
+        links.new(emission.outputs["Emission"], particle.inputs[1])
+    links.new(geometry.outputs["Backfacing"], face.inputs["Fac"])
+    links.new(particle.outputs[0], face.inputs[1])
+    links.new(transparent.outputs["BSDF"], face.inputs[2])
+    links.new(face.outputs["Shader"], output.inputs["Surface"])
+    for x, node in enumerate((attribute, emission, particle, face, output)):
+        node.location = (220 * x, 0)
+    transparent.location = (440, -220)
+    geometry.location = (440, 220)
+    return material
+
+
+def keyswarm_camera(manifest):
+    """The manifest's camera, or the default Keyswarm view for manifests written before it."""
+    camera = manifest.get("camera")
+    if camera is None:
+        return {"centerX": 0.0, "centerY": 0.0, "visibleHeight": 2.0,
+                "width": manifest["width"], "height": manifest["height"]}
+    return camera
+
+
+def make_camera(name, camera):
+    """Keyswarm's view as an orthographic camera over the xy plane, looking down -z with +y up
+    (Blender's unrotated camera), `visibleHeight` units tall. The camera stands far above any
+    particle so that the whole cloud is in front of it."""
+    data = bpy.data.cameras.new(name)
+    data.type = "ORTHO"
+    data.sensor_fit = "VERTICAL"
+    data.ortho_scale = camera["visibleHeight"]
+    distance = 50.0 * camera["visibleHeight"]
+    data.clip_start = distance * 1e-4
+    data.clip_end = 2.0 * distance
+    obj = bpy.data.objects.new(name, data)
+    obj.location = (camera["centerX"], camera["centerY"], distance)
+    return obj
+
+
+def set_up_scene(scene, manifest, camera_object):
+    camera = keyswarm_camera(manifest)
+    scene.render.fps = manifest["fps"]
+    scene.render.fps_base = 1.0
+    plys = manifest["_plys"]
+    scene.frame_start = min(plys)
+    scene.frame_end = max(plys)
+    scene.render.resolution_x = int(camera["width"])
+    scene.render.resolution_y = int(camera["height"])
+    scene.render.resolution_percentage = 100
+    scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1.0
+    scene.camera = camera_object
+    # The frame handler edits the mesh: keep the interface from touching it during a render.
+    scene.render.use_lock_interface = True
+    scene.render.engine = "CYCLES"
+    # Some builds (Debian's among them) have Cycles without OpenImageDenoise, and a render with
+    # the default denoiser on then fails.
+    try:
+        import _cycles
+        if not _cycles.with_openimagedenoise:
+            scene.cycles.use_denoising = False
+    except ImportError:
+        pass
+    # Dense smoke overlaps many transparent points along one ray.
+    scene.cycles.transparent_max_bounces = max(scene.cycles.transparent_max_bounces, 256)
+    # Keyswarm's frames are plain sRGB of linear colours: the Standard view matches them.
+    scene.view_settings.view_transform = "Standard"
+    look = manifest.get("render") or {}
+    background = look.get("background", [0.0, 0.0, 0.0, 1.0])
+    if scene.world is None:
+        scene.world = bpy.data.worlds.new("Keyswarm background")
+    scene.world.use_nodes = True
+    world_background = scene.world.node_tree.nodes.get("Background")
+    if world_background is not None:
+        world_background.inputs["Color"].default_value = tuple(background[:3]) + (1.0,)
+        world_background.inputs["Strength"].default_value = 1.0
+    scene.render.film_transparent = background[3] < 1.0
+
+
+def import_cache(context, path):
+    """Builds the cache object, its look and the camera; returns the object."""
+    manifest_path = manifest_path_for(path)
+    manifest = READER.manifest(manifest_path)
+    for frame, name in sorted(manifest["_plys"].items()):
+        if not os.path.isfile(os.path.join(manifest["_folder"], name)):
+            raise CacheError("%s: no such file (listed in %s for frame %d)"
+                             % (os.path.join(manifest["_folder"], name), manifest_path, frame))
+    scene = context.scene
+    title = os.path.splitext(manifest.get("scene") or "")[0] or "Keyswarm"
+    look = manifest.get("render") or {}
+    mesh = bpy.data.meshes.new(title + " particles")
+    obj = bpy.data.objects.new(title + " particles", mesh)
+    obj[PROP_MANIFEST] = manifest_path
+    start = scene.frame_current
+    plys = manifest["_plys"]
+    first = start if min(plys) <= start <= max(plys) else min(plys)
+    try:
+        update_object(obj, first)
+    except CacheError:
+        bpy.data.objects.remove(obj)
+        bpy.data.meshes.remove(mesh)
+        raise
+    material = make_material(title + " particles", look.get("blend", "additive"),
+                             float(look.get("exposure", 1.0)))
+    modifier = obj.modifiers.new("Keyswarm points", "NODES")
+    modifier.node_group = make_points_group(title + " points", material)
+    modifier[group_input_identifier(modifier.node_group, "Radius Scale")] = float(
+        look.get("sizeMultiplier", 1.0))
+    obj.data.materials.append(material)
+    context.collection.objects.link(obj)
+    camera_object = make_camera(title + " camera", keyswarm_camera(manifest))
+    context.collection.objects.link(camera_object)
+    set_up_scene(scene, manifest, camera_object)
+    ensure_handlers()
+    scene.frame_set(first)
+    for other in context.view_layer.objects:
+        other.select_set(False)
+    obj.select_set(True)
+    context.view_layer.objects.active = obj
+    return obj
+
+
+class ImportKeyswarmCache(bpy.types.Operator, ImportHelper):
+    """Import a Keyswarm particle cache folder (manifest.json and one PLY per frame)"""
+
+    bl_idname = "import_scene.keyswarm_cache"
+    bl_label = "Import Keyswarm cache"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filename_ext = ".json"
+    filter_glob: StringProperty(default="manifest.json", options={"HIDDEN"})
+    directory: StringProperty(name="Cache folder", subtype="DIR_PATH",
+                              description="The folder `keyswarm render --ply` wrote")
+
+    def execute(self, context):
+        path = self.filepath if self.filepath and not os.path.isdir(self.filepath) else self.directory
+        if not path:
+            self.report({"ERROR"}, "Keyswarm cache: give the cache folder or its manifest.json")
+            return {"CANCELLED"}
+        try:
+            obj = import_cache(context, path)
+        except CacheError as e:
+            self.report({"ERROR"}, "Keyswarm cache: %s" % e)
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Keyswarm cache: %s follows %s" % (obj.name, obj[PROP_MANIFEST]))
+        return {"FINISHED"}
+
+
+def menu_import(self, _context):
+    self.layout.operator(ImportKeyswarmCache.bl_idname, text="Keyswarm cache (manifest.json)")
+
+
+def register():
+    bpy.utils.register_class(ImportKeyswarmCache)
+    bpy.types.TOPBAR_MT_file_import.append(menu_import)
+    ensure_handlers()
+
+
+def unregister():
+    bpy.types.TOPBAR_MT_file_import.remove(menu_import)
+    bpy.utils.unregister_class(ImportKeyswarmCache)
+    if on_frame_change in bpy.app.handlers.frame_change_post:
+        bpy.app.handlers.frame_change_post.remove(on_frame_change)
+    if on_load in bpy.app.handlers.load_post:
+        bpy.app.handlers.load_post.remove(on_load)
+
+
+if __name__ == "__main__":
+    register()
