@@ -35,3 +35,11 @@ keyswarm_add_test(test_cli_bounds
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_bounds keyswarm)
+
+# Issue 15: the Blender add-on (packaging/blender) imports a cache the binary wrote; runs blender.
+keyswarm_add_test(test_cli_blender
+    SOURCES test_cli_blender.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_blender keyswarm)

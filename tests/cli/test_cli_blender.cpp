@@ -1,0 +1,333 @@
+// The Blender add-on (packaging/blender/keyswarm_cache.py) against Blender itself: a cache made
+// by the real `keyswarm render --ply` is imported by `blender -b` with the add-on installed the way
+// a user installs it; the points Blender holds at two frames must be the PLY's particles to the
+// bit (positions, colours, sizes, opacities, velocities, ids), the scene must take the manifest's
+// frame rate, range, resolution and camera, bad caches must be refused with a message, and a
+// Cycles render of a frame must cover the pixels Keyswarm's own PNG of that frame covers.
+//
+// The comparison reads the PLY files with Keyswarm's PlyReader, not with the add-on's reader, so
+// the two implementations check each other.
+
+#include "cli_runner.h"
+#include "render/ply_reader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+// letter-s: at frame 60 the smoke ball is on its way, at 101 it has nearly formed the "S".
+constexpr int kFrameA = 60;
+constexpr int kFrameB = 101;
+constexpr int kWidth = 160;
+constexpr int kHeight = 90;
+constexpr int kFps = 25;
+constexpr double kCenterX = 0.15;
+constexpr double kCenterY = -0.1;
+constexpr double kViewHeight = 2.4;
+// A pixel is covered when a channel differs from the (black) background by more than this.
+constexpr int kCoverThreshold = 32;
+// Cycles' spheres against Keyswarm's soft sprites, 16 samples: measured 0.967 on this scene
+// (0.365 against the other frame); 0.85 leaves room for sampling noise and other Cycles versions.
+constexpr double kMinIoU = 0.85;
+
+/// Attribute name -> the values Blender must hold for it.
+using CachedColumns = std::vector<std::pair<QString, std::vector<float>>>;
+
+bool writeAll(const QString& path, const QByteArray& bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
+bool copyFolder(const QString& from, const QString& to)
+{
+    if (!QDir().mkpath(to))
+        return false;
+    for (const QString& name : QDir(from).entryList(QDir::Files))
+        if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
+            return false;
+    return true;
+}
+
+/// letter-s with its own frame rate and view, so that nothing the test checks is a default.
+QByteArray sceneWithView()
+{
+    QJsonObject doc = QJsonDocument::fromJson(readAll(example(QStringLiteral("letter-s")))).object();
+    QJsonObject settings = doc.value("settings").toObject();
+    settings["fps"] = kFps;
+    settings["view"] = QJsonObject{{"center", QJsonArray{kCenterX, kCenterY}}, {"height", kViewHeight}};
+    doc["settings"] = settings;
+    return QJsonDocument(doc).toJson();
+}
+
+/// Floats (or ints) Blender wrote with array.tofile: native byte order, which is this machine's.
+template <typename T> std::vector<T> readArray(const QString& path)
+{
+    const QByteArray bytes = readAll(path);
+    std::vector<T> values(static_cast<std::size_t>(bytes.size()) / sizeof(T));
+    std::memcpy(values.data(), bytes.constData(), values.size() * sizeof(T));
+    return values;
+}
+
+/// The particles' columns interleaved as Blender stores them (xyz xyz ..., rgba rgba ...).
+std::vector<float> interleaved(std::initializer_list<const std::vector<float>*> columns)
+{
+    std::vector<float> out;
+    const std::size_t n = (*columns.begin())->size();
+    out.reserve(n * columns.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (const std::vector<float>* column : columns)
+            out.push_back((*column)[i]);
+    return out;
+}
+
+/// Which pixels differ from black by more than kCoverThreshold in some channel.
+std::vector<bool> coverage(const QImage& image)
+{
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+    std::vector<bool> mask;
+    mask.reserve(static_cast<std::size_t>(rgb.width()) * rgb.height());
+    for (int y = 0; y < rgb.height(); ++y)
+        for (int x = 0; x < rgb.width(); ++x) {
+            const QRgb p = rgb.pixel(x, y);
+            mask.push_back(qMax(qRed(p), qMax(qGreen(p), qBlue(p))) > kCoverThreshold);
+        }
+    return mask;
+}
+
+/// Intersection over union of two equally sized masks (0 when both are empty).
+double iou(const std::vector<bool>& a, const std::vector<bool>& b)
+{
+    std::size_t both = 0, either = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        both += a[i] && b[i];
+        either += a[i] || b[i];
+    }
+    return either == 0 ? 0.0 : static_cast<double>(both) / static_cast<double>(either);
+}
+
+} // namespace
+
+class TestCliBlender : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_work;
+    QString m_cache;
+    QString m_out;
+    QJsonObject m_result;
+
+    QString ply(int frame) const
+    {
+        return QDir(m_cache).filePath(QStringLiteral("frame_%1.ply").arg(frame, 4, 10, QLatin1Char('0')));
+    }
+    QString png(int frame) const
+    {
+        return QDir(m_cache).filePath(QStringLiteral("frame_%1.png").arg(frame, 4, 10, QLatin1Char('0')));
+    }
+    QString bin(const QString& tag, const QString& name) const
+    {
+        return QDir(m_out).filePath(QStringLiteral("%1_%2.bin").arg(tag, name));
+    }
+
+    /// Everything Blender reported for one dump ("frame_a", ...) equals the PLY of `frame`.
+    void compareWithPly(const QString& tag, int frame)
+    {
+        QString error;
+        const auto particles = ks::render::PlyReader::read(ply(frame), &error);
+        QVERIFY2(particles, qPrintable(error));
+        const QJsonObject info = m_result.value(tag).toObject();
+        const std::size_t n = particles->count();
+        QVERIFY(n > 0);
+        QCOMPARE(info.value("count").toInteger(), static_cast<qint64>(n));
+        QCOMPARE(info.value("faces").toInteger(-1), qint64(0));
+        QCOMPARE(info.value("edges").toInteger(-1), qint64(0));
+        const QJsonObject attributes = info.value("attributes").toObject();
+        for (const auto& [name, type] :
+             {std::pair{"color", "FLOAT_COLOR"}, std::pair{"size", "FLOAT"}, std::pair{"opacity", "FLOAT"},
+              std::pair{"velocity", "FLOAT_VECTOR"}, std::pair{"id", "INT"}}) {
+            const QJsonArray typeAndDomain = attributes.value(QLatin1String(name)).toArray();
+            QCOMPARE(typeAndDomain.at(0).toString(), QLatin1String(type));
+            QCOMPARE(typeAndDomain.at(1).toString(), QStringLiteral("POINT"));
+        }
+        const CachedColumns expected{
+            {QStringLiteral("position"), interleaved({&particles->x, &particles->y, &particles->z})},
+            {QStringLiteral("color"),
+             interleaved({&particles->r, &particles->g, &particles->b, &particles->a})},
+            {QStringLiteral("size"), particles->size},
+            {QStringLiteral("opacity"), particles->a},
+            {QStringLiteral("velocity"), interleaved({&particles->vx, &particles->vy, &particles->vz})}};
+        for (const auto& [name, values] : expected) {
+            const std::vector<float> got = readArray<float>(bin(tag, name));
+            QVERIFY2(got.size() == values.size(), qPrintable(tag + QLatin1Char(' ') + name));
+            // Bit for bit: the add-on must hand Blender the very floats of the cache.
+            QVERIFY2(std::memcmp(got.data(), values.data(), got.size() * sizeof(float)) == 0,
+                     qPrintable(QStringLiteral("%1 %2 differs from %3").arg(tag, name, ply(frame))));
+        }
+        const std::vector<std::int32_t> ids = readArray<std::int32_t>(bin(tag, QStringLiteral("id")));
+        QCOMPARE(ids.size(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            QCOMPARE(static_cast<std::uint32_t>(ids[i]), particles->id[i]);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        const QString blender = QStandardPaths::findExecutable(QStringLiteral("blender"));
+        if (blender.isEmpty())
+            QSKIP("blender is not installed (apt-get install blender): the add-on is not tested");
+        QVERIFY(m_work.isValid());
+
+        const QString scene = m_work.filePath(QStringLiteral("letter-s.keyswarm"));
+        QVERIFY(writeAll(scene, sceneWithView()));
+        m_cache = m_work.filePath(QStringLiteral("cache"));
+        const CliResult rendered = runKeyswarm(
+            {QStringLiteral("render"), scene, QStringLiteral("-o"), m_cache, QStringLiteral("--ply"),
+             QStringLiteral("--frames"), QStringLiteral("%1-%2").arg(kFrameA).arg(kFrameB),
+             QStringLiteral("--size"), QStringLiteral("%1x%2").arg(kWidth).arg(kHeight),
+             QStringLiteral("--progress"), QStringLiteral("none")});
+        KS_EXPECT_EXIT(rendered, 0);
+
+        // Caches the import must refuse, each for its own reason.
+        const QString empty = m_work.filePath(QStringLiteral("empty"));
+        QVERIFY(QDir().mkpath(empty));
+        const QString notJson = m_work.filePath(QStringLiteral("not-json/manifest.json"));
+        QVERIFY(QDir().mkpath(QFileInfo(notJson).path()));
+        QVERIFY(writeAll(notJson, "{ \"format\": \"keyswarm-export\", "));
+        const QString truncated = m_work.filePath(QStringLiteral("truncated"));
+        QVERIFY(copyFolder(m_cache, truncated));
+        {
+            const QString first = QDir(truncated).filePath(QFileInfo(ply(kFrameA)).fileName());
+            QVERIFY(writeAll(first, readAll(first).chopped(7)));
+        }
+        const QString missing = m_work.filePath(QStringLiteral("missing"));
+        QVERIFY(copyFolder(m_cache, missing));
+        QVERIFY(QFile::remove(QDir(missing).filePath(QFileInfo(ply(kFrameB)).fileName())));
+        const QString noPly = m_work.filePath(QStringLiteral("no-ply"));
+        QVERIFY(QDir().mkpath(noPly));
+        {
+            QJsonObject manifest =
+                QJsonDocument::fromJson(readAll(QDir(m_cache).filePath(QStringLiteral("manifest.json"))))
+                    .object();
+            QJsonArray frames;
+            for (const QJsonValue& frame : manifest.value("frames").toArray()) {
+                QJsonObject o = frame.toObject();
+                o.remove("ply");
+                frames.append(o);
+            }
+            manifest["frames"] = frames;
+            QVERIFY(writeAll(QDir(noPly).filePath(QStringLiteral("manifest.json")),
+                             QJsonDocument(manifest).toJson()));
+        }
+
+        m_out = m_work.filePath(QStringLiteral("blender"));
+        QVERIFY(QDir().mkpath(m_out));
+        const QString home = m_work.filePath(QStringLiteral("home"));
+        QVERIFY(QDir().mkpath(home));
+        QProcessEnvironment env = headlessEnvironment();
+        env.insert(QStringLiteral("HOME"), home); // the add-on installs into this user's config only
+        QProcess process;
+        process.setProcessEnvironment(env);
+        process.start(blender,
+                      {QStringLiteral("-b"), QStringLiteral("--factory-startup"), QStringLiteral("--python"),
+                       sourcePath(QStringLiteral("tests/cli/blender_import_check.py")), QStringLiteral("--"),
+                       sourcePath(QStringLiteral("packaging/blender/keyswarm_cache.py")), m_cache,
+                       QString::number(kFrameA), QString::number(kFrameB), m_out, empty, notJson, truncated,
+                       missing, noPly});
+        QVERIFY2(process.waitForStarted(30000), "could not start blender");
+        const bool finished = process.waitForFinished(240000);
+        const QString log =
+            QString::fromLocal8Bit(process.readAllStandardOutput() + process.readAllStandardError());
+        if (!finished)
+            process.kill();
+        QVERIFY2(finished, "blender timed out");
+        QVERIFY2(process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0, qPrintable(log));
+        QJsonParseError parseError;
+        m_result =
+            QJsonDocument::fromJson(readAll(QDir(m_out).filePath(QStringLiteral("result.json"))), &parseError)
+                .object();
+        QVERIFY2(parseError.error == QJsonParseError::NoError,
+                 qPrintable(QStringLiteral("no result.json from blender; its output:\n") + log));
+    }
+
+    void badCachesAreRefusedWithAMessage()
+    {
+        const QJsonArray errors = m_result.value("errors").toArray();
+        QCOMPARE(errors.size(), 5);
+        const QStringList expected{
+            QStringLiteral("empty/manifest.json: no such file"),
+            QStringLiteral("not-json/manifest.json: not valid JSON"),
+            QStringLiteral("truncated/frame_%1.ply: truncated").arg(kFrameA, 4, 10, QLatin1Char('0')),
+            QStringLiteral("missing/frame_%1.ply: no such file (listed in")
+                .arg(kFrameB, 4, 10, QLatin1Char('0')),
+            QStringLiteral("no-ply/manifest.json: lists no PLY files")};
+        for (int i = 0; i < errors.size(); ++i) {
+            const QString message = errors[i].toString();
+            QVERIFY2(message.contains(QStringLiteral("Keyswarm cache: ")) && message.contains(expected[i]),
+                     qPrintable(QStringLiteral("expected '%1' in '%2'").arg(expected[i], message)));
+        }
+        // Nothing half-imported is left behind.
+        QCOMPARE(m_result.value("objects_after_errors").toInt(-1), 0);
+        QCOMPARE(m_result.value("mesh_objects").toInt(), 1);
+    }
+
+    void pointsFollowTheCacheFrameByFrame()
+    {
+        compareWithPly(QStringLiteral("frame_a"), kFrameA);
+        compareWithPly(QStringLiteral("frame_b"), kFrameB);
+    }
+
+    void aReopenedFileStillFollowsTheCache() { compareWithPly(QStringLiteral("reopened_a"), kFrameA); }
+
+    void theSceneTakesTheManifestsTimingAndCamera()
+    {
+        const QJsonObject scene = m_result.value("scene").toObject();
+        QCOMPARE(scene.value("fps").toInt(), kFps);
+        QCOMPARE(scene.value("fps_base").toDouble(), 1.0);
+        QCOMPARE(scene.value("frame_start").toInt(), kFrameA);
+        QCOMPARE(scene.value("frame_end").toInt(), kFrameB);
+        QCOMPARE(scene.value("resolution").toArray(), (QJsonArray{kWidth, kHeight, 100}));
+        QCOMPARE(scene.value("camera_type").toString(), QStringLiteral("ORTHO"));
+        QCOMPARE(scene.value("sensor_fit").toString(), QStringLiteral("VERTICAL"));
+        QCOMPARE(static_cast<float>(scene.value("ortho_scale").toDouble()), static_cast<float>(kViewHeight));
+        const QJsonArray location = scene.value("camera_location").toArray();
+        QCOMPARE(static_cast<float>(location.at(0).toDouble()), static_cast<float>(kCenterX));
+        QCOMPARE(static_cast<float>(location.at(1).toDouble()), static_cast<float>(kCenterY));
+        QVERIFY(location.at(2).toDouble() > 0.0); // above the xy plane, looking down -z
+        QCOMPARE(scene.value("camera_rotation").toArray(), (QJsonArray{0.0, 0.0, 0.0}));
+        QCOMPARE(scene.value("modifiers").toArray(), QJsonArray{QStringLiteral("NODES")});
+    }
+
+    void aCyclesRenderCoversWhatKeyswarmDrew()
+    {
+        const QImage blender(m_result.value("render").toString());
+        QVERIFY2(!blender.isNull(), "Blender wrote no render");
+        QCOMPARE(blender.size(), QSize(kWidth, kHeight));
+        const QImage frameB(png(kFrameB));
+        const QImage frameA(png(kFrameA));
+        QVERIFY(!frameB.isNull() && !frameA.isNull());
+        const std::vector<bool> drawn = coverage(blender);
+        const double same = iou(drawn, coverage(frameB));
+        const double other = iou(drawn, coverage(frameA));
+        qInfo("IoU of the covered pixels, Blender vs Keyswarm: %.3f at frame %d, %.3f against frame %d", same,
+              kFrameB, other, kFrameA);
+        QVERIFY2(same >= kMinIoU, qPrintable(QStringLiteral("IoU %1 < %2").arg(same).arg(kMinIoU)));
+        // The render was started at frame A's state: it shows frame B, not what was on screen.
+        QVERIFY(same > other);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliBlender)
+#include "test_cli_blender.moc"
