@@ -12,6 +12,10 @@ install(FILES desktop/${KEYSWARM_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTAL
 install(FILES desktop/${KEYSWARM_APP_ID}.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
     RENAME ${KEYSWARM_APP_ID}.xml)
 
+# The Blender add-on that imports a `render --ply` cache (docs/blender.md). Blender
+# does not look here: users install it from this folder (Edit > Preferences > Add-ons > Install).
+install(FILES blender/keyswarm_cache.py DESTINATION ${CMAKE_INSTALL_DATADIR}/keyswarm/blender)
+
 # The licence in Debian's machine-readable copyright format (the MIT licence of LICENSE, which
 # Debian calls Expat), where Debian policy puts it.
 # (CMAKE_INSTALL_DOCDIR would be doc/Keyswarm, after the project name; the package is keyswarm.)
@@ -33,7 +37,8 @@ still arrive exactly on their keyframed targets (Dingle and Keyser 2005). Target
 polygons, text in any installed font, SVG files and images.
 
 The package holds the editor, the headless 'keyswarm render' command line for render machines,
-and example scenes in /usr/share/keyswarm/examples.")
+example scenes in /usr/share/keyswarm/examples, and a Blender add-on that imports the particle
+cache, in /usr/share/keyswarm/blender.")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_STRIP_FILES ON)
 
@@ -51,5 +56,7 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6gui6, libqt6svg6, fonts-dejavu-core")
 # ffmpeg encodes preview videos (--video); wayland and the extra image formats (TIFF, WebP) are for
 # the editor and the image importer.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, qt6-wayland, qt6-image-formats-plugins")
+# Blender runs the add-on in /usr/share/keyswarm/blender.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender")
 
 include(CPack)

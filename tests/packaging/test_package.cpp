@@ -255,6 +255,20 @@ private slots:
         }
     }
 
+    void blenderAddonIsInstalled()
+    {
+        // docs/blender.md tells users to install it from here; it is the source file as is.
+        QFile original(QDir(sourceDir()).filePath(QStringLiteral("packaging/blender/keyswarm_cache.py")));
+        QFile copy(installed(QStringLiteral("usr/share/keyswarm/blender/keyswarm_cache.py")));
+        QVERIFY2(original.open(QIODevice::ReadOnly) && copy.open(QIODevice::ReadOnly),
+                 "usr/share/keyswarm/blender/keyswarm_cache.py is not installed");
+        QVERIFY2(original.readAll() == copy.readAll(),
+                 "the installed Blender add-on differs from the source");
+        QVERIFY2(
+            packageNames(m_control.value(QStringLiteral("Suggests"))).contains(QStringLiteral("blender")),
+            qPrintable(m_control.value(QStringLiteral("Suggests"))));
+    }
+
     void desktopEntryValidatesAndPointsAtInstalledFiles()
     {
         const QString desktop =
