@@ -20,6 +20,8 @@ result = {}
 
 bpy.ops.preferences.addon_install(filepath=addon)
 bpy.ops.preferences.addon_enable(module="keyswarm_cache")
+# File > Import lists it.
+result["import_menu"] = [f.__module__ for f in bpy.types.TOPBAR_MT_file_import._dyn_ui_initialize()]
 
 # The factory scene's cube, light and camera are not part of the cache.
 for obj in list(bpy.data.objects):

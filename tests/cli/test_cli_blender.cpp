@@ -262,6 +262,12 @@ private slots:
                  qPrintable(QStringLiteral("no result.json from blender; its output:\n") + log));
     }
 
+    void fileImportListsTheAddon()
+    {
+        QVERIFY2(m_result.value("import_menu").toArray().contains(QStringLiteral("keyswarm_cache")),
+                 "File > Import has no entry from the keyswarm_cache add-on");
+    }
+
     void badCachesAreRefusedWithAMessage()
     {
         const QJsonArray errors = m_result.value("errors").toArray();
