@@ -158,18 +158,19 @@ def read_ply(path):
         values = column(name)
         return values if values.typecode == "f" else array.array("f", values)
 
+    ones = array.array("f", [1.0]) * count
     if all(n in offsets for n in ("linear_red", "linear_green", "linear_blue")):
         rgb = [floats(n, 1.0) for n in ("linear_red", "linear_green", "linear_blue")]
     elif all(n in offsets for n in ("red", "green", "blue")):
         rgb = [array.array("f", (SRGB_TO_LINEAR[b] for b in column(n))) for n in ("red", "green", "blue")]
     else:
-        rgb = [floats("red", 1.0)] * 3
+        rgb = [ones] * 3
     if "opacity" in offsets:
         opacity = floats("opacity", 1.0)
     elif "alpha" in offsets:
         opacity = array.array("f", (b / 255.0 for b in column("alpha")))
     else:
-        opacity = floats("opacity", 1.0)
+        opacity = ones
     ids = column("id") if "id" in offsets else array.array("i", range(count))
     return {
         "position": interleave([floats("x", 0.0), floats("y", 0.0), floats("z", 0.0)]),
@@ -187,6 +188,10 @@ def manifest_path_for(path):
     if os.path.isdir(path):
         return os.path.join(path, MANIFEST_NAME)
     return path
+
+
+def is_integer(value):
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def read_manifest(path):
@@ -208,9 +213,9 @@ def read_manifest(path):
     frames = manifest.get("frames")
     if not isinstance(frames, list):
         raise CacheError("%s: frames: must be a list" % path)
-    plys = {}
+    plys, counts = {}, {}
     for i, entry in enumerate(frames):
-        if not isinstance(entry, dict) or not isinstance(entry.get("frame"), int):
+        if not isinstance(entry, dict) or not is_integer(entry.get("frame")):
             raise CacheError("%s: frames[%d].frame: must be an integer" % (path, i))
         name = entry.get("ply")
         if name is None:
@@ -218,11 +223,14 @@ def read_manifest(path):
         if not isinstance(name, str) or name in ("", ".", "..") or "/" in name or "\\" in name:
             raise CacheError("%s: frames[%d].ply: must be a plain file name inside the cache folder"
                              % (path, i))
+        if not is_integer(entry.get("particleCount")) or entry["particleCount"] < 0:
+            raise CacheError("%s: frames[%d].particleCount: must be a count" % (path, i))
         plys[entry["frame"]] = name
+        counts[name] = entry["particleCount"]
     if not plys:
         raise CacheError("%s: lists no PLY files (render with --ply to write a particle cache)" % path)
     for key in ("fps", "width", "height"):
-        if not isinstance(manifest.get(key), int) or manifest[key] < 1:
+        if not is_integer(manifest.get(key)) or manifest[key] < 1:
             raise CacheError("%s: %s: must be a positive integer" % (path, key))
     camera = manifest.get("camera")
     if camera is not None:
@@ -232,6 +240,7 @@ def read_manifest(path):
         if camera["visibleHeight"] <= 0 or camera["width"] < 1 or camera["height"] < 1:
             raise CacheError("%s: camera: visibleHeight, width and height must be positive" % path)
     manifest["_plys"] = plys
+    manifest["_counts"] = counts
     manifest["_folder"] = os.path.dirname(path)
     return manifest
 
@@ -322,7 +331,11 @@ def update_object(obj, frame):
     shown = "%s@%d" % (path, os.stat(path).st_mtime_ns) if os.path.exists(path) else path
     if obj.data.get(PROP_SHOWN) == shown:
         return
-    set_mesh_particles(obj.data, READER.frame(path), shown)
+    particles = READER.frame(path)
+    if len(particles["size"]) != manifest["_counts"][name]:
+        raise CacheError("%s: %d particles, but the manifest lists %d" %
+                         (path, len(particles["size"]), manifest["_counts"][name]))
+    set_mesh_particles(obj.data, particles, shown)
 
 
 def cache_objects(scene):

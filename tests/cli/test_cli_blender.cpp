@@ -215,22 +215,30 @@ private slots:
         const QString missing = m_work.filePath(QStringLiteral("missing"));
         QVERIFY(copyFolder(m_cache, missing));
         QVERIFY(QFile::remove(QDir(missing).filePath(QFileInfo(ply(kFrameB)).fileName())));
-        const QString noPly = m_work.filePath(QStringLiteral("no-ply"));
-        QVERIFY(QDir().mkpath(noPly));
-        {
+        // The cache with each frame entry of its manifest changed by `edit`, as a new folder `name`.
+        const auto editedCopy = [this](const QString& name, const auto& edit) {
+            const QString dir = m_work.filePath(name);
             QJsonObject manifest =
                 QJsonDocument::fromJson(readAll(QDir(m_cache).filePath(QStringLiteral("manifest.json"))))
                     .object();
             QJsonArray frames;
             for (const QJsonValue& frame : manifest.value("frames").toArray()) {
                 QJsonObject o = frame.toObject();
-                o.remove("ply");
+                edit(o);
                 frames.append(o);
             }
             manifest["frames"] = frames;
-            QVERIFY(writeAll(QDir(noPly).filePath(QStringLiteral("manifest.json")),
-                             QJsonDocument(manifest).toJson()));
-        }
+            return copyFolder(m_cache, dir) &&
+                   QFile::remove(QDir(dir).filePath(QStringLiteral("manifest.json"))) &&
+                   writeAll(QDir(dir).filePath(QStringLiteral("manifest.json")),
+                            QJsonDocument(manifest).toJson());
+        };
+        const QString noPly = m_work.filePath(QStringLiteral("no-ply"));
+        QVERIFY(editedCopy(QStringLiteral("no-ply"), [](QJsonObject& o) { o.remove("ply"); }));
+        const QString miscounted = m_work.filePath(QStringLiteral("miscounted"));
+        QVERIFY(editedCopy(QStringLiteral("miscounted"), [](QJsonObject& o) {
+            o["particleCount"] = o.value("particleCount").toInteger() - 1;
+        }));
 
         m_out = m_work.filePath(QStringLiteral("blender"));
         QVERIFY(QDir().mkpath(m_out));
@@ -245,7 +253,7 @@ private slots:
                        sourcePath(QStringLiteral("tests/cli/blender_import_check.py")), QStringLiteral("--"),
                        sourcePath(QStringLiteral("packaging/blender/keyswarm_cache.py")), m_cache,
                        QString::number(kFrameA), QString::number(kFrameB), m_out, empty, notJson, truncated,
-                       missing, noPly});
+                       missing, noPly, miscounted});
         QVERIFY2(process.waitForStarted(30000), "could not start blender");
         const bool finished = process.waitForFinished(240000);
         const QString log =
@@ -271,14 +279,16 @@ private slots:
     void badCachesAreRefusedWithAMessage()
     {
         const QJsonArray errors = m_result.value("errors").toArray();
-        QCOMPARE(errors.size(), 5);
+        QCOMPARE(errors.size(), 6);
         const QStringList expected{
             QStringLiteral("empty/manifest.json: no such file"),
             QStringLiteral("not-json/manifest.json: not valid JSON"),
             QStringLiteral("truncated/frame_%1.ply: truncated").arg(kFrameA, 4, 10, QLatin1Char('0')),
             QStringLiteral("missing/frame_%1.ply: no such file (listed in")
                 .arg(kFrameB, 4, 10, QLatin1Char('0')),
-            QStringLiteral("no-ply/manifest.json: lists no PLY files")};
+            QStringLiteral("no-ply/manifest.json: lists no PLY files"),
+            QStringLiteral("miscounted/frame_%1.ply: 6000 particles, but the manifest lists 5999")
+                .arg(kFrameA, 4, 10, QLatin1Char('0'))};
         for (int i = 0; i < errors.size(); ++i) {
             const QString message = errors[i].toString();
             QVERIFY2(message.contains(QStringLiteral("Keyswarm cache: ")) && message.contains(expected[i]),
