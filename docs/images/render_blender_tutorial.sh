@@ -16,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
     --frames 100-210 --size 960x540 --ply --progress none
 
 mkdir "$work/home"
-HOME="$work/home" blender -b --factory-startup --python-expr '
+HOME="$work/home" blender -b --factory-startup --python-exit-code 1 --python-expr '
 import sys
 import bpy
 

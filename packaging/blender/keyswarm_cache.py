@@ -116,9 +116,12 @@ def read_ply(path):
             byte_order = "little" if words[1] == "binary_little_endian" else "big"
         elif words[0] == "element" and len(words) == 3 and words[2].isdigit():
             elements.append((words[1], int(words[2]), []))
+        elif words[0] == "property" and len(elements) > 1:
+            continue  # elements after the vertices (faces, edges) are never read
         elif words[0] == "property" and elements:
             if len(words) != 3 or words[1] not in PLY_TYPES:
-                raise CacheError("%s: header line %d: unsupported property '%s'" % (path, number, line))
+                raise CacheError("%s: header line %d: unsupported vertex property '%s'"
+                                 % (path, number, line))
             elements[-1][2].append((words[2],) + PLY_TYPES[words[1]])
         else:
             raise CacheError("%s: header line %d: cannot parse '%s'" % (path, number, line))

@@ -3,7 +3,8 @@
 # Blender ended up with into OUT (result.json, raw attribute arrays per frame, a Cycles render),
 # for the C++ test to compare with the PLY files and Keyswarm's own PNG. It judges nothing itself.
 #
-# ARGS: ADDON CACHE FRAME_A FRAME_B OUT BAD_CACHE...
+# ARGS: ADDON CACHE FRAME_A FRAME_B OUT OTHER_LAYOUT BAD_CACHE...
+#   OTHER_LAYOUT is a cache whose frame FRAME_A is a PLY in another layout than Keyswarm's;
 #   each BAD_CACHE is a folder or manifest path the import must refuse; its message is recorded.
 
 import array
@@ -13,8 +14,8 @@ import sys
 
 import bpy
 
-addon, cache, frame_a, frame_b, out = sys.argv[sys.argv.index("--") + 1:][:5]
-bad_caches = sys.argv[sys.argv.index("--") + 6:]
+addon, cache, frame_a, frame_b, out, other_layout = sys.argv[sys.argv.index("--") + 1:][:6]
+bad_caches = sys.argv[sys.argv.index("--") + 7:]
 frame_a, frame_b = int(frame_a), int(frame_b)
 result = {}
 
@@ -100,6 +101,12 @@ scene.render.image_settings.file_format = "PNG"
 scene.render.filepath = os.path.join(out, "blender_")
 bpy.ops.render.render(animation=True)
 result["render"] = scene.render.frame_path(frame=frame_b)
+
+# A PLY another tool wrote: the add-on finds the properties by name.
+bpy.ops.import_scene.keyswarm_cache(directory=other_layout)
+obj = bpy.context.view_layer.objects.active
+scene.frame_set(frame_a)
+dump("other_layout")
 
 with open(os.path.join(out, "result.json"), "w") as f:
     json.dump(result, f, indent=1)

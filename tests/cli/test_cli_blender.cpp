@@ -10,6 +10,7 @@
 
 #include "cli_runner.h"
 #include "render/ply_reader.h"
+#include "render/srgb.h"
 
 #include <QDir>
 #include <QFile>
@@ -21,6 +22,9 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <bit>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -58,6 +62,40 @@ bool copyFolder(const QString& from, const QString& to)
         if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
             return false;
     return true;
+}
+
+/// Appends `value` big-endian.
+template <typename T> void putBig(QByteArray& out, T value)
+{
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if constexpr (std::endian::native == std::endian::little)
+        std::reverse(bytes, bytes + sizeof(T));
+    out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
+}
+
+/// The particles as another tool might write them: big-endian, properties in another order and
+/// of other types, an extra property, no size, velocity or linear colour, and an (empty) face
+/// element after the vertices.
+QByteArray otherLayoutPly(const ks::render::CachedParticles& p)
+{
+    QByteArray out = "ply\nformat binary_big_endian 1.0\ncomment another tool's layout\n";
+    out += "element vertex " + QByteArray::number(static_cast<qulonglong>(p.count())) + "\n";
+    out += "property uchar alpha\nproperty double z\nproperty float y\nproperty uchar red\n"
+           "property uchar green\nproperty uchar blue\nproperty short extra\nproperty double x\n"
+           "property uint id\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n";
+    for (std::size_t i = 0; i < p.count(); ++i) {
+        putBig(out, ks::render::unitToByte(p.a[i]));
+        putBig(out, static_cast<double>(p.z[i]));
+        putBig(out, p.y[i]);
+        putBig(out, ks::render::linearToSrgb8(p.r[i]));
+        putBig(out, ks::render::linearToSrgb8(p.g[i]));
+        putBig(out, ks::render::linearToSrgb8(p.b[i]));
+        putBig(out, static_cast<std::int16_t>(7));
+        putBig(out, static_cast<double>(p.x[i]));
+        putBig(out, p.id[i]);
+    }
+    return out;
 }
 
 /// letter-s with its own frame rate and view, so that nothing the test checks is a default.
@@ -127,6 +165,7 @@ private:
     QTemporaryDir m_work;
     QString m_cache;
     QString m_out;
+    QString m_otherLayout;
     QJsonObject m_result;
 
     QString ply(int frame) const
@@ -240,6 +279,25 @@ private slots:
             o["particleCount"] = o.value("particleCount").toInteger() - 1;
         }));
 
+        m_otherLayout = m_work.filePath(QStringLiteral("other-layout"));
+        QVERIFY(QDir().mkpath(m_otherLayout));
+        {
+            QString error;
+            const auto particles = ks::render::PlyReader::read(ply(kFrameA), &error);
+            QVERIFY2(particles, qPrintable(error));
+            QVERIFY(writeAll(QDir(m_otherLayout).filePath(QStringLiteral("other.ply")),
+                             otherLayoutPly(*particles)));
+            QJsonObject manifest =
+                QJsonDocument::fromJson(readAll(QDir(m_cache).filePath(QStringLiteral("manifest.json"))))
+                    .object();
+            manifest["frames"] =
+                QJsonArray{QJsonObject{{"frame", kFrameA},
+                                       {"ply", QStringLiteral("other.ply")},
+                                       {"particleCount", static_cast<qint64>(particles->count())}}};
+            QVERIFY(writeAll(QDir(m_otherLayout).filePath(QStringLiteral("manifest.json")),
+                             QJsonDocument(manifest).toJson()));
+        }
+
         m_out = m_work.filePath(QStringLiteral("blender"));
         QVERIFY(QDir().mkpath(m_out));
         const QString home = m_work.filePath(QStringLiteral("home"));
@@ -249,11 +307,12 @@ private slots:
         QProcess process;
         process.setProcessEnvironment(env);
         process.start(blender,
-                      {QStringLiteral("-b"), QStringLiteral("--factory-startup"), QStringLiteral("--python"),
+                      {QStringLiteral("-b"), QStringLiteral("--factory-startup"),
+                       QStringLiteral("--python-exit-code"), QStringLiteral("1"), QStringLiteral("--python"),
                        sourcePath(QStringLiteral("tests/cli/blender_import_check.py")), QStringLiteral("--"),
                        sourcePath(QStringLiteral("packaging/blender/keyswarm_cache.py")), m_cache,
-                       QString::number(kFrameA), QString::number(kFrameB), m_out, empty, notJson, truncated,
-                       missing, noPly, miscounted});
+                       QString::number(kFrameA), QString::number(kFrameB), m_out, m_otherLayout, empty,
+                       notJson, truncated, missing, noPly, miscounted});
         QVERIFY2(process.waitForStarted(30000), "could not start blender");
         const bool finished = process.waitForFinished(240000);
         const QString log =
@@ -306,6 +365,43 @@ private slots:
     }
 
     void aReopenedFileStillFollowsTheCache() { compareWithPly(QStringLiteral("reopened_a"), kFrameA); }
+
+    void plyPropertiesAreFoundByName()
+    {
+        QString error;
+        const auto p = ks::render::PlyReader::read(ply(kFrameA), &error);
+        QVERIFY2(p, qPrintable(error));
+        const QString tag = QStringLiteral("other_layout");
+        const std::size_t n = p->count();
+        QCOMPARE(m_result.value(tag).toObject().value("count").toInteger(), static_cast<qint64>(n));
+        const std::vector<float> position = readArray<float>(bin(tag, QStringLiteral("position")));
+        const std::vector<float> color = readArray<float>(bin(tag, QStringLiteral("color")));
+        const std::vector<float> size = readArray<float>(bin(tag, QStringLiteral("size")));
+        const std::vector<float> velocity = readArray<float>(bin(tag, QStringLiteral("velocity")));
+        const std::vector<std::int32_t> ids = readArray<std::int32_t>(bin(tag, QStringLiteral("id")));
+        QVERIFY(position.size() == 3 * n && color.size() == 4 * n && size.size() == n &&
+                velocity.size() == 3 * n && ids.size() == n);
+        const std::vector<float> expected = interleaved({&p->x, &p->y, &p->z});
+        QVERIFY2(std::memcmp(position.data(), expected.data(), position.size() * sizeof(float)) == 0,
+                 "positions from doubles and a float in another order differ");
+        for (std::size_t i = 0; i < n; ++i) {
+            // Without linear floats the 8-bit sRGB colour and alpha are what there is.
+            const float rgba[4] = {ks::render::srgb8ToLinear(ks::render::linearToSrgb8(p->r[i])),
+                                   ks::render::srgb8ToLinear(ks::render::linearToSrgb8(p->g[i])),
+                                   ks::render::srgb8ToLinear(ks::render::linearToSrgb8(p->b[i])),
+                                   ks::render::unitToByte(p->a[i]) / 255.0f};
+            for (int c = 0; c < 4; ++c)
+                QVERIFY2(std::fabs(color[4 * i + c] - rgba[c]) <= 1e-6f,
+                         qPrintable(QStringLiteral("particle %1 channel %2: %3, expected %4")
+                                        .arg(i)
+                                        .arg(c)
+                                        .arg(color[4 * i + c])
+                                        .arg(rgba[c])));
+            QCOMPARE(static_cast<std::uint32_t>(ids[i]), p->id[i]);
+            QCOMPARE(size[i], 0.01f); // the add-on's radius when a PLY has no size
+            QCOMPARE(velocity[3 * i], 0.0f);
+        }
+    }
 
     void theSceneTakesTheManifestsTimingAndCamera()
     {
