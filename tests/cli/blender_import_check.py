@@ -108,5 +108,10 @@ obj = bpy.context.view_layer.objects.active
 scene.frame_set(frame_a)
 dump("other_layout")
 
+# A frame file that disappears after the import: the object shows no points rather than stale ones.
+os.remove(os.path.join(other_layout, "other.ply"))
+scene.frame_set(frame_a)
+result["points_after_removal"] = len(obj.data.vertices)
+
 with open(os.path.join(out, "result.json"), "w") as f:
     json.dump(result, f, indent=1)

@@ -403,6 +403,11 @@ private slots:
         }
     }
 
+    void aFrameFileRemovedAfterTheImportShowsNoPoints()
+    {
+        QCOMPARE(m_result.value("points_after_removal").toInt(-1), 0);
+    }
+
     void theSceneTakesTheManifestsTimingAndCamera()
     {
         const QJsonObject scene = m_result.value("scene").toObject();
