@@ -16,7 +16,8 @@ trap 'rm -rf "$work"' EXIT
     --frames 100-210 --size 960x540 --ply --progress none
 
 mkdir "$work/home"
-HOME="$work/home" blender -b --factory-startup --python-exit-code 1 --python-expr '
+env -u BLENDER_USER_CONFIG -u BLENDER_USER_SCRIPTS -u BLENDER_USER_DATAFILES -u BLENDER_SYSTEM_SCRIPTS \
+    HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config" blender -b --factory-startup --python-exit-code 1 --python-expr '
 import sys
 import bpy
 

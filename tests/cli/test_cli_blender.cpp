@@ -303,7 +303,12 @@ private slots:
         const QString home = m_work.filePath(QStringLiteral("home"));
         QVERIFY(QDir().mkpath(home));
         QProcessEnvironment env = headlessEnvironment();
-        env.insert(QStringLiteral("HOME"), home); // the add-on installs into this user's config only
+        // The add-on installs into this scratch user's config only, wherever Blender would look.
+        env.insert(QStringLiteral("HOME"), home);
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), QDir(home).filePath(QStringLiteral(".config")));
+        for (const char* variable : {"BLENDER_USER_CONFIG", "BLENDER_USER_SCRIPTS", "BLENDER_USER_DATAFILES",
+                                     "BLENDER_SYSTEM_SCRIPTS"})
+            env.remove(QLatin1String(variable));
         QProcess process;
         process.setProcessEnvironment(env);
         process.start(blender,
