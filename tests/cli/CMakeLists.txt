@@ -42,3 +42,11 @@ add_dependencies(test_cli_bounds keyswarm)
 add_test(NAME test_cli_farm_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_farm_slurm.sh)
 set_tests_properties(test_cli_farm_slurm PROPERTIES TIMEOUT 240 LABELS "cli;slurm" SKIP_RETURN_CODE 77
     ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# Issue 15: the Blender add-on (packaging/blender) imports a cache the binary wrote; runs blender.
+keyswarm_add_test(test_cli_blender
+    SOURCES test_cli_blender.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_blender keyswarm)
