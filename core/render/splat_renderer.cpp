@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <thread>
 
 #if defined(__SSE2__)
@@ -228,6 +229,58 @@ float clampUnit(float v)
 
 } // namespace
 
+static_assert(Camera::kMaxSide <= std::numeric_limits<std::int16_t>::max(), "a sprite's pixel box is 16-bit");
+
+/// What every sprite of a frame shares.
+struct SplatRenderer::SpriteParams
+{
+    SpriteParams(const Camera& c, const RenderSettings& r)
+        : camera(c), sizeScale(static_cast<float>(c.pixelsPerUnit()) * r.sizeMultiplier), softness(r.softness),
+          minRadius(r.minRadiusPx), exposure(r.exposure), width(c.width), height(c.height)
+    {
+    }
+    const Camera& camera;
+    float sizeScale, softness, minRadius, exposure;
+    double width, height;
+};
+
+/// Particle i as a sprite: false when it draws nothing (off frame, transparent, or with a
+/// non-finite position, size or colour, which also sets `nonFinite`).
+bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& q, Sprite& s, bool& nonFinite)
+{
+    const float zi = p.z ? p.z[i] : 0.0f;
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) || !std::isfinite(zi) ||
+        !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) || !std::isfinite(p.b[i]) || !std::isfinite(p.a[i])) {
+        nonFinite = true;
+        return false;
+    }
+    const float alpha = clampUnit(p.a[i]);
+    if (alpha <= 0.0f)
+        return false;
+    const double cx = q.camera.toPixelX(p.x[i]);
+    const double cy = q.camera.toPixelY(p.y[i]);
+    const float radius = std::max(std::fabs(p.size[i]) * q.sizeScale, q.minRadius);
+    if (!std::isfinite(radius))
+        return false;
+    // Profile constants for spriteWeights.
+    const double extent = static_cast<double>(radius) + 0.5;
+    if (cx + extent < 0.0 || cx - extent > q.width || cy + extent < 0.0 || cy - extent > q.height)
+        return false;
+    s.px = static_cast<float>(cx);
+    s.py = static_cast<float>(cy);
+    s.extent = static_cast<float>(extent);
+    s.invFade = 1.0f / (q.softness * radius + 1.0f);
+    s.r = clampUnit(p.r[i]) * q.exposure;
+    s.g = clampUnit(p.g[i]) * q.exposure;
+    s.b = clampUnit(p.b[i]) * q.exposure;
+    s.a = alpha;
+    s.x0 = static_cast<std::int16_t>(std::max(std::floor(cx - extent), 0.0));
+    s.x1 = static_cast<std::int16_t>(std::min(std::ceil(cx + extent), q.width - 1.0));
+    s.y0 = static_cast<std::int16_t>(std::max(std::floor(cy - extent), 0.0));
+    s.y1 = static_cast<std::int16_t>(std::min(std::ceil(cy + extent), q.height - 1.0));
+    return s.x0 <= s.x1 && s.y0 <= s.y1;
+}
+
 SplatRenderer::SplatRenderer(RenderSettings settings) : m_settings(settings) {}
 
 QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera, QString* error)
@@ -261,8 +314,7 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     const int bandCount = (camera.height + kBandRows - 1) / kBandRows;
     const int threads = std::min(resolveThreadCount(m_settings.threads), bandCount);
 
-    prepareSprites(particles, camera, threads);
-    binSprites(bandCount);
+    binSprites(particles, camera, bandCount, threads);
 
     // Bands are claimed dynamically (a dense band may take longer than a sparse one); which thread
     // draws a band never changes what it contains.
@@ -278,7 +330,7 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     return image;
 }
 
-void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, int threads)
+void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int bandCount, int threads)
 {
     const std::size_t n = p.count;
     const bool alphaMode = m_settings.blend == BlendMode::Alpha;
@@ -306,88 +358,55 @@ void SplatRenderer::prepareSprites(const ParticleView& p, const Camera& camera, 
             m_order[k] = static_cast<std::uint32_t>(k);
     }
 
-    m_sprites.resize(n);
-    m_skippedFlags.assign(n, 0);
-    const double ppu = camera.pixelsPerUnit();
-    const float sizeScale = static_cast<float>(ppu) * m_settings.sizeMultiplier;
-    const float softness = m_settings.softness;
-    const float minRadius = m_settings.minRadiusPx;
-    const float exposure = m_settings.exposure;
-    const double width = camera.width;
-    const double height = camera.height;
+    const SpriteParams params{camera, m_settings};
+    const std::size_t bands = static_cast<std::size_t>(bandCount);
+    const std::size_t slices = static_cast<std::size_t>(threads);
 
-    // Each thread fills its own contiguous slice: no shared writes, same values for any split.
+    // Two passes over the particles in draw order, each thread over its own contiguous slice of it.
+    // The first counts the (sprite, band) pairs per slice and band; the second builds each sprite
+    // again and writes it straight into its bands' runs, at offsets fixed by the counts: within a
+    // band the sprites stay in draw order, whatever the number of threads. No array of unbinned
+    // sprites is kept (at 10M particles that would be 480 MB).
+    std::vector<std::uint32_t> counts(slices * bands, 0);
+    std::vector<std::size_t> skipped(slices, 0);
     runOnThreads(threads, [&](int t) {
-        const std::size_t begin = n * t / threads;
-        const std::size_t end = n * (t + 1) / threads;
+        const std::size_t begin = n * t / slices, end = n * (t + 1) / slices;
+        std::uint32_t* c = counts.data() + static_cast<std::size_t>(t) * bands;
+        Sprite sprite;
         for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t i = m_order[k];
-            Sprite& s = m_sprites[k];
-            s.y0 = 1;
-            s.y1 = 0;
-            const float zi = p.z ? p.z[i] : 0.0f;
-            if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) ||
-                !std::isfinite(zi) || !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) ||
-                !std::isfinite(p.b[i]) || !std::isfinite(p.a[i])) {
-                m_skippedFlags[k] = 1;
-                continue;
-            }
-            const float alpha = clampUnit(p.a[i]);
-            if (alpha <= 0.0f)
-                continue;
-            const double cx = camera.toPixelX(p.x[i]);
-            const double cy = camera.toPixelY(p.y[i]);
-            const float radius = std::max(std::fabs(p.size[i]) * sizeScale, minRadius);
-            if (!std::isfinite(radius))
-                continue;
-            // Profile constants for spriteWeights.
-            const double extent = static_cast<double>(radius) + 0.5;
-            if (cx + extent < 0.0 || cx - extent > width || cy + extent < 0.0 || cy - extent > height)
-                continue;
-            s.px = static_cast<float>(cx);
-            s.py = static_cast<float>(cy);
-            s.extent = static_cast<float>(extent);
-            s.invFade = 1.0f / (softness * radius + 1.0f);
-            s.r = clampUnit(p.r[i]) * exposure;
-            s.g = clampUnit(p.g[i]) * exposure;
-            s.b = clampUnit(p.b[i]) * exposure;
-            s.a = alpha;
-            s.x0 = static_cast<std::int32_t>(std::max(std::floor(cx - extent), 0.0));
-            s.x1 = static_cast<std::int32_t>(std::min(std::ceil(cx + extent), width - 1.0));
-            s.y0 = static_cast<std::int32_t>(std::max(std::floor(cy - extent), 0.0));
-            s.y1 = static_cast<std::int32_t>(std::min(std::ceil(cy + extent), height - 1.0));
-            if (s.x0 > s.x1)
-                s.y1 = s.y0 - 1;
+            bool nonFinite = false;
+            if (makeSprite(p, m_order[k], params, sprite, nonFinite))
+                for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
+                    ++c[band];
+            skipped[static_cast<std::size_t>(t)] += nonFinite;
         }
     });
-    m_skipped = static_cast<std::size_t>(std::count(m_skippedFlags.begin(), m_skippedFlags.end(), 1));
-}
+    m_skipped = std::accumulate(skipped.begin(), skipped.end(), std::size_t{0});
 
-void SplatRenderer::binSprites(int bandCount)
-{
-    // Counting sort of (sprite, band) pairs by band, stable in draw order.
-    const std::size_t n = m_sprites.size();
-    m_bandStart.assign(static_cast<std::size_t>(bandCount) + 1, 0);
-    for (std::size_t k = 0; k < n; ++k) {
-        if (m_sprites[k].y0 > m_sprites[k].y1)
-            continue;
-        const int first = m_sprites[k].y0 / kBandRows;
-        const int last = m_sprites[k].y1 / kBandRows;
-        for (int band = first; band <= last; ++band)
-            ++m_bandStart[band + 1];
+    // offsets[t][band]: where slice t's sprites of `band` start in m_bandSprites.
+    m_bandStart.assign(bands + 1, 0);
+    std::vector<std::uint32_t> offsets(slices * bands);
+    std::uint32_t total = 0;
+    for (std::size_t band = 0; band < bands; ++band) {
+        m_bandStart[band] = total;
+        for (std::size_t t = 0; t < slices; ++t) {
+            offsets[t * bands + band] = total;
+            total += counts[t * bands + band];
+        }
     }
-    for (int band = 0; band < bandCount; ++band)
-        m_bandStart[band + 1] += m_bandStart[band];
-    m_bandSprites.resize(m_bandStart[bandCount]);
-    std::vector<std::uint32_t> fill(m_bandStart.begin(), m_bandStart.end() - 1);
-    for (std::size_t k = 0; k < n; ++k) {
-        if (m_sprites[k].y0 > m_sprites[k].y1)
-            continue;
-        const int first = m_sprites[k].y0 / kBandRows;
-        const int last = m_sprites[k].y1 / kBandRows;
-        for (int band = first; band <= last; ++band)
-            m_bandSprites[fill[band]++] = m_sprites[k];
-    }
+    m_bandStart[bands] = total;
+    m_bandSprites.resize(total);
+    runOnThreads(threads, [&](int t) {
+        const std::size_t begin = n * t / slices, end = n * (t + 1) / slices;
+        std::uint32_t* fill = offsets.data() + static_cast<std::size_t>(t) * bands;
+        Sprite sprite;
+        for (std::size_t k = begin; k < end; ++k) {
+            bool nonFinite = false;
+            if (makeSprite(p, m_order[k], params, sprite, nonFinite))
+                for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
+                    m_bandSprites[fill[band]++] = sprite;
+        }
+    });
 }
 
 // The sprite loop, once per instruction set. It is written out twice rather than templated on the
@@ -402,8 +421,8 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
     const bool additive = m_settings.blend == BlendMode::Additive;
     for (std::uint32_t e = begin; e < end; ++e) {
         const Sprite& s = m_bandSprites[e];
-        const int y0 = std::max(s.y0, rowBegin);
-        const int y1 = std::min(s.y1, rowEnd - 1);
+        const int y0 = std::max<int>(s.y0, rowBegin);
+        const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
         for (int y = y0; y <= y1; ++y) {
             const float dy = (static_cast<float>(y) + 0.5f) - s.py;
@@ -413,8 +432,8 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
             if (!(dy2 < extent2))
                 continue;
             const float half = std::sqrt(extent2 - dy2) + 0.01f;
-            const int xa = std::max(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
-            const int xb = std::min(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
+            const int xa = std::max<int>(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
+            const int xb = std::min<int>(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
             if (xa > xb)
                 continue;
             const int span = xb - xa + 1;
@@ -436,8 +455,8 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
     const bool additive = m_settings.blend == BlendMode::Additive;
     for (std::uint32_t e = begin; e < end; ++e) {
         const Sprite& s = m_bandSprites[e];
-        const int y0 = std::max(s.y0, rowBegin);
-        const int y1 = std::min(s.y1, rowEnd - 1);
+        const int y0 = std::max<int>(s.y0, rowBegin);
+        const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
         for (int y = y0; y <= y1; ++y) {
             const float dy = (static_cast<float>(y) + 0.5f) - s.py;
@@ -445,8 +464,8 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
             if (!(dy2 < extent2))
                 continue;
             const float half = std::sqrt(extent2 - dy2) + 0.01f;
-            const int xa = std::max(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
-            const int xb = std::min(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
+            const int xa = std::max<int>(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
+            const int xb = std::min<int>(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
             if (xa > xb)
                 continue;
             const int span = xb - xa + 1;

@@ -51,8 +51,12 @@ public:
     static void setAvx2Enabled(bool enabled);
 
 private:
-    void prepareSprites(const ParticleView& particles, const Camera& camera, int threads);
-    void binSprites(int bandCount);
+    struct Sprite;
+    struct SpriteParams;
+    /// Builds the frame's sprites straight into their bands (m_bandSprites, m_bandStart).
+    void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
+    static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
+                           bool& nonFinite);
     void drawBand(int band, const Camera& camera, float* weights);
     void drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
                              float* weights);
@@ -63,23 +67,22 @@ private:
     QImage m_image;
     std::vector<float> m_accum;
 
-    // A sprite as drawBand reads it: one 48-byte record (a cache line holds it), because bands
-    // visit sprites in a scattered order and separate arrays would cost a cache miss per field.
+    // A sprite as drawBand reads it: one 40-byte record, because bands visit sprites in a scattered
+    // order and separate arrays would cost a cache miss per field. The pixel box fits 16 bits
+    // (frames are at most Camera::kMaxSide = 16384 pixels a side).
     struct Sprite
     {
         float px, py;     // centre in pixels
         float extent;     // radius + 0.5: no pixel centre farther than this is touched
         float invFade;    // 1 / (softness * radius + 1)
         float r, g, b, a; // colour times exposure, opacity
-        std::int32_t x0, x1, y0, y1; // clipped pixel box, inclusive; y0 > y1 draws nothing
+        std::int16_t x0, x1, y0, y1; // clipped pixel box, inclusive
     };
-    std::vector<Sprite> m_sprites; // in draw order: index order (additive) or back to front (alpha)
-    std::vector<std::uint32_t> m_order;
+    std::vector<std::uint32_t> m_order; // draw order: index order (additive) or back to front (alpha)
     std::vector<std::uint32_t> m_bandStart; // bandCount + 1 offsets into m_bandSprites
     // Copies of the sprites grouped by band, in draw order within each band: a band then reads
     // its sprites as one linear stream instead of missing the cache on every scattered record.
     std::vector<Sprite> m_bandSprites;
-    std::vector<std::uint8_t> m_skippedFlags;
     std::size_t m_skipped = 0;
 };
 
