@@ -88,41 +88,87 @@ double checkFrame(double frame, const QString& path, int substeps)
     return frame;
 }
 
-Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path)
+namespace {
+
+/// N numbers in [lo, hi] from an array value, or false (without a word) when it is anything else:
+/// the fast path of the element readers; the checked path below says what is wrong, and where.
+template <int N>
+bool tryReals(const QJsonValue& v, double lo, double hi, double* out)
 {
     if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [x, y, z], not %1").arg(jsonTypeName(v)));
+        return false;
     const QJsonArray a = v.toArray();
-    if (a.size() != 3)
-        throw DocumentError(path, QStringLiteral("must have 3 components (got %1)").arg(a.size()));
+    if (a.size() != N)
+        return false;
+    for (int i = 0; i < N; ++i) {
+        const QJsonValue c = a[i];
+        if (!c.isDouble())
+            return false;
+        out[i] = c.toDouble();
+        if (!std::isfinite(out[i]) || out[i] < lo || out[i] > hi)
+            return false;
+    }
+    return true;
+}
+
+template <int N>
+void readReals(const QJsonValue& v, const QString& path, double lo, double hi, const char* shape, double* out)
+{
+    if (tryReals<N>(v, lo, hi, out))
+        return;
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be an array %1, not %2").arg(QLatin1String(shape), jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.size() != N)
+        throw DocumentError(path, QStringLiteral("must have %1 components (got %2)").arg(N).arg(a.size()));
+    for (int i = 0; i < N; ++i)
+        out[i] = readReal(a[i], pathAt(path, i), lo, hi);
+}
+
+constexpr const char* kXyz = "[x, y, z]";
+constexpr const char* kRgba = "[r, g, b, a]";
+constexpr const char* kXy = "[x, y]";
+
+} // namespace
+
+Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path)
+{
     Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i)
-        out[i] = readReal(a[i], pathAt(path, i), -kMaxCoordinate, kMaxCoordinate);
+    readReals<3>(v, path, -kMaxCoordinate, kMaxCoordinate, kXyz, out.data());
     return out;
 }
 
 Eigen::Vector4d readColor(const QJsonValue& v, const QString& path)
 {
-    if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [r, g, b, a], not %1").arg(jsonTypeName(v)));
-    const QJsonArray a = v.toArray();
-    if (a.size() != 4)
-        throw DocumentError(path, QStringLiteral("must have 4 components (got %1)").arg(a.size()));
     Eigen::Vector4d out;
-    for (int i = 0; i < 4; ++i)
-        out[i] = readReal(a[i], pathAt(path, i), 0.0, 1.0);
+    readReals<4>(v, path, 0.0, 1.0, kRgba, out.data());
     return out;
 }
 
 geometry::Point readPoint2(const QJsonValue& v, const QString& path)
 {
-    if (!v.isArray())
-        throw DocumentError(path, QStringLiteral("must be an array [x, y], not %1").arg(jsonTypeName(v)));
-    const QJsonArray a = v.toArray();
-    if (a.size() != 2)
-        throw DocumentError(path, QStringLiteral("must have 2 components (got %1)").arg(a.size()));
-    return {readReal(a[0], pathAt(path, 0), -kMaxCoordinate, kMaxCoordinate),
-            readReal(a[1], pathAt(path, 1), -kMaxCoordinate, kMaxCoordinate)};
+    double c[2];
+    readReals<2>(v, path, -kMaxCoordinate, kMaxCoordinate, kXy, c);
+    return {c[0], c[1]};
+}
+
+Eigen::Vector3d readVec3(const QJsonValue& v, const QString& parent, qsizetype index)
+{
+    Eigen::Vector3d out;
+    return tryReals<3>(v, -kMaxCoordinate, kMaxCoordinate, out.data()) ? out : readVec3(v, pathAt(parent, index));
+}
+
+Eigen::Vector4d readColor(const QJsonValue& v, const QString& parent, qsizetype index)
+{
+    Eigen::Vector4d out;
+    return tryReals<4>(v, 0.0, 1.0, out.data()) ? out : readColor(v, pathAt(parent, index));
+}
+
+geometry::Point readPoint2(const QJsonValue& v, const QString& parent, qsizetype index)
+{
+    double c[2];
+    return tryReals<2>(v, -kMaxCoordinate, kMaxCoordinate, c) ? geometry::Point{c[0], c[1]}
+                                                              : readPoint2(v, pathAt(parent, index));
 }
 
 ObjectReader::ObjectReader(QJsonObject object, QString path) : m_object(std::move(object)), m_path(std::move(path)) {}

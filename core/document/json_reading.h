@@ -105,6 +105,11 @@ double readReal(const QJsonValue& v, const QString& path, double lo, double hi);
 Eigen::Vector3d readVec3(const QJsonValue& v, const QString& path);
 Eigen::Vector4d readColor(const QJsonValue& v, const QString& path);
 geometry::Point readPoint2(const QJsonValue& v, const QString& path);
+/// The same for element `index` of the array at `parent`: the element's path is built only for a
+/// message, so a ring of millions of points costs no string per point.
+Eigen::Vector3d readVec3(const QJsonValue& v, const QString& parent, qsizetype index);
+Eigen::Vector4d readColor(const QJsonValue& v, const QString& parent, qsizetype index);
+geometry::Point readPoint2(const QJsonValue& v, const QString& parent, qsizetype index);
 /// A frame time checked against the grid (finite, >= 0, <= kMaxFrames, a whole number of steps).
 double checkFrame(double frame, const QString& path, int substeps);
 

@@ -9,7 +9,7 @@ namespace ks::doc {
 /// string). The file size and the number of JSON values are checked by a streaming scan
 /// (json_scan.h) before the JSON is parsed, so they bound the parser's memory; the
 /// other limits are checked as each field is read, before the engine allocates anything for it.
-inline constexpr std::int64_t kMaxParticles = 20'000'000;  ///< all sources together
+inline constexpr std::int64_t kMaxParticles = 10'000'000;  ///< all sources together (a 3-frame render: <= 30 s, <= 2 GB)
 inline constexpr std::int64_t kMaxFrames = 100'000;        ///< duration and every time, in frames
 inline constexpr int kMaxFps = 1000;
 inline constexpr int kMaxSubsteps = 1000;
@@ -19,14 +19,14 @@ inline constexpr std::int64_t kMaxFileBytes = 256LL * 1024 * 1024; ///< the whol
 inline constexpr int kMaxStringLength = 1 << 20;           ///< names, text, file names (chars)
 inline constexpr int kMaxEmbeddedBytes = 64 * 1024 * 1024; ///< one base64 asset, decoded
 inline constexpr int kMaxItems = 10'000;                   ///< sources, forces, shapes, keyframes each
-inline constexpr int kMaxPoints = 2'000'000;               ///< points of one list (polygon, target)
+inline constexpr int kMaxPoints = 1'000'000;               ///< points of one list (polygon, target)
 inline constexpr std::int64_t kMaxSteps = kMaxFrames * kMaxSubsteps; ///< step counts (plausibility cadence)
 inline constexpr std::int64_t kMaxPlausibilityWindow = 100'000; ///< steps (World::validate's bound)
 inline constexpr int kMaxDepth = 32;                       ///< JSON nesting (the format needs ~8)
-/// Every number, string, array and object of the file counted once: a 2D point is three. Measured,
-/// a document of 12M values peaks at 841 MB while it is read and checked (~70 bytes a value), so
-/// this bounds reading at about 1.1 GB.
-inline constexpr std::int64_t kMaxJsonValues = 16'000'000;
+/// Every number, string, array and object of the file counted once: a 2D point is three. Reading
+/// costs about 0.4 us and 75 bytes a value (QJsonDocument plus the checks), so this bounds reading
+/// a document at about 2 s and 300 MB (docs/file-format.md, "Limits and what they cost").
+inline constexpr std::int64_t kMaxJsonValues = 4'000'000;
 
 inline constexpr std::int64_t kMaxId = 0xFFFFFFFFLL;         ///< item ids are uint32
 inline constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53; ///< seeds are JSON numbers, exact up to 2^53

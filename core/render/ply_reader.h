@@ -27,7 +27,7 @@ struct CachedParticles
 class PlyReader
 {
 public:
-    /// Largest vertex count accepted: more than any document may hold (20M particles).
+    /// Largest vertex count accepted: twice what a document may hold (doc::kMaxParticles).
     static constexpr std::uint64_t kMaxVertices = 20'000'000;
 
     /// Parses a whole file's bytes; nothing, with a message (no file name), when they are not a

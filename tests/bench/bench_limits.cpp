@@ -2,11 +2,11 @@
 // input is written as a document and run through the real `keyswarm` binary (beside this bench):
 // `validate`, then a 3-frame `render` at 320x180, each measured as the child's wall time, CPU time
 // (user + system) and peak resident memory (getrusage of the child, via wait4).
-//   rings:     two drawn shapes of 2M vertices each (kMaxPoints per ring; 12M of the 16M JSON
-//              values), the first a target active from frame 0
+//   rings:     two drawn shapes of 650k vertices each (3.9M of the 4M JSON values, which bound
+//              the points of all rings together), the first a target active from frame 0
 //   segments:  an SVG path of 99,000 segments (kMaxUnionSegments = 100k) as the target
 //   shapes:    10,000 drawn shapes (kMaxItems), one of them the target
-//   particles: 20M particles (kMaxParticles) forming the letter-s "S"
+//   particles: 10M particles (kMaxParticles) forming the letter-s "S"
 // Targets: validate <= 2 s, render <= 30 s, <= 2 GB.
 
 #include "bench_registry.h"
@@ -104,10 +104,10 @@ int runLimitsBench(const ks::bench::BenchOptions& opts)
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("keyswarm-bench-limits-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
 
-    const std::size_t ringVertices = opts.quick ? 200'000 : 2'000'000;
+    const std::size_t ringVertices = opts.quick ? 200'000 : 650'000;
     const std::size_t svgSegments = opts.quick ? 20'000 : 99'000;
     const int shapeCount = opts.quick ? 1000 : 10'000;
-    const long long particles = opts.quick ? 2'000'000 : 20'000'000;
+    const long long particles = opts.quick ? 2'000'000 : 10'000'000;
 
     struct Input
     {

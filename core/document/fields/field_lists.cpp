@@ -21,7 +21,7 @@ std::vector<Vec> readList(const QJsonValue& json, const QString& path, ReadOne r
     std::vector<Vec> out;
     out.reserve(static_cast<std::size_t>(a.size()));
     for (qsizetype i = 0; i < a.size(); ++i)
-        out.push_back(readOne(a[i], pathAt(path, i)));
+        out.push_back(readOne(a[i], path, i));
     return out;
 }
 
@@ -44,12 +44,12 @@ QJsonValue writeList(const std::vector<Vec>& list)
 
 std::vector<sim::Vec3> readPoints(const QJsonValue& json, const QString& path)
 {
-    return readList<sim::Vec3>(json, path, readVec3);
+    return readList<sim::Vec3>(json, path, [](const QJsonValue& v, const QString& p, qsizetype i) { return readVec3(v, p, i); });
 }
 
 std::vector<sim::Vec4> readColors(const QJsonValue& json, const QString& path)
 {
-    return readList<sim::Vec4>(json, path, readColor);
+    return readList<sim::Vec4>(json, path, [](const QJsonValue& v, const QString& p, qsizetype i) { return readColor(v, p, i); });
 }
 
 QJsonValue write(const std::vector<sim::Vec3>& points)

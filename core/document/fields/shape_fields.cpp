@@ -40,7 +40,7 @@ geometry::Ring readRing(const QJsonValue& v, const QString& path)
     geometry::Ring ring;
     ring.points.reserve(static_cast<std::size_t>(a.size()));
     for (qsizetype i = 0; i < a.size(); ++i)
-        ring.points.push_back(readPoint2(a[i], pathAt(path, i)));
+        ring.points.push_back(readPoint2(a[i], path, i));
     return ring;
 }
 

@@ -391,11 +391,11 @@ private slots:
         QTest::addColumn<QString>("expected");
         const QByteArray m = minimal();
         QTest::newRow("1e12 particles") << withValue(m, "sources[0].count", 1e12)
-                                        << "sources[0].count: must be in [0, 20000000] (got 1e+12)";
+                                        << "sources[0].count: must be in [0, 10000000] (got 1e+12)";
         QTest::newRow("many sources over the limit")
-            << withValue(withValue(m, "sources[0].count", 15'000'000), "sources[1]",
-                         QJsonObject{{"id", 9}, {"shape", "ball"}, {"count", 15'000'000}})
-            << "sources[1].count: brings the scene over 20000000 particles";
+            << withValue(withValue(m, "sources[0].count", 6'000'000), "sources[1]",
+                         QJsonObject{{"id", 9}, {"shape", "ball"}, {"count", 6'000'000}})
+            << "sources[1].count: brings the scene over 10000000 particles";
         QTest::newRow("1e6 frames") << withValue(m, "settings.durationFrames", 1e6)
                                     << "settings.durationFrames: must be in [1, 100000] (got 1000000)";
         QTest::newRow("time 1e6 frames") << withValue(m, "keyframes[0].arrival", 1e6)
