@@ -514,8 +514,8 @@ QString helpText(Command topic)
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"
-        "and the JSON path or the option), 1 internal failure, 130 interrupted (Ctrl-C; whole\n"
-        "frames remain). No command needs a display or GPU.\n");
+        "and the JSON path or the option), 1 internal failure, 130 interrupted (Ctrl-C) or 143\n"
+        "terminated (SIGTERM): whole frames remain. No command needs a display or GPU.\n");
 }
 
 } // namespace ks::app

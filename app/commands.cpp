@@ -124,24 +124,42 @@ QString existingFile(const QString& option, const QString& path)
     return info.absoluteFilePath();
 }
 
-/// The export a Ctrl-C cancels; the handler only does a lock-free atomic store.
+/// The export Ctrl-C (SIGINT) or SIGTERM (kill, a farm's scancel or time limit) cancels, and the
+/// signal that came; the handler only does lock-free atomic stores.
 std::atomic<render::ExportJob*> g_runningJob{nullptr};
-static_assert(std::atomic<render::ExportJob*>::is_always_lock_free);
+std::atomic<int> g_signal{SIGINT};
+static_assert(std::atomic<render::ExportJob*>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
-extern "C" void onInterrupt(int)
+/// 128 + the signal, as shells report it: 130 for Ctrl-C, 143 for SIGTERM.
+int interruptedExitCode()
 {
+    return kExitSignalBase + g_signal.load();
+}
+
+extern "C" void onInterrupt(int signal)
+{
+    g_signal.store(signal);
     if (render::ExportJob* job = g_runningJob.load()) {
         job->cancel();
-        // A second Ctrl-C stops at once (the default action), for a user who will not wait for the
+        // A second one stops at once (the default action), for a user who will not wait for the
         // frame in flight.
-        std::signal(SIGINT, SIG_DFL);
+        std::signal(signal, SIG_DFL);
         return;
     }
     // Before or after an export (reading, importing, sampling) nothing is half-written: every file
     // goes through QSaveFile, so leaving at once is safe. write(2) and _exit(2) are async-signal-safe.
-    static constexpr char kMessage[] = "keyswarm: interrupted\n";
-    [[maybe_unused]] const ssize_t written = ::write(QuietStderr::realStderr(), kMessage, sizeof kMessage - 1);
-    ::_exit(kExitInterrupted);
+    static constexpr char kInterrupted[] = "keyswarm: interrupted\n";
+    static constexpr char kTerminated[] = "keyswarm: terminated\n";
+    const bool term = signal == SIGTERM;
+    [[maybe_unused]] const ssize_t written = ::write(QuietStderr::realStderr(), term ? kTerminated : kInterrupted,
+                                                     term ? sizeof kTerminated - 1 : sizeof kInterrupted - 1);
+    ::_exit(kExitSignalBase + signal);
+}
+
+void installInterruptHandlers()
+{
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
 }
 
 /// Points the Ctrl-C handler at one export for its lifetime.
@@ -152,7 +170,7 @@ public:
     ~InterruptGuard()
     {
         g_runningJob.store(nullptr);
-        std::signal(SIGINT, onInterrupt);
+        installInterruptHandlers();
     }
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;
@@ -230,13 +248,13 @@ int runJob(const render::ExportDef& def, const OutputArgs& out, const render::Ex
     if (result.cancelled) {
         summary.text = QStringLiteral("interrupted after %1 whole frames").arg(result.framesWritten);
         summary.status = QStringLiteral("interrupted");
-        summary.exitCode = kExitInterrupted;
+        summary.exitCode = interruptedExitCode();
         progress.finish(summary);
         printError(QStringLiteral("interrupted: frames %1-%2 are complete; %3 says where it stopped")
                        .arg(def.firstFrame)
                        .arg(def.firstFrame + result.framesWritten - 1)
                        .arg(manifest));
-        return kExitInterrupted;
+        return interruptedExitCode();
     }
     summary.text = QStringLiteral("failed after %1 frames").arg(result.framesWritten);
     summary.status = QStringLiteral("failed");
@@ -603,7 +621,7 @@ int run(const CommandLine& commandLine, int& argc, char** argv)
     if (commandLine.command == Command::Editor)
         return runEditorCommand(commandLine, argc, argv);
     // From the first moment: an import or a validation can take a while, and Ctrl-C must end it.
-    std::signal(SIGINT, onInterrupt);
+    installInterruptHandlers();
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("keyswarm"));
     switch (commandLine.command) {

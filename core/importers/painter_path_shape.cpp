@@ -1,8 +1,10 @@
 #include "importers/painter_path_shape.h"
 
 #include "geometry/ring_nesting.h"
+#include "geometry/shape_error.h"
 
 #include <cmath>
+#include <string>
 
 namespace ks::importers {
 namespace {
@@ -20,23 +22,32 @@ double flatness(const QPointF& p0, const QPointF& c1, const QPointF& c2, const Q
     return std::max(dist(c1), dist(c2));
 }
 
+void take(SegmentBudget& budget)
+{
+    if (budget.left == 0)
+        throw geometry::ShapeError("the outlines have more than " + std::to_string(geometry::kMaxUnionSegments) +
+                                   " segments once their curves are flattened");
+    --budget.left;
+}
+
 void flattenCubic(QPainterPath& out, const QPointF& p0, const QPointF& c1, const QPointF& c2,
-                  const QPointF& p3, double tolerance, int depth)
+                  const QPointF& p3, double tolerance, int depth, SegmentBudget& budget)
 {
     if (depth >= 18 || flatness(p0, c1, c2, p3) <= tolerance) {
+        take(budget);
         out.lineTo(p3);
         return;
     }
     // de Casteljau split at t = 1/2.
     const QPointF a = (p0 + c1) / 2, b = (c1 + c2) / 2, c = (c2 + p3) / 2;
     const QPointF ab = (a + b) / 2, bc = (b + c) / 2, mid = (ab + bc) / 2;
-    flattenCubic(out, p0, a, ab, mid, tolerance, depth + 1);
-    flattenCubic(out, mid, bc, c, p3, tolerance, depth + 1);
+    flattenCubic(out, p0, a, ab, mid, tolerance, depth + 1, budget);
+    flattenCubic(out, mid, bc, c, p3, tolerance, depth + 1, budget);
 }
 
 } // namespace
 
-QPainterPath flattenedPath(const QPainterPath& path, double tolerance)
+QPainterPath flattenedPath(const QPainterPath& path, double tolerance, SegmentBudget& budget)
 {
     QPainterPath out;
     out.setFillRule(path.fillRule());
@@ -45,16 +56,18 @@ QPainterPath flattenedPath(const QPainterPath& path, double tolerance)
         const QPainterPath::Element e = path.elementAt(i);
         switch (e.type) {
         case QPainterPath::MoveToElement:
+            take(budget);
             out.moveTo(e);
             current = e;
             break;
         case QPainterPath::LineToElement:
+            take(budget);
             out.lineTo(e);
             current = e;
             break;
         case QPainterPath::CurveToElement: {
             const QPointF c1 = e, c2 = path.elementAt(i + 1), p3 = path.elementAt(i + 2);
-            flattenCubic(out, current, c1, c2, p3, tolerance, 0);
+            flattenCubic(out, current, c1, c2, p3, tolerance, 0, budget);
             current = p3;
             i += 2;
             break;
@@ -81,14 +94,16 @@ std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath)
 geometry::FilledRings filledRings(const QPainterPath& path, double tolerance)
 {
     geometry::FilledRings area;
-    area.rings = pathRings(flattenedPath(path, tolerance));
+    SegmentBudget budget;
+    area.rings = pathRings(flattenedPath(path, tolerance, budget));
     area.rule = path.fillRule() == Qt::OddEvenFill ? geometry::FillRule::EvenOdd : geometry::FillRule::NonZero;
     return area;
 }
 
 geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance, double yFlip)
 {
-    const QPainterPath merged = flattenedPath(path, tolerance).simplified();
+    SegmentBudget budget;
+    const QPainterPath merged = flattenedPath(path, tolerance, budget).simplified();
     std::vector<geometry::Ring> rings = pathRings(merged);
     for (auto& r : rings)
         for (auto& p : r.points)

@@ -8,9 +8,18 @@
 
 namespace ks::importers {
 
+/// The segments flattening may still make, shared by every path of one input: no more than the
+/// union accepts (geometry::kMaxUnionSegments), so a tiny tolerance (a curve in a 1e6-times scaled
+/// SVG group) is refused when it runs out instead of splitting each curve into 2^18 segments.
+struct SegmentBudget
+{
+    std::size_t left = geometry::kMaxUnionSegments;
+};
+
 /// Flattens every curve of `path` into line segments that stay within `tolerance` of the curve
 /// (adaptive subdivision), keeping the fill rule. The result has only MoveTo/LineTo elements.
-QPainterPath flattenedPath(const QPainterPath& path, double tolerance);
+/// Each element is taken from `budget`; throws geometry::ShapeError when it is used up.
+QPainterPath flattenedPath(const QPainterPath& path, double tolerance, SegmentBudget& budget);
 
 /// Closed rings of a polygonal path (one per subpath, in path coordinates, y as in the path).
 std::vector<geometry::Ring> pathRings(const QPainterPath& polygonalPath);

@@ -81,9 +81,22 @@ public:
     int filled() const { return m_filled; }
     int stroked() const { return m_stroked; }
     int images() const { return m_images; }
+    /// Why recording stopped ("" while it goes on): exceptions must not cross QtSvg's rendering.
+    const std::string& error() const { return m_error; }
 
 private:
     void record(const QPainterPath& path, bool fillable)
+    {
+        if (!m_error.empty())
+            return;
+        try {
+            recordChecked(path, fillable);
+        } catch (const geometry::ShapeError& e) {
+            m_error = e.what();
+        }
+    }
+
+    void recordChecked(const QPainterPath& path, bool fillable)
     {
         QPainter* p = painter();
         const QTransform t = p->combinedTransform();
@@ -96,7 +109,7 @@ private:
                              !(pen.brush().style() == Qt::SolidPattern && pen.color().alpha() == 0);
         if (fills) {
             ++m_filled;
-            QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t));
+            QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t), m_budget);
             m_areas.push_back(t.map(local));
         } else if (strokes) {
             ++m_stroked;
@@ -107,10 +120,10 @@ private:
         QPainterPathStroker stroker(pen);
         if (pen.isCosmetic()) { // width in device units: stroke after transforming
             stroker.setWidth(std::max(1.0, pen.widthF()));
-            m_areas.push_back(stroker.createStroke(flattenedPath(t.map(path), m_tolerance)));
+            m_areas.push_back(stroker.createStroke(flattenedPath(t.map(path), m_tolerance, m_budget)));
         } else {
             stroker.setCurveThreshold(m_tolerance / scaleOf(t));
-            m_areas.push_back(t.map(stroker.createStroke(flattenedPath(path, m_tolerance / scaleOf(t)))));
+            m_areas.push_back(t.map(stroker.createStroke(flattenedPath(path, m_tolerance / scaleOf(t), m_budget))));
         }
     }
 
@@ -122,6 +135,8 @@ private:
 
     bool m_outlineStrokes;
     double m_tolerance;
+    SegmentBudget m_budget; // for all of the file's paths together
+    std::string m_error;
     std::vector<QPainterPath> m_areas;
     int m_filled = 0;
     int m_stroked = 0;
@@ -239,15 +254,17 @@ SvgImport svgImport(const SvgDef& def)
 
     // Only what lies inside the viewport is drawn (SVG clips to it; metadata text placed off the
     // page in many Inkscape files must not become a part).
-    std::vector<geometry::FilledRings> areas;
-    for (const QPainterPath& path : engine.takeAreas())
-        areas.push_back(filledRings(path, def.flattenTolerance));
+    if (!engine.error().empty())
+        throw ImportError(name + ": " + engine.error());
     geometry::Bounds page;
     page.min = {viewBox.left(), viewBox.top()};
     page.max = {viewBox.right(), viewBox.bottom()};
     page.empty = false;
     geometry::UnionResult drawn;
     try {
+        std::vector<geometry::FilledRings> areas;
+        for (const QPainterPath& path : engine.takeAreas())
+            areas.push_back(filledRings(path, def.flattenTolerance));
         drawn = geometry::filledUnion(areas, page);
     } catch (const geometry::ShapeError& e) {
         throw ImportError(name + ": " + e.what());

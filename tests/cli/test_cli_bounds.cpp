@@ -333,11 +333,43 @@ private slots:
         QVERIFY2(timer.elapsed() < 20000, "bounded time");
     }
 
-    void interruptBeforeFramesExitsAt130()
+    void curvesOfAHugeViewBoxAreBounded()
     {
-        // A big document takes a while to read, parse and sample: Ctrl-C must end it there too.
+        // Curves are flattened to 0.05 viewBox units: in a viewBox 1e9 wide each of these 2,000
+        // curves would become some 40,000 segments, 80M in all, before the union could count them.
+        // The flattening budget refuses the file as soon as it has made 100k.
+        QString d = QStringLiteral("M0 5e8");
+        for (int i = 0; i < 2000; ++i)
+            d += QStringLiteral(" C%1 4e8 %2 6e8 %3 5e8").arg((i + 0.25) * 5e5).arg((i + 0.75) * 5e5).arg((i + 1) * 5e5);
+        const QString svg = path(QStringLiteral("huge-viewbox.svg"));
+        QVERIFY(writeAll(svg, (QStringLiteral("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1e9 1e9\">"
+                                              "<path d=\"") + d + QStringLiteral(" L1e9 1e9 L0 1e9 Z\"/></svg>")).toUtf8()));
+        QJsonObject shape{{QStringLiteral("origin"), QStringLiteral("svg")},
+                          {QStringLiteral("svg"), QJsonObject{{QStringLiteral("file"), svg}}}};
+        const QString file = path(QStringLiteral("huge-viewbox.keyswarm"));
+        QVERIFY(writeAll(file, letterSWithShape(shape)));
+        const CliResult r = runKeyswarm({QStringLiteral("validate"), file}, QString(), 60000);
+        QVERIFY2(!r.crashed, qPrintable(r.err));
+        QCOMPARE(r.exitCode, 2);
+        KS_EXPECT_ONE_LINE(r);
+        QVERIFY2(r.err.contains(QLatin1String("segments once their curves are flattened")), qPrintable(r.err));
+    }
+
+    void interruptBeforeFramesExitsAt128PlusSignal_data()
+    {
+        QTest::addColumn<int>("signal");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("Ctrl-C") << int{SIGINT} << QStringLiteral("keyswarm: interrupted");
+        QTest::newRow("SIGTERM") << int{SIGTERM} << QStringLiteral("keyswarm: terminated");
+    }
+    void interruptBeforeFramesExitsAt128PlusSignal()
+    {
+        QFETCH(int, signal);
+        QFETCH(QString, message);
+        // A big document (within the limits) takes a while to read, parse and sample: the signal
+        // must end it there too.
         QJsonArray ring;
-        constexpr int kVertices = 1'500'000;
+        constexpr int kVertices = 900'000;
         for (int i = 0; i < kVertices; ++i) {
             const double a = 2.0 * M_PI * i / kVertices;
             ring.append(QJsonArray{0.5 * std::cos(a), 0.5 * std::sin(a)});
@@ -346,7 +378,7 @@ private slots:
                           {QStringLiteral("polygons"), QJsonArray{QJsonObject{{QStringLiteral("outer"), ring}}}}};
         const QString file = path(QStringLiteral("big.keyswarm"));
         QVERIFY(writeAll(file, letterSWithShape(shape)));
-        const QString out = path(QStringLiteral("interrupted-early"));
+        const QString out = path(QStringLiteral("interrupted-early-%1").arg(signal));
         QProcess process;
         process.setProcessEnvironment(headlessEnvironment());
         process.start(keyswarmExe(), {QStringLiteral("render"), file, QStringLiteral("-o"), out,
@@ -354,13 +386,14 @@ private slots:
         QVERIFY(process.waitForStarted());
         QTest::qWait(300);
         if (process.state() == QProcess::NotRunning)
-            QSKIP("the command ended before it could be interrupted");
-        ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+            QFAIL(qPrintable(QStringLiteral("the command ended (status %1) before it could be interrupted: %2")
+                                 .arg(process.exitCode()).arg(QString::fromLocal8Bit(process.readAllStandardError()))));
+        ::kill(static_cast<pid_t>(process.processId()), signal);
         QVERIFY(process.waitForFinished(20000));
         QCOMPARE(process.exitStatus(), QProcess::NormalExit);
-        QCOMPARE(process.exitCode(), 130);
+        QCOMPARE(process.exitCode(), 128 + signal);
         const QString err = QString::fromLocal8Bit(process.readAllStandardError());
-        QVERIFY2(err.trimmed() == QLatin1String("keyswarm: interrupted"), qPrintable(err));
+        QVERIFY2(err.trimmed() == message, qPrintable(err));
         QVERIFY2(!QFileInfo::exists(out), "nothing written");
     }
 };

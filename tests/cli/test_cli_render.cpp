@@ -414,9 +414,16 @@ private slots:
         }
     }
 
+    void interruptLeavesWholeFrames_data()
+    {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("Ctrl-C") << int{SIGINT};
+        QTest::newRow("SIGTERM") << int{SIGTERM};
+    }
     void interruptLeavesWholeFrames()
     {
-        const QString dir = m_tmp.filePath(QStringLiteral("interrupted"));
+        QFETCH(int, signal);
+        const QString dir = m_tmp.filePath(QStringLiteral("interrupted-%1").arg(signal));
         QProcess process;
         process.setProcessEnvironment(headlessEnvironment());
         process.start(keyswarmExe(),
@@ -429,10 +436,10 @@ private slots:
                                  120000);
         if (process.state() == QProcess::NotRunning)
             QSKIP("the export finished before it could be interrupted");
-        ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+        ::kill(static_cast<pid_t>(process.processId()), signal);
         QVERIFY(process.waitForFinished(120000));
         QCOMPARE(process.exitStatus(), QProcess::NormalExit);
-        QCOMPARE(process.exitCode(), 130);
+        QCOMPARE(process.exitCode(), 128 + signal);
         const QString err = QString::fromLocal8Bit(process.readAllStandardError());
         QVERIFY2(err.contains(QLatin1String("interrupted")), qPrintable(err));
 
