@@ -1,6 +1,7 @@
 #include "simulation_worker.h"
 
 #include "render/particle_view.h"
+#include "sim/target_cache.h"
 #include "sim/validation_error.h"
 #include "sim/world.h"
 
@@ -105,7 +106,7 @@ std::int64_t lookAheadStart(const sim::SceneDef& def, std::int64_t f)
 
 } // namespace
 
-SimulationWorker::SimulationWorker()
+SimulationWorker::SimulationWorker() : m_targets(std::make_shared<sim::TargetCache>())
 {
     qRegisterMetaType<ks::ui::CacheStats>();
     qRegisterMetaType<ks::ui::SpriteFramePtr>();
@@ -190,8 +191,10 @@ void SimulationWorker::applyScene(sim::SceneDef def, std::int64_t firstAffectedS
 {
     std::unique_ptr<sim::World> world;
     try {
-        world =
-            std::make_unique<sim::World>(std::move(def), sim::WorldOptions{std::max(1, m_threads.load())});
+        sim::WorldOptions options;
+        options.threads = std::max(1, m_threads.load());
+        options.targets = m_targets;
+        world = std::make_unique<sim::World>(std::move(def), options);
     } catch (const std::exception& e) {
         emit sceneRejected(QString::fromStdString(e.what()));
         return;

@@ -12,6 +12,7 @@
 #include <optional>
 
 namespace ks::sim {
+class TargetCache;
 class World;
 }
 
@@ -78,6 +79,9 @@ private:
 
     std::unique_ptr<sim::World> m_world;
     CheckpointCache m_cache;
+    // Sampled targets and assignments outlive each World: a cold jump after an edit that leaves a
+    // keyframe's target alone does not sample (or, when the particles arrive alike, assign) again.
+    std::shared_ptr<sim::TargetCache> m_targets;
     std::atomic<bool> m_backToFront{false};
     std::atomic<int> m_threads{1};
     std::atomic<std::uint32_t> m_focusKeyframe{0};

@@ -9,6 +9,7 @@ target_sources(keyswarm_sim PRIVATE
     curl_noise.h curl_noise.cpp
     thread_pool.h thread_pool.cpp
     def_limits.h
+    target_cache.h target_cache.cpp
     world.h world.cpp world_validation.cpp
     world_impl.h world_emission.cpp keyframe_activation.cpp keyframe_runtime.cpp density_plan.cpp
     forces.h forces.cpp simd_clones.h integrator.h fused_kernel.h world_integrate.cpp

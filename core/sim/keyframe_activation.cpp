@@ -221,8 +221,7 @@ void World::Impl::activate(std::size_t index)
         for (std::size_t a = 0; a < areas.size(); ++a) {
             std::vector<geometry::Point> pts;
             try {
-                geometry::ShapeSampler sampler(areas[a].shape);
-                pts = sampler.sample(counts[a], geometry::SamplingMethod::UniformRandom, mix64(kseed ^ a));
+                pts = sampleShape(areas[a].shape, counts[a], geometry::SamplingMethod::UniformRandom, mix64(kseed ^ a));
             } catch (const std::exception& e) {
                 throw ValidationError(at((field + ".density.areas").c_str(), a) + ".shape", e.what());
             }
@@ -258,7 +257,7 @@ void World::Impl::activate(std::size_t index)
                 src[c] = {p.x[sel[c]], p.y[sel[c]]};
                 dst[c] = target.points[c].head<2>();
             }
-            perm = geometry::assign(src, dst, target.assignment, kseed);
+            perm = assignTargets(src, dst, target.assignment, kseed);
         }
         const bool colored = !target.colors.empty();
         for (std::size_t c = 0; c < m; ++c) {
@@ -293,12 +292,11 @@ void World::Impl::activate(std::size_t index)
         std::vector<geometry::Point> pts;
         std::vector<std::uint32_t> perm;
         try {
-            geometry::ShapeSampler sampler(target.shape);
-            pts = sampler.sample(m, target.sampling, kseed);
+            pts = sampleShape(target.shape, m, target.sampling, kseed);
             std::vector<geometry::Point> src(m);
             for (std::size_t c = 0; c < m; ++c)
                 src[c] = {p.x[sel[c]], p.y[sel[c]]};
-            perm = geometry::assign(src, pts, target.assignment, mix64(kseed + 1));
+            perm = assignTargets(src, pts, target.assignment, mix64(kseed + 1));
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.shape", e.what());
         }
@@ -315,6 +313,23 @@ void World::Impl::activate(std::size_t index)
     computeTargetSize(index);
     if (target.kind == TargetKind::Shape && target.morphSource)
         prepareMorph(index);
+}
+
+std::vector<geometry::Point> World::Impl::sampleShape(const geometry::Shape& shape, std::size_t count,
+                                                     geometry::SamplingMethod method, std::uint64_t seed) const
+{
+    if (targets)
+        return targets->sample(shape, count, method, seed);
+    return geometry::ShapeSampler(shape).sample(count, method, seed);
+}
+
+std::vector<std::uint32_t> World::Impl::assignTargets(std::span<const geometry::Point> sources,
+                                                      std::span<const geometry::Point> destinations,
+                                                      geometry::AssignmentMethod method, std::uint64_t seed) const
+{
+    if (targets)
+        return targets->assign(sources, destinations, method, seed);
+    return geometry::assign(sources, destinations, method, seed);
 }
 
 } // namespace ks::sim

@@ -221,6 +221,7 @@ World::World(SceneDef def, WorldOptions opts)
     m_impl = std::make_unique<Impl>(std::move(def));
     m_impl->pool = std::make_unique<ThreadPool>(std::max(1, opts.threads));
     m_impl->fusedKernels = opts.fusedKernels;
+    m_impl->targets = std::move(opts.targets);
     m_impl->init();
 }
 

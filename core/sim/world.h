@@ -11,12 +11,17 @@
 
 namespace ks::sim {
 
+class TargetCache;
+
 struct WorldOptions
 {
     int threads = 1; ///< worker threads for step(); results are identical for any count
     /// false runs every chunk through the pass-based kernels instead of the fused one-pass kernel
     /// (fused_kernel.h); the results are identical either way, which is what tests check with it.
     bool fusedKernels = true;
+    /// Shared by the worlds of one editing session (an edit builds a new World): sampled targets
+    /// and assignments are found there instead of computed again. Null: nothing is kept.
+    std::shared_ptr<TargetCache> targets = nullptr;
 };
 
 /// Owns and steps the whole simulation (DESIGN §3): sources, forces, keyframes over one

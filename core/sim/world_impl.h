@@ -10,6 +10,7 @@
 #include "geometry/morph.h"
 #include "sim/curl_noise.h"
 #include "sim/integrator.h"
+#include "sim/target_cache.h"
 #include "sim/thread_pool.h"
 #include "sim/world.h"
 
@@ -84,6 +85,7 @@ struct World::Impl
     std::vector<SlotParams> slots;
     std::unique_ptr<ThreadPool> pool;
     bool fusedKernels = true; // WorldOptions::fusedKernels
+    std::shared_ptr<TargetCache> targets; // WorldOptions::targets (may be null)
     StepHook hook;
 
     // Plausibility's path choice per particle (state, in the checkpoint): r_i (0 = the keyframe's
@@ -111,6 +113,12 @@ struct World::Impl
     void spawn(const SourceDef& s, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);
     void activate(std::size_t index);
+    /// ShapeSampler(shape).sample(...) and geometry::assign(...), through `targets` when set.
+    std::vector<geometry::Point> sampleShape(const geometry::Shape& shape, std::size_t count,
+                                             geometry::SamplingMethod method, std::uint64_t seed) const;
+    std::vector<std::uint32_t> assignTargets(std::span<const geometry::Point> sources,
+                                             std::span<const geometry::Point> destinations,
+                                             geometry::AssignmentMethod method, std::uint64_t seed) const;
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);

@@ -24,6 +24,16 @@
 
 namespace {
 
+/// Resident memory of a running process, from /proc (0 when it is gone).
+double residentMB(qint64 pid)
+{
+    QFile statm(QStringLiteral("/proc/%1/statm").arg(pid));
+    if (!statm.open(QIODevice::ReadOnly))
+        return 0.0;
+    const QList<QByteArray> fields = statm.readAll().split(' ');
+    return fields.size() > 1 ? fields[1].toDouble() * 4096.0 / (1024.0 * 1024.0) : 0.0;
+}
+
 bool writeAll(const QString& path, const QByteArray& bytes)
 {
     QFile f(path);
@@ -384,7 +394,14 @@ private slots:
         process.start(keyswarmExe(), {QStringLiteral("render"), file, QStringLiteral("-o"), out,
                                       QStringLiteral("--size"), QStringLiteral("64x36")});
         QVERIFY(process.waitForStarted());
-        QTest::qWait(300);
+        // Signal it while it is reading the document: its resident memory passes 60 MB only while
+        // the JSON of the big ring is parsed (a fixed wait would race the process's start-up on a
+        // loaded machine, before any handler exists).
+        QElapsedTimer reading;
+        reading.start();
+        while (process.state() != QProcess::NotRunning && residentMB(process.processId()) < 60.0 &&
+               reading.elapsed() < 60000)
+            QTest::qWait(5);
         if (process.state() == QProcess::NotRunning)
             QFAIL(qPrintable(QStringLiteral("the command ended (status %1) before it could be interrupted: %2")
                                  .arg(process.exitCode()).arg(QString::fromLocal8Bit(process.readAllStandardError()))));

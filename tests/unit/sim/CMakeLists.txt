@@ -4,3 +4,4 @@ keyswarm_add_test(test_sim_keyframes SOURCES test_sim_keyframes.cpp LIBS ks::sim
 keyswarm_add_test(test_sim_determinism SOURCES test_sim_determinism.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_plausibility SOURCES test_plausibility.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_obstacles SOURCES test_obstacles.cpp LIBS ks::sim Qt6::Core)
+keyswarm_add_test(test_target_cache SOURCES test_target_cache.cpp LIBS ks::sim Qt6::Core)

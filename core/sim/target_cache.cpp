@@ -1,0 +1,181 @@
+#include "sim/target_cache.h"
+
+#include <cstring>
+#include <variant>
+
+namespace ks::sim {
+
+namespace {
+
+std::uint64_t mixIn(std::uint64_t h, std::uint64_t v)
+{
+    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+}
+
+std::uint64_t hashPoints(std::uint64_t h, std::span<const geometry::Point> points)
+{
+    h = mixIn(h, points.size());
+    for (const geometry::Point& p : points) {
+        std::uint64_t x = 0, y = 0;
+        std::memcpy(&x, &p.x(), sizeof x);
+        std::memcpy(&y, &p.y(), sizeof y);
+        h = mixIn(mixIn(h, x), y);
+    }
+    return h;
+}
+
+std::uint64_t hashShape(const geometry::Shape& s)
+{
+    std::uint64_t h = mixIn(0, s.parts.size());
+    for (const geometry::PolygonWithHoles& part : s.parts) {
+        h = hashPoints(h, part.outer.points);
+        for (const geometry::Ring& hole : part.holes)
+            h = hashPoints(h, hole.points);
+    }
+    return h;
+}
+
+std::size_t bytesOf(const geometry::Shape& s)
+{
+    std::size_t n = 0;
+    for (const geometry::PolygonWithHoles& part : s.parts) {
+        n += part.outer.points.size();
+        for (const geometry::Ring& hole : part.holes)
+            n += hole.points.size();
+    }
+    return n * sizeof(geometry::Point);
+}
+
+} // namespace
+
+struct TargetCache::Entry
+{
+    struct SamplerKey
+    {
+        geometry::Shape shape;
+        bool operator==(const SamplerKey&) const = default;
+    };
+    struct SampleKey
+    {
+        geometry::Shape shape;
+        std::size_t count;
+        geometry::SamplingMethod method;
+        std::uint64_t seed;
+        bool operator==(const SampleKey&) const = default;
+    };
+    struct AssignKey
+    {
+        std::vector<geometry::Point> sources, targets;
+        geometry::AssignmentMethod method;
+        std::uint64_t seed;
+        bool operator==(const AssignKey&) const = default;
+    };
+
+    std::uint64_t hash = 0;
+    std::variant<SamplerKey, SampleKey, AssignKey> key;
+    std::shared_ptr<const geometry::ShapeSampler> sampler;
+    std::vector<geometry::Point> points;
+    std::vector<std::uint32_t> permutation;
+    std::size_t bytes = 0;
+};
+
+TargetCache::TargetCache(std::size_t budgetBytes) : m_budget(budgetBytes) {}
+
+void TargetCache::insert(std::shared_ptr<Entry> entry)
+{
+    m_stats.bytes += entry->bytes;
+    ++m_stats.entries;
+    m_entries.push_front(std::move(entry));
+    while (m_stats.bytes > m_budget && m_entries.size() > 1) {
+        m_stats.bytes -= m_entries.back()->bytes;
+        --m_stats.entries;
+        m_entries.pop_back();
+    }
+}
+
+template <typename Key>
+std::shared_ptr<const TargetCache::Entry> TargetCache::find(std::uint64_t hash, const Key& key, std::size_t Stats::*hits)
+{
+    const std::lock_guard lock(m_mutex);
+    for (auto it = m_entries.begin(); it != m_entries.end(); ++it) {
+        const Key* k = std::get_if<Key>(&(*it)->key);
+        if ((*it)->hash == hash && k && *k == key) {
+            m_entries.splice(m_entries.begin(), m_entries, it); // now the most recently used
+            ++(m_stats.*hits);
+            return m_entries.front();
+        }
+    }
+    return nullptr;
+}
+
+void TargetCache::add(std::shared_ptr<Entry> entry, std::size_t Stats::*misses)
+{
+    const std::lock_guard lock(m_mutex);
+    ++(m_stats.*misses);
+    insert(std::move(entry));
+}
+
+std::shared_ptr<const geometry::ShapeSampler> TargetCache::sampler(const geometry::Shape& shape)
+{
+    const std::uint64_t hash = mixIn(hashShape(shape), 1);
+    Entry::SamplerKey key{shape};
+    if (const auto hit = find(hash, key, &Stats::samplerHits))
+        return hit->sampler;
+    // Built outside the lock: a triangulation may take a while.
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->sampler = std::make_shared<const geometry::ShapeSampler>(shape);
+    // The key's shape, the sampler's normalised copy and its triangles.
+    entry->bytes = 2 * bytesOf(shape) + entry->sampler->triangles().size() * 3 * sizeof(geometry::Point);
+    entry->key = std::move(key);
+    auto sampler = entry->sampler;
+    add(std::move(entry), &Stats::samplerMisses);
+    return sampler;
+}
+
+std::vector<geometry::Point> TargetCache::sample(const geometry::Shape& shape, std::size_t count,
+                                                 geometry::SamplingMethod method, std::uint64_t seed)
+{
+    const std::uint64_t hash =
+        mixIn(mixIn(mixIn(mixIn(hashShape(shape), 2), count), static_cast<std::uint64_t>(method)), seed);
+    Entry::SampleKey key{shape, count, method, seed};
+    if (const auto hit = find(hash, key, &Stats::sampleHits))
+        return hit->points;
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->points = sampler(shape)->sample(count, method, seed);
+    entry->bytes = bytesOf(shape) + entry->points.size() * sizeof(geometry::Point);
+    entry->key = std::move(key);
+    std::vector<geometry::Point> points = entry->points;
+    add(std::move(entry), &Stats::sampleMisses);
+    return points;
+}
+
+std::vector<std::uint32_t> TargetCache::assign(std::span<const geometry::Point> sources,
+                                               std::span<const geometry::Point> targets,
+                                               geometry::AssignmentMethod method, std::uint64_t seed)
+{
+    const std::uint64_t hash =
+        mixIn(mixIn(hashPoints(hashPoints(3, sources), targets), static_cast<std::uint64_t>(method)), seed);
+    Entry::AssignKey key{{sources.begin(), sources.end()}, {targets.begin(), targets.end()}, method, seed};
+    if (const auto hit = find(hash, key, &Stats::assignHits))
+        return hit->permutation;
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->permutation = geometry::assign(sources, targets, method, seed);
+    entry->bytes = (sources.size() + targets.size()) * sizeof(geometry::Point) +
+                   entry->permutation.size() * sizeof(std::uint32_t);
+    entry->key = std::move(key);
+    std::vector<std::uint32_t> permutation = entry->permutation;
+    add(std::move(entry), &Stats::assignMisses);
+    return permutation;
+}
+
+TargetCache::Stats TargetCache::stats() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_stats;
+}
+
+} // namespace ks::sim

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "geometry/assignment.h"
+#include "geometry/sampling.h"
+#include "geometry/shape.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <vector>
+
+namespace ks::sim {
+
+/// Sampled targets and assignments kept across simulations of edited scenes (the editor builds a
+/// new World for every edit): a keyframe's destinations are a pure function of its shape, count,
+/// sampling method and seed, and its assignment of the particles' positions at activation and those
+/// destinations, so an edit that touches neither (a colour, a later keyframe, the shot's end) finds
+/// them here instead of triangulating, sampling and assigning again. Entries are found by their
+/// whole key (compared exactly, not by a hash alone), so a hit returns exactly what computing would:
+/// frames are bit-identical with or without a cache. Bounded: the least recently used entries go
+/// once the held bytes pass the budget. Thread-safe.
+class TargetCache
+{
+public:
+    explicit TargetCache(std::size_t budgetBytes = std::size_t{512} << 20);
+
+    /// The shape's sampler (normalised and triangulated once); throws ShapeError like its constructor.
+    std::shared_ptr<const geometry::ShapeSampler> sampler(const geometry::Shape& shape);
+    /// ShapeSampler::sample(count, method, seed) of the shape.
+    std::vector<geometry::Point> sample(const geometry::Shape& shape, std::size_t count,
+                                        geometry::SamplingMethod method, std::uint64_t seed);
+    /// geometry::assign(sources, targets, method, seed).
+    std::vector<std::uint32_t> assign(std::span<const geometry::Point> sources, std::span<const geometry::Point> targets,
+                                      geometry::AssignmentMethod method, std::uint64_t seed);
+
+    struct Stats
+    {
+        std::size_t samplerHits = 0, samplerMisses = 0;
+        std::size_t sampleHits = 0, sampleMisses = 0;
+        std::size_t assignHits = 0, assignMisses = 0;
+        std::size_t bytes = 0;   ///< held now
+        std::size_t entries = 0; ///< held now
+    };
+    Stats stats() const;
+
+private:
+    struct Entry;
+    template <typename Key>
+    std::shared_ptr<const Entry> find(std::uint64_t hash, const Key& key, std::size_t Stats::*hits);
+    void add(std::shared_ptr<Entry> entry, std::size_t Stats::*misses);
+    void insert(std::shared_ptr<Entry> entry); // with m_mutex held
+
+    mutable std::mutex m_mutex;
+    std::size_t m_budget;
+    std::list<std::shared_ptr<Entry>> m_entries; // most recently used first
+    Stats m_stats;
+};
+
+} // namespace ks::sim
