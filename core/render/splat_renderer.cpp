@@ -366,20 +366,27 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     // The first counts the (sprite, band) pairs per slice and band; the second builds each sprite
     // again and writes it straight into its bands' runs, at offsets fixed by the counts: within a
     // band the sprites stay in draw order, whatever the number of threads. No array of unbinned
-    // sprites is kept (at 10M particles that would be 480 MB).
-    std::vector<std::uint32_t> counts(slices * bands, 0);
-    std::vector<std::size_t> skipped(slices, 0);
-    runOnThreads(threads, [&](int t) {
-        const std::size_t begin = n * t / slices, end = n * (t + 1) / slices;
-        std::uint32_t* c = counts.data() + static_cast<std::size_t>(t) * bands;
+    // sprites is kept (at 10M particles that would be 400 MB).
+    //
+    // Slice t's sprites in draw order, each with every band it touches: visit(band, sprite).
+    // Returns how many particles of the slice were skipped as not finite.
+    const auto eachSpriteBand = [&](int t, auto&& visit) {
+        std::size_t nonFiniteCount = 0;
         Sprite sprite;
-        for (std::size_t k = begin; k < end; ++k) {
+        for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
             bool nonFinite = false;
             if (makeSprite(p, m_order[k], params, sprite, nonFinite))
                 for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
-                    ++c[band];
-            skipped[static_cast<std::size_t>(t)] += nonFinite;
+                    visit(band, sprite);
+            nonFiniteCount += nonFinite;
         }
+        return nonFiniteCount;
+    };
+    std::vector<std::uint32_t> counts(slices * bands, 0);
+    std::vector<std::size_t> skipped(slices, 0);
+    runOnThreads(threads, [&](int t) {
+        std::uint32_t* c = counts.data() + static_cast<std::size_t>(t) * bands;
+        skipped[static_cast<std::size_t>(t)] = eachSpriteBand(t, [c](int band, const Sprite&) { ++c[band]; });
     });
     m_skipped = std::accumulate(skipped.begin(), skipped.end(), std::size_t{0});
 
@@ -397,15 +404,8 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     m_bandStart[bands] = total;
     m_bandSprites.resize(total);
     runOnThreads(threads, [&](int t) {
-        const std::size_t begin = n * t / slices, end = n * (t + 1) / slices;
         std::uint32_t* fill = offsets.data() + static_cast<std::size_t>(t) * bands;
-        Sprite sprite;
-        for (std::size_t k = begin; k < end; ++k) {
-            bool nonFinite = false;
-            if (makeSprite(p, m_order[k], params, sprite, nonFinite))
-                for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
-                    m_bandSprites[fill[band]++] = sprite;
-        }
+        eachSpriteBand(t, [&](int band, const Sprite& sprite) { m_bandSprites[fill[band]++] = sprite; });
     });
 }
 
