@@ -3,6 +3,7 @@
 #include "render/camera.h"
 
 #include <QRegularExpression>
+#include <cmath>
 #include <functional>
 
 namespace ks::app {
@@ -95,6 +96,19 @@ std::uint64_t parseCount(const QString& option, const QString& value, std::uint6
     return n;
 }
 
+/// A voxel edge in scene units: a plain positive decimal ("0.01", "2e-3"), at most the coordinate limit.
+double parseVoxelSize(const QString& option, const QString& value)
+{
+    static const QRegularExpression number(QStringLiteral("^[0-9]*\\.?[0-9]+([eE][-+]?[0-9]+)?$"));
+    bool ok = false;
+    const double v = value.toDouble(&ok);
+    if (!number.match(value).hasMatch() || !ok || !std::isfinite(v) || v <= 0.0)
+        fail(option + QStringLiteral(": expected a positive number of scene units (e.g. 0.01), got ") + quoted(value));
+    if (v > kMaxVoxelSize)
+        fail(option + QStringLiteral(": %1 is too large (at most %2 scene units)").arg(value).arg(kMaxVoxelSize));
+    return v;
+}
+
 /// Parses an option shared by render and quick; false when `name` is not one of them.
 bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& out)
 {
@@ -110,6 +124,17 @@ bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& 
     } else if (name == QLatin1String("--csv")) {
         cursor.noValue(name);
         out.csv = true;
+    } else if (name == QLatin1String("--exr")) {
+        cursor.noValue(name);
+        out.exr = true;
+    } else if (name == QLatin1String("--no-png")) {
+        cursor.noValue(name);
+        out.noPng = true;
+    } else if (name == QLatin1String("--vdb")) {
+        cursor.noValue(name);
+        out.vdb = true;
+    } else if (name == QLatin1String("--voxel-size")) {
+        out.voxelSize = parseVoxelSize(name, cursor.value(name));
     } else if (name == QLatin1String("--video")) {
         out.video = cursor.value(name);
         const QString lower = out.video.toLower();
@@ -341,6 +366,10 @@ QString helpText(Command topic)
         "  --size WxH         output size in pixels; default: the document's frame size\n"
         "  --ply              also write a binary PLY particle cache per frame\n"
         "  --csv              also write a CSV particle table per frame\n"
+        "  --exr              also write linear half-float RGBA OpenEXR frames (premultiplied)\n"
+        "  --no-png           write no PNG frames (e.g. --exr instead of them)\n"
+        "  --vdb              also write an OpenVDB fog volume per frame (grids density, Cd)\n"
+        "  --voxel-size S     the volume's voxel edge in scene units; default: one pixel\n"
         "  --video F.mp4|F.gif  also encode a preview video (needs ffmpeg on PATH)\n"
         "  --threads N        worker threads (1..256); the output is identical for any N\n"
         "  --progress STYLE   auto (a bar on a terminal, short lines otherwise), json (one JSON\n"
@@ -362,7 +391,8 @@ QString helpText(Command topic)
         "  --particles N      number of particles (1..10000000)\n"
         "  --save F.keyswarm  also save the generated scene as a document\n"
         "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N,\n"
-        "  --progress STYLE   as for 'keyswarm render'\n");
+        "  --progress STYLE   as for 'keyswarm render'\n"
+        "  --exr, --no-png, --vdb, --voxel-size S  as for 'keyswarm render'\n");
     const QString validate = QStringLiteral(
         "Usage: keyswarm validate FILE\n"
         "Loads and checks a .keyswarm document without rendering it. Prints 'FILE: ok', or the\n"
@@ -386,6 +416,7 @@ QString helpText(Command topic)
         "  keyswarm FILE.keyswarm    open the editor with that document\n"
         "  keyswarm render FILE -o DIR [--frames A-B] [--size WxH] [--ply] [--csv]\n"
         "                          [--video F.mp4|F.gif] [--threads N] [--progress json] [--stats]\n"
+        "                          [--exr] [--no-png] [--vdb] [--voxel-size S]\n"
         "  keyswarm render --from-cache DIR -o OUT [--frames A-B] [--threads N]\n"
         "  keyswarm quick (--text STR [--font F] | --svg F | --image F) [--particles N]\n"
         "                          -o DIR [--ply] [--save F.keyswarm]\n"

@@ -39,6 +39,8 @@ inline constexpr std::uint64_t kMaxQuickParticles = 10'000'000;
 inline constexpr std::int64_t kMaxFrameNumber = 1'000'000;
 /// Pixels of one output frame: the renderer keeps 20 bytes per pixel, so 64 Mpx is ~1.3 GB.
 inline constexpr std::int64_t kMaxFramePixels = 64LL * 1024 * 1024;
+/// Largest --voxel-size: the scene's coordinate limit.
+inline constexpr double kMaxVoxelSize = 1e6;
 
 /// How export progress goes to stderr: `auto` a bar on a terminal or short lines in a log, `json`
 /// one JSON object per finished frame and a summary object, `none` nothing but errors.
@@ -57,6 +59,10 @@ struct OutputArgs
     std::optional<QSize> size;                    ///< --size WxH; the scene's frame size when absent
     bool ply = false;                             ///< --ply
     bool csv = false;                             ///< --csv
+    bool exr = false;                             ///< --exr
+    bool noPng = false;                           ///< --no-png
+    bool vdb = false;                             ///< --vdb
+    std::optional<double> voxelSize;              ///< --voxel-size S (scene units)
     QString video;                                ///< --video F.mp4|F.gif
     int threads = 0;                              ///< --threads N; 0 = one per core
     ProgressStyle progress = ProgressStyle::Auto; ///< --progress auto|json|none

@@ -18,6 +18,7 @@
 #include "render/export_manifest.h"
 #include "render/ply_reader.h"
 #include "render/ply_writer.h"
+#include "render/vdb_writer.h"
 #include "render/video_encoder.h"
 #include "sim/validation_error.h"
 #include "sim/world.h"
@@ -199,6 +200,18 @@ void checkExport(const render::ExportDef& def, const QString& sceneName)
                              .arg(def.outputDir, probe.errorString())};
 }
 
+/// `--voxel-size` means something only for VDB output, and must fit the view; said with the option's
+/// name (ExportDef::validate would name the document's field).
+void checkVolumeOptions(const render::ExportDef& def, const OutputArgs& out)
+{
+    if (out.voxelSize && !def.vdb)
+        throw UsageError("--voxel-size: applies to VDB volumes only (add --vdb)");
+    if (out.voxelSize && def.vdb)
+        if (const QString problem = render::validateVoxelSize(*out.voxelSize, def.camera, QStringLiteral("--voxel-size"));
+            !problem.isEmpty())
+            throw UsageError(problem.toStdString());
+}
+
 /// Runs one export with frames from `source` and reports progress and the outcome. A failing
 /// source sets `*badInput` when its input (a cache file) is at fault: that ends with status 2.
 int runJob(const render::ExportDef& def, const OutputArgs& out, const render::ExportJob::FrameSource& source,
@@ -305,11 +318,20 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
         request.ply = true;
     if (out.csv)
         request.csv = true;
+    if (out.exr)
+        request.exr = true;
+    if (out.vdb)
+        request.vdb = true;
+    if (out.noPng)
+        request.png = false;
+    if (out.voxelSize)
+        request.voxelSize = *out.voxelSize;
     if (!out.video.isEmpty())
         request.videoPath = out.video;
     request.threads = threadsOf(out);
     request.sceneName = sceneName;
     const render::ExportDef def = doc::exportDefOf(scene, request);
+    checkVolumeOptions(def, out);
     checkExport(def, sceneName);
 
     sim::WorldOptions options;
@@ -403,9 +425,13 @@ int renderFromCache(const RenderArgs& args)
     def.outputDir = out.outDir;
     def.firstFrame = first;
     def.lastFrame = last;
-    def.png = true;
+    def.png = !out.noPng;
     def.ply = out.ply;
     def.csv = out.csv;
+    def.exr = out.exr;
+    def.vdb = out.vdb;
+    // The cache's own voxel size when it wrote volumes, so chunks drawn from it match them.
+    def.voxelSize = out.voxelSize.value_or(cache->voxelSize.value_or(0.0));
     def.videoPath = out.video;
     def.camera = *cache->camera;
     def.render = *cache->look;
@@ -415,6 +441,7 @@ int renderFromCache(const RenderArgs& args)
     def.sceneName = cache->scene;
     def.sceneHash = cache->sceneHash;
     def.keyframes = cache->keyframes;
+    checkVolumeOptions(def, out);
     checkExport(def, manifestPath);
 
     bool badCache = false;

@@ -10,6 +10,7 @@
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -85,14 +86,34 @@ ExportDialog::ExportDialog(const doc::Scene& scene, const QDir& assetDir, const 
     size->addWidget(m_height);
     form->addRow(tr("Size"), size);
 
-    auto* png = new QCheckBox(tr("PNG frames (always)"), this);
-    png->setChecked(true);
-    png->setEnabled(false);
+    m_png = new QCheckBox(tr("PNG frames"), this);
+    m_png->setObjectName(QStringLiteral("exportPng"));
+    m_png->setChecked(scene.exportSettings.png);
+    m_exr = new QCheckBox(tr("EXR frames (linear half float, premultiplied)"), this);
+    m_exr->setObjectName(QStringLiteral("exportExr"));
+    m_exr->setChecked(scene.exportSettings.exr);
+    m_vdb = new QCheckBox(tr("VDB volumes (density and Cd grids)"), this);
+    m_vdb->setObjectName(QStringLiteral("exportVdb"));
+    m_vdb->setChecked(scene.exportSettings.vdb);
+    // 0 stands for the default, one pixel of the view, which follows the size fields.
+    m_voxelSize = new QDoubleSpinBox(this);
+    m_voxelSize->setObjectName(QStringLiteral("exportVoxelSize"));
+    m_voxelSize->setDecimals(6);
+    m_voxelSize->setRange(0.0, 1e6);
+    m_voxelSize->setSingleStep(0.001);
+    m_voxelSize->setSuffix(tr(" u"));
+    m_voxelSize->setSpecialValueText(tr("one pixel"));
+    m_voxelSize->setValue(scene.exportSettings.voxelSize.value_or(0.0));
+    m_voxelSize->setEnabled(m_vdb->isChecked());
+    connect(m_vdb, &QCheckBox::toggled, m_voxelSize, &QWidget::setEnabled);
     m_ply = new QCheckBox(tr("PLY particle caches"), this);
     m_ply->setChecked(scene.exportSettings.ply);
     m_csv = new QCheckBox(tr("CSV particle tables"), this);
     m_csv->setChecked(scene.exportSettings.csv);
-    form->addRow(tr("Write"), png);
+    form->addRow(tr("Write"), m_png);
+    form->addRow(QString(), m_exr);
+    form->addRow(QString(), m_vdb);
+    form->addRow(tr("Voxel size"), m_voxelSize);
     form->addRow(QString(), m_ply);
     form->addRow(QString(), m_csv);
     m_video = new QLineEdit(scene.exportSettings.video, this);
@@ -144,7 +165,8 @@ void ExportDialog::setFrameRange(int first, int last)
 
 render::ExportDef ExportDialog::exportDef() const
 {
-    // The same mapping as `keyswarm render FILE -o DIR --frames A-B --size WxH [--ply] [--csv]`.
+    // The same mapping as `keyswarm render FILE -o DIR --frames A-B --size WxH [--ply] [--csv] [--exr]
+    // [--no-png] [--vdb --voxel-size S]`.
     doc::ExportRequest request;
     request.outputDir = m_outputDir->text();
     request.firstFrame = m_first->value();
@@ -152,6 +174,10 @@ render::ExportDef ExportDialog::exportDef() const
     request.size = QSize(m_width->value(), m_height->value());
     request.ply = m_ply->isChecked();
     request.csv = m_csv->isChecked();
+    request.png = m_png->isChecked();
+    request.exr = m_exr->isChecked();
+    request.vdb = m_vdb->isChecked();
+    request.voxelSize = m_voxelSize->value();
     const QString video = m_video->text().trimmed();
     request.videoPath = video.isEmpty() ? QString() : QDir(request.outputDir).filePath(video);
     request.sceneName = m_sceneName;

@@ -10,6 +10,7 @@
 
 class QCheckBox;
 class QDialogButtonBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -19,7 +20,7 @@ class QThread;
 
 namespace ks::ui {
 
-/// The export dialog: frame range, size, PNG / PLY / CSV / video. The export runs on a worker
+/// The export dialog: frame range, size, PNG / EXR / VDB (and its voxel size) / PLY / CSV / video. The export runs on a worker
 /// thread through render::ExportJob (the path `keyswarm render` uses, with the same ExportDef),
 /// with a progress bar, an ETA and Cancel; the editor stays usable meanwhile.
 class ExportDialog : public QDialog
@@ -31,7 +32,7 @@ public:
     ~ExportDialog() override;
 
     /// The ExportDef the current fields describe (what `keyswarm render` builds for the same
-    /// options: PNG always, scene export settings as defaults).
+    /// options, the scene's export settings as defaults).
     render::ExportDef exportDef() const;
     void setOutputDir(const QString& dir);
     void setFrameRange(int first, int last);
@@ -57,6 +58,10 @@ private:
     QSpinBox* m_last = nullptr;
     QSpinBox* m_width = nullptr;
     QSpinBox* m_height = nullptr;
+    QCheckBox* m_png = nullptr;
+    QCheckBox* m_exr = nullptr;
+    QCheckBox* m_vdb = nullptr;
+    QDoubleSpinBox* m_voxelSize = nullptr; ///< 0 = one pixel
     QCheckBox* m_ply = nullptr;
     QCheckBox* m_csv = nullptr;
     QLineEdit* m_video = nullptr;

@@ -16,9 +16,12 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
 {
     render::ExportDef def;
     def.outputDir = request.outputDir;
-    def.png = true;
+    def.png = request.png.value_or(scene.exportSettings.png);
     def.ply = request.ply.value_or(scene.exportSettings.ply);
     def.csv = request.csv.value_or(scene.exportSettings.csv);
+    def.exr = request.exr.value_or(scene.exportSettings.exr);
+    def.vdb = request.vdb.value_or(scene.exportSettings.vdb);
+    def.voxelSize = request.voxelSize.value_or(scene.exportSettings.voxelSize.value_or(0.0));
     if (request.videoPath)
         def.videoPath = *request.videoPath;
     else if (!scene.exportSettings.video.isEmpty())

@@ -20,6 +20,10 @@ struct ExportRequest
     std::optional<QSize> size;              ///< unset: the scene's frame size
     std::optional<bool> ply;                ///< unset: the scene's export setting
     std::optional<bool> csv;                ///< unset: the scene's export setting
+    std::optional<bool> png;                ///< unset: the scene's export setting
+    std::optional<bool> exr;                ///< unset: the scene's export setting
+    std::optional<bool> vdb;                ///< unset: the scene's export setting
+    std::optional<double> voxelSize;        ///< unset: the scene's, else one pixel
     /// Unset: the scene's video file name inside outputDir (none when it has none); "" = no video.
     std::optional<QString> videoPath;
     int threads = 0;   ///< renderer threads; 0 = one per core

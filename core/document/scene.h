@@ -249,6 +249,9 @@ struct ExportSettings
     bool png = true;
     bool ply = false;
     bool csv = false;
+    bool exr = false;              ///< linear half-float RGBA OpenEXR frames
+    bool vdb = false;              ///< an OpenVDB fog volume per frame
+    std::optional<double> voxelSize; ///< the volume's voxel edge in scene units; none: one pixel
     QString video;                 ///< "" none, else a file name ending .mp4 or .gif
     std::optional<std::int64_t> firstFrame; ///< none: 0
     std::optional<std::int64_t> lastFrame;  ///< none: durationFrames - 1

@@ -2,6 +2,7 @@ target_sources(keyswarm_core PRIVATE
     atomic_file.h atomic_file.cpp
     camera.h camera.cpp
     csv_writer.h csv_writer.cpp
+    exr_writer.h exr_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     particle_view.h particle_view.cpp
@@ -11,6 +12,7 @@ target_sources(keyswarm_core PRIVATE
     render_settings.h render_settings.cpp
     splat_renderer.h splat_renderer.cpp
     srgb.h srgb.cpp
+    vdb_writer.h vdb_writer.cpp
     video_encoder.h video_encoder.cpp
 )
 # The splat loop takes sqrt of sums of squares (never negative): without errno bookkeeping the
@@ -30,3 +32,21 @@ if(KEYSWARM_LIBDEFLATE_INCLUDE_DIR AND KEYSWARM_LIBDEFLATE_LIBRARY)
 else()
     message(STATUS "libdeflate not found: frame PNGs use zlib (slower export)")
 endif()
+# Float frames (OpenEXR) and volumes (OpenVDB), required. Their headers are used only inside
+# exr_writer.cpp and vdb_writer.cpp. GLOBAL / a plain target: they are also needed where ks::core
+# (a static library) is linked, and by the tests that read the files back.
+find_package(OpenEXR 3 CONFIG REQUIRED GLOBAL)
+# Not OpenVDB's own FindOpenVDB.cmake: it insists on Boost.Iostreams' development files, which
+# only OpenVDB's .so uses. The library brings its dependencies; its headers need TBB's.
+find_package(TBB CONFIG REQUIRED GLOBAL)
+find_path(KEYSWARM_OPENVDB_INCLUDE_DIR openvdb/openvdb.h)
+find_library(KEYSWARM_OPENVDB_LIBRARY openvdb)
+if(NOT KEYSWARM_OPENVDB_INCLUDE_DIR OR NOT KEYSWARM_OPENVDB_LIBRARY)
+    message(FATAL_ERROR "OpenVDB not found: install libopenvdb-dev (packaging/install-deps.sh)")
+endif()
+add_library(keyswarm_openvdb INTERFACE)
+target_include_directories(keyswarm_openvdb SYSTEM INTERFACE ${KEYSWARM_OPENVDB_INCLUDE_DIR})
+target_link_libraries(keyswarm_openvdb INTERFACE ${KEYSWARM_OPENVDB_LIBRARY} TBB::tbb)
+target_link_libraries(keyswarm_core PRIVATE OpenEXR::OpenEXR keyswarm_openvdb)
+# OpenVDB and TBB have members called foreach() and emit(), which Qt's keyword macros rewrite.
+set_source_files_properties(vdb_writer.cpp TARGET_DIRECTORY keyswarm_core PROPERTIES COMPILE_DEFINITIONS QT_NO_KEYWORDS)

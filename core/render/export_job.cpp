@@ -2,8 +2,10 @@
 
 #include "render/atomic_file.h"
 #include "render/csv_writer.h"
+#include "render/exr_writer.h"
 #include "render/ply_writer.h"
 #include "render/splat_renderer.h"
+#include "render/vdb_writer.h"
 #include "render/video_encoder.h"
 #include "sim/world.h"
 
@@ -82,6 +84,7 @@ struct FrameWork
 {
     std::int64_t frame = 0;
     QImage image;
+    std::vector<float> linear; // premultiplied linear RGBA for the EXR, when one is written
     std::optional<ParticleCopy> particles;
     std::uint64_t particleCount = 0;
 };
@@ -140,13 +143,24 @@ QString ExportDef::validate() const
     if (lastFrame - firstFrame + 1 > kMaxFrames)
         return QStringLiteral("export.frames: %1 frames is more than the limit of %2")
             .arg(lastFrame - firstFrame + 1).arg(kMaxFrames);
-    if (!png && !ply && !csv && videoPath.isEmpty())
-        return QStringLiteral("export: nothing to write (no PNG, PLY, CSV or video selected)");
+    if (!png && !ply && !csv && !exr && !vdb && videoPath.isEmpty())
+        return QStringLiteral("export: nothing to write (no PNG, EXR, VDB, PLY, CSV or video selected)");
     if (fps < 1 || fps > 1000)
         return QStringLiteral("export.fps: %1 is outside 1..1000").arg(fps);
     if (QString problem = camera.validate(); !problem.isEmpty())
         return problem;
+    if (!(voxelSize >= 0.0))
+        return QStringLiteral("export.voxelSize: must be positive (or 0 for one pixel), got %1").arg(voxelSize);
+    if (vdb)
+        if (QString problem = validateVoxelSize(effectiveVoxelSize(), camera, QStringLiteral("export.voxelSize"));
+            !problem.isEmpty())
+            return problem;
     return render.validate();
+}
+
+double ExportDef::effectiveVoxelSize() const
+{
+    return voxelSize > 0.0 ? voxelSize : defaultVoxelSize(camera);
 }
 
 ExportJob::ExportJob(ExportDef def) : m_def(std::move(def)) {}
@@ -194,6 +208,8 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.camera = m_def.camera;
     manifest.look = m_def.render;
     manifest.look->threads = 0; // how many threads drew a frame does not change it
+    if (m_def.vdb)
+        manifest.voxelSize = m_def.effectiveVoxelSize();
     manifest.stoppedAtFrame = m_def.firstFrame;
     manifest.stopReason = QStringLiteral("in progress");
     const QString manifestPath = dir.filePath(QStringLiteral("manifest.json"));
@@ -254,6 +270,16 @@ ExportResult ExportJob::run(const FrameSource& source)
                 entry.csv = fileName(work.frame, "csv");
                 ok = CsvWriter::write(work.particles->view(), dir.filePath(entry.csv), &error);
             }
+            if (ok && m_def.exr) {
+                entry.exr = fileName(work.frame, "exr");
+                ok = writeExr(work.linear.data(), m_def.camera.width, m_def.camera.height, dir.filePath(entry.exr),
+                              &error);
+            }
+            if (ok && m_def.vdb) {
+                entry.vdb = fileName(work.frame, "vdb");
+                ok = writeVdb(work.particles->view(), m_def.render, m_def.camera, m_def.effectiveVoxelSize(),
+                              dir.filePath(entry.vdb), &error);
+            }
             if (ok && wantVideo)
                 ok = video.addFrame(work.image, &error);
             if (!ok) {
@@ -296,8 +322,8 @@ ExportResult ExportJob::run(const FrameSource& source)
     });
 
     SplatRenderer renderer(m_def.render);
-    const bool needImage = m_def.png || !m_def.videoPath.isEmpty();
-    const bool needParticles = m_def.ply || m_def.csv;
+    const bool needImage = m_def.png || m_def.exr || !m_def.videoPath.isEmpty();
+    const bool needParticles = m_def.ply || m_def.csv || m_def.vdb;
     const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
     // Progress is reported once per frame on disk, in order, on this thread: `done` counts whole
     // frames (the first report says 1, not 0), and the ETA extrapolates from their pace.
@@ -355,6 +381,14 @@ ExportResult ExportJob::run(const FrameSource& source)
             work.image = renderer.render(view, m_def.camera, &producerError);
             if (work.image.isNull())
                 break;
+            if (m_def.exr) {
+                try {
+                    work.linear = renderer.linearFrame();
+                } catch (const std::bad_alloc&) {
+                    producerError = QStringLiteral("frame %1: out of memory for the EXR pixels").arg(frame);
+                    break;
+                }
+            }
         }
         if (needParticles) {
             try {

@@ -28,6 +28,12 @@ struct ExportDef
     bool png = true;
     bool ply = false;
     bool csv = false;
+    /// Linear half-float RGBA OpenEXR frames, premultiplied (SplatRenderer::linearFrame()).
+    bool exr = false;
+    /// An OpenVDB fog volume per frame (`density` and `Cd` grids, see encodeVdb).
+    bool vdb = false;
+    /// The VDB voxel edge in scene units; 0 = one pixel of the camera (defaultVoxelSize).
+    double voxelSize = 0.0;
     QString videoPath; ///< .mp4 or .gif preview; empty for none
     QString filePrefix = QStringLiteral("frame_");
     Camera camera;
@@ -42,6 +48,9 @@ struct ExportDef
     QString sceneName;
     QString sceneHash;
     std::vector<ManifestKeyframe> keyframes;
+
+    /// The voxel edge the VDB files get: voxelSize, or one camera pixel when it is 0.
+    double effectiveVoxelSize() const;
 
     /// Empty when usable, else a message naming the offending field.
     QString validate() const;
@@ -69,7 +78,7 @@ struct ExportResult
 
 /// Renders and writes a frame range, the one export path the command line and the editor share.
 /// The calling thread produces frames (steps the simulation and renders); a second thread encodes
-/// PNGs, writes PLY/CSV files and feeds the video, so the two overlap. Every file appears whole
+/// PNGs and EXRs, splats VDB volumes, writes PLY/CSV files and feeds the video, so the two overlap. Every file appears whole
 /// or not at all (QSaveFile), and manifest.json is rewritten as frames land, so an interrupted
 /// export leaves whole frames and a manifest that says where it stopped.
 class ExportJob

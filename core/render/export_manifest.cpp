@@ -171,6 +171,10 @@ QJsonObject ExportManifest::toJson() const
             o["ply"] = f.ply;
         if (!f.csv.isEmpty())
             o["csv"] = f.csv;
+        if (!f.exr.isEmpty())
+            o["exr"] = f.exr;
+        if (!f.vdb.isEmpty())
+            o["vdb"] = f.vdb;
         o["particleCount"] = integer(static_cast<std::int64_t>(f.particleCount));
         frameArray.append(o);
     }
@@ -192,6 +196,8 @@ QJsonObject ExportManifest::toJson() const
         json["camera"] = cameraToJson(*camera);
     if (look)
         json["render"] = lookToJson(*look);
+    if (voxelSize)
+        json["voxelSize"] = *voxelSize;
     json["complete"] = complete;
     if (stoppedAtFrame) {
         json["stoppedAtFrame"] = integer(*stoppedAtFrame);
@@ -240,7 +246,10 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         f.png = o.value("png").toString();
         f.ply = o.value("ply").toString();
         f.csv = o.value("csv").toString();
-        for (const auto& [key, name] : {std::pair{"png", f.png}, std::pair{"ply", f.ply}, std::pair{"csv", f.csv}})
+        f.exr = o.value("exr").toString();
+        f.vdb = o.value("vdb").toString();
+        for (const auto& [key, name] : {std::pair{"png", f.png}, std::pair{"ply", f.ply}, std::pair{"csv", f.csv},
+                                        std::pair{"exr", f.exr}, std::pair{"vdb", f.vdb}})
             if (!name.isEmpty() && !isPlainFileName(name)) {
                 *error = QStringLiteral("%1%2: must be a plain file name inside the export folder")
                              .arg(where, QLatin1String(key));
@@ -271,6 +280,14 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         m.look = lookFromJson(json.value("render").toObject(), error);
         if (!m.look)
             return std::nullopt;
+    }
+    if (json.contains("voxelSize")) {
+        double voxelSize = 0.0;
+        if (!readNumber(json, "voxelSize", top, voxelSize, error))
+            return std::nullopt;
+        if (!(voxelSize > 0.0))
+            return fail(QStringLiteral("voxelSize: must be positive"));
+        m.voxelSize = voxelSize;
     }
     m.complete = json.value("complete").toBool();
     if (json.contains("stoppedAtFrame")) {

@@ -20,6 +20,8 @@ struct ManifestFrame
     QString png;
     QString ply;
     QString csv;
+    QString exr; ///< linear half-float RGBA image
+    QString vdb; ///< OpenVDB volume (grids `density`, `Cd`)
     std::uint64_t particleCount = 0;
 };
 
@@ -57,6 +59,8 @@ struct ExportManifest
     /// Absent in manifests written before they were recorded.
     std::optional<Camera> camera;
     std::optional<RenderSettings> look;
+    /// Edge of the VDB files' voxels in scene units; set when VDB files were written.
+    std::optional<double> voxelSize;
     bool complete = false;
     /// First frame not written when the export stopped early, and why ("cancelled", an error).
     std::optional<std::int64_t> stoppedAtFrame;

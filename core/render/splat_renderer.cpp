@@ -257,6 +257,8 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     if (image.isNull())
         return fail(QStringLiteral("render: cannot allocate a %1x%2 image").arg(camera.width).arg(camera.height));
     m_accum.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
+    m_width = camera.width;
+    m_height = camera.height;
 
     const int bandCount = (camera.height + kBandRows - 1) / kBandRows;
     const int threads = std::min(resolveThreadCount(m_settings.threads), bandCount);
@@ -493,6 +495,29 @@ const char* SplatRenderer::kernelName()
 #else
                         "scalar";
 #endif
+}
+
+std::vector<float> SplatRenderer::linearFrame() const
+{
+    std::vector<float> out(m_accum.size());
+    const float bgA = m_settings.background[3];
+    const float bgR = m_settings.background[0] * bgA;
+    const float bgG = m_settings.background[1] * bgA;
+    const float bgB = m_settings.background[2] * bgA;
+    const bool opaque = !m_settings.transparent();
+    const std::size_t pixels = static_cast<std::size_t>(m_width) * m_height;
+    // The expressions of resolveBand, term for term, so the EXR and the PNG show one composite.
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const float* src = m_accum.data() + i * 4;
+        float* dst = out.data() + i * 4;
+        const float layerA = src[3] < 1.0f ? src[3] : 1.0f;
+        const float keep = 1.0f - layerA;
+        dst[0] = src[0] + bgR * keep;
+        dst[1] = src[1] + bgG * keep;
+        dst[2] = src[2] + bgB * keep;
+        dst[3] = opaque ? 1.0f : layerA + bgA * keep;
+    }
+    return out;
 }
 
 void SplatRenderer::resolveBand(int band, const Camera& camera, QImage& image) const

@@ -41,6 +41,12 @@ public:
     /// The last frame's particle layer before the background: premultiplied linear RGBA floats,
     /// row-major, width * height * 4 values.
     const std::vector<float>& accumulation() const { return m_accum; }
+    /// The last frame composited over the background, before the sRGB curve and the 8 bits:
+    /// premultiplied linear RGBA floats, row-major from the top row, width * height * 4 values.
+    /// `layer + background * (1 - layer alpha)`, the values render() encodes, but unclamped
+    /// (additive smoke may exceed 1) and alpha exactly 1 on an opaque background. What an EXR
+    /// frame holds.
+    std::vector<float> linearFrame() const;
     /// Particles the last frame skipped because a position, size or colour was not finite.
     std::size_t skippedCount() const { return m_skipped; }
 
@@ -62,6 +68,8 @@ private:
     RenderSettings m_settings;
     QImage m_image;
     std::vector<float> m_accum;
+    int m_width = 0; // of the last frame
+    int m_height = 0;
 
     // A sprite as drawBand reads it: one 48-byte record (a cache line holds it), because bands
     // visit sprites in a scattered order and separate arrays would cost a cache miss per field.

@@ -105,10 +105,17 @@ constinit const Field<E> png = member<E, &E::png>({.key = "png", .label = "PNG f
 constinit const Field<E> ply = member<E, &E::ply>(
     {.key = "ply", .label = "PLY particle cache", .type = FieldType::Bool});
 constinit const Field<E> csv = member<E, &E::csv>({.key = "csv", .label = "CSV particles", .type = FieldType::Bool});
+constinit const Field<E> exr = member<E, &E::exr>(
+    {.key = "exr", .label = "EXR frames (linear, half float)", .type = FieldType::Bool});
+constinit const Field<E> vdb = member<E, &E::vdb>(
+    {.key = "vdb", .label = "VDB volumes (density, Cd)", .type = FieldType::Bool});
+constinit const Field<E> voxelSize = member<E, &E::voxelSize>(
+    {.key = "voxelSize", .label = "Voxel size", .type = FieldType::Real, .unit = "u", .lo = 0,
+     .hi = kMaxCoordinate, .loOpen = true, .optional = true});
 constinit const Field<E> video = member<E, &E::video>(
     {.key = "video", .label = "Preview video (.mp4 or .gif)", .type = FieldType::Text});
 
-const Field<E>* const kFields[] = {&png, &ply, &csv, &video, &firstFrame, &lastFrame};
+const Field<E>* const kFields[] = {&png, &ply, &csv, &exr, &vdb, &voxelSize, &video, &firstFrame, &lastFrame};
 
 } // namespace
 
