@@ -2,3 +2,9 @@ keyswarm_add_test(test_splat_renderer SOURCES test_splat_renderer.cpp LIBS ks::c
 keyswarm_add_test(test_exporters SOURCES test_exporters.cpp LIBS ks::core)
 keyswarm_add_test(test_video_encoder SOURCES test_video_encoder.cpp LIBS ks::core)
 keyswarm_add_test(test_export_job SOURCES test_export_job.cpp LIBS ks::core)
+# Issue 15: float frames and volumes, read back with the libraries themselves.
+keyswarm_add_test(test_exr_writer SOURCES test_exr_writer.cpp LIBS ks::core OpenEXR::OpenEXR)
+keyswarm_add_test(test_vdb_writer SOURCES test_vdb_writer.cpp LIBS ks::core keyswarm_openvdb)
+# OpenVDB and TBB have members called foreach() and emit(), which Qt's keyword macros rewrite.
+target_compile_definitions(test_vdb_writer PRIVATE QT_NO_KEYWORDS)
+keyswarm_add_test(test_export_float_outputs SOURCES test_export_float_outputs.cpp LIBS ks::core)
