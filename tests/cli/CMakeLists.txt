@@ -35,3 +35,11 @@ keyswarm_add_test(test_cli_bounds
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_bounds keyswarm)
+
+# Issue 15: EXR frames and VDB volumes, checked with oiiotool and Blender when installed.
+keyswarm_add_test(test_cli_volumes
+    SOURCES test_cli_volumes.cpp cli_runner.h
+    LIBS ks::core Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_volumes keyswarm)
