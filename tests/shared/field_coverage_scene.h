@@ -15,6 +15,7 @@ inline doc::Scene fieldCoverageScene()
     Scene s = exampleScene(QStringLiteral("howdy"));
     s.exportSettings.firstFrame = 0;
     s.exportSettings.lastFrame = 100;
+    s.exportSettings.voxelSize = 0.01;
     std::uint32_t id = 100;
     const std::uint32_t text = s.shapes.front().id;
 

@@ -3,6 +3,8 @@
 #include "document/scene_writer.h"
 #include "export_dialog.h"
 
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QProcess>
 #include <QProgressBar>
 #include <QSignalSpy>
@@ -44,6 +46,7 @@ class TestExportDialog : public QObject
 
 private slots:
     void exportsInTheBackgroundLikeTheCommandLine();
+    void offersFloatFramesAndVolumes();
 };
 
 void TestExportDialog::exportsInTheBackgroundLikeTheCommandLine()
@@ -82,6 +85,62 @@ void TestExportDialog::exportsInTheBackgroundLikeTheCommandLine()
         QVERIFY2(!a.isEmpty(), qPrintable(name));
         QVERIFY2(a == b, qPrintable(name + QStringLiteral(" differs from keyswarm render")));
     }
+}
+
+void TestExportDialog::offersFloatFramesAndVolumes()
+{
+    QTemporaryDir tmp;
+    doc::Scene scene = smallScene();
+    scene.exportSettings.exr = true; // the document's choices are the dialog's defaults
+    const QString project = tmp.filePath(QStringLiteral("small.keyswarm"));
+    doc::SceneWriter::writeFile(scene, project);
+
+    ui::ExportDialog dialog(scene, tmp.path(), QStringLiteral("small.keyswarm"));
+    auto* png = dialog.findChild<QCheckBox*>(QStringLiteral("exportPng"));
+    auto* exr = dialog.findChild<QCheckBox*>(QStringLiteral("exportExr"));
+    auto* vdb = dialog.findChild<QCheckBox*>(QStringLiteral("exportVdb"));
+    auto* voxel = dialog.findChild<QDoubleSpinBox*>(QStringLiteral("exportVoxelSize"));
+    QVERIFY(png && exr && vdb && voxel);
+    QVERIFY(png->isChecked());
+    QVERIFY(exr->isChecked());
+    QVERIFY(!vdb->isChecked());
+    QVERIFY(!voxel->isEnabled()); // only with volumes
+    QCOMPARE(voxel->text(), QStringLiteral("one pixel"));
+    QCOMPARE(dialog.exportDef().voxelSize, 0.0);
+
+    QTest::mouseClick(png, Qt::LeftButton);
+    QTest::mouseClick(vdb, Qt::LeftButton);
+    QVERIFY(voxel->isEnabled());
+    voxel->setValue(0.05);
+    const render::ExportDef def = dialog.exportDef();
+    QVERIFY(!def.png);
+    QVERIFY(def.exr);
+    QVERIFY(def.vdb);
+    QCOMPARE(def.voxelSize, 0.05);
+
+    dialog.setOutputDir(tmp.filePath(QStringLiteral("dialog")));
+    dialog.setFrameRange(2, 3);
+    QSignalSpy finished(&dialog, &ui::ExportDialog::finished);
+    QVERIFY(dialog.start());
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(dialog.result().ok, qPrintable(dialog.result().error));
+
+    const QString cli = qEnvironmentVariable("KEYSWARM_BINARY_DIR") + QStringLiteral("/bin/keyswarm");
+    if (!QFileInfo::exists(cli))
+        QSKIP("the keyswarm binary is not built in this tree; only the dialog half ran");
+    QProcess render;
+    render.start(cli, {QStringLiteral("render"), project, QStringLiteral("-o"), tmp.filePath(QStringLiteral("cli")),
+                       QStringLiteral("--frames"), QStringLiteral("2-3"), QStringLiteral("--no-png"),
+                       QStringLiteral("--vdb"), QStringLiteral("--voxel-size"), QStringLiteral("0.05")});
+    QVERIFY(render.waitForFinished(120000));
+    QCOMPARE(render.exitCode(), 0);
+    for (const QString& name : {QStringLiteral("frame_0002.exr"), QStringLiteral("frame_0003.vdb")}) {
+        const QByteArray a = readAll(tmp.filePath(QStringLiteral("dialog/") + name));
+        QVERIFY2(!a.isEmpty(), qPrintable(name));
+        QVERIFY2(a == readAll(tmp.filePath(QStringLiteral("cli/") + name)),
+                 qPrintable(name + QStringLiteral(" differs from keyswarm render")));
+    }
+    QVERIFY(!QFile::exists(tmp.filePath(QStringLiteral("dialog/frame_0002.png"))));
 }
 
 QTEST_MAIN(TestExportDialog)
