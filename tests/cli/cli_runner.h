@@ -2,11 +2,14 @@
 
 #include <QByteArray>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
 #include <QTest>
+
+#include <csignal>
 
 /// What one run of the keyswarm binary gave back.
 struct CliResult
@@ -79,6 +82,31 @@ inline CliResult runKeyswarm(const QStringList& args, const QString& workDir = Q
     result.out = QString::fromLocal8Bit(process.readAllStandardOutput());
     result.err = QString::fromLocal8Bit(process.readAllStandardError());
     return result;
+}
+
+/// Waits until the running `process` catches SIGINT (Linux: its SigCgt mask in /proc/PID/status):
+/// from then on a Ctrl-C reaches keyswarm's own handler. Before that the default action would kill
+/// it, and how long start-up takes (the dynamic loader resolving OpenVDB's symbols alone is tens of
+/// milliseconds) depends on the machine's load, so a fixed wait races. False when the process
+/// ended first or `timeoutMs` passed.
+inline bool waitForInterruptHandler(const QProcess& process, int timeoutMs = 30000)
+{
+    QElapsedTimer timer;
+    timer.start();
+    const QString status = QStringLiteral("/proc/%1/status").arg(process.processId());
+    while (process.state() == QProcess::Running && timer.elapsed() < timeoutMs) {
+        QFile file(status);
+        if (file.open(QIODevice::ReadOnly))
+            for (const QByteArray& line : file.readAll().split('\n'))
+                if (line.startsWith("SigCgt:")) {
+                    bool ok = false;
+                    const qulonglong caught = line.mid(7).trimmed().toULongLong(&ok, 16);
+                    if (ok && ((caught >> (SIGINT - 1)) & 1))
+                        return true;
+                }
+        QTest::qWait(2);
+    }
+    return false;
 }
 
 /// Fails the test with keyswarm's stderr when the run did not end with `code`.

@@ -352,8 +352,7 @@ private slots:
         process.start(keyswarmExe(), {QStringLiteral("render"), file, QStringLiteral("-o"), out,
                                       QStringLiteral("--size"), QStringLiteral("64x36")});
         QVERIFY(process.waitForStarted());
-        QTest::qWait(300);
-        if (process.state() == QProcess::NotRunning)
+        if (!waitForInterruptHandler(process))
             QSKIP("the command ended before it could be interrupted");
         ::kill(static_cast<pid_t>(process.processId()), SIGINT);
         QVERIFY(process.waitForFinished(20000));

@@ -372,8 +372,7 @@ private slots:
         process.setProcessEnvironment(headlessEnvironment());
         process.start(keyswarmExe(), {QStringLiteral("render"), file, QStringLiteral("-o"), m_tmp.filePath(QStringLiteral("big-out"))});
         QVERIFY(process.waitForStarted());
-        QTest::qWait(150);
-        if (process.state() == QProcess::Running) {
+        if (waitForInterruptHandler(process)) {
             ::kill(static_cast<pid_t>(process.processId()), SIGINT);
             QVERIFY(process.waitForFinished(kProcessLimitMs));
             QCOMPARE(process.exitStatus(), QProcess::NormalExit);
