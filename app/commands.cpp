@@ -249,7 +249,7 @@ int runJob(const render::ExportDef& def, const OutputArgs& out, const render::Ex
     }
     summary.text = QStringLiteral("failed after %1 frames").arg(result.framesWritten);
     summary.status = QStringLiteral("failed");
-    summary.exitCode = badInput && *badInput ? kExitBadInput : kExitFailure;
+    summary.exitCode = (badInput && *badInput) || result.inputRefused ? kExitBadInput : kExitFailure;
     progress.finish(summary);
     printError(result.error);
     return summary.exitCode;

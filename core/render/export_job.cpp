@@ -348,6 +348,7 @@ ExportResult ExportJob::run(const FrameSource& source)
         }
     };
     QString producerError;
+    bool inputRefused = false;
     std::int64_t frame = m_def.firstFrame;
     // Nothing may escape this loop while the writer runs (a joinable std::thread must be joined):
     // an exception from the frame source becomes the export's error.
@@ -373,6 +374,16 @@ ExportResult ExportJob::run(const FrameSource& source)
         if (!view.complete()) {
             producerError = QStringLiteral("frame %1: particle arrays are incomplete").arg(frame);
             break;
+        }
+        // Checked here, before the frame is drawn: an export refused for its input ends with
+        // every file of the frames before it and none of this one.
+        if (m_def.vdb) {
+            if (QString problem = checkVolumeWork(view, m_def.render, m_def.camera, m_def.effectiveVoxelSize());
+                !problem.isEmpty()) {
+                producerError = QStringLiteral("frame %1: %2").arg(frame).arg(problem);
+                inputRefused = true;
+                break;
+            }
         }
         FrameWork work;
         work.frame = frame;
@@ -411,8 +422,10 @@ ExportResult ExportJob::run(const FrameSource& source)
 
     result.framesWritten = done.load();
     result.cancelled = isCancelled() && result.framesWritten < total;
-    if (!producerError.isEmpty())
+    if (!producerError.isEmpty()) {
         result.error = producerError;
+        result.inputRefused = inputRefused;
+    }
     else if (writerFailed.load())
         result.error = writerError;
     result.ok = result.error.isEmpty() && result.framesWritten == total;

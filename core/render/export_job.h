@@ -72,6 +72,9 @@ struct ExportResult
     bool ok = false;
     bool cancelled = false;
     QString error;
+    /// The input asked for more than the limits allow (a frame's particles too many voxels for
+    /// the VDB's voxel size): a bad request, not a failure of the machine.
+    bool inputRefused = false;
     std::int64_t framesWritten = 0;
     double seconds = 0.0;
 };

@@ -109,45 +109,17 @@ QString significant(double v)
     return QString::number(v, 'g', 3);
 }
 
-} // namespace
-
-double defaultVoxelSize(const Camera& camera)
+/// The splats of the particles and their total voxel visits; empty with a message (not prefixed)
+/// when a particle lies beyond the index range or the visits exceed kMaxVolumeVoxelVisits.
+QString prepareSplats(const ParticleView& p, const RenderSettings& look, const Camera& camera, double voxelSize,
+                      std::vector<Splat>& splats, double& visits)
 {
-    return camera.visibleHeight / static_cast<double>(camera.height);
-}
-
-QString validateVoxelSize(double voxelSize, const Camera& camera, const QString& option)
-{
-    if (!std::isfinite(voxelSize) || voxelSize <= 0.0)
-        return QStringLiteral("%1: must be a positive number of scene units, got %2").arg(option).arg(voxelSize);
-    const double visibleWidth = camera.visibleHeight * camera.width / camera.height;
-    const double across = std::max(camera.visibleHeight, visibleWidth) / voxelSize;
-    if (across > kMaxVolumeVoxelsAcross)
-        return QStringLiteral("%1: %2 makes %3 voxels across the view (at most %4: use at least %5)")
-            .arg(option, significant(voxelSize), significant(across), QString::number(kMaxVolumeVoxelsAcross))
-            .arg(significant(std::max(camera.visibleHeight, visibleWidth) / kMaxVolumeVoxelsAcross));
-    return {};
-}
-
-QByteArray encodeVdb(const ParticleView& p, const RenderSettings& look, const Camera& camera, double voxelSize,
-                     QString* error)
-{
-    auto fail = [error](const QString& message) {
-        if (error)
-            *error = QStringLiteral("vdb: ") + message;
-        return QByteArray();
-    };
-    if (QString problem = validateVoxelSize(voxelSize, camera, QStringLiteral("voxel size")); !problem.isEmpty())
-        return fail(problem);
-    if (!p.complete())
-        return fail(QStringLiteral("particles: x, y, size, r, g, b and a arrays are required"));
-
     const double vs = voxelSize;
     const double minRadius = static_cast<double>(look.minRadiusPx) / camera.pixelsPerUnit();
     const double minKernel = kMinKernelVoxels * vs;
-    std::vector<Splat> splats;
+    splats.clear();
     splats.reserve(p.count);
-    double visits = 0.0; // a double: a runaway sum must not wrap
+    visits = 0.0; // a double: a runaway sum must not wrap
     for (std::size_t i = 0; i < p.count; ++i) {
         const float zf = p.z ? p.z[i] : 0.0f;
         // Skipped like the renderer skips them: nothing to splat, or nothing finite to splat.
@@ -170,9 +142,9 @@ QByteArray encodeVdb(const ParticleView& p, const RenderSettings& look, const Ca
         const double h = s.kernelRadius / vs;
         const double cx = s.x / vs, cy = s.y / vs, cz = s.z / vs;
         if (std::fabs(cx) + h > kMaxIndex || std::fabs(cy) + h > kMaxIndex || std::fabs(cz) + h > kMaxIndex)
-            return fail(QStringLiteral("particle %1 at (%2, %3, %4) is more than 2^30 voxels of %5 from the origin")
-                            .arg(p.idAt(i))
-                            .arg(significant(s.x), significant(s.y), significant(s.z), significant(vs)));
+            return QStringLiteral("particle %1 at (%2, %3, %4) is more than 2^30 voxels of %5 from the origin")
+                .arg(p.idAt(i))
+                .arg(significant(s.x), significant(s.y), significant(s.z), significant(vs));
         s.lo = openvdb::Coord(static_cast<int>(std::ceil(cx - h)), static_cast<int>(std::ceil(cy - h)),
                               static_cast<int>(std::ceil(cz - h)));
         s.hi = openvdb::Coord(static_cast<int>(std::floor(cx + h)), static_cast<int>(std::floor(cy + h)),
@@ -182,10 +154,64 @@ QByteArray encodeVdb(const ParticleView& p, const RenderSettings& look, const Ca
     }
     if (visits > static_cast<double>(kMaxVolumeVoxelVisits))
         // Visits grow as 1 / voxelSize^3 for particles of many voxels: the size that would fit.
-        return fail(QStringLiteral("the particles would visit %1 voxels of size %2 (at most %3); use a voxel size of "
-                                   "at least %4")
-                        .arg(significant(visits), significant(vs), QString::number(kMaxVolumeVoxelVisits))
-                        .arg(significant(vs * std::cbrt(visits / static_cast<double>(kMaxVolumeVoxelVisits)) * 1.05)));
+        return QStringLiteral("the particles would visit %1 voxels of size %2 (at most %3); use a voxel size of "
+                              "at least %4")
+            .arg(significant(visits), significant(vs), QString::number(kMaxVolumeVoxelVisits))
+            .arg(significant(vs * std::cbrt(visits / static_cast<double>(kMaxVolumeVoxelVisits)) * 1.05));
+    return {};
+}
+
+} // namespace
+
+double defaultVoxelSize(const Camera& camera)
+{
+    return camera.visibleHeight / static_cast<double>(camera.height);
+}
+
+QString validateVoxelSize(double voxelSize, const Camera& camera, const QString& option)
+{
+    if (!std::isfinite(voxelSize) || voxelSize <= 0.0)
+        return QStringLiteral("%1: must be a positive number of scene units, got %2").arg(option).arg(voxelSize);
+    const double visibleWidth = camera.visibleHeight * camera.width / camera.height;
+    const double across = std::max(camera.visibleHeight, visibleWidth) / voxelSize;
+    if (across > kMaxVolumeVoxelsAcross)
+        return QStringLiteral("%1: %2 makes %3 voxels across the view (at most %4: use at least %5)")
+            .arg(option, significant(voxelSize), significant(across), QString::number(kMaxVolumeVoxelsAcross))
+            .arg(significant(std::max(camera.visibleHeight, visibleWidth) / kMaxVolumeVoxelsAcross));
+    return {};
+}
+
+QString checkVolumeWork(const ParticleView& particles, const RenderSettings& look, const Camera& camera,
+                        double voxelSize)
+{
+    if (QString problem = validateVoxelSize(voxelSize, camera, QStringLiteral("voxel size")); !problem.isEmpty())
+        return QStringLiteral("vdb: ") + problem;
+    if (!particles.complete())
+        return QStringLiteral("vdb: particles: x, y, size, r, g, b and a arrays are required");
+    std::vector<Splat> splats;
+    double visits = 0.0;
+    const QString problem = prepareSplats(particles, look, camera, voxelSize, splats, visits);
+    return problem.isEmpty() ? problem : QStringLiteral("vdb: ") + problem;
+}
+
+QByteArray encodeVdb(const ParticleView& p, const RenderSettings& look, const Camera& camera, double voxelSize,
+                     QString* error)
+{
+    auto fail = [error](const QString& message) {
+        if (error)
+            *error = QStringLiteral("vdb: ") + message;
+        return QByteArray();
+    };
+    if (QString problem = validateVoxelSize(voxelSize, camera, QStringLiteral("voxel size")); !problem.isEmpty())
+        return fail(problem);
+    if (!p.complete())
+        return fail(QStringLiteral("particles: x, y, size, r, g, b and a arrays are required"));
+
+    std::vector<Splat> splats;
+    double visits = 0.0;
+    if (QString problem = prepareSplats(p, look, camera, voxelSize, splats, visits); !problem.isEmpty())
+        return fail(problem);
+    const double vs = voxelSize;
 
     try {
         initializeOpenVdb();

@@ -28,6 +28,11 @@ double defaultVoxelSize(const Camera& camera);
 /// naming `option` (finite and > 0, at most kMaxVolumeVoxelsAcross voxels across the view).
 QString validateVoxelSize(double voxelSize, const Camera& camera, const QString& option);
 
+/// Empty when encodeVdb would accept the particles at this voxel size (a cheap pass, no grid),
+/// else its message: the voxel size that fits when their kernels would visit too many voxels.
+QString checkVolumeWork(const ParticleView& particles, const RenderSettings& look, const Camera& camera,
+                        double voxelSize);
+
 /// Splats the particles into a fog volume and encodes it as an OpenVDB file with two grids in
 /// scene coordinates (y up, z toward the viewer; the transform is a uniform scale by `voxelSize`,
 /// voxel (i, j, k) centred at voxelSize * (i, j, k)):

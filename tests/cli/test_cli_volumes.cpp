@@ -86,6 +86,12 @@ private slots:
         // letter-s shows 3.56 x 2 scene units: 1e-5 would be 356000 voxels across.
         QTest::newRow("too fine") << QStringList{vdb, size, QStringLiteral("1e-5")}
                                   << "--voxel-size: 1e-05 makes 3.56e+05 voxels across the view";
+        // Fits the view, but frame 0's smoke ball would visit 5e10 voxels: refused at that frame,
+        // before anything of it is written, naming the size that fits.
+        QTest::newRow("too fine for the particles")
+            << QStringList{vdb, size, QStringLiteral("0.0003"), QStringLiteral("--progress"), QStringLiteral("none")}
+            << "keyswarm: frame 0: vdb: the particles would visit 5.19e+10 voxels of size 0.0003 (at most 134217728); "
+               "use a voxel size of at least 0.0023";
         QTest::newRow("without --vdb") << QStringList{size, QStringLiteral("0.01")}
                                        << "--voxel-size: applies to VDB volumes only (add --vdb)";
         QTest::newRow("nothing left") << QStringList{QStringLiteral("--no-png")} << "export: nothing to write";
@@ -107,6 +113,7 @@ private slots:
         QVERIFY2(errLines(r).size() == 1, qPrintable(r.err));
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QVERIFY(filesIn(out, QStringLiteral("*.vdb")).isEmpty());
+        QVERIFY(filesIn(out, QStringLiteral("*.png")).isEmpty());
     }
 
     void writesFilesBesideThePngs()

@@ -122,6 +122,27 @@ private slots:
                      qPrintable(name));
     }
 
+    void refusesAFrameTooFineForItsParticles()
+    {
+        QTemporaryDir dir;
+        testing::ParticleArrays particles;
+        ExportDef def = floatExport(dir.path(), 1);
+        def.png = true;
+        def.voxelSize = 0.0005; // fits the view (4000 voxels across), not the spiral's kernels
+        ExportJob job(def);
+        const ExportResult result = job.run([&](std::int64_t f, ParticleView& v, QString*) {
+            const bool ok = spiral(f, v, particles);
+            for (float& size : particles.size)
+                size *= 10.0f;
+            return ok;
+        });
+        QVERIFY(!result.ok);
+        QVERIFY(result.inputRefused);
+        QVERIFY2(result.error.startsWith(QLatin1String("frame 3: vdb: the particles would visit")), qPrintable(result.error));
+        QCOMPARE(result.framesWritten, std::int64_t(0));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("manifest.json")});
+    }
+
     void refusesBadVoxelSizesAndEmptySelections()
     {
         ExportDef def = floatExport(QStringLiteral("/nonexistent"), 1);

@@ -212,6 +212,9 @@ private Q_SLOTS:
         const double side = std::floor(2 * 0.5 / suggested) + 1;
         QVERIFY2(side * side * side <= double(kMaxVolumeVoxelVisits), qPrintable(error));
         QVERIFY2(side * side * side > 0.5 * double(kMaxVolumeVoxelVisits), qPrintable(error));
+        // checkVolumeWork says the same without building a grid.
+        QCOMPARE(checkVolumeWork(p.view(), RenderSettings{}, camera(), 0.0005), error);
+        QVERIFY(checkVolumeWork(p.view(), RenderSettings{}, camera(), suggested).isEmpty());
     }
 
     void validatesVoxelSizes()
