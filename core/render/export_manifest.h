@@ -21,6 +21,9 @@ struct ManifestFrame
     QString ply;
     QString csv;
     std::uint64_t particleCount = 0;
+    // After particleCount, so aggregate initialisers written before them still mean the same.
+    QString exr; ///< linear half-float RGBA image
+    QString vdb; ///< OpenVDB volume (grids `density`, `Cd`)
 };
 
 /// A keyframe's timing as the export saw it, given as plain data by the caller.
@@ -57,6 +60,8 @@ struct ExportManifest
     /// Absent in manifests written before they were recorded.
     std::optional<Camera> camera;
     std::optional<RenderSettings> look;
+    /// Edge of the VDB files' voxels in scene units; set when VDB files were written.
+    std::optional<double> voxelSize;
     bool complete = false;
     /// First frame not written when the export stopped early, and why ("cancelled", an error).
     std::optional<std::int64_t> stoppedAtFrame;
