@@ -21,6 +21,7 @@ enum class RandomPurpose : std::uint32_t {
     ImageSampling,
     Turbulence,   // mode directions and phases of a turbulence force
     DensitySplit, // which target area a particle of a density keyframe goes to
+    MeshSampling, // candidate points on or inside a mesh
 };
 
 /// SplitMix64 finaliser: a bijective 64-bit mix with full avalanche.

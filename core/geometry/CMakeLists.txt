@@ -11,6 +11,8 @@ target_sources(keyswarm_geometry PRIVATE
     sampling.h sampling.cpp
     assignment.h assignment.cpp
     hungarian.h hungarian.cpp
+    mesh.h mesh.cpp
+    mesh_sampling.h mesh_sampling.cpp
     cdt_domains.h
 )
 

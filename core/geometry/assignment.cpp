@@ -43,7 +43,8 @@ struct LeafSolver
     std::vector<std::size_t> rowToCol;
     HungarianWorkspace workspace;
 
-    void solve(std::span<const Point> sources, std::span<const Point> targets, const std::uint32_t* src,
+    template <class P>
+    void solve(std::span<const P> sources, std::span<const P> targets, const std::uint32_t* src,
                const std::uint32_t* dst, std::size_t n, std::vector<std::uint32_t>& result)
     {
         cost.resize(n * n);
@@ -60,22 +61,26 @@ struct LeafSolver
 /// at the same rank along the longer axis of their joint bounds, so each half keeps equal counts
 /// and sources only ever pair with targets from the matching region. Appends leaves in tree order,
 /// which keeps spatial neighbours next to each other in `leafOrderSrc`/`leafOrderDst`.
-void bisect(std::span<const Point> sources, std::span<const Point> targets, std::uint32_t* src,
+template <class P>
+void bisect(std::span<const P> sources, std::span<const P> targets, std::uint32_t* src,
             std::uint32_t* dst, std::size_t n, std::vector<std::size_t>& leafEnds, std::size_t offset)
 {
     if (n <= kLeafSize) {
         leafEnds.push_back(offset + n);
         return;
     }
-    Point lo = sources[src[0]], hi = lo;
+    P lo = sources[src[0]], hi = lo;
     for (std::size_t i = 0; i < n; ++i) {
         lo = lo.cwiseMin(sources[src[i]]).cwiseMin(targets[dst[i]]);
         hi = hi.cwiseMax(sources[src[i]]).cwiseMax(targets[dst[i]]);
     }
-    const int axis = (hi.x() - lo.x()) >= (hi.y() - lo.y()) ? 0 : 1;
+    int axis = 0; // the longer axis, the first on ties
+    for (int a = 1; a < static_cast<int>(P::RowsAtCompileTime); ++a)
+        if ((hi[a] - lo[a]) > (hi[axis] - lo[axis]))
+            axis = a;
     const std::size_t half = n / 2;
     // Ties broken by index so the partition is a pure function of the input.
-    auto byAxis = [axis](std::span<const Point> pts) {
+    auto byAxis = [axis](std::span<const P> pts) {
         return [pts, axis](std::uint32_t a, std::uint32_t b) {
             const double pa = pts[a][axis], pb = pts[b][axis];
             return pa < pb || (pa == pb && a < b);
@@ -105,23 +110,23 @@ std::vector<std::uint32_t> randomPermutation(std::size_t n, std::uint64_t seed)
 /// Catches what the windows cannot see, pairs split by a cut high up in the tree. Neighbours come
 /// from a grid over the sources with ~2 per cell; passes run in index order (deterministic) until
 /// a pass changes nothing or kSwapPasses is reached.
-void swapNeighbours(std::span<const Point> sources, std::span<const Point> targets,
-                    std::vector<std::uint32_t>& result)
+template <class P>
+void swapNeighbours(std::span<const P> sources, std::span<const P> targets, std::vector<std::uint32_t>& result)
 {
     constexpr int kSwapPasses = 4;
     const std::size_t n = sources.size();
     if (n < 2)
         return;
-    Point lo = sources[0], hi = lo;
-    for (const Point& p : sources) {
+    P lo = sources[0], hi = lo;
+    for (const P& p : sources) {
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
-    const Point ext = (hi - lo).cwiseMax(Point(1e-300, 1e-300));
+    const P ext = (hi - lo).cwiseMax(P::Constant(1e-300));
     const double cell = std::max(std::sqrt(ext.x() * ext.y() * 2.0 / static_cast<double>(n)), 1e-300);
     const long gx = std::clamp(static_cast<long>(ext.x() / cell) + 1, 1L, 4096L);
     const long gy = std::clamp(static_cast<long>(ext.y() / cell) + 1, 1L, 4096L);
-    auto cellOf = [&](const Point& p) {
+    auto cellOf = [&](const P& p) {
         const long x =
             std::clamp(static_cast<long>((p.x() - lo.x()) / ext.x() * static_cast<double>(gx)), 0L, gx - 1);
         const long y =
@@ -129,7 +134,7 @@ void swapNeighbours(std::span<const Point> sources, std::span<const Point> targe
         return std::pair{x, y};
     };
     std::vector<std::uint32_t> start(static_cast<std::size_t>(gx * gy) + 1, 0), items(n);
-    for (const Point& p : sources) {
+    for (const P& p : sources) {
         const auto [x, y] = cellOf(p);
         ++start[static_cast<std::size_t>(y * gx + x) + 1];
     }
@@ -166,8 +171,8 @@ void swapNeighbours(std::span<const Point> sources, std::span<const Point> targe
                                         const std::uint32_t j = items[k];
                                         if (j <= i)
                                             continue;
-                                        const Point& ti = targets[result[i]];
-                                        const Point& tj = targets[result[j]];
+                                        const P& ti = targets[result[i]];
+                                        const P& tj = targets[result[j]];
                                         const double now = cost[i] + cost[j];
                                         const double di = (sources[i] - tj).norm();
                                         if (di >= now)
@@ -190,10 +195,9 @@ void swapNeighbours(std::span<const Point> sources, std::span<const Point> targe
     }
 }
 
-} // namespace
-
-std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
-                                  AssignmentMethod method, std::uint64_t seed)
+template <class P>
+std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<const P> targets,
+                                        AssignmentMethod method, std::uint64_t seed)
 {
     if (sources.size() != targets.size()) {
         throw std::invalid_argument("assign: " + std::to_string(sources.size()) + " sources but " +
@@ -205,7 +209,7 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
     // Non-finite costs would stall the Hungarian solver; name the first bad point instead.
     for (const auto& [pts, name] : {std::pair{sources, "sources"}, std::pair{targets, "targets"}})
         for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite(pts[i].x()) || !std::isfinite(pts[i].y()))
+            if (!pts[i].allFinite())
                 throw std::invalid_argument(std::string("assign: ") + name + "[" + std::to_string(i) +
                                             "] is not finite");
     if (method == AssignmentMethod::Random)
@@ -252,8 +256,31 @@ std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<cons
     return result;
 }
 
+} // namespace
+
+std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
+                                  AssignmentMethod method, std::uint64_t seed)
+{
+    return assignPoints(sources, targets, method, seed);
+}
+
+std::vector<std::uint32_t> assign3d(std::span<const Point3> sources, std::span<const Point3> targets,
+                                    AssignmentMethod method, std::uint64_t seed)
+{
+    return assignPoints(sources, targets, method, seed);
+}
+
 double totalTravel(std::span<const Point> sources, std::span<const Point> targets,
                    std::span<const std::uint32_t> assignment)
+{
+    double sum = 0.0;
+    for (std::size_t i = 0; i < sources.size(); ++i)
+        sum += (sources[i] - targets[assignment[i]]).norm();
+    return sum;
+}
+
+double totalTravel3d(std::span<const Point3> sources, std::span<const Point3> targets,
+                     std::span<const std::uint32_t> assignment)
 {
     double sum = 0.0;
     for (std::size_t i = 0; i < sources.size(); ++i)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/mesh.h"
 #include "geometry/shape.h"
 
 #include <cstdint>
@@ -22,8 +23,15 @@ enum class AssignmentMethod
 std::vector<std::uint32_t> assign(std::span<const Point> sources, std::span<const Point> targets,
                                   AssignmentMethod method, std::uint64_t seed);
 
+/// assign() in three dimensions: the bisection cuts the longest of the three axes; the 2-opt
+/// neighbour grid is over x and y.
+std::vector<std::uint32_t> assign3d(std::span<const Point3> sources, std::span<const Point3> targets,
+                                    AssignmentMethod method, std::uint64_t seed);
+
 /// Sum over i of |sources[i] - targets[assignment[i]]|.
 double totalTravel(std::span<const Point> sources, std::span<const Point> targets,
                    std::span<const std::uint32_t> assignment);
+double totalTravel3d(std::span<const Point3> sources, std::span<const Point3> targets,
+                     std::span<const std::uint32_t> assignment);
 
 } // namespace ks::geometry

@@ -5,6 +5,7 @@
 
 #include "base/rng.h"
 #include "geometry/assignment.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 
 #include <algorithm>
@@ -306,6 +307,35 @@ void World::Impl::activate(std::size_t index)
             t.tx.push_back(static_cast<float>(pts[perm[c]].x()));
             t.ty.push_back(static_cast<float>(pts[perm[c]].y()));
             t.tz.push_back(static_cast<float>(target.z));
+        }
+        break;
+    }
+    case TargetKind::Mesh: {
+        const std::size_t m = sel.size();
+        geometry::MeshSamples samples;
+        std::vector<std::uint32_t> perm;
+        try {
+            const geometry::MeshSampler sampler(target.mesh, target.fill);
+            samples = sampler.sample(m, kseed);
+            std::vector<geometry::Point3> src(m);
+            for (std::size_t c = 0; c < m; ++c)
+                src[c] = {p.x[sel[c]], p.y[sel[c]], p.z[sel[c]]};
+            perm = geometry::assign3d(src, samples.points, target.assignment, mix64(kseed + 1));
+        } catch (const std::exception& e) {
+            throw ValidationError(field + ".target.mesh", e.what());
+        }
+        for (std::size_t c = 0; c < m; ++c) {
+            const geometry::Point3& q = samples.points[perm[c]];
+            t.tx.push_back(static_cast<float>(q.x()));
+            t.ty.push_back(static_cast<float>(q.y()));
+            t.tz.push_back(static_cast<float>(q.z()));
+            if (!samples.colors.empty()) {
+                const auto& col = samples.colors[perm[c]];
+                t.tr.push_back(static_cast<float>(col[0]));
+                t.tg.push_back(static_cast<float>(col[1]));
+                t.tb.push_back(static_cast<float>(col[2]));
+                t.ta.push_back(static_cast<float>(col[3]));
+            }
         }
         break;
     }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
@@ -71,6 +72,7 @@ enum class TargetKind {
     Points,   ///< an explicit list of points (optionally with one RGBA each)
     Snapshot, ///< the positions the selected particles had at `snapshotStep` (dissolve and reform)
     Shape,    ///< one point per particle sampled inside `shape` (paper §5)
+    Mesh,     ///< one point per particle sampled on or inside `mesh` (3D), with its colours
 };
 
 enum class PointPairing {
@@ -96,6 +98,8 @@ struct TargetDef
     /// to `shape` (paper §5): B(t) and each particle's temporary target feed plausibility's hs.
     std::optional<geometry::Shape> morphSource;
     geometry::MorphDef morph; ///< Shape with morphSource
+    geometry::Mesh mesh;      ///< Mesh: scene units; sampled with `fill`, paired by `assignment` in 3D
+    geometry::MeshFill fill = geometry::MeshFill::Surface; ///< Mesh
 
     bool operator==(const TargetDef&) const = default;
 };

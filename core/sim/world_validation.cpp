@@ -119,6 +119,23 @@ void shape(const std::string& field, const geometry::Shape& s)
     }
 }
 
+void mesh(const std::string& field, const geometry::Mesh& m, geometry::MeshFill fill)
+{
+    if (m.triangles.empty())
+        throw ValidationError(field, "has no triangles");
+    for (const auto& q : m.vertices)
+        if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxMagnitude)
+            throw ValidationError(field, "has a non-finite or absurd vertex");
+    for (const auto& t : m.triangles)
+        for (const std::uint32_t v : t)
+            if (v >= m.vertices.size())
+                throw ValidationError(field, "has a triangle naming a vertex it does not have");
+    if (!m.colors.empty() && m.colors.size() != m.vertices.size())
+        throw ValidationError(field, "must have no colours or one per vertex");
+    if (fill == geometry::MeshFill::Volume && !m.closed)
+        throw ValidationError(field, "is open, so it has no volume to fill");
+}
+
 void weight(const std::string& field, const WeightDef& w)
 {
     if (w.function == WeightFunction::Constant) {
@@ -338,6 +355,9 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         case TargetKind::Shape:
             shape(tf + ".shape", t.shape);
             finite(tf + ".z", t.z);
+            break;
+        case TargetKind::Mesh:
+            mesh(tf + ".mesh", t.mesh, t.fill);
             break;
         }
         if (t.morphSource) {

@@ -4,3 +4,4 @@ keyswarm_add_test(test_assignment SOURCES test_assignment.cpp LIBS ks::geometry 
 keyswarm_add_test(test_morph SOURCES test_morph.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_polygon_union SOURCES test_polygon_union.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_ring_simplification SOURCES test_ring_simplification.cpp LIBS ks::geometry Qt6::Core)
+keyswarm_add_test(test_mesh SOURCES test_mesh.cpp LIBS ks::geometry Qt6::Core CGAL::CGAL)
