@@ -296,6 +296,10 @@ CommandLine parseCommandLine(const QStringList& args)
                 q.svg = cursor.value(name);
             else if (name == QLatin1String("--image"))
                 q.image = cursor.value(name);
+            else if (name == QLatin1String("--mesh"))
+                q.mesh = cursor.value(name);
+            else if (name == QLatin1String("--fill"))
+                q.fill = cursor.value(name);
             else if (name == QLatin1String("--particles"))
                 q.particles = parseCount(name, cursor.value(name), 1, kMaxQuickParticles);
             else if (name == QLatin1String("--save"))
@@ -306,11 +310,16 @@ CommandLine parseCommandLine(const QStringList& args)
         });
         if (help)
             return helpFor(Command::Quick);
-        const int targets = int(!q.text.isEmpty()) + int(!q.svg.isEmpty()) + int(!q.image.isEmpty());
+        const int targets =
+            int(!q.text.isEmpty()) + int(!q.svg.isEmpty()) + int(!q.image.isEmpty()) + int(!q.mesh.isEmpty());
         if (targets == 0)
-            fail(QStringLiteral("quick: give one target: --text STR, --svg FILE or --image FILE"));
+            fail(QStringLiteral("quick: give one target: --text STR, --svg FILE, --image FILE or --mesh FILE"));
         if (targets > 1)
-            fail(QStringLiteral("quick: --text, --svg and --image exclude each other; give only one"));
+            fail(QStringLiteral("quick: --text, --svg, --image and --mesh exclude each other; give only one"));
+        if (!q.fill.isEmpty() && q.mesh.isEmpty())
+            fail(QStringLiteral("quick: --fill only applies to --mesh"));
+        if (!q.fill.isEmpty() && q.fill != QLatin1String("surface") && q.fill != QLatin1String("volume"))
+            fail(QStringLiteral("--fill: must be surface or volume (got '%1')").arg(q.fill));
         if (!q.font.isEmpty() && q.text.isEmpty())
             fail(QStringLiteral("quick: --font only applies to --text"));
         requireOutDir(first, q.output);
@@ -440,7 +449,8 @@ QString helpText(Command topic)
         "                     manifest.json, so chunks can draw into one folder at once\n"
         "                     ('keyswarm farm finish' merges them)\n");
     const QString quick = QStringLiteral(
-        "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F) -o DIR [options]\n"
+        "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F | --mesh F [--fill M])\n"
+        "                      -o DIR [options]\n"
         "Builds the default smoke-to-shape scene around a target (a ball of smoke is released into\n"
         "turbulence, forms the target, holds, then releases) and renders it like 'render'.\n"
         "\n"
@@ -448,6 +458,8 @@ QString helpText(Command topic)
         "  --font F           font family name or .ttf/.otf file for --text\n"
         "  --svg F            the target is the filled area of this SVG file\n"
         "  --image F          the target is this image (pixels become particles' destinations)\n"
+        "  --mesh F           the target is this OBJ, PLY, STL or OFF mesh, in 3D\n"
+        "  --fill M           surface (on the mesh, the default) or volume (inside a closed mesh)\n"
         "  --particles N      number of particles (1..10000000)\n"
         "  --save F.keyswarm  also save the generated scene as a document\n"
         "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N,\n"
@@ -505,7 +517,8 @@ QString helpText(Command topic)
         "  keyswarm render FILE -o DIR [--frames A-B] [--size WxH] [--ply] [--csv]\n"
         "                          [--video F.mp4|F.gif] [--threads N] [--progress json] [--stats]\n"
         "  keyswarm render --from-cache DIR -o OUT [--frames A-B] [--threads N]\n"
-        "  keyswarm quick (--text STR [--font F] | --svg F | --image F) [--particles N]\n"
+        "  keyswarm quick (--text STR [--font F] | --svg F | --image F | --mesh F [--fill M])\n"
+        "                          [--particles N]\n"
         "                          -o DIR [--ply] [--save F.keyswarm]\n"
         "  keyswarm validate FILE\n"
         "  keyswarm farm slurm FILE -o DIR --chunk N [--partition P] [--threads N]\n"

@@ -81,6 +81,8 @@ struct QuickArgs
     QString font;                           ///< --font FAMILY or a .ttf/.otf file
     QString svg;                            ///< --svg F
     QString image;                          ///< --image F
+    QString mesh;                           ///< --mesh F
+    QString fill;                           ///< --fill surface|volume (with --mesh)
     std::optional<std::uint64_t> particles; ///< --particles N
     QString save;                           ///< --save F.keyswarm
     OutputArgs output;

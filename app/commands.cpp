@@ -517,13 +517,18 @@ int runQuick(const QuickArgs& args)
             target.svgFile = existingFile(QStringLiteral("--svg"), args.svg);
         if (!args.image.isEmpty())
             target.imageFile = existingFile(QStringLiteral("--image"), args.image);
+        if (!args.mesh.isEmpty())
+            target.meshFile = existingFile(QStringLiteral("--mesh"), args.mesh);
+        if (args.fill == QLatin1String("volume"))
+            target.meshFill = geometry::MeshFill::Volume;
         if (args.particles)
             target.particles = *args.particles;
         return kExitOk;
     });
     if (code != kExitOk)
         return code;
-    where = !args.svg.isEmpty() ? args.svg : !args.image.isEmpty() ? args.image : QStringLiteral("--text");
+    where = !args.svg.isEmpty() ? args.svg : !args.image.isEmpty() ? args.image : !args.mesh.isEmpty() ? args.mesh
+                                                                                          : QStringLiteral("--text");
     return guarded(where, [&] {
         std::optional<doc::Scene> built;
         std::optional<sim::SceneDef> builtDef;

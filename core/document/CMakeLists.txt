@@ -40,4 +40,6 @@ qt_add_resources(keyswarm_core keyswarm_examples
         ${PROJECT_SOURCE_DIR}/resources/examples/image-morph.png
         ${PROJECT_SOURCE_DIR}/resources/examples/morph-square-triangle.keyswarm
         ${PROJECT_SOURCE_DIR}/resources/examples/obstacles.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/torus.keyswarm
+        ${PROJECT_SOURCE_DIR}/resources/examples/torus.ply
 )

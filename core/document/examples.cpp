@@ -8,7 +8,7 @@ namespace ks::doc {
 QStringList exampleNames()
 {
     return {QStringLiteral("howdy"), QStringLiteral("letter-s"), QStringLiteral("image-morph"),
-            QStringLiteral("morph-square-triangle"), QStringLiteral("obstacles")};
+            QStringLiteral("morph-square-triangle"), QStringLiteral("obstacles"), QStringLiteral("torus")};
 }
 
 QDir exampleDir()

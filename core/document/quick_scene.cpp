@@ -89,9 +89,10 @@ ImageSampling imageSampling(const QString& file, std::optional<std::uint64_t> pa
 
 Scene quickScene(const QuickTarget& target)
 {
-    const int given = int(!target.text.isEmpty()) + int(!target.svgFile.isEmpty()) + int(!target.imageFile.isEmpty());
+    const int given = int(!target.text.isEmpty()) + int(!target.svgFile.isEmpty()) + int(!target.imageFile.isEmpty())
+        + int(!target.meshFile.isEmpty());
     if (given != 1)
-        throw DocumentError(QStringLiteral("target"), QStringLiteral("give exactly one of text, svg or image (got %1)").arg(given));
+        throw DocumentError(QStringLiteral("target"), QStringLiteral("give exactly one of text, svg, image or mesh (got %1)").arg(given));
     if (target.particles && (*target.particles < 1 || *target.particles > static_cast<std::uint64_t>(kMaxParticles)))
         throw DocumentError(QStringLiteral("particles"),
                             QStringLiteral("must be in [1, %1] (got %2)").arg(kMaxParticles).arg(*target.particles));
@@ -190,6 +191,13 @@ Scene quickScene(const QuickTarget& target)
         shape.origin = ShapeOrigin::Svg;
         shape.asset.file = target.svgFile;
         form.name = "form the SVG";
+        form.target.kind = TargetKind::Shape;
+    } else if (!target.meshFile.isEmpty()) {
+        shape.name = target.meshFile.toStdString();
+        shape.origin = ShapeOrigin::Mesh;
+        shape.asset.file = target.meshFile;
+        shape.mesh.fill = target.meshFill;
+        form.name = target.meshFill == geometry::MeshFill::Volume ? "fill the mesh" : "cover the mesh";
         form.target.kind = TargetKind::Shape;
     } else {
         shape.name = target.imageFile.toStdString();

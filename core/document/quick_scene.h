@@ -9,7 +9,7 @@
 
 namespace ks::doc {
 
-/// The target of `keyswarm quick`: exactly one of text / svgFile / imageFile.
+/// The target of `keyswarm quick`: exactly one of text / svgFile / imageFile / meshFile.
 struct QuickTarget
 {
     QString text{};
@@ -17,7 +17,9 @@ struct QuickTarget
     QString fontFile{}; ///< optional, overrides fontFamily
     QString svgFile{};
     QString imageFile{};
-    /// How many particles. Unset: 12,000 for text and SVG; for an image, one particle per
+    QString meshFile{}; ///< OBJ, PLY, STL or OFF; filled by `meshFill`
+    geometry::MeshFill meshFill = geometry::MeshFill::Surface;
+    /// How many particles. Unset: 12,000 for text, SVG and meshes; for an image, one particle per
     /// stride-th inside pixel with the stride chosen for about 24,000 (every pixel of a small
     /// image), so the picture reforms on a regular grid without gaps.
     std::optional<std::uint64_t> particles{};

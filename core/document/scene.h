@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "render/camera.h"
@@ -65,6 +66,7 @@ enum class ShapeOrigin {
     Text,  ///< glyph outlines of a string in a font
     Svg,   ///< the filled area of an SVG document
     Image, ///< a thresholded image: contours as a shape, pixels as targets with their colours
+    Mesh,  ///< a triangle mesh (OBJ, PLY, STL, OFF): a 3D target, on its surface or in its volume
 };
 
 /// Text origin: importers::TextDef without the platform parts.
@@ -94,6 +96,21 @@ struct ImageOrigin
     bool operator==(const ImageOrigin&) const = default;
 };
 
+/// Mesh origin: how the mesh is filled and the parts of its placement beyond the plane's. The mesh
+/// is first turned by rotationXDegrees about x, then rotationYDegrees about y (about its bounding
+/// box centre); then the shape's Placement applies to x and y as for any shape (the fit sees the
+/// xy bounds), its fit and scale scaling z too, a fit also centring z on 0; last z moves by offsetZ.
+struct MeshOrigin
+{
+    geometry::MeshFill fill = geometry::MeshFill::Surface;
+    double rotationXDegrees = 0.0;
+    double rotationYDegrees = 0.0;
+    double offsetZ = 0.0;
+    QString format; ///< with embedded data: obj, ply, stl or off (a file's comes from its name)
+
+    bool operator==(const MeshOrigin&) const = default;
+};
+
 /// The imported shape, in import units, is first fitted into `fit` (when set, uniform scale,
 /// centred, `fitMargin` kept free), then scaled by `scale`, rotated by `rotationDegrees`
 /// (counter-clockwise, y up) about the origin and moved by (offsetX, offsetY).
@@ -117,9 +134,10 @@ struct Shape
     ShapeOrigin origin = ShapeOrigin::Drawn;
     geometry::Shape polygons; ///< Drawn
     TextOrigin text;          ///< Text
-    Asset asset;              ///< Svg, Image: the file or embedded bytes
+    Asset asset;              ///< Svg, Image, Mesh: the file or embedded bytes
     bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)
     ImageOrigin image;        ///< Image
+    MeshOrigin mesh;          ///< Mesh
     Placement placement;
 
     bool operator==(const Shape&) const = default;

@@ -9,6 +9,7 @@
 #include "document/fields/source_fields.h"
 #include "document/json_reading.h"
 #include "document/scene_format.h"
+#include "geometry/mesh.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_fit.h"
@@ -21,6 +22,7 @@
 #include "base/rng.h"
 #include "sim/world.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QTemporaryFile>
@@ -94,6 +96,38 @@ void transformShape(geometry::Shape& shape, const PlacementTransform& t)
             for (auto& q : hole.points)
                 q = t.apply(q);
     }
+}
+
+/// Turns, fits, scales and moves a mesh as MeshOrigin and Placement say; the shape is the
+/// rectangle of its placed xy bounds.
+void placeMesh(geometry::Mesh& mesh, const Shape& s, const QString& path, geometry::Shape& outline)
+{
+    const auto [lo0, hi0] = geometry::meshBounds(mesh);
+    const geometry::Point3 c = 0.5 * (lo0 + hi0);
+    const double ax = s.mesh.rotationXDegrees * std::numbers::pi / 180.0;
+    const double ay = s.mesh.rotationYDegrees * std::numbers::pi / 180.0;
+    const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay);
+    for (auto& v : mesh.vertices) {
+        const geometry::Point3 q = v - c;
+        const geometry::Point3 r(q.x(), cx * q.y() - sx * q.z(), sx * q.y() + cx * q.z());
+        v = c + geometry::Point3(cy * r.x() + sy * r.z(), r.y(), -sy * r.x() + cy * r.z());
+    }
+    const auto [lo, hi] = geometry::meshBounds(mesh);
+    geometry::Bounds content;
+    content.min = lo.head<2>();
+    content.max = hi.head<2>();
+    content.empty = false;
+    const PlacementTransform t = placementOf(s.placement, content, path);
+    const double zScale = t.fit.scale * t.scale;
+    const double zCentre = s.placement.fit ? 0.5 * (lo.z() + hi.z()) : 0.0;
+    for (auto& v : mesh.vertices) {
+        const geometry::Point q = t.apply(v.head<2>());
+        v = geometry::Point3(q.x(), q.y(), (v.z() - zCentre) * zScale + s.mesh.offsetZ);
+    }
+    const auto [plo, phi] = geometry::meshBounds(mesh);
+    geometry::PolygonWithHoles box;
+    box.outer.points = {{plo.x(), plo.y()}, {phi.x(), plo.y()}, {phi.x(), phi.y()}, {plo.x(), phi.y()}};
+    outline.parts = {box};
 }
 
 importers::ImageTargetDef imageDef(const Shape& s, const QDir& baseDir, const QString& path)
@@ -176,6 +210,15 @@ public:
         throw DocumentError(refPath, QStringLiteral("names no shape (%1)").arg(id));
     }
 
+    /// A shape used as an area in the plane: not a mesh.
+    const ResolvedShape& planarShape(std::uint32_t id, const QString& refPath)
+    {
+        const ResolvedShape& r = shape(id, refPath);
+        if (r.mesh)
+            throw DocumentError(refPath, QStringLiteral("shape %1 is a mesh; only a position keyframe's target can be a mesh").arg(id));
+        return r;
+    }
+
     const ResolvedShape& imageShape(std::uint32_t id, const QString& refPath)
     {
         const ResolvedShape& r = shape(id, refPath);
@@ -214,7 +257,7 @@ private:
         d.startStep = step(s.startFrame, pathOf(p, source_fields::startFrame.info));
         if (!s.fromShape)
             return d;
-        const ResolvedShape& r = shape(*s.fromShape, pathOf(p, source_fields::fromShape.info));
+        const ResolvedShape& r = planarShape(*s.fromShape, pathOf(p, source_fields::fromShape.info));
         d.shape = sim::SourceShape::Points;
         d.points.clear();
         d.pointColors.clear();
@@ -245,7 +288,7 @@ private:
         if (d.kind == sim::ObstacleKind::Polygon) {
             if (!o.fromShape)
                 throw DocumentError(pathOf(p, obstacle_fields::fromShape.info), L("is missing (a polygon obstacle needs a shape)"));
-            d.shape = shape(*o.fromShape, pathOf(p, obstacle_fields::fromShape.info)).shape;
+            d.shape = planarShape(*o.fromShape, pathOf(p, obstacle_fields::fromShape.info)).shape;
         }
         return d;
     }
@@ -280,7 +323,7 @@ private:
                 const DensityArea& area = k.density.areas[a];
                 const QString ap = pathAt(pathOf(p, keyframe_fields::densityAreas.info), static_cast<qsizetype>(a));
                 sim::DensityAreaDef ad;
-                ad.shape = shape(area.shape, pathOf(ap, keyframe_fields::areaShape.info)).shape;
+                ad.shape = planarShape(area.shape, pathOf(ap, keyframe_fields::areaShape.info)).shape;
                 ad.z = area.z;
                 ad.count = area.count;
                 ad.fraction = area.fraction;
@@ -306,13 +349,23 @@ private:
             d.target.kind = sim::TargetKind::Snapshot;
             d.target.snapshotStep = step(t.snapshotFrame, pathOf(p, keyframe_fields::targetSnapshotFrame.info));
             break;
-        case TargetKind::Shape:
+        case TargetKind::Shape: {
+            const ResolvedShape& r = shape(t.shape, pathOf(p, keyframe_fields::targetShape.info));
+            if (r.mesh) {
+                if (t.morphFrom)
+                    throw DocumentError(pathOf(p, keyframe_fields::targetMorphFrom.info), L("cannot morph onto a mesh"));
+                d.target.kind = sim::TargetKind::Mesh;
+                d.target.mesh = *r.mesh;
+                d.target.fill = r.fill;
+                break;
+            }
             d.target.kind = sim::TargetKind::Shape;
-            d.target.shape = shape(t.shape, pathOf(p, keyframe_fields::targetShape.info)).shape;
+            d.target.shape = r.shape;
             if (t.morphFrom)
-                d.target.morphSource = shape(*t.morphFrom, pathOf(p, keyframe_fields::targetMorphFrom.info)).shape;
+                d.target.morphSource = planarShape(*t.morphFrom, pathOf(p, keyframe_fields::targetMorphFrom.info)).shape;
             d.target.morph = t.morph;
             break;
+        }
         case TargetKind::Image: {
             const ResolvedShape& r = imageShape(t.shape, pathOf(p, keyframe_fields::targetShape.info));
             d.target.kind = sim::TargetKind::Points;
@@ -377,6 +430,31 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
             def.outlineStrokes = s.outlineStrokes;
             out.shape = importers::svgShape(def);
             break;
+        }
+        case ShapeOrigin::Mesh: {
+            where = groupPathOf(p, shape_fields::meshFile.info);
+            QByteArray bytes = s.asset.data;
+            QString format = s.mesh.format;
+            if (!s.asset.embedded()) {
+                // Through QFile, so meshes in Qt resources (the bundled examples) read too.
+                QFile file(resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::meshFile.info)));
+                if (file.size() > static_cast<qint64>(geometry::kMaxMeshFileBytes))
+                    throw geometry::ShapeError(QStringLiteral("%1: mesh file is %2 MB, more than the limit of %3 MB")
+                                                   .arg(s.asset.file).arg(file.size() >> 20).arg(geometry::kMaxMeshFileBytes >> 20)
+                                                   .toStdString());
+                if (!file.open(QIODevice::ReadOnly))
+                    throw geometry::ShapeError(QStringLiteral("%1: cannot open (%2)").arg(s.asset.file, file.errorString()).toStdString());
+                bytes = file.readAll();
+                format = QFileInfo(s.asset.file).suffix();
+            }
+            geometry::Mesh mesh = geometry::readMesh(
+                std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), format.toStdString());
+            if (s.mesh.fill == geometry::MeshFill::Volume && !mesh.closed)
+                throw geometry::ShapeError("mesh is open (it has border edges), so it has no volume to fill; use the surface fill");
+            placeMesh(mesh, s, p, out.shape);
+            out.mesh = std::move(mesh);
+            out.fill = s.mesh.fill;
+            return out;
         }
         case ShapeOrigin::Image: {
             where = groupPathOf(p, shape_fields::imageFile.info);

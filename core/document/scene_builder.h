@@ -1,20 +1,26 @@
 #pragma once
 
 #include "document/scene.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/shape.h"
 #include "sim/scene_def.h"
 
 #include <QDir>
 
+#include <optional>
+
 namespace ks::doc {
 
 /// A shape resolved through the importers and placed: scene units, y up. Image shapes also give
-/// their pixel targets (positions and colours).
+/// their pixel targets (positions and colours). A mesh's `shape` is the rectangle of its xy
+/// bounds (what the canvas draws); the mesh itself is in `mesh`.
 struct ResolvedShape
 {
     geometry::Shape shape;
     std::vector<geometry::Point> pixels;         ///< Image only
     std::vector<std::array<float, 4>> colours;   ///< Image only, one per pixel
+    std::optional<geometry::Mesh> mesh;          ///< Mesh only, placed
+    geometry::MeshFill fill = geometry::MeshFill::Surface; ///< Mesh only
 };
 
 /// Imports and places one shape; assets are resolved against baseDir. Text needs a

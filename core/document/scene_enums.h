@@ -44,7 +44,14 @@ inline EnumNames<sim::RegionKind> regionKindNames()
 inline EnumNames<ShapeOrigin> originNames()
 {
     static constexpr std::pair<const char*, ShapeOrigin> kNames[] = {{"drawn", ShapeOrigin::Drawn}, {"text", ShapeOrigin::Text}, {"svg", ShapeOrigin::Svg},
-            {"image", ShapeOrigin::Image}};
+            {"image", ShapeOrigin::Image}, {"mesh", ShapeOrigin::Mesh}};
+    return kNames;
+}
+
+inline EnumNames<geometry::MeshFill> meshFillNames()
+{
+    static constexpr std::pair<const char*, geometry::MeshFill> kNames[] = {{"surface", geometry::MeshFill::Surface},
+            {"volume", geometry::MeshFill::Volume}};
     return kNames;
 }
 

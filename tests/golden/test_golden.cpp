@@ -88,6 +88,7 @@ private slots:
         QTest::newRow("howdy") << "howdy" << QList<int>{0, 90, 140, 210};
         QTest::newRow("letter-s") << "letter-s" << QList<int>{0, 105, 180};
         QTest::newRow("image-morph") << "image-morph" << QList<int>{0, 30, 165};
+        QTest::newRow("torus") << "torus" << QList<int>{0, 90, 130};
     }
 
     void example()

@@ -38,6 +38,13 @@ inline doc::Scene fieldCoverageScene()
     image.origin = ShapeOrigin::Image;
     image.asset.file = QStringLiteral("missing.png");
     s.shapes.push_back(image);
+    Shape mesh;
+    mesh.id = id++;
+    mesh.name = "mesh";
+    mesh.origin = ShapeOrigin::Mesh;
+    mesh.mesh.format = QStringLiteral("off");
+    mesh.asset.data = QByteArrayLiteral("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    s.shapes.push_back(mesh);
 
     for (sim::SourceShape shape : {sim::SourceShape::Disk, sim::SourceShape::Rectangle, sim::SourceShape::Points}) {
         Source src;

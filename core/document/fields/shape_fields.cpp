@@ -23,6 +23,7 @@ constexpr const char* kText = "Text";
 constexpr const char* kFile = "File";
 constexpr const char* kImage = "Image";
 constexpr const char* kPlacement = "Placement";
+constexpr const char* kMesh = "Mesh";
 
 // A drawn shape's polygons: [{ "outer": ring, "holes": [ring, ...] }, ...], rings of [x, y].
 const QString kOuter = QStringLiteral("outer");
@@ -197,6 +198,26 @@ constinit const Field<S> imageSeed = member<S, &S::image, &ImageOrigin::seed>(
     {.key = "image.seed", .label = "Pixel seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed,
      .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
+constinit const Field<S> meshFile = member<S, &S::asset, &Asset::file>(
+    {.key = "mesh.file", .label = "Mesh file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Mesh>);
+constinit const Field<S> meshFormat = member<S, &S::mesh, &MeshOrigin::format>(
+    {.key = "mesh.format", .label = "Embedded format", .type = FieldType::Text, .section = kFile, .strict = true},
+    [](const S& s) { return s.origin == ShapeOrigin::Mesh && s.asset.embedded(); });
+constinit const Field<S> meshData = assetData<ShapeOrigin::Mesh, &S::asset>("mesh.data");
+constinit const Field<S> meshFill = member<S, &S::mesh, &MeshOrigin::fill>(
+    {.key = "mesh.fill", .label = "Fill", .type = FieldType::Enum, .options = enumOptions<geometry::MeshFill, meshFillNames>,
+     .section = kMesh, .strict = true},
+    from<ShapeOrigin::Mesh>);
+constinit const Field<S> meshRotationX = member<S, &S::mesh, &MeshOrigin::rotationXDegrees>(
+    {.key = "mesh.rotationXDegrees", .label = "Rotation about x", .unit = "°", .lo = -360000, .hi = 360000,
+     .section = kMesh, .strict = true},
+    from<ShapeOrigin::Mesh>);
+constinit const Field<S> meshRotationY = member<S, &S::mesh, &MeshOrigin::rotationYDegrees>(
+    {.key = "mesh.rotationYDegrees", .label = "Rotation about y", .unit = "°", .lo = -360000, .hi = 360000,
+     .section = kMesh, .strict = true},
+    from<ShapeOrigin::Mesh>);
+constinit const Field<S> meshOffsetZ = member<S, &S::mesh, &MeshOrigin::offsetZ>(
+    {.key = "mesh.offsetZ", .label = "Offset z", .unit = "u", .section = kMesh, .strict = true}, from<ShapeOrigin::Mesh>);
 constinit const Field<S> fit = [] {
     Field<S> f{{.key = "placement.fit", .label = "Fit into", .type = FieldType::Custom, .section = kPlacement}};
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
@@ -229,8 +250,9 @@ namespace {
 const Field<S>* const kFields[] = {&id,       &name,      &origin,     &polygons,  &text,      &fontFamily,
                                    &fontFile, &fontData,  &pixelSize,  &weight,    &italic,    &svgFile,
                                    &svgData,  &outlineStrokes, &imageFile, &imageData, &channel, &threshold,
-                                   &stride,   &pixelCount, &imageSeed, &fit,       &fitMargin, &scale,
-                                   &rotation, &offset};
+                                   &stride,   &pixelCount, &imageSeed, &meshFile, &meshData, &meshFormat,
+                                   &meshFill, &meshRotationX, &meshRotationY, &meshOffsetZ, &fit, &fitMargin,
+                                   &scale,    &rotation,  &offset};
 
 /// The asset an origin reads its bytes from, and the field that names its file.
 const Field<S>* assetFileField(const S& s)
@@ -239,6 +261,7 @@ const Field<S>* assetFileField(const S& s)
     case ShapeOrigin::Text: return nullptr;
     case ShapeOrigin::Svg: return &svgFile;
     case ShapeOrigin::Image: return &imageFile;
+    case ShapeOrigin::Mesh: return &meshFile;
     case ShapeOrigin::Drawn: return nullptr;
     }
     return nullptr;
@@ -271,6 +294,8 @@ void check(const Shape& s, const QString& path)
         throw DocumentError(pathOf(path, text.info), QStringLiteral("is empty"));
     if (const Field<S>* file = assetFileField(s); file && s.asset.file.isEmpty() && !s.asset.embedded())
         throw DocumentError(pathOf(path, file->info), QStringLiteral("is missing (give a file or embedded data)"));
+    if (s.origin == ShapeOrigin::Mesh && s.asset.embedded() && s.mesh.format.isEmpty())
+        throw DocumentError(pathOf(path, meshFormat.info), QStringLiteral("is missing (obj, ply, stl or off for embedded data)"));
     if (s.placement.fit) {
         const geometry::Bounds& b = *s.placement.fit;
         const double room = std::min(b.max.x() - b.min.x(), b.max.y() - b.min.y());

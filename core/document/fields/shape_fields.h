@@ -21,6 +21,8 @@ extern const Field<Shape> fontFile;
 extern const Field<Shape> fontData;
 extern const Field<Shape> svgFile;
 extern const Field<Shape> imageFile;
+extern const Field<Shape> meshFile;
+extern const Field<Shape> meshFormat;
 
 Shape read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Shape& shape);
