@@ -4,3 +4,4 @@ keyswarm_add_test(test_document_fuzz SOURCES test_document_fuzz.cpp LIBS ks::cor
 keyswarm_add_test(test_scene_builder SOURCES test_scene_builder.cpp LIBS ks::core)
 keyswarm_add_test(test_field_descriptions SOURCES test_field_descriptions.cpp LIBS ks::core)
 keyswarm_add_test(test_templates SOURCES test_templates.cpp LIBS ks::core)
+keyswarm_add_test(test_mesh_targets SOURCES test_mesh_targets.cpp LIBS ks::core CGAL::CGAL)

@@ -1,0 +1,131 @@
+// Mesh targets end to end: the torus example's particles at arrival, measured against the placed
+// mesh with CGAL (AABB distances, Side_of_triangle_mesh), not with the sampler's code.
+#include "document/document_error.h"
+#include "document/examples.h"
+#include "document/scene_builder.h"
+#include "sim/world.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace ks;
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SM = CGAL::Surface_mesh<K::Point_3>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<SM>>>;
+
+SM toSurfaceMesh(const geometry::Mesh& m)
+{
+    SM sm;
+    for (const auto& v : m.vertices)
+        sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
+    for (const auto& t : m.triangles)
+        sm.add_face(SM::Vertex_index(t[0]), SM::Vertex_index(t[1]), SM::Vertex_index(t[2]));
+    return sm;
+}
+
+std::size_t meshShapeIndex(const doc::Scene& s)
+{
+    for (std::size_t i = 0; i < s.shapes.size(); ++i)
+        if (s.shapes[i].origin == doc::ShapeOrigin::Mesh)
+            return i;
+    return s.shapes.size();
+}
+
+/// The particles of `scene` at the arrival of its first position keyframe.
+std::vector<K::Point_3> atArrival(const doc::Scene& scene)
+{
+    sim::World world(doc::toSceneDef(scene, doc::exampleDir()), sim::WorldOptions{2});
+    const auto form = std::find_if(scene.keyframes.begin(), scene.keyframes.end(),
+                                   [](const doc::Keyframe& k) { return k.kind == sim::KeyframeKind::Position; });
+    world.advanceTo(world.def().grid.frameToStep(static_cast<std::int64_t>(form->arrival)));
+    const auto& p = world.particles();
+    std::vector<K::Point_3> out;
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+        out.emplace_back(p.x[i], p.y[i], p.z[i]);
+    return out;
+}
+
+} // namespace
+
+class TestMeshTargets : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void surfaceArrivalIsOnTheMesh()
+    {
+        const doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+        const auto mesh = doc::resolveShape(scene, meshShapeIndex(scene), doc::exampleDir()).mesh;
+        QVERIFY(mesh.has_value());
+        const auto [lo, hi] = geometry::meshBounds(*mesh);
+        const double diagonal = (hi - lo).norm();
+        const SM sm = toSurfaceMesh(*mesh);
+        Tree tree(faces(sm).first, faces(sm).second, sm);
+        tree.accelerate_distance_queries();
+        const auto particles = atArrival(scene);
+        QVERIFY(particles.size() > 1000);
+        std::size_t near = 0, exact = 0;
+        for (const auto& q : particles) {
+            const double d = std::sqrt(tree.squared_distance(q));
+            near += d <= 0.005 * diagonal;
+            exact += d <= 1e-5 * diagonal; // exact arrival: on the sample itself, float rounding aside
+        }
+        QVERIFY2(near >= particles.size() * 99 / 100, qPrintable(QString::number(near)));
+        QCOMPARE(exact, particles.size());
+    }
+
+    void volumeArrivalIsInside()
+    {
+        doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+        const std::size_t i = meshShapeIndex(scene);
+        scene.shapes[i].mesh.fill = geometry::MeshFill::Volume;
+        const auto mesh = doc::resolveShape(scene, i, doc::exampleDir()).mesh;
+        const SM sm = toSurfaceMesh(*mesh);
+        const CGAL::Side_of_triangle_mesh<SM, K> side(sm);
+        const auto particles = atArrival(scene);
+        const auto inside = std::count_if(particles.begin(), particles.end(),
+                                          [&](const K::Point_3& q) { return side(q) == CGAL::ON_BOUNDED_SIDE; });
+        QVERIFY2(static_cast<std::size_t>(inside) >= particles.size() * 99 / 100, qPrintable(QString::number(inside)));
+    }
+
+    void meshColoursReachTheParticles()
+    {
+        const doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+        const sim::SceneDef def = doc::toSceneDef(scene, doc::exampleDir());
+        const auto form = std::find_if(def.keyframes.begin(), def.keyframes.end(),
+                                       [](const sim::KeyframeDef& k) { return k.kind == sim::KeyframeKind::Position; });
+        QVERIFY(form->target.kind == sim::TargetKind::Mesh);
+        QCOMPARE(form->target.mesh.colors.size(), form->target.mesh.vertices.size());
+    }
+
+    void aMeshIsNoPlanarArea()
+    {
+        doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+        doc::Obstacle o;
+        o.def.id = 900;
+        o.def.kind = sim::ObstacleKind::Polygon;
+        o.fromShape = scene.shapes[meshShapeIndex(scene)].id;
+        scene.obstacles.push_back(o);
+        try {
+            doc::toSceneDef(scene, doc::exampleDir());
+            QFAIL("a mesh obstacle was accepted");
+        } catch (const doc::DocumentError& e) {
+            QVERIFY(QString::fromUtf8(e.what()).contains(QLatin1String("is a mesh")));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMeshTargets)
+#include "test_mesh_targets.moc"
