@@ -6,6 +6,7 @@ add_executable(keyswarm_bench
     bench_plausibility.cpp
     bench_sampling.cpp howdy_rings.h
     bench_limits.cpp
+    bench_mesh_sampling.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
