@@ -268,6 +268,20 @@ private slots:
                                                    sourcePath(QStringLiteral("tests/data/broken.svg")), o,
                                                    out}
                                     << QStringList{"broken.svg"};
+        QTest::newRow("fill without mesh")
+            << QStringList{q, "--text", "Hi", "--fill", "volume", o, out} << QStringList{"--fill", "--mesh"};
+        QTest::newRow("bad fill") << QStringList{q, "--mesh", "x.obj", "--fill", "solid", o, out}
+                                  << QStringList{"--fill", "solid"};
+        QTest::newRow("mesh missing")
+            << QStringList{q, "--mesh", m_tmp.filePath(QStringLiteral("none.obj")), o, out}
+            << QStringList{"--mesh", "none.obj", "no such file"};
+        QTest::newRow("not a mesh") << QStringList{q, "--mesh", sourcePath(QStringLiteral("tests/data/broken.svg")),
+                                                   o, out}
+                                    << QStringList{"broken.svg", "unknown mesh format"};
+        QTest::newRow("open mesh as volume")
+            << QStringList{q, "--mesh", sourcePath(QStringLiteral("tests/data/open_triangle.off")), "--fill", "volume",
+                           o, out}
+            << QStringList{"open_triangle.off", "open"};
         QTest::newRow("editor no such file") << QStringList{m_tmp.filePath(QStringLiteral("gone.keyswarm"))}
                                              << QStringList{"gone.keyswarm", "no such file"};
         QTest::newRow("validate missing") << QStringList{QStringLiteral("validate")} << QStringList{"FILE"};
