@@ -337,6 +337,12 @@ void MainWindow::createActions()
 
     QAction* fit = make(QStringLiteral("actionFitView"), tr("&Fit View"), QKeySequence(Qt::Key_F));
     connect(fit, &QAction::triggered, this, [this] {
+        if (m_viewport && !m_viewport->camera().isFrontOrthographic()) {
+            // A turned or perspective view frames what it shows in 3D: the particles.
+            m_viewport->frameParticles();
+            m_canvas->fitFrame();
+            return;
+        }
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
         if (m_viewport)
@@ -483,6 +489,10 @@ void MainWindow::createMenus()
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
+    if (m_viewport) {
+        m_viewMenu->addActions(m_viewport->viewActions());
+        m_viewMenu->addSeparator();
+    }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
@@ -625,9 +635,12 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
         m_playback->seek(0);
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
-        if (m_viewport)
+        if (m_viewport) {
+            m_viewport->setAxisView(AxisView::Front); // a new document opens in the 2D view
+            m_viewport->setPerspective(false);
             m_viewport->fitTo(
                 QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+        }
     }
     updateLanes();
     updateTitle();

@@ -14,11 +14,12 @@ struct ParticleView;
 namespace ks::ui {
 
 /// One particle as the viewport draws it. Interleaved (unlike the simulator's SoA) because it is
-/// uploaded as a single instanced vertex buffer: one 28-byte record per instance.
+/// uploaded as a single instanced vertex buffer: one 32-byte record per instance.
 struct SpriteInstance
 {
     float x = 0.0f;      ///< scene units, y up
     float y = 0.0f;      ///< scene units, y up
+    float z = 0.0f;      ///< scene units, toward the front view's viewer
     float radius = 0.0f; ///< sprite radius in scene units (the particle's size)
     float r = 1.0f;      ///< linear colour
     float g = 1.0f;
@@ -43,6 +44,11 @@ struct SpriteFrame
     static std::shared_ptr<SpriteFrame> fromView(const render::ParticleView& view, std::int64_t frame,
                                                  bool backToFront);
 };
+
+/// `sprites` ordered far to near along a view whose back axis (from the target toward the eye) is
+/// `back`: the draw order of alpha blending in a turned view. Stable: equal depths keep their order.
+std::vector<SpriteInstance> inViewDepthOrder(const std::vector<SpriteInstance>& sprites, double backX,
+                                             double backY, double backZ);
 
 using SpriteFramePtr = std::shared_ptr<const SpriteFrame>;
 

@@ -2,6 +2,7 @@
 
 #include "number_format.h"
 
+#include <QAction>
 #include <QFile>
 #include <QLabel>
 #include <QLocale>
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace ks::ui {
 
@@ -48,7 +50,9 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
     setFormat(requestedFormat());
     setMinimumSize(160, 120);
     setFocusPolicy(Qt::ClickFocus);
-    setToolTip(tr("Drag to pan, wheel to zoom"));
+    setToolTip(tr("Drag to pan, wheel to zoom; Alt+drag or middle-drag to orbit; numpad 1, 7, 3: front, "
+                  "top, side; numpad 5: perspective"));
+    createViewActions();
     m_settings.background = {0.01f, 0.01f, 0.015f, 1.0f};
     m_overlay = new QLabel(this);
     m_overlay->setObjectName(QStringLiteral("viewportOverlay"));
@@ -193,6 +197,65 @@ render::Camera Viewport::renderCamera() const
         QSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr))));
 }
 
+void Viewport::createViewActions()
+{
+    const auto make = [this](const char* name, const QString& text, int key) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        a->setShortcut(QKeySequence(static_cast<int>(Qt::KeypadModifier) | key));
+        addAction(a);
+        m_viewActions.push_back(a);
+        return a;
+    };
+    connect(make("actionViewFront", tr("F&ront View"), Qt::Key_1), &QAction::triggered, this,
+            [this] { setAxisView(AxisView::Front); });
+    connect(make("actionViewTop", tr("&Top View"), Qt::Key_7), &QAction::triggered, this,
+            [this] { setAxisView(AxisView::Top); });
+    connect(make("actionViewSide", tr("&Side View"), Qt::Key_3), &QAction::triggered, this,
+            [this] { setAxisView(AxisView::Side); });
+    m_perspectiveAction = make("actionViewPerspective", tr("&Perspective"), Qt::Key_5);
+    m_perspectiveAction->setCheckable(true);
+    connect(m_perspectiveAction, &QAction::toggled, this, &Viewport::setPerspective);
+    connect(make("actionFrameParticles", tr("Frame &Particles"), Qt::Key_Period), &QAction::triggered, this,
+            &Viewport::frameParticles);
+}
+
+void Viewport::setAxisView(AxisView view)
+{
+    m_camera.setAxisView(view);
+    m_autoFit = m_autoFit && m_camera.isFrontOrthographic();
+    update();
+    emit cameraChanged();
+}
+
+void Viewport::setPerspective(bool perspective)
+{
+    m_camera.setPerspective(perspective);
+    m_autoFit = m_autoFit && m_camera.isFrontOrthographic();
+    if (m_perspectiveAction->isChecked() != perspective)
+        m_perspectiveAction->setChecked(perspective);
+    update();
+    emit cameraChanged();
+}
+
+void Viewport::frameParticles()
+{
+    if (!m_frame || m_frame->sprites.empty())
+        return;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (const SpriteInstance& s : m_frame->sprites) {
+        const Eigen::Vector3d p(s.x, s.y, s.z);
+        const double r = std::abs(s.radius) * m_settings.sizeMultiplier;
+        lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
+        hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+    }
+    m_autoFit = false;
+    m_camera.frameBox(lo, hi, size().isEmpty() ? QSize(640, 360) : size());
+    update();
+    emit cameraChanged();
+}
+
 void Viewport::initializeGL()
 {
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
@@ -230,7 +293,7 @@ void Viewport::initializeGL()
     m_instances->bind();
     const auto stride = static_cast<GLsizei>(sizeof(SpriteInstance));
     m_gl->glEnableVertexAttribArray(1);
-    m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+    m_gl->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
                                 reinterpret_cast<void*>(offsetof(SpriteInstance, x)));
     m_gl->glVertexAttribDivisor(1, 1);
     m_gl->glEnableVertexAttribArray(2);
@@ -329,12 +392,7 @@ void Viewport::drawSprites(QSize pixels)
     m_gl->glClear(GL_COLOR_BUFFER_BIT);
     if (m_frame && !m_frame->sprites.empty()) {
         m_spriteVao->bind();
-        if (m_uploaded != m_frame) {
-            m_instances->bind();
-            m_instances->allocate(m_frame->sprites.data(),
-                                  static_cast<int>(m_frame->sprites.size() * sizeof(SpriteInstance)));
-            m_uploaded = m_frame;
-        }
+        uploadSprites();
         m_gl->glEnable(GL_BLEND);
         if (m_settings.blend == render::BlendMode::Additive) {
             // colour += c w; coverage += w (1 - coverage), as SplatRenderer::drawBand.
@@ -343,21 +401,66 @@ void Viewport::drawSprites(QSize pixels)
             // Porter-Duff "over" of premultiplied sprites, drawn back to front.
             m_gl->glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         }
-        const render::Camera cam = renderCamera();
         m_spriteProgram->bind();
-        m_spriteProgram->setUniformValue("uCenter", QVector2D(m_camera.center()));
-        m_spriteProgram->setUniformValue("uViewportPx", QVector2D(pixels.width(), pixels.height()));
-        m_spriteProgram->setUniformValue("uPixelsPerUnit", static_cast<float>(cam.pixelsPerUnit()));
-        m_spriteProgram->setUniformValue("uSizeMultiplier", m_settings.sizeMultiplier);
-        m_spriteProgram->setUniformValue("uMinRadiusPx", m_settings.minRadiusPx);
-        m_spriteProgram->setUniformValue("uSoftness", m_settings.softness);
-        m_spriteProgram->setUniformValue("uExposure", m_settings.exposure);
+        setSpriteUniforms(pixels);
         m_gl->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m_frame->sprites.size()));
         m_spriteProgram->release();
         m_spriteVao->release();
         m_gl->glDisable(GL_BLEND);
     }
     m_layer->release();
+}
+
+void Viewport::uploadSprites()
+{
+    // Alpha blending draws back to front: the frame comes ordered by z (the front view's depth); a
+    // turned view re-sorts it by its own depth.
+    const bool inViewOrder =
+        m_settings.blend == render::BlendMode::Alpha && (m_camera.yaw() != 0.0 || m_camera.pitch() != 0.0);
+    const bool current =
+        m_uploaded == m_frame && m_uploadedInViewOrder == inViewOrder &&
+        (!inViewOrder || (m_uploadedYaw == m_camera.yaw() && m_uploadedPitch == m_camera.pitch()));
+    if (current)
+        return;
+    m_instances->bind();
+    if (inViewOrder) {
+        const Eigen::Vector3d back = m_camera.back();
+        const std::vector<SpriteInstance> sorted =
+            inViewDepthOrder(m_frame->sprites, back.x(), back.y(), back.z());
+        m_instances->allocate(sorted.data(), static_cast<int>(sorted.size() * sizeof(SpriteInstance)));
+    } else {
+        m_instances->allocate(m_frame->sprites.data(),
+                              static_cast<int>(m_frame->sprites.size() * sizeof(SpriteInstance)));
+    }
+    m_uploaded = m_frame;
+    m_uploadedInViewOrder = inViewOrder;
+    m_uploadedYaw = m_camera.yaw();
+    m_uploadedPitch = m_camera.pitch();
+}
+
+void Viewport::setSpriteUniforms(QSize pixels)
+{
+    const render::Camera cam = renderCamera();
+    const Eigen::Vector3d axes[] = {m_camera.right(), m_camera.up(), m_camera.back()};
+    GLfloat rotation[9]; // column-major: the columns are the camera's axes
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            rotation[3 * c + r] = static_cast<GLfloat>(axes[c][r]);
+    m_gl->glUniformMatrix3fv(m_spriteProgram->uniformLocation("uRotation"), 1, GL_FALSE, rotation);
+    const Eigen::Vector3d& target = m_camera.target();
+    m_spriteProgram->setUniformValue("uTarget",
+                                     QVector3D(static_cast<float>(target.x()), static_cast<float>(target.y()),
+                                               static_cast<float>(target.z())));
+    m_spriteProgram->setUniformValue("uViewportPx", QVector2D(pixels.width(), pixels.height()));
+    m_spriteProgram->setUniformValue("uPixelsPerUnit", static_cast<float>(cam.pixelsPerUnit()));
+    m_spriteProgram->setUniformValue("uPerspective", m_camera.isPerspective());
+    m_spriteProgram->setUniformValue("uDistance", static_cast<float>(m_camera.distance()));
+    m_spriteProgram->setUniformValue("uFocalPx", static_cast<float>(m_camera.focalPixels(pixels.height())));
+    m_spriteProgram->setUniformValue("uNear", static_cast<float>(1e-3 * m_camera.distance()));
+    m_spriteProgram->setUniformValue("uSizeMultiplier", m_settings.sizeMultiplier);
+    m_spriteProgram->setUniformValue("uMinRadiusPx", m_settings.minRadiusPx);
+    m_spriteProgram->setUniformValue("uSoftness", m_settings.softness);
+    m_spriteProgram->setUniformValue("uExposure", m_settings.exposure);
 }
 
 void Viewport::resolve(QSize pixels)
@@ -379,23 +482,56 @@ void Viewport::resolve(QSize pixels)
 
 void Viewport::drawExportFrame(QPainter& painter)
 {
-    const QPointF a = m_camera.sceneToWidget(m_exportFrame.topLeft(), size());
-    const QPointF b = m_camera.sceneToWidget(m_exportFrame.bottomRight(), size());
-    const QRectF frame = QRectF(a, b).normalized();
-    // Outside the frame: dimmed, as it will not be in the export.
+    const QColor dim(0, 0, 0, kOutsideDimAlpha);
+    const QPen edgePen(QColor(235, 235, 235, 230), 1.0);
+    const QPen safePen(QColor(235, 235, 235, 140), 1.0, Qt::DashLine);
+    const double inset = (1.0 - kSafeArea) / 2.0;
     QPainterPath outside;
     outside.addRect(QRectF(rect()));
-    QPainterPath inside;
-    inside.addRect(frame);
-    painter.fillPath(outside.subtracted(inside), QColor(0, 0, 0, kOutsideDimAlpha));
-    painter.setPen(QPen(QColor(235, 235, 235, 230), 1.0));
     painter.setBrush(Qt::NoBrush);
-    painter.drawRect(frame);
-    const double inset = (1.0 - kSafeArea) / 2.0;
-    const QRectF safe = frame.adjusted(frame.width() * inset, frame.height() * inset, -frame.width() * inset,
-                                       -frame.height() * inset);
-    painter.setPen(QPen(QColor(235, 235, 235, 140), 1.0, Qt::DashLine));
-    painter.drawRect(safe);
+    if (m_camera.isFrontOrthographic()) {
+        const QPointF a = m_camera.sceneToWidget(m_exportFrame.topLeft(), size());
+        const QPointF b = m_camera.sceneToWidget(m_exportFrame.bottomRight(), size());
+        const QRectF frame = QRectF(a, b).normalized();
+        // Outside the frame: dimmed, as it will not be in the export.
+        QPainterPath inside;
+        inside.addRect(frame);
+        painter.fillPath(outside.subtracted(inside), dim);
+        painter.setPen(edgePen);
+        painter.drawRect(frame);
+        const QRectF safe = frame.adjusted(frame.width() * inset, frame.height() * inset,
+                                           -frame.width() * inset, -frame.height() * inset);
+        painter.setPen(safePen);
+        painter.drawRect(safe);
+        return;
+    }
+    // A turned view: the frame lies in the drawing plane (z = 0) and shows as a quadrilateral; not
+    // drawn when part of it is behind a perspective eye.
+    const auto outline = [this](const QRectF& scene, QPolygonF* widget) {
+        for (const QPointF corner :
+             {scene.topLeft(), scene.topRight(), scene.bottomRight(), scene.bottomLeft()}) {
+            QPointF pixel;
+            if (!m_camera.project({corner.x(), corner.y(), 0.0}, size(), &pixel))
+                return false;
+            *widget << pixel;
+        }
+        return true;
+    };
+    const QRectF safeScene =
+        m_exportFrame.adjusted(m_exportFrame.width() * inset, m_exportFrame.height() * inset,
+                               -m_exportFrame.width() * inset, -m_exportFrame.height() * inset);
+    QPolygonF frame;
+    QPolygonF safe;
+    if (!outline(m_exportFrame, &frame) || !outline(safeScene, &safe))
+        return;
+    QPainterPath inside;
+    inside.addPolygon(frame);
+    inside.closeSubpath();
+    painter.fillPath(outside.subtracted(inside), dim);
+    painter.setPen(edgePen);
+    painter.drawPolygon(frame);
+    painter.setPen(safePen);
+    painter.drawPolygon(safe);
 }
 
 void Viewport::drawProgress(QPainter& painter)
@@ -438,25 +574,50 @@ void Viewport::drawUnavailable()
 
 void Viewport::mousePressEvent(QMouseEvent* event)
 {
-    if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
-        m_panning = true;
-        m_lastMouse = event->position().toPoint();
-        setCursor(Qt::ClosedHandCursor);
-        event->accept();
+    // Maya's Alt+left/middle/right (orbit, pan, dolly), Blender's middle and Shift+middle (orbit,
+    // pan), and the 2D view's plain left-drag pan.
+    const Qt::KeyboardModifiers mods = event->modifiers();
+    const bool alt = mods & Qt::AltModifier;
+    Drag drag = Drag::None;
+    if (event->button() == Qt::LeftButton)
+        drag = alt ? Drag::Orbit : Drag::Pan;
+    else if (event->button() == Qt::MiddleButton)
+        drag = alt || (mods & Qt::ShiftModifier) ? Drag::Pan : Drag::Orbit;
+    else if (event->button() == Qt::RightButton && alt)
+        drag = Drag::Dolly;
+    if (drag == Drag::None) {
+        QOpenGLWidget::mousePressEvent(event);
         return;
     }
-    QOpenGLWidget::mousePressEvent(event);
+    m_drag = drag;
+    m_lastMouse = event->position().toPoint();
+    setCursor(drag == Drag::Pan ? Qt::ClosedHandCursor : Qt::SizeAllCursor);
+    event->accept();
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* event)
 {
-    if (!m_panning) {
+    if (m_drag == Drag::None) {
         QOpenGLWidget::mouseMoveEvent(event);
         return;
     }
     const QPoint now = event->position().toPoint();
+    const QPoint delta = now - m_lastMouse;
     m_autoFit = false;
-    m_camera.panByPixels(now - m_lastMouse, size());
+    switch (m_drag) {
+    case Drag::Pan:
+        m_camera.panByPixels(delta, size());
+        break;
+    case Drag::Orbit:
+        m_camera.orbitByPixels(delta, size());
+        break;
+    case Drag::Dolly: // right or up moves in, toward the target at the view centre
+        m_camera.zoomAt(QPointF(width() * 0.5, height() * 0.5), std::exp((delta.x() - delta.y()) * 0.01),
+                        size());
+        break;
+    case Drag::None:
+        break;
+    }
     m_lastMouse = now;
     update();
     emit cameraChanged();
@@ -464,8 +625,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event)
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event)
 {
-    if (m_panning) {
-        m_panning = false;
+    if (m_drag != Drag::None) {
+        m_drag = Drag::None;
         unsetCursor();
         event->accept();
         return;

@@ -14,6 +14,7 @@ class QOpenGLVertexArrayObject;
 class QOpenGLExtraFunctions;
 class QOpenGLFramebufferObject;
 class QLabel;
+class QAction;
 
 namespace ks::ui {
 
@@ -27,8 +28,10 @@ struct PlaybackStatus
 };
 
 /// The live simulation view: instanced soft sprites on an OpenGL 3.3 core context with the CPU
-/// renderer's sprite profile, blending and sRGB resolve (so it shows what an export will contain),
-/// pan (drag) and zoom (wheel). Over it: the export frame with its safe area, what lies outside it
+/// renderer's sprite profile, blending and sRGB resolve (so it shows what an export will contain).
+/// The camera orbits (Alt+left-drag, middle-drag), pans (left-drag, Shift+ or Alt+middle-drag) and
+/// dollies (wheel, Alt+right-drag); its view actions (front, top, side, perspective, frame particles)
+/// carry Blender's numpad keys. Over it: the export frame with its safe area, what lies outside it
 /// dimmed; an overlay with the playback state ("paused", fps, dropping frames), particle count and
 /// frame; and while a far frame is simulated, "simulating frame N of M" with a progress bar over
 /// the dimmed old frame, so an old frame never passes for the one asked for. When no 3.3 context
@@ -73,8 +76,16 @@ public:
     const ViewCamera& camera() const { return m_camera; }
     /// Frame a scene rectangle (e.g. the document's frame rect).
     void fitTo(const QRectF& sceneRect);
-    /// The export camera equivalent to the current view at the framebuffer's pixel size.
+    /// The 2D export camera equivalent to the front orthographic view at the framebuffer's pixel size.
     render::Camera renderCamera() const;
+    /// Look along an axis (keeps the target and zoom).
+    void setAxisView(AxisView view);
+    void setPerspective(bool perspective);
+    /// Frame the shown particles (their box, sprite radii included) from the current direction.
+    void frameParticles();
+    /// Front, top, side, perspective (checkable) and frame particles, with their numpad shortcuts;
+    /// they work while the viewport's window is active (the main window lists them in its View menu).
+    QList<QAction*> viewActions() const { return m_viewActions; }
 
     /// Empty when GL initialised; otherwise the reason shown in the widget.
     QString unavailableReason() const { return m_unavailable; }
@@ -82,7 +93,7 @@ public:
     double framesPerSecond() const { return m_fps; }
 
 signals:
-    /// The camera moved (pan/zoom).
+    /// The camera moved (pan, zoom, orbit, axis view, projection).
     void cameraChanged();
 
 protected:
@@ -91,12 +102,15 @@ protected:
     void resizeGL(int w, int h) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void createViewActions();
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
     bool buildPrograms();
     void drawSprites(QSize pixels);
+    void uploadSprites();
+    void setSpriteUniforms(QSize pixels);
     void resolve(QSize pixels);
     void drawOverlay();
     void drawExportFrame(class QPainter& painter);
@@ -105,7 +119,10 @@ private:
     void releaseGl();
 
     SpriteFramePtr m_frame;
-    SpriteFramePtr m_uploaded; // the frame currently in the instance buffer
+    SpriteFramePtr m_uploaded;          // the frame currently in the instance buffer
+    bool m_uploadedInViewOrder = false; // re-sorted for a turned view (alpha blending), at these angles
+    double m_uploadedYaw = 0.0;
+    double m_uploadedPitch = 0.0;
     ViewCamera m_camera;
     render::RenderSettings m_settings;
     bool m_overlayVisible = true;
@@ -129,8 +146,17 @@ private:
     int m_progressTarget = -1;
     int m_progressFrom = 0;
 
+    enum class Drag
+    {
+        None,
+        Pan,
+        Orbit,
+        Dolly
+    };
     QPoint m_lastMouse;
-    bool m_panning = false;
+    Drag m_drag = Drag::None;
+    QList<QAction*> m_viewActions;
+    QAction* m_perspectiveAction = nullptr;
     QElapsedTimer m_fpsClock;
     int m_framesThisSecond = 0;
     double m_fps = 0.0;
