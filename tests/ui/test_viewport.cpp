@@ -1,13 +1,16 @@
 // The viewport draws what the CPU export renderer draws: same camera mapping, sprite profile,
 // blending and sRGB resolve. Runs under Xvfb + Mesa (llvmpipe), which offers GL 4.5 core.
+#include "base/rng.h"
 #include "particle_arrays.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
-#include "base/rng.h"
 #include "viewport.h"
 
+#include <Eigen/Core>
+#include <QAction>
 #include <QtTest>
 #include <cmath>
+#include <numbers>
 
 using namespace ks;
 
@@ -71,6 +74,34 @@ Difference compare(const QImage& glImage, const QImage& cpuImage)
     return d;
 }
 
+bool close(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tolerance = 1e-12)
+{
+    return (a - b).cwiseAbs().maxCoeff() <= tolerance;
+}
+
+QAction* viewAction(const ui::Viewport& viewport, const QString& name)
+{
+    for (QAction* a : viewport.viewActions())
+        if (a->objectName() == name)
+            return a;
+    return nullptr;
+}
+
+/// Lit pixels (brighter than `threshold` in red) along row `y`, from `x0` to `x1`: first, last.
+std::pair<int, int> litSpan(const QImage& image, int y, int x0, int x1, int threshold = 40)
+{
+    int first = -1;
+    int last = -1;
+    for (int x = x0; x < x1; ++x) {
+        if (qRed(image.pixel(x, y)) > threshold) {
+            if (first < 0)
+                first = x;
+            last = x;
+        }
+    }
+    return {first, last};
+}
+
 } // namespace
 
 class TestViewport : public QObject
@@ -82,6 +113,13 @@ private slots:
     void matchesCpuRenderer();
     void panAndZoomKeepTheSceneUnderTheCursor();
     void theExportFrameIsDrawnAndOutsideDimmed();
+    void theDefaultViewIsTheFrontOrthographic();
+    void axisViewsGiveTheKnownAxes();
+    void dragsOrbitPanAndDolly();
+    void numpadKeysPickViewsAndProjection();
+    void frameParticlesShowsThemAll();
+    void perspectiveSpritesScaleWithDepth();
+    void turnedViewsDrawFarToNear();
 };
 
 void TestViewport::matchesCpuRenderer_data()
@@ -209,6 +247,240 @@ void TestViewport::theExportFrameIsDrawnAndOutsideDimmed()
     }
     QVERIFY(edgeLit);
     QVERIFY(safeLit);
+}
+
+void TestViewport::theDefaultViewIsTheFrontOrthographic()
+{
+    ui::Viewport viewport;
+    const ui::ViewCamera& camera = viewport.camera();
+    QVERIFY(camera.isFrontOrthographic());
+    // Exactly the 2D mapping: no rounding from the rotation in the default view.
+    QCOMPARE(camera.right(), Eigen::Vector3d(1.0, 0.0, 0.0));
+    QCOMPARE(camera.up(), Eigen::Vector3d(0.0, 1.0, 0.0));
+    QCOMPARE(camera.back(), Eigen::Vector3d(0.0, 0.0, 1.0));
+    QVERIFY(!viewAction(viewport, QStringLiteral("actionViewPerspective"))->isChecked());
+    // z does not move a particle in the 2D view.
+    const QSize widget(400, 300);
+    QPointF atZero;
+    QPointF atFar;
+    QVERIFY(camera.project({0.3, -0.2, 0.0}, widget, &atZero));
+    QVERIFY(camera.project({0.3, -0.2, -5.0}, widget, &atFar));
+    QCOMPARE(atZero, atFar);
+    QCOMPARE(atZero, camera.sceneToWidget(QPointF(0.3, -0.2), widget));
+}
+
+void TestViewport::axisViewsGiveTheKnownAxes()
+{
+    ui::ViewCamera camera;
+    camera.setAxisView(ui::AxisView::Top); // looking down -y, the far side (-z) at the top
+    QVERIFY(close(camera.right(), {1, 0, 0}));
+    QVERIFY(close(camera.up(), {0, 0, -1}));
+    QVERIFY(close(camera.back(), {0, 1, 0}));
+    camera.setAxisView(ui::AxisView::Side); // from +x looking down -x, the far side (-z) on the right
+    QVERIFY(close(camera.right(), {0, 0, -1}));
+    QVERIFY(close(camera.up(), {0, 1, 0}));
+    QVERIFY(close(camera.back(), {1, 0, 0}));
+    camera.setAxisView(ui::AxisView::Front);
+    QCOMPARE(camera.back(), Eigen::Vector3d(0, 0, 1));
+
+    // Camera space of a known point in the side view, and its pixel: -z shows right of centre.
+    camera.setAxisView(ui::AxisView::Side);
+    camera.setTarget({0, 0, 0});
+    camera.setViewHeight(2.0);
+    QVERIFY(close(camera.toView({0.5, 0.25, -0.75}), {0.75, 0.25, 0.5}));
+    QPointF pixel;
+    QVERIFY(camera.project({0.5, 0.25, -0.75}, QSize(400, 200), &pixel));
+    QVERIFY(std::abs(pixel.x() - (200 + 0.75 * 100)) < 1e-9);
+    QVERIFY(std::abs(pixel.y() - (100 - 0.25 * 100)) < 1e-9);
+
+    // Perspective: the eye stands where the target plane shows viewHeight; a point halfway to the
+    // eye appears twice as far from the centre.
+    camera.setAxisView(ui::AxisView::Front);
+    camera.setPerspective(true);
+    camera.setFieldOfView(90.0);
+    QVERIFY(std::abs(camera.distance() - 1.0) < 1e-12);
+    QVERIFY(close(camera.eye(), {0, 0, 1}));
+    QVERIFY(camera.project({0.5, 0.0, 0.0}, QSize(200, 200), &pixel));
+    QVERIFY(std::abs(pixel.x() - 150.0) < 1e-9);
+    QVERIFY(camera.project({0.5, 0.0, 0.5}, QSize(200, 200), &pixel));
+    QVERIFY(std::abs(pixel.x() - 200.0) < 1e-9);
+    QVERIFY(!camera.project({0.0, 0.0, 1.5}, QSize(200, 200), &pixel)); // behind the eye
+    camera.setFieldOfView(std::nan(""));
+    camera.setFieldOfView(500.0);
+    QVERIFY(camera.fieldOfView() > 0.0 && camera.fieldOfView() < 180.0);
+}
+
+void TestViewport::dragsOrbitPanAndDolly()
+{
+    ui::Viewport viewport;
+    viewport.resize(400, 300);
+    viewport.setOverlayVisible(false);
+    viewport.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+    viewport.fitTo(QRectF(-1.0, -1.0, 2.0, 2.0));
+    const ui::ViewCamera& camera = viewport.camera();
+    const int h = viewport.height();
+    const QPoint start(100, 100);
+
+    // Middle-drag across half the height: a quarter turn, the eye moving left around the target.
+    QTest::mousePress(&viewport, Qt::MiddleButton, {}, start);
+    QTest::mouseMove(&viewport, start + QPoint(h / 2, 0));
+    QTest::mouseRelease(&viewport, Qt::MiddleButton, {}, start + QPoint(h / 2, 0));
+    QVERIFY2(std::abs(camera.yaw() + std::numbers::pi / 2 * (h / 2) * 2.0 / h) < 1e-12,
+             qPrintable(QString::number(camera.yaw())));
+    QVERIFY(std::abs(camera.pitch()) < 1e-12);
+    QVERIFY(!camera.isFrontOrthographic());
+
+    // Alt+left-drag down a quarter of the height: tilted to look from above by 45 degrees.
+    viewport.setAxisView(ui::AxisView::Front);
+    QTest::mousePress(&viewport, Qt::LeftButton, Qt::AltModifier, start);
+    QTest::mouseMove(&viewport, start + QPoint(0, h / 4));
+    QTest::mouseRelease(&viewport, Qt::LeftButton, Qt::AltModifier, start + QPoint(0, h / 4));
+    QVERIFY(std::abs(camera.pitch() - std::numbers::pi * (h / 4) / h) < 1e-12);
+    QVERIFY(std::abs(camera.yaw()) < 1e-12);
+    QVERIFY(camera.back().y() > 0.0); // the eye is above the target
+
+    // Shift+middle-drag pans along the turned view's own axes; the orientation stays.
+    const Eigen::Vector3d before = camera.target();
+    const double upp = camera.unitsPerPixel(viewport.size());
+    const double pitch = camera.pitch();
+    QTest::mousePress(&viewport, Qt::MiddleButton, Qt::ShiftModifier, start);
+    QTest::mouseMove(&viewport, start + QPoint(40, 0));
+    QTest::mouseRelease(&viewport, Qt::MiddleButton, Qt::ShiftModifier, start + QPoint(40, 0));
+    QVERIFY(close(camera.target(), before - camera.right() * 40 * upp, 1e-9));
+    QCOMPARE(camera.pitch(), pitch);
+
+    // Alt+right-drag up dollies in toward the target.
+    const double height = camera.viewHeight();
+    const Eigen::Vector3d target = camera.target();
+    QTest::mousePress(&viewport, Qt::RightButton, Qt::AltModifier, start);
+    QTest::mouseMove(&viewport, start + QPoint(0, -50));
+    QTest::mouseRelease(&viewport, Qt::RightButton, Qt::AltModifier, start + QPoint(0, -50));
+    QVERIFY(std::abs(camera.viewHeight() - height / std::exp(0.5)) < 1e-9);
+    QVERIFY(close(camera.target(), target, 1e-9));
+
+    if (!qEnvironmentVariableIsEmpty("KEYSWARM_TEST_DUMP")) {
+        viewport.setFrame(ui::SpriteFrame::fromView(makeCloud(3000).view(), 0, false));
+        viewport.camera().setOrientation(-0.6, 0.4);
+        viewport.setPerspective(true);
+        viewport.frameParticles();
+        viewport.grabFramebuffer().save(QStringLiteral("viewport_orbited.png"));
+    }
+}
+
+void TestViewport::numpadKeysPickViewsAndProjection()
+{
+    ui::Viewport viewport;
+    viewport.resize(320, 240);
+    viewport.show();
+    viewport.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&viewport)); // shortcuts go to the active window
+    QTest::keyClick(&viewport, Qt::Key_7, Qt::KeypadModifier);
+    QVERIFY(close(viewport.camera().back(), {0, 1, 0}));
+    QTest::keyClick(&viewport, Qt::Key_3, Qt::KeypadModifier);
+    QVERIFY(close(viewport.camera().back(), {1, 0, 0}));
+    QTest::keyClick(&viewport, Qt::Key_5, Qt::KeypadModifier);
+    QVERIFY(viewport.camera().isPerspective());
+    QVERIFY(viewAction(viewport, QStringLiteral("actionViewPerspective"))->isChecked());
+    QTest::keyClick(&viewport, Qt::Key_5, Qt::KeypadModifier);
+    QVERIFY(!viewport.camera().isPerspective());
+    QTest::keyClick(&viewport, Qt::Key_1, Qt::KeypadModifier);
+    QVERIFY(viewport.camera().isFrontOrthographic());
+}
+
+void TestViewport::frameParticlesShowsThemAll()
+{
+    ui::Viewport viewport;
+    viewport.resize(400, 300);
+    viewport.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+    // A cloud far from the origin and deep in z, seen from a turned perspective view.
+    Cloud cloud;
+    for (int i = 0; i < 64; ++i)
+        cloud.add(10.0f + (i % 4), -3.0f + (i / 4 % 4), 0.01f, 1, 1, 1, 1, -20.0f + (i / 16) * 2.0f);
+    viewport.setFrame(ui::SpriteFrame::fromView(cloud.view(), 0, false));
+    viewport.camera().setOrientation(0.7, -0.3);
+    viewport.setPerspective(true);
+    viewport.frameParticles();
+    double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+    for (const ui::SpriteInstance& s : viewport.frame()->sprites) {
+        QPointF pixel;
+        QVERIFY(viewport.camera().project({s.x, s.y, s.z}, viewport.size(), &pixel));
+        minX = std::min(minX, pixel.x());
+        maxX = std::max(maxX, pixel.x());
+        minY = std::min(minY, pixel.y());
+        maxY = std::max(maxY, pixel.y());
+    }
+    QVERIFY(minX >= 0 && maxX <= viewport.width() && minY >= 0 && maxY <= viewport.height());
+    // Framed, not lost in a corner: the cloud spans a good part of the view.
+    QVERIFY2(std::max((maxX - minX) / viewport.width(), (maxY - minY) / viewport.height()) > 0.4,
+             qPrintable(QStringLiteral("%1 x %2").arg(maxX - minX).arg(maxY - minY)));
+    QVERIFY(close(viewport.camera().target(), {11.5, -1.5, -17.0}, 0.02));
+}
+
+void TestViewport::perspectiveSpritesScaleWithDepth()
+{
+    render::RenderSettings settings;
+    settings.background = {0.0f, 0.0f, 0.0f, 1.0f};
+    settings.blend = render::BlendMode::Additive;
+    ui::Viewport viewport;
+    viewport.resize(320, 240);
+    viewport.setRenderSettings(settings);
+    viewport.setOverlayVisible(false);
+    viewport.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+    viewport.fitTo(QRectF(-1.0, -1.0, 2.0, 2.0));
+    viewport.setPerspective(true);
+    const double d = viewport.camera().distance();
+    // Two equal particles, the second halfway to the eye: twice as large, twice as far out.
+    Cloud cloud;
+    cloud.add(-0.5f, 0.0f, 0.05f, 1, 1, 1, 1, 0.0f);
+    cloud.add(0.25f, 0.0f, 0.05f, 1, 1, 1, 1, static_cast<float>(d / 2));
+    viewport.setFrame(ui::SpriteFrame::fromView(cloud.view(), 0, false));
+    const QImage image = viewport.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    if (!qEnvironmentVariableIsEmpty("KEYSWARM_TEST_DUMP"))
+        image.save(QStringLiteral("viewport_perspective.png"));
+    const double dpr = viewport.devicePixelRatioF();
+    const int row = static_cast<int>(image.height() / 2);
+    const int mid = image.width() / 2;
+    const auto [a0, a1] = litSpan(image, row, 0, mid);
+    const auto [b0, b1] = litSpan(image, row, mid, image.width());
+    QVERIFY(a0 >= 0 && b0 >= 0);
+    QPointF pa;
+    QPointF pb;
+    QVERIFY(viewport.camera().project({-0.5, 0.0, 0.0}, viewport.size(), &pa));
+    QVERIFY(viewport.camera().project({0.25, 0.0, d / 2}, viewport.size(), &pb));
+    const double centre = 0.5 * viewport.width();
+    QVERIFY(std::abs((pb.x() - centre) + (pa.x() - centre)) < 1e-9); // 0.25 at half depth shows as 0.5
+    QVERIFY2(std::abs(0.5 * (a0 + a1 + 1) - pa.x() * dpr) <= 1.0, qPrintable(QString::number(a0)));
+    QVERIFY2(std::abs(0.5 * (b0 + b1 + 1) - pb.x() * dpr) <= 1.0, qPrintable(QString::number(b0)));
+    const double ratio = static_cast<double>(b1 - b0 + 1) / (a1 - a0 + 1);
+    qInfo("lit widths %d and %d px", a1 - a0 + 1, b1 - b0 + 1);
+    QVERIFY2(ratio > 1.7 && ratio < 2.3, qPrintable(QString::number(ratio)));
+
+    // Orthographic: depth changes neither size nor place.
+    viewport.setPerspective(false);
+    const QImage flat = viewport.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const auto [c0, c1] = litSpan(flat, row, 0, mid);
+    const auto [e0, e1] = litSpan(flat, row, mid, flat.width());
+    QCOMPARE(c1 - c0, e1 - e0);
+}
+
+void TestViewport::turnedViewsDrawFarToNear()
+{
+    std::vector<ui::SpriteInstance> sprites(4);
+    const float xs[] = {0.5f, -1.0f, 2.0f, -1.0f};
+    for (int i = 0; i < 4; ++i) {
+        sprites[i].x = xs[i];
+        sprites[i].r = static_cast<float>(i); // tags the original index
+    }
+    // Side view (back = +x): the farthest is the most negative x; equal depths keep their order.
+    const auto sorted = ui::inViewDepthOrder(sprites, 1.0, 0.0, 0.0);
+    QCOMPARE(sorted.size(), std::size_t(4));
+    QCOMPARE(sorted[0].r, 1.0f);
+    QCOMPARE(sorted[1].r, 3.0f);
+    QCOMPARE(sorted[2].r, 0.0f);
+    QCOMPARE(sorted[3].r, 2.0f);
 }
 
 QTEST_MAIN(TestViewport)
