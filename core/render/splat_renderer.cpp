@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <thread>
 
 #if defined(__SSE2__)
@@ -238,8 +239,13 @@ struct SplatRenderer::SpriteParams
         : camera(c), sizeScale(static_cast<float>(c.pixelsPerUnit()) * r.sizeMultiplier), softness(r.softness),
           minRadius(r.minRadiusPx), exposure(r.exposure), width(c.width), height(c.height)
     {
+        if (c.view3d)
+            projector.emplace(*c.view3d, c.width, c.height);
+        sizeMultiplier = r.sizeMultiplier;
     }
     const Camera& camera;
+    std::optional<Projector> projector; ///< set: a 3D camera projects, sizes scale by depth
+    float sizeMultiplier = 1.0f;
     float sizeScale, softness, minRadius, exposure;
     double width, height;
 };
@@ -257,9 +263,19 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
     const float alpha = clampUnit(p.a[i]);
     if (alpha <= 0.0f)
         return false;
-    const double cx = q.camera.toPixelX(p.x[i]);
-    const double cy = q.camera.toPixelY(p.y[i]);
-    const float radius = std::max(std::fabs(p.size[i]) * q.sizeScale, q.minRadius);
+    double cx = 0.0;
+    double cy = 0.0;
+    float sizeScale = q.sizeScale;
+    if (q.projector) {
+        double scale = 0.0;
+        if (!q.projector->toPixel({p.x[i], p.y[i], zi}, &cx, &cy, &scale))
+            return false; // behind the eye
+        sizeScale = static_cast<float>(scale) * q.sizeMultiplier;
+    } else {
+        cx = q.camera.toPixelX(p.x[i]);
+        cy = q.camera.toPixelY(p.y[i]);
+    }
+    const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
     if (!std::isfinite(radius))
         return false;
     // Profile constants for spriteWeights.
@@ -335,14 +351,23 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     const std::size_t n = p.count;
     const bool alphaMode = m_settings.blend == BlendMode::Alpha;
 
-    // Alpha blending is order dependent: draw back to front (scene z points at the viewer), with
-    // the particle id as tie-break so the order never depends on buffer layout.
+    // Alpha blending is order dependent: draw back to front (scene z points at the viewer of the 2D
+    // camera; a 3D camera's depth is along its view direction), with the particle id as tie-break
+    // so the order never depends on buffer layout.
     m_order.resize(n);
     if (alphaMode) {
         std::vector<DepthKey> keys(n);
+        std::optional<Projector> projector;
+        if (camera.view3d)
+            projector.emplace(*camera.view3d, camera.width, camera.height);
         for (std::size_t i = 0; i < n; ++i) {
             const float z = p.z ? p.z[i] : 0.0f;
-            keys[i] = {std::isfinite(z) ? z : 0.0f, p.idAt(i), static_cast<std::uint32_t>(i)};
+            float key = std::isfinite(z) ? z : 0.0f;
+            if (projector) { // nearer is drawn later: the key grows toward the eye
+                key = static_cast<float>(-projector->depth({p.x[i], p.y[i], key}));
+                key = std::isfinite(key) ? key : 0.0f; // non-finite particles are not drawn anyway
+            }
+            keys[i] = {key, p.idAt(i), static_cast<std::uint32_t>(i)};
         }
         std::sort(keys.begin(), keys.end(), [](const DepthKey& l, const DepthKey& r) {
             if (l.z != r.z)

@@ -281,6 +281,109 @@ private slots:
         QVERIFY(!renderer.render(ParticleView{}, smallCamera(), &error).isNull());
     }
 
+    void perspectiveCameraPutsAParticleAtItsPixel()
+    {
+        // Eye 4 units in front of the origin looking back at it, 90 degree field of view on a
+        // 64x48 image: focal length 24 px, so (1, 0.5, 0) at depth 4 lands 6 px right, 3 px up of
+        // the centre, and a radius of 0.5 becomes 3 px. Twice as near, twice as far out and large.
+        Camera camera = smallCamera();
+        Camera3D view;
+        view.position = {0.0, 0.0, 4.0};
+        view.fovDegrees = 90.0;
+        camera.view3d = view;
+        QVERIFY(camera.validate().isEmpty());
+        const Projector projector(view, camera.width, camera.height);
+        double px = 0.0, py = 0.0, scale = 0.0;
+        QVERIFY(projector.toPixel({1.0, 0.5, 0.0}, &px, &py, &scale));
+        QVERIFY(std::abs(px - 38.0) < 1e-12 && std::abs(py - 21.0) < 1e-12 && std::abs(scale - 6.0) < 1e-12);
+        QVERIFY(projector.toPixel({1.0, 0.5, 2.0}, &px, &py, &scale));
+        QVERIFY(std::abs(px - 44.0) < 1e-12 && std::abs(py - 18.0) < 1e-12 && std::abs(scale - 12.0) < 1e-12);
+        QVERIFY(!projector.toPixel({0.0, 0.0, 5.0}, &px, &py, &scale)); // behind the eye
+
+        Particles p;
+        p.add(1.0f, 0.5f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f); // at depth 4: centre (38, 21), radius 3 px
+        p.add(0.0f, 0.0f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f, 5.0f); // behind the eye: not drawn
+        RenderSettings settings;
+        settings.softness = 0.0f;
+        SplatRenderer renderer(settings);
+        QString error;
+        const QImage image = renderer.render(p.view(), camera, &error);
+        QVERIFY2(!image.isNull(), qPrintable(error));
+        for (int y : {20, 21})
+            for (int x : {37, 38})
+                QCOMPARE(channel(image, x, y, 0), 255);
+        QCOMPARE(channel(image, 38 + 5, 21, 0), 0);
+        QCOMPARE(channel(image, 32, 24, 0), 0); // the one behind the eye left no trace
+        int lit = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x)
+                lit += channel(image, x, y, 0) > 0;
+        QVERIFY2(lit > 20 && lit < 45, qPrintable(QString::number(lit))); // about pi 3.5^2
+
+        // Orthographic 3D: orthoHeight 4.8 over 48 px is 10 px per unit at any depth.
+        view.projection = Projection::Orthographic;
+        view.orthoHeight = 4.8;
+        const Projector flat(view, camera.width, camera.height);
+        QVERIFY(flat.toPixel({1.0, 0.5, -30.0}, &px, &py, &scale));
+        QVERIFY(std::abs(px - 42.0) < 1e-12 && std::abs(py - 19.0) < 1e-12 && std::abs(scale - 10.0) < 1e-12);
+    }
+
+    void aTurnedCameraDrawsFarToNearForAnyThreadCount()
+    {
+        // Seen from +x, the particle with the larger x is nearer and must end on top.
+        Particles p;
+        p.add(0.0f, 0.0f, 0.4f, 1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 2); // far, red
+        p.add(0.5f, 0.0f, 0.4f, 0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 1); // near, blue
+        Camera camera = smallCamera();
+        Camera3D view;
+        view.position = {4.0, 0.0, 0.0};
+        camera.view3d = view;
+        RenderSettings settings;
+        settings.blend = BlendMode::Alpha;
+        settings.softness = 0.0f;
+        settings.threads = 1;
+        SplatRenderer renderer(settings);
+        const QImage one = renderer.render(p.view(), camera);
+        QVERIFY(channel(one, 32, 24, 2) > 200 && channel(one, 32, 24, 0) < 20);
+        const Particles cloud = randomCloud(20000, 9);
+        view.position = {3.0, 1.0, 2.0};
+        view.target = {0.0, 0.0, -0.2};
+        camera.view3d = view;
+        camera.width = 160;
+        camera.height = 90;
+        const QImage first = renderer.render(cloud.view(), camera);
+        for (int threads : {2, 5}) {
+            settings.threads = threads;
+            renderer.setSettings(settings);
+            QCOMPARE(renderer.render(cloud.view(), camera), first);
+        }
+    }
+
+    void badThreeDCamerasGiveAMessage()
+    {
+        Camera camera = smallCamera();
+        Camera3D view;
+        view.up = {0.0, 0.0, 2.0}; // along the view direction
+        camera.view3d = view;
+        QVERIFY(camera.validate().contains(QStringLiteral("camera.up")));
+        view.up = {0.0, 1.0, 0.0};
+        view.target = view.position;
+        camera.view3d = view;
+        QVERIFY(camera.validate().contains(QStringLiteral("camera.target")));
+        view.target = {0.0, 0.0, 0.0};
+        for (double fov : {0.0, 180.0, -5.0, std::nan("")}) {
+            view.fovDegrees = fov;
+            camera.view3d = view;
+            QVERIFY(camera.validate().contains(QStringLiteral("camera.fov")));
+        }
+        Particles p;
+        p.add(0.0f, 0.0f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f);
+        SplatRenderer renderer{RenderSettings{}};
+        QString error;
+        QVERIFY(renderer.render(p.view(), camera, &error).isNull());
+        QVERIFY(error.startsWith(QStringLiteral("camera.fov")));
+    }
+
     void fittingKeepsTheRectangleInFrame()
     {
         const Camera camera = Camera::fitting(-3.0, -1.0, 5.0, 1.0, 400, 200, 0.1);
