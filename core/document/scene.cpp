@@ -70,6 +70,7 @@ render::Camera cameraOf(const Settings& settings)
     camera.visibleHeight = settings.viewHeight;
     camera.width = settings.width;
     camera.height = settings.height;
+    camera.view3d = settings.camera;
     return camera;
 }
 

@@ -46,6 +46,8 @@ struct Settings
     double exposure = 1.0;
     double sizeMultiplier = 1.0;
     double minRadiusPx = 0.75;
+    /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
+    std::optional<render::Camera3D> camera;
 
     bool operator==(const Settings&) const = default;
 };

@@ -13,6 +13,12 @@ inline EnumNames<render::BlendMode> blendNames()
     return kNames;
 }
 
+inline EnumNames<render::Projection> projectionNames()
+{
+    static constexpr std::pair<const char*, render::Projection> kNames[] = {{"perspective", render::Projection::Perspective}, {"orthographic", render::Projection::Orthographic}};
+    return kNames;
+}
+
 inline EnumNames<sim::SourceShape> sourceShapeNames()
 {
     static constexpr std::pair<const char*, sim::SourceShape> kNames[] = {{"ball", sim::SourceShape::Ball}, {"disk", sim::SourceShape::Disk},

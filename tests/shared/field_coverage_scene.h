@@ -15,6 +15,8 @@ inline doc::Scene fieldCoverageScene()
     Scene s = exampleScene(QStringLiteral("howdy"));
     s.exportSettings.firstFrame = 0;
     s.exportSettings.lastFrame = 100;
+    s.settings.camera.emplace();
+    s.settings.camera->position = {1.0, 0.5, 4.0};
     std::uint32_t id = 100;
     const std::uint32_t text = s.shapes.front().id;
 

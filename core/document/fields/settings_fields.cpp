@@ -17,6 +17,36 @@ namespace {
 constexpr const char* kTime = "Time";
 constexpr const char* kFrame = "Frame";
 constexpr const char* kLook = "Look";
+constexpr const char* kCamera = "Camera";
+
+bool hasCamera(const S& s)
+{
+    return s.camera.has_value();
+}
+
+render::Camera3D cameraOrDefault(const S& s)
+{
+    return s.camera.value_or(render::Camera3D{});
+}
+
+/// The camera's other fields change a camera the position has made; without one they set nothing
+/// (and mean nothing: a file that has them without a position is refused).
+void setCamera(S& s, void (*change)(render::Camera3D&, const FieldValue&), const FieldValue& v)
+{
+    if (s.camera)
+        change(*s.camera, v);
+}
+
+FieldValue components(const Eigen::Vector3d& v)
+{
+    return Components{v.x(), v.y(), v.z(), 0.0};
+}
+
+Eigen::Vector3d vectorOf(const FieldValue& v)
+{
+    const Components& c = std::get<Components>(v);
+    return {c[0], c[1], c[2]};
+}
 
 } // namespace
 
@@ -53,6 +83,74 @@ constinit const Field<S> viewCenter = [] {
 constinit const Field<S> viewHeight = member<S, &S::viewHeight>(
     {.key = "view.height", .label = "View height", .unit = "u", .lo = 1e-6, .section = kFrame});
 
+constinit const Field<S> cameraPosition = [] {
+    Field<S> f{{.key = "camera.position", .label = "Camera position", .type = FieldType::Vec3, .unit = "u",
+                .optional = true, .section = kCamera}};
+    f.get = [](const S& s) -> FieldValue { return s.camera ? components(s.camera->position) : FieldValue{}; };
+    f.set = [](S& s, const FieldValue& v) {
+        if (std::holds_alternative<std::monostate>(v))
+            s.camera.reset();
+        else
+            s.camera.emplace(cameraOrDefault(s)).position = vectorOf(v);
+    };
+    return f;
+}();
+constinit const Field<S> cameraTarget = [] {
+    Field<S> f{{.key = "camera.target", .label = "Camera target", .type = FieldType::Vec3, .unit = "u",
+                .section = kCamera, .strict = true}};
+    f.get = [](const S& s) { return components(cameraOrDefault(s).target); };
+    f.set = [](S& s, const FieldValue& v) {
+        setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.target = vectorOf(x); }, v);
+    };
+    f.applies = hasCamera;
+    return f;
+}();
+constinit const Field<S> cameraUp = [] {
+    Field<S> f{{.key = "camera.up", .label = "Camera up", .type = FieldType::Vec3, .section = kCamera,
+                .strict = true}};
+    f.get = [](const S& s) { return components(cameraOrDefault(s).up); };
+    f.set = [](S& s, const FieldValue& v) {
+        setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.up = vectorOf(x); }, v);
+    };
+    f.applies = hasCamera;
+    return f;
+}();
+constinit const Field<S> cameraProjection = [] {
+    Field<S> f{{.key = "camera.projection", .label = "Camera projection", .type = FieldType::Enum,
+                .options = enumOptions<render::Projection, projectionNames>, .section = kCamera, .strict = true}};
+    f.get = [](const S& s) -> FieldValue { return static_cast<std::int64_t>(cameraOrDefault(s).projection); };
+    f.set = [](S& s, const FieldValue& v) {
+        setCamera(
+            s,
+            [](render::Camera3D& c, const FieldValue& x) {
+                c.projection = static_cast<render::Projection>(std::get<std::int64_t>(x));
+            },
+            v);
+    };
+    f.applies = hasCamera;
+    return f;
+}();
+constinit const Field<S> cameraFov = [] {
+    Field<S> f{{.key = "camera.fov", .label = "Camera field of view", .unit = "°", .lo = 0, .hi = 180,
+                .loOpen = true, .hiOpen = true, .section = kCamera, .strict = true}};
+    f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).fovDegrees; };
+    f.set = [](S& s, const FieldValue& v) {
+        setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.fovDegrees = std::get<double>(x); }, v);
+    };
+    f.applies = hasCamera; // kept for a switch back to perspective
+    return f;
+}();
+constinit const Field<S> cameraOrthoHeight = [] {
+    Field<S> f{{.key = "camera.orthoHeight", .label = "Camera orthographic height", .unit = "u", .lo = 0,
+                .loOpen = true, .section = kCamera, .strict = true}};
+    f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).orthoHeight; };
+    f.set = [](S& s, const FieldValue& v) {
+        setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.orthoHeight = std::get<double>(x); }, v);
+    };
+    f.applies = hasCamera; // kept for a switch back to orthographic
+    return f;
+}();
+
 namespace {
 
 constinit const Field<S> blend = member<S, &S::blend>(
@@ -70,7 +168,9 @@ constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
 
 const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
-                                   &sizeMultiplier, &minRadiusPx};
+                                   &sizeMultiplier, &minRadiusPx,
+                                   &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
+                                   &cameraOrthoHeight};
 
 } // namespace
 
@@ -94,6 +194,19 @@ QJsonObject write(const Settings& s)
 void check(const Settings& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
+    if (!s.camera)
+        return;
+    // Camera3D::validate says "field: reason"; the field becomes this table's key.
+    const QString problem = s.camera->validate();
+    if (problem.isEmpty())
+        return;
+    const qsizetype colon = problem.indexOf(QLatin1Char(':'));
+    const QString name = problem.left(colon);
+    const Field<S>* field = &cameraPosition;
+    for (const Field<S>* f : {&cameraTarget, &cameraUp, &cameraFov, &cameraOrthoHeight})
+        if (QString::fromLatin1(f->info.key).endsWith(QLatin1Char('.') + name))
+            field = f;
+    throw DocumentError(pathOf(path, field->info), problem.mid(colon + 2));
 }
 
 } // namespace ks::doc::settings_fields

@@ -15,6 +15,13 @@ extern const Field<Settings> fps;
 extern const Field<Settings> substeps;
 extern const Field<Settings> viewCenter;
 extern const Field<Settings> viewHeight;
+/// The 3D render camera: the position sets it (unset: the 2D camera); the others apply once set.
+extern const Field<Settings> cameraPosition;
+extern const Field<Settings> cameraTarget;
+extern const Field<Settings> cameraUp;
+extern const Field<Settings> cameraProjection;
+extern const Field<Settings> cameraFov;
+extern const Field<Settings> cameraOrthoHeight;
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);

@@ -5,7 +5,9 @@
 // is unchanged. docs/file-format.md's field
 // reference is made from the descriptions.
 
+#include "document/commands/set_camera_command.h"
 #include "document/commands/set_field_command.h"
+#include "document/examples.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
@@ -180,6 +182,62 @@ private slots:
                 if (f->type != FieldType::Custom && !f->fixed && !exercised.contains(f))
                     missed << QLatin1String(f->key);
         QVERIFY2(missed.isEmpty(), qPrintable(QStringLiteral("fields the coverage scene never exercised: ") + missed.join(QStringLiteral(", "))));
+    }
+
+    void theRenderCameraRoundTripsAndRefusesBadValues()
+    {
+        Document doc(exampleScene(QStringLiteral("howdy")));
+        const QByteArray without = SceneWriter::write(doc.scene());
+        QVERIFY(!without.contains("\"camera\"")); // no camera: the file is what it always was
+
+        // Looking straight down with up along the view direction: refused, named, nothing changed.
+        render::Camera3D camera;
+        camera.position = {0.0, 5.0, 0.0};
+        try {
+            SetCamera bad(&doc, camera);
+            QFAIL("accepted an up parallel to the view direction");
+        } catch (const DocumentError& e) {
+            QVERIFY2(e.path().endsWith(QStringLiteral("camera.up")), qPrintable(e.path()));
+            QVERIFY2(describeError(doc.scene(), e).contains(QStringLiteral("Camera up")),
+                     qPrintable(describeError(doc.scene(), e)));
+        }
+        QCOMPARE(SceneWriter::write(doc.scene()), without);
+
+        camera.up = {0.0, 0.0, -1.0};
+        camera.projection = render::Projection::Orthographic;
+        camera.orthoHeight = 3.5;
+        doc.undoStack()->push(new SetCamera(&doc, camera));
+        QCOMPARE(doc.scene().settings.camera, std::optional<render::Camera3D>(camera));
+        const QByteArray with = SceneWriter::write(doc.scene());
+        QVERIFY(SceneReader::read(with) == doc.scene());
+        QCOMPARE(cameraOf(doc.scene().settings).view3d, std::optional<render::Camera3D>(camera));
+        doc.undoStack()->undo(); // one step
+        QCOMPARE(SceneWriter::write(doc.scene()), without);
+        QVERIFY(!cameraOf(doc.scene().settings).view3d);
+
+        // In a file: a field of view outside (0, 180) and a camera target without a camera.
+        QJsonObject json = QJsonDocument::fromJson(with).object();
+        QJsonObject settings = json.value(QStringLiteral("settings")).toObject();
+        QJsonObject cam = settings.value(QStringLiteral("camera")).toObject();
+        cam.insert(QStringLiteral("fov"), 180.0);
+        settings.insert(QStringLiteral("camera"), cam);
+        json.insert(QStringLiteral("settings"), settings);
+        try {
+            SceneReader::read(QJsonDocument(json).toJson());
+            QFAIL("accepted a 180 degree field of view");
+        } catch (const DocumentError& e) {
+            QVERIFY2(e.path().endsWith(QStringLiteral("camera.fov")), qPrintable(e.path()));
+        }
+        cam.remove(QStringLiteral("fov"));
+        cam.remove(QStringLiteral("position"));
+        settings.insert(QStringLiteral("camera"), cam);
+        json.insert(QStringLiteral("settings"), settings);
+        try {
+            SceneReader::read(QJsonDocument(json).toJson());
+            QFAIL("accepted camera fields without a camera position");
+        } catch (const DocumentError& e) {
+            QVERIFY2(e.path().contains(QStringLiteral("camera.")), qPrintable(e.path()));
+        }
     }
 
     void valuesOutsideAreRefusedWithPathAndLabel()

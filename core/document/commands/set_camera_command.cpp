@@ -1,0 +1,34 @@
+#include "document/commands/set_camera_command.h"
+
+#include "document/fields/item_fields.h"
+#include "document/fields/settings_fields.h"
+
+namespace ks::doc {
+
+SetCamera::SetCamera(Document* document, std::optional<render::Camera3D> camera, QUndoCommand* parent)
+    : QUndoCommand(camera ? QObject::tr("Set Render Camera") : QObject::tr("Clear Render Camera"), parent),
+      m_document(document), m_before(document->scene().settings.camera), m_after(std::move(camera))
+{
+    Scene probe = document->scene();
+    probe.settings.camera = m_after;
+    checkEdit(probe, ItemKind::Settings, 0);
+}
+
+void SetCamera::apply(const std::optional<render::Camera3D>& camera)
+{
+    Settings s = m_document->scene().settings;
+    s.camera = camera;
+    m_document->replaceSettings(s, QString::fromLatin1(settings_fields::cameraPosition.info.key));
+}
+
+void SetCamera::redo()
+{
+    apply(m_after);
+}
+
+void SetCamera::undo()
+{
+    apply(m_before);
+}
+
+} // namespace ks::doc
