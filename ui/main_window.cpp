@@ -4,12 +4,14 @@
 #include "canvas.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
+#include "document/commands/set_camera_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
@@ -350,6 +352,18 @@ void MainWindow::createActions()
                 QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
         m_canvas->fitFrame();
     });
+    connect(make(QStringLiteral("actionUseViewAsCamera"), tr("&Use This View as the Render Camera")),
+            &QAction::triggered, this, [this] {
+                if (!m_viewport)
+                    return;
+                try {
+                    m_document->undoStack()->push(
+                        new doc::SetCamera(m_document, m_viewport->camera().toCamera3D()));
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot use this view as the render camera"),
+                              doc::describeError(m_document->scene(), e));
+                }
+            });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
     overlay->setCheckable(true);
     overlay->setChecked(true);
@@ -491,6 +505,7 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
     if (m_viewport) {
         m_viewMenu->addActions(m_viewport->viewActions());
+        m_viewMenu->addAction(action(QStringLiteral("actionUseViewAsCamera")));
         m_viewMenu->addSeparator();
     }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));

@@ -189,6 +189,18 @@ void ViewCamera::frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, 
     setViewHeight(height * (1.0 + 2.0 * margin));
 }
 
+render::Camera3D ViewCamera::toCamera3D() const
+{
+    render::Camera3D camera;
+    camera.position = eye();
+    camera.target = m_target;
+    camera.up = up();
+    camera.projection = m_perspective ? render::Projection::Perspective : render::Projection::Orthographic;
+    camera.fovDegrees = m_fovDegrees;
+    camera.orthoHeight = m_viewHeight;
+    return camera;
+}
+
 render::Camera ViewCamera::toRenderCamera(QSize pixels) const
 {
     render::Camera camera;

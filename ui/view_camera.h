@@ -88,6 +88,9 @@ public:
 
     /// The 2D export camera showing exactly what the 2D view shows on a `pixels`-sized image.
     render::Camera toRenderCamera(QSize pixels) const;
+    /// The 3D render camera seeing what this view sees (same eye, target, up and field of view or
+    /// orthographic height) on an image of the view's aspect.
+    render::Camera3D toCamera3D() const;
 
 private:
     Eigen::Vector3d m_target{0.0, 0.0, 0.0};

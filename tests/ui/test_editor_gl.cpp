@@ -22,6 +22,7 @@ class TestEditorGl : public QObject
 private slots:
     void opensOnTheDefaultScenePlaying();
     void aColdJumpShowsProgressAndPausedSaysSo();
+    void anOrbitedViewBecomesTheRenderCameraInOneUndoStep();
 };
 
 void TestEditorGl::opensOnTheDefaultScenePlaying()
@@ -104,6 +105,40 @@ void TestEditorGl::aColdJumpShowsProgressAndPausedSaysSo()
     playback->pause();
     QTRY_VERIFY_WITH_TIMEOUT(viewport->overlayText().startsWith(QStringLiteral("paused")), 30000);
     window.document()->undoStack()->setClean();
+}
+
+void TestEditorGl::anOrbitedViewBecomesTheRenderCameraInOneUndoStep()
+{
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openDefaultScene();
+    window.playback()->pause();
+    QVERIFY(window.viewport());
+    QVERIFY(window.viewport()->camera().isFrontOrthographic()); // a document opens in the 2D view
+    QVERIFY(!window.document()->scene().settings.camera);
+    ui::Viewport* viewport = window.viewport();
+    const QPoint start(viewport->width() / 2, viewport->height() / 2);
+    QTest::mousePress(viewport, Qt::MiddleButton, {}, start);
+    QTest::mouseMove(viewport, start + QPoint(60, 40));
+    QTest::mouseRelease(viewport, Qt::MiddleButton, {}, start + QPoint(60, 40));
+    QVERIFY(!viewport->camera().isFrontOrthographic());
+    viewport->setPerspective(true);
+
+    QAction* use = window.findChild<QAction*>(QStringLiteral("actionUseViewAsCamera"));
+    QVERIFY(use);
+    const int steps = window.document()->undoStack()->count();
+    use->trigger();
+    QCOMPARE(window.document()->undoStack()->count(), steps + 1);
+    const auto& camera = window.document()->scene().settings.camera;
+    QVERIFY(camera);
+    QVERIFY((camera->position - viewport->camera().eye()).norm() < 1e-9);
+    QCOMPARE(camera->projection, render::Projection::Perspective);
+    QVERIFY(camera->validate().isEmpty());
+    window.document()->undoStack()->undo();
+    QVERIFY(!window.document()->scene().settings.camera);
 }
 
 int main(int argc, char** argv)
