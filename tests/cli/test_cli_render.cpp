@@ -15,7 +15,9 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QJsonArray>
 #include <QJsonDocument>
+#include <QJsonObject>
 #include <QPainter>
 #include <QPainterPath>
 #include <QStandardPaths>
@@ -412,6 +414,52 @@ private slots:
                          qPrintable(name + QStringLiteral(": --threads 1 vs 2")));
             }
         }
+    }
+
+    void aDocumentCameraChangesTheFrame()
+    {
+        // The same scene with a 3D camera: another picture; the document without it is the 2D one
+        // (determinism and the goldens hold it to its bytes).
+        QFile in(example(QStringLiteral("letter-s")));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject json = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonObject settings = json.value(QStringLiteral("settings")).toObject();
+        settings.insert(QStringLiteral("camera"),
+                        QJsonObject{{QStringLiteral("position"), QJsonArray{2.0, 1.2, 2.5}},
+                                    {QStringLiteral("fov"), 45.0}});
+        json.insert(QStringLiteral("settings"), settings);
+        const QString doc = m_tmp.filePath(QStringLiteral("letter-s-3d.keyswarm"));
+        QFile out(doc);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QJsonDocument(json).toJson());
+        out.close();
+        const QString dir = m_tmp.filePath(QStringLiteral("camera3d"));
+        const CliResult r = runKeyswarm({QStringLiteral("render"), doc, QStringLiteral("-o"), dir,
+                                         QStringLiteral("--size"), QStringLiteral("%1x%2").arg(kWidth).arg(kHeight),
+                                         QStringLiteral("--frames"), QString::number(kLast)});
+        QVERIFY2(r.exitCode == 0 && !r.crashed, qPrintable(r.err));
+        const auto flat = readManifest(m_runA);
+        const auto turned = readManifest(dir);
+        QVERIFY(flat && turned);
+        const QString name = turned->frames.front().png;
+        const QImage a(QDir(m_runA).filePath(name));
+        const QImage b(QDir(dir).filePath(name));
+        QVERIFY(!a.isNull() && !b.isNull());
+        QCOMPARE(b.size(), a.size());
+        QVERIFY(a != b);
+
+        // A bad camera is refused in one line, exit 2.
+        settings.insert(QStringLiteral("camera"),
+                        QJsonObject{{QStringLiteral("position"), QJsonArray{0.0, 3.0, 0.0}}});
+        json.insert(QStringLiteral("settings"), settings);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        out.write(QJsonDocument(json).toJson());
+        out.close();
+        const CliResult bad = runKeyswarm({QStringLiteral("render"), doc, QStringLiteral("-o"),
+                                           m_tmp.filePath(QStringLiteral("camera-bad"))});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains(QStringLiteral("camera.up")), qPrintable(bad.err));
+        QCOMPARE(bad.err.trimmed().count(QLatin1Char('\n')), 0);
     }
 
     void interruptLeavesWholeFrames_data()
