@@ -63,7 +63,40 @@ QJsonObject cameraToJson(const Camera& c)
     o["visibleHeight"] = c.visibleHeight;
     o["width"] = c.width;
     o["height"] = c.height;
+    if (c.view3d) {
+        const Camera3D& v = *c.view3d;
+        const auto vec = [](const Eigen::Vector3d& p) { return QJsonArray{p.x(), p.y(), p.z()}; };
+        o["view3d"] = QJsonObject{{"position", vec(v.position)},
+                                  {"target", vec(v.target)},
+                                  {"up", vec(v.up)},
+                                  {"projection", v.projection == Projection::Perspective ? "perspective" : "orthographic"},
+                                  {"fov", v.fovDegrees},
+                                  {"orthoHeight", v.orthoHeight}};
+    }
     return o;
+}
+
+/// The 3D camera of a manifest's camera (absent in manifests of 2D renders and older ones).
+bool view3dFromJson(const QJsonObject& o, Camera3D& v, QString* error)
+{
+    const QString where = QStringLiteral("camera.view3d.");
+    for (const auto& [key, out] : {std::pair{"position", &v.position}, {"target", &v.target}, {"up", &v.up}}) {
+        const QJsonArray a = o.value(QLatin1String(key)).toArray();
+        if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
+            if (error)
+                *error = QStringLiteral("%1%2: must be three numbers").arg(where, QLatin1String(key));
+            return false;
+        }
+        *out = {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+    }
+    const QString projection = o.value(QLatin1String("projection")).toString();
+    if (projection != QLatin1String("perspective") && projection != QLatin1String("orthographic")) {
+        if (error)
+            *error = where + QStringLiteral("projection: must be perspective or orthographic");
+        return false;
+    }
+    v.projection = projection == QLatin1String("perspective") ? Projection::Perspective : Projection::Orthographic;
+    return readNumber(o, "fov", where, v.fovDegrees, error) && readNumber(o, "orthoHeight", where, v.orthoHeight, error);
 }
 
 std::optional<Camera> cameraFromJson(const QJsonObject& o, QString* error)
@@ -82,6 +115,12 @@ std::optional<Camera> cameraFromJson(const QJsonObject& o, QString* error)
     }
     c.width = static_cast<int>(w);
     c.height = static_cast<int>(h);
+    if (o.contains(QLatin1String("view3d"))) {
+        Camera3D v;
+        if (!view3dFromJson(o.value(QLatin1String("view3d")).toObject(), v, error))
+            return std::nullopt;
+        c.view3d = v;
+    }
     if (const QString problem = c.validate(); !problem.isEmpty()) {
         if (error)
             *error = problem;

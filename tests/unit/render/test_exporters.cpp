@@ -325,6 +325,20 @@ private slots:
         QCOMPARE(back->camera->centerY, camera.centerY);
         QCOMPARE(back->camera->visibleHeight, camera.visibleHeight);
         QCOMPARE(back->camera->width, 1280);
+        QVERIFY(!back->camera->view3d); // a 2D render's manifest has no 3D camera
+        {
+            ExportManifest turned = *back;
+            Camera3D view;
+            view.position = {1.0 / 3.0, 2.0, -4.5};
+            view.up = {0.1, 1.0, 0.0};
+            view.projection = Projection::Orthographic;
+            view.orthoHeight = 3.25;
+            turned.camera->view3d = view;
+            const auto again = ExportManifest::fromJson(turned.toJson(), &error);
+            QVERIFY2(again && again->camera, qPrintable(error));
+            QCOMPARE(again->camera->view3d, std::optional<Camera3D>(view));
+            QCOMPARE(again->camera->centerX, camera.centerX); // the old keys stay as they were
+        }
         QCOMPARE(back->look->background, look.background);
         QCOMPARE(back->look->blend, BlendMode::Alpha);
         QCOMPARE(back->look->softness, look.softness);
