@@ -4,12 +4,14 @@
 #include "canvas.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
+#include "document/commands/set_camera_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
@@ -337,6 +339,12 @@ void MainWindow::createActions()
 
     QAction* fit = make(QStringLiteral("actionFitView"), tr("&Fit View"), QKeySequence(Qt::Key_F));
     connect(fit, &QAction::triggered, this, [this] {
+        if (m_viewport && !m_viewport->camera().isFrontOrthographic()) {
+            // A turned or perspective view frames what it shows in 3D: the particles.
+            m_viewport->frameParticles();
+            m_canvas->fitFrame();
+            return;
+        }
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
         if (m_viewport)
@@ -344,6 +352,18 @@ void MainWindow::createActions()
                 QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
         m_canvas->fitFrame();
     });
+    connect(make(QStringLiteral("actionUseViewAsCamera"), tr("&Use This View as the Render Camera")),
+            &QAction::triggered, this, [this] {
+                if (!m_viewport)
+                    return;
+                try {
+                    m_document->undoStack()->push(
+                        new doc::SetCamera(m_document, m_viewport->camera().toCamera3D()));
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot use this view as the render camera"),
+                              doc::describeError(m_document->scene(), e));
+                }
+            });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
     overlay->setCheckable(true);
     overlay->setChecked(true);
@@ -483,6 +503,11 @@ void MainWindow::createMenus()
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
+    if (m_viewport) {
+        m_viewMenu->addActions(m_viewport->viewActions());
+        m_viewMenu->addAction(action(QStringLiteral("actionUseViewAsCamera")));
+        m_viewMenu->addSeparator();
+    }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
@@ -625,9 +650,12 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
         m_playback->seek(0);
         const doc::Settings& s = m_document->scene().settings;
         const double w = s.viewHeight * s.width / std::max(1, s.height);
-        if (m_viewport)
+        if (m_viewport) {
+            m_viewport->setAxisView(AxisView::Front); // a new document opens in the 2D view
+            m_viewport->setPerspective(false);
             m_viewport->fitTo(
                 QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
+        }
     }
     updateLanes();
     updateTitle();
