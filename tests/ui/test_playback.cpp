@@ -34,7 +34,7 @@ std::vector<ui::SpriteInstance> straight(const sim::SceneDef& def, int frame)
     const sim::ParticleBuffer& p = world.particles();
     std::vector<ui::SpriteInstance> out;
     for (std::size_t i = 0; i < p.size(); ++i)
-        out.push_back({p.x[i], p.y[i], p.sizes[i], p.r[i], p.g[i], p.b[i], p.a[i]});
+        out.push_back({p.x[i], p.y[i], p.z[i], p.sizes[i], p.r[i], p.g[i], p.b[i], p.a[i]});
     return out;
 }
 
@@ -42,7 +42,7 @@ bool sameSprites(const std::vector<ui::SpriteInstance>& a, const std::vector<ui:
 {
     return a.size() == b.size() &&
            std::equal(a.begin(), a.end(), b.begin(), [](const auto& l, const auto& r) {
-               return l.x == r.x && l.y == r.y && l.radius == r.radius && l.r == r.r && l.g == r.g &&
+               return l.x == r.x && l.y == r.y && l.z == r.z && l.radius == r.radius && l.r == r.r && l.g == r.g &&
                       l.b == r.b && l.a == r.a;
            });
 }
