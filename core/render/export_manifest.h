@@ -22,8 +22,8 @@ struct ManifestFrame
     QString csv;
     std::uint64_t particleCount = 0;
     // After particleCount, so aggregate initialisers written before them still mean the same.
-    QString exr; ///< linear half-float RGBA image
-    QString vdb; ///< OpenVDB volume (grids `density`, `Cd`)
+    QString exr{}; ///< linear half-float RGBA image
+    QString vdb{}; ///< OpenVDB volume (grids `density`, `Cd`)
 };
 
 /// A keyframe's timing as the export saw it, given as plain data by the caller.
