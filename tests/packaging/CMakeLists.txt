@@ -19,4 +19,4 @@ set_tests_properties(test_user_guide PROPERTIES LABELS "packaging;docs")
 
 # The libraries' boundaries in the sources: private headers and the one-way dependencies.
 keyswarm_add_test(test_source_layout SOURCES test_source_layout.cpp LIBS Qt6::Core)
-set_tests_properties(test_source_layout PROPERTIES LABELS unit)
+set_tests_properties(test_source_layout PROPERTIES LABELS packaging)
