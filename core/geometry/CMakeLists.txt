@@ -9,7 +9,7 @@ target_sources(keyswarm_geometry PRIVATE
     polygon_union.h polygon_union.cpp
     ring_simplification.h ring_simplification.cpp
     sampling.h sampling.cpp
-    assignment.h assignment.cpp
+    assignment.h assignment.cpp parallel_for.h
     hungarian.h hungarian.cpp
     mesh.h mesh.cpp
     mesh_sampling.h mesh_sampling.cpp

@@ -1,6 +1,7 @@
 #include "geometry/assignment.h"
 
 #include "geometry/hungarian.h"
+#include "geometry/parallel_for.h"
 
 #include "base/rng.h"
 
@@ -10,29 +11,11 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace ks::geometry {
 namespace {
 
-/// Runs fn(begin, end) over contiguous slices of [0, count) on up to 8 threads. Callers only hand
-/// it work on disjoint data whose result does not depend on the slicing, so the output is the same
-/// for any thread count.
-template <class Fn> void parallelFor(std::size_t count, Fn fn)
-{
-    const std::size_t threads =
-        std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()), 8, (count + 255) / 256});
-    if (threads <= 1) {
-        fn(std::size_t(0), count);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t)
-        pool.emplace_back([&fn, t, threads, count] { fn(t * count / threads, (t + 1) * count / threads); });
-    fn(std::size_t(0), count / threads);
-    for (auto& th : pool)
-        th.join();
-}
+constexpr std::size_t kParallelGrain = 256; // items per thread at least
 
 constexpr std::size_t kLeafSize = 8; // leaves and repair windows (2x) stay tiny: O(n^3) each
 
@@ -155,7 +138,7 @@ void swapNeighbours(std::span<const P> sources, std::span<const P> targets, std:
         const long offset = (pass % 2 == 0) ? 0 : kStripe / 2;
         const long stripes = (gx + offset + kStripe - 1) / kStripe;
         std::vector<char> changed(static_cast<std::size_t>(stripes), 0);
-        parallelFor(static_cast<std::size_t>(stripes), [&](std::size_t sBegin, std::size_t sEnd) {
+        parallelFor(static_cast<std::size_t>(stripes), kParallelGrain, [&](std::size_t sBegin, std::size_t sEnd) {
             for (std::size_t s = sBegin; s < sEnd; ++s) {
                 const long x0 = std::max(0L, static_cast<long>(s) * kStripe - offset);
                 const long x1 = std::min(gx - 1, static_cast<long>(s + 1) * kStripe - offset - 1);
@@ -221,7 +204,7 @@ std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<co
     std::vector<std::size_t> leafEnds;
     bisect(sources, targets, src.data(), dst.data(), n, leafEnds, 0);
 
-    parallelFor(leafEnds.size(), [&](std::size_t lBegin, std::size_t lEnd) {
+    parallelFor(leafEnds.size(), kParallelGrain, [&](std::size_t lBegin, std::size_t lEnd) {
         LeafSolver solver;
         for (std::size_t l = lBegin; l < lEnd; ++l) {
             const std::size_t begin = l == 0 ? 0 : leafEnds[l - 1];
@@ -237,7 +220,7 @@ std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<co
     for (int pass = 0; pass < 2; ++pass) {
         const std::size_t first = (pass == 0) ? 0 : kLeafSize;
         const std::size_t windows = n > first ? (n - first + kWindow - 1) / kWindow : 0;
-        parallelFor(windows, [&](std::size_t wBegin, std::size_t wEnd) {
+        parallelFor(windows, kParallelGrain, [&](std::size_t wBegin, std::size_t wEnd) {
             LeafSolver solver;
             std::vector<std::uint32_t> wsrc, wdst;
             for (std::size_t w = wBegin; w < wEnd; ++w) {

@@ -1,5 +1,6 @@
 #include "geometry/mesh_sampling.h"
 
+#include "geometry/parallel_for.h"
 #include "geometry/shape_error.h"
 
 #include <Eigen/Geometry>
@@ -18,10 +19,11 @@
 #include <numeric>
 #include <optional>
 #include <queue>
-#include <thread>
 
 namespace ks::geometry {
 namespace {
+
+constexpr std::size_t kParallelGrain = 1024; // items per thread at least
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CPoint = Kernel::Point_3;
@@ -31,23 +33,6 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 using Color = std::array<double, 4>;
 
 constexpr std::size_t kOversampling = 4;
-
-/// Runs fn(begin, end) over contiguous slices of [0, count); callers write disjoint outputs.
-template <class Fn> void parallelFor(std::size_t count, Fn fn)
-{
-    const std::size_t threads =
-        std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()), 8, (count + 1023) / 1024});
-    if (threads <= 1) {
-        fn(std::size_t(0), count);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t)
-        pool.emplace_back([&fn, t, threads, count] { fn(t * count / threads, (t + 1) * count / threads); });
-    fn(std::size_t(0), count / threads);
-    for (auto& th : pool)
-        th.join();
-}
 
 /// Weighted sample elimination (Yuksel 2015, "Sample Elimination for Generating Poisson Disk
 /// Sample Sets"): removes the candidate with the largest crowding weight until `count` are left.
@@ -104,7 +89,7 @@ std::vector<std::size_t> eliminate(const std::vector<Point3>& pts, std::size_t c
     // Neighbour lists with their weights, in parallel over points, then joined in index order.
     auto weightOf = [&](double d) { return std::pow(1.0 - std::max(d, 2.0 * rMin) / reach, 8.0); };
     std::vector<std::vector<std::pair<std::uint32_t, float>>> near(m);
-    parallelFor(m, [&](std::size_t b, std::size_t e) {
+    parallelFor(m, kParallelGrain, [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
             const auto c = cellOf(pts[i]);
             for (long z = std::max(0L, c[2] - 1); z <= std::min(g[2] - 1, c[2] + 1); ++z)
@@ -250,7 +235,7 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
     std::vector<std::uint32_t> candTri; // surface: the triangle of each candidate
     if (im.fill == MeshFill::Surface) {
         candTri.resize(m);
-        parallelFor(m, [&](std::size_t b, std::size_t e) {
+        parallelFor(m, kParallelGrain, [&](std::size_t b, std::size_t e) {
             for (std::size_t i = b; i < e; ++i) {
                 const double a = u(i, 0) * im.area;
                 const auto it = std::upper_bound(im.cumulativeArea.begin(), im.cumulativeArea.end(), a);
@@ -275,7 +260,7 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
             const std::size_t batch = std::min<std::uint64_t>(maxTries - next, 2 * (m - found) + 1024);
             std::vector<Point3> trial(batch);
             std::vector<char> inside(batch, 0);
-            parallelFor(batch, [&](std::size_t b, std::size_t e) {
+            parallelFor(batch, kParallelGrain, [&](std::size_t b, std::size_t e) {
                 for (std::size_t k = b; k < e; ++k) {
                     const std::uint64_t i = next + k;
                     const Point3 p(lo.x() + u(i, 0) * (hi.x() - lo.x()), lo.y() + u(i, 1) * (hi.y() - lo.y()),
@@ -298,7 +283,7 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
     if (im.mesh.colors.empty())
         return out;
     out.colors.resize(count);
-    parallelFor(count, [&](std::size_t b, std::size_t e) {
+    parallelFor(count, kParallelGrain, [&](std::size_t b, std::size_t e) {
         for (std::size_t k = b; k < e; ++k) {
             const Point3& p = out.points[k];
             if (im.fill == MeshFill::Surface) {

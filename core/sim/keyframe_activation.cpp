@@ -17,6 +17,25 @@
 
 namespace ks::sim {
 
+namespace {
+
+/// Appends destination q and, when the target carries colours (`color` set), its colour.
+template <typename Point, typename Color>
+void pushDestination(KeyframeTargets& t, const Point& q, const Color* color)
+{
+    t.tx.push_back(static_cast<float>(q[0]));
+    t.ty.push_back(static_cast<float>(q[1]));
+    t.tz.push_back(static_cast<float>(q[2]));
+    if (color) {
+        t.tr.push_back(static_cast<float>((*color)[0]));
+        t.tg.push_back(static_cast<float>((*color)[1]));
+        t.tb.push_back(static_cast<float>((*color)[2]));
+        t.ta.push_back(static_cast<float>((*color)[3]));
+    }
+}
+
+} // namespace
+
 void World::Impl::computeTargetSize(std::size_t index)
 {
     // L of g(d) and hs (plausibility_def.h): the diagonal of the destinations' bounds, 1 for a
@@ -261,19 +280,8 @@ void World::Impl::activate(std::size_t index)
             perm = assignTargets(src, dst, target.assignment, kseed);
         }
         const bool colored = !target.colors.empty();
-        for (std::size_t c = 0; c < m; ++c) {
-            const Vec3& q = target.points[perm[c]];
-            t.tx.push_back(static_cast<float>(q.x()));
-            t.ty.push_back(static_cast<float>(q.y()));
-            t.tz.push_back(static_cast<float>(q.z()));
-            if (colored) {
-                const Vec4& col = target.colors[perm[c]];
-                t.tr.push_back(static_cast<float>(col[0]));
-                t.tg.push_back(static_cast<float>(col[1]));
-                t.tb.push_back(static_cast<float>(col[2]));
-                t.ta.push_back(static_cast<float>(col[3]));
-            }
-        }
+        for (std::size_t c = 0; c < m; ++c)
+            pushDestination(t, target.points[perm[c]], colored ? &target.colors[perm[c]] : nullptr);
         break;
     }
     case TargetKind::Snapshot: {
@@ -322,19 +330,9 @@ void World::Impl::activate(std::size_t index)
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.mesh", e.what());
         }
-        for (std::size_t c = 0; c < m; ++c) {
-            const geometry::Point3& q = samples.points[perm[c]];
-            t.tx.push_back(static_cast<float>(q.x()));
-            t.ty.push_back(static_cast<float>(q.y()));
-            t.tz.push_back(static_cast<float>(q.z()));
-            if (!samples.colors.empty()) {
-                const auto& col = samples.colors[perm[c]];
-                t.tr.push_back(static_cast<float>(col[0]));
-                t.tg.push_back(static_cast<float>(col[1]));
-                t.tb.push_back(static_cast<float>(col[2]));
-                t.ta.push_back(static_cast<float>(col[3]));
-            }
-        }
+        const bool colored = !samples.colors.empty();
+        for (std::size_t c = 0; c < m; ++c)
+            pushDestination(t, samples.points[perm[c]], colored ? &samples.colors[perm[c]] : nullptr);
         break;
     }
     }

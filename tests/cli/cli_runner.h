@@ -37,6 +37,24 @@ inline QString example(const QString& name)
     return sourcePath(QStringLiteral("resources/examples/%1.keyswarm").arg(name));
 }
 
+/// Writes `bytes` as the whole file; false when it cannot.
+inline bool writeAll(const QString& path, const QByteArray& bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
+/// Copies the files of `from` (no subfolders) into a new folder `to`.
+inline bool copyFolder(const QString& from, const QString& to)
+{
+    if (!QDir().mkpath(to))
+        return false;
+    for (const QString& name : QDir(from).entryList(QDir::Files))
+        if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
+            return false;
+    return true;
+}
+
 /// The whole file, or empty when it cannot be read.
 inline QByteArray readAll(const QString& path)
 {

@@ -48,22 +48,6 @@ constexpr double kMinIoU = 0.85;
 /// Attribute name -> the values Blender must hold for it.
 using CachedColumns = std::vector<std::pair<QString, std::vector<float>>>;
 
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
-
-bool copyFolder(const QString& from, const QString& to)
-{
-    if (!QDir().mkpath(to))
-        return false;
-    for (const QString& name : QDir(from).entryList(QDir::Files))
-        if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
-            return false;
-    return true;
-}
-
 /// Appends `value` big-endian.
 template <typename T> void putBig(QByteArray& out, T value)
 {

@@ -34,12 +34,6 @@ double residentMB(qint64 pid)
     return fields.size() > 1 ? fields[1].toDouble() * 4096.0 / (1024.0 * 1024.0) : 0.0;
 }
 
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
-
 /// stderr as lines, without the empty tail after the last newline.
 QStringList errLines(const CliResult& r)
 {

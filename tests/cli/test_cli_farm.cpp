@@ -30,12 +30,6 @@ namespace {
 constexpr std::int64_t kFirst = 100; // letter-s: the "S" arrives at 105 while sprites shrink
 constexpr std::int64_t kLast = 107;
 
-bool writeAll(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
-
 std::optional<ks::render::ExportManifest> readManifest(const QString& dir)
 {
     QString error;
@@ -45,17 +39,6 @@ std::optional<ks::render::ExportManifest> readManifest(const QString& dir)
     if (!manifest)
         qWarning("manifest: %s", qPrintable(error));
     return manifest;
-}
-
-/// Copies the files of `from` (no subfolders) into a new folder `to`.
-bool copyFolder(const QString& from, const QString& to)
-{
-    if (!QDir().mkpath(to))
-        return false;
-    for (const QString& name : QDir(from).entryList(QDir::Files))
-        if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name)))
-            return false;
-    return true;
 }
 
 /// Runs `script` with bash and `environment` added; the result as runKeyswarm gives it.

@@ -5,12 +5,7 @@
 #include "geometry/mesh_sampling.h"
 #include "geometry/shape_error.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
+#include "cgal_mesh_check.h"
 
 #include <Eigen/Geometry>
 #include <QTest>
@@ -24,23 +19,14 @@ using namespace ks::geometry;
 
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SM = CGAL::Surface_mesh<K::Point_3>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<SM>>>;
+using ks::testing::K;
+using ks::testing::SM;
+using ks::testing::Tree;
+using ks::testing::toSurfaceMesh;
 
 std::string torusPath()
 {
     return std::string(std::getenv("KEYSWARM_SOURCE_DIR")) + "/resources/examples/torus.ply";
-}
-
-SM toSurfaceMesh(const Mesh& m)
-{
-    SM sm;
-    for (const auto& v : m.vertices)
-        sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
-    for (const auto& t : m.triangles)
-        sm.add_face(SM::Vertex_index(t[0]), SM::Vertex_index(t[1]), SM::Vertex_index(t[2]));
-    return sm;
 }
 
 double diagonal(const Mesh& m)
