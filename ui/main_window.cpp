@@ -296,6 +296,13 @@ void MainWindow::createActions()
                 if (!path.isEmpty())
                     m_canvas->importFile(doc::ShapeOrigin::Image, path);
             });
+    // A mesh is a 3D target: Add > Keyframe > Position sends particles onto (or into) it.
+    connect(make(QStringLiteral("actionImportMesh"), tr("Import &Mesh...")), &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Mesh"), QString(),
+                                                          tr("Meshes (*.obj *.ply *.stl *.off)"));
+        if (!path.isEmpty())
+            m_canvas->importFile(doc::ShapeOrigin::Mesh, path);
+    });
 
     QUndoStack* undo = m_document->undoStack();
     QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
@@ -470,6 +477,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionImportSvg")));
     file->addAction(action(QStringLiteral("actionImportImage")));
+    file->addAction(action(QStringLiteral("actionImportMesh")));
     file->addAction(action(QStringLiteral("actionExport")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionQuit")));

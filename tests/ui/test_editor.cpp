@@ -118,6 +118,7 @@ private slots:
     void anInvalidFileShowsAnErrorAndChangesNothing();
     void inspectorEditsAreValidatedCommands();
     void importingAnSvgAddsAShape();
+    void importingAMeshMakesA3dTarget();
     void autosaveAndRecoveryAfterAKill();
     void aDragIsOneUndoStepAndTwoDragsAreTwo();
     void closePromptSaveDiscardCancel();
@@ -367,6 +368,28 @@ void TestEditor::importingAnSvgAddsAShape()
     QVERIFY(!m_window->canvas()->importFile(doc::ShapeOrigin::Svg, data + QStringLiteral("broken.svg")));
     QCOMPARE(rejected.count(), 1);
     QCOMPARE(m_window->document()->scene().shapes.size(), std::size_t(1));
+    QCOMPARE(m_window->document()->undoStack()->count(), undoCount);
+}
+
+void TestEditor::importingAMeshMakesA3dTarget()
+{
+    // File > Import Mesh's path: the mesh becomes a shape, and a position keyframe on it (Add menu,
+    // the shape selected) is a 3D target; a file that is no mesh is refused with no undo step.
+    QVERIFY(m_window->findChild<QAction*>(QStringLiteral("actionImportMesh")));
+    const QString torus = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/resources/examples/torus.ply");
+    const auto id = m_window->canvas()->importFile(doc::ShapeOrigin::Mesh, torus);
+    QVERIFY(id);
+    QCOMPARE(m_window->document()->scene().shapes.back().origin, doc::ShapeOrigin::Mesh);
+    m_window->findChild<QAction*>(QStringLiteral("actionAddPositionKeyframe"))->trigger();
+    const doc::Scene& scene = m_window->document()->scene();
+    QVERIFY(!scene.keyframes.empty());
+    QCOMPARE(scene.keyframes.back().target.shape, *id);
+    const sim::SceneDef def = doc::toSceneDef(scene, QDir::current());
+    QCOMPARE(def.keyframes.back().target.kind, sim::TargetKind::Mesh);
+
+    const int undoCount = m_window->document()->undoStack()->count();
+    const QString data = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/");
+    QVERIFY(!m_window->canvas()->importFile(doc::ShapeOrigin::Mesh, data + QStringLiteral("broken.svg")));
     QCOMPARE(m_window->document()->undoStack()->count(), undoCount);
 }
 
