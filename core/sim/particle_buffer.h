@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sim/page_aligned_allocator.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,14 +19,14 @@ namespace ks::sim {
 class ParticleBuffer
 {
 public:
-    // Hot: integrated every step.
-    std::vector<float> x, y, z;
-    std::vector<float> vx, vy, vz;
+    // Hot: integrated every step. The float arrays are page aligned (page_aligned_allocator.h).
+    StreamVector<float> x, y, z;
+    StreamVector<float> vx, vy, vz;
 
     // Cold. `sizes` is the particle's size (the word `size` is taken by the count).
-    std::vector<float> r, g, b, a;
-    std::vector<float> sizes;
-    std::vector<float> age; ///< seconds since emission
+    StreamVector<float> r, g, b, a;
+    StreamVector<float> sizes;
+    StreamVector<float> age; ///< seconds since emission
     std::vector<std::uint32_t> id;    ///< stable particle id, unique in the world
     std::vector<std::uint32_t> group; ///< id of the source that emitted the particle
 

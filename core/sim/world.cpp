@@ -38,8 +38,8 @@ std::uint64_t hashWords(std::uint64_t h, const void* data, std::size_t bytes)
     return mix64(h ^ bytes);
 }
 
-template <class T>
-std::uint64_t hashVec(std::uint64_t h, const std::vector<T>& v)
+template <class T, class A>
+std::uint64_t hashVec(std::uint64_t h, const std::vector<T, A>& v)
 {
     return hashWords(h, v.data(), v.size() * sizeof(T));
 }
@@ -111,7 +111,9 @@ void World::Impl::init()
         total += s.shape == SourceShape::Points ? s.points.size() : s.count;
     if (total > 0) {
         p.reserve(total);
-        for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
+        for (auto* v : {&rs, &tx, &ty, &tz})
+            v->reserve(total);
+        for (auto* v : {&pathR, &pathDx, &pathDy, &pathDz})
             v->reserve(total);
         drive.reserve(total);
     }

@@ -57,7 +57,9 @@ void World::Impl::emit(std::int64_t k)
         return;
     p.resize(n);
     drive.resize(n, 0);
-    for (auto* v : {&rs, &tx, &ty, &tz, &pathR, &pathDx, &pathDy, &pathDz})
+    for (auto* v : {&rs, &tx, &ty, &tz})
+        v->resize(n, 0.0f);
+    for (auto* v : {&pathR, &pathDx, &pathDy, &pathDz})
         v->resize(n, 0.0f);
     if (!anchorOf.empty())
         anchorOf.resize(n);
@@ -138,7 +140,7 @@ void World::Impl::recordSnapshots(std::int64_t k)
             continue;
         const bool have = std::any_of(snaps.begin(), snaps.end(), [&](const Snapshot& s) { return s.keyframeId == d.id; });
         if (!have)
-            snaps.push_back({d.id, p.x, p.y, p.z});
+            snaps.push_back({d.id, {p.x.begin(), p.x.end()}, {p.y.begin(), p.y.end()}, {p.z.begin(), p.z.end()}});
     }
 }
 

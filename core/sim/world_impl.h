@@ -74,8 +74,8 @@ struct World::Impl
 
     // Derived from kf (rebuilt on restore): who drives each particle and toward what.
     std::vector<std::uint16_t> drive;
-    std::vector<float> rs;         // r_i of the driving keyframe, 0 when free
-    std::vector<float> tx, ty, tz; // destination (density: the division's effective target)
+    StreamVector<float> rs;         // r_i of the driving keyframe, 0 when free
+    StreamVector<float> tx, ty, tz; // destination (density: the division's effective target)
     // Per chunk of kChunk particles: 0 all free, a slot when one keyframe drives all its driven
     // particles, kMixed otherwise. Valid for particles below summaryValid.
     std::vector<std::uint16_t> chunkSlot;

@@ -7,6 +7,7 @@
 // the loop vectorised by the compiler (AVX2 and baseline clones, like the engine).
 
 #include "sim/curl_noise.h"
+#include "sim/page_aligned_allocator.h"
 #include "sim/scene_def.h"
 
 #include <cstdint>
@@ -24,15 +25,16 @@ public:
     void step(int threads);
 
     std::size_t size() const { return m_x.size(); }
-    const std::vector<float>& x() const { return m_x; }
+    const sim::StreamVector<float>& x() const { return m_x; }
 
 private:
     sim::SceneDef m_def;
     sim::CurlNoise m_noise;
     std::int64_t m_step = 0;
-    // Hot state and the keyframe's per-particle data, as the engine keeps them.
-    std::vector<float> m_x, m_y, m_z, m_vx, m_vy, m_vz, m_age;
-    std::vector<float> m_r, m_tx, m_ty, m_tz;
+    // Hot state and the keyframe's per-particle data, as the engine keeps them (page aligned, the
+    // layout that suits both loops best).
+    sim::StreamVector<float> m_x, m_y, m_z, m_vx, m_vy, m_vz, m_age;
+    sim::StreamVector<float> m_r, m_tx, m_ty, m_tz;
 };
 
 } // namespace ks::bench

@@ -337,7 +337,7 @@ private slots:
         // The snapshot keyframe reforms the particles where they were at frame 0.
         maybeRender(scene, world, "image-morph-start");
         QCOMPARE(world.particles().size(), std::size_t(2000));
-        const std::vector<float> x0 = world.particles().x, y0 = world.particles().y;
+        const auto x0 = world.particles().x, y0 = world.particles().y;
         world.advanceTo(def.grid.frameToStep(70));
         maybeRender(scene, world, "image-morph-dissolved");
         double moved = 0;

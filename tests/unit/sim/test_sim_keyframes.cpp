@@ -174,7 +174,7 @@ void TestSimKeyframes::holdKeepsFormThenReleaseReturnsToPhysics()
     const auto t = *w.keyframeTargets(1);
     QCOMPARE(t.phase, KeyframePhase::Hold);
     double worst = 0.0, moved = 0.0;
-    std::vector<float> x60 = w.particles().x;
+    auto x60 = w.particles().x;
     for (int s = 0; s < 120; ++s) {
         w.step();
         for (std::size_t c = 0; c < n; ++c)
@@ -190,7 +190,7 @@ void TestSimKeyframes::holdKeepsFormThenReleaseReturnsToPhysics()
     for (std::size_t i = 0; i < n; ++i)
         vy += w.particles().vy[i];
     QVERIFY(vy / n > 1.5);
-    const std::vector<float> y0 = w.particles().y;
+    const auto y0 = w.particles().y;
     w.advanceTo(180 + 120);
     double fall = 0.0;
     for (std::size_t i = 0; i < n; ++i)
@@ -212,7 +212,7 @@ void TestSimKeyframes::reformFromSnapshot()
     k.target.snapshotStep = 0;
     def.keyframes = {k};
     World w(def);
-    const std::vector<float> x0 = w.particles().x, y0 = w.particles().y, z0 = w.particles().z;
+    const auto x0 = w.particles().x, y0 = w.particles().y, z0 = w.particles().z;
     w.advanceTo(90);
     double away = 0.0;
     for (std::size_t i = 0; i < n; ++i)
