@@ -24,6 +24,7 @@ TemplateGallery::TemplateGallery(QWidget* parent) : QDialog(parent)
         item->setData(Qt::UserRole, static_cast<int>(t.kind));
         item->setData(Qt::UserRole + 1, t.description);
         item->setData(Qt::UserRole + 2, t.asksForText);
+        item->setData(Qt::UserRole + 3, static_cast<qulonglong>(t.particles));
         item->setToolTip(t.description);
     }
     m_description = new QLabel(this);
@@ -86,6 +87,8 @@ void TemplateGallery::onCurrentChanged()
     m_description->setText(item ? item->data(Qt::UserRole + 1).toString() : QString());
     const bool text = item && item->data(Qt::UserRole + 2).toBool();
     m_text->setEnabled(text);
+    if (item)
+        m_particles->setValue(static_cast<int>(item->data(Qt::UserRole + 3).toULongLong()));
     m_particles->setEnabled(kind() != doc::TemplateKind::Empty);
     m_error->hide();
 }

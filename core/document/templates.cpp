@@ -95,6 +95,21 @@ geometry::Shape polygon(std::initializer_list<geometry::Point> points)
     return s;
 }
 
+/// An annulus about (cx, cy): a ring of `segments` vertices with a hole.
+geometry::Shape ring(double cx, double cy, double outer, double inner, int segments)
+{
+    geometry::Ring outside;
+    geometry::Ring hole;
+    for (int i = 0; i < segments; ++i) {
+        const double a = 2.0 * M_PI * i / segments;
+        outside.points.emplace_back(cx + outer * std::cos(a), cy + outer * std::sin(a));
+        hole.points.emplace_back(cx + inner * std::cos(a), cy + inner * std::sin(a));
+    }
+    geometry::Shape s;
+    s.parts.push_back({outside, {hole}});
+    return s;
+}
+
 geometry::Shape star(double cx, double cy, double outer, double inner)
 {
     geometry::Ring ring;
@@ -112,17 +127,21 @@ geometry::Shape star(double cx, double cy, double outer, double inner)
 
 std::vector<TemplateInfo> templates()
 {
+    const std::uint64_t usual = TemplateOptions{}.particles;
     return {
         {TemplateKind::SmokeFormsText, QObject::tr("Smoke forms text"),
-         QObject::tr("A ball of smoke rises, forms your word in colour, holds and drifts apart."), true},
+         QObject::tr("A ball of smoke rises, forms your word in colour, holds and drifts apart."), true, usual},
         {TemplateKind::SandPoursIntoShape, QObject::tr("Sand pours into a shape"),
-         QObject::tr("Grains fall from a box under gravity and settle into a star."), false},
+         QObject::tr("Grains fall from a box under gravity and settle into a star."), false, usual},
         {TemplateKind::ImageDissolveAndReform, QObject::tr("Image dissolve and reform"),
-         QObject::tr("A picture crumbles under gravity and wind, then reforms with its colours."), false},
+         QObject::tr("A picture crumbles under gravity and wind, then reforms with its colours."), false, usual},
         {TemplateKind::MorphAToB, QObject::tr("Morph A \u2192 B"),
-         QObject::tr("A square of smoke morphs into a triangle along the in-between outline."), false},
+         QObject::tr("A square of smoke morphs into a triangle along the in-between outline."), false, usual},
+        {TemplateKind::MillionParticles, QObject::tr("A million particles"),
+         QObject::tr("A million smoke particles swirl and gather into a ring: the editor at full scale."), false,
+         kMillionParticles},
         {TemplateKind::Empty, QObject::tr("Empty"), QObject::tr("Nothing yet: add items from the Add menu."),
-         false},
+         false, usual},
     };
 }
 
@@ -137,6 +156,8 @@ Scene makeTemplate(TemplateKind kind, const TemplateOptions& options)
         return imageDissolveAndReform(options);
     case TemplateKind::MorphAToB:
         return morphAToB(options);
+    case TemplateKind::MillionParticles:
+        return millionParticles(options);
     case TemplateKind::Empty:
         break;
     }
@@ -380,6 +401,57 @@ Scene morphAToB(const TemplateOptions& options)
     morph.plausibility.k = 500.0;
     morph.plausibility.detour = 40.0;
     scene.keyframes.push_back(morph);
+    return scene;
+}
+
+Scene millionParticles(const TemplateOptions& options)
+{
+    checkParticles(options.particles);
+    Scene scene;
+    scene.settings.fps = 24;
+    scene.settings.durationFrames = 120;
+    scene.settings.seed = 14;
+    scene.settings.softness = 1.0;
+    scene.settings.background = {0.01, 0.012, 0.02, 1.0};
+
+    // A million faint sprites add up: opacity and size scale with the count, so the ball and the
+    // ring read as the same soft cloud at any count the gallery is given.
+    const double density = std::sqrt(static_cast<double>(kMillionParticles) / static_cast<double>(options.particles));
+    Source smoke;
+    smoke.def.id = kSourceId;
+    smoke.def.name = "million smoke";
+    smoke.def.center = sim::Vec3(0.0, 0.0, 0.0);
+    smoke.def.radius = 0.55;
+    smoke.def.count = options.particles;
+    smoke.def.color = sim::Vec4(0.55, 0.75, 1.0, std::min(0.5, 0.03 * density));
+    smoke.def.colorJitter = 0.08;
+    smoke.def.size = spriteFor(options.particles, 1.0, 1.2);
+    smoke.def.sizeJitter = 0.3;
+    smoke.def.velocityJitter = 0.1;
+    scene.sources.push_back(smoke);
+
+    // One octave: the step bench's forces, so the editor plays what keyswarm_bench step measures.
+    scene.forces.push_back(turbulence(kFirstForceId, 1.0, 2.0, 1));
+    scene.forces.push_back(drag(kFirstForceId + 1, 0.8));
+
+    Shape target;
+    target.id = kShapeId;
+    target.name = "ring";
+    target.polygons = ring(0.0, 0.0, 0.8, 0.5, 128);
+    scene.shapes.push_back(target);
+
+    Keyframe gather = keyframe(kTemplateFormKeyframe, "gather into the ring", sim::KeyframeKind::Position, 12, 60);
+    gather.target.kind = TargetKind::Shape;
+    gather.target.shape = kShapeId;
+    gather.target.sampling = geometry::SamplingMethod::UniformRandom;
+    gather.target.assignment = geometry::AssignmentMethod::LeastTravel;
+    gather.weight.function = sim::WeightFunction::EaseInOut;
+    gather.hold.durationFrames = 36;
+    gather.hold.stiffness = 40.0;
+    gather.hold.jitter = 0.01;
+    gather.release.kick = sim::Vec3(0.0, 0.05, 0.0);
+    gather.release.kickJitter = 0.15;
+    scene.keyframes.push_back(gather);
     return scene;
 }
 

@@ -16,6 +16,7 @@ enum class TemplateKind
     SandPoursIntoShape,
     ImageDissolveAndReform,
     MorphAToB,
+    MillionParticles,
     Empty
 };
 
@@ -26,6 +27,7 @@ struct TemplateInfo
     QString title;       ///< "Smoke forms text"
     QString description; ///< one line for the gallery
     bool asksForText;    ///< the text template asks for its string
+    std::uint64_t particles; ///< the count the gallery suggests
 };
 
 /// Every template, in the gallery's order (the first is what Enter picks).
@@ -52,6 +54,12 @@ Scene imageDissolveAndReform(const TemplateOptions& options);
 /// A square of smoke morphs boundary to boundary into a triangle (paper §5), kept near the
 /// in-between outline by plausibility.
 Scene morphAToB(const TemplateOptions& options);
+/// A million particles (the editor-at-scale scene, issue 14): a ball of smoke swirls in one-octave
+/// turbulence and gathers into a ring, holds and drifts apart, at 24 fps. Targets are sampled
+/// uniformly (blue noise at a million is seconds of work, and at this density looks the same).
+Scene millionParticles(const TemplateOptions& options);
+/// The particle count millionParticles() is made for.
+inline constexpr std::uint64_t kMillionParticles = 1'000'000;
 /// Default settings, no items.
 Scene emptyScene();
 

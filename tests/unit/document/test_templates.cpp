@@ -73,7 +73,7 @@ private slots:
     void theGalleryStartsWithTheTextTemplateAndEndsEmpty()
     {
         const std::vector<TemplateInfo> all = templates();
-        QCOMPARE(all.size(), std::size_t(5));
+        QCOMPARE(all.size(), std::size_t(6));
         QCOMPARE(all.front().kind, TemplateKind::SmokeFormsText);
         QVERIFY(all.front().asksForText);
         QCOMPARE(all.back().kind, TemplateKind::Empty);
