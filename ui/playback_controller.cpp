@@ -43,6 +43,7 @@ void PlaybackController::setScene(const sim::SceneDef& def, std::int64_t firstAf
     m_worker->postScene(def, firstAffectedStep);
     m_worker->postFrame(m_current);
     m_awaiting = true;
+    prepareNext();
 }
 
 void PlaybackController::setFrameCount(int frames)
@@ -96,9 +97,20 @@ void PlaybackController::request(int frame)
     if (m_hasScene) {
         m_worker->postFrame(frame);
         m_awaiting = true;
+        prepareNext();
     }
     if (moved)
         emit currentFrameChanged(frame);
+}
+
+void PlaybackController::prepareNext()
+{
+    if (!m_hasScene || !isPlaying())
+        return;
+    if (m_current < playEnd())
+        m_worker->prepareFrame(m_current + 1);
+    else if (m_loop)
+        m_worker->prepareFrame(playStart());
 }
 
 void PlaybackController::setPlayRange(int in, int out)
@@ -141,6 +153,7 @@ void PlaybackController::play()
     m_rateWindowShown = 0;
     m_rateWindowDropped = 0;
     m_timer.start();
+    prepareNext();
     emit playingChanged(true);
     emit playbackStatusChanged();
 }

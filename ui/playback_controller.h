@@ -85,8 +85,11 @@ signals:
 private:
     void onFrameReady(SpriteFramePtr frame, double latencyMs);
     void tick();
-    /// Moves the playhead and asks for the frame, leaving the play clock alone.
+    /// Moves the playhead and asks for the frame, leaving the play clock alone; while playing, the
+    /// worker prepares the frame after it.
     void request(int frame);
+    /// While playing: asks the worker to compute the frame after the current one ahead of time.
+    void prepareNext();
     void restartClock();
     /// restartClock(), and again once the frame asked for is delivered if it is still computing.
     void restartClockWhenShown();

@@ -132,6 +132,17 @@ void SimulationWorker::postFrame(int frame)
     std::lock_guard lock(m_mutex);
     m_pendingFrame = frame;
     m_pendingFrameTime = nowMs();
+    m_pendingPrepare.reset();
+    if (!m_drainQueued) {
+        m_drainQueued = true;
+        QMetaObject::invokeMethod(this, &SimulationWorker::drain, Qt::QueuedConnection);
+    }
+}
+
+void SimulationWorker::prepareFrame(int frame)
+{
+    std::lock_guard lock(m_mutex);
+    m_pendingPrepare = frame;
     if (!m_drainQueued) {
         m_drainQueued = true;
         QMetaObject::invokeMethod(this, &SimulationWorker::drain, Qt::QueuedConnection);
@@ -162,11 +173,16 @@ void SimulationWorker::drain()
         std::optional<int> frame;
         double frameTime = 0.0;
         std::optional<std::pair<int, qint64>> config;
+        std::optional<int> prepare;
         {
             std::lock_guard lock(m_mutex);
             if (!m_pendingScene && !m_pendingFrame && !m_pendingCacheConfig) {
-                m_drainQueued = false;
-                return;
+                // Idle: work ahead on the frame playback will ask for next, if any.
+                if (!m_pendingPrepare) {
+                    m_drainQueued = false;
+                    return;
+                }
+                prepare.swap(m_pendingPrepare);
             }
             scene.swap(m_pendingScene);
             invalidation = m_pendingInvalidation;
@@ -183,7 +199,9 @@ void SimulationWorker::drain()
         if (scene)
             applyScene(std::move(*scene), invalidation);
         if (frame)
-            computeFrame(*frame, frameTime);
+            computeFrame(*frame, frameTime, true);
+        else if (prepare)
+            computeFrame(*prepare, 0.0, false);
     }
 }
 
@@ -218,12 +236,13 @@ void SimulationWorker::applyScene(sim::SceneDef def, std::int64_t firstAffectedS
     for (auto& [frame, state] : relabelled)
         m_cache.insert(frame, std::move(state));
     m_world = std::move(world);
+    m_prepared.reset();
     if (m_cache.wants(0))
         m_cache.insert(0, m_world->saveState());
     publishCacheStats();
 }
 
-void SimulationWorker::computeFrame(int frame, double requestedAtMs)
+void SimulationWorker::computeFrame(int frame, double requestedAtMs, bool show)
 {
     if (!m_world)
         return;
@@ -235,6 +254,10 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
     int checkpointFrame = -1;
     const sim::WorldState* checkpoint = m_cache.nearestAtOrBefore(frame, &checkpointFrame);
     const std::int64_t checkpointStep = checkpoint ? checkpoint->step : 0;
+    if (current != target)
+        m_prepared.reset(); // the world leaves the prepared frame's step
+    else if (!show && m_prepared && m_prepared->frame == frame)
+        return; // prepared already
     // Continue from where the world is when that is at least as close as the best checkpoint.
     if (current > target || current < checkpointStep) {
         if (checkpoint)
@@ -276,14 +299,39 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
             requestedAtMs = m_pendingFrameTime;
             target = grid.frameToStep(frame);
             m_pendingFrame.reset();
+            show = true; // asked for now: a frame being prepared becomes the one to show
         }
     }
     if (cacheGrew)
         publishCacheStats();
     if (m_world->currentStep() != target)
         return;
-    std::shared_ptr<SpriteFrame> sprites =
-        SpriteFrame::fromView(viewOf(m_world->particles()), frame, m_backToFront.load());
+    if (!show) {
+        m_prepared = buildFrame(frame);
+        m_preparedBackToFront = m_backToFront.load();
+        m_preparedFocus = m_focusKeyframe.load();
+        return;
+    }
+    std::shared_ptr<SpriteFrame> sprites = takePrepared(frame);
+    if (!sprites)
+        sprites = buildFrame(frame);
+    emit frameReady(std::move(sprites), nowMs() - requestedAtMs);
+}
+
+std::shared_ptr<SpriteFrame> SimulationWorker::takePrepared(int frame)
+{
+    std::shared_ptr<SpriteFrame> prepared = std::move(m_prepared);
+    m_prepared.reset();
+    if (prepared && prepared->frame == frame && m_preparedBackToFront == m_backToFront.load() &&
+        m_preparedFocus == m_focusKeyframe.load())
+        return prepared;
+    return nullptr;
+}
+
+std::shared_ptr<SpriteFrame> SimulationWorker::buildFrame(int frame)
+{
+    std::shared_ptr<SpriteFrame> sprites = m_pool.acquire();
+    sprites->fill(viewOf(m_world->particles()), frame, m_backToFront.load());
     if (const std::uint32_t focus = m_focusKeyframe.load()) {
         if (const sim::KeyframeTargets* t = m_world->keyframeTargets(focus)) {
             // At most kMaxFocusLines lines: enough to read the assignment, cheap to draw.
@@ -303,7 +351,7 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs)
     for (const sim::KeyframeDef& k : m_world->def().keyframes)
         if (const sim::KeyframeDiagnostics* d = m_world->keyframeDiagnostics(k.id))
             sprites->diagnostics.push_back(*d);
-    emit frameReady(std::move(sprites), nowMs() - requestedAtMs);
+    return sprites;
 }
 
 void SimulationWorker::publishCacheStats()

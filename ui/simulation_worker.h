@@ -3,6 +3,7 @@
 #include "checkpoint_cache.h"
 #include "sim/scene_def.h"
 #include "sprite_frame.h"
+#include "sprite_frame_pool.h"
 
 #include <QObject>
 #include <QVector>
@@ -31,7 +32,8 @@ struct CacheStats
 /// Owns the sim::World and the checkpoint cache on the simulation thread. Requests are posted
 /// from the UI thread and coalesced: only the newest wanted frame is computed, and a pending scene
 /// change or a jump backwards interrupts a long simulation between frames, so the UI never waits
-/// for work it no longer needs.
+/// for work it no longer needs. While playing, the frame after the one shown is prepared ahead
+/// (prepareFrame), so the simulation works while the UI shows, instead of waiting for the next tick.
 class SimulationWorker : public QObject
 {
     Q_OBJECT
@@ -41,8 +43,12 @@ public:
 
     /// Thread-safe: replace the scene; states from `firstAffectedStep` on are invalid.
     void postScene(const sim::SceneDef& def, std::int64_t firstAffectedStep);
-    /// Thread-safe: show this frame next (replaces any not yet started request).
+    /// Thread-safe: show this frame next (replaces any not yet started request, and any frame to
+    /// prepare).
     void postFrame(int frame);
+    /// Thread-safe: once nothing else is asked for, compute this frame without showing it
+    /// (playback's next frame); a postFrame() of it then answers at once.
+    void prepareFrame(int frame);
     /// Thread-safe: cache configuration.
     void postCacheConfig(int intervalFrames, qint64 budgetBytes);
     /// Thread-safe: sort sprites back to front (alpha blending) when building frames.
@@ -65,7 +71,11 @@ signals:
 private:
     void drain();
     void applyScene(sim::SceneDef def, std::int64_t firstAffectedStep);
-    void computeFrame(int frame, double requestedAtMs);
+    /// Simulates to `frame`; `show`: publishes it (frameReady), else keeps it as m_prepared.
+    void computeFrame(int frame, double requestedAtMs, bool show);
+    std::shared_ptr<SpriteFrame> buildFrame(int frame);
+    /// The prepared frame when it is `frame` and built with the current settings, else null.
+    std::shared_ptr<SpriteFrame> takePrepared(int frame);
     void publishCacheStats();
     bool sceneChangePending();
 
@@ -75,6 +85,7 @@ private:
     std::optional<int> m_pendingFrame;
     double m_pendingFrameTime = 0.0;
     std::optional<std::pair<int, qint64>> m_pendingCacheConfig;
+    std::optional<int> m_pendingPrepare;
     bool m_drainQueued = false;
 
     std::unique_ptr<sim::World> m_world;
@@ -85,6 +96,11 @@ private:
     std::atomic<bool> m_backToFront{false};
     std::atomic<int> m_threads{1};
     std::atomic<std::uint32_t> m_focusKeyframe{0};
+    SpriteFramePool m_pool;
+    // The frame computed ahead, with the settings it was built with; the world stands at its step.
+    std::shared_ptr<SpriteFrame> m_prepared;
+    bool m_preparedBackToFront = false;
+    std::uint32_t m_preparedFocus = 0;
 };
 
 } // namespace ks::ui

@@ -1,7 +1,9 @@
 # The editor library. Its sources are listed here (not globbed) so a new file is a visible change.
 add_library(keyswarm_ui STATIC
     sprite_frame.h sprite_frame.cpp
+    sprite_frame_pool.h sprite_frame_pool.cpp
     view_camera.h view_camera.cpp
+    instance_stream.h instance_stream.cpp
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     checkpoint_cache.h checkpoint_cache.cpp

@@ -43,12 +43,19 @@ struct SpriteFrame
     /// `backToFront` orders by ascending z then id, the draw order of alpha blending.
     static std::shared_ptr<SpriteFrame> fromView(const render::ParticleView& view, std::int64_t frame,
                                                  bool backToFront);
+    /// fromView() into this frame, reusing its storage (SpriteFramePool).
+    void fill(const render::ParticleView& view, std::int64_t frameNumber, bool backToFront);
+    /// Frame -1 with every list empty; capacity is kept.
+    void clear();
 };
 
 /// `sprites` ordered far to near along a view whose back axis (from the target toward the eye) is
 /// `back`: the draw order of alpha blending in a turned view. Stable: equal depths keep their order.
 std::vector<SpriteInstance> inViewDepthOrder(const std::vector<SpriteInstance>& sprites, double backX,
                                              double backY, double backZ);
+/// inViewDepthOrder() written to `out` (room for sprites.size()), e.g. a mapped GL buffer.
+void writeInViewDepthOrder(const std::vector<SpriteInstance>& sprites, double backX, double backY, double backZ,
+                           SpriteInstance* out);
 
 using SpriteFramePtr = std::shared_ptr<const SpriteFrame>;
 

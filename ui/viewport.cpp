@@ -1,5 +1,6 @@
 #include "viewport.h"
 
+#include "instance_stream.h"
 #include "number_format.h"
 
 #include <QAction>
@@ -287,19 +288,7 @@ void Viewport::initializeGL()
     m_gl->glEnableVertexAttribArray(0);
     m_gl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
 
-    m_instances = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::VertexBuffer);
-    m_instances->setUsagePattern(QOpenGLBuffer::StreamDraw);
-    m_instances->create();
-    m_instances->bind();
-    const auto stride = static_cast<GLsizei>(sizeof(SpriteInstance));
-    m_gl->glEnableVertexAttribArray(1);
-    m_gl->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-                                reinterpret_cast<void*>(offsetof(SpriteInstance, x)));
-    m_gl->glVertexAttribDivisor(1, 1);
-    m_gl->glEnableVertexAttribArray(2);
-    m_gl->glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
-                                reinterpret_cast<void*>(offsetof(SpriteInstance, r)));
-    m_gl->glVertexAttribDivisor(2, 1);
+    m_stream = std::make_unique<InstanceStream>(context());
     m_spriteVao->release();
 
     // Core profile draws nothing without a bound VAO, even for the attribute-less resolve triangle.
@@ -332,7 +321,7 @@ void Viewport::releaseGl()
     m_spriteVao.reset();
     m_resolveVao.reset();
     m_quad.reset();
-    m_instances.reset();
+    m_stream.reset();
     m_layer.reset();
     m_spriteProgram.reset();
     m_resolveProgram.reset();
@@ -346,8 +335,18 @@ void Viewport::resizeGL(int, int)
         m_camera.fit(m_fitRect, size(), 0.0);
 }
 
+QString Viewport::instanceStreamMode() const
+{
+    if (!m_stream)
+        return {};
+    return m_stream->mode() == InstanceStream::Mode::PersistentMapped ? QStringLiteral("persistent mapped")
+                                                                      : QStringLiteral("orphaned buffers");
+}
+
 void Viewport::paintGL()
 {
+    QElapsedTimer paintClock;
+    paintClock.start();
     ++m_framesThisSecond;
     if (m_fpsClock.elapsed() >= 1000) {
         m_fps = m_framesThisSecond * 1000.0 / static_cast<double>(m_fpsClock.restart());
@@ -376,6 +375,7 @@ void Viewport::paintGL()
             drawProgress(painter);
     }
     drawOverlay();
+    m_lastPaintMs = static_cast<double>(paintClock.nsecsElapsed()) / 1e6;
 }
 
 void Viewport::drawSprites(QSize pixels)
@@ -404,6 +404,7 @@ void Viewport::drawSprites(QSize pixels)
         m_spriteProgram->bind();
         setSpriteUniforms(pixels);
         m_gl->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m_frame->sprites.size()));
+        m_stream->drawn();
         m_spriteProgram->release();
         m_spriteVao->release();
         m_gl->glDisable(GL_BLEND);
@@ -422,16 +423,18 @@ void Viewport::uploadSprites()
         (!inViewOrder || (m_uploadedYaw == m_camera.yaw() && m_uploadedPitch == m_camera.pitch()));
     if (current)
         return;
-    m_instances->bind();
-    if (inViewOrder) {
+    QElapsedTimer clock;
+    clock.start();
+    const std::vector<SpriteInstance>& sprites = m_frame->sprites;
+    SpriteInstance* out = m_stream->begin(sprites.size());
+    if (out && inViewOrder) {
         const Eigen::Vector3d back = m_camera.back();
-        const std::vector<SpriteInstance> sorted =
-            inViewDepthOrder(m_frame->sprites, back.x(), back.y(), back.z());
-        m_instances->allocate(sorted.data(), static_cast<int>(sorted.size() * sizeof(SpriteInstance)));
-    } else {
-        m_instances->allocate(m_frame->sprites.data(),
-                              static_cast<int>(m_frame->sprites.size() * sizeof(SpriteInstance)));
+        writeInViewDepthOrder(sprites, back.x(), back.y(), back.z(), out);
+    } else if (out) {
+        std::copy(sprites.begin(), sprites.end(), out);
     }
+    m_stream->commit();
+    m_lastUploadMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     m_uploaded = m_frame;
     m_uploadedInViewOrder = inViewOrder;
     m_uploadedYaw = m_camera.yaw();

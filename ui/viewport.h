@@ -18,6 +18,8 @@ class QAction;
 
 namespace ks::ui {
 
+class InstanceStream;
+
 /// What the overlay says about playback.
 struct PlaybackStatus
 {
@@ -91,6 +93,13 @@ public:
     QString unavailableReason() const { return m_unavailable; }
     /// Frames painted per second over the last second (the overlay shows the playback rate).
     double framesPerSecond() const { return m_fps; }
+    /// CPU milliseconds the last new frame took to reach GL: written once into the instance
+    /// buffer (InstanceStream), re-sorted first for alpha blending in a turned view.
+    double lastUploadMs() const { return m_lastUploadMs; }
+    /// CPU milliseconds of the last paintGL on the UI thread (upload, draw calls, resolve, overlay).
+    double lastPaintMs() const { return m_lastPaintMs; }
+    /// How instance data reaches GL: "persistent mapped" or "orphaned buffers" (empty before GL).
+    QString instanceStreamMode() const;
 
 signals:
     /// The camera moved (pan, zoom, orbit, axis view, projection).
@@ -133,7 +142,9 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> m_spriteProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_resolveProgram;
     std::unique_ptr<QOpenGLBuffer> m_quad;
-    std::unique_ptr<QOpenGLBuffer> m_instances;
+    std::unique_ptr<InstanceStream> m_stream;
+    double m_lastUploadMs = 0.0;
+    double m_lastPaintMs = 0.0;
     std::unique_ptr<QOpenGLVertexArrayObject> m_spriteVao;
     std::unique_ptr<QOpenGLVertexArrayObject> m_resolveVao;
     std::unique_ptr<QOpenGLFramebufferObject> m_layer; // linear premultiplied RGBA16F
