@@ -7,6 +7,7 @@ add_executable(keyswarm_bench
     bench_sampling.cpp howdy_rings.h
     bench_limits.cpp
     bench_mesh_sampling.cpp
+    bench_editor_play.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
@@ -14,7 +15,7 @@ foreach(extra bench_assign.cpp bench_export.cpp)
     endif()
 endforeach()
 target_include_directories(keyswarm_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/shared)
-target_link_libraries(keyswarm_bench PRIVATE ks::sim ks::options)
+target_link_libraries(keyswarm_bench PRIVATE ks::sim ks::ui ks::options)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_export.cpp)
     target_link_libraries(keyswarm_bench PRIVATE ks::core)
 endif()
