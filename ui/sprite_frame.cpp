@@ -10,17 +10,15 @@ namespace ks::ui {
 
 namespace {
 
-/// The sprite of particle i, or false when it is not drawn (non-finite, or fully transparent).
+/// Writes the sprite of particle i to `out`; false when it is not drawn (non-finite, or fully
+/// transparent), and then `out` may be overwritten by the next one.
 bool spriteOf(const render::ParticleView& view, std::size_t i, SpriteInstance* out)
 {
     // A non-finite z is drawn at 0, as the 2D renderer ignores z and the depth order treats it.
     const float z = view.z && std::isfinite(view.z[i]) ? view.z[i] : 0.0f;
-    const SpriteInstance s{view.x[i], view.y[i], z, view.size[i], view.r[i], view.g[i], view.b[i], view.a[i]};
-    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.radius) || !std::isfinite(s.r) ||
-        !std::isfinite(s.g) || !std::isfinite(s.b) || !std::isfinite(s.a) || s.a <= 0.0f)
-        return false;
-    *out = s;
-    return true;
+    *out = {view.x[i], view.y[i], z, view.size[i], view.r[i], view.g[i], view.b[i], view.a[i]};
+    return std::isfinite(out->x) && std::isfinite(out->y) && std::isfinite(out->radius) && std::isfinite(out->r) &&
+           std::isfinite(out->g) && std::isfinite(out->b) && std::isfinite(out->a) && out->a > 0.0f;
 }
 
 } // namespace
@@ -33,41 +31,38 @@ std::shared_ptr<SpriteFrame> SpriteFrame::fromView(const render::ParticleView& v
     return out;
 }
 
-void SpriteFrame::clear()
+void SpriteFrame::fill(const render::ParticleView& view, std::int64_t frameNumber, bool backToFront)
 {
-    frame = -1;
-    sprites.clear();
+    frame = frameNumber;
     focusFrom.clear();
     focusTo.clear();
     diagnostics.clear();
-}
-
-void SpriteFrame::fill(const render::ParticleView& view, std::int64_t frameNumber, bool backToFront)
-{
-    clear();
-    frame = frameNumber;
-    if (!view.complete())
-        return;
-    sprites.reserve(view.count);
-    SpriteInstance s;
-    if (!backToFront) {
-        for (std::size_t i = 0; i < view.count; ++i)
-            if (spriteOf(view, i, &s))
-                sprites.push_back(s);
+    if (!view.complete()) {
+        sprites.clear();
         return;
     }
-    std::vector<std::uint32_t> order(view.count);
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t l, std::uint32_t r) {
-        const float zl = view.z && std::isfinite(view.z[l]) ? view.z[l] : 0.0f;
-        const float zr = view.z && std::isfinite(view.z[r]) ? view.z[r] : 0.0f;
-        if (zl != zr)
-            return zl < zr;
-        return view.idAt(l) < view.idAt(r);
-    });
-    for (std::uint32_t i : order)
-        if (spriteOf(view, i, &s))
-            sprites.push_back(s);
+    // Written by index into storage of the full count: a reused frame of the same size is not
+    // initialised again, and a dropped particle costs no branch; the tail is cut at the end.
+    sprites.resize(view.count);
+    SpriteInstance* out = sprites.data();
+    std::size_t kept = 0;
+    if (!backToFront) {
+        for (std::size_t i = 0; i < view.count; ++i)
+            kept += spriteOf(view, i, out + kept) ? 1 : 0;
+    } else {
+        std::vector<std::uint32_t> order(view.count);
+        std::iota(order.begin(), order.end(), 0u);
+        std::stable_sort(order.begin(), order.end(), [&](std::uint32_t l, std::uint32_t r) {
+            const float zl = view.z && std::isfinite(view.z[l]) ? view.z[l] : 0.0f;
+            const float zr = view.z && std::isfinite(view.z[r]) ? view.z[r] : 0.0f;
+            if (zl != zr)
+                return zl < zr;
+            return view.idAt(l) < view.idAt(r);
+        });
+        for (std::uint32_t i : order)
+            kept += spriteOf(view, i, out + kept) ? 1 : 0;
+    }
+    sprites.resize(kept);
 }
 
 std::vector<SpriteInstance> inViewDepthOrder(const std::vector<SpriteInstance>& sprites, double backX,

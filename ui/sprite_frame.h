@@ -43,10 +43,9 @@ struct SpriteFrame
     /// `backToFront` orders by ascending z then id, the draw order of alpha blending.
     static std::shared_ptr<SpriteFrame> fromView(const render::ParticleView& view, std::int64_t frame,
                                                  bool backToFront);
-    /// fromView() into this frame, reusing its storage (SpriteFramePool).
+    /// fromView() into this frame, reusing its storage (SpriteFramePool): every member is
+    /// overwritten, whatever the frame held before.
     void fill(const render::ParticleView& view, std::int64_t frameNumber, bool backToFront);
-    /// Frame -1 with every list empty; capacity is kept.
-    void clear();
 };
 
 /// `sprites` ordered far to near along a view whose back axis (from the target toward the eye) is

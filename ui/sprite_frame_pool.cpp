@@ -17,9 +17,7 @@ std::shared_ptr<SpriteFrame> SpriteFramePool::acquire()
             m_shelf->frames.pop_back();
         }
     }
-    if (frame)
-        frame->clear();
-    else
+    if (!frame)
         frame = std::make_unique<SpriteFrame>();
     std::weak_ptr<Shelf> home = m_shelf;
     return std::shared_ptr<SpriteFrame>(frame.release(), [home](SpriteFrame* released) {

@@ -21,8 +21,9 @@ public:
     /// Keeps at most `spares` released frames for reuse; others are freed.
     explicit SpriteFramePool(std::size_t spares = 3);
 
-    /// An empty frame (frame -1, no sprites), with the capacity of a released one when there is
-    /// one. Thread-safe.
+    /// A frame to SpriteFrame::fill(): a released one (still holding its old contents, which fill
+    /// overwrites without initialising its storage again) when there is one, else a new empty one.
+    /// Thread-safe.
     std::shared_ptr<SpriteFrame> acquire();
     /// Released frames waiting for reuse. Thread-safe.
     std::size_t spares() const;

@@ -424,7 +424,7 @@ Scene millionParticles(const TemplateOptions& options)
     smoke.def.radius = 0.55;
     smoke.def.count = options.particles;
     smoke.def.color = sim::Vec4(0.55, 0.75, 1.0, std::min(0.5, 0.03 * density));
-    smoke.def.colorJitter = 0.08;
+    smoke.def.colorJitter = 0.02; // below the opacity: jitter applies to alpha too, and none may vanish
     smoke.def.size = spriteFor(options.particles, 1.0, 1.2);
     smoke.def.sizeJitter = 0.3;
     smoke.def.velocityJitter = 0.1;
@@ -444,7 +444,8 @@ Scene millionParticles(const TemplateOptions& options)
     gather.target.kind = TargetKind::Shape;
     gather.target.shape = kShapeId;
     gather.target.sampling = geometry::SamplingMethod::UniformRandom;
-    gather.target.assignment = geometry::AssignmentMethod::LeastTravel;
+    // The paper's random assignment: least travel at a million is tens of seconds at activation.
+    gather.target.assignment = geometry::AssignmentMethod::Random;
     gather.weight.function = sim::WeightFunction::EaseInOut;
     gather.hold.durationFrames = 36;
     gather.hold.stiffness = 40.0;

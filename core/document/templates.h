@@ -56,7 +56,8 @@ Scene imageDissolveAndReform(const TemplateOptions& options);
 Scene morphAToB(const TemplateOptions& options);
 /// A million particles (the editor-at-scale scene, issue 14): a ball of smoke swirls in one-octave
 /// turbulence and gathers into a ring, holds and drifts apart, at 24 fps. Targets are sampled
-/// uniformly (blue noise at a million is seconds of work, and at this density looks the same).
+/// uniformly and assigned at random (blue noise and least travel at a million are many seconds of
+/// work at the keyframe's activation; at this density the swarm looks the same).
 Scene millionParticles(const TemplateOptions& options);
 /// The particle count millionParticles() is made for.
 inline constexpr std::uint64_t kMillionParticles = 1'000'000;

@@ -14,6 +14,7 @@
 
 #include "document/scene_builder.h"
 #include "document/templates.h"
+#include "instance_stream.h"
 #include "playback_controller.h"
 #include "render/particle_view.h"
 #include "sim/world.h"
@@ -26,6 +27,7 @@
 #include <QEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <QOpenGLVertexArrayObject>
 #include <QTimer>
 
 #include <algorithm>
@@ -135,26 +137,58 @@ private:
     std::vector<double> m_delays;
 };
 
-/// What the main window's old upload path cost (glBufferData of the whole frame, one buffer), in
-/// the viewport's context, for comparison with the instance stream's write.
-Spread referenceUpload(ui::Viewport& viewport, const ui::SpriteFrame& frame, int repetitions)
+/// The CPU cost of getting one frame into GL, in the viewport's context, over `repetitions`
+/// frames after three to warm up (every region touched once): the instance stream's write (what
+/// the viewport does per new frame) and, for comparison, the earlier path: glBufferData of the
+/// whole frame into one buffer.
+struct UploadFigures
+{
+    Spread stream;
+    Spread bufferData;
+};
+
+UploadFigures uploadFigures(ui::Viewport& viewport, const ui::SpriteFrame& frame, int repetitions)
 {
     viewport.makeCurrent();
     QOpenGLExtraFunctions* gl = viewport.context()->extraFunctions();
+    const auto timed = [](std::vector<double>& into, const std::function<void()>& body) {
+        QElapsedTimer t;
+        t.start();
+        body();
+        into.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+    };
+    const int warm = 3;
+    UploadFigures out;
+    {
+        QOpenGLVertexArrayObject vao;
+        vao.create();
+        vao.bind();
+        ui::InstanceStream stream(viewport.context());
+        std::vector<double> ms;
+        for (int r = 0; r < warm + repetitions; ++r) {
+            timed(ms, [&] {
+                if (ui::SpriteInstance* to = stream.begin(frame.sprites.size()))
+                    std::copy(frame.sprites.begin(), frame.sprites.end(), to);
+                stream.commit();
+            });
+            stream.drawn();
+        }
+        ms.erase(ms.begin(), ms.begin() + warm);
+        out.stream = spreadOf(ms);
+        vao.release();
+    }
     GLuint buffer = 0;
     gl->glGenBuffers(1, &buffer);
     gl->glBindBuffer(GL_ARRAY_BUFFER, buffer);
     std::vector<double> ms;
     const auto bytes = static_cast<GLsizeiptr>(frame.sprites.size() * sizeof(ui::SpriteInstance));
-    for (int r = 0; r < repetitions; ++r) {
-        QElapsedTimer t;
-        t.start();
-        gl->glBufferData(GL_ARRAY_BUFFER, bytes, frame.sprites.data(), GL_STREAM_DRAW);
-        ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
-    }
+    for (int r = 0; r < warm + repetitions; ++r)
+        timed(ms, [&] { gl->glBufferData(GL_ARRAY_BUFFER, bytes, frame.sprites.data(), GL_STREAM_DRAW); });
+    ms.erase(ms.begin(), ms.begin() + warm);
+    out.bufferData = spreadOf(ms);
     gl->glDeleteBuffers(1, &buffer);
     viewport.doneCurrent();
-    return spreadOf(ms);
+    return out;
 }
 
 int runEditorPlayBench(const bench::BenchOptions& opts)
@@ -199,11 +233,14 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
     ui::Viewport viewport;
     viewport.resize(960, 540);
     QObject::connect(&playback, &ui::PlaybackController::frameShown, &viewport, &ui::Viewport::setFrame);
-    viewport.show();
+    // Without GL the main window shows no viewport (and Qt cannot flush a GL widget): hidden here too.
+    const bool canShow = ui::Viewport::openGl33Available();
+    if (canShow)
+        viewport.show();
     const double w = scene.settings.viewHeight * scene.settings.width / scene.settings.height;
     viewport.fitTo(QRectF(scene.settings.viewCenterX - w / 2, scene.settings.viewCenterY - scene.settings.viewHeight / 2,
                           w, scene.settings.viewHeight));
-    waitUntil([&] { return viewport.isValid() || !viewport.unavailableReason().isEmpty(); }, 5000);
+    waitUntil([&] { return !canShow || viewport.isValid() || !viewport.unavailableReason().isEmpty(); }, 5000);
 
     const auto shows = [&](int frame) {
         return [&playback, frame] { return playback.shownFrame() && playback.shownFrame()->frame == frame; };
@@ -224,7 +261,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
     const double warmS = cold.elapsed() / 1e3;
     std::printf("first frame %.2f s; frame %d (through the keyframe's activation) %.2f s more\n", firstFrameS, warm,
                 warmS);
-    const bool gl = viewport.unavailableReason().isEmpty() && viewport.context();
+    const bool gl = canShow && viewport.unavailableReason().isEmpty() && viewport.context();
     std::printf("viewport: %s\n", gl ? qPrintable(viewport.instanceStreamMode() + QStringLiteral(", GL ") +
                                                   QString::number(viewport.context()->format().majorVersion()) +
                                                   QLatin1Char('.') +
@@ -297,12 +334,13 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
         waitUntil(shows(f), 600000);
     }
     const double sequentialFps = burst / ((nowMs() - burstStart) / 1e3);
-    viewport.show();
-    waitUntil([&] { return viewport.isValid() || !viewport.unavailableReason().isEmpty(); }, 5000);
+    if (canShow)
+        viewport.show();
+    waitUntil([&] { return !canShow || viewport.isValid() || !viewport.unavailableReason().isEmpty(); }, 5000);
 
-    Spread reference;
+    UploadFigures steady;
     if (gl && playback.shownFrame())
-        reference = referenceUpload(viewport, *playback.shownFrame(), opts.repetitions);
+        steady = uploadFigures(viewport, *playback.shownFrame(), std::max(opts.repetitions, 10));
     const ui::CacheStats cache = playback.cacheStats();
 
     std::printf("played %.0f s at %d fps, viewport painting: %.1f new frames/s delivered (%d dropped, %d out of "
@@ -314,9 +352,12 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 playSeconds, def.grid.fps, hidden.fps, hidden.dropped, hidden.latency.median, hidden.latency.p95,
                 hidden.latency.max, hidden.probes);
     std::printf("one frame after another, paused, hidden: %.1f frames/s\n", sequentialFps);
-    std::printf("viewport per new frame: upload %.2f ms median, %.2f p95 (glBufferData of the frame: %.2f ms median); "
-                "paint %.1f ms median, %.1f p95, %zu frames painted\n",
-                upload.median, upload.p95, reference.median, paint.median, paint.p95, paintMs.size());
+    std::printf("viewport per new frame while playing: upload %.2f ms median, %.2f p95; paint %.1f ms median, "
+                "%.1f p95, %zu frames painted\n",
+                upload.median, upload.p95, paint.median, paint.p95, paintMs.size());
+    std::printf("upload of one frame, steady state: instance stream %.2f ms median, %.2f p95; glBufferData of the "
+                "frame %.2f ms median, %.2f p95\n",
+                steady.stream.median, steady.stream.p95, steady.bufferData.median, steady.bufferData.p95);
     std::printf("checkpoints: %d, %.1f MiB of %.0f MiB budget, every %d frames\n", static_cast<int>(cache.frames.size()),
                 cache.bytes / 1048576.0, cache.budget / 1048576.0, cache.interval);
     std::printf("{\"bench\":\"editor_play\",\"n\":%llu,\"threads\":%d,\"scene_fps\":%d,\"substeps\":%d,"
@@ -325,14 +366,15 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 "\"delivered_fps_hidden\":%.2f,\"ui_latency_ms_median_hidden\":%.3f,"
                 "\"ui_latency_ms_p95_hidden\":%.3f,\"ui_latency_ms_max_hidden\":%.2f,\"sequential_fps\":%.2f,"
                 "\"viewport\":\"%s\",\"upload_ms_median\":%.3f,\"upload_ms_p95\":%.3f,"
-                "\"reference_upload_ms_median\":%.3f,\"paint_ms_median\":%.2f,\"paint_ms_p95\":%.2f,"
+                "\"stream_upload_ms_median\":%.3f,\"stream_upload_ms_p95\":%.3f,"
+                "\"buffer_data_upload_ms_median\":%.3f,\"paint_ms_median\":%.2f,\"paint_ms_p95\":%.2f,"
                 "\"checkpoints\":%d,\"checkpoint_bytes\":%lld,\"checkpoint_budget\":%lld,\"checkpoint_interval\":%d,"
                 "\"first_frame_s\":%.2f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
                 static_cast<unsigned long long>(options.particles), opts.threads, def.grid.fps, def.grid.substeps,
                 painted.fps, painted.dropped, outOfOrder, painted.latency.median, painted.latency.p95,
                 painted.latency.max, hidden.fps, hidden.latency.median, hidden.latency.p95, hidden.latency.max,
                 sequentialFps, gl ? qPrintable(viewport.instanceStreamMode()) : "unavailable", upload.median,
-                upload.p95, reference.median, paint.median, paint.p95, static_cast<int>(cache.frames.size()),
+                upload.p95, steady.stream.median, steady.stream.p95, steady.bufferData.median, paint.median, paint.p95, static_cast<int>(cache.frames.size()),
                 static_cast<long long>(cache.bytes), static_cast<long long>(cache.budget), cache.interval, firstFrameS,
                 loadBefore, loadAverage());
     return 0;
