@@ -269,7 +269,7 @@ void SimulationWorker::computeFrame(int frame, double requestedAtMs, bool show)
     // A jump that has to simulate many frames reports its progress, so the viewport can say what
     // it is doing instead of showing an old frame as if it were the one asked for.
     const int fromFrame = static_cast<int>(m_world->currentStep() / grid.substeps);
-    const bool cold = frame - fromFrame > kColdJumpFrames;
+    const bool cold = show && frame - fromFrame > kColdJumpFrames; // a frame prepared ahead is not waited for
     double lastProgressMs = cold ? nowMs() - kProgressIntervalMs : 0.0;
     while (m_world->currentStep() < target) {
         if (cold && nowMs() - lastProgressMs >= kProgressIntervalMs) {
