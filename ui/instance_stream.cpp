@@ -20,9 +20,9 @@ bool offersBufferStorage(const QOpenGLContext& context)
 
 } // namespace
 
-InstanceStream::InstanceStream(QOpenGLContext* context) : m_gl(context->extraFunctions())
+InstanceStream::InstanceStream(QOpenGLContext* context, Mode wanted) : m_gl(context->extraFunctions())
 {
-    if (offersBufferStorage(*context))
+    if (wanted == Mode::PersistentMapped && offersBufferStorage(*context))
         m_bufferStorage = reinterpret_cast<PFNGLBUFFERSTORAGEPROC>(context->getProcAddress("glBufferStorage"));
     m_mode = m_bufferStorage ? Mode::PersistentMapped : Mode::Orphaning;
     if (m_mode == Mode::Orphaning)

@@ -26,8 +26,9 @@ public:
         Orphaning,        ///< two VBOs in turn, each re-specified before it is filled
     };
 
-    /// Needs `context` current; picks the mode the context offers.
-    explicit InstanceStream(QOpenGLContext* context);
+    /// Needs `context` current. `wanted`: persistent mapping when the context offers it (else
+    /// orphaning), or orphaning in any case.
+    explicit InstanceStream(QOpenGLContext* context, Mode wanted = Mode::PersistentMapped);
     /// Needs the context current.
     ~InstanceStream();
     InstanceStream(const InstanceStream&) = delete;

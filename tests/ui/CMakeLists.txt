@@ -18,6 +18,7 @@ function(keyswarm_add_gl_test name)
 endfunction()
 
 keyswarm_add_gl_test(test_ui_viewport SOURCES test_viewport.cpp LIBS ks::ui)
+keyswarm_add_gl_test(test_ui_instance_stream SOURCES test_instance_stream.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline SOURCES test_timeline.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
