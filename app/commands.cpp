@@ -457,6 +457,11 @@ int renderFromCache(const RenderArgs& args)
     def.voxelSize = out.voxelSize.value_or(cache->voxelSize.value_or(0.0));
     def.videoPath = out.video;
     def.camera = *cache->camera;
+    // A keyframed camera recorded each frame's view: those become keys, and a key's frame is
+    // exactly that view.
+    for (const auto& [frame, entry] : frames)
+        if (entry.view3d && def.camera.view3d)
+            def.cameraKeys.push_back(render::CameraKey::of(*entry.view3d, frame));
     def.render = *cache->look;
     def.render.threads = threadsOf(out);
     def.fps = cache->fps;

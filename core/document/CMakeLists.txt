@@ -28,6 +28,7 @@ target_sources(keyswarm_core PRIVATE
     commands/shape_commands.h commands/shape_commands.cpp
     commands/set_field_command.h commands/set_field_command.cpp
     commands/set_camera_command.h commands/set_camera_command.cpp
+    commands/camera_key_commands.h commands/camera_key_commands.cpp
 )
 
 # The bundled examples, compiled in so the default scene needs no file on disk.

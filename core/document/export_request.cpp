@@ -38,6 +38,8 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
         settings.height = request.size->height();
     }
     def.camera = cameraOf(settings);
+    if (settings.camera)
+        def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
     def.render.threads = request.threads > 0 ? request.threads : std::max(1, QThread::idealThreadCount());
     def.fps = settings.fps;

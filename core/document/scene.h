@@ -5,6 +5,7 @@
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "render/camera.h"
+#include "render/camera_path.h"
 #include "render/render_settings.h"
 #include "sim/force_def.h"
 #include "geometry/morph.h"
@@ -49,6 +50,9 @@ struct Settings
     double minRadiusPx = 0.75;
     /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
     std::optional<render::Camera3D> camera;
+    /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`
+    /// (its projection). Empty: `camera` at every frame.
+    std::vector<render::CameraKey> cameraKeys;
 
     bool operator==(const Settings&) const = default;
 };

@@ -1,6 +1,7 @@
 target_sources(keyswarm_core PRIVATE
     atomic_file.h atomic_file.cpp
     camera.h camera.cpp
+    camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
     exr_writer.h exr_writer.cpp

@@ -149,6 +149,17 @@ QString ExportDef::validate() const
         return QStringLiteral("export.fps: %1 is outside 1..1000").arg(fps);
     if (QString problem = camera.validate(); !problem.isEmpty())
         return problem;
+    if (!cameraKeys.empty()) {
+        if (!camera.view3d)
+            return QStringLiteral("camera keys: a keyframed camera needs a 3D camera");
+        for (std::size_t i = 1; i < cameraKeys.size(); ++i)
+            if (cameraKeys[i].frame <= cameraKeys[i - 1].frame)
+                return QStringLiteral("camera keys[%1]: frame must be after the key before it (%2)")
+                    .arg(i).arg(cameraKeys[i - 1].frame);
+        for (std::int64_t f = firstFrame; f <= lastFrame; ++f)
+            if (QString problem = cameraAt(f).validate(); !problem.isEmpty())
+                return QStringLiteral("frame %1: %2").arg(f).arg(problem);
+    }
     if (!(voxelSize >= 0.0))
         return QStringLiteral("export.voxelSize: must be positive (or 0 for one pixel), got %1").arg(voxelSize);
     if (vdb)
@@ -156,6 +167,14 @@ QString ExportDef::validate() const
             !problem.isEmpty())
             return problem;
     return render.validate();
+}
+
+Camera ExportDef::cameraAt(std::int64_t frame) const
+{
+    Camera c = camera;
+    if (c.view3d && !cameraKeys.empty())
+        c.view3d = render::cameraAt(*c.view3d, cameraKeys, static_cast<double>(frame));
+    return c;
 }
 
 double ExportDef::effectiveVoxelSize() const
@@ -260,6 +279,8 @@ ExportResult ExportJob::run(const FrameSource& source)
                 continue; // drain so the producer never blocks
             ManifestFrame entry;
             entry.frame = work.frame;
+            if (!m_def.cameraKeys.empty())
+                entry.view3d = m_def.cameraAt(work.frame).view3d;
             entry.particleCount = work.particleCount;
             QString error;
             bool ok = true;
@@ -394,7 +415,7 @@ ExportResult ExportJob::run(const FrameSource& source)
         work.frame = frame;
         work.particleCount = view.count;
         if (needImage) {
-            work.image = renderer.render(view, m_def.camera, &producerError);
+            work.image = renderer.render(view, m_def.cameraAt(frame), &producerError);
             if (work.image.isNull())
                 break;
             if (m_def.exr) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
+#include "render/camera_path.h"
 #include "render/export_manifest.h"
 #include "render/particle_view.h"
 #include "render/png_writer.h"
@@ -40,6 +41,8 @@ struct ExportDef
     /// name their frames as the whole shot does, so one sequence has one padding.
     int frameDigits = 0;
     Camera camera;
+    /// A keyframed 3D camera (camera.view3d gives the projection); empty: camera at every frame.
+    std::vector<CameraKey> cameraKeys;
     RenderSettings render;
     int pngCompression = kDefaultPngCompression;
     int fps = 30;
@@ -53,6 +56,9 @@ struct ExportDef
     QString sceneName;
     QString sceneHash;
     std::vector<ManifestKeyframe> keyframes;
+
+    /// The camera of `frame`: `camera`, its 3D view following cameraKeys when there are any.
+    Camera cameraAt(std::int64_t frame) const;
 
     /// The voxel edge the VDB files get: voxelSize, or one camera pixel when it is 0.
     double effectiveVoxelSize() const;

@@ -55,6 +55,17 @@ bool readNumber(const QJsonObject& json, const char* key, const QString& where, 
     return true;
 }
 
+QJsonObject view3dToJson(const Camera3D& v)
+{
+    const auto vec = [](const Eigen::Vector3d& p) { return QJsonArray{p.x(), p.y(), p.z()}; };
+    return QJsonObject{{"position", vec(v.position)},
+                       {"target", vec(v.target)},
+                       {"up", vec(v.up)},
+                       {"projection", v.projection == Projection::Perspective ? "perspective" : "orthographic"},
+                       {"fov", v.fovDegrees},
+                       {"orthoHeight", v.orthoHeight}};
+}
+
 QJsonObject cameraToJson(const Camera& c)
 {
     QJsonObject o;
@@ -63,23 +74,14 @@ QJsonObject cameraToJson(const Camera& c)
     o["visibleHeight"] = c.visibleHeight;
     o["width"] = c.width;
     o["height"] = c.height;
-    if (c.view3d) {
-        const Camera3D& v = *c.view3d;
-        const auto vec = [](const Eigen::Vector3d& p) { return QJsonArray{p.x(), p.y(), p.z()}; };
-        o["view3d"] = QJsonObject{{"position", vec(v.position)},
-                                  {"target", vec(v.target)},
-                                  {"up", vec(v.up)},
-                                  {"projection", v.projection == Projection::Perspective ? "perspective" : "orthographic"},
-                                  {"fov", v.fovDegrees},
-                                  {"orthoHeight", v.orthoHeight}};
-    }
+    if (c.view3d)
+        o["view3d"] = view3dToJson(*c.view3d);
     return o;
 }
 
-/// The 3D camera of a manifest's camera (absent in manifests of 2D renders and older ones).
-bool view3dFromJson(const QJsonObject& o, Camera3D& v, QString* error)
+/// A 3D camera at `where` ("camera.view3d."; absent in manifests of 2D renders and older ones).
+bool view3dFromJson(const QJsonObject& o, const QString& where, Camera3D& v, QString* error)
 {
-    const QString where = QStringLiteral("camera.view3d.");
     for (const auto& [key, out] : {std::pair{"position", &v.position}, {"target", &v.target}, {"up", &v.up}}) {
         const QJsonArray a = o.value(QLatin1String(key)).toArray();
         if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
@@ -117,7 +119,7 @@ std::optional<Camera> cameraFromJson(const QJsonObject& o, QString* error)
     c.height = static_cast<int>(h);
     if (o.contains(QLatin1String("view3d"))) {
         Camera3D v;
-        if (!view3dFromJson(o.value(QLatin1String("view3d")).toObject(), v, error))
+        if (!view3dFromJson(o.value(QLatin1String("view3d")).toObject(), where + QStringLiteral("view3d."), v, error))
             return std::nullopt;
         c.view3d = v;
     }
@@ -214,6 +216,8 @@ QJsonObject ExportManifest::toJson() const
             o["exr"] = f.exr;
         if (!f.vdb.isEmpty())
             o["vdb"] = f.vdb;
+        if (f.view3d)
+            o["view3d"] = view3dToJson(*f.view3d);
         o["particleCount"] = integer(static_cast<std::int64_t>(f.particleCount));
         frameArray.append(o);
     }
@@ -287,6 +291,14 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         f.csv = o.value("csv").toString();
         f.exr = o.value("exr").toString();
         f.vdb = o.value("vdb").toString();
+        if (o.contains("view3d")) {
+            Camera3D v;
+            if (!view3dFromJson(o.value("view3d").toObject(), where + QStringLiteral("view3d."), v, error))
+                return std::nullopt;
+            if (const QString problem = v.validate(); !problem.isEmpty())
+                return fail(where + QStringLiteral("view3d.") + problem);
+            f.view3d = v;
+        }
         for (const auto& [key, name] : {std::pair{"png", f.png}, std::pair{"ply", f.ply}, std::pair{"csv", f.csv},
                                         std::pair{"exr", f.exr}, std::pair{"vdb", f.vdb}})
             if (!name.isEmpty() && !isPlainFileName(name)) {

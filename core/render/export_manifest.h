@@ -24,6 +24,8 @@ struct ManifestFrame
     // After particleCount, so aggregate initialisers written before them still mean the same.
     QString exr{}; ///< linear half-float RGBA image
     QString vdb{}; ///< OpenVDB volume (grids `density`, `Cd`)
+    /// The 3D camera of this frame when the camera is keyframed (ExportDef::cameraKeys).
+    std::optional<Camera3D> view3d{};
 };
 
 /// A keyframe's timing as the export saw it, given as plain data by the caller.

@@ -7,10 +7,13 @@ namespace ks::doc {
 
 SetCamera::SetCamera(Document* document, std::optional<render::Camera3D> camera, QUndoCommand* parent)
     : QUndoCommand(camera ? QObject::tr("Set Render Camera") : QObject::tr("Clear Render Camera"), parent),
-      m_document(document), m_before(document->scene().settings.camera), m_after(std::move(camera))
+      m_document(document), m_before(document->scene().settings.camera), m_after(std::move(camera)),
+      m_keysBefore(document->scene().settings.cameraKeys)
 {
     Scene probe = document->scene();
     probe.settings.camera = m_after;
+    if (!m_after)
+        probe.settings.cameraKeys.clear();
     checkEdit(probe, ItemKind::Settings, 0);
 }
 
@@ -18,6 +21,7 @@ void SetCamera::apply(const std::optional<render::Camera3D>& camera)
 {
     Settings s = m_document->scene().settings;
     s.camera = camera;
+    s.cameraKeys = camera ? m_keysBefore : std::vector<render::CameraKey>{};
     m_document->replaceSettings(s, QString::fromLatin1(settings_fields::cameraPosition.info.key));
 }
 

@@ -4,6 +4,8 @@
 #include "document/fields/field_json.h"
 #include "document/scene_enums.h"
 
+#include <QJsonArray>
+
 namespace ks::doc::settings_fields {
 
 using S = Settings;
@@ -88,9 +90,10 @@ constinit const Field<S> cameraPosition = [] {
                 .optional = true, .section = kCamera}};
     f.get = [](const S& s) -> FieldValue { return s.camera ? components(s.camera->position) : FieldValue{}; };
     f.set = [](S& s, const FieldValue& v) {
-        if (std::holds_alternative<std::monostate>(v))
+        if (std::holds_alternative<std::monostate>(v)) {
             s.camera.reset();
-        else
+            s.cameraKeys.clear(); // keys mean nothing without the camera
+        } else
             s.camera.emplace(cameraOrDefault(s)).position = vectorOf(v);
     };
     return f;
@@ -166,11 +169,87 @@ constinit const Field<S> sizeMultiplier = member<S, &S::sizeMultiplier>(
 constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
     {.key = "look.minRadiusPx", .label = "Smallest radius", .unit = "px", .lo = 0, .hi = 1000, .section = kLook});
 
+using CK = render::CameraKey;
+constinit const Field<CK> keyFrame = member<CK, &CK::frame>(
+    {.key = "frame", .label = "Key frame", .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames,
+     .required = true});
+constinit const Field<CK> keyPosition = member<CK, &CK::position>(
+    {.key = "position", .label = "Camera position", .type = FieldType::Vec3, .unit = "u", .required = true});
+constinit const Field<CK> keyTarget = member<CK, &CK::target>(
+    {.key = "target", .label = "Camera target", .type = FieldType::Vec3, .unit = "u", .required = true});
+constinit const Field<CK> keyUp = member<CK, &CK::up>({.key = "up", .label = "Camera up", .type = FieldType::Vec3});
+constinit const Field<CK> keyFov = member<CK, &CK::fovDegrees>(
+    {.key = "fov", .label = "Camera field of view", .unit = "°", .lo = 0, .hi = 180, .loOpen = true, .hiOpen = true});
+constinit const Field<CK> keyOrthoHeight = member<CK, &CK::orthoHeight>(
+    {.key = "orthoHeight", .label = "Camera orthographic height", .unit = "u", .lo = 0, .loOpen = true});
+const Field<CK>* const kKeyFields[] = {&keyFrame, &keyPosition, &keyTarget, &keyUp, &keyFov, &keyOrthoHeight};
+
+} // namespace
+
+std::span<const Field<render::CameraKey>* const> cameraKeyFields()
+{
+    return kKeyFields;
+}
+
+constinit const Field<S> cameraKeys = [] {
+    Field<S> f{{.key = "camera.keys", .label = "Camera keys", .type = FieldType::Custom, .section = kCamera}};
+    f.applies = hasCamera;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        if (!json.isArray())
+            throw DocumentError(path, QStringLiteral("must be an array"));
+        const QJsonArray a = json.toArray();
+        if (a.size() > kMaxItems)
+            throw DocumentError(path, QStringLiteral("has too many keys (%1 > %2)").arg(a.size()).arg(kMaxItems));
+        s.cameraKeys.clear();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString kp = pathAt(path, i);
+            if (!a[i].isObject())
+                throw DocumentError(kp, QStringLiteral("must be an object"));
+            render::CameraKey key;
+            readFields(cameraKeyFields(), a[i].toObject(), kp, FieldContext{}, key);
+            s.cameraKeys.push_back(key);
+        }
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if (s.cameraKeys.empty())
+            return QJsonValue::Undefined;
+        QJsonArray a;
+        for (const render::CameraKey& key : s.cameraKeys)
+            a.append(writeFields(cameraKeyFields(), key));
+        return a;
+    };
+    return f;
+}();
+
+namespace {
+
 const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
                                    &sizeMultiplier, &minRadiusPx,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
-                                   &cameraOrthoHeight};
+                                   &cameraOrthoHeight, &cameraKeys};
+
+/// A keyed camera's rules: keys need the camera, follow each other, and give a usable camera at
+/// every frame of the shot (a curve through keys can pass its own target or turn up into the view).
+void checkCameraKeys(const S& s, const QString& path)
+{
+    if (s.cameraKeys.empty())
+        return;
+    const QString keysPath = pathOf(path, cameraKeys.info);
+    if (!s.camera)
+        throw DocumentError(keysPath, QStringLiteral("need a camera (%1)").arg(QLatin1String(cameraPosition.info.key)));
+    for (std::size_t i = 0; i < s.cameraKeys.size(); ++i) {
+        const QString kp = pathAt(keysPath, static_cast<qsizetype>(i));
+        checkFields(cameraKeyFields(), s.cameraKeys[i], kp, FieldContext{});
+        if (i > 0 && s.cameraKeys[i].frame <= s.cameraKeys[i - 1].frame)
+            throw DocumentError(pathOf(kp, keyFrame.info),
+                                QStringLiteral("must be after the key before it (%1)").arg(s.cameraKeys[i - 1].frame));
+    }
+    for (std::int64_t f = 0; f < s.durationFrames; ++f)
+        if (const QString problem = render::cameraAt(*s.camera, s.cameraKeys, static_cast<double>(f)).validate();
+            !problem.isEmpty())
+            throw DocumentError(keysPath, QStringLiteral("the camera at frame %1: %2").arg(f).arg(problem));
+}
 
 } // namespace
 
@@ -183,6 +262,7 @@ Settings read(const QJsonObject& json, const QString& path)
 {
     Settings s;
     readFields(all(), json, path, FieldContext{}, s);
+    check(s, path);
     return s;
 }
 
@@ -194,6 +274,7 @@ QJsonObject write(const Settings& s)
 void check(const Settings& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
+    checkCameraKeys(s, path);
     if (!s.camera)
         return;
     // Camera3D::validate says "field: reason"; the field becomes this table's key.

@@ -22,6 +22,9 @@ extern const Field<Settings> cameraUp;
 extern const Field<Settings> cameraProjection;
 extern const Field<Settings> cameraFov;
 extern const Field<Settings> cameraOrthoHeight;
+/// The camera's keys (a list of render::CameraKey), and the fields of one key.
+extern const Field<Settings> cameraKeys;
+std::span<const Field<render::CameraKey>* const> cameraKeyFields();
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);

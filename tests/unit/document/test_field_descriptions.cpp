@@ -13,6 +13,7 @@
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "field_coverage_scene.h"
@@ -310,6 +311,8 @@ private slots:
                 keys.insert(QString::fromLatin1(f->key));
         for (const Field<DensityArea>* f : keyframe_fields::areaFields())
             keys.insert(QString::fromLatin1(f->info.key));
+        for (const Field<render::CameraKey>* f : settings_fields::cameraKeyFields())
+            keys.insert(QString::fromLatin1(f->info.key));
         QVERIFY(keys.size() > 100);
 
         const QDir root(qEnvironmentVariable("KEYSWARM_SOURCE_DIR"));
@@ -317,7 +320,11 @@ private slots:
         // Enum values are spelled in scene_enums.h; some are words that are also keys ("count").
         const QString enumSpellings = QStringLiteral("core/document/scene_enums.h");
         // The kind of item called "shape" (document.cpp's kindName) is not the source's field.
-        const QSet<QString> notKeys{QStringLiteral("core/document/document.cpp:shape")};
+        // The quick scene's error path "target" names its option, and the JSON progress lines of
+        // the command line have a "frame" of their own: neither is the document.
+        const QSet<QString> notKeys{QStringLiteral("core/document/document.cpp:shape"),
+                                    QStringLiteral("core/document/quick_scene.cpp:target"),
+                                    QStringLiteral("app/progress_reporter.h:frame")};
         QHash<QString, QStringList> filesOf;
         for (const QString& dir : {QStringLiteral("core/document"), QStringLiteral("ui"), QStringLiteral("app")}) {
             QDirIterator it(root.filePath(dir), {QStringLiteral("*.h"), QStringLiteral("*.cpp")}, QDir::Files,

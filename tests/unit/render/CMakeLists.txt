@@ -10,3 +10,4 @@ keyswarm_add_test(test_vdb_writer SOURCES test_vdb_writer.cpp LIBS ks::core keys
 # OpenVDB and TBB have members called foreach() and emit(), which Qt's keyword macros rewrite.
 target_compile_definitions(test_vdb_writer PRIVATE QT_NO_KEYWORDS)
 keyswarm_add_test(test_export_float_outputs SOURCES test_export_float_outputs.cpp LIBS ks::core)
+keyswarm_add_test(test_camera_path SOURCES test_camera_path.cpp LIBS ks::core)
