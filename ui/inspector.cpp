@@ -6,6 +6,8 @@
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
+#include "camera_keys_editor.h"
 #include "density_areas_editor.h"
 #include "field_editor.h"
 #include "wheel_guard.h"
@@ -143,10 +145,11 @@ void Inspector::onChanged(const doc::ChangeEvent& event)
 std::vector<const doc::FieldInfo*> Inspector::shownFields() const
 {
     std::vector<const doc::FieldInfo*> out;
-    // Of the custom fields (lists), the inspector edits a density keyframe's areas; polygons and
-    // point lists are drawn and edited on the canvas.
+    // Of the custom fields (lists), the inspector edits a density keyframe's areas and lists the
+    // camera's keys; polygons and point lists are drawn and edited on the canvas.
     const auto edited = [](const doc::FieldInfo* f) {
-        return f->type != doc::FieldType::Custom || f == &doc::keyframe_fields::densityAreas.info;
+        return f->type != doc::FieldType::Custom || f == &doc::keyframe_fields::densityAreas.info
+            || f == &doc::settings_fields::cameraKeys.info;
     };
     for (const doc::FieldInfo* f : doc::fieldsOf(m_kind))
         if (edited(f) && doc::fieldApplies(m_document->scene(), m_kind, m_id, *f))
@@ -163,6 +166,8 @@ void Inspector::refresh()
             editor->setValue(*v);
     if (m_areas)
         m_areas->sync();
+    if (m_cameraKeys)
+        m_cameraKeys->sync();
 }
 
 void Inspector::rebuild()
@@ -181,6 +186,7 @@ void Inspector::rebuild()
     }
     m_editors.clear();
     m_areas = nullptr;
+    m_cameraKeys = nullptr;
     auto* form = new QFormLayout(m_form);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
@@ -207,6 +213,13 @@ void Inspector::rebuild()
             auto* label = new QLabel(text, m_form);
             label->setObjectName(QStringLiteral("field:") + key);
             form->addRow(QString::fromUtf8(f->label), label);
+            continue;
+        }
+        if (f == &doc::settings_fields::cameraKeys.info) {
+            m_cameraKeys = new CameraKeysEditor(m_document, m_form);
+            m_cameraKeys->setObjectName(QStringLiteral("field:") + key);
+            connect(m_cameraKeys, &CameraKeysEditor::refused, m_error, &QLabel::setText);
+            form->addRow(QString::fromUtf8(f->label), m_cameraKeys);
             continue;
         }
         if (f->type == doc::FieldType::Custom) {

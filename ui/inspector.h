@@ -20,6 +20,7 @@ class Document;
 namespace ks::ui {
 
 class DensityAreasEditor;
+class CameraKeysEditor;
 class FieldEditor;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
@@ -67,6 +68,7 @@ private:
     std::vector<const doc::FieldInfo*> m_shown;
     std::vector<FieldEditor*> m_editors;
     DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas
+    CameraKeysEditor* m_cameraKeys = nullptr; ///< the document camera's keys
 };
 
 } // namespace ks::ui

@@ -4,6 +4,7 @@
 #include "canvas.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
+#include "document/commands/camera_key_commands.h"
 #include "document/commands/set_camera_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
@@ -371,6 +372,29 @@ void MainWindow::createActions()
                               doc::describeError(m_document->scene(), e));
                 }
             });
+    connect(make(QStringLiteral("actionSetCameraKey"), tr("Set &Camera Key at Current Frame")),
+            &QAction::triggered, this, [this] {
+                if (!m_viewport)
+                    return;
+                try {
+                    m_document->undoStack()->push(doc::ChangeCameraKeys::setKey(
+                        m_document, m_viewport->camera().toCamera3D(), m_playback->currentFrame()));
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot set a camera key here"), doc::describeError(m_document->scene(), e));
+                }
+            });
+    connect(make(QStringLiteral("actionRemoveCameraKey"), tr("Remove Camera &Key at Current Frame")),
+            &QAction::triggered, this, [this] {
+                const int frame = m_playback->currentFrame();
+                try {
+                    if (QUndoCommand* command = doc::ChangeCameraKeys::removeKey(m_document, frame))
+                        m_document->undoStack()->push(command);
+                    else
+                        statusBar()->showMessage(tr("No camera key at frame %1").arg(frame), 4000);
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot remove the camera key"), doc::describeError(m_document->scene(), e));
+                }
+            });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
     overlay->setCheckable(true);
     overlay->setChecked(true);
@@ -514,6 +538,8 @@ void MainWindow::createMenus()
     if (m_viewport) {
         m_viewMenu->addActions(m_viewport->viewActions());
         m_viewMenu->addAction(action(QStringLiteral("actionUseViewAsCamera")));
+        m_viewMenu->addAction(action(QStringLiteral("actionSetCameraKey")));
+        m_viewMenu->addAction(action(QStringLiteral("actionRemoveCameraKey")));
         m_viewMenu->addSeparator();
     }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));

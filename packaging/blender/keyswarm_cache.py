@@ -16,6 +16,7 @@
 
 import array
 import json
+import math
 import os
 import sys
 from collections import OrderedDict
@@ -24,6 +25,7 @@ import bpy
 from bpy.app.handlers import persistent
 from bpy.props import StringProperty
 from bpy_extras.io_utils import ImportHelper
+from mathutils import Matrix, Vector
 
 bl_info = {
     "name": "Keyswarm cache",
@@ -197,6 +199,31 @@ def is_integer(value):
     return isinstance(value, int) and not isinstance(value, bool)
 
 
+def is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def check_view3d(view, where):
+    """A 3D camera of the manifest (camera.view3d, frames[].view3d): eye, target, up, projection,
+    vertical field of view in degrees, orthographic height."""
+    if not isinstance(view, dict):
+        raise CacheError("%s: must be an object" % where)
+    for key in ("position", "target", "up"):
+        value = view.get(key)
+        if not isinstance(value, list) or len(value) != 3 or not all(is_number(x) for x in value):
+            raise CacheError("%s.%s: must be three numbers" % (where, key))
+    if view.get("projection") not in ("perspective", "orthographic"):
+        raise CacheError("%s.projection: must be perspective or orthographic" % where)
+    if not is_number(view.get("fov")) or not 0.0 < view["fov"] < 180.0:
+        raise CacheError("%s.fov: must lie in (0, 180) degrees" % where)
+    if not is_number(view.get("orthoHeight")) or view["orthoHeight"] <= 0.0:
+        raise CacheError("%s.orthoHeight: must be positive" % where)
+    forward = Vector(view["target"]) - Vector(view["position"])
+    if forward.length == 0.0 or forward.normalized().cross(Vector(view["up"])).length <= 1e-6:
+        raise CacheError("%s: the eye must differ from the target, and up must not be parallel to the "
+                         "view direction" % where)
+
+
 def read_manifest(path):
     """The manifest as a dict, checked for what the importer needs: the frames and their PLYs."""
     try:
@@ -242,6 +269,11 @@ def read_manifest(path):
                 raise CacheError("%s: camera.%s: must be a number" % (path, key))
         if camera["visibleHeight"] <= 0 or camera["width"] < 1 or camera["height"] < 1:
             raise CacheError("%s: camera: visibleHeight, width and height must be positive" % path)
+        if "view3d" in camera:
+            check_view3d(camera["view3d"], "%s: camera.view3d" % path)
+    for i, entry in enumerate(frames):
+        if "view3d" in entry:
+            check_view3d(entry["view3d"], "%s: frames[%d].view3d" % (path, i))
     manifest["_plys"] = plys
     manifest["_counts"] = counts
     manifest["_folder"] = os.path.dirname(path)
@@ -509,6 +541,61 @@ def make_camera(name, camera):
     return obj
 
 
+def view_matrix(view):
+    """The world matrix of a Blender camera (looking down its local -z, +y up) at a Keyswarm 3D
+    camera's eye, turned to its target with its up: camera right is image right, as in Keyswarm."""
+    eye = Vector(view["position"])
+    forward = (Vector(view["target"]) - eye).normalized()
+    right = forward.cross(Vector(view["up"])).normalized()
+    up = right.cross(forward)
+    matrix = Matrix((right, up, -forward)).transposed().to_4x4()
+    matrix.translation = eye
+    return matrix
+
+
+def make_view3d_camera(name, manifest):
+    """Keyswarm's 3D camera (camera.view3d): perspective with its vertical field of view, or
+    orthographic `orthoHeight` tall. A camera move (frames[].view3d, written for a document with
+    camera keys) becomes a key on every cached frame, linear between them, so each frame is exactly
+    Keyswarm's camera of that frame."""
+    base = manifest["camera"]["view3d"]
+    data = bpy.data.cameras.new(name)
+    data.type = "PERSP" if base["projection"] == "perspective" else "ORTHO"
+    data.sensor_fit = "VERTICAL"
+    obj = bpy.data.objects.new(name, data)
+    obj.rotation_mode = "QUATERNION"
+    keyed = sorted((e["frame"], e["view3d"]) for e in manifest["frames"] if "view3d" in e)
+    views = [view for _, view in keyed] or [base]
+    distances = [(Vector(v["target"]) - Vector(v["position"])).length for v in views]
+    # Keyswarm draws nothing nearer than a thousandth of the eye-to-target distance.
+    data.clip_start = 1e-3 * min(distances)
+    data.clip_end = 1e4 * max(distances)
+
+    def apply(view):
+        obj.matrix_world = view_matrix(view)
+        data.angle_y = math.radians(view["fov"])
+        data.ortho_scale = view["orthoHeight"]
+
+    previous = None
+    for frame, view in keyed:
+        apply(view)
+        if previous is not None:
+            obj.rotation_quaternion.make_compatible(previous)
+        previous = obj.rotation_quaternion.copy()
+        for path in ("location", "rotation_quaternion"):
+            obj.keyframe_insert(path, frame=frame)
+        for path in ("lens", "ortho_scale"):
+            data.keyframe_insert(path, frame=frame)
+    if not keyed:
+        apply(base)
+    for owner in (obj, data):
+        if owner.animation_data and owner.animation_data.action:
+            for curve in owner.animation_data.action.fcurves:
+                for point in curve.keyframe_points:
+                    point.interpolation = "LINEAR"
+    return obj
+
+
 def set_up_scene(scene, manifest, camera_object):
     camera = keyswarm_camera(manifest)
     scene.render.fps = manifest["fps"]
@@ -579,7 +666,10 @@ def import_cache(context, path):
         look.get("sizeMultiplier", 1.0))
     obj.data.materials.append(material)
     context.collection.objects.link(obj)
-    camera_object = make_camera(title + " camera", keyswarm_camera(manifest))
+    if "view3d" in keyswarm_camera(manifest):
+        camera_object = make_view3d_camera(title + " camera", manifest)
+    else:
+        camera_object = make_camera(title + " camera", keyswarm_camera(manifest))
     context.collection.objects.link(camera_object)
     set_up_scene(scene, manifest, camera_object)
     ensure_handlers()

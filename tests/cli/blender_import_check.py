@@ -3,19 +3,21 @@
 # Blender ended up with into OUT (result.json, raw attribute arrays per frame, a Cycles render),
 # for the C++ test to compare with the PLY files and Keyswarm's own PNG. It judges nothing itself.
 #
-# ARGS: ADDON CACHE FRAME_A FRAME_B OUT OTHER_LAYOUT BAD_CACHE...
+# ARGS: ADDON CACHE FRAME_A FRAME_B OUT OTHER_LAYOUT KEYED BAD_CACHE...
 #   OTHER_LAYOUT is a cache whose frame FRAME_A is a PLY in another layout than Keyswarm's;
+#   KEYED is a cache rendered through a keyframed perspective camera (settings.camera.keys);
 #   each BAD_CACHE is a folder or manifest path the import must refuse; its message is recorded.
 
 import array
 import json
+import math
 import os
 import sys
 
 import bpy
 
-addon, cache, frame_a, frame_b, out, other_layout = sys.argv[sys.argv.index("--") + 1:][:6]
-bad_caches = sys.argv[sys.argv.index("--") + 7:]
+addon, cache, frame_a, frame_b, out, other_layout, keyed = sys.argv[sys.argv.index("--") + 1:][:7]
+bad_caches = sys.argv[sys.argv.index("--") + 8:]
 frame_a, frame_b = int(frame_a), int(frame_b)
 result = {}
 
@@ -112,6 +114,25 @@ dump("other_layout")
 os.remove(os.path.join(other_layout, "other.ply"))
 scene.frame_set(frame_a)
 result["points_after_removal"] = len(obj.data.vertices)
+
+# A keyframed perspective camera: Blender's camera at each frame, and a render of frame B through it.
+for other in list(bpy.data.objects):
+    bpy.data.objects.remove(other)
+bpy.ops.import_scene.keyswarm_cache(directory=keyed)
+scene = bpy.context.scene
+camera = scene.camera
+keyed_result = {"camera_type": camera.data.type, "sensor_fit": camera.data.sensor_fit, "frames": {}}
+for frame in (frame_a, frame_b):
+    scene.frame_set(frame)
+    world = camera.matrix_world
+    keyed_result["frames"][str(frame)] = {
+        "position": list(world.translation), "forward": list(-world.col[2].xyz),
+        "up": list(world.col[1].xyz), "fov": math.degrees(camera.data.angle_y)}
+scene.frame_start = scene.frame_end = frame_b
+scene.render.filepath = os.path.join(out, "keyed_")
+bpy.ops.render.render(animation=True)
+keyed_result["render"] = scene.render.frame_path(frame=frame_b)
+result["keyed"] = keyed_result
 
 with open(os.path.join(out, "result.json"), "w") as f:
     json.dump(result, f, indent=1)

@@ -22,6 +22,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -93,6 +94,24 @@ QByteArray sceneWithView()
     return QJsonDocument(doc).toJson();
 }
 
+/// sceneWithView() seen through a perspective camera that moves from kFrameA to kFrameB (camera keys).
+QByteArray sceneWithCameraMove()
+{
+    QJsonObject doc = QJsonDocument::fromJson(sceneWithView()).object();
+    QJsonObject settings = doc.value("settings").toObject();
+    const QJsonArray target{kCenterX, kCenterY, 0.0};
+    settings["camera"] = QJsonObject{
+        {"position", QJsonArray{0.0, 0.0, 3.0}},
+        {"target", target},
+        {"fov", 45.0},
+        {"keys", QJsonArray{QJsonObject{{"frame", kFrameA}, {"position", QJsonArray{-1.4, 0.7, 2.6}},
+                                        {"target", target}, {"fov", 50.0}},
+                            QJsonObject{{"frame", kFrameB}, {"position", QJsonArray{1.1, 0.5, 2.4}},
+                                        {"target", target}, {"up", QJsonArray{0.1, 1.0, 0.0}}, {"fov", 44.0}}}}};
+    doc["settings"] = settings;
+    return QJsonDocument(doc).toJson();
+}
+
 /// Floats (or ints) Blender wrote with array.tofile: native byte order, which is this machine's.
 template <typename T> std::vector<T> readArray(const QString& path)
 {
@@ -150,6 +169,7 @@ private:
     QString m_cache;
     QString m_out;
     QString m_otherLayout;
+    QString m_keyed;
     QJsonObject m_result;
 
     QString ply(int frame) const
@@ -222,6 +242,15 @@ private slots:
              QStringLiteral("--size"), QStringLiteral("%1x%2").arg(kWidth).arg(kHeight),
              QStringLiteral("--progress"), QStringLiteral("none")});
         KS_EXPECT_EXIT(rendered, 0);
+        const QString keyedScene = m_work.filePath(QStringLiteral("letter-s-camera-move.keyswarm"));
+        QVERIFY(writeAll(keyedScene, sceneWithCameraMove()));
+        m_keyed = m_work.filePath(QStringLiteral("keyed"));
+        const CliResult keyedRender = runKeyswarm(
+            {QStringLiteral("render"), keyedScene, QStringLiteral("-o"), m_keyed, QStringLiteral("--ply"),
+             QStringLiteral("--frames"), QStringLiteral("%1-%2").arg(kFrameA).arg(kFrameB),
+             QStringLiteral("--size"), QStringLiteral("%1x%2").arg(kWidth).arg(kHeight),
+             QStringLiteral("--progress"), QStringLiteral("none")});
+        KS_EXPECT_EXIT(keyedRender, 0);
 
         // Caches the import must refuse, each for its own reason.
         const QString empty = m_work.filePath(QStringLiteral("empty"));
@@ -300,7 +329,7 @@ private slots:
                        QStringLiteral("--python-exit-code"), QStringLiteral("1"), QStringLiteral("--python"),
                        sourcePath(QStringLiteral("tests/cli/blender_import_check.py")), QStringLiteral("--"),
                        sourcePath(QStringLiteral("packaging/blender/keyswarm_cache.py")), m_cache,
-                       QString::number(kFrameA), QString::number(kFrameB), m_out, m_otherLayout, empty,
+                       QString::number(kFrameA), QString::number(kFrameB), m_out, m_otherLayout, m_keyed, empty,
                        notJson, truncated, missing, noPly, miscounted});
         QVERIFY2(process.waitForStarted(30000), "could not start blender");
         const bool finished = process.waitForFinished(240000);
@@ -431,6 +460,51 @@ private slots:
               kFrameB, other, kFrameA);
         QVERIFY2(same >= kMinIoU, qPrintable(QStringLiteral("IoU %1 < %2").arg(same).arg(kMinIoU)));
         // The render was started at frame A's state: it shows frame B, not what was on screen.
+        QVERIFY(same > other);
+    }
+
+    void aCameraMoveBecomesAKeyedPerspectiveCamera()
+    {
+        const QJsonObject keyed = m_result.value("keyed").toObject();
+        QCOMPARE(keyed.value("camera_type").toString(), QStringLiteral("PERSP"));
+        QCOMPARE(keyed.value("sensor_fit").toString(), QStringLiteral("VERTICAL"));
+        const QJsonObject manifest =
+            QJsonDocument::fromJson(readAll(QDir(m_keyed).filePath(QStringLiteral("manifest.json")))).object();
+        const auto vec = [](const QJsonValue& v) {
+            const QJsonArray a = v.toArray();
+            return Eigen::Vector3d(a.at(0).toDouble(), a.at(1).toDouble(), a.at(2).toDouble());
+        };
+        int checked = 0;
+        for (const QJsonValue& entry : manifest.value("frames").toArray()) {
+            const QJsonObject frame = entry.toObject();
+            const QString number = QString::number(frame.value("frame").toInt());
+            if (!keyed.value("frames").toObject().contains(number))
+                continue;
+            // Blender's camera at that frame is the manifest's camera of that frame.
+            const QJsonObject view = frame.value("view3d").toObject();
+            const QJsonObject blender = keyed.value("frames").toObject().value(number).toObject();
+            const Eigen::Vector3d eye = vec(view.value("position"));
+            const Eigen::Vector3d forward = (vec(view.value("target")) - eye).normalized();
+            const Eigen::Vector3d up = forward.cross(vec(view.value("up"))).normalized().cross(forward);
+            QVERIFY((vec(blender.value("position")) - eye).norm() < 1e-5);
+            QVERIFY((vec(blender.value("forward")) - forward).norm() < 1e-5);
+            QVERIFY((vec(blender.value("up")) - up).norm() < 1e-5);
+            QVERIFY(std::abs(blender.value("fov").toDouble() - view.value("fov").toDouble()) < 1e-4);
+            ++checked;
+        }
+        QCOMPARE(checked, 2);
+
+        const QImage blender(keyed.value("render").toString());
+        QVERIFY2(!blender.isNull(), "Blender wrote no render through the keyed camera");
+        const auto keyedPng = [this](int frame) {
+            return QImage(QDir(m_keyed).filePath(QStringLiteral("frame_%1.png").arg(frame, 4, 10, QLatin1Char('0'))));
+        };
+        const std::vector<bool> drawn = coverage(blender);
+        const double same = iou(drawn, coverage(keyedPng(kFrameB)));
+        const double other = iou(drawn, coverage(keyedPng(kFrameA)));
+        qInfo("IoU through the keyed perspective camera, Blender vs Keyswarm: %.3f at frame %d, %.3f against "
+              "frame %d", same, kFrameB, other, kFrameA);
+        QVERIFY2(same >= kMinIoU, qPrintable(QStringLiteral("IoU %1 < %2").arg(same).arg(kMinIoU)));
         QVERIFY(same > other);
     }
 };

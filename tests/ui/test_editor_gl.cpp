@@ -5,11 +5,13 @@
 // HiDPI), for looking at the colours.
 #include "canvas.h"
 #include "document/document.h"
+#include "inspector.h"
 #include "editor_app.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "viewport.h"
 
+#include <QPushButton>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -23,6 +25,7 @@ private slots:
     void opensOnTheDefaultScenePlaying();
     void aColdJumpShowsProgressAndPausedSaysSo();
     void anOrbitedViewBecomesTheRenderCameraInOneUndoStep();
+    void cameraKeysAreSetFromTheViewAndRemovedInTheInspector();
 };
 
 void TestEditorGl::opensOnTheDefaultScenePlaying()
@@ -139,6 +142,61 @@ void TestEditorGl::anOrbitedViewBecomesTheRenderCameraInOneUndoStep()
     QVERIFY(camera->validate().isEmpty());
     window.document()->undoStack()->undo();
     QVERIFY(!window.document()->scene().settings.camera);
+}
+
+void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
+{
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openDefaultScene();
+    window.playback()->pause();
+    ui::Viewport* viewport = window.viewport();
+    QVERIFY(viewport);
+    viewport->setPerspective(true);
+    QAction* set = window.findChild<QAction*>(QStringLiteral("actionSetCameraKey"));
+    QAction* remove = window.findChild<QAction*>(QStringLiteral("actionRemoveCameraKey"));
+    QVERIFY(set && remove);
+    QUndoStack* undo = window.document()->undoStack();
+
+    window.playback()->seek(0);
+    const int steps = undo->count();
+    set->trigger();
+    QCOMPARE(undo->count(), steps + 1); // the first key also makes the camera: still one step
+    const QPoint start(viewport->width() / 2, viewport->height() / 2);
+    QTest::mousePress(viewport, Qt::MiddleButton, {}, start);
+    QTest::mouseMove(viewport, start + QPoint(80, 30));
+    QTest::mouseRelease(viewport, Qt::MiddleButton, {}, start + QPoint(80, 30));
+    window.playback()->seek(40);
+    QTRY_COMPARE(window.playback()->currentFrame(), 40);
+    set->trigger();
+    QCOMPARE(undo->count(), steps + 2);
+    const doc::Settings& s = window.document()->scene().settings;
+    QCOMPARE(s.cameraKeys.size(), std::size_t{2});
+    QCOMPARE(s.cameraKeys[1].frame, std::int64_t{40});
+    QVERIFY((s.cameraKeys[1].position - viewport->camera().eye()).norm() < 1e-9);
+    QVERIFY((s.cameraKeys[0].position - s.cameraKeys[1].position).norm() > 1e-3);
+
+    // The inspector lists them under Camera, each with a Remove button.
+    window.inspector()->showItem(doc::ItemKind::Settings, 0);
+    QPushButton* removeFirst = window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:0"));
+    QVERIFY(removeFirst);
+    QVERIFY(window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:40")));
+    removeFirst->click();
+    QCOMPARE(undo->count(), steps + 3);
+    QCOMPARE(s.cameraKeys.size(), std::size_t{1});
+    QTRY_VERIFY(!window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:0")));
+    // The menu removes the key at the playhead.
+    remove->trigger();
+    QVERIFY(window.document()->scene().settings.cameraKeys.empty());
+    undo->undo();
+    QCOMPARE(window.document()->scene().settings.cameraKeys.size(), std::size_t{1});
+    while (undo->count() > steps)
+        undo->undo();
+    QVERIFY(!window.document()->scene().settings.camera);
+    undo->setClean();
 }
 
 int main(int argc, char** argv)

@@ -7,10 +7,15 @@
 
 #include "cgal_mesh_check.h"
 
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/point_generators_3.h>
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 using namespace ks;
 
@@ -70,6 +75,38 @@ private slots:
         }
         QVERIFY2(near >= particles.size() * 99 / 100, qPrintable(QString::number(near)));
         QCOMPARE(exact, particles.size());
+    }
+
+    void surfaceArrivalCoversTheMesh()
+    {
+        // Coverage: points of the mesh itself (its vertices, and CGAL's own area-uniform random
+        // points on its triangles) each have a particle within kCoverRadius mean spacings, the
+        // mean spacing being sqrt(area / particles): the fill leaves no bald patch.
+        constexpr double kCoverRadius = 1.5;
+        const doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+        const auto mesh = doc::resolveShape(scene, meshShapeIndex(scene), doc::exampleDir()).mesh;
+        QVERIFY(mesh.has_value());
+        const SM sm = toSurfaceMesh(*mesh);
+        const auto particles = atArrival(scene);
+        using Traits = CGAL::Search_traits_3<K>;
+        using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+        const Search::Tree tree(particles.begin(), particles.end());
+        const double spacing = std::sqrt(CGAL::Polygon_mesh_processing::area(sm) / static_cast<double>(particles.size()));
+
+        std::vector<K::Point_3> probes;
+        for (const auto v : vertices(sm))
+            probes.push_back(sm.point(v));
+        CGAL::Random random(16);
+        CGAL::Random_points_in_triangle_mesh_3<SM> onSurface(sm, random);
+        std::copy_n(onSurface, 20000, std::back_inserter(probes));
+        double worst = 0.0;
+        for (const K::Point_3& q : probes) {
+            const Search search(tree, q, 1);
+            worst = std::max(worst, std::sqrt(search.begin()->second));
+        }
+        qInfo("%zu mesh points: the farthest is %.3f mean spacings (%.4g u) from a particle; stated radius %.1f",
+              probes.size(), worst / spacing, worst, kCoverRadius);
+        QVERIFY2(worst <= kCoverRadius * spacing, qPrintable(QString::number(worst / spacing)));
     }
 
     void volumeArrivalIsInside()
