@@ -163,6 +163,7 @@ void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
 
     window.playback()->seek(0);
     const int steps = undo->count();
+    QCOMPARE(undo->index(), steps);
     set->trigger();
     QCOMPARE(undo->count(), steps + 1); // the first key also makes the camera: still one step
     const QPoint start(viewport->width() / 2, viewport->height() / 2);
@@ -193,8 +194,7 @@ void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
     QVERIFY(window.document()->scene().settings.cameraKeys.empty());
     undo->undo();
     QCOMPARE(window.document()->scene().settings.cameraKeys.size(), std::size_t{1});
-    while (undo->count() > steps)
-        undo->undo();
+    undo->setIndex(steps);
     QVERIFY(!window.document()->scene().settings.camera);
     undo->setClean();
 }
