@@ -9,6 +9,7 @@
 #include "document/fields/obstacle_fields.h"
 #include "document/fields/shape_fields.h"
 #include "document/fields/source_fields.h"
+#include "mesh_outline.h"
 
 #include <QEvent>
 #include <QFileInfo>
@@ -337,7 +338,12 @@ void Canvas::rebuild()
         const doc::Shape& shape = scene.shapes[i];
         QPainterPath path;
         try {
-            path = pathOf(doc::resolveShape(scene, i, m_assetDir).shape);
+            const doc::ResolvedShape resolved = doc::resolveShape(scene, i, m_assetDir);
+            // A mesh shows its projection onto the drawing plane (its bounds when too large).
+            if (resolved.mesh)
+                path = projectedMeshPath(*resolved.mesh);
+            if (path.isEmpty())
+                path = pathOf(resolved.shape);
         } catch (const doc::DocumentError& e) {
             // Drawn shapes still show their raw outline so a bad polygon can be fixed by hand.
             if (shape.origin == doc::ShapeOrigin::Drawn)

@@ -19,6 +19,7 @@
 #include "export_dialog.h"
 #include "inspector.h"
 #include "item_actions.h"
+#include "item_bounds.h"
 #include "item_adder.h"
 #include "item_selection.h"
 #include "number_format.h"
@@ -345,8 +346,15 @@ void MainWindow::createActions()
     connect(make(QStringLiteral("actionAddKeyframe"), tr("Add &Keyframe"), QKeySequence(Qt::Key_K)),
             &QAction::triggered, this, [this] { addKeyframeForSelection(m_playback->currentFrame()); });
 
-    QAction* fit = make(QStringLiteral("actionFitView"), tr("&Fit View"), QKeySequence(Qt::Key_F));
+    QAction* fit = make(QStringLiteral("actionFitView"), tr("&Frame Selected / Fit View"), QKeySequence(Qt::Key_F));
+    fit->setToolTip(tr("Frames the selected item in the viewport; with nothing selected, the export frame "
+                       "(a turned view: the particles)"));
     connect(fit, &QAction::triggered, this, [this] {
+        if (const auto item = m_selection->current(); item && m_viewport)
+            if (const auto box = itemBounds(m_document->scene(), *item, m_assetDir)) {
+                m_viewport->frameBox((*box)[0], (*box)[1]);
+                return;
+            }
         if (m_viewport && !m_viewport->camera().isFrontOrthographic()) {
             // A turned or perspective view frames what it shows in 3D: the particles.
             m_viewport->frameParticles();

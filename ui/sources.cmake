@@ -17,6 +17,8 @@ add_library(keyswarm_ui STATIC
     field_editor.h field_editor.cpp
     inspector.h inspector.cpp
     item_ref.h item_ref.cpp
+    item_bounds.h item_bounds.cpp
+    mesh_outline.h mesh_outline.cpp
     item_selection.h item_selection.cpp
     item_actions.h item_actions.cpp
     outliner_model.h outliner_model.cpp

@@ -250,6 +250,13 @@ void Viewport::frameParticles()
         lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
         hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
     }
+    frameBox(lo, hi);
+}
+
+void Viewport::frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+    if (!lo.allFinite() || !hi.allFinite())
+        return;
     m_autoFit = false;
     m_camera.frameBox(lo, hi, size().isEmpty() ? QSize(640, 360) : size());
     update();

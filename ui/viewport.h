@@ -83,6 +83,8 @@ public:
     void setPerspective(bool perspective);
     /// Frame the shown particles (their box, sprite radii included) from the current direction.
     void frameParticles();
+    /// Frame the scene box [lo, hi] (a selected item's bounds) from the current direction.
+    void frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
     /// Front, top, side, perspective (checkable) and frame particles, with their numpad shortcuts;
     /// they work while the viewport's window is active (the main window lists them in its View menu).
     QList<QAction*> viewActions() const { return m_viewActions; }

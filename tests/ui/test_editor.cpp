@@ -9,6 +9,7 @@
 #include "document/scene_writer.h"
 #include "editor_app.h"
 #include "inspector.h"
+#include "item_bounds.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "timeline.h"
@@ -119,6 +120,7 @@ private slots:
     void inspectorEditsAreValidatedCommands();
     void importingAnSvgAddsAShape();
     void importingAMeshMakesA3dTarget();
+    void aMeshShowsOnTheCanvasAsItsProjection();
     void autosaveAndRecoveryAfterAKill();
     void aDragIsOneUndoStepAndTwoDragsAreTwo();
     void closePromptSaveDiscardCancel();
@@ -391,6 +393,42 @@ void TestEditor::importingAMeshMakesA3dTarget()
     const QString data = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/");
     QVERIFY(!m_window->canvas()->importFile(doc::ShapeOrigin::Mesh, data + QStringLiteral("broken.svg")));
     QCOMPARE(m_window->document()->undoStack()->count(), undoCount);
+}
+
+void TestEditor::aMeshShowsOnTheCanvasAsItsProjection()
+{
+    // The torus lies in the drawing plane (axis z): the canvas shows its ring, so a click in the
+    // hole misses it, a click on the ring selects it, a drag moves it (one undo step), and Frame
+    // Selected gets the mesh's 3D box.
+    const QString torus = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/resources/examples/torus.ply");
+    ui::Canvas* canvas = m_window->canvas();
+    const auto id = canvas->importFile(doc::ShapeOrigin::Mesh, torus);
+    QVERIFY(id);
+    canvas->setTool(ui::Canvas::Tool::Select);
+    canvas->fitFrame();
+    const doc::Scene& scene = m_window->document()->scene();
+    const auto box = ui::itemBounds(scene, {doc::ItemKind::Shape, *id}, QDir::current());
+    QVERIFY(box);
+    const Eigen::Vector3d lo = (*box)[0], hi = (*box)[1];
+    QVERIFY(hi.z() - lo.z() > 0.1 * (hi.x() - lo.x())); // a 3D box, not the flat outline
+    const QPointF centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()));
+    // The ring's middle: the major radius is 1 / 1.35 of the outer one.
+    const QPointF onRing(centre.x() + 0.5 * (hi.x() - lo.x()) / 1.35, centre.y());
+    canvas->selectShape(std::nullopt);
+    QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->toWidget(centre));
+    QVERIFY(!canvas->selectedShape());
+    QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->toWidget(onRing));
+    QCOMPARE(canvas->selectedShape(), id);
+
+    const doc::Placement before = scene.findShape(*id)->placement;
+    const int steps = m_window->document()->undoStack()->count();
+    drag(canvas->viewport(), canvas->toWidget(onRing), canvas->toWidget(onRing) + QPoint(40, 0));
+    QCOMPARE(m_window->document()->undoStack()->count(), steps + 1);
+    const doc::Placement after = m_window->document()->scene().findShape(*id)->placement;
+    QVERIFY(after.offsetX > before.offsetX);
+    const auto moved = ui::itemBounds(m_window->document()->scene(), {doc::ItemKind::Shape, *id}, QDir::current());
+    QVERIFY(moved && (*moved)[0].x() > lo.x());
+    m_window->document()->undoStack()->undo();
 }
 
 void TestEditor::autosaveAndRecoveryAfterAKill()
