@@ -220,6 +220,34 @@ void MainWindow::createItemEditing()
     connectSelection();
 }
 
+void MainWindow::updateMeshGhost()
+{
+    if (!m_viewport)
+        return;
+    // The selected mesh shape, or the mesh a selected keyframe forms.
+    const doc::Scene& scene = m_document->scene();
+    std::optional<std::uint32_t> shapeId;
+    if (const auto item = m_selection->current()) {
+        if (item->kind == doc::ItemKind::Shape)
+            shapeId = item->id;
+        else if (const doc::Keyframe* k = item->kind == doc::ItemKind::Keyframe ? scene.findKeyframe(item->id) : nullptr;
+                 k && k->target.kind == doc::TargetKind::Shape)
+            shapeId = k->target.shape;
+    }
+    for (std::size_t i = 0; shapeId && i < scene.shapes.size(); ++i) {
+        if (scene.shapes[i].id != *shapeId || scene.shapes[i].origin != doc::ShapeOrigin::Mesh)
+            continue;
+        try {
+            const doc::ResolvedShape resolved = doc::resolveShape(scene, i, m_assetDir);
+            m_viewport->setGhostMesh(resolved.mesh ? &*resolved.mesh : nullptr);
+            return;
+        } catch (const doc::DocumentError&) {
+            break; // a mesh that does not load shows no ghost
+        }
+    }
+    m_viewport->setGhostMesh(nullptr);
+}
+
 void MainWindow::connectSelection()
 {
     // Every view reports what the user picked to the one ItemSelection and shows what it holds.
@@ -232,7 +260,9 @@ void MainWindow::connectSelection()
     connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
         m_selection->select(ItemRef{kindOfLane(lane), lane.id});
     });
+    connect(m_document, &doc::Document::changed, this, [this] { updateMeshGhost(); });
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
+        updateMeshGhost();
         const bool onCanvas =
             item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
                      item->kind == doc::ItemKind::Obstacle);

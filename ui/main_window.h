@@ -97,6 +97,8 @@ protected:
 private:
     void createItemEditing();
     void connectSelection();
+    /// Shows the selected mesh shape (or the one a selected keyframe forms) as the viewport's ghost.
+    void updateMeshGhost();
     void createActions();
     void createTimelineActions();
     void connectViewportStatus();

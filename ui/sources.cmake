@@ -19,6 +19,7 @@ add_library(keyswarm_ui STATIC
     item_ref.h item_ref.cpp
     item_bounds.h item_bounds.cpp
     mesh_outline.h mesh_outline.cpp
+    mesh_ghost.h mesh_ghost.cpp
     item_selection.h item_selection.cpp
     item_actions.h item_actions.cpp
     outliner_model.h outliner_model.cpp

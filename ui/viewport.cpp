@@ -253,6 +253,12 @@ void Viewport::frameParticles()
     frameBox(lo, hi);
 }
 
+void Viewport::setGhostMesh(const geometry::Mesh* mesh)
+{
+    m_ghost.set(mesh);
+    update();
+}
+
 void Viewport::frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
 {
     if (!lo.allFinite() || !hi.allFinite())
@@ -371,12 +377,14 @@ void Viewport::paintGL()
         return;
     drawSprites(pixels);
     resolve(pixels);
-    if (!m_exportFrame.isEmpty() || isShowingProgress()) {
+    if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty()) {
         // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
         // by QWidget::grab() and the frame and progress would be missing from window grabs.
         QOpenGLPaintDevice device(pixels);
         device.setDevicePixelRatio(devicePixelRatioF());
         QPainter painter(&device);
+        if (!m_ghost.empty())
+            m_ghost.draw(painter, m_camera, size());
         if (!m_exportFrame.isEmpty())
             drawExportFrame(painter);
         if (isShowingProgress())

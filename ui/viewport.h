@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/render_settings.h"
+#include "mesh_ghost.h"
 #include "sprite_frame.h"
 #include "view_camera.h"
 
@@ -85,6 +86,10 @@ public:
     void frameParticles();
     /// Frame the scene box [lo, hi] (a selected item's bounds) from the current direction.
     void frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+    /// The selected mesh shape, drawn as a faint wireframe over the particles; nullptr: none.
+    void setGhostMesh(const geometry::Mesh* mesh);
+    /// Edges of the mesh ghost drawn (0: none).
+    std::size_t ghostEdges() const { return m_ghost.edgeCount(); }
     /// Front, top, side, perspective (checkable) and frame particles, with their numpad shortcuts;
     /// they work while the viewport's window is active (the main window lists them in its View menu).
     QList<QAction*> viewActions() const { return m_viewActions; }
@@ -142,6 +147,7 @@ private:
     QOpenGLExtraFunctions* m_gl = nullptr;
     QString m_unavailable;
     QRectF m_exportFrame;
+    MeshGhost m_ghost;
     PlaybackStatus m_status;
     int m_wanted = -1;
     int m_progressReached = -1;

@@ -6,6 +6,7 @@
 #include "canvas.h"
 #include "document/document.h"
 #include "inspector.h"
+#include "item_selection.h"
 #include "editor_app.h"
 #include "main_window.h"
 #include "playback_controller.h"
@@ -26,6 +27,7 @@ private slots:
     void aColdJumpShowsProgressAndPausedSaysSo();
     void anOrbitedViewBecomesTheRenderCameraInOneUndoStep();
     void cameraKeysAreSetFromTheViewAndRemovedInTheInspector();
+    void aSelectedMeshIsGhostedAndFramed();
 };
 
 void TestEditorGl::opensOnTheDefaultScenePlaying()
@@ -197,6 +199,31 @@ void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
     undo->setIndex(steps);
     QVERIFY(!window.document()->scene().settings.camera);
     undo->setClean();
+}
+
+void TestEditorGl::aSelectedMeshIsGhostedAndFramed()
+{
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openDefaultScene();
+    window.playback()->pause();
+    ui::Viewport* viewport = window.viewport();
+    QVERIFY(viewport);
+    const QString torus = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/resources/examples/torus.ply");
+    const auto id = window.canvas()->importFile(doc::ShapeOrigin::Mesh, torus);
+    QVERIFY(id);
+    window.selection()->select(ui::ItemRef{doc::ItemKind::Shape, *id});
+    // The torus's 48 x 16 quads as triangles: 48 * 16 * 3 distinct edges.
+    QCOMPARE(viewport->ghostEdges(), std::size_t{48 * 16 * 3});
+    const double before = viewport->camera().viewHeight();
+    window.findChild<QAction*>(QStringLiteral("actionFitView"))->trigger(); // F: frame the torus
+    QVERIFY(viewport->camera().viewHeight() != before);
+    window.selection()->select(std::nullopt);
+    QCOMPARE(viewport->ghostEdges(), std::size_t{0});
+    window.document()->undoStack()->setClean();
 }
 
 int main(int argc, char** argv)
