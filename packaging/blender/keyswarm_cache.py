@@ -564,7 +564,8 @@ def make_view3d_camera(name, manifest):
     data.sensor_fit = "VERTICAL"
     obj = bpy.data.objects.new(name, data)
     obj.rotation_mode = "QUATERNION"
-    keyed = sorted((e["frame"], e["view3d"]) for e in manifest["frames"] if "view3d" in e)
+    keyed = sorted(((e["frame"], e["view3d"]) for e in manifest["frames"] if "view3d" in e),
+                   key=lambda frame_and_view: frame_and_view[0])
     views = [view for _, view in keyed] or [base]
     distances = [(Vector(v["target"]) - Vector(v["position"])).length for v in views]
     # Keyswarm draws nothing nearer than a thousandth of the eye-to-target distance.

@@ -338,6 +338,43 @@ private slots:
         QCOMPARE(m->frames.size(), std::size_t(2)); // frames 100 and 101 are whole
     }
 
+    void aCameraMoveIsDrawnAgainFromTheCache()
+    {
+        // letter-s through a perspective camera that moves over the cached frames: the manifest
+        // records each frame's camera, and the frames drawn from the cache are the same bytes.
+        QJsonObject doc = QJsonDocument::fromJson(readAll(example(QStringLiteral("letter-s")))).object();
+        QJsonObject settings = doc.value("settings").toObject();
+        settings["camera"] = QJsonObject{
+            {"position", QJsonArray{0.0, 0.0, 3.0}},
+            {"keys", QJsonArray{QJsonObject{{"frame", kFirst}, {"position", QJsonArray{-1.0, 0.5, 2.8}},
+                                            {"target", QJsonArray{0.0, 0.0, 0.0}}},
+                                QJsonObject{{"frame", kLast}, {"position", QJsonArray{1.0, 0.2, 2.5}},
+                                            {"target", QJsonArray{0.1, 0.0, 0.0}}, {"fov", 30.0}}}}};
+        doc["settings"] = settings;
+        const QString scene = path(QStringLiteral("camera-move.keyswarm"));
+        QVERIFY(writeAll(scene, QJsonDocument(doc).toJson()));
+        const QString cache = path(QStringLiteral("camera-move-cache"));
+        const CliResult rendered =
+            runKeyswarm({QStringLiteral("render"), scene, QStringLiteral("-o"), cache, QStringLiteral("--size"),
+                         QStringLiteral("160x90"), QStringLiteral("--frames"),
+                         QStringLiteral("%1-%2").arg(kFirst).arg(kLast), QStringLiteral("--ply")});
+        KS_EXPECT_EXIT(rendered, 0);
+        const auto m = readManifest(cache);
+        QVERIFY(m);
+        QCOMPARE(m->frames.size(), static_cast<std::size_t>(kLast - kFirst + 1));
+        for (const ks::render::ManifestFrame& f : m->frames)
+            QVERIFY(f.view3d);
+        QVERIFY(m->frames.front().view3d->position != m->frames.back().view3d->position);
+        const QString again = path(QStringLiteral("camera-move-again"));
+        const CliResult drawn =
+            runKeyswarm({QStringLiteral("render"), QStringLiteral("--from-cache"), cache, QStringLiteral("-o"), again});
+        KS_EXPECT_EXIT(drawn, 0);
+        for (const ks::render::ManifestFrame& f : m->frames)
+            QVERIFY2(readAll(QDir(again).filePath(f.png)) == readAll(QDir(cache).filePath(f.png)), qPrintable(f.png));
+        QVERIFY(readAll(QDir(cache).filePath(m->frames.front().png)) !=
+                readAll(QDir(m_cache).filePath(m->frames.front().png)));
+    }
+
     void framesOutsideTheCacheAreRefused()
     {
         expectBadCache(m_cache, {QStringLiteral("--frames"), QStringLiteral("95-101")},
