@@ -346,9 +346,9 @@ private slots:
         QJsonObject settings = doc.value("settings").toObject();
         settings["camera"] = QJsonObject{
             {"position", QJsonArray{0.0, 0.0, 3.0}},
-            {"keys", QJsonArray{QJsonObject{{"frame", kFirst}, {"position", QJsonArray{-1.0, 0.5, 2.8}},
+            {"keys", QJsonArray{QJsonObject{{"frame", static_cast<qint64>(kFirst)}, {"position", QJsonArray{-1.0, 0.5, 2.8}},
                                             {"target", QJsonArray{0.0, 0.0, 0.0}}},
-                                QJsonObject{{"frame", kLast}, {"position", QJsonArray{1.0, 0.2, 2.5}},
+                                QJsonObject{{"frame", static_cast<qint64>(kLast)}, {"position", QJsonArray{1.0, 0.2, 2.5}},
                                             {"target", QJsonArray{0.1, 0.0, 0.0}}, {"fov", 30.0}}}}};
         doc["settings"] = settings;
         const QString scene = path(QStringLiteral("camera-move.keyswarm"));
