@@ -4,6 +4,7 @@
 #include "canvas.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
+#include "document/commands/camera_key_commands.h"
 #include "document/commands/set_camera_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
@@ -18,6 +19,7 @@
 #include "export_dialog.h"
 #include "inspector.h"
 #include "item_actions.h"
+#include "item_bounds.h"
 #include "item_adder.h"
 #include "item_selection.h"
 #include "number_format.h"
@@ -218,6 +220,34 @@ void MainWindow::createItemEditing()
     connectSelection();
 }
 
+void MainWindow::updateMeshGhost()
+{
+    if (!m_viewport)
+        return;
+    // The selected mesh shape, or the mesh a selected keyframe forms.
+    const doc::Scene& scene = m_document->scene();
+    std::optional<std::uint32_t> shapeId;
+    if (const auto item = m_selection->current()) {
+        if (item->kind == doc::ItemKind::Shape)
+            shapeId = item->id;
+        else if (const doc::Keyframe* k = item->kind == doc::ItemKind::Keyframe ? scene.findKeyframe(item->id) : nullptr;
+                 k && k->target.kind == doc::TargetKind::Shape)
+            shapeId = k->target.shape;
+    }
+    for (std::size_t i = 0; shapeId && i < scene.shapes.size(); ++i) {
+        if (scene.shapes[i].id != *shapeId || scene.shapes[i].origin != doc::ShapeOrigin::Mesh)
+            continue;
+        try {
+            const doc::ResolvedShape resolved = doc::resolveShape(scene, i, m_assetDir);
+            m_viewport->setGhostMesh(resolved.mesh ? &*resolved.mesh : nullptr);
+            return;
+        } catch (const doc::DocumentError&) {
+            break; // a mesh that does not load shows no ghost
+        }
+    }
+    m_viewport->setGhostMesh(nullptr);
+}
+
 void MainWindow::connectSelection()
 {
     // Every view reports what the user picked to the one ItemSelection and shows what it holds.
@@ -230,7 +260,9 @@ void MainWindow::connectSelection()
     connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
         m_selection->select(ItemRef{kindOfLane(lane), lane.id});
     });
+    connect(m_document, &doc::Document::changed, this, [this] { updateMeshGhost(); });
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
+        updateMeshGhost();
         const bool onCanvas =
             item && (item->kind == doc::ItemKind::Shape || item->kind == doc::ItemKind::Source ||
                      item->kind == doc::ItemKind::Obstacle);
@@ -344,8 +376,15 @@ void MainWindow::createActions()
     connect(make(QStringLiteral("actionAddKeyframe"), tr("Add &Keyframe"), QKeySequence(Qt::Key_K)),
             &QAction::triggered, this, [this] { addKeyframeForSelection(m_playback->currentFrame()); });
 
-    QAction* fit = make(QStringLiteral("actionFitView"), tr("&Fit View"), QKeySequence(Qt::Key_F));
+    QAction* fit = make(QStringLiteral("actionFitView"), tr("&Frame Selected / Fit View"), QKeySequence(Qt::Key_F));
+    fit->setToolTip(tr("Frames the selected item in the viewport; with nothing selected, the export frame "
+                       "(a turned view: the particles)"));
     connect(fit, &QAction::triggered, this, [this] {
+        if (const auto item = m_selection->current(); item && m_viewport)
+            if (const auto box = itemBounds(m_document->scene(), *item, m_assetDir)) {
+                m_viewport->frameBox((*box)[0], (*box)[1]);
+                return;
+            }
         if (m_viewport && !m_viewport->camera().isFrontOrthographic()) {
             // A turned or perspective view frames what it shows in 3D: the particles.
             m_viewport->frameParticles();
@@ -366,9 +405,36 @@ void MainWindow::createActions()
                 try {
                     m_document->undoStack()->push(
                         new doc::SetCamera(m_document, m_viewport->camera().toCamera3D()));
+                    if (!m_document->scene().settings.cameraKeys.empty())
+                        statusBar()->showMessage(tr("The camera has keys, which decide where it is at each frame: "
+                                                    "use Set Camera Key at Current Frame to change them"),
+                                                 8000);
                 } catch (const doc::DocumentError& e) {
                     showError(tr("Cannot use this view as the render camera"),
                               doc::describeError(m_document->scene(), e));
+                }
+            });
+    connect(make(QStringLiteral("actionSetCameraKey"), tr("Set &Camera Key at Current Frame")),
+            &QAction::triggered, this, [this] {
+                if (!m_viewport)
+                    return;
+                try {
+                    m_document->undoStack()->push(doc::ChangeCameraKeys::setKey(
+                        m_document, m_viewport->camera().toCamera3D(), m_playback->currentFrame()));
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot set a camera key here"), doc::describeError(m_document->scene(), e));
+                }
+            });
+    connect(make(QStringLiteral("actionRemoveCameraKey"), tr("Remove Camera &Key at Current Frame")),
+            &QAction::triggered, this, [this] {
+                const int frame = m_playback->currentFrame();
+                try {
+                    if (QUndoCommand* command = doc::ChangeCameraKeys::removeKey(m_document, frame))
+                        m_document->undoStack()->push(command);
+                    else
+                        statusBar()->showMessage(tr("No camera key at frame %1").arg(frame), 4000);
+                } catch (const doc::DocumentError& e) {
+                    showError(tr("Cannot remove the camera key"), doc::describeError(m_document->scene(), e));
                 }
             });
     QAction* overlay = make(QStringLiteral("actionOverlay"), tr("Show &Overlay"));
@@ -514,6 +580,8 @@ void MainWindow::createMenus()
     if (m_viewport) {
         m_viewMenu->addActions(m_viewport->viewActions());
         m_viewMenu->addAction(action(QStringLiteral("actionUseViewAsCamera")));
+        m_viewMenu->addAction(action(QStringLiteral("actionSetCameraKey")));
+        m_viewMenu->addAction(action(QStringLiteral("actionRemoveCameraKey")));
         m_viewMenu->addSeparator();
     }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));

@@ -15,9 +15,13 @@ add_library(keyswarm_ui STATIC
     number_format.h number_format.cpp
     canvas.h canvas.cpp
     density_areas_editor.h density_areas_editor.cpp
+    camera_keys_editor.h camera_keys_editor.cpp
     field_editor.h field_editor.cpp
     inspector.h inspector.cpp
     item_ref.h item_ref.cpp
+    item_bounds.h item_bounds.cpp
+    mesh_outline.h mesh_outline.cpp
+    mesh_ghost.h mesh_ghost.cpp
     item_selection.h item_selection.cpp
     item_actions.h item_actions.cpp
     outliner_model.h outliner_model.cpp

@@ -251,6 +251,19 @@ void Viewport::frameParticles()
         lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
         hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
     }
+    frameBox(lo, hi);
+}
+
+void Viewport::setGhostMesh(const geometry::Mesh* mesh)
+{
+    m_ghost.set(mesh);
+    update();
+}
+
+void Viewport::frameBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+    if (!lo.allFinite() || !hi.allFinite())
+        return;
     m_autoFit = false;
     m_camera.frameBox(lo, hi, size().isEmpty() ? QSize(640, 360) : size());
     update();
@@ -363,12 +376,14 @@ void Viewport::paintGL()
         return;
     drawSprites(pixels);
     resolve(pixels);
-    if (!m_exportFrame.isEmpty() || isShowingProgress()) {
+    if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty()) {
         // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
         // by QWidget::grab() and the frame and progress would be missing from window grabs.
         QOpenGLPaintDevice device(pixels);
         device.setDevicePixelRatio(devicePixelRatioF());
         QPainter painter(&device);
+        if (!m_ghost.empty())
+            m_ghost.draw(painter, m_camera, size());
         if (!m_exportFrame.isEmpty())
             drawExportFrame(painter);
         if (isShowingProgress())
