@@ -9,6 +9,7 @@ target_sources(keyswarm_geometry PRIVATE
     polygon_union.h polygon_union.cpp
     ring_simplification.h ring_simplification.cpp
     sampling.h sampling.cpp
+    poisson_disk_fill.h poisson_disk_fill.cpp
     assignment.h assignment.cpp parallel_for.h
     hungarian.h hungarian.cpp
     mesh.h mesh.cpp
@@ -24,3 +25,8 @@ if(KEYSWARM_SANITIZE)
     set_source_files_properties(polygon_union.cpp TARGET_DIRECTORY keyswarm_geometry
         PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
 endif()
+
+# Neither flag changes a computed value; without them GCC keeps the fill's candidate loops scalar
+# (sqrt may set errno, a comparison may trap).
+set_source_files_properties(poisson_disk_fill.cpp TARGET_DIRECTORY keyswarm_geometry
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -2,6 +2,8 @@
 
 #include "base/rng.h"
 #include "geometry/cdt_domains.h"
+#include "geometry/parallel_for.h"
+#include "geometry/poisson_disk_fill.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_validation.h"
 
@@ -136,7 +138,6 @@ struct ShapeSampler::Impl
         return (1.0 - r1) * tri[0] + r1 * (1.0 - r2) * tri[1] + r1 * r2 * tri[2];
     }
 
-    std::vector<Point> bridson(double radius, std::uint64_t seed) const;
     std::vector<Point> blueNoise(std::size_t count, std::uint64_t seed) const;
 };
 
@@ -255,101 +256,15 @@ double ShapeSampler::distanceToBoundary(const Point& p) const
     return std::sqrt(best);
 }
 
-/// Bridson 2007, "Fast Poisson disk sampling in arbitrary dimensions": grow from active points by
-/// trying k candidates in the annulus [r, 2r]. Thin letters split the domain into many pieces, so
-/// growth is re-seeded from a deterministic stream of uniform points until that stream stops finding
-/// free space: kMisses consecutive rejections, or a total budget, because darts into the last tiny
-/// gaps would otherwise cost O(N) each.
-std::vector<Point> ShapeSampler::Impl::bridson(double radius, std::uint64_t seed) const
-{
-    constexpr int kCandidates = 30;
-    const double cellSize = radius / std::sqrt(2.0);
-    const Point ext = bounds.max - bounds.min;
-    const long gx = std::max<long>(1, static_cast<long>(std::ceil(ext.x() / cellSize)) + 1);
-    const long gy = std::max<long>(1, static_cast<long>(std::ceil(ext.y() / cellSize)) + 1);
-    // A thin diagonal shape has a bounding box far larger than its area; refuse rather than
-    // allocate a grid of billions of cells.
-    if (static_cast<double>(gx) * static_cast<double>(gy) > static_cast<double>(1 << 26))
-        throw ShapeError("blue-noise sampling: the shape's bounding box is too large for its area at this "
-                         "count; use uniform random sampling");
-    std::vector<std::int32_t> grid(static_cast<std::size_t>(gx * gy), -1);
-    std::vector<Point> points;
-    std::vector<std::uint32_t> active;
-    const double r2 = radius * radius;
-
-    auto cellOf = [&](const Point& p) {
-        const long x = std::clamp(static_cast<long>((p.x() - bounds.min.x()) / cellSize), 0L, gx - 1);
-        const long y = std::clamp(static_cast<long>((p.y() - bounds.min.y()) / cellSize), 0L, gy - 1);
-        return std::pair{x, y};
-    };
-    auto isFree = [&](const Point& p) {
-        const auto [x0, y0] = cellOf(p);
-        for (long y = std::max(0L, y0 - 2); y <= std::min(gy - 1, y0 + 2); ++y)
-            for (long x = std::max(0L, x0 - 2); x <= std::min(gx - 1, x0 + 2); ++x) {
-                const std::int32_t k = grid[static_cast<std::size_t>(y * gx + x)];
-                if (k >= 0 && (points[static_cast<std::size_t>(k)] - p).squaredNorm() < r2)
-                    return false;
-            }
-        return true;
-    };
-    auto add = [&](const Point& p) {
-        const auto [x, y] = cellOf(p);
-        grid[static_cast<std::size_t>(y * gx + x)] = static_cast<std::int32_t>(points.size());
-        active.push_back(static_cast<std::uint32_t>(points.size()));
-        points.push_back(p);
-    };
-
-    using sim::RandomPurpose;
-    std::uint64_t draw = 0; // one counter for the whole fill keeps it a pure function of the seed
-    const std::uint64_t growId = 0xB1'0E'00'00ULL;
-    // randomBits(seed, growId, ShapeSampling, draw) with the counter-independent part hashed once.
-    const std::uint64_t grow = sim::randomStream(seed, growId, RandomPurpose::ShapeSampling);
-    const std::size_t expected = static_cast<std::size_t>(area / r2);
-    const std::size_t kMisses = 256 + expected / 32;
-    const std::size_t kBudget = 1024 + 2 * expected;
-    std::size_t misses = 0;
-    for (std::uint64_t seedId = 0; misses < kMisses && seedId < kBudget; ++seedId) {
-        const Point s = uniformPoint(seed, seedId);
-        if (!isFree(s)) {
-            ++misses;
-            continue;
-        }
-        misses = 0;
-        add(s);
-        while (!active.empty()) {
-            const std::uint64_t pick = sim::randomAt(grow, draw++);
-            const std::size_t slot = static_cast<std::size_t>(pick % active.size());
-            const Point centre = points[active[slot]];
-            bool found = false;
-            for (int k = 0; k < kCandidates && !found; ++k) {
-                const double u = sim::uniformDouble(sim::randomAt(grow, draw++));
-                const double v = sim::uniformDouble(sim::randomAt(grow, draw++));
-                // Area-uniform in the annulus: rho^2 uniform in [r^2, 4r^2].
-                const double rho = radius * std::sqrt(1.0 + 3.0 * u);
-                const double angle = 2.0 * 3.14159265358979323846 * v;
-                const Point c = centre + rho * Point(std::cos(angle), std::sin(angle));
-                // Both tests are pure; the cheaper one, which rejects most candidates, first.
-                if (isFree(c) && contains(c)) {
-                    add(c);
-                    found = true;
-                }
-            }
-            if (!found) {
-                active[slot] = active.back();
-                active.pop_back();
-            }
-        }
-    }
-    return points;
-}
-
 std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_t seed) const
 {
+    const FillDomain domain{bounds, area, [this](const Point& p) { return contains(p); },
+                            [this, seed](std::uint64_t id) { return uniformPoint(seed, id); }};
     double radius = std::sqrt(kBlueNoiseDensity * area / static_cast<double>(count));
-    std::vector<Point> pts = bridson(radius, seed);
+    std::vector<Point> pts = poissonDiskFill(domain, radius, seed);
     for (int attempt = 0; pts.size() < count && attempt < 40; ++attempt) {
         radius *= 0.9;
-        pts = bridson(radius, seed);
+        pts = poissonDiskFill(domain, radius, seed);
     }
     if (pts.size() < count) // pathological (e.g. count far above what floats can separate): top up
         for (std::uint64_t id = 0; pts.size() < count; ++id)
@@ -382,8 +297,11 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
             }
         return best;
     };
-    for (std::size_t i = 0; i < n; ++i)
-        nn[i] = nearest(i);
+    // Independent per point (nothing is removed yet), so the slices may run on any threads.
+    parallelFor(n, 4096, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            nn[i] = nearest(i);
+    });
     // Lazy priority queue on (nn distance, index): stale entries are skipped when popped.
     using Entry = std::pair<double, std::uint32_t>;
     std::vector<Entry> heap;
