@@ -13,6 +13,7 @@ target_sources(keyswarm_geometry PRIVATE
     hungarian.h hungarian.cpp
     mesh.h mesh.cpp
     mesh_sampling.h mesh_sampling.cpp
+    volume.h volume.cpp
     cdt_domains.h
 )
 
