@@ -7,6 +7,7 @@
 #include "geometry/assignment.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
+#include "geometry/volume.h"
 
 #include <algorithm>
 #include <cmath>
@@ -239,11 +240,19 @@ void World::Impl::activate(std::size_t index)
         t.ty.resize(chosen.size());
         t.tz.resize(chosen.size());
         for (std::size_t a = 0; a < areas.size(); ++a) {
-            std::vector<geometry::Point> pts;
+            // A plane area's points lie at its z; a volume's are drawn in 3D.
+            std::vector<geometry::Point3> pts;
+            const std::string where = at((field + ".density.areas").c_str(), a);
             try {
-                pts = sampleShape(areas[a].shape, counts[a], geometry::SamplingMethod::UniformRandom, mix64(kseed ^ a));
+                if (areas[a].volume) {
+                    pts = geometry::Volume(*areas[a].volume).sample(counts[a], mix64(kseed ^ a));
+                } else {
+                    for (const geometry::Point& q : sampleShape(areas[a].shape, counts[a],
+                                                                geometry::SamplingMethod::UniformRandom, mix64(kseed ^ a)))
+                        pts.emplace_back(q.x(), q.y(), areas[a].z);
+                }
             } catch (const std::exception& e) {
-                throw ValidationError(at((field + ".density.areas").c_str(), a) + ".shape", e.what());
+                throw ValidationError(where + (areas[a].volume ? ".volume" : ".shape"), e.what());
             }
             std::size_t next = 0;
             for (std::size_t c = 0; c < chosen.size(); ++c) {
@@ -253,7 +262,7 @@ void World::Impl::activate(std::size_t index)
                 t.area[c] = static_cast<std::uint32_t>(a);
                 t.tx[c] = static_cast<float>(pts[next].x());
                 t.ty[c] = static_cast<float>(pts[next].y());
-                t.tz[c] = static_cast<float>(areas[a].z);
+                t.tz[c] = static_cast<float>(pts[next].z());
                 ++next;
             }
         }

@@ -5,6 +5,7 @@
 #include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
+#include "geometry/volume.h"
 #include "sim/plausibility_def.h"
 #include "sim/region_def.h"
 
@@ -145,11 +146,13 @@ enum class DensityMethod {
 };
 
 /// One target area of a density keyframe: `count` particles, or `fraction` of the selection when
-/// count is 0.
+/// count is 0. The area is `shape` in the plane z = `z`, or, when `volume` is set, that solid
+/// (a box, a sphere or a closed mesh: its points are drawn in 3D and shape and z are unused).
 struct DensityAreaDef
 {
     geometry::Shape shape;
     double z = 0.0;
+    std::optional<geometry::VolumeDef> volume;
     std::uint64_t count = 0;
     double fraction = 0.0;
 

@@ -1,6 +1,8 @@
 #include "sim/world.h"
 #include "sim/world_impl.h"
 
+#include "geometry/shape_error.h"
+
 #include "base/rng.h"
 #include "geometry/morph.h"
 #include "sim/curl_noise.h"
@@ -95,16 +97,23 @@ void World::Impl::init()
     morphs.resize(def.keyframes.size());
     anchorOf.clear();
     obstacles.clear();
-    obMinX = obMinY = std::numeric_limits<double>::infinity();
-    obMaxX = obMaxY = -obMinX;
-    for (const auto& o : def.obstacles) {
+    obMinX = obMinY = obMinZ = std::numeric_limits<double>::infinity();
+    obMaxX = obMaxY = obMaxZ = -obMinX;
+    for (std::size_t i = 0; i < def.obstacles.size(); ++i) {
+        const ObstacleDef& o = def.obstacles[i];
         if (!o.enabled)
             continue;
-        obstacles.push_back(prepareObstacle(o));
+        try {
+            obstacles.push_back(prepareObstacle(o));
+        } catch (const geometry::ShapeError& e) {
+            throw ValidationError(at("obstacles", i) + ".mesh", e.what());
+        }
         obMinX = std::min(obMinX, obstacles.back().minX);
         obMinY = std::min(obMinY, obstacles.back().minY);
+        obMinZ = std::min(obMinZ, obstacles.back().minZ);
         obMaxX = std::max(obMaxX, obstacles.back().maxX);
         obMaxY = std::max(obMaxY, obstacles.back().maxY);
+        obMaxZ = std::max(obMaxZ, obstacles.back().maxZ);
     }
     std::uint64_t total = 0;
     for (const auto& s : def.sources)

@@ -8,6 +8,7 @@
 // world_plausibility.cpp and world_diagnostics.cpp.
 
 #include "geometry/morph.h"
+#include "geometry/volume.h"
 #include "sim/curl_noise.h"
 #include "sim/integrator.h"
 #include "sim/target_cache.h"
@@ -47,13 +48,15 @@ inline std::string at(const char* base, std::size_t i)
     return std::string(base) + "[" + std::to_string(i) + "]";
 }
 
-// An obstacle prepared for per-particle queries: bounds for a quick reject and, for polygons,
-// every edge of every ring (outer boundaries and holes), so the even-odd rule and the nearest edge
-// need no triangulation.
+// An obstacle prepared for per-particle queries: bounds for a quick reject (a prism's z bounds are
+// infinite), for polygons every edge of every ring (outer boundaries and holes), so the even-odd
+// rule and the nearest edge need no triangulation, and for the 3D kinds the prepared volume.
 struct ObstacleGeom
 {
     bool circle = true;
     double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+    double minZ = 0.0, maxZ = 0.0;
+    std::shared_ptr<const geometry::Volume> volume; // Sphere, Box, Mesh
     double cx = 0.0, cy = 0.0, radius = 0.0;
     std::vector<double> ax, ay, bx, by; // edges a -> b
     double restitution = 0.0;
@@ -94,7 +97,7 @@ struct World::Impl
     std::vector<KeyframeStats> stats;     // state, one per keyframe
     std::vector<KeyframeDiagnostics> diag; // derived from stats after every step
     std::vector<ObstacleGeom> obstacles;  // the enabled ones
-    double obMinX = 0.0, obMinY = 0.0, obMaxX = 0.0, obMaxY = 0.0;
+    double obMinX = 0.0, obMinY = 0.0, obMaxX = 0.0, obMaxY = 0.0, obMinZ = 0.0, obMaxZ = 0.0;
     std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
     // Morph keyframes (paper §5): the morph per keyframe (null otherwise) and, per particle, its
     // destination as a MorphAnchor. Derived from the def and kf, rebuilt on restore.
@@ -130,7 +133,7 @@ struct World::Impl
     void advancePhases();
     void summarize();
     SlotParams travelParams(const KeyframeDef& d, std::int64_t k) const;
-    bool insideAnyObstacle(double x, double y) const;
+    bool insideAnyObstacle(double x, double y, double z) const;
     void collide(std::size_t b, std::size_t e);
     void evaluatePaths(std::size_t index, std::int64_t k);
     void evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window, std::uint64_t evaluation,

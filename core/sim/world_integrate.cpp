@@ -49,7 +49,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
     // the same bin, do not wait on each other's increment (integer counts: the same sums in any
     // order); and its particles that ended inside an obstacle.
     auto countTravel = [&](std::uint16_t only, const std::int32_t* bins, const std::uint16_t* dr, const float* x,
-                           const float* y, std::size_t n) {
+                           const float* y, const float* z, std::size_t n) {
         std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
         if (counts.empty())
             counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
@@ -66,7 +66,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             ++c[static_cast<std::size_t>(bins[i] + 1)];
         if (obst)
             for (std::size_t j = 0; j < n; ++j)
-                if (dr[j] != 0 && insideAnyObstacle(x[j], y[j]))
+                if (dr[j] != 0 && insideAnyObstacle(x[j], y[j], z[j]))
                     ++slice.obstacleEntries[only - 1];
     };
     for (std::size_t cb = b; cb < e; cb += kChunk) {
@@ -98,7 +98,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         }
         if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
             dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
-            countTravel(only, bins, dr, x, y, n);
+            countTravel(only, bins, dr, x, y, z, n);
             continue;
         }
 
@@ -124,7 +124,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             else
                 integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
                                        slots[only]);
-            countTravel(only, bins, dr, x, y, n);
+            countTravel(only, bins, dr, x, y, z, n);
             continue;
         }
         {
@@ -177,7 +177,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
                     hist.assign(KeyframeStats::kVelocityBins, 0);
                 ++hist[static_cast<std::size_t>(bins[i])];
             }
-            if (obst && insideAnyObstacle(x[i], y[i]))
+            if (obst && insideAnyObstacle(x[i], y[i], z[i]))
                 ++slice.obstacleEntries[d - 1];
         }
     }

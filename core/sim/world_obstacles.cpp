@@ -13,10 +13,8 @@ constexpr double kObstacleGap = 1e-4;
 
 // Inside test in the xy plane: a disk (open), or the even-odd rule over every ring of the polygon
 // (parts are disjoint and holes lie inside their part, so crossings of all edges count correctly).
-bool insideObstacle(const ObstacleGeom& o, double x, double y)
+bool insidePrism(const ObstacleGeom& o, double x, double y)
 {
-    if (x < o.minX || x > o.maxX || y < o.minY || y > o.maxY)
-        return false;
     if (o.circle) {
         const double dx = x - o.cx, dy = y - o.cy;
         return dx * dx + dy * dy < o.radius * o.radius;
@@ -31,6 +29,41 @@ bool insideObstacle(const ObstacleGeom& o, double x, double y)
         }
     }
     return in;
+}
+
+// Inside test in 3D: the bounds first, then the prism's plane test or the volume's own.
+bool insideObstacle(const ObstacleGeom& o, double x, double y, double z)
+{
+    if (x < o.minX || x > o.maxX || y < o.minY || y > o.maxY || z < o.minZ || z > o.maxZ)
+        return false;
+    return o.volume ? o.volume->contains(geometry::Point3(x, y, z)) : insidePrism(o, x, y);
+}
+
+// Splits v = v_n n + v_t at the unit outward normal n:
+//   v' = -restitution v_n n + (1 - friction) v_t   when moving inward (v_n < 0),
+//   v' =              v_n n + (1 - friction) v_t   otherwise (already leaving).
+void respond(const ObstacleGeom& o, const geometry::Point3& n, float& vx, float& vy, float& vz)
+{
+    const geometry::Point3 v(vx, vy, vz);
+    const double vn = v.dot(n);
+    const geometry::Point3 vt = v - vn * n;
+    const double vn2 = vn < 0.0 ? -o.restitution * vn : vn;
+    const geometry::Point3 out = (1.0 - o.friction) * vt + vn2 * n;
+    vx = static_cast<float>(out.x());
+    vy = static_cast<float>(out.y());
+    vz = static_cast<float>(out.z());
+}
+
+// A free particle that ended a step inside a sphere, box or mesh: put it kObstacleGap outside the
+// nearest surface point along the outward normal there, and respond along that normal.
+void pushOutOfVolume(const ObstacleGeom& o, float& x, float& y, float& z, float& vx, float& vy, float& vz)
+{
+    const geometry::SurfacePoint s = o.volume->nearest(geometry::Point3(x, y, z));
+    const geometry::Point3 q = s.point + kObstacleGap * s.normal;
+    x = static_cast<float>(q.x());
+    y = static_cast<float>(q.y());
+    z = static_cast<float>(q.z());
+    respond(o, s.normal, vx, vy, vz);
 }
 
 // A free particle that ended a step inside obstacle o: put it kObstacleGap outside the nearest
@@ -73,7 +106,7 @@ void pushOut(const ObstacleGeom& o, float& x, float& y, float& vx, float& vy, fl
         ny = -ex / len;
         // The edge's perpendicular points out on one side only; which one depends on the ring's
         // orientation (outer or hole), so ask the inside test.
-        if (insideObstacle(o, qx + kObstacleGap * nx, qy + kObstacleGap * ny)) {
+        if (insidePrism(o, qx + kObstacleGap * nx, qy + kObstacleGap * ny)) {
             nx = -nx;
             ny = -ny;
         }
@@ -96,6 +129,28 @@ ObstacleGeom prepareObstacle(const ObstacleDef& d)
     ObstacleGeom o;
     o.restitution = d.restitution;
     o.friction = d.friction;
+    o.minZ = -std::numeric_limits<double>::infinity();
+    o.maxZ = std::numeric_limits<double>::infinity();
+    if (d.kind == ObstacleKind::Sphere || d.kind == ObstacleKind::Box || d.kind == ObstacleKind::Mesh) {
+        geometry::VolumeDef v;
+        v.kind = d.kind == ObstacleKind::Sphere ? geometry::VolumeKind::Sphere
+            : d.kind == ObstacleKind::Box       ? geometry::VolumeKind::Box
+                                                : geometry::VolumeKind::Mesh;
+        v.center = d.center;
+        v.radius = d.radius;
+        v.halfExtents = d.halfExtents;
+        v.mesh = d.mesh;
+        o.circle = false;
+        o.volume = std::make_shared<const geometry::Volume>(v);
+        const auto [lo, hi] = o.volume->bounds();
+        o.minX = lo.x();
+        o.minY = lo.y();
+        o.minZ = lo.z();
+        o.maxX = hi.x();
+        o.maxY = hi.y();
+        o.maxZ = hi.z();
+        return o;
+    }
     if (d.kind == ObstacleKind::Circle) {
         o.circle = true;
         o.cx = d.center.x();
@@ -136,12 +191,12 @@ ObstacleGeom prepareObstacle(const ObstacleDef& d)
 // ---------------------------------------------------------------------------------------------
 // Obstacles (issue 6): collision of free particles, the hc test of plausibility
 
-bool World::Impl::insideAnyObstacle(double x, double y) const
+bool World::Impl::insideAnyObstacle(double x, double y, double z) const
 {
-    if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY)
+    if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY || z < obMinZ || z > obMaxZ)
         return false;
     for (const ObstacleGeom& o : obstacles)
-        if (insideObstacle(o, x, y))
+        if (insideObstacle(o, x, y, z))
             return true;
     return false;
 }
@@ -153,12 +208,17 @@ void World::Impl::collide(std::size_t b, std::size_t e)
     for (std::size_t i = b; i < e; ++i) {
         if (slots[drive[i]].mode == SlotMode::Travel)
             continue;
-        const double x = p.x[i], y = p.y[i];
-        if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY)
+        const double x = p.x[i], y = p.y[i], z = p.z[i];
+        if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY || z < obMinZ || z > obMaxZ)
             continue;
-        for (const ObstacleGeom& o : obstacles)
-            if (insideObstacle(o, p.x[i], p.y[i]))
+        for (const ObstacleGeom& o : obstacles) {
+            if (!insideObstacle(o, p.x[i], p.y[i], p.z[i]))
+                continue;
+            if (o.volume)
+                pushOutOfVolume(o, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]);
+            else
                 pushOut(o, p.x[i], p.y[i], p.vx[i], p.vy[i], p.vz[i]);
+        }
     }
 }
 

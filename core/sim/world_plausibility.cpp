@@ -114,7 +114,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
 // choice. Each step is the real step's math: a = r (s F_i + s detour) + a_key, semi-implicit Euler.
 //   log g = -|x_W - p|^2 / (2 (sigmaD L)^2)                      g(d)
 //           - c sum_steps |v_c - v_p| / |v_p|                     g(v)  (|v_p| < 1e-3 skipped)
-//           - k mean_steps |x - T(t)|^2 / L^2                     hs    (morph keyframes)
+//           - k mean_steps |x - T(t)|^2 / L^2                     hs    (morph keyframes, 3D)
 //   and -inf when any step ends inside an obstacle               hc    (viability)
 KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window,
                                               std::uint64_t evaluation, const std::vector<SlotParams>& sp,
@@ -136,7 +136,9 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
     alignas(64) std::uint8_t hit[kChunk];
     const geometry::Morph* morph = morphs[index].get();
     // The temporary targets T(t) at the end of every step of the window, per particle.
+    // A morph's shapes lie in the plane z = target.z, so T(t) does too; hs measures in 3D.
     std::vector<float> mtx, mty;
+    const auto mtz = static_cast<float>(d.target.z);
     if (morph) {
         mtx.resize(static_cast<std::size_t>(window) * cnt);
         mty.resize(mtx.size());
@@ -245,13 +247,13 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         }
         if (viability)
             for (std::size_t l = 0; l < lanes; ++l)
-                hit[l] |= static_cast<std::uint8_t>(insideAnyObstacle(x[l], y[l]));
+                hit[l] |= static_cast<std::uint8_t>(insideAnyObstacle(x[l], y[l], z[l]));
         if (morph)
             for (std::size_t c = 0; c < cands; ++c)
                 for (std::size_t q = 0; q < cnt; ++q) {
                     const std::size_t l = c * cnt + q;
-                    const float ex = x[l] - mtx[j * cnt + q], ey = y[l] - mty[j * cnt + q];
-                    near[l] += ex * ex + ey * ey;
+                    const float ex = x[l] - mtx[j * cnt + q], ey = y[l] - mty[j * cnt + q], ez = z[l] - mtz;
+                    near[l] += ex * ex + ey * ey + ez * ez;
                 }
     }
 

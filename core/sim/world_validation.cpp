@@ -265,6 +265,26 @@ void plausibility(const std::string& f, const PlausibilityDef& p)
     nonNegative(f + ".detour", p.detour);
 }
 
+void volume(const std::string& f, const geometry::VolumeDef& v)
+{
+    switch (v.kind) {
+    case geometry::VolumeKind::Box:
+        finite(f + ".center", v.center);
+        positive(f + ".halfExtents.x", v.halfExtents.x());
+        positive(f + ".halfExtents.y", v.halfExtents.y());
+        positive(f + ".halfExtents.z", v.halfExtents.z());
+        break;
+    case geometry::VolumeKind::Sphere:
+        finite(f + ".center", v.center);
+        positive(f + ".radius", v.radius);
+        break;
+    case geometry::VolumeKind::Mesh:
+        if (!v.mesh.closed)
+            throw ValidationError(f + ".mesh", "is open (it has border edges), so it has no inside to fill");
+        break;
+    }
+}
+
 void obstacle(const std::string& f, const ObstacleDef& o)
 {
     switch (o.kind) {
@@ -274,6 +294,20 @@ void obstacle(const std::string& f, const ObstacleDef& o)
         break;
     case ObstacleKind::Polygon:
         shape(f + ".shape", o.shape);
+        break;
+    case ObstacleKind::Sphere:
+        finite(f + ".center", o.center);
+        positive(f + ".radius", o.radius);
+        break;
+    case ObstacleKind::Box:
+        finite(f + ".center", o.center);
+        positive(f + ".halfExtents.x", o.halfExtents.x());
+        positive(f + ".halfExtents.y", o.halfExtents.y());
+        positive(f + ".halfExtents.z", o.halfExtents.z());
+        break;
+    case ObstacleKind::Mesh:
+        if (!o.mesh.closed)
+            throw ValidationError(f + ".mesh", "is open (it has border edges), so it has no inside to keep particles out of");
         break;
     }
     finite(f + ".restitution", o.restitution);
@@ -404,7 +438,10 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         double fractions = 0.0;
         for (std::size_t i = 0; i < d.areas.size(); ++i) {
             const std::string a = at(df + ".areas", i);
-            shape(a + ".shape", d.areas[i].shape);
+            if (const auto& v = d.areas[i].volume)
+                volume(a + ".volume", *v);
+            else
+                shape(a + ".shape", d.areas[i].shape);
             finite(a + ".z", d.areas[i].z);
             if (d.areas[i].count > kMaxParticles)
                 throw ValidationError(a + ".count", "is absurd");

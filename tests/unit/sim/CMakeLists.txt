@@ -4,4 +4,6 @@ keyswarm_add_test(test_sim_keyframes SOURCES test_sim_keyframes.cpp LIBS ks::sim
 keyswarm_add_test(test_sim_determinism SOURCES test_sim_determinism.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_plausibility SOURCES test_plausibility.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_obstacles SOURCES test_obstacles.cpp LIBS ks::sim Qt6::Core)
+keyswarm_add_test(test_obstacles_3d SOURCES test_obstacles_3d.cpp LIBS ks::sim Qt6::Core)
+keyswarm_add_test(test_density_volumes SOURCES test_density_volumes.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_target_cache SOURCES test_target_cache.cpp LIBS ks::sim Qt6::Core)
