@@ -66,6 +66,18 @@ QPainterPath pathOf(const geometry::Shape& shape)
     return path;
 }
 
+/// A solid's outline seen from the front (along -z): a disk for a sphere, a rectangle for a box.
+QPainterPath solidOutline(const sim::Vec3& center, double radius, const sim::Vec3* halfExtents)
+{
+    QPainterPath path;
+    if (halfExtents)
+        path.addRect(QRectF(center.x() - halfExtents->x(), center.y() - halfExtents->y(), 2.0 * halfExtents->x(),
+                            2.0 * halfExtents->y()));
+    else
+        path.addEllipse(QPointF(center.x(), center.y()), radius, radius);
+    return path;
+}
+
 geometry::Ring ringOf(const std::vector<QPointF>& points, bool counterClockwise)
 {
     geometry::Ring ring;
@@ -905,12 +917,19 @@ void Canvas::drawRegions(const QPalette& pal)
             pen.setCosmetic(true);
             pen.setStyle(Qt::DashLine);
             for (const doc::DensityArea& area : k->density.areas) {
-                const auto path = m_paths.constFind(area.shape);
-                if (path == m_paths.constEnd())
-                    continue;
+                QPainterPath outline;
+                if (area.kind == doc::AreaKind::Shape) {
+                    const auto path = m_paths.constFind(area.shape);
+                    if (path == m_paths.constEnd())
+                        continue;
+                    outline = *path;
+                } else {
+                    outline = solidOutline(area.center, area.radius,
+                                           area.kind == doc::AreaKind::Box ? &area.halfExtents : nullptr);
+                }
                 QColor fill = colours.densityArea;
                 fill.setAlpha(45);
-                auto* item = m_scene->addPath(*path, pen, fill);
+                auto* item = m_scene->addPath(outline, pen, fill);
                 item->setZValue(3);
                 item->setData(0, QStringLiteral("densityArea"));
                 item->setToolTip(tr("density area of %1").arg(QString::fromStdString(k->name)));
@@ -921,8 +940,10 @@ void Canvas::drawRegions(const QPalette& pal)
     // Obstacles: hatched, so they never read as a target shape.
     for (const doc::Obstacle& o : scene.obstacles) {
         QPainterPath path;
-        if (o.def.kind == sim::ObstacleKind::Circle) {
-            path.addEllipse(QPointF(o.def.center.x(), o.def.center.y()), o.def.radius, o.def.radius);
+        if (o.def.kind == sim::ObstacleKind::Circle || o.def.kind == sim::ObstacleKind::Sphere
+            || o.def.kind == sim::ObstacleKind::Box) {
+            path = solidOutline(o.def.center, o.def.radius,
+                                o.def.kind == sim::ObstacleKind::Box ? &o.def.halfExtents : nullptr);
         } else if (o.fromShape) {
             path = m_paths.value(*o.fromShape);
         } else {
@@ -1110,6 +1131,9 @@ std::vector<Canvas::Selection> Canvas::itemsAt(QPointF scenePos) const
         bool inside = false;
         if (d.kind == sim::ObstacleKind::Circle)
             inside = std::hypot(scenePos.x() - d.center.x(), scenePos.y() - d.center.y()) <= d.radius;
+        else if (d.kind == sim::ObstacleKind::Sphere || d.kind == sim::ObstacleKind::Box)
+            inside = solidOutline(d.center, d.radius, d.kind == sim::ObstacleKind::Box ? &d.halfExtents : nullptr)
+                         .contains(scenePos);
         else if (it->fromShape)
             inside = m_paths.value(*it->fromShape).contains(scenePos);
         else

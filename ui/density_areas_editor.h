@@ -1,9 +1,11 @@
 #pragma once
 
+#include "document/fields/field.h"
 #include "document/scene.h"
 
 #include <QWidget>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 class QVBoxLayout;
@@ -18,10 +20,12 @@ namespace ks::ui {
 class FieldEditor;
 
 /// The inspector's rows for a density keyframe's target areas (doc::keyframe_fields::densityAreas):
-/// one group per area with an editor for each of its fields (doc::keyframe_fields::areaFields(): the
-/// area's shape, depth, particle count and share), a button that removes the area and one that
-/// adds an area on the first shape of the scene. Every change replaces the keyframe through one
-/// doc::ReplaceItem command, checked as reading a file would check it.
+/// one group per area with an editor for each of its fields that applies to its kind
+/// (doc::keyframe_fields::areaFields(): a shape area's shape and depth, a box's centre and half
+/// size, a sphere's centre and radius; the particle count and share), a button that removes the
+/// area, one that adds an area on the first shape of the scene and ones that add a box or a sphere
+/// in the middle of the view. Every change replaces the keyframe through one doc::ReplaceItem
+/// command, checked as reading a file would check it.
 class DensityAreasEditor : public QWidget
 {
     Q_OBJECT
@@ -37,7 +41,7 @@ signals:
 
 private:
     void rebuildRows();
-    void addArea();
+    void addArea(doc::AreaKind kind);
     void removeArea(std::size_t index);
     void push(const doc::Keyframe& edited, const QString& text);
 
@@ -45,8 +49,11 @@ private:
     std::uint32_t m_id;
     QVBoxLayout* m_rows = nullptr;
     QPushButton* m_add = nullptr;
-    std::size_t m_shownAreas = 0;
-    std::vector<std::vector<FieldEditor*>> m_editors; ///< per area, per field of areaFields()
+    QPushButton* m_addBox = nullptr;
+    QPushButton* m_addSphere = nullptr;
+    std::vector<doc::AreaKind> m_shownKinds; ///< the kind of each area shown
+    /// Per area, its shown fields (those of areaFields() that apply) with their editors.
+    std::vector<std::vector<std::pair<const doc::Field<doc::DensityArea>*, FieldEditor*>>> m_editors;
 };
 
 } // namespace ks::ui

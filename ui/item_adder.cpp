@@ -152,6 +152,9 @@ void ItemAdder::createActions(QWidget* window)
     make("actionAddCircleObstacle", tr("&Circle Obstacle"), [this] { addCircleObstacle(); });
     make("actionAddPolygonObstacle", tr("&Polygon Obstacle (selected shape)"),
          [this] { addPolygonObstacle(); });
+    make("actionAddSphereObstacle", tr("&Sphere Obstacle"), [this] { addSphereObstacle(); });
+    make("actionAddBoxObstacle", tr("&Box Obstacle"), [this] { addBoxObstacle(); });
+    make("actionAddMeshObstacle", tr("&Mesh Obstacle (selected mesh shape)"), [this] { addMeshObstacle(); });
 }
 
 QMenu* ItemAdder::createMenu(QWidget* parent)
@@ -180,6 +183,9 @@ QMenu* ItemAdder::createMenu(QWidget* parent)
     QMenu* obstacles = menu->addMenu(tr("&Obstacle"));
     obstacles->addAction(act("actionAddCircleObstacle"));
     obstacles->addAction(act("actionAddPolygonObstacle"));
+    obstacles->addSeparator();
+    for (const char* n : {"actionAddSphereObstacle", "actionAddBoxObstacle", "actionAddMeshObstacle"})
+        obstacles->addAction(act(n));
     return menu;
 }
 
@@ -386,6 +392,48 @@ std::optional<std::uint32_t> ItemAdder::addPolygonObstacle()
     o.def.id = scene.nextId();
     o.def.name = "obstacle " + shapeName(scene, *shape);
     o.def.kind = sim::ObstacleKind::Polygon;
+    o.fromShape = *shape;
+    return push(o, tr("Add %1").arg(QString::fromStdString(o.def.name)));
+}
+
+std::optional<std::uint32_t> ItemAdder::addSphereObstacle()
+{
+    const doc::Scene& scene = m_document->scene();
+    doc::Obstacle o;
+    o.def.id = scene.nextId();
+    o.def.name = "sphere obstacle";
+    o.def.kind = sim::ObstacleKind::Sphere;
+    o.def.center = viewCenter(scene);
+    o.def.radius = unit(scene);
+    return push(o, tr("Add sphere obstacle"));
+}
+
+std::optional<std::uint32_t> ItemAdder::addBoxObstacle()
+{
+    const doc::Scene& scene = m_document->scene();
+    doc::Obstacle o;
+    o.def.id = scene.nextId();
+    o.def.name = "box obstacle";
+    o.def.kind = sim::ObstacleKind::Box;
+    o.def.center = viewCenter(scene);
+    o.def.halfExtents = sim::Vec3::Constant(unit(scene));
+    return push(o, tr("Add box obstacle"));
+}
+
+std::optional<std::uint32_t> ItemAdder::addMeshObstacle()
+{
+    const auto shape = requireShape(tr("the obstacle is the inside of a closed mesh shape"));
+    if (!shape)
+        return std::nullopt;
+    const doc::Scene& scene = m_document->scene();
+    if (scene.findShape(*shape)->origin != doc::ShapeOrigin::Mesh) {
+        emit message(tr("The selected shape is not a mesh: a mesh obstacle needs an imported closed mesh."));
+        return std::nullopt;
+    }
+    doc::Obstacle o;
+    o.def.id = scene.nextId();
+    o.def.name = "obstacle " + shapeName(scene, *shape);
+    o.def.kind = sim::ObstacleKind::Mesh;
     o.fromShape = *shape;
     return push(o, tr("Add %1").arg(QString::fromStdString(o.def.name)));
 }

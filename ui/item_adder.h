@@ -34,7 +34,8 @@ struct AddContext
 
 /// The Add menu and toolbar: sources (ball, box, disk, from the selected shape), every force kind,
 /// keyframes of every kind (position and density on the selected shape, attribute: colour, opacity,
-/// size, velocity) and obstacles (circle, polygon from the selected shape). Each new item gets
+/// size, velocity) and obstacles (circle, polygon from the selected shape; sphere, box, mesh from
+/// the selected mesh shape: solids in 3D). Each new item gets
 /// sensible defaults in the middle of the view, starts at the playhead, and is one undo step; a
 /// keyframe whose arrival and hold would pass the end extends the scene in that same step. After
 /// it, `added` names the item (the window selects it) and `message` says what happened or why
@@ -57,6 +58,9 @@ public:
     std::optional<std::uint32_t> addDensityKeyframe();
     std::optional<std::uint32_t> addCircleObstacle();
     std::optional<std::uint32_t> addPolygonObstacle();
+    std::optional<std::uint32_t> addSphereObstacle();
+    std::optional<std::uint32_t> addBoxObstacle();
+    std::optional<std::uint32_t> addMeshObstacle();
 
 signals:
     void added(ks::doc::ItemKind kind, std::uint32_t id);

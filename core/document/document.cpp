@@ -70,7 +70,9 @@ bool usesShape(const Keyframe& k, std::uint32_t id)
             || (k.target.kind == TargetKind::Shape && k.target.morphFrom == id);
     if (k.kind == sim::KeyframeKind::Attribute)
         return k.colorsFromImage == id;
-    return std::any_of(k.density.areas.begin(), k.density.areas.end(), [&](const DensityArea& a) { return a.shape == id; });
+    return std::any_of(k.density.areas.begin(), k.density.areas.end(), [&](const DensityArea& a) {
+        return a.kind == AreaKind::Shape && a.shape == id;
+    });
 }
 
 } // namespace

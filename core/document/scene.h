@@ -205,13 +205,23 @@ struct Hold
     bool operator==(const Hold&) const = default;
 };
 
-/// One target area of a density keyframe, a shape referenced by id.
+enum class AreaKind {
+    Shape,  ///< shape `shape`: a plane shape at depth z, or a closed mesh shape's volume
+    Box,    ///< the axis-aligned box |p - center| <= halfExtents per axis
+    Sphere, ///< the ball of `radius` around `center`
+};
+
+/// One target area of a density keyframe: a shape referenced by id, or a box or sphere.
 struct DensityArea
 {
-    std::uint32_t shape = 0;
-    double z = 0.0;
+    std::uint32_t shape = 0; ///< Shape
+    double z = 0.0;          ///< Shape, in the plane
     std::uint64_t count = 0;
     double fraction = 0.0;
+    AreaKind kind = AreaKind::Shape;
+    sim::Vec3 center{0.0, 0.0, 0.0};      ///< Box, Sphere
+    sim::Vec3 halfExtents{0.5, 0.5, 0.5}; ///< Box
+    double radius = 0.5;                  ///< Sphere
 
     bool operator==(const DensityArea&) const = default;
 };
@@ -254,7 +264,8 @@ struct Keyframe
 /// A solid the particles bounce off, which also defines plausibility's viability test hc. `def` is
 /// the engine's ObstacleDef in scene units. A Polygon obstacle takes its area from shape
 /// `fromShape` (a drawn shape, an SVG, text; placed like any shape) and def.shape stays empty in
-/// the document; a Circle needs no shape (def.center, def.radius).
+/// the document; a Mesh obstacle takes its closed mesh from the mesh shape `fromShape` (def.mesh
+/// stays empty); a Circle, Sphere or Box needs no shape (def.center, def.radius, def.halfExtents).
 struct Obstacle
 {
     sim::ObstacleDef def;

@@ -173,8 +173,17 @@ QString documentPath(const std::string& simField)
     static const QRegularExpression kShapeGeometry(
         QStringLiteral("(\\.target\\.shape|\\.target\\.morphFrom|\\.areas\\[\\d+\\]\\.shape)\\..*$"));
     f.replace(kShapeGeometry, QStringLiteral("\\1"));
-    // An obstacle's polygon comes from the shape it references.
-    static const QRegularExpression kObstacleShape(QStringLiteral("^(obstacles\\[\\d+\\])\\.shape(\\..*)?$"));
+    // A density area's volume: its mesh is the shape it references, its sizes are the area's own.
+    static const QRegularExpression kAreaMesh(QStringLiteral("(\\.areas\\[\\d+\\])\\.volume\\.mesh.*$"));
+    f.replace(kAreaMesh, QStringLiteral("\\1.shape"));
+    static const QRegularExpression kAreaVolume(QStringLiteral("(\\.areas\\[\\d+\\])\\.volume\\."));
+    f.replace(kAreaVolume, QStringLiteral("\\1."));
+    static const QRegularExpression kAreaVolumeEnd(QStringLiteral("(\\.areas\\[\\d+\\])\\.volume$"));
+    f.replace(kAreaVolumeEnd, QStringLiteral("\\1"));
+    static const QRegularExpression kHalfExtent(QStringLiteral("\\.halfExtents\\.[xyz]$"));
+    f.replace(kHalfExtent, QStringLiteral(".halfExtents"));
+    // An obstacle's polygon or mesh comes from the shape it references.
+    static const QRegularExpression kObstacleShape(QStringLiteral("^(obstacles\\[\\d+\\])\\.(shape|mesh)(\\..*)?$"));
     f.replace(kObstacleShape, QStringLiteral("\\1.fromShape"));
     return f;
 }
@@ -217,6 +226,17 @@ public:
         if (r.mesh)
             throw DocumentError(refPath, QStringLiteral("shape %1 is a mesh; only a position keyframe's target can be a mesh").arg(id));
         return r;
+    }
+
+    /// A mesh shape that bounds a volume (a density area's or an obstacle's solid).
+    const geometry::Mesh& closedMesh(std::uint32_t id, const QString& refPath)
+    {
+        const ResolvedShape& r = shape(id, refPath);
+        if (!r.mesh)
+            throw DocumentError(refPath, QStringLiteral("shape %1 is not a mesh").arg(id));
+        if (!r.mesh->closed)
+            throw DocumentError(refPath, QStringLiteral("shape %1 is an open mesh (it has border edges), so it has no inside").arg(id));
+        return *r.mesh;
     }
 
     const ResolvedShape& imageShape(std::uint32_t id, const QString& refPath)
@@ -285,10 +305,17 @@ private:
     {
         sim::ObstacleDef d = o.def;
         d.shape = {};
+        d.mesh = {};
         if (d.kind == sim::ObstacleKind::Polygon) {
             if (!o.fromShape)
                 throw DocumentError(pathOf(p, obstacle_fields::fromShape.info), L("is missing (a polygon obstacle needs a shape)"));
             d.shape = planarShape(*o.fromShape, pathOf(p, obstacle_fields::fromShape.info)).shape;
+        }
+        if (d.kind == sim::ObstacleKind::Mesh) {
+            const QString at = pathOf(p, obstacle_fields::fromShape.info);
+            if (!o.fromShape)
+                throw DocumentError(at, L("is missing (a mesh obstacle needs a mesh shape)"));
+            d.mesh = closedMesh(*o.fromShape, at);
         }
         return d;
     }
@@ -323,8 +350,22 @@ private:
                 const DensityArea& area = k.density.areas[a];
                 const QString ap = pathAt(pathOf(p, keyframe_fields::densityAreas.info), static_cast<qsizetype>(a));
                 sim::DensityAreaDef ad;
-                ad.shape = planarShape(area.shape, pathOf(ap, keyframe_fields::areaShape.info)).shape;
                 ad.z = area.z;
+                if (area.kind == AreaKind::Box || area.kind == AreaKind::Sphere) {
+                    geometry::VolumeDef v;
+                    v.kind = area.kind == AreaKind::Box ? geometry::VolumeKind::Box : geometry::VolumeKind::Sphere;
+                    v.center = area.center;
+                    v.halfExtents = area.halfExtents;
+                    v.radius = area.radius;
+                    ad.volume = std::move(v);
+                } else if (const QString sp = pathOf(ap, keyframe_fields::areaShape.info); shape(area.shape, sp).mesh) {
+                    geometry::VolumeDef v;
+                    v.kind = geometry::VolumeKind::Mesh;
+                    v.mesh = closedMesh(area.shape, sp);
+                    ad.volume = std::move(v);
+                } else {
+                    ad.shape = planarShape(area.shape, sp).shape;
+                }
                 ad.count = area.count;
                 ad.fraction = area.fraction;
                 d.density.areas.push_back(std::move(ad));

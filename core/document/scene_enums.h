@@ -117,6 +117,13 @@ inline EnumNames<geometry::AssignmentMethod> assignmentNames()
     return kNames;
 }
 
+inline EnumNames<AreaKind> areaKindNames()
+{
+    static constexpr std::pair<const char*, AreaKind> kNames[] = {
+        {"shape", AreaKind::Shape}, {"box", AreaKind::Box}, {"sphere", AreaKind::Sphere}};
+    return kNames;
+}
+
 inline EnumNames<sim::DensityMethod> densityMethodNames()
 {
     static constexpr std::pair<const char*, sim::DensityMethod> kNames[] = {{"centerOfMass", sim::DensityMethod::CenterOfMass},
@@ -127,7 +134,10 @@ inline EnumNames<sim::DensityMethod> densityMethodNames()
 inline EnumNames<sim::ObstacleKind> obstacleKindNames()
 {
     static constexpr std::pair<const char*, sim::ObstacleKind> kNames[] = {{"circle", sim::ObstacleKind::Circle},
-                                                                          {"polygon", sim::ObstacleKind::Polygon}};
+                                                                          {"polygon", sim::ObstacleKind::Polygon},
+                                                                          {"sphere", sim::ObstacleKind::Sphere},
+                                                                          {"box", sim::ObstacleKind::Box},
+                                                                          {"mesh", sim::ObstacleKind::Mesh}};
     return kNames;
 }
 

@@ -184,10 +184,11 @@ void SceneReader::validateScene(const Scene& scene)
             checkShapeRef(scene, *k.colorsFromImage, pathOf(p, kf::colorsFromImage.info), true);
         if (kf::densityAreas.appliesTo(k))
             for (std::size_t a = 0; a < k.density.areas.size(); ++a)
-                checkShapeRef(scene, k.density.areas[a].shape,
-                              pathOf(pathAt(pathOf(p, kf::densityAreas.info), static_cast<qsizetype>(a)),
-                                     kf::areaShape.info),
-                              false);
+                if (kf::areaShape.appliesTo(k.density.areas[a]))
+                    checkShapeRef(scene, k.density.areas[a].shape,
+                                  pathOf(pathAt(pathOf(p, kf::densityAreas.info), static_cast<qsizetype>(a)),
+                                         kf::areaShape.info),
+                                  false);
         if (kf::selectionGroup.appliesTo(k) && !scene.findSource(k.selection.group))
             throw DocumentError(pathOf(p, kf::selectionGroup.info),
                                 QStringLiteral("names no source (%1)").arg(k.selection.group));

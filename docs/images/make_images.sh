@@ -38,5 +38,8 @@ strip morph-strip morph 1 20 35 155 165 200
 "$keyswarm" render "$top/docs/examples/density-flow.keyswarm" -o density --size 320x180
 strip density-strip density 1 40 70 90 100
 
+"$keyswarm" render "$top/docs/examples/density-volumes.keyswarm" -o density-volumes --size 320x180
+strip density-volumes-strip density-volumes 1 40 70 100 140
+
 "$keyswarm" render "$examples/morph-square-triangle.keyswarm" -o square-triangle --size 320x180
 strip morph-square-triangle-strip square-triangle 0 30 55 80 100 119

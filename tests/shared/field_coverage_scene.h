@@ -111,6 +111,20 @@ inline doc::Scene fieldCoverageScene()
         k.selection.group = s.sources.front().def.id;
         k.target.kind = TargetKind::Snapshot;
     });
+    // Volumes first: the tests that edit areas take the last density keyframe, the plane one.
+    add([&](Keyframe& k) {
+        k.kind = sim::KeyframeKind::Density;
+        DensityArea box;
+        box.kind = AreaKind::Box;
+        box.center = sim::Vec3(0.5, 0.0, 0.25);
+        box.fraction = 0.25;
+        DensityArea ball = box;
+        ball.kind = AreaKind::Sphere;
+        DensityArea solid;
+        solid.shape = mesh.id;
+        solid.fraction = 0.25;
+        k.density.areas = {box, ball, solid};
+    });
     add([&](Keyframe& k) {
         k.kind = sim::KeyframeKind::Density;
         k.density.areas = {DensityArea{text, 0.0, 0, 0.5}, DensityArea{square.id, 0.0, 0, 0.5}};
@@ -130,6 +144,16 @@ inline doc::Scene fieldCoverageScene()
     polygon.def.kind = sim::ObstacleKind::Polygon;
     polygon.fromShape = square.id;
     s.obstacles.push_back(polygon);
+    for (sim::ObstacleKind kind : {sim::ObstacleKind::Sphere, sim::ObstacleKind::Box, sim::ObstacleKind::Mesh}) {
+        Obstacle solid;
+        solid.def.id = id++;
+        solid.def.kind = kind;
+        if (kind == sim::ObstacleKind::Mesh)
+            solid.fromShape = mesh.id; // the closed tetrahedron
+        else
+            solid.def.center = sim::Vec3(-0.5, 0.5, 0.25);
+        s.obstacles.push_back(solid);
+    }
     return s;
 }
 

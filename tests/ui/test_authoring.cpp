@@ -429,6 +429,14 @@ void TestAuthoring::theAddMenuPutsItemsAtThePlayhead()
     QCOMPARE(document->scene().obstacles.size(), std::size_t(2));
     QCOMPARE(document->scene().obstacles.back().fromShape, std::optional<std::uint32_t>(square.id));
     QCOMPARE(inspector->kind(), doc::ItemKind::Obstacle);
+    trigger("actionAddSphereObstacle");
+    QCOMPARE(document->scene().obstacles.back().def.kind, sim::ObstacleKind::Sphere);
+    trigger("actionAddBoxObstacle");
+    QCOMPARE(document->scene().obstacles.back().def.kind, sim::ObstacleKind::Box);
+    QCOMPARE(document->scene().obstacles.back().def.halfExtents.z(), 0.1 * document->scene().settings.viewHeight);
+    m_window->canvas()->selectShape(square.id);
+    trigger("actionAddMeshObstacle"); // a drawn shape is no mesh: nothing added
+    QCOMPARE(document->scene().obstacles.size(), std::size_t(4));
     doc::checkScene(document->scene());
     QVERIFY2(m_window->sceneError().isEmpty(), qPrintable(m_window->sceneError()));
 }

@@ -260,6 +260,58 @@ private slots:
         QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
     }
 
+    void densityVolumesAreEditedAsRows()
+    {
+        // The coverage scene's first density keyframe: a box, a sphere and a mesh shape's volume.
+        std::uint32_t k = 0;
+        for (const auto& x : m_doc->scene().keyframes)
+            if (x.kind == sim::KeyframeKind::Density && k == 0)
+                k = x.id;
+        show(doc::ItemKind::Keyframe, k);
+        const auto areas = [&] { return m_doc->scene().findKeyframe(k)->density.areas; };
+        const auto row = [&](const QString& name) { return m_inspector->findChild<QWidget*>(name); };
+        // Each area shows the fields of its kind only.
+        QVERIFY(row(QStringLiteral("densityArea:0:halfExtents")) && !row(QStringLiteral("densityArea:0:shape")));
+        QVERIFY(!row(QStringLiteral("densityArea:0:radius")) && row(QStringLiteral("densityArea:0:center")));
+        QVERIFY(row(QStringLiteral("densityArea:1:radius")) && !row(QStringLiteral("densityArea:1:halfExtents")));
+        QVERIFY(row(QStringLiteral("densityArea:2:shape")) && row(QStringLiteral("densityArea:2:z")));
+        QVERIFY(!row(QStringLiteral("densityArea:2:center")));
+        const int steps = m_doc->undoStack()->count();
+
+        // The sphere's radius typed in: one undo step.
+        auto* radius = row(QStringLiteral("densityArea:1:radius"))->findChild<QDoubleSpinBox*>();
+        QVERIFY(radius);
+        radius->setFocus();
+        radius->selectAll();
+        QTest::keyClicks(radius, QStringLiteral("0.3"));
+        QTest::keyClick(radius, Qt::Key_Return);
+        QCOMPARE(areas()[1].radius, 0.3);
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+
+        // Add box and Add sphere append solids in the middle of the view, shares split evenly.
+        QTest::mouseClick(m_inspector->findChild<QPushButton*>(QStringLiteral("addDensityBox")), Qt::LeftButton);
+        QApplication::processEvents();
+        QTest::mouseClick(m_inspector->findChild<QPushButton*>(QStringLiteral("addDensitySphere")), Qt::LeftButton);
+        QApplication::processEvents();
+        QCOMPARE(areas().size(), std::size_t{5});
+        QCOMPARE(areas()[3].kind, doc::AreaKind::Box);
+        QCOMPARE(areas()[4].kind, doc::AreaKind::Sphere);
+        QCOMPARE(areas()[4].fraction, 0.2);
+        const auto& st = m_doc->scene().settings;
+        QCOMPARE(areas()[3].center, sim::Vec3(st.viewCenterX, st.viewCenterY, 0.0));
+        QVERIFY(row(QStringLiteral("densityArea:4:radius")));
+        QVERIFY(row(QStringLiteral("densityArea:3:halfExtents")));
+
+        // Undone step by step back to the file's areas, rows following.
+        while (m_doc->undoStack()->index() > steps)
+            m_doc->undoStack()->undo();
+        QApplication::processEvents();
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete); // the old rows
+        QCOMPARE(areas(), testing::fieldCoverageScene().findKeyframe(k)->density.areas);
+        QVERIFY(!row(QStringLiteral("densityArea:3:halfExtents")));
+        QVERIFY(row(QStringLiteral("densityArea:1:radius")));
+    }
+
     void densityAreasAreEditedAsRows()
     {
         const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Density);

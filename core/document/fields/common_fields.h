@@ -13,6 +13,7 @@ inline constexpr char kind[] = "kind";
 inline constexpr char enabled[] = "enabled";
 inline constexpr char center[] = "center";
 inline constexpr char radius[] = "radius";
+inline constexpr char halfExtents[] = "halfExtents";
 inline constexpr char velocity[] = "velocity";
 inline constexpr char seed[] = "seed";
 inline constexpr char count[] = "count";

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include "document/document_error.h"
 #include "document/fields/field.h"
 
@@ -35,7 +37,8 @@ void refuseUnknown(const QJsonObject& json, const QString& path, const QString& 
 /// Reads every field of `fields` present in `json` into `item` (in table order, so a kind read first
 /// decides what the later fields mean); a field that applies and is required must be there; keys no
 /// field names, and strict fields that mean nothing for the item (polygons of an SVG shape), are
-/// refused.
+/// refused. Strict fields of different kinds may share a key (an obstacle's centre: x, y for a
+/// circle, x, y, z for a sphere): the one that applies reads it.
 template <typename T>
 void readFields(std::span<const Field<T>* const> fields, const QJsonObject& json, const QString& path,
                 const FieldContext& context, T& item)
@@ -52,8 +55,14 @@ void readFields(std::span<const Field<T>* const> fields, const QJsonObject& json
                 throw DocumentError(leafPath, QStringLiteral("is missing"));
             continue;
         }
-        if (f->info.strict && !f->appliesTo(item))
+        if (f->info.strict && !f->appliesTo(item)) {
+            const bool other = std::any_of(fields.begin(), fields.end(), [&](const Field<T>* g) {
+                return g != f && key == QLatin1String(g->info.key) && g->appliesTo(item);
+            });
+            if (other)
+                continue;
             throw DocumentError(leafPath, QStringLiteral("means nothing for this kind of item (unknown field)"));
+        }
         used.insert(key);
         if (f->info.type == FieldType::Custom)
             f->read(item, v, leafPath);

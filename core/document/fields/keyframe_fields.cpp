@@ -86,18 +86,50 @@ constinit const Field<K> colorsFromImage = member<K, &K::colorsFromImage>(
      .hi = kMaxId, .optional = true, .section = kAttributes},
     attribute);
 
-constinit const Field<DensityArea> areaShape = member<DensityArea, &DensityArea::shape>(
-    {.key = keys::shape, .label = "Area shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .required = true});
-
 namespace {
 
 using DA = DensityArea;
-constinit const Field<DA> areaZ = member<DA, &DA::z>({.key = "z", .label = "Depth (z)", .unit = "u"});
+
+bool areaIs(const DA& a, AreaKind kind)
+{
+    return a.kind == kind;
+}
+
+bool shapeArea(const DA& a)
+{
+    return areaIs(a, AreaKind::Shape);
+}
+
+} // namespace
+
+constinit const Field<DA> areaKind = member<DA, &DA::kind>(
+    {.key = keys::kind, .label = "Area kind", .type = FieldType::Enum, .options = enumOptions<AreaKind, areaKindNames>,
+     .fixed = true});
+constinit const Field<DA> areaShape = member<DA, &DA::shape>(
+    {.key = keys::shape, .label = "Area shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .required = true,
+     .strict = true},
+    shapeArea);
+
+namespace {
+
+constinit const Field<DA> areaZ = member<DA, &DA::z>({.key = "z", .label = "Depth (z)", .unit = "u", .strict = true},
+                                                     shapeArea);
+constinit const Field<DA> areaCenter = member<DA, &DA::center>(
+    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .strict = true},
+    [](const DA& a) { return !shapeArea(a); });
+constinit const Field<DA> areaHalfExtents = member<DA, &DA::halfExtents>(
+    {.key = keys::halfExtents, .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0, .loOpen = true,
+     .strict = true},
+    [](const DA& a) { return areaIs(a, AreaKind::Box); });
+constinit const Field<DA> areaRadius = member<DA, &DA::radius>(
+    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .loOpen = true, .strict = true},
+    [](const DA& a) { return areaIs(a, AreaKind::Sphere); });
 constinit const Field<DA> areaCount = member<DA, &DA::count>(
     {.key = keys::count, .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles});
 constinit const Field<DA> areaFraction = member<DA, &DA::fraction>(
     {.key = "fraction", .label = "Share of the selection", .lo = 0, .hi = 1});
-const Field<DA>* const kAreaFields[] = {&areaShape, &areaZ, &areaCount, &areaFraction};
+const Field<DA>* const kAreaFields[] = {&areaKind,   &areaShape,       &areaZ,      &areaCenter,
+                                        &areaHalfExtents, &areaRadius, &areaCount, &areaFraction};
 
 } // namespace
 

@@ -28,7 +28,8 @@ extern const Field<Keyframe> densityAreas;
 
 /// The fields of one target area of a density keyframe (keys relative to the area).
 std::span<const Field<DensityArea>* const> areaFields();
-extern const Field<DensityArea> areaShape;
+extern const Field<DensityArea> areaKind;
+extern const Field<DensityArea> areaShape; ///< kind shape only
 
 Keyframe read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Keyframe& keyframe);

@@ -16,10 +16,30 @@ bool circle(const O& o)
     return o.def.kind == sim::ObstacleKind::Circle;
 }
 
+bool sphere(const O& o)
+{
+    return o.def.kind == sim::ObstacleKind::Sphere;
+}
+
+bool box(const O& o)
+{
+    return o.def.kind == sim::ObstacleKind::Box;
+}
+
+bool solid(const O& o)
+{
+    return sphere(o) || box(o);
+}
+
+bool shaped(const O& o)
+{
+    return o.def.kind == sim::ObstacleKind::Polygon || o.def.kind == sim::ObstacleKind::Mesh;
+}
+
 } // namespace
 
 constinit const Field<O> center = [] {
-    Field<O> f{{.key = keys::center, .label = "Centre", .type = FieldType::Vec2, .unit = "u"}};
+    Field<O> f{{.key = keys::center, .label = "Centre", .type = FieldType::Vec2, .unit = "u", .strict = true}};
     f.get = [](const O& o) -> FieldValue { return Components{o.def.center.x(), o.def.center.y(), 0.0, 0.0}; };
     f.set = [](O& o, const FieldValue& v) {
         o.def.center = sim::Vec3(std::get<Components>(v)[0], std::get<Components>(v)[1], 0.0);
@@ -27,11 +47,17 @@ constinit const Field<O> center = [] {
     f.applies = circle;
     return f;
 }();
+constinit const Field<O> center3 = member<O, &O::def, &D::center>(
+    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .strict = true}, solid);
 constinit const Field<O> radius = member<O, &O::def, &D::radius>(
-    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .loOpen = true}, circle);
+    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .loOpen = true},
+    [](const O& o) { return circle(o) || sphere(o); });
+constinit const Field<O> halfExtents = member<O, &O::def, &D::halfExtents>(
+    {.key = keys::halfExtents, .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0, .loOpen = true},
+    box);
 constinit const Field<O> fromShape = member<O, &O::fromShape>(
     {.key = keys::fromShape, .label = "Shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
-    [](const O& o) { return !circle(o); });
+    shaped);
 
 namespace {
 
@@ -54,7 +80,8 @@ constinit const Field<O> restitution = member<O, &O::def, &D::restitution>(
 constinit const Field<O> friction = member<O, &O::def, &D::friction>(
     {.key = "friction", .label = "Friction", .unit = "of sliding speed", .lo = 0, .hi = 1});
 
-const Field<O>* const kFields[] = {&id, &kind, &name, &enabled, &center, &radius, &fromShape, &restitution, &friction};
+const Field<O>* const kFields[] = {&id,     &kind,        &name,      &enabled,     &center,  &center3,
+                                   &radius, &halfExtents, &fromShape, &restitution, &friction};
 
 } // namespace
 
@@ -79,7 +106,7 @@ QJsonObject write(const Obstacle& o)
 void check(const Obstacle& o, const QString& path)
 {
     checkFields(all(), o, path, FieldContext{});
-    if (!circle(o) && !o.fromShape)
+    if (shaped(o) && !o.fromShape)
         throw DocumentError(pathOf(path, fromShape.info), QStringLiteral("is missing"));
 }
 

@@ -13,8 +13,10 @@ std::span<const Field<Obstacle>* const> all();
 extern const Field<Obstacle> name;
 /// Off: the engine leaves the item out (the outliner's check box).
 extern const Field<Obstacle> enabled;
-extern const Field<Obstacle> center;
+extern const Field<Obstacle> center;  ///< Circle: x, y
+extern const Field<Obstacle> center3; ///< Sphere, Box: x, y, z (the same key as center)
 extern const Field<Obstacle> radius;
+extern const Field<Obstacle> halfExtents;
 extern const Field<Obstacle> fromShape;
 
 Obstacle read(const QJsonObject& json, const QString& path);

@@ -42,7 +42,7 @@ constinit const Field<S> radius = member<S, &S::def, &D::radius>(
     {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Ball) || shaped(s, SourceShape::Disk); });
 constinit const Field<S> halfExtents = member<S, &S::def, &D::halfExtents>(
-    {.key = "halfExtents", .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
+    {.key = keys::halfExtents, .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
      .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Rectangle); });
 constinit const Field<S> count = member<S, &S::def, &D::count>(
