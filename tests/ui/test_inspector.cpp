@@ -81,7 +81,12 @@ private slots:
                 const QString name = QStringLiteral("field:") + QLatin1String(f->key);
                 QWidget* row = m_inspector->findChild<QWidget*>(name);
                 const bool shown = row && row->isVisibleTo(m_inspector.get());
-                const bool applies = doc::fieldApplies(m_doc->scene(), kind, id, *f);
+                // Fields of different kinds may share a key (an obstacle's 2D and 3D centre): the
+                // row of that key is there when one of them applies.
+                bool applies = false;
+                for (const doc::FieldInfo* g : doc::fieldsOf(kind))
+                    applies |= QLatin1String(g->key) == QLatin1String(f->key)
+                            && doc::fieldApplies(m_doc->scene(), kind, id, *g);
                 QVERIFY2(shown == applies, qPrintable(QStringLiteral("%1 of %2: shown %3, applies %4")
                                                           .arg(name, doc::itemPath(m_doc->scene(), kind, id))
                                                           .arg(shown).arg(applies)));

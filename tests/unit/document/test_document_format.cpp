@@ -227,7 +227,8 @@ private slots:
         row("center short", ob + "center", QJsonArray{1}, "must have 2 components (got 1)");
         QTest::newRow("center huge") << withValue(m, ob + "center", QJsonArray{1e308, 0})
                                      << "obstacles[0].center[0]: must be in [-1000000, 1000000] (got 1e+308)";
-        row("kind unknown", ob + "kind", "box", "unknown value \"box\" (expected one of \"circle\", \"polygon\")");
+        row("kind unknown", ob + "kind", "cone",
+            "unknown value \"cone\" (expected one of \"circle\", \"polygon\", \"sphere\", \"box\", \"mesh\")");
         row("obstacle typo", ob + "radious", 1, "unknown field");
         row("fromShape dangling", QStringLiteral("obstacles[1].fromShape"), 42, "names no shape (42)");
         row("duplicate obstacle id", QStringLiteral("obstacles[1].id"), 5,
