@@ -96,16 +96,17 @@ std::uint64_t parseCount(const QString& option, const QString& value, std::uint6
     return n;
 }
 
-/// A voxel edge in scene units: a plain positive decimal ("0.01", "2e-3"), at most the coordinate limit.
-double parseVoxelSize(const QString& option, const QString& value)
+/// A length in scene units (a voxel edge, a depth): a plain positive decimal ("0.01", "2e-3"), at
+/// most `limit`.
+double parseSceneUnits(const QString& option, const QString& value, double limit)
 {
     static const QRegularExpression number(QStringLiteral("^[0-9]*\\.?[0-9]+([eE][-+]?[0-9]+)?$"));
     bool ok = false;
     const double v = value.toDouble(&ok);
     if (!number.match(value).hasMatch() || !ok || !std::isfinite(v) || v <= 0.0)
         fail(option + QStringLiteral(": expected a positive number of scene units (e.g. 0.01), got ") + quoted(value));
-    if (v > kMaxVoxelSize)
-        fail(option + QStringLiteral(": %1 is too large (at most %2 scene units)").arg(value).arg(kMaxVoxelSize));
+    if (v > limit)
+        fail(option + QStringLiteral(": %1 is too large (at most %2 scene units)").arg(value).arg(limit));
     return v;
 }
 
@@ -134,7 +135,7 @@ bool parseOutputOption(const QString& name, ArgumentCursor& cursor, OutputArgs& 
         cursor.noValue(name);
         out.vdb = true;
     } else if (name == QLatin1String("--voxel-size")) {
-        out.voxelSize = parseVoxelSize(name, cursor.value(name));
+        out.voxelSize = parseSceneUnits(name, cursor.value(name), kMaxVoxelSize);
     } else if (name == QLatin1String("--video")) {
         out.video = cursor.value(name);
         const QString lower = out.video.toLower();
@@ -322,6 +323,8 @@ CommandLine parseCommandLine(const QStringList& args)
                 q.mesh = cursor.value(name);
             else if (name == QLatin1String("--fill"))
                 q.fill = cursor.value(name);
+            else if (name == QLatin1String("--depth"))
+                q.depth = parseSceneUnits(name, cursor.value(name), kMaxVoxelSize);
             else if (name == QLatin1String("--particles"))
                 q.particles = parseCount(name, cursor.value(name), 1, kMaxQuickParticles);
             else if (name == QLatin1String("--save"))
@@ -338,8 +341,10 @@ CommandLine parseCommandLine(const QStringList& args)
             fail(QStringLiteral("quick: give one target: --text STR, --svg FILE, --image FILE or --mesh FILE"));
         if (targets > 1)
             fail(QStringLiteral("quick: --text, --svg, --image and --mesh exclude each other; give only one"));
-        if (!q.fill.isEmpty() && q.mesh.isEmpty())
-            fail(QStringLiteral("quick: --fill only applies to --mesh"));
+        if (q.depth && q.text.isEmpty() && q.svg.isEmpty())
+            fail(QStringLiteral("quick: --depth only applies to --text and --svg"));
+        if (!q.fill.isEmpty() && q.mesh.isEmpty() && !q.depth)
+            fail(QStringLiteral("quick: --fill only applies to --mesh and --depth"));
         if (!q.fill.isEmpty() && q.fill != QLatin1String("surface") && q.fill != QLatin1String("volume"))
             fail(QStringLiteral("--fill: must be surface or volume (got '%1')").arg(q.fill));
         if (!q.font.isEmpty() && q.text.isEmpty())
@@ -475,6 +480,7 @@ QString helpText(Command topic)
         "                     ('keyswarm farm finish' merges them)\n");
     const QString quick = QStringLiteral(
         "Usage: keyswarm quick (--text STR [--font F] | --svg F | --image F | --mesh F [--fill M])\n"
+        "                      [--depth D [--fill M]]\n"
         "                      -o DIR [options]\n"
         "Builds the default smoke-to-shape scene around a target (a ball of smoke is released into\n"
         "turbulence, forms the target, holds, then releases) and renders it like 'render'.\n"
@@ -484,7 +490,9 @@ QString helpText(Command topic)
         "  --svg F            the target is the filled area of this SVG file\n"
         "  --image F          the target is this image (pixels become particles' destinations)\n"
         "  --mesh F           the target is this OBJ, PLY, STL or OFF mesh, in 3D\n"
-        "  --fill M           surface (on the mesh, the default) or volume (inside a closed mesh)\n"
+        "  --fill M           surface (on the mesh, the default) or volume (inside a closed mesh);\n"
+        "                     with --depth: volume (a solid, the default) or surface (its shell)\n"
+        "  --depth D          extrude the text or SVG D scene units deep: a 3D target\n"
         "  --particles N      number of particles (1..10000000)\n"
         "  --save F.keyswarm  also save the generated scene as a document\n"
         "  -o, --output DIR, --frames A-B, --size WxH, --ply, --csv, --video F, --threads N,\n"
@@ -545,7 +553,7 @@ QString helpText(Command topic)
         "                          [--exr] [--no-png] [--vdb] [--voxel-size S]\n"
         "  keyswarm render --from-cache DIR -o OUT [--frames A-B] [--threads N]\n"
         "  keyswarm quick (--text STR [--font F] | --svg F | --image F | --mesh F [--fill M])\n"
-        "                          [--particles N]\n"
+        "                          [--depth D] [--particles N]\n"
         "                          -o DIR [--ply] [--save F.keyswarm]\n"
         "  keyswarm validate FILE\n"
         "  keyswarm farm slurm FILE -o DIR --chunk N [--partition P] [--threads N]\n"

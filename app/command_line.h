@@ -87,7 +87,8 @@ struct QuickArgs
     QString svg;                            ///< --svg F
     QString image;                          ///< --image F
     QString mesh;                           ///< --mesh F
-    QString fill;                           ///< --fill surface|volume (with --mesh)
+    QString fill;                           ///< --fill surface|volume (with --mesh or --depth)
+    std::optional<double> depth;            ///< --depth D (with --text or --svg)
     std::optional<std::uint64_t> particles; ///< --particles N
     QString save;                           ///< --save F.keyswarm
     OutputArgs output;

@@ -547,6 +547,11 @@ int runQuick(const QuickArgs& args)
             target.meshFile = existingFile(QStringLiteral("--mesh"), args.mesh);
         if (args.fill == QLatin1String("volume"))
             target.meshFill = geometry::MeshFill::Volume;
+        if (args.depth) {
+            target.depth = *args.depth;
+            if (args.fill == QLatin1String("surface"))
+                target.extrusionFill = geometry::MeshFill::Surface;
+        }
         if (args.particles)
             target.particles = *args.particles;
         return kExitOk;

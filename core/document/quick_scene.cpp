@@ -209,6 +209,10 @@ Scene quickScene(const QuickTarget& target)
         form.name = "form the image";
         form.target.kind = TargetKind::Image;
     }
+    if (target.depth > 0.0) {
+        shape.extrusion.depth = target.depth;
+        shape.extrusion.fill = target.extrusionFill;
+    }
     scene.shapes.push_back(shape);
     scene.keyframes.push_back(form);
 

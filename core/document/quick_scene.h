@@ -19,6 +19,8 @@ struct QuickTarget
     QString imageFile{};
     QString meshFile{}; ///< OBJ, PLY, STL or OFF; filled by `meshFill`
     geometry::MeshFill meshFill = geometry::MeshFill::Surface;
+    double depth = 0.0; ///< text and SVG: extruded this deep (scene units) when > 0
+    geometry::MeshFill extrusionFill = geometry::MeshFill::Volume; ///< with depth
     /// How many particles. Unset: 12,000 for text, SVG and meshes; for an image, one particle per
     /// stride-th inside pixel with the stride chosen for about 24,000 (every pixel of a small
     /// image), so the picture reforms on a regular grid without gaps.

@@ -113,6 +113,18 @@ struct MeshOrigin
     bool operator==(const MeshOrigin&) const = default;
 };
 
+/// A planar shape's optional depth: with `depth` > 0 a position keyframe onto the shape forms the
+/// solid it sweeps from z - depth / 2 to z + depth / 2 about the keyframe's target z (geometry::
+/// extrude), filled by `fill`. Depth is in scene units, after the placement. Sources, obstacles,
+/// density areas and morphs see the flat shape.
+struct Extrusion
+{
+    double depth = 0.0; ///< 0: flat (a shape in the plane)
+    geometry::MeshFill fill = geometry::MeshFill::Volume;
+
+    bool operator==(const Extrusion&) const = default;
+};
+
 /// The imported shape, in import units, is first fitted into `fit` (when set, uniform scale,
 /// centred, `fitMargin` kept free), then scaled by `scale`, rotated by `rotationDegrees`
 /// (counter-clockwise, y up) about the origin and moved by (offsetX, offsetY).
@@ -140,6 +152,7 @@ struct Shape
     bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)
     ImageOrigin image;        ///< Image
     MeshOrigin mesh;          ///< Mesh
+    Extrusion extrusion;      ///< Drawn, Text, Svg
     Placement placement;
 
     bool operator==(const Shape&) const = default;
@@ -191,6 +204,9 @@ struct Target
     /// `shape` (paper §5); becomes sim::TargetDef::morphSource.
     std::optional<std::uint32_t> morphFrom;
     geometry::MorphDef morph; ///< with morphFrom
+    /// Shape targets on an SVG shape: each particle takes the colour the SVG is drawn with at its
+    /// destination (becomes sim::TargetDef::shapeColors). Off by default.
+    bool colorsFromShape = false;
 
     bool operator==(const Target&) const = default;
 };

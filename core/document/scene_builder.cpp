@@ -9,6 +9,7 @@
 #include "document/fields/source_fields.h"
 #include "document/json_reading.h"
 #include "document/scene_format.h"
+#include "geometry/extrusion.h"
 #include "geometry/mesh.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
@@ -17,6 +18,7 @@
 #include "geometry/shape_validation.h"
 #include "importers/image_targets.h"
 #include "importers/import_error.h"
+#include "importers/svg_colors.h"
 #include "importers/svg_shape.h"
 #include "importers/text_shape.h"
 #include "base/rng.h"
@@ -27,6 +29,7 @@
 #include <QRegularExpression>
 #include <QTemporaryFile>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -66,7 +69,31 @@ struct PlacementTransform
         const geometry::Point q = fit.apply(p) * scale;
         return {cosA * q.x() - sinA * q.y() + dx, sinA * q.x() + cosA * q.y() + dy};
     }
+
+    /// A raster's import-to-pixel mapping made a scene-to-pixel one (apply's inverse first).
+    std::array<double, 6> pixelMapping(const std::array<double, 6>& importToPixel) const
+    {
+        // Scene q -> import p = (R^T (q - d) / s - fit.offset) / fit.scale = M q + c.
+        const double k = 1.0 / (scale * fit.scale);
+        const double m00 = cosA * k, m01 = sinA * k, m10 = -sinA * k, m11 = cosA * k;
+        const double c0 = -(m00 * dx + m01 * dy) - fit.offset.x() / fit.scale;
+        const double c1 = -(m10 * dx + m11 * dy) - fit.offset.y() / fit.scale;
+        const auto& a = importToPixel;
+        return {a[0] * m00 + a[1] * m10, a[0] * m01 + a[1] * m11, a[0] * c0 + a[1] * c1 + a[2],
+                a[3] * m00 + a[4] * m10, a[3] * m01 + a[4] * m11, a[3] * c0 + a[4] * c1 + a[5]};
+    }
 };
+
+/// The largest depth an extrusion may have, in multiples of the shape's longer side.
+constexpr double kMaxDepthRatio = 100.0;
+
+/// Some position keyframe takes its particles' colours from shape `id`'s rendering.
+bool coloursWanted(const Scene& scene, std::uint32_t id)
+{
+    return std::any_of(scene.keyframes.begin(), scene.keyframes.end(), [&](const Keyframe& k) {
+        return keyframe_fields::targetColorsFromShape.appliesTo(k) && k.target.colorsFromShape && k.target.shape == id;
+    });
+}
 
 PlacementTransform placementOf(const Placement& p, const geometry::Bounds& content, const QString& path)
 {
@@ -160,6 +187,8 @@ QString documentPath(const std::string& simField)
         {".windowEnd", ".endFrame"},
         {".attributes.particleColors", ".attributes.colorsFromImage"},
         {".target.morphSource", ".target.morphFrom"},
+        {".target.mesh", ".target.shape"},
+        {".target.shapeColors", ".target.colorsFromShape"},
     };
     for (const auto& [from, to] : kRenames) {
         const QString fromS = L(from);
@@ -351,6 +380,23 @@ private:
             break;
         case TargetKind::Shape: {
             const ResolvedShape& r = shape(t.shape, pathOf(p, keyframe_fields::targetShape.info));
+            if (t.colorsFromShape) {
+                if (!r.colors)
+                    throw DocumentError(pathOf(p, keyframe_fields::targetColorsFromShape.info),
+                                        QStringLiteral("shape %1 is not an SVG; only an SVG carries its own colours").arg(t.shape));
+                d.target.shapeColors = *r.colors;
+            }
+            if (r.extrusion) {
+                if (t.morphFrom)
+                    throw DocumentError(pathOf(p, keyframe_fields::targetMorphFrom.info),
+                                        L("cannot morph onto an extruded shape (its depth is not 0)"));
+                d.target.kind = sim::TargetKind::Mesh;
+                d.target.mesh = *r.extrusion;
+                for (auto& v : d.target.mesh.vertices)
+                    v.z() += t.z;
+                d.target.fill = r.extrusionFill;
+                break;
+            }
             if (r.mesh) {
                 if (t.morphFrom)
                     throw DocumentError(pathOf(p, keyframe_fields::targetMorphFrom.info), L("cannot morph onto a mesh"));
@@ -429,6 +475,8 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
                 def.file = resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::svgFile.info));
             def.outlineStrokes = s.outlineStrokes;
             out.shape = importers::svgShape(def);
+            if (coloursWanted(scene, s.id))
+                out.colors = importers::svgColorRaster(def);
             break;
         }
         case ShapeOrigin::Mesh: {
@@ -486,6 +534,22 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     transformShape(out.shape, t);
     for (auto& q : out.pixels)
         q = t.apply(q);
+    if (out.colors)
+        out.colors->toPixel = t.pixelMapping(out.colors->toPixel);
+    if (shape_fields::extrusionDepth.appliesTo(s) && s.extrusion.depth > 0.0) {
+        const QString depthPath = pathOf(p, shape_fields::extrusionDepth.info);
+        const geometry::Bounds b = geometry::bounds(out.shape);
+        const double size = std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+        if (!(s.extrusion.depth <= kMaxDepthRatio * size))
+            throw DocumentError(depthPath, QStringLiteral("is %1, more than %2 times the shape's size (%3)")
+                                               .arg(s.extrusion.depth).arg(kMaxDepthRatio).arg(size));
+        try {
+            out.extrusion = geometry::extrude(out.shape, s.extrusion.depth);
+        } catch (const geometry::ShapeError& e) {
+            throw DocumentError(depthPath, QString::fromStdString(e.what()));
+        }
+        out.extrusionFill = s.extrusion.fill;
+    }
     return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/scene.h"
+#include "geometry/color_raster.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/shape.h"
 #include "sim/scene_def.h"
@@ -21,6 +22,12 @@ struct ResolvedShape
     std::vector<std::array<float, 4>> colours;   ///< Image only, one per pixel
     std::optional<geometry::Mesh> mesh;          ///< Mesh only, placed
     geometry::MeshFill fill = geometry::MeshFill::Surface; ///< Mesh only
+    /// A shape with a depth: the placed shape extruded about z = 0 (geometry::extrude).
+    std::optional<geometry::Mesh> extrusion;
+    geometry::MeshFill extrusionFill = geometry::MeshFill::Volume; ///< with extrusion
+    /// An SVG shape that a keyframe takes colours from (target.colorsFromShape): its rendering,
+    /// mapped from scene units.
+    std::optional<geometry::ColorRaster> colors;
 };
 
 /// Imports and places one shape; assets are resolved against baseDir. Text needs a

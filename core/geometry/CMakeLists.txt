@@ -13,6 +13,8 @@ target_sources(keyswarm_geometry PRIVATE
     hungarian.h hungarian.cpp
     mesh.h mesh.cpp
     mesh_sampling.h mesh_sampling.cpp
+    extrusion.h extrusion.cpp
+    color_raster.h color_raster.cpp
     cdt_domains.h
 )
 

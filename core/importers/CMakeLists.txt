@@ -3,5 +3,6 @@ target_sources(keyswarm_core PRIVATE
     painter_path_shape.h painter_path_shape.cpp
     text_shape.h text_shape.cpp
     svg_shape.h svg_shape.cpp
+    svg_colors.h svg_colors.cpp
     image_targets.h image_targets.cpp
 )

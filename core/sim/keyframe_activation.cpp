@@ -5,6 +5,7 @@
 
 #include "base/rng.h"
 #include "geometry/assignment.h"
+#include "geometry/color_raster.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 
@@ -309,10 +310,11 @@ void World::Impl::activate(std::size_t index)
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.shape", e.what());
         }
+        const bool colored = !target.shapeColors.empty();
         for (std::size_t c = 0; c < m; ++c) {
-            t.tx.push_back(static_cast<float>(pts[perm[c]].x()));
-            t.ty.push_back(static_cast<float>(pts[perm[c]].y()));
-            t.tz.push_back(static_cast<float>(target.z));
+            const geometry::Point& q = pts[perm[c]];
+            const std::array<double, 4> color = colored ? geometry::colorAt(target.shapeColors, q) : std::array<double, 4>{};
+            pushDestination(t, geometry::Point3(q.x(), q.y(), target.z), colored ? &color : nullptr);
         }
         break;
     }
@@ -329,6 +331,11 @@ void World::Impl::activate(std::size_t index)
             perm = geometry::assign3d(src, samples.points, target.assignment, mix64(kseed + 1));
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.mesh", e.what());
+        }
+        if (!target.shapeColors.empty()) {
+            samples.colors.resize(m);
+            for (std::size_t c = 0; c < m; ++c)
+                samples.colors[c] = geometry::colorAt(target.shapeColors, samples.points[c].head<2>());
         }
         const bool colored = !samples.colors.empty();
         for (std::size_t c = 0; c < m; ++c)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/color_raster.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/morph.h"
 #include "geometry/sampling.h"
@@ -100,6 +101,9 @@ struct TargetDef
     geometry::MorphDef morph; ///< Shape with morphSource
     geometry::Mesh mesh;      ///< Mesh: scene units; sampled with `fill`, paired by `assignment` in 3D
     geometry::MeshFill fill = geometry::MeshFill::Surface; ///< Mesh
+    /// Shape, Mesh: when not empty, each destination takes this raster's colour at its (x, y)
+    /// (geometry::colorAt), blended to as Points targets blend to their colours.
+    geometry::ColorRaster shapeColors;
 
     bool operator==(const TargetDef&) const = default;
 };

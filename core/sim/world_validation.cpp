@@ -136,6 +136,15 @@ void mesh(const std::string& field, const geometry::Mesh& m, geometry::MeshFill 
         throw ValidationError(field, "is open, so it has no volume to fill");
 }
 
+void colorRaster(const std::string& field, const geometry::ColorRaster& r)
+{
+    if (r.width <= 0 || r.height <= 0 || r.pixels.size() != std::size_t(r.width) * std::size_t(r.height))
+        throw ValidationError(field, "must have width x height pixels");
+    for (const double m : r.toPixel)
+        if (!std::isfinite(m))
+            throw ValidationError(field, "has a non-finite pixel mapping");
+}
+
 void weight(const std::string& field, const WeightDef& w)
 {
     if (w.function == WeightFunction::Constant) {
@@ -359,6 +368,11 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         case TargetKind::Mesh:
             mesh(tf + ".mesh", t.mesh, t.fill);
             break;
+        }
+        if (!t.shapeColors.empty()) {
+            if (t.kind != TargetKind::Shape && t.kind != TargetKind::Mesh)
+                throw ValidationError(tf + ".shapeColors", "needs a Shape or Mesh target");
+            colorRaster(tf + ".shapeColors", t.shapeColors);
         }
         if (t.morphSource) {
             if (t.kind != TargetKind::Shape)

@@ -34,6 +34,8 @@ inline doc::Scene fieldCoverageScene()
     svg.origin = ShapeOrigin::Svg;
     svg.asset.data = QByteArrayLiteral("<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
                                        "<rect width='10' height='10'/></svg>");
+    svg.extrusion.depth = 0.5;
+    svg.extrusion.fill = geometry::MeshFill::Surface;
     s.shapes.push_back(svg);
     Shape image;
     image.id = id++;

@@ -81,6 +81,9 @@ constinit const Field<K> targetMorphFrom = member<K, &K::target, &Target::morphF
     {.key = "target.morphFrom", .label = "Morph from shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
      .optional = true, .section = kTarget},
     [](const K& k) { return targetIs(k, TargetKind::Shape); });
+constinit const Field<K> targetColorsFromShape = member<K, &K::target, &Target::colorsFromShape>(
+    {.key = "target.colorsFromShape", .label = "Colours from the SVG", .type = FieldType::Bool, .section = kTarget},
+    [](const K& k) { return targetIs(k, TargetKind::Shape); });
 constinit const Field<K> colorsFromImage = member<K, &K::colorsFromImage>(
     {.key = "attributes.colorsFromImage", .label = "Colours from image", .type = FieldType::ShapeRef, .lo = 0,
      .hi = kMaxId, .optional = true, .section = kAttributes},
@@ -353,7 +356,7 @@ const Field<K>* const kFields[] = {
     &selectionMode, &selectionFraction, &selectionCount, &selectionIdFirst, &selectionIdLast, &selectionGroup,
     &regionKind, &regionCenter, &regionRadius, &regionHalfExtents, &regionInvert, &selectionSeed,
     &targetKind, &targetShape, &targetPoints, &targetColors, &targetPairing, &targetSnapshotFrame, &targetZ,
-    &targetSampling, &targetAssignment, &targetMorphFrom, &morphSamples, &morphStretch, &morphBend,
+    &targetSampling, &targetAssignment, &targetMorphFrom, &targetColorsFromShape, &morphSamples, &morphStretch, &morphBend,
     &attrColor, &attrOpacity, &attrSize, &attrVelocity, &attrParticleColors, &colorsFromImage,
     &densityAreas, &densityMethod, &densityMaxDepth,
     &weightFunction, &weightValue, &weightCurve, &rMin, &arriveAtRest,

@@ -23,6 +23,7 @@ extern const Field<Keyframe> selectionGroup;
 extern const Field<Keyframe> targetShape;
 extern const Field<Keyframe> targetSnapshotFrame;
 extern const Field<Keyframe> targetMorphFrom;
+extern const Field<Keyframe> targetColorsFromShape;
 extern const Field<Keyframe> colorsFromImage;
 extern const Field<Keyframe> densityAreas;
 

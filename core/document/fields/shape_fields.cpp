@@ -24,6 +24,12 @@ constexpr const char* kFile = "File";
 constexpr const char* kImage = "Image";
 constexpr const char* kPlacement = "Placement";
 constexpr const char* kMesh = "Mesh";
+constexpr const char* kExtrusion = "Extrusion";
+
+bool extrudable(const S& s)
+{
+    return s.origin == ShapeOrigin::Drawn || s.origin == ShapeOrigin::Text || s.origin == ShapeOrigin::Svg;
+}
 
 // A drawn shape's polygons: [{ "outer": ring, "holes": [ring, ...] }, ...], rings of [x, y].
 const QString kOuter = QStringLiteral("outer");
@@ -218,6 +224,14 @@ constinit const Field<S> meshRotationY = member<S, &S::mesh, &MeshOrigin::rotati
     from<ShapeOrigin::Mesh>);
 constinit const Field<S> meshOffsetZ = member<S, &S::mesh, &MeshOrigin::offsetZ>(
     {.key = "mesh.offsetZ", .label = "Offset z", .unit = "u", .section = kMesh, .strict = true}, from<ShapeOrigin::Mesh>);
+constinit const Field<S> extrusionDepth = member<S, &S::extrusion, &Extrusion::depth>(
+    {.key = "extrusion.depth", .label = "Depth", .unit = "u", .lo = 0, .section = kExtrusion,
+     .strict = true},
+    extrudable);
+constinit const Field<S> extrusionFill = member<S, &S::extrusion, &Extrusion::fill>(
+    {.key = "extrusion.fill", .label = "Fill", .type = FieldType::Enum,
+     .options = enumOptions<geometry::MeshFill, meshFillNames>, .section = kExtrusion, .strict = true},
+    [](const S& s) { return extrudable(s) && s.extrusion.depth > 0.0; });
 constinit const Field<S> fit = [] {
     Field<S> f{{.key = "placement.fit", .label = "Fit into", .type = FieldType::Custom, .section = kPlacement}};
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
@@ -251,7 +265,8 @@ const Field<S>* const kFields[] = {&id,       &name,      &origin,     &polygons
                                    &fontFile, &fontData,  &pixelSize,  &weight,    &italic,    &svgFile,
                                    &svgData,  &outlineStrokes, &imageFile, &imageData, &channel, &threshold,
                                    &stride,   &pixelCount, &imageSeed, &meshFile, &meshData, &meshFormat,
-                                   &meshFill, &meshRotationX, &meshRotationY, &meshOffsetZ, &fit, &fitMargin,
+                                   &meshFill, &meshRotationX, &meshRotationY, &meshOffsetZ, &extrusionDepth,
+                                   &extrusionFill, &fit, &fitMargin,
                                    &scale,    &rotation,  &offset};
 
 /// The asset an origin reads its bytes from, and the field that names its file.

@@ -23,6 +23,8 @@ extern const Field<Shape> svgFile;
 extern const Field<Shape> imageFile;
 extern const Field<Shape> meshFile;
 extern const Field<Shape> meshFormat;
+extern const Field<Shape> extrusionDepth;
+extern const Field<Shape> extrusionFill;
 
 Shape read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Shape& shape);

@@ -5,3 +5,5 @@ keyswarm_add_test(test_scene_builder SOURCES test_scene_builder.cpp LIBS ks::cor
 keyswarm_add_test(test_field_descriptions SOURCES test_field_descriptions.cpp LIBS ks::core)
 keyswarm_add_test(test_templates SOURCES test_templates.cpp LIBS ks::core)
 keyswarm_add_test(test_mesh_targets SOURCES test_mesh_targets.cpp LIBS ks::core CGAL::CGAL)
+keyswarm_add_test(test_extruded_targets SOURCES test_extruded_targets.cpp LIBS ks::core CGAL::CGAL)
+keyswarm_add_test(test_svg_colour_targets SOURCES test_svg_colour_targets.cpp LIBS ks::core Qt6::Gui)
