@@ -15,6 +15,8 @@ target_sources(keyswarm_geometry PRIVATE
     mesh.h mesh.cpp
     mesh_sampling.h mesh_sampling.cpp
     volume.h volume.cpp
+    extrusion.h extrusion.cpp
+    color_raster.h color_raster.cpp
     cdt_domains.h
 )
 
