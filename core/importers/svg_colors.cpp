@@ -1,8 +1,7 @@
 #include "importers/svg_colors.h"
 
-#include "importers/import_error.h"
+#include "importers/svg_document.h"
 
-#include <QFile>
 #include <QImage>
 #include <QPainter>
 #include <QSvgRenderer>
@@ -14,22 +13,9 @@ namespace ks::importers {
 
 geometry::ColorRaster svgColorRaster(const SvgDef& def, int longerSide)
 {
-    const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
-    QByteArray data = def.data;
-    if (data.isEmpty()) {
-        QFile f(def.file);
-        if (!f.open(QIODevice::ReadOnly))
-            throw ImportError(name + ": cannot read (" + f.errorString().toStdString() + ")");
-        data = f.readAll();
-    }
-    QSvgRenderer renderer(data);
-    if (!renderer.isValid())
-        throw ImportError(name + ": QtSvg cannot parse it");
-    QRectF viewBox = renderer.viewBoxF();
-    if (viewBox.isEmpty())
-        viewBox = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
-    if (viewBox.isEmpty())
-        throw ImportError(name + ": has neither a viewBox nor a width and height");
+    const SvgDocument doc = openSvg(def);
+    QSvgRenderer& renderer = *doc.renderer;
+    const QRectF viewBox = doc.viewBox;
 
     const double longer = std::max(viewBox.width(), viewBox.height());
     const int w = std::max(1, static_cast<int>(std::lround(viewBox.width() / longer * longerSide)));

@@ -4,14 +4,13 @@
 #include "geometry/shape_validation.h"
 #include "importers/import_error.h"
 #include "importers/painter_path_shape.h"
+#include "importers/svg_document.h"
 
-#include <QFile>
 #include <QPaintDevice>
 #include <QPaintEngine>
 #include <QPainter>
 #include <QPainterPathStroker>
 #include <QSvgRenderer>
-#include <QXmlStreamReader>
 #include <cmath>
 
 namespace ks::importers {
@@ -186,52 +185,18 @@ private:
     mutable RecordingEngine m_engine;
 };
 
-/// QtSvg skips what it cannot parse with only a warning; an XML error must be an error here.
-void checkXml(const QByteArray& data, const std::string& name)
-{
-    QXmlStreamReader xml(data);
-    bool sawSvg = false;
-    while (!xml.atEnd()) {
-        xml.readNext();
-        if (xml.isStartElement() && !sawSvg) {
-            if (xml.name() != QLatin1String("svg"))
-                throw ImportError(name + ": root element is <" + xml.name().toString().toStdString() +
-                                  ">, not <svg>");
-            sawSvg = true;
-        }
-    }
-    if (xml.hasError()) {
-        throw ImportError(name + ": broken XML at line " + std::to_string(xml.lineNumber()) + ", column " +
-                          std::to_string(xml.columnNumber()) + ": " + xml.errorString().toStdString());
-    }
-    if (!sawSvg)
-        throw ImportError(name + ": no <svg> element");
-}
-
 } // namespace
 
 SvgImport svgImport(const SvgDef& def)
 {
-    const std::string name =
-        def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
-    if (!(def.flattenTolerance > 0.0) || !std::isfinite(def.flattenTolerance))
+    if (!(def.flattenTolerance > 0.0) || !std::isfinite(def.flattenTolerance)) {
+        const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
         throw ImportError(name + ": flattenTolerance must be a positive number");
-    QByteArray data = def.data;
-    if (data.isEmpty()) {
-        QFile f(def.file);
-        if (!f.open(QIODevice::ReadOnly))
-            throw ImportError(name + ": cannot read (" + f.errorString().toStdString() + ")");
-        data = f.readAll();
     }
-    checkXml(data, name);
-    QSvgRenderer renderer(data);
-    if (!renderer.isValid())
-        throw ImportError(name + ": QtSvg cannot parse it");
-    QRectF viewBox = renderer.viewBoxF();
-    if (viewBox.isEmpty())
-        viewBox = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
-    if (viewBox.isEmpty())
-        throw ImportError(name + ": has neither a viewBox nor a width and height");
+    const SvgDocument doc = openSvg(def);
+    const std::string& name = doc.name;
+    QSvgRenderer& renderer = *doc.renderer;
+    const QRectF viewBox = doc.viewBox;
 
     RecordingDevice device(viewBox.size(), def.outlineStrokes, def.flattenTolerance);
     {
