@@ -237,15 +237,20 @@ void MainWindow::updateMeshGhost()
     for (std::size_t i = 0; shapeId && i < scene.shapes.size(); ++i) {
         if (scene.shapes[i].id != *shapeId || scene.shapes[i].origin != doc::ShapeOrigin::Mesh)
             continue;
+        if (m_ghostShape == scene.shapes[i] && m_ghostDir == m_assetDir.absolutePath())
+            return;
         try {
             const doc::ResolvedShape resolved = doc::resolveShape(scene, i, m_assetDir);
             m_viewport->setGhostMesh(resolved.mesh ? &*resolved.mesh : nullptr);
+            m_ghostShape = scene.shapes[i];
+            m_ghostDir = m_assetDir.absolutePath();
             return;
         } catch (const doc::DocumentError&) {
             break; // a mesh that does not load shows no ghost
         }
     }
     m_viewport->setGhostMesh(nullptr);
+    m_ghostShape.reset();
 }
 
 void MainWindow::connectSelection()

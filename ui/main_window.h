@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/change_event.h"
+#include "document/scene.h"
 #include "simulation_worker.h"
 
 #include <QDir>
@@ -137,6 +138,10 @@ private:
     Autosave* m_autosave = nullptr;
     PlaybackController* m_playback = nullptr;
     Viewport* m_viewport = nullptr;
+    /// The mesh shape the viewport ghosts, as it was read from m_ghostDir: an edit elsewhere does
+    /// not read its file again.
+    std::optional<doc::Shape> m_ghostShape;
+    QString m_ghostDir;
     QLabel* m_noGlLabel = nullptr;
     Timeline* m_timeline = nullptr;
     Canvas* m_canvas = nullptr;
