@@ -3,6 +3,7 @@
 // Private to keyswarm_sim: the integration kernels of one chunk (DESIGN §3, semi-implicit Euler
 // v += h a; x += h v) and the per-step constants of a driving keyframe they read.
 
+#include "base/rng.h"
 #include "sim/simd_clones.h"
 #include "sim/world_state.h"
 
@@ -43,6 +44,46 @@ struct SlotParams
         vx[i] += hf * ax[i];
         vy[i] += hf * ay[i];
         vz[i] += hf * az[i];
+        x[i] += hf * vx[i];
+        y[i] += hf * vy[i];
+        z[i] += hf * vz[i];
+        age[i] += hf;
+    }
+}
+
+// Held particles, a whole chunk of them: a damped spring to the target with external forces off
+// (so none are accumulated for the chunk), plus the hold's jitter, counters 3k .. 3k + 2 of each
+// particle's HoldJitter stream. The same arithmetic, in the same order, as the mixed-chunk loop in
+// World::Impl::integrate, so a particle moves by the same bits whichever loop steps it.
+[[gnu::always_inline]] inline void integrateHold(float* __restrict x, float* __restrict y, float* __restrict z,
+                                                 float* __restrict vx, float* __restrict vy, float* __restrict vz,
+                                                 float* __restrict age, const float* __restrict px,
+                                                 const float* __restrict py, const float* __restrict pz,
+                                                 const std::uint32_t* __restrict id, std::size_t n, float hf,
+                                                 const SlotParams& sp, std::uint64_t seed, std::int64_t k)
+{
+    alignas(64) float jx[kChunk], jy[kChunk], jz[kChunk];
+    if (sp.jitter > 0.0f) {
+        const std::uint64_t c0 = static_cast<std::uint64_t>(k) * 3;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint64_t stream = randomStream(seed, id[i], RandomPurpose::HoldJitter);
+            jx[i] = sp.jitter * (2.0f * uniformFloat(randomAt(stream, c0)) - 1.0f);
+            jy[i] = sp.jitter * (2.0f * uniformFloat(randomAt(stream, c0 + 1)) - 1.0f);
+            jz[i] = sp.jitter * (2.0f * uniformFloat(randomAt(stream, c0 + 2)) - 1.0f);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        float a0 = -sp.stiffness * (x[i] - px[i]) - sp.damping * vx[i];
+        float a1 = -sp.stiffness * (y[i] - py[i]) - sp.damping * vy[i];
+        float a2 = -sp.stiffness * (z[i] - pz[i]) - sp.damping * vz[i];
+        if (sp.jitter > 0.0f) {
+            a0 += jx[i];
+            a1 += jy[i];
+            a2 += jz[i];
+        }
+        vx[i] += hf * a0;
+        vy[i] += hf * a1;
+        vz[i] += hf * a2;
         x[i] += hf * vx[i];
         y[i] += hf * vy[i];
         z[i] += hf * vz[i];

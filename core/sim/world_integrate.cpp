@@ -102,6 +102,14 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             continue;
         }
 
+        // A chunk every particle of which one keyframe holds: no forces (they are off while held),
+        // nothing for the smoothness histogram (it counts travel).
+        if (!mixed && only != 0 && slots[only].mode == SlotMode::Hold &&
+            std::all_of(dr, dr + n, [only](std::uint16_t d) { return d == only; })) {
+            integrateHold(x, y, z, vx, vy, vz, age, px, py, pz, p.id.data() + cb, n, hf, slots[only], def.seed, k);
+            continue;
+        }
+
         alignas(64) float ax[kChunk], ay[kChunk], az[kChunk];
         for (std::size_t i = 0; i < n; ++i) {
             ax[i] = constAccel[0];
