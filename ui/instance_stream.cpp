@@ -2,6 +2,7 @@
 
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <algorithm>
 #include <cstddef>
 
 namespace ks::ui {
@@ -27,11 +28,18 @@ InstanceStream::InstanceStream(QOpenGLContext* context, Mode wanted) : m_gl(cont
     m_mode = m_bufferStorage ? Mode::PersistentMapped : Mode::Orphaning;
     if (m_mode == Mode::Orphaning)
         m_gl->glGenBuffers(static_cast<GLsizei>(m_buffers.size()), m_buffers.data());
+    GLint texels = 0;
+    m_gl->glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    // Persistent regions take a quarter to spare (allocatePersistent), all three in one buffer.
+    const auto sprites = static_cast<std::size_t>(std::max(texels, 0)) / 2;
+    m_maxSprites = m_mode == Mode::PersistentMapped ? sprites / kRegions * 4 / 5 : sprites;
+    m_gl->glGenTextures(1, &m_texture);
 }
 
 InstanceStream::~InstanceStream()
 {
     releasePersistent();
+    m_gl->glDeleteTextures(1, &m_texture);
     if (m_buffers[0] != 0)
         m_gl->glDeleteBuffers(static_cast<GLsizei>(m_buffers.size()), m_buffers.data());
 }
@@ -65,17 +73,18 @@ SpriteInstance* InstanceStream::begin(std::size_t count)
         GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
 }
 
-void InstanceStream::commit()
+int InstanceStream::commit(int unit)
 {
     if (m_mode == Mode::PersistentMapped) {
-        pointAttributes(m_buffer, static_cast<std::size_t>(m_region) * m_regionBytes);
-        return;
+        bindTexture(m_buffer, unit);
+        return static_cast<int>(static_cast<std::size_t>(m_region) * m_regionBytes / sizeof(SpriteInstance));
     }
     const GLuint buffer = m_buffers[static_cast<std::size_t>(m_next)];
     m_gl->glBindBuffer(GL_ARRAY_BUFFER, buffer);
     if (m_count > 0)
         m_gl->glUnmapBuffer(GL_ARRAY_BUFFER);
-    pointAttributes(buffer, 0);
+    bindTexture(buffer, unit);
+    return 0;
 }
 
 void InstanceStream::drawn()
@@ -121,21 +130,22 @@ void InstanceStream::releasePersistent()
         m_gl->glDeleteBuffers(1, &m_buffer);
     }
     m_buffer = 0;
+    m_textureBuffer = 0; // a new buffer may get the deleted one's name
     m_mapped = nullptr;
     m_regionBytes = 0;
 }
 
-void InstanceStream::pointAttributes(GLuint buffer, std::size_t offset)
+void InstanceStream::bindTexture(GLuint buffer, int unit)
 {
-    const auto stride = static_cast<GLsizei>(sizeof(SpriteInstance));
-    const auto at = [offset](std::size_t member) { return reinterpret_cast<const void*>(offset + member); };
-    m_gl->glBindBuffer(GL_ARRAY_BUFFER, buffer);
-    m_gl->glEnableVertexAttribArray(1);
-    m_gl->glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, at(offsetof(SpriteInstance, x)));
-    m_gl->glVertexAttribDivisor(1, 1);
-    m_gl->glEnableVertexAttribArray(2);
-    m_gl->glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, at(offsetof(SpriteInstance, r)));
-    m_gl->glVertexAttribDivisor(2, 1);
+    m_gl->glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    m_gl->glBindTexture(GL_TEXTURE_BUFFER, m_texture);
+    // Re-pointed only when the buffer changes: orphaning keeps the buffer object, so the texture
+    // sees its new storage.
+    if (buffer != m_textureBuffer) {
+        m_gl->glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer);
+        m_textureBuffer = buffer;
+    }
+    m_gl->glActiveTexture(GL_TEXTURE0); // as Qt's own painting expects it
 }
 
 } // namespace ks::ui

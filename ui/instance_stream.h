@@ -11,12 +11,15 @@ class QOpenGLExtraFunctions;
 
 namespace ks::ui {
 
-/// The viewport's per-frame instance data on its way to GL, without waiting for the GPU and
-/// without a second copy on the CPU. With GL 4.4 or ARB_buffer_storage: one persistently and
-/// coherently mapped buffer split in three regions, written in turn, each guarded by a fence
-/// until the draw that read it has finished. Otherwise: two vertex buffers used in turn, each
-/// orphaned (glBufferData with no data) before it is filled, so the driver never stalls on a
-/// buffer the GPU still reads. Attributes 1 (x, y, z, radius) and 2 (r, g, b, a) are instanced.
+/// The viewport's per-frame sprite data on its way to GL, without waiting for the GPU and without
+/// a second copy on the CPU. With GL 4.4 or ARB_buffer_storage: one persistently and coherently
+/// mapped buffer split in three regions, written in turn, each guarded by a fence until the draw
+/// that read it has finished. Otherwise: two vertex buffers used in turn, each orphaned
+/// (glBufferData with no data) before it is filled, so the driver never stalls on a buffer the GPU
+/// still reads. The shader reads the sprites from a buffer texture (RGBA32F, two texels per
+/// sprite) by gl_VertexID, not as instanced attributes: software GL (Mesa's llvmpipe) runs its
+/// whole vertex pipeline once per instance, some 7 us each, where one plain draw of six vertices
+/// per sprite costs a small fraction of that.
 class InstanceStream
 {
 public:
@@ -35,23 +38,31 @@ public:
     InstanceStream& operator=(const InstanceStream&) = delete;
 
     Mode mode() const { return m_mode; }
-    /// Where to write `count` sprites for the next draw (mapped GL memory; null when GL refuses
-    /// the mapping). Write exactly `count`, make no GL call, then commit() with the vertex array
-    /// bound.
+    /// The most sprites one frame may hold: what a buffer texture can address here
+    /// (GL_MAX_TEXTURE_BUFFER_SIZE), shared by the regions or buffers.
+    std::size_t maxSprites() const { return m_maxSprites; }
+    /// Where to write `count` (at most maxSprites()) sprites for the next draw (mapped GL memory;
+    /// null when GL refuses the mapping). Write exactly `count`, make no GL call, then commit().
     SpriteInstance* begin(std::size_t count);
-    /// Makes the written sprites the instanced attributes of the bound vertex array.
-    void commit();
+    /// Binds the written sprites, as the buffer texture, to texture unit `unit`; returns the index
+    /// of the frame's first sprite in it (texels 2 first and 2 first + 1 are its first sprite).
+    int commit(int unit);
+    /// The buffer the last commit() bound (for tests that read it back).
+    GLuint committedBuffer() const { return m_textureBuffer; }
     /// After the draw call that read the last commit(): fences its region (persistent mode).
     void drawn();
 
 private:
     void allocatePersistent(std::size_t bytes);
     void releasePersistent();
-    void pointAttributes(GLuint buffer, std::size_t offset);
+    void bindTexture(GLuint buffer, int unit);
 
     QOpenGLExtraFunctions* m_gl = nullptr;
     Mode m_mode = Mode::Orphaning;
     std::size_t m_count = 0; // sprites in the current begin() / commit()
+    std::size_t m_maxSprites = 0;
+    GLuint m_texture = 0;       // the buffer texture the shader reads
+    GLuint m_textureBuffer = 0; // the buffer it reads now
 
     // Persistent mode.
     static constexpr int kRegions = 3;

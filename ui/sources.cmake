@@ -4,6 +4,7 @@ add_library(keyswarm_ui STATIC
     sprite_frame_pool.h sprite_frame_pool.cpp
     view_camera.h view_camera.cpp
     instance_stream.h instance_stream.cpp
+    display_stride.h display_stride.cpp
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     checkpoint_cache.h checkpoint_cache.cpp

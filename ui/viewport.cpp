@@ -8,7 +8,6 @@
 #include <QLabel>
 #include <QLocale>
 #include <QMouseEvent>
-#include <QOpenGLBuffer>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFramebufferObject>
@@ -26,6 +25,9 @@
 namespace ks::ui {
 
 namespace {
+
+/// The texture unit the sprite shader reads the instance stream's buffer texture from.
+constexpr int kSpriteTextureUnit = 1;
 
 QString shaderSource(const QString& name)
 {
@@ -46,7 +48,7 @@ bool isAtLeast33(const QSurfaceFormat& format)
 
 } // namespace
 
-Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), m_displayStride(kPaintBudgetMs, kMinSubset)
 {
     setFormat(requestedFormat());
     setMinimumSize(160, 120);
@@ -62,6 +64,12 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent)
                                             "padding: 3px 6px; font-family: monospace; }"));
     m_overlay->move(8, 8);
     m_fpsClock.start();
+    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+        if (m_paintToScreen.isValid()) {
+            adaptStride(static_cast<double>(m_paintToScreen.nsecsElapsed()) / 1e6);
+            m_paintToScreen.invalidate();
+        }
+    });
 }
 
 Viewport::~Viewport()
@@ -111,6 +119,49 @@ void Viewport::setFrame(SpriteFramePtr frame)
         m_progressTarget = -1; // arrived
     drawOverlay();
     update();
+}
+
+void Viewport::setDisplayLimit(DisplayLimit limit)
+{
+    m_displayLimit = limit;
+    m_displayStride.reset();
+    m_stride = 1;
+    if (m_drawEveryAction->isChecked() != (limit == DisplayLimit::AllParticles))
+        m_drawEveryAction->setChecked(limit == DisplayLimit::AllParticles);
+    drawOverlay();
+    update();
+}
+
+void Viewport::setPaintBudget(double ms)
+{
+    m_displayStride = DisplayStride(ms, kMinSubset);
+    m_stride = 1;
+    drawOverlay();
+    update();
+}
+
+void Viewport::adaptStride(double paintMs)
+{
+    if (m_displayLimit != DisplayLimit::Automatic || !m_frame)
+        return;
+    m_displayStride.observe(m_paintedSprites, paintMs);
+    m_displayStride.update(m_frame->sprites.size());
+    const std::size_t stride = strideFor(m_frame->sprites.size());
+    if (stride == m_stride)
+        return;
+    m_stride = stride;
+    drawOverlay();
+    update();
+}
+
+std::size_t Viewport::strideFor(std::size_t total) const
+{
+    std::size_t stride = m_displayLimit == DisplayLimit::Automatic ? m_displayStride.stride() : 1;
+    // More sprites than a buffer texture addresses here: every particle cannot be drawn at all.
+    const std::size_t capacity = m_stream ? std::max<std::size_t>(m_stream->maxSprites(), 1) : total;
+    while ((total + stride - 1) / stride > capacity)
+        stride *= 2;
+    return stride;
 }
 
 void Viewport::setRenderSettings(const render::RenderSettings& settings)
@@ -169,6 +220,8 @@ QString Viewport::overlayText() const
     const QString frameText =
         m_frame && m_frame->frame >= 0 ? formatFrames(m_frame->frame) : QStringLiteral("-");
     QString text = tr("%1   %2 particles   frame %3").arg(state, QLocale().toString(count), frameText);
+    if (m_stride > 1 && count > 0)
+        text += tr("   drawing 1 in %1 (the display is slow)").arg(m_stride);
     if (isShowingProgress())
         text += tr("   simulating frame %1 of %2")
                     .arg(formatFrames(m_progressReached), formatFrames(m_progressTarget));
@@ -219,6 +272,18 @@ void Viewport::createViewActions()
     connect(m_perspectiveAction, &QAction::toggled, this, &Viewport::setPerspective);
     connect(make("actionFrameParticles", tr("Frame &Particles"), Qt::Key_Period), &QAction::triggered, this,
             &Viewport::frameParticles);
+    auto* every = m_drawEveryAction = new QAction(tr("Draw &Every Particle"), this);
+    every->setObjectName(QStringLiteral("actionDrawEveryParticle"));
+    every->setCheckable(true);
+    every->setToolTip(tr("Draw every particle however long it takes; otherwise the viewport draws an even "
+                         "subset whenever a paint would take longer than %1 ms (software OpenGL)")
+                          .arg(kPaintBudgetMs));
+    every->setStatusTip(every->toolTip());
+    connect(every, &QAction::toggled, this, [this](bool on) {
+        setDisplayLimit(on ? DisplayLimit::AllParticles : DisplayLimit::Automatic);
+    });
+    addAction(every);
+    m_viewActions.push_back(every);
 }
 
 void Viewport::setAxisView(AxisView view)
@@ -289,24 +354,11 @@ void Viewport::initializeGL()
     if (!buildPrograms())
         return;
 
-    m_spriteVao = std::make_unique<QOpenGLVertexArrayObject>();
-    m_spriteVao->create();
-    m_spriteVao->bind();
-    // A triangle strip covering [-1, 1]^2: the sprite's local frame.
-    static const float kCorners[] = {-1.f, -1.f, 1.f, -1.f, -1.f, 1.f, 1.f, 1.f};
-    m_quad = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::VertexBuffer);
-    m_quad->create();
-    m_quad->bind();
-    m_quad->allocate(kCorners, sizeof(kCorners));
-    m_gl->glEnableVertexAttribArray(0);
-    m_gl->glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-
     m_stream = std::make_unique<InstanceStream>(context());
-    m_spriteVao->release();
-
-    // Core profile draws nothing without a bound VAO, even for the attribute-less resolve triangle.
-    m_resolveVao = std::make_unique<QOpenGLVertexArrayObject>();
-    m_resolveVao->create();
+    // Core profile draws nothing without a bound VAO, even when, as here, no pass reads vertex
+    // attributes: the sprites come from the instance stream's buffer texture by gl_VertexID.
+    m_emptyVao = std::make_unique<QOpenGLVertexArrayObject>();
+    m_emptyVao->create();
     m_uploaded.reset();
 }
 
@@ -331,9 +383,7 @@ bool Viewport::buildPrograms()
 
 void Viewport::releaseGl()
 {
-    m_spriteVao.reset();
-    m_resolveVao.reset();
-    m_quad.reset();
+    m_emptyVao.reset();
     m_stream.reset();
     m_layer.reset();
     m_spriteProgram.reset();
@@ -344,6 +394,8 @@ void Viewport::releaseGl()
 
 void Viewport::resizeGL(int, int)
 {
+    m_displayStride.reset(); // the fixed part of a paint's cost grows with the window
+    m_stride = 1;
     if (m_autoFit && m_fitRect.isValid())
         m_camera.fit(m_fitRect, size(), 0.0);
 }
@@ -374,6 +426,7 @@ void Viewport::paintGL()
     const QSize pixels(cam.width, cam.height);
     if (pixels.isEmpty())
         return;
+    m_paintToScreen.start();
     drawSprites(pixels);
     resolve(pixels);
     if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty()) {
@@ -405,9 +458,11 @@ void Viewport::drawSprites(QSize pixels)
     m_gl->glViewport(0, 0, pixels.width(), pixels.height());
     m_gl->glClearColor(0.f, 0.f, 0.f, 0.f);
     m_gl->glClear(GL_COLOR_BUFFER_BIT);
+    m_drawnSprites = 0;
     if (m_frame && !m_frame->sprites.empty()) {
-        m_spriteVao->bind();
+        m_emptyVao->bind();
         uploadSprites();
+        m_drawnSprites = m_uploadedCount;
         m_gl->glEnable(GL_BLEND);
         if (m_settings.blend == render::BlendMode::Additive) {
             // colour += c w; coverage += w (1 - coverage), as SplatRenderer::drawBand.
@@ -418,13 +473,16 @@ void Viewport::drawSprites(QSize pixels)
         }
         m_spriteProgram->bind();
         setSpriteUniforms(pixels);
-        m_gl->glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m_frame->sprites.size()));
+        m_spriteProgram->setUniformValue("uSprites", kSpriteTextureUnit);
+        m_spriteProgram->setUniformValue("uFirst", m_uploadedFirst);
+        m_gl->glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(6 * m_drawnSprites));
         m_stream->drawn();
         m_spriteProgram->release();
-        m_spriteVao->release();
+        m_emptyVao->release();
         m_gl->glDisable(GL_BLEND);
     }
     m_layer->release();
+    m_paintedSprites = m_drawnSprites;
 }
 
 void Viewport::uploadSprites()
@@ -433,24 +491,39 @@ void Viewport::uploadSprites()
     // turned view re-sorts it by its own depth.
     const bool inViewOrder =
         m_settings.blend == render::BlendMode::Alpha && (m_camera.yaw() != 0.0 || m_camera.pitch() != 0.0);
+    m_stride = strideFor(m_frame->sprites.size());
     const bool current =
-        m_uploaded == m_frame && m_uploadedInViewOrder == inViewOrder &&
+        m_uploaded == m_frame && m_uploadedStride == m_stride && m_uploadedInViewOrder == inViewOrder &&
         (!inViewOrder || (m_uploadedYaw == m_camera.yaw() && m_uploadedPitch == m_camera.pitch()));
     if (current)
         return;
     QElapsedTimer clock;
     clock.start();
-    const std::vector<SpriteInstance>& sprites = m_frame->sprites;
-    SpriteInstance* out = m_stream->begin(sprites.size());
+    const std::vector<SpriteInstance>& all = m_frame->sprites;
+    // A subset is every m_stride-th sprite: spread evenly, since neighbours in the frame's order
+    // (by id, or by depth) are not neighbours on screen.
+    const std::size_t count = (all.size() + m_stride - 1) / m_stride;
+    SpriteInstance* out = m_stream->begin(count);
     if (out && inViewOrder) {
+        std::vector<SpriteInstance> subset;
+        if (m_stride > 1) {
+            subset.reserve(count);
+            for (std::size_t i = 0; i < all.size(); i += m_stride)
+                subset.push_back(all[i]);
+        }
         const Eigen::Vector3d back = m_camera.back();
-        writeInViewDepthOrder(sprites, back.x(), back.y(), back.z(), out);
+        writeInViewDepthOrder(m_stride > 1 ? subset : all, back.x(), back.y(), back.z(), out);
+    } else if (out && m_stride == 1) {
+        std::copy(all.begin(), all.end(), out);
     } else if (out) {
-        std::copy(sprites.begin(), sprites.end(), out);
+        for (std::size_t i = 0, j = 0; i < all.size(); i += m_stride, ++j)
+            out[j] = all[i];
     }
-    m_stream->commit();
+    m_uploadedFirst = m_stream->commit(kSpriteTextureUnit);
     m_lastUploadMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    m_uploadedCount = count;
     m_uploaded = m_frame;
+    m_uploadedStride = m_stride;
     m_uploadedInViewOrder = inViewOrder;
     m_uploadedYaw = m_camera.yaw();
     m_uploadedPitch = m_camera.pitch();
@@ -491,9 +564,9 @@ void Viewport::resolve(QSize pixels)
     m_resolveProgram->setUniformValue("uLayer", 0);
     const auto& bg = m_settings.background;
     m_resolveProgram->setUniformValue("uBackground", QVector4D(bg[0], bg[1], bg[2], bg[3]));
-    m_resolveVao->bind();
+    m_emptyVao->bind();
     m_gl->glDrawArrays(GL_TRIANGLES, 0, 3);
-    m_resolveVao->release();
+    m_emptyVao->release();
     m_resolveProgram->release();
     m_gl->glBindTexture(GL_TEXTURE_2D, 0);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/render_settings.h"
+#include "display_stride.h"
 #include "mesh_ghost.h"
 #include "sprite_frame.h"
 #include "view_camera.h"
@@ -10,7 +11,6 @@
 #include <memory>
 
 class QOpenGLShaderProgram;
-class QOpenGLBuffer;
 class QOpenGLVertexArrayObject;
 class QOpenGLExtraFunctions;
 class QOpenGLFramebufferObject;
@@ -92,7 +92,8 @@ public:
     void setGhostMesh(const geometry::Mesh* mesh);
     /// Edges of the mesh ghost drawn (0: none).
     std::size_t ghostEdges() const { return m_ghost.edgeCount(); }
-    /// Front, top, side, perspective (checkable) and frame particles, with their numpad shortcuts;
+    /// Front, top, side, perspective (checkable) and frame particles, with their numpad shortcuts,
+    /// and Draw Every Particle (checkable: DisplayLimit::AllParticles);
     /// they work while the viewport's window is active (the main window lists them in its View menu).
     QList<QAction*> viewActions() const { return m_viewActions; }
 
@@ -107,6 +108,29 @@ public:
     double lastPaintMs() const { return m_lastPaintMs; }
     /// How instance data reaches GL: "persistent mapped" or "orphaned buffers" (empty before GL).
     QString instanceStreamMode() const;
+
+    /// How many of a frame's particles are drawn. Automatic (the default) draws every one while a
+    /// paint reaches the screen within kPaintBudgetMs (timed from paintGL to frameSwapped: with
+    /// software GL the GPU's work is done there, on the UI thread's behalf), and an even subset,
+    /// every 2nd, 4th, ... particle (DisplayStride), when it does not, so a display without a GPU
+    /// stays responsive. The overlay says when a subset is drawn.
+    enum class DisplayLimit
+    {
+        Automatic,
+        AllParticles,
+    };
+    void setDisplayLimit(DisplayLimit limit);
+    /// The automatic limit's budget per paint in milliseconds (kPaintBudgetMs unless set).
+    void setPaintBudget(double ms);
+    DisplayLimit displayLimit() const { return m_displayLimit; }
+    /// Sprites of the shown frame the last paint drew (all of them, or the automatic subset).
+    std::size_t drawnSprites() const { return m_drawnSprites; }
+    /// The automatic limit draws every displayStride()-th particle (1: all).
+    std::size_t displayStride() const { return m_stride; }
+    static constexpr double kPaintBudgetMs = 30.0;
+    /// The automatic limit never draws fewer sprites than this: a frame of up to kMinSubset
+    /// particles is always drawn whole.
+    static constexpr std::size_t kMinSubset = 30'000;
 
 signals:
     /// The camera moved (pan, zoom, orbit, axis view, projection).
@@ -126,6 +150,8 @@ private:
     bool buildPrograms();
     void drawSprites(QSize pixels);
     void uploadSprites();
+    void adaptStride(double paintMs);
+    std::size_t strideFor(std::size_t total) const;
     void setSpriteUniforms(QSize pixels);
     void resolve(QSize pixels);
     void drawOverlay();
@@ -136,6 +162,9 @@ private:
 
     SpriteFramePtr m_frame;
     SpriteFramePtr m_uploaded;          // the frame currently in the instance buffer
+    std::size_t m_uploadedStride = 1;   // every m_uploadedStride-th sprite of it
+    std::size_t m_uploadedCount = 0;    // sprites in the instance buffer
+    int m_uploadedFirst = 0;            // its first sprite in the instance stream's buffer texture
     bool m_uploadedInViewOrder = false; // re-sorted for a turned view (alpha blending), at these angles
     double m_uploadedYaw = 0.0;
     double m_uploadedPitch = 0.0;
@@ -148,12 +177,16 @@ private:
 
     std::unique_ptr<QOpenGLShaderProgram> m_spriteProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_resolveProgram;
-    std::unique_ptr<QOpenGLBuffer> m_quad;
     std::unique_ptr<InstanceStream> m_stream;
     double m_lastUploadMs = 0.0;
     double m_lastPaintMs = 0.0;
-    std::unique_ptr<QOpenGLVertexArrayObject> m_spriteVao;
-    std::unique_ptr<QOpenGLVertexArrayObject> m_resolveVao;
+    DisplayLimit m_displayLimit = DisplayLimit::Automatic;
+    DisplayStride m_displayStride;
+    std::size_t m_stride = 1; // the automatic limit's, or larger when the stream cannot hold a frame
+    std::size_t m_drawnSprites = 0;
+    QElapsedTimer m_paintToScreen;  // from paintGL to the frame on screen (frameSwapped)
+    std::size_t m_paintedSprites = 0; // sprites drawn by the paint m_paintToScreen times
+    std::unique_ptr<QOpenGLVertexArrayObject> m_emptyVao;
     std::unique_ptr<QOpenGLFramebufferObject> m_layer; // linear premultiplied RGBA16F
     QOpenGLExtraFunctions* m_gl = nullptr;
     QString m_unavailable;
@@ -176,6 +209,7 @@ private:
     Drag m_drag = Drag::None;
     QList<QAction*> m_viewActions;
     QAction* m_perspectiveAction = nullptr;
+    QAction* m_drawEveryAction = nullptr;
     QElapsedTimer m_fpsClock;
     int m_framesThisSecond = 0;
     double m_fps = 0.0;

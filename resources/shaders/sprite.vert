@@ -1,12 +1,14 @@
 #version 330 core
-// One instanced quad per particle, placed exactly as render::SplatRenderer places its sprites.
+// Six vertices per particle (two triangles of its quad), placed exactly as render::SplatRenderer
+// places its sprites. The particle comes from the buffer texture uSprites by gl_VertexID: texel
+// 2 i holds x, y, z (scene units, y up) and radius (scene units), texel 2 i + 1 the linear straight
+// rgba, i = uFirst + gl_VertexID / 6.
 // The view rotation and target take a particle to camera space v (x right, y up, z toward the eye).
 // Orthographic: pixel offset from the view centre = v.xy * pixelsPerUnit. Perspective: the eye is
 // uDistance from the target, depth = uDistance - v.z, scale = uFocalPx / depth (particles closer than
 // uNear are not drawn). Radius R = max(size * scale * mult, minRadiusPx), drawn out to R + 0.5 pixels.
-layout(location = 0) in vec2 aCorner;   // unit quad corner in [-1, 1]^2
-layout(location = 1) in vec4 aPosSize;  // particle x, y, z (scene units, y up) and radius (scene units)
-layout(location = 2) in vec4 aColor;    // linear straight rgba
+uniform samplerBuffer uSprites;
+uniform int uFirst;           // the frame's first sprite in uSprites
 
 uniform mat3 uRotation;       // columns: the camera's right, up and back axes in scene space
 uniform vec3 uTarget;         // scene point at the middle of the view
@@ -26,9 +28,17 @@ flat out vec4 vColor;
 
 uniform float uSoftness;
 
+// The quad's corners in [-1, 1]^2, two counter-clockwise triangles.
+const vec2 kCorners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0),
+                                 vec2(-1.0, 1.0), vec2(1.0, -1.0), vec2(1.0, 1.0));
+
 void main()
 {
-    vec3 v = (aPosSize.xyz - uTarget) * uRotation; // row vector times matrix: the dot with each axis
+    int sprite = uFirst + gl_VertexID / 6;
+    vec2 corner = kCorners[gl_VertexID % 6];
+    vec4 posSize = texelFetch(uSprites, 2 * sprite);
+    vec4 color = texelFetch(uSprites, 2 * sprite + 1);
+    vec3 v = (posSize.xyz - uTarget) * uRotation; // row vector times matrix: the dot with each axis
     float scale = uPixelsPerUnit;
     if (uPerspective) {
         float depth = uDistance - v.z;
@@ -38,13 +48,13 @@ void main()
         }
         scale = uFocalPx / depth;
     }
-    float radius = max(abs(aPosSize.w) * scale * uSizeMultiplier, uMinRadiusPx);
+    float radius = max(abs(posSize.w) * scale * uSizeMultiplier, uMinRadiusPx);
     float extent = radius + 0.5;
-    vec2 centerPx = v.xy * scale;                         // y up, relative to the view centre
-    vec2 cornerPx = centerPx + aCorner * (extent + 1.0); // +1: cover every touched pixel centre
+    vec2 centerPx = v.xy * scale;                        // y up, relative to the view centre
+    vec2 cornerPx = centerPx + corner * (extent + 1.0); // +1: cover every touched pixel centre
     gl_Position = vec4(cornerPx * 2.0 / uViewportPx, 0.0, 1.0);
-    vLocalPx = aCorner * (extent + 1.0);
+    vLocalPx = corner * (extent + 1.0);
     vExtent = extent;
     vInvFade = 1.0 / (uSoftness * radius + 1.0);
-    vColor = aColor;
+    vColor = color;
 }

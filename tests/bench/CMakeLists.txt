@@ -8,6 +8,7 @@ add_executable(keyswarm_bench
     bench_limits.cpp
     bench_mesh_sampling.cpp
     bench_editor_play.cpp
+    bench_viewport_paint.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})

@@ -169,7 +169,7 @@ UploadFigures uploadFigures(ui::Viewport& viewport, const ui::SpriteFrame& frame
             timed(ms, [&] {
                 if (ui::SpriteInstance* to = stream.begin(frame.sprites.size()))
                     std::copy(frame.sprites.begin(), frame.sprites.end(), to);
-                stream.commit();
+                stream.commit(1);
             });
             stream.drawn();
         }
@@ -271,13 +271,14 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
     // Play in real time: count the new frames the viewport receives, time its uploads and paints.
     // Once painted, once with the viewport hidden: with software GL (llvmpipe) the paint is the
     // GPU's work done on this machine's two cores, on the UI thread; hidden shows the editor's own.
-    std::vector<double> uploadMs, paintMs;
+    std::vector<double> uploadMs, paintMs, drawn;
     ui::SpriteFramePtr lastPainted;
     QObject::connect(&viewport, &QOpenGLWidget::frameSwapped, &viewport, [&] {
         if (viewport.frame() && viewport.frame() != lastPainted) {
             lastPainted = viewport.frame();
             uploadMs.push_back(viewport.lastUploadMs());
             paintMs.push_back(viewport.lastPaintMs());
+            drawn.push_back(static_cast<double>(viewport.drawnSprites()));
         }
     });
     int delivered = 0;
@@ -319,6 +320,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
     const Played painted = play();
     const Spread upload = spreadOf(uploadMs);
     const Spread paint = spreadOf(paintMs);
+    const Spread drawnSprites = spreadOf(drawn);
     viewport.hide();
     const Played hidden = play();
 
@@ -353,8 +355,8 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 hidden.latency.max, hidden.probes);
     std::printf("one frame after another, paused, hidden: %.1f frames/s\n", sequentialFps);
     std::printf("viewport per new frame while playing: upload %.2f ms median, %.2f p95; paint %.1f ms median, "
-                "%.1f p95, %zu frames painted\n",
-                upload.median, upload.p95, paint.median, paint.p95, paintMs.size());
+                "%.1f p95, %zu frames painted; %.0f sprites drawn (median; the automatic display limit)\n",
+                upload.median, upload.p95, paint.median, paint.p95, paintMs.size(), drawnSprites.median);
     std::printf("upload of one frame, steady state: instance stream %.2f ms median, %.2f p95; glBufferData of the "
                 "frame %.2f ms median, %.2f p95\n",
                 steady.stream.median, steady.stream.p95, steady.bufferData.median, steady.bufferData.p95);
@@ -368,13 +370,15 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 "\"viewport\":\"%s\",\"upload_ms_median\":%.3f,\"upload_ms_p95\":%.3f,"
                 "\"stream_upload_ms_median\":%.3f,\"stream_upload_ms_p95\":%.3f,"
                 "\"buffer_data_upload_ms_median\":%.3f,\"paint_ms_median\":%.2f,\"paint_ms_p95\":%.2f,"
+                "\"drawn_sprites_median\":%.0f,"
                 "\"checkpoints\":%d,\"checkpoint_bytes\":%lld,\"checkpoint_budget\":%lld,\"checkpoint_interval\":%d,"
                 "\"first_frame_s\":%.2f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
                 static_cast<unsigned long long>(options.particles), opts.threads, def.grid.fps, def.grid.substeps,
                 painted.fps, painted.dropped, outOfOrder, painted.latency.median, painted.latency.p95,
                 painted.latency.max, hidden.fps, hidden.latency.median, hidden.latency.p95, hidden.latency.max,
                 sequentialFps, gl ? qPrintable(viewport.instanceStreamMode()) : "unavailable", upload.median,
-                upload.p95, steady.stream.median, steady.stream.p95, steady.bufferData.median, paint.median, paint.p95, static_cast<int>(cache.frames.size()),
+                upload.p95, steady.stream.median, steady.stream.p95, steady.bufferData.median, paint.median, paint.p95, drawnSprites.median,
+                static_cast<int>(cache.frames.size()),
                 static_cast<long long>(cache.bytes), static_cast<long long>(cache.budget), cache.interval, firstFrameS,
                 loadBefore, loadAverage());
     return 0;

@@ -19,6 +19,7 @@ endfunction()
 
 keyswarm_add_gl_test(test_ui_viewport SOURCES test_viewport.cpp LIBS ks::ui)
 keyswarm_add_gl_test(test_ui_instance_stream SOURCES test_instance_stream.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_display_stride SOURCES test_display_stride.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline SOURCES test_timeline.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)

@@ -1,6 +1,7 @@
 // The viewport's instance stream in both of its modes: whatever region or buffer a frame went
-// into, the vertex array's instanced attributes read exactly the sprites written for it, frame
-// after frame (regions in turn, a buffer grown for a larger frame). Runs under Xvfb + Mesa
+// into, the buffer texture bound by commit() reads exactly the sprites written for it at the
+// first sprite commit() names, frame after frame (regions in turn, a buffer grown for a larger
+// frame). Runs under Xvfb + Mesa
 // (llvmpipe offers GL 4.5, so both modes are available).
 #include "instance_stream.h"
 
@@ -9,7 +10,6 @@
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLVersionFunctionsFactory>
-#include <QOpenGLVertexArrayObject>
 #include <QtTest>
 #include <algorithm>
 #include <cstring>
@@ -62,11 +62,9 @@ private slots:
         QVERIFY(gl33);
         QOpenGLExtraFunctions* gl = context.extraFunctions();
         {
-            QOpenGLVertexArrayObject vao;
-            vao.create();
-            vao.bind();
             ui::InstanceStream stream(&context, mode);
             QCOMPARE(stream.mode(), mode);
+            QVERIFY(stream.maxSprites() >= 5000);
             // Five frames: every region used, and a larger frame that makes the buffer grow.
             const std::size_t counts[] = {1000, 1000, 1000, 1000, 5000};
             for (int frame = 0; frame < 5; ++frame) {
@@ -74,17 +72,22 @@ private slots:
                 ui::SpriteInstance* out = stream.begin(sprites.size());
                 QVERIFY(out);
                 std::copy(sprites.begin(), sprites.end(), out);
-                stream.commit();
-                GLint buffer = 0;
-                gl->glGetVertexAttribiv(1, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, &buffer);
-                void* offset = nullptr;
-                gl->glGetVertexAttribPointerv(1, GL_VERTEX_ATTRIB_ARRAY_POINTER, &offset);
-                GLint divisor = 0;
-                gl->glGetVertexAttribiv(2, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &divisor);
-                QCOMPARE(divisor, 1);
+                const int first = stream.commit(1);
+                const GLuint buffer = stream.committedBuffer();
+                QVERIFY(buffer != 0);
+                // The buffer texture on unit 1 reads that buffer.
+                gl->glActiveTexture(GL_TEXTURE1);
+                GLint bound = 0;
+                gl->glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &bound);
+                QVERIFY(bound != 0);
+                GLint store = 0;
+                gl33->glGetIntegerv(GL_TEXTURE_BUFFER_DATA_STORE_BINDING, &store);
+                QCOMPARE(static_cast<GLuint>(store), buffer);
+                gl->glActiveTexture(GL_TEXTURE0);
+                const auto offset = static_cast<GLintptr>(first) * static_cast<GLintptr>(sizeof(ui::SpriteInstance));
                 std::vector<ui::SpriteInstance> read(sprites.size());
-                gl->glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(buffer));
-                gl33->glGetBufferSubData(GL_ARRAY_BUFFER, reinterpret_cast<GLintptr>(offset),
+                gl->glBindBuffer(GL_ARRAY_BUFFER, buffer);
+                gl33->glGetBufferSubData(GL_ARRAY_BUFFER, offset,
                                          static_cast<GLsizeiptr>(read.size() * sizeof(ui::SpriteInstance)),
                                          read.data());
                 QVERIFY2(std::memcmp(read.data(), sprites.data(), read.size() * sizeof(ui::SpriteInstance)) == 0,

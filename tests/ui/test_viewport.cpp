@@ -120,6 +120,7 @@ private slots:
     void frameParticlesShowsThemAll();
     void perspectiveSpritesScaleWithDepth();
     void turnedViewsDrawFarToNear();
+    void aSlowDisplayDrawsAnEvenSubset();
 };
 
 void TestViewport::matchesCpuRenderer_data()
@@ -481,6 +482,47 @@ void TestViewport::turnedViewsDrawFarToNear()
     QCOMPARE(sorted[1].r, 3.0f);
     QCOMPARE(sorted[2].r, 0.0f);
     QCOMPARE(sorted[3].r, 2.0f);
+}
+
+void TestViewport::aSlowDisplayDrawsAnEvenSubset()
+{
+    ui::Viewport viewport;
+    viewport.resize(400, 300);
+    viewport.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+    viewport.fitTo(QRectF(-1.2, -1.0, 2.4, 2.0));
+    // A budget no paint meets: the subset shrinks to its minimum, 200,000 / 4 >= 30,000 sprites.
+    viewport.setPaintBudget(1e-6);
+    const std::size_t n = 200'000;
+    viewport.setFrame(ui::SpriteFrame::fromView(makeCloud(n).view(), 0, false));
+    QTRY_COMPARE_WITH_TIMEOUT(viewport.drawnSprites(), n / 4, 60000);
+    QCOMPARE(viewport.displayStride(), std::size_t{4});
+    QVERIFY2(viewport.overlayText().contains(QStringLiteral("drawing 1 in 4")), qPrintable(viewport.overlayText()));
+    // Every 4th particle of the frame's order: the whole ring still shows, in every quadrant.
+    const QImage subset = viewport.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    for (const QPoint quadrant : {QPoint(0, 0), QPoint(1, 0), QPoint(0, 1), QPoint(1, 1)}) {
+        int lit = 0;
+        for (int y = quadrant.y() * 150; y < (quadrant.y() + 1) * 150; ++y)
+            for (int x = quadrant.x() * 200; x < (quadrant.x() + 1) * 200; ++x)
+                lit += qRed(subset.pixel(x, y)) > 40 ? 1 : 0;
+        QVERIFY2(lit > 2000, qPrintable(QStringLiteral("%1 lit pixels in quadrant %2, %3")
+                                            .arg(lit)
+                                            .arg(quadrant.x())
+                                            .arg(quadrant.y())));
+    }
+    // View > Draw Every Particle: all of them, however slow.
+    QAction* every = viewAction(viewport, QStringLiteral("actionDrawEveryParticle"));
+    QVERIFY(every && every->isCheckable());
+    every->trigger();
+    QCOMPARE(viewport.displayLimit(), ui::Viewport::DisplayLimit::AllParticles);
+    QTRY_COMPARE_WITH_TIMEOUT(viewport.drawnSprites(), n, 60000);
+    QVERIFY(!viewport.overlayText().contains(QStringLiteral("drawing 1 in")));
+    // A small frame is never thinned, even on the slowest display.
+    every->trigger();
+    viewport.setFrame(ui::SpriteFrame::fromView(makeCloud(3000).view(), 1, false));
+    QTRY_COMPARE_WITH_TIMEOUT(viewport.drawnSprites(), std::size_t{3000}, 60000);
+    QTest::qWait(200);
+    QCOMPARE(viewport.drawnSprites(), std::size_t{3000});
 }
 
 QTEST_MAIN(TestViewport)
