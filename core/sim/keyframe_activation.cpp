@@ -332,12 +332,11 @@ void World::Impl::activate(std::size_t index)
         geometry::MeshSamples samples;
         std::vector<std::uint32_t> perm;
         try {
-            const geometry::MeshSampler sampler(target.mesh, target.fill);
-            samples = sampler.sample(m, kseed);
+            samples = sampleMesh(target.mesh, target.fill, m, kseed);
             std::vector<geometry::Point3> src(m);
             for (std::size_t c = 0; c < m; ++c)
                 src[c] = {p.x[sel[c]], p.y[sel[c]], p.z[sel[c]]};
-            perm = geometry::assign3d(src, samples.points, target.assignment, mix64(kseed + 1));
+            perm = assignTargets3d(src, samples.points, target.assignment, mix64(kseed + 1));
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.mesh", e.what());
         }
@@ -374,6 +373,23 @@ std::vector<std::uint32_t> World::Impl::assignTargets(std::span<const geometry::
     if (targets)
         return targets->assign(sources, destinations, method, seed);
     return geometry::assign(sources, destinations, method, seed);
+}
+
+geometry::MeshSamples World::Impl::sampleMesh(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                              std::uint64_t seed) const
+{
+    if (targets)
+        return targets->meshSample(mesh, fill, count, seed);
+    return geometry::MeshSampler(mesh, fill).sample(count, seed);
+}
+
+std::vector<std::uint32_t> World::Impl::assignTargets3d(std::span<const geometry::Point3> sources,
+                                                        std::span<const geometry::Point3> destinations,
+                                                        geometry::AssignmentMethod method, std::uint64_t seed) const
+{
+    if (targets)
+        return targets->assign3d(sources, destinations, method, seed);
+    return geometry::assign3d(sources, destinations, method, seed);
 }
 
 } // namespace ks::sim

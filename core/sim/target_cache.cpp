@@ -1,5 +1,6 @@
 #include "sim/target_cache.h"
 
+#include <array>
 #include <cstring>
 #include <variant>
 
@@ -13,15 +14,21 @@ std::uint64_t mixIn(std::uint64_t h, std::uint64_t v)
     return h;
 }
 
-std::uint64_t hashPoints(std::uint64_t h, std::span<const geometry::Point> points)
+std::uint64_t mixInBits(std::uint64_t h, double v)
+{
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    return mixIn(h, bits);
+}
+
+/// Any sequence of fixed-size coordinate tuples (2D or 3D points, RGBA colours), by their bits.
+template <typename P>
+std::uint64_t hashPoints(std::uint64_t h, std::span<const P> points)
 {
     h = mixIn(h, points.size());
-    for (const geometry::Point& p : points) {
-        std::uint64_t x = 0, y = 0;
-        std::memcpy(&x, &p.x(), sizeof x);
-        std::memcpy(&y, &p.y(), sizeof y);
-        h = mixIn(mixIn(h, x), y);
-    }
+    for (const P& p : points)
+        for (const double v : p)
+            h = mixInBits(h, v);
     return h;
 }
 
@@ -29,9 +36,9 @@ std::uint64_t hashShape(const geometry::Shape& s)
 {
     std::uint64_t h = mixIn(0, s.parts.size());
     for (const geometry::PolygonWithHoles& part : s.parts) {
-        h = hashPoints(h, part.outer.points);
+        h = hashPoints<geometry::Point>(h, part.outer.points);
         for (const geometry::Ring& hole : part.holes)
-            h = hashPoints(h, hole.points);
+            h = hashPoints<geometry::Point>(h, hole.points);
     }
     return h;
 }
@@ -45,6 +52,21 @@ std::size_t bytesOf(const geometry::Shape& s)
             n += hole.points.size();
     }
     return n * sizeof(geometry::Point);
+}
+
+std::uint64_t hashMesh(const geometry::Mesh& m)
+{
+    std::uint64_t h = hashPoints<geometry::Point3>(mixIn(0, m.closed), m.vertices);
+    h = mixIn(h, m.triangles.size());
+    for (const auto& t : m.triangles)
+        h = mixIn(mixIn(mixIn(h, t[0]), t[1]), t[2]);
+    return hashPoints<std::array<double, 4>>(h, m.colors);
+}
+
+std::size_t bytesOf(const geometry::Mesh& m)
+{
+    return m.vertices.size() * sizeof(geometry::Point3) + m.triangles.size() * sizeof(m.triangles[0]) +
+           m.colors.size() * sizeof(m.colors[0]);
 }
 
 } // namespace
@@ -72,10 +94,27 @@ struct TargetCache::Entry
         bool operator==(const AssignKey&) const = default;
     };
 
+    struct MeshSampleKey
+    {
+        geometry::Mesh mesh;
+        geometry::MeshFill fill;
+        std::size_t count;
+        std::uint64_t seed;
+        bool operator==(const MeshSampleKey&) const = default;
+    };
+    struct Assign3dKey
+    {
+        std::vector<geometry::Point3> sources, targets;
+        geometry::AssignmentMethod method;
+        std::uint64_t seed;
+        bool operator==(const Assign3dKey&) const = default;
+    };
+
     std::uint64_t hash = 0;
-    std::variant<SamplerKey, SampleKey, AssignKey> key;
+    std::variant<SamplerKey, SampleKey, AssignKey, MeshSampleKey, Assign3dKey> key;
     std::shared_ptr<const geometry::ShapeSampler> sampler;
     std::vector<geometry::Point> points;
+    geometry::MeshSamples meshSamples;
     std::vector<std::uint32_t> permutation;
     std::size_t bytes = 0;
 };
@@ -169,6 +208,46 @@ std::vector<std::uint32_t> TargetCache::assign(std::span<const geometry::Point> 
     entry->key = std::move(key);
     std::vector<std::uint32_t> permutation = entry->permutation;
     add(std::move(entry), &Stats::assignMisses);
+    return permutation;
+}
+
+geometry::MeshSamples TargetCache::meshSample(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                              std::uint64_t seed)
+{
+    const std::uint64_t hash =
+        mixIn(mixIn(mixIn(mixIn(hashMesh(mesh), 4), static_cast<std::uint64_t>(fill)), count), seed);
+    Entry::MeshSampleKey key{mesh, fill, count, seed};
+    if (const auto hit = find(hash, key, &Stats::meshSampleHits))
+        return hit->meshSamples;
+    // Sampled outside the lock: a blue-noise fill of a big mesh takes seconds.
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->meshSamples = geometry::MeshSampler(mesh, fill).sample(count, seed);
+    entry->bytes = bytesOf(mesh) + entry->meshSamples.points.size() * sizeof(geometry::Point3) +
+                   entry->meshSamples.colors.size() * sizeof(entry->meshSamples.colors[0]);
+    entry->key = std::move(key);
+    geometry::MeshSamples samples = entry->meshSamples;
+    add(std::move(entry), &Stats::meshSampleMisses);
+    return samples;
+}
+
+std::vector<std::uint32_t> TargetCache::assign3d(std::span<const geometry::Point3> sources,
+                                                 std::span<const geometry::Point3> targets,
+                                                 geometry::AssignmentMethod method, std::uint64_t seed)
+{
+    const std::uint64_t hash =
+        mixIn(mixIn(hashPoints(hashPoints(5, sources), targets), static_cast<std::uint64_t>(method)), seed);
+    Entry::Assign3dKey key{{sources.begin(), sources.end()}, {targets.begin(), targets.end()}, method, seed};
+    if (const auto hit = find(hash, key, &Stats::assign3dHits))
+        return hit->permutation;
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->permutation = geometry::assign3d(sources, targets, method, seed);
+    entry->bytes = (sources.size() + targets.size()) * sizeof(geometry::Point3) +
+                   entry->permutation.size() * sizeof(std::uint32_t);
+    entry->key = std::move(key);
+    std::vector<std::uint32_t> permutation = entry->permutation;
+    add(std::move(entry), &Stats::assign3dMisses);
     return permutation;
 }
 

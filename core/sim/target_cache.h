@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 
@@ -35,12 +36,21 @@ public:
     /// geometry::assign(sources, targets, method, seed).
     std::vector<std::uint32_t> assign(std::span<const geometry::Point> sources, std::span<const geometry::Point> targets,
                                       geometry::AssignmentMethod method, std::uint64_t seed);
+    /// MeshSampler(mesh, fill).sample(count, seed); throws ShapeError like them.
+    geometry::MeshSamples meshSample(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                     std::uint64_t seed);
+    /// geometry::assign3d(sources, targets, method, seed).
+    std::vector<std::uint32_t> assign3d(std::span<const geometry::Point3> sources,
+                                        std::span<const geometry::Point3> targets, geometry::AssignmentMethod method,
+                                        std::uint64_t seed);
 
     struct Stats
     {
         std::size_t samplerHits = 0, samplerMisses = 0;
         std::size_t sampleHits = 0, sampleMisses = 0;
         std::size_t assignHits = 0, assignMisses = 0;
+        std::size_t meshSampleHits = 0, meshSampleMisses = 0;
+        std::size_t assign3dHits = 0, assign3dMisses = 0;
         std::size_t bytes = 0;   ///< held now
         std::size_t entries = 0; ///< held now
     };

@@ -116,12 +116,18 @@ struct World::Impl
     void spawn(const SourceDef& s, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);
     void activate(std::size_t index);
-    /// ShapeSampler(shape).sample(...) and geometry::assign(...), through `targets` when set.
+    /// ShapeSampler(shape).sample(...), geometry::assign(...), MeshSampler(mesh, fill).sample(...)
+    /// and geometry::assign3d(...), through `targets` when set.
     std::vector<geometry::Point> sampleShape(const geometry::Shape& shape, std::size_t count,
                                              geometry::SamplingMethod method, std::uint64_t seed) const;
     std::vector<std::uint32_t> assignTargets(std::span<const geometry::Point> sources,
                                              std::span<const geometry::Point> destinations,
                                              geometry::AssignmentMethod method, std::uint64_t seed) const;
+    geometry::MeshSamples sampleMesh(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                     std::uint64_t seed) const;
+    std::vector<std::uint32_t> assignTargets3d(std::span<const geometry::Point3> sources,
+                                               std::span<const geometry::Point3> destinations,
+                                               geometry::AssignmentMethod method, std::uint64_t seed) const;
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);
