@@ -1,5 +1,6 @@
 // Keyframe activation (paper §3-§5): which particles a keyframe drives (selection, the overlap
-// rule) and toward what (per target kind: points, snapshot, sampled shape, density areas).
+// rule) and toward what (per target kind: points, snapshot, sampled shape, mesh, density areas);
+// the samplers, assignments and morphs go through the TargetCache when the World has one.
 
 #include "sim/world_impl.h"
 
@@ -7,11 +8,13 @@
 #include "geometry/assignment.h"
 #include "geometry/color_raster.h"
 #include "geometry/mesh_sampling.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/volume.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -390,6 +393,15 @@ std::vector<std::uint32_t> World::Impl::assignTargets3d(std::span<const geometry
     if (targets)
         return targets->assign3d(sources, destinations, method, seed);
     return geometry::assign3d(sources, destinations, method, seed);
+}
+
+std::shared_ptr<const geometry::Morph> World::Impl::buildMorph(const geometry::Shape& source,
+                                                               const geometry::Shape& target,
+                                                               const geometry::MorphDef& def) const
+{
+    if (targets)
+        return targets->morph(source, target, def);
+    return std::make_shared<const geometry::Morph>(source, target, def);
 }
 
 } // namespace ks::sim

@@ -110,9 +110,17 @@ struct TargetCache::Entry
         bool operator==(const Assign3dKey&) const = default;
     };
 
+    struct MorphKey
+    {
+        geometry::Shape source, target;
+        geometry::MorphDef def;
+        bool operator==(const MorphKey&) const = default;
+    };
+
     std::uint64_t hash = 0;
-    std::variant<SamplerKey, SampleKey, AssignKey, MeshSampleKey, Assign3dKey> key;
+    std::variant<SamplerKey, SampleKey, AssignKey, MeshSampleKey, Assign3dKey, MorphKey> key;
     std::shared_ptr<const geometry::ShapeSampler> sampler;
+    std::shared_ptr<const geometry::Morph> morph;
     std::vector<geometry::Point> points;
     geometry::MeshSamples meshSamples;
     std::vector<std::uint32_t> permutation;
@@ -249,6 +257,31 @@ std::vector<std::uint32_t> TargetCache::assign3d(std::span<const geometry::Point
     std::vector<std::uint32_t> permutation = entry->permutation;
     add(std::move(entry), &Stats::assign3dMisses);
     return permutation;
+}
+
+std::shared_ptr<const geometry::Morph> TargetCache::morph(const geometry::Shape& source, const geometry::Shape& target,
+                                                          const geometry::MorphDef& def)
+{
+    std::uint64_t hash = mixIn(mixIn(hashShape(source), 6), hashShape(target));
+    hash = mixIn(mixInBits(mixInBits(mixIn(hash, static_cast<std::uint64_t>(def.samples)), def.stretchWeight),
+                           def.bendWeight),
+                 7);
+    Entry::MorphKey key{source, target, def};
+    if (const auto hit = find(hash, key, &Stats::morphHits))
+        return hit->morph;
+    // Built outside the lock: the correspondence takes seconds at high `samples`.
+    auto entry = std::make_shared<Entry>();
+    entry->hash = hash;
+    entry->morph = std::make_shared<const geometry::Morph>(source, target, def);
+    // The key's shapes and an estimate of the morph from its corresponded vertices V: the source
+    // and target vertices, about V triangles of the target's triangulation and its grid's indices.
+    const std::size_t vertices = bytesOf(entry->morph->at(1.0)) / sizeof(geometry::Point);
+    entry->bytes = bytesOf(source) + bytesOf(target) +
+                   vertices * (2 * sizeof(geometry::Point) + 3 * sizeof(std::uint32_t) + 2 * sizeof(std::uint32_t));
+    entry->key = std::move(key);
+    auto built = entry->morph;
+    add(std::move(entry), &Stats::morphMisses);
+    return built;
 }
 
 TargetCache::Stats TargetCache::stats() const

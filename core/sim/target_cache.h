@@ -2,6 +2,7 @@
 
 #include "geometry/assignment.h"
 #include "geometry/mesh_sampling.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 
@@ -43,6 +44,9 @@ public:
     std::vector<std::uint32_t> assign3d(std::span<const geometry::Point3> sources,
                                         std::span<const geometry::Point3> targets, geometry::AssignmentMethod method,
                                         std::uint64_t seed);
+    /// geometry::Morph(source, target, def), built once; throws ShapeError like its constructor.
+    std::shared_ptr<const geometry::Morph> morph(const geometry::Shape& source, const geometry::Shape& target,
+                                                 const geometry::MorphDef& def);
 
     struct Stats
     {
@@ -51,6 +55,7 @@ public:
         std::size_t assignHits = 0, assignMisses = 0;
         std::size_t meshSampleHits = 0, meshSampleMisses = 0;
         std::size_t assign3dHits = 0, assign3dMisses = 0;
+        std::size_t morphHits = 0, morphMisses = 0;
         std::size_t bytes = 0;   ///< held now
         std::size_t entries = 0; ///< held now
     };

@@ -101,7 +101,7 @@ struct World::Impl
     std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
     // Morph keyframes (paper §5): the morph per keyframe (null otherwise) and, per particle, its
     // destination as a MorphAnchor. Derived from the def and kf, rebuilt on restore.
-    std::vector<std::unique_ptr<geometry::Morph>> morphs;
+    std::vector<std::shared_ptr<const geometry::Morph>> morphs;
     std::vector<geometry::MorphAnchor> anchorOf;
     // Scratch of one plausibility evaluation, indexed by position in the evaluated list.
     std::vector<std::uint32_t> evalList;
@@ -128,6 +128,9 @@ struct World::Impl
     std::vector<std::uint32_t> assignTargets3d(std::span<const geometry::Point3> sources,
                                                std::span<const geometry::Point3> destinations,
                                                geometry::AssignmentMethod method, std::uint64_t seed) const;
+    /// geometry::Morph(source, target, def), through `targets` when set.
+    std::shared_ptr<const geometry::Morph> buildMorph(const geometry::Shape& source, const geometry::Shape& target,
+                                                      const geometry::MorphDef& def) const;
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);

@@ -44,7 +44,7 @@ void World::Impl::prepareMorph(std::size_t index)
     const KeyframeTargets& t = kf[index];
     if (!morphs[index]) {
         try {
-            morphs[index] = std::make_unique<geometry::Morph>(*d.target.morphSource, d.target.shape, d.target.morph);
+            morphs[index] = buildMorph(*d.target.morphSource, d.target.shape, d.target.morph);
         } catch (const std::exception& e) {
             throw ValidationError(at("keyframes", index) + ".target.morphSource", e.what());
         }
