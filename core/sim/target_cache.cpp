@@ -160,6 +160,10 @@ void TargetCache::add(std::shared_ptr<Entry> entry, std::size_t Stats::*misses)
 {
     const std::lock_guard lock(m_mutex);
     ++(m_stats.*misses);
+    // Another thread may have computed the same key meanwhile (the editor and an export): one copy.
+    for (const std::shared_ptr<Entry>& held : m_entries)
+        if (held->hash == entry->hash && held->key == entry->key)
+            return;
     insert(std::move(entry));
 }
 

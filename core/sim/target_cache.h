@@ -16,14 +16,18 @@
 
 namespace ks::sim {
 
-/// Sampled targets and assignments kept across simulations of edited scenes (the editor builds a
-/// new World for every edit): a keyframe's destinations are a pure function of its shape, count,
-/// sampling method and seed, and its assignment of the particles' positions at activation and those
-/// destinations, so an edit that touches neither (a colour, a later keyframe, the shot's end) finds
-/// them here instead of triangulating, sampling and assigning again. Entries are found by their
+/// Sampled targets, assignments and morphs kept across simulations of edited scenes (the editor
+/// builds a new World for every edit): a keyframe's destinations are a pure function of its shape
+/// (or, for a mesh target and an extruded shape, of the mesh's vertices, triangles and colours and
+/// the fill), count, sampling method and seed; its assignment of the particles' positions at
+/// activation and those destinations, method and seed; a morph of its source and target shapes and
+/// MorphDef. So an edit that touches none of these (a colour, a later keyframe, the shot's end)
+/// finds them here instead of triangulating, sampling, assigning and corresponding again, and so
+/// does a World restored from a checkpoint that prepares its morph again. Entries are found by their
 /// whole key (compared exactly, not by a hash alone), so a hit returns exactly what computing would:
 /// frames are bit-identical with or without a cache. Bounded: the least recently used entries go
-/// once the held bytes pass the budget. Thread-safe.
+/// once the held bytes (keys included; a morph's internals estimated from its vertex count) pass
+/// the budget. Thread-safe; two threads missing the same key at once both compute it, one copy is kept.
 class TargetCache
 {
 public:
