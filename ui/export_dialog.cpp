@@ -221,9 +221,10 @@ bool ExportDialog::start()
     m_cancelButton->setEnabled(true);
     const int threads = def.render.threads;
     auto job = m_job;
-    m_thread = QThread::create([this, job, simDef, threads] {
+    m_thread = QThread::create([this, job, simDef, threads, targets = m_targets] {
         sim::WorldOptions options;
         options.threads = threads;
+        options.targets = targets;
         render::ExportResult result;
         try {
             sim::World world(simDef, options);

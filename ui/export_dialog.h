@@ -8,6 +8,10 @@
 #include <QElapsedTimer>
 #include <memory>
 
+namespace ks::sim {
+class TargetCache;
+}
+
 class QCheckBox;
 class QDialogButtonBox;
 class QDoubleSpinBox;
@@ -36,6 +40,9 @@ public:
     render::ExportDef exportDef() const;
     void setOutputDir(const QString& dir);
     void setFrameRange(int first, int last);
+    /// Samples and assignments to share with the editor's simulation (null: the export computes
+    /// its own); frames are the same bits either way.
+    void setTargetCache(std::shared_ptr<sim::TargetCache> targets) { m_targets = std::move(targets); }
     /// Starts the export; false with a message when the fields are not usable.
     bool start();
     bool isRunning() const { return m_thread != nullptr; }
@@ -71,6 +78,7 @@ private:
     QPushButton* m_cancelButton = nullptr;
     QThread* m_thread = nullptr;
     std::shared_ptr<render::ExportJob> m_job;
+    std::shared_ptr<sim::TargetCache> m_targets;
     render::ExportResult m_result;
 };
 

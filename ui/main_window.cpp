@@ -1104,6 +1104,7 @@ void MainWindow::exportFrames()
                          : !m_exampleName.isEmpty()        ? m_exampleName + QStringLiteral(".keyswarm")
                                                            : QStringLiteral("untitled.keyswarm");
     ExportDialog dialog(m_document->scene(), m_assetDir, name, this);
+    dialog.setTargetCache(m_playback->targetCache());
     dialog.exec();
 }
 

@@ -58,6 +58,8 @@ public:
     void setThreads(int threads);
     /// Publish this keyframe's destinations with each frame (0: none); re-shows the frame.
     void setFocusKeyframe(std::uint32_t id);
+    /// The simulation's target cache (SimulationWorker::targetCache).
+    std::shared_ptr<sim::TargetCache> targetCache() const { return m_worker->targetCache(); }
 
 public slots:
     /// Move the playhead and request that frame.

@@ -57,6 +57,9 @@ public:
     void setThreads(int threads) { m_threads = threads; }
     /// Thread-safe: publish this keyframe's destinations with each frame (0: none).
     void setFocusKeyframe(std::uint32_t id) { m_focusKeyframe = id; }
+    /// Thread-safe (set once, at construction): the target cache every World of this worker uses,
+    /// for other Worlds of the same session (an export) to share.
+    std::shared_ptr<sim::TargetCache> targetCache() const { return m_targets; }
 
 signals:
     /// A frame is ready; `latencyMs` is from its request to now (what scrubbing feels like).
@@ -92,7 +95,7 @@ private:
     CheckpointCache m_cache;
     // Sampled targets and assignments outlive each World: a cold jump after an edit that leaves a
     // keyframe's target alone does not sample (or, when the particles arrive alike, assign) again.
-    std::shared_ptr<sim::TargetCache> m_targets;
+    const std::shared_ptr<sim::TargetCache> m_targets;
     std::atomic<bool> m_backToFront{false};
     std::atomic<int> m_threads{1};
     std::atomic<std::uint32_t> m_focusKeyframe{0};

@@ -1,7 +1,9 @@
 // The export dialog runs in the background with progress and writes the same frames as
-// `keyswarm render` for the same settings.
+// `keyswarm render` for the same settings, and shares the editor's target cache.
+#include "document/examples.h"
 #include "document/scene_writer.h"
 #include "export_dialog.h"
+#include "sim/target_cache.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -38,6 +40,20 @@ QByteArray readAll(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
+/// Frame `frame` of `scene` exported by the dialog into `dir` (PNG bytes; empty when it failed).
+QByteArray exportedFrame(const doc::Scene& scene, const QString& dir, int frame,
+                         std::shared_ptr<sim::TargetCache> targets)
+{
+    ui::ExportDialog dialog(scene, doc::exampleDir(), QStringLiteral("torus.keyswarm"));
+    dialog.setOutputDir(dir);
+    dialog.setFrameRange(frame, frame);
+    dialog.setTargetCache(std::move(targets));
+    QSignalSpy finished(&dialog, &ui::ExportDialog::finished);
+    if (!dialog.start() || !finished.wait(120000) || !dialog.result().ok)
+        return {};
+    return readAll(dir + QStringLiteral("/frame_%1.png").arg(frame, 4, 10, QLatin1Char('0')));
+}
+
 } // namespace
 
 class TestExportDialog : public QObject
@@ -47,6 +63,7 @@ class TestExportDialog : public QObject
 private slots:
     void exportsInTheBackgroundLikeTheCommandLine();
     void offersFloatFramesAndVolumes();
+    void sharesTheEditorsTargetCache();
 };
 
 void TestExportDialog::exportsInTheBackgroundLikeTheCommandLine()
@@ -141,6 +158,28 @@ void TestExportDialog::offersFloatFramesAndVolumes()
                  qPrintable(name + QStringLiteral(" differs from keyswarm render")));
     }
     QVERIFY(!QFile::exists(tmp.filePath(QStringLiteral("dialog/frame_0002.png"))));
+}
+
+void TestExportDialog::sharesTheEditorsTargetCache()
+{
+    // The torus example's mesh target activates at frame 55: an export past it samples the mesh and
+    // assigns once; a second export with the same cache (the editor's, in the app) finds both, and
+    // every export writes the same frame as one without a cache.
+    QTemporaryDir tmp;
+    doc::Scene scene = doc::exampleScene(QStringLiteral("torus"));
+    scene.settings.width = 160;
+    scene.settings.height = 90;
+    const int frame = 56;
+    const QByteArray plain = exportedFrame(scene, tmp.filePath(QStringLiteral("plain")), frame, nullptr);
+    QVERIFY(!plain.isEmpty());
+    auto cache = std::make_shared<sim::TargetCache>();
+    QVERIFY(exportedFrame(scene, tmp.filePath(QStringLiteral("first")), frame, cache) == plain);
+    QCOMPARE(cache->stats().meshSampleMisses, std::size_t{1});
+    QCOMPARE(cache->stats().meshSampleHits, std::size_t{0});
+    QVERIFY(exportedFrame(scene, tmp.filePath(QStringLiteral("second")), frame, cache) == plain);
+    QCOMPARE(cache->stats().meshSampleHits, std::size_t{1});
+    QCOMPARE(cache->stats().assign3dHits, std::size_t{1});
+    QCOMPARE(cache->stats().meshSampleMisses, std::size_t{1});
 }
 
 QTEST_MAIN(TestExportDialog)
