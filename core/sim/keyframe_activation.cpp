@@ -378,8 +378,8 @@ std::vector<std::uint32_t> World::Impl::assignTargets(std::span<const geometry::
     return geometry::assign(sources, destinations, method, seed);
 }
 
-geometry::MeshSamples World::Impl::sampleMesh(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
-                                              std::uint64_t seed) const
+geometry::MeshSamples World::Impl::sampleMesh(const geometry::Mesh& mesh, geometry::MeshFill fill,
+                                              std::size_t count, std::uint64_t seed) const
 {
     if (targets)
         return targets->meshSample(mesh, fill, count, seed);
@@ -388,7 +388,8 @@ geometry::MeshSamples World::Impl::sampleMesh(const geometry::Mesh& mesh, geomet
 
 std::vector<std::uint32_t> World::Impl::assignTargets3d(std::span<const geometry::Point3> sources,
                                                         std::span<const geometry::Point3> destinations,
-                                                        geometry::AssignmentMethod method, std::uint64_t seed) const
+                                                        geometry::AssignmentMethod method,
+                                                        std::uint64_t seed) const
 {
     if (targets)
         return targets->assign3d(sources, destinations, method, seed);

@@ -223,8 +223,8 @@ std::vector<std::uint32_t> TargetCache::assign(std::span<const geometry::Point> 
     return permutation;
 }
 
-geometry::MeshSamples TargetCache::meshSample(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
-                                              std::uint64_t seed)
+geometry::MeshSamples TargetCache::meshSample(const geometry::Mesh& mesh, geometry::MeshFill fill,
+                                              std::size_t count, std::uint64_t seed)
 {
     const std::uint64_t hash =
         mixIn(mixIn(mixIn(mixIn(hashMesh(mesh), 4), static_cast<std::uint64_t>(fill)), count), seed);
@@ -263,7 +263,8 @@ std::vector<std::uint32_t> TargetCache::assign3d(std::span<const geometry::Point
     return permutation;
 }
 
-std::shared_ptr<const geometry::Morph> TargetCache::morph(const geometry::Shape& source, const geometry::Shape& target,
+std::shared_ptr<const geometry::Morph> TargetCache::morph(const geometry::Shape& source,
+                                                          const geometry::Shape& target,
                                                           const geometry::MorphDef& def)
 {
     std::uint64_t hash = mixIn(mixIn(hashShape(source), 6), hashShape(target));
@@ -280,8 +281,9 @@ std::shared_ptr<const geometry::Morph> TargetCache::morph(const geometry::Shape&
     // The key's shapes and an estimate of the morph from its corresponded vertices V: the source
     // and target vertices, about V triangles of the target's triangulation and its grid's indices.
     const std::size_t vertices = bytesOf(entry->morph->at(1.0)) / sizeof(geometry::Point);
-    entry->bytes = bytesOf(source) + bytesOf(target) +
-                   vertices * (2 * sizeof(geometry::Point) + 3 * sizeof(std::uint32_t) + 2 * sizeof(std::uint32_t));
+    entry->bytes =
+        bytesOf(source) + bytesOf(target) +
+        vertices * (2 * sizeof(geometry::Point) + 3 * sizeof(std::uint32_t) + 2 * sizeof(std::uint32_t));
     entry->key = std::move(key);
     auto built = entry->morph;
     add(std::move(entry), &Stats::morphMisses);

@@ -46,8 +46,8 @@ public:
                                      std::uint64_t seed);
     /// geometry::assign3d(sources, targets, method, seed).
     std::vector<std::uint32_t> assign3d(std::span<const geometry::Point3> sources,
-                                        std::span<const geometry::Point3> targets, geometry::AssignmentMethod method,
-                                        std::uint64_t seed);
+                                        std::span<const geometry::Point3> targets,
+                                        geometry::AssignmentMethod method, std::uint64_t seed);
     /// geometry::Morph(source, target, def), built once; throws ShapeError like its constructor.
     std::shared_ptr<const geometry::Morph> morph(const geometry::Shape& source, const geometry::Shape& target,
                                                  const geometry::MorphDef& def);

@@ -129,7 +129,8 @@ struct World::Impl
                                                std::span<const geometry::Point3> destinations,
                                                geometry::AssignmentMethod method, std::uint64_t seed) const;
     /// geometry::Morph(source, target, def), through `targets` when set.
-    std::shared_ptr<const geometry::Morph> buildMorph(const geometry::Shape& source, const geometry::Shape& target,
+    std::shared_ptr<const geometry::Morph> buildMorph(const geometry::Shape& source,
+                                                      const geometry::Shape& target,
                                                       const geometry::MorphDef& def) const;
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);

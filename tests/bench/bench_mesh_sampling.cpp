@@ -121,22 +121,24 @@ int runMeshSamplingBench(const bench::BenchOptions& opts)
     const sim::TargetCache::Stats cs = cache->stats();
 
     std::printf("mesh: %zu triangles read in %.3f s\n", mesh.triangles.size(), read);
-    std::printf("sampler construction: surface %.3f s (cpu %.3f s), volume %.3f s (cpu %.3f s)\n", ps.wall, ps.cpu,
-                pv.wall, pv.cpu);
+    std::printf("sampler construction: surface %.3f s (cpu %.3f s), volume %.3f s (cpu %.3f s)\n", ps.wall,
+                ps.cpu, pv.wall, pv.cpu);
     std::printf("surface: %zu points in %.3f s (cpu %.3f s)\n", n, s.wall, s.cpu);
     std::printf("volume: %zu points in %.3f s (cpu %.3f s)\n", n, w.wall, w.cpu);
     std::printf("assign3d: %.3f s (cpu %.3f s), travel %.1f vs random %.1f (%.1f%% less)\n", a.wall, a.cpu, lt,
                 rt, 100.0 * (1.0 - lt / rt));
-    std::printf("jump to arrival (step %lld, %d threads): cold %.3f s (cpu %.3f s), warm cache %.3f s (cpu %.3f s), "
-                "%s bits; cache %zu mesh-sample and %zu assign3d hits, %.1f MB held\n",
-                static_cast<long long>(jump.keyframes[0].arrival), opts.threads, cold.wall, cold.cpu, warm.wall,
-                warm.cpu, coldHash == warmHash ? "same" : "DIFFERENT", cs.meshSampleHits, cs.assign3dHits,
-                static_cast<double>(cs.bytes) / 1e6);
-    std::printf("{\"case\":\"mesh_sampling\",\"triangles\":%zu,\"points\":%zu,\"read_s\":%.4f,\"surface_s\":%.4f,"
-                "\"volume_s\":%.4f,\"assign_s\":%.4f,\"travel_reduction\":%.4f,\"cold_jump_s\":%.4f,"
-                "\"warm_jump_s\":%.4f,\"same_bits\":%s}\n",
-                mesh.triangles.size(), n, read, s.wall, w.wall, a.wall, 1.0 - lt / rt, cold.wall, warm.wall,
-                coldHash == warmHash ? "true" : "false");
+    std::printf(
+        "jump to arrival (step %lld, %d threads): cold %.3f s (cpu %.3f s), warm cache %.3f s (cpu %.3f s), "
+        "%s bits; cache %zu mesh-sample and %zu assign3d hits, %.1f MB held\n",
+        static_cast<long long>(jump.keyframes[0].arrival), opts.threads, cold.wall, cold.cpu, warm.wall,
+        warm.cpu, coldHash == warmHash ? "same" : "DIFFERENT", cs.meshSampleHits, cs.assign3dHits,
+        static_cast<double>(cs.bytes) / 1e6);
+    std::printf(
+        "{\"case\":\"mesh_sampling\",\"triangles\":%zu,\"points\":%zu,\"read_s\":%.4f,\"surface_s\":%.4f,"
+        "\"volume_s\":%.4f,\"assign_s\":%.4f,\"travel_reduction\":%.4f,\"cold_jump_s\":%.4f,"
+        "\"warm_jump_s\":%.4f,\"same_bits\":%s}\n",
+        mesh.triangles.size(), n, read, s.wall, w.wall, a.wall, 1.0 - lt / rt, cold.wall, warm.wall,
+        coldHash == warmHash ? "true" : "false");
     return 0;
 }
 

@@ -67,7 +67,8 @@ private slots:
 
         // Extruded again, as the document does on every edit, and built with another thread count:
         // found, not computed, and the same bits.
-        def.keyframes[0].target.mesh = geometry::extrude(testing::howdyScene(1).keyframes[0].target.shape, 0.4);
+        def.keyframes[0].target.mesh =
+            geometry::extrude(testing::howdyScene(1).keyframes[0].target.shape, 0.4);
         QCOMPARE(hashAfter(def, cache, 1), plain);
         const TargetCache::Stats second = cache->stats();
         QCOMPARE(second.meshSampleHits, std::size_t{1});
