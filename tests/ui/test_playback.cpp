@@ -1,8 +1,11 @@
 // Playback and scrubbing: the simulation runs on its own thread, scrubbing restores the nearest
-// checkpoint, the frame shown equals a straight simulation, and an edit keeps earlier checkpoints.
+// checkpoint, the frame shown equals a straight simulation, and an edit keeps earlier checkpoints
+// and finds the targets it left alone in the worker's target cache.
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
+#include "geometry/extrusion.h"
 #include "playback_controller.h"
+#include "sim/target_cache.h"
 #include "sim/world.h"
 #include "ui_scenes.h"
 
@@ -57,6 +60,7 @@ private slots:
     void scrubbingShowsTheStraightSimulation();
     void anEditKeepsCheckpointsBeforeItsFirstEffect();
     void anEditKeepsThePlausibilityPathsChosenBeforeIt();
+    void aColourEditFindsTheMeshTargetInTheCache();
     void playAdvancesAndLoops();
     void playbackKeepsRealTimeByDroppingFrames();
     void aBadSceneIsRejectedAndTheOldOneStays();
@@ -112,6 +116,42 @@ void TestPlayback::anEditKeepsCheckpointsBeforeItsFirstEffect()
     QVERIFY(waitForFrame(c, 55));
     QVERIFY(sameSprites(c.shownFrame()->sprites, straight(edited, 55)));
     QVERIFY(!sameSprites(c.shownFrame()->sprites, straight(def, 55)));
+}
+
+void TestPlayback::aColourEditFindsTheMeshTargetInTheCache()
+{
+    // The cold jump after an edit that leaves the target alone: the worker's new World simulates
+    // through the activation again and finds the extruded target's samples and assignment in the
+    // worker's target cache; the frame is still the straight simulation's.
+    sim::SceneDef def = testing::howdyLikeScene(1500);
+    sim::TargetDef& t = def.keyframes[0].target;
+    t.kind = sim::TargetKind::Mesh;
+    t.points.clear();
+    t.mesh = geometry::extrude(testing::rectangleShape(1.0, 0.5, 5.0, 3.5), 0.5);
+    t.assignment = geometry::AssignmentMethod::LeastTravel;
+    ui::PlaybackController c;
+    c.setFrameCount(60);
+    c.setCacheConfig(5, qint64(256) << 20);
+    c.setScene(def);
+    c.seek(45);
+    QVERIFY(waitForFrame(c, 45));
+    c.seek(20);
+    QVERIFY(waitForFrame(c, 20));
+    const sim::TargetCache::Stats before = c.targetCache()->stats();
+    QCOMPARE(before.meshSampleMisses, std::size_t{1});
+    QCOMPARE(before.assign3dMisses, std::size_t{1});
+
+    sim::SceneDef edited = def;
+    edited.sources[0].color = {0.2, 0.4, 0.9, 0.5};
+    c.setScene(edited, 0);
+    c.seek(45);
+    QVERIFY(waitForFrame(c, 45));
+    QVERIFY(sameSprites(c.shownFrame()->sprites, straight(edited, 45)));
+    const sim::TargetCache::Stats after = c.targetCache()->stats();
+    QCOMPARE(after.meshSampleMisses, std::size_t{1});
+    QCOMPARE(after.assign3dMisses, std::size_t{1});
+    QCOMPARE(after.meshSampleHits, std::size_t{1});
+    QCOMPARE(after.assign3dHits, std::size_t{1});
 }
 
 void TestPlayback::anEditKeepsThePlausibilityPathsChosenBeforeIt()
