@@ -1,6 +1,8 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/mesh_sampling.h"
+#include "geometry/morph.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 
@@ -14,14 +16,18 @@
 
 namespace ks::sim {
 
-/// Sampled targets and assignments kept across simulations of edited scenes (the editor builds a
-/// new World for every edit): a keyframe's destinations are a pure function of its shape, count,
-/// sampling method and seed, and its assignment of the particles' positions at activation and those
-/// destinations, so an edit that touches neither (a colour, a later keyframe, the shot's end) finds
-/// them here instead of triangulating, sampling and assigning again. Entries are found by their
+/// Sampled targets, assignments and morphs kept across simulations of edited scenes (the editor
+/// builds a new World for every edit): a keyframe's destinations are a pure function of its shape
+/// (or, for a mesh target and an extruded shape, of the mesh's vertices, triangles and colours and
+/// the fill), count, sampling method and seed; its assignment of the particles' positions at
+/// activation and those destinations, method and seed; a morph of its source and target shapes and
+/// MorphDef. So an edit that touches none of these (a colour, a later keyframe, the shot's end)
+/// finds them here instead of triangulating, sampling, assigning and corresponding again, and so
+/// does a World restored from a checkpoint that prepares its morph again. Entries are found by their
 /// whole key (compared exactly, not by a hash alone), so a hit returns exactly what computing would:
 /// frames are bit-identical with or without a cache. Bounded: the least recently used entries go
-/// once the held bytes pass the budget. Thread-safe.
+/// once the held bytes (keys included; a morph's internals estimated from its vertex count) pass
+/// the budget. Thread-safe; two threads missing the same key at once both compute it, one copy is kept.
 class TargetCache
 {
 public:
@@ -35,12 +41,25 @@ public:
     /// geometry::assign(sources, targets, method, seed).
     std::vector<std::uint32_t> assign(std::span<const geometry::Point> sources, std::span<const geometry::Point> targets,
                                       geometry::AssignmentMethod method, std::uint64_t seed);
+    /// MeshSampler(mesh, fill).sample(count, seed); throws ShapeError like them.
+    geometry::MeshSamples meshSample(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                     std::uint64_t seed);
+    /// geometry::assign3d(sources, targets, method, seed).
+    std::vector<std::uint32_t> assign3d(std::span<const geometry::Point3> sources,
+                                        std::span<const geometry::Point3> targets,
+                                        geometry::AssignmentMethod method, std::uint64_t seed);
+    /// geometry::Morph(source, target, def), built once; throws ShapeError like its constructor.
+    std::shared_ptr<const geometry::Morph> morph(const geometry::Shape& source, const geometry::Shape& target,
+                                                 const geometry::MorphDef& def);
 
     struct Stats
     {
         std::size_t samplerHits = 0, samplerMisses = 0;
         std::size_t sampleHits = 0, sampleMisses = 0;
         std::size_t assignHits = 0, assignMisses = 0;
+        std::size_t meshSampleHits = 0, meshSampleMisses = 0;
+        std::size_t assign3dHits = 0, assign3dMisses = 0;
+        std::size_t morphHits = 0, morphMisses = 0;
         std::size_t bytes = 0;   ///< held now
         std::size_t entries = 0; ///< held now
     };
