@@ -366,6 +366,13 @@ void MainWindow::createActions()
     loop->setCheckable(true);
     loop->setChecked(m_playback->loops());
     connect(loop, &QAction::toggled, m_playback, &PlaybackController::setLoop);
+    QAction* everyFrame = make(QStringLiteral("actionPlayEveryFrame"), tr("Play &Every Frame"));
+    everyFrame->setCheckable(true);
+    everyFrame->setToolTip(tr("Show every frame, slower than real time when the simulation cannot keep up; "
+                              "off: keep real time by skipping frames"));
+    connect(everyFrame, &QAction::toggled, m_playback, [this](bool on) {
+        m_playback->setSync(on ? PlaybackController::Sync::EveryFrame : PlaybackController::Sync::RealTime);
+    });
     connect(make(QStringLiteral("actionStepForward"), tr("Step &Forward"), QKeySequence(Qt::Key_Right),
                  QStyle::SP_MediaSeekForward),
             &QAction::triggered, m_playback, &PlaybackController::stepForward);
@@ -501,6 +508,7 @@ void MainWindow::connectViewportStatus()
         status.shownFps = m_playback->shownFps();
         status.sceneFps = m_playback->fps();
         status.keepingUp = m_playback->keepingUp();
+        status.everyFrame = m_playback->sync() == PlaybackController::Sync::EveryFrame;
         m_viewport->setPlaybackStatus(status);
     });
     connect(m_playback, &PlaybackController::currentFrameChanged, m_viewport, &Viewport::setWantedFrame);
@@ -596,8 +604,8 @@ void MainWindow::createMenus()
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
-    for (const char* name : {"actionPlayPause", "actionLoop", "actionStepBackward", "actionStepForward",
-                             "actionGoToStart", "actionGoToEnd", "actionPreviousKey", "actionNextKey"})
+    for (const char* name : {"actionPlayPause", "actionLoop", "actionPlayEveryFrame", "actionStepBackward",
+                             "actionStepForward", "actionGoToStart", "actionGoToEnd", "actionPreviousKey", "actionNextKey"})
         play->addAction(action(QString::fromLatin1(name)));
     play->addSeparator();
     for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange"})
@@ -692,15 +700,17 @@ void MainWindow::createPlaybackLabel()
     m_playbackLabel = new QLabel(this);
     m_playbackLabel->setObjectName(QStringLiteral("playbackLabel"));
     m_playbackLabel->setToolTip(tr("The simulation is slower than the scene's frame rate: playback keeps "
-                                   "real time by skipping frames"));
+                                   "real time by skipping frames, or with Playback > Play Every Frame shows "
+                                   "each frame and plays slower"));
     m_playbackLabel->hide();
     statusBar()->addPermanentWidget(m_playbackLabel);
     connect(m_playback, &PlaybackController::playbackStatusChanged, m_playbackLabel, [this] {
-        const bool dropping = m_playback->isPlaying() && !m_playback->keepingUp();
-        m_playbackLabel->setVisible(dropping);
-        if (dropping)
+        const bool behind = m_playback->isPlaying() && !m_playback->keepingUp();
+        m_playbackLabel->setVisible(behind);
+        if (behind)
             m_playbackLabel->setText(
-                tr("dropping frames: %1 of %2 fps")
+                (m_playback->sync() == PlaybackController::Sync::EveryFrame ? tr("slower than real time: %1 of %2 fps")
+                                                                              : tr("dropping frames: %1 of %2 fps"))
                     .arg(formatNumber(m_playback->shownFps(), 0), formatFrames(m_playback->fps())));
     });
 }

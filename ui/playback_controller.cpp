@@ -152,6 +152,7 @@ void PlaybackController::play()
     m_rateWindowStartMs = m_playStartMs;
     m_rateWindowShown = 0;
     m_rateWindowDropped = 0;
+    m_rateWindowLate = 0;
     m_timer.start();
     prepareNext();
     emit playingChanged(true);
@@ -182,6 +183,12 @@ void PlaybackController::setLoop(bool loop)
     m_loop = loop;
 }
 
+void PlaybackController::setSync(Sync sync)
+{
+    m_sync = sync;
+    restartClock();
+}
+
 void PlaybackController::tick()
 {
     // The frame due now, by the clock. While the last request is still being computed nothing new
@@ -193,6 +200,14 @@ void PlaybackController::tick()
     int due = m_playStartFrame + static_cast<int>((t - m_playStartMs) * m_fps / 1000);
     if (due <= m_current)
         return;
+    if (m_sync == Sync::EveryFrame && due > m_current + 1) {
+        // Behind the beat: the next frame anyway, and the beat starts again from it, so a slow
+        // stretch does not turn into a rush once the simulation is fast again.
+        ++m_rateWindowLate;
+        m_playStartFrame = m_current + 1;
+        m_playStartMs = t;
+        due = m_current + 1;
+    }
     if (due > playEnd()) {
         if (!m_loop) {
             request(playEnd());
@@ -231,12 +246,13 @@ void PlaybackController::onFrameReady(SpriteFramePtr frame, double latencyMs)
     const qint64 t = now();
     if (t - m_rateWindowStartMs >= 1000) {
         m_shownFps = m_rateWindowShown * 1000.0 / static_cast<double>(t - m_rateWindowStartMs);
-        m_keepingUp = m_rateWindowDropped == 0;
+        m_keepingUp = m_rateWindowDropped == 0 && m_rateWindowLate == 0;
         m_rateWindowStartMs = t;
         m_rateWindowShown = 0;
         m_rateWindowDropped = 0;
+        m_rateWindowLate = 0;
         emit playbackStatusChanged();
-    } else if (m_rateWindowDropped > 0 && m_keepingUp) {
+    } else if ((m_rateWindowDropped > 0 || m_rateWindowLate > 0) && m_keepingUp) {
         m_keepingUp = false; // say so at once; the rate follows at the end of the window
         emit playbackStatusChanged();
     }

@@ -14,8 +14,11 @@ namespace ks::ui {
 /// The playhead and the simulation behind it, for the UI thread. The simulation runs on its own
 /// thread (SimulationWorker); this object requests frames and plays them in real time: the frame
 /// shown is the one the clock says (start frame + elapsed x fps), so when the simulation is slower
-/// than the scene's fps frames are dropped, never played slow, and `keepingUp()` says so. It loops
-/// over the in/out play range (the whole scene when unset) and reports what is shown.
+/// than the scene's fps frames are dropped, never played slow, and `keepingUp()` says so. Or, with
+/// Sync::EveryFrame (Blender's "Play Every Frame"), every frame in turn, never faster than the fps:
+/// a slow simulation plays slow, each frame it computes shown, where dropping would ask for frames
+/// ever further ahead and show few. It loops over the in/out play range (the whole scene when
+/// unset) and reports what is shown.
 class PlaybackController : public QObject
 {
     Q_OBJECT
@@ -39,12 +42,20 @@ public:
     const CacheStats& cacheStats() const { return m_cacheStats; }
     /// Latency of the last delivered frame, request to delivery, ms.
     double lastLatencyMs() const { return m_lastLatency; }
-    /// While playing: false when frames were dropped over the last second.
+    /// While playing: false when frames were dropped (Sync::RealTime) or shown late
+    /// (Sync::EveryFrame) over the last second.
     bool keepingUp() const { return m_keepingUp; }
     /// Frames shown per second while playing, over the last second (0 when paused).
     double shownFps() const { return m_shownFps; }
     /// Frames skipped to stay in real time since play() started.
     int droppedFrames() const { return m_dropped; }
+    enum class Sync
+    {
+        RealTime,   ///< the frame the clock says: frames dropped when the simulation is slow
+        EveryFrame, ///< every frame in turn, at most fps per second: slow when the simulation is
+    };
+    void setSync(Sync sync);
+    Sync sync() const { return m_sync; }
     /// Loop over [in, out] (inclusive); -1/-1: the whole scene.
     void setPlayRange(int in, int out);
     int playStart() const { return m_in >= 0 ? std::min(m_in, m_frameCount - 1) : 0; }
@@ -104,6 +115,8 @@ private:
     int m_frameCount = 240;
     int m_current = 0;
     bool m_loop = true;
+    Sync m_sync = Sync::RealTime;
+    int m_rateWindowLate = 0; // EveryFrame: frames shown after their beat in the rate window
     bool m_awaiting = false; // a playback frame is requested and not yet delivered
     bool m_hasScene = false;
     SpriteFramePtr m_shown;

@@ -215,7 +215,8 @@ QString Viewport::overlayText() const
     else if (m_status.keepingUp)
         state = tr("playing %1 fps").arg(formatNumber(std::max(m_status.shownFps, 0.0), 0));
     else
-        state = tr("playing %1 of %2 fps: dropping frames")
+        state = (m_status.everyFrame ? tr("playing %1 of %2 fps: slower than real time")
+                                     : tr("playing %1 of %2 fps: dropping frames"))
                     .arg(formatNumber(m_status.shownFps, 0), formatFrames(m_status.sceneFps));
     const QString frameText =
         m_frame && m_frame->frame >= 0 ? formatFrames(m_frame->frame) : QStringLiteral("-");

@@ -27,7 +27,8 @@ struct PlaybackStatus
     bool playing = false;
     double shownFps = 0.0; ///< frames shown per second over the last second
     int sceneFps = 30;
-    bool keepingUp = true; ///< false: frames are being dropped to stay in real time
+    bool keepingUp = true; ///< false: frames are dropped to stay in real time, or (everyFrame) shown late
+    bool everyFrame = false; ///< PlaybackController::Sync::EveryFrame: a slow simulation plays slow
 };
 
 /// The live simulation view: instanced soft sprites on an OpenGL 3.3 core context with the CPU

@@ -1,6 +1,7 @@
 // Case "editor_play" (issue 14, editor at scale): the "A million particles" template played in the
 // real editor parts (PlaybackController + SimulationWorker on its thread, the Viewport on the UI
-// thread). Prints the frames/s of new particle state delivered at 4 substeps, the viewport's CPU
+// thread). Prints the frames/s of new particle state delivered at 4 substeps (in real time, the
+// viewport painting and hidden, and with Play Every Frame), the viewport's CPU
 // time per new frame (upload into GL: median, p95; and the whole paint), the UI thread's event
 // latency while playing (events posted from another thread every 5 ms: median, p95, max), and the
 // checkpoint memory against its budget. Figures only, never pass/fail.
@@ -340,6 +341,12 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
         viewport.show();
     waitUntil([&] { return !canShow || viewport.isValid() || !viewport.unavailableReason().isEmpty(); }, 5000);
 
+    // Play Every Frame (Sync::EveryFrame), viewport painting: each frame the simulation computes
+    // is shown, slower than real time when it cannot keep up, instead of chasing the clock.
+    playback.setSync(ui::PlaybackController::Sync::EveryFrame);
+    const Played everyFrame = play();
+    playback.setSync(ui::PlaybackController::Sync::RealTime);
+
     UploadFigures steady;
     if (gl && playback.shownFrame())
         steady = uploadFigures(viewport, *playback.shownFrame(), std::max(opts.repetitions, 10));
@@ -354,6 +361,10 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 playSeconds, def.grid.fps, hidden.fps, hidden.dropped, hidden.latency.median, hidden.latency.p95,
                 hidden.latency.max, hidden.probes);
     std::printf("one frame after another, paused, hidden: %.1f frames/s\n", sequentialFps);
+    std::printf("played %.0f s with Play Every Frame, viewport painting: %.1f new frames/s delivered; UI event "
+                "latency %.2f ms median, %.1f p95, %.1f max (%zu probes)\n",
+                playSeconds, everyFrame.fps, everyFrame.latency.median, everyFrame.latency.p95,
+                everyFrame.latency.max, everyFrame.probes);
     std::printf("viewport per new frame while playing: upload %.2f ms median, %.2f p95; paint %.1f ms median, "
                 "%.1f p95, %zu frames painted; %.0f sprites drawn (median; the automatic display limit)\n",
                 upload.median, upload.p95, paint.median, paint.p95, paintMs.size(), drawnSprites.median);
@@ -367,6 +378,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 "\"ui_latency_ms_median\":%.3f,\"ui_latency_ms_p95\":%.3f,\"ui_latency_ms_max\":%.2f,"
                 "\"delivered_fps_hidden\":%.2f,\"ui_latency_ms_median_hidden\":%.3f,"
                 "\"ui_latency_ms_p95_hidden\":%.3f,\"ui_latency_ms_max_hidden\":%.2f,\"sequential_fps\":%.2f,"
+                "\"delivered_fps_every_frame\":%.2f,\"ui_latency_ms_p95_every_frame\":%.3f,"
                 "\"viewport\":\"%s\",\"upload_ms_median\":%.3f,\"upload_ms_p95\":%.3f,"
                 "\"stream_upload_ms_median\":%.3f,\"stream_upload_ms_p95\":%.3f,"
                 "\"buffer_data_upload_ms_median\":%.3f,\"paint_ms_median\":%.2f,\"paint_ms_p95\":%.2f,"
@@ -376,7 +388,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 static_cast<unsigned long long>(options.particles), opts.threads, def.grid.fps, def.grid.substeps,
                 painted.fps, painted.dropped, outOfOrder, painted.latency.median, painted.latency.p95,
                 painted.latency.max, hidden.fps, hidden.latency.median, hidden.latency.p95, hidden.latency.max,
-                sequentialFps, gl ? qPrintable(viewport.instanceStreamMode()) : "unavailable", upload.median,
+                sequentialFps, everyFrame.fps, everyFrame.latency.p95, gl ? qPrintable(viewport.instanceStreamMode()) : "unavailable", upload.median,
                 upload.p95, steady.stream.median, steady.stream.p95, steady.bufferData.median, paint.median, paint.p95, drawnSprites.median,
                 static_cast<int>(cache.frames.size()),
                 static_cast<long long>(cache.bytes), static_cast<long long>(cache.budget), cache.interval, firstFrameS,

@@ -63,6 +63,7 @@ private slots:
     void aColourEditFindsTheMeshTargetInTheCache();
     void playAdvancesAndLoops();
     void playbackKeepsRealTimeByDroppingFrames();
+    void playEveryFrameShowsEachFrameSlowerThanRealTime();
     void aBadSceneIsRejectedAndTheOldOneStays();
     void scrubLatencyAfterOnePlayThrough();
     void scrubLatencyOnTheHowdyExample();
@@ -267,6 +268,41 @@ void TestPlayback::playbackKeepsRealTimeByDroppingFrames()
     c.pause();
     QVERIFY(!c.isPlaying());
     QVERIFY(c.keepingUp()); // paused: nothing to keep up with
+}
+
+void TestPlayback::playEveryFrameShowsEachFrameSlowerThanRealTime()
+{
+    ui::PlaybackController c;
+    c.setFrameCount(120);
+    c.setScene(testing::howdyLikeScene(200));
+    QVERIFY(waitForFrame(c, 0));
+    qint64 now = 0;
+    c.setClock([&now] { return now; });
+    c.setSync(ui::PlaybackController::Sync::EveryFrame);
+    QCOMPARE(c.sync(), ui::PlaybackController::Sync::EveryFrame);
+    c.play();
+    const auto framesOfTime = [&c](int frames) { return (frames * 1000 + c.fps() - 1) / c.fps(); };
+    now = 1000; // a whole second went by while frame 0 was shown: the next frame all the same
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 1, 20000);
+    QVERIFY(waitForFrame(c, 1));
+    QCOMPARE(c.droppedFrames(), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!c.keepingUp(), 20000);
+    // The beat started again from frame 1: one frame of time, one frame on, not a rush.
+    now += framesOfTime(1);
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 2, 20000);
+    QVERIFY(waitForFrame(c, 2));
+    QTest::qWait(100);
+    QCOMPARE(c.currentFrame(), 2); // never faster than the fps: frame 3 is not due yet
+    now += framesOfTime(1);
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 3, 20000);
+    QCOMPARE(c.droppedFrames(), 0);
+    // Back to real time: the clock decides again.
+    c.setSync(ui::PlaybackController::Sync::RealTime);
+    QVERIFY(waitForFrame(c, 3));
+    now += framesOfTime(10);
+    QTRY_VERIFY_WITH_TIMEOUT(c.currentFrame() == 13, 20000);
+    QVERIFY(c.droppedFrames() > 0);
+    c.pause();
 }
 
 void TestPlayback::aBadSceneIsRejectedAndTheOldOneStays()
