@@ -124,46 +124,6 @@ template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
     }
 }
 
-// One window step of plausibility's candidate lanes (paper §6): a = s r (F_i + detour) + a_key,
-// semi-implicit Euler, and the path's roughness sum of |dv| / |v| — World::Impl::evaluateBlock's
-// pass-based expressions, term for term.
-template <bool Drag, bool Turb, bool TurbFirst>
-[[gnu::always_inline]] inline void stepCandidatesFused(const FusedForces& forces, float* __restrict x, float* __restrict y,
-                                                       float* __restrict z, float* __restrict vx,
-                                                       float* __restrict vy, float* __restrict vz,
-                                                       float* __restrict age, const float* __restrict r,
-                                                       const float* __restrict px, const float* __restrict py,
-                                                       const float* __restrict pz, const float* __restrict dx,
-                                                       const float* __restrict dy, const float* __restrict dz,
-                                                       float* __restrict rough, std::size_t n, float hf, SlotParams s)
-{
-    const FusedForces f = forces; // a local copy: the stores below cannot alias it
-    for (std::size_t l = 0; l < n; ++l) {
-        const float X = x[l], Y = y[l], Z = z[l];
-        const float ox = vx[l], oy = vy[l], oz = vz[l];
-        float ax, ay, az;
-        fusedAcceleration<Drag, Turb, TurbFirst>(f, X, Y, Z, ox, oy, oz, ax, ay, az);
-        const float w = s.s * r[l];
-        const float kx = (px[l] - X - s.nh * ox) * s.c2 + s.cv * ox;
-        const float ky = (py[l] - Y - s.nh * oy) * s.c2 + s.cv * oy;
-        const float kz = (pz[l] - Z - s.nh * oz) * s.c2 + s.cv * oz;
-        const float nx = ox + hf * (w * (ax + dx[l]) + kx);
-        const float ny = oy + hf * (w * (ay + dy[l]) + ky);
-        const float nz = oz + hf * (w * (az + dz[l]) + kz);
-        vx[l] = nx;
-        vy[l] = ny;
-        vz[l] = nz;
-        x[l] = X + hf * nx;
-        y[l] = Y + hf * ny;
-        z[l] = Z + hf * nz;
-        age[l] += hf;
-        const float speed2 = ox * ox + oy * oy + oz * oz;
-        const float ex = nx - ox, ey = ny - oy, ez = nz - oz;
-        const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
-        rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
-    }
-}
-
 /// Calls Kernel<Drag, Turb, TurbFirst>::run(f, args...) for f's force set.
 template <template <bool, bool, bool> class Kernel, class... Args>
 [[gnu::always_inline]] inline void dispatchFused(const FusedForces& f, Args&&... args)

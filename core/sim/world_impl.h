@@ -105,7 +105,7 @@ struct World::Impl
     std::vector<geometry::MorphAnchor> anchorOf;
     // Scratch of one plausibility evaluation, indexed by position in the evaluated list.
     std::vector<std::uint32_t> evalList;
-    std::vector<double> evalLogG;
+    std::vector<double> evalG;
     std::vector<std::uint8_t> evalAttempts, evalReplaced;
 
     explicit Impl(SceneDef d) : def(std::move(d)) {}

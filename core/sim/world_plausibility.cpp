@@ -2,9 +2,9 @@
 
 #include "base/rng.h"
 #include "geometry/morph.h"
+#include "sim/candidate_kernel.h"
 #include "sim/curl_noise.h"
 #include "sim/forces.h"
-#include "sim/fused_kernel.h"
 #include "sim/thread_pool.h"
 #include "sim/weight.h"
 
@@ -21,12 +21,22 @@ namespace ks::sim {
 namespace {
 
 template <bool Drag, bool Turb, bool TurbFirst>
-struct CandidateKernel
+struct CandidateStep
 {
     template <class... Args>
     [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
     {
         stepCandidatesFused<Drag, Turb, TurbFirst>(f, args...);
+    }
+};
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct CandidateForces
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        fusedAccelerations<Drag, Turb, TurbFirst>(f, args...);
     }
 };
 
@@ -71,22 +81,27 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     const auto evaluation = static_cast<std::uint64_t>((k - d.activation) / pd.cadence);
 
     // What the real steps k .. k + window - 1 will use, so a candidate follows the same math.
+    // The turbulence at each window step's time: one copy advanced step by step, kept per step only
+    // where the pass-based path needs it.
     std::vector<SlotParams> sp(static_cast<std::size_t>(window));
     std::vector<std::array<float, 3>> accel(sp.size());
-    std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size(), noise);
+    std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size());
     std::vector<std::optional<FusedForces>> fusedAt(sp.size());
+    std::vector<std::optional<CurlNoise>> noiseNow = noise;
     for (std::size_t j = 0; j < sp.size(); ++j) {
         const std::int64_t kj = k + static_cast<std::int64_t>(j);
         sp[j] = travelParams(d, kj);
         constantAcceleration(def.forces, kj, accel[j].data());
-        for (auto& nz : noiseAt[j])
+        for (auto& nz : noiseNow)
             if (nz)
                 nz->setTime(static_cast<double>(kj) * h);
         if (fusedKernels)
-            fusedAt[j] = fusedForcesOf(def.forces, noiseAt[j], kj, h, accel[j].data());
+            fusedAt[j] = fusedForcesOf(def.forces, noiseNow, kj, h, accel[j].data());
+        if (!fusedAt[j])
+            noiseAt[j] = noiseNow;
     }
     const std::size_t m = evalList.size();
-    evalLogG.assign(m, 0.0);
+    evalG.assign(m, 0.0);
     evalAttempts.assign(m, 0);
     evalReplaced.assign(m, 0);
     // Blocks of kChunk / maxAttempts particles (each with all its candidates): a pure function of
@@ -99,7 +114,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
 
     KeyframeStats& st = stats[index];
     for (std::size_t c = 0; c < m; ++c) {
-        const double g = std::exp(evalLogG[c]);
+        const double g = evalG[c];
         st.gSum += g;
         st.gMin = st.evaluations == 0 && c == 0 ? g : std::min(st.gMin, g);
         st.candidates += evalAttempts[c];
@@ -157,24 +172,28 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
     for (std::size_t q = 0; q < cnt; ++q)
         streams[q] = randomStream(def.seed, p.id[evalList[lo + q]], RandomPurpose::Plausibility);
     const auto detour = static_cast<float>(pd.detour);
-    for (std::size_t c = 0; c < cands; ++c)
-        for (std::size_t q = 0; q < cnt; ++q) {
-            const std::size_t l = c * cnt + q;
-            const std::uint32_t i = evalList[lo + q];
-            x[l] = p.x[i];
-            y[l] = p.y[i];
-            z[l] = p.z[i];
-            vx[l] = p.vx[i];
-            vy[l] = p.vy[i];
-            vz[l] = p.vz[i];
-            age[l] = p.age[i];
-            px[l] = tx[i];
-            py[l] = ty[i];
-            pz[l] = tz[i];
-            rough[l] = 0.0f;
-            near[l] = 0.0f;
-            hit[l] = 0;
-        }
+    // Every candidate starts from the particle's state: gathered once (an array at a time, so the
+    // loop keeps its pointers in registers), then copied to the other candidates' lanes.
+    const std::uint32_t* __restrict list = evalList.data() + lo;
+    auto gather = [&](float* __restrict out, const float* __restrict in) {
+        for (std::size_t q = 0; q < cnt; ++q)
+            out[q] = in[list[q]];
+        for (std::size_t c = 1; c < cands; ++c)
+            std::copy_n(out, cnt, out + c * cnt);
+    };
+    gather(x, p.x.data());
+    gather(y, p.y.data());
+    gather(z, p.z.data());
+    gather(vx, p.vx.data());
+    gather(vy, p.vy.data());
+    gather(vz, p.vz.data());
+    gather(age, p.age.data());
+    gather(px, tx.data());
+    gather(py, ty.data());
+    gather(pz, tz.data());
+    std::fill_n(rough, lanes, 0.0f);
+    std::fill_n(near, lanes, 0.0f);
+    std::fill_n(hit, lanes, std::uint8_t{0});
     // The current path first: it is accepted unless a later candidate beats it.
     for (std::size_t q = 0; q < cnt; ++q) {
         const std::uint32_t i = evalList[lo + q];
@@ -210,12 +229,18 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         }
     }
     const bool viability = pd.viability && !obstacles.empty();
+    const CandidateLanes all{x, y, z, vx, vy, vz, age, r, px, py, pz, dx, dy, dz, rough};
     for (std::size_t j = 0; j < static_cast<std::size_t>(window); ++j) {
         const SlotParams s = sp[j];
-        if (fusedAt[j]) {
+        if (fusedAt[j] && j == 0) {
+            // All candidates of a particle start from its state, so F_i of the first step is
+            // computed once per particle and shared by its candidates' lanes.
+            dispatchFused<CandidateForces>(*fusedAt[j], x, y, z, vx, vy, vz, ax, ay, az, cnt);
+            for (std::size_t c = 0; c < cands; ++c)
+                stepCandidatesWith(ax, ay, az, all + c * cnt, cnt, hf, s);
+        } else if (fusedAt[j]) {
             // The common force set in one pass per lane (fused_kernel.h), the same expressions.
-            dispatchFused<CandidateKernel>(*fusedAt[j], x, y, z, vx, vy, vz, age, r, px, py, pz, dx, dy, dz, rough, lanes,
-                                           hf, s);
+            dispatchFused<CandidateStep>(*fusedAt[j], all, lanes, hf, s);
         } else {
             for (std::size_t l = 0; l < lanes; ++l) {
                 ax[l] = accel[j][0];
@@ -224,26 +249,7 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
             }
             accumulateForces(def.forces, h, k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz,
                              age, lanes, ax, ay, az);
-            for (std::size_t l = 0; l < lanes; ++l) {
-                // integrateTravel's expression, term for term: the chosen candidate's first step is
-                // the real step bit for bit.
-                const float w = s.s * r[l];
-                const float kx = (px[l] - x[l] - s.nh * vx[l]) * s.c2 + s.cv * vx[l];
-                const float ky = (py[l] - y[l] - s.nh * vy[l]) * s.c2 + s.cv * vy[l];
-                const float kz = (pz[l] - z[l] - s.nh * vz[l]) * s.c2 + s.cv * vz[l];
-                const float ox = vx[l], oy = vy[l], oz = vz[l];
-                vx[l] += hf * (w * (ax[l] + dx[l]) + kx);
-                vy[l] += hf * (w * (ay[l] + dy[l]) + ky);
-                vz[l] += hf * (w * (az[l] + dz[l]) + kz);
-                x[l] += hf * vx[l];
-                y[l] += hf * vy[l];
-                z[l] += hf * vz[l];
-                age[l] += hf;
-                const float speed2 = ox * ox + oy * oy + oz * oz;
-                const float ex = vx[l] - ox, ey = vy[l] - oy, ez = vz[l] - oz;
-                const float ratio = std::sqrt((ex * ex + ey * ey + ez * ez) / std::max(speed2, 1e-6f));
-                rough[l] += speed2 >= 1e-6f ? ratio : 0.0f;
-            }
+            stepCandidatesWith(ax, ay, az, all, lanes, hf, s);
         }
         if (viability)
             for (std::size_t l = 0; l < lanes; ++l)
@@ -262,22 +268,24 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
     const double logLevel = std::log(pd.level);
     const double logThreshold = std::log(pd.threshold);
     const double hsScale = morph ? pd.k / (L * L * static_cast<double>(window)) : 0.0;
-    auto logG = [&](std::size_t l) {
-        if (hit[l])
-            return -std::numeric_limits<double>::infinity();
+    // log g of every lane in one loop (doubles, vectorised), then the choice per particle.
+    alignas(64) double lg[kChunk];
+    const double cg = pd.c;
+    for (std::size_t l = 0; l < lanes; ++l) {
         const double ex = double(x[l]) - px[l], ey = double(y[l]) - py[l], ez = double(z[l]) - pz[l];
-        return -(ex * ex + ey * ey + ez * ez) * inv2s2 - pd.c * static_cast<double>(rough[l])
+        const double v = -(ex * ex + ey * ey + ez * ez) * inv2s2 - cg * static_cast<double>(rough[l])
             - hsScale * static_cast<double>(near[l]);
-    };
+        lg[l] = hit[l] ? -std::numeric_limits<double>::infinity() : v;
+    }
     for (std::size_t q = 0; q < cnt; ++q) {
         // Paper §6.1: the first candidate is accepted; a later one replaces it when
         // g(cand) / g(current) > threshold (in logs; 0 / 0 never replaces); stop at the level.
         std::size_t cur = 0;
-        double curLog = logG(q);
+        double curLog = lg[q];
         int attempts = 1, replaced = 0;
         for (std::size_t c = 1; c < cands && curLog < logLevel; ++c) {
             ++attempts;
-            const double cl = logG(c * cnt + q);
+            const double cl = lg[c * cnt + q];
             if (cl - curLog > logThreshold) {
                 cur = c;
                 curLog = cl;
@@ -290,7 +298,7 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         pathDx[i] = dx[l];
         pathDy[i] = dy[l];
         pathDz[i] = dz[l];
-        evalLogG[lo + q] = curLog;
+        evalG[lo + q] = std::exp(curLog); // here, in parallel; summed in order by evaluatePaths
         evalAttempts[lo + q] = static_cast<std::uint8_t>(attempts);
         evalReplaced[lo + q] = static_cast<std::uint8_t>(replaced);
     }
