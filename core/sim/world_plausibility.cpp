@@ -112,15 +112,25 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
             evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, fusedAt, b, std::min(hi, b + perBlock));
     });
 
+    // In locals, so the sum of g (serial, in particle order: the same bits for any thread count) runs
+    // in a register rather than through the stats in memory.
     KeyframeStats& st = stats[index];
+    double gSum = st.gSum;
+    double gMin = st.evaluations == 0 ? evalG[0] : st.gMin;
+    std::uint64_t candidates = 0, replacements = 0;
+    int maxUsed = st.maxAttemptsUsed;
     for (std::size_t c = 0; c < m; ++c) {
-        const double g = evalG[c];
-        st.gSum += g;
-        st.gMin = st.evaluations == 0 && c == 0 ? g : std::min(st.gMin, g);
-        st.candidates += evalAttempts[c];
-        st.replacements += evalReplaced[c];
-        st.maxAttemptsUsed = std::max<int>(st.maxAttemptsUsed, evalAttempts[c]);
+        gSum += evalG[c];
+        gMin = std::min(gMin, evalG[c]);
+        candidates += evalAttempts[c];
+        replacements += evalReplaced[c];
+        maxUsed = std::max<int>(maxUsed, evalAttempts[c]);
     }
+    st.gSum = gSum;
+    st.gMin = gMin;
+    st.candidates += candidates;
+    st.replacements += replacements;
+    st.maxAttemptsUsed = maxUsed;
     st.evaluations += m;
 }
 
