@@ -287,30 +287,38 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
             - hsScale * static_cast<double>(near[l]);
         lg[l] = hit[l] ? -std::numeric_limits<double>::infinity() : v;
     }
+    // Paper §6.1: the first candidate is accepted; a later one replaces it when
+    // g(cand) / g(current) > threshold (in logs; 0 / 0 never replaces); stop at the level. A
+    // particle's search is active while its current g is below the level (once it stops, its
+    // current g no longer changes): candidate by candidate over all particles, without branches.
+    alignas(64) double curLog[kChunk];
+    alignas(64) std::uint8_t cur[kChunk], attempts[kChunk], replaced[kChunk];
     for (std::size_t q = 0; q < cnt; ++q) {
-        // Paper §6.1: the first candidate is accepted; a later one replaces it when
-        // g(cand) / g(current) > threshold (in logs; 0 / 0 never replaces); stop at the level.
-        std::size_t cur = 0;
-        double curLog = lg[q];
-        int attempts = 1, replaced = 0;
-        for (std::size_t c = 1; c < cands && curLog < logLevel; ++c) {
-            ++attempts;
+        curLog[q] = lg[q];
+        cur[q] = 0;
+        attempts[q] = 1;
+        replaced[q] = 0;
+    }
+    for (std::size_t c = 1; c < cands; ++c)
+        for (std::size_t q = 0; q < cnt; ++q) {
             const double cl = lg[c * cnt + q];
-            if (cl - curLog > logThreshold) {
-                cur = c;
-                curLog = cl;
-                ++replaced;
-            }
+            const bool active = curLog[q] < logLevel;
+            const bool take = active && cl - curLog[q] > logThreshold;
+            attempts[q] += active;
+            replaced[q] += take;
+            cur[q] = take ? static_cast<std::uint8_t>(c) : cur[q];
+            curLog[q] = take ? cl : curLog[q];
         }
-        const std::size_t l = cur * cnt + q;
+    for (std::size_t q = 0; q < cnt; ++q) {
+        const std::size_t l = cur[q] * cnt + q;
         const std::uint32_t i = evalList[lo + q];
         rs[i] = pathR[i] = r[l];
         pathDx[i] = dx[l];
         pathDy[i] = dy[l];
         pathDz[i] = dz[l];
-        evalG[lo + q] = std::exp(curLog); // here, in parallel; summed in order by evaluatePaths
-        evalAttempts[lo + q] = static_cast<std::uint8_t>(attempts);
-        evalReplaced[lo + q] = static_cast<std::uint8_t>(replaced);
+        evalG[lo + q] = std::exp(curLog[q]); // here, in parallel; summed in order by evaluatePaths
+        evalAttempts[lo + q] = attempts[q];
+        evalReplaced[lo + q] = replaced[q];
     }
 }
 
