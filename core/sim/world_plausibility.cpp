@@ -101,9 +101,9 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
             noiseAt[j] = noiseNow;
     }
     const std::size_t m = evalList.size();
-    evalG.assign(m, 0.0);
-    evalAttempts.assign(m, 0);
-    evalReplaced.assign(m, 0);
+    evalG.resize(m); // every entry is written by its block
+    evalAttempts.resize(m);
+    evalReplaced.resize(m);
     // Blocks of kChunk / maxAttempts particles (each with all its candidates): a pure function of
     // the list, so any thread count gives the same choices.
     const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
