@@ -101,7 +101,7 @@ struct World::Impl
     std::vector<double> targetSize; // per keyframe: L, the diagonal of its destinations' bounds
     // Morph keyframes (paper §5): the morph per keyframe (null otherwise) and, per particle, its
     // destination as a MorphAnchor. Derived from the def and kf, rebuilt on restore.
-    std::vector<std::unique_ptr<geometry::Morph>> morphs;
+    std::vector<std::shared_ptr<const geometry::Morph>> morphs;
     std::vector<geometry::MorphAnchor> anchorOf;
     // Scratch of one plausibility evaluation, indexed by position in the evaluated list.
     std::vector<std::uint32_t> evalList;
@@ -116,12 +116,22 @@ struct World::Impl
     void spawn(const SourceDef& s, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);
     void activate(std::size_t index);
-    /// ShapeSampler(shape).sample(...) and geometry::assign(...), through `targets` when set.
+    /// ShapeSampler(shape).sample(...), geometry::assign(...), MeshSampler(mesh, fill).sample(...)
+    /// and geometry::assign3d(...), through `targets` when set.
     std::vector<geometry::Point> sampleShape(const geometry::Shape& shape, std::size_t count,
                                              geometry::SamplingMethod method, std::uint64_t seed) const;
     std::vector<std::uint32_t> assignTargets(std::span<const geometry::Point> sources,
                                              std::span<const geometry::Point> destinations,
                                              geometry::AssignmentMethod method, std::uint64_t seed) const;
+    geometry::MeshSamples sampleMesh(const geometry::Mesh& mesh, geometry::MeshFill fill, std::size_t count,
+                                     std::uint64_t seed) const;
+    std::vector<std::uint32_t> assignTargets3d(std::span<const geometry::Point3> sources,
+                                               std::span<const geometry::Point3> destinations,
+                                               geometry::AssignmentMethod method, std::uint64_t seed) const;
+    /// geometry::Morph(source, target, def), through `targets` when set.
+    std::shared_ptr<const geometry::Morph> buildMorph(const geometry::Shape& source,
+                                                      const geometry::Shape& target,
+                                                      const geometry::MorphDef& def) const;
     std::vector<std::uint32_t> select(const KeyframeDef& k) const;
     void claim(std::size_t index, const std::vector<std::uint32_t>& selected);
     void release(std::size_t index, std::int64_t k);
