@@ -1,14 +1,20 @@
 #include "geometry/poisson_disk_fill.h"
 
 #include "base/rng.h"
+#include "geometry/parallel_for.h"
 #include "geometry/shape_error.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <emmintrin.h>
 #include <initializer_list>
 #include <limits>
+#include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace ks::geometry {
 namespace {
@@ -79,18 +85,94 @@ enum class Spot
     Unsure, ///< a point lies within classify()'s error of r: ask isFree()
 };
 
+/// A point a tile's growth retired while candidates of it outside the tile were still free: bit
+/// (dy + 1) * 3 + (dx + 1) of `towards` is set for each neighbouring tile (dx, dy) they fell in.
+struct FrontierPoint
+{
+    std::uint32_t handle = 0;
+    std::uint32_t towards = 0;
+};
+
+/// One growth: its random stream and draw counter, its active points, and the tile it may add
+/// points to (-1: anywhere), whose frontier it collects.
+struct Growth
+{
+    std::uint64_t stream = 0;
+    std::uint64_t draw = 0;
+    long tile = -1;
+    std::vector<std::uint32_t> active;
+    std::vector<FrontierPoint> frontier;
+};
+
+/// Zeroed memory for the grid, on transparent huge pages where Linux offers them: a fresh fill
+/// would otherwise take a page fault per 4 KB of it (~4000 for Howdy's 100k points, ~6 us each on
+/// a VM, a fifth of the whole fill).
+class GridMemory
+{
+public:
+    explicit GridMemory(std::size_t bytes)
+    {
+#if defined(__linux__)
+        constexpr std::size_t kHuge = std::size_t(2) << 20;
+        const std::size_t length = (bytes + kHuge - 1) / kHuge * kHuge;
+        m_length = length + kHuge; // room to align the start to a huge page
+        m_map = mmap(nullptr, m_length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (m_map == MAP_FAILED)
+            throw std::bad_alloc();
+        const auto start = (reinterpret_cast<std::uintptr_t>(m_map) + kHuge - 1) / kHuge * kHuge;
+        m_data = reinterpret_cast<void*>(start);
+        madvise(m_data, length, MADV_HUGEPAGE);
+#else
+        m_map = std::calloc(bytes, 1);
+        if (m_map == nullptr)
+            throw std::bad_alloc();
+        m_data = m_map;
+#endif
+    }
+    ~GridMemory()
+    {
+#if defined(__linux__)
+        munmap(m_map, m_length);
+#else
+        std::free(m_map);
+#endif
+    }
+    GridMemory(const GridMemory&) = delete;
+    GridMemory& operator=(const GridMemory&) = delete;
+    void* data() const { return m_data; }
+
+private:
+    void* m_map = nullptr;
+    void* m_data = nullptr;
+    std::size_t m_length = 0;
+};
+
 /// Bridson's grid of cells of side r / sqrt(2): a cell holds at most one point (two would be
 /// closer than r), and every point closer than r to a spot lies in the 5 x 5 cells around the
-/// spot's. Each cell is kept twice: the index of its point, for the exact test, and the point's
+/// spot's. Each cell is kept twice: the handle of its point, for the exact test, and the point's
 /// place inside the cell in cell units as floats, one array per axis, so that 4 cells of a row are
 /// one SSE2 vector. The grid has 2 empty cells of padding on every side: no bounds checks.
+///
+/// The grid is cut into tiles of kTile x kTile cells, coloured by the parity of their column and
+/// row (Wei 2008, "Parallel Poisson disk sampling"). The four colours are filled one after the
+/// other; the tiles of one colour are kTile cells apart, farther than any spot a growth in one of
+/// them reads or writes, so they grow at the same time, each from its own darts with its own
+/// random stream keyed by the tile's number: the points are a pure function of (domain, radius,
+/// seed), whatever the number of threads. A tile's growth adds points only inside the tile; its
+/// frontier, and then the domain's darts, grow on one thread afterwards with candidates anywhere,
+/// so every point retires, as in Bridson's loop, only after 30 candidates that were all taken or
+/// outside the domain.
 class Fill
 {
 public:
     Fill(const FillDomain& domain, double radius, std::uint64_t seed);
-    std::vector<Point> run();
+    std::vector<Point> run(std::size_t threads);
 
 private:
+    static constexpr long kTile = 32;                    // cells; >= 6 keeps same-colour tiles apart
+    static constexpr std::uint32_t kTileShift = 10;      // a tile holds at most kTile^2 = 2^10 points
+    static constexpr std::uint32_t kTileMask = (1u << kTileShift) - 1;
+
     /// The cell of p, clamped to the grid: [0, gx) x [0, gy).
     std::pair<long, long> cellOf(const Point& p) const
     {
@@ -98,19 +180,29 @@ private:
         const long y = std::clamp(static_cast<long>((p.y() - m_origin.y()) / m_cellSize), 0L, m_gy - 1);
         return {x, y};
     }
+    long tileOf(long x, long y) const { return (y / kTile) * m_tilesX + x / kTile; }
+    /// Tiles of one colour grow together: the parity of the tile's column and row.
+    static long colourOf(long tx, long ty) { return (tx & 1) + 2 * (ty & 1); }
     /// Where cell (x, y) lies in the padded grid.
     std::size_t slotOf(long x, long y) const { return static_cast<std::size_t>((y + 2) * m_stride + x + 2); }
     /// p in cell units from the grid's corner.
     Point cellSpace(const Point& p) const { return (p - m_origin) * m_inverseCell; }
+    /// The point behind a non-zero handle: (tile << kTileShift | place in the tile) + 1.
+    const Point& pointOf(std::uint32_t handle) const
+    {
+        return m_tilePoints[(handle - 1) >> kTileShift][(handle - 1) & kTileMask];
+    }
 
     /// The definition of a free spot: no point closer than r.
     bool isFree(const Point& p) const
     {
         const auto [x0, y0] = cellOf(p);
         for (long y = y0 - 2; y <= y0 + 2; ++y)
-            for (long x = x0 - 2; x <= x0 + 2; ++x)
-                if ((m_points[m_index[slotOf(x, y)]] - p).squaredNorm() < m_r2)
+            for (long x = x0 - 2; x <= x0 + 2; ++x) {
+                const std::uint32_t h = m_index[slotOf(x, y)];
+                if (h != 0 && (pointOf(h) - p).squaredNorm() < m_r2)
                     return false;
+            }
         return true;
     }
 
@@ -120,7 +212,7 @@ private:
     /// hold a point within r: on the far side of the spot's cell the fifth column (row) is more
     /// than 1.5 cells away. The two rows nearest the spot, where most candidates meet their
     /// conflict, come first.
-    Spot classify(const Point& f) const
+    [[gnu::always_inline]] Spot classify(const Point& f) const
     {
         const long x0 = std::clamp(static_cast<long>(f.x()), 0L, m_gx - 1);
         const long y0 = std::clamp(static_cast<long>(f.y()), 0L, m_gy - 1);
@@ -138,8 +230,8 @@ private:
         __m128 nearest = _mm_set1_ps(std::numeric_limits<float>::max());
         auto row = [&](long dy) {
             const std::size_t at = slotOf(left, y0 + dy);
-            const __m128 dx = _mm_add_ps(_mm_loadu_ps(m_cellX.data() + at), ex);
-            const __m128 dyv = _mm_add_ps(_mm_loadu_ps(m_cellY.data() + at), _mm_set1_ps(static_cast<float>(dy) - b));
+            const __m128 dx = _mm_add_ps(_mm_loadu_ps(m_cellX + at), ex);
+            const __m128 dyv = _mm_add_ps(_mm_loadu_ps(m_cellY + at), _mm_set1_ps(static_cast<float>(dy) - b));
             nearest = _mm_min_ps(nearest, _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dyv, dyv)));
         };
         const __m128 takenBelow = _mm_set1_ps(m_takenBelow);
@@ -154,21 +246,28 @@ private:
         return _mm_movemask_ps(_mm_cmplt_ps(nearest, _mm_set1_ps(m_farAbove))) != 0 ? Spot::Unsure : Spot::Free;
     }
 
-    void add(const Point& p)
+    /// Adds p to the tile of its cell and makes it active in `g`.
+    void add(const Point& p, Growth& g)
     {
         const auto [x, y] = cellOf(p);
         const std::size_t slot = slotOf(x, y);
         const Point f = cellSpace(p);
-        m_index[slot] = static_cast<std::uint32_t>(m_points.size());
+        auto& tile = m_tilePoints[static_cast<std::size_t>(tileOf(x, y))];
+        const auto handle =
+            (static_cast<std::uint32_t>(tileOf(x, y)) << kTileShift | static_cast<std::uint32_t>(tile.size())) + 1;
+        m_index[slot] = handle;
         m_cellX[slot] = static_cast<float>(f.x() - static_cast<double>(x));
         m_cellY[slot] = static_cast<float>(f.y() - static_cast<double>(y));
-        m_active.push_back(static_cast<std::uint32_t>(m_points.size()));
-        m_points.push_back(p);
+        tile.push_back(p);
+        g.active.push_back(handle);
     }
 
-    bool growFrom(const Point& centre);
+    bool growFrom(const Point& centre, Growth& g, std::uint32_t& towards);
+    void grow(Growth& g);
+    void growTile(long tile, const std::vector<std::uint32_t>& darts);
 
     const FillDomain& m_domain;
+    std::uint64_t m_seed = 0;
     Point m_origin{0, 0};
     double m_radius = 0.0;
     double m_r2 = 0.0;
@@ -176,110 +275,213 @@ private:
     double m_inverseCell = 0.0;
     float m_takenBelow = 0.0f, m_farAbove = 0.0f; // classify()'s band round r^2 = 2 cells^2
     long m_gx = 1, m_gy = 1;
-    long m_stride = 5;        // gx + 4
-    std::uint64_t m_grow = 0; // the growth's random stream
-    std::uint64_t m_draw = 0; // one counter for the whole fill keeps it a pure function of the seed
-    std::vector<std::uint32_t> m_index;
-    std::vector<float> m_cellX, m_cellY; // empty cells: far away
-    std::vector<Point> m_points;         // [0] is a NaN point no distance test passes: empty cells hold 0
-    std::vector<std::uint32_t> m_active;
+    long m_stride = 5; // gx + 4
+    long m_tilesX = 1, m_tilesY = 1;
+    std::size_t m_cells = 0;
+    GridMemory m_memory;
+    std::uint32_t* m_index = nullptr;  // point handles, 0 in empty cells
+    float* m_cellX = nullptr;          // empty cells: far away
+    float* m_cellY = nullptr;
+    std::vector<std::vector<Point>> m_tilePoints;
+    std::vector<std::vector<FrontierPoint>> m_frontiers; // per tile
 };
 
-Fill::Fill(const FillDomain& domain, double radius, std::uint64_t seed)
-    : m_domain(domain), m_origin(domain.bounds.min), m_radius(radius), m_r2(radius * radius),
-      m_cellSize(radius / std::sqrt(2.0))
+constexpr std::uint64_t kGrowId = 0xB1'0E'00'00ULL; // stream ids kGrowId + 1 + tile: far above the darts'
+
+/// Cells along one side of the grid over `extent` (one more than needed: a point on the far edge
+/// has a cell). Throws ShapeError, as poissonDiskFill() promises, when the grid would be too large.
+long cellsAlong(double extent, double cellSize, double otherExtent)
 {
-    const Bounds& b = domain.bounds;
-    const Point ext = b.max - b.min;
-    m_gx = std::max<long>(1, static_cast<long>(std::ceil(ext.x() / m_cellSize)) + 1);
-    m_gy = std::max<long>(1, static_cast<long>(std::ceil(ext.y() / m_cellSize)) + 1);
+    const auto along = [&](double e) { return std::max<long>(1, static_cast<long>(std::ceil(e / cellSize)) + 1); };
     // A thin diagonal shape has a bounding box far larger than its area; refuse rather than
     // allocate a grid of billions of cells.
-    if (static_cast<double>(m_gx) * static_cast<double>(m_gy) > static_cast<double>(1 << 26))
+    if (static_cast<double>(along(extent)) * static_cast<double>(along(otherExtent)) > static_cast<double>(1 << 26))
         throw ShapeError("blue-noise sampling: the shape's bounding box is too large for its area at this "
                          "count; use uniform random sampling");
-    m_stride = m_gx + 4;
+    return along(extent);
+}
+
+Fill::Fill(const FillDomain& domain, double radius, std::uint64_t seed)
+    : m_domain(domain), m_seed(seed), m_origin(domain.bounds.min), m_radius(radius), m_r2(radius * radius),
+      m_cellSize(radius / std::sqrt(2.0)),
+      m_gx(cellsAlong((domain.bounds.max - domain.bounds.min).x(), m_cellSize, (domain.bounds.max - domain.bounds.min).y())),
+      m_gy(cellsAlong((domain.bounds.max - domain.bounds.min).y(), m_cellSize, (domain.bounds.max - domain.bounds.min).x())),
+      m_stride(m_gx + 4), m_cells(static_cast<std::size_t>(m_stride * (m_gy + 4))),
+      m_memory(m_cells * (sizeof(std::uint32_t) + 2 * sizeof(float)))
+{
+    const Bounds& b = domain.bounds;
     m_inverseCell = 1.0 / m_cellSize;
-    const auto cells = static_cast<std::size_t>(m_stride * (m_gy + 4));
-    m_index.assign(cells, 0);
-    m_cellX.assign(cells, 1e4f);
-    m_cellY.assign(cells, 1e4f);
-    m_points.push_back(Point::Constant(std::numeric_limits<double>::quiet_NaN()));
+    m_index = static_cast<std::uint32_t*>(m_memory.data());
+    m_cellX = reinterpret_cast<float*>(m_index + m_cells);
+    m_cellY = m_cellX + m_cells;
+    std::fill_n(m_cellX, 2 * m_cells, 1e4f);
+    m_tilesX = (m_gx + kTile - 1) / kTile;
+    m_tilesY = (m_gy + kTile - 1) / kTile;
+    m_tilePoints.resize(static_cast<std::size_t>(m_tilesX * m_tilesY));
+    m_frontiers.resize(m_tilePoints.size());
     // classify()'s error in squared cell units: < 2e-5 from the floats, plus the double roundings of
     // coordinates up to `magnitude` (a few ulps, relative to the cell). The band is far wider.
     const double magnitude = b.min.cwiseAbs().cwiseMax(b.max.cwiseAbs()).maxCoeff() + 2.0 * radius;
     const double band = 2e-4 + 64.0 * std::numeric_limits<double>::epsilon() * magnitude * m_inverseCell;
     m_takenBelow = static_cast<float>(2.0 - band);
     m_farAbove = static_cast<float>(2.0 + band);
-    const std::uint64_t growId = 0xB1'0E'00'00ULL;
-    m_grow = sim::randomStream(seed, growId, sim::RandomPurpose::ShapeSampling);
 }
 
-/// Tries the candidates of one centre in draw order; adds the first free one inside the domain.
-/// A candidate that classify() finds taken is rejected on that alone; any other is computed
-/// exactly as the plain loop computes it (libm cosine and sine) and tested exactly where
-/// classify() was unsure, so the points are the plain Bridson loop's, bit for bit.
-bool Fill::growFrom(const Point& centre)
+/// Tries the candidates of one centre in draw order; adds the first free one inside the domain
+/// (and inside g's tile, if it has one). A candidate that classify() finds taken is rejected on
+/// that alone; any other is computed exactly (libm cosine and sine) and tested exactly where
+/// classify() was unsure. `towards` gets the FrontierPoint bits of the tiles that free candidates
+/// outside g's tile fell in.
+bool Fill::growFrom(const Point& centre, Growth& g, std::uint32_t& towards)
 {
     CandidateBatch batch;
     const Point f = cellSpace(centre);
-    const std::uint64_t first = m_draw;
+    const std::uint64_t first = g.draw;
+    towards = 0;
     for (int k = 0; k < kCandidates; ++k) {
         const auto j = static_cast<std::size_t>(k) % kBatch;
         if (j == 0)
-            batch.compute(m_grow, first, k);
-        const Spot spot = classify(f + Point(batch.x[j], batch.y[j]));
+            batch.compute(g.stream, first, k);
+        const Point spotCell = f + Point(batch.x[j], batch.y[j]);
+        const Spot spot = classify(spotCell);
         if (spot == Spot::Taken)
             continue;
         // Area-uniform in the annulus: rho^2 uniform in [r^2, 4r^2].
         const double rho = m_radius * std::sqrt(1.0 + 3.0 * sim::uniformDouble(batch.uBits[j]));
         const double angle = kTwoPi * sim::uniformDouble(batch.vBits[j]);
         const Point c = centre + rho * Point(std::cos(angle), std::sin(angle));
-        if ((spot == Spot::Free || isFree(c)) && m_domain.contains(c)) {
-            add(c);
-            m_draw = first + 2 * static_cast<std::uint64_t>(k + 1);
-            return true;
+        if (!(spot == Spot::Free || isFree(c)) || !m_domain.contains(c))
+            continue;
+        const auto [x, y] = cellOf(c);
+        if (g.tile >= 0 && tileOf(x, y) != g.tile) {
+            // A centre lies in or next to g's tile (kTile > 3), so the candidate's tile is a neighbour.
+            const long dx = x / kTile - g.tile % m_tilesX, dy = y / kTile - g.tile / m_tilesX;
+            towards |= 1u << static_cast<std::uint32_t>((dy + 1) * 3 + dx + 1);
+            continue;
         }
+        add(c, g);
+        g.draw = first + 2 * static_cast<std::uint64_t>(k + 1);
+        return true;
     }
-    m_draw = first + 2 * kCandidates;
+    g.draw = first + 2 * kCandidates;
     return false;
 }
 
-/// Thin letters split the domain into many pieces, so growth is re-seeded from the darts until
-/// they stop finding free space: kMisses consecutive rejections, or a total budget, because darts
+/// Bridson's loop: grows from a random active point until none is left.
+void Fill::grow(Growth& g)
+{
+    while (!g.active.empty()) {
+        const std::uint64_t pick = sim::randomAt(g.stream, g.draw++);
+        const std::size_t slot = static_cast<std::size_t>(pick % g.active.size());
+        std::uint32_t towards = 0;
+        if (!growFrom(pointOf(g.active[slot]), g, towards)) {
+            if (towards != 0)
+                g.frontier.push_back({g.active[slot], towards});
+            g.active[slot] = g.active.back();
+            g.active.pop_back();
+        }
+    }
+}
+
+/// Grows the tile from the frontier its neighbours (earlier colours) left towards it, then from
+/// each of its darts (domain dart numbers, ascending) that lands on free space.
+void Fill::growTile(long tile, const std::vector<std::uint32_t>& darts)
+{
+    Growth g;
+    g.stream = sim::randomStream(m_seed, kGrowId + 1 + static_cast<std::uint64_t>(tile), sim::RandomPurpose::ShapeSampling);
+    g.tile = tile;
+    const long tx = tile % m_tilesX, ty = tile / m_tilesX;
+    for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+            if ((dx == 0 && dy == 0) || tx + dx < 0 || tx + dx >= m_tilesX || ty + dy < 0 || ty + dy >= m_tilesY)
+                continue;
+            const std::uint32_t bit = 1u << static_cast<std::uint32_t>((1 - dy) * 3 + 1 - dx); // from it to us
+            for (const FrontierPoint& p : m_frontiers[static_cast<std::size_t>((ty + dy) * m_tilesX + tx + dx)])
+                if ((p.towards & bit) != 0)
+                    g.active.push_back(p.handle);
+        }
+    grow(g);
+    for (const std::uint32_t id : darts) {
+        const Point s = m_domain.dart(id);
+        const Spot spot = classify(cellSpace(s));
+        if (spot == Spot::Taken || (spot == Spot::Unsure && !isFree(s)))
+            continue;
+        add(s, g);
+        grow(g);
+    }
+    m_frontiers[static_cast<std::size_t>(tile)] = std::move(g.frontier);
+}
+
+/// The tiles first, from a fixed number of darts bucketed by tile, one colour at a time; then, on
+/// one thread, the frontiers and more darts until they stop finding free space (thin letters split
+/// the domain into many pieces): kMisses consecutive rejections, or a total budget, because darts
 /// into the last tiny gaps would otherwise cost O(N) each.
-std::vector<Point> Fill::run()
+std::vector<Point> Fill::run(std::size_t threads)
 {
     const std::size_t expected = static_cast<std::size_t>(m_domain.area / m_r2);
+    const std::size_t tileDarts = 64 + expected / 2;
+    std::vector<long> dartTile(tileDarts);
+    parallelFor(tileDarts, 4096, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const auto [x, y] = cellOf(m_domain.dart(i));
+            dartTile[i] = tileOf(x, y);
+        }
+    });
+    std::vector<std::vector<std::uint32_t>> darts(m_tilePoints.size());
+    for (std::size_t i = 0; i < tileDarts; ++i)
+        darts[static_cast<std::size_t>(dartTile[i])].push_back(static_cast<std::uint32_t>(i));
+    for (long colour = 0; colour < 4; ++colour) {
+        std::vector<long> tiles;
+        for (long ty = colour / 2; ty < m_tilesY; ty += 2) // colourOf(tx, ty) == colour
+            for (long tx = colour % 2; tx < m_tilesX; tx += 2)
+                tiles.push_back(ty * m_tilesX + tx);
+        parallelForEach(tiles.size(), threads, [&](std::size_t i) {
+            growTile(tiles[i], darts[static_cast<std::size_t>(tiles[i])]);
+        });
+    }
+
+    Growth g;
+    g.stream = sim::randomStream(m_seed, kGrowId, sim::RandomPurpose::ShapeSampling);
+    // What the tiles left towards tiles of earlier colours (or of their own: a centre from a
+    // neighbour whose candidate fell beyond the tile's neighbours) grows here.
+    for (long tile = 0; tile < m_tilesX * m_tilesY; ++tile) {
+        const long tx = tile % m_tilesX, ty = tile / m_tilesX;
+        for (const FrontierPoint& p : m_frontiers[static_cast<std::size_t>(tile)]) {
+            bool earlier = false;
+            for (long dy = -1; dy <= 1; ++dy)
+                for (long dx = -1; dx <= 1; ++dx)
+                    if ((p.towards & (1u << static_cast<std::uint32_t>((dy + 1) * 3 + dx + 1))) != 0)
+                        earlier = earlier || (dx == 0 && dy == 0) || colourOf(tx + dx, ty + dy) < colourOf(tx, ty);
+            if (earlier)
+                g.active.push_back(p.handle);
+        }
+    }
+    grow(g);
     const std::size_t kMisses = 256 + expected / 32;
     const std::size_t kBudget = 1024 + 2 * expected;
     std::size_t misses = 0;
-    for (std::uint64_t seedId = 0; misses < kMisses && seedId < kBudget; ++seedId) {
-        const Point s = m_domain.dart(seedId);
+    for (std::uint64_t id = tileDarts; misses < kMisses && id < tileDarts + kBudget; ++id) {
+        const Point s = m_domain.dart(id);
         const Spot spot = classify(cellSpace(s));
         if (spot == Spot::Taken || (spot == Spot::Unsure && !isFree(s))) {
             ++misses;
             continue;
         }
         misses = 0;
-        add(s);
-        while (!m_active.empty()) {
-            const std::uint64_t pick = sim::randomAt(m_grow, m_draw++);
-            const std::size_t slot = static_cast<std::size_t>(pick % m_active.size());
-            if (!growFrom(m_points[m_active[slot]])) {
-                m_active[slot] = m_active.back();
-                m_active.pop_back();
-            }
-        }
+        add(s, g);
+        grow(g);
     }
-    return {m_points.begin() + 1, m_points.end()};
+    std::vector<Point> out;
+    for (const auto& tile : m_tilePoints)
+        out.insert(out.end(), tile.begin(), tile.end());
+    return out;
 }
 
 } // namespace
 
-std::vector<Point> poissonDiskFill(const FillDomain& domain, double radius, std::uint64_t seed)
+std::vector<Point> poissonDiskFill(const FillDomain& domain, double radius, std::uint64_t seed, std::size_t threads)
 {
-    return Fill(domain, radius, seed).run();
+    return Fill(domain, radius, seed).run(threads);
 }
 
 } // namespace ks::geometry

@@ -4,6 +4,7 @@
 
 #include "geometry/shape.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -21,9 +22,11 @@ struct FillDomain
 
 /// Bridson 2007, "Fast Poisson disk sampling in arbitrary dimensions": every point at least
 /// `radius` from every other, grown from active points by trying 30 candidates in the annulus
-/// [r, 2r] and re-seeded from the domain's darts until they stop finding free space. A pure
-/// function of (domain, radius, seed). Throws ShapeError when the acceleration grid would need more
-/// than 2^26 cells (a long thin diagonal sliver).
-std::vector<Point> poissonDiskFill(const FillDomain& domain, double radius, std::uint64_t seed);
+/// [r, 2r] and re-seeded from the domain's darts until they stop finding free space; tiles of the
+/// domain grow in parallel (Wei 2008 phase groups) on `threads` threads (0: the machine's). A pure
+/// function of (domain, radius, seed): the same points for any `threads`. Throws ShapeError when
+/// the acceleration grid would need more than 2^26 cells (a long thin diagonal sliver).
+std::vector<Point> poissonDiskFill(const FillDomain& domain, double radius, std::uint64_t seed,
+                                   std::size_t threads = 0);
 
 } // namespace ks::geometry

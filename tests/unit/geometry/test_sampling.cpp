@@ -1,3 +1,5 @@
+#include "base/rng.h"
+#include "geometry/poisson_disk_fill.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry_test_shapes.h"
@@ -44,6 +46,50 @@ double minSpacing(const std::vector<Point>& pts)
         for (std::size_t j = i + 1; j < sorted.size() && sorted[j].x() - sorted[i].x() < best; ++j)
             best = std::min(best, (sorted[j] - sorted[i]).norm());
     return best;
+}
+
+/// A 120 x 70 rectangle, with uniform darts from a hash: at radius 0.2 its fill grid has 849 x 496
+/// cells, i.e. 27 x 16 tiles of four colours.
+FillDomain rectangleDomain()
+{
+    FillDomain d;
+    d.bounds = Bounds{Point(0, 0), Point(120, 70), false};
+    d.area = 120.0 * 70.0;
+    d.contains = [](const Point& p) { return p.x() >= 0 && p.x() <= 120 && p.y() >= 0 && p.y() <= 70; };
+    d.dart = [](std::uint64_t id) {
+        return Point(120.0 * ks::sim::uniformDouble(ks::sim::randomBits(9, id, ks::sim::RandomPurpose::ShapeSampling, 0)),
+                     70.0 * ks::sim::uniformDouble(ks::sim::randomBits(9, id, ks::sim::RandomPurpose::ShapeSampling, 1)));
+    };
+    return d;
+}
+
+/// The largest distance from a probe on a lattice of spacing `step` over b to its nearest point.
+double largestGap(const std::vector<Point>& pts, const Bounds& b, double step, double cell)
+{
+    const int nx = static_cast<int>((b.max.x() - b.min.x()) / cell) + 1;
+    const int ny = static_cast<int>((b.max.y() - b.min.y()) / cell) + 1;
+    std::vector<std::vector<Point>> grid(static_cast<std::size_t>(nx * ny));
+    auto cellOf = [&](const Point& p) {
+        return std::pair{std::clamp(static_cast<int>((p.x() - b.min.x()) / cell), 0, nx - 1),
+                         std::clamp(static_cast<int>((p.y() - b.min.y()) / cell), 0, ny - 1)};
+    };
+    for (const Point& p : pts) {
+        const auto [x, y] = cellOf(p);
+        grid[static_cast<std::size_t>(y * nx + x)].push_back(p);
+    }
+    double worst = 0.0;
+    for (double py = b.min.y(); py <= b.max.y(); py += step)
+        for (double px = b.min.x(); px <= b.max.x(); px += step) {
+            const Point q(px, py);
+            const auto [x0, y0] = cellOf(q);
+            double best = 1e300;
+            for (int y = std::max(0, y0 - 1); y <= std::min(ny - 1, y0 + 1); ++y)
+                for (int x = std::max(0, x0 - 1); x <= std::min(nx - 1, x0 + 1); ++x)
+                    for (const Point& p : grid[static_cast<std::size_t>(y * nx + x)])
+                        best = std::min(best, (p - q).norm());
+            worst = std::max(worst, std::min(best, cell));
+        }
+    return worst;
 }
 
 } // namespace
@@ -160,6 +206,46 @@ private slots:
             QVERIFY2(blue >= 0.6 * mean, qPrintable(QString("blue %1 mean %2").arg(blue).arg(mean)));
             QVERIFY(blue >= 0.9 * 0.9 * s.blueNoiseRadius(n));
             QVERIFY(uniform < 0.1 * mean);
+        }
+    }
+
+    void tiledFillIsTheSameOnAnyThreadCount()
+    {
+        // The tiles of one colour grow concurrently, each from its own stream: the points must not
+        // depend on how many threads share them, or on which thread takes which tile.
+        const FillDomain d = rectangleDomain();
+        const std::vector<Point> one = poissonDiskFill(d, 0.2, 7, 1);
+        QVERIFY(one.size() > 100000);
+        QCOMPARE(poissonDiskFill(d, 0.2, 7, 2), one);
+        QCOMPARE(poissonDiskFill(d, 0.2, 7, 3), one);
+        QVERIFY(poissonDiskFill(d, 0.2, 8, 2) != one);
+    }
+
+    void tiledFillKeepsSpacingAndLeavesNoGaps()
+    {
+        // Every pair at least r apart, across tile borders too, and no spot of the rectangle farther
+        // than 2r from every point: a hole that wide is one no growth reached (a seam or a tile
+        // piece without darts). A maximal set would keep every spot within r; Bridson's 30 tries
+        // per point leave a few up to ~1.3r.
+        const FillDomain d = rectangleDomain();
+        const double r = 0.2;
+        const std::vector<Point> pts = poissonDiskFill(d, r, 7, 2);
+        QVERIFY(minSpacing(pts) >= r);
+        const double gap = largestGap(pts, d.bounds, 0.05, 1.0);
+        QVERIFY2(gap < 2.0 * r, qPrintable(QString("largest gap %1").arg(gap)));
+    }
+
+    void blueNoiseSpacingAtManyTiles()
+    {
+        // Enough points for the fill to cut the shapes into many tiles: still exactly n points,
+        // all inside, none closer than the first radius tried (one fill overshoots).
+        for (const Shape& shape : {letterB(), ringWithIsland()}) {
+            const ShapeSampler s(shape);
+            const std::size_t n = 60000;
+            const auto pts = s.sample(n, SamplingMethod::BlueNoise, 3);
+            QCOMPARE(pts.size(), n);
+            QVERIFY(std::all_of(pts.begin(), pts.end(), [&](const Point& p) { return s.contains(p); }));
+            QVERIFY(minSpacing(pts) >= s.blueNoiseRadius(n));
         }
     }
 
