@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <limits>
 #include <new>
+#include <numeric>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -104,7 +105,8 @@ struct Growth
     std::vector<FrontierPoint> frontier;
 };
 
-/// Zeroed memory for the grid, on transparent huge pages where Linux offers them: a fresh fill
+/// Zeroed memory for the grid and the darts, on transparent huge pages where Linux offers them
+/// (from 2 MB on): a fresh fill
 /// would otherwise take a page fault per 4 KB of it (~4000 for Howdy's 100k points, ~6 us each on
 /// a VM, a fifth of the whole fill).
 class GridMemory
@@ -114,14 +116,18 @@ public:
     {
 #if defined(__linux__)
         constexpr std::size_t kHuge = std::size_t(2) << 20;
-        const std::size_t length = (bytes + kHuge - 1) / kHuge * kHuge;
-        m_length = length + kHuge; // room to align the start to a huge page
+        const bool huge = bytes >= kHuge; // a small grid would pay for the zeroing of a whole huge page
+        const std::size_t length = huge ? (bytes + kHuge - 1) / kHuge * kHuge : std::max<std::size_t>(bytes, 1);
+        m_length = huge ? length + kHuge : length; // room to align the start to a huge page
         m_map = mmap(nullptr, m_length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (m_map == MAP_FAILED)
             throw std::bad_alloc();
-        const auto start = (reinterpret_cast<std::uintptr_t>(m_map) + kHuge - 1) / kHuge * kHuge;
-        m_data = reinterpret_cast<void*>(start);
-        madvise(m_data, length, MADV_HUGEPAGE);
+        m_data = m_map;
+        if (huge) {
+            const auto start = (reinterpret_cast<std::uintptr_t>(m_map) + kHuge - 1) / kHuge * kHuge;
+            m_data = reinterpret_cast<void*>(start);
+            madvise(m_data, length, MADV_HUGEPAGE);
+        }
 #else
         m_map = std::calloc(bytes, 1);
         if (m_map == nullptr)
@@ -159,7 +165,8 @@ private:
 /// them reads or writes, so they grow at the same time, each from its own darts with its own
 /// random stream keyed by the tile's number: the points are a pure function of (domain, radius,
 /// seed), whatever the number of threads. A tile's growth adds points only inside the tile; its
-/// frontier, and then the domain's darts, grow on one thread afterwards with candidates anywhere,
+/// frontier goes to the neighbours that grow later, and what is left of it grows on one thread
+/// afterwards with candidates anywhere,
 /// so every point retires, as in Bridson's loop, only after 30 candidates that were all taken or
 /// outside the domain.
 class Fill
@@ -264,7 +271,7 @@ private:
 
     bool growFrom(const Point& centre, Growth& g, std::uint32_t& towards);
     void grow(Growth& g);
-    void growTile(long tile, const std::vector<std::uint32_t>& darts);
+    void growTile(long tile, const std::uint32_t* darts, const std::uint32_t* dartsEnd, const double* dartXY);
 
     const FillDomain& m_domain;
     std::uint64_t m_seed = 0;
@@ -354,9 +361,11 @@ bool Fill::growFrom(const Point& centre, Growth& g, std::uint32_t& towards)
             continue;
         const auto [x, y] = cellOf(c);
         if (g.tile >= 0 && tileOf(x, y) != g.tile) {
-            // A centre lies in or next to g's tile (kTile > 3), so the candidate's tile is a neighbour.
+            // A centre lies in g's tile or within 3 cells of it, so the candidate's tile is a
+            // neighbour; were it not, the own-tile bit sends the centre to the last pass.
             const long dx = x / kTile - g.tile % m_tilesX, dy = y / kTile - g.tile / m_tilesX;
-            towards |= 1u << static_cast<std::uint32_t>((dy + 1) * 3 + dx + 1);
+            const bool near = std::abs(dx) <= 1 && std::abs(dy) <= 1;
+            towards |= 1u << static_cast<std::uint32_t>(near ? (dy + 1) * 3 + dx + 1 : 4);
             continue;
         }
         add(c, g);
@@ -384,8 +393,9 @@ void Fill::grow(Growth& g)
 }
 
 /// Grows the tile from the frontier its neighbours (earlier colours) left towards it, then from
-/// each of its darts (domain dart numbers, ascending) that lands on free space.
-void Fill::growTile(long tile, const std::vector<std::uint32_t>& darts)
+/// each of its darts (domain dart numbers, ascending; dart i at dartXY[2i], dartXY[2i + 1]) that
+/// lands on free space.
+void Fill::growTile(long tile, const std::uint32_t* darts, const std::uint32_t* dartsEnd, const double* dartXY)
 {
     Growth g;
     g.stream = sim::randomStream(m_seed, kGrowId + 1 + static_cast<std::uint64_t>(tile), sim::RandomPurpose::ShapeSampling);
@@ -401,8 +411,8 @@ void Fill::growTile(long tile, const std::vector<std::uint32_t>& darts)
                     g.active.push_back(p.handle);
         }
     grow(g);
-    for (const std::uint32_t id : darts) {
-        const Point s = m_domain.dart(id);
+    for (const std::uint32_t* id = darts; id != dartsEnd; ++id) {
+        const Point s(dartXY[2 * *id], dartXY[2 * *id + 1]);
         const Spot spot = classify(cellSpace(s));
         if (spot == Spot::Taken || (spot == Spot::Unsure && !isFree(s)))
             continue;
@@ -412,31 +422,43 @@ void Fill::growTile(long tile, const std::vector<std::uint32_t>& darts)
     m_frontiers[static_cast<std::size_t>(tile)] = std::move(g.frontier);
 }
 
-/// The tiles first, from a fixed number of darts bucketed by tile, one colour at a time; then, on
-/// one thread, the frontiers and more darts until they stop finding free space (thin letters split
-/// the domain into many pieces): kMisses consecutive rejections, or a total budget, because darts
-/// into the last tiny gaps would otherwise cost O(N) each.
+/// The tiles, one colour at a time, each from its share of the domain's darts: thin letters split
+/// the domain into many pieces, and darts also find the spots growth left free. A fixed budget of
+/// darts (one per expected point, a little more than the plain loop spent) bounds the cost of
+/// darts into the last tiny gaps. Then, on one thread, the frontier no later tile took.
 std::vector<Point> Fill::run(std::size_t threads)
 {
     const std::size_t expected = static_cast<std::size_t>(m_domain.area / m_r2);
-    const std::size_t tileDarts = 64 + expected / 2;
-    std::vector<long> dartTile(tileDarts);
-    parallelFor(tileDarts, 4096, [&](std::size_t begin, std::size_t end) {
+    const std::size_t dartCount = 1024 + expected;
+    // The darts on all threads (and huge pages), then bucketed by tile in number order.
+    const GridMemory dartMemory(dartCount * (2 * sizeof(double) + sizeof(std::uint32_t)));
+    auto* const dartXY = static_cast<double*>(dartMemory.data());
+    auto* const dartTile = reinterpret_cast<std::uint32_t*>(dartXY + 2 * dartCount);
+    parallelFor(dartCount, 4096, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            const auto [x, y] = cellOf(m_domain.dart(i));
-            dartTile[i] = tileOf(x, y);
+            const Point d = m_domain.dart(i);
+            dartXY[2 * i] = d.x();
+            dartXY[2 * i + 1] = d.y();
+            const auto [x, y] = cellOf(d);
+            dartTile[i] = static_cast<std::uint32_t>(tileOf(x, y));
         }
     });
-    std::vector<std::vector<std::uint32_t>> darts(m_tilePoints.size());
-    for (std::size_t i = 0; i < tileDarts; ++i)
-        darts[static_cast<std::size_t>(dartTile[i])].push_back(static_cast<std::uint32_t>(i));
+    std::vector<std::uint32_t> dartStart(m_tilePoints.size() + 1, 0);
+    for (std::size_t i = 0; i < dartCount; ++i)
+        ++dartStart[dartTile[i] + 1];
+    std::partial_sum(dartStart.begin(), dartStart.end(), dartStart.begin());
+    std::vector<std::uint32_t> darts(dartCount);
+    std::vector<std::uint32_t> fill(dartStart.begin(), dartStart.end() - 1);
+    for (std::size_t i = 0; i < dartCount; ++i)
+        darts[fill[dartTile[i]]++] = static_cast<std::uint32_t>(i);
     for (long colour = 0; colour < 4; ++colour) {
         std::vector<long> tiles;
         for (long ty = colour / 2; ty < m_tilesY; ty += 2) // colourOf(tx, ty) == colour
             for (long tx = colour % 2; tx < m_tilesX; tx += 2)
                 tiles.push_back(ty * m_tilesX + tx);
         parallelForEach(tiles.size(), threads, [&](std::size_t i) {
-            growTile(tiles[i], darts[static_cast<std::size_t>(tiles[i])]);
+            const auto t = static_cast<std::size_t>(tiles[i]);
+            growTile(tiles[i], darts.data() + dartStart[t], darts.data() + dartStart[t + 1], dartXY);
         });
     }
 
@@ -457,23 +479,14 @@ std::vector<Point> Fill::run(std::size_t threads)
         }
     }
     grow(g);
-    const std::size_t kMisses = 256 + expected / 32;
-    const std::size_t kBudget = 1024 + 2 * expected;
-    std::size_t misses = 0;
-    for (std::uint64_t id = tileDarts; misses < kMisses && id < tileDarts + kBudget; ++id) {
-        const Point s = m_domain.dart(id);
-        const Spot spot = classify(cellSpace(s));
-        if (spot == Spot::Taken || (spot == Spot::Unsure && !isFree(s))) {
-            ++misses;
-            continue;
-        }
-        misses = 0;
-        add(s, g);
-        grow(g);
-    }
-    std::vector<Point> out;
-    for (const auto& tile : m_tilePoints)
-        out.insert(out.end(), tile.begin(), tile.end());
+    // Tile by tile into one array; the copy (and the page faults of a fresh array) on all threads.
+    std::vector<std::size_t> start(m_tilePoints.size() + 1, 0);
+    for (std::size_t t = 0; t < m_tilePoints.size(); ++t)
+        start[t + 1] = start[t] + m_tilePoints[t].size();
+    std::vector<Point> out(start.back()); // Eigen's default constructor leaves the memory alone
+    parallelForEach(m_tilePoints.size(), threads, [&](std::size_t t) {
+        std::copy(m_tilePoints[t].begin(), m_tilePoints[t].end(), out.begin() + static_cast<std::ptrdiff_t>(start[t]));
+    });
     return out;
 }
 

@@ -302,17 +302,44 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
         for (std::size_t i = begin; i < end; ++i)
             nn[i] = nearest(i);
     });
-    // Lazy priority queue on (nn distance, index): stale entries are skipped when popped.
+    // Lazy priority queue on (nn distance, index): stale entries are skipped when popped. Only the
+    // removals' candidates go in at first: the entries below `bar`, a few times the surplus. nn
+    // only grows, so while the top is below bar it is the smallest of all; when it is not, every
+    // live entry goes in.
     using Entry = std::pair<double, std::uint32_t>;
-    std::vector<Entry> heap;
-    for (std::size_t i = 0; i < n; ++i)
-        heap.emplace_back(nn[i], static_cast<std::uint32_t>(i));
     auto cmp = [](const Entry& a, const Entry& e) {
         return a.first > e.first || (a.first == e.first && a.second > e.second);
     };
+    // The bar: the first of r^2 (1 + 2^-6), r^2 (1 + 2^-5), ... that at least `head` entries lie
+    // below (each try one pass over nn), then (bound, 0) is below every entry left out.
+    const std::size_t head = 4 * surplus + 64;
+    const Entry everything{std::numeric_limits<double>::infinity(), std::numeric_limits<std::uint32_t>::max()};
+    Entry bar = everything;
+    for (double step = 1.0 / 64; step <= 8.0; step *= 2) {
+        const double bound = radius * radius * (1.0 + step);
+        if (static_cast<std::size_t>(std::count_if(nn.begin(), nn.end(), [&](double v) { return v < bound; })) >= head) {
+            bar = Entry{bound, 0};
+            break;
+        }
+    }
+    std::vector<Entry> heap;
+    for (std::size_t i = 0; i < n; ++i)
+        if (cmp(bar, Entry{nn[i], static_cast<std::uint32_t>(i)}))
+            heap.emplace_back(nn[i], static_cast<std::uint32_t>(i));
     std::make_heap(heap.begin(), heap.end(), cmp);
     std::size_t dropped = 0;
-    while (dropped < surplus && !heap.empty()) {
+    while (dropped < surplus) {
+        if (heap.empty() || !cmp(bar, heap.front())) { // the top is not below bar
+            if (bar == everything)
+                break;
+            heap.clear();
+            for (std::size_t i = 0; i < n; ++i)
+                if (!removed[i])
+                    heap.emplace_back(nn[i], static_cast<std::uint32_t>(i));
+            bar = everything;
+            std::make_heap(heap.begin(), heap.end(), cmp);
+            continue;
+        }
         std::pop_heap(heap.begin(), heap.end(), cmp);
         const Entry e = heap.back();
         heap.pop_back();
