@@ -31,6 +31,7 @@ public:
     /// BlueNoise picks the disk radius from area/count (see blueNoiseRadius()), shrinks it by 10%
     /// and refills until at least `count` points fit, then thins the surplus by repeatedly
     /// removing the point with the closest neighbour, so spacing never drops below the radius.
+    /// The fill grows tiles of the shape on all threads, with the same points for any thread count.
     /// BlueNoise throws ShapeError when the bounding box is so much larger than the area (a long
     /// thin diagonal sliver) that its acceleration grid would need more than 2^26 cells.
     std::vector<Point> sample(std::size_t count, SamplingMethod method, std::uint64_t seed) const;
