@@ -278,8 +278,11 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
         return pts;
     const std::size_t n = pts.size();
     Grid g;
-    Bounds b = bounds;
-    g.build(b, n, static_cast<double>(n) / 4.0, [&](std::size_t i) { return Bounds{pts[i], pts[i], false}; });
+    // Cells a little wider than 2r (a few points each): the 3 x 3 around a point hold every
+    // neighbour closer than 2r, and the fill gives almost every point one (its parent).
+    const Point extent = bounds.max - bounds.min;
+    const double cells = std::min(4.0 * static_cast<double>(n), extent.x() * extent.y() / (4.84 * radius * radius));
+    g.build(bounds, n, cells, [&](std::size_t i) { return Bounds{pts[i], pts[i], false}; });
     std::vector<double> nn(n, std::numeric_limits<double>::infinity());
     std::vector<char> removed(n, 0);
     auto nearest = [&](std::size_t i) {
