@@ -18,8 +18,8 @@ namespace ks::ui {
 /// (glBufferData with no data) before it is filled, so the driver never stalls on a buffer the GPU
 /// still reads. The shader reads the sprites from a buffer texture (RGBA32F, two texels per
 /// sprite) by gl_VertexID, not as instanced attributes: software GL (Mesa's llvmpipe) runs its
-/// whole vertex pipeline once per instance, some 7 us each, where one plain draw of six vertices
-/// per sprite costs a small fraction of that.
+/// whole vertex pipeline once per instance; a million instanced sprites took 0.78 s in paintGL
+/// alone, one plain draw of six vertices per sprite 0.40 s with the rasterizing (idle machine).
 class InstanceStream
 {
 public:
