@@ -35,7 +35,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -43,14 +42,6 @@
 namespace {
 
 using namespace ks;
-
-double loadAverage()
-{
-    std::ifstream f("/proc/loadavg");
-    double l = -1.0;
-    f >> l;
-    return l;
-}
 
 double nowMs()
 {
@@ -200,7 +191,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
     static char name[] = "keyswarm_bench";
     static char* argv[] = {name, nullptr};
     QApplication app(argc, argv);
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
 
     doc::TemplateOptions options;
     options.particles = opts.quick ? 100'000 : doc::kMillionParticles;
@@ -392,7 +383,7 @@ int runEditorPlayBench(const bench::BenchOptions& opts)
                 upload.p95, steady.stream.median, steady.stream.p95, steady.bufferData.median, paint.median, paint.p95, drawnSprites.median,
                 static_cast<int>(cache.frames.size()),
                 static_cast<long long>(cache.bytes), static_cast<long long>(cache.budget), cache.interval, firstFrameS,
-                loadBefore, loadAverage());
+                loadBefore, bench::loadAverage());
     return 0;
 }
 

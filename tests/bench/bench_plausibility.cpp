@@ -9,19 +9,10 @@
 #include "sim/world.h"
 
 #include <cstdio>
-#include <fstream>
 
 namespace {
 
 using namespace ks;
-
-double loadAverage()
-{
-    std::ifstream f("/proc/loadavg");
-    double l = -1.0;
-    f >> l;
-    return l;
-}
 
 struct Rate
 {
@@ -53,10 +44,10 @@ int runPlausibilityBench(const bench::BenchOptions& opts)
     pd.cadence = 1;
     pd.detour = 0.5;
     const int steps = opts.quick ? 5 : 20;
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
     const Rate a = measure(off, opts, steps);
     const Rate b = measure(on, opts, steps);
-    const double loadAfter = loadAverage();
+    const double loadAfter = bench::loadAverage();
     std::printf("n=%8llu  without plausibility %7.1f steps/s   with (W=8, 4 candidates, every step) %6.1f steps/s"
                 "   (%d threads, medians of %d x %d steps)\n",
                 static_cast<unsigned long long>(n), a.wall, b.wall, opts.threads, opts.repetitions, steps);

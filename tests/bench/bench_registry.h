@@ -56,6 +56,10 @@ struct Timing
 };
 Timing medianTiming(int repetitions, const std::function<void()>& body);
 
+/// The one-minute load average (/proc/loadavg), printed beside figures taken on a shared machine;
+/// -1 when it cannot be read.
+double loadAverage();
+
 } // namespace ks::bench
 
 #define KEYSWARM_BENCH(name, description, function) \

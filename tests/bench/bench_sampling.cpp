@@ -8,19 +8,10 @@
 #include "geometry/sampling.h"
 
 #include <cstdio>
-#include <fstream>
 
 namespace {
 
 using namespace ks;
-
-double loadAverage()
-{
-    std::ifstream f("/proc/loadavg");
-    double l = -1.0;
-    f >> l;
-    return l;
-}
 
 int runSamplingBench(const bench::BenchOptions& opts)
 {
@@ -30,7 +21,7 @@ int runSamplingBench(const bench::BenchOptions& opts)
         return 1;
     }
     const std::size_t n = opts.quick ? 12'000 : 100'000;
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
     const geometry::ShapeSampler text(howdy);
     std::vector<geometry::Point> blue, uniform;
     const bench::Timing tBlue = bench::medianTiming(opts.repetitions, [&] {
@@ -47,7 +38,7 @@ int runSamplingBench(const bench::BenchOptions& opts)
     std::printf("{\"bench\":\"sampling\",\"n\":%zu,\"blue_noise_seconds\":%.4f,\"blue_noise_cpu_seconds\":%.4f,"
                 "\"uniform_seconds\":%.4f,\"points\":%zu,\"outside\":%zu,\"load_average_before\":%.2f,"
                 "\"load_average_after\":%.2f}\n",
-                n, tBlue.wall, tBlue.cpu, tUniform.wall, blue.size(), outside, loadBefore, loadAverage());
+                n, tBlue.wall, tBlue.cpu, tUniform.wall, blue.size(), outside, loadBefore, bench::loadAverage());
     return blue.size() == n && outside == 0 ? 0 : 1;
 }
 

@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 namespace {
 
@@ -110,14 +109,6 @@ private:
 // per-particle arrays (drive slot, r_i, destination; plausibility's path r and detour).
 constexpr std::size_t kDerivedBytes = sizeof(std::uint16_t) + 8 * sizeof(float);
 
-double loadAverage()
-{
-    std::ifstream f("/proc/loadavg");
-    double l = -1.0;
-    f >> l;
-    return l;
-}
-
 int runStepBench(const bench::BenchOptions& opts)
 {
     const std::vector<std::uint64_t> sizes = opts.quick ? std::vector<std::uint64_t>{10'000, 100'000}
@@ -155,7 +146,7 @@ int runStepBench(const bench::BenchOptions& opts)
         std::printf("engine vs SIMD reference, 2000 particles: max |dx| %.2e half way\n", simdWorst);
     }
 
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
     double engineRate = 0.0, refRate = 0.0, ratio = 0.0, simdRate = 0.0;
     std::uint64_t lastN = 0;
     for (const std::uint64_t n : sizes) {
@@ -202,14 +193,14 @@ int runStepBench(const bench::BenchOptions& opts)
                 "\"reference_particle_steps_per_s\":%.0f,\"ratio\":%.2f,\"simd_reference_particle_steps_per_s\":%.0f,"
                 "\"ratio_simd\":%.3f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
                 static_cast<unsigned long long>(lastN), opts.threads, engineRate, refRate, ratio, simdRate,
-                engineRate / simdRate, loadBefore, loadAverage());
+                engineRate / simdRate, loadBefore, bench::loadAverage());
     return 0;
 }
 
 int runStep10mBench(const bench::BenchOptions& opts)
 {
     const std::uint64_t n = opts.quick ? 1'000'000 : 10'000'000;
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
     sim::World w(testing::benchScene(n, 1), {opts.threads});
     for (int s = 0; s < 2; ++s)
         w.step(); // activation, first touch
@@ -226,7 +217,7 @@ int runStep10mBench(const bench::BenchOptions& opts)
     std::printf("{\"bench\":\"step10m\",\"n\":%llu,\"threads\":%d,\"steps_per_s\":%.2f,\"cpu_steps_per_s\":%.2f,"
                 "\"bytes_per_particle\":%zu,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
                 static_cast<unsigned long long>(n), opts.threads, steps / t.wall, steps / t.cpu, bytes, loadBefore,
-                loadAverage());
+                bench::loadAverage());
     return 0;
 }
 

@@ -18,20 +18,11 @@
 #include <QWindow>
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <vector>
 
 namespace {
 
 using namespace ks;
-
-double loadAverage()
-{
-    std::ifstream f("/proc/loadavg");
-    double l = -1.0;
-    f >> l;
-    return l;
-}
 
 /// n sprites on a jittered grid over the unit square, the 1M template's particle size, white.
 ui::SpriteFramePtr spreadFrame(std::size_t n)
@@ -97,7 +88,7 @@ int runViewportPaintBench(const bench::BenchOptions& opts)
                      "viewport_paint: no GL 3.3 context on this display (run under Xvfb with Mesa)\n");
         return 1;
     }
-    const double loadBefore = loadAverage();
+    const double loadBefore = bench::loadAverage();
     ui::Viewport viewport;
     viewport.resize(960, 540);
     viewport.show();
@@ -145,7 +136,7 @@ int runViewportPaintBench(const bench::BenchOptions& opts)
     std::printf(
         "{\"bench\":\"viewport_paint\",\"renderer\":\"%s\",\"width\":960,\"height\":540,\"cases\":[%s],"
         "\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
-        renderer.constData(), json.c_str(), loadBefore, loadAverage());
+        renderer.constData(), json.c_str(), loadBefore, bench::loadAverage());
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <thread>
 
 namespace ks::bench {
@@ -27,6 +28,14 @@ double medianSeconds(int repetitions, const std::function<void()>& body)
     }
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
+}
+
+double loadAverage()
+{
+    std::ifstream f("/proc/loadavg");
+    double l = -1.0;
+    f >> l;
+    return l;
 }
 
 Timing medianTiming(int repetitions, const std::function<void()>& body)
