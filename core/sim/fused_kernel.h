@@ -75,8 +75,9 @@ template <bool Drag, bool Turb, bool TurbFirst>
 }
 
 // a = F_i; Travel: a = r_i s_i F_i + a_key (DESIGN §3.1), else plain F_i; semi-implicit Euler;
-// Travel also writes the smoothness bins (-1 for the chunk's particles the keyframe does not drive).
-template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
+// Bins (with Travel) also writes the smoothness bins (-1 for the particles the keyframe does not
+// drive).
+template <bool Drag, bool Turb, bool TurbFirst, bool Travel, bool Bins>
 [[gnu::always_inline]] inline void integrateFused(const FusedForces& forces, float* __restrict x, float* __restrict y,
                                                   float* __restrict z, float* __restrict vx, float* __restrict vy,
                                                   float* __restrict vz, float* __restrict age,
@@ -114,7 +115,7 @@ template <bool Drag, bool Turb, bool TurbFirst, bool Travel>
         y[i] = py0 + hf * ny;
         z[i] = pz0 + hf * nz;
         age[i] += hf;
-        if constexpr (Travel) {
+        if constexpr (Bins) {
             // r_i > 0 exactly for the particles a keyframe drives (drive[i] != 0: claim(),
             // release() and rebuildDerived() set both together), and reading r keeps every lane of
             // the loop 32 bits wide: GCC then takes 16-wide AVX-512 vectors.

@@ -19,6 +19,23 @@ namespace ks::sim {
 // vectorised pass over the chunk (STYLE §4: forces as pure functions over spans).
 constexpr std::size_t kChunk = 512;
 
+// The smoothness histogram (KeyframeStats::velocityHistogram) counts every particle of one chunk
+// in smoothnessChunkStride(): all chunks in worlds of up to 2 x kMinSmoothnessSample particles;
+// in larger ones every 2nd, 4th, ... 64th chunk, the widest stride that still counts
+// kMinSmoothnessSample particles a step. A fixed sample spread through the buffer, the same for
+// any thread count, with exact bins. Counting every particle cost a tenth of the step at 1M
+// (core/README.md, "The smoothness sample").
+constexpr std::size_t kMinSmoothnessSample = 32768;
+
+constexpr std::size_t smoothnessChunkStride(std::size_t particles)
+{
+    const std::size_t chunks = particles / kChunk;
+    std::size_t stride = 1;
+    while (stride < 64 && chunks / (2 * stride) * kChunk >= kMinSmoothnessSample)
+        stride *= 2;
+    return stride;
+}
+
 enum class SlotMode : std::uint8_t { Free, Travel, Hold };
 
 // Per-step constants of one driving keyframe (slot = keyframe index + 1; slot 0 = free).
@@ -109,10 +126,10 @@ inline std::int32_t velocityBin(float ovx, float ovy, float ovz, float vx, float
 
 // Paper §3 / DESIGN §3.1, one keyframe: a = r_i s_i F_i + a_key with the discrete-exact
 // a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
-// the keyframe does not drive (r = 0) get plain F_i. Also writes each particle's bin of the
+// the keyframe does not drive (r = 0) get plain F_i. Bins also writes each particle's bin of the
 // smoothness histogram (velocityBin of the velocities before and after; -1 for particles the
 // keyframe does not drive), computed here while both velocities are in registers.
-template <bool Detour>
+template <bool Detour, bool Bins>
 [[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z,
                                                    float* __restrict vx, float* __restrict vy, float* __restrict vz,
                                                    float* __restrict age, const float* __restrict ax,
@@ -145,8 +162,10 @@ template <bool Detour>
         y[i] += hf * ny;
         z[i] += hf * nz;
         age[i] += hf;
-        const std::int32_t bin = velocityBin(ox, oy, oz, nx, ny, nz);
-        bins[i] = drive[i] != 0 ? bin : -1;
+        if constexpr (Bins) {
+            const std::int32_t bin = velocityBin(ox, oy, oz, nx, ny, nz);
+            bins[i] = drive[i] != 0 ? bin : -1;
+        }
     }
 }
 

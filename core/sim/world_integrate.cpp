@@ -23,7 +23,7 @@ struct FreeKernel
     template <class... Args>
     [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
     {
-        integrateFused<Drag, Turb, TurbFirst, false>(f, args...);
+        integrateFused<Drag, Turb, TurbFirst, false, false>(f, args...);
     }
 };
 
@@ -33,7 +33,17 @@ struct TravelKernel
     template <class... Args>
     [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
     {
-        integrateFused<Drag, Turb, TurbFirst, true>(f, args...);
+        integrateFused<Drag, Turb, TurbFirst, true, false>(f, args...);
+    }
+};
+
+template <bool Drag, bool Turb, bool TurbFirst>
+struct TravelBinsKernel
+{
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        integrateFused<Drag, Turb, TurbFirst, true, true>(f, args...);
     }
 };
 
@@ -44,12 +54,14 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
 {
     const bool obst = !obstacles.empty();
     const float hf = static_cast<float>(h);
-    // The smoothness bins of a chunk driven by one travelling keyframe (-1 for its free particles),
-    // counted into four interleaved copies of the histogram so that consecutive particles, mostly in
-    // the same bin, do not wait on each other's increment (integer counts: the same sums in any
-    // order); and its particles that ended inside an obstacle.
-    auto countTravel = [&](std::uint16_t only, const std::int32_t* bins, const std::uint16_t* dr, const float* x,
-                           const float* y, const float* z, std::size_t n) {
+    // The chunks whose particles enter the smoothness histogram (integrator.h).
+    const std::size_t stride = smoothnessChunkStride(p.size());
+    auto sampled = [stride](std::size_t cb) { return (cb / kChunk) % stride == 0; };
+    // The smoothness bins of a sampled chunk driven by one travelling keyframe (-1 for its free
+    // particles), counted into four interleaved copies of the histogram so that consecutive
+    // particles, mostly in the same bin, do not wait on each other's increment (integer counts: the
+    // same sums in any order).
+    auto countBins = [&](std::uint16_t only, const std::int32_t* bins, std::size_t n) {
         std::vector<std::uint32_t>& counts = slice.binCounts[only - 1];
         if (counts.empty())
             counts.assign(StatsSlice::kCopies * StatsSlice::kStride, 0);
@@ -64,13 +76,26 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         }
         for (; i < n; ++i)
             ++c[static_cast<std::size_t>(bins[i] + 1)];
+    };
+    // The particles of a travelling keyframe's chunks that ended inside an obstacle.
+    auto countEntries = [&](std::uint16_t only, const std::uint16_t* dr, const float* x, const float* y, const float* z,
+                            std::size_t n) {
         if (obst)
             for (std::size_t j = 0; j < n; ++j)
                 if (dr[j] != 0 && insideAnyObstacle(x[j], y[j], z[j]))
                     ++slice.obstacleEntries[only - 1];
     };
-    for (std::size_t cb = b; cb < e; cb += kChunk) {
-        const std::size_t n = std::min(kChunk, e - cb);
+    // The chunks from cb on, up to e, that share cb's summary and are all outside the sample: one
+    // call of the fused kernel for all of them keeps its per-call set-up (the broadcast turbulence
+    // constants) off the per-chunk cost.
+    auto runOf = [&](std::size_t cb, bool free) {
+        std::size_t ce = cb + kChunk;
+        while (ce < e && chunkSlot[ce / kChunk] == chunkSlot[cb / kChunk] && (free || !sampled(ce)))
+            ce += kChunk;
+        return std::min(ce, e) - cb;
+    };
+    for (std::size_t cb = b, n = 0; cb < e; cb += n) {
+        n = std::min(kChunk, e - cb);
         float* __restrict x = p.x.data() + cb;
         float* __restrict y = p.y.data() + cb;
         float* __restrict z = p.z.data() + cb;
@@ -93,12 +118,20 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         // The common case in one pass (fused_kernel.h): free, or one travelling keyframe without
         // plausibility detours.
         if (fused && summary == 0) {
+            n = runOf(cb, true);
             dispatchFused<FreeKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
             continue;
         }
         if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
-            dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
-            countTravel(only, bins, dr, x, y, z, n);
+            if (sampled(cb)) {
+                dispatchFused<TravelBinsKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf,
+                                                slots[only]);
+                countBins(only, bins, n);
+            } else {
+                n = runOf(cb, false);
+                dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
+            }
+            countEntries(only, dr, x, y, z, n);
             continue;
         }
 
@@ -125,22 +158,35 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         const float* __restrict dy = pathDy.data() + cb;
         const float* __restrict dz = pathDz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
-            // One travelling keyframe: the kernel writes the smoothness bins of its particles.
-            if (slots[only].detour)
-                integrateTravel<true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
-                                      slots[only]);
+            // One travelling keyframe: the kernel writes the smoothness bins of a sampled chunk.
+            const bool detour = slots[only].detour;
+            if (sampled(cb) && detour)
+                integrateTravel<true, true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n,
+                                            hf, slots[only]);
+            else if (sampled(cb))
+                integrateTravel<false, true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
+                                             n, hf, slots[only]);
+            else if (detour)
+                integrateTravel<true, false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
+                                             n, hf, slots[only]);
             else
-                integrateTravel<false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf,
-                                       slots[only]);
-            countTravel(only, bins, dr, x, y, z, n);
+                integrateTravel<false, false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
+                                              n, hf, slots[only]);
+            if (sampled(cb))
+                countBins(only, bins, n);
+            countEntries(only, dr, x, y, z, n);
             continue;
         }
+        const bool counted = sampled(cb);
         {
-            // The velocities before the step, for the smoothness figure |dv| / |v| of driven particles.
+            // The velocities before the step, for the smoothness figure |dv| / |v| of driven
+            // particles in a sampled chunk.
             alignas(64) float ovx[kChunk], ovy[kChunk], ovz[kChunk];
-            std::memcpy(ovx, vx, n * sizeof(float));
-            std::memcpy(ovy, vy, n * sizeof(float));
-            std::memcpy(ovz, vz, n * sizeof(float));
+            if (counted) {
+                std::memcpy(ovx, vx, n * sizeof(float));
+                std::memcpy(ovy, vy, n * sizeof(float));
+                std::memcpy(ovz, vz, n * sizeof(float));
+            }
             // General case: several keyframes and/or holding particles in this chunk.
             for (std::size_t i = 0; i < n; ++i) {
                 const SlotParams& sp = slots[dr[i]];
@@ -170,8 +216,9 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
                 z[i] += hf * vz[i];
                 age[i] += hf;
             }
-            for (std::size_t i = 0; i < n; ++i)
-                bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
+            if (counted)
+                for (std::size_t i = 0; i < n; ++i)
+                    bins[i] = velocityBin(ovx[i], ovy[i], ovz[i], vx[i], vy[i], vz[i]);
         }
         // The smoothness histogram and obstacle entries of travelling particles, counted here while
         // the chunk is in cache (collide() never moves a travelling particle).
@@ -179,7 +226,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             const std::uint16_t d = dr[i];
             if (d == 0 || slots[d].mode != SlotMode::Travel)
                 continue;
-            if (bins[i] >= 0) {
+            if (counted && bins[i] >= 0) {
                 std::vector<std::uint64_t>& hist = slice.velocityHistogram[d - 1];
                 if (hist.empty())
                     hist.assign(KeyframeStats::kVelocityBins, 0);
