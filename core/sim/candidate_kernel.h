@@ -41,9 +41,12 @@ struct CandidateLanes
     const float X = x, Y = y, Z = z;
     const float ox = vx, oy = vy, oz = vz;
     const float w = s.s * r;
-    const float kx = (px - X - s.nh * ox) * s.c2 + s.cv * ox;
-    const float ky = (py - Y - s.nh * oy) * s.c2 + s.cv * oy;
-    const float kz = (pz - Z - s.nh * oz) * s.c2 + s.cv * oz;
+    // The arrive-at-rest plan's velocity term only with that plan, as integrateTravel<..., Rest>.
+    const bool rest = s.cv != 0.0f;
+    const float kx0 = (px - X - s.nh * ox) * s.c2, ky0 = (py - Y - s.nh * oy) * s.c2, kz0 = (pz - Z - s.nh * oz) * s.c2;
+    const float kx = rest ? kx0 + s.cv * ox : kx0;
+    const float ky = rest ? ky0 + s.cv * oy : ky0;
+    const float kz = rest ? kz0 + s.cv * oz : kz0;
     const float nx = ox + hf * (w * (ax + dx) + kx);
     const float ny = oy + hf * (w * (ay + dy) + ky);
     const float nz = oz + hf * (w * (az + dz) + kz);
@@ -79,7 +82,7 @@ struct CandidateLanes
     const float* __restrict dz = (c).dz
 
 /// One step of n lanes with the fused force set computed per lane.
-template <bool Drag, bool Turb, bool TurbFirst>
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 [[gnu::always_inline]] inline void stepCandidatesFused(const FusedForces& forces, const CandidateLanes& c,
                                                        std::size_t n, float hf, SlotParams s)
 {
@@ -94,7 +97,7 @@ template <bool Drag, bool Turb, bool TurbFirst>
 }
 
 /// The fused force set of n states into (ax, ay, az), for lanes that then share them.
-template <bool Drag, bool Turb, bool TurbFirst>
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 [[gnu::always_inline]] inline void fusedAccelerations(const FusedForces& forces, const float* __restrict x,
                                                       const float* __restrict y, const float* __restrict z,
                                                       const float* __restrict vx, const float* __restrict vy,

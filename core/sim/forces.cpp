@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 namespace ks::sim {
@@ -159,6 +160,8 @@ std::optional<FusedForces> fusedForcesOf(const std::vector<ForceDef>& forces, co
             out.wx = float(f.velocity.x());
             out.wy = float(f.velocity.y());
             out.wz = float(f.velocity.z());
+            out.dragStill = std::bit_cast<std::uint32_t>(out.wx) == 0 && std::bit_cast<std::uint32_t>(out.wy) == 0 &&
+                            std::bit_cast<std::uint32_t>(out.wz) == 0;
             out.maxDrag = static_cast<float>(1.0 / h);
             break;
         case ForceKind::Turbulence: {

@@ -23,6 +23,7 @@ struct FusedForces
 {
     static constexpr int kModes = CurlNoise::kModesPerOctave;
     bool drag = false;
+    bool dragStill = false; ///< the drag's medium velocity is +0: `v - w` is `v`, bit for bit
     bool turbulence = false;
     bool turbulenceFirst = false; ///< the turbulence comes before the drag in the force list
     float g[3] = {0.0f, 0.0f, 0.0f}; ///< constantAcceleration()
@@ -37,47 +38,62 @@ struct FusedForces
 std::optional<FusedForces> fusedForcesOf(const std::vector<ForceDef>& forces, const std::vector<std::optional<CurlNoise>>& noise,
                                          std::int64_t k, double h, const float constAccel[3]);
 
+/// The drag of the fused path: none, through a medium at rest (FusedForces::dragStill) or moving.
+enum class FusedDrag : std::uint8_t { None, Still, Moving };
+
+// The drag of forces.cpp on a particle with velocity (ox, oy, oz), added to (ax, ay, az).
+template <FusedDrag Drag>
+[[gnu::always_inline]] inline void addFusedDrag(const FusedForces& f, float ox, float oy, float oz, float& ax, float& ay,
+                                                float& az)
+{
+    // x - (+0) is x for every float, so a medium at rest skips the subtraction.
+    constexpr bool still = Drag == FusedDrag::Still;
+    const float dx = still ? ox : ox - f.wx, dy = still ? oy : oy - f.wy, dz = still ? oz : oz - f.wz;
+    const float c = std::min(f.lin + f.quad * std::sqrt(dx * dx + dy * dy + dz * dz), f.maxDrag);
+    ax -= c * dx;
+    ay -= c * dy;
+    az -= c * dz;
+}
+
+// CurlNoise::accumulate's one-octave turbulence at (px, py, pz), added to (ax, ay, az).
+[[gnu::always_inline]] inline void addFusedTurbulence(const FusedForces& f, float px, float py, float pz, float& ax,
+                                                      float& ay, float& az)
+{
+    float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma GCC unroll 16
+    for (int j = 0; j < FusedForces::kModes; ++j) {
+        const float c = cosTurns(f.kx[j] * px + f.ky[j] * py + f.kz[j] * pz + f.ph[j]);
+        sx += c * f.ux[j];
+        sy += c * f.uy[j];
+        sz += c * f.uz[j];
+    }
+    ax += sx;
+    ay += sy;
+    az += sz;
+}
+
 // F_i of one particle at (px, py, pz) with velocity (ox, oy, oz): a = g, then drag and turbulence
-// in force-list order — forces.cpp's and CurlNoise::accumulate's expressions.
-template <bool Drag, bool Turb, bool TurbFirst>
+// in force-list order — forces.cpp's and CurlNoise::accumulate's expressions. (Functions, not
+// lambdas: GCC does not always inline a lambda, and a call in the loop keeps it scalar.)
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 [[gnu::always_inline]] inline void fusedAcceleration(const FusedForces& f, float px, float py, float pz, float ox,
                                                      float oy, float oz, float& ax, float& ay, float& az)
 {
     ax = f.g[0];
     ay = f.g[1];
     az = f.g[2];
-    auto drag = [&] {
-        const float dx = ox - f.wx, dy = oy - f.wy, dz = oz - f.wz;
-        const float c = std::min(f.lin + f.quad * std::sqrt(dx * dx + dy * dy + dz * dz), f.maxDrag);
-        ax -= c * dx;
-        ay -= c * dy;
-        az -= c * dz;
-    };
-    auto turbulence = [&] {
-        float sx = 0.0f, sy = 0.0f, sz = 0.0f;
-#pragma GCC unroll 16
-        for (int j = 0; j < FusedForces::kModes; ++j) {
-            const float c = cosTurns(f.kx[j] * px + f.ky[j] * py + f.kz[j] * pz + f.ph[j]);
-            sx += c * f.ux[j];
-            sy += c * f.uy[j];
-            sz += c * f.uz[j];
-        }
-        ax += sx;
-        ay += sy;
-        az += sz;
-    };
     if constexpr (Turb && TurbFirst)
-        turbulence();
-    if constexpr (Drag)
-        drag();
+        addFusedTurbulence(f, px, py, pz, ax, ay, az);
+    if constexpr (Drag != FusedDrag::None)
+        addFusedDrag<Drag>(f, ox, oy, oz, ax, ay, az);
     if constexpr (Turb && !TurbFirst)
-        turbulence();
+        addFusedTurbulence(f, px, py, pz, ax, ay, az);
 }
 
 // a = F_i; Travel: a = r_i s_i F_i + a_key (DESIGN §3.1), else plain F_i; semi-implicit Euler;
 // Bins (with Travel) also writes the smoothness bins (-1 for the particles the keyframe does not
-// drive).
-template <bool Drag, bool Turb, bool TurbFirst, bool Travel, bool Bins>
+// drive); Rest adds the arrive-at-rest plan's velocity term (SlotParams::cv).
+template <FusedDrag Drag, bool Turb, bool TurbFirst, bool Travel, bool Bins, bool Rest>
 [[gnu::always_inline]] inline void integrateFused(const FusedForces& forces, float* __restrict x, float* __restrict y,
                                                   float* __restrict z, float* __restrict vx, float* __restrict vy,
                                                   float* __restrict vz, float* __restrict age,
@@ -96,13 +112,18 @@ template <bool Drag, bool Turb, bool TurbFirst, bool Travel, bool Bins>
             const bool on = r[i] > 0.0f;
             const float w = on ? sp.s * r[i] : 1.0f;
             const float c = on ? sp.c2 : 0.0f;
-            const float cv = on ? sp.cv : 0.0f;
-            const float kx = (px[i] - px0 - sp.nh * ox) * c + cv * ox;
-            const float ky = (py[i] - py0 - sp.nh * oy) * c + cv * oy;
-            const float kz = (pz[i] - pz0 - sp.nh * oz) * c + cv * oz;
-            nx = ox + hf * (w * (ax + 0.0f) + kx);
-            ny = oy + hf * (w * (ay + 0.0f) + ky);
-            nz = oz + hf * (w * (az + 0.0f) + kz);
+            float kx = (px[i] - px0 - sp.nh * ox) * c;
+            float ky = (py[i] - py0 - sp.nh * oy) * c;
+            float kz = (pz[i] - pz0 - sp.nh * oz) * c;
+            if constexpr (Rest) {
+                const float cv = on ? sp.cv : 0.0f;
+                kx += cv * ox;
+                ky += cv * oy;
+                kz += cv * oz;
+            }
+            nx = ox + hf * (w * ax + kx);
+            ny = oy + hf * (w * ay + ky);
+            nz = oz + hf * (w * az + kz);
         } else {
             nx = ox + hf * ax;
             ny = oy + hf * ay;
@@ -126,19 +147,26 @@ template <bool Drag, bool Turb, bool TurbFirst, bool Travel, bool Bins>
 }
 
 /// Calls Kernel<Drag, Turb, TurbFirst>::run(f, args...) for f's force set.
-template <template <bool, bool, bool> class Kernel, class... Args>
+template <template <FusedDrag, bool, bool> class Kernel, class... Args>
 [[gnu::always_inline]] inline void dispatchFused(const FusedForces& f, Args&&... args)
 {
-    if (f.drag && f.turbulence && f.turbulenceFirst)
-        Kernel<true, true, true>::run(f, args...);
+    constexpr FusedDrag still = FusedDrag::Still, moving = FusedDrag::Moving;
+    if (f.drag && f.dragStill && f.turbulence && f.turbulenceFirst)
+        Kernel<still, true, true>::run(f, args...);
+    else if (f.drag && f.dragStill && f.turbulence)
+        Kernel<still, true, false>::run(f, args...);
+    else if (f.drag && f.dragStill)
+        Kernel<still, false, false>::run(f, args...);
+    else if (f.drag && f.turbulence && f.turbulenceFirst)
+        Kernel<moving, true, true>::run(f, args...);
     else if (f.drag && f.turbulence)
-        Kernel<true, true, false>::run(f, args...);
+        Kernel<moving, true, false>::run(f, args...);
     else if (f.drag)
-        Kernel<true, false, false>::run(f, args...);
+        Kernel<moving, false, false>::run(f, args...);
     else if (f.turbulence)
-        Kernel<false, true, false>::run(f, args...);
+        Kernel<FusedDrag::None, true, false>::run(f, args...);
     else
-        Kernel<false, false, false>::run(f, args...);
+        Kernel<FusedDrag::None, false, false>::run(f, args...);
 }
 
 } // namespace ks::sim

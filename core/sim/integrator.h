@@ -128,8 +128,9 @@ inline std::int32_t velocityBin(float ovx, float ovy, float ovz, float vx, float
 // a_key = (p_n - x_i - N h v_i) / (h^2 N (N + 1) / 2), N the steps left; particles of the chunk that
 // the keyframe does not drive (r = 0) get plain F_i. Bins also writes each particle's bin of the
 // smoothness histogram (velocityBin of the velocities before and after; -1 for particles the
-// keyframe does not drive), computed here while both velocities are in registers.
-template <bool Detour, bool Bins>
+// keyframe does not drive), computed here while both velocities are in registers; Rest adds the
+// arrive-at-rest plan's velocity term (cv).
+template <bool Detour, bool Bins, bool Rest>
 [[gnu::always_inline]] inline void integrateTravel(float* __restrict x, float* __restrict y, float* __restrict z,
                                                    float* __restrict vx, float* __restrict vy, float* __restrict vz,
                                                    float* __restrict age, const float* __restrict ax,
@@ -145,16 +146,21 @@ template <bool Detour, bool Bins>
         const bool on = r[i] > 0.0f;
         const float w = on ? sp.s * r[i] : 1.0f;
         const float c = on ? sp.c2 : 0.0f;
-        const float cv = on ? sp.cv : 0.0f;
         const float ox = vx[i], oy = vy[i], oz = vz[i];
-        const float kx = (px[i] - x[i] - sp.nh * ox) * c + cv * ox;
-        const float ky = (py[i] - y[i] - sp.nh * oy) * c + cv * oy;
-        const float kz = (pz[i] - z[i] - sp.nh * oz) * c + cv * oz;
+        float kx = (px[i] - x[i] - sp.nh * ox) * c;
+        float ky = (py[i] - y[i] - sp.nh * oy) * c;
+        float kz = (pz[i] - z[i] - sp.nh * oz) * c;
+        if constexpr (Rest) {
+            const float cv = on ? sp.cv : 0.0f;
+            kx += cv * ox;
+            ky += cv * oy;
+            kz += cv * oz;
+        }
         // The detour (plausibility, 0 unless chosen) is weighted like F_i: gone on the last step.
         // Without detours the arrays are not read at all: at 1M particles the step is memory-bound.
-        const float nx = ox + hf * (w * (ax[i] + (Detour ? dx[i] : 0.0f)) + kx);
-        const float ny = oy + hf * (w * (ay[i] + (Detour ? dy[i] : 0.0f)) + ky);
-        const float nz = oz + hf * (w * (az[i] + (Detour ? dz[i] : 0.0f)) + kz);
+        const float nx = ox + hf * (w * (Detour ? ax[i] + dx[i] : ax[i]) + kx);
+        const float ny = oy + hf * (w * (Detour ? ay[i] + dy[i] : ay[i]) + ky);
+        const float nz = oz + hf * (w * (Detour ? az[i] + dz[i] : az[i]) + kz);
         vx[i] = nx;
         vy[i] = ny;
         vz[i] = nz;

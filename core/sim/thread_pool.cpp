@@ -15,6 +15,23 @@ std::pair<std::size_t, std::size_t> slice(std::size_t count, std::size_t grain, 
     return {std::min(count, b0 * grain), std::min(count, b1 * grain)};
 }
 
+// Spins until done() or ThreadPool::kSpin has passed; true if done.
+template <class Done>
+bool spinUntil(Done done)
+{
+    const auto until = std::chrono::steady_clock::now() + ThreadPool::kSpin;
+    do {
+        for (int i = 0; i < 64; ++i) {
+            if (done())
+                return true;
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
+    } while (std::chrono::steady_clock::now() < until);
+    return done();
+}
+
 } // namespace
 
 ThreadPool::ThreadPool(int threads)
@@ -58,6 +75,7 @@ void ThreadPool::parallelFor(std::size_t count, std::size_t grain,
     const auto [b, e] = slice(count, grain, parts, 0);
     if (b < e)
         body(b, e);
+    spinUntil([this] { return m_pending.load(std::memory_order_acquire) == 0; });
     std::unique_lock lock(m_mutex);
     m_done.wait(lock, [this] { return m_pending == 0; });
     m_body = nullptr;
@@ -69,6 +87,7 @@ void ThreadPool::workerLoop(int index)
     for (;;) {
         const std::function<void(std::size_t, std::size_t)>* body = nullptr;
         std::size_t count = 0, grain = 1;
+        spinUntil([&] { return m_generation.load(std::memory_order_acquire) != seen; });
         {
             std::unique_lock lock(m_mutex);
             m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });

@@ -17,35 +17,62 @@ namespace ks::sim {
 
 namespace {
 
-template <bool Drag, bool Turb, bool TurbFirst>
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 struct FreeKernel
 {
     template <class... Args>
     [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
     {
-        integrateFused<Drag, Turb, TurbFirst, false, false>(f, args...);
+        integrateFused<Drag, Turb, TurbFirst, false, false, false>(f, args...);
     }
 };
 
-template <bool Drag, bool Turb, bool TurbFirst>
-struct TravelKernel
+// The travel kernel with or without the smoothness bins and the arrive-at-rest term.
+template <bool Bins, bool Rest>
+struct Travel
+{
+    template <FusedDrag Drag, bool Turb, bool TurbFirst>
+    struct Kernel
+    {
+        template <class... Args>
+        [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+        {
+            integrateFused<Drag, Turb, TurbFirst, true, Bins, Rest>(f, args...);
+        }
+    };
+};
+
+// integrateTravel with the chunk's flags as template arguments.
+template <bool Detour, bool Bins, bool Rest>
+struct PassTravel
 {
     template <class... Args>
-    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    [[gnu::always_inline]] static void run(Args... args)
     {
-        integrateFused<Drag, Turb, TurbFirst, true, false>(f, args...);
+        integrateTravel<Detour, Bins, Rest>(args...);
     }
 };
 
-template <bool Drag, bool Turb, bool TurbFirst>
-struct TravelBinsKernel
+template <template <bool, bool, bool> class Kernel, class... Args>
+[[gnu::always_inline]] inline void dispatchFlags(bool a, bool b, bool c, Args... args)
 {
-    template <class... Args>
-    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
-    {
-        integrateFused<Drag, Turb, TurbFirst, true, true>(f, args...);
-    }
-};
+    if (a && b && c)
+        Kernel<true, true, true>::run(args...);
+    else if (a && b)
+        Kernel<true, true, false>::run(args...);
+    else if (a && c)
+        Kernel<true, false, true>::run(args...);
+    else if (a)
+        Kernel<true, false, false>::run(args...);
+    else if (b && c)
+        Kernel<false, true, true>::run(args...);
+    else if (b)
+        Kernel<false, true, false>::run(args...);
+    else if (c)
+        Kernel<false, false, true>::run(args...);
+    else
+        Kernel<false, false, false>::run(args...);
+}
 
 } // namespace
 
@@ -122,15 +149,25 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             dispatchFused<FreeKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[0]);
             continue;
         }
+        const bool rest = slots[only].cv != 0.0f;
         if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
-            if (sampled(cb)) {
-                dispatchFused<TravelBinsKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf,
-                                                slots[only]);
-                countBins(only, bins, n);
+            if (sampled(cb) && rest) {
+                dispatchFused<Travel<true, true>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf,
+                                                          slots[only]);
+            } else if (sampled(cb)) {
+                dispatchFused<Travel<true, false>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n,
+                                                           hf, slots[only]);
             } else {
                 n = runOf(cb, false);
-                dispatchFused<TravelKernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf, slots[only]);
+                if (rest)
+                    dispatchFused<Travel<false, true>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n,
+                                                               hf, slots[only]);
+                else
+                    dispatchFused<Travel<false, false>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins,
+                                                                n, hf, slots[only]);
             }
+            if (sampled(cb))
+                countBins(only, bins, n);
             countEntries(only, dr, x, y, z, n);
             continue;
         }
@@ -159,19 +196,8 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         const float* __restrict dz = pathDz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
             // One travelling keyframe: the kernel writes the smoothness bins of a sampled chunk.
-            const bool detour = slots[only].detour;
-            if (sampled(cb) && detour)
-                integrateTravel<true, true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins, n,
-                                            hf, slots[only]);
-            else if (sampled(cb))
-                integrateTravel<false, true>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
-                                             n, hf, slots[only]);
-            else if (detour)
-                integrateTravel<true, false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
-                                             n, hf, slots[only]);
-            else
-                integrateTravel<false, false>(x, y, z, vx, vy, vz, age, ax, ay, az, r, px, py, pz, dx, dy, dz, dr, bins,
-                                              n, hf, slots[only]);
+            dispatchFlags<PassTravel>(slots[only].detour, sampled(cb), rest, x, y, z, vx, vy, vz, age, ax, ay, az, r, px,
+                                      py, pz, dx, dy, dz, dr, bins, n, hf, slots[only]);
             if (sampled(cb))
                 countBins(only, bins, n);
             countEntries(only, dr, x, y, z, n);

@@ -20,7 +20,7 @@ namespace ks::sim {
 
 namespace {
 
-template <bool Drag, bool Turb, bool TurbFirst>
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 struct CandidateStep
 {
     template <class... Args>
@@ -30,7 +30,7 @@ struct CandidateStep
     }
 };
 
-template <bool Drag, bool Turb, bool TurbFirst>
+template <FusedDrag Drag, bool Turb, bool TurbFirst>
 struct CandidateForces
 {
     template <class... Args>

@@ -22,6 +22,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_export.cpp)
 endif()
 target_compile_options(keyswarm_bench PRIVATE -ffp-contract=off)
 target_compile_definitions(keyswarm_bench PRIVATE KEYSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The SIMD reference gets the engine's vectorisation flags (core/sim/CMakeLists.txt says why).
+# The SIMD reference gets the engine's vectorisation flags (core/sim/CMakeLists.txt says why) and
+# OpenMP for its threads (GCC's libgomp, part of the compiler; linked to the whole bench).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 set_source_files_properties(simd_reference.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+target_link_libraries(keyswarm_bench PRIVATE OpenMP::OpenMP_CXX)
 set_target_properties(keyswarm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 namespace ks::bench {
 
@@ -148,23 +147,21 @@ void SimdReference::step(int threads)
     k.nh = static_cast<float>(N * h);
     k.c2 = static_cast<float>(2.0 / (h * h * N * (N + 1.0)));
 
-    // One contiguous slice per thread on 64-byte boundaries; threads started and joined per step
-    // (tens of microseconds against milliseconds of work at 1M particles; no spinning workers that
-    // would steal a loaded machine's cores from the other threads).
+    // One contiguous slice per thread on 64-byte boundaries, run by an OpenMP team: the issue's
+    // "hand-vectorised SoA loop with OpenMP", whose threads stay up between steps (libgomp spins a
+    // while before it sleeps), so a step costs no thread start-up.
     const std::size_t n = m_x.size();
-    const auto parts = static_cast<std::size_t>(std::max(1, threads));
+    const int parts = std::max(1, threads);
     auto slice = [&](std::size_t t) {
-        const std::size_t b = std::min(n, (n * t / parts) & ~std::size_t(15));
-        const std::size_t e = t + 1 == parts ? n : std::min(n, (n * (t + 1) / parts) & ~std::size_t(15));
+        const auto p = static_cast<std::size_t>(parts);
+        const std::size_t b = std::min(n, (n * t / p) & ~std::size_t(15));
+        const std::size_t e = t + 1 == p ? n : std::min(n, (n * (t + 1) / p) & ~std::size_t(15));
         kernel(k, b, e, m_x.data(), m_y.data(), m_z.data(), m_vx.data(), m_vy.data(), m_vz.data(), m_age.data(),
                m_r.data(), m_tx.data(), m_ty.data(), m_tz.data());
     };
-    std::vector<std::thread> workers;
-    for (std::size_t t = 1; t < parts; ++t)
-        workers.emplace_back(slice, t);
-    slice(0);
-    for (auto& w : workers)
-        w.join();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (int t = 0; t < parts; ++t)
+        slice(static_cast<std::size_t>(t));
     ++m_step;
 }
 

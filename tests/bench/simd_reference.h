@@ -3,7 +3,7 @@
 // The second reference of `keyswarm_bench step` (issue 14): the best straightforward loop for the
 // bench scene's physics written by hand, to show what the hardware does with it. Structure of
 // arrays, one fused pass per step (gravity + drag + one octave of the same curl noise + the
-// exact-arrival keyframe term, semi-implicit Euler), std::threads over contiguous slices, and
+// exact-arrival keyframe term, semi-implicit Euler), an OpenMP team over contiguous slices, and
 // the loop vectorised by the compiler (AVX2 and baseline clones, like the engine).
 
 #include "sim/curl_noise.h"
