@@ -33,7 +33,7 @@ public:
     int threadCount() const { return static_cast<int>(m_workers.size()) + 1; }
 
     /// How long a waiting thread spins before it sleeps.
-    static constexpr std::chrono::microseconds kSpin{200};
+    static constexpr std::chrono::microseconds kSpin{20};
 
     /// Calls body(begin, end) on disjoint slices covering [0, count), split at multiples of
     /// `grain`, and returns when all are done.
