@@ -20,12 +20,12 @@ namespace ks::sim {
 constexpr std::size_t kChunk = 512;
 
 // The smoothness histogram (KeyframeStats::velocityHistogram) counts every particle of one chunk
-// in smoothnessChunkStride(): all chunks in worlds of up to 2 x kMinSmoothnessSample particles;
+// in smoothnessChunkStride(): all chunks in worlds of fewer than 2 x kMinSmoothnessSample particles;
 // in larger ones every 2nd, 4th, ... 64th chunk, the widest stride that still counts
 // kMinSmoothnessSample particles a step. A fixed sample spread through the buffer, the same for
 // any thread count, with exact bins. Counting every particle cost a tenth of the step at 1M
 // (core/README.md, "The smoothness sample").
-constexpr std::size_t kMinSmoothnessSample = 32768;
+constexpr std::size_t kMinSmoothnessSample = 16384;
 
 constexpr std::size_t smoothnessChunkStride(std::size_t particles)
 {

@@ -24,12 +24,12 @@ constexpr std::size_t kChunk = 512;       // the engine's chunk (integrator.h)
 constexpr int kTravelSteps = 24;          // all well before the keyframe's arrival
 constexpr std::int64_t kArrival = 60;
 
-// The documented rule: the widest power-of-two stride, at most 64, that still samples 32,768
+// The documented rule: the widest power-of-two stride, at most 64, that still samples 16,384
 // particles a step.
 std::size_t strideFor(std::size_t particles)
 {
     std::size_t stride = 1;
-    while (stride < 64 && particles / kChunk / (2 * stride) * kChunk >= 32768)
+    while (stride < 64 && particles / kChunk / (2 * stride) * kChunk >= 16384)
         stride *= 2;
     return stride;
 }
@@ -91,7 +91,7 @@ void TestSmoothnessSample::smallWorldCountsEveryParticle()
 {
     const SceneDef def = testing::benchScene(20000, 1, kArrival);
     World w(def);
-    QCOMPARE(strideFor(20000), std::size_t(1));
+    QCOMPARE(strideFor(20000), std::size_t(1)); // under 32,768: every chunk
     const Figures f = measure(w);
     const KeyframeDiagnostics* d = w.keyframeDiagnostics(1);
     QVERIFY(d != nullptr);
@@ -102,8 +102,9 @@ void TestSmoothnessSample::smallWorldCountsEveryParticle()
 void TestSmoothnessSample::largeWorldSamplesChunks_data()
 {
     QTest::addColumn<int>("particles");
-    QTest::newRow("100k: every 2nd chunk") << 100000;
-    QTest::newRow("300k: every 8th chunk") << 300000;
+    QTest::newRow("50k: every 2nd chunk") << 50000;
+    QTest::newRow("100k: every 4th chunk") << 100000;
+    QTest::newRow("300k: every 16th chunk") << 300000;
 }
 
 void TestSmoothnessSample::largeWorldSamplesChunks()
@@ -115,9 +116,9 @@ void TestSmoothnessSample::largeWorldSamplesChunks()
     const KeyframeDiagnostics* d = one.keyframeDiagnostics(1);
     QVERIFY(d != nullptr);
     QVERIFY(strideFor(std::size_t(particles)) > 1);
-    // Exactly the sampled chunks' moving particle-steps, and at least 32,768 particles a step.
+    // Exactly the sampled chunks' moving particle-steps, and at least 16,384 particles a step.
     QCOMPARE(d->velocitySamples, f.sampledMoving);
-    QVERIFY(f.sampledMoving >= std::uint64_t(32768) * kTravelSteps * 9 / 10);
+    QVERIFY(f.sampledMoving >= std::uint64_t(16384) * kTravelSteps * 9 / 10);
     QVERIFY(f.sampledMoving < f.all.size());
 
     // The reported figure is the upper edge of the bin holding the sample's 99th percentile (16
