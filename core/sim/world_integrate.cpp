@@ -11,6 +11,7 @@
 #include "sim/integrator.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 namespace ks::sim {
@@ -27,9 +28,9 @@ struct FreeKernel
     }
 };
 
-// The travel kernel with or without the smoothness bins and the arrive-at-rest term.
+// The fused travel kernel with or without the smoothness bins and the arrive-at-rest term.
 template <bool Bins, bool Rest>
-struct Travel
+struct FusedTravel
 {
     template <FusedDrag Drag, bool Turb, bool TurbFirst>
     struct Kernel
@@ -40,6 +41,12 @@ struct Travel
             integrateFused<Drag, Turb, TurbFirst, true, Bins, Rest>(f, args...);
         }
     };
+
+    template <class... Args>
+    [[gnu::always_inline]] static void run(const FusedForces& f, Args... args)
+    {
+        dispatchFused<Kernel>(f, args...);
+    }
 };
 
 // integrateTravel with the chunk's flags as template arguments.
@@ -53,25 +60,16 @@ struct PassTravel
     }
 };
 
-template <template <bool, bool, bool> class Kernel, class... Args>
-[[gnu::always_inline]] inline void dispatchFlags(bool a, bool b, bool c, Args... args)
+// Kernel<flags...>::run(args...) with the run-time flags as template arguments.
+template <template <bool...> class Kernel, bool... Fixed, std::size_t N, class... Args>
+[[gnu::always_inline]] inline void dispatchFlags(const std::array<bool, N>& flags, Args&&... args)
 {
-    if (a && b && c)
-        Kernel<true, true, true>::run(args...);
-    else if (a && b)
-        Kernel<true, true, false>::run(args...);
-    else if (a && c)
-        Kernel<true, false, true>::run(args...);
-    else if (a)
-        Kernel<true, false, false>::run(args...);
-    else if (b && c)
-        Kernel<false, true, true>::run(args...);
-    else if (b)
-        Kernel<false, true, false>::run(args...);
-    else if (c)
-        Kernel<false, false, true>::run(args...);
+    if constexpr (sizeof...(Fixed) == N)
+        Kernel<Fixed...>::run(args...);
+    else if (flags[sizeof...(Fixed)])
+        dispatchFlags<Kernel, Fixed..., true>(flags, args...);
     else
-        Kernel<false, false, false>::run(args...);
+        dispatchFlags<Kernel, Fixed..., false>(flags, args...);
 }
 
 } // namespace
@@ -151,21 +149,10 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         }
         const bool rest = slots[only].cv != 0.0f;
         if (fused && !mixed && slots[only].mode == SlotMode::Travel && !slots[only].detour) {
-            if (sampled(cb) && rest) {
-                dispatchFused<Travel<true, true>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n, hf,
-                                                          slots[only]);
-            } else if (sampled(cb)) {
-                dispatchFused<Travel<true, false>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n,
-                                                           hf, slots[only]);
-            } else {
+            if (!sampled(cb))
                 n = runOf(cb, false);
-                if (rest)
-                    dispatchFused<Travel<false, true>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins, n,
-                                                               hf, slots[only]);
-                else
-                    dispatchFused<Travel<false, false>::Kernel>(*fused, x, y, z, vx, vy, vz, age, r, px, py, pz, bins,
-                                                                n, hf, slots[only]);
-            }
+            dispatchFlags<FusedTravel>(std::array{sampled(cb), rest}, *fused, x, y, z, vx, vy, vz, age, r, px, py, pz,
+                                       bins, n, hf, slots[only]);
             if (sampled(cb))
                 countBins(only, bins, n);
             countEntries(only, dr, x, y, z, n);
@@ -196,8 +183,8 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
         const float* __restrict dz = pathDz.data() + cb;
         if (!mixed && slots[only].mode == SlotMode::Travel) {
             // One travelling keyframe: the kernel writes the smoothness bins of a sampled chunk.
-            dispatchFlags<PassTravel>(slots[only].detour, sampled(cb), rest, x, y, z, vx, vy, vz, age, ax, ay, az, r, px,
-                                      py, pz, dx, dy, dz, dr, bins, n, hf, slots[only]);
+            dispatchFlags<PassTravel>(std::array{slots[only].detour, sampled(cb), rest}, x, y, z, vx, vy, vz, age, ax, ay,
+                                      az, r, px, py, pz, dx, dy, dz, dr, bins, n, hf, slots[only]);
             if (sampled(cb))
                 countBins(only, bins, n);
             countEntries(only, dr, x, y, z, n);
