@@ -4,6 +4,8 @@
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 
+#include <cmath>
+
 namespace ks::doc {
 
 namespace {
@@ -25,11 +27,37 @@ SetField::SetField(Document* document, ItemKind kind, std::uint32_t id, const Fi
     if (!before)
         throw DocumentError(path, QStringLiteral("has no item %1").arg(id));
     m_before = *before;
+    m_after = toFieldKind(std::move(m_after), field, pathOf(path, field));
     checkFieldValue(m_after, field, pathOf(path, field), FieldContext{scene.settings.substeps});
     // Check now, on a copy, so a refused value changes nothing.
     Scene probe = scene;
     setField(probe, kind, id, field, m_after);
+    m_durationBefore = scene.settings.durationFrames;
+    m_extendedTo = framesNeeded(probe);
+    if (m_extendedTo) {
+        probe.settings.durationFrames = *m_extendedTo;
+        checkEdit(probe, ItemKind::Settings, 0);
+        setText(QObject::tr("%1 (scene extended to %2 frames)").arg(text()).arg(*m_extendedTo));
+    }
     checkEdit(probe, kind, id);
+}
+
+std::optional<std::int64_t> SetField::framesNeeded(const Scene& probe) const
+{
+    if (m_kind != ItemKind::Keyframe)
+        return std::nullopt;
+    const QLatin1String key(m_field->key);
+    if (key != QLatin1String("activation") && key != QLatin1String("arrival") && key != QLatin1String("hold.durationFrames"))
+        return std::nullopt;
+    const Keyframe* k = probe.findKeyframe(m_item);
+    if (!k)
+        return std::nullopt;
+    const bool holds = k->kind != sim::KeyframeKind::Attribute;
+    const double end = k->arrival + (holds ? k->hold.durationFrames : 0.0);
+    const auto needed = static_cast<std::int64_t>(std::ceil(end)) + 1;
+    if (!std::isfinite(end) || needed <= probe.settings.durationFrames)
+        return std::nullopt;
+    return needed;
 }
 
 SetField* SetField::fromJson(Document* document, ItemKind kind, std::uint32_t id, const QString& key,
@@ -43,9 +71,14 @@ SetField* SetField::fromJson(Document* document, ItemKind kind, std::uint32_t id
     return new SetField(document, kind, id, *field, readFieldValue(value, *field, path, context), gesture);
 }
 
-void SetField::apply(const FieldValue& value)
+void SetField::apply(const FieldValue& value, std::int64_t durationFrames)
 {
     const QString key = QString::fromLatin1(m_field->key);
+    if (m_extendedTo) {
+        Settings s = m_document->scene().settings;
+        s.durationFrames = durationFrames;
+        m_document->replaceSettings(s, QStringLiteral("durationFrames"));
+    }
     switch (m_kind) {
     case ItemKind::Settings: {
         Settings s = m_document->scene().settings;
@@ -70,12 +103,12 @@ void SetField::apply(const FieldValue& value)
 
 void SetField::redo()
 {
-    apply(m_after);
+    apply(m_after, m_extendedTo.value_or(m_durationBefore));
 }
 
 void SetField::undo()
 {
-    apply(m_before);
+    apply(m_before, m_durationBefore);
 }
 
 int SetField::id() const
@@ -89,6 +122,9 @@ bool SetField::mergeWith(const QUndoCommand* other)
     if (o->m_gesture != m_gesture || o->m_kind != m_kind || o->m_item != m_item || o->m_field != m_field)
         return false;
     m_after = o->m_after;
+    // A drag past the end extends the scene once: to the longest the gesture needed.
+    if (o->m_extendedTo)
+        m_extendedTo = std::max(m_extendedTo.value_or(0), *o->m_extendedTo);
     return true;
 }
 

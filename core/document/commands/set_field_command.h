@@ -5,6 +5,8 @@
 
 #include <QUndoCommand>
 
+#include <optional>
+
 namespace ks::doc {
 
 /// Sets one field of one item (or of the settings) to a typed value, e.g.
@@ -13,6 +15,10 @@ namespace ks::doc {
 /// the cross-item rules; settings edits the whole scene): a refused value throws DocumentError and
 /// nothing is pushed. Commands of the same non-zero `gesture` (one drag, one spin-box press) on the
 /// same field merge into one undo step; separate edits stay separate steps.
+///
+/// One rule for a keyframe's times, however they are edited (the inspector, a timeline drag): when
+/// its arrival + hold (arrival for an attribute keyframe) passes the scene's end, the scene is
+/// extended to hold it in the same undo step, as Add and K do; `extendedTo()` says to how many frames.
 class SetField : public QUndoCommand
 {
 public:
@@ -26,9 +32,13 @@ public:
     void undo() override;
     int id() const override;
     bool mergeWith(const QUndoCommand* other) override;
+    /// The scene's new length when this edit extends it (see above), else nullopt.
+    std::optional<std::int64_t> extendedTo() const { return m_extendedTo; }
 
 private:
-    void apply(const FieldValue& value);
+    void apply(const FieldValue& value, std::int64_t durationFrames);
+    /// The frames a keyframe edit needs the scene to have, when more than it has.
+    std::optional<std::int64_t> framesNeeded(const Scene& probe) const;
     Document* m_document;
     ItemKind m_kind;
     std::uint32_t m_item;
@@ -36,6 +46,8 @@ private:
     FieldValue m_before;
     FieldValue m_after;
     int m_gesture;
+    std::int64_t m_durationBefore = 0;
+    std::optional<std::int64_t> m_extendedTo;
 };
 
 } // namespace ks::doc

@@ -54,7 +54,22 @@ const EnumOption* findOption(const FieldInfo& f, int value)
 
 QString wrongKind(const FieldInfo& f)
 {
-    return QStringLiteral("has the wrong kind of value for a %1 field").arg(static_cast<int>(f.type));
+    switch (f.type) {
+    case FieldType::Real: return QStringLiteral("must be a number");
+    case FieldType::Frames: return QStringLiteral("must be a number of frames");
+    case FieldType::Integer:
+    case FieldType::ShapeRef:
+    case FieldType::SourceRef: return QStringLiteral("must be an integer");
+    case FieldType::Bool: return QStringLiteral("must be true or false");
+    case FieldType::Text: return QStringLiteral("must be a string");
+    case FieldType::Color:
+    case FieldType::Vec2:
+    case FieldType::Vec3: return QStringLiteral("must be %1 numbers").arg(components(f.type));
+    case FieldType::Curve: return QStringLiteral("must be a list of numbers");
+    case FieldType::Enum:
+    case FieldType::Custom: break;
+    }
+    return QStringLiteral("has the wrong kind of value");
 }
 
 } // namespace
@@ -167,6 +182,31 @@ FieldValue readFieldValue(const QJsonValue& v, const FieldInfo& f, const QString
     }
     checkFieldValue(out, f, path, context);
     return out;
+}
+
+FieldValue toFieldKind(FieldValue value, const FieldInfo& f, const QString& path)
+{
+    switch (f.type) {
+    case FieldType::Real:
+    case FieldType::Frames:
+        if (const auto* whole = std::get_if<std::int64_t>(&value))
+            return static_cast<double>(*whole);
+        return value;
+    case FieldType::Integer:
+    case FieldType::Enum:
+    case FieldType::ShapeRef:
+    case FieldType::SourceRef:
+        if (const auto* d = std::get_if<double>(&value)) {
+            if (!std::isfinite(*d))
+                throw DocumentError(path, QStringLiteral("must be a finite number"));
+            if (*d != std::floor(*d) || std::abs(*d) > kMaxExactInteger)
+                throw DocumentError(path, QStringLiteral("must be an integer (got %1)").arg(num(*d)));
+            return static_cast<std::int64_t>(*d);
+        }
+        return value;
+    default:
+        return value;
+    }
 }
 
 void checkFieldValue(const FieldValue& value, const FieldInfo& f, const QString& path, const FieldContext& context)

@@ -16,6 +16,11 @@ namespace ks::doc {
 /// A JSON value as a field's value: its type and range checked, DocumentError at `path` otherwise.
 FieldValue readFieldValue(const QJsonValue& json, const FieldInfo& field, const QString& path,
                           const FieldContext& context);
+/// The value in the representation `field` holds, the one place where numbers change kind: a whole
+/// number (int64) given to a Real or Frames field becomes a double, a double given to an Integer,
+/// Enum or reference field becomes an int64 (refused at `path` unless it is a whole number). Every
+/// other value is returned as it is, for checkFieldValue to judge.
+FieldValue toFieldKind(FieldValue value, const FieldInfo& field, const QString& path);
 /// Refuses a value of the wrong kind or outside the field's range (the same checks as reading).
 void checkFieldValue(const FieldValue& value, const FieldInfo& field, const QString& path,
                      const FieldContext& context);

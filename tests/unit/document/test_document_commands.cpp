@@ -8,9 +8,13 @@
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/examples.h"
+#include "document/fields/force_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/item_json.h"
 #include "document/scene_writer.h"
 
+#include <cmath>
 #include <memory>
 #include <QJsonArray>
 #include <QSignalSpy>
@@ -162,6 +166,54 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Settings, 0, "fps", 0));
         QVERIFY_THROWS_EXCEPTION(DocumentError, delete SetField::fromJson(&doc, ItemKind::Force, 2, "kind", "gravty"));
         QVERIFY(doc.scene() == before);
+    }
+
+    void wholeNumbersReachEveryNumericField()
+    {
+        // The timeline and the canvas hand whole frames as integers; the field's own kind decides
+        // how they are stored (one conversion, in SetField), so an int never fails a Frames field.
+        Document doc(exampleScene("howdy"));
+        const std::int64_t frame = 150;
+        checkUndoRedo(doc, new SetField(&doc, ItemKind::Keyframe, 6, keyframe_fields::arrival.info, frame));
+        QCOMPARE(doc.scene().findKeyframe(6)->arrival, 150.0);
+        checkUndoRedo(doc, new SetField(&doc, ItemKind::Keyframe, 6, keyframe_fields::holdDuration.info, 45));
+        QCOMPARE(doc.scene().findKeyframe(6)->hold.durationFrames, 45.0);
+        checkUndoRedo(doc, new SetField(&doc, ItemKind::Force, 2, force_fields::startFrame.info, 10));
+        QCOMPARE(doc.scene().findForce(2)->startFrame, 10.0);
+        // A whole double reaches an integer field; a fractional one is refused in words.
+        checkUndoRedo(doc, new SetField(&doc, ItemKind::Settings, 0, settings_fields::durationFrames.info, 300.0));
+        QCOMPARE(doc.scene().settings.durationFrames, 300);
+        try {
+            SetField bad(&doc, ItemKind::Settings, 0, settings_fields::durationFrames.info, 300.5);
+            QFAIL("accepted a fractional duration");
+        } catch (const DocumentError& e) {
+            QCOMPARE(QString::fromStdString(e.what()),
+                     QStringLiteral("settings.durationFrames: must be an integer (got 300.5)"));
+        }
+    }
+
+    void aKeyframeTimePastTheEndExtendsTheScene()
+    {
+        // One rule for typed and dragged times: arrival + hold past the end grows the scene in the
+        // same undo step (as Add and K do); undo gives both back.
+        Document doc(exampleScene("howdy"));
+        const Scene before = doc.scene();
+        const Keyframe& k = *before.findKeyframe(6);
+        const double arrival = static_cast<double>(before.settings.durationFrames) + 20.0;
+        auto* set = new SetField(&doc, ItemKind::Keyframe, 6, keyframe_fields::arrival.info, arrival);
+        const auto needed = static_cast<std::int64_t>(std::ceil(arrival + k.hold.durationFrames)) + 1;
+        QCOMPARE(set->extendedTo(), std::optional<std::int64_t>(needed));
+        QVERIFY(set->text().contains(QStringLiteral("scene extended to %1 frames").arg(needed)));
+        doc.undoStack()->push(set);
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.scene().settings.durationFrames, needed);
+        QCOMPARE(doc.scene().findKeyframe(6)->arrival, arrival);
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == before);
+        // Inside the scene nothing grows.
+        auto* inside = new SetField(&doc, ItemKind::Keyframe, 6, keyframe_fields::holdDuration.info, 10);
+        QCOMPARE(inside->extendedTo(), std::nullopt);
+        delete inside;
     }
 
     void setValueMergesADrag()
