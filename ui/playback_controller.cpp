@@ -151,6 +151,7 @@ void PlaybackController::play()
     m_shownFps = 0.0;
     m_rateWindowStartMs = m_playStartMs;
     m_rateWindowShown = 0;
+    m_lastCountedFrame = -1;
     m_rateWindowDropped = 0;
     m_rateWindowLate = 0;
     m_timer.start();
@@ -242,10 +243,16 @@ void PlaybackController::onFrameReady(SpriteFramePtr frame, double latencyMs)
     emit frameShown(m_shown);
     if (!isPlaying())
         return;
+    // Only frames that advance playback count (a re-delivered or prepared frame is not one more
+    // frame seen), and the figure never claims more than the scene's rate: playback follows the
+    // clock, so a window that caught a frame early at its start is not faster than real time.
+    if (!m_shown || m_shown->frame == m_lastCountedFrame)
+        return;
+    m_lastCountedFrame = m_shown->frame;
     ++m_rateWindowShown;
     const qint64 t = now();
     if (t - m_rateWindowStartMs >= 1000) {
-        m_shownFps = m_rateWindowShown * 1000.0 / static_cast<double>(t - m_rateWindowStartMs);
+        m_shownFps = std::min<double>(m_fps, m_rateWindowShown * 1000.0 / static_cast<double>(t - m_rateWindowStartMs));
         m_keepingUp = m_rateWindowDropped == 0 && m_rateWindowLate == 0;
         m_rateWindowStartMs = t;
         m_rateWindowShown = 0;

@@ -134,6 +134,7 @@ private:
     double m_shownFps = 0.0;
     qint64 m_rateWindowStartMs = 0; // shownFps / keepingUp are measured over ~1 s windows
     int m_rateWindowShown = 0;
+    int m_lastCountedFrame = -1; // the last frame counted in the rate window
     int m_rateWindowDropped = 0;
 };
 

@@ -7,6 +7,8 @@ add_library(keyswarm_ui STATIC
     display_stride.h display_stride.cpp
     viewport.h viewport.cpp
     timeline.h timeline.cpp
+    timeline_lanes.h timeline_lanes.cpp
+    window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp
     playback_controller.h playback_controller.cpp

@@ -14,12 +14,15 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ks::ui {
 
 namespace {
 
 constexpr double kMinPixelsPerFrame = 0.5;
+/// How far past the scene's end a keyframe's arrival or hold may be dragged (the document's limit).
+constexpr int kFarthestFrame = 100'000;
 constexpr double kMaxPixelsPerFrame = 60.0;
 
 /// Ruler label spacing: the smallest "nice" step that keeps labels at least `minPixels` apart.
@@ -36,9 +39,10 @@ int labelStep(double pixelsPerFrame, double minPixels)
 
 QColor Timeline::segmentColor(int which, const QPalette& palette)
 {
-    // travel, hold, release: distinct hues that read on light and dark palettes.
-    static const QColor kColors[] = {QColor(70, 130, 220), QColor(60, 170, 110), QColor(220, 150, 60)};
-    QColor c = kColors[std::clamp(which, 0, 2)];
+    // travel, hold, release, emission: distinct hues that read on light and dark palettes.
+    static const QColor kColors[] = {QColor(70, 130, 220), QColor(60, 170, 110), QColor(220, 150, 60),
+                                     QColor(150, 110, 210)};
+    QColor c = kColors[std::clamp(which, 0, 3)];
     if (palette.base().color().lightness() < 128)
         c = c.lighter(125);
     return c;
@@ -56,7 +60,20 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
     m_frameBox->setKeyboardTracking(false); // typing "120" visits 120, not 1 and 12 first
     m_frameBox->setToolTip(tr("Current frame: type a frame and press Enter"));
     m_frameBox->setGeometry(4, 4, 62, kRulerHeight - 8);
-    connect(m_frameBox, &QSpinBox::valueChanged, this, &Timeline::setCurrentFrame);
+    // While the user types a frame, playback must not overwrite the digits: the box follows the
+    // playhead only when it is not being typed in, and Enter (or leaving the box) jumps.
+    connect(m_frameBox, &QSpinBox::textChanged, this, [this] { m_frameBoxTyped = true; });
+    connect(m_frameBox, &QSpinBox::valueChanged, this, [this](int frame) {
+        m_frameBoxTyped = false;
+        setCurrentFrame(frame);
+    });
+    connect(m_frameBox, &QSpinBox::editingFinished, this, [this] {
+        if (!std::exchange(m_frameBoxTyped, false))
+            return;
+        setCurrentFrame(m_frameBox->value());
+        const QSignalBlocker block(m_frameBox);
+        m_frameBox->setValue(m_current);
+    });
     m_vScroll = new QScrollBar(Qt::Vertical, this);
     m_vScroll->setObjectName(QStringLiteral("timelineLaneScroll"));
     m_vScroll->hide();
@@ -65,7 +82,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
 
 void Timeline::layoutRows()
 {
-    // Lanes come grouped by kind (keyframes, then forces); each group gets a header row.
+    // Lanes come grouped by kind (keyframes, forces, sources, the camera); each group gets a header row.
     m_laneRow.clear();
     m_headers.clear();
     int row = 0;
@@ -178,7 +195,10 @@ void Timeline::setFps(int fps)
 void Timeline::setFrameCount(int frames)
 {
     m_frameCount = std::max(1, frames);
-    m_frameBox->setRange(0, m_frameCount - 1);
+    {
+        const QSignalBlocker block(m_frameBox); // not the user typing
+        m_frameBox->setRange(0, m_frameCount - 1);
+    }
     if (m_current >= m_frameCount)
         setCurrentFrame(m_frameCount - 1);
     if (m_out >= m_frameCount)
@@ -249,7 +269,7 @@ void Timeline::setCurrentFrame(int frame)
     if (frame == m_current)
         return;
     m_current = frame;
-    {
+    if (!m_frameBoxTyped) {
         const QSignalBlocker block(m_frameBox);
         m_frameBox->setValue(frame);
     }
@@ -286,18 +306,32 @@ Timeline::Hit Timeline::hitTest(QPointF pos) const
     if (lane < 0 || pos.x() < kHeaderWidth)
         return {lane, DragPart::None};
     const TimelineLane& l = m_lanes[lane];
+    if (l.kind == TimelineLane::Kind::Camera) {
+        // A key is drawn centred on its frame; the nearest one within reach is taken.
+        int best = -1;
+        double bestDistance = kEdgeGrab + 2.0;
+        for (int i = 0; i < l.keys.size(); ++i) {
+            const double d = std::abs(pos.x() - frameToX(l.keys[i]));
+            if (d <= bestDistance) {
+                best = i;
+                bestDistance = d;
+            }
+        }
+        return best >= 0 ? Hit{lane, DragPart::Key, best} : Hit{lane, DragPart::None};
+    }
     const auto near = [&](int frame) { return std::abs(pos.x() - frameToX(frame - 0.5)) <= kEdgeGrab; };
     // Later edges first: when segments are short, the user most often wants to extend the end.
     if (l.release > 0 && near(l.releaseEnd()))
         return {lane, DragPart::ReleaseEnd};
     if (l.hold > 0 && near(l.holdEnd()))
         return {lane, DragPart::HoldEnd};
-    if (near(l.arrival))
+    if (l.endEdge && near(l.arrival))
         return {lane, DragPart::Arrival};
-    if (near(l.activation))
+    if (l.startEdge && near(l.activation))
         return {lane, DragPart::Activation};
-    const double left = frameToX(l.activation - 0.5);
-    const double right = frameToX(std::max(l.releaseEnd(), l.arrival) - 0.5);
+    // An edge that does not retime is part of the body (a one-frame emission is all edges).
+    const double left = frameToX(l.activation - 0.5) - (l.startEdge ? 0.0 : kEdgeGrab);
+    const double right = frameToX(std::max(l.releaseEnd(), l.arrival) - 0.5) + (l.endEdge ? 0.0 : kEdgeGrab);
     if (pos.x() > left && pos.x() < right)
         return {lane, DragPart::Body};
     return {lane, DragPart::None};
@@ -307,6 +341,7 @@ void Timeline::applyDrag(int delta)
 {
     TimelineLane l = m_dragOrigin;
     const int last = m_frameCount - 1;
+    const bool growing = l.kind == TimelineLane::Kind::Keyframe;
     switch (m_drag) {
     case DragPart::Body: {
         // Clamp the shift so the whole lane stays inside the timeline.
@@ -321,15 +356,24 @@ void Timeline::applyDrag(int delta)
         l.activation = std::clamp(l.activation + delta, 0, l.arrival - 1);
         break;
     case DragPart::Arrival:
-        // Moving arrival keeps hold and release durations: the tail follows.
-        l.arrival = std::clamp(l.arrival + delta, l.activation + 1, last);
+        // Moving arrival keeps hold and release durations: the tail follows. A keyframe may end
+        // past the last frame: the document extends the scene then (doc::SetField), as typing does.
+        l.arrival = std::clamp(l.arrival + delta, l.activation + 1, growing ? kFarthestFrame : last);
         break;
     case DragPart::HoldEnd:
-        l.hold = std::clamp(l.hold + delta, 0, last - l.arrival);
+        l.hold = std::clamp(l.hold + delta, 0, (growing ? kFarthestFrame : last) - l.arrival);
         break;
     case DragPart::ReleaseEnd:
         l.release = std::clamp(l.release + delta, 0, last - l.holdEnd());
         break;
+    case DragPart::Key: {
+        // A key stays between its neighbours: keys keep their order and never share a frame.
+        const auto i = static_cast<qsizetype>(m_dragKey);
+        const int lo = i > 0 ? l.keys[i - 1] + 1 : 0;
+        const int hi = i + 1 < l.keys.size() ? l.keys[i + 1] - 1 : last;
+        l.keys[i] = std::clamp(l.keys[i] + delta, lo, std::max(lo, hi));
+        break;
+    }
     default:
         return;
     }
@@ -352,7 +396,7 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         setCurrentFrame(xToFrame(event->position().x()));
         return;
     }
-    if (hit.lane >= 0) {
+    if (hit.lane >= 0 && m_lanes[hit.lane].kind != TimelineLane::Kind::Camera) {
         m_selected = m_lanes[hit.lane].id;
         emit laneSelected(m_lanes[hit.lane]);
         update();
@@ -360,6 +404,7 @@ void Timeline::mousePressEvent(QMouseEvent* event)
     if (hit.lane >= 0 && hit.part != DragPart::None) {
         m_drag = hit.part;
         m_dragLane = hit.lane;
+        m_dragKey = hit.key;
         m_dragOrigin = m_lanes[hit.lane];
         m_dragStartFrame = static_cast<int>(
             std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
@@ -375,7 +420,7 @@ void Timeline::mouseMoveEvent(QMouseEvent* event)
     if (m_drag == DragPart::None) {
         const DragPart part = hitTest(event->position()).part;
         const bool edge = part == DragPart::Activation || part == DragPart::Arrival ||
-                          part == DragPart::HoldEnd || part == DragPart::ReleaseEnd;
+                          part == DragPart::HoldEnd || part == DragPart::ReleaseEnd || part == DragPart::Key;
         setCursor(edge ? Qt::SizeHorCursor : part == DragPart::Body ? Qt::OpenHandCursor : Qt::ArrowCursor);
         return;
     }
@@ -471,7 +516,7 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
     });
     if (m_in >= 0)
         menu.addAction(tr("Clear Play Range"), this, &Timeline::clearPlayRange);
-    if (lane >= 0) {
+    if (lane >= 0 && m_lanes[lane].kind != TimelineLane::Kind::Camera) {
         const TimelineLane l = m_lanes[lane];
         menu.addSeparator();
         menu.addAction(tr("Go to Activation (%1)").arg(l.activation), this,
@@ -567,8 +612,14 @@ void Timeline::paintLanes(QPainter& p)
         p.setFont(bold);
         const int n = static_cast<int>(std::count_if(
             m_lanes.begin(), m_lanes.end(), [kind = kind](const TimelineLane& l) { return l.kind == kind; }));
-        p.drawText(r.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft,
-                   (kind == TimelineLane::Kind::Keyframe ? tr("Keyframes (%1)") : tr("Forces (%1)")).arg(n));
+        QString title;
+        switch (kind) {
+        case TimelineLane::Kind::Keyframe: title = tr("Keyframes (%1)").arg(n); break;
+        case TimelineLane::Kind::Force: title = tr("Forces (%1)").arg(n); break;
+        case TimelineLane::Kind::Source: title = tr("Sources (%1)").arg(n); break;
+        case TimelineLane::Kind::Camera: title = tr("Camera"); break;
+        }
+        p.drawText(r.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, title);
         p.restore();
     }
     for (int i = 0; i < m_lanes.size(); ++i) {
@@ -594,7 +645,28 @@ void Timeline::paintLanes(QPainter& p)
             p.setBrush(hatched ? QBrush(c, Qt::BDiagPattern) : QBrush(c));
             p.drawRoundedRect(r, 3, 3);
         };
-        segment(l.activation, l.arrival, 0, l.kind == TimelineLane::Kind::Force);
+        const auto diamond = [&](double x, const QColor& fill) {
+            const double cy = row.center().y();
+            QPolygonF d;
+            d << QPointF(x, cy - 6) << QPointF(x + 6, cy) << QPointF(x, cy + 6) << QPointF(x - 6, cy);
+            p.setPen(pal.text().color());
+            p.setBrush(fill);
+            p.drawPolygon(d);
+        };
+        if (l.kind == TimelineLane::Kind::Camera) {
+            // The camera moves between its first and last key; each key a diamond on its frame.
+            if (l.keys.size() > 1) {
+                p.setPen(QPen(segmentColor(0, pal), 2.0));
+                p.drawLine(QPointF(frameToX(l.keys.front()), row.center().y()),
+                           QPointF(frameToX(l.keys.back()), row.center().y()));
+            }
+            for (const int key : l.keys)
+                diamond(frameToX(key), segmentColor(0, pal));
+            p.restore();
+            continue;
+        }
+        const int spanColour = l.kind == TimelineLane::Kind::Source ? 3 : 0;
+        segment(l.activation, l.arrival, spanColour, l.kind == TimelineLane::Kind::Force);
         segment(l.arrival, l.holdEnd(), 1, false);
         segment(l.holdEnd(), l.releaseEnd(), 2, false);
         if (l.kind == TimelineLane::Kind::Keyframe && l.releases && l.release == 0) {
@@ -610,16 +682,8 @@ void Timeline::paintLanes(QPainter& p)
             p.setBrush(c);
             p.drawPolygon(flag);
         }
-        if (l.kind == TimelineLane::Kind::Keyframe) {
-            // The arrival diamond: the moment the shape is formed.
-            const double x = frameToX(l.arrival - 0.5);
-            const double cy = row.center().y();
-            QPolygonF diamond;
-            diamond << QPointF(x, cy - 6) << QPointF(x + 6, cy) << QPointF(x, cy + 6) << QPointF(x - 6, cy);
-            p.setPen(pal.text().color());
-            p.setBrush(pal.base());
-            p.drawPolygon(diamond);
-        }
+        if (l.kind == TimelineLane::Kind::Keyframe)
+            diamond(frameToX(l.arrival - 0.5), pal.base().color()); // the moment the shape is formed
         p.restore();
     }
     p.setPen(pal.mid().color());

@@ -12,15 +12,18 @@ class QSpinBox;
 
 namespace ks::ui {
 
-/// What the timeline draws for one keyframe or force, in frames. A keyframe travels from
-/// activation to arrival, holds its shape for `hold` frames, then releases over `release` frames.
-/// A force lane uses activation/arrival as its active span and leaves hold and release at 0.
+/// What the timeline draws for one keyframe, force or source, or for the camera's keys, in frames.
+/// A keyframe travels from activation to arrival, holds its shape for `hold` frames, then releases
+/// over `release` frames. A force lane uses activation/arrival as its active span, a source lane as
+/// its emission; they leave hold and release at 0. The camera lane has only `keys`.
 struct TimelineLane
 {
     enum class Kind
     {
         Keyframe,
         Force,
+        Source,
+        Camera,
     };
     std::uint32_t id = 0; ///< the document item's id (STYLE §4: never an index); `kind` says which list
     QString label; ///< shown in the lane header
@@ -30,6 +33,11 @@ struct TimelineLane
     int hold = 0;
     int release = 0;      ///< 0: the engine's instant release at holdEnd(), drawn as a marker
     bool releases = true; ///< false for keyframes that never hold particles (attribute keyframes)
+    /// Whether dragging the activation / arrival edge retimes that end; an edge that does not (a
+    /// source's start: its emission keeps its length) moves the whole lane like its body.
+    bool startEdge = true;
+    bool endEdge = true;
+    QVector<int> keys; ///< Camera: its keys' frames, ascending, each dragged on its own
 
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }
@@ -37,8 +45,8 @@ struct TimelineLane
 };
 
 /// The timeline: a ruler in frames and seconds with a frame box to type a frame, the playhead, the
-/// in/out play range, one lane per keyframe/force with its activation -> arrival -> hold -> release
-/// segments, grouped by kind under a header row each. Scrub by dragging the ruler, drag a lane's
+/// in/out play range, one lane per keyframe/force/source with its activation -> arrival -> hold ->
+/// release segments and one with the camera's keys, grouped by kind under a header row each. Scrub by dragging the ruler, drag a lane's
 /// body to move it, drag a segment edge to retime it, double-click to add a keyframe, Ctrl+wheel
 /// to zoom, wheel to scroll the lanes when they do not fit (else to pan), Shift+wheel to pan. The
 /// widget owns no document data: it shows lanes it is given and reports edits as signals (a drag
@@ -140,11 +148,13 @@ private:
         Arrival,
         HoldEnd,
         ReleaseEnd,
+        Key, ///< one of a camera lane's keys
     };
     struct Hit
     {
         int lane = -1;
         DragPart part = DragPart::None;
+        int key = -1; ///< Key: its index in the lane's keys
     };
     Hit hitTest(QPointF pos) const;
     void applyDrag(int frameDelta);
@@ -171,10 +181,12 @@ private:
     QVector<int> m_laneRow;                                // row of lane i
     QVector<std::pair<int, TimelineLane::Kind>> m_headers; // (row, kind) of each group header
     QSpinBox* m_frameBox = nullptr;
+    bool m_frameBoxTyped = false; // the user is typing a frame: playback leaves the box alone
     QScrollBar* m_vScroll = nullptr;
 
     DragPart m_drag = DragPart::None;
     int m_dragLane = -1;
+    int m_dragKey = -1;
     int m_dragStartFrame = 0;
     TimelineLane m_dragOrigin;
 };

@@ -1,5 +1,6 @@
 #include "document/commands/camera_key_commands.h"
 
+#include "document/document_error.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
 
@@ -41,6 +42,29 @@ ChangeCameraKeys* ChangeCameraKeys::removeKey(Document* document, std::int64_t f
         return nullptr;
     keys.erase(at);
     return new ChangeCameraKeys(document, QObject::tr("Remove Camera Key at Frame %1").arg(frame), s.camera,
+                                std::move(keys));
+}
+
+ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t from, std::int64_t to)
+{
+    const Settings& s = document->scene().settings;
+    std::vector<render::CameraKey> keys = s.cameraKeys;
+    const auto at = keyAt(keys, from);
+    if (at == keys.end() || at->frame != from)
+        return nullptr;
+    const QString path = pathAt(QString::fromLatin1("settings.camera.keys"), at - keys.begin());
+    if (to < 0 || to >= s.durationFrames)
+        throw DocumentError(pathOf(path, QStringLiteral("frame")),
+                            QStringLiteral("must be in [0, %1] (got %2)").arg(s.durationFrames - 1).arg(to));
+    const auto there = keyAt(keys, to);
+    if (there != keys.end() && there->frame == to && there != at)
+        throw DocumentError(pathOf(path, QStringLiteral("frame")),
+                            QStringLiteral("another key is at frame %1").arg(to));
+    render::CameraKey moved = *at;
+    moved.frame = to;
+    keys.erase(at);
+    keys.insert(keyAt(keys, to), moved);
+    return new ChangeCameraKeys(document, QObject::tr("Move Camera Key to Frame %1").arg(to), s.camera,
                                 std::move(keys));
 }
 

@@ -20,6 +20,9 @@ public:
     static ChangeCameraKeys* setKey(Document* document, const render::Camera3D& view, std::int64_t frame);
     /// Removes the key at `frame`; nullptr when there is none.
     static ChangeCameraKeys* removeKey(Document* document, std::int64_t frame);
+    /// Moves the key at `from` to frame `to` (the timeline's key drag); nullptr when there is no key
+    /// at `from`. DocumentError when another key is at `to` or `to` is outside the scene.
+    static ChangeCameraKeys* moveKey(Document* document, std::int64_t from, std::int64_t to);
 
     void redo() override;
     void undo() override;
