@@ -14,6 +14,8 @@ packages=(
     libdeflate-dev zlib1g-dev
     # running the editor and its OpenGL tests without a display or a GPU
     xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
+    # the editor under a real window manager, driven by real X input (test_ui_window_layout)
+    openbox wmctrl xdotool x11-utils
     # test inputs: real fonts and real icon SVGs, and librsvg to rasterise them for comparison
     fonts-dejavu-core fonts-urw-base35 adwaita-icon-theme librsvg2-bin
     # preview video export

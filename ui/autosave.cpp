@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLockFile>
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <QUndoStack>
@@ -42,6 +43,21 @@ QString writeAtomically(const QString& path, const QByteArray& bytes)
     return {};
 }
 
+/// Lock files of sessions that died before writing any copy (a crash at start): nothing to recover,
+/// so they go. A lock that is still held, or that guards a copy, stays.
+void removeStaleLocks(const QDir& dir)
+{
+    for (const QString& name : dir.entryList({QStringLiteral("session-*.keyswarm.lock")}, QDir::Files)) {
+        const QString recovery = dir.filePath(name.chopped(5)); // without ".lock"
+        if (QFileInfo::exists(recovery))
+            continue;
+        QLockFile lock(dir.filePath(name));
+        lock.setStaleLockTime(0);
+        if (lock.tryLock(0)) // the owner is gone (a live one holds it)
+            lock.unlock();   // unlock removes the file
+    }
+}
+
 } // namespace
 
 QString Autosave::defaultFolder()
@@ -58,6 +74,7 @@ Autosave::Autosave(doc::Document* document, const QString& folder, QObject* pare
     m_lock = std::make_unique<QLockFile>(lockPathOf(m_path));
     m_lock->setStaleLockTime(0); // held for the whole session; only a dead owner makes it stale
     m_lock->tryLock(0);
+    removeStaleLocks(QDir(m_folder));
     m_writer.setMaxThreadCount(1);
     m_writer.setObjectName(QStringLiteral("keyswarm-autosave"));
     m_debounce.setSingleShot(true);

@@ -27,8 +27,7 @@ int runEditor(int argc, char** argv, const QString& file)
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
 
     MainWindow window;
-    window.resize(1400, 900);
-    window.show();
+    window.showWithLayout();
     if (file.isEmpty())
         window.openStartupDocument();
     else if (!window.openFile(file))

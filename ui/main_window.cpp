@@ -27,6 +27,8 @@
 #include "playback_controller.h"
 #include "template_gallery.h"
 #include "timeline.h"
+#include "timeline_lanes.h"
+#include "window_layout.h"
 #include "undo_gesture.h"
 #include "viewport.h"
 #include "wheel_guard.h"
@@ -52,11 +54,14 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 namespace ks::ui {
 
@@ -72,11 +77,9 @@ QString formatBytes(qint64 bytes)
 
 constexpr double kNewKeyframeTravelFrames = 60.0;
 constexpr double kNewKeyframeHoldFrames = 30.0;
-
-doc::ItemKind kindOfLane(const TimelineLane& lane)
-{
-    return lane.kind == TimelineLane::Kind::Keyframe ? doc::ItemKind::Keyframe : doc::ItemKind::Force;
-}
+/// How long a restored layout must live before it counts as restored (window shown, maximized by
+/// the window manager, laid out and painted).
+constexpr int kLayoutSettleMs = 1500;
 
 /// The platform's bindings for `key` plus `extra`, each once: a sequence listed twice makes the
 /// shortcut ambiguous, and Qt then triggers neither.
@@ -140,6 +143,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
 
     connect(m_document, &doc::Document::changed, this, &MainWindow::onDocumentChanged);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+    connect(m_document->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::sayWhenSceneExtended);
     connect(m_playback, &PlaybackController::cacheStatsChanged, this, &MainWindow::showCacheStats);
     connect(m_playback, &PlaybackController::sceneRejected, this, [this](const QString& message) {
         m_sceneError = message;
@@ -175,7 +179,8 @@ void MainWindow::createDocks()
     connect(m_timeline, &Timeline::laneEdited, this, &MainWindow::onLaneEdited);
     connect(m_timeline, &Timeline::addKeyframeRequested, this, &MainWindow::addKeyframeForSelection);
     connect(m_timeline, &Timeline::deleteLaneRequested, this, [this](const TimelineLane& lane) {
-        m_document->undoStack()->push(new doc::RemoveItem(m_document, kindOfLane(lane), lane.id));
+        if (const auto item = itemOfLane(lane))
+            m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
 
     m_canvas = new Canvas(m_document, this);
@@ -263,7 +268,8 @@ void MainWindow::connectSelection()
         m_selection->select(ItemRef{kind, id});
     });
     connect(m_timeline, &Timeline::laneSelected, this, [this](const TimelineLane& lane) {
-        m_selection->select(ItemRef{kindOfLane(lane), lane.id});
+        if (const auto item = itemOfLane(lane))
+            m_selection->select(*item);
     });
     connect(m_document, &doc::Document::changed, this, [this] { updateMeshGhost(); });
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
@@ -278,8 +284,8 @@ void MainWindow::connectSelection()
             const QSignalBlocker quiet(m_canvas);
             m_canvas->select(Canvas::Selection{item->kind, item->id});
         }
-        const bool onTimeline =
-            item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force);
+        const bool onTimeline = item && (item->kind == doc::ItemKind::Keyframe || item->kind == doc::ItemKind::Force ||
+                                         item->kind == doc::ItemKind::Source);
         m_timeline->setSelectedLane(onTimeline ? std::optional(item->id) : std::nullopt);
         if (item)
             m_inspector->showItem(item->kind, item->id);
@@ -728,9 +734,13 @@ void MainWindow::showCacheStats(const CacheStats& stats)
     QString text = tr("cache: %1 checkpoints, %2 of %3")
                        .arg(stats.frames.size())
                        .arg(formatBytes(stats.bytes), formatBytes(stats.budget));
-    if (stats.interval != stats.baseInterval)
-        text += tr(" (thinned to every %1 frames)").arg(stats.interval);
+    // Over budget the cache keeps every 2nd, 4th, ... checkpoint: the interval box says so too, so
+    // the two never name different intervals.
+    const bool thinned = stats.interval != stats.baseInterval;
+    if (thinned)
+        text += tr(" (thinned to every %1 frames: the budget is full)").arg(stats.interval);
     m_cacheLabel->setText(text);
+    m_cacheInterval->setSuffix(thinned ? tr(" frames (now %1: budget full)").arg(stats.interval) : tr(" frames"));
     m_timeline->setCachedFrames(stats.frames);
 }
 
@@ -789,93 +799,44 @@ void MainWindow::rebuildSimulation(std::int64_t firstFrame)
     }
 }
 
+void MainWindow::sayWhenSceneExtended(int index)
+{
+    // A keyframe time past the end extends the scene in the same step (doc::SetField), from the
+    // inspector and the timeline alike: the status bar says so when the step is done or redone.
+    const int before = std::exchange(m_undoIndexSeen, index);
+    const QUndoCommand* done = index > before && index > 0 ? m_document->undoStack()->command(index - 1) : nullptr;
+    const std::function<std::optional<std::int64_t>(const QUndoCommand*)> extension =
+        [&](const QUndoCommand* c) -> std::optional<std::int64_t> {
+        if (const auto* set = dynamic_cast<const doc::SetField*>(c); set && set->extendedTo())
+            return set->extendedTo();
+        for (int i = c->childCount() - 1; i >= 0; --i)
+            if (const auto found = extension(c->child(i)))
+                return found;
+        return std::nullopt;
+    };
+    if (const auto frames = done ? extension(done) : std::nullopt)
+        statusBar()->showMessage(
+            tr("The scene was extended to %1 frames to hold the keyframe.").arg(formatFrames(*frames)), 8000);
+}
+
 void MainWindow::updateLanes()
 {
-    const doc::Scene& scene = m_document->scene();
-    const int last = static_cast<int>(std::max<std::int64_t>(1, scene.settings.durationFrames)) - 1;
-    QVector<TimelineLane> lanes;
-    for (const doc::Keyframe& k : scene.keyframes) {
-        TimelineLane lane;
-        lane.id = k.id;
-        lane.label = k.name.empty() ? tr("keyframe %1").arg(k.id) : QString::fromStdString(k.name);
-        lane.activation = static_cast<int>(std::lround(k.activation));
-        lane.arrival = static_cast<int>(std::lround(k.arrival));
-        lane.hold = static_cast<int>(std::lround(k.hold.durationFrames));
-        lane.releases = k.kind != sim::KeyframeKind::Attribute;
-        lanes.push_back(lane);
-    }
-    for (const doc::Force& f : scene.forces) {
-        TimelineLane lane;
-        lane.id = f.def.id;
-        lane.label = f.def.name.empty() ? tr("force %1").arg(f.def.id) : QString::fromStdString(f.def.name);
-        lane.kind = TimelineLane::Kind::Force;
-        lane.activation = static_cast<int>(std::lround(f.startFrame));
-        lane.arrival = f.endFrame ? static_cast<int>(std::lround(*f.endFrame)) : last;
-        lanes.push_back(lane);
-    }
-    m_timeline->setLanes(lanes);
+    m_timeline->setLanes(lanesOf(m_document->scene()));
 }
 
 void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)
 {
     // Every intermediate edit is pushed (the viewport follows live) into one gesture: the drag is
     // one undo step, and the next drag of the same lane is another.
-    struct EndOnFinish
-    {
-        UndoGesture* gesture;
-        bool finished;
-        ~EndOnFinish()
-        {
-            if (finished)
-                gesture->end();
-        }
-    } endOnFinish{m_laneGesture.get(), finished};
-    struct GesturePush
-    {
-        UndoGesture* gesture;
-        QString text;
-        void push(QUndoCommand* command) const { gesture->push(command, text); }
-    } gesturePush{m_laneGesture.get(), tr("Retime %1").arg(lane.label)};
-    const GesturePush* undo = &gesturePush;
     try {
-        if (lane.kind == TimelineLane::Kind::Keyframe) {
-            const doc::Keyframe* k = m_document->scene().findKeyframe(lane.id);
-            if (!k)
-                return;
-            const double duration = k->arrival - k->activation;
-            if (std::abs((lane.arrival - lane.activation) - duration) < 1e-9 &&
-                lane.activation != k->activation) {
-                undo->push(new doc::MoveKeyframe(m_document, k->id, lane.activation - k->activation));
-            } else if (lane.activation != k->activation) {
-                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
-                                             doc::keyframe_fields::activation.info, lane.activation,
-                                             m_laneGesture->id()));
-            } else if (lane.arrival != k->arrival) {
-                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
-                                             doc::keyframe_fields::arrival.info, lane.arrival,
-                                             m_laneGesture->id()));
-            } else if (lane.hold != k->hold.durationFrames) {
-                undo->push(new doc::SetField(m_document, doc::ItemKind::Keyframe, k->id,
-                                             doc::keyframe_fields::holdDuration.info, lane.hold,
-                                             m_laneGesture->id()));
-            }
-        } else {
-            const doc::Force* f = m_document->scene().findForce(lane.id);
-            if (!f)
-                return;
-            if (lane.activation != f->startFrame)
-                undo->push(new doc::SetField(m_document, doc::ItemKind::Force, f->def.id,
-                                             doc::force_fields::startFrame.info, lane.activation,
-                                             m_laneGesture->id()));
-            else
-                undo->push(new doc::SetField(m_document, doc::ItemKind::Force, f->def.id,
-                                             doc::force_fields::endFrame.info, lane.arrival,
-                                             m_laneGesture->id()));
-        }
+        if (QUndoCommand* command = laneEditCommand(m_document, lane, m_laneGesture->id()))
+            m_laneGesture->push(command, tr("Retime %1").arg(lane.label));
     } catch (const doc::DocumentError& e) {
         statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
         updateLanes(); // put the lane back where the document has it
     }
+    if (finished)
+        m_laneGesture->end();
 }
 
 void MainWindow::updateDiagnostics()
@@ -1199,15 +1160,37 @@ void MainWindow::restoreLayout()
     resizeDocks({m_canvasDock, m_inspectorDock}, {420, 320}, Qt::Horizontal);
     resizeDocks({m_timelineDock}, {200}, Qt::Vertical);
     QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_layout = std::make_unique<WindowLayout>(settings);
+    m_layout->applyGeometry(this);
+}
+
+void MainWindow::showWithLayout()
+{
+    if (m_layout->maximized())
+        showMaximized();
+    else
+        show();
+    // The docks' state only once the window is up (and maximized, when it was): restoring it into a
+    // window still being shown is what Qt's layout code crashed on. A crash before confirm() leaves
+    // the marker, and the next start drops the layout instead of crashing again.
+    QTimer::singleShot(0, this, [this] {
+        QSettings settings;
+        m_layout->applyState(this, settings);
+        if (!m_layout->note().isEmpty())
+            statusBar()->showMessage(m_layout->note(), 10000);
+        QTimer::singleShot(kLayoutSettleMs, this, [] {
+            QSettings confirmed;
+            WindowLayout::confirm(confirmed);
+        });
+    });
+    if (!m_layout->note().isEmpty())
+        statusBar()->showMessage(m_layout->note(), 10000);
 }
 
 void MainWindow::saveLayout() const
 {
     QSettings settings;
-    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    WindowLayout::save(this, settings);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -35,6 +35,7 @@ class Outliner;
 class PlaybackController;
 class Timeline;
 class UndoGesture;
+class WindowLayout;
 class Viewport;
 
 /// The editor window: the viewport in the middle, timeline below, canvas and inspector docked at
@@ -51,6 +52,9 @@ public:
     explicit MainWindow(const QString& recoveryFolder = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
 
+    /// Shows the window as the saved layout has it (maximized or at its size, then the docks'
+    /// state; see WindowLayout), or at the default size on a first start.
+    void showWithLayout();
     /// Opens the bundled default scene ("howdy") and starts playing it.
     void openDefaultScene();
     /// What a start without a file opens: the last document (the first recent file, when it still
@@ -119,6 +123,7 @@ private:
     void onDocumentChanged(const doc::ChangeEvent& event);
     void rebuildSimulation(std::int64_t firstFrame);
     void updateLanes();
+    void sayWhenSceneExtended(int undoIndex);
     void onLaneEdited(const struct TimelineLane& lane, bool finished);
     void updateDiagnostics();
     void pushKeyframeExtendingScene(const doc::Keyframe& k);
@@ -167,6 +172,8 @@ private:
     QString m_sceneError;
     std::optional<std::uint32_t> m_selectedKeyframe;
     std::unique_ptr<UndoGesture> m_laneGesture; // one undo step per timeline drag
+    std::unique_ptr<WindowLayout> m_layout;     // the saved layout read at start
+    int m_undoIndexSeen = 0;                    // the undo index last seen (a step done or undone)
 };
 
 } // namespace ks::ui

@@ -21,6 +21,7 @@ keyswarm_add_gl_test(test_ui_viewport SOURCES test_viewport.cpp LIBS ks::ui)
 keyswarm_add_gl_test(test_ui_instance_stream SOURCES test_instance_stream.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_display_stride SOURCES test_display_stride.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline SOURCES test_timeline.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_timeline_gestures SOURCES test_timeline_gestures.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)
@@ -35,3 +36,17 @@ keyswarm_add_test(test_ui_outliner SOURCES test_outliner.cpp authoring_fixture.h
 keyswarm_add_test(test_ui_clipboard SOURCES test_clipboard.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEOUT 600)
+
+# The real editor binary as a child process under Xvfb with a real window manager (openbox, started
+# by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.
+keyswarm_add_test(test_ui_window_layout SOURCES test_window_layout.cpp LIBS Qt6::Core TIMEOUT 600
+    ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+add_dependencies(test_ui_window_layout keyswarm)
+find_program(KEYSWARM_XVFB_RUN xvfb-run)
+if(KEYSWARM_XVFB_RUN)
+    add_test(NAME test_ui_window_layout_xvfb COMMAND ${KEYSWARM_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+        ${CMAKE_CURRENT_SOURCE_DIR}/with_window_manager.sh $<TARGET_FILE:test_ui_window_layout>)
+    set_tests_properties(test_ui_window_layout_xvfb PROPERTIES TIMEOUT 600 LABELS ui SKIP_RETURN_CODE 77
+        ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+    set_tests_properties(test_ui_window_layout PROPERTIES DISABLED TRUE)
+endif()
