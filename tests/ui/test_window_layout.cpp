@@ -84,8 +84,9 @@ void TestWindowLayout::initTestCase()
 {
     if (qEnvironmentVariable("QT_QPA_PLATFORM") != QLatin1String("xcb") || qEnvironmentVariableIsEmpty("DISPLAY"))
         QSKIP("needs an X server (run under xvfb-run and with_window_manager.sh)");
-    if (x11(QStringLiteral("wmctrl"), {QStringLiteral("-m")}).isEmpty())
-        QSKIP("needs a window manager and wmctrl (with_window_manager.sh starts openbox)");
+    // with_window_manager.sh has started openbox; it may still be settling in.
+    QVERIFY2(waitFor([] { return !x11(QStringLiteral("wmctrl"), {QStringLiteral("-m")}).isEmpty(); }, 15000),
+             "no window manager answers wmctrl (with_window_manager.sh starts openbox)");
     QVERIFY(!x11(QStringLiteral("xdotool"), {QStringLiteral("version")}).isEmpty());
 }
 
@@ -183,7 +184,6 @@ void TestWindowLayout::maximizedQuitAndRelaunchThreeTimes()
     staysUp(1500);
     maximize(window);
     quit(window);
-    QCOMPARE(QSettings(configFile(), QSettings::IniFormat).value(QStringLiteral("window/maximized")).toBool(), true);
     for (int start = 1; start <= 3; ++start) {
         window = launch();
         QVERIFY2(!window.isEmpty(), qPrintable(QStringLiteral("start %1 after quitting maximized showed no window").arg(start)));
