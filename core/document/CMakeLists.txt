@@ -21,6 +21,7 @@ target_sources(keyswarm_core PRIVATE
     examples.h examples.cpp
     templates.h templates.cpp
     export_request.h export_request.cpp
+    asset_paths.h asset_paths.cpp
     document.h document.cpp
     item_json.h item_json.cpp
     commands/item_commands.h commands/item_commands.cpp

@@ -1,5 +1,7 @@
 #include "document/document.h"
 
+#include "document/asset_paths.h"
+
 #include "document/fields/common_fields.h"
 #include "document/fields/item_fields.h"
 
@@ -111,14 +113,19 @@ void Document::resetScene(Scene scene, const QString& filePath)
 
 void Document::load(const QString& path)
 {
-    resetScene(SceneReader::readFile(path), path);
+    Scene scene = SceneReader::readFile(path);
+    makeAssetPathsAbsolute(scene, QFileInfo(path).absoluteDir());
+    resetScene(std::move(scene), path);
 }
 
-void Document::save(const QString& path)
+QStringList Document::save(const QString& path)
 {
-    SceneWriter::writeFile(m_scene, path);
+    Scene written = m_scene;
+    const QStringList outside = makeAssetPathsRelative(written, QFileInfo(path).absoluteDir());
+    SceneWriter::writeFile(written, path);
     m_filePath = path;
     m_undo.setClean();
+    return outside;
 }
 
 std::int64_t Document::firstFrameOf(const Item& item) const

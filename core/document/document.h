@@ -41,8 +41,10 @@ public:
     void resetScene(Scene scene, const QString& filePath = {});
     /// SceneReader::readFile + resetScene. Throws DocumentError; the document is unchanged then.
     void load(const QString& path);
-    /// SceneWriter::writeFile; marks the undo stack clean. Throws DocumentError.
-    void save(const QString& path);
+    /// SceneWriter::writeFile of the scene with its asset files relative to the file's folder where
+    /// they lie below it (makeAssetPathsRelative); marks the undo stack clean. Returns the asset
+    /// files outside that folder (kept absolute). Throws DocumentError.
+    QStringList save(const QString& path);
 
     /// Earliest frame an item influences (a keyframe's activation, a source's start, ...; an
     /// obstacle: 0; a shape: the earliest keyframe, source or obstacle that uses it).
