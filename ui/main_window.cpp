@@ -2,6 +2,7 @@
 
 #include "autosave.h"
 #include "canvas.h"
+#include "document/asset_paths.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/camera_key_commands.h"
@@ -28,6 +29,7 @@
 #include "template_gallery.h"
 #include "timeline.h"
 #include "timeline_lanes.h"
+#include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
 #include "viewport.h"
@@ -192,6 +194,7 @@ void MainWindow::createDocks()
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 
     m_inspector = new Inspector(m_document, this);
+    UndoKeyGuard::install(m_inspector);
     m_inspectorDock = new QDockWidget(tr("Inspector"), this);
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
@@ -671,6 +674,7 @@ void MainWindow::createStatusBar()
     m_latencyLabel = new QLabel(this);
     m_latencyLabel->setToolTip(tr("Time from asking for a frame to seeing it"));
     m_cacheLabel = new QLabel(this);
+    m_cacheLabel->setObjectName(QStringLiteral("cacheLabel"));
     m_cacheLabel->setToolTip(tr("Simulation checkpoints: scrubbing re-simulates from the nearest one"));
     m_cacheInterval = new QSpinBox(this);
     m_cacheInterval->setObjectName(QStringLiteral("cacheInterval"));
@@ -945,6 +949,7 @@ bool MainWindow::openExample(const QString& name)
         m_exampleName = name;
         m_assetDir = doc::exampleDir();
         m_canvas->setAssetDir(m_assetDir);
+        doc::makeAssetPathsAbsolute(scene, m_assetDir); // Save As embeds what only the resources hold
         m_document->resetScene(std::move(scene));
         return true;
     } catch (const doc::DocumentError& e) {
@@ -967,6 +972,7 @@ bool MainWindow::openFile(const QString& path)
     m_exampleName.clear();
     m_assetDir = QFileInfo(path).absoluteDir();
     m_canvas->setAssetDir(m_assetDir);
+    doc::makeAssetPathsAbsolute(scene, m_assetDir); // the same files wherever it is saved next
     m_document->resetScene(std::move(scene), QFileInfo(path).absoluteFilePath());
     addRecent(QFileInfo(path).absoluteFilePath());
     return true;
@@ -974,18 +980,31 @@ bool MainWindow::openFile(const QString& path)
 
 bool MainWindow::saveTo(const QString& path)
 {
+    QStringList outside;
     try {
-        m_document->save(path);
+        outside = m_document->save(path);
     } catch (const doc::DocumentError& e) {
         showError(tr("Cannot save"), QString::fromStdString(e.what()));
         return false;
     }
     m_exampleName.clear();
     m_assetDir = QFileInfo(path).absoluteDir();
+    m_canvas->setAssetDir(m_assetDir);
     m_autosave->discard();
     addRecent(QFileInfo(path).absoluteFilePath());
     updateTitle();
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
+    if (outside.isEmpty()) {
+        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
+    } else {
+        QStringList names;
+        for (const QString& f : outside)
+            names << QDir::toNativeSeparators(f);
+        // Not an error: the paths are kept absolute, but moving the folder alone would lose them.
+        statusBar()->showMessage(tr("Saved %1. It refers to files outside its folder (kept as absolute paths; "
+                                    "copy them beside the document to move it): %2")
+                                     .arg(QDir::toNativeSeparators(path), names.join(QStringLiteral(", "))),
+                                 15000);
+    }
     return true;
 }
 
@@ -1147,6 +1166,7 @@ bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& ori
     m_exampleName.clear();
     m_assetDir = originalPath.isEmpty() ? QDir::current() : QFileInfo(originalPath).absoluteDir();
     m_canvas->setAssetDir(m_assetDir);
+    doc::makeAssetPathsAbsolute(scene, m_assetDir);
     m_document->resetScene(std::move(scene), originalPath);
     // Recovered work is not on disk under its own name yet: mark it modified.
     m_document->undoStack()->resetClean();

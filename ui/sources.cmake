@@ -14,6 +14,7 @@ add_library(keyswarm_ui STATIC
     playback_controller.h playback_controller.cpp
     autosave.h autosave.cpp
     undo_gesture.h undo_gesture.cpp
+    undo_key_guard.h undo_key_guard.cpp
     wheel_guard.h wheel_guard.cpp
     number_format.h number_format.cpp
     canvas.h canvas.cpp

@@ -4,6 +4,7 @@
 
 #include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -62,7 +63,9 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
     m_frameBox->setGeometry(4, 4, 62, kRulerHeight - 8);
     // While the user types a frame, playback must not overwrite the digits: the box follows the
     // playhead only when it is not being typed in, and Enter (or leaving the box) jumps.
-    connect(m_frameBox, &QSpinBox::textChanged, this, [this] { m_frameBoxTyped = true; });
+    // textEdited is the line edit's: only the user's keys (QSpinBox::textChanged comes with
+    // valueChanged, not while typing without keyboard tracking).
+    connect(m_frameBox->findChild<QLineEdit*>(), &QLineEdit::textEdited, this, [this] { m_frameBoxTyped = true; });
     connect(m_frameBox, &QSpinBox::valueChanged, this, [this](int frame) {
         m_frameBoxTyped = false;
         setCurrentFrame(frame);

@@ -153,7 +153,8 @@ void TestOutliner::selectionIsSharedBothWays()
     // Clicking the canvas's pick again makes it the selection again.
     QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->toWidget(QPointF(-0.5, 0.05)));
     QCOMPARE(m_window->selection()->current(), std::optional(ui::ItemRef{doc::ItemKind::Source, 1}));
-    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>());
+    // Sources have lanes of their own on the timeline (their emission): the source's is selected.
+    QCOMPARE(m_window->timeline()->selectedLane(), std::optional<std::uint32_t>(1));
 }
 
 void TestOutliner::renameInPlaceIsOneUndoStep()
