@@ -1,5 +1,6 @@
 #include "canvas.h"
 
+#include "document/bare_source.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/set_field_command.h"
 #include "document/commands/shape_commands.h"
@@ -11,6 +12,7 @@
 #include "document/fields/source_fields.h"
 #include "mesh_outline.h"
 
+#include <QApplication>
 #include <QEvent>
 #include <QFileInfo>
 #include <QGraphicsPathItem>
@@ -23,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace ks::ui {
 
@@ -33,9 +36,6 @@ constexpr double kGrabRadiusPx = 6.0;  // vertex handles
 constexpr int kEllipseSegments = 48;
 constexpr double kRotateHandlePx = 28.0; // the rotate handle sits this far above the bounds
 constexpr double kRotateSnapDegrees = 15.0;
-// A drawn ball or box source: as many particles as a source made from a shape, and as small.
-constexpr std::uint64_t kDrawnSourceCount = 2000;
-constexpr double kDrawnSourceSize = 0.01;
 
 /// A hue at a lightness that reads on the palette's base: light on dark bases, dark on light ones.
 QColor tone(int hue, const QPalette& pal, int alpha = 255)
@@ -138,8 +138,23 @@ Canvas::Canvas(doc::Document* document, QWidget* parent)
 void Canvas::setTool(Tool tool)
 {
     cancelDraft();
+    const bool changed = tool != m_tool;
     m_tool = tool;
     setCursor(tool == Tool::Select ? Qt::ArrowCursor : Qt::CrossCursor);
+    if (changed)
+        emit toolChanged(tool);
+}
+
+void Canvas::finishOneShot(Qt::KeyboardModifiers modifiers, const QString& what)
+{
+    // As in vector editors: a placed item hands the canvas back to Select, so the next drag edits
+    // instead of making a second one; Shift held while finishing keeps the tool for another.
+    if (modifiers & Qt::ShiftModifier) {
+        emit message(tr("%1 placed; Shift kept the tool for another (Escape: Select).").arg(what));
+        return;
+    }
+    setTool(Tool::Select);
+    emit message(tr("%1 placed; back to Select (hold Shift while placing to keep the tool).").arg(what));
 }
 
 void Canvas::setTextOptions(const QString& text, const QString& family, double size)
@@ -582,6 +597,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
     switch (m_tool) {
     case Tool::Select: {
         m_gesture.end();
+        m_pressPos = event->position().toPoint();
         const auto startDrag = [&](Handle handle) {
             repick();
             m_dragHandle = handle;
@@ -595,22 +611,34 @@ void Canvas::mousePressEvent(QMouseEvent* event)
                 m_pressCenter = handlePosition(Handle::Center).value_or(p);
             }
         };
-        if (auto h = handleAt(event->position().toPoint())) {
+        // The selection's handles come first, then a vertex of the selected drawn shape; Alt+click
+        // skips both, since it asks for the item under the selection.
+        const bool alt = event->modifiers() & Qt::AltModifier;
+        if (auto h = alt ? std::nullopt : handleAt(event->position().toPoint())) {
             startDrag(*h);
             return;
         }
-        if (auto v = vertexAt(p)) {
+        if (auto v = alt ? std::nullopt : vertexAt(p)) {
             m_dragVertex = v;
             return;
         }
-        std::optional<Selection> hit = itemAt(p);
-        if (event->modifiers() & Qt::AltModifier) {
-            // Alt+click: the item under the selected one (a source under the shape it emits from).
-            const std::vector<Selection> stack = itemsAt(p);
-            const auto at = std::find(stack.begin(), stack.end(), selection());
-            if (at != stack.end())
-                hit = std::next(at) != stack.end() ? *std::next(at) : stack.front();
+        const std::vector<Selection> stack = itemsAt(p);
+        const auto selected = std::find(stack.begin(), stack.end(), selection());
+        std::optional<Selection> hit = stack.empty() ? std::nullopt : std::optional(stack.front());
+        m_pendingPick.reset();
+        if (alt) {
+            // Alt+click: the next item under the pointer after the selected one, round to the top
+            // (a source under the shape it emits from).
+            if (selected != stack.end())
+                hit = std::next(selected) != stack.end() ? *std::next(selected) : stack.front();
+        } else if (selected != stack.end() && selected != stack.begin()) {
+            // The selection wins over what is drawn on top of it: a drag moves the selected item.
+            // A click that does not move picks the topmost item on release.
+            m_pendingPick = stack.front();
+            hit = *selected;
         }
+        if (hit && stack.size() > 1)
+            emit message(stackMessage(stack, *hit, alt));
         if (hit && hit == selection())
             repick();
         select(hit);
@@ -670,6 +698,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         shape.placement.fit = fit;
         push(new doc::AddShape(m_document, shape));
         selectShape(shape.id);
+        finishOneShot(event->modifiers(), tr("Text"));
         return;
     }
     }
@@ -678,6 +707,12 @@ void Canvas::mousePressEvent(QMouseEvent* event)
 void Canvas::mouseMoveEvent(QMouseEvent* event)
 {
     const QPointF p = mapToScene(event->position().toPoint());
+    if (m_pendingPick && (event->buttons() & Qt::LeftButton)) {
+        const QPoint moved = event->position().toPoint() - m_pressPos;
+        if (moved.manhattanLength() < QApplication::startDragDistance())
+            return; // still a click: nothing moves yet
+        m_pendingPick.reset(); // a drag: the selection moves
+    }
     if (event->buttons() & Qt::MiddleButton) {
         const QPointF delta = event->position() - m_lastDrag;
         m_lastDrag = event->position();
@@ -746,6 +781,7 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         o.def.radius = radius;
         push(new doc::AddObstacle(m_document, o));
         select(Selection{doc::ItemKind::Obstacle, o.def.id});
+        finishOneShot(event->modifiers(), tr("Obstacle"));
         return;
     }
     if (event->button() == Qt::LeftButton && (m_tool == Tool::SourceBall || m_tool == Tool::SourceBox) &&
@@ -754,12 +790,23 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         cancelDraft();
         const bool ball = m_tool == Tool::SourceBall;
         const double r = std::hypot(p.x() - c.x(), p.y() - c.y());
-        addSourceRegion(ball ? QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r) : QRectF(c, p).normalized(), ball);
+        if (addSourceRegion(ball ? QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r) : QRectF(c, p).normalized(), ball))
+            finishOneShot(event->modifiers(), ball ? tr("Ball source") : tr("Box source"));
         return;
     }
     if (event->button() == Qt::LeftButton) {
         // The end of a drag: its commands are one undo step, and the next drag starts another.
         m_gesture.end();
+        if (const auto pick = std::exchange(m_pendingPick, std::nullopt)) {
+            // A click on the selection under another item: the item on top is picked.
+            m_dragHandle.reset();
+            m_movingShape = false;
+            m_dragStart.reset();
+            select(pick);
+            const std::vector<Selection> stack = itemsAt(p);
+            if (stack.size() > 1 && std::find(stack.begin(), stack.end(), *pick) != stack.end())
+                emit message(stackMessage(stack, *pick, false));
+        }
         m_dragVertex.reset();
         m_dragHandle.reset();
         m_movingShape = false;
@@ -824,7 +871,9 @@ void Canvas::keyPressEvent(QKeyEvent* event)
         }
         break;
     case Qt::Key_Escape:
+        // Always back to Select, whatever the tool was doing (a half-drawn polygon is dropped).
         cancelDraft();
+        setTool(Tool::Select);
         return;
     case Qt::Key_Delete:
     case Qt::Key_Backspace: {
@@ -1100,10 +1149,10 @@ std::optional<Canvas::Handle> Canvas::handleAt(QPoint widgetPos) const
     return std::nullopt;
 }
 
-void Canvas::addSourceRegion(QRectF region, bool round)
+bool Canvas::addSourceRegion(QRectF region, bool round)
 {
     if (region.width() < pixelsToUnits(3) || (!round && region.height() < pixelsToUnits(3)))
-        return;
+        return false;
     doc::Source src;
     src.def.id = m_document->scene().nextId();
     src.def.name = (round ? tr("ball") : tr("box")).toStdString();
@@ -1111,10 +1160,42 @@ void Canvas::addSourceRegion(QRectF region, bool round)
     src.def.center = sim::Vec3(region.center().x(), region.center().y(), 0.0);
     src.def.radius = region.width() / 2;
     src.def.halfExtents = sim::Vec3(region.width() / 2, region.height() / 2, 0.0);
-    src.def.count = kDrawnSourceCount;
-    src.def.size = kDrawnSourceSize;
+    doc::applyBareSourceLook(src);
     push(new doc::AddSource(m_document, src));
     select(Selection{doc::ItemKind::Source, src.def.id});
+    return true;
+}
+
+QString Canvas::stackMessage(const std::vector<Selection>& stack, const Selection& picked, bool alt) const
+{
+    const doc::Scene& scene = m_document->scene();
+    QString what;
+    std::string name;
+    switch (picked.kind) {
+    case doc::ItemKind::Shape:
+        what = tr("shape");
+        if (const doc::Shape* s = scene.findShape(picked.id))
+            name = s->name;
+        break;
+    case doc::ItemKind::Source:
+        what = tr("source");
+        if (const doc::Source* s = scene.findSource(picked.id))
+            name = s->def.name;
+        break;
+    case doc::ItemKind::Obstacle:
+        what = tr("obstacle");
+        if (const doc::Obstacle* o = scene.findObstacle(picked.id))
+            name = o->def.name;
+        break;
+    default:
+        break;
+    }
+    const auto at = std::find(stack.begin(), stack.end(), picked);
+    const QString place = tr("%1 of %2 under the pointer \u2014 %3 \u201c%4\u201d")
+                              .arg(at - stack.begin() + 1)
+                              .arg(stack.size())
+                              .arg(what, QString::fromStdString(name));
+    return alt ? tr("Alt+click: %1").arg(place) : tr("%1 (Alt+click: the next)").arg(place);
 }
 
 std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const
@@ -1278,9 +1359,8 @@ std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
     const doc::Shape* shape = scene.findShape(*m_selected);
     src.def.name = "from " + (shape ? shape->name : tr("shape").toStdString());
     src.def.shape = sim::SourceShape::Points;
-    src.def.count = kDrawnSourceCount;
-    src.def.size = kDrawnSourceSize;
     src.fromShape = *m_selected;
+    doc::applyBareSourceLook(src, shape ? doc::frontAreaOf(*shape) : std::nullopt);
     push(new doc::AddSource(m_document, src));
     return src.def.id;
 }

@@ -122,6 +122,11 @@ signals:
     void itemSelected(ks::doc::ItemKind kind, std::uint32_t id);
     /// A command could not be applied (e.g. an invalid polygon); the message names the field.
     void editRejected(const QString& message);
+    /// The tool changed (a one-shot tool handing back to Select, Escape, setTool).
+    void toolChanged(ks::ui::Canvas::Tool tool);
+    /// Something the status bar should say: which of the items under the pointer Alt+click picked,
+    /// a tool going back to Select.
+    void message(const QString& text);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -145,6 +150,9 @@ private:
     void repick();
     void onChanged(const doc::ChangeEvent& event);
     void finishPolygon(bool asHole);
+    /// After a one-shot tool (text, obstacle, ball and box source) placed `what`: back to Select
+    /// unless Shift is held.
+    void finishOneShot(Qt::KeyboardModifiers modifiers, const QString& what);
     void cancelDraft();
     void updateDraft(QPointF cursor);
     void addDrawnShape(const std::vector<QPointF>& points, const QString& name);
@@ -153,7 +161,9 @@ private:
     std::optional<Selection> itemAt(QPointF scenePos) const;
     /// Everything under the point, topmost first (shapes, obstacles, sources).
     std::vector<Selection> itemsAt(QPointF scenePos) const;
-    void addSourceRegion(QRectF region, bool round);
+    /// "Alt+click: 2 of 3 under the pointer — source “ball”" (alt), or the same for a plain click.
+    QString stackMessage(const std::vector<Selection>& stack, const Selection& picked, bool alt) const;
+    bool addSourceRegion(QRectF region, bool round);
     void drawShapeSource(const doc::Source& src, bool selected);
     std::optional<Handle> handleAt(QPoint widgetPos) const;
     void dragHandle(QPointF scenePos, bool shift);
@@ -188,6 +198,10 @@ private:
     QPointF m_moveTotal;
     QPointF m_offsetAtPress;
     std::optional<Selection> m_other; // selected source region or obstacle (m_selected is empty then)
+    // A press on the selection under another item: the topmost item, picked on release unless the
+    // pointer moved far enough to make it a drag of the selection.
+    std::optional<Selection> m_pendingPick;
+    QPoint m_pressPos; // widget pixel of the last Select press
     std::optional<std::uint32_t> m_focusKeyframe;
     std::optional<Handle> m_dragHandle;
     QPointF m_pressScene;

@@ -1,5 +1,6 @@
 #include "item_adder.h"
 
+#include "document/bare_source.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/set_field_command.h"
 #include "document/document_error.h"
@@ -22,7 +23,6 @@ namespace {
 constexpr double kTravelFrames = 60.0; // a new keyframe's activation -> arrival
 constexpr double kHoldFrames = 30.0;
 constexpr double kBlendFrames = 30.0; // a new attribute keyframe's blend
-constexpr std::uint64_t kSourceCount = 2000;
 
 sim::Vec3 viewCenter(const doc::Scene& scene)
 {
@@ -235,11 +235,9 @@ std::optional<std::uint32_t> ItemAdder::addSource(sim::SourceShape shape)
     s.def.center = viewCenter(scene);
     s.def.radius = 2.0 * unit(scene);
     s.def.halfExtents = sim::Vec3(3.0 * unit(scene), 1.5 * unit(scene), 0.0);
-    s.def.count = kSourceCount;
-    s.def.color = sim::Vec4(0.9, 0.92, 1.0, 0.3);
-    s.def.size = 0.1 * unit(scene);
-    s.def.sizeJitter = 0.2;
-    s.startFrame = std::max(0, m_context.currentFrame());
+    doc::applyBareSourceLook(s);
+    // The whole shot: a source added at frame 114 still emits at frame 0 (its Start moves it later).
+    s.startFrame = 0.0;
     const char* name = shape == sim::SourceShape::Rectangle ? "box source"
                        : shape == sim::SourceShape::Disk    ? "disk source"
                                                             : "ball source";
@@ -257,11 +255,9 @@ std::optional<std::uint32_t> ItemAdder::addSourceFromShape()
     s.def.id = scene.nextId();
     s.def.shape = sim::SourceShape::Points;
     s.def.name = "source from " + shapeName(scene, *shape);
-    s.def.count = kSourceCount;
-    s.def.color = sim::Vec4(0.9, 0.92, 1.0, 0.5);
-    s.def.size = 0.08 * unit(scene);
     s.fromShape = *shape;
-    s.startFrame = std::max(0, m_context.currentFrame());
+    doc::applyBareSourceLook(s, doc::frontAreaOf(*scene.findShape(*shape)));
+    s.startFrame = 0.0;
     return push(s, tr("Add %1").arg(QString::fromStdString(s.def.name)));
 }
 
@@ -272,7 +268,9 @@ std::optional<std::uint32_t> ItemAdder::addForce(sim::ForceKind kind)
     f.def.id = scene.nextId();
     f.def.kind = kind;
     f.def.name = forceName(kind).toStdString();
-    f.startFrame = std::max(0, m_context.currentFrame());
+    // The whole shot (frame 0, no end), as a force in a template: keyframes start at the playhead.
+    f.startFrame = 0.0;
+    f.endFrame.reset();
     switch (kind) {
     case sim::ForceKind::Gravity:
         break; // 1 down

@@ -185,6 +185,8 @@ void MainWindow::createDocks()
     addDockWidget(Qt::LeftDockWidgetArea, m_canvasDock);
     connect(m_canvas, &Canvas::editRejected, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(m_canvas, &Canvas::message, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 
     m_inspector = new Inspector(m_document, this);
     m_inspectorDock = new QDockWidget(tr("Inspector"), this);
@@ -475,6 +477,11 @@ void MainWindow::createActions()
         a->setCheckable(true);
         tools->addAction(a);
         connect(a, &QAction::triggered, this, [this, t] { m_canvas->setTool(t); });
+        // The canvas changes tool by itself too (back to Select after a one-shot tool, Escape).
+        connect(m_canvas, &Canvas::toolChanged, a, [a, t](Canvas::Tool now) {
+            if (now == t)
+                a->setChecked(true);
+        });
         return a;
     };
     tool("actionToolSelect", tr("Se&lect"), QKeySequence(Qt::Key_V), Canvas::Tool::Select)->setChecked(true);

@@ -20,6 +20,7 @@ target_sources(keyswarm_core PRIVATE
     quick_scene.h quick_scene.cpp
     examples.h examples.cpp
     templates.h templates.cpp
+    bare_source.h bare_source.cpp
     export_request.h export_request.cpp
     document.h document.cpp
     item_json.h item_json.cpp
