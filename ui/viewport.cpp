@@ -4,6 +4,7 @@
 #include "number_format.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QFile>
 #include <QLabel>
 #include <QLocale>
@@ -16,6 +17,7 @@
 #include <QOpenGLVertexArrayObject>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStatusTipEvent>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -53,8 +55,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), m_displayStride(kPa
     setFormat(requestedFormat());
     setMinimumSize(160, 120);
     setFocusPolicy(Qt::ClickFocus);
-    setToolTip(tr("Drag to pan, wheel to zoom; Alt+drag or middle-drag to orbit; numpad 1, 7, 3: front, "
-                  "top, side; numpad 5: perspective"));
+    setToolTip(navigationHint());
+    setStatusTip(navigationHint()); // the status bar says it on hover (Qt) and on focus (focusInEvent)
     createViewActions();
     m_settings.background = {0.01f, 0.01f, 0.015f, 1.0f};
     m_overlay = new QLabel(this);
@@ -664,18 +666,35 @@ void Viewport::drawUnavailable()
                      m_unavailable.isEmpty() ? tr("OpenGL is not available.") : m_unavailable);
 }
 
+QString Viewport::navigationHint()
+{
+    return tr("3D view: middle-drag or Ctrl+left-drag to orbit, drag or Shift+middle-drag to pan, wheel or "
+              "Ctrl+right-drag to zoom; numpad 1, 7, 3: front, top, side; numpad 5: perspective");
+}
+
+void Viewport::focusInEvent(QFocusEvent* event)
+{
+    QStatusTipEvent tip(statusTip());
+    QCoreApplication::sendEvent(this, &tip);
+    QOpenGLWidget::focusInEvent(event);
+}
+
 void Viewport::mousePressEvent(QMouseEvent* event)
 {
-    // Maya's Alt+left/middle/right (orbit, pan, dolly), Blender's middle and Shift+middle (orbit,
-    // pan), and the 2D view's plain left-drag pan.
+    // Blender's middle and Shift+middle (orbit, pan), the 2D view's plain left-drag pan, and Ctrl
+    // with the left / right button (orbit, dolly) for a mouse or touchpad without a middle button.
+    // Ctrl, because no common window manager takes Ctrl+drag: Alt+drag moves the window in Openbox,
+    // Xfce, KDE and many tiling managers, Super+drag in GNOME. Maya's Alt+left / middle / right
+    // still work wherever the window manager lets Alt through.
     const Qt::KeyboardModifiers mods = event->modifiers();
     const bool alt = mods & Qt::AltModifier;
+    const bool ctrl = mods & Qt::ControlModifier;
     Drag drag = Drag::None;
     if (event->button() == Qt::LeftButton)
-        drag = alt ? Drag::Orbit : Drag::Pan;
+        drag = alt || ctrl ? Drag::Orbit : Drag::Pan;
     else if (event->button() == Qt::MiddleButton)
         drag = alt || (mods & Qt::ShiftModifier) ? Drag::Pan : Drag::Orbit;
-    else if (event->button() == Qt::RightButton && alt)
+    else if (event->button() == Qt::RightButton && (alt || ctrl))
         drag = Drag::Dolly;
     if (drag == Drag::None) {
         QOpenGLWidget::mousePressEvent(event);

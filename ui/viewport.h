@@ -33,8 +33,9 @@ struct PlaybackStatus
 
 /// The live simulation view: instanced soft sprites on an OpenGL 3.3 core context with the CPU
 /// renderer's sprite profile, blending and sRGB resolve (so it shows what an export will contain).
-/// The camera orbits (Alt+left-drag, middle-drag), pans (left-drag, Shift+ or Alt+middle-drag) and
-/// dollies (wheel, Alt+right-drag); its view actions (front, top, side, perspective, frame particles)
+/// The camera orbits (middle-drag, Ctrl+left-drag; Alt+left-drag where the window manager lets it
+/// through), pans (left-drag, Shift+ or Alt+middle-drag) and dollies (wheel, Ctrl+ or Alt+right-drag);
+/// the status bar says so on hover and focus (navigationHint); its view actions (front, top, side, perspective, frame particles)
 /// carry Blender's numpad keys. Over it: the export frame with its safe area, what lies outside it
 /// dimmed; an overlay with the playback state ("paused", fps, dropping frames), particle count and
 /// frame; and while a far frame is simulated, "simulating frame N of M" with a progress bar over
@@ -46,6 +47,9 @@ class Viewport : public QOpenGLWidget
 public:
     explicit Viewport(QWidget* parent = nullptr);
     ~Viewport() override;
+
+    /// The viewport's mouse controls in words: its tooltip, and the status bar's on hover and focus.
+    static QString navigationHint();
 
     /// The surface format the viewport asks for (3.3 core).
     static QSurfaceFormat requestedFormat();
@@ -146,6 +150,7 @@ protected:
     void createViewActions();
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
+    void focusInEvent(QFocusEvent* event) override;
 
 private:
     bool buildPrograms();

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 #include <QAction>
+#include <QMainWindow>
+#include <QStatusBar>
 #include <QtTest>
 #include <cmath>
 #include <numbers>
@@ -116,6 +118,7 @@ private slots:
     void theDefaultViewIsTheFrontOrthographic();
     void axisViewsGiveTheKnownAxes();
     void dragsOrbitPanAndDolly();
+    void ctrlDragOrbitsAndTheStatusBarSaysHow();
     void numpadKeysPickViewsAndProjection();
     void frameParticlesShowsThemAll();
     void perspectiveSpritesScaleWithDepth();
@@ -367,6 +370,63 @@ void TestViewport::dragsOrbitPanAndDolly()
         viewport.frameParticles();
         viewport.grabFramebuffer().save(QStringLiteral("viewport_orbited.png"));
     }
+}
+
+void TestViewport::ctrlDragOrbitsAndTheStatusBarSaysHow()
+{
+    // Alt+drag belongs to the window manager on most desktops (it moves the window), so the view
+    // orbits with Ctrl+left-drag (and middle-drag) too, and says so where an artist looks.
+    QMainWindow window;
+    auto* viewport = new ui::Viewport;
+    viewport->setOverlayVisible(false);
+    window.setCentralWidget(viewport);
+    window.statusBar()->showMessage(QStringLiteral("ready"));
+    window.resize(420, 340);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow(); // focus needs the active window (Xvfb has no window manager)
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    viewport->fitTo(QRectF(-1.0, -1.0, 2.0, 2.0));
+    const ui::ViewCamera& camera = viewport->camera();
+    const int h = viewport->height();
+    const QPoint start(100, 100);
+
+    // A click gives the viewport focus: the status bar tells the controls.
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, start);
+    QTRY_VERIFY(viewport->hasFocus());
+    QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Ctrl+left-drag to orbit")),
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(window.statusBar()->currentMessage().contains(QStringLiteral("middle-drag")));
+
+    // Ctrl+left-drag right across half the height: a quarter turn, as middle-drag does.
+    QVERIFY(camera.isFrontOrthographic());
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::ControlModifier, start);
+    QTest::mouseMove(viewport, start + QPoint(h / 2, 0));
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ControlModifier, start + QPoint(h / 2, 0));
+    QVERIFY2(std::abs(camera.yaw() + std::numbers::pi / 2 * (h / 2) * 2.0 / h) < 1e-12,
+             qPrintable(QString::number(camera.yaw())));
+    QVERIFY(!camera.isFrontOrthographic());
+    // Down a quarter of the height: tilted to look from above.
+    viewport->setAxisView(ui::AxisView::Front);
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::ControlModifier, start);
+    QTest::mouseMove(viewport, start + QPoint(0, h / 4));
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ControlModifier, start + QPoint(0, h / 4));
+    QVERIFY(std::abs(camera.pitch() - std::numbers::pi * (h / 4) / h) < 1e-12);
+    QVERIFY(camera.back().y() > 0.0);
+
+    // Ctrl+right-drag up dollies in; a plain drag still pans.
+    const double height = camera.viewHeight();
+    QTest::mousePress(viewport, Qt::RightButton, Qt::ControlModifier, start);
+    QTest::mouseMove(viewport, start + QPoint(0, -50));
+    QTest::mouseRelease(viewport, Qt::RightButton, Qt::ControlModifier, start + QPoint(0, -50));
+    QVERIFY(std::abs(camera.viewHeight() - height / std::exp(0.5)) < 1e-9);
+    const double pitch = camera.pitch();
+    const Eigen::Vector3d before = camera.target();
+    QTest::mousePress(viewport, Qt::LeftButton, {}, start);
+    QTest::mouseMove(viewport, start + QPoint(30, 0));
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, start + QPoint(30, 0));
+    QCOMPARE(camera.pitch(), pitch);
+    QVERIFY((camera.target() - before).norm() > 0.0);
 }
 
 void TestViewport::numpadKeysPickViewsAndProjection()
