@@ -332,9 +332,13 @@ std::optional<std::uint32_t> ItemAdder::addAttributeKeyframe(AttributeChoice cho
     k.activation = std::max(0, m_context.currentFrame());
     k.arrival = k.activation + kBlendFrames;
     switch (choice) {
-    case AttributeChoice::Color:
-        k.attributes.color = sim::Vec4(1.0, 0.45, 0.1, 0.6);
+    case AttributeChoice::Color: {
+        // A colour keyframe changes the hue, not the opacity: its alpha is the first source's, so
+        // faint smoke does not turn into a solid disc that shows the colour only at its rim.
+        const double alpha = scene.sources.empty() ? doc::kBareSourceOpacity : scene.sources.front().def.color.w();
+        k.attributes.color = sim::Vec4(1.0, 0.45, 0.1, alpha);
         break;
+    }
     case AttributeChoice::Opacity:
         k.attributes.opacity = 0.5;
         break;

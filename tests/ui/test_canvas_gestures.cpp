@@ -376,6 +376,39 @@ void TestCanvasGestures::aBareBallSourceLooksLikeSmoke()
         QVERIFY2(mean > 0.1, qPrintable(QString::number(mean))); // still smoke, not nothing
         QVERIFY2(whiteShare < 0.01, qPrintable(QString::number(whiteShare)));
     }
+
+    // Add > Colour Keyframe on that ball: after its blend the whole ball is orange, not a white
+    // disc with an orange rim.
+    m_window->document()->undoStack()->undo(); // the drawn ball
+    m_window->action(QStringLiteral("actionAddColorKeyframe"))->trigger();
+    QCOMPARE(scene().keyframes.size(), std::size_t(1));
+    const doc::Keyframe colour = scene().keyframes.front();
+    const sim::SceneDef def = doc::toSceneDef(scene(), QDir::current());
+    sim::World world(def, {2});
+    world.advanceTo(static_cast<std::int64_t>(colour.arrival + 1.0) * scene().settings.substeps);
+    render::SplatRenderer renderer(doc::renderSettingsOf(scene().settings));
+    const render::Camera camera = doc::cameraOf(scene().settings);
+    renderer.render(render::ParticleView::fromBuffer(world.particles()), camera).save(QStringLiteral("bare_colour.png"));
+    const std::vector<float> linear = renderer.linearFrame();
+    const doc::Source& ball = scene().sources.front();
+    double red = 0.0, blue = 0.0;
+    std::size_t inside = 0, white = 0;
+    for (int y = 0; y < camera.height; ++y)
+        for (int x = 0; x < camera.width; ++x) {
+            const double dx = camera.toPixelX(ball.def.center.x()) - (x + 0.5);
+            const double dy = camera.toPixelY(ball.def.center.y()) - (y + 0.5);
+            if (std::hypot(dx, dy) > 0.5 * ball.def.radius * camera.pixelsPerUnit())
+                continue; // the middle of the ball, where a saturated disc is white
+            const float* px = &linear[(static_cast<std::size_t>(y) * camera.width + x) * 4];
+            red += px[0];
+            blue += px[2];
+            ++inside;
+            white += std::min({px[0], px[1], px[2]}) >= 1.0f ? 1 : 0;
+        }
+    qInfo("colour keyframe: middle of the ball red %.3f, blue %.3f, %zu of %zu pixels white", red / inside,
+          blue / inside, white, inside);
+    QVERIFY(red > 4.0 * blue);
+    QCOMPARE(white, std::size_t(0));
 }
 
 QTEST_MAIN(TestCanvasGestures)
