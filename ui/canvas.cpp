@@ -612,8 +612,12 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             }
         };
         // The selection's handles come first, then a vertex of the selected drawn shape; Alt+click
-        // skips both, since it asks for the item under the selection.
-        const bool alt = event->modifiers() & Qt::AltModifier;
+        // skips both, since it asks for the item under the selection. Ctrl+click does the same for
+        // desktops whose window manager takes Alt+click (it starts moving the window in Openbox,
+        // Xfce and KDE).
+        const bool alt = event->modifiers() & (Qt::AltModifier | Qt::ControlModifier);
+        const QString cycleKey =
+            event->modifiers() & Qt::AltModifier ? tr("Alt+click") : alt ? tr("Ctrl+click") : QString();
         if (auto h = alt ? std::nullopt : handleAt(event->position().toPoint())) {
             startDrag(*h);
             return;
@@ -638,7 +642,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             hit = *selected;
         }
         if (hit && stack.size() > 1)
-            emit message(stackMessage(stack, *hit, alt));
+            emit message(stackMessage(stack, *hit, cycleKey));
         if (hit && hit == selection())
             repick();
         select(hit);
@@ -805,7 +809,7 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
             select(pick);
             const std::vector<Selection> stack = itemsAt(p);
             if (stack.size() > 1 && std::find(stack.begin(), stack.end(), *pick) != stack.end())
-                emit message(stackMessage(stack, *pick, false));
+                emit message(stackMessage(stack, *pick, QString()));
         }
         m_dragVertex.reset();
         m_dragHandle.reset();
@@ -1166,7 +1170,8 @@ bool Canvas::addSourceRegion(QRectF region, bool round)
     return true;
 }
 
-QString Canvas::stackMessage(const std::vector<Selection>& stack, const Selection& picked, bool alt) const
+QString Canvas::stackMessage(const std::vector<Selection>& stack, const Selection& picked,
+                             const QString& cycleKey) const
 {
     const doc::Scene& scene = m_document->scene();
     QString what;
@@ -1195,7 +1200,8 @@ QString Canvas::stackMessage(const std::vector<Selection>& stack, const Selectio
                               .arg(at - stack.begin() + 1)
                               .arg(stack.size())
                               .arg(what, QString::fromStdString(name));
-    return alt ? tr("Alt+click: %1").arg(place) : tr("%1 (Alt+click: the next)").arg(place);
+    return !cycleKey.isEmpty() ? tr("%1: %2").arg(cycleKey, place)
+                               : tr("%1 (Alt+click or Ctrl+click: the next)").arg(place);
 }
 
 std::optional<Canvas::Selection> Canvas::itemAt(QPointF scenePos) const

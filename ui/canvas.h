@@ -37,7 +37,10 @@ namespace ks::ui {
 /// shape becomes a hole), rectangle, ellipse, text, obstacle (drag a circle from its centre), ball
 /// source (drag from its centre), box source (drag its rectangle). A source that emits from a shape
 /// is drawn as that shape's outline in the source hue; Alt+click picks the next item under the
-/// cursor (the source under its shape).
+/// cursor (the source under its shape; Ctrl+click too, where the window manager takes Alt+click).
+/// The selection wins over what is drawn on top of it: its handles first, then its body (a press
+/// that never becomes a drag picks the topmost item). The one-shot tools (text, obstacle, ball and
+/// box source) hand back to Select after placing, unless Shift is held; Escape always does.
 class Canvas : public QGraphicsView
 {
     Q_OBJECT
@@ -161,8 +164,9 @@ private:
     std::optional<Selection> itemAt(QPointF scenePos) const;
     /// Everything under the point, topmost first (shapes, obstacles, sources).
     std::vector<Selection> itemsAt(QPointF scenePos) const;
-    /// "Alt+click: 2 of 3 under the pointer — source “ball”" (alt), or the same for a plain click.
-    QString stackMessage(const std::vector<Selection>& stack, const Selection& picked, bool alt) const;
+    /// "Alt+click: 2 of 3 under the pointer — source “ball”" (cycleKey "Alt+click"), or, for a
+    /// plain click (cycleKey empty), where the pick is and how to get the next.
+    QString stackMessage(const std::vector<Selection>& stack, const Selection& picked, const QString& cycleKey) const;
     bool addSourceRegion(QRectF region, bool round);
     void drawShapeSource(const doc::Source& src, bool selected);
     std::optional<Handle> handleAt(QPoint widgetPos) const;

@@ -278,6 +278,14 @@ void TestCanvasGestures::altClickGoesThroughWhatIsUnderThePointer()
     QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::AltModifier, here);
     QCOMPARE(canvas()->selection(), std::optional(ui::Canvas::Selection{doc::ItemKind::Shape, cover}));
     QVERIFY(m_window->statusBar()->currentMessage().startsWith(QStringLiteral("Alt+click: 1 of 3")));
+    // Ctrl+click does the same where the window manager takes Alt+click for moving windows.
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ControlModifier, here);
+    QCOMPARE(canvas()->selection(), std::optional(ui::Canvas::Selection{doc::ItemKind::Obstacle, pebble}));
+    QCOMPARE(m_window->statusBar()->currentMessage(),
+             QString::fromUtf8("Ctrl+click: 2 of 3 under the pointer \u2014 obstacle \u201cpebble\u201d"));
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ControlModifier, here);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ControlModifier, here);
+    QCOMPARE(canvas()->selection(), std::optional(ui::Canvas::Selection{doc::ItemKind::Shape, cover}));
 
     // Alt+click to the ball, then drag it from there: the ball moves under the other two.
     QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::AltModifier, here);
