@@ -391,7 +391,14 @@ void TestViewport::ctrlDragOrbitsAndTheStatusBarSaysHow()
     const int h = viewport->height();
     const QPoint start(100, 100);
 
-    // A click gives the viewport focus: the status bar tells the controls.
+    // The pointer coming over the viewport: the status bar tells the controls (its status tip).
+    QTest::mouseMove(window.statusBar(), QPoint(5, 5));
+    window.statusBar()->showMessage(QStringLiteral("ready"));
+    QTest::mouseMove(viewport, start);
+    QTRY_VERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Ctrl+left-drag to orbit")),
+                 qPrintable(window.statusBar()->currentMessage()));
+    // A click gives it focus, and says it again.
+    window.statusBar()->showMessage(QStringLiteral("ready"));
     QTest::mouseClick(viewport, Qt::LeftButton, {}, start);
     QTRY_VERIFY(viewport->hasFocus());
     QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Ctrl+left-drag to orbit")),
