@@ -1366,9 +1366,32 @@ std::optional<std::uint32_t> Canvas::addSourceFromSelectedShape()
     src.def.name = "from " + (shape ? shape->name : tr("shape").toStdString());
     src.def.shape = sim::SourceShape::Points;
     src.fromShape = *m_selected;
-    doc::applyBareSourceLook(src, shape ? doc::frontAreaOf(*shape) : std::nullopt);
+    doc::applyBareSourceLook(src, shapeArea(*m_selected));
     push(new doc::AddSource(m_document, src));
     return src.def.id;
+}
+
+std::optional<double> Canvas::shapeArea(std::uint32_t id) const
+{
+    const auto path = m_paths.constFind(id);
+    if (path == m_paths.constEnd())
+        return std::nullopt;
+    // Counted on a grid over the outline's bounds, with the path's own fill rule: glyphs with
+    // counters, SVG holes and drawn holes alike, to a percent or so, which is all a default needs.
+    constexpr int kGrid = 96;
+    const QRectF b = path->boundingRect();
+    if (b.isEmpty())
+        return std::nullopt;
+    int inside = 0;
+    for (int y = 0; y < kGrid; ++y)
+        for (int x = 0; x < kGrid; ++x)
+            inside += path->contains(QPointF(b.left() + (x + 0.5) * b.width() / kGrid,
+                                             b.top() + (y + 0.5) * b.height() / kGrid))
+                          ? 1
+                          : 0;
+    if (inside == 0)
+        return std::nullopt;
+    return b.width() * b.height() * inside / (kGrid * kGrid);
 }
 
 bool Canvas::addDensityAreaFromSelectedShape(std::uint32_t keyframe)

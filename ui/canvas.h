@@ -97,6 +97,9 @@ public:
     std::optional<std::uint32_t> addSourceFromSelectedShape();
     /// Adds the selected shape as a target area of density keyframe `keyframe`.
     bool addDensityAreaFromSelectedShape(std::uint32_t keyframe);
+    /// The area shape `id` covers as placed (square scene units, measured on its outline); nothing
+    /// for an unknown or empty shape.
+    std::optional<double> shapeArea(std::uint32_t id) const;
     /// Makes the selected shape a polygon obstacle; its id.
     std::optional<std::uint32_t> addObstacleFromSelectedShape();
     /// Colours the canvas draws with, derived from the widget palette (light and dark read alike).

@@ -256,7 +256,7 @@ std::optional<std::uint32_t> ItemAdder::addSourceFromShape()
     s.def.shape = sim::SourceShape::Points;
     s.def.name = "source from " + shapeName(scene, *shape);
     s.fromShape = *shape;
-    doc::applyBareSourceLook(s, doc::frontAreaOf(*scene.findShape(*shape)));
+    doc::applyBareSourceLook(s, m_context.shapeArea ? m_context.shapeArea(*shape) : std::nullopt);
     s.startFrame = 0.0;
     return push(s, tr("Add %1").arg(QString::fromStdString(s.def.name)));
 }

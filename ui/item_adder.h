@@ -30,6 +30,8 @@ struct AddContext
 {
     std::function<int()> currentFrame;
     std::function<std::optional<std::uint32_t>()> selectedShape;
+    /// The area a shape covers as placed (square scene units); unset or nothing: unknown.
+    std::function<std::optional<double>(std::uint32_t)> shapeArea;
 };
 
 /// The Add menu and toolbar: sources (ball, box, disk, from the selected shape), every force kind,

@@ -1020,6 +1020,7 @@ void MainWindow::createAddMenu()
     AddContext context;
     context.currentFrame = [this] { return m_playback->currentFrame(); };
     context.selectedShape = [this] { return m_canvas->selectedShape(); };
+    context.shapeArea = [this](std::uint32_t id) { return m_canvas->shapeArea(id); };
     m_adder = new ItemAdder(m_document, std::move(context), this);
     menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
     QToolBar* bar = m_adder->createToolBar(this);

@@ -1,7 +1,5 @@
 #include "document/bare_source.h"
 
-#include "geometry/shape.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -10,7 +8,7 @@ namespace ks::doc {
 
 namespace {
 
-/// Sprite radius in particle spacings, as the "Smoke forms text" template's (3.5); so many overlap
+/// Sprite radius in particle spacings, about the "Smoke forms text" template's (3.5): so many overlap
 /// that the ball reads as one soft cloud. That template's opacity (0.12) is white at its first
 /// frames and only looks soft once turbulence has spread the ball; a bare source has no forces yet,
 /// so its opacity is what keeps the middle of the ball below white at frame 0 (about 0.42 of
@@ -24,7 +22,7 @@ void applyBareSourceLook(Source& source, std::optional<double> frontArea)
     sim::SourceDef& d = source.def;
     // The area the particles cover seen from the front, and how much denser the middle is than
     // that area spread flat: a ball's middle column holds 1.5 times the mean.
-    double area = frontArea.value_or(0.0);
+    double area = frontArea.value_or(1.0);
     double pile = 1.0;
     if (!frontArea) {
         switch (d.shape) {
@@ -48,21 +46,6 @@ void applyBareSourceLook(Source& source, std::optional<double> frontArea)
     d.sizeJitter = 0.3;
     const double spacing = std::sqrt(std::max(area, 1e-6) / (static_cast<double>(d.count) * pile));
     d.size = std::clamp(kSpacings * spacing, 0.002, 0.2);
-}
-
-std::optional<double> frontAreaOf(const Shape& shape)
-{
-    const double scale2 = shape.placement.scale * shape.placement.scale;
-    if (shape.origin == ShapeOrigin::Drawn) {
-        const double a = geometry::area(shape.polygons) * scale2;
-        return a > 0.0 ? std::optional(a) : std::nullopt;
-    }
-    if (const auto& fit = shape.placement.fit; fit && !fit->empty) {
-        // Glyphs and drawings fill about half of the box they are fitted into.
-        const double a = 0.5 * (fit->max.x() - fit->min.x()) * (fit->max.y() - fit->min.y()) * scale2;
-        return a > 0.0 ? std::optional(a) : std::nullopt;
-    }
-    return std::nullopt;
 }
 
 } // namespace ks::doc

@@ -16,11 +16,7 @@ inline constexpr double kBareSourceOpacity = 0.016;
 
 /// Sets count, colour, opacity, particle size and their jitter on `source` from its region (ball,
 /// disk, rectangle or box); a Points source filling a shape passes the shape's area seen from the
-/// front in `frontArea`. Region, name, id and start are left as they are.
+/// front in `frontArea` (unknown: one square unit). Region, name, id and start are left as they are.
 void applyBareSourceLook(Source& source, std::optional<double> frontArea = std::nullopt);
-
-/// About the area `shape` covers seen from the front, in square scene units: a drawn shape's
-/// exactly, a fitted one (text, SVG, image) as half its box; nothing when unknown.
-std::optional<double> frontAreaOf(const Shape& shape);
 
 } // namespace ks::doc

@@ -9,6 +9,7 @@
 #include "document/commands/item_commands.h"
 #include "document/document.h"
 #include "document/scene_builder.h"
+#include "geometry/shape.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "render/particle_view.h"
@@ -55,6 +56,7 @@ private slots:
     void altClickGoesThroughWhatIsUnderThePointer();
     void newSourcesAndForcesCoverTheWholeShot();
     void aBareBallSourceLooksLikeSmoke();
+    void aSourceFromTextIsSizedByTheGlyphs();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -417,6 +419,36 @@ void TestCanvasGestures::aBareBallSourceLooksLikeSmoke()
           blue / inside, white, inside);
     QVERIFY(red > 4.0 * blue);
     QCOMPARE(white, std::size_t(0));
+}
+
+void TestCanvasGestures::aSourceFromTextIsSizedByTheGlyphs()
+{
+    // A text is fitted into a box far wider than its glyphs: a source filling it takes its particle
+    // size from the glyphs' area (measured on the canvas outline), not from the box.
+    m_window->document()->resetScene(doc::Scene{});
+    canvas()->setTextOptions(QStringLiteral("Hi"), QStringLiteral("DejaVu Sans"), 0.5);
+    QTest::keyClick(canvas(), Qt::Key_T);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at(0.0, 0.0));
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    const std::uint32_t text = scene().shapes.front().id;
+    const double glyphs = geometry::area(doc::resolveShape(scene(), 0, QDir::current()).shape);
+    const auto measured = canvas()->shapeArea(text);
+    QVERIFY(measured);
+    QVERIFY2(std::abs(*measured - glyphs) < 0.05 * glyphs,
+             qPrintable(QStringLiteral("%1 vs %2").arg(*measured).arg(glyphs)));
+    const geometry::Bounds& fit = *scene().shapes.front().placement.fit;
+    QVERIFY(glyphs < 0.2 * (fit.max.x() - fit.min.x()) * (fit.max.y() - fit.min.y()));
+
+    canvas()->selectShape(text);
+    m_window->action(QStringLiteral("actionAddSourceFromShape"))->trigger(); // Add > Source from Shape
+    canvas()->selectShape(text);
+    m_window->action(QStringLiteral("actionSourceFromShape"))->trigger(); // Draw > New Source from Shape
+    QCOMPARE(scene().sources.size(), std::size_t(2));
+    for (const doc::Source& s : scene().sources) {
+        QCOMPARE(s.fromShape, std::optional(text));
+        QVERIFY2(std::abs(s.def.size - 4.0 * std::sqrt(*measured / 6000.0)) < 1e-9, qPrintable(QString::number(s.def.size)));
+        QCOMPARE(s.def.color.w(), 0.016);
+    }
 }
 
 QTEST_MAIN(TestCanvasGestures)

@@ -78,20 +78,14 @@ private slots:
 
     void aFilledShapeGetsItsAreasLook()
     {
-        doc::Shape square;
-        square.origin = doc::ShapeOrigin::Drawn;
-        square.polygons.parts.push_back({geometry::Ring{{{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}}}, {}});
-        square.placement.scale = 2.0;
-        QCOMPARE(*doc::frontAreaOf(square), 1.0);
         doc::Source s;
         s.def.shape = sim::SourceShape::Points;
         s.fromShape = 1;
-        doc::applyBareSourceLook(s, doc::frontAreaOf(square));
-        // Four spacings of 6,000 particles over one square unit.
+        doc::applyBareSourceLook(s, 1.5);
+        // Four spacings of 6,000 particles over 1.5 square units.
+        QVERIFY(std::abs(s.def.size - 4.0 * std::sqrt(1.5 / 6000.0)) < 1e-12);
+        doc::applyBareSourceLook(s); // unknown: one square unit
         QVERIFY(std::abs(s.def.size - 4.0 * std::sqrt(1.0 / 6000.0)) < 1e-12);
-        doc::Shape text;
-        text.origin = doc::ShapeOrigin::Text;
-        QVERIFY(!doc::frontAreaOf(text)); // no fit box: unknown
     }
 };
 
