@@ -38,7 +38,8 @@ struct AddContext
 /// keyframes of every kind (position and density on the selected shape, attribute: colour, opacity,
 /// size, velocity) and obstacles (circle, polygon from the selected shape; sphere, box, mesh from
 /// the selected mesh shape: solids in 3D). Each new item gets
-/// sensible defaults in the middle of the view, starts at the playhead, and is one undo step; a
+/// sensible defaults in the middle of the view and is one undo step; sources and forces cover the
+/// whole shot (start 0, no end), keyframes start at the playhead; a
 /// keyframe whose arrival and hold would pass the end extends the scene in that same step. After
 /// it, `added` names the item (the window selects it) and `message` says what happened or why
 /// nothing could be added ("Select a shape on the canvas first").
