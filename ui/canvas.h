@@ -37,7 +37,10 @@ namespace ks::ui {
 /// shape becomes a hole), rectangle, ellipse, text, obstacle (drag a circle from its centre), ball
 /// source (drag from its centre), box source (drag its rectangle). A source that emits from a shape
 /// is drawn as that shape's outline in the source hue; Alt+click picks the next item under the
-/// cursor (the source under its shape).
+/// cursor (the source under its shape; Ctrl+click too, where the window manager takes Alt+click).
+/// The selection wins over what is drawn on top of it: its handles first, then its body (a press
+/// that never becomes a drag picks the topmost item). The one-shot tools (text, obstacle, ball and
+/// box source) hand back to Select after placing, unless Shift is held; Escape always does.
 class Canvas : public QGraphicsView
 {
     Q_OBJECT
@@ -94,6 +97,9 @@ public:
     std::optional<std::uint32_t> addSourceFromSelectedShape();
     /// Adds the selected shape as a target area of density keyframe `keyframe`.
     bool addDensityAreaFromSelectedShape(std::uint32_t keyframe);
+    /// The area shape `id` covers as placed (square scene units, measured on its outline); nothing
+    /// for an unknown or empty shape.
+    std::optional<double> shapeArea(std::uint32_t id) const;
     /// Makes the selected shape a polygon obstacle; its id.
     std::optional<std::uint32_t> addObstacleFromSelectedShape();
     /// Colours the canvas draws with, derived from the widget palette (light and dark read alike).
@@ -122,6 +128,11 @@ signals:
     void itemSelected(ks::doc::ItemKind kind, std::uint32_t id);
     /// A command could not be applied (e.g. an invalid polygon); the message names the field.
     void editRejected(const QString& message);
+    /// The tool changed (a one-shot tool handing back to Select, Escape, setTool).
+    void toolChanged(ks::ui::Canvas::Tool tool);
+    /// Something the status bar should say: which of the items under the pointer Alt+click picked,
+    /// a tool going back to Select.
+    void message(const QString& text);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -145,6 +156,9 @@ private:
     void repick();
     void onChanged(const doc::ChangeEvent& event);
     void finishPolygon(bool asHole);
+    /// After a one-shot tool (text, obstacle, ball and box source) placed `what`: back to Select
+    /// unless Shift is held.
+    void finishOneShot(Qt::KeyboardModifiers modifiers, const QString& what);
     void cancelDraft();
     void updateDraft(QPointF cursor);
     void addDrawnShape(const std::vector<QPointF>& points, const QString& name);
@@ -153,7 +167,10 @@ private:
     std::optional<Selection> itemAt(QPointF scenePos) const;
     /// Everything under the point, topmost first (shapes, obstacles, sources).
     std::vector<Selection> itemsAt(QPointF scenePos) const;
-    void addSourceRegion(QRectF region, bool round);
+    /// "Alt+click: 2 of 3 under the pointer — source “ball”" (cycleKey "Alt+click"), or, for a
+    /// plain click (cycleKey empty), where the pick is and how to get the next.
+    QString stackMessage(const std::vector<Selection>& stack, const Selection& picked, const QString& cycleKey) const;
+    bool addSourceRegion(QRectF region, bool round);
     void drawShapeSource(const doc::Source& src, bool selected);
     std::optional<Handle> handleAt(QPoint widgetPos) const;
     void dragHandle(QPointF scenePos, bool shift);
@@ -188,6 +205,10 @@ private:
     QPointF m_moveTotal;
     QPointF m_offsetAtPress;
     std::optional<Selection> m_other; // selected source region or obstacle (m_selected is empty then)
+    // A press on the selection under another item: the topmost item, picked on release unless the
+    // pointer moved far enough to make it a drag of the selection.
+    std::optional<Selection> m_pendingPick;
+    QPoint m_pressPos; // widget pixel of the last Select press
     std::optional<std::uint32_t> m_focusKeyframe;
     std::optional<Handle> m_dragHandle;
     QPointF m_pressScene;

@@ -192,6 +192,8 @@ void MainWindow::createDocks()
     addDockWidget(Qt::LeftDockWidgetArea, m_canvasDock);
     connect(m_canvas, &Canvas::editRejected, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(m_canvas, &Canvas::message, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 
     m_inspector = new Inspector(m_document, this);
     UndoKeyGuard::install(m_inspector);
@@ -484,6 +486,11 @@ void MainWindow::createActions()
         a->setCheckable(true);
         tools->addAction(a);
         connect(a, &QAction::triggered, this, [this, t] { m_canvas->setTool(t); });
+        // The canvas changes tool by itself too (back to Select after a one-shot tool, Escape).
+        connect(m_canvas, &Canvas::toolChanged, a, [a, t](Canvas::Tool now) {
+            if (now == t)
+                a->setChecked(true);
+        });
         return a;
     };
     tool("actionToolSelect", tr("Se&lect"), QKeySequence(Qt::Key_V), Canvas::Tool::Select)->setChecked(true);
@@ -1032,6 +1039,7 @@ void MainWindow::createAddMenu()
     AddContext context;
     context.currentFrame = [this] { return m_playback->currentFrame(); };
     context.selectedShape = [this] { return m_canvas->selectedShape(); };
+    context.shapeArea = [this](std::uint32_t id) { return m_canvas->shapeArea(id); };
     m_adder = new ItemAdder(m_document, std::move(context), this);
     menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
     QToolBar* bar = m_adder->createToolBar(this);

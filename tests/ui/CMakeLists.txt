@@ -38,6 +38,7 @@ keyswarm_add_test(test_ui_outliner SOURCES test_outliner.cpp authoring_fixture.h
 keyswarm_add_test(test_ui_clipboard SOURCES test_clipboard.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEOUT 600)
+keyswarm_add_test(test_ui_canvas_gestures SOURCES test_canvas_gestures.cpp authoring_fixture.h LIBS ks::ui)
 
 # The real editor binary as a child process under Xvfb with a real window manager (openbox, started
 # by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.
