@@ -1,6 +1,7 @@
 #include "command_line.h"
 
 #include "render/camera.h"
+#include "slurm_scripts.h"
 
 #include <QRegularExpression>
 #include <cmath>
@@ -13,6 +14,18 @@ namespace {
 QString quoted(const QString& s)
 {
     return QLatin1Char('\'') + s + QLatin1Char('\'');
+}
+
+/// What is wrong with a --partition value, on one line: the value quoted, or the character that
+/// cannot be shown (a newline would make the message two lines).
+QString partitionProblem(const QString& value)
+{
+    if (value.isEmpty())
+        return QStringLiteral("nothing");
+    for (const QChar c : value)
+        if (c.unicode() < 0x20 || c.unicode() == 0x7f)
+            return QStringLiteral("a value with ") + sbatchUnsafeCharacter(QString(c));
+    return quoted(value);
 }
 
 [[noreturn]] void fail(const QString& message)
@@ -384,7 +397,9 @@ CommandLine parseCommandLine(const QStringList& args)
         bool dryRun = false;
         const bool help =
             parseCommand(QStringLiteral("farm slurm"), farmCursor, &f.file, [&](const QString& name) {
-                static const QRegularExpression partition(QStringLiteral("^[A-Za-z0-9_.,-]+$"));
+                // \A...\z: '$' would also match before a final newline, which would end the
+                // #SBATCH line early.
+                static const QRegularExpression partition(QStringLiteral("\\A[A-Za-z0-9_.,-]+\\z"));
                 if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
                     f.dir = farmCursor.value(name);
                 } else if (name == QLatin1String("--chunk")) {
@@ -396,7 +411,7 @@ CommandLine parseCommandLine(const QStringList& args)
                         fail(name +
                              QStringLiteral(
                                  ": expected a Slurm partition name (letters, digits, _ . - ,), got ") +
-                             quoted(f.partition));
+                             partitionProblem(f.partition));
                 } else if (name == QLatin1String("--threads")) {
                     f.threads = static_cast<int>(parseCount(name, farmCursor.value(name), 1, kMaxThreads));
                 } else if (name == QLatin1String("--frames")) {

@@ -124,13 +124,13 @@ SlurmScriptDef scriptDefOf(const FarmArgs& args)
     def.keyswarm = QCoreApplication::applicationFilePath();
     def.document = document.path;
     def.dir = QDir::cleanPath(QFileInfo(args.dir).absoluteFilePath());
-    // #SBATCH lines are not shell words: a space or a '%' (a file name pattern there) would break
-    // the log paths and --chdir.
-    static const QRegularExpression unsafe(QStringLiteral("[\\s%]"));
-    if (unsafe.match(def.dir).hasMatch())
-        throw FarmError{QStringLiteral("-o: %1: Slurm's #SBATCH lines cannot hold a path with spaces or "
-                                       "'%'; choose another folder")
-                            .arg(def.dir)};
+    // The folder goes into the #SBATCH --chdir and --output lines, which sbatch reads, not bash: a
+    // '#' there ends the path (the logs would land beside the folder, over a file of that name), a
+    // quote or '\\' is sbatch's own syntax, '%' a file name pattern, a newline another line.
+    if (const QString bad = sbatchUnsafeCharacter(def.dir); !bad.isEmpty())
+        throw FarmError{QStringLiteral("-o: %1: Slurm's #SBATCH lines cannot hold a path with %2 (nor spaces, "
+                                       "control characters, %, #, quotes or \\); choose another folder")
+                            .arg(def.dir, bad)};
     for (const char* sub : {render::kFarmCacheFolder, render::kFarmFramesFolder}) {
         const QString taken = QDir(def.dir).filePath(QLatin1String(sub));
         if (QFileInfo::exists(taken))

@@ -37,6 +37,23 @@ QString slurmLogFolder(const QString& dir)
     return QDir(slurmFolder(dir)).filePath(QStringLiteral("logs"));
 }
 
+QString sbatchUnsafeCharacter(const QString& value)
+{
+    for (const QChar c : value) {
+        if (c == QLatin1Char('\n') || c == QLatin1Char('\r'))
+            return QStringLiteral("a newline");
+        if (c == QLatin1Char('\t'))
+            return QStringLiteral("a tab");
+        if (c.isSpace())
+            return QStringLiteral("a space");
+        if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format)
+            return QStringLiteral("the control character U+%1").arg(c.unicode(), 4, 16, QLatin1Char('0'));
+        if (QStringView(u"#%\"'\\").contains(c))
+            return QStringLiteral("'%1'").arg(c);
+    }
+    return {};
+}
+
 QString shellQuoted(const QString& text)
 {
     QString quoted = text;

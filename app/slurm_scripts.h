@@ -45,6 +45,12 @@ std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def);
 QString slurmFolder(const QString& dir);
 QString slurmLogFolder(const QString& dir);
 
+/// The first character of `value` that an `#SBATCH` line cannot carry, described for a message
+/// ("'#'", "a newline", "a space"), or "" when there is none. sbatch reads those lines itself, not
+/// bash: it ends a value at '#' or white space, takes quotes and '\' as its own syntax and '%' as a
+/// file name pattern, and a control character would start another line.
+QString sbatchUnsafeCharacter(const QString& value);
+
 /// `text` quoted for bash: 'text', with each ' spelled '\''.
 QString shellQuoted(const QString& text);
 

@@ -681,7 +681,25 @@ private slots:
         QTest::newRow("frame too large") << QStringList{"farm", "slurm", huge, "-o", dir, "--chunk", "2"}
                                          << "huge.keyswarm: settings: a 9000x9000 frame is too large";
         QTest::newRow("space in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a b", "--chunk", "2"}
-                                     << "#SBATCH lines cannot hold a path with spaces";
+                                     << "#SBATCH lines cannot hold a path with a space";
+        // Issue 29: sbatch cut "#SBATCH --output=DIR/notes.txt#v2/..." at '#', so every job's log
+        // overwrote DIR/notes.txt; quotes and '\' broke the jobs. Each is refused, naming it.
+        QTest::newRow("hash in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/notes.txt#v2", "--chunk", "2"}
+                                    << "-o: " + dir + "/notes.txt#v2: Slurm's #SBATCH lines cannot hold a path with '#'";
+        QTest::newRow("double quote in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\"b", "--chunk", "2"}
+                                            << "cannot hold a path with '\"'";
+        QTest::newRow("backslash in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\\b", "--chunk", "2"}
+                                         << "cannot hold a path with '\\'";
+        QTest::newRow("quote in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/it's", "--chunk", "2"}
+                                     << "cannot hold a path with '''";
+        QTest::newRow("newline in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\nb", "--chunk", "2"}
+                                       << "cannot hold a path with a newline";
+        QTest::newRow("newline after the partition")
+            << slurm + QStringList{"--chunk", "2", "--partition", "shots\n"}
+            << "--partition: expected a Slurm partition name (letters, digits, _ . - ,), got a value with a newline";
+        QTest::newRow("a line after the partition")
+            << slurm + QStringList{"--chunk", "2", "--partition", "shots\n#SBATCH --output=/tmp/x"}
+            << "--partition: expected a Slurm partition name";
         QTest::newRow("finish without dir")
             << QStringList{"farm", "finish"} << "farm finish: missing the farm folder";
         QTest::newRow("chunk manifest without cache")

@@ -210,5 +210,22 @@ status=$?
 set -e
 ((status == 1)) || fail "d: status $status for a partition sbatch refuses"
 grep -q 'sbatch .*/d/slurm/simulate.sh: .*invalid partition' "$work/d.err" || fail "d: $(cat "$work/d.err")"
+# Issue 29: '#' in the farm folder. Slurm cut "#SBATCH --output=.../notes.txt#v2/slurm/logs/..." at
+# '#', so every job's log overwrote the user's notes.txt beside the folder. Refused before sbatch:
+# status 2, one line naming -o and the '#', notes.txt untouched, no job submitted.
+mkdir "$work/e"
+echo "the user's own notes" > "$work/e/notes.txt"
+before_jobs=$(squeue -h -t all -o %i | wc -l)
+set +e
+"$keyswarm" farm slurm "$document" -o "$work/e/notes.txt#v2" --frames 0-1 --chunk 1 --submit 2> "$work/e.err"
+status=$?
+set -e
+((status == 2)) || fail "e: status $status for -o with '#': $(cat "$work/e.err")"
+[[ $(wc -l < "$work/e.err") -eq 1 ]] && grep -q "^keyswarm: -o: .*'#'" "$work/e.err" || fail "e: $(cat "$work/e.err")"
+[[ $(cat "$work/e/notes.txt") == "the user's own notes" ]] || fail "e: notes.txt was overwritten"
+[[ ! -e "$work/e/notes.txt#v2" ]] || fail "e: the folder was made"
+[[ $(squeue -h -t all -o %i | wc -l) -eq $before_jobs ]] || fail "e: a job was submitted"
+
 echo "PASS: the frames and manifests rendered through Slurm are byte-identical to a local render;"
-echo "PASS: a failed simulation cancels its chunks and finish; a refused submission is status 1"
+echo "PASS: a failed simulation cancels its chunks and finish; a refused submission is status 1;"
+echo "PASS: a farm folder with '#' is refused (status 2) and the file beside it is untouched"
