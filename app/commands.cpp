@@ -17,6 +17,7 @@
 #include "importers/import_error.h"
 #include "progress_reporter.h"
 #include "quiet_stderr.h"
+#include "render/cache_entry.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
 #include "render/farm_plan.h"
@@ -49,6 +50,12 @@
 namespace ks::app {
 
 namespace {
+
+/// A cache's manifest.json: far above what 1M frames take (~200 bytes each).
+constexpr qint64 kMaxManifestBytes = 1LL << 30;
+/// A cache PLY: the largest vertex count with its header.
+constexpr qint64 kMaxPlyBytes =
+    static_cast<qint64>(render::PlyReader::kMaxVertices) * render::PlyWriter::kVertexBytes + 4096;
 
 /// `text` with every control character spelled as an escape (a key may hold a NUL or a newline), so
 /// an error is always exactly one line and never cut short.
@@ -252,7 +259,8 @@ int runJob(const render::ExportDef& def, const OutputArgs& out, const render::Ex
     ProgressSummary summary;
     summary.done = result.framesWritten;
     summary.total = def.lastFrame - def.firstFrame + 1;
-    const QString manifest = QDir(def.outputDir).filePath(QStringLiteral("manifest.json"));
+    // A chunk's manifest is manifest-A-B.json: name the file that was written.
+    const QString manifest = QDir(def.outputDir).filePath(def.manifestName);
     if (result.ok) {
         summary.text = QStringLiteral("%1 frames written to %2").arg(result.framesWritten).arg(def.outputDir);
         progress.finish(summary);
@@ -381,15 +389,24 @@ int renderFromCache(const RenderArgs& args)
     const QString manifestPath = cacheDir.filePath(QStringLiteral("manifest.json"));
     if (!QFileInfo(args.fromCache).isDir())
         throw InputError{QStringLiteral("--from-cache: %1: no such folder").arg(args.fromCache)};
-    QFile manifestFile(manifestPath);
-    if (!manifestFile.open(QIODevice::ReadOnly))
-        throw InputError{QStringLiteral("%1: cannot read (is %2 an export folder written with --ply?)")
-                             .arg(manifestPath, args.fromCache)};
+    QString reason;
+    // The manifest and every PLY are entries of the cache: regular files inside its folder, never a
+    // FIFO (which would block for ever) or a link that leads out.
+    const std::optional<QByteArray> manifestBytes =
+        render::CacheEntry::read(args.fromCache, QStringLiteral("manifest.json"), kMaxManifestBytes, &reason);
+    if (!manifestBytes)
+        throw InputError{QStringLiteral("%1: cannot read: %2 (is %3 an export folder written with --ply?)")
+                             .arg(manifestPath, reason, args.fromCache)};
     QJsonParseError parseError;
-    const QJsonDocument json = QJsonDocument::fromJson(manifestFile.readAll(), &parseError);
-    if (json.isNull() || !json.isObject())
-        throw InputError{
-            QStringLiteral("%1: not a JSON object (%2)").arg(manifestPath, parseError.errorString())};
+    const QJsonDocument json = QJsonDocument::fromJson(*manifestBytes, &parseError);
+    if (json.isNull())
+        throw InputError{QStringLiteral("%1: not a JSON object (%2 at byte %3)")
+                             .arg(manifestPath, parseError.errorString())
+                             .arg(parseError.offset)};
+    if (!json.isObject())
+        throw InputError{QStringLiteral("%1: not a JSON object but an array (an export manifest is one "
+                                        "object with \"format\": \"keyswarm-export\")")
+                             .arg(manifestPath)};
     QString error;
     const std::optional<render::ExportManifest> cache =
         render::ExportManifest::fromJson(json.object(), &error);
@@ -422,18 +439,20 @@ int renderFromCache(const RenderArgs& args)
                                  .arg(cache->complete ? QString()
                                                       : QStringLiteral(", written by an export "
                                                                        "that stopped early"))};
-        const QString path = cacheDir.filePath(it->second.ply);
-        const QFileInfo info(path);
-        if (!info.isFile())
-            throw InputError{QStringLiteral("%1: no such file (listed in %2)").arg(path, manifestPath)};
+        const std::optional<render::CacheEntry> entry =
+            render::CacheEntry::check(args.fromCache, it->second.ply, &reason);
+        if (!entry)
+            throw InputError{QStringLiteral("%1: %2 (listed in %3)")
+                                 .arg(cacheDir.filePath(it->second.ply), reason, manifestPath)};
+        const QString& path = entry->path;
         const qint64 expected =
             render::PlyWriter::header(it->second.particleCount).size() +
             static_cast<qint64>(it->second.particleCount) * render::PlyWriter::kVertexBytes;
-        if (info.size() != expected)
+        if (entry->size != expected)
             throw InputError{QStringLiteral("%1: %2 bytes, but %3 particles take %4 bytes (truncated, or not "
                                             "the file the manifest lists)")
                                  .arg(path)
-                                 .arg(info.size())
+                                 .arg(entry->size)
                                  .arg(it->second.particleCount)
                                  .arg(expected)};
     }
@@ -481,7 +500,12 @@ int renderFromCache(const RenderArgs& args)
     const auto source = [&](std::int64_t frame, render::ParticleView& view, QString* sourceError) {
         const render::ManifestFrame& entry = frames.at(frame);
         const QString path = cacheDir.filePath(entry.ply);
-        current = render::PlyReader::read(path, sourceError);
+        QString problem;
+        const std::optional<QByteArray> bytes = render::CacheEntry::read(
+            args.fromCache, entry.ply, kMaxPlyBytes, &problem);
+        current = bytes ? render::PlyReader::decode(*bytes, &problem) : std::nullopt;
+        if (!current)
+            *sourceError = path + QStringLiteral(": ") + problem;
         if (current && current->count() != entry.particleCount) {
             *sourceError = QStringLiteral("%1: holds %2 particles, %3 says %4")
                                .arg(path)
@@ -568,12 +592,24 @@ int runQuick(const QuickArgs& args)
     return guarded(where, [&] {
         std::optional<doc::Scene> built;
         std::optional<sim::SceneDef> builtDef;
-        {
+        try {
             const QuietStderr quiet;
             built = doc::quickScene(target);
             // Imported first, so a target that cannot be formed is reported before anything is
             // saved. quickScene stores absolute asset paths, so the base folder does not matter.
             builtDef = doc::toSceneDef(*built, QDir::current());
+        } catch (const doc::DocumentError& e) {
+            // The target is quick's one shape: its JSON path means nothing without a document,
+            // and the file is already named once in front (`where`), not a second time.
+            if (!e.path().startsWith(QLatin1String("shapes[0]")))
+                throw;
+            QString message = e.message();
+            for (const QString& name : {where, QFileInfo(where).absoluteFilePath()})
+                if (message.startsWith(name + QStringLiteral(": "))) {
+                    message = message.mid(name.size() + 2);
+                    break;
+                }
+            throw InputError{where + QStringLiteral(": ") + message};
         }
         const doc::Scene& scene = *built;
         const sim::SceneDef& simDef = *builtDef;

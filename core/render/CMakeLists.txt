@@ -1,5 +1,6 @@
 target_sources(keyswarm_core PRIVATE
     atomic_file.h atomic_file.cpp
+    cache_entry.h cache_entry.cpp
     camera.h camera.cpp
     camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp

@@ -5,6 +5,8 @@
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <cmath>
+#include <tuple>
 #include <utility>
 
 namespace ks::render {
@@ -16,6 +18,8 @@ QJsonValue integer(std::int64_t v)
 {
     return QJsonValue(static_cast<double>(v));
 }
+
+constexpr double kMaxExactInteger = 9007199254740992.0; // 2^53
 
 /// A manifest only names files beside it: a path ("../x", "/etc/passwd", "a/b") would let a cache
 /// folder make `render --from-cache` read anything on the machine.
@@ -34,7 +38,9 @@ bool readInteger(const QJsonObject& json, const char* key, const QString& where,
 {
     const QJsonValue v = json.value(QLatin1String(key));
     const double d = v.toDouble(-1.5);
-    if (!v.isDouble() || d != static_cast<double>(static_cast<std::int64_t>(d))) {
+    // Within +-2^53 before the cast: a cast of 1e300 to an integer is undefined.
+    if (!v.isDouble() || !(std::fabs(d) <= kMaxExactInteger) ||
+        d != static_cast<double>(static_cast<std::int64_t>(d))) {
         if (error)
             *error = QStringLiteral("%1%2: must be an integer").arg(where, QLatin1String(key));
         return false;
@@ -261,36 +267,62 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
     if (json.value("version").toInt(-1) != kVersion)
         return fail(QStringLiteral("version: expected %1").arg(kVersion));
     ExportManifest m;
-    m.generator = json.value("generator").toString();
-    m.scene = json.value("scene").toString();
-    m.sceneHash = json.value("sceneHash").toString();
+    for (const auto& [key, target] : {std::pair{"generator", &m.generator}, std::pair{"scene", &m.scene},
+                                      std::pair{"sceneHash", &m.sceneHash}, std::pair{"video", &m.video},
+                                      std::pair{"stopReason", &m.stopReason}}) {
+        const QJsonValue value = json.value(QLatin1String(key));
+        if (!value.isUndefined() && !value.isString())
+            return fail(QStringLiteral("%1: must be a string").arg(QLatin1String(key)));
+        *target = value.toString();
+    }
     std::int64_t v = 0;
     const QString top;
-    for (auto [key, target] : {std::pair<const char*, int*>{"fps", &m.fps}, {"width", &m.width},
-                               {"height", &m.height}}) {
+    // The ranges an export can write (ExportDef::validate, Camera::kMaxSide).
+    for (auto [key, target, most] : {std::tuple<const char*, int*, int>{"fps", &m.fps, kMaxFps},
+                                     {"width", &m.width, Camera::kMaxSide},
+                                     {"height", &m.height, Camera::kMaxSide}}) {
         if (!readInteger(json, key, top, v, error))
             return std::nullopt;
+        if (v < 1 || v > most)
+            return fail(QStringLiteral("%1: %2 is outside 1..%3").arg(QLatin1String(key)).arg(v).arg(most));
         *target = static_cast<int>(v);
     }
     if (!readInteger(json, "firstFrame", top, m.firstFrame, error) ||
         !readInteger(json, "lastFrame", top, m.lastFrame, error) ||
         !readInteger(json, "particleCount", top, v, error))
         return std::nullopt;
+    if (v < 0)
+        return fail(QStringLiteral("particleCount: must not be negative"));
     m.particleCount = static_cast<std::uint64_t>(v);
-    const QJsonArray frameArray = json.value("frames").toArray();
+    const QJsonValue framesValue = json.value("frames");
+    if (!framesValue.isArray())
+        return fail(QStringLiteral("frames: must be a list"));
+    const QJsonArray frameArray = framesValue.toArray();
     for (qsizetype i = 0; i < frameArray.size(); ++i) {
-        const QJsonObject o = frameArray[i].toObject();
         const QString where = QStringLiteral("frames[%1].").arg(i);
+        if (!frameArray[i].isObject())
+            return fail(QStringLiteral("frames[%1]: must be an object").arg(i));
+        const QJsonObject o = frameArray[i].toObject();
         ManifestFrame f;
         if (!readInteger(o, "frame", where, f.frame, error) ||
             !readInteger(o, "particleCount", where, v, error))
             return std::nullopt;
+        if (f.frame < 0 || f.frame > kMaxFrameNumber)
+            return fail(QStringLiteral("%1frame: %2 is outside 0..%3").arg(where).arg(f.frame).arg(kMaxFrameNumber));
+        if (v < 0)
+            return fail(where + QStringLiteral("particleCount: must not be negative"));
         f.particleCount = static_cast<std::uint64_t>(v);
-        f.png = o.value("png").toString();
-        f.ply = o.value("ply").toString();
-        f.csv = o.value("csv").toString();
-        f.exr = o.value("exr").toString();
-        f.vdb = o.value("vdb").toString();
+        // A file key is absent or names a file: "" or a number is a damaged entry, not "no file".
+        for (const auto& [key, name] : {std::pair{"png", &f.png}, std::pair{"ply", &f.ply}, std::pair{"csv", &f.csv},
+                                        std::pair{"exr", &f.exr}, std::pair{"vdb", &f.vdb}}) {
+            const QJsonValue value = o.value(QLatin1String(key));
+            if (value.isUndefined())
+                continue;
+            if (!value.isString() || value.toString().isEmpty())
+                return fail(QStringLiteral("%1%2: must be a file name (a non-empty string)")
+                                .arg(where, QLatin1String(key)));
+            *name = value.toString();
+        }
         if (o.contains("view3d")) {
             Camera3D v;
             if (!view3dFromJson(o.value("view3d").toObject(), where + QStringLiteral("view3d."), v, error))
@@ -321,7 +353,6 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
             return std::nullopt;
         m.keyframes.push_back(k);
     }
-    m.video = json.value("video").toString();
     if (json.contains("camera")) {
         m.camera = cameraFromJson(json.value("camera").toObject(), error);
         if (!m.camera)
@@ -346,7 +377,6 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         if (!readInteger(json, "stoppedAtFrame", top, stopped, error))
             return std::nullopt;
         m.stoppedAtFrame = stopped;
-        m.stopReason = json.value("stopReason").toString();
     }
     return m;
 }

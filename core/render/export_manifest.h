@@ -44,6 +44,10 @@ struct ExportManifest
 {
     /// Bumped whenever a field changes meaning.
     static constexpr int kVersion = 1;
+    /// What fromJson accepts: the ranges an export writes (ExportDef::validate; the command line's
+    /// largest frame number).
+    static constexpr int kMaxFps = 1000;
+    static constexpr std::int64_t kMaxFrameNumber = 1'000'000;
 
     QString generator; ///< e.g. "Keyswarm 0.1.0"
     QString scene;     ///< the document's file name, if any
