@@ -3,6 +3,7 @@
 #include "render/atomic_file.h"
 
 #include <QBuffer>
+#include <QDir>
 #include <QImageWriter>
 
 #if defined(KEYSWARM_HAVE_LIBDEFLATE)
@@ -166,18 +167,13 @@ QByteArray encodePng(const QImage& image, QString* error, int compression)
 
 bool writePng(const QImage& image, const QString& path, QString* error, int compression)
 {
-    return writeFileAtomically(
-        path,
-        [&](QIODevice& device, QString* writeError) {
-            const QByteArray bytes = encodePng(image, writeError, compression);
-            if (bytes.isEmpty())
-                return false;
-            if (device.write(bytes) == bytes.size())
-                return true;
-            *writeError = device.errorString();
-            return false;
-        },
-        error);
+    QString encodeError;
+    const QByteArray bytes = encodePng(image, &encodeError, compression);
+    if (bytes.isEmpty())
+        return setError(error, QStringLiteral("cannot write '%1': %2").arg(QDir::toNativeSeparators(path), encodeError));
+    // The same path as PLY and VDB, so a full disk says why ("No space left on device"), not
+    // Qt's "Unknown error".
+    return writeFileAtomically(path, bytes, error);
 }
 
 } // namespace ks::render

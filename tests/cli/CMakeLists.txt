@@ -58,3 +58,13 @@ keyswarm_add_test(test_cli_volumes
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_volumes keyswarm)
+
+# Issue 29: a cache is read only through regular files inside its folder (links leading out,
+# FIFOs, devices and bad frame entries refused at once), by the binary and by the Blender add-on;
+# the messages of a full disk, an interrupted chunk and a mesh over the size limit.
+keyswarm_add_test(test_cli_cache_paths
+    SOURCES test_cli_cache_paths.cpp cli_runner.h hostile_caches.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_cache_paths keyswarm)
