@@ -15,9 +15,11 @@
 # `blender --python /usr/share/keyswarm/blender/keyswarm_cache.py`.
 
 import array
+import errno
 import json
 import math
 import os
+import stat
 import sys
 from collections import OrderedDict
 
@@ -51,6 +53,16 @@ SHADER_COLOR = "keyswarm_color"
 
 # Frames decoded lately, so scrubbing back and forth does not re-read the files.
 PLY_CACHE_FRAMES = 16
+
+# What a manifest may say: the ranges Keyswarm writes and reads back (ExportManifest::fromJson,
+# Camera::kMaxSide, PlyReader::kMaxVertices). All within Blender's own ranges (frames up to
+# 1048574, fps up to 32767), which would otherwise clamp a value without a word.
+MAX_FPS = 1000
+MAX_FRAME = 1000000
+MAX_SIDE = 16384
+MAX_PARTICLES = 20000000
+MAX_MANIFEST_BYTES = 1 << 30
+MAX_PLY_BYTES = 64 * MAX_PARTICLES + 65536
 
 # PLY scalar types -> (array typecode, bytes). Python's array module, not numpy: Debian's Blender
 # runs on the system Python, which need not have numpy.
@@ -87,18 +99,79 @@ def interleave(columns):
     return out
 
 
-def read_ply(path):
+def file_kind(mode):
+    """What a file that is not a regular one is, for "not a regular file (...)"."""
+    if stat.S_ISDIR(mode):
+        return "a directory"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a plain file"
+
+
+def resolve_entry(folder, name, listed_in=None):
+    """folder/name, checked as a cache entry: it exists, resolves (links followed) to a place inside
+    the folder, and is a regular file. Returns (path as shown, resolved path, size). Nothing about
+    a link's target is said: a cache must not tell what lies outside it. A FIFO or a device would
+    block a reader for ever."""
+    path = os.path.join(folder, name)
+    where = " (listed in %s)" % listed_in if listed_in else ""
+    if not os.path.exists(path):
+        raise CacheError("%s: no such file%s" % (path, where))
+    root = os.path.realpath(folder)
+    resolved = os.path.realpath(path)
+    try:
+        inside = resolved != root and os.path.commonpath([root, resolved]) == root
+    except ValueError:  # another drive (Windows)
+        inside = False
+    if not inside:
+        raise CacheError("%s: leads outside the cache folder (a symbolic link); refused%s" % (path, where))
+    try:
+        st = os.stat(resolved)
+    except OSError as e:
+        raise CacheError("%s: cannot read (%s)%s" % (path, e.strerror, where))
+    if not stat.S_ISREG(st.st_mode):
+        raise CacheError("%s: not a regular file (%s)%s" % (path, file_kind(st.st_mode), where))
+    return path, resolved, st.st_size
+
+
+def read_entry(folder, name, limit, listed_in=None):
+    """The bytes of a cache entry (see resolve_entry), opened without following a link and without
+    blocking, and checked again once open, so a file swapped for a FIFO or a link after the check
+    is refused too."""
+    path, resolved, _ = resolve_entry(folder, name, listed_in)
+    where = " (listed in %s)" % listed_in if listed_in else ""
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_BINARY", 0)
+    try:
+        fd = os.open(resolved, flags)
+    except OSError as e:
+        if e.errno == errno.ELOOP:
+            raise CacheError("%s: leads outside the cache folder (a symbolic link); refused%s" % (path, where))
+        raise CacheError("%s: cannot read (%s)%s" % (path, e.strerror, where))
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(f.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            raise CacheError("%s: not a regular file (%s)%s" % (path, file_kind(st.st_mode), where))
+        if st.st_size > limit:
+            raise CacheError("%s: %d bytes, more than a cache file may hold (%d)%s"
+                             % (path, st.st_size, limit, where))
+        try:
+            return path, f.read(limit + 1)
+        except OSError as e:
+            raise CacheError("%s: cannot read (%s)%s" % (path, e.strerror, where))
+
+
+def read_ply(folder, name, listed_in=None):
     """The particles of one binary PLY frame, keyed by attribute name: `position`, `color`
     (linear RGB and opacity) and `velocity` interleaved, `size`, `opacity` and `id` per particle.
 
     Properties are found by name, so files with extra or reordered properties read as well; the
     exact floats Keyswarm writes (size, opacity, linear_red/green/blue) are preferred over the
     8-bit colour, which is only the fallback."""
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
+    path, data = read_entry(folder, name, MAX_PLY_BYTES, listed_in)
     end = data.find(b"end_header\n")
     if not data.startswith(b"ply\n") or end < 0:
         raise CacheError("%s: not a PLY file (no 'ply' ... 'end_header' header)" % path)
@@ -117,6 +190,8 @@ def read_ply(path):
                                  % (path, number, line))
             byte_order = "little" if words[1] == "binary_little_endian" else "big"
         elif words[0] == "element" and len(words) == 3 and words[2].isdigit():
+            if not elements and int(words[2]) > MAX_PARTICLES:
+                raise CacheError("%s: header line %d: %s vertices, more than %d" % (path, number, words[2], MAX_PARTICLES))
             elements.append((words[1], int(words[2]), []))
         elif words[0] == "property" and len(elements) > 1:
             continue  # elements after the vertices (faces, edges) are never read
@@ -224,59 +299,145 @@ def check_view3d(view, where):
                          "view direction" % where)
 
 
-def read_manifest(path):
-    """The manifest as a dict, checked for what the importer needs: the frames and their PLYs."""
-    try:
-        with open(path, "r", encoding="utf-8") as f:
-            manifest = json.load(f)
-    except FileNotFoundError:
-        raise CacheError("%s: no such file (a Keyswarm cache folder holds manifest.json; write one "
-                         "with `keyswarm render FILE -o DIR --ply`)" % path)
-    except OSError as e:
-        raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
-    except (ValueError, UnicodeDecodeError) as e:
-        raise CacheError("%s: not valid JSON (%s)" % (path, e))
-    if not isinstance(manifest, dict) or manifest.get("format") != MANIFEST_FORMAT:
-        raise CacheError("%s: format: expected \"%s\"" % (path, MANIFEST_FORMAT))
-    if manifest.get("version") != MANIFEST_VERSION:
-        raise CacheError("%s: version: expected %d" % (path, MANIFEST_VERSION))
+def check_integer(value, where, low, high):
+    if not is_integer(value) or not low <= value <= high:
+        raise CacheError("%s: must be an integer in %d..%d" % (where, low, high))
+
+
+def check_string(manifest, key, where):
+    if key in manifest and not isinstance(manifest[key], str):
+        raise CacheError("%s%s: must be a string" % (where, key))
+
+
+def check_file_name(entry, key, where):
+    """A file key of a frame entry: absent, or a plain non-empty name inside the cache folder."""
+    if key not in entry:
+        return None
+    name = entry[key]
+    if not isinstance(name, str) or name in ("", ".", "..") or "/" in name or "\\" in name or \
+            any(ord(c) < 0x20 for c in name):
+        raise CacheError("%s%s: must be a plain file name inside the cache folder" % (where, key))
+    return name
+
+
+def check_look(look, where):
+    """The manifest's `render` object, as RenderSettings::validate checks it."""
+    if not isinstance(look, dict):
+        raise CacheError("%s: must be an object" % where)
+    background = look.get("background")
+    if not isinstance(background, list) or len(background) != 4 or \
+            not all(is_number(c) and 0.0 <= c <= 1.0 for c in background):
+        raise CacheError("%s.background: must be 4 numbers in [0, 1] (linear RGBA)" % where)
+    if look.get("blend") not in ("additive", "alpha"):
+        raise CacheError("%s.blend: expected \"additive\" or \"alpha\"" % where)
+    for key, low, high in (("softness", 0.0, 1.0), ("exposure", 0.0, math.inf),
+                           ("sizeMultiplier", 0.0, math.inf), ("minRadiusPx", 0.0, 1024.0)):
+        value = look.get(key)
+        if not is_number(value) or not low <= value <= high:
+            raise CacheError("%s.%s: must be a number in [%g, %g]" % (where, key, low, high))
+
+
+def check_manifest(manifest, path):
+    """The whole manifest, before anything is made in Blender: every value the importer uses has
+    the type and range Keyswarm writes, so a bad one is one CacheError, not a traceback half-way
+    through building the scene."""
+    where = "%s: " % path
+    if not isinstance(manifest, dict):
+        raise CacheError("%s: not a JSON object but %s (an export manifest is one object with "
+                         "\"format\": \"%s\")" % (path, "an array" if isinstance(manifest, list)
+                                                    else "a single value", MANIFEST_FORMAT))
+    if manifest.get("format") != MANIFEST_FORMAT:
+        raise CacheError("%sformat: expected \"%s\"" % (where, MANIFEST_FORMAT))
+    if not is_integer(manifest.get("version")) or manifest["version"] != MANIFEST_VERSION:
+        raise CacheError("%sversion: expected %d" % (where, MANIFEST_VERSION))
+    for key in ("generator", "scene", "sceneHash", "video", "stopReason"):
+        check_string(manifest, key, where)
+    check_integer(manifest.get("fps"), where + "fps", 1, MAX_FPS)
+    for key in ("width", "height"):
+        check_integer(manifest.get(key), where + key, 1, MAX_SIDE)
+    for key in ("firstFrame", "lastFrame", "stoppedAtFrame"):
+        if key in manifest:
+            check_integer(manifest[key], where + key, 0, MAX_FRAME)
+    if "particleCount" in manifest:
+        check_integer(manifest["particleCount"], where + "particleCount", 0, MAX_PARTICLES)
+    if "complete" in manifest and not isinstance(manifest["complete"], bool):
+        raise CacheError("%scomplete: must be true or false" % where)
+    if "voxelSize" in manifest and (not is_number(manifest["voxelSize"]) or manifest["voxelSize"] <= 0):
+        raise CacheError("%svoxelSize: must be a positive number" % where)
+    keyframes = manifest.get("keyframes", [])
+    if not isinstance(keyframes, list):
+        raise CacheError("%skeyframes: must be a list" % where)
+    for i, key in enumerate(keyframes):
+        at = "%skeyframes[%d]" % (where, i)
+        if not isinstance(key, dict):
+            raise CacheError("%s: must be an object" % at)
+        for name in ("id", "name", "kind"):
+            check_string(key, name, at + ".")
+        for name in ("activationFrame", "arrivalFrame"):
+            if not is_integer(key.get(name)):
+                raise CacheError("%s.%s: must be an integer" % (at, name))
     frames = manifest.get("frames")
     if not isinstance(frames, list):
-        raise CacheError("%s: frames: must be a list" % path)
+        raise CacheError("%sframes: must be a list" % where)
     plys, counts = {}, {}
     for i, entry in enumerate(frames):
-        if not isinstance(entry, dict) or not is_integer(entry.get("frame")):
-            raise CacheError("%s: frames[%d].frame: must be an integer" % (path, i))
-        name = entry.get("ply")
+        at = "%sframes[%d]" % (where, i)
+        if not isinstance(entry, dict):
+            raise CacheError("%s: must be an object" % at)
+        check_integer(entry.get("frame"), at + ".frame", 0, MAX_FRAME)
+        check_integer(entry.get("particleCount"), at + ".particleCount", 0, MAX_PARTICLES)
+        for key in ("png", "csv", "exr", "vdb"):
+            check_file_name(entry, key, at + ".")
+        if "view3d" in entry:
+            check_view3d(entry["view3d"], at + ".view3d")
+        name = check_file_name(entry, "ply", at + ".")
         if name is None:
             continue
-        if not isinstance(name, str) or name in ("", ".", "..") or "/" in name or "\\" in name:
-            raise CacheError("%s: frames[%d].ply: must be a plain file name inside the cache folder"
-                             % (path, i))
-        if not is_integer(entry.get("particleCount")) or entry["particleCount"] < 0:
-            raise CacheError("%s: frames[%d].particleCount: must be a count" % (path, i))
+        if entry["frame"] in plys:
+            raise CacheError("%s.frame: frame %d is listed twice" % (at, entry["frame"]))
+        if name in counts and counts[name] != entry["particleCount"]:
+            raise CacheError("%s.particleCount: %s is listed with another count before" % (at, name))
         plys[entry["frame"]] = name
         counts[name] = entry["particleCount"]
     if not plys:
         raise CacheError("%s: lists no PLY files (render with --ply to write a particle cache)" % path)
-    for key in ("fps", "width", "height"):
-        if not is_integer(manifest.get(key)) or manifest[key] < 1:
-            raise CacheError("%s: %s: must be a positive integer" % (path, key))
     camera = manifest.get("camera")
     if camera is not None:
-        for key in ("centerX", "centerY", "visibleHeight", "width", "height"):
-            if not isinstance(camera.get(key) if isinstance(camera, dict) else None, (int, float)):
-                raise CacheError("%s: camera.%s: must be a number" % (path, key))
-        if camera["visibleHeight"] <= 0 or camera["width"] < 1 or camera["height"] < 1:
-            raise CacheError("%s: camera: visibleHeight, width and height must be positive" % path)
+        if not isinstance(camera, dict):
+            raise CacheError("%scamera: must be an object" % where)
+        for key in ("centerX", "centerY", "visibleHeight"):
+            if not is_number(camera.get(key)):
+                raise CacheError("%scamera.%s: must be a number" % (where, key))
+        if camera["visibleHeight"] <= 0:
+            raise CacheError("%scamera.visibleHeight: must be positive" % where)
+        for key in ("width", "height"):
+            check_integer(camera.get(key), where + "camera." + key, 1, MAX_SIDE)
         if "view3d" in camera:
-            check_view3d(camera["view3d"], "%s: camera.view3d" % path)
-    for i, entry in enumerate(frames):
-        if "view3d" in entry:
-            check_view3d(entry["view3d"], "%s: frames[%d].view3d" % (path, i))
+            check_view3d(camera["view3d"], "%scamera.view3d" % where)
+    if "view3d" in (camera or {}) or any("view3d" in e for e in frames):
+        if camera is None or "view3d" not in camera:
+            raise CacheError("%sframes: a camera move (frames[].view3d) needs camera.view3d" % where)
+    if "render" in manifest:
+        check_look(manifest["render"], where + "render")
+    return plys, counts
+
+
+def read_manifest(path):
+    """The manifest as a dict, checked whole (check_manifest), with what the importer needs: the
+    frames and their PLYs."""
+    folder, name = os.path.split(path)
+    if not os.path.exists(path):
+        raise CacheError("%s: no such file (a Keyswarm cache folder holds manifest.json; write one "
+                         "with `keyswarm render FILE -o DIR --ply`)" % path)
+    _, data = read_entry(folder or os.curdir, name, MAX_MANIFEST_BYTES)
+    try:
+        manifest = json.loads(data.decode("utf-8"))
+    except (ValueError, UnicodeDecodeError, RecursionError) as e:
+        raise CacheError("%s: not valid JSON (%s)" % (path, e))
+    plys, counts = check_manifest(manifest, path)
     manifest["_plys"] = plys
     manifest["_counts"] = counts
-    manifest["_folder"] = os.path.dirname(path)
+    manifest["_folder"] = folder
     return manifest
 
 
@@ -304,15 +465,16 @@ class CacheReader:
             self.manifests[path] = known
         return known[1]
 
-    def frame(self, path):
+    def frame(self, folder, name, listed_in=None):
+        path, resolved, _ = resolve_entry(folder, name, listed_in)
         try:
-            key = (path,) + self.stamp(path)
+            key = (resolved,) + self.stamp(resolved)
         except OSError as e:
             raise CacheError("%s: cannot read (%s)" % (path, e.strerror))
         if key in self.frames:
             self.frames.move_to_end(key)
             return self.frames[key]
-        particles = read_ply(path)
+        particles = read_ply(folder, name, listed_in)
         self.frames[key] = particles
         while len(self.frames) > PLY_CACHE_FRAMES:
             self.frames.popitem(last=False)
@@ -360,13 +522,14 @@ def set_mesh_particles(mesh, particles, shown):
 
 def update_object(obj, frame):
     """Shows the cache frame for `frame` on `obj`; raises CacheError when it cannot be read."""
-    manifest = READER.manifest(bpy.path.abspath(obj[PROP_MANIFEST]))
+    manifest_path = bpy.path.abspath(obj[PROP_MANIFEST])
+    manifest = READER.manifest(manifest_path)
     name = ply_for_frame(manifest, frame)
     path = os.path.join(manifest["_folder"], name)
     shown = "%s@%d" % (path, os.stat(path).st_mtime_ns) if os.path.exists(path) else path
     if obj.data.get(PROP_SHOWN) == shown:
         return
-    particles = READER.frame(path)
+    particles = READER.frame(manifest["_folder"], name, manifest_path)
     if len(particles["size"]) != manifest["_counts"][name]:
         raise CacheError("%s: %d particles, but the manifest lists %d" %
                          (path, len(particles["size"]), manifest["_counts"][name]))
@@ -636,41 +799,59 @@ def set_up_scene(scene, manifest, camera_object):
     scene.render.film_transparent = background[3] < 1.0
 
 
+def remove_blocks(blocks):
+    """Removes the datablocks an import made before it failed, newest first: (collection, block)."""
+    for collection, block in reversed(blocks):
+        collection.remove(block)
+
+
 def import_cache(context, path):
-    """Builds the cache object, its look and the camera; returns the object."""
+    """Builds the cache object, its look and the camera; returns the object. Everything that can
+    be wrong with the cache (the whole manifest, every PLY file's place and kind, the first frame's
+    contents) is found before the scene is touched: a refused cache adds nothing and changes no
+    frame range, frame rate or camera."""
     manifest_path = manifest_path_for(path)
     manifest = READER.manifest(manifest_path)
+    folder = manifest["_folder"]
     for frame, name in sorted(manifest["_plys"].items()):
-        if not os.path.isfile(os.path.join(manifest["_folder"], name)):
-            raise CacheError("%s: no such file (listed in %s for frame %d)"
-                             % (os.path.join(manifest["_folder"], name), manifest_path, frame))
+        resolve_entry(folder, name, "%s for frame %d" % (manifest_path, frame))
     scene = context.scene
+    plys = manifest["_plys"]
+    start = scene.frame_current
+    first = start if min(plys) <= start <= max(plys) else min(plys)
+    name = ply_for_frame(manifest, first)
+    particles = READER.frame(folder, name, manifest_path)
+    if len(particles["size"]) != manifest["_counts"][name]:
+        raise CacheError("%s: %d particles, but the manifest lists %d" %
+                         (os.path.join(folder, name), len(particles["size"]), manifest["_counts"][name]))
     title = os.path.splitext(manifest.get("scene") or "")[0] or "Keyswarm"
     look = manifest.get("render") or {}
-    mesh = bpy.data.meshes.new(title + " particles")
-    obj = bpy.data.objects.new(title + " particles", mesh)
-    obj[PROP_MANIFEST] = manifest_path
-    start = scene.frame_current
-    plys = manifest["_plys"]
-    first = start if min(plys) <= start <= max(plys) else min(plys)
+    created = []
     try:
+        mesh = bpy.data.meshes.new(title + " particles")
+        created.append((bpy.data.meshes, mesh))
+        obj = bpy.data.objects.new(title + " particles", mesh)
+        created.append((bpy.data.objects, obj))
+        obj[PROP_MANIFEST] = manifest_path
         update_object(obj, first)
-    except CacheError:
-        bpy.data.objects.remove(obj)
-        bpy.data.meshes.remove(mesh)
+        material = make_material(title + " particles", look.get("blend", "additive"),
+                                 float(look.get("exposure", 1.0)))
+        created.append((bpy.data.materials, material))
+        modifier = obj.modifiers.new("Keyswarm points", "NODES")
+        modifier.node_group = make_points_group(title + " points", material)
+        created.append((bpy.data.node_groups, modifier.node_group))
+        modifier[group_input_identifier(modifier.node_group, "Radius Scale")] = float(
+            look.get("sizeMultiplier", 1.0))
+        obj.data.materials.append(material)
+        if "view3d" in keyswarm_camera(manifest):
+            camera_object = make_view3d_camera(title + " camera", manifest)
+        else:
+            camera_object = make_camera(title + " camera", keyswarm_camera(manifest))
+        created += [(bpy.data.cameras, camera_object.data), (bpy.data.objects, camera_object)]
+    except Exception:
+        remove_blocks(created)
         raise
-    material = make_material(title + " particles", look.get("blend", "additive"),
-                             float(look.get("exposure", 1.0)))
-    modifier = obj.modifiers.new("Keyswarm points", "NODES")
-    modifier.node_group = make_points_group(title + " points", material)
-    modifier[group_input_identifier(modifier.node_group, "Radius Scale")] = float(
-        look.get("sizeMultiplier", 1.0))
-    obj.data.materials.append(material)
     context.collection.objects.link(obj)
-    if "view3d" in keyswarm_camera(manifest):
-        camera_object = make_view3d_camera(title + " camera", manifest)
-    else:
-        camera_object = make_camera(title + " camera", keyswarm_camera(manifest))
     context.collection.objects.link(camera_object)
     set_up_scene(scene, manifest, camera_object)
     ensure_handlers()

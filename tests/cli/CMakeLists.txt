@@ -68,3 +68,10 @@ keyswarm_add_test(test_cli_cache_paths
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_cache_paths keyswarm)
+
+keyswarm_add_test(test_cli_blender_refusals
+    SOURCES test_cli_blender_refusals.cpp cli_runner.h hostile_caches.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_blender_refusals keyswarm)
