@@ -1,5 +1,6 @@
 #include "autosave.h"
 
+#include "document/asset_paths.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/scene_writer.h"
@@ -88,9 +89,18 @@ std::optional<Autosave::Snapshot> Autosave::snapshot()
 {
     try {
         Snapshot out;
-        out.scene = doc::SceneWriter::write(m_document->scene());
+        // The copy is written in the recovery folder: relative asset names would be looked for
+        // there. Absolute, the copy validates and opens on its own (restoring makes them relative
+        // to the document's folder again).
+        const QDir assetDir = m_assetDir ? m_assetDir()
+                              : m_document->filePath().isEmpty() ? QDir::current()
+                                                                 : QFileInfo(m_document->filePath()).absoluteDir();
+        doc::Scene scene = m_document->scene();
+        doc::makeAssetPathsAbsolute(scene, assetDir);
+        out.scene = doc::SceneWriter::write(scene);
         QJsonObject meta;
         meta.insert(QStringLiteral("originalPath"), m_document->filePath());
+        meta.insert(QStringLiteral("assetDir"), assetDir.absolutePath());
         meta.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
         out.meta = QJsonDocument(meta).toJson();
         return out;
@@ -189,6 +199,7 @@ QList<RecoveryFile> Autosave::orphans(const QString& folder)
             const QJsonObject o = QJsonDocument::fromJson(meta.readAll()).object();
             r.originalPath = o.value(QStringLiteral("originalPath")).toString();
             r.savedAt = o.value(QStringLiteral("savedAt")).toString();
+            r.assetDir = o.value(QStringLiteral("assetDir")).toString();
         }
         out.push_back(r);
     }

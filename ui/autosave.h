@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QLockFile>
 #include <QObject>
@@ -7,6 +8,7 @@
 #include <QStringList>
 #include <QThreadPool>
 #include <QTimer>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -22,6 +24,7 @@ struct RecoveryFile
     QString path;         ///< the autosaved .keyswarm
     QString originalPath; ///< what the document was saved as ("" when never saved)
     QString savedAt;      ///< ISO time of the autosave
+    QString assetDir;     ///< the folder the document's relative asset names were made absolute from
 };
 
 /// Keeps a recovery copy of the document a moment after every edit: each change restarts a short
@@ -45,6 +48,11 @@ public:
     void setMaxDelay(int ms) { m_maxDelayMs = ms; }
     int maxDelayMs() const { return m_maxDelayMs; }
     QString folder() const { return m_folder; }
+    /// The folder the document's relative asset names are relative to (the editor's asset folder:
+    /// the document's own, or the examples' for an example). The recovery copy lives elsewhere, so
+    /// it names those files absolutely and validates and opens on its own. Default: the
+    /// document's folder, or the current one for a document never saved.
+    void setAssetDir(std::function<QDir()> assetDir) { m_assetDir = std::move(assetDir); }
     /// This session's recovery file.
     QString recoveryPath() const { return m_path; }
 
@@ -90,6 +98,7 @@ private:
     int m_maxDelayMs = 5000;
     bool m_dirty = false; // changed since the last queued write
     QThreadPool m_writer; // one thread: writes land in the order they were queued
+    std::function<QDir()> m_assetDir;
 };
 
 } // namespace ks::ui

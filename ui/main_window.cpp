@@ -2,6 +2,7 @@
 
 #include "autosave.h"
 #include "canvas.h"
+#include "document/asset_paths.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/camera_key_commands.h"
@@ -109,6 +110,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
     m_assetDir = QDir::current();
     m_autosave = new Autosave(m_document, recoveryFolder, this);
+    m_autosave->setAssetDir([this] { return m_assetDir; });
     m_playback = new PlaybackController(this);
     m_playback->setThreads(2);
 
@@ -1185,6 +1187,9 @@ bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& ori
     }
     m_exampleName.clear();
     m_assetDir = originalPath.isEmpty() ? QDir::current() : QFileInfo(originalPath).absoluteDir();
+    // The copy names assets absolutely (Autosave); the document named those beside it relatively.
+    if (!originalPath.isEmpty())
+        doc::makeAssetPathsRelative(scene, m_assetDir);
     m_canvas->setAssetDir(m_assetDir);
     m_document->resetScene(std::move(scene), originalPath);
     // Recovered work is not on disk under its own name yet: mark it modified.

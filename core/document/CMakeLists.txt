@@ -1,6 +1,7 @@
 target_sources(keyswarm_core PRIVATE
     document_error.h limits.h scene_format.h change_event.h
     scene.h scene.cpp
+    asset_paths.h asset_paths.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
     fields/field.h

@@ -30,7 +30,10 @@ keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::
 keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 # Under Xvfb (xcb): the X11 key bindings are the ones that made Redo ambiguous; offscreen has others.
 keyswarm_add_gl_test(test_ui_controls SOURCES test_controls.cpp LIBS ks::ui)
-keyswarm_add_test(test_ui_recovery SOURCES test_recovery.cpp LIBS ks::ui TIMEOUT 300)
+# Also runs `keyswarm validate` on a recovery copy (issue 29).
+keyswarm_add_test(test_ui_recovery SOURCES test_recovery.cpp LIBS ks::ui TIMEOUT 300
+    ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+add_dependencies(test_ui_recovery keyswarm)
 keyswarm_add_test(test_ui_outliner SOURCES test_outliner.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_clipboard SOURCES test_clipboard.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_fixture.h LIBS ks::ui)

@@ -8,6 +8,9 @@
 #include "editor_app.h"
 #include "main_window.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
@@ -113,6 +116,8 @@ private slots:
     void initTestCase();
     void autosaveFollowsAnEditWithinSeconds();
     void twoKillsInARowLoseNothing();
+    void aRecoveryCopyValidatesOnItsOwn_data();
+    void aRecoveryCopyValidatesOnItsOwn();
 
 private:
     /// Runs a child editor until it says "ready", then SIGKILLs it.
@@ -187,6 +192,67 @@ void TestRecovery::twoKillsInARowLoseNothing()
     QVERIFY(hasForce(next.document()->scene(), "second"));
     QCOMPARE(next.document()->scene().sources[0].def.count, std::uint64_t(200));
     next.document()->undoStack()->setClean();
+}
+
+void TestRecovery::aRecoveryCopyValidatesOnItsOwn_data()
+{
+    QTest::addColumn<QString>("document");
+    QTest::addColumn<QString>("asset");
+    // Issue 29: the copy lives in the recovery folder, where a relative asset name finds nothing.
+    const QString project = m_tmp.filePath(QStringLiteral("project"));
+    QVERIFY(QDir().mkpath(project));
+    const QString source = QString::fromLocal8Bit(qgetenv("KEYSWARM_SOURCE_DIR"));
+    QVERIFY(QFile::copy(source + QStringLiteral("/tests/data/groups_evenodd.svg"), project + QStringLiteral("/logo.svg")));
+    QVERIFY(QFile::copy(source + QStringLiteral("/resources/examples/torus.ply"), project + QStringLiteral("/torus.ply")));
+    QVERIFY(QFile::copy(source + QStringLiteral("/resources/examples/torus.keyswarm"),
+                        project + QStringLiteral("/torus.keyswarm")));
+    // letter-s with its "S" an SVG shape beside the document.
+    QFile letter(source + QStringLiteral("/resources/examples/letter-s.keyswarm"));
+    QVERIFY(letter.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(letter.readAll()).object();
+    QJsonArray shapes = root.value(QStringLiteral("shapes")).toArray();
+    QJsonObject logo = shapes[0].toObject(); // its placement fits it into the view
+    logo.remove(QStringLiteral("text"));
+    logo[QStringLiteral("origin")] = QStringLiteral("svg");
+    logo[QStringLiteral("svg")] = QJsonObject{{"file", "logo.svg"}};
+    shapes[0] = logo;
+    root[QStringLiteral("shapes")] = shapes;
+    QFile svgDoc(project + QStringLiteral("/logo.keyswarm"));
+    QVERIFY(svgDoc.open(QIODevice::WriteOnly) && svgDoc.write(QJsonDocument(root).toJson()) > 0);
+    QTest::newRow("svg") << project + QStringLiteral("/logo.keyswarm") << QStringLiteral("logo.svg");
+    QTest::newRow("mesh") << project + QStringLiteral("/torus.keyswarm") << QStringLiteral("torus.ply");
+}
+
+void TestRecovery::aRecoveryCopyValidatesOnItsOwn()
+{
+    QFETCH(QString, document);
+    QFETCH(QString, asset);
+    const QString keyswarm = QString::fromLocal8Bit(qgetenv("KEYSWARM_EXE"));
+    QVERIFY2(QFileInfo(keyswarm).isExecutable(), "KEYSWARM_EXE is not set (run through ctest)");
+    const QString folder = m_tmp.filePath(QStringLiteral("recovery-") + QString::fromLatin1(QTest::currentDataTag()));
+    ui::MainWindow window(folder);
+    QVERIFY(window.openFile(document));
+    addForce(window.document(), "edited");
+    ui::Autosave* autosave = window.autosave();
+    QVERIFY(autosave->saveNow());
+    autosave->flush();
+    QVERIFY(QFileInfo::exists(autosave->recoveryPath()));
+
+    // `keyswarm validate` of the copy alone, from another folder than the document's.
+    QProcess validate;
+    validate.setWorkingDirectory(QDir::rootPath());
+    validate.start(keyswarm, {QStringLiteral("validate"), autosave->recoveryPath()});
+    QVERIFY(validate.waitForFinished(120000));
+    const QString err = QString::fromLocal8Bit(validate.readAllStandardError());
+    QVERIFY2(validate.exitStatus() == QProcess::NormalExit && validate.exitCode() == 0, qPrintable(err));
+
+    // Restored, the document names its asset as it did, relative to its own folder.
+    ui::MainWindow next(m_tmp.filePath(QStringLiteral("next-") + QString::fromLatin1(QTest::currentDataTag())));
+    QVERIFY(next.restoreRecovery(autosave->recoveryPath(), document));
+    QCOMPARE(next.document()->scene().shapes.at(0).asset.file, asset);
+    QVERIFY(hasForce(next.document()->scene(), "edited"));
+    next.document()->undoStack()->setClean();
+    window.document()->undoStack()->setClean();
 }
 
 int main(int argc, char** argv)
