@@ -6,6 +6,9 @@
 // * 150 of them go through `keyswarm validate` itself and 200 through a 1-3 frame `keyswarm render`
 //   (in parallel pairs): no crash, no run over its limit, exit 0 or 2, and with 2 exactly one line
 //   on stderr and no output folder.
+// * 60 mutated copies of a real cache go through `render --from-cache` (issue 29): entries that
+//   are links leading out, FIFOs or directories, cut or changed PLYs, bad frame entries; the same
+//   contract, and a FIFO must not hold a run past its limit.
 // * Fixed cases for the classes a mutation cannot reach: a self-crossing SVG, a cut PNG, a cache
 //   naming a file outside its folder, Ctrl-C while reading.
 
@@ -27,12 +30,14 @@
 #include <cmath>
 #include <csignal>
 #include <random>
+#include <sys/stat.h>
 
 namespace {
 
 constexpr int kInProcessCases = 2500;
 constexpr int kValidateRuns = 150;
 constexpr int kRenderRuns = 200;
+constexpr int kCacheRuns = 60;
 constexpr qint64 kCaseLimitMs = 10000;   ///< one in-process validation
 constexpr int kProcessLimitMs = 30000;   ///< one keyswarm run
 constexpr qint64 kStageBudgetMs = 200000; ///< the whole stage
@@ -188,6 +193,117 @@ private:
     std::mt19937 m_rng;
 };
 
+/// Issue 29: mutations of a cache folder for `render --from-cache` (the folder is a copy; its
+/// manifest names two or more frames). Entries become links leading out of the folder, FIFOs,
+/// directories; PLYs are cut or get a byte changed; frame entries get a "ply" that is empty or not
+/// a string, frame numbers and counts of the wrong type or range, or are duplicated.
+class CacheMutator
+{
+public:
+    explicit CacheMutator(std::uint32_t seed) : m_rng(seed) {}
+
+    int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(m_rng); }
+
+    /// Mutates `dir` once or twice; false when a mutation could not be made (then `dir` holds those
+    /// made before it). `outside` is a file
+    /// outside the folder for links to point to. *mayWrite: the mutation may be found only while
+    /// drawing (a damaged PLY header), after frames were written.
+    bool mutate(const QString& dir, const QString& outside, bool* mayWrite)
+    {
+        const QString manifestPath = QDir(dir).filePath(QStringLiteral("manifest.json"));
+        const int count = 1 + pick(2);
+        for (int m = 0; m < count; ++m) {
+            QJsonObject manifest = QJsonDocument::fromJson(readAll(manifestPath)).object();
+            QJsonArray frames = manifest.value(QStringLiteral("frames")).toArray();
+            if (frames.isEmpty())
+                return true;
+            const int index = pick(static_cast<int>(frames.size()));
+            QJsonObject frame = frames[index].toObject();
+            const QString ply = QDir(dir).filePath(frame.value(QStringLiteral("ply")).toString());
+            const QByteArray plyName = QFile::encodeName(ply);
+            bool editManifest = false;
+            switch (pick(12)) {
+            case 0: // a PLY that leads out of the folder
+                if (!QFile::remove(ply) || !QFile::link(outside, ply))
+                    return false;
+                break;
+            case 1: // the manifest leads out of the folder
+                if (!QFile::remove(manifestPath) || !QFile::link(outside, manifestPath))
+                    return false;
+                return true;
+            case 2: // a PLY that is a FIFO
+                if (!QFile::remove(ply) || ::mkfifo(plyName.constData(), 0644) != 0)
+                    return false;
+                break;
+            case 3: // the manifest is a FIFO
+                if (!QFile::remove(manifestPath) || ::mkfifo(QFile::encodeName(manifestPath).constData(), 0644) != 0)
+                    return false;
+                return true;
+            case 4: // a PLY that is a directory
+                if (!QFile::remove(ply) || !QDir().mkpath(ply))
+                    return false;
+                break;
+            case 5: { // a PLY cut short
+                QFile f(ply);
+                if (!f.open(QIODevice::ReadWrite) || !f.resize(pick(static_cast<int>(std::max<qint64>(1, f.size())))))
+                    return false;
+                break;
+            }
+            case 6: { // a byte of a PLY changed (in its header: found while drawing)
+                QByteArray bytes = readAll(ply);
+                if (bytes.isEmpty())
+                    return false;
+                const int header = static_cast<int>(std::max<qsizetype>(1, bytes.indexOf("end_header\n") + 11));
+                const int at = pick(2) == 0 ? pick(header) : pick(static_cast<int>(bytes.size()));
+                bytes[at] = static_cast<char>(bytes[at] ^ (1 + pick(255)));
+                *mayWrite = true;
+                QFile f(ply);
+                if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(bytes) != bytes.size())
+                    return false;
+                break;
+            }
+            case 7: { // a "ply" that is not a file name
+                const QJsonValue values[] = {QString(), 7, QJsonValue::Null, QJsonArray{}, QJsonObject{},
+                                             QStringLiteral("../cache/x.ply"), QStringLiteral("a/b.ply"), true};
+                frame[QStringLiteral("ply")] = values[pick(8)];
+                editManifest = true;
+                break;
+            }
+            case 8: { // a frame number of the wrong type or range
+                const QJsonValue values[] = {-1, 1e7, 1.5, QStringLiteral("3"), 1e300, QJsonValue::Null};
+                frame[QStringLiteral("frame")] = values[pick(6)];
+                editManifest = true;
+                break;
+            }
+            case 9: { // a particle count of the wrong type or range
+                const QJsonValue values[] = {-1, 1e12, 0, QStringLiteral("x"), 1e300, 3.5};
+                frame[QStringLiteral("particleCount")] = values[pick(6)];
+                editManifest = true;
+                break;
+            }
+            case 10: // a PLY gone
+                if (!QFile::remove(ply))
+                    return false;
+                break;
+            default: // a frame listed twice
+                frames.append(frame);
+                editManifest = true;
+                break;
+            }
+            if (editManifest) {
+                frames[index] = frame;
+                manifest[QStringLiteral("frames")] = frames;
+                if (!QFile::remove(manifestPath) || !writeAll(manifestPath, QJsonDocument(manifest).toJson()))
+                    return false;
+            }
+        }
+        return true;
+    }
+
+private:
+    std::mt19937 m_rng;
+};
+
 bool isOneLine(const QString& err)
 {
     return err.endsWith(QLatin1Char('\n')) && err.count(QLatin1Char('\n')) == 1;
@@ -319,6 +435,39 @@ private slots:
             outs.append(out);
             runs.append({QStringLiteral("render"), file, QStringLiteral("-o"), out, QStringLiteral("--frames"),
                          QStringLiteral("0-%1").arg(c % 3), QStringLiteral("--size"), QStringLiteral("32x18"),
+                         QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--progress"),
+                         QStringLiteral("none")});
+        }
+        runPairs(runs, outs);
+    }
+
+    void mutatedCachesThroughRender()
+    {
+        // One small real cache, then kCacheRuns mutated copies of it through `render --from-cache`.
+        const QString cache = m_tmp.filePath(QStringLiteral("real-cache"));
+        const CliResult made = runKeyswarm({QStringLiteral("render"), example(QStringLiteral("letter-s")),
+                                            QStringLiteral("-o"), cache, QStringLiteral("--size"),
+                                            QStringLiteral("32x18"), QStringLiteral("--frames"),
+                                            QStringLiteral("30-32"), QStringLiteral("--ply"),
+                                            QStringLiteral("--progress"), QStringLiteral("none")},
+                                           m_tmp.path(), kProcessLimitMs);
+        KS_EXPECT_EXIT(made, 0);
+        // What a link leading out points to: a real PLY of the same cache (so only its place is wrong).
+        const QString outside = m_tmp.filePath(QStringLiteral("outside.ply"));
+        QVERIFY(QFile::copy(QDir(cache).filePath(QStringLiteral("frame_0030.ply")), outside));
+        CacheMutator mutator(29);
+        QList<QStringList> runs;
+        QStringList outs;
+        for (int c = 0; c < kCacheRuns; ++c) {
+            const QString dir = m_tmp.filePath(QStringLiteral("c%1").arg(c));
+            QVERIFY(copyFolder(cache, dir));
+            bool mayWrite = false;
+            // A mutation that cannot be made (a second one on an entry the first took apart) leaves
+            // the copy as the first made it: still a case.
+            mutator.mutate(dir, outside, &mayWrite);
+            const QString out = dir + QStringLiteral("-out");
+            outs.append(mayWrite ? QString() : out);
+            runs.append({QStringLiteral("render"), QStringLiteral("--from-cache"), dir, QStringLiteral("-o"), out,
                          QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--progress"),
                          QStringLiteral("none")});
         }
