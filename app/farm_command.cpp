@@ -10,6 +10,7 @@
 #include "importers/import_error.h"
 #include "quiet_stderr.h"
 #include "render/atomic_file.h"
+#include "render/cache_entry.h"
 #include "render/chunk_merge.h"
 #include "render/export_manifest.h"
 #include "render/farm_plan.h"
@@ -34,6 +35,8 @@ namespace {
 /// Slurm's default MaxArraySize is 1001: array indices 0..1000.
 constexpr std::int64_t kMaxArrayTasks = 1001;
 constexpr int kSbatchTimeoutMs = 120000;
+/// The cache's manifest.json (as render --from-cache reads it).
+constexpr qint64 kMaxManifestBytes = 1LL << 30;
 
 /// A refusal of the command: one line on stderr, and the exit code.
 struct FarmError
@@ -268,12 +271,15 @@ int runFinish(const FarmArgs& args)
     const QString cacheDir = dir.filePath(QLatin1String(render::kFarmCacheFolder));
     const QString framesDir = dir.filePath(QLatin1String(render::kFarmFramesFolder));
     const QString cachePath = QDir(cacheDir).filePath(QStringLiteral("manifest.json"));
-    QFile file(cachePath);
-    if (!file.open(QIODevice::ReadOnly))
-        throw FarmError{QStringLiteral("farm finish: %1: cannot read (is %2 a farm folder that 'farm slurm' "
+    // Only a regular file inside cache/: a FIFO would hold the finish job for ever.
+    QString reason;
+    const std::optional<QByteArray> bytes =
+        render::CacheEntry::read(cacheDir, QStringLiteral("manifest.json"), kMaxManifestBytes, &reason);
+    if (!bytes)
+        throw FarmError{QStringLiteral("farm finish: %1: cannot read: %2 (is %3 a farm folder that 'farm slurm' "
                                        "wrote, and did its simulation job run?)")
-                            .arg(cachePath, args.dir)};
-    const QJsonDocument json = QJsonDocument::fromJson(file.readAll());
+                            .arg(cachePath, reason, args.dir)};
+    const QJsonDocument json = QJsonDocument::fromJson(*bytes);
     QString error;
     const std::optional<render::ExportManifest> cache =
         json.isObject() ? render::ExportManifest::fromJson(json.object(), &error) : std::nullopt;

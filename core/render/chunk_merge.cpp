@@ -1,5 +1,6 @@
 #include "render/chunk_merge.h"
 
+#include "render/cache_entry.h"
 #include "render/farm_plan.h"
 
 #include <QDir>
@@ -14,14 +15,17 @@ namespace ks::render {
 
 namespace {
 
-std::optional<ExportManifest> readManifest(const QString& path, QString* error)
+/// A chunk's manifest in `dir`: only a regular file inside it (CacheEntry), like the cache's own.
+std::optional<ExportManifest> readManifest(const QString& dir, const QString& name, QString* error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot read (%2)").arg(path, file.errorString());
+    const QString path = QDir(dir).filePath(name);
+    QString reason;
+    const std::optional<QByteArray> bytes = CacheEntry::read(dir, name, qint64{1} << 30, &reason);
+    if (!bytes) {
+        *error = QStringLiteral("%1: cannot read (%2)").arg(path, reason);
         return std::nullopt;
     }
-    const QJsonDocument json = QJsonDocument::fromJson(file.readAll());
+    const QJsonDocument json = QJsonDocument::fromJson(*bytes);
     if (!json.isObject()) {
         *error = QStringLiteral("%1: not a JSON object").arg(path);
         return std::nullopt;
@@ -82,7 +86,7 @@ std::optional<ExportManifest> mergeChunkManifests(const QString& cachePath, cons
     std::map<std::int64_t, std::pair<ManifestFrame, QString>> drawn; // frame -> entry, its manifest
     for (const QString& name : names) {
         const QString path = dir.filePath(name);
-        const std::optional<ExportManifest> chunk = readManifest(path, &problem);
+        const std::optional<ExportManifest> chunk = readManifest(framesDir, name, &problem);
         if (!chunk)
             return fail(problem);
         if (!chunk->complete)

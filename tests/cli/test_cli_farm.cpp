@@ -23,6 +23,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <sys/stat.h>
 #include <vector>
 
 namespace {
@@ -568,6 +569,20 @@ private slots:
                     return writeAll(m, QJsonDocument(json).toJson());
                 },
                 {QStringLiteral("manifest-0106-0107.json: drawn from another cache")});
+        // Issue 29: only regular files inside the folder; a FIFO must not hold the finish job.
+        damaged(QStringLiteral("fifo-cache"),
+                [](const QString& d) {
+                    const QString m = d + "/cache/manifest.json";
+                    return QFile::remove(m) && ::mkfifo(QFile::encodeName(m).constData(), 0644) == 0;
+                },
+                {QStringLiteral("/cache/manifest.json: cannot read: not a regular file (a FIFO)")});
+        damaged(QStringLiteral("linked-chunk"),
+                [this](const QString& d) {
+                    const QString m = d + "/frames/manifest-0103-0105.json";
+                    const QString outside = path(QStringLiteral("outside-chunk.json"));
+                    return QFile::copy(m, outside) && QFile::remove(m) && QFile::link(outside, m);
+                },
+                {QStringLiteral("manifest-0103-0105.json: cannot read (leads outside the cache folder")});
         const CliResult noFarm =
             runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
         KS_EXPECT_EXIT(noFarm, 2);
