@@ -114,6 +114,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
     m_assetDir = QDir::current();
     m_autosave = new Autosave(m_document, recoveryFolder, this);
+    m_autosave->setAssetDir([this] { return m_assetDir; });
     m_playback = new PlaybackController(this);
     m_playback->setThreads(2);
 
@@ -1173,6 +1174,8 @@ bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& ori
     }
     m_exampleName.clear();
     m_assetDir = originalPath.isEmpty() ? QDir::current() : QFileInfo(originalPath).absoluteDir();
+    // The copy names assets absolutely (Autosave), as the open document does; saving makes those
+    // beside the document relative again.
     m_canvas->setAssetDir(m_assetDir);
     doc::makeAssetPathsAbsolute(scene, m_assetDir);
     m_document->resetScene(std::move(scene), originalPath);

@@ -23,6 +23,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <sys/stat.h>
 #include <vector>
 
 namespace {
@@ -568,6 +569,20 @@ private slots:
                     return writeAll(m, QJsonDocument(json).toJson());
                 },
                 {QStringLiteral("manifest-0106-0107.json: drawn from another cache")});
+        // Issue 29: only regular files inside the folder; a FIFO must not hold the finish job.
+        damaged(QStringLiteral("fifo-cache"),
+                [](const QString& d) {
+                    const QString m = d + "/cache/manifest.json";
+                    return QFile::remove(m) && ::mkfifo(QFile::encodeName(m).constData(), 0644) == 0;
+                },
+                {QStringLiteral("/cache/manifest.json: cannot read: not a regular file (a FIFO)")});
+        damaged(QStringLiteral("linked-chunk"),
+                [this](const QString& d) {
+                    const QString m = d + "/frames/manifest-0103-0105.json";
+                    const QString outside = path(QStringLiteral("outside-chunk.json"));
+                    return QFile::copy(m, outside) && QFile::remove(m) && QFile::link(outside, m);
+                },
+                {QStringLiteral("manifest-0103-0105.json: cannot read (leads outside the cache folder")});
         const CliResult noFarm =
             runKeyswarm({QStringLiteral("farm"), QStringLiteral("finish"), path(QStringLiteral("nowhere"))});
         KS_EXPECT_EXIT(noFarm, 2);
@@ -681,7 +696,25 @@ private slots:
         QTest::newRow("frame too large") << QStringList{"farm", "slurm", huge, "-o", dir, "--chunk", "2"}
                                          << "huge.keyswarm: settings: a 9000x9000 frame is too large";
         QTest::newRow("space in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a b", "--chunk", "2"}
-                                     << "#SBATCH lines cannot hold a path with spaces";
+                                     << "#SBATCH lines cannot hold a path with a space";
+        // Issue 29: sbatch cut "#SBATCH --output=DIR/notes.txt#v2/..." at '#', so every job's log
+        // overwrote DIR/notes.txt; quotes and '\' broke the jobs. Each is refused, naming it.
+        QTest::newRow("hash in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/notes.txt#v2", "--chunk", "2"}
+                                    << "-o: " + dir + "/notes.txt#v2: Slurm's #SBATCH lines cannot hold a path with '#'";
+        QTest::newRow("double quote in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\"b", "--chunk", "2"}
+                                            << "cannot hold a path with '\"'";
+        QTest::newRow("backslash in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\\b", "--chunk", "2"}
+                                         << "cannot hold a path with '\\'";
+        QTest::newRow("quote in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/it's", "--chunk", "2"}
+                                     << "cannot hold a path with '''";
+        QTest::newRow("newline in -o") << QStringList{"farm", "slurm", doc, "-o", dir + "/a\nb", "--chunk", "2"}
+                                       << "cannot hold a path with a newline";
+        QTest::newRow("newline after the partition")
+            << slurm + QStringList{"--chunk", "2", "--partition", "shots\n"}
+            << "--partition: expected a Slurm partition name (letters, digits, _ . - ,), got a value with a newline";
+        QTest::newRow("a line after the partition")
+            << slurm + QStringList{"--chunk", "2", "--partition", "shots\n#SBATCH --output=/tmp/x"}
+            << "--partition: expected a Slurm partition name";
         QTest::newRow("finish without dir")
             << QStringList{"farm", "finish"} << "farm finish: missing the farm folder";
         QTest::newRow("chunk manifest without cache")
