@@ -7,14 +7,16 @@
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
-#include <CGAL/box_intersection_d.h>
+#include <CGAL/Surface_sweep_2.h>
+#include <CGAL/Surface_sweep_2/Arr_construction_ss_visitor.h>
 
 #include <algorithm>
 #include <climits>
 #include <deque>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace ks::geometry {
 
@@ -24,15 +26,50 @@ using Kernel = CGAL::Epeck;
 using KPoint = Kernel::Point_2;
 using SegmentTraits = CGAL::Arr_segment_traits_2<Kernel>;
 
-/// An edge's datum is its net number of traversals from its lexicographically smaller end to the
-/// larger one; where input segments overlap, their traversals add up.
+/// Net traversals of an edge by each input area, from the edge's lexicographically smaller end to
+/// the larger one: (area index, count) pairs sorted by area, no zero counts. The clip rectangle is
+/// one more "area" after the input ones.
+using Traversals = std::vector<std::pair<int, int>>;
+
+/// Adds two sets of traversals (sparse sum), sorted by area, zeros dropped.
+Traversals addSparse(const Traversals& a, const Traversals& b, int sign)
+{
+    Traversals sum;
+    sum.reserve(a.size() + b.size());
+    std::size_t i = 0;
+    std::size_t j = 0;
+    while (i < a.size() || j < b.size()) {
+        if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+            sum.push_back(a[i++]);
+        } else if (i == a.size() || b[j].first < a[i].first) {
+            sum.emplace_back(b[j].first, sign * b[j].second);
+            ++j;
+        } else {
+            const int n = a[i].second + sign * b[j].second;
+            if (n != 0)
+                sum.emplace_back(a[i].first, n);
+            ++i;
+            ++j;
+        }
+    }
+    return sum;
+}
+
+/// Where input segments overlap, their traversals add up.
 struct AddTraversals
 {
-    int operator()(int a, int b) const { return a + b; }
+    Traversals operator()(const Traversals& a, const Traversals& b) const { return addSparse(a, b, 1); }
 };
-using WindingTraits = CGAL::Arr_curve_data_traits_2<SegmentTraits, int, AddTraversals>;
-/// A face's datum is its winding number (INT_MIN until the walk reaches it).
-using WindingArrangement = CGAL::Arrangement_2<WindingTraits, CGAL::Arr_face_extended_dcel<WindingTraits, int>>;
+using WindingTraits = CGAL::Arr_curve_data_traits_2<SegmentTraits, Traversals, AddTraversals>;
+
+/// A face's winding number for every area that winds around it (sparse, like Traversals).
+struct FaceWindings
+{
+    bool reached = false;
+    Traversals windings;
+};
+using WindingArrangement =
+    CGAL::Arrangement_2<WindingTraits, CGAL::Arr_face_extended_dcel<WindingTraits, FaceWindings>>;
 
 using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 using PolygonWithHoles2 = PolygonSet::Polygon_with_holes_2;
@@ -40,48 +77,55 @@ using Polygon2 = PolygonSet::Polygon_2;
 using GpsArrangement = PolygonSet::Arrangement_2;
 using GpsCurve = GpsArrangement::X_monotone_curve_2;
 
-/// Refuses, before any exact construction, an input whose segments cross more than
-/// kMaxUnionCrossings times: the segments' bounding boxes are intersected (CGAL's box intersection,
-/// O(n log n) plus the overlapping pairs, at most kMaxUnionBoxPairs looked at) and each overlapping
-/// pair is tested with exact predicates only.
-void checkCrossings(const std::vector<FilledRings>& areas)
+/// CGAL's arrangement-construction sweep with a work budget: after each event (a segment end or a
+/// crossing found, each an exact construction and O(log n) status-line work) it counts one unit,
+/// and once the budget is spent it stops the sweep (CGAL's own stop_sweep, which frees the sweep's
+/// state) so the caller can refuse the input.
+template <typename Helper>
+class BudgetedConstruction
+    : public CGAL::Arr_construction_ss_visitor<Helper, BudgetedConstruction<Helper>>
 {
-    using Fast = CGAL::Epick;
-    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-    std::vector<Fast::Segment_2> segments;
-    std::vector<Box> boxes;
-    for (const FilledRings& area : areas)
-        for (const Ring& ring : area.rings) {
-            const std::size_t n = ring.points.size();
-            for (std::size_t i = 0; i < n; ++i) {
-                const Point& p = ring.points[i];
-                const Point& q = ring.points[(i + 1) % n];
-                if (p == q)
-                    continue;
-                double lo[2] = {std::min(p.x(), q.x()), std::min(p.y(), q.y())};
-                double hi[2] = {std::max(p.x(), q.x()), std::max(p.y(), q.y())};
-                boxes.emplace_back(lo, hi, segments.size());
-                segments.emplace_back(Fast::Point_2(p.x(), p.y()), Fast::Point_2(q.x(), q.y()));
-            }
-        }
-    if (segments.size() > kMaxUnionSegments)
-        throw ShapeError("the outlines have " + std::to_string(segments.size()) + " segments (at most " +
-                         std::to_string(kMaxUnionSegments) + ")");
-    std::size_t pairs = 0;
-    std::size_t crossings = 0;
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
-        if (++pairs > kMaxUnionBoxPairs)
-            throw ShapeError("the outlines overlap each other too much (more than " +
-                             std::to_string(kMaxUnionBoxPairs) + " pairs of segments to compare)");
-        const Fast::Segment_2& s = segments[a.info()];
-        const Fast::Segment_2& t = segments[b.info()];
-        // Neighbours along a ring share an end; that is not a crossing.
-        const bool shareEnd = s.source() == t.source() || s.source() == t.target() || s.target() == t.source() ||
-                              s.target() == t.target();
-        if (!shareEnd && CGAL::do_intersect(s, t) && ++crossings > kMaxUnionCrossings)
-            throw ShapeError("the outlines cross each other more than " + std::to_string(kMaxUnionCrossings) +
-                             " times (too complex to fill)");
-    });
+    using Base = CGAL::Arr_construction_ss_visitor<Helper, BudgetedConstruction<Helper>>;
+
+public:
+    BudgetedConstruction(typename Base::Arrangement_2* arr, std::size_t budget) : Base(arr), m_left(budget) {}
+
+    bool after_handle_event(typename Base::Event* event, typename Base::Status_line_iterator iter, bool flag)
+    {
+        const bool release = Base::after_handle_event(event, iter, flag);
+        if (m_left > 0 && --m_left == 0)
+            this->stop_sweep();
+        return release;
+    }
+
+    bool exhausted() const { return m_left == 0; }
+
+private:
+    std::size_t m_left;
+};
+
+/// Builds `arr` (empty) from `curves` by one sweep, as CGAL::insert does for an empty arrangement;
+/// false when the work budget ran out first (the arrangement is then incomplete and must be dropped).
+template <typename Gt, typename Tt, typename Curves>
+bool sweepWithBudget(CGAL::Arrangement_on_surface_2<Gt, Tt>& arr, const Curves& curves, std::size_t budget)
+{
+    using Arr = CGAL::Arrangement_on_surface_2<Gt, Tt>;
+    using Event = CGAL::Arr_construction_event<Gt, Arr, typename Arr::Allocator>;
+    using Subcurve = CGAL::Arr_construction_subcurve<Gt, Event, typename Arr::Allocator>;
+    using Helper = typename Tt::template Construction_helper<Event, Subcurve>;
+    using Visitor = BudgetedConstruction<Helper>;
+    using SweepTraits = typename Visitor::Geometry_traits_2;
+    static_assert(std::is_same_v<SweepTraits, Gt>);
+    Visitor visitor(&arr, budget);
+    CGAL::Ss2::Surface_sweep_2<Visitor> sweep(arr.geometry_traits(), &visitor);
+    sweep.sweep(curves.begin(), curves.end());
+    return !visitor.exhausted();
+}
+
+int windingOf(const Traversals& windings, int area)
+{
+    const auto it = std::lower_bound(windings.begin(), windings.end(), std::make_pair(area, INT_MIN));
+    return it != windings.end() && it->first == area ? it->second : 0;
 }
 
 bool isFilled(int winding, FillRule rule)
@@ -89,22 +133,23 @@ bool isFilled(int winding, FillRule rule)
     return rule == FillRule::NonZero ? winding != 0 : (winding % 2) != 0;
 }
 
-/// Winding numbers of every face: 0 outside; crossing an edge from the face on its left to the face
-/// on its right lowers the winding by the edge's traversals in that direction.
+/// Winding numbers of every face: none outside; crossing an edge from the face on its left to the
+/// face on its right lowers each area's winding by the edge's traversals in that direction.
 void assignWindings(WindingArrangement& arr)
 {
-    for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f)
-        f->set_data(INT_MIN);
     std::deque<WindingArrangement::Face_handle> queue;
-    arr.unbounded_face()->set_data(0);
+    arr.unbounded_face()->data().reached = true;
     queue.push_back(arr.unbounded_face());
     auto visitCcb = [&queue](WindingArrangement::Face_handle f, WindingArrangement::Ccb_halfedge_circulator ccb) {
         auto h = ccb;
         do {
             const WindingArrangement::Face_handle g = h->twin()->face();
-            if (g->data() == INT_MIN) {
-                const int along = h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h->curve().data() : -h->curve().data();
-                g->set_data(f->data() - along);
+            if (!g->data().reached) {
+                // Walking left to right, the face on our left is f: the winding drops by the
+                // traversals along our direction.
+                const int sign = h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? -1 : 1;
+                g->data().windings = addSparse(f->data().windings, h->curve().data(), sign);
+                g->data().reached = true;
                 queue.push_back(g);
             }
         } while (++h != ccb);
@@ -150,46 +195,6 @@ void markContained(GpsArrangement& arr)
         f->set_visited(false);
 }
 
-/// The filled area of one FilledRings as a polygon set: the arrangement of all its segments gives
-/// every face a winding number, and the edges between a filled and an empty face bound the area.
-PolygonSet filledArea(const FilledRings& area)
-{
-    std::vector<WindingTraits::Curve_2> curves;
-    for (const Ring& ring : area.rings) {
-        const std::size_t n = ring.points.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            const Point& p = ring.points[i];
-            const Point& q = ring.points[(i + 1) % n];
-            if (p == q)
-                continue;
-            const bool leftToRight = p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-            curves.emplace_back(SegmentTraits::Curve_2(KPoint(p.x(), p.y()), KPoint(q.x(), q.y())),
-                                leftToRight ? 1 : -1);
-        }
-    }
-    WindingArrangement arr;
-    CGAL::insert(arr, curves.begin(), curves.end());
-    assignWindings(arr);
-
-    // Each boundary curve is directed with the filled side on its left, as the polygon set's own
-    // arrangements keep them (it reads a polygon's vertices off the curves' targets).
-    std::vector<GpsCurve> boundary;
-    for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-        const bool leftFilled = isFilled(e->face()->data(), area.rule);
-        if (leftFilled == isFilled(e->twin()->face()->data(), area.rule))
-            continue;
-        if (leftFilled)
-            boundary.emplace_back(e->source()->point(), e->target()->point());
-        else
-            boundary.emplace_back(e->target()->point(), e->source()->point());
-    }
-    PolygonSet set;
-    // The boundary edges are pieces of one planar arrangement: they meet only at their ends.
-    CGAL::insert_non_intersecting_curves(set.arrangement(), boundary.begin(), boundary.end());
-    markContained(set.arrangement());
-    return set;
-}
-
 Ring ringOf(const Polygon2& polygon)
 {
     Ring ring;
@@ -199,41 +204,78 @@ Ring ringOf(const Polygon2& polygon)
     return ring;
 }
 
+void addRing(std::vector<WindingTraits::X_monotone_curve_2>& curves, const Ring& ring, int area)
+{
+    const std::size_t n = ring.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Point& p = ring.points[i];
+        const Point& q = ring.points[(i + 1) % n];
+        if (p == q)
+            continue;
+        const bool leftToRight = p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+        curves.emplace_back(SegmentTraits::X_monotone_curve_2(KPoint(p.x(), p.y()), KPoint(q.x(), q.y())),
+                            Traversals{{area, leftToRight ? 1 : -1}});
+    }
+}
+
 } // namespace
 
 UnionResult filledUnion(const std::vector<FilledRings>& areas, const Bounds& clip)
 {
-    checkCrossings(areas);
-    std::vector<PolygonSet> sets;
-    sets.reserve(areas.size());
-    for (const FilledRings& area : areas)
-        sets.push_back(filledArea(area));
-    // Balanced pairwise merging, so each union sees inputs of similar size.
-    while (sets.size() > 1) {
-        std::vector<PolygonSet> next;
-        for (std::size_t i = 0; i + 1 < sets.size(); i += 2) {
-            sets[i].join(sets[i + 1]);
-            next.push_back(std::move(sets[i]));
-        }
-        if (sets.size() % 2 == 1)
-            next.push_back(std::move(sets.back()));
-        sets = std::move(next);
-    }
+    // Every segment of every area, and the clip rectangle's, go into one arrangement, so each
+    // crossing is one exact construction from input points (no Boolean operation builds on
+    // constructed points) and the whole costs O((n + k) log n) for n segments and k crossings.
+    std::vector<WindingTraits::X_monotone_curve_2> curves;
+    const int clipArea = static_cast<int>(areas.size());
+    for (std::size_t a = 0; a < areas.size(); ++a)
+        for (const Ring& ring : areas[a].rings)
+            addRing(curves, ring, static_cast<int>(a));
+    if (curves.size() > kMaxUnionSegments)
+        throw ShapeError("the outlines have " + std::to_string(curves.size()) + " segments (at most " +
+                         std::to_string(kMaxUnionSegments) + ")");
     UnionResult result;
-    if (sets.empty())
+    if (curves.empty())
         return result;
-    PolygonSet& drawn = sets.front();
-    if (!clip.empty) {
-        Polygon2 rect;
-        rect.push_back(KPoint(clip.min.x(), clip.min.y()));
-        rect.push_back(KPoint(clip.max.x(), clip.min.y()));
-        rect.push_back(KPoint(clip.max.x(), clip.max.y()));
-        rect.push_back(KPoint(clip.min.x(), clip.max.y()));
-        PolygonSet outside = drawn;
-        outside.difference(rect);
-        result.clipped = !outside.is_empty();
-        drawn.intersection(rect);
+    if (!clip.empty)
+        addRing(curves, Ring{{{clip.min.x(), clip.min.y()}, {clip.max.x(), clip.min.y()},
+                              {clip.max.x(), clip.max.y()}, {clip.min.x(), clip.max.y()}}},
+                clipArea);
+
+    WindingArrangement arr;
+    if (!sweepWithBudget(arr, curves, kMaxUnionWork))
+        throw ShapeError("the outlines cross each other too often to fill (more than " +
+                         std::to_string(kMaxUnionWork) + " segment ends and crossings)");
+    assignWindings(arr);
+
+    auto drawnFilled = [&areas](const Traversals& windings) {
+        return std::any_of(windings.begin(), windings.end(), [&areas](const std::pair<int, int>& w) {
+            return w.first < static_cast<int>(areas.size()) && isFilled(w.second, areas[w.first].rule);
+        });
+    };
+    auto resultFilled = [&](const Traversals& windings) {
+        return drawnFilled(windings) && (clip.empty || windingOf(windings, clipArea) != 0);
+    };
+    if (!clip.empty)
+        for (auto f = arr.faces_begin(); f != arr.faces_end() && !result.clipped; ++f)
+            result.clipped = drawnFilled(f->data().windings) && windingOf(f->data().windings, clipArea) == 0;
+
+    // Each boundary curve is directed with the filled side on its left, as the polygon set's own
+    // arrangements keep them (it reads a polygon's vertices off the curves' targets).
+    std::vector<GpsCurve> boundary;
+    for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+        const bool leftFilled = resultFilled(e->face()->data().windings);
+        if (leftFilled == resultFilled(e->twin()->face()->data().windings))
+            continue;
+        if (leftFilled)
+            boundary.emplace_back(e->source()->point(), e->target()->point());
+        else
+            boundary.emplace_back(e->target()->point(), e->source()->point());
     }
+    PolygonSet drawn;
+    // The boundary edges are pieces of one planar arrangement: they meet only at their ends.
+    CGAL::insert_non_intersecting_curves(drawn.arrangement(), boundary.begin(), boundary.end());
+    markContained(drawn.arrangement());
+
     std::vector<PolygonWithHoles2> polygons;
     drawn.polygons_with_holes(std::back_inserter(polygons));
     for (const PolygonWithHoles2& pwh : polygons) {

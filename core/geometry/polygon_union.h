@@ -17,15 +17,16 @@ struct FilledRings
     FillRule rule = FillRule::NonZero;
 };
 
-/// Bounds on what one union may cost. The exact union costs O((n + k) log n) for n segments and k
-/// crossings, but each crossing is an exact construction, and near-degenerate ones (many almost
-/// concurrent chords) are the expensive kind: measured, star polygons of 150, 200 and 300 chords
-/// (7k, 13k, 30k crossings) take 0.05, 0.9 and 2.2 s, a circle of 100k segments 2.6 s (500k:
-/// 14 s, 630 MB). An input beyond these bounds is refused before any exact construction.
+/// Bounds on what one union may cost. All segments (and the clip rectangle's) go into one exact
+/// arrangement built by a plane sweep, O((n + k) log n) for n segments and k crossings, each crossing
+/// one exact construction from input points. The sweep counts its work as it runs, one unit per
+/// event (a segment end or a crossing), and gives up once kMaxUnionWork units are spent; there is no
+/// separate count of crossings beforehand. Measured (tests/bench/bench_limits.cpp, 2 shared cores):
+/// the 62-path clip-art scorpion (~3k segments) fills in well under a second, a 3,000-segment
+/// self-crossing rosette likewise, and an input that spends the whole budget is refused within a
+/// few seconds.
 inline constexpr std::size_t kMaxUnionSegments = 100'000;
-inline constexpr std::size_t kMaxUnionCrossings = 10'000;
-/// Pairs of segments whose bounding boxes overlap, each tested for a crossing (~50 ns a pair).
-inline constexpr std::size_t kMaxUnionBoxPairs = 5'000'000;
+inline constexpr std::size_t kMaxUnionWork = 150'000;
 
 struct UnionResult
 {
@@ -36,8 +37,7 @@ struct UnionResult
 /// The union of the filled areas of `areas`, each under its own fill rule, intersected with the
 /// rectangle `clip` (unless it is empty). Exact (CGAL's arrangements and Boolean set operations
 /// over exact constructions); only the result's vertices are rounded to double. Throws ShapeError
-/// when the input exceeds kMaxUnionSegments, kMaxUnionCrossings (crossings of all segments, within
-/// and between the areas) or kMaxUnionBoxPairs.
+/// when the input has more than kMaxUnionSegments segments or its sweep spends kMaxUnionWork.
 UnionResult filledUnion(const std::vector<FilledRings>& areas, const Bounds& clip);
 
 } // namespace ks::geometry

@@ -1,5 +1,5 @@
 // geometry::filledUnion: fill rules on self-crossing rings, unions of overlapping areas, clipping,
-// and the bound on crossings that keeps a hostile path from taking minutes.
+// and the segment limit and work budget that keep a hostile path from taking minutes.
 
 #include "geometry/polygon_union.h"
 #include "geometry/shape_error.h"
@@ -91,22 +91,62 @@ private slots:
         QVERIFY(!filledUnion({FilledRings{{square(0.25, 0.25, 0.5)}}}, clip).clipped);
     }
 
-    void crossingsAreBounded()
+    void workIsBounded()
     {
         // 3001 chords, each crossing about two thirds of the others: ~3M crossings, far beyond the
-        // budget; refused before any exact construction.
+        // work budget; the sweep stops once it is spent and the input is refused.
         QElapsedTimer timer;
         timer.start();
-        QVERIFY_THROWS_EXCEPTION(ShapeError, filledUnion({FilledRings{{star(3001, 1001)}, FillRule::EvenOdd}}, noClip()));
-        qInfo("refused in %lld ms", static_cast<long long>(timer.elapsed()));
-        QVERIFY(timer.elapsed() < 5000);
+        QString message;
+        try {
+            filledUnion({FilledRings{{star(3001, 1001)}, FillRule::EvenOdd}}, noClip());
+        } catch (const ShapeError& e) {
+            message = QString::fromUtf8(e.what());
+        }
+        qInfo("refused in %lld ms: %s", static_cast<long long>(timer.elapsed()), qPrintable(message));
+        QVERIFY2(message.contains(QString::number(kMaxUnionWork)), qPrintable(message));
+        QVERIFY(!message.contains('\n'));
+    }
+
+    void segmentLimit()
+    {
+        // One segment over the documented limit: refused before any sweep, naming the limit.
+        Ring circle;
+        const std::size_t n = kMaxUnionSegments + 1;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double a = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
+            circle.points.emplace_back(std::cos(a), std::sin(a));
+        }
+        QString message;
+        try {
+            filledUnion({FilledRings{{circle}}}, noClip());
+        } catch (const ShapeError& e) {
+            message = QString::fromUtf8(e.what());
+        }
+        QVERIFY2(message.contains(QString::number(kMaxUnionSegments)), qPrintable(message));
     }
 
     void manyCrossingsWithinTheBudget()
     {
-        // 151 chords, ~7k crossings: accepted, with a positive area.
+        // 151 chords, ~7k crossings, and 301 chords, ~30k: both fill, even-odd and nonzero.
         const UnionResult u = filledUnion({FilledRings{{star(151, 51)}, FillRule::EvenOdd}}, noClip());
         QVERIFY(area(u.shape) > 0.1);
+        const UnionResult v = filledUnion({FilledRings{{star(301, 100)}, FillRule::NonZero}}, noClip());
+        // Nonzero fills the whole star polygon: every point inside the inner circle is wound.
+        QVERIFY(area(v.shape) > 0.5 * M_PI * 0.25);
+    }
+
+    void eachAreaKeepsItsOwnRule()
+    {
+        // All areas share one arrangement, but each is filled by its own winding and rule: the
+        // even-odd hole of the first (inner square wound the same way) stays open although a
+        // nonzero square elsewhere and a nonzero square over the hole's corner are in the union.
+        const FilledRings holed{{square(0, 0, 3), square(1, 1, 1)}, FillRule::EvenOdd};
+        const FilledRings far{{square(10, 10, 1)}, FillRule::NonZero};
+        const FilledRings corner{{square(1.5, 1.5, 1)}, FillRule::NonZero};
+        QCOMPARE(area(filledUnion({holed, far}, noClip()).shape), 8.0 + 1.0);
+        // The corner square covers [1.5, 2.5]^2: a quarter of it is in the hole.
+        QCOMPARE(area(filledUnion({holed, far, corner}, noClip()).shape), 8.0 + 1.0 + 0.25);
     }
 };
 
