@@ -294,10 +294,12 @@ Shape normalized(const Shape& shape)
         outerB.push_back(ringBounds(part.outer.points));
     }
     std::vector<std::vector<std::vector<KPoint>>> holesK(out.parts.size());
+    std::vector<std::vector<Bounds>> holesB(out.parts.size());
     for (std::size_t p = 0; p < out.parts.size(); ++p) {
         const auto& part = out.parts[p];
         for (std::size_t h = 0; h < part.holes.size(); ++h) {
             holesK[p].push_back(toKRing(part.holes[h].points));
+            holesB[p].push_back(ringBounds(part.holes[h].points));
             Point w;
             if (sideOf(part.holes[h].points, outerK[p], w) != CGAL::ON_BOUNDED_SIDE)
                 throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies outside its outer boundary" +
@@ -306,7 +308,9 @@ Shape normalized(const Shape& shape)
         for (std::size_t h = 0; h < part.holes.size(); ++h) {
             for (std::size_t k = 0; k < part.holes.size(); ++k) {
                 Point w;
-                if (h != k && sideOf(part.holes[h].points, holesK[p][k], w) == CGAL::ON_BOUNDED_SIDE)
+                // A ring inside another lies within its bounds: most pairs need no point test.
+                if (h != k && boundsOverlap(holesB[p][h], holesB[p][k]) &&
+                    sideOf(part.holes[h].points, holesK[p][k], w) == CGAL::ON_BOUNDED_SIDE)
                     throw ShapeError(ringName(p, static_cast<int>(h)) + ": lies inside hole " +
                                      std::to_string(k) + at(w));
             }
@@ -321,8 +325,12 @@ Shape normalized(const Shape& shape)
             if (sideOf(out.parts[q].outer.points, outerK[p], w) != CGAL::ON_BOUNDED_SIDE)
                 continue;
             bool inHole = false;
-            for (const auto& hk : holesK[p]) {
-                if (CGAL::bounded_side_2(hk.begin(), hk.end(), toK(w), Kernel()) != CGAL::ON_UNBOUNDED_SIDE)
+            for (std::size_t h = 0; h < holesK[p].size() && !inHole; ++h) {
+                const auto& hk = holesK[p][h];
+                const Bounds& hb = holesB[p][h];
+                const bool inBounds = hb.min.x() <= w.x() && w.x() <= hb.max.x() && hb.min.y() <= w.y() &&
+                                      w.y() <= hb.max.y();
+                if (inBounds && CGAL::bounded_side_2(hk.begin(), hk.end(), toK(w), Kernel()) != CGAL::ON_UNBOUNDED_SIDE)
                     inHole = true;
             }
             if (!inHole)
