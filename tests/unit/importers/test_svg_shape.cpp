@@ -3,11 +3,16 @@
 #include "importers/svg_shape.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
+#include <QProcess>
 #include <QImage>
 #include <QPainter>
 #include <QSvgRenderer>
 #include <QTest>
+
+#include <algorithm>
 
 using namespace ks;
 using importers::SvgDef;
@@ -67,6 +72,42 @@ double rasterDisagreement(const QString& file, const geometry::Shape& shape, int
                 ++bad;
         }
     return total > 0 ? double(bad) / total : 1.0;
+}
+
+/// Fraction of `count` points sampled from `shape` (blue noise, as `keyswarm quick --svg` forms a
+/// target) that land on pixels librsvg paints (alpha > 0) when it rasterises `file` at res x res.
+/// -1 when rsvg-convert is not installed.
+double insideRsvgFraction(const QString& file, const geometry::Shape& shape, int res, std::size_t count)
+{
+    const QString png = QDir::temp().filePath(QStringLiteral("ks_rsvg_%1_%2.png")
+                                                  .arg(QCoreApplication::applicationPid())
+                                                  .arg(QFileInfo(file).completeBaseName()));
+    QProcess rsvg;
+    rsvg.start(QStringLiteral("rsvg-convert"),
+               {QStringLiteral("-w"), QString::number(res), QStringLiteral("-h"), QString::number(res),
+                QStringLiteral("-o"), png, file});
+    if (!rsvg.waitForFinished(60000) || rsvg.exitStatus() != QProcess::NormalExit || rsvg.exitCode() != 0)
+        return -1.0;
+    const QImage img(png);
+    QFile::remove(png);
+    QSvgRenderer renderer(file);
+    QRectF vb = renderer.viewBoxF();
+    if (vb.isEmpty())
+        vb = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
+    if (img.isNull())
+        return 0.0;
+    const geometry::ShapeSampler sampler(shape);
+    const std::vector<geometry::Point> points = sampler.sample(count, geometry::SamplingMethod::BlueNoise, 26);
+    std::size_t inside = 0;
+    for (const geometry::Point& p : points) {
+        // Shape y is up: flip back to SVG's y down, then to pixels.
+        const double svgY = vb.top() + vb.bottom() - p.y();
+        const int x = std::clamp(int((p.x() - vb.left()) / vb.width() * img.width()), 0, img.width() - 1);
+        const int y = std::clamp(int((svgY - vb.top()) / vb.height() * img.height()), 0, img.height() - 1);
+        if (qAlpha(img.pixel(x, y)) > 0)
+            ++inside;
+    }
+    return points.empty() ? 0.0 : double(inside) / double(points.size());
 }
 
 } // namespace
@@ -197,6 +238,48 @@ private slots:
             QVERIFY2(bad < 0.01, qPrintable(QString("%1: %2% of pixels disagree").arg(f).arg(100 * bad)));
         }
         qInfo("%d real icons imported and checked", imported);
+    }
+
+    void overlappingArtFillsInsideItsLibrsvgRaster_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("minElements");
+        // 64 overlapping, self-crossing cubic paths (as overlapping as a clip-art scorpion), and one
+        // 3,000-segment self-crossing path; both were refused as "too complex to fill" before.
+        QTest::newRow("overlapping blobs") << dataFile("overlapping_blobs.svg") << 64;
+        QTest::newRow("3000-segment star") << dataFile("star_3000.svg") << 1;
+        const QString a = "/usr/share/icons/Adwaita/scalable/";
+        for (const char* icon : {"places/user-trash-symbolic.svg", "places/folder-music-symbolic.svg",
+                                 "places/network-workgroup-symbolic.svg", "apps/help-contents-symbolic.svg",
+                                 "places/start-here-symbolic.svg"})
+            QTest::newRow(icon) << a + icon << 1;
+    }
+
+    void overlappingArtFillsInsideItsLibrsvgRaster()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, minElements);
+        if (!QFile::exists(file))
+            QSKIP(qPrintable(file + " is not installed (adwaita-icon-theme)"));
+        importers::SvgImport r;
+        QElapsedTimer timer;
+        timer.start();
+        try {
+            r = importers::svgImport(SvgDef{.file = file});
+        } catch (const importers::ImportError& e) {
+            QFAIL(e.what());
+        }
+        qInfo("%s: %d filled elements, filled in %lld ms", qPrintable(QFileInfo(file).fileName()), r.filledElements,
+              static_cast<long long>(timer.elapsed()));
+        QVERIFY(r.filledElements >= minElements);
+        const double inside = insideRsvgFraction(file, r.shape, 512, 4000);
+        if (inside < 0)
+            QSKIP("rsvg-convert (librsvg) is not installed");
+        QVERIFY2(inside >= 0.99, qPrintable(QString("%1: only %2% of the target inside librsvg's raster")
+                                                .arg(file)
+                                                .arg(100 * inside)));
+        // And the other way round: the fill is not a sliver of the drawing.
+        QVERIFY2(rasterDisagreement(file, r.shape, 128) < 0.01, qPrintable(file));
     }
 };
 
