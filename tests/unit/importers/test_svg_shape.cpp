@@ -1,3 +1,4 @@
+#include "geometry/polygon_union.h"
 #include "geometry/sampling.h"
 #include "importers/import_error.h"
 #include "importers/svg_shape.h"
@@ -10,9 +11,11 @@
 #include <QImage>
 #include <QPainter>
 #include <QSvgRenderer>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace ks;
 using importers::SvgDef;
@@ -280,6 +283,50 @@ private slots:
                                                 .arg(100 * inside)));
         // And the other way round: the fill is not a sliver of the drawing.
         QVERIFY2(rasterDisagreement(file, r.shape, 128) < 0.01, qPrintable(file));
+    }
+
+    void pathsAtTheSegmentLimitStayBounded_data()
+    {
+        QTest::addColumn<int>("segments");
+        QTest::addColumn<int>("step");
+        QTest::addColumn<QString>("limit");
+        // Just under the segment limit, every chord crossing ~80 others (~4M crossings): the sweep
+        // spends its work budget and gives up, naming the file and the budget. (Over the segment
+        // limit is refused before any sweep: test_polygon_union.)
+        QTest::newRow("at the limit, crossing everywhere")
+            << int(geometry::kMaxUnionSegments - 10) << 41 << QString::number(geometry::kMaxUnionWork);
+    }
+
+    void pathsAtTheSegmentLimitStayBounded()
+    {
+        QFETCH(int, segments);
+        QFETCH(int, step);
+        QFETCH(QString, limit);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString file = dir.filePath(QStringLiteral("limit.svg"));
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QByteArray d = "M";
+            for (int i = 0; i < segments; ++i) {
+                const double a = 2.0 * M_PI * double((static_cast<long long>(i) * step) % segments) / segments;
+                const double r = 90.0 * (1.0 + 0.05 * std::sin(7.0 * a));
+                d += QByteArray::number(100.0 + r * std::cos(a), 'f', 4) + ' ' +
+                     QByteArray::number(100.0 + r * std::sin(a), 'f', 4) + (i + 1 < segments ? " L" : "Z");
+            }
+            f.write("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 200\">"
+                    "<path fill-rule=\"evenodd\" d=\"" +
+                    d + "\"/></svg>");
+        }
+        QElapsedTimer timer;
+        timer.start();
+        const QString message = importError(SvgDef{.file = file});
+        qInfo("%d segments: refused in %lld ms: %s", segments, static_cast<long long>(timer.elapsed()),
+              qPrintable(message));
+        QVERIFY2(message.contains(file), qPrintable(message));
+        QVERIFY2(message.contains(limit), qPrintable(message));
+        QVERIFY(!message.contains('\n'));
     }
 };
 
