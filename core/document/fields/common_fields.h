@@ -24,9 +24,18 @@ inline constexpr char startFrame[] = "startFrame";
 
 /// The fields every item has alike: its id (set when it is made), its name (what the outliner
 /// shows; renaming re-simulates nothing) and, for those that can be switched off, "enabled".
-inline constexpr FieldInfo kIdInfo{.key = keys::id, .label = "Id", .type = FieldType::Integer, .lo = 0, .hi = kMaxId,
+inline constexpr FieldInfo kIdInfo{.key = keys::id, .label = "Id",
+                                   .help = "The item's number, unique in the document; other items refer to "
+                                       "it by this number.",
+                                   .type = FieldType::Integer, .lo = 0, .hi = kMaxId,
                                    .required = true, .fixed = true};
-inline constexpr FieldInfo kNameInfo{.key = keys::name, .label = "Name", .type = FieldType::Text, .cosmetic = true};
-inline constexpr FieldInfo kEnabledInfo{.key = keys::enabled, .label = "Enabled", .type = FieldType::Bool};
+inline constexpr FieldInfo kNameInfo{.key = keys::name, .label = "Name",
+                                     .help = "What the outliner, the timeline and messages call this item; "
+                                         "renaming changes nothing in the simulation.",
+                                     .type = FieldType::Text, .cosmetic = true};
+inline constexpr FieldInfo kEnabledInfo{.key = keys::enabled, .label = "Enabled",
+                                        .help = "Off: the item is kept in the document but has no effect on "
+                                            "the particles.",
+                                        .type = FieldType::Bool};
 
 } // namespace ks::doc

@@ -55,6 +55,9 @@ struct FieldInfo
 {
     const char* key;   ///< JSON key path inside the item (hold.stiffness: "stiffness" inside "hold")
     const char* label; ///< what an artist reads ("Hold stiffness"), UTF-8
+    /// One sentence on what the value does and means, in an artist's words (the inspector's
+    /// tooltip, the docs' field reference); never the label again. UTF-8.
+    const char* help = "";
     FieldType type = FieldType::Real;
     const char* unit = ""; ///< UTF-8 ("1/s²"), "" when none
     double lo = -kMaxCoordinate; ///< numbers (each component of vectors), curve samples
@@ -71,6 +74,9 @@ struct FieldInfo
     /// not apply (a hold on an attribute keyframe is kept, written and read back, just not shown).
     bool strict = false;
     bool cosmetic = false; ///< nothing the simulation reads changes with it (names): no re-simulation
+    /// Tuning most scenes leave alone (paper parameters such as r min): the inspector shows it
+    /// under a collapsed "Advanced" heading after the other rows.
+    bool advanced = false;
 };
 
 /// What a value's checks depend on beyond the value (frames must lie on the step grid).

@@ -364,12 +364,15 @@ QString fieldReferenceMarkdown()
     for (ItemKind kind : {ItemKind::Settings, ItemKind::ExportSettings, ItemKind::Source, ItemKind::Force,
                           ItemKind::Shape, ItemKind::Keyframe, ItemKind::Obstacle}) {
         out += QStringLiteral("\n### %1 (`%2`)\n\n").arg(kindWord(kind), QLatin1String(listKey(kind)));
-        out += QStringLiteral("| key | in the editor | type | unit | range | default |\n|---|---|---|---|---|---|\n");
+        out += QStringLiteral("| key | in the editor | what it does | type | unit | range | default |\n"
+                              "|---|---|---|---|---|---|---|\n");
         for (const FieldInfo* f : fieldsOf(kind)) {
             const QString section = *f->section ? QString::fromUtf8(f->section) + QStringLiteral(" › ") : QString();
-            out += QStringLiteral("| `%1` | %2%3 | %4 | %5 | %6 | %7 |\n")
-                       .arg(QLatin1String(f->key), section, QString::fromUtf8(f->label), typeWords(*f),
-                            QString::fromUtf8(f->unit), rangeText(*f), defaultWords(kind, *f));
+            const QString advanced = f->advanced ? QStringLiteral(" (Advanced)") : QString();
+            out += QStringLiteral("| `%1` | %2%3%4 | %5 | %6 | %7 | %8 | %9 |\n")
+                       .arg(QLatin1String(f->key), section, QString::fromUtf8(f->label), advanced,
+                            QString::fromUtf8(f->help).replace(QLatin1Char('|'), QStringLiteral("\\|")),
+                            typeWords(*f), QString::fromUtf8(f->unit), rangeText(*f), defaultWords(kind, *f));
         }
     }
     return out;

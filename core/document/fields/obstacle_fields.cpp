@@ -39,7 +39,9 @@ bool shaped(const O& o)
 } // namespace
 
 constinit const Field<O> center = [] {
-    Field<O> f{{.key = keys::center, .label = "Centre", .type = FieldType::Vec2, .unit = "u", .strict = true}};
+    Field<O> f{{.key = keys::center, .label = "Centre",
+                .help = "The middle of the circle, in the drawing plane.",
+                .type = FieldType::Vec2, .unit = "u", .strict = true}};
     f.get = [](const O& o) -> FieldValue { return Components{o.def.center.x(), o.def.center.y(), 0.0, 0.0}; };
     f.set = [](O& o, const FieldValue& v) {
         o.def.center = sim::Vec3(std::get<Components>(v)[0], std::get<Components>(v)[1], 0.0);
@@ -48,15 +50,23 @@ constinit const Field<O> center = [] {
     return f;
 }();
 constinit const Field<O> center3 = member<O, &O::def, &D::center>(
-    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .strict = true}, solid);
+    {.key = keys::center, .label = "Centre",
+     .help = "The middle of the sphere or box.",
+     .type = FieldType::Vec3, .unit = "u", .strict = true}, solid);
 constinit const Field<O> radius = member<O, &O::def, &D::radius>(
-    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .loOpen = true},
+    {.key = keys::radius, .label = "Radius",
+     .help = "The size of the circle or sphere particles bounce off.",
+     .unit = "u", .lo = 0, .loOpen = true},
     [](const O& o) { return circle(o) || sphere(o); });
 constinit const Field<O> halfExtents = member<O, &O::def, &D::halfExtents>(
-    {.key = keys::halfExtents, .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0, .loOpen = true},
+    {.key = keys::halfExtents, .label = "Half size",
+     .help = "Half the width, height and depth of the box particles bounce off.",
+     .type = FieldType::Vec3, .unit = "u", .lo = 0, .loOpen = true},
     box);
 constinit const Field<O> fromShape = member<O, &O::fromShape>(
-    {.key = keys::fromShape, .label = "Shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
+    {.key = keys::fromShape, .label = "Shape",
+     .help = "The shape whose area (or, for a closed mesh, whose volume) is the solid.",
+     .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId, .optional = true},
     shaped);
 
 namespace {
@@ -64,7 +74,10 @@ namespace {
 constinit const Field<O> id = member<O, &O::def, &D::id>(
     kIdInfo);
 constinit const Field<O> kind = member<O, &O::def, &D::kind>(
-    {.key = keys::kind, .label = "Kind", .type = FieldType::Enum,
+    {.key = keys::kind, .label = "Kind",
+     .help = "The obstacle's form: a circle, a polygon from a shape, a sphere, a box or a mesh; chosen when "
+         "it is added.",
+     .type = FieldType::Enum,
      .options = enumOptions<sim::ObstacleKind, obstacleKindNames>, .required = true, .fixed = true});
 
 } // namespace
@@ -76,9 +89,13 @@ constinit const Field<O> enabled = member<O, &O::def, &D::enabled>(
 namespace {
 
 constinit const Field<O> restitution = member<O, &O::def, &D::restitution>(
-    {.key = "restitution", .label = "Bounce", .unit = "of normal speed", .lo = 0, .hi = 1});
+    {.key = "restitution", .label = "Bounce",
+     .help = "How much of their speed into the surface particles keep when they bounce: 0 none, 1 all.",
+     .unit = "of normal speed", .lo = 0, .hi = 1});
 constinit const Field<O> friction = member<O, &O::def, &D::friction>(
-    {.key = "friction", .label = "Friction", .unit = "of sliding speed", .lo = 0, .hi = 1});
+    {.key = "friction", .label = "Friction",
+     .help = "How much of their sliding speed particles lose on contact: 0 none, 1 all.",
+     .unit = "of sliding speed", .lo = 0, .hi = 1});
 
 const Field<O>* const kFields[] = {&id,     &kind,        &name,      &enabled,     &center,  &center3,
                                    &radius, &halfExtents, &fromShape, &restitution, &friction};

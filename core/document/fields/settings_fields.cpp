@@ -11,7 +11,9 @@ namespace ks::doc::settings_fields {
 using S = Settings;
 
 constinit const Field<S> durationFrames = member<S, &S::durationFrames>(
-    {.key = "durationFrames", .label = "Duration", .type = FieldType::Integer, .unit = "frames", .lo = 1,
+    {.key = "durationFrames", .label = "Duration",
+     .help = "How many frames the shot lasts; frames are numbered from 0 to one less than this.",
+     .type = FieldType::Integer, .unit = "frames", .lo = 1,
      .hi = kMaxFrames, .required = true, .section = "Time"});
 
 namespace {
@@ -53,27 +55,44 @@ Eigen::Vector3d vectorOf(const FieldValue& v)
 } // namespace
 
 constinit const Field<S> fps = member<S, &S::fps>(
-    {.key = "fps", .label = "Frame rate", .type = FieldType::Integer, .unit = "fps", .lo = 1, .hi = kMaxFps,
+    {.key = "fps", .label = "Frame rate",
+     .help = "Frames per second of playback and export; all times in the document are frames at this rate.",
+     .type = FieldType::Integer, .unit = "fps", .lo = 1, .hi = kMaxFps,
      .required = true, .section = kTime});
 constinit const Field<S> substeps = member<S, &S::substeps>(
-    {.key = "substeps", .label = "Steps per frame", .type = FieldType::Integer, .lo = 1, .hi = kMaxSubsteps,
+    {.key = "substeps", .label = "Steps per frame",
+     .help = "Simulation steps per frame: more steps follow fast motion and stiff holds more exactly, at "
+         "more cost.",
+     .type = FieldType::Integer, .lo = 1, .hi = kMaxSubsteps,
      .required = true, .section = kTime});
 namespace {
 
 constinit const Field<S> seed = member<S, &S::seed>(
-    {.key = keys::seed, .label = "Seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kTime});
+    {.key = keys::seed, .label = "Seed",
+     .help = "Every random choice of the scene derives from this number: the same seed gives the same result "
+         "on every machine.",
+     .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed, .section = kTime});
 constinit const Field<S> width = member<S, &S::width>(
-    {.key = "width", .label = "Frame width", .type = FieldType::Integer, .unit = "px", .lo = 1, .hi = kMaxFrameSide,
+    {.key = "width", .label = "Frame width",
+     .help = "Width of the exported frames in pixels.",
+     .type = FieldType::Integer, .unit = "px", .lo = 1, .hi = kMaxFrameSide,
      .section = kFrame});
 constinit const Field<S> height = member<S, &S::height>(
-    {.key = "height", .label = "Frame height", .type = FieldType::Integer, .unit = "px", .lo = 1,
+    {.key = "height", .label = "Frame height",
+     .help = "Height of the exported frames in pixels.",
+     .type = FieldType::Integer, .unit = "px", .lo = 1,
      .hi = kMaxFrameSide, .section = kFrame});
 constinit const Field<S> background = member<S, &S::background>(
-    {.key = "background", .label = "Background", .type = FieldType::Color, .lo = 0, .hi = 1, .section = kFrame});
+    {.key = "background", .label = "Background",
+     .help = "The colour behind the particles; an alpha below 100 % exports frames with a transparent "
+         "background.",
+     .type = FieldType::Color, .lo = 0, .hi = 1, .section = kFrame});
 } // namespace
 
 constinit const Field<S> viewCenter = [] {
-    Field<S> f{{.key = "view.center", .label = "View centre", .type = FieldType::Vec2, .unit = "u",
+    Field<S> f{{.key = "view.center", .label = "View centre",
+                .help = "The scene point in the middle of the exported frame (without a render camera).",
+                .type = FieldType::Vec2, .unit = "u",
                 .section = kFrame}};
     f.get = [](const S& s) -> FieldValue { return Components{s.viewCenterX, s.viewCenterY, 0.0, 0.0}; };
     f.set = [](S& s, const FieldValue& v) {
@@ -83,10 +102,15 @@ constinit const Field<S> viewCenter = [] {
     return f;
 }();
 constinit const Field<S> viewHeight = member<S, &S::viewHeight>(
-    {.key = "view.height", .label = "View height", .unit = "u", .lo = 1e-6, .section = kFrame});
+    {.key = "view.height", .label = "View height",
+     .help = "How many scene units the exported frame shows from bottom to top; smaller zooms in.",
+     .unit = "u", .lo = 1e-6, .section = kFrame});
 
 constinit const Field<S> cameraPosition = [] {
-    Field<S> f{{.key = "camera.position", .label = "Camera position", .type = FieldType::Vec3, .unit = "u",
+    Field<S> f{{.key = "camera.position", .label = "Camera position",
+                .help = "Where the 3D render camera's eye is; unset, frames show the flat view from the "
+                    "front.",
+                .type = FieldType::Vec3, .unit = "u",
                 .optional = true, .section = kCamera}};
     f.get = [](const S& s) -> FieldValue { return s.camera ? components(s.camera->position) : FieldValue{}; };
     f.set = [](S& s, const FieldValue& v) {
@@ -99,7 +123,9 @@ constinit const Field<S> cameraPosition = [] {
     return f;
 }();
 constinit const Field<S> cameraTarget = [] {
-    Field<S> f{{.key = "camera.target", .label = "Camera target", .type = FieldType::Vec3, .unit = "u",
+    Field<S> f{{.key = "camera.target", .label = "Camera target",
+                .help = "The point the render camera looks at.",
+                .type = FieldType::Vec3, .unit = "u",
                 .section = kCamera, .strict = true}};
     f.get = [](const S& s) { return components(cameraOrDefault(s).target); };
     f.set = [](S& s, const FieldValue& v) {
@@ -109,7 +135,9 @@ constinit const Field<S> cameraTarget = [] {
     return f;
 }();
 constinit const Field<S> cameraUp = [] {
-    Field<S> f{{.key = "camera.up", .label = "Camera up", .type = FieldType::Vec3, .section = kCamera,
+    Field<S> f{{.key = "camera.up", .label = "Camera up",
+                .help = "Which direction is up in the camera's picture; it must not point along the view.",
+                .type = FieldType::Vec3, .section = kCamera,
                 .strict = true}};
     f.get = [](const S& s) { return components(cameraOrDefault(s).up); };
     f.set = [](S& s, const FieldValue& v) {
@@ -119,7 +147,9 @@ constinit const Field<S> cameraUp = [] {
     return f;
 }();
 constinit const Field<S> cameraProjection = [] {
-    Field<S> f{{.key = "camera.projection", .label = "Camera projection", .type = FieldType::Enum,
+    Field<S> f{{.key = "camera.projection", .label = "Camera projection",
+                .help = "Perspective makes far particles smaller; orthographic keeps every size as it is.",
+                .type = FieldType::Enum,
                 .options = enumOptions<render::Projection, projectionNames>, .section = kCamera, .strict = true}};
     f.get = [](const S& s) -> FieldValue { return static_cast<std::int64_t>(cameraOrDefault(s).projection); };
     f.set = [](S& s, const FieldValue& v) {
@@ -134,7 +164,10 @@ constinit const Field<S> cameraProjection = [] {
     return f;
 }();
 constinit const Field<S> cameraFov = [] {
-    Field<S> f{{.key = "camera.fov", .label = "Camera field of view", .unit = "°", .lo = 0, .hi = 180,
+    Field<S> f{{.key = "camera.fov", .label = "Camera field of view",
+                .help = "How wide the perspective camera sees, as the vertical angle; larger shows more and "
+                    "looks more distorted.",
+                .unit = "°", .lo = 0, .hi = 180,
                 .loOpen = true, .hiOpen = true, .section = kCamera, .strict = true}};
     f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).fovDegrees; };
     f.set = [](S& s, const FieldValue& v) {
@@ -144,7 +177,9 @@ constinit const Field<S> cameraFov = [] {
     return f;
 }();
 constinit const Field<S> cameraOrthoHeight = [] {
-    Field<S> f{{.key = "camera.orthoHeight", .label = "Camera orthographic height", .unit = "u", .lo = 0,
+    Field<S> f{{.key = "camera.orthoHeight", .label = "Camera orthographic height",
+                .help = "How many scene units the orthographic camera shows from bottom to top.",
+                .unit = "u", .lo = 0,
                 .loOpen = true, .section = kCamera, .strict = true}};
     f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).orthoHeight; };
     f.set = [](S& s, const FieldValue& v) {
@@ -157,31 +192,54 @@ constinit const Field<S> cameraOrthoHeight = [] {
 namespace {
 
 constinit const Field<S> blend = member<S, &S::blend>(
-    {.key = "look.blend", .label = "Blending", .type = FieldType::Enum,
+    {.key = "look.blend", .label = "Blending",
+     .help = "Additive adds light for glowing smoke; alpha draws solid particles over each other.",
+     .type = FieldType::Enum,
      .options = enumOptions<render::BlendMode, blendNames>, .section = kLook});
 constinit const Field<S> softness = member<S, &S::softness>(
-    {.key = "look.softness", .label = "Softness", .unit = "of radius", .lo = 0, .hi = 1, .section = kLook});
+    {.key = "look.softness", .label = "Softness",
+     .help = "How soft each particle's edge is drawn: 0 hard discs, 1 soft glows.",
+     .unit = "of radius", .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> exposure = member<S, &S::exposure>(
-    {.key = "look.exposure", .label = "Exposure", .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
+    {.key = "look.exposure", .label = "Exposure",
+     .help = "Multiplies the brightness of the rendered particles.",
+     .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
 constinit const Field<S> sizeMultiplier = member<S, &S::sizeMultiplier>(
-    {.key = "look.sizeMultiplier", .label = "Size multiplier", .unit = "×", .lo = 0, .hi = 1000,
+    {.key = "look.sizeMultiplier", .label = "Size multiplier",
+     .help = "Scales every particle's drawn size without changing the simulation.",
+     .unit = "×", .lo = 0, .hi = 1000,
      .section = kLook});
 constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
-    {.key = "look.minRadiusPx", .label = "Smallest radius", .unit = "px", .lo = 0, .hi = 1000, .section = kLook});
+    {.key = "look.minRadiusPx", .label = "Smallest radius",
+     .help = "Particles are never drawn smaller than this many pixels, so tiny ones do not flicker away.",
+     .unit = "px", .lo = 0, .hi = 1000, .section = kLook, .advanced = true});
 
 using CK = render::CameraKey;
 constinit const Field<CK> keyFrame = member<CK, &CK::frame>(
-    {.key = "frame", .label = "Key frame", .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames,
+    {.key = "frame", .label = "Key frame",
+     .help = "The frame at which the camera is exactly at this key.",
+     .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames,
      .required = true});
 constinit const Field<CK> keyPosition = member<CK, &CK::position>(
-    {.key = "position", .label = "Camera position", .type = FieldType::Vec3, .unit = "u", .required = true});
+    {.key = "position", .label = "Camera position",
+     .help = "Where the camera's eye is at this key.",
+     .type = FieldType::Vec3, .unit = "u", .required = true});
 constinit const Field<CK> keyTarget = member<CK, &CK::target>(
-    {.key = "target", .label = "Camera target", .type = FieldType::Vec3, .unit = "u", .required = true});
-constinit const Field<CK> keyUp = member<CK, &CK::up>({.key = "up", .label = "Camera up", .type = FieldType::Vec3});
+    {.key = "target", .label = "Camera target",
+     .help = "The point the camera looks at, at this key.",
+     .type = FieldType::Vec3, .unit = "u", .required = true});
+constinit const Field<CK> keyUp = member<CK, &CK::up>({.key = "up", .label = "Camera up",
+                                                       .help = "Which direction is up in the camera's "
+                                                           "picture at this key.",
+                                                       .type = FieldType::Vec3});
 constinit const Field<CK> keyFov = member<CK, &CK::fovDegrees>(
-    {.key = "fov", .label = "Camera field of view", .unit = "°", .lo = 0, .hi = 180, .loOpen = true, .hiOpen = true});
+    {.key = "fov", .label = "Camera field of view",
+     .help = "The perspective camera's vertical viewing angle at this key.",
+     .unit = "°", .lo = 0, .hi = 180, .loOpen = true, .hiOpen = true});
 constinit const Field<CK> keyOrthoHeight = member<CK, &CK::orthoHeight>(
-    {.key = "orthoHeight", .label = "Camera orthographic height", .unit = "u", .lo = 0, .loOpen = true});
+    {.key = "orthoHeight", .label = "Camera orthographic height",
+     .help = "Scene units the orthographic camera shows from bottom to top at this key.",
+     .unit = "u", .lo = 0, .loOpen = true});
 const Field<CK>* const kKeyFields[] = {&keyFrame, &keyPosition, &keyTarget, &keyUp, &keyFov, &keyOrthoHeight};
 
 } // namespace
@@ -192,7 +250,10 @@ std::span<const Field<render::CameraKey>* const> cameraKeyFields()
 }
 
 constinit const Field<S> cameraKeys = [] {
-    Field<S> f{{.key = "camera.keys", .label = "Camera keys", .type = FieldType::Custom, .section = kCamera}};
+    Field<S> f{{.key = "camera.keys", .label = "Camera keys",
+                .help = "A camera move: the camera passes smoothly through these keys, one per frame, in "
+                    "frame order.",
+                .type = FieldType::Custom, .section = kCamera}};
     f.applies = hasCamera;
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
         if (!json.isArray())
@@ -297,27 +358,47 @@ namespace ks::doc::export_fields {
 using E = ExportSettings;
 
 constinit const Field<E> firstFrame = member<E, &E::firstFrame>(
-    {.key = "firstFrame", .label = "First frame", .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
+    {.key = "firstFrame", .label = "First frame",
+     .help = "The first frame an export writes; unset, from the start of the scene.",
+     .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
      .optional = true});
 constinit const Field<E> lastFrame = member<E, &E::lastFrame>(
-    {.key = "lastFrame", .label = "Last frame", .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
+    {.key = "lastFrame", .label = "Last frame",
+     .help = "The last frame an export writes (included); unset, to the end of the scene.",
+     .type = FieldType::Integer, .lo = 0, .hi = kMaxFrames,
      .optional = true});
 
 namespace {
 
-constinit const Field<E> png = member<E, &E::png>({.key = "png", .label = "PNG frames", .type = FieldType::Bool});
+constinit const Field<E> png = member<E, &E::png>({.key = "png", .label = "PNG frames",
+                                                   .help = "Writes one PNG picture per frame, with alpha.",
+                                                   .type = FieldType::Bool});
 constinit const Field<E> ply = member<E, &E::ply>(
-    {.key = "ply", .label = "PLY particle cache", .type = FieldType::Bool});
-constinit const Field<E> csv = member<E, &E::csv>({.key = "csv", .label = "CSV particles", .type = FieldType::Bool});
+    {.key = "ply", .label = "PLY particle cache",
+     .help = "Also writes every particle's position and colour per frame as a PLY file, for Blender and "
+         "other tools.",
+     .type = FieldType::Bool});
+constinit const Field<E> csv = member<E, &E::csv>({.key = "csv", .label = "CSV particles",
+                                                   .help = "Also writes every particle's state per frame as "
+                                                       "a CSV table.",
+                                                   .type = FieldType::Bool});
 constinit const Field<E> exr = member<E, &E::exr>(
-    {.key = "exr", .label = "EXR frames (linear, half float)", .type = FieldType::Bool});
+    {.key = "exr", .label = "EXR frames (linear, half float)",
+     .help = "Also writes linear, premultiplied half-float OpenEXR frames for compositing.",
+     .type = FieldType::Bool});
 constinit const Field<E> vdb = member<E, &E::vdb>(
-    {.key = "vdb", .label = "VDB volumes (density, Cd)", .type = FieldType::Bool});
+    {.key = "vdb", .label = "VDB volumes (density, Cd)",
+     .help = "Also writes an OpenVDB fog volume per frame, with density and colour grids.",
+     .type = FieldType::Bool});
 constinit const Field<E> voxelSize = member<E, &E::voxelSize>(
-    {.key = "voxelSize", .label = "Voxel size", .type = FieldType::Real, .unit = "u", .lo = 0,
+    {.key = "voxelSize", .label = "Voxel size",
+     .help = "The edge of one volume cell in scene units; unset, one pixel of the frame.",
+     .type = FieldType::Real, .unit = "u", .lo = 0,
      .hi = kMaxCoordinate, .loOpen = true, .optional = true});
 constinit const Field<E> video = member<E, &E::video>(
-    {.key = "video", .label = "Preview video (.mp4 or .gif)", .type = FieldType::Text});
+    {.key = "video", .label = "Preview video (.mp4 or .gif)",
+     .help = "A file name ending in .mp4 or .gif: a preview video written next to the frames; empty, none.",
+     .type = FieldType::Text});
 
 const Field<E>* const kFields[] = {&png, &ply, &csv, &exr, &vdb, &voxelSize, &video, &firstFrame, &lastFrame};
 

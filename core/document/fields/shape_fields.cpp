@@ -95,7 +95,9 @@ QJsonArray ring(const geometry::Ring& r)
 template <ShapeOrigin O, auto... A>
 constexpr Field<S> assetData(const char* key)
 {
-    Field<S> f{{.key = key, .label = "Embedded data", .type = FieldType::Custom, .section = kFile, .strict = true}};
+    Field<S> f{{.key = key, .label = "Embedded data",
+                .help = "The file's bytes kept inside the document, so it travels without the file.",
+                .type = FieldType::Custom, .section = kFile, .strict = true}};
     f.applies = from<O>;
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
         // ObjectReader::base64 checks the size before decoding and refuses broken base64.
@@ -115,7 +117,9 @@ constexpr Field<S> assetData(const char* key)
 } // namespace
 
 constinit const Field<S> polygons = [] {
-    Field<S> f{{.key = "polygons", .label = "Polygons", .type = FieldType::Custom, .required = true, .strict = true}};
+    Field<S> f{{.key = "polygons", .label = "Polygons",
+                .help = "The drawn outlines and their holes, edited on the canvas.",
+                .type = FieldType::Custom, .required = true, .strict = true}};
     f.applies = from<ShapeOrigin::Drawn>;
     f.read = [](S& s, const QJsonValue& json, const QString& path) { s.polygons = readPolygons(json, path); };
     f.write = [](const S& s) -> QJsonValue {
@@ -136,12 +140,18 @@ constinit const Field<S> polygons = [] {
     return f;
 }();
 constinit const Field<S> scale = member<S, &S::placement, &Placement::scale>(
-    {.key = "placement.scale", .label = "Scale", .unit = "×", .lo = 1e-9, .section = kPlacement});
+    {.key = "placement.scale", .label = "Scale",
+     .help = "Makes the shape bigger or smaller about the origin, keeping its proportions.",
+     .unit = "×", .lo = 1e-9, .section = kPlacement});
 constinit const Field<S> rotation = member<S, &S::placement, &Placement::rotationDegrees>(
-    {.key = "placement.rotationDegrees", .label = "Rotation", .unit = "°", .lo = -360000, .hi = 360000,
+    {.key = "placement.rotationDegrees", .label = "Rotation",
+     .help = "Turns the shape about the origin, counter-clockwise in degrees.",
+     .unit = "°", .lo = -360000, .hi = 360000,
      .section = kPlacement});
 constinit const Field<S> offset = [] {
-    Field<S> f{{.key = "placement.offset", .label = "Offset", .type = FieldType::Vec2, .unit = "u",
+    Field<S> f{{.key = "placement.offset", .label = "Offset",
+                .help = "Moves the placed shape by this much, after the fit, the scale and the rotation.",
+                .type = FieldType::Vec2, .unit = "u",
                 .section = kPlacement}};
     f.get = [](const S& s) -> FieldValue { return Components{s.placement.offsetX, s.placement.offsetY, 0.0, 0.0}; };
     f.set = [](S& s, const FieldValue& v) {
@@ -157,83 +167,133 @@ constinit const Field<S> id = member<S, &S::id>(
 constinit const Field<S> name = member<S, &S::name>(kNameInfo);
 
 constinit const Field<S> origin = member<S, &S::origin>(
-    {.key = "origin", .label = "Made from", .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,
+    {.key = "origin", .label = "Made from",
+     .help = "Where the shape came from: drawn, text, an SVG, an image or a mesh; set when it is made.",
+     .type = FieldType::Enum, .options = enumOptions<ShapeOrigin, originNames>,
      .required = true, .fixed = true});
 constinit const Field<S> text = member<S, &S::text, &TextOrigin::text>(
-    {.key = "text.text", .label = "Text", .type = FieldType::Text, .required = true, .section = kText, .strict = true},
+    {.key = "text.text", .label = "Text",
+     .help = "The words the shape spells; a line break starts a new line.",
+     .type = FieldType::Text, .required = true, .section = kText, .strict = true},
     from<ShapeOrigin::Text>);
 constinit const Field<S> fontFamily = member<S, &S::text, &TextOrigin::fontFamily>(
-    {.key = "text.fontFamily", .label = "Font", .type = FieldType::Text, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
+    {.key = "text.fontFamily", .label = "Font",
+     .help = "The installed font family the letters are drawn in.",
+     .type = FieldType::Text, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
 constinit const Field<S> fontFile = member<S, &S::text, &TextOrigin::fontFile, &Asset::file>(
-    {.key = "text.fontFile.file", .label = "Font file", .type = FieldType::Text, .section = kText, .strict = true},
+    {.key = "text.fontFile.file", .label = "Font file",
+     .help = "A font file to use instead of an installed family, relative to the document.",
+     .type = FieldType::Text, .section = kText, .strict = true},
     from<ShapeOrigin::Text>);
 constinit const Field<S> fontData = assetData<ShapeOrigin::Text, &S::text, &TextOrigin::fontFile>("text.fontFile.data");
 constinit const Field<S> pixelSize = member<S, &S::text, &TextOrigin::pixelSize>(
-    {.key = "text.pixelSize", .label = "Text size", .unit = "px", .lo = 1, .hi = 10000, .section = kText, .strict = true},
+    {.key = "text.pixelSize", .label = "Text size",
+     .help = "The font size the outlines are made at; with a fit box it changes only their detail, not the "
+         "placed size.",
+     .unit = "px", .lo = 1, .hi = 10000, .section = kText, .strict = true},
     from<ShapeOrigin::Text>);
 constinit const Field<S> weight = member<S, &S::text, &TextOrigin::weight>(
-    {.key = "text.weight", .label = "Weight", .type = FieldType::Integer, .lo = 100, .hi = 900, .section = kText, .strict = true},
+    {.key = "text.weight", .label = "Weight",
+     .help = "How bold the letters are: 400 regular, 700 bold.",
+     .type = FieldType::Integer, .lo = 100, .hi = 900, .section = kText, .strict = true},
     from<ShapeOrigin::Text>);
 constinit const Field<S> italic = member<S, &S::text, &TextOrigin::italic>(
-    {.key = "text.italic", .label = "Italic", .type = FieldType::Bool, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
+    {.key = "text.italic", .label = "Italic",
+     .help = "Slants the letters.",
+     .type = FieldType::Bool, .section = kText, .strict = true}, from<ShapeOrigin::Text>);
 constinit const Field<S> svgFile = member<S, &S::asset, &Asset::file>(
-    {.key = "svg.file", .label = "SVG file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Svg>);
+    {.key = "svg.file", .label = "SVG file",
+     .help = "The SVG drawing the shape is made from, relative to the document.",
+     .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Svg>);
 constinit const Field<S> svgData = assetData<ShapeOrigin::Svg, &S::asset>("svg.data");
 constinit const Field<S> outlineStrokes = member<S, &S::outlineStrokes>(
-    {.key = "svg.outlineStrokes", .label = "Strokes count as area", .type = FieldType::Bool, .section = kFile, .strict = true},
+    {.key = "svg.outlineStrokes", .label = "Strokes count as area",
+     .help = "On: lines drawn with a stroke are filled with particles too, not only filled areas.",
+     .type = FieldType::Bool, .section = kFile, .strict = true},
     from<ShapeOrigin::Svg>);
 constinit const Field<S> imageFile = member<S, &S::asset, &Asset::file>(
-    {.key = "image.file", .label = "Image file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Image>);
+    {.key = "image.file", .label = "Image file",
+     .help = "The picture the shape is made from, relative to the document.",
+     .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Image>);
 constinit const Field<S> imageData = assetData<ShapeOrigin::Image, &S::asset>("image.data");
 constinit const Field<S> channel = member<S, &S::image, &ImageOrigin::channel>(
-    {.key = "image.channel", .label = "Inside is", .type = FieldType::Enum,
+    {.key = "image.channel", .label = "Inside is",
+     .help = "Which pixels count as the shape: the opaque ones, the bright ones or the dark ones.",
+     .type = FieldType::Enum,
      .options = enumOptions<ImageChannel, channelNames>, .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
 constinit const Field<S> threshold = member<S, &S::image, &ImageOrigin::threshold>(
-    {.key = "image.threshold", .label = "Threshold", .lo = 1e-6, .hi = 1, .section = kImage, .strict = true},
+    {.key = "image.threshold", .label = "Threshold",
+     .help = "How opaque, bright or dark a pixel must be to count as inside.",
+     .lo = 1e-6, .hi = 1, .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
 constinit const Field<S> stride = member<S, &S::image, &ImageOrigin::stride>(
-    {.key = "image.stride", .label = "Every n-th pixel", .type = FieldType::Integer, .lo = 1, .hi = 4096,
+    {.key = "image.stride", .label = "Every n-th pixel",
+     .help = "Keeps one pixel in this many along each side: 1 keeps all, 2 a quarter of them.",
+     .type = FieldType::Integer, .lo = 1, .hi = 4096,
      .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
 constinit const Field<S> pixelCount = member<S, &S::image, &ImageOrigin::count>(
-    {.key = "image.count", .label = "Pixels (0 = by stride)", .type = FieldType::Integer, .lo = 0,
+    {.key = "image.count", .label = "Pixels (0 = by stride)",
+     .help = "Keeps this many of the inside pixels, chosen at random; 0 keeps what the stride gives.",
+     .type = FieldType::Integer, .lo = 0,
      .hi = kMaxPoints, .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
 constinit const Field<S> imageSeed = member<S, &S::image, &ImageOrigin::seed>(
-    {.key = "image.seed", .label = "Pixel seed", .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed,
+    {.key = "image.seed", .label = "Pixel seed",
+     .help = "Picks another random choice of pixels when a pixel count is set.",
+     .type = FieldType::Integer, .lo = 0, .hi = kMaxSeed,
      .section = kImage, .strict = true},
     from<ShapeOrigin::Image>);
 constinit const Field<S> meshFile = member<S, &S::asset, &Asset::file>(
-    {.key = "mesh.file", .label = "Mesh file", .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Mesh>);
+    {.key = "mesh.file", .label = "Mesh file",
+     .help = "The 3D model (OBJ, PLY, STL or OFF) the shape is made from, relative to the document.",
+     .type = FieldType::Text, .section = kFile, .strict = true}, from<ShapeOrigin::Mesh>);
 constinit const Field<S> meshFormat = member<S, &S::mesh, &MeshOrigin::format>(
-    {.key = "mesh.format", .label = "Embedded format", .type = FieldType::Text, .section = kFile, .strict = true},
+    {.key = "mesh.format", .label = "Embedded format",
+     .help = "The file type of the embedded mesh data: obj, ply, stl or off.",
+     .type = FieldType::Text, .section = kFile, .strict = true},
     [](const S& s) { return s.origin == ShapeOrigin::Mesh && s.asset.embedded(); });
 constinit const Field<S> meshData = assetData<ShapeOrigin::Mesh, &S::asset>("mesh.data");
 constinit const Field<S> meshFill = member<S, &S::mesh, &MeshOrigin::fill>(
-    {.key = "mesh.fill", .label = "Fill", .type = FieldType::Enum, .options = enumOptions<geometry::MeshFill, meshFillNames>,
+    {.key = "mesh.fill", .label = "Fill",
+     .help = "Surface puts particles on the model's skin; volume fills it (closed models only).",
+     .type = FieldType::Enum, .options = enumOptions<geometry::MeshFill, meshFillNames>,
      .section = kMesh, .strict = true},
     from<ShapeOrigin::Mesh>);
 constinit const Field<S> meshRotationX = member<S, &S::mesh, &MeshOrigin::rotationXDegrees>(
-    {.key = "mesh.rotationXDegrees", .label = "Rotation about x", .unit = "°", .lo = -360000, .hi = 360000,
+    {.key = "mesh.rotationXDegrees", .label = "Rotation about x",
+     .help = "Tips the model forward or back before it is placed.",
+     .unit = "°", .lo = -360000, .hi = 360000,
      .section = kMesh, .strict = true},
     from<ShapeOrigin::Mesh>);
 constinit const Field<S> meshRotationY = member<S, &S::mesh, &MeshOrigin::rotationYDegrees>(
-    {.key = "mesh.rotationYDegrees", .label = "Rotation about y", .unit = "°", .lo = -360000, .hi = 360000,
+    {.key = "mesh.rotationYDegrees", .label = "Rotation about y",
+     .help = "Turns the model left or right before it is placed.",
+     .unit = "°", .lo = -360000, .hi = 360000,
      .section = kMesh, .strict = true},
     from<ShapeOrigin::Mesh>);
 constinit const Field<S> meshOffsetZ = member<S, &S::mesh, &MeshOrigin::offsetZ>(
-    {.key = "mesh.offsetZ", .label = "Offset z", .unit = "u", .section = kMesh, .strict = true}, from<ShapeOrigin::Mesh>);
+    {.key = "mesh.offsetZ", .label = "Offset z",
+     .help = "Moves the placed model toward (positive) or away from the viewer.",
+     .unit = "u", .section = kMesh, .strict = true}, from<ShapeOrigin::Mesh>);
 constinit const Field<S> extrusionDepth = member<S, &S::extrusion, &Extrusion::depth>(
-    {.key = "extrusion.depth", .label = "Depth", .unit = "u", .lo = 0, .section = kExtrusion,
+    {.key = "extrusion.depth", .label = "Depth",
+     .help = "Gives the flat shape a thickness, making it a solid in 3D; 0 keeps it flat.",
+     .unit = "u", .lo = 0, .section = kExtrusion,
      .strict = true},
     extrudable);
 constinit const Field<S> extrusionFill = member<S, &S::extrusion, &Extrusion::fill>(
-    {.key = "extrusion.fill", .label = "Fill", .type = FieldType::Enum,
+    {.key = "extrusion.fill", .label = "Fill",
+     .help = "Volume fills the solid with particles; surface covers only its faces and sides.",
+     .type = FieldType::Enum,
      .options = enumOptions<geometry::MeshFill, meshFillNames>, .section = kExtrusion, .strict = true},
     [](const S& s) { return extrudable(s) && s.extrusion.depth > 0.0; });
 constinit const Field<S> fit = [] {
-    Field<S> f{{.key = "placement.fit", .label = "Fit into", .type = FieldType::Custom, .section = kPlacement}};
+    Field<S> f{{.key = "placement.fit", .label = "Fit into",
+                .help = "A box the shape is scaled into, keeping its proportions, before the scale, rotation "
+                    "and offset.",
+                .type = FieldType::Custom, .section = kPlacement}};
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
         if (!json.isObject())
             throw DocumentError(path, QStringLiteral("must be an object"));
@@ -256,7 +316,9 @@ constinit const Field<S> fit = [] {
     return f;
 }();
 constinit const Field<S> fitMargin = member<S, &S::placement, &Placement::fitMargin>(
-    {.key = "placement.fitMargin", .label = "Fit margin", .unit = "u", .lo = 0, .section = kPlacement},
+    {.key = "placement.fitMargin", .label = "Fit margin",
+     .help = "Room kept free inside the fit box on every side.",
+     .unit = "u", .lo = 0, .section = kPlacement},
     [](const S& s) { return s.placement.fit.has_value(); });
 
 namespace {

@@ -29,28 +29,44 @@ constexpr const char* kLook = "Particles";
 } // namespace
 
 constinit const Field<S> shape = member<S, &S::def, &D::shape>(
-    {.key = keys::shape, .label = "Emit from", .type = FieldType::Enum,
+    {.key = keys::shape, .label = "Emit from",
+     .help = "The region particles are born in: a ball, a flat disk, a rectangle or box, or a list of "
+         "points.",
+     .type = FieldType::Enum,
      .options = enumOptions<sim::SourceShape, sourceShapeNames>, .required = true, .section = kRegion});
 constinit const Field<S> fromShape = member<S, &S::fromShape>(
-    {.key = keys::fromShape, .label = "Inside shape", .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
+    {.key = keys::fromShape, .label = "Inside shape",
+     .help = "Particles are born on the points of this image shape, one per point, with its colours.",
+     .type = FieldType::ShapeRef, .lo = 0, .hi = kMaxId,
      .optional = true, .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Points); });
 constinit const Field<S> center = member<S, &S::def, &D::center>(
-    {.key = keys::center, .label = "Centre", .type = FieldType::Vec3, .unit = "u", .section = kRegion},
+    {.key = keys::center, .label = "Centre",
+     .help = "The middle of the region particles are born in.",
+     .type = FieldType::Vec3, .unit = "u", .section = kRegion},
     [](const S& s) { return !shaped(s, SourceShape::Points); });
 constinit const Field<S> radius = member<S, &S::def, &D::radius>(
-    {.key = keys::radius, .label = "Radius", .unit = "u", .lo = 0, .section = kRegion},
+    {.key = keys::radius, .label = "Radius",
+     .help = "How far from the centre particles can be born.",
+     .unit = "u", .lo = 0, .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Ball) || shaped(s, SourceShape::Disk); });
 constinit const Field<S> halfExtents = member<S, &S::def, &D::halfExtents>(
-    {.key = keys::halfExtents, .label = "Half size", .type = FieldType::Vec3, .unit = "u", .lo = 0,
+    {.key = keys::halfExtents, .label = "Half size",
+     .help = "Half the width, height and depth of the box particles are born in; a depth of 0 gives a flat "
+         "rectangle.",
+     .type = FieldType::Vec3, .unit = "u", .lo = 0,
      .section = kRegion},
     [](const S& s) { return shaped(s, SourceShape::Rectangle); });
 constinit const Field<S> count = member<S, &S::def, &D::count>(
-    {.key = keys::count, .label = "Particles", .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles,
+    {.key = keys::count, .label = "Particles",
+     .help = "How many particles this source makes in all.",
+     .type = FieldType::Integer, .lo = 0, .hi = kMaxParticles,
      .section = kEmission},
     [](const S& s) { return !listed(s); });
 constinit const Field<S> startFrame = member<S, &S::startFrame>(
-    {.key = keys::startFrame, .label = "Start", .type = FieldType::Frames, .unit = "frames", .section = kEmission});
+    {.key = keys::startFrame, .label = "Start",
+     .help = "The frame at which the first particles appear.",
+     .type = FieldType::Frames, .unit = "frames", .section = kEmission});
 
 namespace {
 
@@ -64,14 +80,18 @@ constinit const Field<S> name = member<S, &S::def, &D::name>(kNameInfo);
 namespace {
 
 constinit const Field<S> points = [] {
-    Field<S> f{{.key = "points", .label = "Points", .type = FieldType::Custom, .section = kRegion}};
+    Field<S> f{{.key = "points", .label = "Points",
+                .help = "The positions of the particles, one particle per point.",
+                .type = FieldType::Custom, .section = kRegion}};
     f.applies = listed;
     f.read = [](S& s, const QJsonValue& json, const QString& path) { s.def.points = field_lists::readPoints(json, path); };
     f.write = [](const S& s) { return field_lists::write(s.def.points); };
     return f;
 }();
 constinit const Field<S> pointColors = [] {
-    Field<S> f{{.key = "pointColors", .label = "Point colours", .type = FieldType::Custom, .section = kRegion}};
+    Field<S> f{{.key = "pointColors", .label = "Point colours",
+                .help = "One colour per point, in the points' order.",
+                .type = FieldType::Custom, .section = kRegion}};
     f.applies = listed;
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
         s.def.pointColors = field_lists::readColors(json, path);
@@ -80,25 +100,45 @@ constinit const Field<S> pointColors = [] {
     return f;
 }();
 constinit const Field<S> emission = member<S, &S::def, &D::emission>(
-    {.key = "emission", .label = "Emission", .type = FieldType::Enum,
+    {.key = "emission", .label = "Emission",
+     .help = "All at start: every particle appears at the start frame; rate: a steady stream until the count "
+         "is reached.",
+     .type = FieldType::Enum,
      .options = enumOptions<sim::EmissionMode, emissionNames>, .section = kEmission});
 constinit const Field<S> rate = member<S, &S::def, &D::rate>(
-    {.key = "rate", .label = "Rate", .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission},
+    {.key = "rate", .label = "Rate",
+     .help = "Particles born per second while the stream lasts.",
+     .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission},
     [](const S& s) { return s.def.emission == sim::EmissionMode::Rate; });
 constinit const Field<S> color = member<S, &S::def, &D::color>(
-    {.key = "color", .label = "Colour", .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook});
+    {.key = "color", .label = "Colour",
+     .help = "The colour and opacity particles are born with.",
+     .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> colorJitter = member<S, &S::def, &D::colorJitter>(
-    {.key = "colorJitter", .label = "Colour jitter", .lo = 0, .hi = 1, .section = kLook});
+    {.key = "colorJitter", .label = "Colour jitter",
+     .help = "How much each particle's colour may differ at random from the colour, per channel (0 = all "
+         "alike).",
+     .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> size = member<S, &S::def, &D::size>(
-    {.key = "size", .label = "Particle size", .unit = "u", .lo = 0, .section = kLook});
+    {.key = "size", .label = "Particle size",
+     .help = "How big each particle is drawn, in scene units.",
+     .unit = "u", .lo = 0, .section = kLook});
 constinit const Field<S> sizeJitter = member<S, &S::def, &D::sizeJitter>(
-    {.key = "sizeJitter", .label = "Size jitter", .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
+    {.key = "sizeJitter", .label = "Size jitter",
+     .help = "How much each particle's size may differ at random, as a share of the size (0 = all alike).",
+     .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> velocity = member<S, &S::def, &D::velocity>(
-    {.key = keys::velocity, .label = "Initial velocity", .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
+    {.key = keys::velocity, .label = "Initial velocity",
+     .help = "The speed and direction particles start with.",
+     .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
 constinit const Field<S> velocityJitter = member<S, &S::def, &D::velocityJitter>(
-    {.key = "velocityJitter", .label = "Velocity jitter", .unit = "u/s", .lo = 0, .section = kLook});
+    {.key = "velocityJitter", .label = "Velocity jitter",
+     .help = "Random speed added to each particle at birth, up to this much along each axis.",
+     .unit = "u/s", .lo = 0, .section = kLook});
 constinit const Field<S> positionJitter = member<S, &S::def, &D::positionJitter>(
-    {.key = "positionJitter", .label = "Position jitter", .unit = "u", .lo = 0, .section = kLook});
+    {.key = "positionJitter", .label = "Position jitter",
+     .help = "Random offset of each particle's birth place, up to this much along each axis.",
+     .unit = "u", .lo = 0, .section = kLook});
 
 const Field<S>* const kFields[] = {&id,       &name,        &shape,       &fromShape, &center,     &radius,
                                    &halfExtents, &points,   &pointColors, &count,    &emission,   &rate,

@@ -358,6 +358,35 @@ private slots:
         QVERIFY2(wrong.isEmpty(), qPrintable(QStringLiteral("keys not spelled once in fields/: ") + wrong.join(QStringLiteral("; "))));
     }
 
+    void everyFieldHasHelpText()
+    {
+        // The inspector's tooltip and the docs' "what it does" column: one sentence per field of
+        // every table (density areas and camera keys included), never the label again.
+        std::vector<std::pair<QString, const FieldInfo*>> all;
+        for (ItemKind kind : kKinds)
+            for (const FieldInfo* f : fieldsOf(kind))
+                all.emplace_back(QString::number(static_cast<int>(kind)), f);
+        for (const Field<DensityArea>* f : keyframe_fields::areaFields())
+            all.emplace_back(QStringLiteral("area"), &f->info);
+        for (const Field<render::CameraKey>* f : settings_fields::cameraKeyFields())
+            all.emplace_back(QStringLiteral("camera key"), &f->info);
+        QStringList wrong;
+        for (const auto& [where, f] : all) {
+            const QString help = QString::fromUtf8(f->help).trimmed();
+            const QString label = QString::fromUtf8(f->label).trimmed();
+            const QString name = where + QLatin1Char(' ') + QLatin1String(f->key);
+            if (help.isEmpty())
+                wrong << name + QStringLiteral(": no help text");
+            else if (help.compare(label, Qt::CaseInsensitive) == 0
+                     || help.compare(label + QLatin1Char('.'), Qt::CaseInsensitive) == 0)
+                wrong << name + QStringLiteral(": help is the label again");
+            else if (!help.endsWith(QLatin1Char('.')))
+                wrong << name + QStringLiteral(": help is not a sentence (no full stop)");
+        }
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong.join(QStringLiteral("; "))));
+        QVERIFY(all.size() > 150);
+    }
+
     void docsTablesAreTheDescriptions()
     {
         // docs/file-format.md's field reference is made from the descriptions. Regenerate it with
