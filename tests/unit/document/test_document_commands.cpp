@@ -3,6 +3,7 @@
 
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
+#include "document/commands/rename_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/commands/shape_commands.h"
 #include "document/document.h"
@@ -304,6 +305,61 @@ private slots:
         other.load(dir.filePath("o.keyswarm"));
         QVERIFY(other.scene() == doc.scene());
         QCOMPARE(other.scene().obstacles.size(), std::size_t(1));
+    }
+
+    void renamingAShapeRenamesWhatIsNamedAfterIt()
+    {
+        // A keyframe, a source and an obstacle named after the shape they use follow its rename in
+        // the same undo step; one renamed by hand, or named after it without using it, does not.
+        Scene scene = exampleScene("howdy");
+        Shape hi = square(scene.nextId());
+        hi.name = "Hi";
+        scene.shapes.push_back(hi);
+        const auto keyframe = [&](const std::string& name, std::uint32_t shape) {
+            Keyframe k;
+            k.id = scene.nextId();
+            k.name = name;
+            k.activation = 10;
+            k.arrival = 40;
+            k.target.shape = shape;
+            scene.keyframes.push_back(k);
+            return k.id;
+        };
+        const std::uint32_t form = keyframe("form Hi", hi.id);
+        const std::uint32_t quoted = keyframe("form \"Hi\"", hi.id);
+        const std::uint32_t mine = keyframe("my keyframe", hi.id);
+        const std::uint32_t other = keyframe("form Hi", scene.shapes.front().id); // another shape's
+        Obstacle o;
+        o.def.id = scene.nextId();
+        o.def.name = "obstacle Hi";
+        o.def.kind = sim::ObstacleKind::Polygon;
+        o.fromShape = hi.id;
+        scene.obstacles.push_back(o);
+        Document doc(scene);
+        const int steps = doc.undoStack()->count();
+        auto* rename = new RenameItem(&doc, ItemKind::Shape, hi.id, QStringLiteral("Hello"));
+        QCOMPARE(rename->followers(), 3);
+        doc.undoStack()->push(rename);
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        const Scene& s = doc.scene();
+        QCOMPARE(s.findShape(hi.id)->name, std::string("Hello"));
+        QCOMPARE(s.findKeyframe(form)->name, std::string("form Hello"));
+        QCOMPARE(s.findKeyframe(quoted)->name, std::string("form \"Hello\""));
+        QCOMPARE(s.findKeyframe(mine)->name, std::string("my keyframe"));
+        QCOMPARE(s.findKeyframe(other)->name, std::string("form Hi"));
+        QCOMPARE(s.findObstacle(o.def.id)->def.name, std::string("obstacle Hello"));
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene() == scene);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.scene().findKeyframe(form)->name, std::string("form Hello"));
+        // Renaming something else carries nothing along.
+        auto* plain = new RenameItem(&doc, ItemKind::Keyframe, mine, QStringLiteral("formed"));
+        QCOMPARE(plain->followers(), 0);
+        delete plain;
+        QCOMPARE(followedName(QStringLiteral("form Hi"), QStringLiteral("Hi"), QStringLiteral("Yo")),
+                 QStringLiteral("form Yo"));
+        QVERIFY(followedName(QStringLiteral("formHi"), QStringLiteral("Hi"), QStringLiteral("Yo")).isEmpty());
+        QVERIFY(followedName(QStringLiteral("Hi"), QStringLiteral("Hi"), QStringLiteral("Yo")).isEmpty());
     }
 
     void saveAndLoadThroughTheDocument()
