@@ -1,5 +1,6 @@
 #include "field_editor.h"
 
+#include "document/fields/field_json.h"
 #include "render/srgb.h"
 
 #include <QCheckBox>
@@ -9,6 +10,8 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpressionValidator>
+#include <QSignalBlocker>
 
 #include <cmath>
 #include <limits>
@@ -165,23 +168,65 @@ Components linearColor(const QColor& c)
     return {lin(c.red()), lin(c.green()), lin(c.blue()), c.alphaF()};
 }
 
+/// A colour as an artist types it: a swatch (opens QColorDialog, without its alpha channel so that
+/// its HTML field reads #RRGGBB too), the colour as #RRGGBB (sRGB, the web's and After Effects'
+/// habit) and the alpha as a separate percentage, 0-100 % (100 % opaque). Each part edits only
+/// itself: typing the hex keeps the alpha exactly, changing the alpha keeps the colour exactly.
 class ColorEditor : public FieldEditor
 {
 public:
-    ColorEditor(const FieldInfo& f, QWidget* parent) : FieldEditor(f, parent), m_button(new QPushButton(this))
+    ColorEditor(const FieldInfo& f, QWidget* parent)
+        : FieldEditor(f, parent), m_button(new QPushButton(this)), m_hex(new QLineEdit(this)), m_alpha(new NumberBox(this))
     {
         auto* layout = new QHBoxLayout(this);
         layout->setContentsMargins(0, 0, 0, 0);
+        layout->setSpacing(2);
         layout->addWidget(m_button);
-        setFocusProxy(m_button);
+        layout->addWidget(m_hex, 1);
+        layout->addWidget(m_alpha, 1);
+        setFocusProxy(m_hex);
         m_button->setObjectName(QStringLiteral("colorButton"));
+        m_button->setFixedWidth(m_button->fontMetrics().height() * 2);
+        m_button->setToolTip(tr("Pick the colour"));
+        m_hex->setObjectName(QStringLiteral("colorHex"));
+        m_hex->setPlaceholderText(QStringLiteral("#RRGGBB"));
+        m_hex->setToolTip(tr("The colour as #RRGGBB (sRGB hex, as on the web); the alpha is the box beside it"));
+        static const QRegularExpression hex(QStringLiteral("#?[0-9A-Fa-f]{0,6}"));
+        m_hex->setValidator(new QRegularExpressionValidator(hex, m_hex));
+        m_hex->setMaxLength(7);
+        m_alpha->setObjectName(QStringLiteral("colorAlpha"));
+        m_alpha->setDecimals(1);
+        m_alpha->setRange(0.0, 100.0);
+        m_alpha->setSingleStep(5.0);
+        m_alpha->setSuffix(QStringLiteral(" %"));
+        m_alpha->setToolTip(tr("Alpha: 0 % transparent, 100 % opaque"));
         connect(m_button, &QPushButton::clicked, this, [this] {
             QColorDialog dialog(displayColor(m_value), this);
             dialog.setObjectName(QStringLiteral("colorDialog"));
             dialog.setWindowTitle(QString::fromUtf8(field().label));
-            dialog.setOption(QColorDialog::ShowAlphaChannel);
             if (dialog.exec() == QDialog::Accepted)
-                emit edited(linearColor(dialog.currentColor()));
+                emitColor(dialog.currentColor());
+        });
+        connect(m_hex, &QLineEdit::editingFinished, this, [this] {
+            if (!m_hex->isModified())
+                return;
+            m_hex->setModified(false);
+            QString text = m_hex->text().trimmed();
+            if (!text.startsWith(QLatin1Char('#')))
+                text.prepend(QLatin1Char('#'));
+            const QColor typed = QColor::fromString(text);
+            if (text.size() != 7 || !typed.isValid()) {
+                show(m_value); // not a colour: back to the document's
+                return;
+            }
+            emitColor(typed);
+        });
+        connect(m_alpha, &QDoubleSpinBox::valueChanged, this, [this](double percent) {
+            if (showing())
+                return;
+            Components c = m_value;
+            c[3] = percent / 100.0;
+            emit edited(c);
         });
     }
 
@@ -191,13 +236,28 @@ protected:
         if (const auto* c = std::get_if<Components>(&v))
             m_value = *c;
         const QColor shown = displayColor(m_value);
-        m_button->setText(shown.name(QColor::HexArgb));
-        m_button->setStyleSheet(QStringLiteral("background-color: %1; color: %2;")
-                                    .arg(shown.name(QColor::HexArgb), shown.lightnessF() > 0.5 ? "#000" : "#fff"));
+        const QString hex = shown.name(QColor::HexRgb).toUpper();
+        m_hex->setText(hex);
+        m_hex->setModified(false);
+        {
+            const QSignalBlocker block(m_alpha);
+            m_alpha->setValue(std::clamp(m_value[3], 0.0, 1.0) * 100.0);
+        }
+        m_button->setStyleSheet(QStringLiteral("background-color: %1;").arg(hex));
     }
 
 private:
+    /// An sRGB colour picked or typed: its RGB replaces the value's, the alpha stays.
+    void emitColor(const QColor& srgb)
+    {
+        Components c = linearColor(srgb);
+        c[3] = m_value[3];
+        emit edited(c);
+    }
+
     QPushButton* m_button;
+    QLineEdit* m_hex;
+    NumberBox* m_alpha;
     Components m_value{1.0, 1.0, 1.0, 1.0};
 };
 
@@ -382,10 +442,21 @@ FieldEditor* FieldEditor::create(const doc::FieldInfo& f, const doc::Scene& scen
     case FieldType::Custom: return nullptr;
     }
     // References with a "none" entry carry their own unset state.
-    if (f.optional && f.type != FieldType::ShapeRef && f.type != FieldType::SourceRef) {
-        return new OptionalEditor(f, editor, firstValue(f, scene), parent);
-    }
+    if (f.optional && f.type != FieldType::ShapeRef && f.type != FieldType::SourceRef)
+        editor = new OptionalEditor(f, editor, firstValue(f, scene), parent);
+    editor->setToolTip(fieldToolTip(f));
     return editor;
+}
+
+QString fieldToolTip(const doc::FieldInfo& f)
+{
+    const QString help = QString::fromUtf8(f.help);
+    // Colours are typed as hex and a percentage; an unbounded coordinate has no range worth saying.
+    const bool unbounded = f.lo <= -doc::kMaxCoordinate && f.hi >= doc::kMaxCoordinate;
+    const QString range = f.type == FieldType::Color || unbounded ? QString() : doc::rangeText(f);
+    if (range.isEmpty())
+        return help;
+    return QObject::tr("%1\nRange: %2 %3").arg(help, range, QString::fromUtf8(f.unit)).trimmed();
 }
 
 QString enumWords(const char* json)

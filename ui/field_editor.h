@@ -8,8 +8,9 @@
 namespace ks::ui {
 
 /// The inspector's editor for one field, chosen by the field's type: number boxes with the unit
-/// and range, a check box, a combo box of the enum's values, a colour button (QColorDialog, alpha
-/// included), vec2/vec3 rows, a picker of shapes or sources, a row of curve samples. An optional
+/// and range, a check box, a combo box of the enum's values, a colour row (a swatch opening
+/// QColorDialog, the colour typed as #RRGGBB in sRGB, the alpha as a separate 0-100 % box), vec2/vec3
+/// rows, a picker of shapes or sources, a row of curve samples. An optional
 /// field gets a "set" check box in front. (The inspector installs ui::WheelGuard, so the wheel
 /// never changes an unfocused value.)
 class FieldEditor : public QWidget
@@ -39,5 +40,9 @@ private:
 
 /// "allAtStart" -> "All at start": an enum's JSON name in words.
 QString enumWords(const char* json);
+
+/// A field's tooltip: its help text (doc::FieldInfo::help), then its range and unit when it has
+/// one ("[0, 1]"). Every editor FieldEditor::create makes carries it.
+QString fieldToolTip(const doc::FieldInfo& field);
 
 } // namespace ks::ui

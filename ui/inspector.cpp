@@ -1,5 +1,6 @@
 #include "inspector.h"
 
+#include "document/commands/rename_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
@@ -10,12 +11,14 @@
 #include "camera_keys_editor.h"
 #include "density_areas_editor.h"
 #include "field_editor.h"
+#include "item_ref.h"
 #include "wheel_guard.h"
 
 #include <QFormLayout>
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -49,6 +52,27 @@ bool exists(const doc::Document& d, doc::ItemKind kind, std::uint32_t id)
     }
 }
 
+/// A section heading that folds its rows: a flat button with an arrow, checked while open.
+QToolButton* headingButton(const QString& section, QWidget* parent)
+{
+    auto* button = new QToolButton(parent);
+    button->setObjectName(QStringLiteral("section:") + section);
+    button->setText(section);
+    button->setCheckable(true);
+    button->setChecked(true);
+    button->setAutoRaise(true);
+    button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    button->setArrowType(Qt::DownArrow);
+    button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    QFont bold = button->font();
+    bold.setBold(true);
+    button->setFont(bold);
+    button->setToolTip(QObject::tr("Click to fold or unfold %1").arg(section));
+    return button;
+}
+
+constexpr const char* kAdvanced = "Advanced";
+
 } // namespace
 
 Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent), m_document(document)
@@ -75,12 +99,22 @@ Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent)
     layout->addWidget(m_title);
     layout->addWidget(m_error);
     layout->addWidget(m_scroll, 1);
+    // The plausibility figures are for checking a tuning, not for making a scene: folded at first.
+    m_diagnosticsHeading = headingButton(tr("Diagnostics"), this);
+    m_diagnosticsHeading->setChecked(false);
+    m_diagnosticsHeading->setArrowType(Qt::RightArrow);
+    m_diagnosticsHeading->hide();
+    layout->addWidget(m_diagnosticsHeading);
     m_diagnostics = new QLabel(this);
     m_diagnostics->setObjectName(QStringLiteral("keyframeDiagnostics"));
     m_diagnostics->setWordWrap(true);
     m_diagnostics->setTextFormat(Qt::RichText);
     m_diagnostics->hide();
     layout->addWidget(m_diagnostics);
+    connect(m_diagnosticsHeading, &QToolButton::toggled, this, [this](bool open) {
+        m_diagnosticsHeading->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+        m_diagnostics->setVisible(open && !m_diagnosticsHeading->isHidden());
+    });
     setDiagnostics(std::nullopt);
     connect(m_document, &doc::Document::changed, this, &Inspector::onChanged);
     rebuild();
@@ -93,6 +127,8 @@ QString Inspector::lastError() const
 
 void Inspector::showItem(doc::ItemKind kind, std::uint32_t id)
 {
+    if (kind != m_kind || id != m_id)
+        m_folded.clear(); // another item opens with the sections as they start
     m_kind = kind;
     m_id = id;
     m_error->clear();
@@ -117,7 +153,11 @@ bool Inspector::edit(const QString& key, const QJsonValue& value)
 bool Inspector::apply(const doc::FieldInfo& field, const doc::FieldValue& value)
 {
     try {
-        m_document->undoStack()->push(new doc::SetField(m_document, m_kind, m_id, field, value));
+        // A renamed shape takes the keyframes named after it along ("form Hi"), in the same step.
+        if (&field == nameField(m_kind) && std::holds_alternative<QString>(value))
+            m_document->undoStack()->push(new doc::RenameItem(m_document, m_kind, m_id, std::get<QString>(value)));
+        else
+            m_document->undoStack()->push(new doc::SetField(m_document, m_kind, m_id, field, value));
     } catch (const doc::DocumentError& e) {
         m_error->setText(doc::describeError(m_document->scene(), e));
         refresh(); // snap the row back to the document's value
@@ -170,6 +210,82 @@ void Inspector::refresh()
         m_cameraKeys->sync();
 }
 
+QToolButton* Inspector::addHeading(QFormLayout* form, const QString& section, bool foldedFirst)
+{
+    QToolButton* heading = headingButton(section, m_form);
+    const bool folded = m_folded.value(section, foldedFirst);
+    heading->setChecked(!folded);
+    heading->setArrowType(folded ? Qt::RightArrow : Qt::DownArrow);
+    connect(heading, &QToolButton::toggled, this, [this, section](bool open) { fold(section, !open); });
+    form->addRow(heading);
+    m_sections.push_back({section, heading, {}});
+    return heading;
+}
+
+void Inspector::fold(const QString& section, bool folded)
+{
+    m_folded.insert(section, folded);
+    auto* form = static_cast<QFormLayout*>(m_form->layout());
+    for (const Section& s : m_sections) {
+        if (s.name != section)
+            continue;
+        s.heading->setArrowType(folded ? Qt::RightArrow : Qt::DownArrow);
+        for (QWidget* row : s.rows)
+            form->setRowVisible(row, !folded);
+    }
+}
+
+QList<QToolButton*> Inspector::sectionHeadings() const
+{
+    QList<QToolButton*> out;
+    for (const Section& s : m_sections)
+        out.append(s.heading);
+    if (!m_diagnosticsHeading->isHidden())
+        out.append(m_diagnosticsHeading);
+    return out;
+}
+
+void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vector<QWidget*>& rows)
+{
+    const doc::FieldInfo* f = &field;
+    const QString key = QString::fromLatin1(f->key);
+    const QString label = QString::fromUtf8(f->label);
+    QWidget* row = nullptr;
+    if (f->fixed) {
+        // The kind is chosen when the item is made (Add menu); shown, not edited.
+        const auto v = doc::fieldValue(m_document->scene(), m_kind, m_id, *f);
+        QString text;
+        if (v && std::holds_alternative<std::int64_t>(*v))
+            for (const doc::EnumOption& o : f->options())
+                if (o.value == std::get<std::int64_t>(*v))
+                    text = enumWords(o.json);
+        row = new QLabel(text, m_form);
+        row->setToolTip(fieldToolTip(*f));
+        form->addRow(label, row);
+    } else if (f == &doc::settings_fields::cameraKeys.info) {
+        m_cameraKeys = new CameraKeysEditor(m_document, m_form);
+        row = m_cameraKeys;
+        connect(m_cameraKeys, &CameraKeysEditor::refused, m_error, &QLabel::setText);
+        form->addRow(label, row);
+    } else if (f->type == doc::FieldType::Custom) {
+        m_areas = new DensityAreasEditor(m_document, m_id, m_form);
+        row = m_areas;
+        connect(m_areas, &DensityAreasEditor::refused, m_error, &QLabel::setText);
+        form->addRow(row);
+    } else {
+        FieldEditor* editor = FieldEditor::create(*f, m_document->scene(), m_form);
+        row = editor;
+        connect(editor, &FieldEditor::edited, this, [this, f](const doc::FieldValue& v) { apply(*f, v); });
+        m_editors.push_back(editor);
+        form->addRow(label, row);
+    }
+    row->setObjectName(QStringLiteral("field:") + key);
+    // The label says the same as the row: what the value does and means.
+    if (QWidget* name = form->labelForField(row))
+        name->setToolTip(fieldToolTip(*f));
+    rows.push_back(row);
+}
+
 void Inspector::rebuild()
 {
     if (!exists(*m_document, m_kind, m_id)) {
@@ -185,6 +301,7 @@ void Inspector::rebuild()
         w->deleteLater();
     }
     m_editors.clear();
+    m_sections.clear();
     m_areas = nullptr;
     m_cameraKeys = nullptr;
     auto* form = new QFormLayout(m_form);
@@ -192,70 +309,63 @@ void Inspector::rebuild()
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
 
     m_shown = shownFields();
+    std::vector<QWidget*> unsectioned; // rows before the first heading never fold
+    std::vector<const doc::FieldInfo*> advanced;
     QString section;
     for (const doc::FieldInfo* f : m_shown) {
         if (f->fixed && f->type != doc::FieldType::Enum)
             continue; // ids
+        if (f->advanced) {
+            advanced.push_back(f);
+            continue;
+        }
         if (QString::fromUtf8(f->section) != section) {
             section = QString::fromUtf8(f->section);
-            auto* heading = new QLabel(QStringLiteral("<b>%1</b>").arg(section.toHtmlEscaped()), m_form);
-            form->addRow(heading);
+            if (!section.isEmpty())
+                addHeading(form, section, false);
         }
-        const QString key = QString::fromLatin1(f->key);
-        if (f->fixed) {
-            // The kind is chosen when the item is made (Add menu); shown, not edited.
-            const auto v = doc::fieldValue(m_document->scene(), m_kind, m_id, *f);
-            QString text;
-            if (v && std::holds_alternative<std::int64_t>(*v))
-                for (const doc::EnumOption& o : f->options())
-                    if (o.value == std::get<std::int64_t>(*v))
-                        text = enumWords(o.json);
-            auto* label = new QLabel(text, m_form);
-            label->setObjectName(QStringLiteral("field:") + key);
-            form->addRow(QString::fromUtf8(f->label), label);
-            continue;
-        }
-        if (f == &doc::settings_fields::cameraKeys.info) {
-            m_cameraKeys = new CameraKeysEditor(m_document, m_form);
-            m_cameraKeys->setObjectName(QStringLiteral("field:") + key);
-            connect(m_cameraKeys, &CameraKeysEditor::refused, m_error, &QLabel::setText);
-            form->addRow(QString::fromUtf8(f->label), m_cameraKeys);
-            continue;
-        }
-        if (f->type == doc::FieldType::Custom) {
-            m_areas = new DensityAreasEditor(m_document, m_id, m_form);
-            m_areas->setObjectName(QStringLiteral("field:") + key);
-            connect(m_areas, &DensityAreasEditor::refused, m_error, &QLabel::setText);
-            form->addRow(m_areas);
-            continue;
-        }
-        FieldEditor* editor = FieldEditor::create(*f, m_document->scene(), m_form);
-        editor->setObjectName(QStringLiteral("field:") + key);
-        const QString range = doc::rangeText(*f);
-        editor->setToolTip(range.isEmpty() ? QString::fromUtf8(f->label)
-                                           : tr("%1, %2 %3").arg(QString::fromUtf8(f->label), range, QString::fromUtf8(f->unit)).trimmed());
-        connect(editor, &FieldEditor::edited, this, [this, f](const doc::FieldValue& v) { apply(*f, v); });
-        m_editors.push_back(editor);
-        form->addRow(QString::fromUtf8(f->label), editor);
+        addRow(form, *f, m_sections.empty() || section.isEmpty() ? unsectioned : m_sections.back().rows);
     }
+    if (!advanced.empty()) {
+        addHeading(form, QString::fromLatin1(kAdvanced), true);
+        // Under "Advanced" each field keeps its own section's name as a plain subheading.
+        section.clear();
+        for (const doc::FieldInfo* f : advanced) {
+            if (QString::fromUtf8(f->section) != section) {
+                section = QString::fromUtf8(f->section);
+                auto* sub = new QLabel(QStringLiteral("<i>%1</i>").arg(section.toHtmlEscaped()), m_form);
+                form->addRow(sub);
+                m_sections.back().rows.push_back(sub);
+            }
+            addRow(form, *f, m_sections.back().rows);
+        }
+    }
+    for (const Section& s : m_sections)
+        if (!s.heading->isChecked())
+            for (QWidget* row : s.rows)
+                form->setRowVisible(row, false);
     refresh();
     const bool driving = m_kind == doc::ItemKind::Keyframe && [&] {
         const doc::Keyframe* k = m_document->scene().findKeyframe(m_id);
         return k && k->kind != sim::KeyframeKind::Attribute;
     }();
-    m_diagnostics->setVisible(driving);
+    m_diagnosticsHeading->setVisible(driving);
+    m_diagnostics->setVisible(driving && m_diagnosticsHeading->isChecked());
+    // No row is cut off under the vertical scroll bar: the form never gets narrower than its rows
+    // need, so the dock cannot either (rows wrap their label above the editor first).
+    m_scroll->setMinimumWidth(m_form->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width()
+                              + 2 * m_scroll->frameWidth());
     m_scroll->verticalScrollBar()->setValue(scrolled);
 }
 
 void Inspector::setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& d)
 {
     if (!d) {
-        m_diagnostics->setText(tr("<b>Diagnostics</b><br>not simulated yet at the playhead"));
+        m_diagnostics->setText(tr("Not simulated yet at the playhead."));
         return;
     }
     m_diagnostics->setText(
-        tr("<b>Diagnostics</b> (at the playhead)<br>"
-           "mean g %1, min g %2<br>acceptance %3%, attempts %4 mean / %5 max (%6 evaluations)<br>"
+        tr("At the playhead:<br>mean g %1, min g %2<br>acceptance %3%, attempts %4 mean / %5 max (%6 evaluations)<br>"
            "p99 |\u0394v|/|v| %7 (%8 steps)<br>obstacle entries %9")
             .arg(d->meanG, 0, 'f', 3)
             .arg(d->minG, 0, 'f', 3)
@@ -270,7 +380,7 @@ void Inspector::setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& d)
 
 QString Inspector::diagnosticsText() const
 {
-    return m_diagnostics->isHidden() ? QString() : m_diagnostics->text();
+    return m_diagnosticsHeading->isHidden() ? QString() : m_diagnostics->text();
 }
 
 } // namespace ks::ui

@@ -4,6 +4,7 @@
 #include "document/fields/field.h"
 #include "sim/plausibility_def.h"
 
+#include <QHash>
 #include <QJsonValue>
 #include <QWidget>
 #include <optional>
@@ -12,6 +13,7 @@
 class QFormLayout;
 class QLabel;
 class QScrollArea;
+class QToolButton;
 
 namespace ks::doc {
 class Document;
@@ -28,7 +30,11 @@ class FieldEditor;
 /// words, with the editor its type calls for (field_editor.h), grouped under the field's section.
 /// Every edit is a typed doc::SetField command, checked as reading a file would check it: a
 /// refused value shows the message in words ("Keyframe “form Hi”: Arrival must be after
-/// activation") and the row snaps back. Edits keep the scroll position.
+/// activation") and the row snaps back. Edits keep the scroll position. Each row's tooltip is its
+/// field's help text. Section headings fold (a click on the heading); tuning most scenes leave
+/// alone (FieldInfo::advanced: r min, the plausibility search, morph matching) sits under a folded
+/// "Advanced" heading after the other rows, and a keyframe's plausibility figures under a folded
+/// "Diagnostics" one. What is folded is kept while the same item is shown, not across items.
 class Inspector : public QWidget
 {
     Q_OBJECT
@@ -47,8 +53,12 @@ public:
     bool edit(const QString& key, const QJsonValue& value);
     /// The shown keyframe's plausibility figures at the playhead (nothing: not simulated yet).
     void setDiagnostics(const std::optional<sim::KeyframeDiagnostics>& diagnostics);
-    /// What the diagnostics panel says ("" while it is hidden: not a position/density keyframe).
+    /// What the diagnostics panel says ("" while it is hidden: not a position/density keyframe),
+    /// folded or not.
     QString diagnosticsText() const;
+    /// The heading buttons of the shown sections, "Advanced" and "Diagnostics" included (object
+    /// names "section:Hold and release", "section:Advanced", "section:Diagnostics").
+    QList<QToolButton*> sectionHeadings() const;
 
 private:
     bool apply(const doc::FieldInfo& field, const doc::FieldValue& value);
@@ -56,6 +66,9 @@ private:
     void refresh();
     void onChanged(const doc::ChangeEvent& event);
     std::vector<const doc::FieldInfo*> shownFields() const;
+    QToolButton* addHeading(QFormLayout* form, const QString& section, bool foldedFirst);
+    void addRow(QFormLayout* form, const doc::FieldInfo& f, std::vector<QWidget*>& rows);
+    void fold(const QString& section, bool folded);
 
     doc::Document* m_document;
     doc::ItemKind m_kind = doc::ItemKind::Settings;
@@ -65,6 +78,16 @@ private:
     QScrollArea* m_scroll = nullptr;
     QWidget* m_form = nullptr;
     QLabel* m_diagnostics = nullptr;
+    QToolButton* m_diagnosticsHeading = nullptr;
+    /// Per section shown: its heading and the rows under it (field widgets or whole-row widgets).
+    struct Section
+    {
+        QString name;
+        QToolButton* heading = nullptr;
+        std::vector<QWidget*> rows;
+    };
+    std::vector<Section> m_sections;
+    QHash<QString, bool> m_folded; ///< section name -> folded, for the item shown
     std::vector<const doc::FieldInfo*> m_shown;
     std::vector<FieldEditor*> m_editors;
     DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas

@@ -208,7 +208,8 @@ void TestAuthoring::fromFileNewToAnExportedWordInColour()
                       if (e->text().startsWith(QLatin1Char('#')))
                           html = e;
                   QVERIFY(html);
-                  // With the alpha channel shown the field reads #AARRGGBB; keep the alpha.
+                  // The dialog shows no alpha (the inspector row has its own box): #RRGGBB. Were
+                  // it #AARRGGBB, the alpha would be kept.
                   const QString alpha = html->text().size() == 9 ? html->text().mid(1, 2) : QString();
                   typeInto(html, QStringLiteral("#") + alpha + chosen.name().mid(1));
                   shoot(dialog, QStringLiteral("tutorial-3-colour"));

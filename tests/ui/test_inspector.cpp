@@ -15,6 +15,7 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -22,6 +23,7 @@
 #include <QScrollBar>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 
 using namespace ks;
@@ -75,6 +77,7 @@ private slots:
         int rows = 0;
         for (const auto& [kind, id] : everyItem(m_doc->scene())) {
             show(kind, id);
+            unfoldAll();
             for (const doc::FieldInfo* f : doc::fieldsOf(kind)) {
                 if (f->type == doc::FieldType::Custom || (f->fixed && f->type != doc::FieldType::Enum))
                     continue;
@@ -162,27 +165,163 @@ private slots:
         QCOMPARE(m_doc->scene().findKeyframe(k)->target.morphFrom, std::optional(m_doc->scene().shapes.front().id));
     }
 
-    void colourButtonOpensTheDialogWithAlpha()
+    void colourButtonOpensTheDialogAndKeepsTheAlpha()
     {
+        // The dialog picks the colour; the alpha is the row's own box, so the dialog shows none and
+        // its HTML field reads #RRGGBB.
         const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Attribute);
         show(doc::ItemKind::Keyframe, k);
+        const double alpha = (*m_doc->scene().findKeyframe(k)->attributes.color)[3];
         auto* button = m_inspector->findChild<QWidget*>(QStringLiteral("field:attributes.color"))->findChild<QPushButton*>();
         QVERIFY(button);
-        bool sawAlpha = false;
+        bool sawAlpha = true;
+        QString html;
         QTimer::singleShot(0, this, [&] {
             auto* dialog = qobject_cast<QColorDialog*>(QApplication::activeModalWidget());
             QVERIFY(dialog);
             sawAlpha = dialog->testOption(QColorDialog::ShowAlphaChannel);
-            dialog->setCurrentColor(QColor(255, 0, 0, 128));
+            for (QLineEdit* e : dialog->findChildren<QLineEdit*>())
+                if (e->text().startsWith(QLatin1Char('#')))
+                    html = e->text();
+            dialog->setCurrentColor(QColor(255, 0, 0));
             QTest::keyClick(dialog, Qt::Key_Return);
         });
         QTest::mouseClick(button, Qt::LeftButton);
-        QVERIFY(sawAlpha);
+        QVERIFY(!sawAlpha);
+        QCOMPARE(html.size(), 7);
         const auto& c = m_doc->scene().findKeyframe(k)->attributes.color;
         QVERIFY(c.has_value());
         QCOMPARE((*c)[0], 1.0);
         QCOMPARE((*c)[1], 0.0);
-        QVERIFY(std::abs((*c)[3] - 128.0 / 255.0) < 1e-6);
+        QCOMPARE((*c)[3], alpha);
+    }
+
+    void colourIsTypedAsHexWithTheAlphaApart()
+    {
+        const std::uint32_t k = keyframeOf(m_doc->scene(), sim::KeyframeKind::Attribute);
+        show(doc::ItemKind::Keyframe, k);
+        QWidget* row = m_inspector->findChild<QWidget*>(QStringLiteral("field:attributes.color"));
+        auto* hex = row->findChild<QLineEdit*>(QStringLiteral("colorHex"));
+        auto* alpha = row->findChild<QDoubleSpinBox*>(QStringLiteral("colorAlpha"));
+        QVERIFY(hex && alpha);
+        const auto color = [&] { return *m_doc->scene().findKeyframe(k)->attributes.color; };
+        // Shown as the sRGB hex of the document's linear colour, and the alpha in percent.
+        const sim::Vec4 before = color();
+        const auto srgb = [](double v) { return render::linearToSrgb8(static_cast<float>(v)); };
+        QCOMPARE(hex->text(), QColor(srgb(before[0]), srgb(before[1]), srgb(before[2])).name().toUpper());
+        QCOMPARE(alpha->value(), std::round(before[3] * 1000.0) / 10.0);
+        QCOMPARE(alpha->suffix(), QStringLiteral(" %"));
+        const int steps = m_doc->undoStack()->count();
+
+        // Typed hex: the colour changes, the alpha stays exactly.
+        hex->setFocus();
+        hex->selectAll();
+        QTest::keyClicks(hex, QStringLiteral("#FF8000"));
+        QTest::keyClick(hex, Qt::Key_Return);
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+        QCOMPARE(color()[0], 1.0);
+        QVERIFY(std::abs(color()[1] - render::srgb8ToLinear(128)) < 1e-7);
+        QCOMPARE(color()[2], 0.0);
+        QCOMPARE(color()[3], before[3]);
+        QCOMPARE(hex->text(), QStringLiteral("#FF8000"));
+
+        // Without the '#' too; a half-typed colour snaps back and changes nothing.
+        hex->selectAll();
+        QTest::keyClicks(hex, QStringLiteral("00ff00"));
+        QTest::keyClick(hex, Qt::Key_Return);
+        QCOMPARE(color()[1], 1.0);
+        QCOMPARE(color()[0], 0.0);
+        const int typed = m_doc->undoStack()->count();
+        hex->selectAll();
+        QTest::keyClicks(hex, QStringLiteral("#12"));
+        QTest::keyClick(hex, Qt::Key_Return);
+        QCOMPARE(m_doc->undoStack()->count(), typed);
+        QCOMPARE(hex->text(), QStringLiteral("#00FF00"));
+
+        // The alpha typed in percent: 50 % is 0.5 exactly, the colour stays.
+        const sim::Vec4 rgb = color();
+        alpha->setFocus();
+        alpha->selectAll();
+        QTest::keyClicks(alpha, QStringLiteral("50"));
+        QTest::keyClick(alpha, Qt::Key_Return);
+        QCOMPARE(color()[3], 0.5);
+        QCOMPARE(color()[0], rgb[0]);
+        QCOMPARE(color()[1], rgb[1]);
+        QCOMPARE(color()[2], rgb[2]);
+        QCOMPARE(m_doc->undoStack()->count(), typed + 1);
+        m_doc->undoStack()->undo();
+        QCOMPARE(color()[3], before[3]);
+    }
+
+    void tooltipsAreTheFieldsHelp()
+    {
+        // Every row and its label say what the value does (the field's help), never the label again.
+        int rows = 0;
+        for (const auto& [kind, id] : everyItem(m_doc->scene())) {
+            show(kind, id);
+            unfoldAll();
+            auto* form = qobject_cast<QFormLayout*>(m_inspector->findChild<QScrollArea*>()->widget()->layout());
+            QVERIFY(form);
+            for (const doc::FieldInfo* f : doc::fieldsOf(kind)) {
+                QWidget* row = m_inspector->findChild<QWidget*>(QStringLiteral("field:") + QLatin1String(f->key));
+                if (!row || !row->isVisibleTo(m_inspector.get()) || f->type == doc::FieldType::Custom
+                    || !doc::fieldApplies(m_doc->scene(), kind, id, *f))
+                    continue;
+                const QString help = QString::fromUtf8(f->help);
+                QVERIFY2(row->toolTip().startsWith(help), qPrintable(QLatin1String(f->key) + QStringLiteral(": ") + row->toolTip()));
+                QVERIFY(row->toolTip() != QString::fromUtf8(f->label));
+                if (QWidget* label = form->labelForField(row))
+                    QCOMPARE(label->toolTip(), row->toolTip());
+                ++rows;
+            }
+        }
+        QVERIFY(rows > 150);
+        // Numbers say their range too.
+        show(doc::ItemKind::Keyframe, m_doc->scene().keyframes.front().id);
+        QVERIFY(m_inspector->findChild<QWidget*>(QStringLiteral("field:hold.stiffness"))->toolTip().endsWith(
+            QStringLiteral("Range: [1e-06, 1000000] 1/s\u00b2")));
+    }
+
+    void advancedAndDiagnosticsStartFolded()
+    {
+        const std::uint32_t k = m_doc->scene().keyframes.front().id; // a position keyframe
+        show(doc::ItemKind::Keyframe, k);
+        const auto heading = [&](const QString& name) {
+            return m_inspector->findChild<QToolButton*>(QStringLiteral("section:") + name);
+        };
+        const auto shown = [&](const char* key) {
+            QWidget* row = m_inspector->findChild<QWidget*>(QStringLiteral("field:") + QLatin1String(key));
+            return row && row->isVisibleTo(m_inspector.get());
+        };
+        // The paper's parameters are folded away under "Advanced", after the artist's fields.
+        QToolButton* advanced = heading(QStringLiteral("Advanced"));
+        QVERIFY(advanced && advanced->isVisibleTo(m_inspector.get()) && !advanced->isChecked());
+        QVERIFY(m_inspector->findChild<QWidget*>(QStringLiteral("field:rMin")));
+        QVERIFY(!shown("rMin"));
+        QVERIFY(!shown("plausibility.sigmaD"));
+        QVERIFY(shown("arriveAtRest"));
+        QVERIFY(shown("plausibility.enabled"));
+        QVERIFY(heading(QStringLiteral("Hold and release"))->isChecked());
+        QTest::mouseClick(advanced, Qt::LeftButton);
+        QVERIFY(shown("rMin") && shown("plausibility.sigmaD"));
+        // The diagnostics block is folded too; a click opens it.
+        QToolButton* diagnostics = heading(QStringLiteral("Diagnostics"));
+        QVERIFY(diagnostics && diagnostics->isVisibleTo(m_inspector.get()) && !diagnostics->isChecked());
+        auto* figures = m_inspector->findChild<QLabel*>(QStringLiteral("keyframeDiagnostics"));
+        QVERIFY(!figures->isVisibleTo(m_inspector.get()));
+        QVERIFY(m_inspector->diagnosticsText().contains(QStringLiteral("playhead")));
+        QTest::mouseClick(diagnostics, Qt::LeftButton);
+        QVERIFY(figures->isVisibleTo(m_inspector.get()));
+        // An edit of the same item keeps what is open; another item starts folded again.
+        QVERIFY(m_inspector->edit(QStringLiteral("plausibility.enabled"), true));
+        QApplication::processEvents();
+        QVERIFY(heading(QStringLiteral("Advanced"))->isChecked() && shown("rMin"));
+        QTest::mouseClick(heading(QStringLiteral("Hold and release")), Qt::LeftButton);
+        QVERIFY(!shown("hold.stiffness"));
+        show(doc::ItemKind::Settings, 0);
+        show(doc::ItemKind::Keyframe, k);
+        QVERIFY(!heading(QStringLiteral("Advanced"))->isChecked() && !shown("rMin"));
+        QVERIFY(shown("hold.stiffness"));
     }
 
     void vectorRowEditsOneComponent()
@@ -248,6 +387,8 @@ private slots:
         auto* scroll = m_inspector->findChild<QScrollArea*>();
         QScrollBar* bar = scroll->verticalScrollBar();
         QVERIFY(bar->maximum() > 0);
+        unfoldAll(); // the candidates are under "Advanced"
+        QApplication::processEvents();
         bar->setValue(bar->maximum());
         auto* box = m_inspector->findChild<QWidget*>(QStringLiteral("field:plausibility.maxAttempts"))->findChild<QDoubleSpinBox*>();
         const double attempts = box->value();
@@ -379,6 +520,15 @@ private:
     void show(doc::ItemKind kind, std::uint32_t id)
     {
         m_inspector->showItem(kind, id);
+        QApplication::processEvents();
+    }
+
+    /// Opens every folded section heading with a click.
+    void unfoldAll()
+    {
+        for (QToolButton* heading : m_inspector->sectionHeadings())
+            if (!heading->isChecked())
+                QTest::mouseClick(heading, Qt::LeftButton);
         QApplication::processEvents();
     }
 
