@@ -9,6 +9,7 @@
 #include "document/fields/obstacle_fields.h"
 #include "document/fields/shape_fields.h"
 #include "document/fields/source_fields.h"
+#include "item_ref.h"
 #include "mesh_outline.h"
 
 #include <QEvent>
@@ -478,7 +479,7 @@ void Canvas::addDrawnShape(const std::vector<QPointF>& points, const QString& na
         return;
     doc::Shape shape;
     shape.id = m_document->scene().nextId();
-    shape.name = name.toStdString();
+    shape.name = numberedName(m_document->scene(), doc::ItemKind::Shape, name).toStdString(); // "polygon 2"
     shape.origin = doc::ShapeOrigin::Drawn;
     geometry::PolygonWithHoles part;
     part.outer = ringOf(points, true);
@@ -656,7 +657,7 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         }
         doc::Shape shape;
         shape.id = m_document->scene().nextId();
-        shape.name = m_text.toStdString();
+        shape.name = numberedName(m_document->scene(), doc::ItemKind::Shape, tr("text")).toStdString();
         shape.origin = doc::ShapeOrigin::Text;
         shape.text.text = m_text;
         shape.text.fontFamily = m_family;

@@ -31,6 +31,19 @@ void setId(doc::Item& item, std::uint32_t id)
         item);
 }
 
+QString nameOf(const doc::Item& item)
+{
+    return std::visit(
+        [](const auto& x) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, doc::Shape> || std::is_same_v<T, doc::Keyframe>)
+                return QString::fromStdString(x.name);
+            else
+                return QString::fromStdString(x.def.name);
+        },
+        item);
+}
+
 template <typename T> void insertAt(std::vector<T>& list, const T& x, int index)
 {
     list.insert(list.begin() + std::clamp<std::ptrdiff_t>(index, 0, static_cast<std::ptrdiff_t>(list.size())),
@@ -152,6 +165,10 @@ std::optional<std::uint32_t> ItemActions::paste()
     try {
         doc::Item item =
             doc::readItemJson(mime->data(QString::fromLatin1(kMimeType)), m_document->scene().settings);
+        const doc::ItemKind kind = doc::kindOf(item);
+        const doc::Scene& scene = m_document->scene();
+        // A second paste of "form Hi" is "form Hi 2": every item keeps a name of its own.
+        doc::setField(item, *nameField(kind), copyName(scene, kind, nameOf(item)));
         return insertCopy(std::move(item), m_selection->current(), tr("Paste %1"));
     } catch (const doc::DocumentError& e) {
         emit rejected(tr("Cannot paste: %1").arg(QString::fromUtf8(e.what())));
@@ -165,7 +182,8 @@ std::optional<std::uint32_t> ItemActions::duplicate()
     if (!sel || itemIndex(m_document->scene(), *sel) < 0)
         return std::nullopt;
     doc::Item item = m_document->item(sel->kind, sel->id);
-    doc::setField(item, *nameField(sel->kind), displayName(m_document->scene(), *sel) + tr(" copy"));
+    doc::setField(item, *nameField(sel->kind),
+                  copyName(m_document->scene(), sel->kind, doc::itemName(m_document->scene(), sel->kind, sel->id)));
     return insertCopy(std::move(item), sel, tr("Duplicate %1"));
 }
 

@@ -8,6 +8,8 @@
 #include "document/fields/source_fields.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
+#include <QSet>
 #include <algorithm>
 
 namespace ks::ui {
@@ -98,6 +100,40 @@ QString displayName(const doc::Scene& scene, ItemRef item)
 {
     const QString name = doc::itemName(scene, item.kind, item.id);
     return name.isEmpty() ? QStringLiteral("%1 %2").arg(kindSingular(item.kind)).arg(item.id) : name;
+}
+
+namespace {
+
+QSet<QString> namesOf(const doc::Scene& scene, doc::ItemKind kind)
+{
+    QSet<QString> names;
+    for (std::uint32_t id : itemIds(scene, kind))
+        names.insert(doc::itemName(scene, kind, id));
+    return names;
+}
+
+} // namespace
+
+QString copyName(const doc::Scene& scene, doc::ItemKind kind, const QString& name)
+{
+    const QSet<QString> taken = namesOf(scene, kind);
+    if (name.isEmpty() || !taken.contains(name))
+        return name;
+    static const QRegularExpression counted(QStringLiteral("^(.*\\S)(?: copy| \\d+)$"));
+    QString stem = name;
+    for (QRegularExpressionMatch m = counted.match(stem); m.hasMatch(); m = counted.match(stem))
+        stem = m.captured(1);
+    for (int n = 2;; ++n)
+        if (const QString candidate = QStringLiteral("%1 %2").arg(stem).arg(n); !taken.contains(candidate))
+            return candidate;
+}
+
+QString numberedName(const doc::Scene& scene, doc::ItemKind kind, const QString& word)
+{
+    const QSet<QString> taken = namesOf(scene, kind);
+    for (int n = 1;; ++n)
+        if (const QString candidate = QStringLiteral("%1 %2").arg(word).arg(n); !taken.contains(candidate))
+            return candidate;
 }
 
 const doc::FieldInfo* nameField(doc::ItemKind kind)

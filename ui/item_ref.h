@@ -31,6 +31,13 @@ int itemIndex(const doc::Scene& scene, ItemRef item);
 QString kindPlural(doc::ItemKind kind);
 /// The item's name, or its kind and id when it has none ("keyframe 12").
 QString displayName(const doc::Scene& scene, ItemRef item);
+/// A name no other item of `kind` has, for a copy of an item named `name`: the name itself when it
+/// is free (a paste into another document), else its stem numbered from 2 ("form Hi" -> "form Hi 2",
+/// a copy of "form Hi 2" -> "form Hi 3"; a trailing number or " copy" is the stem's count, not
+/// part of it). An empty name stays empty (shown by kind and id).
+QString copyName(const doc::Scene& scene, doc::ItemKind kind, const QString& name);
+/// The next free "<kind word> <n>" from 1 for a new item: "polygon 1", "polygon 2", "text 1".
+QString numberedName(const doc::Scene& scene, doc::ItemKind kind, const QString& word);
 /// The field holding the item's name, and its on/off switch (nullptr: the kind has none).
 const doc::FieldInfo* nameField(doc::ItemKind kind);
 const doc::FieldInfo* enabledField(doc::ItemKind kind);

@@ -1,6 +1,7 @@
 #include "outliner_model.h"
 
 #include "document/commands/item_commands.h"
+#include "document/commands/rename_command.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
@@ -164,7 +165,10 @@ bool OutlinerModel::setData(const QModelIndex& index, const QVariant& value, int
     if (doc::fieldValue(m_document->scene(), item->kind, item->id, *field) == typed)
         return false; // no change, no undo step
     try {
-        m_document->undoStack()->push(new doc::SetField(m_document, item->kind, item->id, *field, typed));
+        if (role == Qt::EditRole) // a renamed shape takes the keyframes named after it along
+            m_document->undoStack()->push(new doc::RenameItem(m_document, item->kind, item->id, std::get<QString>(typed)));
+        else
+            m_document->undoStack()->push(new doc::SetField(m_document, item->kind, item->id, *field, typed));
     } catch (const doc::DocumentError& e) {
         emit rejected(doc::describeError(m_document->scene(), e));
         return false;

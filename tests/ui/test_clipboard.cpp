@@ -117,8 +117,11 @@ void TestClipboard::copyPasteRoundTrip()
     QCOMPARE(scene().sources.size(), std::size_t(3));
     const doc::Source pasted = scene().sources[1]; // right after the selected source
     QVERIFY(pasted.def.id != 1 && !scene().findShape(pasted.def.id) && !scene().findForce(pasted.def.id));
+    // The same source but for its id and its name: a second "ball" would be ambiguous.
+    QCOMPARE(pasted.def.name, std::string("ball 2"));
     doc::Source same = pasted;
     same.def.id = 1;
+    same.def.name = original.def.name;
     QCOMPARE(same, original);
     QCOMPARE(m_window->selection()->current(),
              std::optional(ui::ItemRef{doc::ItemKind::Source, pasted.def.id}));
@@ -154,7 +157,7 @@ void TestClipboard::pasteKeepsAnExistingShapeReference()
     QTest::keyClick(m_window->canvas(), Qt::Key_V, Qt::ControlModifier);
     QCOMPARE(scene().sources.size(), std::size_t(3));
     QCOMPARE(scene().sources[2].fromShape, std::optional<std::uint32_t>(3));
-    QCOMPARE(scene().sources[2].def.name, std::string("fill"));
+    QCOMPARE(scene().sources[2].def.name, std::string("fill 2")); // "fill" is taken: a name of its own
     QVERIFY2(m_window->sceneError().isEmpty(), qPrintable(m_window->sceneError()));
 }
 
@@ -193,14 +196,26 @@ void TestClipboard::duplicateAndDeleteFromTheCanvas()
     const int steps = undo()->count();
     QTest::keyClick(m_window->canvas(), Qt::Key_D, Qt::ControlModifier);
     QCOMPARE(undo()->count(), steps + 1);
-    QCOMPARE(scene().sources[1].def.name, std::string("ball copy"));
+    QCOMPARE(scene().sources[1].def.name, std::string("ball 2"));
     QCOMPARE(m_window->canvas()->selection()->id, scene().sources[1].def.id); // the copy is selected
     QTest::keyClick(m_window->canvas(), Qt::Key_Delete);
     QCOMPARE(undo()->count(), steps + 2);
     QCOMPARE(scene().sources.size(), std::size_t(2));
     QCOMPARE(scene().sources[1].def.id, 7u);
     undo()->undo();
-    QCOMPARE(scene().sources[1].def.name, std::string("ball copy"));
+    QCOMPARE(scene().sources[1].def.name, std::string("ball 2"));
+    // A copy of the copy, and pastes, count on: every item keeps a name of its own.
+    m_window->selection()->select(ui::ItemRef{doc::ItemKind::Source, scene().sources[1].def.id});
+    QTest::keyClick(m_window->canvas(), Qt::Key_D, Qt::ControlModifier);
+    QCOMPARE(scene().sources[2].def.name, std::string("ball 3"));
+    QTest::keyClick(m_window->canvas(), Qt::Key_C, Qt::ControlModifier);
+    QTest::keyClick(m_window->canvas(), Qt::Key_V, Qt::ControlModifier);
+    QTest::keyClick(m_window->canvas(), Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(scene().sources.size(), std::size_t(6));
+    QStringList names;
+    for (const doc::Source& s : scene().sources)
+        names << QString::fromStdString(s.def.name);
+    QCOMPARE(names, (QStringList{"ball", "ball 2", "ball 3", "ball 4", "ball 5", "fill"}));
 }
 
 void TestClipboard::deleteOverAVertexRemovesOnlyTheVertex()
@@ -228,7 +243,7 @@ void TestClipboard::copyAndPasteInTheOutliner()
              doc::writeItemJson(*scene().findForce(2)));
     QTest::keyClick(tree, Qt::Key_V, Qt::ControlModifier);
     QCOMPARE(scene().forces.size(), std::size_t(2));
-    QCOMPARE(scene().forces[1].def.name, std::string("drag"));
+    QCOMPARE(scene().forces[1].def.name, std::string("drag 2"));
 }
 
 QTEST_MAIN(TestClipboard)

@@ -245,7 +245,7 @@ void TestOutliner::duplicatePlacesACopyAfterIt()
     const auto& keyframes = scene().keyframes;
     QCOMPARE(keyframes.size(), std::size_t(3));
     const doc::Keyframe& copy = keyframes[1]; // right after the original
-    QCOMPARE(copy.name, std::string("tint copy"));
+    QCOMPARE(copy.name, std::string("tint 2"));
     QVERIFY(copy.id != 4 && copy.id != 5);
     doc::Keyframe same = copy;
     same.id = 4;
@@ -343,7 +343,7 @@ void TestOutliner::contextMenuOffersTheItemActions()
                                    "actionCopy", "actionPaste", "actionMoveUp", "actionMoveDown"}));
     // The right-clicked row was selected first, and Duplicate acted on it.
     QCOMPARE(scene().obstacles.size(), std::size_t(2));
-    QCOMPARE(scene().obstacles[1].def.name, std::string("rock copy"));
+    QCOMPARE(scene().obstacles[1].def.name, std::string("rock 2"));
 }
 
 QTEST_MAIN(TestOutliner)
