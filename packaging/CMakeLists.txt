@@ -20,6 +20,10 @@ install(FILES blender/keyswarm_cache.py DESTINATION ${CMAKE_INSTALL_DATADIR}/key
 # Debian calls Expat), where Debian policy puts it.
 # (CMAKE_INSTALL_DOCDIR would be doc/Keyswarm, after the project name; the package is keyswarm.)
 install(FILES copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/keyswarm)
+# The user guide (docs/: its pages, pictures and example documents, not the scripts that made the
+# pictures) beside it: the editor's Help > User Guide opens share/doc/keyswarm/README.md.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/keyswarm
+    FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.keyswarm" PATTERN "*.svg")
 
 # The .deb. dpkg's triggers (shared-mime-info, desktop-file-utils, hicolor-icon-theme) refresh the
 # MIME, desktop and icon caches when the files above land, so there are no maintainer scripts.

@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "action_help.h"
 #include "autosave.h"
 #include "canvas.h"
 #include "document/commands/item_commands.h"
@@ -17,6 +18,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "export_dialog.h"
+#include "help_menu.h"
 #include "inspector.h"
 #include "item_actions.h"
 #include "item_bounds.h"
@@ -135,7 +137,9 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     createMenus();
     createToolBars();
     createAddMenu();
+    menuBar()->addMenu(new HelpMenu(this));
     createStatusBar();
+    describeActions(this); // every menu and toolbar exists now
     restoreLayout();
 
     connect(m_document, &doc::Document::changed, this, &MainWindow::onDocumentChanged);
@@ -549,7 +553,7 @@ void MainWindow::createMenus()
         examples->addAction(name, this, [this, name] {
             if (maybeSave() && openExample(name))
                 m_playback->play();
-        });
+        })->setStatusTip(tr("Opens the bundled example \u201c%1\u201d; Save As keeps a copy of it").arg(name));
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionSave")));
     file->addAction(action(QStringLiteral("actionSaveAs")));
@@ -1134,14 +1138,14 @@ void MainWindow::updateRecentMenu()
 {
     m_recentMenu->clear();
     const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
-    for (const QString& path : recent)
-        m_recentMenu
-            ->addAction(QFileInfo(path).fileName(), this,
-                        [this, path] {
-                            if (maybeSave() && openFile(path))
-                                m_playback->play();
-                        })
-            ->setToolTip(path);
+    for (const QString& path : recent) {
+        QAction* a = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave() && openFile(path))
+                m_playback->play();
+        });
+        a->setToolTip(path);
+        a->setStatusTip(path);
+    }
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 

@@ -30,6 +30,10 @@ add_library(keyswarm_ui STATIC
     export_dialog.h export_dialog.cpp
     template_gallery.h template_gallery.cpp
     item_adder.h item_adder.cpp
+    action_help.h action_help.cpp
+    shortcuts_dialog.h shortcuts_dialog.cpp
+    about_dialog.h about_dialog.cpp
+    help_menu.h help_menu.cpp
     main_window.h main_window.cpp
     editor_app.h editor_app.cpp
 )
@@ -51,3 +55,15 @@ qt_add_resources(keyswarm_ui keyswarm_ui_resources
         ${PROJECT_SOURCE_DIR}/resources/shaders/resolve.frag
         ${PROJECT_SOURCE_DIR}/resources/icons/keyswarm.svg
 )
+
+# Help > About shows Keyswarm's licence; Help > User Guide falls back to the source tree's docs/ when
+# the program runs from its build tree (an installed one opens share/doc/keyswarm, help_menu.cpp).
+qt_add_resources(keyswarm_ui keyswarm_ui_licence
+    PREFIX /
+    BASE ${PROJECT_SOURCE_DIR}
+    FILES ${PROJECT_SOURCE_DIR}/LICENSE
+)
+set_source_files_properties(help_menu.cpp TARGET_DIRECTORY keyswarm_ui PROPERTIES
+    COMPILE_DEFINITIONS "KEYSWARM_SOURCE_DOCS=\"${PROJECT_SOURCE_DIR}/docs\"")
+set_source_files_properties(about_dialog.cpp TARGET_DIRECTORY keyswarm_ui PROPERTIES
+    COMPILE_DEFINITIONS "KEYSWARM_CGAL_VERSION=\"${CGAL_VERSION}\";KEYSWARM_EIGEN_VERSION=\"${Eigen3_VERSION}\"")

@@ -269,6 +269,30 @@ private slots:
             qPrintable(m_control.value(QStringLiteral("Suggests"))));
     }
 
+    void userGuideIsInstalledWhereHelpOpensIt()
+    {
+        // Help > User Guide opens <bin>/../share/doc/keyswarm/README.md (ui/help_menu.cpp): the
+        // guide's pages and pictures are there, byte for byte, without the scripts that made them.
+        const QDir docs(QDir(sourceDir()).filePath(QStringLiteral("docs")));
+        QDirIterator it(docs.path(), QDir::Files, QDirIterator::Subdirectories);
+        int pages = 0;
+        while (it.hasNext()) {
+            const QString relative = docs.relativeFilePath(it.next());
+            const QString copy = installed(QStringLiteral("usr/share/doc/keyswarm/") + relative);
+            if (relative.endsWith(QLatin1String(".sh"))) {
+                QVERIFY2(!QFileInfo::exists(copy), qPrintable(QStringLiteral("installed: ") + relative));
+                continue;
+            }
+            QFile a(docs.filePath(relative)), b(copy);
+            QVERIFY2(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly),
+                     qPrintable(QStringLiteral("not installed: ") + relative));
+            QVERIFY2(a.readAll() == b.readAll(), qPrintable(QStringLiteral("differs: ") + relative));
+            pages += relative.endsWith(QLatin1String(".md"));
+        }
+        QVERIFY(pages >= 5);
+        QVERIFY(QFileInfo(installed(QStringLiteral("usr/bin/../share/doc/keyswarm/README.md"))).isFile());
+    }
+
     void desktopEntryValidatesAndPointsAtInstalledFiles()
     {
         const QString desktop =

@@ -35,3 +35,4 @@ keyswarm_add_test(test_ui_outliner SOURCES test_outliner.cpp authoring_fixture.h
 keyswarm_add_test(test_ui_clipboard SOURCES test_clipboard.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEOUT 600)
+keyswarm_add_test(test_ui_words SOURCES test_words.cpp authoring_fixture.h LIBS ks::ui)
