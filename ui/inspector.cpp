@@ -127,8 +127,10 @@ QString Inspector::lastError() const
 
 void Inspector::showItem(doc::ItemKind kind, std::uint32_t id)
 {
-    if (kind != m_kind || id != m_id)
+    if (kind != m_kind || id != m_id) {
         m_folded.clear(); // another item opens with the sections as they start
+        m_diagnosticsHeading->setChecked(false);
+    }
     m_kind = kind;
     m_id = id;
     m_error->clear();

@@ -322,6 +322,7 @@ private slots:
         show(doc::ItemKind::Keyframe, k);
         QVERIFY(!heading(QStringLiteral("Advanced"))->isChecked() && !shown("rMin"));
         QVERIFY(shown("hold.stiffness"));
+        QVERIFY(!heading(QStringLiteral("Diagnostics"))->isChecked() && !figures->isVisibleTo(m_inspector.get()));
     }
 
     void vectorRowEditsOneComponent()
