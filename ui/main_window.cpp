@@ -3,6 +3,7 @@
 #include "action_help.h"
 #include "autosave.h"
 #include "canvas.h"
+#include "document/asset_paths.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/camera_key_commands.h"
@@ -30,6 +31,7 @@
 #include "template_gallery.h"
 #include "timeline.h"
 #include "timeline_lanes.h"
+#include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
 #include "viewport.h"
@@ -114,6 +116,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
     m_assetDir = QDir::current();
     m_autosave = new Autosave(m_document, recoveryFolder, this);
+    m_autosave->setAssetDir([this] { return m_assetDir; });
     m_playback = new PlaybackController(this);
     m_playback->setThreads(2);
 
@@ -194,8 +197,11 @@ void MainWindow::createDocks()
     addDockWidget(Qt::LeftDockWidgetArea, m_canvasDock);
     connect(m_canvas, &Canvas::editRejected, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(m_canvas, &Canvas::message, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 
     m_inspector = new Inspector(m_document, this);
+    UndoKeyGuard::install(m_inspector);
     m_inspectorDock = new QDockWidget(tr("Inspector"), this);
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
@@ -485,6 +491,11 @@ void MainWindow::createActions()
         a->setCheckable(true);
         tools->addAction(a);
         connect(a, &QAction::triggered, this, [this, t] { m_canvas->setTool(t); });
+        // The canvas changes tool by itself too (back to Select after a one-shot tool, Escape).
+        connect(m_canvas, &Canvas::toolChanged, a, [a, t](Canvas::Tool now) {
+            if (now == t)
+                a->setChecked(true);
+        });
         return a;
     };
     tool("actionToolSelect", tr("Se&lect"), QKeySequence(Qt::Key_V), Canvas::Tool::Select)->setChecked(true);
@@ -675,6 +686,7 @@ void MainWindow::createStatusBar()
     m_latencyLabel = new QLabel(this);
     m_latencyLabel->setToolTip(tr("Time from asking for a frame to seeing it"));
     m_cacheLabel = new QLabel(this);
+    m_cacheLabel->setObjectName(QStringLiteral("cacheLabel"));
     m_cacheLabel->setToolTip(tr("Simulation checkpoints: scrubbing re-simulates from the nearest one"));
     m_cacheInterval = new QSpinBox(this);
     m_cacheInterval->setObjectName(QStringLiteral("cacheInterval"));
@@ -949,6 +961,7 @@ bool MainWindow::openExample(const QString& name)
         m_exampleName = name;
         m_assetDir = doc::exampleDir();
         m_canvas->setAssetDir(m_assetDir);
+        doc::makeAssetPathsAbsolute(scene, m_assetDir); // Save As embeds what only the resources hold
         m_document->resetScene(std::move(scene));
         return true;
     } catch (const doc::DocumentError& e) {
@@ -971,6 +984,7 @@ bool MainWindow::openFile(const QString& path)
     m_exampleName.clear();
     m_assetDir = QFileInfo(path).absoluteDir();
     m_canvas->setAssetDir(m_assetDir);
+    doc::makeAssetPathsAbsolute(scene, m_assetDir); // the same files wherever it is saved next
     m_document->resetScene(std::move(scene), QFileInfo(path).absoluteFilePath());
     addRecent(QFileInfo(path).absoluteFilePath());
     return true;
@@ -978,18 +992,31 @@ bool MainWindow::openFile(const QString& path)
 
 bool MainWindow::saveTo(const QString& path)
 {
+    QStringList outside;
     try {
-        m_document->save(path);
+        outside = m_document->save(path);
     } catch (const doc::DocumentError& e) {
         showError(tr("Cannot save"), QString::fromStdString(e.what()));
         return false;
     }
     m_exampleName.clear();
     m_assetDir = QFileInfo(path).absoluteDir();
+    m_canvas->setAssetDir(m_assetDir);
     m_autosave->discard();
     addRecent(QFileInfo(path).absoluteFilePath());
     updateTitle();
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
+    if (outside.isEmpty()) {
+        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 4000);
+    } else {
+        QStringList names;
+        for (const QString& f : outside)
+            names << QDir::toNativeSeparators(f);
+        // Not an error: the paths are kept absolute, but moving the folder alone would lose them.
+        statusBar()->showMessage(tr("Saved %1. It refers to files outside its folder (kept as absolute paths; "
+                                    "copy them beside the document to move it): %2")
+                                     .arg(QDir::toNativeSeparators(path), names.join(QStringLiteral(", "))),
+                                 15000);
+    }
     return true;
 }
 
@@ -1017,6 +1044,7 @@ void MainWindow::createAddMenu()
     AddContext context;
     context.currentFrame = [this] { return m_playback->currentFrame(); };
     context.selectedShape = [this] { return m_canvas->selectedShape(); };
+    context.shapeArea = [this](std::uint32_t id) { return m_canvas->shapeArea(id); };
     m_adder = new ItemAdder(m_document, std::move(context), this);
     menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
     QToolBar* bar = m_adder->createToolBar(this);
@@ -1150,7 +1178,10 @@ bool MainWindow::restoreRecovery(const QString& recoveryPath, const QString& ori
     }
     m_exampleName.clear();
     m_assetDir = originalPath.isEmpty() ? QDir::current() : QFileInfo(originalPath).absoluteDir();
+    // The copy names assets absolutely (Autosave), as the open document does; saving makes those
+    // beside the document relative again.
     m_canvas->setAssetDir(m_assetDir);
+    doc::makeAssetPathsAbsolute(scene, m_assetDir);
     m_document->resetScene(std::move(scene), originalPath);
     // Recovered work is not on disk under its own name yet: mark it modified.
     m_document->undoStack()->resetClean();

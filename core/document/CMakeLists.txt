@@ -1,6 +1,7 @@
 target_sources(keyswarm_core PRIVATE
     document_error.h limits.h scene_format.h change_event.h
     scene.h scene.cpp
+    asset_paths.h asset_paths.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
     fields/field.h
@@ -20,7 +21,9 @@ target_sources(keyswarm_core PRIVATE
     quick_scene.h quick_scene.cpp
     examples.h examples.cpp
     templates.h templates.cpp
+    bare_source.h bare_source.cpp
     export_request.h export_request.cpp
+    asset_paths.h asset_paths.cpp
     document.h document.cpp
     item_json.h item_json.cpp
     commands/item_commands.h commands/item_commands.cpp
