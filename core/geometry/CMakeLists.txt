@@ -12,7 +12,7 @@ target_sources(keyswarm_geometry PRIVATE
     poisson_disk_fill.h poisson_disk_fill.cpp
     assignment.h assignment.cpp parallel_for.h
     hungarian.h hungarian.cpp
-    mesh.h mesh.cpp
+    mesh.h mesh.cpp mesh_soup_reader.h mesh_soup_reader.cpp
     mesh_sampling.h mesh_sampling.cpp
     volume.h volume.cpp
     extrusion.h extrusion.cpp

@@ -1,14 +1,14 @@
 #include "geometry/mesh.h"
 
+#include "geometry/mesh_soup_reader.h"
 #include "geometry/shape_error.h"
 
 #include <Eigen/Geometry>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
-#include <CGAL/IO/STL.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -21,7 +21,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 namespace ks::geometry {
 namespace {
@@ -46,68 +45,62 @@ std::string lower(std::string_view s)
     return out;
 }
 
-/// OBJ vertex colours (`v x y z r g b`), which CGAL's OBJ reader skips; empty unless every vertex
-/// line has them.
-std::vector<Color> objVertexColors(const std::string& text)
-{
-    std::vector<Color> colors;
-    std::vector<std::array<double, 3>> raw;
-    std::istringstream in(text);
-    std::string line;
-    bool all = true;
-    double maxValue = 0.0;
-    while (std::getline(in, line)) {
-        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
-            continue;
-        std::istringstream ls(line.substr(2));
-        double x, y, z, r, g, b;
-        if (!(ls >> x >> y >> z >> r >> g >> b)) {
-            all = false;
-            break;
-        }
-        raw.push_back({r, g, b});
-        maxValue = std::max({maxValue, r, g, b});
-    }
-    if (!all || raw.empty())
-        return colors;
-    const double scale = maxValue > 1.0 ? 1.0 / 255.0 : 1.0;
-    for (const auto& c : raw)
-        colors.push_back({std::clamp(c[0] * scale, 0.0, 1.0), std::clamp(c[1] * scale, 0.0, 1.0),
-                          std::clamp(c[2] * scale, 0.0, 1.0), 1.0});
-    return colors;
-}
-
 Soup readSoup(std::string_view bytes, const std::string& format)
 {
+    MeshSoup read = readMeshSoup(bytes, format);
     Soup soup;
-    const std::string text(bytes);
-    std::istringstream in(text, std::ios::in | std::ios::binary);
-    bool ok = false;
-    if (format == "obj") {
-        ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons);
-        if (ok)
-            soup.colors = objVertexColors(text);
-    } else if (format == "ply") {
-        std::vector<CGAL::IO::Color> faceColors, vertexColors;
-        ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons, faceColors, vertexColors);
-        if (ok && vertexColors.size() == soup.points.size())
-            for (const auto& c : vertexColors)
-                soup.colors.push_back({c.red() / 255.0, c.green() / 255.0, c.blue() / 255.0, 1.0});
-    } else if (format == "stl") {
-        std::vector<std::array<std::size_t, 3>> facets;
-        ok = CGAL::IO::read_STL(in, soup.points, facets);
-        for (const auto& f : facets)
-            soup.polygons.push_back({f[0], f[1], f[2]});
-    } else if (format == "off") {
-        ok = CGAL::IO::read_OFF(in, soup.points, soup.polygons);
-    } else {
-        throw ShapeError("unknown mesh format '" + format + "' (OBJ, PLY, STL or OFF)");
-    }
-    if (!ok)
-        throw ShapeError("cannot read the " + format + " mesh (not a valid " + format + " file)");
+    soup.points.reserve(read.points.size());
+    for (const Point3& p : read.points)
+        soup.points.emplace_back(p.x(), p.y(), p.z());
+    read.points = {};
+    soup.polygons = std::move(read.polygons);
+    soup.colors = std::move(read.colors);
     if (!soup.colors.empty() && soup.colors.size() != soup.points.size())
         soup.colors.clear();
     return soup;
+}
+
+/// Refuses, before CGAL triangulates, the faces whose triangulation is not bounded: a face of more
+/// than four corners that does not project to a simple polygon along its normal goes to CGAL's hole
+/// filling (cubic in its corners: 10k corners take about a minute). The test is CGAL's own (a
+/// constrained Delaunay triangulation of the outline in the plane of compute_face_normal that
+/// needs no new vertex).
+void checkUnflatFaces(const SurfaceMesh& sm)
+{
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    using PTraits = CGAL::Projection_traits_3<Kernel>;
+    using Cdt = CGAL::Constrained_Delaunay_triangulation_2<PTraits, CGAL::Default, CGAL::Exact_intersections_tag>;
+    std::size_t total = 0;
+    std::size_t index = 0;
+    for (const auto f : sm.faces()) {
+        ++index;
+        const std::size_t corners = CGAL::halfedges_around_face(sm.halfedge(f), sm).size();
+        if (corners <= 4)
+            continue;
+        const Kernel::Vector_3 normal = PMP::compute_face_normal(f, sm);
+        if (normal == Kernel::Vector_3(0, 0, 0))
+            continue; // triangulate_faces refuses it at once
+        Cdt cdt{PTraits(normal)};
+        Cdt::Vertex_handle first, previous;
+        for (const auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+            const Cdt::Vertex_handle v = cdt.insert(sm.point(sm.target(h)));
+            if (first == Cdt::Vertex_handle())
+                first = v;
+            if (previous != Cdt::Vertex_handle() && previous != v)
+                cdt.insert_constraint(previous, v);
+            previous = v;
+        }
+        cdt.insert_constraint(previous, first);
+        if (cdt.dimension() == 2 && cdt.number_of_vertices() == corners)
+            continue;
+        total += corners;
+        if (corners > kMaxUnflatFaceCorners || total > kMaxUnflatCornersTotal)
+            throw ShapeError("mesh face " + std::to_string(index - 1) + " has " + std::to_string(corners) +
+                             " corners and is not flat (its outline crosses itself seen along its normal); "
+                             "such faces can have at most " + std::to_string(kMaxUnflatFaceCorners) +
+                             " corners, " + std::to_string(kMaxUnflatCornersTotal) +
+                             " all together: triangulate it before import");
+    }
 }
 
 /// Merges exactly equal points (the first keeps its colour), drops repeated corners, faces with
@@ -205,6 +198,7 @@ Mesh readMesh(std::string_view bytes, std::string_view formatName)
     PMP::orient_polygon_soup(soup.points, soup.polygons, CGAL::parameters::visitor(visitor));
     SurfaceMesh sm;
     PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, sm);
+    checkUnflatFaces(sm);
     if (!CGAL::is_triangle_mesh(sm) && !PMP::triangulate_faces(sm))
         throw ShapeError("mesh has a face that cannot be triangulated");
 

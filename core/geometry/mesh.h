@@ -28,6 +28,15 @@ struct Mesh
 /// Limits of readMesh: bigger files or meshes are refused before (or while) they are read.
 inline constexpr std::size_t kMaxMeshTriangles = 2'000'000;
 inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;
+/// Vertices a file may hold: three for every triangle (an STL's unshared corners).
+inline constexpr std::size_t kMaxMeshVertices = 3 * kMaxMeshTriangles;
+/// Corners of one face that does not flatten to a simple polygon (looked at along its normal), so
+/// that it is triangulated by hole filling (CGAL::Polygon_mesh_processing::triangulate_hole_polyline),
+/// whose time grows with the cube of the corners; every such face of a mesh together has at most
+/// kMaxUnflatCornersTotal. Flat faces of any size are triangulated by a constrained Delaunay
+/// triangulation of their outline (n log n).
+inline constexpr std::size_t kMaxUnflatFaceCorners = 1000;
+inline constexpr std::size_t kMaxUnflatCornersTotal = 10'000;
 
 /// Reads an OBJ, PLY, STL or OFF mesh; `format` is the file extension (case-insensitive, without
 /// the dot). Repairs what is safe: exactly duplicated points are merged, faces with fewer than
@@ -36,8 +45,11 @@ inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;
 /// PLY red/green/blue properties and OBJ `v x y z r g b` lines (0-1 floats, or 0-255 when any
 /// exceeds 1), as the image importer takes its pixels (value / 255, no
 /// transfer curve). Throws ShapeError with a one-line message for an unknown
-/// format, unreadable or empty data, a mesh with no area, more than kMaxMeshTriangles triangles or
-/// more than kMaxMeshFileBytes bytes.
+/// format, unreadable or empty data, a mesh with no area, more than kMaxMeshTriangles triangles,
+/// more than kMaxMeshVertices vertices, a face that does not flatten with more corners than
+/// kMaxUnflatFaceCorners, or more than kMaxMeshFileBytes bytes. Every count in the file is checked
+/// against the bytes that remain and these limits before anything is allocated for it
+/// (mesh_soup_reader.h), so the refusal of a hostile file costs about what reading it would.
 Mesh readMesh(std::string_view bytes, std::string_view format);
 
 /// readMesh on a file's bytes, the format from its extension; ShapeError when it cannot be read.

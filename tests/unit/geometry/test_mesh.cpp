@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -126,6 +127,181 @@ private slots:
         QVERIFY(refusal(many, "off").contains(QLatin1String("more than the limit")));
         for (const QString& message : {refusal("", "obj"), refusal(many, "off")})
             QVERIFY(!message.contains(QLatin1Char('\n')));
+    }
+
+    // Issue 29 item 4: every count in a file is checked against the bytes that remain (and the
+    // limits) before anything is allocated for it; the campaign's files cost 2-30 s and 2-17 GB.
+    void hostileCountsAreRefusedBeforeAnythingIsAllocated_data()
+    {
+        QTest::addColumn<QByteArray>("bytes");
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("OFF face of 1e9 corners (45 bytes)")
+            << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n") << "off"
+            << "face 0 names 1000000000 corners, but its line holds 3 numbers";
+        QTest::newRow("OFF header of 1e8 faces")
+            << QByteArray("OFF\n3 100000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n") << "off"
+            << "the header names 3 vertices and 100000000 faces, more than the";
+        QTest::newRow("OFF negative vertex count") << QByteArray("OFF\n-3 1 0\n3 0 1 2\n") << "off"
+                                                   << "counts are negative (-3 vertices";
+        QTest::newRow("OFF negative corner count")
+            << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n") << "off" << "face 0 has -3 corners";
+        const QByteArray plyHead("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n");
+        QTest::newRow("ASCII PLY list of 1e9") << plyHead + "1000000000 0 1 2\n" << "ply"
+                                               << "face 0 has a list of 1000000000 items, more than the";
+        QTest::newRow("ASCII PLY negative list") << plyHead + "-3 0 1 2\n" << "ply" << "face 0 has a list of -3 items";
+        QByteArray negativeElement = plyHead;
+        negativeElement.replace("element vertex 3", "element vertex -3");
+        QTest::newRow("PLY negative element count") << negativeElement << "ply" << "negative count (-3)";
+        QByteArray manyVertices = plyHead;
+        manyVertices.replace("element vertex 3", "element vertex 4000000000");
+        QTest::newRow("PLY header of 4e9 vertices") << manyVertices << "ply" << "limit of 6000000 vertices";
+        QByteArray binary("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uint int vertex_indices\nend_header\n");
+        const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        binary.append(reinterpret_cast<const char*>(corners), sizeof corners);
+        binary.append("\xFF\xFF\xFF\xFF", 4); // 4294967295 indices, then three
+        const std::int32_t tri[3] = {0, 1, 2};
+        binary.append(reinterpret_cast<const char*>(tri), sizeof tri);
+        QTest::newRow("binary PLY list of 0xFFFFFFFF") << binary << "ply"
+                                                       << "face 0 has a list of 4294967295 items, more than the 12 bytes";
+        QByteArray stl(80, 'x');
+        stl.append("\x00\x00\x00\x40", 4); // 2^30 triangles in a 134-byte file
+        stl.append(QByteArray(50, '\0'));
+        QTest::newRow("binary STL of 2^30 triangles") << stl << "stl"
+                                                      << "names 1073741824 triangles, but the file's 134 bytes hold 1";
+        QTest::newRow("OBJ negative index before the first vertex")
+            << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n") << "obj" << "comes before the first vertex";
+    }
+
+    void hostileCountsAreRefusedBeforeAnythingIsAllocated()
+    {
+        QFETCH(QByteArray, bytes);
+        QFETCH(QString, format);
+        QFETCH(QString, expected);
+        const QString message =
+            refusal(std::string_view(bytes.constData(), std::size_t(bytes.size())), format.toStdString());
+        QVERIFY2(message.contains(expected), qPrintable(message));
+        QVERIFY(message.startsWith(QLatin1String("cannot read the ") + format));
+        QVERIFY(!message.contains(QLatin1Char('\n')));
+    }
+
+    // Item 5: the triangle limit stops reading at the face that passes it, in every format.
+    void theTriangleLimitStopsReading_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::newRow("obj") << "obj";
+        QTest::newRow("off") << "off";
+        QTest::newRow("ply") << "ply";
+        QTest::newRow("stl") << "stl";
+    }
+
+    void theTriangleLimitStopsReading()
+    {
+        QFETCH(QString, format);
+        const std::size_t faces = kMaxMeshTriangles / 2 + 1; // quads (STL: 2M + 1 triangles)
+        std::string text;
+        if (format == "obj") {
+            text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+            for (std::size_t i = 0; i < faces; ++i)
+                text += "f 1\t2 3 4\n";
+        } else if (format == "off") {
+            text = "OFF\n4 " + std::to_string(faces) + " 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+            for (std::size_t i = 0; i < faces; ++i)
+                text += "4 0 1 2 3\n";
+        } else if (format == "ply") {
+            text = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
+                   "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n"
+                   "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+            for (std::size_t i = 0; i < faces; ++i)
+                text += "4 0 1 2 3\n";
+        } else {
+            // One loop of 2M + 3 corners: 26 MB, where 2M facets would be 160 MB.
+            text = "solid s\nfacet normal 0 0 1\nouter loop\n";
+            for (std::size_t i = 0; i < kMaxMeshTriangles + 3; ++i)
+                text += "vertex 0 0 0\n";
+            text += "endloop\nendfacet\nendsolid s\n";
+        }
+        const QString message = refusal(text, format.toStdString());
+        const std::size_t stop = format == "stl" ? 0 : faces - 1;
+        QVERIFY2(message.contains(QStringLiteral("face %1 makes more than the limit of 2000000 triangles").arg(stop)),
+                 qPrintable(message));
+    }
+
+    // Item 6: a face that does not flatten goes to CGAL's hole filling, cubic in its corners
+    // (10k corners: 48 s, 2 GB); flat faces of any size are a Delaunay triangulation.
+    void bigFacesAreTriangulatedOrRefusedBounded()
+    {
+        const std::size_t n = 10'000;
+        auto face = [n](bool flat) {
+            std::string text;
+            for (std::size_t i = 0; i < n; ++i) {
+                // Flat: a circle. Not flat: round the circle three times, up and down.
+                const double t = 2.0 * M_PI * double(i) / double(n) * (flat ? 1.0 : 3.0);
+                char line[96];
+                std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", std::cos(t), std::sin(t),
+                              flat ? 0.0 : 0.3 * double(i % 2));
+                text += line;
+            }
+            text += "f";
+            for (std::size_t i = 1; i <= n; ++i) {
+                text += ' ';
+                text += std::to_string(i);
+            }
+            text += '\n';
+            return text;
+        };
+        const Mesh disc = readMesh(face(true), "obj");
+        QCOMPARE(disc.triangles.size(), n - 2);
+        const QString message = refusal(face(false), "obj");
+        QVERIFY2(message.contains(QLatin1String("mesh face 0 has 10000 corners and is not flat")), qPrintable(message));
+        QVERIFY(message.contains(QLatin1String("at most 1000 corners")));
+    }
+
+    // Item 14: what real exporters write: a UTF-8 byte-order mark, tabs, CRLF, `vt`/`vn` corners.
+    void readsObjWithAByteOrderMarkAndTabs()
+    {
+        const char* obj = "\xEF\xBB\xBF# exported\r\nv\t0\t0\t0\r\nv\t1\t0\t0\r\nv\t1\t1\t0\r\nv\t0\t1\t0\r\n"
+                          "vt\t0\t0\r\nvn\t0\t0\t1\r\nf\t1/1/1\t2/1/1\t3/1/1\t4/1/1\r\n";
+        const Mesh m = readMesh(obj, "obj");
+        QCOMPARE(m.triangles.size(), std::size_t(2));
+        QCOMPARE(m.vertices.size(), std::size_t(4));
+        // And a binary STL, a binary PLY and a big-endian PLY give the same square.
+        QByteArray stl(80, ' ');
+        const std::uint32_t count = 2;
+        stl.append(reinterpret_cast<const char*>(&count), 4);
+        const float facets[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 1, 0}};
+        for (const auto& f : facets) {
+            stl.append(reinterpret_cast<const char*>(f), sizeof f);
+            stl.append("\0\0", 2);
+        }
+        const Mesh fromStl = readMesh(std::string_view(stl.constData(), std::size_t(stl.size())), "stl");
+        QCOMPARE(fromStl.triangles.size(), std::size_t(2));
+        QCOMPARE(fromStl.vertices.size(), std::size_t(4));
+        QByteArray big("ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                       "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                       "element face 1\nproperty list uchar uint vertex_indices\nend_header\n");
+        const float xyz[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+        auto be = [&big](const void* p, int n) {
+            for (int k = n - 1; k >= 0; --k)
+                big.append(static_cast<const char*>(p)[k]);
+        };
+        for (const auto& v : xyz) {
+            for (const float c : v)
+                be(&c, 4);
+            big.append("\xFF\x00\x80", 3);
+        }
+        big.append('\x04');
+        for (std::uint32_t i = 0; i < 4; ++i)
+            be(&i, 4);
+        const Mesh fromPly = readMesh(std::string_view(big.constData(), std::size_t(big.size())), "ply");
+        QCOMPARE(fromPly.triangles.size(), std::size_t(2));
+        QCOMPARE(fromPly.colors.size(), std::size_t(4));
+        QCOMPARE(fromPly.colors[0][0], 1.0);
+        QCOMPARE(fromPly.colors[0][2], 128.0 / 255.0);
     }
 
     void refusesToFillAnOpenMesh()
