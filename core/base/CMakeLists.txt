@@ -1,3 +1,4 @@
 target_sources(keyswarm_base PRIVATE
     rng.h
+    interrupt.h
 )

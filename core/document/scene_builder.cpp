@@ -11,6 +11,7 @@
 #include "document/scene_format.h"
 #include "geometry/extrusion.h"
 #include "geometry/mesh.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_fit.h"
@@ -86,6 +87,17 @@ struct PlacementTransform
 
 /// The largest depth an extrusion may have, in multiples of the shape's longer side.
 constexpr double kMaxDepthRatio = 100.0;
+/// The smallest: a thinner solid is a flat shape drawn at great cost (1e-14 of the side took 14 s
+/// and 5 GB for 3 frames; 1e-15 ran out of memory), docs/file-format.md "Limits and what they cost".
+constexpr double kMinDepthRatio = 1e-4;
+
+/// Some position keyframe forms shape `id` (its particles are sampled on it).
+bool isTarget(const Scene& scene, std::uint32_t id)
+{
+    return std::any_of(scene.keyframes.begin(), scene.keyframes.end(), [&](const Keyframe& k) {
+        return k.kind == sim::KeyframeKind::Position && k.target.kind == TargetKind::Shape && k.target.shape == id;
+    });
+}
 
 /// Some position keyframe takes its particles' colours from shape `id`'s rendering.
 bool coloursWanted(const Scene& scene, std::uint32_t id)
@@ -541,6 +553,9 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
             if (s.mesh.fill == geometry::MeshFill::Volume && !mesh.closed)
                 throw geometry::ShapeError("mesh is open (it has border edges), so it has no volume to fill; use the surface fill");
             placeMesh(mesh, s, p, out.shape);
+            // Found here, before frame 0, not at the keyframe mid-render (issue 29).
+            if (isTarget(scene, s.id))
+                geometry::MeshSampler::check(mesh, s.mesh.fill);
             out.mesh = std::move(mesh);
             out.fill = s.mesh.fill;
             return out;
@@ -584,8 +599,14 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
         if (!(s.extrusion.depth <= kMaxDepthRatio * size))
             throw DocumentError(depthPath, QStringLiteral("is %1, more than %2 times the shape's size (%3)")
                                                .arg(s.extrusion.depth).arg(kMaxDepthRatio).arg(size));
+        if (!(s.extrusion.depth >= kMinDepthRatio * size))
+            throw DocumentError(depthPath, QStringLiteral("is %1, less than %2 of the shape's size (%3); "
+                                                          "use no extrusion (depth 0) for a flat shape")
+                                               .arg(s.extrusion.depth).arg(kMinDepthRatio).arg(size));
         try {
             out.extrusion = geometry::extrude(out.shape, s.extrusion.depth);
+            if (isTarget(scene, s.id))
+                geometry::MeshSampler::check(*out.extrusion, s.extrusion.fill);
         } catch (const geometry::ShapeError& e) {
             throw DocumentError(depthPath, QString::fromStdString(e.what()));
         }

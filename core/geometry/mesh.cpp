@@ -178,8 +178,8 @@ Mesh readMesh(std::string_view bytes, std::string_view formatName)
     namespace PMP = CGAL::Polygon_mesh_processing;
     const std::string format = lower(formatName);
     if (bytes.size() > kMaxMeshFileBytes)
-        throw ShapeError("mesh is " + std::to_string(bytes.size() >> 20) + " MB, more than the limit of " +
-                         std::to_string(kMaxMeshFileBytes >> 20) + " MB");
+        throw ShapeError("mesh is " + std::to_string(bytes.size()) + " bytes, more than the limit of " +
+                         std::to_string(kMaxMeshFileBytes) + " (256 MB)");
     if (bytes.empty())
         throw ShapeError("mesh file is empty");
     Soup soup = readSoup(bytes, format);
@@ -235,8 +235,8 @@ Mesh readMeshFile(const std::string& path)
         throw ShapeError("cannot open the mesh file " + path);
     const auto size = static_cast<std::size_t>(in.tellg());
     if (size > kMaxMeshFileBytes)
-        throw ShapeError("mesh file is " + std::to_string(size >> 20) + " MB, more than the limit of " +
-                         std::to_string(kMaxMeshFileBytes >> 20) + " MB");
+        throw ShapeError("mesh file is " + std::to_string(size) + " bytes, more than the limit of " +
+                         std::to_string(kMaxMeshFileBytes) + " (256 MB)");
     std::string bytes(size, '\0');
     in.seekg(0);
     if (!in.read(bytes.data(), static_cast<std::streamsize>(size)))

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "base/interrupt.h"
 #include "base/rng.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -91,6 +92,8 @@ std::vector<std::size_t> eliminate(const std::vector<Point3>& pts, std::size_t c
     std::vector<std::vector<std::pair<std::uint32_t, float>>> near(m);
     parallelFor(m, kParallelGrain, [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
+            if ((i & 4095) == 0 && base::interruptRequested())
+                return;
             const auto c = cellOf(pts[i]);
             for (long z = std::max(0L, c[2] - 1); z <= std::min(g[2] - 1, c[2] + 1); ++z)
                 for (long y = std::max(0L, c[1] - 1); y <= std::min(g[1] - 1, c[1] + 1); ++y)
@@ -108,6 +111,7 @@ std::vector<std::size_t> eliminate(const std::vector<Point3>& pts, std::size_t c
             std::sort(near[i].begin(), near[i].end());
         }
     });
+    base::throwIfInterrupted();
     std::vector<double> weight(m, 0.0);
     for (std::size_t i = 0; i < m; ++i)
         for (const auto& [j, w] : near[i])
@@ -121,7 +125,9 @@ std::vector<std::size_t> eliminate(const std::vector<Point3>& pts, std::size_t c
         heap.emplace(weight[i], static_cast<std::uint32_t>(i));
     std::vector<char> alive(m, 1);
     std::size_t left = m;
-    while (left > count) {
+    for (std::size_t pops = 1; left > count; ++pops) {
+        if ((pops & 65535) == 0)
+            base::throwIfInterrupted();
         const auto [w, i] = heap.top();
         heap.pop();
         if (!alive[i] || w != weight[i])
@@ -171,34 +177,72 @@ struct MeshSampler::Impl
     }
 };
 
-MeshSampler::MeshSampler(const Mesh& mesh, MeshFill fill) : m_impl(std::make_unique<Impl>())
+namespace {
+
+struct Measures
 {
-    Impl& im = *m_impl;
-    im.mesh = mesh;
-    im.fill = fill;
+    double area = 0.0;
+    double volume = 0.0;
+};
+
+Measures measureMesh(const Mesh& mesh, std::vector<double>* cumulativeArea)
+{
     if (mesh.triangles.empty())
         throw ShapeError("mesh has no triangles");
     if (!mesh.colors.empty() && mesh.colors.size() != mesh.vertices.size())
         throw ShapeError("mesh has " + std::to_string(mesh.colors.size()) + " colours for " +
                          std::to_string(mesh.vertices.size()) + " vertices");
-    im.cumulativeArea.reserve(mesh.triangles.size());
+    Measures m;
+    if (cumulativeArea)
+        cumulativeArea->reserve(mesh.triangles.size());
     for (const auto& t : mesh.triangles) {
         for (const std::uint32_t v : t)
             if (v >= mesh.vertices.size())
                 throw ShapeError("a mesh triangle names vertex " + std::to_string(v) + " of " +
                                  std::to_string(mesh.vertices.size()));
         const Point3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-        im.area += 0.5 * (b - a).cross(c - a).norm();
-        im.volume += a.dot(b.cross(c)) / 6.0;
-        im.cumulativeArea.push_back(im.area);
+        m.area += 0.5 * (b - a).cross(c - a).norm();
+        m.volume += a.dot(b.cross(c)) / 6.0;
+        if (cumulativeArea)
+            cumulativeArea->push_back(m.area);
     }
-    im.volume = std::abs(im.volume);
-    if (!(im.area > 0.0))
+    m.volume = std::abs(m.volume);
+    if (!(m.area > 0.0))
         throw ShapeError("mesh has no area");
+    if (!std::isfinite(m.area) || !std::isfinite(m.volume))
+        throw ShapeError("mesh is too large to measure (its area or volume overflows); scale it down");
+    return m;
+}
+
+} // namespace
+
+void MeshSampler::check(const Mesh& mesh, MeshFill fill)
+{
+    const Measures m = measureMesh(mesh, nullptr);
     if (fill == MeshFill::Surface)
         return;
     if (!mesh.closed)
         throw ShapeError("mesh is open (it has border edges), so it has no inside to fill; use the surface fill");
+    const auto [lo, hi] = meshBounds(mesh);
+    const Point3 ext = hi - lo;
+    const double box = ext.x() * ext.y() * ext.z();
+    if (!(m.volume >= kMinVolumeFraction * box) || !(box > 0.0))
+        throw ShapeError("mesh encloses almost none of its bounding box (" +
+                         std::to_string(box > 0.0 ? m.volume / box : 0.0) + " of it, at least " +
+                         std::to_string(kMinVolumeFraction) + " is needed); cannot fill its volume, use the surface fill");
+}
+
+MeshSampler::MeshSampler(const Mesh& mesh, MeshFill fill) : m_impl(std::make_unique<Impl>())
+{
+    Impl& im = *m_impl;
+    im.mesh = mesh;
+    im.fill = fill;
+    const Measures measures = measureMesh(mesh, &im.cumulativeArea);
+    im.area = measures.area;
+    im.volume = measures.volume;
+    if (fill == MeshFill::Surface)
+        return;
+    check(mesh, fill);
     for (const Point3& v : mesh.vertices)
         im.sm.add_vertex(CPoint(v.x(), v.y(), v.z()));
     for (const auto& t : mesh.triangles)
@@ -253,7 +297,8 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
         (void)(*im.side)(CPoint(lo.x(), lo.y(), lo.z())); // builds the tree before threads share it
         std::size_t found = 0;
         std::uint64_t next = 0;
-        const std::uint64_t maxTries = std::uint64_t(m) * 200;
+        // check() saw at least kMinVolumeFraction inside: twice the draws that needs on average.
+        const auto maxTries = static_cast<std::uint64_t>(2.0 * double(m) / kMinVolumeFraction) + 4096;
         while (found < m) {
             if (next >= maxTries)
                 throw ShapeError("mesh encloses almost none of its bounding box; cannot fill its volume");
@@ -262,6 +307,8 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
             std::vector<char> inside(batch, 0);
             parallelFor(batch, kParallelGrain, [&](std::size_t b, std::size_t e) {
                 for (std::size_t k = b; k < e; ++k) {
+                    if ((k & 4095) == 0 && base::interruptRequested())
+                        return;
                     const std::uint64_t i = next + k;
                     const Point3 p(lo.x() + u(i, 0) * (hi.x() - lo.x()), lo.y() + u(i, 1) * (hi.y() - lo.y()),
                                    lo.z() + u(i, 2) * (hi.z() - lo.z()));
@@ -269,6 +316,7 @@ MeshSamples MeshSampler::sample(std::size_t count, std::uint64_t seed) const
                     inside[k] = (*im.side)(CPoint(p.x(), p.y(), p.z())) == CGAL::ON_BOUNDED_SIDE;
                 }
             });
+            base::throwIfInterrupted();
             for (std::size_t k = 0; k < batch && found < m; ++k)
                 if (inside[k])
                     cand[found++] = trial[k];

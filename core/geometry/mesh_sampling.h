@@ -39,8 +39,19 @@ public:
     /// thinned by weighted sample elimination (Yuksel 2015) over a 3D grid to `count`. Colours are
     /// the barycentric interpolation of the vertex colours (volume: at the nearest surface point).
     /// Throws ShapeError when a volume fill finds too few inside points (a mesh enclosing almost
-    /// none of its bounding box).
+    /// none of its bounding box; check() refuses those, so this stays a safeguard).
     MeshSamples sample(std::size_t count, std::uint64_t seed) const;
+
+    /// Throws the ShapeError construction or sample() would throw for every count, from the
+    /// triangles alone (no search tree): no triangles, no area or an area or volume too large to
+    /// compute, an open mesh for Volume, or a volume fill of less than kMinVolumeFraction of the
+    /// bounding box. What validation calls, so that a target that cannot be sampled is refused
+    /// before frame 0 (issue 29).
+    static void check(const Mesh& mesh, MeshFill fill);
+
+    /// A volume fill draws points in the bounding box and keeps those inside: the mesh must enclose
+    /// at least this share of its box (draws cost about 1 / share a kept point).
+    static constexpr double kMinVolumeFraction = 0.005;
 
     /// Surface area (Surface) or enclosed volume estimate from the triangles (Volume).
     double measure() const;
