@@ -501,7 +501,9 @@ QString helpText(Command topic)
     const QString validate = QStringLiteral(
         "Usage: keyswarm validate FILE\n"
         "Loads and checks a .keyswarm document without rendering it. Prints 'FILE: ok', or the\n"
-        "first problem as 'FILE: json.path: message' and exits with status 2.\n");
+        "first problem as 'FILE: json.path: message' and exits with status 2. A document whose\n"
+        "frames may cost more than the budget (obstacle and plausibility tests, least-travel\n"
+        "assignments) is still ok, after one 'warning: FILE: json.path: ...' line on stderr.\n");
     const QString farm = QStringLiteral(
         "Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n"
         "       keyswarm farm finish DIR\n"

@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "base/interrupt.h"
 #include "document/document_error.h"
 #include "document/examples.h"
 #include "document/export_request.h"
@@ -25,6 +26,7 @@
 #include "render/vdb_writer.h"
 #include "render/video_encoder.h"
 #include "sim/validation_error.h"
+#include "sim/work_estimate.h"
 #include "sim/world.h"
 #include "version.h"
 
@@ -142,6 +144,7 @@ extern "C" void onInterrupt(int signal)
     g_signal.store(signal);
     if (render::ExportJob* job = g_runningJob.load()) {
         job->cancel();
+        base::g_interruptRequested.store(true); // stops a pre-roll, a sampling or an assignment too
         // A second one stops at once (the default action), for a user who will not wait for the
         // frame in flight.
         std::signal(signal, SIG_DFL);
@@ -504,10 +507,16 @@ int runValidate(const ValidateArgs& args)
 {
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("validate"), args.file);
-        const QuietStderr quiet;
-        const doc::Scene scene = doc::SceneReader::readFile(path);
-        // Building the engine's scene imports every asset and runs the engine's own checks.
-        doc::toSceneDef(scene, QFileInfo(path).absoluteDir());
+        std::string warning;
+        {
+            const QuietStderr quiet;
+            const doc::Scene scene = doc::SceneReader::readFile(path);
+            // Building the engine's scene imports every asset and runs the engine's own checks.
+            warning = sim::workWarning(sim::estimateWork(doc::toSceneDef(scene, QFileInfo(path).absoluteDir())));
+        }
+        // Valid but costly (issue 29): one line on stderr, still exit 0.
+        if (!warning.empty())
+            printError(QStringLiteral("warning: %1: %2").arg(args.file, QString::fromStdString(warning)));
         printOut(args.file + QStringLiteral(": ok"));
         return kExitOk;
     });

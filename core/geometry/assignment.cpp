@@ -1,5 +1,7 @@
 #include "geometry/assignment.h"
 
+#include "base/interrupt.h"
+
 #include "geometry/hungarian.h"
 #include "geometry/parallel_for.h"
 
@@ -140,6 +142,8 @@ void swapNeighbours(std::span<const P> sources, std::span<const P> targets, std:
         std::vector<char> changed(static_cast<std::size_t>(stripes), 0);
         parallelFor(static_cast<std::size_t>(stripes), kParallelGrain, [&](std::size_t sBegin, std::size_t sEnd) {
             for (std::size_t s = sBegin; s < sEnd; ++s) {
+                if (base::interruptRequested())
+                    return;
                 const long x0 = std::max(0L, static_cast<long>(s) * kStripe - offset);
                 const long x1 = std::min(gx - 1, static_cast<long>(s + 1) * kStripe - offset - 1);
                 for (long cy = 0; cy < gy; ++cy)
@@ -173,6 +177,7 @@ void swapNeighbours(std::span<const P> sources, std::span<const P> targets, std:
                     }
             }
         });
+        base::throwIfInterrupted();
         if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; }))
             break;
     }
@@ -207,11 +212,14 @@ std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<co
     parallelFor(leafEnds.size(), kParallelGrain, [&](std::size_t lBegin, std::size_t lEnd) {
         LeafSolver solver;
         for (std::size_t l = lBegin; l < lEnd; ++l) {
+            if (base::interruptRequested())
+                return;
             const std::size_t begin = l == 0 ? 0 : leafEnds[l - 1];
             solver.solve(sources, targets, src.data() + begin, dst.data() + begin, leafEnds[l] - begin,
                          result);
         }
     });
+    base::throwIfInterrupted();
 
     // Repair the cuts: re-solve windows spanning two neighbouring leaves (tree order keeps them
     // adjacent in space), twice with offset windows. Each window holds the targets its sources
@@ -224,6 +232,8 @@ std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<co
             LeafSolver solver;
             std::vector<std::uint32_t> wsrc, wdst;
             for (std::size_t w = wBegin; w < wEnd; ++w) {
+                if (base::interruptRequested())
+                    return;
                 const std::size_t start = first + w * kWindow;
                 const std::size_t end = std::min(n, start + kWindow);
                 wsrc.assign(src.begin() + static_cast<std::ptrdiff_t>(start),
@@ -234,6 +244,7 @@ std::vector<std::uint32_t> assignPoints(std::span<const P> sources, std::span<co
                 solver.solve(sources, targets, wsrc.data(), wdst.data(), wsrc.size(), result);
             }
         });
+        base::throwIfInterrupted();
     }
     swapNeighbours(sources, targets, result);
     return result;

@@ -1,5 +1,6 @@
 #include "geometry/sampling.h"
 
+#include "base/interrupt.h"
 #include "base/rng.h"
 #include "geometry/cdt_domains.h"
 #include "geometry/parallel_for.h"
@@ -302,9 +303,10 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
     };
     // Independent per point (nothing is removed yet), so the slices may run on any threads.
     parallelFor(n, 4096, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
+        for (std::size_t i = begin; i < end && !base::interruptRequested(); ++i)
             nn[i] = nearest(i);
     });
+    base::throwIfInterrupted();
     // Lazy priority queue on (nn distance, index): stale entries are skipped when popped. Only the
     // removals' candidates go in at first: the entries below `bar`, a few times the surplus. nn
     // only grows, so while the top is below bar it is the smallest of all; when it is not, every
@@ -331,7 +333,9 @@ std::vector<Point> ShapeSampler::Impl::blueNoise(std::size_t count, std::uint64_
             heap.emplace_back(nn[i], static_cast<std::uint32_t>(i));
     std::make_heap(heap.begin(), heap.end(), cmp);
     std::size_t dropped = 0;
-    while (dropped < surplus) {
+    for (std::size_t pops = 1; dropped < surplus; ++pops) {
+        if ((pops & 65535) == 0)
+            base::throwIfInterrupted();
         if (heap.empty() || !cmp(bar, heap.front())) { // the top is not below bar
             if (bar == everything)
                 break;

@@ -1,5 +1,7 @@
 #include "render/export_job.h"
 
+#include "base/interrupt.h"
+
 #include "render/atomic_file.h"
 #include "render/csv_writer.h"
 #include "render/exr_writer.h"
@@ -198,8 +200,17 @@ int ExportJob::frameDigits(std::int64_t lastFrame)
 ExportResult ExportJob::run(sim::World& world)
 {
     const sim::TimeGrid grid = world.def().grid;
-    return run([&world, grid](std::int64_t frame, ParticleView& view, QString*) {
-        world.advanceTo(grid.frameToStep(frame));
+    return run([this, &world, grid](std::int64_t frame, ParticleView& view, QString*) {
+        // Step by step, so that cancel() stops a long pre-roll (frame 200 of a range 200-202 is
+        // 200 frames of steps) between two steps, not after it.
+        const std::int64_t target = grid.frameToStep(frame);
+        if (target < world.currentStep())
+            world.reset();
+        while (world.currentStep() < target) {
+            if (isCancelled())
+                return false;
+            world.step();
+        }
         view = ParticleView::fromBuffer(world.particles());
         return true;
     });
@@ -381,6 +392,9 @@ ExportResult ExportJob::run(const FrameSource& source)
     auto produce = [&](std::int64_t f, ParticleView& view) {
         try {
             return source(f, view, &producerError);
+        } catch (const base::Interrupted&) {
+            cancel(); // the stage stopped for the process's interrupt: nothing of it is written
+            return false;
         } catch (const std::exception& e) {
             producerError = QStringLiteral("frame %1: %2").arg(f).arg(QString::fromUtf8(e.what()));
         } catch (...) {
@@ -392,7 +406,12 @@ ExportResult ExportJob::run(const FrameSource& source)
         if (isCancelled() || writerFailed.load())
             break;
         ParticleView view;
-        if (!produce(frame, view)) {
+        const bool produced = produce(frame, view);
+        // A cancel that came while the frame was simulated (a pre-roll, a keyframe's sampling or
+        // assignment) stops here: the frame is neither drawn nor written.
+        if (isCancelled())
+            break;
+        if (!produced) {
             if (producerError.isEmpty())
                 producerError = QStringLiteral("frame %1: no particles").arg(frame);
             break;

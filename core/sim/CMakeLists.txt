@@ -14,6 +14,7 @@ target_sources(keyswarm_sim PRIVATE
     world_impl.h world_emission.cpp keyframe_activation.cpp keyframe_runtime.cpp density_plan.cpp
     forces.h forces.cpp simd_clones.h integrator.h fused_kernel.h world_integrate.cpp
     world_obstacles.cpp world_plausibility.cpp world_diagnostics.cpp
+    work_estimate.h work_estimate.cpp
 )
 
 # GCC 12 refuses to if-convert float selects (a < b ? x : y) in loops under the default

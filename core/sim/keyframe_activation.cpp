@@ -2,6 +2,7 @@
 // rule) and toward what (per target kind: points, snapshot, sampled shape, mesh, density areas);
 // the samplers, assignments and morphs go through the TargetCache when the World has one.
 
+#include "base/interrupt.h"
 #include "sim/world_impl.h"
 
 #include "base/rng.h"
@@ -255,6 +256,8 @@ void World::Impl::activate(std::size_t index)
                                                                 geometry::SamplingMethod::UniformRandom, mix64(kseed ^ a)))
                         pts.emplace_back(q.x(), q.y(), areas[a].z);
                 }
+            } catch (const base::Interrupted&) {
+                throw;
             } catch (const std::exception& e) {
                 throw ValidationError(where + (areas[a].volume ? ".volume" : ".shape"), e.what());
             }
@@ -319,6 +322,8 @@ void World::Impl::activate(std::size_t index)
             for (std::size_t c = 0; c < m; ++c)
                 src[c] = {p.x[sel[c]], p.y[sel[c]]};
             perm = assignTargets(src, pts, target.assignment, mix64(kseed + 1));
+        } catch (const base::Interrupted&) {
+            throw;
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.shape", e.what());
         }
@@ -340,6 +345,8 @@ void World::Impl::activate(std::size_t index)
             for (std::size_t c = 0; c < m; ++c)
                 src[c] = {p.x[sel[c]], p.y[sel[c]], p.z[sel[c]]};
             perm = assignTargets3d(src, samples.points, target.assignment, mix64(kseed + 1));
+        } catch (const base::Interrupted&) {
+            throw;
         } catch (const std::exception& e) {
             throw ValidationError(field + ".target.mesh", e.what());
         }

@@ -1,6 +1,7 @@
 #include "sim/world.h"
 #include "sim/world_impl.h"
 
+#include "base/interrupt.h"
 #include "geometry/shape_error.h"
 
 #include "base/rng.h"
@@ -154,6 +155,7 @@ void World::Impl::summarize()
 
 void World::Impl::doStep()
 {
+    base::throwIfInterrupted();
     const std::int64_t k = step;
     recordSnapshots(k);
     for (std::size_t o = 0; o < def.keyframes.size(); ++o)

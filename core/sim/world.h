@@ -41,7 +41,9 @@ public:
     /// Advances one step. Throws ValidationError (naming the keyframe field) when a keyframe
     /// cannot activate on the state it meets: a shape the geometry rejects, or a density keyframe
     /// whose selection has fewer particles than its areas need. The world is then unchanged
-    /// except for that keyframe's runtime info; fix the def and rebuild.
+    /// except for that keyframe's runtime info; fix the def and rebuild. Throws base::Interrupted
+    /// (base/interrupt.h) when the process was interrupted, at the step's start or from inside its
+    /// long stages (sampling, assignment, plausibility); the world is then only fit to be dropped.
     void step();
     /// Steps until currentStep() == step; a step in the past re-simulates from step 0.
     void advanceTo(std::int64_t step);

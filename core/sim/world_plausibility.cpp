@@ -1,5 +1,6 @@
 #include "sim/world_impl.h"
 
+#include "base/interrupt.h"
 #include "base/rng.h"
 #include "geometry/morph.h"
 #include "sim/candidate_kernel.h"
@@ -55,6 +56,8 @@ void World::Impl::prepareMorph(std::size_t index)
     if (!morphs[index]) {
         try {
             morphs[index] = buildMorph(*d.target.morphSource, d.target.shape, d.target.morph);
+        } catch (const base::Interrupted&) {
+            throw;
         } catch (const std::exception& e) {
             throw ValidationError(at("keyframes", index) + ".target.morphSource", e.what());
         }
@@ -108,9 +111,11 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     // the list, so any thread count gives the same choices.
     const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
     pool->parallelFor(m, perBlock, [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t b = lo; b < hi; b += perBlock)
+        for (std::size_t b = lo; b < hi && !base::interruptRequested(); b += perBlock)
             evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, fusedAt, b, std::min(hi, b + perBlock));
     });
+    // One evaluation can be minutes of candidate paths (10k obstacles): stop between blocks.
+    base::throwIfInterrupted();
 
     // In locals, so the sum of g (serial, in particle order: the same bits for any thread count) runs
     // in a register rather than through the stats in memory.
