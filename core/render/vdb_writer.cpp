@@ -155,8 +155,9 @@ QString prepareSplats(const ParticleView& p, const RenderSettings& look, const C
     if (visits > static_cast<double>(kMaxVolumeVoxelVisits))
         // Visits grow as 1 / voxelSize^3 for particles of many voxels: the size that would fit.
         return QStringLiteral("the particles would visit %1 voxels of size %2 (at most %3); use a voxel size of "
-                              "at least %4")
+                              "%4 (about 1 s a frame; %5 is the smallest that fits)")
             .arg(significant(visits), significant(vs), QString::number(kMaxVolumeVoxelVisits))
+            .arg(significant(vs * std::cbrt(visits / static_cast<double>(kRecommendedVolumeVoxelVisits)) * 1.05))
             .arg(significant(vs * std::cbrt(visits / static_cast<double>(kMaxVolumeVoxelVisits)) * 1.05));
     return {};
 }

@@ -11,10 +11,13 @@
 namespace ks::render {
 
 /// Most voxel visits one frame's splat may make (the sum over the particles of the voxels in their
-/// kernels' boxes): bounds a frame's time (~10 ns a visit) and memory (at most ~20 bytes per
-/// visit, shared when particles overlap). A frame beyond it is refused with the voxel size that
-/// would fit.
+/// kernels' boxes): bounds a frame's time (~0.2 us a visit with OpenVDB's accessors and the
+/// encoding: ~25 s at the limit) and memory (~35 bytes a visit: ~4 GB at the limit, less when
+/// particles overlap). A frame beyond it is refused with the voxel size that costs about
+/// kRecommendedVolumeVoxelVisits (about 1 s) and the smallest that would fit (issue 29: the
+/// message used to recommend only the latter, 22 s and 4 GB for howdy at 320x180).
 inline constexpr std::uint64_t kMaxVolumeVoxelVisits = std::uint64_t{1} << 27;
+inline constexpr std::uint64_t kRecommendedVolumeVoxelVisits = std::uint64_t{1} << 22;
 /// A voxel size must leave at most this many voxels across the camera's view, either way.
 inline constexpr double kMaxVolumeVoxelsAcross = 16384.0;
 /// Kernels are never narrower than this many voxels (radius), so a particle smaller than a voxel

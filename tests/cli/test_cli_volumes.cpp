@@ -91,7 +91,7 @@ private slots:
         QTest::newRow("too fine for the particles")
             << QStringList{vdb, size, QStringLiteral("0.0003"), QStringLiteral("--progress"), QStringLiteral("none")}
             << "keyswarm: frame 0: vdb: the particles would visit 5.19e+10 voxels of size 0.0003 (at most 134217728); "
-               "use a voxel size of at least 0.0023";
+               "use a voxel size of 0.00729 (about 1 s a frame; 0.0023 is the smallest that fits)";
         QTest::newRow("without --vdb") << QStringList{size, QStringLiteral("0.01")}
                                        << "--voxel-size: applies to VDB volumes only (add --vdb)";
         QTest::newRow("nothing left") << QStringList{QStringLiteral("--no-png")} << "export: nothing to write";

@@ -206,12 +206,21 @@ private Q_SLOTS:
         testing::ParticleArrays p;
         p.add(0.0f, 0.0f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f); // (1 / 0.0005)^3 = 8e9 voxels
         QVERIFY(encodeVdb(p.view(), RenderSettings{}, camera(), 0.0005, &error).isEmpty());
-        QVERIFY2(error.contains(QLatin1String("use a voxel size of at least")), qPrintable(error));
-        // The size it names fits (the kernel's box, 2 h / size + 1 voxels a side), and not by far.
-        const double suggested = error.section(QLatin1String("at least "), 1).toDouble();
+        QVERIFY2(error.contains(QLatin1String("use a voxel size of ")), qPrintable(error));
+        // The smallest size that fits (the kernel's box, 2 h / size + 1 voxels a side), not by far.
+        const double suggested =
+            error.section(QLatin1String("; "), -1).section(QLatin1String(" is the smallest"), 0, 0).toDouble();
         const double side = std::floor(2 * 0.5 / suggested) + 1;
         QVERIFY2(side * side * side <= double(kMaxVolumeVoxelVisits), qPrintable(error));
         QVERIFY2(side * side * side > 0.5 * double(kMaxVolumeVoxelVisits), qPrintable(error));
+        // Issue 29: the size it recommends costs about 1 s (kRecommendedVolumeVoxelVisits visits),
+        // where the smallest that fits costs ~25 s and ~4 GB.
+        QVERIFY2(error.contains(QLatin1String("(about 1 s a frame;")), qPrintable(error));
+        const double recommended =
+            error.section(QLatin1String("use a voxel size of "), 1).section(QLatin1Char(' '), 0, 0).toDouble();
+        const double rside = std::floor(2 * 0.5 / recommended) + 1;
+        QVERIFY2(rside * rside * rside <= double(kRecommendedVolumeVoxelVisits), qPrintable(error));
+        QVERIFY2(rside * rside * rside > 0.5 * double(kRecommendedVolumeVoxelVisits), qPrintable(error));
         // checkVolumeWork says the same without building a grid.
         QCOMPARE(checkVolumeWork(p.view(), RenderSettings{}, camera(), 0.0005), error);
         QVERIFY(checkVolumeWork(p.view(), RenderSettings{}, camera(), suggested).isEmpty());
