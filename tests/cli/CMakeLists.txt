@@ -58,3 +58,12 @@ keyswarm_add_test(test_cli_volumes
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_volumes keyswarm)
+
+# Issue 29: limits bound the work (hostile mesh headers, thin extrusions, unsampleable targets,
+# costly documents, a signal during a pre-roll).
+keyswarm_add_test(test_cli_work_bounds
+    SOURCES test_cli_work_bounds.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 600)
+add_dependencies(test_cli_work_bounds keyswarm)
