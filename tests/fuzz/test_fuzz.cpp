@@ -6,6 +6,8 @@
 // * 150 of them go through `keyswarm validate` itself and 200 through a 1-3 frame `keyswarm render`
 //   (in parallel pairs): no crash, no run over its limit, exit 0 or 2, and with 2 exactly one line
 //   on stderr and no output folder.
+// * 1,500 mutated mesh files (OBJ, ASCII and binary PLY and STL, OFF) through readMesh in-process,
+//   each within its time limit: hostile counts, list lengths, binary headers (issue 29).
 // * Fixed cases for the classes a mutation cannot reach: a self-crossing SVG, a cut PNG, a cache
 //   naming a file outside its folder, Ctrl-C while reading.
 
@@ -13,6 +15,8 @@
 #include "document/document_error.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
+#include "geometry/mesh.h"
+#include "geometry/mesh_sampling.h"
 #include "geometry/shape_error.h"
 #include "importers/import_error.h"
 #include "sim/validation_error.h"
@@ -292,6 +296,109 @@ private slots:
             }
         }
         qInfo("%d mutated documents, %d accepted", kInProcessCases, accepted);
+    }
+
+    // Issue 29: mesh files mutated where readers trust them (counts, list lengths, binary
+    // headers, indices), read in-process: only ShapeError may come out, each case within its
+    // limit, whatever a count claims (the bytes bound the work).
+    void mutatedMeshes()
+    {
+        std::vector<std::pair<QByteArray, std::string>> seeds;
+        seeds.emplace_back(readAll(sourcePath(QStringLiteral("resources/examples/torus.ply"))), "ply");
+        seeds.emplace_back("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n", "obj");
+        seeds.emplace_back("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", "off");
+        seeds.emplace_back("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                           "endloop\nendfacet\nendsolid t\n", "stl");
+        QByteArray binaryPly("ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                             "end_header\n");
+        const float corners[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+        binaryPly.append(reinterpret_cast<const char*>(corners), sizeof corners);
+        const std::int32_t faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+        for (const auto& f : faces) {
+            binaryPly.append('\x03');
+            binaryPly.append(reinterpret_cast<const char*>(f), sizeof f);
+        }
+        seeds.emplace_back(binaryPly, "ply");
+        QByteArray binaryStl(80, 's');
+        const std::uint32_t one = 1;
+        binaryStl.append(reinterpret_cast<const char*>(&one), 4);
+        const float facet[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+        binaryStl.append(reinterpret_cast<const char*>(facet), sizeof facet);
+        binaryStl.append("\0\0", 2);
+        seeds.emplace_back(binaryStl, "stl");
+
+        const QList<QByteArray> hostile{"-1", "0", "-2147483649", "4294967295", "1000000000", "18446744073709551615",
+                                        "1e308", "nan", "3.5", "", "99999999999999999999999"};
+        std::mt19937_64 rng(29);
+        constexpr int kMeshCases = 1500;
+        int accepted = 0;
+        for (int c = 0; c < kMeshCases; ++c) {
+            const auto& [seed, format] = seeds[static_cast<std::size_t>(c) % seeds.size()];
+            QByteArray bytes = seed;
+            const int edits = 1 + static_cast<int>(rng() % 3);
+            for (int e = 0; e < edits && !bytes.isEmpty(); ++e) {
+                const auto at = static_cast<qsizetype>(rng() % static_cast<std::uint64_t>(bytes.size()));
+                switch (rng() % 6) {
+                case 0: { // a number token becomes a hostile one
+                    qsizetype b = at;
+                    while (b > 0 && !std::isspace(static_cast<unsigned char>(bytes[b - 1])))
+                        --b;
+                    qsizetype end = at;
+                    while (end < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[end])))
+                        ++end;
+                    bytes.replace(b, end - b, hostile[static_cast<qsizetype>(rng() % static_cast<std::uint64_t>(hostile.size()))]);
+                    break;
+                }
+                case 1: // a binary count or index becomes 0xFFFFFFFF or 0x80000000
+                    bytes.replace(at, std::min<qsizetype>(4, bytes.size() - at), rng() % 2 ? "\xFF\xFF\xFF\xFF" : QByteArray("\x00\x00\x00\x80", 4));
+                    break;
+                case 2:
+                    bytes[at] = static_cast<char>(rng());
+                    break;
+                case 3:
+                    bytes.truncate(at);
+                    break;
+                case 4: { // a line repeated up to 2000 times
+                    const qsizetype b = bytes.lastIndexOf('\n', at) + 1;
+                    const qsizetype end = bytes.indexOf('\n', at);
+                    if (end > b)
+                        bytes.insert(end + 1, bytes.mid(b, end + 1 - b).repeated(1 + static_cast<int>(rng() % 2000)));
+                    break;
+                }
+                default: // a byte-order mark or tabs, which readers must take
+                    if (rng() % 2)
+                        bytes.prepend("\xEF\xBB\xBF");
+                    else
+                        bytes.replace(' ', '\t');
+                    break;
+                }
+            }
+            QElapsedTimer timer;
+            timer.start();
+            QString failure;
+            try {
+                const ks::geometry::Mesh mesh =
+                    ks::geometry::readMesh(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), format);
+                ks::geometry::MeshSampler::check(mesh, mesh.closed ? ks::geometry::MeshFill::Volume : ks::geometry::MeshFill::Surface);
+                ++accepted;
+            } catch (const ks::geometry::ShapeError& e) {
+                if (QString::fromStdString(e.what()).contains(QLatin1Char('\n')))
+                    failure = QStringLiteral("a message of more than one line");
+            } catch (const std::exception& e) {
+                failure = QStringLiteral("not a bad-input error: ") + QString::fromLocal8Bit(e.what());
+            }
+            if (!failure.isEmpty() || timer.elapsed() > kCaseLimitMs) {
+                const QString name = QStringLiteral("failing-mesh-%1.%2").arg(c).arg(QString::fromStdString(format));
+                writeCase(name, bytes);
+                QFAIL(qPrintable(QStringLiteral("mesh case %1 (%2 ms): %3; kept as %4 in %5")
+                                     .arg(c)
+                                     .arg(timer.elapsed())
+                                     .arg(failure, name, m_tmp.path())));
+            }
+        }
+        qInfo("%d mutated meshes, %d accepted", kMeshCases, accepted);
     }
 
     void mutatedDocumentsThroughValidate()
