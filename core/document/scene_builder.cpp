@@ -540,8 +540,8 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
                 // Through QFile, so meshes in Qt resources (the bundled examples) read too.
                 QFile file(resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::meshFile.info)));
                 if (file.size() > static_cast<qint64>(geometry::kMaxMeshFileBytes))
-                    throw geometry::ShapeError(QStringLiteral("%1: mesh file is %2 MB, more than the limit of %3 MB")
-                                                   .arg(s.asset.file).arg(file.size() >> 20).arg(geometry::kMaxMeshFileBytes >> 20)
+                    throw geometry::ShapeError(QStringLiteral("%1: mesh file is %2 bytes, more than the limit of %3 (256 MB)")
+                                                   .arg(s.asset.file).arg(file.size()).arg(geometry::kMaxMeshFileBytes)
                                                    .toStdString());
                 if (!file.open(QIODevice::ReadOnly))
                     throw geometry::ShapeError(QStringLiteral("%1: cannot open (%2)").arg(s.asset.file, file.errorString()).toStdString());

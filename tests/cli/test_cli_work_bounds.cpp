@@ -120,6 +120,19 @@ private slots:
         QVERIFY(!QFileInfo::exists(out));
     }
 
+    // Item 13's mesh part: "mesh file is 256 MB, more than the limit of 256 MB" for a file one byte
+    // over; now the bytes (a sparse file, nothing is written).
+    void meshFileOverTheLimitSaysByHowMuch()
+    {
+        const QString meshFile = path(QStringLiteral("huge.obj"));
+        QFile f(meshFile);
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.resize(qint64{256} * 1024 * 1024 + 1));
+        f.close();
+        const CliResult r = validate(torusWithMesh(QJsonObject{{QStringLiteral("file"), meshFile}}), QStringLiteral("huge"));
+        KS_EXPECT_REFUSAL(r, QLatin1String("mesh file is 268435457 bytes, more than the limit of 268435456 (256 MB)"));
+        QFile::remove(meshFile);
+    }
+
     // Item 7: a depth of 1e-14 passed validate, then 3 frames took 14 s and 5 GB (1e-15: bad_alloc).
     void thinExtrusionIsRefusedAtValidation_data()
     {
