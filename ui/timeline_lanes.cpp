@@ -122,8 +122,8 @@ QUndoCommand* sourceEdit(doc::Document* document, const doc::Source& s, const Ti
     if (lane.arrival != now.arrival && now.endEdge) {
         // The last particle leaves at the end edge: count / rate seconds after the start.
         const double seconds = (lane.arrival - lane.activation) / static_cast<double>(document->scene().settings.fps);
-        return doc::SetField::fromJson(document, doc::ItemKind::Source, s.def.id, QStringLiteral("rate"),
-                                       *emittedCount(s) / seconds, gesture);
+        return new doc::SetField(document, doc::ItemKind::Source, s.def.id, doc::source_fields::rate.info,
+                                 *emittedCount(s) / seconds, gesture);
     }
     return nullptr;
 }

@@ -1,6 +1,7 @@
 #include "document/commands/camera_key_commands.h"
 
 #include "document/document_error.h"
+#include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
 
@@ -52,14 +53,14 @@ ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t fro
     const auto at = keyAt(keys, from);
     if (at == keys.end() || at->frame != from)
         return nullptr;
-    const QString path = pathAt(QString::fromLatin1("settings.camera.keys"), at - keys.begin());
+    // A key's frame is the first field of its table (settings_fields::cameraKeyFields).
+    const QString path = pathOf(pathAt(pathOf(QStringLiteral("settings"), settings_fields::cameraKeys.info), at - keys.begin()),
+                                settings_fields::cameraKeyFields().front()->info);
     if (to < 0 || to >= s.durationFrames)
-        throw DocumentError(pathOf(path, QStringLiteral("frame")),
-                            QStringLiteral("must be in [0, %1] (got %2)").arg(s.durationFrames - 1).arg(to));
+        throw DocumentError(path, QStringLiteral("must be in [0, %1] (got %2)").arg(s.durationFrames - 1).arg(to));
     const auto there = keyAt(keys, to);
     if (there != keys.end() && there->frame == to && there != at)
-        throw DocumentError(pathOf(path, QStringLiteral("frame")),
-                            QStringLiteral("another key is at frame %1").arg(to));
+        throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
     render::CameraKey moved = *at;
     moved.frame = to;
     keys.erase(at);

@@ -3,6 +3,8 @@
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
+#include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 
 #include <cmath>
 
@@ -46,8 +48,8 @@ std::optional<std::int64_t> SetField::framesNeeded(const Scene& probe) const
 {
     if (m_kind != ItemKind::Keyframe)
         return std::nullopt;
-    const QLatin1String key(m_field->key);
-    if (key != QLatin1String("activation") && key != QLatin1String("arrival") && key != QLatin1String("hold.durationFrames"))
+    if (m_field != &keyframe_fields::activation.info && m_field != &keyframe_fields::arrival.info
+        && m_field != &keyframe_fields::holdDuration.info)
         return std::nullopt;
     const Keyframe* k = probe.findKeyframe(m_item);
     if (!k)
@@ -77,7 +79,7 @@ void SetField::apply(const FieldValue& value, std::int64_t durationFrames)
     if (m_extendedTo) {
         Settings s = m_document->scene().settings;
         s.durationFrames = durationFrames;
-        m_document->replaceSettings(s, QStringLiteral("durationFrames"));
+        m_document->replaceSettings(s, QString::fromLatin1(settings_fields::durationFrames.info.key));
     }
     switch (m_kind) {
     case ItemKind::Settings: {

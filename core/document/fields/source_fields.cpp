@@ -105,11 +105,17 @@ constinit const Field<S> emission = member<S, &S::def, &D::emission>(
          "is reached.",
      .type = FieldType::Enum,
      .options = enumOptions<sim::EmissionMode, emissionNames>, .section = kEmission});
+
+} // namespace
+
 constinit const Field<S> rate = member<S, &S::def, &D::rate>(
     {.key = "rate", .label = "Rate",
      .help = "Particles born per second while the stream lasts.",
      .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission},
     [](const S& s) { return s.def.emission == sim::EmissionMode::Rate; });
+
+namespace {
+
 constinit const Field<S> color = member<S, &S::def, &D::color>(
     {.key = "color", .label = "Colour",
      .help = "The colour and opacity particles are born with.",

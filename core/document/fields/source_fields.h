@@ -18,6 +18,8 @@ extern const Field<Source> radius;
 extern const Field<Source> halfExtents;
 extern const Field<Source> count;
 extern const Field<Source> startFrame;
+/// Particles per second of a rate source (the timeline's emission end edge sets it).
+extern const Field<Source> rate;
 
 Source read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Source& source);
