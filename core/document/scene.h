@@ -154,6 +154,7 @@ struct Shape
     TextOrigin text;          ///< Text
     Asset asset;              ///< Svg, Image, Mesh: the file or embedded bytes
     bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)
+    double svgMinOpacity = 0.0; ///< Svg: fills and strokes drawn less opaque than this are left out
     ImageOrigin image;        ///< Image
     MeshOrigin mesh;          ///< Mesh
     Extrusion extrusion;      ///< Drawn, Text, Svg

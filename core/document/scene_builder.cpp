@@ -527,6 +527,7 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
             else
                 def.file = resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::svgFile.info));
             def.outlineStrokes = s.outlineStrokes;
+            def.minOpacity = s.svgMinOpacity;
             out.shape = importers::svgShape(def);
             if (coloursWanted(scene, s.id))
                 out.colors = importers::svgColorRaster(def);

@@ -22,8 +22,9 @@ namespace {
 class RecordingEngine : public QPaintEngine
 {
 public:
-    RecordingEngine(bool outlineStrokes, double tolerance)
-        : QPaintEngine(QPaintEngine::AllFeatures), m_outlineStrokes(outlineStrokes), m_tolerance(tolerance)
+    RecordingEngine(bool outlineStrokes, double tolerance, double minOpacity)
+        : QPaintEngine(QPaintEngine::AllFeatures), m_outlineStrokes(outlineStrokes), m_tolerance(tolerance),
+          m_minOpacity(minOpacity)
     {}
 
     bool begin(QPaintDevice*) override { return true; }
@@ -80,6 +81,7 @@ public:
     int filled() const { return m_filled; }
     int stroked() const { return m_stroked; }
     int images() const { return m_images; }
+    int translucent() const { return m_translucent; }
     /// Why recording stopped ("" while it goes on): exceptions must not cross QtSvg's rendering.
     const std::string& error() const { return m_error; }
 
@@ -101,11 +103,23 @@ private:
         const QTransform t = p->combinedTransform();
         const bool visible = p->opacity() > 0.0;
         const QBrush& brush = p->brush();
-        const bool fills = fillable && visible && brush.style() != Qt::NoBrush &&
-                           !(brush.style() == Qt::SolidPattern && brush.color().alpha() == 0);
+        bool fills = fillable && visible && brush.style() != Qt::NoBrush &&
+                     !(brush.style() == Qt::SolidPattern && brush.color().alpha() == 0);
         const QPen& pen = p->pen();
-        const bool strokes = visible && pen.style() != Qt::NoPen && pen.brush().style() != Qt::NoBrush &&
-                             !(pen.brush().style() == Qt::SolidPattern && pen.color().alpha() == 0);
+        bool strokes = visible && pen.style() != Qt::NoPen && pen.brush().style() != Qt::NoBrush &&
+                       !(pen.brush().style() == Qt::SolidPattern && pen.color().alpha() == 0);
+        // Opacity as drawn: the element's (and its groups') opacity times a solid colour's alpha.
+        auto opacityOf = [p](const QBrush& b) {
+            return p->opacity() * (b.style() == Qt::SolidPattern ? b.color().alphaF() : 1.0);
+        };
+        if (fills && opacityOf(brush) < m_minOpacity) {
+            fills = false;
+            ++m_translucent;
+        }
+        if (strokes && opacityOf(pen.brush()) < m_minOpacity) {
+            strokes = false;
+            ++m_translucent;
+        }
         if (fills) {
             ++m_filled;
             QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t), m_budget);
@@ -134,6 +148,8 @@ private:
 
     bool m_outlineStrokes;
     double m_tolerance;
+    double m_minOpacity;
+    int m_translucent = 0;
     SegmentBudget m_budget; // for all of the file's paths together
     std::string m_error;
     std::vector<QPainterPath> m_areas;
@@ -145,8 +161,8 @@ private:
 class RecordingDevice : public QPaintDevice
 {
 public:
-    RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance)
-        : m_size(size), m_engine(outlineStrokes, tolerance)
+    RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance, double minOpacity)
+        : m_size(size), m_engine(outlineStrokes, tolerance, minOpacity)
     {}
     QPaintEngine* paintEngine() const override { return &m_engine; }
     RecordingEngine& engine() { return m_engine; }
@@ -193,12 +209,16 @@ SvgImport svgImport(const SvgDef& def)
         const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
         throw ImportError(name + ": flattenTolerance must be a positive number");
     }
+    if (!(def.minOpacity >= 0.0 && def.minOpacity <= 1.0)) {
+        const std::string name = def.data.isEmpty() ? "SVG file " + def.file.toStdString() : std::string("SVG data");
+        throw ImportError(name + ": minOpacity must be between 0 and 1");
+    }
     const SvgDocument doc = openSvg(def);
     const std::string& name = doc.name;
     QSvgRenderer& renderer = *doc.renderer;
     const QRectF viewBox = doc.viewBox;
 
-    RecordingDevice device(viewBox.size(), def.outlineStrokes, def.flattenTolerance);
+    RecordingDevice device(viewBox.size(), def.outlineStrokes, def.flattenTolerance, def.minOpacity);
     {
         QPainter painter(&device);
         // Map the viewBox onto itself: shape coordinates are viewBox units.
@@ -214,6 +234,10 @@ SvgImport svgImport(const SvgDef& def)
                             "%1 stroke-only element(s) ignored (enable outlineStrokes to use them)")
                             .arg(engine.stroked());
     }
+    if (engine.translucent() > 0)
+        result.notes << QStringLiteral("%1 fill(s) or stroke(s) below minOpacity %2 left out")
+                            .arg(engine.translucent())
+                            .arg(def.minOpacity);
     if (engine.images() > 0)
         result.notes << QStringLiteral("%1 embedded image(s) ignored").arg(engine.images());
 

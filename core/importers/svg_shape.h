@@ -17,6 +17,10 @@ struct SvgDef
     /// false, stroke-only elements are left out and reported in SvgImport::notes.
     bool outlineStrokes = true;
     double flattenTolerance = 0.05; ///< max polygon deviation from curves, in viewBox units
+    /// Fills and strokes whose opacity (the element's opacity times its colour's alpha) is below
+    /// this are left out (a translucent drop shadow) and counted in SvgImport::notes; 0 keeps every
+    /// visible one.
+    double minOpacity = 0.0;
 };
 
 /// The filled area of an SVG plus what was left out.

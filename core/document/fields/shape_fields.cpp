@@ -211,6 +211,11 @@ constinit const Field<S> outlineStrokes = member<S, &S::outlineStrokes>(
      .help = "On: lines drawn with a stroke are filled with particles too, not only filled areas.",
      .type = FieldType::Bool, .section = kFile, .strict = true},
     from<ShapeOrigin::Svg>);
+constinit const Field<S> svgMinOpacity = member<S, &S::svgMinOpacity>(
+    {.key = "svg.minOpacity", .label = "Leave out below opacity",
+     .help = "Fills and strokes drawn less opaque than this (a faint shadow) are left out; 0 keeps every visible one.",
+     .lo = 0, .hi = 1, .section = kFile, .strict = true},
+    from<ShapeOrigin::Svg>);
 constinit const Field<S> imageFile = member<S, &S::asset, &Asset::file>(
     {.key = "image.file", .label = "Image file",
      .help = "The picture the shape is made from, relative to the document.",
@@ -325,7 +330,7 @@ namespace {
 
 const Field<S>* const kFields[] = {&id,       &name,      &origin,     &polygons,  &text,      &fontFamily,
                                    &fontFile, &fontData,  &pixelSize,  &weight,    &italic,    &svgFile,
-                                   &svgData,  &outlineStrokes, &imageFile, &imageData, &channel, &threshold,
+                                   &svgData,  &outlineStrokes, &svgMinOpacity, &imageFile, &imageData, &channel, &threshold,
                                    &stride,   &pixelCount, &imageSeed, &meshFile, &meshData, &meshFormat,
                                    &meshFill, &meshRotationX, &meshRotationY, &meshOffsetZ, &extrusionDepth,
                                    &extrusionFill, &fit, &fitMargin,

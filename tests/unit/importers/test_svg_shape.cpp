@@ -328,6 +328,27 @@ private slots:
         QVERIFY2(message.contains(limit), qPrintable(message));
         QVERIFY(!message.contains('\n'));
     }
+
+    void translucentShadowsCanBeLeftOut()
+    {
+        // A 20 % drop shadow beside an opaque square: kept by default, left out at minOpacity 0.5
+        // (by fill-opacity or by opacity alike), with a note.
+        for (const char* how : {"fill-opacity=\"0.2\"", "opacity=\"0.2\""}) {
+            const QByteArray svg = QByteArray("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
+                                              "<rect x=\"10\" y=\"10\" width=\"40\" height=\"40\"/>"
+                                              "<rect x=\"60\" y=\"60\" width=\"30\" height=\"30\" ") +
+                                   how + "/></svg>";
+            const auto all = importers::svgImport(SvgDef{.data = svg});
+            QCOMPARE(int(all.shape.parts.size()), 2);
+            const auto opaque = importers::svgImport(SvgDef{.data = svg, .minOpacity = 0.5});
+            QCOMPARE(int(opaque.shape.parts.size()), 1);
+            QCOMPARE(partArea(opaque.shape.parts.front()), 1600.0);
+            QVERIFY2(opaque.notes.join(' ').contains("minOpacity"), qPrintable(opaque.notes.join(' ')));
+            // At or below the shadow's own opacity it stays.
+            QCOMPARE(int(importers::svgImport(SvgDef{.data = svg, .minOpacity = 0.2}).shape.parts.size()), 2);
+        }
+        QVERIFY(importError(SvgDef{.data = "<svg/>", .minOpacity = 2}).contains("minOpacity"));
+    }
 };
 
 QTEST_MAIN(TestSvgShape)
