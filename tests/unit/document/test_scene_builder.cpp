@@ -15,6 +15,7 @@
 #include "render/splat_renderer.h"
 #include "sim/world.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -511,6 +512,41 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(DocumentError, quickScene({.text = "a", .particles = 0}));
         // A quick scene is a normal document: it saves and loads.
         QVERIFY(SceneReader::read(SceneWriter::write(s)) == s);
+    }
+
+    void svgMinOpacityLeavesOutAShadow()
+    {
+        // An opaque square and a 20 % shadow to its right: the target spans both (twice as wide as
+        // high) by default, only the square once shapes[0].svg.minOpacity is 0.5; saved and loaded.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString svg = dir.filePath("shadow.svg");
+        {
+            QFile f(svg);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
+                    "<rect x=\"10\" y=\"10\" width=\"40\" height=\"40\"/>"
+                    "<rect x=\"50\" y=\"10\" width=\"40\" height=\"40\" fill-opacity=\"0.2\"/></svg>");
+        }
+        Scene s = quickScene({.svgFile = svg, .particles = 2000});
+        auto aspect = [](const Scene& scene) {
+            const geometry::Shape shape = toSceneDef(scene, QDir()).keyframes[0].target.shape;
+            double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+            for (const auto& part : shape.parts)
+                for (const auto& p : part.outer.points) {
+                    x0 = std::min(x0, p.x());
+                    x1 = std::max(x1, p.x());
+                    y0 = std::min(y0, p.y());
+                    y1 = std::max(y1, p.y());
+                }
+            return (x1 - x0) / (y1 - y0);
+        };
+        QVERIFY2(std::abs(aspect(s) - 2.0) < 0.1, qPrintable(QString::number(aspect(s))));
+        s.shapes[0].svgMinOpacity = 0.5;
+        QVERIFY2(std::abs(aspect(s) - 1.0) < 0.1, qPrintable(QString::number(aspect(s))));
+        const Scene back = SceneReader::read(SceneWriter::write(s));
+        QCOMPARE(back.shapes[0].svgMinOpacity, 0.5);
+        QVERIFY(SceneWriter::write(s).contains("\"minOpacity\""));
     }
 };
 
