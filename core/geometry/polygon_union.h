@@ -21,10 +21,12 @@ struct FilledRings
 /// arrangement built by a plane sweep, O((n + k) log n) for n segments and k crossings, each crossing
 /// one exact construction from input points. The sweep counts its work as it runs, one unit per
 /// event (a segment end or a crossing), and gives up once kMaxUnionWork units are spent; there is no
-/// separate count of crossings beforehand. Measured (tests/bench/bench_limits.cpp, 2 shared cores):
-/// the 62-path clip-art scorpion (~3k segments) fills in well under a second, a 3,000-segment
-/// self-crossing rosette likewise, and an input that spends the whole budget is refused within a
-/// few seconds.
+/// separate count of crossings beforehand. Measured (Release, 2 shared cores): 64 overlapping
+/// self-crossing cubic paths (tests/data/overlapping_blobs.svg) import in 0.22 s and a 3,000-segment
+/// self-crossing star (~30k crossings, tests/data/star_3000.svg) in 1.1-1.3 s, most of it
+/// validating the many-part even-odd result; spending the whole budget takes 0.8-1.4 s on non-degenerate
+/// crossings and 3 s on 3,001 nearly concurrent chords (each such crossing falls back to exact
+/// arithmetic).
 inline constexpr std::size_t kMaxUnionSegments = 100'000;
 inline constexpr std::size_t kMaxUnionWork = 150'000;
 
