@@ -84,6 +84,13 @@ render::RenderSettings renderSettingsOf(const Settings& settings)
     r.exposure = static_cast<float>(settings.exposure);
     r.sizeMultiplier = static_cast<float>(settings.sizeMultiplier);
     r.minRadiusPx = static_cast<float>(settings.minRadiusPx);
+    r.shading = settings.shading;
+    r.lights = settings.lights;
+    for (int c = 0; c < 3; ++c)
+        r.ambient[static_cast<std::size_t>(c)] = static_cast<float>(settings.ambient[c]);
+    r.absorption = static_cast<float>(settings.absorption);
+    r.phaseG = static_cast<float>(settings.phaseG);
+    r.emission = static_cast<float>(settings.emission);
     return r;
 }
 

@@ -48,6 +48,13 @@ struct Settings
     double exposure = 1.0;
     double sizeMultiplier = 1.0;
     double minRadiusPx = 0.75;
+    /// The volumetric look (render::Shading, render::Light); additive ignores these.
+    render::Shading shading = render::Shading::Additive;
+    std::vector<render::Light> lights;
+    Eigen::Vector3d ambient{0.0, 0.0, 0.0};
+    double absorption = 1.0;
+    double phaseG = 0.0;
+    double emission = 0.0;
     /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
     std::optional<render::Camera3D> camera;
     /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`

@@ -13,6 +13,18 @@ inline EnumNames<render::BlendMode> blendNames()
     return kNames;
 }
 
+inline EnumNames<render::Shading> shadingNames()
+{
+    static constexpr std::pair<const char*, render::Shading> kNames[] = {{"additive", render::Shading::Additive}, {"volumetric", render::Shading::Volumetric}};
+    return kNames;
+}
+
+inline EnumNames<render::LightKind> lightKindNames()
+{
+    static constexpr std::pair<const char*, render::LightKind> kNames[] = {{"directional", render::LightKind::Directional}, {"point", render::LightKind::Point}};
+    return kNames;
+}
+
 inline EnumNames<render::Projection> projectionNames()
 {
     static constexpr std::pair<const char*, render::Projection> kNames[] = {{"perspective", render::Projection::Perspective}, {"orthographic", render::Projection::Orthographic}};

@@ -5,10 +5,13 @@ target_sources(keyswarm_core PRIVATE
     camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
+    depth_sort.h depth_sort.cpp
     exr_writer.h exr_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     farm_plan.h farm_plan.cpp
+    light_attenuation.h light_attenuation.cpp
+    lights.h
     particle_view.h particle_view.cpp
     ply_reader.h ply_reader.cpp
     ply_writer.h ply_writer.cpp
@@ -18,6 +21,7 @@ target_sources(keyswarm_core PRIVATE
     srgb.h srgb.cpp
     vdb_writer.h vdb_writer.cpp
     video_encoder.h video_encoder.cpp
+    volumetric_shading.h volumetric_shading.cpp
 )
 # The splat loop takes sqrt of sums of squares (never negative): without errno bookkeeping the
 # compiler can vectorise it. Results are unchanged (sqrt stays correctly rounded).

@@ -137,6 +137,89 @@ std::optional<Camera> cameraFromJson(const QJsonObject& o, QString* error)
     return c;
 }
 
+QJsonArray vectorJson(const Eigen::Vector3d& v)
+{
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+bool readVector(const QJsonObject& o, const char* key, const QString& where, Eigen::Vector3d& out, QString* error)
+{
+    const QJsonArray a = o.value(QLatin1String(key)).toArray();
+    if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble()) {
+        if (error)
+            *error = QStringLiteral("%1%2: must be 3 numbers").arg(where, QLatin1String(key));
+        return false;
+    }
+    out = {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+    return true;
+}
+
+/// The volumetric look's settings; lights keep the document's doubles.
+QJsonObject volumetricToJson(const RenderSettings& r)
+{
+    QJsonObject o;
+    QJsonArray lights;
+    for (const Light& l : r.lights) {
+        QJsonObject light;
+        light["kind"] = l.kind == LightKind::Point ? QStringLiteral("point") : QStringLiteral("directional");
+        light["direction"] = vectorJson(l.direction);
+        light["position"] = vectorJson(l.position);
+        light["color"] = vectorJson(l.color);
+        light["intensity"] = l.intensity;
+        lights.append(light);
+    }
+    o["lights"] = lights;
+    o["ambient"] = QJsonArray{static_cast<double>(r.ambient[0]), static_cast<double>(r.ambient[1]),
+                              static_cast<double>(r.ambient[2])};
+    o["absorption"] = static_cast<double>(r.absorption);
+    o["phaseG"] = static_cast<double>(r.phaseG);
+    o["emission"] = static_cast<double>(r.emission);
+    o["attenuationMapSize"] = r.attenuationMapSize;
+    return o;
+}
+
+bool volumetricFromJson(const QJsonObject& o, RenderSettings& r, QString* error)
+{
+    const QString where = QStringLiteral("render.volumetric.");
+    r.shading = Shading::Volumetric;
+    const QJsonArray lights = o.value("lights").toArray();
+    if (lights.size() > kMaxLights) {
+        if (error)
+            *error = QStringLiteral("render.volumetric.lights: more than %1 lights").arg(kMaxLights);
+        return false;
+    }
+    r.lights.clear();
+    for (qsizetype i = 0; i < lights.size(); ++i) {
+        const QJsonObject lo = lights[i].toObject();
+        const QString at = where + QStringLiteral("lights[%1].").arg(i);
+        Light l;
+        const QString kind = lo.value("kind").toString();
+        if (kind != QLatin1String("point") && kind != QLatin1String("directional")) {
+            if (error)
+                *error = at + QStringLiteral("kind: expected \"directional\" or \"point\"");
+            return false;
+        }
+        l.kind = kind == QLatin1String("point") ? LightKind::Point : LightKind::Directional;
+        if (!readVector(lo, "direction", at, l.direction, error) || !readVector(lo, "position", at, l.position, error) ||
+            !readVector(lo, "color", at, l.color, error) || !readNumber(lo, "intensity", at, l.intensity, error))
+            return false;
+        r.lights.push_back(l);
+    }
+    Eigen::Vector3d ambient;
+    double absorption = 0, phaseG = 0, emission = 0, mapSize = 0;
+    if (!readVector(o, "ambient", where, ambient, error) || !readNumber(o, "absorption", where, absorption, error) ||
+        !readNumber(o, "phaseG", where, phaseG, error) || !readNumber(o, "emission", where, emission, error) ||
+        !readNumber(o, "attenuationMapSize", where, mapSize, error))
+        return false;
+    for (int c = 0; c < 3; ++c)
+        r.ambient[static_cast<std::size_t>(c)] = static_cast<float>(ambient[c]);
+    r.absorption = static_cast<float>(absorption);
+    r.phaseG = static_cast<float>(phaseG);
+    r.emission = static_cast<float>(emission);
+    r.attenuationMapSize = mapSize >= 0 && mapSize <= 1 << 20 ? static_cast<int>(mapSize) : -1;
+    return true;
+}
+
 // Floats travel as doubles; Qt writes the shortest text that reads back to the same double, so
 // the float comes back bit for bit.
 QJsonObject lookToJson(const RenderSettings& r)
@@ -151,6 +234,8 @@ QJsonObject lookToJson(const RenderSettings& r)
     o["exposure"] = static_cast<double>(r.exposure);
     o["sizeMultiplier"] = static_cast<double>(r.sizeMultiplier);
     o["minRadiusPx"] = static_cast<double>(r.minRadiusPx);
+    if (r.shading == Shading::Volumetric) // the additive look's manifest stays as it was
+        o["volumetric"] = volumetricToJson(r);
     return o;
 }
 
@@ -187,6 +272,9 @@ std::optional<RenderSettings> lookFromJson(const QJsonObject& o, QString* error)
     r.exposure = static_cast<float>(exposure);
     r.sizeMultiplier = static_cast<float>(sizeMultiplier);
     r.minRadiusPx = static_cast<float>(minRadius);
+    if (o.contains(QLatin1String("volumetric")) &&
+        !volumetricFromJson(o.value(QLatin1String("volumetric")).toObject(), r, error))
+        return std::nullopt;
     if (const QString problem = r.validate(); !problem.isEmpty())
         return fail(problem);
     return r;

@@ -1,5 +1,6 @@
 #include "render/splat_renderer.h"
 
+#include "render/depth_sort.h"
 #include "render/srgb.h"
 
 #include <algorithm>
@@ -45,13 +46,6 @@ int resolveThreadCount(int requested)
     const unsigned hw = std::thread::hardware_concurrency();
     return hw == 0 ? 1 : static_cast<int>(std::min(hw, 64u));
 }
-
-struct DepthKey
-{
-    float z;
-    std::uint32_t id;
-    std::uint32_t index;
-};
 
 // The per-pixel kernels. The SSE2 and scalar paths perform the same IEEE operations in the same
 // order (mul, add, sqrt, min, max are exactly rounded either way), so they give the same bits.
@@ -244,6 +238,8 @@ struct SplatRenderer::SpriteParams
         sizeMultiplier = r.sizeMultiplier;
     }
     const Camera& camera;
+    /// Volumetric look: the shaded colour of particle i at [3 i], replacing its colour.
+    const float* radiance = nullptr;
     std::optional<Projector> projector; ///< set: a 3D camera projects, sizes scale by depth
     float sizeMultiplier = 1.0f;
     float sizeScale, softness, minRadius, exposure;
@@ -286,9 +282,15 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
     s.py = static_cast<float>(cy);
     s.extent = static_cast<float>(extent);
     s.invFade = 1.0f / (q.softness * radius + 1.0f);
-    s.r = clampUnit(p.r[i]) * q.exposure;
-    s.g = clampUnit(p.g[i]) * q.exposure;
-    s.b = clampUnit(p.b[i]) * q.exposure;
+    if (q.radiance) {
+        s.r = q.radiance[i * 3] * q.exposure;
+        s.g = q.radiance[i * 3 + 1] * q.exposure;
+        s.b = q.radiance[i * 3 + 2] * q.exposure;
+    } else {
+        s.r = clampUnit(p.r[i]) * q.exposure;
+        s.g = clampUnit(p.g[i]) * q.exposure;
+        s.b = clampUnit(p.b[i]) * q.exposure;
+    }
     s.a = alpha;
     s.x0 = static_cast<std::int16_t>(std::max(std::floor(cx - extent), 0.0));
     s.x1 = static_cast<std::int16_t>(std::min(std::ceil(cx + extent), q.width - 1.0));
@@ -332,6 +334,8 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     const int bandCount = (camera.height + kBandRows - 1) / kBandRows;
     const int threads = std::min(resolveThreadCount(m_settings.threads), bandCount);
 
+    if (m_settings.shading == Shading::Volumetric)
+        m_shader.shade(particles, camera, m_settings, resolveThreadCount(m_settings.threads));
     binSprites(particles, camera, bandCount, threads);
 
     // Bands are claimed dynamically (a dense band may take longer than a sparse one); which thread
@@ -351,7 +355,7 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
 void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int bandCount, int threads)
 {
     const std::size_t n = p.count;
-    const bool alphaMode = m_settings.blend == BlendMode::Alpha;
+    const bool alphaMode = drawsOver();
 
     // Alpha blending is order dependent: draw back to front (scene z points at the viewer of the 2D
     // camera; a 3D camera's depth is along its view direction), with the particle id as tie-break
@@ -371,13 +375,7 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             }
             keys[i] = {key, p.idAt(i), static_cast<std::uint32_t>(i)};
         }
-        std::sort(keys.begin(), keys.end(), [](const DepthKey& l, const DepthKey& r) {
-            if (l.z != r.z)
-                return l.z < r.z;
-            if (l.id != r.id)
-                return l.id < r.id;
-            return l.index < r.index;
-        });
+        sortDepthKeys(keys, threads);
         for (std::size_t k = 0; k < n; ++k)
             m_order[k] = keys[k].index;
     } else {
@@ -385,7 +383,9 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             m_order[k] = static_cast<std::uint32_t>(k);
     }
 
-    const SpriteParams params{camera, m_settings};
+    SpriteParams params{camera, m_settings};
+    if (m_settings.shading == Shading::Volumetric)
+        params.radiance = m_shader.radiance().data();
     const std::size_t bands = static_cast<std::size_t>(bandCount);
     const std::size_t slices = static_cast<std::size_t>(threads);
 
@@ -445,7 +445,7 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
                                         float* weights)
 {
     float* accum = m_accum.data();
-    const bool additive = m_settings.blend == BlendMode::Additive;
+    const bool additive = !drawsOver();
     for (std::uint32_t e = begin; e < end; ++e) {
         const Sprite& s = m_bandSprites[e];
         const int y0 = std::max<int>(s.y0, rowBegin);
@@ -479,7 +479,7 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
                                                             int rowEnd, int width, float* weights)
 {
     float* accum = m_accum.data();
-    const bool additive = m_settings.blend == BlendMode::Additive;
+    const bool additive = !drawsOver();
     for (std::uint32_t e = begin; e < end; ++e) {
         const Sprite& s = m_bandSprites[e];
         const int y0 = std::max<int>(s.y0, rowBegin);

@@ -3,6 +3,7 @@
 #include "render/camera.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
+#include "render/volumetric_shading.h"
 
 #include <QImage>
 #include <QString>
@@ -57,6 +58,11 @@ public:
     static void setAvx2Enabled(bool enabled);
 
 private:
+    /// Alpha blending or the volumetric look: sprites drawn back to front with "over".
+    bool drawsOver() const
+    {
+        return m_settings.blend == BlendMode::Alpha || m_settings.shading == Shading::Volumetric;
+    }
     struct Sprite;
     struct SpriteParams;
     /// Builds the frame's sprites straight into their bands (m_bandSprites, m_bandStart).
@@ -92,6 +98,7 @@ private:
     // its sprites as one linear stream instead of missing the cache on every scattered record.
     std::vector<Sprite> m_bandSprites;
     std::size_t m_skipped = 0;
+    VolumetricShader m_shader; // the volumetric look's per-particle radiance
 };
 
 } // namespace ks::render

@@ -20,6 +20,9 @@ inline constexpr char count[] = "count";
 inline constexpr char shape[] = "shape";
 inline constexpr char fromShape[] = "fromShape";
 inline constexpr char startFrame[] = "startFrame";
+inline constexpr char color[] = "color";
+inline constexpr char direction[] = "direction";
+inline constexpr char position[] = "position";
 } // namespace keys
 
 /// The fields every item has alike: its id (set when it is made), its name (what the outliner

@@ -63,7 +63,7 @@ constinit const Field<F> strength = member<F, &F::def, &D::strength>(
      .help = "How hard the force pushes (an acceleration); negative pushes the other way.",
      .unit = "u/s²", .section = kForce});
 constinit const Field<F> direction = member<F, &F::def, &D::direction>(
-    {.key = "direction", .label = "Direction",
+    {.key = keys::direction, .label = "Direction",
      .help = "The direction the force pushes in.",
      .type = FieldType::Vec3, .section = kForce},
     is<ForceKind::Gravity, ForceKind::Wind, ForceKind::Buoyancy>);

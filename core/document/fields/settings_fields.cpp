@@ -214,6 +214,73 @@ constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
      .help = "Particles are never drawn smaller than this many pixels, so tiny ones do not flicker away.",
      .unit = "px", .lo = 0, .hi = 1000, .section = kLook, .advanced = true});
 
+constinit const Field<S> shading = member<S, &S::shading>(
+    {.key = "look.shading", .label = "Shading",
+     .help = "Additive adds each particle's light (glowing smoke); volumetric lights the cloud with the lights "
+         "below, shadows it by itself and draws it front over back.",
+     .type = FieldType::Enum,
+     .options = enumOptions<render::Shading, shadingNames>, .section = kLook});
+constinit const Field<S> ambient = member<S, &S::ambient>(
+    {.key = "look.ambient", .label = "Ambient light",
+     .help = "Light from everywhere that reaches every particle unshadowed (volumetric), as linear red, green "
+         "and blue.",
+     .type = FieldType::Vec3, .lo = 0, .hi = 1000, .section = kLook});
+constinit const Field<S> absorption = member<S, &S::absorption>(
+    {.key = "look.absorption", .label = "Absorption",
+     .help = "How strongly particles dim the light passing through them (volumetric): 0 casts no shadows, "
+         "higher values give darker, harder shadows.",
+     .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
+constinit const Field<S> phaseG = member<S, &S::phaseG>(
+    {.key = "look.phase.g", .label = "Scattering direction",
+     .help = "Henyey-Greenstein asymmetry (volumetric): 0 scatters light evenly, toward 1 the cloud glows when "
+         "the camera looks into the light, toward -1 it shines back at the light.",
+     .lo = -1, .hi = 1, .loOpen = true, .hiOpen = true, .section = kLook, .advanced = true});
+constinit const Field<S> emission = member<S, &S::emission>(
+    {.key = "look.emission", .label = "Emission",
+     .help = "Light every particle gives off by itself (volumetric), as a multiple of its colour; it is not "
+         "shadowed.",
+     .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
+
+using L = render::Light;
+bool isDirectional(const L& l)
+{
+    return l.kind == render::LightKind::Directional;
+}
+bool isPoint(const L& l)
+{
+    return l.kind == render::LightKind::Point;
+}
+constinit const Field<L> lightKind = member<L, &L::kind>(
+    {.key = keys::kind, .label = "Light kind",
+     .help = "Directional: parallel light from far away, like the sun; point: light spreading from one place.",
+     .type = FieldType::Enum,
+     .options = enumOptions<render::LightKind, lightKindNames>, .required = true});
+constinit const Field<L> lightDirection = [] {
+    Field<L> f = member<L, &L::direction>({.key = keys::direction, .label = "Light direction",
+                                            .help = "The way the light travels: [0, -1, 0] shines straight "
+                                                "down.",
+                                            .type = FieldType::Vec3, .strict = true});
+    f.applies = isDirectional;
+    return f;
+}();
+constinit const Field<L> lightPosition = [] {
+    Field<L> f = member<L, &L::position>({.key = keys::position, .label = "Light position",
+                                           .help = "Where the point light is; its light falls off with the "
+                                               "square of the distance.",
+                                           .type = FieldType::Vec3, .unit = "u", .strict = true});
+    f.applies = isPoint;
+    return f;
+}();
+constinit const Field<L> lightColor = member<L, &L::color>(
+    {.key = keys::color, .label = "Light colour",
+     .help = "The light's linear red, green and blue.",
+     .type = FieldType::Vec3, .lo = 0, .hi = 1000});
+constinit const Field<L> lightIntensity = member<L, &L::intensity>(
+    {.key = "intensity", .label = "Light intensity",
+     .help = "How bright the light is; a point light's brightness at one scene unit from it.",
+     .lo = 0, .hi = 1e6});
+const Field<L>* const kLightFields[] = {&lightKind, &lightDirection, &lightPosition, &lightColor, &lightIntensity};
+
 using CK = render::CameraKey;
 constinit const Field<CK> keyFrame = member<CK, &CK::frame>(
     {.key = "frame", .label = "Key frame",
@@ -221,7 +288,7 @@ constinit const Field<CK> keyFrame = member<CK, &CK::frame>(
      .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames,
      .required = true});
 constinit const Field<CK> keyPosition = member<CK, &CK::position>(
-    {.key = "position", .label = "Camera position",
+    {.key = keys::position, .label = "Camera position",
      .help = "Where the camera's eye is at this key.",
      .type = FieldType::Vec3, .unit = "u", .required = true});
 constinit const Field<CK> keyTarget = member<CK, &CK::target>(
@@ -248,6 +315,44 @@ std::span<const Field<render::CameraKey>* const> cameraKeyFields()
 {
     return kKeyFields;
 }
+
+std::span<const Field<render::Light>* const> lightFields()
+{
+    return kLightFields;
+}
+
+constinit const Field<S> lights = [] {
+    Field<S> f{{.key = "look.lights", .label = "Lights",
+                .help = "The lights of the volumetric look, each directional or point, with a colour and an "
+                    "intensity.",
+                .type = FieldType::Custom, .section = kLook}};
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        if (!json.isArray())
+            throw DocumentError(path, QStringLiteral("must be an array"));
+        const QJsonArray a = json.toArray();
+        if (a.size() > render::kMaxLights)
+            throw DocumentError(path,
+                                QStringLiteral("has too many lights (%1 > %2)").arg(a.size()).arg(render::kMaxLights));
+        s.lights.clear();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString lp = pathAt(path, i);
+            if (!a[i].isObject())
+                throw DocumentError(lp, QStringLiteral("must be an object"));
+            render::Light light;
+            readFields(lightFields(), a[i].toObject(), lp, FieldContext{}, light);
+            s.lights.push_back(light);
+        }
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if (s.lights.empty())
+            return QJsonValue::Undefined;
+        QJsonArray a;
+        for (const render::Light& light : s.lights)
+            a.append(writeFields(lightFields(), light));
+        return a;
+    };
+    return f;
+}();
 
 constinit const Field<S> cameraKeys = [] {
     Field<S> f{{.key = "camera.keys", .label = "Camera keys",
@@ -286,7 +391,8 @@ namespace {
 
 const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
-                                   &sizeMultiplier, &minRadiusPx,
+                                   &sizeMultiplier, &minRadiusPx, &shading, &lights, &ambient, &absorption,
+                                   &phaseG, &emission,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
                                    &cameraOrthoHeight, &cameraKeys};
 
@@ -310,6 +416,23 @@ void checkCameraKeys(const S& s, const QString& path)
         if (const QString problem = render::cameraAt(*s.camera, s.cameraKeys, static_cast<double>(f)).validate();
             !problem.isEmpty())
             throw DocumentError(keysPath, QStringLiteral("the camera at frame %1: %2").arg(f).arg(problem));
+}
+
+/// Each light's own rules: its fields' ranges, a direction that points somewhere.
+void checkLights(const S& s, const QString& path)
+{
+    const QString listPath = pathOf(path, lights.info);
+    if (s.lights.size() > static_cast<std::size_t>(render::kMaxLights))
+        throw DocumentError(listPath, QStringLiteral("has too many lights (%1 > %2)")
+                                          .arg(s.lights.size())
+                                          .arg(render::kMaxLights));
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        const QString lp = pathAt(listPath, static_cast<qsizetype>(i));
+        const render::Light& light = s.lights[i];
+        checkFields(lightFields(), light, lp, FieldContext{});
+        if (isDirectional(light) && !(light.direction.norm() > 1e-9))
+            throw DocumentError(pathOf(lp, lightDirection.info), QStringLiteral("must not be zero"));
+    }
 }
 
 } // namespace
@@ -336,6 +459,7 @@ void check(const Settings& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
     checkCameraKeys(s, path);
+    checkLights(s, path);
     if (!s.camera)
         return;
     // Camera3D::validate says "field: reason"; the field becomes this table's key.

@@ -25,6 +25,9 @@ extern const Field<Settings> cameraOrthoHeight;
 /// The camera's keys (a list of render::CameraKey), and the fields of one key.
 extern const Field<Settings> cameraKeys;
 std::span<const Field<render::CameraKey>* const> cameraKeyFields();
+/// The volumetric look's lights (a list of render::Light), and the fields of one light.
+extern const Field<Settings> lights;
+std::span<const Field<render::Light>* const> lightFields();
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);

@@ -117,7 +117,7 @@ constinit const Field<S> rate = member<S, &S::def, &D::rate>(
 namespace {
 
 constinit const Field<S> color = member<S, &S::def, &D::color>(
-    {.key = "color", .label = "Colour",
+    {.key = keys::color, .label = "Colour",
      .help = "The colour and opacity particles are born with.",
      .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook});
 constinit const Field<S> colorJitter = member<S, &S::def, &D::colorJitter>(
