@@ -123,6 +123,34 @@ geometry::Shape star(double cx, double cy, double outer, double inner)
     return s;
 }
 
+/// Lit smoke (issue 24): volumetric shading with one warm key light from the upper right and the
+/// front, a cool ambient fill, soft self-shadowing. The howdy example has the same look.
+void smokeLook(Settings& s)
+{
+    s.shading = render::Shading::Volumetric;
+    s.sizeMultiplier = 2.2; // bigger, overlapping sprites read as one cloud when lit
+    render::Light key;
+    key.direction = {-0.6, -0.5, -0.6};
+    key.color = {1.0, 0.93, 0.82};
+    key.intensity = 1.8;
+    s.lights = {key};
+    s.ambient = {0.08, 0.09, 0.12};
+    s.absorption = 0.5;
+}
+
+/// Sand: small opaque grains under a hard low sun, deep shadows.
+void sandLook(Settings& s)
+{
+    s.shading = render::Shading::Volumetric;
+    render::Light sun;
+    sun.direction = {-0.7, -0.6, -0.4};
+    sun.color = {1.0, 0.92, 0.8};
+    sun.intensity = 1.5;
+    s.lights = {sun};
+    s.ambient = {0.12, 0.12, 0.15};
+    s.absorption = 4.0;
+}
+
 } // namespace
 
 std::vector<TemplateInfo> templates()
@@ -178,6 +206,7 @@ Scene smokeFormsText(const TemplateOptions& options)
     Scene scene;
     scene.settings.durationFrames = 180;
     scene.settings.softness = 1.0;
+    smokeLook(scene.settings);
 
     // Big faint sprites add up to a cloud while free; the colour keyframe makes them small and
     // bright as they form, so the word reads crisply.
@@ -251,6 +280,7 @@ Scene sandPoursIntoShape(const TemplateOptions& options)
     scene.settings.blend = render::BlendMode::Alpha;
     scene.settings.softness = 0.3;
     scene.settings.background = {0.03, 0.025, 0.02, 1.0};
+    sandLook(scene.settings);
 
     Source sand;
     sand.def.id = kSourceId;

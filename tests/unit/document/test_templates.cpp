@@ -90,6 +90,20 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(DocumentError, smokeFormsText(options));
     }
 
+    void smokeAndSandAreLitVolumetrically()
+    {
+        // Issue 24: the first thing a new user sees is lit smoke; sand gets hard shadows.
+        TemplateOptions options;
+        options.particles = 400;
+        const Scene smoke = smokeFormsText(options);
+        QCOMPARE(smoke.settings.shading, render::Shading::Volumetric);
+        QCOMPARE(smoke.settings.lights.size(), std::size_t(1));
+        const Scene sand = makeTemplate(TemplateKind::SandPoursIntoShape, options);
+        QCOMPARE(sand.settings.shading, render::Shading::Volumetric);
+        QCOMPARE(sand.settings.lights.size(), std::size_t(1));
+        QVERIFY(sand.settings.absorption > smoke.settings.absorption);
+    }
+
     void theTextTemplateFormsItsWordInColour()
     {
         TemplateOptions options;
