@@ -9,6 +9,7 @@
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/settings_fields.h"
 #include "camera_keys_editor.h"
+#include "lights_editor.h"
 #include "density_areas_editor.h"
 #include "field_editor.h"
 #include "item_ref.h"
@@ -191,7 +192,7 @@ std::vector<const doc::FieldInfo*> Inspector::shownFields() const
     // camera's keys; polygons and point lists are drawn and edited on the canvas.
     const auto edited = [](const doc::FieldInfo* f) {
         return f->type != doc::FieldType::Custom || f == &doc::keyframe_fields::densityAreas.info
-            || f == &doc::settings_fields::cameraKeys.info;
+            || f == &doc::settings_fields::cameraKeys.info || f == &doc::settings_fields::lights.info;
     };
     for (const doc::FieldInfo* f : doc::fieldsOf(m_kind))
         if (edited(f) && doc::fieldApplies(m_document->scene(), m_kind, m_id, *f))
@@ -210,6 +211,8 @@ void Inspector::refresh()
         m_areas->sync();
     if (m_cameraKeys)
         m_cameraKeys->sync();
+    if (m_lights)
+        m_lights->sync();
 }
 
 QToolButton* Inspector::addHeading(QFormLayout* form, const QString& section, bool foldedFirst)
@@ -269,6 +272,11 @@ void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vect
         row = m_cameraKeys;
         connect(m_cameraKeys, &CameraKeysEditor::refused, m_error, &QLabel::setText);
         form->addRow(label, row);
+    } else if (f == &doc::settings_fields::lights.info) {
+        m_lights = new LightsEditor(m_document, m_form);
+        row = m_lights;
+        connect(m_lights, &LightsEditor::refused, m_error, &QLabel::setText);
+        form->addRow(label, row);
     } else if (f->type == doc::FieldType::Custom) {
         m_areas = new DensityAreasEditor(m_document, m_id, m_form);
         row = m_areas;
@@ -306,6 +314,7 @@ void Inspector::rebuild()
     m_sections.clear();
     m_areas = nullptr;
     m_cameraKeys = nullptr;
+    m_lights = nullptr;
     auto* form = new QFormLayout(m_form);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);

@@ -23,6 +23,7 @@ namespace ks::ui {
 
 class DensityAreasEditor;
 class CameraKeysEditor;
+class LightsEditor;
 class FieldEditor;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
@@ -92,6 +93,7 @@ private:
     std::vector<FieldEditor*> m_editors;
     DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas
     CameraKeysEditor* m_cameraKeys = nullptr; ///< the document camera's keys
+    LightsEditor* m_lights = nullptr;         ///< the volumetric look's lights
 };
 
 } // namespace ks::ui

@@ -20,6 +20,7 @@ add_library(keyswarm_ui STATIC
     canvas.h canvas.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
+    lights_editor.h lights_editor.cpp
     field_editor.h field_editor.cpp
     inspector.h inspector.cpp
     item_ref.h item_ref.cpp

@@ -33,6 +33,7 @@ target_sources(keyswarm_core PRIVATE
     commands/rename_command.h commands/rename_command.cpp
     commands/set_camera_command.h commands/set_camera_command.cpp
     commands/camera_key_commands.h commands/camera_key_commands.cpp
+    commands/light_commands.h commands/light_commands.cpp
 )
 
 # The bundled examples, compiled in so the default scene needs no file on disk.
