@@ -1,58 +1,79 @@
 #include "render/depth_sort.h"
 
 #include <algorithm>
-#include <thread>
+#include <array>
+#include <bit>
+#include <cmath>
 
 namespace ks::render {
 
-void sortDepthKeys(std::vector<DepthKey>& keys, int threads)
+namespace {
+
+/// The float's order as an unsigned integer (-0 and +0 equal, as the comparison has them).
+std::uint32_t orderedBits(float f)
+{
+    if (!(f == f))
+        f = 0.0f; // NaN: callers never pass one; keep the order total anyway
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(f + 0.0f); // -0 + 0 = +0
+    return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+}
+
+} // namespace
+
+void sortDepthKeys(std::vector<DepthKey>& keys, int /*threads*/)
 {
     const std::size_t n = keys.size();
-    // Below this a second thread costs more than it saves.
-    constexpr std::size_t kMinSlice = 1 << 15;
-    std::size_t slices = 1;
-    while (slices * 2 <= static_cast<std::size_t>(std::max(threads, 1)) && n / (slices * 2) >= kMinSlice)
-        slices *= 2;
-    if (slices == 1) {
+    if (n < 2)
+        return;
+    if (n < 4096) {
         std::sort(keys.begin(), keys.end());
         return;
     }
-    std::vector<std::size_t> bounds(slices + 1);
-    for (std::size_t s = 0; s <= slices; ++s)
-        bounds[s] = n * s / slices;
-    {
-        std::vector<std::thread> workers;
-        for (std::size_t s = 1; s < slices; ++s)
-            workers.emplace_back([&keys, &bounds, s] {
-                std::sort(keys.begin() + static_cast<std::ptrdiff_t>(bounds[s]),
-                          keys.begin() + static_cast<std::ptrdiff_t>(bounds[s + 1]));
-            });
-        std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(bounds[1]));
-        for (std::thread& w : workers)
-            w.join();
+    // A least-significant-digit radix sort, 16 bits a pass: id low, id high, key low, key high.
+    // Each pass is stable, so the result is ascending (key, id) with ties in input order, which
+    // is ascending index: the order std::sort with operator< gives, in a fraction of its time.
+    // One thread: a pass is memory-bound, and the result cannot depend on the thread count.
+    std::vector<std::uint32_t> ordered(n);
+    for (std::size_t i = 0; i < n; ++i)
+        ordered[i] = orderedBits(keys[i].key);
+    constexpr std::size_t kBuckets = 1 << 16;
+    std::vector<std::array<std::uint32_t, 4>> counts(kBuckets, std::array<std::uint32_t, 4>{});
+    for (std::size_t i = 0; i < n; ++i) {
+        ++counts[keys[i].id & 0xFFFFu][0];
+        ++counts[keys[i].id >> 16][1];
+        ++counts[ordered[i] & 0xFFFFu][2];
+        ++counts[ordered[i] >> 16][3];
     }
-    // Merge neighbouring runs, pairs of pairs in parallel, until one run is left.
     std::vector<DepthKey> scratch(n);
-    std::vector<DepthKey>* from = &keys;
-    std::vector<DepthKey>* to = &scratch;
-    for (std::size_t width = 1; width < slices; width *= 2) {
-        std::vector<std::thread> workers;
-        for (std::size_t s = 0; s < slices; s += 2 * width) {
-            const std::size_t a = bounds[s];
-            const std::size_t m = bounds[std::min(s + width, slices)];
-            const std::size_t b = bounds[std::min(s + 2 * width, slices)];
-            workers.emplace_back([from, to, a, m, b] {
-                std::merge(from->begin() + static_cast<std::ptrdiff_t>(a), from->begin() + static_cast<std::ptrdiff_t>(m),
-                           from->begin() + static_cast<std::ptrdiff_t>(m), from->begin() + static_cast<std::ptrdiff_t>(b),
-                           to->begin() + static_cast<std::ptrdiff_t>(a));
-            });
+    std::vector<std::uint32_t> scratchOrdered(n);
+    std::vector<std::uint32_t> offsets(kBuckets);
+    for (int pass = 0; pass < 4; ++pass) {
+        // A pass where every element has the same digit changes nothing.
+        bool trivial = false;
+        std::uint32_t total = 0;
+        for (std::size_t b = 0; b < kBuckets; ++b) {
+            const std::uint32_t c = counts[b][static_cast<std::size_t>(pass)];
+            trivial = trivial || c == n;
+            offsets[b] = total;
+            total += c;
         }
-        for (std::thread& w : workers)
-            w.join();
-        std::swap(from, to);
+        if (trivial)
+            continue;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint32_t digit = 0;
+            switch (pass) {
+            case 0: digit = keys[i].id & 0xFFFFu; break;
+            case 1: digit = keys[i].id >> 16; break;
+            case 2: digit = ordered[i] & 0xFFFFu; break;
+            default: digit = ordered[i] >> 16; break;
+            }
+            const std::uint32_t at = offsets[digit]++;
+            scratch[at] = keys[i];
+            scratchOrdered[at] = ordered[i];
+        }
+        keys.swap(scratch);
+        ordered.swap(scratchOrdered);
     }
-    if (from != &keys)
-        keys.swap(*from);
 }
 
 } // namespace ks::render

@@ -23,8 +23,9 @@ inline bool operator<(const DepthKey& l, const DepthKey& r)
     return l.index < r.index;
 }
 
-/// Sorts `keys` ascending on up to `threads` threads (slices sorted in parallel, then merged).
-/// The result does not depend on the thread count: the order is total.
+/// Sorts `keys` ascending (operator<). They must come in ascending index order, as the renderer
+/// builds them: ties of (key, id) then stay in it. `threads` is a hint (the sort is one radix
+/// sort; the result never depends on it).
 void sortDepthKeys(std::vector<DepthKey>& keys, int threads);
 
 } // namespace ks::render

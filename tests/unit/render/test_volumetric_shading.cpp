@@ -6,6 +6,7 @@
 #include "base/rng.h"
 #include "document/document_error.h"
 #include "document/fields/settings_fields.h"
+#include "render/depth_sort.h"
 #include "render/splat_renderer.h"
 
 #include <QJsonArray>
@@ -13,6 +14,7 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -182,6 +184,27 @@ private slots:
         }
         QVERIFY(!views[0].isNull());
         QVERIFY(views[0] == views[1]);
+    }
+
+    void radixSortIsTheComparisonOrder()
+    {
+        // Ties on the key (including -0 and +0) and on the id, negative and huge keys, ids past 16 bits.
+        std::vector<DepthKey> keys;
+        for (std::uint32_t i = 0; i < 50000; ++i) {
+            const float u = sim::uniform(3, i, sim::RandomPurpose::SourcePosition, 0);
+            float key = std::round((u - 0.5f) * 200.0f) * 0.25f;
+            if (i % 97 == 0)
+                key = (i % 2) ? -0.0f : 0.0f;
+            if (i % 1001 == 0)
+                key = -3e30f;
+            const std::uint32_t id = (i * 2654435761u) % 70001u + (i % 3 == 0 ? 0x10000u * 7 : 0u);
+            keys.push_back({key, id, i});
+        }
+        std::vector<DepthKey> expected = keys;
+        std::sort(expected.begin(), expected.end());
+        sortDepthKeys(keys, 2);
+        for (std::size_t k = 0; k < keys.size(); ++k)
+            QVERIFY(keys[k].index == expected[k].index);
     }
 
     void additiveIgnoresTheVolumetricFields()
