@@ -33,19 +33,23 @@ void sortDepthKeys(std::vector<DepthKey>& keys, int /*threads*/)
     // Each pass is stable, so the result is ascending (key, id) with ties in input order, which
     // is ascending index: the order std::sort with operator< gives, in a fraction of its time.
     // One thread: a pass is memory-bound, and the result cannot depend on the thread count.
-    std::vector<std::uint32_t> ordered(n);
+    // Scratch kept per thread from call to call: fresh buffers each frame cost a page fault per 4 KB.
+    thread_local std::vector<std::uint32_t> ordered, scratchOrdered;
+    thread_local std::vector<DepthKey> scratch;
+    thread_local std::vector<std::array<std::uint32_t, 4>> counts;
+    ordered.resize(n);
+    scratchOrdered.resize(n);
+    scratch.resize(n);
     for (std::size_t i = 0; i < n; ++i)
         ordered[i] = orderedBits(keys[i].key);
     constexpr std::size_t kBuckets = 1 << 16;
-    std::vector<std::array<std::uint32_t, 4>> counts(kBuckets, std::array<std::uint32_t, 4>{});
+    counts.assign(kBuckets, std::array<std::uint32_t, 4>{});
     for (std::size_t i = 0; i < n; ++i) {
         ++counts[keys[i].id & 0xFFFFu][0];
         ++counts[keys[i].id >> 16][1];
         ++counts[ordered[i] & 0xFFFFu][2];
         ++counts[ordered[i] >> 16][3];
     }
-    std::vector<DepthKey> scratch(n);
-    std::vector<std::uint32_t> scratchOrdered(n);
     std::vector<std::uint32_t> offsets(kBuckets);
     for (int pass = 0; pass < 4; ++pass) {
         // A pass where every element has the same digit changes nothing.

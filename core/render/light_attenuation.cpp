@@ -70,9 +70,10 @@ int tent(float c, float radius, float* w, int& count, float& sum)
     const int last = static_cast<int>(std::floor(c + radius - 0.5f));
     count = 0;
     sum = 0.0f;
+    const float inv = 1.0f / radius;
     for (int j = first; j <= last; ++j) {
         const float d = std::fabs((static_cast<float>(j) + 0.5f) - c);
-        const float weight = std::max(0.0f, 1.0f - d / radius);
+        const float weight = std::max(0.0f, 1.0f - d * inv);
         w[count++] = weight;
         sum += weight;
     }
@@ -208,16 +209,30 @@ void LightAttenuation::compute(const ParticleView& p, const Light& light, float 
     });
     sortDepthKeys(m_keys, threads);
 
+    // The points in light order first (independent reads the CPU overlaps), then the visit
+    // streams through them; the transmittances go back to their particles afterwards.
+    m_sorted.resize(n);
+    m_sortedTransmittance.resize(n);
+    runSlices(threads, [&](int t) {
+        for (std::size_t k = n * t / threads, end = n * (t + 1) / threads; k < end; ++k)
+            m_sorted[k] = m_points[m_keys[k].index];
+    });
     const std::size_t faceTexels = static_cast<std::size_t>(faceSize) * faceSize;
     m_map.assign(faceTexels * faces, 0.0f);
-    for (const DepthKey& key : m_keys) {
-        const MapPoint& m = m_points[key.index];
-        if (m.face < 0)
+    for (std::size_t k = 0; k < n; ++k) {
+        const MapPoint& m = m_sorted[k];
+        if (m.face < 0) {
+            m_sortedTransmittance[k] = 1.0f;
             continue;
+        }
         float* face = m_map.data() + faceTexels * static_cast<std::size_t>(m.face);
-        transmittance[key.index] = std::exp(-sample(face, faceSize, m.u, m.v));
+        m_sortedTransmittance[k] = std::exp(-sample(face, faceSize, m.u, m.v));
         deposit(face, faceSize, m.u, m.v, m.radius, m.tau);
     }
+    runSlices(threads, [&](int t) {
+        for (std::size_t k = n * t / threads, end = n * (t + 1) / threads; k < end; ++k)
+            transmittance[m_keys[k].index] = m_sortedTransmittance[k];
+    });
 }
 
 } // namespace ks::render

@@ -43,6 +43,8 @@ private:
         std::int32_t face; // -1: not lit, not depositing
     };
     std::vector<MapPoint> m_points;
+    std::vector<MapPoint> m_sorted; // m_points in light order
+    std::vector<float> m_sortedTransmittance;
     std::vector<DepthKey> m_keys;
     std::vector<float> m_map;
 };

@@ -362,7 +362,8 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     // so the order never depends on buffer layout.
     m_order.resize(n);
     if (alphaMode) {
-        std::vector<DepthKey> keys(n);
+        std::vector<DepthKey>& keys = m_depthKeys;
+        keys.resize(n);
         std::optional<Projector> projector;
         if (camera.view3d)
             projector.emplace(*camera.view3d, camera.width, camera.height);

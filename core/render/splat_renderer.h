@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
+#include "render/depth_sort.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
 #include "render/volumetric_shading.h"
@@ -99,6 +100,7 @@ private:
     std::vector<Sprite> m_bandSprites;
     std::size_t m_skipped = 0;
     VolumetricShader m_shader; // the volumetric look's per-particle radiance
+    std::vector<DepthKey> m_depthKeys; // back-to-front order, kept from frame to frame
 };
 
 } // namespace ks::render
