@@ -23,6 +23,14 @@ examples="$top/resources/examples"
 "$keyswarm" render "$examples/howdy.keyswarm" -o howdy --frames 0-210 --size 384x216
 strip howdy-strip howdy 30 70 100 118 130 200
 
+# Tutorial 11, "Make it look like smoke": howdy as it was (additive, no light) and as it is.
+sed -e '/"shading": "volumetric"/d' -e 's/"sizeMultiplier": 2.2,/"sizeMultiplier": 1,/' \
+    "$examples/howdy.keyswarm" > howdy-additive.keyswarm
+"$keyswarm" render howdy-additive.keyswarm -o smoke-before --frames 100-160 --size 640x360
+"$keyswarm" render "$examples/howdy.keyswarm" -o smoke-after --frames 100-160 --size 640x360
+strip smoke-before smoke-before 100 160
+strip smoke-after smoke-after 100 160
+
 "$keyswarm" render "$examples/letter-s.keyswarm" -o letter-s --frames 0-150 --size 320x180
 strip letter-s-strip letter-s 1 60 90 105 150
 
