@@ -1218,8 +1218,6 @@ void MainWindow::showWithLayout()
             WindowLayout::confirm(confirmed);
         });
     });
-    if (!m_layout->note().isEmpty())
-        statusBar()->showMessage(m_layout->note(), 10000);
 }
 
 void MainWindow::saveLayout() const
