@@ -481,9 +481,14 @@ int renderFromCache(const RenderArgs& args)
     def.camera = *cache->camera;
     // A keyframed camera recorded each frame's view: those become keys, and a key's frame is
     // exactly that view.
-    for (const auto& [frame, entry] : frames)
-        if (entry.view3d && def.camera.view3d)
-            def.cameraKeys.push_back(render::CameraKey::of(*entry.view3d, frame));
+    // A cache that recorded the document's keys uses them (motion blur then sees the same camera
+    // between frames).
+    if (!cache->cameraKeys.empty() && def.camera.view3d)
+        def.cameraKeys = cache->cameraKeys;
+    else
+        for (const auto& [frame, entry] : frames)
+            if (entry.view3d && def.camera.view3d)
+                def.cameraKeys.push_back(render::CameraKey::of(*entry.view3d, frame));
     def.render = *cache->look;
     def.render.threads = threadsOf(out);
     def.fps = cache->fps;

@@ -84,6 +84,13 @@ render::RenderSettings renderSettingsOf(const Settings& settings)
     r.exposure = static_cast<float>(settings.exposure);
     r.sizeMultiplier = static_cast<float>(settings.sizeMultiplier);
     r.minRadiusPx = static_cast<float>(settings.minRadiusPx);
+    r.motionBlur.shutterDegrees = static_cast<float>(settings.motionBlurShutter);
+    r.motionBlur.samples = settings.motionBlurSamples;
+    r.depthOfField.focusDistance = static_cast<float>(settings.dofFocusDistance);
+    r.depthOfField.fStop = static_cast<float>(settings.dofFStop);
+    r.glow.threshold = static_cast<float>(settings.glowThreshold);
+    r.glow.radius = static_cast<float>(settings.glowRadius);
+    r.glow.intensity = static_cast<float>(settings.glowIntensity);
     return r;
 }
 

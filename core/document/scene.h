@@ -48,6 +48,15 @@ struct Settings
     double exposure = 1.0;
     double sizeMultiplier = 1.0;
     double minRadiusPx = 0.75;
+    /// Look effects (render::MotionBlurSettings, DepthOfFieldSettings, GlowSettings); the defaults
+    /// are off.
+    double motionBlurShutter = 0.0; ///< degrees, 0..720
+    int motionBlurSamples = 8;
+    double dofFocusDistance = 0.0; ///< scene units; 0 = off
+    double dofFStop = 0.0;         ///< 0 = off
+    double glowThreshold = 1.0;
+    double glowRadius = 0.0; ///< pixels; 0 = off
+    double glowIntensity = 0.0;
     /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
     std::optional<render::Camera3D> camera;
     /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`

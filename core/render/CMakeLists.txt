@@ -5,10 +5,15 @@ target_sources(keyswarm_core PRIVATE
     camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
+    depth_of_field.h depth_of_field.cpp
+    exr_passes.h exr_passes.cpp
     exr_writer.h exr_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     farm_plan.h farm_plan.cpp
+    glow.h glow.cpp
+    look_effects.h look_effects.cpp
+    motion_blur.h motion_blur.cpp
     particle_view.h particle_view.cpp
     ply_reader.h ply_reader.cpp
     ply_writer.h ply_writer.cpp

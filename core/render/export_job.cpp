@@ -4,7 +4,10 @@
 
 #include "render/atomic_file.h"
 #include "render/csv_writer.h"
+#include "render/depth_of_field.h"
+#include "render/exr_passes.h"
 #include "render/exr_writer.h"
+#include "render/motion_blur.h"
 #include "render/ply_writer.h"
 #include "render/splat_renderer.h"
 #include "render/vdb_writer.h"
@@ -87,6 +90,7 @@ struct FrameWork
     std::int64_t frame = 0;
     QImage image;
     std::vector<float> linear; // premultiplied linear RGBA for the EXR, when one is written
+    ExrPasses passes;          // the EXR's depth, motion and emission
     std::optional<ParticleCopy> particles;
     std::uint64_t particleCount = 0;
 };
@@ -173,9 +177,14 @@ QString ExportDef::validate() const
 
 Camera ExportDef::cameraAt(std::int64_t frame) const
 {
+    return cameraAtTime(static_cast<double>(frame));
+}
+
+Camera ExportDef::cameraAtTime(double frame) const
+{
     Camera c = camera;
     if (c.view3d && !cameraKeys.empty())
-        c.view3d = render::cameraAt(*c.view3d, cameraKeys, static_cast<double>(frame));
+        c.view3d = render::cameraAt(*c.view3d, cameraKeys, frame);
     return c;
 }
 
@@ -243,6 +252,7 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.camera = m_def.camera;
     manifest.look = m_def.render;
     manifest.look->threads = 0; // how many threads drew a frame does not change it
+    manifest.cameraKeys = m_def.cameraKeys;
     if (m_def.vdb)
         manifest.voxelSize = m_def.effectiveVoxelSize();
     manifest.stoppedAtFrame = m_def.firstFrame;
@@ -310,7 +320,7 @@ ExportResult ExportJob::run(const FrameSource& source)
             if (ok && m_def.exr) {
                 entry.exr = fileName(work.frame, "exr");
                 ok = writeExr(work.linear.data(), m_def.camera.width, m_def.camera.height, dir.filePath(entry.exr),
-                              &error);
+                              &error, &work.passes);
             }
             if (ok && m_def.vdb) {
                 entry.vdb = fileName(work.frame, "vdb");
@@ -359,6 +369,8 @@ ExportResult ExportJob::run(const FrameSource& source)
     });
 
     SplatRenderer renderer(m_def.render);
+    MotionBlur motionBlur;
+    DepthOfField depthOfField;
     const bool needImage = m_def.png || m_def.exr || !m_def.videoPath.isEmpty();
     const bool needParticles = m_def.ply || m_def.csv || m_def.vdb;
     const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
@@ -434,12 +446,28 @@ ExportResult ExportJob::run(const FrameSource& source)
         work.frame = frame;
         work.particleCount = view.count;
         if (needImage) {
-            work.image = renderer.render(view, m_def.cameraAt(frame), &producerError);
+            // The look effects that work on particles (motion blur, depth of field), then the
+            // renderer draws what they made.
+            const Camera frameCamera = m_def.cameraAt(frame);
+            ParticleView drawn = view;
+            try {
+                drawn = motionBlur.expand(view, m_def.render.motionBlur, m_def.fps, static_cast<double>(frame),
+                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; });
+                drawn = depthOfField.apply(drawn, m_def.render.depthOfField, frameCamera, m_def.render);
+            } catch (const std::bad_alloc&) {
+                producerError = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);
+                break;
+            }
+            work.image = renderer.render(drawn, frameCamera, &producerError);
             if (work.image.isNull())
                 break;
             if (m_def.exr) {
                 try {
                     work.linear = renderer.linearFrame();
+                    // The passes of the frame's own particles (not the motion blur's samples).
+                    const Camera nextCamera = m_def.cameraAtTime(static_cast<double>(frame) + 1.0);
+                    work.passes = ExrPasses::compute(view, frameCamera, nextCamera, m_def.render, m_def.fps,
+                                                     renderer.accumulation());
                 } catch (const std::bad_alloc&) {
                     producerError = QStringLiteral("frame %1: out of memory for the EXR pixels").arg(frame);
                     break;

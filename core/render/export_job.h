@@ -59,6 +59,8 @@ struct ExportDef
 
     /// The camera of `frame`: `camera`, its 3D view following cameraKeys when there are any.
     Camera cameraAt(std::int64_t frame) const;
+    /// The same at a fractional frame (motion blur's sub-frame instants).
+    Camera cameraAtTime(double frame) const;
 
     /// The voxel edge the VDB files get: voxelSize, or one camera pixel when it is 0.
     double effectiveVoxelSize() const;

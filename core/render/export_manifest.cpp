@@ -151,7 +151,52 @@ QJsonObject lookToJson(const RenderSettings& r)
     o["exposure"] = static_cast<double>(r.exposure);
     o["sizeMultiplier"] = static_cast<double>(r.sizeMultiplier);
     o["minRadiusPx"] = static_cast<double>(r.minRadiusPx);
+    // The look effects only when on, so manifests of plain renders stay as they were.
+    if (r.motionBlur.enabled())
+        o["motionBlur"] = QJsonObject{{"shutterDegrees", static_cast<double>(r.motionBlur.shutterDegrees)},
+                                      {"samples", r.motionBlur.samples}};
+    if (r.depthOfField.enabled())
+        o["depthOfField"] = QJsonObject{{"focusDistance", static_cast<double>(r.depthOfField.focusDistance)},
+                                        {"fStop", static_cast<double>(r.depthOfField.fStop)}};
+    if (r.glow.enabled())
+        o["glow"] = QJsonObject{{"threshold", static_cast<double>(r.glow.threshold)},
+                                {"radius", static_cast<double>(r.glow.radius)},
+                                {"intensity", static_cast<double>(r.glow.intensity)}};
     return o;
+}
+
+/// The optional look effects of a manifest's "render" object (absent: off).
+bool lookEffectsFromJson(const QJsonObject& o, RenderSettings& r, QString* error)
+{
+    const auto group = [&](const char* key, std::initializer_list<std::pair<const char*, double*>> numbers) {
+        if (!o.contains(QLatin1String(key)))
+            return true;
+        const QJsonObject g = o.value(QLatin1String(key)).toObject();
+        const QString where = QStringLiteral("render.%1.").arg(QLatin1String(key));
+        for (const auto& [name, out] : numbers)
+            if (!readNumber(g, name, where, *out, error))
+                return false;
+        return true;
+    };
+    double shutter = 0, samples = 0, focus = 0, fStop = 0, threshold = 0, radius = 0, intensity = 0;
+    if (!group("motionBlur", {{"shutterDegrees", &shutter}, {"samples", &samples}}) ||
+        !group("depthOfField", {{"focusDistance", &focus}, {"fStop", &fStop}}) ||
+        !group("glow", {{"threshold", &threshold}, {"radius", &radius}, {"intensity", &intensity}}))
+        return false;
+    if (o.contains(QLatin1String("motionBlur"))) {
+        if (!(samples >= 2 && samples <= 64) || samples != std::floor(samples)) {
+            if (error)
+                *error = QStringLiteral("render.motionBlur.samples: must be an integer in 2..64");
+            return false;
+        }
+        r.motionBlur.shutterDegrees = static_cast<float>(shutter);
+        r.motionBlur.samples = static_cast<int>(samples);
+    }
+    if (o.contains(QLatin1String("depthOfField")))
+        r.depthOfField = {static_cast<float>(focus), static_cast<float>(fStop)};
+    if (o.contains(QLatin1String("glow")))
+        r.glow = {static_cast<float>(threshold), static_cast<float>(radius), static_cast<float>(intensity)};
+    return true;
 }
 
 std::optional<RenderSettings> lookFromJson(const QJsonObject& o, QString* error)
@@ -187,6 +232,8 @@ std::optional<RenderSettings> lookFromJson(const QJsonObject& o, QString* error)
     r.exposure = static_cast<float>(exposure);
     r.sizeMultiplier = static_cast<float>(sizeMultiplier);
     r.minRadiusPx = static_cast<float>(minRadius);
+    if (!lookEffectsFromJson(o, r, error))
+        return std::nullopt;
     if (const QString problem = r.validate(); !problem.isEmpty())
         return fail(problem);
     return r;
@@ -245,6 +292,17 @@ QJsonObject ExportManifest::toJson() const
         json["camera"] = cameraToJson(*camera);
     if (look)
         json["render"] = lookToJson(*look);
+    if (!cameraKeys.empty()) {
+        QJsonArray keys;
+        for (const CameraKey& k : cameraKeys) {
+            QJsonObject o = view3dToJson({k.position, k.target, k.up, Projection::Perspective, k.fovDegrees,
+                                          k.orthoHeight});
+            o.remove(QStringLiteral("projection"));
+            o["frame"] = static_cast<double>(k.frame);
+            keys.append(o);
+        }
+        json["cameraKeys"] = keys;
+    }
     if (voxelSize)
         json["voxelSize"] = *voxelSize;
     json["complete"] = complete;
@@ -362,6 +420,22 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         m.look = lookFromJson(json.value("render").toObject(), error);
         if (!m.look)
             return std::nullopt;
+    }
+    if (json.contains("cameraKeys")) {
+        const QJsonArray keys = json.value("cameraKeys").toArray();
+        for (qsizetype i = 0; i < keys.size(); ++i) {
+            const QString where = QStringLiteral("cameraKeys[%1].").arg(i);
+            QJsonObject o = keys[i].toObject();
+            o["projection"] = QStringLiteral("perspective");
+            Camera3D v;
+            std::int64_t keyFrame = 0;
+            if (!view3dFromJson(o, where, v, error) || !readInteger(o, "frame", where, keyFrame, error))
+                return std::nullopt;
+            if (!m.cameraKeys.empty() && keyFrame <= m.cameraKeys.back().frame)
+                return fail(where + QStringLiteral("frame: must be after the key before it"));
+            CameraKey k = CameraKey::of(v, keyFrame);
+            m.cameraKeys.push_back(k);
+        }
     }
     if (json.contains("voxelSize")) {
         double voxelSize = 0.0;

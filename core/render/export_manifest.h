@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
+#include "render/camera_path.h"
 #include "render/render_settings.h"
 
 #include <QByteArray>
@@ -66,6 +67,9 @@ struct ExportManifest
     /// Absent in manifests written before they were recorded.
     std::optional<Camera> camera;
     std::optional<RenderSettings> look;
+    /// The document's camera keys (a keyed 3D camera), so that motion blur evaluates the same
+    /// camera at sub-frame times from the cache; empty when the camera holds still.
+    std::vector<CameraKey> cameraKeys;
     /// Edge of the VDB files' voxels in scene units; set when VDB files were written.
     std::optional<double> voxelSize;
     bool complete = false;

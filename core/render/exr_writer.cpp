@@ -2,13 +2,17 @@
 
 #include "render/atomic_file.h"
 #include "render/camera.h"
+#include "render/exr_passes.h"
 
 // OpenEXR stays inside this file: the public header speaks floats and QByteArray.
 #include <Imath/half.h>
 #include <OpenEXR/ImfChromaticities.h>
 #include <OpenEXR/ImfCompression.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 
@@ -48,7 +52,52 @@ private:
 
 } // namespace
 
-QByteArray encodeExr(const float* rgba, int width, int height, QString* error)
+namespace {
+
+/// The beauty and the passes through the general interface (OutputFile): one part, one scan-line
+/// image with every channel.
+QByteArray encodeWithPasses(const float* rgba, int width, int height, const ExrPasses& passes, Imf::Header header)
+{
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    std::vector<Imath::half> beauty(n * 4), emission(n * 3);
+    std::vector<float> vectors(n * 4);
+    for (std::size_t i = 0; i < n * 4; ++i)
+        beauty[i] = Imath::half(rgba[i]);
+    for (std::size_t i = 0; i < n * 3; ++i)
+        emission[i] = Imath::half(passes.emission[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+        vectors[i * 4] = vectors[i * 4 + 2] = passes.motion[i * 2];
+        vectors[i * 4 + 1] = vectors[i * 4 + 3] = passes.motion[i * 2 + 1];
+    }
+    Imf::FrameBuffer frame;
+    const auto add = [&](const char* name, Imf::PixelType type, char* base, std::size_t size, std::size_t count) {
+        header.channels().insert(name, Imf::Channel(type));
+        frame.insert(name, Imf::Slice(type, base, size * count, size * count * static_cast<std::size_t>(width)));
+    };
+    const char* names[] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c)
+        add(names[c], Imf::HALF, reinterpret_cast<char*>(beauty.data() + c), sizeof(Imath::half), 4);
+    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(passes.depth.data())),
+                                 sizeof(float), sizeof(float) * static_cast<std::size_t>(width)));
+    const char* vectorNames[] = {"Vector.X", "Vector.Y", "Vector.Z", "Vector.W"};
+    for (int c = 0; c < 4; ++c)
+        add(vectorNames[c], Imf::FLOAT, reinterpret_cast<char*>(vectors.data() + c), sizeof(float), 4);
+    const char* emitNames[] = {"Emit.R", "Emit.G", "Emit.B"};
+    for (int c = 0; c < 3; ++c)
+        add(emitNames[c], Imf::HALF, reinterpret_cast<char*>(emission.data() + c), sizeof(Imath::half), 3);
+    MemoryStream stream;
+    {
+        Imf::OutputFile file(stream, header, 0);
+        file.setFrameBuffer(frame);
+        file.writePixels(height);
+    }
+    return stream.take();
+}
+
+} // namespace
+
+QByteArray encodeExr(const float* rgba, int width, int height, QString* error, const ExrPasses* passes)
 {
     auto fail = [error](const QString& message) {
         if (error)
@@ -62,6 +111,13 @@ QByteArray encodeExr(const float* rgba, int width, int height, QString* error)
         header.compression() = Imf::ZIP_COMPRESSION;
         // The renderer's colours are linear sRGB / Rec. 709 primaries, white D65.
         Imf::addChromaticities(header, Imf::Chromaticities());
+        if (passes) {
+            const std::size_t n = static_cast<std::size_t>(width) * height;
+            if (passes->width != width || passes->height != height || passes->depth.size() != n ||
+                passes->motion.size() != n * 2 || passes->emission.size() != n * 3)
+                return fail(QStringLiteral("exr: the passes are not %1x%2").arg(width).arg(height));
+            return encodeWithPasses(rgba, width, height, *passes, header);
+        }
         std::vector<Imf::Rgba> pixels(static_cast<std::size_t>(width) * height);
         for (std::size_t i = 0; i < pixels.size(); ++i) {
             const float* p = rgba + i * 4;
@@ -81,10 +137,10 @@ QByteArray encodeExr(const float* rgba, int width, int height, QString* error)
     }
 }
 
-bool writeExr(const float* rgba, int width, int height, const QString& path, QString* error)
+bool writeExr(const float* rgba, int width, int height, const QString& path, QString* error, const ExrPasses* passes)
 {
     QString problem;
-    const QByteArray bytes = encodeExr(rgba, width, height, &problem);
+    const QByteArray bytes = encodeExr(rgba, width, height, &problem, passes);
     if (bytes.isEmpty()) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(path, problem);

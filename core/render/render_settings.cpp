@@ -20,6 +20,9 @@ QString RenderSettings::validate() const
         return QStringLiteral("render.minRadiusPx: must lie in [0, 1024]");
     if (threads < 0 || threads > 256)
         return QStringLiteral("render.threads: %1 is outside 0..256").arg(threads);
+    for (const QString& problem : {motionBlur.validate(), depthOfField.validate(), glow.validate()})
+        if (!problem.isEmpty())
+            return problem;
     return {};
 }
 

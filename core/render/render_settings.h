@@ -1,5 +1,7 @@
 #pragma once
 
+#include "render/look_effects.h"
+
 #include <QString>
 
 #include <array>
@@ -26,6 +28,10 @@ struct RenderSettings
     float minRadiusPx = 0.75f;
     /// Worker threads; 0 picks the hardware concurrency. The image is identical for any value.
     int threads = 0;
+    /// Look effects (issue 24); their defaults change nothing.
+    MotionBlurSettings motionBlur;
+    DepthOfFieldSettings depthOfField;
+    GlowSettings glow;
 
     bool transparent() const { return background[3] < 1.0f; }
     /// Empty when usable, else a message naming the offending field.

@@ -338,13 +338,24 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     // draws a band never changes what it contains.
     std::atomic<int> nextBand{0};
     image.bits(); // detach once, before threads write disjoint rows
+    // Glow (look.glow) reads neighbouring bands: then every band is drawn before any is resolved.
+    const bool glow = m_settings.glow.enabled();
     runOnThreads(threads, [&](int) {
         std::vector<float> weights(static_cast<std::size_t>(camera.width) + 8);
         for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1)) {
             drawBand(band, camera, weights.data());
-            resolveBand(band, camera, image);
+            if (!glow)
+                resolveBand(band, camera, image);
         }
     });
+    if (glow) {
+        m_glow.apply(m_accum.data(), camera.width, camera.height, m_settings.glow, threads);
+        nextBand = 0;
+        runOnThreads(threads, [&](int) {
+            for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1))
+                resolveBand(band, camera, image);
+        });
+    }
     return image;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
+#include "render/glow.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
 
@@ -92,6 +93,7 @@ private:
     // its sprites as one linear stream instead of missing the cache on every scattered record.
     std::vector<Sprite> m_bandSprites;
     std::size_t m_skipped = 0;
+    Glow m_glow; // look.glow, on the particle layer before the background and the sRGB curve
 };
 
 } // namespace ks::render

@@ -84,3 +84,11 @@ keyswarm_add_test(test_cli_work_bounds
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 600)
 add_dependencies(test_cli_work_bounds keyswarm)
+
+# Issue 24: the look effects end to end (from-cache and thread-count identity, refusals).
+keyswarm_add_test(test_cli_look
+    SOURCES test_cli_look.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_look keyswarm)

@@ -213,6 +213,38 @@ constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
     {.key = "look.minRadiusPx", .label = "Smallest radius",
      .help = "Particles are never drawn smaller than this many pixels, so tiny ones do not flicker away.",
      .unit = "px", .lo = 0, .hi = 1000, .section = kLook, .advanced = true});
+constinit const Field<S> motionBlurShutter = member<S, &S::motionBlurShutter>(
+    {.key = "look.motionBlur.shutterDegrees", .label = "Motion blur shutter",
+     .help = "How long the shutter stays open around each frame, in degrees of a frame: 180 blurs over half a "
+         "frame like film, 0 turns motion blur off.",
+     .unit = "°", .lo = 0, .hi = 720, .section = kLook});
+constinit const Field<S> motionBlurSamples = member<S, &S::motionBlurSamples>(
+    {.key = "look.motionBlur.samples", .label = "Motion blur samples",
+     .help = "How many instants of the open shutter each particle is drawn at; more gives smoother streaks "
+         "and costs more.",
+     .type = FieldType::Integer, .lo = 2, .hi = 64, .section = kLook, .advanced = true});
+constinit const Field<S> dofFocusDistance = member<S, &S::dofFocusDistance>(
+    {.key = "look.depthOfField.focusDistance", .label = "Focus distance",
+     .help = "How far in front of the perspective camera particles are sharp; nearer and farther ones blur "
+         "(0 turns depth of field off).",
+     .unit = "u", .lo = 0, .hi = 1e6, .section = kLook});
+constinit const Field<S> dofFStop = member<S, &S::dofFStop>(
+    {.key = "look.depthOfField.fStop", .label = "F-stop",
+     .help = "The lens opening as on a camera, a scene unit taken as a metre: smaller numbers blur what is out "
+         "of focus more (0 turns depth of field off).",
+     .lo = 0, .hi = 1000, .section = kLook});
+constinit const Field<S> glowThreshold = member<S, &S::glowThreshold>(
+    {.key = "look.glow.threshold", .label = "Glow threshold",
+     .help = "Only light brighter than this (linear, 1 = white) glows.",
+     .lo = 0, .hi = 1000, .section = kLook});
+constinit const Field<S> glowRadius = member<S, &S::glowRadius>(
+    {.key = "look.glow.radius", .label = "Glow radius",
+     .help = "How far the glow spreads around bright pixels (0 turns glow off).",
+     .unit = "px", .lo = 0, .hi = 512, .section = kLook});
+constinit const Field<S> glowIntensity = member<S, &S::glowIntensity>(
+    {.key = "look.glow.intensity", .label = "Glow intensity",
+     .help = "How strongly the glow is added back to the picture (0 turns glow off).",
+     .unit = "×", .lo = 0, .hi = 100, .section = kLook});
 
 using CK = render::CameraKey;
 constinit const Field<CK> keyFrame = member<CK, &CK::frame>(
@@ -286,7 +318,8 @@ namespace {
 
 const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
-                                   &sizeMultiplier, &minRadiusPx,
+                                   &sizeMultiplier, &minRadiusPx, &motionBlurShutter, &motionBlurSamples,
+                                   &dofFocusDistance, &dofFStop, &glowThreshold, &glowRadius, &glowIntensity,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
                                    &cameraOrthoHeight, &cameraKeys};
 

@@ -2,6 +2,7 @@
 // manifest's entries and voxel size, identical bytes for any thread count.
 #include "particle_arrays.h"
 #include "render/export_job.h"
+#include "render/exr_passes.h"
 #include "render/exr_writer.h"
 #include "render/splat_renderer.h"
 #include "render/vdb_writer.h"
@@ -81,8 +82,10 @@ private slots:
         SplatRenderer renderer(def.render);
         QVERIFY(!renderer.render(view, def.camera).isNull());
         const std::vector<float> linear = renderer.linearFrame();
+        const ExrPasses passes =
+            ExrPasses::compute(view, def.camera, def.camera, def.render, def.fps, renderer.accumulation());
         QCOMPARE(readAll(out.filePath(QStringLiteral("frame_0004.exr"))),
-                 encodeExr(linear.data(), def.camera.width, def.camera.height));
+                 encodeExr(linear.data(), def.camera.width, def.camera.height, nullptr, &passes));
         QCOMPARE(readAll(out.filePath(QStringLiteral("frame_0004.vdb"))),
                  encodeVdb(view, def.render, def.camera, defaultVoxelSize(def.camera)));
 
