@@ -452,7 +452,9 @@ ExportResult ExportJob::run(const FrameSource& source)
             ParticleView drawn = view;
             try {
                 drawn = motionBlur.expand(view, m_def.render.motionBlur, m_def.fps, static_cast<double>(frame),
-                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; });
+                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; },
+                                          m_def.render.threads > 0 ? m_def.render.threads
+                                                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
                 drawn = depthOfField.apply(drawn, m_def.render.depthOfField, frameCamera, m_def.render);
             } catch (const std::bad_alloc&) {
                 producerError = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);

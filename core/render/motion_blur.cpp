@@ -1,7 +1,9 @@
 #include "render/motion_blur.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace ks::render {
 
@@ -49,7 +51,7 @@ double MotionBlur::sampleOffset(int k, int n, double shutterDegrees)
 }
 
 ParticleView MotionBlur::expand(const ParticleView& p, const MotionBlurSettings& settings, double fps,
-                                double frame, const Camera& camera, const CameraAt& cameraAt)
+                                double frame, const Camera& camera, const CameraAt& cameraAt, int threads)
 {
     if (!settings.enabled() || p.count == 0 || !(fps > 0.0))
         return p;
@@ -61,18 +63,25 @@ ParticleView MotionBlur::expand(const ParticleView& p, const MotionBlurSettings&
     m_id.resize(total);
     const float weight = 1.0f / static_cast<float>(samples);
 
+    // The camera of every instant first (cameraAt need not be thread-safe), then the copies,
+    // sample by sample, each thread over its own contiguous range of them: every value is a
+    // function of (sample, particle) alone, so the bits do not depend on the thread count.
+    std::vector<double> seconds(static_cast<std::size_t>(samples));
+    std::vector<std::optional<CameraCompensation>> compensate(static_cast<std::size_t>(samples));
     for (int k = 0; k < samples; ++k) {
         const double offset = sampleOffset(k, samples, settings.shutterDegrees);
-        const double seconds = offset / fps;
-        std::optional<CameraCompensation> compensate;
+        seconds[static_cast<std::size_t>(k)] = offset / fps;
         if (camera.view3d && cameraAt) {
             const std::optional<Camera3D> at = cameraAt(frame + offset);
             if (at && *at != *camera.view3d && at->validate().isEmpty())
-                compensate.emplace(*at, *camera.view3d, camera.width, camera.height);
+                compensate[static_cast<std::size_t>(k)].emplace(*at, *camera.view3d, camera.width,
+                                                                camera.height);
         }
-        const std::size_t base = static_cast<std::size_t>(k) * n;
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t o = base + i;
+    }
+    const auto copyRange = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t o = begin; o < end; ++o) {
+            const std::size_t k = o / n;
+            const std::size_t i = o - k * n;
             const float z = p.z ? p.z[i] : 0.0f;
             const float vx = p.vx ? p.vx[i] : 0.0f;
             const float vy = p.vy ? p.vy[i] : 0.0f;
@@ -97,16 +106,28 @@ ParticleView MotionBlur::expand(const ParticleView& p, const MotionBlurSettings&
             }
             // A non-finite velocity blurs nothing: the particle stays where the frame has it.
             const bool moving = std::isfinite(vx) && std::isfinite(vy) && std::isfinite(vz);
-            Eigen::Vector3d at(p.x[i], p.y[i], z);
-            if (moving)
-                at += Eigen::Vector3d(vx, vy, vz) * seconds;
-            if (compensate)
-                at = compensate->map(at);
+            const double t = moving ? seconds[k] : 0.0;
+            Eigen::Vector3d at(static_cast<double>(p.x[i]) + static_cast<double>(vx) * t,
+                               static_cast<double>(p.y[i]) + static_cast<double>(vy) * t,
+                               static_cast<double>(z) + static_cast<double>(vz) * t);
+            if (compensate[k])
+                at = compensate[k]->map(at);
             m_x[o] = static_cast<float>(at.x());
             m_y[o] = static_cast<float>(at.y());
             m_z[o] = static_cast<float>(at.z());
             m_a[o] = clampUnit(p.a[i]) * weight;
         }
+    };
+    const std::size_t slices = static_cast<std::size_t>(std::clamp(threads, 1, 64));
+    if (slices == 1 || total < 65536) {
+        copyRange(0, total);
+    } else {
+        std::vector<std::thread> workers;
+        for (std::size_t t = 1; t < slices; ++t)
+            workers.emplace_back([&, t] { copyRange(total * t / slices, total * (t + 1) / slices); });
+        copyRange(0, total / slices);
+        for (std::thread& w : workers)
+            w.join();
     }
     ParticleView out;
     out.x = m_x.data();

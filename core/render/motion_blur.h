@@ -33,9 +33,10 @@ public:
     /// `particles` spread over the shutter of `frame` (fps frames a second) seen by `camera`, the
     /// frame's camera; `cameraAt` gives the camera at sub-frame times (may be empty: it holds
     /// still). Returns `particles` itself when the blur is off; otherwise a view of this object's
-    /// arrays, valid until the next call.
+    /// arrays, valid until the next call. `threads` share the copying; the result is the same
+    /// for any number.
     ParticleView expand(const ParticleView& particles, const MotionBlurSettings& settings, double fps,
-                        double frame, const Camera& camera, const CameraAt& cameraAt);
+                        double frame, const Camera& camera, const CameraAt& cameraAt, int threads = 1);
 
 private:
     std::vector<float> m_x, m_y, m_z, m_r, m_g, m_b, m_a, m_size, m_vx, m_vy, m_vz;

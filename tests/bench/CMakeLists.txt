@@ -10,7 +10,7 @@ add_executable(keyswarm_bench
     bench_editor_play.cpp
     bench_viewport_paint.cpp
 )
-foreach(extra bench_assign.cpp bench_export.cpp)
+foreach(extra bench_assign.cpp bench_export.cpp bench_look_effects.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
         target_sources(keyswarm_bench PRIVATE ${extra})
     endif()

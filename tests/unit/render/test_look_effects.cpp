@@ -252,7 +252,7 @@ private slots:
     void sameBytesForAnyThreadCount()
     {
         // A cloud with every effect on, drawn through MotionBlur, DepthOfField and the glow.
-        const std::size_t n = 3000;
+        const std::size_t n = 10000; // x 8 samples: enough for expand to use its threads
         std::vector<float> x(n), y(n), z(n), c(n, 0.8f), a(n, 0.5f), s(n, 0.02f), vx(n), vy(n), vz(n, 0.0f);
         for (std::size_t i = 0; i < n; ++i) {
             const double t = 0.37 * static_cast<double>(i);
@@ -287,8 +287,9 @@ private slots:
             MotionBlur blur;
             DepthOfField dof;
             SplatRenderer renderer(look);
-            const ParticleView drawn = dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}),
-                                                 look.depthOfField, camera, look);
+            const ParticleView drawn =
+                dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}, threads),
+                          look.depthOfField, camera, look);
             const QImage image = renderer.render(drawn, camera);
             QVERIFY(!image.isNull());
             const QByteArray bytes(reinterpret_cast<const char*>(image.constBits()), image.sizeInBytes());
