@@ -6,12 +6,15 @@ target_sources(keyswarm_core PRIVATE
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
     depth_of_field.h depth_of_field.cpp
+    depth_sort.h depth_sort.cpp
     exr_passes.h exr_passes.cpp
     exr_writer.h exr_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     farm_plan.h farm_plan.cpp
     glow.h glow.cpp
+    light_attenuation.h light_attenuation.cpp
+    lights.h
     look_effects.h look_effects.cpp
     motion_blur.h motion_blur.cpp
     particle_view.h particle_view.cpp
@@ -23,6 +26,7 @@ target_sources(keyswarm_core PRIVATE
     srgb.h srgb.cpp
     vdb_writer.h vdb_writer.cpp
     video_encoder.h video_encoder.cpp
+    volumetric_shading.h volumetric_shading.cpp
 )
 # The splat loop takes sqrt of sums of squares (never negative): without errno bookkeeping the
 # compiler can vectorise it. Results are unchanged (sqrt stays correctly rounded).

@@ -4,6 +4,7 @@
 #include "render/glow.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
+#include "render/volumetric_shading.h"
 
 #include <QImage>
 #include <QString>
@@ -58,6 +59,11 @@ public:
     static void setAvx2Enabled(bool enabled);
 
 private:
+    /// Alpha blending or the volumetric look: sprites drawn back to front with "over".
+    bool drawsOver() const
+    {
+        return m_settings.blend == BlendMode::Alpha || m_settings.shading == Shading::Volumetric;
+    }
     struct Sprite;
     struct SpriteParams;
     /// Builds the frame's sprites straight into their bands (m_bandSprites, m_bandStart).
@@ -94,6 +100,7 @@ private:
     std::vector<Sprite> m_bandSprites;
     std::size_t m_skipped = 0;
     Glow m_glow; // look.glow, on the particle layer before the background and the sRGB curve
+    VolumetricShader m_shader; // the volumetric look's per-particle radiance
 };
 
 } // namespace ks::render

@@ -85,10 +85,19 @@ keyswarm_add_test(test_cli_work_bounds
     TIMEOUT 600)
 add_dependencies(test_cli_work_bounds keyswarm)
 
-# Issue 24: the look effects end to end (from-cache and thread-count identity, refusals).
+# Issue 24: the volumetric look through the command line and the particle cache.
 keyswarm_add_test(test_cli_look
     SOURCES test_cli_look.cpp cli_runner.h
     LIBS Qt6::Core
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_look keyswarm)
+
+# Issue 24: motion blur, depth of field and glow end to end (from-cache and thread-count identity,
+# refusals).
+keyswarm_add_test(test_cli_look_effects
+    SOURCES test_cli_look_effects.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_look_effects keyswarm)

@@ -1,45 +1,52 @@
-// Issue 24: the look effects (motion blur, depth of field, glow) from the document to the frames:
-// `render --from-cache` draws the same bytes, any thread count draws the same bytes, and bad
-// values are refused with their JSON path (exit 2).
+// Issue 24, the volumetric look on the command line: a document with volumetric shading and a key
+// light renders lit frames that differ from the additive ones, `render --from-cache` gives the same
+// bytes as the render from the document (the manifest carries the look), --threads 1 and 2 agree,
+// and a bad look value is refused in one line naming its JSON path, exit 2.
+
 #include "cli_runner.h"
 
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
-#include <QTest>
+#include <QtTest>
 
 namespace {
 
-/// A small moving scene with a keyed camera and every look effect on.
-QJsonObject lookScene()
+constexpr int kFirst = 104;
+constexpr int kLast = 106;
+
+QJsonObject letterS()
 {
-    const QJsonObject look{{"softness", 0.8},
-                           {"exposure", 3},
-                           {"motionBlur", QJsonObject{{"shutterDegrees", 270}, {"samples", 6}}},
-                           {"depthOfField", QJsonObject{{"focusDistance", 4.5}, {"fStop", 0.4}}},
-                           {"glow", QJsonObject{{"threshold", 0.5}, {"radius", 6}, {"intensity", 1.5}}}};
-    const QJsonObject camera{
-        {"position", QJsonArray{0, 0, 5}},
-        {"keys",
-         QJsonArray{
-             QJsonObject{{"frame", 0}, {"position", QJsonArray{-0.5, 0, 5}}, {"target", QJsonArray{0, 0, 0}}},
-             QJsonObject{
-                 {"frame", 6}, {"position", QJsonArray{0.5, 0.2, 4}}, {"target", QJsonArray{0, 0, 0}}}}}};
-    const QJsonObject settings{{"fps", 24},    {"substeps", 2}, {"durationFrames", 8}, {"seed", 3},
-                               {"width", 160}, {"height", 90},  {"look", look},        {"camera", camera}};
-    const QJsonObject source{{"id", 1},
-                             {"name", "ball"},
-                             {"shape", "ball"},
-                             {"center", QJsonArray{0, 0, 0}},
-                             {"radius", 0.4},
-                             {"count", 400},
-                             {"color", QJsonArray{0.9, 0.7, 0.5, 0.5}},
-                             {"size", 0.03},
-                             {"velocity", QJsonArray{1.5, 0.4, -1}},
-                             {"velocityJitter", 1}};
+    return QJsonDocument::fromJson(readAll(example(QStringLiteral("letter-s")))).object();
+}
+
+/// letter-s with `look` merged into settings.look.
+QJsonObject withLook(const QJsonObject& look)
+{
+    QJsonObject json = letterS();
+    QJsonObject settings = json.value(QStringLiteral("settings")).toObject();
+    QJsonObject merged = settings.value(QStringLiteral("look")).toObject();
+    for (auto it = look.begin(); it != look.end(); ++it)
+        merged.insert(it.key(), it.value());
+    settings.insert(QStringLiteral("look"), merged);
+    json.insert(QStringLiteral("settings"), settings);
+    return json;
+}
+
+QJsonObject volumetricLook()
+{
     return QJsonObject{
-        {"format", "keyswarm"}, {"version", 1}, {"settings", settings}, {"sources", QJsonArray{source}}};
+        {"shading", "volumetric"},
+        {"lights", QJsonArray{QJsonObject{{"kind", "directional"}, {"direction", QJsonArray{-1.0, -0.5, -0.5}},
+                                          {"color", QJsonArray{1.0, 0.95, 0.85}}, {"intensity", 2.0}},
+                              QJsonObject{{"kind", "point"}, {"position", QJsonArray{0.0, 1.5, 1.0}},
+                                          {"intensity", 0.5}}}},
+        {"ambient", QJsonArray{0.05, 0.05, 0.08}},
+        {"absorption", 2.0},
+        {"phase", QJsonObject{{"g", 0.3}}},
+        {"emission", 0.1}};
 }
 
 } // namespace
@@ -48,93 +55,83 @@ class TestCliLook : public QObject
 {
     Q_OBJECT
 
+private:
     QTemporaryDir m_tmp;
 
-    QString writeScene(const QString& name, const QJsonObject& scene)
+    QString write(const QString& name, const QJsonObject& json)
     {
         const QString path = m_tmp.filePath(name);
-        writeAll(path, QJsonDocument(scene).toJson());
-        return path;
+        return writeAll(path, QJsonDocument(json).toJson()) ? path : QString();
+    }
+
+    CliResult render(const QStringList& extra)
+    {
+        return runKeyswarm(QStringList{QStringLiteral("render")} + extra);
     }
 
 private slots:
     void initTestCase()
     {
-        QVERIFY2(QFile::exists(keyswarmExe()), qPrintable(QStringLiteral("KEYSWARM_EXE: ") + keyswarmExe()));
+        QVERIFY(QFile::exists(keyswarmExe()));
         QVERIFY(m_tmp.isValid());
     }
 
-    void fromCacheAndThreadsGiveTheSameBytes()
+    void fromCacheIsByteIdentical()
     {
-        const QString file = writeScene("look.keyswarm", lookScene());
-        const QString doc = m_tmp.filePath("doc"), one = m_tmp.filePath("one"),
-                      cache = m_tmp.filePath("cache");
-        const QString frames = QStringLiteral("2-4");
-        CliResult r = runKeyswarm({"render", file, "-o", doc, "--frames", frames, "--ply", "--threads", "5"});
+        const QString doc = write(QStringLiteral("lit.keyswarm"), withLook(volumetricLook()));
+        const QString frames = QStringLiteral("%1-%2").arg(kFirst).arg(kLast);
+        const QString cache = m_tmp.filePath(QStringLiteral("cache"));
+        const QString twoThreads = m_tmp.filePath(QStringLiteral("two"));
+        const QString again = m_tmp.filePath(QStringLiteral("again"));
+        const QString plain = m_tmp.filePath(QStringLiteral("plain"));
+        const QString size = QStringLiteral("160x90");
+        CliResult r = render({doc, "-o", cache, "--size", size, "--frames", frames, "--ply", "--threads", "1"});
         KS_EXPECT_EXIT(r, 0);
-        r = runKeyswarm({"render", file, "-o", one, "--frames", frames, "--threads", "1"});
+        r = render({doc, "-o", twoThreads, "--size", size, "--frames", frames, "--threads", "2"});
         KS_EXPECT_EXIT(r, 0);
-        r = runKeyswarm({"render", "--from-cache", doc, "-o", cache, "--frames", frames, "--threads", "2"});
+        r = render({"--from-cache", cache, "-o", again, "--threads", "2"});
         KS_EXPECT_EXIT(r, 0);
-        for (const char* name : {"frame_0002.png", "frame_0003.png", "frame_0004.png"}) {
-            const QByteArray reference = readAll(QDir(doc).filePath(name));
-            QVERIFY2(!reference.isEmpty(), name);
-            QVERIFY2(readAll(QDir(one).filePath(name)) == reference,
-                     qPrintable(QStringLiteral("1 thread: ") + name));
-            QVERIFY2(readAll(QDir(cache).filePath(name)) == reference,
-                     qPrintable(QStringLiteral("--from-cache: ") + name));
+        const QString plainDoc = write(QStringLiteral("plain.keyswarm"), letterS());
+        r = render({plainDoc, "-o", plain, "--size", size, "--frames", frames});
+        KS_EXPECT_EXIT(r, 0);
+        int compared = 0;
+        for (const QString& name : QDir(cache).entryList({QStringLiteral("*.png")}, QDir::Files)) {
+            const QByteArray lit = readAll(QDir(cache).filePath(name));
+            QVERIFY2(!lit.isEmpty(), qPrintable(name));
+            QVERIFY2(lit == readAll(QDir(twoThreads).filePath(name)), qPrintable(name + " --threads 1 vs 2"));
+            QVERIFY2(lit == readAll(QDir(again).filePath(name)), qPrintable(name + " --from-cache"));
+            QVERIFY2(lit != readAll(QDir(plain).filePath(name)), qPrintable(name + " the look changes the frame"));
+            ++compared;
         }
-        // The effects are on: the same scene without them draws other bytes.
-        QJsonObject plain = lookScene();
-        QJsonObject settings = plain["settings"].toObject();
-        settings["look"] = QJsonObject{{"softness", 0.8}, {"exposure", 3}};
-        plain["settings"] = settings;
-        const QString plainOut = m_tmp.filePath("plain");
-        r = runKeyswarm({"render", writeScene("plain.keyswarm", plain), "-o", plainOut, "--frames", "3-3"});
-        KS_EXPECT_EXIT(r, 0);
-        QVERIFY(readAll(QDir(plainOut).filePath("frame_0003.png")) !=
-                readAll(QDir(doc).filePath("frame_0003.png")));
+        QCOMPARE(compared, kLast - kFirst + 1);
     }
 
-    void badValuesAreRefusedWithTheirPath_data()
+    void badLookIsRefusedWithItsPath_data()
     {
-        QTest::addColumn<QString>("group");
-        QTest::addColumn<QString>("key");
-        QTest::addColumn<double>("value");
-        QTest::newRow("negative shutter") << "motionBlur"
-                                          << "shutterDegrees" << -10.0;
-        QTest::newRow("shutter beyond 720") << "motionBlur"
-                                            << "shutterDegrees" << 721.0;
-        QTest::newRow("one sample") << "motionBlur"
-                                    << "samples" << 1.0;
-        QTest::newRow("negative f-stop") << "depthOfField"
-                                         << "fStop" << -1.0;
-        QTest::newRow("negative focus") << "depthOfField"
-                                        << "focusDistance" << -3.0;
-        QTest::newRow("huge glow radius") << "glow"
-                                          << "radius" << 1e6;
-        QTest::newRow("negative glow intensity") << "glow"
-                                                 << "intensity" << -1.0;
+        QTest::addColumn<QJsonObject>("look");
+        QTest::addColumn<QString>("path");
+        QTest::newRow("g outside (-1, 1)") << QJsonObject{{"phase", QJsonObject{{"g", 1.0}}}}
+                                           << QStringLiteral("settings.look.phase.g");
+        QTest::newRow("NaN intensity")
+            << QJsonObject{{"lights", QJsonArray{QJsonObject{{"kind", "point"}, {"intensity", "NaN"}}}}}
+            << QStringLiteral("settings.look.lights[0].intensity");
+        QJsonArray many;
+        for (int i = 0; i < 1000; ++i)
+            many.append(QJsonObject{{"kind", "directional"}});
+        QTest::newRow("1000 lights") << QJsonObject{{"lights", many}} << QStringLiteral("settings.look.lights");
     }
-    void badValuesAreRefusedWithTheirPath()
+
+    void badLookIsRefusedWithItsPath()
     {
-        QFETCH(QString, group);
-        QFETCH(QString, key);
-        QFETCH(double, value);
-        QJsonObject scene = lookScene();
-        QJsonObject settings = scene["settings"].toObject();
-        QJsonObject look = settings["look"].toObject();
-        QJsonObject g = look[group].toObject();
-        g[key] = value;
-        look[group] = g;
-        settings["look"] = look;
-        scene["settings"] = settings;
-        const QString file = writeScene("bad.keyswarm", scene);
-        const CliResult r = runKeyswarm({"validate", file});
+        QFETCH(QJsonObject, look);
+        QFETCH(QString, path);
+        const QString doc = write(QStringLiteral("bad.keyswarm"), withLook(look));
+        const QString out = m_tmp.filePath(QStringLiteral("bad-out"));
+        const CliResult r = render({doc, "-o", out});
         KS_EXPECT_EXIT(r, 2);
-        const QString path = QStringLiteral("settings.look.%1.%2").arg(group, key);
         QVERIFY2(r.err.contains(path), qPrintable(r.err));
-        QCOMPARE(r.err.trimmed().count('\n'), 0);
+        QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
+        QVERIFY(!QFileInfo::exists(out));
     }
 };
 
