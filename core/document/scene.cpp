@@ -91,6 +91,13 @@ render::RenderSettings renderSettingsOf(const Settings& settings)
     r.absorption = static_cast<float>(settings.absorption);
     r.phaseG = static_cast<float>(settings.phaseG);
     r.emission = static_cast<float>(settings.emission);
+    r.motionBlur.shutterDegrees = static_cast<float>(settings.motionBlurShutter);
+    r.motionBlur.samples = settings.motionBlurSamples;
+    r.depthOfField.focusDistance = static_cast<float>(settings.dofFocusDistance);
+    r.depthOfField.fStop = static_cast<float>(settings.dofFStop);
+    r.glow.threshold = static_cast<float>(settings.glowThreshold);
+    r.glow.radius = static_cast<float>(settings.glowRadius);
+    r.glow.intensity = static_cast<float>(settings.glowIntensity);
     return r;
 }
 

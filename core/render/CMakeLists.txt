@@ -5,13 +5,18 @@ target_sources(keyswarm_core PRIVATE
     camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp
+    depth_of_field.h depth_of_field.cpp
     depth_sort.h depth_sort.cpp
+    exr_passes.h exr_passes.cpp
     exr_writer.h exr_writer.cpp
     export_job.h export_job.cpp
     export_manifest.h export_manifest.cpp
     farm_plan.h farm_plan.cpp
+    glow.h glow.cpp
     light_attenuation.h light_attenuation.cpp
     lights.h
+    look_effects.h look_effects.cpp
+    motion_blur.h motion_blur.cpp
     particle_view.h particle_view.cpp
     ply_reader.h ply_reader.cpp
     ply_writer.h ply_writer.cpp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/look_effects.h"
 #include "render/lights.h"
 
 #include <QString>
@@ -43,6 +44,10 @@ struct RenderSettings
     int attenuationMapSize = 512;
     /// Worker threads; 0 picks the hardware concurrency. The image is identical for any value.
     int threads = 0;
+    /// Look effects (issue 24); their defaults change nothing.
+    MotionBlurSettings motionBlur;
+    DepthOfFieldSettings depthOfField;
+    GlowSettings glow;
 
     bool transparent() const { return background[3] < 1.0f; }
     /// Empty when usable, else a message naming the offending field.

@@ -2,6 +2,7 @@
 
 #include "render/camera.h"
 #include "render/depth_sort.h"
+#include "render/glow.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
 #include "render/volumetric_shading.h"
@@ -99,6 +100,7 @@ private:
     // its sprites as one linear stream instead of missing the cache on every scattered record.
     std::vector<Sprite> m_bandSprites;
     std::size_t m_skipped = 0;
+    Glow m_glow; // look.glow, on the particle layer before the background and the sRGB curve
     VolumetricShader m_shader; // the volumetric look's per-particle radiance
     std::vector<DepthKey> m_depthKeys; // back-to-front order, kept from frame to frame
 };

@@ -1,14 +1,18 @@
 // Case "render_look" (issue 24): the frame's look at 1920x1080 on 1M particles of a formed scene
 // (the "A million particles" template at the end of its gather, frame 60): today's additive
 // splat against the volumetric look with one key light (attenuation map, two sorts, over
-// compositing). Prints seconds per frame (medians) and the process's peak memory.
-// Targets on the 2-core machine: additive <= 0.15 s, volumetric <= 0.6 s, peak <= 1.5 GB.
+// compositing), then that look with 8-sample motion blur, and with depth of field too. Prints
+// seconds per frame (medians) and the process's peak memory.
+// Targets on the 2-core machine: additive <= 0.15 s, volumetric <= 0.6 s, + 8-sample motion blur
+// <= 2 s, peak <= 1.5 GB.
 
 #include "bench_registry.h"
 
 #include "document/scene.h"
 #include "document/scene_builder.h"
 #include "document/templates.h"
+#include "render/depth_of_field.h"
+#include "render/motion_blur.h"
 #include "render/particle_view.h"
 #include "render/splat_renderer.h"
 #include "sim/world.h"
@@ -16,6 +20,7 @@
 #include <QDir>
 #include <QFile>
 
+#include <cmath>
 #include <cstdio>
 
 namespace {
@@ -63,30 +68,58 @@ int runRenderLookBench(const bench::BenchOptions& opts)
     volumetric.ambient = {0.05f, 0.05f, 0.07f};
     volumetric.absorption = 1.0f;
 
-    const auto timeLook = [&](const render::RenderSettings& look, const char* name) {
+    // Motion blur and depth of field run on the particles before the renderer, as ExportJob runs
+    // them (render/motion_blur.h, render/depth_of_field.h), and are timed with it.
+    render::MotionBlur blur;
+    render::DepthOfField lens;
+    const auto drawn = [&](const render::RenderSettings& look, const render::Camera& cam) {
+        const render::ParticleView blurred =
+            blur.expand(view, look.motionBlur, scene.settings.fps, kFormedFrame, cam, {}, opts.threads);
+        return lens.apply(blurred, look.depthOfField, cam, look);
+    };
+    const auto timeLook = [&](const render::RenderSettings& look, const char* name,
+                              const render::Camera& cam) {
         render::SplatRenderer renderer(look);
         QString error;
-        if (renderer.render(view, camera, &error).isNull()) { // warm: buffers sized once
+        if (renderer.render(drawn(look, cam), cam, &error).isNull()) { // warm: buffers sized once
             std::printf("%s: %s\n", name, qPrintable(error));
             return -1.0;
         }
-        const bench::Timing t = bench::medianTiming(opts.repetitions, [&] { renderer.render(view, camera); });
+        const bench::Timing t =
+            bench::medianTiming(opts.repetitions, [&] { renderer.render(drawn(look, cam), cam); });
         std::printf("%-12s %8.3f s per frame  (%.3f s CPU, all threads)\n", name, t.wall, t.cpu);
         return t.wall;
     };
-    const double additiveS = timeLook(additive, "additive");
-    const double volumetricS = timeLook(volumetric, "volumetric");
-    // The motion blur and depth-of-field figures (the other half of issue 24) go beside these.
+    const double additiveS = timeLook(additive, "additive", camera);
+    const double volumetricS = timeLook(volumetric, "volumetric", camera);
+    render::RenderSettings blurred = volumetric;
+    blurred.motionBlur = {180.0f, 8};
+    const double motionBlurS = timeLook(blurred, "+ blur x8", camera);
+    // Depth of field needs a lens: a perspective camera that frames the same view (fov 40).
+    render::Camera lensCamera = camera;
+    if (!lensCamera.view3d) {
+        render::Camera3D eye;
+        eye.target = {scene.settings.viewCenterX, scene.settings.viewCenterY, 0.0};
+        eye.position =
+            eye.target + Eigen::Vector3d(0.0, 0.0, 0.5 * scene.settings.viewHeight / std::tan(0.349066));
+        lensCamera.view3d = eye;
+    }
+    render::RenderSettings focused = blurred;
+    focused.depthOfField = {
+        static_cast<float>((lensCamera.view3d->target - lensCamera.view3d->position).norm()), 2.8f};
+    const double dofS = timeLook(focused, "+ dof", lensCamera);
     const double peak = peakMegabytes();
     std::printf("peak memory %.0f MB (%.0f MB after the simulation, before rendering)\n", peak, simPeak);
-    std::printf("targets: additive <= 0.15 s %s, volumetric <= 0.6 s %s, peak <= 1536 MB %s\n",
+    std::printf("targets: additive <= 0.15 s %s, volumetric <= 0.6 s %s, + 8-sample motion blur <= 2 s %s, "
+                "peak <= 1536 MB %s\n",
                 additiveS <= 0.15 ? "met" : "NOT met", volumetricS <= 0.6 ? "met" : "NOT met",
-                peak <= 1536.0 ? "met" : "NOT met");
+                motionBlurS <= 2.0 ? "met" : "NOT met", peak <= 1536.0 ? "met" : "NOT met");
     std::printf("{\"bench\":\"render_look\",\"n\":%zu,\"width\":%d,\"height\":%d,\"threads\":%d,"
-                "\"additive_s\":%.4f,\"volumetric_s\":%.4f,\"peak_mb\":%.0f,\"load_average\":%.2f}\n",
-                view.count, camera.width, camera.height, opts.threads, additiveS, volumetricS, peak,
-                bench::loadAverage());
-    return additiveS < 0.0 || volumetricS < 0.0 ? 1 : 0;
+                "\"additive_s\":%.4f,\"volumetric_s\":%.4f,\"motion_blur_s\":%.4f,\"dof_s\":%.4f,"
+                "\"peak_mb\":%.0f,\"load_average\":%.2f}\n",
+                view.count, camera.width, camera.height, opts.threads, additiveS, volumetricS, motionBlurS,
+                dofS, peak, bench::loadAverage());
+    return additiveS < 0.0 || volumetricS < 0.0 || motionBlurS < 0.0 ? 1 : 0;
 }
 
 } // namespace

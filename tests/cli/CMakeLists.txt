@@ -92,3 +92,12 @@ keyswarm_add_test(test_cli_look
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_look keyswarm)
+
+# Issue 24: motion blur, depth of field and glow end to end (from-cache and thread-count identity,
+# refusals).
+keyswarm_add_test(test_cli_look_effects
+    SOURCES test_cli_look_effects.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_look_effects keyswarm)
