@@ -10,6 +10,9 @@
 #include "document/fields/obstacle_fields.h"
 #include "document/fields/shape_fields.h"
 #include "document/fields/source_fields.h"
+#include "canvas_tools/bezier_painter.h"
+#include "canvas_tools/node_tool.h"
+#include "canvas_tools/pen_tool.h"
 #include "item_ref.h"
 #include "mesh_outline.h"
 
@@ -25,6 +28,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -34,7 +38,6 @@ namespace {
 
 constexpr double kCloseRadiusPx = 8.0; // clicking this near the first vertex closes a polygon
 constexpr double kGrabRadiusPx = 6.0;  // vertex handles
-constexpr int kEllipseSegments = 48;
 constexpr double kRotateHandlePx = 28.0; // the rotate handle sits this far above the bounds
 constexpr double kRotateSnapDegrees = 15.0;
 
@@ -90,18 +93,6 @@ geometry::Ring ringOf(const std::vector<QPointF>& points, bool counterClockwise)
     return ring;
 }
 
-double distanceToSegment(QPointF p, QPointF a, QPointF b, double* along = nullptr)
-{
-    const QPointF ab = b - a;
-    const double len2 = QPointF::dotProduct(ab, ab);
-    double t = len2 > 0.0 ? QPointF::dotProduct(p - a, ab) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    if (along)
-        *along = t;
-    const QPointF q = a + t * ab;
-    return std::hypot(p.x() - q.x(), p.y() - q.y());
-}
-
 /// The circle or rectangle a source emits from (scene units); empty for Points / shape sources.
 std::optional<QRectF> sourceRegion(const doc::Source& src, bool* round)
 {
@@ -141,6 +132,16 @@ void Canvas::setTool(Tool tool)
     cancelDraft();
     const bool changed = tool != m_tool;
     m_tool = tool;
+    if (changed || !m_activeTool) {
+        if (m_activeTool)
+            m_activeTool->cancel();
+        m_activeTool.reset();
+        if (tool == Tool::Pen)
+            m_activeTool = std::make_unique<PenTool>(static_cast<ToolHost&>(*this));
+        else if (tool == Tool::Nodes)
+            m_activeTool = std::make_unique<NodeTool>(static_cast<ToolHost&>(*this));
+        overlayChanged();
+    }
     setCursor(tool == Tool::Select ? Qt::ArrowCursor : Qt::CrossCursor);
     if (changed)
         emit toolChanged(tool);
@@ -328,6 +329,8 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
         m_other.reset();
         m_focusKeyframe.reset();
         cancelDraft();
+        if (m_activeTool)
+            m_activeTool->cancel();
         rebuild();
         fitFrame();
         emit shapeSelected(m_selected);
@@ -366,16 +369,23 @@ void Canvas::rebuild()
         const doc::Shape& shape = scene.shapes[i];
         QPainterPath path;
         try {
-            const doc::ResolvedShape resolved = doc::resolveShape(scene, i, m_assetDir);
+            if (shape.origin == doc::ShapeOrigin::Drawn && !shape.placement.fit) {
+                // Curves as curves (the target is their flattening, too fine to see).
+                m_paths.insert(shape.id, placementOf(shape.id).map(painterPath(shape.paths)));
+            }
+            const doc::ResolvedShape resolved = m_paths.contains(shape.id) ? doc::ResolvedShape{}
+                                                                             : doc::resolveShape(scene, i, m_assetDir);
             // A mesh shows its projection onto the drawing plane (its bounds when too large).
             if (resolved.mesh)
                 path = projectedMeshPath(*resolved.mesh);
-            if (path.isEmpty())
+            if (m_paths.contains(shape.id))
+                path = m_paths.value(shape.id);
+            else if (path.isEmpty())
                 path = pathOf(resolved.shape);
         } catch (const doc::DocumentError& e) {
-            // Drawn shapes still show their raw outline so a bad polygon can be fixed by hand.
+            // Drawn shapes still show their raw outline so a bad path can be fixed by hand.
             if (shape.origin == doc::ShapeOrigin::Drawn)
-                path = placementOf(shape.id).map(pathOf(shape.polygons));
+                path = placementOf(shape.id).map(painterPath(shape.paths));
         }
         m_paths.insert(shape.id, path);
         const bool selected = m_selected == shape.id;
@@ -390,24 +400,19 @@ void Canvas::rebuild()
 
     drawRegions(pal);
 
-    // Vertex handles of the selected drawn shape.
-    if (m_selected) {
+    // Node handles of the selected drawn shape (the node tool draws its own, with curve handles).
+    if (m_selected && m_tool != Tool::Nodes) {
         const doc::Shape* shape = scene.findShape(*m_selected);
         if (shape && shape->origin == doc::ShapeOrigin::Drawn) {
             const QTransform t = placementOf(shape->id);
             QPen pen(pal.highlight().color(), 0);
-            for (const auto& part : shape->polygons.parts) {
-                std::vector<const geometry::Ring*> rings{&part.outer};
-                for (const auto& hole : part.holes)
-                    rings.push_back(&hole);
-                for (const geometry::Ring* ring : rings) {
-                    for (const auto& p : ring->points) {
-                        const QPointF at = t.map(QPointF(p.x(), p.y()));
-                        auto* handle = m_scene->addRect(QRectF(-4, -4, 8, 8), pen, pal.base());
-                        handle->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-                        handle->setPos(at);
-                        handle->setZValue(10);
-                    }
+            for (const auto& path : shape->paths.paths) {
+                for (const auto& n : path.nodes) {
+                    const QPointF at = t.map(QPointF(n.p.x(), n.p.y()));
+                    auto* handle = m_scene->addRect(QRectF(-4, -4, 8, 8), pen, pal.base());
+                    handle->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+                    handle->setPos(at);
+                    handle->setZValue(10);
                 }
             }
         }
@@ -432,6 +437,47 @@ void Canvas::rebuild()
     }
     if (!m_draft.empty())
         updateDraft(m_lastDrag);
+    m_overlay.clear(); // cleared with the scene
+    overlayChanged();
+}
+
+void Canvas::overlayChanged()
+{
+    for (QGraphicsItem* item : m_overlay) {
+        m_scene->removeItem(item);
+        delete item;
+    }
+    m_overlay.clear();
+    if (!m_activeTool)
+        return;
+    const QList<QGraphicsItem*> before = m_scene->items();
+    const QSet<QGraphicsItem*> old(before.begin(), before.end());
+    m_activeTool->drawOverlay(m_scene);
+    for (QGraphicsItem* item : m_scene->items()) {
+        if (!old.contains(item) && !item->parentItem())
+            m_overlay.push_back(item);
+    }
+}
+
+QPointF Canvas::sceneAt(QPointF widgetPos) const
+{
+    return mapToScene(widgetPos.toPoint());
+}
+
+QPointF Canvas::widgetAt(QPointF scenePos) const
+{
+    return mapFromScene(scenePos);
+}
+
+bool Canvas::pushCommand(QUndoCommand* command)
+{
+    try {
+        m_document->undoStack()->push(command);
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
 }
 
 QTransform Canvas::placementOf(std::uint32_t shapeId) const
@@ -468,15 +514,12 @@ std::optional<Canvas::VertexRef> Canvas::vertexAt(QPointF scenePos) const
         return std::nullopt;
     const QTransform t = placementOf(shape->id);
     const double grab = pixelsToUnits(kGrabRadiusPx);
-    for (int pi = 0; pi < static_cast<int>(shape->polygons.parts.size()); ++pi) {
-        const auto& part = shape->polygons.parts[pi];
-        for (int ri = 0; ri <= static_cast<int>(part.holes.size()); ++ri) {
-            const geometry::Ring& ring = ri == 0 ? part.outer : part.holes[ri - 1];
-            for (int vi = 0; vi < static_cast<int>(ring.points.size()); ++vi) {
-                const QPointF at = t.map(QPointF(ring.points[vi].x(), ring.points[vi].y()));
-                if (std::hypot(at.x() - scenePos.x(), at.y() - scenePos.y()) <= grab)
-                    return VertexRef{pi, ri, vi};
-            }
+    for (int pi = 0; pi < static_cast<int>(shape->paths.paths.size()); ++pi) {
+        const auto& nodes = shape->paths.paths[pi].nodes;
+        for (int ni = 0; ni < static_cast<int>(nodes.size()); ++ni) {
+            const QPointF at = t.map(QPointF(nodes[ni].p.x(), nodes[ni].p.y()));
+            if (std::hypot(at.x() - scenePos.x(), at.y() - scenePos.y()) <= grab)
+                return VertexRef{pi, ni};
         }
     }
     return std::nullopt;
@@ -496,13 +539,24 @@ void Canvas::addDrawnShape(const std::vector<QPointF>& points, const QString& na
     shape.id = m_document->scene().nextId();
     shape.name = numberedName(m_document->scene(), doc::ItemKind::Shape, name).toStdString(); // "polygon 2"
     shape.origin = doc::ShapeOrigin::Drawn;
-    geometry::PolygonWithHoles part;
-    part.outer = ringOf(points, true);
-    shape.polygons.parts.push_back(part);
-    if (geometry::area(shape.polygons) <= 0.0) {
+    geometry::Shape polygon;
+    polygon.parts.push_back(geometry::PolygonWithHoles{ringOf(points, true), {}});
+    if (geometry::area(polygon) <= 0.0) {
         emit editRejected(tr("The shape has no area."));
         return;
     }
+    shape.paths = geometry::pathsFrom(polygon);
+    push(new doc::AddShape(m_document, shape));
+    selectShape(shape.id);
+}
+
+void Canvas::addDrawnPath(const geometry::BezierPath& path, const QString& name)
+{
+    doc::Shape shape;
+    shape.id = m_document->scene().nextId();
+    shape.name = numberedName(m_document->scene(), doc::ItemKind::Shape, name).toStdString();
+    shape.origin = doc::ShapeOrigin::Drawn;
+    shape.paths.paths.push_back(path);
     push(new doc::AddShape(m_document, shape));
     selectShape(shape.id);
 }
@@ -520,19 +574,32 @@ void Canvas::finishPolygon(bool asHole)
             for (QPointF& p : points)
                 p = inverse.map(p);
             doc::Shape edited = *shape;
-            for (auto& part : edited.polygons.parts) {
-                QPolygonF outer;
-                for (const auto& q : part.outer.points)
-                    outer << QPointF(q.x(), q.y());
-                if (outer.containsPoint(points.front(), Qt::OddEvenFill)) {
-                    part.holes.push_back(ringOf(points, false));
-                    try {
-                        push(new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
-                    } catch (const doc::DocumentError& e) {
-                        emit editRejected(QString::fromStdString(e.what()));
-                    }
-                    return;
+            // The hole turns against the smallest path around its first point, so it cuts under
+            // nonzero as under even-odd.
+            const double tolerance = geometry::flatnessFor(edited.paths);
+            double smallest = std::numeric_limits<double>::infinity();
+            std::optional<bool> aroundTurnsLeft;
+            for (const auto& path : edited.paths.paths) {
+                const geometry::Ring ring{geometry::flatten(path, tolerance)};
+                QPolygonF poly;
+                for (const auto& q : ring.points)
+                    poly << QPointF(q.x(), q.y());
+                const double a = geometry::signedArea(ring);
+                if (poly.containsPoint(points.front(), Qt::OddEvenFill) && std::abs(a) < smallest) {
+                    smallest = std::abs(a);
+                    aroundTurnsLeft = a > 0.0;
                 }
+            }
+            if (aroundTurnsLeft) {
+                geometry::Shape hole;
+                hole.parts.push_back(geometry::PolygonWithHoles{ringOf(points, !*aroundTurnsLeft), {}});
+                edited.paths.paths.push_back(geometry::pathsFrom(hole).paths.front());
+                try {
+                    push(new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
+                } catch (const doc::DocumentError& e) {
+                    emit editRejected(QString::fromStdString(e.what()));
+                }
+                return;
             }
             emit editRejected(tr("A hole must start inside the selected shape."));
             return;
@@ -588,6 +655,11 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         m_dragStart = p;
         m_lastDrag = event->position();
         return;
+    }
+    if (m_activeTool) {
+        setFocus();
+        if (m_activeTool->mousePress(event))
+            return;
     }
     if (event->button() != Qt::LeftButton) {
         QGraphicsView::mousePressEvent(event);
@@ -682,6 +754,9 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         m_dragStart = p;
         updateDraft(p);
         return;
+    case Tool::Pen:
+    case Tool::Nodes:
+        return;
     case Tool::Text: {
         if (m_text.trimmed().isEmpty()) {
             emit editRejected(tr("The text tool needs some text."));
@@ -725,15 +800,17 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
         verticalScrollBar()->setValue(verticalScrollBar()->value() - static_cast<int>(delta.y()));
         return;
     }
+    if (m_activeTool && !(event->buttons() & Qt::MiddleButton) && m_activeTool->mouseMove(event))
+        return;
     if (m_dragHandle) {
         dragHandle(p, event->modifiers() & Qt::ShiftModifier);
         return;
     }
     if (m_dragVertex && m_selected) {
         const QPointF local = placementOf(*m_selected).inverted().map(p);
-        m_gesture.push(new doc::MoveVertex(m_document, *m_selected, m_dragVertex->part, m_dragVertex->ring,
-                                           m_dragVertex->vertex, geometry::Point(local.x(), local.y())),
-                       tr("Move vertex"));
+        m_gesture.push(new doc::MoveNode(m_document, *m_selected, m_dragVertex->path, m_dragVertex->node,
+                                         geometry::Point(local.x(), local.y())),
+                       tr("Move node"));
         return;
     }
     if (m_movingShape && m_selected && m_dragStart) {
@@ -751,6 +828,8 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
 
 void Canvas::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_activeTool && m_activeTool->mouseRelease(event))
+        return;
     const QPointF p = mapToScene(event->position().toPoint());
     if (event->button() == Qt::LeftButton && (m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) &&
         m_dragStart) {
@@ -758,17 +837,12 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         cancelDraft();
         if (r.width() < pixelsToUnits(3) || r.height() < pixelsToUnits(3))
             return;
-        std::vector<QPointF> points;
         if (m_tool == Tool::Rectangle) {
-            points = {r.bottomLeft(), r.bottomRight(), r.topRight(), r.topLeft()};
-            addDrawnShape(points, tr("rectangle"));
+            addDrawnShape({r.bottomLeft(), r.bottomRight(), r.topRight(), r.topLeft()}, tr("rectangle"));
         } else {
-            for (int i = 0; i < kEllipseSegments; ++i) {
-                const double a = 2.0 * std::numbers::pi * i / kEllipseSegments;
-                points.emplace_back(r.center().x() + r.width() / 2 * std::cos(a),
-                                    r.center().y() + r.height() / 2 * std::sin(a));
-            }
-            addDrawnShape(points, tr("ellipse"));
+            // Four exact cubic arcs, not a polygon: the outline stays round at any zoom.
+            addDrawnPath(geometry::ellipsePath({r.center().x(), r.center().y()}, r.width() / 2, r.height() / 2),
+                         tr("ellipse"));
         }
         return;
     }
@@ -823,41 +897,32 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
 
 void Canvas::mouseDoubleClickEvent(QMouseEvent* event)
 {
+    if (m_activeTool && m_activeTool->mouseDoubleClick(event))
+        return;
     if (m_tool != Tool::Select || !m_selected)
         return;
     const doc::Shape* shape = m_document->scene().findShape(*m_selected);
     if (!shape || shape->origin != doc::ShapeOrigin::Drawn)
         return;
-    // Insert a vertex on the nearest edge of the selected drawn shape.
+    // Insert a node exactly where the nearest segment of the selected drawn shape passes (a de
+    // Casteljau split: the curve does not change).
     const QTransform t = placementOf(shape->id);
-    const QPointF p = mapToScene(event->position().toPoint());
-    const QPointF local = t.inverted().map(p);
-    doc::Shape edited = *shape;
+    const QPointF local = t.inverted().map(mapToScene(event->position().toPoint()));
     double best = pixelsToUnits(kGrabRadiusPx) / std::max(1e-12, shape->placement.scale);
-    geometry::Ring* bestRing = nullptr;
-    std::size_t bestIndex = 0;
-    for (auto& part : edited.polygons.parts) {
-        std::vector<geometry::Ring*> rings{&part.outer};
-        for (auto& hole : part.holes)
-            rings.push_back(&hole);
-        for (geometry::Ring* ring : rings) {
-            const std::size_t n = ring->points.size();
-            for (std::size_t i = 0; i < n; ++i) {
-                const auto& a = ring->points[i];
-                const auto& b = ring->points[(i + 1) % n];
-                const double d = distanceToSegment(local, QPointF(a.x(), a.y()), QPointF(b.x(), b.y()));
-                if (d < best) {
-                    best = d;
-                    bestRing = ring;
-                    bestIndex = i + 1;
-                }
-            }
+    int bestPath = -1;
+    geometry::SegmentHit hit;
+    for (int pi = 0; pi < static_cast<int>(shape->paths.paths.size()); ++pi) {
+        const geometry::SegmentHit h = geometry::nearestOnPath(shape->paths.paths[pi], {local.x(), local.y()});
+        if (h.segment >= 0 && h.distance < best) {
+            best = h.distance;
+            bestPath = pi;
+            hit = h;
         }
     }
-    if (!bestRing)
+    if (bestPath < 0)
         return;
-    bestRing->points.insert(bestRing->points.begin() + static_cast<std::ptrdiff_t>(bestIndex),
-                            geometry::Point(local.x(), local.y()));
+    doc::Shape edited = *shape;
+    geometry::splitSegment(edited.paths.paths[bestPath], hit.segment, hit.t);
     try {
         push(new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
     } catch (const doc::DocumentError& e) {
@@ -867,6 +932,8 @@ void Canvas::mouseDoubleClickEvent(QMouseEvent* event)
 
 void Canvas::keyPressEvent(QKeyEvent* event)
 {
+    if (m_activeTool && m_activeTool->keyPress(event))
+        return;
     switch (event->key()) {
     case Qt::Key_Return:
     case Qt::Key_Enter:
@@ -895,13 +962,12 @@ void Canvas::keyPressEvent(QKeyEvent* event)
         const QPointF p = mapToScene(mapFromGlobal(QCursor::pos()));
         if (auto v = vertexAt(p)) {
             doc::Shape edited = *m_document->scene().findShape(*m_selected);
-            auto& part = edited.polygons.parts[v->part];
-            geometry::Ring& ring = v->ring == 0 ? part.outer : part.holes[v->ring - 1];
-            if (ring.points.size() <= 3) {
-                emit editRejected(tr("A ring needs at least three vertices."));
+            auto& nodes = edited.paths.paths[v->path].nodes;
+            if (nodes.size() <= 2) {
+                emit editRejected(tr("A path needs at least two nodes."));
                 return;
             }
-            ring.points.erase(ring.points.begin() + v->vertex);
+            nodes.erase(nodes.begin() + v->node);
             try {
                 push(
                     new doc::ReplaceItem(m_document, edited, tr("Edit shape")));
@@ -929,6 +995,10 @@ bool Canvas::event(QEvent* event)
     // key instead of the window's Edit > Delete (which would remove the whole shape).
     if (event->type() == QEvent::ShortcutOverride) {
         const auto* key = static_cast<QKeyEvent*>(event);
+        if (m_activeTool && m_activeTool->wantsKey(key)) {
+            event->accept();
+            return true;
+        }
         if ((key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace) && m_selected &&
             vertexAt(mapToScene(mapFromGlobal(QCursor::pos())))) {
             event->accept();

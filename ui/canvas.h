@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/fields/field.h"
 #include "document/scene.h"
+#include "canvas_tools/canvas_tool.h"
 #include "undo_gesture.h"
 
 #include <QDir>
@@ -12,6 +13,7 @@
 #include <QHash>
 #include <QPainterPath>
 #include <QPointer>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -41,7 +43,10 @@ namespace ks::ui {
 /// The selection wins over what is drawn on top of it: its handles first, then its body (a press
 /// that never becomes a drag picks the topmost item). The one-shot tools (text, obstacle, ball and
 /// box source) hand back to Select after placing, unless Shift is held; Escape always does.
-class Canvas : public QGraphicsView
+/// Drawn shapes are Bézier paths, drawn as curves. The pen and node tools are classes of their own
+/// (canvas_tools/); while one is active the canvas hands it the mouse and key events and draws its
+/// overlay (the ToolHost it implements is all a tool sees of the canvas).
+class Canvas : public QGraphicsView, private ToolHost
 {
     Q_OBJECT
 public:
@@ -55,6 +60,8 @@ public:
         Obstacle,
         SourceBall, ///< drag from the centre: a ball source of that radius
         SourceBox,  ///< drag a rectangle: a box (flat rectangle) source filling it
+        Pen,        ///< Bézier pen (canvas_tools/pen_tool.h)
+        Nodes,      ///< node editing of the selected drawn shape (canvas_tools/node_tool.h)
     };
     /// What the select tool picked: a shape, a source region or an obstacle.
     struct Selection
@@ -79,6 +86,8 @@ public:
 
     void setTool(Tool tool);
     Tool tool() const { return m_tool; }
+    /// The active tool object of the pen and node tools (nullptr for the others).
+    CanvasTool* activeTool() const { return m_activeTool.get(); }
     /// What the text tool places: the string, a system font family and the cap height in scene units.
     void setTextOptions(const QString& text, const QString& family, double size);
     /// Folder that relative assets resolve against (the document's, or the examples').
@@ -148,10 +157,25 @@ protected:
 private:
     struct VertexRef
     {
-        int part = -1;
-        int ring = -1; // 0 = outer, h + 1 = hole h
-        int vertex = -1;
+        int path = -1;
+        int node = -1;
     };
+    // ToolHost
+    doc::Document* document() const override { return m_document; }
+    QPointF sceneAt(QPointF widgetPos) const override;
+    QPointF widgetAt(QPointF scenePos) const override;
+    double unitsPerPixel() const override { return pixelsToUnits(1.0); }
+    std::optional<std::uint32_t> selectedShapeId() const override { return m_selected; }
+    void selectShapeId(std::optional<std::uint32_t> id) override { selectShape(id); }
+    std::optional<std::uint32_t> shapeUnder(QPointF scenePos) const override { return shapeAt(scenePos); }
+    QTransform placementTransform(std::uint32_t shapeId) const override { return placementOf(shapeId); }
+    bool pushCommand(QUndoCommand* command) override;
+    void reject(const QString& text) override { emit editRejected(text); }
+    void say(const QString& text) override { emit message(text); }
+    void overlayChanged() override;
+    void toolFinished() override { setTool(Tool::Select); }
+    QPalette toolPalette() const override { return palette(); }
+
     void rebuild();
     void repick();
     void onChanged(const doc::ChangeEvent& event);
@@ -162,6 +186,7 @@ private:
     void cancelDraft();
     void updateDraft(QPointF cursor);
     void addDrawnShape(const std::vector<QPointF>& points, const QString& name);
+    void addDrawnPath(const geometry::BezierPath& path, const QString& name);
     bool push(QUndoCommand* command);
     std::optional<std::uint32_t> shapeAt(QPointF scenePos) const;
     std::optional<Selection> itemAt(QPointF scenePos) const;
@@ -216,6 +241,9 @@ private:
     doc::Placement m_pressPlacement;
     std::optional<doc::Item> m_pressItem; // the dragged item as it was at the press
     UndoGesture m_gesture;
+
+    std::unique_ptr<CanvasTool> m_activeTool;
+    std::vector<QGraphicsItem*> m_overlay; // the active tool's items in the scene
 
     bool m_showDestinations = false;
     std::vector<QPointF> m_destFrom, m_destTo;

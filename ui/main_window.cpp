@@ -500,6 +500,8 @@ void MainWindow::createActions()
     };
     tool("actionToolSelect", tr("Se&lect"), QKeySequence(Qt::Key_V), Canvas::Tool::Select)->setChecked(true);
     tool("actionToolPolygon", tr("&Polygon"), QKeySequence(Qt::Key_P), Canvas::Tool::Polygon);
+    tool("actionToolPen", tr("Pe&n"), QKeySequence(Qt::Key_N), Canvas::Tool::Pen);
+    tool("actionToolNodes", tr("E&dit Nodes"), QKeySequence(Qt::Key_A), Canvas::Tool::Nodes);
     tool("actionToolRectangle", tr("&Rectangle"), QKeySequence(Qt::Key_R), Canvas::Tool::Rectangle);
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);

@@ -18,6 +18,10 @@ add_library(keyswarm_ui STATIC
     wheel_guard.h wheel_guard.cpp
     number_format.h number_format.cpp
     canvas.h canvas.cpp
+    canvas_tools/canvas_tool.h
+    canvas_tools/bezier_painter.h canvas_tools/bezier_painter.cpp
+    canvas_tools/pen_tool.h canvas_tools/pen_tool.cpp
+    canvas_tools/node_tool.h canvas_tools/node_tool.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     field_editor.h field_editor.cpp

@@ -4,6 +4,7 @@
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/settings_fields.h"
+#include "document/fields/shape_fields.h"
 #include "document/fields/source_fields.h"
 #include "document/json_reading.h"
 #include "document/scene_format.h"
@@ -131,11 +132,41 @@ QJsonObject migrateV1ToV2(QJsonObject root)
     return root;
 }
 
+QJsonObject migrateV2ToV3(QJsonObject root)
+{
+    // Drawn shapes' polygons become corner paths, one per ring; with holes the fill rule is
+    // even-odd, so the area is the polygons' whichever way their rings turn. The polygons are
+    // checked first with version 2's messages (shapes[0].polygons[0].outer: ...).
+    const QString shapesKey = L(root_keys::kShapes);
+    const QString polygonsKey = QStringLiteral("polygons");
+    if (root.value(shapesKey).isArray()) {
+        QJsonArray shapes = root.value(shapesKey).toArray();
+        for (qsizetype i = 0; i < shapes.size(); ++i) {
+            if (!shapes[i].isObject())
+                continue;
+            QJsonObject o = shapes[i].toObject();
+            if (o.value(L(shape_fields::origin.info.key)) != QJsonValue(L("drawn")) || !o.contains(polygonsKey) ||
+                o.contains(L(shape_fields::paths.info.key)))
+                continue;
+            const QString where = pathOf(pathAt(shapesKey, i), polygonsKey);
+            Shape converted;
+            converted.paths = geometry::pathsFrom(shape_fields::readLegacyPolygons(o.take(polygonsKey), where));
+            o.insert(L(shape_fields::paths.info.key), shape_fields::paths.write(converted));
+            if (converted.paths.rule == geometry::FillRule::EvenOdd)
+                o.insert(L(shape_fields::fillRule.info.key), L("evenOdd"));
+            shapes[i] = o;
+        }
+        root.insert(shapesKey, shapes);
+    }
+    root.insert(L(root_keys::kVersion), kVersion3);
+    return root;
+}
+
 QJsonObject migrateToCurrent(QJsonObject root)
 {
     using Migration = QJsonObject (*)(QJsonObject);
     // Index v holds the migration from version v to v + 1, in order.
-    static constexpr Migration kMigrations[] = {&migrateV0ToV1, &migrateV1ToV2};
+    static constexpr Migration kMigrations[] = {&migrateV0ToV1, &migrateV1ToV2, &migrateV2ToV3};
     static_assert(std::size(kMigrations) == kCurrentVersion, "one migration per older version");
 
     const QJsonValue v = root.value(L(root_keys::kVersion));

@@ -18,4 +18,9 @@ QJsonObject migrateV0ToV1(QJsonObject root);
 /// obstacles, plausibility off, no morph. "version" becomes 2.
 QJsonObject migrateV1ToV2(QJsonObject root);
 
+/// v2 -> v3: a drawn shape's polygons become paths of corner nodes, one path per ring, with the
+/// even-odd fill rule when there are holes, so the shape fills the same area (and, having no
+/// curves, gives exactly the polygons back: the same target). "version" becomes 3.
+QJsonObject migrateV2ToV3(QJsonObject root);
+
 } // namespace ks::doc

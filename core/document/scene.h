@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/assignment.h"
+#include "geometry/bezier_path.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
@@ -68,7 +69,7 @@ struct Asset
 };
 
 enum class ShapeOrigin {
-    Drawn, ///< polygons drawn in the editor, in scene units before placement
+    Drawn, ///< Bézier paths drawn in the editor, in scene units before placement
     Text,  ///< glyph outlines of a string in a font
     Svg,   ///< the filled area of an SVG document
     Image, ///< a thresholded image: contours as a shape, pixels as targets with their colours
@@ -150,7 +151,7 @@ struct Shape
     std::uint32_t id = 0;
     std::string name;
     ShapeOrigin origin = ShapeOrigin::Drawn;
-    geometry::Shape polygons; ///< Drawn
+    geometry::BezierShape paths; ///< Drawn: the paths and their fill rule
     TextOrigin text;          ///< Text
     Asset asset;              ///< Svg, Image, Mesh: the file or embedded bytes
     bool outlineStrokes = true; ///< Svg: strokes count as area (else stroke-only elements are left out)

@@ -495,8 +495,8 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     try {
         switch (s.origin) {
         case ShapeOrigin::Drawn:
-            where = pathOf(p, shape_fields::polygons.info);
-            out.shape = geometry::normalized(s.polygons);
+            where = pathOf(p, shape_fields::paths.info);
+            out.shape = geometry::fillOf(s.paths);
             break;
         case ShapeOrigin::Text: {
             where = groupPathOf(p, shape_fields::text.info);

@@ -61,6 +61,13 @@ inline EnumNames<geometry::MeshFill> meshFillNames()
     return kNames;
 }
 
+inline EnumNames<geometry::FillRule> fillRuleNames()
+{
+    static constexpr std::pair<const char*, geometry::FillRule> kNames[] = {{"nonzero", geometry::FillRule::NonZero},
+            {"evenOdd", geometry::FillRule::EvenOdd}};
+    return kNames;
+}
+
 inline EnumNames<ImageChannel> channelNames()
 {
     static constexpr std::pair<const char*, ImageChannel> kNames[] = {{"alpha", ImageChannel::Alpha}, {"luminance", ImageChannel::Luminance},

@@ -11,8 +11,9 @@ enum FormatVersion : int {
     kVersion0 = 0, ///< pre-release: times in seconds ("activationSeconds", ...), no "view"
     kVersion1 = 1, ///< times in frames on the step grid
     kVersion2 = 2, ///< adds obstacles, keyframe plausibility, target morphFrom / morph (issue 6)
+    kVersion3 = 3, ///< drawn shapes hold Bézier paths and a fill rule instead of polygons (issue 26)
 };
-inline constexpr int kCurrentVersion = kVersion2;
+inline constexpr int kCurrentVersion = kVersion3;
 
 /// The top-level keys of a document (each item's own keys are in fields/).
 namespace root_keys {

@@ -274,7 +274,7 @@ Scene sandPoursIntoShape(const TemplateOptions& options)
     Shape target;
     target.id = kShapeId;
     target.name = "star";
-    target.polygons = star(0.0, -0.2, 0.7, 0.3);
+    target.paths = geometry::pathsFrom(star(0.0, -0.2, 0.7, 0.3));
     scene.shapes.push_back(target);
 
     Keyframe settle =
@@ -360,12 +360,12 @@ Scene morphAToB(const TemplateOptions& options)
     Shape square;
     square.id = kShapeId;
     square.name = "A: square";
-    square.polygons = polygon({{-1.45, -0.55}, {-0.35, -0.55}, {-0.35, 0.55}, {-1.45, 0.55}});
+    square.paths = geometry::pathsFrom(polygon({{-1.45, -0.55}, {-0.35, -0.55}, {-0.35, 0.55}, {-1.45, 0.55}}));
     scene.shapes.push_back(square);
     Shape triangle;
     triangle.id = kSecondShapeId;
     triangle.name = "B: triangle";
-    triangle.polygons = polygon({{0.3, -0.55}, {1.5, -0.55}, {0.9, 0.6}});
+    triangle.paths = geometry::pathsFrom(polygon({{0.3, -0.55}, {1.5, -0.55}, {0.9, 0.6}}));
     scene.shapes.push_back(triangle);
 
     Source smoke;
@@ -437,7 +437,7 @@ Scene millionParticles(const TemplateOptions& options)
     Shape target;
     target.id = kShapeId;
     target.name = "ring";
-    target.polygons = ring(0.0, 0.0, 0.8, 0.5, 128);
+    target.paths = geometry::pathsFrom(ring(0.0, 0.0, 0.8, 0.5, 128));
     scene.shapes.push_back(target);
 
     Keyframe gather = keyframe(kTemplateFormKeyframe, "gather into the ring", sim::KeyframeKind::Position, 12, 60);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace ks::geometry {
 
@@ -69,6 +70,17 @@ Shape nestInOrder(const BezierShape& shape)
     return out;
 }
 
+/// How many line pieces flatten() cuts segment s into for `tolerance`.
+int piecesOf(const CubicSegment& s, double tolerance)
+{
+    if (s.straight)
+        return 1;
+    const double m = std::max((s.p0 - 2.0 * s.p1 + s.p2).norm(), (s.p1 - 2.0 * s.p2 + s.p3).norm());
+    const double want = tolerance > 0.0 ? std::ceil(std::sqrt(0.75 * m / tolerance)) : kMaxPiecesPerSegment;
+    return std::isfinite(want) ? std::clamp(static_cast<int>(std::min(want, 1e6)), 1, kMaxPiecesPerSegment)
+                               : kMaxPiecesPerSegment;
+}
+
 Point lerp(const Point& a, const Point& b, double t)
 {
     return a + t * (b - a);
@@ -116,12 +128,7 @@ std::vector<Point> flatten(const BezierPath& path, double tolerance)
     for (int i = 0; i < count; ++i) {
         const CubicSegment s = segment(path, i);
         out.push_back(s.p0);
-        if (s.straight)
-            continue;
-        const double m = std::max((s.p0 - 2.0 * s.p1 + s.p2).norm(), (s.p1 - 2.0 * s.p2 + s.p3).norm());
-        const double want = tolerance > 0.0 ? std::ceil(std::sqrt(0.75 * m / tolerance)) : kMaxPiecesPerSegment;
-        const int pieces = std::isfinite(want) ? std::clamp(static_cast<int>(std::min(want, 1e6)), 1, kMaxPiecesPerSegment)
-                                               : kMaxPiecesPerSegment;
+        const int pieces = piecesOf(s, tolerance);
         for (int k = 1; k < pieces; ++k)
             out.push_back(pointAt(s, static_cast<double>(k) / pieces));
     }
@@ -173,6 +180,14 @@ Shape fillOf(const BezierShape& shape)
         }
     }
     const double tolerance = flatnessFor(shape);
+    // Bound the flattened size before making it: the union refuses more anyway.
+    std::size_t pieces = 0;
+    for (const BezierPath& path : shape.paths) {
+        for (int i = 0, n = segmentCount(path); i < n; ++i)
+            pieces += static_cast<std::size_t>(piecesOf(segment(path, i), tolerance));
+        if (pieces > kMaxUnionSegments)
+            throw ShapeError("the curves flatten to more than " + std::to_string(kMaxUnionSegments) + " segments");
+    }
     FilledRings area;
     area.rule = shape.rule;
     for (const BezierPath& path : shape.paths) {

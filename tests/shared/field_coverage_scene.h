@@ -26,7 +26,7 @@ inline doc::Scene fieldCoverageScene()
     square.name = "square";
     geometry::PolygonWithHoles p;
     p.outer.points = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
-    square.polygons.parts.push_back(p);
+    square.paths = geometry::pathsFrom(geometry::Shape{{p}});
     s.shapes.push_back(square);
     Shape svg;
     svg.id = id++;

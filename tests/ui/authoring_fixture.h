@@ -37,7 +37,7 @@ inline doc::Scene authoringScene()
     square.origin = doc::ShapeOrigin::Drawn;
     geometry::PolygonWithHoles part;
     part.outer.points = {{0.2, -0.2}, {0.6, -0.2}, {0.6, 0.2}, {0.2, 0.2}};
-    square.polygons.parts.push_back(part);
+    square.paths = geometry::pathsFrom(geometry::Shape{{part}});
     scene.shapes.push_back(square);
     for (std::uint32_t id : {4u, 5u}) {
         doc::Keyframe k;

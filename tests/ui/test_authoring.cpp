@@ -405,8 +405,8 @@ void TestAuthoring::theAddMenuPutsItemsAtThePlayhead()
     doc::Shape square;
     square.id = document->scene().nextId();
     square.name = "square";
-    square.polygons.parts.push_back(
-        {geometry::Ring{{{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}}}, {}});
+    square.paths = geometry::pathsFrom(
+        geometry::Shape{{{geometry::Ring{{{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}}}, {}}}});
     undo->push(new doc::AddShape(document, square));
     m_window->canvas()->selectShape(square.id);
     trigger("actionAddPositionKeyframe");

@@ -216,7 +216,8 @@ static void coverTheBall(doc::Document* document)
     cover.id = document->scene().nextId();
     cover.name = "cover";
     cover.origin = doc::ShapeOrigin::Drawn;
-    cover.polygons.parts.push_back({geometry::Ring{{{-0.75, -0.25}, {-0.25, -0.25}, {-0.25, 0.25}, {-0.75, 0.25}}}, {}});
+    cover.paths = geometry::pathsFrom(
+        geometry::Shape{{{geometry::Ring{{{-0.75, -0.25}, {-0.25, -0.25}, {-0.25, 0.25}, {-0.75, 0.25}}}, {}}}});
     document->undoStack()->push(new doc::AddShape(document, cover));
     doc::Obstacle pebble;
     pebble.def.id = document->scene().nextId();

@@ -227,7 +227,7 @@ void TestClipboard::deleteOverAVertexRemovesOnlyTheVertex()
     QTest::keyClick(m_window->canvas(), Qt::Key_Delete);
     QCOMPARE(undo()->count(), steps + 1);
     QVERIFY(scene().findShape(3));
-    QCOMPARE(scene().findShape(3)->polygons.parts[0].outer.points.size(), std::size_t(3));
+    QCOMPARE(scene().findShape(3)->paths.paths[0].nodes.size(), std::size_t(3));
 }
 
 void TestClipboard::copyAndPasteInTheOutliner()

@@ -341,7 +341,7 @@ void TestControls::keyframeKeysAndThePlayRange()
     shape.name = "box";
     geometry::PolygonWithHoles square;
     square.outer.points = {{0.1, 0.1}, {0.4, 0.1}, {0.4, 0.4}, {0.1, 0.4}};
-    shape.polygons.parts.push_back(square);
+    shape.paths = geometry::pathsFrom(geometry::Shape{{square}});
     scene.shapes.push_back(shape);
     doc::Keyframe k;
     k.id = 6;

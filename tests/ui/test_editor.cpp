@@ -171,12 +171,12 @@ void TestEditor::drawingAPolygonCreatesAShape()
     const auto& shapes = m_window->document()->scene().shapes;
     QCOMPARE(shapes.size(), std::size_t(1));
     QCOMPARE(shapes[0].origin, doc::ShapeOrigin::Drawn);
-    QCOMPARE(shapes[0].polygons.parts.size(), std::size_t(1));
-    QCOMPARE(shapes[0].polygons.parts[0].outer.points.size(), std::size_t(4));
+    QCOMPARE(shapes[0].paths.paths.size(), std::size_t(1));
+    QCOMPARE(shapes[0].paths.paths[0].nodes.size(), std::size_t(4));
     // The clicked points, within a pixel, y up.
     const double tolerance =
         2.0 * canvas->toScene(QPoint(1, 0)).x() - 2.0 * canvas->toScene(QPoint(0, 0)).x();
-    const double area = geometry::area(shapes[0].polygons);
+    const double area = geometry::area(geometry::fillOf(shapes[0].paths));
     QVERIFY2(std::abs(area - 0.6275) < 0.05 + tolerance, qPrintable(QString::number(area)));
     QCOMPARE(canvas->selectedShape(), std::optional<std::uint32_t>(shapes[0].id));
 
@@ -194,9 +194,9 @@ void TestEditor::drawingAPolygonCreatesAShape()
     QTest::mouseMove(canvas->viewport(), vertex + QPoint(20, -10));
     QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, vertex + QPoint(20, -10));
     QCOMPARE(m_window->document()->undoStack()->count(), before + 1);
-    const auto& moved = m_window->document()->scene().shapes[1].polygons.parts[0].outer.points;
+    const auto& moved = m_window->document()->scene().shapes[1].paths.paths[0].nodes;
     QVERIFY(std::any_of(moved.begin(), moved.end(),
-                        [](const geometry::Point& p) { return p.x() > 1.02 && p.y() > 0.42; }));
+                        [](const geometry::PathNode& n) { return n.p.x() > 1.02 && n.p.y() > 0.42; }));
 }
 
 void TestEditor::textToolMakesFivePartsForHowdy()

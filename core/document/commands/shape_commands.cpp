@@ -11,62 +11,70 @@ namespace ks::doc {
 
 namespace {
 
-constexpr int kMoveVertexId = 0x4d56; // QUndoCommand::id(): commands of one id may merge
+constexpr int kMoveNodeId = 0x4d56; // QUndoCommand::id(): commands of one id may merge
 
-geometry::Point& vertexOf(Shape& shape, int part, int ring, int vertex)
+geometry::PathNode& nodeOf(Shape& shape, int path, int node)
 {
-    auto& p = shape.polygons.parts.at(static_cast<std::size_t>(part));
-    auto& r = ring == 0 ? p.outer : p.holes.at(static_cast<std::size_t>(ring - 1));
-    return r.points.at(static_cast<std::size_t>(vertex));
+    return shape.paths.paths.at(static_cast<std::size_t>(path)).nodes.at(static_cast<std::size_t>(node));
+}
+
+QString pathsKey()
+{
+    return QString::fromLatin1(shape_fields::paths.info.key);
 }
 
 } // namespace
 
-MoveVertex::MoveVertex(Document* document, std::uint32_t shapeId, int part, int ring, int vertex,
-                       geometry::Point to, QUndoCommand* parent)
-    : QUndoCommand(QObject::tr("Move vertex"), parent), m_document(document), m_shape(shapeId), m_part(part),
-      m_ring(ring), m_vertex(vertex), m_to(to)
+MoveNode::MoveNode(Document* document, std::uint32_t shapeId, int path, int node, geometry::Point to,
+                   QUndoCommand* parent)
+    : QUndoCommand(QObject::tr("Move node"), parent), m_document(document), m_shape(shapeId), m_path(path),
+      m_node(node), m_to(to)
 {
     Shape shape = std::get<Shape>(document->item(ItemKind::Shape, shapeId));
     if (shape.origin != ShapeOrigin::Drawn)
-        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("only drawn shapes have editable vertices"));
+        throw DocumentError(pathsKey(), QStringLiteral("only drawn shapes have editable nodes"));
     if (!std::isfinite(to.x()) || !std::isfinite(to.y()) || std::abs(to.x()) > kMaxCoordinate
         || std::abs(to.y()) > kMaxCoordinate)
-        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("vertex position must be finite and within limits"));
+        throw DocumentError(pathsKey(), QStringLiteral("node position must be finite and within limits"));
     try {
-        m_from = vertexOf(shape, part, ring, vertex);
+        m_from = nodeOf(shape, path, node).p;
     } catch (const std::out_of_range&) {
-        throw DocumentError(QString::fromLatin1(shape_fields::polygons.info.key), QStringLiteral("no vertex %1 in ring %2 of part %3")
-                                                            .arg(vertex).arg(ring).arg(part));
+        throw DocumentError(pathsKey(), QStringLiteral("no node %1 in path %2").arg(node).arg(path));
     }
 }
 
-void MoveVertex::setVertex(const geometry::Point& p)
+void MoveNode::setNode(const geometry::Point& p)
 {
     Shape shape = std::get<Shape>(m_document->item(ItemKind::Shape, m_shape));
-    vertexOf(shape, m_part, m_ring, m_vertex) = p;
-    m_document->replaceItem(shape, QString::fromLatin1(shape_fields::polygons.info.key));
+    geometry::PathNode& n = nodeOf(shape, m_path, m_node);
+    const geometry::Point delta = p - n.p;
+    n.p = p;
+    if (n.in)
+        *n.in += delta;
+    if (n.out)
+        *n.out += delta;
+    m_document->replaceItem(shape, pathsKey());
 }
 
-void MoveVertex::redo()
+void MoveNode::redo()
 {
-    setVertex(m_to);
+    setNode(m_to);
 }
 
-void MoveVertex::undo()
+void MoveNode::undo()
 {
-    setVertex(m_from);
+    setNode(m_from);
 }
 
-int MoveVertex::id() const
+int MoveNode::id() const
 {
-    return kMoveVertexId;
+    return kMoveNodeId;
 }
 
-bool MoveVertex::mergeWith(const QUndoCommand* other)
+bool MoveNode::mergeWith(const QUndoCommand* other)
 {
-    const auto* o = static_cast<const MoveVertex*>(other);
-    if (o->m_shape != m_shape || o->m_part != m_part || o->m_ring != m_ring || o->m_vertex != m_vertex)
+    const auto* o = static_cast<const MoveNode*>(other);
+    if (o->m_shape != m_shape || o->m_path != m_path || o->m_node != m_node)
         return false;
     m_to = o->m_to;
     return true;

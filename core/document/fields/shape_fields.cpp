@@ -7,6 +7,8 @@
 
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace ks::doc::shape_fields {
 
 namespace {
@@ -31,7 +33,8 @@ bool extrudable(const S& s)
     return s.origin == ShapeOrigin::Drawn || s.origin == ShapeOrigin::Text || s.origin == ShapeOrigin::Svg;
 }
 
-// A drawn shape's polygons: [{ "outer": ring, "holes": [ring, ...] }, ...], rings of [x, y].
+// Version 2's drawn polygons: [{ "outer": ring, "holes": [ring, ...] }, ...], rings of [x, y]; read only by
+// the migration to paths.
 const QString kOuter = QStringLiteral("outer");
 const QString kHoles = QStringLiteral("holes");
 
@@ -51,7 +54,7 @@ geometry::Ring readRing(const QJsonValue& v, const QString& path)
     return ring;
 }
 
-geometry::Shape readPolygons(const QJsonValue& v, const QString& path)
+geometry::Shape readPolygonsImpl(const QJsonValue& v, const QString& path)
 {
     if (!v.isArray())
         throw DocumentError(path, QStringLiteral("must be an array of polygons, not %1").arg(jsonTypeName(v)));
@@ -83,12 +86,74 @@ QJsonArray point2(const geometry::Point& p)
     return QJsonArray{p.x(), p.y()};
 }
 
-QJsonArray ring(const geometry::Ring& r)
+const QString kClosed = QStringLiteral("closed");
+const QString kNodes = QStringLiteral("nodes");
+const QString kP = QStringLiteral("p");
+const QString kIn = QStringLiteral("in");
+const QString kOut = QStringLiteral("out");
+
+std::vector<geometry::BezierPath> readPaths(const QJsonValue& v, const QString& path)
 {
-    QJsonArray a;
-    for (const auto& p : r.points)
-        a.append(point2(p));
-    return a;
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be an array of paths, not %1").arg(jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.isEmpty())
+        throw DocumentError(path, QStringLiteral("has no paths"));
+    if (a.size() > kMaxItems)
+        throw DocumentError(path, QStringLiteral("has too many paths (%1 > %2)").arg(a.size()).arg(kMaxItems));
+    std::vector<geometry::BezierPath> out;
+    qsizetype total = 0;
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const QString pp = pathAt(path, i);
+        if (!a[i].isObject())
+            throw DocumentError(pp, QStringLiteral("must be an object, not %1").arg(jsonTypeName(a[i])));
+        ObjectReader r(a[i].toObject(), pp);
+        geometry::BezierPath bp;
+        bp.closed = r.boolean(kClosed, true);
+        const QJsonArray nodes = r.array(kNodes, kMaxPoints);
+        const QString np = r.pathOf(kNodes);
+        if (nodes.size() < 2)
+            throw DocumentError(np, QStringLiteral("needs at least 2 nodes (got %1)").arg(nodes.size()));
+        total += nodes.size();
+        if (total > kMaxPoints)
+            throw DocumentError(np, QStringLiteral("makes too many nodes in all (more than %1)").arg(kMaxPoints));
+        bp.nodes.reserve(static_cast<std::size_t>(nodes.size()));
+        for (qsizetype n = 0; n < nodes.size(); ++n) {
+            if (!nodes[n].isObject())
+                throw DocumentError(pathAt(np, n), QStringLiteral("must be an object {\"p\": [x, y]}, not %1")
+                                                        .arg(jsonTypeName(nodes[n])));
+            ObjectReader nr(nodes[n].toObject(), pathAt(np, n));
+            geometry::PathNode node;
+            node.p = nr.point2(kP);
+            if (nr.has(kIn))
+                node.in = nr.point2(kIn);
+            if (nr.has(kOut))
+                node.out = nr.point2(kOut);
+            nr.finish();
+            bp.nodes.push_back(node);
+        }
+        r.finish();
+        out.push_back(std::move(bp));
+    }
+    return out;
+}
+
+QJsonArray writePaths(const std::vector<geometry::BezierPath>& paths)
+{
+    QJsonArray out;
+    for (const geometry::BezierPath& bp : paths) {
+        QJsonArray nodes;
+        for (const geometry::PathNode& n : bp.nodes) {
+            QJsonObject o{{kP, point2(n.p)}};
+            if (n.in)
+                o.insert(kIn, point2(*n.in));
+            if (n.out)
+                o.insert(kOut, point2(*n.out));
+            nodes.append(o);
+        }
+        out.append(QJsonObject{{kClosed, bp.closed}, {kNodes, nodes}});
+    }
+    return out;
 }
 
 /// The embedded bytes of an asset, base64 in JSON.
@@ -116,29 +181,21 @@ constexpr Field<S> assetData(const char* key)
 
 } // namespace
 
-constinit const Field<S> polygons = [] {
-    Field<S> f{{.key = "polygons", .label = "Polygons",
-                .help = "The drawn outlines and their holes, edited on the canvas.",
+constinit const Field<S> paths = [] {
+    Field<S> f{{.key = "paths", .label = "Paths",
+                .help = "The drawn outlines: curves and straight segments between nodes, edited on the canvas.",
                 .type = FieldType::Custom, .required = true, .strict = true}};
     f.applies = from<ShapeOrigin::Drawn>;
-    f.read = [](S& s, const QJsonValue& json, const QString& path) { s.polygons = readPolygons(json, path); };
-    f.write = [](const S& s) -> QJsonValue {
-        QJsonArray polys;
-        for (const auto& part : s.polygons.parts) {
-            QJsonObject p;
-            p.insert(kOuter, ring(part.outer));
-            if (!part.holes.empty()) {
-                QJsonArray holes;
-                for (const auto& h : part.holes)
-                    holes.append(ring(h));
-                p.insert(kHoles, holes);
-            }
-            polys.append(p);
-        }
-        return polys;
-    };
+    f.read = [](S& s, const QJsonValue& json, const QString& path) { s.paths.paths = readPaths(json, path); };
+    f.write = [](const S& s) -> QJsonValue { return writePaths(s.paths.paths); };
     return f;
 }();
+constinit const Field<S> fillRule = member<S, &S::paths, &geometry::BezierShape::rule>(
+    {.key = "fillRule", .label = "Fill rule",
+     .help = "Where paths overlap or cross: nonzero fills every enclosed area unless a path turns the other way; "
+         "even-odd leaves out every second layer (a ring inside a ring is a hole).",
+     .type = FieldType::Enum, .options = enumOptions<geometry::FillRule, fillRuleNames>, .strict = true},
+    from<ShapeOrigin::Drawn>);
 constinit const Field<S> scale = member<S, &S::placement, &Placement::scale>(
     {.key = "placement.scale", .label = "Scale",
      .help = "Makes the shape bigger or smaller about the origin, keeping its proportions.",
@@ -328,7 +385,7 @@ constinit const Field<S> fitMargin = member<S, &S::placement, &Placement::fitMar
 
 namespace {
 
-const Field<S>* const kFields[] = {&id,       &name,      &origin,     &polygons,  &text,      &fontFamily,
+const Field<S>* const kFields[] = {&id,       &name,      &origin,     &paths, &fillRule,  &text,      &fontFamily,
                                    &fontFile, &fontData,  &pixelSize,  &weight,    &italic,    &svgFile,
                                    &svgData,  &outlineStrokes, &svgMinOpacity, &imageFile, &imageData, &channel, &threshold,
                                    &stride,   &pixelCount, &imageSeed, &meshFile, &meshData, &meshFormat,
@@ -351,6 +408,40 @@ const Field<S>* assetFileField(const S& s)
 
 } // namespace
 
+void checkPaths(const geometry::BezierShape& shape, const QString& path)
+{
+    // What readPaths() refuses, for edits made in memory (ReplaceItem checks as reading does).
+    if (shape.paths.empty())
+        throw DocumentError(path, QStringLiteral("has no paths"));
+    if (shape.paths.size() > static_cast<std::size_t>(kMaxItems))
+        throw DocumentError(path, QStringLiteral("has too many paths (%1 > %2)").arg(shape.paths.size()).arg(kMaxItems));
+    std::size_t total = 0;
+    const auto ok = [](const geometry::Point& p) {
+        return std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxCoordinate &&
+               std::abs(p.y()) <= kMaxCoordinate;
+    };
+    for (std::size_t i = 0; i < shape.paths.size(); ++i) {
+        const QString np = pathOf(pathAt(path, static_cast<qsizetype>(i)), kNodes);
+        const auto& nodes = shape.paths[i].nodes;
+        if (nodes.size() < 2)
+            throw DocumentError(np, QStringLiteral("needs at least 2 nodes (got %1)").arg(nodes.size()));
+        total += nodes.size();
+        if (total > static_cast<std::size_t>(kMaxPoints))
+            throw DocumentError(np, QStringLiteral("makes too many nodes in all (more than %1)").arg(kMaxPoints));
+        for (std::size_t n = 0; n < nodes.size(); ++n) {
+            const geometry::PathNode& node = nodes[n];
+            if (!ok(node.p) || (node.in && !ok(*node.in)) || (node.out && !ok(*node.out)))
+                throw DocumentError(pathAt(np, static_cast<qsizetype>(n)),
+                                    QStringLiteral("must be finite and within %1").arg(kMaxCoordinate));
+        }
+    }
+}
+
+geometry::Shape readLegacyPolygons(const QJsonValue& json, const QString& path)
+{
+    return readPolygonsImpl(json, path);
+}
+
 std::span<const Field<Shape>* const> all()
 {
     return kFields;
@@ -372,6 +463,8 @@ QJsonObject write(const Shape& s)
 void check(const Shape& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
+    if (s.origin == ShapeOrigin::Drawn)
+        checkPaths(s.paths, pathOf(path, paths.info));
     if (s.origin == ShapeOrigin::Text && s.text.text.trimmed().isEmpty())
         throw DocumentError(pathOf(path, text.info), QStringLiteral("is empty"));
     if (const Field<S>* file = assetFileField(s); file && s.asset.file.isEmpty() && !s.asset.embedded())

@@ -35,7 +35,7 @@ Shape square(std::uint32_t id)
     s.origin = ShapeOrigin::Drawn;
     geometry::PolygonWithHoles p;
     p.outer.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    s.polygons.parts.push_back(p);
+    s.paths = geometry::pathsFrom(geometry::Shape{{p}});
     return s;
 }
 
@@ -131,15 +131,15 @@ private slots:
         doc.undoStack()->push(new AddShape(&doc, square(id)));
         const Scene before = doc.scene();
         for (int i = 1; i <= 10; ++i)
-            doc.undoStack()->push(new MoveVertex(&doc, id, 0, 0, 2, {1.0 + 0.1 * i, 1.0}));
+            doc.undoStack()->push(new MoveNode(&doc, id, 0, 2, {1.0 + 0.1 * i, 1.0}));
         QCOMPARE(doc.undoStack()->count(), 2);
-        QCOMPARE(doc.scene().findShape(id)->polygons.parts[0].outer.points[2], geometry::Point(2.0, 1.0));
+        QCOMPARE(doc.scene().findShape(id)->paths.paths[0].nodes[2].p, geometry::Point(2.0, 1.0));
         doc.undoStack()->undo();
         QVERIFY(doc.scene() == before);
-        checkUndoRedo(doc, new MoveVertex(&doc, id, 0, 0, 0, {-1.0, -1.0}));
-        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, id, 0, 0, 9, {0, 0}));
-        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, 5, 0, 0, 0, {0, 0})); // text shape
-        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveVertex(&doc, id, 0, 0, 0, {1e308, 0}));
+        checkUndoRedo(doc, new MoveNode(&doc, id, 0, 0, {-1.0, -1.0}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveNode(&doc, id, 0, 9, {0, 0}));
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveNode(&doc, 5, 0, 0, {0, 0})); // text shape
+        QVERIFY_THROWS_EXCEPTION(DocumentError, MoveNode(&doc, id, 0, 0, {1e308, 0}));
     }
 
     void setValueEditsAndValidates()
@@ -314,7 +314,7 @@ private slots:
         }
         spy.clear();
         // A shape an obstacle uses changes the simulation from the first frame.
-        doc.undoStack()->push(new MoveVertex(&doc, shapeId, 0, 0, 2, {1.5, 1.5}));
+        doc.undoStack()->push(new MoveNode(&doc, shapeId, 0, 2, {1.5, 1.5}));
         e = spy.takeFirst().at(0).value<ChangeEvent>();
         QCOMPARE(e.kind, ItemKind::Shape);
         QCOMPARE(e.firstFrame, 0);

@@ -301,7 +301,7 @@ private slots:
         QCOMPARE(s.sources[0].def.count, std::uint64_t(10));
         QCOMPARE(s.keyframes[0].activation, 10.0);
         QCOMPARE(s.keyframes[0].target.shape, 2u);
-        QCOMPARE(s.shapes[0].polygons.parts[0].outer.points.size(), std::size_t(4));
+        QCOMPARE(s.shapes[0].paths.paths[0].nodes.size(), std::size_t(4));
     }
 
     void validationReportsPathAndMessage_data()
@@ -339,7 +339,7 @@ private slots:
                                            << "shapes[0].polygons[0].outer: needs at least 3 points (got 1)";
         QTest::newRow("wrong format") << withValue(m, "format", "blender") << "format: must be \"keyswarm\"";
         QTest::newRow("newer version")
-            << withValue(m, "version", 7) << "version: 7 is newer than this Keyswarm understands (2); update Keyswarm";
+            << withValue(m, "version", 7) << "version: 7 is newer than this Keyswarm understands (3); update Keyswarm";
         QTest::newRow("version type") << withValue(m, "version", "1") << "version: must be an integer";
         QTest::newRow("not json") << QByteArray("{\"format\": ") << "not valid JSON at offset 11: unterminated object";
         QTest::newRow("not an object") << QByteArray("[1, 2]")
@@ -356,7 +356,7 @@ private slots:
                                                << "keyframes[0].selection.group: names no source (8)";
         QTest::newRow("leftover field") << withValue(withValue(m, "shapes[0].origin", "svg"), "shapes[0].svg",
                                                      QJsonObject{{"file", "a.svg"}})
-                                        << "shapes[0].polygons: means nothing for this kind of item (unknown field)";
+                                        << "shapes[0].polygons: unknown field"; // only drawn shapes' polygons migrate to paths
         QTest::newRow("bad base64") << withValue(withoutKey(withValue(m, "shapes[0].origin", "svg"), "shapes[0].polygons"),
                                                  "shapes[0].svg", QJsonObject{{"data", "%%%"}})
                                     << "shapes[0].svg.data: is not valid base64";
@@ -459,7 +459,7 @@ private slots:
 
         // Saved again it is a current-version document that reads back the same.
         const QByteArray saved = SceneWriter::write(s);
-        QVERIFY(saved.contains("\"version\": 2"));
+        QVERIFY(saved.contains("\"version\": 3"));
         QVERIFY(SceneReader::read(saved) == s);
     }
 
@@ -473,7 +473,7 @@ private slots:
         QJsonObject rest = v2;
         rest.insert("version", 1);
         QCOMPARE(rest, v1);
-        QCOMPARE(migrateToCurrent(v1), v2);
+        QCOMPARE(migrateToCurrent(v1), migrateV2ToV3(v2));
 
         const Scene s = SceneReader::read(minimal());
         QVERIFY(s.obstacles.empty());
@@ -482,9 +482,9 @@ private slots:
         const sim::PlausibilityDef dp;
         QCOMPARE(s.keyframes[0].plausibility.window, dp.window);
         QCOMPARE(s.keyframes[0].target.morph.samples, geometry::MorphDef{}.samples);
-        // It saves as v2 and reads back the same scene; the v2 bytes read as v2 give it again.
+        // It saves as v3 and reads back the same scene; the bytes read as v2 give it again.
         const QByteArray saved = SceneWriter::write(s);
-        QVERIFY(saved.contains("\"version\": 2"));
+        QVERIFY(saved.contains("\"version\": 3"));
         QVERIFY(SceneReader::read(saved) == s);
         QVERIFY(SceneReader::read(withValue(minimal(), "version", 2)) == s);
         // The v1 examples migrate too.

@@ -47,7 +47,7 @@ doc::Scene frameScene(geometry::MeshFill fill, geometry::AssignmentMethod assign
     doc::Shape& s = scene.shapes.front();
     s.origin = doc::ShapeOrigin::Drawn;
     s.text = {};
-    s.polygons = frameShape();
+    s.paths = geometry::pathsFrom(frameShape());
     s.placement = {};
     s.extrusion.depth = kDepth;
     s.extrusion.fill = fill;

@@ -398,7 +398,7 @@ private slots:
         triangle.origin = ShapeOrigin::Drawn;
         geometry::PolygonWithHoles part;
         part.outer.points = {{0, 0}, {1, 0}, {0.5, 1}};
-        triangle.polygons.parts.push_back(part);
+        triangle.paths = geometry::pathsFrom(geometry::Shape{{part}});
         triangle.placement.scale = 0.5;
         triangle.placement.offsetX = 2.0;
         triangle.placement.offsetY = -1.0;

@@ -150,7 +150,7 @@ private slots:
         s.shapes.front().origin = doc::ShapeOrigin::Drawn;
         geometry::PolygonWithHoles square;
         square.outer.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-        s.shapes.front().polygons.parts = {square};
+        s.shapes.front().paths = geometry::pathsFrom(geometry::Shape{{square}});
         try {
             doc::toSceneDef(s, QDir::current());
             QFAIL("colours from a drawn shape were accepted");
