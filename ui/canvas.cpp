@@ -131,7 +131,10 @@ void Canvas::setTool(Tool tool)
 {
     cancelDraft();
     const bool changed = tool != m_tool;
+    const bool nodesChanged = changed && (tool == Tool::Nodes || m_tool == Tool::Nodes);
     m_tool = tool;
+    if (nodesChanged)
+        rebuild(); // the selection's scale and rotate handles give way to the node tool's
     if (changed || !m_activeTool) {
         if (m_activeTool)
             m_activeTool->cancel();
@@ -1112,7 +1115,9 @@ void Canvas::drawRegions(const QPalette& pal)
         item->setToolTip(tr("source %1").arg(QString::fromStdString(src.def.name)));
     }
 
-    // Handles of the selection.
+    // Handles of the selection (not while editing nodes: the node tool draws its own).
+    if (m_tool == Tool::Nodes)
+        return;
     QPen handlePen(colours.selection, 0);
     const auto addHandle = [&](QPointF at, bool round) {
         QGraphicsItem* item = round ? static_cast<QGraphicsItem*>(

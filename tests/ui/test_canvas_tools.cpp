@@ -182,6 +182,8 @@ void TestCanvasTools::penDrawsAHeart()
     qInfo("heart: target area %.6f, analytic %.6f, relative difference %.2e", target, exact,
           std::abs(target - exact) / exact);
 
+    if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty()) // to look at it
+        canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/pen_heart.png"));
     undo()->undo();
     QCOMPARE(scene().shapes.size(), std::size_t(0));
 }
@@ -268,6 +270,8 @@ void TestCanvasTools::nodeEditing()
             QVERIFY(geometry::nearestOnPath(original, geometry::pointAt(geometry::segment(path(), i), t)).distance < 1e-7);
     }
     QCOMPARE(tool->selectedNodes(), (std::set<ui::NodeTool::NodeRef>{{0, 1}}));
+    if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
+        canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/node_insert.png"));
     undo()->undo();
     QCOMPARE(path(), original);
     undo()->redo();
