@@ -92,6 +92,39 @@ const QString kP = QStringLiteral("p");
 const QString kIn = QStringLiteral("in");
 const QString kOut = QStringLiteral("out");
 
+/// One node. Paths can hold a million nodes, so the node's own path is built only for a message
+/// (no ObjectReader per node): a point is read against an empty path and a problem re-thrown at
+/// "nodes[n].key...".
+geometry::PathNode readNode(const QJsonValue& v, const QString& nodesPath, qsizetype n)
+{
+    if (!v.isObject())
+        throw DocumentError(pathAt(nodesPath, n), QStringLiteral("must be an object {\"p\": [x, y]}, not %1")
+                                                      .arg(jsonTypeName(v)));
+    const QJsonObject o = v.toObject();
+    geometry::PathNode node;
+    bool hasP = false;
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        const QString key = it.key();
+        try {
+            if (key == kP) {
+                node.p = readPoint2(it.value(), QString());
+                hasP = true;
+            } else if (key == kIn) {
+                node.in = readPoint2(it.value(), QString());
+            } else if (key == kOut) {
+                node.out = readPoint2(it.value(), QString());
+            } else {
+                throw DocumentError(QString(), QStringLiteral("unknown field"));
+            }
+        } catch (const DocumentError& e) {
+            throw DocumentError(pathOf(pathAt(nodesPath, n), key.left(64)) + e.path(), e.message());
+        }
+    }
+    if (!hasP)
+        throw DocumentError(pathOf(pathAt(nodesPath, n), kP), QStringLiteral("is missing"));
+    return node;
+}
+
 std::vector<geometry::BezierPath> readPaths(const QJsonValue& v, const QString& path)
 {
     if (!v.isArray())
@@ -118,20 +151,8 @@ std::vector<geometry::BezierPath> readPaths(const QJsonValue& v, const QString& 
         if (total > kMaxPoints)
             throw DocumentError(np, QStringLiteral("makes too many nodes in all (more than %1)").arg(kMaxPoints));
         bp.nodes.reserve(static_cast<std::size_t>(nodes.size()));
-        for (qsizetype n = 0; n < nodes.size(); ++n) {
-            if (!nodes[n].isObject())
-                throw DocumentError(pathAt(np, n), QStringLiteral("must be an object {\"p\": [x, y]}, not %1")
-                                                        .arg(jsonTypeName(nodes[n])));
-            ObjectReader nr(nodes[n].toObject(), pathAt(np, n));
-            geometry::PathNode node;
-            node.p = nr.point2(kP);
-            if (nr.has(kIn))
-                node.in = nr.point2(kIn);
-            if (nr.has(kOut))
-                node.out = nr.point2(kOut);
-            nr.finish();
-            bp.nodes.push_back(node);
-        }
+        for (qsizetype n = 0; n < nodes.size(); ++n)
+            bp.nodes.push_back(readNode(nodes[n], np, n));
         r.finish();
         out.push_back(std::move(bp));
     }
