@@ -7,6 +7,7 @@
 #include "document/fields/common_fields.h"
 #include "document/fields/settings_fields.h"
 #include "document/quick_scene.h"
+#include "document/run_stats.h"
 #include "document/scene.h"
 #include "document/scene_builder.h"
 #include "document/scene_enums.h"
@@ -292,33 +293,7 @@ int runJob(const render::ExportDef& def, const OutputArgs& out, const render::Ex
 void printStats(const doc::Scene& scene, const QString& sceneName, const render::ExportDef& def,
                 const sim::World& world)
 {
-    QJsonArray keyframes;
-    for (const doc::Keyframe& k : scene.keyframes) {
-        QJsonObject o;
-        // A keyframe is named as in the document (its fields' keys), then its figures.
-        o[doc::keys::id] = static_cast<double>(k.id);
-        o[doc::keys::name] = QString::fromStdString(k.name);
-        o[doc::keys::kind] = doc::enumName(doc::keyframeKindNames(), k.kind);
-        o["plausibility"] = k.plausibility.enabled;
-        if (const sim::KeyframeDiagnostics* d = world.keyframeDiagnostics(k.id)) {
-            QJsonObject diag;
-            diag["evaluations"] = static_cast<double>(d->evaluations);
-            diag["candidates"] = static_cast<double>(d->candidates);
-            diag["replacements"] = static_cast<double>(d->replacements);
-            diag["meanG"] = d->meanG;
-            diag["minG"] = d->minG;
-            diag["meanAttempts"] = d->meanAttempts;
-            diag["maxAttemptsUsed"] = d->maxAttemptsUsed;
-            diag["acceptanceRate"] = d->acceptanceRate;
-            diag["velocityChangeP99"] = d->velocityChangeP99;
-            diag["velocitySamples"] = static_cast<double>(d->velocitySamples);
-            diag["obstacleEntries"] = static_cast<double>(d->obstacleEntries);
-            o["diagnostics"] = diag;
-        } else {
-            o["diagnostics"] = QJsonValue::Null;
-        }
-        keyframes.append(o);
-    }
+    const QJsonArray keyframes = doc::keyframeStats(scene, world);
     QJsonObject stats;
     stats["scene"] = sceneName;
     stats[doc::export_fields::firstFrame.info.key] = static_cast<double>(def.firstFrame);
