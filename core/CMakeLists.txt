@@ -5,6 +5,13 @@
 #   keyswarm_core     (ks::core):     ks::sim, Qt6::Core, Qt6::Gui, Qt6::Svg; never Widgets or OpenGL
 # Each folder lists its own sources with target_sources().
 
+# Position-independent, so that the Python module (core/python) can link the libraries into a
+# shared object (Debian's default PIE code cannot: thread-locals and libc's data are reached
+# PC-relative). -fno-semantic-interposition keeps PIC's one cost away: calls within a library
+# still inline as in PIE code. Neither changes a computed value.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
 add_library(keyswarm_base INTERFACE)
 add_library(ks::base ALIAS keyswarm_base)
 target_include_directories(keyswarm_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,3 +44,6 @@ foreach(module base geometry sim document importers render)
         add_subdirectory(${module})
     endif()
 endforeach()
+
+# `import keyswarm` (core/python): a Python extension module over ks::core, not part of the libraries.
+add_subdirectory(python)

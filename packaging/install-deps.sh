@@ -24,6 +24,8 @@ packages=(
     libopenvdb-dev libopenexr-dev openimageio-tools
     # the pipeline tests: Blender 3.4 opens caches, VDB and EXR files; a single-node Slurm runs farm jobs
     blender slurm-wlm munge
+    # the Python module (`import keyswarm`, core/python) and its tests, for Debian's /usr/bin/python3
+    python3-dev python3-numpy pybind11-dev python3-pybind11
     # packaging checks
     appstream desktop-file-utils dpkg-dev file shared-mime-info
 )

@@ -25,7 +25,7 @@ endfunction()
 
 if(KEYSWARM_BUILD_TESTS)
     add_subdirectory(unit)
-    foreach(suite golden ui cli fuzz packaging)
+    foreach(suite golden ui cli fuzz packaging python)
         if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
             add_subdirectory(${suite})
         endif()

@@ -1,0 +1,183 @@
+"""`import keyswarm` end to end (issue 27): documents, fields with the file reader's checks, the
+engine's particles as NumPy views, bit for bit what `keyswarm render --ply` writes."""
+
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+import keyswarm
+
+SOURCE = pathlib.Path(os.environ["KEYSWARM_SOURCE_DIR"])
+EXE = os.environ["KEYSWARM_EXE"]
+HOWDY = SOURCE / "resources" / "examples" / "howdy.keyswarm"
+
+
+def read_ply(path):
+    """The vertices of a Keyswarm PLY cache as a NumPy record array."""
+    data = pathlib.Path(path).read_bytes()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode("ascii").splitlines()
+    assert header[1] == "format binary_little_endian 1.0", header[1]
+    types = {"float": "<f4", "int": "<i4", "uchar": "u1"}
+    fields = [(line.split()[2], types[line.split()[1]]) for line in header if line.startswith("property")]
+    count = int(next(line for line in header if line.startswith("element vertex")).split()[2])
+    return np.frombuffer(data, dtype=np.dtype(fields), count=count, offset=end)
+
+
+class DocumentTest(unittest.TestCase):
+    def test_open_read_and_set_fields(self):
+        doc = keyswarm.open(str(HOWDY))
+        turbulence = doc.forces["turbulence"]
+        self.assertEqual(turbulence.strength, 1.2)
+        self.assertEqual(turbulence.kind, "turbulence")
+        turbulence.strength = 1.5
+        self.assertEqual(doc.forces["turbulence"].strength, 1.5)
+        self.assertEqual(doc.get("forces[turbulence].strength"), 1.5)
+        # by id and by index: the same item
+        self.assertEqual(doc.forces["2"], turbulence)
+        self.assertEqual(doc.forces[0], turbulence)
+        doc.settings.look.exposure = 2
+        self.assertEqual(doc.settings.look.exposure, 2.0)
+        self.assertEqual(doc.keyframes["form \"Howdy\""].hold.stiffness, 60.0)
+        doc.set("seed", 7)
+        self.assertEqual(doc.settings.seed, 7)
+        self.assertIn("strength", turbulence.keys())
+
+    def test_bad_values_raise_value_error_with_the_json_path(self):
+        doc = keyswarm.open(str(HOWDY))
+        with self.assertRaises(ValueError) as caught:
+            doc.forces["turbulence"].frequency = -1
+        self.assertTrue(str(caught.exception).startswith("forces[0].frequency: "), str(caught.exception))
+        with self.assertRaises(ValueError) as caught:
+            doc.forces["turbulence"].strength = "strong"
+        self.assertIn("forces[0].strength", str(caught.exception))
+        with self.assertRaises(ValueError) as caught:
+            doc.forces["turbulence"].strength = float("nan")
+        self.assertIn("forces[0].strength", str(caught.exception))
+        with self.assertRaises(ValueError) as caught:
+            doc.keyframes["form \"Howdy\""].arrival = 10  # before activation 55
+        self.assertIn("keyframes[0].arrival", str(caught.exception))
+        with self.assertRaises(ValueError) as caught:
+            doc.forces["turbulence"].kind = "tornado"
+        self.assertIn("forces[0].kind", str(caught.exception))
+        with self.assertRaises(AttributeError):
+            doc.forces["turbulence"].strenght = 1
+        with self.assertRaises(KeyError):
+            doc.forces["hurricane"]
+        with self.assertRaises(ValueError) as caught:
+            doc.set("forces[turbulence].nope", 1)
+        self.assertIn("unknown field", str(caught.exception))
+        # the refused edits changed nothing
+        self.assertEqual(doc.forces["turbulence"].strength, 1.2)
+        self.assertEqual(doc.keyframes[0].arrival, 130)
+        self.assertTrue(issubclass(keyswarm.DocumentError, ValueError))
+
+    def test_garbage_documents_raise_never_crash(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for i, text in enumerate([b"", b"{", b"[1, 2]", b"\x00\xff\xfe garbage", b'{"format": "keyswarm"}',
+                                      HOWDY.read_bytes()[:700], HOWDY.read_bytes().replace(b'"count": 12000', b'"count": -5')]):
+                path = pathlib.Path(tmp) / f"bad{i}.keyswarm"
+                path.write_bytes(text)
+                with self.assertRaises(ValueError, msg=text[:40]):
+                    keyswarm.open(str(path))
+            with self.assertRaises(ValueError):
+                keyswarm.open(str(pathlib.Path(tmp) / "missing.keyswarm"))
+        with self.assertRaises(ValueError):
+            keyswarm.loads('{"format": "keyswarm", "version": 1, "forces": [{"id": 1, "kind": "drag", "linear": 1e999}]}')
+
+    def test_add_and_remove_items_and_save(self):
+        doc = keyswarm.new(template="empty")
+        self.assertEqual(len(doc.forces), 0)
+        drag = doc.forces.add(kind="drag", name="air", linear=0.5)
+        self.assertEqual(doc.forces["air"].linear, 0.5)
+        with self.assertRaises(ValueError):
+            doc.forces.add(kind="drag", linear=-3)
+        self.assertEqual(len(doc.forces), 1)
+        doc.forces.remove(drag)
+        self.assertEqual(len(doc.forces), 0)
+        howdy = keyswarm.open(str(HOWDY))
+        with self.assertRaises(ValueError):  # the position keyframe targets it
+            howdy.shapes.remove("Howdy")
+        self.assertEqual(len(howdy.shapes), 1)
+        with tempfile.TemporaryDirectory() as tmp:
+            howdy.forces["turbulence"].strength = 0.75
+            out = pathlib.Path(tmp) / "saved.keyswarm"
+            howdy.save(str(out))
+            self.assertEqual(keyswarm.open(str(out)).forces["turbulence"].strength, 0.75)
+
+
+class SimulationTest(unittest.TestCase):
+    def test_positions_equal_the_ply_of_keyswarm_render_bit_for_bit(self):
+        doc = keyswarm.open(str(HOWDY))
+        doc.forces["turbulence"].strength = 1.5
+        arrival = doc.keyframes["form \"Howdy\""].arrival
+        sim = doc.simulate(threads=2)
+        sim.step_to(arrival)
+        p = sim.particles()
+        self.assertEqual(p.frame, arrival)
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = pathlib.Path(tmp) / "howdy-1.5.keyswarm"
+            doc.save(str(scene))
+            out = pathlib.Path(tmp) / "out"
+            subprocess.run([EXE, "render", str(scene), "-o", str(out), "--ply", "--no-png",
+                            "--frames", f"{arrival}-{arrival}", "--threads", "1", "--progress", "none"],
+                           check=True)
+            ply = read_ply(out / f"frame_{arrival:04d}.ply")
+        self.assertEqual(len(ply), len(p))
+        for name in ("x", "y", "z", "vx", "vy", "vz"):
+            self.assertTrue(np.array_equal(ply[name], getattr(p, name)), name)
+        self.assertTrue(np.array_equal(ply["size"], p.sizes))
+        self.assertTrue(np.array_equal(ply["id"], p.ids.astype(np.int32)))
+        self.assertTrue(np.array_equal(np.stack([ply["x"], ply["y"], ply["z"]], axis=1), p.positions))
+        # the stats are the command line's
+        stats = sim.diagnostics()
+        self.assertEqual(stats["frame"], arrival)
+        form = next(k for k in stats["keyframes"] if k["kind"] == "position")
+        self.assertGreater(form["diagnostics"]["velocitySamples"], 0)
+
+    def test_arrays_are_read_only_views_that_keep_the_engine_alive(self):
+        doc = keyswarm.open(str(HOWDY))
+        sim = doc.simulate()
+        sim.step_to(3)
+        p = sim.particles()
+        x = p.x
+        self.assertIs(x.base, p)
+        self.assertFalse(x.flags.owndata)
+        self.assertFalse(x.flags.writeable)
+        with self.assertRaises(ValueError):
+            x[0] = 1.0
+        self.assertTrue(np.shares_memory(x, p.x))  # the same buffer every time: no copy
+        self.assertEqual(x.dtype, np.float32)
+        before = x.copy()
+        # stepping on leaves the arrays of frame 3 as they were
+        sim.step_to(10)
+        self.assertTrue(np.array_equal(x, before))
+        self.assertFalse(np.array_equal(sim.particles().y[: len(before)], p.y))
+        # the arrays outlive the document and the simulation
+        del sim, doc, p
+        self.assertTrue(np.array_equal(x, before))
+
+    def test_render_returns_an_image_and_writes_png(self):
+        sim = keyswarm.open(str(HOWDY)).simulate()
+        image = sim.render(60, 64, 36)
+        self.assertEqual(image.shape, (36, 64, 4))
+        self.assertEqual(image.dtype, np.float32)
+        self.assertGreater(float(image[..., :3].max()), 0.0)
+        with tempfile.TemporaryDirectory() as tmp:
+            sim.render(60, 64, 36, path=os.path.join(tmp, "f.png"))
+            self.assertTrue(pathlib.Path(tmp, "f.png").read_bytes().startswith(b"\x89PNG"))
+            with self.assertRaises(ValueError):
+                sim.render(60, 64, 36, path=os.path.join(tmp, "f.jpg"))
+        with self.assertRaises(ValueError):
+            sim.render(100000, 64, 36)
+        with self.assertRaises(ValueError):
+            sim.render(10, 0, 36)
+
+
+if __name__ == "__main__":
+    unittest.main()
