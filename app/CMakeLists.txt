@@ -8,6 +8,7 @@ add_executable(keyswarm
     progress_reporter.h progress_reporter.cpp
     quiet_stderr.h quiet_stderr.cpp
     slurm_scripts.h slurm_scripts.cpp
+    wedge_command.h wedge_command.cpp
 )
 target_link_libraries(keyswarm PRIVATE ks::ui ks::core Qt6::Gui ks::options)
 set_target_properties(keyswarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

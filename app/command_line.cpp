@@ -576,6 +576,8 @@ QString helpText(Command topic)
         "  keyswarm farm slurm FILE -o DIR --chunk N [--partition P] [--threads N]\n"
         "                          [--frames A-B] [--size WxH] [--submit | --dry-run]\n"
         "  keyswarm farm finish DIR\n"
+        "  keyswarm wedge FILE -o DIR --vary PATH=A:B:N [--vary ...] [--frames A-B] [--size WxH]\n"
+        "                          [--rank plausibility|smoothness|travel] [--threads N]\n"
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"

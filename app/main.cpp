@@ -1,5 +1,6 @@
 #include "command_line.h"
 #include "commands.h"
+#include "wedge_command.h"
 #include "version.h"
 
 #include <QGuiApplication>
@@ -49,6 +50,12 @@ int main(int argc, char** argv)
         // Aborts inside Qt when the platform cannot start; returning means the display works.
         QGuiApplication probe(argc, argv);
         return 0;
+    }
+
+    // `keyswarm wedge` parses its own options (app/wedge_command.cpp).
+    if (argc >= 2 && std::strcmp(argv[1], "wedge") == 0) {
+        qInstallMessageHandler(commandMessageHandler);
+        return ks::app::runWedgeCommand(argc, argv);
     }
 
     QStringList arguments;

@@ -82,6 +82,7 @@ private slots:
         QTest::newRow("quick") << QStringLiteral("quick");
         QTest::newRow("validate") << QStringLiteral("validate");
         QTest::newRow("farm") << QStringLiteral("farm");
+        QTest::newRow("wedge") << QStringLiteral("wedge");
     }
 
     void helpBlocksAreTheProgramsOwnOutput()
