@@ -12,6 +12,7 @@
 #include <QVariant>
 
 #include <cmath>
+#include <cstdio>
 
 namespace ks::python {
 
@@ -127,12 +128,32 @@ void registerErrors(py::module_& m)
     });
 }
 
+namespace {
+
+QtMessageHandler g_previousHandler = nullptr;
+
+/// Qt's messages as they were, except the offscreen platform's harmless note that XDG_RUNTIME_DIR
+/// is unset, which every script on a server would print (the command line drops it too).
+void messageHandler(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+        return;
+    if (g_previousHandler) {
+        g_previousHandler(type, context, message);
+    } else {
+        std::fputs((qFormatLogMessage(type, context, message) + QLatin1Char('\n')).toLocal8Bit().constData(), stderr);
+    }
+}
+
+} // namespace
+
 void ensureApplication()
 {
     if (QCoreApplication::instance())
         return;
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    g_previousHandler = qInstallMessageHandler(messageHandler);
     static int argc = 1;
     static char name[] = "keyswarm-python";
     static char* argv[] = {name, nullptr};
