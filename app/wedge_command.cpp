@@ -364,7 +364,11 @@ QImage contactSheet(const std::vector<Variation>& ranked, const WedgeArgs& args)
     font.setPixelSize(11);
     const QFontMetrics metrics(font);
     const int line = metrics.height();
-    const int cellW = std::max(args.size.width(), 120) + pad;
+    // Wide enough for the rank and score line; the values line is elided to it.
+    int textW = 0;
+    for (std::size_t i = 0; i < ranked.size(); ++i)
+        textW = std::max(textW, metrics.horizontalAdvance(QStringLiteral("#%1  %2 0.0000").arg(i + 1).arg(args.rank)));
+    const int cellW = std::max({args.size.width(), textW + 4, 150}) + pad;
     const int cellH = args.size.height() + 2 * line + pad + 2;
     QImage sheet(columns * cellW + pad, rows * cellH + pad, QImage::Format_RGB32);
     sheet.fill(QColor(32, 32, 36));
