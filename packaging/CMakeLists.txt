@@ -54,9 +54,13 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${PROJECT_HOMEPAGE_URL}")
 # and Eigen are header-only, so there is no runtime package for them. Listed by hand is what is
 # loaded at run time and so invisible to dpkg-shlibdeps: the Qt platform plugins (xcb for the editor,
 # offscreen for headless commands; both ship in libqt6gui6 on Debian 12), the SVG image and icon
-# plugins (libqt6svg6) and the font that headless text rendering falls back to.
+# plugins (libqt6svg6) and the font that headless text rendering falls back to. The Python module
+# (/usr/lib/python3/dist-packages/keyswarm.*.so) is built for Debian 12's python3 3.11 and NumPy.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6gui6, libqt6svg6, fonts-dejavu-core")
+if(KEYSWARM_PYTHON_MODULE)
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+endif()
 # ffmpeg encodes preview videos (--video); wayland and the extra image formats (TIFF, WebP) are for
 # the editor and the image importer.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, qt6-wayland, qt6-image-formats-plugins")

@@ -179,7 +179,7 @@ private slots:
         const QStringList depends = packageNames(m_control.value(QStringLiteral("Depends")));
         // From dpkg-shlibdeps (the linked libraries) and from the hand-written runtime needs.
         for (const char* needed :
-             {"libc6", "libstdc++6", "libqt6core6", "libqt6gui6", "libqt6svg6", "fonts-dejavu-core"})
+             {"libc6", "libstdc++6", "libqt6core6", "libqt6gui6", "libqt6svg6", "fonts-dejavu-core", "python3-numpy"})
             QVERIFY2(depends.contains(QLatin1String(needed)),
                      qPrintable(QStringLiteral("Depends lacks %1: %2")
                                     .arg(QLatin1String(needed), m_control.value(QStringLiteral("Depends")))));
@@ -428,6 +428,25 @@ private slots:
         QVERIFY2(version.ok(), qPrintable(version.describe(QStringLiteral("keyswarm --version"))));
         QCOMPARE(version.out.trimmed(),
                  QStringLiteral("keyswarm ") + qEnvironmentVariable("KEYSWARM_VERSION"));
+    }
+
+    void installedPythonModuleImports()
+    {
+        // Issue 27: the module lands where Debian's python3 looks (/usr/lib/python3/dist-packages);
+        // here that folder of the scratch root is put on its path instead.
+        const QString packages = installed(QStringLiteral("usr/lib/python3/dist-packages"));
+        QVERIFY2(QFileInfo(QDir(packages).filePath(QStringLiteral("keyswarm.pyi"))).isFile(), qPrintable(packages));
+        QProcessEnvironment env = toolEnvironment();
+        env.insert(QStringLiteral("PYTHONPATH"), packages);
+        env.insert(QStringLiteral("PYTHONNOUSERSITE"), QStringLiteral("1"));
+        const RunResult imported =
+            run(QStringLiteral("/usr/bin/python3"),
+                {QStringLiteral("-c"), QStringLiteral("import keyswarm; d = keyswarm.example('howdy'); "
+                                                      "print(keyswarm.__file__, len(d.forces))")},
+                scratchDir(QStringLiteral("python")), env, 120000);
+        QVERIFY2(imported.ok(), qPrintable(imported.describe(QStringLiteral("python3 -c 'import keyswarm'"))));
+        QVERIFY2(imported.out.trimmed().startsWith(packages) && imported.out.trimmed().endsWith(QStringLiteral(" 3")),
+                 qPrintable(imported.out));
     }
 
     void installedExamplesValidateAndRender()
