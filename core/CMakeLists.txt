@@ -8,7 +8,7 @@
 # Position-independent, so that the Python module (core/python) can link the libraries into a
 # shared object (Debian's default PIE code cannot: thread-locals and libc's data are reached
 # PC-relative). -fno-semantic-interposition keeps PIC's one cost away: calls within a library
-# still inline as in PIE code. Neither changes a computed value.
+# still inline as in PIE code. Neither changes floating-point semantics.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-fno-semantic-interposition)
 
