@@ -8,9 +8,12 @@
 # Position-independent, so that the Python module (core/python) can link the libraries into a
 # shared object (Debian's default PIE code cannot: thread-locals and libc's data are reached
 # PC-relative). -fno-semantic-interposition keeps PIC's one cost away: calls within a library
-# still inline as in PIE code. Neither changes floating-point semantics.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-fno-semantic-interposition)
+# still inline as in PIE code. Neither changes floating-point semantics. The sanitized build has no
+# Python module (core/python), so it keeps the default code.
+if(NOT KEYSWARM_SANITIZE)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+endif()
 
 add_library(keyswarm_base INTERFACE)
 add_library(ks::base ALIAS keyswarm_base)
