@@ -99,6 +99,7 @@ const QHash<QString, QString>& helpTexts()
         add("actionSetIn", QObject::tr("Playback starts at the current frame (the in point)"));
         add("actionSetOut", QObject::tr("Playback ends at the current frame (the out point)"));
         add("actionClearRange", QObject::tr("Plays the whole scene again"));
+        add("actionAddMarker", QObject::tr("Puts a named marker on the ruler at the current frame; edges and keys snap to it"));
         return h;
     }();
     return texts;

@@ -31,6 +31,7 @@
 #include "template_gallery.h"
 #include "timeline.h"
 #include "timeline_lanes.h"
+#include "timeline_markers.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
@@ -189,6 +190,7 @@ void MainWindow::createDocks()
         if (const auto item = itemOfLane(lane))
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
+    m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
 
     m_canvas = new Canvas(m_document, this);
     m_canvasDock = new QDockWidget(tr("Canvas"), this);
@@ -557,6 +559,8 @@ void MainWindow::createTimelineActions()
     connect(make("actionClearRange", tr("&Clear Play Range"), QKeySequence(Qt::ALT | Qt::Key_BracketLeft)),
             &QAction::triggered, m_timeline, &Timeline::clearPlayRange);
     connect(m_timeline, &Timeline::playRangeChanged, m_playback, &PlaybackController::setPlayRange);
+    connect(make("actionAddMarker", tr("Add &Marker"), QKeySequence(Qt::Key_M)), &QAction::triggered,
+            m_timelineMarkers, &TimelineMarkers::addAtPlayhead);
 }
 
 void MainWindow::createMenus()
@@ -629,7 +633,7 @@ void MainWindow::createMenus()
                              "actionStepForward", "actionGoToStart", "actionGoToEnd", "actionPreviousKey", "actionNextKey"})
         play->addAction(action(QString::fromLatin1(name)));
     play->addSeparator();
-    for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange"})
+    for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange", "actionAddMarker"})
         play->addAction(action(QString::fromLatin1(name)));
 }
 
@@ -838,6 +842,7 @@ void MainWindow::sayWhenSceneExtended(int index)
 void MainWindow::updateLanes()
 {
     m_timeline->setLanes(lanesOf(m_document->scene()));
+    m_timelineMarkers->sync();
 }
 
 void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)

@@ -34,6 +34,7 @@ class ItemSelection;
 class Outliner;
 class PlaybackController;
 class Timeline;
+class TimelineMarkers;
 class UndoGesture;
 class WindowLayout;
 class Viewport;
@@ -149,6 +150,7 @@ private:
     QString m_ghostDir;
     QLabel* m_noGlLabel = nullptr;
     Timeline* m_timeline = nullptr;
+    TimelineMarkers* m_timelineMarkers = nullptr; // the document's markers and play range on it
     Canvas* m_canvas = nullptr;
     Inspector* m_inspector = nullptr;
     ItemAdder* m_adder = nullptr;

@@ -8,6 +8,7 @@ add_library(keyswarm_ui STATIC
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
+    timeline_markers.h timeline_markers.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp

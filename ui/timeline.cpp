@@ -60,7 +60,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
     m_frameBox->setRange(0, m_frameCount - 1);
     m_frameBox->setKeyboardTracking(false); // typing "120" visits 120, not 1 and 12 first
     m_frameBox->setToolTip(tr("Current frame: type a frame and press Enter"));
-    m_frameBox->setGeometry(4, 4, 62, kRulerHeight - 8);
+    m_frameBox->setGeometry(4, 4, 62, kScaleHeight - 8);
     // While the user types a frame, playback must not overwrite the digits: the box follows the
     // playhead only when it is not being typed in, and Enter (or leaving the box) jumps.
     // textEdited is the line edit's: only the user's keys (QSpinBox::textChanged comes with
@@ -81,6 +81,85 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent)
     m_vScroll->setObjectName(QStringLiteral("timelineLaneScroll"));
     m_vScroll->hide();
     connect(m_vScroll, &QScrollBar::valueChanged, this, qOverload<>(&QWidget::update));
+    // Renaming a marker in place: Enter renames, Escape (or leaving it unchanged) keeps the name.
+    m_markerEditor = new QLineEdit(this);
+    m_markerEditor->setObjectName(QStringLiteral("timelineMarkerName"));
+    m_markerEditor->hide();
+    connect(m_markerEditor, &QLineEdit::editingFinished, this, [this] {
+        if (m_renamingMarker < 0)
+            return;
+        const int frame = std::exchange(m_renamingMarker, -1);
+        const QString name = m_markerEditor->text().trimmed();
+        m_markerEditor->hide();
+        setFocus();
+        const auto it = std::find_if(m_markers.begin(), m_markers.end(),
+                                     [&](const TimelineMarker& m) { return m.frame == frame; });
+        if (it != m_markers.end() && !name.isEmpty() && name != it->name)
+            emit markerRenamed(frame, name);
+    });
+}
+
+void Timeline::setMarkers(const QVector<TimelineMarker>& markers)
+{
+    if (markers == m_markers)
+        return;
+    m_markers = markers;
+    if (m_selectedMarker && std::none_of(m_markers.begin(), m_markers.end(),
+                                         [&](const TimelineMarker& m) { return m.frame == *m_selectedMarker; }))
+        m_selectedMarker.reset();
+    update();
+}
+
+QRectF Timeline::markerFlag(int i) const
+{
+    const TimelineMarker& m = m_markers[i];
+    const double x = frameToX(m.frame);
+    const double w = std::min(140, fontMetrics().horizontalAdvance(m.name) + 10);
+    return {x, double(kScaleHeight + 1), std::max(12.0, w), double(kMarkerStripHeight - 2)};
+}
+
+int Timeline::markerAtPoint(QPointF pos) const
+{
+    if (pos.y() < kScaleHeight || pos.y() >= kRulerHeight || pos.x() < kHeaderWidth)
+        return -1;
+    // The flag's pole (its frame) first, then its label; later markers are drawn over earlier ones.
+    for (int i = static_cast<int>(m_markers.size()) - 1; i >= 0; --i)
+        if (std::abs(pos.x() - frameToX(m_markers[i].frame)) <= 4.0)
+            return i;
+    for (int i = static_cast<int>(m_markers.size()) - 1; i >= 0; --i)
+        if (markerFlag(i).contains(pos))
+            return i;
+    return -1;
+}
+
+void Timeline::startRenamingMarker(int frame)
+{
+    const auto it = std::find_if(m_markers.begin(), m_markers.end(),
+                                 [&](const TimelineMarker& m) { return m.frame == frame; });
+    if (it == m_markers.end())
+        return;
+    m_renamingMarker = frame;
+    const QRectF flag = markerFlag(static_cast<int>(it - m_markers.begin()));
+    m_markerEditor->setText(it->name);
+    m_markerEditor->setGeometry(QRect(int(flag.left()), kScaleHeight - 6, 140, kMarkerStripHeight + 8));
+    m_markerEditor->show();
+    m_markerEditor->selectAll();
+    m_markerEditor->setFocus();
+}
+
+int Timeline::snapToMarkers(int delta, std::initializer_list<int> frames) const
+{
+    int best = delta;
+    double bestPixels = kSnapPixels + 1.0;
+    for (const int f : frames)
+        for (const TimelineMarker& m : m_markers) {
+            const double pixels = std::abs(m.frame - (f + delta)) * m_pixelsPerFrame;
+            if (pixels <= kSnapPixels && pixels < bestPixels) {
+                bestPixels = pixels;
+                best = m.frame - f;
+            }
+        }
+    return best;
 }
 
 void Timeline::layoutRows()
@@ -141,16 +220,19 @@ void Timeline::setPlayRange(int in, int out)
 void Timeline::setInAtCurrent()
 {
     setPlayRange(m_current, m_out >= 0 && m_out >= m_current ? m_out : m_frameCount - 1);
+    emit playRangeEdited(m_in, m_out);
 }
 
 void Timeline::setOutAtCurrent()
 {
     setPlayRange(m_in >= 0 && m_in <= m_current ? m_in : 0, m_current);
+    emit playRangeEdited(m_in, m_out);
 }
 
 void Timeline::clearPlayRange()
 {
     setPlayRange(-1, -1);
+    emit playRangeEdited(m_in, m_out);
 }
 
 QVector<int> Timeline::keyFrames() const
@@ -301,6 +383,11 @@ int Timeline::laneAt(double y) const
     return it == m_laneRow.end() ? -1 : static_cast<int>(it - m_laneRow.begin());
 }
 
+QPointF Timeline::animationKeyPoint(int lane, int key) const
+{
+    return {frameToX(m_lanes[lane].animationKeys[key]), laneTop(lane) + kLaneHeight - 6.0};
+}
+
 Timeline::Hit Timeline::hitTest(QPointF pos) const
 {
     if (pos.y() < kRulerHeight)
@@ -309,6 +396,20 @@ Timeline::Hit Timeline::hitTest(QPointF pos) const
     if (lane < 0 || pos.x() < kHeaderWidth)
         return {lane, DragPart::None};
     const TimelineLane& l = m_lanes[lane];
+    // Animation keys sit along the lane's bottom edge, over the segments' edges there.
+    if (!l.animationKeys.isEmpty() && pos.y() >= laneTop(lane) + kLaneHeight * 0.55) {
+        int best = -1;
+        double bestDistance = 5.0;
+        for (int i = 0; i < l.animationKeys.size(); ++i) {
+            const double d = std::abs(pos.x() - frameToX(l.animationKeys[i]));
+            if (d <= bestDistance) {
+                best = i;
+                bestDistance = d;
+            }
+        }
+        if (best >= 0)
+            return {lane, DragPart::AnimationKey, best};
+    }
     if (l.kind == TimelineLane::Kind::Camera) {
         // A key is drawn centred on its frame; the nearest one within reach is taken.
         int best = -1;
@@ -345,6 +446,19 @@ void Timeline::applyDrag(int delta)
     TimelineLane l = m_dragOrigin;
     const int last = m_frameCount - 1;
     const bool growing = l.kind == TimelineLane::Kind::Keyframe;
+    // An edge (or the body's ends, or a key) that comes near a marker lands on it.
+    switch (m_drag) {
+    case DragPart::Body: delta = snapToMarkers(delta, {l.activation, l.arrival}); break;
+    case DragPart::Activation: delta = snapToMarkers(delta, {l.activation}); break;
+    case DragPart::Arrival: delta = snapToMarkers(delta, {l.arrival}); break;
+    case DragPart::HoldEnd: delta = snapToMarkers(delta, {l.holdEnd()}); break;
+    case DragPart::ReleaseEnd: delta = snapToMarkers(delta, {l.releaseEnd()}); break;
+    case DragPart::Key: delta = snapToMarkers(delta, {l.keys[static_cast<qsizetype>(m_dragKey)]}); break;
+    case DragPart::AnimationKey:
+        delta = snapToMarkers(delta, {l.animationKeys[static_cast<qsizetype>(m_dragKey)]});
+        break;
+    default: break;
+    }
     switch (m_drag) {
     case DragPart::Body: {
         // Clamp the shift so the whole lane stays inside the timeline.
@@ -377,6 +491,18 @@ void Timeline::applyDrag(int delta)
         l.keys[i] = std::clamp(l.keys[i] + delta, lo, std::max(lo, hi));
         break;
     }
+    case DragPart::AnimationKey: {
+        // Shown moving; the document moves the keys on release (animationKeyMoved).
+        const auto i = static_cast<qsizetype>(m_dragKey);
+        const int lo = i > 0 ? l.animationKeys[i - 1] + 1 : 0;
+        const int hi = i + 1 < l.animationKeys.size() ? l.animationKeys[i + 1] - 1 : last;
+        l.animationKeys[i] = std::clamp(l.animationKeys[i] + delta, lo, std::max(lo, hi));
+        if (!(l == m_lanes[m_dragLane])) {
+            m_lanes[m_dragLane] = l;
+            update();
+        }
+        return;
+    }
     default:
         return;
     }
@@ -393,6 +519,16 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         QWidget::mousePressEvent(event);
         return;
     }
+    if (const int marker = markerAtPoint(event->position()); marker >= 0) {
+        m_selectedMarker = m_markers[marker].frame;
+        m_drag = DragPart::Marker;
+        m_dragMarkerFrom = m_dragMarkerNow = m_markers[marker].frame;
+        m_dragStartFrame = static_cast<int>(
+            std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
+        update();
+        return;
+    }
+    m_selectedMarker.reset();
     const Hit hit = hitTest(event->position());
     if (hit.part == DragPart::Scrub) {
         m_drag = DragPart::Scrub;
@@ -420,10 +556,34 @@ void Timeline::mousePressEvent(QMouseEvent* event)
 
 void Timeline::mouseMoveEvent(QMouseEvent* event)
 {
+    if (m_drag == DragPart::Marker) {
+        // A marker moves by whole frames, inside the shot, never onto another marker.
+        const int frameNow = static_cast<int>(
+            std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
+        const int to = std::clamp(m_dragMarkerFrom + frameNow - m_dragStartFrame, 0, m_frameCount - 1);
+        const bool taken = std::any_of(m_markers.begin(), m_markers.end(), [&](const TimelineMarker& m) {
+            return m.frame == to && m.frame != m_dragMarkerNow;
+        });
+        if (!taken && to != m_dragMarkerNow) {
+            for (TimelineMarker& m : m_markers)
+                if (m.frame == m_dragMarkerNow)
+                    m.frame = to;
+            std::sort(m_markers.begin(), m_markers.end(),
+                      [](const TimelineMarker& a, const TimelineMarker& b) { return a.frame < b.frame; });
+            m_dragMarkerNow = to;
+            m_selectedMarker = to;
+            update();
+        }
+        return;
+    }
     if (m_drag == DragPart::None) {
+        if (markerAtPoint(event->position()) >= 0) {
+            setCursor(Qt::SizeHorCursor);
+            return;
+        }
         const DragPart part = hitTest(event->position()).part;
-        const bool edge = part == DragPart::Activation || part == DragPart::Arrival ||
-                          part == DragPart::HoldEnd || part == DragPart::ReleaseEnd || part == DragPart::Key;
+        const bool edge = part == DragPart::Activation || part == DragPart::Arrival || part == DragPart::HoldEnd ||
+                          part == DragPart::ReleaseEnd || part == DragPart::Key || part == DragPart::AnimationKey;
         setCursor(edge ? Qt::SizeHorCursor : part == DragPart::Body ? Qt::OpenHandCursor : Qt::ArrowCursor);
         return;
     }
@@ -442,6 +602,19 @@ void Timeline::mouseReleaseEvent(QMouseEvent* event)
         return;
     const DragPart was = m_drag;
     m_drag = DragPart::None;
+    if (was == DragPart::Marker) {
+        if (m_dragMarkerNow != m_dragMarkerFrom)
+            emit markerMoved(m_dragMarkerFrom, m_dragMarkerNow);
+        return;
+    }
+    if (was == DragPart::AnimationKey) {
+        const int lane = std::exchange(m_dragLane, -1);
+        if (lane >= 0 && lane < m_lanes.size() && !(m_lanes[lane] == m_dragOrigin)) {
+            const auto i = static_cast<qsizetype>(m_dragKey);
+            emit animationKeyMoved(m_dragOrigin, m_dragOrigin.animationKeys[i], m_lanes[lane].animationKeys[i]);
+        }
+        return;
+    }
     if (was != DragPart::None && was != DragPart::Scrub && m_dragLane >= 0 && m_dragLane < m_lanes.size() &&
         !(m_lanes[m_dragLane] == m_dragOrigin))
         emit laneEdited(m_lanes[m_dragLane], true);
@@ -450,6 +623,10 @@ void Timeline::mouseReleaseEvent(QMouseEvent* event)
 
 void Timeline::mouseDoubleClickEvent(QMouseEvent* event)
 {
+    if (const int marker = markerAtPoint(event->position()); marker >= 0) {
+        startRenamingMarker(m_markers[marker].frame);
+        return;
+    }
     if (event->position().y() >= kRulerHeight && event->position().x() >= kHeaderWidth &&
         hitTest(event->position()).part == DragPart::None)
         emit addKeyframeRequested(xToFrame(event->position().x()));
@@ -476,6 +653,19 @@ void Timeline::wheelEvent(QWheelEvent* event)
     event->accept();
 }
 
+bool Timeline::event(QEvent* event)
+{
+    // With a marker selected, Delete and F2 are the marker's, not Edit > Delete's (the item's).
+    if (event->type() == QEvent::ShortcutOverride && m_selectedMarker) {
+        const int key = static_cast<QKeyEvent*>(event)->key();
+        if (key == Qt::Key_Delete || key == Qt::Key_Backspace || key == Qt::Key_F2) {
+            event->accept();
+            return true;
+        }
+    }
+    return QWidget::event(event);
+}
+
 void Timeline::keyPressEvent(QKeyEvent* event)
 {
     switch (event->key()) {
@@ -494,6 +684,18 @@ void Timeline::keyPressEvent(QKeyEvent* event)
     case Qt::Key_End:
         setCurrentFrame(m_frameCount - 1);
         break;
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+        if (!m_selectedMarker) {
+            QWidget::keyPressEvent(event);
+            return;
+        }
+        emit markerDeleteRequested(*m_selectedMarker);
+        break;
+    case Qt::Key_F2:
+        if (m_selectedMarker)
+            startRenamingMarker(*m_selectedMarker);
+        break;
     default:
         QWidget::keyPressEvent(event);
         return;
@@ -506,6 +708,15 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
     const int frame = xToFrame(event->pos().x());
     const int lane = laneAt(event->pos().y());
     QMenu menu(this);
+    if (const int marker = markerAtPoint(event->pos()); marker >= 0) {
+        const TimelineMarker m = m_markers[marker];
+        menu.addAction(tr("Rename Marker “%1”…").arg(m.name), this, [this, m] { startRenamingMarker(m.frame); });
+        menu.addAction(tr("Delete Marker “%1”").arg(m.name), this, [this, m] { emit markerDeleteRequested(m.frame); });
+        menu.addAction(tr("Move Playhead to Marker"), this, [this, m] { setCurrentFrame(m.frame); });
+        menu.exec(event->globalPos());
+        return;
+    }
+    menu.addAction(tr("Add Marker at Frame %1").arg(frame), this, [this, frame] { emit addMarkerRequested(frame); });
     menu.addAction(tr("Add Keyframe at Frame %1").arg(frame), this,
                    [this, frame] { emit addKeyframeRequested(frame); });
     menu.addAction(tr("Move Playhead Here"), this, [this, frame] { setCurrentFrame(frame); });
@@ -537,6 +748,7 @@ void Timeline::paintEvent(QPaintEvent*)
     p.fillRect(rect(), palette().base());
     paintLanes(p);
     paintRuler(p);
+    paintMarkers(p);
     if (m_in >= 0 && m_out >= 0) {
         // Outside the play range: shaded, with a bracket at each end on the ruler.
         const QColor shade =
@@ -549,7 +761,7 @@ void Timeline::paintEvent(QPaintEvent*)
         p.setPen(QPen(bracket, 2.0));
         for (const double x : {inX, outX})
             if (x > kHeaderWidth)
-                p.drawLine(QPointF(x, 0), QPointF(x, kRulerHeight));
+                p.drawLine(QPointF(x, 0), QPointF(x, kScaleHeight));
     }
     // Playhead over everything.
     const double x = frameToX(m_current);
@@ -570,7 +782,7 @@ void Timeline::paintRuler(QPainter& p)
     p.setPen(pal.buttonText().color());
     // The frame box sits at the left of the corner; the time of the playhead beside it.
     const int textLeft = m_frameBox->geometry().right() + 4;
-    p.drawText(QRect(textLeft, 0, kHeaderWidth - textLeft - 2, kRulerHeight),
+    p.drawText(QRect(textLeft, 0, kHeaderWidth - textLeft - 2, kScaleHeight),
                Qt::AlignVCenter | Qt::AlignLeft, formatSeconds(m_current, m_fps));
     p.save();
     p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
@@ -584,7 +796,7 @@ void Timeline::paintRuler(QPainter& p)
     for (int f = first - first % minor; f <= last; f += minor) {
         const double x = frameToX(f);
         const bool major = f % step == 0;
-        p.drawLine(QPointF(x, kRulerHeight - (major ? 10 : 4)), QPointF(x, kRulerHeight));
+        p.drawLine(QPointF(x, kScaleHeight - (major ? 10 : 4)), QPointF(x, kScaleHeight));
         if (major) {
             p.drawText(QPointF(x + 2, 11), formatFrames(f));
             p.drawText(QPointF(x + 2, 22), formatSeconds(f, m_fps));
@@ -595,7 +807,39 @@ void Timeline::paintRuler(QPainter& p)
     p.setBrush(QColor(60, 170, 110));
     for (int f : m_cached) {
         const double x = frameToX(f);
-        p.drawRect(QRectF(x - 1, kRulerHeight - 3, 3, 3));
+        p.drawRect(QRectF(x - 1, kScaleHeight - 3, 3, 3));
+    }
+    p.restore();
+    p.setPen(pal.mid().color());
+    p.drawLine(0, kRulerHeight - 1, width(), kRulerHeight - 1);
+}
+
+void Timeline::paintMarkers(QPainter& p)
+{
+    const QPalette& pal = palette();
+    p.save();
+    p.setPen(pal.mid().color());
+    p.drawText(QRect(6, kScaleHeight, kHeaderWidth - 8, kMarkerStripHeight), Qt::AlignVCenter | Qt::AlignLeft,
+               tr("Markers"));
+    p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, height()));
+    QFont small = p.font();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.85));
+    p.setFont(small);
+    const QColor flagColour(235, 190, 40);
+    for (int i = 0; i < m_markers.size(); ++i) {
+        const double x = frameToX(m_markers[i].frame);
+        const bool selected = m_selectedMarker == m_markers[i].frame;
+        // A faint line down the lanes, so edges can be lined up with it by eye too.
+        QPen line(flagColour.darker(selected ? 100 : 130), 1.0, Qt::DashLine);
+        p.setPen(line);
+        p.drawLine(QPointF(x, kRulerHeight), QPointF(x, height()));
+        const QRectF flag = markerFlag(i);
+        p.setPen(QPen(flagColour.darker(160), selected ? 2.0 : 1.0));
+        p.setBrush(selected ? flagColour.lighter(120) : flagColour);
+        p.drawRect(flag);
+        p.setPen(QColor(20, 20, 20));
+        p.drawText(flag.adjusted(4, 0, -2, 0), Qt::AlignVCenter | Qt::AlignLeft,
+                   QFontMetrics(small).elidedText(m_markers[i].name, Qt::ElideRight, int(flag.width()) - 6));
     }
     p.restore();
     p.setPen(pal.mid().color());
@@ -687,6 +931,15 @@ void Timeline::paintLanes(QPainter& p)
         }
         if (l.kind == TimelineLane::Kind::Keyframe)
             diamond(frameToX(l.arrival - 0.5), pal.base().color()); // the moment the shape is formed
+        // The item's animation keys: small gold diamonds along the bottom edge.
+        for (int k = 0; k < l.animationKeys.size(); ++k) {
+            const QPointF c = animationKeyPoint(i, k);
+            QPolygonF d;
+            d << c + QPointF(0, -4.5) << c + QPointF(4.5, 0) << c + QPointF(0, 4.5) << c + QPointF(-4.5, 0);
+            p.setPen(QPen(QColor(120, 80, 0), 1.0));
+            p.setBrush(QColor(245, 185, 40));
+            p.drawPolygon(d);
+        }
         p.restore();
     }
     p.setPen(pal.mid().color());

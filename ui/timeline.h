@@ -5,8 +5,10 @@
 #include <QWidget>
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 
+class QLineEdit;
 class QScrollBar;
 class QSpinBox;
 
@@ -38,10 +40,21 @@ struct TimelineLane
     bool startEdge = true;
     bool endEdge = true;
     QVector<int> keys; ///< Camera: its keys' frames, ascending, each dragged on its own
+    /// The frames of the item's animated fields' keys (issue 25), ascending: small diamonds along
+    /// the lane's bottom, each dragged on its own (every field's key at that frame moves).
+    QVector<int> animationKeys;
 
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }
     friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
+};
+
+/// A named frame drawn as a flag on the ruler (the document's settings.markers).
+struct TimelineMarker
+{
+    int frame = 0;
+    QString name;
+    friend bool operator==(const TimelineMarker&, const TimelineMarker&) = default;
 };
 
 /// The timeline: a ruler in frames and seconds with a frame box to type a frame, the playhead, the
@@ -75,6 +88,18 @@ public:
     int inFrame() const { return m_in; }
     int outFrame() const { return m_out; }
     void setPlayRange(int in, int out);
+    /// The markers, ascending by frame, drawn as named flags in the ruler's marker strip; dragging
+    /// an edge or a key near one snaps to it.
+    void setMarkers(const QVector<TimelineMarker>& markers);
+    const QVector<TimelineMarker>& markers() const { return m_markers; }
+    /// The marker strip under the ruler's scale (y range) and the flag of marker `i` (widget rect).
+    int markerStripTop() const { return kScaleHeight; }
+    QRectF markerFlag(int i) const;
+    /// The selected marker's frame (clicked last), nullopt when none.
+    std::optional<int> selectedMarker() const { return m_selectedMarker; }
+    /// Edits the name of the marker at `frame` in place (a line edit over its flag; Enter renames).
+    void startRenamingMarker(int frame);
+    QLineEdit* markerNameEditor() const { return m_markerEditor; }
     /// The frames a keyframe lane starts, arrives or ends its hold at, ascending, each once.
     QVector<int> keyFrames() const;
     /// The spin box that types a frame (a child in the ruler's corner).
@@ -89,6 +114,8 @@ public:
     /// Widget x of the centre of `frame`, and the frame under a widget x (clamped to the range).
     double frameToX(double frame) const;
     int xToFrame(double x) const;
+    /// The centre of animation key diamond `key` of lane `lane` (tests, the painter).
+    QPointF animationKeyPoint(int lane, int key) const;
     /// Geometry helpers used by the tests and the painter.
     int rulerHeight() const { return kRulerHeight; }
     /// Top of lane `lane` (lanes().size(): just below the last row), after the group headers and
@@ -121,8 +148,19 @@ signals:
     void deleteLaneRequested(const ks::ui::TimelineLane& lane);
     void playPauseRequested();
     void playRangeChanged(int in, int out);
+    /// The user set or cleared the play range (in/out at the playhead, the context menu, Clear):
+    /// the document saves it. playRangeChanged also comes when the document's range is shown.
+    void playRangeEdited(int in, int out);
+    /// Marker edits the user made (the document applies them, one undo step each).
+    void markerMoved(int from, int to);
+    /// An animation key diamond of `lane` was dragged from frame `from` to `to` (on release).
+    void animationKeyMoved(const ks::ui::TimelineLane& lane, int from, int to);
+    void markerRenamed(int frame, const QString& name);
+    void markerDeleteRequested(int frame);
+    void addMarkerRequested(int frame);
 
 protected:
+    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -134,7 +172,10 @@ protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
-    static constexpr int kRulerHeight = 34;
+    static constexpr int kScaleHeight = 34;       ///< frame and time labels, ticks
+    static constexpr int kMarkerStripHeight = 16; ///< the markers' flags, under the scale
+    static constexpr int kRulerHeight = kScaleHeight + kMarkerStripHeight;
+    static constexpr double kSnapPixels = 8.0; ///< a dragged edge this close to a marker lands on it
     static constexpr int kLaneHeight = 24;
     static constexpr int kHeaderWidth = 120;
     static constexpr int kEdgeGrab = 5;
@@ -148,7 +189,9 @@ private:
         Arrival,
         HoldEnd,
         ReleaseEnd,
-        Key, ///< one of a camera lane's keys
+        Key,    ///< one of a camera lane's keys
+        Marker,       ///< a marker's flag on the ruler
+        AnimationKey, ///< one of a lane's animation key diamonds
     };
     struct Hit
     {
@@ -158,6 +201,10 @@ private:
     };
     Hit hitTest(QPointF pos) const;
     void applyDrag(int frameDelta);
+    /// `delta` moved so that one of `frames` + delta lands on a marker within kSnapPixels, if any.
+    int snapToMarkers(int delta, std::initializer_list<int> frames) const;
+    int markerAtPoint(QPointF pos) const; ///< index of the flag under pos, -1 when none
+    void paintMarkers(class QPainter& p);
     void paintRuler(class QPainter& p);
     void paintLanes(class QPainter& p);
     void ensureVisible(int frame);
@@ -189,6 +236,12 @@ private:
     int m_dragKey = -1;
     int m_dragStartFrame = 0;
     TimelineLane m_dragOrigin;
+    QVector<TimelineMarker> m_markers;
+    std::optional<int> m_selectedMarker;
+    int m_dragMarkerFrom = -1; ///< Marker drag: the frame it started at
+    int m_dragMarkerNow = -1;  ///< ... and where it is shown now
+    QLineEdit* m_markerEditor = nullptr;
+    int m_renamingMarker = -1;
 };
 
 } // namespace ks::ui

@@ -33,6 +33,9 @@ target_sources(keyswarm_core PRIVATE
     commands/rename_command.h commands/rename_command.cpp
     commands/set_camera_command.h commands/set_camera_command.cpp
     commands/camera_key_commands.h commands/camera_key_commands.cpp
+    commands/marker_commands.h commands/marker_commands.cpp
+    commands/set_play_range_command.h commands/set_play_range_command.cpp
+    marker.h
 )
 
 # The bundled examples, compiled in so the default scene needs no file on disk.

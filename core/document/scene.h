@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/marker.h"
 #include "geometry/assignment.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/sampling.h"
@@ -53,6 +54,11 @@ struct Settings
     /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`
     /// (its projection). Empty: `camera` at every frame.
     std::vector<render::CameraKey> cameraKeys;
+    /// Named frames on the timeline's ruler, in increasing frame order (cosmetic).
+    std::vector<Marker> markers;
+    /// The editor's in/out play range (inclusive frames), both set or both unset (cosmetic).
+    std::optional<std::int64_t> playIn;
+    std::optional<std::int64_t> playOut;
 
     bool operator==(const Settings&) const = default;
 };

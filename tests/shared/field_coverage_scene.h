@@ -16,6 +16,9 @@ inline doc::Scene fieldCoverageScene()
     s.exportSettings.firstFrame = 0;
     s.exportSettings.lastFrame = 100;
     s.exportSettings.voxelSize = 0.01;
+    s.settings.playIn = 10; // the saved play range (both ends) and a marker
+    s.settings.playOut = 100;
+    s.settings.markers = {doc::Marker{30, QStringLiteral("beat")}};
     s.settings.camera.emplace();
     s.settings.camera->position = {1.0, 0.5, 4.0};
     std::uint32_t id = 100;

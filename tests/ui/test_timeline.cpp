@@ -180,7 +180,7 @@ void TestTimeline::coloursFollowThePalette()
     for (const QPalette& palette : {QPalette(QColor(240, 240, 240)), dark}) {
         m_timeline->setPalette(palette);
         const QImage image = m_timeline->grab().toImage();
-        const QPoint empty(m_timeline->width() - 5, m_timeline->laneTop(1) + m_timeline->laneHeight() + 4);
+        const QPoint empty(m_timeline->width() - 5, m_timeline->laneTop(1) + 4); // just under the last lane
         QCOMPARE(image.pixelColor(empty), palette.color(QPalette::Base));
         const QPoint ruler(10, 1); // left of the playhead, above the frame label
         QCOMPARE(image.pixelColor(ruler), palette.color(QPalette::Button));

@@ -284,11 +284,95 @@ constinit const Field<S> cameraKeys = [] {
 
 namespace {
 
+constexpr const char* kTimeline = "Timeline";
+
+using M = Marker;
+constinit const Field<M> markerFrame = member<M, &M::frame>(
+    {.key = "frame", .label = "Marker frame",
+     .help = "The frame the marker stands on.",
+     .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames, .required = true});
+constinit const Field<M> markerName = member<M, &M::name>(
+    {.key = keys::name, .label = "Marker name",
+     .help = "What the marker's flag on the ruler says (a beat, a cue).",
+     .type = FieldType::Text});
+const Field<M>* const kMarkerFields[] = {&markerFrame, &markerName};
+
+} // namespace
+
+std::span<const Field<Marker>* const> markerFields()
+{
+    return kMarkerFields;
+}
+
+constinit const Field<S> markers = [] {
+    Field<S> f{{.key = "markers", .label = "Markers",
+                .help = "Named frames on the timeline's ruler, in frame order; keys and keyframe edges "
+                    "dragged near one snap to it.",
+                .type = FieldType::Custom, .section = kTimeline, .cosmetic = true}};
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        if (!json.isArray())
+            throw DocumentError(path, QStringLiteral("must be an array"));
+        const QJsonArray a = json.toArray();
+        if (a.size() > kMaxItems)
+            throw DocumentError(path, QStringLiteral("has too many markers (%1 > %2)").arg(a.size()).arg(kMaxItems));
+        s.markers.clear();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString mp = pathAt(path, i);
+            if (!a[i].isObject())
+                throw DocumentError(mp, QStringLiteral("must be an object"));
+            Marker m;
+            readFields(markerFields(), a[i].toObject(), mp, FieldContext{}, m);
+            s.markers.push_back(m);
+        }
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if (s.markers.empty())
+            return QJsonValue::Undefined;
+        QJsonArray a;
+        for (const Marker& m : s.markers)
+            a.append(writeFields(markerFields(), m));
+        return a;
+    };
+    return f;
+}();
+constinit const Field<S> playIn = member<S, &S::playIn>(
+    {.key = "playRange.in", .label = "Play from",
+     .help = "The first frame the editor plays (the in point); unset with the out point, the whole shot "
+         "plays.",
+     .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames, .optional = true,
+     .section = kTimeline, .cosmetic = true});
+constinit const Field<S> playOut = member<S, &S::playOut>(
+    {.key = "playRange.out", .label = "Play up to",
+     .help = "The last frame the editor plays (the out point, included); set together with the in point.",
+     .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames, .optional = true,
+     .section = kTimeline, .cosmetic = true});
+
+namespace {
+
+/// Markers follow each other; the play range has both ends, in order.
+void checkTimeline(const S& s, const QString& path)
+{
+    const QString markersPath = pathOf(path, markers.info);
+    for (std::size_t i = 0; i < s.markers.size(); ++i) {
+        const QString mp = pathAt(markersPath, static_cast<qsizetype>(i));
+        checkFields(markerFields(), s.markers[i], mp, FieldContext{});
+        if (i > 0 && s.markers[i].frame <= s.markers[i - 1].frame)
+            throw DocumentError(pathOf(mp, markerFrame.info), QStringLiteral("must be after the marker before it (%1)")
+                                                                  .arg(s.markers[i - 1].frame));
+    }
+    if (s.playIn.has_value() != s.playOut.has_value())
+        throw DocumentError(pathOf(path, (s.playIn ? playOut : playIn).info),
+                            QStringLiteral("must be set with %1").arg(QLatin1String((s.playIn ? playIn : playOut).info.key)));
+    if (s.playIn && *s.playOut < *s.playIn)
+        throw DocumentError(pathOf(path, playOut.info),
+                            QStringLiteral("must not be before the in point (%1)").arg(*s.playIn));
+}
+
 const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &seed,     &width,          &height,
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
                                    &sizeMultiplier, &minRadiusPx,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
-                                   &cameraOrthoHeight, &cameraKeys};
+                                   &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut};
 
 /// A keyed camera's rules: keys need the camera, follow each other, and give a usable camera at
 /// every frame of the shot (a curve through keys can pass its own target or turn up into the view).
@@ -336,6 +420,7 @@ void check(const Settings& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
     checkCameraKeys(s, path);
+    checkTimeline(s, path);
     if (!s.camera)
         return;
     // Camera3D::validate says "field: reason"; the field becomes this table's key.

@@ -25,6 +25,11 @@ extern const Field<Settings> cameraOrthoHeight;
 /// The camera's keys (a list of render::CameraKey), and the fields of one key.
 extern const Field<Settings> cameraKeys;
 std::span<const Field<render::CameraKey>* const> cameraKeyFields();
+/// The timeline's markers (a list of Marker) and the fields of one; the saved in/out play range.
+extern const Field<Settings> markers;
+std::span<const Field<Marker>* const> markerFields();
+extern const Field<Settings> playIn;
+extern const Field<Settings> playOut;
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);
