@@ -1,5 +1,7 @@
 #include "field_editor.h"
 
+#include "curve_editor.h"
+
 #include "document/fields/field_json.h"
 #include "render/srgb.h"
 
@@ -437,8 +439,8 @@ FieldEditor* FieldEditor::create(const doc::FieldInfo& f, const doc::Scene& scen
     case FieldType::Color: editor = new ColorEditor(f, parent); break;
     case FieldType::Vec2:
     case FieldType::Vec3: editor = new VectorEditor(f, parent); break;
-    case FieldType::Text:
-    case FieldType::Curve: editor = new LineEditor(f, parent); break;
+    case FieldType::Text: editor = new LineEditor(f, parent); break;
+    case FieldType::Curve: editor = new CurveEditor(f, parent); break;
     case FieldType::Custom: return nullptr;
     }
     // References with a "none" entry carry their own unset state.

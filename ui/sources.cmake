@@ -22,6 +22,7 @@ add_library(keyswarm_ui STATIC
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     field_editor.h field_editor.cpp
+    curve_editor.h curve_editor.cpp
     inspector.h inspector.cpp
     item_ref.h item_ref.cpp
     item_bounds.h item_bounds.cpp

@@ -23,6 +23,7 @@ keyswarm_add_test(test_ui_display_stride SOURCES test_display_stride.cpp LIBS ks
 keyswarm_add_test(test_ui_timeline SOURCES test_timeline.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_gestures SOURCES test_timeline_gestures.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_markers SOURCES test_markers.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_weight_curve SOURCES test_weight_curve.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)

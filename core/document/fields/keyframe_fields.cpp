@@ -1,4 +1,5 @@
 #include "document/fields/keyframe_fields.h"
+#include "sim/weight.h"
 
 #include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
@@ -6,6 +7,7 @@
 #include "document/scene_enums.h"
 #include "sim/def_limits.h"
 
+#include <algorithm>
 #include <array>
 
 namespace ks::doc::keyframe_fields {
@@ -232,12 +234,27 @@ constinit const Field<K> arriveAtRest = member<K, &K::arriveAtRest>(
     {.key = "arriveAtRest", .label = "Arrive at rest",
      .help = "On: particles also come to a stop exactly at arrival instead of arriving at speed.",
      .type = FieldType::Bool, .section = kMotion}, driving);
-constinit const Field<K> weightFunction = member<K, &K::weight, &sim::WeightDef::function>(
-    {.key = "weight.function", .label = "Force weight",
-     .help = "How the forces fade while the keyframe takes over: linear, ease in and out, a constant, or "
-         "your own curve.",
-     .type = FieldType::Enum,
-     .options = enumOptions<sim::WeightFunction, weightNames>, .section = kMotion});
+constinit const Field<K> weightFunction = [] {
+    Field<K> f = member<K, &K::weight, &sim::WeightDef::function>(
+        {.key = "weight.function", .label = "Force weight",
+         .help = "How the forces fade while the keyframe takes over: linear, ease in and out, a constant, or "
+             "your own curve.",
+         .type = FieldType::Enum,
+         .options = enumOptions<sim::WeightFunction, weightNames>, .section = kMotion});
+    // Choosing Curve without samples starts from the weight the keyframe had (9 samples of it), so
+    // the curve is there to be shaped instead of refused for having none.
+    f.set = [](K& k, const FieldValue& v) {
+        const auto function = static_cast<sim::WeightFunction>(std::get<std::int64_t>(v));
+        if (function == sim::WeightFunction::Curve && k.weight.curve.size() < 2) {
+            std::vector<double> samples;
+            for (int i = 0; i <= 8; ++i)
+                samples.push_back(i == 8 ? 0.0 : std::clamp(sim::weightAt(k.weight, i / 8.0), 0.0, 1.0));
+            k.weight.curve = samples;
+        }
+        k.weight.function = function;
+    };
+    return f;
+}();
 constinit const Field<K> weightValue = member<K, &K::weight, &sim::WeightDef::value>(
     {.key = "weight.value", .label = "Constant weight",
      .help = "How much of the forces the particles keep feeling until arrival: 1 all, 0 none.",
