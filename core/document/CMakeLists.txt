@@ -4,6 +4,7 @@ target_sources(keyswarm_core PRIVATE
     asset_paths.h asset_paths.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
+    animation_json.h animation_json.cpp
     fields/field.h
     fields/field_json.h fields/field_json.cpp
     fields/field_lists.h fields/field_lists.cpp

@@ -11,3 +11,4 @@ keyswarm_add_test(test_extruded_targets SOURCES test_extruded_targets.cpp LIBS k
 keyswarm_add_test(test_svg_colour_targets SOURCES test_svg_colour_targets.cpp LIBS ks::core Qt6::Gui)
 keyswarm_add_test(test_asset_paths SOURCES test_asset_paths.cpp LIBS ks::core)
 keyswarm_add_test(test_bare_source SOURCES test_bare_source.cpp LIBS ks::core)
+keyswarm_add_test(test_animation_json SOURCES test_animation_json.cpp LIBS ks::core)

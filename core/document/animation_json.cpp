@@ -1,0 +1,218 @@
+#include "document/animation_json.h"
+
+#include "document/json_reading.h"
+
+#include <QJsonArray>
+
+#include <cmath>
+
+namespace ks::doc {
+
+namespace {
+
+constexpr std::pair<const char*, sim::Interpolation> kInterpolationNames[] = {
+    {"constant", sim::Interpolation::Constant},
+    {"linear", sim::Interpolation::Linear},
+    {"bezier", sim::Interpolation::Bezier},
+};
+
+const char* interpolationName(sim::Interpolation i)
+{
+    for (const auto& [name, value] : kInterpolationNames)
+        if (value == i)
+            return name;
+    return "linear";
+}
+
+QString keyPath(const QString& path, qsizetype i)
+{
+    return pathAt(pathOf(path, QStringLiteral("keys")), i);
+}
+
+double number(const QJsonValue& v, const QString& path)
+{
+    if (!v.isDouble())
+        throw DocumentError(path, QStringLiteral("must be a number, not %1").arg(jsonTypeName(v)));
+    const double d = v.toDouble();
+    if (!std::isfinite(d))
+        throw DocumentError(path, QStringLiteral("must be a finite number"));
+    return d;
+}
+
+sim::AnimationValue readValue(const QJsonValue& v, int n, const QString& path)
+{
+    sim::AnimationValue out{};
+    if (n == 1) {
+        out[0] = number(v, path);
+        return out;
+    }
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be an array of %1 numbers, not %2").arg(n).arg(jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.size() != n)
+        throw DocumentError(path, QStringLiteral("must have %1 components (got %2)").arg(n).arg(a.size()));
+    for (int i = 0; i < n; ++i)
+        out[static_cast<std::size_t>(i)] = number(a[i], pathAt(path, i));
+    return out;
+}
+
+sim::AnimationHandle readHandle(const QJsonValue& v, int n, const QString& path)
+{
+    if (!v.isArray())
+        throw DocumentError(path, QStringLiteral("must be [frames, value offsets...], not %1").arg(jsonTypeName(v)));
+    const QJsonArray a = v.toArray();
+    if (a.size() != n + 1)
+        throw DocumentError(path, QStringLiteral("must have %1 numbers: a frame offset and %2 value offset%3 (got %4)")
+                                      .arg(n + 1)
+                                      .arg(n)
+                                      .arg(n == 1 ? QString() : QStringLiteral("s"))
+                                      .arg(a.size()));
+    sim::AnimationHandle h;
+    h.time = number(a[0], pathAt(path, 0));
+    for (int i = 0; i < n; ++i)
+        h.value[static_cast<std::size_t>(i)] = number(a[i + 1], pathAt(path, i + 1));
+    return h;
+}
+
+QJsonValue writeValue(const sim::AnimationValue& v, int n)
+{
+    if (n == 1)
+        return v[0];
+    QJsonArray a;
+    for (int i = 0; i < n; ++i)
+        a.append(v[static_cast<std::size_t>(i)]);
+    return a;
+}
+
+QJsonArray writeHandle(const sim::AnimationHandle& h, int n)
+{
+    QJsonArray a;
+    a.append(h.time);
+    for (int i = 0; i < n; ++i)
+        a.append(h.value[static_cast<std::size_t>(i)]);
+    return a;
+}
+
+} // namespace
+
+int animationComponents(const FieldInfo& field)
+{
+    switch (field.type) {
+    case FieldType::Real: return 1;
+    case FieldType::Vec2: return 2;
+    case FieldType::Vec3: return 3;
+    case FieldType::Color: return 4;
+    default: return 0;
+    }
+}
+
+bool isAnimationJson(const QJsonValue& json)
+{
+    return json.isObject();
+}
+
+sim::Animation readAnimation(const QJsonValue& json, const FieldInfo& field, const QString& path)
+{
+    const int n = animationComponents(field);
+    if (n == 0)
+        throw DocumentError(path, QStringLiteral("cannot be animated"));
+    if (!json.isObject())
+        throw DocumentError(path, QStringLiteral("must be an animation object ({\"keys\": [...]}), not %1").arg(jsonTypeName(json)));
+    ObjectReader object(json.toObject(), path);
+    const QJsonArray keys = object.array(QStringLiteral("keys"), kMaxAnimationKeys);
+    object.finish();
+    if (keys.isEmpty())
+        throw DocumentError(pathOf(path, QStringLiteral("keys")), QStringLiteral("needs at least one key"));
+    sim::Animation out;
+    out.components = n;
+    for (qsizetype i = 0; i < keys.size(); ++i) {
+        const QString kp = keyPath(path, i);
+        if (!keys[i].isObject())
+            throw DocumentError(kp, QStringLiteral("must be an object, not %1").arg(jsonTypeName(keys[i])));
+        const QJsonObject keyJson = keys[i].toObject();
+        for (auto it = keyJson.begin(); it != keyJson.end(); ++it)
+            if (it.key() != QLatin1String("frame") && it.key() != QLatin1String("value") && it.key() != QLatin1String("in")
+                && it.key() != QLatin1String("out") && it.key() != QLatin1String("interpolation"))
+                throw DocumentError(pathOf(kp, it.key()), QStringLiteral("unknown field"));
+        ObjectReader key(keyJson, kp);
+        sim::AnimationKey k;
+        if (!key.has(QStringLiteral("frame")))
+            throw DocumentError(key.pathOf(QStringLiteral("frame")), QStringLiteral("is missing"));
+        k.time = number(key.json().value(QStringLiteral("frame")), key.pathOf(QStringLiteral("frame")));
+        if (std::abs(k.time) > static_cast<double>(kMaxFrames))
+            throw DocumentError(key.pathOf(QStringLiteral("frame")), QStringLiteral("must be in [-%1, %1]").arg(kMaxFrames));
+        if (!key.has(QStringLiteral("value")))
+            throw DocumentError(key.pathOf(QStringLiteral("value")), QStringLiteral("is missing"));
+        k.value = readValue(key.json().value(QStringLiteral("value")), n, key.pathOf(QStringLiteral("value")));
+        k.interpolation = key.enumeration<sim::Interpolation>(QStringLiteral("interpolation"), kInterpolationNames,
+                                                              sim::Interpolation::Linear);
+        if (key.has(QStringLiteral("in")))
+            k.in = readHandle(key.json().value(QStringLiteral("in")), n, key.pathOf(QStringLiteral("in")));
+        if (key.has(QStringLiteral("out")))
+            k.out = readHandle(key.json().value(QStringLiteral("out")), n, key.pathOf(QStringLiteral("out")));
+        out.keys.push_back(k);
+    }
+    checkAnimation(out, field, path);
+    return out;
+}
+
+void checkAnimation(const sim::Animation& animation, const FieldInfo& field, const QString& path)
+{
+    const int n = animationComponents(field);
+    if (n == 0)
+        throw DocumentError(path, QStringLiteral("cannot be animated"));
+    if (animation.components != n)
+        throw DocumentError(path, QStringLiteral("animation has %1 components, the field %2").arg(animation.components).arg(n));
+    if (static_cast<qsizetype>(animation.keys.size()) > kMaxAnimationKeys)
+        throw DocumentError(pathOf(path, QStringLiteral("keys")), QStringLiteral("has too many keys (> %1)").arg(kMaxAnimationKeys));
+    if (const auto problem = animation.validate(field.lo, field.hi, field.loOpen, field.hiOpen)) {
+        QString where = pathOf(path, QStringLiteral("keys"));
+        if (problem->key >= 0) {
+            where = pathAt(where, problem->key);
+            if (!problem->field.empty())
+                where = pathOf(where, QString::fromStdString(problem->field));
+        }
+        throw DocumentError(where, QString::fromStdString(problem->message));
+    }
+}
+
+QJsonObject writeAnimation(const sim::Animation& animation)
+{
+    const int n = animation.components;
+    QJsonArray keys;
+    static const sim::AnimationHandle kZero{};
+    for (const sim::AnimationKey& k : animation.keys) {
+        QJsonObject key;
+        key.insert(QStringLiteral("frame"), k.time);
+        key.insert(QStringLiteral("value"), writeValue(k.value, n));
+        if (k.interpolation != sim::Interpolation::Linear)
+            key.insert(QStringLiteral("interpolation"), QLatin1String(interpolationName(k.interpolation)));
+        const bool bezier = k.interpolation == sim::Interpolation::Bezier;
+        if (bezier || !(k.in == kZero))
+            key.insert(QStringLiteral("in"), writeHandle(k.in, n));
+        if (bezier || !(k.out == kZero))
+            key.insert(QStringLiteral("out"), writeHandle(k.out, n));
+        keys.append(key);
+    }
+    QJsonObject out;
+    out.insert(QStringLiteral("keys"), keys);
+    return out;
+}
+
+FieldValue fieldValueOf(const sim::AnimationValue& value, const FieldInfo& field)
+{
+    if (animationComponents(field) == 1)
+        return value[0];
+    return Components{value[0], value[1], value[2], value[3]};
+}
+
+sim::AnimationValue animationValue(const FieldValue& value)
+{
+    if (const auto* d = std::get_if<double>(&value))
+        return {*d, 0.0, 0.0, 0.0};
+    if (const auto* c = std::get_if<Components>(&value))
+        return {(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
+    return {};
+}
+
+} // namespace ks::doc

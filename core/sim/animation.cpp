@@ -1,0 +1,186 @@
+#include "sim/animation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ks::sim {
+
+namespace {
+
+double cubic(double p0, double p1, double p2, double p3, double u)
+{
+    const double w = 1.0 - u;
+    return w * w * w * p0 + 3.0 * w * w * u * p1 + 3.0 * w * u * u * p2 + u * u * u * p3;
+}
+
+double cubicDerivative(double p0, double p1, double p2, double p3, double u)
+{
+    const double w = 1.0 - u;
+    return 3.0 * (w * w * (p1 - p0) + 2.0 * w * u * (p2 - p1) + u * u * (p3 - p2));
+}
+
+std::string num(double v)
+{
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+bool finiteValue(const AnimationValue& v, int n)
+{
+    for (int c = 0; c < n; ++c)
+        if (!std::isfinite(v[static_cast<std::size_t>(c)]))
+            return false;
+    return true;
+}
+
+} // namespace
+
+double solveBezierParameter(double x0, double x1, double x2, double x3, double x)
+{
+    if (x <= x0)
+        return 0.0;
+    if (x >= x3)
+        return 1.0;
+    // x(u) is non-decreasing on [0, 1]; keep a bracket [lo, hi] around the root and take Newton
+    // steps from inside it, bisecting when a step would leave it or the slope vanishes. A fixed
+    // iteration bound and a pure function of the inputs: the same bits everywhere.
+    double lo = 0.0, hi = 1.0;
+    double u = (x - x0) / (x3 - x0);
+    for (int it = 0; it < 64; ++it) {
+        const double fx = cubic(x0, x1, x2, x3, u) - x;
+        if (fx == 0.0)
+            return u;
+        if (fx < 0.0)
+            lo = u;
+        else
+            hi = u;
+        if (hi - lo <= 1e-15)
+            break;
+        const double d = cubicDerivative(x0, x1, x2, x3, u);
+        double next = d > 0.0 ? u - fx / d : lo - 1.0;
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        if (std::abs(next - u) <= 1e-16)
+            return next;
+        u = next;
+    }
+    return u;
+}
+
+AnimationValue Animation::evaluate(double t) const
+{
+    const AnimationKey& first = keys.front();
+    if (keys.size() == 1 || t <= first.time)
+        return first.value;
+    const AnimationKey& last = keys.back();
+    if (t >= last.time)
+        return last.value;
+    // The segment [keys[i], keys[i+1]) holding t.
+    const auto after = std::upper_bound(keys.begin(), keys.end(), t,
+                                        [](double time, const AnimationKey& k) { return time < k.time; });
+    const AnimationKey& a = *(after - 1);
+    const AnimationKey& b = *after;
+    const double span = b.time - a.time;
+    switch (a.interpolation) {
+    case Interpolation::Constant:
+        return a.value;
+    case Interpolation::Linear: {
+        const double s = (t - a.time) / span;
+        AnimationValue v{};
+        for (int c = 0; c < components; ++c) {
+            const auto i = static_cast<std::size_t>(c);
+            v[i] = a.value[i] + (b.value[i] - a.value[i]) * s;
+        }
+        return v;
+    }
+    case Interpolation::Bezier: {
+        // Clamp each handle's time length to the segment, scaling its value offset with it.
+        const double outLen = std::max(a.out.time, 0.0), inLen = std::max(-b.in.time, 0.0);
+        const double outScale = outLen > span ? span / outLen : 1.0;
+        const double inScale = inLen > span ? span / inLen : 1.0;
+        const double x1 = a.time + outLen * outScale;
+        const double x2 = b.time - inLen * inScale;
+        const double u = solveBezierParameter(a.time, x1, x2, b.time, t);
+        AnimationValue v{};
+        for (int c = 0; c < components; ++c) {
+            const auto i = static_cast<std::size_t>(c);
+            const double y1 = a.value[i] + a.out.value[i] * (outLen > 0.0 ? outScale : 1.0);
+            const double y2 = b.value[i] + b.in.value[i] * (inLen > 0.0 ? inScale : 1.0);
+            v[i] = cubic(a.value[i], y1, y2, b.value[i], u);
+        }
+        return v;
+    }
+    }
+    return a.value;
+}
+
+std::optional<AnimationProblem> Animation::validate(double lo, double hi, bool loOpen, bool hiOpen) const
+{
+    if (keys.empty())
+        return AnimationProblem{-1, "", "needs at least one key"};
+    const int n = components;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const AnimationKey& k = keys[i];
+        const int ki = static_cast<int>(i);
+        if (!std::isfinite(k.time))
+            return AnimationProblem{ki, "frame", "must be a finite number"};
+        if (i > 0 && !(k.time > keys[i - 1].time))
+            return AnimationProblem{ki, "frame", "must be after the previous key's frame (" + num(keys[i - 1].time) + ")"};
+        if (!finiteValue(k.value, n))
+            return AnimationProblem{ki, "value", "must be finite"};
+        for (int c = 0; c < n; ++c) {
+            const double v = k.value[static_cast<std::size_t>(c)];
+            const bool below = loOpen ? !(v > lo) : !(v >= lo);
+            const bool above = hiOpen ? !(v < hi) : !(v <= hi);
+            if (below || above)
+                return AnimationProblem{ki, "value",
+                                        "must be in " + std::string(loOpen ? "(" : "[") + num(lo) + ", " + num(hi)
+                                            + (hiOpen ? ")" : "]") + " (is " + num(v) + ")"};
+        }
+        if (!std::isfinite(k.in.time) || !finiteValue(k.in.value, n))
+            return AnimationProblem{ki, "in", "must be finite"};
+        if (!std::isfinite(k.out.time) || !finiteValue(k.out.value, n))
+            return AnimationProblem{ki, "out", "must be finite"};
+        if (k.in.time > 0.0)
+            return AnimationProblem{ki, "in", "must point back in time (its frame offset must be <= 0)"};
+        if (k.out.time < 0.0)
+            return AnimationProblem{ki, "out", "must point forward in time (its frame offset must be >= 0)"};
+    }
+    return std::nullopt;
+}
+
+std::optional<std::size_t> Animation::keyAt(double t) const
+{
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        if (keys[i].time == t)
+            return i;
+    return std::nullopt;
+}
+
+std::size_t Animation::insertKey(const AnimationKey& key)
+{
+    const auto at = std::lower_bound(keys.begin(), keys.end(), key.time,
+                                     [](const AnimationKey& k, double time) { return k.time < time; });
+    if (at != keys.end() && at->time == key.time) {
+        *at = key;
+        return static_cast<std::size_t>(at - keys.begin());
+    }
+    const auto index = static_cast<std::size_t>(at - keys.begin());
+    keys.insert(at, key);
+    return index;
+}
+
+Animation Animation::scaledTime(double factor) const
+{
+    Animation out = *this;
+    for (AnimationKey& k : out.keys) {
+        k.time *= factor;
+        k.in.time *= factor;
+        k.out.time *= factor;
+    }
+    return out;
+}
+
+} // namespace ks::sim
