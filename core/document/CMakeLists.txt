@@ -31,6 +31,7 @@ target_sources(keyswarm_core PRIVATE
     commands/keyframe_commands.h commands/keyframe_commands.cpp
     commands/shape_commands.h commands/shape_commands.cpp
     commands/set_field_command.h commands/set_field_command.cpp
+    commands/animation_commands.h commands/animation_commands.cpp
     commands/rename_command.h commands/rename_command.cpp
     commands/set_camera_command.h commands/set_camera_command.cpp
     commands/camera_key_commands.h commands/camera_key_commands.cpp

@@ -1,27 +1,24 @@
 #include "document/animation_json.h"
 
+#include "document/fields/field_json.h"
 #include "document/json_reading.h"
+#include "document/scene_enums.h"
 
 #include <QJsonArray>
 
 #include <cmath>
+#include <limits>
 
 namespace ks::doc {
 
 namespace {
 
-constexpr std::pair<const char*, sim::Interpolation> kInterpolationNames[] = {
-    {"constant", sim::Interpolation::Constant},
-    {"linear", sim::Interpolation::Linear},
-    {"bezier", sim::Interpolation::Bezier},
-};
-
 const char* interpolationName(sim::Interpolation i)
 {
-    for (const auto& [name, value] : kInterpolationNames)
+    for (const auto& [name, value] : interpolationNames())
         if (value == i)
             return name;
-    return "linear";
+    return interpolationNames()[1].first; // linear
 }
 
 QString keyPath(const QString& path, qsizetype i)
@@ -144,7 +141,7 @@ sim::Animation readAnimation(const QJsonValue& json, const FieldInfo& field, con
         if (!key.has(QStringLiteral("value")))
             throw DocumentError(key.pathOf(QStringLiteral("value")), QStringLiteral("is missing"));
         k.value = readValue(key.json().value(QStringLiteral("value")), n, key.pathOf(QStringLiteral("value")));
-        k.interpolation = key.enumeration<sim::Interpolation>(QStringLiteral("interpolation"), kInterpolationNames,
+        k.interpolation = key.enumeration<sim::Interpolation>(QStringLiteral("interpolation"), interpolationNames(),
                                                               sim::Interpolation::Linear);
         if (key.has(QStringLiteral("in")))
             k.in = readHandle(key.json().value(QStringLiteral("in")), n, key.pathOf(QStringLiteral("in")));
@@ -165,7 +162,10 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
         throw DocumentError(path, QStringLiteral("animation has %1 components, the field %2").arg(animation.components).arg(n));
     if (static_cast<qsizetype>(animation.keys.size()) > kMaxAnimationKeys)
         throw DocumentError(pathOf(path, QStringLiteral("keys")), QStringLiteral("has too many keys (> %1)").arg(kMaxAnimationKeys));
-    if (const auto problem = animation.validate(field.lo, field.hi, field.loOpen, field.hiOpen)) {
+    // Structure first (finite, increasing frames, handle directions), then each value against the
+    // field's range in the words the plain field uses.
+    const double inf = std::numeric_limits<double>::infinity();
+    if (const auto problem = animation.validate(-inf, inf)) {
         QString where = pathOf(path, QStringLiteral("keys"));
         if (problem->key >= 0) {
             where = pathAt(where, problem->key);
@@ -174,6 +174,18 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
         }
         throw DocumentError(where, QString::fromStdString(problem->message));
     }
+    for (std::size_t i = 0; i < animation.keys.size(); ++i)
+        for (int c = 0; c < n; ++c) {
+            const double v = animation.keys[i].value[static_cast<std::size_t>(c)];
+            const bool below = field.loOpen ? !(v > field.lo) : v < field.lo;
+            const bool above = field.hiOpen ? !(v < field.hi) : v > field.hi;
+            if (below || above) {
+                QString where = pathOf(pathAt(pathOf(path, QStringLiteral("keys")), static_cast<qsizetype>(i)), QStringLiteral("value"));
+                if (n > 1)
+                    where = pathAt(where, c);
+                throw DocumentError(where, QStringLiteral("must be in %1 (is %2)").arg(rangeText(field), QString::number(v, 'g', 10)));
+            }
+        }
 }
 
 QJsonObject writeAnimation(const sim::Animation& animation)

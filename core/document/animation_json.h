@@ -1,11 +1,12 @@
 #pragma once
 
 // Animations in the file (issue 25): an animatable field holds a plain value, exactly as before, or
-//   { "keys": [ { "frame": F, "value": V, "interpolation": "constant" | "linear" | "bezier",
-//                 "in": [dFrames, dValue...], "out": [dFrames, dValue...] }, ... ] }
+//   { keys: [ { frame: F, value: V, interpolation: constant | linear | bezier,
+//               in: [dFrames, dValue...], out: [dFrames, dValue...] }, ... ] }
+// (keys and enum names quoted in the file; docs/file-format.md, "Animations").
 // V is what the field holds (a number, or [x, y, z], [r, g, b, a]: all components keyed
-// together); `interpolation` defaults to "linear"; `in` / `out` (offsets from the key, in frames
-// and value units, one value offset per component) matter for "bezier" segments and default to
+// together); `interpolation` defaults to linear; `in` / `out` (offsets from the key, in frames
+// and value units, one value offset per component) matter for bezier segments and default to
 // [0, 0...]; they are read on any key (a linear key's `in` shapes the segment arriving from a
 // bezier key). Times in the
 // document are frames (sim::AnimationKey::time); the scene builder scales them to steps.

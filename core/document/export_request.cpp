@@ -1,5 +1,6 @@
 #include "document/export_request.h"
 
+#include "document/fields/settings_fields.h"
 #include "document/scene_enums.h"
 #include "document/scene_writer.h"
 #include "render/export_manifest.h"
@@ -41,6 +42,11 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
     if (settings.camera)
         def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
+    // The animated look (issue 25), evaluated per frame by the export.
+    if (const auto it = settings.animations.find(settings_fields::exposure.info.key); it != settings.animations.end())
+        def.exposureCurve = it->second;
+    if (const auto it = settings.animations.find(settings_fields::sizeMultiplier.info.key); it != settings.animations.end())
+        def.sizeMultiplierCurve = it->second;
     def.render.threads = request.threads > 0 ? request.threads : std::max(1, QThread::idealThreadCount());
     def.fps = settings.fps;
 

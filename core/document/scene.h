@@ -13,17 +13,24 @@
 #include "sim/obstacle_def.h"
 #include "sim/plausibility_def.h"
 #include "sim/source_def.h"
+#include "sim/animation.h"
 
 #include <QByteArray>
 #include <QString>
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace ks::doc {
+
+/// An item's animated fields (issue 25), by field key (a force's strength, direction): times in frames.
+/// A field in here holds this animation instead of its plain value (which then keeps the first
+/// key's value, for what reads it without a time); a field not in here is plain, as before.
+using Animations = std::map<std::string, sim::Animation>;
 
 /// Scene-wide settings. Times are in FRAMES (what the user sees); the scene builder converts them
 /// to steps with sim::TimeGrid.
@@ -53,6 +60,7 @@ struct Settings
     /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`
     /// (its projection). Empty: `camera` at every frame.
     std::vector<render::CameraKey> cameraKeys;
+    Animations animations; ///< look fields: exposure, sizeMultiplier
 
     bool operator==(const Settings&) const = default;
 };
@@ -172,6 +180,7 @@ struct Source
     sim::SourceDef def;
     double startFrame = 0.0;
     std::optional<std::uint32_t> fromShape;
+    Animations animations; ///< not read by the engine yet (issue 25)
 
     bool operator==(const Source&) const = default;
 };
@@ -182,6 +191,7 @@ struct Force
     sim::ForceDef def;
     double startFrame = 0.0;
     std::optional<double> endFrame; ///< none: forever
+    Animations animations; ///< strength, direction, falloff, frequency, speed
 
     bool operator==(const Force&) const = default;
 };

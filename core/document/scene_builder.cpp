@@ -302,6 +302,20 @@ public:
             sim::ForceDef d = f.def;
             d.windowStart = step(f.startFrame, pathOf(p, force_fields::startFrame.info));
             d.windowEnd = f.endFrame ? step(*f.endFrame, pathOf(p, force_fields::endFrame.info)) : sim::kForever;
+            // Animated fields (issue 25): key times from frames to steps.
+            for (const auto& [key, animation] : f.animations) {
+                sim::ForceAnimation a;
+                if (key == force_fields::strength.info.key)
+                    a.param = sim::ForceParam::Strength;
+                else if (key == force_fields::direction.info.key)
+                    a.param = sim::ForceParam::Direction;
+                else if (key == force_fields::falloff.info.key)
+                    a.param = sim::ForceParam::Falloff;
+                else
+                    throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
+                a.curve = animation.scaledTime(static_cast<double>(st.substeps));
+                d.animations.push_back(std::move(a));
+            }
             def.forces.push_back(std::move(d));
         }
         for (std::size_t i = 0; i < m_scene.keyframes.size(); ++i)

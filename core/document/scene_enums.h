@@ -40,6 +40,15 @@ inline EnumNames<sim::ForceKind> forceKindNames()
     return kNames;
 }
 
+/// A key's interpolation in an animation (document/animation_json.h).
+inline EnumNames<sim::Interpolation> interpolationNames()
+{
+    static constexpr std::pair<const char*, sim::Interpolation> kNames[] = {
+        {"constant", sim::Interpolation::Constant}, {"linear", sim::Interpolation::Linear},
+        {"bezier", sim::Interpolation::Bezier}};
+    return kNames;
+}
+
 inline EnumNames<sim::RegionKind> regionKindNames()
 {
     static constexpr std::pair<const char*, sim::RegionKind> kNames[] = {{"everywhere", sim::RegionKind::Everywhere}, {"sphere", sim::RegionKind::Sphere},

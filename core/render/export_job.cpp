@@ -13,6 +13,7 @@
 
 #include <QDir>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -179,6 +180,17 @@ Camera ExportDef::cameraAt(std::int64_t frame) const
     return c;
 }
 
+RenderSettings ExportDef::renderAt(std::int64_t frame) const
+{
+    RenderSettings r = render;
+    const double t = static_cast<double>(frame);
+    if (exposureCurve)
+        r.exposure = static_cast<float>(std::max(exposureCurve->evaluate1(t), 0.0));
+    if (sizeMultiplierCurve)
+        r.sizeMultiplier = static_cast<float>(std::max(sizeMultiplierCurve->evaluate1(t), 0.0));
+    return r;
+}
+
 double ExportDef::effectiveVoxelSize() const
 {
     return voxelSize > 0.0 ? voxelSize : defaultVoxelSize(camera);
@@ -314,7 +326,7 @@ ExportResult ExportJob::run(const FrameSource& source)
             }
             if (ok && m_def.vdb) {
                 entry.vdb = fileName(work.frame, "vdb");
-                ok = writeVdb(work.particles->view(), m_def.render, m_def.camera, m_def.effectiveVoxelSize(),
+                ok = writeVdb(work.particles->view(), m_def.renderAt(work.frame), m_def.camera, m_def.effectiveVoxelSize(),
                               dir.filePath(entry.vdb), &error);
             }
             if (ok && wantVideo)
@@ -434,6 +446,7 @@ ExportResult ExportJob::run(const FrameSource& source)
         work.frame = frame;
         work.particleCount = view.count;
         if (needImage) {
+            renderer.setSettings(m_def.renderAt(frame));
             work.image = renderer.render(view, m_def.cameraAt(frame), &producerError);
             if (work.image.isNull())
                 break;

@@ -6,11 +6,13 @@
 #include "render/particle_view.h"
 #include "render/png_writer.h"
 #include "render/render_settings.h"
+#include "sim/animation.h"
 
 #include <QString>
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace ks::sim {
@@ -44,6 +46,10 @@ struct ExportDef
     /// A keyframed 3D camera (camera.view3d gives the projection); empty: camera at every frame.
     std::vector<CameraKey> cameraKeys;
     RenderSettings render;
+    /// Animated look (issue 25; times in frames): `render`'s exposure and size multiplier follow
+    /// these where set (renderAt).
+    std::optional<sim::Animation> exposureCurve;
+    std::optional<sim::Animation> sizeMultiplierCurve;
     int pngCompression = kDefaultPngCompression;
     int fps = 30;
     QString ffmpeg = QStringLiteral("ffmpeg");
@@ -59,6 +65,9 @@ struct ExportDef
 
     /// The camera of `frame`: `camera`, its 3D view following cameraKeys when there are any.
     Camera cameraAt(std::int64_t frame) const;
+    /// The look of `frame`: `render` with the animated exposure and size multiplier evaluated at
+    /// the frame (clamped at 0 where a Bézier overshoots below it).
+    RenderSettings renderAt(std::int64_t frame) const;
 
     /// The voxel edge the VDB files get: voxelSize, or one camera pixel when it is 0.
     double effectiveVoxelSize() const;

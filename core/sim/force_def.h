@@ -1,9 +1,11 @@
 #pragma once
 
+#include "sim/animation.h"
 #include "sim/region_def.h"
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace ks::sim {
 
@@ -15,6 +17,23 @@ enum class ForceKind {
     Vortex,     ///< swirl around the axis through `center`: a = strength (axis x d) / (|d|^2 + falloff^2)
     Attractor,  ///< a = strength d / (|d|^2 + falloff^2)^(1/2) toward `center`; strength < 0 repels
     Buoyancy,   ///< a = strength * direction / (1 + age / decay): hot smoke rises, then cools
+};
+
+/// A ForceDef parameter that can follow an animation (issue 25).
+enum class ForceParam {
+    Strength,  ///< component 0
+    Direction, ///< components 0..2
+    Falloff,   ///< component 0; the animation's values must stay > 0
+};
+
+/// One animated parameter: `curve`'s times are steps (the document's frames times substeps); the
+/// engine evaluates it at each step k (the time of the step's start, as the turbulence's).
+struct ForceAnimation
+{
+    ForceParam param = ForceParam::Strength;
+    Animation curve;
+
+    bool operator==(const ForceAnimation&) const = default;
 };
 
 /// One term of the paper's external force sum F_i (all forces are accelerations: particles have
@@ -43,6 +62,9 @@ struct ForceDef
     RegionDef region;
     std::int64_t windowStart = 0;
     std::int64_t windowEnd = kForever;
+    /// Parameters that change over time; the plain member is then unused by the step (each step
+    /// evaluates the curve at k into a copy: World::Impl::forcesAt).
+    std::vector<ForceAnimation> animations;
 
     bool operator==(const ForceDef&) const = default;
 };

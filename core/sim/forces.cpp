@@ -12,6 +12,35 @@
 
 namespace ks::sim {
 
+bool anyForceAnimated(const std::vector<ForceDef>& forces)
+{
+    return std::any_of(forces.begin(), forces.end(), [](const ForceDef& f) { return !f.animations.empty(); });
+}
+
+void forcesAtStep(const std::vector<ForceDef>& base, std::int64_t k, std::vector<ForceDef>& out)
+{
+    if (out.size() != base.size())
+        out = base;
+    const double t = static_cast<double>(k);
+    for (std::size_t fi = 0; fi < base.size(); ++fi) {
+        ForceDef& f = out[fi];
+        for (const ForceAnimation& a : base[fi].animations) {
+            const AnimationValue v = a.curve.evaluate(t);
+            switch (a.param) {
+            case ForceParam::Strength:
+                f.strength = f.kind == ForceKind::Drag ? std::max(v[0], 0.0) : v[0];
+                break;
+            case ForceParam::Direction:
+                f.direction = Vec3(v[0], v[1], v[2]);
+                break;
+            case ForceParam::Falloff:
+                f.falloff = std::max(v[0], 1e-9);
+                break;
+            }
+        }
+    }
+}
+
 void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, float out[3])
 {
     double c[3] = {0.0, 0.0, 0.0};

@@ -14,6 +14,15 @@
 
 namespace ks::sim {
 
+/// Whether any force follows an animation (ForceDef::animations).
+bool anyForceAnimated(const std::vector<ForceDef>& forces);
+
+/// The forces as they are at step k (issue 25): `out` becomes `base` (copied when its size differs,
+/// else only the animated parameters are rewritten, with no allocation) with every animated
+/// parameter evaluated at k. A pure function of (base, k): the same bits on any thread and after a
+/// restore. A Bézier overshoot below a parameter's floor is clamped (falloff > 0, drag strength >= 0).
+void forcesAtStep(const std::vector<ForceDef>& base, std::int64_t k, std::vector<ForceDef>& out);
+
 /// Gravity and wind without a region are the same for every particle: their sum at step k, folded
 /// into one constant that accumulateForces() leaves out.
 void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, float out[3]);

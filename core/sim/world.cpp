@@ -80,6 +80,10 @@ void World::Impl::init()
     tx.clear();
     ty.clear();
     tz.clear();
+    forcesAnimated = anyForceAnimated(def.forces);
+    forcesNow.clear();
+    if (forcesAnimated)
+        forcesNow = def.forces;
     noise.clear();
     for (const auto& f : def.forces) {
         if (f.kind == ForceKind::Turbulence)
@@ -172,7 +176,9 @@ void World::Impl::doStep()
 
     // Per-step constants: the constant part of F_i, noise time, and each driving keyframe's slot.
     float constAccel[3] = {0.0f, 0.0f, 0.0f};
-    constantAcceleration(def.forces, k, constAccel);
+    if (forcesAnimated)
+        forcesAtStep(def.forces, k, forcesNow);
+    constantAcceleration(activeForces(), k, constAccel);
     for (std::size_t fi = 0; fi < def.forces.size(); ++fi)
         if (def.forces[fi].kind == ForceKind::Turbulence)
             noise[fi]->setTime(static_cast<double>(k) * h);
@@ -199,7 +205,7 @@ void World::Impl::doStep()
 
     summarize();
     const std::optional<FusedForces> fused =
-        fusedKernels ? fusedForcesOf(def.forces, noise, k, h, constAccel) : std::nullopt;
+        fusedKernels ? fusedForcesOf(activeForces(), noise, k, h, constAccel) : std::nullopt;
     std::mutex merge;
     pool->parallelFor(p.size(), kChunk * 8, [&](std::size_t b, std::size_t e) {
         StatsSlice slice{std::vector<std::vector<std::uint64_t>>(stats.size()),

@@ -85,6 +85,11 @@ struct World::Impl
     std::size_t summaryValid = 0;
 
     std::vector<std::optional<CurlNoise>> noise; // per force
+    // Issue 25: with an animated force, the forces as they are at the current step (forcesAtStep);
+    // activeForces() is what the step's force functions read.
+    bool forcesAnimated = false;
+    std::vector<ForceDef> forcesNow;
+    const std::vector<ForceDef>& activeForces() const { return forcesAnimated ? forcesNow : def.forces; }
     std::vector<SlotParams> slots;
     std::unique_ptr<ThreadPool> pool;
     bool fusedKernels = true; // WorldOptions::fusedKernels
@@ -149,7 +154,8 @@ struct World::Impl
     void evaluateBlock(std::size_t index, std::int64_t k, std::int64_t window, std::uint64_t evaluation,
                        const std::vector<SlotParams>& sp, const std::vector<std::array<float, 3>>& accel,
                        const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
-                       const std::vector<std::optional<FusedForces>>& fusedAt, std::size_t lo, std::size_t hi);
+                       const std::vector<std::optional<FusedForces>>& fusedAt,
+                       const std::vector<std::vector<ForceDef>>& forcesAt, std::size_t lo, std::size_t hi);
     void mergeStats(const StatsSlice& slice);
     void refreshDiagnostics();
     void computeTargetSize(std::size_t index);

@@ -173,7 +173,7 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
             ay[i] = constAccel[1];
             az[i] = constAccel[2];
         }
-        accumulateForces(def.forces, h, k, noise.data(), x, y, z, vx, vy, vz, age, n, ax, ay, az);
+        accumulateForces(activeForces(), h, k, noise.data(), x, y, z, vx, vy, vz, age, n, ax, ay, az);
         if (summary == 0) {
             integrateFree(x, y, z, vx, vy, vz, age, ax, ay, az, n, hf);
             continue;

@@ -91,15 +91,20 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     std::vector<std::vector<std::optional<CurlNoise>>> noiseAt(sp.size());
     std::vector<std::optional<FusedForces>> fusedAt(sp.size());
     std::vector<std::optional<CurlNoise>> noiseNow = noise;
+    // Animated forces (issue 25): their values at each window step.
+    std::vector<std::vector<ForceDef>> forcesAt(forcesAnimated ? sp.size() : 0);
     for (std::size_t j = 0; j < sp.size(); ++j) {
         const std::int64_t kj = k + static_cast<std::int64_t>(j);
         sp[j] = travelParams(d, kj);
-        constantAcceleration(def.forces, kj, accel[j].data());
+        if (forcesAnimated)
+            forcesAtStep(def.forces, kj, forcesAt[j]);
+        const std::vector<ForceDef>& forcesJ = forcesAnimated ? forcesAt[j] : def.forces;
+        constantAcceleration(forcesJ, kj, accel[j].data());
         for (auto& nz : noiseNow)
             if (nz)
                 nz->setTime(static_cast<double>(kj) * h);
         if (fusedKernels)
-            fusedAt[j] = fusedForcesOf(def.forces, noiseNow, kj, h, accel[j].data());
+            fusedAt[j] = fusedForcesOf(forcesJ, noiseNow, kj, h, accel[j].data());
         if (!fusedAt[j])
             noiseAt[j] = noiseNow;
     }
@@ -112,7 +117,8 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
     const std::size_t perBlock = kChunk / static_cast<std::size_t>(pd.maxAttempts);
     pool->parallelFor(m, perBlock, [&](std::size_t lo, std::size_t hi) {
         for (std::size_t b = lo; b < hi && !base::interruptRequested(); b += perBlock)
-            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, fusedAt, b, std::min(hi, b + perBlock));
+            evaluateBlock(index, k, window, evaluation, sp, accel, noiseAt, fusedAt, forcesAt, b,
+                          std::min(hi, b + perBlock));
     });
     // One evaluation can be minutes of candidate paths (10k obstacles): stop between blocks.
     base::throwIfInterrupted();
@@ -150,7 +156,8 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
                                               std::uint64_t evaluation, const std::vector<SlotParams>& sp,
                                               const std::vector<std::array<float, 3>>& accel,
                                               const std::vector<std::vector<std::optional<CurlNoise>>>& noiseAt,
-                                              const std::vector<std::optional<FusedForces>>& fusedAt, std::size_t lo,
+                                              const std::vector<std::optional<FusedForces>>& fusedAt,
+                                              const std::vector<std::vector<ForceDef>>& forcesAt, std::size_t lo,
                                               std::size_t hi)
 {
     const KeyframeDef& d = def.keyframes[index];
@@ -262,7 +269,8 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
                 ay[l] = accel[j][1];
                 az[l] = accel[j][2];
             }
-            accumulateForces(def.forces, h, k + static_cast<std::int64_t>(j), noiseAt[j].data(), x, y, z, vx, vy, vz,
+            accumulateForces(forcesAt.empty() ? def.forces : forcesAt[j], h, k + static_cast<std::int64_t>(j),
+                             noiseAt[j].data(), x, y, z, vx, vy, vz,
                              age, lanes, ax, ay, az);
             stepCandidatesWith(ax, ay, az, all, lanes, hf, s);
         }

@@ -206,8 +206,55 @@ void source(const std::string& f, const SourceDef& s, double h)
     nonNegative(f + ".positionJitter", s.positionJitter);
 }
 
+void force(const std::string& f, const ForceDef& d, double h);
+
+const char* forceParamName(ForceParam p)
+{
+    switch (p) {
+    case ForceParam::Strength: return "strength";
+    case ForceParam::Direction: return "direction";
+    case ForceParam::Falloff: return "falloff";
+    }
+    return "?";
+}
+
+// Issue 25: each animated parameter's curve is well formed, and every key's value passes the
+// force's own checks (a Bézier overshoot between keys is clamped by forcesAtStep instead).
+void forceAnimations(const std::string& f, const ForceDef& d, double h)
+{
+    for (const ForceAnimation& a : d.animations) {
+        const std::string p = f + "." + forceParamName(a.param);
+        const int components = a.param == ForceParam::Direction ? 3 : 1;
+        if (a.curve.components != components)
+            throw ValidationError(p, "animation must have " + std::to_string(components) + " components");
+        if (const auto problem = a.curve.validate(-1e300, 1e300)) {
+            const std::string where = problem->key < 0 ? p + ".keys"
+                                                       : p + ".keys[" + std::to_string(problem->key) + "]"
+                                                             + (problem->field.empty() ? "" : "." + problem->field);
+            throw ValidationError(where, problem->message);
+        }
+        for (std::size_t i = 0; i < a.curve.keys.size(); ++i) {
+            ForceDef at = d;
+            at.animations.clear();
+            const AnimationValue& v = a.curve.keys[i].value;
+            switch (a.param) {
+            case ForceParam::Strength: at.strength = v[0]; break;
+            case ForceParam::Direction: at.direction = Vec3(v[0], v[1], v[2]); break;
+            case ForceParam::Falloff: at.falloff = v[0]; break;
+            }
+            try {
+                force(f, at, h);
+            } catch (const ValidationError& e) {
+                const std::string what = e.what();
+                throw ValidationError(p + ".keys[" + std::to_string(i) + "].value", what.substr(e.field().size() + 2));
+            }
+        }
+    }
+}
+
 void force(const std::string& f, const ForceDef& d, double h)
 {
+    forceAnimations(f, d, h);
     finite(f + ".strength", d.strength);
     finite(f + ".direction", d.direction);
     finite(f + ".center", d.center);

@@ -2,6 +2,8 @@
 // 10k, 100k and 1M particles with gravity + drag + one-octave turbulence and one position keyframe
 // active on every particle: a plain scalar one (AoS, one thread, std::cos) and a hand-written SoA
 // loop with OpenMP threads and SIMD (simd_reference.h), measured in the same run.
+// Beside the plain engine run, the same scene with the turbulence strength animated (issue 25: a
+// linear ramp over the run, evaluated every step) and their ratio, which must stay >= 0.95.
 // Case "step10m" (issue 14): the engine alone at 10M particles, same scene.
 
 #include "bench_registry.h"
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -147,7 +150,7 @@ int runStepBench(const bench::BenchOptions& opts)
     }
 
     const double loadBefore = bench::loadAverage();
-    double engineRate = 0.0, refRate = 0.0, ratio = 0.0, simdRate = 0.0;
+    double engineRate = 0.0, refRate = 0.0, ratio = 0.0, simdRate = 0.0, animatedRatio = 0.0;
     std::uint64_t lastN = 0;
     for (const std::uint64_t n : sizes) {
         const sim::SceneDef def = testing::benchScene(n, 1);
@@ -159,6 +162,41 @@ int runStepBench(const bench::BenchOptions& opts)
             for (int s = 0; s < engineSteps; ++s)
                 w.step();
         });
+        // The same scene with the turbulence strength keyed (a ramp through the plain value), timed
+        // alternately with the plain world so both see the same machine.
+        sim::SceneDef animatedDef = def;
+        for (sim::ForceDef& f : animatedDef.forces)
+            if (f.kind == sim::ForceKind::Turbulence) {
+                sim::ForceAnimation a;
+                a.param = sim::ForceParam::Strength;
+                a.curve.keys.resize(2);
+                a.curve.keys[0].value[0] = 0.5 * f.strength;
+                a.curve.keys[1].time = 1e6;
+                a.curve.keys[1].value[0] = 1.5 * f.strength;
+                f.animations.push_back(a);
+            }
+        sim::World wa(animatedDef, {opts.threads});
+        for (int s = 0; s < 3; ++s)
+            wa.step();
+        std::vector<double> plainWall, animatedWall;
+        for (int r = 0; r < opts.repetitions; ++r) {
+            plainWall.push_back(bench::medianTiming(1, [&] {
+                for (int s = 0; s < engineSteps; ++s)
+                    w.step();
+            }).wall);
+            animatedWall.push_back(bench::medianTiming(1, [&] {
+                for (int s = 0; s < engineSteps; ++s)
+                    wa.step();
+            }).wall);
+        }
+        std::sort(plainWall.begin(), plainWall.end());
+        std::sort(animatedWall.begin(), animatedWall.end());
+        const double plainMedian = plainWall[plainWall.size() / 2], animatedMedian = animatedWall[animatedWall.size() / 2];
+        animatedRatio = plainMedian / animatedMedian;
+        std::printf("n=%8llu  animated turbulence strength: engine %8.1f M particle-steps/s against %8.1f M plain"
+                    " (medians of %d, alternating): animated / plain %.3f\n",
+                    static_cast<unsigned long long>(n), double(n) * engineSteps / animatedMedian / 1e6,
+                    double(n) * engineSteps / plainMedian / 1e6, opts.repetitions, animatedRatio);
         Reference ref(def);
         ref.step();
         const int refSteps = static_cast<int>(std::max<std::uint64_t>(2, 4'000'000 / n));
@@ -191,9 +229,9 @@ int runStepBench(const bench::BenchOptions& opts)
     }
     std::printf("{\"bench\":\"step\",\"n\":%llu,\"threads\":%d,\"engine_particle_steps_per_s\":%.0f,"
                 "\"reference_particle_steps_per_s\":%.0f,\"ratio\":%.2f,\"simd_reference_particle_steps_per_s\":%.0f,"
-                "\"ratio_simd\":%.3f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
+                "\"ratio_simd\":%.3f,\"ratio_animated\":%.3f,\"load_average_before\":%.2f,\"load_average_after\":%.2f}\n",
                 static_cast<unsigned long long>(lastN), opts.threads, engineRate, refRate, ratio, simdRate,
-                engineRate / simdRate, loadBefore, bench::loadAverage());
+                engineRate / simdRate, animatedRatio, loadBefore, bench::loadAverage());
     return 0;
 }
 

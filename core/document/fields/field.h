@@ -77,6 +77,10 @@ struct FieldInfo
     /// Tuning most scenes leave alone (paper parameters such as r min): the inspector shows it
     /// under a collapsed "Advanced" heading after the other rows.
     bool advanced = false;
+    /// Can hold an animation instead of a plain value (issue 25; Real, Vec2, Vec3, Color fields of
+    /// items with an `animations` member): the reader takes a plain value exactly as before, or
+    /// `{"keys": [...]}` (document/animation_json.h), and the writer writes what the item holds.
+    bool animatable = false;
 };
 
 /// What a value's checks depend on beyond the value (frames must lie on the step grid).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "document/animation_json.h"
 #include "document/document_error.h"
 #include "document/fields/field.h"
 
@@ -28,6 +29,10 @@ void checkFieldValue(const FieldValue& value, const FieldInfo& field, const QStr
 QJsonValue writeFieldValue(const FieldValue& value, const FieldInfo& field);
 /// "must be in [0, 1)" and the like: the field's range in words (empty when it has none).
 QString rangeText(const FieldInfo& field);
+
+/// Items whose fields can be animated (issue 25) keep their animations in `animations`.
+template <typename T>
+concept HasAnimations = requires(T& item) { item.animations; };
 
 namespace field_json {
 
@@ -69,6 +74,14 @@ void readFields(std::span<const Field<T>* const> fields, const QJsonObject& json
             throw DocumentError(leafPath, QStringLiteral("means nothing for this kind of item (unknown field)"));
         }
         used.insert(key);
+        if constexpr (HasAnimations<T>) {
+            if (f->info.animatable && isAnimationJson(v)) {
+                sim::Animation animation = readAnimation(v, f->info, leafPath);
+                f->set(item, fieldValueOf(animation.keys.front().value, f->info));
+                item.animations[key.toStdString()] = std::move(animation);
+                continue;
+            }
+        }
         if (f->info.type == FieldType::Custom)
             f->read(item, v, leafPath);
         else
@@ -89,6 +102,16 @@ QJsonObject writeFields(std::span<const Field<T>* const> fields, const T& item)
         if (f->info.strict && !applies)
             continue;
         QJsonValue v;
+        if constexpr (HasAnimations<T>) {
+            if (f->info.animatable) {
+                const auto animation = item.animations.find(f->info.key);
+                if (animation != item.animations.end()) {
+                    field_json::insertAt(out, QString::fromLatin1(f->info.key).split(QLatin1Char('.')),
+                                         writeAnimation(animation->second));
+                    continue;
+                }
+            }
+        }
         if (f->info.type == FieldType::Custom) {
             v = f->write(item);
         } else {
@@ -112,6 +135,18 @@ void checkFields(std::span<const Field<T>* const> fields, const T& item, const Q
     for (const Field<T>* f : fields)
         if (f->info.type != FieldType::Custom && f->appliesTo(item))
             checkFieldValue(f->get(item), f->info, pathOf(path, QString::fromLatin1(f->info.key)), context);
+    if constexpr (HasAnimations<T>) {
+        for (const auto& [key, animation] : item.animations) {
+            const Field<T>* field = nullptr;
+            for (const Field<T>* f : fields)
+                if (key == f->info.key)
+                    field = f;
+            const QString where = pathOf(path, QString::fromStdString(key));
+            if (!field || !field->info.animatable)
+                throw DocumentError(where, QStringLiteral("cannot be animated"));
+            checkAnimation(animation, field->info, where);
+        }
+    }
 }
 
 /// The JSON path of a field inside the item at `path`.

@@ -56,17 +56,17 @@ constinit const Field<F> name = member<F, &F::def, &D::name>(kNameInfo);
 constinit const Field<F> enabled = member<F, &F::def, &D::enabled>(
     kEnabledInfo);
 
-namespace {
-
 constinit const Field<F> strength = member<F, &F::def, &D::strength>(
     {.key = "strength", .label = "Strength",
      .help = "How hard the force pushes (an acceleration); negative pushes the other way.",
-     .unit = "u/s²", .section = kForce});
+     .unit = "u/s²", .section = kForce, .animatable = true});
 constinit const Field<F> direction = member<F, &F::def, &D::direction>(
     {.key = "direction", .label = "Direction",
      .help = "The direction the force pushes in.",
-     .type = FieldType::Vec3, .section = kForce},
+     .type = FieldType::Vec3, .section = kForce, .animatable = true},
     is<ForceKind::Gravity, ForceKind::Wind, ForceKind::Buoyancy>);
+namespace {
+
 constinit const Field<F> center = member<F, &F::def, &D::center>(
     {.key = keys::center, .label = "Centre",
      .help = "The point the force turns around or pulls toward.",
@@ -76,11 +76,15 @@ constinit const Field<F> axis = member<F, &F::def, &D::axis>(
     {.key = "axis", .label = "Axis",
      .help = "The line particles swirl around; its direction sets which way they turn.",
      .type = FieldType::Vec3, .section = kForce}, is<ForceKind::Vortex>);
+} // namespace
+
 constinit const Field<F> falloff = member<F, &F::def, &D::falloff>(
     {.key = "falloff", .label = "Softening",
      .help = "Close to the centre the force stays finite: larger makes the core wider and gentler.",
-     .unit = "u", .lo = 1e-9, .section = kForce},
+     .unit = "u", .lo = 1e-9, .section = kForce, .animatable = true},
     is<ForceKind::Vortex, ForceKind::Attractor>);
+namespace {
+
 constinit const Field<F> linear = member<F, &F::def, &D::linear>(
     {.key = "linear", .label = "Linear drag",
      .help = "Slows particles in proportion to their speed through the air: higher stops them sooner.",

@@ -15,6 +15,10 @@ extern const Field<Force> name;
 extern const Field<Force> enabled;
 extern const Field<Force> startFrame;
 extern const Field<Force> endFrame;
+/// The animatable fields the engine evaluates per step (issue 25).
+extern const Field<Force> strength;
+extern const Field<Force> direction;
+extern const Field<Force> falloff;
 
 Force read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Force& force);

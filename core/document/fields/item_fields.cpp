@@ -210,6 +210,93 @@ void setField(ExportSettings& settings, const FieldInfo& info, const FieldValue&
     setOn(settings, info, value);
 }
 
+namespace {
+
+template <typename T>
+void setAnimationOn(T& item, const FieldInfo& info, const std::optional<sim::Animation>& animation)
+{
+    if constexpr (HasAnimations<T>) {
+        const auto* f = fieldIn(static_cast<const T*>(nullptr), info);
+        if (!f || !f->set || !info.animatable)
+            throw DocumentError(QString(), QStringLiteral("%1 cannot be animated").arg(QLatin1String(info.key)));
+        if (!animation) {
+            item.animations.erase(info.key);
+            return;
+        }
+        if (animation->keys.empty())
+            throw DocumentError(QString(), QStringLiteral("%1: an animation needs at least one key").arg(QLatin1String(info.key)));
+        f->set(item, fieldValueOf(animation->keys.front().value, info));
+        item.animations[info.key] = *animation;
+    } else {
+        (void)item;
+        (void)animation;
+        throw DocumentError(QString(), QStringLiteral("%1 cannot be animated").arg(QLatin1String(info.key)));
+    }
+}
+
+} // namespace
+
+bool isAnimated(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field)
+{
+    return fieldAnimation(scene, kind, id, field) != nullptr;
+}
+
+const sim::Animation* fieldAnimation(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& info)
+{
+    return dispatch(kind, [&](auto* tag) -> const sim::Animation* {
+        using T = std::remove_cvref_t<decltype(*tag)>;
+        if constexpr (HasAnimations<T>) {
+            const T* item = find(const_cast<Scene&>(scene), id, tag);
+            if (!item)
+                return nullptr;
+            const auto it = item->animations.find(info.key);
+            return it == item->animations.end() ? nullptr : &it->second;
+        } else {
+            return nullptr;
+        }
+    });
+}
+
+bool canAnimate(ItemKind kind, const FieldInfo& info)
+{
+    return dispatch(kind, [&](auto* tag) {
+        using T = std::remove_cvref_t<decltype(*tag)>;
+        if constexpr (HasAnimations<T>)
+            return info.animatable && fieldIn(tag, info) != nullptr;
+        else
+            return false;
+    });
+}
+
+std::optional<FieldValue> fieldValueAt(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field,
+                                       double frame)
+{
+    if (const sim::Animation* a = fieldAnimation(scene, kind, id, field))
+        return fieldValueOf(a->evaluate(frame), field);
+    return fieldValue(scene, kind, id, field);
+}
+
+void setFieldAnimation(Item& item, const FieldInfo& field, const std::optional<sim::Animation>& animation)
+{
+    std::visit([&](auto& x) { setAnimationOn(x, field, animation); }, item);
+}
+
+void setFieldAnimation(Settings& settings, const FieldInfo& field, const std::optional<sim::Animation>& animation)
+{
+    setAnimationOn(settings, field, animation);
+}
+
+void setFieldAnimation(Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field,
+                       const std::optional<sim::Animation>& animation)
+{
+    dispatch(kind, [&](auto* tag) {
+        auto* item = find(scene, id, tag);
+        if (!item)
+            throw DocumentError(itemPath(scene, kind, id), QStringLiteral("has no item %1").arg(id));
+        setAnimationOn(*item, field, animation);
+    });
+}
+
 QString itemName(const Scene& scene, ItemKind kind, std::uint32_t id)
 {
     return dispatch(kind, [&](auto* tag) -> QString {
@@ -372,7 +459,8 @@ QString fieldReferenceMarkdown()
             out += QStringLiteral("| `%1` | %2%3%4 | %5 | %6 | %7 | %8 | %9 |\n")
                        .arg(QLatin1String(f->key), section, QString::fromUtf8(f->label), advanced,
                             QString::fromUtf8(f->help).replace(QLatin1Char('|'), QStringLiteral("\\|")),
-                            typeWords(*f), QString::fromUtf8(f->unit), rangeText(*f), defaultWords(kind, *f));
+                            typeWords(*f) + (canAnimate(kind, *f) ? QStringLiteral(" or an animation") : QString()),
+                            QString::fromUtf8(f->unit), rangeText(*f), defaultWords(kind, *f));
         }
     }
     return out;

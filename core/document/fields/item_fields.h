@@ -32,6 +32,27 @@ void setField(Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& fi
 void setField(Item& item, const FieldInfo& field, const FieldValue& value);
 void setField(Settings& settings, const FieldInfo& field, const FieldValue& value);
 void setField(ExportSettings& settings, const FieldInfo& field, const FieldValue& value);
+/// Animated fields (issue 25; document/animation_json.h for the file form). Key times are frames.
+/// Whether the field of that item holds an animation (false for a plain field or no such item).
+bool isAnimated(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field);
+/// The field's animation, nullptr when it is plain (or there is no such item). The pointer lives
+/// until the scene changes.
+const sim::Animation* fieldAnimation(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field);
+/// Whether that kind of item can hold an animation in this field (the field is `animatable` and
+/// the kind keeps animations).
+bool canAnimate(ItemKind kind, const FieldInfo& field);
+/// The field's value at `frame`: its animation evaluated there, else its plain value (nullopt when
+/// there is no such item).
+std::optional<FieldValue> fieldValueAt(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field,
+                                       double frame);
+/// Sets (an animation) or clears (nullopt) the field's animation of an item value, without checks.
+/// Setting also sets the plain value to the first key's value; clearing leaves the plain value as
+/// it is. DocumentError when the kind keeps no animations or the field is not animatable.
+void setFieldAnimation(Item& item, const FieldInfo& field, const std::optional<sim::Animation>& animation);
+void setFieldAnimation(Settings& settings, const FieldInfo& field, const std::optional<sim::Animation>& animation);
+void setFieldAnimation(Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field,
+                       const std::optional<sim::Animation>& animation);
+
 /// Everything reading a document checks, for a scene in memory: every field's range, the rules
 /// between fields of an item, and the cross-item rules. Throws DocumentError with the JSON path.
 void checkScene(const Scene& scene);

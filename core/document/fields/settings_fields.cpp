@@ -200,15 +200,20 @@ constinit const Field<S> softness = member<S, &S::softness>(
     {.key = "look.softness", .label = "Softness",
      .help = "How soft each particle's edge is drawn: 0 hard discs, 1 soft glows.",
      .unit = "of radius", .lo = 0, .hi = 1, .section = kLook});
+} // namespace
+
 constinit const Field<S> exposure = member<S, &S::exposure>(
     {.key = "look.exposure", .label = "Exposure",
      .help = "Multiplies the brightness of the rendered particles.",
-     .unit = "×", .lo = 0, .hi = 1000, .section = kLook});
+     .unit = "×", .lo = 0, .hi = 1000, .section = kLook, .animatable = true});
 constinit const Field<S> sizeMultiplier = member<S, &S::sizeMultiplier>(
     {.key = "look.sizeMultiplier", .label = "Size multiplier",
      .help = "Scales every particle's drawn size without changing the simulation.",
      .unit = "×", .lo = 0, .hi = 1000,
-     .section = kLook});
+     .section = kLook, .animatable = true});
+
+namespace {
+
 constinit const Field<S> minRadiusPx = member<S, &S::minRadiusPx>(
     {.key = "look.minRadiusPx", .label = "Smallest radius",
      .help = "Particles are never drawn smaller than this many pixels, so tiny ones do not flicker away.",

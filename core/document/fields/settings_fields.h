@@ -15,6 +15,9 @@ extern const Field<Settings> fps;
 extern const Field<Settings> substeps;
 extern const Field<Settings> viewCenter;
 extern const Field<Settings> viewHeight;
+/// The look fields an export evaluates per frame when animated (issue 25).
+extern const Field<Settings> exposure;
+extern const Field<Settings> sizeMultiplier;
 /// The 3D render camera: the position sets it (unset: the 2D camera); the others apply once set.
 extern const Field<Settings> cameraPosition;
 extern const Field<Settings> cameraTarget;

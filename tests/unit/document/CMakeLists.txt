@@ -12,3 +12,4 @@ keyswarm_add_test(test_svg_colour_targets SOURCES test_svg_colour_targets.cpp LI
 keyswarm_add_test(test_asset_paths SOURCES test_asset_paths.cpp LIBS ks::core)
 keyswarm_add_test(test_bare_source SOURCES test_bare_source.cpp LIBS ks::core)
 keyswarm_add_test(test_animation_json SOURCES test_animation_json.cpp LIBS ks::core)
+keyswarm_add_test(test_animated_fields SOURCES test_animated_fields.cpp LIBS ks::core)

@@ -322,7 +322,9 @@ private slots:
         // The kind of item called "shape" (document.cpp's kindName) is not the source's field.
         // The quick scene's error path "target" names its option, and the JSON progress lines of
         // the command line have a "frame" of their own: neither is the document.
+        // An animation's keys have a "frame" of their own (animation_json.h), not the camera key's.
         const QSet<QString> notKeys{QStringLiteral("core/document/document.cpp:shape"),
+                                    QStringLiteral("core/document/animation_json.cpp:frame"),
                                     QStringLiteral("core/document/quick_scene.cpp:target"),
                                     QStringLiteral("app/progress_reporter.h:frame")};
         QHash<QString, QStringList> filesOf;
