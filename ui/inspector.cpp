@@ -11,10 +11,14 @@
 #include "camera_keys_editor.h"
 #include "density_areas_editor.h"
 #include "field_editor.h"
+#include "document/animation_json.h"
+#include "graph_editor/animated_fields.h"
+#include "key_button.h"
 #include "item_ref.h"
 #include "wheel_guard.h"
 
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -152,8 +156,66 @@ bool Inspector::edit(const QString& key, const QJsonValue& value)
     return true;
 }
 
+KeyButton* Inspector::keyButton(const QString& key) const
+{
+    for (const auto& [f, button] : m_keyButtons)
+        if (QString::fromLatin1(f->key) == key)
+            return button;
+    return nullptr;
+}
+
+void Inspector::setCurrentFrame(int frame)
+{
+    if (frame == m_frame)
+        return;
+    m_frame = frame;
+    if (!m_keyButtons.empty())
+        refresh();
+}
+
+void Inspector::toggleKey(const doc::FieldInfo& field)
+{
+    const doc::Scene& scene = m_document->scene();
+    const auto animation = animationOf(scene, m_kind, m_id, field);
+    const auto value = doc::fieldValue(scene, m_kind, m_id, field);
+    if (!value)
+        return;
+    const auto toggled = toggledKey(animation, doc::animationComponents(field), doc::animationValue(*value), m_frame);
+    const QString label = QString::fromUtf8(field.label);
+    const QString text = !animation ? tr("Key %1 at Frame %2").arg(label).arg(m_frame)
+                         : keyState(animation, m_frame) == KeyState::OnKey
+                             ? tr("Remove %1 Key at Frame %2").arg(label).arg(m_frame)
+                             : tr("Key %1 at Frame %2").arg(label).arg(m_frame);
+    try {
+        if (QUndoCommand* c = setAnimationCommand(m_document, m_kind, m_id, field, toggled, text))
+            m_document->undoStack()->push(c);
+        m_error->clear();
+    } catch (const doc::DocumentError& e) {
+        m_error->setText(doc::describeError(m_document->scene(), e));
+    }
+    refresh();
+}
+
 bool Inspector::apply(const doc::FieldInfo& field, const doc::FieldValue& value)
 {
+    // Auto-key: an animated field's edit keys the value at the playhead (moves the key there, or
+    // adds one), never the plain value underneath.
+    if (field.animatable) {
+        if (const auto animation = animationOf(m_document->scene(), m_kind, m_id, field)) {
+            const sim::Animation keyed = autoKeyed(*animation, doc::animationValue(value), m_frame);
+            try {
+                if (QUndoCommand* c = setAnimationCommand(m_document, m_kind, m_id, field, keyed,
+                                                          tr("Key %1 at Frame %2").arg(QString::fromUtf8(field.label)).arg(m_frame)))
+                    m_document->undoStack()->push(c);
+            } catch (const doc::DocumentError& e) {
+                m_error->setText(doc::describeError(m_document->scene(), e));
+                refresh();
+                return false;
+            }
+            m_error->clear();
+            return true;
+        }
+    }
     try {
         // A renamed shape takes the keyframes named after it along ("form Hi"), in the same step.
         if (&field == nameField(m_kind) && std::holds_alternative<QString>(value))
@@ -203,9 +265,19 @@ void Inspector::refresh()
 {
     const QString name = doc::itemName(m_document->scene(), m_kind, m_id);
     m_title->setText(name.isEmpty() ? kindTitle(m_kind) : tr("%1 \u201c%2\u201d").arg(kindTitle(m_kind), name));
-    for (FieldEditor* editor : m_editors)
-        if (const auto v = doc::fieldValue(m_document->scene(), m_kind, m_id, editor->field()))
+    const doc::Scene& scene = m_document->scene();
+    for (FieldEditor* editor : m_editors) {
+        // An animated field shows its value at the playhead.
+        if (editor->field().animatable)
+            if (const auto a = animationOf(scene, m_kind, m_id, editor->field())) {
+                editor->setValue(doc::fieldValueOf(a->evaluate(m_frame), editor->field()));
+                continue;
+            }
+        if (const auto v = doc::fieldValue(scene, m_kind, m_id, editor->field()))
             editor->setValue(*v);
+    }
+    for (const auto& [f, button] : m_keyButtons)
+        button->setState(keyState(animationOf(scene, m_kind, m_id, *f), m_frame));
     if (m_areas)
         m_areas->sync();
     if (m_cameraKeys)
@@ -279,6 +351,28 @@ void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vect
         row = editor;
         connect(editor, &FieldEditor::edited, this, [this, f](const doc::FieldValue& v) { apply(*f, v); });
         m_editors.push_back(editor);
+        if (f->animatable && doc::animationComponents(*f) > 0) {
+            // The key button sits in front of the value: the row is both.
+            auto* both = new QWidget(m_form);
+            auto* h = new QHBoxLayout(both);
+            h->setContentsMargins(0, 0, 0, 0);
+            h->setSpacing(2);
+            auto* button = new KeyButton(both);
+            button->setObjectName(QStringLiteral("key:") + key);
+            connect(button, &QToolButton::clicked, this, [this, f] { toggleKey(*f); });
+            editor->setParent(both);
+            editor->QWidget::show(); // a reparented widget is hidden until shown
+            h->addWidget(button);
+            h->addWidget(editor, 1);
+            m_keyButtons.push_back({f, button});
+            editor->setObjectName(QStringLiteral("field:") + key);
+            form->addRow(label, both);
+            both->setObjectName(QStringLiteral("row:") + key);
+            if (QWidget* name = form->labelForField(both))
+                name->setToolTip(fieldToolTip(*f));
+            rows.push_back(both);
+            return;
+        }
         form->addRow(label, row);
     }
     row->setObjectName(QStringLiteral("field:") + key);
@@ -300,12 +394,16 @@ void Inspector::rebuild()
     for (QWidget* w : m_form->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) {
         w->hide();
         w->setObjectName(QString());
+        for (QWidget* inner : w->findChildren<QWidget*>()) // a key button's row holds the field's editor
+            if (inner->objectName().startsWith(QStringLiteral("field:")) || inner->objectName().startsWith(QStringLiteral("key:")))
+                inner->setObjectName(QString());
         w->deleteLater();
     }
     m_editors.clear();
     m_sections.clear();
     m_areas = nullptr;
     m_cameraKeys = nullptr;
+    m_keyButtons.clear();
     auto* form = new QFormLayout(m_form);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);

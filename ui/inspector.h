@@ -24,6 +24,7 @@ namespace ks::ui {
 class DensityAreasEditor;
 class CameraKeysEditor;
 class FieldEditor;
+class KeyButton;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
 /// descriptions (doc::fieldsOf): one row per field that means something for the item, labelled in
@@ -59,9 +60,17 @@ public:
     /// The heading buttons of the shown sections, "Advanced" and "Diagnostics" included (object
     /// names "section:Hold and release", "section:Advanced", "section:Diagnostics").
     QList<QToolButton*> sectionHeadings() const;
+    /// The playhead: animated fields show their value there, the key buttons whether a key is
+    /// there, and an edit of an animated field keys it there (auto-key).
+    void setCurrentFrame(int frame);
+    int currentFrame() const { return m_frame; }
+    /// The key button of an animatable field (object name "key:<field key>"), nullptr when none.
+    KeyButton* keyButton(const QString& key) const;
 
 private:
     bool apply(const doc::FieldInfo& field, const doc::FieldValue& value);
+    /// The key button's click: keys the field at the playhead or removes the key there.
+    void toggleKey(const doc::FieldInfo& field);
     void rebuild();
     void refresh();
     void onChanged(const doc::ChangeEvent& event);
@@ -92,6 +101,8 @@ private:
     std::vector<FieldEditor*> m_editors;
     DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas
     CameraKeysEditor* m_cameraKeys = nullptr; ///< the document camera's keys
+    std::vector<std::pair<const doc::FieldInfo*, KeyButton*>> m_keyButtons;
+    int m_frame = 0;
 };
 
 } // namespace ks::ui

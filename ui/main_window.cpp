@@ -32,6 +32,8 @@
 #include "timeline.h"
 #include "timeline_lanes.h"
 #include "timeline_markers.h"
+#include "graph_editor/animated_fields.h"
+#include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
@@ -191,6 +193,30 @@ void MainWindow::createDocks()
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
+    connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
+        const auto item = itemOfLane(lane);
+        if (!item)
+            return;
+        try {
+            if (QUndoCommand* c = moveKeysCommand(m_document, item->kind, item->id, from, to,
+                                                  tr("Move %1 Keys to Frame %2").arg(lane.label).arg(to)))
+                m_document->undoStack()->push(c);
+        } catch (const doc::DocumentError& e) {
+            statusBar()->showMessage(doc::describeError(m_document->scene(), e), 8000);
+        }
+        updateLanes();
+    });
+
+    m_graphEditor = new GraphEditor(m_document, this);
+    m_graphDock = new QDockWidget(tr("Graph Editor"), this);
+    m_graphDock->setObjectName(QStringLiteral("GraphEditorDock"));
+    m_graphDock->setWidget(m_graphEditor);
+    addDockWidget(Qt::BottomDockWidgetArea, m_graphDock);
+    tabifyDockWidget(m_timelineDock, m_graphDock);
+    m_timelineDock->raise();
+    connect(m_graphEditor, &GraphEditor::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_graphEditor, &GraphEditor::setCurrentFrame);
 
     m_canvas = new Canvas(m_document, this);
     m_canvasDock = new QDockWidget(tr("Canvas"), this);
@@ -208,6 +234,7 @@ void MainWindow::createDocks()
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_inspector, &Inspector::setCurrentFrame);
 
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setEmptyLabel(tr("<original>"));
@@ -301,6 +328,11 @@ void MainWindow::connectSelection()
         m_timeline->setSelectedLane(onTimeline ? std::optional(item->id) : std::nullopt);
         if (item)
             m_inspector->showItem(item->kind, item->id);
+        // The graph shows the selected item's curves, the scene's (the look) with none selected.
+        if (item)
+            m_graphEditor->showItem(item->kind, item->id);
+        else
+            m_graphEditor->showItem(doc::ItemKind::Settings, 0);
         if (item && item->kind == doc::ItemKind::Keyframe) {
             m_selectedKeyframe = item->id;
             m_canvas->setFocusKeyframe(item->id);
@@ -625,7 +657,7 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
-    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock, m_outlinerDock})
+    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_graphDock, m_inspectorDock, m_outlinerDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));

@@ -35,6 +35,7 @@ class Outliner;
 class PlaybackController;
 class Timeline;
 class TimelineMarkers;
+class GraphEditor;
 class UndoGesture;
 class WindowLayout;
 class Viewport;
@@ -81,6 +82,8 @@ public:
     Viewport* viewport() const { return m_viewport; }
     Autosave* autosave() const { return m_autosave; }
     Inspector* inspector() const { return m_inspector; }
+    GraphEditor* graphEditor() const { return m_graphEditor; }
+    QDockWidget* graphDock() const { return m_graphDock; }
     Outliner* outliner() const { return m_outliner; }
     ItemSelection* selection() const { return m_selection; }
     ItemActions* itemActions() const { return m_itemActions; }
@@ -151,6 +154,8 @@ private:
     QLabel* m_noGlLabel = nullptr;
     Timeline* m_timeline = nullptr;
     TimelineMarkers* m_timelineMarkers = nullptr; // the document's markers and play range on it
+    GraphEditor* m_graphEditor = nullptr;
+    QDockWidget* m_graphDock = nullptr;
     Canvas* m_canvas = nullptr;
     Inspector* m_inspector = nullptr;
     ItemAdder* m_adder = nullptr;

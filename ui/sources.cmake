@@ -23,7 +23,12 @@ add_library(keyswarm_ui STATIC
     camera_keys_editor.h camera_keys_editor.cpp
     field_editor.h field_editor.cpp
     curve_editor.h curve_editor.cpp
+    key_button.h key_button.cpp
     inspector.h inspector.cpp
+    graph_editor/animated_fields.h graph_editor/animated_fields.cpp
+    graph_editor/easing.h graph_editor/easing.cpp
+    graph_editor/graph_view.h graph_editor/graph_view.cpp
+    graph_editor/graph_editor.h graph_editor/graph_editor.cpp
     item_ref.h item_ref.cpp
     item_bounds.h item_bounds.cpp
     mesh_outline.h mesh_outline.cpp

@@ -1,5 +1,7 @@
 #include "timeline_lanes.h"
 
+#include "graph_editor/animated_fields.h"
+
 #include "document/commands/camera_key_commands.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
@@ -151,6 +153,11 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
         lanes.push_back(forceLane(f, last));
     for (const doc::Source& s : scene.sources)
         lanes.push_back(sourceLane(s, scene.settings.fps));
+    // The items' animated fields' keys (issue 25), as diamonds along their lanes.
+    for (TimelineLane& lane : lanes)
+        if (const auto item = itemOfLane(lane))
+            for (const int frame : itemKeyFrames(scene, item->kind, item->id))
+                lane.animationKeys.push_back(frame);
     if (!scene.settings.cameraKeys.empty()) {
         TimelineLane camera;
         camera.kind = TimelineLane::Kind::Camera;
