@@ -23,6 +23,7 @@ namespace ks::ui {
 
 class DensityAreasEditor;
 class CameraKeysEditor;
+class LightsEditor;
 class FieldEditor;
 class KeyButton;
 
@@ -103,6 +104,7 @@ private:
     CameraKeysEditor* m_cameraKeys = nullptr; ///< the document camera's keys
     std::vector<std::pair<const doc::FieldInfo*, KeyButton*>> m_keyButtons;
     int m_frame = 0;
+    LightsEditor* m_lights = nullptr;         ///< the volumetric look's lights
 };
 
 } // namespace ks::ui

@@ -21,6 +21,7 @@ add_library(keyswarm_ui STATIC
     canvas.h canvas.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
+    lights_editor.h lights_editor.cpp
     field_editor.h field_editor.cpp
     curve_editor.h curve_editor.cpp
     key_button.h key_button.cpp

@@ -38,6 +38,7 @@ target_sources(keyswarm_core PRIVATE
     commands/marker_commands.h commands/marker_commands.cpp
     commands/set_play_range_command.h commands/set_play_range_command.cpp
     marker.h
+    commands/light_commands.h commands/light_commands.cpp
 )
 
 # The bundled examples, compiled in so the default scene needs no file on disk.

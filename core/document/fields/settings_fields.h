@@ -33,6 +33,9 @@ extern const Field<Settings> markers;
 std::span<const Field<Marker>* const> markerFields();
 extern const Field<Settings> playIn;
 extern const Field<Settings> playOut;
+/// The volumetric look's lights (a list of render::Light), and the fields of one light.
+extern const Field<Settings> lights;
+std::span<const Field<render::Light>* const> lightFields();
 
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);
