@@ -31,6 +31,9 @@
 #include "template_gallery.h"
 #include "timeline.h"
 #include "timeline_lanes.h"
+#include "timeline_markers.h"
+#include "graph_editor/animated_fields.h"
+#include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
@@ -189,6 +192,31 @@ void MainWindow::createDocks()
         if (const auto item = itemOfLane(lane))
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
+    m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
+    connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
+        const auto item = itemOfLane(lane);
+        if (!item)
+            return;
+        try {
+            if (QUndoCommand* c = moveKeysCommand(m_document, item->kind, item->id, from, to,
+                                                  tr("Move %1 Keys to Frame %2").arg(lane.label).arg(to)))
+                m_document->undoStack()->push(c);
+        } catch (const doc::DocumentError& e) {
+            statusBar()->showMessage(doc::describeError(m_document->scene(), e), 8000);
+        }
+        updateLanes();
+    });
+
+    m_graphEditor = new GraphEditor(m_document, this);
+    m_graphDock = new QDockWidget(tr("Graph Editor"), this);
+    m_graphDock->setObjectName(QStringLiteral("GraphEditorDock"));
+    m_graphDock->setWidget(m_graphEditor);
+    addDockWidget(Qt::BottomDockWidgetArea, m_graphDock);
+    tabifyDockWidget(m_timelineDock, m_graphDock);
+    m_timelineDock->raise();
+    connect(m_graphEditor, &GraphEditor::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_graphEditor, &GraphEditor::setCurrentFrame);
 
     m_canvas = new Canvas(m_document, this);
     m_canvasDock = new QDockWidget(tr("Canvas"), this);
@@ -206,6 +234,7 @@ void MainWindow::createDocks()
     m_inspectorDock->setObjectName(QStringLiteral("InspectorDock"));
     m_inspectorDock->setWidget(m_inspector);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_inspector, &Inspector::setCurrentFrame);
 
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setEmptyLabel(tr("<original>"));
@@ -299,6 +328,11 @@ void MainWindow::connectSelection()
         m_timeline->setSelectedLane(onTimeline ? std::optional(item->id) : std::nullopt);
         if (item)
             m_inspector->showItem(item->kind, item->id);
+        // The graph shows the selected item's curves, the scene's (the look) with none selected.
+        if (item)
+            m_graphEditor->showItem(item->kind, item->id);
+        else
+            m_graphEditor->showItem(doc::ItemKind::Settings, 0);
         if (item && item->kind == doc::ItemKind::Keyframe) {
             m_selectedKeyframe = item->id;
             m_canvas->setFocusKeyframe(item->id);
@@ -559,6 +593,8 @@ void MainWindow::createTimelineActions()
     connect(make("actionClearRange", tr("&Clear Play Range"), QKeySequence(Qt::ALT | Qt::Key_BracketLeft)),
             &QAction::triggered, m_timeline, &Timeline::clearPlayRange);
     connect(m_timeline, &Timeline::playRangeChanged, m_playback, &PlaybackController::setPlayRange);
+    connect(make("actionAddMarker", tr("Add &Marker"), QKeySequence(Qt::Key_M)), &QAction::triggered,
+            m_timelineMarkers, &TimelineMarkers::addAtPlayhead);
 }
 
 void MainWindow::createMenus()
@@ -623,7 +659,7 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
     m_viewMenu->addSeparator();
-    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_inspectorDock, m_outlinerDock})
+    for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_graphDock, m_inspectorDock, m_outlinerDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
@@ -631,7 +667,7 @@ void MainWindow::createMenus()
                              "actionStepForward", "actionGoToStart", "actionGoToEnd", "actionPreviousKey", "actionNextKey"})
         play->addAction(action(QString::fromLatin1(name)));
     play->addSeparator();
-    for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange"})
+    for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange", "actionAddMarker"})
         play->addAction(action(QString::fromLatin1(name)));
 }
 
@@ -840,6 +876,7 @@ void MainWindow::sayWhenSceneExtended(int index)
 void MainWindow::updateLanes()
 {
     m_timeline->setLanes(lanesOf(m_document->scene()));
+    m_timelineMarkers->sync();
 }
 
 void MainWindow::onLaneEdited(const TimelineLane& lane, bool finished)

@@ -8,6 +8,7 @@ add_library(keyswarm_ui STATIC
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
+    timeline_markers.h timeline_markers.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp
@@ -26,7 +27,13 @@ add_library(keyswarm_ui STATIC
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
     field_editor.h field_editor.cpp
+    curve_editor.h curve_editor.cpp
+    key_button.h key_button.cpp
     inspector.h inspector.cpp
+    graph_editor/animated_fields.h graph_editor/animated_fields.cpp
+    graph_editor/easing.h graph_editor/easing.cpp
+    graph_editor/graph_view.h graph_editor/graph_view.cpp
+    graph_editor/graph_editor.h graph_editor/graph_editor.cpp
     item_ref.h item_ref.cpp
     item_bounds.h item_bounds.cpp
     mesh_outline.h mesh_outline.cpp

@@ -4,6 +4,7 @@ target_sources(keyswarm_core PRIVATE
     asset_paths.h asset_paths.cpp
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
+    animation_json.h animation_json.cpp
     fields/field.h
     fields/field_json.h fields/field_json.cpp
     fields/field_lists.h fields/field_lists.cpp
@@ -31,9 +32,13 @@ target_sources(keyswarm_core PRIVATE
     commands/keyframe_commands.h commands/keyframe_commands.cpp
     commands/shape_commands.h commands/shape_commands.cpp
     commands/set_field_command.h commands/set_field_command.cpp
+    commands/animation_commands.h commands/animation_commands.cpp
     commands/rename_command.h commands/rename_command.cpp
     commands/set_camera_command.h commands/set_camera_command.cpp
     commands/camera_key_commands.h commands/camera_key_commands.cpp
+    commands/marker_commands.h commands/marker_commands.cpp
+    commands/set_play_range_command.h commands/set_play_range_command.cpp
+    marker.h
     commands/light_commands.h commands/light_commands.cpp
 )
 

@@ -16,6 +16,7 @@
 
 #include <QDir>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -188,6 +189,17 @@ Camera ExportDef::cameraAtTime(double frame) const
     return c;
 }
 
+RenderSettings ExportDef::renderAt(std::int64_t frame) const
+{
+    RenderSettings r = render;
+    const double t = static_cast<double>(frame);
+    if (exposureCurve)
+        r.exposure = static_cast<float>(std::max(exposureCurve->evaluate1(t), 0.0));
+    if (sizeMultiplierCurve)
+        r.sizeMultiplier = static_cast<float>(std::max(sizeMultiplierCurve->evaluate1(t), 0.0));
+    return r;
+}
+
 double ExportDef::effectiveVoxelSize() const
 {
     return voxelSize > 0.0 ? voxelSize : defaultVoxelSize(camera);
@@ -324,7 +336,7 @@ ExportResult ExportJob::run(const FrameSource& source)
             }
             if (ok && m_def.vdb) {
                 entry.vdb = fileName(work.frame, "vdb");
-                ok = writeVdb(work.particles->view(), m_def.render, m_def.camera, m_def.effectiveVoxelSize(),
+                ok = writeVdb(work.particles->view(), m_def.renderAt(work.frame), m_def.camera, m_def.effectiveVoxelSize(),
                               dir.filePath(entry.vdb), &error);
             }
             if (ok && wantVideo)
@@ -448,6 +460,8 @@ ExportResult ExportJob::run(const FrameSource& source)
         if (needImage) {
             // The look effects that work on particles (motion blur, depth of field), then the
             // renderer draws what they made.
+            const RenderSettings look = m_def.renderAt(frame);
+            renderer.setSettings(look);
             const Camera frameCamera = m_def.cameraAt(frame);
             ParticleView drawn = view;
             try {
@@ -455,7 +469,7 @@ ExportResult ExportJob::run(const FrameSource& source)
                                           frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; },
                                           m_def.render.threads > 0 ? m_def.render.threads
                                                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-                drawn = depthOfField.apply(drawn, m_def.render.depthOfField, frameCamera, m_def.render);
+                drawn = depthOfField.apply(drawn, look.depthOfField, frameCamera, look);
             } catch (const std::bad_alloc&) {
                 producerError = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);
                 break;

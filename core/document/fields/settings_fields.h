@@ -15,6 +15,9 @@ extern const Field<Settings> fps;
 extern const Field<Settings> substeps;
 extern const Field<Settings> viewCenter;
 extern const Field<Settings> viewHeight;
+/// The look fields an export evaluates per frame when animated (issue 25).
+extern const Field<Settings> exposure;
+extern const Field<Settings> sizeMultiplier;
 /// The 3D render camera: the position sets it (unset: the 2D camera); the others apply once set.
 extern const Field<Settings> cameraPosition;
 extern const Field<Settings> cameraTarget;
@@ -25,6 +28,11 @@ extern const Field<Settings> cameraOrthoHeight;
 /// The camera's keys (a list of render::CameraKey), and the fields of one key.
 extern const Field<Settings> cameraKeys;
 std::span<const Field<render::CameraKey>* const> cameraKeyFields();
+/// The timeline's markers (a list of Marker) and the fields of one; the saved in/out play range.
+extern const Field<Settings> markers;
+std::span<const Field<Marker>* const> markerFields();
+extern const Field<Settings> playIn;
+extern const Field<Settings> playOut;
 /// The volumetric look's lights (a list of render::Light), and the fields of one light.
 extern const Field<Settings> lights;
 std::span<const Field<render::Light>* const> lightFields();
