@@ -330,6 +330,22 @@ private:
     {
         sim::SourceDef d = s.def;
         d.startStep = step(s.startFrame, pathOf(p, source_fields::startFrame.info));
+        // Animated fields (issue 25): key times from frames to steps.
+        for (const auto& [key, animation] : s.animations) {
+            sim::SourceAnimation a;
+            if (key == source_fields::rate.info.key)
+                a.param = sim::SourceParam::Rate;
+            else if (key == source_fields::velocity.info.key)
+                a.param = sim::SourceParam::Velocity;
+            else if (key == source_fields::color.info.key)
+                a.param = sim::SourceParam::Color;
+            else if (key == source_fields::size.info.key)
+                a.param = sim::SourceParam::Size;
+            else
+                throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
+            a.curve = animation.scaledTime(static_cast<double>(m_scene.settings.substeps));
+            d.animations.push_back(std::move(a));
+        }
         if (!s.fromShape)
             return d;
         const ResolvedShape& r = planarShape(*s.fromShape, pathOf(p, source_fields::fromShape.info));

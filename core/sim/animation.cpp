@@ -69,6 +69,88 @@ double solveBezierParameter(double x0, double x1, double x2, double x3, double x
     return u;
 }
 
+namespace {
+
+// Bézier segment a -> b with its handles clamped to the segment: control abscissae and ordinates
+// of component c.
+struct BezierSegment
+{
+    double x0, x1, x2, x3, y0, y1, y2, y3;
+};
+
+BezierSegment bezierSegment(const AnimationKey& a, const AnimationKey& b, std::size_t c)
+{
+    const double span = b.time - a.time;
+    const double outLen = std::max(a.out.time, 0.0), inLen = std::max(-b.in.time, 0.0);
+    const double outScale = outLen > span ? span / outLen : 1.0;
+    const double inScale = inLen > span ? span / inLen : 1.0;
+    return {a.time, a.time + outLen * outScale, b.time - inLen * inScale, b.time,
+            a.value[c], a.value[c] + a.out.value[c] * outScale, b.value[c] + b.in.value[c] * inScale, b.value[c]};
+}
+
+// The integral of component 0 over [a.time, x], x inside the segment a -> b.
+double segmentIntegral(const AnimationKey& a, const AnimationKey& b, double x)
+{
+    const double dx = x - a.time;
+    if (dx <= 0.0)
+        return 0.0;
+    switch (a.interpolation) {
+    case Interpolation::Constant:
+        return a.value[0] * dx;
+    case Interpolation::Linear: {
+        const double s = dx / (b.time - a.time);
+        return dx * (a.value[0] + 0.5 * (b.value[0] - a.value[0]) * s);
+    }
+    case Interpolation::Bezier: {
+        const BezierSegment g = bezierSegment(a, b, 0);
+        const double u1 = solveBezierParameter(g.x0, g.x1, g.x2, g.x3, x);
+        // Gauss-Legendre, 3 points on [0, u1]: exact for y(u) x'(u), a polynomial of degree 5.
+        const double half = 0.5 * u1;
+        const double r = std::sqrt(0.6);
+        const double nodes[3] = {half * (1.0 - r), half, half * (1.0 + r)};
+        const double weights[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+        double sum = 0.0;
+        for (int i = 0; i < 3; ++i)
+            sum += weights[i] * cubic(g.y0, g.y1, g.y2, g.y3, nodes[i]) * cubicDerivative(g.x0, g.x1, g.x2, g.x3, nodes[i]);
+        return half * sum;
+    }
+    }
+    return 0.0;
+}
+
+} // namespace
+
+double Animation::integral(double a, double b) const
+{
+    // F(t) = the integral from the first key's time to t (negative before it).
+    auto F = [&](double t) {
+        const AnimationKey& first = keys.front();
+        if (t <= first.time)
+            return (t - first.time) * first.value[0];
+        double sum = 0.0;
+        for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+            if (t <= keys[i + 1].time)
+                return sum + segmentIntegral(keys[i], keys[i + 1], t);
+            sum += segmentIntegral(keys[i], keys[i + 1], keys[i + 1].time);
+        }
+        return sum + (t - keys.back().time) * keys.back().value[0];
+    };
+    return F(b) - F(a);
+}
+
+double Animation::lowerBound() const
+{
+    double low = keys.front().value[0];
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        low = std::min(low, keys[i].value[0]);
+        if (i + 1 < keys.size() && keys[i].interpolation == Interpolation::Bezier) {
+            const BezierSegment g = bezierSegment(keys[i], keys[i + 1], 0);
+            low = std::min({low, g.y1, g.y2});
+        }
+    }
+    return low;
+}
+
 AnimationValue Animation::evaluate(double t) const
 {
     const AnimationKey& first = keys.front();

@@ -85,6 +85,13 @@ struct Animation
     AnimationValue evaluate(double t) const;
     /// Component 0 at time t (numbers).
     double evaluate1(double t) const { return evaluate(t)[0]; }
+    /// The integral of component 0 over [a, b] (a <= b), exact for every segment kind (a Bézier
+    /// segment's y(u) x'(u) is a quintic in u: 3-point Gauss-Legendre is exact). Outside the keys
+    /// the curve is the end keys' constant. An emitter's count at a keyed rate.
+    double integral(double a, double b) const;
+    /// A lower bound of component 0 over all time: the least key value and Bézier control value
+    /// (the curve lies in its control points' hull).
+    double lowerBound() const;
 
     /// The first problem, or nothing: no keys, a non-finite time / value / handle, a value
     /// component outside [lo, hi] (each bound open when its flag says so), times not strictly

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sim/animation.h"
 #include "sim/region_def.h"
 
 #include <cstdint>
@@ -18,6 +19,22 @@ enum class SourceShape {
 enum class EmissionMode {
     AllAtStart, ///< all `count` particles exist at `startStep`
     Rate,       ///< `rate` particles per second from `startStep` until `count` have been emitted
+};
+
+/// A SourceDef parameter that can follow an animation (issue 25); the curve's times are steps.
+enum class SourceParam {
+    Rate,     ///< particles per second: the count emitted by step k is floor(h * its integral)
+    Velocity, ///< components 0..2, at each particle's birth step
+    Color,    ///< components 0..3, at each particle's birth step (a point's own colour wins)
+    Size,     ///< component 0, at each particle's birth step
+};
+
+struct SourceAnimation
+{
+    SourceParam param = SourceParam::Rate;
+    Animation curve;
+
+    bool operator==(const SourceAnimation&) const = default;
 };
 
 /// Creates particles. Every particle gets group = the source id.
@@ -45,6 +62,7 @@ struct SourceDef
     Vec3 velocity{0.0, 0.0, 0.0};   ///< initial velocity
     double velocityJitter = 0.0;    ///< +- per axis, uniform, scene units / s
     double positionJitter = 0.0;    ///< +- per axis, uniform, scene units
+    std::vector<SourceAnimation> animations; ///< evaluated at the emission step (issue 25)
 
     bool operator==(const SourceDef&) const = default;
 };

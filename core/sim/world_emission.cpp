@@ -27,6 +27,12 @@ std::uint64_t emittedBy(const SourceDef& s, std::int64_t k, double h)
     const std::uint64_t total = s.shape == SourceShape::Points ? s.points.size() : s.count;
     if (s.emission == EmissionMode::AllAtStart)
         return total;
+    for (const SourceAnimation& a : s.animations)
+        if (a.param == SourceParam::Rate) {
+            // A keyed rate: the particles of its integral over the steps [startStep, k + 1).
+            const double n = std::floor(a.curve.integral(static_cast<double>(s.startStep), static_cast<double>(k + 1)) * h);
+            return std::min<std::uint64_t>(total, static_cast<std::uint64_t>(std::max(n, 0.0)));
+        }
     const double n = std::floor(s.rate * static_cast<double>(k - s.startStep + 1) * h);
     return std::min<std::uint64_t>(total, static_cast<std::uint64_t>(n));
 }
@@ -42,14 +48,25 @@ void World::Impl::emit(std::int64_t k)
 {
     // Grow every array once, then fill the new particles in parallel: each is a pure function of
     // (seed, source id, index within the source), so the order of filling does not matter.
-    struct Batch { const SourceDef* source; std::uint64_t from, to; std::size_t at; };
+    struct Batch { const SourceDef* source; std::uint64_t from, to; std::size_t at; SourceLook look; };
     std::vector<Batch> batches;
     std::size_t n = p.size();
     for (const auto& s : def.sources) {
         const std::uint64_t from = k > 0 ? emittedBy(s, k - 1, h) : 0;
         const std::uint64_t to = emittedBy(s, k, h);
         if (to > from) {
-            batches.push_back({&s, from, to, n});
+            // What the particles born at step k start with: the keyed values at k (issue 25).
+            SourceLook look{s.velocity, s.color, s.size};
+            for (const SourceAnimation& a : s.animations) {
+                const AnimationValue v = a.curve.evaluate(static_cast<double>(k));
+                switch (a.param) {
+                case SourceParam::Rate: break;
+                case SourceParam::Velocity: look.velocity = Vec3(v[0], v[1], v[2]); break;
+                case SourceParam::Color: look.color = Vec4(v[0], v[1], v[2], v[3]); break;
+                case SourceParam::Size: look.size = std::max(v[0], 0.0); break;
+                }
+            }
+            batches.push_back({&s, from, to, n, look});
             n += static_cast<std::size_t>(to - from);
         }
     }
@@ -66,11 +83,11 @@ void World::Impl::emit(std::int64_t k)
     for (const Batch& b : batches)
         pool->parallelFor(static_cast<std::size_t>(b.to - b.from), 4096, [&](std::size_t lo, std::size_t hi) {
             for (std::size_t j = lo; j < hi; ++j)
-                spawn(*b.source, b.from + j, b.at + j);
+                spawn(*b.source, b.look, b.from + j, b.at + j);
         });
 }
 
-void World::Impl::spawn(const SourceDef& s, std::uint64_t j, std::size_t i)
+void World::Impl::spawn(const SourceDef& s, const SourceLook& look, std::uint64_t j, std::size_t i)
 {
     const std::uint64_t key = sourceKey(s, j);
     const std::uint64_t seed = def.seed;
@@ -104,15 +121,15 @@ void World::Impl::spawn(const SourceDef& s, std::uint64_t j, std::size_t i)
     if (s.positionJitter > 0.0)
         for (int a = 0; a < 3; ++a)
             pos[a] += s.positionJitter * sym(RandomPurpose::SourcePosition, 1000 + static_cast<std::uint64_t>(a));
-    Vec3 vel = s.velocity;
+    Vec3 vel = look.velocity;
     if (s.velocityJitter > 0.0)
         for (int a = 0; a < 3; ++a)
             vel[a] += s.velocityJitter * sym(RandomPurpose::SourceVelocity, static_cast<std::uint64_t>(a));
-    Vec4 col = s.shape == SourceShape::Points && !s.pointColors.empty() ? s.pointColors[j] : s.color;
+    Vec4 col = s.shape == SourceShape::Points && !s.pointColors.empty() ? s.pointColors[j] : look.color;
     if (s.colorJitter > 0.0)
         for (int a = 0; a < 4; ++a)
             col[a] += s.colorJitter * sym(RandomPurpose::SourceAttribute, static_cast<std::uint64_t>(a));
-    double size = s.size;
+    double size = look.size;
     if (s.sizeJitter > 0.0)
         size *= 1.0 + s.sizeJitter * sym(RandomPurpose::SourceAttribute, 4);
 

@@ -118,7 +118,14 @@ struct World::Impl
     void init();
     void rebuildDerived();
     void emit(std::int64_t k);
-    void spawn(const SourceDef& s, std::uint64_t j, std::size_t index);
+    /// A source's birth values at the emission step (its keyed velocity, colour, size; issue 25).
+    struct SourceLook
+    {
+        Vec3 velocity;
+        Vec4 color;
+        double size;
+    };
+    void spawn(const SourceDef& s, const SourceLook& look, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);
     void activate(std::size_t index);
     /// ShapeSampler(shape).sample(...), geometry::assign(...), MeshSampler(mesh, fill).sample(...)

@@ -4,6 +4,7 @@
 #include "sim/def_limits.h"
 #include "sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -163,8 +164,73 @@ void weight(const std::string& field, const WeightDef& w)
     }
 }
 
+void source(const std::string& f, const SourceDef& s, double h);
+
+bool rateAnimated(const SourceDef& s)
+{
+    return std::any_of(s.animations.begin(), s.animations.end(),
+                       [](const SourceAnimation& a) { return a.param == SourceParam::Rate; });
+}
+
+const char* sourceParamName(SourceParam p)
+{
+    switch (p) {
+    case SourceParam::Rate: return "rate";
+    case SourceParam::Velocity: return "velocity";
+    case SourceParam::Color: return "color";
+    case SourceParam::Size: return "size";
+    }
+    return "?";
+}
+
+// Issue 25: each keyed parameter's curve is well formed and every key's value passes the source's
+// own checks; a keyed rate never goes below 0 (its Bézier control values included), so the count
+// emitted never decreases.
+void sourceAnimations(const std::string& f, const SourceDef& s, double h)
+{
+    for (const SourceAnimation& a : s.animations) {
+        const std::string p = f + "." + sourceParamName(a.param);
+        const int components = a.param == SourceParam::Velocity ? 3 : a.param == SourceParam::Color ? 4 : 1;
+        if (a.curve.components != components)
+            throw ValidationError(p, "animation must have " + std::to_string(components) + " components");
+        if (const auto problem = a.curve.validate(-1e300, 1e300)) {
+            const std::string where = problem->key < 0 ? p + ".keys"
+                                                       : p + ".keys[" + std::to_string(problem->key) + "]"
+                                                             + (problem->field.empty() ? "" : "." + problem->field);
+            throw ValidationError(where, problem->message);
+        }
+        if (a.param == SourceParam::Rate && a.curve.lowerBound() < 0.0)
+            throw ValidationError(p + ".keys", "must not go below 0 (a Bézier handle takes the rate under 0)");
+        for (std::size_t i = 0; i < a.curve.keys.size(); ++i) {
+            SourceDef at = s;
+            at.animations.clear();
+            at.points.clear(); // checked once, below; a key changes none of them
+            at.pointColors.clear();
+            if (rateAnimated(s))
+                at.rate = 1.0; // checked by its own keys
+            const AnimationValue& v = a.curve.keys[i].value;
+            switch (a.param) {
+            case SourceParam::Rate:
+                if (v[0] * h > 1e7)
+                    throw ValidationError(p + ".keys[" + std::to_string(i) + "].value", "is absurd (" + num(v[0]) + " per second)");
+                continue;
+            case SourceParam::Velocity: at.velocity = Vec3(v[0], v[1], v[2]); break;
+            case SourceParam::Color: at.color = Vec4(v[0], v[1], v[2], v[3]); break;
+            case SourceParam::Size: at.size = v[0]; break;
+            }
+            try {
+                source(f, at, h);
+            } catch (const ValidationError& e) {
+                const std::string what = e.what();
+                throw ValidationError(p + ".keys[" + std::to_string(i) + "].value", what.substr(e.field().size() + 2));
+            }
+        }
+    }
+}
+
 void source(const std::string& f, const SourceDef& s, double h)
 {
+    sourceAnimations(f, s, h);
     finite(f + ".center", s.center);
     if (s.shape == SourceShape::Ball || s.shape == SourceShape::Disk)
         nonNegative(f + ".radius", s.radius);
@@ -189,7 +255,7 @@ void source(const std::string& f, const SourceDef& s, double h)
         throw ValidationError(f + ".count", "is absurd (" + std::to_string(s.count) + " > "
                               + std::to_string(kMaxParticles) + ")");
     }
-    if (s.emission == EmissionMode::Rate) {
+    if (s.emission == EmissionMode::Rate && !rateAnimated(s)) {
         positive(f + ".rate", s.rate);
         if (s.rate * h > 1e7)
             throw ValidationError(f + ".rate", "is absurd (" + num(s.rate) + " per second)");

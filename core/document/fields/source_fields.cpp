@@ -111,32 +111,40 @@ constinit const Field<S> emission = member<S, &S::def, &D::emission>(
 constinit const Field<S> rate = member<S, &S::def, &D::rate>(
     {.key = "rate", .label = "Rate",
      .help = "Particles born per second while the stream lasts.",
-     .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission},
+     .unit = "1/s", .lo = 0, .hi = 1e9, .section = kEmission, .animatable = true},
     [](const S& s) { return s.def.emission == sim::EmissionMode::Rate; });
-
-namespace {
 
 constinit const Field<S> color = member<S, &S::def, &D::color>(
     {.key = "color", .label = "Colour",
      .help = "The colour and opacity particles are born with.",
-     .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook});
+     .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook, .animatable = true});
+namespace {
+
 constinit const Field<S> colorJitter = member<S, &S::def, &D::colorJitter>(
     {.key = "colorJitter", .label = "Colour jitter",
      .help = "How much each particle's colour may differ at random from the colour, per channel (0 = all "
          "alike).",
      .lo = 0, .hi = 1, .section = kLook});
+} // namespace
+
 constinit const Field<S> size = member<S, &S::def, &D::size>(
     {.key = "size", .label = "Particle size",
      .help = "How big each particle is drawn, in scene units.",
-     .unit = "u", .lo = 0, .section = kLook});
+     .unit = "u", .lo = 0, .section = kLook, .animatable = true});
+namespace {
+
 constinit const Field<S> sizeJitter = member<S, &S::def, &D::sizeJitter>(
     {.key = "sizeJitter", .label = "Size jitter",
      .help = "How much each particle's size may differ at random, as a share of the size (0 = all alike).",
      .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
+} // namespace
+
 constinit const Field<S> velocity = member<S, &S::def, &D::velocity>(
     {.key = keys::velocity, .label = "Initial velocity",
      .help = "The speed and direction particles start with.",
-     .type = FieldType::Vec3, .unit = "u/s", .section = kLook});
+     .type = FieldType::Vec3, .unit = "u/s", .section = kLook, .animatable = true});
+namespace {
+
 constinit const Field<S> velocityJitter = member<S, &S::def, &D::velocityJitter>(
     {.key = "velocityJitter", .label = "Velocity jitter",
      .help = "Random speed added to each particle at birth, up to this much along each axis.",
@@ -188,7 +196,7 @@ void check(const Source& s, const QString& path, const Settings& settings)
     if (listed(s) && d.points.empty())
         throw DocumentError(pathOf(path, points.info),
                             QStringLiteral("is empty (a points source needs points or a shape to fill)"));
-    if (d.emission == sim::EmissionMode::Rate && !(d.rate > 0.0))
+    if (d.emission == sim::EmissionMode::Rate && !(d.rate > 0.0) && !s.animations.contains(rate.info.key))
         throw DocumentError(pathOf(path, rate.info), QStringLiteral("must be > 0"));
 }
 

@@ -20,6 +20,10 @@ extern const Field<Source> count;
 extern const Field<Source> startFrame;
 /// Particles per second of a rate source (the timeline's emission end edge sets it).
 extern const Field<Source> rate;
+/// Animatable (issue 25) with rate: evaluated at each particle's birth step.
+extern const Field<Source> color;
+extern const Field<Source> size;
+extern const Field<Source> velocity;
 
 Source read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Source& source);

@@ -49,7 +49,12 @@ sim::World worldOf(const QByteArray& json, int threads = 1)
 {
     sim::WorldOptions options;
     options.threads = threads;
-    return sim::World(toSceneDef(SceneReader::read(json), QDir::current()), options);
+    try {
+        return sim::World(toSceneDef(SceneReader::read(json), QDir::current()), options);
+    } catch (const std::exception& e) {
+        qWarning("%s", e.what()); // what the failing test refused
+        throw;
+    }
 }
 
 // Mean |v(k+1) - v(k)| over the particles for one step of `world`.
@@ -238,6 +243,59 @@ private slots:
         QVERIFY(!isAnimated(doc.scene(), ItemKind::Force, id, strength));
         undo->undo();
         QCOMPARE(doc.scene(), ramp);
+    }
+
+    // Sources: a keyed rate emits its integral; velocity, colour and size are keyed at birth.
+    void sourcesFollowTheirKeysAtBirth()
+    {
+        // 30 fps, 4 substeps: rate 0 at frame 0 -> 600/s at frame 30, then 0 at frame 60 (a pulse).
+        const QByteArray json(R"({"format": "keyswarm", "version": 2,
+            "settings": {"durationFrames": 90, "fps": 30, "substeps": 4, "seed": 7},
+            "sources": [{"id": 1, "name": "pulse", "shape": "ball", "radius": 0.1, "count": 100000,
+                         "emission": "rate",
+                         "rate": {"keys": [{"frame": 0, "value": 0}, {"frame": 30, "value": 600}, {"frame": 60, "value": 0}]},
+                         "velocity": {"keys": [{"frame": 0, "value": [1, 0, 0]}, {"frame": 60, "value": [0, 2, 0]}]},
+                         "size": {"keys": [{"frame": 0, "value": 0.01, "interpolation": "constant"}, {"frame": 30, "value": 0.05}]},
+                         "color": {"keys": [{"frame": 0, "value": [1, 0, 0, 1]}, {"frame": 60, "value": [0, 0, 1, 1]}]}}]})");
+        const Scene scene = SceneReader::read(json);
+        QCOMPARE(scene.sources.at(0).animations.size(), std::size_t(4));
+        QCOMPARE(SceneReader::read(SceneWriter::write(scene)), scene);
+        sim::World w = worldOf(json);
+        const double h = w.stepSeconds();
+        for (const int frame : {10, 30, 45, 60, 80}) {
+            w.advanceTo(frame * 4);
+            // Particles that exist after step k - 1: floor of the rate's integral over [0, k) seconds.
+            const double t = frame / 30.0;
+            const double area = t <= 1.0 ? 300.0 * t * t : t <= 2.0 ? 600.0 - 300.0 * (2.0 - t) * (2.0 - t) : 600.0;
+            const double count = static_cast<double>(w.particles().size());
+            QVERIFY2(std::abs(count - area) <= 600.0 * h + 1.0,
+                     qPrintable(QStringLiteral("frame %1: %2 particles, the rate's integral %3").arg(frame).arg(count).arg(area)));
+        }
+        // A particle born at step k starts with the keyed velocity, colour and size of step k.
+        const auto& p = w.particles();
+        bool sawEarly = false, sawLate = false;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.sizes[i] == 0.01f)
+                sawEarly = true;
+            if (p.sizes[i] == 0.05f)
+                sawLate = true;
+        }
+        QVERIFY(sawEarly);
+        QVERIFY(sawLate);
+        // The first particles were born red, the last ones blue.
+        QVERIFY(p.r[0] > 0.9f && p.b[0] < 0.1f);
+        const std::size_t last = p.size() - 1;
+        QVERIFY(p.b[last] > 0.9f && p.r[last] < 0.1f);
+        // Keyed rates refuse a handle that takes them below 0, naming the keys.
+        QByteArray below = json;
+        below.replace(R"({"frame": 30, "value": 600}, {"frame": 60, "value": 0}]})",
+                      R"({"frame": 30, "value": 600, "interpolation": "bezier", "out": [10, -900]}, {"frame": 60, "value": 0}]})");
+        QCOMPARE(errorOf(below), QStringLiteral("sources[0].rate.keys: must not go below 0 (a Bézier handle takes the rate under 0)"));
+        // Deterministic for any thread count.
+        sim::World w1 = worldOf(json, 1), w5 = worldOf(json, 5);
+        w1.advanceTo(200);
+        w5.advanceTo(200);
+        QCOMPARE(w1.stateHash(), w5.stateHash());
     }
 
     // The look: an export evaluates the keyed exposure and size multiplier at each frame.

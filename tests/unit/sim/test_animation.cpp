@@ -154,6 +154,35 @@ private slots:
         }
     }
 
+    // The integral (an emitter's count at a keyed rate) is exact for every segment kind.
+    void integralsAreExact()
+    {
+        Animation a;
+        AnimationKey k0 = key(0, 1, Interpolation::Constant), k1 = key(10, 2), k2 = key(20, 4, Interpolation::Bezier),
+                     k3 = key(40, 0);
+        k2.out = {6.0, {3.0, 0, 0, 0}};
+        k3.in = {-12.0, {1.0, 0, 0, 0}};
+        a.keys = {k0, k1, k2, k3};
+        // Reference: the midpoint rule with a fine step on evaluate().
+        auto numeric = [&](double lo, double hi) {
+            const int n = 200000;
+            double sum = 0.0;
+            for (int i = 0; i < n; ++i)
+                sum += a.evaluate1(lo + (hi - lo) * (i + 0.5) / n);
+            return sum * (hi - lo) / n;
+        };
+        QVERIFY(std::abs(a.integral(0, 10) - 10.0) < 1e-12);
+        QVERIFY(std::abs(a.integral(10, 20) - 30.0) < 1e-12);
+        for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{-5, 0}, {0, 50}, {3, 27.5}, {21, 39}, {25, 60}}) {
+            const double exact = a.integral(lo, hi), approx = numeric(lo, hi);
+            QVERIFY2(std::abs(exact - approx) < 1e-6 * std::max(1.0, std::abs(exact)),
+                     qPrintable(QStringLiteral("[%1, %2]: %3 vs %4").arg(lo).arg(hi).arg(exact).arg(approx)));
+        }
+        QCOMPARE(a.lowerBound(), 0.0);
+        a.keys[3].in = {-12.0, {-5.0, 0, 0, 0}}; // the control value 0 - 5 lies below 0
+        QCOMPARE(a.lowerBound(), -5.0);
+    }
+
     void solverIsExactAtTheEnds()
     {
         QCOMPARE(ks::sim::solveBezierParameter(0, 10, 10, 10, 0), 0.0);
