@@ -115,7 +115,7 @@ constinit const Field<S> rate = member<S, &S::def, &D::rate>(
     [](const S& s) { return s.def.emission == sim::EmissionMode::Rate; });
 
 constinit const Field<S> color = member<S, &S::def, &D::color>(
-    {.key = "color", .label = "Colour",
+    {.key = keys::color, .label = "Colour",
      .help = "The colour and opacity particles are born with.",
      .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook, .animatable = true});
 namespace {
