@@ -1,6 +1,7 @@
 #include "document/field_path.h"
 
 #include "document/document_error.h"
+#include "document/fields/common_fields.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/json_reading.h"
@@ -262,8 +263,9 @@ std::uint32_t addItemJson(Scene& scene, ItemKind kind, QJsonObject json)
             for (const auto& item : items)
                 next = std::max(next, idOfItem(item) + 1);
         });
-    if (!json.contains(QStringLiteral("id")))
-        json.insert(QStringLiteral("id"), static_cast<double>(next));
+    const QString idKey = QString::fromLatin1(keys::id);
+    if (!json.contains(idKey))
+        json.insert(idKey, static_cast<double>(next));
     QJsonObject root = SceneWriter::sceneJson(scene);
     QJsonArray list = root.value(listName(kind)).toArray();
     list.append(json);

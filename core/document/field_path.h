@@ -14,7 +14,7 @@ namespace ks::doc {
 
 // Fields named by a path, for scripts (the Python module) and `keyswarm wedge --vary`:
 //   forces[turbulence].strength    an item by name, id or (forces, obstacles: unique) kind
-//   keyframes[6].hold.stiffness    a nested key is the field's own key ("hold.stiffness")
+//   keyframes[6].hold.stiffness    a nested key is the field's own dotted key
 //   settings.look.exposure         the scene settings; export.lastFrame the export settings
 //   seed                           a bare key is a settings key
 // Values are JSON values, read with the file reader's checks and messages (readFieldValue), so a

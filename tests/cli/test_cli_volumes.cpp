@@ -140,8 +140,10 @@ private slots:
                                                 QDir(m_out).filePath(kName + QStringLiteral(".exr"))},
                                      QProcessEnvironment::systemEnvironment(), 60000);
         QVERIFY(!info.isNull());
-        QVERIFY2(info.contains(QLatin1String("192 x  108, 4 channel, half openexr")), qPrintable(info));
-        QVERIFY2(info.contains(QLatin1String("channel list: R, G, B, A")), qPrintable(info));
+        // The beauty in half floats, then the passes (docs/command-line.md, "EXR passes").
+        QVERIFY2(info.contains(QLatin1String("192 x  108, 12 channel, half/half/half/half/float/")), qPrintable(info));
+        QVERIFY2(info.contains(QLatin1String("channel list: R (half), G (half), B (half), A (half), Z (float)")),
+                 qPrintable(info));
     }
 
     void fromCacheDrawsTheSameFloatFiles()

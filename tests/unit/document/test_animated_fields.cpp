@@ -322,18 +322,32 @@ private slots:
     }
 
     // Documents written before animations existed (by the build of main on 2026-12-25: the examples
-    // and the templates, tests/data/pre_animation) read and write the same bytes.
+    // and the templates, tests/data/pre_animation, format version 2) read and write the same bytes
+    // but for the version number, which the Bézier paths (issue 26) raised to 3. Those with drawn
+    // polygons are rewritten as paths by that migration (test_drawn_paths checks their targets);
+    // here their rewrite must be stable: written again, the same bytes.
     void oldDocumentsReadAndWriteTheSameBytes()
     {
         const QDir dir(sourceDir() + QStringLiteral("/tests/data/pre_animation"));
         const QStringList files = dir.entryList({QStringLiteral("*.keyswarm")}, QDir::Files);
         QVERIFY(files.size() >= 10);
+        int unchanged = 0;
         for (const QString& name : files) {
             QFile file(dir.filePath(name));
             QVERIFY(file.open(QIODevice::ReadOnly));
             const QByteArray before = file.readAll();
-            QCOMPARE(SceneWriter::write(SceneReader::read(before)), before);
+            const QByteArray after = SceneWriter::write(SceneReader::read(before));
+            if (before.contains("\"polygons\"")) {
+                QCOMPARE(SceneWriter::write(SceneReader::read(after)), after);
+                continue;
+            }
+            QByteArray expected = before;
+            expected.replace("\"version\": 2\n", "\"version\": 3\n");
+            QVERIFY2(expected != before, qPrintable(name));
+            QCOMPARE(after, expected);
+            ++unchanged;
         }
+        QVERIFY(unchanged >= 6);
     }
 };
 
