@@ -183,31 +183,42 @@ const char* sourceParamName(SourceParam p)
     return "?";
 }
 
+// An animated parameter's curve has the parameter's components and well-formed keys; a problem is
+// named by its key (`f.strength.keys[2].frame`).
+void curveShape(const std::string& p, const Animation& curve, int components)
+{
+    if (curve.components != components)
+        throw ValidationError(p, "animation must have " + std::to_string(components) + " components");
+    if (const auto problem = curve.validate(-1e300, 1e300)) {
+        const std::string where = problem->key < 0 ? p + ".keys"
+                                                   : p + ".keys[" + std::to_string(problem->key) + "]"
+                                                         + (problem->field.empty() ? "" : "." + problem->field);
+        throw ValidationError(where, problem->message);
+    }
+}
+
 // Issue 25: each keyed parameter's curve is well formed and every key's value passes the source's
 // own checks; a keyed rate never goes below 0 (its Bézier control values included), so the count
 // emitted never decreases.
 void sourceAnimations(const std::string& f, const SourceDef& s, double h)
 {
+    if (s.animations.empty())
+        return;
+    // What each key's value is checked in: the source without its animations and its points (checked
+    // once by source(); a key changes none of them), copied once rather than once per key.
+    SourceDef bare = s;
+    bare.animations.clear();
+    bare.points.clear();
+    bare.pointColors.clear();
+    if (rateAnimated(s))
+        bare.rate = 1.0; // checked by its own keys
     for (const SourceAnimation& a : s.animations) {
         const std::string p = f + "." + sourceParamName(a.param);
-        const int components = a.param == SourceParam::Velocity ? 3 : a.param == SourceParam::Color ? 4 : 1;
-        if (a.curve.components != components)
-            throw ValidationError(p, "animation must have " + std::to_string(components) + " components");
-        if (const auto problem = a.curve.validate(-1e300, 1e300)) {
-            const std::string where = problem->key < 0 ? p + ".keys"
-                                                       : p + ".keys[" + std::to_string(problem->key) + "]"
-                                                             + (problem->field.empty() ? "" : "." + problem->field);
-            throw ValidationError(where, problem->message);
-        }
+        curveShape(p, a.curve, a.param == SourceParam::Velocity ? 3 : a.param == SourceParam::Color ? 4 : 1);
         if (a.param == SourceParam::Rate && a.curve.lowerBound() < 0.0)
             throw ValidationError(p + ".keys", "must not go below 0 (a Bézier handle takes the rate under 0)");
         for (std::size_t i = 0; i < a.curve.keys.size(); ++i) {
-            SourceDef at = s;
-            at.animations.clear();
-            at.points.clear(); // checked once, below; a key changes none of them
-            at.pointColors.clear();
-            if (rateAnimated(s))
-                at.rate = 1.0; // checked by its own keys
+            SourceDef at = bare;
             const AnimationValue& v = a.curve.keys[i].value;
             switch (a.param) {
             case SourceParam::Rate:
@@ -290,15 +301,7 @@ void forceAnimations(const std::string& f, const ForceDef& d, double h)
 {
     for (const ForceAnimation& a : d.animations) {
         const std::string p = f + "." + forceParamName(a.param);
-        const int components = a.param == ForceParam::Direction ? 3 : 1;
-        if (a.curve.components != components)
-            throw ValidationError(p, "animation must have " + std::to_string(components) + " components");
-        if (const auto problem = a.curve.validate(-1e300, 1e300)) {
-            const std::string where = problem->key < 0 ? p + ".keys"
-                                                       : p + ".keys[" + std::to_string(problem->key) + "]"
-                                                             + (problem->field.empty() ? "" : "." + problem->field);
-            throw ValidationError(where, problem->message);
-        }
+        curveShape(p, a.curve, a.param == ForceParam::Direction ? 3 : 1);
         for (std::size_t i = 0; i < a.curve.keys.size(); ++i) {
             ForceDef at = d;
             at.animations.clear();
