@@ -42,7 +42,7 @@ set_target_properties(keyswarm_core PROPERTIES AUTOMOC ON)
 
 target_sources(keyswarm_core PRIVATE version.h version.cpp)
 
-foreach(module base geometry sim document importers render)
+foreach(module base geometry sim document importers render audio)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
         add_subdirectory(${module})
     endif()

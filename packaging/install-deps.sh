@@ -26,6 +26,8 @@ packages=(
     blender slurm-wlm munge
     # the Python module (`import keyswarm`, core/python) and its tests, for Debian's /usr/bin/python3
     python3-dev python3-numpy pybind11-dev python3-pybind11
+    # sound: decoding (libsndfile), onsets, tempo and bands (aubio), playback in the editor (Qt Multimedia)
+    libsndfile1-dev libaubio-dev qt6-multimedia-dev
     # packaging checks
     appstream desktop-file-utils dpkg-dev file shared-mime-info
 )

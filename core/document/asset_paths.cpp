@@ -22,16 +22,35 @@ void forEachFileAsset(Scene& scene, F&& f)
                 f(s, *a);
 }
 
+/// `file` resolved against `base`: a bundled example's assets live in Qt's resources
+/// (":/examples/..."), others on disk.
+void makeAbsolute(QString& file, const QDir& base)
+{
+    if (inResources(file) || !QFileInfo(file).isRelative())
+        return;
+    file = inResources(base.path()) ? base.filePath(file) : QDir::cleanPath(base.absoluteFilePath(file));
+}
+
+/// `file` relative to `folder` (`root`, clean and absolute) when it lies below it; otherwise it is
+/// added to `outside`.
+void makeRelative(QString& file, const QDir& folder, const QString& root, QStringList& outside)
+{
+    if (QFileInfo(file).isRelative())
+        return; // already relative to the document (a document never opened in the editor)
+    const QString clean = QDir::cleanPath(file);
+    if (clean.startsWith(root + QLatin1Char('/')))
+        file = folder.relativeFilePath(clean);
+    else if (!outside.contains(clean))
+        outside << clean;
+}
+
 } // namespace
 
 void makeAssetPathsAbsolute(Scene& scene, const QDir& base)
 {
-    forEachFileAsset(scene, [&](Shape&, Asset& a) {
-        if (inResources(a.file) || !QFileInfo(a.file).isRelative())
-            return;
-        // A bundled example's assets live in Qt's resources (":/examples/..."), others on disk.
-        a.file = inResources(base.path()) ? base.filePath(a.file) : QDir::cleanPath(base.absoluteFilePath(a.file));
-    });
+    forEachFileAsset(scene, [&](Shape&, Asset& a) { makeAbsolute(a.file, base); });
+    if (!scene.settings.audioFile.isEmpty())
+        makeAbsolute(scene.settings.audioFile, base);
 }
 
 QStringList makeAssetPathsRelative(Scene& scene, const QDir& folder)
@@ -50,14 +69,13 @@ QStringList makeAssetPathsRelative(Scene& scene, const QDir& folder)
             a.file.clear();
             return;
         }
-        if (QFileInfo(a.file).isRelative())
-            return; // already relative to the document (a document never opened in the editor)
-        const QString file = QDir::cleanPath(a.file);
-        if (file.startsWith(root + QLatin1Char('/')))
-            a.file = folder.relativeFilePath(file);
-        else if (!outside.contains(file))
-            outside << file;
+        makeRelative(a.file, folder, root, outside);
     });
+    // A sound is never embedded (songs are large): one inside Qt's resources keeps its ":/" name,
+    // which Keyswarm itself reads.
+    QString& audio = scene.settings.audioFile;
+    if (!audio.isEmpty() && !inResources(audio))
+        makeRelative(audio, folder, root, outside);
     return outside;
 }
 

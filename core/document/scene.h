@@ -84,6 +84,12 @@ struct Settings
     std::optional<std::int64_t> playIn;
     std::optional<std::int64_t> playOut;
     Animations animations; ///< look fields: exposure, sizeMultiplier
+    /// The soundtrack (issue 28): a sound file relative to the document (empty: none), heard from
+    /// frame `audioOffsetFrames` of the shot (negative: its start is cut), at `audioGain`.
+    /// Reading a document never decodes it: a missing file is reported where the sound is used.
+    QString audioFile;
+    std::int64_t audioOffsetFrames = 0;
+    double audioGain = 1.0;
 
     bool operator==(const Settings&) const = default;
 };

@@ -19,6 +19,7 @@ inline doc::Scene fieldCoverageScene()
     s.settings.playIn = 10; // the saved play range (both ends) and a marker
     s.settings.playOut = 100;
     s.settings.markers = {doc::Marker{30, QStringLiteral("beat")}};
+    s.settings.audioFile = QStringLiteral("music.wav"); // a soundtrack (its offset and gain apply)
     s.settings.camera.emplace();
     s.settings.camera->position = {1.0, 0.5, 4.0};
     std::uint32_t id = 100;

@@ -491,6 +491,36 @@ constinit const Field<S> playOut = member<S, &S::playOut>(
 
 namespace {
 
+constexpr const char* kSound = "Sound";
+
+bool hasAudio(const S& s)
+{
+    return !s.audioFile.isEmpty();
+}
+
+constinit const Field<S> audioFile = member<S, &S::audioFile>(
+    {.key = "audio.file", .label = "Soundtrack",
+     .help = "A sound file (WAV, FLAC, Ogg, MP3) heard with the shot and muxed into exported video; "
+         "relative to the document's folder.",
+     .type = FieldType::Text, .section = kSound});
+constinit const Field<S> audioOffsetFrames = [] {
+    Field<S> f = member<S, &S::audioOffsetFrames>(
+        {.key = "audio.offsetFrames", .label = "Sound starts at",
+         .help = "The frame of the shot at which the sound's first sample plays; a negative frame cuts "
+             "that much of its start.",
+         .type = FieldType::Integer, .unit = "frames", .lo = -kMaxFrames, .hi = kMaxFrames, .section = kSound});
+    f.applies = hasAudio;
+    return f;
+}();
+constinit const Field<S> audioGain = [] {
+    Field<S> f = member<S, &S::audioGain>(
+        {.key = "audio.gain", .label = "Sound gain",
+         .help = "How loud the soundtrack plays and is exported, as a factor of its own level (1: as it is).",
+         .lo = 0, .hi = 16, .section = kSound});
+    f.applies = hasAudio;
+    return f;
+}();
+
 /// Markers follow each other; the play range has both ends, in order.
 void checkTimeline(const S& s, const QString& path)
 {
@@ -516,7 +546,8 @@ const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &see
                                    &phaseG, &emission, &motionBlurShutter, &motionBlurSamples, &dofFocusDistance,
                                    &dofFStop, &glowThreshold, &glowRadius, &glowIntensity,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
-                                   &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut};
+                                   &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut, &audioFile,
+                                   &audioOffsetFrames, &audioGain};
 
 /// A keyed camera's rules: keys need the camera, follow each other, and give a usable camera at
 /// every frame of the shot (a curve through keys can pass its own target or turn up into the view).

@@ -110,6 +110,29 @@ private slots:
         }
         QVERIFY(embedded);
     }
+
+    void theSoundtrackIsRebasedLikeTheOtherAssets()
+    {
+        // A sound is never embedded: below the folder it becomes relative, elsewhere it stays
+        // absolute and is named; one in Qt's resources keeps its name.
+        QTemporaryDir project, elsewhere;
+        Scene scene;
+        scene.settings.audioFile = QStringLiteral("sound/music.wav");
+        makeAssetPathsAbsolute(scene, QDir(project.path()));
+        QCOMPARE(scene.settings.audioFile, QDir(project.path()).absoluteFilePath(QStringLiteral("sound/music.wav")));
+        Scene saved = scene;
+        QVERIFY(makeAssetPathsRelative(saved, QDir(project.path())).isEmpty());
+        QCOMPARE(saved.settings.audioFile, QStringLiteral("sound/music.wav"));
+
+        const QString outside = QDir(elsewhere.path()).absoluteFilePath(QStringLiteral("song.flac"));
+        scene.settings.audioFile = outside;
+        QCOMPARE(makeAssetPathsRelative(scene, QDir(project.path())), QStringList{outside});
+        QCOMPARE(scene.settings.audioFile, outside);
+
+        scene.settings.audioFile = QStringLiteral(":/examples/beat.wav");
+        QVERIFY(makeAssetPathsRelative(scene, QDir(project.path())).isEmpty());
+        QCOMPARE(scene.settings.audioFile, QStringLiteral(":/examples/beat.wav"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAssetPaths)

@@ -114,7 +114,8 @@ std::optional<FieldValue> outsideValue(const FieldInfo& f)
     case FieldType::Real: return f.lo > -kMaxCoordinate ? FieldValue(f.lo - 1.0) : FieldValue(f.hi * 2.0 + 1.0);
     case FieldType::Integer:
     case FieldType::ShapeRef:
-    case FieldType::SourceRef: return f.lo > 0 ? FieldValue(static_cast<std::int64_t>(f.lo) - 1) : FieldValue(static_cast<std::int64_t>(-1));
+    case FieldType::SourceRef: // below the range, or above it where negative numbers are inside
+        return f.lo >= 0 ? FieldValue(static_cast<std::int64_t>(f.lo) - 1) : FieldValue(static_cast<std::int64_t>(f.hi) + 1);
     case FieldType::Frames: return -1.0;
     case FieldType::Color: return Components{0.5, 0.5, 2.0, 1.0};
     case FieldType::Vec2:

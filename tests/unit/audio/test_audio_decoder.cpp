@@ -1,0 +1,178 @@
+// Decoding a soundtrack through libsndfile: the samples of files libsndfile wrote come back, and
+// every damaged file (missing, empty, not sound, cut short, absurdly long) is one clear line.
+
+#include "audio/audio_decoder.h"
+#include "audio/audio_error.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <sndfile.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ks::audio;
+
+namespace {
+
+/// A 440 Hz sine at half amplitude, `channels` channels (channel c scaled by 1/(c+1)).
+std::vector<float> sine(int sampleRate, int channels, int frames)
+{
+    std::vector<float> s(static_cast<std::size_t>(frames * channels));
+    for (int f = 0; f < frames; ++f)
+        for (int c = 0; c < channels; ++c)
+            s[static_cast<std::size_t>(f * channels + c)] = static_cast<float>(
+                0.5 * std::sin(2.0 * std::numbers::pi * 440.0 * f / sampleRate) / (c + 1));
+    return s;
+}
+
+void writeSound(const QString& path, int format, int sampleRate, int channels, const std::vector<float>& samples)
+{
+    SF_INFO info{};
+    info.samplerate = sampleRate;
+    info.channels = channels;
+    info.format = format;
+    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
+    QVERIFY2(f, sf_strerror(nullptr));
+    QCOMPARE(sf_writef_float(f, samples.data(), static_cast<sf_count_t>(samples.size()) / channels),
+             static_cast<sf_count_t>(samples.size()) / channels);
+    sf_close(f);
+}
+
+QString errorOf(const QString& path, const DecodeLimits& limits = {})
+{
+    try {
+        decodeAudio(path, limits);
+    } catch (const AudioError& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+} // namespace
+
+class TestAudioDecoder : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    QString file(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+
+private slots:
+    void decodesWhatLibsndfileWrote_data()
+    {
+        QTest::addColumn<int>("format");
+        QTest::addColumn<int>("channels");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("wav 16-bit mono") << (SF_FORMAT_WAV | SF_FORMAT_PCM_16) << 1 << 1.0 / 16384;
+        QTest::newRow("wav float stereo") << (SF_FORMAT_WAV | SF_FORMAT_FLOAT) << 2 << 0.0;
+        QTest::newRow("flac 24-bit stereo") << (SF_FORMAT_FLAC | SF_FORMAT_PCM_24) << 2 << 1.0 / 4'000'000;
+        QTest::newRow("ogg vorbis mono") << (SF_FORMAT_OGG | SF_FORMAT_VORBIS) << 1 << 0.05;
+    }
+
+    void decodesWhatLibsndfileWrote()
+    {
+        QFETCH(int, format);
+        QFETCH(int, channels);
+        QFETCH(double, tolerance);
+        const int rate = 44'100, frames = 22'050;
+        const std::vector<float> written = sine(rate, channels, frames);
+        const QString path = file("sound.any");
+        writeSound(path, format, rate, channels, written);
+
+        const AudioInfo info = probeAudio(path);
+        QCOMPARE(info.sampleRate, rate);
+        QCOMPARE(info.channels, channels);
+        QCOMPARE(info.frames, frames);
+        QVERIFY(!info.format.isEmpty());
+
+        const AudioBuffer b = decodeAudio(path);
+        QCOMPARE(b.sampleRate, rate);
+        QCOMPARE(b.channels, channels);
+        QCOMPARE(b.frames(), frames);
+        QCOMPARE(b.seconds(), 0.5);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < written.size(); ++i)
+            worst = std::max(worst, std::abs(double(b.samples[i]) - written[i]));
+        QVERIFY2(worst <= tolerance, qPrintable(QString::number(worst)));
+
+        const std::vector<float> mono = b.mono();
+        QCOMPARE(mono.size(), std::size_t(frames));
+        double meanOfChannels = 0.0;
+        for (int c = 0; c < channels; ++c)
+            meanOfChannels += b.samples[std::size_t(1000 * channels + c)];
+        QCOMPARE(mono[1000], float(meanOfChannels / channels));
+    }
+
+    void aFileCutShortGivesTheSamplesItHas()
+    {
+        const QString path = file("cut.wav");
+        writeSound(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 48'000, 1, sine(48'000, 1, 48'000));
+        QFile f(path);
+        QVERIFY(f.resize(44 + 2 * 12'000)); // header + a quarter of the samples
+        const AudioBuffer b = decodeAudio(path);
+        QVERIFY2(b.frames() > 0 && b.frames() <= 12'000, qPrintable(QString::number(b.frames())));
+    }
+
+    void damagedFilesAreOneClearLine()
+    {
+        QCOMPARE(errorOf(file("missing.wav")), file("missing.wav") + QStringLiteral(": no such file"));
+        QCOMPARE(errorOf(m_dir.path()), m_dir.path() + QStringLiteral(": is not a file"));
+
+        QFile empty(file("empty.wav"));
+        QVERIFY(empty.open(QIODevice::WriteOnly));
+        empty.close();
+        QCOMPARE(errorOf(empty.fileName()), empty.fileName() + QStringLiteral(": is empty (0 bytes)"));
+
+        // A picture named like a sound: libsndfile looks at the bytes, not the extension.
+        QFile png(file("picture.wav"));
+        QVERIFY(png.open(QIODevice::WriteOnly));
+        png.write(QByteArray::fromHex("89504e470d0a1a0a0000000d49484452") + QByteArray(200, 'x'));
+        png.close();
+        const QString notSound = errorOf(png.fileName());
+        QVERIFY2(notSound.startsWith(png.fileName() + QStringLiteral(": cannot be decoded as sound (")), qPrintable(notSound));
+        QVERIFY(!notSound.contains(QLatin1Char('\n')));
+
+        // A sound named like something else decodes.
+        const QString misnamed = file("sound.png");
+        writeSound(misnamed, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 8'000, 1, sine(8'000, 1, 800));
+        QCOMPARE(decodeAudio(misnamed).frames(), 800);
+    }
+
+    void aTenHourFileIsRefusedFromItsHeader()
+    {
+        // 10 h of 192 kHz 16-bit mono: a WAV header and 13.8 GB of (sparse) samples.
+        const QString path = file("long.wav");
+        writeSound(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 192'000, 1, std::vector<float>(192'000));
+        const qint64 dataBytes = qint64(10) * 3600 * 192'000 * 2;
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.resize(44 + dataBytes));
+        auto put32 = [&](qint64 at, quint32 v) {
+            QVERIFY(f.seek(at));
+            const char bytes[4] = {char(v & 0xff), char((v >> 8) & 0xff), char((v >> 16) & 0xff), char(v >> 24)};
+            QCOMPARE(f.write(bytes, 4), qint64(4));
+        };
+        put32(4, quint32(36 + dataBytes));   // RIFF size (wraps: what a naive writer does past 4 GB)
+        put32(40, quint32(0xFFFFFFF0u));      // data size: as large as a WAV can say
+        f.close();
+        const QString error = errorOf(path);
+        QVERIFY2(error.startsWith(path + QStringLiteral(": is ")) && error.contains(QStringLiteral("at most")),
+                 qPrintable(error));
+
+        DecodeLimits small;
+        small.maxSeconds = 0.5;
+        const QString shortPath = file("second.wav");
+        writeSound(shortPath, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 8'000, 1, std::vector<float>(8'000));
+        QCOMPARE(errorOf(shortPath, small), shortPath + QStringLiteral(": is 1.0 s long (at most 0.5 s)"));
+        DecodeLimits few;
+        few.maxSamples = 100;
+        QVERIFY(errorOf(shortPath, few).contains(QStringLiteral("too long to decode")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAudioDecoder)
+#include "test_audio_decoder.moc"
