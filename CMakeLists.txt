@@ -36,7 +36,7 @@ include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Widgets OpenGL OpenGLWidgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Widgets OpenGL OpenGLWidgets Multimedia Test)
 
 # Every project target links this for its warning and sanitizer flags.
 add_library(keyswarm_options INTERFACE)

@@ -27,6 +27,7 @@ const QHash<QString, QString>& helpTexts()
         add("actionImportSvg", QObject::tr("Adds the filled area of an SVG drawing as a shape, fitted into the view"));
         add("actionImportImage", QObject::tr("Adds an image as a shape of coloured points, one per kept pixel"));
         add("actionImportMesh", QObject::tr("Adds a 3D model (OBJ, PLY, STL, OFF) as a target shape"));
+        add("actionImportAudio", QObject::tr("Sets the scene's soundtrack (WAV, FLAC, Ogg, MP3): its waveform under the ruler, heard while playing and scrubbing"));
         // Edit
         add("actionUndo", QObject::tr("Undoes the last change"));
         add("actionRedo", QObject::tr("Redoes the change last undone"));

@@ -32,6 +32,8 @@
 #include "timeline.h"
 #include "timeline_lanes.h"
 #include "timeline_markers.h"
+#include "audio_player.h"
+#include "soundtrack.h"
 #include "graph_editor/animated_fields.h"
 #include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
@@ -193,6 +195,7 @@ void MainWindow::createDocks()
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
+    m_soundtrack = new Soundtrack(m_document, m_timeline, m_playback, statusBar(), this);
     connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
         const auto item = itemOfLane(lane);
         if (!item)
@@ -383,6 +386,8 @@ void MainWindow::createActions()
                 if (!path.isEmpty())
                     m_canvas->importFile(doc::ShapeOrigin::Image, path);
             });
+    connect(make(QStringLiteral("actionImportAudio"), tr("Import &Audio...")), &QAction::triggered, m_soundtrack,
+            &Soundtrack::chooseAndImport);
     // A mesh is a 3D target: Add > Keyframe > Position sends particles onto (or into) it.
     connect(make(QStringLiteral("actionImportMesh"), tr("Import &Mesh...")), &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Import Mesh"), QString(),
@@ -616,6 +621,7 @@ void MainWindow::createMenus()
     file->addAction(action(QStringLiteral("actionImportSvg")));
     file->addAction(action(QStringLiteral("actionImportImage")));
     file->addAction(action(QStringLiteral("actionImportMesh")));
+    file->addAction(action(QStringLiteral("actionImportAudio")));
     file->addAction(action(QStringLiteral("actionExport")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionQuit")));
@@ -683,6 +689,7 @@ void MainWindow::createToolBars()
     for (const char* name : {"actionGoToStart", "actionStepBackward", "actionPlayPause", "actionStepForward",
                              "actionGoToEnd", "actionLoop", "actionAddKeyframe"})
         playback->addAction(action(QString::fromLatin1(name)));
+    playback->addWidget(m_soundtrack->player()->controls(playback)); // mute and monitor volume
 
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));

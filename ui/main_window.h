@@ -35,6 +35,7 @@ class Outliner;
 class PlaybackController;
 class Timeline;
 class TimelineMarkers;
+class Soundtrack;
 class GraphEditor;
 class UndoGesture;
 class WindowLayout;
@@ -78,6 +79,7 @@ public:
     doc::Document* document() const { return m_document; }
     PlaybackController* playback() const { return m_playback; }
     Timeline* timeline() const { return m_timeline; }
+    Soundtrack* soundtrack() const { return m_soundtrack; }
     Canvas* canvas() const { return m_canvas; }
     Viewport* viewport() const { return m_viewport; }
     Autosave* autosave() const { return m_autosave; }
@@ -154,6 +156,7 @@ private:
     QLabel* m_noGlLabel = nullptr;
     Timeline* m_timeline = nullptr;
     TimelineMarkers* m_timelineMarkers = nullptr; // the document's markers and play range on it
+    Soundtrack* m_soundtrack = nullptr; // the soundtrack: import, waveform, playback (issue 28)
     GraphEditor* m_graphEditor = nullptr;
     QDockWidget* m_graphDock = nullptr;
     Canvas* m_canvas = nullptr;

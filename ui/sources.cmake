@@ -9,6 +9,9 @@ add_library(keyswarm_ui STATIC
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
     timeline_markers.h timeline_markers.cpp
+    timeline_waveform.h timeline_waveform.cpp
+    audio_player.h audio_player.cpp
+    soundtrack.h soundtrack.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp
@@ -55,7 +58,7 @@ add_library(keyswarm_ui STATIC
 add_library(ks::ui ALIAS keyswarm_ui)
 target_include_directories(keyswarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyswarm_ui
-    PUBLIC ks::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+    PUBLIC ks::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia
     PRIVATE Qt6::Svg ks::options)
 set_target_properties(keyswarm_ui PROPERTIES AUTOMOC ON)
 

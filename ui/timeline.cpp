@@ -1,6 +1,7 @@
 #include "timeline.h"
 
 #include "number_format.h"
+#include "timeline_waveform.h"
 
 #include <QContextMenuEvent>
 #include <QKeyEvent>
@@ -302,6 +303,16 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
     layoutRows();
     updateScrollRange();
     updateGeometry();
+    update();
+}
+
+void Timeline::setWaveform(TimelineWaveform* waveform)
+{
+    if (m_waveform)
+        disconnect(m_waveform, nullptr, this, nullptr);
+    m_waveform = waveform;
+    if (waveform)
+        connect(waveform, &TimelineWaveform::changed, this, qOverload<>(&QWidget::update));
     update();
 }
 
@@ -786,6 +797,8 @@ void Timeline::paintRuler(QPainter& p)
                Qt::AlignVCenter | Qt::AlignLeft, formatSeconds(m_current, m_fps));
     p.save();
     p.setClipRect(QRect(kHeaderWidth, 0, width() - kHeaderWidth, kRulerHeight));
+    if (m_waveform)
+        m_waveform->paint(p, *this, QRect(kHeaderWidth, 0, width() - kHeaderWidth, kScaleHeight));
     const int step = labelStep(m_pixelsPerFrame, 48.0);
     const int minor = std::max(1, step / 5);
     const int first = std::max(0, static_cast<int>(m_firstFrame) - 1);

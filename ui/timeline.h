@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QPointer>
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -13,6 +14,8 @@ class QScrollBar;
 class QSpinBox;
 
 namespace ks::ui {
+
+class TimelineWaveform;
 
 /// What the timeline draws for one keyframe, force or source, or for the camera's keys, in frames.
 /// A keyframe travels from activation to arrival, holds its shape for `hold` frames, then releases
@@ -77,6 +80,8 @@ public:
     int frameCount() const { return m_frameCount; }
     void setLanes(const QVector<TimelineLane>& lanes);
     const QVector<TimelineLane>& lanes() const { return m_lanes; }
+    /// The soundtrack's waveform, drawn in the ruler behind its ticks (nullptr: none); not owned.
+    void setWaveform(TimelineWaveform* waveform);
     /// Frames whose simulation state is cached (drawn as ticks under the ruler).
     void setCachedFrames(const QVector<int>& frames);
     /// Selects the lane of the item with this id (ids are unique across kinds); nullopt: none.
@@ -222,6 +227,7 @@ private:
     double m_firstFrame = 0.0;
     QVector<TimelineLane> m_lanes;
     QVector<int> m_cached;
+    QPointer<TimelineWaveform> m_waveform;
     std::optional<std::uint32_t> m_selected;
     int m_in = -1;
     int m_out = -1;

@@ -38,6 +38,7 @@ target_sources(keyswarm_core PRIVATE
     commands/camera_key_commands.h commands/camera_key_commands.cpp
     commands/marker_commands.h commands/marker_commands.cpp
     commands/set_play_range_command.h commands/set_play_range_command.cpp
+    commands/set_soundtrack_command.h commands/set_soundtrack_command.cpp
     marker.h
     commands/light_commands.h commands/light_commands.cpp
 )

@@ -63,3 +63,5 @@ if(KEYSWARM_XVFB_RUN)
         ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
     set_tests_properties(test_ui_window_layout PROPERTIES DISABLED TRUE)
 endif()
+# Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
+keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
