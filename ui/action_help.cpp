@@ -100,6 +100,8 @@ const QHash<QString, QString>& helpTexts()
         add("actionSetIn", QObject::tr("Playback starts at the current frame (the in point)"));
         add("actionSetOut", QObject::tr("Playback ends at the current frame (the out point)"));
         add("actionClearRange", QObject::tr("Plays the whole scene again"));
+        add("actionMarkersFromOnsets", QObject::tr("Puts a marker at each onset (a hit, a note's start) of the soundtrack; markers there are kept"));
+        add("actionMarkersFromBeats", QObject::tr("Puts a marker on each beat of the soundtrack (aubio's tempo tracking); keys snap to them"));
         add("actionAddMarker", QObject::tr("Puts a named marker on the ruler at the current frame; edges and keys snap to it"));
         return h;
     }();

@@ -675,6 +675,12 @@ void MainWindow::createMenus()
     play->addSeparator();
     for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange", "actionAddMarker"})
         play->addAction(action(QString::fromLatin1(name)));
+
+    QMenu* sound = menuBar()->addMenu(tr("&Sound"));
+    sound->addAction(action(QStringLiteral("actionImportAudio")));
+    sound->addSeparator();
+    sound->addAction(m_soundtrack->markersFromOnsetsAction());
+    sound->addAction(m_soundtrack->markersFromBeatsAction());
 }
 
 void MainWindow::createToolBars()

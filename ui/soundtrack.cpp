@@ -3,12 +3,14 @@
 #include "audio/audio_decoder.h"
 #include "audio/audio_error.h"
 #include "audio_player.h"
+#include "document/commands/marker_commands.h"
 #include "document/commands/set_soundtrack_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "playback_controller.h"
 #include "timeline.h"
 
+#include <QAction>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -17,12 +19,20 @@
 #include <QThread>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace ks::ui {
 
 struct Soundtrack::Result
 {
     std::shared_ptr<const audio::AudioBuffer> sound;
     std::shared_ptr<const WaveformSummary> summary;
+    QString error;
+};
+
+struct Soundtrack::Analysed
+{
+    std::vector<std::int64_t> frames;
     QString error;
 };
 
@@ -39,11 +49,23 @@ Soundtrack::Soundtrack(doc::Document* document, Timeline* timeline, PlaybackCont
     connect(m_playback, &PlaybackController::playingChanged, m_player,
             [this](bool playing) { m_player->setPlaying(playing, m_playback->currentFrame()); });
     connect(m_playback, &PlaybackController::currentFrameChanged, m_player, &AudioPlayer::setFrame);
+
+    m_fromOnsets = new QAction(tr("Markers from &Onsets"), this);
+    m_fromOnsets->setObjectName(QStringLiteral("actionMarkersFromOnsets"));
+    connect(m_fromOnsets, &QAction::triggered, this, [this] { markersFrom(audio::AudioSignal::Onsets); });
+    m_fromBeats = new QAction(tr("Markers from &Beats"), this);
+    m_fromBeats->setObjectName(QStringLiteral("actionMarkersFromBeats"));
+    connect(m_fromBeats, &QAction::triggered, this, [this] { markersFrom(audio::AudioSignal::Beats); });
     sync();
+    updateActions();
 }
 
 Soundtrack::~Soundtrack()
 {
+    if (m_analysis) {
+        m_analysis->wait();
+        delete m_analysis;
+    }
     if (m_playback)
         m_playback->setClock({}); // the player goes with this
     if (m_worker) {
@@ -151,7 +173,95 @@ void Soundtrack::onLoaded()
         m_waveform->setSummary(result->summary);
         m_player->setSound(m_sound);
     }
+    updateActions();
     emit loaded();
+}
+
+void Soundtrack::updateActions()
+{
+    const bool can = m_sound != nullptr && m_analysis == nullptr;
+    for (QAction* a : {m_fromOnsets, m_fromBeats}) {
+        a->setEnabled(can);
+        a->setToolTip(can ? QString()
+                          : m_analysis ? tr("The soundtrack is being analysed")
+                                       : tr("Import a soundtrack first (File > Import Audio)"));
+    }
+}
+
+void Soundtrack::markersFrom(audio::AudioSignal which)
+{
+    if (!m_sound || m_analysis)
+        return;
+    const doc::Settings& s = m_document->scene().settings;
+    audio::AnalysisSettings settings;
+    settings.fps = s.fps;
+    settings.offsetFrames = s.audioOffsetFrames;
+    settings.frameCount = s.durationFrames;
+    auto result = std::make_shared<Analysed>();
+    m_analysed = result;
+    m_analysis = QThread::create([sound = m_sound, settings, which, result] {
+        try {
+            const audio::AudioAnalysis a = audio::analyseAudio(*sound, settings);
+            result->frames = which == audio::AudioSignal::Beats ? a.beatFrames : a.onsetFrames;
+        } catch (const std::exception& e) {
+            result->error = QString::fromStdString(e.what());
+        }
+    });
+    connect(m_analysis, &QThread::finished, this, [this, which] { onAnalysed(which); });
+    m_status->showMessage(tr("Analysing the soundtrack..."));
+    m_analysis->start(QThread::LowPriority);
+    updateActions();
+}
+
+void Soundtrack::onAnalysed(audio::AudioSignal which)
+{
+    m_analysis->deleteLater();
+    m_analysis = nullptr;
+    const std::shared_ptr<Analysed> result = std::move(m_analysed);
+    updateActions();
+    const bool beats = which == audio::AudioSignal::Beats;
+    if (!result->error.isEmpty()) {
+        m_status->showMessage(tr("Cannot analyse the soundtrack: %1").arg(result->error), 10000);
+        return;
+    }
+    // The markers there are, with one more at each frame that has none: one edit of settings.markers.
+    const std::vector<doc::Marker> existing = m_document->scene().settings.markers;
+    std::vector<doc::Marker> markers = existing;
+    int added = 0;
+    int number = 0;
+    for (const std::int64_t frame : result->frames) {
+        if (frame < 0 || frame >= m_document->scene().settings.durationFrames)
+            continue;
+        if (std::any_of(markers.begin(), markers.end(), [&](const doc::Marker& m) { return m.frame == frame; }))
+            continue;
+        ++added;
+        QString name;
+        do // a name no marker has (an earlier run's are kept)
+            name = (beats ? tr("beat %1") : tr("onset %1")).arg(++number);
+        while (std::any_of(markers.begin(), markers.end(), [&](const doc::Marker& m) { return m.name == name; }));
+        markers.push_back({frame, name});
+    }
+    if (added == 0) {
+        m_status->showMessage(beats ? tr("No beat found in the soundtrack inside the shot.")
+                                    : tr("No onset found in the soundtrack inside the shot."),
+                              8000);
+        return;
+    }
+    // One undo step: each marker is added as M adds one (checked the same way), under one macro.
+    QUndoStack* undo = m_document->undoStack();
+    undo->beginMacro(beats ? tr("Markers from Beats") : tr("Markers from Onsets"));
+    try {
+        for (std::size_t i = existing.size(); i < markers.size(); ++i)
+            if (QUndoCommand* command = doc::ChangeMarkers::add(m_document, markers[i].frame, markers[i].name))
+                undo->push(command);
+        undo->endMacro();
+        m_status->showMessage((beats ? tr("%1 markers on the soundtrack's beats") : tr("%1 markers on its onsets")).arg(added),
+                              8000);
+    } catch (const std::exception& e) { // DocumentError: a name or frame the markers refuse
+        undo->endMacro();
+        undo->undo(); // the markers added before it
+        m_status->showMessage(QString::fromStdString(e.what()), 10000);
+    }
 }
 
 void Soundtrack::showProblem(const QString& message)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "audio/audio_analysis.h"
 #include "audio/audio_buffer.h"
 #include "timeline_waveform.h"
 
@@ -9,6 +10,7 @@
 
 #include <memory>
 
+class QAction;
 class QMessageBox;
 class QStatusBar;
 class QThread;
@@ -52,6 +54,11 @@ public:
     QString problem() const { return m_problem; }
     /// Whether a decode is running (tests wait on it).
     bool isLoading() const { return m_worker != nullptr; }
+    /// Timeline > Markers from Onsets / Beats (objectNames actionMarkersFromOnsets / ...Beats).
+    QAction* markersFromOnsetsAction() const { return m_fromOnsets; }
+    QAction* markersFromBeatsAction() const { return m_fromBeats; }
+    /// Whether an analysis for markers is running (tests wait on it).
+    bool isAnalysing() const { return m_analysis != nullptr; }
     TimelineWaveform* waveform() const { return m_waveform; }
     AudioPlayer* player() const { return m_player; }
 
@@ -60,6 +67,9 @@ public slots:
     void chooseAndImport();
     /// Follows the document: a changed soundtrack is decoded again; offset and gain are applied.
     void sync();
+    /// A marker at each onset / beat of the soundtrack inside the shot (aubio, on a worker thread),
+    /// added in one undo step; markers already there are kept, a frame that has one is skipped.
+    void markersFrom(ks::audio::AudioSignal which);
 
 signals:
     /// A decode finished (a sound or a problem).
@@ -69,6 +79,8 @@ private:
     void startLoading(const QString& file);
     void onLoaded();
     void showProblem(const QString& message);
+    void onAnalysed(ks::audio::AudioSignal which);
+    void updateActions();
 
     doc::Document* m_document;
     Timeline* m_timeline;
@@ -86,6 +98,11 @@ private:
     struct Result;
     std::shared_ptr<Result> m_result; // the worker's, read once it finished
     QPointer<QMessageBox> m_errorBox;
+    QAction* m_fromOnsets = nullptr;
+    QAction* m_fromBeats = nullptr;
+    QThread* m_analysis = nullptr;
+    struct Analysed;
+    std::shared_ptr<Analysed> m_analysed;
 };
 
 } // namespace ks::ui

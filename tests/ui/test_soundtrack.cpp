@@ -18,6 +18,8 @@
 #include <QFileDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QJsonArray>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -74,6 +76,23 @@ void writeFile(const QString& path, const QByteArray& bytes)
     f.write(bytes);
 }
 
+/// 4 s of silence with a click (20 ms of decaying noise) every half second from 0.5 s: frames
+/// 15, 30, ... 105 at 30 fps.
+std::vector<float> clicks()
+{
+    std::vector<float> s(4 * kRate, 0.0f);
+    std::uint32_t state = 12345;
+    for (int k = 1; k <= 7; ++k) {
+        const int start = k * kRate / 2;
+        for (int i = 0; i < kRate / 50; ++i) {
+            state = state * 1664525u + 1013904223u;
+            const double noise = double(state >> 8) / double(1u << 24) * 2.0 - 1.0;
+            s[static_cast<std::size_t>(start + i)] = static_cast<float>(0.9 * std::exp(-i / (0.004 * kRate)) * noise);
+        }
+    }
+    return s;
+}
+
 std::shared_ptr<const audio::AudioBuffer> monoBuffer(const std::vector<float>& samples)
 {
     auto b = std::make_shared<audio::AudioBuffer>();
@@ -101,6 +120,7 @@ private slots:
     void theFeedGivesTheSoundAtTheGain();
     void scrubbingPlaysOneShortSnippet();
     void muteAndVolumeAreTheUsers();
+    void markersFromOnsetsAndBeatsAreOneStepEach();
 
 private:
     /// Triggers File > Import Audio and picks `path` in its file dialog.
@@ -399,6 +419,79 @@ void TestSoundtrack::muteAndVolumeAreTheUsers()
     QVERIFY(m_window->findChild<QSlider*>(QStringLiteral("soundVolume")));
     again.setMuted(false);
     again.setVolume(100);
+}
+
+void TestSoundtrack::markersFromOnsetsAndBeatsAreOneStepEach()
+{
+    writeWav(m_tmp.filePath(QStringLiteral("clicks.wav")), clicks());
+    const QString path = m_tmp.filePath(QStringLiteral("clicks.keyswarm"));
+    QByteArray json(kScene);
+    json.replace(R"("durationFrames": 120 })",
+                 R"("durationFrames": 120, "audio": { "file": "clicks.wav" },
+                    "markers": [ { "frame": 7, "name": "M1" }, { "frame": 30, "name": "keep" } ] })");
+    writeFile(path, json);
+    QVERIFY(m_window->openFile(path));
+    waitForSound();
+    QVERIFY(m_window->soundtrack()->sound());
+    QMenu* soundMenu = nullptr;
+    for (QAction* menu : m_window->menuBar()->actions())
+        if (menu->menu() && menu->text() == QStringLiteral("&Sound"))
+            soundMenu = menu->menu();
+    QVERIFY(soundMenu);
+    const auto entry = [&](const char* name) -> QAction* {
+        for (QAction* a : soundMenu->actions())
+            if (a->objectName() == QLatin1String(name))
+                return a;
+        return nullptr;
+    };
+    QVERIFY(entry("actionImportAudio"));
+    QAction* onsets = entry("actionMarkersFromOnsets");
+    QAction* beats = entry("actionMarkersFromBeats");
+    QVERIFY(onsets && beats);
+    QVERIFY(onsets->isEnabled());
+
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int before = undo->count();
+    onsets->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!m_window->soundtrack()->isAnalysing(), 30000);
+    QVERIFY2(undo->count() == before + 1, qPrintable(m_window->statusBar()->currentMessage()));
+    QCOMPARE(undo->text(before), QStringLiteral("Markers from Onsets"));
+    const auto markers = [&] {
+        QMap<int, QString> m;
+        for (const QJsonValue v : savedSettings()[QStringLiteral("markers")].toArray())
+            m.insert(v.toObject()[QStringLiteral("frame")].toInt(), v.toObject()[QStringLiteral("name")].toString());
+        return m;
+    };
+    QMap<int, QString> saved = markers();
+    QCOMPARE(saved.value(7), QStringLiteral("M1")); // kept
+    QCOMPARE(saved.value(30), QStringLiteral("keep"));
+    QString found;
+    for (auto it = saved.begin(); it != saved.end(); ++it)
+        found += QStringLiteral("%1:%2 ").arg(it.key()).arg(it.value());
+    for (int click = 15; click <= 105; click += 15) {
+        const bool near = saved.contains(click) || saved.contains(click - 1) || saved.contains(click + 1);
+        QVERIFY2(near, qPrintable(QStringLiteral("no marker near the click at frame %1: %2").arg(click).arg(found)));
+    }
+    QVERIFY2(saved.size() <= 2 + 7 + 2, qPrintable(found)); // nothing in the silences
+    // The timeline shows them: keys and edges snap to them.
+    QCOMPARE(m_window->timeline()->markers().size(), saved.size());
+
+    undo->undo();
+    QCOMPARE(markers().size(), 2);
+    undo->redo();
+
+    const int afterOnsets = undo->count();
+    beats->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!m_window->soundtrack()->isAnalysing(), 30000);
+    const QMap<int, QString> withBeats = markers();
+    for (auto it = saved.begin(); it != saved.end(); ++it)
+        QCOMPARE(withBeats.value(it.key()), it.value()); // every earlier marker kept as it was
+    if (withBeats.size() > saved.size()) {
+        QCOMPARE(undo->count(), afterOnsets + 1);
+        QCOMPARE(undo->text(afterOnsets), QStringLiteral("Markers from Beats"));
+    } else {
+        QCOMPARE(undo->count(), afterOnsets); // every beat already has a marker: nothing to do
+    }
 }
 
 QTEST_MAIN(TestSoundtrack)
