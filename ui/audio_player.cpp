@@ -281,13 +281,19 @@ void AudioPlayer::updateControls()
 std::int64_t AudioPlayer::playedSamples() const
 {
     if (m_playedSource)
-        return m_playedSource();
+        return m_playedSource() - m_playedAtCue;
     std::int64_t played = m_feed->framesRead();
     if (m_sink) {
         const qint64 frameBytes = static_cast<qint64>(sizeof(float)) * m_feed->outputChannels();
         played -= (m_sink->bufferSize() - m_sink->bytesFree()) / frameBytes; // still to be heard
     }
     return std::max<std::int64_t>(0, played);
+}
+
+double AudioPlayer::heardFrame() const
+{
+    const std::int64_t cued = m_feed->position() - m_feed->framesRead();
+    return m_place.frameAt(cued + playedSamples());
 }
 
 qint64 AudioPlayer::clockMs() const
@@ -307,6 +313,7 @@ void AudioPlayer::cueAt(double frame, std::int64_t length)
     const qint64 now = clockMs();
     stopSink();
     m_feed->cue(m_place.sampleAt(frame), length);
+    m_playedAtCue = m_playedSource ? m_playedSource() : 0;
     // The clock follows the sound only while all of it plays (a snippet is too short to lead).
     const bool follow = length == 0 && m_sound != nullptr;
     m_clock.anchor(now, wallMs(), follow && (m_sink || m_playedSource), m_place.sampleRate);
@@ -337,8 +344,7 @@ void AudioPlayer::setFrame(int frame)
         return;
     }
     // Playing: the sound leads; only a jump (a loop back, a seek) re-cues it.
-    const double heard = m_place.frameAt(m_feed->position() - (m_feed->framesRead() - playedSamples()));
-    if (std::abs(heard - frame) > 2.0)
+    if (std::abs(heardFrame() - frame) > 2.0)
         cueAt(frame, 0);
 }
 

@@ -129,11 +129,16 @@ public:
     /// The milliseconds clock for PlaybackController::setClock.
     qint64 clockMs() const;
     /// Sample frames the output has played since the last cue (frames read less those still
-    /// buffered in the sink); tests set it without a device.
+    /// buffered in the sink). Tests without a device give a running count of frames played
+    /// instead (as a device would report them); the player counts from each cue.
     std::int64_t playedSamples() const;
     void setPlayedSamplesSource(std::function<std::int64_t()> source) { m_playedSource = std::move(source); }
     AudioFeed* feed() const { return m_feed; }
+    /// The shot frame being heard now (the feed's position less what the output still holds).
+    double heardFrame() const;
     bool playing() const { return m_playing; }
+    /// Whether clockMs() follows the sound played now (else the wall clock).
+    bool clockFollowsSound() const { return m_clock.followsSound(); }
 
 public slots:
     /// The editor started (true) or stopped playing at `frame`.
@@ -168,6 +173,7 @@ private:
     AudioClock m_clock;
     QElapsedTimer m_wall;
     std::function<std::int64_t()> m_playedSource;
+    std::int64_t m_playedAtCue = 0; // m_playedSource's count at the last cue
     QPointer<QToolButton> m_muteButton;
     QPointer<QSlider> m_volumeSlider;
 };

@@ -137,6 +137,8 @@ void PlaybackController::restartClock()
 {
     m_playStartMs = now();
     m_playStartFrame = m_current;
+    if (isPlaying())
+        emit clockRestarted(m_current);
 }
 
 void PlaybackController::play()

@@ -88,6 +88,8 @@ signals:
     void currentFrameChanged(int frame);
     void frameShown(ks::ui::SpriteFramePtr frame);
     void playingChanged(bool playing);
+    /// While playing, the beat starts again: `frame` is due now (the soundtrack re-cues to it).
+    void clockRestarted(int frame);
     void cacheStatsChanged(const ks::ui::CacheStats& stats);
     void sceneRejected(const QString& message);
     /// Playing state, shown fps or keeping-up changed (the viewport overlay follows).

@@ -46,9 +46,28 @@ Soundtrack::Soundtrack(doc::Document* document, Timeline* timeline, PlaybackCont
     connect(m_document, &doc::Document::changed, this, &Soundtrack::sync);
     // While sound plays, the playhead follows the samples heard (AudioPlayer::clockMs).
     m_playback->setClock([player = m_player] { return player->clockMs(); });
-    connect(m_playback, &PlaybackController::playingChanged, m_player,
-            [this](bool playing) { m_player->setPlaying(playing, m_playback->currentFrame()); });
-    connect(m_playback, &PlaybackController::currentFrameChanged, m_player, &AudioPlayer::setFrame);
+    // The sound starts with the beat: PlaybackController starts its clock once the frame it plays
+    // from is on screen (a far frame may take a while), and so does the sound.
+    connect(m_playback, &PlaybackController::playingChanged, m_player, [this](bool playing) {
+        const SpriteFramePtr shown = m_playback->shownFrame();
+        m_startOnShown = playing && !(shown && shown->frame == m_playback->currentFrame());
+        if (!m_startOnShown)
+            m_player->setPlaying(playing, m_playback->currentFrame());
+    });
+    connect(m_playback, &PlaybackController::frameShown, m_player, [this](const SpriteFramePtr& frame) {
+        if (m_startOnShown && m_playback->isPlaying() && frame && frame->frame == m_playback->currentFrame()) {
+            m_startOnShown = false;
+            m_player->setPlaying(true, frame->frame);
+        }
+    });
+    connect(m_playback, &PlaybackController::clockRestarted, m_player, [this](int frame) {
+        if (!m_startOnShown && m_player->playing())
+            m_player->setPlaying(true, frame);
+    });
+    connect(m_playback, &PlaybackController::currentFrameChanged, m_player, [this](int frame) {
+        if (!m_startOnShown) // not a scrub: playback is about to start
+            m_player->setFrame(frame);
+    });
 
     m_fromOnsets = new QAction(tr("Markers from &Onsets"), this);
     m_fromOnsets->setObjectName(QStringLiteral("actionMarkersFromOnsets"));

@@ -90,6 +90,7 @@ private:
     TimelineWaveform* m_waveform;
     AudioPlayer* m_player;
     QThread* m_worker = nullptr;
+    bool m_startOnShown = false; // playing, the sound waits for the first frame to be on screen
     QString m_wanted;     // the file the document names
     QString m_loadingFile; // the file the worker decodes
     QString m_loadedFile;

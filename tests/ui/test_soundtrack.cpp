@@ -10,6 +10,7 @@
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "main_window.h"
+#include "playback_controller.h"
 #include "soundtrack.h"
 #include "timeline.h"
 #include "timeline_waveform.h"
@@ -117,6 +118,7 @@ private slots:
     void aMissingSoundFileStillOpens();
     void theWaveformIsLoudInTheBurstOnly();
     void theClockFollowsTheSamplesPlayed();
+    void thePlayheadFollowsTheSoundInTheEditor();
     void theFeedGivesTheSoundAtTheGain();
     void scrubbingPlaysOneShortSnippet();
     void muteAndVolumeAreTheUsers();
@@ -339,6 +341,44 @@ void TestSoundtrack::theClockFollowsTheSamplesPlayed()
     // Stopping keeps the clock where the sound was.
     player.setPlaying(false, 55);
     QVERIFY(std::abs(player.clockMs() - (atPlay + 1500)) <= 1);
+}
+
+void TestSoundtrack::thePlayheadFollowsTheSoundInTheEditor()
+{
+    QVERIFY(m_window->soundtrack()->importFile(m_tmp.filePath(QStringLiteral("song.wav"))));
+    waitForSound();
+    ui::PlaybackController* playback = m_window->playback();
+    playback->seek(0);
+    QTRY_VERIFY_WITH_TIMEOUT(playback->shownFrame() && playback->shownFrame()->frame == 0, 20000);
+    // The samples the output has played, as a device would report them.
+    std::int64_t played = 0;
+    m_window->soundtrack()->player()->setPlayedSamplesSource([&] { return played; });
+    playback->play();
+    QVERIFY(playback->isPlaying());
+    // The sound starts once the frame played from is on screen, and the clock follows it.
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->soundtrack()->player()->clockFollowsSound(), 20000);
+    QVERIFY(m_window->soundtrack()->player()->playing());
+    QCOMPARE(playback->currentFrame(), 0);
+    ui::AudioPlayer* player = m_window->soundtrack()->player();
+    // The output plays a frame's samples at a time: the playhead follows.
+    for (int guard = 0; playback->currentFrame() < 15; ++guard) {
+        QVERIFY(guard < 5000);
+        played += kRate / 30;
+        QTest::qWait(2);
+    }
+    // The sound stalls: the playhead is where the sound is and waits with it, however long the
+    // wall clock runs.
+    QTRY_VERIFY(std::abs(playback->currentFrame() - player->heardFrame()) <= 1.0);
+    const int at = playback->currentFrame();
+    QTest::qWait(300);
+    QCOMPARE(playback->currentFrame(), at);
+    // A second heard at once (the editor dropped frames): the playhead jumps to the sound.
+    played += kRate;
+    QTRY_VERIFY_WITH_TIMEOUT(playback->currentFrame() >= at + 29, 20000);
+    QVERIFY(std::abs(playback->currentFrame() - player->heardFrame()) <= 1.0);
+    playback->pause();
+    QVERIFY(!m_window->soundtrack()->player()->playing());
+    m_window->soundtrack()->player()->setPlayedSamplesSource({});
 }
 
 void TestSoundtrack::theFeedGivesTheSoundAtTheGain()
