@@ -424,6 +424,13 @@ CommandLine parseCommandLine(const QStringList& args)
                 } else if (name == QLatin1String("--dry-run")) {
                     farmCursor.noValue(name);
                     dryRun = true;
+                } else if (name == QLatin1String("--wedge")) {
+                    farmCursor.noValue(name);
+                    f.wedge = true;
+                } else if (name == QLatin1String("--vary")) {
+                    f.vary << farmCursor.value(name);
+                } else if (name == QLatin1String("--rank")) {
+                    f.rank = farmCursor.value(name);
                 } else if (name == QLatin1String("--progress")) {
                     const QString style = farmCursor.value(name);
                     if (style != QLatin1String("json") && style != QLatin1String("auto"))
@@ -441,7 +448,17 @@ CommandLine parseCommandLine(const QStringList& args)
         if (f.dir.isEmpty())
             fail(QStringLiteral(
                 "farm slurm: missing -o DIR (where the scripts, the cache and the frames go)"));
-        if (f.chunk == 0)
+        if (f.wedge) {
+            if (f.vary.isEmpty())
+                fail(QStringLiteral("farm slurm --wedge: needs at least one --vary PATH=VALUES"));
+            if (f.chunk != 0)
+                fail(QStringLiteral("farm slurm --wedge: --chunk does not apply (one array task per variation)"));
+            if (f.rank.isEmpty())
+                f.rank = QStringLiteral("plausibility");
+        } else if (!f.vary.isEmpty() || !f.rank.isEmpty()) {
+            fail(QStringLiteral("farm slurm: --vary and --rank need --wedge"));
+        }
+        if (f.chunk == 0 && !f.wedge)
             fail(QStringLiteral("farm slurm: missing --chunk N (frames per render task)"));
         if (submit && dryRun)
             fail(QStringLiteral("farm slurm: --submit and --dry-run exclude each other"));
@@ -522,6 +539,7 @@ QString helpText(Command topic)
         "assignments) is still ok, after one 'warning: FILE: json.path: ...' line on stderr.\n");
     const QString farm = QStringLiteral(
         "Usage: keyswarm farm slurm FILE -o DIR --chunk N [options]\n"
+        "       keyswarm farm slurm FILE -o DIR --wedge --vary PATH=VALUES [--vary ...] [--rank R] [options]\n"
         "       keyswarm farm finish DIR\n"
         "Renders a document on a Slurm cluster in three jobs: one simulates it once into a\n"
         "particle cache (DIR/cache), a job array then draws the frames from the cache in chunks\n"
@@ -542,6 +560,12 @@ QString helpText(Command topic)
         "  --progress json    with --submit: print the job ids as one JSON object instead\n"
         "Without --submit or --dry-run the scripts are written and the sbatch commands that\n"
         "submit them are printed.\n"
+        "\n"
+        "With --wedge, the variations of 'keyswarm wedge' run instead (see 'keyswarm wedge --help'\n"
+        "for --vary and --rank): wedge.sh is a job array, task i runs variation i into DIR/vNNN\n"
+        "with its score.json, and gather.sh (afterok) runs 'keyswarm wedge --gather DIR', which\n"
+        "ranks them into DIR/wedge.json and DIR/contact_sheet.png as a local wedge would. --size\n"
+        "defaults to 160x90 there; --submit prints 'wedge ID' and 'gather ID'.\n"
         "\n"
         "'farm finish DIR' is what the last job runs: it checks that every frame of DIR/cache\n"
         "was drawn into DIR/frames by a chunk that finished, as a whole PNG of the frame size,\n"

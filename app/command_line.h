@@ -123,6 +123,11 @@ struct FarmArgs
     std::optional<QSize> size;        ///< --size WxH; the document's frame size when absent
     Mode mode = Mode::Write;
     bool json = false; ///< --progress json: the job ids as one JSON object
+    /// --wedge: the variations of `vary` as a job array (one task each) and a gather job, instead
+    /// of a shot's chunks; --chunk is not used then.
+    bool wedge = false;
+    QStringList vary; ///< --vary PATH=VALUES (as keyswarm wedge), with --wedge
+    QString rank;     ///< --rank, with --wedge; empty: plausibility
 };
 
 /// The parsed command line; only the member of `command` is meaningful.

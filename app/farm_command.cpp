@@ -16,6 +16,7 @@
 #include "render/farm_plan.h"
 #include "sim/validation_error.h"
 #include "slurm_scripts.h"
+#include "wedge_command.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -206,6 +207,79 @@ QString submit(const QString& sbatch, const QString& script, const QString& depe
     throw FarmError{message, kExitFailure};
 }
 
+/// `farm slurm --wedge`: the wedge checked as `keyswarm wedge` checks it, then its array and
+/// gather scripts written, printed or submitted.
+int runSlurmWedge(const FarmArgs& args, const QString& sbatch)
+{
+    if (!QFileInfo(args.file).isFile())
+        throw FarmError{QStringLiteral("farm slurm: %1: no such file").arg(args.file)};
+    SlurmWedgeDef def;
+    def.size = args.size.value_or(QSize(160, 90));
+    QString error;
+    def.variations = checkWedge(args.file, args.vary, args.frames, def.size, args.rank, &error);
+    if (def.variations < 0)
+        throw FarmError{error};
+    def.keyswarm = QCoreApplication::applicationFilePath();
+    def.document = QFileInfo(args.file).absoluteFilePath();
+    def.dir = QDir::cleanPath(QFileInfo(args.dir).absoluteFilePath());
+    if (const QString bad = sbatchUnsafeCharacter(def.dir); !bad.isEmpty())
+        throw FarmError{QStringLiteral("-o: %1: Slurm's #SBATCH lines cannot hold a path with %2 (nor spaces, "
+                                       "control characters, %, #, quotes or \\); choose another folder")
+                            .arg(def.dir, bad)};
+    for (const QString& sub : {QStringLiteral("v000"), QStringLiteral("wedge.json")}) {
+        const QString taken = QDir(def.dir).filePath(sub);
+        if (QFileInfo::exists(taken))
+            throw FarmError{QStringLiteral("-o: %1 already exists (from an earlier wedge?); choose a new folder or "
+                                           "remove it")
+                                .arg(taken)};
+    }
+    def.jobName = jobNameOf(def.document);
+    def.partition = args.partition;
+    def.threads = args.threads;
+    def.vary = args.vary;
+    if (args.frames) {
+        def.first = args.frames->first;
+        def.last = args.frames->last;
+    }
+    def.rank = args.rank;
+    const std::vector<SlurmScript> scripts = slurmWedgeScripts(def);
+    const QDir folder(slurmFolder(def.dir));
+    if (args.mode == FarmArgs::Mode::DryRun) {
+        QString text;
+        for (const SlurmScript& script : scripts)
+            text += QStringLiteral("==> %1 <==\n%2\n").arg(folder.filePath(script.fileName), script.text);
+        std::fputs(text.toLocal8Bit().constData(), stdout);
+        std::fflush(stdout);
+        return kExitOk;
+    }
+    writeScripts(def.dir, scripts);
+    const QString wedge = folder.filePath(scripts[0].fileName);
+    const QString gather = folder.filePath(scripts[1].fileName);
+    if (args.mode == FarmArgs::Mode::Write) {
+        printLine(stdout, QStringLiteral("farm slurm: wrote %1 (%2 array tasks, one per variation) and %3")
+                              .arg(wedge)
+                              .arg(def.variations)
+                              .arg(gather));
+        printLine(stdout, QStringLiteral("submit them with --submit, or with:"));
+        printLine(stdout, QStringLiteral("  wedge=$(sbatch --parsable %1)").arg(shellQuoted(wedge)));
+        printLine(stdout, QStringLiteral("  sbatch --dependency=afterok:${wedge%%;*} %1").arg(shellQuoted(gather)));
+        return kExitOk;
+    }
+    QStringList ids;
+    ids << submit(sbatch, wedge, QString(), ids);
+    ids << submit(sbatch, gather, ids.back(), ids);
+    if (args.json) {
+        QJsonObject jobs;
+        jobs[QStringLiteral("wedge")] = ids[0].toLongLong();
+        jobs[QStringLiteral("gather")] = ids[1].toLongLong();
+        printLine(stdout, QString::fromUtf8(QJsonDocument(jobs).toJson(QJsonDocument::Compact)));
+    } else {
+        printLine(stdout, QStringLiteral("wedge ") + ids[0]);
+        printLine(stdout, QStringLiteral("gather ") + ids[1]);
+    }
+    return kExitOk;
+}
+
 int runSlurm(const FarmArgs& args)
 {
     QString sbatch;
@@ -216,6 +290,8 @@ int runSlurm(const FarmArgs& args)
                                            "here?); without --submit the scripts are written for you to "
                                            "submit where it is")};
     }
+    if (args.wedge)
+        return runSlurmWedge(args, sbatch);
     const SlurmScriptDef def = scriptDefOf(args);
     const std::vector<SlurmScript> scripts = slurmScripts(def);
     const QDir folder(slurmFolder(def.dir));

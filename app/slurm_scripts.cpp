@@ -6,7 +6,8 @@ namespace ks::app {
 
 namespace {
 
-QString header(const SlurmScriptDef& def, int cpus, const QString& job, const QString& logName,
+template <typename Def>
+QString header(const Def& def, int cpus, const QString& job, const QString& logName,
                const QString& comment)
 {
     QString text = QStringLiteral("#!/bin/bash\n");
@@ -109,6 +110,40 @@ std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def)
     finish.text += strict;
     finish.text += QStringLiteral("exec %1 farm finish %2\n").arg(exe, shellQuoted(def.dir));
     return {simulate, render, finish};
+}
+
+std::vector<SlurmScript> slurmWedgeScripts(const SlurmWedgeDef& def)
+{
+    const QString exe = shellQuoted(def.keyswarm);
+    const QString dir = shellQuoted(def.dir);
+    const QString killOnFailure = QStringLiteral("#SBATCH --kill-on-invalid-dep=yes\n");
+    const QString strict = QStringLiteral("set -euo pipefail\n");
+
+    SlurmScript wedge{
+        QStringLiteral("wedge.sh"),
+        header(def, def.threads, QStringLiteral("wedge"), QStringLiteral("wedge-%A_%a.log"),
+               QStringLiteral("#SBATCH --array=0-%1\n").arg(def.variations - 1) +
+                   QStringLiteral("# Task i runs variation i of %1 into vNNN/ with its score.json.\n").arg(def.variations))};
+    wedge.text += strict;
+    wedge.text += QStringLiteral("exec %1 wedge %2 -o %3").arg(exe, shellQuoted(def.document), dir);
+    for (const QString& vary : def.vary)
+        wedge.text += QStringLiteral(" --vary %1").arg(shellQuoted(vary));
+    if (def.first && def.last)
+        wedge.text += QStringLiteral(" --frames %1").arg(frames(*def.first, *def.last));
+    wedge.text += QStringLiteral(" --size %1x%2 --rank %3 --threads %4 --task \"$SLURM_ARRAY_TASK_ID\"\n")
+                      .arg(def.size.width())
+                      .arg(def.size.height())
+                      .arg(shellQuoted(def.rank))
+                      .arg(def.threads);
+
+    SlurmScript gather{
+        QStringLiteral("gather.sh"),
+        header(def, 1, QStringLiteral("gather"), QStringLiteral("gather-%j.log"),
+               killOnFailure +
+                   QStringLiteral("# Ranks the variations' score files into wedge.json and contact_sheet.png.\n"))};
+    gather.text += strict;
+    gather.text += QStringLiteral("exec %1 wedge --gather %2\n").arg(exe, dir);
+    return {wedge, gather};
 }
 
 } // namespace ks::app

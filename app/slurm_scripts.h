@@ -4,6 +4,7 @@
 
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,29 @@ struct SlurmScript
 /// between them are given to sbatch when they are submitted, since the job ids are not known
 /// before.
 std::vector<SlurmScript> slurmScripts(const SlurmScriptDef& def);
+
+/// What the Slurm jobs of a wedge run (`farm slurm --wedge`): `keyswarm wedge` split into one array
+/// task per variation and a gather. Paths absolute, as above.
+struct SlurmWedgeDef
+{
+    QString keyswarm;
+    QString document;
+    QString dir; ///< the wedge folder: vNNN/, wedge.json, contact_sheet.png and slurm/ go in it
+    QString jobName;
+    QString partition;
+    int threads = 1;
+    QStringList vary;                 ///< the --vary specs, as given
+    std::optional<std::int64_t> first; ///< --frames, when given
+    std::optional<std::int64_t> last;
+    QSize size{160, 90};
+    QString rank;
+    int variations = 1; ///< one array task each
+};
+
+/// wedge.sh (a job array 0..variations-1: task i is `keyswarm wedge ... --task i`, writing
+/// vNNN/ and its score.json) and gather.sh (`keyswarm wedge --gather DIR`: wedge.json and the
+/// contact sheet). Submitted in that order, gather after the array (afterok).
+std::vector<SlurmScript> slurmWedgeScripts(const SlurmWedgeDef& def);
 
 /// The folder the scripts go to, and the one their logs go to.
 QString slurmFolder(const QString& dir);

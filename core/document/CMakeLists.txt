@@ -25,6 +25,7 @@ target_sources(keyswarm_core PRIVATE
     bare_source.h bare_source.cpp
     export_request.h export_request.cpp
     field_path.h field_path.cpp run_stats.h run_stats.cpp
+    wedge.h wedge.cpp
     asset_paths.h asset_paths.cpp
     document.h document.cpp
     item_json.h item_json.cpp
