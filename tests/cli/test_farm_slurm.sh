@@ -145,6 +145,10 @@ echo "slurm: node $node idle on port $port"
     --partition shots --submit > "$work/a.ids" || fail "farm slurm --submit (a) failed"
 "$keyswarm" farm slurm "$document" -o "$work/b" --frames 0-1 --size 64x36 --chunk 1 --submit \
     --progress json > "$work/b.ids" || fail "farm slurm --submit --progress json (b) failed"
+# A wedge (issue 27): one array task per variation, then the gather job.
+wedge_options=(--vary 'seed=1:3' --vary 'settings.look.exposure=1,2' --frames 0-30 --size 48x27 --rank travel)
+"$keyswarm" farm slurm "$document" -o "$work/w" --wedge "${wedge_options[@]}" --partition shots --submit \
+    > "$work/w.ids" || fail "farm slurm --wedge --submit (w) failed"
 cp "$document" "$work/gone.keyswarm"
 "$keyswarm" farm slurm "$work/gone.keyswarm" -o "$work/c" --frames 0-3 --chunk 2 > "$work/c.out" ||
     fail "farm slurm (c) failed"
@@ -162,6 +166,11 @@ for job in simulate render finish; do
     [[ -n $id ]] || fail "no \"$job\" id in: $(cat "$work/b.ids")"
     ids+=("$id")
 done
+for job in wedge gather; do
+    id=$(sed -n "s/^$job \\([0-9][0-9]*\\)\$/\\1/p" "$work/w.ids")
+    [[ -n $id ]] || fail "no '$job ID' line in: $(cat "$work/w.ids")"
+    ids+=("$id")
+done
 [[ $(wc -l < "$work/a.ids") -eq 3 && $(wc -l < "$work/b.ids") -eq 1 ]] || fail "unexpected output"
 joblist=$(IFS=,; echo "${ids[*]}")
 
@@ -175,8 +184,9 @@ while everything=$(squeue -h -t all -o '%i %j %T') &&
 done
 echo "$everything"
 states=$(squeue -h -t all -j "$joblist" -o '%i %T')
-# a: simulate, 3 render tasks, finish; b: simulate, 2 render tasks, finish. All COMPLETED.
-[[ $(grep -c ' COMPLETED$' <<< "$states") -eq 9 ]] || fail "not every job completed: $states"
+# a: simulate, 3 render tasks, finish; b: simulate, 2 render tasks, finish; w: 6 wedge tasks,
+# gather. All COMPLETED.
+[[ $(grep -c ' COMPLETED$' <<< "$states") -eq 16 ]] || fail "not every job completed: $states"
 
 # ---- What the cluster rendered against a local render of the same frames.
 check_shot() {
@@ -194,6 +204,12 @@ check_shot() {
 check_shot a 100-107 160x90 8
 check_shot b 0-1 64x36 2
 [[ $(find "$work/a/slurm/logs" -name 'render-*.log' | wc -l) -eq 3 ]] || fail "a: not 3 render task logs"
+# w: the ranking the cluster gathered is the local wedge's, byte for byte, and so is its sheet.
+[[ $(find "$work/w/slurm/logs" -name 'wedge-*.log' | wc -l) -eq 6 ]] || fail "w: not 6 wedge task logs"
+"$keyswarm" wedge "$document" -o "$work/w-local" "${wedge_options[@]}" 2> /dev/null || fail "w: the local wedge failed"
+for file in wedge.json contact_sheet.png; do
+    cmp "$work/w-local/$file" "$work/w/$file" || fail "w: $file differs from the local wedge"
+done
 
 # c: the simulation failed on the missing document; what waited for it was cancelled, not left
 # pending for ever (--kill-on-invalid-dep), and nothing was drawn.
@@ -229,3 +245,4 @@ set -e
 echo "PASS: the frames and manifests rendered through Slurm are byte-identical to a local render;"
 echo "PASS: a failed simulation cancels its chunks and finish; a refused submission is status 1;"
 echo "PASS: a farm folder with '#' is refused (status 2) and the file beside it is untouched"
+echo "PASS: a wedge through Slurm (an array task per variation, a gather) ranks as a local wedge"

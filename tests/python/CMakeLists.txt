@@ -20,5 +20,8 @@ add_test(NAME test_python_docs
 add_test(NAME test_cli_wedge
     COMMAND ${Python3_EXECUTABLE} -m unittest -v test_cli_wedge
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(test_python_module test_python_docs test_cli_wedge PROPERTIES
+add_test(NAME test_farm_wedge
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v test_farm_wedge
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_python_module test_python_docs test_cli_wedge test_farm_wedge PROPERTIES
     LABELS python TIMEOUT 600 ENVIRONMENT "${keyswarm_python_env}")
