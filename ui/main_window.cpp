@@ -37,6 +37,7 @@
 #include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
+#include "variations_dialog.h"
 #include "viewport.h"
 #include "wheel_guard.h"
 
@@ -635,6 +636,17 @@ void MainWindow::createMenus()
     edit->addSeparator();
     for (const char* name : {"actionMoveUp", "actionMoveDown"})
         edit->addAction(action(QString::fromLatin1(name)));
+    edit->addSeparator();
+    QAction* variations = edit->addAction(tr("&Variations..."), this, [this] {
+        std::optional<std::pair<doc::ItemKind, std::uint32_t>> selected;
+        if (const std::optional<ItemRef> item = m_selection->current())
+            selected = std::pair{item->kind, item->id};
+        VariationsDialog dialog(m_document, m_assetDir, this, selected);
+        dialog.exec();
+    });
+    variations->setObjectName(QStringLiteral("actionVariations"));
+    variations->setStatusTip(tr("Simulate combinations of field values, ranked by plausibility, smoothness or "
+                                "travel, and apply one"));
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
     for (const char* name :

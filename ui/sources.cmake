@@ -43,6 +43,7 @@ add_library(keyswarm_ui STATIC
     outliner_model.h outliner_model.cpp
     outliner.h outliner.cpp
     export_dialog.h export_dialog.cpp
+    variations_dialog.h variations_dialog.cpp
     template_gallery.h template_gallery.cpp
     item_adder.h item_adder.cpp
     action_help.h action_help.cpp
