@@ -3,6 +3,7 @@ engine's particles as NumPy views, bit for bit what `keyswarm render --ply` writ
 
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import tempfile
@@ -177,6 +178,80 @@ class SimulationTest(unittest.TestCase):
             sim.render(100000, 64, 36)
         with self.assertRaises(ValueError):
             sim.render(10, 0, 36)
+
+
+INTERRUPTED_STEP = r"""
+import sys, keyswarm
+doc = keyswarm.open(sys.argv[1])
+doc.sources[0].count = 150000
+sim = doc.simulate(threads=1)
+print("stepping", flush=True)
+try:
+    sim.step_to(sim.last_frame)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    # Raised by step_to itself: the engine was stopped inside its steps, not after them.
+    print("interrupted at frame", sim.frame, flush=True)
+sim.step_to(3)  # the simulation is usable again, from frame 0
+print("then frame", sim.frame, len(sim.particles()), flush=True)
+"""
+
+
+class InterruptTest(unittest.TestCase):
+    """Ctrl-C while the engine steps with the GIL released: KeyboardInterrupt from step_to, the
+    interpreter alive, the simulation usable again; and `keyswarm wedge` stops with status 130,
+    writing no ranking."""
+
+    def test_ctrl_c_in_step_to_raises_keyboard_interrupt(self):
+        process = subprocess.Popen([sys.executable, "-c", INTERRUPTED_STEP, str(HOWDY)], stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, text=True)
+        try:
+            self.assertEqual(process.stdout.readline().strip(), "stepping")
+            # Into the steps (150,000 particles to frame 239 take far longer than this).
+            try:
+                process.wait(timeout=1.0)
+            except subprocess.TimeoutExpired:
+                pass
+            process.send_signal(signal.SIGINT)
+            out, err = process.communicate(timeout=120)
+        finally:
+            if process.poll() is None:
+                process.kill()
+                process.wait()
+        self.assertEqual(process.returncode, 0, err)
+        lines = out.strip().splitlines()
+        self.assertEqual(lines[0], "interrupted at frame 0", out)
+        self.assertEqual(lines[1], "then frame 3 150000", out)
+
+    def test_ctrl_c_stops_a_wedge_with_status_130(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            doc = keyswarm.open(str(HOWDY))
+            doc.sources[0].count = 60000
+            scene = pathlib.Path(tmp) / "heavy.keyswarm"
+            doc.save(str(scene))
+            out = pathlib.Path(tmp) / "wedge"
+            process = subprocess.Popen([EXE, "wedge", str(scene), "-o", str(out), "--vary", "seed=1:4",
+                                        "--rank", "travel", "--size", "32x18"],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            try:
+                # Wait until the first variation's frames are being written, then Ctrl-C.
+                for _ in range(600):
+                    if list(out.glob("v000/*.png")) or process.poll() is not None:
+                        break
+                    try:
+                        process.wait(timeout=0.1)
+                    except subprocess.TimeoutExpired:
+                        pass
+                process.send_signal(signal.SIGINT)
+                _, err = process.communicate(timeout=120)
+            finally:
+                if process.poll() is None:
+                    process.kill()
+                    process.wait()
+            self.assertEqual(process.returncode, 130, err)
+            self.assertEqual(err.strip().splitlines()[-1], "keyswarm: interrupted")
+            self.assertFalse((out / "wedge.json").exists())
+            self.assertFalse((out / "v000" / "score.json").exists())
 
 
 if __name__ == "__main__":
