@@ -575,7 +575,7 @@ int checkWedge(const QString& file, const QStringList& vary, const std::optional
 const char* wedgeHelp()
 {
     return "usage: keyswarm wedge FILE -o DIR --vary PATH=VALUES [--vary ...] [--frames A-B] [--size WxH]\n"
-           "                      [--rank plausibility|smoothness|travel] [--threads N]\n"
+           "                      [--rank plausibility|smoothness|travel] [--threads N] [--task I]\n"
            "       keyswarm wedge --gather DIR\n"
            "Renders every combination of the varied fields at a preview size (default 160x90), scores each\n"
            "with the engine's diagnostics and writes DIR/wedge.json (best first) and DIR/contact_sheet.png.\n"

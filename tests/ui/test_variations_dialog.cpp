@@ -174,6 +174,29 @@ private slots:
         QCOMPARE(finished.count(), 0);
     }
 
+    void theFieldListStartsALineForTheSelectedItem()
+    {
+        doc::Document document(smallHowdy(200));
+        std::uint32_t turbulence = 0;
+        for (const doc::Force& f : document.scene().forces)
+            if (f.def.kind == sim::ForceKind::Turbulence)
+                turbulence = f.def.id;
+        ui::VariationsDialog dialog(&document, doc::exampleDir(), nullptr,
+                                    std::pair{doc::ItemKind::Force, turbulence});
+        dialog.show();
+        auto* fields = dialog.findChild<QComboBox*>(QStringLiteral("fieldList"));
+        const int strength = fields->findText(QStringLiteral("Strength"));
+        QVERIFY(strength >= 0);
+        fields->setCurrentIndex(strength);
+        QTest::mouseClick(button(&dialog, "addFieldButton"), Qt::LeftButton);
+        auto* lines = dialog.findChild<QPlainTextEdit*>(QStringLiteral("varyLines"));
+        const QString line = QStringLiteral("forces[%1].strength=3").arg(turbulence);
+        QCOMPARE(lines->toPlainText(), line);
+        // Typed on: the current value becomes a range, in the wedge's spelling.
+        QTest::keyClicks(lines, QStringLiteral(",1"));
+        QCOMPARE(lines->toPlainText(), line + QStringLiteral(",1"));
+    }
+
     void theEditMenuOpensIt()
     {
         QTemporaryDir tmp;
