@@ -6,6 +6,7 @@
 #include "document/wedge.h"
 #include "sim/world.h"
 
+#include <QGuiApplication>
 #include <QJsonDocument>
 #include <QTest>
 
@@ -150,5 +151,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestWedge)
+QTEST_MAIN(TestWedge)
 #include "test_wedge.moc"
