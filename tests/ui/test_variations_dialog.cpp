@@ -11,6 +11,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPlainTextEdit>
@@ -146,8 +147,11 @@ private slots:
         // The window keeps answering while the worker runs: events are processed, the dialog repaints.
         QTest::qWait(300);
         QVERIFY(dialog.isRunning());
+        QElapsedTimer sinceCancel;
+        sinceCancel.start();
         QTest::mouseClick(button(&dialog, "cancelButton"), Qt::LeftButton);
         QVERIFY(finished.wait(60000));
+        qInfo("cancel to runFinished: %lld ms (logged, not asserted)", static_cast<long long>(sinceCancel.elapsed()));
         QCOMPARE(finished.at(0).at(0).toBool(), false);
         QVERIFY(!dialog.isRunning());
         QVERIFY(dialog.results().empty());
