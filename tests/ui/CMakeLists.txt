@@ -32,7 +32,9 @@ keyswarm_add_test(test_ui_editor SOURCES test_editor.cpp LIBS ks::ui TIMEOUT 600
 keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)
 # Issue 27: Edit > Variations... (the editor's wedge), with real clicks, Cancel and undo.
-keyswarm_add_test(test_ui_variations_dialog SOURCES test_variations_dialog.cpp LIBS ks::ui TIMEOUT 600)
+keyswarm_add_test(test_ui_variations_dialog SOURCES test_variations_dialog.cpp LIBS ks::ui TIMEOUT 600
+    ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+add_dependencies(test_ui_variations_dialog keyswarm)
 keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_undo_keys SOURCES test_undo_keys.cpp LIBS ks::ui)
 # Issue 24: the volumetric look's lights in the inspector, with undo.

@@ -12,6 +12,10 @@
 #include <QAction>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QPlainTextEdit>
@@ -109,6 +113,31 @@ private slots:
         QCOMPARE(list->count(), 3);
         QVERIFY(list->item(0)->text().startsWith(QStringLiteral("#1  %1").arg(*results[0].score, 0, 'f', 4)));
         QVERIFY(!list->item(0)->icon().isNull());
+
+        // The same scores, bit for bit, and the same order as `keyswarm wedge` for this document.
+        QTemporaryDir cli;
+        const QString file = cli.filePath(QStringLiteral("small-howdy.keyswarm"));
+        doc::SceneWriter::writeFile(document.scene(), file);
+        const QString exe = qEnvironmentVariable("KEYSWARM_EXE");
+        QVERIFY2(!exe.isEmpty(), "KEYSWARM_EXE is not set (run through ctest)");
+        QProcess wedge;
+        wedge.start(exe, {QStringLiteral("wedge"), file, QStringLiteral("-o"), cli.filePath(QStringLiteral("out")),
+                          QStringLiteral("--vary"), QStringLiteral("keyframes[6].arrival=100,58,120"),
+                          QStringLiteral("--frames"), QStringLiteral("0-121"), QStringLiteral("--size"),
+                          QStringLiteral("32x18")});
+        QVERIFY(wedge.waitForFinished(240000));
+        QCOMPARE(wedge.exitCode(), 0);
+        QFile report(cli.filePath(QStringLiteral("out/wedge.json")));
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        const QJsonArray ranked = QJsonDocument::fromJson(report.readAll()).object().value(QStringLiteral("variations")).toArray();
+        QCOMPARE(ranked.size(), qsizetype(3));
+        for (qsizetype i = 0; i < ranked.size(); ++i) {
+            const auto& mine = results[static_cast<std::size_t>(i)];
+            QCOMPARE(ranked[i].toObject().value(QStringLiteral("index")).toInt(), mine.index);
+            QCOMPARE(ranked[i].toObject().value(QStringLiteral("score")).toDouble(), *mine.score);
+            QCOMPARE(doc::WedgeScores::fromJson(ranked[i].toObject().value(QStringLiteral("scores")).toObject()),
+                     mine.scores);
+        }
 
         // Pick the best with the mouse and apply it: one undo step.
         const int best = results[0].values.value(QStringLiteral("keyframes[6].arrival")).toInt();
