@@ -5,9 +5,46 @@
 #include <QFile>
 #include <QXmlStreamReader>
 
+#include <cstdio>
+#include <mutex>
+
 namespace ks::importers {
 
 namespace {
+
+/// QtSvg says it cut a path short only in a warning ("Invalid path data; path truncated."). While
+/// a thread parses an SVG, the warnings it raises are counted instead of printed; every other
+/// message goes to the handler that was there before.
+thread_local int* t_truncatedPaths = nullptr;
+QtMessageHandler g_previousHandler = nullptr;
+
+void countTruncations(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (t_truncatedPaths && type == QtWarningMsg && context.category && qstrcmp(context.category, "qt.svg") == 0 &&
+        message.contains(QLatin1String("path truncated"))) {
+        ++*t_truncatedPaths;
+        return;
+    }
+    if (g_previousHandler)
+        g_previousHandler(type, context, message);
+    else
+        std::fputs((qFormatLogMessage(type, context, message) + QLatin1Char('\n')).toLocal8Bit().constData(), stderr);
+}
+
+/// Counts QtSvg's truncation warnings on this thread while it lives.
+class TruncationCounter
+{
+public:
+    explicit TruncationCounter(int& count)
+    {
+        static std::once_flag installed;
+        std::call_once(installed, [] { g_previousHandler = qInstallMessageHandler(countTruncations); });
+        t_truncatedPaths = &count;
+    }
+    ~TruncationCounter() { t_truncatedPaths = nullptr; }
+    TruncationCounter(const TruncationCounter&) = delete;
+    TruncationCounter& operator=(const TruncationCounter&) = delete;
+};
 
 void checkXml(const QByteArray& data, const std::string& name)
 {
@@ -44,7 +81,10 @@ SvgDocument openSvg(const SvgDef& def)
         data = f.readAll();
     }
     checkXml(data, doc.name);
-    doc.renderer = std::make_unique<QSvgRenderer>(data);
+    {
+        const TruncationCounter counter(doc.truncatedPaths);
+        doc.renderer = std::make_unique<QSvgRenderer>(data);
+    }
     if (!doc.renderer->isValid())
         throw ImportError(doc.name + ": QtSvg cannot parse it");
     doc.viewBox = doc.renderer->viewBoxF();

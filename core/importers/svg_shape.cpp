@@ -240,6 +240,10 @@ SvgImport svgImport(const SvgDef& def)
                             .arg(def.minOpacity);
     if (engine.images() > 0)
         result.notes << QStringLiteral("%1 embedded image(s) ignored").arg(engine.images());
+    if (doc.truncatedPaths > 0)
+        result.notes << QStringLiteral("%1 path(s) cut short by Qt's SVG reader: invalid path data, or more than "
+                                       "32767 elements in one path (split such a path into several)")
+                            .arg(doc.truncatedPaths);
 
     // Only what lies inside the viewport is drawn (SVG clips to it; metadata text placed off the
     // page in many Inkscape files must not become a part).

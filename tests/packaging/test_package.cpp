@@ -342,6 +342,10 @@ private slots:
             text.startsWith("Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/\n"));
         QVERIFY(text.contains("\nFiles: *\nCopyright: 2026 The Keyswarm developers\nLicense: Expat\n"));
         QVERIFY(text.contains("\nLicense: Expat\n Permission is hereby granted, free of charge"));
+        // The binaries compile in CGAL's GPL-3+ packages: the copyright file says so, with that
+        // licence as a stand-alone paragraph.
+        QVERIFY(text.contains("GNU General Public License, version 3 or later"));
+        QVERIFY(text.contains("\n\nLicense: GPL-3+\n"));
         // The licence text itself is LICENSE's, line for line (indented by one space, "." for
         // blank lines).
         QFile license(QDir(sourceDir()).filePath(QStringLiteral("LICENSE")));

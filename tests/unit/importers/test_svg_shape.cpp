@@ -329,6 +329,35 @@ private slots:
         QVERIFY(!message.contains('\n'));
     }
 
+    void aPathQtSvgCutsShortIsNamed()
+    {
+        // QtSvg reads at most 32,767 elements of one path and drops the rest with a warning
+        // (librsvg draws it whole): the import says so in its notes instead of forming a part of
+        // the drawing in silence. (More segments than the union takes, over several paths, are
+        // refused before any sweep: test_polygon_union.)
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("long.svg"));
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QByteArray d = "M";
+            const int points = 40'000;
+            for (int i = 0; i < points; ++i) {
+                const double a = 2.0 * M_PI * i / points;
+                d += QByteArray::number(100.0 + 90.0 * std::cos(a), 'f', 4) + ' ' +
+                     QByteArray::number(100.0 + 90.0 * std::sin(a), 'f', 4) + (i + 1 < points ? " L" : "Z");
+            }
+            f.write("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 200\"><path d=\"" + d + "\"/></svg>");
+        }
+        const importers::SvgImport cut = importers::svgImport(SvgDef{.file = file});
+        QVERIFY2(cut.notes.filter(QStringLiteral("1 path(s) cut short by Qt's SVG reader")).size() == 1,
+                 qPrintable(cut.notes.join(QStringLiteral("; "))));
+        // A path within QtSvg's reach has no such note.
+        QVERIFY(importers::svgImport(SvgDef{.data = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\">"
+                                         "<path d=\"M1 1 L9 1 L5 9Z\"/></svg>"})
+                    .notes.isEmpty());
+    }
+
     void translucentShadowsCanBeLeftOut()
     {
         // A 20 % drop shadow beside an opaque square: kept by default, left out at minOpacity 0.5
