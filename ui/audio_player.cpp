@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace ks::ui {
 
@@ -85,7 +86,9 @@ qint64 AudioFeed::readData(char* data, qint64 maxSize)
         frames = std::min(frames, std::max<std::int64_t>(0, end - position));
     if (frames <= 0)
         return 0;
-    auto* dst = reinterpret_cast<float*>(data);
+    // Built aside and copied: the sink's buffer need not be aligned for floats.
+    std::vector<float> block(static_cast<std::size_t>(frames * out));
+    float* dst = block.data();
     const float gain = m_gain.load();
     const int in = m_sound ? m_sound->channels : 0;
     const std::int64_t available = m_sound ? m_sound->frames() : 0;
@@ -109,6 +112,7 @@ qint64 AudioFeed::readData(char* data, qint64 maxSize)
                 frame[c] = std::clamp(mix[c] * share * gain, -1.0f, 1.0f);
         }
     }
+    std::memcpy(data, block.data(), block.size() * sizeof(float));
     m_position.store(position + frames);
     m_read.fetch_add(frames);
     return frames * frameBytes;
