@@ -8,6 +8,7 @@ target_sources(keyswarm_geometry PRIVATE
     morph_correspondence.h morph_correspondence.cpp
     ring_nesting.h ring_nesting.cpp
     polygon_union.h polygon_union.cpp
+    path_booleans.h path_booleans.cpp
     ring_simplification.h ring_simplification.cpp
     sampling.h sampling.cpp
     poisson_disk_fill.h poisson_disk_fill.cpp
@@ -26,7 +27,7 @@ target_sources(keyswarm_geometry PRIVATE
 # maybe-uninitialized in CGAL's Epic_converter; the union's own code is still checked by ASan and
 # the rest of UBSan.
 if(KEYSWARM_SANITIZE)
-    set_source_files_properties(polygon_union.cpp TARGET_DIRECTORY keyswarm_geometry
+    set_source_files_properties(polygon_union.cpp path_booleans.cpp TARGET_DIRECTORY keyswarm_geometry
         PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
 endif()
 
