@@ -51,6 +51,12 @@ const QHash<QString, QString>& helpTexts()
         add("actionAddKeyframe", QObject::tr("Adds a keyframe at the playhead that forms the selected shape"));
         add("actionSourceFromShape", QObject::tr("Adds a source whose particles start inside the selected shape"));
         add("actionDensityAreaFromShape", QObject::tr("Adds the selected shape as a target area of the selected density keyframe"));
+        // Path
+        add("actionPathUnion", QObject::tr("Makes the selected shapes one drawn shape covering all of them"));
+        add("actionPathDifference", QObject::tr("Cuts the other selected shapes out of the first one selected"));
+        add("actionPathIntersection", QObject::tr("Keeps only the area all the selected shapes cover"));
+        add("actionPathExclusion", QObject::tr("Keeps the area an odd number of the selected shapes cover"));
+        add("actionObjectToPath", QObject::tr("Makes a text or SVG shape a drawn shape whose outline you can edit node by node"));
         add("actionObstacleFromShape", QObject::tr("Adds an obstacle with the selected shape's outline"));
         // Add
         add("actionAddSourceBall", QObject::tr("Adds a source that emits particles inside a ball"));

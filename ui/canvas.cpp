@@ -12,17 +12,21 @@
 #include "document/fields/source_fields.h"
 #include "canvas_tools/bezier_painter.h"
 #include "canvas_tools/node_tool.h"
+#include "canvas_tools/path_operations.h"
 #include "canvas_tools/pen_tool.h"
 #include "item_ref.h"
 #include "mesh_outline.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QContextMenuEvent>
 #include <QEvent>
 #include <QFileInfo>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -123,6 +127,7 @@ Canvas::Canvas(doc::Document* document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     m_scene->setSceneRect(-1e4, -1e4, 2e4, 2e4);
     connect(m_document, &doc::Document::changed, this, &Canvas::onChanged);
+    createPathActions();
     rebuild();
     fitFrame();
 }
@@ -177,12 +182,30 @@ void Canvas::setAssetDir(const QDir& dir)
 
 void Canvas::selectShape(std::optional<std::uint32_t> id)
 {
+    // The primary shape picked again (the window echoing the canvas's own pick) keeps the others.
     if (id == m_selected && !m_other)
         return;
+    ShapeSelection picked;
+    picked.set(id);
+    pickShapes(picked);
+}
+
+void Canvas::selectShapes(const std::vector<std::uint32_t>& ids)
+{
+    ShapeSelection picked;
+    for (std::uint32_t id : ids)
+        if (m_document->scene().findShape(id))
+            picked.add(id);
+    pickShapes(picked);
+}
+
+void Canvas::pickShapes(const ShapeSelection& picked)
+{
     m_other.reset();
-    m_selected = id;
+    m_picked = picked;
+    m_selected = picked.primary();
     rebuild();
-    emit shapeSelected(id);
+    emit shapeSelected(m_selected);
 }
 
 void Canvas::repick()
@@ -210,6 +233,7 @@ void Canvas::select(std::optional<Selection> item)
     if (m_other == item && !m_selected)
         return;
     m_selected.reset();
+    m_picked.set(std::nullopt);
     m_other = item;
     rebuild();
     emit itemSelected(item->kind, item->id);
@@ -329,6 +353,7 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
 {
     if (event.action == doc::ChangeAction::Reset) {
         m_selected.reset();
+        m_picked.set(std::nullopt);
         m_other.reset();
         m_focusKeyframe.reset();
         cancelDraft();
@@ -343,9 +368,12 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
         m_other->id == event.id)
         m_other.reset();
     if (event.kind == doc::ItemKind::Shape && event.action == doc::ChangeAction::Removed &&
-        m_selected == event.id) {
-        m_selected.reset();
-        emit shapeSelected(m_selected);
+        m_picked.contains(event.id)) {
+        m_picked.remove(event.id);
+        if (m_selected == event.id) {
+            m_selected = m_picked.primary();
+            emit shapeSelected(m_selected);
+        }
     }
     rebuild();
 }
@@ -353,6 +381,7 @@ void Canvas::onChanged(const doc::ChangeEvent& event)
 void Canvas::rebuild()
 {
     m_draftItem = nullptr;
+    m_bandItem = nullptr;
     m_scene->clear();
     m_paths.clear();
     const doc::Scene& scene = m_document->scene();
@@ -391,7 +420,7 @@ void Canvas::rebuild()
                 path = placementOf(shape.id).map(painterPath(shape.paths));
         }
         m_paths.insert(shape.id, path);
-        const bool selected = m_selected == shape.id;
+        const bool selected = m_picked.contains(shape.id);
         QColor fill = selected ? colours.selection : colours.shapeFill;
         if (selected)
             fill.setAlpha(110);
@@ -404,7 +433,7 @@ void Canvas::rebuild()
     drawRegions(pal);
 
     // Node handles of the selected drawn shape (the node tool draws its own, with curve handles).
-    if (m_selected && m_tool != Tool::Nodes) {
+    if (m_selected && !m_picked.several() && m_tool != Tool::Nodes) {
         const doc::Shape* shape = scene.findShape(*m_selected);
         if (shape && shape->origin == doc::ShapeOrigin::Drawn) {
             const QTransform t = placementOf(shape->id);
@@ -440,6 +469,8 @@ void Canvas::rebuild()
     }
     if (!m_draft.empty())
         updateDraft(m_lastDrag);
+    if (m_bandStart)
+        updateBand(m_lastDrag);
     m_overlay.clear(); // cleared with the scene
     overlayChanged();
 }
@@ -510,7 +541,7 @@ std::optional<std::uint32_t> Canvas::shapeAt(QPointF scenePos) const
 
 std::optional<Canvas::VertexRef> Canvas::vertexAt(QPointF scenePos) const
 {
-    if (!m_selected)
+    if (!m_selected || m_picked.several())
         return std::nullopt;
     const doc::Shape* shape = m_document->scene().findShape(*m_selected);
     if (!shape || shape->origin != doc::ShapeOrigin::Drawn)
@@ -682,7 +713,10 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             m_pressItem = m_document->item(sel.kind, sel.id);
             if (m_selected) {
                 m_pressCenter = selectedBounds().center();
-                m_pressPlacement = m_document->scene().findShape(*m_selected)->placement;
+                m_pressPlacements.clear();
+                for (std::uint32_t id : m_picked.ids())
+                    if (const doc::Shape* shape = m_document->scene().findShape(id))
+                        m_pressPlacements.emplace_back(id, shape->placement);
             } else {
                 m_pressCenter = handlePosition(Handle::Center).value_or(p);
             }
@@ -703,6 +737,38 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             return;
         }
         const std::vector<Selection> stack = itemsAt(p);
+        const auto startMove = [&](const std::vector<std::uint32_t>& ids) {
+            m_movingShape = true;
+            m_dragStart = p;
+            m_moveFrom.clear();
+            for (std::uint32_t id : ids)
+                if (const doc::Shape* shape = m_document->scene().findShape(id))
+                    m_moveFrom.emplace_back(id, QPointF(shape->placement.offsetX, shape->placement.offsetY));
+        };
+        const auto isShape = [](const Selection& s) { return s.kind == doc::ItemKind::Shape; };
+        if ((event->modifiers() & Qt::ShiftModifier) && !alt) {
+            // Shift+click adds a shape to the selection or takes it out; Shift+drag from empty
+            // canvas adds what the band encloses.
+            const auto shape = std::find_if(stack.begin(), stack.end(), isShape);
+            if (shape != stack.end()) {
+                ShapeSelection picked = m_picked;
+                picked.toggle(shape->id);
+                pickShapes(picked);
+            } else {
+                m_bandStart = p;
+            }
+            return;
+        }
+        if (!alt && m_picked.several()) {
+            // A press on any of several selected shapes drags them all.
+            const auto picked = std::find_if(stack.begin(), stack.end(), [&](const Selection& s) {
+                return isShape(s) && m_picked.contains(s.id);
+            });
+            if (picked != stack.end()) {
+                startMove(m_picked.ids());
+                return;
+            }
+        }
         const auto selected = std::find(stack.begin(), stack.end(), selection());
         std::optional<Selection> hit = stack.empty() ? std::nullopt : std::optional(stack.front());
         m_pendingPick.reset();
@@ -723,13 +789,11 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             repick();
         select(hit);
         if (hit && hit->kind == doc::ItemKind::Shape) {
-            const doc::Shape* shape = m_document->scene().findShape(hit->id);
-            m_movingShape = true;
-            m_moveTotal = {};
-            m_offsetAtPress = QPointF(shape->placement.offsetX, shape->placement.offsetY);
-            m_dragStart = p;
+            startMove({hit->id});
         } else if (hit && handlePosition(Handle::Center)) {
             startDrag(Handle::Center); // the body of a circle/rectangle moves it
+        } else if (!hit) {
+            m_bandStart = p; // a drag from empty canvas selects the shapes it encloses
         }
         return;
     }
@@ -816,10 +880,17 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
                        tr("Move node"));
         return;
     }
-    if (m_movingShape && m_selected && m_dragStart) {
-        const QPointF offset = m_offsetAtPress + (p - *m_dragStart);
-        pushSet(doc::ItemKind::Shape, *m_selected, doc::shape_fields::offset.info,
-                doc::Components{offset.x(), offset.y(), 0.0, 0.0}, tr("Move shape"));
+    if (m_movingShape && m_dragStart && !m_moveFrom.empty()) {
+        const QPointF d = p - *m_dragStart;
+        const QString text = m_moveFrom.size() > 1 ? tr("Move shapes") : tr("Move shape");
+        for (const auto& [id, from] : m_moveFrom)
+            pushSet(doc::ItemKind::Shape, id, doc::shape_fields::offset.info,
+                    doc::Components{from.x() + d.x(), from.y() + d.y(), 0.0, 0.0}, text);
+        return;
+    }
+    if (m_bandStart && (event->buttons() & Qt::LeftButton)) {
+        m_lastDrag = p;
+        updateBand(p);
         return;
     }
     if (m_tool != Tool::Select) {
@@ -892,8 +963,30 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
         m_dragVertex.reset();
         m_dragHandle.reset();
         m_movingShape = false;
+        m_moveFrom.clear();
         if (m_tool == Tool::Select)
             m_dragStart.reset();
+        if (const auto start = std::exchange(m_bandStart, std::nullopt)) {
+            if (m_bandItem) {
+                m_scene->removeItem(m_bandItem);
+                delete m_bandItem;
+                m_bandItem = nullptr;
+            }
+            // A band, not a click: the shapes wholly inside it, in document order (Shift: added).
+            if ((event->position().toPoint() - m_pressPos).manhattanLength() >= QApplication::startDragDistance()) {
+                const QRectF band = QRectF(*start, p).normalized();
+                ShapeSelection picked = (event->modifiers() & Qt::ShiftModifier) ? m_picked : ShapeSelection{};
+                for (const doc::Shape& shape : m_document->scene().shapes) {
+                    const QRectF b = m_paths.value(shape.id).boundingRect();
+                    if (!b.isEmpty() && band.contains(b))
+                        picked.add(shape.id);
+                }
+                pickShapes(picked);
+                if (picked.several())
+                    emit message(tr("%1 shapes selected: drag one to move them all; Path or right-click to combine them")
+                                     .arg(picked.size()));
+            }
+        }
     }
     QGraphicsView::mouseReleaseEvent(event);
 }
@@ -952,6 +1045,19 @@ void Canvas::keyPressEvent(QKeyEvent* event)
         return;
     case Qt::Key_Delete:
     case Qt::Key_Backspace: {
+        if (m_picked.several()) {
+            auto* macro = new QUndoCommand(tr("Remove shapes"));
+            try {
+                for (std::uint32_t id : m_picked.ids())
+                    new doc::RemoveItem(m_document, doc::ItemKind::Shape, id, macro);
+            } catch (const doc::DocumentError& e) {
+                delete macro;
+                emit editRejected(QString::fromStdString(e.what()));
+                return;
+            }
+            push(macro);
+            return;
+        }
         if (m_other) {
             try {
                 push(new doc::RemoveItem(m_document, m_other->kind, m_other->id));
@@ -1003,7 +1109,7 @@ bool Canvas::event(QEvent* event)
             return true;
         }
         if ((key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace) && m_selected &&
-            vertexAt(mapToScene(mapFromGlobal(QCursor::pos())))) {
+            (m_picked.several() || vertexAt(mapToScene(mapFromGlobal(QCursor::pos()))))) {
             event->accept();
             return true;
         }
@@ -1165,9 +1271,10 @@ void Canvas::drawShapeSource(const doc::Source& src, bool selected)
 
 QRectF Canvas::selectedBounds() const
 {
-    if (!m_selected)
-        return {};
-    return m_paths.value(*m_selected).boundingRect();
+    QRectF bounds;
+    for (std::uint32_t id : m_picked.ids())
+        bounds = bounds.united(m_paths.value(id).boundingRect());
+    return bounds;
 }
 
 std::optional<QPointF> Canvas::handlePosition(Handle handle) const
@@ -1336,9 +1443,9 @@ void Canvas::pushSet(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo&
     }
 }
 
-void Canvas::pushPlacement(const doc::Placement& placement, const QString& gestureText)
+void Canvas::pushPlacement(std::uint32_t shapeId, const doc::Placement& placement, const QString& gestureText)
 {
-    const doc::Shape* shape = m_selected ? m_document->scene().findShape(*m_selected) : nullptr;
+    const doc::Shape* shape = m_document->scene().findShape(shapeId);
     if (!shape)
         return;
     doc::Shape edited = *shape;
@@ -1358,38 +1465,49 @@ void Canvas::dragHandle(QPointF p, bool shift)
     if (m_selected) {
         // Placed point = R(rotation) * scale * u + offset. Scaling by k about c maps it to
         // R * (k scale) * u + c + k (offset - c); rotating by t about c to R(rotation + t) * scale * u
-        // + c + R(t) (offset - c). Both keep the centre of the bounds where it was at the press.
-        const doc::Placement& p0 = m_pressPlacement;
-        const QPointF o0(p0.offsetX, p0.offsetY);
-        doc::Placement placement = p0;
-        if (*m_dragHandle == Handle::Rotate) {
+        // + c + R(t) (offset - c). Both keep the centre of the bounds where it was at the press, and
+        // every selected shape turns or scales about that one centre (a group transform).
+        if (m_pressPlacements.empty())
+            return;
+        const bool rotate = *m_dragHandle == Handle::Rotate;
+        double k = 1.0;
+        double turn = 0.0; // degrees
+        if (rotate) {
+            const double r0 = m_pressPlacements.front().second.rotationDegrees;
             const double a0 = std::atan2(m_pressScene.y() - c.y(), m_pressScene.x() - c.x());
             const double a1 = std::atan2(p.y() - c.y(), p.x() - c.x());
-            double rotation = p0.rotationDegrees + (a1 - a0) * 180.0 / std::numbers::pi;
+            double rotation = r0 + (a1 - a0) * 180.0 / std::numbers::pi;
             if (shift)
                 rotation = std::round(rotation / kRotateSnapDegrees) * kRotateSnapDegrees;
-            const double t = (rotation - p0.rotationDegrees) * std::numbers::pi / 180.0;
-            const QPointF d = o0 - c;
-            const QPointF o(c.x() + std::cos(t) * d.x() - std::sin(t) * d.y(),
-                            c.y() + std::sin(t) * d.x() + std::cos(t) * d.y());
-            placement.rotationDegrees = rotation;
-            placement.offsetX = o.x();
-            placement.offsetY = o.y();
-            pushPlacement(placement, tr("Rotate shape"));
+            turn = rotation - r0;
         } else {
             const double r0 = std::hypot(m_pressScene.x() - c.x(), m_pressScene.y() - c.y());
             const double r1 = std::hypot(p.x() - c.x(), p.y() - c.y());
             if (!(r0 > 0.0))
                 return;
             // One uniform scale: the aspect is always kept.
-            double k = std::max(r1 / r0, 1e-3);
+            k = std::max(r1 / r0, 1e-3);
             if (shift) // steps of 5% of the scale at the press
                 k = std::max(0.05, std::round(k * 20.0) / 20.0);
-            const QPointF o = c + k * (o0 - c);
-            placement.scale = p0.scale * k;
+        }
+        const double t = turn * std::numbers::pi / 180.0;
+        const bool several = m_pressPlacements.size() > 1;
+        for (const auto& [id, p0] : m_pressPlacements) {
+            const QPointF d(p0.offsetX - c.x(), p0.offsetY - c.y());
+            doc::Placement placement = p0;
+            QPointF o;
+            if (rotate) {
+                o = QPointF(c.x() + std::cos(t) * d.x() - std::sin(t) * d.y(),
+                            c.y() + std::sin(t) * d.x() + std::cos(t) * d.y());
+                placement.rotationDegrees = p0.rotationDegrees + turn;
+            } else {
+                o = c + k * d;
+                placement.scale = p0.scale * k;
+            }
             placement.offsetX = o.x();
             placement.offsetY = o.y();
-            pushPlacement(placement, tr("Scale shape"));
+            pushPlacement(id, placement, rotate ? (several ? tr("Rotate shapes") : tr("Rotate shape"))
+                                                : (several ? tr("Scale shapes") : tr("Scale shape")));
         }
         return;
     }
@@ -1517,6 +1635,90 @@ std::optional<std::uint32_t> Canvas::addObstacleFromSelectedShape()
     push(new doc::AddObstacle(m_document, o));
     select(Selection{doc::ItemKind::Obstacle, o.def.id});
     return o.def.id;
+}
+
+void Canvas::updateBand(QPointF cursor)
+{
+    if (!m_bandStart)
+        return;
+    const QRectF band = QRectF(*m_bandStart, cursor).normalized();
+    if (!m_bandItem) {
+        QPen pen(palette().highlight().color(), 1.0);
+        pen.setCosmetic(true);
+        pen.setStyle(Qt::DashLine);
+        QColor fill = palette().highlight().color();
+        fill.setAlpha(30);
+        m_bandItem = m_scene->addRect(band, pen, fill);
+        m_bandItem->setZValue(20);
+    } else {
+        m_bandItem->setRect(band);
+    }
+}
+
+void Canvas::createPathActions()
+{
+    const auto make = [this](const char* name, const QString& text, const QKeySequence& key) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        a->setShortcut(key);
+        m_pathActions.push_back(a);
+        return a;
+    };
+    // Inkscape's keys for its Path menu.
+    using Op = geometry::BooleanOp;
+    connect(make("actionPathUnion", tr("&Union"), QKeySequence(Qt::CTRL | Qt::Key_Plus)), &QAction::triggered, this,
+            [this] { combineSelected(Op::Union); });
+    connect(make("actionPathDifference", tr("&Difference"), QKeySequence(Qt::CTRL | Qt::Key_Minus)),
+            &QAction::triggered, this, [this] { combineSelected(Op::Difference); });
+    connect(make("actionPathIntersection", tr("&Intersection"), QKeySequence(Qt::CTRL | Qt::Key_Asterisk)),
+            &QAction::triggered, this, [this] { combineSelected(Op::Intersection); });
+    connect(make("actionPathExclusion", tr("E&xclusion"), QKeySequence(Qt::CTRL | Qt::Key_AsciiCircum)),
+            &QAction::triggered, this, [this] { combineSelected(Op::Exclusion); });
+    auto* separator = new QAction(this);
+    separator->setSeparator(true);
+    m_pathActions.push_back(separator);
+    connect(make("actionObjectToPath", tr("&Object to Path"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C)),
+            &QAction::triggered, this, [this] { convertSelectedToPaths(); });
+}
+
+bool Canvas::combineSelected(geometry::BooleanOp op)
+{
+    try {
+        QUndoCommand* command = booleanCommand(m_document, m_assetDir, m_picked.ids(), op);
+        const std::uint32_t result = m_picked.ids().front();
+        push(command);
+        selectShape(result);
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
+}
+
+bool Canvas::convertSelectedToPaths()
+{
+    try {
+        push(objectToPathCommand(m_document, m_assetDir, m_picked.ids()));
+    } catch (const doc::DocumentError& e) {
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
+}
+
+void Canvas::contextMenuEvent(QContextMenuEvent* event)
+{
+    // A right-click on a shape outside the selection picks it first, as in vector editors.
+    const QPointF p = mapToScene(event->pos());
+    if (const auto shape = shapeAt(p); shape && !m_picked.contains(*shape))
+        selectShape(shape);
+    if (m_contextMenu)
+        m_contextMenu->deleteLater();
+    m_contextMenu = new QMenu(this);
+    m_contextMenu->setAttribute(Qt::WA_DeleteOnClose);
+    m_contextMenu->addActions(m_pathActions);
+    m_contextMenu->popup(event->globalPos());
+    event->accept();
 }
 
 } // namespace ks::ui

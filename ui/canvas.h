@@ -5,6 +5,8 @@
 #include "document/fields/field.h"
 #include "document/scene.h"
 #include "canvas_tools/canvas_tool.h"
+#include "canvas_tools/shape_selection.h"
+#include "geometry/path_booleans.h"
 #include "undo_gesture.h"
 
 #include <QDir>
@@ -17,7 +19,10 @@
 #include <optional>
 #include <vector>
 
+class QAction;
+class QContextMenuEvent;
 class QGraphicsPathItem;
+class QMenu;
 class QGraphicsRectItem;
 class QUndoCommand;
 
@@ -93,8 +98,23 @@ public:
     /// Folder that relative assets resolve against (the document's, or the examples').
     void setAssetDir(const QDir& dir);
 
+    /// The primary selected shape (the first picked; its handles, the inspector's).
     std::optional<std::uint32_t> selectedShape() const { return m_selected; }
     void selectShape(std::optional<std::uint32_t> id);
+    /// Every selected shape, the primary first, then in the order they were picked (Shift+click,
+    /// the rubber band in document order).
+    const std::vector<std::uint32_t>& selectedShapes() const { return m_picked.ids(); }
+    void selectShapes(const std::vector<std::uint32_t>& ids);
+    /// The Path menu's actions (Union, Difference, Intersection, Exclusion, Object to Path), also
+    /// the right-click menu's; the window puts them in its menu bar.
+    QList<QAction*> pathActions() const { return m_pathActions; }
+    /// The right-click menu while it is open (tests click its actions), else nullptr.
+    QMenu* contextMenu() const { return m_contextMenu; }
+    /// Path > Union / Difference / ... on the selected shapes, one undo step; false (editRejected)
+    /// when it cannot apply.
+    bool combineSelected(geometry::BooleanOp op);
+    /// Path > Object to Path on the selected shapes, one undo step.
+    bool convertSelectedToPaths();
     std::optional<Selection> selection() const;
     /// Selects a source region, an obstacle or a shape (nothing: clears the selection).
     void select(std::optional<Selection> item);
@@ -153,6 +173,7 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void changeEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
     struct VertexRef
@@ -200,7 +221,11 @@ private:
     std::optional<Handle> handleAt(QPoint widgetPos) const;
     void dragHandle(QPointF scenePos, bool shift);
     void moveSelection(QPointF scenePos);
-    void pushPlacement(const doc::Placement& placement, const QString& gestureText);
+    void pushPlacement(std::uint32_t shapeId, const doc::Placement& placement, const QString& gestureText);
+    /// Picks these shapes (the first primary), clearing any source or obstacle pick.
+    void pickShapes(const ShapeSelection& picked);
+    void createPathActions();
+    void updateBand(QPointF cursor);
     void pushSet(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, const doc::FieldValue& value,
                  const QString& gestureText);
     QRectF selectedBounds() const;
@@ -218,7 +243,17 @@ private:
     QString m_family = QStringLiteral("DejaVu Sans");
     double m_textSize = 0.6;
 
-    std::optional<std::uint32_t> m_selected;
+    std::optional<std::uint32_t> m_selected; // == m_picked.primary()
+    ShapeSelection m_picked;
+    /// Rubber band of the select tool: where the press on empty canvas was, and its rectangle.
+    std::optional<QPointF> m_bandStart;
+    QGraphicsRectItem* m_bandItem = nullptr;
+    /// The offsets of the moved shapes at the press (the selection, or the one shape dragged).
+    std::vector<std::pair<std::uint32_t, QPointF>> m_moveFrom;
+    /// The placements of the selected shapes at a scale/rotate handle's press.
+    std::vector<std::pair<std::uint32_t, doc::Placement>> m_pressPlacements;
+    QList<QAction*> m_pathActions;
+    QPointer<QMenu> m_contextMenu;
     QHash<std::uint32_t, QPainterPath> m_paths; // placed outline of each shape, scene units
 
     std::vector<QPointF> m_draft; // polygon tool vertices so far
@@ -227,8 +262,6 @@ private:
     QPointF m_lastDrag;
     std::optional<VertexRef> m_dragVertex;
     bool m_movingShape = false;
-    QPointF m_moveTotal;
-    QPointF m_offsetAtPress;
     std::optional<Selection> m_other; // selected source region or obstacle (m_selected is empty then)
     // A press on the selection under another item: the topmost item, picked on release unless the
     // pointer moved far enough to make it a drag of the selection.
@@ -238,7 +271,6 @@ private:
     std::optional<Handle> m_dragHandle;
     QPointF m_pressScene;
     QPointF m_pressCenter; // bounds centre of the selection at the press
-    doc::Placement m_pressPlacement;
     std::optional<doc::Item> m_pressItem; // the dragged item as it was at the press
     UndoGesture m_gesture;
 

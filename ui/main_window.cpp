@@ -647,6 +647,12 @@ void MainWindow::createMenus()
          {"actionSourceFromShape", "actionDensityAreaFromShape", "actionObstacleFromShape"})
         draw->addAction(action(QString::fromLatin1(name)));
 
+    // Path: Boolean operations and Object to Path (the canvas's actions, also its right-click menu).
+    QMenu* pathMenu = menuBar()->addMenu(tr("Pat&h"));
+    pathMenu->setObjectName(QStringLiteral("menuPath"));
+    pathMenu->addActions(m_canvas->pathActions());
+    addActions(m_canvas->pathActions()); // window-wide shortcuts even when the menu bar is hidden
+
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
     if (m_viewport) {

@@ -23,6 +23,8 @@ add_library(keyswarm_ui STATIC
     canvas_tools/bezier_painter.h canvas_tools/bezier_painter.cpp
     canvas_tools/pen_tool.h canvas_tools/pen_tool.cpp
     canvas_tools/node_tool.h canvas_tools/node_tool.cpp
+    canvas_tools/shape_selection.h canvas_tools/shape_selection.cpp
+    canvas_tools/path_operations.h canvas_tools/path_operations.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp

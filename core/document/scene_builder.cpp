@@ -12,6 +12,7 @@
 #include "geometry/extrusion.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_sampling.h"
+#include "geometry/path_booleans.h"
 #include "geometry/sampling.h"
 #include "geometry/shape_error.h"
 #include "geometry/shape_fit.h"
@@ -19,6 +20,7 @@
 #include "geometry/shape_validation.h"
 #include "importers/image_targets.h"
 #include "importers/import_error.h"
+#include "importers/painter_path_shape.h"
 #include "importers/svg_colors.h"
 #include "importers/svg_shape.h"
 #include "importers/text_shape.h"
@@ -516,6 +518,31 @@ private:
 
 } // namespace
 
+namespace {
+
+/// What a text shape asks the importer for; an embedded font is written to `fontTemp` (the platform
+/// font database loads files), which must outlive the import.
+importers::TextDef textDefOf(const Shape& s, const QString& p, const QDir& baseDir, QTemporaryFile& fontTemp)
+{
+    importers::TextDef def;
+    def.text = s.text.text;
+    def.fontFamily = s.text.fontFamily;
+    def.pixelSize = s.text.pixelSize;
+    def.weight = s.text.weight;
+    def.italic = s.text.italic;
+    if (s.text.fontFile.embedded()) {
+        if (!fontTemp.open() || fontTemp.write(s.text.fontFile.data) != s.text.fontFile.data.size())
+            throw DocumentError(pathOf(p, shape_fields::fontData.info), L("cannot write the embedded font to a temporary file"));
+        fontTemp.close();
+        def.fontFile = fontTemp.fileName();
+    } else if (!s.text.fontFile.file.isEmpty()) {
+        def.fontFile = resolveAssetFile(s.text.fontFile, baseDir, pathOf(p, shape_fields::fontFile.info));
+    }
+    return def;
+}
+
+} // namespace
+
 ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir)
 {
     const Shape& s = scene.shapes.at(shapeIndex);
@@ -530,23 +557,8 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
             break;
         case ShapeOrigin::Text: {
             where = groupPathOf(p, shape_fields::text.info);
-            importers::TextDef def;
-            def.text = s.text.text;
-            def.fontFamily = s.text.fontFamily;
-            def.pixelSize = s.text.pixelSize;
-            def.weight = s.text.weight;
-            def.italic = s.text.italic;
-            // Embedded fonts go through a temporary file: the platform font database loads files.
             QTemporaryFile fontTemp;
-            if (s.text.fontFile.embedded()) {
-                if (!fontTemp.open() || fontTemp.write(s.text.fontFile.data) != s.text.fontFile.data.size())
-                    throw DocumentError(pathOf(p, shape_fields::fontData.info), L("cannot write the embedded font to a temporary file"));
-                fontTemp.close();
-                def.fontFile = fontTemp.fileName();
-            } else if (!s.text.fontFile.file.isEmpty()) {
-                def.fontFile = resolveAssetFile(s.text.fontFile, baseDir, pathOf(p, shape_fields::fontFile.info));
-            }
-            out.shape = importers::textShape(def);
+            out.shape = importers::textShape(textDefOf(s, p, baseDir, fontTemp));
             break;
         }
         case ShapeOrigin::Svg: {
@@ -620,6 +632,10 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     }
     const PlacementTransform t = placementOf(s.placement, content, p);
     transformShape(out.shape, t);
+    // apply(q) = R (scale (fit.scale q + fit.offset)) + d.
+    const double k = t.scale * t.fit.scale;
+    const geometry::Point o = t.apply({0.0, 0.0});
+    out.toScene = {t.cosA * k, -t.sinA * k, o.x(), t.sinA * k, t.cosA * k, o.y()};
     for (auto& q : out.pixels)
         q = t.apply(q);
     if (out.colors)
@@ -659,6 +675,29 @@ sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir)
         throw DocumentError(documentPath(e.field()), message);
     }
     return def;
+}
+
+geometry::BezierShape outlineOf(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir)
+{
+    const ResolvedShape resolved = resolveShape(scene, shapeIndex, baseDir);
+    const Shape& s = scene.shapes.at(shapeIndex);
+    const geometry::Affine& m = resolved.toScene;
+    switch (s.origin) {
+    case ShapeOrigin::Drawn:
+        return geometry::mapped(s.paths, m);
+    case ShapeOrigin::Text: {
+        const QString p = shapePath(shapeIndex);
+        try {
+            QTemporaryFile fontTemp;
+            // The import frame is the glyph path's with y turned up (textShape's own flip).
+            return geometry::mapped(importers::bezierShapeOf(importers::textOutline(textDefOf(s, p, baseDir, fontTemp))), m);
+        } catch (const importers::ImportError& e) {
+            throw DocumentError(groupPathOf(p, shape_fields::text.info), QString::fromStdString(e.what()));
+        }
+    }
+    default:
+        return geometry::pathsFrom(resolved.shape);
+    }
 }
 
 } // namespace ks::doc

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/scene.h"
+#include "geometry/bezier_path.h"
 #include "geometry/color_raster.h"
 #include "geometry/mesh_sampling.h"
 #include "geometry/shape.h"
@@ -28,12 +29,20 @@ struct ResolvedShape
     /// An SVG shape that a keyframe takes colours from (target.colorsFromShape): its rendering,
     /// mapped from scene units.
     std::optional<geometry::ColorRaster> colors;
+    /// The placement the import went through, import frame to scene (x' = m0 x + m1 y + m2,
+    /// y' = m3 x + m4 y + m5; geometry::Affine). Identity for a mesh (placed its own way).
+    std::array<double, 6> toScene{1.0, 0.0, 0.0, 0.0, 1.0, 0.0};
 };
 
 /// Imports and places one shape; assets are resolved against baseDir. Text needs a
 /// QGuiApplication. Throws DocumentError at "shapes[i].<field>" (e.g. "shapes[1].svg: file.svg:
 /// no fillable area", "shapes[0].asset.file: missing.png: no such file").
 ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir);
+
+/// The outline of shape `shapeIndex` as placed Bézier paths in scene units (Path > Object to Path,
+/// Boolean operations): a drawn shape's own paths, a text's glyph curves, anything else its filled
+/// area as corner paths (an SVG's curves come flattened). Throws what resolveShape throws.
+geometry::BezierShape outlineOf(const Scene& scene, std::size_t shapeIndex, const QDir& baseDir);
 
 /// The engine's SceneDef of a document: shapes resolved and placed, frames converted to steps,
 /// keyframe targets filled; then World::validate runs and its errors come back as DocumentErrors

@@ -111,4 +111,52 @@ geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance,
     return geometry::shapeFromNestedRings(std::move(rings));
 }
 
+geometry::BezierShape bezierShapeOf(const QPainterPath& path, double yFlip)
+{
+    geometry::BezierShape out;
+    out.rule = path.fillRule() == Qt::WindingFill ? geometry::FillRule::NonZero : geometry::FillRule::EvenOdd;
+    const auto at = [yFlip](const QPointF& q) { return geometry::Point(q.x(), yFlip - q.y()); };
+    geometry::BezierPath current;
+    const auto finish = [&] {
+        auto& nodes = current.nodes;
+        // The closing point repeats the first: the first node takes its in handle.
+        if (nodes.size() >= 2 && nodes.back().p == nodes.front().p) {
+            nodes.front().in = nodes.back().in;
+            nodes.pop_back();
+        }
+        if (nodes.size() >= 2) {
+            current.closed = true;
+            out.paths.push_back(std::move(current));
+        }
+        current = geometry::BezierPath{};
+    };
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        switch (e.type) {
+        case QPainterPath::MoveToElement:
+            finish();
+            current.nodes.push_back(geometry::PathNode{at(e), {}, {}});
+            break;
+        case QPainterPath::LineToElement:
+            if (current.nodes.empty() || current.nodes.back().p != at(e))
+                current.nodes.push_back(geometry::PathNode{at(e), {}, {}});
+            break;
+        case QPainterPath::CurveToElement: {
+            if (i + 2 >= path.elementCount() || current.nodes.empty())
+                break;
+            const QPainterPath::Element c2 = path.elementAt(i + 1);
+            const QPainterPath::Element end = path.elementAt(i + 2);
+            current.nodes.back().out = at(e);
+            current.nodes.push_back(geometry::PathNode{at(end), at(c2), {}});
+            i += 2;
+            break;
+        }
+        case QPainterPath::CurveToDataElement:
+            break;
+        }
+    }
+    finish();
+    return out;
+}
+
 } // namespace ks::importers

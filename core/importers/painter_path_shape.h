@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/bezier_path.h"
 #include "geometry/polygon_union.h"
 #include "geometry/shape.h"
 
@@ -32,5 +33,12 @@ geometry::FilledRings filledRings(const QPainterPath& path, double tolerance);
 /// within `tolerance`, overlaps merged with simplified(), then (x, y) -> (x, yFlip - y) and rings
 /// classified outer/hole by nesting. Not validated: callers run geometry::normalized().
 geometry::Shape shapeFromPainterPath(const QPainterPath& path, double tolerance, double yFlip = 0.0);
+
+/// The subpaths of `path` as closed Bézier paths in a y-up frame, (x, y) -> (x, yFlip - y): lines
+/// become corner segments and cubics keep their control points (Qt stores quadratics and arcs as
+/// cubics), so the outline is the path's own curve, not a flattening. A subpath that ends where it
+/// began is closed there; one that does not is closed by a line, as the fill closes it. Subpaths
+/// of fewer than two points are dropped. The fill rule is the path's (winding: nonzero).
+geometry::BezierShape bezierShapeOf(const QPainterPath& path, double yFlip = 0.0);
 
 } // namespace ks::importers

@@ -103,7 +103,7 @@ FontChoice resolveFont(const TextDef& def)
 
 } // namespace
 
-geometry::Shape textShape(const TextDef& def)
+QPainterPath textOutline(const TextDef& def)
 {
     if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
         throw ImportError(describe(def) + ": text import needs a QGuiApplication (fonts)");
@@ -154,14 +154,21 @@ geometry::Shape textShape(const TextDef& def)
         throw ImportError(describe(def) + ": has no glyph area (empty or only spaces)");
 
     const double scale = def.pixelSize / kReferencePixels;
-    const QPainterPath scaled = QTransform::fromScale(scale, scale).map(path);
+    QPainterPath scaled = QTransform::fromScale(scale, scale).map(path);
+    scaled.setFillRule(Qt::WindingFill);
+    return scaled;
+}
+
+geometry::Shape textShape(const TextDef& def)
+{
+    const QPainterPath scaled = textOutline(def);
     const geometry::Shape shape = shapeFromPainterPath(scaled, def.flattenTolerance);
     if (shape.parts.empty())
         throw ImportError(describe(def) + ": has no glyph area (empty or only spaces)");
     try {
         return geometry::normalized(shape);
     } catch (const geometry::ShapeError& e) {
-        throw ImportError(describe(def) + " in \"" + family.toStdString() + "\": " + e.what());
+        throw ImportError(describe(def) + " in \"" + resolveFont(def).family.toStdString() + "\": " + e.what());
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include "geometry/shape.h"
 
+#include <QPainterPath>
 #include <QString>
 
 namespace ks::importers {
@@ -23,5 +24,10 @@ struct TextDef
 /// ImportError for an unknown family, an unreadable font file, a character the font lacks, a text
 /// without glyph area (empty or spaces only) or bad sizes.
 geometry::Shape textShape(const TextDef& def);
+
+/// The glyph outlines textShape() fills, as curves: in the path's own frame (y down, first
+/// baseline at y = 0, em def.pixelSize), winding fill. textShape(def) is this flattened within
+/// def.flattenTolerance with y turned up ((x, y) -> (x, -y)). Throws what textShape() throws.
+QPainterPath textOutline(const TextDef& def);
 
 } // namespace ks::importers

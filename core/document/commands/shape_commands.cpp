@@ -80,4 +80,21 @@ bool MoveNode::mergeWith(const QUndoCommand* other)
     return true;
 }
 
+CombineShapes::CombineShapes(Document* document, const std::vector<std::uint32_t>& shapes, Shape result,
+                             const QString& text, QUndoCommand* parent)
+    : QUndoCommand(text, parent)
+{
+    if (shapes.empty())
+        throw DocumentError(QString(), QStringLiteral("no shapes to combine"));
+    const Shape* first = document->scene().findShape(shapes.front());
+    if (!first)
+        throw DocumentError(QString(), QStringLiteral("no shape %1").arg(shapes.front()));
+    result.id = first->id;
+    result.name = first->name;
+    // Children run in order on redo and backwards on undo (QUndoCommand's own behaviour).
+    new ReplaceItem(document, std::move(result), text, 0, this);
+    for (std::size_t i = 1; i < shapes.size(); ++i)
+        new RemoveItem(document, ItemKind::Shape, shapes[i], this);
+}
+
 } // namespace ks::doc

@@ -26,4 +26,16 @@ private:
     geometry::Point m_to;
 };
 
+/// Replaces several shapes by one (a Boolean operation on the selection): the first shape takes
+/// `result`'s content under its own id, name and list place (so what formed or emitted from it now
+/// forms the result) and the others are removed, one undo step. `result`'s id is ignored. Checked
+/// in the constructor (DocumentError, nothing pushed): an unknown id, a result a file could not
+/// hold, another shape that a source, keyframe or obstacle still uses.
+class CombineShapes : public QUndoCommand
+{
+public:
+    CombineShapes(Document* document, const std::vector<std::uint32_t>& shapes, Shape result, const QString& text,
+                  QUndoCommand* parent = nullptr);
+};
+
 } // namespace ks::doc

@@ -1,0 +1,383 @@
+// Issue 26's selection and Path menu with real mouse and key events on the real canvas, each
+// checked in the saved document: the rubber band selects two shapes, Path > Union makes them one
+// drawn shape with the right area and undo gives both back; Shift+click and the right-click menu
+// take a difference in which the surviving circle keeps its Bézier arcs; dragging one of several
+// selected shapes moves them all in one step; Object to Path turns a text into a drawn shape with
+// the same target area; and the issue's "done when": a pen heart united with a text converted to
+// outlines, minus a circle, is one shape that a keyframe forms.
+#include "authoring_fixture.h"
+#include "canvas.h"
+#include "document/document.h"
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
+#include "geometry/bezier_path.h"
+#include "geometry/path_booleans.h"
+#include "main_window.h"
+#include "playback_controller.h"
+
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ks;
+
+class TestPathOperations : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void rubberBandUnionUndo();
+    void shiftClickRightClickDifference();
+    void groupMove();
+    void textObjectToPath();
+    void heartUnionTextMinusCircle();
+
+private:
+    const doc::Scene& scene() const { return m_window->document()->scene(); }
+    QUndoStack* undo() const { return m_window->document()->undoStack(); }
+    ui::Canvas* canvas() const { return m_window->canvas(); }
+    QPoint at(const geometry::Point& p) const { return canvas()->toWidget(QPointF(p.x(), p.y())); }
+    void dragTo(QPoint to, Qt::KeyboardModifiers modifiers = {});
+    void drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = {});
+    /// A rectangle drawn with the Rectangle tool (R), corner to corner.
+    void drawRectangle(const geometry::Point& a, const geometry::Point& b);
+    /// The menu bar's Path menu opened with a click, then `name`'s entry clicked.
+    void clickPathMenu(const char* name);
+    /// A right-click at `p`, then `name`'s entry in the menu that opens clicked.
+    void clickContextMenu(const geometry::Point& p, const char* name);
+    doc::Scene saved();
+    double targetArea(const doc::Scene& s, std::size_t i) const
+    {
+        return geometry::area(doc::resolveShape(s, i, QDir::current()).shape);
+    }
+
+    QTemporaryDir m_tmp;
+    ui::MainWindow* m_window = nullptr;
+    int m_saves = 0;
+};
+
+void TestPathOperations::initTestCase()
+{
+    QVERIFY(m_tmp.isValid());
+    QStandardPaths::setTestModeEnabled(true);
+}
+
+void TestPathOperations::init()
+{
+    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window));
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+    doc::Scene s = testing::authoringScene();
+    // Only the ball source (at x = -0.5, out of the way) and the force.
+    s.shapes.clear();
+    s.keyframes.clear();
+    s.obstacles.clear();
+    std::erase_if(s.sources, [](const doc::Source& src) { return src.fromShape.has_value(); });
+    m_window->document()->resetScene(s);
+    m_window->playback()->pause();
+}
+
+void TestPathOperations::cleanup()
+{
+    undo()->setClean();
+    delete m_window;
+    m_window = nullptr;
+}
+
+void TestPathOperations::dragTo(QPoint to, Qt::KeyboardModifiers modifiers)
+{
+    QMouseEvent move(QEvent::MouseMove, QPointF(to), canvas()->viewport()->mapToGlobal(QPointF(to)), Qt::NoButton,
+                     Qt::LeftButton, modifiers);
+    QCoreApplication::sendEvent(canvas()->viewport(), &move);
+}
+
+void TestPathOperations::drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers)
+{
+    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, modifiers, from);
+    for (int i = 1; i <= 4; ++i)
+        dragTo(from + (to - from) * i / 4, modifiers);
+    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, modifiers, to);
+}
+
+void TestPathOperations::drawRectangle(const geometry::Point& a, const geometry::Point& b)
+{
+    QTest::keyClick(m_window, Qt::Key_R);
+    QCOMPARE(canvas()->tool(), ui::Canvas::Tool::Rectangle);
+    drag(at(a), at(b));
+    QTest::keyClick(m_window, Qt::Key_V);
+}
+
+void TestPathOperations::clickPathMenu(const char* name)
+{
+    QMenuBar* bar = m_window->menuBar();
+    auto* menu = m_window->findChild<QMenu*>(QStringLiteral("menuPath"));
+    QVERIFY(menu);
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menu->menuAction()).center());
+    QTRY_VERIFY(menu->isVisible());
+    QAction* action = m_window->action(QString::fromLatin1(name));
+    QVERIFY(action && menu->actions().contains(action));
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+    QTRY_VERIFY(!menu->isVisible());
+}
+
+void TestPathOperations::clickContextMenu(const geometry::Point& p, const char* name)
+{
+    QTest::mouseClick(canvas()->viewport(), Qt::RightButton, {}, at(p));
+    QTRY_VERIFY(canvas()->contextMenu() && canvas()->contextMenu()->isVisible());
+    QMenu* menu = canvas()->contextMenu();
+    QAction* action = m_window->action(QString::fromLatin1(name));
+    QVERIFY(action && menu->actions().contains(action));
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+}
+
+doc::Scene TestPathOperations::saved()
+{
+    const QString path = m_tmp.filePath(QStringLiteral("saved%1.keyswarm").arg(++m_saves));
+    if (!m_window->saveTo(path))
+        return {};
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return doc::SceneReader::read(file.readAll());
+}
+
+namespace {
+
+/// The corners of a saved rectangle (a drawn shape of one four-corner path, placed as drawn).
+QRectF rectOf(const doc::Shape& shape)
+{
+    QRectF r;
+    for (const auto& n : shape.paths.paths.at(0).nodes)
+        r = r.united(QRectF(QPointF(n.p.x(), n.p.y()), QSizeF(1e-12, 1e-12)));
+    return r.translated(shape.placement.offsetX, shape.placement.offsetY);
+}
+
+} // namespace
+
+void TestPathOperations::rubberBandUnionUndo()
+{
+    drawRectangle({0.0, -0.3}, {0.5, 0.2});
+    drawRectangle({0.3, -0.1}, {0.8, 0.4});
+    QCOMPARE(scene().shapes.size(), std::size_t(2));
+    const doc::Scene before = saved();
+    const QRectF a = rectOf(before.shapes[0]), b = rectOf(before.shapes[1]);
+    const QRectF overlap = a.intersected(b);
+    const double want = a.width() * a.height() + b.width() * b.height() - overlap.width() * overlap.height();
+
+    // The rubber band from empty canvas around both selects both.
+    canvas()->selectShape(std::nullopt);
+    drag(at({-0.1, 0.6}), at({0.95, -0.45}));
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
+    const int steps = undo()->count();
+    clickPathMenu("actionPathUnion");
+    QCOMPARE(undo()->count(), steps + 1);
+
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].origin, doc::ShapeOrigin::Drawn);
+    QCOMPARE(s.shapes[0].id, before.shapes[0].id); // the first shape became the union
+    QCOMPARE(s.shapes[0].paths.paths.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].paths.paths[0].nodes.size(), std::size_t(8)); // an L-less stair: 8 corners
+    const double got = targetArea(s, 0);
+    QVERIFY2(std::abs(got - want) < 1e-9, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(want)));
+
+    undo()->undo();
+    const doc::Scene back = saved();
+    QCOMPARE(back.shapes.size(), std::size_t(2));
+    QVERIFY(back.shapes == before.shapes);
+}
+
+void TestPathOperations::shiftClickRightClickDifference()
+{
+    drawRectangle({0.0, -0.4}, {0.8, 0.4});
+    QTest::keyClick(m_window, Qt::Key_E);
+    drag(at({0.2, -0.2}), at({0.6, 0.2}));
+    QTest::keyClick(m_window, Qt::Key_V);
+    QCOMPARE(scene().shapes.size(), std::size_t(2));
+    const doc::Scene before = saved();
+    const std::uint32_t rect = before.shapes[0].id, disk = before.shapes[1].id;
+
+    // Click the rectangle (outside the disk), Shift+click the disk: both, the rectangle first.
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at({0.05, 0.35}));
+    QCOMPARE(canvas()->selectedShapes(), std::vector<std::uint32_t>({rect}));
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ShiftModifier, at({0.4, 0.0}));
+    QCOMPARE(canvas()->selectedShapes(), std::vector<std::uint32_t>({rect, disk}));
+    // Shift+click again takes it out, and once more puts it back.
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ShiftModifier, at({0.4, 0.0}));
+    QCOMPARE(canvas()->selectedShapes(), std::vector<std::uint32_t>({rect}));
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ShiftModifier, at({0.4, 0.0}));
+
+    // Right-click on the selection keeps it; Difference: the rectangle minus the disk.
+    clickContextMenu({0.4, 0.0}, "actionPathDifference");
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].id, rect);
+    const geometry::BezierShape& paths = s.shapes[0].paths;
+    QCOMPARE(paths.paths.size(), std::size_t(2));
+    // The hole is the ellipse itself: its four arcs survive whole.
+    const geometry::BezierPath& ellipse = before.shapes[1].paths.paths[0];
+    QVERIFY(paths.paths[0] == ellipse || paths.paths[1] == ellipse);
+    const double want = targetArea(before, 0) - targetArea(before, 1);
+    const double got = targetArea(s, 0);
+    QVERIFY2(std::abs(got - want) < 1e-6 * want, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(want)));
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
+}
+
+void TestPathOperations::groupMove()
+{
+    drawRectangle({0.0, -0.3}, {0.2, -0.1});
+    drawRectangle({0.4, 0.1}, {0.6, 0.3});
+    const doc::Scene before = saved();
+    canvas()->selectShape(std::nullopt);
+    drag(at({-0.1, 0.4}), at({0.7, -0.4}));
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
+    const int steps = undo()->count();
+    // Drag the second one: both move by the same amount, one undo step.
+    drag(at({0.5, 0.2}), at({0.5, 0.0}));
+    QCOMPARE(undo()->count(), steps + 1);
+    const doc::Scene s = saved();
+    const double dy0 = s.shapes[0].placement.offsetY - before.shapes[0].placement.offsetY;
+    const double dy1 = s.shapes[1].placement.offsetY - before.shapes[1].placement.offsetY;
+    QVERIFY(std::abs(dy0 + 0.2) < 0.01);
+    QCOMPARE(dy0, dy1);
+    QCOMPARE(s.shapes[0].placement.offsetX - before.shapes[0].placement.offsetX,
+             s.shapes[1].placement.offsetX - before.shapes[1].placement.offsetX);
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
+}
+
+void TestPathOperations::textObjectToPath()
+{
+    canvas()->setTextOptions(QStringLiteral("Howdy"), QStringLiteral("DejaVu Sans"), 0.4);
+    QTest::keyClick(m_window, Qt::Key_T);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at({0.3, 0.3}));
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    const doc::Scene before = saved();
+    QCOMPARE(before.shapes[0].origin, doc::ShapeOrigin::Text);
+    const double textArea = targetArea(before, 0);
+
+    // Path > Object to Path from its shortcut.
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(1));
+    const int steps = undo()->count();
+    QTest::keyClick(m_window, Qt::Key_C, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(undo()->count(), steps + 1);
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].origin, doc::ShapeOrigin::Drawn);
+    QCOMPARE(s.shapes[0].id, before.shapes[0].id);
+    // Curves, not a polyline: the glyphs' quadratic/cubic outlines as Bézier nodes.
+    int curved = 0, nodes = 0;
+    for (const auto& p : s.shapes[0].paths.paths)
+        for (const auto& n : p.nodes) {
+            ++nodes;
+            curved += (n.in || n.out) ? 1 : 0;
+        }
+    QVERIFY(s.shapes[0].paths.paths.size() >= 6); // H o w d y, and the counters of o and d
+    QVERIFY2(curved > nodes / 3, qPrintable(QStringLiteral("%1 of %2").arg(curved).arg(nodes)));
+    const double area = targetArea(s, 0);
+    QVERIFY2(std::abs(area - textArea) / textArea < 0.005,
+             qPrintable(QStringLiteral("%1 vs %2").arg(area).arg(textArea)));
+    qInfo("Object to Path: text target %.6f, paths target %.6f, relative %.2e, %d nodes", textArea, area,
+          std::abs(area - textArea) / textArea, nodes);
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
+}
+
+void TestPathOperations::heartUnionTextMinusCircle()
+{
+    // The pen heart of test_ui_canvas_tools: two nodes, two cubic segments.
+    QTest::keyClick(m_window, Qt::Key_N);
+    const geometry::Point a{0.3, 0.25}, aIn{-0.3, 0.65}, aOut{0.9, 0.65};
+    const geometry::Point b{0.3, -0.4}, bIn{0.95, 0.1}, bOut{-0.35, 0.1};
+    drag(at(a), at(aOut));
+    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, {}, at(b));
+    dragTo(at(b) + QPoint(-10, -10));
+    dragTo(at(2.0 * b - bIn));
+    dragTo(at(bOut), Qt::AltModifier);
+    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, Qt::AltModifier, at(bOut));
+    drag(at(a), at(2.0 * a - aIn), Qt::AltModifier);
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    const std::uint32_t heart = scene().shapes[0].id;
+
+    // A text over the heart's right lobe, converted to outlines.
+    canvas()->setTextOptions(QStringLiteral("Hi"), QStringLiteral("DejaVu Sans"), 0.3);
+    QTest::keyClick(m_window, Qt::Key_T);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at({0.75, 0.3}));
+    QCOMPARE(scene().shapes.size(), std::size_t(2));
+    QTest::keyClick(m_window, Qt::Key_C, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(scene().shapes[1].origin, doc::ShapeOrigin::Drawn);
+
+    // A keyframe forms the heart; it will form what the heart becomes.
+    QCOMPARE(canvas()->selectedShape(), std::optional<std::uint32_t>(scene().shapes[1].id));
+    canvas()->selectShape(heart);
+    QTest::keyClick(m_window, Qt::Key_K);
+    QCOMPARE(scene().keyframes.size(), std::size_t(1));
+
+    const doc::Scene operands = saved();
+    const double heartArea = targetArea(operands, 0), textArea = targetArea(operands, 1);
+
+    // Union by the rubber band and the shortcut.
+    canvas()->selectShape(std::nullopt);
+    drag(at({-0.15, 0.8}), at({1.2, -0.5}));
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
+    QTest::keyClick(m_window, Qt::Key_Plus, Qt::ControlModifier);
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    const doc::Scene united = saved();
+    const double unionArea = targetArea(united, 0);
+    // Inclusion-exclusion: |A u B| = |A| + |B| - |A n B|, the intersection by the same menu's sibling.
+    const auto outline = [](const doc::Scene& s, std::size_t i) { return doc::outlineOf(s, i, QDir::current()); };
+    const double common = geometry::area(geometry::fillOf(
+        geometry::booleanOf(geometry::BooleanOp::Intersection, {outline(operands, 0), outline(operands, 1)})));
+    QVERIFY(common > 0.0); // the text does overlap the lobe
+    QVERIFY2(std::abs(unionArea - (heartArea + textArea - common)) < 2e-3 * unionArea,
+             qPrintable(QStringLiteral("%1 vs %2").arg(unionArea).arg(heartArea + textArea - common)));
+
+    // A circle over the notch, then the union minus the circle from the right-click menu.
+    QTest::keyClick(m_window, Qt::Key_E);
+    drag(at({0.15, 0.1}), at({0.45, 0.4}));
+    QCOMPARE(scene().shapes.size(), std::size_t(2));
+    const std::uint32_t circle = scene().shapes[1].id;
+    QTest::keyClick(m_window, Qt::Key_V);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at({0.3, -0.2}));
+    QCOMPARE(canvas()->selectedShapes(), std::vector<std::uint32_t>({heart}));
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, Qt::ShiftModifier, at({0.3, 0.25}));
+    QCOMPARE(canvas()->selectedShapes(), std::vector<std::uint32_t>({heart, circle}));
+    const doc::Scene withCircle = saved();
+    clickContextMenu({0.3, 0.25}, "actionPathDifference");
+
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].id, heart);
+    const double cut = geometry::area(geometry::fillOf(
+        geometry::booleanOf(geometry::BooleanOp::Intersection, {outline(withCircle, 0), outline(withCircle, 1)})));
+    const double got = targetArea(s, 0);
+    QVERIFY(cut > 0.0);
+    QVERIFY2(std::abs(got - (unionArea - cut)) < 2e-3 * got,
+             qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(unionArea - cut)));
+    // The particles form it: the keyframe still targets the shape, and the scene builds.
+    QCOMPARE(s.keyframes.size(), std::size_t(1));
+    QCOMPARE(s.keyframes[0].target.shape, heart);
+    const sim::SceneDef def = doc::toSceneDef(s, QDir::current());
+    QVERIFY(!def.keyframes.empty());
+    qInfo("heart %.4f + text %.4f - common %.4f = union %.4f; minus circle overlap %.4f = %.4f", heartArea, textArea,
+          common, unionArea, cut, got);
+    if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
+        canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/heart_text_circle.png"));
+}
+
+QTEST_MAIN(TestPathOperations)
+#include "test_path_operations.moc"
