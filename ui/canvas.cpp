@@ -732,7 +732,8 @@ void Canvas::mousePressEvent(QMouseEvent* event)
             startDrag(*h);
             return;
         }
-        if (auto v = alt ? std::nullopt : vertexAt(p)) {
+        // Shift+click picks shapes: it goes past the selected shape's nodes to what is under them.
+        if (auto v = alt || (event->modifiers() & Qt::ShiftModifier) ? std::nullopt : vertexAt(p)) {
             m_dragVertex = v;
             return;
         }

@@ -134,7 +134,9 @@ void TestPathOperations::clickPathMenu(const char* name)
 
 void TestPathOperations::clickContextMenu(const geometry::Point& p, const char* name)
 {
-    QTest::mouseClick(canvas()->viewport(), Qt::RightButton, {}, at(p));
+    // Through the window, as the window system delivers it: Qt makes the context menu event of the
+    // right press there (a click sent to the widget itself would skip that).
+    QTest::mouseClick(m_window->windowHandle(), Qt::RightButton, {}, canvas()->viewport()->mapTo(m_window, at(p)));
     QTRY_VERIFY(canvas()->contextMenu() && canvas()->contextMenu()->isVisible());
     QMenu* menu = canvas()->contextMenu();
     QAction* action = m_window->action(QString::fromLatin1(name));
@@ -229,9 +231,13 @@ void TestPathOperations::shiftClickRightClickDifference()
     // The hole is the ellipse itself: its four arcs survive whole.
     const geometry::BezierPath& ellipse = before.shapes[1].paths.paths[0];
     QVERIFY(paths.paths[0] == ellipse || paths.paths[1] == ellipse);
-    const double want = targetArea(before, 0) - targetArea(before, 1);
+    // The rectangle's area minus the ellipse's analytic one, pi rx ry: the hole is flattened again
+    // at the result's own tolerance (1e-4 of its size), the target then simplified for sampling.
+    const auto& e = ellipse.nodes;
+    const double rx = 0.5 * (e[0].p.x() - e[2].p.x()), ry = 0.5 * (e[1].p.y() - e[3].p.y());
+    const double want = geometry::area(geometry::fillOf(before.shapes[0].paths)) - std::numbers::pi * rx * ry;
     const double got = targetArea(s, 0);
-    QVERIFY2(std::abs(got - want) < 1e-6 * want, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(want)));
+    QVERIFY2(std::abs(got - want) < 5e-4 * want, qPrintable(QStringLiteral("%1 vs %2").arg(got).arg(want)));
     undo()->undo();
     QCOMPARE(saved().shapes, before.shapes);
 }
@@ -332,7 +338,7 @@ void TestPathOperations::heartUnionTextMinusCircle()
 
     // Union by the rubber band and the shortcut.
     canvas()->selectShape(std::nullopt);
-    drag(at({-0.15, 0.8}), at({1.2, -0.5}));
+    drag(at({-0.35, 0.9}), at({1.3, -0.6}));
     QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
     QTest::keyClick(m_window, Qt::Key_Plus, Qt::ControlModifier);
     QCOMPARE(scene().shapes.size(), std::size_t(1));
