@@ -40,6 +40,7 @@ private slots:
     void groupMove();
     void textObjectToPath();
     void heartUnionTextMinusCircle();
+    void nodeToolOpensAndClosesPaths();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -383,6 +384,43 @@ void TestPathOperations::heartUnionTextMinusCircle()
           common, unionArea, cut, got);
     if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
         canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/heart_text_circle.png"));
+}
+
+void TestPathOperations::nodeToolOpensAndClosesPaths()
+{
+    QTest::keyClick(m_window, Qt::Key_E);
+    drag(at({0.0, -0.3}), at({0.6, 0.3}));
+    const doc::Scene before = saved();
+    const geometry::BezierPath ellipse = before.shapes.at(0).paths.paths.at(0);
+    const double area = targetArea(before, 0);
+    QTest::keyClick(m_window, Qt::Key_A);
+    QCOMPARE(canvas()->tool(), ui::Canvas::Tool::Nodes);
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at(ellipse.nodes[1].p));
+    const int steps = undo()->count();
+    // Shift+B opens the path at the selected node: two ends on that point, the curve unchanged.
+    QTest::keyClick(canvas(), Qt::Key_B, Qt::ShiftModifier);
+    QCOMPARE(undo()->count(), steps + 1);
+    doc::Scene s = saved();
+    const geometry::BezierPath& open = s.shapes[0].paths.paths.at(0);
+    QVERIFY(!open.closed);
+    QCOMPARE(open.nodes.size(), std::size_t(5));
+    QVERIFY(open.nodes.front().p == ellipse.nodes[1].p && open.nodes.back().p == ellipse.nodes[1].p);
+    QVERIFY(!open.nodes.front().in && open.nodes.front().out == ellipse.nodes[1].out);
+    QVERIFY(open.nodes.back().in == ellipse.nodes[1].in && !open.nodes.back().out);
+    QVERIFY(std::abs(targetArea(s, 0) - area) < 1e-9);
+    // Shift+J closes it again: the two ends become one node, the ellipse as it was (node order
+    // starting at the opened node).
+    QTest::keyClick(canvas(), Qt::Key_J, Qt::ShiftModifier);
+    QCOMPARE(undo()->count(), steps + 2);
+    s = saved();
+    const geometry::BezierPath& closed = s.shapes[0].paths.paths.at(0);
+    QVERIFY(closed.closed);
+    QCOMPARE(closed.nodes.size(), std::size_t(4));
+    for (std::size_t i = 0; i < 4; ++i)
+        QVERIFY(closed.nodes[i] == ellipse.nodes[(i + 1) % 4]);
+    undo()->undo();
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
 }
 
 QTEST_MAIN(TestPathOperations)

@@ -13,6 +13,7 @@
 #include <QObject>
 #include <QPen>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -317,9 +318,68 @@ void NodeTool::setSmooth(bool smooth)
     replace(edited, smooth ? QObject::tr("Make nodes smooth") : QObject::tr("Make nodes corners"), false);
 }
 
+void NodeTool::breakOrJoin(bool join)
+{
+    const doc::Shape* s = shape();
+    if (!s || m_nodes.empty())
+        return;
+    doc::Shape edited = *s;
+    std::set<int> paths;
+    for (const NodeRef& r : m_nodes)
+        paths.insert(r.first);
+    bool changed = false;
+    std::set<NodeRef> selected;
+    for (int pi : paths) {
+        if (pi >= static_cast<int>(edited.paths.paths.size()))
+            continue;
+        geometry::BezierPath& path = edited.paths.paths[pi];
+        auto& nodes = path.nodes;
+        if (join) {
+            // Close: the last node back to the first; ends on one point become one node.
+            if (path.closed || nodes.size() < 2)
+                continue;
+            if (nodes.size() > 2 && nodes.back().p == nodes.front().p) {
+                nodes.front().in = nodes.back().in;
+                nodes.pop_back();
+            }
+            path.closed = true;
+            changed = true;
+            continue;
+        }
+        // Open a closed path at its first selected node: the node splits in two ends on the same
+        // point (the arriving handle on the last, the leaving one on the first), the curve unchanged.
+        if (!path.closed)
+            continue;
+        const auto first = std::find_if(m_nodes.begin(), m_nodes.end(), [pi](const NodeRef& r) { return r.first == pi; });
+        const auto at = static_cast<std::ptrdiff_t>(first->second);
+        if (at >= static_cast<std::ptrdiff_t>(nodes.size()))
+            continue;
+        std::rotate(nodes.begin(), nodes.begin() + at, nodes.end());
+        geometry::PathNode end = nodes.front();
+        end.out.reset();
+        nodes.front().in.reset();
+        nodes.push_back(end);
+        path.closed = false;
+        changed = true;
+        selected.insert({pi, 0});
+        selected.insert({pi, static_cast<int>(nodes.size()) - 1});
+    }
+    if (!changed) {
+        host().say(join ? QObject::tr("Join: the selected nodes' paths are closed already")
+                        : QObject::tr("Break: select a node of a closed path to open it there"));
+        return;
+    }
+    if (!join)
+        m_nodes = selected;
+    replace(edited, join ? QObject::tr("Close path") : QObject::tr("Open path"), false);
+}
+
 bool NodeTool::wantsKey(const QKeyEvent* event) const
 {
     switch (event->key()) {
+    case Qt::Key_B:
+    case Qt::Key_J:
+        return !m_nodes.empty() && event->modifiers() == Qt::ShiftModifier;
     case Qt::Key_Delete:
     case Qt::Key_Backspace:
     case Qt::Key_S:
@@ -350,6 +410,10 @@ bool NodeTool::keyPress(QKeyEvent* event)
     case Qt::Key_Escape:
         m_nodes.clear();
         host().overlayChanged();
+        return true;
+    case Qt::Key_B:
+    case Qt::Key_J:
+        breakOrJoin(event->key() == Qt::Key_J);
         return true;
     default:
         return false;

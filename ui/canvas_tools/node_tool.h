@@ -18,7 +18,8 @@ namespace ks::ui {
 /// nodes to move them with their handles, drag a handle to bend a segment (a smooth node keeps its
 /// handles in line, Alt breaks them); double-click on a segment inserts a node exactly there (de
 /// Casteljau, the curve unchanged); Delete or Backspace removes the selected nodes; S makes them
-/// smooth, C makes them corners; Escape clears the node selection, then goes back to Select. A
+/// smooth, C makes them corners; Shift+B opens a closed path at the selected node, Shift+J closes
+/// an open one (Inkscape's Break and Join); Escape clears the node selection, then goes back to Select. A
 /// click on another shape selects it. Every gesture is one undo step.
 class NodeTool : public CanvasTool
 {
@@ -48,6 +49,9 @@ private:
     void replace(const doc::Shape& edited, const QString& text, bool gesture);
     void removeSelected();
     void setSmooth(bool smooth);
+    /// Shift+B opens (breaks) each closed path at its first selected node, the curve unchanged;
+    /// Shift+J closes (joins) the open paths of the selected nodes, merging ends on one point.
+    void breakOrJoin(bool join);
 
     std::set<NodeRef> m_nodes;
     Drag m_drag = Drag::None;
