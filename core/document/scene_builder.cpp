@@ -695,6 +695,32 @@ geometry::BezierShape outlineOf(const Scene& scene, std::size_t shapeIndex, cons
             throw DocumentError(groupPathOf(p, shape_fields::text.info), QString::fromStdString(e.what()));
         }
     }
+    case ShapeOrigin::Svg: {
+        const QString p = shapePath(shapeIndex);
+        importers::SvgDef def;
+        if (s.asset.embedded())
+            def.data = s.asset.data;
+        else
+            def.file = resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::svgFile.info));
+        def.outlineStrokes = s.outlineStrokes;
+        def.minOpacity = s.svgMinOpacity;
+        try {
+            // Each element under its own fill rule, united: an element that overlaps no other
+            // keeps its curves (booleanOf), the rest are their exact union's corner paths.
+            const importers::SvgAreas areas = importers::svgAreas(def);
+            std::vector<geometry::BezierShape> elements;
+            for (const QPainterPath& path : areas.paths) {
+                geometry::BezierShape element = importers::bezierShapeOf(path, areas.yFlip);
+                if (!element.paths.empty())
+                    elements.push_back(std::move(element));
+            }
+            return geometry::mapped(geometry::booleanOf(geometry::BooleanOp::Union, elements), m);
+        } catch (const importers::ImportError& e) {
+            throw DocumentError(groupPathOf(p, shape_fields::svgFile.info), QString::fromStdString(e.what()));
+        } catch (const geometry::ShapeError& e) {
+            throw DocumentError(groupPathOf(p, shape_fields::svgFile.info), QString::fromStdString(e.what()));
+        }
+    }
     default:
         return geometry::pathsFrom(resolved.shape);
     }

@@ -22,9 +22,9 @@ namespace {
 class RecordingEngine : public QPaintEngine
 {
 public:
-    RecordingEngine(bool outlineStrokes, double tolerance, double minOpacity)
+    RecordingEngine(bool outlineStrokes, double tolerance, double minOpacity, bool keepCurves = false)
         : QPaintEngine(QPaintEngine::AllFeatures), m_outlineStrokes(outlineStrokes), m_tolerance(tolerance),
-          m_minOpacity(minOpacity)
+          m_minOpacity(minOpacity), m_keepCurves(keepCurves)
     {}
 
     bool begin(QPaintDevice*) override { return true; }
@@ -122,8 +122,9 @@ private:
         }
         if (fills) {
             ++m_filled;
-            QPainterPath local = flattenedPath(path, m_tolerance / scaleOf(t), m_budget);
-            m_areas.push_back(t.map(local));
+            // Curves kept (Object to Path) are mapped as they are: an affine map of a cubic is the
+            // cubic of the mapped control points.
+            m_areas.push_back(m_keepCurves ? t.map(path) : t.map(flattenedPath(path, m_tolerance / scaleOf(t), m_budget)));
         } else if (strokes) {
             ++m_stroked;
         }
@@ -149,6 +150,7 @@ private:
     bool m_outlineStrokes;
     double m_tolerance;
     double m_minOpacity;
+    bool m_keepCurves;
     int m_translucent = 0;
     SegmentBudget m_budget; // for all of the file's paths together
     std::string m_error;
@@ -161,8 +163,8 @@ private:
 class RecordingDevice : public QPaintDevice
 {
 public:
-    RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance, double minOpacity)
-        : m_size(size), m_engine(outlineStrokes, tolerance, minOpacity)
+    RecordingDevice(QSizeF size, bool outlineStrokes, double tolerance, double minOpacity, bool keepCurves = false)
+        : m_size(size), m_engine(outlineStrokes, tolerance, minOpacity, keepCurves)
     {}
     QPaintEngine* paintEngine() const override { return &m_engine; }
     RecordingEngine& engine() { return m_engine; }
@@ -287,6 +289,32 @@ SvgImport svgImport(const SvgDef& def)
 geometry::Shape svgShape(const SvgDef& def)
 {
     return svgImport(def).shape;
+}
+
+SvgAreas svgAreas(const SvgDef& def)
+{
+    if (!(def.minOpacity >= 0.0 && def.minOpacity <= 1.0) || !(def.flattenTolerance > 0.0) ||
+        !std::isfinite(def.flattenTolerance)) {
+        svgImport(def); // refuses the parameters with its own message
+        return {};
+    }
+    const SvgDocument doc = openSvg(def);
+    QSvgRenderer& renderer = *doc.renderer;
+    const QRectF viewBox = doc.viewBox;
+    RecordingDevice device(viewBox.size(), def.outlineStrokes, def.flattenTolerance, def.minOpacity, true);
+    {
+        QPainter painter(&device);
+        renderer.setViewBox(viewBox);
+        renderer.render(&painter, viewBox);
+    }
+    if (!device.engine().error().empty())
+        throw ImportError(doc.name + ": " + device.engine().error());
+    SvgAreas areas;
+    areas.paths = device.engine().takeAreas();
+    areas.yFlip = viewBox.top() + viewBox.bottom();
+    if (areas.paths.empty())
+        throw ImportError(doc.name + ": no fillable area");
+    return areas;
 }
 
 } // namespace ks::importers

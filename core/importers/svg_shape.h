@@ -3,8 +3,11 @@
 #include "geometry/shape.h"
 
 #include <QByteArray>
+#include <QPainterPath>
 #include <QString>
 #include <QStringList>
+
+#include <vector>
 
 namespace ks::importers {
 
@@ -41,5 +44,16 @@ SvgImport svgImport(const SvgDef& def);
 
 /// svgImport(def).shape.
 geometry::Shape svgShape(const SvgDef& def);
+
+/// What svgImport() fills, element by element, with the curves kept (Path > Object to Path): each
+/// filled element's path under its own fill rule and each outlined stroke, in viewBox units with y
+/// down as QtSvg draws them; (x, y) -> (x, yFlip - y) turns them into svgImport()'s frame. Not
+/// clipped to the viewBox. Throws ImportError as svgImport() does.
+struct SvgAreas
+{
+    std::vector<QPainterPath> paths;
+    double yFlip = 0.0;
+};
+SvgAreas svgAreas(const SvgDef& def);
 
 } // namespace ks::importers

@@ -39,6 +39,7 @@ private slots:
     void shiftClickRightClickDifference();
     void groupMove();
     void textObjectToPath();
+    void svgObjectToPath();
     void heartUnionTextMinusCircle();
     void nodeToolOpensAndClosesPaths();
 
@@ -302,6 +303,29 @@ void TestPathOperations::textObjectToPath()
           std::abs(area - textArea) / textArea, nodes);
     undo()->undo();
     QCOMPARE(saved().shapes, before.shapes);
+}
+
+void TestPathOperations::svgObjectToPath()
+{
+    // Groups with transforms, both fill rules, <use> of a circle, an outlined stroke.
+    const QString file = qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/groups_evenodd.svg");
+    const auto id = canvas()->importFile(doc::ShapeOrigin::Svg, file);
+    QVERIFY(id);
+    const doc::Scene before = saved();
+    const double svgArea = targetArea(before, 0);
+    clickContextMenu({0.0, 0.0}, "actionObjectToPath");
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes.size(), std::size_t(1));
+    QCOMPARE(s.shapes[0].origin, doc::ShapeOrigin::Drawn);
+    QCOMPARE(s.shapes[0].id, *id);
+    // The disk overlaps nothing: it comes through as its four arcs.
+    int curved = 0;
+    for (const auto& p : s.shapes[0].paths.paths)
+        curved += std::any_of(p.nodes.begin(), p.nodes.end(), [](const geometry::PathNode& n) { return n.in || n.out; });
+    QCOMPARE(curved, 1);
+    const double area = targetArea(s, 0);
+    QVERIFY2(std::abs(area - svgArea) / svgArea < 0.005, qPrintable(QStringLiteral("%1 vs %2").arg(area).arg(svgArea)));
+    qInfo("SVG Object to Path: target %.6f, paths %.6f, relative %.2e", svgArea, area, std::abs(area - svgArea) / svgArea);
 }
 
 void TestPathOperations::heartUnionTextMinusCircle()
