@@ -56,6 +56,14 @@ const QHash<QString, QString>& helpTexts()
         add("actionPathDifference", QObject::tr("Cuts the other selected shapes out of the first one selected"));
         add("actionPathIntersection", QObject::tr("Keeps only the area all the selected shapes cover"));
         add("actionPathExclusion", QObject::tr("Keeps the area an odd number of the selected shapes cover"));
+        add("actionAlignLeft", QObject::tr("Moves the selected shapes so their left edges line up with the selection's"));
+        add("actionAlignCentre", QObject::tr("Moves the selected shapes so their centres line up on a vertical line"));
+        add("actionAlignRight", QObject::tr("Moves the selected shapes so their right edges line up with the selection's"));
+        add("actionAlignTop", QObject::tr("Moves the selected shapes so their top edges line up with the selection's"));
+        add("actionAlignMiddle", QObject::tr("Moves the selected shapes so their centres line up on a horizontal line"));
+        add("actionAlignBottom", QObject::tr("Moves the selected shapes so their bottom edges line up with the selection's"));
+        add("actionDistributeHorizontally", QObject::tr("Spaces the selected shapes' centres evenly from left to right"));
+        add("actionDistributeVertically", QObject::tr("Spaces the selected shapes' centres evenly from bottom to top"));
         add("actionObjectToPath", QObject::tr("Makes a text or SVG shape a drawn shape whose outline you can edit node by node"));
         add("actionObstacleFromShape", QObject::tr("Adds an obstacle with the selected shape's outline"));
         // Add

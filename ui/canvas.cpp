@@ -1680,6 +1680,49 @@ void Canvas::createPathActions()
     m_pathActions.push_back(separator);
     connect(make("actionObjectToPath", tr("&Object to Path"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C)),
             &QAction::triggered, this, [this] { convertSelectedToPaths(); });
+
+    const auto align = [this](const char* name, const QString& text, Alignment how) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        connect(a, &QAction::triggered, this, [this, how] { alignSelected(how); });
+        m_alignActions.push_back(a);
+    };
+    align("actionAlignLeft", tr("Align &Left Edges"), Alignment::Left);
+    align("actionAlignCentre", tr("Align &Centres Horizontally"), Alignment::Centre);
+    align("actionAlignRight", tr("Align &Right Edges"), Alignment::Right);
+    align("actionAlignTop", tr("Align &Top Edges"), Alignment::Top);
+    align("actionAlignMiddle", tr("Align Centres &Vertically"), Alignment::Middle);
+    align("actionAlignBottom", tr("Align &Bottom Edges"), Alignment::Bottom);
+    align("actionDistributeHorizontally", tr("Distribute &Horizontally"), Alignment::DistributeHorizontally);
+    align("actionDistributeVertically", tr("Distribute V&ertically"), Alignment::DistributeVertically);
+}
+
+bool Canvas::alignSelected(Alignment how)
+{
+    std::vector<std::pair<std::uint32_t, QRectF>> boxes;
+    for (std::uint32_t id : m_picked.ids())
+        boxes.emplace_back(id, m_paths.value(id).boundingRect());
+    const auto moves = alignmentMoves(boxes, how);
+    if (moves.empty()) {
+        emit message(m_picked.size() < 2 ? tr("Select two or more shapes to align (three to distribute).")
+                                         : tr("Nothing to move: the shapes are lined up already."));
+        return false;
+    }
+    auto* macro = new QUndoCommand(tr("Align shapes"));
+    try {
+        for (const auto& [id, d] : moves) {
+            const doc::Shape* shape = m_document->scene().findShape(id);
+            new doc::SetField(m_document, doc::ItemKind::Shape, id, doc::shape_fields::offset.info,
+                              doc::Components{shape->placement.offsetX + d.x(), shape->placement.offsetY + d.y(), 0.0, 0.0},
+                              0, macro);
+        }
+    } catch (const doc::DocumentError& e) {
+        delete macro;
+        emit editRejected(QString::fromStdString(e.what()));
+        return false;
+    }
+    push(macro);
+    return true;
 }
 
 bool Canvas::combineSelected(geometry::BooleanOp op)
@@ -1718,6 +1761,8 @@ void Canvas::contextMenuEvent(QContextMenuEvent* event)
     m_contextMenu = new QMenu(this);
     m_contextMenu->setAttribute(Qt::WA_DeleteOnClose);
     m_contextMenu->addActions(m_pathActions);
+    m_contextMenu->addSeparator();
+    m_contextMenu->addMenu(tr("&Align and Distribute"))->addActions(m_alignActions);
     m_contextMenu->popup(event->globalPos());
     event->accept();
 }

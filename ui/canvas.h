@@ -5,6 +5,7 @@
 #include "document/fields/field.h"
 #include "document/scene.h"
 #include "canvas_tools/canvas_tool.h"
+#include "canvas_tools/shape_alignment.h"
 #include "canvas_tools/shape_selection.h"
 #include "geometry/path_booleans.h"
 #include "undo_gesture.h"
@@ -108,6 +109,10 @@ public:
     /// The Path menu's actions (Union, Difference, Intersection, Exclusion, Object to Path), also
     /// the right-click menu's; the window puts them in its menu bar.
     QList<QAction*> pathActions() const { return m_pathActions; }
+    /// Align and distribute the selected shapes (a submenu of Path and of the right-click menu).
+    QList<QAction*> alignActions() const { return m_alignActions; }
+    /// Lines the selected shapes up (or spaces them evenly), one undo step; false when nothing moves.
+    bool alignSelected(Alignment how);
     /// The right-click menu while it is open (tests click its actions), else nullptr.
     QMenu* contextMenu() const { return m_contextMenu; }
     /// Path > Union / Difference / ... on the selected shapes, one undo step; false (editRejected)
@@ -253,6 +258,7 @@ private:
     /// The placements of the selected shapes at a scale/rotate handle's press.
     std::vector<std::pair<std::uint32_t, doc::Placement>> m_pressPlacements;
     QList<QAction*> m_pathActions;
+    QList<QAction*> m_alignActions;
     QPointer<QMenu> m_contextMenu;
     QHash<std::uint32_t, QPainterPath> m_paths; // placed outline of each shape, scene units
 

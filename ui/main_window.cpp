@@ -651,6 +651,10 @@ void MainWindow::createMenus()
     QMenu* pathMenu = menuBar()->addMenu(tr("Pat&h"));
     pathMenu->setObjectName(QStringLiteral("menuPath"));
     pathMenu->addActions(m_canvas->pathActions());
+    pathMenu->addSeparator();
+    QMenu* alignMenu = pathMenu->addMenu(tr("&Align and Distribute"));
+    alignMenu->setObjectName(QStringLiteral("menuAlign"));
+    alignMenu->addActions(m_canvas->alignActions());
     addActions(m_canvas->pathActions()); // window-wide shortcuts even when the menu bar is hidden
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));

@@ -25,6 +25,7 @@ add_library(keyswarm_ui STATIC
     canvas_tools/node_tool.h canvas_tools/node_tool.cpp
     canvas_tools/shape_selection.h canvas_tools/shape_selection.cpp
     canvas_tools/path_operations.h canvas_tools/path_operations.cpp
+    canvas_tools/shape_alignment.h canvas_tools/shape_alignment.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp

@@ -42,6 +42,7 @@ private slots:
     void svgObjectToPath();
     void heartUnionTextMinusCircle();
     void nodeToolOpensAndClosesPaths();
+    void alignAndDistribute();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -159,12 +160,13 @@ doc::Scene TestPathOperations::saved()
 
 namespace {
 
-/// The corners of a saved rectangle (a drawn shape of one four-corner path, placed as drawn).
+/// The corners of a saved rectangle (a drawn shape of one four-corner path), placed.
 QRectF rectOf(const doc::Shape& shape)
 {
     QRectF r;
+    const double k = shape.placement.scale; // unrotated here
     for (const auto& n : shape.paths.paths.at(0).nodes)
-        r = r.united(QRectF(QPointF(n.p.x(), n.p.y()), QSizeF(1e-12, 1e-12)));
+        r = r.united(QRectF(QPointF(k * n.p.x(), k * n.p.y()), QSizeF(1e-12, 1e-12)));
     return r.translated(shape.placement.offsetX, shape.placement.offsetY);
 }
 
@@ -264,6 +266,24 @@ void TestPathOperations::groupMove()
     QCOMPARE(s.shapes[0].placement.offsetX - before.shapes[0].placement.offsetX,
              s.shapes[1].placement.offsetX - before.shapes[1].placement.offsetX);
     QCOMPARE(canvas()->selectedShapes().size(), std::size_t(2));
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
+
+    // The scale handle of the two scales both about the selection's centre, one step; the
+    // rotate handle turns both about it.
+    const auto corner = canvas()->handlePosition(ui::Canvas::Handle::ScaleTopRight);
+    QVERIFY(corner);
+    const QPointF centre(0.3, 0.0); // the middle of the two rectangles' bounds
+    const QPointF to = centre + 1.5 * (*corner - centre);
+    drag(canvas()->toWidget(*corner), canvas()->toWidget(to));
+    QCOMPARE(undo()->count(), steps + 1);
+    const doc::Scene scaled = saved();
+    const double k = scaled.shapes[0].placement.scale;
+    QVERIFY2(std::abs(k - 1.5) < 0.03, qPrintable(QString::number(k)));
+    QCOMPARE(scaled.shapes[1].placement.scale, k);
+    // Each shape's own offset scaled about the common centre: the gap between them grew by k too.
+    const QRectF a = rectOf(scaled.shapes[0]), b = rectOf(scaled.shapes[1]);
+    QVERIFY(std::abs(b.left() - a.left() - k * 0.4) < 1e-2);
     undo()->undo();
     QCOMPARE(saved().shapes, before.shapes);
 }
@@ -445,6 +465,50 @@ void TestPathOperations::nodeToolOpensAndClosesPaths()
     undo()->undo();
     undo()->undo();
     QCOMPARE(saved().shapes, before.shapes);
+}
+
+void TestPathOperations::alignAndDistribute()
+{
+    drawRectangle({0.0, -0.3}, {0.2, -0.2});
+    drawRectangle({0.3, 0.0}, {0.6, 0.2});
+    drawRectangle({0.9, -0.1}, {1.0, 0.3});
+    canvas()->selectShape(std::nullopt);
+    drag(at({-0.1, 0.5}), at({1.1, -0.45}));
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(3));
+    const doc::Scene before = saved();
+    const int steps = undo()->count();
+
+    // Path > Align and Distribute > Align Left Edges, clicked through the menus.
+    QMenuBar* bar = m_window->menuBar();
+    auto* path = m_window->findChild<QMenu*>(QStringLiteral("menuPath"));
+    auto* align = m_window->findChild<QMenu*>(QStringLiteral("menuAlign"));
+    QVERIFY(path && align);
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(path->menuAction()).center());
+    QTRY_VERIFY(path->isVisible());
+    QTest::mouseClick(path, Qt::LeftButton, {}, path->actionGeometry(align->menuAction()).center());
+    QTRY_VERIFY(align->isVisible());
+    QAction* left = m_window->action(QStringLiteral("actionAlignLeft"));
+    QTest::mouseClick(align, Qt::LeftButton, {}, align->actionGeometry(left).center());
+    QTRY_VERIFY(!align->isVisible());
+    QCOMPARE(undo()->count(), steps + 1);
+    doc::Scene s = saved();
+    for (std::size_t i = 0; i < 3; ++i)
+        QVERIFY(std::abs(rectOf(s.shapes[i]).left() - rectOf(before.shapes[0]).left()) < 1e-9);
+    undo()->undo();
+
+    // Distribute horizontally: equal steps between centres, the outer two stay.
+    QCOMPARE(canvas()->selectedShapes().size(), std::size_t(3));
+    canvas()->alignSelected(ui::Alignment::DistributeHorizontally);
+    s = saved();
+    const double c0 = rectOf(s.shapes[0]).center().x(), c1 = rectOf(s.shapes[1]).center().x(),
+                 c2 = rectOf(s.shapes[2]).center().x();
+    QVERIFY(std::abs((c1 - c0) - (c2 - c1)) < 1e-9);
+    QCOMPARE(c0, rectOf(before.shapes[0]).center().x());
+    // Top edges: the highest one's.
+    canvas()->alignSelected(ui::Alignment::Top);
+    s = saved();
+    for (std::size_t i = 0; i < 3; ++i)
+        QVERIFY(std::abs(rectOf(s.shapes[i]).bottom() - rectOf(before.shapes[2]).bottom()) < 1e-9);
 }
 
 QTEST_MAIN(TestPathOperations)
