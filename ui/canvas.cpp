@@ -1750,6 +1750,11 @@ bool Canvas::convertSelectedToPaths()
     return true;
 }
 
+QMenu* Canvas::contextMenu() const
+{
+    return m_contextMenu.data();
+}
+
 void Canvas::contextMenuEvent(QContextMenuEvent* event)
 {
     // A right-click on a shape outside the selection picks it first, as in vector editors.

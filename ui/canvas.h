@@ -114,7 +114,7 @@ public:
     /// Lines the selected shapes up (or spaces them evenly), one undo step; false when nothing moves.
     bool alignSelected(Alignment how);
     /// The right-click menu while it is open (tests click its actions), else nullptr.
-    QMenu* contextMenu() const { return m_contextMenu; }
+    QMenu* contextMenu() const;
     /// Path > Union / Difference / ... on the selected shapes, one undo step; false (editRejected)
     /// when it cannot apply.
     bool combineSelected(geometry::BooleanOp op);

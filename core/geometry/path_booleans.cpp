@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <iterator>
+#include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -55,6 +57,70 @@ PolygonSet setOf(const Shape& shape)
 }
 
 using PointKey = std::pair<double, double>;
+
+/// Where a flattened point of an operand lies: curved segment `segment` of path `path` of operand
+/// `operand`, point `index` of its flattening (0: the segment's first node).
+struct PieceRef
+{
+    std::size_t operand = 0;
+    std::size_t path = 0;
+    int segment = 0;
+};
+
+/// The flattened points of one curved segment, both nodes included, and its control points.
+struct FlatSegment
+{
+    std::vector<Point> points;
+    CubicSegment cubic;
+};
+
+/// A ring of the result as a path: where a run of its vertices is exactly one whole curved segment
+/// of an operand (its first node, its flattened points in order, its last node; either direction),
+/// the run becomes that segment's two nodes with its handles; every other vertex is a corner node.
+BezierPath curvesOf(const Ring& ring, const std::map<PointKey, std::vector<PieceRef>>& starts,
+                    const std::vector<std::vector<std::vector<FlatSegment>>>& segments)
+{
+    const std::size_t m = ring.points.size();
+    std::vector<bool> interior(m, false);
+    std::vector<std::optional<Point>> in(m), out(m);
+    const auto key = [&](std::size_t i) { return PointKey{ring.points[i % m].x(), ring.points[i % m].y()}; };
+    for (std::size_t i = 0; i < m; ++i) {
+        const auto found = starts.find(key(i));
+        if (found == starts.end())
+            continue;
+        for (const PieceRef& ref : found->second) {
+            const FlatSegment& f = segments[ref.operand][ref.path][static_cast<std::size_t>(ref.segment)];
+            const std::size_t n = f.points.size() - 1; // vertices the run spans after its start
+            if (n >= m || interior[i] || out[i])
+                continue;
+            // Forward from the first node, or backward from the last one (f's end at i).
+            for (const bool forward : {true, false}) {
+                bool same = true;
+                for (std::size_t t = 0; t <= n && same; ++t) {
+                    const Point& want = forward ? f.points[t] : f.points[n - t];
+                    same = key(i + t) == PointKey{want.x(), want.y()};
+                }
+                bool free = same;
+                for (std::size_t t = 1; t < n && free; ++t)
+                    free = !interior[(i + t) % m];
+                if (!free || in[(i + n) % m])
+                    continue;
+                for (std::size_t t = 1; t < n; ++t)
+                    interior[(i + t) % m] = true;
+                out[i] = forward ? f.cubic.p1 : f.cubic.p2;
+                in[(i + n) % m] = forward ? f.cubic.p2 : f.cubic.p1;
+                break;
+            }
+            if (out[i])
+                break;
+        }
+    }
+    BezierPath path;
+    for (std::size_t i = 0; i < m; ++i)
+        if (!interior[i])
+            path.nodes.push_back(PathNode{ring.points[i], in[i], out[i]});
+    return path;
+}
 
 } // namespace
 
@@ -166,13 +232,33 @@ BezierShape booleanOf(BooleanOp op, const std::vector<BezierShape>& operands)
             }
         }
     }
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-        if (matched[r])
-            continue;
-        BezierPath& path = out.paths[r];
-        for (const Point& p : rings[r]->points)
-            path.nodes.push_back(PathNode{p, {}, {}});
+    // The other rings keep every curved segment that comes through whole (cut only at its nodes):
+    // runs of their vertices that are a segment's flattening from node to node.
+    std::map<PointKey, std::vector<PieceRef>> starts;
+    std::vector<std::vector<std::vector<FlatSegment>>> segments(operands.size());
+    for (std::size_t o = 0; o < operands.size(); ++o) {
+        const double tolerance = flatnessFor(operands[o]);
+        segments[o].resize(operands[o].paths.size());
+        for (std::size_t j = 0; j < operands[o].paths.size(); ++j) {
+            const BezierPath& path = operands[o].paths[j];
+            for (int i = 0, n = segmentCount(path); i < n; ++i) {
+                BezierPath one;
+                one.closed = false;
+                const CubicSegment cubic = segment(path, i);
+                one.nodes = {PathNode{cubic.p0, {}, cubic.p1}, PathNode{cubic.p3, cubic.p2, {}}};
+                FlatSegment f{cubic.straight ? std::vector<Point>{} : flatten(one, tolerance), cubic};
+                if (!cubic.straight) {
+                    const PieceRef ref{o, j, static_cast<int>(segments[o][j].size())};
+                    starts[{cubic.p0.x(), cubic.p0.y()}].push_back(ref);
+                    starts[{cubic.p3.x(), cubic.p3.y()}].push_back(ref);
+                }
+                segments[o][j].push_back(std::move(f));
+            }
+        }
     }
+    for (std::size_t r = 0; r < rings.size(); ++r)
+        if (!matched[r])
+            out.paths[r] = curvesOf(*rings[r], starts, segments);
     return out;
 }
 

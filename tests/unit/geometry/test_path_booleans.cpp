@@ -123,11 +123,20 @@ private slots:
         const BezierShape small = circle({1.5, 0.0}, 0.7);
         for (BooleanOp op : {BooleanOp::Union, BooleanOp::Difference, BooleanOp::Intersection, BooleanOp::Exclusion}) {
             const std::vector<BezierShape> operands{disk, box, small};
-            const double ours = areaOf(booleanOf(op, operands));
+            // The exact result (polygons) against CGAL's own area of the same sets.
+            std::vector<Shape> fills;
+            for (const BezierShape& b : operands)
+                fills.push_back(fillOf(b));
+            const double exact = area(booleanFill(op, fills));
             const double cgal = cgalArea(op, operands);
-            QVERIFY2(std::abs(ours - cgal) <= 1e-9 * std::abs(cgal),
-                     qPrintable(QStringLiteral("op %1: %2 vs CGAL %3").arg(int(op)).arg(ours, 0, 'g', 17).arg(cgal, 0, 'g', 17)));
-            QVERIFY(ours > 0.1);
+            QVERIFY2(std::abs(exact - cgal) <= 1e-9 * std::abs(cgal),
+                     qPrintable(QStringLiteral("op %1: %2 vs CGAL %3").arg(int(op)).arg(exact, 0, 'g', 17).arg(cgal, 0, 'g', 17)));
+            QVERIFY(exact > 0.1);
+            // The drawn result keeps the arcs that come through whole and is flattened again for
+            // its target, at its own tolerance: the same area to the flattening's 1e-4.
+            const double drawn = areaOf(booleanOf(op, operands));
+            QVERIFY2(std::abs(drawn - cgal) <= 1e-3 * std::abs(cgal),
+                     qPrintable(QStringLiteral("op %1: drawn %2 vs CGAL %3").arg(int(op)).arg(drawn).arg(cgal)));
         }
     }
 
@@ -158,10 +167,16 @@ private slots:
         QCOMPARE(curvedPaths(u), 2);
         for (const BezierPath& p : u.paths)
             QVERIFY(p == a.paths[0] || p == b.paths[0] || p.nodes.size() == 4);
-        // Overlapping ones do not: the union's boundary is a corner path through the crossings.
+        // Overlapping ones keep the arcs that are not cut: of each circle's four quarter arcs the
+        // three away from the other circle; the cut ones are corner nodes along the flattening.
         const BezierShape v = booleanOf(BooleanOp::Union, {a, circle({0.5, 0.0}, 0.5)});
         QCOMPARE(v.paths.size(), std::size_t(1));
-        QCOMPARE(curvedPaths(v), 0);
+        int withHandles = 0;
+        for (const PathNode& n : v.paths[0].nodes)
+            withHandles += n.in || n.out;
+        // Quarter arcs whole: circle a's at x <= 0 (two) and circle b's at x >= 0.5 (two), both
+        // ends of each with a handle: 3 nodes per pair of arcs, 6 in all.
+        QCOMPARE(withHandles, 6);
         // Two circles of radius r = 0.5 at distance d = 0.5 overlap by 2 r^2 acos(d / 2r) - d/2 sqrt(4r^2 - d^2).
         const double lens = 2.0 * 0.25 * std::acos(0.5) - 0.25 * std::sqrt(1.0 - 0.25);
         const double want = 2.0 * std::numbers::pi * 0.25 - lens;
