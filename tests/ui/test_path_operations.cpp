@@ -15,6 +15,7 @@
 #include "main_window.h"
 #include "playback_controller.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
@@ -40,6 +41,7 @@ private slots:
     void groupMove();
     void textObjectToPath();
     void svgObjectToPath();
+    void overlappingSvgObjectToPath();
     void heartUnionTextMinusCircle();
     void nodeToolOpensAndClosesPaths();
     void alignAndDistribute();
@@ -346,6 +348,29 @@ void TestPathOperations::svgObjectToPath()
     const double area = targetArea(s, 0);
     QVERIFY2(std::abs(area - svgArea) / svgArea < 0.005, qPrintable(QStringLiteral("%1 vs %2").arg(area).arg(svgArea)));
     qInfo("SVG Object to Path: target %.6f, paths %.6f, relative %.2e", svgArea, area, std::abs(area - svgArea) / svgArea);
+}
+
+void TestPathOperations::overlappingSvgObjectToPath()
+{
+    // 64 overlapping, self-crossing filled cubic paths (issue 26's stand-in for the scorpion).
+    const QString file =
+        qEnvironmentVariable("KEYSWARM_SOURCE_DIR") + QStringLiteral("/tests/data/overlapping_blobs.svg");
+    QVERIFY(canvas()->importFile(doc::ShapeOrigin::Svg, file));
+    const doc::Scene before = saved();
+    const double svgArea = targetArea(before, 0);
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY(canvas()->convertSelectedToPaths());
+    const qint64 ms = timer.elapsed();
+    const doc::Scene s = saved();
+    QCOMPARE(s.shapes[0].origin, doc::ShapeOrigin::Drawn);
+    const double area = targetArea(s, 0);
+    QVERIFY2(std::abs(area - svgArea) / svgArea < 0.005, qPrintable(QStringLiteral("%1 vs %2").arg(area).arg(svgArea)));
+    std::size_t nodes = 0;
+    for (const auto& p : s.shapes[0].paths.paths)
+        nodes += p.nodes.size();
+    qInfo("overlapping SVG Object to Path: %lld ms, %zu paths, %zu nodes, area %.6f vs %.6f", ms,
+          s.shapes[0].paths.paths.size(), nodes, area, svgArea);
 }
 
 void TestPathOperations::heartUnionTextMinusCircle()
