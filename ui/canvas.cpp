@@ -1047,16 +1047,15 @@ void Canvas::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Delete:
     case Qt::Key_Backspace: {
         if (m_picked.several()) {
-            auto* macro = new QUndoCommand(tr("Remove shapes"));
+            auto macro = std::make_unique<doc::CommandList>(tr("Remove shapes"));
             try {
                 for (std::uint32_t id : m_picked.ids())
-                    new doc::RemoveItem(m_document, doc::ItemKind::Shape, id, macro);
+                    macro->add(std::make_unique<doc::RemoveItem>(m_document, doc::ItemKind::Shape, id));
             } catch (const doc::DocumentError& e) {
-                delete macro;
                 emit editRejected(QString::fromStdString(e.what()));
                 return;
             }
-            push(macro);
+            push(macro.release());
             return;
         }
         if (m_other) {
@@ -1708,20 +1707,19 @@ bool Canvas::alignSelected(Alignment how)
                                          : tr("Nothing to move: the shapes are lined up already."));
         return false;
     }
-    auto* macro = new QUndoCommand(tr("Align shapes"));
+    auto macro = std::make_unique<doc::CommandList>(tr("Align shapes"));
     try {
         for (const auto& [id, d] : moves) {
             const doc::Shape* shape = m_document->scene().findShape(id);
-            new doc::SetField(m_document, doc::ItemKind::Shape, id, doc::shape_fields::offset.info,
-                              doc::Components{shape->placement.offsetX + d.x(), shape->placement.offsetY + d.y(), 0.0, 0.0},
-                              0, macro);
+            macro->add(std::make_unique<doc::SetField>(
+                m_document, doc::ItemKind::Shape, id, doc::shape_fields::offset.info,
+                doc::Components{shape->placement.offsetX + d.x(), shape->placement.offsetY + d.y(), 0.0, 0.0}));
         }
     } catch (const doc::DocumentError& e) {
-        delete macro;
         emit editRejected(QString::fromStdString(e.what()));
         return false;
     }
-    push(macro);
+    push(macro.release());
     return true;
 }
 

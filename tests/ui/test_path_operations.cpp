@@ -19,6 +19,7 @@
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -45,6 +46,7 @@ private slots:
     void heartUnionTextMinusCircle();
     void nodeToolOpensAndClosesPaths();
     void alignAndDistribute();
+    void refusals();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -534,6 +536,44 @@ void TestPathOperations::alignAndDistribute()
     s = saved();
     for (std::size_t i = 0; i < 3; ++i)
         QVERIFY(std::abs(rectOf(s.shapes[i]).bottom() - rectOf(before.shapes[2]).bottom()) < 1e-9);
+}
+
+void TestPathOperations::refusals()
+{
+    drawRectangle({0.0, -0.3}, {0.5, 0.2});
+    drawRectangle({0.3, -0.1}, {0.8, 0.4});
+    QSignalSpy rejected(canvas(), &ui::Canvas::editRejected);
+    // One shape: a union needs two.
+    QVERIFY(!canvas()->combineSelected(geometry::BooleanOp::Union));
+    QCOMPARE(rejected.size(), 1);
+    QVERIFY(rejected.last().at(0).toString().contains(QStringLiteral("two or more")));
+    // A shape a source still emits from cannot be combined away; nothing changes.
+    canvas()->selectShape(scene().shapes[1].id);
+    QTest::keyClick(m_window, Qt::Key_Escape);
+    QVERIFY(canvas()->addSourceFromSelectedShape());
+    canvas()->selectShapes({scene().shapes[0].id, scene().shapes[1].id});
+    const doc::Scene before = saved();
+    const int steps = undo()->count();
+    QVERIFY(!canvas()->combineSelected(geometry::BooleanOp::Union));
+    QCOMPARE(rejected.size(), 2);
+    QVERIFY2(rejected.last().at(0).toString().contains(QStringLiteral("used by")),
+             qPrintable(rejected.last().at(0).toString()));
+    QCOMPARE(undo()->count(), steps);
+    QCOMPARE(saved().shapes, before.shapes);
+    // Delete with both selected: refused as a whole, neither removed.
+    canvas()->setFocus();
+    QTest::keyClick(canvas(), Qt::Key_Delete);
+    QCOMPARE(rejected.size(), 3);
+    QCOMPARE(undo()->count(), steps);
+    QCOMPARE(saved().shapes, before.shapes);
+    // Disjoint shapes have no intersection: refused, not an empty shape.
+    drawRectangle({0.0, 0.6}, {0.1, 0.7});
+    canvas()->selectShapes({scene().shapes[0].id, scene().shapes[2].id});
+    QVERIFY(!canvas()->combineSelected(geometry::BooleanOp::Intersection));
+    QVERIFY(rejected.last().at(0).toString().contains(QStringLiteral("nothing")));
+    // Object to Path on a drawn shape: it is a path already.
+    QVERIFY(!canvas()->convertSelectedToPaths());
+    QCOMPARE(undo()->count(), steps + 1); // only the third rectangle
 }
 
 QTEST_MAIN(TestPathOperations)

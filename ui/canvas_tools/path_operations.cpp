@@ -83,7 +83,7 @@ QUndoCommand* objectToPathCommand(doc::Document* document, const QDir& assetDir,
                                   const std::vector<std::uint32_t>& shapes)
 {
     const doc::Scene& scene = document->scene();
-    auto macro = std::make_unique<QUndoCommand>(tr("Object to Path"));
+    auto macro = std::make_unique<doc::CommandList>(tr("Object to Path"));
     for (std::uint32_t id : shapes) {
         const std::size_t i = indexOf(scene, id);
         const doc::Shape& shape = scene.shapes[i];
@@ -93,10 +93,10 @@ QUndoCommand* objectToPathCommand(doc::Document* document, const QDir& assetDir,
             throw doc::DocumentError(QString(), tr("Object to Path: \u201c%1\u201d is a %2; only text and SVG shapes have outlines to edit")
                                                     .arg(QString::fromStdString(shape.name),
                                                          shape.origin == doc::ShapeOrigin::Mesh ? tr("mesh") : tr("image")));
-        new doc::ReplaceItem(document, drawnFrom(shape, doc::outlineOf(scene, i, assetDir)), tr("Object to Path"), 0,
-                             macro.get());
+        macro->add(std::make_unique<doc::ReplaceItem>(document, drawnFrom(shape, doc::outlineOf(scene, i, assetDir)),
+                                                      tr("Object to Path")));
     }
-    if (macro->childCount() == 0)
+    if (macro->empty())
         throw doc::DocumentError(QString(), tr("Object to Path: select a text or SVG shape (drawn shapes are paths already)"));
     return macro.release();
 }

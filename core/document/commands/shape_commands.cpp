@@ -82,7 +82,7 @@ bool MoveNode::mergeWith(const QUndoCommand* other)
 
 CombineShapes::CombineShapes(Document* document, const std::vector<std::uint32_t>& shapes, Shape result,
                              const QString& text, QUndoCommand* parent)
-    : QUndoCommand(text, parent)
+    : CommandList(text, parent)
 {
     if (shapes.empty())
         throw DocumentError(QString(), QStringLiteral("no shapes to combine"));
@@ -91,10 +91,21 @@ CombineShapes::CombineShapes(Document* document, const std::vector<std::uint32_t
         throw DocumentError(QString(), QStringLiteral("no shape %1").arg(shapes.front()));
     result.id = first->id;
     result.name = first->name;
-    // Children run in order on redo and backwards on undo (QUndoCommand's own behaviour).
-    new ReplaceItem(document, std::move(result), text, 0, this);
+    add(std::make_unique<ReplaceItem>(document, std::move(result), text));
     for (std::size_t i = 1; i < shapes.size(); ++i)
-        new RemoveItem(document, ItemKind::Shape, shapes[i], this);
+        add(std::make_unique<RemoveItem>(document, ItemKind::Shape, shapes[i]));
+}
+
+void CommandList::redo()
+{
+    for (const auto& command : m_commands)
+        command->redo();
+}
+
+void CommandList::undo()
+{
+    for (auto it = m_commands.rbegin(); it != m_commands.rend(); ++it)
+        (*it)->undo();
 }
 
 } // namespace ks::doc

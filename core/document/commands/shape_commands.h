@@ -2,6 +2,9 @@
 
 #include "document/commands/item_commands.h"
 
+#include <memory>
+#include <vector>
+
 namespace ks::doc {
 
 /// Moves one node of a drawn shape (path index, node index) to `to`, its handles with it.
@@ -26,12 +29,28 @@ private:
     geometry::Point m_to;
 };
 
+/// Several commands as one undo step: redo runs them in order, undo backwards. Unlike
+/// QUndoCommand's own children, each is made on its own first and then handed over, so one whose
+/// constructor refuses (DocumentError) leaves nothing half-built behind.
+class CommandList : public QUndoCommand
+{
+public:
+    explicit CommandList(const QString& text, QUndoCommand* parent = nullptr) : QUndoCommand(text, parent) {}
+    void add(std::unique_ptr<QUndoCommand> command) { m_commands.push_back(std::move(command)); }
+    bool empty() const { return m_commands.empty(); }
+    void redo() override;
+    void undo() override;
+
+private:
+    std::vector<std::unique_ptr<QUndoCommand>> m_commands;
+};
+
 /// Replaces several shapes by one (a Boolean operation on the selection): the first shape takes
 /// `result`'s content under its own id, name and list place (so what formed or emitted from it now
 /// forms the result) and the others are removed, one undo step. `result`'s id is ignored. Checked
 /// in the constructor (DocumentError, nothing pushed): an unknown id, a result a file could not
 /// hold, another shape that a source, keyframe or obstacle still uses.
-class CombineShapes : public QUndoCommand
+class CombineShapes : public CommandList
 {
 public:
     CombineShapes(Document* document, const std::vector<std::uint32_t>& shapes, Shape result, const QString& text,
