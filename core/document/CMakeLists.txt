@@ -5,6 +5,7 @@ target_sources(keyswarm_core PRIVATE
     migrations.h migrations.cpp
     json_reading.h json_reading.cpp scene_enums.h
     animation_json.h animation_json.cpp
+    soundtrack.h soundtrack.cpp
     fields/field.h
     fields/field_json.h fields/field_json.cpp
     fields/field_lists.h fields/field_lists.cpp

@@ -4,6 +4,8 @@
 #include "document/json_reading.h"
 #include "document/scene_enums.h"
 
+#include "audio/audio_analysis.h"
+
 #include <QJsonArray>
 
 #include <cmath>
@@ -90,6 +92,64 @@ QJsonArray writeHandle(const sim::AnimationHandle& h, int n)
     return a;
 }
 
+/// An audio driver (issue 28): { "audio": signal, "min": a, "max": b, "attack": s, "release": s }.
+sim::Animation readDriver(const QJsonObject& json, const FieldInfo& field, int n, const QString& path)
+{
+    if (n != 1)
+        throw DocumentError(pathOf(path, QStringLiteral("audio")),
+                            QStringLiteral("a sound drives numbers only (this field has %1 components)").arg(n));
+    for (auto it = json.begin(); it != json.end(); ++it)
+        if (it.key() != QLatin1String("audio") && it.key() != QLatin1String("min") && it.key() != QLatin1String("max")
+            && it.key() != QLatin1String("attack") && it.key() != QLatin1String("release"))
+            throw DocumentError(pathOf(path, it.key()), QStringLiteral("unknown field"));
+    const QJsonValue signal = json.value(QStringLiteral("audio"));
+    const QString signalPath = pathOf(path, QStringLiteral("audio"));
+    if (!signal.isString())
+        throw DocumentError(signalPath, QStringLiteral("must be a signal name, not %1").arg(jsonTypeName(signal)));
+    if (!audio::audioSignalFromName(signal.toString().toStdString())) {
+        QStringList names;
+        for (int i = 0; i < audio::kAudioSignalCount; ++i)
+            names << QLatin1String(audio::audioSignalName(static_cast<audio::AudioSignal>(i)));
+        throw DocumentError(signalPath, QStringLiteral("unknown signal '%1' (expected %2)").arg(signal.toString(), names.join(QStringLiteral(", "))));
+    }
+    sim::AudioDriver d;
+    d.signal = signal.toString().toStdString();
+    auto optionalNumber = [&](const char* key, double fallback) {
+        const QJsonValue v = json.value(QLatin1String(key));
+        return v.isUndefined() ? fallback : number(v, pathOf(path, QLatin1String(key)));
+    };
+    d.min = optionalNumber("min", field.lo > 0.0 ? field.lo : 0.0);
+    d.max = optionalNumber("max", 1.0);
+    d.attack = optionalNumber("attack", 0.0);
+    d.release = optionalNumber("release", 0.0);
+    sim::Animation out;
+    out.components = 1;
+    out.audio = d;
+    sim::AnimationKey k;
+    k.time = 0.0;
+    k.value[0] = d.min;
+    out.keys.push_back(k);
+    return out;
+}
+
+/// A driver's numbers: min and max in the field's range, attack and release in [0, kMaxDriverSeconds].
+void checkDriver(const sim::AudioDriver& d, const FieldInfo& field, const QString& path)
+{
+    for (const auto& [key, v] : {std::pair{"min", d.min}, std::pair{"max", d.max}}) {
+        const bool below = field.loOpen ? !(v > field.lo) : v < field.lo;
+        const bool above = field.hiOpen ? !(v < field.hi) : v > field.hi;
+        if (!std::isfinite(v) || below || above)
+            throw DocumentError(pathOf(path, QLatin1String(key)),
+                                QStringLiteral("must be in %1 (is %2)").arg(rangeText(field), QString::number(v, 'g', 10)));
+    }
+    for (const auto& [key, v] : {std::pair{"attack", d.attack}, std::pair{"release", d.release}})
+        if (!(v >= 0.0 && v <= kMaxDriverSeconds))
+            throw DocumentError(pathOf(path, QLatin1String(key)),
+                                QStringLiteral("must be in [0, %1] seconds (is %2)").arg(kMaxDriverSeconds).arg(v));
+    if (!audio::audioSignalFromName(d.signal))
+        throw DocumentError(pathOf(path, QStringLiteral("audio")), QStringLiteral("unknown signal '%1'").arg(QString::fromStdString(d.signal)));
+}
+
 } // namespace
 
 int animationComponents(const FieldInfo& field)
@@ -115,6 +175,11 @@ sim::Animation readAnimation(const QJsonValue& json, const FieldInfo& field, con
         throw DocumentError(path, QStringLiteral("cannot be animated"));
     if (!json.isObject())
         throw DocumentError(path, QStringLiteral("must be an animation object ({\"keys\": [...]}), not %1").arg(jsonTypeName(json)));
+    if (json.toObject().contains(QStringLiteral("audio"))) {
+        sim::Animation driven = readDriver(json.toObject(), field, n, path);
+        checkAnimation(driven, field, path);
+        return driven;
+    }
     ObjectReader object(json.toObject(), path);
     const QJsonArray keys = object.array(QStringLiteral("keys"), kMaxAnimationKeys);
     object.finish();
@@ -160,6 +225,11 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
         throw DocumentError(path, QStringLiteral("cannot be animated"));
     if (animation.components != n)
         throw DocumentError(path, QStringLiteral("animation has %1 components, the field %2").arg(animation.components).arg(n));
+    if (animation.audio) {
+        if (n != 1)
+            throw DocumentError(pathOf(path, QStringLiteral("audio")), QStringLiteral("a sound drives numbers only"));
+        checkDriver(*animation.audio, field, path);
+    }
     if (static_cast<qsizetype>(animation.keys.size()) > kMaxAnimationKeys)
         throw DocumentError(pathOf(path, QStringLiteral("keys")), QStringLiteral("has too many keys (> %1)").arg(kMaxAnimationKeys));
     // Structure first (finite, increasing frames, handle directions), then each value against the
@@ -190,6 +260,18 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
 
 QJsonObject writeAnimation(const sim::Animation& animation)
 {
+    if (animation.audio) {
+        const sim::AudioDriver& d = *animation.audio;
+        QJsonObject out;
+        out.insert(QStringLiteral("audio"), QString::fromStdString(d.signal));
+        out.insert(QStringLiteral("min"), d.min);
+        out.insert(QStringLiteral("max"), d.max);
+        if (d.attack != 0.0)
+            out.insert(QStringLiteral("attack"), d.attack);
+        if (d.release != 0.0)
+            out.insert(QStringLiteral("release"), d.release);
+        return out;
+    }
     const int n = animation.components;
     QJsonArray keys;
     static const sim::AnimationHandle kZero{};

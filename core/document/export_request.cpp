@@ -1,6 +1,11 @@
 #include "document/export_request.h"
 
 #include "document/fields/settings_fields.h"
+#include "document/scene_format.h"
+#include "document/soundtrack.h"
+#include "audio/audio_decoder.h"
+#include "audio/audio_error.h"
+#include "document/document_error.h"
 #include "document/scene_enums.h"
 #include "document/scene_writer.h"
 #include "render/export_manifest.h"
@@ -42,13 +47,30 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
     if (settings.camera)
         def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
-    // The animated look (issue 25), evaluated per frame by the export.
+    // The animated look (issue 25), evaluated per frame by the export; a driven one (issue 28)
+    // baked from the soundtrack.
+    Soundtrack soundtrack(settings, request.baseDir);
+    const QString settingsPath = QLatin1String(root_keys::kSettings) + QLatin1Char('.');
     if (const auto it = settings.animations.find(settings_fields::exposure.info.key); it != settings.animations.end())
-        def.exposureCurve = it->second;
+        def.exposureCurve = soundtrack.resolve(it->second, settingsPath + QLatin1String(it->first.c_str()));
     if (const auto it = settings.animations.find(settings_fields::sizeMultiplier.info.key); it != settings.animations.end())
-        def.sizeMultiplierCurve = it->second;
+        def.sizeMultiplierCurve = soundtrack.resolve(it->second, settingsPath + QLatin1String(it->first.c_str()));
     def.render.threads = request.threads > 0 ? request.threads : std::max(1, QThread::idealThreadCount());
     def.fps = settings.fps;
+    // The soundtrack goes into an MP4 (issue 28): checked here, so a missing or damaged file is
+    // the document's error before any frame is drawn.
+    if (!settings.audioFile.isEmpty() && def.videoPath.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
+        def.audioFile = soundtrackPath(settings, request.baseDir);
+        try {
+            audio::probeAudio(def.audioFile);
+        } catch (const audio::AudioError& e) {
+            throw DocumentError(QLatin1String(root_keys::kSettings) + QLatin1Char('.') +
+                                    QLatin1String(settings_fields::audioFile.info.key),
+                                QString::fromUtf8(e.what()));
+        }
+        def.audioOffsetFrames = settings.audioOffsetFrames;
+        def.audioGain = settings.audioGain;
+    }
 
     def.generator = QStringLiteral("Keyswarm ") + versionString();
     def.sceneName = request.sceneName;

@@ -3,6 +3,7 @@
 #include "document/scene.h"
 #include "render/export_job.h"
 
+#include <QDir>
 #include <QSize>
 #include <QString>
 #include <cstdint>
@@ -28,6 +29,9 @@ struct ExportRequest
     std::optional<QString> videoPath;
     int threads = 0;   ///< renderer threads; 0 = one per core
     QString sceneName; ///< for the manifest, e.g. the document's file name
+    /// The document's folder: a relative soundtrack name (settings.audio.file) resolves against it
+    /// (the editor's documents hold absolute names already). Default: the current folder.
+    QDir baseDir;
 };
 
 /// The one mapping from a scene and a request to what render::ExportJob runs: output selection,

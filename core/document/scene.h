@@ -90,6 +90,9 @@ struct Settings
     QString audioFile;
     std::int64_t audioOffsetFrames = 0;
     double audioGain = 1.0;
+    /// The analysis's band cut-offs (audio::AnalysisSettings): low < audioLowHz <= mid < audioHighHz.
+    double audioLowHz = 200.0;
+    double audioHighHz = 2000.0;
 
     bool operator==(const Settings&) const = default;
 };

@@ -9,6 +9,7 @@
 #include "document/fields/source_fields.h"
 #include "document/json_reading.h"
 #include "document/scene_format.h"
+#include "document/soundtrack.h"
 #include "geometry/extrusion.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_sampling.h"
@@ -232,7 +233,8 @@ QString documentPath(const std::string& simField)
 class Builder
 {
 public:
-    Builder(const Scene& scene, const QDir& baseDir) : m_scene(scene), m_baseDir(baseDir)
+    Builder(const Scene& scene, const QDir& baseDir)
+        : m_scene(scene), m_baseDir(baseDir), m_soundtrack(scene.settings, baseDir)
     {
         m_grid.fps = scene.settings.fps;
         m_grid.substeps = scene.settings.substeps;
@@ -313,7 +315,8 @@ public:
                     a.param = sim::ForceParam::Falloff;
                 else
                     throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
-                a.curve = animation.scaledTime(static_cast<double>(st.substeps));
+                a.curve = m_soundtrack.resolve(animation, pathOf(p, QString::fromStdString(key)))
+                              .scaledTime(static_cast<double>(st.substeps));
                 d.animations.push_back(std::move(a));
             }
             def.forces.push_back(std::move(d));
@@ -343,7 +346,8 @@ private:
                 a.param = sim::SourceParam::Size;
             else
                 throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
-            a.curve = animation.scaledTime(static_cast<double>(m_scene.settings.substeps));
+            a.curve = m_soundtrack.resolve(animation, pathOf(p, QString::fromStdString(key)))
+                          .scaledTime(static_cast<double>(m_scene.settings.substeps));
             d.animations.push_back(std::move(a));
         }
         if (!s.fromShape)
@@ -510,6 +514,7 @@ private:
 
     const Scene& m_scene;
     QDir m_baseDir;
+    Soundtrack m_soundtrack; ///< decoded and analysed once, when a driven field needs it
     sim::TimeGrid m_grid;
     std::map<std::uint32_t, ResolvedShape> m_resolved;
 };

@@ -301,6 +301,10 @@ ExportResult ExportJob::run(const FrameSource& source)
             vdef.height = m_def.camera.height;
             vdef.fps = m_def.fps;
             vdef.ffmpeg = m_def.ffmpeg;
+            vdef.audioPath = m_def.audioFile;
+            vdef.audioStart = static_cast<double>(m_def.firstFrame - m_def.audioOffsetFrames) / m_def.fps;
+            vdef.audioGain = m_def.audioGain;
+            vdef.frames = m_def.lastFrame - m_def.firstFrame + 1;
             QString error;
             if (!video.start(vdef, &error))
                 fail(error);
@@ -522,8 +526,14 @@ ExportResult ExportJob::run(const FrameSource& source)
         result.error = QStringLiteral("cancelled");
 
     manifest.complete = result.ok;
-    if (videoFinished)
+    if (videoFinished) {
         manifest.video = QDir(m_def.outputDir).relativeFilePath(m_def.videoPath);
+        if (!m_def.audioFile.isEmpty() && m_def.videoPath.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
+            manifest.audioFile = m_def.audioFile;
+            manifest.audioOffsetFrames = m_def.audioOffsetFrames;
+            manifest.audioGain = m_def.audioGain;
+        }
+    }
     if (result.ok) {
         manifest.stoppedAtFrame.reset();
         manifest.stopReason.clear();

@@ -376,6 +376,13 @@ QJsonObject ExportManifest::toJson() const
     json["keyframes"] = keyArray;
     if (!video.isEmpty())
         json["video"] = video;
+    if (!audioFile.isEmpty()) {
+        QJsonObject audio;
+        audio["file"] = audioFile;
+        audio["offsetFrames"] = integer(audioOffsetFrames);
+        audio["gain"] = audioGain;
+        json["audio"] = audio;
+    }
     if (camera)
         json["camera"] = cameraToJson(*camera);
     if (look)
@@ -420,6 +427,18 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
         if (!value.isUndefined() && !value.isString())
             return fail(QStringLiteral("%1: must be a string").arg(QLatin1String(key)));
         *target = value.toString();
+    }
+    if (const QJsonValue audio = json.value("audio"); !audio.isUndefined()) {
+        const QJsonObject a = audio.toObject();
+        if (!audio.isObject() || !a.value("file").isString() || a.value("file").toString().isEmpty())
+            return fail(QStringLiteral("audio.file: must be a file name (a non-empty string)"));
+        m.audioFile = a.value("file").toString();
+        if (!readInteger(a, "offsetFrames", QStringLiteral("audio."), m.audioOffsetFrames, error))
+            return std::nullopt;
+        const QJsonValue gain = a.value("gain");
+        if (!gain.isDouble() || !(gain.toDouble() >= 0.0))
+            return fail(QStringLiteral("audio.gain: must be a number >= 0"));
+        m.audioGain = gain.toDouble();
     }
     std::int64_t v = 0;
     const QString top;

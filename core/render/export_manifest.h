@@ -62,6 +62,11 @@ struct ExportManifest
     std::vector<ManifestFrame> frames;
     std::vector<ManifestKeyframe> keyframes;
     QString video; ///< preview video file, if any
+    /// The soundtrack muxed into the video (issue 28), as the document names it, and the frame of
+    /// the shot at which it starts; empty: no sound. Written as "audio": {file, offsetFrames, gain}.
+    QString audioFile;
+    std::int64_t audioOffsetFrames = 0;
+    double audioGain = 1.0;
     /// The camera and the look (threads aside) the frames were drawn with, so that
     /// `keyswarm render --from-cache` can draw them again from the PLY files without the document.
     /// Absent in manifests written before they were recorded.

@@ -6,6 +6,7 @@
 #include <QProcess>
 #include <QStandardPaths>
 
+#include <cmath>
 #include <cstdio>
 
 namespace ks::render {
@@ -84,8 +85,28 @@ bool VideoEncoder::start(const VideoDef& def, QString* error)
                      QStringLiteral("-f"), QStringLiteral("rawvideo"), QStringLiteral("-pix_fmt"),
                      QStringLiteral("rgba"), QStringLiteral("-s"),
                      QStringLiteral("%1x%2").arg(def.width).arg(def.height), QStringLiteral("-framerate"),
-                     QString::number(def.fps), QStringLiteral("-i"), QStringLiteral("pipe:0"),
-                     QStringLiteral("-an")};
+                     QString::number(def.fps), QStringLiteral("-i"), QStringLiteral("pipe:0")};
+    const bool sound = suffix == QLatin1String("mp4") && !def.audioPath.isEmpty();
+    if (sound) {
+        // The soundtrack: seek into it (a positive start) or delay it (a negative one), scale it,
+        // and end it with the video.
+        if (def.audioStart > 0.0)
+            args << QStringLiteral("-ss") << QString::number(def.audioStart, 'f', 6);
+        args << QStringLiteral("-i") << def.audioPath << QStringLiteral("-map") << QStringLiteral("0:v")
+             << QStringLiteral("-map") << QStringLiteral("1:a:0");
+        QStringList filters;
+        if (def.audioStart < 0.0)
+            filters << QStringLiteral("adelay=delays=%1:all=1").arg(std::llround(-def.audioStart * 1000.0));
+        if (def.audioGain != 1.0)
+            filters << QStringLiteral("volume=%1").arg(def.audioGain, 0, 'g', 9);
+        if (def.frames > 0)
+            filters << QStringLiteral("atrim=end=%1").arg(static_cast<double>(def.frames) / def.fps, 0, 'f', 6);
+        if (!filters.isEmpty())
+            args << QStringLiteral("-af") << filters.join(QLatin1Char(','));
+        args << QStringLiteral("-c:a") << QStringLiteral("aac") << QStringLiteral("-b:a") << QStringLiteral("192k");
+    } else {
+        args << QStringLiteral("-an");
+    }
     if (suffix == QLatin1String("mp4")) {
         // yuv420p (what every player decodes) needs even sizes.
         args << QStringLiteral("-vf") << QStringLiteral("pad=ceil(iw/2)*2:ceil(ih/2)*2")

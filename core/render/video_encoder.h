@@ -20,6 +20,13 @@ struct VideoDef
     /// Program name looked up on PATH, or an absolute path.
     QString ffmpeg = QStringLiteral("ffmpeg");
     int crf = 20; ///< H.264 quality (lower is better), MP4 only
+    /// A sound muxed into an MP4 (AAC), cut to the video's length (`frames` at fps): the video's
+    /// first frame plays the sound at `audioStart` seconds into the file (negative: silence for
+    /// that long first), at `audioGain`. Empty: no sound (a GIF never has one).
+    QString audioPath;
+    double audioStart = 0.0;
+    double audioGain = 1.0;
+    std::int64_t frames = 0; ///< the video's length in frames, for the sound's; 0: as long as the sound
 };
 
 /// Pipes raw RGBA frames to an `ffmpeg` process. The video is written under a temporary name

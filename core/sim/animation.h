@@ -28,6 +28,8 @@
 // The handles of a key matter only where a Bézier segment uses them (out: the segment leaving the
 // key, if it is Bézier; in: the segment arriving, if the previous key's interpolation is Bézier).
 
+#include "sim/audio_driver.h"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -78,6 +80,10 @@ struct Animation
 {
     int components = 1;
     std::vector<AnimationKey> keys; ///< strictly increasing time, at least one
+    /// Set: the value follows the soundtrack (issue 28, sim/audio_driver.h). The document holds
+    /// one key (the driver's `min` at frame 0, what shows without a sound); the scene builder
+    /// replaces the keys with the baked driver, so the engine only ever evaluates keys.
+    std::optional<AudioDriver> audio;
 
     bool operator==(const Animation&) const = default;
 

@@ -20,6 +20,7 @@ inline doc::Scene fieldCoverageScene()
     s.settings.playOut = 100;
     s.settings.markers = {doc::Marker{30, QStringLiteral("beat")}};
     s.settings.audioFile = QStringLiteral("music.wav"); // a soundtrack (its offset and gain apply)
+    s.settings.audioLowHz = 1.5; // below every audio.highHz the property test tries (up to 10 Hz)
     s.settings.camera.emplace();
     s.settings.camera->position = {1.0, 0.5, 4.0};
     std::uint32_t id = 100;

@@ -489,20 +489,21 @@ constinit const Field<S> playOut = member<S, &S::playOut>(
      .type = FieldType::Integer, .unit = "frames", .lo = 0, .hi = kMaxFrames, .optional = true,
      .section = kTimeline, .cosmetic = true});
 
-namespace {
-
 constexpr const char* kSound = "Sound";
-
-bool hasAudio(const S& s)
-{
-    return !s.audioFile.isEmpty();
-}
 
 constinit const Field<S> audioFile = member<S, &S::audioFile>(
     {.key = "audio.file", .label = "Soundtrack",
      .help = "A sound file (WAV, FLAC, Ogg, MP3) heard with the shot and muxed into exported video; "
          "relative to the document's folder.",
      .type = FieldType::Text, .section = kSound});
+
+namespace {
+
+bool hasAudio(const S& s)
+{
+    return !s.audioFile.isEmpty();
+}
+
 constinit const Field<S> audioOffsetFrames = [] {
     Field<S> f = member<S, &S::audioOffsetFrames>(
         {.key = "audio.offsetFrames", .label = "Sound starts at",
@@ -520,6 +521,31 @@ constinit const Field<S> audioGain = [] {
     f.applies = hasAudio;
     return f;
 }();
+constinit const Field<S> audioLowHz = [] {
+    Field<S> f = member<S, &S::audioLowHz>(
+        {.key = "audio.lowHz", .label = "Low band below",
+         .help = "The cut-off between the analysis's low and mid bands (what the \"low\" and \"mid\" audio "
+             "drivers follow).",
+         .unit = "Hz", .lo = 1, .hi = 20000, .section = kSound});
+    f.applies = hasAudio;
+    return f;
+}();
+constinit const Field<S> audioHighHz = [] {
+    Field<S> f = member<S, &S::audioHighHz>(
+        {.key = "audio.highHz", .label = "High band above",
+         .help = "The cut-off between the analysis's mid and high bands; above the low cut-off.",
+         .unit = "Hz", .lo = 1, .hi = 40000, .section = kSound});
+    f.applies = hasAudio;
+    return f;
+}();
+
+/// The analysis's bands are in order.
+void checkAudio(const S& s, const QString& path)
+{
+    if (hasAudio(s) && !(s.audioHighHz > s.audioLowHz))
+        throw DocumentError(pathOf(path, audioHighHz.info),
+                            QStringLiteral("must be above %1 (%2 Hz)").arg(QLatin1String(audioLowHz.info.key)).arg(s.audioLowHz));
+}
 
 /// Markers follow each other; the play range has both ends, in order.
 void checkTimeline(const S& s, const QString& path)
@@ -547,7 +573,7 @@ const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &see
                                    &dofFStop, &glowThreshold, &glowRadius, &glowIntensity,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
                                    &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut, &audioFile,
-                                   &audioOffsetFrames, &audioGain};
+                                   &audioOffsetFrames, &audioGain, &audioLowHz, &audioHighHz};
 
 /// A keyed camera's rules: keys need the camera, follow each other, and give a usable camera at
 /// every frame of the shot (a curve through keys can pass its own target or turn up into the view).
@@ -613,6 +639,7 @@ void check(const Settings& s, const QString& path)
     checkFields(all(), s, path, FieldContext{});
     checkCameraKeys(s, path);
     checkTimeline(s, path);
+    checkAudio(s, path);
     checkLights(s, path);
     if (!s.camera)
         return;

@@ -17,6 +17,8 @@ extern const Field<Settings> viewCenter;
 extern const Field<Settings> viewHeight;
 /// The look fields an export evaluates per frame when animated (issue 25).
 extern const Field<Settings> exposure;
+/// The soundtrack (issue 28).
+extern const Field<Settings> audioFile;
 extern const Field<Settings> sizeMultiplier;
 /// The 3D render camera: the position sets it (unset: the 2D camera); the others apply once set.
 extern const Field<Settings> cameraPosition;

@@ -325,14 +325,15 @@ private slots:
         // the command line have a "frame" of their own: neither is the document.
         // An animation's keys have a "frame" of their own (animation_json.h), not the camera key's.
         // The wedge's own wedge.json has a "size", its labels name a path's last key, and "png" is
-        // a file extension there.
+        // a file extension there. `keyswarm audio --json` prints the "fps" it analysed at.
         const QSet<QString> notKeys{QStringLiteral("core/document/document.cpp:shape"),
                                     QStringLiteral("core/document/animation_json.cpp:frame"),
                                     QStringLiteral("core/document/quick_scene.cpp:target"),
                                     QStringLiteral("app/progress_reporter.h:frame"),
                                     QStringLiteral("app/wedge_command.cpp:size"),
                                     QStringLiteral("app/wedge_command.cpp:strength"),
-                                    QStringLiteral("app/wedge_command.cpp:png")};
+                                    QStringLiteral("app/wedge_command.cpp:png"),
+                                    QStringLiteral("app/audio_command.cpp:fps")}; // `keyswarm audio --json`
         QHash<QString, QStringList> filesOf;
         for (const QString& dir : {QStringLiteral("core/document"), QStringLiteral("ui"), QStringLiteral("app")}) {
             QDirIterator it(root.filePath(dir), {QStringLiteral("*.h"), QStringLiteral("*.cpp")}, QDir::Files,
