@@ -2,6 +2,7 @@
 # editor from ks::ui. The work itself is done by core (and ui).
 add_executable(keyswarm
     main.cpp
+    audio_command.h audio_command.cpp
     command_line.h command_line.cpp
     commands.h commands.cpp
     farm_command.h farm_command.cpp

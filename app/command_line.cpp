@@ -579,6 +579,7 @@ QString helpText(Command topic)
         "  keyswarm farm finish DIR\n"
         "  keyswarm wedge FILE -o DIR --vary PATH=A:B:N [--vary ...] [--frames A-B] [--size WxH]\n"
         "                          [--rank plausibility|smoothness|travel] [--threads N]\n"
+        "  keyswarm audio FILE [--fps N] [--offset N] [--low-hz F] [--high-hz F] [--json]\n"
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"

@@ -305,9 +305,10 @@ void printStats(const doc::Scene& scene, const QString& sceneName, const render:
 
 /// The shared tail of render, quick and the headless default: build the engine's scene, export.
 int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QString& sceneName,
-                const OutputArgs& out, bool stats = false)
+                const OutputArgs& out, bool stats = false, const QDir& baseDir = QDir())
 {
     doc::ExportRequest request;
+    request.baseDir = baseDir; // the soundtrack's folder
     request.outputDir = out.outDir;
     if (out.frames) {
         const std::int64_t lastSceneFrame = scene.settings.durationFrames - 1;
@@ -539,7 +540,8 @@ int runRender(const RenderArgs& args)
             scene = doc::SceneReader::readFile(path);
             simDef = doc::toSceneDef(*scene, QFileInfo(path).absoluteDir());
         }
-        return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats);
+        return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats,
+                           QFileInfo(path).absoluteDir());
     });
 }
 

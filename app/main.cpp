@@ -1,3 +1,4 @@
+#include "audio_command.h"
 #include "command_line.h"
 #include "commands.h"
 #include "wedge_command.h"
@@ -56,6 +57,12 @@ int main(int argc, char** argv)
     if (argc >= 2 && std::strcmp(argv[1], "wedge") == 0) {
         qInstallMessageHandler(commandMessageHandler);
         return ks::app::runWedgeCommand(argc, argv);
+    }
+
+    // `keyswarm audio` too (app/audio_command.cpp).
+    if (argc >= 2 && std::strcmp(argv[1], "audio") == 0) {
+        qInstallMessageHandler(commandMessageHandler);
+        return ks::app::runAudioCommand(argc, argv);
     }
 
     QStringList arguments;

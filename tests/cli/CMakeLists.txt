@@ -101,3 +101,11 @@ keyswarm_add_test(test_cli_look_effects
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_look_effects keyswarm)
+
+# The soundtrack on the command line (issue 28): the test writes its WAVs with libsndfile.
+keyswarm_add_test(test_cli_audio
+    SOURCES test_cli_audio.cpp cli_runner.h
+    LIBS Qt6::Core PkgConfig::KEYSWARM_SNDFILE
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_audio keyswarm)

@@ -83,6 +83,7 @@ private slots:
         QTest::newRow("validate") << QStringLiteral("validate");
         QTest::newRow("farm") << QStringLiteral("farm");
         QTest::newRow("wedge") << QStringLiteral("wedge");
+        QTest::newRow("audio") << QStringLiteral("audio");
     }
 
     void helpBlocksAreTheProgramsOwnOutput()
