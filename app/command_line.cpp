@@ -605,6 +605,7 @@ QString helpText(Command topic)
         "  keyswarm wedge FILE -o DIR --vary PATH=A:B:N [--vary ...] [--frames A-B] [--size WxH]\n"
         "                          [--rank plausibility|smoothness|travel] [--threads N] [--task I]\n"
         "  keyswarm wedge --gather DIR\n"
+        "  keyswarm audio FILE [--fps N] [--offset N] [--low-hz F] [--high-hz F] [--json]\n"
         "  keyswarm --help | --version | COMMAND --help\n"
         "\n"
         "Progress goes to stderr. Exit status: 0 success, 2 bad input (the message names the file\n"
