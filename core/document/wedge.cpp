@@ -29,7 +29,7 @@ QJsonValue parseScalar(const QString& text)
     return text;
 }
 
-/// The last item of a dotted path ("strength" of forces[turbulence].strength), for labels.
+/// The last item of a dotted path (strength, of forces[turbulence].strength), for labels.
 QString shortName(const QString& path)
 {
     return path.section(QLatin1Char('.'), -1);

@@ -52,7 +52,7 @@ struct WedgeVary
 /// "PATH=X,Y,Z" (a list; numbers, true/false, else strings). Throws WedgeError.
 WedgeVary parseWedgeVary(const QString& spec, const Scene& scene);
 
-/// A value as a label shows it ("1.5", "58", "linear").
+/// A value as a label shows it: 1.5, 58, linear.
 QString wedgeValueText(const QJsonValue& value);
 
 /// One combination: index `index` counts with the last vary fastest.

@@ -333,6 +333,9 @@ private slots:
                                     QStringLiteral("app/wedge_command.cpp:size"),
                                     QStringLiteral("app/wedge_command.cpp:strength"),
                                     QStringLiteral("app/wedge_command.cpp:png"),
+                                    QStringLiteral("app/wedge_command.cpp:count"), // the wedge's own score files
+                                    QStringLiteral("ui/variations_dialog.cpp:firstFrame"), // widgets' object names
+                                    QStringLiteral("ui/variations_dialog.cpp:lastFrame"),
                                     QStringLiteral("app/audio_command.cpp:fps")}; // `keyswarm audio --json`
         QHash<QString, QStringList> filesOf;
         for (const QString& dir : {QStringLiteral("core/document"), QStringLiteral("ui"), QStringLiteral("app")}) {
