@@ -1,6 +1,7 @@
 target_sources(keyswarm_geometry PRIVATE
     shape.h shape.cpp
     bezier_path.h bezier_path.cpp
+    stroke_fit.h stroke_fit.cpp
     shape_error.h
     shape_validation.h shape_validation.cpp
     shape_fit.h shape_fit.cpp

@@ -7,3 +7,4 @@ keyswarm_add_test(test_ring_simplification SOURCES test_ring_simplification.cpp 
 keyswarm_add_test(test_mesh SOURCES test_mesh.cpp LIBS ks::geometry Qt6::Core CGAL::CGAL)
 keyswarm_add_test(test_volume SOURCES test_volume.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_bezier_path SOURCES test_bezier_path.cpp LIBS ks::geometry Qt6::Core)
+keyswarm_add_test(test_stroke_fit SOURCES test_stroke_fit.cpp LIBS ks::geometry Qt6::Core)
