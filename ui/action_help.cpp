@@ -48,6 +48,8 @@ const QHash<QString, QString>& helpTexts()
         add("actionToolObstacle", QObject::tr("Draws a circle obstacle: drag from its centre"));
         add("actionToolSourceBall", QObject::tr("Draws a ball source: drag from its centre to its radius"));
         add("actionToolSourceBox", QObject::tr("Draws a box source: drag its rectangle"));
+        add("actionToolFreehand", QObject::tr("Draws freehand: a stroke that ends at its start is a region, any other a stroke of the set width"));
+        add("actionSnap", QObject::tr("Snaps drawing to the grid, to other shapes' nodes, to the frame and to guides dragged from the rulers"));
         add("actionAddKeyframe", QObject::tr("Adds a keyframe at the playhead that forms the selected shape"));
         add("actionSourceFromShape", QObject::tr("Adds a source whose particles start inside the selected shape"));
         add("actionDensityAreaFromShape", QObject::tr("Adds the selected shape as a target area of the selected density keyframe"));

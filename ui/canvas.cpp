@@ -13,6 +13,7 @@
 #include "canvas_tools/bezier_painter.h"
 #include "canvas_tools/node_tool.h"
 #include "canvas_tools/pen_tool.h"
+#include "canvas_ruler.h"
 #include "item_ref.h"
 #include "mesh_outline.h"
 
@@ -24,6 +25,7 @@
 #include <QGraphicsScene>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QScrollBar>
 #include <QWheelEvent>
 #include <algorithm>
@@ -123,8 +125,99 @@ Canvas::Canvas(doc::Document* document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     m_scene->setSceneRect(-1e4, -1e4, 2e4, 2e4);
     connect(m_document, &doc::Document::changed, this, &Canvas::onChanged);
+    // Thin rulers in the viewport's top and left margins; guides are dragged out of them.
+    setViewportMargins(CanvasRuler::kThickness, CanvasRuler::kThickness, 0, 0);
+    new CanvasRuler(this, Qt::Horizontal);
+    new CanvasRuler(this, Qt::Vertical);
     rebuild();
     fitFrame();
+}
+
+void Canvas::setFreehandOptions(const FreehandOptions& options)
+{
+    m_freehand = options;
+    if (m_tool == Tool::Freehand && m_activeTool) {
+        m_activeTool->cancel();
+        m_activeTool = std::make_unique<FreehandTool>(static_cast<ToolHost&>(*this), m_freehand);
+    }
+}
+
+void Canvas::setSnapping(bool on)
+{
+    m_snapper.setEnabled(on);
+    viewport()->update(); // the grid
+}
+
+void Canvas::setGridSpacing(double spacing)
+{
+    m_snapper.setGridSpacing(spacing);
+    viewport()->update();
+}
+
+void Canvas::addGuide(const Guide& guide)
+{
+    m_snapper.addGuide(guide);
+    emit message(guide.orientation == Qt::Horizontal ? tr("Guide at y = %1").arg(guide.position, 0, 'g', 4)
+                                                     : tr("Guide at x = %1").arg(guide.position, 0, 'g', 4));
+    viewport()->update();
+}
+
+void Canvas::clearGuides(Qt::Orientation orientation)
+{
+    m_snapper.clearGuides(orientation);
+    viewport()->update();
+}
+
+void Canvas::setGuidePreview(std::optional<Guide> guide)
+{
+    m_guidePreview = guide;
+    viewport()->update();
+}
+
+QPointF Canvas::snapped(QPointF scenePos, std::optional<std::uint32_t> exceptShape) const
+{
+    return m_snapper
+        .snap(scenePos, m_document->scene(), [this](std::uint32_t id) { return placementOf(id); },
+              pixelsToUnits(Snapper::kRadiusPx), exceptShape)
+        .point;
+}
+
+void Canvas::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    QGraphicsView::drawBackground(painter, rect);
+    if (!m_snapper.enabled())
+        return;
+    // The grid, thinned out to every 2nd, 5th, 10th... line when its cells get smaller than 8 px.
+    double step = m_snapper.gridSpacing();
+    const double px = pixelsToUnits(1.0);
+    for (int i = 0; step / px < 8.0 && i < 12; ++i)
+        step *= i % 2 == 0 ? 2.0 : 2.5;
+    QColor c = colors().frame;
+    c.setAlpha(45);
+    QPen pen(c, 0);
+    painter->setPen(pen);
+    for (double x = std::floor(rect.left() / step) * step; x <= rect.right(); x += step)
+        painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+    for (double y = std::floor(rect.top() / step) * step; y <= rect.bottom(); y += step)
+        painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+}
+
+void Canvas::drawForeground(QPainter* painter, const QRectF& rect)
+{
+    QGraphicsView::drawForeground(painter, rect);
+    const auto draw = [&](const Guide& g, bool preview) {
+        QPen pen(tone(200, palette(), preview ? 140 : 220), 0);
+        pen.setStyle(preview ? Qt::DashLine : Qt::SolidLine);
+        painter->setPen(pen);
+        if (g.orientation == Qt::Horizontal)
+            painter->drawLine(QPointF(rect.left(), g.position), QPointF(rect.right(), g.position));
+        else
+            painter->drawLine(QPointF(g.position, rect.top()), QPointF(g.position, rect.bottom()));
+    };
+    for (const Guide& g : m_snapper.guides())
+        draw(g, false);
+    if (m_guidePreview)
+        draw(*m_guidePreview, true);
 }
 
 void Canvas::setTool(Tool tool)
@@ -143,6 +236,8 @@ void Canvas::setTool(Tool tool)
             m_activeTool = std::make_unique<PenTool>(static_cast<ToolHost&>(*this));
         else if (tool == Tool::Nodes)
             m_activeTool = std::make_unique<NodeTool>(static_cast<ToolHost&>(*this));
+        else if (tool == Tool::Freehand)
+            m_activeTool = std::make_unique<FreehandTool>(static_cast<ToolHost&>(*this), m_freehand);
         overlayChanged();
     }
     setCursor(tool == Tool::Select ? Qt::ArrowCursor : Qt::CrossCursor);
@@ -754,11 +849,12 @@ void Canvas::mousePressEvent(QMouseEvent* event)
     }
     case Tool::Rectangle:
     case Tool::Ellipse:
-        m_dragStart = p;
-        updateDraft(p);
+        m_dragStart = snapped(p, std::nullopt);
+        updateDraft(*m_dragStart);
         return;
     case Tool::Pen:
     case Tool::Nodes:
+    case Tool::Freehand:
         return;
     case Tool::Text: {
         if (m_text.trimmed().isEmpty()) {
@@ -823,9 +919,9 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
         return;
     }
     if (m_tool != Tool::Select) {
-        m_lastDrag = p;
+        m_lastDrag = m_tool == Tool::Rectangle || m_tool == Tool::Ellipse ? snapped(p, std::nullopt) : p;
         if (!m_draft.empty() || m_dragStart)
-            updateDraft(p);
+            updateDraft(m_lastDrag);
     }
 }
 
@@ -836,11 +932,15 @@ void Canvas::mouseReleaseEvent(QMouseEvent* event)
     const QPointF p = mapToScene(event->position().toPoint());
     if (event->button() == Qt::LeftButton && (m_tool == Tool::Rectangle || m_tool == Tool::Ellipse) &&
         m_dragStart) {
-        const QRectF r = QRectF(*m_dragStart, p).normalized();
+        const QRectF r = QRectF(*m_dragStart, snapped(p, std::nullopt)).normalized();
         cancelDraft();
         if (r.width() < pixelsToUnits(3) || r.height() < pixelsToUnits(3))
             return;
-        if (m_tool == Tool::Rectangle) {
+        if (m_tool == Tool::Rectangle && m_cornerRadius > 0.0) {
+            // Exact quarter-circle arcs at the corners (the radius clamped to half the shorter side).
+            addDrawnPath(geometry::roundedRectPath({r.left(), r.top()}, {r.right(), r.bottom()}, m_cornerRadius),
+                         tr("rounded rectangle"));
+        } else if (m_tool == Tool::Rectangle) {
             addDrawnShape({r.bottomLeft(), r.bottomRight(), r.topRight(), r.topLeft()}, tr("rectangle"));
         } else {
             // Four exact cubic arcs, not a polygon: the outline stays round at any zoom.

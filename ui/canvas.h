@@ -5,6 +5,8 @@
 #include "document/fields/field.h"
 #include "document/scene.h"
 #include "canvas_tools/canvas_tool.h"
+#include "canvas_tools/freehand_tool.h"
+#include "canvas_tools/snapper.h"
 #include "undo_gesture.h"
 
 #include <QDir>
@@ -13,6 +15,7 @@
 #include <QHash>
 #include <QPainterPath>
 #include <QPointer>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -62,6 +65,7 @@ public:
         SourceBox,  ///< drag a rectangle: a box (flat rectangle) source filling it
         Pen,        ///< Bézier pen (canvas_tools/pen_tool.h)
         Nodes,      ///< node editing of the selected drawn shape (canvas_tools/node_tool.h)
+        Freehand,   ///< freehand strokes (canvas_tools/freehand_tool.h)
     };
     /// What the select tool picked: a shape, a source region or an obstacle.
     struct Selection
@@ -90,6 +94,24 @@ public:
     CanvasTool* activeTool() const { return m_activeTool.get(); }
     /// What the text tool places: the string, a system font family and the cap height in scene units.
     void setTextOptions(const QString& text, const QString& family, double size);
+    /// What the freehand tool makes of a stroke (its width, fit tolerance, smoothing).
+    void setFreehandOptions(const FreehandOptions& options);
+    const FreehandOptions& freehandOptions() const { return m_freehand; }
+    /// Corner radius of the rectangle tool, scene units: above 0 the corners are exact circular
+    /// arcs (geometry::roundedRectPath), clamped to half the shorter side.
+    void setCornerRadius(double radius) { m_cornerRadius = std::max(0.0, radius); }
+    double cornerRadius() const { return m_cornerRadius; }
+    /// Snapping of the drawing tools to the grid, nodes, the frame and guides (Snapper); the grid
+    /// is drawn while it is on.
+    void setSnapping(bool on);
+    bool snapping() const { return m_snapper.enabled(); }
+    const Snapper& snapper() const { return m_snapper; }
+    void setGridSpacing(double spacing);
+    /// Guides (view state, not saved: see Snapper's Guide). A preview is drawn while a guide is
+    /// being dragged from a ruler.
+    void addGuide(const Guide& guide);
+    void clearGuides(Qt::Orientation orientation);
+    void setGuidePreview(std::optional<Guide> guide);
     /// Folder that relative assets resolve against (the document's, or the examples').
     void setAssetDir(const QDir& dir);
 
@@ -153,6 +175,8 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void changeEvent(QEvent* event) override;
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
 
 private:
     struct VertexRef
@@ -175,6 +199,7 @@ private:
     void overlayChanged() override;
     void toolFinished() override { setTool(Tool::Select); }
     QPalette toolPalette() const override { return palette(); }
+    QPointF snapped(QPointF scenePos, std::optional<std::uint32_t> exceptShape) const override;
 
     void rebuild();
     void repick();
@@ -241,6 +266,11 @@ private:
     doc::Placement m_pressPlacement;
     std::optional<doc::Item> m_pressItem; // the dragged item as it was at the press
     UndoGesture m_gesture;
+
+    FreehandOptions m_freehand;
+    double m_cornerRadius = 0.0;
+    Snapper m_snapper;
+    std::optional<Guide> m_guidePreview;
 
     std::unique_ptr<CanvasTool> m_activeTool;
     std::vector<QGraphicsItem*> m_overlay; // the active tool's items in the scene

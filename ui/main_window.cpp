@@ -536,6 +536,10 @@ void MainWindow::createActions()
     tool("actionToolPolygon", tr("&Polygon"), QKeySequence(Qt::Key_P), Canvas::Tool::Polygon);
     tool("actionToolPen", tr("Pe&n"), QKeySequence(Qt::Key_N), Canvas::Tool::Pen);
     tool("actionToolNodes", tr("E&dit Nodes"), QKeySequence(Qt::Key_A), Canvas::Tool::Nodes);
+    tool("actionToolFreehand", tr("&Freehand"), QKeySequence(Qt::Key_F6), Canvas::Tool::Freehand);
+    QAction* snap = make(QStringLiteral("actionSnap"), tr("S&nap"), QKeySequence(Qt::Key_G));
+    snap->setCheckable(true);
+    connect(snap, &QAction::toggled, this, [this](bool on) { m_canvas->setSnapping(on); });
     tool("actionToolRectangle", tr("&Rectangle"), QKeySequence(Qt::Key_R), Canvas::Tool::Rectangle);
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
@@ -641,6 +645,8 @@ void MainWindow::createMenus()
          {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
           "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         draw->addAction(action(QString::fromLatin1(name)));
+    for (const char* name : {"actionToolFreehand", "actionSnap"})
+        draw->addAction(action(QString::fromLatin1(name)));
     draw->addSeparator();
     draw->addAction(action(QStringLiteral("actionAddKeyframe")));
     for (const char* name :
@@ -708,6 +714,33 @@ void MainWindow::createToolBars()
     drawBar->addWidget(text);
     drawBar->addWidget(family);
     drawBar->addWidget(size);
+    // The freehand tool and its stroke width, the rectangle's corner radius, snapping.
+    drawBar->addAction(action(QStringLiteral("actionToolFreehand")));
+    auto* strokeWidth = new QDoubleSpinBox(drawBar);
+    strokeWidth->setObjectName(QStringLiteral("freehandWidth"));
+    strokeWidth->setRange(0.001, 100.0);
+    strokeWidth->setDecimals(3);
+    strokeWidth->setSingleStep(0.01);
+    strokeWidth->setValue(m_canvas->freehandOptions().width);
+    strokeWidth->setSuffix(tr(" u"));
+    strokeWidth->setToolTip(tr("Freehand tool: width of an open stroke in scene units (a stroke that ends at its "
+                               "start, or is released with Shift, is a closed region)"));
+    drawBar->addWidget(strokeWidth);
+    connect(strokeWidth, &QDoubleSpinBox::valueChanged, this, [this](double w) {
+        FreehandOptions o = m_canvas->freehandOptions();
+        o.width = w;
+        m_canvas->setFreehandOptions(o);
+    });
+    auto* radius = new QDoubleSpinBox(drawBar);
+    radius->setObjectName(QStringLiteral("rectangleRadius"));
+    radius->setRange(0.0, 100.0);
+    radius->setDecimals(3);
+    radius->setSingleStep(0.01);
+    radius->setSuffix(tr(" u"));
+    radius->setToolTip(tr("Rectangle tool: corner radius in scene units (0: square corners)"));
+    drawBar->addWidget(radius);
+    connect(radius, &QDoubleSpinBox::valueChanged, this, [this](double r) { m_canvas->setCornerRadius(r); });
+    drawBar->addAction(action(QStringLiteral("actionSnap")));
     const auto apply = [this, text, family, size] {
         m_canvas->setTextOptions(text->text(), family->currentFont().family(), size->value());
     };

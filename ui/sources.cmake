@@ -23,6 +23,9 @@ add_library(keyswarm_ui STATIC
     canvas_tools/bezier_painter.h canvas_tools/bezier_painter.cpp
     canvas_tools/pen_tool.h canvas_tools/pen_tool.cpp
     canvas_tools/node_tool.h canvas_tools/node_tool.cpp
+    canvas_tools/freehand_tool.h canvas_tools/freehand_tool.cpp
+    canvas_tools/snapper.h canvas_tools/snapper.cpp
+    canvas_ruler.h canvas_ruler.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp

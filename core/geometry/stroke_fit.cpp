@@ -138,6 +138,38 @@ bool fitRun(const Point* d, std::size_t n, const Point& t1, const Point& t2, dou
 
 } // namespace
 
+std::vector<Point> resampleStroke(const std::vector<Point>& points, double spacing, bool closed)
+{
+    const std::vector<Point> in = withoutRepeats(points, closed);
+    if (in.size() < 2 || !(spacing > 0.0))
+        return in;
+    const std::size_t segments = closed ? in.size() : in.size() - 1;
+    double total = 0.0;
+    for (std::size_t i = 0; i < segments; ++i)
+        total += (in[(i + 1) % in.size()] - in[i]).norm();
+    // A whole number of even steps, the nearest to `spacing`.
+    const auto steps = static_cast<std::size_t>(std::max(closed ? 3.0 : 1.0, std::round(total / spacing)));
+    const double step = total / static_cast<double>(steps);
+    std::vector<Point> out;
+    out.reserve(steps + 1);
+    out.push_back(in.front());
+    double walked = 0.0; // length up to the start of segment i
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < steps; ++k) {
+        const double want = k * step;
+        while (i + 1 < segments && walked + (in[(i + 1) % in.size()] - in[i]).norm() < want) {
+            walked += (in[(i + 1) % in.size()] - in[i]).norm();
+            ++i;
+        }
+        const Point a = in[i], b = in[(i + 1) % in.size()];
+        const double len = (b - a).norm();
+        out.push_back(len > 0.0 ? Point(a + (b - a) * std::clamp((want - walked) / len, 0.0, 1.0)) : a);
+    }
+    if (!closed)
+        out.push_back(in.back());
+    return out;
+}
+
 std::vector<Point> smoothStroke(const std::vector<Point>& points, int passes, bool closed)
 {
     std::vector<Point> cur = points;

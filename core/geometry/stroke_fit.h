@@ -7,6 +7,12 @@
 
 namespace ks::geometry {
 
+/// The stroke resampled at even steps of `spacing` along its length (a closed stroke along its
+/// closing segment too), keeping its first point and, when open, its last: pointer events come
+/// bunched where the hand slowed and far apart where it sped, and a closed stroke's closing gap
+/// may be long; smoothing wants even steps.
+std::vector<Point> resampleStroke(const std::vector<Point>& points, double spacing, bool closed);
+
 /// A pointer stroke smoothed by `passes` rounds of the [1/4, 1/2, 1/4] filter (each point moves
 /// towards the mean of its neighbours; an open stroke keeps its two ends, a closed one wraps).
 /// Jitter of a pixel or two goes, the stroke's shape stays (Synfig's draw tool smooths likewise).

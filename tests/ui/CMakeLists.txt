@@ -49,6 +49,7 @@ keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEO
 keyswarm_add_test(test_ui_words SOURCES test_words.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_canvas_gestures SOURCES test_canvas_gestures.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_canvas_tools SOURCES test_canvas_tools.cpp authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_freehand_snap SOURCES test_freehand_snap.cpp authoring_fixture.h LIBS ks::ui)
 
 # The real editor binary as a child process under Xvfb with a real window manager (openbox, started
 # by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.

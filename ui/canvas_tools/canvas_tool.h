@@ -45,6 +45,9 @@ public:
     /// The tool is done; the canvas goes back to Select.
     virtual void toolFinished() = 0;
     virtual QPalette toolPalette() const = 0;
+    /// A scene point snapped to the grid, nodes (not those of `exceptShape`), the frame and guides
+    /// while snapping is on (Snapper); the point itself otherwise.
+    virtual QPointF snapped(QPointF scenePos, std::optional<std::uint32_t> exceptShape = std::nullopt) const = 0;
 };
 
 /// One canvas tool: it gets the canvas's mouse and key events while active, owns its drag state,

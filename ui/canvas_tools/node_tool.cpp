@@ -139,6 +139,9 @@ bool NodeTool::mousePress(QMouseEvent* event)
         }
         m_before = *shape();
         m_pressLocal = toLocal(p);
+        // The grabbed node is what snaps (Snapper): the pointer's offset from it is kept.
+        const geometry::Point grabbed = m_before->paths.paths[n->first].nodes[n->second].p;
+        m_grabOffset = host().placementTransform(m_before->id).map(q(grabbed)) - p;
         m_drag = m_nodes.count(*n) ? Drag::Nodes : Drag::None;
         host().overlayChanged();
         return true;
@@ -170,7 +173,8 @@ bool NodeTool::mouseMove(QMouseEvent* event)
     if (!m_before || !shape() || shape()->id != m_before->id)
         return true;
     doc::Shape edited = *m_before;
-    const QPointF local = toLocal(p);
+    const QPointF local =
+        toLocal(m_drag == Drag::Nodes ? host().snapped(p + m_grabOffset, m_before->id) - m_grabOffset : p);
     if (m_drag == Drag::Nodes) {
         const geometry::Point delta = g(local) - g(m_pressLocal);
         for (const NodeRef& r : m_nodes) {

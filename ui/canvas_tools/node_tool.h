@@ -53,6 +53,7 @@ private:
     Drag m_drag = Drag::None;
     std::optional<doc::Shape> m_before; // the shape at the press
     QPointF m_pressLocal;
+    QPointF m_grabOffset; // grabbed node minus the press, scene units
     QPointF m_pressScene;
     QPoint m_pressPos;
     NodeRef m_handleNode{-1, -1};

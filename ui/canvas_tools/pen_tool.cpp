@@ -48,7 +48,7 @@ bool PenTool::mousePress(QMouseEvent* event)
 {
     if (event->button() != Qt::LeftButton)
         return false;
-    QPointF p = host().sceneAt(event->position());
+    QPointF p = host().snapped(host().sceneAt(event->position()));
     m_pressPos = event->position().toPoint();
     m_dragged = false;
     if (m_path.nodes.size() >= 2) {

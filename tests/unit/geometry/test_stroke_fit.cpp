@@ -89,6 +89,7 @@ private slots:
     void selfIntersectingStroke();
     void degenerateStrokes();
     void smoothingTakesOutJitter();
+    void resamplingTakesEvenSteps();
 };
 
 void TestStrokeFit::simplificationKeepsTheEndsAndTheTolerance()
@@ -209,6 +210,25 @@ void TestStrokeFit::smoothingTakesOutJitter()
         after = std::max(after, std::abs(smooth[i].y()));
     }
     QVERIFY2(after < 0.6 * before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+}
+
+void TestStrokeFit::resamplingTakesEvenSteps()
+{
+    // Bunched then sparse, as a hand slowing and speeding up; closed, the long way back too.
+    const std::vector<Point> pts{Point(0, 0), Point(0.1, 0), Point(0.2, 0), Point(10, 0), Point(10, 10)};
+    const std::vector<Point> open = resampleStroke(pts, 1.0, false);
+    QCOMPARE(open.front(), pts.front());
+    QCOMPARE(open.back(), pts.back());
+    QCOMPARE(open.size(), std::size_t(21)); // 20 steps of 1
+    for (std::size_t i = 1; i < open.size(); ++i)
+        QVERIFY(std::abs(polylineDistance(open[i], pts, false)) < 1e-12);
+    const std::vector<Point> closed = resampleStroke(pts, 1.0, true);
+    // 20 along the open part, then about 14 down the diagonal back to the start.
+    QVERIFY2(closed.size() >= 33 && closed.size() <= 35, qPrintable(QString::number(closed.size())));
+    for (std::size_t i = 0; i < closed.size(); ++i) {
+        const double step = (closed[(i + 1) % closed.size()] - closed[i]).norm();
+        QVERIFY2(step <= 1.1 && step > 0.6, qPrintable(QString::number(step)));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestStrokeFit)
