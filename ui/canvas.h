@@ -48,7 +48,10 @@ namespace ks::ui {
 /// box source) hand back to Select after placing, unless Shift is held; Escape always does.
 /// Drawn shapes are Bézier paths, drawn as curves. The pen and node tools are classes of their own
 /// (canvas_tools/); while one is active the canvas hands it the mouse and key events and draws its
-/// overlay (the ToolHost it implements is all a tool sees of the canvas).
+/// overlay (the ToolHost it implements is all a tool sees of the canvas). So is the freehand tool.
+/// Snapping goes through one Snapper (grid, other shapes' nodes, the frame, guides dragged from
+/// the CanvasRulers in the viewport margins); the pen, node, rectangle, ellipse and freehand tools
+/// all ask it (ToolHost::snapped).
 class Canvas : public QGraphicsView, private ToolHost
 {
     Q_OBJECT

@@ -250,22 +250,15 @@ BezierPath fitStroke(const std::vector<Point>& points, double tolerance, bool cl
             path.nodes.push_back(PathNode{p, {}, {}});
         return path;
     }
-    std::vector<std::size_t> keep = simplifyStroke(ring, tolerance, closed);
-    // One open run P[0..N) through breakpoints ks (a closed ring starts at its first kept point
-    // and comes back to it).
-    std::vector<Point> P;
-    std::vector<std::size_t> ks;
+    // Simplified as an open polyline, so its first point stays a node (where the stroke started,
+    // perhaps snapped); a closed ring's last run comes back to it, and the fit checks that run
+    // against the points like any other.
+    const std::vector<std::size_t> keep = simplifyStroke(ring, tolerance, false);
+    std::vector<Point> P = ring;
+    std::vector<std::size_t> ks = keep;
     if (closed) {
-        const std::size_t start = keep.front();
-        std::rotate(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(start), ring.end());
-        P = ring;
         P.push_back(ring.front());
-        for (std::size_t k : keep)
-            ks.push_back(k - start);
         ks.push_back(n);
-    } else {
-        P = ring;
-        ks = keep;
     }
     const std::size_t m = ks.size() - 1; // runs between breakpoints
     // Tangents (direction of travel) arriving at and leaving each breakpoint.

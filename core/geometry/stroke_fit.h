@@ -30,7 +30,7 @@ std::vector<std::size_t> simplifyStroke(const std::vector<Point>& points, double
 /// point over as many following kept points as one cubic covers within `tolerance` of every
 /// input point it spans. Tangents at the kept points come from their simplified neighbours, so
 /// joins are smooth (handles in line) unless the stroke turns by more than 60° there, which is a
-/// corner. An open path starts and ends at the stroke's ends.
+/// corner. The path's first node is the stroke's first point, an open path's last its last.
 BezierPath fitStroke(const std::vector<Point>& points, double tolerance, bool closed);
 
 } // namespace ks::geometry

@@ -272,7 +272,36 @@ void TestFreehandSnap::snappingLandsOnTheGrid()
     }
     QVERIFY(std::abs(minX + 0.3) < 1e-9 && std::abs(maxX - 0.4) < 1e-9);
     QVERIFY(std::abs(minY + 0.3) < 1e-9 && std::abs(maxY - 0.2) < 1e-9);
-    // The freehand tool snaps its ends too (an open stroke: the outline's caps centre on them).
+    undo()->undo();
+    QCOMPARE(scene().shapes.size(), std::size_t(0));
+    // The pen snaps its nodes through the same snapper.
+    QTest::keyClick(m_window, Qt::Key_N);
+    for (const geometry::Point& p : {geometry::Point{-0.52, 0.13}, geometry::Point{0.07, 0.46}, geometry::Point{0.38, -0.22}})
+        QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at(p));
+    QTest::keyClick(canvas(), Qt::Key_Return);
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    const geometry::BezierPath pen = scene().shapes[0].paths.paths.at(0);
+    QCOMPARE(pen.nodes.size(), std::size_t(3));
+    for (const geometry::PathNode& n : pen.nodes)
+        QVERIFY2(onGrid(n.p.x()) && onGrid(n.p.y()), qPrintable(QStringLiteral("%1 %2").arg(n.p.x()).arg(n.p.y())));
+    QVERIFY((pen.nodes[0].p - geometry::Point(-0.5, 0.1)).norm() < 1e-9);
+    // The freehand tool snaps the ends of its stroke: a closed stroke starts on the grid.
+    canvas()->setTool(ui::Canvas::Tool::Freehand);
+    std::vector<QPoint> loop;
+    for (int i = 0; i <= 60; ++i) {
+        const double a = i * 2.0 * std::numbers::pi / 60.0;
+        loop.push_back(at({0.203 + 0.3 * std::cos(a), 0.013 + 0.3 * std::sin(a)}));
+    }
+    stroke(loop);
+    QCOMPARE(scene().shapes.size(), std::size_t(2));
+    const geometry::BezierPath& ring = scene().shapes[1].paths.paths.at(0);
+    QVERIFY(ring.closed);
+    QVERIFY(std::any_of(ring.nodes.begin(), ring.nodes.end(), [&](const geometry::PathNode& n) {
+        return onGrid(n.p.x()) && onGrid(n.p.y());
+    }));
+    if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
+        canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/snap_grid.png"));
+    undo()->undo();
     undo()->undo();
     QCOMPARE(scene().shapes.size(), std::size_t(0));
     // Off again: the same drag lands where the pointer was.
@@ -360,6 +389,8 @@ void TestFreehandSnap::guideFromTheRulerAndFrameCentre()
     }
     QVERIFY2(std::abs(maxY - guide.position) < 1e-12, qPrintable(QString::number(maxY - guide.position)));
     QVERIFY(hasCentre);
+    if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
+        canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/guide.png"));
     // A right-click on the ruler clears its guides; dragging back onto the ruler places none.
     QTest::mouseClick(ruler, Qt::RightButton, {}, inRuler);
     QVERIFY(canvas()->snapper().guides().empty());

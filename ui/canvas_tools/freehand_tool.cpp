@@ -112,6 +112,7 @@ void FreehandTool::finish(bool forceClosed)
         points.pop_back(); // the end is the start
     points = geometry::resampleStroke(points, kResamplePx * upp, closed);
     points = geometry::smoothStroke(points, m_options.smoothing, closed);
+    points.front() = g(stroke.front()); // where it started (snapped) stays put; smoothing keeps an open end
     geometry::BezierPath centre = geometry::fitStroke(points, m_options.tolerancePx * upp, closed);
 
     doc::Document* d = host().document();
