@@ -1062,7 +1062,7 @@ void Canvas::keyPressEvent(QKeyEvent* event)
         }
         if (!m_selected)
             break;
-        const QPointF p = mapToScene(mapFromGlobal(QCursor::pos()));
+        const QPointF p = mapToScene(viewport()->mapFromGlobal(QCursor::pos()));
         if (auto v = vertexAt(p)) {
             doc::Shape edited = *m_document->scene().findShape(*m_selected);
             auto& nodes = edited.paths.paths[v->path].nodes;
@@ -1103,7 +1103,7 @@ bool Canvas::event(QEvent* event)
             return true;
         }
         if ((key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace) && m_selected &&
-            vertexAt(mapToScene(mapFromGlobal(QCursor::pos())))) {
+            vertexAt(mapToScene(viewport()->mapFromGlobal(QCursor::pos())))) {
             event->accept();
             return true;
         }

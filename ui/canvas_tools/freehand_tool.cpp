@@ -217,6 +217,13 @@ void FreehandTool::drawOverlay(QGraphicsScene* scene)
     QPainterPath line(m_stroke.front());
     for (std::size_t i = 1; i < m_stroke.size(); ++i)
         line.lineTo(m_stroke[i]);
+    // The stroke at its width (what an open stroke becomes), and the pointer's track on it.
+    QColor wide = host().toolPalette().highlight().color();
+    wide.setAlpha(70);
+    QPen body(wide, m_options.width);
+    body.setCapStyle(Qt::RoundCap);
+    body.setJoinStyle(Qt::RoundJoin);
+    scene->addPath(line, body)->setZValue(19);
     QPen pen(host().toolPalette().highlight().color(), 1.5);
     pen.setCosmetic(true);
     pen.setCapStyle(Qt::RoundCap);
