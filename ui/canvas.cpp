@@ -176,10 +176,17 @@ void Canvas::setGuidePreview(std::optional<Guide> guide)
 
 QPointF Canvas::snapped(QPointF scenePos, std::optional<std::uint32_t> exceptShape) const
 {
-    return m_snapper
-        .snap(scenePos, m_document->scene(), [this](std::uint32_t id) { return placementOf(id); },
-              pixelsToUnits(Snapper::kRadiusPx), exceptShape)
-        .point;
+    const Snapper::Result r =
+        m_snapper.snap(scenePos, m_document->scene(), [this](std::uint32_t id) { return placementOf(id); },
+                       pixelsToUnits(Snapper::kRadiusPx), exceptShape);
+    // A ring where the point caught on something (not the grid, which is everywhere).
+    const bool caught = (r.x != Snapper::Kind::None && r.x != Snapper::Kind::Grid) ||
+                        (r.y != Snapper::Kind::None && r.y != Snapper::Kind::Grid);
+    if (caught != m_snapHint.has_value() || (caught && *m_snapHint != r.point)) {
+        m_snapHint = caught ? std::optional(r.point) : std::nullopt;
+        viewport()->update();
+    }
+    return r.point;
 }
 
 void Canvas::drawBackground(QPainter* painter, const QRectF& rect)
@@ -218,6 +225,14 @@ void Canvas::drawForeground(QPainter* painter, const QRectF& rect)
         draw(g, false);
     if (m_guidePreview)
         draw(*m_guidePreview, true);
+    if (m_snapHint && m_snapper.enabled()) {
+        QPen pen(tone(200, palette()), 1.5);
+        pen.setCosmetic(true);
+        painter->setPen(pen);
+        painter->setBrush(Qt::NoBrush);
+        const double r = pixelsToUnits(5.0);
+        painter->drawEllipse(*m_snapHint, r, r);
+    }
 }
 
 void Canvas::setTool(Tool tool)
@@ -886,6 +901,10 @@ void Canvas::mousePressEvent(QMouseEvent* event)
 void Canvas::mouseMoveEvent(QMouseEvent* event)
 {
     const QPointF p = mapToScene(event->position().toPoint());
+    if (m_snapHint && !(event->buttons() & Qt::LeftButton)) {
+        m_snapHint.reset(); // a hover after the gesture: the last snap's ring goes
+        viewport()->update();
+    }
     if (m_pendingPick && (event->buttons() & Qt::LeftButton)) {
         const QPoint moved = event->position().toPoint() - m_pressPos;
         if (moved.manhattanLength() < QApplication::startDragDistance())

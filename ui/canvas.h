@@ -274,6 +274,7 @@ private:
     double m_cornerRadius = 0.0;
     Snapper m_snapper;
     std::optional<Guide> m_guidePreview;
+    mutable std::optional<QPointF> m_snapHint; // the last snap onto a node, the frame or a guide
 
     std::unique_ptr<CanvasTool> m_activeTool;
     std::vector<QGraphicsItem*> m_overlay; // the active tool's items in the scene
