@@ -43,6 +43,7 @@ private slots:
     void nodeSnapsToAnotherShapesNode();
     void guideFromTheRulerAndFrameCentre();
     void roundedRectangle();
+    void snapperPreferences();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -432,6 +433,64 @@ void TestFreehandSnap::roundedRectangle()
     radius->setValue(0.0);
     drag(at({-0.4, -0.3}), at({0.4, 0.3}));
     QCOMPARE(scene().shapes.at(0).paths.paths.at(0).nodes.size(), std::size_t(4));
+}
+
+void TestFreehandSnap::snapperPreferences()
+{
+    // The order the Snapper prefers, on a scene of its own: a node, then the frame's points, then
+    // guides and frame lines per coordinate, then the grid; the edited shape's own nodes are no
+    // targets; off, nothing moves.
+    doc::Scene sc;
+    sc.settings.viewCenterX = 0.0;
+    sc.settings.viewCenterY = 0.0;
+    sc.settings.viewHeight = 2.0;
+    sc.settings.width = 200;
+    sc.settings.height = 100; // the frame spans x in [-2, 2], y in [-1, 1]
+    doc::Shape a;
+    a.id = 10;
+    a.origin = doc::ShapeOrigin::Drawn;
+    a.placement.offsetX = 0.5; // placed: the node at local (0.213, 0.377) is at (0.713, 0.377)
+    geometry::BezierPath path;
+    path.nodes = {geometry::PathNode{{0.213, 0.377}, {}, {}}, geometry::PathNode{{0.3, 0.377}, {}, {}}};
+    a.paths.paths.push_back(path);
+    sc.shapes.push_back(a);
+    const auto placement = [](std::uint32_t) {
+        QTransform t;
+        t.translate(0.5, 0.0);
+        return t;
+    };
+    ui::Snapper snapper;
+    const double radius = 0.02;
+    QCOMPARE(snapper.snap(QPointF(0.71, 0.38), sc, placement, radius).point, QPointF(0.71, 0.38)); // off
+    snapper.setEnabled(true);
+    snapper.addGuide(ui::Guide{Qt::Horizontal, 0.383});
+    snapper.addGuide(ui::Guide{Qt::Vertical, -0.777});
+    // The node wins over the guide 5 thousandths away.
+    ui::Snapper::Result r = snapper.snap(QPointF(0.71, 0.38), sc, placement, radius);
+    QCOMPARE(r.point, QPointF(0.713, 0.377));
+    QCOMPARE(r.x, ui::Snapper::Kind::Node);
+    // Not when it is the shape being edited: then the guide takes y and the grid x.
+    r = snapper.snap(QPointF(0.71, 0.38), sc, placement, radius, 10u);
+    QCOMPARE(r.y, ui::Snapper::Kind::Guide);
+    QCOMPARE(r.x, ui::Snapper::Kind::Grid);
+    QVERIFY(std::abs(r.point.y() - 0.383) < 1e-15 && std::abs(r.point.x() - 0.7) < 1e-12);
+    // The vertical guide and the frame's top edge, each on its own coordinate.
+    r = snapper.snap(QPointF(-0.77, 0.99), sc, placement, radius);
+    QCOMPARE(r.x, ui::Snapper::Kind::Guide);
+    QCOMPARE(r.y, ui::Snapper::Kind::Frame);
+    QCOMPARE(r.point, QPointF(-0.777, 1.0));
+    // The frame's corner is a point: both coordinates at once.
+    r = snapper.snap(QPointF(1.99, -0.99), sc, placement, radius);
+    QCOMPARE(r.point, QPointF(2.0, -1.0));
+    QCOMPARE(r.x, ui::Snapper::Kind::Frame);
+    // Nothing near: the grid, at any spacing.
+    snapper.setGridSpacing(0.25);
+    snapper.setGridSpacing(-1.0); // refused
+    QCOMPARE(snapper.gridSpacing(), 0.25);
+    r = snapper.snap(QPointF(1.13, -0.4), sc, placement, radius);
+    QCOMPARE(r.point, QPointF(1.25, -0.5));
+    snapper.clearGuides(Qt::Horizontal);
+    QCOMPARE(snapper.guides().size(), std::size_t(1));
 }
 
 QTEST_MAIN(TestFreehandSnap)
