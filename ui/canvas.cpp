@@ -168,6 +168,12 @@ void Canvas::clearGuides(Qt::Orientation orientation)
     viewport()->update();
 }
 
+void Canvas::removeGuide(std::size_t index)
+{
+    m_snapper.removeGuide(index);
+    viewport()->update();
+}
+
 void Canvas::setGuidePreview(std::optional<Guide> guide)
 {
     m_guidePreview = guide;

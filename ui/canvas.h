@@ -114,6 +114,7 @@ public:
     /// being dragged from a ruler.
     void addGuide(const Guide& guide);
     void clearGuides(Qt::Orientation orientation);
+    void removeGuide(std::size_t index);
     void setGuidePreview(std::optional<Guide> guide);
     /// Folder that relative assets resolve against (the document's, or the examples').
     void setAssetDir(const QDir& dir);

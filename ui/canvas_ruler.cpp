@@ -54,6 +54,8 @@ bool CanvasRuler::eventFilter(QObject* watched, QEvent* event)
         place();
     else if (m_canvas && watched == m_canvas->viewport() && event->type() == QEvent::Paint)
         update();
+    else if (m_canvas && watched == m_canvas->viewport())
+        return moveGuide(event);
     return QWidget::eventFilter(watched, event);
 }
 
@@ -107,6 +109,42 @@ void CanvasRuler::paintEvent(QPaintEvent*)
             }
         }
     }
+}
+
+bool CanvasRuler::moveGuide(QEvent* event)
+{
+    const auto type = event->type();
+    if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease)
+        return false;
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    if (type == QEvent::MouseButtonPress) {
+        if (mouse->button() != Qt::LeftButton || mouse->modifiers() != Qt::NoModifier ||
+            m_canvas->tool() != Canvas::Tool::Select)
+            return false;
+        const auto& guides = m_canvas->snapper().guides();
+        for (std::size_t i = 0; i < guides.size(); ++i) {
+            if (guides[i].orientation != m_orientation)
+                continue;
+            const QPoint w = m_canvas->toWidget(m_orientation == Qt::Horizontal ? QPointF(0.0, guides[i].position)
+                                                                               : QPointF(guides[i].position, 0.0));
+            const double off = m_orientation == Qt::Horizontal ? mouse->position().y() - w.y()
+                                                               : mouse->position().x() - w.x();
+            if (std::abs(off) <= kGrabPx) {
+                m_canvas->removeGuide(i); // it follows the pointer as the preview until the release
+                m_dragging = true;
+                mouseMoveEvent(mouse);
+                return true;
+            }
+        }
+        return false;
+    }
+    if (!m_dragging)
+        return false;
+    if (type == QEvent::MouseMove)
+        mouseMoveEvent(mouse);
+    else
+        mouseReleaseEvent(mouse);
+    return true;
 }
 
 std::optional<double> CanvasRuler::guideAt(QPointF globalPos) const

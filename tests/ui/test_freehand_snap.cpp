@@ -392,6 +392,24 @@ void TestFreehandSnap::guideFromTheRulerAndFrameCentre()
     QVERIFY(hasCentre);
     if (const QByteArray dir = qgetenv("KEYSWARM_SHOT_DIR"); !dir.isEmpty())
         canvas()->grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/guide.png"));
+    // With Select, the guide is dragged to move it (over the rectangle under it), and back onto
+    // the ruler to remove it.
+    QTest::keyClick(m_window, Qt::Key_V);
+    const QPoint onGuide = canvas()->toWidget(QPointF(0.3, guide.position));
+    const int stepsBefore = undo()->count();
+    drag(onGuide + QPoint(0, 1), onGuide + QPoint(0, 41));
+    QCOMPARE(canvas()->snapper().guides().size(), std::size_t(1));
+    QVERIFY(std::abs(canvas()->snapper().guides()[0].position - (guide.position - 40 * unitsPerPixel())) <
+            2.0 * unitsPerPixel());
+    QCOMPARE(undo()->count(), stepsBefore); // a view change, nothing in the document moved
+    const QPoint moved = canvas()->toWidget(QPointF(0.3, canvas()->snapper().guides()[0].position));
+    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, {}, moved);
+    moveTo(canvas()->viewport(), moved + QPoint(0, -20));
+    const QPoint overRuler = canvas()->viewport()->mapFromGlobal(ruler->mapToGlobal(inRuler));
+    moveTo(canvas()->viewport(), overRuler);
+    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, {}, overRuler);
+    QVERIFY(canvas()->snapper().guides().empty());
+    canvas()->addGuide(guide);
     // A right-click on the ruler clears its guides; dragging back onto the ruler places none.
     QTest::mouseClick(ruler, Qt::RightButton, {}, inRuler);
     QVERIFY(canvas()->snapper().guides().empty());

@@ -16,6 +16,12 @@ void Snapper::clearGuides(Qt::Orientation orientation)
     std::erase_if(m_guides, [&](const Guide& g) { return g.orientation == orientation; });
 }
 
+void Snapper::removeGuide(std::size_t index)
+{
+    if (index < m_guides.size())
+        m_guides.erase(m_guides.begin() + static_cast<std::ptrdiff_t>(index));
+}
+
 Snapper::Result Snapper::snap(QPointF p, const doc::Scene& scene, const PlacementOf& placement, double radius,
                               std::optional<std::uint32_t> exceptShape) const
 {

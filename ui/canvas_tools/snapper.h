@@ -62,6 +62,7 @@ public:
     const std::vector<Guide>& guides() const { return m_guides; }
     void addGuide(const Guide& guide) { m_guides.push_back(guide); }
     void clearGuides(Qt::Orientation orientation);
+    void removeGuide(std::size_t index);
 
     /// `p` snapped within `radius` scene units; the nodes of `exceptShape` (the shape being
     /// edited) are not targets. With snapping off, `p` itself.
