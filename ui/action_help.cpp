@@ -27,6 +27,7 @@ const QHash<QString, QString>& helpTexts()
         add("actionImportSvg", QObject::tr("Adds the filled area of an SVG drawing as a shape, fitted into the view"));
         add("actionImportImage", QObject::tr("Adds an image as a shape of coloured points, one per kept pixel"));
         add("actionImportMesh", QObject::tr("Adds a 3D model (OBJ, PLY, STL, OFF) as a target shape"));
+        add("actionImportAudio", QObject::tr("Sets the scene's soundtrack (WAV, FLAC, Ogg, MP3): its waveform under the ruler, heard while playing and scrubbing"));
         // Edit
         add("actionUndo", QObject::tr("Undoes the last change"));
         add("actionRedo", QObject::tr("Redoes the change last undone"));
@@ -101,6 +102,8 @@ const QHash<QString, QString>& helpTexts()
         add("actionSetIn", QObject::tr("Playback starts at the current frame (the in point)"));
         add("actionSetOut", QObject::tr("Playback ends at the current frame (the out point)"));
         add("actionClearRange", QObject::tr("Plays the whole scene again"));
+        add("actionMarkersFromOnsets", QObject::tr("Puts a marker at each onset (a hit, a note's start) of the soundtrack; markers there are kept"));
+        add("actionMarkersFromBeats", QObject::tr("Puts a marker on each beat of the soundtrack (aubio's tempo tracking); keys snap to them"));
         add("actionAddMarker", QObject::tr("Puts a named marker on the ruler at the current frame; edges and keys snap to it"));
         return h;
     }();
