@@ -8,6 +8,8 @@
 #include "canvas_tools/shape_alignment.h"
 #include "canvas_tools/shape_selection.h"
 #include "geometry/path_booleans.h"
+#include "canvas_tools/freehand_tool.h"
+#include "canvas_tools/snapper.h"
 #include "undo_gesture.h"
 
 #include <QDir>
@@ -16,6 +18,7 @@
 #include <QHash>
 #include <QPainterPath>
 #include <QPointer>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -51,7 +54,10 @@ namespace ks::ui {
 /// box source) hand back to Select after placing, unless Shift is held; Escape always does.
 /// Drawn shapes are Bézier paths, drawn as curves. The pen and node tools are classes of their own
 /// (canvas_tools/); while one is active the canvas hands it the mouse and key events and draws its
-/// overlay (the ToolHost it implements is all a tool sees of the canvas).
+/// overlay (the ToolHost it implements is all a tool sees of the canvas). So is the freehand tool.
+/// Snapping goes through one Snapper (grid, other shapes' nodes, the frame, guides dragged from
+/// the CanvasRulers in the viewport margins); the pen, node, rectangle, ellipse and freehand tools
+/// all ask it (ToolHost::snapped).
 class Canvas : public QGraphicsView, private ToolHost
 {
     Q_OBJECT
@@ -68,6 +74,7 @@ public:
         SourceBox,  ///< drag a rectangle: a box (flat rectangle) source filling it
         Pen,        ///< Bézier pen (canvas_tools/pen_tool.h)
         Nodes,      ///< node editing of the selected drawn shape (canvas_tools/node_tool.h)
+        Freehand,   ///< freehand strokes (canvas_tools/freehand_tool.h)
     };
     /// What the select tool picked: a shape, a source region or an obstacle.
     struct Selection
@@ -96,6 +103,25 @@ public:
     CanvasTool* activeTool() const { return m_activeTool.get(); }
     /// What the text tool places: the string, a system font family and the cap height in scene units.
     void setTextOptions(const QString& text, const QString& family, double size);
+    /// What the freehand tool makes of a stroke (its width, fit tolerance, smoothing).
+    void setFreehandOptions(const FreehandOptions& options);
+    const FreehandOptions& freehandOptions() const { return m_freehand; }
+    /// Corner radius of the rectangle tool, scene units: above 0 the corners are exact circular
+    /// arcs (geometry::roundedRectPath), clamped to half the shorter side.
+    void setCornerRadius(double radius) { m_cornerRadius = std::max(0.0, radius); }
+    double cornerRadius() const { return m_cornerRadius; }
+    /// Snapping of the drawing tools to the grid, nodes, the frame and guides (Snapper); the grid
+    /// is drawn while it is on.
+    void setSnapping(bool on);
+    bool snapping() const { return m_snapper.enabled(); }
+    const Snapper& snapper() const { return m_snapper; }
+    void setGridSpacing(double spacing);
+    /// Guides (view state, not saved: see Snapper's Guide). A preview is drawn while a guide is
+    /// being dragged from a ruler.
+    void addGuide(const Guide& guide);
+    void clearGuides(Qt::Orientation orientation);
+    void removeGuide(std::size_t index);
+    void setGuidePreview(std::optional<Guide> guide);
     /// Folder that relative assets resolve against (the document's, or the examples').
     void setAssetDir(const QDir& dir);
 
@@ -179,6 +205,8 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
     void changeEvent(QEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
 
 private:
     struct VertexRef
@@ -201,6 +229,7 @@ private:
     void overlayChanged() override;
     void toolFinished() override { setTool(Tool::Select); }
     QPalette toolPalette() const override { return palette(); }
+    QPointF snapped(QPointF scenePos, std::optional<std::uint32_t> exceptShape) const override;
 
     void rebuild();
     void repick();
@@ -279,6 +308,12 @@ private:
     QPointF m_pressCenter; // bounds centre of the selection at the press
     std::optional<doc::Item> m_pressItem; // the dragged item as it was at the press
     UndoGesture m_gesture;
+
+    FreehandOptions m_freehand;
+    double m_cornerRadius = 0.0;
+    Snapper m_snapper;
+    std::optional<Guide> m_guidePreview;
+    mutable std::optional<QPointF> m_snapHint; // the last snap onto a node, the frame or a guide
 
     std::unique_ptr<CanvasTool> m_activeTool;
     std::vector<QGraphicsItem*> m_overlay; // the active tool's items in the scene

@@ -8,3 +8,4 @@ keyswarm_add_test(test_mesh SOURCES test_mesh.cpp LIBS ks::geometry Qt6::Core CG
 keyswarm_add_test(test_volume SOURCES test_volume.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_bezier_path SOURCES test_bezier_path.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_path_booleans SOURCES test_path_booleans.cpp LIBS ks::geometry Qt6::Core CGAL::CGAL)
+keyswarm_add_test(test_stroke_fit SOURCES test_stroke_fit.cpp LIBS ks::geometry Qt6::Core)
