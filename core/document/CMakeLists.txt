@@ -24,6 +24,7 @@ target_sources(keyswarm_core PRIVATE
     templates.h templates.cpp
     bare_source.h bare_source.cpp
     export_request.h export_request.cpp
+    sprite_asset.h sprite_asset.cpp
     field_path.h field_path.cpp run_stats.h run_stats.cpp
     asset_paths.h asset_paths.cpp
     document.h document.cpp

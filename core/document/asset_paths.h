@@ -12,7 +12,7 @@ namespace ks::doc {
 /// means the same files whichever folder it is saved to or recovered from. Writing makes them
 /// relative again where they lie below the document's folder (the file format's convention).
 
-/// Every file an asset of `scene` names (SVG, image, mesh, font), resolved against `base`;
+/// Every file an asset of `scene` names (SVG, image, mesh, font, the sprite image), resolved against `base`;
 /// embedded assets and files inside Qt resources (":/...") are left as they are.
 void makeAssetPathsAbsolute(Scene& scene, const QDir& base);
 

@@ -3,6 +3,7 @@
 #include "document/fields/settings_fields.h"
 #include "document/scene_enums.h"
 #include "document/scene_writer.h"
+#include "document/sprite_asset.h"
 #include "render/export_manifest.h"
 #include "version.h"
 
@@ -42,6 +43,8 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
     if (settings.camera)
         def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
+    def.render.sprite.image =
+        loadSpriteImage(settings, request.assetDir.isEmpty() ? QDir::current() : QDir(request.assetDir));
     // The animated look (issue 25), evaluated per frame by the export.
     if (const auto it = settings.animations.find(settings_fields::exposure.info.key); it != settings.animations.end())
         def.exposureCurve = it->second;

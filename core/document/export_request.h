@@ -28,10 +28,13 @@ struct ExportRequest
     std::optional<QString> videoPath;
     int threads = 0;   ///< renderer threads; 0 = one per core
     QString sceneName; ///< for the manifest, e.g. the document's file name
+    /// The folder a relative sprite image is read from (the document's); empty: the current folder.
+    QString assetDir;
 };
 
 /// The one mapping from a scene and a request to what render::ExportJob runs: output selection,
-/// frame range, camera and look, fps, and the manifest's scene name, hash and keyframe timings.
+/// frame range, camera and look (with the sprite's picture, read here: a missing one throws
+/// DocumentError), fps, and the manifest's scene name, hash and keyframe timings.
 /// `keyswarm render` and the export dialog both use it, so the same choices write the same bytes.
 render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request);
 

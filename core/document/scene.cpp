@@ -98,6 +98,11 @@ render::RenderSettings renderSettingsOf(const Settings& settings)
     r.glow.threshold = static_cast<float>(settings.glowThreshold);
     r.glow.radius = static_cast<float>(settings.glowRadius);
     r.glow.intensity = static_cast<float>(settings.glowIntensity);
+    // The picture of an image sprite is decoded by loadSpriteImage (document/sprite_asset.h).
+    r.sprite.kind = settings.spriteKind;
+    r.sprite.rotationJitter = static_cast<float>(settings.spriteRotationJitter);
+    r.sprite.spin = static_cast<float>(settings.spriteSpin);
+    r.sprite.seed = settings.seed;
     return r;
 }
 

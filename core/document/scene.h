@@ -34,6 +34,16 @@ namespace ks::doc {
 /// key's value, for what reads it without a time); a field not in here is plain, as before.
 using Animations = std::map<std::string, sim::Animation>;
 
+/// Where an asset's bytes come from: a file relative to the document, or embedded (base64 in JSON).
+struct Asset
+{
+    QString file;    ///< relative to the document's folder (absolute paths are accepted too)
+    QByteArray data; ///< embedded bytes; wins over file when not empty
+
+    bool embedded() const { return !data.isEmpty(); }
+    bool operator==(const Asset&) const = default;
+};
+
 /// Scene-wide settings. Times are in FRAMES (what the user sees); the scene builder converts them
 /// to steps with sim::TimeGrid.
 struct Settings
@@ -73,6 +83,12 @@ struct Settings
     double glowThreshold = 1.0;
     double glowRadius = 0.0; ///< pixels; 0 = off
     double glowIntensity = 0.0;
+    /// What each particle is drawn as (render::SpriteSettings): its kind, the picture of an image
+    /// sprite, a random turn per particle and a spin.
+    render::SpriteKind spriteKind = render::SpriteKind::Disc;
+    Asset spriteImage;
+    double spriteRotationJitter = 0.0; ///< degrees, 0..180
+    double spriteSpin = 0.0;           ///< degrees per second
     /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
     std::optional<render::Camera3D> camera;
     /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`
@@ -86,16 +102,6 @@ struct Settings
     Animations animations; ///< look fields: exposure, sizeMultiplier
 
     bool operator==(const Settings&) const = default;
-};
-
-/// Where an asset's bytes come from: a file relative to the document, or embedded (base64 in JSON).
-struct Asset
-{
-    QString file;    ///< relative to the document's folder (absolute paths are accepted too)
-    QByteArray data; ///< embedded bytes; wins over file when not empty
-
-    bool embedded() const { return !data.isEmpty(); }
-    bool operator==(const Asset&) const = default;
 };
 
 enum class ShapeOrigin {

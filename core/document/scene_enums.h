@@ -19,6 +19,12 @@ inline EnumNames<render::Shading> shadingNames()
     return kNames;
 }
 
+inline EnumNames<render::SpriteKind> spriteKindNames()
+{
+    static constexpr std::pair<const char*, render::SpriteKind> kNames[] = {{"disc", render::SpriteKind::Disc}, {"gaussian", render::SpriteKind::Gaussian}, {"image", render::SpriteKind::Image}};
+    return kNames;
+}
+
 inline EnumNames<render::LightKind> lightKindNames()
 {
     static constexpr std::pair<const char*, render::LightKind> kNames[] = {{"directional", render::LightKind::Directional}, {"point", render::LightKind::Point}};

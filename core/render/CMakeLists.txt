@@ -23,6 +23,7 @@ target_sources(keyswarm_core PRIVATE
     png_writer.h png_writer.cpp
     render_settings.h render_settings.cpp
     splat_renderer.h splat_renderer.cpp
+    sprite.h sprite.cpp
     srgb.h srgb.cpp
     vdb_writer.h vdb_writer.cpp
     video_encoder.h video_encoder.cpp

@@ -193,6 +193,7 @@ RenderSettings ExportDef::renderAt(std::int64_t frame) const
 {
     RenderSettings r = render;
     const double t = static_cast<double>(frame);
+    r.sprite.time = fps > 0 ? t / fps : 0.0; // what the sprite's spin turns by
     if (exposureCurve)
         r.exposure = static_cast<float>(std::max(exposureCurve->evaluate1(t), 0.0));
     if (sizeMultiplierCurve)

@@ -247,7 +247,59 @@ QJsonObject lookToJson(const RenderSettings& r)
         o["glow"] = QJsonObject{{"threshold", static_cast<double>(r.glow.threshold)},
                                 {"radius", static_cast<double>(r.glow.radius)},
                                 {"intensity", static_cast<double>(r.glow.intensity)}};
+    // The sprite only when not the disc; an image sprite carries its picture's bytes, so the cache
+    // draws without the document. The seed is text: it may exceed a double's exact integers.
+    if (r.sprite.kind != SpriteKind::Disc) {
+        QJsonObject sprite{{"kind", r.sprite.kind == SpriteKind::Image ? QStringLiteral("image") : QStringLiteral("gaussian")},
+                           {"rotationJitter", static_cast<double>(r.sprite.rotationJitter)},
+                           {"spin", static_cast<double>(r.sprite.spin)},
+                           {"seed", QString::number(r.sprite.seed)}};
+        if (r.sprite.image)
+            sprite["image"] = QString::fromLatin1(r.sprite.image->bytes().toBase64());
+        o["sprite"] = sprite;
+    }
     return o;
+}
+
+/// The manifest's "render.sprite" (absent: the disc).
+bool spriteFromJson(const QJsonObject& o, RenderSettings& r, QString* error)
+{
+    auto fail = [error](const QString& message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    if (!o.contains(QLatin1String("sprite")))
+        return true;
+    const QJsonObject g = o.value(QLatin1String("sprite")).toObject();
+    const QString where = QStringLiteral("render.sprite.");
+    const QString kind = g.value(QLatin1String("kind")).toString();
+    if (kind == QLatin1String("gaussian"))
+        r.sprite.kind = SpriteKind::Gaussian;
+    else if (kind == QLatin1String("image"))
+        r.sprite.kind = SpriteKind::Image;
+    else
+        return fail(QStringLiteral("render.sprite.kind: expected \"gaussian\" or \"image\""));
+    double jitter = 0, spin = 0;
+    if (!readNumber(g, "rotationJitter", where, jitter, error) || !readNumber(g, "spin", where, spin, error))
+        return false;
+    r.sprite.rotationJitter = static_cast<float>(jitter);
+    r.sprite.spin = static_cast<float>(spin);
+    bool ok = false;
+    r.sprite.seed = g.value(QLatin1String("seed")).toString().toULongLong(&ok);
+    if (!ok)
+        return fail(QStringLiteral("render.sprite.seed: must be a whole number as text"));
+    if (r.sprite.kind == SpriteKind::Image) {
+        const QByteArray text = g.value(QLatin1String("image")).toString().toLatin1();
+        const auto decoded = QByteArray::fromBase64Encoding(text, QByteArray::AbortOnBase64DecodingErrors);
+        if (!decoded || decoded.decoded.isEmpty())
+            return fail(QStringLiteral("render.sprite.image: must be the picture's bytes in base64"));
+        QString reason;
+        r.sprite.image = SpriteImage::decode(*decoded, &reason);
+        if (!r.sprite.image)
+            return fail(QStringLiteral("render.sprite.image: ") + reason);
+    }
+    return true;
 }
 
 /// The optional look effects of a manifest's "render" object (absent: off).
@@ -321,6 +373,8 @@ std::optional<RenderSettings> lookFromJson(const QJsonObject& o, QString* error)
         !volumetricFromJson(o.value(QLatin1String("volumetric")).toObject(), r, error))
         return std::nullopt;
     if (!lookEffectsFromJson(o, r, error))
+        return std::nullopt;
+    if (!spriteFromJson(o, r, error))
         return std::nullopt;
     if (const QString problem = r.validate(); !problem.isEmpty())
         return fail(problem);

@@ -22,7 +22,7 @@ QString RenderSettings::validate() const
         return problem;
     if (threads < 0 || threads > 256)
         return QStringLiteral("render.threads: %1 is outside 0..256").arg(threads);
-    for (const QString& problem : {motionBlur.validate(), depthOfField.validate(), glow.validate()})
+    for (const QString& problem : {motionBlur.validate(), depthOfField.validate(), glow.validate(), sprite.validate()})
         if (!problem.isEmpty())
             return problem;
     return {};

@@ -2,6 +2,7 @@
 
 #include "render/look_effects.h"
 #include "render/lights.h"
+#include "render/sprite.h"
 
 #include <QString>
 
@@ -48,6 +49,8 @@ struct RenderSettings
     MotionBlurSettings motionBlur;
     DepthOfFieldSettings depthOfField;
     GlowSettings glow;
+    /// What each particle is drawn as (render/sprite.h); the default is the soft disc.
+    SpriteSettings sprite;
 
     bool transparent() const { return background[3] < 1.0f; }
     /// Empty when usable, else a message naming the offending field.

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <thread>
@@ -230,7 +231,7 @@ static_assert(Camera::kMaxSide <= std::numeric_limits<std::int16_t>::max(), "a s
 struct SplatRenderer::SpriteParams
 {
     SpriteParams(const Camera& c, const RenderSettings& r)
-        : camera(c), sizeScale(static_cast<float>(c.pixelsPerUnit()) * r.sizeMultiplier), softness(r.softness),
+        : camera(c), sprite(r.sprite), sizeScale(static_cast<float>(c.pixelsPerUnit()) * r.sizeMultiplier), softness(r.softness),
           minRadius(r.minRadiusPx), exposure(r.exposure), width(c.width), height(c.height)
     {
         if (c.view3d)
@@ -238,6 +239,7 @@ struct SplatRenderer::SpriteParams
         sizeMultiplier = r.sizeMultiplier;
     }
     const Camera& camera;
+    const SpriteSettings& sprite;
     /// Volumetric look: the shaded colour of particle i at [3 i], replacing its colour.
     const float* radiance = nullptr;
     std::optional<Projector> projector; ///< set: a 3D camera projects, sizes scale by depth
@@ -274,14 +276,39 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
     const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
     if (!std::isfinite(radius))
         return false;
-    // Profile constants for spriteWeights.
-    const double extent = static_cast<double>(radius) + 0.5;
+    // Profile constants for spriteWeights (the disc) or drawSpritesShaped.
+    double extent = static_cast<double>(radius) + 0.5;
+    float peak = alpha;
+    if (q.sprite.kind == SpriteKind::Gaussian) {
+        // The disc's light spread as a Gaussian; narrower than half a pixel it would fall between
+        // pixel centres, so it is kept that wide at a lower peak (the same energy).
+        double sigma = GaussianFootprint::sigmaForEnergy(GaussianFootprint::discEnergy(radius, q.softness));
+        if (sigma < 0.5) {
+            peak = static_cast<float>(alpha * (sigma * sigma / 0.25));
+            sigma = 0.5;
+        }
+        extent = sigma * GaussianFootprint::kCutoffSigmas;
+    } else if (q.sprite.kind == SpriteKind::Image) {
+        // The picture's square spans the diameter; turned, its corners reach radius * sqrt(2), and
+        // bilinear reads reach at most a pixel beyond (levelFor keeps texels under a pixel).
+        extent = std::max(static_cast<double>(radius), 0.5) * std::numbers::sqrt2 + 1.5;
+    }
     if (cx + extent < 0.0 || cx - extent > q.width || cy + extent < 0.0 || cy - extent > q.height)
         return false;
     s.px = static_cast<float>(cx);
     s.py = static_cast<float>(cy);
     s.extent = static_cast<float>(extent);
-    s.invFade = 1.0f / (q.softness * radius + 1.0f);
+    s.rotB = 0.0f;
+    if (q.sprite.kind == SpriteKind::Disc) {
+        s.invFade = 1.0f / (q.softness * radius + 1.0f);
+    } else if (q.sprite.kind == SpriteKind::Gaussian) {
+        s.invFade = 1.0f / (s.extent * s.extent);
+    } else {
+        const double angle = q.sprite.angle(p.idAt(i));
+        const double inv = 1.0 / std::max(static_cast<double>(radius), 0.5);
+        s.invFade = static_cast<float>(std::cos(angle) * inv);
+        s.rotB = static_cast<float>(std::sin(angle) * inv);
+    }
     if (q.radiance) {
         s.r = q.radiance[i * 3] * q.exposure;
         s.g = q.radiance[i * 3 + 1] * q.exposure;
@@ -291,7 +318,7 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
         s.g = clampUnit(p.g[i]) * q.exposure;
         s.b = clampUnit(p.b[i]) * q.exposure;
     }
-    s.a = alpha;
+    s.a = peak;
     s.x0 = static_cast<std::int16_t>(std::max(std::floor(cx - extent), 0.0));
     s.x1 = static_cast<std::int16_t>(std::min(std::ceil(cx + extent), q.width - 1.0));
     s.y0 = static_cast<std::int16_t>(std::max(std::floor(cy - extent), 0.0));
@@ -525,6 +552,86 @@ void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int 
 }
 #endif
 
+namespace {
+
+/// The dx for which k dx + c lies in [-limit, limit], intersected into [lo, hi].
+void clipLinear(float k, float c, float limit, float& lo, float& hi)
+{
+    if (std::fabs(k) < 1e-12f) {
+        if (std::fabs(c) > limit)
+            hi = lo - 1.0f; // empty
+        return;
+    }
+    float a = (-limit - c) / k;
+    float b = (limit - c) / k;
+    if (a > b)
+        std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+}
+
+} // namespace
+
+// One loop for every instruction set: the weights are plain scalar code (the same bits anywhere),
+// and the SSE2 blends give the AVX2 ones' bits.
+void SplatRenderer::drawSpritesShaped(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+                                      float* weights)
+{
+    float* accum = m_accum.data();
+    const bool additive = !drawsOver();
+    const SpriteSettings& sprite = m_settings.sprite;
+    const GaussianFootprint& gaussian = GaussianFootprint::instance();
+    const SpriteImage* image = sprite.image.get();
+    const bool isImage = sprite.kind == SpriteKind::Image && image;
+    for (std::uint32_t e = begin; e < end; ++e) {
+        const Sprite& s = m_bandSprites[e];
+        const int y0 = std::max<int>(s.y0, rowBegin);
+        const int y1 = std::min<int>(s.y1, rowEnd - 1);
+        const float extent2 = s.extent * s.extent;
+        // Image: (u, v) = (a dx - b dy, b dx + a dy) maps a pixel's offset onto the picture's square
+        // [-1, 1]^2; a texel's width beyond it still reads the bilinear edge.
+        const float ra = s.invFade, rb = s.rotB;
+        const int level = isImage ? image->levelFor(std::hypot(ra, rb)) : 0;
+        const float limit = isImage ? 1.0f + 2.0f / static_cast<float>(image->side() >> level) : 0.0f;
+        for (int y = y0; y <= y1; ++y) {
+            const float dy = (static_cast<float>(y) + 0.5f) - s.py;
+            const float dy2 = dy * dy;
+            if (!(dy2 < extent2))
+                continue;
+            int xa, xb;
+            if (isImage) {
+                float lo = -s.extent, hi = s.extent;
+                clipLinear(ra, -rb * dy, limit, lo, hi);
+                clipLinear(rb, ra * dy, limit, lo, hi);
+                if (!(lo <= hi))
+                    continue;
+                xa = std::max<int>(s.x0, static_cast<int>(std::ceil(s.px + lo - 0.5f)));
+                xb = std::min<int>(s.x1, static_cast<int>(std::floor(s.px + hi - 0.5f)));
+            } else {
+                const float half = std::sqrt(extent2 - dy2) + 0.01f;
+                xa = std::max<int>(s.x0, static_cast<int>(std::ceil(s.px - half - 0.5f)));
+                xb = std::min<int>(s.x1, static_cast<int>(std::floor(s.px + half - 0.5f)));
+            }
+            if (xa > xb)
+                continue;
+            const int span = xb - xa + 1;
+            if (isImage) {
+                image->rowWeights(weights, xa, span, s.px, ra, rb, rb * dy, ra * dy, level, s.a);
+            } else {
+                for (int j = 0; j < span; ++j) {
+                    const float dx = (static_cast<float>(xa + j) + 0.5f) - s.px;
+                    weights[j] = s.a * gaussian.at((dx * dx + dy2) * s.invFade);
+                }
+            }
+            float* pixel = accum + (static_cast<std::size_t>(y) * width + xa) * 4;
+            if (additive)
+                blendAdditive(pixel, weights, span, s.r, s.g, s.b);
+            else
+                blendOver(pixel, weights, span, s.r, s.g, s.b);
+        }
+    }
+}
+
 void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
 {
     const int width = camera.width;
@@ -532,7 +639,9 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
     std::fill(m_accum.data() + static_cast<std::size_t>(rowBegin) * width * 4,
               m_accum.data() + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
-    if (avx2Usable())
+    if (m_settings.sprite.kind != SpriteKind::Disc)
+        drawSpritesShaped(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
+    else if (avx2Usable())
         drawSpritesAvx2(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
     else
         drawSpritesBaseline(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);

@@ -16,8 +16,8 @@
 
 namespace ks::render {
 
-/// CPU renderer for export, tests and headless use: every particle is a soft, anti-aliased round
-/// sprite accumulated into a premultiplied linear float buffer, which is composited over the
+/// CPU renderer for export, tests and headless use: every particle is a sprite (the soft,
+/// anti-aliased round disc by default; a Gaussian or a picture, render/sprite.h) accumulated into a premultiplied linear float buffer, which is composited over the
 /// background and encoded to 8-bit sRGB.
 ///
 /// The frame is cut into bands of rows; particles are binned to the bands they touch, in draw
@@ -75,6 +75,9 @@ private:
     void drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
                              float* weights);
     void drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width, float* weights);
+    /// The Gaussian and image footprints (render/sprite.h); the disc keeps its own loops above.
+    void drawSpritesShaped(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+                           float* weights);
     void resolveBand(int band, const Camera& camera, QImage& image) const;
 
     RenderSettings m_settings;
@@ -83,15 +86,18 @@ private:
     int m_width = 0; // of the last frame
     int m_height = 0;
 
-    // A sprite as drawBand reads it: one 40-byte record, because bands visit sprites in a scattered
+    // A sprite as drawBand reads it: one 44-byte record, because bands visit sprites in a scattered
     // order and separate arrays would cost a cache miss per field. The pixel box fits 16 bits
     // (frames are at most Camera::kMaxSide = 16384 pixels a side).
     struct Sprite
     {
         float px, py;     // centre in pixels
-        float extent;     // radius + 0.5: no pixel centre farther than this is touched
-        float invFade;    // 1 / (softness * radius + 1)
-        float r, g, b, a; // colour times exposure, opacity
+        float extent;     // no pixel centre farther than this is touched: disc radius + 0.5
+        // Disc: 1 / (softness * radius + 1). Gaussian: 1 / extent^2 (the table's scale). Image:
+        // cos(angle) / radius, with rotB = sin(angle) / radius (pixel offset to the picture's square).
+        float invFade;
+        float rotB;
+        float r, g, b, a; // colour times exposure, opacity (Gaussian: its peak)
         std::int16_t x0, x1, y0, y1; // clipped pixel box, inclusive
     };
     std::vector<std::uint32_t> m_order; // draw order: index order (additive) or back to front (alpha)

@@ -21,6 +21,12 @@ inline doc::Scene fieldCoverageScene()
     s.settings.markers = {doc::Marker{30, QStringLiteral("beat")}};
     s.settings.camera.emplace();
     s.settings.camera->position = {1.0, 0.5, 4.0};
+    // An image sprite (its picture embedded, a 2x2 PNG), turned and spinning.
+    s.settings.spriteKind = render::SpriteKind::Image;
+    s.settings.spriteImage.data = QByteArray::fromBase64(
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAEUlEQVR4nGP4////CRBmgDEAiRAPFZFxAGYAAAAASUVORK5CYII=");
+    s.settings.spriteRotationJitter = 30.0;
+    s.settings.spriteSpin = 12.0;
     std::uint32_t id = 100;
     const std::uint32_t text = s.shapes.front().id;
 

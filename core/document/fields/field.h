@@ -81,6 +81,9 @@ struct FieldInfo
     /// items with an `animations` member): the reader takes a plain value exactly as before, or
     /// `{"keys": [...]}` (document/animation_json.h), and the writer writes what the item holds.
     bool animatable = false;
+    /// Text fields naming a file (an asset, relative to the document): the QFileDialog name filter
+    /// of the file the inspector's "Choose..." button picks ("Images (*.png)"); null: plain text.
+    const char* fileFilter = nullptr;
 };
 
 /// What a value's checks depend on beyond the value (frames must lie on the step grid).

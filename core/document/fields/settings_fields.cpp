@@ -251,6 +251,60 @@ constinit const Field<S> glowIntensity = member<S, &S::glowIntensity>(
      .help = "How strongly the glow is added back to the picture (0 turns glow off).",
      .unit = "×", .lo = 0, .hi = 100, .section = kLook});
 
+bool isImageSprite(const S& s)
+{
+    return s.spriteKind == render::SpriteKind::Image;
+}
+
+} // namespace
+
+constinit const Field<S> spriteKind = member<S, &S::spriteKind>(
+    {.key = "look.sprite.kind", .label = "Sprite",
+     .help = "What each particle is drawn as: a soft disc, a Gaussian puff with the disc's brightness "
+         "spread wider, or a picture of your own.",
+     .type = FieldType::Enum,
+     .options = enumOptions<render::SpriteKind, spriteKindNames>, .section = kLook});
+constinit const Field<S> spriteFile = member<S, &S::spriteImage, &Asset::file>(
+    {.key = "look.sprite.file", .label = "Sprite image",
+     .help = "The PNG each particle is drawn as, relative to the document: its alpha is how much of the "
+         "particle's colour each point gets (the brightness when it has no alpha).",
+     .type = FieldType::Text, .section = kLook, .strict = true,
+     .fileFilter = "Images (*.png *.PNG *.jpg *.jpeg *.webp *.bmp)"},
+    isImageSprite);
+constinit const Field<S> spriteData = [] {
+    Field<S> f{{.key = "look.sprite.data", .label = "Embedded sprite image",
+                .help = "The sprite image's bytes kept inside the document, so it travels without the file.",
+                .type = FieldType::Custom, .section = kLook, .strict = true}};
+    f.applies = isImageSprite;
+    f.read = [](S& s, const QJsonValue& json, const QString& path) {
+        // ObjectReader::base64 checks the size before decoding and refuses broken base64.
+        const qsizetype dot = path.lastIndexOf(QLatin1Char('.'));
+        const QString key = path.mid(dot + 1);
+        ObjectReader r(QJsonObject{{key, json}}, path.left(dot));
+        s.spriteImage.data = r.base64(key);
+    };
+    f.write = [](const S& s) -> QJsonValue {
+        if (s.spriteImage.data.isEmpty())
+            return QJsonValue::Undefined;
+        return QString::fromLatin1(s.spriteImage.data.toBase64());
+    };
+    return f;
+}();
+
+namespace {
+
+constinit const Field<S> spriteRotationJitter = member<S, &S::spriteRotationJitter>(
+    {.key = "look.sprite.rotationJitter", .label = "Sprite random turn",
+     .help = "Each particle's picture is turned by a random angle up to this much either way, the same "
+         "angle on every frame (180 turns them every way).",
+     .unit = "°", .lo = 0, .hi = 180, .section = kLook},
+    isImageSprite);
+constinit const Field<S> spriteSpin = member<S, &S::spriteSpin>(
+    {.key = "look.sprite.spin", .label = "Sprite spin",
+     .help = "How fast every particle's picture turns, counter-clockwise when positive.",
+     .unit = "°/s", .lo = -1e5, .hi = 1e5, .section = kLook},
+    isImageSprite);
+
 constinit const Field<S> shading = member<S, &S::shading>(
     {.key = "look.shading", .label = "Shading",
      .help = "Additive adds each particle's light (glowing smoke); volumetric lights the cloud with the lights "
@@ -514,7 +568,8 @@ const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &see
                                    &background, &viewCenter, &viewHeight,  &blend,    &softness,       &exposure,
                                    &sizeMultiplier, &minRadiusPx, &shading, &lights, &ambient, &absorption,
                                    &phaseG, &emission, &motionBlurShutter, &motionBlurSamples, &dofFocusDistance,
-                                   &dofFStop, &glowThreshold, &glowRadius, &glowIntensity,
+                                   &dofFStop, &glowThreshold, &glowRadius, &glowIntensity, &spriteKind,
+                                   &spriteFile, &spriteData, &spriteRotationJitter, &spriteSpin,
                                    &cameraPosition, &cameraTarget, &cameraUp, &cameraProjection, &cameraFov,
                                    &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut};
 

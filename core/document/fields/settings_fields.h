@@ -37,6 +37,11 @@ extern const Field<Settings> playOut;
 extern const Field<Settings> lights;
 std::span<const Field<render::Light>* const> lightFields();
 
+/// The sprite: its kind, and the picture of an image sprite (a file, or embedded bytes).
+extern const Field<Settings> spriteKind;
+extern const Field<Settings> spriteFile;
+extern const Field<Settings> spriteData;
+
 Settings read(const QJsonObject& json, const QString& path);
 QJsonObject write(const Settings& settings);
 void check(const Settings& settings, const QString& path);

@@ -15,3 +15,5 @@ keyswarm_add_test(test_look_effects SOURCES test_look_effects.cpp LIBS ks::core)
 keyswarm_add_test(test_exr_passes SOURCES test_exr_passes.cpp LIBS ks::core OpenEXR::OpenEXR)
 # Issue 24: the volumetric look (lights, self-shadowing, over compositing).
 keyswarm_add_test(test_volumetric_shading SOURCES test_volumetric_shading.cpp LIBS ks::core)
+# Issue 24: the sprite footprints (disc, Gaussian, image with rotation and spin).
+keyswarm_add_test(test_sprites SOURCES test_sprites.cpp LIBS ks::core)
