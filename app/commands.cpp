@@ -13,6 +13,7 @@
 #include "document/scene_enums.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
+#include "document/sprite_asset.h"
 #include "editor_app.h"
 #include "farm_command.h"
 #include "geometry/shape_error.h"
@@ -305,7 +306,7 @@ void printStats(const doc::Scene& scene, const QString& sceneName, const render:
 
 /// The shared tail of render, quick and the headless default: build the engine's scene, export.
 int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QString& sceneName,
-                const OutputArgs& out, bool stats = false)
+                const OutputArgs& out, bool stats = false, const QString& assetDir = {})
 {
     doc::ExportRequest request;
     request.outputDir = out.outDir;
@@ -339,6 +340,7 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
         request.videoPath = out.video;
     request.threads = threadsOf(out);
     request.sceneName = sceneName;
+    request.assetDir = assetDir;
     const render::ExportDef def = doc::exportDefOf(scene, request);
     checkVolumeOptions(def, out);
     checkExport(def, sceneName);
@@ -517,6 +519,7 @@ int runValidate(const ValidateArgs& args)
             const doc::Scene scene = doc::SceneReader::readFile(path);
             // Building the engine's scene imports every asset and runs the engine's own checks.
             warning = sim::workWarning(sim::estimateWork(doc::toSceneDef(scene, QFileInfo(path).absoluteDir())));
+            doc::loadSpriteImage(scene.settings, QFileInfo(path).absoluteDir()); // the look's picture too
         }
         // Valid but costly (issue 29): one line on stderr, still exit 0.
         if (!warning.empty())
@@ -539,7 +542,8 @@ int runRender(const RenderArgs& args)
             scene = doc::SceneReader::readFile(path);
             simDef = doc::toSceneDef(*scene, QFileInfo(path).absoluteDir());
         }
-        return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats);
+        return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats,
+                           QFileInfo(path).absolutePath());
     });
 }
 
@@ -625,7 +629,7 @@ int runDefaultHeadless(const QString& why)
         OutputArgs out;
         out.outDir = QStringLiteral("out");
         return exportScene(scene, doc::toSceneDef(scene, doc::exampleDir()), QStringLiteral("howdy.keyswarm"),
-                           out);
+                           out, false, doc::exampleDir().path());
     });
 }
 

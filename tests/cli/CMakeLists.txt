@@ -101,3 +101,11 @@ keyswarm_add_test(test_cli_look_effects
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 300)
 add_dependencies(test_cli_look_effects keyswarm)
+
+# Issue 24: sprites (Gaussian, image with turn and spin) and motion blur through --from-cache.
+keyswarm_add_test(test_cli_sprites
+    SOURCES test_cli_sprites.cpp cli_runner.h
+    LIBS Qt6::Gui
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 600)
+add_dependencies(test_cli_sprites keyswarm)
