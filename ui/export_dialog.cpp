@@ -181,6 +181,7 @@ render::ExportDef ExportDialog::exportDef() const
     const QString video = m_video->text().trimmed();
     request.videoPath = video.isEmpty() ? QString() : QDir(request.outputDir).filePath(video);
     request.sceneName = m_sceneName;
+    request.assetDir = m_assetDir.path();
     return doc::exportDefOf(m_scene, request);
 }
 
@@ -188,8 +189,14 @@ bool ExportDialog::start()
 {
     if (m_thread)
         return false;
-    const render::ExportDef def = exportDef();
-    QString problem = def.validate();
+    render::ExportDef def;
+    QString problem;
+    try {
+        def = exportDef();
+        problem = def.validate();
+    } catch (const std::exception& e) { // a sprite picture that is missing or cannot be decoded
+        problem = QString::fromUtf8(e.what());
+    }
     if (problem.isEmpty() && def.firstFrame > def.lastFrame)
         problem = tr("frames: the first frame is after the last");
     if (problem.isEmpty() && !def.videoPath.isEmpty() &&

@@ -9,6 +9,8 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
@@ -320,6 +322,24 @@ public:
         setFocusProxy(m_line);
         if (f.type == FieldType::Curve)
             m_line->setPlaceholderText(tr("samples from start to arrival, e.g. 1, 0.5, 0"));
+        if (f.fileFilter) {
+            // A file field: typed, or chosen (kept absolute, like an import's file; saving makes it
+            // relative to the document where it lies below its folder).
+            auto* choose = new QPushButton(tr("Choose..."), this);
+            choose->setObjectName(QStringLiteral("chooseFile"));
+            layout->addWidget(choose);
+            connect(choose, &QPushButton::clicked, this, [this] {
+                const QFileInfo current(m_line->text());
+                const QString chosen = QFileDialog::getOpenFileName(
+                    this, tr("Choose the %1").arg(QString::fromUtf8(field().label).toLower()),
+                    current.isAbsolute() ? current.absolutePath() : QString(), QString::fromUtf8(field().fileFilter));
+                if (chosen.isEmpty())
+                    return;
+                m_line->setText(QFileInfo(chosen).absoluteFilePath());
+                m_line->setModified(false);
+                emit edited(m_line->text());
+            });
+        }
         connect(m_line, &QLineEdit::editingFinished, this, [this] {
             if (!m_line->isModified())
                 return;

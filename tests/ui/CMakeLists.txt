@@ -35,6 +35,7 @@ keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_undo_keys SOURCES test_undo_keys.cpp LIBS ks::ui)
 # Issue 24: the volumetric look's lights in the inspector, with undo.
 keyswarm_add_test(test_ui_lights_editor SOURCES test_lights_editor.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_sprite_inspector SOURCES test_sprite_inspector.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_consistency SOURCES test_consistency.cpp LIBS ks::ui)
 # Under Xvfb (xcb): the X11 key bindings are the ones that made Redo ambiguous; offscreen has others.
 keyswarm_add_gl_test(test_ui_controls SOURCES test_controls.cpp LIBS ks::ui)
