@@ -2,7 +2,8 @@
 // (the "A million particles" template at the end of its gather, frame 60): today's additive
 // splat against the volumetric look with one key light (attenuation map, two sorts, over
 // compositing), then that look with 8-sample motion blur, and with depth of field too. Prints
-// seconds per frame (medians) and the process's peak memory.
+// seconds per frame (medians) and the process's peak memory. The sprites (Gaussian, a turned
+// picture) are timed on the additive look against the disc.
 // Targets on the 2-core machine: additive <= 0.15 s, volumetric <= 0.6 s, + 8-sample motion blur
 // <= 2 s, peak <= 1.5 GB.
 
@@ -20,8 +21,10 @@
 #include <QDir>
 #include <QFile>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -91,6 +94,27 @@ int runRenderLookBench(const bench::BenchOptions& opts)
         return t.wall;
     };
     const double additiveS = timeLook(additive, "additive", camera);
+    // The sprites (render/sprite.h) on the additive look: a Gaussian with the disc's energy, and a
+    // 64x64 picture (a soft puff) turned per particle, against the disc.
+    render::RenderSettings gaussianLook = additive;
+    gaussianLook.sprite.kind = render::SpriteKind::Gaussian;
+    const double gaussianS = timeLook(gaussianLook, "gaussian", camera);
+    render::RenderSettings imageLook = additive;
+    imageLook.sprite.kind = render::SpriteKind::Image;
+    {
+        constexpr int n = 64;
+        std::vector<float> puff(static_cast<std::size_t>(n) * n);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double u = (x + 0.5) / n * 2 - 1, v = (y + 0.5) / n * 2 - 1;
+                puff[static_cast<std::size_t>(y) * n + x] = static_cast<float>(std::max(0.0, 1.0 - (u * u + v * v)));
+            }
+        imageLook.sprite.image = render::SpriteImage::fromCoverage(n, std::move(puff));
+    }
+    imageLook.sprite.rotationJitter = 180.0f;
+    imageLook.sprite.seed = scene.settings.seed;
+    const double imageS = timeLook(imageLook, "image", camera);
+    std::printf("sprites: gaussian %.2fx the disc, image %.2fx the disc\n", gaussianS / additiveS, imageS / additiveS);
     const double volumetricS = timeLook(volumetric, "volumetric", camera);
     render::RenderSettings blurred = volumetric;
     blurred.motionBlur = {180.0f, 8};
@@ -115,9 +139,9 @@ int runRenderLookBench(const bench::BenchOptions& opts)
                 additiveS <= 0.15 ? "met" : "NOT met", volumetricS <= 0.6 ? "met" : "NOT met",
                 motionBlurS <= 2.0 ? "met" : "NOT met", peak <= 1536.0 ? "met" : "NOT met");
     std::printf("{\"bench\":\"render_look\",\"n\":%zu,\"width\":%d,\"height\":%d,\"threads\":%d,"
-                "\"additive_s\":%.4f,\"volumetric_s\":%.4f,\"motion_blur_s\":%.4f,\"dof_s\":%.4f,"
+                "\"additive_s\":%.4f,\"gaussian_s\":%.4f,\"image_s\":%.4f,\"volumetric_s\":%.4f,\"motion_blur_s\":%.4f,\"dof_s\":%.4f,"
                 "\"peak_mb\":%.0f,\"load_average\":%.2f}\n",
-                view.count, camera.width, camera.height, opts.threads, additiveS, volumetricS, motionBlurS,
+                view.count, camera.width, camera.height, opts.threads, additiveS, gaussianS, imageS, volumetricS, motionBlurS,
                 dofS, peak, bench::loadAverage());
     return additiveS < 0.0 || volumetricS < 0.0 || motionBlurS < 0.0 ? 1 : 0;
 }

@@ -268,14 +268,14 @@ constinit const Field<S> spriteFile = member<S, &S::spriteImage, &Asset::file>(
     {.key = "look.sprite.file", .label = "Sprite image",
      .help = "The PNG each particle is drawn as, relative to the document: its alpha is how much of the "
          "particle's colour each point gets (the brightness when it has no alpha).",
-     .type = FieldType::Text, .section = kLook, .strict = true,
+     .type = FieldType::Text, .section = kLook,
      .fileFilter = "Images (*.png *.PNG *.jpg *.jpeg *.webp *.bmp)"},
     isImageSprite);
 constinit const Field<S> spriteData = [] {
     Field<S> f{{.key = "look.sprite.data", .label = "Embedded sprite image",
                 .help = "The sprite image's bytes kept inside the document, so it travels without the file.",
-                .type = FieldType::Custom, .section = kLook, .strict = true}};
-    f.applies = isImageSprite;
+                .type = FieldType::Custom, .section = kLook}};
+    f.applies = isImageSprite; // kept (and written) for a disc too: switching back finds the picture
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
         // ObjectReader::base64 checks the size before decoding and refuses broken base64.
         const qsizetype dot = path.lastIndexOf(QLatin1Char('.'));
