@@ -47,6 +47,22 @@ std::vector<std::vector<float>> mipChain(int side, std::vector<float> base)
     return levels;
 }
 
+/// Each level with a border of one zero texel around it ((n + 2)^2 values), so bilinear reads at
+/// the edge need no bounds checks.
+std::vector<std::vector<float>> padded(std::vector<std::vector<float>> levels, int side)
+{
+    for (std::vector<float>& level : levels) {
+        const std::size_t n = static_cast<std::size_t>(side), stride = n + 2;
+        std::vector<float> out(stride * stride, 0.0f);
+        for (std::size_t y = 0; y < n; ++y)
+            std::copy(level.begin() + static_cast<std::ptrdiff_t>(y * n), level.begin() + static_cast<std::ptrdiff_t>((y + 1) * n),
+                      out.begin() + static_cast<std::ptrdiff_t>((y + 1) * stride + 1));
+        level = std::move(out);
+        side /= 2;
+    }
+    return levels;
+}
+
 } // namespace
 
 std::shared_ptr<const SpriteImage> SpriteImage::decode(const QByteArray& bytes, QString* error)
@@ -106,7 +122,7 @@ std::shared_ptr<const SpriteImage> SpriteImage::decode(const QByteArray& bytes, 
     auto out = std::make_shared<SpriteImage>();
     out->m_bytes = bytes;
     out->m_side = side;
-    out->m_levels = mipChain(side, std::move(base));
+    out->m_levels = padded(mipChain(side, std::move(base)), side);
     return out;
 }
 
@@ -116,7 +132,7 @@ std::shared_ptr<const SpriteImage> SpriteImage::fromCoverage(int side, std::vect
         return nullptr;
     auto out = std::make_shared<SpriteImage>();
     out->m_side = side;
-    out->m_levels = mipChain(side, std::move(coverage));
+    out->m_levels = padded(mipChain(side, std::move(coverage)), side);
     return out;
 }
 
@@ -141,22 +157,21 @@ void SpriteImage::rowWeights(float* weights, int x0, int span, float px, float a
 float SpriteImage::sample(int level, float u, float v) const
 {
     const int n = m_side >> level;
-    const std::vector<float>& texels = m_levels[static_cast<std::size_t>(level)];
+    const float* texels = m_levels[static_cast<std::size_t>(level)].data();
     const float tx = (u + 1.0f) * 0.5f * static_cast<float>(n) - 0.5f;
     const float ty = (v + 1.0f) * 0.5f * static_cast<float>(n) - 0.5f;
     if (!(tx > -1.0f && ty > -1.0f && tx < static_cast<float>(n) && ty < static_cast<float>(n)))
         return 0.0f;
     const float fx0 = std::floor(tx);
     const float fy0 = std::floor(ty);
-    const int x0 = static_cast<int>(fx0);
-    const int y0 = static_cast<int>(fy0);
     const float fx = tx - fx0;
     const float fy = ty - fy0;
-    const auto at = [&](int x, int y) {
-        return x >= 0 && y >= 0 && x < n && y < n ? texels[static_cast<std::size_t>(y) * n + x] : 0.0f;
-    };
-    const float top = at(x0, y0) + fx * (at(x0 + 1, y0) - at(x0, y0));
-    const float bottom = at(x0, y0 + 1) + fx * (at(x0 + 1, y0 + 1) - at(x0, y0 + 1));
+    // Levels carry a one-texel border of zeros (padded()): x0, y0 in [-1, n - 1] read no check.
+    const std::size_t stride = static_cast<std::size_t>(n) + 2;
+    const float* t = texels + (static_cast<std::size_t>(static_cast<int>(fy0) + 1) * stride +
+                               static_cast<std::size_t>(static_cast<int>(fx0) + 1));
+    const float top = t[0] + fx * (t[1] - t[0]);
+    const float bottom = t[stride] + fx * (t[stride + 1] - t[stride]);
     return top + fy * (bottom - top);
 }
 
