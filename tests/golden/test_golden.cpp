@@ -6,6 +6,8 @@
 #include "document/examples.h"
 #include "document/scene.h"
 #include "document/scene_builder.h"
+#include "render/depth_of_field.h"
+#include "render/motion_blur.h"
 #include "render/png_writer.h"
 #include "render/splat_renderer.h"
 #include "sim/world.h"
@@ -103,13 +105,21 @@ private slots:
         render::RenderSettings settings = doc::renderSettingsOf(scene.settings);
         settings.threads = 2;
         render::SplatRenderer renderer(settings);
+        // The look effects that work on particles, as the export runs them (ExportJob): motion
+        // blur (the howdy example's smoke) and depth of field.
+        render::MotionBlur blur;
+        render::DepthOfField lens;
         const bool regenerate = qEnvironmentVariableIntValue("KEYSWARM_REGENERATE_GOLDEN") != 0;
         const QDir dir(QDir(goldenDir()).filePath(name));
 
         for (int frame : frames) {
             world.advanceTo(world.def().grid.frameToStep(frame));
             QString error;
-            const QImage actual = renderer.render(render::ParticleView::fromBuffer(world.particles()), camera, &error);
+            const render::ParticleView drawn =
+                lens.apply(blur.expand(render::ParticleView::fromBuffer(world.particles()), settings.motionBlur,
+                                       scene.settings.fps, frame, camera, {}, 2),
+                           settings.depthOfField, camera, settings);
+            const QImage actual = renderer.render(drawn, camera, &error);
             QVERIFY2(!actual.isNull(), qPrintable(error));
             const QString file = dir.filePath(QStringLiteral("frame_%1.png").arg(frame, 4, 10, QLatin1Char('0')));
             if (regenerate) {
