@@ -53,7 +53,7 @@ public:
 private:
     QByteArray m_bytes;
     int m_side = 0;
-    std::vector<std::vector<float>> m_levels; // level k is (side >> k)^2 values
+    std::vector<std::vector<float>> m_levels; // level k: (side >> k)^2 values in a border of zeros
 };
 
 /// The sprite part of the look.
