@@ -13,6 +13,7 @@
 #include "document/scene_enums.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
+#include "document/sprite_asset.h"
 #include "editor_app.h"
 #include "farm_command.h"
 #include "geometry/shape_error.h"
@@ -308,7 +309,7 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
                 const OutputArgs& out, bool stats = false, const QDir& baseDir = QDir())
 {
     doc::ExportRequest request;
-    request.baseDir = baseDir; // the soundtrack's folder
+    request.baseDir = baseDir; // where relative assets (soundtrack, sprite picture) are
     request.outputDir = out.outDir;
     if (out.frames) {
         const std::int64_t lastSceneFrame = scene.settings.durationFrames - 1;
@@ -518,6 +519,7 @@ int runValidate(const ValidateArgs& args)
             const doc::Scene scene = doc::SceneReader::readFile(path);
             // Building the engine's scene imports every asset and runs the engine's own checks.
             warning = sim::workWarning(sim::estimateWork(doc::toSceneDef(scene, QFileInfo(path).absoluteDir())));
+            doc::loadSpriteImage(scene.settings, QFileInfo(path).absoluteDir()); // the look's picture too
         }
         // Valid but costly (issue 29): one line on stderr, still exit 0.
         if (!warning.empty())
@@ -627,7 +629,7 @@ int runDefaultHeadless(const QString& why)
         OutputArgs out;
         out.outDir = QStringLiteral("out");
         return exportScene(scene, doc::toSceneDef(scene, doc::exampleDir()), QStringLiteral("howdy.keyswarm"),
-                           out);
+                           out, false, doc::exampleDir().path());
     });
 }
 

@@ -77,6 +77,7 @@ CheckedDocument checkDocument(const FarmArgs& args)
         doc::ExportRequest request;
         request.outputDir = args.dir;
         request.size = args.size;
+        request.baseDir = info.absoluteDir(); // relative assets (sprite picture, soundtrack)
         const render::ExportDef def = doc::exportDefOf(scene, request);
         // What the simulation job would refuse, refused here, before anything waits in a queue.
         if (const QString problem = def.validate(); !problem.isEmpty())

@@ -243,6 +243,7 @@ void runVariation(const doc::Scene& scene, const QDir& baseDir, const WedgeArgs&
     request.videoPath = QString();
     request.threads = args.threads;
     request.sceneName = QFileInfo(args.file).fileName();
+    request.baseDir = QFileInfo(args.file).absoluteDir(); // relative assets (sprite picture, soundtrack)
     const render::ExportDef exportDef = doc::exportDefOf(scene, request);
     if (const QString problem = exportDef.validate(); !problem.isEmpty())
         throw BadInput{problem};

@@ -8,6 +8,7 @@
 #include "document/document_error.h"
 #include "document/scene_enums.h"
 #include "document/scene_writer.h"
+#include "document/sprite_asset.h"
 #include "render/export_manifest.h"
 #include "version.h"
 
@@ -47,6 +48,7 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
     if (settings.camera)
         def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
+    def.render.sprite.image = loadSpriteImage(settings, request.baseDir);
     // The animated look (issue 25), evaluated per frame by the export; a driven one (issue 28)
     // baked from the soundtrack.
     Soundtrack soundtrack(settings, request.baseDir);

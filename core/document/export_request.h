@@ -29,13 +29,15 @@ struct ExportRequest
     std::optional<QString> videoPath;
     int threads = 0;   ///< renderer threads; 0 = one per core
     QString sceneName; ///< for the manifest, e.g. the document's file name
-    /// The document's folder: a relative soundtrack name (settings.audio.file) resolves against it
+    /// The document's folder: a relative soundtrack (settings.audio.file) or sprite picture
+    /// (settings.look.sprite.file) resolves against it
     /// (the editor's documents hold absolute names already). Default: the current folder.
     QDir baseDir;
 };
 
 /// The one mapping from a scene and a request to what render::ExportJob runs: output selection,
-/// frame range, camera and look, fps, and the manifest's scene name, hash and keyframe timings.
+/// frame range, camera and look (with the sprite's picture, read here: a missing one throws
+/// DocumentError), fps, and the manifest's scene name, hash and keyframe timings.
 /// `keyswarm render` and the export dialog both use it, so the same choices write the same bytes.
 render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request);
 
