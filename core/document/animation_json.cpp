@@ -186,6 +186,22 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
                 throw DocumentError(where, QStringLiteral("must be in %1 (is %2)").arg(rangeText(field), QString::number(v, 'g', 10)));
             }
         }
+    // Between the keys: a Bézier segment whose handles overshoot out of the field's range is
+    // refused (not clamped), named by the handle that leaves the key.
+    for (std::size_t i = 0; i + 1 < animation.keys.size(); ++i)
+        for (int c = 0; c < n; ++c) {
+            const auto [lo, hi] = animation.segmentRange(i, c);
+            const bool below = field.loOpen ? !(lo > field.lo) : lo < field.lo;
+            const bool above = field.hiOpen ? !(hi < field.hi) : hi > field.hi;
+            if (below || above) {
+                QString where = pathOf(pathAt(pathOf(path, QStringLiteral("keys")), static_cast<qsizetype>(i)), QStringLiteral("out"));
+                throw DocumentError(where, QStringLiteral("the curve to the next key (frame %1) leaves %2 (reaches %3%4): "
+                                                          "shorten or flatten the handles")
+                                               .arg(QString::number(animation.keys[i + 1].time, 'g', 10), rangeText(field),
+                                                    QString::number(below ? lo : hi, 'g', 6),
+                                                    n > 1 ? QStringLiteral(" in component %1").arg(c) : QString()));
+            }
+        }
 }
 
 QJsonObject writeAnimation(const sim::Animation& animation)

@@ -311,6 +311,16 @@ public:
                     a.param = sim::ForceParam::Direction;
                 else if (key == force_fields::falloff.info.key)
                     a.param = sim::ForceParam::Falloff;
+                else if (key == force_fields::frequency.info.key)
+                    a.param = sim::ForceParam::Frequency;
+                else if (key == force_fields::speed.info.key)
+                    a.param = sim::ForceParam::Speed;
+                else if (key == force_fields::regionCenter.info.key)
+                    a.param = sim::ForceParam::RegionCenter;
+                else if (key == force_fields::regionRadius.info.key)
+                    a.param = sim::ForceParam::RegionRadius;
+                else if (key == force_fields::regionHalfExtents.info.key)
+                    a.param = sim::ForceParam::RegionHalfExtents;
                 else
                     throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
                 a.curve = animation.scaledTime(static_cast<double>(st.substeps));
@@ -341,6 +351,14 @@ private:
                 a.param = sim::SourceParam::Color;
             else if (key == source_fields::size.info.key)
                 a.param = sim::SourceParam::Size;
+            else if (key == source_fields::colorJitter.info.key)
+                a.param = sim::SourceParam::ColorJitter;
+            else if (key == source_fields::sizeJitter.info.key)
+                a.param = sim::SourceParam::SizeJitter;
+            else if (key == source_fields::velocityJitter.info.key)
+                a.param = sim::SourceParam::VelocityJitter;
+            else if (key == source_fields::positionJitter.info.key)
+                a.param = sim::SourceParam::PositionJitter;
             else
                 throw DocumentError(pathOf(p, QString::fromStdString(key)), QStringLiteral("cannot be animated"));
             a.curve = animation.scaledTime(static_cast<double>(m_scene.settings.substeps));

@@ -151,6 +151,42 @@ double Animation::lowerBound() const
     return low;
 }
 
+std::array<double, 2> Animation::segmentRange(std::size_t i, int c) const
+{
+    const auto ci = static_cast<std::size_t>(c);
+    const AnimationKey& a = keys[i];
+    const AnimationKey& b = keys[i + 1];
+    double lo = std::min(a.value[ci], b.value[ci]), hi = std::max(a.value[ci], b.value[ci]);
+    if (a.interpolation == Interpolation::Constant)
+        return {a.value[ci], a.value[ci]}; // b's value starts the next segment
+    if (a.interpolation != Interpolation::Bezier)
+        return {lo, hi};
+    // y'(u) / 3 = A u^2 + 2 B u + C with the control differences; its roots in (0, 1) are the
+    // extrema between the keys.
+    const BezierSegment g = bezierSegment(a, b, ci);
+    const double d0 = g.y1 - g.y0, d1 = g.y2 - g.y1, d2 = g.y3 - g.y2;
+    const double A = d0 - 2.0 * d1 + d2, B = d1 - d0, C = d0;
+    auto consider = [&](double u) {
+        if (u > 0.0 && u < 1.0) {
+            const double y = cubic(g.y0, g.y1, g.y2, g.y3, u);
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
+        }
+    };
+    if (std::abs(A) < 1e-12 * (std::abs(B) + std::abs(C) + 1e-300)) {
+        if (B != 0.0)
+            consider(-C / (2.0 * B));
+    } else {
+        const double disc = B * B - A * C;
+        if (disc >= 0.0) {
+            const double r = std::sqrt(disc);
+            consider((-B + r) / A);
+            consider((-B - r) / A);
+        }
+    }
+    return {lo, hi};
+}
+
 AnimationValue Animation::evaluate(double t) const
 {
     const AnimationKey& first = keys.front();

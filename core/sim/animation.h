@@ -93,6 +93,10 @@ struct Animation
     /// (the curve lies in its control points' hull).
     double lowerBound() const;
 
+    /// The least and greatest value of component c over segment i (keys[i] -> keys[i+1]), exact:
+    /// a Bézier's overshoot between its keys included (its handles clamped as evaluate() does).
+    std::array<double, 2> segmentRange(std::size_t i, int c) const;
+
     /// The first problem, or nothing: no keys, a non-finite time / value / handle, a value
     /// component outside [lo, hi] (each bound open when its flag says so), times not strictly
     /// increasing, a handle pointing the wrong way in time.

@@ -37,6 +37,10 @@ CurlNoise::CurlNoise(double frequency, int octaves, double speed, std::uint64_t 
                 ey = std::cos(a) * b1y + std::sin(a) * b2y;
                 ez = std::cos(a) * b1z + std::sin(a) * b2z;
             }
+            m_dx.push_back(dx);
+            m_dy.push_back(dy);
+            m_dz.push_back(dz);
+            m_octaveScale.push_back(std::ldexp(1.0, o));
             m_kx.push_back(static_cast<float>(f * dx));
             m_ky.push_back(static_cast<float>(f * dy));
             m_kz.push_back(static_cast<float>(f * dz));
@@ -46,6 +50,7 @@ CurlNoise::CurlNoise(double frequency, int octaves, double speed, std::uint64_t 
             m_phase0.push_back(u(3));
             // Finer octaves evolve faster, as eddies do; +-50% per mode so the field never loops.
             m_omega.push_back(speed * std::ldexp(1.0, o) * (0.5 + u(4)) * (u(5) < 0.5 ? -1.0 : 1.0));
+            m_omegaUnit.push_back(std::ldexp(1.0, o) * (0.5 + u(4)) * (u(5) < 0.5 ? -1.0 : 1.0));
         }
     }
     m_phase.resize(m_kx.size(), 0.0f);
@@ -57,6 +62,25 @@ void CurlNoise::setTime(double seconds)
     for (std::size_t j = 0; j < m_phase.size(); ++j) {
         const double p = m_phase0[j] + m_omega[j] * seconds;
         m_phase[j] = static_cast<float>(p - std::floor(p));
+    }
+}
+
+void CurlNoise::setEvolution(double evolution)
+{
+    for (std::size_t j = 0; j < m_phase.size(); ++j) {
+        const double p = m_phase0[j] + m_omegaUnit[j] * evolution;
+        m_phase[j] = static_cast<float>(p - std::floor(p));
+    }
+}
+
+void CurlNoise::setFrequency(double frequency)
+{
+    // The constructor's expression, so a frequency keyed to its plain value gives the same bits.
+    for (std::size_t j = 0; j < m_kx.size(); ++j) {
+        const double f = frequency * m_octaveScale[j];
+        m_kx[j] = static_cast<float>(f * m_dx[j]);
+        m_ky[j] = static_cast<float>(f * m_dy[j]);
+        m_kz[j] = static_cast<float>(f * m_dz[j]);
     }
 }
 

@@ -29,6 +29,13 @@ public:
 
     /// Sets the time; call before accumulate() whenever t changes (not thread-safe).
     void setTime(double seconds);
+    /// Sets the phase for an animated speed (issue 25): `evolution` is the integral of the speed
+    /// over time (speed x seconds for a constant speed, where it equals setTime(seconds)), so
+    /// keying the speed changes how fast the field evolves without ever making it jump.
+    void setEvolution(double evolution);
+    /// Changes the first octave's frequency (an animated frequency, issue 25): the wave vectors
+    /// are rescaled; directions, phases and amplitudes stay.
+    void setFrequency(double frequency);
 
     /// a += amplitude * u(x, t) for n particles, where the field has RMS magnitude ~1 per octave.
     /// mask (optional, 0 or 1 per particle) restricts the force to a region.
@@ -54,6 +61,9 @@ private:
     std::vector<float> m_kx, m_ky, m_kz;    // turns per scene unit
     std::vector<float> m_wx, m_wy, m_wz;    // direction * octave amplitude * normalisation
     std::vector<double> m_phase0, m_omega;  // turns, turns per second
+    std::vector<double> m_omegaUnit;        // turns per unit of evolution (m_omega / speed)
+    std::vector<double> m_dx, m_dy, m_dz;   // unit wave directions
+    std::vector<double> m_octaveScale;      // 2^octave
     std::vector<float> m_phase;             // at the current time, in [0, 1)
 };
 

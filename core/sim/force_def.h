@@ -24,6 +24,11 @@ enum class ForceParam {
     Strength,  ///< component 0
     Direction, ///< components 0..2
     Falloff,   ///< component 0; the animation's values must stay > 0
+    Frequency, ///< Turbulence, component 0 (>= 0): the wave vectors are rescaled at each step
+    Speed,     ///< Turbulence, component 0 (>= 0): the noise phase follows its integral over time
+    RegionCenter,      ///< components 0..2
+    RegionRadius,      ///< component 0 (>= 0)
+    RegionHalfExtents, ///< components 0..2 (>= 0)
 };
 
 /// One animated parameter: `curve`'s times are steps (the document's frames times substeps); the

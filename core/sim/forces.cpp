@@ -36,8 +36,45 @@ void forcesAtStep(const std::vector<ForceDef>& base, std::int64_t k, std::vector
             case ForceParam::Falloff:
                 f.falloff = std::max(v[0], 1e-9);
                 break;
+            case ForceParam::Frequency:
+                f.frequency = std::max(v[0], 0.0);
+                break;
+            case ForceParam::Speed:
+                f.speed = v[0];
+                break;
+            case ForceParam::RegionCenter:
+                f.region.center = Vec3(v[0], v[1], v[2]);
+                break;
+            case ForceParam::RegionRadius:
+                f.region.radius = std::max(v[0], 0.0);
+                break;
+            case ForceParam::RegionHalfExtents:
+                f.region.halfExtents = Vec3(std::max(v[0], 0.0), std::max(v[1], 0.0), std::max(v[2], 0.0));
+                break;
             }
         }
+    }
+}
+
+void setNoisesAtStep(const std::vector<ForceDef>& forces, std::int64_t k, double h, std::optional<CurlNoise>* noises)
+{
+    for (std::size_t fi = 0; fi < forces.size(); ++fi) {
+        const ForceDef& f = forces[fi];
+        if (f.kind != ForceKind::Turbulence || !noises[fi])
+            continue;
+        CurlNoise& noise = *noises[fi];
+        bool speedAnimated = false;
+        for (const ForceAnimation& a : f.animations) {
+            if (a.param == ForceParam::Speed) {
+                // Steps to seconds: the integral over steps times h is the integral over seconds.
+                noise.setEvolution(h * a.curve.integral(0.0, static_cast<double>(k)));
+                speedAnimated = true;
+            } else if (a.param == ForceParam::Frequency) {
+                noise.setFrequency(std::max(a.curve.evaluate1(static_cast<double>(k)), 0.0));
+            }
+        }
+        if (!speedAnimated)
+            noise.setTime(static_cast<double>(k) * h);
     }
 }
 

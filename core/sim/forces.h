@@ -23,6 +23,12 @@ bool anyForceAnimated(const std::vector<ForceDef>& forces);
 /// restore. A Bézier overshoot below a parameter's floor is clamped (falloff > 0, drag strength >= 0).
 void forcesAtStep(const std::vector<ForceDef>& base, std::int64_t k, std::vector<ForceDef>& out);
 
+/// Sets each turbulence's noise to step k (noises[fi] for force fi; the others are nullopt): its
+/// time k h, or, when its speed is animated, its evolution h * (the speed curve's integral over
+/// steps [0, k]) so that keying the speed never makes the field jump (issue 25); an animated
+/// frequency rescales its wave vectors. A pure function of (forces, k, h), like forcesAtStep.
+void setNoisesAtStep(const std::vector<ForceDef>& forces, std::int64_t k, double h, std::optional<CurlNoise>* noises);
+
 /// Gravity and wind without a region are the same for every particle: their sum at step k, folded
 /// into one constant that accumulateForces() leaves out.
 void constantAcceleration(const std::vector<ForceDef>& forces, std::int64_t k, float out[3]);

@@ -27,6 +27,10 @@ enum class SourceParam {
     Velocity, ///< components 0..2, at each particle's birth step
     Color,    ///< components 0..3, at each particle's birth step (a point's own colour wins)
     Size,     ///< component 0, at each particle's birth step
+    ColorJitter,    ///< component 0 (>= 0), at each particle's birth step
+    SizeJitter,     ///< component 0 (in [0, 1]), at each particle's birth step
+    VelocityJitter, ///< component 0 (>= 0), at each particle's birth step
+    PositionJitter, ///< component 0 (>= 0), at each particle's birth step
 };
 
 struct SourceAnimation

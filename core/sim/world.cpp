@@ -179,9 +179,7 @@ void World::Impl::doStep()
     if (forcesAnimated)
         forcesAtStep(def.forces, k, forcesNow);
     constantAcceleration(activeForces(), k, constAccel);
-    for (std::size_t fi = 0; fi < def.forces.size(); ++fi)
-        if (def.forces[fi].kind == ForceKind::Turbulence)
-            noise[fi]->setTime(static_cast<double>(k) * h);
+    setNoisesAtStep(def.forces, k, h, noise.data());
     for (std::size_t o = 0; o < def.keyframes.size(); ++o) {
         const KeyframeDef& d = def.keyframes[o];
         SlotParams& sp = slots[o + 1];

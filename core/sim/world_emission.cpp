@@ -56,7 +56,7 @@ void World::Impl::emit(std::int64_t k)
         const std::uint64_t to = emittedBy(s, k, h);
         if (to > from) {
             // What the particles born at step k start with: the keyed values at k (issue 25).
-            SourceLook look{s.velocity, s.color, s.size};
+            SourceLook look{s.velocity, s.color, s.size, s.colorJitter, s.sizeJitter, s.velocityJitter, s.positionJitter};
             for (const SourceAnimation& a : s.animations) {
                 const AnimationValue v = a.curve.evaluate(static_cast<double>(k));
                 switch (a.param) {
@@ -64,6 +64,10 @@ void World::Impl::emit(std::int64_t k)
                 case SourceParam::Velocity: look.velocity = Vec3(v[0], v[1], v[2]); break;
                 case SourceParam::Color: look.color = Vec4(v[0], v[1], v[2], v[3]); break;
                 case SourceParam::Size: look.size = std::max(v[0], 0.0); break;
+                case SourceParam::ColorJitter: look.colorJitter = std::max(v[0], 0.0); break;
+                case SourceParam::SizeJitter: look.sizeJitter = std::clamp(v[0], 0.0, 1.0); break;
+                case SourceParam::VelocityJitter: look.velocityJitter = std::max(v[0], 0.0); break;
+                case SourceParam::PositionJitter: look.positionJitter = std::max(v[0], 0.0); break;
                 }
             }
             batches.push_back({&s, from, to, n, look});
@@ -118,20 +122,20 @@ void World::Impl::spawn(const SourceDef& s, const SourceLook& look, std::uint64_
         pos = s.points[j];
         break;
     }
-    if (s.positionJitter > 0.0)
+    if (look.positionJitter > 0.0)
         for (int a = 0; a < 3; ++a)
-            pos[a] += s.positionJitter * sym(RandomPurpose::SourcePosition, 1000 + static_cast<std::uint64_t>(a));
+            pos[a] += look.positionJitter * sym(RandomPurpose::SourcePosition, 1000 + static_cast<std::uint64_t>(a));
     Vec3 vel = look.velocity;
-    if (s.velocityJitter > 0.0)
+    if (look.velocityJitter > 0.0)
         for (int a = 0; a < 3; ++a)
-            vel[a] += s.velocityJitter * sym(RandomPurpose::SourceVelocity, static_cast<std::uint64_t>(a));
+            vel[a] += look.velocityJitter * sym(RandomPurpose::SourceVelocity, static_cast<std::uint64_t>(a));
     Vec4 col = s.shape == SourceShape::Points && !s.pointColors.empty() ? s.pointColors[j] : look.color;
-    if (s.colorJitter > 0.0)
+    if (look.colorJitter > 0.0)
         for (int a = 0; a < 4; ++a)
-            col[a] += s.colorJitter * sym(RandomPurpose::SourceAttribute, static_cast<std::uint64_t>(a));
+            col[a] += look.colorJitter * sym(RandomPurpose::SourceAttribute, static_cast<std::uint64_t>(a));
     double size = look.size;
-    if (s.sizeJitter > 0.0)
-        size *= 1.0 + s.sizeJitter * sym(RandomPurpose::SourceAttribute, 4);
+    if (look.sizeJitter > 0.0)
+        size *= 1.0 + look.sizeJitter * sym(RandomPurpose::SourceAttribute, 4);
 
     p.x[i] = static_cast<float>(pos.x());
     p.y[i] = static_cast<float>(pos.y());

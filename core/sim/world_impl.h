@@ -124,6 +124,7 @@ struct World::Impl
         Vec3 velocity;
         Vec4 color;
         double size;
+        double colorJitter, sizeJitter, velocityJitter, positionJitter;
     };
     void spawn(const SourceDef& s, const SourceLook& look, std::uint64_t j, std::size_t index);
     void recordSnapshots(std::int64_t k);

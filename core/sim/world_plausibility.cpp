@@ -100,9 +100,7 @@ void World::Impl::evaluatePaths(std::size_t index, std::int64_t k)
             forcesAtStep(def.forces, kj, forcesAt[j]);
         const std::vector<ForceDef>& forcesJ = forcesAnimated ? forcesAt[j] : def.forces;
         constantAcceleration(forcesJ, kj, accel[j].data());
-        for (auto& nz : noiseNow)
-            if (nz)
-                nz->setTime(static_cast<double>(kj) * h);
+        setNoisesAtStep(def.forces, kj, h, noiseNow.data());
         if (fusedKernels)
             fusedAt[j] = fusedForcesOf(forcesJ, noiseNow, kj, h, accel[j].data());
         if (!fusedAt[j])

@@ -179,6 +179,10 @@ const char* sourceParamName(SourceParam p)
     case SourceParam::Velocity: return "velocity";
     case SourceParam::Color: return "color";
     case SourceParam::Size: return "size";
+    case SourceParam::ColorJitter: return "colorJitter";
+    case SourceParam::SizeJitter: return "sizeJitter";
+    case SourceParam::VelocityJitter: return "velocityJitter";
+    case SourceParam::PositionJitter: return "positionJitter";
     }
     return "?";
 }
@@ -228,6 +232,10 @@ void sourceAnimations(const std::string& f, const SourceDef& s, double h)
             case SourceParam::Velocity: at.velocity = Vec3(v[0], v[1], v[2]); break;
             case SourceParam::Color: at.color = Vec4(v[0], v[1], v[2], v[3]); break;
             case SourceParam::Size: at.size = v[0]; break;
+            case SourceParam::ColorJitter: at.colorJitter = v[0]; break;
+            case SourceParam::SizeJitter: at.sizeJitter = v[0]; break;
+            case SourceParam::VelocityJitter: at.velocityJitter = v[0]; break;
+            case SourceParam::PositionJitter: at.positionJitter = v[0]; break;
             }
             try {
                 source(f, at, h);
@@ -291,17 +299,25 @@ const char* forceParamName(ForceParam p)
     case ForceParam::Strength: return "strength";
     case ForceParam::Direction: return "direction";
     case ForceParam::Falloff: return "falloff";
+    case ForceParam::Frequency: return "frequency";
+    case ForceParam::Speed: return "speed";
+    case ForceParam::RegionCenter: return "region.center";
+    case ForceParam::RegionRadius: return "region.radius";
+    case ForceParam::RegionHalfExtents: return "region.halfExtents";
     }
     return "?";
 }
 
 // Issue 25: each animated parameter's curve is well formed, and every key's value passes the
-// force's own checks (a Bézier overshoot between keys is clamped by forcesAtStep instead).
+// force's own checks; between the keys the document refuses a Bézier overshoot out of the field's
+// range (animation_json.cpp), and a drag's strength below 0 here.
 void forceAnimations(const std::string& f, const ForceDef& d, double h)
 {
     for (const ForceAnimation& a : d.animations) {
         const std::string p = f + "." + forceParamName(a.param);
-        curveShape(p, a.curve, a.param == ForceParam::Direction ? 3 : 1);
+        const bool vector = a.param == ForceParam::Direction || a.param == ForceParam::RegionCenter
+                            || a.param == ForceParam::RegionHalfExtents;
+        curveShape(p, a.curve, vector ? 3 : 1);
         for (std::size_t i = 0; i < a.curve.keys.size(); ++i) {
             ForceDef at = d;
             at.animations.clear();
@@ -310,6 +326,11 @@ void forceAnimations(const std::string& f, const ForceDef& d, double h)
             case ForceParam::Strength: at.strength = v[0]; break;
             case ForceParam::Direction: at.direction = Vec3(v[0], v[1], v[2]); break;
             case ForceParam::Falloff: at.falloff = v[0]; break;
+            case ForceParam::Frequency: at.frequency = v[0]; break;
+            case ForceParam::Speed: at.speed = v[0]; break;
+            case ForceParam::RegionCenter: at.region.center = Vec3(v[0], v[1], v[2]); break;
+            case ForceParam::RegionRadius: at.region.radius = v[0]; break;
+            case ForceParam::RegionHalfExtents: at.region.halfExtents = Vec3(v[0], v[1], v[2]); break;
             }
             try {
                 force(f, at, h);
@@ -318,6 +339,12 @@ void forceAnimations(const std::string& f, const ForceDef& d, double h)
                 throw ValidationError(p + ".keys[" + std::to_string(i) + "].value", what.substr(e.field().size() + 2));
             }
         }
+        // Between the keys too: a Bézier overshoot must not take a drag below 0 (refused, not clamped).
+        if (a.param == ForceParam::Strength && d.kind == ForceKind::Drag)
+            for (std::size_t i = 0; i + 1 < a.curve.keys.size(); ++i)
+                if (a.curve.segmentRange(i, 0)[0] < 0.0)
+                    throw ValidationError(p + ".keys[" + std::to_string(i) + "].out",
+                                          "the curve to the next key goes below 0 (must be >= 0 for drag)");
     }
 }
 

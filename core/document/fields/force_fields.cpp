@@ -99,19 +99,27 @@ constinit const Field<F> velocity = member<F, &F::def, &D::velocity>(
      .help = "The speed of the air the drag works against: particles are pulled along with it.",
      .type = FieldType::Vec3, .unit = "u/s", .section = kForce},
     is<ForceKind::Drag>);
+} // namespace
+
 constinit const Field<F> frequency = member<F, &F::def, &D::frequency>(
     {.key = "frequency", .label = "Frequency",
      .help = "How small the swirls are: higher gives smaller, busier eddies.",
-     .unit = "1/u", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
+     .unit = "1/u", .lo = 0, .section = kForce, .animatable = true}, is<ForceKind::Turbulence>);
+namespace {
+
 constinit const Field<F> octaves = member<F, &F::def, &D::octaves>(
     {.key = "octaves", .label = "Octaves",
      .help = "Layers of finer swirls added on top of the main ones, for more detail.",
      .type = FieldType::Integer, .lo = 1, .hi = sim::kMaxOctaves, .section = kForce},
     is<ForceKind::Turbulence>);
+} // namespace
+
 constinit const Field<F> speed = member<F, &F::def, &D::speed>(
     {.key = "speed", .label = "Evolution speed",
      .help = "How fast the swirl pattern changes over time; 0 keeps it still.",
-     .unit = "1/s", .lo = 0, .section = kForce}, is<ForceKind::Turbulence>);
+     .unit = "1/s", .lo = 0, .section = kForce, .animatable = true}, is<ForceKind::Turbulence>);
+namespace {
+
 constinit const Field<F> seed = member<F, &F::def, &D::seed>(
     {.key = keys::seed, .label = "Noise seed",
      .help = "Picks another swirl pattern of the same look.",
@@ -126,22 +134,26 @@ constinit const Field<F> regionKind = member<F, &F::def, &D::region, &sim::Regio
      .help = "Where the force acts: everywhere, or only inside a sphere or a box.",
      .type = FieldType::Enum,
      .options = enumOptions<sim::RegionKind, regionKindNames>, .section = kRegion});
+} // namespace
+
 constinit const Field<F> regionCenter = member<F, &F::def, &D::region, &sim::RegionDef::center>(
     {.key = "region.center", .label = "Region centre",
      .help = "The middle of the sphere or box the force acts in.",
-     .type = FieldType::Vec3, .unit = "u", .section = kRegion},
+     .type = FieldType::Vec3, .unit = "u", .section = kRegion, .animatable = true},
     regional);
 constinit const Field<F> regionRadius = member<F, &F::def, &D::region, &sim::RegionDef::radius>(
     {.key = "region.radius", .label = "Region radius",
      .help = "The size of the sphere the force acts in.",
-     .unit = "u", .lo = 0, .section = kRegion},
+     .unit = "u", .lo = 0, .section = kRegion, .animatable = true},
     [](const F& f) { return f.def.region.kind == sim::RegionKind::Sphere; });
 constinit const Field<F> regionHalfExtents = member<F, &F::def, &D::region, &sim::RegionDef::halfExtents>(
     {.key = "region.halfExtents", .label = "Region half size",
      .help = "Half the width, height and depth of the box the force acts in.",
      .type = FieldType::Vec3, .unit = "u", .lo = 0,
-     .section = kRegion},
+     .section = kRegion, .animatable = true},
     [](const F& f) { return f.def.region.kind == sim::RegionKind::Box; });
+namespace {
+
 constinit const Field<F> regionInvert = member<F, &F::def, &D::region, &sim::RegionDef::invert>(
     {.key = "region.invert", .label = "Outside the region",
      .help = "On: the force acts everywhere except inside the region.",

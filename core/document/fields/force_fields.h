@@ -19,6 +19,11 @@ extern const Field<Force> endFrame;
 extern const Field<Force> strength;
 extern const Field<Force> direction;
 extern const Field<Force> falloff;
+extern const Field<Force> frequency;
+extern const Field<Force> speed;
+extern const Field<Force> regionCenter;
+extern const Field<Force> regionRadius;
+extern const Field<Force> regionHalfExtents;
 
 Force read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Force& force);

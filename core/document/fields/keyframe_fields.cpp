@@ -583,6 +583,11 @@ Keyframe read(const QJsonObject& json, const QString& path, const Settings& sett
 {
     Keyframe k;
     readFields(all(), json, path, FieldContext{settings.substeps}, k);
+    // Choosing Curve in the editor starts it from the keyframe's weight (weightFunction's setter);
+    // a file saying "curve" gives its own samples, it is not read with made-up ones.
+    if (k.weight.function == sim::WeightFunction::Curve
+        && json.value(QLatin1String("weight")).toObject().value(QLatin1String("curve")).isUndefined())
+        throw DocumentError(pathOf(path, weightCurve.info), QStringLiteral("is missing (a curve weight needs at least 2 samples)"));
     check(k, path, settings);
     return k;
 }

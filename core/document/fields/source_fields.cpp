@@ -118,41 +118,35 @@ constinit const Field<S> color = member<S, &S::def, &D::color>(
     {.key = keys::color, .label = "Colour",
      .help = "The colour and opacity particles are born with.",
      .type = FieldType::Color, .lo = 0, .hi = 1, .section = kLook, .animatable = true});
-namespace {
-
 constinit const Field<S> colorJitter = member<S, &S::def, &D::colorJitter>(
     {.key = "colorJitter", .label = "Colour jitter",
      .help = "How much each particle's colour may differ at random from the colour, per channel (0 = all "
          "alike).",
-     .lo = 0, .hi = 1, .section = kLook});
-} // namespace
+     .lo = 0, .hi = 1, .section = kLook, .animatable = true});
 
 constinit const Field<S> size = member<S, &S::def, &D::size>(
     {.key = "size", .label = "Particle size",
      .help = "How big each particle is drawn, in scene units.",
      .unit = "u", .lo = 0, .section = kLook, .animatable = true});
-namespace {
-
 constinit const Field<S> sizeJitter = member<S, &S::def, &D::sizeJitter>(
     {.key = "sizeJitter", .label = "Size jitter",
      .help = "How much each particle's size may differ at random, as a share of the size (0 = all alike).",
-     .unit = "of size", .lo = 0, .hi = 1, .section = kLook});
-} // namespace
+     .unit = "of size", .lo = 0, .hi = 1, .section = kLook, .animatable = true});
 
 constinit const Field<S> velocity = member<S, &S::def, &D::velocity>(
     {.key = keys::velocity, .label = "Initial velocity",
      .help = "The speed and direction particles start with.",
      .type = FieldType::Vec3, .unit = "u/s", .section = kLook, .animatable = true});
-namespace {
-
 constinit const Field<S> velocityJitter = member<S, &S::def, &D::velocityJitter>(
     {.key = "velocityJitter", .label = "Velocity jitter",
      .help = "Random speed added to each particle at birth, up to this much along each axis.",
-     .unit = "u/s", .lo = 0, .section = kLook});
+     .unit = "u/s", .lo = 0, .section = kLook, .animatable = true});
 constinit const Field<S> positionJitter = member<S, &S::def, &D::positionJitter>(
     {.key = "positionJitter", .label = "Position jitter",
      .help = "Random offset of each particle's birth place, up to this much along each axis.",
-     .unit = "u", .lo = 0, .section = kLook});
+     .unit = "u", .lo = 0, .section = kLook, .animatable = true});
+
+namespace {
 
 const Field<S>* const kFields[] = {&id,       &name,        &shape,       &fromShape, &center,     &radius,
                                    &halfExtents, &points,   &pointColors, &count,    &emission,   &rate,

@@ -24,6 +24,10 @@ extern const Field<Source> rate;
 extern const Field<Source> color;
 extern const Field<Source> size;
 extern const Field<Source> velocity;
+extern const Field<Source> colorJitter;
+extern const Field<Source> sizeJitter;
+extern const Field<Source> velocityJitter;
+extern const Field<Source> positionJitter;
 
 Source read(const QJsonObject& json, const QString& path, const Settings& settings);
 QJsonObject write(const Source& source);

@@ -290,7 +290,8 @@ private slots:
         QByteArray below = json;
         below.replace(R"({"frame": 30, "value": 600}, {"frame": 60, "value": 0}]})",
                       R"({"frame": 30, "value": 600, "interpolation": "bezier", "out": [10, -900]}, {"frame": 60, "value": 0}]})");
-        QCOMPARE(errorOf(below), QStringLiteral("sources[0].rate.keys: must not go below 0 (a Bézier handle takes the rate under 0)"));
+        QCOMPARE(errorOf(below), QStringLiteral("sources[0].rate.keys[1].out: the curve to the next key (frame 60) leaves "
+                                                "[0, 1000000000] (reaches -48): shorten or flatten the handles"));
         // Deterministic for any thread count.
         sim::World w1 = worldOf(json, 1), w5 = worldOf(json, 5);
         w1.advanceTo(200);
