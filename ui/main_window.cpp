@@ -31,6 +31,7 @@
 #include "template_gallery.h"
 #include "timeline.h"
 #include "timeline_lanes.h"
+#include "timeline_keys.h"
 #include "timeline_markers.h"
 #include "graph_editor/animated_fields.h"
 #include "graph_editor/graph_editor.h"
@@ -107,6 +108,21 @@ QString savedAtText(const QString& iso)
                        : QObject::tr("an unknown time");
 }
 
+/// The look the viewport previews at `frame` (issue 25): the document's, every animated look field
+/// evaluated there, as the export evaluates it per frame (ExportDef::renderAt).
+render::RenderSettings lookAt(const doc::Scene& scene, double frame)
+{
+    const doc::Settings& settings = scene.settings;
+    if (settings.animations.empty())
+        return doc::renderSettingsOf(settings);
+    doc::Settings at = settings;
+    for (const auto& [key, animation] : settings.animations)
+        if (const doc::FieldInfo* field = doc::findField(doc::ItemKind::Settings, QString::fromStdString(key)))
+            if (const auto value = doc::fieldValueAt(scene, doc::ItemKind::Settings, 0, *field, frame))
+                doc::setField(at, *field, *value);
+    return doc::renderSettingsOf(at);
+}
+
 } // namespace
 
 MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWindow(parent)
@@ -128,6 +144,11 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
         m_viewport = new Viewport(this);
         setCentralWidget(m_viewport);
         connect(m_playback, &PlaybackController::frameShown, m_viewport, &Viewport::setFrame);
+        // The animated look follows the playhead (issue 25).
+        connect(m_playback, &PlaybackController::currentFrameChanged, m_viewport, [this] {
+            if (!m_document->scene().settings.animations.empty())
+                updateLook();
+        });
         connectViewportStatus();
     } else {
         m_noGlLabel = new QLabel(tr("The live viewport needs OpenGL 3.3.\n%1\n"
@@ -193,6 +214,7 @@ void MainWindow::createDocks()
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
+    new TimelineKeys(m_document, m_timeline, statusBar(), this); // select, delete, copy, paste keys (issue 25)
     connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
         const auto item = itemOfLane(lane);
         if (!item)
@@ -817,6 +839,8 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
     showExportFrame();
     if (event.affectsSimulation || event.action == doc::ChangeAction::Reset)
         rebuildSimulation(event.action == doc::ChangeAction::Reset ? 0 : event.firstFrame);
+    else if (event.kind == doc::ItemKind::Settings)
+        updateLook(); // a look edit (or its keys) changes the picture, not the simulation
 }
 
 void MainWindow::showExportFrame()
@@ -829,17 +853,22 @@ void MainWindow::showExportFrame()
         QRectF(s.viewCenterX - w / 2, s.viewCenterY - s.viewHeight / 2, w, s.viewHeight));
 }
 
+void MainWindow::updateLook()
+{
+    if (!m_viewport)
+        return;
+    const render::RenderSettings look = lookAt(m_document->scene(), m_playback->currentFrame());
+    m_viewport->setRenderSettings(look);
+    m_playback->setBackToFront(look.blend == render::BlendMode::Alpha);
+}
+
 void MainWindow::rebuildSimulation(std::int64_t firstFrame)
 {
     const doc::Scene& scene = m_document->scene();
     m_timeline->setFps(scene.settings.fps);
     m_timeline->setFrameCount(static_cast<int>(scene.settings.durationFrames));
     m_playback->setFrameCount(static_cast<int>(scene.settings.durationFrames));
-    if (m_viewport) {
-        render::RenderSettings look = doc::renderSettingsOf(scene.settings);
-        m_viewport->setRenderSettings(look);
-        m_playback->setBackToFront(look.blend == render::BlendMode::Alpha);
-    }
+    updateLook();
     try {
         const sim::SceneDef def = doc::toSceneDef(scene, m_assetDir);
         m_sceneError.clear();

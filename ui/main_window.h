@@ -126,6 +126,8 @@ private:
     void applyCacheConfig();
     void onDocumentChanged(const doc::ChangeEvent& event);
     void rebuildSimulation(std::int64_t firstFrame);
+    /// The viewport's look: the document's at the playhead (animated look fields evaluated there).
+    void updateLook();
     void updateLanes();
     void sayWhenSceneExtended(int undoIndex);
     void onLaneEdited(const struct TimelineLane& lane, bool finished);

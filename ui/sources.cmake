@@ -9,6 +9,7 @@ add_library(keyswarm_ui STATIC
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
     timeline_markers.h timeline_markers.cpp
+    timeline_keys.h timeline_keys.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp

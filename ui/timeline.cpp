@@ -299,6 +299,12 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
         (m_dragLane >= lanes.size() || lanes[m_dragLane].id != m_dragOrigin.id))
         m_drag = DragPart::None;
     m_lanes = lanes;
+    // Selected keys that are gone (removed, or moved by the document) leave the selection.
+    m_selectedKeys.removeIf([&](const TimelineKeyRef& k) {
+        return std::none_of(m_lanes.begin(), m_lanes.end(), [&](const TimelineLane& l) {
+            return l.kind != TimelineLane::Kind::Camera && l.id == k.lane && l.animationKeys.contains(k.frame);
+        });
+    });
     layoutRows();
     updateScrollRange();
     updateGeometry();
@@ -386,6 +392,31 @@ int Timeline::laneAt(double y) const
 QPointF Timeline::animationKeyPoint(int lane, int key) const
 {
     return {frameToX(m_lanes[lane].animationKeys[key]), laneTop(lane) + kLaneHeight - 6.0};
+}
+
+void Timeline::setSelectedAnimationKeys(const QVector<TimelineKeyRef>& keys)
+{
+    m_selectedKeys = keys;
+    update();
+}
+
+bool Timeline::isSelected(const TimelineKeyRef& key) const
+{
+    return m_selectedKeys.contains(key);
+}
+
+QVector<TimelineKeyRef> Timeline::keysInBox() const
+{
+    const QRectF box = QRectF(m_boxFrom, m_boxTo).normalized().adjusted(-4.5, -4.5, 4.5, 4.5);
+    QVector<TimelineKeyRef> keys;
+    for (int i = 0; i < m_lanes.size(); ++i) {
+        if (m_lanes[i].kind == TimelineLane::Kind::Camera)
+            continue;
+        for (int k = 0; k < m_lanes[i].animationKeys.size(); ++k)
+            if (box.contains(animationKeyPoint(i, k)))
+                keys.push_back({m_lanes[i].id, m_lanes[i].animationKeys[k]});
+    }
+    return keys;
 }
 
 Timeline::Hit Timeline::hitTest(QPointF pos) const
@@ -530,6 +561,30 @@ void Timeline::mousePressEvent(QMouseEvent* event)
     }
     m_selectedMarker.reset();
     const Hit hit = hitTest(event->position());
+    const bool inLanes = event->position().y() >= kRulerHeight && event->position().x() >= kHeaderWidth;
+    // Animation keys (issue 25): Shift+drag off a key boxes keys in; a click on a key selects it
+    // (Shift / Ctrl+click adds or removes it); a click elsewhere clears the selection.
+    if (inLanes && (event->modifiers() & Qt::ShiftModifier) && hit.part != DragPart::AnimationKey) {
+        m_drag = DragPart::KeyBox;
+        m_boxFrom = m_boxTo = event->position();
+        update();
+        return;
+    }
+    if (hit.part == DragPart::AnimationKey) {
+        const TimelineKeyRef key{m_lanes[hit.lane].id, m_lanes[hit.lane].animationKeys[hit.key]};
+        if (event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) {
+            if (!m_selectedKeys.removeOne(key))
+                m_selectedKeys.push_back(key);
+            update();
+            return;
+        }
+        if (!isSelected(key))
+            m_selectedKeys = {key};
+        update();
+    } else if (!m_selectedKeys.isEmpty()) {
+        m_selectedKeys.clear();
+        update();
+    }
     if (hit.part == DragPart::Scrub) {
         m_drag = DragPart::Scrub;
         setCurrentFrame(xToFrame(event->position().x()));
@@ -591,6 +646,11 @@ void Timeline::mouseMoveEvent(QMouseEvent* event)
         setCurrentFrame(xToFrame(event->position().x()));
         return;
     }
+    if (m_drag == DragPart::KeyBox) {
+        m_boxTo = event->position();
+        update();
+        return;
+    }
     const int frameNow = static_cast<int>(
         std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
     applyDrag(frameNow - m_dragStartFrame);
@@ -607,11 +667,22 @@ void Timeline::mouseReleaseEvent(QMouseEvent* event)
             emit markerMoved(m_dragMarkerFrom, m_dragMarkerNow);
         return;
     }
+    if (was == DragPart::KeyBox) {
+        m_boxTo = event->position();
+        m_selectedKeys = keysInBox();
+        update();
+        return;
+    }
     if (was == DragPart::AnimationKey) {
         const int lane = std::exchange(m_dragLane, -1);
         if (lane >= 0 && lane < m_lanes.size() && !(m_lanes[lane] == m_dragOrigin)) {
             const auto i = static_cast<qsizetype>(m_dragKey);
-            emit animationKeyMoved(m_dragOrigin, m_dragOrigin.animationKeys[i], m_lanes[lane].animationKeys[i]);
+            const int from = m_dragOrigin.animationKeys[i], to = m_lanes[lane].animationKeys[i];
+            // The moved key stays selected at its new frame.
+            for (TimelineKeyRef& k : m_selectedKeys)
+                if (k.lane == m_dragOrigin.id && k.frame == from)
+                    k.frame = to;
+            emit animationKeyMoved(m_dragOrigin, from, to);
         }
         return;
     }
@@ -663,11 +734,32 @@ bool Timeline::event(QEvent* event)
             return true;
         }
     }
+    // With animation keys selected, Delete and Copy are the keys'; Paste is theirs once keys are
+    // copied (else Edit's, for items).
+    if (event->type() == QEvent::ShortcutOverride && !m_selectedMarker) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        const bool keys = !m_selectedKeys.isEmpty();
+        if ((keys && (key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace || key->matches(QKeySequence::Copy)))
+            || (m_keysCopied && key->matches(QKeySequence::Paste))) {
+            event->accept();
+            return true;
+        }
+    }
     return QWidget::event(event);
 }
 
 void Timeline::keyPressEvent(QKeyEvent* event)
 {
+    if (event->matches(QKeySequence::Copy) && !m_selectedKeys.isEmpty()) {
+        emit animationKeysCopyRequested(m_selectedKeys);
+        event->accept();
+        return;
+    }
+    if (event->matches(QKeySequence::Paste) && m_keysCopied) {
+        emit animationKeysPasteRequested(m_current);
+        event->accept();
+        return;
+    }
     switch (event->key()) {
     case Qt::Key_Space:
         emit playPauseRequested();
@@ -686,6 +778,11 @@ void Timeline::keyPressEvent(QKeyEvent* event)
         break;
     case Qt::Key_Delete:
     case Qt::Key_Backspace:
+        if (!m_selectedMarker && !m_selectedKeys.isEmpty()) {
+            emit animationKeysDeleteRequested(std::exchange(m_selectedKeys, {}));
+            update();
+            break;
+        }
         if (!m_selectedMarker) {
             QWidget::keyPressEvent(event);
             return;
@@ -936,11 +1033,20 @@ void Timeline::paintLanes(QPainter& p)
             const QPointF c = animationKeyPoint(i, k);
             QPolygonF d;
             d << c + QPointF(0, -4.5) << c + QPointF(4.5, 0) << c + QPointF(0, 4.5) << c + QPointF(-4.5, 0);
-            p.setPen(QPen(QColor(120, 80, 0), 1.0));
-            p.setBrush(QColor(245, 185, 40));
+            const bool selected = isSelected({l.id, l.animationKeys[k]});
+            // Selected keys: the palette's highlight with a bright outline.
+            p.setPen(selected ? QPen(pal.highlightedText().color(), 1.5) : QPen(QColor(120, 80, 0), 1.0));
+            p.setBrush(selected ? pal.highlight().color() : QColor(245, 185, 40));
             p.drawPolygon(d);
         }
         p.restore();
+    }
+    if (m_drag == DragPart::KeyBox) {
+        QColor fill = pal.highlight().color();
+        fill.setAlpha(50);
+        p.setPen(QPen(pal.highlight().color(), 1.0, Qt::DashLine));
+        p.setBrush(fill);
+        p.drawRect(QRectF(m_boxFrom, m_boxTo).normalized());
     }
     p.setPen(pal.mid().color());
     p.drawLine(kHeaderWidth - 1, kRulerHeight, kHeaderWidth - 1, height());

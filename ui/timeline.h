@@ -49,6 +49,15 @@ struct TimelineLane
     friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
 };
 
+/// One selected animation key diamond: the lane's item id (ids are unique across kinds) and the
+/// frame (every animated field's key of that item at that frame).
+struct TimelineKeyRef
+{
+    std::uint32_t lane = 0;
+    int frame = 0;
+    friend bool operator==(const TimelineKeyRef&, const TimelineKeyRef&) = default;
+};
+
 /// A named frame drawn as a flag on the ruler (the document's settings.markers).
 struct TimelineMarker
 {
@@ -116,6 +125,14 @@ public:
     int xToFrame(double x) const;
     /// The centre of animation key diamond `key` of lane `lane` (tests, the painter).
     QPointF animationKeyPoint(int lane, int key) const;
+    /// The selected animation key diamonds (issue 25): a click selects one (Shift or Ctrl+click
+    /// adds or removes it), Shift+drag over the lanes box-selects; Delete removes them, Ctrl+C
+    /// copies them and Ctrl+V pastes at the playhead (the signals below; the editor makes each one
+    /// undo step). Keys gone from the lanes leave the selection.
+    const QVector<TimelineKeyRef>& selectedAnimationKeys() const { return m_selectedKeys; }
+    void setSelectedAnimationKeys(const QVector<TimelineKeyRef>& keys);
+    /// Whether copied keys wait to be pasted (Ctrl+V is then the timeline's, not Edit > Paste's).
+    void setKeysCopied(bool copied) { m_keysCopied = copied; }
     /// Geometry helpers used by the tests and the painter.
     int rulerHeight() const { return kRulerHeight; }
     /// Top of lane `lane` (lanes().size(): just below the last row), after the group headers and
@@ -155,6 +172,10 @@ signals:
     void markerMoved(int from, int to);
     /// An animation key diamond of `lane` was dragged from frame `from` to `to` (on release).
     void animationKeyMoved(const ks::ui::TimelineLane& lane, int from, int to);
+    /// Delete, Ctrl+C and Ctrl+V on the selected animation keys / at the playhead.
+    void animationKeysDeleteRequested(const QVector<ks::ui::TimelineKeyRef>& keys);
+    void animationKeysCopyRequested(const QVector<ks::ui::TimelineKeyRef>& keys);
+    void animationKeysPasteRequested(int frame);
     void markerRenamed(int frame, const QString& name);
     void markerDeleteRequested(int frame);
     void addMarkerRequested(int frame);
@@ -192,6 +213,7 @@ private:
         Key,    ///< one of a camera lane's keys
         Marker,       ///< a marker's flag on the ruler
         AnimationKey, ///< one of a lane's animation key diamonds
+        KeyBox,       ///< Shift+drag: a box selecting animation keys
     };
     struct Hit
     {
@@ -242,6 +264,11 @@ private:
     int m_dragMarkerNow = -1;  ///< ... and where it is shown now
     QLineEdit* m_markerEditor = nullptr;
     int m_renamingMarker = -1;
+    QVector<TimelineKeyRef> m_selectedKeys;
+    bool m_keysCopied = false;
+    QPointF m_boxFrom, m_boxTo; ///< KeyBox: the box's corners (widget coordinates)
+    bool isSelected(const TimelineKeyRef& key) const;
+    QVector<TimelineKeyRef> keysInBox() const;
 };
 
 } // namespace ks::ui

@@ -2,8 +2,8 @@
 // 10k, 100k and 1M particles with gravity + drag + one-octave turbulence and one position keyframe
 // active on every particle: a plain scalar one (AoS, one thread, std::cos) and a hand-written SoA
 // loop with OpenMP threads and SIMD (simd_reference.h), measured in the same run.
-// Beside the plain engine run, the same scene with the turbulence strength animated (issue 25: a
-// linear ramp over the run, evaluated every step) and their ratio, which must stay >= 0.95.
+// Beside the plain engine run, the same scene with the turbulence strength, frequency and speed
+// animated (issue 25: linear ramps over the run, evaluated every step; the speed by its integral) and their ratio, which must stay >= 0.95.
 // Case "step10m" (issue 14): the engine alone at 10M particles, same scene.
 
 #include "bench_registry.h"
@@ -174,6 +174,16 @@ int runStepBench(const bench::BenchOptions& opts)
                 a.curve.keys[1].time = 1e6;
                 a.curve.keys[1].value[0] = 1.5 * f.strength;
                 f.animations.push_back(a);
+                // Frequency and speed too: the wave vectors rescaled and the phase set from the
+                // speed's integral at every step.
+                a.param = sim::ForceParam::Frequency;
+                a.curve.keys[0].value[0] = 0.9 * f.frequency;
+                a.curve.keys[1].value[0] = 1.1 * f.frequency;
+                f.animations.push_back(a);
+                a.param = sim::ForceParam::Speed;
+                a.curve.keys[0].value[0] = 0.5 * f.speed;
+                a.curve.keys[1].value[0] = 1.5 * f.speed;
+                f.animations.push_back(a);
             }
         sim::World wa(animatedDef, {opts.threads});
         for (int s = 0; s < 3; ++s)
@@ -193,7 +203,7 @@ int runStepBench(const bench::BenchOptions& opts)
         std::sort(animatedWall.begin(), animatedWall.end());
         const double plainMedian = plainWall[plainWall.size() / 2], animatedMedian = animatedWall[animatedWall.size() / 2];
         animatedRatio = plainMedian / animatedMedian;
-        std::printf("n=%8llu  animated turbulence strength: engine %8.1f M particle-steps/s against %8.1f M plain"
+        std::printf("n=%8llu  animated turbulence strength, frequency, speed: engine %8.1f M particle-steps/s against %8.1f M plain"
                     " (medians of %d, alternating): animated / plain %.3f\n",
                     static_cast<unsigned long long>(n), double(n) * engineSteps / animatedMedian / 1e6,
                     double(n) * engineSteps / plainMedian / 1e6, opts.repetitions, animatedRatio);

@@ -1,0 +1,171 @@
+#include "timeline_keys.h"
+
+#include "document/animation_json.h"
+#include "document/commands/animation_commands.h"
+#include "document/document.h"
+#include "document/document_error.h"
+#include "document/fields/item_fields.h"
+#include "graph_editor/animated_fields.h"
+#include "timeline_lanes.h"
+
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <memory>
+
+namespace ks::ui {
+
+namespace {
+
+using Selection = std::vector<std::pair<ItemRef, int>>;
+
+// One child per (item, field) holding its whole new animation: children of one parent see the
+// scene before the parent runs, so each field is changed by exactly one child.
+struct FieldEdit
+{
+    ItemRef item;
+    const doc::FieldInfo* field;
+    std::optional<sim::Animation> animation;
+};
+
+QUndoCommand* commandOf(doc::Document* document, const std::vector<FieldEdit>& edits, const QString& text)
+{
+    if (edits.empty())
+        return nullptr;
+    auto parent = std::make_unique<QUndoCommand>(text);
+    for (const FieldEdit& e : edits)
+        new doc::SetFieldAnimation(document, e.item.kind, e.item.id, *e.field, e.animation, 0, parent.get());
+    return parent.release();
+}
+
+// The edit of (item, field) in `edits`, made from the scene's animation when it is not there yet.
+FieldEdit& editOf(std::vector<FieldEdit>& edits, const doc::Scene& scene, ItemRef item, const doc::FieldInfo* field)
+{
+    for (FieldEdit& e : edits)
+        if (e.item == item && e.field == field)
+            return e;
+    edits.push_back({item, field, animationOf(scene, item.kind, item.id, *field)});
+    return edits.back();
+}
+
+} // namespace
+
+CopiedKeys copyKeys(const doc::Scene& scene, const Selection& selection)
+{
+    CopiedKeys out;
+    if (selection.empty())
+        return out;
+    int first = selection.front().second;
+    for (const auto& [item, frame] : selection)
+        first = std::min(first, frame);
+    for (const auto& [item, frame] : selection)
+        for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
+            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
+            if (const auto at = a ? a->keyAt(frame) : std::nullopt) {
+                CopiedKeys::Key k{item, f, a->keys[*at]};
+                k.key.time = frame - first;
+                out.keys.push_back(k);
+            }
+        }
+    return out;
+}
+
+QUndoCommand* removeKeysCommand(doc::Document* document, const Selection& selection, const QString& text)
+{
+    const doc::Scene& scene = document->scene();
+    std::vector<FieldEdit> edits;
+    for (const auto& [item, frame] : selection)
+        for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
+            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
+            if (!a || !a->keyAt(frame))
+                continue;
+            FieldEdit& e = editOf(edits, scene, item, f);
+            if (!e.animation)
+                continue;
+            if (const auto at = e.animation->keyAt(frame))
+                e.animation->keys.erase(e.animation->keys.begin() + static_cast<std::ptrdiff_t>(*at));
+            if (e.animation->keys.empty())
+                e.animation.reset(); // plain again
+        }
+    return commandOf(document, edits, text);
+}
+
+QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, int frame,
+                               const std::optional<ItemRef>& target, const QString& text)
+{
+    const doc::Scene& scene = document->scene();
+    std::vector<FieldEdit> edits;
+    for (const CopiedKeys::Key& k : keys.keys) {
+        const ItemRef item = target.value_or(k.item);
+        // The field of the target item (another item of the same kind: the same field, if it applies).
+        const auto fields = animatableFields(scene, item.kind, item.id);
+        if (std::find(fields.begin(), fields.end(), k.field) == fields.end())
+            continue;
+        FieldEdit& e = editOf(edits, scene, item, k.field);
+        sim::AnimationKey key = k.key;
+        key.time = frame + k.key.time;
+        if (!e.animation) {
+            e.animation = sim::Animation{};
+            e.animation->components = doc::animationComponents(*k.field);
+        }
+        e.animation->insertKey(key);
+    }
+    return commandOf(document, edits, text);
+}
+
+TimelineKeys::TimelineKeys(doc::Document* document, Timeline* timeline, QStatusBar* status, QObject* parent)
+    : QObject(parent), m_document(document), m_timeline(timeline), m_status(status)
+{
+    connect(m_timeline, &Timeline::animationKeysDeleteRequested, this, [this](const QVector<TimelineKeyRef>& keys) {
+        push([&] {
+            return removeKeysCommand(m_document, itemsOf(keys),
+                                     keys.size() == 1 ? tr("Delete Keys at Frame %1").arg(keys.front().frame)
+                                                      : tr("Delete %1 Keys").arg(keys.size()));
+        });
+    });
+    connect(m_timeline, &Timeline::animationKeysCopyRequested, this, [this](const QVector<TimelineKeyRef>& keys) {
+        m_clipboard = copyKeys(m_document->scene(), itemsOf(keys));
+        m_timeline->setKeysCopied(!m_clipboard.empty());
+        m_status->showMessage(tr("Copied %n key(s): Ctrl+V pastes them at the playhead.", nullptr,
+                                 static_cast<int>(m_clipboard.keys.size())),
+                              5000);
+    });
+    connect(m_timeline, &Timeline::animationKeysPasteRequested, this, [this](int frame) {
+        // One item's keys go onto the selected lane's item when it is of the same kind.
+        std::optional<ItemRef> target;
+        const bool oneItem = !m_clipboard.empty()
+                             && std::all_of(m_clipboard.keys.begin(), m_clipboard.keys.end(), [&](const CopiedKeys::Key& k) {
+                                    return k.item == m_clipboard.keys.front().item;
+                                });
+        if (oneItem && m_timeline->selectedLane())
+            for (const TimelineLane& lane : m_timeline->lanes())
+                if (lane.id == *m_timeline->selectedLane())
+                    if (const auto item = itemOfLane(lane); item && item->kind == m_clipboard.keys.front().item.kind)
+                        target = item;
+        push([&] { return pasteKeysCommand(m_document, m_clipboard, frame, target, tr("Paste Keys at Frame %1").arg(frame)); });
+    });
+}
+
+std::vector<std::pair<ItemRef, int>> TimelineKeys::itemsOf(const QVector<TimelineKeyRef>& keys) const
+{
+    Selection out;
+    for (const TimelineKeyRef& k : keys)
+        for (const TimelineLane& lane : m_timeline->lanes())
+            if (lane.id == k.lane && lane.kind != TimelineLane::Kind::Camera)
+                if (const auto item = itemOfLane(lane))
+                    out.emplace_back(*item, k.frame);
+    return out;
+}
+
+void TimelineKeys::push(const std::function<QUndoCommand*()>& make)
+{
+    try {
+        if (QUndoCommand* command = make())
+            m_document->undoStack()->push(command);
+    } catch (const doc::DocumentError& e) {
+        m_status->showMessage(doc::describeError(m_document->scene(), e), 8000);
+    }
+}
+
+} // namespace ks::ui
