@@ -230,6 +230,12 @@ void TestTimelineKeys::boxSelectDeleteCopyPaste()
 void TestTimelineKeys::graphEditorDeleteSnapZoomPan()
 {
     m_window->selection()->select(ui::ItemRef{doc::ItemKind::Force, 3});
+    // The newly animatable fields have their key buttons in the inspector: the speed is keyed, the
+    // frequency plain.
+    QVERIFY(m_window->inspector()->keyButton(QStringLiteral("speed")));
+    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("speed"))->state(), ui::KeyState::Animated);
+    QVERIFY(m_window->inspector()->keyButton(QStringLiteral("frequency")));
+    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("frequency"))->state(), ui::KeyState::Plain);
     // A marker at 50 (M at the playhead).
     goTo(50);
     m_timeline->setFocus();
