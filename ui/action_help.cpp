@@ -27,6 +27,7 @@ const QHash<QString, QString>& helpTexts()
         add("actionImportSvg", QObject::tr("Adds the filled area of an SVG drawing as a shape, fitted into the view"));
         add("actionImportImage", QObject::tr("Adds an image as a shape of coloured points, one per kept pixel"));
         add("actionImportMesh", QObject::tr("Adds a 3D model (OBJ, PLY, STL, OFF) as a target shape"));
+        add("actionImportAudio", QObject::tr("Sets the scene's soundtrack (WAV, FLAC, Ogg, MP3): its waveform under the ruler, heard while playing and scrubbing"));
         // Edit
         add("actionUndo", QObject::tr("Undoes the last change"));
         add("actionRedo", QObject::tr("Redoes the change last undone"));
@@ -51,6 +52,20 @@ const QHash<QString, QString>& helpTexts()
         add("actionAddKeyframe", QObject::tr("Adds a keyframe at the playhead that forms the selected shape"));
         add("actionSourceFromShape", QObject::tr("Adds a source whose particles start inside the selected shape"));
         add("actionDensityAreaFromShape", QObject::tr("Adds the selected shape as a target area of the selected density keyframe"));
+        // Path
+        add("actionPathUnion", QObject::tr("Makes the selected shapes one drawn shape covering all of them"));
+        add("actionPathDifference", QObject::tr("Cuts the other selected shapes out of the first one selected"));
+        add("actionPathIntersection", QObject::tr("Keeps only the area all the selected shapes cover"));
+        add("actionPathExclusion", QObject::tr("Keeps the area an odd number of the selected shapes cover"));
+        add("actionAlignLeft", QObject::tr("Moves the selected shapes so their left edges line up with the selection's"));
+        add("actionAlignCentre", QObject::tr("Moves the selected shapes so their centres line up on a vertical line"));
+        add("actionAlignRight", QObject::tr("Moves the selected shapes so their right edges line up with the selection's"));
+        add("actionAlignTop", QObject::tr("Moves the selected shapes so their top edges line up with the selection's"));
+        add("actionAlignMiddle", QObject::tr("Moves the selected shapes so their centres line up on a horizontal line"));
+        add("actionAlignBottom", QObject::tr("Moves the selected shapes so their bottom edges line up with the selection's"));
+        add("actionDistributeHorizontally", QObject::tr("Spaces the selected shapes' centres evenly from left to right"));
+        add("actionDistributeVertically", QObject::tr("Spaces the selected shapes' centres evenly from bottom to top"));
+        add("actionObjectToPath", QObject::tr("Makes a text or SVG shape a drawn shape whose outline you can edit node by node"));
         add("actionObstacleFromShape", QObject::tr("Adds an obstacle with the selected shape's outline"));
         // Add
         add("actionAddSourceBall", QObject::tr("Adds a source that emits particles inside a ball"));
@@ -99,6 +114,8 @@ const QHash<QString, QString>& helpTexts()
         add("actionSetIn", QObject::tr("Playback starts at the current frame (the in point)"));
         add("actionSetOut", QObject::tr("Playback ends at the current frame (the out point)"));
         add("actionClearRange", QObject::tr("Plays the whole scene again"));
+        add("actionMarkersFromOnsets", QObject::tr("Puts a marker at each onset (a hit, a note's start) of the soundtrack; markers there are kept"));
+        add("actionMarkersFromBeats", QObject::tr("Puts a marker on each beat of the soundtrack (aubio's tempo tracking); keys snap to them"));
         add("actionAddMarker", QObject::tr("Puts a named marker on the ruler at the current frame; edges and keys snap to it"));
         return h;
     }();

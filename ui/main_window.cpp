@@ -33,11 +33,14 @@
 #include "timeline_lanes.h"
 #include "timeline_keys.h"
 #include "timeline_markers.h"
+#include "audio_player.h"
+#include "soundtrack.h"
 #include "graph_editor/animated_fields.h"
 #include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
 #include "undo_gesture.h"
+#include "variations_dialog.h"
 #include "viewport.h"
 #include "wheel_guard.h"
 
@@ -215,6 +218,7 @@ void MainWindow::createDocks()
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
     new TimelineKeys(m_document, m_timeline, statusBar(), this); // select, delete, copy, paste keys (issue 25)
+    m_soundtrack = new Soundtrack(m_document, m_timeline, m_playback, statusBar(), this);
     connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
         const auto item = itemOfLane(lane);
         if (!item)
@@ -405,6 +409,8 @@ void MainWindow::createActions()
                 if (!path.isEmpty())
                     m_canvas->importFile(doc::ShapeOrigin::Image, path);
             });
+    connect(make(QStringLiteral("actionImportAudio"), tr("Import &Audio...")), &QAction::triggered, m_soundtrack,
+            &Soundtrack::chooseAndImport);
     // A mesh is a 3D target: Add > Keyframe > Position sends particles onto (or into) it.
     connect(make(QStringLiteral("actionImportMesh"), tr("Import &Mesh...")), &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Import Mesh"), QString(),
@@ -638,6 +644,7 @@ void MainWindow::createMenus()
     file->addAction(action(QStringLiteral("actionImportSvg")));
     file->addAction(action(QStringLiteral("actionImportImage")));
     file->addAction(action(QStringLiteral("actionImportMesh")));
+    file->addAction(action(QStringLiteral("actionImportAudio")));
     file->addAction(action(QStringLiteral("actionExport")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("actionQuit")));
@@ -657,6 +664,17 @@ void MainWindow::createMenus()
     edit->addSeparator();
     for (const char* name : {"actionMoveUp", "actionMoveDown"})
         edit->addAction(action(QString::fromLatin1(name)));
+    edit->addSeparator();
+    QAction* variations = edit->addAction(tr("&Variations..."), this, [this] {
+        std::optional<std::pair<doc::ItemKind, std::uint32_t>> selected;
+        if (const std::optional<ItemRef> item = m_selection->current())
+            selected = std::pair{item->kind, item->id};
+        VariationsDialog dialog(m_document, m_assetDir, this, selected);
+        dialog.exec();
+    });
+    variations->setObjectName(QStringLiteral("actionVariations"));
+    variations->setStatusTip(tr("Simulate combinations of field values, ranked by plausibility, smoothness or "
+                                "travel, and apply one"));
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
     for (const char* name :
@@ -668,6 +686,16 @@ void MainWindow::createMenus()
     for (const char* name :
          {"actionSourceFromShape", "actionDensityAreaFromShape", "actionObstacleFromShape"})
         draw->addAction(action(QString::fromLatin1(name)));
+
+    // Path: Boolean operations and Object to Path (the canvas's actions, also its right-click menu).
+    QMenu* pathMenu = menuBar()->addMenu(tr("Pat&h"));
+    pathMenu->setObjectName(QStringLiteral("menuPath"));
+    pathMenu->addActions(m_canvas->pathActions());
+    pathMenu->addSeparator();
+    QMenu* alignMenu = pathMenu->addMenu(tr("&Align and Distribute"));
+    alignMenu->setObjectName(QStringLiteral("menuAlign"));
+    alignMenu->addActions(m_canvas->alignActions());
+    addActions(m_canvas->pathActions()); // window-wide shortcuts even when the menu bar is hidden
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(action(QStringLiteral("actionFitView")));
@@ -691,6 +719,12 @@ void MainWindow::createMenus()
     play->addSeparator();
     for (const char* name : {"actionSetIn", "actionSetOut", "actionClearRange", "actionAddMarker"})
         play->addAction(action(QString::fromLatin1(name)));
+
+    QMenu* sound = menuBar()->addMenu(tr("&Sound"));
+    sound->addAction(action(QStringLiteral("actionImportAudio")));
+    sound->addSeparator();
+    sound->addAction(m_soundtrack->markersFromOnsetsAction());
+    sound->addAction(m_soundtrack->markersFromBeatsAction());
 }
 
 void MainWindow::createToolBars()
@@ -705,6 +739,7 @@ void MainWindow::createToolBars()
     for (const char* name : {"actionGoToStart", "actionStepBackward", "actionPlayPause", "actionStepForward",
                              "actionGoToEnd", "actionLoop", "actionAddKeyframe"})
         playback->addAction(action(QString::fromLatin1(name)));
+    playback->addWidget(m_soundtrack->player()->controls(playback)); // mute and monitor volume
 
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));

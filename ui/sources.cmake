@@ -10,6 +10,9 @@ add_library(keyswarm_ui STATIC
     timeline_lanes.h timeline_lanes.cpp
     timeline_markers.h timeline_markers.cpp
     timeline_keys.h timeline_keys.cpp
+    timeline_waveform.h timeline_waveform.cpp
+    audio_player.h audio_player.cpp
+    soundtrack.h soundtrack.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp
@@ -24,6 +27,9 @@ add_library(keyswarm_ui STATIC
     canvas_tools/bezier_painter.h canvas_tools/bezier_painter.cpp
     canvas_tools/pen_tool.h canvas_tools/pen_tool.cpp
     canvas_tools/node_tool.h canvas_tools/node_tool.cpp
+    canvas_tools/shape_selection.h canvas_tools/shape_selection.cpp
+    canvas_tools/path_operations.h canvas_tools/path_operations.cpp
+    canvas_tools/shape_alignment.h canvas_tools/shape_alignment.cpp
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
@@ -44,6 +50,7 @@ add_library(keyswarm_ui STATIC
     outliner_model.h outliner_model.cpp
     outliner.h outliner.cpp
     export_dialog.h export_dialog.cpp
+    variations_dialog.h variations_dialog.cpp
     template_gallery.h template_gallery.cpp
     item_adder.h item_adder.cpp
     action_help.h action_help.cpp
@@ -56,7 +63,7 @@ add_library(keyswarm_ui STATIC
 add_library(ks::ui ALIAS keyswarm_ui)
 target_include_directories(keyswarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyswarm_ui
-    PUBLIC ks::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+    PUBLIC ks::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Multimedia
     PRIVATE Qt6::Svg ks::options)
 set_target_properties(keyswarm_ui PROPERTIES AUTOMOC ON)
 

@@ -25,6 +25,7 @@ target_sources(keyswarm_core PRIVATE
     bare_source.h bare_source.cpp
     export_request.h export_request.cpp
     field_path.h field_path.cpp run_stats.h run_stats.cpp
+    wedge.h wedge.cpp
     asset_paths.h asset_paths.cpp
     document.h document.cpp
     item_json.h item_json.cpp
@@ -38,6 +39,7 @@ target_sources(keyswarm_core PRIVATE
     commands/camera_key_commands.h commands/camera_key_commands.cpp
     commands/marker_commands.h commands/marker_commands.cpp
     commands/set_play_range_command.h commands/set_play_range_command.cpp
+    commands/set_soundtrack_command.h commands/set_soundtrack_command.cpp
     marker.h
     commands/light_commands.h commands/light_commands.cpp
 )

@@ -34,6 +34,10 @@ keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
 # Issue 25: the viewport previews the animated look at the playhead.
 keyswarm_add_gl_test(test_ui_animated_look SOURCES test_animated_look.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)
+# Issue 27: Edit > Variations... (the editor's wedge), with real clicks, Cancel and undo.
+keyswarm_add_test(test_ui_variations_dialog SOURCES test_variations_dialog.cpp LIBS ks::ui TIMEOUT 600
+    ENVIRONMENT "KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
+add_dependencies(test_ui_variations_dialog keyswarm)
 keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_undo_keys SOURCES test_undo_keys.cpp LIBS ks::ui)
 # Issue 24: the volumetric look's lights in the inspector, with undo.
@@ -52,6 +56,8 @@ keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEO
 keyswarm_add_test(test_ui_words SOURCES test_words.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_canvas_gestures SOURCES test_canvas_gestures.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_canvas_tools SOURCES test_canvas_tools.cpp authoring_fixture.h LIBS ks::ui)
+# Issue 26: multi-selection, Boolean operations, Object to Path.
+keyswarm_add_test(test_ui_path_operations SOURCES test_path_operations.cpp authoring_fixture.h LIBS ks::ui)
 
 # The real editor binary as a child process under Xvfb with a real window manager (openbox, started
 # by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.
@@ -66,3 +72,5 @@ if(KEYSWARM_XVFB_RUN)
         ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;KEYSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};KEYSWARM_EXE=$<TARGET_FILE:keyswarm>")
     set_tests_properties(test_ui_window_layout PROPERTIES DISABLED TRUE)
 endif()
+# Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
+keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)

@@ -80,4 +80,32 @@ bool MoveNode::mergeWith(const QUndoCommand* other)
     return true;
 }
 
+CombineShapes::CombineShapes(Document* document, const std::vector<std::uint32_t>& shapes, Shape result,
+                             const QString& text, QUndoCommand* parent)
+    : CommandList(text, parent)
+{
+    if (shapes.empty())
+        throw DocumentError(QString(), QStringLiteral("no shapes to combine"));
+    const Shape* first = document->scene().findShape(shapes.front());
+    if (!first)
+        throw DocumentError(QString(), QStringLiteral("no shape %1").arg(shapes.front()));
+    result.id = first->id;
+    result.name = first->name;
+    add(std::make_unique<ReplaceItem>(document, std::move(result), text));
+    for (std::size_t i = 1; i < shapes.size(); ++i)
+        add(std::make_unique<RemoveItem>(document, ItemKind::Shape, shapes[i]));
+}
+
+void CommandList::redo()
+{
+    for (const auto& command : m_commands)
+        command->redo();
+}
+
+void CommandList::undo()
+{
+    for (auto it = m_commands.rbegin(); it != m_commands.rend(); ++it)
+        (*it)->undo();
+}
+
 } // namespace ks::doc
