@@ -9,6 +9,7 @@ add_library(keyswarm_ui STATIC
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
     timeline_markers.h timeline_markers.cpp
+    timeline_keys.h timeline_keys.cpp
     timeline_waveform.h timeline_waveform.cpp
     audio_player.h audio_player.cpp
     soundtrack.h soundtrack.cpp

@@ -25,11 +25,14 @@ keyswarm_add_test(test_ui_timeline_gestures SOURCES test_timeline_gestures.cpp L
 keyswarm_add_test(test_ui_markers SOURCES test_markers.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_weight_curve SOURCES test_weight_curve.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_animation_editing SOURCES test_animation_editing.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_timeline_keys SOURCES test_timeline_keys.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)
 keyswarm_add_test(test_ui_editor SOURCES test_editor.cpp LIBS ks::ui TIMEOUT 600)
 keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
+# Issue 25: the viewport previews the animated look at the playhead.
+keyswarm_add_gl_test(test_ui_animated_look SOURCES test_animated_look.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)
 # Issue 27: Edit > Variations... (the editor's wedge), with real clicks, Cancel and undo.
 keyswarm_add_test(test_ui_variations_dialog SOURCES test_variations_dialog.cpp LIBS ks::ui TIMEOUT 600
