@@ -34,6 +34,18 @@ double residentMB(qint64 pid)
     return fields.size() > 1 ? fields[1].toDouble() * 4096.0 / (1024.0 * 1024.0) : 0.0;
 }
 
+/// Whether process `pid` has installed a handler for `signal` (the SigCgt mask of /proc/PID/status).
+bool catches(qint64 pid, int signal)
+{
+    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
+    if (!status.open(QIODevice::ReadOnly))
+        return false;
+    for (const QByteArray& line : status.readAll().split('\n'))
+        if (line.startsWith("SigCgt:"))
+            return (line.mid(7).trimmed().toULongLong(nullptr, 16) >> (signal - 1)) & 1;
+    return false;
+}
+
 /// stderr as lines, without the empty tail after the last newline.
 QStringList errLines(const CliResult& r)
 {
@@ -388,12 +400,17 @@ private slots:
         process.start(keyswarmExe(), {QStringLiteral("render"), file, QStringLiteral("-o"), out,
                                       QStringLiteral("--size"), QStringLiteral("64x36")});
         QVERIFY(process.waitForStarted());
-        // Signal it while it is reading the document: its resident memory passes 60 MB only while
-        // the JSON of the big ring is parsed (a fixed wait would race the process's start-up on a
-        // loaded machine, before any handler exists).
+        // Signal it while it is reading the document: once its handler is installed, its resident
+        // memory grows by 40 MB only while the JSON of the big ring is parsed (a fixed wait, or a
+        // fixed size, would race the process's start-up on a loaded machine, before any handler
+        // exists: the libraries alone are more than 60 MB resident).
         QElapsedTimer reading;
         reading.start();
-        while (process.state() != QProcess::NotRunning && residentMB(process.processId()) < 60.0 &&
+        while (process.state() != QProcess::NotRunning && !catches(process.processId(), signal) &&
+               reading.elapsed() < 60000)
+            QTest::qWait(2);
+        const double started = residentMB(process.processId());
+        while (process.state() != QProcess::NotRunning && residentMB(process.processId()) < started + 40.0 &&
                reading.elapsed() < 60000)
             QTest::qWait(5);
         if (process.state() == QProcess::NotRunning)

@@ -17,6 +17,7 @@
 
 #include <QFile>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonArray>
@@ -173,7 +174,11 @@ void TestSoundtrack::importThroughMenu(const QString& path)
     picker.setInterval(10);
     connect(&picker, &QTimer::timeout, this, [&] {
         if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+            // Typed into the file name box, as a user does: selectFile() alone selects nothing
+            // while the dialog's folder model is still loading the folder it already shows.
             dialog->selectFile(path);
+            if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
+                name->setText(path);
             static_cast<QDialog*>(dialog)->accept();
             picked = true;
         }
