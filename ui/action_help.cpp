@@ -43,6 +43,8 @@ const QHash<QString, QString>& helpTexts()
         // Draw
         add("actionToolSelect", QObject::tr("Select, move, scale and rotate items on the canvas; Alt+click picks the next one under the pointer"));
         add("actionToolPolygon", QObject::tr("Draws a polygon: click each corner, close on the first one or press Enter"));
+        add("actionToolPen", QObject::tr("Draws a Bézier path: click for a corner, drag for a smooth node, click the first node to close"));
+        add("actionToolNodes", QObject::tr("Edits the selected drawn shape's nodes and handles: drag, double-click a segment to add, Delete to remove"));
         add("actionToolRectangle", QObject::tr("Draws a rectangle shape: drag from corner to corner"));
         add("actionToolEllipse", QObject::tr("Draws an ellipse shape: drag its bounding box"));
         add("actionToolText", QObject::tr("Places a text shape: drag the box it fits into (the string and font are in the toolbar)"));

@@ -682,8 +682,8 @@ void MainWindow::createMenus()
 
     QMenu* draw = menuBar()->addMenu(tr("&Draw"));
     for (const char* name :
-         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
-          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
+         {"actionToolSelect", "actionToolPolygon", "actionToolPen", "actionToolNodes", "actionToolRectangle",
+          "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         draw->addAction(action(QString::fromLatin1(name)));
     for (const char* name : {"actionToolFreehand", "actionSnap"})
         draw->addAction(action(QString::fromLatin1(name)));
@@ -750,8 +750,8 @@ void MainWindow::createToolBars()
     QToolBar* drawBar = addToolBar(tr("Draw"));
     drawBar->setObjectName(QStringLiteral("DrawToolBar"));
     for (const char* name :
-         {"actionToolSelect", "actionToolPolygon", "actionToolRectangle", "actionToolEllipse",
-          "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
+         {"actionToolSelect", "actionToolPolygon", "actionToolPen", "actionToolNodes", "actionToolRectangle",
+          "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         drawBar->addAction(action(QString::fromLatin1(name)));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));

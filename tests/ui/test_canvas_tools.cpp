@@ -15,6 +15,8 @@
 #include "playback_controller.h"
 
 #include <QFile>
+#include <QMenuBar>
+#include <QToolBar>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -60,6 +62,7 @@ private slots:
     void penKeys();
     void ellipseIsFourArcs();
     void nodeEditing();
+    void penAndNodesFromTheDrawMenuAndToolbar();
 
 private:
     const doc::Scene& scene() const { return m_window->document()->scene(); }
@@ -331,4 +334,37 @@ void TestCanvasTools::nodeEditing()
 }
 
 QTEST_MAIN(TestCanvasTools)
+void TestCanvasTools::penAndNodesFromTheDrawMenuAndToolbar()
+{
+    // Draw > Pen, clicked through the menu bar, draws a path into the document.
+    QMenuBar* bar = m_window->menuBar();
+    QMenu* draw = nullptr;
+    for (QAction* a : bar->actions())
+        if (a->menu() && a->text() == QStringLiteral("&Draw"))
+            draw = a->menu();
+    QVERIFY(draw);
+    QAction* pen = m_window->action(QStringLiteral("actionToolPen"));
+    QAction* nodes = m_window->action(QStringLiteral("actionToolNodes"));
+    QVERIFY(pen && nodes && draw->actions().contains(pen) && draw->actions().contains(nodes));
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(draw->menuAction()).center());
+    QTRY_VERIFY(draw->isVisible());
+    QTest::mouseClick(draw, Qt::LeftButton, {}, draw->actionGeometry(pen).center());
+    QTRY_VERIFY(!draw->isVisible());
+    QCOMPARE(canvas()->tool(), ui::Canvas::Tool::Pen);
+    for (const geometry::Point& p : {geometry::Point{-0.5, 0.0}, geometry::Point{0.0, 0.4}, geometry::Point{0.5, 0.0}})
+        QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at(p));
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, at({-0.5, 0.0})); // the first node closes it
+    QCOMPARE(scene().shapes.size(), std::size_t(1));
+    QVERIFY(scene().shapes[0].paths.paths[0].closed);
+    QCOMPARE(scene().shapes[0].paths.paths[0].nodes.size(), std::size_t(3));
+
+    // Edit Nodes from the Draw toolbar's button.
+    auto* toolbar = m_window->findChild<QToolBar*>(QStringLiteral("DrawToolBar"));
+    QVERIFY(toolbar);
+    QWidget* button = toolbar->widgetForAction(nodes);
+    QVERIFY(button && button->isVisible());
+    QTest::mouseClick(button, Qt::LeftButton);
+    QCOMPARE(canvas()->tool(), ui::Canvas::Tool::Nodes);
+}
+
 #include "test_canvas_tools.moc"
