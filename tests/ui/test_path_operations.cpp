@@ -290,6 +290,38 @@ void TestPathOperations::groupMove()
     QVERIFY(std::abs(b.left() - a.left() - k * 0.4) < 1e-2);
     undo()->undo();
     QCOMPARE(saved().shapes, before.shapes);
+
+    // The rotate handle dragged a quarter turn about the selection's centre: both shapes turn by
+    // the same angle and each one's place turns about that centre, one step.
+    const auto grip = canvas()->handlePosition(ui::Canvas::Handle::Rotate);
+    QVERIFY(grip);
+    const QPointF pivot = rectOf(before.shapes[0]).united(rectOf(before.shapes[1])).center(); // as drawn
+    const QPointF v = *grip - pivot;
+    drag(canvas()->toWidget(*grip), canvas()->toWidget(pivot + QPointF(-v.y(), v.x())));
+    QCOMPARE(undo()->count(), steps + 1);
+    const doc::Scene turned = saved();
+    const double angle = turned.shapes[0].placement.rotationDegrees;
+    QVERIFY2(std::abs(std::abs(angle) - 90.0) < 2.0, qPrintable(QString::number(angle)));
+    QCOMPARE(turned.shapes[1].placement.rotationDegrees, angle);
+    // Where the first node of each lands: placed = R(angle) · (scale · node) + offset.
+    auto placed = [](const doc::Shape& shape) {
+        const double a = shape.placement.rotationDegrees * M_PI / 180.0, k = shape.placement.scale;
+        const geometry::Point n = shape.paths.paths.at(0).nodes.at(0).p * k;
+        return QPointF(std::cos(a) * n.x() - std::sin(a) * n.y() + shape.placement.offsetX,
+                       std::sin(a) * n.x() + std::cos(a) * n.y() + shape.placement.offsetY);
+    };
+    const double turn = angle * M_PI / 180.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const QPointF was = placed(before.shapes[i]) - pivot;
+        const QPointF want = pivot + QPointF(std::cos(turn) * was.x() - std::sin(turn) * was.y(),
+                                              std::sin(turn) * was.x() + std::cos(turn) * was.y());
+        const QPointF got = placed(turned.shapes[i]);
+        QVERIFY2(std::hypot(got.x() - want.x(), got.y() - want.y()) < 1e-6,
+                 qPrintable(QStringLiteral("shape %1: (%2, %3) for (%4, %5)")
+                                .arg(i).arg(got.x()).arg(got.y()).arg(want.x()).arg(want.y())));
+    }
+    undo()->undo();
+    QCOMPARE(saved().shapes, before.shapes);
 }
 
 void TestPathOperations::textObjectToPath()
