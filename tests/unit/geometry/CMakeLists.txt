@@ -8,4 +8,9 @@ keyswarm_add_test(test_mesh SOURCES test_mesh.cpp LIBS ks::geometry Qt6::Core CG
 keyswarm_add_test(test_volume SOURCES test_volume.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_bezier_path SOURCES test_bezier_path.cpp LIBS ks::geometry Qt6::Core)
 keyswarm_add_test(test_path_booleans SOURCES test_path_booleans.cpp LIBS ks::geometry Qt6::Core CGAL::CGAL)
+# The test computes CGAL's own exact areas: under the sanitizers GCC sees the same false
+# maybe-uninitialized in CGAL's headers as in core/geometry/path_booleans.cpp (core/geometry/CMakeLists.txt).
+if(KEYSWARM_SANITIZE)
+    set_source_files_properties(test_path_booleans.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
+endif()
 keyswarm_add_test(test_stroke_fit SOURCES test_stroke_fit.cpp LIBS ks::geometry Qt6::Core)
