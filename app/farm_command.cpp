@@ -208,6 +208,17 @@ QString submit(const QString& sbatch, const QString& script, const QString& depe
     throw FarmError{message, kExitFailure};
 }
 
+/// --dry-run: every script under its path, written nowhere.
+int printScripts(const QDir& folder, const std::vector<SlurmScript>& scripts)
+{
+    QString text;
+    for (const SlurmScript& script : scripts)
+        text += QStringLiteral("==> %1 <==\n%2\n").arg(folder.filePath(script.fileName), script.text);
+    std::fputs(text.toLocal8Bit().constData(), stdout);
+    std::fflush(stdout);
+    return kExitOk;
+}
+
 /// `farm slurm --wedge`: the wedge checked as `keyswarm wedge` checks it, then its array and
 /// gather scripts written, printed or submitted.
 int runSlurmWedge(const FarmArgs& args, const QString& sbatch)
@@ -245,14 +256,8 @@ int runSlurmWedge(const FarmArgs& args, const QString& sbatch)
     def.rank = args.rank;
     const std::vector<SlurmScript> scripts = slurmWedgeScripts(def);
     const QDir folder(slurmFolder(def.dir));
-    if (args.mode == FarmArgs::Mode::DryRun) {
-        QString text;
-        for (const SlurmScript& script : scripts)
-            text += QStringLiteral("==> %1 <==\n%2\n").arg(folder.filePath(script.fileName), script.text);
-        std::fputs(text.toLocal8Bit().constData(), stdout);
-        std::fflush(stdout);
-        return kExitOk;
-    }
+    if (args.mode == FarmArgs::Mode::DryRun)
+        return printScripts(folder, scripts);
     writeScripts(def.dir, scripts);
     const QString wedge = folder.filePath(scripts[0].fileName);
     const QString gather = folder.filePath(scripts[1].fileName);
@@ -296,14 +301,8 @@ int runSlurm(const FarmArgs& args)
     const SlurmScriptDef def = scriptDefOf(args);
     const std::vector<SlurmScript> scripts = slurmScripts(def);
     const QDir folder(slurmFolder(def.dir));
-    if (args.mode == FarmArgs::Mode::DryRun) {
-        QString text;
-        for (const SlurmScript& script : scripts)
-            text += QStringLiteral("==> %1 <==\n%2\n").arg(folder.filePath(script.fileName), script.text);
-        std::fputs(text.toLocal8Bit().constData(), stdout);
-        std::fflush(stdout);
-        return kExitOk;
-    }
+    if (args.mode == FarmArgs::Mode::DryRun)
+        return printScripts(folder, scripts);
     writeScripts(def.dir, scripts);
     const QString simulate = folder.filePath(scripts[0].fileName);
     const QString render = folder.filePath(scripts[1].fileName);

@@ -4,6 +4,7 @@
 // records it; a driver without a usable sound is exit 2 naming the field.
 
 #include "cli_runner.h"
+#include "sound_files.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -19,18 +20,6 @@
 namespace {
 
 constexpr int kRate = 44'100;
-
-void writeWav(const QString& path, const std::vector<float>& samples, int rate = kRate)
-{
-    SF_INFO info{};
-    info.samplerate = rate;
-    info.channels = 1;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
-    QVERIFY2(f, sf_strerror(nullptr));
-    QCOMPARE(sf_writef_float(f, samples.data(), sf_count_t(samples.size())), sf_count_t(samples.size()));
-    sf_close(f);
-}
 
 /// `seconds` long: silence until `toneFrom`, then a 440 Hz tone at half amplitude; clicks (20 ms
 /// of decaying noise) at `clicks`.
@@ -121,7 +110,7 @@ class TestCliAudio : public QObject
 private slots:
     void analysisOfAWavTheTestWrote()
     {
-        writeWav(file("clicks.wav"), sound(3.0, 2.0, {0.5, 1.0, 1.5}));
+        ks::testing::writeSound(file("clicks.wav"), sound(3.0, 2.0, {0.5, 1.0, 1.5}), kRate);
         const CliResult r = runKeyswarm({"audio", file("clicks.wav"), "--fps", "30", "--json"});
         KS_EXPECT_EXIT(r, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
@@ -150,14 +139,14 @@ private slots:
 
     void damagedFilesAreOneLineAndExitTwo()
     {
-        writeWav(file("good.wav"), sound(1.0, 0.0));
+        ks::testing::writeSound(file("good.wav"), sound(1.0, 0.0), kRate);
         QFile::copy(file("good.wav"), file("cut.wav"));
         QFile(file("cut.wav")).resize(44 + 1000); // truncated: the samples it has
         writeAll(file("empty.wav"), {});
         writeAll(file("text.wav"), QByteArray(400, 'a'));
         QFile::copy(file("good.wav"), file("sound.flac")); // a WAV named .flac: the bytes decide
         // 10 h at 192 kHz, as a header says (a sparse file): refused before a sample is read.
-        writeWav(file("long.wav"), std::vector<float>(1000), 192'000);
+        ks::testing::writeSound(file("long.wav"), std::vector<float>(1000), 192'000);
         {
             QFile f(file("long.wav"));
             QVERIFY(f.open(QIODevice::ReadWrite));
@@ -201,7 +190,7 @@ private slots:
         QFETCH(QString, frames);
         QFETCH(int, offset);
         QFETCH(double, toneAt);
-        writeWav(file("song.wav"), sound(4.0, 0.5));
+        ks::testing::writeSound(file("song.wav"), sound(4.0, 0.5), kRate);
         const QString doc = file(QStringLiteral("song%1.keyswarm").arg(QTest::currentDataTag()).remove(QLatin1Char(' ')));
         writeAll(doc, documentJson(QStringLiteral(R"({"file": "song.wav", "offsetFrames": %1})").arg(offset).toUtf8()));
         const QString out = file(QStringLiteral("out-%1").arg(QString(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-'))));

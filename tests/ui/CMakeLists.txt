@@ -56,10 +56,10 @@ keyswarm_add_test(test_ui_source_tools SOURCES test_source_tools.cpp authoring_f
 keyswarm_add_test(test_ui_authoring SOURCES test_authoring.cpp LIBS ks::ui TIMEOUT 600)
 keyswarm_add_test(test_ui_words SOURCES test_words.cpp authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_canvas_gestures SOURCES test_canvas_gestures.cpp authoring_fixture.h LIBS ks::ui)
-keyswarm_add_test(test_ui_canvas_tools SOURCES test_canvas_tools.cpp authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_canvas_tools SOURCES test_canvas_tools.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
 # Issue 26: multi-selection, Boolean operations, Object to Path.
-keyswarm_add_test(test_ui_path_operations SOURCES test_path_operations.cpp authoring_fixture.h LIBS ks::ui)
-keyswarm_add_test(test_ui_freehand_snap SOURCES test_freehand_snap.cpp authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_path_operations SOURCES test_path_operations.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_freehand_snap SOURCES test_freehand_snap.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
 
 # The real editor binary as a child process under Xvfb with a real window manager (openbox, started
 # by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.

@@ -3,8 +3,7 @@
 // analytic area; the ellipse tool makes four exact arcs; node editing inserts a node exactly on
 // the curve (double-click), moves nodes with their handles, bends a smooth node's handles in line,
 // box-selects and deletes nodes, toggles corner/smooth; every gesture is one undo step.
-#include "authoring_fixture.h"
-#include "canvas.h"
+#include "canvas_test.h"
 #include "canvas_tools/node_tool.h"
 #include "canvas_tools/pen_tool.h"
 #include "document/document.h"
@@ -50,94 +49,20 @@ double analyticArea(const geometry::BezierPath& path)
 
 } // namespace
 
-class TestCanvasTools : public QObject
+class TestCanvasTools : public testing::CanvasTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
-    void cleanup();
+    void initTestCase() { prepare(); }
+    void init() { openWindow(); }
+    void cleanup() { closeWindow(); }
     void penDrawsAHeart();
     void penKeys();
     void ellipseIsFourArcs();
     void nodeEditing();
     void penAndNodesFromTheDrawMenuAndToolbar();
-
-private:
-    const doc::Scene& scene() const { return m_window->document()->scene(); }
-    QUndoStack* undo() const { return m_window->document()->undoStack(); }
-    ui::Canvas* canvas() const { return m_window->canvas(); }
-    QPoint at(const geometry::Point& p) const { return canvas()->toWidget(QPointF(p.x(), p.y())); }
-    double unitsPerPixel() const { return canvas()->toScene(QPoint(1, 0)).x() - canvas()->toScene(QPoint(0, 0)).x(); }
-    /// A mouse move with the left button held and these modifiers (QTest::mouseMove has none).
-    void dragTo(QPoint to, Qt::KeyboardModifiers modifiers = {});
-    /// Press, a few moves, release: a drag from `from` to `to`.
-    void drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = {});
-    /// Saved with the editor's own Save and read back.
-    doc::Scene saved();
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    int m_saves = 0;
 };
-
-void TestCanvasTools::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
-
-void TestCanvasTools::init()
-{
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window));
-    doc::Scene s = testing::authoringScene();
-    // Only the ball source and the force: nothing on the canvas where the tests draw.
-    s.shapes.clear();
-    s.keyframes.clear();
-    s.obstacles.clear();
-    std::erase_if(s.sources, [](const doc::Source& src) { return src.fromShape.has_value(); });
-    m_window->document()->resetScene(s);
-    m_window->playback()->pause();
-}
-
-void TestCanvasTools::cleanup()
-{
-    undo()->setClean();
-    delete m_window;
-    m_window = nullptr;
-}
-
-void TestCanvasTools::dragTo(QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QMouseEvent move(QEvent::MouseMove, QPointF(to), canvas()->viewport()->mapToGlobal(QPointF(to)), Qt::NoButton,
-                     Qt::LeftButton, modifiers);
-    QCoreApplication::sendEvent(canvas()->viewport(), &move);
-}
-
-void TestCanvasTools::drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, modifiers, from);
-    for (int i = 1; i <= 4; ++i)
-        dragTo(from + (to - from) * i / 4, modifiers);
-    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, modifiers, to);
-}
-
-doc::Scene TestCanvasTools::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved%1.keyswarm").arg(++m_saves));
-    if (!m_window->saveTo(path))
-        return {};
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    return doc::SceneReader::read(file.readAll());
-}
 
 void TestCanvasTools::penDrawsAHeart()
 {

@@ -5,8 +5,7 @@
 // exactly on the grid, a node dragged near another shape's node lands exactly on it, a corner near
 // a guide dragged from the ruler lands on the guide, a drag starting near the frame's centre starts
 // there; the rectangle tool with a corner radius makes exact arcs. Every gesture is one undo step.
-#include "authoring_fixture.h"
-#include "canvas.h"
+#include "canvas_test.h"
 #include "canvas_ruler.h"
 #include "canvas_tools/freehand_tool.h"
 #include "document/document.h"
@@ -28,14 +27,14 @@
 
 using namespace ks;
 
-class TestFreehandSnap : public QObject
+class TestFreehandSnap : public testing::CanvasTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
-    void cleanup();
+    void initTestCase() { prepare(); }
+    void init() { openWindow(); }
+    void cleanup() { closeWindow(); }
     void freehandCircleIsAClosedShape();
     void openStrokeIsAnOutlineOfItsWidth();
     void freehandKeys();
@@ -46,75 +45,9 @@ private slots:
     void snapperPreferences();
 
 private:
-    const doc::Scene& scene() const { return m_window->document()->scene(); }
-    QUndoStack* undo() const { return m_window->document()->undoStack(); }
-    ui::Canvas* canvas() const { return m_window->canvas(); }
-    QPoint at(const geometry::Point& p) const { return canvas()->toWidget(QPointF(p.x(), p.y())); }
-    geometry::Point sceneOf(QPoint w) const
-    {
-        const QPointF p = canvas()->toScene(w);
-        return {p.x(), p.y()};
-    }
-    double unitsPerPixel() const { return canvas()->toScene(QPoint(1, 0)).x() - canvas()->toScene(QPoint(0, 0)).x(); }
-    void moveTo(QWidget* w, QPoint to, Qt::KeyboardModifiers modifiers = {});
-    void drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = {});
     /// A pointer stroke through `points` (widget pixels): press, a move to each, release at the last.
     void stroke(const std::vector<QPoint>& points, Qt::KeyboardModifiers releaseModifiers = {});
-    doc::Scene saved();
-    double targetArea(const doc::Scene& s, std::size_t shape) const
-    {
-        return geometry::area(doc::resolveShape(s, shape, QDir::current()).shape);
-    }
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    int m_saves = 0;
 };
-
-void TestFreehandSnap::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
-
-void TestFreehandSnap::init()
-{
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window));
-    doc::Scene s = testing::authoringScene();
-    s.shapes.clear();
-    s.keyframes.clear();
-    s.obstacles.clear();
-    std::erase_if(s.sources, [](const doc::Source& src) { return src.fromShape.has_value(); });
-    m_window->document()->resetScene(s);
-    m_window->playback()->pause();
-}
-
-void TestFreehandSnap::cleanup()
-{
-    undo()->setClean();
-    delete m_window;
-    m_window = nullptr;
-}
-
-void TestFreehandSnap::moveTo(QWidget* w, QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QMouseEvent move(QEvent::MouseMove, QPointF(to), w->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton,
-                     modifiers);
-    QCoreApplication::sendEvent(w, &move);
-}
-
-void TestFreehandSnap::drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, modifiers, from);
-    for (int i = 1; i <= 4; ++i)
-        moveTo(canvas()->viewport(), from + (to - from) * i / 4, modifiers);
-    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, modifiers, to);
-}
 
 void TestFreehandSnap::stroke(const std::vector<QPoint>& points, Qt::KeyboardModifiers releaseModifiers)
 {
@@ -122,17 +55,6 @@ void TestFreehandSnap::stroke(const std::vector<QPoint>& points, Qt::KeyboardMod
     for (std::size_t i = 1; i < points.size(); ++i)
         moveTo(canvas()->viewport(), points[i]);
     QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, releaseModifiers, points.back());
-}
-
-doc::Scene TestFreehandSnap::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved%1.keyswarm").arg(++m_saves));
-    if (!m_window->saveTo(path))
-        return {};
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    return doc::SceneReader::read(file.readAll());
 }
 
 void TestFreehandSnap::freehandCircleIsAClosedShape()

@@ -5,8 +5,7 @@
 // selected shapes moves them all in one step; Object to Path turns a text into a drawn shape with
 // the same target area; and the "done when": a pen heart united with a text converted to
 // outlines, minus a circle, is one shape that a keyframe forms.
-#include "authoring_fixture.h"
-#include "canvas.h"
+#include "canvas_test.h"
 #include "document/document.h"
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
@@ -29,14 +28,14 @@
 
 using namespace ks;
 
-class TestPathOperations : public QObject
+class TestPathOperations : public testing::CanvasTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
-    void cleanup();
+    void initTestCase() { prepare(); }
+    void init() { openWindow(); }
+    void cleanup() { closeWindow(); }
     void rubberBandUnionUndo();
     void shiftClickRightClickDifference();
     void groupMove();
@@ -49,74 +48,13 @@ private slots:
     void refusals();
 
 private:
-    const doc::Scene& scene() const { return m_window->document()->scene(); }
-    QUndoStack* undo() const { return m_window->document()->undoStack(); }
-    ui::Canvas* canvas() const { return m_window->canvas(); }
-    QPoint at(const geometry::Point& p) const { return canvas()->toWidget(QPointF(p.x(), p.y())); }
-    void dragTo(QPoint to, Qt::KeyboardModifiers modifiers = {});
-    void drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = {});
     /// A rectangle drawn with the Rectangle tool (R), corner to corner.
     void drawRectangle(const geometry::Point& a, const geometry::Point& b);
     /// The menu bar's Path menu opened with a click, then `name`'s entry clicked.
     void clickPathMenu(const char* name);
     /// A right-click at `p`, then `name`'s entry in the menu that opens clicked.
     void clickContextMenu(const geometry::Point& p, const char* name);
-    doc::Scene saved();
-    double targetArea(const doc::Scene& s, std::size_t i) const
-    {
-        return geometry::area(doc::resolveShape(s, i, QDir::current()).shape);
-    }
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    int m_saves = 0;
 };
-
-void TestPathOperations::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
-
-void TestPathOperations::init()
-{
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window));
-    doc::Scene s = testing::authoringScene();
-    // Only the ball source (at x = -0.5, out of the way) and the force.
-    s.shapes.clear();
-    s.keyframes.clear();
-    s.obstacles.clear();
-    std::erase_if(s.sources, [](const doc::Source& src) { return src.fromShape.has_value(); });
-    m_window->document()->resetScene(s);
-    m_window->playback()->pause();
-}
-
-void TestPathOperations::cleanup()
-{
-    undo()->setClean();
-    delete m_window;
-    m_window = nullptr;
-}
-
-void TestPathOperations::dragTo(QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QMouseEvent move(QEvent::MouseMove, QPointF(to), canvas()->viewport()->mapToGlobal(QPointF(to)), Qt::NoButton,
-                     Qt::LeftButton, modifiers);
-    QCoreApplication::sendEvent(canvas()->viewport(), &move);
-}
-
-void TestPathOperations::drag(QPoint from, QPoint to, Qt::KeyboardModifiers modifiers)
-{
-    QTest::mousePress(canvas()->viewport(), Qt::LeftButton, modifiers, from);
-    for (int i = 1; i <= 4; ++i)
-        dragTo(from + (to - from) * i / 4, modifiers);
-    QTest::mouseRelease(canvas()->viewport(), Qt::LeftButton, modifiers, to);
-}
 
 void TestPathOperations::drawRectangle(const geometry::Point& a, const geometry::Point& b)
 {
@@ -149,17 +87,6 @@ void TestPathOperations::clickContextMenu(const geometry::Point& p, const char* 
     QAction* action = m_window->action(QString::fromLatin1(name));
     QVERIFY(action && menu->actions().contains(action));
     QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
-}
-
-doc::Scene TestPathOperations::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved%1.keyswarm").arg(++m_saves));
-    if (!m_window->saveTo(path))
-        return {};
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    return doc::SceneReader::read(file.readAll());
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include "document/document.h"
 #include "main_window.h"
 #include "playback_controller.h"
+#include "sound_files.h"
 #include "soundtrack.h"
 #include "timeline.h"
 #include "timeline_waveform.h"
@@ -31,8 +32,6 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
-
-#include <sndfile.h>
 
 #include <cmath>
 #include <numbers>
@@ -56,19 +55,6 @@ std::vector<float> burst()
     for (int i = kRate; i < 2 * kRate; ++i)
         s[static_cast<std::size_t>(i)] = static_cast<float>(0.5 * std::sin(2.0 * std::numbers::pi * 440.0 * i / kRate));
     return s;
-}
-
-void writeWav(const QString& path, const std::vector<float>& samples)
-{
-    SF_INFO info{};
-    info.samplerate = kRate;
-    info.channels = 1;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
-    QVERIFY2(f, sf_strerror(nullptr));
-    QCOMPARE(sf_writef_float(f, samples.data(), static_cast<sf_count_t>(samples.size())),
-             static_cast<sf_count_t>(samples.size()));
-    sf_close(f);
 }
 
 void writeFile(const QString& path, const QByteArray& bytes)
@@ -140,7 +126,7 @@ void TestSoundtrack::initTestCase()
     QVERIFY(m_tmp.isValid());
     QStandardPaths::setTestModeEnabled(true);
     QSettings().clear();
-    writeWav(m_tmp.filePath(QStringLiteral("song.wav")), burst());
+    ks::testing::writeSound(m_tmp.filePath(QStringLiteral("song.wav")), burst(), kRate);
     writeFile(m_tmp.filePath(QStringLiteral("scene.keyswarm")), kScene);
 }
 
@@ -468,7 +454,7 @@ void TestSoundtrack::muteAndVolumeAreTheUsers()
 
 void TestSoundtrack::markersFromOnsetsAndBeatsAreOneStepEach()
 {
-    writeWav(m_tmp.filePath(QStringLiteral("clicks.wav")), clicks());
+    ks::testing::writeSound(m_tmp.filePath(QStringLiteral("clicks.wav")), clicks(), kRate);
     const QString path = m_tmp.filePath(QStringLiteral("clicks.keyswarm"));
     QByteArray json(kScene);
     json.replace(R"("durationFrames": 120 })",

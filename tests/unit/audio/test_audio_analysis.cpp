@@ -4,12 +4,10 @@
 
 #include "audio/audio_analysis.h"
 #include "audio/audio_decoder.h"
+#include "sound_files.h"
 
-#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
-
-#include <sndfile.h>
 
 #include <cmath>
 #include <numbers>
@@ -20,18 +18,6 @@ namespace {
 
 constexpr int kRate = 44'100;
 constexpr double kFps = 30.0;
-
-void writeWav(const QString& path, const std::vector<float>& samples)
-{
-    SF_INFO info{};
-    info.samplerate = kRate;
-    info.channels = 1;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
-    QVERIFY2(f, sf_strerror(nullptr));
-    QCOMPARE(sf_writef_float(f, samples.data(), sf_count_t(samples.size())), sf_count_t(samples.size()));
-    sf_close(f);
-}
 
 void tone(std::vector<float>& s, double from, double to, double hz, double amplitude)
 {
@@ -74,7 +60,7 @@ class TestAudioAnalysis : public QObject
     AudioBuffer written(const char* name, const std::vector<float>& samples)
     {
         const QString path = m_dir.filePath(QString::fromLatin1(name));
-        writeWav(path, samples);
+        ks::testing::writeSound(path, samples, kRate);
         return decodeAudio(path);
     }
 

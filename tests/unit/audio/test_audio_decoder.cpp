@@ -3,6 +3,7 @@
 
 #include "audio/audio_decoder.h"
 #include "audio/audio_error.h"
+#include "sound_files.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -26,19 +27,6 @@ std::vector<float> sine(int sampleRate, int channels, int frames)
             s[static_cast<std::size_t>(f * channels + c)] = static_cast<float>(
                 0.5 * std::sin(2.0 * std::numbers::pi * 440.0 * f / sampleRate) / (c + 1));
     return s;
-}
-
-void writeSound(const QString& path, int format, int sampleRate, int channels, const std::vector<float>& samples)
-{
-    SF_INFO info{};
-    info.samplerate = sampleRate;
-    info.channels = channels;
-    info.format = format;
-    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
-    QVERIFY2(f, sf_strerror(nullptr));
-    QCOMPARE(sf_writef_float(f, samples.data(), static_cast<sf_count_t>(samples.size()) / channels),
-             static_cast<sf_count_t>(samples.size()) / channels);
-    sf_close(f);
 }
 
 QString errorOf(const QString& path, const DecodeLimits& limits = {})
@@ -81,7 +69,7 @@ private slots:
         const int rate = 44'100, frames = 22'050;
         const std::vector<float> written = sine(rate, channels, frames);
         const QString path = file("sound.any");
-        writeSound(path, format, rate, channels, written);
+        ks::testing::writeSound(path, written, rate, channels, format);
 
         const AudioInfo info = probeAudio(path);
         QCOMPARE(info.sampleRate, rate);
@@ -110,7 +98,7 @@ private slots:
     void aFileCutShortGivesTheSamplesItHas()
     {
         const QString path = file("cut.wav");
-        writeSound(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 48'000, 1, sine(48'000, 1, 48'000));
+        ks::testing::writeSound(path, sine(48'000, 1, 48'000), 48'000);
         QFile f(path);
         QVERIFY(f.resize(44 + 2 * 12'000)); // header + a quarter of the samples
         const AudioBuffer b = decodeAudio(path);
@@ -138,7 +126,7 @@ private slots:
 
         // A sound named like something else decodes.
         const QString misnamed = file("sound.png");
-        writeSound(misnamed, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 8'000, 1, sine(8'000, 1, 800));
+        ks::testing::writeSound(misnamed, sine(8'000, 1, 800), 8'000);
         QCOMPARE(decodeAudio(misnamed).frames(), 800);
     }
 
@@ -146,7 +134,7 @@ private slots:
     {
         // 10 h of 192 kHz 16-bit mono: a WAV header and 13.8 GB of (sparse) samples.
         const QString path = file("long.wav");
-        writeSound(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 192'000, 1, std::vector<float>(192'000));
+        ks::testing::writeSound(path, std::vector<float>(192'000), 192'000);
         const qint64 dataBytes = qint64(10) * 3600 * 192'000 * 2;
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadWrite));
@@ -166,7 +154,7 @@ private slots:
         DecodeLimits small;
         small.maxSeconds = 0.5;
         const QString shortPath = file("second.wav");
-        writeSound(shortPath, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 8'000, 1, std::vector<float>(8'000));
+        ks::testing::writeSound(shortPath, std::vector<float>(8'000), 8'000);
         QCOMPARE(errorOf(shortPath, small), shortPath + QStringLiteral(": is 1.0 s long (at most 0.5 s)"));
         DecodeLimits few;
         few.maxSamples = 100;

@@ -12,13 +12,12 @@
 #include "document/soundtrack.h"
 #include "sim/audio_driver.h"
 #include "sim/world.h"
+#include "sound_files.h"
 
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
-
-#include <sndfile.h>
 
 #include <cmath>
 #include <numbers>
@@ -29,18 +28,6 @@ using namespace ks::doc;
 namespace {
 
 constexpr int kRate = 22'050;
-
-void writeWav(const QString& path, const std::vector<float>& samples)
-{
-    SF_INFO info{};
-    info.samplerate = kRate;
-    info.channels = 1;
-    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    SNDFILE* f = sf_open(QFile::encodeName(path).constData(), SFM_WRITE, &info);
-    QVERIFY2(f, sf_strerror(nullptr));
-    QCOMPARE(sf_writef_float(f, samples.data(), sf_count_t(samples.size())), sf_count_t(samples.size()));
-    sf_close(f);
-}
 
 /// 3 s: silence, a 440 Hz tone from 0.5 s to 1.5 s swelling from quiet to loud, silence.
 std::vector<float> swell()
@@ -124,7 +111,7 @@ private slots:
     void initTestCase()
     {
         m_wav = m_dir.filePath(QStringLiteral("swell.wav"));
-        writeWav(m_wav, swell());
+        ks::testing::writeSound(m_wav, swell(), kRate);
     }
 
     void aDriverReadsAndWritesBack()
