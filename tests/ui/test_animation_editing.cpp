@@ -11,6 +11,7 @@
 #include "key_button.h"
 #include "main_window.h"
 #include "timeline.h"
+#include "timeline_test.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -51,14 +52,14 @@ void drag(QWidget* w, QPoint from, QPoint to, Qt::MouseButton button = Qt::LeftB
 
 } // namespace
 
-class TestAnimationEditing : public QObject
+class TestAnimationEditing : public testing::TimelineTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
+    void initTestCase() { prepare(); }
     void init();
-    void cleanup();
+    void cleanup() { closeWindow(); }
     void inspectorKeysAndAutoKeys();
     void timelineDiamondDrags();
     void graphEditorGestures();
@@ -69,42 +70,15 @@ private:
     /// Keys the strength 0 at frame 0 and 3 at frame 60 from the inspector.
     void keyRamp();
     QJsonValue savedStrength();
-    QJsonObject saved();
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    ui::Timeline* m_timeline = nullptr;
 };
-
-void TestAnimationEditing::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
 
 void TestAnimationEditing::init()
 {
-    const QString path = m_tmp.filePath(QStringLiteral("anim.keyswarm"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(kScene);
-    f.close();
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    QVERIFY(m_window->openFile(path));
-    m_timeline = m_window->timeline();
-    m_timeline->setPixelsPerFrame(4.0);
+    openWindow(kScene, QStringLiteral("anim.keyswarm"));
+    if (QTest::currentTestFailed())
+        return;
     m_window->selection()->select(ui::ItemRef{doc::ItemKind::Force, 3});
     QCOMPARE(m_window->inspector()->kind(), doc::ItemKind::Force);
-}
-
-void TestAnimationEditing::cleanup()
-{
-    m_window->document()->undoStack()->setClean();
-    delete m_window;
-    m_window = nullptr;
 }
 
 void TestAnimationEditing::goTo(int frame)
@@ -128,15 +102,6 @@ void TestAnimationEditing::typeStrength(double value)
     box->selectAll();
     QTest::keyClicks(box, QString::number(value));
     QTest::keyClick(box, Qt::Key_Return);
-}
-
-QJsonObject TestAnimationEditing::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved.keyswarm"));
-    [&] { QVERIFY(m_window->saveTo(path)); }();
-    QFile f(path);
-    [&] { QVERIFY(f.open(QIODevice::ReadOnly)); }();
-    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 QJsonValue TestAnimationEditing::savedStrength()

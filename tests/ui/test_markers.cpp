@@ -8,6 +8,7 @@
 #include "document/scene_reader.h"
 #include "main_window.h"
 #include "timeline.h"
+#include "timeline_test.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -64,14 +65,14 @@ QString readError(const QByteArray& json)
 
 } // namespace
 
-class TestMarkers : public QObject
+class TestMarkers : public testing::TimelineTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
+    void initTestCase() { prepare(); }
     void init();
-    void cleanup();
+    void cleanup() { closeWindow(); }
     void markerGesturesAreSavedAndUndoable();
     void edgesSnapToMarkers();
     void playRangeIsSaved();
@@ -80,41 +81,14 @@ private slots:
 private:
     void goTo(int frame);
     QPoint flagPoint(int marker) const;
-    QJsonObject saved();
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    ui::Timeline* m_timeline = nullptr;
 };
-
-void TestMarkers::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
 
 void TestMarkers::init()
 {
-    const QString path = m_tmp.filePath(QStringLiteral("markers.keyswarm"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(kScene);
-    f.close();
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    QVERIFY(m_window->openFile(path));
-    m_timeline = m_window->timeline();
-    m_timeline->setPixelsPerFrame(4.0);
+    openWindow(kScene, QStringLiteral("markers.keyswarm"));
+    if (QTest::currentTestFailed())
+        return;
     QTest::mouseMove(m_timeline, QPoint(5, 5));
-}
-
-void TestMarkers::cleanup()
-{
-    m_window->document()->undoStack()->setClean();
-    delete m_window;
-    m_window = nullptr;
 }
 
 void TestMarkers::goTo(int frame)
@@ -132,15 +106,6 @@ void TestMarkers::goTo(int frame)
 QPoint TestMarkers::flagPoint(int marker) const
 {
     return m_timeline->markerFlag(marker).center().toPoint();
-}
-
-QJsonObject TestMarkers::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved.keyswarm"));
-    [&] { QVERIFY(m_window->saveTo(path)); }();
-    QFile f(path);
-    [&] { QVERIFY(f.open(QIODevice::ReadOnly)); }();
-    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 void TestMarkers::markerGesturesAreSavedAndUndoable()

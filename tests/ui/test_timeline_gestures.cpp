@@ -6,6 +6,7 @@
 #include "document/document.h"
 #include "main_window.h"
 #include "timeline.h"
+#include "timeline_test.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -62,14 +63,14 @@ void drag(QWidget* w, QPoint from, QPoint to)
 
 } // namespace
 
-class TestTimelineGestures : public QObject
+class TestTimelineGestures : public testing::TimelineTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
+    void initTestCase() { prepare(); }
     void init();
-    void cleanup();
+    void cleanup() { closeWindow(); }
     void keyframeHandlesRetime();
     void forceHandlesRetime();
     void sourceHandlesRetime();
@@ -84,42 +85,14 @@ private:
     /// Drags in lane `lane` from frame position `from` to `to` (widget x of frameToX) and checks the
     /// status bar shows no refusal.
     void dragLane(int lane, double fromX, double toX);
-    /// The document as saved to disk.
-    QJsonObject saved();
-
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    ui::Timeline* m_timeline = nullptr;
 };
-
-void TestTimelineGestures::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
 
 void TestTimelineGestures::init()
 {
-    const QString path = m_tmp.filePath(QStringLiteral("gestures.keyswarm"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(kScene);
-    f.close();
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    QVERIFY(m_window->openFile(path));
-    m_timeline = m_window->timeline();
-    m_timeline->setPixelsPerFrame(4.0);
+    openWindow(kScene, QStringLiteral("gestures.keyswarm"));
+    if (QTest::currentTestFailed())
+        return;
     QTest::mouseMove(m_timeline, QPoint(5, 5));
-}
-
-void TestTimelineGestures::cleanup()
-{
-    m_window->document()->undoStack()->setClean();
-    delete m_window;
-    m_window = nullptr;
 }
 
 int TestTimelineGestures::laneY(int lane)
@@ -151,15 +124,6 @@ void TestTimelineGestures::dragLane(int lane, double fromX, double toX)
     drag(m_timeline, QPoint(int(std::lround(fromX)), y), QPoint(int(std::lround(toX)), y));
     QVERIFY2(m_window->statusBar()->currentMessage().isEmpty(), qPrintable(m_window->statusBar()->currentMessage()));
     QCOMPARE(m_window->document()->undoStack()->count(), before + 1);
-}
-
-QJsonObject TestTimelineGestures::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved.keyswarm"));
-    [&] { QVERIFY(m_window->saveTo(path)); }();
-    QFile f(path);
-    [&] { QVERIFY(f.open(QIODevice::ReadOnly)); }();
-    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 void TestTimelineGestures::keyframeHandlesRetime()

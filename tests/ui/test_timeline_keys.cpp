@@ -11,6 +11,7 @@
 #include "key_button.h"
 #include "main_window.h"
 #include "timeline.h"
+#include "timeline_test.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -66,55 +67,27 @@ QVector<double> framesOf(const QJsonValue& field)
 
 } // namespace
 
-class TestTimelineKeys : public QObject
+class TestTimelineKeys : public testing::TimelineTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
+    void initTestCase() { prepare(); }
     void init();
-    void cleanup();
+    void cleanup() { closeWindow(); }
     void boxSelectDeleteCopyPaste();
     void graphEditorDeleteSnapZoomPan();
 
 private:
     int laneOf(std::uint32_t id) const;
     void goTo(int frame);
-    QJsonObject saved();
     QJsonObject force(int index) { return saved()[QStringLiteral("forces")].toArray()[index].toObject(); }
 
-    QTemporaryDir m_tmp;
-    ui::MainWindow* m_window = nullptr;
-    ui::Timeline* m_timeline = nullptr;
 };
-
-void TestTimelineKeys::initTestCase()
-{
-    QVERIFY(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-}
 
 void TestTimelineKeys::init()
 {
-    const QString path = m_tmp.filePath(QStringLiteral("keys.keyswarm"));
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(kScene);
-    f.close();
-    m_window = new ui::MainWindow(m_tmp.filePath(QStringLiteral("recovery")));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window));
-    QVERIFY(m_window->openFile(path));
-    m_timeline = m_window->timeline();
-    m_timeline->setPixelsPerFrame(4.0);
-}
-
-void TestTimelineKeys::cleanup()
-{
-    m_window->document()->undoStack()->setClean();
-    delete m_window;
-    m_window = nullptr;
+    openWindow(kScene, QStringLiteral("keys.keyswarm"));
 }
 
 int TestTimelineKeys::laneOf(std::uint32_t id) const
@@ -133,15 +106,6 @@ void TestTimelineKeys::goTo(int frame)
     QTest::keyClicks(box, QString::number(frame));
     QTest::keyClick(box, Qt::Key_Return);
     QCOMPARE(m_timeline->currentFrame(), frame);
-}
-
-QJsonObject TestTimelineKeys::saved()
-{
-    const QString path = m_tmp.filePath(QStringLiteral("saved.keyswarm"));
-    [&] { QVERIFY(m_window->saveTo(path)); }();
-    QFile f(path);
-    [&] { QVERIFY(f.open(QIODevice::ReadOnly)); }();
-    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 void TestTimelineKeys::boxSelectDeleteCopyPaste()
