@@ -15,6 +15,9 @@
 #include "document/animation_json.h"
 #include "graph_editor/animated_fields.h"
 #include "key_button.h"
+#include "sound_driver_dialog.h"
+#include "sound_driver_menu.h"
+#include "document/commands/audio_driver_commands.h"
 #include "item_ref.h"
 #include "wheel_guard.h"
 
@@ -121,6 +124,8 @@ Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent)
         m_diagnostics->setVisible(open && !m_diagnosticsHeading->isHidden());
     });
     setDiagnostics(std::nullopt);
+    m_soundDrivers = new SoundDriverMenu(m_document, this);
+    connect(m_soundDrivers, &SoundDriverMenu::refused, m_error, &QLabel::setText);
     connect(m_document, &doc::Document::changed, this, &Inspector::onChanged);
     rebuild();
 }
@@ -197,6 +202,17 @@ void Inspector::toggleKey(const doc::FieldInfo& field)
     refresh();
 }
 
+void Inspector::soundMenu(const doc::FieldInfo& field, const QPoint& globalPos)
+{
+    const doc::Scene& scene = m_document->scene();
+    double value = 0.0;
+    if (const auto a = animationOf(scene, m_kind, m_id, field))
+        value = a->evaluate(m_frame)[0];
+    else if (const auto v = doc::fieldValue(scene, m_kind, m_id, field))
+        value = doc::animationValue(*v)[0];
+    m_soundDrivers->popup(m_kind, m_id, field, value, globalPos);
+}
+
 bool Inspector::apply(const doc::FieldInfo& field, const doc::FieldValue& value)
 {
     // Auto-key: an animated field's edit keys the value at the playhead (moves the key there, or
@@ -268,6 +284,13 @@ void Inspector::refresh()
     m_title->setText(name.isEmpty() ? kindTitle(m_kind) : tr("%1 \u201c%2\u201d").arg(kindTitle(m_kind), name));
     const doc::Scene& scene = m_document->scene();
     for (FieldEditor* editor : m_editors) {
+        // A driven field is read-only: the sound sets it (its menu edits the driver).
+        const sim::AudioDriver* driver
+            = editor->field().animatable ? doc::fieldDriver(scene, m_kind, m_id, editor->field()) : nullptr;
+        editor->setEnabled(!driver);
+        editor->setToolTip(driver ? tr("Driven by the sound: %1. Right-click its key button to edit, bake or remove the driver")
+                                        .arg(driverWords(*driver))
+                                  : fieldToolTip(editor->field()));
         // An animated field shows its value at the playhead.
         if (editor->field().animatable)
             if (const auto a = animationOf(scene, m_kind, m_id, editor->field())) {
@@ -277,8 +300,11 @@ void Inspector::refresh()
         if (const auto v = doc::fieldValue(scene, m_kind, m_id, editor->field()))
             editor->setValue(*v);
     }
-    for (const auto& [f, button] : m_keyButtons)
+    for (const auto& [f, button] : m_keyButtons) {
         button->setState(keyState(animationOf(scene, m_kind, m_id, *f), m_frame));
+        if (const sim::AudioDriver* driver = doc::fieldDriver(scene, m_kind, m_id, *f))
+            button->setToolTip(tr("Driven by the sound: %1. Click to edit, bake or remove the driver").arg(driverWords(*driver)));
+    }
     if (m_areas)
         m_areas->sync();
     if (m_cameraKeys)
@@ -367,7 +393,17 @@ void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vect
             h->setSpacing(2);
             auto* button = new KeyButton(both);
             button->setObjectName(QStringLiteral("key:") + key);
-            connect(button, &QToolButton::clicked, this, [this, f] { toggleKey(*f); });
+            connect(button, &QToolButton::clicked, this, [this, f, button] {
+                if (button->state() == KeyState::Driven) // no keys to toggle: the driver's menu
+                    soundMenu(*f, button->mapToGlobal(QPoint(0, button->height())));
+                else
+                    toggleKey(*f);
+            });
+            if (doc::animationComponents(*f) == 1) {
+                button->setContextMenuPolicy(Qt::CustomContextMenu);
+                connect(button, &QWidget::customContextMenuRequested, this,
+                        [this, f, button](const QPoint& at) { soundMenu(*f, button->mapToGlobal(at)); });
+            }
             editor->setParent(both);
             editor->QWidget::show(); // a reparented widget is hidden until shown
             h->addWidget(button);

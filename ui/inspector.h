@@ -26,6 +26,7 @@ class CameraKeysEditor;
 class LightsEditor;
 class FieldEditor;
 class KeyButton;
+class SoundDriverMenu;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
 /// descriptions (doc::fieldsOf): one row per field that means something for the item, labelled in
@@ -72,6 +73,8 @@ private:
     bool apply(const doc::FieldInfo& field, const doc::FieldValue& value);
     /// The key button's click: keys the field at the playhead or removes the key there.
     void toggleKey(const doc::FieldInfo& field);
+    /// The field's sound menu (SoundDriverMenu) at `globalPos`.
+    void soundMenu(const doc::FieldInfo& field, const QPoint& globalPos);
     void rebuild();
     void refresh();
     void onChanged(const doc::ChangeEvent& event);
@@ -105,6 +108,7 @@ private:
     std::vector<std::pair<const doc::FieldInfo*, KeyButton*>> m_keyButtons;
     int m_frame = 0;
     LightsEditor* m_lights = nullptr;         ///< the volumetric look's lights
+    SoundDriverMenu* m_soundDrivers = nullptr; ///< Drive with Sound… on a number's key button
 };
 
 } // namespace ks::ui

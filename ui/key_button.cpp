@@ -15,11 +15,14 @@ void KeyButton::setState(KeyState state)
 {
     m_state = state;
     switch (state) {
-    case KeyState::Plain: setToolTip(tr("Key this value at the current frame: the field becomes animated")); break;
+    case KeyState::Plain:
+        setToolTip(tr("Key this value at the current frame: the field becomes animated. Right-click: Drive with Sound…"));
+        break;
     case KeyState::Animated:
         setToolTip(tr("Animated: no key at the current frame. Click to add one; editing the value adds one too"));
         break;
     case KeyState::OnKey: setToolTip(tr("A key at the current frame: editing the value changes it; click to remove it")); break;
+    case KeyState::Driven: setToolTip(tr("Driven by the sound: click to edit, bake or remove the driver")); break;
     }
     update();
 }
@@ -47,6 +50,16 @@ void KeyButton::paintEvent(QPaintEvent* event)
         p.setPen(QPen(key.darker(140), 1.2));
         p.setBrush(key);
         break;
+    case KeyState::Driven: {
+        // A sound wave instead of a diamond: three bars of a level meter, in the waveform's blue.
+        p.setPen(QPen(QColor(70, 140, 220), 2.0, Qt::SolidLine, Qt::RoundCap));
+        const double heights[] = {0.5, 1.0, 0.7};
+        for (int i = 0; i < 3; ++i) {
+            const double x = c.x() + (i - 1) * r * 0.8;
+            p.drawLine(QPointF(x, c.y() + r * heights[i]), QPointF(x, c.y() - r * heights[i]));
+        }
+        return;
+    }
     }
     p.drawPolygon(d);
 }

@@ -8,8 +8,9 @@ namespace ks::ui {
 
 /// The inspector's key button beside an animatable field (After Effects' stopwatch, Blender's
 /// keyframe dot): a hollow diamond while the field holds a plain value, a diamond outline while it
-/// is animated with no key at the playhead, a filled diamond on a key. A click keys the value at
-/// the playhead (or removes the key there).
+/// is animated with no key at the playhead, a filled diamond on a key, a sound wave while the field
+/// follows the soundtrack (issue 28). A click keys the value at the playhead (or removes the key
+/// there); the inspector gives a right-click the field's sound menu (SoundDriverMenu).
 class KeyButton : public QToolButton
 {
     Q_OBJECT

@@ -37,6 +37,8 @@ add_library(keyswarm_ui STATIC
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
     field_editor.h field_editor.cpp
+    sound_driver_dialog.h sound_driver_dialog.cpp
+    sound_driver_menu.h sound_driver_menu.cpp
     curve_editor.h curve_editor.cpp
     key_button.h key_button.cpp
     inspector.h inspector.cpp

@@ -61,7 +61,7 @@ CopiedKeys copyKeys(const doc::Scene& scene, const Selection& selection)
         first = std::min(first, frame);
     for (const auto& [item, frame] : selection)
         for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
+            const sim::Animation* a = editableKeys(scene, item.kind, item.id, *f);
             if (const auto at = a ? a->keyAt(frame) : std::nullopt) {
                 CopiedKeys::Key k{item, f, a->keys[*at]};
                 k.key.time = frame - first;
@@ -77,7 +77,7 @@ QUndoCommand* removeKeysCommand(doc::Document* document, const Selection& select
     std::vector<FieldEdit> edits;
     for (const auto& [item, frame] : selection)
         for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
+            const sim::Animation* a = editableKeys(scene, item.kind, item.id, *f);
             if (!a || !a->keyAt(frame))
                 continue;
             FieldEdit& e = editOf(edits, scene, item, f);
@@ -102,6 +102,9 @@ QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, 
         const auto fields = animatableFields(scene, item.kind, item.id);
         if (std::find(fields.begin(), fields.end(), k.field) == fields.end())
             continue;
+        if (const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *k.field); a && a->audio)
+            continue; // the sound sets a driven field: Remove Driver or Bake to Keys first
+
         FieldEdit& e = editOf(edits, scene, item, k.field);
         sim::AnimationKey key = k.key;
         key.time = frame + k.key.time;

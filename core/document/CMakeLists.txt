@@ -42,6 +42,7 @@ target_sources(keyswarm_core PRIVATE
     commands/marker_commands.h commands/marker_commands.cpp
     commands/set_play_range_command.h commands/set_play_range_command.cpp
     commands/set_soundtrack_command.h commands/set_soundtrack_command.cpp
+    commands/audio_driver_commands.h commands/audio_driver_commands.cpp
     marker.h
     commands/light_commands.h commands/light_commands.cpp
 )

@@ -24,6 +24,13 @@ std::vector<const doc::FieldInfo*> animatableFields(const doc::Scene& scene, doc
     return out;
 }
 
+const sim::Animation* editableKeys(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id,
+                                   const doc::FieldInfo& field)
+{
+    const sim::Animation* a = doc::fieldAnimation(scene, kind, id, field);
+    return a && !a->audio ? a : nullptr;
+}
+
 std::optional<sim::Animation> animationOf(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id,
                                           const doc::FieldInfo& field)
 {
@@ -64,7 +71,7 @@ QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::
     auto parent = std::make_unique<QUndoCommand>(text);
     const doc::Scene& scene = document->scene();
     for (const doc::FieldInfo* f : animatableFields(scene, kind, id)) {
-        const sim::Animation* a = doc::fieldAnimation(scene, kind, id, *f);
+        const sim::Animation* a = editableKeys(scene, kind, id, *f);
         const auto at = a ? a->keyAt(from) : std::nullopt;
         if (!at)
             continue;
@@ -87,6 +94,8 @@ KeyState keyState(const std::optional<sim::Animation>& animation, double frame)
 {
     if (!animation)
         return KeyState::Plain;
+    if (animation->audio)
+        return KeyState::Driven;
     return animation->keyAt(frame) ? KeyState::OnKey : KeyState::Animated;
 }
 
@@ -136,7 +145,7 @@ std::vector<int> itemKeyFrames(const doc::Scene& scene, doc::ItemKind kind, std:
 {
     std::set<int> frames;
     for (const doc::FieldInfo* f : animatableFields(scene, kind, id))
-        if (const sim::Animation* a = doc::fieldAnimation(scene, kind, id, *f))
+        if (const sim::Animation* a = editableKeys(scene, kind, id, *f))
             for (const sim::AnimationKey& k : a->keys)
                 frames.insert(static_cast<int>(std::lround(k.time)));
     return {frames.begin(), frames.end()};

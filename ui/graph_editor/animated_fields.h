@@ -27,6 +27,11 @@ std::vector<const doc::FieldInfo*> animatableFields(const doc::Scene& scene, doc
 /// The animation the field holds, nullopt when it holds a plain value.
 std::optional<sim::Animation> animationOf(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id,
                                           const doc::FieldInfo& field);
+/// The field's keys as the timeline and the graph editor edit them: nullptr when the field holds a
+/// plain value or follows the sound (a driver's one key is no key to drag, copy or delete; Bake to
+/// Keys gives it keys).
+const sim::Animation* editableKeys(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id,
+                                   const doc::FieldInfo& field);
 /// The name of each component of the field: x y z, r g b a, or one empty name for a number.
 QStringList componentNames(const doc::FieldInfo& field);
 /// The command giving the field `animation` (nullopt: a plain value again, the field's value at
@@ -45,6 +50,7 @@ enum class KeyState {
     Plain,    ///< holds a plain value: the button keys it
     Animated, ///< animated, no key at this frame
     OnKey,    ///< animated with a key at this frame
+    Driven,   ///< follows the soundtrack (sim::AudioDriver): no keys to toggle
 };
 KeyState keyState(const std::optional<sim::Animation>& animation, double frame);
 

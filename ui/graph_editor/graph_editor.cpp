@@ -123,7 +123,7 @@ void GraphEditor::refresh()
     const bool exists = m_kind == doc::ItemKind::Settings || fieldValue(scene, m_kind, m_id, *doc::fieldsOf(m_kind).front());
     if (exists)
         for (const doc::FieldInfo* f : animatableFields(scene, m_kind, m_id))
-            if (const auto a = animationOf(scene, m_kind, m_id, *f)) {
+            if (const sim::Animation* a = editableKeys(scene, m_kind, m_id, *f)) { // a driver: no curve
                 GraphChannel ch;
                 ch.label = QString::fromUtf8(f->label);
                 ch.animation = *a;

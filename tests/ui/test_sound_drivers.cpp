@@ -1,0 +1,344 @@
+// Sound drivers in the real editor (issue 28): the turbulence strength's key button, right-clicked,
+// offers "Drive with Sound…"; the dialog, clicked and typed into, sets the driver in one undo step
+// (the saved file holds it, undo gives the original bytes back); the driven field shows it is
+// driven and cannot be typed into; "Edit Driver…", "Bake to Keys" (the keys sim::bakeAudioDriver
+// gives, and a scene built from them moves its particles exactly as the driven one) and "Remove
+// Driver" are one step each; without a soundtrack the action is disabled and says to import audio
+// first; a sound that cannot be decoded refuses the bake with the field's JSON path.
+#include "audio/audio_analysis.h"
+#include "audio/audio_decoder.h"
+#include "document/scene_builder.h"
+#include "document/scene_reader.h"
+#include "document/soundtrack.h"
+#include "inspector.h"
+#include "item_selection.h"
+#include "key_button.h"
+#include "sim/audio_driver.h"
+#include "sim/world.h"
+#include "sound_driver_dialog.h"
+#include "sound_files.h"
+#include "timeline_test.h"
+
+#include <QAbstractSpinBox>
+#include <QComboBox>
+#include <QContextMenuEvent>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QMenu>
+#include <QPushButton>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ks;
+
+namespace {
+
+constexpr int kRate = 22'050;
+
+/// 3 s: silence, a 60 Hz hum from 0.5 s to 2 s swelling from quiet to loud, silence.
+std::vector<float> hum()
+{
+    std::vector<float> s(std::size_t(3 * kRate), 0.0f);
+    for (auto i = std::size_t(0.5 * kRate); i < std::size_t(2 * kRate); ++i) {
+        const double t = double(i) / kRate;
+        s[i] = float((0.1 + 0.5 * (t - 0.5)) * std::sin(2.0 * std::numbers::pi * 60.0 * t));
+    }
+    return s;
+}
+
+/// A turbulence force of strength 0.5 over 500 particles; `audio` is a settings.audio object or "".
+QByteArray scene(const QByteArray& audio)
+{
+    return QByteArray(R"({"format": "keyswarm", "version": 2,
+        "settings": {"durationFrames": 75, "fps": 30, "substeps": 2, "seed": 3)")
+           + (audio.isEmpty() ? QByteArray() : ", \"audio\": " + audio) + R"(},
+        "sources": [{"id": 1, "name": "ball", "shape": "ball", "radius": 1, "count": 500}],
+        "forces": [{"id": 2, "kind": "turbulence", "name": "wind", "frequency": 1.5, "strength": 0.5}]})";
+}
+
+const QByteArray kSong = R"({"file": "hum.wav"})";
+
+/// The particles' positions after every frame of the shot, built from `json` as the CLI does.
+std::vector<float> positions(const QByteArray& json, const QDir& baseDir)
+{
+    sim::WorldOptions options;
+    options.threads = 2;
+    sim::World world(doc::toSceneDef(doc::SceneReader::read(json), baseDir), options);
+    for (int step = 0; step < 75 * 2; ++step)
+        world.step();
+    const auto& p = world.particles();
+    std::vector<float> out(p.x.begin(), p.x.end());
+    out.insert(out.end(), p.y.begin(), p.y.end());
+    out.insert(out.end(), p.z.begin(), p.z.end());
+    return out;
+}
+
+} // namespace
+
+class TestSoundDrivers : public testing::TimelineTest
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void cleanup() { closeWindow(); }
+    void driveTheStrengthWithTheLowBand();
+    void editDriverIsOneStep();
+    void bakeToKeysGivesTheDriversFrames();
+    void removeDriverMakesItPlain();
+    void withoutASoundtrackTheActionSaysImportAudio();
+    void aSoundThatCannotBeDecodedRefusesTheBake();
+
+private:
+    void open(const QByteArray& json);
+    ui::KeyButton* strengthKey() { return m_window->inspector()->keyButton(QStringLiteral("strength")); }
+    /// Right-clicks the strength's key button and returns the sound menu it pops up.
+    QMenu* soundMenu();
+    void choose(QMenu* menu, const char* action);
+    ui::SoundDriverDialog* dialog();
+    void type(QAbstractSpinBox* box, const QString& text);
+    /// Drives the strength with the low band through the menu and the dialog: 0.25 to 3, attack
+    /// 0.05 s, release 0.3 s.
+    void driveThroughTheDialog();
+    QByteArray savedBytes();
+    QJsonValue savedStrength() { return saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")]; }
+};
+
+void TestSoundDrivers::initTestCase()
+{
+    prepare();
+    ks::testing::writeSound(m_tmp.filePath(QStringLiteral("hum.wav")), hum(), kRate);
+}
+
+void TestSoundDrivers::open(const QByteArray& json)
+{
+    openWindow(json, QStringLiteral("drive.keyswarm"));
+    if (QTest::currentTestFailed())
+        return;
+    m_window->selection()->select(ui::ItemRef{doc::ItemKind::Force, 2});
+    QCOMPARE(m_window->inspector()->kind(), doc::ItemKind::Force);
+    QVERIFY(strengthKey());
+}
+
+QMenu* TestSoundDrivers::soundMenu()
+{
+    ui::KeyButton* key = strengthKey();
+    // The right-click as the window system delivers it: the press, then the context menu event
+    // QWidgetWindow makes of it (QTest's mouse events go to the widget, not through the window).
+    const QPoint at = key->rect().center();
+    QTest::mousePress(key, Qt::RightButton, {}, at);
+    QContextMenuEvent context(QContextMenuEvent::Mouse, at, key->mapToGlobal(at));
+    QApplication::sendEvent(key, &context);
+    QTest::mouseRelease(key, Qt::RightButton, {}, at);
+    QMenu* menu = nullptr;
+    [&] { QTRY_VERIFY((menu = qobject_cast<QMenu*>(QApplication::activePopupWidget()))); }();
+    if (menu)
+        [&] { QCOMPARE(menu->objectName(), QStringLiteral("soundDriverMenu")); }();
+    return menu;
+}
+
+void TestSoundDrivers::choose(QMenu* menu, const char* action)
+{
+    QVERIFY(menu);
+    QAction* a = menu->findChild<QAction*>(QLatin1String(action));
+    QVERIFY2(a, action);
+    QVERIFY(a->isEnabled());
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(a).center());
+}
+
+ui::SoundDriverDialog* TestSoundDrivers::dialog()
+{
+    ui::SoundDriverDialog* d = nullptr;
+    [&] {
+        QTRY_VERIFY((d = m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog"))) && d->isVisible());
+    }();
+    return d;
+}
+
+void TestSoundDrivers::type(QAbstractSpinBox* box, const QString& text)
+{
+    QVERIFY(box);
+    QTest::mouseDClick(box, Qt::LeftButton);
+    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Tab);
+}
+
+void TestSoundDrivers::driveThroughTheDialog()
+{
+    choose(soundMenu(), "actionDriveWithSound");
+    ui::SoundDriverDialog* d = dialog();
+    QVERIFY(d);
+    QVERIFY(d->findChild<QWidget*>(QStringLiteral("driverBands")));
+    auto* signal = d->findChild<QComboBox*>(QStringLiteral("driverSignal"));
+    QVERIFY(signal);
+    signal->setFocus();
+    QTest::keyClick(signal, Qt::Key_Home); // Envelope
+    QTest::keyClick(signal, Qt::Key_Down); // Low band
+    QCOMPARE(signal->currentData().toString(), QStringLiteral("low"));
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverMin")), QStringLiteral("0.25"));
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverMax")), QStringLiteral("3"));
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverAttack")), QStringLiteral("0.05"));
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverRelease")), QStringLiteral("0.3"));
+    auto* buttons = d->findChild<QDialogButtonBox*>();
+    QVERIFY(buttons);
+    QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
+}
+
+QByteArray TestSoundDrivers::savedBytes()
+{
+    const QString path = m_tmp.filePath(QStringLiteral("bytes.keyswarm"));
+    [&] { QVERIFY(m_window->saveTo(path)); }();
+    QFile f(path);
+    [&] { QVERIFY(f.open(QIODevice::ReadOnly)); }();
+    return f.readAll();
+}
+
+void TestSoundDrivers::driveTheStrengthWithTheLowBand()
+{
+    open(scene(kSong));
+    QUndoStack* undo = m_window->document()->undoStack();
+    const QByteArray before = savedBytes();
+    const int steps = undo->count();
+    driveThroughTheDialog();
+    QCOMPARE(undo->count(), steps + 1);
+    const QJsonObject driver = savedStrength().toObject();
+    QCOMPARE(driver[QStringLiteral("audio")].toString(), QStringLiteral("low"));
+    QCOMPARE(driver[QStringLiteral("min")].toDouble(), 0.25);
+    QCOMPARE(driver[QStringLiteral("max")].toDouble(), 3.0);
+    QCOMPARE(driver[QStringLiteral("attack")].toDouble(), 0.05);
+    QCOMPARE(driver[QStringLiteral("release")].toDouble(), 0.3);
+
+    // The field says it is driven, by which signal, and cannot be typed into.
+    QCOMPARE(strengthKey()->state(), ui::KeyState::Driven);
+    QVERIFY2(strengthKey()->toolTip().contains(QStringLiteral("low band")), qPrintable(strengthKey()->toolTip()));
+    auto* editor = m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"));
+    QVERIFY(editor);
+    QVERIFY(!editor->isEnabled());
+    QVERIFY(editor->toolTip().contains(QStringLiteral("Driven by the sound")));
+
+    undo->undo();
+    QCOMPARE(savedBytes(), before);
+    QCOMPARE(strengthKey()->state(), ui::KeyState::Plain);
+    QVERIFY(m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"))->isEnabled());
+}
+
+void TestSoundDrivers::editDriverIsOneStep()
+{
+    open(scene(kSong));
+    driveThroughTheDialog();
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int steps = undo->count();
+    // A driven key button's click opens the same menu.
+    QTest::mouseClick(strengthKey(), Qt::LeftButton);
+    QMenu* menu = nullptr;
+    QTRY_VERIFY((menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())));
+    choose(menu, "actionEditDriver");
+    ui::SoundDriverDialog* d = dialog();
+    QVERIFY(d);
+    QCOMPARE(d->driver().signal, std::string("low")); // the driver's values, not a new one's
+    QCOMPARE(d->driver().min, 0.25);
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverRelease")), QStringLiteral("1.5"));
+    QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    QCOMPARE(undo->count(), steps + 1);
+    QCOMPARE(savedStrength().toObject()[QStringLiteral("release")].toDouble(), 1.5);
+    QCOMPARE(savedStrength().toObject()[QStringLiteral("min")].toDouble(), 0.25);
+    undo->undo();
+    QCOMPARE(savedStrength().toObject()[QStringLiteral("release")].toDouble(), 0.3);
+}
+
+void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
+{
+    open(scene(kSong));
+    driveThroughTheDialog();
+    const QJsonObject drivenDoc = saved();
+    QByteArray driven = savedBytes();
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int steps = undo->count();
+    choose(soundMenu(), "actionBakeDriver");
+    QCOMPARE(undo->count(), steps + 1);
+    QVERIFY(m_window->inspector()->lastError().isEmpty());
+
+    // The keys are the ones the engine's own bake gives for this soundtrack on this scene's frames.
+    const doc::Scene s = doc::SceneReader::read(driven);
+    const audio::AudioAnalysis analysis = audio::analyseAudio(audio::decodeAudio(m_tmp.filePath(QStringLiteral("hum.wav"))),
+                                                              doc::soundtrackAnalysisSettings(s.settings));
+    const sim::Animation expected = sim::bakeAudioDriver({"low", 0.25, 3.0, 0.05, 0.3},
+                                                         analysis.signal(audio::AudioSignal::Low), analysis.fps);
+    const QJsonArray keys = savedStrength().toObject()[QStringLiteral("keys")].toArray();
+    QVERIFY(keys.size() > 4); // the hum rises: more than its silences' segments
+    QCOMPARE(keys.size(), qsizetype(expected.keys.size()));
+    for (qsizetype i = 0; i < keys.size(); ++i) {
+        const QJsonObject k = keys[i].toObject();
+        QCOMPARE(k[QStringLiteral("frame")].toDouble(), expected.keys[std::size_t(i)].time);
+        QCOMPARE(k[QStringLiteral("value")].toDouble(), expected.keys[std::size_t(i)].value[0]);
+    }
+    QVERIFY(!savedStrength().toObject().contains(QStringLiteral("audio")));
+    QVERIFY(strengthKey()->state() != ui::KeyState::Driven);
+    QVERIFY(m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"))->isEnabled());
+
+    // A scene built from the baked file moves every particle exactly as the driven one.
+    const QByteArray baked = savedBytes();
+    QVERIFY(baked != driven);
+    const QDir dir(m_tmp.path());
+    QCOMPARE(positions(baked, dir), positions(driven, dir));
+
+    undo->undo();
+    QCOMPARE(saved(), drivenDoc);
+}
+
+void TestSoundDrivers::removeDriverMakesItPlain()
+{
+    open(scene(kSong));
+    driveThroughTheDialog();
+    QUndoStack* undo = m_window->document()->undoStack();
+    const int steps = undo->count();
+    choose(soundMenu(), "actionRemoveDriver");
+    QCOMPARE(undo->count(), steps + 1);
+    QCOMPARE(savedStrength(), QJsonValue(0.25)); // the driver's Min
+    QCOMPARE(strengthKey()->state(), ui::KeyState::Plain);
+    undo->undo();
+    QCOMPARE(savedStrength().toObject()[QStringLiteral("audio")].toString(), QStringLiteral("low"));
+}
+
+void TestSoundDrivers::withoutASoundtrackTheActionSaysImportAudio()
+{
+    open(scene(QByteArray()));
+    const QByteArray before = savedBytes();
+    QMenu* menu = soundMenu();
+    QVERIFY(menu);
+    QAction* drive = menu->findChild<QAction*>(QStringLiteral("actionDriveWithSound"));
+    QVERIFY(drive);
+    QVERIFY(!drive->isEnabled());
+    QVERIFY2(drive->toolTip().contains(QStringLiteral("Import Audio")), qPrintable(drive->toolTip()));
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(drive).center());
+    QVERIFY(!m_window->findChild<ui::SoundDriverDialog*>());
+    menu->close();
+    QCOMPARE(savedBytes(), before);
+}
+
+void TestSoundDrivers::aSoundThatCannotBeDecodedRefusesTheBake()
+{
+    QFile junk(m_tmp.filePath(QStringLiteral("junk.wav")));
+    QVERIFY(junk.open(QIODevice::WriteOnly));
+    junk.write("RIFF\x10\0\0\0WAVEjunk", 16);
+    junk.close();
+    QByteArray json = scene(R"({"file": "junk.wav"})");
+    json.replace(R"("strength": 0.5)", R"("strength": {"audio": "mid", "min": 0, "max": 1})");
+    open(json);
+    QCOMPARE(strengthKey()->state(), ui::KeyState::Driven);
+    const QByteArray before = savedBytes();
+    const int steps = m_window->document()->undoStack()->count();
+    choose(soundMenu(), "actionBakeDriver");
+    QCOMPARE(m_window->document()->undoStack()->count(), steps);
+    const QString error = m_window->inspector()->lastError();
+    QVERIFY2(error.contains(QStringLiteral("junk.wav")) || error.contains(QStringLiteral("soundtrack")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("Strength")) || error.contains(QStringLiteral("strength")), qPrintable(error));
+    QCOMPARE(savedBytes(), before);
+}
+
+QTEST_MAIN(TestSoundDrivers)
+#include "test_sound_drivers.moc"

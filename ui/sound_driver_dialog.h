@@ -1,0 +1,47 @@
+#pragma once
+
+#include "document/fields/field.h"
+#include "sim/audio_driver.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace ks::doc {
+struct Settings;
+}
+
+namespace ks::ui {
+
+/// "Drive with Sound…" / "Edit Driver…" (issue 28): the signal a number field follows (envelope,
+/// low / mid / high band, onsets, beats), the values at silence and at full signal (min, max, in
+/// the field's range and unit) and the attack and release in seconds, with the document's band
+/// cut-offs said under the signal. Object names: soundDriverDialog, driverSignal, driverMin,
+/// driverMax, driverAttack, driverRelease, driverBands.
+class SoundDriverDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    SoundDriverDialog(const doc::FieldInfo& field, const doc::Settings& settings, const sim::AudioDriver& initial,
+                      QWidget* parent);
+
+    /// The driver as the dialog shows it.
+    sim::AudioDriver driver() const;
+
+private:
+    QComboBox* m_signal;
+    QDoubleSpinBox* m_min;
+    QDoubleSpinBox* m_max;
+    QDoubleSpinBox* m_attack;
+    QDoubleSpinBox* m_release;
+};
+
+/// A new driver's first values for a field now at `value`: the low band, from `value` (at silence)
+/// to twice it (1 above it when it is 0), in the field's range, no smoothing.
+sim::AudioDriver firstDriver(const doc::FieldInfo& field, double value);
+
+/// "the low band (0.5 to 3, attack 0.05 s, release 0.3 s)": a driver in words, for tooltips.
+QString driverWords(const sim::AudioDriver& driver);
+
+} // namespace ks::ui
