@@ -20,6 +20,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <atomic>
 
 namespace ks::ui {
 
@@ -28,6 +29,7 @@ struct Soundtrack::Result
     std::shared_ptr<const audio::AudioBuffer> sound;
     std::shared_ptr<const WaveformSummary> summary;
     QString error;
+    std::atomic<bool> cancel{false}; ///< set when nobody wants the result any more
 };
 
 struct Soundtrack::Analysed
@@ -88,7 +90,9 @@ Soundtrack::~Soundtrack()
     if (m_playback)
         m_playback->setClock({}); // the player goes with this
     if (m_worker) {
-        m_worker->wait(); // a decode cannot be interrupted; it ends on its own
+        // Closing does not wait for the whole song: the decode stops at its next block.
+        m_result->cancel = true;
+        m_worker->wait();
         delete m_worker;
     }
 }
@@ -140,6 +144,8 @@ void Soundtrack::sync()
         return;
     m_wanted = s.audioFile;
     m_problem.clear();
+    if (m_worker)
+        m_result->cancel = true; // a decode nobody wants stops at its next block
     if (m_wanted.isEmpty()) {
         m_sound.reset();
         m_loadedFile.clear();
@@ -149,7 +155,7 @@ void Soundtrack::sync()
     }
     if (!m_worker)
         startLoading(m_wanted);
-    // else: onLoaded() starts again for the file now wanted
+    // else: onLoaded() starts again for the file now wanted (the same one too: it was cancelled)
 }
 
 void Soundtrack::startLoading(const QString& file)
@@ -159,7 +165,7 @@ void Soundtrack::startLoading(const QString& file)
     m_result = result;
     m_worker = QThread::create([file, result] {
         try {
-            auto sound = std::make_shared<const audio::AudioBuffer>(audio::decodeAudio(file));
+            auto sound = std::make_shared<const audio::AudioBuffer>(audio::decodeAudio(file, {}, &result->cancel));
             result->summary = std::make_shared<const WaveformSummary>(WaveformSummary::of(*sound));
             result->sound = std::move(sound);
         } catch (const std::exception& e) { // AudioError; bad_alloc for a sound too large
@@ -175,7 +181,7 @@ void Soundtrack::onLoaded()
     m_worker->deleteLater();
     m_worker = nullptr;
     const std::shared_ptr<Result> result = std::move(m_result);
-    if (m_loadingFile != m_wanted) { // the document moved on while it decoded
+    if (result->cancel || m_loadingFile != m_wanted) { // the document moved on while it decoded
         if (!m_wanted.isEmpty())
             startLoading(m_wanted);
         return;

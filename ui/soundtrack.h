@@ -29,7 +29,9 @@ class Timeline;
 /// The document's soundtrack in the editor (issue 28): File > Import Audio (probe the file, refuse
 /// a damaged one with a dialog, else one undo step, doc::SetSoundtrack), the sound decoded and
 /// summarised on a worker thread whenever settings.audio.file changes (the GUI never waits for a
-/// long song), the waveform under the timeline ruler, and the AudioPlayer that plays it with the
+/// long song; a decode nobody wants any more — the file changed again, the editor closes — stops at
+/// its next block, audio::kDecodeBlockFrames, so closing never waits for a whole song), the
+/// waveform under the timeline ruler, and the AudioPlayer that plays it with the
 /// editor's playback (whose clock it becomes) and while scrubbing. A sound file that is missing or
 /// cannot be decoded is said once in the status bar; the document keeps its soundtrack, so the file
 /// can be put back.

@@ -7,6 +7,7 @@
 
 #include <sndfile.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace ks::audio {
@@ -118,7 +119,7 @@ AudioInfo probeAudio(const QString& path, const DecodeLimits& limits)
     return info;
 }
 
-AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits)
+AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits, const std::atomic<bool>* cancel)
 {
     AudioInfo info;
     QFile file(path);
@@ -129,7 +130,16 @@ AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits)
     buffer.samples.resize(static_cast<std::size_t>(info.frames * info.channels));
     // Scaled so that integer encodings come out in [-1, 1] and floats keep their values.
     sf_command(handle.get(), SFC_SET_NORM_FLOAT, nullptr, SF_TRUE);
-    const sf_count_t read = sf_readf_float(handle.get(), buffer.samples.data(), info.frames);
+    sf_count_t read = 0;
+    while (read < info.frames) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            fail(path, QStringLiteral("decoding was cancelled"));
+        const sf_count_t n = sf_readf_float(handle.get(), buffer.samples.data() + read * info.channels,
+                                            std::min<sf_count_t>(kDecodeBlockFrames, info.frames - read));
+        if (n <= 0)
+            break; // cut short: the samples it has
+        read += n;
+    }
     if (read <= 0)
         fail(path, QStringLiteral("holds no samples that decode (%1)").arg(QString::fromUtf8(sf_strerror(handle.get()))));
     buffer.samples.resize(static_cast<std::size_t>(read * info.channels));

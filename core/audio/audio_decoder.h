@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <atomic>
 #include <cstdint>
 
 namespace ks::audio {
@@ -35,7 +36,13 @@ struct AudioInfo
 /// libsndfile knows (whatever its extension), no samples, or beyond the limits.
 AudioInfo probeAudio(const QString& path, const DecodeLimits& limits = {});
 
+/// Frames decoded between two looks at decodeAudio's `cancel` flag (a fraction of a second of work).
+inline constexpr std::int64_t kDecodeBlockFrames = std::int64_t{1} << 16;
+
 /// All of `path`'s samples, checked as probeAudio does. A file cut short gives the samples it has.
-AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits = {});
+/// `cancel` (may be null) is read before each block of kDecodeBlockFrames: once it is set the
+/// decode stops there with AudioError ("decoding was cancelled"), so a caller that goes away (the
+/// editor closing) waits for one block, not the whole file.
+AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits = {}, const std::atomic<bool>* cancel = nullptr);
 
 } // namespace ks::audio

@@ -76,4 +76,4 @@ if(KEYSWARM_XVFB_RUN)
 endif()
 # Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
 keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
-keyswarm_add_test(test_ui_sound_drivers SOURCES test_sound_drivers.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
+keyswarm_add_test(test_ui_sound_drivers SOURCES test_sound_drivers.cpp timeline_test.h LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)

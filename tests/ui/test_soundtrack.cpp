@@ -3,7 +3,9 @@
 // with a dialog and changes nothing; a document whose sound file is missing still opens, says so
 // once and keeps its soundtrack; the waveform under the ruler is loud inside a 440 Hz burst and
 // empty in silence, placed by the offset; the player's clock follows the samples played (frames
-// dropped or not), scrubbing plays one short snippet, and mute/volume are the user's QSettings.
+// dropped or not), scrubbing plays one short snippet, and mute/volume are the user's QSettings; a
+// decode the document no longer wants makes way for the file it wants, and the editor closes
+// during a decode.
 // Every sound file is written here with libsndfile; no sound device is needed.
 #include "audio/audio_decoder.h"
 #include "audio_player.h"
@@ -110,6 +112,8 @@ private slots:
     void scrubbingPlaysOneShortSnippet();
     void muteAndVolumeAreTheUsers();
     void markersFromOnsetsAndBeatsAreOneStepEach();
+    void aDecodeNobodyWantsMakesWayForTheFileWanted();
+    void closingTheEditorDuringADecode();
 
 private:
     /// Triggers File > Import Audio and picks `path` in its file dialog.
@@ -523,6 +527,55 @@ void TestSoundtrack::markersFromOnsetsAndBeatsAreOneStepEach()
     } else {
         QCOMPARE(undo->count(), afterOnsets); // every beat already has a marker: nothing to do
     }
+}
+
+/// Two minutes of a quiet 440 Hz tone: a decode that takes a while (`long.wav`).
+QString longSong(const QTemporaryDir& tmp)
+{
+    const QString path = tmp.filePath(QStringLiteral("long.wav"));
+    if (!QFile::exists(path)) {
+        std::vector<float> s(std::size_t(120) * kRate);
+        for (std::size_t i = 0; i < s.size(); ++i)
+            s[i] = static_cast<float>(0.1 * std::sin(2.0 * std::numbers::pi * 440.0 * double(i) / kRate));
+        ks::testing::writeSound(path, s, kRate);
+    }
+    return path;
+}
+
+void TestSoundtrack::aDecodeNobodyWantsMakesWayForTheFileWanted()
+{
+    // The soundtrack changes while the long song decodes: that decode is cancelled (it stops at its
+    // next block) and the file now wanted is decoded; a cancelled decode is no problem to report.
+    importThroughMenu(longSong(m_tmp));
+    QVERIFY(m_window->soundtrack()->isLoading());
+    importThroughMenu(m_tmp.filePath(QStringLiteral("song.wav")));
+    waitForSound();
+    QCOMPARE(m_window->soundtrack()->loadedFile(), m_tmp.filePath(QStringLiteral("song.wav")));
+    QCOMPARE(m_window->soundtrack()->sound()->frames(), std::int64_t{3 * kRate});
+    QVERIFY(m_window->soundtrack()->problem().isEmpty());
+    // Away and back while it decodes: the same file is decoded again, whole.
+    QUndoStack* undo = m_window->document()->undoStack();
+    undo->undo(); // the long song
+    QVERIFY(m_window->soundtrack()->isLoading());
+    undo->redo(); // song.wav: the long decode is cancelled
+    undo->undo(); // the long song again, while the cancelled decode may still be stopping
+    waitForSound();
+    QCOMPARE(m_window->soundtrack()->loadedFile(), longSong(m_tmp));
+    QVERIFY2(m_window->soundtrack()->problem().isEmpty(), qPrintable(m_window->soundtrack()->problem()));
+    QCOMPARE(m_window->soundtrack()->sound()->frames(), std::int64_t{120} * kRate);
+}
+
+void TestSoundtrack::closingTheEditorDuringADecode()
+{
+    // Closed while the long song decodes: the window goes (the decode stops at its next block,
+    // audio::kDecodeBlockFrames; how long that takes is not asserted) and a new one opens fine.
+    importThroughMenu(longSong(m_tmp));
+    QVERIFY(m_window->soundtrack()->isLoading());
+    m_window->document()->undoStack()->setClean();
+    delete m_window;
+    m_window = nullptr;
+    init();
+    QVERIFY(!m_window->soundtrack()->isLoading());
 }
 
 QTEST_MAIN(TestSoundtrack)

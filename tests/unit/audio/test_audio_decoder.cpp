@@ -1,5 +1,6 @@
 // Decoding a soundtrack through libsndfile: the samples of files libsndfile wrote come back, and
-// every damaged file (missing, empty, not sound, cut short, absurdly long) is one clear line.
+// every damaged file (missing, empty, not sound, cut short, absurdly long) is one clear line; a
+// decode reads block by block and stops at the next block once cancelled.
 
 #include "audio/audio_decoder.h"
 #include "audio/audio_error.h"
@@ -11,6 +12,7 @@
 
 #include <sndfile.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -103,6 +105,30 @@ private slots:
         QVERIFY(f.resize(44 + 2 * 12'000)); // header + a quarter of the samples
         const AudioBuffer b = decodeAudio(path);
         QVERIFY2(b.frames() > 0 && b.frames() <= 12'000, qPrintable(QString::number(b.frames())));
+    }
+
+    void aLongFileDecodesBlockByBlockAndCancels()
+    {
+        // Three and a half blocks: read in kDecodeBlockFrames pieces, every sample as written
+        // (16-bit PCM: k / 32768 exactly).
+        const QString path = file("blocks.wav");
+        const int frames = int(3 * kDecodeBlockFrames + kDecodeBlockFrames / 2);
+        const std::vector<float> written = sine(48'000, 2, frames);
+        ks::testing::writeSound(path, written, 48'000, 2);
+        std::atomic<bool> cancel{false};
+        const AudioBuffer b = decodeAudio(path, {}, &cancel);
+        QCOMPARE(b.frames(), std::int64_t(frames));
+        for (std::size_t i = 0; i < written.size(); ++i)
+            QVERIFY(std::abs(b.samples[i] - written[i]) <= 1.0f / 32768.0f);
+        QCOMPARE(decodeAudio(path).samples, b.samples);
+        // A decode whose caller went away stops at the next block with one line.
+        cancel = true;
+        try {
+            decodeAudio(path, {}, &cancel);
+            QFAIL("a cancelled decode returned");
+        } catch (const AudioError& e) {
+            QCOMPARE(QString::fromUtf8(e.what()), path + QStringLiteral(": decoding was cancelled"));
+        }
     }
 
     void damagedFilesAreOneClearLine()
