@@ -10,6 +10,8 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "document/soundtrack.h"
+#include "graph_editor/graph_editor.h"
+#include "graph_editor/graph_view.h"
 #include "inspector.h"
 #include "item_selection.h"
 #include "key_button.h"
@@ -103,6 +105,8 @@ private:
     /// 0.05 s, release 0.3 s.
     void driveThroughTheDialog();
     QByteArray savedBytes();
+    /// The wind force's lane's key diamonds on the timeline.
+    QVector<int> laneKeys();
     QJsonValue savedStrength() { return saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")]; }
 };
 
@@ -188,6 +192,15 @@ void TestSoundDrivers::driveThroughTheDialog()
     QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
 }
 
+QVector<int> TestSoundDrivers::laneKeys()
+{
+    for (const ui::TimelineLane& l : m_timeline->lanes())
+        if (l.kind == ui::TimelineLane::Kind::Force && l.id == 2)
+            return l.animationKeys;
+    [] { QFAIL("no lane for the force"); }();
+    return {};
+}
+
 QByteArray TestSoundDrivers::savedBytes()
 {
     const QString path = m_tmp.filePath(QStringLiteral("bytes.keyswarm"));
@@ -256,6 +269,9 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
     driveThroughTheDialog();
     const QJsonObject drivenDoc = saved();
     QByteArray driven = savedBytes();
+    // A driver has no keys to drag: no diamond on the timeline, no curve in the graph editor.
+    QVERIFY(laneKeys().isEmpty());
+    QTRY_VERIFY(m_window->graphEditor()->view()->channels().isEmpty());
     QUndoStack* undo = m_window->document()->undoStack();
     const int steps = undo->count();
     choose(soundMenu(), "actionBakeDriver");
@@ -277,6 +293,10 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
         QCOMPARE(k[QStringLiteral("value")].toDouble(), expected.keys[std::size_t(i)].value[0]);
     }
     QVERIFY(!savedStrength().toObject().contains(QStringLiteral("audio")));
+    // Ordinary keys now: on the timeline and in the graph editor like any others.
+    QCOMPARE(laneKeys().size(), keys.size());
+    QTRY_COMPARE(m_window->graphEditor()->view()->channels().size(), 1);
+    QCOMPARE(m_window->graphEditor()->view()->channels().front().animation.keys.size(), expected.keys.size());
     QVERIFY(strengthKey()->state() != ui::KeyState::Driven);
     QVERIFY(m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"))->isEnabled());
 
