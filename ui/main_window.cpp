@@ -35,7 +35,6 @@
 #include "timeline_markers.h"
 #include "audio_player.h"
 #include "soundtrack.h"
-#include "graph_editor/animated_fields.h"
 #include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
@@ -217,21 +216,8 @@ void MainWindow::createDocks()
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
-    new TimelineKeys(m_document, m_timeline, statusBar(), this); // select, delete, copy, paste keys (issue 25)
+    new TimelineKeys(m_document, m_timeline, statusBar(), this); // move, select, delete, copy, paste keys (issue 25)
     m_soundtrack = new Soundtrack(m_document, m_timeline, m_playback, statusBar(), this);
-    connect(m_timeline, &Timeline::animationKeyMoved, this, [this](const TimelineLane& lane, int from, int to) {
-        const auto item = itemOfLane(lane);
-        if (!item)
-            return;
-        try {
-            if (QUndoCommand* c = moveKeysCommand(m_document, item->kind, item->id, from, to,
-                                                  tr("Move %1 Keys to Frame %2").arg(lane.label).arg(to)))
-                m_document->undoStack()->push(c);
-        } catch (const doc::DocumentError& e) {
-            statusBar()->showMessage(doc::describeError(m_document->scene(), e), 8000);
-        }
-        updateLanes();
-    });
 
     m_graphEditor = new GraphEditor(m_document, this);
     m_graphDock = new QDockWidget(tr("Graph Editor"), this);

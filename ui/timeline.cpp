@@ -166,14 +166,52 @@ int Timeline::snapToMarkers(int delta, std::initializer_list<int> frames) const
 void Timeline::layoutRows()
 {
     // Lanes come grouped by kind (keyframes, forces, sources, the camera); each group gets a header row.
+    // An expanded lane's field rows follow it.
     m_laneRow.clear();
+    m_fieldRow.clear();
     m_headers.clear();
     int row = 0;
     for (int i = 0; i < m_lanes.size(); ++i) {
         if (i == 0 || m_lanes[i].kind != m_lanes[i - 1].kind)
             m_headers.push_back({row++, m_lanes[i].kind});
         m_laneRow.push_back(row++);
+        QVector<int>& fields = m_fieldRow.emplace_back();
+        if (isLaneExpanded(m_lanes[i].id))
+            for (int f = 0; f < m_lanes[i].fields.size(); ++f)
+                fields.push_back(row++);
     }
+    m_rowCount = row;
+}
+
+void Timeline::setLaneExpanded(std::uint32_t id, bool expanded)
+{
+    if (expanded == isLaneExpanded(id))
+        return;
+    if (expanded)
+        m_expanded.insert(id);
+    else
+        m_expanded.remove(id);
+    // Selected keys in rows that are hidden now leave the selection.
+    if (!expanded)
+        m_selectedKeys.removeIf([&](const TimelineKeyRef& k) { return k.lane == id && !k.field.isEmpty(); });
+    layoutRows();
+    updateScrollRange();
+    updateGeometry();
+    update();
+}
+
+QRect Timeline::disclosureRect(int lane) const
+{
+    if (lane < 0 || lane >= m_lanes.size() || m_lanes[lane].fields.isEmpty())
+        return {};
+    return {2, laneTop(lane) + (kLaneHeight - 10) / 2, 10, 10};
+}
+
+int Timeline::fieldRowTop(int lane, int field) const
+{
+    if (lane < 0 || lane >= m_fieldRow.size() || field < 0 || field >= m_fieldRow[lane].size())
+        return -1;
+    return rowTop(m_fieldRow[lane][field]);
 }
 
 void Timeline::updateScrollRange()
@@ -303,7 +341,13 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
     // Selected keys that are gone (removed, or moved by the document) leave the selection.
     m_selectedKeys.removeIf([&](const TimelineKeyRef& k) {
         return std::none_of(m_lanes.begin(), m_lanes.end(), [&](const TimelineLane& l) {
-            return l.kind != TimelineLane::Kind::Camera && l.id == k.lane && l.animationKeys.contains(k.frame);
+            if (l.kind == TimelineLane::Kind::Camera || l.id != k.lane)
+                return false;
+            if (k.field.isEmpty())
+                return l.animationKeys.contains(k.frame);
+            return isLaneExpanded(l.id) && std::any_of(l.fields.begin(), l.fields.end(), [&](const TimelineFieldRow& r) {
+                       return r.field == k.field && r.keys.contains(k.frame);
+                   });
         });
     });
     layoutRows();
@@ -391,17 +435,30 @@ void Timeline::ensureVisible(int frame)
         m_firstFrame = frame - visible + 1.0;
 }
 
-int Timeline::laneAt(double y) const
+int Timeline::laneAt(double y, int* field) const
 {
+    if (field)
+        *field = -1;
     if (y < kRulerHeight)
         return -1;
     const int row = static_cast<int>(std::floor((y - kRulerHeight + m_vScroll->value()) / kLaneHeight));
-    const auto it = std::find(m_laneRow.begin(), m_laneRow.end(), row);
-    return it == m_laneRow.end() ? -1 : static_cast<int>(it - m_laneRow.begin());
+    for (int i = 0; i < m_laneRow.size(); ++i) {
+        if (m_laneRow[i] == row)
+            return i;
+        if (const qsizetype f = m_fieldRow[i].indexOf(row); f >= 0) {
+            if (field)
+                *field = static_cast<int>(f);
+            return i;
+        }
+    }
+    return -1;
 }
 
-QPointF Timeline::animationKeyPoint(int lane, int key) const
+QPointF Timeline::animationKeyPoint(int lane, int key, int field) const
 {
+    // The lane's own diamonds sit along its bottom edge; a field row's in its middle.
+    if (field >= 0)
+        return {frameToX(m_lanes[lane].fields[field].keys[key]), fieldRowTop(lane, field) + kLaneHeight / 2.0};
     return {frameToX(m_lanes[lane].animationKeys[key]), laneTop(lane) + kLaneHeight - 6.0};
 }
 
@@ -426,6 +483,12 @@ QVector<TimelineKeyRef> Timeline::keysInBox() const
         for (int k = 0; k < m_lanes[i].animationKeys.size(); ++k)
             if (box.contains(animationKeyPoint(i, k)))
                 keys.push_back({m_lanes[i].id, m_lanes[i].animationKeys[k]});
+        for (int f = 0; f < m_fieldRow[i].size(); ++f) {
+            const TimelineFieldRow& row = m_lanes[i].fields[f];
+            for (int k = 0; k < row.keys.size(); ++k)
+                if (box.contains(animationKeyPoint(i, k, f)))
+                    keys.push_back({m_lanes[i].id, row.keys[k], row.field});
+        }
     }
     return keys;
 }
@@ -434,10 +497,25 @@ Timeline::Hit Timeline::hitTest(QPointF pos) const
 {
     if (pos.y() < kRulerHeight)
         return {-1, DragPart::Scrub};
-    const int lane = laneAt(pos.y());
+    int field = -1;
+    const int lane = laneAt(pos.y(), &field);
     if (lane < 0 || pos.x() < kHeaderWidth)
-        return {lane, DragPart::None};
+        return {lane, DragPart::None, -1, field};
     const TimelineLane& l = m_lanes[lane];
+    if (field >= 0) {
+        // A field row holds only that field's keys, along its middle.
+        const QVector<int>& keys = l.fields[field].keys;
+        int best = -1;
+        double bestDistance = 5.0;
+        for (int i = 0; i < keys.size(); ++i) {
+            const double d = std::abs(pos.x() - frameToX(keys[i]));
+            if (d <= bestDistance) {
+                best = i;
+                bestDistance = d;
+            }
+        }
+        return {lane, best >= 0 ? DragPart::AnimationKey : DragPart::None, best, field};
+    }
     // Animation keys sit along the lane's bottom edge, over the segments' edges there.
     if (!l.animationKeys.isEmpty() && pos.y() >= laneTop(lane) + kLaneHeight * 0.55) {
         int best = -1;
@@ -496,9 +574,11 @@ void Timeline::applyDrag(int delta)
     case DragPart::HoldEnd: delta = snapToMarkers(delta, {l.holdEnd()}); break;
     case DragPart::ReleaseEnd: delta = snapToMarkers(delta, {l.releaseEnd()}); break;
     case DragPart::Key: delta = snapToMarkers(delta, {l.keys[static_cast<qsizetype>(m_dragKey)]}); break;
-    case DragPart::AnimationKey:
-        delta = snapToMarkers(delta, {l.animationKeys[static_cast<qsizetype>(m_dragKey)]});
+    case DragPart::AnimationKey: {
+        const QVector<int>& keys = m_dragField >= 0 ? l.fields[m_dragField].keys : l.animationKeys;
+        delta = snapToMarkers(delta, {keys[static_cast<qsizetype>(m_dragKey)]});
         break;
+    }
     default: break;
     }
     switch (m_drag) {
@@ -535,10 +615,11 @@ void Timeline::applyDrag(int delta)
     }
     case DragPart::AnimationKey: {
         // Shown moving; the document moves the keys on release (animationKeyMoved).
+        QVector<int>& keys = m_dragField >= 0 ? l.fields[m_dragField].keys : l.animationKeys;
         const auto i = static_cast<qsizetype>(m_dragKey);
-        const int lo = i > 0 ? l.animationKeys[i - 1] + 1 : 0;
-        const int hi = i + 1 < l.animationKeys.size() ? l.animationKeys[i + 1] - 1 : last;
-        l.animationKeys[i] = std::clamp(l.animationKeys[i] + delta, lo, std::max(lo, hi));
+        const int lo = i > 0 ? keys[i - 1] + 1 : 0;
+        const int hi = i + 1 < keys.size() ? keys[i + 1] - 1 : last;
+        keys[i] = std::clamp(keys[i] + delta, lo, std::max(lo, hi));
         if (!(l == m_lanes[m_dragLane])) {
             m_lanes[m_dragLane] = l;
             update();
@@ -572,6 +653,10 @@ void Timeline::mousePressEvent(QMouseEvent* event)
     }
     m_selectedMarker.reset();
     const Hit hit = hitTest(event->position());
+    if (hit.field < 0 && disclosureRect(hit.lane).contains(event->position().toPoint())) {
+        setLaneExpanded(m_lanes[hit.lane].id, !isLaneExpanded(m_lanes[hit.lane].id));
+        return;
+    }
     const bool inLanes = event->position().y() >= kRulerHeight && event->position().x() >= kHeaderWidth;
     // Animation keys (issue 25): Shift+drag off a key boxes keys in; a click on a key selects it
     // (Shift / Ctrl+click adds or removes it); a click elsewhere clears the selection.
@@ -582,7 +667,10 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         return;
     }
     if (hit.part == DragPart::AnimationKey) {
-        const TimelineKeyRef key{m_lanes[hit.lane].id, m_lanes[hit.lane].animationKeys[hit.key]};
+        const TimelineLane& l = m_lanes[hit.lane];
+        const TimelineKeyRef key = hit.field >= 0
+                                       ? TimelineKeyRef{l.id, l.fields[hit.field].keys[hit.key], l.fields[hit.field].field}
+                                       : TimelineKeyRef{l.id, l.animationKeys[hit.key]};
         if (event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) {
             if (!m_selectedKeys.removeOne(key))
                 m_selectedKeys.push_back(key);
@@ -610,6 +698,7 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         m_drag = hit.part;
         m_dragLane = hit.lane;
         m_dragKey = hit.key;
+        m_dragField = hit.field;
         m_dragOrigin = m_lanes[hit.lane];
         m_dragStartFrame = static_cast<int>(
             std::lround((event->position().x() - kHeaderWidth) / m_pixelsPerFrame + m_firstFrame));
@@ -688,12 +777,15 @@ void Timeline::mouseReleaseEvent(QMouseEvent* event)
         const int lane = std::exchange(m_dragLane, -1);
         if (lane >= 0 && lane < m_lanes.size() && !(m_lanes[lane] == m_dragOrigin)) {
             const auto i = static_cast<qsizetype>(m_dragKey);
-            const int from = m_dragOrigin.animationKeys[i], to = m_lanes[lane].animationKeys[i];
+            const int f = m_dragField;
+            const QString field = f >= 0 ? m_dragOrigin.fields[f].field : QString();
+            const int from = f >= 0 ? m_dragOrigin.fields[f].keys[i] : m_dragOrigin.animationKeys[i];
+            const int to = f >= 0 ? m_lanes[lane].fields[f].keys[i] : m_lanes[lane].animationKeys[i];
             // The moved key stays selected at its new frame.
             for (TimelineKeyRef& k : m_selectedKeys)
-                if (k.lane == m_dragOrigin.id && k.frame == from)
+                if (k.lane == m_dragOrigin.id && k.frame == from && k.field == field)
                     k.frame = to;
-            emit animationKeyMoved(m_dragOrigin, from, to);
+            emit animationKeyMoved(m_dragOrigin, field, from, to);
         }
         return;
     }
@@ -846,6 +938,11 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
         menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this,
                        [this, l] { setCurrentFrame(l.arrival); });
         menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l); });
+        if (!l.fields.isEmpty()) {
+            const bool expanded = isLaneExpanded(l.id);
+            menu.addAction(expanded ? tr("Hide Animated Fields") : tr("Show Animated Fields"), this,
+                           [this, l, expanded] { setLaneExpanded(l.id, !expanded); });
+        }
     }
     menu.exec(event->globalPos());
 }
@@ -956,6 +1053,38 @@ void Timeline::paintMarkers(QPainter& p)
     p.drawLine(0, kRulerHeight - 1, width(), kRulerHeight - 1);
 }
 
+void Timeline::paintKeyDiamond(QPainter& p, QPointF c, bool selected) const
+{
+    const QPalette& pal = palette();
+    QPolygonF d;
+    d << c + QPointF(0, -4.5) << c + QPointF(4.5, 0) << c + QPointF(0, 4.5) << c + QPointF(-4.5, 0);
+    // Selected keys: the palette's highlight with a bright outline.
+    p.setPen(selected ? QPen(pal.highlightedText().color(), 1.5) : QPen(QColor(120, 80, 0), 1.0));
+    p.setBrush(selected ? pal.highlight().color() : QColor(245, 185, 40));
+    p.drawPolygon(d);
+}
+
+void Timeline::paintFieldRows(QPainter& p, int lane)
+{
+    // An expanded lane's fields: a row each, indented under the lane's label, with its keys only.
+    const QPalette& pal = palette();
+    const TimelineLane& l = m_lanes[lane];
+    for (int f = 0; f < m_fieldRow[lane].size(); ++f) {
+        const QRect row(0, fieldRowTop(lane, f), width(), kLaneHeight);
+        p.fillRect(row, pal.window());
+        p.setPen(pal.mid().color());
+        p.drawLine(kHeaderWidth, row.center().y(), width(), row.center().y());
+        p.setPen(pal.text().color());
+        p.drawText(QRect(26, row.top(), kHeaderWidth - 30, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
+                   p.fontMetrics().elidedText(l.fields[f].label, Qt::ElideRight, kHeaderWidth - 30));
+        p.save();
+        p.setClipRect(QRect(kHeaderWidth, row.top(), width() - kHeaderWidth, kLaneHeight));
+        for (int k = 0; k < l.fields[f].keys.size(); ++k)
+            paintKeyDiamond(p, animationKeyPoint(lane, k, f), isSelected({l.id, l.fields[f].keys[k], l.fields[f].field}));
+        p.restore();
+    }
+}
+
 void Timeline::paintLanes(QPainter& p)
 {
     const QPalette& pal = palette();
@@ -1042,17 +1171,21 @@ void Timeline::paintLanes(QPainter& p)
         if (l.kind == TimelineLane::Kind::Keyframe)
             diamond(frameToX(l.arrival - 0.5), pal.base().color()); // the moment the shape is formed
         // The item's animation keys: small gold diamonds along the bottom edge.
-        for (int k = 0; k < l.animationKeys.size(); ++k) {
-            const QPointF c = animationKeyPoint(i, k);
-            QPolygonF d;
-            d << c + QPointF(0, -4.5) << c + QPointF(4.5, 0) << c + QPointF(0, 4.5) << c + QPointF(-4.5, 0);
-            const bool selected = isSelected({l.id, l.animationKeys[k]});
-            // Selected keys: the palette's highlight with a bright outline.
-            p.setPen(selected ? QPen(pal.highlightedText().color(), 1.5) : QPen(QColor(120, 80, 0), 1.0));
-            p.setBrush(selected ? pal.highlight().color() : QColor(245, 185, 40));
-            p.drawPolygon(d);
-        }
+        for (int k = 0; k < l.animationKeys.size(); ++k)
+            paintKeyDiamond(p, animationKeyPoint(i, k), isSelected({l.id, l.animationKeys[k]}));
         p.restore();
+        if (const QRect r = disclosureRect(i); !r.isEmpty()) {
+            // The disclosure triangle: pointing right when collapsed, down when expanded.
+            QPolygonF t;
+            if (isLaneExpanded(l.id))
+                t << QPointF(r.left(), r.top() + 2) << QPointF(r.right(), r.top() + 2) << QPointF(r.center().x(), r.bottom() - 1);
+            else
+                t << QPointF(r.left() + 2, r.top()) << QPointF(r.right() - 1, r.center().y()) << QPointF(r.left() + 2, r.bottom());
+            p.setPen(Qt::NoPen);
+            p.setBrush(selected ? pal.highlightedText() : pal.text());
+            p.drawPolygon(t);
+        }
+        paintFieldRows(p, i);
     }
     if (m_drag == DragPart::KeyBox) {
         QColor fill = pal.highlight().color();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QPointer>
+#include <QSet>
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -8,6 +9,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <utility>
 
 class QLineEdit;
 class QScrollBar;
@@ -16,6 +18,16 @@ class QSpinBox;
 namespace ks::ui {
 
 class TimelineWaveform;
+
+/// One animated field of a lane's item (issue 25): a row of its own under the lane when the lane
+/// is expanded, showing only that field's keys.
+struct TimelineFieldRow
+{
+    QString field;     ///< the field's key in the file ("strength")
+    QString label;     ///< what the row header reads ("Strength")
+    QVector<int> keys; ///< its keys' frames, ascending
+    friend bool operator==(const TimelineFieldRow&, const TimelineFieldRow&) = default;
+};
 
 /// What the timeline draws for one keyframe, force or source, or for the camera's keys, in frames.
 /// A keyframe travels from activation to arrival, holds its shape for `hold` frames, then releases
@@ -46,18 +58,27 @@ struct TimelineLane
     /// The frames of the item's animated fields' keys (issue 25), ascending: small diamonds along
     /// the lane's bottom, each dragged on its own (every field's key at that frame moves).
     QVector<int> animationKeys;
+    /// The item's animated fields, in the inspector's order: the rows an expanded lane shows.
+    QVector<TimelineFieldRow> fields;
 
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }
     friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
 };
 
-/// One selected animation key diamond: the lane's item id (ids are unique across kinds) and the
-/// frame (every animated field's key of that item at that frame).
+/// One selected animation key diamond: the lane's item id (ids are unique across kinds), the frame
+/// and the field row it is in (its key); an empty field is the lane's own row, whose diamond is
+/// every animated field's key of that item at that frame.
 struct TimelineKeyRef
 {
+    TimelineKeyRef() = default;
+    TimelineKeyRef(std::uint32_t laneId, int keyFrame, QString fieldKey = {})
+        : lane(laneId), frame(keyFrame), field(std::move(fieldKey))
+    {
+    }
     std::uint32_t lane = 0;
     int frame = 0;
+    QString field;
     friend bool operator==(const TimelineKeyRef&, const TimelineKeyRef&) = default;
 };
 
@@ -71,7 +92,9 @@ struct TimelineMarker
 
 /// The timeline: a ruler in frames and seconds with a frame box to type a frame, the playhead, the
 /// in/out play range, one lane per keyframe/force/source with its activation -> arrival -> hold ->
-/// release segments and one with the camera's keys, grouped by kind under a header row each. Scrub by dragging the ruler, drag a lane's
+/// release segments and one with the camera's keys, grouped by kind under a header row each; a lane
+/// with animated fields has a disclosure triangle that expands it into one row per field (view
+/// state, kept per item while the window lives). Scrub by dragging the ruler, drag a lane's
 /// body to move it, drag a segment edge to retime it, double-click to add a keyframe, Ctrl+wheel
 /// to zoom, wheel to scroll the lanes when they do not fit (else to pan), Shift+wheel to pan. The
 /// widget owns no document data: it shows lanes it is given and reports edits as signals (a drag
@@ -128,8 +151,15 @@ public:
     /// Widget x of the centre of `frame`, and the frame under a widget x (clamped to the range).
     double frameToX(double frame) const;
     int xToFrame(double x) const;
-    /// The centre of animation key diamond `key` of lane `lane` (tests, the painter).
-    QPointF animationKeyPoint(int lane, int key) const;
+    /// The centre of animation key diamond `key` of lane `lane`'s own row (field -1) or of its
+    /// field row `field` (tests, the painter).
+    QPointF animationKeyPoint(int lane, int key, int field = -1) const;
+    /// Whether the item's lane shows a row per animated field (the disclosure triangle, the
+    /// context menu's Show/Hide Animated Fields); remembered for items whose lanes come and go.
+    void setLaneExpanded(std::uint32_t id, bool expanded);
+    bool isLaneExpanded(std::uint32_t id) const { return m_expanded.contains(id); }
+    /// The disclosure triangle in lane `lane`'s header (empty when it has no animated field).
+    QRect disclosureRect(int lane) const;
     /// The selected animation key diamonds (issue 25): a click selects one (Shift or Ctrl+click
     /// adds or removes it), Shift+drag over the lanes box-selects; Delete removes them, Ctrl+C
     /// copies them and Ctrl+V pastes at the playhead (the signals below; the editor makes each one
@@ -141,8 +171,9 @@ public:
     /// Geometry helpers used by the tests and the painter.
     int rulerHeight() const { return kRulerHeight; }
     /// Top of lane `lane` (lanes().size(): just below the last row), after the group headers and
-    /// the vertical scroll.
+    /// the vertical scroll; of its field row `field` when expanded (-1 when not shown).
     int laneTop(int lane) const;
+    int fieldRowTop(int lane, int field) const;
     int laneHeight() const { return kLaneHeight; }
     int headerWidth() const { return kHeaderWidth; }
 
@@ -175,8 +206,9 @@ signals:
     void playRangeEdited(int in, int out);
     /// Marker edits the user made (the document applies them, one undo step each).
     void markerMoved(int from, int to);
-    /// An animation key diamond of `lane` was dragged from frame `from` to `to` (on release).
-    void animationKeyMoved(const ks::ui::TimelineLane& lane, int from, int to);
+    /// An animation key diamond of `lane` was dragged from frame `from` to `to` (on release), in
+    /// the row of `field` (its key; empty: the lane's row, every field's key at `from`).
+    void animationKeyMoved(const ks::ui::TimelineLane& lane, const QString& field, int from, int to);
     /// Delete, Ctrl+C and Ctrl+V on the selected animation keys / at the playhead.
     void animationKeysDeleteRequested(const QVector<ks::ui::TimelineKeyRef>& keys);
     void animationKeysCopyRequested(const QVector<ks::ui::TimelineKeyRef>& keys);
@@ -224,7 +256,8 @@ private:
     {
         int lane = -1;
         DragPart part = DragPart::None;
-        int key = -1; ///< Key: its index in the lane's keys
+        int key = -1;   ///< Key, AnimationKey: its index in the row's keys
+        int field = -1; ///< the field row hit, -1: the lane's own row
     };
     Hit hitTest(QPointF pos) const;
     void applyDrag(int frameDelta);
@@ -235,12 +268,17 @@ private:
     void paintRuler(class QPainter& p);
     void paintLanes(class QPainter& p);
     void ensureVisible(int frame);
-    int laneAt(double y) const;
-    /// Row of each lane (group headers take rows too) and the header rows with their kind.
+    /// The lane whose row or field rows are at y, -1 when none; `field` gets the field row (-1: the
+    /// lane's own row).
+    int laneAt(double y, int* field = nullptr) const;
+    /// Row of each lane and of its shown field rows (group headers take rows too) and the header
+    /// rows with their kind.
     void layoutRows();
+    void paintFieldRows(class QPainter& p, int lane);
+    void paintKeyDiamond(class QPainter& p, QPointF centre, bool selected) const;
     void updateScrollRange();
     int rowTop(int row) const;
-    int contentRows() const { return static_cast<int>(m_laneRow.size() + m_headers.size()); }
+    int contentRows() const { return m_rowCount; }
 
     int m_fps = 30;
     int m_frameCount = 240;
@@ -254,6 +292,9 @@ private:
     int m_in = -1;
     int m_out = -1;
     QVector<int> m_laneRow;                                // row of lane i
+    QVector<QVector<int>> m_fieldRow;                      // row of field f of lane i, when shown
+    int m_rowCount = 0;
+    QSet<std::uint32_t> m_expanded;                        // items whose lanes show their fields
     QVector<std::pair<int, TimelineLane::Kind>> m_headers; // (row, kind) of each group header
     QSpinBox* m_frameBox = nullptr;
     bool m_frameBoxTyped = false; // the user is typing a frame: playback leaves the box alone
@@ -262,6 +303,7 @@ private:
     DragPart m_drag = DragPart::None;
     int m_dragLane = -1;
     int m_dragKey = -1;
+    int m_dragField = -1; ///< AnimationKey: the field row dragged in, -1 the lane's row
     int m_dragStartFrame = 0;
     TimelineLane m_dragOrigin;
     QVector<TimelineMarker> m_markers;

@@ -18,7 +18,22 @@ namespace ks::ui {
 
 namespace {
 
-using Selection = std::vector<std::pair<ItemRef, int>>;
+/// The item's animatable field whose key is `key`, nullptr when none.
+const doc::FieldInfo* fieldOf(const doc::Scene& scene, ItemRef item, const QString& key)
+{
+    for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id))
+        if (QLatin1String(f->key) == key)
+            return f;
+    return nullptr;
+}
+
+/// The fields a selected key stands for: its own, or every animatable one of its item.
+std::vector<const doc::FieldInfo*> fieldsOf(const doc::Scene& scene, const SelectedKey& key)
+{
+    if (key.field)
+        return {key.field};
+    return animatableFields(scene, key.item.kind, key.item.id);
+}
 
 // One child per (item, field) holding its whole new animation: children of one parent see the
 // scene before the parent runs, so each field is changed by exactly one child.
@@ -51,39 +66,44 @@ FieldEdit& editOf(std::vector<FieldEdit>& edits, const doc::Scene& scene, ItemRe
 
 } // namespace
 
-CopiedKeys copyKeys(const doc::Scene& scene, const Selection& selection)
+CopiedKeys copyKeys(const doc::Scene& scene, const KeySelection& selection)
 {
     CopiedKeys out;
     if (selection.empty())
         return out;
-    int first = selection.front().second;
-    for (const auto& [item, frame] : selection)
-        first = std::min(first, frame);
-    for (const auto& [item, frame] : selection)
-        for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
-            if (const auto at = a ? a->keyAt(frame) : std::nullopt) {
-                CopiedKeys::Key k{item, f, a->keys[*at]};
-                k.key.time = frame - first;
+    int first = selection.front().frame;
+    for (const SelectedKey& s : selection)
+        first = std::min(first, s.frame);
+    for (const SelectedKey& s : selection)
+        for (const doc::FieldInfo* f : fieldsOf(scene, s)) {
+            const sim::Animation* a = doc::fieldAnimation(scene, s.item.kind, s.item.id, *f);
+            const auto at = a ? a->keyAt(s.frame) : std::nullopt;
+            // A key selected twice (in its lane's row and in its field's) is copied once.
+            const bool copied = std::any_of(out.keys.begin(), out.keys.end(), [&](const CopiedKeys::Key& k) {
+                return k.item == s.item && k.field == f && k.key.time == s.frame - first;
+            });
+            if (at && !copied) {
+                CopiedKeys::Key k{s.item, f, a->keys[*at]};
+                k.key.time = s.frame - first;
                 out.keys.push_back(k);
             }
         }
     return out;
 }
 
-QUndoCommand* removeKeysCommand(doc::Document* document, const Selection& selection, const QString& text)
+QUndoCommand* removeKeysCommand(doc::Document* document, const KeySelection& selection, const QString& text)
 {
     const doc::Scene& scene = document->scene();
     std::vector<FieldEdit> edits;
-    for (const auto& [item, frame] : selection)
-        for (const doc::FieldInfo* f : animatableFields(scene, item.kind, item.id)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *f);
-            if (!a || !a->keyAt(frame))
+    for (const SelectedKey& s : selection)
+        for (const doc::FieldInfo* f : fieldsOf(scene, s)) {
+            const sim::Animation* a = doc::fieldAnimation(scene, s.item.kind, s.item.id, *f);
+            if (!a || !a->keyAt(s.frame))
                 continue;
-            FieldEdit& e = editOf(edits, scene, item, f);
+            FieldEdit& e = editOf(edits, scene, s.item, f);
             if (!e.animation)
                 continue;
-            if (const auto at = e.animation->keyAt(frame))
+            if (const auto at = e.animation->keyAt(s.frame))
                 e.animation->keys.erase(e.animation->keys.begin() + static_cast<std::ptrdiff_t>(*at));
             if (e.animation->keys.empty())
                 e.animation.reset(); // plain again
@@ -117,6 +137,7 @@ QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, 
 TimelineKeys::TimelineKeys(doc::Document* document, Timeline* timeline, QStatusBar* status, QObject* parent)
     : QObject(parent), m_document(document), m_timeline(timeline), m_status(status)
 {
+    connect(m_timeline, &Timeline::animationKeyMoved, this, &TimelineKeys::moveKeys);
     connect(m_timeline, &Timeline::animationKeysDeleteRequested, this, [this](const QVector<TimelineKeyRef>& keys) {
         push([&] {
             return removeKeysCommand(m_document, itemsOf(keys),
@@ -147,15 +168,35 @@ TimelineKeys::TimelineKeys(doc::Document* document, Timeline* timeline, QStatusB
     });
 }
 
-std::vector<std::pair<ItemRef, int>> TimelineKeys::itemsOf(const QVector<TimelineKeyRef>& keys) const
+KeySelection TimelineKeys::itemsOf(const QVector<TimelineKeyRef>& keys) const
 {
-    Selection out;
+    KeySelection out;
     for (const TimelineKeyRef& k : keys)
         for (const TimelineLane& lane : m_timeline->lanes())
             if (lane.id == k.lane && lane.kind != TimelineLane::Kind::Camera)
-                if (const auto item = itemOfLane(lane))
-                    out.emplace_back(*item, k.frame);
+                if (const auto item = itemOfLane(lane)) {
+                    const doc::FieldInfo* field = k.field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, k.field);
+                    if (k.field.isEmpty() || field)
+                        out.push_back({*item, k.frame, field});
+                }
     return out;
+}
+
+void TimelineKeys::moveKeys(const TimelineLane& lane, const QString& field, int from, int to)
+{
+    const auto item = itemOfLane(lane);
+    if (!item)
+        return;
+    const doc::FieldInfo* only = field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, field);
+    if (!field.isEmpty() && !only)
+        return;
+    const QString what = only ? QStringLiteral("%1 %2").arg(lane.label, QString::fromUtf8(only->label)) : lane.label;
+    push([&] {
+        return moveKeysCommand(m_document, item->kind, item->id, from, to, tr("Move %1 Keys to Frame %2").arg(what).arg(to),
+                               only);
+    });
+    // A refused move leaves the document as it was: the diamond goes back where it has it.
+    m_timeline->setLanes(lanesOf(m_document->scene()));
 }
 
 void TimelineKeys::push(const std::function<QUndoCommand*()>& make)

@@ -37,19 +37,28 @@ struct CopiedKeys
     bool empty() const { return keys.empty(); }
 };
 
-/// The keys of `selection` (items and frames) in `scene`.
-CopiedKeys copyKeys(const doc::Scene& scene, const std::vector<std::pair<ItemRef, int>>& selection);
-/// One undo step removing every animated field's key at the selected frames of the selected items
-/// (a field left without keys becomes plain); nullptr when there is none.
-QUndoCommand* removeKeysCommand(doc::Document* document, const std::vector<std::pair<ItemRef, int>>& selection,
-                                const QString& text);
+/// A selected key of an item: at `frame`, of `field`, or of every animated field when nullptr.
+struct SelectedKey
+{
+    ItemRef item;
+    int frame = 0;
+    const doc::FieldInfo* field = nullptr;
+};
+using KeySelection = std::vector<SelectedKey>;
+
+/// The keys of `selection` in `scene`.
+CopiedKeys copyKeys(const doc::Scene& scene, const KeySelection& selection);
+/// One undo step removing the selected keys (a field left without keys becomes plain); nullptr
+/// when there is none.
+QUndoCommand* removeKeysCommand(doc::Document* document, const KeySelection& selection, const QString& text);
 /// One undo step pasting `keys` with the earliest at `frame` (a key already at a frame is
 /// replaced), onto their own items, or all onto `target` when given (the fields it has); nullptr
 /// when nothing applies. DocumentError when the document refuses the result.
 QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, int frame,
                                const std::optional<ItemRef>& target, const QString& text);
 
-/// Connects the timeline's key selection gestures to the document: Delete removes the selected
+/// Connects the timeline's key gestures to the document: a dragged diamond moves its keys (a lane
+/// row's: every field's at that frame; a field row's: that field's), Delete removes the selected
 /// keys, Ctrl+C copies them, Ctrl+V pastes them at the playhead (onto the selected lane's item when
 /// the keys came from one item of its kind, else onto their own items), each one undo step.
 class TimelineKeys : public QObject
@@ -61,7 +70,8 @@ public:
     const CopiedKeys& clipboard() const { return m_clipboard; }
 
 private:
-    std::vector<std::pair<ItemRef, int>> itemsOf(const QVector<TimelineKeyRef>& keys) const;
+    KeySelection itemsOf(const QVector<TimelineKeyRef>& keys) const;
+    void moveKeys(const TimelineLane& lane, const QString& field, int from, int to);
     /// Pushes what `make` returns; a refusal (DocumentError) is said in the status bar.
     void push(const std::function<QUndoCommand*()>& make);
 

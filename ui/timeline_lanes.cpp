@@ -7,6 +7,7 @@
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_field_command.h"
 #include "document/fields/force_fields.h"
+#include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/source_fields.h"
 
@@ -153,11 +154,22 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
         lanes.push_back(forceLane(f, last));
     for (const doc::Source& s : scene.sources)
         lanes.push_back(sourceLane(s, scene.settings.fps));
-    // The items' animated fields' keys (issue 25), as diamonds along their lanes.
+    // The items' animated fields' keys (issue 25), as diamonds along their lanes (every field's
+    // keys merged) ...
     for (TimelineLane& lane : lanes)
         if (const auto item = itemOfLane(lane))
+        {
             for (const int frame : itemKeyFrames(scene, item->kind, item->id))
                 lane.animationKeys.push_back(frame);
+            // ... and each animated field's own, for the lane's field rows.
+            for (const doc::FieldInfo* f : animatableFields(scene, item->kind, item->id))
+                if (const sim::Animation* a = doc::fieldAnimation(scene, item->kind, item->id, *f)) {
+                    TimelineFieldRow row{QString::fromLatin1(f->key), QString::fromUtf8(f->label), {}};
+                    for (const sim::AnimationKey& k : a->keys)
+                        row.keys.push_back(whole(k.time));
+                    lane.fields.push_back(row);
+                }
+        }
     if (!scene.settings.cameraKeys.empty()) {
         TimelineLane camera;
         camera.kind = TimelineLane::Kind::Camera;

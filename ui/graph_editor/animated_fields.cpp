@@ -55,7 +55,7 @@ QUndoCommand* setAnimationCommand(doc::Document* document, doc::ItemKind kind, s
 }
 
 QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::uint32_t id, int from, int to,
-                              const QString& text)
+                              const QString& text, const doc::FieldInfo* only)
 {
     if (from == to)
         return nullptr;
@@ -64,6 +64,8 @@ QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::
     auto parent = std::make_unique<QUndoCommand>(text);
     const doc::Scene& scene = document->scene();
     for (const doc::FieldInfo* f : animatableFields(scene, kind, id)) {
+        if (only && f != only)
+            continue;
         const sim::Animation* a = doc::fieldAnimation(scene, kind, id, *f);
         const auto at = a ? a->keyAt(from) : std::nullopt;
         if (!at)
