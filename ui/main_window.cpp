@@ -216,7 +216,7 @@ void MainWindow::createDocks()
             m_document->undoStack()->push(new doc::RemoveItem(m_document, item->kind, item->id));
     });
     m_timelineMarkers = new TimelineMarkers(m_document, m_timeline, statusBar(), this);
-    new TimelineKeys(m_document, m_timeline, statusBar(), this); // move, select, delete, copy, paste keys (issue 25)
+    new TimelineKeys(m_document, m_timeline, statusBar(), this); // move, select, delete, copy, paste keys
     m_soundtrack = new Soundtrack(m_document, m_timeline, m_playback, statusBar(), this);
 
     m_graphEditor = new GraphEditor(m_document, this);

@@ -345,7 +345,8 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
                 return false;
             if (k.field.isEmpty())
                 return l.animationKeys.contains(k.frame);
-            return isLaneExpanded(l.id) && std::any_of(l.fields.begin(), l.fields.end(), [&](const TimelineFieldRow& r) {
+            return isLaneExpanded(l.id) &&
+                   std::any_of(l.fields.begin(), l.fields.end(), [&](const TimelineFieldRow& r) {
                        return r.field == k.field && r.keys.contains(k.frame);
                    });
         });
@@ -458,7 +459,8 @@ QPointF Timeline::animationKeyPoint(int lane, int key, int field) const
 {
     // The lane's own diamonds sit along its bottom edge; a field row's in its middle.
     if (field >= 0)
-        return {frameToX(m_lanes[lane].fields[field].keys[key]), fieldRowTop(lane, field) + kLaneHeight / 2.0};
+        return {frameToX(m_lanes[lane].fields[field].keys[key]),
+                fieldRowTop(lane, field) + kLaneHeight / 2.0};
     return {frameToX(m_lanes[lane].animationKeys[key]), laneTop(lane) + kLaneHeight - 6.0};
 }
 
@@ -668,9 +670,9 @@ void Timeline::mousePressEvent(QMouseEvent* event)
     }
     if (hit.part == DragPart::AnimationKey) {
         const TimelineLane& l = m_lanes[hit.lane];
-        const TimelineKeyRef key = hit.field >= 0
-                                       ? TimelineKeyRef{l.id, l.fields[hit.field].keys[hit.key], l.fields[hit.field].field}
-                                       : TimelineKeyRef{l.id, l.animationKeys[hit.key]};
+        const TimelineKeyRef key = hit.field >= 0 ? TimelineKeyRef{l.id, l.fields[hit.field].keys[hit.key],
+                                                                   l.fields[hit.field].field}
+                                                  : TimelineKeyRef{l.id, l.animationKeys[hit.key]};
         if (event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) {
             if (!m_selectedKeys.removeOne(key))
                 m_selectedKeys.push_back(key);
@@ -896,6 +898,11 @@ void Timeline::keyPressEvent(QKeyEvent* event)
         if (m_selectedMarker)
             startRenamingMarker(*m_selectedMarker);
         break;
+    case Qt::Key_U:
+        // After Effects' U: the selected lane's animated fields shown, or hidden again.
+        if (m_selected)
+            setLaneExpanded(*m_selected, !isLaneExpanded(*m_selected));
+        break;
     default:
         QWidget::keyPressEvent(event);
         return;
@@ -1080,7 +1087,8 @@ void Timeline::paintFieldRows(QPainter& p, int lane)
         p.save();
         p.setClipRect(QRect(kHeaderWidth, row.top(), width() - kHeaderWidth, kLaneHeight));
         for (int k = 0; k < l.fields[f].keys.size(); ++k)
-            paintKeyDiamond(p, animationKeyPoint(lane, k, f), isSelected({l.id, l.fields[f].keys[k], l.fields[f].field}));
+            paintKeyDiamond(p, animationKeyPoint(lane, k, f),
+                            isSelected({l.id, l.fields[f].keys[k], l.fields[f].field}));
         p.restore();
     }
 }
@@ -1178,9 +1186,11 @@ void Timeline::paintLanes(QPainter& p)
             // The disclosure triangle: pointing right when collapsed, down when expanded.
             QPolygonF t;
             if (isLaneExpanded(l.id))
-                t << QPointF(r.left(), r.top() + 2) << QPointF(r.right(), r.top() + 2) << QPointF(r.center().x(), r.bottom() - 1);
+                t << QPointF(r.left(), r.top() + 2) << QPointF(r.right(), r.top() + 2)
+                  << QPointF(r.center().x(), r.bottom() - 1);
             else
-                t << QPointF(r.left() + 2, r.top()) << QPointF(r.right() - 1, r.center().y()) << QPointF(r.left() + 2, r.bottom());
+                t << QPointF(r.left() + 2, r.top()) << QPointF(r.right() - 1, r.center().y())
+                  << QPointF(r.left() + 2, r.bottom());
             p.setPen(Qt::NoPen);
             p.setBrush(selected ? pal.highlightedText() : pal.text());
             p.drawPolygon(t);

@@ -154,8 +154,9 @@ public:
     /// The centre of animation key diamond `key` of lane `lane`'s own row (field -1) or of its
     /// field row `field` (tests, the painter).
     QPointF animationKeyPoint(int lane, int key, int field = -1) const;
-    /// Whether the item's lane shows a row per animated field (the disclosure triangle, the
-    /// context menu's Show/Hide Animated Fields); remembered for items whose lanes come and go.
+    /// Whether the item's lane shows a row per animated field (the disclosure triangle, U on the
+    /// selected lane as in After Effects, the context menu's Show/Hide Animated Fields);
+    /// remembered for items whose lanes come and go.
     void setLaneExpanded(std::uint32_t id, bool expanded);
     bool isLaneExpanded(std::uint32_t id) const { return m_expanded.contains(id); }
     /// The disclosure triangle in lane `lane`'s header (empty when it has no animated field).

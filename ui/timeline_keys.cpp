@@ -175,7 +175,8 @@ KeySelection TimelineKeys::itemsOf(const QVector<TimelineKeyRef>& keys) const
         for (const TimelineLane& lane : m_timeline->lanes())
             if (lane.id == k.lane && lane.kind != TimelineLane::Kind::Camera)
                 if (const auto item = itemOfLane(lane)) {
-                    const doc::FieldInfo* field = k.field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, k.field);
+                    const doc::FieldInfo* field =
+                        k.field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, k.field);
                     if (k.field.isEmpty() || field)
                         out.push_back({*item, k.frame, field});
                 }
@@ -190,10 +191,11 @@ void TimelineKeys::moveKeys(const TimelineLane& lane, const QString& field, int 
     const doc::FieldInfo* only = field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, field);
     if (!field.isEmpty() && !only)
         return;
-    const QString what = only ? QStringLiteral("%1 %2").arg(lane.label, QString::fromUtf8(only->label)) : lane.label;
+    const QString what =
+        only ? QStringLiteral("%1 %2").arg(lane.label, QString::fromUtf8(only->label)) : lane.label;
     push([&] {
-        return moveKeysCommand(m_document, item->kind, item->id, from, to, tr("Move %1 Keys to Frame %2").arg(what).arg(to),
-                               only);
+        return moveKeysCommand(m_document, item->kind, item->id, from, to,
+                               tr("Move %1 Keys to Frame %2").arg(what).arg(to), only);
     });
     // A refused move leaves the document as it was: the diamond goes back where it has it.
     m_timeline->setLanes(lanesOf(m_document->scene()));

@@ -1,7 +1,5 @@
 #include "timeline_lanes.h"
 
-#include "graph_editor/animated_fields.h"
-
 #include "document/commands/camera_key_commands.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
@@ -10,6 +8,7 @@
 #include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/source_fields.h"
+#include "graph_editor/animated_fields.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -157,8 +156,7 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
     // The items' animated fields' keys (issue 25), as diamonds along their lanes (every field's
     // keys merged) ...
     for (TimelineLane& lane : lanes)
-        if (const auto item = itemOfLane(lane))
-        {
+        if (const auto item = itemOfLane(lane)) {
             for (const int frame : itemKeyFrames(scene, item->kind, item->id))
                 lane.animationKeys.push_back(frame);
             // ... and each animated field's own, for the lane's field rows.

@@ -4,7 +4,7 @@
 // key (snapping to frames and to a marker), a box in the strength row selects only its keys and
 // Delete removes only them, a key copied in a field row pastes into that field only; each is one
 // undo step, and collapsing is not an edit. Many expanded lanes scroll. The saved file, not the
-// widget, must hold each.
+// widget, must hold each. U on the selected lane and the lane's context menu expand and collapse too.
 #include "document/document.h"
 #include "main_window.h"
 #include "timeline.h"
@@ -13,9 +13,11 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QScrollBar>
 #include <QSpinBox>
+#include <QTimer>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <QtTest>
@@ -45,9 +47,11 @@ QByteArray manyForces()
     QJsonArray forces;
     for (int i = 0; i < 12; ++i) {
         const auto keys = [&](double a, double b) {
-            return QJsonObject{{QStringLiteral("keys"),
-                                QJsonArray{QJsonObject{{QStringLiteral("frame"), 10 + i * 5}, {QStringLiteral("value"), a}},
-                                           QJsonObject{{QStringLiteral("frame"), 80 + i * 5}, {QStringLiteral("value"), b}}}}};
+            return QJsonObject{
+                {QStringLiteral("keys"),
+                 QJsonArray{
+                     QJsonObject{{QStringLiteral("frame"), 10 + i * 5}, {QStringLiteral("value"), a}},
+                     QJsonObject{{QStringLiteral("frame"), 80 + i * 5}, {QStringLiteral("value"), b}}}}};
         };
         forces.push_back(QJsonObject{{QStringLiteral("id"), 10 + i},
                                      {QStringLiteral("name"), QStringLiteral("wind %1").arg(i + 1)},
@@ -59,7 +63,8 @@ QByteArray manyForces()
     const QJsonObject scene{
         {QStringLiteral("format"), QStringLiteral("keyswarm")},
         {QStringLiteral("version"), 3},
-        {QStringLiteral("settings"), QJsonObject{{QStringLiteral("fps"), 30}, {QStringLiteral("substeps"), 2},
+        {QStringLiteral("settings"), QJsonObject{{QStringLiteral("fps"), 30},
+                                                 {QStringLiteral("substeps"), 2},
                                                  {QStringLiteral("durationFrames"), 240}}},
         {QStringLiteral("forces"), forces}};
     return QJsonDocument(scene).toJson();
@@ -70,8 +75,8 @@ void drag(QWidget* w, QPoint from, QPoint to, Qt::KeyboardModifiers modifiers = 
     QTest::mousePress(w, Qt::LeftButton, modifiers, from);
     for (int i = 1; i <= 6; ++i) {
         const QPoint at = from + (to - from) * i / 6;
-        QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(w->mapToGlobal(at)), Qt::NoButton, Qt::LeftButton,
-                         modifiers);
+        QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(w->mapToGlobal(at)), Qt::NoButton,
+                         Qt::LeftButton, modifiers);
         QApplication::sendEvent(w, &move);
     }
     QTest::mouseRelease(w, Qt::LeftButton, modifiers, to);
@@ -167,10 +172,12 @@ void TestTimelineFieldRows::expandDragDeleteCopyPasteCollapse()
 
     // Shift+drag a box in the strength row around its keys at 20 and 60: only those two are
     // selected; Delete removes them, not the frequency's. One step.
-    const QPointF s20 = m_timeline->animationKeyPoint(wind, 1, 0), s60 = m_timeline->animationKeyPoint(wind, 2, 0);
+    const QPointF s20 = m_timeline->animationKeyPoint(wind, 1, 0),
+                  s60 = m_timeline->animationKeyPoint(wind, 2, 0);
     drag(m_timeline, (s20 + QPointF(-10, -7)).toPoint(), (s60 + QPointF(10, 7)).toPoint(), Qt::ShiftModifier);
     QCOMPARE(m_timeline->selectedAnimationKeys(),
-             (QVector<ui::TimelineKeyRef>{{3, 20, QStringLiteral("strength")}, {3, 60, QStringLiteral("strength")}}));
+             (QVector<ui::TimelineKeyRef>{{3, 20, QStringLiteral("strength")},
+                                          {3, 60, QStringLiteral("strength")}}));
     QCOMPARE(undo->count(), start + 2);
     m_timeline->setFocus();
     QTest::keyClick(m_timeline, Qt::Key_Delete);
@@ -181,7 +188,8 @@ void TestTimelineFieldRows::expandDragDeleteCopyPasteCollapse()
     // Click the frequency's key at 30, Ctrl+C, Ctrl+V at 100: the frequency gets a key at 100,
     // the strength none. One step.
     QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->animationKeyPoint(wind, 0, 1).toPoint());
-    QCOMPARE(m_timeline->selectedAnimationKeys(), (QVector<ui::TimelineKeyRef>{{3, 30, QStringLiteral("frequency")}}));
+    QCOMPARE(m_timeline->selectedAnimationKeys(),
+             (QVector<ui::TimelineKeyRef>{{3, 30, QStringLiteral("frequency")}}));
     m_timeline->setFocus();
     QTest::keyClick(m_timeline, Qt::Key_C, Qt::ControlModifier);
     goTo(100);
@@ -189,8 +197,11 @@ void TestTimelineFieldRows::expandDragDeleteCopyPasteCollapse()
     QTest::keyClick(m_timeline, Qt::Key_V, Qt::ControlModifier);
     QCOMPARE(undo->count(), start + 4);
     QCOMPARE(frequency(), (QVector<double>{30, 50, 100}));
-    QCOMPARE(force(0)[QStringLiteral("frequency")].toObject()[QStringLiteral("keys")].toArray()[2].toObject()
-                 [QStringLiteral("value")].toDouble(),
+    QCOMPARE(force(0)[QStringLiteral("frequency")]
+                 .toObject()[QStringLiteral("keys")]
+                 .toArray()[2]
+                 .toObject()[QStringLiteral("value")]
+                 .toDouble(),
              1.0); // the value the key at 30 held
     QCOMPARE(strength(), (QVector<double>{0}));
     QVERIFY(!force(1)[QStringLiteral("frequency")].isObject()); // the other force untouched
@@ -202,6 +213,35 @@ void TestTimelineFieldRows::expandDragDeleteCopyPasteCollapse()
     QCOMPARE(m_timeline->fieldRowTop(wind, 0), -1);
     QCOMPARE(m_timeline->laneTop(gust), m_timeline->laneTop(wind) + h);
     QCOMPARE(m_timeline->lanes()[wind].animationKeys, (QVector<int>{0, 30, 50, 100}));
+    QCOMPARE(undo->count(), start + 4);
+    QCOMPARE(saved(), before);
+
+    // U on the selected lane (After Effects' key) shows its fields and hides them again; so does
+    // the lane's context menu. None is an edit.
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {},
+                      QPoint(m_timeline->frameToX(150), m_timeline->laneTop(wind) + 6));
+    QCOMPARE(m_timeline->selectedLane(), std::optional<std::uint32_t>(3));
+    QTest::keyClick(m_timeline, Qt::Key_U);
+    QVERIFY(m_timeline->isLaneExpanded(3));
+    QTest::keyClick(m_timeline, Qt::Key_U);
+    QVERIFY(!m_timeline->isLaneExpanded(3));
+    for (const QString& entry :
+         {QStringLiteral("Show Animated Fields"), QStringLiteral("Hide Animated Fields")}) {
+        const bool expanded = !m_timeline->isLaneExpanded(3);
+        QTimer::singleShot(0, this, [entry] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            QVERIFY(menu);
+            const QList<QAction*> actions = menu->actions();
+            const auto it =
+                std::find_if(actions.begin(), actions.end(), [&](QAction* a) { return a->text() == entry; });
+            QVERIFY2(it != actions.end(), qPrintable(entry));
+            QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(*it).center());
+        });
+        const QPoint at(int(m_timeline->frameToX(150)), m_timeline->laneTop(wind) + 6);
+        QContextMenuEvent menuEvent(QContextMenuEvent::Mouse, at, m_timeline->mapToGlobal(at));
+        QApplication::sendEvent(m_timeline, &menuEvent);
+        QCOMPARE(m_timeline->isLaneExpanded(3), expanded);
+    }
     QCOMPARE(undo->count(), start + 4);
     QCOMPARE(saved(), before);
 
@@ -224,20 +264,23 @@ void TestTimelineFieldRows::manyRowsScroll()
     QCOMPARE(m_timeline->lanes().size(), 12);
     // Expand every lane by its triangle, wheeling the lanes up when the next one is out of view.
     for (int i = 0; i < 12; ++i) {
-        for (int turns = 0; turns < 40 && m_timeline->disclosureRect(i).bottom() >= m_timeline->height(); ++turns) {
+        for (int turns = 0; turns < 40 && m_timeline->disclosureRect(i).bottom() >= m_timeline->height();
+             ++turns) {
             const QPoint at(m_timeline->width() / 2, m_timeline->height() - 10);
-            QWheelEvent wheel(QPointF(at), QPointF(m_timeline->mapToGlobal(at)), QPoint(), QPoint(0, -120), Qt::NoButton,
-                              {}, Qt::NoScrollPhase, false);
+            QWheelEvent wheel(QPointF(at), QPointF(m_timeline->mapToGlobal(at)), QPoint(), QPoint(0, -120),
+                              Qt::NoButton, {}, Qt::NoScrollPhase, false);
             QApplication::sendEvent(m_timeline, &wheel);
         }
-        QVERIFY2(m_timeline->disclosureRect(i).top() >= m_timeline->rulerHeight(), qPrintable(QString::number(i)));
+        QVERIFY2(m_timeline->disclosureRect(i).top() >= m_timeline->rulerHeight(),
+                 qPrintable(QString::number(i)));
         QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->disclosureRect(i).center());
         QVERIFY(m_timeline->isLaneExpanded(10 + i));
     }
     // 1 header + 12 lanes x 3 rows do not fit: the lanes scroll, down to the last field row.
     QScrollBar* scroll = m_timeline->verticalScrollBar();
     QVERIFY(scroll->isVisible());
-    QCOMPARE(scroll->maximum(), 37 * m_timeline->laneHeight() - (m_timeline->height() - m_timeline->rulerHeight()));
+    QCOMPARE(scroll->maximum(),
+             37 * m_timeline->laneHeight() - (m_timeline->height() - m_timeline->rulerHeight()));
     scroll->setValue(scroll->maximum());
     QCOMPARE(m_timeline->fieldRowTop(11, 1) + m_timeline->laneHeight(), m_timeline->height());
 
