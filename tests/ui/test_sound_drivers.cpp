@@ -105,8 +105,8 @@ private:
     /// 0.05 s, release 0.3 s.
     void driveThroughTheDialog();
     QByteArray savedBytes();
-    /// The wind force's lane's key diamonds on the timeline.
-    QVector<int> laneKeys();
+    /// The wind force's lane on the timeline.
+    ui::TimelineLane lane();
     QJsonValue savedStrength() { return saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")]; }
 };
 
@@ -192,11 +192,11 @@ void TestSoundDrivers::driveThroughTheDialog()
     QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
 }
 
-QVector<int> TestSoundDrivers::laneKeys()
+ui::TimelineLane TestSoundDrivers::lane()
 {
     for (const ui::TimelineLane& l : m_timeline->lanes())
         if (l.kind == ui::TimelineLane::Kind::Force && l.id == 2)
-            return l.animationKeys;
+            return l;
     [] { QFAIL("no lane for the force"); }();
     return {};
 }
@@ -270,7 +270,8 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
     const QJsonObject drivenDoc = saved();
     QByteArray driven = savedBytes();
     // A driver has no keys to drag: no diamond on the timeline, no curve in the graph editor.
-    QVERIFY(laneKeys().isEmpty());
+    QVERIFY(lane().animationKeys.isEmpty());
+    QVERIFY(lane().fields.isEmpty());
     QTRY_VERIFY(m_window->graphEditor()->view()->channels().isEmpty());
     QUndoStack* undo = m_window->document()->undoStack();
     const int steps = undo->count();
@@ -294,7 +295,8 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
     }
     QVERIFY(!savedStrength().toObject().contains(QStringLiteral("audio")));
     // Ordinary keys now: on the timeline and in the graph editor like any others.
-    QCOMPARE(laneKeys().size(), keys.size());
+    QCOMPARE(lane().animationKeys.size(), keys.size());
+    QCOMPARE(lane().fields.size(), 1);
     QTRY_COMPARE(m_window->graphEditor()->view()->channels().size(), 1);
     QCOMPARE(m_window->graphEditor()->view()->channels().front().animation.keys.size(), expected.keys.size());
     QVERIFY(strengthKey()->state() != ui::KeyState::Driven);
