@@ -127,15 +127,18 @@ AudioBuffer decodeAudio(const QString& path, const DecodeLimits& limits, const s
     AudioBuffer buffer;
     buffer.sampleRate = info.sampleRate;
     buffer.channels = info.channels;
-    buffer.samples.resize(static_cast<std::size_t>(info.frames * info.channels));
+    // Reserved, not filled: filling a long song's buffer is itself long (seconds for an hour), so
+    // each block is made and read in turn, the cancel flag read between them.
+    buffer.samples.reserve(static_cast<std::size_t>(info.frames * info.channels));
     // Scaled so that integer encodings come out in [-1, 1] and floats keep their values.
     sf_command(handle.get(), SFC_SET_NORM_FLOAT, nullptr, SF_TRUE);
     sf_count_t read = 0;
     while (read < info.frames) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             fail(path, QStringLiteral("decoding was cancelled"));
-        const sf_count_t n = sf_readf_float(handle.get(), buffer.samples.data() + read * info.channels,
-                                            std::min<sf_count_t>(kDecodeBlockFrames, info.frames - read));
+        const sf_count_t want = std::min<sf_count_t>(kDecodeBlockFrames, info.frames - read);
+        buffer.samples.resize(static_cast<std::size_t>((read + want) * info.channels));
+        const sf_count_t n = sf_readf_float(handle.get(), buffer.samples.data() + read * info.channels, want);
         if (n <= 0)
             break; // cut short: the samples it has
         read += n;
