@@ -11,7 +11,6 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 namespace ks::ui {
@@ -21,17 +20,24 @@ namespace {
 QString signalWords(audio::AudioSignal s)
 {
     switch (s) {
-    case audio::AudioSignal::Envelope: return QObject::tr("Envelope (loudness)");
-    case audio::AudioSignal::Low: return QObject::tr("Low band (bass)");
-    case audio::AudioSignal::Mid: return QObject::tr("Mid band");
-    case audio::AudioSignal::High: return QObject::tr("High band (treble)");
-    case audio::AudioSignal::Onsets: return QObject::tr("Onsets (hits)");
-    case audio::AudioSignal::Beats: return QObject::tr("Beats");
+    case audio::AudioSignal::Envelope:
+        return QObject::tr("Envelope (loudness)");
+    case audio::AudioSignal::Low:
+        return QObject::tr("Low band (bass)");
+    case audio::AudioSignal::Mid:
+        return QObject::tr("Mid band");
+    case audio::AudioSignal::High:
+        return QObject::tr("High band (treble)");
+    case audio::AudioSignal::Onsets:
+        return QObject::tr("Onsets (hits)");
+    case audio::AudioSignal::Beats:
+        return QObject::tr("Beats");
     }
     return {};
 }
 
-QDoubleSpinBox* box(const QString& name, double lo, double hi, int decimals, const QString& suffix, QWidget* parent)
+QDoubleSpinBox* box(const QString& name, double lo, double hi, int decimals, const QString& suffix,
+                    QWidget* parent)
 {
     auto* b = new QDoubleSpinBox(parent);
     b->setObjectName(name);
@@ -123,7 +129,12 @@ QString driverWords(const sim::AudioDriver& d)
 {
     const auto s = audio::audioSignalFromName(d.signal);
     const QString signal = s ? signalWords(*s).toLower() : QString::fromStdString(d.signal);
-    return QObject::tr("%1 (%2 to %3, attack %4 s, release %5 s)").arg(signal).arg(d.min).arg(d.max).arg(d.attack).arg(d.release);
+    return QObject::tr("%1 (%2 to %3, attack %4 s, release %5 s)")
+        .arg(signal)
+        .arg(d.min)
+        .arg(d.max)
+        .arg(d.attack)
+        .arg(d.release);
 }
 
 } // namespace ks::ui

@@ -23,8 +23,8 @@ class SoundDriverDialog : public QDialog
 {
     Q_OBJECT
 public:
-    SoundDriverDialog(const doc::FieldInfo& field, const doc::Settings& settings, const sim::AudioDriver& initial,
-                      QWidget* parent);
+    SoundDriverDialog(const doc::FieldInfo& field, const doc::Settings& settings,
+                      const sim::AudioDriver& initial, QWidget* parent);
 
     /// The driver as the dialog shows it.
     sim::AudioDriver driver() const;

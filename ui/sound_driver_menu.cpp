@@ -1,11 +1,10 @@
 #include "sound_driver_menu.h"
 
-#include "sound_driver_dialog.h"
-
 #include "document/commands/audio_driver_commands.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/fields/item_fields.h"
+#include "sound_driver_dialog.h"
 
 #include <QMenu>
 #include <QUndoStack>
@@ -15,10 +14,9 @@ namespace ks::ui {
 
 SoundDriverMenu::SoundDriverMenu(doc::Document* document, QWidget* parent)
     : QObject(parent), m_document(document), m_parent(parent)
-{
-}
+{}
 
-template<class Make> void SoundDriverMenu::push(Make make)
+template <class Make> void SoundDriverMenu::push(Make make)
 {
     try {
         m_document->undoStack()->push(make());
@@ -40,20 +38,24 @@ void SoundDriverMenu::popup(doc::ItemKind kind, std::uint32_t id, const doc::Fie
         drive->setObjectName(QStringLiteral("actionDriveWithSound"));
         const bool sound = !m_document->scene().settings.audioFile.isEmpty();
         drive->setEnabled(sound);
-        drive->setToolTip(sound ? tr("Make %1 follow the soundtrack: a band, the loudness, onsets or beats")
-                                      .arg(QString::fromUtf8(field.label))
-                                : tr("Import a soundtrack first (File > Import Audio): a field follows the sound"));
-        connect(drive, &QAction::triggered, this, [this, kind, id, f, value] { openDialog(kind, id, *f, value); });
+        drive->setToolTip(
+            sound ? tr("Make %1 follow the soundtrack: a band, the loudness, onsets or beats")
+                        .arg(QString::fromUtf8(field.label))
+                  : tr("Import a soundtrack first (File > Import Audio): a field follows the sound"));
+        connect(drive, &QAction::triggered, this,
+                [this, kind, id, f, value] { openDialog(kind, id, *f, value); });
     } else {
         QAction* edit = menu->addAction(tr("Edit Driver…"));
         edit->setObjectName(QStringLiteral("actionEditDriver"));
-        connect(edit, &QAction::triggered, this, [this, kind, id, f, value] { openDialog(kind, id, *f, value); });
+        connect(edit, &QAction::triggered, this,
+                [this, kind, id, f, value] { openDialog(kind, id, *f, value); });
         QAction* bake = menu->addAction(tr("Bake to Keys"));
         bake->setObjectName(QStringLiteral("actionBakeDriver"));
         bake->setToolTip(tr("Replace the driver by ordinary keys, one per frame where the sound changes, "
                             "then editable in the graph editor"));
-        connect(bake, &QAction::triggered, this,
-                [this, kind, id, f] { push([&] { return doc::bakeDriverToKeys(m_document, kind, id, *f); }); });
+        connect(bake, &QAction::triggered, this, [this, kind, id, f] {
+            push([&] { return doc::bakeDriverToKeys(m_document, kind, id, *f); });
+        });
         QAction* remove = menu->addAction(tr("Remove Driver"));
         remove->setObjectName(QStringLiteral("actionRemoveDriver"));
         remove->setToolTip(tr("A plain value again: the driver's Min"));
@@ -63,17 +65,20 @@ void SoundDriverMenu::popup(doc::ItemKind kind, std::uint32_t id, const doc::Fie
     menu->popup(globalPos);
 }
 
-void SoundDriverMenu::openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value)
+void SoundDriverMenu::openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field,
+                                 double value)
 {
     const doc::Scene& scene = m_document->scene();
     const sim::AudioDriver* now = doc::fieldDriver(scene, kind, id, field);
-    auto* dialog = new SoundDriverDialog(field, scene.settings, now ? *now : firstDriver(field, value), m_parent);
+    auto* dialog =
+        new SoundDriverDialog(field, scene.settings, now ? *now : firstDriver(field, value), m_parent);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setWindowModality(Qt::WindowModal);
     const doc::FieldInfo* f = &field;
     connect(dialog, &QDialog::accepted, this, [this, dialog, kind, id, f] {
         const sim::AudioDriver d = dialog->driver();
-        if (const sim::AudioDriver* before = doc::fieldDriver(m_document->scene(), kind, id, *f); before && *before == d)
+        if (const sim::AudioDriver* before = doc::fieldDriver(m_document->scene(), kind, id, *f);
+            before && *before == d)
             return; // OK on an unchanged driver: no step
         push([&] { return doc::driveWithSound(m_document, kind, id, *f, d); });
     });

@@ -29,7 +29,8 @@ public:
 
     /// Pops the field's menu up at `globalPos` (not blocking); `value` is the field's value now, a
     /// new driver's first Min.
-    void popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value, const QPoint& globalPos);
+    void popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value,
+               const QPoint& globalPos);
 
 signals:
     /// An action the document refused (the soundtrack cannot be decoded...), in words.
@@ -37,7 +38,7 @@ signals:
 
 private:
     void openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value);
-    template<class Make> void push(Make make);
+    template <class Make> void push(Make make);
 
     doc::Document* m_document;
     QWidget* m_parent;

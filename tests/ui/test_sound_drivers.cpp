@@ -29,7 +29,6 @@
 #include <QJsonArray>
 #include <QMenu>
 #include <QPushButton>
-
 #include <cmath>
 #include <numbers>
 
@@ -54,8 +53,8 @@ std::vector<float> hum()
 QByteArray scene(const QByteArray& audio)
 {
     return QByteArray(R"({"format": "keyswarm", "version": 2,
-        "settings": {"durationFrames": 75, "fps": 30, "substeps": 2, "seed": 3)")
-           + (audio.isEmpty() ? QByteArray() : ", \"audio\": " + audio) + R"(},
+        "settings": {"durationFrames": 75, "fps": 30, "substeps": 2, "seed": 3)") +
+           (audio.isEmpty() ? QByteArray() : ", \"audio\": " + audio) + R"(},
         "sources": [{"id": 1, "name": "ball", "shape": "ball", "radius": 1, "count": 500}],
         "forces": [{"id": 2, "kind": "turbulence", "name": "wind", "frequency": 1.5, "strength": 0.5}]})";
 }
@@ -107,7 +106,10 @@ private:
     QByteArray savedBytes();
     /// The wind force's lane on the timeline.
     ui::TimelineLane lane();
-    QJsonValue savedStrength() { return saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")]; }
+    QJsonValue savedStrength()
+    {
+        return saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")];
+    }
 };
 
 void TestSoundDrivers::initTestCase()
@@ -156,7 +158,8 @@ ui::SoundDriverDialog* TestSoundDrivers::dialog()
 {
     ui::SoundDriverDialog* d = nullptr;
     [&] {
-        QTRY_VERIFY((d = m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog"))) && d->isVisible());
+        QTRY_VERIFY((d = m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog"))) &&
+                    d->isVisible());
     }();
     return d;
 }
@@ -227,7 +230,8 @@ void TestSoundDrivers::driveTheStrengthWithTheLowBand()
 
     // The field says it is driven, by which signal, and cannot be typed into.
     QCOMPARE(strengthKey()->state(), ui::KeyState::Driven);
-    QVERIFY2(strengthKey()->toolTip().contains(QStringLiteral("low band")), qPrintable(strengthKey()->toolTip()));
+    QVERIFY2(strengthKey()->toolTip().contains(QStringLiteral("low band")),
+             qPrintable(strengthKey()->toolTip()));
     auto* editor = m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"));
     QVERIFY(editor);
     QVERIFY(!editor->isEnabled());
@@ -281,10 +285,11 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
 
     // The keys are the ones the engine's own bake gives for this soundtrack on this scene's frames.
     const doc::Scene s = doc::SceneReader::read(driven);
-    const audio::AudioAnalysis analysis = audio::analyseAudio(audio::decodeAudio(m_tmp.filePath(QStringLiteral("hum.wav"))),
-                                                              doc::soundtrackAnalysisSettings(s.settings));
-    const sim::Animation expected = sim::bakeAudioDriver({"low", 0.25, 3.0, 0.05, 0.3},
-                                                         analysis.signal(audio::AudioSignal::Low), analysis.fps);
+    const audio::AudioAnalysis analysis =
+        audio::analyseAudio(audio::decodeAudio(m_tmp.filePath(QStringLiteral("hum.wav"))),
+                            doc::soundtrackAnalysisSettings(s.settings));
+    const sim::Animation expected = sim::bakeAudioDriver(
+        {"low", 0.25, 3.0, 0.05, 0.3}, analysis.signal(audio::AudioSignal::Low), analysis.fps);
     const QJsonArray keys = savedStrength().toObject()[QStringLiteral("keys")].toArray();
     QVERIFY(keys.size() > 4); // the hum rises: more than its silences' segments
     QCOMPARE(keys.size(), qsizetype(expected.keys.size()));
@@ -357,8 +362,10 @@ void TestSoundDrivers::aSoundThatCannotBeDecodedRefusesTheBake()
     choose(soundMenu(), "actionBakeDriver");
     QCOMPARE(m_window->document()->undoStack()->count(), steps);
     const QString error = m_window->inspector()->lastError();
-    QVERIFY2(error.contains(QStringLiteral("junk.wav")) || error.contains(QStringLiteral("soundtrack")), qPrintable(error));
-    QVERIFY2(error.contains(QStringLiteral("Strength")) || error.contains(QStringLiteral("strength")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("junk.wav")) || error.contains(QStringLiteral("soundtrack")),
+             qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("Strength")) || error.contains(QStringLiteral("strength")),
+             qPrintable(error));
     QCOMPARE(savedBytes(), before);
 }
 

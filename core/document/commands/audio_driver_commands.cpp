@@ -16,7 +16,8 @@ QString label(const FieldInfo& field)
 
 } // namespace
 
-const sim::AudioDriver* fieldDriver(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field)
+const sim::AudioDriver* fieldDriver(const Scene& scene, ItemKind kind, std::uint32_t id,
+                                    const FieldInfo& field)
 {
     const sim::Animation* a = fieldAnimation(scene, kind, id, field);
     return a && a->audio ? &*a->audio : nullptr;
@@ -42,13 +43,15 @@ SetFieldAnimation* driveWithSound(Document* document, ItemKind kind, std::uint32
 SetFieldAnimation* removeDriver(Document* document, ItemKind kind, std::uint32_t id, const FieldInfo& field)
 {
     if (!fieldDriver(document->scene(), kind, id, field))
-        throw DocumentError(pathOf(itemPath(document->scene(), kind, id), field), QStringLiteral("is not driven by the sound"));
+        throw DocumentError(pathOf(itemPath(document->scene(), kind, id), field),
+                            QStringLiteral("is not driven by the sound"));
     auto* c = new SetFieldAnimation(document, kind, id, field, std::nullopt);
     c->setText(QObject::tr("Remove the Sound Driver of %1").arg(label(field)));
     return c;
 }
 
-SetFieldAnimation* bakeDriverToKeys(Document* document, ItemKind kind, std::uint32_t id, const FieldInfo& field)
+SetFieldAnimation* bakeDriverToKeys(Document* document, ItemKind kind, std::uint32_t id,
+                                    const FieldInfo& field)
 {
     const Scene& scene = document->scene();
     const QString path = pathOf(itemPath(scene, kind, id), field);

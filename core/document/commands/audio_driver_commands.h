@@ -20,9 +20,11 @@ namespace ks::doc {
 SetFieldAnimation* driveWithSound(Document* document, ItemKind kind, std::uint32_t id, const FieldInfo& field,
                                   const sim::AudioDriver& driver);
 SetFieldAnimation* removeDriver(Document* document, ItemKind kind, std::uint32_t id, const FieldInfo& field);
-SetFieldAnimation* bakeDriverToKeys(Document* document, ItemKind kind, std::uint32_t id, const FieldInfo& field);
+SetFieldAnimation* bakeDriverToKeys(Document* document, ItemKind kind, std::uint32_t id,
+                                    const FieldInfo& field);
 
 /// The driver the field follows, nullptr when it is not driven.
-const sim::AudioDriver* fieldDriver(const Scene& scene, ItemKind kind, std::uint32_t id, const FieldInfo& field);
+const sim::AudioDriver* fieldDriver(const Scene& scene, ItemKind kind, std::uint32_t id,
+                                    const FieldInfo& field);
 
 } // namespace ks::doc
