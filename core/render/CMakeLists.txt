@@ -16,6 +16,7 @@ target_sources(keyswarm_core PRIVATE
     light_attenuation.h light_attenuation.cpp
     lights.h
     look_effects.h look_effects.cpp
+    look_renderer.h look_renderer.cpp
     motion_blur.h motion_blur.cpp
     particle_view.h particle_view.cpp
     ply_reader.h ply_reader.cpp

@@ -4,12 +4,10 @@
 
 #include "render/atomic_file.h"
 #include "render/csv_writer.h"
-#include "render/depth_of_field.h"
 #include "render/exr_passes.h"
 #include "render/exr_writer.h"
-#include "render/motion_blur.h"
+#include "render/look_renderer.h"
 #include "render/ply_writer.h"
-#include "render/splat_renderer.h"
 #include "render/vdb_writer.h"
 #include "render/video_encoder.h"
 #include "sim/world.h"
@@ -385,9 +383,7 @@ ExportResult ExportJob::run(const FrameSource& source)
         }
     });
 
-    SplatRenderer renderer(m_def.render);
-    MotionBlur motionBlur;
-    DepthOfField depthOfField;
+    LookRenderer renderer;
     const bool needImage = m_def.png || m_def.exr || !m_def.videoPath.isEmpty();
     const bool needParticles = m_def.ply || m_def.csv || m_def.vdb;
     const std::int64_t total = m_def.lastFrame - m_def.firstFrame + 1;
@@ -463,32 +459,17 @@ ExportResult ExportJob::run(const FrameSource& source)
         work.frame = frame;
         work.particleCount = view.count;
         if (needImage) {
-            // The look effects that work on particles (motion blur, depth of field), then the
-            // renderer draws what they made.
-            const RenderSettings look = m_def.renderAt(frame);
-            renderer.setSettings(look);
-            const Camera frameCamera = m_def.cameraAt(frame);
-            ParticleView drawn = view;
-            try {
-                drawn = motionBlur.expand(view, m_def.render.motionBlur, m_def.fps, static_cast<double>(frame),
-                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; },
-                                          m_def.render.threads > 0 ? m_def.render.threads
-                                                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-                drawn = depthOfField.apply(drawn, look.depthOfField, frameCamera, look);
-            } catch (const std::bad_alloc&) {
-                producerError = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);
-                break;
-            }
-            work.image = renderer.render(drawn, frameCamera, &producerError);
+            work.image = renderer.render(m_def, view, frame, &producerError);
             if (work.image.isNull())
                 break;
             if (m_def.exr) {
                 try {
-                    work.linear = renderer.linearFrame();
+                    work.linear = renderer.splat().linearFrame();
                     // The passes of the frame's own particles (not the motion blur's samples).
+                    const Camera frameCamera = m_def.cameraAt(frame);
                     const Camera nextCamera = m_def.cameraAtTime(static_cast<double>(frame) + 1.0);
                     work.passes = ExrPasses::compute(view, frameCamera, nextCamera, m_def.render, m_def.fps,
-                                                     renderer.accumulation());
+                                                     renderer.splat().accumulation());
                 } catch (const std::bad_alloc&) {
                     producerError = QStringLiteral("frame %1: out of memory for the EXR pixels").arg(frame);
                     break;
