@@ -119,7 +119,7 @@ std::optional<QRectF> sourceRegion(const doc::Source& src, bool* round)
 
 Canvas::Canvas(doc::Document* document, QWidget* parent)
     : QGraphicsView(parent), m_document(document), m_scene(new QGraphicsScene(this)),
-      m_gesture(document->undoStack())
+      m_gesture(document->undoStack()), m_lightGizmos(document)
 {
     setScene(m_scene);
     setRenderHint(QPainter::Antialiasing);
@@ -236,6 +236,7 @@ void Canvas::drawForeground(QPainter* painter, const QRectF& rect)
         draw(g, false);
     if (m_guidePreview)
         draw(*m_guidePreview, true);
+    m_lightGizmos.draw(*painter, pixelsToUnits(1.0));
     if (m_snapHint && m_snapper.enabled()) {
         QPen pen(tone(200, palette()), 1.5);
         pen.setCosmetic(true);
@@ -395,6 +396,13 @@ void Canvas::setDestinations(const std::vector<QPointF>& from, const std::vector
         rebuild();
 }
 
+void Canvas::setLightGizmosVisible(bool visible)
+{
+    m_lightGizmos.cancel();
+    m_lightGizmos.setVisible(visible);
+    viewport()->update();
+}
+
 void Canvas::setDestinationsVisible(bool visible)
 {
     m_showDestinations = visible;
@@ -467,7 +475,10 @@ void Canvas::resizeEvent(QResizeEvent* event)
 
 void Canvas::onChanged(const doc::ChangeEvent& event)
 {
+    if (event.kind == doc::ItemKind::Settings)
+        viewport()->update(); // the light gizmos
     if (event.action == doc::ChangeAction::Reset) {
+        m_lightGizmos.cancel();
         m_selected.reset();
         m_picked.set(std::nullopt);
         m_other.reset();
@@ -806,6 +817,11 @@ void Canvas::mousePressEvent(QMouseEvent* event)
         m_lastDrag = event->position();
         return;
     }
+    if (event->button() == Qt::LeftButton && m_lightGizmos.press(p, pixelsToUnits(1.0))) {
+        setFocus(); // a light's gizmo lies over everything: the tools do not see this press
+        emit itemSelected(doc::ItemKind::Settings, 0); // the inspector shows the lights' rows
+        return;
+    }
     if (m_activeTool) {
         setFocus();
         if (m_activeTool->mousePress(event))
@@ -972,6 +988,11 @@ void Canvas::mousePressEvent(QMouseEvent* event)
 void Canvas::mouseMoveEvent(QMouseEvent* event)
 {
     const QPointF p = mapToScene(event->position().toPoint());
+    if (m_lightGizmos.dragging()) {
+        m_lightGizmos.move(p);
+        viewport()->update();
+        return;
+    }
     if (m_snapHint && !(event->buttons() & Qt::LeftButton)) {
         m_snapHint.reset(); // a hover after the gesture: the last snap's ring goes
         viewport()->update();
@@ -1024,6 +1045,12 @@ void Canvas::mouseMoveEvent(QMouseEvent* event)
 
 void Canvas::mouseReleaseEvent(QMouseEvent* event)
 {
+    if (m_lightGizmos.dragging() && event->button() == Qt::LeftButton) {
+        if (const QString refused = m_lightGizmos.release(mapToScene(event->position().toPoint())); !refused.isEmpty())
+            emit editRejected(refused);
+        viewport()->update();
+        return;
+    }
     if (m_activeTool && m_activeTool->mouseRelease(event))
         return;
     const QPointF p = mapToScene(event->position().toPoint());

@@ -7,6 +7,7 @@
 #include "canvas_tools/canvas_tool.h"
 #include "canvas_tools/shape_alignment.h"
 #include "canvas_tools/shape_selection.h"
+#include "light_gizmos.h"
 #include "geometry/path_booleans.h"
 #include "canvas_tools/freehand_tool.h"
 #include "canvas_tools/snapper.h"
@@ -172,6 +173,9 @@ public:
     void setDestinations(const std::vector<QPointF>& from, const std::vector<QPointF>& to);
     void setDestinationsVisible(bool visible);
     bool destinationsVisible() const { return m_showDestinations; }
+    /// The look's lights as draggable gizmos (View > Light Gizmos; LightGizmos).
+    void setLightGizmosVisible(bool visible);
+    const LightGizmos& lightGizmos() const { return m_lightGizmos; }
 
     /// Scene point (y up) under a widget pixel, and back: what tests click on.
     QPointF toScene(QPoint widgetPos) const;
@@ -319,6 +323,7 @@ private:
     std::vector<QGraphicsItem*> m_overlay; // the active tool's items in the scene
 
     bool m_showDestinations = false;
+    LightGizmos m_lightGizmos;
     std::vector<QPointF> m_destFrom, m_destTo;
 };
 

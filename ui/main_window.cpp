@@ -11,6 +11,7 @@
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
+#include "document/export_request.h"
 #include "document/examples.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
@@ -187,6 +188,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
         statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000);
     });
     rebuildSimulation(0);
+    updateFinalLook();
     updateTitle();
 }
 
@@ -534,6 +536,14 @@ void MainWindow::createActions()
         if (m_viewport)
             m_viewport->setOverlayVisible(on);
     });
+    QAction* finalLook = make(QStringLiteral("actionPreviewFinalLook"), tr("Preview &Final Look"));
+    finalLook->setCheckable(true);
+    finalLook->setChecked(true);
+    connect(finalLook, &QAction::toggled, this, &MainWindow::updateFinalLook);
+    QAction* gizmos = make(QStringLiteral("actionLightGizmos"), tr("&Light Gizmos"));
+    gizmos->setCheckable(true);
+    gizmos->setChecked(true);
+    connect(gizmos, &QAction::toggled, this, [this](bool on) { m_canvas->setLightGizmosVisible(on); });
     QAction* destinations =
         make(QStringLiteral("actionShowDestinations"), tr("Show &Destinations"), QKeySequence(Qt::Key_D));
     destinations->setCheckable(true);
@@ -713,7 +723,9 @@ void MainWindow::createMenus()
         m_viewMenu->addSeparator();
     }
     m_viewMenu->addAction(action(QStringLiteral("actionOverlay")));
+    m_viewMenu->addAction(action(QStringLiteral("actionPreviewFinalLook")));
     m_viewMenu->addAction(action(QStringLiteral("actionShowDestinations")));
+    m_viewMenu->addAction(action(QStringLiteral("actionLightGizmos")));
     m_viewMenu->addSeparator();
     for (QDockWidget* dock : {m_canvasDock, m_timelineDock, m_graphDock, m_inspectorDock, m_outlinerDock})
         m_viewMenu->addAction(dock->toggleViewAction());
@@ -905,6 +917,8 @@ void MainWindow::onDocumentChanged(const doc::ChangeEvent& event)
     updateLanes();
     updateTitle();
     showExportFrame();
+    if (event.kind == doc::ItemKind::Settings || event.action == doc::ChangeAction::Reset)
+        updateFinalLook();
     if (event.affectsSimulation || event.action == doc::ChangeAction::Reset)
         rebuildSimulation(event.action == doc::ChangeAction::Reset ? 0 : event.firstFrame);
     else if (event.kind == doc::ItemKind::Settings)
@@ -928,6 +942,27 @@ void MainWindow::updateLook()
     const render::RenderSettings look = lookAt(m_document->scene(), m_playback->currentFrame());
     m_viewport->setRenderSettings(look);
     m_playback->setBackToFront(look.blend == render::BlendMode::Alpha);
+}
+
+void MainWindow::updateFinalLook()
+{
+    if (!m_viewport)
+        return;
+    const doc::Scene& scene = m_document->scene();
+    std::optional<render::ExportDef> look;
+    if (action(QStringLiteral("actionPreviewFinalLook"))->isChecked() &&
+        FinalLook::needsRenderer(doc::renderSettingsOf(scene.settings))) {
+        doc::ExportRequest request;
+        request.videoPath = QString(); // the picture only: no soundtrack is probed
+        request.baseDir = m_assetDir;
+        try {
+            look = doc::exportDefOf(scene, request);
+        } catch (const doc::DocumentError&) {
+            // A look the export would refuse (a missing sprite picture): the inspector says why,
+            // and the viewport shows the GL discs.
+        }
+    }
+    m_viewport->setFinalLook(std::move(look));
 }
 
 void MainWindow::rebuildSimulation(std::int64_t firstFrame)

@@ -130,6 +130,9 @@ private:
     void rebuildSimulation(std::int64_t firstFrame);
     /// The viewport's look: the document's at the playhead (animated look fields evaluated there).
     void updateLook();
+    /// The viewport's final-look preview: the export's look (doc::exportDefOf) when View > Preview
+    /// Final Look is on and the look needs the renderer (FinalLook::needsRenderer), else none.
+    void updateFinalLook();
     void updateLanes();
     void sayWhenSceneExtended(int undoIndex);
     void onLaneEdited(const struct TimelineLane& lane, bool finished);

@@ -40,6 +40,9 @@ render::ParticleView viewOf(const sim::ParticleBuffer& p)
     v.a = p.a.data();
     v.size = p.sizes.data();
     v.id = p.id.data();
+    v.vx = p.vx.data();
+    v.vy = p.vy.data();
+    v.vz = p.vz.data();
     v.count = p.size();
     return v;
 }

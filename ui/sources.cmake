@@ -5,6 +5,8 @@ add_library(keyswarm_ui STATIC
     view_camera.h view_camera.cpp
     instance_stream.h instance_stream.cpp
     display_stride.h display_stride.cpp
+    frame_preview.h frame_preview.cpp
+    final_look.h final_look.cpp
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
@@ -36,6 +38,7 @@ add_library(keyswarm_ui STATIC
     density_areas_editor.h density_areas_editor.cpp
     camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
+    light_gizmos.h light_gizmos.cpp
     field_editor.h field_editor.cpp
     curve_editor.h curve_editor.cpp
     key_button.h key_button.cpp

@@ -12,8 +12,9 @@ namespace {
 
 /// Writes the sprite of particle i to `out`; false when it is not drawn (non-finite, or fully
 /// transparent), and then `out` may be overwritten by the next one.
-bool spriteOf(const render::ParticleView& view, std::size_t i, SpriteInstance* out)
+bool spriteOf(const render::ParticleView& view, std::size_t i, SpriteInstance* out, SpriteMotion* motion)
 {
+    *motion = {view.idAt(i), view.vx ? view.vx[i] : 0.0f, view.vy ? view.vy[i] : 0.0f, view.vz ? view.vz[i] : 0.0f};
     // A non-finite z is drawn at 0, as the 2D renderer ignores z and the depth order treats it.
     const float z = view.z && std::isfinite(view.z[i]) ? view.z[i] : 0.0f;
     *out = {view.x[i], view.y[i], z, view.size[i], view.r[i], view.g[i], view.b[i], view.a[i]};
@@ -39,16 +40,19 @@ void SpriteFrame::fill(const render::ParticleView& view, std::int64_t frameNumbe
     diagnostics.clear();
     if (!view.complete()) {
         sprites.clear();
+        motion.clear();
         return;
     }
     // Written by index into storage of the full count: a reused frame of the same size is not
     // initialised again, and a dropped particle costs no branch; the tail is cut at the end.
     sprites.resize(view.count);
+    motion.resize(view.count);
     SpriteInstance* out = sprites.data();
+    SpriteMotion* moving = motion.data();
     std::size_t kept = 0;
     if (!backToFront) {
         for (std::size_t i = 0; i < view.count; ++i)
-            kept += spriteOf(view, i, out + kept) ? 1 : 0;
+            kept += spriteOf(view, i, out + kept, moving + kept) ? 1 : 0;
     } else {
         std::vector<std::uint32_t> order(view.count);
         std::iota(order.begin(), order.end(), 0u);
@@ -60,9 +64,10 @@ void SpriteFrame::fill(const render::ParticleView& view, std::int64_t frameNumbe
             return view.idAt(l) < view.idAt(r);
         });
         for (std::uint32_t i : order)
-            kept += spriteOf(view, i, out + kept) ? 1 : 0;
+            kept += spriteOf(view, i, out + kept, moving + kept) ? 1 : 0;
     }
     sprites.resize(kept);
+    motion.resize(kept);
 }
 
 std::vector<SpriteInstance> inViewDepthOrder(const std::vector<SpriteInstance>& sprites, double backX,

@@ -27,12 +27,22 @@ struct SpriteInstance
     float a = 1.0f; ///< straight (not premultiplied) opacity
 };
 
+/// What the final-look preview needs of a particle beyond its sprite (ui/frame_preview.h): its id
+/// (the depth order's tie-break and the sprite's random rotation) and its velocity (motion blur),
+/// parallel to SpriteFrame::sprites.
+struct SpriteMotion
+{
+    std::uint32_t id = 0;
+    float vx = 0.0f, vy = 0.0f, vz = 0.0f; ///< scene units per second
+};
+
 /// The particles at one frame, ready to draw. Immutable once published, so the simulation thread
 /// and the UI thread share it through a shared_ptr without locks.
 struct SpriteFrame
 {
     std::int64_t frame = -1;
     std::vector<SpriteInstance> sprites;
+    std::vector<SpriteMotion> motion; ///< one per sprite
     /// The focus keyframe's selected particles (where they are) and their destinations, for the
     /// canvas's destinations overlay; empty unless a focus keyframe is set and active.
     std::vector<QPointF> focusFrom, focusTo;

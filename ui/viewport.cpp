@@ -66,6 +66,11 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), m_displayStride(kPa
                                             "padding: 3px 6px; font-family: monospace; }"));
     m_overlay->move(8, 8);
     m_fpsClock.start();
+    m_finalLook = new FinalLook(this);
+    connect(m_finalLook, &FinalLook::changed, this, [this] {
+        drawOverlay();
+        update();
+    });
     connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
         if (m_paintToScreen.isValid()) {
             adaptStride(static_cast<double>(m_paintToScreen.nsecsElapsed()) / 1e6);
@@ -117,6 +122,7 @@ bool Viewport::openGl33Available(QString* why)
 void Viewport::setFrame(SpriteFramePtr frame)
 {
     m_frame = std::move(frame);
+    m_finalLook->setFrame(m_frame);
     if (m_frame && m_frame->frame == m_progressTarget)
         m_progressTarget = -1; // arrived
     drawOverlay();
@@ -178,9 +184,15 @@ void Viewport::setExportFrame(const QRectF& sceneRect)
     update();
 }
 
+void Viewport::setFinalLook(std::optional<render::ExportDef> look)
+{
+    m_finalLook->setLook(std::move(look));
+}
+
 void Viewport::setPlaybackStatus(const PlaybackStatus& status)
 {
     m_status = status;
+    m_finalLook->setPlaying(status.playing);
     drawOverlay();
     update();
 }
@@ -228,6 +240,8 @@ QString Viewport::overlayText() const
     if (isShowingProgress())
         text += tr("   simulating frame %1 of %2")
                     .arg(formatFrames(m_progressReached), formatFrames(m_progressTarget));
+    if (const QString look = m_finalLook->status(); !look.isEmpty())
+        text += QStringLiteral("   ") + look;
     return text;
 }
 
@@ -432,12 +446,17 @@ void Viewport::paintGL()
     m_paintToScreen.start();
     drawSprites(pixels);
     resolve(pixels);
-    if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty()) {
+    m_finalLook->setTargetSize(m_finalLook->enabled() ? exportFramePixels().size() : QSize());
+    const QImage finalLook = m_finalLook->image();
+    m_finalLookRect = QRect();
+    if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty() || !finalLook.isNull()) {
         // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
         // by QWidget::grab() and the frame and progress would be missing from window grabs.
         QOpenGLPaintDevice device(pixels);
         device.setDevicePixelRatio(devicePixelRatioF());
         QPainter painter(&device);
+        if (!finalLook.isNull())
+            drawFinalLook(painter);
         if (!m_ghost.empty())
             m_ghost.draw(painter, m_camera, size());
         if (!m_exportFrame.isEmpty())
@@ -572,6 +591,35 @@ void Viewport::resolve(QSize pixels)
     m_emptyVao->release();
     m_resolveProgram->release();
     m_gl->glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+QRect Viewport::exportFramePixels() const
+{
+    if (m_exportFrame.isEmpty() || !m_camera.isFrontOrthographic())
+        return {};
+    const qreal dpr = devicePixelRatioF();
+    const QPointF a = m_camera.sceneToWidget(m_exportFrame.topLeft(), size()) * dpr;
+    const QPointF b = m_camera.sceneToWidget(m_exportFrame.bottomRight(), size()) * dpr;
+    const QRectF frame = QRectF(a, b).normalized();
+    // The picture's size follows the frame's on screen, at most kMaxSide a side.
+    const QPoint topLeft(static_cast<int>(std::lround(frame.left())), static_cast<int>(std::lround(frame.top())));
+    const QSize size(static_cast<int>(std::lround(std::min<double>(frame.width(), render::Camera::kMaxSide))),
+                     static_cast<int>(std::lround(std::min<double>(frame.height(), render::Camera::kMaxSide))));
+    return QRect(topLeft, size);
+}
+
+void Viewport::drawFinalLook(QPainter& painter)
+{
+    const QImage image = m_finalLook->image();
+    m_finalLookRect = exportFramePixels();
+    if (m_finalLookRect.isEmpty())
+        return;
+    const qreal dpr = devicePixelRatioF();
+    const QRectF target(QPointF(m_finalLookRect.topLeft()) / dpr, QSizeF(m_finalLookRect.size()) / dpr);
+    if (image.hasAlphaChannel())
+        painter.fillRect(target, Qt::black); // a transparent background shows as black, not as the discs under it
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, m_finalLook->imageIsReduced());
+    painter.drawImage(target, image);
 }
 
 void Viewport::drawExportFrame(QPainter& painter)

@@ -2,6 +2,7 @@
 
 #include "render/render_settings.h"
 #include "display_stride.h"
+#include "final_look.h"
 #include "mesh_ghost.h"
 #include "sprite_frame.h"
 #include "view_camera.h"
@@ -60,6 +61,13 @@ public:
     void setFrame(SpriteFramePtr frame);
     SpriteFramePtr frame() const { return m_frame; }
 
+    /// The final-look preview (FinalLook): the export's look and camera, drawn over the export
+    /// frame by the export's renderer in the front view; empty: none (the GL discs only).
+    void setFinalLook(std::optional<render::ExportDef> look);
+    const FinalLook& finalLook() const { return *m_finalLook; }
+    /// Where the last paint drew the final-look picture, in framebuffer pixels (y down); empty
+    /// when it drew none.
+    QRect finalLookRect() const { return m_finalLookRect; }
     /// The look: background, blend mode, softness, exposure, size multiplier, minimum radius.
     void setRenderSettings(const render::RenderSettings& settings);
     const render::RenderSettings& renderSettings() const { return m_settings; }
@@ -162,6 +170,9 @@ private:
     void resolve(QSize pixels);
     void drawOverlay();
     void drawExportFrame(class QPainter& painter);
+    /// The export frame on screen in framebuffer pixels, rounded; empty in a turned view.
+    QRect exportFramePixels() const;
+    void drawFinalLook(class QPainter& painter);
     void drawProgress(class QPainter& painter);
     void drawUnavailable();
     void releaseGl();
@@ -197,6 +208,8 @@ private:
     QOpenGLExtraFunctions* m_gl = nullptr;
     QString m_unavailable;
     QRectF m_exportFrame;
+    FinalLook* m_finalLook = nullptr;
+    QRect m_finalLookRect;
     MeshGhost m_ghost;
     PlaybackStatus m_status;
     int m_wanted = -1;

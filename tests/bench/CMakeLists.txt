@@ -9,6 +9,7 @@ add_executable(keyswarm_bench
     bench_mesh_sampling.cpp
     bench_editor_play.cpp
     bench_viewport_paint.cpp
+    bench_final_look.cpp
 )
 foreach(extra bench_assign.cpp bench_export.cpp bench_look_effects.cpp bench_render_look.cpp)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})

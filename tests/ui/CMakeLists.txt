@@ -31,6 +31,7 @@ keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)
 keyswarm_add_test(test_ui_editor SOURCES test_editor.cpp LIBS ks::ui TIMEOUT 600)
 keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
+keyswarm_add_gl_test(test_ui_final_look SOURCES test_final_look.cpp LIBS ks::ui)
 # Issue 25: the viewport previews the animated look at the playhead.
 keyswarm_add_gl_test(test_ui_animated_look SOURCES test_animated_look.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)
@@ -60,6 +61,7 @@ keyswarm_add_test(test_ui_canvas_tools SOURCES test_canvas_tools.cpp canvas_test
 # Issue 26: multi-selection, Boolean operations, Object to Path.
 keyswarm_add_test(test_ui_path_operations SOURCES test_path_operations.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
 keyswarm_add_test(test_ui_freehand_snap SOURCES test_freehand_snap.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
+keyswarm_add_test(test_ui_light_gizmos SOURCES test_light_gizmos.cpp canvas_test.h authoring_fixture.h LIBS ks::ui)
 
 # The real editor binary as a child process under Xvfb with a real window manager (openbox, started
 # by with_window_manager.sh), driven by wmctrl and xdotool: where the window manager matters.

@@ -1,0 +1,73 @@
+#pragma once
+
+#include "frame_preview.h"
+#include "render/export_job.h"
+#include "sprite_frame.h"
+
+#include <QImage>
+#include <QObject>
+#include <QSize>
+#include <optional>
+
+class QTimer;
+
+namespace ks::ui {
+
+/// What the viewport's final-look preview shows (View > Preview Final Look): the shown frame
+/// rendered by the export's renderer (FramePreview) at the export frame's size on screen. Paused,
+/// the full look once the frame, the look and the size have held still for kSettleMs; playing,
+/// every shown frame at the reduced size (FramePreview::reducedLook) as fast as the worker draws
+/// them. A change of the look or the size cancels what is in flight.
+class FinalLook : public QObject
+{
+    Q_OBJECT
+public:
+    explicit FinalLook(QObject* parent = nullptr);
+
+    /// The export's look and camera; empty: no preview (the toggle is off, or the GL discs show the
+    /// look already: needsRenderer()).
+    void setLook(std::optional<render::ExportDef> look);
+    bool enabled() const { return m_look.has_value(); }
+    /// The frame the viewport shows.
+    void setFrame(SpriteFramePtr frame);
+    void setPlaying(bool playing);
+    /// The export frame's size on screen in device pixels (empty: not shown, e.g. a turned view).
+    void setTargetSize(QSize pixels);
+
+    /// The picture to draw over the export frame for the shown frame, or null: the frame's own
+    /// while paused, the latest one while playing.
+    QImage image() const;
+    /// The picture is the reduced playing one.
+    bool imageIsReduced() const { return m_reduced; }
+    /// The overlay's words: "final look", "final look (reduced)", "rendering final look…", or the
+    /// renderer's refusal; empty when off.
+    QString status() const;
+
+    /// Whether `look` has anything the viewport's GL discs do not draw (volumetric shading, motion
+    /// blur, depth of field, glow, a Gaussian or picture sprite): the preview is needed to see it.
+    static bool needsRenderer(const render::RenderSettings& look);
+    /// Quiet time after the last change before the full look is rendered (paused).
+    static constexpr int kSettleMs = 150;
+
+signals:
+    /// What image() or status() return changed: repaint.
+    void changed();
+
+private:
+    void schedule();
+    void requestNow();
+    void restart();
+
+    FramePreview* m_preview;
+    QTimer* m_settle;
+    std::optional<render::ExportDef> m_look;
+    SpriteFramePtr m_frame;
+    bool m_playing = false;
+    QSize m_target;
+    QImage m_image;
+    qint64 m_imageFrame = -1;
+    bool m_reduced = false;
+    QString m_error;
+};
+
+} // namespace ks::ui
