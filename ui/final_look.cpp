@@ -3,6 +3,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ks::ui {
 
@@ -30,6 +31,16 @@ bool FinalLook::needsRenderer(const render::RenderSettings& look)
 {
     return look.shading == render::Shading::Volumetric || look.motionBlur.enabled() || look.depthOfField.enabled() ||
            look.glow.enabled() || look.sprite.kind != render::SpriteKind::Disc;
+}
+
+QSize FinalLook::pictureSize(QSize onScreen)
+{
+    if (onScreen.isEmpty())
+        return {};
+    const double area = static_cast<double>(onScreen.width()) * onScreen.height();
+    const double scale = area > kMaxPixels ? std::sqrt(kMaxPixels / area) : 1.0;
+    return QSize(std::max(1, static_cast<int>(std::lround(onScreen.width() * scale))),
+                 std::max(1, static_cast<int>(std::lround(onScreen.height() * scale))));
 }
 
 void FinalLook::setLook(std::optional<render::ExportDef> look)

@@ -14,7 +14,8 @@ class QTimer;
 namespace ks::ui {
 
 /// What the viewport's final-look preview shows (View > Preview Final Look): the shown frame
-/// rendered by the export's renderer (FramePreview) at the export frame's size on screen. Paused,
+/// rendered by the export's renderer (FramePreview) at the export frame's size on screen (at most
+/// kMaxPixels, drawn scaled up beyond). Paused,
 /// the full look once the frame, the look and the size have held still for kSettleMs; playing,
 /// every shown frame at the reduced size (FramePreview::reducedLook) as fast as the worker draws
 /// them. A change of the look or the size cancels what is in flight.
@@ -31,7 +32,8 @@ public:
     /// The frame the viewport shows.
     void setFrame(SpriteFramePtr frame);
     void setPlaying(bool playing);
-    /// The export frame's size on screen in device pixels (empty: not shown, e.g. a turned view).
+    /// The full look's picture size (pictureSize() of the export frame on screen; empty: not shown,
+    /// e.g. a turned view).
     void setTargetSize(QSize pixels);
 
     /// The picture to draw over the export frame for the shown frame, or null: the frame's own
@@ -46,6 +48,10 @@ public:
     /// Whether `look` has anything the viewport's GL discs do not draw (volumetric shading, motion
     /// blur, depth of field, glow, a Gaussian or picture sprite): the preview is needed to see it.
     static bool needsRenderer(const render::RenderSettings& look);
+    /// The full look's picture size for an export frame of `onScreen` device pixels: the same, or
+    /// scaled down (aspect kept) to at most kMaxPixels when the view is zoomed in on the frame.
+    static QSize pictureSize(QSize onScreen);
+    static constexpr double kMaxPixels = 4.0e6;
     /// Quiet time after the last change before the full look is rendered (paused).
     static constexpr int kSettleMs = 150;
 

@@ -10,7 +10,9 @@
 #include <QPainterPath>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ks::ui {
 
@@ -105,7 +107,7 @@ void LightGizmos::draw(QPainter& painter, double unitsPerPixel) const
             for (const QPen& pen : {halo, stroke}) {
                 painter.setPen(pen);
                 for (int k = 0; k < 8; ++k) {
-                    const double a = k * M_PI / 4.0;
+                    const double a = k * std::numbers::pi / 4.0;
                     const QPointF u(std::cos(a), std::sin(a));
                     painter.drawLine(*head + u * (r * 1.5), *head + u * (r * 2.1));
                 }

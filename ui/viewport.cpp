@@ -446,7 +446,7 @@ void Viewport::paintGL()
     m_paintToScreen.start();
     drawSprites(pixels);
     resolve(pixels);
-    m_finalLook->setTargetSize(m_finalLook->enabled() ? exportFramePixels().size() : QSize());
+    m_finalLook->setTargetSize(m_finalLook->enabled() ? FinalLook::pictureSize(exportFramePixels().size()) : QSize());
     const QImage finalLook = m_finalLook->image();
     m_finalLookRect = QRect();
     if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty() || !finalLook.isNull()) {
@@ -601,11 +601,8 @@ QRect Viewport::exportFramePixels() const
     const QPointF a = m_camera.sceneToWidget(m_exportFrame.topLeft(), size()) * dpr;
     const QPointF b = m_camera.sceneToWidget(m_exportFrame.bottomRight(), size()) * dpr;
     const QRectF frame = QRectF(a, b).normalized();
-    // The picture's size follows the frame's on screen, at most kMaxSide a side.
-    const QPoint topLeft(static_cast<int>(std::lround(frame.left())), static_cast<int>(std::lround(frame.top())));
-    const QSize size(static_cast<int>(std::lround(std::min<double>(frame.width(), render::Camera::kMaxSide))),
-                     static_cast<int>(std::lround(std::min<double>(frame.height(), render::Camera::kMaxSide))));
-    return QRect(topLeft, size);
+    return QRect(QPoint(static_cast<int>(std::lround(frame.left())), static_cast<int>(std::lround(frame.top()))),
+                 QSize(static_cast<int>(std::lround(frame.width())), static_cast<int>(std::lround(frame.height()))));
 }
 
 void Viewport::drawFinalLook(QPainter& painter)
@@ -618,7 +615,7 @@ void Viewport::drawFinalLook(QPainter& painter)
     const QRectF target(QPointF(m_finalLookRect.topLeft()) / dpr, QSizeF(m_finalLookRect.size()) / dpr);
     if (image.hasAlphaChannel())
         painter.fillRect(target, Qt::black); // a transparent background shows as black, not as the discs under it
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, m_finalLook->imageIsReduced());
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, image.size() != m_finalLookRect.size());
     painter.drawImage(target, image);
 }
 

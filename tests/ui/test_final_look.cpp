@@ -211,6 +211,14 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(showsFullLook() && litFromTheRight(), 60000);
     }
 
+    void aFrameZoomedFarInIsRenderedAtABoundedSize()
+    {
+        QCOMPARE(ui::FinalLook::pictureSize(QSize(590, 332)), QSize(590, 332)); // as on screen
+        const QSize capped = ui::FinalLook::pictureSize(QSize(16000, 9000));
+        QVERIFY(static_cast<double>(capped.width()) * capped.height() <= ui::FinalLook::kMaxPixels * 1.001);
+        QVERIFY(std::abs(capped.width() / static_cast<double>(capped.height()) - 16.0 / 9.0) < 0.01);
+    }
+
     void playingShowsTheReducedLookAndTheToggleTurnsItOff()
     {
         QTRY_VERIFY_WITH_TIMEOUT(showsFullLook(), 60000);
