@@ -1,13 +1,13 @@
 #include "final_look.h"
 
 #include <QTimer>
-
 #include <algorithm>
 #include <cmath>
 
 namespace ks::ui {
 
-FinalLook::FinalLook(QObject* parent) : QObject(parent), m_preview(new FramePreview(this)), m_settle(new QTimer(this))
+FinalLook::FinalLook(QObject* parent)
+    : QObject(parent), m_preview(new FramePreview(this)), m_settle(new QTimer(this))
 {
     m_settle->setSingleShot(true);
     m_settle->setInterval(kSettleMs);
@@ -29,8 +29,8 @@ FinalLook::FinalLook(QObject* parent) : QObject(parent), m_preview(new FramePrev
 
 bool FinalLook::needsRenderer(const render::RenderSettings& look)
 {
-    return look.shading == render::Shading::Volumetric || look.motionBlur.enabled() || look.depthOfField.enabled() ||
-           look.glow.enabled() || look.sprite.kind != render::SpriteKind::Disc;
+    return look.shading == render::Shading::Volumetric || look.motionBlur.enabled() ||
+           look.depthOfField.enabled() || look.glow.enabled() || look.sprite.kind != render::SpriteKind::Disc;
 }
 
 QSize FinalLook::pictureSize(QSize onScreen)

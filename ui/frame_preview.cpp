@@ -3,7 +3,6 @@
 #include "render/look_renderer.h"
 
 #include <QMetaObject>
-
 #include <algorithm>
 #include <vector>
 

@@ -6,7 +6,6 @@
 #include <QImage>
 #include <QObject>
 #include <QSize>
-
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -58,7 +57,8 @@ signals:
 
 private:
     void run();
-    void deliver(std::uint64_t generation, const QImage& image, qint64 frame, bool reduced, const QString& error);
+    void deliver(std::uint64_t generation, const QImage& image, qint64 frame, bool reduced,
+                 const QString& error);
 
     mutable std::mutex m_mutex;
     std::condition_variable m_wake;

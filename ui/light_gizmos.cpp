@@ -9,7 +9,6 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QUndoStack>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -30,7 +29,9 @@ std::optional<QPointF> planeDirection(const Eigen::Vector3d& d)
 QColor lightColor(const render::Light& light)
 {
     const double m = std::max({light.color.x(), light.color.y(), light.color.z(), 1e-9});
-    const auto c = [m](double v) { return static_cast<int>(std::lround(std::clamp(v / m, 0.0, 1.0) * 255.0)); };
+    const auto c = [m](double v) {
+        return static_cast<int>(std::lround(std::clamp(v / m, 0.0, 1.0) * 255.0));
+    };
     return QColor(c(light.color.x()), c(light.color.y()), c(light.color.z()));
 }
 
@@ -54,7 +55,8 @@ std::optional<QPointF> LightGizmos::tailOf(const render::Light& light) const
     return QPointF(s.viewCenterX, s.viewCenterY) - *dir * reach;
 }
 
-std::optional<QPointF> LightGizmos::handleOf(const render::Light& light, std::optional<QPointF> fixedTail) const
+std::optional<QPointF> LightGizmos::handleOf(const render::Light& light,
+                                             std::optional<QPointF> fixedTail) const
 {
     if (light.kind == render::LightKind::Point)
         return QPointF(light.position.x(), light.position.y());

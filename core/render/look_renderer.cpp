@@ -6,7 +6,8 @@
 
 namespace ks::render {
 
-QImage LookRenderer::render(const ExportDef& def, const ParticleView& particles, std::int64_t frame, QString* error)
+QImage LookRenderer::render(const ExportDef& def, const ParticleView& particles, std::int64_t frame,
+                            QString* error)
 {
     const RenderSettings look = def.renderAt(frame);
     m_splat.setSettings(look);
@@ -16,8 +17,9 @@ QImage LookRenderer::render(const ExportDef& def, const ParticleView& particles,
         const int threads = def.render.threads > 0
                                 ? def.render.threads
                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        drawn = m_motionBlur.expand(particles, def.render.motionBlur, def.fps, static_cast<double>(frame), frameCamera,
-                                    [&def](double t) { return def.cameraAtTime(t).view3d; }, threads);
+        drawn = m_motionBlur.expand(
+            particles, def.render.motionBlur, def.fps, static_cast<double>(frame), frameCamera,
+            [&def](double t) { return def.cameraAtTime(t).view3d; }, threads);
         drawn = m_depthOfField.apply(drawn, look.depthOfField, frameCamera, look);
     } catch (const std::bad_alloc&) {
         if (error)

@@ -57,18 +57,19 @@ int runFinalLookBench(const bench::BenchOptions& options)
         };
         const bench::Timing f = time(full);
         const bench::Timing r = time(reduced);
-        std::printf("frame %lld, %zu particles: full %dx%d (map %d) %.3f s (CPU %.3f s), reduced %dx%d (map %d) "
-                    "%.3f s (CPU %.3f s) = %.1f previews/s\n",
-                    static_cast<long long>(frame), view.count, full.camera.width, full.camera.height,
-                    full.render.attenuationMapSize, f.wall, f.cpu, reduced.camera.width, reduced.camera.height,
-                    reduced.render.attenuationMapSize, r.wall, r.cpu, 1.0 / r.wall);
+        std::printf(
+            "frame %lld, %zu particles: full %dx%d (map %d) %.3f s (CPU %.3f s), reduced %dx%d (map %d) "
+            "%.3f s (CPU %.3f s) = %.1f previews/s\n",
+            static_cast<long long>(frame), view.count, full.camera.width, full.camera.height,
+            full.render.attenuationMapSize, f.wall, f.cpu, reduced.camera.width, reduced.camera.height,
+            reduced.render.attenuationMapSize, r.wall, r.cpu, 1.0 / r.wall);
         json += QStringLiteral(",\"frame%1_full_s\":%2,\"frame%1_reduced_s\":%3")
                     .arg(frame)
                     .arg(f.wall, 0, 'f', 4)
                     .arg(r.wall, 0, 'f', 4);
     }
-    std::printf("{\"bench\":\"final_look\",\"width\":%d,\"height\":%d%s}\n", full.camera.width, full.camera.height,
-                qPrintable(json));
+    std::printf("{\"bench\":\"final_look\",\"width\":%d,\"height\":%d%s}\n", full.camera.width,
+                full.camera.height, qPrintable(json));
     return 0;
 }
 

@@ -19,7 +19,6 @@
 #include <QAction>
 #include <QUndoStack>
 #include <QtTest>
-
 #include <cmath>
 
 using namespace ks;
@@ -93,10 +92,7 @@ class TestFinalLook : public QObject
 
     ui::Viewport* viewport() const { return m_window->viewport(); }
     /// The preview as the viewport drew it (the framebuffer inside the export frame).
-    QImage shownPreview() const
-    {
-        return viewport()->grabFramebuffer().copy(viewport()->finalLookRect());
-    }
+    QImage shownPreview() const { return viewport()->grabFramebuffer().copy(viewport()->finalLookRect()); }
     /// The shown preview is at least 3x brighter on the left (right) half than on the other.
     bool litFromTheLeft() const
     {
@@ -156,9 +152,9 @@ private slots:
         world.advanceTo(world.def().grid.frameToStep(5));
         render::LookRenderer renderer;
         QString error;
-        const QImage exported = renderer
-                                    .render(def, render::ParticleView::fromBuffer(world.particles()), 5, &error)
-                                    .convertToFormat(QImage::Format_RGB32);
+        const QImage exported =
+            renderer.render(def, render::ParticleView::fromBuffer(world.particles()), 5, &error)
+                .convertToFormat(QImage::Format_RGB32);
         QVERIFY2(!exported.isNull(), qPrintable(error));
         QCOMPARE(exported.size(), shown.size());
         // Inside the safe area's lines (the frame's outline is drawn over the picture).
@@ -223,8 +219,21 @@ private slots:
     {
         QTRY_VERIFY_WITH_TIMEOUT(showsFullLook(), 60000);
         m_window->playback()->play();
-        QTRY_VERIFY_WITH_TIMEOUT(viewport()->finalLook().status() == QStringLiteral("final look (reduced)"), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(viewport()->finalLook().status() == QStringLiteral("final look (reduced)"),
+                                 60000);
         QVERIFY(viewport()->overlayText().contains(QStringLiteral("final look (reduced)")));
+        // Half the export frame's size on screen, drawn scaled up into it.
+        viewport()->repaint();
+        const QSize reduced = viewport()->finalLook().image().size();
+        QVERIFY(viewport()->finalLook().imageIsReduced());
+        const QSize onScreen = viewport()->finalLookRect().size();
+        QVERIFY2(std::abs(reduced.width() - onScreen.width() / 2) <= 1 &&
+                     std::abs(reduced.height() - onScreen.height() / 2) <= 1,
+                 qPrintable(QStringLiteral("%1x%2 of %3x%4")
+                                .arg(reduced.width())
+                                .arg(reduced.height())
+                                .arg(onScreen.width())
+                                .arg(onScreen.height())));
         m_window->playback()->pause();
         QTRY_VERIFY_WITH_TIMEOUT(showsFullLook(), 60000);
 
