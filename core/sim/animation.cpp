@@ -69,6 +69,11 @@ double solveBezierParameter(double x0, double x1, double x2, double x3, double x
     return u;
 }
 
+double cubicBezierEase(double x1, double y1, double x2, double y2, double x)
+{
+    return cubic(0.0, y1, y2, 1.0, solveBezierParameter(0.0, x1, x2, 1.0, x));
+}
+
 namespace {
 
 // Bézier segment a -> b with its handles clamped to the segment: control abscissae and ordinates

@@ -122,4 +122,10 @@ struct Animation
 /// Exposed for the tests.
 double solveBezierParameter(double x0, double x1, double x2, double x3, double x);
 
+/// CSS's cubic-bezier(x1, y1, x2, y2) at x in [0, 1]: the cubic from (0, 0) to (1, 1) with control
+/// points (x1, y1) and (x2, y2), x1 and x2 in [0, 1], solved for x as the keys' Bézier segments are.
+/// Exactly 0 at x <= 0 and 1 at x >= 1; inside [0, 1] when y1 and y2 are (an attribute keyframe's
+/// easing, sim/easing.h).
+double cubicBezierEase(double x1, double y1, double x2, double y2, double x);
+
 } // namespace ks::sim

@@ -191,7 +191,8 @@ void World::Impl::activate(std::size_t index)
         t.particles = std::move(sel);
         const auto& a = d.attributes;
         const std::size_t m = t.particles.size();
-        if (!a.particleColors.empty() || a.color || a.opacity) {
+        if (!a.particleColors.empty() || a.color || a.opacity || a.animates(AttributeParam::Color)
+            || a.animates(AttributeParam::Opacity)) {
             t.tr.resize(m);
             t.tg.resize(m);
             t.tb.resize(m);

@@ -7,6 +7,8 @@
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "geometry/volume.h"
+#include "sim/animation.h"
+#include "sim/easing.h"
 #include "sim/plausibility_def.h"
 #include "sim/region_def.h"
 
@@ -130,6 +132,24 @@ struct ReleaseDef
     bool operator==(const ReleaseDef&) const = default;
 };
 
+/// An attribute target that can follow an animation (issue 25).
+enum class AttributeParam {
+    Color,    ///< components 0..3 (RGBA)
+    Opacity,  ///< component 0
+    Size,     ///< component 0
+    Velocity, ///< components 0..2
+};
+
+/// An animated attribute target: `curve`'s times are steps. The blend goes toward the curve's value
+/// at the end of each step, so at arrival the particles hold its value at arrival exactly.
+struct AttributeAnimation
+{
+    AttributeParam param = AttributeParam::Color;
+    Animation curve;
+
+    bool operator==(const AttributeAnimation&) const = default;
+};
+
 /// What an Attribute keyframe blends, each optional. Reached at `arrival` exactly.
 struct AttributeDef
 {
@@ -140,8 +160,21 @@ struct AttributeDef
     /// Per-particle target colours (an image): the k-th selected particle (ascending id) gets
     /// particleColors[k % size()]. Overrides `color`.
     std::vector<Vec4> particleColors;
+    /// How the blend runs from activation to arrival (sim/easing.h): e(1 - s_i(u)).
+    EasingDef easing;
+    /// Targets that change while the keyframe runs; each replaces the plain value it animates
+    /// (particleColors still win over colour).
+    std::vector<AttributeAnimation> animations;
 
     bool operator==(const AttributeDef&) const = default;
+
+    bool animates(AttributeParam param) const
+    {
+        for (const AttributeAnimation& a : animations)
+            if (a.param == param)
+                return true;
+        return false;
+    }
 };
 
 enum class DensityMethod {

@@ -5,6 +5,7 @@
 #include "sim/world_impl.h"
 
 #include "base/rng.h"
+#include "sim/easing.h"
 #include "sim/weight.h"
 
 #include <algorithm>
@@ -12,6 +13,12 @@
 #include <optional>
 
 namespace ks::sim {
+
+namespace {
+
+const EasingDef kLinearEasing;
+
+} // namespace
 
 SlotParams World::Impl::travelParams(const KeyframeDef& d, std::int64_t k) const
 {
@@ -41,43 +48,68 @@ SlotParams World::Impl::travelParams(const KeyframeDef& d, std::int64_t k) const
 
 void World::Impl::blendAttributes(std::size_t index, std::int64_t k)
 {
-    // Attributes follow the keyframe's weight: w = 1 - s(u), from 0 at t0 to 1 at tn. Blending the
-    // remaining distance by (w_next - w_prev) / (1 - w_prev) each step equals lerp(start, target, w)
-    // without storing the start values, and lands exactly on the target when w_next = 1.
+    // Attributes follow the keyframe's weight through the attribute keyframe's easing:
+    // w = e(1 - s(u)), from 0 at t0 to 1 at tn (sim/easing.h; linear for the colours of position
+    // targets). Blending the remaining distance by (w_next - w_prev) / (1 - w_prev) each step equals
+    // lerp(start, target, w) without storing the start values, and lands exactly on the target when
+    // w_next = 1. An animated target (issue 25) is its value at the end of this step, so the blend
+    // heads for where the target is now and meets its value at arrival.
     const KeyframeDef& d = def.keyframes[index];
     const KeyframeTargets& t = kf[index];
+    const bool attribute = d.kind == KeyframeKind::Attribute;
+    const AttributeDef& a = d.attributes;
+    const EasingDef& easing = attribute ? a.easing : kLinearEasing;
     const double steps = static_cast<double>(d.arrival - d.activation);
-    const double wPrev = k == d.activation ? 0.0 : 1.0 - weightAt(d.weight, double(k - d.activation) / steps);
-    const double wNext = 1.0 - weightAt(d.weight, double(k + 1 - d.activation) / steps);
+    const double wPrev = k == d.activation ? 0.0 : easeAt(easing, 1.0 - weightAt(d.weight, double(k - d.activation) / steps));
+    const double wNext = easeAt(easing, 1.0 - weightAt(d.weight, double(k + 1 - d.activation) / steps));
     const float f = wPrev >= 1.0 ? 1.0f : static_cast<float>(std::clamp((wNext - wPrev) / (1.0 - wPrev), 0.0, 1.0));
     const std::size_t m = t.particles.size();
     const bool color = !t.tr.empty();
-    const bool rgb = d.kind != KeyframeKind::Attribute || d.attributes.color || !d.attributes.particleColors.empty();
-    std::optional<float> size, vel[3];
-    if (d.kind == KeyframeKind::Attribute) {
-        if (d.attributes.size)
-            size = static_cast<float>(*d.attributes.size);
-        if (d.attributes.velocity)
+    const bool rgb = !attribute || a.color || !a.particleColors.empty() || a.animates(AttributeParam::Color);
+    std::optional<float> size, vel[3], rgbNow[3], alphaNow;
+    if (attribute) {
+        if (a.size)
+            size = static_cast<float>(*a.size);
+        if (a.velocity)
             for (int c = 0; c < 3; ++c)
-                vel[c] = static_cast<float>((*d.attributes.velocity)[c]);
+                vel[c] = static_cast<float>((*a.velocity)[c]);
+        for (const AttributeAnimation& anim : a.animations) {
+            const AnimationValue v = anim.curve.evaluate(static_cast<double>(k + 1));
+            const auto at = [&v](int c) { return static_cast<float>(v[static_cast<std::size_t>(c)]); };
+            switch (anim.param) {
+            case AttributeParam::Color:
+                if (!a.particleColors.empty())
+                    break; // per-particle colours win over the colour
+                for (int c = 0; c < 3; ++c)
+                    rgbNow[c] = at(c);
+                if (!a.opacity && !a.animates(AttributeParam::Opacity))
+                    alphaNow = at(3);
+                break;
+            case AttributeParam::Opacity: alphaNow = at(0); break;
+            case AttributeParam::Size: size = at(0); break;
+            case AttributeParam::Velocity:
+                for (int c = 0; c < 3; ++c)
+                    vel[c] = at(c);
+                break;
+            }
+        }
     }
     if (!color && !size && !vel[0])
         return;
     auto lerp = [f](float& v, float target) { v = f >= 1.0f ? target : v + (target - v) * f; };
     const auto slot = static_cast<std::uint16_t>(index + 1);
-    const bool driven = d.kind != KeyframeKind::Attribute;
     pool->parallelFor(m, 4096, [&](std::size_t b, std::size_t e) {
         for (std::size_t c = b; c < e; ++c) {
             const std::uint32_t i = t.particles[c];
-            if (driven && drive[i] != slot)
+            if (!attribute && drive[i] != slot)
                 continue;
             if (color) {
                 if (rgb) {
-                    lerp(p.r[i], t.tr[c]);
-                    lerp(p.g[i], t.tg[c]);
-                    lerp(p.b[i], t.tb[c]);
+                    lerp(p.r[i], rgbNow[0] ? *rgbNow[0] : t.tr[c]);
+                    lerp(p.g[i], rgbNow[1] ? *rgbNow[1] : t.tg[c]);
+                    lerp(p.b[i], rgbNow[2] ? *rgbNow[2] : t.tb[c]);
                 }
-                lerp(p.a[i], t.ta[c]);
+                lerp(p.a[i], alphaNow ? *alphaNow : t.ta[c]);
             }
             if (size)
                 lerp(p.sizes[i], *size);

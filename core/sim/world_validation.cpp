@@ -470,6 +470,52 @@ void obstacle(const std::string& f, const ObstacleDef& o)
         throw ValidationError(f + ".friction", "must be in [0, 1] (got " + num(o.friction) + ")");
 }
 
+const char* attributeParamName(AttributeParam p)
+{
+    switch (p) {
+    case AttributeParam::Color: return "color";
+    case AttributeParam::Opacity: return "opacity";
+    case AttributeParam::Size: return "size";
+    case AttributeParam::Velocity: return "velocity";
+    }
+    return "?";
+}
+
+// Issue 25: an attribute keyframe's easing handles stay in the unit square (the blend stays a
+// function of time inside [0, 1]); each animated target is a well formed curve whose values, the
+// Bézier overshoot between keys included, stay in the attribute's range.
+void attributeTiming(const std::string& af, const AttributeDef& a)
+{
+    const auto handle = [&](const std::string& p, const Eigen::Vector2d& v) {
+        for (int c = 0; c < 2; ++c)
+            if (!std::isfinite(v[c]) || v[c] < 0.0 || v[c] > 1.0)
+                throw ValidationError(p + "[" + std::to_string(c) + "]", "must be in [0, 1] (got " + num(v[c]) + ")");
+    };
+    handle(af + ".easing.out", a.easing.out);
+    handle(af + ".easing.in", a.easing.in);
+    for (const AttributeAnimation& anim : a.animations) {
+        const std::string p = af + "." + attributeParamName(anim.param);
+        const int n = anim.param == AttributeParam::Color ? 4 : anim.param == AttributeParam::Velocity ? 3 : 1;
+        curveShape(p, anim.curve, n);
+        const double lo = anim.param == AttributeParam::Velocity ? -kMaxMagnitude : 0.0;
+        const double hi = anim.param == AttributeParam::Color || anim.param == AttributeParam::Opacity ? 1.0 : kMaxMagnitude;
+        for (std::size_t i = 0; i < anim.curve.keys.size(); ++i)
+            for (int c = 0; c < n; ++c) {
+                const double v = anim.curve.keys[i].value[static_cast<std::size_t>(c)];
+                if (v < lo || v > hi)
+                    throw ValidationError(p + ".keys[" + std::to_string(i) + "].value",
+                                          "must be in [" + num(lo) + ", " + num(hi) + "] (got " + num(v) + ")");
+            }
+        for (std::size_t i = 0; i + 1 < anim.curve.keys.size(); ++i)
+            for (int c = 0; c < n; ++c) {
+                const auto [low, high] = anim.curve.segmentRange(i, c);
+                if (low < lo || high > hi)
+                    throw ValidationError(p + ".keys[" + std::to_string(i) + "].out",
+                                          "the curve to the next key leaves [" + num(lo) + ", " + num(hi) + "]");
+            }
+    }
+}
+
 void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene, std::size_t index,
               const std::set<std::uint32_t>& sourceIds)
 {
@@ -569,6 +615,7 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
     if (k.kind == KeyframeKind::Attribute) {
         const auto& a = k.attributes;
         const std::string af = f + ".attributes";
+        attributeTiming(af, a);
         if (a.color)
             color(af + ".color", *a.color);
         if (a.opacity) {
@@ -583,7 +630,7 @@ void keyframe(const std::string& f, const KeyframeDef& k, const SceneDef& scene,
         for (std::size_t i = 0; i < a.particleColors.size(); ++i)
             if (!isColor(a.particleColors[i]))
                 color(at(af + ".particleColors", i), a.particleColors[i]);
-        if (!a.color && !a.opacity && !a.size && !a.velocity && a.particleColors.empty())
+        if (!a.color && !a.opacity && !a.size && !a.velocity && a.particleColors.empty() && a.animations.empty())
             throw ValidationError(af, "sets nothing (give color, opacity, size, velocity or particleColors)");
     }
 

@@ -10,3 +10,4 @@ keyswarm_add_test(test_target_cache SOURCES test_target_cache.cpp LIBS ks::sim Q
 keyswarm_add_test(test_target_cache_mesh SOURCES test_target_cache_mesh.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_smoothness_sample SOURCES test_smoothness_sample.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_animation SOURCES test_animation.cpp LIBS ks::sim Qt6::Core)
+keyswarm_add_test(test_attribute_easing SOURCES test_attribute_easing.cpp LIBS ks::sim Qt6::Core)
