@@ -326,6 +326,7 @@ struct Keyframe
     Density density;
     /// Position and density keyframes (paper §6). window and cadence are in STEPS, not frames.
     sim::PlausibilityDef plausibility;
+    Animations animations; ///< attribute targets: attributes.color, .opacity, .size, .velocity
 
     bool operator==(const Keyframe&) const = default;
 };

@@ -433,6 +433,23 @@ private:
         d.hold.jitter = k.hold.jitter;
         d.release = k.release;
         d.attributes = k.attributes;
+        // Animated attribute targets (issue 25): key times from frames to steps.
+        for (const auto& [key, animation] : k.animations) {
+            const QString where = pathOf(p, QString::fromStdString(key));
+            sim::AttributeAnimation a;
+            if (key == keyframe_fields::attrColor.info.key)
+                a.param = sim::AttributeParam::Color;
+            else if (key == keyframe_fields::attrOpacity.info.key)
+                a.param = sim::AttributeParam::Opacity;
+            else if (key == keyframe_fields::attrSize.info.key)
+                a.param = sim::AttributeParam::Size;
+            else if (key == keyframe_fields::attrVelocity.info.key)
+                a.param = sim::AttributeParam::Velocity;
+            else
+                throw DocumentError(where, QStringLiteral("cannot be animated"));
+            a.curve = m_soundtrack.resolve(animation, where).scaledTime(static_cast<double>(m_scene.settings.substeps));
+            d.attributes.animations.push_back(std::move(a));
+        }
         d.plausibility = k.plausibility;
         if (k.kind == sim::KeyframeKind::Attribute && k.colorsFromImage) {
             const ResolvedShape& r = imageShape(*k.colorsFromImage, pathOf(p, keyframe_fields::colorsFromImage.info));

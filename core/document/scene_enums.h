@@ -124,6 +124,16 @@ inline EnumNames<sim::WeightFunction> weightNames()
     return kNames;
 }
 
+/// An attribute keyframe's easing (sim/easing.h).
+inline EnumNames<sim::EasingCurve> easingCurveNames()
+{
+    static constexpr std::pair<const char*, sim::EasingCurve> kNames[] = {
+        {"linear", sim::EasingCurve::Linear}, {"easeIn", sim::EasingCurve::EaseIn},
+        {"easeOut", sim::EasingCurve::EaseOut}, {"easeInOut", sim::EasingCurve::EaseInOut},
+        {"hold", sim::EasingCurve::Hold}, {"bezier", sim::EasingCurve::Bezier}};
+    return kNames;
+}
+
 inline EnumNames<TargetKind> targetKindNames()
 {
     static constexpr std::pair<const char*, TargetKind> kNames[] = {{"points", TargetKind::Points}, {"snapshot", TargetKind::Snapshot}, {"shape", TargetKind::Shape},

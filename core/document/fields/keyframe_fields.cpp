@@ -29,6 +29,10 @@ bool attribute(const K& k)
 {
     return k.kind == KeyframeKind::Attribute;
 }
+bool bezierEasing(const K& k)
+{
+    return attribute(k) && k.attributes.easing.curve == sim::EasingCurve::Bezier;
+}
 bool density(const K& k)
 {
     return k.kind == KeyframeKind::Density;
@@ -436,30 +440,51 @@ constinit const Field<K> releaseKickJitter = member<K, &K::release, &sim::Releas
      .help = "Random speed added to each particle when it is let go, up to this much.",
      .unit = "u/s", .lo = 0, .section = kHold}, driving);
 
+} // namespace
+
 // --- attributes ---
 constinit const Field<K> attrColor = member<K, &K::attributes, &sim::AttributeDef::color>(
     {.key = "attributes.color", .label = "Colour",
      .help = "The colour the particles have at arrival, blended in from activation.",
      .type = FieldType::Color, .lo = 0, .hi = 1, .optional = true,
-     .section = kAttributes},
+     .section = kAttributes, .animatable = true},
     attribute);
 constinit const Field<K> attrOpacity = member<K, &K::attributes, &sim::AttributeDef::opacity>(
     {.key = "attributes.opacity", .label = "Opacity",
      .help = "How opaque the particles are at arrival (0 invisible, 1 fully), blended in from activation.",
-     .lo = 0, .hi = 1, .optional = true, .section = kAttributes},
+     .lo = 0, .hi = 1, .optional = true, .section = kAttributes, .animatable = true},
     attribute);
 constinit const Field<K> attrSize = member<K, &K::attributes, &sim::AttributeDef::size>(
     {.key = "attributes.size", .label = "Particle size",
      .help = "How big the particles are drawn at arrival, blended in from activation.",
      .unit = "u", .lo = 0, .optional = true,
-     .section = kAttributes},
+     .section = kAttributes, .animatable = true},
     attribute);
 constinit const Field<K> attrVelocity = member<K, &K::attributes, &sim::AttributeDef::velocity>(
     {.key = "attributes.velocity", .label = "Velocity",
      .help = "The speed and direction the particles have at arrival, blended in from activation.",
      .type = FieldType::Vec3, .unit = "u/s", .optional = true,
-     .section = kAttributes},
+     .section = kAttributes, .animatable = true},
     attribute);
+
+namespace {
+
+constinit const Field<K> attrEasing = member<K, &K::attributes, &sim::AttributeDef::easing, &sim::EasingDef::curve>(
+    {.key = "attributes.easing.curve", .label = "Easing",
+     .help = "How the attributes travel from activation to arrival: evenly, starting slowly, arriving slowly, "
+         "both, held until arrival, or along your own curve.",
+     .type = FieldType::Enum, .options = enumOptions<sim::EasingCurve, easingCurveNames>, .section = kAttributes},
+    attribute);
+constinit const Field<K> attrEasingOut = member<K, &K::attributes, &sim::AttributeDef::easing, &sim::EasingDef::out>(
+    {.key = "attributes.easing.out", .label = "Easing start handle",
+     .help = "The curve's first handle (time, progress), each 0 to 1: a low progress starts the change slowly.",
+     .type = FieldType::Vec2, .lo = 0, .hi = 1, .section = kAttributes},
+    bezierEasing);
+constinit const Field<K> attrEasingIn = member<K, &K::attributes, &sim::AttributeDef::easing, &sim::EasingDef::in>(
+    {.key = "attributes.easing.in", .label = "Easing end handle",
+     .help = "The curve's second handle (time, progress), each 0 to 1: a progress near 1 arrives slowly.",
+     .type = FieldType::Vec2, .lo = 0, .hi = 1, .section = kAttributes},
+    bezierEasing);
 constinit const Field<K> attrParticleColors = [] {
     Field<K> f{{.key = "attributes.particleColors", .label = "Per-particle colours",
                 .help = "A colour for each selected particle, in order, reached at arrival.",
@@ -553,6 +578,7 @@ const Field<K>* const kFields[] = {
     &targetKind, &targetShape, &targetPoints, &targetColors, &targetPairing, &targetSnapshotFrame, &targetZ,
     &targetSampling, &targetAssignment, &targetMorphFrom, &targetColorsFromShape, &morphSamples, &morphStretch, &morphBend,
     &attrColor, &attrOpacity, &attrSize, &attrVelocity, &attrParticleColors, &colorsFromImage,
+    &attrEasing, &attrEasingOut, &attrEasingIn,
     &densityAreas, &densityMethod, &densityMaxDepth,
     &weightFunction, &weightValue, &weightCurve, &rMin, &arriveAtRest,
     &holdDuration, &holdStiffness, &holdJitter, &releaseKick, &releaseKickJitter,

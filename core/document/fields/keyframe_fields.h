@@ -25,6 +25,11 @@ extern const Field<Keyframe> targetSnapshotFrame;
 extern const Field<Keyframe> targetMorphFrom;
 extern const Field<Keyframe> targetColorsFromShape;
 extern const Field<Keyframe> colorsFromImage;
+/// Attribute targets that can be animated (issue 25).
+extern const Field<Keyframe> attrColor;
+extern const Field<Keyframe> attrOpacity;
+extern const Field<Keyframe> attrSize;
+extern const Field<Keyframe> attrVelocity;
 extern const Field<Keyframe> densityAreas;
 
 /// The fields of one target area of a density keyframe (keys relative to the area).

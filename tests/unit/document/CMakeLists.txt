@@ -16,3 +16,4 @@ keyswarm_add_test(test_animation_json SOURCES test_animation_json.cpp LIBS ks::c
 keyswarm_add_test(test_animated_fields SOURCES test_animated_fields.cpp LIBS ks::core)
 keyswarm_add_test(test_animated_force_fields SOURCES test_animated_force_fields.cpp LIBS ks::core)
 keyswarm_add_test(test_wedge SOURCES test_wedge.cpp LIBS ks::core Qt6::Gui)
+keyswarm_add_test(test_attribute_easing_json SOURCES test_attribute_easing_json.cpp LIBS ks::core)
