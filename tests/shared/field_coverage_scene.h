@@ -146,11 +146,7 @@ inline doc::Scene fieldCoverageScene()
         k.kind = sim::KeyframeKind::Attribute;
         k.attributes.color = sim::Vec4(1.0, 0.5, 0.25, 1.0);
         k.colorsFromImage = image.id;
-    });
-    add([&](Keyframe& k) { // a custom easing curve (its two handles)
-        k.kind = sim::KeyframeKind::Attribute;
-        k.attributes.size = 2.0;
-        k.attributes.easing.curve = sim::EasingCurve::Bezier;
+        k.attributes.easing.curve = sim::EasingCurve::Bezier; // a custom easing (its two handles)
     });
 
     Obstacle circle;
