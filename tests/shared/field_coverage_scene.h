@@ -146,6 +146,7 @@ inline doc::Scene fieldCoverageScene()
         k.kind = sim::KeyframeKind::Attribute;
         k.attributes.color = sim::Vec4(1.0, 0.5, 0.25, 1.0);
         k.colorsFromImage = image.id;
+        k.attributes.easing.curve = sim::EasingCurve::Bezier; // a custom easing (its two handles)
     });
 
     Obstacle circle;
