@@ -471,15 +471,13 @@ ExportResult ExportJob::run(const FrameSource& source)
             ParticleView drawn = view;
             try {
                 drawn = motionBlur.expand(view, m_def.render.motionBlur, m_def.fps, static_cast<double>(frame),
-                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; },
-                                          m_def.render.threads > 0 ? m_def.render.threads
-                                                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+                                          frameCamera, [this](double t) { return m_def.cameraAtTime(t).view3d; });
                 drawn = depthOfField.apply(drawn, look.depthOfField, frameCamera, look);
+                work.image = renderer.render(drawn, frameCamera, &producerError);
             } catch (const std::bad_alloc&) {
-                producerError = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);
+                producerError = QStringLiteral("frame %1: out of memory for the frame's sprites").arg(frame);
                 break;
             }
-            work.image = renderer.render(drawn, frameCamera, &producerError);
             if (work.image.isNull())
                 break;
             if (m_def.exr) {

@@ -9,10 +9,13 @@ class ParticleBuffer;
 
 namespace ks::render {
 
+class ShutterSamples;
+
 /// A read-only look at particle arrays (structure of arrays, one entry per particle), so the
 /// renderer and the exporters need nothing from the simulator but plain floats. Scene space is
 /// y-up with z toward the viewer; `size` is the radius in scene units; colours are linear.
-/// Required: x, y, size, r, g, b, a. Optional (may be null): z (0), id (the index), vx/vy/vz (0).
+/// Required: x, y, size, r, g, b, a. Optional (may be null): z (0), id (the index), vx/vy/vz (0),
+/// shutter (set by MotionBlur::expand: the renderer draws every particle at each of its instants).
 struct ParticleView
 {
     const float* x = nullptr;
@@ -27,6 +30,7 @@ struct ParticleView
     const float* vx = nullptr;
     const float* vy = nullptr;
     const float* vz = nullptr;
+    const ShutterSamples* shutter = nullptr;
     std::size_t count = 0;
 
     /// True when every required array is present (or there are no particles).

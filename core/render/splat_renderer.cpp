@@ -1,6 +1,7 @@
 #include "render/splat_renderer.h"
 
 #include "render/depth_sort.h"
+#include "render/shutter_samples.h"
 #include "render/srgb.h"
 
 #include <algorithm>
@@ -223,6 +224,14 @@ float clampUnit(float v)
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
+/// A position, size and colour the renderer can draw.
+bool finiteParticle(const ParticleView& p, std::size_t i)
+{
+    const float z = p.z ? p.z[i] : 0.0f;
+    return std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.size[i]) && std::isfinite(z) &&
+           std::isfinite(p.r[i]) && std::isfinite(p.g[i]) && std::isfinite(p.b[i]) && std::isfinite(p.a[i]);
+}
+
 } // namespace
 
 static_assert(Camera::kMaxSide <= std::numeric_limits<std::int16_t>::max(), "a sprite's pixel box is 16-bit");
@@ -252,27 +261,33 @@ struct SplatRenderer::SpriteParams
 /// non-finite position, size or colour, which also sets `nonFinite`).
 bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& q, Sprite& s, bool& nonFinite)
 {
-    const float zi = p.z ? p.z[i] : 0.0f;
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) || !std::isfinite(zi) ||
-        !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) || !std::isfinite(p.b[i]) || !std::isfinite(p.a[i])) {
+    if (!finiteParticle(p, i)) {
         nonFinite = true;
         return false;
     }
-    const float alpha = clampUnit(p.a[i]);
-    if (alpha <= 0.0f)
+    const float zi = p.z ? p.z[i] : 0.0f;
+    return placeSprite(p, i, p.x[i], p.y[i], zi, clampUnit(p.a[i]), q, s);
+}
+
+bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
+                                const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
         return false;
     double cx = 0.0;
     double cy = 0.0;
     float sizeScale = q.sizeScale;
     if (q.projector) {
         double scale = 0.0;
-        if (!q.projector->toPixel({p.x[i], p.y[i], zi}, &cx, &cy, &scale))
+        if (!q.projector->toPixel({xi, yi, zi}, &cx, &cy, &scale))
             return false; // behind the eye
         sizeScale = static_cast<float>(scale) * q.sizeMultiplier;
     } else {
-        cx = q.camera.toPixelX(p.x[i]);
-        cy = q.camera.toPixelY(p.y[i]);
+        cx = q.camera.toPixelX(xi);
+        cy = q.camera.toPixelY(yi);
     }
+    if (!std::isfinite(cx) || !std::isfinite(cy))
+        return false;
     const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
     if (!std::isfinite(radius))
         return false;
@@ -341,8 +356,13 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
         return fail(problem);
     if (!particles.complete())
         return fail(QStringLiteral("particles: x, y, size, r, g, b and a arrays are required"));
-    if (particles.count > std::numeric_limits<std::uint32_t>::max() / 2)
-        return fail(QStringLiteral("particles: %1 is too many to render").arg(particles.count));
+    const std::size_t instants = particles.shutter ? static_cast<std::size_t>(particles.shutter->count()) : 1;
+    if (particles.count > std::numeric_limits<std::uint32_t>::max() / 2 / std::max<std::size_t>(instants, 1))
+        return fail(particles.shutter
+                        ? QStringLiteral("particles: %1 at %2 motion blur samples are too many to render")
+                              .arg(particles.count)
+                              .arg(instants)
+                        : QStringLiteral("particles: %1 is too many to render").arg(particles.count));
 
     const QImage::Format format =
         m_settings.transparent() ? QImage::Format_RGBA8888 : QImage::Format_RGBX8888;
@@ -422,6 +442,7 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             m_order[k] = static_cast<std::uint32_t>(k);
     }
 
+    const ShutterSamples* shutter = p.shutter && p.shutter->count() > 0 ? p.shutter : nullptr;
     SpriteParams params{camera, m_settings};
     if (m_settings.shading == Shading::Volumetric)
         params.radiance = m_shader.radiance().data();
@@ -439,12 +460,32 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     const auto eachSpriteBand = [&](int t, auto&& visit) {
         std::size_t nonFiniteCount = 0;
         Sprite sprite;
+        const auto visitBands = [&] {
+            for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
+                visit(band, sprite);
+        };
         for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
-            bool nonFinite = false;
-            if (makeSprite(p, m_order[k], params, sprite, nonFinite))
-                for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
-                    visit(band, sprite);
-            nonFiniteCount += nonFinite;
+            const std::size_t i = m_order[k];
+            if (!shutter) {
+                bool nonFinite = false;
+                if (makeSprite(p, i, params, sprite, nonFinite))
+                    visitBands();
+                nonFiniteCount += nonFinite;
+                continue;
+            }
+            // Motion blur: the particle's instants, one after the other in its place of the order.
+            // A particle that is not finite is skipped (and counted) once, not once per instant.
+            if (!finiteParticle(p, i)) {
+                ++nonFiniteCount;
+                continue;
+            }
+            const float alpha = clampUnit(clampUnit(p.a[i]) * shutter->weight());
+            for (int instant = 0; instant < shutter->count(); ++instant) {
+                const Eigen::Vector3d at = shutter->positionAt(p, i, instant);
+                if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
+                                static_cast<float>(at.z()), alpha, params, sprite))
+                    visitBands();
+            }
         }
         return nonFiniteCount;
     };

@@ -71,6 +71,9 @@ private:
     void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
     static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
                            bool& nonFinite);
+    /// Particle i (finite) drawn at (x, y, z) with opacity `alpha` in [0, 1]: false when off frame.
+    static bool placeSprite(const ParticleView& p, std::size_t i, float x, float y, float z, float alpha,
+                            const SpriteParams& params, Sprite& s);
     void drawBand(int band, const Camera& camera, float* weights);
     void drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
                              float* weights);

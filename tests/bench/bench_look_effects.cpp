@@ -1,7 +1,8 @@
 // Case "look_effects" (issue 24): seconds per frame of the look effects that work on particles
 // and pixels, for a 1M-particle smoke ball at 1920x1080 through a perspective camera: plain
-// additive, + 8-sample motion blur, + depth of field, + glow. The expansion (MotionBlur::expand,
-// DepthOfField::apply) is timed with the render, as ExportJob runs them. Target (issue 24):
+// additive, + 8-sample motion blur, + depth of field, + glow. MotionBlur::expand (which only
+// attaches the shutter's instants) and DepthOfField::apply are timed with the render, as
+// ExportJob runs them. Target (issue 24):
 // additive + 8-sample motion blur <= 2 s on the 2-core machine.
 
 #include "base/rng.h"
@@ -76,18 +77,13 @@ int runLookEffectsBench(const bench::BenchOptions& options)
         render::SplatRenderer renderer(look);
         return bench::medianTiming(options.repetitions, [&] {
             render::ParticleView drawn =
-                blur.expand(view, look.motionBlur, 24.0, 10.0, camera, {}, options.threads);
+                blur.expand(view, look.motionBlur, 24.0, 10.0, camera, {});
             drawn = dof.apply(drawn, look.depthOfField, camera, look);
             const QImage image = renderer.render(drawn, camera);
             if (image.isNull())
                 std::abort();
         });
     };
-    // The expansion alone: what motion blur costs before the renderer sees 8x the sprites.
-    const bench::Timing expandOnly = bench::medianTiming(options.repetitions, [&] {
-        if (blur.expand(view, blurred.motionBlur, 24.0, 10.0, camera, {}, options.threads).count != n * 8)
-            std::abort();
-    });
     const bench::Timing additive = time(plain);
     const bench::Timing motion = time(blurred);
     const bench::Timing depth = time(focused);
@@ -96,7 +92,6 @@ int runLookEffectsBench(const bench::BenchOptions& options)
                 bench::loadAverage());
     std::printf("additive                   %7.3f s  (CPU %7.3f s)\n", additive.wall, additive.cpu);
     std::printf("+ 8-sample motion blur     %7.3f s  (CPU %7.3f s)\n", motion.wall, motion.cpu);
-    std::printf("  of which expand          %7.3f s  (CPU %7.3f s)\n", expandOnly.wall, expandOnly.cpu);
     std::printf("+ depth of field           %7.3f s  (CPU %7.3f s)\n", depth.wall, depth.cpu);
     std::printf("+ glow (radius 12 px)      %7.3f s  (CPU %7.3f s)\n", glow.wall, glow.cpu);
     std::printf("target motion blur <= 2 s: %s\n", motion.wall <= 2.0 ? "met" : "NOT met");

@@ -77,7 +77,7 @@ int runRenderLookBench(const bench::BenchOptions& opts)
     render::DepthOfField lens;
     const auto drawn = [&](const render::RenderSettings& look, const render::Camera& cam) {
         const render::ParticleView blurred =
-            blur.expand(view, look.motionBlur, scene.settings.fps, kFormedFrame, cam, {}, opts.threads);
+            blur.expand(view, look.motionBlur, scene.settings.fps, kFormedFrame, cam, {});
         return lens.apply(blurred, look.depthOfField, cam, look);
     };
     const auto timeLook = [&](const render::RenderSettings& look, const char* name,

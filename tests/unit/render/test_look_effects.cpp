@@ -109,7 +109,10 @@ private slots:
         MotionBlur blur;
         MotionBlurSettings settings{shutter, 48};
         const ParticleView drawn = blur.expand(p.view(), settings, fps, 10.0, camera, {});
-        QCOMPARE(drawn.count, shutter > 0.0f ? std::size_t{48} : std::size_t{1});
+        // The instants ride on the particle's own arrays: nothing is copied per sample.
+        QCOMPARE(drawn.count, std::size_t{1});
+        QCOMPARE(drawn.x, p.view().x);
+        QCOMPARE(drawn.shutter ? drawn.shutter->count() : 0, shutter > 0.0f ? 48 : 0);
         SplatRenderer renderer(look);
         QVERIFY(!renderer.render(drawn, camera).isNull());
         const auto [s0, s1] = coveredColumns(renderer, w, h / 2);
@@ -126,6 +129,37 @@ private slots:
             after += renderer.accumulation()[i];
         }
         QVERIFY2(std::fabs(after - before) <= 0.05 * before, qPrintable(QString::number(after / before)));
+    }
+
+    void blurredParticleIsLitOnceAndNeverShadowsItself()
+    {
+        // A dense particle drifting along a light's travel: its shutter instants overlap. Every
+        // instant carries the frame's shading, so the streak has the still dot's colour; none of
+        // its instants darkens another (drawn as copies, the ones behind were in their shadow).
+        const int w = 320, h = 240;
+        const Camera camera = flatCamera(w, h); // 240 px per unit
+        One p;
+        p.size = 0.05f; // 12 px radius
+        p.vx = -2.4f;   // 12 px over a 180 degree shutter at 24 fps, along the light
+        RenderSettings look;
+        look.threads = 1;
+        look.shading = Shading::Volumetric;
+        Light light;
+        light.direction = {-1.0, 0.0, 0.0};
+        look.lights = {light};
+        look.absorption = 8.0f;
+        SplatRenderer still(look);
+        QVERIFY(!still.render(p.view(), camera).isNull());
+        MotionBlur blur;
+        SplatRenderer blurred(look);
+        QVERIFY(!blurred.render(blur.expand(p.view(), {180.0f, 16}, 24.0, 1.0, camera, {}), camera).isNull());
+        const std::size_t centre = (static_cast<std::size_t>(h / 2) * w + w / 2) * 4;
+        const float* a = still.accumulation().data() + centre;
+        const float* b = blurred.accumulation().data() + centre;
+        QVERIFY(a[3] > 0.5f && b[3] > 0.5f);
+        const double stillColour = a[0] / a[3], blurredColour = b[0] / b[3];
+        QVERIFY2(std::fabs(blurredColour - stillColour) <= 1e-3 * stillColour,
+                 qPrintable(QStringLiteral("blurred %1, still %2").arg(blurredColour).arg(stillColour)));
     }
 
     void movingCameraBlursStillParticles()
@@ -252,7 +286,7 @@ private slots:
     void sameBytesForAnyThreadCount()
     {
         // A cloud with every effect on, drawn through MotionBlur, DepthOfField and the glow.
-        const std::size_t n = 10000; // x 8 samples: enough for expand to use its threads
+        const std::size_t n = 10000; // x 8 samples: enough for the renderer to use its threads
         std::vector<float> x(n), y(n), z(n), c(n, 0.8f), a(n, 0.5f), s(n, 0.02f), vx(n), vy(n), vz(n, 0.0f);
         for (std::size_t i = 0; i < n; ++i) {
             const double t = 0.37 * static_cast<double>(i);
