@@ -449,27 +449,30 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     const std::size_t bands = static_cast<std::size_t>(bandCount);
     const std::size_t slices = static_cast<std::size_t>(threads);
 
-    // Two passes over the particles in draw order, each thread over its own contiguous slice of it.
-    // The first counts the (sprite, band) pairs per slice and band; the second builds each sprite
-    // again and writes it straight into its bands' runs, at offsets fixed by the counts: within a
-    // band the sprites stay in draw order, whatever the number of threads. No array of unbinned
-    // sprites is kept (at 10M particles that would be 400 MB).
-    //
-    // Slice t's sprites in draw order, each with every band it touches: visit(band, sprite).
-    // Returns how many particles of the slice were skipped as not finite.
-    const auto eachSpriteBand = [&](int t, auto&& visit) {
+    // One pass over the particles in draw order, each thread over its own contiguous slice of it,
+    // appending each sprite to its slice's run of every band it touches. A band draws the runs of
+    // slice 0, 1, ... in turn: its sprites in draw order, whatever the number of threads. The runs
+    // keep their capacity from frame to frame, and no array of unbinned sprites is kept (at 10M
+    // particles that would be 400 MB).
+    m_sliceCount = threads;
+    m_sliceBands.resize(slices * bands);
+    std::vector<std::size_t> skipped(slices, 0);
+    runOnThreads(threads, [&](int t) {
+        std::vector<Sprite>* runs = m_sliceBands.data() + static_cast<std::size_t>(t) * bands;
+        for (std::size_t band = 0; band < bands; ++band)
+            runs[band].clear();
         std::size_t nonFiniteCount = 0;
         Sprite sprite;
-        const auto visitBands = [&] {
+        const auto bin = [&] {
             for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
-                visit(band, sprite);
+                runs[band].push_back(sprite);
         };
         for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
             const std::size_t i = m_order[k];
             if (!shutter) {
                 bool nonFinite = false;
                 if (makeSprite(p, i, params, sprite, nonFinite))
-                    visitBands();
+                    bin();
                 nonFiniteCount += nonFinite;
                 continue;
             }
@@ -484,36 +487,12 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
                 const Eigen::Vector3d at = shutter->positionAt(p, i, instant);
                 if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
                                 static_cast<float>(at.z()), alpha, params, sprite))
-                    visitBands();
+                    bin();
             }
         }
-        return nonFiniteCount;
-    };
-    std::vector<std::uint32_t> counts(slices * bands, 0);
-    std::vector<std::size_t> skipped(slices, 0);
-    runOnThreads(threads, [&](int t) {
-        std::uint32_t* c = counts.data() + static_cast<std::size_t>(t) * bands;
-        skipped[static_cast<std::size_t>(t)] = eachSpriteBand(t, [c](int band, const Sprite&) { ++c[band]; });
+        skipped[static_cast<std::size_t>(t)] = nonFiniteCount;
     });
     m_skipped = std::accumulate(skipped.begin(), skipped.end(), std::size_t{0});
-
-    // offsets[t][band]: where slice t's sprites of `band` start in m_bandSprites.
-    m_bandStart.assign(bands + 1, 0);
-    std::vector<std::uint32_t> offsets(slices * bands);
-    std::uint32_t total = 0;
-    for (std::size_t band = 0; band < bands; ++band) {
-        m_bandStart[band] = total;
-        for (std::size_t t = 0; t < slices; ++t) {
-            offsets[t * bands + band] = total;
-            total += counts[t * bands + band];
-        }
-    }
-    m_bandStart[bands] = total;
-    m_bandSprites.resize(total);
-    runOnThreads(threads, [&](int t) {
-        std::uint32_t* fill = offsets.data() + static_cast<std::size_t>(t) * bands;
-        eachSpriteBand(t, [&](int band, const Sprite& sprite) { m_bandSprites[fill[band]++] = sprite; });
-    });
 }
 
 // The sprite loop, once per instruction set. It is written out twice rather than templated on the
@@ -521,13 +500,13 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
 // loop that calls the AVX2 kernels must carry the target attribute. The two copies must stay
 // identical but for the kernel names.
 
-void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                         float* weights)
 {
     float* accum = m_accum.data();
     const bool additive = !drawsOver();
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -555,13 +534,13 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
 }
 
 #if defined(KEYSWARM_RENDER_AVX2)
-[[gnu::target("avx2")]] void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin,
+[[gnu::target("avx2")]] void SplatRenderer::drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin,
                                                             int rowEnd, int width, float* weights)
 {
     float* accum = m_accum.data();
     const bool additive = !drawsOver();
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -586,7 +565,7 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
     }
 }
 #else
-void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                     float* weights)
 {
     drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
@@ -615,7 +594,7 @@ void clipLinear(float k, float c, float limit, float& lo, float& hi)
 
 // One loop for every instruction set: the weights are plain scalar code (the same bits anywhere),
 // and the SSE2 blends give the AVX2 ones' bits.
-void SplatRenderer::drawSpritesShaped(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesShaped(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                       float* weights)
 {
     float* accum = m_accum.data();
@@ -624,8 +603,8 @@ void SplatRenderer::drawSpritesShaped(std::uint32_t begin, std::uint32_t end, in
     const GaussianFootprint& gaussian = GaussianFootprint::instance();
     const SpriteImage* image = sprite.image.get();
     const bool isImage = sprite.kind == SpriteKind::Image && image;
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -680,12 +659,18 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
     std::fill(m_accum.data() + static_cast<std::size_t>(rowBegin) * width * 4,
               m_accum.data() + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
-    if (m_settings.sprite.kind != SpriteKind::Disc)
-        drawSpritesShaped(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
-    else if (avx2Usable())
-        drawSpritesAvx2(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
-    else
-        drawSpritesBaseline(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
+    const std::size_t bands = m_sliceBands.size() / static_cast<std::size_t>(m_sliceCount);
+    for (int t = 0; t < m_sliceCount; ++t) {
+        const std::vector<Sprite>& run = m_sliceBands[static_cast<std::size_t>(t) * bands + band];
+        const Sprite* begin = run.data();
+        const Sprite* end = begin + run.size();
+        if (m_settings.sprite.kind != SpriteKind::Disc)
+            drawSpritesShaped(begin, end, rowBegin, rowEnd, width, weights);
+        else if (avx2Usable())
+            drawSpritesAvx2(begin, end, rowBegin, rowEnd, width, weights);
+        else
+            drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
+    }
 }
 
 void SplatRenderer::setAvx2Enabled(bool enabled)

@@ -67,7 +67,7 @@ private:
     }
     struct Sprite;
     struct SpriteParams;
-    /// Builds the frame's sprites straight into their bands (m_bandSprites, m_bandStart).
+    /// Builds the frame's sprites straight into their bands (m_sliceBands).
     void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
     static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
                            bool& nonFinite);
@@ -75,11 +75,11 @@ private:
     static bool placeSprite(const ParticleView& p, std::size_t i, float x, float y, float z, float alpha,
                             const SpriteParams& params, Sprite& s);
     void drawBand(int band, const Camera& camera, float* weights);
-    void drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+    void drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                              float* weights);
-    void drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width, float* weights);
+    void drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width, float* weights);
     /// The Gaussian and image footprints (render/sprite.h); the disc keeps its own loops above.
-    void drawSpritesShaped(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+    void drawSpritesShaped(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                            float* weights);
     void resolveBand(int band, const Camera& camera, QImage& image) const;
 
@@ -104,10 +104,12 @@ private:
         std::int16_t x0, x1, y0, y1; // clipped pixel box, inclusive
     };
     std::vector<std::uint32_t> m_order; // draw order: index order (additive) or back to front (alpha)
-    std::vector<std::uint32_t> m_bandStart; // bandCount + 1 offsets into m_bandSprites
     // Copies of the sprites grouped by band, in draw order within each band: a band then reads
-    // its sprites as one linear stream instead of missing the cache on every scattered record.
-    std::vector<Sprite> m_bandSprites;
+    // its sprites as linear streams instead of missing the cache on every scattered record.
+    // Run [t * bands + band] holds slice t's sprites of that band (the slices cut the draw order
+    // into m_sliceCount contiguous parts, one a binning thread).
+    std::vector<std::vector<Sprite>> m_sliceBands;
+    int m_sliceCount = 1;
     std::size_t m_skipped = 0;
     Glow m_glow; // look.glow, on the particle layer before the background and the sRGB curve
     VolumetricShader m_shader; // the volumetric look's per-particle radiance

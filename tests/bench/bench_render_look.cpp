@@ -2,7 +2,9 @@
 // (the "A million particles" template at the end of its gather, frame 60): today's additive
 // splat against the volumetric look with one key light (attenuation map, two sorts, over
 // compositing), then that look with 8-sample motion blur, and with depth of field too. Prints
-// seconds per frame (medians) and the process's peak memory. The sprites (Gaussian, a turned
+// seconds per frame (medians, wall and the CPU of all threads; the JSON line also has each look's
+// wall time over the additive splat's in the same run), the load average and the process's peak
+// memory. On a shared machine compare the CPU seconds: wall time grows with the load. The sprites (Gaussian, a turned
 // picture) are timed on the additive look against the disc.
 // Targets on the 2-core machine: additive <= 0.15 s, volumetric <= 0.6 s, + 8-sample motion blur
 // <= 2 s, peak <= 1.5 GB.
@@ -86,19 +88,20 @@ int runRenderLookBench(const bench::BenchOptions& opts)
         QString error;
         if (renderer.render(drawn(look, cam), cam, &error).isNull()) { // warm: buffers sized once
             std::printf("%s: %s\n", name, qPrintable(error));
-            return -1.0;
+            return bench::Timing{-1.0, -1.0};
         }
         const bench::Timing t =
             bench::medianTiming(opts.repetitions, [&] { renderer.render(drawn(look, cam), cam); });
         std::printf("%-12s %8.3f s per frame  (%.3f s CPU, all threads)\n", name, t.wall, t.cpu);
-        return t.wall;
+        return t;
     };
-    const double additiveS = timeLook(additive, "additive", camera);
+    const bench::Timing additiveT = timeLook(additive, "additive", camera);
+    const double additiveS = additiveT.wall;
     // The sprites (render/sprite.h) on the additive look: a Gaussian with the disc's energy, and a
     // 64x64 picture (a soft puff) turned per particle, against the disc.
     render::RenderSettings gaussianLook = additive;
     gaussianLook.sprite.kind = render::SpriteKind::Gaussian;
-    const double gaussianS = timeLook(gaussianLook, "gaussian", camera);
+    const double gaussianS = timeLook(gaussianLook, "gaussian", camera).wall;
     render::RenderSettings imageLook = additive;
     imageLook.sprite.kind = render::SpriteKind::Image;
     {
@@ -113,12 +116,14 @@ int runRenderLookBench(const bench::BenchOptions& opts)
     }
     imageLook.sprite.rotationJitter = 180.0f;
     imageLook.sprite.seed = scene.settings.seed;
-    const double imageS = timeLook(imageLook, "image", camera);
+    const double imageS = timeLook(imageLook, "image", camera).wall;
     std::printf("sprites: gaussian %.2fx the disc, image %.2fx the disc\n", gaussianS / additiveS, imageS / additiveS);
-    const double volumetricS = timeLook(volumetric, "volumetric", camera);
+    const bench::Timing volumetricT = timeLook(volumetric, "volumetric", camera);
+    const double volumetricS = volumetricT.wall;
     render::RenderSettings blurred = volumetric;
     blurred.motionBlur = {180.0f, 8};
-    const double motionBlurS = timeLook(blurred, "+ blur x8", camera);
+    const bench::Timing motionBlurT = timeLook(blurred, "+ blur x8", camera);
+    const double motionBlurS = motionBlurT.wall;
     // Depth of field needs a lens: a perspective camera that frames the same view (fov 40).
     render::Camera lensCamera = camera;
     if (!lensCamera.view3d) {
@@ -131,7 +136,8 @@ int runRenderLookBench(const bench::BenchOptions& opts)
     render::RenderSettings focused = blurred;
     focused.depthOfField = {
         static_cast<float>((lensCamera.view3d->target - lensCamera.view3d->position).norm()), 2.8f};
-    const double dofS = timeLook(focused, "+ dof", lensCamera);
+    const bench::Timing dofT = timeLook(focused, "+ dof", lensCamera);
+    const double dofS = dofT.wall;
     const double peak = peakMegabytes();
     std::printf("peak memory %.0f MB (%.0f MB after the simulation, before rendering)\n", peak, simPeak);
     std::printf("targets: additive <= 0.15 s %s, volumetric <= 0.6 s %s, + 8-sample motion blur <= 2 s %s, "
@@ -140,9 +146,12 @@ int runRenderLookBench(const bench::BenchOptions& opts)
                 motionBlurS <= 2.0 ? "met" : "NOT met", peak <= 1536.0 ? "met" : "NOT met");
     std::printf("{\"bench\":\"render_look\",\"n\":%zu,\"width\":%d,\"height\":%d,\"threads\":%d,"
                 "\"additive_s\":%.4f,\"gaussian_s\":%.4f,\"image_s\":%.4f,\"volumetric_s\":%.4f,\"motion_blur_s\":%.4f,\"dof_s\":%.4f,"
+                "\"additive_cpu_s\":%.4f,\"volumetric_cpu_s\":%.4f,\"motion_blur_cpu_s\":%.4f,\"dof_cpu_s\":%.4f,"
+                "\"volumetric_x_additive\":%.2f,\"motion_blur_x_additive\":%.2f,\"dof_x_additive\":%.2f,"
                 "\"peak_mb\":%.0f,\"load_average\":%.2f}\n",
                 view.count, camera.width, camera.height, opts.threads, additiveS, gaussianS, imageS, volumetricS, motionBlurS,
-                dofS, peak, bench::loadAverage());
+                dofS, additiveT.cpu, volumetricT.cpu, motionBlurT.cpu, dofT.cpu, volumetricS / additiveS,
+                motionBlurS / additiveS, dofS / additiveS, peak, bench::loadAverage());
     return additiveS < 0.0 || volumetricS < 0.0 || motionBlurS < 0.0 ? 1 : 0;
 }
 
