@@ -356,13 +356,8 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
         return fail(problem);
     if (!particles.complete())
         return fail(QStringLiteral("particles: x, y, size, r, g, b and a arrays are required"));
-    const std::size_t instants = particles.shutter ? static_cast<std::size_t>(particles.shutter->count()) : 1;
-    if (particles.count > std::numeric_limits<std::uint32_t>::max() / 2 / std::max<std::size_t>(instants, 1))
-        return fail(particles.shutter
-                        ? QStringLiteral("particles: %1 at %2 motion blur samples are too many to render")
-                              .arg(particles.count)
-                              .arg(instants)
-                        : QStringLiteral("particles: %1 is too many to render").arg(particles.count));
+    if (particles.count > std::numeric_limits<std::uint32_t>::max() / 2)
+        return fail(QStringLiteral("particles: %1 is too many to render").arg(particles.count));
 
     const QImage::Format format =
         m_settings.transparent() ? QImage::Format_RGBA8888 : QImage::Format_RGBX8888;

@@ -23,6 +23,8 @@ namespace ks::render {
 /// The frame is cut into bands of rows; particles are binned to the bands they touch, in draw
 /// order, and each band is accumulated by one thread. Every pixel therefore sees its particles in
 /// the same order whatever the thread count, so images are bit-identical for 1 or N threads.
+/// A view with a shutter (MotionBlur::expand) draws each particle once per instant, the instants
+/// one after the other in the particle's place of the order, all with the particle's shading.
 /// Keep one renderer per export: it reuses its buffers from frame to frame.
 class SplatRenderer
 {
