@@ -7,6 +7,7 @@
 #include <QTest>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 using namespace ks::render;
@@ -315,21 +316,31 @@ private slots:
         look.motionBlur = {180.0f, 8};
         look.depthOfField = {5.0f, 0.2f};
         look.glow = {0.6f, 8.0f, 1.5f};
-        QByteArray reference;
-        for (int threads : {1, 2, 5}) {
-            look.threads = threads;
-            MotionBlur blur;
-            DepthOfField dof;
-            SplatRenderer renderer(look);
-            const ParticleView drawn =
-                dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}, threads),
-                          look.depthOfField, camera, look);
-            const QImage image = renderer.render(drawn, camera);
-            QVERIFY(!image.isNull());
-            const QByteArray bytes(reinterpret_cast<const char*>(image.constBits()), image.sizeInBytes());
-            if (reference.isEmpty())
-                reference = bytes;
-            QVERIFY2(bytes == reference, qPrintable(QStringLiteral("%1 threads differ").arg(threads)));
+        look.lights = {Light{}};
+        // Additive and volumetric (streamed instants, each particle lit once); the AVX2 kernels on
+        // and off.
+        const std::pair<int, bool> runs[] = {{1, true}, {2, true}, {5, true}, {2, false}}; // threads, AVX2
+        for (Shading shading : {Shading::Additive, Shading::Volumetric}) {
+            look.shading = shading;
+            QByteArray reference;
+            for (const auto& [threads, avx2] : runs) {
+                look.threads = threads;
+                SplatRenderer::setAvx2Enabled(avx2);
+                MotionBlur blur;
+                DepthOfField dof;
+                SplatRenderer renderer(look);
+                const ParticleView drawn = dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}),
+                                                     look.depthOfField, camera, look);
+                const QImage image = renderer.render(drawn, camera);
+                SplatRenderer::setAvx2Enabled(true);
+                QVERIFY(!image.isNull());
+                const QByteArray bytes(reinterpret_cast<const char*>(image.constBits()), image.sizeInBytes());
+                if (reference.isEmpty())
+                    reference = bytes;
+                QVERIFY2(bytes == reference, qPrintable(QStringLiteral("%1 threads, AVX2 %2 differ")
+                                                            .arg(threads)
+                                                            .arg(avx2 ? "on" : "off")));
+            }
         }
     }
 
