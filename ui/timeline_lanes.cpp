@@ -161,7 +161,7 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
                 lane.animationKeys.push_back(frame);
             // ... and each animated field's own, for the lane's field rows.
             for (const doc::FieldInfo* f : animatableFields(scene, item->kind, item->id))
-                if (const sim::Animation* a = doc::fieldAnimation(scene, item->kind, item->id, *f)) {
+                if (const sim::Animation* a = editableKeys(scene, item->kind, item->id, *f)) { // a driver: no row
                     TimelineFieldRow row{QString::fromLatin1(f->key), QString::fromUtf8(f->label), {}};
                     for (const sim::AnimationKey& k : a->keys)
                         row.keys.push_back(whole(k.time));
