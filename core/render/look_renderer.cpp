@@ -1,8 +1,6 @@
 #include "render/look_renderer.h"
 
-#include <algorithm>
 #include <new>
-#include <thread>
 
 namespace ks::render {
 
@@ -12,21 +10,16 @@ QImage LookRenderer::render(const ExportDef& def, const ParticleView& particles,
     const RenderSettings look = def.renderAt(frame);
     m_splat.setSettings(look);
     const Camera frameCamera = def.cameraAt(frame);
-    ParticleView drawn = particles;
     try {
-        const int threads = def.render.threads > 0
-                                ? def.render.threads
-                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        drawn = m_motionBlur.expand(
-            particles, def.render.motionBlur, def.fps, static_cast<double>(frame), frameCamera,
-            [&def](double t) { return def.cameraAtTime(t).view3d; }, threads);
+        ParticleView drawn = m_motionBlur.expand(particles, def.render.motionBlur, def.fps, static_cast<double>(frame),
+                                                 frameCamera, [&def](double t) { return def.cameraAtTime(t).view3d; });
         drawn = m_depthOfField.apply(drawn, look.depthOfField, frameCamera, look);
+        return m_splat.render(drawn, frameCamera, error);
     } catch (const std::bad_alloc&) {
         if (error)
-            *error = QStringLiteral("frame %1: out of memory for the motion blur samples").arg(frame);
+            *error = QStringLiteral("frame %1: out of memory for the frame's sprites").arg(frame);
         return {};
     }
-    return m_splat.render(drawn, frameCamera, error);
 }
 
 } // namespace ks::render

@@ -20,7 +20,7 @@ class LookRenderer
 {
 public:
     /// The frame's picture as SplatRenderer::render gives it; a null image and *error on a bad
-    /// camera or look, or when the motion blur's samples do not fit in memory.
+    /// camera or look, or when the frame's sprites do not fit in memory.
     QImage render(const ExportDef& def, const ParticleView& particles, std::int64_t frame, QString* error);
 
     /// The renderer of the last frame (its linear frame and accumulation, for the EXR passes).

@@ -1,6 +1,7 @@
 #include "render/splat_renderer.h"
 
 #include "render/depth_sort.h"
+#include "render/shutter_samples.h"
 #include "render/srgb.h"
 
 #include <algorithm>
@@ -223,6 +224,14 @@ float clampUnit(float v)
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
+/// A position, size and colour the renderer can draw.
+bool finiteParticle(const ParticleView& p, std::size_t i)
+{
+    const float z = p.z ? p.z[i] : 0.0f;
+    return std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.size[i]) && std::isfinite(z) &&
+           std::isfinite(p.r[i]) && std::isfinite(p.g[i]) && std::isfinite(p.b[i]) && std::isfinite(p.a[i]);
+}
+
 } // namespace
 
 static_assert(Camera::kMaxSide <= std::numeric_limits<std::int16_t>::max(), "a sprite's pixel box is 16-bit");
@@ -252,27 +261,33 @@ struct SplatRenderer::SpriteParams
 /// non-finite position, size or colour, which also sets `nonFinite`).
 bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& q, Sprite& s, bool& nonFinite)
 {
-    const float zi = p.z ? p.z[i] : 0.0f;
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.size[i]) || !std::isfinite(zi) ||
-        !std::isfinite(p.r[i]) || !std::isfinite(p.g[i]) || !std::isfinite(p.b[i]) || !std::isfinite(p.a[i])) {
+    if (!finiteParticle(p, i)) {
         nonFinite = true;
         return false;
     }
-    const float alpha = clampUnit(p.a[i]);
-    if (alpha <= 0.0f)
+    const float zi = p.z ? p.z[i] : 0.0f;
+    return placeSprite(p, i, p.x[i], p.y[i], zi, clampUnit(p.a[i]), q, s);
+}
+
+bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
+                                const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
         return false;
     double cx = 0.0;
     double cy = 0.0;
     float sizeScale = q.sizeScale;
     if (q.projector) {
         double scale = 0.0;
-        if (!q.projector->toPixel({p.x[i], p.y[i], zi}, &cx, &cy, &scale))
+        if (!q.projector->toPixel({xi, yi, zi}, &cx, &cy, &scale))
             return false; // behind the eye
         sizeScale = static_cast<float>(scale) * q.sizeMultiplier;
     } else {
-        cx = q.camera.toPixelX(p.x[i]);
-        cy = q.camera.toPixelY(p.y[i]);
+        cx = q.camera.toPixelX(xi);
+        cy = q.camera.toPixelY(yi);
     }
+    if (!std::isfinite(cx) || !std::isfinite(cy))
+        return false;
     const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
     if (!std::isfinite(radius))
         return false;
@@ -422,57 +437,57 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             m_order[k] = static_cast<std::uint32_t>(k);
     }
 
+    const ShutterSamples* shutter = p.shutter && p.shutter->count() > 0 ? p.shutter : nullptr;
     SpriteParams params{camera, m_settings};
     if (m_settings.shading == Shading::Volumetric)
         params.radiance = m_shader.radiance().data();
     const std::size_t bands = static_cast<std::size_t>(bandCount);
     const std::size_t slices = static_cast<std::size_t>(threads);
 
-    // Two passes over the particles in draw order, each thread over its own contiguous slice of it.
-    // The first counts the (sprite, band) pairs per slice and band; the second builds each sprite
-    // again and writes it straight into its bands' runs, at offsets fixed by the counts: within a
-    // band the sprites stay in draw order, whatever the number of threads. No array of unbinned
-    // sprites is kept (at 10M particles that would be 400 MB).
-    //
-    // Slice t's sprites in draw order, each with every band it touches: visit(band, sprite).
-    // Returns how many particles of the slice were skipped as not finite.
-    const auto eachSpriteBand = [&](int t, auto&& visit) {
-        std::size_t nonFiniteCount = 0;
-        Sprite sprite;
-        for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
-            bool nonFinite = false;
-            if (makeSprite(p, m_order[k], params, sprite, nonFinite))
-                for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
-                    visit(band, sprite);
-            nonFiniteCount += nonFinite;
-        }
-        return nonFiniteCount;
-    };
-    std::vector<std::uint32_t> counts(slices * bands, 0);
+    // One pass over the particles in draw order, each thread over its own contiguous slice of it,
+    // appending each sprite to its slice's run of every band it touches. A band draws the runs of
+    // slice 0, 1, ... in turn: its sprites in draw order, whatever the number of threads. The runs
+    // keep their capacity from frame to frame, and no array of unbinned sprites is kept (at 10M
+    // particles that would be 400 MB).
+    m_sliceCount = threads;
+    m_sliceBands.resize(slices * bands);
     std::vector<std::size_t> skipped(slices, 0);
     runOnThreads(threads, [&](int t) {
-        std::uint32_t* c = counts.data() + static_cast<std::size_t>(t) * bands;
-        skipped[static_cast<std::size_t>(t)] = eachSpriteBand(t, [c](int band, const Sprite&) { ++c[band]; });
+        std::vector<Sprite>* runs = m_sliceBands.data() + static_cast<std::size_t>(t) * bands;
+        for (std::size_t band = 0; band < bands; ++band)
+            runs[band].clear();
+        std::size_t nonFiniteCount = 0;
+        Sprite sprite;
+        const auto bin = [&] {
+            for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
+                runs[band].push_back(sprite);
+        };
+        for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
+            const std::size_t i = m_order[k];
+            if (!shutter) {
+                bool nonFinite = false;
+                if (makeSprite(p, i, params, sprite, nonFinite))
+                    bin();
+                nonFiniteCount += nonFinite;
+                continue;
+            }
+            // Motion blur: the particle's instants, one after the other in its place of the order.
+            // A particle that is not finite is skipped (and counted) once, not once per instant.
+            if (!finiteParticle(p, i)) {
+                ++nonFiniteCount;
+                continue;
+            }
+            const float alpha = clampUnit(clampUnit(p.a[i]) * shutter->weight());
+            for (int instant = 0; instant < shutter->count(); ++instant) {
+                const Eigen::Vector3d at = shutter->positionAt(p, i, instant);
+                if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
+                                static_cast<float>(at.z()), alpha, params, sprite))
+                    bin();
+            }
+        }
+        skipped[static_cast<std::size_t>(t)] = nonFiniteCount;
     });
     m_skipped = std::accumulate(skipped.begin(), skipped.end(), std::size_t{0});
-
-    // offsets[t][band]: where slice t's sprites of `band` start in m_bandSprites.
-    m_bandStart.assign(bands + 1, 0);
-    std::vector<std::uint32_t> offsets(slices * bands);
-    std::uint32_t total = 0;
-    for (std::size_t band = 0; band < bands; ++band) {
-        m_bandStart[band] = total;
-        for (std::size_t t = 0; t < slices; ++t) {
-            offsets[t * bands + band] = total;
-            total += counts[t * bands + band];
-        }
-    }
-    m_bandStart[bands] = total;
-    m_bandSprites.resize(total);
-    runOnThreads(threads, [&](int t) {
-        std::uint32_t* fill = offsets.data() + static_cast<std::size_t>(t) * bands;
-        eachSpriteBand(t, [&](int band, const Sprite& sprite) { m_bandSprites[fill[band]++] = sprite; });
-    });
 }
 
 // The sprite loop, once per instruction set. It is written out twice rather than templated on the
@@ -480,13 +495,13 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
 // loop that calls the AVX2 kernels must carry the target attribute. The two copies must stay
 // identical but for the kernel names.
 
-void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                         float* weights)
 {
     float* accum = m_accum.data();
     const bool additive = !drawsOver();
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -514,13 +529,13 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
 }
 
 #if defined(KEYSWARM_RENDER_AVX2)
-[[gnu::target("avx2")]] void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin,
+[[gnu::target("avx2")]] void SplatRenderer::drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin,
                                                             int rowEnd, int width, float* weights)
 {
     float* accum = m_accum.data();
     const bool additive = !drawsOver();
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -545,7 +560,7 @@ void SplatRenderer::drawSpritesBaseline(std::uint32_t begin, std::uint32_t end, 
     }
 }
 #else
-void SplatRenderer::drawSpritesAvx2(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                     float* weights)
 {
     drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
@@ -574,7 +589,7 @@ void clipLinear(float k, float c, float limit, float& lo, float& hi)
 
 // One loop for every instruction set: the weights are plain scalar code (the same bits anywhere),
 // and the SSE2 blends give the AVX2 ones' bits.
-void SplatRenderer::drawSpritesShaped(std::uint32_t begin, std::uint32_t end, int rowBegin, int rowEnd, int width,
+void SplatRenderer::drawSpritesShaped(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                                       float* weights)
 {
     float* accum = m_accum.data();
@@ -583,8 +598,8 @@ void SplatRenderer::drawSpritesShaped(std::uint32_t begin, std::uint32_t end, in
     const GaussianFootprint& gaussian = GaussianFootprint::instance();
     const SpriteImage* image = sprite.image.get();
     const bool isImage = sprite.kind == SpriteKind::Image && image;
-    for (std::uint32_t e = begin; e < end; ++e) {
-        const Sprite& s = m_bandSprites[e];
+    for (const Sprite* e = begin; e != end; ++e) {
+        const Sprite& s = *e;
         const int y0 = std::max<int>(s.y0, rowBegin);
         const int y1 = std::min<int>(s.y1, rowEnd - 1);
         const float extent2 = s.extent * s.extent;
@@ -639,12 +654,18 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     const int rowEnd = std::min(rowBegin + kBandRows, camera.height);
     std::fill(m_accum.data() + static_cast<std::size_t>(rowBegin) * width * 4,
               m_accum.data() + static_cast<std::size_t>(rowEnd) * width * 4, 0.0f);
-    if (m_settings.sprite.kind != SpriteKind::Disc)
-        drawSpritesShaped(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
-    else if (avx2Usable())
-        drawSpritesAvx2(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
-    else
-        drawSpritesBaseline(m_bandStart[band], m_bandStart[band + 1], rowBegin, rowEnd, width, weights);
+    const std::size_t bands = m_sliceBands.size() / static_cast<std::size_t>(m_sliceCount);
+    for (int t = 0; t < m_sliceCount; ++t) {
+        const std::vector<Sprite>& run = m_sliceBands[static_cast<std::size_t>(t) * bands + band];
+        const Sprite* begin = run.data();
+        const Sprite* end = begin + run.size();
+        if (m_settings.sprite.kind != SpriteKind::Disc)
+            drawSpritesShaped(begin, end, rowBegin, rowEnd, width, weights);
+        else if (avx2Usable())
+            drawSpritesAvx2(begin, end, rowBegin, rowEnd, width, weights);
+        else
+            drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
+    }
 }
 
 void SplatRenderer::setAvx2Enabled(bool enabled)

@@ -7,6 +7,7 @@
 #include <QTest>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 using namespace ks::render;
@@ -109,7 +110,10 @@ private slots:
         MotionBlur blur;
         MotionBlurSettings settings{shutter, 48};
         const ParticleView drawn = blur.expand(p.view(), settings, fps, 10.0, camera, {});
-        QCOMPARE(drawn.count, shutter > 0.0f ? std::size_t{48} : std::size_t{1});
+        // The instants ride on the particle's own arrays: nothing is copied per sample.
+        QCOMPARE(drawn.count, std::size_t{1});
+        QCOMPARE(drawn.x, p.view().x);
+        QCOMPARE(drawn.shutter ? drawn.shutter->count() : 0, shutter > 0.0f ? 48 : 0);
         SplatRenderer renderer(look);
         QVERIFY(!renderer.render(drawn, camera).isNull());
         const auto [s0, s1] = coveredColumns(renderer, w, h / 2);
@@ -126,6 +130,37 @@ private slots:
             after += renderer.accumulation()[i];
         }
         QVERIFY2(std::fabs(after - before) <= 0.05 * before, qPrintable(QString::number(after / before)));
+    }
+
+    void blurredParticleIsLitOnceAndNeverShadowsItself()
+    {
+        // A dense particle drifting along a light's travel: its shutter instants overlap. Every
+        // instant carries the frame's shading, so the streak has the still dot's colour; none of
+        // its instants darkens another (drawn as copies, the ones behind were in their shadow).
+        const int w = 320, h = 240;
+        const Camera camera = flatCamera(w, h); // 240 px per unit
+        One p;
+        p.size = 0.05f; // 12 px radius
+        p.vx = -2.4f;   // 12 px over a 180 degree shutter at 24 fps, along the light
+        RenderSettings look;
+        look.threads = 1;
+        look.shading = Shading::Volumetric;
+        Light light;
+        light.direction = {-1.0, 0.0, 0.0};
+        look.lights = {light};
+        look.absorption = 8.0f;
+        SplatRenderer still(look);
+        QVERIFY(!still.render(p.view(), camera).isNull());
+        MotionBlur blur;
+        SplatRenderer blurred(look);
+        QVERIFY(!blurred.render(blur.expand(p.view(), {180.0f, 16}, 24.0, 1.0, camera, {}), camera).isNull());
+        const std::size_t centre = (static_cast<std::size_t>(h / 2) * w + w / 2) * 4;
+        const float* a = still.accumulation().data() + centre;
+        const float* b = blurred.accumulation().data() + centre;
+        QVERIFY(a[3] > 0.5f && b[3] > 0.5f);
+        const double stillColour = a[0] / a[3], blurredColour = b[0] / b[3];
+        QVERIFY2(std::fabs(blurredColour - stillColour) <= 1e-3 * stillColour,
+                 qPrintable(QStringLiteral("blurred %1, still %2").arg(blurredColour).arg(stillColour)));
     }
 
     void movingCameraBlursStillParticles()
@@ -252,7 +287,7 @@ private slots:
     void sameBytesForAnyThreadCount()
     {
         // A cloud with every effect on, drawn through MotionBlur, DepthOfField and the glow.
-        const std::size_t n = 10000; // x 8 samples: enough for expand to use its threads
+        const std::size_t n = 10000; // x 8 samples: enough for the renderer to use its threads
         std::vector<float> x(n), y(n), z(n), c(n, 0.8f), a(n, 0.5f), s(n, 0.02f), vx(n), vy(n), vz(n, 0.0f);
         for (std::size_t i = 0; i < n; ++i) {
             const double t = 0.37 * static_cast<double>(i);
@@ -281,21 +316,31 @@ private slots:
         look.motionBlur = {180.0f, 8};
         look.depthOfField = {5.0f, 0.2f};
         look.glow = {0.6f, 8.0f, 1.5f};
-        QByteArray reference;
-        for (int threads : {1, 2, 5}) {
-            look.threads = threads;
-            MotionBlur blur;
-            DepthOfField dof;
-            SplatRenderer renderer(look);
-            const ParticleView drawn =
-                dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}, threads),
-                          look.depthOfField, camera, look);
-            const QImage image = renderer.render(drawn, camera);
-            QVERIFY(!image.isNull());
-            const QByteArray bytes(reinterpret_cast<const char*>(image.constBits()), image.sizeInBytes());
-            if (reference.isEmpty())
-                reference = bytes;
-            QVERIFY2(bytes == reference, qPrintable(QStringLiteral("%1 threads differ").arg(threads)));
+        look.lights = {Light{}};
+        // Additive and volumetric (streamed instants, each particle lit once); the AVX2 kernels on
+        // and off.
+        const std::pair<int, bool> runs[] = {{1, true}, {2, true}, {5, true}, {2, false}}; // threads, AVX2
+        for (Shading shading : {Shading::Additive, Shading::Volumetric}) {
+            look.shading = shading;
+            QByteArray reference;
+            for (const auto& [threads, avx2] : runs) {
+                look.threads = threads;
+                SplatRenderer::setAvx2Enabled(avx2);
+                MotionBlur blur;
+                DepthOfField dof;
+                SplatRenderer renderer(look);
+                const ParticleView drawn = dof.apply(blur.expand(view, look.motionBlur, 24.0, 7.0, camera, {}),
+                                                     look.depthOfField, camera, look);
+                const QImage image = renderer.render(drawn, camera);
+                SplatRenderer::setAvx2Enabled(true);
+                QVERIFY(!image.isNull());
+                const QByteArray bytes(reinterpret_cast<const char*>(image.constBits()), image.sizeInBytes());
+                if (reference.isEmpty())
+                    reference = bytes;
+                QVERIFY2(bytes == reference, qPrintable(QStringLiteral("%1 threads, AVX2 %2 differ")
+                                                            .arg(threads)
+                                                            .arg(avx2 ? "on" : "off")));
+            }
         }
     }
 
