@@ -21,6 +21,7 @@
 #include "progress_reporter.h"
 #include "quiet_stderr.h"
 #include "render/cache_entry.h"
+#include "render/camera_path.h"
 #include "render/export_job.h"
 #include "render/export_manifest.h"
 #include "render/farm_plan.h"
@@ -456,16 +457,18 @@ int renderFromCache(const RenderArgs& args)
     def.voxelSize = out.voxelSize.value_or(cache->voxelSize.value_or(0.0));
     def.videoPath = out.video;
     def.camera = *cache->camera;
-    // A keyframed camera recorded each frame's view: those become keys, and a key's frame is
-    // exactly that view.
-    // A cache that recorded the document's keys uses them (motion blur then sees the same camera
-    // between frames).
-    if (!cache->cameraKeys.empty() && def.camera.view3d)
-        def.cameraKeys = cache->cameraKeys;
-    else
+    // A moving camera: the cache's record of the document's move (motion blur then sees the same
+    // camera between frames); a cache without one recorded each frame's view, which become keys
+    // (a key's frame is exactly that view).
+    if (!cache->cameraMotion.empty() && def.camera.view3d)
+        def.cameraMotion = cache->cameraMotion;
+    else if (def.camera.view3d) {
+        std::vector<render::CameraKey> views;
         for (const auto& [frame, entry] : frames)
-            if (entry.view3d && def.camera.view3d)
-                def.cameraKeys.push_back(render::CameraKey::of(*entry.view3d, frame));
+            if (entry.view3d)
+                views.push_back(render::CameraKey::of(*entry.view3d, frame));
+        def.cameraMotion = render::cameraMotionOf(views);
+    }
     def.render = *cache->look;
     def.render.threads = threadsOf(out);
     def.fps = cache->fps;

@@ -102,8 +102,8 @@ const QHash<QString, QString>& helpTexts()
         add("actionViewPerspective", QObject::tr("Switches the viewport between perspective and orthographic"));
         add("actionFrameParticles", QObject::tr("Frames every shown particle in the viewport"));
         add("actionUseViewAsCamera", QObject::tr("Makes the viewport's view the camera that exports render through"));
-        add("actionSetCameraKey", QObject::tr("Keys the render camera at the current frame from the viewport's view"));
-        add("actionRemoveCameraKey", QObject::tr("Removes the render camera's key at the current frame"));
+        add("actionSetCameraKey", QObject::tr("Keys every render camera field (position, target, up, field of view, orthographic height) at the current frame from the viewport's view, in one undo step"));
+        add("actionRemoveCameraKey", QObject::tr("Removes the render camera fields' keys at the current frame"));
         add("actionOverlay", QObject::tr("Shows or hides the playback state, frame and particle count over the viewport"));
         add("actionShowDestinations", QObject::tr("Shows where the selected keyframe's particles are going, on the canvas"));
         // Playback

@@ -8,7 +8,6 @@
 #include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/settings_fields.h"
-#include "camera_keys_editor.h"
 #include "lights_editor.h"
 #include "density_areas_editor.h"
 #include "field_editor.h"
@@ -250,11 +249,12 @@ void Inspector::onChanged(const doc::ChangeEvent& event)
 std::vector<const doc::FieldInfo*> Inspector::shownFields() const
 {
     std::vector<const doc::FieldInfo*> out;
-    // Of the custom fields (lists), the inspector edits a density keyframe's areas and lists the
-    // camera's keys; polygons and point lists are drawn and edited on the canvas.
+    // Of the custom fields (lists), the inspector edits a density keyframe's areas and the lights;
+    // polygons and point lists are drawn and edited on the canvas. The camera's move is its fields'
+    // key buttons (the old key list, settings_fields::cameraKeys, is only read).
     const auto edited = [](const doc::FieldInfo* f) {
         return f->type != doc::FieldType::Custom || f == &doc::keyframe_fields::densityAreas.info
-            || f == &doc::settings_fields::cameraKeys.info || f == &doc::settings_fields::lights.info;
+            || f == &doc::settings_fields::lights.info;
     };
     for (const doc::FieldInfo* f : doc::fieldsOf(m_kind))
         if (edited(f) && doc::fieldApplies(m_document->scene(), m_kind, m_id, *f))
@@ -281,8 +281,6 @@ void Inspector::refresh()
         button->setState(keyState(animationOf(scene, m_kind, m_id, *f), m_frame));
     if (m_areas)
         m_areas->sync();
-    if (m_cameraKeys)
-        m_cameraKeys->sync();
     if (m_lights)
         m_lights->sync();
 }
@@ -338,11 +336,6 @@ void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vect
                     text = enumWords(o.json);
         row = new QLabel(text, m_form);
         row->setToolTip(fieldToolTip(*f));
-        form->addRow(label, row);
-    } else if (f == &doc::settings_fields::cameraKeys.info) {
-        m_cameraKeys = new CameraKeysEditor(m_document, m_form);
-        row = m_cameraKeys;
-        connect(m_cameraKeys, &CameraKeysEditor::refused, m_error, &QLabel::setText);
         form->addRow(label, row);
     } else if (f == &doc::settings_fields::lights.info) {
         m_lights = new LightsEditor(m_document, m_form);
@@ -410,7 +403,6 @@ void Inspector::rebuild()
     m_editors.clear();
     m_sections.clear();
     m_areas = nullptr;
-    m_cameraKeys = nullptr;
     m_keyButtons.clear();
     m_lights = nullptr;
     auto* form = new QFormLayout(m_form);

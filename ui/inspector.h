@@ -22,7 +22,6 @@ class Document;
 namespace ks::ui {
 
 class DensityAreasEditor;
-class CameraKeysEditor;
 class LightsEditor;
 class FieldEditor;
 class KeyButton;
@@ -101,7 +100,6 @@ private:
     std::vector<const doc::FieldInfo*> m_shown;
     std::vector<FieldEditor*> m_editors;
     DensityAreasEditor* m_areas = nullptr; ///< a density keyframe's target areas
-    CameraKeysEditor* m_cameraKeys = nullptr; ///< the document camera's keys
     std::vector<std::pair<const doc::FieldInfo*, KeyButton*>> m_keyButtons;
     int m_frame = 0;
     LightsEditor* m_lights = nullptr;         ///< the volumetric look's lights

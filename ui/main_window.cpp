@@ -495,16 +495,16 @@ void MainWindow::createActions()
                 try {
                     m_document->undoStack()->push(
                         new doc::SetCamera(m_document, m_viewport->camera().toCamera3D()));
-                    if (!m_document->scene().settings.cameraKeys.empty())
+                    if (!doc::settings_fields::cameraMotionOf(m_document->scene().settings).empty())
                         statusBar()->showMessage(tr("The camera has keys, which decide where it is at each frame: "
-                                                    "use Set Camera Key at Current Frame to change them"),
+                                                    "use Key Camera at Current Frame to change them"),
                                                  8000);
                 } catch (const doc::DocumentError& e) {
                     showError(tr("Cannot use this view as the render camera"),
                               doc::describeError(m_document->scene(), e));
                 }
             });
-    connect(make(QStringLiteral("actionSetCameraKey"), tr("Set &Camera Key at Current Frame")),
+    connect(make(QStringLiteral("actionSetCameraKey"), tr("Key &Camera at Current Frame")),
             &QAction::triggered, this, [this] {
                 if (!m_viewport)
                     return;

@@ -34,7 +34,6 @@ add_library(keyswarm_ui STATIC
     canvas_tools/snapper.h canvas_tools/snapper.cpp
     canvas_ruler.h canvas_ruler.cpp
     density_areas_editor.h density_areas_editor.cpp
-    camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
     field_editor.h field_editor.cpp
     curve_editor.h curve_editor.cpp

@@ -8,6 +8,7 @@
 #include "document/commands/set_field_command.h"
 #include "document/fields/force_fields.h"
 #include "document/fields/keyframe_fields.h"
+#include "document/fields/settings_fields.h"
 #include "document/fields/source_fields.h"
 
 #include <QCoreApplication>
@@ -130,14 +131,27 @@ QUndoCommand* sourceEdit(doc::Document* document, const doc::Source& s, const Ti
     return nullptr;
 }
 
+/// The frames at which any camera field has a key, in order.
+QVector<int> cameraKeyFrames(const doc::Settings& settings)
+{
+    QVector<int> frames;
+    for (const doc::settings_fields::CameraMotionField& m : doc::settings_fields::cameraMotionFields())
+        if (const auto it = settings.animations.find(m.field->info.key); settings.camera && it != settings.animations.end())
+            for (const sim::AnimationKey& k : it->second.keys)
+                frames.push_back(static_cast<int>(std::lround(k.time)));
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    return frames;
+}
+
 QUndoCommand* cameraEdit(doc::Document* document, const TimelineLane& lane)
 {
-    const std::vector<render::CameraKey>& keys = document->scene().settings.cameraKeys;
-    if (static_cast<qsizetype>(keys.size()) != lane.keys.size())
+    const QVector<int> keys = cameraKeyFrames(document->scene().settings);
+    if (keys.size() != lane.keys.size())
         return nullptr;
-    for (std::size_t i = 0; i < keys.size(); ++i)
-        if (keys[i].frame != lane.keys[static_cast<qsizetype>(i)])
-            return doc::ChangeCameraKeys::moveKey(document, keys[i].frame, lane.keys[static_cast<qsizetype>(i)]);
+    for (qsizetype i = 0; i < keys.size(); ++i)
+        if (keys[i] != lane.keys[i])
+            return doc::ChangeCameraKeys::moveKey(document, keys[i], lane.keys[i]);
     return nullptr;
 }
 
@@ -158,12 +172,12 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
         if (const auto item = itemOfLane(lane))
             for (const int frame : itemKeyFrames(scene, item->kind, item->id))
                 lane.animationKeys.push_back(frame);
-    if (!scene.settings.cameraKeys.empty()) {
+    // The render camera's keys: the frames its animated fields are keyed at (issue 25).
+    if (const QVector<int> keys = cameraKeyFrames(scene.settings); !keys.isEmpty()) {
         TimelineLane camera;
         camera.kind = TimelineLane::Kind::Camera;
         camera.label = tr("camera keys");
-        for (const render::CameraKey& key : scene.settings.cameraKeys)
-            camera.keys.push_back(static_cast<int>(key.frame));
+        camera.keys = keys;
         camera.activation = camera.keys.front();
         camera.arrival = camera.keys.back();
         lanes.push_back(camera);

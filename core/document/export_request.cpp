@@ -45,8 +45,6 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
         settings.height = request.size->height();
     }
     def.camera = cameraOf(settings);
-    if (settings.camera)
-        def.cameraKeys = settings.cameraKeys;
     def.render = renderSettingsOf(settings);
     def.render.sprite.image = loadSpriteImage(settings, request.baseDir);
     // The animated look (issue 25), evaluated per frame by the export; a driven one (issue 28)
@@ -57,6 +55,12 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
         def.exposureCurve = soundtrack.resolve(it->second, settingsPath + QLatin1String(it->first.c_str()));
     if (const auto it = settings.animations.find(settings_fields::sizeMultiplier.info.key); it != settings.animations.end())
         def.sizeMultiplierCurve = soundtrack.resolve(it->second, settingsPath + QLatin1String(it->first.c_str()));
+    // The moving camera (issue 25), evaluated per frame and sub-frame as the look is.
+    const render::CameraMotion motion = settings_fields::cameraMotionOf(settings);
+    for (const settings_fields::CameraMotionField& m : settings_fields::cameraMotionFields())
+        if (const std::optional<sim::Animation>& animation = motion.*m.member)
+            def.cameraMotion.*m.member =
+                soundtrack.resolve(*animation, settingsPath + QLatin1String(m.field->info.key));
     def.render.threads = request.threads > 0 ? request.threads : std::max(1, QThread::idealThreadCount());
     def.fps = settings.fps;
     // The soundtrack goes into an MP4 (issue 28): checked here, so a missing or damaged file is

@@ -7,7 +7,6 @@
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "render/camera.h"
-#include "render/camera_path.h"
 #include "render/render_settings.h"
 #include "sim/force_def.h"
 #include "geometry/morph.h"
@@ -89,17 +88,15 @@ struct Settings
     Asset spriteImage;
     double spriteRotationJitter = 0.0; ///< degrees, 0..180
     double spriteSpin = 0.0;           ///< degrees per second
-    /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z).
+    /// The render camera in 3D; unset: the 2D camera of the view rectangle (looking down -z). Its
+    /// move is its animated fields in `animations` (settings_fields::cameraMotionOf).
     std::optional<render::Camera3D> camera;
-    /// A camera move over the shot (render::cameraAt), in increasing frame order; needs `camera`
-    /// (its projection). Empty: `camera` at every frame.
-    std::vector<render::CameraKey> cameraKeys;
     /// Named frames on the timeline's ruler, in increasing frame order (cosmetic).
     std::vector<Marker> markers;
     /// The editor's in/out play range (inclusive frames), both set or both unset (cosmetic).
     std::optional<std::int64_t> playIn;
     std::optional<std::int64_t> playOut;
-    Animations animations; ///< look fields: exposure, sizeMultiplier
+    Animations animations; ///< look fields (exposure, sizeMultiplier) and the camera's
     /// The soundtrack (issue 28): a sound file relative to the document (empty: none), heard from
     /// frame `audioOffsetFrames` of the shot (negative: its start is cut), at `audioGain`.
     /// Reading a document never decodes it: a missing file is reported where the sound is used.

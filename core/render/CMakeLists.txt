@@ -2,6 +2,8 @@ target_sources(keyswarm_core PRIVATE
     atomic_file.h atomic_file.cpp
     cache_entry.h cache_entry.cpp
     camera.h camera.cpp
+    camera_motion.h camera_motion.cpp
+    camera_motion_json.h camera_motion_json.cpp
     camera_path.h camera_path.cpp
     chunk_merge.h chunk_merge.cpp
     csv_writer.h csv_writer.cpp

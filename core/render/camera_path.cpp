@@ -1,20 +1,8 @@
 #include "render/camera_path.h"
 
-#include <algorithm>
-
 namespace ks::render {
 
 namespace {
-
-Camera3D withKey(Camera3D camera, const CameraKey& key)
-{
-    camera.position = key.position;
-    camera.target = key.target;
-    camera.up = key.up;
-    camera.fovDegrees = key.fovDegrees;
-    camera.orthoHeight = key.orthoHeight;
-    return camera;
-}
 
 /// Catmull-Rom tangent (units per frame) of member `m` of key i; zero at the ends.
 Eigen::Vector3d tangent(std::span<const CameraKey> keys, std::size_t i, Eigen::Vector3d CameraKey::*m)
@@ -23,6 +11,59 @@ Eigen::Vector3d tangent(std::span<const CameraKey> keys, std::size_t i, Eigen::V
         return Eigen::Vector3d::Zero();
     const double span = static_cast<double>(keys[i + 1].frame - keys[i - 1].frame);
     return (keys[i + 1].*m - keys[i - 1].*m) / span;
+}
+
+/// The keys' times and Bézier handles a third of each neighbouring segment long, the value of key
+/// i and its tangent (per frame) given by `valueOf(i, value)` and `tangentOf(i, tangent)`.
+template <typename Value, typename Tangent>
+sim::Animation bezierThrough(std::span<const CameraKey> keys, int components, Value valueOf, Tangent tangentOf)
+{
+    sim::Animation a;
+    a.components = components;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        sim::AnimationKey k;
+        k.time = static_cast<double>(keys[i].frame);
+        k.interpolation = sim::Interpolation::Bezier;
+        valueOf(i, k.value);
+        sim::AnimationValue slope{};
+        tangentOf(i, slope);
+        if (i > 0) {
+            const double third = static_cast<double>(keys[i].frame - keys[i - 1].frame) / 3.0;
+            k.in.time = -third;
+            for (int c = 0; c < components; ++c)
+                k.in.value[static_cast<std::size_t>(c)] = -slope[static_cast<std::size_t>(c)] * third;
+        }
+        if (i + 1 < keys.size()) {
+            const double third = static_cast<double>(keys[i + 1].frame - keys[i].frame) / 3.0;
+            k.out.time = third;
+            for (int c = 0; c < components; ++c)
+                k.out.value[static_cast<std::size_t>(c)] = slope[static_cast<std::size_t>(c)] * third;
+        }
+        a.keys.push_back(k);
+    }
+    return a;
+}
+
+sim::Animation vectorPath(std::span<const CameraKey> keys, Eigen::Vector3d CameraKey::*m)
+{
+    return bezierThrough(
+        keys, 3,
+        [&](std::size_t i, sim::AnimationValue& v) {
+            for (int c = 0; c < 3; ++c)
+                v[static_cast<std::size_t>(c)] = (keys[i].*m)[c];
+        },
+        [&](std::size_t i, sim::AnimationValue& t) {
+            const Eigen::Vector3d d = tangent(keys, i, m);
+            for (int c = 0; c < 3; ++c)
+                t[static_cast<std::size_t>(c)] = d[c];
+        });
+}
+
+sim::Animation easedPath(std::span<const CameraKey> keys, double CameraKey::*m)
+{
+    return bezierThrough(
+        keys, 1, [&](std::size_t i, sim::AnimationValue& v) { v[0] = keys[i].*m; },
+        [](std::size_t, sim::AnimationValue&) {});
 }
 
 } // namespace
@@ -37,41 +78,15 @@ CameraKey CameraKey::of(const Camera3D& camera, std::int64_t frame)
             .orthoHeight = camera.orthoHeight};
 }
 
-Camera3D cameraAt(const Camera3D& base, std::span<const CameraKey> keys, double frame)
+CameraMotion cameraMotionOf(std::span<const CameraKey> keys)
 {
     if (keys.empty())
-        return base;
-    if (frame <= static_cast<double>(keys.front().frame))
-        return withKey(base, keys.front());
-    if (frame >= static_cast<double>(keys.back().frame))
-        return withKey(base, keys.back());
-    // The segment [keys[i], keys[i + 1]) holding the frame.
-    const auto next = std::upper_bound(keys.begin(), keys.end(), frame,
-                                       [](double f, const CameraKey& k) { return f < static_cast<double>(k.frame); });
-    const auto i = static_cast<std::size_t>(next - keys.begin()) - 1;
-    const CameraKey& a = keys[i];
-    const CameraKey& b = keys[i + 1];
-    if (frame == static_cast<double>(a.frame))
-        return withKey(base, a);
-    const double length = static_cast<double>(b.frame - a.frame);
-    const double s = (frame - static_cast<double>(a.frame)) / length;
-    const double s2 = s * s;
-    const double s3 = s2 * s;
-    const double h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-    const double h10 = s3 - 2.0 * s2 + s;
-    const double h01 = -2.0 * s3 + 3.0 * s2;
-    const double h11 = s3 - s2;
-    const auto curve = [&](Eigen::Vector3d CameraKey::*m) -> Eigen::Vector3d {
-        return h00 * a.*m + h10 * length * tangent(keys, i, m) + h01 * b.*m + h11 * length * tangent(keys, i + 1, m);
-    };
-    const auto ease = [h01](double from, double to) { return from + (to - from) * h01; };
-    Camera3D camera = base;
-    camera.position = curve(&CameraKey::position);
-    camera.target = curve(&CameraKey::target);
-    camera.up = curve(&CameraKey::up);
-    camera.fovDegrees = ease(a.fovDegrees, b.fovDegrees);
-    camera.orthoHeight = ease(a.orthoHeight, b.orthoHeight);
-    return camera;
+        return {};
+    return {.position = vectorPath(keys, &CameraKey::position),
+            .target = vectorPath(keys, &CameraKey::target),
+            .up = vectorPath(keys, &CameraKey::up),
+            .fov = easedPath(keys, &CameraKey::fovDegrees),
+            .orthoHeight = easedPath(keys, &CameraKey::orthoHeight)};
 }
 
 } // namespace ks::render

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
+#include "render/camera_motion.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -8,8 +9,8 @@
 
 namespace ks::render {
 
-/// Where a keyframed camera is at one frame. The projection is the camera's own (Camera3D), the
-/// same for every key: a key carries both the field of view and the orthographic height.
+/// One key of the camera move of documents and caches written before issue 25 (the document's
+/// `settings.camera.keys`, a manifest's `cameraKeys`): where the camera is at one frame.
 struct CameraKey
 {
     std::int64_t frame = 0;
@@ -25,14 +26,16 @@ struct CameraKey
     static CameraKey of(const Camera3D& camera, std::int64_t frame);
 };
 
-/// The camera at `frame` of a camera keyed by `keys` (in increasing frame order, at most one per
-/// frame), with `base`'s projection:
-/// * position, target and up follow a cubic Hermite curve through the keys, a key's tangent the
-///   Catmull-Rom one (the difference of its neighbours over their frame distance), zero at the first
-///   and last key, so the move eases in and out and passes each key without a kink;
-/// * field of view and orthographic height ease from key to key (smoothstep), never beyond either;
-/// * before the first key and after the last the camera holds still; at a key's frame it is exactly
-///   that key. Without keys it is `base`.
-Camera3D cameraAt(const Camera3D& base, std::span<const CameraKey> keys, double frame);
+/// The camera move of `keys` (in increasing frame order, at least one) as per-field Bézier
+/// animations that give the same camera as the old key list at every time:
+/// * position, target and up followed a cubic Hermite curve through the keys, a key's tangent the
+///   Catmull-Rom one (the difference of its neighbours over their frame distance), zero at the
+///   first and last key. Such a segment is the Bézier whose handles are a third of the segment long
+///   in frames and tangent × that length in value: its frame is linear in the curve's parameter, so
+///   the curve is the Hermite one exactly (up to rounding);
+/// * field of view and orthographic height eased from key to key (smoothstep): the same with flat
+///   handles;
+/// * before the first key and after the last the camera holds still, as every animation does.
+CameraMotion cameraMotionOf(std::span<const CameraKey> keys);
 
 } // namespace ks::render

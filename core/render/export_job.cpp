@@ -156,13 +156,9 @@ QString ExportDef::validate() const
         return QStringLiteral("export.fps: %1 is outside 1..1000").arg(fps);
     if (QString problem = camera.validate(); !problem.isEmpty())
         return problem;
-    if (!cameraKeys.empty()) {
+    if (!cameraMotion.empty()) {
         if (!camera.view3d)
-            return QStringLiteral("camera keys: a keyframed camera needs a 3D camera");
-        for (std::size_t i = 1; i < cameraKeys.size(); ++i)
-            if (cameraKeys[i].frame <= cameraKeys[i - 1].frame)
-                return QStringLiteral("camera keys[%1]: frame must be after the key before it (%2)")
-                    .arg(i).arg(cameraKeys[i - 1].frame);
+            return QStringLiteral("camera motion: a moving camera needs a 3D camera");
         for (std::int64_t f = firstFrame; f <= lastFrame; ++f)
             if (QString problem = cameraAt(f).validate(); !problem.isEmpty())
                 return QStringLiteral("frame %1: %2").arg(f).arg(problem);
@@ -184,8 +180,8 @@ Camera ExportDef::cameraAt(std::int64_t frame) const
 Camera ExportDef::cameraAtTime(double frame) const
 {
     Camera c = camera;
-    if (c.view3d && !cameraKeys.empty())
-        c.view3d = render::cameraAt(*c.view3d, cameraKeys, frame);
+    if (c.view3d && !cameraMotion.empty())
+        c.view3d = cameraMotion.at(*c.view3d, frame);
     return c;
 }
 
@@ -265,7 +261,7 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.camera = m_def.camera;
     manifest.look = m_def.render;
     manifest.look->threads = 0; // how many threads drew a frame does not change it
-    manifest.cameraKeys = m_def.cameraKeys;
+    manifest.cameraMotion = m_def.cameraMotion;
     if (m_def.vdb)
         manifest.voxelSize = m_def.effectiveVoxelSize();
     manifest.stoppedAtFrame = m_def.firstFrame;
@@ -317,7 +313,7 @@ ExportResult ExportJob::run(const FrameSource& source)
                 continue; // drain so the producer never blocks
             ManifestFrame entry;
             entry.frame = work.frame;
-            if (!m_def.cameraKeys.empty())
+            if (!m_def.cameraMotion.empty())
                 entry.view3d = m_def.cameraAt(work.frame).view3d;
             entry.particleCount = work.particleCount;
             QString error;

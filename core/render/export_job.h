@@ -1,7 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
-#include "render/camera_path.h"
+#include "render/camera_motion.h"
 #include "render/export_manifest.h"
 #include "render/particle_view.h"
 #include "render/png_writer.h"
@@ -49,8 +49,9 @@ struct ExportDef
     /// name their frames as the whole shot does, so one sequence has one padding.
     int frameDigits = 0;
     Camera camera;
-    /// A keyframed 3D camera (camera.view3d gives the projection); empty: camera at every frame.
-    std::vector<CameraKey> cameraKeys;
+    /// A moving 3D camera (issue 25; camera.view3d is the base and gives the projection); empty:
+    /// camera at every frame.
+    CameraMotion cameraMotion;
     RenderSettings render;
     /// Animated look (issue 25; times in frames): `render`'s exposure and size multiplier follow
     /// these where set (renderAt).
@@ -69,7 +70,7 @@ struct ExportDef
     QString sceneHash;
     std::vector<ManifestKeyframe> keyframes;
 
-    /// The camera of `frame`: `camera`, its 3D view following cameraKeys when there are any.
+    /// The camera of `frame`: `camera`, its 3D view following cameraMotion.
     Camera cameraAt(std::int64_t frame) const;
     /// The same at a fractional frame (motion blur's sub-frame instants).
     Camera cameraAtTime(double frame) const;

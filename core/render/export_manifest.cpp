@@ -1,6 +1,8 @@
 #include "render/export_manifest.h"
 
 #include "render/atomic_file.h"
+#include "render/camera_motion_json.h"
+#include "render/camera_path.h"
 
 #include <QCryptographicHash>
 #include <QJsonArray>
@@ -441,17 +443,8 @@ QJsonObject ExportManifest::toJson() const
         json["camera"] = cameraToJson(*camera);
     if (look)
         json["render"] = lookToJson(*look);
-    if (!cameraKeys.empty()) {
-        QJsonArray keys;
-        for (const CameraKey& k : cameraKeys) {
-            QJsonObject o = view3dToJson({k.position, k.target, k.up, Projection::Perspective, k.fovDegrees,
-                                          k.orthoHeight});
-            o.remove(QStringLiteral("projection"));
-            o["frame"] = static_cast<double>(k.frame);
-            keys.append(o);
-        }
-        json["cameraKeys"] = keys;
-    }
+    if (!cameraMotion.empty())
+        json["cameraMotion"] = cameraMotionToJson(cameraMotion);
     if (voxelSize)
         json["voxelSize"] = *voxelSize;
     json["complete"] = complete;
@@ -584,6 +577,7 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
     }
     if (json.contains("cameraKeys")) {
         const QJsonArray keys = json.value("cameraKeys").toArray();
+        std::vector<CameraKey> legacyKeys;
         for (qsizetype i = 0; i < keys.size(); ++i) {
             const QString where = QStringLiteral("cameraKeys[%1].").arg(i);
             QJsonObject o = keys[i].toObject();
@@ -592,12 +586,16 @@ std::optional<ExportManifest> ExportManifest::fromJson(const QJsonObject& json, 
             std::int64_t keyFrame = 0;
             if (!view3dFromJson(o, where, v, error) || !readInteger(o, "frame", where, keyFrame, error))
                 return std::nullopt;
-            if (!m.cameraKeys.empty() && keyFrame <= m.cameraKeys.back().frame)
+            if (!legacyKeys.empty() && keyFrame <= legacyKeys.back().frame)
                 return fail(where + QStringLiteral("frame: must be after the key before it"));
-            CameraKey k = CameraKey::of(v, keyFrame);
-            m.cameraKeys.push_back(k);
+            legacyKeys.push_back(CameraKey::of(v, keyFrame));
         }
+        m.cameraMotion = cameraMotionOf(legacyKeys);
     }
+    if (json.contains("cameraMotion")
+        && !cameraMotionFromJson(json.value("cameraMotion").toObject(), QStringLiteral("cameraMotion."), m.cameraMotion,
+                                 error))
+        return std::nullopt;
     if (json.contains("voxelSize")) {
         double voxelSize = 0.0;
         if (!readNumber(json, "voxelSize", top, voxelSize, error))

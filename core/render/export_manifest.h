@@ -1,7 +1,7 @@
 #pragma once
 
 #include "render/camera.h"
-#include "render/camera_path.h"
+#include "render/camera_motion.h"
 #include "render/render_settings.h"
 
 #include <QByteArray>
@@ -25,7 +25,7 @@ struct ManifestFrame
     // After particleCount, so aggregate initialisers written before them still mean the same.
     QString exr{}; ///< linear half-float RGBA image
     QString vdb{}; ///< OpenVDB volume (grids `density`, `Cd`)
-    /// The 3D camera of this frame when the camera is keyframed (ExportDef::cameraKeys).
+    /// The 3D camera of this frame when the camera moves (ExportDef::cameraMotion).
     std::optional<Camera3D> view3d{};
 };
 
@@ -72,9 +72,11 @@ struct ExportManifest
     /// Absent in manifests written before they were recorded.
     std::optional<Camera> camera;
     std::optional<RenderSettings> look;
-    /// The document's camera keys (a keyed 3D camera), so that motion blur evaluates the same
-    /// camera at sub-frame times from the cache; empty when the camera holds still.
-    std::vector<CameraKey> cameraKeys;
+    /// The document's camera move ("cameraMotion", render/camera_motion_json.h), so that motion
+    /// blur evaluates the same camera at sub-frame times from the cache; empty when the camera
+    /// holds still. A manifest written before issue 25 recorded "cameraKeys" (render::CameraKey):
+    /// read as the same move (render::cameraMotionOf).
+    CameraMotion cameraMotion;
     /// Edge of the VDB files' voxels in scene units; set when VDB files were written.
     std::optional<double> voxelSize;
     bool complete = false;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Tutorial 10's picture: resources/examples/torus.keyswarm seen through a keyframed perspective
-# document camera (the camera block of the tutorial), rendered by `keyswarm render`, five frames
+# document camera (the tutorial's move in the older key-list form, which reads as the same smooth
+# curve the key list always meant; not the tutorial's eased keys), rendered by `keyswarm render`, five frames
 # joined into a strip with ImageMagick (`apt-get install imagemagick`; not needed to build or test).
 # Usage: docs/images/render_torus_tutorial.sh [path/to/keyswarm]   (default: build/bin/keyswarm)
 set -euo pipefail

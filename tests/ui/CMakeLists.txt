@@ -25,6 +25,7 @@ keyswarm_add_test(test_ui_timeline_gestures SOURCES test_timeline_gestures.cpp t
 keyswarm_add_test(test_ui_markers SOURCES test_markers.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_weight_curve SOURCES test_weight_curve.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_animation_editing SOURCES test_animation_editing.cpp timeline_test.h LIBS ks::ui)
+keyswarm_add_test(test_ui_camera_animation SOURCES test_camera_animation.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_keys SOURCES test_timeline_keys.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)

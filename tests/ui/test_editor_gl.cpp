@@ -7,6 +7,7 @@
 #include "document/document.h"
 #include "inspector.h"
 #include "item_selection.h"
+#include "key_button.h"
 #include "editor_app.h"
 #include "main_window.h"
 #include "playback_controller.h"
@@ -26,7 +27,7 @@ private slots:
     void opensOnTheDefaultScenePlaying();
     void aColdJumpShowsProgressAndPausedSaysSo();
     void anOrbitedViewBecomesTheRenderCameraInOneUndoStep();
-    void cameraKeysAreSetFromTheViewAndRemovedInTheInspector();
+    void theCameraIsKeyedFromTheViewAndItsKeysRemoved();
     void aSelectedMeshIsGhostedAndFramed();
 };
 
@@ -146,7 +147,7 @@ void TestEditorGl::anOrbitedViewBecomesTheRenderCameraInOneUndoStep()
     QVERIFY(!window.document()->scene().settings.camera);
 }
 
-void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
+void TestEditorGl::theCameraIsKeyedFromTheViewAndItsKeysRemoved()
 {
     QTemporaryDir tmp;
     ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
@@ -176,26 +177,27 @@ void TestEditorGl::cameraKeysAreSetFromTheViewAndRemovedInTheInspector()
     QTRY_COMPARE(window.playback()->currentFrame(), 40);
     set->trigger();
     QCOMPARE(undo->count(), steps + 2);
+    // Each camera field is keyed at 0 and 40 (issue 25): ordinary animations.
     const doc::Settings& s = window.document()->scene().settings;
-    QCOMPARE(s.cameraKeys.size(), std::size_t{2});
-    QCOMPARE(s.cameraKeys[1].frame, std::int64_t{40});
-    QVERIFY((s.cameraKeys[1].position - viewport->camera().eye()).norm() < 1e-9);
-    QVERIFY((s.cameraKeys[0].position - s.cameraKeys[1].position).norm() > 1e-3);
+    const sim::Animation& position = s.animations.at("camera.position");
+    QCOMPARE(position.keys.size(), std::size_t{2});
+    QCOMPARE(position.keys[1].time, 40.0);
+    const Eigen::Vector3d eye = viewport->camera().eye();
+    QVERIFY(std::abs(position.keys[1].value[0] - eye.x()) + std::abs(position.keys[1].value[2] - eye.z()) < 1e-9);
+    QVERIFY(std::abs(position.keys[0].value[0] - position.keys[1].value[0]) > 1e-3
+            || std::abs(position.keys[0].value[2] - position.keys[1].value[2]) > 1e-3);
+    QCOMPARE(s.animations.at("camera.fov").keys.size(), std::size_t{2});
 
-    // The inspector lists them under Camera, each with a Remove button.
+    // The inspector shows them on the camera fields' key buttons: on a key at the playhead.
     window.inspector()->showItem(doc::ItemKind::Settings, 0);
-    QPushButton* removeFirst = window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:0"));
-    QVERIFY(removeFirst);
-    QVERIFY(window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:40")));
-    removeFirst->click();
-    QCOMPARE(undo->count(), steps + 3);
-    QCOMPARE(s.cameraKeys.size(), std::size_t{1});
-    QTRY_VERIFY(!window.inspector()->findChild<QPushButton*>(QStringLiteral("removeCameraKey:0")));
-    // The menu removes the key at the playhead.
+    QVERIFY(window.inspector()->keyButton(QStringLiteral("camera.position")));
+    QCOMPARE(window.inspector()->keyButton(QStringLiteral("camera.position"))->state(), ui::KeyState::OnKey);
+    // The menu removes every field's key at the playhead, in one step.
     remove->trigger();
-    QVERIFY(window.document()->scene().settings.cameraKeys.empty());
+    QCOMPARE(undo->count(), steps + 3);
+    QCOMPARE(window.document()->scene().settings.animations.at("camera.position").keys.size(), std::size_t{1});
     undo->undo();
-    QCOMPARE(window.document()->scene().settings.cameraKeys.size(), std::size_t{1});
+    QCOMPARE(window.document()->scene().settings.animations.at("camera.position").keys.size(), std::size_t{2});
     undo->setIndex(steps);
     QVERIFY(!window.document()->scene().settings.camera);
     undo->setClean();

@@ -1,6 +1,6 @@
 // Every timeline gesture in the real editor with real mouse events: each handle of each lane kind
 // (keyframe edges, arrival diamond, hold end / release marker and body; force start, end and body;
-// a source's emission and a rate source's end; camera keys) is dragged, and the document is saved
+// a source's emission and a rate source's end; camera keys, the camera fields' animation keys) is dragged, and the document is saved
 // and read back as JSON: the saved file, not the widget, must hold the new times. Each drag is one
 // undo step, and undoing them all gives the opened document back.
 #include "document/document.h"
@@ -186,12 +186,14 @@ void TestTimelineGestures::cameraKeysMove()
     // A key stops short of its neighbour: keys keep their order and never share a frame.
     dragLane(camera, m_timeline->frameToX(130), m_timeline->frameToX(230));
     dragLane(camera, m_timeline->frameToX(0), m_timeline->frameToX(8));
-    const QJsonArray keys =
-        saved()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject()[QStringLiteral("keys")].toArray();
+    // The old key list was read as the camera position's animation (issue 25): its keys moved.
+    const QJsonObject camera = saved()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject();
+    QVERIFY(!camera.contains(QStringLiteral("keys")));
+    const QJsonArray keys = camera[QStringLiteral("position")].toObject()[QStringLiteral("keys")].toArray();
     QCOMPARE(keys.size(), 3);
     QCOMPARE(keys[0].toObject()[QStringLiteral("frame")].toInt(), 8);
     QCOMPARE(keys[1].toObject()[QStringLiteral("frame")].toInt(), 199);
-    QCOMPARE(keys[1].toObject()[QStringLiteral("position")].toArray()[0].toDouble(), 1.0); // the same key moved
+    QCOMPARE(keys[1].toObject()[QStringLiteral("value")].toArray()[0].toDouble(), 1.0); // the same key moved
     QCOMPARE(keys[2].toObject()[QStringLiteral("frame")].toInt(), 200);
 }
 

@@ -1,102 +1,129 @@
 #include "document/commands/camera_key_commands.h"
 
+#include "document/animation_json.h"
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
 
-#include <algorithm>
-
 namespace ks::doc {
 
 namespace {
 
-auto keyAt(std::vector<render::CameraKey>& keys, std::int64_t frame)
-{
-    return std::lower_bound(keys.begin(), keys.end(), frame,
-                            [](const render::CameraKey& k, std::int64_t f) { return k.frame < f; });
-}
+using settings_fields::CameraMotionField;
+using settings_fields::keepCameraPlainValues;
 
 } // namespace
 
 ChangeCameraKeys* ChangeCameraKeys::setKey(Document* document, const render::Camera3D& view, std::int64_t frame)
 {
-    const Settings& s = document->scene().settings;
+    Settings s = document->scene().settings;
     render::Camera3D camera = s.camera.value_or(view);
     camera.projection = view.projection;
-    std::vector<render::CameraKey> keys = s.cameraKeys;
-    const auto at = keyAt(keys, frame);
-    if (at != keys.end() && at->frame == frame)
-        *at = render::CameraKey::of(view, frame);
-    else
-        keys.insert(at, render::CameraKey::of(view, frame));
-    return new ChangeCameraKeys(document, QObject::tr("Set Camera Key at Frame %1").arg(frame), camera,
-                                std::move(keys));
+    s.camera = camera;
+    Settings viewed = s;
+    viewed.camera = view;
+    for (const CameraMotionField& m : settings_fields::cameraMotionFields()) {
+        sim::AnimationKey key; // linear
+        key.time = static_cast<double>(frame);
+        key.value = animationValue(m.field->get(viewed));
+        const auto it = s.animations.find(m.field->info.key);
+        if (it == s.animations.end()) {
+            sim::Animation animation;
+            animation.components = animationComponents(m.field->info);
+            animation.keys.push_back(key);
+            s.animations[m.field->info.key] = animation;
+        } else if (const auto at = it->second.keyAt(key.time)) {
+            it->second.keys[*at].value = key.value;
+        } else {
+            it->second.insertKey(key);
+        }
+    }
+    keepCameraPlainValues(s);
+    return new ChangeCameraKeys(document, QObject::tr("Key Camera at Frame %1").arg(frame), s);
 }
 
 ChangeCameraKeys* ChangeCameraKeys::removeKey(Document* document, std::int64_t frame)
 {
-    const Settings& s = document->scene().settings;
-    std::vector<render::CameraKey> keys = s.cameraKeys;
-    const auto at = keyAt(keys, frame);
-    if (at == keys.end() || at->frame != frame)
+    Settings s = document->scene().settings;
+    bool removed = false;
+    for (const CameraMotionField& m : settings_fields::cameraMotionFields()) {
+        const auto it = s.animations.find(m.field->info.key);
+        if (it == s.animations.end())
+            continue;
+        const auto at = it->second.keyAt(static_cast<double>(frame));
+        if (!at)
+            continue;
+        removed = true;
+        const sim::AnimationValue last = it->second.keys[*at].value;
+        it->second.keys.erase(it->second.keys.begin() + static_cast<std::ptrdiff_t>(*at));
+        if (it->second.keys.empty()) {
+            s.animations.erase(it);
+            m.field->set(s, fieldValueOf(last, m.field->info)); // plain again, with that value
+        }
+    }
+    if (!removed)
         return nullptr;
-    keys.erase(at);
-    return new ChangeCameraKeys(document, QObject::tr("Remove Camera Key at Frame %1").arg(frame), s.camera,
-                                std::move(keys));
+    keepCameraPlainValues(s);
+    return new ChangeCameraKeys(document, QObject::tr("Remove Camera Key at Frame %1").arg(frame), s);
 }
 
 ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t from, std::int64_t to)
 {
-    const Settings& s = document->scene().settings;
-    std::vector<render::CameraKey> keys = s.cameraKeys;
-    const auto at = keyAt(keys, from);
-    if (at == keys.end() || at->frame != from)
+    Settings s = document->scene().settings;
+    bool moved = false;
+    for (const CameraMotionField& m : settings_fields::cameraMotionFields()) {
+        const auto it = s.animations.find(m.field->info.key);
+        if (it == s.animations.end())
+            continue;
+        sim::Animation& animation = it->second;
+        const auto at = animation.keyAt(static_cast<double>(from));
+        if (!at)
+            continue;
+        const QString path = pathOf(QStringLiteral("settings"), m.field->info);
+        if (to < 0 || to >= s.durationFrames)
+            throw DocumentError(path, QStringLiteral("a key cannot move to frame %2, outside [0, %1]").arg(s.durationFrames - 1).arg(to));
+        if (const auto there = animation.keyAt(static_cast<double>(to)); there && *there != *at)
+            throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
+        sim::AnimationKey key = animation.keys[*at];
+        key.time = static_cast<double>(to);
+        animation.keys.erase(animation.keys.begin() + static_cast<std::ptrdiff_t>(*at));
+        animation.insertKey(key);
+        moved = true;
+    }
+    if (!moved)
         return nullptr;
-    // A key's frame is the first field of its table (settings_fields::cameraKeyFields).
-    const QString path = pathOf(pathAt(pathOf(QStringLiteral("settings"), settings_fields::cameraKeys.info), at - keys.begin()),
-                                settings_fields::cameraKeyFields().front()->info);
-    if (to < 0 || to >= s.durationFrames)
-        throw DocumentError(path, QStringLiteral("must be in [0, %1] (got %2)").arg(s.durationFrames - 1).arg(to));
-    const auto there = keyAt(keys, to);
-    if (there != keys.end() && there->frame == to && there != at)
-        throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
-    render::CameraKey moved = *at;
-    moved.frame = to;
-    keys.erase(at);
-    keys.insert(keyAt(keys, to), moved);
-    return new ChangeCameraKeys(document, QObject::tr("Move Camera Key to Frame %1").arg(to), s.camera,
-                                std::move(keys));
+    keepCameraPlainValues(s);
+    return new ChangeCameraKeys(document, QObject::tr("Move Camera Key to Frame %1").arg(to), s);
 }
 
-ChangeCameraKeys::ChangeCameraKeys(Document* document, const QString& text, std::optional<render::Camera3D> camera,
-                                   std::vector<render::CameraKey> keys)
-    : QUndoCommand(text), m_document(document), m_cameraBefore(document->scene().settings.camera),
-      m_cameraAfter(std::move(camera)), m_keysBefore(document->scene().settings.cameraKeys),
-      m_keysAfter(std::move(keys))
+ChangeCameraKeys::ChangeCameraKeys(Document* document, const QString& text, const Settings& after)
+    : QUndoCommand(text), m_document(document),
+      m_before{document->scene().settings.camera, document->scene().settings.animations},
+      m_after{after.camera, after.animations}
 {
     Scene probe = document->scene();
-    probe.settings.camera = m_cameraAfter;
-    probe.settings.cameraKeys = m_keysAfter;
+    probe.settings.camera = m_after.camera;
+    probe.settings.animations = m_after.animations;
     checkEdit(probe, ItemKind::Settings, 0);
 }
 
-void ChangeCameraKeys::apply(const std::optional<render::Camera3D>& camera, const std::vector<render::CameraKey>& keys)
+void ChangeCameraKeys::apply(const Side& side)
 {
     Settings s = m_document->scene().settings;
-    s.camera = camera;
-    s.cameraKeys = keys;
-    m_document->replaceSettings(s, QString::fromLatin1(settings_fields::cameraKeys.info.key));
+    s.camera = side.camera;
+    s.animations = side.animations;
+    m_document->replaceSettings(s, QString::fromLatin1(settings_fields::cameraPosition.info.key));
 }
 
 void ChangeCameraKeys::redo()
 {
-    apply(m_cameraAfter, m_keysAfter);
+    apply(m_after);
 }
 
 void ChangeCameraKeys::undo()
 {
-    apply(m_cameraBefore, m_keysBefore);
+    apply(m_before);
 }
 
 } // namespace ks::doc

@@ -4,37 +4,45 @@
 
 #include <QUndoCommand>
 #include <optional>
-#include <vector>
 
 namespace ks::doc {
 
-/// Changes the keyframed camera (settings.camera and settings.cameraKeys together) in one undo
-/// step. Checked in the constructor as reading a file would check it (DocumentError naming the
-/// field, nothing pushed).
+/// Keys the whole render camera at once (issue 25): every animatable camera field
+/// (settings_fields::cameraMotionFields) gets, loses or moves its key at a frame in one undo step,
+/// the camera itself set with them. Each field is an ordinary animation, so its keys are the
+/// inspector's, the timeline's and the graph editor's too. Checked in the constructor as reading a
+/// file would check it (DocumentError naming the field, nothing pushed).
 class ChangeCameraKeys : public QUndoCommand
 {
 public:
-    /// The key at `frame` becomes `view` (added, or replacing the key already there). The document
-    /// camera takes the view's projection, so the key renders what the view shows; a document
-    /// without a camera gets `view` as its camera.
+    /// Every camera field keyed at `frame` with `view`'s value (a new key is linear; a key already
+    /// there keeps its interpolation and handles). The document camera takes the view's
+    /// projection, so the key renders what the view shows; a document without a camera gets
+    /// `view` as its camera.
     static ChangeCameraKeys* setKey(Document* document, const render::Camera3D& view, std::int64_t frame);
-    /// Removes the key at `frame`; nullptr when there is none.
+    /// Removes every camera field's key at `frame` (a field losing its last key is plain with its
+    /// value); nullptr when none has one.
     static ChangeCameraKeys* removeKey(Document* document, std::int64_t frame);
-    /// Moves the key at `from` to frame `to` (the timeline's key drag); nullptr when there is no key
-    /// at `from`. DocumentError when another key is at `to` or `to` is outside the scene.
+    /// Moves every camera field's key at `from` to frame `to` (the timeline's camera lane);
+    /// nullptr when none has one. DocumentError when another key of that field is at `to` or `to`
+    /// is outside the scene.
     static ChangeCameraKeys* moveKey(Document* document, std::int64_t from, std::int64_t to);
 
     void redo() override;
     void undo() override;
 
 private:
-    ChangeCameraKeys(Document* document, const QString& text, std::optional<render::Camera3D> camera,
-                     std::vector<render::CameraKey> keys);
-    void apply(const std::optional<render::Camera3D>& camera, const std::vector<render::CameraKey>& keys);
+    /// What the command changes: the camera and the settings' animations.
+    struct Side
+    {
+        std::optional<render::Camera3D> camera;
+        Animations animations;
+    };
+    ChangeCameraKeys(Document* document, const QString& text, const Settings& after);
+    void apply(const Side& side);
 
     Document* m_document;
-    std::optional<render::Camera3D> m_cameraBefore, m_cameraAfter;
-    std::vector<render::CameraKey> m_keysBefore, m_keysAfter;
+    Side m_before, m_after;
 };
 
 } // namespace ks::doc

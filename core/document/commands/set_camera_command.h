@@ -4,14 +4,13 @@
 
 #include <QUndoCommand>
 #include <optional>
-#include <vector>
 
 namespace ks::doc {
 
 /// Sets (or clears) the scene's 3D render camera in one step: every camera field at once, so no
 /// half-set camera is ever checked. Checked in the constructor as reading a file would check it
 /// (DocumentError naming the camera field, nothing pushed); undo puts the old camera back.
-/// Clearing the camera clears its keys too (undo restores them); setting it keeps them.
+/// Clearing the camera clears its animated fields too (undo restores them); setting it keeps them.
 class SetCamera : public QUndoCommand
 {
 public:
@@ -25,7 +24,7 @@ private:
     Document* m_document;
     std::optional<render::Camera3D> m_before;
     std::optional<render::Camera3D> m_after;
-    std::vector<render::CameraKey> m_keysBefore;
+    Animations m_animationsBefore;
 };
 
 } // namespace ks::doc

@@ -6,6 +6,8 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
+
 namespace ks::doc::settings_fields {
 
 using S = Settings;
@@ -111,12 +113,12 @@ constinit const Field<S> cameraPosition = [] {
                 .help = "Where the 3D render camera's eye is; unset, frames show the flat view from the "
                     "front.",
                 .type = FieldType::Vec3, .unit = "u",
-                .optional = true, .section = kCamera}};
+                .optional = true, .section = kCamera, .animatable = true}};
     f.get = [](const S& s) -> FieldValue { return s.camera ? components(s.camera->position) : FieldValue{}; };
     f.set = [](S& s, const FieldValue& v) {
         if (std::holds_alternative<std::monostate>(v)) {
             s.camera.reset();
-            s.cameraKeys.clear(); // keys mean nothing without the camera
+            std::erase_if(s.animations, [](const auto& a) { return a.first.starts_with("camera."); });
         } else
             s.camera.emplace(cameraOrDefault(s)).position = vectorOf(v);
     };
@@ -126,7 +128,7 @@ constinit const Field<S> cameraTarget = [] {
     Field<S> f{{.key = "camera.target", .label = "Camera target",
                 .help = "The point the render camera looks at.",
                 .type = FieldType::Vec3, .unit = "u",
-                .section = kCamera, .strict = true}};
+                .section = kCamera, .strict = true, .animatable = true}};
     f.get = [](const S& s) { return components(cameraOrDefault(s).target); };
     f.set = [](S& s, const FieldValue& v) {
         setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.target = vectorOf(x); }, v);
@@ -138,7 +140,7 @@ constinit const Field<S> cameraUp = [] {
     Field<S> f{{.key = "camera.up", .label = "Camera up",
                 .help = "Which direction is up in the camera's picture; it must not point along the view.",
                 .type = FieldType::Vec3, .section = kCamera,
-                .strict = true}};
+                .strict = true, .animatable = true}};
     f.get = [](const S& s) { return components(cameraOrDefault(s).up); };
     f.set = [](S& s, const FieldValue& v) {
         setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.up = vectorOf(x); }, v);
@@ -168,7 +170,7 @@ constinit const Field<S> cameraFov = [] {
                 .help = "How wide the perspective camera sees, as the vertical angle; larger shows more and "
                     "looks more distorted.",
                 .unit = "°", .lo = 0, .hi = 180,
-                .loOpen = true, .hiOpen = true, .section = kCamera, .strict = true}};
+                .loOpen = true, .hiOpen = true, .section = kCamera, .strict = true, .animatable = true}};
     f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).fovDegrees; };
     f.set = [](S& s, const FieldValue& v) {
         setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.fovDegrees = std::get<double>(x); }, v);
@@ -180,7 +182,7 @@ constinit const Field<S> cameraOrthoHeight = [] {
     Field<S> f{{.key = "camera.orthoHeight", .label = "Camera orthographic height",
                 .help = "How many scene units the orthographic camera shows from bottom to top.",
                 .unit = "u", .lo = 0,
-                .loOpen = true, .section = kCamera, .strict = true}};
+                .loOpen = true, .section = kCamera, .strict = true, .animatable = true}};
     f.get = [](const S& s) -> FieldValue { return cameraOrDefault(s).orthoHeight; };
     f.set = [](S& s, const FieldValue& v) {
         setCamera(s, [](render::Camera3D& c, const FieldValue& x) { c.orthoHeight = std::get<double>(x); }, v);
@@ -445,10 +447,13 @@ constinit const Field<S> lights = [] {
     return f;
 }();
 
+/// A camera move of documents written before issue 25, migrated on read: the fields that change
+/// between its keys become Bézier animations giving the same camera at every time
+/// (render::cameraMotionOf), the others plain values.
 constinit const Field<S> cameraKeys = [] {
     Field<S> f{{.key = "camera.keys", .label = "Camera keys",
-                .help = "A camera move: the camera passes smoothly through these keys, one per frame, in "
-                    "frame order.",
+                .help = "Documents before animated fields: a camera move through these keys, one per frame, in "
+                    "frame order. Read into the camera fields' animations; never written.",
                 .type = FieldType::Custom, .section = kCamera}};
     f.applies = hasCamera;
     f.read = [](S& s, const QJsonValue& json, const QString& path) {
@@ -457,26 +462,68 @@ constinit const Field<S> cameraKeys = [] {
         const QJsonArray a = json.toArray();
         if (a.size() > kMaxItems)
             throw DocumentError(path, QStringLiteral("has too many keys (%1 > %2)").arg(a.size()).arg(kMaxItems));
-        s.cameraKeys.clear();
+        std::vector<render::CameraKey> keys;
         for (qsizetype i = 0; i < a.size(); ++i) {
             const QString kp = pathAt(path, i);
             if (!a[i].isObject())
                 throw DocumentError(kp, QStringLiteral("must be an object"));
             render::CameraKey key;
             readFields(cameraKeyFields(), a[i].toObject(), kp, FieldContext{}, key);
-            s.cameraKeys.push_back(key);
+            if (!keys.empty() && key.frame <= keys.back().frame)
+                throw DocumentError(pathOf(kp, keyFrame.info),
+                                    QStringLiteral("must be after the key before it (%1)").arg(keys.back().frame));
+            keys.push_back(key);
+        }
+        if (keys.empty())
+            return;
+        if (!s.camera)
+            throw DocumentError(path, QStringLiteral("need a camera (%1)").arg(QLatin1String(cameraPosition.info.key)));
+        const render::CameraMotion motion = render::cameraMotionOf(keys);
+        for (const CameraMotionField& m : cameraMotionFields()) {
+            if (s.animations.contains(m.field->info.key))
+                throw DocumentError(path, QStringLiteral("cannot be used with an animated %1")
+                                              .arg(QLatin1String(m.field->info.key)));
+            const sim::Animation& animation = *(motion.*m.member);
+            m.field->set(s, fieldValueOf(animation.keys.front().value, m.field->info));
+            const bool still = std::all_of(animation.keys.begin(), animation.keys.end(), [&](const sim::AnimationKey& k) {
+                return k.value == animation.keys.front().value;
+            });
+            if (!still)
+                s.animations[m.field->info.key] = animation;
         }
     };
-    f.write = [](const S& s) -> QJsonValue {
-        if (s.cameraKeys.empty())
-            return QJsonValue::Undefined;
-        QJsonArray a;
-        for (const render::CameraKey& key : s.cameraKeys)
-            a.append(writeFields(cameraKeyFields(), key));
-        return a;
-    };
+    f.write = [](const S&) -> QJsonValue { return QJsonValue::Undefined; };
     return f;
 }();
+
+const CameraMotionField kCameraMotionFields[] = {{&cameraPosition, &render::CameraMotion::position},
+                                                 {&cameraTarget, &render::CameraMotion::target},
+                                                 {&cameraUp, &render::CameraMotion::up},
+                                                 {&cameraFov, &render::CameraMotion::fov},
+                                                 {&cameraOrthoHeight, &render::CameraMotion::orthoHeight}};
+
+std::span<const CameraMotionField> cameraMotionFields()
+{
+    return kCameraMotionFields;
+}
+
+void keepCameraPlainValues(Settings& settings)
+{
+    for (const CameraMotionField& m : cameraMotionFields())
+        if (const auto it = settings.animations.find(m.field->info.key); it != settings.animations.end())
+            m.field->set(settings, fieldValueOf(it->second.keys.front().value, m.field->info));
+}
+
+render::CameraMotion cameraMotionOf(const Settings& settings)
+{
+    render::CameraMotion motion;
+    if (!settings.camera)
+        return motion;
+    for (const CameraMotionField& m : cameraMotionFields())
+        if (const auto it = settings.animations.find(m.field->info.key); it != settings.animations.end())
+            motion.*m.member = it->second;
+    return motion;
+}
 
 namespace {
 
@@ -630,26 +677,29 @@ const Field<S>* const kFields[] = {&fps,        &substeps, &durationFrames, &see
                                    &cameraOrthoHeight, &cameraKeys, &markers, &playIn, &playOut, &audioFile,
                                    &audioOffsetFrames, &audioGain, &audioLowHz, &audioHighHz};
 
-/// A keyed camera's rules: keys need the camera, follow each other, and give a usable camera at
-/// every frame of the shot (a curve through keys can pass its own target or turn up into the view).
-void checkCameraKeys(const S& s, const QString& path)
+/// The camera must be usable at every frame of the shot: a moving camera can pass its own target
+/// or turn its up into the view. The message names the camera field the problem is about.
+void checkCamera(const S& s, const QString& path)
 {
-    if (s.cameraKeys.empty())
-        return;
-    const QString keysPath = pathOf(path, cameraKeys.info);
     if (!s.camera)
-        throw DocumentError(keysPath, QStringLiteral("need a camera (%1)").arg(QLatin1String(cameraPosition.info.key)));
-    for (std::size_t i = 0; i < s.cameraKeys.size(); ++i) {
-        const QString kp = pathAt(keysPath, static_cast<qsizetype>(i));
-        checkFields(cameraKeyFields(), s.cameraKeys[i], kp, FieldContext{});
-        if (i > 0 && s.cameraKeys[i].frame <= s.cameraKeys[i - 1].frame)
-            throw DocumentError(pathOf(kp, keyFrame.info),
-                                QStringLiteral("must be after the key before it (%1)").arg(s.cameraKeys[i - 1].frame));
+        return;
+    const render::CameraMotion motion = cameraMotionOf(s);
+    const std::int64_t frames = motion.empty() ? 1 : s.durationFrames;
+    for (std::int64_t frame = 0; frame < frames; ++frame) {
+        // Camera3D::validate says "field: reason"; the field becomes this table's key.
+        const QString problem = motion.at(*s.camera, static_cast<double>(frame)).validate();
+        if (problem.isEmpty())
+            continue;
+        const qsizetype colon = problem.indexOf(QLatin1Char(':'));
+        const QString name = problem.left(colon);
+        const Field<S>* field = &cameraPosition;
+        for (const Field<S>* f : {&cameraTarget, &cameraUp, &cameraFov, &cameraOrthoHeight})
+            if (QString::fromLatin1(f->info.key).endsWith(QLatin1Char('.') + name))
+                field = f;
+        const QString reason = problem.mid(colon + 2);
+        throw DocumentError(pathOf(path, field->info),
+                            motion.empty() ? reason : QStringLiteral("the camera at frame %1: %2").arg(frame).arg(reason));
     }
-    for (std::int64_t f = 0; f < s.durationFrames; ++f)
-        if (const QString problem = render::cameraAt(*s.camera, s.cameraKeys, static_cast<double>(f)).validate();
-            !problem.isEmpty())
-            throw DocumentError(keysPath, QStringLiteral("the camera at frame %1: %2").arg(f).arg(problem));
 }
 
 /// Each light's own rules: its fields' ranges, a direction that points somewhere.
@@ -692,23 +742,10 @@ QJsonObject write(const Settings& s)
 void check(const Settings& s, const QString& path)
 {
     checkFields(all(), s, path, FieldContext{});
-    checkCameraKeys(s, path);
     checkTimeline(s, path);
     checkAudio(s, path);
     checkLights(s, path);
-    if (!s.camera)
-        return;
-    // Camera3D::validate says "field: reason"; the field becomes this table's key.
-    const QString problem = s.camera->validate();
-    if (problem.isEmpty())
-        return;
-    const qsizetype colon = problem.indexOf(QLatin1Char(':'));
-    const QString name = problem.left(colon);
-    const Field<S>* field = &cameraPosition;
-    for (const Field<S>* f : {&cameraTarget, &cameraUp, &cameraFov, &cameraOrthoHeight})
-        if (QString::fromLatin1(f->info.key).endsWith(QLatin1Char('.') + name))
-            field = f;
-    throw DocumentError(pathOf(path, field->info), problem.mid(colon + 2));
+    checkCamera(s, path);
 }
 
 } // namespace ks::doc::settings_fields

@@ -2,6 +2,7 @@
 
 #include "document/fields/field.h"
 #include "document/scene.h"
+#include "render/camera_path.h"
 
 #include <QJsonObject>
 
@@ -27,9 +28,21 @@ extern const Field<Settings> cameraUp;
 extern const Field<Settings> cameraProjection;
 extern const Field<Settings> cameraFov;
 extern const Field<Settings> cameraOrthoHeight;
-/// The camera's keys (a list of render::CameraKey), and the fields of one key.
+/// The camera move of documents written before issue 25 (a list of render::CameraKey), and the
+/// fields of one key: read, migrated to the camera fields' animations, never written.
 extern const Field<Settings> cameraKeys;
 std::span<const Field<render::CameraKey>* const> cameraKeyFields();
+/// The camera's animatable fields and the render::CameraMotion member each one's animation is.
+struct CameraMotionField
+{
+    const Field<Settings>* field;
+    std::optional<sim::Animation> render::CameraMotion::*member;
+};
+std::span<const CameraMotionField> cameraMotionFields();
+/// The camera move of `settings`: its animated camera fields (empty without a camera).
+render::CameraMotion cameraMotionOf(const Settings& settings);
+/// Sets each animated camera field's plain value to its first key's (what a file read gives).
+void keepCameraPlainValues(Settings& settings);
 /// The timeline's markers (a list of Marker) and the fields of one; the saved in/out play range.
 extern const Field<Settings> markers;
 std::span<const Field<Marker>* const> markerFields();

@@ -1,14 +1,20 @@
-// The keyframed document camera: settings.camera.keys read, written and checked through the field
-// tables, the commands that add and remove keys, and the export definition that carries them.
+// The moving document camera (issue 25): its fields are ordinary animations; a document written
+// before them, with a `settings.camera.keys` list, is migrated on read into those animations with the
+// same camera at every time; the commands that key the whole camera; the export that carries it.
 
 #include "document/commands/camera_key_commands.h"
 #include "document/commands/set_camera_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/export_request.h"
+#include "document/fields/settings_fields.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 
+#include "legacy_camera_path.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTest>
 #include <QUndoStack>
 
@@ -35,6 +41,22 @@ QString errorPath(const QByteArray& json)
     return {};
 }
 
+/// The keys of kOldMove as render::CameraKey (a key leaves out what it does not set).
+std::vector<render::CameraKey> oldMoveKeys()
+{
+    return {{.frame = 0, .position = {0, 0, 6}, .target = {0, 0, 0}, .fovDegrees = 35},
+            {.frame = 20, .position = {3, 1, 5}, .target = {0, 0.2, 0}, .fovDegrees = 35},
+            {.frame = 48, .position = {4, 2, 4}, .target = {0, 0.5, 0}, .up = {0, 1, 0.1}, .fovDegrees = 35,
+             .orthoHeight = 3}};
+}
+
+/// A camera move as documents before issue 25 wrote it.
+const QByteArray kOldMove = R"({"position": [0, 0, 6], "fov": 50,
+    "keys": [{"frame": 0, "position": [0, 0, 6], "target": [0, 0, 0], "fov": 35},
+             {"frame": 20, "position": [3, 1, 5], "target": [0, 0.2, 0], "fov": 35},
+             {"frame": 48, "position": [4, 2, 4], "target": [0, 0.5, 0], "up": [0, 1, 0.1], "fov": 35,
+              "orthoHeight": 3}]})";
+
 render::Camera3D viewAt(double x)
 {
     render::Camera3D view;
@@ -50,22 +72,44 @@ class TestCameraKeys : public QObject
     Q_OBJECT
 
 private slots:
-    void keysAreReadAndWrittenBack()
+    void anOldCameraMoveIsMigratedToTheSameCameraAtEveryTime()
     {
-        const Scene scene = SceneReader::read(withCamera(R"({"position": [0, 0, 6],
-            "keys": [{"frame": 0, "position": [0, 0, 6], "target": [0, 0, 0], "fov": 35},
-                     {"frame": 48, "position": [4, 2, 4], "target": [0, 0.5, 0], "up": [0, 1, 0.1],
-                      "orthoHeight": 3}]})"));
-        const std::vector<render::CameraKey>& keys = scene.settings.cameraKeys;
-        QCOMPARE(keys.size(), std::size_t{2});
-        QCOMPARE(keys[0].fovDegrees, 35.0);
-        QCOMPARE(keys[1].frame, std::int64_t{48});
-        QCOMPARE(keys[1].up, Eigen::Vector3d(0.0, 1.0, 0.1));
-        QCOMPARE(keys[1].orthoHeight, 3.0);
-        QCOMPARE(SceneReader::read(SceneWriter::write(scene)).settings, scene.settings);
-        // Without keys nothing about the file changes.
-        const Scene still = SceneReader::read(withCamera(R"({"position": [0, 0, 6]})"));
-        QVERIFY(!SceneWriter::write(still).contains("\"keys\""));
+        const Scene scene = SceneReader::read(withCamera(kOldMove));
+        const Settings& s = scene.settings;
+        // What changes between the keys became animations; what does not (the field of view) a
+        // plain value: the keys' own, not the camera's 50.
+        QCOMPARE(s.animations.size(), std::size_t{4});
+        QVERIFY(s.animations.contains("camera.position") && s.animations.contains("camera.target"));
+        QVERIFY(s.animations.contains("camera.up") && s.animations.contains("camera.orthoHeight"));
+        QCOMPARE(s.camera->fovDegrees, 35.0);
+        QCOMPARE(s.animations.at("camera.position").keys[1].interpolation, sim::Interpolation::Bezier);
+        QCOMPARE(s.camera->position, Eigen::Vector3d(0, 0, 6)); // the first key's
+        // The camera at every frame and between frames is the one the key list gave.
+        const render::CameraMotion motion = settings_fields::cameraMotionOf(s);
+        double worst = 0.0;
+        for (double f = -2.0; f <= 60.0; f += 0.25)
+            worst = std::max(worst, test::cameraDistance(motion.at(*s.camera, f),
+                                                         test::legacyCameraAt(*s.camera, oldMoveKeys(), f)));
+        QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
+        // Written back it is the ordinary animations, no key list; read again, the same settings.
+        const QByteArray written = SceneWriter::write(scene);
+        const QJsonObject camera =
+            QJsonDocument::fromJson(written).object()["settings"].toObject()["camera"].toObject();
+        QVERIFY(!camera["keys"].isArray());
+        QCOMPARE(camera["position"].toObject()["keys"].toArray().size(), 3);
+        QCOMPARE(camera["fov"].toDouble(), 35.0);
+        QCOMPARE(SceneReader::read(written).settings, s);
+        QCOMPARE(SceneWriter::write(SceneReader::read(written)), written);
+    }
+
+    void aStillCameraReadsAndWritesAsBefore()
+    {
+        const QByteArray still = withCamera(R"({"position": [0, 0, 6], "target": [0, 1, 0], "fov": 30})");
+        const Scene scene = SceneReader::read(still);
+        QVERIFY(scene.settings.animations.empty());
+        const QByteArray written = SceneWriter::write(scene);
+        QVERIFY(!written.contains("\"keys\""));
+        QCOMPARE(SceneWriter::write(SceneReader::read(written)), written);
     }
 
     void badKeysNameTheirPlace()
@@ -80,43 +124,57 @@ private slots:
                                           "target": [0, 0, 0], "fov": 190}]})")),
                  QStringLiteral("settings.camera.keys[0].fov"));
         QCOMPARE(errorPath(withCamera(R"({"keys": [)" + k0 + "]}")), QStringLiteral("settings.camera.keys"));
-        // A key whose camera looks at its own position: refused for the frame it is at.
-        QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6], "keys": [{"frame": 3, "position": [0, 0, 0],
-                                          "target": [0, 0, 0]}]})")),
+        // The old list and the new animations at once: which would win is not for the reader to guess.
+        QCOMPARE(errorPath(withCamera(R"({"position": {"keys": [{"frame": 0, "value": [0, 0, 6]}]}, "keys": [)" + k0
+                                      + "]}")),
                  QStringLiteral("settings.camera.keys"));
+        // A camera field's animation: the key that is wrong.
+        QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6],
+                                          "fov": {"keys": [{"frame": 0, "value": 30}, {"frame": 10, "value": 190}]}})")),
+                 QStringLiteral("settings.camera.fov.keys[1].value"));
+        // A move whose camera looks at its own position at some frame: the field and the frame.
+        QCOMPARE(errorPath(withCamera(R"({"position": {"keys": [{"frame": 0, "value": [0, 0, 6]},
+                                                                {"frame": 10, "value": [0, 0, -6]}]}})")),
+                 QStringLiteral("settings.camera.target"));
     }
 
-    void keysAreSetAndRemovedOneUndoStepEach()
+    void theWholeCameraIsKeyedOneUndoStepEach()
     {
         Document doc;
         doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(0.0), 20));
         QVERIFY(doc.scene().settings.camera); // the first key made the camera
-        QCOMPARE(doc.scene().settings.cameraKeys.size(), std::size_t{1});
+        QCOMPARE(doc.scene().settings.animations.size(), settings_fields::cameraMotionFields().size());
         doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(2.0), 5));
         doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(3.0), 20)); // replaces
-        const std::vector<render::CameraKey>& keys = doc.scene().settings.cameraKeys;
-        QCOMPARE(keys.size(), std::size_t{2});
-        QCOMPARE(keys[0].frame, std::int64_t{5});
-        QCOMPARE(keys[1], render::CameraKey::of(viewAt(3.0), 20));
+        const sim::Animation& position = doc.scene().settings.animations.at("camera.position");
+        QCOMPARE(position.keys.size(), std::size_t{2});
+        QCOMPARE(position.keys[0].time, 5.0);
+        QCOMPARE(position.keys[1].value[0], 3.0);
+        QCOMPARE(doc.scene().settings.camera->position.x(), 2.0); // the plain value: the first key's
+        QCOMPARE(settings_fields::cameraMotionOf(doc.scene().settings).at(*doc.scene().settings.camera, 20.0),
+                 viewAt(3.0));
         QVERIFY(ChangeCameraKeys::removeKey(&doc, 6) == nullptr);
         doc.undoStack()->push(ChangeCameraKeys::removeKey(&doc, 5));
-        QCOMPARE(doc.scene().settings.cameraKeys.size(), std::size_t{1});
+        QCOMPARE(doc.scene().settings.animations.at("camera.position").keys.size(), std::size_t{1});
         doc.undoStack()->undo();
-        QCOMPARE(doc.scene().settings.cameraKeys.size(), std::size_t{2});
+        QCOMPARE(doc.scene().settings.animations.at("camera.position").keys.size(), std::size_t{2});
+        doc.undoStack()->push(ChangeCameraKeys::moveKey(&doc, 5, 8));
+        QCOMPARE(doc.scene().settings.animations.at("camera.fov").keys[0].time, 8.0);
+        QVERIFY_THROWS_EXCEPTION(DocumentError, ChangeCameraKeys::moveKey(&doc, 8, 20));
         // An orthographic view makes the camera orthographic: the key renders what the view shows.
         render::Camera3D flat = viewAt(1.0);
         flat.projection = render::Projection::Orthographic;
         doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, flat, 40));
         QCOMPARE(doc.scene().settings.camera->projection, render::Projection::Orthographic);
-        // Clearing the camera clears its keys; undo brings both back.
+        // Clearing the camera clears its animations; undo brings both back.
         doc.undoStack()->push(new SetCamera(&doc, std::nullopt));
-        QVERIFY(doc.scene().settings.cameraKeys.empty());
+        QVERIFY(doc.scene().settings.animations.empty());
         doc.undoStack()->undo();
-        QCOMPARE(doc.scene().settings.cameraKeys.size(), std::size_t{3});
+        QCOMPARE(doc.scene().settings.animations.at("camera.position").keys.size(), std::size_t{3});
         while (doc.undoStack()->canUndo())
             doc.undoStack()->undo();
         QVERIFY(!doc.scene().settings.camera);
-        QVERIFY(doc.scene().settings.cameraKeys.empty());
+        QVERIFY(doc.scene().settings.animations.empty());
     }
 
     void aBadKeyIsRefusedBeforeItIsPushed()
@@ -133,16 +191,14 @@ private slots:
         QVERIFY(!doc.scene().settings.camera);
     }
 
-    void theExportCarriesTheKeys()
+    void theExportCarriesTheMove()
     {
-        Document doc;
-        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(0.0), 0));
-        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(2.0), 30));
+        const Scene scene = SceneReader::read(withCamera(kOldMove));
         ExportRequest request;
         request.outputDir = QStringLiteral("/tmp/unused");
-        const render::ExportDef def = exportDefOf(doc.scene(), request);
-        QCOMPARE(def.cameraKeys, doc.scene().settings.cameraKeys);
-        QCOMPARE(*def.cameraAt(30).view3d, render::cameraAt(*doc.scene().settings.camera, def.cameraKeys, 30.0));
+        const render::ExportDef def = exportDefOf(scene, request);
+        QCOMPARE(def.cameraMotion, settings_fields::cameraMotionOf(scene.settings));
+        QCOMPARE(*def.cameraAt(48).view3d, test::legacyCameraAt(*scene.settings.camera, oldMoveKeys(), 48.0));
         QVERIFY(def.cameraAt(0).view3d->position != def.cameraAt(30).view3d->position);
         QVERIFY(def.validate().isEmpty());
     }

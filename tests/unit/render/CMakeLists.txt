@@ -10,7 +10,7 @@ keyswarm_add_test(test_vdb_writer SOURCES test_vdb_writer.cpp LIBS ks::core keys
 # OpenVDB and TBB have members called foreach() and emit(), which Qt's keyword macros rewrite.
 target_compile_definitions(test_vdb_writer PRIVATE QT_NO_KEYWORDS)
 keyswarm_add_test(test_export_float_outputs SOURCES test_export_float_outputs.cpp LIBS ks::core)
-keyswarm_add_test(test_camera_path SOURCES test_camera_path.cpp LIBS ks::core)
+keyswarm_add_test(test_camera_motion SOURCES test_camera_motion.cpp LIBS ks::core)
 keyswarm_add_test(test_look_effects SOURCES test_look_effects.cpp LIBS ks::core)
 keyswarm_add_test(test_exr_passes SOURCES test_exr_passes.cpp LIBS ks::core OpenEXR::OpenEXR)
 # Issue 24: the volumetric look (lights, self-shadowing, over compositing).

@@ -1,7 +1,12 @@
-// A keyframed camera (render::cameraAt): the curve through the keys, and an export that follows it.
+// A moving camera (render::CameraMotion, issue 25): the old key list's curve migrated into per-field
+// Bézier animations, an export that follows it, and the manifest that records it.
 
 #include "render/camera_path.h"
 #include "render/export_job.h"
+#include "legacy_camera_path.h"
+
+#include <QJsonArray>
+#include <algorithm>
 
 #include <QDir>
 #include <QFile>
@@ -90,34 +95,36 @@ QByteArray bytes(const QString& path)
 
 } // namespace
 
-class TestCameraPath : public QObject
+class TestCameraMotion : public QObject
 {
     Q_OBJECT
 
 private slots:
-    void keysAreExactAndTheCurveHoldsOutside()
+    void theMigratedMotionIsTheOldCurveAtEveryTime()
     {
         const std::vector<CameraKey> keys = orbitKeys();
         const Camera3D base = perspective();
-        QCOMPARE(cameraAt(base, {}, 12.0), base);
-        for (const CameraKey& k : keys) {
-            const Camera3D c = cameraAt(base, keys, static_cast<double>(k.frame));
-            QCOMPARE(c.position, k.position);
-            QCOMPARE(c.target, k.target);
-            QCOMPARE(c.up, k.up);
-            QCOMPARE(c.fovDegrees, k.fovDegrees);
-            QCOMPARE(c.orthoHeight, k.orthoHeight);
-            QCOMPARE(c.projection, base.projection);
-        }
-        QCOMPARE(cameraAt(base, keys, -5.0), cameraAt(base, keys, 0.0));
-        QCOMPARE(cameraAt(base, keys, 99.0), cameraAt(base, keys, 30.0));
+        const CameraMotion motion = cameraMotionOf(keys);
+        QCOMPARE(motion.position->keys.size(), keys.size());
+        QCOMPARE(motion.fov->keys[1].interpolation, ks::sim::Interpolation::Bezier);
+        QVERIFY(cameraMotionOf({}).empty());
+        QCOMPARE(CameraMotion{}.at(base, 12.0), base);
+        // At a key the camera is exactly the key.
+        for (const CameraKey& k : keys)
+            QCOMPARE(motion.at(base, static_cast<double>(k.frame)), ks::test::legacyCameraAt(base, keys, static_cast<double>(k.frame)));
+        // Between and around them it is the old Hermite curve and smoothstep, up to rounding.
+        double worst = 0.0;
+        for (double f = -5.0; f <= 35.0; f += 0.125)
+            worst = std::max(worst, ks::test::cameraDistance(motion.at(base, f), ks::test::legacyCameraAt(base, keys, f)));
+        QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
     }
 
     void theCurveIsSmoothAndTheLensStaysBetweenItsKeys()
     {
         const std::vector<CameraKey> keys = orbitKeys();
         const Camera3D base = perspective();
-        const auto at = [&](double f) { return cameraAt(base, keys, f).position; };
+        const CameraMotion motion = cameraMotionOf(keys);
+        const auto at = [&](double f) { return motion.at(base, f).position; };
         // Through the middle key the velocity is the same from both sides (C1), and it is the
         // Catmull-Rom tangent (key 2 - key 0) / 30 frames.
         const double h = 1e-4;
@@ -130,10 +137,10 @@ private slots:
         QVERIFY(((at(h) - at(0.0)) / h).norm() < 1e-3);
         QVERIFY(((at(30.0) - at(30.0 - h)) / h).norm() < 1e-3);
         for (double f = 0.0; f <= 30.0; f += 0.25) {
-            const Camera3D c = cameraAt(base, keys, f);
+            const Camera3D c = motion.at(base, f);
             const double fovLo = f <= 10.0 ? 35.0 : 25.0, fovHi = 45.0;
-            QVERIFY2(c.fovDegrees >= fovLo && c.fovDegrees <= fovHi, qPrintable(QString::number(f)));
-            QVERIFY(c.orthoHeight >= 2.0 && c.orthoHeight <= 3.0);
+            QVERIFY2(c.fovDegrees >= fovLo - 1e-12 && c.fovDegrees <= fovHi + 1e-12, qPrintable(QString::number(f)));
+            QVERIFY(c.orthoHeight >= 2.0 - 1e-12 && c.orthoHeight <= 3.0 + 1e-12);
             QVERIFY(c.validate().isEmpty());
         }
     }
@@ -145,14 +152,14 @@ private slots:
         const CubeSource source;
 
         ExportDef def = cubeExport(moving.path(), base);
-        def.cameraKeys = orbitKeys();
+        def.cameraMotion = cameraMotionOf(orbitKeys());
         def.firstFrame = 0;
         def.lastFrame = 10;
         ExportJob job(def);
         QVERIFY(job.run(source).ok);
 
         // A camera that does not move at all: the key's camera, fixed.
-        ExportDef fixedDef = cubeExport(fixed.path(), cameraAt(base, orbitKeys(), 10.0));
+        ExportDef fixedDef = cubeExport(fixed.path(), def.cameraMotion.at(base, 10.0));
         fixedDef.firstFrame = fixedDef.lastFrame = 10;
         ExportJob fixedJob(fixedDef);
         QVERIFY(fixedJob.run(source).ok);
@@ -165,7 +172,7 @@ private slots:
         QVERIFY(middle != last);
         QCOMPARE(last, bytes(QDir(fixed.path()).filePath(fixedJob.fileName(10, "png"))));
 
-        // Without keys every frame is the base camera's.
+        // Without a move every frame is the base camera's.
         ExportDef stillDef = cubeExport(still.path(), base);
         stillDef.firstFrame = 0;
         stillDef.lastFrame = 0;
@@ -185,24 +192,50 @@ private slots:
             QCOMPARE(*f.view3d, *def.cameraAt(f.frame).view3d);
         }
         QVERIFY(manifest->camera && manifest->camera->view3d);
+        // And the move itself, so that a render from the cache sees the same camera between frames.
+        QCOMPARE(manifest->cameraMotion, def.cameraMotion);
     }
 
-    void badKeysAreRefused()
+    void aManifestsOldCameraKeysReadAsTheSameMove()
+    {
+        ExportManifest old;
+        old.width = 96;
+        old.height = 64;
+        QJsonObject json = old.toJson();
+        QJsonArray keys;
+        for (const CameraKey& k : orbitKeys())
+            keys.append(QJsonObject{{"frame", static_cast<double>(k.frame)},
+                                    {"position", QJsonArray{k.position.x(), k.position.y(), k.position.z()}},
+                                    {"target", QJsonArray{k.target.x(), k.target.y(), k.target.z()}},
+                                    {"up", QJsonArray{k.up.x(), k.up.y(), k.up.z()}},
+                                    {"fov", k.fovDegrees},
+                                    {"orthoHeight", k.orthoHeight}});
+        json["cameraKeys"] = keys;
+        QString error;
+        const auto manifest = ExportManifest::fromJson(json, &error);
+        QVERIFY2(manifest, qPrintable(error));
+        QCOMPARE(manifest->cameraMotion, cameraMotionOf(orbitKeys()));
+        // A damaged move is refused with its place.
+        json.remove("cameraKeys");
+        json["cameraMotion"] = QJsonObject{{"fov", QJsonObject{{"keys", QJsonArray{QJsonObject{{"frame", 1}}}}}}};
+        QVERIFY(!ExportManifest::fromJson(json, &error));
+        QVERIFY2(error.startsWith(QStringLiteral("cameraMotion.fov.keys[0].value")), qPrintable(error));
+    }
+
+    void aBadMoveIsRefused()
     {
         QTemporaryDir dir;
         ExportDef def = cubeExport(dir.path(), perspective());
-        def.cameraKeys = orbitKeys();
-        std::swap(def.cameraKeys[0], def.cameraKeys[1]);
-        QVERIFY(def.validate().contains(QStringLiteral("after the key before")));
-        def.cameraKeys = orbitKeys();
-        def.cameraKeys[1].target = def.cameraKeys[1].position;
+        std::vector<CameraKey> blind = orbitKeys();
+        blind[1].target = blind[1].position;
+        def.cameraMotion = cameraMotionOf(blind);
         def.lastFrame = 20;
         QVERIFY2(def.validate().startsWith(QStringLiteral("frame 10: camera.target")), qPrintable(def.validate()));
-        def.cameraKeys = orbitKeys();
+        def.cameraMotion = cameraMotionOf(orbitKeys());
         def.camera.view3d.reset();
         QVERIFY(def.validate().contains(QStringLiteral("needs a 3D camera")));
     }
 };
 
-QTEST_GUILESS_MAIN(TestCameraPath)
-#include "test_camera_path.moc"
+QTEST_GUILESS_MAIN(TestCameraMotion)
+#include "test_camera_motion.moc"
