@@ -187,9 +187,9 @@ void TestTimelineGestures::cameraKeysMove()
     dragLane(camera, m_timeline->frameToX(130), m_timeline->frameToX(230));
     dragLane(camera, m_timeline->frameToX(0), m_timeline->frameToX(8));
     // The old key list was read as the camera position's animation (issue 25): its keys moved.
-    const QJsonObject camera = saved()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject();
-    QVERIFY(!camera.contains(QStringLiteral("keys")));
-    const QJsonArray keys = camera[QStringLiteral("position")].toObject()[QStringLiteral("keys")].toArray();
+    const QJsonObject saveCamera = saved()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject();
+    QVERIFY(!saveCamera.contains(QStringLiteral("keys")));
+    const QJsonArray keys = saveCamera[QStringLiteral("position")].toObject()[QStringLiteral("keys")].toArray();
     QCOMPARE(keys.size(), 3);
     QCOMPARE(keys[0].toObject()[QStringLiteral("frame")].toInt(), 8);
     QCOMPARE(keys[1].toObject()[QStringLiteral("frame")].toInt(), 199);
