@@ -1,15 +1,15 @@
 #include "timeline_lanes.h"
 
-#include "graph_editor/animated_fields.h"
-
 #include "document/commands/camera_key_commands.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_field_command.h"
 #include "document/fields/force_fields.h"
+#include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
 #include "document/fields/settings_fields.h"
 #include "document/fields/source_fields.h"
+#include "graph_editor/animated_fields.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -138,7 +138,7 @@ QVector<int> cameraKeyFrames(const doc::Settings& settings)
     for (const doc::settings_fields::CameraMotionField& m : doc::settings_fields::cameraMotionFields())
         if (const auto it = settings.animations.find(m.field->info.key); settings.camera && it != settings.animations.end())
             for (const sim::AnimationKey& k : it->second.keys)
-                frames.push_back(static_cast<int>(std::lround(k.time)));
+                frames.push_back(whole(k.time));
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
     return frames;
@@ -167,11 +167,21 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
         lanes.push_back(forceLane(f, last));
     for (const doc::Source& s : scene.sources)
         lanes.push_back(sourceLane(s, scene.settings.fps));
-    // The items' animated fields' keys (issue 25), as diamonds along their lanes.
+    // The items' animated fields' keys (issue 25), as diamonds along their lanes (every field's
+    // keys merged) ...
     for (TimelineLane& lane : lanes)
-        if (const auto item = itemOfLane(lane))
+        if (const auto item = itemOfLane(lane)) {
             for (const int frame : itemKeyFrames(scene, item->kind, item->id))
                 lane.animationKeys.push_back(frame);
+            // ... and each animated field's own, for the lane's field rows.
+            for (const doc::FieldInfo* f : animatableFields(scene, item->kind, item->id))
+                if (const sim::Animation* a = doc::fieldAnimation(scene, item->kind, item->id, *f)) {
+                    TimelineFieldRow row{QString::fromLatin1(f->key), QString::fromUtf8(f->label), {}};
+                    for (const sim::AnimationKey& k : a->keys)
+                        row.keys.push_back(whole(k.time));
+                    lane.fields.push_back(row);
+                }
+        }
     // The render camera's keys: the frames its animated fields are keyed at (issue 25).
     if (const QVector<int> keys = cameraKeyFrames(scene.settings); !keys.isEmpty()) {
         TimelineLane camera;
