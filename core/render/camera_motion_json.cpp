@@ -1,7 +1,6 @@
 #include "render/camera_motion_json.h"
 
 #include <QJsonArray>
-
 #include <array>
 #include <cmath>
 #include <limits>
@@ -25,7 +24,8 @@ constexpr std::array<Member, 5> kMembers{{{"position", &CameraMotion::position, 
                                           {"orthoHeight", &CameraMotion::orthoHeight, 1}}};
 
 constexpr std::array<std::pair<sim::Interpolation, const char*>, 3> kInterpolations{
-    {{sim::Interpolation::Constant, "constant"}, {sim::Interpolation::Linear, "linear"},
+    {{sim::Interpolation::Constant, "constant"},
+     {sim::Interpolation::Linear, "linear"},
      {sim::Interpolation::Bezier, "bezier"}}};
 
 QJsonArray valuesJson(double first, const sim::AnimationValue& v, int components, bool withFirst)
@@ -54,7 +54,8 @@ bool readNumbers(const QJsonValue& json, int n, double* out)
 
 bool readKey(const QJsonObject& o, int components, sim::AnimationKey& k, QString& problem)
 {
-    if (!o.value(QLatin1String("frame")).isDouble() || !std::isfinite(o.value(QLatin1String("frame")).toDouble())) {
+    if (!o.value(QLatin1String("frame")).isDouble() ||
+        !std::isfinite(o.value(QLatin1String("frame")).toDouble())) {
         problem = QStringLiteral("frame: must be a number");
         return false;
     }
@@ -151,7 +152,8 @@ bool cameraMotionFromJson(const QJsonObject& json, const QString& where, CameraM
                 *error = QStringLiteral("%1.keys[%2].%3: %4")
                              .arg(at)
                              .arg(problem->key)
-                             .arg(QString::fromStdString(problem->field), QString::fromStdString(problem->message));
+                             .arg(QString::fromStdString(problem->field),
+                                  QString::fromStdString(problem->message));
             return false;
         }
         motion.*member->animation = std::move(a);

@@ -13,6 +13,7 @@ namespace ks::render {
 QJsonObject cameraMotionToJson(const CameraMotion& motion);
 /// Reads what cameraMotionToJson wrote; false with "<where>position.keys[2].frame: ..." in
 /// `error` for anything else.
-bool cameraMotionFromJson(const QJsonObject& json, const QString& where, CameraMotion& motion, QString* error);
+bool cameraMotionFromJson(const QJsonObject& json, const QString& where, CameraMotion& motion,
+                          QString* error);
 
 } // namespace ks::render

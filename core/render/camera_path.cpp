@@ -16,7 +16,8 @@ Eigen::Vector3d tangent(std::span<const CameraKey> keys, std::size_t i, Eigen::V
 /// The keys' times and Bézier handles a third of each neighbouring segment long, the value of key
 /// i and its tangent (per frame) given by `valueOf(i, value)` and `tangentOf(i, tangent)`.
 template <typename Value, typename Tangent>
-sim::Animation bezierThrough(std::span<const CameraKey> keys, int components, Value valueOf, Tangent tangentOf)
+sim::Animation bezierThrough(std::span<const CameraKey> keys, int components, Value valueOf,
+                             Tangent tangentOf)
 {
     sim::Animation a;
     a.components = components;

@@ -13,7 +13,8 @@
 
 namespace ks::test {
 
-inline render::Camera3D legacyCameraAt(const render::Camera3D& base, const std::vector<render::CameraKey>& keys, double frame)
+inline render::Camera3D legacyCameraAt(const render::Camera3D& base,
+                                       const std::vector<render::CameraKey>& keys, double frame)
 {
     const auto withKey = [&](const render::CameraKey& key) {
         render::Camera3D camera = base;
@@ -28,8 +29,10 @@ inline render::Camera3D legacyCameraAt(const render::Camera3D& base, const std::
         return withKey(keys.front());
     if (frame >= static_cast<double>(keys.back().frame))
         return withKey(keys.back());
-    const auto next = std::upper_bound(keys.begin(), keys.end(), frame,
-                                       [](double f, const render::CameraKey& k) { return f < static_cast<double>(k.frame); });
+    const auto next =
+        std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const render::CameraKey& k) {
+            return f < static_cast<double>(k.frame);
+        });
     const auto i = static_cast<std::size_t>(next - keys.begin()) - 1;
     const render::CameraKey& a = keys[i];
     const render::CameraKey& b = keys[i + 1];

@@ -78,7 +78,9 @@ void TestCameraAnimation::typeEyeX(double value)
 
 QJsonValue TestCameraAnimation::savedPosition()
 {
-    return saved()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject()[QStringLiteral("position")];
+    return saved()[QStringLiteral("settings")]
+        .toObject()[QStringLiteral("camera")]
+        .toObject()[QStringLiteral("position")];
 }
 
 void TestCameraAnimation::theCameraPositionIsKeyedAndEased()
@@ -98,10 +100,12 @@ void TestCameraAnimation::theCameraPositionIsKeyedAndEased()
     QTest::mouseClick(key, Qt::LeftButton);
     QCOMPARE(undo->count(), start + 1);
     goTo(60);
-    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("camera.position"))->state(), ui::KeyState::Animated);
+    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("camera.position"))->state(),
+             ui::KeyState::Animated);
     typeEyeX(2);
     QCOMPARE(undo->count(), start + 2);
-    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("camera.position"))->state(), ui::KeyState::OnKey);
+    QCOMPARE(m_window->inspector()->keyButton(QStringLiteral("camera.position"))->state(),
+             ui::KeyState::OnKey);
     QJsonArray keys = savedPosition().toObject()[QStringLiteral("keys")].toArray();
     QCOMPARE(keys.size(), 2);
     QCOMPARE(keys[0].toObject()[QStringLiteral("value")].toArray(), (QJsonArray{-2, 0, 6}));
@@ -156,7 +160,8 @@ void TestCameraAnimation::theCameraPositionIsKeyedAndEased()
 
     // Undo each: the preset, the auto-key, the key; the file is what was opened.
     undo->undo();
-    QVERIFY(!savedPosition().toObject()[QStringLiteral("keys")].toArray()[0].toObject().contains(QStringLiteral("interpolation")));
+    QVERIFY(!savedPosition().toObject()[QStringLiteral("keys")].toArray()[0].toObject().contains(
+        QStringLiteral("interpolation")));
     undo->undo();
     QCOMPARE(savedPosition().toObject()[QStringLiteral("keys")].toArray().size(), 1);
     undo->undo();

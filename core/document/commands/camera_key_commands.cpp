@@ -15,7 +15,8 @@ using settings_fields::keepCameraPlainValues;
 
 } // namespace
 
-ChangeCameraKeys* ChangeCameraKeys::setKey(Document* document, const render::Camera3D& view, std::int64_t frame)
+ChangeCameraKeys* ChangeCameraKeys::setKey(Document* document, const render::Camera3D& view,
+                                           std::int64_t frame)
 {
     Settings s = document->scene().settings;
     render::Camera3D camera = s.camera.value_or(view);
@@ -82,7 +83,9 @@ ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t fro
             continue;
         const QString path = pathOf(QStringLiteral("settings"), m.field->info);
         if (to < 0 || to >= s.durationFrames)
-            throw DocumentError(path, QStringLiteral("a key cannot move to frame %2, outside [0, %1]").arg(s.durationFrames - 1).arg(to));
+            throw DocumentError(path, QStringLiteral("a key cannot move to frame %2, outside [0, %1]")
+                                          .arg(s.durationFrames - 1)
+                                          .arg(to));
         if (const auto there = animation.keyAt(static_cast<double>(to)); there && *there != *at)
             throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
         sim::AnimationKey key = animation.keys[*at];
@@ -98,8 +101,8 @@ ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t fro
 }
 
 ChangeCameraKeys::ChangeCameraKeys(Document* document, const QString& text, const Settings& after)
-    : QUndoCommand(text), m_document(document),
-      m_before{document->scene().settings.camera, document->scene().settings.animations},
+    : QUndoCommand(text), m_document(document), m_before{document->scene().settings.camera,
+                                                         document->scene().settings.animations},
       m_after{after.camera, after.animations}
 {
     Scene probe = document->scene();

@@ -10,7 +10,6 @@
 #include "document/fields/settings_fields.h"
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
-
 #include "legacy_camera_path.h"
 
 #include <QJsonDocument>
@@ -26,7 +25,8 @@ namespace {
 QByteArray withCamera(const QByteArray& camera)
 {
     return R"({"format": "keyswarm", "version": 1,
-               "settings": {"fps": 30, "substeps": 4, "durationFrames": 100, "camera": )" + camera + R"(},
+               "settings": {"fps": 30, "substeps": 4, "durationFrames": 100, "camera": )" +
+           camera + R"(},
                "sources": [{"id": 1, "shape": "ball", "count": 10}]})";
 }
 
@@ -46,7 +46,11 @@ std::vector<render::CameraKey> oldMoveKeys()
 {
     return {{.frame = 0, .position = {0, 0, 6}, .target = {0, 0, 0}, .fovDegrees = 35},
             {.frame = 20, .position = {3, 1, 5}, .target = {0, 0.2, 0}, .fovDegrees = 35},
-            {.frame = 48, .position = {4, 2, 4}, .target = {0, 0.5, 0}, .up = {0, 1, 0.1}, .fovDegrees = 35,
+            {.frame = 48,
+             .position = {4, 2, 4},
+             .target = {0, 0.5, 0},
+             .up = {0, 1, 0.1},
+             .fovDegrees = 35,
              .orthoHeight = 3}};
 }
 
@@ -118,15 +122,16 @@ private slots:
         const QByteArray k1 = R"({"frame": 5, "position": [1, 0, 6], "target": [0, 0, 0]})";
         QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6], "keys": [)" + k0 + ", " + k1 + "]}")),
                  QStringLiteral("settings.camera.keys[1].frame"));
-        QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6], "keys": [{"frame": 3, "target": [0, 0, 0]}]})")),
-                 QStringLiteral("settings.camera.keys[0].position"));
+        QCOMPARE(
+            errorPath(withCamera(R"({"position": [0, 0, 6], "keys": [{"frame": 3, "target": [0, 0, 0]}]})")),
+            QStringLiteral("settings.camera.keys[0].position"));
         QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6], "keys": [{"frame": 3, "position": [0, 0, 6],
                                           "target": [0, 0, 0], "fov": 190}]})")),
                  QStringLiteral("settings.camera.keys[0].fov"));
         QCOMPARE(errorPath(withCamera(R"({"keys": [)" + k0 + "]}")), QStringLiteral("settings.camera.keys"));
         // The old list and the new animations at once: which would win is not for the reader to guess.
-        QCOMPARE(errorPath(withCamera(R"({"position": {"keys": [{"frame": 0, "value": [0, 0, 6]}]}, "keys": [)" + k0
-                                      + "]}")),
+        QCOMPARE(errorPath(withCamera(
+                     R"({"position": {"keys": [{"frame": 0, "value": [0, 0, 6]}]}, "keys": [)" + k0 + "]}")),
                  QStringLiteral("settings.camera.keys"));
         // A camera field's animation: the key that is wrong.
         QCOMPARE(errorPath(withCamera(R"({"position": [0, 0, 6],

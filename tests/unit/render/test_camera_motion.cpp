@@ -1,19 +1,17 @@
 // A moving camera (render::CameraMotion, issue 25): the old key list's curve migrated into per-field
 // Bézier animations, an export that follows it, and the manifest that records it.
 
+#include "legacy_camera_path.h"
 #include "render/camera_path.h"
 #include "render/export_job.h"
-#include "legacy_camera_path.h"
-
-#include <QJsonArray>
-#include <algorithm>
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
-
+#include <algorithm>
 #include <vector>
 
 using namespace ks::render;
@@ -111,11 +109,13 @@ private slots:
         QCOMPARE(CameraMotion{}.at(base, 12.0), base);
         // At a key the camera is exactly the key.
         for (const CameraKey& k : keys)
-            QCOMPARE(motion.at(base, static_cast<double>(k.frame)), ks::test::legacyCameraAt(base, keys, static_cast<double>(k.frame)));
+            QCOMPARE(motion.at(base, static_cast<double>(k.frame)),
+                     ks::test::legacyCameraAt(base, keys, static_cast<double>(k.frame)));
         // Between and around them it is the old Hermite curve and smoothstep, up to rounding.
         double worst = 0.0;
         for (double f = -5.0; f <= 35.0; f += 0.125)
-            worst = std::max(worst, ks::test::cameraDistance(motion.at(base, f), ks::test::legacyCameraAt(base, keys, f)));
+            worst = std::max(
+                worst, ks::test::cameraDistance(motion.at(base, f), ks::test::legacyCameraAt(base, keys, f)));
         QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
     }
 
@@ -139,7 +139,8 @@ private slots:
         for (double f = 0.0; f <= 30.0; f += 0.25) {
             const Camera3D c = motion.at(base, f);
             const double fovLo = f <= 10.0 ? 35.0 : 25.0, fovHi = 45.0;
-            QVERIFY2(c.fovDegrees >= fovLo - 1e-12 && c.fovDegrees <= fovHi + 1e-12, qPrintable(QString::number(f)));
+            QVERIFY2(c.fovDegrees >= fovLo - 1e-12 && c.fovDegrees <= fovHi + 1e-12,
+                     qPrintable(QString::number(f)));
             QVERIFY(c.orthoHeight >= 2.0 - 1e-12 && c.orthoHeight <= 3.0 + 1e-12);
             QVERIFY(c.validate().isEmpty());
         }
@@ -184,7 +185,8 @@ private slots:
         QFile file(QDir(moving.path()).filePath("manifest.json"));
         QVERIFY(file.open(QIODevice::ReadOnly));
         QString error;
-        const auto manifest = ExportManifest::fromJson(QJsonDocument::fromJson(file.readAll()).object(), &error);
+        const auto manifest =
+            ExportManifest::fromJson(QJsonDocument::fromJson(file.readAll()).object(), &error);
         QVERIFY2(manifest, qPrintable(error));
         QCOMPARE(manifest->frames.size(), std::size_t{11});
         for (const ManifestFrame& f : manifest->frames) {
@@ -217,7 +219,8 @@ private slots:
         QCOMPARE(manifest->cameraMotion, cameraMotionOf(orbitKeys()));
         // A damaged move is refused with its place.
         json.remove("cameraKeys");
-        json["cameraMotion"] = QJsonObject{{"fov", QJsonObject{{"keys", QJsonArray{QJsonObject{{"frame", 1}}}}}}};
+        json["cameraMotion"] =
+            QJsonObject{{"fov", QJsonObject{{"keys", QJsonArray{QJsonObject{{"frame", 1}}}}}}};
         QVERIFY(!ExportManifest::fromJson(json, &error));
         QVERIFY2(error.startsWith(QStringLiteral("cameraMotion.fov.keys[0].value")), qPrintable(error));
     }
@@ -230,7 +233,8 @@ private slots:
         blind[1].target = blind[1].position;
         def.cameraMotion = cameraMotionOf(blind);
         def.lastFrame = 20;
-        QVERIFY2(def.validate().startsWith(QStringLiteral("frame 10: camera.target")), qPrintable(def.validate()));
+        QVERIFY2(def.validate().startsWith(QStringLiteral("frame 10: camera.target")),
+                 qPrintable(def.validate()));
         def.cameraMotion = cameraMotionOf(orbitKeys());
         def.camera.view3d.reset();
         QVERIFY(def.validate().contains(QStringLiteral("needs a 3D camera")));
