@@ -76,7 +76,7 @@ CopiedKeys copyKeys(const doc::Scene& scene, const KeySelection& selection)
         first = std::min(first, s.frame);
     for (const SelectedKey& s : selection)
         for (const doc::FieldInfo* f : fieldsOf(scene, s)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, s.item.kind, s.item.id, *f);
+            const sim::Animation* a = editableKeys(scene, s.item.kind, s.item.id, *f);
             const auto at = a ? a->keyAt(s.frame) : std::nullopt;
             // A key selected twice (in its lane's row and in its field's) is copied once.
             const bool copied = std::any_of(out.keys.begin(), out.keys.end(), [&](const CopiedKeys::Key& k) {
@@ -97,7 +97,7 @@ QUndoCommand* removeKeysCommand(doc::Document* document, const KeySelection& sel
     std::vector<FieldEdit> edits;
     for (const SelectedKey& s : selection)
         for (const doc::FieldInfo* f : fieldsOf(scene, s)) {
-            const sim::Animation* a = doc::fieldAnimation(scene, s.item.kind, s.item.id, *f);
+            const sim::Animation* a = editableKeys(scene, s.item.kind, s.item.id, *f);
             if (!a || !a->keyAt(s.frame))
                 continue;
             FieldEdit& e = editOf(edits, scene, s.item, f);
@@ -122,6 +122,9 @@ QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, 
         const auto fields = animatableFields(scene, item.kind, item.id);
         if (std::find(fields.begin(), fields.end(), k.field) == fields.end())
             continue;
+        if (const sim::Animation* a = doc::fieldAnimation(scene, item.kind, item.id, *k.field); a && a->audio)
+            continue; // the sound sets a driven field: Remove Driver or Bake to Keys first
+
         FieldEdit& e = editOf(edits, scene, item, k.field);
         sim::AnimationKey key = k.key;
         key.time = frame + k.key.time;
