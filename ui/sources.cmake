@@ -36,7 +36,6 @@ add_library(keyswarm_ui STATIC
     canvas_tools/snapper.h canvas_tools/snapper.cpp
     canvas_ruler.h canvas_ruler.cpp
     density_areas_editor.h density_areas_editor.cpp
-    camera_keys_editor.h camera_keys_editor.cpp
     lights_editor.h lights_editor.cpp
     light_gizmos.h light_gizmos.cpp
     field_editor.h field_editor.cpp
