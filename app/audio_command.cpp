@@ -142,6 +142,7 @@ void print(const AudioArgs& args, const audio::AudioInfo& info, const audio::Aud
         o[QStringLiteral("lowHz")] = args.analysis.lowHz;
         o[QStringLiteral("highHz")] = args.analysis.highHz;
         o[QStringLiteral("tempo")] = std::round(a.tempoBpm * 100.0) / 100.0;
+        o[QStringLiteral("tempoConfidence")] = std::round(a.tempoConfidence * 1000.0) / 1000.0;
         o[QStringLiteral("onsets")] = framesJson(a.onsetFrames);
         o[QStringLiteral("beats")] = framesJson(a.beatFrames);
         for (audio::AudioSignal s : kContinuous) {
@@ -161,7 +162,7 @@ void print(const AudioArgs& args, const audio::AudioInfo& info, const audio::Aud
     printLine(out, QStringLiteral("fps %1, offset %2, frames %3, bands below %4 Hz / above %5 Hz")
                        .arg(a.fps).arg(a.offsetFrames).arg(a.frameCount()).arg(args.analysis.lowHz)
                        .arg(args.analysis.highHz));
-    printLine(out, QStringLiteral("tempo: %1 bpm").arg(a.tempoBpm, 0, 'f', 2));
+    printLine(out, QStringLiteral("tempo: %1 bpm (confidence %2)").arg(a.tempoBpm, 0, 'f', 2).arg(a.tempoConfidence, 0, 'f', 3));
     printLine(out, QStringLiteral("onsets: ") + framesText(a.onsetFrames));
     printLine(out, QStringLiteral("beats: ") + framesText(a.beatFrames));
     printLine(out, QStringLiteral("frame envelope low mid high"));
@@ -185,9 +186,10 @@ const char* audioHelp()
            "  --frames N     frames to analyse (default: up to the end of the sound)\n"
            "  --low-hz F     the low/mid band cut-off (default 200)\n"
            "  --high-hz F    the mid/high band cut-off (default 2000)\n"
-           "  --json         one JSON object: tempo, onsets, beats, envelope, low, mid, high\n"
+           "  --json         one JSON object: tempo, tempoConfidence, onsets, beats, envelope, low, mid, high\n"
            "\n"
-           "Prints the tempo (bpm), the frames of onsets and beats, and per frame the envelope and\n"
+           "Prints the tempo (bpm) and its confidence, the frames of onsets and beats (none when the\n"
+           "confidence is below 0.1: a steady tone has no beat), and per frame the envelope and\n"
            "the low/mid/high band energies, each in [0, 1] (1 is the loudest frame of the file).\n"
            "A missing or damaged file is one line on stderr and exit status 2.\n";
 }

@@ -133,9 +133,13 @@ bool audible(const std::vector<float>& mono, std::uint64_t at)
     return to > from && power / static_cast<double>(to - from) >= 1e-6;
 }
 
-/// aubio's onsets and beats (times in seconds from the sound's start) and its tempo.
+/// aubio's onsets and beats (times in seconds from the sound's start), its tempo and the
+/// tempo's confidence (the most aubio_tempo_get_confidence reached over the sound). Below
+/// kMinTempoConfidence the beats and the tempo are dropped: aubio's tracker ticks at its default
+/// period on a steady tone or noise (128 bpm on a 440 Hz sine) with a confidence near 0, where a
+/// click track reaches more than 1.
 void onsetsAndBeats(const std::vector<float>& mono, int sampleRate, std::vector<double>& onsets,
-                    std::vector<double>& beats, double& bpm)
+                    std::vector<double>& beats, double& bpm, double& confidence)
 {
     const auto rate = static_cast<uint_t>(sampleRate);
     std::unique_ptr<aubio_onset_t, OnsetDeleter> onset(new_aubio_onset("default", kOnsetWindow, kHop, rate));
@@ -159,7 +163,10 @@ void onsetsAndBeats(const std::vector<float>& mono, int sampleRate, std::vector<
         aubio_tempo_do(tempo.get(), hop.get(), tempoOut.get());
         if (tempoOut->data[0] != 0.0f)
             beats.push_back(aubio_tempo_get_last_s(tempo.get()));
+        confidence = std::max(confidence, static_cast<double>(aubio_tempo_get_confidence(tempo.get())));
     }
+    if (confidence < kMinTempoConfidence)
+        beats.clear();
     bpm = beats.size() >= 2 ? aubio_tempo_get_bpm(tempo.get()) : 0.0;
 }
 
@@ -230,7 +237,7 @@ AudioAnalysis analyseAudio(const AudioBuffer& sound, const AnalysisSettings& set
     }
 
     std::vector<double> onsets, beats;
-    onsetsAndBeats(mono, sound.sampleRate, onsets, beats, a.tempoBpm);
+    onsetsAndBeats(mono, sound.sampleRate, onsets, beats, a.tempoBpm, a.tempoConfidence);
     a.onsetFrames = toFrames(onsets, fps, settings.offsetFrames, frameCount);
     a.beatFrames = toFrames(beats, fps, settings.offsetFrames, frameCount);
     for (std::int64_t f : a.onsetFrames)

@@ -17,13 +17,17 @@ enum class AudioSignal
     Mid,      ///< between lowHz and highHz
     High,     ///< above highHz
     Onsets,   ///< 1 at the frame of each onset (aubio_onset), 0 elsewhere
-    Beats,    ///< 1 at the frame of each beat (aubio_tempo), 0 elsewhere
+    Beats,    ///< 1 at the frame of each beat (aubio_tempo, when its confidence reaches kMinTempoConfidence), 0 elsewhere
 };
 
 /// "envelope", "low", "mid", "high", "onsets", "beats".
 const char* audioSignalName(AudioSignal signal);
 std::optional<AudioSignal> audioSignalFromName(std::string_view name);
 inline constexpr int kAudioSignalCount = 6;
+
+/// The least tempo confidence for beats: a steady tone or noise stays below it (0 to 0.03),
+/// a click track or music with a pulse is well above (more than 1).
+inline constexpr double kMinTempoConfidence = 0.1;
 
 /// How a soundtrack is laid on the scene's frames and analysed.
 struct AnalysisSettings
@@ -53,6 +57,9 @@ struct AudioAnalysis
     double fps = 30.0;
     std::int64_t offsetFrames = 0;
     double tempoBpm = 0.0; ///< aubio_tempo's estimate at the end of the sound; 0: no tempo found
+    /// The most aubio_tempo_get_confidence reached over the sound (0: no consistent tempo; a click
+    /// track reaches more than 1). Below kMinTempoConfidence the beats and the tempo are dropped.
+    double tempoConfidence = 0.0;
     /// Indexed by AudioSignal, each frameCount() values (scene frames 0..frameCount()-1).
     std::vector<float> perFrame[kAudioSignalCount];
     /// Scene frames (offset applied), increasing, inside 0..frameCount()-1.

@@ -165,6 +165,31 @@ private slots:
         QCOMPARE(a.tempoBpm, b.tempoBpm);
     }
 
+    // aubio's tracker ticks at its default period on a steady tone (128 bpm on a 440 Hz sine) with
+    // a confidence near 0: no beats and no tempo. A click track at 120 bpm keeps its beats, half a
+    // second apart, with a confidence above the threshold.
+    void beatsNeedAConfidentTempo()
+    {
+        std::vector<float> sine(std::size_t(8 * kRate), 0.0f);
+        tone(sine, 0.0, 8.0, 440.0, 0.5);
+        const AudioAnalysis steady = analyseAudio(written("sine.wav", sine), {.fps = kFps});
+        QVERIFY2(steady.tempoConfidence < kMinTempoConfidence, qPrintable(QString::number(steady.tempoConfidence)));
+        QVERIFY(steady.beatFrames.empty());
+        QCOMPARE(steady.tempoBpm, 0.0);
+        const auto& pulses = steady.signal(AudioSignal::Beats);
+        QVERIFY(std::all_of(pulses.begin(), pulses.end(), [](float v) { return v == 0.0f; }));
+
+        std::vector<float> clicks(std::size_t(8 * kRate), 0.0f);
+        for (double t = 0.25; t < 7.9; t += 0.5)
+            click(clicks, t);
+        const AudioAnalysis track = analyseAudio(written("track.wav", clicks), {.fps = kFps});
+        QVERIFY2(track.tempoConfidence > 1.0, qPrintable(QString::number(track.tempoConfidence)));
+        QVERIFY2(track.beatFrames.size() >= 6, qPrintable(QString::number(track.beatFrames.size())));
+        QVERIFY2(std::abs(track.tempoBpm - 120.0) < 3.0, qPrintable(QString::number(track.tempoBpm)));
+        for (std::size_t i = 1; i < track.beatFrames.size(); ++i) // 15 frames apart, give or take one
+            QVERIFY(std::abs(track.beatFrames[i] - track.beatFrames[i - 1] - 15) <= 1);
+    }
+
     void silenceAndBadSettings()
     {
         const AudioAnalysis quiet = analyseAudio(written("quiet.wav", std::vector<float>(kRate)), {.fps = kFps});
@@ -172,6 +197,8 @@ private slots:
         for (const auto& s : quiet.perFrame)
             QVERIFY(std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0f; }));
         QVERIFY(quiet.onsetFrames.empty());
+        QVERIFY(quiet.beatFrames.empty());
+        QCOMPARE(quiet.tempoConfidence, 0.0);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, analyseAudio(AudioBuffer{}, {.fps = 0}));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, analyseAudio(AudioBuffer{}, {.lowHz = 3000, .highHz = 2000}));
         QCOMPARE(analyseAudio(AudioBuffer{}, {.frameCount = 12}).frameCount(), 12);
