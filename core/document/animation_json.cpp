@@ -8,6 +8,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -92,12 +93,11 @@ QJsonArray writeHandle(const sim::AnimationHandle& h, int n)
     return a;
 }
 
-/// An audio driver (issue 28): { "audio": signal, "min": a, "max": b, "attack": s, "release": s }.
+/// An audio driver (issue 28): { "audio": signal, "min": a, "max": b, "attack": s, "release": s },
+/// `min` and `max` numbers on a number field, arrays of the field's components on a vector or
+/// colour field (there both are required).
 sim::Animation readDriver(const QJsonObject& json, const FieldInfo& field, int n, const QString& path)
 {
-    if (n != 1)
-        throw DocumentError(pathOf(path, QStringLiteral("audio")),
-                            QStringLiteral("a sound drives numbers only (this field has %1 components)").arg(n));
     for (auto it = json.begin(); it != json.end(); ++it)
         if (it.key() != QLatin1String("audio") && it.key() != QLatin1String("min") && it.key() != QLatin1String("max")
             && it.key() != QLatin1String("attack") && it.key() != QLatin1String("release"))
@@ -118,30 +118,51 @@ sim::Animation readDriver(const QJsonObject& json, const FieldInfo& field, int n
         const QJsonValue v = json.value(QLatin1String(key));
         return v.isUndefined() ? fallback : number(v, pathOf(path, QLatin1String(key)));
     };
-    d.min = optionalNumber("min", field.lo > 0.0 ? field.lo : 0.0);
-    d.max = optionalNumber("max", 1.0);
+    // The components beyond the field's keep sim::AudioDriver's defaults, so a driver made in
+    // memory reads back equal.
+    auto bound = [&](const char* key, sim::DriverValue out, double fallback) {
+        const QString at = pathOf(path, QLatin1String(key));
+        const QJsonValue v = json.value(QLatin1String(key));
+        if (n == 1) {
+            out[0] = optionalNumber(key, fallback);
+            return out;
+        }
+        if (v.isUndefined())
+            throw DocumentError(at, QStringLiteral("is missing (a driver of %1 components needs min and max)").arg(n));
+        const sim::AnimationValue read = readValue(v, n, at);
+        std::copy_n(read.begin(), n, out.begin());
+        return out;
+    };
+    d.min = bound("min", d.min, field.lo > 0.0 ? field.lo : 0.0);
+    d.max = bound("max", d.max, 1.0);
     d.attack = optionalNumber("attack", 0.0);
     d.release = optionalNumber("release", 0.0);
     sim::Animation out;
-    out.components = 1;
+    out.components = n;
     out.audio = d;
     sim::AnimationKey k;
     k.time = 0.0;
-    k.value[0] = d.min;
+    for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c)
+        k.value[c] = d.min[c];
     out.keys.push_back(k);
     return out;
 }
 
-/// A driver's numbers: min and max in the field's range, attack and release in [0, kMaxDriverSeconds].
-void checkDriver(const sim::AudioDriver& d, const FieldInfo& field, const QString& path)
+/// A driver's numbers: each component of min and max in the field's range, attack and release in
+/// [0, kMaxDriverSeconds].
+void checkDriver(const sim::AudioDriver& d, const FieldInfo& field, int n, const QString& path)
 {
-    for (const auto& [key, v] : {std::pair{"min", d.min}, std::pair{"max", d.max}}) {
-        const bool below = field.loOpen ? !(v > field.lo) : v < field.lo;
-        const bool above = field.hiOpen ? !(v < field.hi) : v > field.hi;
-        if (!std::isfinite(v) || below || above)
-            throw DocumentError(pathOf(path, QLatin1String(key)),
-                                QStringLiteral("must be in %1 (is %2)").arg(rangeText(field), QString::number(v, 'g', 10)));
-    }
+    for (const auto& [key, value] : {std::pair{"min", d.min}, std::pair{"max", d.max}})
+        for (int c = 0; c < n; ++c) {
+            const double v = value[static_cast<std::size_t>(c)];
+            const bool below = field.loOpen ? !(v > field.lo) : v < field.lo;
+            const bool above = field.hiOpen ? !(v < field.hi) : v > field.hi;
+            if (!std::isfinite(v) || below || above) {
+                const QString at = pathOf(path, QLatin1String(key));
+                throw DocumentError(n == 1 ? at : pathAt(at, c),
+                                    QStringLiteral("must be in %1 (is %2)").arg(rangeText(field), QString::number(v, 'g', 10)));
+            }
+        }
     for (const auto& [key, v] : {std::pair{"attack", d.attack}, std::pair{"release", d.release}})
         if (!(v >= 0.0 && v <= kMaxDriverSeconds))
             throw DocumentError(pathOf(path, QLatin1String(key)),
@@ -225,11 +246,8 @@ void checkAnimation(const sim::Animation& animation, const FieldInfo& field, con
         throw DocumentError(path, QStringLiteral("cannot be animated"));
     if (animation.components != n)
         throw DocumentError(path, QStringLiteral("animation has %1 components, the field %2").arg(animation.components).arg(n));
-    if (animation.audio) {
-        if (n != 1)
-            throw DocumentError(pathOf(path, QStringLiteral("audio")), QStringLiteral("a sound drives numbers only"));
-        checkDriver(*animation.audio, field, path);
-    }
+    if (animation.audio)
+        checkDriver(*animation.audio, field, n, path);
     if (static_cast<qsizetype>(animation.keys.size()) > kMaxAnimationKeys)
         throw DocumentError(pathOf(path, QStringLiteral("keys")), QStringLiteral("has too many keys (> %1)").arg(kMaxAnimationKeys));
     // Structure first (finite, increasing frames, handle directions), then each value against the
@@ -280,8 +298,8 @@ QJsonObject writeAnimation(const sim::Animation& animation)
         const sim::AudioDriver& d = *animation.audio;
         QJsonObject out;
         out.insert(QStringLiteral("audio"), QString::fromStdString(d.signal));
-        out.insert(QStringLiteral("min"), d.min);
-        out.insert(QStringLiteral("max"), d.max);
+        out.insert(QStringLiteral("min"), writeValue(d.min, animation.components));
+        out.insert(QStringLiteral("max"), writeValue(d.max, animation.components));
         if (d.attack != 0.0)
             out.insert(QStringLiteral("attack"), d.attack);
         if (d.release != 0.0)

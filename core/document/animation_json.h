@@ -10,10 +10,11 @@
 // [0, 0...]; they are read on any key (a linear key's `in` shapes the segment arriving from a
 // bezier key). Times in the
 // document are frames (sim::AnimationKey::time); the scene builder scales them to steps.
-// A number field may instead follow the soundtrack (issue 28, sim/audio_driver.h):
+// Any animatable field may instead follow the soundtrack (issue 28, sim/audio_driver.h):
 //   { audio: envelope | low | mid | high | onsets | beats, min: a, max: b, attack: s, release: s }
-// read as an Animation whose `audio` is set and whose one key is `min` at frame 0; the scene
-// builder bakes it to keys from the analysed sound (document/soundtrack.h).
+// (min and max: numbers on a number field, optional; [x, y, z] / [r, g, b, a] on a vector or
+// colour field, required), read as an Animation whose `audio` is set and whose one key is `min`
+// at frame 0; the scene builder bakes it to keys from the analysed sound (document/soundtrack.h).
 //
 // Stable API (the editor builds on it):
 //   animationComponents(field)   1 for a number, 2 / 3 for vectors, 4 for a colour; 0: not animatable

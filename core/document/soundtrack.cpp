@@ -57,7 +57,7 @@ sim::Animation Soundtrack::resolve(const sim::Animation& animation, const QStrin
     if (!signal)
         throw DocumentError(path + QStringLiteral(".audio"), QStringLiteral("unknown signal '%1'").arg(QString::fromStdString(d.signal)));
     const audio::AudioAnalysis& a = analysis(path);
-    return sim::bakeAudioDriver(d, a.signal(*signal), a.fps);
+    return sim::bakeAudioDriver(d, a.signal(*signal), a.fps, 0.0, animation.components);
 }
 
 } // namespace ks::doc

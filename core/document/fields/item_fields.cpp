@@ -459,7 +459,7 @@ QString fieldReferenceMarkdown()
             out += QStringLiteral("| `%1` | %2%3%4 | %5 | %6 | %7 | %8 | %9 |\n")
                        .arg(QLatin1String(f->key), section, QString::fromUtf8(f->label), advanced,
                             QString::fromUtf8(f->help).replace(QLatin1Char('|'), QStringLiteral("\\|")),
-                            typeWords(*f) + (canAnimate(kind, *f) ? QStringLiteral(" or an animation") : QString()),
+                            typeWords(*f) + (canAnimate(kind, *f) ? QStringLiteral(" or an animation or an audio driver") : QString()),
                             QString::fromUtf8(f->unit), rangeText(*f), defaultWords(kind, *f));
         }
     }

@@ -122,8 +122,8 @@ private slots:
         const sim::Animation& a = scene.forces.front().animations.at("strength");
         QVERIFY(a.audio);
         QCOMPARE(a.audio->signal, std::string("low"));
-        QCOMPARE(a.audio->min, 0.5);
-        QCOMPARE(a.audio->max, 3.0);
+        QCOMPARE(a.audio->min[0], 0.5);
+        QCOMPARE(a.audio->max[0], 3.0);
         QCOMPARE(a.audio->attack, 0.02);
         QCOMPARE(a.audio->release, 0.3);
         QCOMPARE(a.keys.size(), std::size_t(1)); // what shows without a sound: min
@@ -207,9 +207,9 @@ private slots:
     {
         const audio::AudioAnalysis a = audio::analyseAudio(audio::decodeAudio(m_wav), {.fps = 24});
         for (const auto& [attack, release] : {std::pair{0.0, 0.0}, std::pair{0.05, 0.4}}) {
-            sim::AudioDriver d{"envelope", 1.0, -2.0, attack, release};
+            sim::AudioDriver d{"envelope", {1.0}, {-2.0}, attack, release};
             const std::vector<float>& signal = a.signal(audio::AudioSignal::Envelope);
-            const std::vector<double> live = sim::audioDriverFrames(d, signal, 24.0);
+            const std::vector<sim::DriverValue> live = sim::audioDriverFrames(d, signal, 24.0);
             const sim::Animation exact = sim::bakeAudioDriver(d, signal, 24.0);
             QVERIFY(!exact.audio);
             QVERIFY(!exact.validate(-1e9, 1e9));
@@ -217,11 +217,11 @@ private slots:
             const sim::Animation loose = sim::bakeAudioDriver(d, signal, 24.0, 0.01);
             QVERIFY(loose.keys.size() < exact.keys.size());
             for (std::size_t f = 0; f < live.size(); ++f) {
-                QVERIFY2(std::abs(exact.evaluate1(double(f)) - live[f]) <= 1e-12,
-                         qPrintable(QStringLiteral("frame %1: %2 vs %3").arg(f).arg(exact.evaluate1(double(f))).arg(live[f])));
-                QVERIFY(std::abs(loose.evaluate1(double(f)) - live[f]) <= 0.01 + 1e-12);
+                QVERIFY2(std::abs(exact.evaluate1(double(f)) - live[f][0]) <= 1e-12,
+                         qPrintable(QStringLiteral("frame %1: %2 vs %3").arg(f).arg(exact.evaluate1(double(f))).arg(live[f][0])));
+                QVERIFY(std::abs(loose.evaluate1(double(f)) - live[f][0]) <= 0.01 + 1e-12);
                 if (f + 1 < live.size()) // linear between frames
-                    QVERIFY(std::abs(exact.evaluate1(f + 0.25) - (0.75 * live[f] + 0.25 * live[f + 1])) <= 1e-12);
+                    QVERIFY(std::abs(exact.evaluate1(f + 0.25) - (0.75 * live[f][0] + 0.25 * live[f + 1][0])) <= 1e-12);
             }
             // The scene builder's curve (steps, 4 substeps) is the same keys.
             const QByteArray json = turbulenceScene(
@@ -232,18 +232,18 @@ private slots:
             const sim::Animation& curve = def.forces.front().animations.front().curve;
             const audio::AudioAnalysis at30 =
                 audio::analyseAudio(audio::decodeAudio(m_wav), soundtrackAnalysisSettings(scene.settings));
-            const std::vector<double> frames = sim::audioDriverFrames({"envelope", 0, 2, attack, release},
+            const std::vector<sim::DriverValue> frames = sim::audioDriverFrames({"envelope", {0}, {2}, attack, release},
                                                                       at30.signal(audio::AudioSignal::Envelope), 30.0);
             QCOMPARE(frames.size(), std::size_t(91));
             for (std::size_t f = 0; f < frames.size(); ++f)
-                QVERIFY(std::abs(curve.evaluate1(4.0 * double(f)) - frames[f]) <= 1e-12);
+                QVERIFY(std::abs(curve.evaluate1(4.0 * double(f)) - frames[f][0]) <= 1e-12);
         }
         // Smoothing: a release holds the level after the sound stops.
         const std::vector<float> pulse{0, 1, 0, 0, 0};
-        const auto held = sim::audioDriverFrames({"onsets", 0, 1, 0.0, 0.1}, pulse, 30.0);
+        const auto held = sim::audioDriverLevels({"onsets", {0}, {1}, 0.0, 0.1}, pulse, 30.0);
         QCOMPARE(held[1], 1.0);
         QVERIFY(std::abs(held[2] - std::exp(-1.0 / 3.0)) < 1e-12);
-        QCOMPARE(sim::audioDriverFrames({"onsets", 0, 1, 0.0, 0.0}, pulse, 30.0)[2], 0.0);
+        QCOMPARE(sim::audioDriverLevels({"onsets", {0}, {1}, 0.0, 0.0}, pulse, 30.0)[2], 0.0);
         QCOMPARE(sim::bakeAudioDriver({}, {}, 30.0).keys.size(), std::size_t(1));
     }
 };
