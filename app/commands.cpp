@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "audio/audio_decoder.h"
+#include "audio/audio_error.h"
 #include "base/interrupt.h"
 #include "document/document_error.h"
 #include "document/examples.h"
@@ -360,6 +362,25 @@ int exportScene(const doc::Scene& scene, const sim::SceneDef& simDef, const QStr
     return code;
 }
 
+/// The soundtrack a cache's manifest recorded (issue 28; a relative name is taken against the
+/// cache's folder), checked when an .mp4 will carry it: a missing or damaged sound is the cache's
+/// input error (status 2), before any frame is drawn.
+QString cacheSoundtrack(const render::ExportManifest& cache, const QDir& cacheDir, const QString& video,
+                        const QString& manifestPath)
+{
+    if (cache.audioFile.isEmpty())
+        return {};
+    const QString file = QFileInfo(cache.audioFile).isAbsolute() ? cache.audioFile : cacheDir.filePath(cache.audioFile);
+    if (video.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
+        try {
+            audio::probeAudio(file);
+        } catch (const audio::AudioError& e) {
+            throw InputError{QStringLiteral("%1: audio.file: %2").arg(manifestPath, QString::fromUtf8(e.what()))};
+        }
+    }
+    return file;
+}
+
 /// `render --from-cache DIR`: the frames drawn again from the PLY files and the camera and look
 /// that DIR/manifest.json recorded, without the document or the simulation.
 int renderFromCache(const RenderArgs& args)
@@ -473,6 +494,11 @@ int renderFromCache(const RenderArgs& args)
     def.sceneName = cache->scene;
     def.sceneHash = cache->sceneHash;
     def.keyframes = cache->keyframes;
+    // The sound of a render from the document: the same file, offset and gain, so frames A..B
+    // start it at the same time.
+    def.audioFile = cacheSoundtrack(*cache, cacheDir, out.video, manifestPath);
+    def.audioOffsetFrames = cache->audioOffsetFrames;
+    def.audioGain = cache->audioGain;
     if (args.chunkManifest) {
         def.manifestName = render::chunkManifestName({first, last});
         def.frameDigits = render::ExportJob::frameDigits(frames.rbegin()->first);

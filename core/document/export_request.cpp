@@ -59,10 +59,15 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
         def.sizeMultiplierCurve = soundtrack.resolve(it->second, settingsPath + QLatin1String(it->first.c_str()));
     def.render.threads = request.threads > 0 ? request.threads : std::max(1, QThread::idealThreadCount());
     def.fps = settings.fps;
-    // The soundtrack goes into an MP4 (issue 28): checked here, so a missing or damaged file is
-    // the document's error before any frame is drawn.
-    if (!settings.audioFile.isEmpty() && def.videoPath.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
+    // The soundtrack (issue 28) goes into an MP4 and into the manifest, so that a render from the
+    // cache muxes it too. Checked when muxed, so a missing or damaged file is the document's error
+    // before any frame is drawn; without a video the sound is not needed.
+    if (!settings.audioFile.isEmpty()) {
         def.audioFile = soundtrackPath(settings, request.baseDir);
+        def.audioOffsetFrames = settings.audioOffsetFrames;
+        def.audioGain = settings.audioGain;
+    }
+    if (!def.audioFile.isEmpty() && def.videoPath.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
         try {
             audio::probeAudio(def.audioFile);
         } catch (const audio::AudioError& e) {
@@ -70,8 +75,6 @@ render::ExportDef exportDefOf(const Scene& scene, const ExportRequest& request)
                                     QLatin1String(settings_fields::audioFile.info.key),
                                 QString::fromUtf8(e.what()));
         }
-        def.audioOffsetFrames = settings.audioOffsetFrames;
-        def.audioGain = settings.audioGain;
     }
 
     def.generator = QStringLiteral("Keyswarm ") + versionString();

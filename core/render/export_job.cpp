@@ -266,6 +266,10 @@ ExportResult ExportJob::run(const FrameSource& source)
     manifest.look = m_def.render;
     manifest.look->threads = 0; // how many threads drew a frame does not change it
     manifest.cameraKeys = m_def.cameraKeys;
+    // The soundtrack, video or not: a render from this folder's PLY cache muxes it (issue 28).
+    manifest.audioFile = m_def.audioFile;
+    manifest.audioOffsetFrames = m_def.audioOffsetFrames;
+    manifest.audioGain = m_def.audioGain;
     if (m_def.vdb)
         manifest.voxelSize = m_def.effectiveVoxelSize();
     manifest.stoppedAtFrame = m_def.firstFrame;
@@ -527,14 +531,8 @@ ExportResult ExportJob::run(const FrameSource& source)
         result.error = QStringLiteral("cancelled");
 
     manifest.complete = result.ok;
-    if (videoFinished) {
+    if (videoFinished)
         manifest.video = QDir(m_def.outputDir).relativeFilePath(m_def.videoPath);
-        if (!m_def.audioFile.isEmpty() && m_def.videoPath.endsWith(QLatin1String(".mp4"), Qt::CaseInsensitive)) {
-            manifest.audioFile = m_def.audioFile;
-            manifest.audioOffsetFrames = m_def.audioOffsetFrames;
-            manifest.audioGain = m_def.audioGain;
-        }
-    }
     if (result.ok) {
         manifest.stoppedAtFrame.reset();
         manifest.stopReason.clear();

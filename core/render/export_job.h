@@ -38,9 +38,10 @@ struct ExportDef
     /// The VDB voxel edge in scene units; 0 = one pixel of the camera (defaultVoxelSize).
     double voxelSize = 0.0;
     QString videoPath; ///< .mp4 or .gif preview; empty for none
-    /// The soundtrack muxed into an .mp4 (issue 28; a .gif has no sound): the file, the frame of
-    /// the shot at which it starts, and its gain. The video of frames A..B carries the sound from
-    /// (A - audioOffsetFrames) / fps seconds into the file. Empty: a silent video.
+    /// The soundtrack (issue 28), muxed into an .mp4 (a .gif has no sound) and recorded in the
+    /// manifest with or without a video: the file, the frame of the shot at which it starts, and
+    /// its gain. The video of frames A..B carries the sound from (A - audioOffsetFrames) / fps
+    /// seconds into the file. Empty: a silent video.
     QString audioFile;
     std::int64_t audioOffsetFrames = 0;
     double audioGain = 1.0;

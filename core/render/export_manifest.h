@@ -62,8 +62,10 @@ struct ExportManifest
     std::vector<ManifestFrame> frames;
     std::vector<ManifestKeyframe> keyframes;
     QString video; ///< preview video file, if any
-    /// The soundtrack muxed into the video (issue 28), as the document names it, and the frame of
-    /// the shot at which it starts; empty: no sound. Written as "audio": {file, offsetFrames, gain}.
+    /// The document's soundtrack (issue 28), muxed into an .mp4 video and, video or not, what
+    /// `render --from-cache --video` muxes: the file (resolved against the document's folder;
+    /// a relative name is taken against the manifest's folder), the frame of the shot at which it
+    /// starts, and its gain; empty: no sound. Written as "audio": {file, offsetFrames, gain}.
     QString audioFile;
     std::int64_t audioOffsetFrames = 0;
     double audioGain = 1.0;

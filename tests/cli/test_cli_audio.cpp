@@ -137,6 +137,24 @@ private slots:
         QCOMPARE(lines[6], QStringLiteral("0 0.0000 0.0000 0.0000 0.0000"));
     }
 
+    // A steady tone has no beat: aubio's tracker ticks on it with no confidence, so no beats and
+    // no tempo; the confidence is printed.
+    void aSteadyToneHasNoBeats()
+    {
+        ks::testing::writeSound(file("tone.wav"), sound(6.0, 0.0), kRate);
+        const CliResult r = runKeyswarm({"audio", file("tone.wav"), "--json"});
+        KS_EXPECT_EXIT(r, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY(o.contains("tempoConfidence"));
+        QVERIFY2(o.value("tempoConfidence").toDouble() < 0.1, qPrintable(r.out.left(300)));
+        QCOMPARE(o.value("beats").toArray().size(), 0);
+        QCOMPARE(o.value("tempo").toDouble(), 0.0);
+        const CliResult text = runKeyswarm({"audio", file("tone.wav")});
+        KS_EXPECT_EXIT(text, 0);
+        QVERIFY2(text.out.contains(QStringLiteral("\ntempo: 0.00 bpm (confidence 0.0")), qPrintable(text.out.left(300)));
+        QVERIFY(text.out.contains(QStringLiteral("\nbeats: none\n")));
+    }
+
     void damagedFilesAreOneLineAndExitTwo()
     {
         ks::testing::writeSound(file("good.wav"), sound(1.0, 0.0), kRate);
@@ -210,6 +228,63 @@ private slots:
         QCOMPARE(QFileInfo(audio.value("file").toString()).fileName(), QStringLiteral("song.wav"));
         QCOMPARE(audio.value("offsetFrames").toInt(), offset);
         QCOMPARE(audio.value("gain").toDouble(), 1.0);
+    }
+
+    // A PLY cache records the soundtrack (no video needed); a video drawn from it carries the same
+    // sound as one rendered from the document, starting at the same time for the same range. A
+    // sound gone by then is exit 2 naming it.
+    void aVideoFromTheCacheCarriesTheSameSound()
+    {
+        if (ffprobe().isEmpty())
+            QSKIP("ffprobe is not installed");
+        QVERIFY(QDir(m_dir.path()).mkpath("shot"));
+        const QString wav = file("shot/song.wav");
+        ks::testing::writeSound(wav, sound(4.0, 0.5), kRate);
+        const QString doc = file("shot/song.keyswarm");
+        writeAll(doc, documentJson(R"({"file": "song.wav", "offsetFrames": 9, "gain": 0.5})"));
+        const QString cache = file("shot-cache");
+        KS_EXPECT_EXIT(runKeyswarm({"render", doc, "-o", cache, "--ply", "--no-png", "--progress", "none"}), 0);
+        const QJsonObject manifest = QJsonDocument::fromJson(readAll(QDir(cache).filePath("manifest.json"))).object();
+        QCOMPARE(manifest.value("audio").toObject().value("offsetFrames").toInt(), 9);
+
+        const QString fromDoc = file("shot-doc/v.mp4"), fromCache = file("shot-drawn/v.mp4");
+        KS_EXPECT_EXIT(runKeyswarm({"render", doc, "-o", file("shot-doc"), "--frames", "12-41", "--no-png", "--video",
+                                    fromDoc, "--progress", "none"}),
+                       0);
+        const CliResult drawn = runKeyswarm({"render", "--from-cache", cache, "-o", file("shot-drawn"), "--frames", "12-41",
+                                             "--no-png", "--video", fromCache, "--progress", "none"});
+        KS_EXPECT_EXIT(drawn, 0);
+        for (const QString& video : {fromDoc, fromCache}) {
+            const QMap<QString, QString> stream = audioStream(video);
+            QCOMPARE(stream.value("codec_name"), QStringLiteral("aac"));
+            QVERIFY2(std::abs(stream.value("duration").toDouble() - 1.0) <= 0.05, qPrintable(stream.value("duration")));
+        }
+        // The tone starts at scene frame 9 + 15 = 24: 12 frames into both videos.
+        const std::vector<float> a = decodedSound(fromDoc, file("shot-doc/back.wav"));
+        const std::vector<float> b = decodedSound(fromCache, file("shot-drawn/back.wav"));
+        // At gain 0.5 the tone's peak is 0.25: the first sample above a tenth.
+        auto firstHeard = [](const std::vector<float>& s) {
+            for (std::size_t i = 0; i < s.size(); ++i)
+                if (std::abs(s[i]) > 0.1f)
+                    return double(i) / kRate;
+            return -1.0;
+        };
+        QVERIFY2(std::abs(firstHeard(a) - 0.4) <= 1.0 / 30.0, qPrintable(QString::number(firstHeard(a))));
+        QVERIFY2(std::abs(firstHeard(b) - firstHeard(a)) <= 0.002, qPrintable(QString::number(firstHeard(b))));
+        const QJsonObject again = QJsonDocument::fromJson(readAll(file("shot-drawn/manifest.json"))).object();
+        QCOMPARE(again.value("audio").toObject(), manifest.value("audio").toObject());
+
+        QVERIFY(QFile::remove(wav));
+        const CliResult gone = runKeyswarm({"render", "--from-cache", cache, "-o", file("shot-gone"), "--frames", "12-20",
+                                            "--no-png", "--video", file("shot-gone/v.mp4"), "--progress", "none"});
+        KS_EXPECT_EXIT(gone, 2);
+        QVERIFY2(gone.err.contains(wav + QStringLiteral(": no such file")) && gone.err.trimmed().count(QLatin1Char('\n')) == 0,
+                 qPrintable(gone.err));
+        QVERIFY(!QFileInfo::exists(file("shot-gone/v.mp4")));
+        // Without a video the sound is not needed.
+        KS_EXPECT_EXIT(runKeyswarm({"render", "--from-cache", cache, "-o", file("shot-silent"), "--frames", "12-13",
+                                    "--progress", "none"}),
+                       0);
     }
 
     void aMissingSoundIsTheDocumentsError()

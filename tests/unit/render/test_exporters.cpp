@@ -368,6 +368,43 @@ private slots:
         QVERIFY2(error.contains("frames[0].frame"), qPrintable(error));
     }
 
+    // The soundtrack's entry (issue 28) comes back as written: render --from-cache muxes it.
+    void manifestAudioReadsBack()
+    {
+        ExportManifest m;
+        m.fps = 30;
+        m.width = 64;
+        m.height = 36;
+        m.audioFile = "/music/take 1.wav";
+        m.audioOffsetFrames = -12;
+        m.audioGain = 0.75;
+        const QJsonObject json = m.toJson();
+        QCOMPARE(json["audio"].toObject(),
+                 (QJsonObject{{"file", "/music/take 1.wav"}, {"offsetFrames", -12}, {"gain", 0.75}}));
+        QString error;
+        const auto back = ExportManifest::fromJson(json, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->audioFile, m.audioFile);
+        QCOMPARE(back->audioOffsetFrames, std::int64_t(-12));
+        QCOMPARE(back->audioGain, 0.75);
+        QCOMPARE(back->toJson(), json);
+        // No soundtrack: no entry, and none read back.
+        ExportManifest silent = m;
+        silent.audioFile.clear();
+        QVERIFY(!silent.toJson().contains("audio"));
+        const auto unheard = ExportManifest::fromJson(silent.toJson(), &error);
+        QVERIFY2(unheard && unheard->audioFile.isEmpty(), qPrintable(error));
+        for (const auto& [audio, message] :
+             {std::pair{QJsonObject{{"offsetFrames", 0}, {"gain", 1}}, "audio.file: must be a file name"},
+              std::pair{QJsonObject{{"file", "a.wav"}, {"offsetFrames", 0.5}, {"gain", 1}}, "audio.offsetFrames"},
+              std::pair{QJsonObject{{"file", "a.wav"}, {"offsetFrames", 0}, {"gain", -1}}, "audio.gain: must be a number >= 0"}}) {
+            QJsonObject bad = json;
+            bad["audio"] = audio;
+            QVERIFY(!ExportManifest::fromJson(bad, &error));
+            QVERIFY2(error.startsWith(QLatin1String(message)), qPrintable(error));
+        }
+    }
+
     void sceneHashIsSha256()
     {
         QCOMPARE(ExportManifest::hashScene("abc"),
