@@ -19,7 +19,6 @@
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
-
 #include <cmath>
 #include <numbers>
 
@@ -46,16 +45,17 @@ const QByteArray kDirection = R"({"audio": "envelope", "min": [0, -1, 0], "max":
 
 /// A stream of particles whose colour is `colour` and a gravity whose direction is `direction`
 /// (JSON), with the soundtrack `wav`.
-QByteArray drivenScene(const QString& wav, const QByteArray& colour = kColour, const QByteArray& direction = kDirection)
+QByteArray drivenScene(const QString& wav, const QByteArray& colour = kColour,
+                       const QByteArray& direction = kDirection)
 {
     return QByteArray(R"({"format": "keyswarm", "version": 2,
-        "settings": {"durationFrames": 90, "fps": 30, "substeps": 4, "seed": 7, "audio": {"file": ")")
-           + wav.toUtf8() + R"(", "offsetFrames": 3}},
+        "settings": {"durationFrames": 90, "fps": 30, "substeps": 4, "seed": 7, "audio": {"file": ")") +
+           wav.toUtf8() + R"(", "offsetFrames": 3}},
         "sources": [{"id": 1, "name": "stream", "shape": "ball", "radius": 1, "count": 100000,
-                     "emission": "rate", "rate": 3000, "color": )"
-           + colour + R"(}],
-        "forces": [{"id": 2, "kind": "gravity", "name": "g", "strength": 1, "direction": )"
-           + direction + "}]}";
+                     "emission": "rate", "rate": 3000, "color": )" +
+           colour + R"(}],
+        "forces": [{"id": 2, "kind": "gravity", "name": "g", "strength": 1, "direction": )" +
+           direction + "}]}";
 }
 
 sim::World worldOf(const Scene& scene, int threads = 1)
@@ -87,8 +87,10 @@ class TestAudioVectorDrivers : public QObject
     /// The driver of `animation` baked to keys (frames) from the scene's soundtrack.
     sim::Animation baked(const Scene& scene, const sim::Animation& animation) const
     {
-        const audio::AudioAnalysis a = audio::analyseAudio(audio::decodeAudio(m_wav), soundtrackAnalysisSettings(scene.settings));
-        return sim::bakeAudioDriver(*animation.audio, a.signal(audio::AudioSignal::Envelope), a.fps, 0.0, animation.components);
+        const audio::AudioAnalysis a =
+            audio::analyseAudio(audio::decodeAudio(m_wav), soundtrackAnalysisSettings(scene.settings));
+        return sim::bakeAudioDriver(*animation.audio, a.signal(audio::AudioSignal::Envelope), a.fps, 0.0,
+                                    animation.components);
     }
 
 private slots:
@@ -110,7 +112,8 @@ private slots:
         QCOMPARE(colour.evaluate(40.0), (sim::AnimationValue{1, 0, 0, 1}));
         const sim::Animation& direction = scene.forces.front().animations.at("direction");
         QCOMPARE(direction.components, 3);
-        QCOMPARE(direction.audio->max, (sim::DriverValue{3, 1, 0, 1})); // the unused component keeps its default
+        QCOMPARE(direction.audio->max,
+                 (sim::DriverValue{3, 1, 0, 1})); // the unused component keeps its default
         QCOMPARE(direction.audio->release, 0.2);
         // Written as the field's arrays; read back the same.
         const QJsonObject written = writeAnimation(direction);
@@ -121,7 +124,9 @@ private slots:
 
     void badComponentsNameTheirPath()
     {
-        const auto colourError = [&](const QByteArray& colour) { return readError(drivenScene(m_wav, colour)); };
+        const auto colourError = [&](const QByteArray& colour) {
+            return readError(drivenScene(m_wav, colour));
+        };
         QCOMPARE(colourError(R"({"audio": "low", "min": [1, 2, 0, 1], "max": [0, 0, 1, 1]})"),
                  QStringLiteral("sources[0].color.min[1]: must be in [0, 1] (is 2)"));
         QCOMPARE(colourError(R"({"audio": "low", "min": [1, 0, 0, 1], "max": [0, 0, 1]})"),
@@ -130,10 +135,13 @@ private slots:
                  QStringLiteral("sources[0].color.min[2]: must be a number, not a string"));
         QCOMPARE(colourError(R"({"audio": "low", "min": 0.5, "max": [0, 0, 1, 1]})"),
                  QStringLiteral("sources[0].color.min: must be an array of 4 numbers, not a number"));
-        QCOMPARE(colourError(R"({"audio": "low", "max": [0, 0, 1, 1]})"),
-                 QStringLiteral("sources[0].color.min: is missing (a driver of 4 components needs min and max)"));
-        QCOMPARE(readError(drivenScene(m_wav, kColour, R"({"audio": "high", "min": [0, 0, 0], "max": [0, 1e9, 0]})")),
-                 QStringLiteral("forces[0].direction.max[1]: must be in [-1000000, 1000000] (is 1000000000)"));
+        QCOMPARE(
+            colourError(R"({"audio": "low", "max": [0, 0, 1, 1]})"),
+            QStringLiteral("sources[0].color.min: is missing (a driver of 4 components needs min and max)"));
+        QCOMPARE(
+            readError(
+                drivenScene(m_wav, kColour, R"({"audio": "high", "min": [0, 0, 0], "max": [0, 1e9, 0]})")),
+            QStringLiteral("forces[0].direction.max[1]: must be in [-1000000, 1000000] (is 1000000000)"));
     }
 
     // A particle born at step k has the driven colour of step k; the gravity's acceleration over
@@ -156,16 +164,28 @@ private slots:
             // The gravity of step k.
             const sim::AnimationValue d = direction.evaluate(static_cast<double>(k) / 4.0);
             if (before > 0) {
-                QVERIFY2(std::abs((p.vx[0] - vx) / h - d[0]) <= 1e-3 && std::abs((p.vy[0] - vy) / h - d[1]) <= 1e-3,
+                QVERIFY2(std::abs((p.vx[0] - vx) / h - d[0]) <= 1e-3 &&
+                             std::abs((p.vy[0] - vy) / h - d[1]) <= 1e-3,
                          qPrintable(QStringLiteral("step %1: dv/h (%2, %3), direction (%4, %5)")
-                                        .arg(k).arg((p.vx[0] - vx) / h).arg((p.vy[0] - vy) / h).arg(d[0]).arg(d[1])));
+                                        .arg(k)
+                                        .arg((p.vx[0] - vx) / h)
+                                        .arg((p.vy[0] - vy) / h)
+                                        .arg(d[0])
+                                        .arg(d[1])));
             }
             // The particles born at the end of step k, at step k + 1.
             const sim::AnimationValue c = colour.evaluate(static_cast<double>(k + 1) / 4.0);
             for (std::size_t i = before; i < p.size(); ++i)
-                QVERIFY2(std::abs(p.r[i] - c[0]) <= 1e-6 && std::abs(p.g[i] - c[1]) <= 1e-6 && std::abs(p.b[i] - c[2]) <= 1e-6,
+                QVERIFY2(std::abs(p.r[i] - c[0]) <= 1e-6 && std::abs(p.g[i] - c[1]) <= 1e-6 &&
+                             std::abs(p.b[i] - c[2]) <= 1e-6,
                          qPrintable(QStringLiteral("step %1: (%2, %3, %4) vs (%5, %6, %7)")
-                                        .arg(k + 1).arg(p.r[i]).arg(p.g[i]).arg(p.b[i]).arg(c[0]).arg(c[1]).arg(c[2])));
+                                        .arg(k + 1)
+                                        .arg(p.r[i])
+                                        .arg(p.g[i])
+                                        .arg(p.b[i])
+                                        .arg(c[0])
+                                        .arg(c[1])
+                                        .arg(c[2])));
             loud += c[2] > 0.5;
         }
         QVERIFY2(loud >= 40, qPrintable(QString::number(loud))); // the swell turned the stream blue
@@ -188,7 +208,8 @@ private slots:
         QVERIFY(!keyed.sources.front().animations.at("color").audio);
         QVERIFY(keyed.forces.front().animations.at("direction").keys.size() > 10);
 
-        sim::World w1 = worldOf(live, 1), w2 = worldOf(live, 2), w5 = worldOf(live, 5), k1 = worldOf(keyed, 1);
+        sim::World w1 = worldOf(live, 1), w2 = worldOf(live, 2), w5 = worldOf(live, 5),
+                   k1 = worldOf(keyed, 1);
         for (const std::int64_t k : {40, 130, 250, 360}) {
             w1.advanceTo(k);
             w2.advanceTo(k);
