@@ -73,8 +73,8 @@ SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Set
     m_release = box(QStringLiteral("driverRelease"), 0.0, doc::kMaxDriverSeconds, 3, tr("s"), this);
     m_attack->setSingleStep(0.01);
     m_release->setSingleStep(0.01);
-    m_min->setValue(initial.min);
-    m_max->setValue(initial.max);
+    m_min->setValue(initial.min[0]);
+    m_max->setValue(initial.max[0]);
     m_attack->setValue(initial.attack);
     m_release->setValue(initial.release);
     m_min->setToolTip(tr("The value in silence (the signal at 0)"));
@@ -109,8 +109,8 @@ sim::AudioDriver SoundDriverDialog::driver() const
 {
     sim::AudioDriver d;
     d.signal = m_signal->currentData().toString().toStdString();
-    d.min = m_min->value();
-    d.max = m_max->value();
+    d.min[0] = m_min->value();
+    d.max[0] = m_max->value();
     d.attack = m_attack->value();
     d.release = m_release->value();
     return d;
@@ -120,8 +120,8 @@ sim::AudioDriver firstDriver(const doc::FieldInfo& field, double value)
 {
     sim::AudioDriver d;
     d.signal = audio::audioSignalName(audio::AudioSignal::Low);
-    d.min = std::clamp(value, field.lo, field.hi);
-    d.max = std::clamp(value != 0.0 ? 2.0 * value : value + 1.0, field.lo, field.hi);
+    d.min[0] = std::clamp(value, field.lo, field.hi);
+    d.max[0] = std::clamp(value != 0.0 ? 2.0 * value : value + 1.0, field.lo, field.hi);
     return d;
 }
 
@@ -131,8 +131,8 @@ QString driverWords(const sim::AudioDriver& d)
     const QString signal = s ? signalWords(*s).toLower() : QString::fromStdString(d.signal);
     return QObject::tr("%1 (%2 to %3, attack %4 s, release %5 s)")
         .arg(signal)
-        .arg(d.min)
-        .arg(d.max)
+        .arg(d.min[0])
+        .arg(d.max[0])
         .arg(d.attack)
         .arg(d.release);
 }

@@ -257,7 +257,7 @@ void TestSoundDrivers::editDriverIsOneStep()
     ui::SoundDriverDialog* d = dialog();
     QVERIFY(d);
     QCOMPARE(d->driver().signal, std::string("low")); // the driver's values, not a new one's
-    QCOMPARE(d->driver().min, 0.25);
+    QCOMPARE(d->driver().min[0], 0.25);
     type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverRelease")), QStringLiteral("1.5"));
     QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
     QCOMPARE(undo->count(), steps + 1);
@@ -289,7 +289,7 @@ void TestSoundDrivers::bakeToKeysGivesTheDriversFrames()
         audio::analyseAudio(audio::decodeAudio(m_tmp.filePath(QStringLiteral("hum.wav"))),
                             doc::soundtrackAnalysisSettings(s.settings));
     const sim::Animation expected = sim::bakeAudioDriver(
-        {"low", 0.25, 3.0, 0.05, 0.3}, analysis.signal(audio::AudioSignal::Low), analysis.fps);
+        {"low", {0.25}, {3.0}, 0.05, 0.3}, analysis.signal(audio::AudioSignal::Low), analysis.fps);
     const QJsonArray keys = savedStrength().toObject()[QStringLiteral("keys")].toArray();
     QVERIFY(keys.size() > 4); // the hum rises: more than its silences' segments
     QCOMPARE(keys.size(), qsizetype(expected.keys.size()));

@@ -31,7 +31,7 @@ SetFieldAnimation* driveWithSound(Document* document, ItemKind kind, std::uint32
     a.components = 1;
     a.audio = driver;
     sim::AnimationKey k;
-    k.value[0] = driver.min;
+    k.value[0] = driver.min[0];
     a.keys.push_back(k);
     const bool editing = fieldDriver(document->scene(), kind, id, field) != nullptr;
     auto* c = new SetFieldAnimation(document, kind, id, field, std::move(a));
