@@ -204,11 +204,11 @@ void Inspector::toggleKey(const doc::FieldInfo& field)
 void Inspector::soundMenu(const doc::FieldInfo& field, const QPoint& globalPos)
 {
     const doc::Scene& scene = m_document->scene();
-    double value = 0.0;
+    sim::AnimationValue value{};
     if (const auto a = animationOf(scene, m_kind, m_id, field))
-        value = a->evaluate(m_frame)[0];
+        value = a->evaluate(m_frame);
     else if (const auto v = doc::fieldValue(scene, m_kind, m_id, field))
-        value = doc::animationValue(*v)[0];
+        value = doc::animationValue(*v);
     m_soundDrivers->popup(m_kind, m_id, field, value, globalPos);
 }
 
@@ -289,7 +289,7 @@ void Inspector::refresh()
             = editor->field().animatable ? doc::fieldDriver(scene, m_kind, m_id, editor->field()) : nullptr;
         editor->setEnabled(!driver);
         editor->setToolTip(driver ? tr("Driven by the sound: %1. Right-click its key button to edit, bake or remove the driver")
-                                        .arg(driverWords(*driver))
+                                        .arg(driverWords(*driver, doc::animationComponents(editor->field())))
                                   : fieldToolTip(editor->field()));
         // An animated field shows its value at the playhead.
         if (editor->field().animatable)
@@ -303,7 +303,8 @@ void Inspector::refresh()
     for (const auto& [f, button] : m_keyButtons) {
         button->setState(keyState(animationOf(scene, m_kind, m_id, *f), m_frame));
         if (const sim::AudioDriver* driver = doc::fieldDriver(scene, m_kind, m_id, *f))
-            button->setToolTip(tr("Driven by the sound: %1. Click to edit, bake or remove the driver").arg(driverWords(*driver)));
+            button->setToolTip(tr("Driven by the sound: %1. Click to edit, bake or remove the driver")
+                                   .arg(driverWords(*driver, doc::animationComponents(*f))));
     }
     if (m_areas)
         m_areas->sync();
@@ -392,11 +393,9 @@ void Inspector::addRow(QFormLayout* form, const doc::FieldInfo& field, std::vect
                 else
                     toggleKey(*f);
             });
-            if (doc::animationComponents(*f) == 1) {
-                button->setContextMenuPolicy(Qt::CustomContextMenu);
-                connect(button, &QWidget::customContextMenuRequested, this,
-                        [this, f, button](const QPoint& at) { soundMenu(*f, button->mapToGlobal(at)); });
-            }
+            button->setContextMenuPolicy(Qt::CustomContextMenu);
+            connect(button, &QWidget::customContextMenuRequested, this,
+                    [this, f, button](const QPoint& at) { soundMenu(*f, button->mapToGlobal(at)); });
             editor->setParent(both);
             editor->QWidget::show(); // a reparented widget is hidden until shown
             h->addWidget(button);

@@ -9,7 +9,9 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QStringList>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -52,11 +54,35 @@ QDoubleSpinBox* box(const QString& name, double lo, double hi, int decimals, con
     return b;
 }
 
+/// "0.5" for a number, "(1, 0, 0, 1)" for a vector or colour.
+QString valueWords(const sim::DriverValue& v, int components)
+{
+    if (components == 1)
+        return QString::number(v[0]);
+    QStringList parts;
+    for (int i = 0; i < components; ++i)
+        parts << QString::number(v[static_cast<std::size_t>(i)]);
+    return QLatin1Char('(') + parts.join(QStringLiteral(", ")) + QLatin1Char(')');
+}
+
+/// One box per component, side by side (a number: the box itself).
+QWidget* componentRow(const std::vector<QDoubleSpinBox*>& boxes, QWidget* parent)
+{
+    if (boxes.size() == 1)
+        return boxes.front();
+    auto* row = new QWidget(parent);
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    for (QDoubleSpinBox* b : boxes)
+        h->addWidget(b);
+    return row;
+}
+
 } // namespace
 
 SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Settings& settings,
                                      const sim::AudioDriver& initial, QWidget* parent)
-    : QDialog(parent), m_signal(new QComboBox(this))
+    : QDialog(parent), m_signal(new QComboBox(this)), m_components(std::max(1, doc::animationComponents(field)))
 {
     setObjectName(QStringLiteral("soundDriverDialog"));
     setWindowTitle(tr("Drive %1 with Sound").arg(QString::fromUtf8(field.label)));
@@ -67,18 +93,21 @@ SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Set
     }
     m_signal->setCurrentIndex(std::max(0, m_signal->findData(QString::fromStdString(initial.signal))));
     const QString unit = QString::fromUtf8(field.unit);
-    m_min = box(QStringLiteral("driverMin"), field.lo, field.hi, 4, unit, this);
-    m_max = box(QStringLiteral("driverMax"), field.lo, field.hi, 4, unit, this);
+    for (int i = 0; i < m_components; ++i) {
+        const QString suffix = m_components == 1 ? QString() : QStringLiteral(".%1").arg(i);
+        m_min.push_back(box(QStringLiteral("driverMin") + suffix, field.lo, field.hi, 4, unit, this));
+        m_max.push_back(box(QStringLiteral("driverMax") + suffix, field.lo, field.hi, 4, unit, this));
+        m_min.back()->setValue(initial.min[static_cast<std::size_t>(i)]);
+        m_max.back()->setValue(initial.max[static_cast<std::size_t>(i)]);
+        m_min.back()->setToolTip(tr("The value in silence (the signal at 0)"));
+        m_max.back()->setToolTip(tr("The value at the signal's loudest (1); below Min inverts the signal"));
+    }
     m_attack = box(QStringLiteral("driverAttack"), 0.0, doc::kMaxDriverSeconds, 3, tr("s"), this);
     m_release = box(QStringLiteral("driverRelease"), 0.0, doc::kMaxDriverSeconds, 3, tr("s"), this);
     m_attack->setSingleStep(0.01);
     m_release->setSingleStep(0.01);
-    m_min->setValue(initial.min[0]);
-    m_max->setValue(initial.max[0]);
     m_attack->setValue(initial.attack);
     m_release->setValue(initial.release);
-    m_min->setToolTip(tr("The value in silence (the signal at 0)"));
-    m_max->setToolTip(tr("The value at the signal's loudest (1); below Min inverts the signal"));
     m_attack->setToolTip(tr("Seconds to rise towards a louder signal (0: at once)"));
     m_release->setToolTip(tr("Seconds to fall back towards a quieter one (0: at once)"));
 
@@ -93,8 +122,8 @@ SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Set
     auto* form = new QFormLayout;
     form->addRow(tr("Signal"), m_signal);
     form->addRow(bands);
-    form->addRow(tr("Min"), m_min);
-    form->addRow(tr("Max"), m_max);
+    form->addRow(tr("Min"), componentRow(m_min, this));
+    form->addRow(tr("Max"), componentRow(m_max, this));
     form->addRow(tr("Attack"), m_attack);
     form->addRow(tr("Release"), m_release);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -109,30 +138,34 @@ sim::AudioDriver SoundDriverDialog::driver() const
 {
     sim::AudioDriver d;
     d.signal = m_signal->currentData().toString().toStdString();
-    d.min[0] = m_min->value();
-    d.max[0] = m_max->value();
+    for (std::size_t i = 0; i < m_min.size(); ++i) {
+        d.min[i] = m_min[i]->value();
+        d.max[i] = m_max[i]->value();
+    }
     d.attack = m_attack->value();
     d.release = m_release->value();
     return d;
 }
 
-sim::AudioDriver firstDriver(const doc::FieldInfo& field, double value)
+sim::AudioDriver firstDriver(const doc::FieldInfo& field, const sim::AnimationValue& value)
 {
     sim::AudioDriver d;
     d.signal = audio::audioSignalName(audio::AudioSignal::Low);
-    d.min[0] = std::clamp(value, field.lo, field.hi);
-    d.max[0] = std::clamp(value != 0.0 ? 2.0 * value : value + 1.0, field.lo, field.hi);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(std::max(1, doc::animationComponents(field))); ++i) {
+        d.min[i] = std::clamp(value[i], field.lo, field.hi);
+        d.max[i] = std::clamp(value[i] != 0.0 ? 2.0 * value[i] : value[i] + 1.0, field.lo, field.hi);
+    }
     return d;
 }
 
-QString driverWords(const sim::AudioDriver& d)
+QString driverWords(const sim::AudioDriver& d, int components)
 {
     const auto s = audio::audioSignalFromName(d.signal);
     const QString signal = s ? signalWords(*s).toLower() : QString::fromStdString(d.signal);
     return QObject::tr("%1 (%2 to %3, attack %4 s, release %5 s)")
         .arg(signal)
-        .arg(d.min[0])
-        .arg(d.max[0])
+        .arg(valueWords(d.min, components))
+        .arg(valueWords(d.max, components))
         .arg(d.attack)
         .arg(d.release);
 }

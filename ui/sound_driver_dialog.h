@@ -1,9 +1,11 @@
 #pragma once
 
 #include "document/fields/field.h"
+#include "sim/animation.h"
 #include "sim/audio_driver.h"
 
 #include <QDialog>
+#include <vector>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -14,11 +16,13 @@ struct Settings;
 
 namespace ks::ui {
 
-/// "Drive with Sound…" / "Edit Driver…" (issue 28): the signal a number field follows (envelope,
-/// low / mid / high band, onsets, beats), the values at silence and at full signal (min, max, in
-/// the field's range and unit) and the attack and release in seconds, with the document's band
-/// cut-offs said under the signal. Object names: soundDriverDialog, driverSignal, driverMin,
-/// driverMax, driverAttack, driverRelease, driverBands.
+/// "Drive with Sound…" / "Edit Driver…" (issue 28): the signal a field follows (envelope, low /
+/// mid / high band, onsets, beats), the values at silence and at full signal (min, max, in the
+/// field's range and unit; a vector or colour field has one box per component, all driven
+/// together) and the attack and release in seconds, with the document's band cut-offs said under
+/// the signal. Object names: soundDriverDialog, driverSignal, driverMin / driverMax (a number; a
+/// vector's or colour's component k is driverMin.k / driverMax.k), driverAttack, driverRelease,
+/// driverBands.
 class SoundDriverDialog : public QDialog
 {
     Q_OBJECT
@@ -31,17 +35,19 @@ public:
 
 private:
     QComboBox* m_signal;
-    QDoubleSpinBox* m_min;
-    QDoubleSpinBox* m_max;
+    int m_components;
+    std::vector<QDoubleSpinBox*> m_min; ///< one per component
+    std::vector<QDoubleSpinBox*> m_max;
     QDoubleSpinBox* m_attack;
     QDoubleSpinBox* m_release;
 };
 
-/// A new driver's first values for a field now at `value`: the low band, from `value` (at silence)
-/// to twice it (1 above it when it is 0), in the field's range, no smoothing.
-sim::AudioDriver firstDriver(const doc::FieldInfo& field, double value);
+/// A new driver's first values for a field now at `value`: the low band, each component from its
+/// value (at silence) to twice it (1 above it when it is 0), in the field's range, no smoothing.
+sim::AudioDriver firstDriver(const doc::FieldInfo& field, const sim::AnimationValue& value);
 
-/// "the low band (0.5 to 3, attack 0.05 s, release 0.3 s)": a driver in words, for tooltips.
-QString driverWords(const sim::AudioDriver& driver);
+/// "the low band (0.5 to 3, attack 0.05 s, release 0.3 s)": a driver of a field with `components`
+/// components in words, for tooltips (a vector's ends in parentheses).
+QString driverWords(const sim::AudioDriver& driver, int components);
 
 } // namespace ks::ui

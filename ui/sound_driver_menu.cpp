@@ -25,7 +25,8 @@ template <class Make> void SoundDriverMenu::push(Make make)
     }
 }
 
-void SoundDriverMenu::popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value,
+void SoundDriverMenu::popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field,
+                            const sim::AnimationValue& value,
                             const QPoint& globalPos)
 {
     auto* menu = new QMenu(m_parent);
@@ -66,7 +67,7 @@ void SoundDriverMenu::popup(doc::ItemKind kind, std::uint32_t id, const doc::Fie
 }
 
 void SoundDriverMenu::openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field,
-                                 double value)
+                                 const sim::AnimationValue& value)
 {
     const doc::Scene& scene = m_document->scene();
     const sim::AudioDriver* now = doc::fieldDriver(scene, kind, id, field);

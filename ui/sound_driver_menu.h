@@ -2,6 +2,7 @@
 
 #include "document/change_event.h"
 #include "document/fields/field.h"
+#include "sim/animation.h"
 
 #include <QObject>
 #include <QPoint>
@@ -29,7 +30,7 @@ public:
 
     /// Pops the field's menu up at `globalPos` (not blocking); `value` is the field's value now, a
     /// new driver's first Min.
-    void popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value,
+    void popup(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, const sim::AnimationValue& value,
                const QPoint& globalPos);
 
 signals:
@@ -37,7 +38,8 @@ signals:
     void refused(const QString& message);
 
 private:
-    void openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field, double value);
+    void openDialog(doc::ItemKind kind, std::uint32_t id, const doc::FieldInfo& field,
+                    const sim::AnimationValue& value);
     template <class Make> void push(Make make);
 
     doc::Document* m_document;

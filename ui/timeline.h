@@ -23,7 +23,7 @@ class TimelineWaveform;
 /// is expanded, showing only that field's keys.
 struct TimelineFieldRow
 {
-    QString field;     ///< the field's key in the file ("strength")
+    QString field;     ///< the field's key in the file, as its FieldInfo spells it
     QString label;     ///< what the row header reads ("Strength")
     QVector<int> keys; ///< its keys' frames, ascending
     friend bool operator==(const TimelineFieldRow&, const TimelineFieldRow&) = default;

@@ -117,7 +117,7 @@ private slots:
             QString error;
             const render::ParticleView drawn =
                 lens.apply(blur.expand(render::ParticleView::fromBuffer(world.particles()), settings.motionBlur,
-                                       scene.settings.fps, frame, camera, {}, 2),
+                                       scene.settings.fps, frame, camera, {}),
                            settings.depthOfField, camera, settings);
             const QImage actual = renderer.render(drawn, camera, &error);
             QVERIFY2(!actual.isNull(), qPrintable(error));

@@ -4,7 +4,8 @@
 // driven and cannot be typed into; "Edit Driver…", "Bake to Keys" (the keys sim::bakeAudioDriver
 // gives, and a scene built from them moves its particles exactly as the driven one) and "Remove
 // Driver" are one step each; without a soundtrack the action is disabled and says to import audio
-// first; a sound that cannot be decoded refuses the bake with the field's JSON path.
+// first; a sound that cannot be decoded refuses the bake with the field's JSON path; a source's
+// colour (four components) is driven through one Min and one Max box per component.
 #include "audio/audio_analysis.h"
 #include "audio/audio_decoder.h"
 #include "document/scene_builder.h"
@@ -89,14 +90,15 @@ private slots:
     void editDriverIsOneStep();
     void bakeToKeysGivesTheDriversFrames();
     void removeDriverMakesItPlain();
+    void driveASourceColourComponentByComponent();
     void withoutASoundtrackTheActionSaysImportAudio();
     void aSoundThatCannotBeDecodedRefusesTheBake();
 
 private:
     void open(const QByteArray& json);
     ui::KeyButton* strengthKey() { return m_window->inspector()->keyButton(QStringLiteral("strength")); }
-    /// Right-clicks the strength's key button and returns the sound menu it pops up.
-    QMenu* soundMenu();
+    /// Right-clicks the strength's key button (or `key`) and returns the sound menu it pops up.
+    QMenu* soundMenu(ui::KeyButton* key = nullptr);
     void choose(QMenu* menu, const char* action);
     ui::SoundDriverDialog* dialog();
     void type(QAbstractSpinBox* box, const QString& text);
@@ -128,9 +130,10 @@ void TestSoundDrivers::open(const QByteArray& json)
     QVERIFY(strengthKey());
 }
 
-QMenu* TestSoundDrivers::soundMenu()
+QMenu* TestSoundDrivers::soundMenu(ui::KeyButton* key)
 {
-    ui::KeyButton* key = strengthKey();
+    if (!key)
+        key = strengthKey();
     // The right-click as the window system delivers it: the press, then the context menu event
     // QWidgetWindow makes of it (QTest's mouse events go to the widget, not through the window).
     const QPoint at = key->rect().center();
@@ -329,6 +332,60 @@ void TestSoundDrivers::removeDriverMakesItPlain()
     QCOMPARE(strengthKey()->state(), ui::KeyState::Plain);
     undo->undo();
     QCOMPARE(savedStrength().toObject()[QStringLiteral("audio")].toString(), QStringLiteral("low"));
+}
+
+void TestSoundDrivers::driveASourceColourComponentByComponent()
+{
+    open(scene(kSong));
+    m_window->selection()->select(ui::ItemRef{doc::ItemKind::Source, 1});
+    ui::KeyButton* key = m_window->inspector()->keyButton(QStringLiteral("color"));
+    QVERIFY(key);
+    QUndoStack* undo = m_window->document()->undoStack();
+    const QByteArray before = savedBytes();
+    const int steps = undo->count();
+    choose(soundMenu(key), "actionDriveWithSound");
+    ui::SoundDriverDialog* d = dialog();
+    QVERIFY(d);
+    QVERIFY(!d->findChild<QDoubleSpinBox*>(QStringLiteral("driverMin"))); // one box per component
+    const double from[4] = {1.0, 0.0, 0.0, 1.0}; // red in silence
+    const double to[4] = {0.0, 0.0, 1.0, 0.5};   // half-transparent blue at the loudest
+    for (int i = 0; i < 4; ++i) {
+        type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverMin.%1").arg(i)), QString::number(from[i]));
+        type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverMax.%1").arg(i)), QString::number(to[i]));
+    }
+    auto* buttons = d->findChild<QDialogButtonBox*>();
+    QVERIFY(buttons);
+    QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
+    QCOMPARE(undo->count(), steps + 1);
+
+    const QJsonObject driver =
+        saved()[QStringLiteral("sources")].toArray()[0].toObject()[QStringLiteral("color")].toObject();
+    QCOMPARE(driver[QStringLiteral("audio")].toString(), QStringLiteral("low"));
+    const QJsonArray min = driver[QStringLiteral("min")].toArray();
+    const QJsonArray max = driver[QStringLiteral("max")].toArray();
+    QCOMPARE(min.size(), 4);
+    QCOMPARE(max.size(), 4);
+    for (int i = 0; i < 4; ++i) {
+        QCOMPARE(min[i].toDouble(), from[i]);
+        QCOMPARE(max[i].toDouble(), to[i]);
+    }
+    QCOMPARE(key->state(), ui::KeyState::Driven);
+    QVERIFY2(key->toolTip().contains(QStringLiteral("(1, 0, 0, 1)")), qPrintable(key->toolTip()));
+
+    // Baked, the colour is ordinary four-component keys; the scene builds from the saved file.
+    choose(soundMenu(key), "actionBakeDriver");
+    QCOMPARE(undo->count(), steps + 2);
+    const QJsonArray keys = saved()[QStringLiteral("sources")]
+                                .toArray()[0]
+                                .toObject()[QStringLiteral("color")]
+                                .toObject()[QStringLiteral("keys")]
+                                .toArray();
+    QVERIFY(keys.size() >= 2);
+    QCOMPARE(keys[0].toObject()[QStringLiteral("value")].toArray().size(), 4);
+    undo->undo();
+    undo->undo();
+    QCOMPARE(savedBytes(), before);
 }
 
 void TestSoundDrivers::withoutASoundtrackTheActionSaysImportAudio()

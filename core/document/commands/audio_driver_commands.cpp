@@ -1,5 +1,6 @@
 #include "document/commands/audio_driver_commands.h"
 
+#include "document/animation_json.h"
 #include "document/document_error.h"
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
@@ -28,10 +29,10 @@ SetFieldAnimation* driveWithSound(Document* document, ItemKind kind, std::uint32
 {
     // As the file reads a driver: one key, `min` at frame 0, under the driver.
     sim::Animation a;
-    a.components = 1;
+    a.components = animationComponents(field);
     a.audio = driver;
     sim::AnimationKey k;
-    k.value[0] = driver.min[0];
+    k.value = driver.min;
     a.keys.push_back(k);
     const bool editing = fieldDriver(document->scene(), kind, id, field) != nullptr;
     auto* c = new SetFieldAnimation(document, kind, id, field, std::move(a));
