@@ -31,18 +31,18 @@ double nowMs()
 render::ParticleView viewOf(const sim::ParticleBuffer& p)
 {
     render::ParticleView v;
-    v.x = p.x.data();
-    v.y = p.y.data();
-    v.z = p.z.data();
-    v.r = p.r.data();
-    v.g = p.g.data();
-    v.b = p.b.data();
-    v.a = p.a.data();
+    v.x = p.x().data();
+    v.y = p.y().data();
+    v.z = p.z().data();
+    v.r = p.r().data();
+    v.g = p.g().data();
+    v.b = p.b().data();
+    v.a = p.a().data();
     v.size = p.sizes.data();
     v.id = p.id.data();
-    v.vx = p.vx.data();
-    v.vy = p.vy.data();
-    v.vz = p.vz.data();
+    v.vx = p.vx().data();
+    v.vy = p.vy().data();
+    v.vz = p.vz().data();
     v.count = p.size();
     return v;
 }
@@ -346,7 +346,7 @@ std::shared_ptr<SpriteFrame> SimulationWorker::buildFrame(int frame)
                 const std::uint32_t i = t->particles[k];
                 if (i >= p.size())
                     continue;
-                sprites->focusFrom.emplace_back(p.x[i], p.y[i]);
+                sprites->focusFrom.emplace_back(p.x()[i], p.y()[i]);
                 sprites->focusTo.emplace_back(t->tx[k], t->ty[k]);
             }
         }

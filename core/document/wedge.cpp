@@ -209,14 +209,14 @@ void WedgeScorer::addFrame(const sim::ParticleBuffer& p)
     // Travel: each particle's path length over the frames, summed in particle order.
     const std::size_t shared = std::min(m_x.size(), p.size());
     for (std::size_t i = 0; i < shared; ++i) {
-        const double dx = p.x[i] - m_x[i];
-        const double dy = p.y[i] - m_y[i];
-        const double dz = p.z[i] - m_z[i];
+        const double dx = p.x()[i] - m_x[i];
+        const double dy = p.y()[i] - m_y[i];
+        const double dz = p.z()[i] - m_z[i];
         m_travel += std::sqrt(dx * dx + dy * dy + dz * dz);
     }
-    m_x.assign(p.x.begin(), p.x.end());
-    m_y.assign(p.y.begin(), p.y.end());
-    m_z.assign(p.z.begin(), p.z.end());
+    m_x.assign(p.x().begin(), p.x().end());
+    m_y.assign(p.y().begin(), p.y().end());
+    m_z.assign(p.z().begin(), p.z().end());
 }
 
 WedgeScores WedgeScorer::finish(const sim::World& world, const Scene& scene) const

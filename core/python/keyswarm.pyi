@@ -47,9 +47,9 @@ class Particles:
     age: npt.NDArray[np.float32]
     ids: npt.NDArray[np.uint32]
     groups: npt.NDArray[np.uint32]
-    positions: npt.NDArray[np.float32]   # N x 3, a copy
-    velocities: npt.NDArray[np.float32]  # N x 3, a copy
-    colors: npt.NDArray[np.float32]      # N x 4, a copy
+    positions: npt.NDArray[np.float32]   # N x 3 view, columns a component block apart
+    velocities: npt.NDArray[np.float32]  # N x 3 view
+    colors: npt.NDArray[np.float32]      # N x 4 view (r, g, b, a)
     def __len__(self) -> int: ...
 
 class Simulation:

@@ -165,20 +165,16 @@ py::array viewIds(const py::object& owner, const std::uint32_t* data, std::size_
     return a;
 }
 
-/// columns stacked as an N x k float32 array (a copy: the engine keeps one array per attribute).
-py::array stacked(std::initializer_list<const sim::StreamVector<float>*> columns)
+/// A component block as a read-only N x K view: row i is particle i, column c its component c, one
+/// stride() of floats apart (sim/component_block.h).
+template <std::size_t K>
+py::array viewRows(const py::object& owner, const sim::ComponentBlock<K>& block)
 {
-    const std::size_t n = (*columns.begin())->size();
-    const std::size_t k = columns.size();
-    py::array_t<float> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(k)});
-    float* o = out.mutable_data();
-    std::size_t c = 0;
-    for (const auto* col : columns) {
-        for (std::size_t i = 0; i < n; ++i)
-            o[i * k + c] = (*col)[i];
-        ++c;
-    }
-    return out;
+    constexpr auto kFloat = static_cast<py::ssize_t>(sizeof(float));
+    py::array_t<float> a({static_cast<py::ssize_t>(block.size()), static_cast<py::ssize_t>(K)},
+                         {kFloat, static_cast<py::ssize_t>(block.stride()) * kFloat}, block.data(), owner);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return a;
 }
 
 render::ExportDef exportDefFor(const SimulationState& s, std::optional<int> width, std::optional<int> height)
@@ -356,7 +352,7 @@ void bindSimulation(py::module_& m)
     py::class_<Particles>(m, "Particles",
                           "The particles of one frame. Every attribute array is a read-only view of the "
                           "engine's own buffer (no copy) whose base is this object; positions, velocities "
-                          "and colors stack the engine's per-attribute arrays (a copy).")
+                          "and colors are N x 3 (N x 4) views of one block each, strided by component.")
         .def_property_readonly("frame", [](const Particles& p) { return p.frame; })
         .def("__len__", [](const Particles& p) { return p.world->particles().size(); })
 #define KS_VIEW(name, member)                                                                                      \
@@ -364,11 +360,17 @@ void bindSimulation(py::module_& m)
         const sim::ParticleBuffer& b = self.cast<const Particles&>().world->particles();                           \
         return view(self, b.member.data(), b.size());                                                              \
     })
-        KS_VIEW("x", x) KS_VIEW("y", y) KS_VIEW("z", z)
-        KS_VIEW("vx", vx) KS_VIEW("vy", vy) KS_VIEW("vz", vz)
-        KS_VIEW("r", r) KS_VIEW("g", g) KS_VIEW("b", b) KS_VIEW("a", a)
+        KS_VIEW("x", x()) KS_VIEW("y", y()) KS_VIEW("z", z())
+        KS_VIEW("vx", vx()) KS_VIEW("vy", vy()) KS_VIEW("vz", vz())
+        KS_VIEW("r", r()) KS_VIEW("g", g()) KS_VIEW("b", b()) KS_VIEW("a", a())
         KS_VIEW("sizes", sizes) KS_VIEW("age", age)
 #undef KS_VIEW
+#define KS_ROWS(name, member)                                                                                      \
+    .def_property_readonly(name, [](const py::object& self) {                                                     \
+        return viewRows(self, self.cast<const Particles&>().world->particles().member);                            \
+    })
+        KS_ROWS("positions", position) KS_ROWS("velocities", velocity) KS_ROWS("colors", colour)
+#undef KS_ROWS
         .def_property_readonly("ids", [](const py::object& self) {
             const sim::ParticleBuffer& b = self.cast<const Particles&>().world->particles();
             return viewIds(self, b.id.data(), b.size());
@@ -376,18 +378,6 @@ void bindSimulation(py::module_& m)
         .def_property_readonly("groups", [](const py::object& self) {
             const sim::ParticleBuffer& b = self.cast<const Particles&>().world->particles();
             return viewIds(self, b.group.data(), b.size());
-        })
-        .def_property_readonly("positions", [](const Particles& p) {
-            const sim::ParticleBuffer& b = p.world->particles();
-            return stacked({&b.x, &b.y, &b.z});
-        })
-        .def_property_readonly("velocities", [](const Particles& p) {
-            const sim::ParticleBuffer& b = p.world->particles();
-            return stacked({&b.vx, &b.vy, &b.vz});
-        })
-        .def_property_readonly("colors", [](const Particles& p) {
-            const sim::ParticleBuffer& b = p.world->particles();
-            return stacked({&b.r, &b.g, &b.b, &b.a});
         });
 
     py::class_<SimulationState, SimulationPtr>(m, "Simulation", "The engine running a snapshot of a document.")

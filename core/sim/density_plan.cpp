@@ -54,13 +54,13 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
             if (r.depth > 0 && m > 1) {
                 Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
                 for (std::size_t c = r.b; c < r.e; ++c) {
-                    const Eigen::Vector3d q(p.x[parts[c]], p.y[parts[c]], p.z[parts[c]]);
+                    const Eigen::Vector3d q(p.x()[parts[c]], p.y()[parts[c]], p.z()[parts[c]]);
                     lo = lo.cwiseMin(q);
                     hi = hi.cwiseMax(q);
                 }
                 int axis = 0;
                 (hi - lo).maxCoeff(&axis);
-                const float* coord = axis == 0 ? p.x.data() : axis == 1 ? p.y.data() : p.z.data();
+                const float* coord = axis == 0 ? p.x().data() : axis == 1 ? p.y().data() : p.z().data();
                 const std::size_t mid = r.b + m / 2;
                 // The same axis and the same counts for particles and points: lockstep split.
                 std::nth_element(parts.begin() + std::ptrdiff_t(r.b), parts.begin() + std::ptrdiff_t(mid),
@@ -91,8 +91,8 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
             Eigen::Vector3d X = Eigen::Vector3d::Zero(), V = X, P = X;
             for (std::size_t c = r.b; c < r.e; ++c) {
                 const std::uint32_t i = parts[c];
-                X += Eigen::Vector3d(p.x[i], p.y[i], p.z[i]);
-                V += Eigen::Vector3d(p.vx[i], p.vy[i], p.vz[i]);
+                X += Eigen::Vector3d(p.x()[i], p.y()[i], p.z()[i]);
+                V += Eigen::Vector3d(p.vx()[i], p.vy()[i], p.vz()[i]);
                 P += pts[c];
             }
             X /= double(m);
@@ -101,9 +101,9 @@ void World::Impl::planDensity(std::size_t index, std::int64_t k)
             const Eigen::Vector3d D = P - X - nh * V;
             for (std::size_t c = r.b; c < r.e; ++c) {
                 const std::uint32_t i = parts[c];
-                tx[i] = static_cast<float>(D.x() + p.x[i] + nh * p.vx[i]);
-                ty[i] = static_cast<float>(D.y() + p.y[i] + nh * p.vy[i]);
-                tz[i] = static_cast<float>(D.z() + p.z[i] + nh * p.vz[i]);
+                tx[i] = static_cast<float>(D.x() + p.x()[i] + nh * p.vx()[i]);
+                ty[i] = static_cast<float>(D.y() + p.y()[i] + nh * p.vy()[i]);
+                tz[i] = static_cast<float>(D.z() + p.z()[i] + nh * p.vz()[i]);
             }
         }
     }

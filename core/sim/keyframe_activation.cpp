@@ -79,7 +79,7 @@ std::vector<std::uint32_t> World::Impl::select(const KeyframeDef& k) const
             in = p.id[i] >= s.idFirst && p.id[i] <= s.idLast;
             break;
         case SelectionMode::Region:
-            in = contains(s.region, p.x[i], p.y[i], p.z[i]);
+            in = contains(s.region, p.x()[i], p.y()[i], p.z()[i]);
             break;
         case SelectionMode::Group:
             in = p.group[i] == s.group;
@@ -199,7 +199,7 @@ void World::Impl::activate(std::size_t index)
             t.ta.resize(m);
             for (std::size_t c = 0; c < m; ++c) {
                 const std::uint32_t i = t.particles[c];
-                Vec4 col(p.r[i], p.g[i], p.b[i], p.a[i]);
+                Vec4 col(p.r()[i], p.g()[i], p.b()[i], p.a()[i]);
                 if (!a.particleColors.empty())
                     col = a.particleColors[c % a.particleColors.size()];
                 else if (a.color)
@@ -291,7 +291,7 @@ void World::Impl::activate(std::size_t index)
         if (target.pairing == PointPairing::Assign && m > 0) {
             std::vector<geometry::Point> src(m), dst(m);
             for (std::size_t c = 0; c < m; ++c) {
-                src[c] = {p.x[sel[c]], p.y[sel[c]]};
+                src[c] = {p.x()[sel[c]], p.y()[sel[c]]};
                 dst[c] = target.points[c].head<2>();
             }
             perm = assignTargets(src, dst, target.assignment, kseed);
@@ -321,7 +321,7 @@ void World::Impl::activate(std::size_t index)
             pts = sampleShape(target.shape, m, target.sampling, kseed);
             std::vector<geometry::Point> src(m);
             for (std::size_t c = 0; c < m; ++c)
-                src[c] = {p.x[sel[c]], p.y[sel[c]]};
+                src[c] = {p.x()[sel[c]], p.y()[sel[c]]};
             perm = assignTargets(src, pts, target.assignment, mix64(kseed + 1));
         } catch (const base::Interrupted&) {
             throw;
@@ -344,7 +344,7 @@ void World::Impl::activate(std::size_t index)
             samples = sampleMesh(target.mesh, target.fill, m, kseed);
             std::vector<geometry::Point3> src(m);
             for (std::size_t c = 0; c < m; ++c)
-                src[c] = {p.x[sel[c]], p.y[sel[c]], p.z[sel[c]]};
+                src[c] = {p.x()[sel[c]], p.y()[sel[c]], p.z()[sel[c]]};
             perm = assignTargets3d(src, samples.points, target.assignment, mix64(kseed + 1));
         } catch (const base::Interrupted&) {
             throw;

@@ -105,18 +105,18 @@ void World::Impl::blendAttributes(std::size_t index, std::int64_t k)
                 continue;
             if (color) {
                 if (rgb) {
-                    lerp(p.r[i], rgbNow[0] ? *rgbNow[0] : t.tr[c]);
-                    lerp(p.g[i], rgbNow[1] ? *rgbNow[1] : t.tg[c]);
-                    lerp(p.b[i], rgbNow[2] ? *rgbNow[2] : t.tb[c]);
+                    lerp(p.r()[i], rgbNow[0] ? *rgbNow[0] : t.tr[c]);
+                    lerp(p.g()[i], rgbNow[1] ? *rgbNow[1] : t.tg[c]);
+                    lerp(p.b()[i], rgbNow[2] ? *rgbNow[2] : t.tb[c]);
                 }
-                lerp(p.a[i], alphaNow ? *alphaNow : t.ta[c]);
+                lerp(p.a()[i], alphaNow ? *alphaNow : t.ta[c]);
             }
             if (size)
                 lerp(p.sizes[i], *size);
             if (vel[0]) {
-                lerp(p.vx[i], *vel[0]);
-                lerp(p.vy[i], *vel[1]);
-                lerp(p.vz[i], *vel[2]);
+                lerp(p.vx()[i], *vel[0]);
+                lerp(p.vy()[i], *vel[1]);
+                lerp(p.vz()[i], *vel[2]);
             }
         }
     });
@@ -137,7 +137,7 @@ void World::Impl::release(std::size_t index, std::int64_t k)
         pathR[i] = pathDx[i] = pathDy[i] = pathDz[i] = 0.0f;
         if (!kick)
             continue;
-        float* v[3] = {&p.vx[i], &p.vy[i], &p.vz[i]};
+        float* v[3] = {&p.vx()[i], &p.vy()[i], &p.vz()[i]};
         for (int a = 0; a < 3; ++a) {
             const double j = 2.0 * uniformDouble(randomBits(def.seed, p.id[i], RandomPurpose::ReleaseKick,
                                                             (static_cast<std::uint64_t>(d.id) << 2) + a)) - 1.0;
@@ -198,7 +198,7 @@ void World::Impl::advancePhases()
                 const auto slot = static_cast<std::uint16_t>(o + 1);
                 for (const std::uint32_t i : t.particles)
                     if (drive[i] == slot)
-                        p.vx[i] = p.vy[i] = p.vz[i] = 0.0f;
+                        p.vx()[i] = p.vy()[i] = p.vz()[i] = 0.0f;
             } else {
                 release(o, step);
             }

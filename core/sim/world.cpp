@@ -18,6 +18,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <stdexcept>
 
 namespace ks::sim {
@@ -308,9 +309,7 @@ void World::restoreState(const WorldState& state)
 {
     const auto& q = state.particles;
     const std::size_t n = q.size();
-    const bool consistent = q.y.size() == n && q.z.size() == n && q.vx.size() == n && q.vy.size() == n
-        && q.vz.size() == n && q.r.size() == n && q.g.size() == n && q.b.size() == n && q.a.size() == n
-        && q.sizes.size() == n && q.age.size() == n && q.id.size() == n && q.group.size() == n;
+    const bool consistent = q.consistent();
     if (!consistent || state.step < 0 || state.keyframes.size() != m_impl->def.keyframes.size())
         throw std::invalid_argument("World::restoreState: the state does not belong to this scene");
     for (std::size_t o = 0; o < state.keyframes.size(); ++o) {
@@ -369,9 +368,10 @@ std::uint64_t World::stateHash() const
 {
     const Impl& m = *m_impl;
     std::uint64_t h = mix64(static_cast<std::uint64_t>(m.step));
-    for (const auto* v : {&m.p.x, &m.p.y, &m.p.z, &m.p.vx, &m.p.vy, &m.p.vz, &m.p.r, &m.p.g, &m.p.b, &m.p.a,
-                          &m.p.sizes, &m.p.age})
-        h = hashVec(h, *v);
+    for (const std::span<const float> v : {m.p.x(), m.p.y(), m.p.z(), m.p.vx(), m.p.vy(), m.p.vz(), m.p.r(), m.p.g(),
+                                           m.p.b(), m.p.a(), std::span<const float>(m.p.sizes),
+                                           std::span<const float>(m.p.age)})
+        h = hashWords(h, v.data(), v.size_bytes());
     h = hashVec(h, m.p.id);
     h = hashVec(h, m.p.group);
     for (const auto& t : m.kf) {

@@ -137,16 +137,16 @@ void World::Impl::spawn(const SourceDef& s, const SourceLook& look, std::uint64_
     if (look.sizeJitter > 0.0)
         size *= 1.0 + look.sizeJitter * sym(RandomPurpose::SourceAttribute, 4);
 
-    p.x[i] = static_cast<float>(pos.x());
-    p.y[i] = static_cast<float>(pos.y());
-    p.z[i] = static_cast<float>(pos.z());
-    p.vx[i] = static_cast<float>(vel.x());
-    p.vy[i] = static_cast<float>(vel.y());
-    p.vz[i] = static_cast<float>(vel.z());
-    p.r[i] = clamp01(col[0]);
-    p.g[i] = clamp01(col[1]);
-    p.b[i] = clamp01(col[2]);
-    p.a[i] = clamp01(col[3]);
+    p.x()[i] = static_cast<float>(pos.x());
+    p.y()[i] = static_cast<float>(pos.y());
+    p.z()[i] = static_cast<float>(pos.z());
+    p.vx()[i] = static_cast<float>(vel.x());
+    p.vy()[i] = static_cast<float>(vel.y());
+    p.vz()[i] = static_cast<float>(vel.z());
+    p.r()[i] = clamp01(col[0]);
+    p.g()[i] = clamp01(col[1]);
+    p.b()[i] = clamp01(col[2]);
+    p.a()[i] = clamp01(col[3]);
     p.sizes[i] = static_cast<float>(std::max(0.0, size));
     p.age[i] = 0.0f;
     p.id[i] = static_cast<std::uint32_t>(i);
@@ -161,7 +161,7 @@ void World::Impl::recordSnapshots(std::int64_t k)
             continue;
         const bool have = std::any_of(snaps.begin(), snaps.end(), [&](const Snapshot& s) { return s.keyframeId == d.id; });
         if (!have)
-            snaps.push_back({d.id, {p.x.begin(), p.x.end()}, {p.y.begin(), p.y.end()}, {p.z.begin(), p.z.end()}});
+            snaps.push_back({d.id, {p.x().begin(), p.x().end()}, {p.y().begin(), p.y().end()}, {p.z().begin(), p.z().end()}});
     }
 }
 

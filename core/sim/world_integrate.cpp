@@ -121,12 +121,12 @@ KS_SIM_CLONES void World::Impl::integrate(std::size_t b, std::size_t e, std::int
     };
     for (std::size_t cb = b, n = 0; cb < e; cb += n) {
         n = std::min(kChunk, e - cb);
-        float* __restrict x = p.x.data() + cb;
-        float* __restrict y = p.y.data() + cb;
-        float* __restrict z = p.z.data() + cb;
-        float* __restrict vx = p.vx.data() + cb;
-        float* __restrict vy = p.vy.data() + cb;
-        float* __restrict vz = p.vz.data() + cb;
+        float* __restrict x = p.x().data() + cb;
+        float* __restrict y = p.y().data() + cb;
+        float* __restrict z = p.z().data() + cb;
+        float* __restrict vx = p.vx().data() + cb;
+        float* __restrict vy = p.vy().data() + cb;
+        float* __restrict vz = p.vz().data() + cb;
         float* __restrict age = p.age.data() + cb;
         const std::uint16_t* dr = drive.data() + cb;
         const float* __restrict r = rs.data() + cb;

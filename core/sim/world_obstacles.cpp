@@ -208,16 +208,16 @@ void World::Impl::collide(std::size_t b, std::size_t e)
     for (std::size_t i = b; i < e; ++i) {
         if (slots[drive[i]].mode == SlotMode::Travel)
             continue;
-        const double x = p.x[i], y = p.y[i], z = p.z[i];
+        const double x = p.x()[i], y = p.y()[i], z = p.z()[i];
         if (x < obMinX || x > obMaxX || y < obMinY || y > obMaxY || z < obMinZ || z > obMaxZ)
             continue;
         for (const ObstacleGeom& o : obstacles) {
-            if (!insideObstacle(o, p.x[i], p.y[i], p.z[i]))
+            if (!insideObstacle(o, p.x()[i], p.y()[i], p.z()[i]))
                 continue;
             if (o.volume)
-                pushOutOfVolume(o, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]);
+                pushOutOfVolume(o, p.x()[i], p.y()[i], p.z()[i], p.vx()[i], p.vy()[i], p.vz()[i]);
             else
-                pushOut(o, p.x[i], p.y[i], p.vx[i], p.vy[i], p.vz[i]);
+                pushOut(o, p.x()[i], p.y()[i], p.vx()[i], p.vy()[i], p.vz()[i]);
         }
     }
 }

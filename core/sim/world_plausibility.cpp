@@ -201,12 +201,12 @@ KS_SIM_CLONES void World::Impl::evaluateBlock(std::size_t index, std::int64_t k,
         for (std::size_t c = 1; c < cands; ++c)
             std::copy_n(out, cnt, out + c * cnt);
     };
-    gather(x, p.x.data());
-    gather(y, p.y.data());
-    gather(z, p.z.data());
-    gather(vx, p.vx.data());
-    gather(vy, p.vy.data());
-    gather(vz, p.vz.data());
+    gather(x, p.x().data());
+    gather(y, p.y().data());
+    gather(z, p.z().data());
+    gather(vx, p.vx().data());
+    gather(vy, p.vy().data());
+    gather(vz, p.vz().data());
     gather(age, p.age.data());
     gather(px, tx.data());
     gather(py, ty.data());

@@ -47,7 +47,7 @@ public:
         for (std::size_t i = 0; i < p.size(); ++i) {
             const float rs = static_cast<float>(
                 1.0 - (1.0 - k.rMin) * sim::uniformFloat(sim::randomBits(def.seed, p.id[i], sim::RandomPurpose::KeyframeScale, k.id)));
-            m_p[i] = {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.r[i], p.g[i], p.b[i], p.a[i], p.sizes[i], p.age[i],
+            m_p[i] = {p.x()[i], p.y()[i], p.z()[i], p.vx()[i], p.vy()[i], p.vz()[i], p.r()[i], p.g()[i], p.b()[i], p.a()[i], p.sizes[i], p.age[i],
                       float(k.target.points[i].x()), float(k.target.points[i].y()), float(k.target.points[i].z()), rs};
         }
         for (const auto& f : def.forces)
@@ -131,10 +131,10 @@ int runStepBench(const bench::BenchOptions& opts)
             ref.step();
             if (s == 199)
                 for (std::size_t i = 0; i < 2000; ++i)
-                    midway = std::max(midway, double(std::abs(w.particles().x[i] - ref.particles()[i].x)));
+                    midway = std::max(midway, double(std::abs(w.particles().x()[i] - ref.particles()[i].x)));
         }
         for (std::size_t i = 0; i < 2000; ++i)
-            worst = std::max(worst, double(std::abs(w.particles().x[i] - ref.particles()[i].x)));
+            worst = std::max(worst, double(std::abs(w.particles().x()[i] - ref.particles()[i].x)));
         std::printf("engine vs reference, 2000 particles: max |dx| %.2e half way, %.2e at arrival (step 400)\n",
                     midway, worst);
         bench::SimdReference simd(def);
@@ -145,7 +145,7 @@ int runStepBench(const bench::BenchOptions& opts)
             simd.step(opts.threads);
         }
         for (std::size_t i = 0; i < 2000; ++i)
-            simdWorst = std::max(simdWorst, double(std::abs(w2.particles().x[i] - simd.x()[i])));
+            simdWorst = std::max(simdWorst, double(std::abs(w2.particles().x()[i] - simd.x()[i])));
         std::printf("engine vs SIMD reference, 2000 particles: max |dx| %.2e half way\n", simdWorst);
     }
 

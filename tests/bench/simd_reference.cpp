@@ -78,12 +78,12 @@ SimdReference::SimdReference(const sim::SceneDef& def) : m_def(def), m_noise(noi
 {
     const sim::World w(def);
     const auto& p = w.particles();
-    m_x = p.x;
-    m_y = p.y;
-    m_z = p.z;
-    m_vx = p.vx;
-    m_vy = p.vy;
-    m_vz = p.vz;
+    m_x.assign(p.x().begin(), p.x().end());
+    m_y.assign(p.y().begin(), p.y().end());
+    m_z.assign(p.z().begin(), p.z().end());
+    m_vx.assign(p.vx().begin(), p.vx().end());
+    m_vy.assign(p.vy().begin(), p.vy().end());
+    m_vz.assign(p.vz().begin(), p.vz().end());
     m_age = p.age;
     const auto& k = def.keyframes.at(0);
     const std::size_t n = p.size();

@@ -379,22 +379,22 @@ private slots:
         for (std::size_t i = 0; i < p.size(); ++i) {
             const PlyVertex& v = (*vertices)[i];
             QCOMPARE(v.id, static_cast<std::int32_t>(p.id[i]));
-            QCOMPARE(v.x, p.x[i]);
-            QCOMPARE(v.y, p.y[i]);
-            QCOMPARE(v.z, p.z[i]);
-            QCOMPARE(v.vx, p.vx[i]);
-            QCOMPARE(v.vy, p.vy[i]);
-            QCOMPARE(v.vz, p.vz[i]);
-            QCOMPARE(v.r, ks::render::linearToSrgb8(p.r[i]));
-            QCOMPARE(v.g, ks::render::linearToSrgb8(p.g[i]));
-            QCOMPARE(v.b, ks::render::linearToSrgb8(p.b[i]));
-            QCOMPARE(v.a, ks::render::unitToByte(p.a[i]));
+            QCOMPARE(v.x, p.x()[i]);
+            QCOMPARE(v.y, p.y()[i]);
+            QCOMPARE(v.z, p.z()[i]);
+            QCOMPARE(v.vx, p.vx()[i]);
+            QCOMPARE(v.vy, p.vy()[i]);
+            QCOMPARE(v.vz, p.vz()[i]);
+            QCOMPARE(v.r, ks::render::linearToSrgb8(p.r()[i]));
+            QCOMPARE(v.g, ks::render::linearToSrgb8(p.g()[i]));
+            QCOMPARE(v.b, ks::render::linearToSrgb8(p.b()[i]));
+            QCOMPARE(v.a, ks::render::unitToByte(p.a()[i]));
             // The exact render inputs, for render --from-cache.
             QCOMPARE(v.size, p.sizes[i]);
-            QCOMPARE(v.opacity, p.a[i]);
-            QCOMPARE(v.linearRed, p.r[i]);
-            QCOMPARE(v.linearGreen, p.g[i]);
-            QCOMPARE(v.linearBlue, p.b[i]);
+            QCOMPARE(v.opacity, p.a()[i]);
+            QCOMPARE(v.linearRed, p.r()[i]);
+            QCOMPARE(v.linearGreen, p.g()[i]);
+            QCOMPARE(v.linearBlue, p.b()[i]);
             ids.insert(v.id);
         }
         QCOMPARE(ids.size(), p.size());

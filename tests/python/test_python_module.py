@@ -134,7 +134,10 @@ class SimulationTest(unittest.TestCase):
             self.assertTrue(np.array_equal(ply[name], getattr(p, name)), name)
         self.assertTrue(np.array_equal(ply["size"], p.sizes))
         self.assertTrue(np.array_equal(ply["id"], p.ids.astype(np.int32)))
-        self.assertTrue(np.array_equal(np.stack([ply["x"], ply["y"], ply["z"]], axis=1), p.positions))
+        positions = p.positions
+        self.assertIs(positions.base, p)  # the engine's buffer, not a copy
+        self.assertTrue(np.array_equal(np.stack([ply["x"], ply["y"], ply["z"]], axis=1), positions))
+        self.assertTrue(np.array_equal(np.stack([ply["vx"], ply["vy"], ply["vz"]], axis=1), p.velocities))
         # the stats are the command line's
         stats = sim.diagnostics()
         self.assertEqual(stats["frame"], arrival)
@@ -162,6 +165,39 @@ class SimulationTest(unittest.TestCase):
         # the arrays outlive the document and the simulation
         del sim, doc, p
         self.assertTrue(np.array_equal(x, before))
+
+    def test_vector_attributes_are_strided_views_of_one_block(self):
+        doc = keyswarm.open(str(HOWDY))
+        sim = doc.simulate()
+        sim.step_to(3)
+        p = sim.particles()
+        n = len(p)
+        columns = {"positions": ("x", "y", "z"), "velocities": ("vx", "vy", "vz"), "colors": ("r", "g", "b", "a")}
+        for name, components in columns.items():
+            rows = getattr(p, name)
+            self.assertIs(rows.base, p, name)
+            self.assertFalse(rows.flags.owndata, name)
+            self.assertFalse(rows.flags.writeable, name)
+            self.assertEqual(rows.dtype, np.float32, name)
+            self.assertEqual(rows.shape, (n, len(components)), name)
+            self.assertEqual(rows.strides[0], 4, name)  # particle i to i + 1: one float
+            self.assertGreaterEqual(rows.strides[1], 4 * n, name)  # a whole component apart
+            with self.assertRaises(ValueError):
+                rows[0, 0] = 1.0
+            for c, component in enumerate(components):
+                column = getattr(p, component)
+                self.assertTrue(np.array_equal(rows[:, c], column), component)
+                # the very memory of the per-component view: one block, no copy
+                self.assertEqual(rows[:, c].__array_interface__["data"][0], column.__array_interface__["data"][0])
+            self.assertTrue(np.shares_memory(rows, getattr(p, name)), name)
+        positions = p.positions
+        before = positions.copy()
+        # stepping on leaves the arrays of frame 3 as they were, and they outlive the simulation
+        sim.step_to(10)
+        self.assertTrue(np.array_equal(positions, before))
+        self.assertFalse(np.array_equal(sim.particles().positions[:n], positions))
+        del sim, doc, p
+        self.assertTrue(np.array_equal(positions, before))
 
     def test_render_returns_an_image_and_writes_png(self):
         sim = keyswarm.open(str(HOWDY)).simulate()

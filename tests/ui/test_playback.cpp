@@ -37,7 +37,7 @@ std::vector<ui::SpriteInstance> straight(const sim::SceneDef& def, int frame)
     const sim::ParticleBuffer& p = world.particles();
     std::vector<ui::SpriteInstance> out;
     for (std::size_t i = 0; i < p.size(); ++i)
-        out.push_back({p.x[i], p.y[i], p.z[i], p.sizes[i], p.r[i], p.g[i], p.b[i], p.a[i]});
+        out.push_back({p.x()[i], p.y()[i], p.z()[i], p.sizes[i], p.r()[i], p.g()[i], p.b()[i], p.a()[i]});
     return out;
 }
 

@@ -70,9 +70,9 @@ std::vector<float> positions(const QByteArray& json, const QDir& baseDir)
     for (int step = 0; step < 75 * 2; ++step)
         world.step();
     const auto& p = world.particles();
-    std::vector<float> out(p.x.begin(), p.x.end());
-    out.insert(out.end(), p.y.begin(), p.y.end());
-    out.insert(out.end(), p.z.begin(), p.z.end());
+    std::vector<float> out(p.x().begin(), p.x().end());
+    out.insert(out.end(), p.y().begin(), p.y().end());
+    out.insert(out.end(), p.z().begin(), p.z().end());
     return out;
 }
 

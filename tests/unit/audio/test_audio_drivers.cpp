@@ -65,11 +65,11 @@ sim::World worldOf(const QByteArray& json)
 double meanVelocityChange(sim::World& world)
 {
     const auto& p = world.particles();
-    const std::vector<float> vx(p.vx.begin(), p.vx.end()), vy(p.vy.begin(), p.vy.end()), vz(p.vz.begin(), p.vz.end());
+    const std::vector<float> vx(p.vx().begin(), p.vx().end()), vy(p.vy().begin(), p.vy().end()), vz(p.vz().begin(), p.vz().end());
     world.step();
     double sum = 0.0;
     for (std::size_t i = 0; i < vx.size(); ++i)
-        sum += std::hypot(double(p.vx[i]) - vx[i], double(p.vy[i]) - vy[i], double(p.vz[i]) - vz[i]);
+        sum += std::hypot(double(p.vx()[i]) - vx[i], double(p.vy()[i]) - vy[i], double(p.vz()[i]) - vz[i]);
     return sum / static_cast<double>(vx.size());
 }
 

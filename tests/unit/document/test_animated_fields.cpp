@@ -61,11 +61,11 @@ sim::World worldOf(const QByteArray& json, int threads = 1)
 double meanVelocityChange(sim::World& world)
 {
     const auto& p = world.particles();
-    const std::vector<float> vx(p.vx.begin(), p.vx.end()), vy(p.vy.begin(), p.vy.end()), vz(p.vz.begin(), p.vz.end());
+    const std::vector<float> vx(p.vx().begin(), p.vx().end()), vy(p.vy().begin(), p.vy().end()), vz(p.vz().begin(), p.vz().end());
     world.step();
     double sum = 0.0;
     for (std::size_t i = 0; i < vx.size(); ++i)
-        sum += std::hypot(double(p.vx[i]) - vx[i], double(p.vy[i]) - vy[i], double(p.vz[i]) - vz[i]);
+        sum += std::hypot(double(p.vx()[i]) - vx[i], double(p.vy()[i]) - vy[i], double(p.vz()[i]) - vz[i]);
     return sum / static_cast<double>(vx.size());
 }
 
@@ -283,9 +283,9 @@ private slots:
         QVERIFY(sawEarly);
         QVERIFY(sawLate);
         // The first particles were born red, the last ones blue.
-        QVERIFY(p.r[0] > 0.9f && p.b[0] < 0.1f);
+        QVERIFY(p.r()[0] > 0.9f && p.b()[0] < 0.1f);
         const std::size_t last = p.size() - 1;
-        QVERIFY(p.b[last] > 0.9f && p.r[last] < 0.1f);
+        QVERIFY(p.b()[last] > 0.9f && p.r()[last] < 0.1f);
         // Keyed rates refuse a handle that takes them below 0, naming the keys.
         QByteArray below = json;
         below.replace(R"({"frame": 30, "value": 600}, {"frame": 60, "value": 0}]})",

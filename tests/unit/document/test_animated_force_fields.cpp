@@ -51,13 +51,13 @@ sim::World worldOf(const QByteArray& json, int threads = 1)
 std::vector<double> velocityChanges(sim::World& world)
 {
     const auto& p = world.particles();
-    const std::vector<float> vx(p.vx.begin(), p.vx.end()), vy(p.vy.begin(), p.vy.end()), vz(p.vz.begin(), p.vz.end());
+    const std::vector<float> vx(p.vx().begin(), p.vx().end()), vy(p.vy().begin(), p.vy().end()), vz(p.vz().begin(), p.vz().end());
     world.step();
     std::vector<double> dv;
     for (std::size_t i = 0; i < vx.size(); ++i) {
-        dv.push_back(double(p.vx[i]) - vx[i]);
-        dv.push_back(double(p.vy[i]) - vy[i]);
-        dv.push_back(double(p.vz[i]) - vz[i]);
+        dv.push_back(double(p.vx()[i]) - vx[i]);
+        dv.push_back(double(p.vy()[i]) - vy[i]);
+        dv.push_back(double(p.vz()[i]) - vz[i]);
     }
     return dv;
 }
@@ -177,7 +177,7 @@ private slots:
             const auto& p = animated.particles();
             std::size_t inside = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
-                inside += std::hypot(double(p.x[i]), double(p.y[i]), double(p.z[i])) < r - 1e-4 ? 1 : 0;
+                inside += std::hypot(double(p.x()[i]), double(p.y()[i]), double(p.z()[i])) < r - 1e-4 ? 1 : 0;
             const std::vector<double> a = velocityChanges(animated);
             QCOMPARE(a, velocityChanges(plain));
             std::size_t pushed = 0;
@@ -213,7 +213,7 @@ private slots:
         for (std::size_t i = 0; i < p.size(); ++i) {
             const double birthFrame = (now - p.age[i]) * 30.0;
             const double jitter = 2.0 * std::clamp(birthFrame, 0.0, 60.0) / 60.0;
-            const double v = std::max({std::abs(p.vx[i]), std::abs(p.vy[i]), std::abs(p.vz[i])});
+            const double v = std::max({std::abs(p.vx()[i]), std::abs(p.vy()[i]), std::abs(p.vz()[i])});
             QVERIFY2(v <= jitter + 0.02, qPrintable(QStringLiteral("born at frame %1: %2 > %3").arg(birthFrame).arg(v).arg(jitter)));
             const double s = std::abs(p.sizes[i] - 1.0);
             QVERIFY(s <= 0.5 * std::clamp(birthFrame, 0.0, 60.0) / 60.0 + 0.01);

@@ -75,8 +75,8 @@ private slots:
         const auto* t = w.keyframeTargets(2);
         QVERIFY(t && !t->particles.empty());
         for (const auto i : t->particles) {
-            QCOMPARE(w.particles().r[i], 1.0f);
-            QCOMPARE(w.particles().a[i], 0.5f);
+            QCOMPARE(w.particles().r()[i], 1.0f);
+            QCOMPARE(w.particles().a()[i], 0.5f);
         }
     }
 

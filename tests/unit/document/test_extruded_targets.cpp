@@ -77,8 +77,8 @@ Run run(const doc::Scene& scene)
     auto positions = [&] {
         const auto& p = world.particles();
         std::vector<Eigen::Vector3d> out;
-        for (std::size_t i = 0; i < p.x.size(); ++i)
-            out.emplace_back(p.x[i], p.y[i], p.z[i]);
+        for (std::size_t i = 0; i < p.x().size(); ++i)
+            out.emplace_back(p.x()[i], p.y()[i], p.z()[i]);
         return out;
     };
     Run r;

@@ -43,8 +43,8 @@ std::vector<K::Point_3> atArrival(const doc::Scene& scene)
     world.advanceTo(world.def().grid.frameToStep(static_cast<std::int64_t>(form->arrival)));
     const auto& p = world.particles();
     std::vector<K::Point_3> out;
-    for (std::size_t i = 0; i < p.x.size(); ++i)
-        out.emplace_back(p.x[i], p.y[i], p.z[i]);
+    for (std::size_t i = 0; i < p.x().size(); ++i)
+        out.emplace_back(p.x()[i], p.y()[i], p.z()[i]);
     return out;
 }
 

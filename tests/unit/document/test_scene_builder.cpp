@@ -47,7 +47,7 @@ double fractionInside(const sim::World& world, const geometry::Shape& shape)
     const auto& p = world.particles();
     std::size_t inside = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-        inside += sampler.contains({p.x[i], p.y[i]}) ? 1 : 0;
+        inside += sampler.contains({p.x()[i], p.y()[i]}) ? 1 : 0;
     return p.size() == 0 ? 0.0 : static_cast<double>(inside) / static_cast<double>(p.size());
 }
 
@@ -180,7 +180,7 @@ private slots:
                 const auto* targets = w.keyframeTargets(k.id);
                 std::size_t near = 0;
                 for (const std::uint32_t i : targets->particles) {
-                    const geometry::Point q(w.particles().x[i], w.particles().y[i]);
+                    const geometry::Point q(w.particles().x()[i], w.particles().y()[i]);
                     near += b.contains(q) || b.distanceToBoundary(q) <= band ? 1 : 0;
                 }
                 worst = std::min(worst, static_cast<double>(near) / static_cast<double>(targets->particles.size()));
@@ -247,7 +247,7 @@ private slots:
         QVERIFY(driven && !driven->particles.empty());
         std::size_t inside = 0;
         for (const std::uint32_t i : driven->particles)
-            inside += target.contains({world.particles().x[i], world.particles().y[i]}) ? 1 : 0;
+            inside += target.contains({world.particles().x()[i], world.particles().y()[i]}) ? 1 : 0;
         QVERIFY2(static_cast<double>(inside) > 0.999 * static_cast<double>(driven->particles.size()),
                  "the formed frame shows the target");
     }
@@ -270,7 +270,7 @@ private slots:
         double leastTravel = 0.0;
         for (std::size_t k = 0; k < t->particles.size(); ++k) {
             const std::uint32_t i = t->particles[k];
-            from.emplace_back(atActivation.x[i], atActivation.y[i]);
+            from.emplace_back(atActivation.x()[i], atActivation.y()[i]);
             to.emplace_back(t->tx[k], t->ty[k]);
             leastTravel += (from.back() - to.back()).norm();
         }
@@ -289,7 +289,7 @@ private slots:
         const auto& p = world.particles();
         for (std::size_t k = 0; k < t->particles.size(); ++k) {
             const std::uint32_t i = t->particles[k];
-            const geometry::Point at(p.x[i], p.y[i]);
+            const geometry::Point at(p.x()[i], p.y()[i]);
             QVERIFY2((at - to[k]).norm() <= 1e-5 * size, qPrintable(QStringLiteral("particle %1 missed").arg(i)));
             QVERIFY2(letters.contains(at) || letters.distanceToBoundary(at) <= 1e-5 * size,
                      qPrintable(QStringLiteral("particle %1 outside the letters").arg(i)));
@@ -319,7 +319,7 @@ private slots:
             const auto& p = world.particles();
             for (std::size_t k = 0; k < t->particles.size(); ++k) {
                 const std::uint32_t i = t->particles[k];
-                const double miss = std::hypot(p.x[i] - t->tx[k], p.y[i] - t->ty[k]);
+                const double miss = std::hypot(p.x()[i] - t->tx[k], p.y()[i] - t->ty[k]);
                 QVERIFY2(miss <= 1e-5 * size, qPrintable(QStringLiteral("particle %1 missed by %2").arg(i).arg(miss)));
             }
         }
@@ -338,12 +338,13 @@ private slots:
         // The snapshot keyframe reforms the particles where they were at frame 0.
         maybeRender(scene, world, "image-morph-start");
         QCOMPARE(world.particles().size(), std::size_t(2000));
-        const auto x0 = world.particles().x, y0 = world.particles().y;
+        const auto& start = world.particles();
+        const std::vector<float> x0(start.x().begin(), start.x().end()), y0(start.y().begin(), start.y().end());
         world.advanceTo(def.grid.frameToStep(70));
         maybeRender(scene, world, "image-morph-dissolved");
         double moved = 0;
         for (std::size_t i = 0; i < x0.size(); ++i)
-            moved += std::hypot(world.particles().x[i] - x0[i], world.particles().y[i] - y0[i]);
+            moved += std::hypot(world.particles().x()[i] - x0[i], world.particles().y()[i] - y0[i]);
         QVERIFY2(moved / static_cast<double>(x0.size()) > 0.2, "the image dissolves");
         const sim::KeyframeDef& reform = def.keyframes[1];
         world.advanceTo(reform.arrival);
@@ -351,8 +352,8 @@ private slots:
         double err = 0, colourErr = 0;
         const auto& p = world.particles();
         for (std::size_t i = 0; i < p.size(); ++i) {
-            err = std::max(err, std::hypot(double(p.x[i] - x0[i]), double(p.y[i] - y0[i])));
-            colourErr = std::max(colourErr, std::abs(double(p.r[i]) - image.colours[i][0]));
+            err = std::max(err, std::hypot(double(p.x()[i] - x0[i]), double(p.y()[i] - y0[i])));
+            colourErr = std::max(colourErr, std::abs(double(p.r()[i]) - image.colours[i][0]));
         }
         QVERIFY2(err < 1e-3, qPrintable(QString("reformed to %1").arg(err)));
         QVERIFY2(colourErr < 0.02, qPrintable(QString("colour off by %1").arg(colourErr)));

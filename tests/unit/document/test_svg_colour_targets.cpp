@@ -72,8 +72,8 @@ std::vector<Particle> atArrival(const doc::Scene& scene, double& middle)
     world.advanceTo(world.def().grid.frameToStep(static_cast<std::int64_t>(form->arrival)));
     const auto& p = world.particles();
     std::vector<Particle> out;
-    for (std::size_t i = 0; i < p.x.size(); ++i)
-        out.push_back({p.x[i], {p.r[i], p.g[i], p.b[i], p.a[i]}});
+    for (std::size_t i = 0; i < p.x().size(); ++i)
+        out.push_back({p.x()[i], {p.r()[i], p.g()[i], p.b()[i], p.a()[i]}});
     return out;
 }
 

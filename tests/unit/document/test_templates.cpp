@@ -133,9 +133,9 @@ private slots:
         QCOMPARE(p.size(), std::size_t(400));
         std::size_t inside = 0;
         for (std::size_t i = 0; i < p.size(); ++i) {
-            inside += sampler.contains({p.x[i], p.y[i]}) ? 1 : 0;
-            QVERIFY(std::abs(p.r[i] - (*colour->attributes.color)[0]) < 1e-4);
-            QVERIFY(std::abs(p.g[i] - (*colour->attributes.color)[1]) < 1e-4);
+            inside += sampler.contains({p.x()[i], p.y()[i]}) ? 1 : 0;
+            QVERIFY(std::abs(p.r()[i] - (*colour->attributes.color)[0]) < 1e-4);
+            QVERIFY(std::abs(p.g()[i] - (*colour->attributes.color)[1]) < 1e-4);
         }
         QCOMPARE(inside, p.size());
     }

@@ -122,8 +122,8 @@ void TestAttributeEasing::easedColourFollowsTheAnalyticCurve()
     const auto* t = w.keyframeTargets(3);
     std::vector<double> r0, a0;
     for (const auto i : t->particles) {
-        r0.push_back(start.r[i]);
-        a0.push_back(start.a[i]);
+        r0.push_back(start.r()[i]);
+        a0.push_back(start.a()[i]);
     }
     for (int sample = 1; sample <= 10; ++sample) {
         const std::int64_t k = kActivation + sample * 6 - 3; // 10 steps spread over the transition
@@ -133,18 +133,18 @@ void TestAttributeEasing::easedColourFollowsTheAnalyticCurve()
         for (std::size_t c = 0; c < t->particles.size(); ++c) {
             const auto i = t->particles[c];
             const double r = r0[c] + (1.0 - r0[c]) * e, a = a0[c] + (0.5 - a0[c]) * e;
-            QVERIFY2(std::abs(w.particles().r[i] - r) < 1e-6 && std::abs(w.particles().a[i] - a) < 1e-6,
+            QVERIFY2(std::abs(w.particles().r()[i] - r) < 1e-6 && std::abs(w.particles().a()[i] - a) < 1e-6,
                      qPrintable(QString("step %1: r %2 (analytic %3), a %4 (analytic %5)")
-                                    .arg(k).arg(w.particles().r[i], 0, 'g', 9).arg(r, 0, 'g', 9)
-                                    .arg(w.particles().a[i], 0, 'g', 9).arg(a, 0, 'g', 9)));
+                                    .arg(k).arg(w.particles().r()[i], 0, 'g', 9).arg(r, 0, 'g', 9)
+                                    .arg(w.particles().a()[i], 0, 'g', 9).arg(a, 0, 'g', 9)));
         }
     }
     w.advanceTo(kArrival);
     for (const auto i : t->particles) {
-        QCOMPARE(w.particles().r[i], 1.0f);
-        QCOMPARE(w.particles().g[i], 0.25f);
-        QCOMPARE(w.particles().b[i], 0.0f);
-        QCOMPARE(w.particles().a[i], 0.5f);
+        QCOMPARE(w.particles().r()[i], 1.0f);
+        QCOMPARE(w.particles().g()[i], 0.25f);
+        QCOMPARE(w.particles().b()[i], 0.0f);
+        QCOMPARE(w.particles().a()[i], 0.5f);
     }
 }
 
@@ -160,16 +160,16 @@ void TestAttributeEasing::holdKeepsTheStartUntilArrival()
     for (std::int64_t k = kActivation + 1; k < kArrival; k += 7) {
         w.advanceTo(k);
         for (const auto i : t->particles) {
-            QCOMPARE(w.particles().r[i], start.r[i]);
-            QCOMPARE(w.particles().a[i], start.a[i]);
+            QCOMPARE(w.particles().r()[i], start.r()[i]);
+            QCOMPARE(w.particles().a()[i], start.a()[i]);
         }
     }
     w.advanceTo(kArrival - 1);
-    QCOMPARE(w.particles().g[t->particles[0]], start.g[t->particles[0]]);
+    QCOMPARE(w.particles().g()[t->particles[0]], start.g()[t->particles[0]]);
     w.advanceTo(kArrival); // jumps at arrival
     for (const auto i : t->particles) {
-        QCOMPARE(w.particles().g[i], 0.25f);
-        QCOMPARE(w.particles().a[i], 0.5f);
+        QCOMPARE(w.particles().g()[i], 0.25f);
+        QCOMPARE(w.particles().a()[i], 0.5f);
     }
 }
 
@@ -189,7 +189,7 @@ void TestAttributeEasing::linearIsTheBlendOfFilesWithoutAnEasing()
     // With an EaseInOut weight the linear easing follows w = 1 - s(u) = smoothstep(u).
     const double u = 30.0 / 60.0, w = u * u * (3.0 - 2.0 * u);
     const auto i = plain.keyframeTargets(3)->particles[0];
-    QVERIFY(std::abs(plain.particles().g[i] - (0.8 + (0.25 - 0.8) * w)) < 1e-6);
+    QVERIFY(std::abs(plain.particles().g()[i] - (0.8 + (0.25 - 0.8) * w)) < 1e-6);
 }
 
 void TestAttributeEasing::animatedTargetIsReachedAtArrival()
@@ -213,7 +213,7 @@ void TestAttributeEasing::animatedTargetIsReachedAtArrival()
     // Step by step, the recurrence the blend documents: x += (target(k + 1) - x) * f_k.
     std::vector<double> r, sz;
     for (const auto i : selected) {
-        r.push_back(start.r[i]);
+        r.push_back(start.r()[i]);
         sz.push_back(start.sizes[i]);
     }
     for (std::int64_t s = kActivation; s < kArrival; ++s) {
@@ -229,18 +229,18 @@ void TestAttributeEasing::animatedTargetIsReachedAtArrival()
         }
         w.advanceTo(s + 1);
         const auto i = selected[0];
-        QVERIFY2(std::abs(w.particles().r[i] - r[0]) < 1e-5 && std::abs(w.particles().sizes[i] - sz[0]) < 1e-5,
-                 qPrintable(QString("step %1: r %2 vs %3, size %4 vs %5").arg(s + 1).arg(w.particles().r[i]).arg(r[0])
+        QVERIFY2(std::abs(w.particles().r()[i] - r[0]) < 1e-5 && std::abs(w.particles().sizes[i] - sz[0]) < 1e-5,
+                 qPrintable(QString("step %1: r %2 vs %3, size %4 vs %5").arg(s + 1).arg(w.particles().r()[i]).arg(r[0])
                                 .arg(w.particles().sizes[i]).arg(sz[0])));
     }
     const auto at = colourRamp().evaluate(double(kArrival));
     for (const auto i : selected) {
-        QCOMPARE(w.particles().r[i], static_cast<float>(at[0]));
-        QCOMPARE(w.particles().b[i], static_cast<float>(at[2]));
-        QCOMPARE(w.particles().a[i], static_cast<float>(at[3]));
+        QCOMPARE(w.particles().r()[i], static_cast<float>(at[0]));
+        QCOMPARE(w.particles().b()[i], static_cast<float>(at[2]));
+        QCOMPARE(w.particles().a()[i], static_cast<float>(at[3]));
         QCOMPARE(w.particles().sizes[i], static_cast<float>(size.evaluate1(double(kArrival))));
     }
-    QVERIFY(std::abs(w.particles().r[selected[0]] - 0.3f) < 1e-6f); // the ramp at step 70
+    QVERIFY(std::abs(w.particles().r()[selected[0]] - 0.3f) < 1e-6f); // the ramp at step 70
 }
 
 void TestAttributeEasing::identicalForAnyThreadCount()

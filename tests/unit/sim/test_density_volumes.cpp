@@ -68,18 +68,18 @@ KeyframeDef densityKeyframe(std::vector<DensityAreaDef> areas)
 
 bool inBox(const ParticleBuffer& p, std::size_t i, Vec3 c, Vec3 h, double eps)
 {
-    return std::abs(p.x[i] - c.x()) < h.x() + eps && std::abs(p.y[i] - c.y()) < h.y() + eps
-        && std::abs(p.z[i] - c.z()) < h.z() + eps;
+    return std::abs(p.x()[i] - c.x()) < h.x() + eps && std::abs(p.y()[i] - c.y()) < h.y() + eps
+        && std::abs(p.z()[i] - c.z()) < h.z() + eps;
 }
 
 bool inSphere(const ParticleBuffer& p, std::size_t i, Vec3 c, double r, double eps)
 {
-    return (Vec3(p.x[i], p.y[i], p.z[i]) - c).norm() < r + eps;
+    return (Vec3(p.x()[i], p.y()[i], p.z()[i]) - c).norm() < r + eps;
 }
 
 bool inOctahedron(const ParticleBuffer& p, std::size_t i, Vec3 c, double r, double eps)
 {
-    return (Vec3(p.x[i], p.y[i], p.z[i]) - c).cwiseAbs().sum() < r + eps;
+    return (Vec3(p.x()[i], p.y()[i], p.z()[i]) - c).cwiseAbs().sum() < r + eps;
 }
 
 } // namespace
@@ -143,10 +143,10 @@ void TestDensityVolumes::countsInsideEachVolumeAtArrival()
                           : t->area[c] == 1 ? inSphere(p, i, sc, 0.9, 1e-4)
                                             : inOctahedron(p, i, oc, 1.1, 1e-4);
         QVERIFY(inside);
-        QVERIFY((Vec3(p.x[i], p.y[i], p.z[i]) - Vec3(t->tx[c], t->ty[c], t->tz[c])).norm() < 1e-4);
+        QVERIFY((Vec3(p.x()[i], p.y()[i], p.z()[i]) - Vec3(t->tx[c], t->ty[c], t->tz[c])).norm() < 1e-4);
         if (t->area[c] == 0) {
-            zLo = std::min(zLo, double(p.z[i]));
-            zHi = std::max(zHi, double(p.z[i]));
+            zLo = std::min(zLo, double(p.z()[i]));
+            zHi = std::max(zHi, double(p.z()[i]));
         }
     }
     QVERIFY(zHi - zLo > 2.0 * bh.z() * 0.95); // the box is filled through its depth
@@ -173,7 +173,7 @@ void TestDensityVolumes::refinementSplitsAlongZ()
     const auto& p = w.particles();
     std::vector<std::pair<float, float>> zz; // (start z, end z), particle i started at points[i]
     for (int i = 0; i < n; ++i)
-        zz.push_back({static_cast<float>(s.points[static_cast<std::size_t>(i)].z()), p.z[static_cast<std::size_t>(i)]});
+        zz.push_back({static_cast<float>(s.points[static_cast<std::size_t>(i)].z()), p.z()[static_cast<std::size_t>(i)]});
     std::sort(zz.begin(), zz.end());
     // The halves and the quarters by starting z end in z ranges that follow each other (deeper
     // groups are near neighbours whose order the last steps' re-splits may exchange).

@@ -100,8 +100,8 @@ void TestObstacles::freeParticlesNeverInsideCircle()
         w.step();
         const auto& p = w.particles();
         for (std::size_t i = 0; i < p.size(); ++i) {
-            QVERIFY(!insideCircle(def.obstacles[0], p.x[i], p.y[i]));
-            const double r = std::hypot(double(p.x[i]), double(p.y[i]));
+            QVERIFY(!insideCircle(def.obstacles[0], p.x()[i], p.y()[i]));
+            const double r = std::hypot(double(p.x()[i]), double(p.y()[i]));
             touched += r < 1.001;
         }
     }
@@ -121,10 +121,10 @@ void TestObstacles::freeParticlesNeverInsidePolygon()
         w.step();
         const auto& p = w.particles();
         for (std::size_t i = 0; i < p.size(); ++i)
-            QVERIFY2(!insideBlock(p.x[i], p.y[i]), qPrintable(QString("(%1, %2)").arg(p.x[i]).arg(p.y[i])));
+            QVERIFY2(!insideBlock(p.x()[i], p.y()[i]), qPrintable(QString("(%1, %2)").arg(p.x()[i]).arg(p.y()[i])));
     }
     for (std::size_t i = 0; i < w.particles().size(); ++i)
-        onTop += std::abs(w.particles().x[i]) < 1.0f && std::abs(w.particles().y[i] + 0.5f) < 0.05f;
+        onTop += std::abs(w.particles().x()[i]) < 1.0f && std::abs(w.particles().y()[i] + 0.5f) < 0.05f;
     QVERIFY(onTop > 300); // resting on the top face
     // Particles that start in the hole stay in it (the hole is not solid).
     SceneDef hole = single({0.0, -1.5, 0.0}, {0.4, 0.3, 0.0});
@@ -132,7 +132,7 @@ void TestObstacles::freeParticlesNeverInsidePolygon()
     World h(hole);
     for (int s = 0; s < 600; ++s) {
         h.step();
-        QVERIFY(std::abs(h.particles().x[0]) < 0.3f && std::abs(h.particles().y[0] + 1.5f) < 0.3f);
+        QVERIFY(std::abs(h.particles().x()[0]) < 0.3f && std::abs(h.particles().y()[0] + 1.5f) < 0.3f);
     }
 }
 
@@ -146,12 +146,12 @@ void TestObstacles::circleBounceSplitsVelocity()
     for (int s = 0; s < 60; ++s) {
         w.step();
         const auto& p = w.particles();
-        const Vec3 v(p.vx[0], p.vy[0], p.vz[0]);
+        const Vec3 v(p.vx()[0], p.vy()[0], p.vz()[0]);
         if ((v - v0).norm() < 1e-6)
             continue;
         // The first contact: pushed onto the circle, v split at the normal there.
-        const Vec3 n = Vec3(p.x[0], p.y[0], 0.0).normalized();
-        QVERIFY(std::abs(std::hypot(double(p.x[0]), double(p.y[0])) - 1.0) < 1e-3);
+        const Vec3 n = Vec3(p.x()[0], p.y()[0], 0.0).normalized();
+        QVERIFY(std::abs(std::hypot(double(p.x()[0]), double(p.y()[0])) - 1.0) < 1e-3);
         const double vn = v0.dot(n);
         QVERIFY(vn < 0.0);
         const Vec3 expected = (1.0 - f) * (v0 - vn * n) - e * vn * n;
@@ -174,13 +174,13 @@ void TestObstacles::polygonBounceSplitsVelocity()
         for (int s = 0; s < 60 && !hit; ++s) {
             w.step();
             const auto& p = w.particles();
-            if (p.vy[0] == -2.0f)
+            if (p.vy()[0] == -2.0f)
                 continue;
             hit = true;
-            QVERIFY(p.y[0] > -0.5f && p.y[0] < -0.499f);
-            QVERIFY(std::abs(p.vy[0] - 2.0 * e) < 1e-5);
-            QVERIFY(std::abs(p.vx[0] - 0.4 * (1.0 - f)) < 1e-5);
-            QVERIFY(std::abs(p.vz[0] - 0.1 * (1.0 - f)) < 1e-5);
+            QVERIFY(p.y()[0] > -0.5f && p.y()[0] < -0.499f);
+            QVERIFY(std::abs(p.vy()[0] - 2.0 * e) < 1e-5);
+            QVERIFY(std::abs(p.vx()[0] - 0.4 * (1.0 - f)) < 1e-5);
+            QVERIFY(std::abs(p.vz()[0] - 0.1 * (1.0 - f)) < 1e-5);
         }
         QVERIFY(hit);
     }
@@ -216,7 +216,7 @@ void TestObstacles::travellingParticlesAreNotPushed()
     QVERIFY(w.keyframeDiagnostics(1)->obstacleEntries > 100);
     const auto* t = w.keyframeTargets(1);
     for (std::size_t c = 0; c < t->particles.size(); ++c)
-        QVERIFY(std::abs(w.particles().x[t->particles[c]] - t->tx[c]) < 1e-5f);
+        QVERIFY(std::abs(w.particles().x()[t->particles[c]] - t->tx[c]) < 1e-5f);
 }
 
 void TestObstacles::badObstaclesNameTheField()

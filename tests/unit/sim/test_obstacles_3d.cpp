@@ -85,8 +85,8 @@ bool firstContact(World& w, const Vec3& v0, Vec3& x, Vec3& v)
     for (int s = 0; s < 120; ++s) {
         w.step();
         const auto& p = w.particles();
-        v = Vec3(p.vx[0], p.vy[0], p.vz[0]);
-        x = Vec3(p.x[0], p.y[0], p.z[0]);
+        v = Vec3(p.vx()[0], p.vy()[0], p.vz()[0]);
+        x = Vec3(p.x()[0], p.y()[0], p.z()[0]);
         if ((v - v0).norm() > 1e-6)
             return true;
     }
@@ -153,7 +153,7 @@ void TestObstacles3d::freeParticlesNeverInside()
         w.step();
         const auto& p = w.particles();
         for (std::size_t i = 0; i < p.size(); ++i) {
-            const double d = depth(o, Vec3(p.x[i], p.y[i], p.z[i]));
+            const double d = depth(o, Vec3(p.x()[i], p.y()[i], p.z()[i]));
             QVERIFY2(d < 1e-6, qPrintable(QString("step %1 particle %2 depth %3").arg(s).arg(i).arg(d)));
             touched += d > -2e-3;
         }
@@ -248,7 +248,7 @@ void TestObstacles3d::solidsAreSolidOnlyWhereTheyAre()
     QCOMPARE(behind.keyframeDiagnostics(1)->obstacleEntries, std::uint64_t(0));
     const auto* t = behind.keyframeTargets(1);
     for (std::size_t c = 0; c < t->particles.size(); ++c)
-        QVERIFY(std::abs(behind.particles().z[t->particles[c]] - t->tz[c]) < 1e-5f);
+        QVERIFY(std::abs(behind.particles().z()[t->particles[c]] - t->tz[c]) < 1e-5f);
 }
 
 void TestObstacles3d::plausibilityAvoidsSolids()

@@ -9,6 +9,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace ks;
@@ -24,7 +25,7 @@ double worstMiss(const World& w, std::uint32_t keyframe)
     double worst = 0.0;
     for (std::size_t c = 0; c < t->particles.size(); ++c) {
         const std::uint32_t i = t->particles[c];
-        const double dx = double(p.x[i]) - t->tx[c], dy = double(p.y[i]) - t->ty[c], dz = double(p.z[i]) - t->tz[c];
+        const double dx = double(p.x()[i]) - t->tx[c], dy = double(p.y()[i]) - t->ty[c], dz = double(p.z()[i]) - t->tz[c];
         worst = std::max(worst, std::sqrt(dx * dx + dy * dy + dz * dz));
     }
     return worst;
@@ -94,7 +95,7 @@ double fractionNearMorph(const SceneDef& def, double band)
         const auto* t = w.keyframeTargets(k.id);
         std::size_t near = 0;
         for (const std::uint32_t i : t->particles) {
-            const geometry::Point q(w.particles().x[i], w.particles().y[i]);
+            const geometry::Point q(w.particles().x()[i], w.particles().y()[i]);
             near += b.contains(q) || b.distanceToBoundary(q) <= band;
         }
         worst = std::min(worst, double(near) / double(t->particles.size()));
@@ -244,8 +245,8 @@ void TestPlausibility::oneAttemptFollowsTheCurrentPath()
     World on(def);
     off.advanceTo(60);
     on.advanceTo(60);
-    QCOMPARE(on.particles().x, off.particles().x);
-    QCOMPARE(on.particles().vy, off.particles().vy);
+    QVERIFY(std::ranges::equal(on.particles().x(), off.particles().x()));
+    QVERIFY(std::ranges::equal(on.particles().vy(), off.particles().vy()));
     QCOMPARE(on.keyframeDiagnostics(1)->evaluations, std::uint64_t(1500 * 60));
     QCOMPARE(on.keyframeDiagnostics(1)->replacements, std::uint64_t(0));
 }
@@ -279,7 +280,7 @@ void TestPlausibility::exactArrivalUnderTurbulence()
     w.advanceTo(140);
     QVERIFY2(worstMiss(w, 1) < 6e-5, qPrintable(QString("worst miss %1").arg(worstMiss(w, 1))));
     QVERIFY(w.keyframeDiagnostics(1)->replacements > 0);
-    for (const float v : w.particles().vx)
+    for (const float v : w.particles().vx())
         QVERIFY(std::isfinite(v));
 }
 

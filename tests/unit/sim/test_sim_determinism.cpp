@@ -293,7 +293,7 @@ void TestSimDeterminism::neverNaN()
     def.keyframes = {testing::pointsKeyframe(1, 500, 0, 2)};
     World w(def);
     w.advanceTo(200);
-    for (const float v : w.particles().x)
+    for (const float v : w.particles().x())
         QVERIFY(std::isfinite(v));
 }
 

@@ -17,8 +17,8 @@ namespace {
 
 double dist(const ParticleBuffer& p, std::size_t i, float x, float y, float z)
 {
-    return std::sqrt(double(p.x[i] - x) * (p.x[i] - x) + double(p.y[i] - y) * (p.y[i] - y)
-                     + double(p.z[i] - z) * (p.z[i] - z));
+    return std::sqrt(double(p.x()[i] - x) * (p.x()[i] - x) + double(p.y()[i] - y) * (p.y()[i] - y)
+                     + double(p.z()[i] - z) * (p.z()[i] - z));
 }
 
 geometry::Shape square(double cx, double cy, double half)
@@ -96,7 +96,7 @@ void TestSimKeyframes::exactArrivalUnderForces()
     still.advanceTo(80);
     double apart = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-        apart += std::abs(mid.particles().y[i] - still.particles().y[i]);
+        apart += std::abs(mid.particles().y()[i] - still.particles().y()[i]);
     QVERIFY(apart / n > 0.05);
 }
 
@@ -126,7 +126,7 @@ void TestSimKeyframes::weightIsZeroOnLastStep()
     a.advanceTo(40);
     b.advanceTo(40);
     for (std::size_t i = 0; i < 200; ++i)
-        QVERIFY(std::abs(a.particles().x[i] - b.particles().x[i]) < 1e-5f);
+        QVERIFY(std::abs(a.particles().x()[i] - b.particles().x()[i]) < 1e-5f);
 }
 
 void TestSimKeyframes::unselectedParticlesUntouched()
@@ -151,8 +151,8 @@ void TestSimKeyframes::unselectedParticlesUntouched()
     for (std::size_t i = 0; i < n; ++i) {
         if (selected[i])
             continue;
-        QCOMPARE(b.particles().x[i], a.particles().x[i]);
-        QCOMPARE(b.particles().vy[i], a.particles().vy[i]);
+        QCOMPARE(b.particles().x()[i], a.particles().x()[i]);
+        QCOMPARE(b.particles().vy()[i], a.particles().vy()[i]);
         ++same;
     }
     QCOMPARE(same, std::size_t(1200));
@@ -174,27 +174,27 @@ void TestSimKeyframes::holdKeepsFormThenReleaseReturnsToPhysics()
     const auto t = *w.keyframeTargets(1);
     QCOMPARE(t.phase, KeyframePhase::Hold);
     double worst = 0.0, moved = 0.0;
-    auto x60 = w.particles().x;
+    const std::vector<float> x60(w.particles().x().begin(), w.particles().x().end());
     for (int s = 0; s < 120; ++s) {
         w.step();
         for (std::size_t c = 0; c < n; ++c)
             worst = std::max(worst, dist(w.particles(), t.particles[c], t.tx[c], t.ty[c], t.tz[c]));
     }
     for (std::size_t i = 0; i < n; ++i)
-        moved += std::abs(w.particles().x[i] - x60[i]);
+        moved += std::abs(w.particles().x()[i] - x60[i]);
     QVERIFY2(worst < 0.01, qPrintable(QString("hold drift %1").arg(worst)));
     QVERIFY(moved > 0.0); // the jitter keeps it alive
     QCOMPARE(w.keyframeTargets(1)->phase, KeyframePhase::Done);
     // Released with the kick: upward at first, then gravity takes over.
     double vy = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-        vy += w.particles().vy[i];
+        vy += w.particles().vy()[i];
     QVERIFY(vy / n > 1.5);
-    const auto y0 = w.particles().y;
+    const std::vector<float> y0(w.particles().y().begin(), w.particles().y().end());
     w.advanceTo(180 + 120);
     double fall = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-        fall += w.particles().y[i] - y0[i];
+        fall += w.particles().y()[i] - y0[i];
     QVERIFY(fall / n < -1.0);
 }
 
@@ -212,7 +212,8 @@ void TestSimKeyframes::reformFromSnapshot()
     k.target.snapshotStep = 0;
     def.keyframes = {k};
     World w(def);
-    const auto x0 = w.particles().x, y0 = w.particles().y, z0 = w.particles().z;
+    const ParticleBuffer& p = w.particles();
+    const std::vector<float> x0(p.x().begin(), p.x().end()), y0(p.y().begin(), p.y().end()), z0(p.z().begin(), p.z().end());
     w.advanceTo(90);
     double away = 0.0;
     for (std::size_t i = 0; i < n; ++i)
@@ -243,20 +244,20 @@ void TestSimKeyframes::colourKeyframeReachesValueAtArrival()
     w.advanceTo(40);
     const auto* t = w.keyframeTargets(3);
     QCOMPARE(t->particles.size(), std::size_t(100));
-    const float midR = w.particles().r[t->particles[0]];
+    const float midR = w.particles().r()[t->particles[0]];
     QVERIFY(midR > 0.8f && midR < 1.0f); // part way
     w.advanceTo(70);
     const auto& p = w.particles();
     for (auto i : t->particles) {
-        QCOMPARE(p.r[i], 1.0f);
-        QCOMPARE(p.g[i], 0.25f);
-        QCOMPARE(p.b[i], 0.0f);
-        QCOMPARE(p.a[i], 0.5f);
+        QCOMPARE(p.r()[i], 1.0f);
+        QCOMPARE(p.g()[i], 0.25f);
+        QCOMPARE(p.b()[i], 0.0f);
+        QCOMPARE(p.a()[i], 0.5f);
         QCOMPARE(p.sizes[i], 3.0f);
     }
     std::size_t untouched = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-        untouched += p.g[i] == 0.8f ? 1 : 0;
+        untouched += p.g()[i] == 0.8f ? 1 : 0;
     QCOMPARE(untouched, std::size_t(300));
 }
 
@@ -276,7 +277,7 @@ void TestSimKeyframes::targetPointColours()
     QCOMPARE(t->tr.size(), std::size_t(n));
     for (std::size_t c = 0; c < n; ++c) {
         const auto i = t->particles[c];
-        QCOMPARE(w.particles().r[i], t->tr[c]);
+        QCOMPARE(w.particles().r()[i], t->tr[c]);
         QVERIFY(dist(w.particles(), i, t->tx[c], t->ty[c], t->tz[c]) < 1e-5);
     }
 }
@@ -299,9 +300,9 @@ void TestSimKeyframes::shapeTargetFillsShape()
     w.advanceTo(90);
     const auto& p = w.particles();
     for (std::size_t i = 0; i < n; ++i) {
-        QVERIFY(std::abs(p.x[i] - 4.0f) <= 1.5f + 1e-4f);
-        QVERIFY(std::abs(p.y[i] - 1.0f) <= 1.5f + 1e-4f);
-        QVERIFY(std::abs(p.z[i]) < 1e-5f);
+        QVERIFY(std::abs(p.x()[i] - 4.0f) <= 1.5f + 1e-4f);
+        QVERIFY(std::abs(p.y()[i] - 1.0f) <= 1.5f + 1e-4f);
+        QVERIFY(std::abs(p.z()[i]) < 1e-5f);
     }
 }
 
@@ -343,9 +344,9 @@ void TestSimKeyframes::densityCountsExact()
     std::size_t in1 = 0, in2 = 0;
     const auto& p = w.particles();
     for (std::size_t i = 0; i < n; ++i) {
-        const geometry::Point q(p.x[i], p.y[i]);
-        in1 += s1.contains(q) && std::abs(p.z[i]) < 1e-4f ? 1 : 0;
-        in2 += s2.contains(q) && std::abs(p.z[i]) < 1e-4f ? 1 : 0;
+        const geometry::Point q(p.x()[i], p.y()[i]);
+        in1 += s1.contains(q) && std::abs(p.z()[i]) < 1e-4f ? 1 : 0;
+        in2 += s2.contains(q) && std::abs(p.z()[i]) < 1e-4f ? 1 : 0;
     }
     QCOMPARE(in1, std::size_t(700));
     QCOMPARE(in2, std::size_t(500));
@@ -390,7 +391,7 @@ void TestSimKeyframes::densityWithoutForcesMovesAsCentreOfMass()
     auto centre = [](const ParticleBuffer& p) {
         Eigen::Vector2d c(0.0, 0.0);
         for (std::size_t i = 0; i < p.size(); ++i)
-            c += Eigen::Vector2d(p.x[i], p.y[i]);
+            c += Eigen::Vector2d(p.x()[i], p.y()[i]);
         return Eigen::Vector2d(c / static_cast<double>(p.size()));
     };
     const Eigen::Vector2d c0 = centre(start);
@@ -400,8 +401,8 @@ void TestSimKeyframes::densityWithoutForcesMovesAsCentreOfMass()
     QVERIFY((c1 - c0).norm() > 0.01); // on its way
     QVERIFY((Eigen::Vector2d(6.0, 3.0) - c1).norm() < (Eigen::Vector2d(6.0, 3.0) - c0).norm());
     for (std::size_t i = 0; i < n; ++i) {
-        const Eigen::Vector2d before(start.x[i] - c0.x(), start.y[i] - c0.y());
-        const Eigen::Vector2d now(p.x[i] - c1.x(), p.y[i] - c1.y());
+        const Eigen::Vector2d before(start.x()[i] - c0.x(), start.y()[i] - c0.y());
+        const Eigen::Vector2d now(p.x()[i] - c1.x(), p.y()[i] - c1.y());
         QVERIFY2((now - before).norm() < 1e-4, "the cloud keeps its shape while it moves as one");
     }
 }
@@ -487,13 +488,13 @@ void TestSimKeyframes::velocityAndOpacityKeyframe()
     w.advanceTo(45);
     const auto& p = w.particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
-        QCOMPARE(p.vy[i], 3.0f); // reached at tn despite gravity
-        QCOMPARE(p.vx[i], 0.0f);
-        QCOMPARE(p.a[i], 0.25f);
-        QCOMPARE(p.r[i], 0.8f); // colour untouched: only the opacity was keyed
+        QCOMPARE(p.vy()[i], 3.0f); // reached at tn despite gravity
+        QCOMPARE(p.vx()[i], 0.0f);
+        QCOMPARE(p.a()[i], 0.25f);
+        QCOMPARE(p.r()[i], 0.8f); // colour untouched: only the opacity was keyed
     }
     w.step(); // after tn: free again, gravity acts
-    QVERIFY(w.particles().vy[0] < 3.0f);
+    QVERIFY(w.particles().vy()[0] < 3.0f);
 }
 
 void TestSimKeyframes::disabledKeyframeDoesNothing()
@@ -526,14 +527,14 @@ void TestSimKeyframes::arriveAtRest()
     for (std::size_t c = 0; c < n; ++c) {
         const auto i = t->particles[c];
         worstX = std::max(worstX, dist(p, i, t->tx[c], t->ty[c], t->tz[c]));
-        worstV = std::max(worstV, std::sqrt(double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i] + double(p.vz[i]) * p.vz[i]));
+        worstV = std::max(worstV, std::sqrt(double(p.vx()[i]) * p.vx()[i] + double(p.vy()[i]) * p.vy()[i] + double(p.vz()[i]) * p.vz()[i]));
     }
     SceneDef plain = def;
     plain.keyframes[0].arriveAtRest = false;
     World q(plain);
     q.advanceTo(130);
     for (std::size_t i = 0; i < n; ++i)
-        plainV = std::max(plainV, double(std::abs(q.particles().vy[i])));
+        plainV = std::max(plainV, double(std::abs(q.particles().vy()[i])));
     QVERIFY2(worstX < 1e-5 * 6.0, qPrintable(QString::number(worstX)));
     // Only the forces of the second-to-last step (weighted by s ~ 1/N) remain in the velocity.
     QVERIFY2(worstV < 0.05, qPrintable(QString::number(worstV)));

@@ -50,11 +50,11 @@ void TestSimPhysics::ballisticPath()
     // and within h (v0 + g t / 2) ... O(h) of the continuous parabola.
     const double t = steps * h;
     const double k = steps;
-    QVERIFY(std::abs(p.x[0] - (0.0 + 2.0 * t)) < 1e-4);
-    QVERIFY(std::abs(p.y[0] - (1.0 + k * h * 5.0 - 9.81 * h * h * k * (k + 1) / 2)) < 1e-4);
-    QVERIFY(std::abs(p.y[0] - (1.0 + 5.0 * t - 0.5 * 9.81 * t * t)) < 9.81 * t * h);
-    QVERIFY(std::abs(p.z[0] - (-1.0 * t)) < 1e-4);
-    QVERIFY(std::abs(p.vy[0] - (5.0 - 9.81 * t)) < 1e-4);
+    QVERIFY(std::abs(p.x()[0] - (0.0 + 2.0 * t)) < 1e-4);
+    QVERIFY(std::abs(p.y()[0] - (1.0 + k * h * 5.0 - 9.81 * h * h * k * (k + 1) / 2)) < 1e-4);
+    QVERIFY(std::abs(p.y()[0] - (1.0 + 5.0 * t - 0.5 * 9.81 * t * t)) < 9.81 * t * h);
+    QVERIFY(std::abs(p.z()[0] - (-1.0 * t)) < 1e-4);
+    QVERIFY(std::abs(p.vy()[0] - (5.0 - 9.81 * t)) < 1e-4);
     QVERIFY(std::abs(p.age[0] - t) < 1e-4);
 }
 
@@ -69,7 +69,7 @@ void TestSimPhysics::dragSlowsDown()
     World w(def);
     w.advanceTo(120); // 1 s: v = 3 (1 - h)^120 ~ 3 e^-1
     const double expect = 3.0 * std::pow(1.0 - w.stepSeconds(), 120);
-    QVERIFY(std::abs(w.particles().vx[0] - expect) < 1e-4);
+    QVERIFY(std::abs(w.particles().vx()[0] - expect) < 1e-4);
 }
 
 void TestSimPhysics::attractorPullsVortexSwirls()
@@ -87,11 +87,11 @@ void TestSimPhysics::attractorPullsVortexSwirls()
     def.forces = {a};
     World w(def);
     w.step();
-    QVERIFY(w.particles().vx[0] < 0.0f);
+    QVERIFY(w.particles().vx()[0] < 0.0f);
     def.forces[0].strength = -3.0;
     World r(def);
     r.step();
-    QVERIFY(r.particles().vx[0] > 0.0f);
+    QVERIFY(r.particles().vx()[0] > 0.0f);
     ForceDef v;
     v.kind = ForceKind::Vortex;
     v.strength = 5.0;
@@ -99,8 +99,8 @@ void TestSimPhysics::attractorPullsVortexSwirls()
     def.forces = {v};
     World sw(def);
     sw.step();
-    QVERIFY(sw.particles().vy[0] > 0.0f); // counter-clockwise about +z
-    QCOMPARE(sw.particles().vz[0], 0.0f);
+    QVERIFY(sw.particles().vy()[0] > 0.0f); // counter-clockwise about +z
+    QCOMPARE(sw.particles().vz()[0], 0.0f);
 }
 
 void TestSimPhysics::regionAndWindowLimitForce()
@@ -119,13 +119,13 @@ void TestSimPhysics::regionAndWindowLimitForce()
     def.forces = {g};
     World w(def);
     w.advanceTo(2);
-    QCOMPARE(w.particles().vy[0], 0.0f);
+    QCOMPARE(w.particles().vy()[0], 0.0f);
     w.advanceTo(4);
-    QVERIFY(w.particles().vy[0] < 0.0f);
-    QCOMPARE(w.particles().vy[1], 0.0f);
-    const float v4 = w.particles().vy[0];
+    QVERIFY(w.particles().vy()[0] < 0.0f);
+    QCOMPARE(w.particles().vy()[1], 0.0f);
+    const float v4 = w.particles().vy()[0];
     w.advanceTo(8);
-    QCOMPARE(w.particles().vy[0], v4);
+    QCOMPARE(w.particles().vy()[0], v4);
 }
 
 void TestSimPhysics::sourcesShapes()
@@ -149,17 +149,17 @@ void TestSimPhysics::sourcesShapes()
     QCOMPARE(p.size(), std::size_t(6000));
     double meanR = 0.0;
     for (std::size_t i = 0; i < 6000; ++i) {
-        const double dx = p.x[i] - 1.0, dy = p.y[i] - 1.0, dz = p.z[i] - 1.0;
+        const double dx = p.x()[i] - 1.0, dy = p.y()[i] - 1.0, dz = p.z()[i] - 1.0;
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (i < 2000) {
             QVERIFY(r <= 2.0 + 1e-5);
             meanR += r;
         } else if (i < 4000) {
             QVERIFY(r <= 2.0 + 1e-5);
-            QCOMPARE(p.z[i], 1.0f);
+            QCOMPARE(p.z()[i], 1.0f);
         } else {
             QVERIFY(std::abs(dx) <= 3.0 + 1e-5 && std::abs(dy) <= 1.0 + 1e-5);
-            QCOMPARE(p.z[i], 1.0f);
+            QCOMPARE(p.z()[i], 1.0f);
         }
         QCOMPARE(p.id[i], std::uint32_t(i));
         QCOMPARE(p.group[i], std::uint32_t(1 + i / 2000));
@@ -196,9 +196,9 @@ void TestSimPhysics::pointsSourceColours()
     s.pointColors = {{1, 0, 0, 1}, {0, 0, 1, 0.5}};
     def.sources = {s};
     World w(def);
-    QCOMPARE(w.particles().r[0], 1.0f);
-    QCOMPARE(w.particles().b[1], 1.0f);
-    QCOMPARE(w.particles().a[1], 0.5f);
+    QCOMPARE(w.particles().r()[0], 1.0f);
+    QCOMPARE(w.particles().b()[1], 1.0f);
+    QCOMPARE(w.particles().a()[1], 0.5f);
 }
 
 void TestSimPhysics::cosTurnsAccurate()

@@ -54,16 +54,16 @@ Figures measure(World& w)
     Figures f;
     const std::size_t stride = strideFor(w.particles().size());
     for (int s = 0; s < kTravelSteps; ++s) {
-        const std::vector<float> ox(w.particles().vx.begin(), w.particles().vx.end());
-        const std::vector<float> oy(w.particles().vy.begin(), w.particles().vy.end());
-        const std::vector<float> oz(w.particles().vz.begin(), w.particles().vz.end());
+        const std::vector<float> ox(w.particles().vx().begin(), w.particles().vx().end());
+        const std::vector<float> oy(w.particles().vy().begin(), w.particles().vy().end());
+        const std::vector<float> oz(w.particles().vz().begin(), w.particles().vz().end());
         w.step();
         const auto& p = w.particles();
         for (std::size_t i = 0; i < p.size(); ++i) {
             const double s2 = double(ox[i]) * ox[i] + double(oy[i]) * oy[i] + double(oz[i]) * oz[i];
             if (s2 < 1e-6)
                 continue;
-            const double dx = p.vx[i] - ox[i], dy = p.vy[i] - oy[i], dz = p.vz[i] - oz[i];
+            const double dx = p.vx()[i] - ox[i], dy = p.vy()[i] - oy[i], dz = p.vz()[i] - oz[i];
             const double ratio = std::sqrt((dx * dx + dy * dy + dz * dz) / s2);
             f.all.push_back(ratio);
             if ((i / kChunk) % stride == 0) {
