@@ -211,12 +211,21 @@ py::object render(const SimulationPtr& s, std::int64_t frame, std::optional<int>
     QString error;
     std::vector<float> linear;
     QImage image;
+    bool interrupted = false;
     {
         py::gil_scoped_release release;
+        const InterruptScope scope;
         render::SplatRenderer renderer(def.render);
         image = renderer.render(render::ParticleView::fromBuffer(s->world->particles()), camera, &error);
         if (!image.isNull())
             linear = renderer.linearFrame();
+        // The splatting does not stop part way (one frame is short): Ctrl-C during it discards the
+        // frame, so no file is written after it.
+        interrupted = base::interruptRequested();
+    }
+    if (interrupted) {
+        PyErr_SetNone(PyExc_KeyboardInterrupt);
+        throw py::error_already_set();
     }
     if (image.isNull())
         throw py::value_error(error.toStdString());

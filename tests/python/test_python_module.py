@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -233,31 +234,94 @@ print("then frame", sim.frame, len(sim.particles()), flush=True)
 """
 
 
-class InterruptTest(unittest.TestCase):
-    """Ctrl-C while the engine steps with the GIL released: KeyboardInterrupt from step_to, the
-    interpreter alive, the simulation usable again; and `keyswarm wedge` stops with status 130,
-    writing no ranking."""
+INTERRUPTED_RENDER = r"""
+import sys, keyswarm
+doc = keyswarm.open(sys.argv[1])
+doc.sources[0].count = 150000
+sim = doc.simulate(threads=1)
+print("rendering", flush=True)
+try:
+    sim.render(sim.last_frame, 64, 36)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+print("then", sim.render(3, 32, 18).shape, flush=True)
+"""
 
-    def test_ctrl_c_in_step_to_raises_keyboard_interrupt(self):
-        process = subprocess.Popen([sys.executable, "-c", INTERRUPTED_STEP, str(HOWDY)], stdout=subprocess.PIPE,
-                                   stderr=subprocess.PIPE, text=True)
-        try:
-            self.assertEqual(process.stdout.readline().strip(), "stepping")
-            # Into the steps (150,000 particles to frame 239 take far longer than this).
+INTERRUPTED_EXPORT = r"""
+import pathlib, sys, keyswarm
+doc = keyswarm.open(sys.argv[1])
+doc.sources[0].count = 60000
+sim = doc.simulate(threads=1)
+out = pathlib.Path(sys.argv[2])
+print("exporting", flush=True)
+try:
+    sim.export(str(out), png=False, ply=True)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+frames = sorted(out.glob("frame_*.ply"))
+print("written", len(frames), sim.last_frame + 1, flush=True)
+print("then", sim.render(3, 32, 18).shape, flush=True)
+"""
+
+
+def interrupt(test, script, args, started=None):
+    """Runs script; once it printed its first line, sends SIGINT when started() is true (default: a
+    second later); returns its lines, its status 0 asserted."""
+    process = subprocess.Popen([sys.executable, "-c", script, *args], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    try:
+        first = process.stdout.readline().strip()
+        if started is None:
+            deadline = time.monotonic() + 1.0
+            started = lambda: time.monotonic() >= deadline
+        for _ in range(600):
+            if started() or process.poll() is not None:
+                break
             try:
-                process.wait(timeout=1.0)
+                process.wait(timeout=0.1)
             except subprocess.TimeoutExpired:
                 pass
-            process.send_signal(signal.SIGINT)
-            out, err = process.communicate(timeout=120)
-        finally:
-            if process.poll() is None:
-                process.kill()
-                process.wait()
-        self.assertEqual(process.returncode, 0, err)
-        lines = out.strip().splitlines()
-        self.assertEqual(lines[0], "interrupted at frame 0", out)
-        self.assertEqual(lines[1], "then frame 3 150000", out)
+        process.send_signal(signal.SIGINT)
+        out, err = process.communicate(timeout=120)
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    test.assertEqual(process.returncode, 0, err)
+    return [first] + out.strip().splitlines()
+
+
+class InterruptTest(unittest.TestCase):
+    """Ctrl-C while the engine steps with the GIL released: KeyboardInterrupt from step_to, render
+    and export, the interpreter alive, the simulation usable again; and `keyswarm wedge` stops with
+    status 130, writing no ranking."""
+
+    def test_ctrl_c_in_step_to_raises_keyboard_interrupt(self):
+        # Into the steps (150,000 particles to frame 239 take far longer than 1 s).
+        lines = interrupt(self, INTERRUPTED_STEP, [str(HOWDY)])
+        self.assertEqual(lines, ["stepping", "interrupted at frame 0", "then frame 3 150000"])
+
+    def test_ctrl_c_in_render_raises_keyboard_interrupt(self):
+        # Into the steps the render needs (150,000 particles to frame 239 take far longer than 1 s).
+        lines = interrupt(self, INTERRUPTED_RENDER, [str(HOWDY)])
+        self.assertEqual(lines, ["rendering", "interrupted", "then (18, 32, 4)"])
+
+    def test_ctrl_c_in_export_raises_keyboard_interrupt_between_whole_frames(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "out"
+            lines = interrupt(self, INTERRUPTED_EXPORT, [str(HOWDY), str(out)],
+                              lambda: any(out.glob("frame_*.ply")))
+            self.assertEqual(lines[:2], ["exporting", "interrupted"], lines)
+            written, total = (int(v) for v in lines[2].split()[1:])
+            self.assertGreaterEqual(written, 1)
+            self.assertLess(written, total)
+            for ply in out.glob("frame_*.ply"):  # whole frames only (QSaveFile)
+                self.assertEqual(len(read_ply(ply)), 60000, ply.name)
+            self.assertEqual(sorted(p.name for p in out.iterdir() if not p.name.startswith("frame_")),
+                             ["manifest.json"])
+            self.assertEqual(lines[3], "then (18, 32, 4)")
 
     def test_ctrl_c_stops_a_wedge_with_status_130(self):
         with tempfile.TemporaryDirectory() as tmp:
