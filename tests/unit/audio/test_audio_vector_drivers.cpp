@@ -159,30 +159,30 @@ private slots:
         for (std::int64_t k = 0; k < 80 * 4; ++k) {
             const auto& p = w.particles();
             const std::size_t before = p.size();
-            const float vy = before > 0 ? p.vy[0] : 0.0f, vx = before > 0 ? p.vx[0] : 0.0f;
+            const float vy = before > 0 ? p.vy()[0] : 0.0f, vx = before > 0 ? p.vx()[0] : 0.0f;
             w.step();
             // The gravity of step k.
             const sim::AnimationValue d = direction.evaluate(static_cast<double>(k) / 4.0);
             if (before > 0) {
-                QVERIFY2(std::abs((p.vx[0] - vx) / h - d[0]) <= 1e-3 &&
-                             std::abs((p.vy[0] - vy) / h - d[1]) <= 1e-3,
+                QVERIFY2(std::abs((p.vx()[0] - vx) / h - d[0]) <= 1e-3 &&
+                             std::abs((p.vy()[0] - vy) / h - d[1]) <= 1e-3,
                          qPrintable(QStringLiteral("step %1: dv/h (%2, %3), direction (%4, %5)")
                                         .arg(k)
-                                        .arg((p.vx[0] - vx) / h)
-                                        .arg((p.vy[0] - vy) / h)
+                                        .arg((p.vx()[0] - vx) / h)
+                                        .arg((p.vy()[0] - vy) / h)
                                         .arg(d[0])
                                         .arg(d[1])));
             }
             // The particles born at the end of step k, at step k + 1.
             const sim::AnimationValue c = colour.evaluate(static_cast<double>(k + 1) / 4.0);
             for (std::size_t i = before; i < p.size(); ++i)
-                QVERIFY2(std::abs(p.r[i] - c[0]) <= 1e-6 && std::abs(p.g[i] - c[1]) <= 1e-6 &&
-                             std::abs(p.b[i] - c[2]) <= 1e-6,
+                QVERIFY2(std::abs(p.r()[i] - c[0]) <= 1e-6 && std::abs(p.g()[i] - c[1]) <= 1e-6 &&
+                             std::abs(p.b()[i] - c[2]) <= 1e-6,
                          qPrintable(QStringLiteral("step %1: (%2, %3, %4) vs (%5, %6, %7)")
                                         .arg(k + 1)
-                                        .arg(p.r[i])
-                                        .arg(p.g[i])
-                                        .arg(p.b[i])
+                                        .arg(p.r()[i])
+                                        .arg(p.g()[i])
+                                        .arg(p.b()[i])
                                         .arg(c[0])
                                         .arg(c[1])
                                         .arg(c[2])));
