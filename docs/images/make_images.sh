@@ -24,8 +24,9 @@ examples="$top/resources/examples"
 strip howdy-strip howdy 30 70 100 118 130 200
 
 # Tutorial 11, "Make it look like smoke": howdy as it was (additive, no light) and as it is.
-sed -e '/"shading": "volumetric"/d' -e '/"motionBlur"/d' -e 's/"absorption": 0.5,/"absorption": 0.5/' \
-    -e 's/"sizeMultiplier": 2.2,/"sizeMultiplier": 1,/' \
+sed -e '/"shading": "volumetric"/d' -e '/"motionBlur"/d' -e '/"sprite"/d' \
+    -e 's/"absorption": 0.5,/"absorption": 0.5/' -e 's/"sizeMultiplier": 5,/"sizeMultiplier": 1,/' \
+    -e 's/0.95, 0.04\]/0.95, 0.12]/' -e 's/"opacity": 0.04,/"opacity": 0.12,/' \
     "$examples/howdy.keyswarm" > howdy-additive.keyswarm
 "$keyswarm" render howdy-additive.keyswarm -o smoke-before --frames 100-160 --size 640x360
 "$keyswarm" render "$examples/howdy.keyswarm" -o smoke-after --frames 100-160 --size 640x360
