@@ -448,7 +448,6 @@ void Viewport::paintGL()
     resolve(pixels);
     m_finalLook->setTargetSize(m_finalLook->enabled() ? FinalLook::pictureSize(exportFramePixels().size()) : QSize());
     const QImage finalLook = m_finalLook->image();
-    m_finalLookRect = QRect();
     if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty() || !finalLook.isNull()) {
         // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
         // by QWidget::grab() and the frame and progress would be missing from window grabs.
@@ -605,17 +604,22 @@ QRect Viewport::exportFramePixels() const
                  QSize(static_cast<int>(std::lround(frame.width())), static_cast<int>(std::lround(frame.height()))));
 }
 
+QRect Viewport::finalLookRect() const
+{
+    return m_finalLook->image().isNull() ? QRect() : exportFramePixels();
+}
+
 void Viewport::drawFinalLook(QPainter& painter)
 {
     const QImage image = m_finalLook->image();
-    m_finalLookRect = exportFramePixels();
-    if (m_finalLookRect.isEmpty())
+    const QRect pixels = exportFramePixels();
+    if (pixels.isEmpty())
         return;
     const qreal dpr = devicePixelRatioF();
-    const QRectF target(QPointF(m_finalLookRect.topLeft()) / dpr, QSizeF(m_finalLookRect.size()) / dpr);
+    const QRectF target(QPointF(pixels.topLeft()) / dpr, QSizeF(pixels.size()) / dpr);
     if (image.hasAlphaChannel())
         painter.fillRect(target, Qt::black); // a transparent background shows as black, not as the discs under it
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, image.size() != m_finalLookRect.size());
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, image.size() != pixels.size());
     painter.drawImage(target, image);
 }
 

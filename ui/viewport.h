@@ -65,9 +65,9 @@ public:
     /// frame by the export's renderer in the front view; empty: none (the GL discs only).
     void setFinalLook(std::optional<render::ExportDef> look);
     const FinalLook& finalLook() const { return *m_finalLook; }
-    /// Where the last paint drew the final-look picture, in framebuffer pixels (y down); empty
-    /// when it drew none.
-    QRect finalLookRect() const { return m_finalLookRect; }
+    /// Where the final-look picture is drawn, in framebuffer pixels (y down): the export frame
+    /// while there is a picture to show; empty when there is none (off, rendering, a turned view).
+    QRect finalLookRect() const;
     /// The look: background, blend mode, softness, exposure, size multiplier, minimum radius.
     void setRenderSettings(const render::RenderSettings& settings);
     const render::RenderSettings& renderSettings() const { return m_settings; }
@@ -209,7 +209,6 @@ private:
     QString m_unavailable;
     QRectF m_exportFrame;
     FinalLook* m_finalLook = nullptr;
-    QRect m_finalLookRect;
     MeshGhost m_ghost;
     PlaybackStatus m_status;
     int m_wanted = -1;
