@@ -28,25 +28,6 @@ double nowMs()
     return static_cast<double>(clock.nsecsElapsed()) / 1e6;
 }
 
-render::ParticleView viewOf(const sim::ParticleBuffer& p)
-{
-    render::ParticleView v;
-    v.x = p.x().data();
-    v.y = p.y().data();
-    v.z = p.z().data();
-    v.r = p.r().data();
-    v.g = p.g().data();
-    v.b = p.b().data();
-    v.a = p.a().data();
-    v.size = p.sizes.data();
-    v.id = p.id.data();
-    v.vx = p.vx().data();
-    v.vy = p.vy().data();
-    v.vz = p.vz().data();
-    v.count = p.size();
-    return v;
-}
-
 /// A checkpoint taken under an earlier version of the scene, re-labelled for the current one.
 /// Valid because it predates the edit's first effect: keyframes added by the edit are still
 /// pending at that step, and removed ones no longer matter.
@@ -334,7 +315,7 @@ std::shared_ptr<SpriteFrame> SimulationWorker::takePrepared(int frame)
 std::shared_ptr<SpriteFrame> SimulationWorker::buildFrame(int frame)
 {
     std::shared_ptr<SpriteFrame> sprites = m_pool.acquire();
-    sprites->fill(viewOf(m_world->particles()), frame, m_backToFront.load());
+    sprites->fill(render::ParticleView::fromBuffer(m_world->particles()), frame, m_backToFront.load());
     if (const std::uint32_t focus = m_focusKeyframe.load()) {
         if (const sim::KeyframeTargets* t = m_world->keyframeTargets(focus)) {
             // At most kMaxFocusLines lines: enough to read the assignment, cheap to draw.

@@ -7,6 +7,7 @@
 #include "document/commands/set_soundtrack_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
+#include "document/soundtrack.h"
 #include "playback_controller.h"
 #include "timeline.h"
 
@@ -217,11 +218,8 @@ void Soundtrack::markersFrom(audio::AudioSignal which)
 {
     if (!m_sound || m_analysis)
         return;
-    const doc::Settings& s = m_document->scene().settings;
-    audio::AnalysisSettings settings;
-    settings.fps = s.fps;
-    settings.offsetFrames = s.audioOffsetFrames;
-    settings.frameCount = s.durationFrames;
+    // The analysis the scene builder's drivers see, so a marker sits on the frame a driver pulses.
+    const audio::AnalysisSettings settings = doc::soundtrackAnalysisSettings(m_document->scene().settings);
     auto result = std::make_shared<Analysed>();
     m_analysed = result;
     m_analysis = QThread::create([sound = m_sound, settings, which, result] {
