@@ -39,17 +39,29 @@ private:
         return m_inspector->findChild<W*>(name);
     }
 
-    /// Answers the next file dialog with `answer` once it shows.
+    /// Gives the next file dialog to `answer` once it shows, and again every 20 ms while it stays
+    /// open: a dialog still loading its folder can ignore a first answer (as the soundtrack test's
+    /// picker does, this keeps answering instead of leaving the dialog up forever).
     static void answerNextDialog(std::function<void(QFileDialog*)> answer)
     {
         QTimer::singleShot(20, [answer] {
-            auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-            if (!dialog) {
-                answerNextDialog(answer);
-                return;
+            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                answer(dialog);
+                if (!dialog->isVisible())
+                    return;
             }
-            answer(dialog);
+            answerNextDialog(answer);
         });
+    }
+
+    /// Chooses `path` as a user does: typed into the file name box (selectFile() alone selects
+    /// nothing while the dialog's folder model is still loading), then Open.
+    static void chooseInDialog(QFileDialog* dialog, const QString& path)
+    {
+        dialog->selectFile(path);
+        if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
+            name->setText(path);
+        static_cast<QDialog*>(dialog)->accept();
     }
 
 private slots:
@@ -101,9 +113,8 @@ private slots:
         const QString picture = m_tmp.filePath(QStringLiteral("sprites/puff.png"));
         bool answered = false;
         answerNextDialog([&](QFileDialog* dialog) {
-            dialog->selectFile(picture);
             answered = true;
-            QMetaObject::invokeMethod(dialog, "accept");
+            chooseInDialog(dialog, picture);
         });
         QTest::mouseClick(choose, Qt::LeftButton);
         QVERIFY(answered);
@@ -159,7 +170,7 @@ private slots:
         emit kind->activated(image);
         auto* choose = find<QWidget>(QStringLiteral("field:look.sprite.file"))->findChild<QPushButton*>(QStringLiteral("chooseFile"));
         QVERIFY(choose);
-        answerNextDialog([](QFileDialog* dialog) { QMetaObject::invokeMethod(dialog, "reject"); });
+        answerNextDialog([](QFileDialog* dialog) { dialog->reject(); });
         QTest::mouseClick(choose, Qt::LeftButton);
         QVERIFY(m_doc->scene().settings.spriteImage.file.isEmpty());
         QCOMPARE(m_doc->undoStack()->count(), 1);
