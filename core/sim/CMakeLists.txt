@@ -1,6 +1,7 @@
 target_sources(keyswarm_sim PRIVATE
     time_grid.h time_grid.cpp
     animation.h animation.cpp
+    auto_handles.h auto_handles.cpp
     easing.h easing.cpp
     audio_driver.h audio_driver.cpp
     region_def.h source_def.h force_def.h keyframe_def.h scene_def.h

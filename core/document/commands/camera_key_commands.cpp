@@ -5,6 +5,7 @@
 #include "document/fields/field_json.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/settings_fields.h"
+#include "sim/auto_handles.h"
 
 namespace ks::doc {
 
@@ -25,20 +26,27 @@ ChangeCameraKeys* ChangeCameraKeys::setKey(Document* document, const render::Cam
     Settings viewed = s;
     viewed.camera = view;
     for (const CameraMotionField& m : settings_fields::cameraMotionFields()) {
-        sim::AnimationKey key; // linear
+        sim::AnimationKey key; // smooth: Bézier with automatic handles
         key.time = static_cast<double>(frame);
         key.value = animationValue(m.field->get(viewed));
+        key.interpolation = sim::Interpolation::Bezier;
         const auto it = s.animations.find(m.field->info.key);
         if (it == s.animations.end()) {
             sim::Animation animation;
             animation.components = animationComponents(m.field->info);
             animation.keys.push_back(key);
             s.animations[m.field->info.key] = animation;
-        } else if (const auto at = it->second.keyAt(key.time)) {
-            it->second.keys[*at].value = key.value;
-        } else {
-            it->second.insertKey(key);
+            continue; // one key: its handles are already the automatic ones (flat, zero length)
         }
+        sim::Animation& animation = it->second;
+        std::vector<double> automatic = sim::autoHandleTimes(animation);
+        if (const auto at = animation.keyAt(key.time)) {
+            animation.keys[*at].value = key.value; // its interpolation and handles kept...
+        } else {
+            animation.insertKey(key);
+            automatic.push_back(key.time);
+        }
+        sim::refreshAutoHandles(animation, automatic); // ...unless automatic: recomputed
     }
     keepCameraPlainValues(s);
     return new ChangeCameraKeys(document, QObject::tr("Key Camera at Frame %1").arg(frame), s);
@@ -56,8 +64,10 @@ ChangeCameraKeys* ChangeCameraKeys::removeKey(Document* document, std::int64_t f
         if (!at)
             continue;
         removed = true;
+        const std::vector<double> automatic = sim::autoHandleTimes(it->second);
         const sim::AnimationValue last = it->second.keys[*at].value;
         it->second.keys.erase(it->second.keys.begin() + static_cast<std::ptrdiff_t>(*at));
+        sim::refreshAutoHandles(it->second, automatic); // the neighbours' automatic handles follow
         if (it->second.keys.empty()) {
             s.animations.erase(it);
             m.field->set(s, fieldValueOf(last, m.field->info)); // plain again, with that value
@@ -88,10 +98,16 @@ ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t fro
                                           .arg(to));
         if (const auto there = animation.keyAt(static_cast<double>(to)); there && *there != *at)
             throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
+        std::vector<double> automatic = sim::autoHandleTimes(animation);
+        const bool movedAutomatic = sim::hasAutoHandles(animation, *at);
         sim::AnimationKey key = animation.keys[*at];
         key.time = static_cast<double>(to);
         animation.keys.erase(animation.keys.begin() + static_cast<std::ptrdiff_t>(*at));
         animation.insertKey(key);
+        std::erase(automatic, static_cast<double>(from));
+        if (movedAutomatic)
+            automatic.push_back(key.time);
+        sim::refreshAutoHandles(animation, automatic);
         moved = true;
     }
     if (!moved)

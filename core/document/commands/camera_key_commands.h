@@ -15,16 +15,20 @@ namespace ks::doc {
 class ChangeCameraKeys : public QUndoCommand
 {
 public:
-    /// Every camera field keyed at `frame` with `view`'s value (a new key is linear; a key already
-    /// there keeps its interpolation and handles). The document camera takes the view's
-    /// projection, so the key renders what the view shows; a document without a camera gets
-    /// `view` as its camera.
+    /// Every camera field keyed at `frame` with `view`'s value. A new key is smooth: Bézier with
+    /// automatic handles (sim/auto_handles.h), and the neighbouring keys whose handles are still
+    /// automatic get theirs recomputed, so the camera moves without kinks or overshoot. A key
+    /// already there takes the new value and keeps its interpolation and handles, unless they are
+    /// automatic (then they are recomputed too). The document camera takes the view's projection,
+    /// so the key renders what the view shows; a document without a camera gets `view` as its
+    /// camera.
     static ChangeCameraKeys* setKey(Document* document, const render::Camera3D& view, std::int64_t frame);
     /// Removes every camera field's key at `frame` (a field losing its last key is plain with its
-    /// value); nullptr when none has one.
+    /// value; the neighbours' automatic handles are recomputed); nullptr when none has one.
     static ChangeCameraKeys* removeKey(Document* document, std::int64_t frame);
-    /// Moves every camera field's key at `from` to frame `to` (the timeline's camera lane);
-    /// nullptr when none has one. DocumentError when another key of that field is at `to` or `to`
+    /// Moves every camera field's key at `from` to frame `to` (the timeline's camera lane; the
+    /// automatic handles of the key and of its old and new neighbours are recomputed); nullptr
+    /// when none has one. DocumentError when another key of that field is at `to` or `to`
     /// is outside the scene.
     static ChangeCameraKeys* moveKey(Document* document, std::int64_t from, std::int64_t to);
 

@@ -2,6 +2,7 @@
 // before them, with a `settings.camera.keys` list, is migrated on read into those animations with the
 // same camera at every time; the commands that key the whole camera; the export that carries it.
 
+#include "document/commands/animation_commands.h"
 #include "document/commands/camera_key_commands.h"
 #include "document/commands/set_camera_command.h"
 #include "document/document.h"
@@ -11,6 +12,7 @@
 #include "document/scene_reader.h"
 #include "document/scene_writer.h"
 #include "legacy_camera_path.h"
+#include "sim/auto_handles.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -180,6 +182,67 @@ private slots:
             doc.undoStack()->undo();
         QVERIFY(!doc.scene().settings.camera);
         QVERIFY(doc.scene().settings.animations.empty());
+    }
+
+    void newKeysAreSmoothAndTheirNeighboursFollow()
+    {
+        // View > Key Camera at Current Frame: Bézier keys with automatic handles (sim/auto_handles.h),
+        // not linear ones with a kink at each key.
+        Document doc;
+        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(0.0), 0));
+        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(4.0), 60));
+        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(1.0), 20)); // between them
+        for (const auto& [field, animation] : doc.scene().settings.animations) {
+            QCOMPARE(animation.keys.size(), std::size_t{3});
+            for (std::size_t i = 0; i < 3; ++i) {
+                QCOMPARE(animation.keys[i].interpolation, sim::Interpolation::Bezier);
+                QVERIFY2(sim::hasAutoHandles(animation, i), field.c_str());
+            }
+        }
+        const sim::Animation& position = doc.scene().settings.animations.at("camera.position");
+        // The first key's out handle now reaches a third of the way to frame 20 (it was zero long
+        // while it was the only key); the middle key's x slope is Catmull-Rom's (4 - 0) / 60,
+        // which the 1 / 20 secant before it allows (<= 3 / 20).
+        QCOMPARE(position.keys[0].out.time, 20.0 / 3.0);
+        QVERIFY(std::abs(position.keys[1].out.value[0] - 4.0 / 60.0 * 40.0 / 3.0) < 1e-12);
+        QVERIFY(std::abs(position.keys[1].in.value[0] + 4.0 / 60.0 * 20.0 / 3.0) < 1e-12);
+        // y and z do not change: flat handles.
+        QCOMPARE(position.keys[1].out.value[1], 0.0);
+        QCOMPARE(position.keys[1].out.value[2], 0.0);
+        // The move is smooth through the middle key and never goes back.
+        const render::CameraMotion motion = settings_fields::cameraMotionOf(doc.scene().settings);
+        double previous = -1.0;
+        for (double f = 0.0; f <= 60.0; f += 0.25) {
+            const double x = motion.at(*doc.scene().settings.camera, f).position.x();
+            QVERIFY(x >= previous);
+            previous = x;
+        }
+        // A handle the user edited is kept when a key is added next to it.
+        sim::Animation edited = position;
+        edited.keys[2].in.value[0] = -0.25;
+        doc.undoStack()->push(new SetFieldAnimation(&doc, ItemKind::Settings, 0,
+                                                    settings_fields::cameraPosition.info, edited));
+        doc.undoStack()->push(ChangeCameraKeys::setKey(&doc, viewAt(3.0), 40));
+        const sim::Animation& after = doc.scene().settings.animations.at("camera.position");
+        QCOMPARE(after.keys.size(), std::size_t{4});
+        QCOMPARE(after.keys[3].in.value[0], -0.25);
+        QVERIFY(sim::hasAutoHandles(after, 1) && sim::hasAutoHandles(after, 2));
+        QCOMPARE(after.keys[1].out.time, 20.0 / 3.0); // its segment is 20 frames long now
+        // Removing a key recomputes its neighbours' automatic handles; undo gives the old ones.
+        const sim::Animation before = after;
+        doc.undoStack()->push(ChangeCameraKeys::removeKey(&doc, 40));
+        const sim::Animation& removed = doc.scene().settings.animations.at("camera.position");
+        QCOMPARE(removed.keys[1].out.time, 40.0 / 3.0);
+        QVERIFY(sim::hasAutoHandles(removed, 1));
+        QCOMPARE(removed.keys[2].in.value[0], -0.25); // still the user's
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().settings.animations.at("camera.position"), before);
+        // Moving a key (the timeline's camera lane) does the same.
+        doc.undoStack()->push(ChangeCameraKeys::moveKey(&doc, 20, 10));
+        const sim::Animation& moved = doc.scene().settings.animations.at("camera.position");
+        QCOMPARE(moved.keys[0].out.time, 10.0 / 3.0);
+        QCOMPARE(moved.keys[1].out.time, 30.0 / 3.0);
+        QVERIFY(sim::hasAutoHandles(moved, 0) && sim::hasAutoHandles(moved, 1) && sim::hasAutoHandles(moved, 2));
     }
 
     void aBadKeyIsRefusedBeforeItIsPushed()

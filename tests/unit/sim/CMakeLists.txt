@@ -12,3 +12,4 @@ keyswarm_add_test(test_smoothness_sample SOURCES test_smoothness_sample.cpp LIBS
 keyswarm_add_test(test_animation SOURCES test_animation.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_attribute_easing SOURCES test_attribute_easing.cpp LIBS ks::sim Qt6::Core)
 keyswarm_add_test(test_particle_buffer SOURCES test_particle_buffer.cpp LIBS ks::sim Qt6::Core)
+keyswarm_add_test(test_auto_handles SOURCES test_auto_handles.cpp LIBS ks::sim Qt6::Core)
