@@ -11,9 +11,16 @@
 #include "editor_app.h"
 #include "main_window.h"
 #include "playback_controller.h"
+#include "sim/auto_handles.h"
+#include "timeline.h"
 #include "viewport.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMenuBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -28,6 +35,7 @@ private slots:
     void aColdJumpShowsProgressAndPausedSaysSo();
     void anOrbitedViewBecomesTheRenderCameraInOneUndoStep();
     void theCameraIsKeyedFromTheViewAndItsKeysRemoved();
+    void cameraKeysFromTheViewMenuAreSmooth();
     void aSelectedMeshIsGhostedAndFramed();
 };
 
@@ -198,6 +206,124 @@ void TestEditorGl::theCameraIsKeyedFromTheViewAndItsKeysRemoved()
     QCOMPARE(window.document()->scene().settings.animations.at("camera.position").keys.size(), std::size_t{1});
     undo->undo();
     QCOMPARE(window.document()->scene().settings.animations.at("camera.position").keys.size(), std::size_t{2});
+    undo->setIndex(steps);
+    QVERIFY(!window.document()->scene().settings.camera);
+    undo->setClean();
+}
+
+namespace {
+
+/// View > Key Camera at Current Frame, clicked in the menu bar and the menu.
+void keyCameraFromTheMenu(ui::MainWindow& window)
+{
+    QMenuBar* bar = window.menuBar();
+    QAction* key = window.findChild<QAction*>(QStringLiteral("actionSetCameraKey"));
+    QVERIFY(key);
+    QMenu* view = nullptr;
+    for (QAction* top : bar->actions())
+        if (top->menu() && top->menu()->actions().contains(key))
+            view = top->menu();
+    QVERIFY(view);
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(view->menuAction()).center());
+    QTRY_VERIFY(view->isVisible());
+    QTest::mouseMove(view, view->actionGeometry(key).center());
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->actionGeometry(key).center());
+    QTRY_VERIFY(!view->isVisible());
+}
+
+/// The playhead to `frame`, typed into the timeline's frame box.
+void typeFrame(ui::MainWindow& window, int frame)
+{
+    QSpinBox* box = window.timeline()->frameBox();
+    QTest::mouseClick(box, Qt::LeftButton, {}, QPoint(6, box->height() / 2));
+    box->selectAll();
+    QTest::keyClicks(box, QString::number(frame));
+    QTest::keyClick(box, Qt::Key_Return);
+    QTRY_COMPARE(window.playback()->currentFrame(), frame);
+}
+
+/// An orbit of the view by a middle-button drag.
+void orbit(ui::Viewport* viewport, QPoint by)
+{
+    const QPoint start(viewport->width() / 2, viewport->height() / 2);
+    QTest::mousePress(viewport, Qt::MiddleButton, {}, start);
+    QTest::mouseMove(viewport, start + by);
+    QTest::mouseRelease(viewport, Qt::MiddleButton, {}, start + by);
+}
+
+} // namespace
+
+void TestEditorGl::cameraKeysFromTheViewMenuAreSmooth()
+{
+    // Keyed from the view at three frames, the camera moves smoothly through the middle one:
+    // Bézier keys with automatic handles, as the camera's old key list always moved.
+    QTemporaryDir tmp;
+    ui::MainWindow window(tmp.filePath(QStringLiteral("recovery")));
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openDefaultScene();
+    window.playback()->pause();
+    ui::Viewport* viewport = window.viewport();
+    QVERIFY(viewport);
+    viewport->setPerspective(true);
+    QUndoStack* undo = window.document()->undoStack();
+    const int steps = undo->count();
+    typeFrame(window, 0);
+    keyCameraFromTheMenu(window);
+    orbit(viewport, QPoint(60, 0));
+    typeFrame(window, 30);
+    keyCameraFromTheMenu(window);
+    orbit(viewport, QPoint(60, 20));
+    typeFrame(window, 90);
+    keyCameraFromTheMenu(window);
+    QCOMPARE(undo->count(), steps + 3);
+
+    const QString path = tmp.filePath(QStringLiteral("keyed.keyswarm"));
+    QVERIFY(window.saveTo(path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject camera
+        = QJsonDocument::fromJson(file.readAll()).object()[QStringLiteral("settings")].toObject()[QStringLiteral("camera")].toObject();
+    const QJsonArray keys = camera[QStringLiteral("position")].toObject()[QStringLiteral("keys")].toArray();
+    QCOMPARE(keys.size(), 3);
+    const double frames[3] = {0, 30, 90};
+    for (int i = 0; i < 3; ++i) {
+        const QJsonObject k = keys[i].toObject();
+        QCOMPARE(k[QStringLiteral("frame")].toDouble(), frames[i]);
+        QCOMPARE(k[QStringLiteral("interpolation")].toString(), QStringLiteral("bezier"));
+    }
+    // The handles are a third of each segment long; the middle key's are the limited Catmull-Rom
+    // tangent of each coordinate (flat where it is a peak or a valley), as sim/auto_handles.h says.
+    const QJsonObject middle = keys[1].toObject();
+    const QJsonArray in = middle[QStringLiteral("in")].toArray(), out = middle[QStringLiteral("out")].toArray();
+    QCOMPARE(in[0].toDouble(), -10.0);
+    QCOMPARE(out[0].toDouble(), 20.0);
+    QCOMPARE(keys[0].toObject()[QStringLiteral("out")].toArray()[0].toDouble(), 10.0);
+    QCOMPARE(keys[2].toObject()[QStringLiteral("in")].toArray()[0].toDouble(), -20.0);
+    const auto value = [&](int key, int c) { return keys[key].toObject()[QStringLiteral("value")].toArray()[c].toDouble(); };
+    bool someSlope = false;
+    for (int c = 0; c < 3; ++c) {
+        const double dl = (value(1, c) - value(0, c)) / 30.0, dr = (value(2, c) - value(1, c)) / 60.0;
+        const double expected = dl * dr > 0.0 ? std::clamp((value(2, c) - value(0, c)) / 90.0,
+                                                           -3.0 * std::min(std::abs(dl), std::abs(dr)),
+                                                           3.0 * std::min(std::abs(dl), std::abs(dr)))
+                                              : 0.0;
+        QVERIFY(std::abs(out[c + 1].toDouble() - expected * 20.0) < 1e-9);
+        QVERIFY(std::abs(in[c + 1].toDouble() + expected * 10.0) < 1e-9);
+        someSlope = someSlope || expected != 0.0;
+    }
+    QVERIFY(someSlope); // the orbit moved the eye on through the middle key: it does not stop there
+    for (const auto& [field, animation] : window.document()->scene().settings.animations)
+        for (std::size_t i = 0; i < animation.keys.size(); ++i)
+            QVERIFY2(sim::hasAutoHandles(animation, i), field.c_str());
+
+    // Undo takes the last key away and gives the frame-30 key back its handles of before.
+    undo->undo();
+    const sim::Animation& two = window.document()->scene().settings.animations.at("camera.position");
+    QCOMPARE(two.keys.size(), std::size_t{2});
+    QCOMPARE(two.keys[1].out.time, 0.0); // the last key again: flat, no handle forward
+    QCOMPARE(two.keys[1].interpolation, sim::Interpolation::Bezier);
     undo->setIndex(steps);
     QVERIFY(!window.document()->scene().settings.camera);
     undo->setClean();
