@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Tutorial 10's picture: resources/examples/torus.keyswarm seen through a keyframed perspective
-# document camera (the tutorial's move in the older key-list form, which reads as the same smooth
-# curve the key list always meant; not the tutorial's eased keys), rendered by `keyswarm render`, five frames
-# joined into a strip with ImageMagick (`apt-get install imagemagick`; not needed to build or test).
+# document camera (the camera block of the tutorial's step 1, in the animation format: each camera
+# field its own keys), rendered by `keyswarm render`, five frames joined into a strip with
+# ImageMagick (`apt-get install imagemagick`; not needed to build or test).
 # Usage: docs/images/render_torus_tutorial.sh [path/to/keyswarm]   (default: build/bin/keyswarm)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -17,12 +17,13 @@ python3 - "$top/resources/examples/torus.keyswarm" torus-camera.keyswarm <<'PY'
 import json, sys
 doc = json.load(open(sys.argv[1]))
 doc["settings"]["camera"] = {
-    "position": [0, 0.4, 4.6], "target": [0, 0, 0], "fov": 40,
-    "keys": [
-        {"frame": 0, "position": [0, 0.4, 4.6], "target": [0, -0.2, 0]},
-        {"frame": 130, "position": [2.2, 1.2, 3.6], "target": [0, 0, 0]},
-        {"frame": 239, "position": [3.6, 2.0, 1.2], "target": [0, 0, 0], "fov": 34},
-    ],
+    "position": {"keys": [
+        {"frame": 0, "value": [0, 0.4, 4.6], "interpolation": "bezier", "out": [43, 0, 0, 0]},
+        {"frame": 130, "value": [2.2, 1.2, 3.6]},
+        {"frame": 239, "value": [3.6, 2.0, 1.2], "in": [-36, 0, 0, 0]},
+    ]},
+    "target": {"keys": [{"frame": 0, "value": [0, -0.2, 0]}, {"frame": 130, "value": [0, 0, 0]}]},
+    "fov": {"keys": [{"frame": 130, "value": 40}, {"frame": 239, "value": 34}]},
 }
 json.dump(doc, open(sys.argv[2], "w"), indent=2)
 PY
