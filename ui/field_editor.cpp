@@ -12,6 +12,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpressionValidator>
@@ -437,6 +438,19 @@ FieldValue firstValue(const FieldInfo& f, const doc::Scene& scene)
 } // namespace
 
 FieldEditor::FieldEditor(const doc::FieldInfo& field, QWidget* parent) : QWidget(parent), m_field(&field) {}
+
+void FieldEditor::setDrivenBy(const QString& signal)
+{
+    if (signal.isEmpty() && !m_drivenBy)
+        return;
+    if (!m_drivenBy) {
+        m_drivenBy = new QLabel(this);
+        m_drivenBy->setObjectName(QStringLiteral("drivenBy"));
+        layout()->addWidget(m_drivenBy);
+    }
+    m_drivenBy->setText(tr("driven by %1").arg(signal));
+    m_drivenBy->setVisible(!signal.isEmpty());
+}
 
 void FieldEditor::setValue(const doc::FieldValue& value)
 {

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+class QLabel;
+
 namespace ks::ui {
 
 /// The inspector's editor for one field, chosen by the field's type: number boxes with the unit
@@ -23,6 +25,9 @@ public:
     const doc::FieldInfo& field() const { return *m_field; }
     /// Shows `value` without emitting edited().
     void setValue(const doc::FieldValue& value);
+    /// A sound-driven field (issue 28): "driven by low band (bass)" beside the value (a label
+    /// named "drivenBy"); "" hides it.
+    void setDrivenBy(const QString& signal);
 
 signals:
     /// The artist set a new value.
@@ -36,6 +41,7 @@ protected:
 private:
     const doc::FieldInfo* m_field;
     bool m_showing = false;
+    QLabel* m_drivenBy = nullptr;
 };
 
 /// "allAtStart" -> "All at start": an enum's JSON name in words.

@@ -16,6 +16,7 @@
 #include "key_button.h"
 #include "sound_driver_dialog.h"
 #include "sound_driver_menu.h"
+#include "driver_preview.h"
 #include "document/commands/audio_driver_commands.h"
 #include "item_ref.h"
 #include "wheel_guard.h"
@@ -125,6 +126,11 @@ Inspector::Inspector(doc::Document* document, QWidget* parent) : QWidget(parent)
     setDiagnostics(std::nullopt);
     m_soundDrivers = new SoundDriverMenu(m_document, this);
     connect(m_soundDrivers, &SoundDriverMenu::refused, m_error, &QLabel::setText);
+    m_driverPreview = new DriverPreview(m_document, this);
+    connect(m_driverPreview, &DriverPreview::ready, this, [this] {
+        if (exists(*m_document, m_kind, m_id))
+            refresh();
+    });
     connect(m_document, &doc::Document::changed, this, &Inspector::onChanged);
     rebuild();
 }
@@ -291,6 +297,14 @@ void Inspector::refresh()
         editor->setToolTip(driver ? tr("Driven by the sound: %1. Right-click its key button to edit, bake or remove the driver")
                                         .arg(driverWords(*driver, doc::animationComponents(editor->field())))
                                   : fieldToolTip(editor->field()));
+        if (editor->field().animatable)
+            editor->setDrivenBy(driver ? signalName(*driver) : QString());
+        if (driver) {
+            // The sound's value at the playhead, once the soundtrack is analysed (its Min until then).
+            const auto now = m_driverPreview->valueAt(*driver, m_frame);
+            editor->setValue(doc::fieldValueOf(now.value_or(driver->min), editor->field()));
+            continue;
+        }
         // An animated field shows its value at the playhead.
         if (editor->field().animatable)
             if (const auto a = animationOf(scene, m_kind, m_id, editor->field())) {

@@ -26,6 +26,7 @@ class LightsEditor;
 class FieldEditor;
 class KeyButton;
 class SoundDriverMenu;
+class DriverPreview;
 
 /// Properties of the selected item (or the scene settings), built from the document's field
 /// descriptions (doc::fieldsOf): one row per field that means something for the item, labelled in
@@ -65,6 +66,8 @@ public:
     /// there, and an edit of an animated field keys it there (auto-key).
     void setCurrentFrame(int frame);
     int currentFrame() const { return m_frame; }
+    /// What the driven fields' boxes show (tests wait for its analysis).
+    DriverPreview* driverPreview() const { return m_driverPreview; }
     /// The key button of an animatable field (object name "key:<field key>"), nullptr when none.
     KeyButton* keyButton(const QString& key) const;
 
@@ -107,6 +110,7 @@ private:
     int m_frame = 0;
     LightsEditor* m_lights = nullptr;         ///< the volumetric look's lights
     SoundDriverMenu* m_soundDrivers = nullptr; ///< Drive with Sound… on a number's key button
+    DriverPreview* m_driverPreview = nullptr;   ///< a driven field's value at the playhead
 };
 
 } // namespace ks::ui

@@ -158,10 +158,15 @@ sim::AudioDriver firstDriver(const doc::FieldInfo& field, const sim::AnimationVa
     return d;
 }
 
-QString driverWords(const sim::AudioDriver& d, int components)
+QString signalName(const sim::AudioDriver& d)
 {
     const auto s = audio::audioSignalFromName(d.signal);
-    const QString signal = s ? signalWords(*s).toLower() : QString::fromStdString(d.signal);
+    return s ? signalWords(*s).toLower() : QString::fromStdString(d.signal);
+}
+
+QString driverWords(const sim::AudioDriver& d, int components)
+{
+    const QString signal = signalName(d);
     return QObject::tr("%1 (%2 to %3, attack %4 s, release %5 s)")
         .arg(signal)
         .arg(valueWords(d.min, components))

@@ -50,4 +50,7 @@ sim::AudioDriver firstDriver(const doc::FieldInfo& field, const sim::AnimationVa
 /// components in words, for tooltips (a vector's ends in parentheses).
 QString driverWords(const sim::AudioDriver& driver, int components);
 
+/// "low band (bass)": the signal a driver follows, in words.
+QString signalName(const sim::AudioDriver& driver);
+
 } // namespace ks::ui

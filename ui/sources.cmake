@@ -41,6 +41,7 @@ add_library(keyswarm_ui STATIC
     field_editor.h field_editor.cpp
     sound_driver_dialog.h sound_driver_dialog.cpp
     sound_driver_menu.h sound_driver_menu.cpp
+    driver_preview.h driver_preview.cpp
     curve_editor.h curve_editor.cpp
     key_button.h key_button.cpp
     inspector.h inspector.cpp

@@ -11,6 +11,7 @@
 #include "document/scene_builder.h"
 #include "document/scene_reader.h"
 #include "document/soundtrack.h"
+#include "driver_preview.h"
 #include "graph_editor/graph_editor.h"
 #include "graph_editor/graph_view.h"
 #include "inspector.h"
@@ -29,7 +30,9 @@
 #include <QDoubleSpinBox>
 #include <QJsonArray>
 #include <QMenu>
+#include <QLabel>
 #include <QPushButton>
+#include <QSpinBox>
 #include <cmath>
 #include <numbers>
 
@@ -87,6 +90,7 @@ private slots:
     void initTestCase();
     void cleanup() { closeWindow(); }
     void driveTheStrengthWithTheLowBand();
+    void aDrivenBoxShowsTheSoundAtThePlayhead();
     void editDriverIsOneStep();
     void bakeToKeysGivesTheDriversFrames();
     void removeDriverMakesItPlain();
@@ -244,6 +248,48 @@ void TestSoundDrivers::driveTheStrengthWithTheLowBand()
     QCOMPARE(savedBytes(), before);
     QCOMPARE(strengthKey()->state(), ui::KeyState::Plain);
     QVERIFY(m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"))->isEnabled());
+}
+
+void TestSoundDrivers::aDrivenBoxShowsTheSoundAtThePlayhead()
+{
+    // The driven strength's box shows what the sound makes it at the playhead, not the driver's
+    // Min, and says which signal drives it.
+    open(scene(kSong));
+    driveThroughTheDialog();
+    const doc::Scene& s = m_window->document()->scene();
+    doc::Soundtrack soundtrack(s.settings, m_window->document()->baseDir());
+    const sim::AudioDriver driver = *s.forces[0].animations.at("strength").audio;
+    const std::vector<sim::DriverValue> expected
+        = sim::audioDriverFrames(driver, soundtrack.analysis(QString()).signal(audio::AudioSignal::Low), 30.0);
+    auto* editor = m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"));
+    QVERIFY(editor);
+    auto* box = editor->findChild<QDoubleSpinBox*>();
+    auto* driven = editor->findChild<QLabel*>(QStringLiteral("drivenBy"));
+    QVERIFY(box && driven);
+    QVERIFY(driven->isVisible());
+    QVERIFY2(driven->text().contains(QStringLiteral("low band")), qPrintable(driven->text()));
+    QVERIFY(!box->isEnabled());
+    for (const int frame : {55, 5}) {
+        QSpinBox* frameBox = m_timeline->frameBox();
+        QTest::mouseClick(frameBox, Qt::LeftButton, {}, QPoint(6, frameBox->height() / 2));
+        frameBox->selectAll();
+        QTest::keyClicks(frameBox, QString::number(frame));
+        QTest::keyClick(frameBox, Qt::Key_Return);
+        QTRY_COMPARE(m_window->inspector()->currentFrame(), frame);
+        QTRY_VERIFY(!m_window->inspector()->driverPreview()->isAnalysing());
+        const double want = expected[static_cast<std::size_t>(frame)][0];
+        QTRY_VERIFY2(std::abs(box->value() - want) < 1e-5, qPrintable(QStringLiteral("frame %1: the box shows %2, the sound makes %3")
+                                                                             .arg(frame).arg(box->value()).arg(want)));
+    }
+    QVERIFY(expected[55][0] > 1.0);          // the hum is loud there: far from Min (0.25)
+    QVERIFY(std::abs(expected[5][0] - 0.25) < 1e-6); // silence: Min
+    // Undone, the field is plain again: its own value, typed into, no "driven by".
+    m_window->document()->undoStack()->undo();
+    editor = m_window->inspector()->findChild<QWidget*>(QStringLiteral("field:strength"));
+    QVERIFY(editor && editor->isEnabled());
+    driven = editor->findChild<QLabel*>(QStringLiteral("drivenBy"));
+    QVERIFY(!driven || !driven->isVisible());
+    QCOMPARE(editor->findChild<QDoubleSpinBox*>()->value(), 0.5);
 }
 
 void TestSoundDrivers::editDriverIsOneStep()
