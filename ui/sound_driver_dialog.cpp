@@ -2,6 +2,7 @@
 
 #include "audio/audio_analysis.h"
 #include "document/animation_json.h"
+#include "document/fields/settings_fields.h"
 #include "document/limits.h"
 #include "document/scene.h"
 
@@ -11,6 +12,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QStringList>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -111,16 +113,28 @@ SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Set
     m_attack->setToolTip(tr("Seconds to rise towards a louder signal (0: at once)"));
     m_release->setToolTip(tr("Seconds to fall back towards a quieter one (0: at once)"));
 
-    auto* bands = new QLabel(tr("Bands of this scene: low below %1 Hz, mid %1 to %2 Hz, high above %2 Hz "
-                                "(Scene settings, Sound).")
-                                 .arg(settings.audioLowHz)
-                                 .arg(settings.audioHighHz),
-                             this);
+    // The cut-offs are the scene's (every low / mid / high driver follows them), edited here through
+    // their field descriptions as the inspector would.
+    const auto bandBox = [&](const doc::FieldInfo& f, const char* name, double value) {
+        QDoubleSpinBox* b = box(QString::fromLatin1(name), f.lo, f.hi, 0, QString::fromUtf8(f.unit), this);
+        b->setRange(f.lo, f.hi); // Hz, beyond box()'s coordinate bounds
+        b->setSingleStep(10.0);
+        b->setValue(value);
+        b->setToolTip(QString::fromUtf8(f.help));
+        return std::pair{b, QString::fromUtf8(f.label)};
+    };
+    const auto [low, lowLabel] = bandBox(doc::settings_fields::audioLowHz.info, "driverLowHz", settings.audioLowHz);
+    const auto [high, highLabel] = bandBox(doc::settings_fields::audioHighHz.info, "driverHighHz", settings.audioHighHz);
+    m_lowHz = low;
+    m_highHz = high;
+    auto* bands = new QLabel(this);
     bands->setObjectName(QStringLiteral("driverBands"));
     bands->setWordWrap(true);
 
     auto* form = new QFormLayout;
     form->addRow(tr("Signal"), m_signal);
+    form->addRow(lowLabel, m_lowHz);
+    form->addRow(highLabel, m_highHz);
     form->addRow(bands);
     form->addRow(tr("Min"), componentRow(m_min, this));
     form->addRow(tr("Max"), componentRow(m_max, this));
@@ -129,6 +143,19 @@ SoundDriverDialog::SoundDriverDialog(const doc::FieldInfo& field, const doc::Set
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    const auto sayBands = [this, bands, buttons] {
+        const double lo = m_lowHz->value(), hi = m_highHz->value();
+        const bool ordered = hi > lo;
+        bands->setText(ordered ? tr("Bands of this scene (every driver's): low below %1 Hz, mid %1 to %2 Hz, "
+                                    "high above %2 Hz.")
+                                     .arg(lo)
+                                     .arg(hi)
+                               : tr("The high band must start above the low band's cut-off (%1 Hz).").arg(lo));
+        buttons->button(QDialogButtonBox::Ok)->setEnabled(ordered);
+    };
+    connect(m_lowHz, &QDoubleSpinBox::valueChanged, this, sayBands);
+    connect(m_highHz, &QDoubleSpinBox::valueChanged, this, sayBands);
+    sayBands();
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(buttons);
@@ -145,6 +172,16 @@ sim::AudioDriver SoundDriverDialog::driver() const
     d.attack = m_attack->value();
     d.release = m_release->value();
     return d;
+}
+
+double SoundDriverDialog::lowHz() const
+{
+    return m_lowHz->value();
+}
+
+double SoundDriverDialog::highHz() const
+{
+    return m_highHz->value();
 }
 
 sim::AudioDriver firstDriver(const doc::FieldInfo& field, const sim::AnimationValue& value)

@@ -19,10 +19,12 @@ namespace ks::ui {
 /// "Drive with Sound…" / "Edit Driver…" (issue 28): the signal a field follows (envelope, low /
 /// mid / high band, onsets, beats), the values at silence and at full signal (min, max, in the
 /// field's range and unit; a vector or colour field has one box per component, all driven
-/// together) and the attack and release in seconds, with the document's band cut-offs said under
-/// the signal. Object names: soundDriverDialog, driverSignal, driverMin / driverMax (a number; a
-/// vector's or colour's component k is driverMin.k / driverMax.k), driverAttack, driverRelease,
-/// driverBands.
+/// together) and the attack and release in seconds, and the document's band cut-offs
+/// (settings.audio.lowHz / highHz, boxes made from their field descriptions: label, unit, range,
+/// help; the bands they make said under them, OK disabled while low is not below high). Object
+/// names: soundDriverDialog, driverSignal, driverMin / driverMax (a number; a vector's or colour's
+/// component k is driverMin.k / driverMax.k), driverAttack, driverRelease, driverLowHz,
+/// driverHighHz, driverBands.
 class SoundDriverDialog : public QDialog
 {
     Q_OBJECT
@@ -32,6 +34,9 @@ public:
 
     /// The driver as the dialog shows it.
     sim::AudioDriver driver() const;
+    /// The band cut-offs as the dialog shows them (Hz).
+    double lowHz() const;
+    double highHz() const;
 
 private:
     QComboBox* m_signal;
@@ -40,6 +45,8 @@ private:
     std::vector<QDoubleSpinBox*> m_max;
     QDoubleSpinBox* m_attack;
     QDoubleSpinBox* m_release;
+    QDoubleSpinBox* m_lowHz;
+    QDoubleSpinBox* m_highHz;
 };
 
 /// A new driver's first values for a field now at `value`: the low band, each component from its

@@ -1,9 +1,11 @@
 #include "sound_driver_menu.h"
 
 #include "document/commands/audio_driver_commands.h"
+#include "document/commands/set_field_command.h"
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/fields/item_fields.h"
+#include "document/fields/settings_fields.h"
 #include "sound_driver_dialog.h"
 
 #include <QMenu>
@@ -78,10 +80,42 @@ void SoundDriverMenu::openDialog(doc::ItemKind kind, std::uint32_t id, const doc
     const doc::FieldInfo* f = &field;
     connect(dialog, &QDialog::accepted, this, [this, dialog, kind, id, f] {
         const sim::AudioDriver d = dialog->driver();
-        if (const sim::AudioDriver* before = doc::fieldDriver(m_document->scene(), kind, id, *f);
-            before && *before == d)
+        const sim::AudioDriver* before = doc::fieldDriver(m_document->scene(), kind, id, *f);
+        const bool driverChanged = !before || !(*before == d);
+        const doc::Settings& s = m_document->scene().settings;
+        const double low = dialog->lowHz(), high = dialog->highHz();
+        const bool bandsChanged = low != s.audioLowHz || high != s.audioHighHz;
+        if (!driverChanged && !bandsChanged)
             return; // OK on an unchanged driver: no step
-        push([&] { return doc::driveWithSound(m_document, kind, id, *f, d); });
+        if (!bandsChanged) {
+            push([&] { return doc::driveWithSound(m_document, kind, id, *f, d); });
+            return;
+        }
+        // The scene's cut-offs and the driver in one undo step. Each edit is checked on the document
+        // as the one before left it: the cut-off that keeps low < high on the way goes first.
+        const doc::FieldInfo* lowField = &doc::settings_fields::audioLowHz.info;
+        const doc::FieldInfo* highField = &doc::settings_fields::audioHighHz.info;
+        QUndoStack* undo = m_document->undoStack();
+        undo->beginMacro(driverChanged ? (before ? tr("Edit the Sound Driver of %1 and the Bands")
+                                                 : tr("Drive %1 with Sound and Set the Bands"))
+                                             .arg(QString::fromUtf8(f->label))
+                                       : tr("Set the Sound Bands"));
+        try {
+            const bool lowFirst = low < s.audioHighHz;
+            for (int i = 0; i < 2; ++i) {
+                const bool setLow = (i == 0) == lowFirst;
+                const double value = setLow ? low : high;
+                if (value != (setLow ? m_document->scene().settings.audioLowHz : m_document->scene().settings.audioHighHz))
+                    undo->push(new doc::SetField(m_document, doc::ItemKind::Settings, 0, setLow ? *lowField : *highField, value));
+            }
+            if (driverChanged)
+                undo->push(doc::driveWithSound(m_document, kind, id, *f, d));
+            undo->endMacro();
+        } catch (const doc::DocumentError& e) {
+            undo->endMacro();
+            undo->undo(); // what was set of it
+            emit refused(doc::describeError(m_document->scene(), e));
+        }
     });
     dialog->open();
 }

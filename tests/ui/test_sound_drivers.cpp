@@ -92,6 +92,7 @@ private slots:
     void driveTheStrengthWithTheLowBand();
     void aDrivenBoxShowsTheSoundAtThePlayhead();
     void editDriverIsOneStep();
+    void theDialogSetsTheBandsWithTheDriver();
     void bakeToKeysGivesTheDriversFrames();
     void removeDriverMakesItPlain();
     void driveASourceColourComponentByComponent();
@@ -290,6 +291,73 @@ void TestSoundDrivers::aDrivenBoxShowsTheSoundAtThePlayhead()
     driven = editor->findChild<QLabel*>(QStringLiteral("drivenBy"));
     QVERIFY(!driven || !driven->isVisible());
     QCOMPARE(editor->findChild<QDoubleSpinBox*>()->value(), 0.5);
+}
+
+void TestSoundDrivers::theDialogSetsTheBandsWithTheDriver()
+{
+    // The band cut-offs are the scene's (settings.audio.lowHz / highHz); the dialog edits them with
+    // the driver, in one undo step, checked in an order that keeps low below high on the way.
+    open(scene(kSong));
+    QUndoStack* undo = m_window->document()->undoStack();
+    const QByteArray before = savedBytes();
+    const int steps = undo->count();
+    choose(soundMenu(), "actionDriveWithSound");
+    ui::SoundDriverDialog* d = dialog();
+    QVERIFY(d);
+    auto* low = d->findChild<QDoubleSpinBox*>(QStringLiteral("driverLowHz"));
+    auto* high = d->findChild<QDoubleSpinBox*>(QStringLiteral("driverHighHz"));
+    auto* bands = d->findChild<QLabel*>(QStringLiteral("driverBands"));
+    QVERIFY(low && high && bands);
+    // The window system activates the dialog as it opens (offscreen, the test does).
+    QApplication::setActiveWindow(d);
+    QTRY_VERIFY(d->isActiveWindow());
+    QCOMPARE(low->value(), 200.0); // the document's defaults
+    QCOMPARE(high->value(), 2000.0);
+    QCOMPARE(low->suffix(), QStringLiteral(" Hz"));
+    QVERIFY(!low->toolTip().isEmpty());
+    auto* ok = d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    // Low above high: said, and OK waits.
+    type(low, QStringLiteral("2500"));
+    QVERIFY(!ok->isEnabled());
+    QVERIFY2(bands->text().contains(QStringLiteral("must")), qPrintable(bands->text()));
+    // Both above the old high cut-off: the high one goes first.
+    type(high, QStringLiteral("5000"));
+    QVERIFY(ok->isEnabled());
+    QVERIFY2(bands->text().contains(QStringLiteral("2500")) && bands->text().contains(QStringLiteral("5000")),
+             qPrintable(bands->text()));
+    QTest::mouseClick(ok, Qt::LeftButton);
+    QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
+    QCOMPARE(undo->count(), steps + 1);
+    const QJsonObject file = saved();
+    const QJsonObject audio = file[QStringLiteral("settings")].toObject()[QStringLiteral("audio")].toObject();
+    QCOMPARE(audio[QStringLiteral("lowHz")].toDouble(), 2500.0);
+    QCOMPARE(audio[QStringLiteral("highHz")].toDouble(), 5000.0);
+    QCOMPARE(savedStrength().toObject()[QStringLiteral("audio")].toString(), QStringLiteral("low"));
+
+    // Edit Driver with only the bands changed, back under the old ones (low first this time).
+    QTest::mouseClick(strengthKey(), Qt::LeftButton);
+    QMenu* menu = nullptr;
+    QTRY_VERIFY((menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())));
+    choose(menu, "actionEditDriver");
+    d = dialog();
+    QVERIFY(d);
+    QApplication::setActiveWindow(d);
+    QTRY_VERIFY(d->isActiveWindow());
+    QCOMPARE(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverLowHz"))->value(), 2500.0);
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverLowHz")), QStringLiteral("120"));
+    type(d->findChild<QDoubleSpinBox*>(QStringLiteral("driverHighHz")), QStringLiteral("900"));
+    QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    QTRY_VERIFY(!m_window->findChild<ui::SoundDriverDialog*>(QStringLiteral("soundDriverDialog")));
+    QCOMPARE(undo->count(), steps + 2);
+    const QJsonObject audio2 = saved()[QStringLiteral("settings")].toObject()[QStringLiteral("audio")].toObject();
+    QCOMPARE(audio2[QStringLiteral("lowHz")].toDouble(), 120.0);
+    QCOMPARE(audio2[QStringLiteral("highHz")].toDouble(), 900.0);
+
+    undo->undo();
+    const QJsonObject audio3 = saved()[QStringLiteral("settings")].toObject()[QStringLiteral("audio")].toObject();
+    QCOMPARE(audio3[QStringLiteral("lowHz")].toDouble(), 2500.0);
+    undo->undo();
+    QCOMPARE(savedBytes(), before);
 }
 
 void TestSoundDrivers::editDriverIsOneStep()

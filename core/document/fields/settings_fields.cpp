@@ -622,6 +622,9 @@ constinit const Field<S> audioGain = [] {
     f.applies = hasAudio;
     return f;
 }();
+
+} // namespace
+
 constinit const Field<S> audioLowHz = [] {
     Field<S> f = member<S, &S::audioLowHz>(
         {.key = "audio.lowHz", .label = "Low band below",
@@ -639,6 +642,8 @@ constinit const Field<S> audioHighHz = [] {
     f.applies = hasAudio;
     return f;
 }();
+
+namespace {
 
 /// The analysis's bands are in order.
 void checkAudio(const S& s, const QString& path)

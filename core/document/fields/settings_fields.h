@@ -20,6 +20,9 @@ extern const Field<Settings> viewHeight;
 extern const Field<Settings> exposure;
 /// The soundtrack (issue 28).
 extern const Field<Settings> audioFile;
+/// The analysis's band cut-offs (Hz): the sound driver dialog edits them too.
+extern const Field<Settings> audioLowHz;
+extern const Field<Settings> audioHighHz;
 extern const Field<Settings> sizeMultiplier;
 /// The 3D render camera: the position sets it (unset: the 2D camera); the others apply once set.
 extern const Field<Settings> cameraPosition;
