@@ -538,18 +538,30 @@ int renderFromCache(const RenderArgs& args)
     return runJob(def, out, source, &badCache);
 }
 
+/// What the importers left out (an SVG's embedded images, area outside its viewBox, ...): one
+/// line each on stderr, "note: logo.svg: ...". Notes never change the exit code.
+void printNotes(const QStringList& notes)
+{
+    for (const QString& note : notes)
+        std::fputs(("note: " + oneLine(note) + QLatin1Char('\n')).toLocal8Bit().constData(), stderr);
+    std::fflush(stderr);
+}
+
 int runValidate(const ValidateArgs& args)
 {
     return guarded(args.file, [&] {
         const QString path = existingFile(QStringLiteral("validate"), args.file);
         std::string warning;
+        QStringList notes;
         {
             const QuietStderr quiet;
             const doc::Scene scene = doc::SceneReader::readFile(path);
             // Building the engine's scene imports every asset and runs the engine's own checks.
-            warning = sim::workWarning(sim::estimateWork(doc::toSceneDef(scene, QFileInfo(path).absoluteDir())));
+            warning = sim::workWarning(
+                sim::estimateWork(doc::toSceneDef(scene, QFileInfo(path).absoluteDir(), &notes)));
             doc::loadSpriteImage(scene.settings, QFileInfo(path).absoluteDir()); // the look's picture too
         }
+        printNotes(notes);
         // Valid but costly (issue 29): one line on stderr, still exit 0.
         if (!warning.empty())
             printError(QStringLiteral("warning: %1: %2").arg(args.file, QString::fromStdString(warning)));
@@ -566,11 +578,13 @@ int runRender(const RenderArgs& args)
         const QString path = existingFile(QStringLiteral("render"), args.file);
         std::optional<doc::Scene> scene;
         std::optional<sim::SceneDef> simDef;
+        QStringList notes;
         {
             const QuietStderr quiet;
             scene = doc::SceneReader::readFile(path);
-            simDef = doc::toSceneDef(*scene, QFileInfo(path).absoluteDir());
+            simDef = doc::toSceneDef(*scene, QFileInfo(path).absoluteDir(), &notes);
         }
+        printNotes(notes);
         return exportScene(*scene, *simDef, QFileInfo(path).fileName(), args.output, args.stats,
                            QFileInfo(path).absoluteDir());
     });
@@ -614,12 +628,13 @@ int runQuick(const QuickArgs& args)
     return guarded(where, [&] {
         std::optional<doc::Scene> built;
         std::optional<sim::SceneDef> builtDef;
+        QStringList notes;
         try {
             const QuietStderr quiet;
             built = doc::quickScene(target);
             // Imported first, so a target that cannot be formed is reported before anything is
             // saved. quickScene stores absolute asset paths, so the base folder does not matter.
-            builtDef = doc::toSceneDef(*built, QDir::current());
+            builtDef = doc::toSceneDef(*built, QDir::current(), &notes);
         } catch (const doc::DocumentError& e) {
             // The target is quick's one shape: its JSON path means nothing without a document,
             // and the file is already named once in front (`where`), not a second time.
@@ -633,6 +648,7 @@ int runQuick(const QuickArgs& args)
                 }
             throw InputError{where + QStringLiteral(": ") + message};
         }
+        printNotes(notes);
         const doc::Scene& scene = *built;
         const sim::SceneDef& simDef = *builtDef;
         if (!args.save.isEmpty()) {

@@ -264,6 +264,25 @@ public:
         throw DocumentError(refPath, QStringLiteral("names no shape (%1)").arg(id));
     }
 
+    /// What the importers left out of the shapes build() imported, one line each, named by the
+    /// shape's file (or its name when the asset is embedded), in shape id order.
+    QStringList notes() const
+    {
+        QStringList out;
+        for (const auto& [id, resolved] : m_resolved) {
+            if (resolved.notes.isEmpty())
+                continue;
+            QString name;
+            for (const Shape& s : m_scene.shapes)
+                if (s.id == id)
+                    name = s.asset.embedded() || s.asset.file.isEmpty() ? QString::fromStdString(s.name)
+                                                                         : QFileInfo(s.asset.file).fileName();
+            for (const QString& note : resolved.notes)
+                out << name + QStringLiteral(": ") + note;
+        }
+        return out;
+    }
+
     /// A shape used as an area in the plane: not a mesh.
     const ResolvedShape& planarShape(std::uint32_t id, const QString& refPath)
     {
@@ -610,7 +629,9 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
                 def.file = resolveAssetFile(s.asset, baseDir, pathOf(p, shape_fields::svgFile.info));
             def.outlineStrokes = s.outlineStrokes;
             def.minOpacity = s.svgMinOpacity;
-            out.shape = importers::svgShape(def);
+            importers::SvgImport imported = importers::svgImport(def);
+            out.shape = std::move(imported.shape);
+            out.notes = std::move(imported.notes);
             if (coloursWanted(scene, s.id))
                 out.colors = importers::svgColorRaster(def);
             break;
@@ -703,9 +724,10 @@ ResolvedShape resolveShape(const Scene& scene, std::size_t shapeIndex, const QDi
     return out;
 }
 
-sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir)
+sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir, QStringList* notes)
 {
-    sim::SceneDef def = Builder(scene, baseDir).build();
+    Builder builder(scene, baseDir);
+    sim::SceneDef def = builder.build();
     try {
         sim::World::validate(def);
     } catch (const sim::ValidationError& e) {
@@ -714,6 +736,8 @@ sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir)
         const QString message = what.mid(field.size() + 2);
         throw DocumentError(documentPath(e.field()), message);
     }
+    if (notes)
+        *notes = builder.notes();
     return def;
 }
 

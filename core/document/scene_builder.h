@@ -8,6 +8,7 @@
 #include "sim/scene_def.h"
 
 #include <QDir>
+#include <QStringList>
 
 #include <optional>
 
@@ -32,6 +33,9 @@ struct ResolvedShape
     /// The placement the import went through, import frame to scene (x' = m0 x + m1 y + m2,
     /// y' = m3 x + m4 y + m5; geometry::Affine). Identity for a mesh (placed its own way).
     std::array<double, 6> toScene{1.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+    /// What the importer left out or changed, one line each (SVG only: "1 embedded image(s)
+    /// ignored", "area outside the viewBox cut off", ...; importers::SvgImport::notes).
+    QStringList notes;
 };
 
 /// Imports and places one shape; assets are resolved against baseDir. Text needs a
@@ -46,7 +50,9 @@ geometry::BezierShape outlineOf(const Scene& scene, std::size_t shapeIndex, cons
 
 /// The engine's SceneDef of a document: shapes resolved and placed, frames converted to steps,
 /// keyframe targets filled; then World::validate runs and its errors come back as DocumentErrors
-/// at the document's JSON path (the sim's field names match the document's).
-sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir);
+/// at the document's JSON path (the sim's field names match the document's). With `notes`, also
+/// what the importers left out of the shapes it imported, one line each ("logo.svg: 1 embedded
+/// image(s) ignored"), for the command line to print and the editor to show.
+sim::SceneDef toSceneDef(const Scene& scene, const QDir& baseDir, QStringList* notes = nullptr);
 
 } // namespace ks::doc

@@ -116,3 +116,11 @@ keyswarm_add_test(test_cli_sprites
     ENVIRONMENT ${keyswarm_cli_env}
     TIMEOUT 600)
 add_dependencies(test_cli_sprites keyswarm)
+
+# The SVG importer's notes (left-out images, area cut off at the viewBox) printed as "note:" lines.
+keyswarm_add_test(test_cli_svg_notes
+    SOURCES test_cli_svg_notes.cpp cli_runner.h
+    LIBS Qt6::Core
+    ENVIRONMENT ${keyswarm_cli_env}
+    TIMEOUT 300)
+add_dependencies(test_cli_svg_notes keyswarm)
