@@ -456,14 +456,17 @@ std::optional<std::uint32_t> Canvas::importFile(doc::ShapeOrigin origin, const Q
     // Check with the importer first, so a file it refuses never becomes an undo step.
     doc::Scene probe = m_document->scene();
     probe.shapes.push_back(shape);
+    QStringList notes;
     try {
-        doc::resolveShape(probe, probe.shapes.size() - 1, m_assetDir);
+        notes = doc::resolveShape(probe, probe.shapes.size() - 1, m_assetDir).notes;
     } catch (const doc::DocumentError& e) {
         emit editRejected(QString::fromStdString(e.what()));
         return std::nullopt;
     }
     push(new doc::AddShape(m_document, shape));
     selectShape(shape.id);
+    if (!notes.isEmpty())
+        emit importNoted(QFileInfo(path).fileName(), notes);
     return shape.id;
 }
 

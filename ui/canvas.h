@@ -197,6 +197,9 @@ signals:
     /// Something the status bar should say: which of the items under the pointer Alt+click picked,
     /// a tool going back to Select.
     void message(const QString& text);
+    /// An imported file was added with what its importer left out (SVG notes: embedded pictures
+    /// ignored, area cut off at the viewBox, ...), one line each; not sent when there are none.
+    void importNoted(const QString& file, const QStringList& notes);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;

@@ -124,10 +124,10 @@ void ItemAdder::createActions(QWidget* window)
         QObject::connect(a, &QAction::triggered, window, slot);
         return a;
     };
-    make("actionAddSourceBall", tr("&Ball Source"), [this] { addSource(sim::SourceShape::Ball); });
-    make("actionAddSourceBox", tr("Bo&x Source"), [this] { addSource(sim::SourceShape::Rectangle); });
-    make("actionAddSourceDisk", tr("&Disk Source"), [this] { addSource(sim::SourceShape::Disk); });
-    make("actionAddSourceFromShape", tr("Source from &Shape"), [this] { addSourceFromShape(); });
+    make("actionAddSourceBall", tr("Add &Ball Source"), [this] { addSource(sim::SourceShape::Ball); });
+    make("actionAddSourceBox", tr("Add Bo&x Source"), [this] { addSource(sim::SourceShape::Rectangle); });
+    make("actionAddSourceDisk", tr("Add &Disk Source"), [this] { addSource(sim::SourceShape::Disk); });
+    make("actionAddSourceFromShape", tr("Add Source from &Shape"), [this] { addSourceFromShape(); });
     const std::pair<const char*, sim::ForceKind> forces[] = {
         {"actionAddGravity", sim::ForceKind::Gravity},  {"actionAddWind", sim::ForceKind::Wind},
         {"actionAddDrag", sim::ForceKind::Drag},        {"actionAddTurbulence", sim::ForceKind::Turbulence},
@@ -196,6 +196,8 @@ QToolBar* ItemAdder::createToolBar(QWidget* parent)
     for (const char* n : {"actionAddSourceBall", "actionAddSourceBox", "actionAddTurbulence", "actionAddDrag",
                           "actionAddPositionKeyframe", "actionAddColorKeyframe"})
         bar->addAction(m_window->findChild<QAction*>(QString::fromLatin1(n)));
+    // Short on the button, whole in the menu and the tooltip: the row has File, Playback and Add.
+    m_window->findChild<QAction*>(QStringLiteral("actionAddPositionKeyframe"))->setIconText(tr("Position Keyframe"));
     return bar;
 }
 

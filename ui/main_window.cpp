@@ -24,6 +24,7 @@
 #include "inspector.h"
 #include "item_actions.h"
 #include "item_bounds.h"
+#include "import_notice.h"
 #include "item_adder.h"
 #include "item_selection.h"
 #include "number_format.h"
@@ -36,6 +37,7 @@
 #include "timeline_markers.h"
 #include "audio_player.h"
 #include "soundtrack.h"
+#include "status_bar.h"
 #include "graph_editor/graph_editor.h"
 #include "undo_key_guard.h"
 #include "window_layout.h"
@@ -133,6 +135,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent) : QMainWi
     setObjectName(QStringLiteral("KeyswarmMainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/keyswarm.svg")));
     setDockNestingEnabled(true);
+    setStatusBar(new StatusBar(this)); // before anything holds statusBar(): long messages elided
     WheelGuard::install();
     m_document = new doc::Document(this);
     m_laneGesture = std::make_unique<UndoGesture>(m_document->undoStack());
@@ -241,6 +244,8 @@ void MainWindow::createDocks()
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
     connect(m_canvas, &Canvas::message, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(m_canvas, &Canvas::importNoted, this,
+            [this](const QString& file, const QStringList& notes) { showImportNotes(this, file, notes); });
 
     m_inspector = new Inspector(m_document, this);
     UndoKeyGuard::install(m_inspector);
@@ -568,8 +573,8 @@ void MainWindow::createActions()
     tool("actionToolEllipse", tr("&Ellipse"), QKeySequence(Qt::Key_E), Canvas::Tool::Ellipse);
     tool("actionToolText", tr("&Text"), QKeySequence(Qt::Key_T), Canvas::Tool::Text);
     tool("actionToolObstacle", tr("&Obstacle Circle"), QKeySequence(Qt::Key_O), Canvas::Tool::Obstacle);
-    tool("actionToolSourceBall", tr("&Ball Source"), QKeySequence(Qt::Key_B), Canvas::Tool::SourceBall);
-    tool("actionToolSourceBox", tr("Bo&x Source"), QKeySequence(Qt::Key_X), Canvas::Tool::SourceBox);
+    tool("actionToolSourceBall", tr("Draw &Ball Source"), QKeySequence(Qt::Key_B), Canvas::Tool::SourceBall);
+    tool("actionToolSourceBox", tr("Draw Bo&x Source"), QKeySequence(Qt::Key_X), Canvas::Tool::SourceBox);
 
     connect(make(QStringLiteral("actionSourceFromShape"), tr("New &Source from Shape")), &QAction::triggered,
             this, [this] { m_canvas->addSourceFromSelectedShape(); });
@@ -751,14 +756,21 @@ void MainWindow::createToolBars()
          {"actionToolSelect", "actionToolPolygon", "actionToolPen", "actionToolNodes", "actionToolRectangle",
           "actionToolEllipse", "actionToolText", "actionToolObstacle", "actionToolSourceBall", "actionToolSourceBox"})
         drawBar->addAction(action(QString::fromLatin1(name)));
+    // Short on the toolbar, so the row fits 1280 px; whole in the Draw menu and the tooltips. The
+    // menu says "Draw Ball Source" (Add > Source > Add Ball Source is the other way to add one).
+    action(QStringLiteral("actionToolSourceBall"))->setIconText(tr("Ball Source"));
+    action(QStringLiteral("actionToolSourceBox"))->setIconText(tr("Box Source"));
+    action(QStringLiteral("actionToolObstacle"))->setIconText(tr("Obstacle"));
+    action(QStringLiteral("actionToolNodes"))->setIconText(tr("Nodes"));
     auto* text = new QLineEdit(QStringLiteral("Howdy"), drawBar);
     text->setObjectName(QStringLiteral("textToolText"));
-    text->setMaximumWidth(140);
+    text->setMaximumWidth(90);
     text->setToolTip(tr("Text tool: the string"));
     auto* family = new QFontComboBox(drawBar);
     family->setObjectName(QStringLiteral("textToolFamily"));
     family->setCurrentFont(QFont(QStringLiteral("DejaVu Sans")));
     family->setToolTip(tr("Text tool: font family"));
+    family->setMaximumWidth(130);
     auto* size = new QDoubleSpinBox(drawBar);
     size->setObjectName(QStringLiteral("textToolSize"));
     size->setRange(0.01, 1000.0);
@@ -810,6 +822,7 @@ void MainWindow::createToolBars()
 void MainWindow::createStatusBar()
 {
     m_latencyLabel = new QLabel(this);
+    m_latencyLabel->setObjectName(QStringLiteral("latencyLabel"));
     m_latencyLabel->setToolTip(tr("Time from asking for a frame to seeing it"));
     m_cacheLabel = new QLabel(this);
     m_cacheLabel->setObjectName(QStringLiteral("cacheLabel"));
@@ -836,6 +849,8 @@ void MainWindow::createStatusBar()
     statusBar()->addPermanentWidget(m_cacheLabel);
     statusBar()->addPermanentWidget(m_cacheInterval);
     statusBar()->addPermanentWidget(m_cacheBudget);
+    // A long message first hides the checkpoint settings, then the latency, then the cache figures.
+    static_cast<StatusBar*>(statusBar())->setFoldOrder({m_cacheInterval, m_cacheBudget, m_latencyLabel, m_cacheLabel});
     connect(m_playback, &PlaybackController::frameShown, this, [this] {
         m_latencyLabel->setText(tr("frame in %1 ms").arg(m_playback->lastLatencyMs(), 0, 'f', 0));
     });
@@ -1205,7 +1220,11 @@ void MainWindow::createAddMenu()
     m_adder = new ItemAdder(m_document, std::move(context), this);
     menuBar()->insertMenu(m_viewMenu->menuAction(), m_adder->createMenu(this));
     QToolBar* bar = m_adder->createToolBar(this);
-    addToolBar(bar);
+    // Two rows that fit 1280 px: File, Playback and Add above; the Draw tools and their options,
+    // the widest, on a row of their own.
+    auto* drawBar = findChild<QToolBar*>(QStringLiteral("DrawToolBar"));
+    insertToolBar(drawBar, bar);
+    insertToolBarBreak(drawBar);
     m_viewMenu->addAction(bar->toggleViewAction());
     connect(m_adder, &ItemAdder::message, this,
             [this](const QString& text) { statusBar()->showMessage(text, 8000); });

@@ -15,6 +15,8 @@ add_library(keyswarm_ui STATIC
     timeline_waveform.h timeline_waveform.cpp
     audio_player.h audio_player.cpp
     soundtrack.h soundtrack.cpp
+    status_bar.h status_bar.cpp
+    import_notice.h import_notice.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp

@@ -82,3 +82,6 @@ endif()
 # Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
 keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
 keyswarm_add_test(test_ui_sound_drivers SOURCES test_sound_drivers.cpp timeline_test.h LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
+
+# The status bar, toolbars and command names at 1024 and 1280 px; SVG import notes in the editor.
+keyswarm_add_test(test_ui_editor_chrome SOURCES test_editor_chrome.cpp LIBS ks::ui)

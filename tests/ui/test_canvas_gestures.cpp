@@ -314,7 +314,7 @@ void TestCanvasGestures::newSourcesAndForcesCoverTheWholeShot()
     QTest::keyClick(frameBox, Qt::Key_Return);
     QTRY_COMPARE(m_window->playback()->currentFrame(), 114);
 
-    clickMenu({QStringLiteral("Add"), QStringLiteral("Source"), QStringLiteral("Ball Source")});
+    clickMenu({QStringLiteral("Add"), QStringLiteral("Source"), QStringLiteral("Add Ball Source")});
     clickMenu({QStringLiteral("Add"), QStringLiteral("Force"), QStringLiteral("Turbulence")});
     clickMenu({QStringLiteral("Add"), QStringLiteral("Keyframe"), QStringLiteral("Colour Keyframe")});
     const QJsonObject doc = saved();
