@@ -41,6 +41,11 @@ void StatusBar::setFoldOrder(const QList<QWidget*>& widgets)
     fold();
 }
 
+QSize StatusBar::minimumSizeHint() const
+{
+    return QSize(kLeftMargin + kGap, QStatusBar::minimumSizeHint().height());
+}
+
 QList<QWidget*> StatusBar::folded() const
 {
     return m_folded;
@@ -62,8 +67,9 @@ void StatusBar::fold()
     for (QWidget* w : std::as_const(laidOut))
         used += w->sizeHint().width() + spacing;
     QList<QWidget*> fold;
-    if (!message.isEmpty()) {
-        const int need = std::min(fontMetrics().horizontalAdvance(message), width() * 45 / 100);
+    {
+        // Without a message the widgets must still fit side by side (a long "thinned" cache text).
+        const int need = message.isEmpty() ? 0 : std::min(fontMetrics().horizontalAdvance(message), width() * 45 / 100);
         int room = width() - used;
         for (QWidget* w : m_foldOrder) {
             if (room >= need)
@@ -106,6 +112,16 @@ void StatusBar::updateTip()
     const QString tip = !message.isEmpty() && shownMessage() != message ? message : QString();
     if (toolTip() != tip)
         setToolTip(tip);
+}
+
+bool StatusBar::event(QEvent* event)
+{
+    const bool done = QStatusBar::event(event);
+    // A widget's text changed its size hint, or one was shown or hidden: fold again. From scratch,
+    // so the hiding and showing this does leads to the same answer and stops.
+    if (event->type() == QEvent::LayoutRequest)
+        fold();
+    return done;
 }
 
 void StatusBar::resizeEvent(QResizeEvent* event)

@@ -11,7 +11,8 @@ namespace ks::ui {
 /// under the frame and fps labels. This one draws the message elided ("…") with a gap before the
 /// widgets and puts the whole of it in the bar's tooltip. A message has priority over the widgets
 /// named in setFoldOrder(): while one shows that does not fit, they are hidden in that order until
-/// it fits or has 45% of the bar, and come back when it clears (one with focus is never hidden).
+/// it fits or has 45% of the bar, and come back when it clears (one with focus is never hidden);
+/// without a message they give way only when they do not fit side by side.
 class StatusBar : public QStatusBar
 {
     Q_OBJECT
@@ -29,8 +30,12 @@ public:
     void setFoldOrder(const QList<QWidget*>& widgets);
     /// The widgets hidden for the current message.
     QList<QWidget*> folded() const;
+    /// QStatusBar's height, but no width of its own: the widgets' widths never make the window
+    /// wider than the artist made it (they fold instead).
+    QSize minimumSizeHint() const override;
 
 protected:
+    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 

@@ -20,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSizeGrip>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolBar>
@@ -179,6 +180,36 @@ private slots:
     }
 
     void statusBarAt1024() { checkStatusBar(1024, 640); }
+
+    void aFullCacheStillFitsAt1024()
+    {
+        // Over budget the cache label and the interval box grow long ("thinned to every 10
+        // frames: the budget is full"); with no message the widgets still fit side by side.
+        open(1024, 640);
+        QStatusBar* bar = m_window->statusBar();
+        auto* status = qobject_cast<ui::StatusBar*>(bar);
+        QVERIFY(status);
+        bar->findChild<QLabel*>(QStringLiteral("playbackLabel"))->setText(QStringLiteral("slower than real time: 12 of 30 fps"));
+        bar->findChild<QLabel*>(QStringLiteral("playbackLabel"))->show();
+        bar->findChild<QLabel*>(QStringLiteral("cacheLabel"))
+            ->setText(QStringLiteral("cache: 37 checkpoints, 511.2 MB of 512.0 MB (thinned to every 10 frames: the budget is full)"));
+        bar->findChild<QSpinBox*>(QStringLiteral("cacheInterval"))->setSuffix(QStringLiteral(" frames (now 10: budget full)"));
+        QTest::qWait(50);
+        QApplication::processEvents();
+        QCOMPARE(m_window->width(), 1024); // the window was not pushed wider by the bar's minimum
+        QCOMPARE(bar->width(), 1024);
+        const QList<QWidget*> shown = visibleChildren(bar);
+        QVERIFY(!shown.isEmpty());
+        for (QWidget* w : shown) {
+            QVERIFY2(bar->rect().contains(w->geometry()), qPrintable(w->objectName()));
+            QVERIFY2(w->width() >= w->minimumSizeHint().width(), qPrintable(w->objectName()));
+        }
+        for (int i = 0; i < shown.size(); ++i)
+            for (int j = i + 1; j < shown.size(); ++j)
+                QVERIFY2(!shown[i]->geometry().intersects(shown[j]->geometry()),
+                         qPrintable(shown[i]->objectName() + QStringLiteral(" overlaps ") + shown[j]->objectName()));
+        QVERIFY(bar->findChild<QLabel*>(QStringLiteral("cacheLabel"))->isVisible()); // the thinning is said
+    }
     void statusBarAt1280() { checkStatusBar(1280, 720); }
 
     void everyToolbarActionFitsAt1280()
