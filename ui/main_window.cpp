@@ -324,6 +324,19 @@ void MainWindow::connectSelection()
         if (const auto item = itemOfLane(lane))
             m_selection->select(*item);
     });
+    // A timeline row picks the graph editor's curves: a field row's field only, a lane's row all of
+    // its item's (the look's or the camera's fields for those lanes).
+    connect(m_timeline, &Timeline::rowSelected, this, [this](const TimelineLane& lane, const QString& field) {
+        if (const auto owner = laneFields(m_document->scene(), lane)) {
+            QStringList fields;
+            if (!field.isEmpty())
+                fields << field;
+            else if (lane.isScene())
+                for (const doc::FieldInfo* f : owner->fields)
+                    fields << QString::fromLatin1(f->key);
+            m_graphEditor->showItem(owner->item.kind, owner->item.id, fields);
+        }
+    });
     connect(m_document, &doc::Document::changed, this, [this] { updateMeshGhost(); });
     connect(m_selection, &ItemSelection::changed, this, [this](std::optional<ItemRef> item) {
         updateMeshGhost();

@@ -10,6 +10,7 @@ add_library(keyswarm_ui STATIC
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
+    timeline_scene_lanes.h timeline_scene_lanes.cpp
     timeline_markers.h timeline_markers.cpp
     timeline_keys.h timeline_keys.cpp
     timeline_waveform.h timeline_waveform.cpp

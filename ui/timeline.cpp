@@ -27,6 +27,12 @@ constexpr double kMinPixelsPerFrame = 0.5;
 constexpr int kFarthestFrame = 100'000;
 constexpr double kMaxPixelsPerFrame = 60.0;
 
+/// Lanes under one group header: of one kind, or the scene's look and camera.
+bool sameGroup(const TimelineLane& a, const TimelineLane& b)
+{
+    return a.kind == b.kind || (a.isScene() && b.isScene());
+}
+
 /// Ruler label spacing: the smallest "nice" step that keeps labels at least `minPixels` apart.
 int labelStep(double pixelsPerFrame, double minPixels)
 {
@@ -165,14 +171,14 @@ int Timeline::snapToMarkers(int delta, std::initializer_list<int> frames) const
 
 void Timeline::layoutRows()
 {
-    // Lanes come grouped by kind (keyframes, forces, sources, the camera); each group gets a header row.
-    // An expanded lane's field rows follow it.
+    // Lanes come grouped by kind (keyframes, forces, sources, the scene's look and camera); each
+    // group gets a header row. An expanded lane's field rows follow it.
     m_laneRow.clear();
     m_fieldRow.clear();
     m_headers.clear();
     int row = 0;
     for (int i = 0; i < m_lanes.size(); ++i) {
-        if (i == 0 || m_lanes[i].kind != m_lanes[i - 1].kind)
+        if (i == 0 || !sameGroup(m_lanes[i], m_lanes[i - 1]))
             m_headers.push_back({row++, m_lanes[i].kind});
         m_laneRow.push_back(row++);
         QVector<int>& fields = m_fieldRow.emplace_back();
@@ -341,7 +347,7 @@ void Timeline::setLanes(const QVector<TimelineLane>& lanes)
     // Selected keys that are gone (removed, or moved by the document) leave the selection.
     m_selectedKeys.removeIf([&](const TimelineKeyRef& k) {
         return std::none_of(m_lanes.begin(), m_lanes.end(), [&](const TimelineLane& l) {
-            if (l.kind == TimelineLane::Kind::Camera || l.id != k.lane)
+            if (l.id != k.lane)
                 return false;
             if (k.field.isEmpty())
                 return l.animationKeys.contains(k.frame);
@@ -375,6 +381,8 @@ void Timeline::setCachedFrames(const QVector<int>& frames)
 
 void Timeline::setSelectedLane(std::optional<std::uint32_t> id)
 {
+    if (id != m_selected)
+        m_selectedField.clear();
     m_selected = id;
     // A lane selected elsewhere (a new keyframe, the canvas) is scrolled into view.
     for (int i = 0; i < m_lanes.size(); ++i) {
@@ -382,7 +390,7 @@ void Timeline::setSelectedLane(std::optional<std::uint32_t> id)
             continue;
         const int top = m_laneRow[i] * kLaneHeight;
         const int room = std::max(kLaneHeight, height() - kRulerHeight);
-        const bool firstOfGroup = i == 0 || m_lanes[i - 1].kind != m_lanes[i].kind;
+        const bool firstOfGroup = i == 0 || !sameGroup(m_lanes[i - 1], m_lanes[i]);
         if (top < m_vScroll->value())
             m_vScroll->setValue(firstOfGroup ? top - kLaneHeight : top); // with its group's header
         else if (top + kLaneHeight > m_vScroll->value() + room)
@@ -457,11 +465,13 @@ int Timeline::laneAt(double y, int* field) const
 
 QPointF Timeline::animationKeyPoint(int lane, int key, int field) const
 {
-    // The lane's own diamonds sit along its bottom edge; a field row's in its middle.
+    // The lane's own diamonds sit along its bottom edge (a look or camera lane, without a span: in
+    // its middle); a field row's in its middle.
     if (field >= 0)
         return {frameToX(m_lanes[lane].fields[field].keys[key]),
                 fieldRowTop(lane, field) + kLaneHeight / 2.0};
-    return {frameToX(m_lanes[lane].animationKeys[key]), laneTop(lane) + kLaneHeight - 6.0};
+    const TimelineLane& l = m_lanes[lane];
+    return {frameToX(l.animationKeys[key]), laneTop(lane) + (l.isScene() ? kLaneHeight / 2.0 : kLaneHeight - 6.0)};
 }
 
 void Timeline::setSelectedAnimationKeys(const QVector<TimelineKeyRef>& keys)
@@ -480,8 +490,6 @@ QVector<TimelineKeyRef> Timeline::keysInBox() const
     const QRectF box = QRectF(m_boxFrom, m_boxTo).normalized().adjusted(-4.5, -4.5, 4.5, 4.5);
     QVector<TimelineKeyRef> keys;
     for (int i = 0; i < m_lanes.size(); ++i) {
-        if (m_lanes[i].kind == TimelineLane::Kind::Camera)
-            continue;
         for (int k = 0; k < m_lanes[i].animationKeys.size(); ++k)
             if (box.contains(animationKeyPoint(i, k)))
                 keys.push_back({m_lanes[i].id, m_lanes[i].animationKeys[k]});
@@ -518,10 +526,12 @@ Timeline::Hit Timeline::hitTest(QPointF pos) const
         }
         return {lane, best >= 0 ? DragPart::AnimationKey : DragPart::None, best, field};
     }
-    // Animation keys sit along the lane's bottom edge, over the segments' edges there.
-    if (!l.animationKeys.isEmpty() && pos.y() >= laneTop(lane) + kLaneHeight * 0.55) {
+    // Animation keys sit along the lane's bottom edge, over the segments' edges there; a look or
+    // camera lane has nothing else: its keys are taken at any height of the row.
+    if (!l.animationKeys.isEmpty() && (l.isScene() || pos.y() >= laneTop(lane) + kLaneHeight * 0.55)) {
+        const double reach = l.isScene() ? kEdgeGrab + 2.0 : 5.0;
         int best = -1;
-        double bestDistance = 5.0;
+        double bestDistance = reach;
         for (int i = 0; i < l.animationKeys.size(); ++i) {
             const double d = std::abs(pos.x() - frameToX(l.animationKeys[i]));
             if (d <= bestDistance) {
@@ -532,19 +542,8 @@ Timeline::Hit Timeline::hitTest(QPointF pos) const
         if (best >= 0)
             return {lane, DragPart::AnimationKey, best};
     }
-    if (l.kind == TimelineLane::Kind::Camera) {
-        // A key is drawn centred on its frame; the nearest one within reach is taken.
-        int best = -1;
-        double bestDistance = kEdgeGrab + 2.0;
-        for (int i = 0; i < l.keys.size(); ++i) {
-            const double d = std::abs(pos.x() - frameToX(l.keys[i]));
-            if (d <= bestDistance) {
-                best = i;
-                bestDistance = d;
-            }
-        }
-        return best >= 0 ? Hit{lane, DragPart::Key, best} : Hit{lane, DragPart::None};
-    }
+    if (l.isScene())
+        return {lane, DragPart::None};
     const auto near = [&](int frame) { return std::abs(pos.x() - frameToX(frame - 0.5)) <= kEdgeGrab; };
     // Later edges first: when segments are short, the user most often wants to extend the end.
     if (l.release > 0 && near(l.releaseEnd()))
@@ -575,7 +574,6 @@ void Timeline::applyDrag(int delta)
     case DragPart::Arrival: delta = snapToMarkers(delta, {l.arrival}); break;
     case DragPart::HoldEnd: delta = snapToMarkers(delta, {l.holdEnd()}); break;
     case DragPart::ReleaseEnd: delta = snapToMarkers(delta, {l.releaseEnd()}); break;
-    case DragPart::Key: delta = snapToMarkers(delta, {l.keys[static_cast<qsizetype>(m_dragKey)]}); break;
     case DragPart::AnimationKey: {
         const QVector<int>& keys = m_dragField >= 0 ? l.fields[m_dragField].keys : l.animationKeys;
         delta = snapToMarkers(delta, {keys[static_cast<qsizetype>(m_dragKey)]});
@@ -607,16 +605,9 @@ void Timeline::applyDrag(int delta)
     case DragPart::ReleaseEnd:
         l.release = std::clamp(l.release + delta, 0, last - l.holdEnd());
         break;
-    case DragPart::Key: {
-        // A key stays between its neighbours: keys keep their order and never share a frame.
-        const auto i = static_cast<qsizetype>(m_dragKey);
-        const int lo = i > 0 ? l.keys[i - 1] + 1 : 0;
-        const int hi = i + 1 < l.keys.size() ? l.keys[i + 1] - 1 : last;
-        l.keys[i] = std::clamp(l.keys[i] + delta, lo, std::max(lo, hi));
-        break;
-    }
     case DragPart::AnimationKey: {
-        // Shown moving; the document moves the keys on release (animationKeyMoved).
+        // Shown moving; the document moves the keys on release (animationKeyMoved). A key stays
+        // between its neighbours: keys keep their order and never share a frame.
         QVector<int>& keys = m_dragField >= 0 ? l.fields[m_dragField].keys : l.animationKeys;
         const auto i = static_cast<qsizetype>(m_dragKey);
         const int lo = i > 0 ? keys[i - 1] + 1 : 0;
@@ -691,9 +682,16 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         setCurrentFrame(xToFrame(event->position().x()));
         return;
     }
-    if (hit.lane >= 0 && m_lanes[hit.lane].kind != TimelineLane::Kind::Camera) {
-        m_selected = m_lanes[hit.lane].id;
-        emit laneSelected(m_lanes[hit.lane]);
+    if (hit.lane >= 0) {
+        // The lane is selected (an item's in the other views too), then the row clicked: the graph
+        // editor shows its curves, a field row's only that field's.
+        const TimelineLane lane = m_lanes[hit.lane];
+        const QString field = hit.field >= 0 ? lane.fields[hit.field].field : QString();
+        m_selected = lane.id;
+        if (!lane.isScene())
+            emit laneSelected(lane);
+        m_selectedField = field;
+        emit rowSelected(lane, field);
         update();
     }
     if (hit.lane >= 0 && hit.part != DragPart::None) {
@@ -740,7 +738,7 @@ void Timeline::mouseMoveEvent(QMouseEvent* event)
         }
         const DragPart part = hitTest(event->position()).part;
         const bool edge = part == DragPart::Activation || part == DragPart::Arrival || part == DragPart::HoldEnd ||
-                          part == DragPart::ReleaseEnd || part == DragPart::Key || part == DragPart::AnimationKey;
+                          part == DragPart::ReleaseEnd || part == DragPart::AnimationKey;
         setCursor(edge ? Qt::SizeHorCursor : part == DragPart::Body ? Qt::OpenHandCursor : Qt::ArrowCursor);
         return;
     }
@@ -937,14 +935,16 @@ void Timeline::contextMenuEvent(QContextMenuEvent* event)
     });
     if (m_in >= 0)
         menu.addAction(tr("Clear Play Range"), this, &Timeline::clearPlayRange);
-    if (lane >= 0 && m_lanes[lane].kind != TimelineLane::Kind::Camera) {
+    if (lane >= 0) {
         const TimelineLane l = m_lanes[lane];
         menu.addSeparator();
-        menu.addAction(tr("Go to Activation (%1)").arg(l.activation), this,
-                       [this, l] { setCurrentFrame(l.activation); });
-        menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this,
-                       [this, l] { setCurrentFrame(l.arrival); });
-        menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l); });
+        if (!l.isScene()) { // the look and camera lanes have no span, and are not deleted
+            menu.addAction(tr("Go to Activation (%1)").arg(l.activation), this,
+                           [this, l] { setCurrentFrame(l.activation); });
+            menu.addAction(tr("Go to Arrival (%1)").arg(l.arrival), this,
+                           [this, l] { setCurrentFrame(l.arrival); });
+            menu.addAction(tr("Delete \"%1\"").arg(l.label), this, [this, l] { emit deleteLaneRequested(l); });
+        }
         if (!l.fields.isEmpty()) {
             const bool expanded = isLaneExpanded(l.id);
             menu.addAction(expanded ? tr("Hide Animated Fields") : tr("Show Animated Fields"), this,
@@ -1078,10 +1078,14 @@ void Timeline::paintFieldRows(QPainter& p, int lane)
     const TimelineLane& l = m_lanes[lane];
     for (int f = 0; f < m_fieldRow[lane].size(); ++f) {
         const QRect row(0, fieldRowTop(lane, f), width(), kLaneHeight);
+        // The field row clicked last (its curves alone in the graph editor) has its header lit.
+        const bool selected = m_selected == l.id && m_selectedField == l.fields[f].field;
         p.fillRect(row, pal.window());
+        if (selected)
+            p.fillRect(QRect(0, row.top(), kHeaderWidth, kLaneHeight), pal.highlight());
         p.setPen(pal.mid().color());
         p.drawLine(kHeaderWidth, row.center().y(), width(), row.center().y());
-        p.setPen(pal.text().color());
+        p.setPen(selected ? pal.highlightedText().color() : pal.text().color());
         p.drawText(QRect(26, row.top(), kHeaderWidth - 30, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
                    p.fontMetrics().elidedText(l.fields[f].label, Qt::ElideRight, kHeaderWidth - 30));
         p.save();
@@ -1106,12 +1110,14 @@ void Timeline::paintLanes(QPainter& p)
         p.setFont(bold);
         const int n = static_cast<int>(std::count_if(
             m_lanes.begin(), m_lanes.end(), [kind = kind](const TimelineLane& l) { return l.kind == kind; }));
+        // (the scene's group takes its title from its first lane's kind, look or camera)
         QString title;
         switch (kind) {
         case TimelineLane::Kind::Keyframe: title = tr("Keyframes (%1)").arg(n); break;
         case TimelineLane::Kind::Force: title = tr("Forces (%1)").arg(n); break;
         case TimelineLane::Kind::Source: title = tr("Sources (%1)").arg(n); break;
-        case TimelineLane::Kind::Camera: title = tr("Camera"); break;
+        case TimelineLane::Kind::Look:
+        case TimelineLane::Kind::Camera: title = tr("Scene"); break;
         }
         p.drawText(r.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, title);
         p.restore();
@@ -1147,22 +1153,20 @@ void Timeline::paintLanes(QPainter& p)
             p.setBrush(fill);
             p.drawPolygon(d);
         };
-        if (l.kind == TimelineLane::Kind::Camera) {
-            // The camera moves between its first and last key; each key a diamond on its frame.
-            if (l.keys.size() > 1) {
+        if (l.isScene()) {
+            // The look or camera changes between its first and last key: a line, the keys on it.
+            if (l.animationKeys.size() > 1) {
                 p.setPen(QPen(segmentColor(0, pal), 2.0));
-                p.drawLine(QPointF(frameToX(l.keys.front()), row.center().y()),
-                           QPointF(frameToX(l.keys.back()), row.center().y()));
+                p.drawLine(QPointF(frameToX(l.animationKeys.front()), row.center().y()),
+                           QPointF(frameToX(l.animationKeys.back()), row.center().y()));
             }
-            for (const int key : l.keys)
-                diamond(frameToX(key), segmentColor(0, pal));
-            p.restore();
-            continue;
         }
         const int spanColour = l.kind == TimelineLane::Kind::Source ? 3 : 0;
-        segment(l.activation, l.arrival, spanColour, l.kind == TimelineLane::Kind::Force);
-        segment(l.arrival, l.holdEnd(), 1, false);
-        segment(l.holdEnd(), l.releaseEnd(), 2, false);
+        if (!l.isScene()) {
+            segment(l.activation, l.arrival, spanColour, l.kind == TimelineLane::Kind::Force);
+            segment(l.arrival, l.holdEnd(), 1, false);
+            segment(l.holdEnd(), l.releaseEnd(), 2, false);
+        }
         if (l.kind == TimelineLane::Kind::Keyframe && l.releases && l.release == 0) {
             // The engine's release is an instant (the kick is applied in one step at the end of
             // the hold): a bar and a flag at that frame, not a span.

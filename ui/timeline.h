@@ -29,10 +29,11 @@ struct TimelineFieldRow
     friend bool operator==(const TimelineFieldRow&, const TimelineFieldRow&) = default;
 };
 
-/// What the timeline draws for one keyframe, force or source, or for the camera's keys, in frames.
-/// A keyframe travels from activation to arrival, holds its shape for `hold` frames, then releases
-/// over `release` frames. A force lane uses activation/arrival as its active span, a source lane as
-/// its emission; they leave hold and release at 0. The camera lane has only `keys`.
+/// What the timeline draws for one keyframe, force or source, or for the scene settings' look or
+/// camera, in frames. A keyframe travels from activation to arrival, holds its shape for `hold`
+/// frames, then releases over `release` frames. A force lane uses activation/arrival as its active
+/// span, a source lane as its emission; they leave hold and release at 0. The look and camera lanes
+/// (isScene()) have no span: only their fields' keys, drawn as diamonds across the row.
 struct TimelineLane
 {
     enum class Kind
@@ -40,8 +41,13 @@ struct TimelineLane
         Keyframe,
         Force,
         Source,
-        Camera,
+        Look,   ///< the scene settings' animated look fields (exposure, size multiplier, glow...)
+        Camera, ///< the scene settings' animated camera fields
     };
+    /// The ids of the look and camera lanes: they show the settings, no item (ids no item is given:
+    /// new items count up from 1).
+    static constexpr std::uint32_t kLookId = 0xFFFFFFFFu;
+    static constexpr std::uint32_t kCameraId = 0xFFFFFFFEu;
     std::uint32_t id = 0; ///< the document item's id (STYLE §4: never an index); `kind` says which list
     QString label; ///< shown in the lane header
     Kind kind = Kind::Keyframe;
@@ -54,13 +60,15 @@ struct TimelineLane
     /// source's start: its emission keeps its length) moves the whole lane like its body.
     bool startEdge = true;
     bool endEdge = true;
-    QVector<int> keys; ///< Camera: its keys' frames, ascending, each dragged on its own
     /// The frames of the item's animated fields' keys (issue 25), ascending: small diamonds along
-    /// the lane's bottom, each dragged on its own (every field's key at that frame moves).
+    /// the lane's bottom (across the middle of a look or camera lane), each dragged on its own
+    /// (every field's key of the lane at that frame moves).
     QVector<int> animationKeys;
     /// The item's animated fields, in the inspector's order: the rows an expanded lane shows.
     QVector<TimelineFieldRow> fields;
 
+    /// The look and camera lanes: the scene settings', without a span.
+    bool isScene() const { return kind == Kind::Look || kind == Kind::Camera; }
     int holdEnd() const { return arrival + hold; }
     int releaseEnd() const { return arrival + hold + release; }
     friend bool operator==(const TimelineLane&, const TimelineLane&) = default;
@@ -119,6 +127,8 @@ public:
     /// Selects the lane of the item with this id (ids are unique across kinds); nullopt: none.
     void setSelectedLane(std::optional<std::uint32_t> id);
     std::optional<std::uint32_t> selectedLane() const { return m_selected; }
+    /// The selected lane's field row (its field's key), empty when the lane's own row is selected.
+    const QString& selectedField() const { return m_selectedField; }
 
     int currentFrame() const { return m_current; }
     /// The in/out play range (inclusive); -1/-1 when unset (the whole scene plays).
@@ -198,6 +208,9 @@ signals:
     /// A lane's times changed during a drag (live preview); `finished` is false until release.
     void laneEdited(const ks::ui::TimelineLane& lane, bool finished);
     void laneSelected(const ks::ui::TimelineLane& lane);
+    /// A click on a lane's row (`field` empty) or on one of its field rows or their keys (`field`:
+    /// its key), after laneSelected: the graph editor shows that row's curves.
+    void rowSelected(const ks::ui::TimelineLane& lane, const QString& field);
     void addKeyframeRequested(int frame);
     void deleteLaneRequested(const ks::ui::TimelineLane& lane);
     void playPauseRequested();
@@ -248,7 +261,6 @@ private:
         Arrival,
         HoldEnd,
         ReleaseEnd,
-        Key,    ///< one of a camera lane's keys
         Marker,       ///< a marker's flag on the ruler
         AnimationKey, ///< one of a lane's animation key diamonds
         KeyBox,       ///< Shift+drag: a box selecting animation keys
@@ -257,7 +269,7 @@ private:
     {
         int lane = -1;
         DragPart part = DragPart::None;
-        int key = -1;   ///< Key, AnimationKey: its index in the row's keys
+        int key = -1;   ///< AnimationKey: its index in the row's keys
         int field = -1; ///< the field row hit, -1: the lane's own row
     };
     Hit hitTest(QPointF pos) const;
@@ -290,6 +302,7 @@ private:
     QVector<int> m_cached;
     QPointer<TimelineWaveform> m_waveform;
     std::optional<std::uint32_t> m_selected;
+    QString m_selectedField; ///< the selected lane's field row clicked last (empty: the lane's row)
     int m_in = -1;
     int m_out = -1;
     QVector<int> m_laneRow;                                // row of lane i

@@ -27,11 +27,13 @@ const doc::FieldInfo* fieldOf(const doc::Scene& scene, ItemRef item, const QStri
     return nullptr;
 }
 
-/// The fields a selected key stands for: its own, or every animatable one of its item.
+/// The fields a selected key stands for: its own, its row's, or every animatable one of its item.
 std::vector<const doc::FieldInfo*> fieldsOf(const doc::Scene& scene, const SelectedKey& key)
 {
     if (key.field)
         return {key.field};
+    if (!key.row.empty())
+        return key.row;
     return animatableFields(scene, key.item.kind, key.item.id);
 }
 
@@ -165,40 +167,44 @@ TimelineKeys::TimelineKeys(doc::Document* document, Timeline* timeline, QStatusB
         if (oneItem && m_timeline->selectedLane())
             for (const TimelineLane& lane : m_timeline->lanes())
                 if (lane.id == *m_timeline->selectedLane())
-                    if (const auto item = itemOfLane(lane); item && item->kind == m_clipboard.keys.front().item.kind)
-                        target = item;
+                    if (const auto owner = laneFields(m_document->scene(), lane);
+                        owner && owner->item.kind == m_clipboard.keys.front().item.kind)
+                        target = owner->item;
         push([&] { return pasteKeysCommand(m_document, m_clipboard, frame, target, tr("Paste Keys at Frame %1").arg(frame)); });
     });
 }
 
 KeySelection TimelineKeys::itemsOf(const QVector<TimelineKeyRef>& keys) const
 {
+    const doc::Scene& scene = m_document->scene();
     KeySelection out;
     for (const TimelineKeyRef& k : keys)
         for (const TimelineLane& lane : m_timeline->lanes())
-            if (lane.id == k.lane && lane.kind != TimelineLane::Kind::Camera)
-                if (const auto item = itemOfLane(lane)) {
-                    const doc::FieldInfo* field =
-                        k.field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, k.field);
-                    if (k.field.isEmpty() || field)
-                        out.push_back({*item, k.frame, field});
+            if (lane.id == k.lane)
+                if (const auto owner = laneFields(scene, lane)) {
+                    const doc::FieldInfo* field = k.field.isEmpty() ? nullptr : fieldOf(scene, owner->item, k.field);
+                    if (k.field.isEmpty())
+                        out.push_back({owner->item, k.frame, nullptr, owner->fields});
+                    else if (field)
+                        out.push_back({owner->item, k.frame, field, {}});
                 }
     return out;
 }
 
 void TimelineKeys::moveKeys(const TimelineLane& lane, const QString& field, int from, int to)
 {
-    const auto item = itemOfLane(lane);
-    if (!item)
+    const auto owner = laneFields(m_document->scene(), lane);
+    if (!owner || owner->fields.empty())
         return;
-    const doc::FieldInfo* only = field.isEmpty() ? nullptr : fieldOf(m_document->scene(), *item, field);
+    const doc::FieldInfo* only = field.isEmpty() ? nullptr : fieldOf(m_document->scene(), owner->item, field);
     if (!field.isEmpty() && !only)
         return;
     const QString what =
         only ? QStringLiteral("%1 %2").arg(lane.label, QString::fromUtf8(only->label)) : lane.label;
     push([&] {
-        return moveKeysCommand(m_document, item->kind, item->id, from, to,
-                               tr("Move %1 Keys to Frame %2").arg(what).arg(to), only);
+        return moveKeysCommand(m_document, owner->item.kind, owner->item.id, from, to,
+                               tr("Move %1 Keys to Frame %2").arg(what).arg(to),
+                               only ? std::vector<const doc::FieldInfo*>{only} : owner->fields);
     });
     // A refused move leaves the document as it was: the diamond goes back where it has it.
     m_timeline->setLanes(lanesOf(m_document->scene()));

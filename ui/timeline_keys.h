@@ -37,12 +37,15 @@ struct CopiedKeys
     bool empty() const { return keys.empty(); }
 };
 
-/// A selected key of an item: at `frame`, of `field`, or of every animated field when nullptr.
+/// A selected key of an item: at `frame`, of `field`, or when nullptr of every field of `row` (a
+/// lane's row: the look lane's are the settings' look fields), of every animated field of the item
+/// when `row` is empty too.
 struct SelectedKey
 {
     ItemRef item;
     int frame = 0;
     const doc::FieldInfo* field = nullptr;
+    std::vector<const doc::FieldInfo*> row;
 };
 using KeySelection = std::vector<SelectedKey>;
 
@@ -57,8 +60,9 @@ QUndoCommand* removeKeysCommand(doc::Document* document, const KeySelection& sel
 QUndoCommand* pasteKeysCommand(doc::Document* document, const CopiedKeys& keys, int frame,
                                const std::optional<ItemRef>& target, const QString& text);
 
-/// Connects the timeline's key gestures to the document: a dragged diamond moves its keys (a lane
-/// row's: every field's at that frame; a field row's: that field's), Delete removes the selected
+/// Connects the timeline's key gestures to the document, for items' lanes and the scene's look and
+/// camera lanes alike: a dragged diamond moves its keys (a lane row's: every field's of the lane
+/// at that frame; a field row's: that field's), Delete removes the selected
 /// keys, Ctrl+C copies them, Ctrl+V pastes them at the playhead (onto the selected lane's item when
 /// the keys came from one item of its kind, else onto their own items), each one undo step.
 class TimelineKeys : public QObject

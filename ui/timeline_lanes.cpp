@@ -1,6 +1,5 @@
 #include "timeline_lanes.h"
 
-#include "document/commands/camera_key_commands.h"
 #include "document/commands/item_commands.h"
 #include "document/commands/keyframe_commands.h"
 #include "document/commands/set_field_command.h"
@@ -10,6 +9,7 @@
 #include "document/fields/settings_fields.h"
 #include "document/fields/source_fields.h"
 #include "graph_editor/animated_fields.h"
+#include "timeline_scene_lanes.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -131,30 +131,6 @@ QUndoCommand* sourceEdit(doc::Document* document, const doc::Source& s, const Ti
     return nullptr;
 }
 
-/// The frames at which any camera field has a key, in order.
-QVector<int> cameraKeyFrames(const doc::Settings& settings)
-{
-    QVector<int> frames;
-    for (const doc::settings_fields::CameraMotionField& m : doc::settings_fields::cameraMotionFields())
-        if (const auto it = settings.animations.find(m.field->info.key); settings.camera && it != settings.animations.end())
-            for (const sim::AnimationKey& k : it->second.keys)
-                frames.push_back(whole(k.time));
-    std::sort(frames.begin(), frames.end());
-    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-    return frames;
-}
-
-QUndoCommand* cameraEdit(doc::Document* document, const TimelineLane& lane)
-{
-    const QVector<int> keys = cameraKeyFrames(document->scene().settings);
-    if (keys.size() != lane.keys.size())
-        return nullptr;
-    for (qsizetype i = 0; i < keys.size(); ++i)
-        if (keys[i] != lane.keys[i])
-            return doc::ChangeCameraKeys::moveKey(document, keys[i], lane.keys[i]);
-    return nullptr;
-}
-
 } // namespace
 
 QVector<TimelineLane> lanesOf(const doc::Scene& scene)
@@ -168,30 +144,12 @@ QVector<TimelineLane> lanesOf(const doc::Scene& scene)
     for (const doc::Source& s : scene.sources)
         lanes.push_back(sourceLane(s, scene.settings.fps));
     // The items' animated fields' keys (issue 25), as diamonds along their lanes (every field's
-    // keys merged) ...
+    // keys merged) and each animated field's own, for the lane's field rows.
     for (TimelineLane& lane : lanes)
-        if (const auto item = itemOfLane(lane)) {
-            for (const int frame : itemKeyFrames(scene, item->kind, item->id))
-                lane.animationKeys.push_back(frame);
-            // ... and each animated field's own, for the lane's field rows.
-            for (const doc::FieldInfo* f : animatableFields(scene, item->kind, item->id))
-                if (const sim::Animation* a = editableKeys(scene, item->kind, item->id, *f)) { // a driver: no row
-                    TimelineFieldRow row{QString::fromLatin1(f->key), QString::fromUtf8(f->label), {}};
-                    for (const sim::AnimationKey& k : a->keys)
-                        row.keys.push_back(whole(k.time));
-                    lane.fields.push_back(row);
-                }
-        }
-    // The render camera's keys: the frames its animated fields are keyed at (issue 25).
-    if (const QVector<int> keys = cameraKeyFrames(scene.settings); !keys.isEmpty()) {
-        TimelineLane camera;
-        camera.kind = TimelineLane::Kind::Camera;
-        camera.label = tr("camera keys");
-        camera.keys = keys;
-        camera.activation = camera.keys.front();
-        camera.arrival = camera.keys.back();
-        lanes.push_back(camera);
-    }
+        if (const auto item = itemOfLane(lane))
+            addAnimationRows(lane, scene, item->kind, item->id, animatableFields(scene, item->kind, item->id));
+    // The scene settings' look and camera keys (issue 25).
+    lanes += sceneLanes(scene);
     return lanes;
 }
 
@@ -201,9 +159,37 @@ std::optional<ItemRef> itemOfLane(const TimelineLane& lane)
     case TimelineLane::Kind::Keyframe: return ItemRef{doc::ItemKind::Keyframe, lane.id};
     case TimelineLane::Kind::Force: return ItemRef{doc::ItemKind::Force, lane.id};
     case TimelineLane::Kind::Source: return ItemRef{doc::ItemKind::Source, lane.id};
+    case TimelineLane::Kind::Look:
     case TimelineLane::Kind::Camera: break;
     }
     return std::nullopt;
+}
+
+std::optional<LaneFields> laneFields(const doc::Scene& scene, const TimelineLane& lane)
+{
+    if (lane.isScene())
+        return LaneFields{ItemRef{doc::ItemKind::Settings, 0}, sceneLaneFields(scene, lane.kind)};
+    if (const auto item = itemOfLane(lane))
+        return LaneFields{*item, animatableFields(scene, item->kind, item->id)};
+    return std::nullopt;
+}
+
+void addAnimationRows(TimelineLane& lane, const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id,
+                      const std::vector<const doc::FieldInfo*>& fields)
+{
+    std::vector<int> frames;
+    for (const doc::FieldInfo* f : fields)
+        if (const sim::Animation* a = editableKeys(scene, kind, id, *f)) { // a driver: no row
+            TimelineFieldRow row{QString::fromLatin1(f->key), QString::fromUtf8(f->label), {}};
+            for (const sim::AnimationKey& k : a->keys) {
+                row.keys.push_back(whole(k.time));
+                frames.push_back(whole(k.time));
+            }
+            lane.fields.push_back(row);
+        }
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    lane.animationKeys = QVector<int>(frames.begin(), frames.end());
 }
 
 QUndoCommand* laneEditCommand(doc::Document* document, const TimelineLane& lane, int gesture)
@@ -223,7 +209,8 @@ QUndoCommand* laneEditCommand(doc::Document* document, const TimelineLane& lane,
         if (const doc::Source* s = scene.findSource(lane.id))
             return sourceEdit(document, *s, lane, gesture);
         return nullptr;
-    case TimelineLane::Kind::Camera: return cameraEdit(document, lane);
+    case TimelineLane::Kind::Look:
+    case TimelineLane::Kind::Camera: return nullptr;
     }
     return nullptr;
 }

@@ -29,6 +29,7 @@ keyswarm_add_test(test_ui_animation_editing SOURCES test_animation_editing.cpp t
 keyswarm_add_test(test_ui_camera_animation SOURCES test_camera_animation.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_keys SOURCES test_timeline_keys.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_field_rows SOURCES test_timeline_field_rows.cpp timeline_test.h LIBS ks::ui)
+keyswarm_add_test(test_ui_timeline_scene_lanes SOURCES test_timeline_scene_lanes.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)

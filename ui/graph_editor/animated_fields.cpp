@@ -62,7 +62,7 @@ QUndoCommand* setAnimationCommand(doc::Document* document, doc::ItemKind kind, s
 }
 
 QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::uint32_t id, int from, int to,
-                              const QString& text, const doc::FieldInfo* only)
+                              const QString& text, const std::vector<const doc::FieldInfo*>& only)
 {
     if (from == to)
         return nullptr;
@@ -71,7 +71,7 @@ QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::
     auto parent = std::make_unique<QUndoCommand>(text);
     const doc::Scene& scene = document->scene();
     for (const doc::FieldInfo* f : animatableFields(scene, kind, id)) {
-        if (only && f != only)
+        if (!only.empty() && std::find(only.begin(), only.end(), f) == only.end())
             continue;
         const sim::Animation* a = editableKeys(scene, kind, id, *f);
         const auto at = a ? a->keyAt(from) : std::nullopt;

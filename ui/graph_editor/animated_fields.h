@@ -62,11 +62,12 @@ std::optional<sim::Animation> toggledKey(const std::optional<sim::Animation>& an
 /// Auto-key: an edit of an animated field at `frame` moves the key there to `value`, elsewhere
 /// adds a key holding it (linear, or Bézier with flat handles when its neighbours are Bézier).
 sim::Animation autoKeyed(sim::Animation animation, const sim::AnimationValue& value, double frame);
-/// The command moving every key at frame `from` of the item's animated fields (of `only` when
-/// given: a field row's drag) to `to` (the timeline's diamond drag), one undo step; nullptr when
-/// no key is at `from`. DocumentError when a field has another key at `to`.
+/// The command moving every key at frame `from` of the item's animated fields (of those in `only`
+/// when it is not empty: a field row's drag, the look lane's) to `to` (the timeline's diamond
+/// drag), one undo step; nullptr when no key is at `from`. DocumentError when a field has another
+/// key at `to`.
 QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::uint32_t id, int from, int to,
-                              const QString& text, const doc::FieldInfo* only = nullptr);
+                              const QString& text, const std::vector<const doc::FieldInfo*>& only = {});
 /// The frames of every key of the item's animated fields, ascending, each once.
 std::vector<int> itemKeyFrames(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id);
 

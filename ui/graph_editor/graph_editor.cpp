@@ -99,12 +99,13 @@ QToolButton* GraphEditor::presetButton(Easing easing) const
     return m_presets[static_cast<std::size_t>(easing)];
 }
 
-void GraphEditor::showItem(doc::ItemKind kind, std::uint32_t id)
+void GraphEditor::showItem(doc::ItemKind kind, std::uint32_t id, const QStringList& fields)
 {
-    if (kind == m_kind && id == m_id)
+    if (kind == m_kind && id == m_id && fields == m_filter)
         return;
     m_kind = kind;
     m_id = id;
+    m_filter = fields;
     m_view->setSelection({});
     refresh();
     m_view->frameAll();
@@ -122,7 +123,9 @@ void GraphEditor::refresh()
     m_fields.clear();
     const bool exists = m_kind == doc::ItemKind::Settings || fieldValue(scene, m_kind, m_id, *doc::fieldsOf(m_kind).front());
     if (exists)
-        for (const doc::FieldInfo* f : animatableFields(scene, m_kind, m_id))
+        for (const doc::FieldInfo* f : animatableFields(scene, m_kind, m_id)) {
+            if (!m_filter.isEmpty() && !m_filter.contains(QLatin1String(f->key)))
+                continue; // a field row selected on the timeline: its curves only
             if (const sim::Animation* a = editableKeys(scene, m_kind, m_id, *f)) { // a driver: no curve
                 GraphChannel ch;
                 ch.label = QString::fromUtf8(f->label);
@@ -133,6 +136,7 @@ void GraphEditor::refresh()
                 channels.push_back(ch);
                 m_fields.push_back(f);
             }
+        }
     QVector<int> markers;
     for (const doc::Marker& m : scene.settings.markers)
         markers.push_back(static_cast<int>(m.frame));

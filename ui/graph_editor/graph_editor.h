@@ -4,6 +4,7 @@
 #include "graph_editor/easing.h"
 #include "sim/animation.h"
 
+#include <QStringList>
 #include <QWidget>
 #include <cstdint>
 #include <memory>
@@ -24,7 +25,8 @@ class GraphView;
 class UndoGesture;
 
 /// The Graph Editor dock's contents: the curves of the shown item's animated fields (the selected
-/// item's; the scene settings' when nothing is selected) in a GraphView, and a bar with the easing
+/// item's; the scene settings' when nothing is selected; only a field's when its row is selected
+/// on the timeline) in a GraphView, and a bar with the easing
 /// presets for the selected keys, the selected key's frame and value, and Frame All. Every gesture
 /// (a drag of keys or a handle, a preset, a typed frame or value, deleting keys) is one undo step
 /// of the document's commands.
@@ -35,8 +37,12 @@ public:
     explicit GraphEditor(doc::Document* document, QWidget* parent = nullptr);
     ~GraphEditor() override;
 
-    /// The item whose curves are shown (Settings: the scene's look fields).
-    void showItem(doc::ItemKind kind, std::uint32_t id);
+    /// The item whose curves are shown (Settings: the scene's look and camera fields), of only the
+    /// fields named in `fields` (their keys, as the timeline's field rows name them) when it is not
+    /// empty: a timeline field row's, the look lane's. showItem(kind, id) shows all again.
+    void showItem(doc::ItemKind kind, std::uint32_t id, const QStringList& fields = {});
+    /// The fields the shown curves are limited to (empty: every animated field of the item).
+    const QStringList& fieldFilter() const { return m_filter; }
     doc::ItemKind kind() const { return m_kind; }
     std::uint32_t itemId() const { return m_id; }
     void setCurrentFrame(int frame);
@@ -62,6 +68,7 @@ private:
     doc::Document* m_document;
     doc::ItemKind m_kind = doc::ItemKind::Settings;
     std::uint32_t m_id = 0;
+    QStringList m_filter;
     GraphView* m_view = nullptr;
     QDoubleSpinBox* m_frameBox = nullptr;
     QDoubleSpinBox* m_valueBox = nullptr;
