@@ -100,9 +100,10 @@ struct TimelineMarker
 
 /// The timeline: a ruler in frames and seconds with a frame box to type a frame, the playhead, the
 /// in/out play range, one lane per keyframe/force/source with its activation -> arrival -> hold ->
-/// release segments and one with the camera's keys, grouped by kind under a header row each; a lane
-/// with animated fields has a disclosure triangle that expands it into one row per field (view
-/// state, kept per item while the window lives). Scrub by dragging the ruler, drag a lane's
+/// release segments and, under a "Scene" header, one with the look's keys and one with the
+/// camera's, grouped by kind under a header row each; a lane with animated fields has a disclosure
+/// triangle that expands it into one row per field (view state, kept per lane while the window
+/// lives). A click on a row shows its curves in the graph editor (rowSelected). Scrub by dragging the ruler, drag a lane's
 /// body to move it, drag a segment edge to retime it, double-click to add a keyframe, Ctrl+wheel
 /// to zoom, wheel to scroll the lanes when they do not fit (else to pan), Shift+wheel to pan. The
 /// widget owns no document data: it shows lanes it is given and reports edits as signals (a drag

@@ -16,8 +16,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
@@ -247,10 +249,28 @@ void TestTimelineSceneLanes::cameraFieldRows()
     const int start = undo->count();
     const QJsonObject original = saved();
 
-    // Expanded from the lane's context menu... here its triangle; the field of view's key at 40
-    // dragged to 70 in its row: the position's keys stay. One step.
-    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->disclosureRect(cam).center());
+    // Expanded from the lane's context menu (Show Animated Fields; no Delete, no span to go to):
+    // not an edit. The field of view's key at 40 dragged to 70 in its row: the position's keys
+    // stay. One step.
+    QStringList entries;
+    QTimer::singleShot(0, this, [&entries] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        QVERIFY(menu);
+        const QList<QAction*> actions = menu->actions();
+        for (QAction* a : actions)
+            entries << a->text();
+        const auto it = std::find_if(actions.begin(), actions.end(),
+                                     [&](QAction* a) { return a->text() == QStringLiteral("Show Animated Fields"); });
+        QVERIFY(it != actions.end());
+        QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(*it).center());
+    });
+    const QPoint at(int(m_timeline->frameToX(150)), m_timeline->laneTop(cam) + 6);
+    QContextMenuEvent menuEvent(QContextMenuEvent::Mouse, at, m_timeline->mapToGlobal(at));
+    QApplication::sendEvent(m_timeline, &menuEvent);
     QVERIFY(m_timeline->isLaneExpanded(ui::TimelineLane::kCameraId));
+    QVERIFY(std::none_of(entries.begin(), entries.end(),
+                         [](const QString& e) { return e.startsWith(QStringLiteral("Delete")) || e.startsWith(QStringLiteral("Go to")); }));
+    QCOMPARE(undo->count(), start);
     const QPoint f40 = m_timeline->animationKeyPoint(cam, 0, fov).toPoint();
     drag(m_timeline, f40, f40 + QPoint(120, 0));
     QCOMPARE(undo->count(), start + 1);
