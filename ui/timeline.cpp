@@ -1128,8 +1128,11 @@ void Timeline::paintLanes(QPainter& p)
         const bool selected = l.id == m_selected;
         p.fillRect(row, selected ? pal.highlight().color().lighter(i % 2 ? 150 : 160)
                                  : (i % 2 ? pal.alternateBase() : pal.base()));
-        p.setPen(selected ? pal.highlightedText().color() : pal.text().color());
-        if (selected)
+        // Its header is lit when its own row is the one selected (a field row selected lights that
+        // row's header instead: the graph editor shows that field alone).
+        const bool ownRow = selected && m_selectedField.isEmpty();
+        p.setPen(ownRow ? pal.highlightedText().color() : pal.text().color());
+        if (ownRow)
             p.fillRect(QRect(0, row.top(), kHeaderWidth, kLaneHeight), pal.highlight());
         p.drawText(QRect(14, row.top(), kHeaderWidth - 18, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
                    p.fontMetrics().elidedText(l.label, Qt::ElideRight, kHeaderWidth - 18));
@@ -1196,7 +1199,7 @@ void Timeline::paintLanes(QPainter& p)
                 t << QPointF(r.left() + 2, r.top()) << QPointF(r.right() - 1, r.center().y())
                   << QPointF(r.left() + 2, r.bottom());
             p.setPen(Qt::NoPen);
-            p.setBrush(selected ? pal.highlightedText() : pal.text());
+            p.setBrush(ownRow ? pal.highlightedText() : pal.text());
             p.drawPolygon(t);
         }
         paintFieldRows(p, i);
