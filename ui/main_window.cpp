@@ -327,6 +327,12 @@ void MainWindow::connectSelection()
     // A timeline row picks the graph editor's curves: a field row's field only, a lane's row all of
     // its item's (the look's or the camera's fields for those lanes).
     connect(m_timeline, &Timeline::rowSelected, this, [this](const TimelineLane& lane, const QString& field) {
+        if (lane.isScene()) {
+            // The look and camera are the settings': no item selected, the inspector shows them.
+            m_selection->select(std::nullopt);
+            m_inspector->showItem(doc::ItemKind::Settings, 0);
+            m_timeline->setSelectedLane(lane.id);
+        }
         if (const auto owner = laneFields(m_document->scene(), lane)) {
             QStringList fields;
             if (!field.isEmpty())

@@ -690,8 +690,9 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         m_selected = lane.id;
         if (!lane.isScene())
             emit laneSelected(lane);
-        m_selectedField = field;
         emit rowSelected(lane, field);
+        m_selected = lane.id;
+        m_selectedField = field;
         update();
     }
     if (hit.lane >= 0 && hit.part != DragPart::None) {

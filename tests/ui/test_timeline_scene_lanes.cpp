@@ -8,6 +8,8 @@
 #include "document/document.h"
 #include "graph_editor/graph_editor.h"
 #include "graph_editor/graph_view.h"
+#include "inspector.h"
+#include "item_selection.h"
 #include "main_window.h"
 #include "timeline.h"
 #include "timeline_test.h"
@@ -352,6 +354,10 @@ void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()
     const int lookLane = laneOf(ui::TimelineLane::Kind::Look);
     QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(lookLane));
     QCOMPARE(shownCurves(), (QStringList{QStringLiteral("Exposure"), QStringLiteral("Size multiplier")}));
+    // ... and the inspector the settings (the look's key buttons), no item selected.
+    QVERIFY(!m_window->selection()->current());
+    QVERIFY(m_window->inspector()->keyButton(QStringLiteral("look.exposure")));
+    QCOMPARE(m_timeline->selectedLane(), std::optional<std::uint32_t>(ui::TimelineLane::kLookId));
     const int cam = laneOf(ui::TimelineLane::Kind::Camera);
     QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(cam));
     QCOMPARE(shownCurves(), (QStringList{QStringLiteral("Camera position"), QStringLiteral("Camera field of view")}));
