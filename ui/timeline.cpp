@@ -695,7 +695,8 @@ void Timeline::mousePressEvent(QMouseEvent* event)
         m_selectedField = field;
         update();
     }
-    if (hit.lane >= 0 && hit.part != DragPart::None) {
+    // (the views told of the selection may have given the timeline new lanes meanwhile)
+    if (hit.lane >= 0 && hit.lane < m_lanes.size() && hit.part != DragPart::None) {
         m_drag = hit.part;
         m_dragLane = hit.lane;
         m_dragKey = hit.key;
