@@ -181,7 +181,8 @@ void TestTimelineSceneLanes::lookLaneGestures()
     // A box in the size multiplier's row around its key at 90, Delete: only that key goes.
     const QPointF s90 = m_timeline->animationKeyPoint(lookLane, 1, s);
     drag(m_timeline, (s90 + QPointF(-10, -7)).toPoint(), (s90 + QPointF(10, 7)).toPoint(), Qt::ShiftModifier);
-    QCOMPARE(m_timeline->selectedAnimationKeys(), (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 90, size}}));
+    QCOMPARE(m_timeline->selectedAnimationKeys(),
+             (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 90, size}}));
     m_timeline->setFocus();
     QTest::keyClick(m_timeline, Qt::Key_Delete);
     QCOMPARE(undo->count(), start + 3);
@@ -190,8 +191,10 @@ void TestTimelineSceneLanes::lookLaneGestures()
 
     // The exposure's key at 0 clicked in its row, Ctrl+C, Ctrl+V at 120: the exposure gets a key
     // at 120 holding 1, the size multiplier none. One step.
-    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->animationKeyPoint(lookLane, 0, e).toPoint());
-    QCOMPARE(m_timeline->selectedAnimationKeys(), (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 0, exposure}}));
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {},
+                      m_timeline->animationKeyPoint(lookLane, 0, e).toPoint());
+    QCOMPARE(m_timeline->selectedAnimationKeys(),
+             (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 0, exposure}}));
     m_timeline->setFocus();
     QTest::keyClick(m_timeline, Qt::Key_C, Qt::ControlModifier);
     goTo(120);
@@ -199,8 +202,12 @@ void TestTimelineSceneLanes::lookLaneGestures()
     QTest::keyClick(m_timeline, Qt::Key_V, Qt::ControlModifier);
     QCOMPARE(undo->count(), start + 4);
     QCOMPARE(framesOf(look(QStringLiteral("exposure"))), (QVector<double>{0, 45, 50, 120}));
-    QCOMPARE(look(QStringLiteral("exposure")).toObject()[QStringLiteral("keys")].toArray()[3].toObject()
-                 [QStringLiteral("value")].toDouble(), 1.0);
+    QCOMPARE(look(QStringLiteral("exposure"))
+                 .toObject()[QStringLiteral("keys")]
+                 .toArray()[3]
+                 .toObject()[QStringLiteral("value")]
+                 .toDouble(),
+             1.0);
     QCOMPARE(framesOf(look(QStringLiteral("sizeMultiplier"))), (QVector<double>{45}));
 
     // A box around the lane's own diamond at 45, Delete: every look field's key there goes (the
@@ -209,7 +216,8 @@ void TestTimelineSceneLanes::lookLaneGestures()
     QVERIFY(d45 >= 0);
     const QPointF p45 = m_timeline->animationKeyPoint(lookLane, d45);
     drag(m_timeline, (p45 + QPointF(-10, -7)).toPoint(), (p45 + QPointF(10, 7)).toPoint(), Qt::ShiftModifier);
-    QCOMPARE(m_timeline->selectedAnimationKeys(), (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 45}}));
+    QCOMPARE(m_timeline->selectedAnimationKeys(),
+             (QVector<ui::TimelineKeyRef>{{ui::TimelineLane::kLookId, 45}}));
     m_timeline->setFocus();
     QTest::keyClick(m_timeline, Qt::Key_Delete);
     QCOMPARE(undo->count(), start + 5);
@@ -243,7 +251,8 @@ void TestTimelineSceneLanes::cameraFieldRows()
     const int cam = laneOf(ui::TimelineLane::Kind::Camera);
     QVERIFY(cam >= 0);
     QCOMPARE(m_timeline->lanes()[cam].animationKeys, (QVector<int>{0, 40, 100}));
-    const int pos = fieldOf(cam, QStringLiteral("camera.position")), fov = fieldOf(cam, QStringLiteral("camera.fov"));
+    const int pos = fieldOf(cam, QStringLiteral("camera.position")),
+              fov = fieldOf(cam, QStringLiteral("camera.fov"));
     QVERIFY(pos >= 0 && fov >= 0);
     QCOMPARE(m_timeline->lanes()[cam].fields.size(), 2); // only the animated camera fields
     QCOMPARE(m_timeline->lanes()[cam].fields[fov].keys, (QVector<int>{40, 100}));
@@ -261,8 +270,9 @@ void TestTimelineSceneLanes::cameraFieldRows()
         const QList<QAction*> actions = menu->actions();
         for (QAction* a : actions)
             entries << a->text();
-        const auto it = std::find_if(actions.begin(), actions.end(),
-                                     [&](QAction* a) { return a->text() == QStringLiteral("Show Animated Fields"); });
+        const auto it = std::find_if(actions.begin(), actions.end(), [&](QAction* a) {
+            return a->text() == QStringLiteral("Show Animated Fields");
+        });
         QVERIFY(it != actions.end());
         QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(*it).center());
     });
@@ -270,8 +280,9 @@ void TestTimelineSceneLanes::cameraFieldRows()
     QContextMenuEvent menuEvent(QContextMenuEvent::Mouse, at, m_timeline->mapToGlobal(at));
     QApplication::sendEvent(m_timeline, &menuEvent);
     QVERIFY(m_timeline->isLaneExpanded(ui::TimelineLane::kCameraId));
-    QVERIFY(std::none_of(entries.begin(), entries.end(),
-                         [](const QString& e) { return e.startsWith(QStringLiteral("Delete")) || e.startsWith(QStringLiteral("Go to")); }));
+    QVERIFY(std::none_of(entries.begin(), entries.end(), [](const QString& e) {
+        return e.startsWith(QStringLiteral("Delete")) || e.startsWith(QStringLiteral("Go to"));
+    }));
     QCOMPARE(undo->count(), start);
     const QPoint f40 = m_timeline->animationKeyPoint(cam, 0, fov).toPoint();
     drag(m_timeline, f40, f40 + QPoint(120, 0));
@@ -335,7 +346,8 @@ void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()
     QTest::mouseClick(m_window->graphEditor()->presetButton(ui::Easing::Hold), Qt::LeftButton);
     QCOMPARE(undo->count(), start + 1);
     const QJsonObject force = saved()[QStringLiteral("forces")].toArray()[0].toObject();
-    const QJsonArray frequency = force[QStringLiteral("frequency")].toObject()[QStringLiteral("keys")].toArray();
+    const QJsonArray frequency =
+        force[QStringLiteral("frequency")].toObject()[QStringLiteral("keys")].toArray();
     QCOMPARE(frequency[0].toObject()[QStringLiteral("interpolation")].toString(), QStringLiteral("constant"));
     for (const QJsonValue& k : force[QStringLiteral("strength")].toObject()[QStringLiteral("keys")].toArray())
         QVERIFY(k.toObject()[QStringLiteral("interpolation")].toString() != QStringLiteral("constant"));
@@ -344,7 +356,8 @@ void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()
     QCOMPARE(undo->index(), start);
 
     // A field row's header selects it too; the lane's row brings every curve of the item back.
-    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(wind, fieldOf(wind, QStringLiteral("strength"))));
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {},
+                      header(wind, fieldOf(wind, QStringLiteral("strength"))));
     QCOMPARE(shownCurves(), QStringList{QStringLiteral("Strength")});
     QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(wind));
     QCOMPARE(shownCurves(), (QStringList{QStringLiteral("Strength"), QStringLiteral("Frequency")}));
@@ -360,11 +373,14 @@ void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()
     QCOMPARE(m_timeline->selectedLane(), std::optional<std::uint32_t>(ui::TimelineLane::kLookId));
     const int cam = laneOf(ui::TimelineLane::Kind::Camera);
     QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(cam));
-    QCOMPARE(shownCurves(), (QStringList{QStringLiteral("Camera position"), QStringLiteral("Camera field of view")}));
+    QCOMPARE(shownCurves(),
+             (QStringList{QStringLiteral("Camera position"), QStringLiteral("Camera field of view")}));
     QTest::keyClick(m_timeline, Qt::Key_U);
-    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, header(cam, fieldOf(cam, QStringLiteral("camera.position"))));
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {},
+                      header(cam, fieldOf(cam, QStringLiteral("camera.position"))));
     QCOMPARE(shownCurves(), QStringList{QStringLiteral("Camera position")});
-    QCOMPARE(view->channels()[0].componentNames, (QStringList{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")}));
+    QCOMPARE(view->channels()[0].componentNames,
+             (QStringList{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")}));
     QCOMPARE(undo->index(), start);
 }
 
