@@ -6,7 +6,6 @@
 #include "document/fields/force_fields.h"
 #include "document/fields/item_fields.h"
 #include "document/fields/keyframe_fields.h"
-#include "document/fields/settings_fields.h"
 #include "document/fields/source_fields.h"
 #include "graph_editor/animated_fields.h"
 #include "timeline_scene_lanes.h"

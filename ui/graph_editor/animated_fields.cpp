@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <set>
 
 namespace ks::ui {
 
@@ -141,16 +140,6 @@ sim::Animation autoKeyed(sim::Animation animation, const sim::AnimationValue& va
         key.interpolation = (after - 1)->interpolation;
     animation.insertKey(key);
     return animation;
-}
-
-std::vector<int> itemKeyFrames(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id)
-{
-    std::set<int> frames;
-    for (const doc::FieldInfo* f : animatableFields(scene, kind, id))
-        if (const sim::Animation* a = editableKeys(scene, kind, id, *f))
-            for (const sim::AnimationKey& k : a->keys)
-                frames.insert(static_cast<int>(std::lround(k.time)));
-    return {frames.begin(), frames.end()};
 }
 
 } // namespace ks::ui

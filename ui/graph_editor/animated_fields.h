@@ -68,7 +68,5 @@ sim::Animation autoKeyed(sim::Animation animation, const sim::AnimationValue& va
 /// key at `to`.
 QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::uint32_t id, int from, int to,
                               const QString& text, const std::vector<const doc::FieldInfo*>& only = {});
-/// The frames of every key of the item's animated fields, ascending, each once.
-std::vector<int> itemKeyFrames(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id);
 
 } // namespace ks::ui
