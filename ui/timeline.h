@@ -44,8 +44,8 @@ struct TimelineLane
         Look,   ///< the scene settings' animated look fields (exposure, size multiplier, glow...)
         Camera, ///< the scene settings' animated camera fields
     };
-    /// The ids of the look and camera lanes: they show the settings, no item (ids no item is given:
-    /// new items count up from 1).
+    /// The ids of the look and camera lanes: they show the settings, no item (new items count up
+    /// from 1; a file whose item has one of these ids moves the lane's to the next free id below).
     static constexpr std::uint32_t kLookId = 0xFFFFFFFFu;
     static constexpr std::uint32_t kCameraId = 0xFFFFFFFEu;
     std::uint32_t id = 0; ///< the document item's id (STYLE §4: never an index); `kind` says which list

@@ -2,6 +2,7 @@
 
 #include "document/fields/settings_fields.h"
 #include "graph_editor/animated_fields.h"
+#include "item_ref.h"
 #include "timeline_lanes.h"
 
 #include <QCoreApplication>
@@ -18,12 +19,25 @@ bool isCameraField(const doc::FieldInfo* f)
                        [&](const doc::settings_fields::CameraMotionField& m) { return &m.field->info == f; });
 }
 
+/// `id`, or the first id below it that no item of the scene has and `used` does not hold: a file
+/// may give an item any id, and the timeline tells lanes apart by id.
+std::uint32_t freeId(const doc::Scene& scene, std::uint32_t id, std::vector<std::uint32_t> used)
+{
+    for (const doc::ItemKind kind : kItemKinds)
+        for (const std::uint32_t i : itemIds(scene, kind))
+            used.push_back(i);
+    while (std::find(used.begin(), used.end(), id) != used.end())
+        --id;
+    return id;
+}
+
 TimelineLane sceneLane(const doc::Scene& scene, TimelineLane::Kind kind)
 {
     TimelineLane lane;
     lane.kind = kind;
     const bool look = kind == TimelineLane::Kind::Look;
-    lane.id = look ? TimelineLane::kLookId : TimelineLane::kCameraId;
+    const std::uint32_t lookId = freeId(scene, TimelineLane::kLookId, {});
+    lane.id = look ? lookId : freeId(scene, TimelineLane::kCameraId, {lookId});
     lane.label = QCoreApplication::translate("ks::ui::TimelineLanes", look ? "Look" : "Camera");
     addAnimationRows(lane, scene, doc::ItemKind::Settings, 0, sceneLaneFields(scene, kind));
     if (!lane.animationKeys.isEmpty()) {

@@ -86,6 +86,7 @@ private slots:
     void lookLaneGestures();
     void cameraFieldRows();
     void graphEditorShowsTheSelectedRow();
+    void anItemWithTheLookLanesId();
 
 private:
     int laneOf(ui::TimelineLane::Kind kind, std::uint32_t id = 0) const;
@@ -382,6 +383,37 @@ void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()
     QCOMPARE(view->channels()[0].componentNames,
              (QStringList{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")}));
     QCOMPARE(undo->index(), start);
+}
+
+void TestTimelineSceneLanes::anItemWithTheLookLanesId()
+{
+    // A file may give an item the look lane's id (any uint32): the look lane takes another, and
+    // each lane opens, and loses its keys, on its own.
+    closeWindow();
+    openWindow(R"({
+        "format": "keyswarm", "version": 3,
+        "settings": { "fps": 30, "substeps": 2, "durationFrames": 120,
+                      "look": { "exposure": { "keys": [ { "frame": 10, "value": 1 }, { "frame": 20, "value": 2 } ] } } },
+        "forces": [ { "id": 4294967295, "name": "wind", "kind": "turbulence", "startFrame": 0,
+                      "strength": { "keys": [ { "frame": 10, "value": 0 }, { "frame": 30, "value": 3 } ] } } ]
+    })",
+               QStringLiteral("ids.keyswarm"));
+    const int wind = laneOf(ui::TimelineLane::Kind::Force), lookLane = laneOf(ui::TimelineLane::Kind::Look);
+    QVERIFY(wind >= 0 && lookLane >= 0);
+    QCOMPARE(m_timeline->lanes()[wind].id, ui::TimelineLane::kLookId);
+    const std::uint32_t lookId = m_timeline->lanes()[lookLane].id;
+    QVERIFY(lookId != ui::TimelineLane::kLookId);
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->disclosureRect(lookLane).center());
+    QVERIFY(m_timeline->isLaneExpanded(lookId));
+    QVERIFY(!m_timeline->isLaneExpanded(ui::TimelineLane::kLookId));
+    // The look's diamond at 10 clicked and deleted: the exposure's key goes, the wind's stays.
+    QTest::mouseClick(m_timeline, Qt::LeftButton, {}, m_timeline->animationKeyPoint(lookLane, 0).toPoint());
+    QCOMPARE(m_timeline->selectedAnimationKeys(), (QVector<ui::TimelineKeyRef>{{lookId, 10}}));
+    m_timeline->setFocus();
+    QTest::keyClick(m_timeline, Qt::Key_Delete);
+    QCOMPARE(framesOf(look(QStringLiteral("exposure"))), (QVector<double>{20}));
+    QCOMPARE(framesOf(saved()[QStringLiteral("forces")].toArray()[0].toObject()[QStringLiteral("strength")]),
+             (QVector<double>{10, 30}));
 }
 
 QTEST_MAIN(TestTimelineSceneLanes)
