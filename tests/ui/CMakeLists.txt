@@ -29,6 +29,7 @@ keyswarm_add_test(test_ui_animation_editing SOURCES test_animation_editing.cpp t
 keyswarm_add_test(test_ui_camera_animation SOURCES test_camera_animation.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_keys SOURCES test_timeline_keys.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_timeline_field_rows SOURCES test_timeline_field_rows.cpp timeline_test.h LIBS ks::ui)
+keyswarm_add_test(test_ui_timeline_scene_lanes SOURCES test_timeline_scene_lanes.cpp timeline_test.h LIBS ks::ui)
 keyswarm_add_test(test_ui_checkpoint_cache SOURCES test_checkpoint_cache.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_playback SOURCES test_playback.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui TIMEOUT 900)
@@ -82,3 +83,6 @@ endif()
 # Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
 keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
 keyswarm_add_test(test_ui_sound_drivers SOURCES test_sound_drivers.cpp timeline_test.h LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
+
+# The status bar, toolbars and command names at 1024 and 1280 px; SVG import notes in the editor.
+keyswarm_add_test(test_ui_editor_chrome SOURCES test_editor_chrome.cpp LIBS ks::ui)
