@@ -26,10 +26,9 @@ public:
     /// Removes every camera field's key at `frame` (a field losing its last key is plain with its
     /// value; the neighbours' automatic handles are recomputed); nullptr when none has one.
     static ChangeCameraKeys* removeKey(Document* document, std::int64_t frame);
-    /// Moves every camera field's key at `from` to frame `to` (the timeline's camera lane; the
-    /// automatic handles of the key and of its old and new neighbours are recomputed); nullptr
-    /// when none has one. DocumentError when another key of that field is at `to` or `to`
-    /// is outside the scene.
+    /// Moves every camera field's key at `from` to frame `to` (the automatic handles of the key
+    /// and of its old and new neighbours are recomputed); nullptr when none has one.
+    /// DocumentError when another key of that field is at `to` or `to` is outside the scene.
     static ChangeCameraKeys* moveKey(Document* document, std::int64_t from, std::int64_t to);
 
     void redo() override;
