@@ -269,13 +269,9 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
     return placeSprite(p, i, p.x[i], p.y[i], zi, clampUnit(p.a[i]), q, s);
 }
 
-bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
-                                const SpriteParams& q, Sprite& s)
+bool SplatRenderer::projectSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi,
+                                  const SpriteParams& q, double& cx, double& cy, float& radius)
 {
-    if (!(alpha > 0.0f))
-        return false;
-    double cx = 0.0;
-    double cy = 0.0;
     float sizeScale = q.sizeScale;
     if (q.projector) {
         double scale = 0.0;
@@ -288,8 +284,27 @@ bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, 
     }
     if (!std::isfinite(cx) || !std::isfinite(cy))
         return false;
-    const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
-    if (!std::isfinite(radius))
+    radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
+    return std::isfinite(radius);
+}
+
+bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
+                                const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
+        return false;
+    double cx = 0.0;
+    double cy = 0.0;
+    float radius = 0.0f;
+    if (!projectSprite(p, i, xi, yi, zi, q, cx, cy, radius))
+        return false;
+    return placeProjected(p, i, cx, cy, radius, alpha, q, s);
+}
+
+bool SplatRenderer::placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius,
+                                   float alpha, const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
         return false;
     // Profile constants for spriteWeights (the disc) or drawSpritesShaped.
     double extent = static_cast<double>(radius) + 0.5;
@@ -458,6 +473,15 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             runs[band].clear();
         std::size_t nonFiniteCount = 0;
         Sprite sprite;
+        const int instantCount = shutter ? shutter->count() : 0;
+        struct Instant
+        {
+            Eigen::Vector3d scene;
+            double px = 0.0, py = 0.0; // on screen
+            float radius = 0.0f;
+            bool seen = false; // projectSprite's answer
+        };
+        std::vector<Instant> instants(static_cast<std::size_t>(instantCount)); // one particle's
         const auto bin = [&] {
             for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
                 runs[band].push_back(sprite);
@@ -477,13 +501,48 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
                 ++nonFiniteCount;
                 continue;
             }
-            const float alpha = clampUnit(clampUnit(p.a[i]) * shutter->weight());
-            for (int instant = 0; instant < shutter->count(); ++instant) {
-                const Eigen::Vector3d at = shutter->positionAt(p, i, instant);
-                if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
-                                static_cast<float>(at.z()), alpha, params, sprite))
-                    bin();
+            // Its longest step on screen between two of the document's instants, and its smallest
+            // sprite, choose how many pieces each step is cut into (ShutterSamples::piecesFor). The
+            // document's instants are projected once, here, and drawn from that.
+            double stepPx = 0.0;
+            double radiusPx = std::numeric_limits<double>::infinity();
+            for (int instant = 0; instant < instantCount; ++instant) {
+                Instant& at = instants[static_cast<std::size_t>(instant)];
+                at.scene = shutter->positionAt(p, i, instant);
+                at.seen = projectSprite(p, i, static_cast<float>(at.scene.x()), static_cast<float>(at.scene.y()),
+                                        static_cast<float>(at.scene.z()), params, at.px, at.py, at.radius);
+                if (!at.seen)
+                    continue;
+                radiusPx = std::min(radiusPx, static_cast<double>(at.radius));
+                if (instant > 0 && instants[static_cast<std::size_t>(instant) - 1].seen) {
+                    const Instant& before = instants[static_cast<std::size_t>(instant) - 1];
+                    const double dx = at.px - before.px, dy = at.py - before.py;
+                    stepPx = std::max(stepPx, std::sqrt(dx * dx + dy * dy));
+                }
             }
+            const int pieces = shutter->piecesFor(stepPx, radiusPx);
+            const int drawn = (instantCount - 1) * pieces + 1;
+            // An equal share each (as ShutterSamples::weight() for the document's instants alone).
+            const float alpha = clampUnit(clampUnit(p.a[i]) * (1.0f / static_cast<float>(drawn)));
+            const auto draw = [&](const Instant& at) {
+                if (at.seen && placeProjected(p, i, at.px, at.py, at.radius, alpha, params, sprite))
+                    bin();
+            };
+            for (int instant = 0; instant + 1 < instantCount; ++instant) {
+                const Instant& from = instants[static_cast<std::size_t>(instant)];
+                draw(from);
+                if (pieces == 1)
+                    continue;
+                const Eigen::Vector3d step = instants[static_cast<std::size_t>(instant) + 1].scene - from.scene;
+                for (int piece = 1; piece < pieces; ++piece) {
+                    const Eigen::Vector3d at =
+                        from.scene + step * (static_cast<double>(piece) / static_cast<double>(pieces));
+                    if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
+                                    static_cast<float>(at.z()), alpha, params, sprite))
+                        bin();
+                }
+            }
+            draw(instants[static_cast<std::size_t>(instantCount) - 1]);
         }
         skipped[static_cast<std::size_t>(t)] = nonFiniteCount;
     });

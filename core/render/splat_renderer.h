@@ -24,7 +24,9 @@ namespace ks::render {
 /// order, and each band is accumulated by one thread. Every pixel therefore sees its particles in
 /// the same order whatever the thread count, so images are bit-identical for 1 or N threads.
 /// A view with a shutter (MotionBlur::expand) draws each particle once per instant, the instants
-/// one after the other in the particle's place of the order, all with the particle's shading.
+/// one after the other in the particle's place of the order, all with the particle's shading; a
+/// particle that moves fast on screen gets more instants between the document's, so that its
+/// streak is continuous (ShutterSamples::instantsFor).
 /// Keep one renderer per export: it reuses its buffers from frame to frame.
 class SplatRenderer
 {
@@ -73,9 +75,16 @@ private:
     void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
     static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
                            bool& nonFinite);
+    /// Where particle i (finite) at (x, y, z) lands on screen, and its sprite's radius in pixels:
+    /// false when it cannot be drawn (behind the eye, not finite).
+    static bool projectSprite(const ParticleView& p, std::size_t i, float x, float y, float z,
+                              const SpriteParams& params, double& cx, double& cy, float& radius);
     /// Particle i (finite) drawn at (x, y, z) with opacity `alpha` in [0, 1]: false when off frame.
+    /// placeProjected: the same from projectSprite's answer.
     static bool placeSprite(const ParticleView& p, std::size_t i, float x, float y, float z, float alpha,
                             const SpriteParams& params, Sprite& s);
+    static bool placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius, float alpha,
+                               const SpriteParams& params, Sprite& s);
     void drawBand(int band, const Camera& camera, float* weights);
     void drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                              float* weights);

@@ -17,3 +17,5 @@ keyswarm_add_test(test_exr_passes SOURCES test_exr_passes.cpp LIBS ks::core Open
 keyswarm_add_test(test_volumetric_shading SOURCES test_volumetric_shading.cpp LIBS ks::core)
 # Issue 24: the sprite footprints (disc, Gaussian, image with rotation and spin).
 keyswarm_add_test(test_sprites SOURCES test_sprites.cpp LIBS ks::core)
+# Motion blur streaks stay continuous at any speed (instants adapt to each particle's travel).
+keyswarm_add_test(test_motion_blur_streaks SOURCES test_motion_blur_streaks.cpp LIBS ks::core)
