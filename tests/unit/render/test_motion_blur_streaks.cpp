@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 using namespace ks::render;
@@ -166,6 +167,50 @@ private slots:
             const double after = channelSum(accum, 0);
             QVERIFY2(std::fabs(after - before) <= 0.01 * before, qPrintable(QString::number(after / before)));
         }
+    }
+
+    void fastCameraPanDrawsAContinuousStreak()
+    {
+        // A still particle seen by a keyed camera that pans fast: the camera's blur is continuous
+        // too (the instants in between lie on the chord between two of the camera's instants).
+        const int w = 320, h = 240;
+        Camera camera;
+        camera.width = w;
+        camera.height = h;
+        Camera3D eye;
+        eye.position = {0, 0, 5};
+        eye.target = {0, 0, 0};
+        camera.view3d = eye;
+        const double speed = 3.0; // units per frame, sideways
+        const MotionBlur::CameraAt at = [&](double frame) -> std::optional<Camera3D> {
+            Camera3D c = eye;
+            const double dx = (frame - 3.0) * speed;
+            c.position.x() += dx;
+            c.target.x() += dx;
+            return c;
+        };
+        const Projector projector(eye, w, h);
+        const double streakPx = speed * 0.5 * projector.focalPx / 5.0;
+        QVERIFY(streakPx > 60.0); // 8 instants far apart, or the test proves nothing
+        Cloud one;
+        one.add(0.0f, 0.0f, 0.0f, 0.0f, static_cast<float>(2.0 * 5.0 / projector.focalPx)); // 2 px radius
+        RenderSettings look;
+        look.threads = 1;
+        MotionBlur blur;
+        SplatRenderer renderer(look);
+        QVERIFY(!renderer.render(blur.expand(one.view(), {180.0f, 8}, kFps, 3.0, camera, at), camera).isNull());
+        const std::vector<float>& accum = renderer.accumulation();
+        const int from = static_cast<int>(std::ceil(w / 2.0 - 0.5 * streakPx + 4.0));
+        const int to = static_cast<int>(std::floor(w / 2.0 + 0.5 * streakPx - 4.0));
+        std::vector<float> along;
+        for (int x = from; x <= to; ++x)
+            along.push_back(accum[(static_cast<std::size_t>(h / 2) * w + x) * 4]);
+        std::vector<float> sorted = along;
+        std::sort(sorted.begin(), sorted.end());
+        const float median = sorted[sorted.size() / 2];
+        QVERIFY2(median > 0.0f, "the path is mostly dark: a row of separate dots");
+        QVERIFY2(sorted.front() >= 0.5f * median,
+                 qPrintable(QStringLiteral("dip %1, median %2").arg(sorted.front()).arg(median)));
     }
 
     void slowParticleIsDrawnAtTheDocumentsInstants()
