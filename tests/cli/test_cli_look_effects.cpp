@@ -96,6 +96,31 @@ private slots:
                 readAll(QDir(doc).filePath("frame_0003.png")));
     }
 
+    void fastStreaksFromCacheGiveTheSameBytes()
+    {
+        // Particles that cross many sprite widths while the shutter is open are drawn at more
+        // instants than the document's (ShutterSamples::piecesFor): the cache draws those too.
+        QJsonObject scene = lookScene();
+        QJsonArray sources = scene["sources"].toArray();
+        QJsonObject source = sources[0].toObject();
+        source["velocity"] = QJsonArray{30, 8, -4};
+        source["velocityJitter"] = 10;
+        sources[0] = source;
+        scene["sources"] = sources;
+        const QString file = writeScene("fast.keyswarm", scene);
+        const QString doc = m_tmp.filePath("fast-doc"), cache = m_tmp.filePath("fast-cache");
+        CliResult r = runKeyswarm({"render", file, "-o", doc, "--frames", "1-2", "--ply", "--threads", "5"});
+        KS_EXPECT_EXIT(r, 0);
+        r = runKeyswarm({"render", "--from-cache", doc, "-o", cache, "--threads", "1"});
+        KS_EXPECT_EXIT(r, 0);
+        for (const char* name : {"frame_0001.png", "frame_0002.png"}) {
+            const QByteArray reference = readAll(QDir(doc).filePath(name));
+            QVERIFY2(!reference.isEmpty(), name);
+            QVERIFY2(readAll(QDir(cache).filePath(name)) == reference,
+                     qPrintable(QStringLiteral("--from-cache: ") + name));
+        }
+    }
+
     void badValuesAreRefusedWithTheirPath_data()
     {
         QTest::addColumn<QString>("group");
