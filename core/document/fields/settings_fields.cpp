@@ -227,8 +227,9 @@ constinit const Field<S> motionBlurShutter = member<S, &S::motionBlurShutter>(
      .unit = "°", .lo = 0, .hi = 720, .section = kLook});
 constinit const Field<S> motionBlurSamples = member<S, &S::motionBlurSamples>(
     {.key = "look.motionBlur.samples", .label = "Motion blur samples",
-     .help = "How many instants of the open shutter each particle is drawn at; more gives smoother streaks "
-         "and costs more.",
+     .help = "How many instants of the open shutter each particle is drawn at, at least: one that moves fast "
+         "on screen is also drawn in between, so its streak stays continuous. More follows curved paths "
+         "better and costs more.",
      .type = FieldType::Integer, .lo = 2, .hi = 64, .section = kLook, .advanced = true});
 constinit const Field<S> dofFocusDistance = member<S, &S::dofFocusDistance>(
     {.key = "look.depthOfField.focusDistance", .label = "Focus distance",
