@@ -39,7 +39,6 @@ ParticleView MotionBlur::expand(const ParticleView& p, const MotionBlurSettings&
     for (int k = 0; k < samples; ++k)
         seconds[static_cast<std::size_t>(k)] = sampleOffset(k, samples, settings.shutterDegrees) / fps;
     m_shutter = ShutterSamples(std::move(seconds));
-    m_shutter.setParticleCount(p.count);
     // The camera of every instant here, once (cameraAt need not be thread-safe).
     if (camera.view3d && cameraAt) {
         for (int k = 0; k < samples; ++k) {

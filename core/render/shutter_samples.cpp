@@ -8,19 +8,28 @@ namespace ks::render {
 ShutterSamples::ShutterSamples(std::vector<double> seconds)
     : m_seconds(std::move(seconds)), m_cameraMap(m_seconds.size())
 {
-    setParticleCount(1);
+    const int n = count();
+    m_maxPieces = n < 2 ? 1 : std::max(1, (kMaxInstants - 1) / (n - 1));
 }
 
-void ShutterSamples::setParticleCount(std::size_t particles)
+double ShutterSamples::budgetScale(std::size_t particles, std::uint64_t extraPieces) const
 {
     const int n = count();
-    if (n < 2) {
-        m_maxPieces = 1;
-        return;
-    }
-    const std::size_t share = kInstantBudget / std::max<std::size_t>(particles, 1);
-    const int cap = static_cast<int>(std::min<std::size_t>(share, static_cast<std::size_t>(kMaxInstants)));
-    m_maxPieces = std::max(1, (cap - 1) / (n - 1));
+    if (n < 2 || extraPieces == 0)
+        return 1.0;
+    const std::uint64_t segments = static_cast<std::uint64_t>(n - 1);
+    const std::uint64_t base = static_cast<std::uint64_t>(particles) * static_cast<std::uint64_t>(n);
+    if (base + extraPieces * segments <= kInstantBudget)
+        return 1.0;
+    const std::uint64_t spare = base < kInstantBudget ? (kInstantBudget - base) / segments : 0;
+    return static_cast<double>(spare) / static_cast<double>(extraPieces);
+}
+
+int ShutterSamples::scaledPieces(int pieces, double scale)
+{
+    if (!(scale < 1.0) || pieces <= 1)
+        return pieces;
+    return 1 + static_cast<int>(std::floor(static_cast<double>(pieces - 1) * scale));
 }
 
 int ShutterSamples::piecesFor(double stepPx, double radiusPx) const

@@ -464,6 +464,68 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     // slice 0, 1, ... in turn: its sprites in draw order, whatever the number of threads. The runs
     // keep their capacity from frame to frame, and no array of unbinned sprites is kept (at 10M
     // particles that would be 400 MB).
+    // Motion blur: particle i (finite) at the document's instants, projected once into
+    // `instants`; its longest step on screen between two of them and its smallest sprite choose
+    // how many pieces each step is cut into (ShutterSamples::piecesFor, before the budget).
+    const int instantCount = shutter ? shutter->count() : 0;
+    struct Instant
+    {
+        Eigen::Vector3d scene;
+        double px = 0.0, py = 0.0; // on screen
+        float radius = 0.0f;
+        bool seen = false; // projectSprite's answer
+    };
+    const auto measure = [&](std::size_t i, std::vector<Instant>& instants) {
+        double stepPx = 0.0;
+        double radiusPx = std::numeric_limits<double>::infinity();
+        for (int instant = 0; instant < instantCount; ++instant) {
+            Instant& at = instants[static_cast<std::size_t>(instant)];
+            at.scene = shutter->positionAt(p, i, instant);
+            at.seen = projectSprite(p, i, static_cast<float>(at.scene.x()), static_cast<float>(at.scene.y()),
+                                    static_cast<float>(at.scene.z()), params, at.px, at.py, at.radius);
+            if (!at.seen)
+                continue;
+            radiusPx = std::min(radiusPx, static_cast<double>(at.radius));
+            if (instant > 0 && instants[static_cast<std::size_t>(instant) - 1].seen) {
+                const Instant& before = instants[static_cast<std::size_t>(instant) - 1];
+                const double dx = at.px - before.px, dy = at.py - before.py;
+                stepPx = std::max(stepPx, std::sqrt(dx * dx + dy * dy));
+            }
+        }
+        return shutter->piecesFor(stepPx, radiusPx);
+    };
+    // More particles than could all take kMaxInstants: first estimate what they ask for, so a
+    // frame with many fast ones stays within about the budget. The estimate takes the shutter's
+    // ends only (its chord over count - 1 steps: exact for a still camera but for rounding), a
+    // quarter of measure's work; it is an integer sum, the same for any slicing.
+    double budgetScale = 1.0;
+    if (shutter && instantCount > 1 &&
+        static_cast<std::uint64_t>(n) * ShutterSamples::kMaxInstants > ShutterSamples::kInstantBudget) {
+        std::vector<std::uint64_t> extra(slices, 0);
+        runOnThreads(threads, [&](int t) {
+            std::uint64_t sum = 0;
+            // In index order (the sum does not care), which reads the arrays as streams.
+            for (std::size_t i = n * t / slices, end = n * (t + 1) / slices; i < end; ++i) {
+                if (!finiteParticle(p, i))
+                    continue;
+                const Eigen::Vector3d a = shutter->positionAt(p, i, 0);
+                const Eigen::Vector3d b = shutter->positionAt(p, i, instantCount - 1);
+                double ax = 0.0, ay = 0.0, bx = 0.0, by = 0.0;
+                float ar = 0.0f, br = 0.0f;
+                if (!projectSprite(p, i, static_cast<float>(a.x()), static_cast<float>(a.y()),
+                                   static_cast<float>(a.z()), params, ax, ay, ar) ||
+                    !projectSprite(p, i, static_cast<float>(b.x()), static_cast<float>(b.y()),
+                                   static_cast<float>(b.z()), params, bx, by, br))
+                    continue;
+                const double chord = std::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+                sum += static_cast<std::uint64_t>(
+                    shutter->piecesFor(chord / static_cast<double>(instantCount - 1), std::min(ar, br)) - 1);
+            }
+            extra[static_cast<std::size_t>(t)] = sum;
+        });
+        budgetScale = shutter->budgetScale(n, std::accumulate(extra.begin(), extra.end(), std::uint64_t{0}));
+    }
+
     m_sliceCount = threads;
     m_sliceBands.resize(slices * bands);
     std::vector<std::size_t> skipped(slices, 0);
@@ -473,14 +535,6 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             runs[band].clear();
         std::size_t nonFiniteCount = 0;
         Sprite sprite;
-        const int instantCount = shutter ? shutter->count() : 0;
-        struct Instant
-        {
-            Eigen::Vector3d scene;
-            double px = 0.0, py = 0.0; // on screen
-            float radius = 0.0f;
-            bool seen = false; // projectSprite's answer
-        };
         std::vector<Instant> instants(static_cast<std::size_t>(instantCount)); // one particle's
         const auto bin = [&] {
             for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
@@ -501,26 +555,8 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
                 ++nonFiniteCount;
                 continue;
             }
-            // Its longest step on screen between two of the document's instants, and its smallest
-            // sprite, choose how many pieces each step is cut into (ShutterSamples::piecesFor). The
-            // document's instants are projected once, here, and drawn from that.
-            double stepPx = 0.0;
-            double radiusPx = std::numeric_limits<double>::infinity();
-            for (int instant = 0; instant < instantCount; ++instant) {
-                Instant& at = instants[static_cast<std::size_t>(instant)];
-                at.scene = shutter->positionAt(p, i, instant);
-                at.seen = projectSprite(p, i, static_cast<float>(at.scene.x()), static_cast<float>(at.scene.y()),
-                                        static_cast<float>(at.scene.z()), params, at.px, at.py, at.radius);
-                if (!at.seen)
-                    continue;
-                radiusPx = std::min(radiusPx, static_cast<double>(at.radius));
-                if (instant > 0 && instants[static_cast<std::size_t>(instant) - 1].seen) {
-                    const Instant& before = instants[static_cast<std::size_t>(instant) - 1];
-                    const double dx = at.px - before.px, dy = at.py - before.py;
-                    stepPx = std::max(stepPx, std::sqrt(dx * dx + dy * dy));
-                }
-            }
-            const int pieces = shutter->piecesFor(stepPx, radiusPx);
+            // The document's instants are drawn from measure's projections.
+            const int pieces = ShutterSamples::scaledPieces(measure(i, instants), budgetScale);
             const int drawn = (instantCount - 1) * pieces + 1;
             // An equal share each (as ShutterSamples::weight() for the document's instants alone).
             const float alpha = clampUnit(clampUnit(p.a[i]) * (1.0f / static_cast<float>(drawn)));

@@ -254,11 +254,80 @@ private slots:
         QVERIFY(shutter.instantsFor(1e6, 3.0) <= ShutterSamples::kMaxInstants);
         // Not finite: the document's instants.
         QCOMPARE(shutter.instantsFor(std::nan(""), 3.0), 5);
-        // Many particles share a budget of instants; never fewer than the document's.
-        shutter.setParticleCount(ShutterSamples::kInstantBudget / 9);
-        QCOMPARE(shutter.instantsFor(1e6, 3.0), 9);
-        shutter.setParticleCount(ShutterSamples::kInstantBudget);
-        QCOMPARE(shutter.instantsFor(1e6, 3.0), 5);
+    }
+
+    void manyFastParticlesShareABudget()
+    {
+        std::vector<double> seconds;
+        for (int k = 0; k < 8; ++k)
+            seconds.push_back(MotionBlur::sampleOffset(k, 8, kShutter) / kFps);
+        const ShutterSamples shutter(seconds);
+        // A few fast ones among a million: they draw all they ask for.
+        QCOMPARE(shutter.budgetScale(1'000'000, 100'000), 1.0);
+        QCOMPARE(ShutterSamples::scaledPieces(36, 1.0), 36);
+        // A million that all ask for 36 pieces a step: scaled into the budget, at least 1.
+        const double scale = shutter.budgetScale(1'000'000, 35'000'000);
+        QVERIFY(scale < 1.0);
+        const int pieces = ShutterSamples::scaledPieces(36, scale);
+        QVERIFY(pieces >= 1);
+        QVERIFY(std::uint64_t{1'000'000} * static_cast<std::uint64_t>(7 * pieces + 1) <= ShutterSamples::kInstantBudget);
+        // More particles than the budget at the document's instants alone: those.
+        QCOMPARE(ShutterSamples::scaledPieces(36, shutter.budgetScale(3'000'000, 1000)), 1);
+
+        // In a frame of 1.1M particles (still, off frame) the one fast particle still draws a
+        // continuous streak: the budget goes to the particles that ask for it.
+        const int w = 320, h = 60;
+        const Camera camera = flatCamera(w, h);
+        Cloud cloud;
+        cloud.add(0.0f, 0.0f, static_cast<float>(200.0 / 60.0 * 48.0), 0.0f, 0.05f);
+        for (int i = 0; i < 1'100'000; ++i)
+            cloud.add(100.0f, 0.0f, 0.0f, 0.0f, 0.05f);
+        RenderSettings look;
+        look.threads = 2;
+        MotionBlur blur;
+        SplatRenderer renderer(look);
+        QVERIFY(!renderer.render(blur.expand(cloud.view(), {kShutter, 8}, kFps, 10.0, camera, {}), camera).isNull());
+        std::vector<float> along;
+        for (int x = w / 2 - 90; x <= w / 2 + 90; ++x)
+            along.push_back(renderer.accumulation()[(static_cast<std::size_t>(h / 2) * w + x) * 4]);
+        std::sort(along.begin(), along.end());
+        QVERIFY2(along.front() >= 0.5f * along[along.size() / 2],
+                 qPrintable(QStringLiteral("dip %1, median %2").arg(along.front()).arg(along[along.size() / 2])));
+    }
+
+    void sameBytesForAnyThreadCountUnderTheBudget()
+    {
+        // 2M particles, 30,000 of them fast: they ask for more pieces than the budget has, and
+        // every thread count shares it out the same way.
+        const int w = 320, h = 240;
+        const Camera camera = flatCamera(w, h);
+        Cloud cloud;
+        std::uint32_t seed = 777;
+        const auto next = [&seed] {
+            seed = seed * 1664525u + 1013904223u;
+            return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
+        };
+        for (int i = 0; i < 2'000'000; ++i) {
+            if (i % 66 == 0)
+                cloud.add((next() - 0.5f) * 1.2f, (next() - 0.5f) * 0.9f, (next() - 0.5f) * 48.0f,
+                          (next() - 0.5f) * 48.0f, 0.001f, 0.5f);
+            else
+                cloud.add(100.0f, 0.0f, 0.0f, 0.0f, 0.001f);
+        }
+        std::vector<float> reference;
+        for (int threads : {1, 2, 5}) {
+            RenderSettings look;
+            look.threads = threads;
+            MotionBlur blur;
+            const ParticleView drawn = blur.expand(cloud.view(), {kShutter, 8}, kFps, 3.0, camera, {});
+            QVERIFY(drawn.shutter && drawn.shutter->budgetScale(drawn.count, 30'000 * 4) < 1.0);
+            SplatRenderer renderer(look);
+            QVERIFY(!renderer.render(drawn, camera).isNull());
+            if (reference.empty())
+                reference = renderer.accumulation();
+            else
+                QVERIFY2(renderer.accumulation() == reference, qPrintable(QStringLiteral("%1 threads").arg(threads)));
+        }
     }
 
     void sameBytesForAnyThreadCount_data()
