@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <set>
 
 namespace ks::ui {
 
@@ -62,7 +61,7 @@ QUndoCommand* setAnimationCommand(doc::Document* document, doc::ItemKind kind, s
 }
 
 QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::uint32_t id, int from, int to,
-                              const QString& text, const doc::FieldInfo* only)
+                              const QString& text, const std::vector<const doc::FieldInfo*>& only)
 {
     if (from == to)
         return nullptr;
@@ -71,7 +70,7 @@ QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::
     auto parent = std::make_unique<QUndoCommand>(text);
     const doc::Scene& scene = document->scene();
     for (const doc::FieldInfo* f : animatableFields(scene, kind, id)) {
-        if (only && f != only)
+        if (!only.empty() && std::find(only.begin(), only.end(), f) == only.end())
             continue;
         const sim::Animation* a = editableKeys(scene, kind, id, *f);
         const auto at = a ? a->keyAt(from) : std::nullopt;
@@ -141,16 +140,6 @@ sim::Animation autoKeyed(sim::Animation animation, const sim::AnimationValue& va
         key.interpolation = (after - 1)->interpolation;
     animation.insertKey(key);
     return animation;
-}
-
-std::vector<int> itemKeyFrames(const doc::Scene& scene, doc::ItemKind kind, std::uint32_t id)
-{
-    std::set<int> frames;
-    for (const doc::FieldInfo* f : animatableFields(scene, kind, id))
-        if (const sim::Animation* a = editableKeys(scene, kind, id, *f))
-            for (const sim::AnimationKey& k : a->keys)
-                frames.insert(static_cast<int>(std::lround(k.time)));
-    return {frames.begin(), frames.end()};
 }
 
 } // namespace ks::ui
