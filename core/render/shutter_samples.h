@@ -51,7 +51,10 @@ public:
     /// How many instants a particle is drawn at whose longest step between two document instants
     /// is `stepPx` pixels on screen, with a sprite `radiusPx` in radius: (count() - 1) * pieces + 1,
     /// every segment cut into `pieces` (piecesFor). count() for a still, slow or non-finite step.
-    int instantsFor(double stepPx, double radiusPx) const { return (count() - 1) * piecesFor(stepPx, radiusPx) + 1; }
+    int instantsFor(double stepPx, double radiusPx) const
+    {
+        return (count() - 1) * piecesFor(stepPx, radiusPx) + 1;
+    }
     /// The pieces every segment between two document instants is cut into (see instantsFor), 1 or
     /// more: as many as keep the drawn instants half the footprint's radius apart, up to
     /// kMaxInstants a particle.

@@ -569,7 +569,8 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
                 draw(from);
                 if (pieces == 1)
                     continue;
-                const Eigen::Vector3d step = instants[static_cast<std::size_t>(instant) + 1].scene - from.scene;
+                const Eigen::Vector3d step =
+                    instants[static_cast<std::size_t>(instant) + 1].scene - from.scene;
                 for (int piece = 1; piece < pieces; ++piece) {
                     const Eigen::Vector3d at =
                         from.scene + step * (static_cast<double>(piece) / static_cast<double>(pieces));

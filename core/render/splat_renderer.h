@@ -83,8 +83,8 @@ private:
     /// placeProjected: the same from projectSprite's answer.
     static bool placeSprite(const ParticleView& p, std::size_t i, float x, float y, float z, float alpha,
                             const SpriteParams& params, Sprite& s);
-    static bool placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius, float alpha,
-                               const SpriteParams& params, Sprite& s);
+    static bool placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius,
+                               float alpha, const SpriteParams& params, Sprite& s);
     void drawBand(int band, const Camera& camera, float* weights);
     void drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                              float* weights);

@@ -198,7 +198,8 @@ private slots:
         look.threads = 1;
         MotionBlur blur;
         SplatRenderer renderer(look);
-        QVERIFY(!renderer.render(blur.expand(one.view(), {180.0f, 8}, kFps, 3.0, camera, at), camera).isNull());
+        QVERIFY(
+            !renderer.render(blur.expand(one.view(), {180.0f, 8}, kFps, 3.0, camera, at), camera).isNull());
         const std::vector<float>& accum = renderer.accumulation();
         const int from = static_cast<int>(std::ceil(w / 2.0 - 0.5 * streakPx + 4.0));
         const int to = static_cast<int>(std::floor(w / 2.0 + 0.5 * streakPx - 4.0));
@@ -226,12 +227,13 @@ private slots:
         look.threads = 1;
         MotionBlur blur;
         SplatRenderer blurred(look);
-        const QImage a = blurred.render(blur.expand(one.view(), {kShutter, 8}, kFps, 10.0, camera, {}), camera);
+        const QImage a =
+            blurred.render(blur.expand(one.view(), {kShutter, 8}, kFps, 10.0, camera, {}), camera);
         Cloud copies;
         for (int k = 0; k < 8; ++k) {
             const double t = MotionBlur::sampleOffset(k, 8, kShutter) / kFps;
-            copies.add(static_cast<float>(static_cast<double>(x0) + static_cast<double>(vx) * t), 0.0f, 0.0f, 0.0f,
-                       0.05f, 0.125f);
+            copies.add(static_cast<float>(static_cast<double>(x0) + static_cast<double>(vx) * t), 0.0f, 0.0f,
+                       0.0f, 0.05f, 0.125f);
         }
         SplatRenderer still(look);
         const QImage b = still.render(copies.view(), camera);
@@ -270,7 +272,8 @@ private slots:
         QVERIFY(scale < 1.0);
         const int pieces = ShutterSamples::scaledPieces(36, scale);
         QVERIFY(pieces >= 1);
-        QVERIFY(std::uint64_t{1'000'000} * static_cast<std::uint64_t>(7 * pieces + 1) <= ShutterSamples::kInstantBudget);
+        QVERIFY(std::uint64_t{1'000'000} * static_cast<std::uint64_t>(7 * pieces + 1) <=
+                ShutterSamples::kInstantBudget);
         // More particles than the budget at the document's instants alone: those.
         QCOMPARE(ShutterSamples::scaledPieces(36, shutter.budgetScale(3'000'000, 1000)), 1);
 
@@ -286,13 +289,15 @@ private slots:
         look.threads = 2;
         MotionBlur blur;
         SplatRenderer renderer(look);
-        QVERIFY(!renderer.render(blur.expand(cloud.view(), {kShutter, 8}, kFps, 10.0, camera, {}), camera).isNull());
+        QVERIFY(!renderer.render(blur.expand(cloud.view(), {kShutter, 8}, kFps, 10.0, camera, {}), camera)
+                     .isNull());
         std::vector<float> along;
         for (int x = w / 2 - 90; x <= w / 2 + 90; ++x)
             along.push_back(renderer.accumulation()[(static_cast<std::size_t>(h / 2) * w + x) * 4]);
         std::sort(along.begin(), along.end());
-        QVERIFY2(along.front() >= 0.5f * along[along.size() / 2],
-                 qPrintable(QStringLiteral("dip %1, median %2").arg(along.front()).arg(along[along.size() / 2])));
+        QVERIFY2(
+            along.front() >= 0.5f * along[along.size() / 2],
+            qPrintable(QStringLiteral("dip %1, median %2").arg(along.front()).arg(along[along.size() / 2])));
     }
 
     void sameBytesForAnyThreadCountUnderTheBudget()
@@ -326,7 +331,8 @@ private slots:
             if (reference.empty())
                 reference = renderer.accumulation();
             else
-                QVERIFY2(renderer.accumulation() == reference, qPrintable(QStringLiteral("%1 threads").arg(threads)));
+                QVERIFY2(renderer.accumulation() == reference,
+                         qPrintable(QStringLiteral("%1 threads").arg(threads)));
         }
     }
 
@@ -369,7 +375,8 @@ private slots:
                 referenceImage = image;
                 continue;
             }
-            QVERIFY2(renderer.accumulation() == reference, qPrintable(QStringLiteral("%1 threads").arg(threads)));
+            QVERIFY2(renderer.accumulation() == reference,
+                     qPrintable(QStringLiteral("%1 threads").arg(threads)));
             QCOMPARE(image, referenceImage);
         }
     }
