@@ -269,13 +269,9 @@ bool SplatRenderer::makeSprite(const ParticleView& p, std::size_t i, const Sprit
     return placeSprite(p, i, p.x[i], p.y[i], zi, clampUnit(p.a[i]), q, s);
 }
 
-bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
-                                const SpriteParams& q, Sprite& s)
+bool SplatRenderer::projectSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi,
+                                  const SpriteParams& q, double& cx, double& cy, float& radius)
 {
-    if (!(alpha > 0.0f))
-        return false;
-    double cx = 0.0;
-    double cy = 0.0;
     float sizeScale = q.sizeScale;
     if (q.projector) {
         double scale = 0.0;
@@ -288,8 +284,27 @@ bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, 
     }
     if (!std::isfinite(cx) || !std::isfinite(cy))
         return false;
-    const float radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
-    if (!std::isfinite(radius))
+    radius = std::max(std::fabs(p.size[i]) * sizeScale, q.minRadius);
+    return std::isfinite(radius);
+}
+
+bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, float yi, float zi, float alpha,
+                                const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
+        return false;
+    double cx = 0.0;
+    double cy = 0.0;
+    float radius = 0.0f;
+    if (!projectSprite(p, i, xi, yi, zi, q, cx, cy, radius))
+        return false;
+    return placeProjected(p, i, cx, cy, radius, alpha, q, s);
+}
+
+bool SplatRenderer::placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius,
+                                   float alpha, const SpriteParams& q, Sprite& s)
+{
+    if (!(alpha > 0.0f))
         return false;
     // Profile constants for spriteWeights (the disc) or drawSpritesShaped.
     double extent = static_cast<double>(radius) + 0.5;
@@ -449,6 +464,68 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     // slice 0, 1, ... in turn: its sprites in draw order, whatever the number of threads. The runs
     // keep their capacity from frame to frame, and no array of unbinned sprites is kept (at 10M
     // particles that would be 400 MB).
+    // Motion blur: particle i (finite) at the document's instants, projected once into
+    // `instants`; its longest step on screen between two of them and its smallest sprite choose
+    // how many pieces each step is cut into (ShutterSamples::piecesFor, before the budget).
+    const int instantCount = shutter ? shutter->count() : 0;
+    struct Instant
+    {
+        Eigen::Vector3d scene;
+        double px = 0.0, py = 0.0; // on screen
+        float radius = 0.0f;
+        bool seen = false; // projectSprite's answer
+    };
+    const auto measure = [&](std::size_t i, std::vector<Instant>& instants) {
+        double stepPx = 0.0;
+        double radiusPx = std::numeric_limits<double>::infinity();
+        for (int instant = 0; instant < instantCount; ++instant) {
+            Instant& at = instants[static_cast<std::size_t>(instant)];
+            at.scene = shutter->positionAt(p, i, instant);
+            at.seen = projectSprite(p, i, static_cast<float>(at.scene.x()), static_cast<float>(at.scene.y()),
+                                    static_cast<float>(at.scene.z()), params, at.px, at.py, at.radius);
+            if (!at.seen)
+                continue;
+            radiusPx = std::min(radiusPx, static_cast<double>(at.radius));
+            if (instant > 0 && instants[static_cast<std::size_t>(instant) - 1].seen) {
+                const Instant& before = instants[static_cast<std::size_t>(instant) - 1];
+                const double dx = at.px - before.px, dy = at.py - before.py;
+                stepPx = std::max(stepPx, std::sqrt(dx * dx + dy * dy));
+            }
+        }
+        return shutter->piecesFor(stepPx, radiusPx);
+    };
+    // More particles than could all take kMaxInstants: first estimate what they ask for, so a
+    // frame with many fast ones stays within about the budget. The estimate takes the shutter's
+    // ends only (its chord over count - 1 steps: exact for a still camera but for rounding), a
+    // quarter of measure's work; it is an integer sum, the same for any slicing.
+    double budgetScale = 1.0;
+    if (shutter && instantCount > 1 &&
+        static_cast<std::uint64_t>(n) * ShutterSamples::kMaxInstants > ShutterSamples::kInstantBudget) {
+        std::vector<std::uint64_t> extra(slices, 0);
+        runOnThreads(threads, [&](int t) {
+            std::uint64_t sum = 0;
+            // In index order (the sum does not care), which reads the arrays as streams.
+            for (std::size_t i = n * t / slices, end = n * (t + 1) / slices; i < end; ++i) {
+                if (!finiteParticle(p, i))
+                    continue;
+                const Eigen::Vector3d a = shutter->positionAt(p, i, 0);
+                const Eigen::Vector3d b = shutter->positionAt(p, i, instantCount - 1);
+                double ax = 0.0, ay = 0.0, bx = 0.0, by = 0.0;
+                float ar = 0.0f, br = 0.0f;
+                if (!projectSprite(p, i, static_cast<float>(a.x()), static_cast<float>(a.y()),
+                                   static_cast<float>(a.z()), params, ax, ay, ar) ||
+                    !projectSprite(p, i, static_cast<float>(b.x()), static_cast<float>(b.y()),
+                                   static_cast<float>(b.z()), params, bx, by, br))
+                    continue;
+                const double chord = std::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+                sum += static_cast<std::uint64_t>(
+                    shutter->piecesFor(chord / static_cast<double>(instantCount - 1), std::min(ar, br)) - 1);
+            }
+            extra[static_cast<std::size_t>(t)] = sum;
+        });
+        budgetScale = shutter->budgetScale(n, std::accumulate(extra.begin(), extra.end(), std::uint64_t{0}));
+    }
+
     m_sliceCount = threads;
     m_sliceBands.resize(slices * bands);
     std::vector<std::size_t> skipped(slices, 0);
@@ -458,6 +535,7 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             runs[band].clear();
         std::size_t nonFiniteCount = 0;
         Sprite sprite;
+        std::vector<Instant> instants(static_cast<std::size_t>(instantCount)); // one particle's
         const auto bin = [&] {
             for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
                 runs[band].push_back(sprite);
@@ -477,13 +555,31 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
                 ++nonFiniteCount;
                 continue;
             }
-            const float alpha = clampUnit(clampUnit(p.a[i]) * shutter->weight());
-            for (int instant = 0; instant < shutter->count(); ++instant) {
-                const Eigen::Vector3d at = shutter->positionAt(p, i, instant);
-                if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
-                                static_cast<float>(at.z()), alpha, params, sprite))
+            // The document's instants are drawn from measure's projections.
+            const int pieces = ShutterSamples::scaledPieces(measure(i, instants), budgetScale);
+            const int drawn = (instantCount - 1) * pieces + 1;
+            // An equal share each (as ShutterSamples::weight() for the document's instants alone).
+            const float alpha = clampUnit(clampUnit(p.a[i]) * (1.0f / static_cast<float>(drawn)));
+            const auto draw = [&](const Instant& at) {
+                if (at.seen && placeProjected(p, i, at.px, at.py, at.radius, alpha, params, sprite))
                     bin();
+            };
+            for (int instant = 0; instant + 1 < instantCount; ++instant) {
+                const Instant& from = instants[static_cast<std::size_t>(instant)];
+                draw(from);
+                if (pieces == 1)
+                    continue;
+                const Eigen::Vector3d step =
+                    instants[static_cast<std::size_t>(instant) + 1].scene - from.scene;
+                for (int piece = 1; piece < pieces; ++piece) {
+                    const Eigen::Vector3d at =
+                        from.scene + step * (static_cast<double>(piece) / static_cast<double>(pieces));
+                    if (placeSprite(p, i, static_cast<float>(at.x()), static_cast<float>(at.y()),
+                                    static_cast<float>(at.z()), alpha, params, sprite))
+                        bin();
+                }
             }
+            draw(instants[static_cast<std::size_t>(instantCount) - 1]);
         }
         skipped[static_cast<std::size_t>(t)] = nonFiniteCount;
     });
