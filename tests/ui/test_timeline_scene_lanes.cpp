@@ -6,11 +6,13 @@
 // Clicking a field row (or a key in it) shows only that field's curves in the graph editor, the
 // lane's row all of the lane's again. The saved file, not the widget, must hold each edit.
 #include "document/document.h"
+#include "graph_editor/animated_fields.h"
 #include "graph_editor/graph_editor.h"
 #include "graph_editor/graph_view.h"
 #include "inspector.h"
 #include "item_selection.h"
 #include "main_window.h"
+#include "sim/auto_handles.h"
 #include "timeline.h"
 #include "timeline_test.h"
 
@@ -85,6 +87,7 @@ private slots:
     void cleanup() { closeWindow(); }
     void lookLaneGestures();
     void cameraFieldRows();
+    void draggedAutomaticKeysStaySmooth();
     void graphEditorShowsTheSelectedRow();
     void anItemWithTheLookLanesId();
 
@@ -310,6 +313,49 @@ void TestTimelineSceneLanes::cameraFieldRows()
     while (undo->count() > start && undo->canUndo())
         undo->undo();
     QCOMPARE(saved(), original);
+}
+
+void TestTimelineSceneLanes::draggedAutomaticKeysStaySmooth()
+{
+    // The field of view keyed at 0, 40 and 100 with automatic handles, as View > Key Camera makes
+    // them (sim/auto_handles.h). The key at 40 dragged to 70 in its row: every key's handles are
+    // the automatic ones of the keys where they now are (the moved key's and its neighbours').
+    doc::Document* document = m_window->document();
+    const doc::FieldInfo* fovField = nullptr;
+    for (const doc::FieldInfo* f : ui::animatableFields(document->scene(), doc::ItemKind::Settings, 0))
+        if (QLatin1String(f->key) == QLatin1String("camera.fov"))
+            fovField = f;
+    QVERIFY(fovField);
+    std::optional<sim::Animation> fov = ui::animationOf(document->scene(), doc::ItemKind::Settings, 0, *fovField);
+    QVERIFY(fov);
+    sim::AnimationKey first = fov->keys.front();
+    first.time = 0;
+    first.value[0] = 55;
+    fov->insertKey(first);
+    for (sim::AnimationKey& k : fov->keys)
+        k.interpolation = sim::Interpolation::Bezier;
+    const std::vector<double> all{0, 40, 100};
+    sim::refreshAutoHandles(*fov, all);
+    document->undoStack()->push(ui::setAnimationCommand(document, doc::ItemKind::Settings, 0, *fovField, fov,
+                                                        QStringLiteral("Key the field of view")));
+    const int start = document->undoStack()->count();
+    const int cam = laneOf(ui::TimelineLane::Kind::Camera);
+    QVERIFY(cam >= 0);
+    m_timeline->setLaneExpanded(ui::TimelineLane::kCameraId, true);
+    const int row = fieldOf(cam, QStringLiteral("camera.fov"));
+    QVERIFY(row >= 0);
+    QCOMPARE(m_timeline->lanes()[cam].fields[row].keys, (QVector<int>{0, 40, 100}));
+    const QPoint f40 = m_timeline->animationKeyPoint(cam, 1, row).toPoint();
+    drag(m_timeline, f40, f40 + QPoint(int(m_timeline->frameToX(70) - m_timeline->frameToX(40)), 0));
+    QCOMPARE(document->undoStack()->count(), start + 1);
+    QCOMPARE(framesOf(camera(QStringLiteral("fov"))), (QVector<double>{0, 70, 100}));
+    const auto moved = ui::animationOf(document->scene(), doc::ItemKind::Settings, 0, *fovField);
+    QVERIFY(moved);
+    for (std::size_t i = 0; i < moved->keys.size(); ++i)
+        QVERIFY2(sim::hasAutoHandles(*moved, i), qPrintable(QStringLiteral("key %1").arg(i)));
+    const QJsonObject middle = camera(QStringLiteral("fov")).toObject()[QStringLiteral("keys")].toArray()[1].toObject();
+    QCOMPARE(middle[QStringLiteral("interpolation")].toString(), QStringLiteral("bezier"));
+    QCOMPARE(middle[QStringLiteral("out")].toArray()[0].toDouble(), 10.0); // a third of 70 -> 100
 }
 
 void TestTimelineSceneLanes::graphEditorShowsTheSelectedRow()

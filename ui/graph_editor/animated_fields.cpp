@@ -5,6 +5,7 @@
 #include "document/document.h"
 #include "document/document_error.h"
 #include "document/fields/item_fields.h"
+#include "sim/auto_handles.h"
 
 #include <QObject>
 #include <QUndoCommand>
@@ -80,10 +81,14 @@ QUndoCommand* moveKeysCommand(doc::Document* document, doc::ItemKind kind, std::
             throw doc::DocumentError(doc::itemPath(scene, kind, id) + QLatin1Char('.') + QLatin1String(f->key),
                                      QStringLiteral("already has a key at frame %1").arg(to));
         sim::Animation moved = *a;
+        // Keys with automatic handles (View > Key Camera's) keep them, recomputed where they land.
+        std::vector<double> automatic = sim::autoHandleTimes(moved);
+        std::replace(automatic.begin(), automatic.end(), static_cast<double>(from), static_cast<double>(to));
         sim::AnimationKey k = moved.keys[*at];
         moved.keys.erase(moved.keys.begin() + static_cast<std::ptrdiff_t>(*at));
         k.time = to;
         moved.insertKey(k);
+        sim::refreshAutoHandles(moved, automatic);
         new doc::SetFieldAnimation(document, kind, id, *f, moved, 0, parent.get());
     }
     if (parent->childCount() == 0)
