@@ -25,6 +25,7 @@ target_sources(keyswarm_core PRIVATE
     ply_writer.h ply_writer.cpp
     png_writer.h png_writer.cpp
     render_settings.h render_settings.cpp
+    render_stop.h render_stop.cpp
     shutter_samples.h shutter_samples.cpp
     splat_renderer.h splat_renderer.cpp
     sprite.h sprite.cpp

@@ -1,6 +1,7 @@
 #include "render/glow.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -8,28 +9,43 @@ namespace ks::render {
 
 namespace {
 
-template <typename Job> void onThreads(int threads, int items, const Job& job)
+/// job(y0, y1) over the rows [0, items) on `threads` threads, each thread's share in runs of at
+/// most Glow::kRowsPerPoint rows with a stop point before each run; false when a stop was seen.
+/// Every row is computed on its own, so the runs do not change a bit of the result.
+template <typename Job> bool onThreads(int threads, int items, const RenderStop& stop, const Job& job)
 {
+    std::atomic<bool> stopped{false};
+    const auto share = [&](int begin, int end) {
+        for (int y = begin; y < end; y += Glow::kRowsPerPoint) {
+            if (stopped.load(std::memory_order_relaxed) || stop.requested()) {
+                stopped.store(true, std::memory_order_relaxed);
+                return;
+            }
+            job(y, std::min(end, y + Glow::kRowsPerPoint));
+        }
+    };
     threads = std::max(1, std::min(threads, items));
     if (threads == 1) {
-        job(0, items);
-        return;
+        share(0, items);
+        return !stopped.load();
     }
     std::vector<std::thread> workers;
     for (int t = 1; t < threads; ++t)
         workers.emplace_back(
-            [&job, t, threads, items] { job(items * t / threads, items * (t + 1) / threads); });
-    job(0, items / threads);
+            [&share, t, threads, items] { share(items * t / threads, items * (t + 1) / threads); });
+    share(0, items / threads);
     for (std::thread& w : workers)
         w.join();
+    return !stopped.load();
 }
 
 } // namespace
 
-void Glow::apply(float* rgba, int width, int height, const GlowSettings& settings, int threads)
+bool Glow::apply(float* rgba, int width, int height, const GlowSettings& settings, int threads,
+                 const RenderStop& stop)
 {
     if (!settings.enabled() || width <= 0 || height <= 0)
-        return;
+        return true;
     const int reach = std::max(1, static_cast<int>(std::ceil(settings.radius)));
     const double sigma = std::max(static_cast<double>(settings.radius) / 3.0, 1e-3);
     std::vector<float> kernel(static_cast<std::size_t>(2 * reach + 1));
@@ -49,7 +65,7 @@ void Glow::apply(float* rgba, int width, int height, const GlowSettings& setting
     const float* kc = kernel.data() + reach;
 
     // The part above the threshold, blurred along rows into m_blurred.
-    onThreads(threads, height, [&](int y0, int y1) {
+    const bool blurred = onThreads(threads, height, stop, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             const float* src = rgba + static_cast<std::size_t>(y) * width * 4;
             float* bright = m_bright.data() + static_cast<std::size_t>(y) * width * 3;
@@ -69,9 +85,11 @@ void Glow::apply(float* rgba, int width, int height, const GlowSettings& setting
             }
         }
     });
+    if (!blurred)
+        return false;
     // Then along columns, added back into the frame.
     const float intensity = settings.intensity;
-    onThreads(threads, height, [&](int y0, int y1) {
+    return onThreads(threads, height, stop, [&](int y0, int y1) {
         std::vector<float> acc(static_cast<std::size_t>(width) * 3);
         for (int y = y0; y < y1; ++y) {
             std::fill(acc.begin(), acc.end(), 0.0f);

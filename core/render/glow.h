@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/look_effects.h"
+#include "render/render_stop.h"
 
 #include <vector>
 
@@ -14,8 +15,11 @@ namespace ks::render {
 class Glow
 {
 public:
-    /// `rgba` is width * height * 4 floats, row-major.
-    void apply(float* rgba, int width, int height, const GlowSettings& settings, int threads);
+    /// `rgba` is width * height * 4 floats, row-major. False when `stop` was requested (asked
+    /// before each pass and every kRowsPerPoint rows of it): `rgba` is then partly glowing.
+    bool apply(float* rgba, int width, int height, const GlowSettings& settings, int threads,
+               const RenderStop& stop = {});
+    static constexpr int kRowsPerPoint = 64;
 
 private:
     std::vector<float> m_bright, m_blurred;

@@ -107,15 +107,16 @@ void deposit(float* face, int n, float u, float v, float radius, float tau)
 
 } // namespace
 
-void LightAttenuation::compute(const ParticleView& p, const Light& light, float sizeMultiplier, float absorption,
-                               int mapSize, int threads, std::vector<float>& transmittance)
+bool LightAttenuation::compute(const ParticleView& p, const Light& light, float sizeMultiplier, float absorption,
+                               int mapSize, int threads, std::vector<float>& transmittance,
+                               const RenderStop& stop)
 {
     const std::size_t n = p.count;
     transmittance.assign(n, 1.0f);
     m_points.resize(n);
     m_keys.resize(n);
     if (n == 0)
-        return;
+        return true;
     threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(n / 4096, 1))));
     const double pi = std::numbers::pi;
     const bool directional = light.kind == LightKind::Directional;
@@ -151,7 +152,7 @@ void LightAttenuation::compute(const ParticleView& p, const Light& light, float 
             ++counted;
         }
         if (counted == 0)
-            return;
+            return true;
         const double pad = radiusMax * 1.01 + 1e-9;
         const double extent = std::max({hi1 - lo1, hi2 - lo2, 1e-9}) + 2.0 * pad;
         // Texels no finer than about a particle radius: finer maps would leave light leaking
@@ -207,7 +208,11 @@ void LightAttenuation::compute(const ParticleView& p, const Light& light, float 
             m_keys[i] = {m.face < 0 ? 0.0f : key, p.idAt(i), static_cast<std::uint32_t>(i)};
         }
     });
+    if (stop.requested())
+        return false;
     sortDepthKeys(m_keys, threads);
+    if (stop.requested())
+        return false;
 
     // The points in light order first (independent reads the CPU overlaps), then the visit
     // streams through them; the transmittances go back to their particles afterwards.
@@ -219,20 +224,26 @@ void LightAttenuation::compute(const ParticleView& p, const Light& light, float 
     });
     const std::size_t faceTexels = static_cast<std::size_t>(faceSize) * faceSize;
     m_map.assign(faceTexels * faces, 0.0f);
-    for (std::size_t k = 0; k < n; ++k) {
-        const MapPoint& m = m_sorted[k];
-        if (m.face < 0) {
-            m_sortedTransmittance[k] = 1.0f;
-            continue;
+    // The visit, in chunks with a stop point between them (the inner loop is the one it was).
+    for (std::size_t chunk = 0; chunk < n; chunk += RenderStop::kParticlesPerPoint) {
+        if (stop.requested())
+            return false;
+        for (std::size_t k = chunk, end = std::min(n, chunk + RenderStop::kParticlesPerPoint); k < end; ++k) {
+            const MapPoint& m = m_sorted[k];
+            if (m.face < 0) {
+                m_sortedTransmittance[k] = 1.0f;
+                continue;
+            }
+            float* face = m_map.data() + faceTexels * static_cast<std::size_t>(m.face);
+            m_sortedTransmittance[k] = std::exp(-sample(face, faceSize, m.u, m.v));
+            deposit(face, faceSize, m.u, m.v, m.radius, m.tau);
         }
-        float* face = m_map.data() + faceTexels * static_cast<std::size_t>(m.face);
-        m_sortedTransmittance[k] = std::exp(-sample(face, faceSize, m.u, m.v));
-        deposit(face, faceSize, m.u, m.v, m.radius, m.tau);
     }
     runSlices(threads, [&](int t) {
         for (std::size_t k = n * t / threads, end = n * (t + 1) / threads; k < end; ++k)
             transmittance[m_keys[k].index] = m_sortedTransmittance[k];
     });
+    return true;
 }
 
 } // namespace ks::render

@@ -3,6 +3,7 @@
 #include "render/depth_sort.h"
 #include "render/lights.h"
 #include "render/particle_view.h"
+#include "render/render_stop.h"
 
 #include <cstdint>
 #include <vector>
@@ -30,9 +31,11 @@ public:
     static constexpr float kMaxFootprintTexels = 3.0f;
 
     /// Fills transmittance (one entry per particle, in [0, 1]; 1 for particles not drawn).
-    /// `sizeMultiplier` scales radii as the renderer does; `mapSize` texels per side.
-    void compute(const ParticleView& particles, const Light& light, float sizeMultiplier, float absorption,
-                 int mapSize, int threads, std::vector<float>& transmittance);
+    /// `sizeMultiplier` scales radii as the renderer does; `mapSize` texels per side. False when
+    /// `stop` was requested (asked between the passes and every RenderStop::kParticlesPerPoint
+    /// particles of the visit): transmittance is then unfinished.
+    bool compute(const ParticleView& particles, const Light& light, float sizeMultiplier, float absorption,
+                 int mapSize, int threads, std::vector<float>& transmittance, const RenderStop& stop = {});
 
 private:
     struct MapPoint

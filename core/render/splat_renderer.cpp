@@ -343,7 +343,8 @@ bool SplatRenderer::placeSprite(const ParticleView& p, std::size_t i, float xi, 
 
 SplatRenderer::SplatRenderer(RenderSettings settings) : m_settings(settings) {}
 
-QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera, QString* error)
+QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera, QString* error,
+                             const RenderStop& stop)
 {
     auto fail = [error](const QString& message) {
         if (error)
@@ -376,9 +377,14 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     const int bandCount = (camera.height + kBandRows - 1) / kBandRows;
     const int threads = std::min(resolveThreadCount(m_settings.threads), bandCount);
 
-    if (m_settings.shading == Shading::Volumetric)
-        m_shader.shade(particles, camera, m_settings, resolveThreadCount(m_settings.threads));
-    binSprites(particles, camera, bandCount, threads);
+    const auto stopped = [&] { return fail(QString::fromLatin1(RenderStop::message())); };
+    if (stop.requested())
+        return stopped();
+    if (m_settings.shading == Shading::Volumetric &&
+        !m_shader.shade(particles, camera, m_settings, resolveThreadCount(m_settings.threads), stop))
+        return stopped();
+    if (!binSprites(particles, camera, bandCount, threads, stop))
+        return stopped();
 
     // Bands are claimed dynamically (a dense band may take longer than a sparse one); which thread
     // draws a band never changes what it contains.
@@ -386,16 +392,24 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     image.bits(); // detach once, before threads write disjoint rows
     // Glow (look.glow) reads neighbouring bands: then every band is drawn before any is resolved.
     const bool glow = m_settings.glow.enabled();
+    std::atomic<bool> bandsStopped{false};
     runOnThreads(threads, [&](int) {
         std::vector<float> weights(static_cast<std::size_t>(camera.width) + 8);
         for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1)) {
+            if (bandsStopped.load(std::memory_order_relaxed) || stop.requested()) {
+                bandsStopped.store(true, std::memory_order_relaxed);
+                break;
+            }
             drawBand(band, camera, weights.data());
             if (!glow)
                 resolveBand(band, camera, image);
         }
     });
+    if (bandsStopped.load())
+        return stopped();
     if (glow) {
-        m_glow.apply(m_accum.data(), camera.width, camera.height, m_settings.glow, threads);
+        if (!m_glow.apply(m_accum.data(), camera.width, camera.height, m_settings.glow, threads, stop))
+            return stopped();
         nextBand = 0;
         runOnThreads(threads, [&](int) {
             for (int band = nextBand.fetch_add(1); band < bandCount; band = nextBand.fetch_add(1))
@@ -405,7 +419,8 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
     return image;
 }
 
-void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int bandCount, int threads)
+bool SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int bandCount, int threads,
+                               const RenderStop& stop)
 {
     const std::size_t n = p.count;
     const bool alphaMode = drawsOver();
@@ -429,6 +444,8 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             }
             keys[i] = {key, p.idAt(i), static_cast<std::uint32_t>(i)};
         }
+        if (stop.requested())
+            return false;
         sortDepthKeys(keys, threads);
         for (std::size_t k = 0; k < n; ++k)
             m_order[k] = keys[k].index;
@@ -452,6 +469,9 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
     m_sliceCount = threads;
     m_sliceBands.resize(slices * bands);
     std::vector<std::size_t> skipped(slices, 0);
+    if (stop.requested())
+        return false;
+    std::atomic<bool> binningStopped{false};
     runOnThreads(threads, [&](int t) {
         std::vector<Sprite>* runs = m_sliceBands.data() + static_cast<std::size_t>(t) * bands;
         for (std::size_t band = 0; band < bands; ++band)
@@ -462,7 +482,20 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
             for (int band = sprite.y0 / kBandRows; band <= sprite.y1 / kBandRows; ++band)
                 runs[band].push_back(sprite);
         };
-        for (std::size_t k = n * t / slices, end = n * (t + 1) / slices; k < end; ++k) {
+        // The slice in chunks of RenderStop::kParticlesPerPoint with a stop point between them: the
+        // loop's `k < end` ends a chunk, and nextChunk() starts the next one or ends the slice.
+        const std::size_t sliceEnd = n * (t + 1) / slices;
+        const auto nextChunk = [&](std::size_t k, std::size_t& end) {
+            if (k >= sliceEnd || binningStopped.load(std::memory_order_relaxed))
+                return false;
+            if (stop.requested()) {
+                binningStopped.store(true, std::memory_order_relaxed);
+                return false;
+            }
+            end = std::min(sliceEnd, k + RenderStop::kParticlesPerPoint);
+            return true;
+        };
+        for (std::size_t k = n * t / slices, end = k; k < end || nextChunk(k, end); ++k) {
             const std::size_t i = m_order[k];
             if (!shutter) {
                 bool nonFinite = false;
@@ -488,6 +521,7 @@ void SplatRenderer::binSprites(const ParticleView& p, const Camera& camera, int 
         skipped[static_cast<std::size_t>(t)] = nonFiniteCount;
     });
     m_skipped = std::accumulate(skipped.begin(), skipped.end(), std::size_t{0});
+    return !binningStopped.load();
 }
 
 // The sprite loop, once per instruction set. It is written out twice rather than templated on the

@@ -5,6 +5,7 @@
 #include "render/glow.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
+#include "render/render_stop.h"
 #include "render/volumetric_shading.h"
 
 #include <QImage>
@@ -40,8 +41,11 @@ public:
 
     /// Renders one frame: Format_RGBX8888 on an opaque background, else Format_RGBA8888 with
     /// straight (non-premultiplied) alpha, ready for PNG. On a bad camera, settings or view it
-    /// returns a null image and a message in *error.
-    QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr);
+    /// returns a null image and a message in *error. Once `stop` is requested (asked between the
+    /// passes, every RenderStop::kParticlesPerPoint particles of a binning thread and before each
+    /// band) it returns a null image and RenderStop::message(); the buffers are then unfinished.
+    QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr,
+                  const RenderStop& stop = {});
 
     /// The last frame's particle layer before the background: premultiplied linear RGBA floats,
     /// row-major, width * height * 4 values.
@@ -70,7 +74,9 @@ private:
     struct Sprite;
     struct SpriteParams;
     /// Builds the frame's sprites straight into their bands (m_sliceBands).
-    void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
+    /// False when `stop` was requested.
+    bool binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads,
+                    const RenderStop& stop);
     static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
                            bool& nonFinite);
     /// Particle i (finite) drawn at (x, y, z) with opacity `alpha` in [0, 1]: false when off frame.

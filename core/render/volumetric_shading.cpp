@@ -24,14 +24,18 @@ float phase(float g, float cosTheta)
 
 } // namespace
 
-void VolumetricShader::shade(const ParticleView& p, const Camera& camera, const RenderSettings& s, int threads)
+bool VolumetricShader::shade(const ParticleView& p, const Camera& camera, const RenderSettings& s,
+                             int threads, const RenderStop& stop)
 {
     const std::size_t n = p.count;
     const std::size_t lights = s.lights.size();
     m_transmittance.resize(lights);
     for (std::size_t l = 0; l < lights; ++l)
-        m_attenuation.compute(p, s.lights[l], s.sizeMultiplier, s.absorption, s.attenuationMapSize, threads,
-                              m_transmittance[l]);
+        if (!m_attenuation.compute(p, s.lights[l], s.sizeMultiplier, s.absorption, s.attenuationMapSize,
+                                   threads, m_transmittance[l], stop))
+            return false;
+    if (stop.requested())
+        return false;
     m_radiance.resize(n * 3);
 
     // The way from a particle to the camera: fixed for the flat camera (it looks down -z) and an
@@ -100,7 +104,7 @@ void VolumetricShader::shade(const ParticleView& p, const Camera& camera, const 
     threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(n / 4096, 1))));
     if (threads <= 1) {
         job(0);
-        return;
+        return true;
     }
     std::vector<std::thread> workers;
     for (int t = 1; t < threads; ++t)
@@ -108,6 +112,7 @@ void VolumetricShader::shade(const ParticleView& p, const Camera& camera, const 
     job(0);
     for (std::thread& w : workers)
         w.join();
+    return true;
 }
 
 } // namespace ks::render

@@ -4,6 +4,7 @@
 #include "render/light_attenuation.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
+#include "render/render_stop.h"
 
 #include <vector>
 
@@ -23,7 +24,10 @@ namespace ks::render {
 class VolumetricShader
 {
 public:
-    void shade(const ParticleView& particles, const Camera& camera, const RenderSettings& settings, int threads);
+    /// False when `stop` was requested (asked between the lights and inside each one's attenuation
+    /// map): the radiance is then unfinished.
+    bool shade(const ParticleView& particles, const Camera& camera, const RenderSettings& settings,
+               int threads, const RenderStop& stop = {});
     const std::vector<float>& radiance() const { return m_radiance; }
 
 private:

@@ -17,3 +17,5 @@ keyswarm_add_test(test_exr_passes SOURCES test_exr_passes.cpp LIBS ks::core Open
 keyswarm_add_test(test_volumetric_shading SOURCES test_volumetric_shading.cpp LIBS ks::core)
 # Issue 24: the sprite footprints (disc, Gaussian, image with rotation and spin).
 keyswarm_add_test(test_sprites SOURCES test_sprites.cpp LIBS ks::core)
+# The final-look preview's stop: a render stopped from another thread ends with no picture.
+keyswarm_add_test(test_render_stop SOURCES test_render_stop.cpp LIBS ks::core)
