@@ -25,6 +25,10 @@ FinalLook::FinalLook(QObject* parent)
         m_error = message;
         emit changed();
     });
+    connect(m_preview, &FramePreview::abandoned, this, [this] {
+        if (m_playing && !m_preview->busy())
+            requestNow(); // cancelled while playing: no picture comes to ask for the next one
+    });
 }
 
 bool FinalLook::needsRenderer(const render::RenderSettings& look)
@@ -51,6 +55,8 @@ void FinalLook::setLook(std::optional<render::ExportDef> look)
 
 void FinalLook::setFrame(SpriteFramePtr frame)
 {
+    if (!m_playing && frame != m_frame)
+        stopRendering(); // paused, only the shown frame's picture is shown: the one in flight is stale
     m_frame = std::move(frame);
     schedule();
 }
@@ -71,9 +77,15 @@ void FinalLook::setTargetSize(QSize pixels)
     restart();
 }
 
-void FinalLook::restart()
+void FinalLook::stopRendering()
 {
     m_preview->cancel();
+    m_requestedFrame.reset();
+}
+
+void FinalLook::restart()
+{
+    stopRendering();
     m_image = QImage();
     m_imageFrame = -1;
     m_error.clear();
@@ -103,6 +115,10 @@ void FinalLook::requestNow()
         return;
     if (m_imageFrame == m_frame->frame && m_reduced == m_playing && !m_image.isNull())
         return; // already on screen
+    if (m_requestedFrame == m_frame && m_requestedReduced == m_playing && m_preview->busy())
+        return; // already being drawn: asking again would stop it and start it over
+    m_requestedFrame = m_frame;
+    m_requestedReduced = m_playing;
     FramePreview::Request request;
     request.look = *m_look;
     request.look.camera.width = std::clamp(m_target.width(), 1, render::Camera::kMaxSide);

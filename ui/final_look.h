@@ -18,7 +18,8 @@ namespace ks::ui {
 /// kMaxPixels, drawn scaled up beyond). Paused,
 /// the full look once the frame, the look and the size have held still for kSettleMs; playing,
 /// every shown frame at the reduced size (FramePreview::reducedLook) as fast as the worker draws
-/// them. A change of the look or the size cancels what is in flight.
+/// them. A change of the look or the size stops what is in flight, and so does a new frame while
+/// paused (its picture would never be shown): a scrub does not wait for the frames it left.
 class FinalLook : public QObject
 {
     Q_OBJECT
@@ -44,6 +45,8 @@ public:
     /// The overlay's words: "final look", "final look (reduced)", "rendering final look…", or the
     /// renderer's refusal; empty when off.
     QString status() const;
+    /// The renderer behind the picture (tests: its render counts and stop-point hook).
+    FramePreview* preview() const { return m_preview; }
 
     /// Whether `look` has anything the viewport's GL discs do not draw (volumetric shading, motion
     /// blur, depth of field, glow, a Gaussian or picture sprite): the preview is needed to see it.
@@ -63,6 +66,8 @@ private:
     void schedule();
     void requestNow();
     void restart();
+    /// Cancels the preview's waiting and in-flight renders.
+    void stopRendering();
 
     FramePreview* m_preview;
     QTimer* m_settle;
@@ -72,6 +77,9 @@ private:
     QSize m_target;
     QImage m_image;
     qint64 m_imageFrame = -1;
+    // What was last asked of m_preview (cleared when it is cancelled): not asked again while busy.
+    SpriteFramePtr m_requestedFrame;
+    bool m_requestedReduced = false;
     bool m_reduced = false;
     QString m_error;
 };

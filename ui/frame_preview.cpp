@@ -68,6 +68,7 @@ FramePreview::~FramePreview()
         m_stop = true;
         m_waiting.reset();
         ++m_generation;
+        m_inFlight.request_stop();
     }
     m_wake.notify_all();
     m_thread.join();
@@ -78,6 +79,7 @@ void FramePreview::request(Request request)
     {
         std::lock_guard lock(m_mutex);
         m_waiting = std::move(request);
+        m_inFlight.request_stop(); // superseded (a no-op when nothing is in flight)
     }
     m_wake.notify_all();
 }
@@ -87,6 +89,13 @@ void FramePreview::cancel()
     std::lock_guard lock(m_mutex);
     m_waiting.reset();
     ++m_generation;
+    m_inFlight.request_stop();
+}
+
+void FramePreview::setStopPointHook(std::function<void(qint64 frame)> hook)
+{
+    std::lock_guard lock(m_mutex);
+    m_stopPointHook = std::move(hook);
 }
 
 bool FramePreview::busy() const
@@ -110,6 +119,8 @@ void FramePreview::run()
     for (;;) {
         Request job;
         std::uint64_t generation = 0;
+        std::stop_token stop;
+        std::function<void()> atStopPoint;
         {
             std::unique_lock lock(m_mutex);
             m_rendering = false;
@@ -120,13 +131,28 @@ void FramePreview::run()
             m_waiting.reset();
             generation = m_generation;
             m_rendering = true;
+            m_inFlight = std::stop_source(); // a fresh one: the last one may have been stopped
+            stop = m_inFlight.get_token();
+            if (m_stopPointHook && job.frame)
+                atStopPoint = [hook = m_stopPointHook, frame = static_cast<qint64>(job.frame->frame)] {
+                    hook(frame);
+                };
         }
         if (!job.frame)
             continue;
         const render::ExportDef look = job.reduced ? reducedLook(job.look) : job.look;
         const render::ParticleView view = arrays.fill(*job.frame);
         QString error;
-        const QImage image = renderer.render(look, view, job.frame->frame, &error);
+        const QImage image = renderer.render(look, view, job.frame->frame, &error,
+                                             render::RenderStop(stop, std::move(atStopPoint)));
+        if (image.isNull() && stop.stop_requested()) {
+            ++m_abandoned; // superseded or cancelled: a newer request waits, or none is wanted
+            QMetaObject::invokeMethod(
+                this, [this, frame = static_cast<qint64>(job.frame->frame)] { emit abandoned(frame); },
+                Qt::QueuedConnection);
+            continue;
+        }
+        ++m_finished;
         deliver(generation, image, static_cast<qint64>(job.frame->frame), job.reduced, error);
     }
 }

@@ -35,6 +35,8 @@ keyswarm_add_test(test_ui_editor_scale SOURCES test_editor_scale.cpp LIBS ks::ui
 keyswarm_add_test(test_ui_editor SOURCES test_editor.cpp LIBS ks::ui TIMEOUT 600)
 keyswarm_add_gl_test(test_ui_editor_gl SOURCES test_editor_gl.cpp LIBS ks::ui)
 keyswarm_add_gl_test(test_ui_final_look SOURCES test_final_look.cpp LIBS ks::ui)
+# The final-look preview stops a superseded render in flight (no GL: the renderer alone).
+keyswarm_add_test(test_ui_final_look_stop SOURCES test_final_look_stop.cpp LIBS ks::ui)
 # Issue 25: the viewport previews the animated look at the playhead.
 keyswarm_add_gl_test(test_ui_animated_look SOURCES test_animated_look.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_export_dialog SOURCES test_export_dialog.cpp LIBS ks::ui)
