@@ -400,7 +400,10 @@ QImage SplatRenderer::render(const ParticleView& particles, const Camera& camera
                 bandsStopped.store(true, std::memory_order_relaxed);
                 break;
             }
-            drawBand(band, camera, weights.data());
+            if (!drawBand(band, camera, weights.data(), stop)) {
+                bandsStopped.store(true, std::memory_order_relaxed);
+                break;
+            }
             if (!glow)
                 resolveBand(band, camera, image);
         }
@@ -681,7 +684,7 @@ void SplatRenderer::drawSpritesShaped(const Sprite* begin, const Sprite* end, in
     }
 }
 
-void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
+bool SplatRenderer::drawBand(int band, const Camera& camera, float* weights, const RenderStop& stop)
 {
     const int width = camera.width;
     const int rowBegin = band * kBandRows;
@@ -691,15 +694,22 @@ void SplatRenderer::drawBand(int band, const Camera& camera, float* weights)
     const std::size_t bands = m_sliceBands.size() / static_cast<std::size_t>(m_sliceCount);
     for (int t = 0; t < m_sliceCount; ++t) {
         const std::vector<Sprite>& run = m_sliceBands[static_cast<std::size_t>(t) * bands + band];
-        const Sprite* begin = run.data();
-        const Sprite* end = begin + run.size();
-        if (m_settings.sprite.kind != SpriteKind::Disc)
-            drawSpritesShaped(begin, end, rowBegin, rowEnd, width, weights);
-        else if (avx2Usable())
-            drawSpritesAvx2(begin, end, rowBegin, rowEnd, width, weights);
-        else
-            drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
+        // In runs of kSpritesPerStopPoint, one after the other (the same order, the same bits),
+        // with a stop point between them: a dense band of big sprites is the longest wait.
+        for (std::size_t first = 0; first < run.size(); first += kSpritesPerStopPoint) {
+            if (first > 0 && stop.requested())
+                return false;
+            const Sprite* begin = run.data() + first;
+            const Sprite* end = run.data() + std::min(run.size(), first + kSpritesPerStopPoint);
+            if (m_settings.sprite.kind != SpriteKind::Disc)
+                drawSpritesShaped(begin, end, rowBegin, rowEnd, width, weights);
+            else if (avx2Usable())
+                drawSpritesAvx2(begin, end, rowBegin, rowEnd, width, weights);
+            else
+                drawSpritesBaseline(begin, end, rowBegin, rowEnd, width, weights);
+        }
     }
+    return true;
 }
 
 void SplatRenderer::setAvx2Enabled(bool enabled)

@@ -42,8 +42,8 @@ public:
     /// Renders one frame: Format_RGBX8888 on an opaque background, else Format_RGBA8888 with
     /// straight (non-premultiplied) alpha, ready for PNG. On a bad camera, settings or view it
     /// returns a null image and a message in *error. Once `stop` is requested (asked between the
-    /// passes, every RenderStop::kParticlesPerPoint particles of a binning thread and before each
-    /// band) it returns a null image and RenderStop::message(); the buffers are then unfinished.
+    /// passes, every RenderStop::kParticlesPerPoint particles of a binning thread, before each
+    /// band and every kSpritesPerStopPoint sprites of it, between glow runs) it returns a null image and RenderStop::message(); the buffers are then unfinished.
     QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr,
                   const RenderStop& stop = {});
 
@@ -82,7 +82,9 @@ private:
     /// Particle i (finite) drawn at (x, y, z) with opacity `alpha` in [0, 1]: false when off frame.
     static bool placeSprite(const ParticleView& p, std::size_t i, float x, float y, float z, float alpha,
                             const SpriteParams& params, Sprite& s);
-    void drawBand(int band, const Camera& camera, float* weights);
+    /// False when `stop` was requested (asked every kSpritesPerStopPoint sprites of the band).
+    bool drawBand(int band, const Camera& camera, float* weights, const RenderStop& stop);
+    static constexpr std::size_t kSpritesPerStopPoint = 4096;
     void drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                              float* weights);
     void drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width, float* weights);
