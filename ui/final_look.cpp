@@ -77,6 +77,14 @@ void FinalLook::setTargetSize(QSize pixels)
     restart();
 }
 
+void FinalLook::setViewCamera(std::optional<render::Camera3D> view)
+{
+    if (view == m_view)
+        return;
+    m_view = std::move(view);
+    restart();
+}
+
 void FinalLook::stopRendering()
 {
     m_preview->cancel();
@@ -123,6 +131,10 @@ void FinalLook::requestNow()
     request.look = *m_look;
     request.look.camera.width = std::clamp(m_target.width(), 1, render::Camera::kMaxSide);
     request.look.camera.height = std::clamp(m_target.height(), 1, render::Camera::kMaxSide);
+    if (m_view) {
+        request.look.camera.view3d = *m_view;
+        request.look.cameraMotion = {};
+    }
     request.frame = m_frame;
     request.reduced = m_playing;
     m_preview->request(std::move(request));
@@ -144,7 +156,7 @@ QString FinalLook::status() const
     if (!m_error.isEmpty())
         return tr("final look: %1").arg(m_error);
     if (m_target.isEmpty())
-        return tr("final look: front view only");
+        return tr("final look: no export frame");
     if (image().isNull() || (!m_playing && m_reduced))
         return tr("rendering final look…");
     return m_reduced ? tr("final look (reduced)") : tr("final look");

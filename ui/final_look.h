@@ -33,17 +33,20 @@ public:
     /// The frame the viewport shows.
     void setFrame(SpriteFramePtr frame);
     void setPlaying(bool playing);
-    /// The full look's picture size (pictureSize() of the export frame on screen; empty: not shown,
-    /// e.g. a turned view).
+    /// The full look's picture size (pictureSize() of the export frame on screen, or of the whole
+    /// viewport in a turned view; empty: not shown).
     void setTargetSize(QSize pixels);
+    /// A turned 3D view's camera: the look is drawn through it (held still: the export camera's
+    /// motion is not used) instead of the export camera; empty: the export camera (front view).
+    void setViewCamera(std::optional<render::Camera3D> view);
 
     /// The picture to draw over the export frame for the shown frame, or null: the frame's own
     /// while paused, the latest one while playing.
     QImage image() const;
     /// The picture is the reduced playing one.
     bool imageIsReduced() const { return m_reduced; }
-    /// The overlay's words: "final look", "final look (reduced)", "rendering final look…", or the
-    /// renderer's refusal; empty when off.
+    /// The overlay's words: "final look", "final look (reduced)", "rendering final look…",
+    /// "final look: no export frame" (no size to draw at), or the renderer's refusal; empty when off.
     QString status() const;
     /// The renderer behind the picture (tests: its render counts and stop-point hook).
     FramePreview* preview() const { return m_preview; }
@@ -75,6 +78,7 @@ private:
     SpriteFramePtr m_frame;
     bool m_playing = false;
     QSize m_target;
+    std::optional<render::Camera3D> m_view;
     QImage m_image;
     qint64 m_imageFrame = -1;
     // What was last asked of m_preview (cleared when it is cancelled): not asked again while busy.

@@ -446,7 +446,11 @@ void Viewport::paintGL()
     m_paintToScreen.start();
     drawSprites(pixels);
     resolve(pixels);
-    m_finalLook->setTargetSize(m_finalLook->enabled() ? FinalLook::pictureSize(exportFramePixels().size()) : QSize());
+    // A turned view shows the look through its own camera, over the whole viewport.
+    const bool turned = !m_camera.isFrontOrthographic();
+    m_finalLook->setViewCamera(turned && m_finalLook->enabled() ? std::optional(m_camera.toCamera3D())
+                                                                : std::nullopt);
+    m_finalLook->setTargetSize(m_finalLook->enabled() ? FinalLook::pictureSize(finalLookTarget().size()) : QSize());
     const QImage finalLook = m_finalLook->image();
     if (!m_exportFrame.isEmpty() || isShowingProgress() || !m_ghost.empty() || !finalLook.isNull()) {
         // On the bound framebuffer, not on the widget: a painter on the widget would be redirected
@@ -604,15 +608,23 @@ QRect Viewport::exportFramePixels() const
                  QSize(static_cast<int>(std::lround(frame.width())), static_cast<int>(std::lround(frame.height()))));
 }
 
+QRect Viewport::finalLookTarget() const
+{
+    if (m_camera.isFrontOrthographic())
+        return exportFramePixels();
+    const render::Camera cam = renderCamera();
+    return QRect(0, 0, cam.width, cam.height);
+}
+
 QRect Viewport::finalLookRect() const
 {
-    return m_finalLook->image().isNull() ? QRect() : exportFramePixels();
+    return m_finalLook->image().isNull() ? QRect() : finalLookTarget();
 }
 
 void Viewport::drawFinalLook(QPainter& painter)
 {
     const QImage image = m_finalLook->image();
-    const QRect pixels = exportFramePixels();
+    const QRect pixels = finalLookTarget();
     if (pixels.isEmpty())
         return;
     const qreal dpr = devicePixelRatioF();

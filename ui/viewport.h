@@ -62,11 +62,13 @@ public:
     SpriteFramePtr frame() const { return m_frame; }
 
     /// The final-look preview (FinalLook): the export's look and camera, drawn over the export
-    /// frame by the export's renderer in the front view; empty: none (the GL discs only).
+    /// frame by the export's renderer in the front view, and the look through the view's own
+    /// camera over the whole viewport in a turned view; empty: none (the GL discs only).
     void setFinalLook(std::optional<render::ExportDef> look);
     const FinalLook& finalLook() const { return *m_finalLook; }
     /// Where the final-look picture is drawn, in framebuffer pixels (y down): the export frame
-    /// while there is a picture to show; empty when there is none (off, rendering, a turned view).
+    /// (front view) or the whole viewport (turned view) while there is a picture to show; empty
+    /// when there is none (off, rendering).
     QRect finalLookRect() const;
     /// The look: background, blend mode, softness, exposure, size multiplier, minimum radius.
     void setRenderSettings(const render::RenderSettings& settings);
@@ -172,6 +174,8 @@ private:
     void drawExportFrame(class QPainter& painter);
     /// The export frame on screen in framebuffer pixels, rounded; empty in a turned view.
     QRect exportFramePixels() const;
+    /// Where the final look goes: exportFramePixels() in the front view, the viewport when turned.
+    QRect finalLookTarget() const;
     void drawFinalLook(class QPainter& painter);
     void drawProgress(class QPainter& painter);
     void drawUnavailable();

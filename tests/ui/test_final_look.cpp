@@ -207,6 +207,69 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(showsFullLook() && litFromTheRight(), 60000);
     }
 
+    /// A turned 3D view shows the look through its own camera, over the whole viewport: the
+    /// export renderer's picture of the frame from that camera, held still.
+    void aTurnedViewShowsTheLookThroughItsCamera()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(showsFullLook(), 60000);
+        viewport()->camera().setOrientation(0.6, 0.3);
+        viewport()->camera().setPerspective(true);
+        viewport()->repaint(); // the paint hands the turned camera to the preview
+        QTRY_VERIFY_WITH_TIMEOUT(viewport()->finalLook().status() == QStringLiteral("final look") &&
+                                     !viewport()->finalLookRect().isEmpty(),
+                                 60000);
+        viewport()->repaint();
+        const QRect rect = viewport()->finalLookRect();
+        QCOMPARE(rect.size(), viewport()->grabFramebuffer().size()); // the whole viewport
+        QVERIFY(viewport()->overlayText().contains(QStringLiteral("final look")));
+
+        const doc::Scene& scene = m_window->document()->scene();
+        doc::ExportRequest request;
+        request.size = rect.size();
+        request.videoPath = QString();
+        render::ExportDef def = doc::exportDefOf(scene, request);
+        def.camera.view3d = viewport()->camera().toCamera3D();
+        def.cameraMotion = {};
+        sim::World world(doc::toSceneDef(scene, QDir::current()));
+        world.advanceTo(world.def().grid.frameToStep(5));
+        render::LookRenderer renderer;
+        QString error;
+        const QImage exported =
+            renderer.render(def, render::ParticleView::fromBuffer(world.particles()), 5, &error)
+                .convertToFormat(QImage::Format_RGB32);
+        QVERIFY2(!exported.isNull(), qPrintable(error));
+        const QImage shown = shownPreview().convertToFormat(QImage::Format_RGB32);
+        QCOMPARE(shown.size(), exported.size());
+        // The export frame's outline and the canvas overlays are drawn over the picture: count
+        // the pixels that differ instead of the worst one.
+        int lit = 0, differ = 0;
+        for (int y = 0; y < shown.height(); ++y)
+            for (int x = 0; x < shown.width(); ++x) {
+                const QRgb p = shown.pixel(x, y), q = exported.pixel(x, y);
+                const int d = std::max({std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                                        std::abs(qBlue(p) - qBlue(q))});
+                differ += d > 2;
+                lit += qGreen(q) > 32;
+            }
+        const double fraction = differ / (static_cast<double>(shown.width()) * shown.height());
+        qInfo("turned view %dx%d: %d lit pixels; %.2f%% differ from the export renderer's by more than 2 of 255",
+              shown.width(), shown.height(), lit, 100.0 * fraction);
+        if (qEnvironmentVariableIsSet("KEYSWARM_TURNED_DUMP")) {
+            shown.save(QStringLiteral("/tmp/turned_shown.png"));
+            exported.save(QStringLiteral("/tmp/turned_exported.png"));
+        }
+        QVERIFY(lit > 1000); // the ball is there
+        QVERIFY2(fraction < 0.02, qPrintable(QString::number(fraction)));
+
+        // Back to the front view: the export frame again.
+        viewport()->camera().setPerspective(false);
+        viewport()->camera().setOrientation(0.0, 0.0);
+        viewport()->repaint();
+        QTRY_VERIFY_WITH_TIMEOUT(showsFullLook() && viewport()->finalLookRect().size() !=
+                                                        viewport()->grabFramebuffer().size(),
+                                 60000);
+    }
+
     void aFrameZoomedFarInIsRenderedAtABoundedSize()
     {
         QCOMPARE(ui::FinalLook::pictureSize(QSize(590, 332)), QSize(590, 332)); // as on screen
