@@ -1,8 +1,9 @@
 // Issue 24, the viewport's final-look preview under Xvfb + Mesa: paused on a dense ball lit from
 // +x, the viewport shows inside its export frame what the export's renderer draws for that frame
 // at that size (bright on the lit side, dark on the far one), the picture follows an edit of the
-// light (the shadow changes side), a playing viewport shows the reduced look, and View > Preview
-// Final Look turns it off. With KEYSWARM_SCREENSHOT=file.png it saves a window grab of the howdy
+// light (the shadow changes side), a turned 3D view shows the look through its own camera over the
+// whole viewport, a playing viewport shows the reduced look, and View > Preview Final Look turns it
+// off. With KEYSWARM_SCREENSHOT=file.png it saves a window grab of the howdy
 // example (screenshot()).
 #include "canvas.h"
 #include "document/commands/light_commands.h"
