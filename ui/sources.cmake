@@ -10,11 +10,14 @@ add_library(keyswarm_ui STATIC
     viewport.h viewport.cpp
     timeline.h timeline.cpp
     timeline_lanes.h timeline_lanes.cpp
+    timeline_scene_lanes.h timeline_scene_lanes.cpp
     timeline_markers.h timeline_markers.cpp
     timeline_keys.h timeline_keys.cpp
     timeline_waveform.h timeline_waveform.cpp
     audio_player.h audio_player.cpp
     soundtrack.h soundtrack.cpp
+    status_bar.h status_bar.cpp
+    import_notice.h import_notice.cpp
     window_layout.h window_layout.cpp
     checkpoint_cache.h checkpoint_cache.cpp
     simulation_worker.h simulation_worker.cpp
