@@ -25,6 +25,10 @@ FinalLook::FinalLook(QObject* parent)
         m_error = message;
         emit changed();
     });
+    connect(m_preview, &FramePreview::abandoned, this, [this] {
+        if (m_playing && !m_preview->busy())
+            requestNow(); // cancelled while playing: no picture comes to ask for the next one
+    });
 }
 
 bool FinalLook::needsRenderer(const render::RenderSettings& look)
@@ -51,6 +55,8 @@ void FinalLook::setLook(std::optional<render::ExportDef> look)
 
 void FinalLook::setFrame(SpriteFramePtr frame)
 {
+    if (!m_playing && frame != m_frame)
+        stopRendering(); // paused, only the shown frame's picture is shown: the one in flight is stale
     m_frame = std::move(frame);
     schedule();
 }
@@ -71,9 +77,23 @@ void FinalLook::setTargetSize(QSize pixels)
     restart();
 }
 
-void FinalLook::restart()
+void FinalLook::setViewCamera(std::optional<render::Camera3D> view)
+{
+    if (view == m_view)
+        return;
+    m_view = std::move(view);
+    restart();
+}
+
+void FinalLook::stopRendering()
 {
     m_preview->cancel();
+    m_requestedFrame.reset();
+}
+
+void FinalLook::restart()
+{
+    stopRendering();
     m_image = QImage();
     m_imageFrame = -1;
     m_error.clear();
@@ -103,10 +123,18 @@ void FinalLook::requestNow()
         return;
     if (m_imageFrame == m_frame->frame && m_reduced == m_playing && !m_image.isNull())
         return; // already on screen
+    if (m_requestedFrame == m_frame && m_requestedReduced == m_playing && m_preview->busy())
+        return; // already being drawn: asking again would stop it and start it over
+    m_requestedFrame = m_frame;
+    m_requestedReduced = m_playing;
     FramePreview::Request request;
     request.look = *m_look;
     request.look.camera.width = std::clamp(m_target.width(), 1, render::Camera::kMaxSide);
     request.look.camera.height = std::clamp(m_target.height(), 1, render::Camera::kMaxSide);
+    if (m_view) {
+        request.look.camera.view3d = *m_view;
+        request.look.cameraMotion = {};
+    }
     request.frame = m_frame;
     request.reduced = m_playing;
     m_preview->request(std::move(request));
@@ -128,7 +156,7 @@ QString FinalLook::status() const
     if (!m_error.isEmpty())
         return tr("final look: %1").arg(m_error);
     if (m_target.isEmpty())
-        return tr("final look: front view only");
+        return tr("final look: no export frame");
     if (image().isNull() || (!m_playing && m_reduced))
         return tr("rendering final look…");
     return m_reduced ? tr("final look (reduced)") : tr("final look");

@@ -5,6 +5,7 @@
 #include "render/glow.h"
 #include "render/particle_view.h"
 #include "render/render_settings.h"
+#include "render/render_stop.h"
 #include "render/volumetric_shading.h"
 
 #include <QImage>
@@ -42,8 +43,11 @@ public:
 
     /// Renders one frame: Format_RGBX8888 on an opaque background, else Format_RGBA8888 with
     /// straight (non-premultiplied) alpha, ready for PNG. On a bad camera, settings or view it
-    /// returns a null image and a message in *error.
-    QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr);
+    /// returns a null image and a message in *error. Once `stop` is requested (asked between the
+    /// passes, every RenderStop::kParticlesPerPoint particles of a binning thread, before each
+    /// band and every kSpritesPerStopPoint sprites of it, between glow runs) it returns a null image and RenderStop::message(); the buffers are then unfinished.
+    QImage render(const ParticleView& particles, const Camera& camera, QString* error = nullptr,
+                  const RenderStop& stop = {});
 
     /// The last frame's particle layer before the background: premultiplied linear RGBA floats,
     /// row-major, width * height * 4 values.
@@ -72,7 +76,9 @@ private:
     struct Sprite;
     struct SpriteParams;
     /// Builds the frame's sprites straight into their bands (m_sliceBands).
-    void binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads);
+    /// False when `stop` was requested.
+    bool binSprites(const ParticleView& particles, const Camera& camera, int bandCount, int threads,
+                    const RenderStop& stop);
     static bool makeSprite(const ParticleView& p, std::size_t i, const SpriteParams& params, Sprite& s,
                            bool& nonFinite);
     /// Where particle i (finite) at (x, y, z) lands on screen, and its sprite's radius in pixels:
@@ -85,7 +91,9 @@ private:
                             const SpriteParams& params, Sprite& s);
     static bool placeProjected(const ParticleView& p, std::size_t i, double cx, double cy, float radius,
                                float alpha, const SpriteParams& params, Sprite& s);
-    void drawBand(int band, const Camera& camera, float* weights);
+    /// False when `stop` was requested (asked every kSpritesPerStopPoint sprites of the band).
+    bool drawBand(int band, const Camera& camera, float* weights, const RenderStop& stop);
+    static constexpr std::size_t kSpritesPerStopPoint = 4096;
     void drawSpritesBaseline(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width,
                              float* weights);
     void drawSpritesAvx2(const Sprite* begin, const Sprite* end, int rowBegin, int rowEnd, int width, float* weights);

@@ -19,3 +19,5 @@ keyswarm_add_test(test_volumetric_shading SOURCES test_volumetric_shading.cpp LI
 keyswarm_add_test(test_sprites SOURCES test_sprites.cpp LIBS ks::core)
 # Motion blur streaks stay continuous at any speed (instants adapt to each particle's travel).
 keyswarm_add_test(test_motion_blur_streaks SOURCES test_motion_blur_streaks.cpp LIBS ks::core)
+# The final-look preview's stop: a render stopped from another thread ends with no picture.
+keyswarm_add_test(test_render_stop SOURCES test_render_stop.cpp LIBS ks::core)
