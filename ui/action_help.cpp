@@ -105,7 +105,7 @@ const QHash<QString, QString>& helpTexts()
         add("actionSetCameraKey", QObject::tr("Keys every render camera field (position, target, up, field of view, orthographic height) at the current frame from the viewport's view, in one undo step"));
         add("actionRemoveCameraKey", QObject::tr("Removes the render camera fields' keys at the current frame"));
         add("actionOverlay", QObject::tr("Shows or hides the playback state, frame and particle count over the viewport"));
-        add("actionPreviewFinalLook", QObject::tr("Shows the export's own picture of the frame in the viewport's export frame when the look has lights, blur, glow or sprites: the full look when paused, a reduced one while playing"));
+        add("actionPreviewFinalLook", QObject::tr("Shows the export's own picture of the frame in the viewport's export frame when the look has lights, blur, glow or sprites (in a turned 3D view, through the view's camera over the whole viewport): the full look when paused, a reduced one while playing"));
         add("actionLightGizmos", QObject::tr("Shows the look's lights on the canvas: drag a bulb to move a point light, an arrow's head to turn a directional light"));
         add("actionShowDestinations", QObject::tr("Shows where the selected keyframe's particles are going, on the canvas"));
         // Playback
