@@ -21,4 +21,4 @@ trap 'rm -f "$shot"' EXIT
 QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 KEYSWARM_SOURCE_DIR="$top" KEYSWARM_SCREENSHOT="$shot" \
     xvfb-run -a -s "-screen 0 1400x900x24" \
     "$build/tests/ui/test_ui_final_look" screenshot
-convert "$shot" -crop 1030x590+0+58 +repage -strip "$top/docs/images/editor-final-look.png"
+convert "$shot" -crop 1030x560+0+88 +repage -strip "$top/docs/images/editor-final-look.png"
