@@ -79,43 +79,6 @@ ChangeCameraKeys* ChangeCameraKeys::removeKey(Document* document, std::int64_t f
     return new ChangeCameraKeys(document, QObject::tr("Remove Camera Key at Frame %1").arg(frame), s);
 }
 
-ChangeCameraKeys* ChangeCameraKeys::moveKey(Document* document, std::int64_t from, std::int64_t to)
-{
-    Settings s = document->scene().settings;
-    bool moved = false;
-    for (const CameraMotionField& m : settings_fields::cameraMotionFields()) {
-        const auto it = s.animations.find(m.field->info.key);
-        if (it == s.animations.end())
-            continue;
-        sim::Animation& animation = it->second;
-        const auto at = animation.keyAt(static_cast<double>(from));
-        if (!at)
-            continue;
-        const QString path = pathOf(QStringLiteral("settings"), m.field->info);
-        if (to < 0 || to >= s.durationFrames)
-            throw DocumentError(path, QStringLiteral("a key cannot move to frame %2, outside [0, %1]")
-                                          .arg(s.durationFrames - 1)
-                                          .arg(to));
-        if (const auto there = animation.keyAt(static_cast<double>(to)); there && *there != *at)
-            throw DocumentError(path, QStringLiteral("another key is at frame %1").arg(to));
-        std::vector<double> automatic = sim::autoHandleTimes(animation);
-        const bool movedAutomatic = sim::hasAutoHandles(animation, *at);
-        sim::AnimationKey key = animation.keys[*at];
-        key.time = static_cast<double>(to);
-        animation.keys.erase(animation.keys.begin() + static_cast<std::ptrdiff_t>(*at));
-        animation.insertKey(key);
-        std::erase(automatic, static_cast<double>(from));
-        if (movedAutomatic)
-            automatic.push_back(key.time);
-        sim::refreshAutoHandles(animation, automatic);
-        moved = true;
-    }
-    if (!moved)
-        return nullptr;
-    keepCameraPlainValues(s);
-    return new ChangeCameraKeys(document, QObject::tr("Move Camera Key to Frame %1").arg(to), s);
-}
-
 ChangeCameraKeys::ChangeCameraKeys(Document* document, const QString& text, const Settings& after)
     : QUndoCommand(text), m_document(document), m_before{document->scene().settings.camera,
                                                          document->scene().settings.animations},

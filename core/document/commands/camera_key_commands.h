@@ -8,10 +8,11 @@
 namespace ks::doc {
 
 /// Keys the whole render camera at once (issue 25): every animatable camera field
-/// (settings_fields::cameraMotionFields) gets, loses or moves its key at a frame in one undo step,
-/// the camera itself set with them. Each field is an ordinary animation, so its keys are the
-/// inspector's, the timeline's and the graph editor's too. Checked in the constructor as reading a
-/// file would check it (DocumentError naming the field, nothing pushed).
+/// (settings_fields::cameraMotionFields) gets or loses its key at a frame in one undo step, the
+/// camera itself set with them. Each field is an ordinary animation, so its keys are the
+/// inspector's, the timeline's (moved as any field's, ui::moveKeysCommand) and the graph editor's
+/// too. Checked in the constructor as reading a file would check it (DocumentError naming the
+/// field, nothing pushed).
 class ChangeCameraKeys : public QUndoCommand
 {
 public:
@@ -26,10 +27,6 @@ public:
     /// Removes every camera field's key at `frame` (a field losing its last key is plain with its
     /// value; the neighbours' automatic handles are recomputed); nullptr when none has one.
     static ChangeCameraKeys* removeKey(Document* document, std::int64_t frame);
-    /// Moves every camera field's key at `from` to frame `to` (the automatic handles of the key
-    /// and of its old and new neighbours are recomputed); nullptr when none has one.
-    /// DocumentError when another key of that field is at `to` or `to` is outside the scene.
-    static ChangeCameraKeys* moveKey(Document* document, std::int64_t from, std::int64_t to);
 
     void redo() override;
     void undo() override;

@@ -165,9 +165,6 @@ private slots:
         QCOMPARE(doc.scene().settings.animations.at("camera.position").keys.size(), std::size_t{1});
         doc.undoStack()->undo();
         QCOMPARE(doc.scene().settings.animations.at("camera.position").keys.size(), std::size_t{2});
-        doc.undoStack()->push(ChangeCameraKeys::moveKey(&doc, 5, 8));
-        QCOMPARE(doc.scene().settings.animations.at("camera.fov").keys[0].time, 8.0);
-        QVERIFY_THROWS_EXCEPTION(DocumentError, ChangeCameraKeys::moveKey(&doc, 8, 20));
         // An orthographic view makes the camera orthographic: the key renders what the view shows.
         render::Camera3D flat = viewAt(1.0);
         flat.projection = render::Projection::Orthographic;
@@ -237,12 +234,6 @@ private slots:
         QCOMPARE(removed.keys[2].in.value[0], -0.25); // still the user's
         doc.undoStack()->undo();
         QCOMPARE(doc.scene().settings.animations.at("camera.position"), before);
-        // Moving a key (the timeline's camera lane) does the same.
-        doc.undoStack()->push(ChangeCameraKeys::moveKey(&doc, 20, 10));
-        const sim::Animation& moved = doc.scene().settings.animations.at("camera.position");
-        QCOMPARE(moved.keys[0].out.time, 10.0 / 3.0);
-        QCOMPARE(moved.keys[1].out.time, 30.0 / 3.0);
-        QVERIFY(sim::hasAutoHandles(moved, 0) && sim::hasAutoHandles(moved, 1) && sim::hasAutoHandles(moved, 2));
     }
 
     void aBadKeyIsRefusedBeforeItIsPushed()
