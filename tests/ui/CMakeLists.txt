@@ -49,7 +49,7 @@ keyswarm_add_test(test_ui_inspector SOURCES test_inspector.cpp LIBS ks::ui)
 keyswarm_add_test(test_ui_undo_keys SOURCES test_undo_keys.cpp LIBS ks::ui)
 # Issue 24: the volumetric look's lights in the inspector, with undo.
 keyswarm_add_test(test_ui_lights_editor SOURCES test_lights_editor.cpp LIBS ks::ui)
-keyswarm_add_test(test_ui_sprite_inspector SOURCES test_sprite_inspector.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_sprite_inspector SOURCES test_sprite_inspector.cpp file_dialogs.h LIBS ks::ui)
 keyswarm_add_test(test_ui_consistency SOURCES test_consistency.cpp LIBS ks::ui)
 # Under Xvfb (xcb): the X11 key bindings are the ones that made Redo ambiguous; offscreen has others.
 keyswarm_add_gl_test(test_ui_controls SOURCES test_controls.cpp LIBS ks::ui)
@@ -83,8 +83,8 @@ if(KEYSWARM_XVFB_RUN)
     set_tests_properties(test_ui_window_layout PROPERTIES DISABLED TRUE)
 endif()
 # Issue 28: the soundtrack in the editor (the test writes its sound files with libsndfile).
-keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
+keyswarm_add_test(test_ui_soundtrack SOURCES test_soundtrack.cpp file_dialogs.h LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
 keyswarm_add_test(test_ui_sound_drivers SOURCES test_sound_drivers.cpp timeline_test.h LIBS ks::ui PkgConfig::KEYSWARM_SNDFILE)
 
 # The status bar, toolbars and command names at 1024 and 1280 px; SVG import notes in the editor.
-keyswarm_add_test(test_ui_editor_chrome SOURCES test_editor_chrome.cpp LIBS ks::ui)
+keyswarm_add_test(test_ui_editor_chrome SOURCES test_editor_chrome.cpp file_dialogs.h LIBS ks::ui)

@@ -8,6 +8,7 @@
 //   past the viewBox) adds the shape and says what was left out, in the status bar and in a
 //   non-modal notice (tests/cli/test_cli_svg_notes.cpp checks the command line says it too).
 #include "document/document.h"
+#include "file_dialogs.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "status_bar.h"
@@ -15,21 +16,18 @@
 #include <QApplication>
 #include <QFileDialog>
 #include <QLabel>
-#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSizeGrip>
 #include <QSpinBox>
 #include <QTemporaryDir>
-#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QWidgetAction>
 #include <QUndoStack>
 #include <QtTest>
 
-#include <functional>
 
 using namespace ks;
 
@@ -85,18 +83,6 @@ private:
         QVERIFY(QTest::qWaitForWindowExposed(m_window));
         m_window->playback()->pause();
         QTRY_COMPARE(m_window->width(), width);
-    }
-
-    static void answerNextDialog(std::function<void(QFileDialog*)> answer)
-    {
-        QTimer::singleShot(20, [answer] {
-            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
-                answer(dialog);
-                if (!dialog->isVisible())
-                    return;
-            }
-            answerNextDialog(answer);
-        });
     }
 
     void checkStatusBar(int width, int height)
@@ -291,12 +277,7 @@ private slots:
         open(1280, 720);
         const int shapesBefore = int(m_window->document()->scene().shapes.size());
         const QString file = sourcePath(QStringLiteral("tests/data/svg_notes.svg"));
-        answerNextDialog([file](QFileDialog* dialog) {
-            dialog->selectFile(file);
-            if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
-                name->setText(file);
-            static_cast<QDialog*>(dialog)->accept();
-        });
+        testing::answerNextFileDialog([file](QFileDialog* dialog) { testing::chooseInFileDialog(dialog, file); });
         auto* import = m_window->findChild<QAction*>(QStringLiteral("actionImportSvg"));
         QVERIFY(import);
         import->trigger();
@@ -325,12 +306,7 @@ private slots:
         open(1280, 720);
         const QString file = sourcePath(QStringLiteral("tests/data/overlapping_blobs.svg"));
         const int shapesBefore = int(m_window->document()->scene().shapes.size());
-        answerNextDialog([file](QFileDialog* dialog) {
-            dialog->selectFile(file);
-            if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
-                name->setText(file);
-            static_cast<QDialog*>(dialog)->accept();
-        });
+        testing::answerNextFileDialog([file](QFileDialog* dialog) { testing::chooseInFileDialog(dialog, file); });
         m_window->findChild<QAction*>(QStringLiteral("actionImportSvg"))->trigger();
         QTRY_COMPARE(int(m_window->document()->scene().shapes.size()), shapesBefore + 1);
         auto* notice = m_window->findChild<QMessageBox*>(QStringLiteral("importNotice"));

@@ -11,6 +11,7 @@
 #include "audio_player.h"
 #include "document/commands/set_field_command.h"
 #include "document/document.h"
+#include "file_dialogs.h"
 #include "main_window.h"
 #include "playback_controller.h"
 #include "sound_files.h"
@@ -20,7 +21,6 @@
 
 #include <QFile>
 #include <QFileDialog>
-#include <QLineEdit>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonArray>
@@ -160,20 +160,10 @@ void TestSoundtrack::importThroughMenu(const QString& path)
                     import = a;
     QVERIFY(import);
     bool picked = false;
-    QTimer picker;
-    picker.setInterval(10);
-    connect(&picker, &QTimer::timeout, this, [&] {
-        if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
-            // Typed into the file name box, as a user does: selectFile() alone selects nothing
-            // while the dialog's folder model is still loading the folder it already shows.
-            dialog->selectFile(path);
-            if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
-                name->setText(path);
-            static_cast<QDialog*>(dialog)->accept();
-            picked = true;
-        }
+    testing::answerNextFileDialog([&](QFileDialog* dialog) {
+        picked = true;
+        testing::chooseInFileDialog(dialog, path);
     });
-    picker.start();
     import->trigger();
     QVERIFY(picked);
 }

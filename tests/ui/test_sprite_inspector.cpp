@@ -3,6 +3,7 @@
 // each one undo step, and the saved document names the picture relative to itself.
 #include "document/document.h"
 #include "field_editor.h"
+#include "file_dialogs.h"
 #include "inspector.h"
 
 #include <QApplication>
@@ -15,10 +16,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
-#include <QTimer>
 #include <QUndoStack>
 
-#include <functional>
 #include <QtTest>
 
 using namespace ks;
@@ -37,31 +36,6 @@ private:
     {
         QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete); // rows a change replaced
         return m_inspector->findChild<W*>(name);
-    }
-
-    /// Gives the next file dialog to `answer` once it shows, and again every 20 ms while it stays
-    /// open: a dialog still loading its folder can ignore a first answer (as the soundtrack test's
-    /// picker does, this keeps answering instead of leaving the dialog up forever).
-    static void answerNextDialog(std::function<void(QFileDialog*)> answer)
-    {
-        QTimer::singleShot(20, [answer] {
-            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
-                answer(dialog);
-                if (!dialog->isVisible())
-                    return;
-            }
-            answerNextDialog(answer);
-        });
-    }
-
-    /// Chooses `path` as a user does: typed into the file name box (selectFile() alone selects
-    /// nothing while the dialog's folder model is still loading), then Open.
-    static void chooseInDialog(QFileDialog* dialog, const QString& path)
-    {
-        dialog->selectFile(path);
-        if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
-            name->setText(path);
-        static_cast<QDialog*>(dialog)->accept();
     }
 
 private slots:
@@ -112,9 +86,9 @@ private slots:
         QVERIFY(choose);
         const QString picture = m_tmp.filePath(QStringLiteral("sprites/puff.png"));
         bool answered = false;
-        answerNextDialog([&](QFileDialog* dialog) {
+        testing::answerNextFileDialog([&](QFileDialog* dialog) {
             answered = true;
-            chooseInDialog(dialog, picture);
+            testing::chooseInFileDialog(dialog, picture);
         });
         QTest::mouseClick(choose, Qt::LeftButton);
         QVERIFY(answered);
@@ -170,7 +144,7 @@ private slots:
         emit kind->activated(image);
         auto* choose = find<QWidget>(QStringLiteral("field:look.sprite.file"))->findChild<QPushButton*>(QStringLiteral("chooseFile"));
         QVERIFY(choose);
-        answerNextDialog([](QFileDialog* dialog) { dialog->reject(); });
+        testing::answerNextFileDialog([](QFileDialog* dialog) { dialog->reject(); });
         QTest::mouseClick(choose, Qt::LeftButton);
         QVERIFY(m_doc->scene().settings.spriteImage.file.isEmpty());
         QCOMPARE(m_doc->undoStack()->count(), 1);
