@@ -212,13 +212,22 @@ private slots:
     /// export renderer's picture of the frame from that camera, held still.
     void aTurnedViewShowsTheLookThroughItsCamera()
     {
-        QTRY_VERIFY_WITH_TIMEOUT(showsFullLook(), 60000);
+        // Frame 5, the frame rendered below for comparison, with its full look in the export frame.
+        const auto onFrame5 = [this] {
+            return m_window->playback()->shownFrame() && m_window->playback()->shownFrame()->frame == 5;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(showsFullLook() && onFrame5(), 60000);
+        const QSize front = viewport()->finalLook().image().size();
         viewport()->camera().setOrientation(0.6, 0.3);
         viewport()->camera().setPerspective(true);
-        viewport()->repaint(); // the paint hands the turned camera to the preview
-        QTRY_VERIFY_WITH_TIMEOUT(viewport()->finalLook().status() == QStringLiteral("final look") &&
-                                     !viewport()->finalLookRect().isEmpty(),
-                                 60000);
+        // A paint hands the turned camera to the preview (each try paints, so none is missed);
+        // the front view's picture is the square export frame's size, the turned view's the
+        // whole viewport's: until it differs, the picture on screen is still the front view's.
+        const auto paintedTurned = [&] {
+            viewport()->repaint();
+            return showsFullLook() && onFrame5() && viewport()->finalLook().image().size() != front;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(paintedTurned(), 60000);
         viewport()->repaint();
         const QRect rect = viewport()->finalLookRect();
         QCOMPARE(rect.size(), viewport()->grabFramebuffer().size()); // the whole viewport
